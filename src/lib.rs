@@ -1,0 +1,58 @@
+//! # jm — jerk-minimizing trajectories
+//!
+//! A Rust port of D. Wells' 1999 NRAO "jm" package (GBT memo, "Jerk-Minimizing
+//! Trajectory Generator in C"): Tyler's three-region trajectories with five
+//! acceleration profiles ([`Profile`]), the fastest-time binary search, the
+//! piecewise-parabolic (PVA) tables with extrapolating evaluation, and Smith's
+//! half-cycle Posicast vibration cancelling ([`Posicast`]).
+//!
+//! The safe core is plain data in, plain data out. The C ABI of the original
+//! (`jmInclude.h`, `-ljm`) lives in the `ffi` module and only checks, converts
+//! and delegates.
+//!
+//! ```
+//! use jm::{Generator, Move, Profile};
+//!
+//! // The memo's demonstration: two axes, jmTylerB, jmFastest, dt = 0.02 s,
+//! // osculating with a target that moves at about the sidereal rate.
+//! let traj = Generator::new(Profile::TylerB, 0.020)
+//!     .target_time(9.9)
+//!     .axis(Move::new(104.144423, 106.603651, 0.66, 0.2).velocities(-0.000404, 0.003625))
+//!     .axis(Move::new(48.766487, 47.693706, 0.33, 0.2).velocities(0.0, 0.003136))
+//!     .fastest()?;
+//! assert!((traj.duration() - 9.9).abs() < 1e-9);
+//! assert_eq!(traj.n_t(), 495);
+//! assert!(traj.axes()[0].header.slowest);
+//! let at = traj.eval(9.0137)?;
+//! assert!(at[1].v.abs() < 0.33);
+//! # Ok::<(), jm::Error>(())
+//! ```
+//!
+//! Where this port differs from the 1999 listing, SPEC.md wins and the
+//! difference is documented on the item concerned (TylerC's mean
+//! acceleration, TylerC's real-velocity check, the Posicast bisector sign).
+
+#![deny(unsafe_code)]
+#![deny(unsafe_op_in_unsafe_fn)]
+#![warn(missing_docs)]
+
+pub mod error;
+pub mod posicast;
+pub mod print;
+pub mod profile;
+pub mod search;
+pub mod solve;
+pub mod table;
+pub mod trajectory;
+
+#[allow(unsafe_code)]
+pub mod ffi;
+
+pub use error::{Error, Family};
+pub use posicast::Posicast;
+pub use profile::Profile;
+pub use solve::Solution;
+pub use table::{Pva, TableRef};
+pub use trajectory::{
+    Axis, AxisHeader, Generator, Header, Move, Row, Timing, Trajectory, MAX_AXES,
+};

@@ -1,0 +1,285 @@
+//! The five acceleration profiles (memo Steps 4 and 10).
+//!
+//! Each profile is a shape for Tyler's regions 1 and 3. In region 1 of length
+//! `t1` the position is `p0 + v0*t + a1*F(t, t1)` and in region 3 (mirrored,
+//! with `s = T - t`) it is `(p0 + dp) - (v0 + dv)*s + a3*F(s, t3)`; region 2 is
+//! constant velocity. `F` has unit mean second derivative, `F(t1) = t1²/2`,
+//! `F'(t1) = t1`, so all profiles share the three-region solve; they differ
+//! in the mean acceleration [`Profile::mean_accel`] and the shape.
+//!
+//! Adding a sixth profile means adding a variant and one arm in each of the
+//! `match`es below; nothing else in the crate looks inside a profile.
+
+use std::f64::consts::PI;
+
+/// A profile function (`enum jmFunct`).
+///
+/// ```
+/// use jm::Profile;
+/// assert_eq!(Profile::TylerB as i32, 1);
+/// assert_eq!(Profile::try_from(4), Ok(Profile::SvH4));
+/// assert!(Profile::try_from(5).is_err());
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+#[repr(i32)]
+pub enum Profile {
+    /// Constant maximum acceleration: fastest, and the jerkiest.
+    TylerA = 0,
+    /// Raised cosine (`sin²`) acceleration, "CPP-B".
+    TylerB = 1,
+    /// TylerB in a frame accelerating with the target (`af != 0`).
+    TylerC = 2,
+    /// von Hoerner's `sin³` acceleration.
+    SvH3 = 3,
+    /// von Hoerner's `sin⁴` acceleration.
+    SvH4 = 4,
+}
+
+impl TryFrom<i32> for Profile {
+    type Error = crate::Error;
+
+    /// Converts a C `enum jmFunct` value; anything else is
+    /// [`Error::CFunctEnumError`](crate::Error::CFunctEnumError).
+    fn try_from(v: i32) -> Result<Self, Self::Error> {
+        Profile::ALL
+            .get(usize::try_from(v).map_err(|_| crate::Error::CFunctEnumError)?)
+            .copied()
+            .ok_or(crate::Error::CFunctEnumError)
+    }
+}
+
+impl std::str::FromStr for Profile {
+    type Err = String;
+
+    /// Parses a profile name, with or without the `jm` prefix, in any case.
+    ///
+    /// ```
+    /// assert_eq!("jmTylerB".parse::<jm::Profile>(), Ok(jm::Profile::TylerB));
+    /// assert_eq!("svh3".parse::<jm::Profile>(), Ok(jm::Profile::SvH3));
+    /// ```
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        let bare = s.strip_prefix("jm").unwrap_or(s);
+        Profile::ALL
+            .iter()
+            .copied()
+            .find(|p| p.name().eq_ignore_ascii_case(bare))
+            .ok_or_else(|| format!("unknown profile `{s}` (TylerA, TylerB, TylerC, SvH3, SvH4)"))
+    }
+}
+
+impl std::fmt::Display for Profile {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+impl Profile {
+    /// All profiles in C enum order.
+    ///
+    /// ```
+    /// assert_eq!(jm::Profile::ALL.len(), 5);
+    /// ```
+    pub const ALL: [Profile; 5] = [
+        Profile::TylerA,
+        Profile::TylerB,
+        Profile::TylerC,
+        Profile::SvH3,
+        Profile::SvH4,
+    ];
+
+    /// The name without the `jm` prefix.
+    ///
+    /// ```
+    /// assert_eq!(jm::Profile::SvH4.name(), "SvH4");
+    /// ```
+    #[must_use]
+    pub const fn name(self) -> &'static str {
+        match self {
+            Profile::TylerA => "TylerA",
+            Profile::TylerB => "TylerB",
+            Profile::TylerC => "TylerC",
+            Profile::SvH3 => "SvH3",
+            Profile::SvH4 => "SvH4",
+        }
+    }
+
+    /// Whether this profile matches a final acceleration (only TylerC).
+    ///
+    /// ```
+    /// assert!(jm::Profile::TylerC.accelerated_frame());
+    /// assert!(!jm::Profile::TylerA.accelerated_frame());
+    /// ```
+    #[must_use]
+    pub const fn accelerated_frame(self) -> bool {
+        matches!(self, Profile::TylerC)
+    }
+
+    /// Mean acceleration `am` over regions 1 and 3 (memo Step 4, SPEC §2).
+    ///
+    /// TylerC uses `(a_max - |af|)/2`, not the listing's `a_max - |af|/2`
+    /// (see SPEC §2): its real acceleration `a1*(1 - cos) + af` then peaks at
+    /// exactly `a_max`, and at `af = 0` it is TylerB.
+    ///
+    /// ```
+    /// use jm::Profile;
+    /// assert_eq!(Profile::TylerB.mean_accel(0.2, 0.0), 0.1);
+    /// assert_eq!(Profile::TylerC.mean_accel(0.2, 0.0), 0.1);
+    /// ```
+    #[must_use]
+    pub fn mean_accel(self, a_max: f64, af: f64) -> f64 {
+        match self {
+            Profile::TylerA => a_max,
+            Profile::TylerB => a_max * (1. / 2.),
+            Profile::TylerC => (a_max - af.abs()) / 2.,
+            Profile::SvH3 => a_max * 4. / (3. * PI),
+            Profile::SvH4 => a_max * 3. / 8.,
+        }
+    }
+
+    /// Peak of the shape's second derivative over its mean (1 for TylerA,
+    /// 2 for TylerB/C, `3π/4` for SvH3, `8/3` for SvH4): `am` times this is
+    /// the peak acceleration of regions 1 and 3.
+    ///
+    /// ```
+    /// let p = jm::Profile::SvH4;
+    /// assert!((p.mean_accel(0.3, 0.0) * p.peak_factor() - 0.3).abs() < 1e-15);
+    /// ```
+    #[must_use]
+    pub fn peak_factor(self) -> f64 {
+        match self {
+            Profile::TylerA => 1.,
+            Profile::TylerB | Profile::TylerC => 2.,
+            Profile::SvH3 => 3. * PI / 4.,
+            Profile::SvH4 => 8. / 3.,
+        }
+    }
+
+    /// The region shape `F(t, tr)` for `0 <= t <= tr`, in the memo's Step 10
+    /// formulas. An empty region (`tr <= 0`) contributes nothing.
+    ///
+    /// ```
+    /// use jm::Profile;
+    /// for p in Profile::ALL {
+    ///     assert!((p.shape(2.0, 2.0) - 2.0).abs() < 1e-14); // F(tr) = tr²/2
+    /// }
+    /// ```
+    #[must_use]
+    pub fn shape(self, t: f64, tr: f64) -> f64 {
+        if tr <= 0. {
+            return 0.;
+        }
+        match self {
+            Profile::TylerA => (t * t) / 2.,
+            Profile::TylerB | Profile::TylerC => {
+                0.5 * t * t + (tr * tr / (4. * PI * PI)) * ((2. * PI * t / tr).cos() - 1.)
+            }
+            Profile::SvH3 => {
+                let z = PI * t / tr;
+                0.5 * t * tr + ((tr * tr) / (48. * PI)) * ((3. * z).sin() - 27. * z.sin())
+            }
+            Profile::SvH4 => {
+                let z = 2. * PI * t / tr;
+                0.5 * t * t + (tr * tr / (48. * PI * PI)) * (-15. + 16. * z.cos() - (2. * z).cos())
+            }
+        }
+    }
+
+    /// `F'(t, tr)`: the velocity shape.
+    ///
+    /// ```
+    /// assert!((jm::Profile::SvH3.shape_rate(0.0, 1.0)).abs() < 1e-15);
+    /// ```
+    #[must_use]
+    pub fn shape_rate(self, t: f64, tr: f64) -> f64 {
+        if tr <= 0. {
+            return 0.;
+        }
+        match self {
+            Profile::TylerA => t,
+            Profile::TylerB | Profile::TylerC => t - tr / (2. * PI) * (2. * PI * t / tr).sin(),
+            Profile::SvH3 => {
+                let z = PI * t / tr;
+                tr / 2. + tr / 48. * (3. * (3. * z).cos() - 27. * z.cos())
+            }
+            Profile::SvH4 => {
+                let z = 2. * PI * t / tr;
+                t - tr / (12. * PI) * (8. * z.sin() - (2. * z).sin())
+            }
+        }
+    }
+
+    /// `F''(t, tr)`: the acceleration shape (mean 1 over the region).
+    ///
+    /// ```
+    /// assert_eq!(jm::Profile::TylerA.shape_accel(0.3, 1.0), 1.0);
+    /// ```
+    #[must_use]
+    pub fn shape_accel(self, t: f64, tr: f64) -> f64 {
+        if tr <= 0. {
+            return 0.;
+        }
+        match self {
+            Profile::TylerA => 1.,
+            Profile::TylerB | Profile::TylerC => 1. - (2. * PI * t / tr).cos(),
+            Profile::SvH3 => 3. * PI / 4. * (PI * t / tr).sin().powi(3),
+            Profile::SvH4 => 8. / 3. * (PI * t / tr).sin().powi(4),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use approx::assert_relative_eq;
+
+    /// Numerical derivative checks: F' and F'' are the derivatives of F, the
+    /// mean of F'' is 1, and the ends match (F(0) = F'(0) = 0, F(tr) = tr²/2,
+    /// F'(tr) = tr). The tolerance covers the central-difference error.
+    #[test]
+    fn shapes_are_consistent() {
+        let tr = 1.7;
+        for p in Profile::ALL {
+            assert_relative_eq!(p.shape(0., tr), 0., epsilon = 1e-15);
+            assert_relative_eq!(p.shape_rate(0., tr), 0., epsilon = 1e-15);
+            assert_relative_eq!(p.shape(tr, tr), tr * tr / 2., epsilon = 1e-14);
+            assert_relative_eq!(p.shape_rate(tr, tr), tr, epsilon = 1e-14);
+            let h = 1e-5;
+            let n = 2000;
+            let mut mean = 0.;
+            for i in 0..n {
+                let t = tr * (i as f64 + 0.5) / n as f64; // midpoint rule
+                let d1 = (p.shape(t + h, tr) - p.shape(t - h, tr)) / (2. * h);
+                let d2 = (p.shape_rate(t + h, tr) - p.shape_rate(t - h, tr)) / (2. * h);
+                assert_relative_eq!(d1, p.shape_rate(t, tr), epsilon = 1e-8);
+                assert_relative_eq!(d2, p.shape_accel(t, tr), epsilon = 1e-7);
+                assert!(p.shape_accel(t, tr) <= p.peak_factor() + 1e-12);
+                mean += p.shape_accel(t, tr) / n as f64;
+            }
+            assert_relative_eq!(mean, 1., epsilon = 1e-6);
+        }
+    }
+
+    #[test]
+    fn mean_accel_factors_match_memo() {
+        assert_eq!(Profile::TylerA.mean_accel(0.2, 0.), 0.2);
+        assert_eq!(Profile::TylerB.mean_accel(0.2, 0.), 0.1);
+        assert_relative_eq!(Profile::SvH3.mean_accel(1., 0.), 0.4244131815783876);
+        assert_eq!(Profile::SvH4.mean_accel(1., 0.), 0.375);
+        assert_relative_eq!(
+            Profile::TylerC.mean_accel(0.2, 0.05),
+            0.075,
+            epsilon = 1e-16
+        );
+    }
+
+    #[test]
+    fn enum_values_and_names_round_trip() {
+        for (i, p) in Profile::ALL.iter().enumerate() {
+            assert_eq!(*p as i32, i as i32);
+            assert_eq!(Profile::try_from(i as i32), Ok(*p));
+            assert_eq!(p.name().parse::<Profile>(), Ok(*p));
+        }
+        assert_eq!(Profile::try_from(-1), Err(crate::Error::CFunctEnumError));
+        assert!("TylerD".parse::<Profile>().is_err());
+    }
+}

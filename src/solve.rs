@@ -1,0 +1,369 @@
+//! One axis at a given total time `T`: Tyler's three-region solve
+//! (memo Steps 3–8) and the continuous profile `p(t)` (Step 10).
+//!
+//! The solve takes already-validated inputs (see `trajectory::validate`); it
+//! only decides feasibility, and returns [`Error::Failed`] when the axis cannot
+//! make the move in `T`.
+
+use crate::{Error, Move, Profile};
+use std::f64::consts::PI;
+
+/// The solved axis at time `T`: everything Tyler's algorithm computes, and what
+/// [`Solution::position`] needs to evaluate the continuous profile.
+///
+/// ```
+/// use jm::{Move, Profile, Solution};
+/// // 1-degree step from rest, TylerA at T = 4.5 s.
+/// let s = Solution::solve(Profile::TylerA, &Move::new(0.0, 1.0, 0.67, 0.2), 0.0, 4.5).unwrap();
+/// assert!((s.position(4.5) - 1.0).abs() < 1e-12);
+/// assert!((s.a1 - 0.2).abs() < 1e-15 && (s.a3 + 0.2).abs() < 1e-15);
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Solution {
+    /// The profile solved for.
+    pub profile: Profile,
+    /// Total time.
+    pub t_total: f64,
+    /// Start position and velocity.
+    pub p0: f64,
+    /// Start velocity.
+    pub v0: f64,
+    /// Target position at `T` (`pfp`: the moving target's position when `tf != 0`).
+    pub pfp: f64,
+    /// Target velocity at `T` (`vfp`).
+    pub vfp: f64,
+    /// The final acceleration the profile matches (TylerC's `af`, else 0).
+    pub af: f64,
+    /// Position change in the profile's frame (TylerC: the accelerated frame).
+    pub dp: f64,
+    /// Velocity change in the profile's frame.
+    pub dv: f64,
+    /// Normalised position change.
+    pub x: f64,
+    /// Normalised velocity change.
+    pub y: f64,
+    /// Region-1 mean acceleration (`e0 * am`).
+    pub a1: f64,
+    /// Region-2 velocity (TylerC: in the accelerated frame).
+    pub v2: f64,
+    /// Region-3 mean acceleration (`ef * am`).
+    pub a3: f64,
+    /// Duration of region 1.
+    pub t1: f64,
+    /// Duration of region 2.
+    pub t2: f64,
+    /// Duration of region 3.
+    pub t3: f64,
+}
+
+/// The target at total time `T` (SPEC §2): `(pfp, vfp)`.
+///
+/// With `tf == 0` the target is `(pf, vf)` at `T`; otherwise it is the parabola
+/// through `(pf, vf, af)` at `tf`, followed to `T`.
+///
+/// ```
+/// assert_eq!(jm::solve::target(1.0, 0.5, 0.0, 0.0, 3.0), (1.0, 0.5));
+/// assert_eq!(jm::solve::target(1.0, 0.5, 0.0, 1.0, 3.0), (2.0, 0.5));
+/// ```
+#[must_use]
+pub fn target(pf: f64, vf: f64, af: f64, tf: f64, t_total: f64) -> (f64, f64) {
+    if tf == 0. {
+        (pf, vf)
+    } else {
+        let td = t_total - tf;
+        (pf + vf * td + af * td * td / 2., vf + af * td)
+    }
+}
+
+impl Solution {
+    /// Solves one axis for total time `t_total` (memo Steps 3–8).
+    ///
+    /// Returns [`Error::Failed`] when `(x, y)` is outside the feasible area of
+    /// Figure 1, when the region-2 velocity passes `v_max`, when `t2 < 0`, or
+    /// (TylerC) when the real velocity passes `v_max` anywhere in the motion.
+    /// The caller validates the inputs first.
+    ///
+    /// ```
+    /// use jm::{Error, Move, Profile, Solution};
+    /// let m = Move::new(0.0, 1.0, 0.67, 0.2);
+    /// assert_eq!(Solution::solve(Profile::TylerA, &m, 0.0, 4.4).unwrap_err(), Error::Failed);
+    /// ```
+    pub fn solve(profile: Profile, mv: &Move, tf: f64, t_total: f64) -> Result<Solution, Error> {
+        let big_t = t_total;
+        let (pfp, vfp) = target(mv.pf, mv.vf, mv.af, tf, big_t);
+        let af = if profile.accelerated_frame() {
+            mv.af
+        } else {
+            0.
+        };
+        let mut dp = pfp - mv.p0;
+        let mut dv = vfp - mv.v0;
+        if profile.accelerated_frame() {
+            // Tyler's accelerated frame [Tyl94 p.151].
+            dp -= af * big_t * big_t / 2.;
+            dv -= af * big_t;
+        }
+        let am = profile.mean_accel(mv.a_max, mv.af);
+
+        // Step 5: normalised coordinates.
+        let x = (dp / (am * big_t * big_t)) - (mv.v0 / (am * big_t));
+        let y = dv / (am * big_t);
+
+        // Step 6: Figure 1's outer boundary.
+        let feasible = ((y * y + 2. * y - 1.) / 4. <= x) && (x <= (1. + 2. * y - y * y) / 4.);
+        if !feasible {
+            return Err(Error::Failed);
+        }
+
+        // Step 7: which of four regions (Tyler's eq. 10 as corrected).
+        let (e0, ef) = if (y <= 0.) && ((y + y * y / 2.) <= x) && (x <= -y * y / 2.) {
+            (-1., -1.)
+        } else if (y > 0.) && (y * y / 2. <= x) && (x <= (y - y * y / 2.)) {
+            (1., 1.)
+        } else if ((y > 0.) && (x > (y - y * y / 2.))) || ((y <= 0.) && (x > -y * y / 2.)) {
+            (1., -1.)
+        } else if ((y > 0.) && (x < y * y / 2.)) || ((y <= 0.) && (x < (y + y * y / 2.))) {
+            (-1., 1.)
+        } else {
+            return Err(Error::CImpossError);
+        };
+
+        // Step 8: accelerations, region-2 velocity, region times.
+        let a1 = e0 * am;
+        let a3 = ef * am;
+        let y2 = if e0 == ef {
+            ((y * y * ef) - 2. * x) / (2. * (y * ef - 1.))
+        } else {
+            let ww = y * y * e0 * ef - 2. * y * ef + 2. * x * (ef - e0) + 1.;
+            (y * ef - 1. + ww.sqrt()) / (ef - e0)
+        };
+        let v2 = (am * big_t * y2) + mv.v0;
+        if !(v2.abs() <= mv.v_max) {
+            return Err(Error::Failed);
+        }
+        let t1 = (v2 - mv.v0) / a1;
+        let t3 = ((mv.v0 + dv) - v2) / a3;
+        let t2 = big_t - t1 - t3;
+        if !(t2 >= 0.) {
+            return Err(Error::Failed);
+        }
+        let s = Solution {
+            profile,
+            t_total: big_t,
+            p0: mv.p0,
+            v0: mv.v0,
+            pfp,
+            vfp,
+            af,
+            dp,
+            dv,
+            x,
+            y,
+            a1,
+            v2,
+            a3,
+            t1,
+            t2,
+            t3,
+        };
+        if profile.accelerated_frame() && s.peak_real_speed() > mv.v_max {
+            return Err(Error::Failed);
+        }
+        Ok(s)
+    }
+
+    /// The largest real `|v|` over `[0, T]`: at the region boundaries, at the
+    /// end, and where the real acceleration `a*(1 - cos) + af` vanishes inside
+    /// regions 1 and 3 (SPEC §2). Exact for TylerB/TylerC, whose shapes are a
+    /// raised cosine; for other profiles (`af = 0`) it is the boundary maximum,
+    /// which is exact too since their velocity is monotone in each region.
+    fn peak_real_speed(&self) -> f64 {
+        let mut times = vec![self.t1, self.t1 + self.t2, self.t_total];
+        for (a, tr, from_end) in [(self.a1, self.t1, false), (self.a3, self.t3, true)] {
+            let c = 1. + self.af / a;
+            if tr > 0. && c.abs() < 1. {
+                let s1 = tr / (2. * PI) * c.acos();
+                for s in [s1, tr - s1] {
+                    times.push(if from_end { self.t_total - s } else { s });
+                }
+            }
+        }
+        times
+            .into_iter()
+            .map(|t| self.velocity(t).abs())
+            .fold(self.v0.abs(), f64::max)
+    }
+
+    /// Start of region 3 (`t1 + t2`).
+    fn t12(&self) -> f64 {
+        self.t1 + self.t2
+    }
+
+    /// The position and velocity that region 3's mirrored formula runs back
+    /// from: the target itself, or (TylerC) the target in the accelerated frame.
+    fn frame_end(&self) -> (f64, f64) {
+        if self.profile.accelerated_frame() {
+            (self.p0 + self.dp, self.v0 + self.dv)
+        } else {
+            (self.pfp, self.vfp)
+        }
+    }
+
+    /// The continuous position `p(t)` (memo Step 10), with the before-start
+    /// and after-end extrapolations.
+    ///
+    /// ```
+    /// use jm::{Move, Profile, Solution};
+    /// let s = Solution::solve(Profile::SvH3, &Move::new(0.0, 1.0, 0.67, 0.2), 0.0, 7.0).unwrap();
+    /// assert_eq!(s.position(-1.0), 0.0);
+    /// assert!((s.position(8.0) - 1.0).abs() < 1e-12);
+    /// ```
+    #[must_use]
+    pub fn position(&self, t: f64) -> f64 {
+        let p = self.profile;
+        let frame = 0.5 * self.af * t * t;
+        if t < 0. {
+            self.p0 + self.v0 * t
+        } else if t < self.t1 {
+            self.p0 + self.v0 * t + self.a1 * p.shape(t, self.t1) + frame
+        } else if t < self.t12() {
+            self.p0
+                + self.v0 * self.t1
+                + self.v2 * (t - self.t1)
+                + 0.5 * self.a1 * self.t1 * self.t1
+                + frame
+        } else if t < self.t_total {
+            let tmt = self.t_total - t;
+            let (pe, ve) = self.frame_end();
+            pe - ve * tmt + self.a3 * p.shape(tmt, self.t3) + frame
+        } else {
+            let tmt = t - self.t_total;
+            self.pfp + self.vfp * tmt + 0.5 * self.af * tmt * tmt
+        }
+    }
+
+    /// The continuous velocity `p'(t)`.
+    ///
+    /// ```
+    /// use jm::{Move, Profile, Solution};
+    /// let s = Solution::solve(Profile::TylerB, &Move::new(0.0, 1.0, 0.67, 0.2), 0.0, 6.4).unwrap();
+    /// assert!((s.velocity(s.t1 + 0.5 * s.t2) - s.v2).abs() < 1e-12);
+    /// ```
+    #[must_use]
+    pub fn velocity(&self, t: f64) -> f64 {
+        let p = self.profile;
+        let frame = self.af * t;
+        if t < 0. {
+            self.v0
+        } else if t < self.t1 {
+            self.v0 + self.a1 * p.shape_rate(t, self.t1) + frame
+        } else if t < self.t12() {
+            self.v2 + frame
+        } else if t < self.t_total {
+            let tmt = self.t_total - t;
+            self.frame_end().1 - self.a3 * p.shape_rate(tmt, self.t3) + frame
+        } else {
+            self.vfp + self.af * (t - self.t_total)
+        }
+    }
+
+    /// The continuous acceleration `p''(t)`.
+    ///
+    /// ```
+    /// use jm::{Move, Profile, Solution};
+    /// let s = Solution::solve(Profile::TylerA, &Move::new(0.0, 1.0, 0.67, 0.2), 0.0, 4.5).unwrap();
+    /// assert_eq!(s.acceleration(0.1), 0.2);
+    /// ```
+    #[must_use]
+    pub fn acceleration(&self, t: f64) -> f64 {
+        let p = self.profile;
+        if t < 0. {
+            0.
+        } else if t < self.t1 {
+            self.a1 * p.shape_accel(t, self.t1) + self.af
+        } else if t < self.t12() {
+            self.af
+        } else if t < self.t_total {
+            self.a3 * p.shape_accel(self.t_total - t, self.t3) + self.af
+        } else {
+            self.af
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use approx::assert_relative_eq;
+
+    fn step() -> Move {
+        Move::new(0., 1., 0.67, 0.2)
+    }
+
+    #[test]
+    fn every_profile_is_continuous_and_lands_on_target() {
+        for p in Profile::ALL {
+            let m = Move {
+                v0: 0.05,
+                vf: -0.03,
+                ..step()
+            };
+            let s = Solution::solve(p, &m, 0.0, 9.0).unwrap();
+            assert_relative_eq!(s.position(9.0), -0.03 * 0.0 + 1.0, epsilon = 1e-12);
+            for t in [s.t1, s.t1 + s.t2] {
+                let h = 1e-9;
+                assert_relative_eq!(s.position(t - h), s.position(t + h), epsilon = 1e-8);
+                assert_relative_eq!(s.velocity(t - h), s.velocity(t + h), epsilon = 1e-8);
+            }
+            assert_relative_eq!(s.position(9.0 - 1e-12), 1.0, epsilon = 1e-10);
+            assert_relative_eq!(s.velocity(9.0 - 1e-12), -0.03, epsilon = 1e-10);
+        }
+    }
+
+    #[test]
+    fn tyler_c_lands_on_accelerated_target() {
+        let m = Move {
+            v0: 0.0,
+            vf: 0.02,
+            af: 0.015,
+            ..step()
+        };
+        let s = Solution::solve(Profile::TylerC, &m, 1e-6, 12.0).unwrap();
+        let (pfp, vfp) = target(m.pf, m.vf, m.af, 1e-6, 12.0);
+        let e = 12.0 - 1e-10;
+        assert_relative_eq!(s.position(e), pfp, epsilon = 1e-9);
+        assert_relative_eq!(s.velocity(e), vfp, epsilon = 1e-9);
+        assert_relative_eq!(s.acceleration(e), 0.015, epsilon = 1e-9);
+        // Real acceleration peaks at a_max, never above.
+        let peak = (0..12000)
+            .map(|i| s.acceleration(i as f64 * 1e-3).abs())
+            .fold(0., f64::max);
+        assert!(peak <= 0.2 + 1e-12 && peak > 0.19, "{peak}");
+    }
+
+    #[test]
+    fn infeasible_short_time_fails() {
+        assert_eq!(
+            Solution::solve(Profile::TylerB, &step(), 0., 6.2).unwrap_err(),
+            Error::Failed
+        );
+        assert!(Solution::solve(Profile::TylerB, &step(), 0., 6.4).is_ok());
+    }
+
+    #[test]
+    fn tyler_c_real_speed_limit_is_enforced() {
+        // v2 in the frame is within v_max, but the real velocity v2 + af*t is not.
+        let m = Move {
+            p0: 0.,
+            v0: 0.5,
+            pf: 30.,
+            vf: 0.5,
+            af: 0.05,
+            v_max: 0.6,
+            a_max: 0.2,
+            posicast: None,
+        };
+        let s = Solution::solve(Profile::TylerC, &m, 0., 40.);
+        assert_eq!(s.unwrap_err(), Error::Failed);
+    }
+}

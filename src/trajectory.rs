@@ -1,0 +1,840 @@
+//! The public API: per-axis moves, the generator, and the owned [`Trajectory`].
+//!
+//! One path for the data: validate everything (SPEC §2/§5, in order) →
+//! the fastest time per axis (shared binary search) → solve every axis at the
+//! slowest axis's `T` → sample `p(t)` (a profile, or a Posicast convolution)
+//! → fit the PVA table → [`Trajectory`].
+
+use crate::posicast::{self, Posicast, Shaped};
+use crate::search;
+use crate::solve::{target, Solution};
+use crate::table::{fit, Columns, Pva, TableRef};
+use crate::{Error, Family, Profile};
+
+/// The most axes one trajectory may have (`MAXNAXES`).
+pub const MAX_AXES: usize = 6;
+
+/// Tolerance on `T/dt` being a whole number (the memo's `eps = 1e-8`).
+pub const T_MULTIPLE_EPS: f64 = 1e-8;
+
+/// One axis's move: start state, target, limits and optional Posicast mode.
+///
+/// The target is `(pf, vf, af)`: at the end of the motion when the
+/// generator's `tf` is 0, otherwise a moving target that is at `pf` with
+/// velocity `vf` and acceleration `af` at time `tf` (memo §2.1). `af != 0`
+/// with `tf == 0` needs [`Profile::TylerC`].
+///
+/// ```
+/// let m = jm::Move::new(0.0, 1.0, 0.67, 0.2).velocities(0.0, 0.01).posicast(1.0, 0.0);
+/// assert_eq!(m.vf, 0.01);
+/// assert_eq!(m.posicast.unwrap().period, 1.0);
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Move {
+    /// Initial position.
+    pub p0: f64,
+    /// Initial velocity.
+    pub v0: f64,
+    /// Final (target) position.
+    pub pf: f64,
+    /// Final (target) velocity.
+    pub vf: f64,
+    /// Final (target) acceleration.
+    pub af: f64,
+    /// Velocity limit (symmetric, `> 0`).
+    pub v_max: f64,
+    /// Acceleration limit (symmetric, `> 0`).
+    pub a_max: f64,
+    /// The resonant mode to cancel, if any.
+    pub posicast: Option<Posicast>,
+}
+
+impl Move {
+    /// A rest-to-rest move from `p0` to `pf` within `v_max` and `a_max`.
+    ///
+    /// ```
+    /// let m = jm::Move::new(2.0, 3.0, 1.0, 0.5);
+    /// assert_eq!((m.v0, m.vf, m.af), (0.0, 0.0, 0.0));
+    /// ```
+    #[must_use]
+    pub fn new(p0: f64, pf: f64, v_max: f64, a_max: f64) -> Move {
+        Move {
+            p0,
+            v0: 0.,
+            pf,
+            vf: 0.,
+            af: 0.,
+            v_max,
+            a_max,
+            posicast: None,
+        }
+    }
+
+    /// Sets the initial and final velocities.
+    ///
+    /// ```
+    /// assert_eq!(jm::Move::new(0.0, 1.0, 1.0, 1.0).velocities(0.1, 0.2).v0, 0.1);
+    /// ```
+    #[must_use]
+    pub fn velocities(self, v0: f64, vf: f64) -> Move {
+        Move { v0, vf, ..self }
+    }
+
+    /// Sets the final acceleration (TylerC, or a moving target with `tf != 0`).
+    ///
+    /// ```
+    /// assert_eq!(jm::Move::new(0.0, 1.0, 1.0, 1.0).final_accel(0.015).af, 0.015);
+    /// ```
+    #[must_use]
+    pub fn final_accel(self, af: f64) -> Move {
+        Move { af, ..self }
+    }
+
+    /// Cancels a resonant mode of period `period` and damping ratio `zeta`
+    /// with Posicast.
+    ///
+    /// ```
+    /// assert!(jm::Move::new(0.0, 1.0, 1.0, 1.0).posicast(1.0, 0.05).posicast.is_some());
+    /// ```
+    #[must_use]
+    pub fn posicast(self, period: f64, zeta: f64) -> Move {
+        Move {
+            posicast: Some(Posicast { period, zeta }),
+            ..self
+        }
+    }
+
+    /// The Posicast mode if it is active (a period above zero).
+    fn shaper(&self) -> Option<&Posicast> {
+        self.posicast.as_ref().filter(|p| p.period > 0.)
+    }
+}
+
+/// How long the motion takes.
+///
+/// ```
+/// assert_ne!(jm::Timing::Fastest, jm::Timing::Fixed(6.4));
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Timing {
+    /// The smallest whole multiple of `dt` that every axis can make
+    /// (`jmFastest`).
+    Fastest,
+    /// A given total time, a whole multiple of `dt` (`jmSpecifyTime`).
+    Fixed(f64),
+}
+
+/// Builds trajectories: a profile, a step `dt`, an optional target time `tf`,
+/// and one [`Move`] per axis.
+///
+/// The error codes are the `jmc…` ones, or the `jmp…` ones as soon as one
+/// axis carries Posicast parameters (as `jmPosicastTrajectory` would give).
+///
+/// ```
+/// use jm::{Generator, Move, Profile};
+/// let traj = Generator::new(Profile::TylerA, 0.1)
+///     .axis(Move::new(0.0, 1.0, 0.67, 0.2))
+///     .fastest()?;
+/// assert!((traj.duration() - 4.5).abs() < 1e-9);
+/// assert_eq!(traj.n_t(), 45);
+/// # Ok::<(), jm::Error>(())
+/// ```
+#[derive(Debug, Clone, PartialEq)]
+pub struct Generator {
+    profile: Profile,
+    dt: f64,
+    tf: f64,
+    axes: Vec<Move>,
+}
+
+/// The header of a trajectory: its timing and Tyler's region times of the
+/// axis that set it.
+///
+/// ```
+/// # use jm::{Generator, Move, Profile};
+/// let h = Generator::new(Profile::TylerB, 0.1).axis(Move::new(0.0, 1.0, 0.67, 0.2))
+///     .with_duration(7.0)?.header();
+/// assert_eq!((h.n_t, h.t_first), (70, 0.0));
+/// assert!((h.t1 + h.t2 + h.t3 - 7.0).abs() < 1e-12);
+/// # Ok::<(), jm::Error>(())
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Header {
+    /// Number of PVA segments.
+    pub n_t: usize,
+    /// Time of the first segment (0 for generated trajectories).
+    pub t_first: f64,
+    /// Segment length.
+    pub dt: f64,
+    /// Duration of region 1 (of the slowest axis, or axis 0).
+    pub t1: f64,
+    /// Duration of region 2.
+    pub t2: f64,
+    /// Duration of region 3.
+    pub t3: f64,
+}
+
+/// Per-axis values of a trajectory (the `jmPS` per-axis fields).
+///
+/// ```
+/// # use jm::{Generator, Move, Profile};
+/// let t = Generator::new(Profile::TylerB, 0.1).axis(Move::new(0.0, 1.0, 0.67, 0.2)).fastest()?;
+/// let a = t.axes()[0].header;
+/// assert!(a.slowest && a.a1 == 0.1 && a.a3 == -0.1);
+/// # Ok::<(), jm::Error>(())
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct AxisHeader {
+    /// This axis set `T` in a fastest-time trajectory.
+    pub slowest: bool,
+    /// Initial velocity.
+    pub v0: f64,
+    /// Final position reached (`pfp`).
+    pub pf: f64,
+    /// Final velocity (`vfp`).
+    pub vf: f64,
+    /// Final acceleration (TylerC's `af`, else 0).
+    pub af: f64,
+    /// Normalised position change.
+    pub x: f64,
+    /// Normalised velocity change.
+    pub y: f64,
+    /// Region-1 acceleration.
+    pub a1: f64,
+    /// Region-2 velocity.
+    pub v2: f64,
+    /// Region-3 acceleration.
+    pub a3: f64,
+}
+
+/// One axis of a [`Trajectory`]: its header values and PVA table.
+///
+/// ```
+/// # use jm::{Generator, Move, Profile};
+/// let t = Generator::new(Profile::TylerA, 0.1).axis(Move::new(0.0, 1.0, 0.67, 0.2)).fastest()?;
+/// assert_eq!(t.axes()[0].positions().len(), t.n_t());
+/// # Ok::<(), jm::Error>(())
+/// ```
+#[derive(Debug, Clone, PartialEq)]
+pub struct Axis {
+    /// Header values.
+    pub header: AxisHeader,
+    cols: Columns,
+}
+
+impl Axis {
+    /// The `P` column: position at the start of each segment.
+    ///
+    /// ```
+    /// # use jm::{Generator, Move, Profile};
+    /// # let t = Generator::new(Profile::TylerA, 0.1).axis(Move::new(0.0, 1.0, 0.67, 0.2)).fastest()?;
+    /// assert_eq!(t.axes()[0].positions()[0], 0.0);
+    /// # Ok::<(), jm::Error>(())
+    /// ```
+    #[must_use]
+    pub fn positions(&self) -> &[f64] {
+        &self.cols.p
+    }
+
+    /// The `V` column: velocity at the start of each segment.
+    ///
+    /// ```
+    /// # use jm::{Generator, Move, Profile};
+    /// # let t = Generator::new(Profile::TylerA, 0.1).axis(Move::new(0.0, 1.0, 0.67, 0.2)).fastest()?;
+    /// assert!(t.axes()[0].velocities().iter().all(|v| v.abs() <= 0.67));
+    /// # Ok::<(), jm::Error>(())
+    /// ```
+    #[must_use]
+    pub fn velocities(&self) -> &[f64] {
+        &self.cols.v
+    }
+
+    /// The `A` column: acceleration of each segment.
+    ///
+    /// ```
+    /// # use jm::{Generator, Move, Profile};
+    /// # let t = Generator::new(Profile::TylerA, 0.1).axis(Move::new(0.0, 1.0, 0.67, 0.2)).fastest()?;
+    /// assert!(t.axes()[0].accelerations().iter().all(|a| a.abs() <= 0.2 + 1e-12));
+    /// # Ok::<(), jm::Error>(())
+    /// ```
+    #[must_use]
+    pub fn accelerations(&self) -> &[f64] {
+        &self.cols.a
+    }
+}
+
+/// A computed trajectory: the PVA table of every axis, evaluable at any time.
+///
+/// ```
+/// use jm::{Generator, Move, Profile};
+/// let traj = Generator::new(Profile::TylerB, 0.02)
+///     .axis(Move::new(0.0, 1.0, 0.67, 0.2))
+///     .axis(Move::new(5.0, 4.0, 0.33, 0.2))
+///     .fastest()?;
+/// let end = traj.eval(traj.duration() + 1.0)?;
+/// assert!((end[0].p - 1.0).abs() < 1e-9 && (end[1].p - 4.0).abs() < 1e-9);
+/// # Ok::<(), jm::Error>(())
+/// ```
+#[derive(Debug, Clone, PartialEq)]
+pub struct Trajectory {
+    header: Header,
+    axes: Vec<Axis>,
+}
+
+/// One row of the table: segment `j` of every axis.
+///
+/// ```
+/// # use jm::{Generator, Move, Profile};
+/// let t = Generator::new(Profile::TylerA, 0.1).axis(Move::new(0.0, 1.0, 0.67, 0.2)).fastest()?;
+/// let last = t.rows().last().unwrap();
+/// assert_eq!(last.j(), 44);
+/// assert!((last.t() - 4.4).abs() < 1e-12);
+/// assert!(last.pva(0).is_some() && last.pva(1).is_none());
+/// # Ok::<(), jm::Error>(())
+/// ```
+#[derive(Debug, Clone, Copy)]
+pub struct Row<'a> {
+    traj: &'a Trajectory,
+    j: usize,
+}
+
+impl Row<'_> {
+    /// The segment index.
+    ///
+    /// ```
+    /// # use jm::{Generator, Move, Profile};
+    /// # let t = Generator::new(Profile::TylerA, 0.1).axis(Move::new(0.0, 1.0, 0.67, 0.2)).fastest()?;
+    /// assert_eq!(t.rows().next().unwrap().j(), 0);
+    /// # Ok::<(), jm::Error>(())
+    /// ```
+    #[must_use]
+    pub fn j(&self) -> usize {
+        self.j
+    }
+
+    /// The segment's start time, `t_first + j*dt`.
+    ///
+    /// ```
+    /// # use jm::{Generator, Move, Profile};
+    /// # let t = Generator::new(Profile::TylerA, 0.1).axis(Move::new(0.0, 1.0, 0.67, 0.2)).fastest()?;
+    /// assert_eq!(t.rows().nth(3).unwrap().t(), 0.30000000000000004);
+    /// # Ok::<(), jm::Error>(())
+    /// ```
+    #[must_use]
+    pub fn t(&self) -> f64 {
+        self.traj.header.t_first + self.j as f64 * self.traj.header.dt
+    }
+
+    /// The table entry (P, V, A) of `axis`, if the trajectory has that axis.
+    ///
+    /// ```
+    /// # use jm::{Generator, Move, Profile};
+    /// # let t = Generator::new(Profile::TylerA, 0.1).axis(Move::new(0.0, 1.0, 0.67, 0.2)).fastest()?;
+    /// assert_eq!(t.rows().next().unwrap().pva(0).unwrap().p, 0.0);
+    /// # Ok::<(), jm::Error>(())
+    /// ```
+    #[must_use]
+    pub fn pva(&self, axis: usize) -> Option<Pva> {
+        self.traj.table(axis)?.entry(self.j)
+    }
+}
+
+impl Trajectory {
+    /// Timing and region header.
+    ///
+    /// ```
+    /// # use jm::{Generator, Move, Profile};
+    /// # let t = Generator::new(Profile::TylerA, 0.1).axis(Move::new(0.0, 1.0, 0.67, 0.2)).fastest()?;
+    /// assert_eq!(t.header().n_t, 45);
+    /// # Ok::<(), jm::Error>(())
+    /// ```
+    #[must_use]
+    pub fn header(&self) -> Header {
+        self.header
+    }
+
+    /// The axes, in input order.
+    ///
+    /// ```
+    /// # use jm::{Generator, Move, Profile};
+    /// # let t = Generator::new(Profile::TylerA, 0.1).axis(Move::new(0.0, 1.0, 0.67, 0.2)).fastest()?;
+    /// assert_eq!(t.axes().len(), 1);
+    /// # Ok::<(), jm::Error>(())
+    /// ```
+    #[must_use]
+    pub fn axes(&self) -> &[Axis] {
+        &self.axes
+    }
+
+    /// Number of segments, `n_T`.
+    ///
+    /// ```
+    /// # use jm::{Generator, Move, Profile};
+    /// # let t = Generator::new(Profile::TylerA, 0.1).axis(Move::new(0.0, 1.0, 0.67, 0.2)).fastest()?;
+    /// assert_eq!(t.n_t(), 45);
+    /// # Ok::<(), jm::Error>(())
+    /// ```
+    #[must_use]
+    pub fn n_t(&self) -> usize {
+        self.header.n_t
+    }
+
+    /// Segment length `dt`.
+    ///
+    /// ```
+    /// # use jm::{Generator, Move, Profile};
+    /// # let t = Generator::new(Profile::TylerA, 0.1).axis(Move::new(0.0, 1.0, 0.67, 0.2)).fastest()?;
+    /// assert_eq!(t.dt(), 0.1);
+    /// # Ok::<(), jm::Error>(())
+    /// ```
+    #[must_use]
+    pub fn dt(&self) -> f64 {
+        self.header.dt
+    }
+
+    /// Time of the first segment (`t_first`, 0 for generated trajectories).
+    ///
+    /// ```
+    /// # use jm::{Generator, Move, Profile};
+    /// # let t = Generator::new(Profile::TylerA, 0.1).axis(Move::new(0.0, 1.0, 0.67, 0.2)).fastest()?;
+    /// assert_eq!(t.t_first(), 0.0);
+    /// # Ok::<(), jm::Error>(())
+    /// ```
+    #[must_use]
+    pub fn t_first(&self) -> f64 {
+        self.header.t_first
+    }
+
+    /// Total duration, `n_T * dt`.
+    ///
+    /// ```
+    /// # use jm::{Generator, Move, Profile};
+    /// # let t = Generator::new(Profile::TylerA, 0.1).axis(Move::new(0.0, 1.0, 0.67, 0.2)).fastest()?;
+    /// assert!((t.duration() - 4.5).abs() < 1e-12);
+    /// # Ok::<(), jm::Error>(())
+    /// ```
+    #[must_use]
+    pub fn duration(&self) -> f64 {
+        self.header.n_t as f64 * self.header.dt
+    }
+
+    /// The evaluation view of one axis's table.
+    ///
+    /// ```
+    /// # use jm::{Generator, Move, Profile};
+    /// # let t = Generator::new(Profile::TylerA, 0.1).axis(Move::new(0.0, 1.0, 0.67, 0.2)).fastest()?;
+    /// assert_eq!(t.table(0).unwrap().len(), 45);
+    /// assert!(t.table(1).is_none());
+    /// # Ok::<(), jm::Error>(())
+    /// ```
+    #[must_use]
+    pub fn table(&self, axis: usize) -> Option<TableRef<'_>> {
+        let a = self.axes.get(axis)?;
+        let h = &a.header;
+        TableRef::new(
+            self.header.t_first,
+            self.header.dt,
+            h.v0,
+            h.pf,
+            h.vf,
+            h.af,
+            &a.cols.p,
+            &a.cols.v,
+            &a.cols.a,
+        )
+    }
+
+    /// Position, velocity and acceleration of `axis` at time `t`, with the
+    /// extrapolation of SPEC §4 before the start and after the end.
+    ///
+    /// A non-finite `t` is [`Error::PEvalError`]; an axis the trajectory does
+    /// not have is [`Error::FNAxesError`].
+    ///
+    /// ```
+    /// # use jm::{Generator, Move, Profile};
+    /// # let t = Generator::new(Profile::TylerA, 0.1).axis(Move::new(0.0, 1.0, 0.67, 0.2)).fastest()?;
+    /// assert_eq!(t.eval_axis(0, -1.0)?.p, 0.0);
+    /// assert!(t.eval_axis(0, f64::NAN).is_err());
+    /// # Ok::<(), jm::Error>(())
+    /// ```
+    pub fn eval_axis(&self, axis: usize, t: f64) -> Result<Pva, Error> {
+        if !t.is_finite() {
+            return Err(Error::PEvalError);
+        }
+        Ok(self.table(axis).ok_or(Error::FNAxesError)?.eval(t))
+    }
+
+    /// Every axis at time `t` (see [`Trajectory::eval_axis`]).
+    ///
+    /// ```
+    /// # use jm::{Generator, Move, Profile};
+    /// # let t = Generator::new(Profile::TylerA, 0.1).axis(Move::new(0.0, 1.0, 0.67, 0.2)).fastest()?;
+    /// assert_eq!(t.eval(100.0)?[0].v, 0.0);
+    /// # Ok::<(), jm::Error>(())
+    /// ```
+    pub fn eval(&self, t: f64) -> Result<Vec<Pva>, Error> {
+        (0..self.axes.len()).map(|i| self.eval_axis(i, t)).collect()
+    }
+
+    /// The table rows, `j = 0 .. n_T`.
+    ///
+    /// ```
+    /// # use jm::{Generator, Move, Profile};
+    /// # let t = Generator::new(Profile::TylerA, 0.1).axis(Move::new(0.0, 1.0, 0.67, 0.2)).fastest()?;
+    /// assert_eq!(t.rows().count(), 45);
+    /// # Ok::<(), jm::Error>(())
+    /// ```
+    pub fn rows(&self) -> impl ExactSizeIterator<Item = Row<'_>> + '_ {
+        (0..self.header.n_t).map(move |j| Row { traj: self, j })
+    }
+
+    /// Writes the `jmPrintTrajectory` dump (see [`crate::print`]).
+    ///
+    /// ```
+    /// # use jm::{Generator, Move, Profile};
+    /// # let t = Generator::new(Profile::TylerA, 0.1).axis(Move::new(0.0, 1.0, 0.67, 0.2)).fastest()?;
+    /// let mut out = Vec::new();
+    /// t.print(&mut out, "step", 3).unwrap();
+    /// assert!(String::from_utf8(out).unwrap().starts_with("jmPrintTrajectory: step"));
+    /// # Ok::<(), jm::Error>(())
+    /// ```
+    pub fn print<W: std::io::Write>(
+        &self,
+        w: &mut W,
+        label: &str,
+        k_rows: i32,
+    ) -> std::io::Result<()> {
+        let axes: Vec<_> = (0..self.axes.len())
+            .filter_map(|i| Some((self.axes[i].header, self.table(i)?)))
+            .collect();
+        crate::print::write(w, label, &self.header, &axes, k_rows)
+    }
+}
+
+/// Checks every input in the order of SPEC §2 (and §5 for Posicast).
+///
+/// Per axis, in axis order: `v_max`, `a_max`, `v0`, `vf`, `af`, the
+/// `af != 0` rule, then the positions, then `P` and `zeta`. A NaN or an
+/// infinity fails the check it belongs to; a non-finite position or `tf` is
+/// [`Error::Failed`].
+fn validate(
+    family: Family,
+    profile: Profile,
+    dt: f64,
+    tf: f64,
+    axes: &[Move],
+) -> Result<(), Error> {
+    if axes.is_empty() || axes.len() > MAX_AXES {
+        return Err(family.n_axes());
+    }
+    if !(dt > 0. && dt.is_finite()) {
+        return Err(family.neg_dt());
+    }
+    if !tf.is_finite() {
+        return Err(Error::Failed);
+    }
+    for m in axes {
+        if !(m.v_max > 0. && m.v_max.is_finite()) {
+            return Err(family.neg_vmax());
+        }
+        if !(m.a_max > 0. && m.a_max.is_finite()) {
+            return Err(family.neg_amax());
+        }
+        if !(m.v0.abs() <= m.v_max) {
+            return Err(family.v0_big());
+        }
+        if !(m.vf.abs() <= m.v_max) {
+            return Err(family.vf_big());
+        }
+        let af_ok = if profile.accelerated_frame() {
+            m.af.abs() < m.a_max
+        } else {
+            m.af.abs() <= m.a_max
+        };
+        if !af_ok {
+            return Err(family.af_big());
+        }
+        if tf == 0. && m.af != 0. && !profile.accelerated_frame() {
+            return Err(Error::CAfNonzeroError);
+        }
+        if !(m.p0.is_finite() && m.pf.is_finite()) {
+            return Err(Error::Failed);
+        }
+        if let Some(pc) = &m.posicast {
+            if !(pc.period >= 0. && pc.period.is_finite()) {
+                return Err(Error::PNegP0Error);
+            }
+            if !(pc.zeta >= 0. && pc.zeta.is_finite()) {
+                return Err(Error::PNegZetaError);
+            }
+        }
+    }
+    Ok(())
+}
+
+/// `n_T` for a specified total time: a positive whole multiple of `dt`
+/// within [`T_MULTIPLE_EPS`], and small enough for the C struct's `int`.
+fn steps(family: Family, t_total: f64, dt: f64) -> Result<usize, Error> {
+    let n = t_total / dt;
+    if !(t_total > 0.
+        && n.is_finite()
+        && (n - n.round()).abs() <= T_MULTIPLE_EPS
+        && n.round() >= 1.)
+    {
+        return Err(family.bad_t());
+    }
+    if n.round() > f64::from(i32::MAX) {
+        return Err(family.p_aloc());
+    }
+    Ok(n.round() as usize)
+}
+
+impl Generator {
+    /// A generator with no axes yet, `tf = 0`.
+    ///
+    /// ```
+    /// let g = jm::Generator::new(jm::Profile::SvH3, 0.1);
+    /// assert!(g.fastest_time().is_err()); // no axes: jmcNAxesError
+    /// ```
+    #[must_use]
+    pub fn new(profile: Profile, dt: f64) -> Generator {
+        Generator {
+            profile,
+            dt,
+            tf: 0.,
+            axes: Vec::new(),
+        }
+    }
+
+    /// Sets `tf`, the time at which the targets are at `(pf, vf, af)`:
+    /// non-zero makes them moving targets to osculate with (memo §2.1).
+    ///
+    /// ```
+    /// let g = jm::Generator::new(jm::Profile::TylerB, 0.02).target_time(9.9);
+    /// # let _ = g;
+    /// ```
+    #[must_use]
+    pub fn target_time(self, tf: f64) -> Generator {
+        Generator { tf, ..self }
+    }
+
+    /// Adds an axis.
+    ///
+    /// ```
+    /// let g = jm::Generator::new(jm::Profile::TylerA, 0.1).axis(jm::Move::new(0.0, 1.0, 1.0, 1.0));
+    /// assert!(g.fastest_time().is_ok());
+    /// ```
+    #[must_use]
+    pub fn axis(mut self, m: Move) -> Generator {
+        self.axes.push(m);
+        self
+    }
+
+    /// Adds several axes.
+    ///
+    /// ```
+    /// let m = jm::Move::new(0.0, 1.0, 1.0, 1.0);
+    /// let g = jm::Generator::new(jm::Profile::TylerA, 0.1).axes([m, m]);
+    /// assert_eq!(g.fastest()?.axes().len(), 2);
+    /// # Ok::<(), jm::Error>(())
+    /// ```
+    #[must_use]
+    pub fn axes(mut self, ms: impl IntoIterator<Item = Move>) -> Generator {
+        self.axes.extend(ms);
+        self
+    }
+
+    /// `jmp…` codes once any axis carries Posicast parameters.
+    fn family(&self) -> Family {
+        if self.axes.iter().any(|m| m.posicast.is_some()) {
+            Family::Posicast
+        } else {
+            Family::Calc
+        }
+    }
+
+    fn validate(&self) -> Result<Family, Error> {
+        let family = self.family();
+        validate(family, self.profile, self.dt, self.tf, &self.axes)?;
+        Ok(family)
+    }
+
+    /// Trial: can axis `m` make its move in `t_total`?
+    fn feasible(&self, m: &Move, t_total: f64) -> Result<bool, Error> {
+        match m.shaper() {
+            Some(pc) => posicast::feasible(self.profile, m, pc, self.tf, t_total, self.dt),
+            None => match Solution::solve(self.profile, m, self.tf, t_total) {
+                Ok(_) => Ok(true),
+                Err(Error::Failed) => Ok(false),
+                Err(e) => Err(e),
+            },
+        }
+    }
+
+    /// The fastest time of every axis and the first slowest axis, without
+    /// building any table. Inputs must be validated.
+    fn search(&self) -> Result<(f64, usize), Error> {
+        let mut best = (0., 0);
+        for (i, m) in self.axes.iter().enumerate() {
+            let family = if m.shaper().is_some() {
+                Family::Posicast
+            } else {
+                Family::Calc
+            };
+            let t = search::fastest(self.dt, family, |t| self.feasible(m, t))?;
+            if t > best.0 {
+                best = (t, i);
+            }
+        }
+        Ok(best)
+    }
+
+    /// The fastest feasible total time, a whole multiple of `dt`
+    /// (`jmFastestTime`). Builds no table.
+    ///
+    /// ```
+    /// let g = jm::Generator::new(jm::Profile::TylerA, 0.1).axis(jm::Move::new(0.0, 1.0, 0.67, 0.2));
+    /// assert!((g.fastest_time()? - 4.5).abs() < 1e-9);
+    /// # Ok::<(), jm::Error>(())
+    /// ```
+    pub fn fastest_time(&self) -> Result<f64, Error> {
+        self.validate()?;
+        Ok(self.search()?.0)
+    }
+
+    /// The fastest trajectory (`jmFastest`); the slowest axis is flagged.
+    ///
+    /// ```
+    /// let t = jm::Generator::new(jm::Profile::TylerB, 0.1)
+    ///     .axis(jm::Move::new(0.0, 1.0, 0.67, 0.2))
+    ///     .axis(jm::Move::new(0.0, 0.5, 0.67, 0.2))
+    ///     .fastest()?;
+    /// assert!(t.axes()[0].header.slowest && !t.axes()[1].header.slowest);
+    /// # Ok::<(), jm::Error>(())
+    /// ```
+    pub fn fastest(&self) -> Result<Trajectory, Error> {
+        let family = self.validate()?;
+        let (t_total, slowest) = self.search()?;
+        let n = steps(family, t_total, self.dt)?;
+        self.build(family, t_total, n, Some(slowest))
+    }
+
+    /// The trajectory with total time `t_total` (`jmSpecifyTime`): a positive
+    /// whole multiple of `dt`, else `…BadTError`; shorter than the fastest
+    /// time is [`Error::Failed`].
+    ///
+    /// ```
+    /// use jm::{Error, Generator, Move, Profile};
+    /// let g = Generator::new(Profile::TylerA, 0.1).axis(Move::new(0.0, 1.0, 0.67, 0.2));
+    /// assert_eq!(g.with_duration(5.0)?.n_t(), 50);
+    /// assert_eq!(g.with_duration(4.4).unwrap_err(), Error::Failed);
+    /// assert_eq!(g.with_duration(4.55).unwrap_err(), Error::CBadTError);
+    /// # Ok::<(), jm::Error>(())
+    /// ```
+    pub fn with_duration(&self, t_total: f64) -> Result<Trajectory, Error> {
+        let family = self.validate()?;
+        let n = steps(family, t_total, self.dt)?;
+        self.build(family, t_total, n, None)
+    }
+
+    /// Either of [`Generator::fastest`] and [`Generator::with_duration`].
+    ///
+    /// ```
+    /// let g = jm::Generator::new(jm::Profile::TylerA, 0.1).axis(jm::Move::new(0.0, 1.0, 0.67, 0.2));
+    /// assert_eq!(g.generate(jm::Timing::Fastest)?, g.fastest()?);
+    /// # Ok::<(), jm::Error>(())
+    /// ```
+    pub fn generate(&self, timing: Timing) -> Result<Trajectory, Error> {
+        match timing {
+            Timing::Fastest => self.fastest(),
+            Timing::Fixed(t) => self.with_duration(t),
+        }
+    }
+
+    /// Solves and tabulates every axis at `t_total` (SPEC §3); the header comes
+    /// from the slowest axis (or axis 0 for a specified time).
+    fn build(
+        &self,
+        family: Family,
+        t_total: f64,
+        n: usize,
+        slowest: Option<usize>,
+    ) -> Result<Trajectory, Error> {
+        let dt = self.dt;
+        let lead = slowest.unwrap_or(0);
+        let mut header = Header {
+            n_t: n,
+            t_first: 0.,
+            dt,
+            t1: 0.,
+            t2: 0.,
+            t3: 0.,
+        };
+        let mut axes = Vec::with_capacity(self.axes.len());
+        for (i, m) in self.axes.iter().enumerate() {
+            let (sol, cols, (pf, vf)) = match m.shaper() {
+                Some(pc) => {
+                    let shaped = Shaped::new(self.profile, m, pc, self.tf, t_total, dt)?;
+                    let cols = fit(n, 0., dt, family, shaped.sampler())?;
+                    (
+                        shaped.inner,
+                        cols,
+                        target(m.pf, m.vf, m.af, self.tf, t_total),
+                    )
+                }
+                None => {
+                    let s = Solution::solve(self.profile, m, self.tf, t_total)?;
+                    let cols = fit(n, 0., dt, family, |t| s.position(t))?;
+                    (s, cols, (s.pfp, s.vfp))
+                }
+            };
+            if i == lead {
+                header.t1 = sol.t1;
+                header.t2 = sol.t2;
+                header.t3 = sol.t3;
+            }
+            axes.push(Axis {
+                header: AxisHeader {
+                    slowest: slowest == Some(i),
+                    v0: m.v0,
+                    pf,
+                    vf,
+                    af: sol.af,
+                    x: sol.x,
+                    y: sol.y,
+                    a1: sol.a1,
+                    v2: sol.v2,
+                    a3: sol.a3,
+                },
+                cols,
+            });
+        }
+        Ok(Trajectory { header, axes })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn trajectory_is_send_and_sync() {
+        fn check<T: Send + Sync>() {}
+        check::<Trajectory>();
+        check::<Generator>();
+    }
+
+    #[test]
+    fn steps_checks_whole_multiples() {
+        assert_eq!(steps(Family::Calc, 6.4, 0.1), Ok(64));
+        assert_eq!(steps(Family::Calc, 6.45, 0.1), Err(Error::CBadTError));
+        assert_eq!(steps(Family::Posicast, 0., 0.1), Err(Error::PBadTError));
+        assert_eq!(steps(Family::Calc, -1., 0.1), Err(Error::CBadTError));
+        assert_eq!(steps(Family::Calc, f64::NAN, 0.1), Err(Error::CBadTError));
+        assert_eq!(
+            steps(Family::Calc, f64::INFINITY, 0.1),
+            Err(Error::CBadTError)
+        );
+        assert_eq!(steps(Family::Calc, 1e10, 1e-3), Err(Error::CPAlocError));
+    }
+}
