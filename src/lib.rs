@@ -35,6 +35,9 @@
 #![deny(unsafe_code)]
 #![deny(unsafe_op_in_unsafe_fn)]
 #![warn(missing_docs)]
+// `!(x <= limit)` is deliberate throughout: it is true for NaN, so a NaN
+// fails every check instead of slipping through one.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
 
 pub mod error;
 pub mod posicast;

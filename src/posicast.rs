@@ -111,6 +111,28 @@ fn inner_move(
     Ok((q, tq, t_before))
 }
 
+/// Solves the inner trajectory for output time `T`. Besides the inner
+/// solve's own checks, the convolution reads `q` up to `P/4` past the lag,
+/// where `q` is extrapolated with its final acceleration: the output
+/// velocity is a weighted mean of `q`'s, so `q` must keep `|v| <= v_max` there
+/// too (not checked by the 1999 listing).
+fn inner_solution(
+    profile: Profile,
+    mv: &Move,
+    pc: &Posicast,
+    tf: f64,
+    t_total: f64,
+    dt: f64,
+) -> Result<(Solution, f64, f64), Error> {
+    let (q, tq, t_before) = inner_move(profile, mv, pc, tf, t_total, dt)?;
+    let inner = Solution::solve(profile, &q, 0., tq)?;
+    let v_read_end = inner.vfp + inner.af * (t_before + 0.25 * pc.period);
+    if !(v_read_end.abs() <= mv.v_max) {
+        return Err(Error::Failed);
+    }
+    Ok((inner, tq, t_before))
+}
+
 /// Trial: is the Posicast axis feasible at output time `T`? (It is iff its
 /// inner trajectory is feasible at `Tq`.)
 pub(crate) fn feasible(
@@ -121,9 +143,7 @@ pub(crate) fn feasible(
     t_total: f64,
     dt: f64,
 ) -> Result<bool, Error> {
-    match inner_move(profile, mv, pc, tf, t_total, dt)
-        .and_then(|(q, tq, _)| Solution::solve(profile, &q, 0., tq))
-    {
+    match inner_solution(profile, mv, pc, tf, t_total, dt) {
         Ok(_) => Ok(true),
         Err(Error::Failed) => Ok(false),
         Err(e) => Err(e),
@@ -140,8 +160,7 @@ impl Shaped {
         t_total: f64,
         dt: f64,
     ) -> Result<Shaped, Error> {
-        let (q, tq, t_before) = inner_move(profile, mv, pc, tf, t_total, dt)?;
-        let inner = Solution::solve(profile, &q, 0., tq)?;
+        let (inner, tq, t_before) = inner_solution(profile, mv, pc, tf, t_total, dt)?;
         let dtp = dt / 4.;
         // Tq is a whole multiple of dt, so of dtp; the rounding only absorbs
         // the floating-point error of the subtraction.

@@ -83,12 +83,28 @@ impl Solution {
     /// (TylerC) when the real velocity passes `v_max` anywhere in the motion.
     /// The caller validates the inputs first.
     ///
+    /// Two checks go beyond the 1999 listing, so that every trajectory keeps
+    /// `|v| <= v_max`: a moving target whose velocity at `T` (`vfp`) is above
+    /// `v_max` is infeasible (memo footnote 5 names the case), and so is a
+    /// TylerC motion whose real velocity passes `v_max` (SPEC §2). The
+    /// `t2 < 0` test also applies to the search's trials, so that the time
+    /// the search finds can always be built.
+    ///
     /// ```
     /// use jm::{Error, Move, Profile, Solution};
     /// let m = Move::new(0.0, 1.0, 0.67, 0.2);
     /// assert_eq!(Solution::solve(Profile::TylerA, &m, 0.0, 4.4).unwrap_err(), Error::Failed);
     /// ```
     pub fn solve(profile: Profile, mv: &Move, tf: f64, t_total: f64) -> Result<Solution, Error> {
+        let s = Solution::solve_frame(profile, mv, tf, t_total)?;
+        if profile.accelerated_frame() && s.peak_real_speed() > mv.v_max {
+            return Err(Error::Failed);
+        }
+        Ok(s)
+    }
+
+    /// Steps 3–8 without TylerC's real-velocity check.
+    fn solve_frame(profile: Profile, mv: &Move, tf: f64, t_total: f64) -> Result<Solution, Error> {
         let big_t = t_total;
         let (pfp, vfp) = target(mv.pf, mv.vf, mv.af, tf, big_t);
         let af = if profile.accelerated_frame() {
@@ -138,7 +154,10 @@ impl Solution {
             (y * ef - 1. + ww.sqrt()) / (ef - e0)
         };
         let v2 = (am * big_t * y2) + mv.v0;
-        if !(v2.abs() <= mv.v_max) {
+        // The region-2 velocity, and (not in the 1999 listing) the moving
+        // target's own velocity at T: the profile's velocity is monotone in
+        // each region, so with |v0| <= v_max these bound it everywhere.
+        if !(v2.abs() <= mv.v_max && vfp.abs() <= mv.v_max) {
             return Err(Error::Failed);
         }
         let t1 = (v2 - mv.v0) / a1;
@@ -147,7 +166,7 @@ impl Solution {
         if !(t2 >= 0.) {
             return Err(Error::Failed);
         }
-        let s = Solution {
+        Ok(Solution {
             profile,
             t_total: big_t,
             p0: mv.p0,
@@ -165,11 +184,7 @@ impl Solution {
             t1,
             t2,
             t3,
-        };
-        if profile.accelerated_frame() && s.peak_real_speed() > mv.v_max {
-            return Err(Error::Failed);
-        }
-        Ok(s)
+        })
     }
 
     /// The largest real `|v|` over `[0, T]`: at the region boundaries, at the
@@ -350,20 +365,59 @@ mod tests {
         assert!(Solution::solve(Profile::TylerB, &step(), 0., 6.4).is_ok());
     }
 
+    /// TylerC's real-velocity check (SPEC §2) rejects exactly the motions
+    /// whose real velocity passes v_max: over random accelerated targets,
+    /// every accepted motion stays within v_max on a fine grid, every motion
+    /// rejected only by this check really passes it, and there are some.
     #[test]
-    fn tyler_c_real_speed_limit_is_enforced() {
-        // v2 in the frame is within v_max, but the real velocity v2 + af*t is not.
-        let m = Move {
-            p0: 0.,
-            v0: 0.5,
-            pf: 30.,
-            vf: 0.5,
-            af: 0.05,
-            v_max: 0.6,
-            a_max: 0.2,
-            posicast: None,
+    fn tyler_c_real_speed_check_is_exact() {
+        let mut seed = 12345u64;
+        let mut rnd = |lo: f64, hi: f64| {
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            lo + (hi - lo) * ((seed >> 11) as f64 / (1u64 << 53) as f64)
         };
-        let s = Solution::solve(Profile::TylerC, &m, 0., 40.);
-        assert_eq!(s.unwrap_err(), Error::Failed);
+        let (mut accepted, mut rejected) = (0, 0);
+        for _ in 0..3000 {
+            let m = Move {
+                p0: 0.,
+                v0: rnd(-0.59, 0.59),
+                pf: rnd(-12., 12.),
+                vf: rnd(-0.59, 0.59),
+                af: rnd(-0.06, 0.06),
+                v_max: 0.6,
+                a_max: 0.2,
+                posicast: None,
+            };
+            let t = rnd(4., 40.);
+            let grid_peak = |s: &Solution| {
+                (0..=4000)
+                    .map(|i| s.velocity(t * i as f64 / 4000.).abs())
+                    .fold(0., f64::max)
+            };
+            match (
+                Solution::solve_frame(Profile::TylerC, &m, 0., t),
+                Solution::solve(Profile::TylerC, &m, 0., t),
+            ) {
+                (Ok(_), Ok(s)) => {
+                    accepted += 1;
+                    assert!(grid_peak(&s) <= 0.6 * (1. + 1e-12));
+                }
+                (Ok(s), Err(Error::Failed)) => {
+                    rejected += 1;
+                    // The analytic peak is at least the sampled one, and above v_max.
+                    assert!(s.peak_real_speed() > 0.6);
+                    assert!(s.peak_real_speed() >= grid_peak(&s) - 1e-12);
+                }
+                (Err(a), Err(b)) => assert_eq!(a, b),
+                other => panic!("{other:?}"),
+            }
+        }
+        eprintln!("{accepted} accepted, {rejected} rejected");
+        assert!(
+            accepted > 100 && rejected > 20,
+            "{accepted} accepted, {rejected} rejected"
+        );
     }
 }
