@@ -1,1 +1,128 @@
-fn main() {}
+//! Criterion benches for the core engine (issue "Core engine").
+//!
+//! `cargo bench --bench core`. The rsruckig cases solve the same 1-axis
+//! problems (the 1-degree step, v_max 0.67, a_max 0.2) with jerk unlimited
+//! (second order, as TylerA) and Discrete duration at the same dt, so the
+//! fastest-time ratio is measured side by side in one run.
+
+use criterion::{black_box, criterion_group, criterion_main, Criterion};
+use jm::{Generator, Move, Profile};
+use rsruckig::prelude::*;
+
+fn demo() -> Generator {
+    Generator::new(Profile::TylerB, 0.020)
+        .target_time(9.9)
+        .axis(Move::new(104.144423, 106.603651, 0.66, 0.2).velocities(-0.000404, 0.003625))
+        .axis(Move::new(48.766487, 47.693706, 0.33, 0.2).velocities(0.0, 0.003136))
+}
+
+fn step() -> Move {
+    Move::new(0.0, 1.0, 0.67, 0.2)
+}
+
+/// The 1-axis problems both libraries solve: (name, dt, start velocity, target velocity).
+const PROBLEMS: [(&str, f64, f64, f64); 2] = [
+    ("step_dt0.1", 0.1, 0.0, 0.0),
+    ("moving_dt0.02", 0.02, 0.1, -0.05),
+];
+
+fn fastest_time(c: &mut Criterion) {
+    let mut g = c.benchmark_group("fastest_time_1axis");
+    for (name, dt, v0, vf) in PROBLEMS {
+        let gen = Generator::new(Profile::TylerA, dt).axis(step().velocities(v0, vf));
+        g.bench_function(format!("jm_TylerA/{name}"), |b| {
+            b.iter(|| black_box(&gen).fastest_time().unwrap())
+        });
+        let gen_b = Generator::new(Profile::TylerB, dt).axis(step().velocities(v0, vf));
+        g.bench_function(format!("jm_TylerB/{name}"), |b| {
+            b.iter(|| black_box(&gen_b).fastest_time().unwrap())
+        });
+
+        let mut otg = Ruckig::<1, ThrowErrorHandler>::new(None, dt);
+        let mut input = InputParameter::new(None);
+        input.current_position = daov_stack![0.0];
+        input.current_velocity = daov_stack![v0];
+        input.target_position = daov_stack![1.0];
+        input.target_velocity = daov_stack![vf];
+        input.max_velocity = daov_stack![0.67];
+        input.max_acceleration = daov_stack![0.2];
+        input.duration_discretization = DurationDiscretization::Discrete;
+        let mut traj = Trajectory::new(None);
+        otg.calculate(&input, &mut traj).unwrap();
+        // Same problem: both find the same whole number of steps.
+        let jm_t = gen.fastest_time().unwrap();
+        assert!(
+            (traj.get_duration() - jm_t).abs() < 1e-9,
+            "ruckig {} vs jm {jm_t}",
+            traj.get_duration()
+        );
+        g.bench_function(format!("rsruckig_discrete/{name}"), |b| {
+            b.iter(|| {
+                otg.calculate(black_box(&input), black_box(&mut traj))
+                    .unwrap()
+            })
+        });
+    }
+    g.finish();
+
+    let six = Generator::new(Profile::TylerB, 0.02).axes((0..6).map(|i| {
+        Move::new(0.1 * i as f64, 1.0 + 0.3 * i as f64, 0.67, 0.2).velocities(0.01 * i as f64, 0.0)
+    }));
+    c.bench_function("fastest_time_6axes", |b| {
+        b.iter(|| black_box(&six).fastest_time().unwrap())
+    });
+}
+
+fn tables(c: &mut Criterion) {
+    let g = demo();
+    c.bench_function("demo_fastest_with_table", |b| {
+        b.iter(|| black_box(&g).fastest().unwrap())
+    });
+    let pc = Generator::new(Profile::TylerA, 0.02).axis(step().posicast(1.0, 0.0));
+    c.bench_function("posicast_step_fastest_with_table", |b| {
+        b.iter(|| black_box(&pc).fastest().unwrap())
+    });
+}
+
+fn eval(c: &mut Criterion) {
+    let t = demo().fastest().unwrap();
+    // Random times over the motion and a little either side, fixed seed.
+    let mut s = 0x5EEDu64;
+    let times: Vec<f64> = (0..1024)
+        .map(|_| {
+            s = s
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            -0.5 + 10.9 * ((s >> 11) as f64 / (1u64 << 53) as f64)
+        })
+        .collect();
+    let mut i = 0;
+    c.bench_function("eval_axis_random_time", |b| {
+        b.iter(|| {
+            i = (i + 1) & 1023;
+            black_box(&t).eval_axis(0, black_box(times[i])).unwrap()
+        })
+    });
+    let table = t.table(0).unwrap();
+    c.bench_function("table_eval_random_time", |b| {
+        b.iter(|| {
+            i = (i + 1) & 1023;
+            black_box(&table).eval(black_box(times[i]))
+        })
+    });
+}
+
+fn print(c: &mut Criterion) {
+    let t = demo().fastest().unwrap();
+    let mut buf = Vec::with_capacity(1 << 16);
+    c.bench_function("print_demo", |b| {
+        b.iter(|| {
+            buf.clear();
+            t.print(&mut buf, "jmDemoProgram output", -50).unwrap();
+            black_box(buf.len())
+        })
+    });
+}
+
+criterion_group!(benches, fastest_time, tables, eval, print);
+criterion_main!(benches);

@@ -111,11 +111,22 @@ fn inner_move(
     Ok((q, tq, t_before))
 }
 
-/// Solves the inner trajectory for output time `T`. Besides the inner
-/// solve's own checks, the convolution reads `q` up to `P/4` past the lag,
-/// where `q` is extrapolated with its final acceleration: the output
-/// velocity is a weighted mean of `q`'s, so `q` must keep `|v| <= v_max` there
-/// too (not checked by the 1999 listing).
+/// The convolution reads `q` up to `P/4` past the lag, where `q` is
+/// extrapolated with its final acceleration: the output velocity is a
+/// weighted mean of `q`'s, so `q` must keep `|v| <= v_max` there too (not
+/// checked by the 1999 listing). `q` ends with `vfpq` and accelerates at
+/// `af` (TylerC) for `t_after + P/4`.
+fn reads_within_limit(profile: Profile, q: &Move, pc: &Posicast, t_after: f64) -> bool {
+    let af = if profile.accelerated_frame() {
+        q.af
+    } else {
+        0.
+    };
+    (q.vf + af * (t_after + 0.25 * pc.period)).abs() <= q.v_max
+}
+
+/// Solves the inner trajectory for output time `T` (its solve's checks and
+/// [`reads_within_limit`]).
 fn inner_solution(
     profile: Profile,
     mv: &Move,
@@ -126,8 +137,7 @@ fn inner_solution(
 ) -> Result<(Solution, f64, f64), Error> {
     let (q, tq, t_before) = inner_move(profile, mv, pc, tf, t_total, dt)?;
     let inner = Solution::solve(profile, &q, 0., tq)?;
-    let v_read_end = inner.vfp + inner.af * (t_before + 0.25 * pc.period);
-    if !(v_read_end.abs() <= mv.v_max) {
+    if !reads_within_limit(profile, &q, pc, t_before) {
         return Err(Error::Failed);
     }
     Ok((inner, tq, t_before))
@@ -143,8 +153,11 @@ pub(crate) fn feasible(
     t_total: f64,
     dt: f64,
 ) -> Result<bool, Error> {
-    match inner_solution(profile, mv, pc, tf, t_total, dt) {
-        Ok(_) => Ok(true),
+    match inner_move(profile, mv, pc, tf, t_total, dt) {
+        Ok((q, tq, t_before)) => {
+            Ok(Solution::trial(profile, &q, 0., tq)?
+                && reads_within_limit(profile, &q, pc, t_before))
+        }
         Err(Error::Failed) => Ok(false),
         Err(e) => Err(e),
     }

@@ -75,6 +75,102 @@ pub fn target(pf: f64, vf: f64, af: f64, tf: f64, t_total: f64) -> (f64, f64) {
     }
 }
 
+/// Steps 3–8 up to the region-2 velocity, shared by the trial and the solve.
+///
+/// Tyler's normalised test is multiplied through by `S² = (am*T)² > 0`, so
+/// it needs no division: with `X = x*S² = am*(dp - v0*T)` and `Y = y*S = dv`,
+/// Figure 1's boundary is `Q_up = S² + 2YS - Y² - 4X >= 0` and
+/// `Q_lo = S² - 2YS - Y² + 4X >= 0`, the regions of eq. (10) keep their form
+/// (`y*y/2 <= x` becomes `Y²/2 <= X`, and so on), and in the two opposite-sign
+/// regions `S²*ww` is `Q_up` or `Q_lo` itself. The trial and the solve run
+/// this same code, so they never disagree at the boundary.
+#[derive(Debug, Clone, Copy)]
+struct Frame {
+    pfp: f64,
+    vfp: f64,
+    af: f64,
+    dp: f64,
+    dv: f64,
+    /// `S = am*T`.
+    s: f64,
+    /// `X = x*S²`.
+    xs: f64,
+    a1: f64,
+    a3: f64,
+    v2: f64,
+}
+
+impl Frame {
+    fn new(profile: Profile, mv: &Move, tf: f64, t_total: f64) -> Result<Frame, Error> {
+        let big_t = t_total;
+        // Step 3: position and velocity change (TylerC: in the target's
+        // accelerated frame [Tyl94 p.151]).
+        let (pfp, vfp) = target(mv.pf, mv.vf, mv.af, tf, big_t);
+        let af = if profile.accelerated_frame() {
+            mv.af
+        } else {
+            0.
+        };
+        let mut dp = pfp - mv.p0;
+        let mut dv = vfp - mv.v0;
+        if profile.accelerated_frame() {
+            dp -= af * big_t * big_t / 2.;
+            dv -= af * big_t;
+        }
+        // Step 4: mean acceleration.
+        let am = profile.mean_accel(mv.a_max, mv.af);
+        // Step 5: normalised coordinates, scaled by S and S².
+        let s = am * big_t;
+        let xs = am * (dp - mv.v0 * big_t);
+        let ys = dv;
+        // Step 6: Figure 1's outer boundary.
+        let q_up = s * s + 2. * ys * s - ys * ys - 4. * xs;
+        let q_lo = s * s - 2. * ys * s - ys * ys + 4. * xs;
+        if !(q_up >= 0. && q_lo >= 0.) {
+            return Err(Error::Failed);
+        }
+        // Step 7: which of four regions (Tyler's eq. 10 as corrected).
+        let h = ys * ys / 2.;
+        let (e0, ef) = if (ys <= 0.) && (ys * s + h <= xs) && (xs <= -h) {
+            (-1., -1.)
+        } else if (ys > 0.) && (h <= xs) && (xs <= ys * s - h) {
+            (1., 1.)
+        } else if ((ys > 0.) && (xs > ys * s - h)) || ((ys <= 0.) && (xs > -h)) {
+            (1., -1.)
+        } else if ((ys > 0.) && (xs < h)) || ((ys <= 0.) && (xs < ys * s + h)) {
+            (-1., 1.)
+        } else {
+            return Err(Error::CImpossError);
+        };
+        // Step 8: accelerations and the region-2 velocity v2 = v0 + S*y2.
+        let s_y2 = if e0 == ef {
+            (ys * ys * ef - 2. * xs) / (2. * (ys * ef - s))
+        } else {
+            let w = if e0 > ef { q_up } else { q_lo };
+            (ys * ef - s + w.sqrt()) / (ef - e0)
+        };
+        let v2 = s_y2 + mv.v0;
+        // The region-2 velocity, and (not in the 1999 listing) the moving
+        // target's own velocity at T: the profile's velocity is monotone in
+        // each region, so with |v0| <= v_max these bound it everywhere.
+        if !(v2.abs() <= mv.v_max && vfp.abs() <= mv.v_max) {
+            return Err(Error::Failed);
+        }
+        Ok(Frame {
+            pfp,
+            vfp,
+            af,
+            dp,
+            dv,
+            s,
+            xs,
+            a1: e0 * am,
+            a3: ef * am,
+            v2,
+        })
+    }
+}
+
 impl Solution {
     /// Solves one axis for total time `t_total` (memo Steps 3–8).
     ///
@@ -86,9 +182,11 @@ impl Solution {
     /// Two checks go beyond the 1999 listing, so that every trajectory keeps
     /// `|v| <= v_max`: a moving target whose velocity at `T` (`vfp`) is above
     /// `v_max` is infeasible (memo footnote 5 names the case), and so is a
-    /// TylerC motion whose real velocity passes `v_max` (SPEC §2). The
-    /// `t2 < 0` test also applies to the search's trials, so that the time
-    /// the search finds can always be built.
+    /// TylerC motion whose real velocity passes `v_max` (SPEC §2). A `t2`
+    /// that is negative only by rounding (within `1e-12*T` of zero, where the
+    /// exact value is zero) is taken as zero, so that the time the search
+    /// finds can always be built; the shared arithmetic (Tyler's test scaled by `(am*T)²`, free of
+    /// divisions) is documented in the source of `Frame`.
     ///
     /// ```
     /// use jm::{Error, Move, Profile, Solution};
@@ -103,84 +201,63 @@ impl Solution {
         Ok(s)
     }
 
+    /// Trial (the memo's `jmTrial` mode): is the axis feasible at `t_total`?
+    ///
+    /// It runs Steps 3–8 up to the region-2 velocity and its checks (and, for
+    /// TylerC, the real-velocity check), as the memo's trial does, without
+    /// the region times. The search calls it; it builds nothing.
+    ///
+    /// ```
+    /// use jm::{Move, Profile, Solution};
+    /// let m = Move::new(0.0, 1.0, 0.67, 0.2);
+    /// assert_eq!(Solution::trial(Profile::TylerA, &m, 0.0, 4.5), Ok(true));
+    /// assert_eq!(Solution::trial(Profile::TylerA, &m, 0.0, 4.4), Ok(false));
+    /// ```
+    pub fn trial(profile: Profile, mv: &Move, tf: f64, t_total: f64) -> Result<bool, Error> {
+        let outcome = if profile.accelerated_frame() {
+            Solution::solve(profile, mv, tf, t_total).map(|_| ())
+        } else {
+            Frame::new(profile, mv, tf, t_total).map(|_| ())
+        };
+        match outcome {
+            Ok(()) => Ok(true),
+            Err(Error::Failed) => Ok(false),
+            Err(e) => Err(e),
+        }
+    }
+
     /// Steps 3–8 without TylerC's real-velocity check.
     fn solve_frame(profile: Profile, mv: &Move, tf: f64, t_total: f64) -> Result<Solution, Error> {
+        let f = Frame::new(profile, mv, tf, t_total)?;
         let big_t = t_total;
-        let (pfp, vfp) = target(mv.pf, mv.vf, mv.af, tf, big_t);
-        let af = if profile.accelerated_frame() {
-            mv.af
-        } else {
-            0.
-        };
-        let mut dp = pfp - mv.p0;
-        let mut dv = vfp - mv.v0;
-        if profile.accelerated_frame() {
-            // Tyler's accelerated frame [Tyl94 p.151].
-            dp -= af * big_t * big_t / 2.;
-            dv -= af * big_t;
+        let t1 = (f.v2 - mv.v0) / f.a1;
+        let t3 = ((mv.v0 + f.dv) - f.v2) / f.a3;
+        let mut t2 = big_t - t1 - t3;
+        // In exact arithmetic t2 is T*sqrt(ww) or T*(1 -/+ y), never negative
+        // for a feasible point; a negative value within rounding of zero is
+        // that zero (so the search's answer can always be built).
+        if t2 < 0. && t2 >= -1e-12 * big_t {
+            t2 = 0.;
         }
-        let am = profile.mean_accel(mv.a_max, mv.af);
-
-        // Step 5: normalised coordinates.
-        let x = (dp / (am * big_t * big_t)) - (mv.v0 / (am * big_t));
-        let y = dv / (am * big_t);
-
-        // Step 6: Figure 1's outer boundary.
-        let feasible = ((y * y + 2. * y - 1.) / 4. <= x) && (x <= (1. + 2. * y - y * y) / 4.);
-        if !feasible {
-            return Err(Error::Failed);
-        }
-
-        // Step 7: which of four regions (Tyler's eq. 10 as corrected).
-        let (e0, ef) = if (y <= 0.) && ((y + y * y / 2.) <= x) && (x <= -y * y / 2.) {
-            (-1., -1.)
-        } else if (y > 0.) && (y * y / 2. <= x) && (x <= (y - y * y / 2.)) {
-            (1., 1.)
-        } else if ((y > 0.) && (x > (y - y * y / 2.))) || ((y <= 0.) && (x > -y * y / 2.)) {
-            (1., -1.)
-        } else if ((y > 0.) && (x < y * y / 2.)) || ((y <= 0.) && (x < (y + y * y / 2.))) {
-            (-1., 1.)
-        } else {
-            return Err(Error::CImpossError);
-        };
-
-        // Step 8: accelerations, region-2 velocity, region times.
-        let a1 = e0 * am;
-        let a3 = ef * am;
-        let y2 = if e0 == ef {
-            ((y * y * ef) - 2. * x) / (2. * (y * ef - 1.))
-        } else {
-            let ww = y * y * e0 * ef - 2. * y * ef + 2. * x * (ef - e0) + 1.;
-            (y * ef - 1. + ww.sqrt()) / (ef - e0)
-        };
-        let v2 = (am * big_t * y2) + mv.v0;
-        // The region-2 velocity, and (not in the 1999 listing) the moving
-        // target's own velocity at T: the profile's velocity is monotone in
-        // each region, so with |v0| <= v_max these bound it everywhere.
-        if !(v2.abs() <= mv.v_max && vfp.abs() <= mv.v_max) {
-            return Err(Error::Failed);
-        }
-        let t1 = (v2 - mv.v0) / a1;
-        let t3 = ((mv.v0 + dv) - v2) / a3;
-        let t2 = big_t - t1 - t3;
         if !(t2 >= 0.) {
             return Err(Error::Failed);
         }
+        let (s2, s) = (f.s * f.s, f.s);
         Ok(Solution {
             profile,
             t_total: big_t,
             p0: mv.p0,
             v0: mv.v0,
-            pfp,
-            vfp,
-            af,
-            dp,
-            dv,
-            x,
-            y,
-            a1,
-            v2,
-            a3,
+            pfp: f.pfp,
+            vfp: f.vfp,
+            af: f.af,
+            dp: f.dp,
+            dv: f.dv,
+            x: f.xs / s2,
+            y: f.dv / s,
+            a1: f.a1,
+            v2: f.v2,
+            a3: f.a3,
             t1,
             t2,
             t3,

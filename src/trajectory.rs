@@ -663,11 +663,7 @@ impl Generator {
     fn feasible(&self, m: &Move, t_total: f64) -> Result<bool, Error> {
         match m.shaper() {
             Some(pc) => posicast::feasible(self.profile, m, pc, self.tf, t_total, self.dt),
-            None => match Solution::solve(self.profile, m, self.tf, t_total) {
-                Ok(_) => Ok(true),
-                Err(Error::Failed) => Ok(false),
-                Err(e) => Err(e),
-            },
+            None => Solution::trial(self.profile, m, self.tf, t_total),
         }
     }
 
