@@ -1,1 +1,64 @@
-fn main() {}
+//! Generates `jmInclude.h` with cbindgen into `OUT_DIR`, normalised to
+//! C89-clean text. The committed copy in `include/` is held to it by the test
+//! `ffi::header::committed_header_is_current`; `JM_UPDATE_HEADERS=1 cargo build`
+//! rewrites the committed copy.
+
+use std::path::{Path, PathBuf};
+
+/// cbindgen's raw C has two things `gcc -std=c89 -pedantic` rejects: a comma
+/// after the last enumerator, and `//` comments (after `#endif`, and on the
+/// `extern "C"` guard). This turns both into C89.
+fn c89(raw: &str) -> String {
+    let mut out = String::with_capacity(raw.len());
+    let lines: Vec<&str> = raw.lines().collect();
+    for (i, line) in lines.iter().enumerate() {
+        let next = lines.get(i + 1).map(|l| l.trim_start()).unwrap_or("");
+        let mut l = line.to_string();
+        // Last enumerator: "  jmSvH4," followed by "};"
+        if next.starts_with('}') && l.trim_end().ends_with(',') && !l.trim_start().starts_with("/*")
+        {
+            l = l.trim_end().trim_end_matches(',').to_string();
+        }
+        if let Some(pos) = l.find("//") {
+            let (code, comment) = l.split_at(pos);
+            l = format!("{}/* {} */", code, comment.trim_start_matches('/').trim());
+        }
+        out.push_str(l.trim_end());
+        out.push('\n');
+    }
+    out
+}
+
+fn generate(crate_dir: &Path, config: &str, out: &Path) {
+    let config = cbindgen::Config::from_file(crate_dir.join(config)).expect("cbindgen config");
+    let mut raw = Vec::new();
+    cbindgen::Builder::new()
+        .with_config(config)
+        .with_src(crate_dir.join("src/ffi/mod.rs"))
+        .with_src(crate_dir.join("src/ffi/types.rs"))
+        .generate()
+        .expect("cbindgen could not generate the header")
+        .write(&mut raw);
+    let text = c89(&String::from_utf8(raw).expect("cbindgen writes UTF-8"));
+    std::fs::write(out, text).expect("write header");
+}
+
+fn main() {
+    let crate_dir = PathBuf::from(std::env::var("CARGO_MANIFEST_DIR").unwrap());
+    let out_dir = PathBuf::from(std::env::var("OUT_DIR").unwrap());
+    for f in [
+        "cbindgen.toml",
+        "src/ffi/mod.rs",
+        "src/ffi/types.rs",
+        "build.rs",
+    ] {
+        println!("cargo:rerun-if-changed={f}");
+    }
+    println!("cargo:rerun-if-env-changed=JM_UPDATE_HEADERS");
+    let generated = out_dir.join("jmInclude.h");
+    generate(&crate_dir, "cbindgen.toml", &generated);
+    if std::env::var_os("JM_UPDATE_HEADERS").is_some() {
+        std::fs::create_dir_all(crate_dir.join("include")).unwrap();
+        std::fs::copy(&generated, crate_dir.join("include/jmInclude.h")).unwrap();
+    }
+}

@@ -1,1 +1,743 @@
-//! The C ABI (filled in by the libjm work).
+//! The drop-in C ABI of the 1999 jm package (`jmInclude.h`, `-ljm`).
+//!
+//! Every function here only checks its arguments, converts them and delegates
+//! to the safe core; the numbers are the core's, bit for bit. Each body runs
+//! inside a panic boundary ([`guard`]): a panic becomes `jmFailed`, never an
+//! unwind into C. Enum arguments arrive as plain `int`s ([`ModeArg`],
+//! [`FunctArg`], [`Status`]) and are converted with `TryFrom`, so any value
+//! gives a documented code.
+//!
+//! Choices where the memo is silent (documented in the README too):
+//! - the arguments are checked in this order: `nAxes`, `mode`, `funct`, the
+//!   pointers, then the numbers in SPEC §2 order;
+//! - a NULL input array is `jm?NAxesError` (it holds no axes), a NULL
+//!   `timeInterval` is `jm?BadTError`, a NULL `pTS` is `jm?TSAlocError`;
+//! - on an error `*pTS` is left as it was;
+//! - `jmHeadTrajectory` skips NULL output pointers; `jmEvalTrajectory`
+//!   refuses NULL outputs with `jmePNullError`, a non-finite `t` with
+//!   `jmpEvalError`, a struct whose `nAxes` is out of range with
+//!   `jmfNAxesError`, and an empty table, bad `dt` or NULL column with
+//!   `jmePNullError`;
+//! - `jmStrError` with a NULL buffer and `jmPrintTrajectory` with a NULL
+//!   `FILE *` (or a failed write) return `jmFailed`.
+
+#![allow(non_snake_case)]
+
+mod types;
+
+pub use types::{
+    jmCalc, jmErrorCodes, jmFunct, jmPS, FunctArg, ModeArg, Status, JM_MAX_ERROR_MSG_LENGTH,
+    MAXNAXES, PI,
+};
+use types::{AlocMode, PublicMode};
+
+use crate::trajectory::{AxisHeader, Header};
+use crate::{Error, Family, Generator, Move, Posicast, Profile, TableRef, Trajectory};
+use std::ffi::CStr;
+use std::os::raw::{c_char, c_int};
+use std::panic::{catch_unwind, AssertUnwindSafe};
+use std::ptr;
+
+/// Runs an exported body; a panic becomes `jmFailed` instead of unwinding
+/// into C.
+fn guard(body: impl FnOnce() -> Status) -> Status {
+    catch_unwind(AssertUnwindSafe(body)).unwrap_or(Status(Error::Failed.code()))
+}
+
+fn status(r: Result<(), Error>) -> Status {
+    match r {
+        Ok(()) => Status::OK,
+        Err(e) => e.into(),
+    }
+}
+
+/// The per-axis input arrays of the two generators.
+struct Inputs {
+    p0: *const f64,
+    v0: *const f64,
+    pf: *const f64,
+    vf: *const f64,
+    af: *const f64,
+    v_max: *const f64,
+    a_max: *const f64,
+    /// `P` and `zeta` for `jmPosicastTrajectory`.
+    posicast: Option<(*const f64, *const f64)>,
+}
+
+impl Inputs {
+    /// Reads `n` axes; `None` if any array is NULL.
+    ///
+    /// # Safety
+    /// Every non-NULL pointer must point to at least `n` readable doubles.
+    unsafe fn moves(&self, n: usize) -> Option<Vec<Move>> {
+        let mut all = vec![
+            self.p0, self.v0, self.pf, self.vf, self.af, self.v_max, self.a_max,
+        ];
+        if let Some((p, z)) = self.posicast {
+            all.extend([p, z]);
+        }
+        if all.iter().any(|p| p.is_null()) {
+            return None;
+        }
+        let read = |p: *const f64, i: usize| {
+            // SAFETY: p is non-NULL (checked above) and the caller guarantees
+            // n readable doubles; i < n.
+            unsafe { *p.add(i) }
+        };
+        Some(
+            (0..n)
+                .map(|i| Move {
+                    p0: read(self.p0, i),
+                    v0: read(self.v0, i),
+                    pf: read(self.pf, i),
+                    vf: read(self.vf, i),
+                    af: read(self.af, i),
+                    v_max: read(self.v_max, i),
+                    a_max: read(self.a_max, i),
+                    posicast: self.posicast.map(|(p, z)| Posicast {
+                        period: read(p, i),
+                        zeta: read(z, i),
+                    }),
+                })
+                .collect(),
+        )
+    }
+}
+
+/// The shared body of `jmCalcTrajectory` and `jmPosicastTrajectory`.
+///
+/// # Safety
+/// As for those functions.
+#[allow(clippy::too_many_arguments)]
+unsafe fn generate(
+    family: Family,
+    mode: ModeArg,
+    funct: FunctArg,
+    dt: f64,
+    n_axes: c_int,
+    inputs: Inputs,
+    tf: f64,
+    time_interval: *mut f64,
+    p_ts: *mut *mut jmPS,
+) -> Result<(), Error> {
+    let n = usize::try_from(n_axes)
+        .ok()
+        .filter(|n| (1..=MAXNAXES).contains(n))
+        .ok_or(family.n_axes())?;
+    let mode = PublicMode::try_from(mode).map_err(|()| {
+        if n == 1 {
+            family.unrec_mode1()
+        } else {
+            family.unrec_mode2()
+        }
+    })?;
+    let profile = Profile::try_from(funct)?;
+    // SAFETY: the caller guarantees nAxes readable doubles in every array.
+    let moves = unsafe { inputs.moves(n) }.ok_or(family.n_axes())?;
+    if time_interval.is_null() {
+        return Err(family.bad_t());
+    }
+    if p_ts.is_null() {
+        return Err(family.ts_aloc());
+    }
+    let gen = Generator::new(profile, dt).target_time(tf).axes(moves);
+    let traj = match mode {
+        PublicMode::FastestTime => {
+            let t = gen.fastest_time()?;
+            // SAFETY: both pointers were checked non-NULL above and point to
+            // caller-owned storage.
+            unsafe {
+                *time_interval = t;
+                *p_ts = ptr::null_mut();
+            }
+            return Ok(());
+        }
+        PublicMode::Fastest => gen.fastest()?,
+        // SAFETY: time_interval is non-NULL (checked above).
+        PublicMode::SpecifyTime => gen.with_duration(unsafe { *time_interval })?,
+    };
+    let ps = export(&traj, family)?;
+    // SAFETY: both pointers were checked non-NULL above.
+    unsafe {
+        if mode == PublicMode::Fastest {
+            *time_interval = traj.duration();
+        }
+        *p_ts = ps;
+    }
+    Ok(())
+}
+
+/// `malloc`s a copy of a column.
+fn column(values: &[f64]) -> Option<*mut f64> {
+    // SAFETY: malloc has no preconditions; the size cannot overflow since
+    // n_T <= i32::MAX.
+    let p = unsafe { libc::malloc(std::mem::size_of_val(values)) }.cast::<f64>();
+    if p.is_null() {
+        return None;
+    }
+    // SAFETY: p holds values.len() doubles, freshly allocated, so it does not
+    // overlap values.
+    unsafe { ptr::copy_nonoverlapping(values.as_ptr(), p, values.len()) };
+    Some(p)
+}
+
+/// Frees the columns of the first `n` axes and the struct.
+///
+/// # Safety
+/// `ps` was allocated by this library (or is a struct whose non-NULL columns
+/// came from `malloc`), and is not used afterwards.
+unsafe fn release(ps: *mut jmPS, n: usize) {
+    // SAFETY: per the contract, ps is a valid struct.
+    let s = unsafe { &mut *ps };
+    for i in 0..n.min(MAXNAXES) {
+        for col in [&mut s.pP[i], &mut s.pV[i], &mut s.pA[i]] {
+            // SAFETY: the column is NULL or from malloc, and freed once.
+            unsafe { libc::free(col.cast()) };
+            *col = ptr::null_mut();
+        }
+    }
+    // SAFETY: the struct came from calloc/malloc.
+    unsafe { libc::free(ps.cast()) };
+}
+
+/// Copies a trajectory into a freshly allocated `struct jmPS`.
+fn export(t: &Trajectory, family: Family) -> Result<*mut jmPS, Error> {
+    // SAFETY: calloc has no preconditions.
+    let ps = unsafe { libc::calloc(1, std::mem::size_of::<jmPS>()) }.cast::<jmPS>();
+    if ps.is_null() {
+        return Err(family.ts_aloc());
+    }
+    let h = t.header();
+    let mut s = jmPS {
+        nAxes: t.axes().len() as c_int,
+        n_T: h.n_t as c_int,
+        t_first: h.t_first,
+        dt: h.dt,
+        t1: h.t1,
+        t2: h.t2,
+        t3: h.t3,
+        ..jmPS::EMPTY
+    };
+    let mut failed = None;
+    for (i, a) in t.axes().iter().enumerate() {
+        let ah = &a.header;
+        s.slowest[i] = c_int::from(ah.slowest);
+        (s.v0[i], s.pf[i], s.vf[i], s.af[i]) = (ah.v0, ah.pf, ah.vf, ah.af);
+        (s.x[i], s.y[i], s.a1[i], s.v2[i], s.a3[i]) = (ah.x, ah.y, ah.a1, ah.v2, ah.a3);
+        let cols = [
+            (a.positions(), &mut s.pP[i], family.p_aloc()),
+            (a.velocities(), &mut s.pV[i], family.v_aloc()),
+            (a.accelerations(), &mut s.pA[i], family.a_aloc()),
+        ];
+        for (values, slot, err) in cols {
+            match column(values) {
+                Some(p) => *slot = p,
+                None => failed = failed.or(Some(err)),
+            }
+        }
+    }
+    // SAFETY: ps is a fresh, suitably aligned allocation of one jmPS.
+    unsafe { ps.write(s) };
+    match failed {
+        None => Ok(ps),
+        Some(e) => {
+            // SAFETY: ps was allocated above and its columns are NULL or ours.
+            unsafe { release(ps, MAXNAXES) };
+            Err(e)
+        }
+    }
+}
+
+/// Checks a struct's header and returns its axis count.
+fn axis_count(s: &jmPS) -> Result<usize, Error> {
+    let n = usize::try_from(s.nAxes)
+        .ok()
+        .filter(|n| (1..=MAXNAXES).contains(n))
+        .ok_or(Error::FNAxesError)?;
+    if s.n_T < 1 || !(s.dt > 0. && s.dt.is_finite()) || !s.t_first.is_finite() {
+        return Err(Error::EPNullError);
+    }
+    Ok(n)
+}
+
+/// The evaluation view of axis `i` of a struct.
+///
+/// # Safety
+/// Non-NULL columns of `s` hold `n_T` readable doubles for as long as `'a`.
+unsafe fn table<'a>(s: &'a jmPS, i: usize) -> Result<TableRef<'a>, Error> {
+    let n = s.n_T as usize;
+    let (p, v, a) = (s.pP[i], s.pV[i], s.pA[i]);
+    if p.is_null() || v.is_null() || a.is_null() {
+        return Err(Error::EPNullError);
+    }
+    // SAFETY: non-NULL columns of n_T doubles, per the contract.
+    let (p, v, a) = unsafe {
+        (
+            std::slice::from_raw_parts(p, n),
+            std::slice::from_raw_parts(v, n),
+            std::slice::from_raw_parts(a, n),
+        )
+    };
+    TableRef::new(s.t_first, s.dt, s.v0[i], s.pf[i], s.vf[i], s.af[i], p, v, a)
+        .ok_or(Error::EPNullError)
+}
+
+/// Computes a three-region trajectory (memo sec. 2.1).
+///
+/// Tyler's three-region profiles: /// `mode` is `jmFastest`, `jmFastestTime` or `jmSpecifyTime`; `funct` one of
+/// the five profiles; the arrays hold `nAxes` values each. The result is
+/// returned in `*pTS` (NULL for `jmFastestTime`) and the total time in
+/// `*timeInterval` (an input for `jmSpecifyTime`).
+///
+/// # Safety
+/// Each array must hold `nAxes` readable doubles (or be NULL, which is an
+/// error); `timeInterval` and `pTS` must be NULL or valid for writing.
+/// Free the result with `jmFreeTrajectory`.
+///
+/// cbindgen:ptrs-as-arrays=[[p0;], [v0;], [pf;], [vf;], [af;], [v_max;], [a_max;]]
+#[no_mangle]
+pub unsafe extern "C" fn jmCalcTrajectory(
+    mode: ModeArg,
+    funct: FunctArg,
+    dt: f64,
+    nAxes: c_int,
+    p0: *mut f64,
+    v0: *mut f64,
+    pf: *mut f64,
+    vf: *mut f64,
+    af: *mut f64,
+    tf: f64,
+    v_max: *mut f64,
+    a_max: *mut f64,
+    timeInterval: *mut f64,
+    pTS: *mut *mut jmPS,
+) -> Status {
+    guard(|| {
+        let inputs = Inputs {
+            p0,
+            v0,
+            pf,
+            vf,
+            af,
+            v_max,
+            a_max,
+            posicast: None,
+        };
+        // SAFETY: forwarded from this function's contract.
+        status(unsafe {
+            generate(
+                Family::Calc,
+                mode,
+                funct,
+                dt,
+                nAxes,
+                inputs,
+                tf,
+                timeInterval,
+                pTS,
+            )
+        })
+    })
+}
+
+/// Computes a Posicast vibration-cancelling trajectory (memo sec. 3.1).
+///
+/// As `jmCalcTrajectory`, plus the period `P[]` and damping ratio `zeta[]` of
+/// each axis's resonant mode (`P = 0`: no Posicast for that axis).
+///
+/// # Safety
+/// As `jmCalcTrajectory`; `P` and `zeta` also hold `nAxes` doubles.
+///
+/// cbindgen:ptrs-as-arrays=[[p0;], [v0;], [pf;], [vf;], [af;], [v_max;], [a_max;], [P;], [zeta;]]
+#[no_mangle]
+pub unsafe extern "C" fn jmPosicastTrajectory(
+    mode: ModeArg,
+    funct: FunctArg,
+    dt: f64,
+    nAxes: c_int,
+    p0: *mut f64,
+    v0: *mut f64,
+    pf: *mut f64,
+    vf: *mut f64,
+    af: *mut f64,
+    tf: f64,
+    v_max: *mut f64,
+    a_max: *mut f64,
+    P: *mut f64,
+    zeta: *mut f64,
+    timeInterval: *mut f64,
+    pTS: *mut *mut jmPS,
+) -> Status {
+    guard(|| {
+        let inputs = Inputs {
+            p0,
+            v0,
+            pf,
+            vf,
+            af,
+            v_max,
+            a_max,
+            posicast: Some((P, zeta)),
+        };
+        // SAFETY: forwarded from this function's contract.
+        status(unsafe {
+            generate(
+                Family::Posicast,
+                mode,
+                funct,
+                dt,
+                nAxes,
+                inputs,
+                tf,
+                timeInterval,
+                pTS,
+            )
+        })
+    })
+}
+
+/// Returns the key header values of a trajectory (memo sec. 2.2).
+///
+/// # Safety
+/// `pTS` must be NULL or a valid struct; each output pointer must be NULL
+/// (not written) or valid for writing.
+#[no_mangle]
+pub unsafe extern "C" fn jmHeadTrajectory(
+    pTS: *mut jmPS,
+    nAxes: *mut c_int,
+    n_T: *mut c_int,
+    t_first: *mut f64,
+    dt: *mut f64,
+) -> Status {
+    guard(|| {
+        // SAFETY: pTS is NULL or valid, per the contract.
+        let Some(s) = (unsafe { pTS.as_ref() }) else {
+            return Error::HTSNullError.into();
+        };
+        // SAFETY: each output is NULL (skipped) or valid for writing.
+        unsafe {
+            if let Some(o) = nAxes.as_mut() {
+                *o = s.nAxes;
+            }
+            if let Some(o) = n_T.as_mut() {
+                *o = s.n_T;
+            }
+            if let Some(o) = t_first.as_mut() {
+                *o = s.t_first;
+            }
+            if let Some(o) = dt.as_mut() {
+                *o = s.dt;
+            }
+        }
+        Status::OK
+    })
+}
+
+/// Evaluates every axis at time t, with extrapolation (memo sec. 2.2).
+///
+/// Position, velocity and acceleration, extrapolating before the start and
+/// after the end as SPEC sec. 4 gives.
+///
+/// # Safety
+/// `pTS` must be NULL or a valid struct whose non-NULL columns hold `n_T`
+/// doubles; `p`, `v`, `a` must be NULL or hold `nAxes` writable doubles.
+///
+/// cbindgen:ptrs-as-arrays=[[p;], [v;], [a;]]
+#[no_mangle]
+pub unsafe extern "C" fn jmEvalTrajectory(
+    pTS: *mut jmPS,
+    t: f64,
+    p: *mut f64,
+    v: *mut f64,
+    a: *mut f64,
+) -> Status {
+    guard(|| {
+        // SAFETY: pTS is NULL or valid, per the contract.
+        let Some(s) = (unsafe { pTS.as_ref() }) else {
+            return Error::ETSNullError.into();
+        };
+        status((|| {
+            let n = axis_count(s)?;
+            if p.is_null() || v.is_null() || a.is_null() {
+                return Err(Error::EPNullError);
+            }
+            if !t.is_finite() {
+                return Err(Error::PEvalError);
+            }
+            for i in 0..n {
+                // SAFETY: columns hold n_T doubles, per the contract.
+                let e = unsafe { table(s, i) }?.eval(t);
+                // SAFETY: outputs are non-NULL (checked) and hold nAxes doubles.
+                unsafe {
+                    *p.add(i) = e.p;
+                    *v.add(i) = e.v;
+                    *a.add(i) = e.a;
+                }
+            }
+            Ok(())
+        })())
+    })
+}
+
+/// Frees a trajectory and sets *pTS to NULL (memo sec. 2.2).
+///
+/// # Safety
+/// `pTS` must be NULL or valid; `*pTS` must be NULL or a struct made by this
+/// library (or one whose non-NULL columns and itself came from `malloc`).
+#[no_mangle]
+pub unsafe extern "C" fn jmFreeTrajectory(pTS: *mut *mut jmPS) -> Status {
+    guard(|| {
+        // SAFETY: pTS is NULL or valid, per the contract.
+        let Some(slot) = (unsafe { pTS.as_mut() }) else {
+            return Error::FTSNullError.into();
+        };
+        // SAFETY: *pTS is NULL or a valid struct.
+        let Some(s) = (unsafe { slot.as_ref() }) else {
+            return Error::FTSNullError.into();
+        };
+        let Some(n) = usize::try_from(s.nAxes)
+            .ok()
+            .filter(|n| (1..=MAXNAXES).contains(n))
+        else {
+            return Error::FNAxesError.into();
+        };
+        // SAFETY: the struct is ours per the contract, and is dropped from the
+        // caller's pointer right after.
+        unsafe { release(*slot, n) };
+        *slot = ptr::null_mut();
+        Status::OK
+    })
+}
+
+/// Prints a trajectory through the caller's FILE * (memo sec. 2.3).
+///
+/// The header, the per-axis values and the table rows selected by `k_rows`
+/// (0 or 1: all; negative: every `|k_rows|`-th; positive: the first and last
+/// `k_rows`). `string` is a label of up to 40 characters.
+///
+/// # Safety
+/// `fp` must be NULL or an open stream; `pPS` as for `jmEvalTrajectory`;
+/// `string` must be NULL or NUL-terminated (at most 40 bytes are read).
+///
+/// cbindgen:ptrs-as-arrays=[[string;]]
+#[no_mangle]
+pub unsafe extern "C" fn jmPrintTrajectory(
+    fp: *mut libc::FILE,
+    pPS: *mut jmPS,
+    string: *mut c_char,
+    k_rows: c_int,
+) -> Status {
+    guard(|| {
+        // SAFETY: pPS is NULL or valid, per the contract.
+        let Some(s) = (unsafe { pPS.as_ref() }) else {
+            return Error::ETSNullError.into();
+        };
+        status((|| {
+            let n = axis_count(s)?;
+            let mut axes = Vec::with_capacity(n);
+            for i in 0..n {
+                let h = AxisHeader {
+                    slowest: s.slowest[i] != 0,
+                    v0: s.v0[i],
+                    pf: s.pf[i],
+                    vf: s.vf[i],
+                    af: s.af[i],
+                    x: s.x[i],
+                    y: s.y[i],
+                    a1: s.a1[i],
+                    v2: s.v2[i],
+                    a3: s.a3[i],
+                };
+                // SAFETY: columns hold n_T doubles, per the contract.
+                axes.push((h, unsafe { table(s, i) }?));
+            }
+            let header = Header {
+                n_t: s.n_T as usize,
+                t_first: s.t_first,
+                dt: s.dt,
+                t1: s.t1,
+                t2: s.t2,
+                t3: s.t3,
+            };
+            // SAFETY: string is NULL or NUL-terminated; at most 40 bytes read.
+            let label = unsafe { label(string) };
+            let mut out = Vec::new();
+            crate::print::write(&mut out, &label, &header, &axes, k_rows)
+                .map_err(|_| Error::Failed)?;
+            if fp.is_null() {
+                return Err(Error::Failed);
+            }
+            // SAFETY: fp is an open stream; out is a valid buffer.
+            let written = unsafe { libc::fwrite(out.as_ptr().cast(), 1, out.len(), fp) };
+            if written == out.len() {
+                Ok(())
+            } else {
+                Err(Error::Failed)
+            }
+        })())
+    })
+}
+
+/// Reads a label of at most 40 bytes.
+///
+/// # Safety
+/// `s` is NULL or points to a NUL-terminated string or at least 40 bytes.
+unsafe fn label(s: *const c_char) -> String {
+    if s.is_null() {
+        return String::new();
+    }
+    let max = crate::print::MAX_LABEL;
+    let mut bytes = Vec::with_capacity(max);
+    for i in 0..max {
+        // SAFETY: reading stops at the NUL or after 40 bytes, per the contract.
+        let b = unsafe { *s.add(i) } as u8;
+        if b == 0 {
+            break;
+        }
+        bytes.push(b);
+    }
+    String::from_utf8_lossy(&bytes).into_owned()
+}
+
+/// Copies the message for an error code into string (memo appendix A).
+///
+/// At most `JM_MAX_ERROR_MSG_LENGTH` bytes with the NUL. Any number
+/// is accepted: unknown ones read `unrecognized error number N`.
+///
+/// # Safety
+/// `string` must be NULL (then `jmFailed` is returned) or hold
+/// `JM_MAX_ERROR_MSG_LENGTH` writable bytes.
+///
+/// cbindgen:ptrs-as-arrays=[[string;]]
+#[no_mangle]
+pub unsafe extern "C" fn jmStrError(error: Status, string: *mut c_char) -> Status {
+    guard(|| {
+        if string.is_null() {
+            return Error::Failed.into();
+        }
+        let msg = Error::describe(error.0);
+        let bytes = &msg.as_bytes()[..msg.len().min(JM_MAX_ERROR_MSG_LENGTH - 1)];
+        // SAFETY: string holds JM_MAX_ERROR_MSG_LENGTH bytes; we write at most
+        // that many, the NUL included.
+        unsafe {
+            ptr::copy_nonoverlapping(bytes.as_ptr().cast::<c_char>(), string, bytes.len());
+            *string.add(bytes.len()) = 0;
+        }
+        Status::OK
+    })
+}
+
+/// Prints "string: message" for an error code on stderr, like perror.
+///
+/// # Safety
+/// `string` must be NULL or NUL-terminated.
+///
+/// cbindgen:ptrs-as-arrays=[[string;]]
+#[no_mangle]
+pub unsafe extern "C" fn jmPerror(error: Status, string: *mut c_char) -> Status {
+    guard(|| {
+        use std::io::Write;
+        let msg = Error::describe(error.0);
+        let prefix = if string.is_null() {
+            String::new()
+        } else {
+            // SAFETY: non-NULL and NUL-terminated, per the contract.
+            unsafe { CStr::from_ptr(string) }
+                .to_string_lossy()
+                .into_owned()
+        };
+        let line = if prefix.is_empty() {
+            format!("{msg}\n")
+        } else {
+            format!("{prefix}: {msg}\n")
+        };
+        // stderr is unbuffered on both sides, so this lands in order with the
+        // caller's own fprintf(stderr, ...).
+        let _ = std::io::stderr().write_all(line.as_bytes());
+        Status::OK
+    })
+}
+
+/// Allocates or initialises a trajectory struct (private in the original).
+///
+/// `jmAlocAndInit` allocates, `jmInitOnly` initialises `*pTS`; a private function of the original, exported for legacy code.
+///
+/// # Safety
+/// `pTS` must be NULL or valid; with `jmInitOnly`, `*pTS` must be NULL or a
+/// writable struct (its old columns are not freed).
+#[no_mangle]
+pub unsafe extern "C" fn jmAlocTrajectory(pTS: *mut *mut jmPS, mode: ModeArg) -> Status {
+    guard(|| {
+        let mode = match AlocMode::try_from(mode) {
+            Ok(m) => m,
+            Err(e) => return e.into(),
+        };
+        // SAFETY: pTS is NULL or valid, per the contract.
+        let Some(slot) = (unsafe { pTS.as_mut() }) else {
+            return Error::APSAlocError.into();
+        };
+        match mode {
+            AlocMode::AlocAndInit => {
+                // SAFETY: calloc has no preconditions.
+                let ps = unsafe { libc::calloc(1, std::mem::size_of::<jmPS>()) }.cast::<jmPS>();
+                if ps.is_null() {
+                    return Error::APSAlocError.into();
+                }
+                // SAFETY: a fresh allocation of one jmPS.
+                unsafe { ps.write(jmPS::EMPTY) };
+                *slot = ps;
+            }
+            AlocMode::InitOnly => {
+                if slot.is_null() {
+                    return Error::APSAlocError.into();
+                }
+                // SAFETY: *pTS is a writable struct, per the contract.
+                unsafe { slot.write(jmPS::EMPTY) };
+            }
+        }
+        Status::OK
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_panic_becomes_jm_failed() {
+        assert_eq!(guard(|| panic!("boom")), Status(1));
+        assert_eq!(guard(|| Status::OK), Status(0));
+    }
+}
+
+#[cfg(test)]
+mod header {
+    /// The committed header is what cbindgen generates now (build.rs writes
+    /// the fresh one to OUT_DIR).
+    #[test]
+    fn committed_header_is_current() {
+        let generated = include_str!(concat!(env!("OUT_DIR"), "/jmInclude.h"));
+        let committed = include_str!("../../include/jmInclude.h");
+        assert!(
+            generated == committed,
+            "include/jmInclude.h is stale: regenerate it with `JM_UPDATE_HEADERS=1 cargo build` and commit it"
+        );
+    }
+
+    /// The header's `enum jmErrorCodes` lists exactly the codes of
+    /// `crate::Error`, in order (the numbers' one source of truth).
+    #[test]
+    fn header_error_codes_match_the_error_type() {
+        let h = include_str!("../../include/jmInclude.h");
+        let start = h.find("enum jmErrorCodes {").expect("enum in header");
+        let body = &h[start..start + h[start..].find("};").unwrap()];
+        let names: Vec<&str> = body
+            .lines()
+            .skip(1)
+            .map(|l| l.trim().trim_end_matches(',').trim_end_matches(" = 0"))
+            .filter(|l| !l.is_empty())
+            .collect();
+        let expect: Vec<&str> = crate::Error::ALL.iter().map(|e| e.c_name()).collect();
+        assert_eq!(names, expect);
+    }
+}

@@ -1,0 +1,301 @@
+//! The C types of `jmInclude.h`: the three enums, `struct jmPS`, and the
+//! integer wrappers through which enum arguments arrive.
+
+use std::os::raw::c_int;
+
+/// Size of the per-axis arrays in `struct jmPS` (`MAXNAXES`).
+pub const MAXNAXES: usize = 6;
+
+/// Buffer size `jmStrError` may fill, NUL included.
+pub const JM_MAX_ERROR_MSG_LENGTH: usize = 80;
+
+/// PI as the legacy header defines it.
+#[allow(clippy::approx_constant, clippy::excessive_precision)]
+pub const PI: f64 = 3.1415926535897932;
+
+/// Profile functions (`enum jmFunct`), values 0..4.
+#[repr(C)]
+#[allow(non_camel_case_types, dead_code)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum jmFunct {
+    /// Constant acceleration.
+    jmTylerA,
+    /// Raised-cosine acceleration ("CPP-B").
+    jmTylerB,
+    /// TylerB in the target's accelerated frame.
+    jmTylerC,
+    /// von Hoerner sin^3.
+    jmSvH3,
+    /// von Hoerner sin^4.
+    jmSvH4,
+}
+
+/// Modes (`enum jmCalc`): the first three are public, the rest private.
+#[repr(C)]
+#[allow(non_camel_case_types, dead_code)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum jmCalc {
+    /// Fastest time and its trajectory.
+    jmFastest,
+    /// Fastest time only (`*pTS = NULL`).
+    jmFastestTime,
+    /// The trajectory for `*timeInterval`.
+    jmSpecifyTime,
+    /// Private: one trial of the search (refused from outside).
+    jmTrial,
+    /// Private: one axis of several (refused from outside).
+    jmNoAloc,
+    /// `jmAlocTrajectory`: allocate and initialise.
+    jmAlocAndInit,
+    /// `jmAlocTrajectory`: initialise an existing struct.
+    jmInitOnly,
+}
+
+/// Status codes (`enum jmErrorCodes`), in the legacy order (memo Appendix B).
+///
+/// This mirror exists for the header; the numbers and messages live in
+/// [`crate::Error`], and a test holds the generated header to it.
+#[repr(C)]
+#[allow(
+    non_camel_case_types,
+    dead_code,
+    missing_docs,
+    clippy::enum_variant_names
+)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum jmErrorCodes {
+    jmNoError = 0,
+    jmFailed,
+    jmaPSAlocError,
+    jmcAAlocError,
+    jmcAfBigError,
+    jmcBadTError,
+    jmcFunctEnumError,
+    jmcImpossError,
+    jmcNAxesError,
+    jmcNegAmaxError,
+    jmcNegDtError,
+    jmcNegVmaxError,
+    jmcPAlocError,
+    jmcTSAlocError,
+    jmcUnrecFunctError,
+    jmcUnrecMode1Error,
+    jmcUnrecMode2Error,
+    jmcV0BigError,
+    jmcVAlocError,
+    jmcVfBigError,
+    jmePNullError,
+    jmeTSNullError,
+    jmfNAxesError,
+    jmfTSNullError,
+    jmhTSNullError,
+    jmpAAlocError,
+    jmpAfBigError,
+    jmpBadTError,
+    jmpEvalError,
+    jmpNAxesError,
+    jmpNegAmaxError,
+    jmpNegDtError,
+    jmpNegP0Error,
+    jmpNegVmaxError,
+    jmpNegZetaError,
+    jmpPAlocError,
+    jmpTSAlocError,
+    jmpUnrecMode1Error,
+    jmpUnrecMode2Error,
+    jmpUnrecShapeError,
+    jmpV0BigError,
+    jmpVAlocError,
+    jmpVfBigError,
+    jmcKbigFailure,
+    jmcAfNonzeroError,
+    jmcBigKtotalError,
+    jmpKbigFailure,
+    jmpBigKtotalError,
+    jmaUnrecModeError,
+}
+
+/// The legacy private structure, field for field (memo Appendix B).
+///
+/// Trajectories made by the library own `pP[i]`, `pV[i]`, `pA[i]` for
+/// `i < nAxes` (each `n_T` doubles, from `malloc`) and the struct itself;
+/// `jmFreeTrajectory` frees them.
+#[repr(C)]
+#[allow(non_snake_case, non_camel_case_types)]
+#[derive(Debug)]
+pub struct jmPS {
+    /// Number of axes.
+    pub nAxes: c_int,
+    /// Number of PVA segments.
+    pub n_T: c_int,
+    /// 1 for the axis that set T in a fastest-time trajectory.
+    pub slowest: [c_int; MAXNAXES],
+    /// Time of the first segment.
+    pub t_first: f64,
+    /// Segment length.
+    pub dt: f64,
+    /// Initial velocity per axis.
+    pub v0: [f64; MAXNAXES],
+    /// Final position per axis.
+    pub pf: [f64; MAXNAXES],
+    /// Final velocity per axis.
+    pub vf: [f64; MAXNAXES],
+    /// Final acceleration per axis.
+    pub af: [f64; MAXNAXES],
+    /// Position column per axis.
+    pub pP: [*mut f64; MAXNAXES],
+    /// Velocity column per axis.
+    pub pV: [*mut f64; MAXNAXES],
+    /// Acceleration column per axis.
+    pub pA: [*mut f64; MAXNAXES],
+    /// Region 1 duration (debug variable).
+    pub t1: f64,
+    /// Region 2 duration.
+    pub t2: f64,
+    /// Region 3 duration.
+    pub t3: f64,
+    /// Normalised position change per axis.
+    pub x: [f64; MAXNAXES],
+    /// Normalised velocity change per axis.
+    pub y: [f64; MAXNAXES],
+    /// Region-1 acceleration per axis.
+    pub a1: [f64; MAXNAXES],
+    /// Region-2 velocity per axis.
+    pub v2: [f64; MAXNAXES],
+    /// Region-3 acceleration per axis.
+    pub a3: [f64; MAXNAXES],
+}
+
+/// An `enum jmCalc` argument as it arrives: any `int`.
+///
+/// The header names it `enum jmCalc`; Rust receives the plain integer and
+/// converts it with `TryFrom`, so an out-of-range value is an error code,
+/// never undefined behaviour.
+#[repr(transparent)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct ModeArg(pub c_int);
+
+/// An `enum jmFunct` argument as it arrives: any `int`.
+#[repr(transparent)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct FunctArg(pub c_int);
+
+/// An `enum jmErrorCodes` value, as returned or received: any `int`.
+#[repr(transparent)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Status(pub c_int);
+
+impl From<crate::Error> for Status {
+    fn from(e: crate::Error) -> Status {
+        Status(e.code())
+    }
+}
+
+impl Status {
+    /// `jmNoError`.
+    pub const OK: Status = Status(0);
+}
+
+/// The public modes a caller may pass to the generators.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum PublicMode {
+    Fastest,
+    FastestTime,
+    SpecifyTime,
+}
+
+impl TryFrom<ModeArg> for PublicMode {
+    type Error = ();
+
+    /// Only the three public modes; the private ones and anything else fail.
+    fn try_from(m: ModeArg) -> Result<Self, ()> {
+        match m.0 {
+            0 => Ok(PublicMode::Fastest),
+            1 => Ok(PublicMode::FastestTime),
+            2 => Ok(PublicMode::SpecifyTime),
+            _ => Err(()),
+        }
+    }
+}
+
+/// The two modes of `jmAlocTrajectory`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum AlocMode {
+    AlocAndInit,
+    InitOnly,
+}
+
+impl TryFrom<ModeArg> for AlocMode {
+    type Error = crate::Error;
+
+    fn try_from(m: ModeArg) -> Result<Self, crate::Error> {
+        match m.0 {
+            5 => Ok(AlocMode::AlocAndInit),
+            6 => Ok(AlocMode::InitOnly),
+            _ => Err(crate::Error::AUnrecModeError),
+        }
+    }
+}
+
+impl TryFrom<FunctArg> for crate::Profile {
+    type Error = crate::Error;
+
+    fn try_from(f: FunctArg) -> Result<Self, crate::Error> {
+        crate::Profile::try_from(f.0)
+    }
+}
+
+impl jmPS {
+    /// A zeroed struct with NULL table pointers (what `jmAlocTrajectory`
+    /// initialises).
+    pub(crate) const EMPTY: jmPS = jmPS {
+        nAxes: 0,
+        n_T: 0,
+        slowest: [0; MAXNAXES],
+        t_first: 0.,
+        dt: 0.,
+        v0: [0.; MAXNAXES],
+        pf: [0.; MAXNAXES],
+        vf: [0.; MAXNAXES],
+        af: [0.; MAXNAXES],
+        pP: [std::ptr::null_mut(); MAXNAXES],
+        pV: [std::ptr::null_mut(); MAXNAXES],
+        pA: [std::ptr::null_mut(); MAXNAXES],
+        t1: 0.,
+        t2: 0.,
+        t3: 0.,
+        x: [0.; MAXNAXES],
+        y: [0.; MAXNAXES],
+        a1: [0.; MAXNAXES],
+        v2: [0.; MAXNAXES],
+        a3: [0.; MAXNAXES],
+    };
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn enum_values_match_the_legacy_header() {
+        assert_eq!(jmFunct::jmSvH4 as i32, 4);
+        assert_eq!(jmCalc::jmInitOnly as i32, 6);
+        for (v, e) in [(0, jmFunct::jmTylerA), (2, jmFunct::jmTylerC)] {
+            assert_eq!(
+                crate::Profile::try_from(FunctArg(v)).map(|p| p as i32),
+                Ok(e as i32)
+            );
+        }
+        assert_eq!(
+            crate::Profile::try_from(FunctArg(5)),
+            Err(crate::Error::CFunctEnumError)
+        );
+        for v in [3, 4, 5, 6, -1, 7, i32::MAX] {
+            assert!(PublicMode::try_from(ModeArg(v)).is_err(), "{v}");
+        }
+        assert_eq!(
+            AlocMode::try_from(ModeArg(0)),
+            Err(crate::Error::AUnrecModeError)
+        );
+    }
+}
