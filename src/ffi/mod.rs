@@ -495,10 +495,8 @@ pub unsafe extern "C" fn jmFreeTrajectory(pTS: *mut *mut jmPS) -> Status {
         let Some(s) = (unsafe { slot.as_ref() }) else {
             return Error::FTSNullError.into();
         };
-        let Some(n) = usize::try_from(s.nAxes)
-            .ok()
-            .filter(|n| (1..=MAXNAXES).contains(n))
-        else {
+        // 0 is a struct fresh from jmAlocTrajectory: it has no columns.
+        let Some(n) = usize::try_from(s.nAxes).ok().filter(|n| *n <= MAXNAXES) else {
             return Error::FNAxesError.into();
         };
         // SAFETY: the struct is ours per the contract, and is dropped from the
@@ -636,7 +634,6 @@ pub unsafe extern "C" fn jmStrError(error: Status, string: *mut c_char) -> Statu
 #[no_mangle]
 pub unsafe extern "C" fn jmPerror(error: Status, string: *mut c_char) -> Status {
     guard(|| {
-        use std::io::Write;
         let msg = Error::describe(error.0);
         let prefix = if string.is_null() {
             String::new()
@@ -651,11 +648,32 @@ pub unsafe extern "C" fn jmPerror(error: Status, string: *mut c_char) -> Status 
         } else {
             format!("{prefix}: {msg}\n")
         };
-        // stderr is unbuffered on both sides, so this lands in order with the
-        // caller's own fprintf(stderr, ...).
-        let _ = std::io::stderr().write_all(line.as_bytes());
+        // Through C's own `stderr` stream, so the line lands in order with
+        // the caller's fprintf(stderr, ...) even when stderr is buffered.
+        // SAFETY: `stderr` is the C library's stream, valid for the life of
+        // the process; line is a valid buffer.
+        unsafe { libc::fwrite(line.as_ptr().cast(), 1, line.len(), c_stderr()) };
         Status::OK
     })
+}
+
+/// C's `stderr` stream.
+///
+/// # Safety
+/// Reads the C library's global; valid once the C runtime is initialised.
+unsafe fn c_stderr() -> *mut libc::FILE {
+    #[cfg(target_os = "macos")]
+    extern "C" {
+        #[link_name = "__stderrp"]
+        static STDERR: *mut libc::FILE;
+    }
+    #[cfg(not(target_os = "macos"))]
+    extern "C" {
+        #[link_name = "stderr"]
+        static STDERR: *mut libc::FILE;
+    }
+    // SAFETY: per this function's contract.
+    unsafe { STDERR }
 }
 
 /// Allocates or initialises a trajectory struct (private in the original).

@@ -1,0 +1,56 @@
+#!/usr/bin/env bash
+# c-tests/run.sh [LIBDIR] -- the C regression suite for libjm.
+#
+# Builds every C program against the libjm in LIBDIR (default
+# target/release; `cargo test` passes the directory of the library it just
+# built), runs each under valgrind with zero errors and zero leaks allowed,
+# compares the demonstration's output byte for byte with the golden file,
+# and checks that jmInclude.h compiles warning-free as C89, C11 and C++.
+# Ends with "N passed, N failed"; exits non-zero if anything failed.
+set -uo pipefail
+here=$(cd "$(dirname "$0")" && pwd)
+root=$(dirname "$here")
+lib=$(cd "${1:-$root/target/release}" && pwd)
+build="$here/build"
+rm -rf "$build" && mkdir -p "$build"
+inc="-I$root/include"
+passed=0 failed=0
+ok()   { passed=$((passed + 1)); echo "ok   $1"; }
+fail() { failed=$((failed + 1)); echo "FAIL $1"; }
+step() { local name=$1; shift; if "$@" >"$build/$name.log" 2>&1; then ok "$name"; else fail "$name"; sed 's/^/     /' "$build/$name.log" | tail -30; fi; }
+
+[ -f "$lib/libjm.so" ] && [ -f "$lib/libjm.a" ] || { echo "no libjm.so/libjm.a in $lib (run cargo build --release)"; exit 1; }
+command -v valgrind >/dev/null || { echo "valgrind is not installed (apt-get install valgrind; .ci/run does)"; exit 1; }
+
+# The header alone, under each dialect the issue names.
+printf '#include "jmInclude.h"\nint main(void) { struct jmPS *p = 0; enum jmCalc m = jmFastest; (void)p; (void)m; return (int)jmNoError; }\n' > "$build/header_only.c"
+cp "$build/header_only.c" "$build/header_only.cpp"
+step header-c89 gcc -std=c89 -pedantic -Wall -Wextra -Werror $inc -c "$build/header_only.c" -o "$build/h89.o"
+step header-c11 gcc -std=c11 -Wall -Wextra -Werror $inc -c "$build/header_only.c" -o "$build/h11.o"
+step header-c++ g++ -Wall -Wextra -Werror $inc -c "$build/header_only.cpp" -o "$build/hxx.o"
+
+# The programs: the memo's demo and the layout/loop tests are C89; the
+# error and thread tests use POSIX (dup2, pthreads).
+c89="gcc -std=c89 -pedantic -Wall -Wextra -Werror -g $inc"
+posix="gcc -std=c99 -Wall -Wextra -Werror -g -pthread $inc"
+step build-demo        $c89   "$here/jmDemoProgram.c" -L"$lib" -ljm -lm -o "$build/jmDemoProgram"
+step build-demo-static $c89   "$here/jmDemoProgram.c" "$lib/libjm.a" -lpthread -ldl -lm -o "$build/jmDemoProgram-static"
+step build-layout      $c89   "$here/test_layout.c" -L"$lib" -ljm -lm -o "$build/test_layout"
+step build-loop        $c89   "$here/test_loop.c" -L"$lib" -ljm -lm -o "$build/test_loop"
+step build-errors      $posix "$here/test_errors.c" -L"$lib" -ljm -lm -o "$build/test_errors"
+step build-threads     $posix "$here/test_threads.c" -L"$lib" -ljm -lm -o "$build/test_threads"
+
+vg="valgrind -q --error-exitcode=99 --leak-check=full --errors-for-leak-kinds=definite,indirect,possible"
+export LD_LIBRARY_PATH="$lib${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}"
+for prog in jmDemoProgram jmDemoProgram-static; do
+  rm -f "$build/jmDemoProgramOut.txt"
+  step "run-$prog" bash -c "cd '$build' && $vg ./$prog"
+  step "golden-$prog" cmp "$build/jmDemoProgramOut.txt" "$here/expected/jmDemoProgramOut.txt"
+done
+for t in test_layout test_errors test_loop test_threads; do
+  step "run-$t" bash -c "cd '$build' && $vg ./$t"
+  grep -h "passed," "$build/run-$t.log" | sed 's/^/     /'
+done
+
+echo "c-tests: $passed passed, $failed failed"
+[ "$failed" -eq 0 ]
