@@ -124,5 +124,76 @@ fn print(c: &mut Criterion) {
     });
 }
 
-criterion_group!(benches, fastest_time, tables, eval, print);
+/// The C entry points next to the Rust path they wrap: the demo's
+/// jmCalcTrajectory (+ jmFreeTrajectory) and a 2-axis jmEvalTrajectory.
+fn c_layer(c: &mut Criterion) {
+    use jm::ffi::{jmCalcTrajectory, jmEvalTrajectory, jmFreeTrajectory, jmPS, FunctArg, ModeArg};
+    let mut g = c.benchmark_group("c_layer");
+    let gen = demo();
+    g.bench_function("demo/rust_fastest", |b| b.iter(|| black_box(&gen).fastest().unwrap()));
+    let (mut p0, mut v0, mut pf, mut vf, mut af) = (
+        [104.144423, 48.766487],
+        [-0.000404, 0.0],
+        [106.603651, 47.693706],
+        [0.003625, 0.003136],
+        [0.0, 0.0],
+    );
+    let (mut v_max, mut a_max) = ([0.66, 0.33], [0.2, 0.2]);
+    let mut calc = |ps: &mut *mut jmPS, t: &mut f64| unsafe {
+        jmCalcTrajectory(
+            ModeArg(0),
+            FunctArg(1),
+            0.02,
+            2,
+            p0.as_mut_ptr(),
+            v0.as_mut_ptr(),
+            pf.as_mut_ptr(),
+            vf.as_mut_ptr(),
+            af.as_mut_ptr(),
+            9.9,
+            v_max.as_mut_ptr(),
+            a_max.as_mut_ptr(),
+            t,
+            ps,
+        )
+    };
+    g.bench_function("demo/c_jmCalcTrajectory", |b| {
+        b.iter(|| {
+            let (mut ps, mut t) = (std::ptr::null_mut(), 0.0);
+            assert_eq!(calc(&mut ps, &mut t).0, 0);
+            unsafe { jmFreeTrajectory(&mut ps) };
+            t
+        })
+    });
+    let traj = gen.fastest().unwrap();
+    let (mut ps, mut t) = (std::ptr::null_mut(), 0.0);
+    assert_eq!(calc(&mut ps, &mut t).0, 0);
+    let mut s = 0x5EEDu64;
+    let times: Vec<f64> = (0..1024)
+        .map(|_| {
+            s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            -0.5 + 10.9 * ((s >> 11) as f64 / (1u64 << 53) as f64)
+        })
+        .collect();
+    let mut i = 0;
+    g.bench_function("eval_2axes/rust_eval_axis", |b| {
+        b.iter(|| {
+            i = (i + 1) & 1023;
+            let t = black_box(times[i]);
+            (traj.eval_axis(0, t).unwrap(), traj.eval_axis(1, t).unwrap())
+        })
+    });
+    let (mut p, mut v, mut a) = ([0.0; 2], [0.0; 2], [0.0; 2]);
+    g.bench_function("eval_2axes/c_jmEvalTrajectory", |b| {
+        b.iter(|| {
+            i = (i + 1) & 1023;
+            unsafe { jmEvalTrajectory(ps, black_box(times[i]), p.as_mut_ptr(), v.as_mut_ptr(), a.as_mut_ptr()) };
+            p[0] + v[1]
+        })
+    });
+    unsafe { jmFreeTrajectory(&mut ps) };
+    g.finish();
+}
+
+criterion_group!(benches, fastest_time, tables, eval, print, c_layer);
 criterion_main!(benches);
