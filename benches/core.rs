@@ -130,7 +130,9 @@ fn c_layer(c: &mut Criterion) {
     use jm::ffi::{jmCalcTrajectory, jmEvalTrajectory, jmFreeTrajectory, jmPS, FunctArg, ModeArg};
     let mut g = c.benchmark_group("c_layer");
     let gen = demo();
-    g.bench_function("demo/rust_fastest", |b| b.iter(|| black_box(&gen).fastest().unwrap()));
+    g.bench_function("demo/rust_fastest", |b| {
+        b.iter(|| black_box(&gen).fastest().unwrap())
+    });
     let (mut p0, mut v0, mut pf, mut vf, mut af) = (
         [104.144423, 48.766487],
         [-0.000404, 0.0],
@@ -171,7 +173,9 @@ fn c_layer(c: &mut Criterion) {
     let mut s = 0x5EEDu64;
     let times: Vec<f64> = (0..1024)
         .map(|_| {
-            s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            s = s
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
             -0.5 + 10.9 * ((s >> 11) as f64 / (1u64 << 53) as f64)
         })
         .collect();
@@ -187,7 +191,15 @@ fn c_layer(c: &mut Criterion) {
     g.bench_function("eval_2axes/c_jmEvalTrajectory", |b| {
         b.iter(|| {
             i = (i + 1) & 1023;
-            unsafe { jmEvalTrajectory(ps, black_box(times[i]), p.as_mut_ptr(), v.as_mut_ptr(), a.as_mut_ptr()) };
+            unsafe {
+                jmEvalTrajectory(
+                    ps,
+                    black_box(times[i]),
+                    p.as_mut_ptr(),
+                    v.as_mut_ptr(),
+                    a.as_mut_ptr(),
+                )
+            };
             p[0] + v[1]
         })
     });

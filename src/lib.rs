@@ -53,6 +53,11 @@ pub mod trajectory;
 pub mod ffi;
 
 pub use error::{Error, Family};
+
+/// The README's Rust examples run as doctests, so they stay true.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+struct ReadmeDoctests;
 pub use posicast::Posicast;
 pub use profile::Profile;
 pub use solve::Solution;
