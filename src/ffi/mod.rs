@@ -2,7 +2,7 @@
 //!
 //! Every function here only checks its arguments, converts them and delegates
 //! to the safe core; the numbers are the core's, bit for bit. Each body runs
-//! inside a panic boundary ([`guard`]): a panic becomes `jmFailed`, never an
+//! inside a panic boundary (`guard`): a panic becomes `jmFailed`, never an
 //! unwind into C. Enum arguments arrive as plain `int`s ([`ModeArg`],
 //! [`FunctArg`], [`Status`]) and are converted with `TryFrom`, so any value
 //! gives a documented code.
@@ -22,6 +22,9 @@
 //!   `FILE *` (or a failed write) return `jmFailed`.
 
 #![allow(non_snake_case)]
+// cbindgen's `ptrs-as-arrays=[[p0;], ...]` annotations must stay verbatim in
+// the doc comments, where rustdoc would read them as links.
+#![allow(rustdoc::broken_intra_doc_links)]
 
 mod types;
 
