@@ -1,6 +1,6 @@
 //! The memo's demonstration program (Figure 3, §2.3).
 //!
-//! [`write`] computes the memo's two-axis jmTylerB trajectory in jmFastest
+//! [`write()`] computes the memo's two-axis jmTylerB trajectory in jmFastest
 //! mode and writes what `jmDemoProgram` writes to `jmDemoProgramOut.txt`: a
 //! status line after each call, the summary line, and the
 //! `jmPrintTrajectory` dump with one row a second. `cargo run --example demo`
