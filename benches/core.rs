@@ -84,18 +84,22 @@ fn tables(c: &mut Criterion) {
     });
 }
 
-fn eval(c: &mut Criterion) {
-    let t = demo().fastest().unwrap();
-    // Random times over the motion and a little either side, fixed seed.
+/// 1024 times over the demo's motion and a little either side, fixed seed.
+fn random_times() -> Vec<f64> {
     let mut s = 0x5EEDu64;
-    let times: Vec<f64> = (0..1024)
+    (0..1024)
         .map(|_| {
             s = s
                 .wrapping_mul(6364136223846793005)
                 .wrapping_add(1442695040888963407);
             -0.5 + 10.9 * ((s >> 11) as f64 / (1u64 << 53) as f64)
         })
-        .collect();
+        .collect()
+}
+
+fn eval(c: &mut Criterion) {
+    let t = demo().fastest().unwrap();
+    let times = random_times();
     let mut i = 0;
     c.bench_function("eval_axis_random_time", |b| {
         b.iter(|| {
@@ -170,15 +174,7 @@ fn c_layer(c: &mut Criterion) {
     let traj = gen.fastest().unwrap();
     let (mut ps, mut t) = (std::ptr::null_mut(), 0.0);
     assert_eq!(calc(&mut ps, &mut t).0, 0);
-    let mut s = 0x5EEDu64;
-    let times: Vec<f64> = (0..1024)
-        .map(|_| {
-            s = s
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            -0.5 + 10.9 * ((s >> 11) as f64 / (1u64 << 53) as f64)
-        })
-        .collect();
+    let times = random_times();
     let mut i = 0;
     g.bench_function("eval_2axes/rust_eval_axis", |b| {
         b.iter(|| {

@@ -68,113 +68,87 @@ pub(crate) struct Shaped {
     quarter: f64,
 }
 
-/// The inner move at output time `T` (Step 24): start moved ahead by the lead,
-/// target moved back by the lag (with the TylerC bisector correction), and
-/// its duration `Tq`. `Tq <= 0` is infeasible.
-fn inner_move(
-    profile: Profile,
-    mv: &Move,
-    pc: &Posicast,
-    tf: f64,
-    t_total: f64,
-    dt: f64,
-) -> Result<(Move, f64, f64), Error> {
-    let t_before = pc.lead(dt);
-    let t_after = t_before;
-    let tq = t_total - t_before - t_after;
-    // Tq is a whole multiple of dt: anything under half a step is Tq <= 0
-    // up to rounding, and would leave the inner table empty.
-    if !(tq >= 0.5 * dt) {
-        return Err(Error::Failed);
+/// One Posicast axis to solve: everything but the output time `T`.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Problem<'a> {
+    pub profile: Profile,
+    pub mv: &'a Move,
+    pub pc: &'a Posicast,
+    pub tf: f64,
+    pub dt: f64,
+}
+
+impl Problem<'_> {
+    /// The inner move at output time `T` (Step 24): start moved ahead by the
+    /// lead, target moved back by the lag (with the TylerC bisector
+    /// correction), and its duration `Tq`; returns `(q, Tq, t_before)`.
+    /// `Tq <= 0` is infeasible.
+    fn inner_move(&self, t_total: f64) -> Result<(Move, f64, f64), Error> {
+        let (mv, pc, dt) = (self.mv, self.pc, self.dt);
+        let t_before = pc.lead(dt);
+        let t_after = t_before;
+        let tq = t_total - t_before - t_after;
+        // Tq is a whole multiple of dt: anything under half a step is Tq <= 0
+        // up to rounding, and would leave the inner table empty.
+        if !(tq >= 0.5 * dt) {
+            return Err(Error::Failed);
+        }
+        let (pfp, vfp) = target(mv.pf, mv.vf, mv.af, self.tf, t_total);
+        let td = -t_after;
+        let mut pfpq = pfp + vfp * td + 0.5 * mv.af * (td * td);
+        let vfpq = vfp + mv.af * td;
+        let accelerated = self.profile.accelerated_frame();
+        if accelerated {
+            pfpq -= (mv.af * pc.period * pc.period) / 32.;
+        }
+        let q = Move {
+            p0: mv.p0 + mv.v0 * t_before,
+            v0: mv.v0,
+            pf: pfpq,
+            vf: vfpq,
+            af: if accelerated { mv.af } else { 0. },
+            v_max: mv.v_max,
+            a_max: mv.a_max,
+            posicast: None,
+        };
+        Ok((q, tq, t_before))
     }
-    let (pfp, vfp) = target(mv.pf, mv.vf, mv.af, tf, t_total);
-    let td = -t_after;
-    let mut pfpq = pfp + vfp * td + 0.5 * mv.af * (td * td);
-    let vfpq = vfp + mv.af * td;
-    if profile.accelerated_frame() {
-        pfpq -= (mv.af * pc.period * pc.period) / 32.;
-    }
-    let q = Move {
-        p0: mv.p0 + mv.v0 * t_before,
-        v0: mv.v0,
-        pf: pfpq,
-        vf: vfpq,
-        af: if profile.accelerated_frame() {
-            mv.af
+
+    /// The convolution reads `q` up to `P/4` past the lag, where `q` is
+    /// extrapolated with its final acceleration: the output velocity is a
+    /// weighted mean of `q`'s, so `q` must keep `|v| <= v_max` there too (not
+    /// checked by the 1999 listing). `q` ends with `vfpq` and accelerates at
+    /// `af` (TylerC) for `t_after + P/4`.
+    fn reads_within_limit(&self, q: &Move, t_after: f64) -> bool {
+        let af = if self.profile.accelerated_frame() {
+            q.af
         } else {
             0.
-        },
-        v_max: mv.v_max,
-        a_max: mv.a_max,
-        posicast: None,
-    };
-    Ok((q, tq, t_before))
-}
-
-/// The convolution reads `q` up to `P/4` past the lag, where `q` is
-/// extrapolated with its final acceleration: the output velocity is a
-/// weighted mean of `q`'s, so `q` must keep `|v| <= v_max` there too (not
-/// checked by the 1999 listing). `q` ends with `vfpq` and accelerates at
-/// `af` (TylerC) for `t_after + P/4`.
-fn reads_within_limit(profile: Profile, q: &Move, pc: &Posicast, t_after: f64) -> bool {
-    let af = if profile.accelerated_frame() {
-        q.af
-    } else {
-        0.
-    };
-    (q.vf + af * (t_after + 0.25 * pc.period)).abs() <= q.v_max
-}
-
-/// Solves the inner trajectory for output time `T` (its solve's checks and
-/// [`reads_within_limit`]).
-fn inner_solution(
-    profile: Profile,
-    mv: &Move,
-    pc: &Posicast,
-    tf: f64,
-    t_total: f64,
-    dt: f64,
-) -> Result<(Solution, f64, f64), Error> {
-    let (q, tq, t_before) = inner_move(profile, mv, pc, tf, t_total, dt)?;
-    let inner = Solution::solve(profile, &q, 0., tq)?;
-    if !reads_within_limit(profile, &q, pc, t_before) {
-        return Err(Error::Failed);
+        };
+        (q.vf + af * (t_after + 0.25 * self.pc.period)).abs() <= q.v_max
     }
-    Ok((inner, tq, t_before))
-}
 
-/// Trial: is the Posicast axis feasible at output time `T`? (It is iff its
-/// inner trajectory is feasible at `Tq`.)
-pub(crate) fn feasible(
-    profile: Profile,
-    mv: &Move,
-    pc: &Posicast,
-    tf: f64,
-    t_total: f64,
-    dt: f64,
-) -> Result<bool, Error> {
-    match inner_move(profile, mv, pc, tf, t_total, dt) {
-        Ok((q, tq, t_before)) => {
-            Ok(Solution::trial(profile, &q, 0., tq)?
-                && reads_within_limit(profile, &q, pc, t_before))
+    /// Trial: is the Posicast axis feasible at output time `T`? (It is iff
+    /// its inner trajectory is feasible at `Tq`.)
+    pub(crate) fn feasible(&self, t_total: f64) -> Result<bool, Error> {
+        match self.inner_move(t_total) {
+            Ok((q, tq, t_before)) => {
+                Ok(Solution::trial(self.profile, &q, 0., tq)?
+                    && self.reads_within_limit(&q, t_before))
+            }
+            Err(Error::Failed) => Ok(false),
+            Err(e) => Err(e),
         }
-        Err(Error::Failed) => Ok(false),
-        Err(e) => Err(e),
     }
-}
 
-impl Shaped {
     /// Builds the inner trajectory for output time `T` (Steps 23–25).
-    pub(crate) fn new(
-        profile: Profile,
-        mv: &Move,
-        pc: &Posicast,
-        tf: f64,
-        t_total: f64,
-        dt: f64,
-    ) -> Result<Shaped, Error> {
-        let (inner, tq, t_before) = inner_solution(profile, mv, pc, tf, t_total, dt)?;
-        let dtp = dt / 4.;
+    pub(crate) fn shaped(&self, t_total: f64) -> Result<Shaped, Error> {
+        let (q, tq, t_before) = self.inner_move(t_total)?;
+        let inner = Solution::solve(self.profile, &q, 0., tq)?;
+        if !self.reads_within_limit(&q, t_before) {
+            return Err(Error::Failed);
+        }
+        let dtp = self.dt / 4.;
         // Tq is a whole multiple of dt, so of dtp; the rounding only absorbs
         // the floating-point error of the subtraction.
         let n_q = (tq / dtp).round() as usize;
@@ -184,11 +158,13 @@ impl Shaped {
             cols,
             t_first: t_before,
             dtp,
-            weights: pc.weights(),
-            quarter: 0.25 * pc.period,
+            weights: self.pc.weights(),
+            quarter: 0.25 * self.pc.period,
         })
     }
+}
 
+impl Shaped {
     /// The inner table, in the output's time frame (`t_first = t_before`).
     pub(crate) fn inner_table(&self) -> TableRef<'_> {
         TableRef::new(

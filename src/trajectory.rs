@@ -5,7 +5,7 @@
 //! slowest axis's `T` → sample `p(t)` (a profile, or a Posicast convolution)
 //! → fit the PVA table → [`Trajectory`].
 
-use crate::posicast::{self, Posicast, Shaped};
+use crate::posicast::{Posicast, Problem};
 use crate::search;
 use crate::solve::{target, Solution};
 use crate::table::{fit, Columns, Pva, TableRef};
@@ -659,10 +659,21 @@ impl Generator {
         Ok(family)
     }
 
+    /// The Posicast problem of axis `m`.
+    fn shaper<'a>(&self, m: &'a Move, pc: &'a Posicast) -> Problem<'a> {
+        Problem {
+            profile: self.profile,
+            mv: m,
+            pc,
+            tf: self.tf,
+            dt: self.dt,
+        }
+    }
+
     /// Trial: can axis `m` make its move in `t_total`?
     fn feasible(&self, m: &Move, t_total: f64) -> Result<bool, Error> {
         match m.shaper() {
-            Some(pc) => posicast::feasible(self.profile, m, pc, self.tf, t_total, self.dt),
+            Some(pc) => self.shaper(m, pc).feasible(t_total),
             None => Solution::trial(self.profile, m, self.tf, t_total),
         }
     }
@@ -770,7 +781,7 @@ impl Generator {
         for (i, m) in self.axes.iter().enumerate() {
             let (sol, cols, (pf, vf)) = match m.shaper() {
                 Some(pc) => {
-                    let shaped = Shaped::new(self.profile, m, pc, self.tf, t_total, dt)?;
+                    let shaped = self.shaper(m, pc).shaped(t_total)?;
                     let cols = fit(n, 0., dt, family, shaped.sampler())?;
                     (
                         shaped.inner,
