@@ -37,6 +37,12 @@ macro_rules! family_codes {
         impl Family {
             $(
                 $(#[$doc])*
+                ///
+                /// ```
+                #[doc = concat!("let (c, p) = (jm::Family::Calc.", stringify!($name), "(), jm::Family::Posicast.", stringify!($name), "());")]
+                /// assert!(c.c_name().starts_with("jmc") && p.c_name().starts_with("jmp"));
+                /// assert_eq!(c.message(), p.message());
+                /// ```
                 #[must_use]
                 pub const fn $name(self) -> Error {
                     match self {

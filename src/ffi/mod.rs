@@ -297,6 +297,21 @@ unsafe fn table<'a>(s: &'a jmPS, i: usize) -> Result<TableRef<'a>, Error> {
 /// error); `timeInterval` and `pTS` must be NULL or valid for writing.
 /// Free the result with `jmFreeTrajectory`.
 ///
+/// ```
+/// use jm::ffi::*;
+/// let (mut p0, mut v0, mut pf, mut vf, mut af) = ([0.0], [0.0], [1.0], [0.0], [0.0]);
+/// let (mut v_max, mut a_max, mut t) = ([0.67], [0.2], 0.0);
+/// let mut ps = std::ptr::null_mut();
+/// let s = unsafe {
+///     jmCalcTrajectory(ModeArg(jmCalc::jmFastest as i32), FunctArg(jmFunct::jmTylerA as i32), 0.1, 1,
+///         p0.as_mut_ptr(), v0.as_mut_ptr(), pf.as_mut_ptr(), vf.as_mut_ptr(), af.as_mut_ptr(), 0.0,
+///         v_max.as_mut_ptr(), a_max.as_mut_ptr(), &mut t, &mut ps)
+/// };
+/// assert_eq!((s, t), (Status::OK, 4.5));
+/// assert_eq!(unsafe { (*ps).n_T }, 45);
+/// assert_eq!(unsafe { jmFreeTrajectory(&mut ps) }, Status::OK);
+/// ```
+///
 /// cbindgen:ptrs-as-arrays=[[p0;], [v0;], [pf;], [vf;], [af;], [v_max;], [a_max;]]
 #[no_mangle]
 pub unsafe extern "C" fn jmCalcTrajectory(
@@ -351,6 +366,20 @@ pub unsafe extern "C" fn jmCalcTrajectory(
 /// # Safety
 /// As `jmCalcTrajectory`; `P` and `zeta` also hold `nAxes` doubles.
 ///
+/// ```
+/// use jm::ffi::*;
+/// let (mut p0, mut v0, mut pf, mut vf, mut af) = ([0.0], [0.0], [1.0], [0.0], [0.0]);
+/// let (mut v_max, mut a_max, mut period, mut zeta, mut t) = ([0.67], [0.2], [1.0], [0.0], 0.0);
+/// let mut ps = std::ptr::null_mut();
+/// let s = unsafe {
+///     jmPosicastTrajectory(ModeArg(jmCalc::jmFastestTime as i32), FunctArg(0), 0.1, 1,
+///         p0.as_mut_ptr(), v0.as_mut_ptr(), pf.as_mut_ptr(), vf.as_mut_ptr(), af.as_mut_ptr(), 0.0,
+///         v_max.as_mut_ptr(), a_max.as_mut_ptr(), period.as_mut_ptr(), zeta.as_mut_ptr(), &mut t, &mut ps)
+/// };
+/// assert_eq!(s, Status::OK);
+/// assert!(ps.is_null() && t > 4.5);
+/// ```
+///
 /// cbindgen:ptrs-as-arrays=[[p0;], [v0;], [pf;], [vf;], [af;], [v_max;], [a_max;], [P;], [zeta;]]
 #[no_mangle]
 pub unsafe extern "C" fn jmPosicastTrajectory(
@@ -404,6 +433,13 @@ pub unsafe extern "C" fn jmPosicastTrajectory(
 /// # Safety
 /// `pTS` must be NULL or a valid struct; each output pointer must be NULL
 /// (not written) or valid for writing.
+///
+/// ```
+/// use jm::ffi::*;
+/// let mut n = 0;
+/// let s = unsafe { jmHeadTrajectory(std::ptr::null_mut(), &mut n, std::ptr::null_mut(), std::ptr::null_mut(), std::ptr::null_mut()) };
+/// assert_eq!(s, Status(jmErrorCodes::jmhTSNullError as i32));
+/// ```
 #[no_mangle]
 pub unsafe extern "C" fn jmHeadTrajectory(
     pTS: *mut jmPS,
@@ -444,6 +480,17 @@ pub unsafe extern "C" fn jmHeadTrajectory(
 /// # Safety
 /// `pTS` must be NULL or a valid struct whose non-NULL columns hold `n_T`
 /// doubles; `p`, `v`, `a` must be NULL or hold `nAxes` writable doubles.
+///
+/// ```
+/// use jm::ffi::*;
+/// let mut ps = std::ptr::null_mut();
+/// unsafe { jmAlocTrajectory(&mut ps, ModeArg(jmCalc::jmAlocAndInit as i32)) };
+/// let (mut p, mut v, mut a) = ([0.0], [0.0], [0.0]);
+/// // A struct with no axes cannot be evaluated.
+/// let s = unsafe { jmEvalTrajectory(ps, 0.0, p.as_mut_ptr(), v.as_mut_ptr(), a.as_mut_ptr()) };
+/// assert_eq!(s, Status(jmErrorCodes::jmfNAxesError as i32));
+/// unsafe { jmFreeTrajectory(&mut ps) };
+/// ```
 ///
 /// cbindgen:ptrs-as-arrays=[[p;], [v;], [a;]]
 #[no_mangle]
@@ -487,6 +534,15 @@ pub unsafe extern "C" fn jmEvalTrajectory(
 /// # Safety
 /// `pTS` must be NULL or valid; `*pTS` must be NULL or a struct made by this
 /// library (or one whose non-NULL columns and itself came from `malloc`).
+///
+/// ```
+/// use jm::ffi::*;
+/// let mut ps = std::ptr::null_mut();
+/// unsafe { jmAlocTrajectory(&mut ps, ModeArg(jmCalc::jmAlocAndInit as i32)) };
+/// assert_eq!(unsafe { jmFreeTrajectory(&mut ps) }, Status::OK);
+/// assert!(ps.is_null());
+/// assert_eq!(unsafe { jmFreeTrajectory(&mut ps) }, Status(jmErrorCodes::jmfTSNullError as i32));
+/// ```
 #[no_mangle]
 pub unsafe extern "C" fn jmFreeTrajectory(pTS: *mut *mut jmPS) -> Status {
     guard(|| {
@@ -519,6 +575,12 @@ pub unsafe extern "C" fn jmFreeTrajectory(pTS: *mut *mut jmPS) -> Status {
 /// # Safety
 /// `fp` must be NULL or an open stream; `pPS` as for `jmEvalTrajectory`;
 /// `string` must be NULL or NUL-terminated (at most 40 bytes are read).
+///
+/// ```
+/// use jm::ffi::*;
+/// let s = unsafe { jmPrintTrajectory(std::ptr::null_mut(), std::ptr::null_mut(), std::ptr::null_mut(), 0) };
+/// assert_eq!(s, Status(jmErrorCodes::jmeTSNullError as i32));
+/// ```
 ///
 /// cbindgen:ptrs-as-arrays=[[string;]]
 #[no_mangle]
@@ -609,6 +671,14 @@ unsafe fn label(s: *const c_char) -> String {
 /// `string` must be NULL (then `jmFailed` is returned) or hold
 /// `JM_MAX_ERROR_MSG_LENGTH` writable bytes.
 ///
+/// ```
+/// use jm::ffi::*;
+/// let mut buf = [0 as std::os::raw::c_char; JM_MAX_ERROR_MSG_LENGTH];
+/// unsafe { jmStrError(Status(10), buf.as_mut_ptr()) };
+/// let msg = unsafe { std::ffi::CStr::from_ptr(buf.as_ptr()) };
+/// assert_eq!(msg.to_str().unwrap(), "dt is less than zero");
+/// ```
+///
 /// cbindgen:ptrs-as-arrays=[[string;]]
 #[no_mangle]
 pub unsafe extern "C" fn jmStrError(error: Status, string: *mut c_char) -> Status {
@@ -632,6 +702,11 @@ pub unsafe extern "C" fn jmStrError(error: Status, string: *mut c_char) -> Statu
 ///
 /// # Safety
 /// `string` must be NULL or NUL-terminated.
+///
+/// ```
+/// use jm::ffi::*;
+/// assert_eq!(unsafe { jmPerror(Status(1), c"demo".as_ptr().cast_mut()) }, Status::OK);
+/// ```
 ///
 /// cbindgen:ptrs-as-arrays=[[string;]]
 #[no_mangle]
@@ -686,6 +761,16 @@ unsafe fn c_stderr() -> *mut libc::FILE {
 /// # Safety
 /// `pTS` must be NULL or valid; with `jmInitOnly`, `*pTS` must be NULL or a
 /// writable struct (its old columns are not freed).
+///
+/// ```
+/// use jm::ffi::*;
+/// let mut ps = std::ptr::null_mut();
+/// assert_eq!(unsafe { jmAlocTrajectory(&mut ps, ModeArg(jmCalc::jmFastest as i32)) },
+///            Status(jmErrorCodes::jmaUnrecModeError as i32));
+/// assert_eq!(unsafe { jmAlocTrajectory(&mut ps, ModeArg(jmCalc::jmAlocAndInit as i32)) }, Status::OK);
+/// assert_eq!(unsafe { (*ps).nAxes }, 0);
+/// unsafe { jmFreeTrajectory(&mut ps) };
+/// ```
 #[no_mangle]
 pub unsafe extern "C" fn jmAlocTrajectory(pTS: *mut *mut jmPS, mode: ModeArg) -> Status {
     guard(|| {

@@ -14,6 +14,10 @@ pub const JM_MAX_ERROR_MSG_LENGTH: usize = 80;
 pub const PI: f64 = 3.1415926535897932;
 
 /// Profile functions (`enum jmFunct`), values 0..4.
+///
+/// ```
+/// assert_eq!(jm::ffi::jmFunct::jmSvH4 as i32, jm::Profile::SvH4 as i32);
+/// ```
 #[repr(C)]
 #[allow(non_camel_case_types, dead_code)]
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -31,6 +35,10 @@ pub enum jmFunct {
 }
 
 /// Modes (`enum jmCalc`): the first three are public, the rest private.
+///
+/// ```
+/// assert_eq!(jm::ffi::jmCalc::jmInitOnly as i32, 6);
+/// ```
 #[repr(C)]
 #[allow(non_camel_case_types, dead_code)]
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -55,6 +63,10 @@ pub enum jmCalc {
 ///
 /// This mirror exists for the header; the numbers and messages live in
 /// [`crate::Error`], and a test holds the generated header to it.
+///
+/// ```
+/// assert_eq!(jm::ffi::jmErrorCodes::jmaUnrecModeError as i32, jm::Error::AUnrecModeError.code());
+/// ```
 #[repr(C)]
 #[allow(
     non_camel_case_types,
@@ -120,6 +132,11 @@ pub enum jmErrorCodes {
 /// Trajectories made by the library own `pP[i]`, `pV[i]`, `pA[i]` for
 /// `i < nAxes` (each `n_T` doubles, from `malloc`) and the struct itself;
 /// `jmFreeTrajectory` frees them.
+///
+/// ```
+/// // The legacy layout: 4-byte ints, then 8-byte doubles and pointers.
+/// assert_eq!(std::mem::size_of::<jm::ffi::jmPS>(), 8 * (1 + 3) + 8 * (2 + 4 * 6 + 3 * 6 + 3 + 5 * 6));
+/// ```
 #[repr(C)]
 #[allow(non_snake_case, non_camel_case_types)]
 #[derive(Debug)]
@@ -171,16 +188,29 @@ pub struct jmPS {
 /// The header names it `enum jmCalc`; Rust receives the plain integer and
 /// converts it with `TryFrom`, so an out-of-range value is an error code,
 /// never undefined behaviour.
+///
+/// ```
+/// let m = jm::ffi::ModeArg(99); // any int is a valid argument
+/// assert_eq!(m.0, 99);
+/// ```
 #[repr(transparent)]
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct ModeArg(pub c_int);
 
 /// An `enum jmFunct` argument as it arrives: any `int`.
+///
+/// ```
+/// assert!(jm::Profile::try_from(jm::ffi::FunctArg(7)).is_err());
+/// ```
 #[repr(transparent)]
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct FunctArg(pub c_int);
 
 /// An `enum jmErrorCodes` value, as returned or received: any `int`.
+///
+/// ```
+/// assert_eq!(jm::ffi::Status::from(jm::Error::Failed), jm::ffi::Status(1));
+/// ```
 #[repr(transparent)]
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct Status(pub c_int);
