@@ -41,6 +41,7 @@
 
 pub mod demo;
 pub mod error;
+pub mod hirdls;
 pub mod posicast;
 pub mod print;
 pub mod profile;

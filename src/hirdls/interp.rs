@@ -1,0 +1,484 @@
+//! Scan-table interpolation (Ames 1998, Eqs. 1–3; SPEC §7).
+//!
+//! Each entry's interval `dt` is split into two halves `h = dt/2`. The first
+//! half has mean acceleration `a_F` (Eq. 2), the second `a_S` (Eq. 3), so that
+//! the mirror passes the mid-point at rate `w_m` (Eq. 1) and reaches the
+//! entry's angle and rate exactly. Within a half, with `s` the time into it,
+//! the acceleration is one of three profiles of mean `a`:
+//!
+//! | profile | `alpha(s)` | peak |
+//! |---|---|---|
+//! | constant | `a` | `|a|` |
+//! | sine bell | `a*(PI/2)*sin(PI*s/h)` | `PI/2*|a|` |
+//! | versine | `2*a*sin²(PI*s/h)` | `2*|a|` |
+//!
+//! All three share the mid-point rate and angle and the end state.
+
+use super::table::{MirrorState, ScanTable};
+use std::f64::consts::PI;
+
+/// The acceleration profile within each half-interval.
+///
+/// ```
+/// use jm::hirdls::AccelProfile;
+/// assert_eq!(AccelProfile::Versine.peak_factor(), 2.0);
+/// assert_eq!("sine-bell".parse(), Ok(AccelProfile::SineBell));
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum AccelProfile {
+    /// Constant acceleration (the memo's derivation).
+    Constant,
+    /// Half a sine wave ("sine bell").
+    SineBell,
+    /// Sine squared ("versine").
+    Versine,
+}
+
+impl std::str::FromStr for AccelProfile {
+    type Err = String;
+
+    /// `const`, `sine-bell` or `versine`.
+    fn from_str(s: &str) -> Result<Self, String> {
+        match s {
+            "const" | "constant" => Ok(AccelProfile::Constant),
+            "sine-bell" | "sinebell" => Ok(AccelProfile::SineBell),
+            "versine" => Ok(AccelProfile::Versine),
+            _ => Err(format!("unknown profile `{s}` (const, sine-bell, versine)")),
+        }
+    }
+}
+
+impl AccelProfile {
+    /// Peak over mean acceleration: 1, PI/2, 2.
+    ///
+    /// ```
+    /// assert_eq!(jm::hirdls::AccelProfile::Constant.peak_factor(), 1.0);
+    /// ```
+    #[must_use]
+    pub fn peak_factor(self) -> f64 {
+        match self {
+            AccelProfile::Constant => 1.,
+            AccelProfile::SineBell => PI / 2.,
+            AccelProfile::Versine => 2.,
+        }
+    }
+
+    /// Angle gained beyond `w*s`, rate gained, and acceleration at `s` into
+    /// a half of length `h` with mean acceleration `a`.
+    fn half(self, a: f64, h: f64, s: f64) -> (f64, f64, f64) {
+        match self {
+            AccelProfile::Constant => (a * s * s / 2., a * s, a),
+            AccelProfile::SineBell => {
+                let x = PI * s / h;
+                (
+                    a * h / 2. * (s - h / PI * x.sin()),
+                    a * h / 2. * (1. - x.cos()),
+                    a * PI / 2. * x.sin(),
+                )
+            }
+            AccelProfile::Versine => {
+                let x = 2. * PI * s / h;
+                (
+                    a * (s * s / 2. + h * h / (4. * PI * PI) * (x.cos() - 1.)),
+                    a * (s - h / (2. * PI) * x.sin()),
+                    a * (1. - x.cos()),
+                )
+            }
+        }
+    }
+}
+
+/// Angle, rate and acceleration of one axis.
+///
+/// ```
+/// let s = jm::hirdls::AxisState { angle: 1.0, rate: 0.0, accel: 0.0 };
+/// assert_eq!(s.angle, 1.0);
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct AxisState {
+    /// Angle.
+    pub angle: f64,
+    /// Angular rate.
+    pub rate: f64,
+    /// Angular acceleration.
+    pub accel: f64,
+}
+
+/// One axis over one interval: from `(th0, w0)` to `(th1, w1)` in `dt`.
+///
+/// ```
+/// use jm::hirdls::{AccelProfile, Segment};
+/// let s = Segment::new(0.0, 2.0, 0.0, 0.0, 4.0, 0.0);
+/// assert_eq!((s.mid_rate(), s.a_first, s.a_second), (4.0, 4.0, -4.0));
+/// let end = s.eval(AccelProfile::Versine, 2.0);
+/// assert!((end.angle - 4.0).abs() < 1e-12 && end.rate.abs() < 1e-12);
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Segment {
+    /// Start time.
+    pub t0: f64,
+    /// Duration.
+    pub dt: f64,
+    /// Start angle.
+    pub th0: f64,
+    /// Start rate.
+    pub w0: f64,
+    /// End angle.
+    pub th1: f64,
+    /// End rate.
+    pub w1: f64,
+    /// First-half mean acceleration (Eq. 2).
+    pub a_first: f64,
+    /// Second-half mean acceleration (Eq. 3).
+    pub a_second: f64,
+}
+
+impl Segment {
+    /// The interval's accelerations by Eqs. 2 and 3.
+    ///
+    /// ```
+    /// let s = jm::hirdls::Segment::new(0.0, 1.0, 0.0, 1.0, 1.0, 1.0);
+    /// assert_eq!((s.a_first, s.a_second), (0.0, 0.0)); // case "A": constant rate
+    /// ```
+    #[must_use]
+    pub fn new(t0: f64, dt: f64, th0: f64, w0: f64, th1: f64, w1: f64) -> Segment {
+        let d = th1 - th0;
+        Segment {
+            t0,
+            dt,
+            th0,
+            w0,
+            th1,
+            w1,
+            a_first: 4. * d / (dt * dt) - (w1 + 3. * w0) / dt,
+            a_second: (3. * w1 + w0) / dt - 4. * d / (dt * dt),
+        }
+    }
+
+    /// The mid-point rate `w_m` (Eq. 1).
+    ///
+    /// ```
+    /// assert_eq!(jm::hirdls::Segment::new(0.0, 2.0, 0.0, 1.0, 3.0, 1.0).mid_rate(), 2.0);
+    /// ```
+    #[must_use]
+    pub fn mid_rate(&self) -> f64 {
+        2. * (self.th1 - self.th0) / self.dt - (self.w1 + self.w0) / 2.
+    }
+
+    /// The mid-point angle (the same for every profile).
+    ///
+    /// ```
+    /// assert_eq!(jm::hirdls::Segment::new(0.0, 2.0, 0.0, 0.0, 4.0, 0.0).mid_angle(), 2.0);
+    /// ```
+    #[must_use]
+    pub fn mid_angle(&self) -> f64 {
+        let h = self.dt / 2.;
+        self.th0 + self.w0 * h + self.a_first * h * h / 2.
+    }
+
+    /// The state at time `t` within `[t0, t0 + dt]` (clamped to it).
+    ///
+    /// ```
+    /// use jm::hirdls::{AccelProfile, Segment};
+    /// let s = Segment::new(0.0, 2.0, 0.0, 0.0, 4.0, 0.0);
+    /// assert_eq!(s.eval(AccelProfile::Constant, 1.0).angle, 2.0);
+    /// ```
+    #[must_use]
+    pub fn eval(&self, profile: AccelProfile, t: f64) -> AxisState {
+        let h = self.dt / 2.;
+        let s = (t - self.t0).clamp(0., self.dt);
+        let (th, w, a, s) = if s < h {
+            (self.th0, self.w0, self.a_first, s)
+        } else {
+            (self.mid_angle(), self.mid_rate(), self.a_second, s - h)
+        };
+        let (dth, dw, acc) = profile.half(a, h, s);
+        AxisState {
+            angle: th + w * s + dth,
+            rate: w + dw,
+            accel: acc,
+        }
+    }
+}
+
+/// Which mirror axis.
+///
+/// ```
+/// assert_ne!(jm::hirdls::MirrorAxis::Az, jm::hirdls::MirrorAxis::El);
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum MirrorAxis {
+    /// Azimuth.
+    Az,
+    /// Elevation.
+    El,
+}
+
+/// A scan table interpolated with one profile: evaluable at any time.
+///
+/// Outside the table the motion is extrapolated at constant rate, as jm's
+/// tables are: before the first entry from the initial state, after the last
+/// from the last entry's state (zero acceleration).
+///
+/// ```
+/// use jm::hirdls::{AccelProfile, MirrorAxis, MirrorState, Motion, ScanTable};
+/// let t = ScanTable::from_csv(MirrorState::default(), "dt,az,el,az_rate,el_rate\n2,4,0,0,0\n").unwrap();
+/// let m = Motion::new(&t, AccelProfile::SineBell);
+/// assert_eq!(m.duration(), 2.0);
+/// assert!((m.eval(MirrorAxis::Az, 2.0).angle - 4.0).abs() < 1e-12);
+/// ```
+#[derive(Debug, Clone, PartialEq)]
+pub struct Motion {
+    profile: AccelProfile,
+    initial: MirrorState,
+    az: Vec<Segment>,
+    el: Vec<Segment>,
+}
+
+impl Motion {
+    /// Interpolates `table` with `profile`.
+    ///
+    /// ```
+    /// # use jm::hirdls::{AccelProfile, MirrorState, Motion, ScanTable};
+    /// let m = Motion::new(&ScanTable::new(MirrorState::default(), vec![]), AccelProfile::Constant);
+    /// assert_eq!(m.duration(), 0.0);
+    /// ```
+    #[must_use]
+    pub fn new(table: &ScanTable, profile: AccelProfile) -> Motion {
+        let mut prev = table.initial();
+        let mut t0 = 0.;
+        let (mut az, mut el) = (Vec::new(), Vec::new());
+        for e in table.entries() {
+            az.push(Segment::new(
+                t0,
+                e.dt,
+                prev.az,
+                prev.az_rate,
+                e.az,
+                e.az_rate,
+            ));
+            el.push(Segment::new(
+                t0,
+                e.dt,
+                prev.el,
+                prev.el_rate,
+                e.el,
+                e.el_rate,
+            ));
+            t0 += e.dt;
+            prev = e.state();
+        }
+        Motion {
+            profile,
+            initial: table.initial(),
+            az,
+            el,
+        }
+    }
+
+    /// The profile used.
+    ///
+    /// ```
+    /// # use jm::hirdls::{AccelProfile, MirrorState, Motion, ScanTable};
+    /// # let m = Motion::new(&ScanTable::new(MirrorState::default(), vec![]), AccelProfile::Versine);
+    /// assert_eq!(m.profile(), AccelProfile::Versine);
+    /// ```
+    #[must_use]
+    pub fn profile(&self) -> AccelProfile {
+        self.profile
+    }
+
+    /// The segments of one axis, one per entry.
+    ///
+    /// ```
+    /// # use jm::hirdls::{AccelProfile, MirrorAxis, MirrorState, Motion, ScanTable};
+    /// # let m = Motion::new(&ScanTable::new(MirrorState::default(), vec![]), AccelProfile::Versine);
+    /// assert!(m.segments(MirrorAxis::El).is_empty());
+    /// ```
+    #[must_use]
+    pub fn segments(&self, axis: MirrorAxis) -> &[Segment] {
+        match axis {
+            MirrorAxis::Az => &self.az,
+            MirrorAxis::El => &self.el,
+        }
+    }
+
+    /// Total duration (the sum of the entries' `dt`).
+    ///
+    /// ```
+    /// # use jm::hirdls::{AccelProfile, MirrorState, Motion, ScanTable};
+    /// # let m = Motion::new(&ScanTable::new(MirrorState::default(), vec![]), AccelProfile::Versine);
+    /// assert_eq!(m.duration(), 0.0);
+    /// ```
+    #[must_use]
+    pub fn duration(&self) -> f64 {
+        self.az.last().map_or(0., |s| s.t0 + s.dt)
+    }
+
+    /// The state of `axis` at time `t`.
+    ///
+    /// ```
+    /// # use jm::hirdls::{AccelProfile, MirrorAxis, MirrorState, Motion, ScanTable};
+    /// # let m = Motion::new(&ScanTable::new(MirrorState { el: 5.0, ..Default::default() }, vec![]), AccelProfile::Versine);
+    /// assert_eq!(m.eval(MirrorAxis::El, 3.0).angle, 5.0); // an empty table holds the initial state
+    /// ```
+    #[must_use]
+    pub fn eval(&self, axis: MirrorAxis, t: f64) -> AxisState {
+        let segs = self.segments(axis);
+        let (th, w) = match axis {
+            MirrorAxis::Az => (self.initial.az, self.initial.az_rate),
+            MirrorAxis::El => (self.initial.el, self.initial.el_rate),
+        };
+        let Some(last) = segs.last() else {
+            return AxisState {
+                angle: th,
+                rate: w,
+                accel: 0.,
+            };
+        };
+        if t < 0. {
+            return AxisState {
+                angle: th + w * t,
+                rate: w,
+                accel: 0.,
+            };
+        }
+        let end = last.t0 + last.dt;
+        if t > end {
+            return AxisState {
+                angle: last.th1 + last.w1 * (t - end),
+                rate: last.w1,
+                accel: 0.,
+            };
+        }
+        // The segment whose interval holds t (the last one for t == end).
+        let i = segs
+            .partition_point(|s| s.t0 + s.dt < t)
+            .min(segs.len() - 1);
+        segs[i].eval(self.profile, t)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::hirdls::Entry;
+    use approx::assert_relative_eq;
+
+    const PROFILES: [AccelProfile; 3] = [
+        AccelProfile::Constant,
+        AccelProfile::SineBell,
+        AccelProfile::Versine,
+    ];
+
+    fn table() -> ScanTable {
+        let e = |dt, az, el, az_rate, el_rate| Entry {
+            dt,
+            az,
+            el,
+            az_rate,
+            el_rate,
+        };
+        ScanTable::new(
+            MirrorState {
+                az: 0.,
+                el: -100.,
+                az_rate: 0.,
+                el_rate: 5.,
+            },
+            vec![
+                e(2.0, 30., -80., 10., 5.),
+                e(1.0, 30., -60., 0., -20.),
+                e(4.0, -10., 0., 0., 0.),
+            ],
+        )
+    }
+
+    /// Eqs. 1–3 reproduce each entry's end angle and rate, for all profiles.
+    #[test]
+    fn every_entry_is_reached_exactly() {
+        let t = table();
+        for p in PROFILES {
+            let m = Motion::new(&t, p);
+            let mut end = 0.;
+            for e in t.entries() {
+                end += e.dt;
+                let (az, el) = (m.eval(MirrorAxis::Az, end), m.eval(MirrorAxis::El, end));
+                assert_relative_eq!(az.angle, e.az, epsilon = 1e-10);
+                assert_relative_eq!(az.rate, e.az_rate, epsilon = 1e-10);
+                assert_relative_eq!(el.angle, e.el, epsilon = 1e-10);
+                assert_relative_eq!(el.rate, e.el_rate, epsilon = 1e-10);
+            }
+        }
+    }
+
+    /// The profiles share the mid-point rate and angle, are continuous in
+    /// angle and rate, and their peak accelerations are in the ratios
+    /// 1 : PI/2 : 2.
+    #[test]
+    fn profiles_share_midpoints_and_scale_their_peaks() {
+        let seg = Segment::new(1.0, 2.0, 3.0, -1.0, 5.0, 2.0);
+        let mid = 2.0;
+        let peaks: Vec<f64> = PROFILES
+            .iter()
+            .map(|&p| {
+                let s = seg.eval(p, mid);
+                assert_relative_eq!(s.rate, seg.mid_rate(), epsilon = 1e-12);
+                assert_relative_eq!(s.angle, seg.mid_angle(), epsilon = 1e-12);
+                let before = seg.eval(p, mid - 1e-9);
+                assert_relative_eq!(before.angle, s.angle, epsilon = 1e-8);
+                assert_relative_eq!(before.rate, s.rate, epsilon = 1e-7);
+                // Peak over the first half (mean a_first), finely sampled.
+                (0..=10_000)
+                    .map(|i| seg.eval(p, 1.0 + i as f64 * 1e-4).accel.abs())
+                    .fold(0., f64::max)
+            })
+            .collect();
+        assert_relative_eq!(peaks[0], seg.a_first.abs(), epsilon = 1e-12);
+        assert_relative_eq!(peaks[1] / peaks[0], PI / 2., epsilon = 1e-6);
+        assert_relative_eq!(peaks[2] / peaks[0], 2., epsilon = 1e-6);
+    }
+
+    /// The rate is the derivative of the angle, and the acceleration that of
+    /// the rate, in every half (central differences).
+    #[test]
+    fn derivatives_are_consistent() {
+        let m = Motion::new(&table(), AccelProfile::SineBell);
+        let h = 1e-6;
+        for i in 1..700 {
+            let t = i as f64 * 0.01 + 0.003;
+            let (a, b, c) = (
+                m.eval(MirrorAxis::El, t - h),
+                m.eval(MirrorAxis::El, t),
+                m.eval(MirrorAxis::El, t + h),
+            );
+            assert_relative_eq!(
+                (c.angle - a.angle) / (2. * h),
+                b.rate,
+                epsilon = 1e-5,
+                max_relative = 1e-6
+            );
+            assert_relative_eq!(
+                (c.rate - a.rate) / (2. * h),
+                b.accel,
+                epsilon = 1e-3,
+                max_relative = 1e-5
+            );
+        }
+    }
+
+    #[test]
+    fn outside_the_table() {
+        let m = Motion::new(&table(), AccelProfile::Constant);
+        assert_eq!(
+            m.eval(MirrorAxis::El, -1.0),
+            AxisState {
+                angle: -105.,
+                rate: 5.,
+                accel: 0.
+            }
+        );
+        assert_eq!(m.eval(MirrorAxis::Az, 100.0).angle, -10.);
+        assert_eq!(m.duration(), 7.0);
+    }
+}

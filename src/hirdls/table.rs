@@ -1,0 +1,312 @@
+//! HIRDLS scan tables (Ames 1998, "Normal Operation"): an initial mirror state
+//! and entries `(dt, az, el, az_rate, el_rate)`, read from CSV.
+//!
+//! The CSV has the header `dt,az,el,az_rate,el_rate`; blank lines and lines
+//! starting with `#` are skipped. Any malformed line is an error naming its
+//! line, its column and the reason, and a table with an error is never
+//! returned in part.
+
+/// The mirror's state on both axes.
+///
+/// ```
+/// let s = jm::hirdls::MirrorState { az: 1.0, ..Default::default() };
+/// assert_eq!((s.az, s.el_rate), (1.0, 0.0));
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct MirrorState {
+    /// Azimuth angle.
+    pub az: f64,
+    /// Elevation angle.
+    pub el: f64,
+    /// Azimuth rate.
+    pub az_rate: f64,
+    /// Elevation rate.
+    pub el_rate: f64,
+}
+
+/// One scan-table entry: reach `(az, el)` with rates `(az_rate, el_rate)`
+/// after `dt` (time units as the table's; `dt > 0`).
+///
+/// ```
+/// let e = jm::hirdls::Entry { dt: 0.5, az: 10.0, el: -3.0, az_rate: 0.0, el_rate: 2.0 };
+/// assert_eq!(e.state().el_rate, 2.0);
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Entry {
+    /// Time allowed to reach this state.
+    pub dt: f64,
+    /// Azimuth angle at the end.
+    pub az: f64,
+    /// Elevation angle at the end.
+    pub el: f64,
+    /// Azimuth rate at the end.
+    pub az_rate: f64,
+    /// Elevation rate at the end.
+    pub el_rate: f64,
+}
+
+impl Entry {
+    /// The mirror state this entry reaches.
+    ///
+    /// ```
+    /// let e = jm::hirdls::Entry { dt: 1.0, az: 1.0, el: 2.0, az_rate: 3.0, el_rate: 4.0 };
+    /// assert_eq!(e.state().el, 2.0);
+    /// ```
+    #[must_use]
+    pub fn state(&self) -> MirrorState {
+        MirrorState {
+            az: self.az,
+            el: self.el,
+            az_rate: self.az_rate,
+            el_rate: self.el_rate,
+        }
+    }
+}
+
+/// A scan table: the state before entry 1, and the entries in order.
+///
+/// ```
+/// use jm::hirdls::{MirrorState, ScanTable};
+/// let csv = "dt,az,el,az_rate,el_rate\n# a limb scan step\n1.0,10,0,0,0\n";
+/// let t = ScanTable::from_csv(MirrorState::default(), csv)?;
+/// assert_eq!(t.entries().len(), 1);
+/// # Ok::<(), jm::hirdls::CsvError>(())
+/// ```
+#[derive(Debug, Clone, PartialEq)]
+pub struct ScanTable {
+    initial: MirrorState,
+    entries: Vec<Entry>,
+}
+
+/// Why a CSV line was refused.
+///
+/// ```
+/// assert_eq!(jm::hirdls::CsvErrorKind::MissingField.to_string(), "missing field");
+/// ```
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+pub enum CsvErrorKind {
+    /// The first non-comment line is not `dt,az,el,az_rate,el_rate`.
+    #[error("expected the header `dt,az,el,az_rate,el_rate`")]
+    BadHeader,
+    /// Fewer than five fields.
+    #[error("missing field")]
+    MissingField,
+    /// More than five fields.
+    #[error("extra field")]
+    ExtraField,
+    /// A field that is not a number.
+    #[error("`{0}` is not a number")]
+    NotANumber(String),
+    /// NaN or an infinity.
+    #[error("`{0}` is not finite")]
+    NotFinite(String),
+    /// `dt <= 0`.
+    #[error("dt must be greater than zero, not {0}")]
+    NonPositiveDt(String),
+    /// No header at all.
+    #[error("the table is empty (no header)")]
+    Empty,
+}
+
+/// A malformed scan-table line: where, and why. Lines and columns count
+/// from 1; the column is that of the field's first character.
+///
+/// ```
+/// use jm::hirdls::{MirrorState, ScanTable};
+/// let e = ScanTable::from_csv(MirrorState::default(), "dt,az,el,az_rate,el_rate\n1,2,x,4,5\n").unwrap_err();
+/// assert_eq!((e.line, e.column), (2, 5));
+/// assert_eq!(e.to_string(), "line 2, column 5: `x` is not a number");
+/// ```
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("line {line}, column {column}: {kind}")]
+pub struct CsvError {
+    /// 1-based line number.
+    pub line: usize,
+    /// 1-based column of the offending field (or of the line's end).
+    pub column: usize,
+    /// The reason.
+    pub kind: CsvErrorKind,
+}
+
+/// The header every scan table starts with.
+pub const CSV_HEADER: [&str; 5] = ["dt", "az", "el", "az_rate", "el_rate"];
+
+/// Splits a line into `(column, trimmed field)` pairs.
+fn fields(line: &str) -> Vec<(usize, &str)> {
+    let mut out = Vec::new();
+    let mut start = 0;
+    for piece in line.split(',') {
+        let lead = piece.len() - piece.trim_start().len();
+        out.push((start + lead + 1, piece.trim()));
+        start += piece.len() + 1;
+    }
+    out
+}
+
+impl ScanTable {
+    /// A table from its parts.
+    ///
+    /// ```
+    /// use jm::hirdls::{Entry, MirrorState, ScanTable};
+    /// let t = ScanTable::new(MirrorState::default(), vec![]);
+    /// assert!(t.entries().is_empty());
+    /// ```
+    #[must_use]
+    pub fn new(initial: MirrorState, entries: Vec<Entry>) -> ScanTable {
+        ScanTable { initial, entries }
+    }
+
+    /// Parses CSV text (see the module docs), all or nothing.
+    ///
+    /// ```
+    /// use jm::hirdls::{CsvErrorKind, MirrorState, ScanTable};
+    /// let bad = "dt,az,el,az_rate,el_rate\n0,1,2,3,4\n";
+    /// let e = ScanTable::from_csv(MirrorState::default(), bad).unwrap_err();
+    /// assert_eq!(e.kind, CsvErrorKind::NonPositiveDt("0".into()));
+    /// ```
+    pub fn from_csv(initial: MirrorState, text: &str) -> Result<ScanTable, CsvError> {
+        let mut entries = Vec::new();
+        let mut header_seen = false;
+        for (i, raw) in text.lines().enumerate() {
+            let line = i + 1;
+            let trimmed = raw.trim();
+            if trimmed.is_empty() || trimmed.starts_with('#') {
+                continue;
+            }
+            let f = fields(raw);
+            if !header_seen {
+                let names: Vec<&str> = f.iter().map(|(_, s)| *s).collect();
+                if names != CSV_HEADER {
+                    return Err(CsvError {
+                        line,
+                        column: 1,
+                        kind: CsvErrorKind::BadHeader,
+                    });
+                }
+                header_seen = true;
+                continue;
+            }
+            if f.len() < 5 {
+                return Err(CsvError {
+                    line,
+                    column: raw.len() + 1,
+                    kind: CsvErrorKind::MissingField,
+                });
+            }
+            if f.len() > 5 {
+                return Err(CsvError {
+                    line,
+                    column: f[5].0,
+                    kind: CsvErrorKind::ExtraField,
+                });
+            }
+            let mut v = [0.; 5];
+            for (k, &(column, s)) in f.iter().enumerate() {
+                let err = |kind| CsvError { line, column, kind };
+                if s.is_empty() {
+                    return Err(err(CsvErrorKind::MissingField));
+                }
+                let x: f64 = s
+                    .parse()
+                    .map_err(|_| err(CsvErrorKind::NotANumber(s.into())))?;
+                if !x.is_finite() {
+                    return Err(err(CsvErrorKind::NotFinite(s.into())));
+                }
+                if k == 0 && x <= 0. {
+                    return Err(err(CsvErrorKind::NonPositiveDt(s.into())));
+                }
+                v[k] = x;
+            }
+            entries.push(Entry {
+                dt: v[0],
+                az: v[1],
+                el: v[2],
+                az_rate: v[3],
+                el_rate: v[4],
+            });
+        }
+        if !header_seen {
+            return Err(CsvError {
+                line: text.lines().count().max(1),
+                column: 1,
+                kind: CsvErrorKind::Empty,
+            });
+        }
+        Ok(ScanTable { initial, entries })
+    }
+
+    /// The state before entry 1.
+    ///
+    /// ```
+    /// # use jm::hirdls::{MirrorState, ScanTable};
+    /// assert_eq!(ScanTable::new(MirrorState::default(), vec![]).initial().az, 0.0);
+    /// ```
+    #[must_use]
+    pub fn initial(&self) -> MirrorState {
+        self.initial
+    }
+
+    /// The entries, in file order.
+    ///
+    /// ```
+    /// # use jm::hirdls::{MirrorState, ScanTable};
+    /// assert!(ScanTable::new(MirrorState::default(), vec![]).entries().is_empty());
+    /// ```
+    #[must_use]
+    pub fn entries(&self) -> &[Entry] {
+        &self.entries
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn parse(body: &str) -> Result<ScanTable, CsvError> {
+        ScanTable::from_csv(
+            MirrorState::default(),
+            &format!("dt,az,el,az_rate,el_rate\n{body}"),
+        )
+    }
+
+    fn at(body: &str) -> (usize, usize, CsvErrorKind) {
+        let e = parse(body).unwrap_err();
+        (e.line, e.column, e.kind)
+    }
+
+    #[test]
+    fn good_table_with_comments_and_blank_lines() {
+        let t = parse("# comment\n\n 1.5, 10, -2, 0.5, 0\n2,11,-2,0,0\n").unwrap();
+        assert_eq!(t.entries().len(), 2);
+        assert_eq!(
+            t.entries()[0],
+            Entry {
+                dt: 1.5,
+                az: 10.,
+                el: -2.,
+                az_rate: 0.5,
+                el_rate: 0.
+            }
+        );
+    }
+
+    #[test]
+    fn every_malformed_case_gives_line_and_column() {
+        use CsvErrorKind::*;
+        assert_eq!(at("1,2,3,4\n"), (2, 8, MissingField));
+        assert_eq!(at("1,2,,4,5\n"), (2, 5, MissingField));
+        assert_eq!(at("1,2,3,4,5,6\n"), (2, 11, ExtraField));
+        assert_eq!(
+            at("# c\n1,2,3,4,5\n1,zz,3,4,5\n"),
+            (4, 3, NotANumber("zz".into()))
+        );
+        assert_eq!(at("1,2,3,NaN,5\n"), (2, 7, NotFinite("NaN".into())));
+        assert_eq!(at("1,2,3,4,inf\n"), (2, 9, NotFinite("inf".into())));
+        assert_eq!(at("-1,2,3,4,5\n"), (2, 1, NonPositiveDt("-1".into())));
+        assert_eq!(at("0,2,3,4,5\n"), (2, 1, NonPositiveDt("0".into())));
+        let e = ScanTable::from_csv(MirrorState::default(), "t,az\n1,2\n").unwrap_err();
+        assert_eq!((e.line, e.kind), (1, BadHeader));
+        let e = ScanTable::from_csv(MirrorState::default(), "# only a comment\n").unwrap_err();
+        assert_eq!(e.kind, Empty);
+    }
+}
