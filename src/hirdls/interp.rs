@@ -49,6 +49,20 @@ impl std::str::FromStr for AccelProfile {
 }
 
 impl AccelProfile {
+    /// The name `jm scan` uses: `const`, `sine-bell`, `versine`.
+    ///
+    /// ```
+    /// assert_eq!(jm::hirdls::AccelProfile::SineBell.name(), "sine-bell");
+    /// ```
+    #[must_use]
+    pub fn name(self) -> &'static str {
+        match self {
+            AccelProfile::Constant => "const",
+            AccelProfile::SineBell => "sine-bell",
+            AccelProfile::Versine => "versine",
+        }
+    }
+
     /// Peak over mean acceleration: 1, PI/2, 2.
     ///
     /// ```
@@ -85,6 +99,73 @@ impl AccelProfile {
                 )
             }
         }
+    }
+}
+
+/// One half of an interval: start time, angle and rate, mean acceleration,
+/// length.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct Half {
+    pub t0: f64,
+    pub th: f64,
+    pub w: f64,
+    pub a: f64,
+    pub h: f64,
+}
+
+impl Half {
+    /// The state `s` into the half.
+    pub(crate) fn at(&self, profile: AccelProfile, s: f64) -> AxisState {
+        let (dth, dw, acc) = profile.half(self.a, self.h, s);
+        AxisState {
+            angle: self.th + self.w * s + dth,
+            rate: self.w + dw,
+            accel: acc,
+        }
+    }
+
+    /// Where the rate crosses zero strictly inside the half, if it does.
+    ///
+    /// Within a half the acceleration keeps one sign, so the rate is
+    /// monotone from `w` to `w + a*h` and crosses zero at most once.
+    pub(crate) fn turn(&self, profile: AccelProfile) -> Option<f64> {
+        let (w, a, h) = (self.w, self.a, self.h);
+        if !(w * (w + a * h) < 0.) {
+            return None;
+        }
+        let s = match profile {
+            AccelProfile::Constant => -w / a,
+            AccelProfile::SineBell => h / PI * (1. + 2. * w / (a * h)).clamp(-1., 1.).acos(),
+            AccelProfile::Versine => {
+                // w + a*(s - h/(2 PI) sin(2 PI s/h)) = 0: bracketed Newton.
+                let g = |s: f64| w + a * (s - h / (2. * PI) * (2. * PI * s / h).sin());
+                let (mut lo, mut hi) = (0., h);
+                let mut s = h / PI * (1. + 2. * w / (a * h)).clamp(-1., 1.).acos();
+                for _ in 0..60 {
+                    let gs = g(s);
+                    if gs == 0. {
+                        break;
+                    }
+                    if (gs > 0.) == (a > 0.) {
+                        hi = s;
+                    } else {
+                        lo = s;
+                    }
+                    let d = a * (1. - (2. * PI * s / h).cos());
+                    let next = s - gs / d;
+                    s = if d != 0. && next > lo && next < hi {
+                        next
+                    } else {
+                        0.5 * (lo + hi)
+                    };
+                    if hi - lo < 1e-15 * h {
+                        break;
+                    }
+                }
+                s
+            }
+        };
+        Some(s.clamp(0., h))
     }
 }
 
@@ -176,6 +257,27 @@ impl Segment {
         self.th0 + self.w0 * h + self.a_first * h * h / 2.
     }
 
+    /// The two halves of the interval.
+    pub(crate) fn halves(&self) -> [Half; 2] {
+        let h = self.dt / 2.;
+        [
+            Half {
+                t0: self.t0,
+                th: self.th0,
+                w: self.w0,
+                a: self.a_first,
+                h,
+            },
+            Half {
+                t0: self.t0 + h,
+                th: self.mid_angle(),
+                w: self.mid_rate(),
+                a: self.a_second,
+                h,
+            },
+        ]
+    }
+
     /// The state at time `t` within `[t0, t0 + dt]` (clamped to it).
     ///
     /// ```
@@ -185,18 +287,12 @@ impl Segment {
     /// ```
     #[must_use]
     pub fn eval(&self, profile: AccelProfile, t: f64) -> AxisState {
-        let h = self.dt / 2.;
         let s = (t - self.t0).clamp(0., self.dt);
-        let (th, w, a, s) = if s < h {
-            (self.th0, self.w0, self.a_first, s)
+        let [first, second] = self.halves();
+        if s < first.h {
+            first.at(profile, s)
         } else {
-            (self.mid_angle(), self.mid_rate(), self.a_second, s - h)
-        };
-        let (dth, dw, acc) = profile.half(a, h, s);
-        AxisState {
-            angle: th + w * s + dth,
-            rate: w + dw,
-            accel: acc,
+            second.at(profile, s - first.h)
         }
     }
 }
@@ -313,6 +409,37 @@ impl Motion {
     #[must_use]
     pub fn duration(&self) -> f64 {
         self.az.last().map_or(0., |s| s.t0 + s.dt)
+    }
+
+    /// Samples both axes every `1/rate_hz` from 0 to the end (inclusive when
+    /// the duration is a whole number of steps): rows `(t, az, el)`.
+    /// `None` for a rate that is not positive and finite.
+    ///
+    /// ```
+    /// use jm::hirdls::{AccelProfile, MirrorState, Motion, ScanTable};
+    /// let t = ScanTable::from_csv(MirrorState::default(), "dt,az,el,az_rate,el_rate\n2,4,0,0,0\n").unwrap();
+    /// let rows = Motion::new(&t, AccelProfile::Constant).sample(10.0).unwrap();
+    /// assert_eq!(rows.len(), 21);
+    /// assert!((rows[20].1.angle - 4.0).abs() < 1e-12);
+    /// ```
+    #[must_use]
+    pub fn sample(&self, rate_hz: f64) -> Option<Vec<(f64, AxisState, AxisState)>> {
+        if !(rate_hz > 0. && rate_hz.is_finite()) {
+            return None;
+        }
+        let n = (self.duration() * rate_hz + 1e-9).floor() as usize;
+        Some(
+            (0..=n)
+                .map(|i| {
+                    let t = i as f64 / rate_hz;
+                    (
+                        t,
+                        self.eval(MirrorAxis::Az, t),
+                        self.eval(MirrorAxis::El, t),
+                    )
+                })
+                .collect(),
+        )
     }
 
     /// The state of `axis` at time `t`.

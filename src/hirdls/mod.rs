@@ -15,8 +15,12 @@
 //! # Ok::<(), jm::hirdls::CsvError>(())
 //! ```
 
+mod config;
 mod interp;
+mod report;
 mod table;
 
+pub use config::{AxisConfig, Config};
 pub use interp::{AccelProfile, AxisState, MirrorAxis, Motion, Segment};
+pub use report::{AxisReport, Report, Violation, ViolationKind};
 pub use table::{CsvError, CsvErrorKind, Entry, MirrorState, ScanTable, CSV_HEADER};
