@@ -117,8 +117,15 @@ impl AxisConfig {
         Ok(())
     }
 
-    /// Copper loss at acceleration `alpha` and angle `theta`.
-    pub(crate) fn power(&self, alpha: f64, theta: f64) -> f64 {
+    /// Copper loss at acceleration `alpha` and angle `theta`: the power model
+    /// `R*((J*alpha + spring*(theta - neutral))/K_t)²`.
+    ///
+    /// ```
+    /// let a = jm::hirdls::AxisConfig { inertia: 2.0, torque_constant: 4.0, resistance: 3.0, ..jm::hirdls::AxisConfig::example() };
+    /// assert_eq!(a.power(1.0, 0.0), 3.0 * 0.25); // R*(J*alpha/K_t)²
+    /// ```
+    #[must_use]
+    pub fn power(&self, alpha: f64, theta: f64) -> f64 {
         let torque = self.inertia * alpha + self.spring * (theta - self.neutral);
         let current = torque / self.torque_constant;
         self.resistance * current * current

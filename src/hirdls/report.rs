@@ -166,7 +166,7 @@ fn entry_stats(seg: &Segment, profile: AccelProfile, cfg: &AxisConfig) -> EntryS
         max: (seg.th0, seg.t0),
         energy: 0.,
     };
-    let mut see = |angle: f64, rate: f64, t: f64, st: &mut EntryStats| {
+    let see = |angle: f64, rate: f64, t: f64, st: &mut EntryStats| {
         if rate.abs() > st.rate.0.abs() {
             st.rate = (rate, t);
         }
