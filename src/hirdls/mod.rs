@@ -18,9 +18,11 @@
 mod config;
 mod interp;
 mod report;
+mod safing;
 mod table;
 
 pub use config::{AxisConfig, Config};
 pub use interp::{AccelProfile, AxisState, MirrorAxis, Motion, Segment};
 pub use report::{AxisReport, Report, Violation, ViolationKind};
+pub use safing::{AxisSafing, SafingPlan};
 pub use table::{CsvError, CsvErrorKind, Entry, MirrorState, ScanTable, CSV_HEADER};

@@ -1,0 +1,500 @@
+//! Safing (Ames 1998, Eqs. 4–9; SPEC §7): from any state, to rest at the
+//! safe angle as quickly as the safing acceleration allows.
+//!
+//! Per axis, from `(thi, wi)` with `ax` the safing acceleration divided by the
+//! profile's peak factor (so the profile's peak stays within it):
+//! - case 3 (moving toward the safe angle, able to stop in time:
+//!   `wi*(ths - thi) > 0` and `wi²/(2ax) < |ths - thi|`):
+//!   `thx = thi - sign(wi)*wi²/(2ax)`, half-interval `h = sqrt(|ths - thx|/ax)`;
+//! - cases 1 (moving away) and 2 (too fast), and the borderlines (at rest,
+//!   at the safe angle, exactly the right speed):
+//!   `thx = thi + sign(wi)*wi²/(2ax)`, `h = |wi|/ax + sqrt(|ths - thx|/ax)`.
+//!
+//! The interval is `2*max(h)` over the axes (symmetric half-intervals; the
+//! slower axis sets it), then Eqs. 1–3 from `(thi, wi)` to `(ths, 0)`.
+//!
+//! Speed: the extreme rate of such an interval is `|wi|` or the mid-point
+//! rate `w_m = 2*D/dt - wi/2` (`D = ths - thi`). When it passes `rate_max`,
+//! the interval is lengthened to the shortest that meets the limit, which is
+//! closed form, `dt >= 2|D|/(rate_max + sign(D)*wi/2)`, but never beyond 10
+//! times the first interval (the memo's bound). When even that cannot meet
+//! the limit (or `|wi|` itself is above it), the plan says so.
+
+use super::config::Config;
+use super::interp::{AccelProfile, AxisState, MirrorAxis, Motion, Segment};
+use super::table::{Entry, MirrorState, ScanTable};
+
+/// How one axis is safed.
+///
+/// ```
+/// let a = jm::hirdls::AxisSafing { case: 3, half: 0.1, accel_first: 1.0, accel_second: -1.0 };
+/// assert_eq!(a.case, 3);
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct AxisSafing {
+    /// The memo's case: 1 moving away, 2 too fast to stop in time (also: at
+    /// the safe angle while moving, or exactly the right speed), 3 able to
+    /// stop in time (also: at rest).
+    pub case: u8,
+    /// This axis's own half-interval `h` (Eqs. 4–8).
+    pub half: f64,
+    /// Mean acceleration of the first half of the chosen interval (Eq. 2).
+    pub accel_first: f64,
+    /// Mean acceleration of the second half (Eq. 3).
+    pub accel_second: f64,
+}
+
+/// A safing motion: from `start` at `start_time` to rest at the safe angles
+/// after `interval`.
+///
+/// ```
+/// use jm::hirdls::{AccelProfile, Config, MirrorState, SafingPlan};
+/// let c = Config::example();
+/// let p = SafingPlan::from_state(MirrorState { az: 1000.0, ..Default::default() }, 0.0, &c, AccelProfile::Constant);
+/// let end = p.eval(p.start_time + p.interval);
+/// assert!((end.0.angle - c.az.safe).abs() < 1e-9 && end.0.rate.abs() < 1e-9);
+/// ```
+#[derive(Debug, Clone, PartialEq)]
+pub struct SafingPlan {
+    /// When safing starts (the next half-interval boundary after the
+    /// command, or the command time for a plain state).
+    pub start_time: f64,
+    /// The state safing starts from.
+    pub start: MirrorState,
+    /// The interval `dt` (0 when already at rest at the safe angles).
+    pub interval: f64,
+    /// Azimuth.
+    pub az: AxisSafing,
+    /// Elevation.
+    pub el: AxisSafing,
+    /// The interval was lengthened to meet the rate limit.
+    pub extended: bool,
+    /// The peak |rate| is within `rate_max` on both axes.
+    pub speed_limit_met: bool,
+    profile: AccelProfile,
+    /// The safe angles `(az, el)` the plan ends at.
+    safe: (f64, f64),
+}
+
+/// Eqs. 4–9 for one axis: the case and the half-interval.
+fn axis_half(thi: f64, wi: f64, ths: f64, ax: f64) -> (u8, f64) {
+    let d = ths - thi;
+    let stop = wi * wi / (2. * ax);
+    if wi * d > 0. && stop < d.abs() {
+        let thx = thi - wi.signum() * stop;
+        (3, ((ths - thx).abs() / ax).sqrt())
+    } else {
+        let thx = if wi == 0. {
+            thi
+        } else {
+            thi + wi.signum() * stop
+        };
+        let case = if wi == 0. {
+            3
+        } else if wi * d < 0. {
+            1
+        } else {
+            2
+        };
+        (case, wi.abs() / ax + ((ths - thx).abs() / ax).sqrt())
+    }
+}
+
+/// The shortest interval whose mid-point rate is within `r`, from rate `wi`
+/// over distance `d` (0 when any interval will do).
+fn speed_interval(d: f64, wi: f64, r: f64) -> f64 {
+    if d == 0. {
+        return 0.;
+    }
+    let denom = r + d.signum() * wi / 2.;
+    if denom > 0. {
+        2. * d.abs() / denom
+    } else {
+        f64::INFINITY
+    }
+}
+
+impl SafingPlan {
+    /// Safes from a given state at time `t0` (the command is obeyed at once).
+    /// The configuration is assumed valid ([`Config::check`]).
+    pub fn from_state(
+        start: MirrorState,
+        t0: f64,
+        cfg: &Config,
+        profile: AccelProfile,
+    ) -> SafingPlan {
+        let axes = [
+            (start.az, start.az_rate, &cfg.az),
+            (start.el, start.el_rate, &cfg.el),
+        ];
+        let halves: Vec<(u8, f64)> = axes
+            .iter()
+            .map(|(th, w, c)| axis_half(*th, *w, c.safe, c.safing_accel / profile.peak_factor()))
+            .collect();
+        let base = 2. * halves[0].1.max(halves[1].1);
+        let needed = axes
+            .iter()
+            .map(|(th, w, c)| speed_interval(c.safe - th, *w, c.rate_max))
+            .fold(0., f64::max);
+        let rates_ok = axes.iter().all(|(_, w, c)| w.abs() <= c.rate_max);
+        let (interval, extended, met) = if needed <= base || base == 0. {
+            (base, false, rates_ok && (needed <= base))
+        } else if needed <= 10. * base {
+            (needed, true, rates_ok)
+        } else {
+            (10. * base, true, false)
+        };
+        let seg = |(th, w, c): &(f64, f64, &super::AxisConfig)| {
+            Segment::new(0., interval, *th, *w, c.safe, 0.)
+        };
+        let axis = |i: usize| {
+            let (a_f, a_s) = if interval > 0. {
+                let s = seg(&axes[i]);
+                (s.a_first, s.a_second)
+            } else {
+                (0., 0.)
+            };
+            AxisSafing {
+                case: halves[i].0,
+                half: halves[i].1,
+                accel_first: a_f,
+                accel_second: a_s,
+            }
+        };
+        SafingPlan {
+            start_time: t0,
+            start,
+            interval,
+            az: axis(0),
+            el: axis(1),
+            extended,
+            speed_limit_met: met,
+            profile,
+            safe: (cfg.az.safe, cfg.el.safe),
+        }
+    }
+
+    /// Safes during a scan (the memo's release behaviour, alternative 2): a
+    /// command at time `t` first finishes the motion to the next
+    /// half-interval boundary of `motion`, then safes from that state. After
+    /// the table's end there is no motion to finish: safing starts at `t`.
+    ///
+    /// ```
+    /// use jm::hirdls::{AccelProfile, Config, Motion, SafingPlan, ScanTable};
+    /// let c = Config::example();
+    /// let t = ScanTable::from_csv(c.initial, "dt,az,el,az_rate,el_rate\n1,1000,0,0,0\n").unwrap();
+    /// let m = Motion::new(&t, AccelProfile::Constant);
+    /// let p = SafingPlan::during(&m, 0.3, &c);
+    /// assert_eq!(p.start_time, 0.5); // the mid-point of the first interval
+    /// ```
+    pub fn during(motion: &Motion, t: f64, cfg: &Config) -> SafingPlan {
+        let start_time = motion
+            .segments(MirrorAxis::Az)
+            .iter()
+            .flat_map(|s| [s.t0, s.t0 + s.dt / 2., s.t0 + s.dt])
+            .find(|&b| b >= t)
+            .unwrap_or(t);
+        let (az, el) = (
+            motion.eval(MirrorAxis::Az, start_time),
+            motion.eval(MirrorAxis::El, start_time),
+        );
+        let start = MirrorState {
+            az: az.angle,
+            el: el.angle,
+            az_rate: az.rate,
+            el_rate: el.rate,
+        };
+        SafingPlan::from_state(start, start_time, cfg, motion.profile())
+    }
+
+    /// The safing motion as a scan table from the start state: one entry to
+    /// the safe angles at rest (none when already there).
+    ///
+    /// ```
+    /// use jm::hirdls::{AccelProfile, Config, MirrorState, SafingPlan};
+    /// let c = Config::example();
+    /// let p = SafingPlan::from_state(MirrorState { el: -2000.0, ..Default::default() }, 0.0, &c, AccelProfile::Versine);
+    /// assert_eq!(p.table().entries().len(), 1);
+    /// ```
+    #[must_use]
+    pub fn table(&self) -> ScanTable {
+        let entries = if self.interval > 0. {
+            vec![Entry {
+                dt: self.interval,
+                az: self.safe.0,
+                el: self.safe.1,
+                az_rate: 0.,
+                el_rate: 0.,
+            }]
+        } else {
+            Vec::new()
+        };
+        ScanTable::new(self.start, entries)
+    }
+
+    /// The safing motion itself, on a clock that starts at `start_time`.
+    ///
+    /// ```
+    /// use jm::hirdls::{AccelProfile, Config, MirrorState, SafingPlan};
+    /// let p = SafingPlan::from_state(MirrorState { az: 10.0, ..Default::default() }, 0.0, &Config::example(), AccelProfile::Constant);
+    /// assert_eq!(p.motion().duration(), p.interval);
+    /// ```
+    #[must_use]
+    pub fn motion(&self) -> Motion {
+        Motion::new(&self.table(), self.profile)
+    }
+
+    /// Both axes at time `t` (of the same clock as `start_time`): the state
+    /// at the start before it, the safing motion, then rest at the safe angles.
+    ///
+    /// ```
+    /// use jm::hirdls::{AccelProfile, Config, MirrorState, SafingPlan};
+    /// let c = Config::example();
+    /// let p = SafingPlan::from_state(MirrorState { az: 500.0, ..Default::default() }, 2.0, &c, AccelProfile::SineBell);
+    /// assert_eq!(p.eval(1.0).0.angle, 500.0);
+    /// ```
+    #[must_use]
+    pub fn eval(&self, t: f64) -> (AxisState, AxisState) {
+        let mv = self.motion();
+        let s = (t - self.start_time).max(0.);
+        (mv.eval(MirrorAxis::Az, s), mv.eval(MirrorAxis::El, s))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use approx::assert_relative_eq;
+
+    struct Lcg(u64);
+    impl Lcg {
+        fn next(&mut self, lo: f64, hi: f64) -> f64 {
+            self.0 = self
+                .0
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            lo + (hi - lo) * ((self.0 >> 11) as f64 / (1u64 << 53) as f64)
+        }
+    }
+
+    fn check_plan(p: &SafingPlan, c: &Config, profile: AccelProfile) {
+        let end = p.eval(p.start_time + p.interval);
+        for (s, a) in [(end.0, &c.az), (end.1, &c.el)] {
+            assert!(
+                (s.angle - a.safe).abs() <= 1e-9 * (1. + a.max.abs()),
+                "{p:?}"
+            );
+            assert!(s.rate.abs() <= 1e-9 * a.rate_max, "{p:?}");
+        }
+        // Later: at rest there.
+        let later = p.eval(p.start_time + p.interval + 5.);
+        assert!((later.0.angle - c.az.safe).abs() <= 1e-9 * 5e4 && later.0.rate.abs() < 1e-9);
+        if !p.extended && p.interval > 0. {
+            // The limiting axis (the larger h) stays within alpha_x.
+            let (lim, a) = if p.az.half >= p.el.half {
+                (&p.az, &c.az)
+            } else {
+                (&p.el, &c.el)
+            };
+            let peak = lim.accel_first.abs().max(lim.accel_second.abs()) * profile.peak_factor();
+            assert!(
+                peak <= a.safing_accel * (1. + 1e-9),
+                "{peak} > {} {p:?}",
+                a.safing_accel
+            );
+        }
+        // Both axes stay within alpha_x wherever the interval was not cut short.
+        for (ax, a) in [(&p.az, &c.az), (&p.el, &c.el)] {
+            let peak = ax.accel_first.abs().max(ax.accel_second.abs()) * profile.peak_factor();
+            assert!(peak <= a.safing_accel * (1. + 1e-9), "{p:?}");
+        }
+        if p.speed_limit_met {
+            for i in 0..=200 {
+                let s = p.eval(p.start_time + p.interval * i as f64 / 200.);
+                assert!(
+                    s.0.rate.abs() <= c.az.rate_max * (1. + 1e-9)
+                        && s.1.rate.abs() <= c.el.rate_max * (1. + 1e-9)
+                );
+            }
+        }
+    }
+
+    /// Random states over all three cases and the borderlines: each plan
+    /// ends at the safe angle at rest at the computed time, within alpha_x.
+    #[test]
+    fn safing_from_random_states() {
+        let c = Config::example();
+        let mut r = Lcg(7);
+        let mut cases = [0usize; 4];
+        for p in [
+            AccelProfile::Constant,
+            AccelProfile::SineBell,
+            AccelProfile::Versine,
+        ] {
+            for _ in 0..3000 {
+                let s = MirrorState {
+                    az: r.next(-50_000., 50_000.),
+                    el: r.next(-50_000., 50_000.),
+                    az_rate: r.next(-20_000., 20_000.),
+                    el_rate: r.next(-20_000., 20_000.),
+                };
+                let plan = SafingPlan::from_state(s, r.next(0., 10.), &c, p);
+                cases[plan.az.case as usize] += 1;
+                check_plan(&plan, &c, p);
+            }
+        }
+        assert!(
+            // Case 2 (toward the safe angle, too fast to stop) is the rarest.
+            cases[1] > 500 && cases[2] > 50 && cases[3] > 500,
+            "{cases:?}"
+        );
+    }
+
+    #[test]
+    fn borderlines() {
+        let c = Config::example();
+        let ax = c.az.safing_accel;
+        for p in [AccelProfile::Constant, AccelProfile::Versine] {
+            // At rest at the safe angles: nothing to do.
+            let plan = SafingPlan::from_state(MirrorState::default(), 1.0, &c, p);
+            assert_eq!(plan.interval, 0.);
+            check_plan(&plan, &c, p);
+            // At rest elsewhere: accelerate, then decelerate, h = sqrt(d/ax).
+            let plan = SafingPlan::from_state(
+                MirrorState {
+                    az: 4000.,
+                    ..Default::default()
+                },
+                0.,
+                &c,
+                p,
+            );
+            assert_relative_eq!(
+                plan.az.half,
+                (4000. / (ax / p.peak_factor())).sqrt(),
+                max_relative = 1e-12
+            );
+            check_plan(&plan, &c, p);
+            // Moving at exactly the right speed to stop at the safe angle.
+            let ae = ax / p.peak_factor();
+            let w: f64 = 3000.;
+            let d = w * w / (2. * ae);
+            let plan = SafingPlan::from_state(
+                MirrorState {
+                    az: -d,
+                    az_rate: w,
+                    ..Default::default()
+                },
+                0.,
+                &c,
+                p,
+            );
+            assert_eq!(plan.az.case, 2);
+            assert_relative_eq!(plan.az.half, w / ae, max_relative = 1e-12);
+            assert_relative_eq!(plan.az.accel_second, 0., epsilon = 1e-6 * ae);
+            check_plan(&plan, &c, p);
+            // At the safe angle but moving: overshoot and come back (case 2).
+            let plan = SafingPlan::from_state(
+                MirrorState {
+                    el_rate: -500.,
+                    ..Default::default()
+                },
+                0.,
+                &c,
+                p,
+            );
+            assert_eq!(plan.el.case, 2);
+            check_plan(&plan, &c, p);
+        }
+    }
+
+    #[test]
+    fn interval_is_lengthened_for_the_rate_limit() {
+        let mut c = Config::example();
+        c.az.rate_max = 2000.;
+        // From rest 3000 away: h = sqrt(3000/1e5), dt = 0.346 s, and the
+        // mid-point rate 2*3000/dt = 17,300 would pass 2000.
+        let plan = SafingPlan::from_state(
+            MirrorState {
+                az: 3000.,
+                ..Default::default()
+            },
+            0.,
+            &c,
+            AccelProfile::Constant,
+        );
+        assert!(plan.extended && plan.speed_limit_met);
+        // The shortest that meets it: |w_m| = 2*3000/dt = 2000 exactly.
+        assert_relative_eq!(plan.interval, 3., max_relative = 1e-12);
+        check_plan(&plan, &c, AccelProfile::Constant);
+        // An initial rate above the limit cannot be helped.
+        let plan = SafingPlan::from_state(
+            MirrorState {
+                az_rate: 5000.,
+                ..Default::default()
+            },
+            0.,
+            &c,
+            AccelProfile::Constant,
+        );
+        assert!(!plan.speed_limit_met);
+        // Needing more than 10x: capped, and reported.
+        c.az.rate_max = 10.;
+        let plan = SafingPlan::from_state(
+            MirrorState {
+                az: 40_000.,
+                ..Default::default()
+            },
+            0.,
+            &c,
+            AccelProfile::Constant,
+        );
+        assert!(plan.extended && !plan.speed_limit_met);
+        let base = 2. * (40_000. / c.az.safing_accel).sqrt();
+        assert_relative_eq!(plan.interval, 10. * base, max_relative = 1e-12);
+    }
+
+    #[test]
+    fn release_behaviour_finishes_the_half_interval() {
+        let c = Config::example();
+        let t = ScanTable::new(
+            MirrorState::default(),
+            vec![
+                Entry {
+                    dt: 1.,
+                    az: 1000.,
+                    el: 200.,
+                    az_rate: 500.,
+                    el_rate: 0.,
+                },
+                Entry {
+                    dt: 0.4,
+                    az: 1500.,
+                    el: 0.,
+                    az_rate: 0.,
+                    el_rate: 0.,
+                },
+            ],
+        );
+        let m = Motion::new(&t, AccelProfile::SineBell);
+        for (cmd, start) in [
+            (0.0, 0.0),
+            (0.2, 0.5),
+            (0.5, 0.5),
+            (0.51, 1.0),
+            (1.1, 1.2),
+            (1.3, 1.4),
+            (3.0, 3.0),
+        ] {
+            let p = SafingPlan::during(&m, cmd, &c);
+            assert_relative_eq!(p.start_time, start, epsilon = 1e-12);
+            // It starts from the table's state at that boundary, continuously.
+            let (az, el) = (m.eval(MirrorAxis::Az, start), m.eval(MirrorAxis::El, start));
+            assert_eq!(
+                (p.start.az, p.start.az_rate, p.start.el, p.start.el_rate),
+                (az.angle, az.rate, el.angle, el.rate)
+            );
+            check_plan(&p, &c, AccelProfile::SineBell);
+        }
+    }
+}
