@@ -1,10 +1,14 @@
 //! HIRDLS scan-mirror algorithms (L. Ames, "Scan Table Interpolation
 //! Algorithms", 1998; SPEC §7).
 //!
-//! Built so far: scan tables read from CSV with precise errors
-//! ([`ScanTable`]), and their interpolation by the memo's Eqs. 1–3 with the
-//! constant, sine-bell and versine profiles ([`Motion`]). The pretest report,
-//! safing (Eqs. 4–9) and the emergency stop (Eq. 10) are still to come.
+//! - [`ScanTable`]: an initial state and entries, read from CSV with errors
+//!   that give the line and column;
+//! - [`Motion`]: the table interpolated by Eqs. 1–3 with the constant,
+//!   sine-bell or versine profile, evaluable and sampleable at any time;
+//! - [`Report`]: the pretest ("test algorithm") — peaks, extreme travel,
+//!   average power under a stated motor model, violations — as text or JSON;
+//! - [`SafingPlan`]: safing from any state or during a table (Eqs. 4–9);
+//! - [`Monitor`]: the emergency stop (Eq. 10) with a look-ahead monitor.
 //!
 //! ```
 //! use jm::hirdls::{AccelProfile, MirrorAxis, MirrorState, Motion, ScanTable};
@@ -16,12 +20,14 @@
 //! ```
 
 mod config;
+mod estop;
 mod interp;
 mod report;
 mod safing;
 mod table;
 
 pub use config::{AxisConfig, Config};
+pub use estop::{can_stop, critical_rate, Braking, EStop, Monitor};
 pub use interp::{AccelProfile, AxisState, MirrorAxis, Motion, Segment};
 pub use report::{AxisReport, Report, Violation, ViolationKind};
 pub use safing::{AxisSafing, SafingPlan};

@@ -1,0 +1,298 @@
+//! The emergency stop (Ames 1998, Eq. 10; SPEC §7): an "algorithmic air
+//! bag" that brakes at the emergency acceleration `alpha_E` before the mirror
+//! can pass a limit.
+//!
+//! Eq. 10: moving up, the critical rate is `w_C = +sqrt(2*alpha_E*(max - th))`;
+//! moving down, `w_C = -sqrt(2*alpha_E*(th - min))`. A state whose rate is
+//! beyond `w_C` cannot stop inside the limits any more.
+//!
+//! A monitor that samples the commanded motion must look one sample ahead:
+//! when the *next* sample would be beyond `w_C` it brakes *now*, from a state
+//! that can still stop inside. Checking only the present sample can find out
+//! one sample too late ([`Monitor::CurrentSample`] shows it).
+
+use super::config::{AxisConfig, Config};
+use super::interp::{AxisState, MirrorAxis, Motion};
+
+/// The critical rate of Eq. 10 for a state moving with `rate` (0 at or past
+/// the limit it is heading for).
+///
+/// ```
+/// let c = jm::hirdls::AxisConfig { max: 100.0, emergency_accel: 50.0, ..jm::hirdls::AxisConfig::example() };
+/// assert_eq!(jm::hirdls::critical_rate(&c, 0.0, 1.0), 100.0); // sqrt(2*50*100)
+/// ```
+#[must_use]
+pub fn critical_rate(c: &AxisConfig, angle: f64, rate: f64) -> f64 {
+    let a = c.emergency_accel;
+    if rate >= 0. {
+        (2. * a * (c.max - angle).max(0.)).sqrt()
+    } else {
+        -(2. * a * (angle - c.min).max(0.)).sqrt()
+    }
+}
+
+/// Whether a state can still stop inside the limits by braking at
+/// `alpha_E` (inside them and not beyond Eq. 10's critical rate).
+///
+/// ```
+/// let c = jm::hirdls::AxisConfig { max: 100.0, emergency_accel: 50.0, ..jm::hirdls::AxisConfig::example() };
+/// assert!(jm::hirdls::can_stop(&c, 0.0, 100.0));
+/// assert!(!jm::hirdls::can_stop(&c, 0.0, 100.1));
+/// ```
+#[must_use]
+pub fn can_stop(c: &AxisConfig, angle: f64, rate: f64) -> bool {
+    if !(c.min <= angle && angle <= c.max) {
+        return false;
+    }
+    let wc = critical_rate(c, angle, rate);
+    if rate >= 0. {
+        rate <= wc
+    } else {
+        rate >= wc
+    }
+}
+
+/// One axis braking at `alpha_E` from a state to rest.
+///
+/// ```
+/// let b = jm::hirdls::Braking { from: jm::hirdls::AxisState { angle: 0.0, rate: 10.0, accel: 0.0 }, stop_time: 2.0, stop_angle: 10.0 };
+/// assert_eq!(b.stop_angle, 10.0);
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Braking {
+    /// The state braking starts from.
+    pub from: AxisState,
+    /// When the axis comes to rest.
+    pub stop_time: f64,
+    /// Where it comes to rest.
+    pub stop_angle: f64,
+}
+
+impl Braking {
+    fn new(c: &AxisConfig, t: f64, from: AxisState) -> Braking {
+        let a = c.emergency_accel;
+        Braking {
+            from,
+            stop_time: t + from.rate.abs() / a,
+            stop_angle: from.angle + from.rate * from.rate.abs() / (2. * a),
+        }
+    }
+}
+
+/// An emergency stop: when, which axis set it off, and how both axes braked.
+///
+/// ```
+/// use jm::hirdls::{Config, Monitor, Motion, ScanTable, AccelProfile};
+/// let c = Config::example();
+/// let t = ScanTable::from_csv(c.initial, "dt,az,el,az_rate,el_rate\n1,60000,0,0,0\n").unwrap();
+/// let stop = Monitor::LookAhead.run(&Motion::new(&t, AccelProfile::Constant), &c, 100.0).unwrap();
+/// assert!(stop.az.stop_angle <= c.az.max);
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct EStop {
+    /// When braking began.
+    pub time: f64,
+    /// The axis whose state (or next state) was beyond the critical rate.
+    pub axis: MirrorAxis,
+    /// Azimuth braking.
+    pub az: Braking,
+    /// Elevation braking.
+    pub el: Braking,
+}
+
+impl EStop {
+    /// Whether both axes came to rest inside their limits.
+    ///
+    /// ```
+    /// # use jm::hirdls::{Config, Monitor, Motion, ScanTable, AccelProfile};
+    /// # let c = Config::example();
+    /// # let t = ScanTable::from_csv(c.initial, "dt,az,el,az_rate,el_rate\n1,60000,0,0,0\n").unwrap();
+    /// # let stop = Monitor::LookAhead.run(&Motion::new(&t, AccelProfile::Constant), &c, 100.0).unwrap();
+    /// assert!(stop.inside(&c));
+    /// ```
+    #[must_use]
+    pub fn inside(&self, c: &Config) -> bool {
+        [(&self.az, &c.az), (&self.el, &c.el)]
+            .iter()
+            .all(|(b, a)| a.min <= b.stop_angle && b.stop_angle <= a.max)
+    }
+}
+
+/// How a sampling monitor decides to brake.
+///
+/// ```
+/// assert_ne!(jm::hirdls::Monitor::LookAhead, jm::hirdls::Monitor::CurrentSample);
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Monitor {
+    /// Brake now when the next sample would be beyond the critical rate
+    /// (the one to use: it never lets the mirror pass a limit from a
+    /// state that started inside).
+    LookAhead,
+    /// Brake when the present sample is beyond it (can be one sample late).
+    CurrentSample,
+}
+
+impl Monitor {
+    /// Samples `motion` at `rate_hz` from 0 to its end and returns the
+    /// emergency stop, if one is needed. `None` also for a rate that is not
+    /// positive and finite (nothing is sampled).
+    pub fn run(self, motion: &Motion, cfg: &Config, rate_hz: f64) -> Option<EStop> {
+        if !(rate_hz > 0. && rate_hz.is_finite()) {
+            return None;
+        }
+        let state = |t: f64| {
+            (
+                motion.eval(MirrorAxis::Az, t),
+                motion.eval(MirrorAxis::El, t),
+            )
+        };
+        let unsafe_axis = |(az, el): (AxisState, AxisState)| {
+            if !can_stop(&cfg.az, az.angle, az.rate) {
+                Some(MirrorAxis::Az)
+            } else if !can_stop(&cfg.el, el.angle, el.rate) {
+                Some(MirrorAxis::El)
+            } else {
+                None
+            }
+        };
+        let brake = |t: f64, axis| {
+            let (az, el) = state(t);
+            EStop {
+                time: t,
+                axis,
+                az: Braking::new(&cfg.az, t, az),
+                el: Braking::new(&cfg.el, t, el),
+            }
+        };
+        let n = (motion.duration() * rate_hz).ceil() as usize;
+        let t = |k: usize| k as f64 / rate_hz;
+        // The first sample can only be judged as it is.
+        if let Some(axis) = unsafe_axis(state(0.)) {
+            return Some(brake(0., axis));
+        }
+        for k in 0..=n {
+            match self {
+                Monitor::LookAhead => {
+                    if let Some(axis) = unsafe_axis(state(t(k + 1))) {
+                        return Some(brake(t(k), axis));
+                    }
+                }
+                Monitor::CurrentSample => {
+                    if let Some(axis) = unsafe_axis(state(t(k))) {
+                        return Some(brake(t(k), axis));
+                    }
+                }
+            }
+        }
+        None
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::hirdls::{AccelProfile, Entry, MirrorState, ScanTable};
+
+    struct Lcg(u64);
+    impl Lcg {
+        fn next(&mut self, lo: f64, hi: f64) -> f64 {
+            self.0 = self
+                .0
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            lo + (hi - lo) * ((self.0 >> 11) as f64 / (1u64 << 53) as f64)
+        }
+    }
+
+    /// Random motions heading into a limit: the look-ahead monitor stops
+    /// every one inside the limits; the present-sample monitor does not.
+    #[test]
+    fn look_ahead_never_passes_a_limit() {
+        let c = Config::example();
+        let mut r = Lcg(99);
+        let (mut stopped, mut late) = (0, 0);
+        for _ in 0..2000 {
+            // From inside, a ramp at high rate toward (and past) a limit.
+            let up = r.next(0., 1.) < 0.5;
+            let (az0, el0) = (r.next(-30_000., 30_000.), r.next(-30_000., 30_000.));
+            let target = if up {
+                r.next(52_000., 90_000.)
+            } else {
+                r.next(-90_000., -52_000.)
+            };
+            let rate = r.next(5_000., 20_000.) * if up { 1. } else { -1. };
+            let dt = (target - az0).abs() / rate.abs();
+            let t = ScanTable::new(
+                MirrorState {
+                    az: az0,
+                    el: el0,
+                    az_rate: rate,
+                    el_rate: 0.,
+                },
+                vec![Entry {
+                    dt,
+                    az: target,
+                    el: el0,
+                    az_rate: rate,
+                    el_rate: 0.,
+                }],
+            );
+            if !can_stop(&c.az, az0, rate) {
+                continue; // already too late at the start: not a fair case
+            }
+            let m = Motion::new(&t, AccelProfile::Constant);
+            let hz = r.next(20., 200.);
+            let stop = Monitor::LookAhead
+                .run(&m, &c, hz)
+                .expect("the ramp passes the limit");
+            assert!(stop.inside(&c), "{stop:?}");
+            assert!(stop.az.stop_angle <= c.az.max && stop.az.stop_angle >= c.az.min);
+            stopped += 1;
+            if let Some(s) = Monitor::CurrentSample.run(&m, &c, hz) {
+                late += usize::from(!s.inside(&c));
+            }
+        }
+        assert!(stopped > 1500, "{stopped}");
+        // The naive monitor is too late in most of these cases.
+        assert!(late > stopped / 2, "{late} of {stopped}");
+    }
+
+    #[test]
+    fn a_motion_inside_the_limits_is_never_stopped() {
+        let c = Config::example();
+        let t = ScanTable::from_csv(
+            c.initial,
+            "dt,az,el,az_rate,el_rate\n1,10000,-10000,0,0\n1,0,0,0,0\n",
+        )
+        .unwrap();
+        assert_eq!(
+            Monitor::LookAhead.run(&Motion::new(&t, AccelProfile::Versine), &c, 100.),
+            None
+        );
+    }
+
+    #[test]
+    fn critical_rate_is_eq_10() {
+        let c = AxisConfig {
+            min: -100.,
+            max: 100.,
+            emergency_accel: 2.,
+            ..AxisConfig::example()
+        };
+        assert_eq!(critical_rate(&c, 50., 1.), (2. * 2. * 50f64).sqrt());
+        assert_eq!(critical_rate(&c, 50., -1.), -(2. * 2. * 150f64).sqrt());
+        assert!(can_stop(&c, 50., 0.) && !can_stop(&c, 101., 0.) && !can_stop(&c, 99., 3.));
+        // Braking from the critical rate ends exactly at the limit.
+        let b = Braking::new(
+            &c,
+            0.,
+            AxisState {
+                angle: 50.,
+                rate: critical_rate(&c, 50., 1.),
+                accel: 0.,
+            },
+        );
+        assert!((b.stop_angle - 100.).abs() < 1e-12);
+    }
+}
