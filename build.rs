@@ -1,4 +1,4 @@
-//! Generates `jmInclude.h` with cbindgen into `OUT_DIR`, normalised to
+//! Generates `jmInclude.h` and `hirdls.h` with cbindgen into `OUT_DIR`, normalised to
 //! C89-clean text. The committed copy in `include/` is held to it by the test
 //! `ffi::header::committed_header_is_current`; `JM_UPDATE_HEADERS=1 cargo build`
 //! rewrites the committed copy.
@@ -29,13 +29,14 @@ fn c89(raw: &str) -> String {
     out
 }
 
-fn generate(crate_dir: &Path, config: &str, out: &Path) {
+fn generate(crate_dir: &Path, config: &str, sources: &[&str], out: &Path) {
     let config = cbindgen::Config::from_file(crate_dir.join(config)).expect("cbindgen config");
     let mut raw = Vec::new();
-    cbindgen::Builder::new()
-        .with_config(config)
-        .with_src(crate_dir.join("src/ffi/mod.rs"))
-        .with_src(crate_dir.join("src/ffi/types.rs"))
+    let mut builder = cbindgen::Builder::new().with_config(config);
+    for s in sources {
+        builder = builder.with_src(crate_dir.join(s));
+    }
+    builder
         .generate()
         .expect("cbindgen could not generate the header")
         .write(&mut raw);
@@ -55,10 +56,24 @@ fn main() {
         println!("cargo:rerun-if-changed={f}");
     }
     println!("cargo:rerun-if-env-changed=JM_UPDATE_HEADERS");
-    let generated = out_dir.join("jmInclude.h");
-    generate(&crate_dir, "cbindgen.toml", &generated);
-    if std::env::var_os("JM_UPDATE_HEADERS").is_some() {
-        std::fs::create_dir_all(crate_dir.join("include")).unwrap();
-        std::fs::copy(&generated, crate_dir.join("include/jmInclude.h")).unwrap();
+    let headers = [
+        (
+            "jmInclude.h",
+            "cbindgen.toml",
+            &["src/ffi/mod.rs", "src/ffi/types.rs"][..],
+        ),
+        (
+            "hirdls.h",
+            "cbindgen-hirdls.toml",
+            &["src/ffi/hirdls.rs"][..],
+        ),
+    ];
+    for (name, config, sources) in headers {
+        let generated = out_dir.join(name);
+        generate(&crate_dir, config, sources, &generated);
+        if std::env::var_os("JM_UPDATE_HEADERS").is_some() {
+            std::fs::create_dir_all(crate_dir.join("include")).unwrap();
+            std::fs::copy(&generated, crate_dir.join("include").join(name)).unwrap();
+        }
     }
 }

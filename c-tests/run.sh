@@ -5,7 +5,8 @@
 # target/release; `cargo test` passes the directory of the library it just
 # built), runs each under valgrind with zero errors and zero leaks allowed,
 # compares the demonstration's output byte for byte with the golden file,
-# and checks that jmInclude.h compiles warning-free as C89, C11 and C++.
+# and checks that jmInclude.h and hirdls.h compile warning-free as C89, C11
+# and C++.
 # Ends with "N passed, N failed"; exits non-zero if anything failed.
 set -uo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
@@ -28,6 +29,11 @@ cp "$build/header_only.c" "$build/header_only.cpp"
 step header-c89 gcc -std=c89 -pedantic -Wall -Wextra -Werror $inc -c "$build/header_only.c" -o "$build/h89.o"
 step header-c11 gcc -std=c11 -Wall -Wextra -Werror $inc -c "$build/header_only.c" -o "$build/h11.o"
 step header-c++ g++ -Wall -Wextra -Werror $inc -c "$build/header_only.cpp" -o "$build/hxx.o"
+printf '#include "hirdls.h"\nint main(void) { HirdlsStatus s = hirdlsOk; HirdlsTable *t = 0; (void)s; (void)t; return 0; }\n' > "$build/hirdls_only.c"
+cp "$build/hirdls_only.c" "$build/hirdls_only.cpp"
+step hirdls-header-c89 gcc -std=c89 -pedantic -Wall -Wextra -Werror $inc -c "$build/hirdls_only.c" -o "$build/r89.o"
+step hirdls-header-c11 gcc -std=c11 -Wall -Wextra -Werror $inc -c "$build/hirdls_only.c" -o "$build/r11.o"
+step hirdls-header-c++ g++ -Wall -Wextra -Werror $inc -c "$build/hirdls_only.cpp" -o "$build/rxx.o"
 
 # The programs: the memo's demo and the layout/loop tests are C89; the
 # error and thread tests use POSIX (dup2, pthreads).
@@ -39,6 +45,7 @@ step build-layout      $c89   "$here/test_layout.c" -L"$lib" -ljm -lm -o "$build
 step build-loop        $c89   "$here/test_loop.c" -L"$lib" -ljm -lm -o "$build/test_loop"
 step build-errors      $posix "$here/test_errors.c" -L"$lib" -ljm -lm -o "$build/test_errors"
 step build-threads     $posix "$here/test_threads.c" -L"$lib" -ljm -lm -o "$build/test_threads"
+step build-hirdls      $c89   "$here/test_hirdls.c" -L"$lib" -ljm -lm -o "$build/test_hirdls"
 
 vg="valgrind -q --error-exitcode=99 --leak-check=full --errors-for-leak-kinds=definite,indirect,possible"
 export LD_LIBRARY_PATH="$lib${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}"
@@ -47,7 +54,7 @@ for prog in jmDemoProgram jmDemoProgram-static; do
   step "run-$prog" bash -c "cd '$build' && $vg ./$prog"
   step "golden-$prog" cmp "$build/jmDemoProgramOut.txt" "$here/expected/jmDemoProgramOut.txt"
 done
-for t in test_layout test_errors test_loop test_threads; do
+for t in test_layout test_errors test_loop test_threads test_hirdls; do
   step "run-$t" bash -c "cd '$build' && $vg ./$t"
   grep -h "passed," "$build/run-$t.log" | sed 's/^/     /'
 done

@@ -26,6 +26,10 @@
 // the doc comments, where rustdoc would read them as links.
 #![allow(rustdoc::broken_intra_doc_links)]
 
+/// The HIRDLS C API, which has its own header (`include/hirdls.h`).
+///
+/// cbindgen:ignore
+pub mod hirdls;
 mod types;
 
 pub use types::{
@@ -832,6 +836,17 @@ mod header {
 
     /// The header's `enum jmErrorCodes` lists exactly the codes of
     /// `crate::Error`, in order (the numbers' one source of truth).
+    /// The same for include/hirdls.h.
+    #[test]
+    fn committed_hirdls_header_is_current() {
+        let generated = include_str!(concat!(env!("OUT_DIR"), "/hirdls.h"));
+        let committed = include_str!("../../include/hirdls.h");
+        assert!(
+            generated == committed,
+            "include/hirdls.h is stale: regenerate it with `JM_UPDATE_HEADERS=1 cargo build` and commit it"
+        );
+    }
+
     #[test]
     fn header_error_codes_match_the_error_type() {
         let h = include_str!("../../include/jmInclude.h");

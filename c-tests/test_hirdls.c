@@ -1,0 +1,118 @@
+/* test_hirdls.c -- the HIRDLS C API (hirdls.h): tables from CSV with line
+   and column errors, interpolation, the pretest, safing, the emergency stop,
+   NULL pointers and bad enums, and every status message. */
+#include <math.h>
+#include <string.h>
+#include "hirdls.h"
+#include "check.h"
+
+static HirdlsConfig config(void)
+{
+  HirdlsConfig c;
+  HirdlsAxisConfig a;
+  memset(&c, 0, sizeof c);
+  a.min = -50000.; a.max = 50000.; a.rate_max = 20000.; a.accel_max = 200000.;
+  a.inertia = 2e-9; a.torque_constant = 0.05; a.resistance = 10.; a.spring = 0.; a.neutral = 0.;
+  a.safe = 0.; a.safing_accel = 100000.; a.emergency_accel = 150000.;
+  c.az = a;
+  c.el = a;
+  c.el.spring = 1e-7;
+  return c;
+}
+
+int main(void)
+{
+  const char *csv = "dt,az,el,az_rate,el_rate\n# two steps\n0.5,1000,-2000,0,0\n0.5,1000,-2000,0,0\n";
+  HirdlsTable *t = NULL;
+  HirdlsMotion *m = NULL;
+  HirdlsAxisState s;
+  HirdlsReport r;
+  HirdlsSafing sf;
+  HirdlsEStop es;
+  HirdlsState st;
+  HirdlsConfig c = config();
+  int line = 0, col = 0, stopped = -1, i;
+
+  /* tables */
+  CHECK_CODE(hirdlsTableFromCsv(csv, &c.initial, &t, &line, &col), hirdlsOk);
+  CHECK(hirdlsTableLength(t) == 2);
+  CHECK_CODE(hirdlsTableFromCsv("dt,az,el,az_rate,el_rate\n1,2,x,4,5\n", NULL, &t, &line, &col), hirdlsCsvError);
+  CHECK(line == 2 && col == 5);
+  CHECK_CODE(hirdlsTableFromCsv("dt,az,el,az_rate,el_rate\n0,2,3,4,5\n", NULL, &t, NULL, NULL), hirdlsCsvError);
+  CHECK_CODE(hirdlsTableFromCsv(NULL, NULL, &t, NULL, NULL), hirdlsNullPointer);
+  CHECK_CODE(hirdlsTableFromCsv(csv, NULL, NULL, NULL, NULL), hirdlsNullPointer);
+  CHECK(hirdlsTableLength(NULL) == 0);
+  CHECK(hirdlsTableLength(t) == 2); /* errors left the table alone */
+
+  /* interpolation: the end of entry 1 is exactly its state, for each profile */
+  for (i = 0; i < 3; i++) {
+    CHECK_CODE(hirdlsMotionNew(t, i, &m), hirdlsOk);
+    CHECK(hirdlsMotionDuration(m) == 1.0);
+    CHECK_CODE(hirdlsMotionEval(m, 0, 0.5, &s), hirdlsOk);
+    CHECK(fabs(s.angle - 1000.) < 1e-9 && fabs(s.rate) < 1e-9);
+    CHECK_CODE(hirdlsMotionEval(m, 1, 0.25, &s), hirdlsOk);
+    CHECK(fabs(s.angle + 1000.) < 1e-9); /* half way at the mid-point */
+    hirdlsMotionFree(m);
+    m = NULL;
+  }
+  CHECK_CODE(hirdlsMotionNew(t, 3, &m), hirdlsBadProfile);
+  CHECK_CODE(hirdlsMotionNew(t, -1, &m), hirdlsBadProfile);
+  CHECK_CODE(hirdlsMotionNew(NULL, 0, &m), hirdlsNullPointer);
+  CHECK_CODE(hirdlsMotionNew(t, 0, NULL), hirdlsNullPointer);
+  CHECK(m == NULL);
+  CHECK_CODE(hirdlsMotionNew(t, 0, &m), hirdlsOk);
+  CHECK_CODE(hirdlsMotionEval(m, 2, 0., &s), hirdlsBadAxis);
+  CHECK_CODE(hirdlsMotionEval(m, 0, 0. / 0., &s), hirdlsBadNumber);
+  CHECK_CODE(hirdlsMotionEval(m, 0, 0., NULL), hirdlsNullPointer);
+  CHECK_CODE(hirdlsMotionEval(NULL, 0, 0., &s), hirdlsNullPointer);
+  { double d = hirdlsMotionDuration(NULL); CHECK(d != d); } /* NaN (C89 has no isnan) */
+
+  /* the pretest: constant acceleration 4*1000/0.5^2 = 16000 on az */
+  CHECK_CODE(hirdlsPretest(t, &c, 0, &r), hirdlsOk);
+  CHECK(fabs(r.az.peak_accel - 16000.) < 1e-9 && r.n_violations == 0 && r.duration == 1.0);
+  CHECK(r.az.avg_power > 0. && r.el.min_angle == -2000.);
+  CHECK_CODE(hirdlsPretest(t, &c, 2, &r), hirdlsOk);
+  CHECK(fabs(r.az.peak_accel - 32000.) < 1e-9); /* versine: twice the mean */
+  c.az.max = 500.;
+  CHECK_CODE(hirdlsPretest(t, &c, 0, &r), hirdlsOk);
+  CHECK(r.n_violations == 2); /* entries 1 and 2 pass az max */
+  c.az.max = c.az.min;
+  CHECK_CODE(hirdlsPretest(t, &c, 0, &r), hirdlsBadConfig);
+  c = config();
+  CHECK_CODE(hirdlsPretest(t, NULL, 0, &r), hirdlsNullPointer);
+  CHECK_CODE(hirdlsPretest(t, &c, 7, &r), hirdlsBadProfile);
+
+  /* safing from a state, and during the table */
+  st.az = 4000.; st.el = -3000.; st.az_rate = 0.; st.el_rate = -500.; /* el moving away: case 1 */
+  CHECK_CODE(hirdlsSafeFromState(&c, &st, 0., 0, &sf), hirdlsOk);
+  CHECK(sf.interval > 0. && sf.speed_limit_met == 1 && sf.az_case == 3 && sf.el_case == 1);
+  CHECK_CODE(hirdlsSafeDuring(m, &c, 0.2, &sf), hirdlsOk);
+  CHECK(sf.start_time == 0.25 && fabs(sf.start.az - 500.) < 1e-9);
+  st.az = 1. / 0.;
+  CHECK_CODE(hirdlsSafeFromState(&c, &st, 0., 0, &sf), hirdlsBadNumber);
+  CHECK_CODE(hirdlsSafeFromState(&c, NULL, 0., 0, &sf), hirdlsNullPointer);
+  CHECK_CODE(hirdlsSafeDuring(m, &c, 0. / 0., &sf), hirdlsBadNumber);
+
+  /* the emergency stop: the table stays inside, a fast ramp does not */
+  CHECK_CODE(hirdlsEmergencyMonitor(m, &c, 100., &es, &stopped), hirdlsOk);
+  CHECK(stopped == 0);
+  hirdlsMotionFree(m);
+  hirdlsTableFree(t);
+  st.az = 40000.; st.el = 0.; st.az_rate = 20000.; st.el_rate = 0.;
+  CHECK_CODE(hirdlsTableFromCsv("dt,az,el,az_rate,el_rate\n2,80000,0,20000,0\n", &st, &t, NULL, NULL), hirdlsOk);
+  CHECK_CODE(hirdlsMotionNew(t, 0, &m), hirdlsOk);
+  CHECK_CODE(hirdlsEmergencyMonitor(m, &c, 50., &es, &stopped), hirdlsOk);
+  CHECK(stopped == 1 && es.axis == 0 && es.az_stop_angle <= c.az.max && es.az_stop_angle > 40000.);
+  CHECK_CODE(hirdlsEmergencyMonitor(m, &c, 0., &es, &stopped), hirdlsBadNumber);
+  CHECK_CODE(hirdlsEmergencyMonitor(m, &c, 50., NULL, &stopped), hirdlsNullPointer);
+  hirdlsMotionFree(m);
+  hirdlsTableFree(t);
+  hirdlsTableFree(NULL);
+  hirdlsMotionFree(NULL);
+
+  /* messages */
+  for (i = 0; i <= hirdlsInternalError; i++) CHECK(hirdlsStrError(i) != NULL && strlen(hirdlsStrError(i)) > 0);
+  CHECK(strcmp(hirdlsStrError(hirdlsCsvError), "malformed scan-table CSV") == 0);
+  CHECK(strcmp(hirdlsStrError(99), "unknown HIRDLS status") == 0);
+  return check_summary("test_hirdls");
+}

@@ -1,0 +1,705 @@
+//! The HIRDLS C API (`include/hirdls.h`): opaque handles for tables and
+//! motions, plain structs for states, configuration and results, integer
+//! status codes with messages, and free functions. Like the jm layer, each
+//! function only checks, converts and delegates to `crate::hirdls`, inside a
+//! panic guard.
+
+use crate::hirdls::{self as h, AccelProfile, MirrorAxis};
+use std::ffi::CStr;
+use std::os::raw::{c_char, c_int};
+use std::panic::{catch_unwind, AssertUnwindSafe};
+
+/// Status codes of the HIRDLS C API.
+///
+/// ```
+/// assert_eq!(jm::ffi::hirdls::HirdlsStatus::hirdlsCsvError as i32, 4);
+/// ```
+#[repr(C)]
+#[allow(non_camel_case_types, clippy::enum_variant_names)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum HirdlsStatus {
+    /// Success.
+    hirdlsOk = 0,
+    /// A required pointer was NULL.
+    hirdlsNullPointer,
+    /// The profile is not 0 (const), 1 (sine bell) or 2 (versine).
+    hirdlsBadProfile,
+    /// The axis is not 0 (az) or 1 (el).
+    hirdlsBadAxis,
+    /// The CSV text is malformed (line and column are returned).
+    hirdlsCsvError,
+    /// A configuration value is unusable.
+    hirdlsBadConfig,
+    /// A time or rate that is not finite (or not positive where required).
+    hirdlsBadNumber,
+    /// An internal error (a caught panic).
+    hirdlsInternalError,
+}
+
+impl HirdlsStatus {
+    const ALL: [HirdlsStatus; 8] = [
+        HirdlsStatus::hirdlsOk,
+        HirdlsStatus::hirdlsNullPointer,
+        HirdlsStatus::hirdlsBadProfile,
+        HirdlsStatus::hirdlsBadAxis,
+        HirdlsStatus::hirdlsCsvError,
+        HirdlsStatus::hirdlsBadConfig,
+        HirdlsStatus::hirdlsBadNumber,
+        HirdlsStatus::hirdlsInternalError,
+    ];
+
+    fn message(self) -> &'static CStr {
+        match self {
+            HirdlsStatus::hirdlsOk => c"success",
+            HirdlsStatus::hirdlsNullPointer => c"a required pointer is NULL",
+            HirdlsStatus::hirdlsBadProfile => c"unknown profile (0 const, 1 sine bell, 2 versine)",
+            HirdlsStatus::hirdlsBadAxis => c"unknown axis (0 az, 1 el)",
+            HirdlsStatus::hirdlsCsvError => c"malformed scan-table CSV",
+            HirdlsStatus::hirdlsBadConfig => c"unusable configuration value",
+            HirdlsStatus::hirdlsBadNumber => c"time or rate not finite or not positive",
+            HirdlsStatus::hirdlsInternalError => c"internal error",
+        }
+    }
+}
+
+/// A mirror state (both axes).
+///
+/// ```
+/// let s = jm::ffi::hirdls::HirdlsState { az: 1.0, el: 0.0, az_rate: 0.0, el_rate: 0.0 };
+/// assert_eq!(s.az, 1.0);
+/// ```
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct HirdlsState {
+    /// Azimuth angle.
+    pub az: f64,
+    /// Elevation angle.
+    pub el: f64,
+    /// Azimuth rate.
+    pub az_rate: f64,
+    /// Elevation rate.
+    pub el_rate: f64,
+}
+
+/// One axis's limits, motor model and safing/e-stop accelerations.
+///
+/// ```
+/// let a: jm::ffi::hirdls::HirdlsAxisConfig = jm::hirdls::AxisConfig::example().into();
+/// assert_eq!(a.max, 50_000.0);
+/// ```
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct HirdlsAxisConfig {
+    /// Lowest angle.
+    pub min: f64,
+    /// Highest angle.
+    pub max: f64,
+    /// Largest |rate|.
+    pub rate_max: f64,
+    /// Largest |acceleration|.
+    pub accel_max: f64,
+    /// Moment of inertia.
+    pub inertia: f64,
+    /// Torque constant.
+    pub torque_constant: f64,
+    /// Winding resistance.
+    pub resistance: f64,
+    /// Spring constant (0 for none).
+    pub spring: f64,
+    /// Spring neutral angle.
+    pub neutral: f64,
+    /// Safe angle.
+    pub safe: f64,
+    /// Safing acceleration.
+    pub safing_accel: f64,
+    /// Emergency acceleration.
+    pub emergency_accel: f64,
+}
+
+/// The configuration: initial state and both axes.
+///
+/// ```
+/// let c: jm::ffi::hirdls::HirdlsConfig = jm::hirdls::Config::example().into();
+/// assert!(c.el.spring > 0.0);
+/// ```
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct HirdlsConfig {
+    /// State before entry 1.
+    pub initial: HirdlsState,
+    /// Azimuth.
+    pub az: HirdlsAxisConfig,
+    /// Elevation.
+    pub el: HirdlsAxisConfig,
+}
+
+/// Angle, rate and acceleration of one axis.
+///
+/// ```
+/// assert_eq!(jm::ffi::hirdls::HirdlsAxisState::default().rate, 0.0);
+/// ```
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct HirdlsAxisState {
+    /// Angle.
+    pub angle: f64,
+    /// Rate.
+    pub rate: f64,
+    /// Acceleration.
+    pub accel: f64,
+}
+
+/// The pretest figures of one axis.
+///
+/// ```
+/// assert_eq!(jm::ffi::hirdls::HirdlsAxisReport::default().avg_power, 0.0);
+/// ```
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct HirdlsAxisReport {
+    /// Largest |acceleration|.
+    pub peak_accel: f64,
+    /// Largest |rate|.
+    pub peak_rate: f64,
+    /// When.
+    pub peak_rate_time: f64,
+    /// Lowest angle.
+    pub min_angle: f64,
+    /// When.
+    pub min_angle_time: f64,
+    /// Highest angle.
+    pub max_angle: f64,
+    /// When.
+    pub max_angle_time: f64,
+    /// Average copper loss.
+    pub avg_power: f64,
+}
+
+/// The pretest report: per-axis figures and the number of violations.
+///
+/// ```
+/// assert_eq!(jm::ffi::hirdls::HirdlsReport::default().n_violations, 0);
+/// ```
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct HirdlsReport {
+    /// Total duration.
+    pub duration: f64,
+    /// Azimuth.
+    pub az: HirdlsAxisReport,
+    /// Elevation.
+    pub el: HirdlsAxisReport,
+    /// How many limit violations the table has.
+    pub n_violations: c_int,
+}
+
+/// A safing plan.
+///
+/// ```
+/// assert_eq!(jm::ffi::hirdls::HirdlsSafing::default().az_case, 0);
+/// ```
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct HirdlsSafing {
+    /// When safing starts.
+    pub start_time: f64,
+    /// The state it starts from.
+    pub start: HirdlsState,
+    /// The interval.
+    pub interval: f64,
+    /// Azimuth case (1, 2 or 3).
+    pub az_case: c_int,
+    /// Elevation case.
+    pub el_case: c_int,
+    /// Azimuth first- and second-half accelerations.
+    pub az_accel_first: f64,
+    /// Azimuth second-half acceleration.
+    pub az_accel_second: f64,
+    /// Elevation first-half acceleration.
+    pub el_accel_first: f64,
+    /// Elevation second-half acceleration.
+    pub el_accel_second: f64,
+    /// 1 if the interval was lengthened for the rate limit.
+    pub extended: c_int,
+    /// 1 if the rate limit is met.
+    pub speed_limit_met: c_int,
+}
+
+/// An emergency stop.
+///
+/// ```
+/// assert_eq!(jm::ffi::hirdls::HirdlsEStop::default().axis, 0);
+/// ```
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct HirdlsEStop {
+    /// When braking began.
+    pub time: f64,
+    /// The axis that set it off (0 az, 1 el).
+    pub axis: c_int,
+    /// When and where azimuth came to rest.
+    pub az_stop_time: f64,
+    /// Azimuth stop angle.
+    pub az_stop_angle: f64,
+    /// When elevation came to rest.
+    pub el_stop_time: f64,
+    /// Elevation stop angle.
+    pub el_stop_angle: f64,
+}
+
+/// An opaque scan table.
+pub struct HirdlsTable(h::ScanTable);
+
+/// An opaque interpolated motion.
+pub struct HirdlsMotion(h::Motion);
+
+impl From<h::MirrorState> for HirdlsState {
+    fn from(s: h::MirrorState) -> Self {
+        HirdlsState {
+            az: s.az,
+            el: s.el,
+            az_rate: s.az_rate,
+            el_rate: s.el_rate,
+        }
+    }
+}
+
+impl From<HirdlsState> for h::MirrorState {
+    fn from(s: HirdlsState) -> Self {
+        h::MirrorState {
+            az: s.az,
+            el: s.el,
+            az_rate: s.az_rate,
+            el_rate: s.el_rate,
+        }
+    }
+}
+
+macro_rules! axis_config_fields {
+    ($from:ty => $to:ident) => {
+        impl From<$from> for $to {
+            fn from(a: $from) -> Self {
+                $to {
+                    min: a.min,
+                    max: a.max,
+                    rate_max: a.rate_max,
+                    accel_max: a.accel_max,
+                    inertia: a.inertia,
+                    torque_constant: a.torque_constant,
+                    resistance: a.resistance,
+                    spring: a.spring,
+                    neutral: a.neutral,
+                    safe: a.safe,
+                    safing_accel: a.safing_accel,
+                    emergency_accel: a.emergency_accel,
+                }
+            }
+        }
+    };
+}
+axis_config_fields!(h::AxisConfig => HirdlsAxisConfig);
+use h::AxisConfig as CoreAxisConfig;
+axis_config_fields!(HirdlsAxisConfig => CoreAxisConfig);
+
+impl From<h::Config> for HirdlsConfig {
+    fn from(c: h::Config) -> Self {
+        HirdlsConfig {
+            initial: c.initial.into(),
+            az: c.az.into(),
+            el: c.el.into(),
+        }
+    }
+}
+
+impl From<HirdlsConfig> for h::Config {
+    fn from(c: HirdlsConfig) -> Self {
+        h::Config {
+            initial: c.initial.into(),
+            az: c.az.into(),
+            el: c.el.into(),
+        }
+    }
+}
+
+fn guard(body: impl FnOnce() -> Result<(), HirdlsStatus>) -> c_int {
+    match catch_unwind(AssertUnwindSafe(body)) {
+        Ok(Ok(())) => 0,
+        Ok(Err(s)) => s as c_int,
+        Err(_) => HirdlsStatus::hirdlsInternalError as c_int,
+    }
+}
+
+fn to_profile(p: c_int) -> Result<AccelProfile, HirdlsStatus> {
+    match p {
+        0 => Ok(AccelProfile::Constant),
+        1 => Ok(AccelProfile::SineBell),
+        2 => Ok(AccelProfile::Versine),
+        _ => Err(HirdlsStatus::hirdlsBadProfile),
+    }
+}
+
+/// Reads a configuration and checks it.
+///
+/// # Safety
+/// `c` is NULL or valid.
+unsafe fn config(c: *const HirdlsConfig) -> Result<h::Config, HirdlsStatus> {
+    // SAFETY: NULL or valid, per the contract.
+    let c: h::Config = (*unsafe { c.as_ref() }.ok_or(HirdlsStatus::hirdlsNullPointer)?).into();
+    c.check().map_err(|_| HirdlsStatus::hirdlsBadConfig)?;
+    Ok(c)
+}
+
+/// Writes `v` through `out`.
+///
+/// # Safety
+/// `out` is NULL or valid for writing.
+unsafe fn put<T>(out: *mut T, v: T) -> Result<(), HirdlsStatus> {
+    // SAFETY: NULL or valid for writing, per the contract.
+    let slot = unsafe { out.as_mut() }.ok_or(HirdlsStatus::hirdlsNullPointer)?;
+    *slot = v;
+    Ok(())
+}
+
+/// Parses a scan table from CSV text (header `dt,az,el,az_rate,el_rate`).
+///
+/// On a malformed line returns `hirdlsCsvError` and, when `line`/`column`
+/// are not NULL, where it is.
+///
+/// # Safety
+/// `csv` is NULL or NUL-terminated; `initial` NULL or valid; `out`, `line`,
+/// `column` NULL or valid for writing. Free the table with `hirdlsTableFree`.
+#[no_mangle]
+pub unsafe extern "C" fn hirdlsTableFromCsv(
+    csv: *const c_char,
+    initial: *const HirdlsState,
+    out: *mut *mut HirdlsTable,
+    line: *mut c_int,
+    column: *mut c_int,
+) -> c_int {
+    guard(|| {
+        if csv.is_null() || out.is_null() {
+            return Err(HirdlsStatus::hirdlsNullPointer);
+        }
+        // SAFETY: non-NULL and NUL-terminated, per the contract.
+        let text = unsafe { CStr::from_ptr(csv) }.to_string_lossy();
+        // SAFETY: NULL or valid.
+        let init = unsafe { initial.as_ref() }.copied().unwrap_or_default();
+        match h::ScanTable::from_csv(init.into(), &text) {
+            Ok(t) => {
+                // SAFETY: out is non-NULL (checked) and valid for writing.
+                unsafe { *out = Box::into_raw(Box::new(HirdlsTable(t))) };
+                Ok(())
+            }
+            Err(e) => {
+                // SAFETY: NULL (skipped) or valid for writing.
+                unsafe {
+                    if let Some(l) = line.as_mut() {
+                        *l = c_int::try_from(e.line).unwrap_or(c_int::MAX);
+                    }
+                    if let Some(c) = column.as_mut() {
+                        *c = c_int::try_from(e.column).unwrap_or(c_int::MAX);
+                    }
+                }
+                Err(HirdlsStatus::hirdlsCsvError)
+            }
+        }
+    })
+}
+
+/// The number of entries of a table (0 for NULL).
+///
+/// # Safety
+/// `t` is NULL or a table from `hirdlsTableFromCsv`.
+#[no_mangle]
+pub unsafe extern "C" fn hirdlsTableLength(t: *const HirdlsTable) -> c_int {
+    // SAFETY: NULL or valid, per the contract.
+    unsafe { t.as_ref() }.map_or(0, |t| {
+        c_int::try_from(t.0.entries().len()).unwrap_or(c_int::MAX)
+    })
+}
+
+/// Frees a table (NULL is ignored).
+///
+/// # Safety
+/// `t` is NULL or a table from `hirdlsTableFromCsv`, not used afterwards.
+#[no_mangle]
+pub unsafe extern "C" fn hirdlsTableFree(t: *mut HirdlsTable) {
+    if !t.is_null() {
+        // SAFETY: t came from Box::into_raw and is freed once.
+        drop(unsafe { Box::from_raw(t) });
+    }
+}
+
+/// Interpolates a table with a profile (0 const, 1 sine bell, 2 versine).
+///
+/// # Safety
+/// `t` is NULL or a valid table; `out` NULL or valid for writing. Free the
+/// motion with `hirdlsMotionFree`.
+#[no_mangle]
+pub unsafe extern "C" fn hirdlsMotionNew(
+    t: *const HirdlsTable,
+    profile: c_int,
+    out: *mut *mut HirdlsMotion,
+) -> c_int {
+    guard(|| {
+        // SAFETY: NULL or valid, per the contract.
+        let t = unsafe { t.as_ref() }.ok_or(HirdlsStatus::hirdlsNullPointer)?;
+        let p = to_profile(profile)?;
+        let m = Box::into_raw(Box::new(HirdlsMotion(h::Motion::new(&t.0, p))));
+        // SAFETY: NULL or valid for writing; on NULL the motion is freed.
+        unsafe { put(out, m) }.inspect_err(|_| {
+            // SAFETY: m came from Box::into_raw just above.
+            drop(unsafe { Box::from_raw(m) });
+        })
+    })
+}
+
+/// The total duration of a motion (NaN for NULL).
+///
+/// # Safety
+/// `m` is NULL or a valid motion.
+#[no_mangle]
+pub unsafe extern "C" fn hirdlsMotionDuration(m: *const HirdlsMotion) -> f64 {
+    // SAFETY: NULL or valid, per the contract.
+    unsafe { m.as_ref() }.map_or(f64::NAN, |m| m.0.duration())
+}
+
+/// One axis (0 az, 1 el) of a motion at time `t`.
+///
+/// # Safety
+/// `m` is NULL or a valid motion; `out` NULL or valid for writing.
+#[no_mangle]
+pub unsafe extern "C" fn hirdlsMotionEval(
+    m: *const HirdlsMotion,
+    axis: c_int,
+    t: f64,
+    out: *mut HirdlsAxisState,
+) -> c_int {
+    guard(|| {
+        // SAFETY: NULL or valid, per the contract.
+        let m = unsafe { m.as_ref() }.ok_or(HirdlsStatus::hirdlsNullPointer)?;
+        let axis = match axis {
+            0 => MirrorAxis::Az,
+            1 => MirrorAxis::El,
+            _ => return Err(HirdlsStatus::hirdlsBadAxis),
+        };
+        if !t.is_finite() {
+            return Err(HirdlsStatus::hirdlsBadNumber);
+        }
+        let s = m.0.eval(axis, t);
+        // SAFETY: NULL or valid for writing.
+        unsafe {
+            put(
+                out,
+                HirdlsAxisState {
+                    angle: s.angle,
+                    rate: s.rate,
+                    accel: s.accel,
+                },
+            )
+        }
+    })
+}
+
+/// Frees a motion (NULL is ignored).
+///
+/// # Safety
+/// `m` is NULL or a motion from `hirdlsMotionNew`, not used afterwards.
+#[no_mangle]
+pub unsafe extern "C" fn hirdlsMotionFree(m: *mut HirdlsMotion) {
+    if !m.is_null() {
+        // SAFETY: m came from Box::into_raw and is freed once.
+        drop(unsafe { Box::from_raw(m) });
+    }
+}
+
+fn axis_report(a: &h::AxisReport) -> HirdlsAxisReport {
+    HirdlsAxisReport {
+        peak_accel: a.peak_accel,
+        peak_rate: a.peak_rate,
+        peak_rate_time: a.peak_rate_time,
+        min_angle: a.min_angle,
+        min_angle_time: a.min_angle_time,
+        max_angle: a.max_angle,
+        max_angle_time: a.max_angle_time,
+        avg_power: a.avg_power,
+    }
+}
+
+/// The pretest report of a table under a configuration and profile.
+///
+/// # Safety
+/// `t`, `cfg` NULL or valid; `out` NULL or valid for writing.
+#[no_mangle]
+pub unsafe extern "C" fn hirdlsPretest(
+    t: *const HirdlsTable,
+    cfg: *const HirdlsConfig,
+    profile: c_int,
+    out: *mut HirdlsReport,
+) -> c_int {
+    guard(|| {
+        // SAFETY: NULL or valid, per the contract.
+        let t = unsafe { t.as_ref() }.ok_or(HirdlsStatus::hirdlsNullPointer)?;
+        // SAFETY: NULL or valid.
+        let c = unsafe { config(cfg) }?;
+        let r = h::Report::new(&t.0, &c, to_profile(profile)?);
+        let rep = HirdlsReport {
+            duration: r.duration,
+            az: axis_report(&r.az),
+            el: axis_report(&r.el),
+            n_violations: c_int::try_from(r.violations.len()).unwrap_or(c_int::MAX),
+        };
+        // SAFETY: NULL or valid for writing.
+        unsafe { put(out, rep) }
+    })
+}
+
+/// Plans safing from a state at time `t0` (the command obeyed at once).
+///
+/// # Safety
+/// `cfg`, `state` NULL or valid; `out` NULL or valid for writing.
+#[no_mangle]
+pub unsafe extern "C" fn hirdlsSafeFromState(
+    cfg: *const HirdlsConfig,
+    state: *const HirdlsState,
+    t0: f64,
+    profile: c_int,
+    out: *mut HirdlsSafing,
+) -> c_int {
+    guard(|| {
+        // SAFETY: NULL or valid, per the contract.
+        let c = unsafe { config(cfg) }?;
+        // SAFETY: NULL or valid.
+        let s = *unsafe { state.as_ref() }.ok_or(HirdlsStatus::hirdlsNullPointer)?;
+        let p = to_profile(profile)?;
+        if ![s.az, s.el, s.az_rate, s.el_rate, t0]
+            .iter()
+            .all(|x| x.is_finite())
+        {
+            return Err(HirdlsStatus::hirdlsBadNumber);
+        }
+        let plan = h::SafingPlan::from_state(s.into(), t0, &c, p);
+        // SAFETY: NULL or valid for writing.
+        unsafe { put(out, safing(&plan)) }
+    })
+}
+
+/// Plans safing for a command at time `t` during a motion (release
+/// behaviour: the motion finishes to the next half-interval boundary).
+///
+/// # Safety
+/// `m`, `cfg` NULL or valid; `out` NULL or valid for writing.
+#[no_mangle]
+pub unsafe extern "C" fn hirdlsSafeDuring(
+    m: *const HirdlsMotion,
+    cfg: *const HirdlsConfig,
+    t: f64,
+    out: *mut HirdlsSafing,
+) -> c_int {
+    guard(|| {
+        // SAFETY: NULL or valid, per the contract.
+        let m = unsafe { m.as_ref() }.ok_or(HirdlsStatus::hirdlsNullPointer)?;
+        // SAFETY: NULL or valid.
+        let c = unsafe { config(cfg) }?;
+        if !t.is_finite() {
+            return Err(HirdlsStatus::hirdlsBadNumber);
+        }
+        let plan = h::SafingPlan::during(&m.0, t, &c);
+        // SAFETY: NULL or valid for writing.
+        unsafe { put(out, safing(&plan)) }
+    })
+}
+
+fn safing(p: &h::SafingPlan) -> HirdlsSafing {
+    HirdlsSafing {
+        start_time: p.start_time,
+        start: p.start.into(),
+        interval: p.interval,
+        az_case: c_int::from(p.az.case),
+        el_case: c_int::from(p.el.case),
+        az_accel_first: p.az.accel_first,
+        az_accel_second: p.az.accel_second,
+        el_accel_first: p.el.accel_first,
+        el_accel_second: p.el.accel_second,
+        extended: c_int::from(p.extended),
+        speed_limit_met: c_int::from(p.speed_limit_met),
+    }
+}
+
+/// Monitors a motion sampled at `rate_hz`, looking one sample ahead. Sets
+/// `*stopped` to 1 and fills `out` when an emergency stop is needed, else 0.
+///
+/// # Safety
+/// `m`, `cfg` NULL or valid; `out`, `stopped` NULL or valid for writing.
+#[no_mangle]
+pub unsafe extern "C" fn hirdlsEmergencyMonitor(
+    m: *const HirdlsMotion,
+    cfg: *const HirdlsConfig,
+    rate_hz: f64,
+    out: *mut HirdlsEStop,
+    stopped: *mut c_int,
+) -> c_int {
+    guard(|| {
+        // SAFETY: NULL or valid, per the contract.
+        let m = unsafe { m.as_ref() }.ok_or(HirdlsStatus::hirdlsNullPointer)?;
+        // SAFETY: NULL or valid.
+        let c = unsafe { config(cfg) }?;
+        if !(rate_hz > 0. && rate_hz.is_finite()) {
+            return Err(HirdlsStatus::hirdlsBadNumber);
+        }
+        if out.is_null() || stopped.is_null() {
+            return Err(HirdlsStatus::hirdlsNullPointer);
+        }
+        let stop = h::Monitor::LookAhead.run(&m.0, &c, rate_hz);
+        // SAFETY: both non-NULL (checked) and valid for writing.
+        unsafe {
+            *stopped = c_int::from(stop.is_some());
+            *out = stop.map_or(HirdlsEStop::default(), |s| HirdlsEStop {
+                time: s.time,
+                axis: c_int::from(s.axis == MirrorAxis::El),
+                az_stop_time: s.az.stop_time,
+                az_stop_angle: s.az.stop_angle,
+                el_stop_time: s.el.stop_time,
+                el_stop_angle: s.el.stop_angle,
+            });
+        }
+        Ok(())
+    })
+}
+
+/// The message for a status code (a static string; unknown codes too).
+///
+/// # Safety
+/// None: any value is accepted; the result is never NULL.
+#[no_mangle]
+pub extern "C" fn hirdlsStrError(status: c_int) -> *const c_char {
+    usize::try_from(status)
+        .ok()
+        .and_then(|i| HirdlsStatus::ALL.get(i))
+        .map_or(c"unknown HIRDLS status".as_ptr(), |s| s.message().as_ptr())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_status_has_a_message() {
+        for (i, s) in HirdlsStatus::ALL.iter().enumerate() {
+            assert_eq!(*s as usize, i);
+            // SAFETY: hirdlsStrError returns static NUL-terminated strings.
+            let m = unsafe { CStr::from_ptr(hirdlsStrError(i as c_int)) };
+            assert!(!m.to_bytes().is_empty());
+        }
+        // SAFETY: as above.
+        let m = unsafe { CStr::from_ptr(hirdlsStrError(99)) };
+        assert_eq!(m.to_str().unwrap(), "unknown HIRDLS status");
+    }
+
+    #[test]
+    fn config_round_trips() {
+        let c = h::Config::example();
+        let back: h::Config = HirdlsConfig::from(c).into();
+        assert_eq!(back, c);
+    }
+}
