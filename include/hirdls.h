@@ -338,7 +338,7 @@ void hirdlsTableFree(struct HirdlsTable *t);
 /*
  Interpolates a table with a profile (0 const, 1 sine bell, 2 versine).
  */
-int hirdlsMotionNew(const struct HirdlsTable *t, int profile_, struct HirdlsMotion **out);
+int hirdlsMotionNew(const struct HirdlsTable *t, int profile, struct HirdlsMotion **out);
 
 /*
  The total duration of a motion (NaN for NULL).
@@ -360,7 +360,7 @@ void hirdlsMotionFree(struct HirdlsMotion *m);
  */
 int hirdlsPretest(const struct HirdlsTable *t,
                   const struct HirdlsConfig *cfg,
-                  int profile_,
+                  int profile,
                   struct HirdlsReport *out);
 
 /*
@@ -369,7 +369,7 @@ int hirdlsPretest(const struct HirdlsTable *t,
 int hirdlsSafeFromState(const struct HirdlsConfig *cfg,
                         const struct HirdlsState *state,
                         double t0,
-                        int profile_,
+                        int profile,
                         struct HirdlsSafing *out);
 
 /*

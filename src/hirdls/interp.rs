@@ -77,27 +77,45 @@ impl AccelProfile {
         }
     }
 
+    /// The phase `x` of the profile's trig terms at `s` into a half of
+    /// length `h` (`PI*s/h` for the sine bell, `2*PI*s/h` for the versine).
+    pub(crate) fn phase(self, s: f64, h: f64) -> f64 {
+        match self {
+            AccelProfile::Constant => 0.,
+            AccelProfile::SineBell => PI * s / h,
+            AccelProfile::Versine => 2. * PI * s / h,
+        }
+    }
+
     /// Angle gained beyond `w*s`, rate gained, and acceleration at `s` into
     /// a half of length `h` with mean acceleration `a`.
     fn half(self, a: f64, h: f64, s: f64) -> (f64, f64, f64) {
+        let (sin_x, cos_x) = self.phase(s, h).sin_cos();
+        self.half_at_phase(a, h, s, sin_x, cos_x)
+    }
+
+    /// [`AccelProfile::half`] with `sin(x)` and `cos(x)` of the phase given
+    /// (the pretest's quadrature nodes sit at fixed phases).
+    pub(crate) fn half_at_phase(
+        self,
+        a: f64,
+        h: f64,
+        s: f64,
+        sin_x: f64,
+        cos_x: f64,
+    ) -> (f64, f64, f64) {
         match self {
             AccelProfile::Constant => (a * s * s / 2., a * s, a),
-            AccelProfile::SineBell => {
-                let x = PI * s / h;
-                (
-                    a * h / 2. * (s - h / PI * x.sin()),
-                    a * h / 2. * (1. - x.cos()),
-                    a * PI / 2. * x.sin(),
-                )
-            }
-            AccelProfile::Versine => {
-                let x = 2. * PI * s / h;
-                (
-                    a * (s * s / 2. + h * h / (4. * PI * PI) * (x.cos() - 1.)),
-                    a * (s - h / (2. * PI) * x.sin()),
-                    a * (1. - x.cos()),
-                )
-            }
+            AccelProfile::SineBell => (
+                a * h / 2. * (s - h / PI * sin_x),
+                a * h / 2. * (1. - cos_x),
+                a * PI / 2. * sin_x,
+            ),
+            AccelProfile::Versine => (
+                a * (s * s / 2. + h * h / (4. * PI * PI) * (cos_x - 1.)),
+                a * (s - h / (2. * PI) * sin_x),
+                a * (1. - cos_x),
+            ),
         }
     }
 }
@@ -122,6 +140,29 @@ impl Half {
             rate: self.w + dw,
             accel: acc,
         }
+    }
+
+    /// The state at `s` into the half, with the phase's sine and cosine given.
+    pub(crate) fn at_phase(
+        &self,
+        profile: AccelProfile,
+        s: f64,
+        sin_x: f64,
+        cos_x: f64,
+    ) -> AxisState {
+        let (dth, dw, acc) = profile.half_at_phase(self.a, self.h, s, sin_x, cos_x);
+        AxisState {
+            angle: self.th + self.w * s + dth,
+            rate: self.w + dw,
+            accel: acc,
+        }
+    }
+
+    /// Angle and rate at the half's end: the same for every profile
+    /// (`a*h²/2` and `a*h` gained), so no trig is needed.
+    pub(crate) fn end(&self) -> (f64, f64) {
+        let (a, h) = (self.a, self.h);
+        (self.th + self.w * h + a * h * h / 2., self.w + a * h)
     }
 
     /// Where the rate crosses zero strictly inside the half, if it does.
@@ -428,18 +469,32 @@ impl Motion {
             return None;
         }
         let n = (self.duration() * rate_hz + 1e-9).floor() as usize;
-        Some(
-            (0..=n)
-                .map(|i| {
-                    let t = i as f64 / rate_hz;
-                    (
-                        t,
-                        self.eval(MirrorAxis::Az, t),
-                        self.eval(MirrorAxis::El, t),
-                    )
-                })
-                .collect(),
-        )
+        // Walk the segments with a cursor instead of searching for each
+        // sample: the times only increase.
+        let mut j = 0;
+        let mut rows = Vec::with_capacity(n + 1);
+        for i in 0..=n {
+            let t = i as f64 / rate_hz;
+            while j + 1 < self.az.len() && self.az[j].t0 + self.az[j].dt < t {
+                j += 1;
+            }
+            let at = |segs: &[Segment]| match segs.get(j) {
+                Some(s) if t >= 0. && t <= s.t0 + s.dt => s.eval(self.profile, t),
+                _ => self.eval_outside(segs, t),
+            };
+            rows.push((t, at(&self.az), at(&self.el)));
+        }
+        Some(rows)
+    }
+
+    /// [`Motion::eval`] for a time outside every segment (or of an empty table).
+    fn eval_outside(&self, segs: &[Segment], t: f64) -> AxisState {
+        let axis = if std::ptr::eq(segs, self.az.as_slice()) {
+            MirrorAxis::Az
+        } else {
+            MirrorAxis::El
+        };
+        self.eval(axis, t)
     }
 
     /// The state of `axis` at time `t`.

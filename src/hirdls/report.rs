@@ -3,7 +3,9 @@
 //! extreme travel, average power, and every violation of the design limits.
 
 use super::config::{AxisConfig, Config};
-use super::interp::{AccelProfile, Half, MirrorAxis, Motion, Segment};
+#[cfg(test)]
+use super::interp::Motion;
+use super::interp::{AccelProfile, Half, MirrorAxis, Segment};
 use super::table::ScanTable;
 use std::fmt::Write as _;
 
@@ -107,7 +109,7 @@ pub struct Report {
     pub az: AxisReport,
     /// Elevation.
     pub el: AxisReport,
-    /// Every violation, by entry then axis then kind.
+    /// Every violation, in entry order, then azimuth before elevation.
     pub violations: Vec<Violation>,
 }
 
@@ -124,10 +126,25 @@ const GAUSS: [(f64, f64); 8] = [
     (0.960_289_856_497_536_3, 0.101_228_536_290_376_3),
 ];
 
+/// The 8 quadrature nodes of a half as fractions `u` of it, with the sine
+/// and cosine of the profile's phase there (fixed for every half, since the
+/// phase is `PI*u` or `2*PI*u`), and the weights.
+struct Nodes([(f64, f64, f64, f64); 8]);
+
+impl Nodes {
+    fn new(profile: AccelProfile) -> Nodes {
+        Nodes(GAUSS.map(|(x, w)| {
+            let u = 0.5 * (x + 1.);
+            let phase = profile.phase(u, 1.);
+            (u, 0.5 * w, phase.sin(), phase.cos())
+        }))
+    }
+}
+
 /// Energy of one half: `R/K_t² * ∫ (J*alpha + k*(theta - neutral))²`.
 /// The `J²*∫alpha²` part is closed form (`∫alpha² = a²h * 1, PI²/8, 3/2`);
 /// only the spring terms need quadrature.
-fn half_energy(half: &Half, profile: AccelProfile, c: &AxisConfig) -> f64 {
+fn half_energy(half: &Half, profile: AccelProfile, nodes: &Nodes, c: &AxisConfig) -> f64 {
     let (a, h) = (half.a, half.h);
     let alpha2 = a
         * a
@@ -139,10 +156,10 @@ fn half_energy(half: &Half, profile: AccelProfile, c: &AxisConfig) -> f64 {
         };
     let mut torque2 = c.inertia * c.inertia * alpha2;
     if c.spring != 0. {
-        for (x, w) in GAUSS {
-            let p = half.at(profile, 0.5 * h * (x + 1.));
+        for &(u, w, sin_x, cos_x) in &nodes.0 {
+            let p = half.at_phase(profile, u * h, sin_x, cos_x);
             let d = c.spring * (p.angle - c.neutral);
-            torque2 += 0.5 * h * w * (2. * c.inertia * p.accel * d + d * d);
+            torque2 += h * w * (2. * c.inertia * p.accel * d + d * d);
         }
     }
     c.resistance * torque2 / (c.torque_constant * c.torque_constant)
@@ -157,7 +174,12 @@ struct EntryStats {
     energy: f64,
 }
 
-fn entry_stats(seg: &Segment, profile: AccelProfile, cfg: &AxisConfig) -> EntryStats {
+fn entry_stats(
+    seg: &Segment,
+    profile: AccelProfile,
+    nodes: &Nodes,
+    cfg: &AxisConfig,
+) -> EntryStats {
     let halves = seg.halves();
     let mut st = EntryStats {
         peak_accel: 0.,
@@ -182,13 +204,13 @@ fn entry_stats(seg: &Segment, profile: AccelProfile, cfg: &AxisConfig) -> EntryS
         st.peak_accel = st.peak_accel.max(a.abs() * profile.peak_factor());
         // The rate's extremes are at the half's ends (it is monotone inside);
         // the angle's are there or where the rate crosses zero.
-        let end = half.at(profile, h);
-        see(end.angle, end.rate, t0 + h, &mut st);
+        let (angle, rate) = half.end();
+        see(angle, rate, t0 + h, &mut st);
         if let Some(s) = half.turn(profile) {
             let x = half.at(profile, s);
             see(x.angle, x.rate, t0 + s, &mut st);
         }
-        st.energy += half_energy(half, profile, cfg);
+        st.energy += half_energy(half, profile, nodes, cfg);
     }
     st
 }
@@ -197,23 +219,37 @@ impl Report {
     /// Pretests `table` under `cfg` with `profile`. The configuration is
     /// assumed valid ([`Config::check`]).
     pub fn new(table: &ScanTable, cfg: &Config, profile: AccelProfile) -> Report {
-        let motion = Motion::new(table, profile);
+        let nodes = Nodes::new(profile);
         let mut violations = Vec::new();
-        let mut axes = [AxisReport::default(), AxisReport::default()];
-        for (k, axis) in [MirrorAxis::Az, MirrorAxis::El].into_iter().enumerate() {
-            let c = cfg.axis(axis);
-            let start = motion.eval(axis, 0.);
-            let r = &mut axes[k];
-            *r = AxisReport {
-                peak_rate: start.rate.abs(),
-                min_angle: start.angle,
-                max_angle: start.angle,
-                ..AxisReport::default()
-            };
-            let mut energy = 0.;
-            for (i, seg) in motion.segments(axis).iter().enumerate() {
-                let st = entry_stats(seg, profile, c);
-                energy += st.energy;
+        let init = table.initial();
+        // One pass over the entries, both axes, each segment made on the fly
+        // (no Motion is built: a pretest reads every segment once).
+        let mut axes = [
+            (MirrorAxis::Az, init.az, init.az_rate),
+            (MirrorAxis::El, init.el, init.el_rate),
+        ]
+        .map(|(axis, th, w)| {
+            (
+                axis,
+                AxisReport {
+                    peak_rate: w.abs(),
+                    min_angle: th,
+                    max_angle: th,
+                    ..AxisReport::default()
+                },
+                0.,
+            )
+        });
+        let (mut prev, mut t0) = (init, 0.);
+        for (i, e) in table.entries().iter().enumerate() {
+            let segs = [
+                Segment::new(t0, e.dt, prev.az, prev.az_rate, e.az, e.az_rate),
+                Segment::new(t0, e.dt, prev.el, prev.el_rate, e.el, e.el_rate),
+            ];
+            for ((axis, r, energy), seg) in axes.iter_mut().zip(&segs) {
+                let c = cfg.axis(*axis);
+                let st = entry_stats(seg, profile, &nodes, c);
+                *energy += st.energy;
                 r.peak_accel = r.peak_accel.max(st.peak_accel);
                 if st.rate.0.abs() > r.peak_rate {
                     (r.peak_rate, r.peak_rate_time) = (st.rate.0.abs(), st.rate.1);
@@ -227,7 +263,7 @@ impl Report {
                 let mut flag = |kind, value, limit| {
                     violations.push(Violation {
                         entry: i + 1,
-                        axis,
+                        axis: *axis,
                         kind,
                         value,
                         limit,
@@ -246,15 +282,22 @@ impl Report {
                     flag(ViolationKind::Accel, st.peak_accel, c.accel_max);
                 }
             }
-            let d = motion.duration();
-            r.avg_power = if d > 0. { energy / d } else { 0. };
+            t0 += e.dt;
+            prev = e.state();
         }
-        violations.sort_by_key(|v| (v.entry, v.axis == MirrorAxis::El));
+        let duration = t0;
+        for (_, r, energy) in &mut axes {
+            r.avg_power = if duration > 0. {
+                *energy / duration
+            } else {
+                0.
+            };
+        }
         Report {
             profile,
-            duration: motion.duration(),
-            az: axes[0],
-            el: axes[1],
+            duration,
+            az: axes[0].1,
+            el: axes[1].1,
             violations,
         }
     }
