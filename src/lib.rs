@@ -46,6 +46,7 @@ pub mod posicast;
 pub mod print;
 pub mod profile;
 pub mod search;
+pub mod sim;
 pub mod solve;
 pub mod table;
 pub mod trajectory;

@@ -1,0 +1,565 @@
+//! The memo's spring-mass simulator (§2.4, eqs. 3–7), integrated exactly.
+//!
+//! A mass `M` is driven through a spring `K` (with damping `B`) by the
+//! commanded position `y(t)`: `x'' = -(B/M)*x' - (K/M)*(x - y)`. In the memo's
+//! terms `K/M = (2*PI*nu)²` and `B/M = 2*Q_d*nu` (frequency `nu`, logarithmic
+//! damping decrement `Q_d`), so the damping ratio is `zeta = Q_d/(2*PI)`.
+//!
+//! A jm trajectory is piecewise quadratic, and for a quadratic input
+//! `y = P + V*s + A*s²/2` the equation has the quadratic particular solution
+//! `x_p = q0 + q1*s + q2*s²` with `q2 = A/2`, `q1 = V - beta*A/w²`,
+//! `q0 = P - (A + beta*q1)/w²`. The rest is a free damped oscillation, so each
+//! segment's response is closed form: no step size, no integration error.
+//! The simulation starts at rest relative to the command (`x = y`,
+//! `x' = y'`) and follows the trajectory's extrapolation after its end.
+
+use crate::Trajectory;
+use std::f64::consts::PI;
+
+/// The driven mode: natural angular frequency `w` and damping ratio `zeta`
+/// (`0 <= zeta < 1`).
+///
+/// ```
+/// let p = jm::sim::Plant::from_memo(1.0, 0.05).unwrap(); // the memo's Figure 7
+/// assert!((p.period() - 1.0).abs() < 1e-15);
+/// assert!((p.zeta - 0.05 / (2.0 * std::f64::consts::PI)).abs() < 1e-15);
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Plant {
+    /// Natural angular frequency `sqrt(K/M)`.
+    pub omega: f64,
+    /// Damping ratio `(B/M)/(2*omega)`.
+    pub zeta: f64,
+}
+
+/// Why a plant or simulation was refused.
+///
+/// ```
+/// assert!(jm::sim::Plant::from_period(0.0, 0.0).is_err());
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Eq, thiserror::Error)]
+pub enum SimError {
+    /// The period or frequency is not positive and finite.
+    #[error("the period (or frequency) must be positive and finite")]
+    BadPeriod,
+    /// The damping is negative, not finite, or not below critical.
+    #[error("the damping ratio must be at least 0 and below 1 (log decrement below 2*pi)")]
+    BadDamping,
+    /// A time span or sample count that is not usable.
+    #[error("the time span must be positive and finite")]
+    BadSpan,
+}
+
+impl Plant {
+    /// A mode of period `period` and damping ratio `zeta`.
+    ///
+    /// ```
+    /// let p = jm::sim::Plant::from_period(2.0, 0.0).unwrap();
+    /// assert!((p.omega - std::f64::consts::PI).abs() < 1e-15);
+    /// ```
+    pub fn from_period(period: f64, zeta: f64) -> Result<Plant, SimError> {
+        if !(period > 0. && period.is_finite()) {
+            return Err(SimError::BadPeriod);
+        }
+        if !(zeta >= 0. && zeta < 1.) {
+            return Err(SimError::BadDamping);
+        }
+        Ok(Plant {
+            omega: 2. * PI / period,
+            zeta,
+        })
+    }
+
+    /// The memo's parameters: frequency `nu` and log decrement `Q_d`
+    /// (`B/M = 2*Q_d*nu`, `K/M = (2*PI*nu)²`).
+    ///
+    /// ```
+    /// assert!(jm::sim::Plant::from_memo(1.0, 7.0).is_err()); // over-damped
+    /// ```
+    pub fn from_memo(nu: f64, q_d: f64) -> Result<Plant, SimError> {
+        if !(nu > 0. && nu.is_finite()) {
+            return Err(SimError::BadPeriod);
+        }
+        Plant::from_period(1. / nu, q_d / (2. * PI))
+    }
+
+    /// The natural period `2*PI/omega`.
+    ///
+    /// ```
+    /// assert!((jm::sim::Plant::from_period(0.77, 0.0).unwrap().period() - 0.77).abs() < 1e-15);
+    /// ```
+    #[must_use]
+    pub fn period(&self) -> f64 {
+        2. * PI / self.omega
+    }
+
+    fn beta(&self) -> f64 {
+        2. * self.zeta * self.omega
+    }
+
+    fn omega_d(&self) -> f64 {
+        self.omega * (1. - self.zeta * self.zeta).sqrt()
+    }
+}
+
+/// One quadratic piece of the command: `y = p + v*s + a*s²/2` for
+/// `s = t - t0` in `[0, dt]` (`dt` infinite for the last piece).
+///
+/// ```
+/// let q = jm::sim::Piece { t0: 0.0, dt: 1.0, p: 1.0, v: 0.0, a: 0.0 };
+/// assert_eq!(q.p, 1.0);
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Piece {
+    /// Start time.
+    pub t0: f64,
+    /// Duration (`f64::INFINITY` for the final piece).
+    pub dt: f64,
+    /// Position at `t0`.
+    pub p: f64,
+    /// Velocity at `t0`.
+    pub v: f64,
+    /// Acceleration.
+    pub a: f64,
+}
+
+/// The state of the mass at one time, and the command there.
+///
+/// ```
+/// let s = jm::sim::Sample { t: 0.0, x: 0.0, v: 0.0, y: 0.0 };
+/// assert_eq!(s.x - s.y, 0.0);
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Sample {
+    /// Time.
+    pub t: f64,
+    /// Position of the mass.
+    pub x: f64,
+    /// Velocity of the mass.
+    pub v: f64,
+    /// Commanded position.
+    pub y: f64,
+}
+
+/// The exact response to a piecewise-quadratic command.
+///
+/// ```
+/// use jm::sim::{Piece, Plant, Response};
+/// // Undamped, a unit step at t = 0: x = 1 - cos(w t) (memo eq. 9).
+/// let plant = Plant::from_period(1.0, 0.0).unwrap();
+/// let r = Response::new(plant, &[Piece { t0: 0.0, dt: f64::INFINITY, p: 1.0, v: 0.0, a: 0.0 }], 0.0, 0.0);
+/// assert!((r.at(0.5).x - 2.0).abs() < 1e-12);
+/// ```
+#[derive(Debug, Clone, PartialEq)]
+pub struct Response {
+    plant: Plant,
+    pieces: Vec<Piece>,
+    /// State (x, x') at the start of each piece.
+    starts: Vec<(f64, f64)>,
+}
+
+impl Response {
+    /// Responds to `pieces` (contiguous, in time order, the last one
+    /// unbounded) from the state `(x0, v0)` at the first piece's start.
+    #[must_use]
+    pub fn new(plant: Plant, pieces: &[Piece], x0: f64, v0: f64) -> Response {
+        let mut starts = Vec::with_capacity(pieces.len());
+        let mut state = (x0, v0);
+        for q in pieces {
+            starts.push(state);
+            if q.dt.is_finite() {
+                state = Self::advance(plant, q, state, q.dt);
+            }
+        }
+        Response {
+            plant,
+            pieces: pieces.to_vec(),
+            starts,
+        }
+    }
+
+    /// The response to axis `axis` of a trajectory, from rest relative to the
+    /// command at `t_first` (`x = y`, `x' = y'`), following the table's
+    /// extrapolation after its end. `None` for an axis it does not have.
+    ///
+    /// ```
+    /// use jm::{Generator, Move, Profile, sim::{Plant, Response}};
+    /// let t = Generator::new(Profile::TylerA, 0.02).axis(Move::new(0.0, 1.0, 0.67, 0.2)).fastest()?;
+    /// let r = Response::of(&t, 0, Plant::from_period(1.0, 0.0).unwrap()).unwrap();
+    /// assert!(r.ringing_after(t.duration()) > 1e-3); // plain TylerA rings
+    /// # Ok::<(), jm::Error>(())
+    /// ```
+    #[must_use]
+    pub fn of(t: &Trajectory, axis: usize, plant: Plant) -> Option<Response> {
+        let tab = t.table(axis)?;
+        let h = t.axes()[axis].header;
+        let dt = t.dt();
+        let mut pieces: Vec<Piece> = (0..tab.len())
+            .filter_map(|j| {
+                let e = tab.entry(j)?;
+                Some(Piece {
+                    t0: t.t_first() + j as f64 * dt,
+                    dt,
+                    p: e.p,
+                    v: e.v,
+                    a: e.a,
+                })
+            })
+            .collect();
+        pieces.push(Piece {
+            t0: t.t_first() + tab.len() as f64 * dt,
+            dt: f64::INFINITY,
+            p: h.pf,
+            v: h.vf,
+            a: h.af,
+        });
+        let first = pieces[0];
+        Some(Response::new(plant, &pieces, first.p, first.v))
+    }
+
+    /// The state `s` after the start of piece `q`, from `state` there.
+    fn advance(plant: Plant, q: &Piece, (x0, v0): (f64, f64), s: f64) -> (f64, f64) {
+        let w2 = plant.omega * plant.omega;
+        let beta = plant.beta();
+        let q2 = q.a / 2.;
+        let q1 = q.v - beta * q.a / w2;
+        let q0 = q.p - (q.a + beta * q1) / w2;
+        let (u0, du0) = (x0 - q0, v0 - q1);
+        let sigma = plant.zeta * plant.omega;
+        let wd = plant.omega_d();
+        let (c1, c2) = (u0, (du0 + sigma * u0) / wd);
+        let (sn, cs) = (wd * s).sin_cos();
+        let damp = (-sigma * s).exp();
+        let u = damp * (c1 * cs + c2 * sn);
+        let du = damp * ((-sigma * c1 + wd * c2) * cs + (-sigma * c2 - wd * c1) * sn);
+        (q0 + q1 * s + q2 * s * s + u, q1 + 2. * q2 * s + du)
+    }
+
+    /// The piece that holds `t` (the first for earlier times).
+    fn piece(&self, t: f64) -> usize {
+        self.pieces
+            .partition_point(|q| q.t0 + q.dt <= t)
+            .min(self.pieces.len() - 1)
+    }
+
+    /// The mass and the command at time `t` (at or after the first piece's
+    /// start).
+    ///
+    /// ```
+    /// use jm::sim::{Piece, Plant, Response};
+    /// let p = Plant::from_period(1.0, 0.0).unwrap();
+    /// let r = Response::new(p, &[Piece { t0: 0.0, dt: f64::INFINITY, p: 0.0, v: 1.0, a: 0.0 }], 0.0, 0.0);
+    /// // A ramp from rest: x = t - sin(w t)/w.
+    /// let w = 2.0 * std::f64::consts::PI;
+    /// assert!((r.at(0.3).x - (0.3 - (w * 0.3).sin() / w)).abs() < 1e-12);
+    /// ```
+    #[must_use]
+    pub fn at(&self, t: f64) -> Sample {
+        let i = self.piece(t);
+        let q = &self.pieces[i];
+        let s = (t - q.t0).max(0.);
+        let (x, v) = Self::advance(self.plant, q, self.starts[i], s);
+        Sample {
+            t,
+            x,
+            v,
+            y: q.p + q.v * s + q.a * s * s / 2.,
+        }
+    }
+
+    /// Samples `[from, to]` at `rate_hz` (both ends included when the span is
+    /// a whole number of steps), walking the pieces with a cursor.
+    ///
+    /// ```
+    /// use jm::sim::{Piece, Plant, Response};
+    /// let p = Plant::from_period(1.0, 0.0).unwrap();
+    /// let r = Response::new(p, &[Piece { t0: 0.0, dt: f64::INFINITY, p: 1.0, v: 0.0, a: 0.0 }], 0.0, 0.0);
+    /// let tr = r.trace(0.0, 1.0, 100.0).unwrap();
+    /// assert_eq!(tr.len(), 101);
+    /// assert!((tr[50].x - 2.0).abs() < 1e-12);
+    /// ```
+    pub fn trace(&self, from: f64, to: f64, rate_hz: f64) -> Result<Vec<Sample>, SimError> {
+        if !(from.is_finite()
+            && to.is_finite()
+            && to >= from
+            && rate_hz > 0.
+            && rate_hz.is_finite())
+        {
+            return Err(SimError::BadSpan);
+        }
+        let n = ((to - from) * rate_hz + 1e-9).floor() as usize;
+        let mut i = self.piece(from);
+        Ok((0..=n)
+            .map(|k| {
+                let t = from + k as f64 / rate_hz;
+                while i + 1 < self.pieces.len() && self.pieces[i].t0 + self.pieces[i].dt <= t {
+                    i += 1;
+                }
+                let q = &self.pieces[i];
+                let s = (t - q.t0).max(0.);
+                let (x, v) = Self::advance(self.plant, q, self.starts[i], s);
+                Sample {
+                    t,
+                    x,
+                    v,
+                    y: q.p + q.v * s + q.a * s * s / 2.,
+                }
+            })
+            .collect())
+    }
+
+    /// The amplitude of the free oscillation of `x - y` left at time `t`,
+    /// once the command is a single quadratic from there on (e.g. after the
+    /// trajectory ends): `sqrt(u² + ((u' + sigma*u)/w_d)²)` for the
+    /// homogeneous part `u` of the last piece holding `t`. It decays as
+    /// `exp(-zeta*w*t)`; with no damping it is the exact ringing amplitude.
+    ///
+    /// ```
+    /// use jm::sim::{Piece, Plant, Response};
+    /// let p = Plant::from_period(1.0, 0.0).unwrap();
+    /// let step = Response::new(p, &[Piece { t0: 0.0, dt: f64::INFINITY, p: 1.0, v: 0.0, a: 0.0 }], 0.0, 0.0);
+    /// assert!((step.ringing_after(0.0) - 1.0).abs() < 1e-12);
+    /// ```
+    #[must_use]
+    pub fn ringing_after(&self, t: f64) -> f64 {
+        let i = self.piece(t);
+        let q = &self.pieces[i];
+        let s = (t - q.t0).max(0.);
+        let (x, v) = Self::advance(self.plant, q, self.starts[i], s);
+        let w2 = self.plant.omega * self.plant.omega;
+        let beta = self.plant.beta();
+        // The particular solution of the piece, at s.
+        let q1 = q.v - beta * q.a / w2;
+        let q0 = q.p - (q.a + beta * q1) / w2;
+        let (xp, vp) = (q0 + q1 * s + q.a / 2. * s * s, q1 + q.a * s);
+        let (u, du) = (x - xp, v - vp);
+        let sigma = self.plant.zeta * self.plant.omega;
+        u.hypot((du + sigma * u) / self.plant.omega_d())
+    }
+
+    /// The largest `|x - y|` over `[from, to]`, sampled `per_period` times a
+    /// period (and at both ends).
+    ///
+    /// ```
+    /// use jm::sim::{Piece, Plant, Response};
+    /// let p = Plant::from_period(1.0, 0.0).unwrap();
+    /// let step = Response::new(p, &[Piece { t0: 0.0, dt: f64::INFINITY, p: 1.0, v: 0.0, a: 0.0 }], 0.0, 0.0);
+    /// assert!((step.peak_error(0.0, 2.0, 400).unwrap() - 1.0).abs() < 1e-9);
+    /// ```
+    pub fn peak_error(&self, from: f64, to: f64, per_period: usize) -> Result<f64, SimError> {
+        if !(from.is_finite() && to.is_finite() && to >= from) || per_period == 0 {
+            return Err(SimError::BadSpan);
+        }
+        let n = (((to - from) / self.plant.period()) * per_period as f64)
+            .ceil()
+            .max(1.) as usize;
+        Ok((0..=n)
+            .map(|k| {
+                let s = self.at(from + (to - from) * k as f64 / n as f64);
+                (s.x - s.y).abs()
+            })
+            .fold(0., f64::max))
+    }
+}
+
+/// What a trajectory does to a mode: its duration, the largest error during
+/// the motion, and what is left after it.
+///
+/// ```
+/// use jm::{Generator, Move, Profile, sim::{Plant, Residuals}};
+/// let plant = Plant::from_period(1.0, 0.0).unwrap();
+/// let plain = Generator::new(Profile::TylerA, 0.02).axis(Move::new(0.0, 1.0, 0.67, 0.2)).fastest()?;
+/// let shaped = Generator::new(Profile::TylerA, 0.02).axis(Move::new(0.0, 1.0, 0.67, 0.2).posicast(1.0, 0.0)).fastest()?;
+/// let (a, b) = (Residuals::of(&plain, 0, plant, 5.0).unwrap(), Residuals::of(&shaped, 0, plant, 5.0).unwrap());
+/// assert!(b.ringing < 0.01 * a.ringing);
+/// # Ok::<(), jm::Error>(())
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Residuals {
+    /// Trajectory duration `T`.
+    pub duration: f64,
+    /// Largest `|x - y|` during the motion.
+    pub peak_during: f64,
+    /// Largest `|x - y|` over the stated number of periods after the end.
+    pub peak_after: f64,
+    /// The free-oscillation amplitude at the end ([`Response::ringing_after`]).
+    pub ringing: f64,
+    /// How many periods after the end `peak_after` covers.
+    pub periods_after: f64,
+}
+
+impl Residuals {
+    /// Simulates axis `axis` of `t` on `plant`, `periods_after` periods past
+    /// the end (200 samples a period for the peaks).
+    pub fn of(
+        t: &Trajectory,
+        axis: usize,
+        plant: Plant,
+        periods_after: f64,
+    ) -> Result<Residuals, SimError> {
+        if !(periods_after > 0. && periods_after.is_finite()) {
+            return Err(SimError::BadSpan);
+        }
+        let r = Response::of(t, axis, plant).ok_or(SimError::BadSpan)?;
+        let (t0, t1) = (t.t_first(), t.t_first() + t.duration());
+        Ok(Residuals {
+            duration: t.duration(),
+            peak_during: r.peak_error(t0, t1, 200)?,
+            peak_after: r.peak_error(t1, t1 + periods_after * plant.period(), 200)?,
+            ringing: r.ringing_after(t1),
+            periods_after,
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use approx::assert_relative_eq;
+
+    fn step(t0: f64, height: f64) -> Piece {
+        Piece {
+            t0,
+            dt: f64::INFINITY,
+            p: height,
+            v: 0.,
+            a: 0.,
+        }
+    }
+
+    /// Hildebrand (memo eqs. 9–11): a constant force over 0 < t < t0 leaves
+    /// the amplitude (2A/k)|sin(w0*t0/2)|, zero when t0 is a whole period.
+    #[test]
+    fn hildebrand_pulse_leaves_the_closed_form_amplitude() {
+        let plant = Plant::from_period(1.0, 0.0).unwrap();
+        let w = plant.omega;
+        for t0 in [0.1, 0.25, 0.5, 0.77, 1.0, 1.3, 2.0, 3.0] {
+            // A force A = k*1 is a unit step of y, removed at t0.
+            let pieces = [
+                Piece {
+                    t0: 0.,
+                    dt: t0,
+                    p: 1.,
+                    v: 0.,
+                    a: 0.,
+                },
+                step(t0, 0.),
+            ];
+            let r = Response::new(plant, &pieces, 0., 0.);
+            let expect = 2. * (w * t0 / 2.).sin().abs();
+            assert_relative_eq!(
+                r.ringing_after(t0 + 0.123),
+                expect,
+                epsilon = 1e-12,
+                max_relative = 1e-9
+            );
+            // And the motion itself, eq. (11): x = (2A/k) sin(w t0/2) sin(w (t - t0/2)).
+            for t in [t0 + 0.1, t0 + 0.37, t0 + 2.9] {
+                let x = 2. * (w * t0 / 2.).sin() * (w * (t - t0 / 2.)).sin();
+                assert_relative_eq!(r.at(t).x, x, epsilon = 1e-12, max_relative = 1e-9);
+            }
+            // While the force acts, eq. (10): x = 1 - cos(w t).
+            let t = t0 * 0.6;
+            assert_relative_eq!(
+                r.at(t).x,
+                1. - (w * t).cos(),
+                epsilon = 1e-12,
+                max_relative = 1e-9
+            );
+        }
+    }
+
+    #[test]
+    fn damped_step_matches_the_closed_form() {
+        let plant = Plant::from_period(0.77, 0.08).unwrap();
+        let (w, z) = (plant.omega, plant.zeta);
+        let wd = w * (1. - z * z).sqrt();
+        let r = Response::new(plant, &[step(0., 1.)], 0., 0.);
+        for t in [0.05, 0.3, 1.1, 4.0] {
+            let x = 1. - (-z * w * t).exp() * ((wd * t).cos() + z * w / wd * (wd * t).sin());
+            assert_relative_eq!(r.at(t).x, x, epsilon = 1e-12, max_relative = 1e-9);
+        }
+        // The envelope decays as exp(-zeta w t).
+        assert_relative_eq!(
+            r.ringing_after(2.0) / r.ringing_after(1.0),
+            (-z * w).exp(),
+            max_relative = 1e-9
+        );
+    }
+
+    /// A constant acceleration from rest: undamped, e = x - y is exactly
+    /// -(a/w²)(1 - cos w t), a constant offset -a/w² plus ringing (memo
+    /// Fig. 14's "constant offset ... due to constant acceleration"). With
+    /// damping on the absolute velocity (the memo's eq. 3), the ringing decays
+    /// and the lag tends to -(a + beta*q1)/w² - (beta*a/w²)*t.
+    #[test]
+    fn constant_acceleration_offsets_by_a_over_w_squared() {
+        let a = 0.015;
+        let ramp = [Piece {
+            t0: 0.,
+            dt: f64::INFINITY,
+            p: 0.,
+            v: 0.,
+            a,
+        }];
+        let plant = Plant::from_period(1.0, 0.0).unwrap();
+        let w2 = plant.omega * plant.omega;
+        let r = Response::new(plant, &ramp, 0., 0.);
+        for t in [0.2, 0.9, 7.3] {
+            let s = r.at(t);
+            assert_relative_eq!(
+                s.x - s.y,
+                -(a / w2) * (1. - (plant.omega * t).cos()),
+                epsilon = 1e-14,
+                max_relative = 1e-9
+            );
+        }
+        let damped = Plant::from_period(1.0, 0.1).unwrap();
+        let (w2, beta) = (damped.omega * damped.omega, 2. * 0.1 * damped.omega);
+        let q1 = -beta * a / w2;
+        let r = Response::new(damped, &ramp, 0., 0.);
+        let s = r.at(60.); // the ringing has decayed by exp(-38)
+        assert_relative_eq!(
+            s.x - s.y,
+            -(a + beta * q1) / w2 - beta * a / w2 * 60.,
+            max_relative = 1e-9
+        );
+    }
+
+    #[test]
+    fn piecewise_is_continuous_across_pieces() {
+        let plant = Plant::from_period(1.0, 0.02).unwrap();
+        let pieces = [
+            Piece {
+                t0: 0.,
+                dt: 0.4,
+                p: 0.,
+                v: 0.,
+                a: 1.,
+            },
+            Piece {
+                t0: 0.4,
+                dt: 0.4,
+                p: 0.08,
+                v: 0.4,
+                a: -1.,
+            },
+            step(0.8, 0.16),
+        ];
+        let r = Response::new(plant, &pieces, 0., 0.);
+        for t in [0.4, 0.8] {
+            let (a, b) = (r.at(t - 1e-10), r.at(t + 1e-10));
+            assert_relative_eq!(a.x, b.x, epsilon = 1e-9);
+            assert_relative_eq!(a.v, b.v, epsilon = 1e-8);
+        }
+    }
+
+    #[test]
+    fn bad_plants_are_refused() {
+        assert_eq!(Plant::from_period(-1., 0.), Err(SimError::BadPeriod));
+        assert_eq!(Plant::from_period(f64::NAN, 0.), Err(SimError::BadPeriod));
+        assert_eq!(Plant::from_period(1., 1.), Err(SimError::BadDamping));
+        assert_eq!(Plant::from_period(1., -0.1), Err(SimError::BadDamping));
+        assert_eq!(Plant::from_memo(0., 0.05), Err(SimError::BadPeriod));
+    }
+}
