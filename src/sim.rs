@@ -61,7 +61,7 @@ impl Plant {
         if !(period > 0. && period.is_finite()) {
             return Err(SimError::BadPeriod);
         }
-        if !(zeta >= 0. && zeta < 1.) {
+        if !(0. ..1.).contains(&zeta) {
             return Err(SimError::BadDamping);
         }
         Ok(Plant {
