@@ -178,9 +178,13 @@ impl Response {
         }
     }
 
-    /// The response to axis `axis` of a trajectory, from rest relative to the
-    /// command at `t_first` (`x = y`, `x' = y'`), following the table's
-    /// extrapolation after its end. `None` for an axis it does not have.
+    /// The response to axis `axis` of a trajectory, starting at `t_first` at
+    /// rest relative to the command *before* the start (`x = P[0]`,
+    /// `x' = v0`: the table's extrapolation backwards), and following the
+    /// table's extrapolation after its end. `None` for an axis it does not
+    /// have. (The first segment's fitted `V[0]` can differ slightly from
+    /// `v0`, e.g. where Posicast's inner trajectory starts inside it; taking
+    /// it as the start velocity would seed a spurious ringing of `|V[0] - v0|/w`.)
     ///
     /// ```
     /// use jm::{Generator, Move, Profile, sim::{Plant, Response}};
@@ -214,7 +218,7 @@ impl Response {
             a: h.af,
         });
         let first = pieces[0];
-        Some(Response::new(plant, &pieces, first.p, first.v))
+        Some(Response::new(plant, &pieces, first.p, h.v0))
     }
 
     /// The state `s` after the start of piece `q`, from `state` there.

@@ -234,3 +234,212 @@ fn every_subcommand_has_help_with_an_example() {
     }
     assert_bad_input(&jm(&["scan", "frobnicate"]), "frobnicate");
 }
+
+/// The figures table: (figure, curve) -> [T, ringing, peak after, start step, end step].
+fn figures_table(text: &str) -> Vec<(String, String, [f64; 5])> {
+    text.lines()
+        .skip(1)
+        .take_while(|l| !l.trim().is_empty())
+        .map(|l| {
+            let w: Vec<&str> = l.split_whitespace().collect();
+            let n = w.len();
+            let nums: Vec<f64> = w[n - 5..].iter().map(|x| x.parse().unwrap()).collect();
+            (
+                w[0].to_string(),
+                w[1..n - 5].join(" "),
+                [nums[0], nums[1], nums[2], nums[3], nums[4]],
+            )
+        })
+        .collect()
+}
+
+#[test]
+fn figures_show_what_the_memo_shows() {
+    let dir = std::env::temp_dir().join(format!("jm-figures-{}", std::process::id()));
+    let o = jm(&["figures", dir.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = stdout(&o);
+    assert_eq!(
+        text,
+        std::fs::read_to_string(dir.join("figures.txt")).unwrap()
+    );
+    let rows = figures_table(&text);
+    let get = |f: &str, c: &str| {
+        rows.iter()
+            .find(|r| r.0 == f && r.1 == c)
+            .unwrap_or_else(|| panic!("{f} {c}"))
+            .2
+    };
+    // TylerA + Posicast leaves under 1% of plain TylerA's residual.
+    assert!(get("fig12", "TylerA+Posicast")[1] < 0.01 * get("fig12", "TylerA fastest")[1]);
+    // The undamped flyback at P = 0.77 s: Posicast is both the fastest and
+    // the least ringing of TylerB, SvH3 and TylerA + Posicast.
+    let (b, s3, pc) = (
+        get("fig13", "TylerB"),
+        get("fig13", "SvH3"),
+        get("fig13", "TylerA+Posicast"),
+    );
+    assert!(pc[0] < b[0] && pc[0] < s3[0], "T {pc:?} {b:?} {s3:?}");
+    assert!(pc[1] < b[1] && pc[1] < s3[1], "ringing {pc:?} {b:?} {s3:?}");
+    // Every baseline really rings (no accidental cancellation).
+    for (f, c) in [
+        ("fig07", "TylerA"),
+        ("fig07", "TylerB"),
+        ("fig13", "TylerB"),
+        ("fig13", "SvH3"),
+        ("fig14", "TylerC"),
+    ] {
+        assert!(get(f, c)[1] > 1e-5, "{f} {c} does not ring");
+    }
+    // The six-period TylerA rings far less than the fastest TylerA.
+    assert!(get("fig09", "TylerA T=6P")[1] < 0.02 * get("fig09", "TylerA fastest")[1]);
+    assert!(get("fig12", "TylerA T=6P")[1] < 1e-9);
+    // Damped Posicast with a moving start and end: the 1999 step of
+    // v*(P/4)*(A - B) at both ends (P = 1, zeta = 0.05/(2 pi), v0 = 0.05,
+    // vfp = vf + af*T with af = 0.015).
+    let pc = get("fig14", "TylerC+Posicast");
+    let zeta = 0.05 / (2. * std::f64::consts::PI);
+    let a = 1. / (1. + (-std::f64::consts::PI * zeta).exp());
+    let ab = a - (1. - a);
+    assert!(
+        (pc[3] - 0.05 * 0.25 * ab).abs() < 1e-3 * pc[3],
+        "start step {}",
+        pc[3]
+    );
+    let vfp = 0.05 + 0.015 * pc[0];
+    assert!(
+        (pc[4] - vfp * 0.25 * ab).abs() < 2e-3 * pc[4],
+        "end step {}",
+        pc[4]
+    );
+    assert!(get("fig14", "TylerC")[3] == 0.0);
+    assert!(text.contains("v*(P/4)*(A - B) at both ends"));
+    // The plots: valid SVG and PNG of non-trivial size.
+    for stem in ["fig07", "fig09", "fig12", "fig13", "fig14"] {
+        let svg = std::fs::read_to_string(dir.join(format!("{stem}.svg"))).unwrap();
+        assert!(
+            svg.starts_with("<svg xmlns=\"http://www.w3.org/2000/svg\"")
+                && svg.trim_end().ends_with("</svg>")
+        );
+        assert!(svg.len() > 20_000 && svg.matches("<polyline").count() >= 6);
+        assert_eq!(svg.matches('<').count(), svg.matches('>').count());
+        let bytes = std::fs::read(dir.join(format!("{stem}.png"))).unwrap();
+        let decoder = png::Decoder::new(std::io::Cursor::new(&bytes));
+        let mut reader = decoder.read_info().expect("a valid PNG");
+        let mut buf = vec![0; reader.output_buffer_size().unwrap()];
+        let info = reader.next_frame(&mut buf).unwrap();
+        assert_eq!((info.width, info.height), (900, 640));
+        let inked = buf.chunks(3).filter(|p| p.iter().any(|&c| c < 200)).count();
+        assert!(inked > 10_000, "{stem}.png has only {inked} drawn pixels");
+    }
+}
+
+const STEP: [&str; 10] = [
+    "--profile",
+    "TylerA",
+    "--dt",
+    "0.1",
+    "--p0",
+    "0",
+    "--pf",
+    "1",
+    "--v-max",
+    "0.67",
+];
+
+#[test]
+fn calc_from_flags_and_job_files() {
+    let mut args = vec!["calc"];
+    args.extend(STEP);
+    args.extend(["--a-max", "0.2", "--format", "json"]);
+    let o = jm(&args);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let j = stdout(&o);
+    assert!(
+        j.starts_with("{\"duration\":4.5,\"n_t\":45,\"dt\":0.1,"),
+        "{j}"
+    );
+    let job = temp("job.toml", "profile = \"TylerB\"\ndt = 0.02\ntf = 9.9\n[[axis]]\np0 = 104.144423\nv0 = -0.000404\npf = 106.603651\nvf = 0.003625\nv_max = 0.66\na_max = 0.2\n[[axis]]\np0 = 48.766487\npf = 47.693706\nvf = 0.003136\nv_max = 0.33\na_max = 0.2\n");
+    let o = jm(&["calc", "--job", &job, "--rows", "-50"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(stdout(&o).contains("nAxes=2 n_T=495 dt=0.02"));
+    let json = temp("job.json", "{\"profile\":\"SvH3\",\"dt\":0.05,\"time\":8.0,\"axis\":[{\"p0\":0,\"pf\":1,\"v_max\":0.67,\"a_max\":0.2,\"period\":1.0}]}");
+    let o = jm(&["calc", "--job", &json, "--format", "csv"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let csv = stdout(&o);
+    assert!(csv.starts_with("t,p0,v0,a0\n0,0,"));
+    assert_eq!(csv.lines().count(), 1 + 160);
+    // Bad input: a jm error code, a bad list, a bad job file.
+    let mut bad = vec!["calc"];
+    bad.extend(STEP);
+    bad.extend(["--a-max", "-1"]);
+    assert_bad_input(&jm(&bad), "jmcNegAmaxError: Amax is less than zero");
+    let mut bad = vec!["calc"];
+    bad.extend(STEP);
+    bad.extend(["--a-max", "0.2,0.3"]);
+    assert_bad_input(&jm(&bad), "--a_max has 2 values, --p0 has 1");
+    let job = temp(
+        "bad.toml",
+        "profile = \"TylerQ\"\ndt = 0.1\n[[axis]]\np0 = 0\npf = 1\nv_max = 1\na_max = 1\n",
+    );
+    assert_bad_input(&jm(&["calc", "--job", &job]), "unknown profile `TylerQ`");
+    let job = temp("bad2.toml", "profile = \"TylerA\"\ndt = 0.1\nwhat = 1\n[[axis]]\np0 = 0\npf = 1\nv_max = 1\na_max = 1\n");
+    assert_bad_input(&jm(&["calc", "--job", &job]), "what");
+}
+
+#[test]
+fn simulate_and_plot() {
+    let mut args = vec!["simulate"];
+    args.extend(STEP);
+    args.extend(["--a-max", "0.2", "--period", "1", "--qd", "0.05", "--json"]);
+    let o = jm(&args);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let j = stdout(&o);
+    assert!(j.starts_with("{\"duration\":4.5,\"period\":1,"), "{j}");
+    assert!(j.contains("\"ringing\":"));
+    let mut bad = args.clone();
+    let i = bad.iter().position(|a| *a == "--period").unwrap();
+    bad[i + 1] = "-1";
+    assert_bad_input(&jm(&bad), "period");
+    let out = std::env::temp_dir().join(format!("jm-plot-{}", std::process::id()));
+    let out = out.to_str().unwrap();
+    let mut args = vec!["plot"];
+    args.extend(STEP);
+    args.extend([
+        "--a-max", "0.2", "--period", "1", "--qd", "0.05", "--out", out,
+    ]);
+    let o = jm(&args);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(std::fs::metadata(format!("{out}.svg")).unwrap().len() > 10_000);
+    assert!(std::fs::read(format!("{out}.png"))
+        .unwrap()
+        .starts_with(b"\x89PNG\r\n\x1a\n"));
+}
+
+/// The README's figures (docs/figures) are what `jm figures` makes now: the
+/// committed table agrees with a fresh run (to 1e-6 relative, or 1e-12
+/// absolute for rounding-level values).
+#[test]
+fn committed_figures_table_is_current() {
+    let dir = std::env::temp_dir().join(format!("jm-figures-doc-{}", std::process::id()));
+    let fresh = stdout(&jm(&["figures", dir.to_str().unwrap()]));
+    let committed =
+        std::fs::read_to_string("docs/figures/figures.txt").expect("docs/figures/figures.txt");
+    let (a, b) = (figures_table(&fresh), figures_table(&committed));
+    assert_eq!(
+        a.len(),
+        b.len(),
+        "regenerate with `jm figures docs/figures`"
+    );
+    for (x, y) in a.iter().zip(&b) {
+        assert_eq!((&x.0, &x.1), (&y.0, &y.1));
+        for (u, v) in x.2.iter().zip(&y.2) {
+            assert!(
+                (u - v).abs() <= 1e-12 + 1e-6 * u.abs().max(v.abs()),
+                "{} {}: {u} vs {v}; regenerate with `jm figures docs/figures`",
+                x.0,
+                x.1
+            );
+        }
+    }
+}

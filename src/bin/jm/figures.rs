@@ -1,0 +1,278 @@
+//! `jm figures`: the scenarios of the memo's Figures 7, 9 and 12–14,
+//! simulated exactly, as plots and one table of T and residuals.
+//!
+//! Commensurate timing cancels ringing by accident, so every baseline here
+//! really rings: dt = 0.02 for the 1-degree step (at dt = 0.1 TylerA's 2.0 s
+//! pulses cancel a 1 s mode), and the flyback uses P = 0.77 s (at P = 1 s
+//! TylerB's pulses happen to last whole periods).
+
+use crate::plot::{self, Curve, Figure, PALETTE};
+use jm::sim::{Plant, Residuals, Response};
+use jm::{Generator, Move, Profile, Timing, Trajectory};
+use std::f64::consts::PI;
+
+/// One curve of a scenario.
+pub struct Case {
+    pub label: &'static str,
+    pub traj: Trajectory,
+    /// The move as given (for the start/end steps).
+    pub mv: Move,
+}
+
+/// One figure's scenario.
+pub struct Scenario {
+    pub stem: &'static str,
+    pub title: &'static str,
+    pub plant: Plant,
+    pub magnify: f64,
+    pub cases: Vec<Case>,
+}
+
+/// A row of the figures table.
+pub struct Row {
+    pub figure: &'static str,
+    pub curve: &'static str,
+    pub duration: f64,
+    pub ringing: f64,
+    pub peak_after: f64,
+    /// Table start minus p0 (the damped-Posicast step at the start).
+    pub start_step: f64,
+    /// Table end minus the target pfp (the step at the end).
+    pub end_step: f64,
+}
+
+fn case(
+    label: &'static str,
+    p: Profile,
+    dt: f64,
+    tf: f64,
+    mv: Move,
+    timing: Timing,
+) -> Result<Case, String> {
+    let traj = Generator::new(p, dt)
+        .target_time(tf)
+        .axis(mv)
+        .generate(timing)
+        .map_err(|e| format!("{label}: {e}"))?;
+    Ok(Case { label, traj, mv })
+}
+
+/// The five scenarios.
+pub fn scenarios() -> Result<Vec<Scenario>, String> {
+    let step = Move::new(0., 1., 0.67, 0.2);
+    let fig7 = Plant::from_memo(1.0, 0.05).map_err(|e| e.to_string())?;
+    let undamped = Plant::from_period(1.0, 0.).map_err(|e| e.to_string())?;
+    let fly_plant = Plant::from_period(0.77, 0.).map_err(|e| e.to_string())?;
+    let flyback = Move::new(0.6, 0.0, 0.67, 0.2).velocities(0.05, 0.05);
+    let target = Move::new(0.6, 0.0, 0.67, 0.2)
+        .velocities(0.05, 0.05)
+        .final_accel(0.015);
+    let f = Timing::Fastest;
+    Ok(vec![
+        Scenario {
+            stem: "fig07",
+            title: "Fig. 7: 1-degree steps (P = 1 s, Qd = 0.05, dt = 0.02)",
+            plant: fig7,
+            magnify: 10.,
+            cases: vec![
+                case("TylerA", Profile::TylerA, 0.02, 0., step, f)?,
+                case("TylerB", Profile::TylerB, 0.02, 0., step, f)?,
+                case("SvH3", Profile::SvH3, 0.02, 0., step, f)?,
+                case("SvH4", Profile::SvH4, 0.02, 0., step, f)?,
+            ],
+        },
+        Scenario {
+            stem: "fig09",
+            title: "Fig. 9: six-period TylerA (T = 6P) (P = 1 s, Qd = 0.05)",
+            plant: fig7,
+            magnify: 10.,
+            cases: vec![
+                case("TylerA fastest", Profile::TylerA, 0.02, 0., step, f)?,
+                case(
+                    "TylerA T=6P",
+                    Profile::TylerA,
+                    0.02,
+                    0.,
+                    step,
+                    Timing::Fixed(6.0),
+                )?,
+                case("SvH3", Profile::SvH3, 0.02, 0., step, f)?,
+            ],
+        },
+        Scenario {
+            stem: "fig12",
+            title: "Fig. 12: TylerA + Posicast, undamped (P = 1 s)",
+            plant: undamped,
+            magnify: 10.,
+            cases: vec![
+                case("TylerA fastest", Profile::TylerA, 0.02, 0., step, f)?,
+                case(
+                    "TylerA T=6P",
+                    Profile::TylerA,
+                    0.02,
+                    0.,
+                    step,
+                    Timing::Fixed(6.0),
+                )?,
+                case(
+                    "TylerA+Posicast",
+                    Profile::TylerA,
+                    0.02,
+                    0.,
+                    step.posicast(1.0, 0.),
+                    f,
+                )?,
+            ],
+        },
+        Scenario {
+            stem: "fig13",
+            title: "Fig. 13: flyback 0.6 deg from v = 0.05, undamped (P = 0.77 s)",
+            plant: fly_plant,
+            magnify: 100.,
+            cases: vec![
+                case("TylerB", Profile::TylerB, 0.02, 0., flyback, f)?,
+                case("SvH3", Profile::SvH3, 0.02, 0., flyback, f)?,
+                case(
+                    "TylerA+Posicast",
+                    Profile::TylerA,
+                    0.02,
+                    0.,
+                    flyback.posicast(0.77, 0.),
+                    f,
+                )?,
+            ],
+        },
+        Scenario {
+            stem: "fig14",
+            title: "Fig. 14: accelerated target af = 0.015 (P = 1 s, Qd = 0.05)",
+            plant: fig7,
+            magnify: 10.,
+            cases: vec![
+                case("TylerC", Profile::TylerC, 0.02, 1e-6, target, f)?,
+                case(
+                    "TylerC+Posicast",
+                    Profile::TylerC,
+                    0.02,
+                    1e-6,
+                    target.posicast(1.0, 0.05 / (2. * PI)),
+                    f,
+                )?,
+            ],
+        },
+    ])
+}
+
+/// The table rows of a scenario.
+pub fn rows(s: &Scenario) -> Result<Vec<Row>, String> {
+    s.cases
+        .iter()
+        .map(|c| {
+            let r = Residuals::of(&c.traj, 0, s.plant, 5.0).map_err(|e| e.to_string())?;
+            let a = &c.traj.axes()[0];
+            let n = c.traj.n_t() - 1;
+            let dt = c.traj.dt();
+            let end =
+                a.positions()[n] + a.velocities()[n] * dt + a.accelerations()[n] * dt * dt / 2.;
+            Ok(Row {
+                figure: s.stem,
+                curve: c.label,
+                duration: r.duration,
+                ringing: r.ringing,
+                peak_after: r.peak_after,
+                start_step: a.positions()[0] - c.mv.p0,
+                end_step: end - a.header.pf,
+            })
+        })
+        .collect()
+}
+
+/// The plot of a scenario.
+pub fn figure(s: &Scenario) -> Result<Figure, String> {
+    let t_end =
+        s.cases.iter().map(|c| c.traj.duration()).fold(0., f64::max) + 3. * s.plant.period();
+    let mut top = Vec::new();
+    let mut bottom = Vec::new();
+    let mut marks = Vec::new();
+    for (i, c) in s.cases.iter().enumerate() {
+        let color = PALETTE[i % PALETTE.len()];
+        let r = Response::of(&c.traj, 0, s.plant).ok_or("no axis 0")?;
+        let tr = r.trace(0., t_end, 50.).map_err(|e| e.to_string())?;
+        top.push(Curve {
+            label: format!("{} y", c.label),
+            points: tr.iter().map(|p| (p.t, p.y)).collect(),
+            color,
+            dashed: false,
+        });
+        top.push(Curve {
+            label: format!("{} x", c.label),
+            points: tr.iter().map(|p| (p.t, p.x)).collect(),
+            color,
+            dashed: true,
+        });
+        bottom.push(Curve {
+            label: format!("{} (x-y)x{}", c.label, s.magnify),
+            points: tr.iter().map(|p| (p.t, (p.x - p.y) * s.magnify)).collect(),
+            color,
+            dashed: false,
+        });
+        marks.push((c.traj.duration(), color));
+    }
+    Ok(Figure {
+        title: s.title.into(),
+        x_label: "time [s]".into(),
+        top_label: "position [deg]: command y (solid), response x (dashed)".into(),
+        top,
+        bottom_label: format!("residual x - y, magnified x{}", s.magnify),
+        bottom,
+        marks,
+    })
+}
+
+/// The figures table as text.
+pub fn table(rows: &[Row]) -> String {
+    let g = |x: f64| jm::print::fmt_g(x, 4);
+    let mut s = format!(
+        "{:<7} {:<16} {:>6} {:>11} {:>11} {:>11} {:>11}\n",
+        "figure", "curve", "T [s]", "ringing", "peak after", "start step", "end step"
+    );
+    for r in rows {
+        s += &format!(
+            "{:<7} {:<16} {:>6} {:>11} {:>11} {:>11} {:>11}\n",
+            r.figure,
+            r.curve,
+            g(r.duration),
+            g(r.ringing),
+            g(r.peak_after),
+            g(r.start_step),
+            g(r.end_step)
+        );
+    }
+    s += "\nringing: free-oscillation amplitude of x - y at T [deg]; peak after: largest |x - y| over 5 periods after T;\n";
+    s += "start/end step: where the table starts and ends minus p0 and the target. With damping and a moving start\n";
+    s += "or end, the 1999 Posicast leaves a step of v*(P/4)*(A - B) at both ends (SPEC sec. 5): see fig14.\n";
+    s
+}
+
+/// Writes every plot (SVG and PNG) and the table into `dir`.
+pub fn write_all(dir: &str) -> Result<String, String> {
+    std::fs::create_dir_all(dir).map_err(|e| format!("{dir}: {e}"))?;
+    let mut all = Vec::new();
+    let mut fontless = false;
+    for s in scenarios()? {
+        all.extend(rows(&s)?);
+        let f = figure(&s)?;
+        let base = std::path::Path::new(dir).join(s.stem);
+        std::fs::write(base.with_extension("svg"), plot::svg(&f)).map_err(|e| e.to_string())?;
+        let (png, font) = plot::png(&f)?;
+        fontless |= !font;
+        std::fs::write(base.with_extension("png"), png).map_err(|e| e.to_string())?;
+    }
+    let t = table(&all);
+    std::fs::write(std::path::Path::new(dir).join("figures.txt"), &t).map_err(|e| e.to_string())?;
+    if fontless {
+        eprintln!(
+            "jm: no DejaVu Sans font found: the PNG plots have no text (install fonts-dejavu-core)"
+        );
+    }
+    Ok(t)
+}

@@ -1,0 +1,202 @@
+//! A trajectory job for `jm calc` and `jm simulate`: from flags (one
+//! comma-separated value per axis) or from a TOML or JSON job file.
+//!
+//! ```toml
+//! profile = "TylerB"     # TylerA, TylerB, TylerC, SvH3, SvH4
+//! dt = 0.02
+//! tf = 9.9               # optional: the targets' time (0: at the end)
+//! time = 9.9             # optional: a fixed total time (default: fastest)
+//! [[axis]]
+//! p0 = 104.144423
+//! v0 = -0.000404         # v0, vf, af default to 0
+//! pf = 106.603651
+//! vf = 0.003625
+//! v_max = 0.66
+//! a_max = 0.2
+//! period = 1.0           # optional Posicast mode: period and damping ratio
+//! zeta = 0.0
+//! ```
+
+use clap::Args;
+use jm::{Generator, Move, Profile, Timing};
+use serde::Deserialize;
+
+#[derive(Args, Debug, Default)]
+pub struct JobArgs {
+    /// A TOML or JSON job file (instead of the flags below).
+    #[arg(long, conflicts_with_all = ["profile", "p0", "pf"])]
+    pub job: Option<String>,
+    /// Profile: TylerA, TylerB, TylerC, SvH3 or SvH4.
+    #[arg(long)]
+    pub profile: Option<String>,
+    /// Table step.
+    #[arg(long, allow_hyphen_values = true)]
+    pub dt: Option<f64>,
+    /// A fixed total time (default: the fastest).
+    #[arg(long, allow_hyphen_values = true)]
+    pub time: Option<f64>,
+    /// The targets' time (0: the targets are the end state).
+    #[arg(long, allow_hyphen_values = true, default_value_t = 0.0)]
+    pub tf: f64,
+    /// Start positions, one per axis (comma-separated).
+    #[arg(long, allow_hyphen_values = true)]
+    pub p0: Option<String>,
+    /// Start velocities (default 0).
+    #[arg(long, allow_hyphen_values = true)]
+    pub v0: Option<String>,
+    /// Target positions.
+    #[arg(long, allow_hyphen_values = true)]
+    pub pf: Option<String>,
+    /// Target velocities (default 0).
+    #[arg(long, allow_hyphen_values = true)]
+    pub vf: Option<String>,
+    /// Target accelerations (default 0).
+    #[arg(long, allow_hyphen_values = true)]
+    pub af: Option<String>,
+    /// Velocity limits.
+    #[arg(long, allow_hyphen_values = true)]
+    pub v_max: Option<String>,
+    /// Acceleration limits.
+    #[arg(long, allow_hyphen_values = true)]
+    pub a_max: Option<String>,
+    /// Posicast periods (0: none for that axis).
+    #[arg(long, allow_hyphen_values = true)]
+    pub posicast_period: Option<String>,
+    /// Posicast damping ratios (default 0).
+    #[arg(long, allow_hyphen_values = true)]
+    pub posicast_zeta: Option<String>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct JobFile {
+    profile: String,
+    dt: f64,
+    #[serde(default)]
+    tf: f64,
+    time: Option<f64>,
+    axis: Vec<AxisFile>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct AxisFile {
+    p0: f64,
+    #[serde(default)]
+    v0: f64,
+    pf: f64,
+    #[serde(default)]
+    vf: f64,
+    #[serde(default)]
+    af: f64,
+    v_max: f64,
+    a_max: f64,
+    period: Option<f64>,
+    #[serde(default)]
+    zeta: f64,
+}
+
+/// A generator and the timing to run it with.
+pub struct Job {
+    pub generator: Generator,
+    pub timing: Timing,
+}
+
+fn list(name: &str, s: &Option<String>, n: Option<usize>) -> Result<Option<Vec<f64>>, String> {
+    let Some(s) = s else { return Ok(None) };
+    let v: Vec<f64> = s
+        .split(',')
+        .map(|x| {
+            x.trim()
+                .parse::<f64>()
+                .map_err(|_| format!("--{name} {s}: `{}` is not a number", x.trim()))
+        })
+        .collect::<Result<_, _>>()?;
+    if let Some(n) = n {
+        if v.len() != n {
+            return Err(format!(
+                "--{name} has {} values, --p0 has {n}: give one per axis",
+                v.len()
+            ));
+        }
+    }
+    Ok(Some(v))
+}
+
+impl JobArgs {
+    pub fn job(&self) -> Result<Job, String> {
+        match &self.job {
+            Some(path) => from_file(path),
+            None => self.flags_job(),
+        }
+    }
+
+    fn flags_job(&self) -> Result<Job, String> {
+        let profile: Profile = self
+            .profile
+            .as_deref()
+            .ok_or("give --profile (or --job FILE)")?
+            .parse()?;
+        let dt = self.dt.ok_or("give --dt")?;
+        let p0 = list("p0", &self.p0, None)?.ok_or("give --p0, one value per axis")?;
+        let n = Some(p0.len());
+        let need = |name, s: &Option<String>| {
+            list(name, s, n)?.ok_or(format!("give --{}", name.replace('_', "-")))
+        };
+        let zeros = || vec![0.; p0.len()];
+        let pf = need("pf", &self.pf)?;
+        let v_max = need("v_max", &self.v_max)?;
+        let a_max = need("a_max", &self.a_max)?;
+        let v0 = list("v0", &self.v0, n)?.unwrap_or_else(zeros);
+        let vf = list("vf", &self.vf, n)?.unwrap_or_else(zeros);
+        let af = list("af", &self.af, n)?.unwrap_or_else(zeros);
+        let period = list("posicast-period", &self.posicast_period, n)?;
+        let zeta = list("posicast-zeta", &self.posicast_zeta, n)?.unwrap_or_else(zeros);
+        let moves = (0..p0.len()).map(|i| Move {
+            p0: p0[i],
+            v0: v0[i],
+            pf: pf[i],
+            vf: vf[i],
+            af: af[i],
+            v_max: v_max[i],
+            a_max: a_max[i],
+            posicast: period.as_ref().map(|p| jm::Posicast {
+                period: p[i],
+                zeta: zeta[i],
+            }),
+        });
+        Ok(Job {
+            generator: Generator::new(profile, dt).target_time(self.tf).axes(moves),
+            timing: self.time.map_or(Timing::Fastest, Timing::Fixed),
+        })
+    }
+}
+
+fn from_file(path: &str) -> Result<Job, String> {
+    let text = std::fs::read_to_string(path).map_err(|e| format!("{path}: {e}"))?;
+    let f: JobFile = if path.ends_with(".json") {
+        serde_json::from_str(&text).map_err(|e| format!("{path}: {e}"))?
+    } else {
+        toml::from_str(&text)
+            .map_err(|e| format!("{path}: {}", e.to_string().replace('\n', " ").trim()))?
+    };
+    let profile: Profile = f.profile.parse().map_err(|e| format!("{path}: {e}"))?;
+    let any_posicast = f.axis.iter().any(|a| a.period.is_some());
+    let moves = f.axis.iter().map(|a| Move {
+        p0: a.p0,
+        v0: a.v0,
+        pf: a.pf,
+        vf: a.vf,
+        af: a.af,
+        v_max: a.v_max,
+        a_max: a.a_max,
+        posicast: any_posicast.then(|| jm::Posicast {
+            period: a.period.unwrap_or(0.),
+            zeta: a.zeta,
+        }),
+    });
+    Ok(Job {
+        generator: Generator::new(profile, f.dt).target_time(f.tf).axes(moves),
+        timing: f.time.map_or(Timing::Fastest, Timing::Fixed),
+    })
+}
