@@ -348,6 +348,13 @@ const STEP: [&str; 10] = [
 ];
 
 #[test]
+fn figures_into_an_unusable_directory_is_a_one_line_error() {
+    let file = temp("not-a-dir", "x");
+    assert_bad_input(&jm(&["figures", &file]), "not-a-dir");
+    assert_bad_input(&jm(&["figures"]), "OUTDIR");
+}
+
+#[test]
 fn calc_from_flags_and_job_files() {
     let mut args = vec!["calc"];
     args.extend(STEP);

@@ -112,7 +112,10 @@ enum Command {
         outdir: String,
     },
     /// HIRDLS scan tables: pretest, sample, safe.
-    #[command(subcommand)]
+    #[command(
+        subcommand,
+        after_help = "Example:\n  jm scan check examples/limb_scan.csv --config examples/limits.toml"
+    )]
     Scan(Scan),
 }
 
