@@ -49,9 +49,15 @@ fn main() {
     let out_dir = PathBuf::from(std::env::var("OUT_DIR").unwrap());
     for f in [
         "cbindgen.toml",
+        "cbindgen-hirdls.toml",
+        "src/ffi/hirdls.rs",
         "src/ffi/mod.rs",
         "src/ffi/types.rs",
         "build.rs",
+        "src/hirdls/table.rs",
+        "src/hirdls/config.rs",
+        "src/hirdls/interp.rs",
+        "src/hirdls/report.rs",
     ] {
         println!("cargo:rerun-if-changed={f}");
     }
@@ -65,7 +71,13 @@ fn main() {
         (
             "hirdls.h",
             "cbindgen-hirdls.toml",
-            &["src/ffi/hirdls.rs"][..],
+            &[
+                "src/ffi/hirdls.rs",
+                "src/hirdls/table.rs",
+                "src/hirdls/config.rs",
+                "src/hirdls/interp.rs",
+                "src/hirdls/report.rs",
+            ][..],
         ),
     ];
     for (name, config, sources) in headers {

@@ -61,7 +61,7 @@ typedef struct HirdlsMotion HirdlsMotion;
 typedef struct HirdlsTable HirdlsTable;
 
 /*
- A mirror state (both axes).
+ The mirror's state on both axes.
  */
 typedef struct HirdlsState {
   /*
@@ -91,75 +91,75 @@ typedef struct HirdlsAxisState {
    */
   double angle;
   /*
-   Rate.
+   Angular rate.
    */
   double rate;
   /*
-   Acceleration.
+   Angular acceleration.
    */
   double accel;
 } HirdlsAxisState;
 
 /*
- One axis's limits, motor model and safing/e-stop accelerations.
+ One axis's limits and motor model.
  */
 typedef struct HirdlsAxisConfig {
   /*
-   Lowest angle.
+   Lowest allowed angle.
    */
   double min;
   /*
-   Highest angle.
+   Highest allowed angle.
    */
   double max;
   /*
-   Largest |rate|.
+   Largest allowed |rate|.
    */
   double rate_max;
   /*
-   Largest |acceleration|.
+   Largest allowed |acceleration|.
    */
   double accel_max;
   /*
-   Moment of inertia.
+   Moment of inertia `J`.
    */
   double inertia;
   /*
-   Torque constant.
+   Motor torque constant `K_t` (torque per unit current).
    */
   double torque_constant;
   /*
-   Winding resistance.
+   Winding resistance `R`.
    */
   double resistance;
   /*
-   Spring constant (0 for none).
+   Restoring spring constant (torque per unit angle; 0 for none).
    */
   double spring;
   /*
-   Spring neutral angle.
+   Angle at which the spring exerts no torque.
    */
   double neutral;
   /*
-   Safe angle.
+   The safe angle.
    */
   double safe;
   /*
-   Safing acceleration.
+   Maximum acceleration `alpha_x` for safing.
    */
   double safing_accel;
   /*
-   Emergency acceleration.
+   Emergency acceleration `alpha_E` for the e-stop.
    */
   double emergency_accel;
 } HirdlsAxisConfig;
 
 /*
- The configuration: initial state and both axes.
+ The whole configuration: the state before entry 1 and both axes.
  */
 typedef struct HirdlsConfig {
   /*
-   State before entry 1.
+   The mirror state before entry 1 (each value defaults to 0).
    */
   struct HirdlsState initial;
   /*
@@ -173,11 +173,11 @@ typedef struct HirdlsConfig {
 } HirdlsConfig;
 
 /*
- The pretest figures of one axis.
+ What one axis does over the whole table.
  */
 typedef struct HirdlsAxisReport {
   /*
-   Largest |acceleration|.
+   Largest |acceleration| (the profile's peak, not its mean).
    */
   double peak_accel;
   /*
@@ -185,15 +185,15 @@ typedef struct HirdlsAxisReport {
    */
   double peak_rate;
   /*
-   When.
+   When the largest |rate| occurs.
    */
   double peak_rate_time;
   /*
-   Lowest angle.
+   Lowest angle, including turning points inside intervals.
    */
   double min_angle;
   /*
-   When.
+   When the lowest angle occurs.
    */
   double min_angle_time;
   /*
@@ -201,11 +201,11 @@ typedef struct HirdlsAxisReport {
    */
   double max_angle;
   /*
-   When.
+   When the highest angle occurs.
    */
   double max_angle_time;
   /*
-   Average copper loss.
+   Copper loss averaged over the table's duration.
    */
   double avg_power;
 } HirdlsAxisReport;

@@ -62,118 +62,9 @@ impl HirdlsStatus {
     }
 }
 
-/// A mirror state (both axes).
-///
-/// ```
-/// let s = jm::ffi::hirdls::HirdlsState { az: 1.0, el: 0.0, az_rate: 0.0, el_rate: 0.0 };
-/// assert_eq!(s.az, 1.0);
-/// ```
-#[repr(C)]
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub struct HirdlsState {
-    /// Azimuth angle.
-    pub az: f64,
-    /// Elevation angle.
-    pub el: f64,
-    /// Azimuth rate.
-    pub az_rate: f64,
-    /// Elevation rate.
-    pub el_rate: f64,
-}
-
-/// One axis's limits, motor model and safing/e-stop accelerations.
-///
-/// ```
-/// let a: jm::ffi::hirdls::HirdlsAxisConfig = jm::hirdls::AxisConfig::example().into();
-/// assert_eq!(a.max, 50_000.0);
-/// ```
-#[repr(C)]
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct HirdlsAxisConfig {
-    /// Lowest angle.
-    pub min: f64,
-    /// Highest angle.
-    pub max: f64,
-    /// Largest |rate|.
-    pub rate_max: f64,
-    /// Largest |acceleration|.
-    pub accel_max: f64,
-    /// Moment of inertia.
-    pub inertia: f64,
-    /// Torque constant.
-    pub torque_constant: f64,
-    /// Winding resistance.
-    pub resistance: f64,
-    /// Spring constant (0 for none).
-    pub spring: f64,
-    /// Spring neutral angle.
-    pub neutral: f64,
-    /// Safe angle.
-    pub safe: f64,
-    /// Safing acceleration.
-    pub safing_accel: f64,
-    /// Emergency acceleration.
-    pub emergency_accel: f64,
-}
-
-/// The configuration: initial state and both axes.
-///
-/// ```
-/// let c: jm::ffi::hirdls::HirdlsConfig = jm::hirdls::Config::example().into();
-/// assert!(c.el.spring > 0.0);
-/// ```
-#[repr(C)]
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct HirdlsConfig {
-    /// State before entry 1.
-    pub initial: HirdlsState,
-    /// Azimuth.
-    pub az: HirdlsAxisConfig,
-    /// Elevation.
-    pub el: HirdlsAxisConfig,
-}
-
-/// Angle, rate and acceleration of one axis.
-///
-/// ```
-/// assert_eq!(jm::ffi::hirdls::HirdlsAxisState::default().rate, 0.0);
-/// ```
-#[repr(C)]
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub struct HirdlsAxisState {
-    /// Angle.
-    pub angle: f64,
-    /// Rate.
-    pub rate: f64,
-    /// Acceleration.
-    pub accel: f64,
-}
-
-/// The pretest figures of one axis.
-///
-/// ```
-/// assert_eq!(jm::ffi::hirdls::HirdlsAxisReport::default().avg_power, 0.0);
-/// ```
-#[repr(C)]
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub struct HirdlsAxisReport {
-    /// Largest |acceleration|.
-    pub peak_accel: f64,
-    /// Largest |rate|.
-    pub peak_rate: f64,
-    /// When.
-    pub peak_rate_time: f64,
-    /// Lowest angle.
-    pub min_angle: f64,
-    /// When.
-    pub min_angle_time: f64,
-    /// Highest angle.
-    pub max_angle: f64,
-    /// When.
-    pub max_angle_time: f64,
-    /// Average copper loss.
-    pub avg_power: f64,
-}
+// The plain core structs (`MirrorState`, `AxisConfig`, `Config`, `AxisState`,
+// `AxisReport`) are #[repr(C)] and used here as they are; the header names
+// them `HirdlsState`, `HirdlsAxisConfig`, ... (cbindgen-hirdls.toml).
 
 /// The pretest report: per-axis figures and the number of violations.
 ///
@@ -186,9 +77,9 @@ pub struct HirdlsReport {
     /// Total duration.
     pub duration: f64,
     /// Azimuth.
-    pub az: HirdlsAxisReport,
+    pub az: h::AxisReport,
     /// Elevation.
-    pub el: HirdlsAxisReport,
+    pub el: h::AxisReport,
     /// How many limit violations the table has.
     pub n_violations: c_int,
 }
@@ -204,7 +95,7 @@ pub struct HirdlsSafing {
     /// When safing starts.
     pub start_time: f64,
     /// The state it starts from.
-    pub start: HirdlsState,
+    pub start: h::MirrorState,
     /// The interval.
     pub interval: f64,
     /// Azimuth case (1, 2 or 3).
@@ -253,74 +144,6 @@ pub struct HirdlsTable(h::ScanTable);
 /// An opaque interpolated motion.
 pub struct HirdlsMotion(h::Motion);
 
-impl From<h::MirrorState> for HirdlsState {
-    fn from(s: h::MirrorState) -> Self {
-        HirdlsState {
-            az: s.az,
-            el: s.el,
-            az_rate: s.az_rate,
-            el_rate: s.el_rate,
-        }
-    }
-}
-
-impl From<HirdlsState> for h::MirrorState {
-    fn from(s: HirdlsState) -> Self {
-        h::MirrorState {
-            az: s.az,
-            el: s.el,
-            az_rate: s.az_rate,
-            el_rate: s.el_rate,
-        }
-    }
-}
-
-macro_rules! axis_config_fields {
-    ($from:ty => $to:ident) => {
-        impl From<$from> for $to {
-            fn from(a: $from) -> Self {
-                $to {
-                    min: a.min,
-                    max: a.max,
-                    rate_max: a.rate_max,
-                    accel_max: a.accel_max,
-                    inertia: a.inertia,
-                    torque_constant: a.torque_constant,
-                    resistance: a.resistance,
-                    spring: a.spring,
-                    neutral: a.neutral,
-                    safe: a.safe,
-                    safing_accel: a.safing_accel,
-                    emergency_accel: a.emergency_accel,
-                }
-            }
-        }
-    };
-}
-axis_config_fields!(h::AxisConfig => HirdlsAxisConfig);
-use h::AxisConfig as CoreAxisConfig;
-axis_config_fields!(HirdlsAxisConfig => CoreAxisConfig);
-
-impl From<h::Config> for HirdlsConfig {
-    fn from(c: h::Config) -> Self {
-        HirdlsConfig {
-            initial: c.initial.into(),
-            az: c.az.into(),
-            el: c.el.into(),
-        }
-    }
-}
-
-impl From<HirdlsConfig> for h::Config {
-    fn from(c: HirdlsConfig) -> Self {
-        h::Config {
-            initial: c.initial.into(),
-            az: c.az.into(),
-            el: c.el.into(),
-        }
-    }
-}
-
 fn guard(body: impl FnOnce() -> Result<(), HirdlsStatus>) -> c_int {
     match catch_unwind(AssertUnwindSafe(body)) {
         Ok(Ok(())) => 0,
@@ -342,9 +165,9 @@ fn to_profile(p: c_int) -> Result<AccelProfile, HirdlsStatus> {
 ///
 /// # Safety
 /// `c` is NULL or valid.
-unsafe fn config(c: *const HirdlsConfig) -> Result<h::Config, HirdlsStatus> {
+unsafe fn config(c: *const h::Config) -> Result<h::Config, HirdlsStatus> {
     // SAFETY: NULL or valid, per the contract.
-    let c: h::Config = (*unsafe { c.as_ref() }.ok_or(HirdlsStatus::hirdlsNullPointer)?).into();
+    let c = *unsafe { c.as_ref() }.ok_or(HirdlsStatus::hirdlsNullPointer)?;
     c.check().map_err(|_| HirdlsStatus::hirdlsBadConfig)?;
     Ok(c)
 }
@@ -371,7 +194,7 @@ unsafe fn put<T>(out: *mut T, v: T) -> Result<(), HirdlsStatus> {
 #[no_mangle]
 pub unsafe extern "C" fn hirdlsTableFromCsv(
     csv: *const c_char,
-    initial: *const HirdlsState,
+    initial: *const h::MirrorState,
     out: *mut *mut HirdlsTable,
     line: *mut c_int,
     column: *mut c_int,
@@ -384,7 +207,7 @@ pub unsafe extern "C" fn hirdlsTableFromCsv(
         let text = unsafe { CStr::from_ptr(csv) }.to_string_lossy();
         // SAFETY: NULL or valid.
         let init = unsafe { initial.as_ref() }.copied().unwrap_or_default();
-        match h::ScanTable::from_csv(init.into(), &text) {
+        match h::ScanTable::from_csv(init, &text) {
             Ok(t) => {
                 // SAFETY: out is non-NULL (checked) and valid for writing.
                 unsafe { *out = Box::into_raw(Box::new(HirdlsTable(t))) };
@@ -473,7 +296,7 @@ pub unsafe extern "C" fn hirdlsMotionEval(
     m: *const HirdlsMotion,
     axis: c_int,
     t: f64,
-    out: *mut HirdlsAxisState,
+    out: *mut h::AxisState,
 ) -> c_int {
     guard(|| {
         // SAFETY: NULL or valid, per the contract.
@@ -486,18 +309,8 @@ pub unsafe extern "C" fn hirdlsMotionEval(
         if !t.is_finite() {
             return Err(HirdlsStatus::hirdlsBadNumber);
         }
-        let s = m.0.eval(axis, t);
         // SAFETY: NULL or valid for writing.
-        unsafe {
-            put(
-                out,
-                HirdlsAxisState {
-                    angle: s.angle,
-                    rate: s.rate,
-                    accel: s.accel,
-                },
-            )
-        }
+        unsafe { put(out, m.0.eval(axis, t)) }
     })
 }
 
@@ -513,19 +326,6 @@ pub unsafe extern "C" fn hirdlsMotionFree(m: *mut HirdlsMotion) {
     }
 }
 
-fn axis_report(a: &h::AxisReport) -> HirdlsAxisReport {
-    HirdlsAxisReport {
-        peak_accel: a.peak_accel,
-        peak_rate: a.peak_rate,
-        peak_rate_time: a.peak_rate_time,
-        min_angle: a.min_angle,
-        min_angle_time: a.min_angle_time,
-        max_angle: a.max_angle,
-        max_angle_time: a.max_angle_time,
-        avg_power: a.avg_power,
-    }
-}
-
 /// The pretest report of a table under a configuration and profile.
 ///
 /// # Safety
@@ -533,7 +333,7 @@ fn axis_report(a: &h::AxisReport) -> HirdlsAxisReport {
 #[no_mangle]
 pub unsafe extern "C" fn hirdlsPretest(
     t: *const HirdlsTable,
-    cfg: *const HirdlsConfig,
+    cfg: *const h::Config,
     profile: c_int,
     out: *mut HirdlsReport,
 ) -> c_int {
@@ -545,8 +345,8 @@ pub unsafe extern "C" fn hirdlsPretest(
         let r = h::Report::new(&t.0, &c, to_profile(profile)?);
         let rep = HirdlsReport {
             duration: r.duration,
-            az: axis_report(&r.az),
-            el: axis_report(&r.el),
+            az: r.az,
+            el: r.el,
             n_violations: c_int::try_from(r.violations.len()).unwrap_or(c_int::MAX),
         };
         // SAFETY: NULL or valid for writing.
@@ -560,8 +360,8 @@ pub unsafe extern "C" fn hirdlsPretest(
 /// `cfg`, `state` NULL or valid; `out` NULL or valid for writing.
 #[no_mangle]
 pub unsafe extern "C" fn hirdlsSafeFromState(
-    cfg: *const HirdlsConfig,
-    state: *const HirdlsState,
+    cfg: *const h::Config,
+    state: *const h::MirrorState,
     t0: f64,
     profile: c_int,
     out: *mut HirdlsSafing,
@@ -578,7 +378,7 @@ pub unsafe extern "C" fn hirdlsSafeFromState(
         {
             return Err(HirdlsStatus::hirdlsBadNumber);
         }
-        let plan = h::SafingPlan::from_state(s.into(), t0, &c, p);
+        let plan = h::SafingPlan::from_state(s, t0, &c, p);
         // SAFETY: NULL or valid for writing.
         unsafe { put(out, safing(&plan)) }
     })
@@ -592,7 +392,7 @@ pub unsafe extern "C" fn hirdlsSafeFromState(
 #[no_mangle]
 pub unsafe extern "C" fn hirdlsSafeDuring(
     m: *const HirdlsMotion,
-    cfg: *const HirdlsConfig,
+    cfg: *const h::Config,
     t: f64,
     out: *mut HirdlsSafing,
 ) -> c_int {
@@ -613,7 +413,7 @@ pub unsafe extern "C" fn hirdlsSafeDuring(
 fn safing(p: &h::SafingPlan) -> HirdlsSafing {
     HirdlsSafing {
         start_time: p.start_time,
-        start: p.start.into(),
+        start: p.start,
         interval: p.interval,
         az_case: c_int::from(p.az.case),
         el_case: c_int::from(p.el.case),
@@ -634,7 +434,7 @@ fn safing(p: &h::SafingPlan) -> HirdlsSafing {
 #[no_mangle]
 pub unsafe extern "C" fn hirdlsEmergencyMonitor(
     m: *const HirdlsMotion,
-    cfg: *const HirdlsConfig,
+    cfg: *const h::Config,
     rate_hz: f64,
     out: *mut HirdlsEStop,
     stopped: *mut c_int,
@@ -694,12 +494,5 @@ mod tests {
         // SAFETY: as above.
         let m = unsafe { CStr::from_ptr(hirdlsStrError(99)) };
         assert_eq!(m.to_str().unwrap(), "unknown HIRDLS status");
-    }
-
-    #[test]
-    fn config_round_trips() {
-        let c = h::Config::example();
-        let back: h::Config = HirdlsConfig::from(c).into();
-        assert_eq!(back, c);
     }
 }

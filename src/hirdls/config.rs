@@ -13,6 +13,12 @@ use super::table::MirrorState;
 /// assert!(a.min < a.safe && a.safe < a.max);
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[repr(C)]
+#[cfg_attr(
+    feature = "cli",
+    derive(serde::Deserialize),
+    serde(deny_unknown_fields)
+)]
 pub struct AxisConfig {
     /// Lowest allowed angle.
     pub min: f64,
@@ -29,6 +35,7 @@ pub struct AxisConfig {
     /// Winding resistance `R`.
     pub resistance: f64,
     /// Restoring spring constant (torque per unit angle; 0 for none).
+    #[cfg_attr(feature = "cli", serde(default))]
     pub spring: f64,
     /// Angle at which the spring exerts no torque.
     pub neutral: f64,
@@ -139,8 +146,15 @@ impl AxisConfig {
 /// assert!(c.check().is_ok());
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[repr(C)]
+#[cfg_attr(
+    feature = "cli",
+    derive(serde::Deserialize),
+    serde(deny_unknown_fields)
+)]
 pub struct Config {
-    /// The mirror state before entry 1.
+    /// The mirror state before entry 1 (each value defaults to 0).
+    #[cfg_attr(feature = "cli", serde(default))]
     pub initial: MirrorState,
     /// Azimuth.
     pub az: AxisConfig,

@@ -194,23 +194,14 @@ mod tests {
     use super::*;
     use crate::hirdls::{AccelProfile, Entry, MirrorState, ScanTable};
 
-    struct Lcg(u64);
-    impl Lcg {
-        fn next(&mut self, lo: f64, hi: f64) -> f64 {
-            self.0 = self
-                .0
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            lo + (hi - lo) * ((self.0 >> 11) as f64 / (1u64 << 53) as f64)
-        }
-    }
+    use crate::hirdls::TestRng;
 
     /// Random motions heading into a limit: the look-ahead monitor stops
     /// every one inside the limits; the present-sample monitor does not.
     #[test]
     fn look_ahead_never_passes_a_limit() {
         let c = Config::example();
-        let mut r = Lcg(99);
+        let mut r = TestRng(99);
         let (mut stopped, mut late) = (0, 0);
         for _ in 0..2000 {
             // From inside, a ramp at high rate toward (and past) a limit.

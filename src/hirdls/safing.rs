@@ -266,16 +266,7 @@ mod tests {
     use super::*;
     use approx::assert_relative_eq;
 
-    struct Lcg(u64);
-    impl Lcg {
-        fn next(&mut self, lo: f64, hi: f64) -> f64 {
-            self.0 = self
-                .0
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            lo + (hi - lo) * ((self.0 >> 11) as f64 / (1u64 << 53) as f64)
-        }
-    }
+    use crate::hirdls::TestRng;
 
     fn check_plan(p: &SafingPlan, c: &Config, profile: AccelProfile) {
         let end = p.eval(p.start_time + p.interval);
@@ -324,7 +315,7 @@ mod tests {
     #[test]
     fn safing_from_random_states() {
         let c = Config::example();
-        let mut r = Lcg(7);
+        let mut r = TestRng(7);
         let mut cases = [0usize; 4];
         for p in [
             AccelProfile::Constant,

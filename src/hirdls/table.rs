@@ -13,6 +13,12 @@
 /// assert_eq!((s.az, s.el_rate), (1.0, 0.0));
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[repr(C)]
+#[cfg_attr(
+    feature = "cli",
+    derive(serde::Deserialize),
+    serde(deny_unknown_fields, default)
+)]
 pub struct MirrorState {
     /// Azimuth angle.
     pub az: f64,

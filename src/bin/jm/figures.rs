@@ -6,8 +6,8 @@
 //! pulses cancel a 1 s mode), and the flyback uses P = 0.77 s (at P = 1 s
 //! TylerB's pulses happen to last whole periods).
 
-use crate::plot::{self, Curve, Figure, PALETTE};
-use jm::sim::{Plant, Residuals, Response};
+use crate::plot::{self, Figure, PALETTE};
+use jm::sim::{Plant, Residuals};
 use jm::{Generator, Move, Profile, Timing, Trajectory};
 use std::f64::consts::PI;
 
@@ -195,26 +195,9 @@ pub fn figure(s: &Scenario) -> Result<Figure, String> {
     let mut marks = Vec::new();
     for (i, c) in s.cases.iter().enumerate() {
         let color = PALETTE[i % PALETTE.len()];
-        let r = Response::of(&c.traj, 0, s.plant).ok_or("no axis 0")?;
-        let tr = r.trace(0., t_end, 50.).map_err(|e| e.to_string())?;
-        top.push(Curve {
-            label: format!("{} y", c.label),
-            points: tr.iter().map(|p| (p.t, p.y)).collect(),
-            color,
-            dashed: false,
-        });
-        top.push(Curve {
-            label: format!("{} x", c.label),
-            points: tr.iter().map(|p| (p.t, p.x)).collect(),
-            color,
-            dashed: true,
-        });
-        bottom.push(Curve {
-            label: format!("{} (x-y)x{}", c.label, s.magnify),
-            points: tr.iter().map(|p| (p.t, (p.x - p.y) * s.magnify)).collect(),
-            color,
-            dashed: false,
-        });
+        let (y, x, e) = plot::curves(c.label, &c.traj, 0, s.plant, s.magnify, color, t_end)?;
+        top.extend([y, x]);
+        bottom.push(e);
         marks.push((c.traj.duration(), color));
     }
     Ok(Figure {

@@ -390,28 +390,10 @@ fn run(cli: Cli) -> Result<ExitCode, String> {
             };
             for i in 0..t.axes().len() {
                 let color = plot::PALETTE[i % plot::PALETTE.len()];
-                let r = jm::sim::Response::of(&t, i, plant).ok_or("axis")?;
-                let tr = r
-                    .trace(t.t_first(), t_end, 50.)
-                    .map_err(|e| e.to_string())?;
-                fig.top.push(plot::Curve {
-                    label: format!("axis {i} y"),
-                    points: tr.iter().map(|p| (p.t, p.y)).collect(),
-                    color,
-                    dashed: false,
-                });
-                fig.top.push(plot::Curve {
-                    label: format!("axis {i} x"),
-                    points: tr.iter().map(|p| (p.t, p.x)).collect(),
-                    color,
-                    dashed: true,
-                });
-                fig.bottom.push(plot::Curve {
-                    label: format!("axis {i} (x-y)x{magnify}"),
-                    points: tr.iter().map(|p| (p.t, (p.x - p.y) * magnify)).collect(),
-                    color,
-                    dashed: false,
-                });
+                let (y, x, e) =
+                    plot::curves(&format!("axis {i}"), &t, i, plant, magnify, color, t_end)?;
+                fig.top.extend([y, x]);
+                fig.bottom.push(e);
             }
             std::fs::write(format!("{path}.svg"), plot::svg(&fig))
                 .map_err(|e| format!("{path}.svg: {e}"))?;

@@ -26,6 +26,38 @@ pub struct Figure {
     pub marks: Vec<(f64, (u8, u8, u8))>,
 }
 
+/// The command `y` (solid), the response `x` (dashed) and the magnified
+/// residual of axis `axis` of `t` on `plant`, traced at 50 Hz to `t_end`.
+pub fn curves(
+    label: &str,
+    t: &jm::Trajectory,
+    axis: usize,
+    plant: jm::sim::Plant,
+    magnify: f64,
+    color: (u8, u8, u8),
+    t_end: f64,
+) -> Result<(Curve, Curve, Curve), String> {
+    let r = jm::sim::Response::of(t, axis, plant).ok_or_else(|| format!("no axis {axis}"))?;
+    let tr = r
+        .trace(t.t_first(), t_end, 50.)
+        .map_err(|e| e.to_string())?;
+    let curve = |suffix: &str, f: &dyn Fn(&jm::sim::Sample) -> f64, dashed| Curve {
+        label: format!("{label} {suffix}"),
+        points: tr.iter().map(|s| (s.t, f(s))).collect(),
+        color,
+        dashed,
+    };
+    Ok((
+        curve("y", &|s| s.y, false),
+        curve("x", &|s| s.x, true),
+        curve(
+            &format!("(x-y)x{magnify}"),
+            &|s| (s.x - s.y) * magnify,
+            false,
+        ),
+    ))
+}
+
 pub const PALETTE: [(u8, u8, u8); 6] = [
     (31, 119, 180),
     (214, 39, 40),
