@@ -470,32 +470,54 @@ impl Motion {
             return None;
         }
         let n = (self.duration() * rate_hz + 1e-9).floor() as usize;
-        // Walk the segments with a cursor instead of searching for each
-        // sample: the times only increase.
-        let mut j = 0;
-        let mut rows = Vec::with_capacity(n + 1);
-        for i in 0..=n {
-            let t = i as f64 / rate_hz;
-            while j + 1 < self.az.len() && self.az[j].t0 + self.az[j].dt < t {
-                j += 1;
-            }
-            let at = |segs: &[Segment]| match segs.get(j) {
-                Some(s) if t >= 0. && t <= s.t0 + s.dt => s.eval(self.profile, t),
-                _ => self.eval_outside(segs, t),
-            };
-            rows.push((t, at(&self.az), at(&self.el)));
-        }
-        Some(rows)
+        let az = self.sample_axis(MirrorAxis::Az, rate_hz, n);
+        let el = self.sample_axis(MirrorAxis::El, rate_hz, n);
+        Some(
+            az.into_iter()
+                .zip(el)
+                .enumerate()
+                .map(|(i, (a, e))| (i as f64 / rate_hz, a, e))
+                .collect(),
+        )
     }
 
-    /// [`Motion::eval`] for a time outside every segment (or of an empty table).
-    fn eval_outside(&self, segs: &[Segment], t: f64) -> AxisState {
-        let axis = if std::ptr::eq(segs, self.az.as_slice()) {
-            MirrorAxis::Az
-        } else {
-            MirrorAxis::El
-        };
-        self.eval(axis, t)
+    /// Samples `0..=n` of one axis at `rate_hz`, half-interval by half-interval.
+    ///
+    /// Within a half the profile's phase grows by a constant step per sample,
+    /// so its sine and cosine advance by a rotation instead of a `sin_cos`
+    /// call per sample; they are recomputed at the start of every half. A
+    /// time on a boundary goes where [`Motion::eval`] puts it: a half's start
+    /// to that half, a segment's end to that segment.
+    fn sample_axis(&self, axis: MirrorAxis, rate_hz: f64, n: usize) -> Vec<AxisState> {
+        let segs = self.segments(axis);
+        let mut out = Vec::with_capacity(n + 1);
+        let mut i = 0;
+        let t = |i: usize| i as f64 / rate_hz;
+        for seg in segs {
+            let end = seg.t0 + seg.dt;
+            for (k, half) in seg.halves().iter().enumerate() {
+                let stop = |t: f64| {
+                    if k == 0 {
+                        t < half.t0 + half.h
+                    } else {
+                        t <= end
+                    }
+                };
+                if i > n || !stop(t(i)) {
+                    continue;
+                }
+                let speed = self.profile.phase(1., half.h);
+                let (mut sn, mut cs) = (speed * (t(i) - half.t0)).sin_cos();
+                let (sd, cd) = (speed / rate_hz).sin_cos();
+                while i <= n && stop(t(i)) {
+                    out.push(half.at_phase(self.profile, t(i) - half.t0, sn, cs));
+                    (sn, cs) = (sn * cd + cs * sd, cs * cd - sn * sd);
+                    i += 1;
+                }
+            }
+        }
+        out.extend((i..=n).map(|i| self.eval(axis, t(i))));
+        out
     }
 
     /// The state of `axis` at time `t`.
@@ -647,6 +669,25 @@ mod tests {
                 epsilon = 1e-3,
                 max_relative = 1e-5
             );
+        }
+    }
+
+    /// Sampling (rotated phases) agrees with eval (a sin_cos per call) at
+    /// every sample, boundaries included, for every profile.
+    #[test]
+    fn sampling_matches_eval() {
+        for p in PROFILES {
+            let m = Motion::new(&table(), p);
+            for hz in [4.0, 10.0, 97.0, 1000.0] {
+                for (t, az, el) in m.sample(hz).unwrap() {
+                    for (got, axis) in [(az, MirrorAxis::Az), (el, MirrorAxis::El)] {
+                        let want = m.eval(axis, t);
+                        assert_relative_eq!(got.angle, want.angle, epsilon = 1e-9);
+                        assert_relative_eq!(got.rate, want.rate, epsilon = 1e-9);
+                        assert_relative_eq!(got.accel, want.accel, epsilon = 1e-7);
+                    }
+                }
+            }
         }
     }
 
