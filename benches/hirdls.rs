@@ -30,6 +30,7 @@ fn big_table() -> ScanTable {
         },
         entries,
     )
+    .unwrap()
 }
 
 fn pretest(c: &mut Criterion) {
@@ -44,9 +45,9 @@ fn pretest(c: &mut Criterion) {
         AccelProfile::SineBell,
         AccelProfile::Versine,
     ] {
-        assert!(Report::new(&table, &cfg, p).violations.is_empty());
+        assert!(Report::new(&table, &cfg, p).unwrap().violations.is_empty());
         g.bench_function(p.name(), |b| {
-            b.iter(|| Report::new(black_box(&table), &cfg, p))
+            b.iter(|| Report::new(black_box(&table), &cfg, p).unwrap())
         });
     }
     g.finish();
@@ -79,7 +80,7 @@ fn interpolation(c: &mut Criterion) {
         );
     }
     // Sampling: 1000 entries (about 2000 s, 200,000 rows at 100 Hz).
-    let small = ScanTable::new(table.initial(), table.entries()[..1000].to_vec());
+    let small = ScanTable::new(table.initial(), table.entries()[..1000].to_vec()).unwrap();
     for p in [AccelProfile::Constant, AccelProfile::Versine] {
         let m = Motion::new(&small, p);
         c.bench_function(

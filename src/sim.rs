@@ -48,6 +48,12 @@ pub enum SimError {
     /// A time span or sample count that is not usable.
     #[error("the time span must be positive and finite")]
     BadSpan,
+    /// No pieces, a value that is not finite, a duration that is not
+    /// positive, or pieces out of time order.
+    #[error(
+        "the command must be one or more finite pieces in time order, each of positive duration"
+    )]
+    BadPieces,
 }
 
 impl Plant {
@@ -147,7 +153,7 @@ pub struct Sample {
 /// use jm::sim::{Piece, Plant, Response};
 /// // Undamped, a unit step at t = 0: x = 1 - cos(w t) (memo eq. 9).
 /// let plant = Plant::from_period(1.0, 0.0).unwrap();
-/// let r = Response::new(plant, &[Piece { t0: 0.0, dt: f64::INFINITY, p: 1.0, v: 0.0, a: 0.0 }], 0.0, 0.0);
+/// let r = Response::new(plant, &[Piece { t0: 0.0, dt: f64::INFINITY, p: 1.0, v: 0.0, a: 0.0 }], 0.0, 0.0).unwrap();
 /// assert!((r.at(0.5).x - 2.0).abs() < 1e-12);
 /// ```
 #[derive(Debug, Clone, PartialEq)]
@@ -161,8 +167,22 @@ pub struct Response {
 impl Response {
     /// Responds to `pieces` (contiguous, in time order, the last one
     /// unbounded) from the state `(x0, v0)` at the first piece's start.
-    #[must_use]
-    pub fn new(plant: Plant, pieces: &[Piece], x0: f64, v0: f64) -> Response {
+    /// Empty, non-finite or disordered pieces are [`SimError::BadPieces`].
+    pub fn new(plant: Plant, pieces: &[Piece], x0: f64, v0: f64) -> Result<Response, SimError> {
+        let finite = pieces.iter().all(|q| {
+            q.t0.is_finite() && q.p.is_finite() && q.v.is_finite() && q.a.is_finite() && q.dt > 0.
+        });
+        let ordered = pieces
+            .windows(2)
+            .all(|w| w[0].dt.is_finite() && w[1].t0 >= w[0].t0);
+        if pieces.is_empty() || !finite || !ordered || !x0.is_finite() || !v0.is_finite() {
+            return Err(SimError::BadPieces);
+        }
+        Ok(Response::checked(plant, pieces, x0, v0))
+    }
+
+    /// [`Response::new`] for pieces known to be usable.
+    fn checked(plant: Plant, pieces: &[Piece], x0: f64, v0: f64) -> Response {
         let mut starts = Vec::with_capacity(pieces.len());
         let mut state = (x0, v0);
         for q in pieces {
@@ -218,7 +238,7 @@ impl Response {
             a: h.af,
         });
         let first = pieces[0];
-        Some(Response::new(plant, &pieces, first.p, h.v0))
+        Some(Response::checked(plant, &pieces, first.p, h.v0))
     }
 
     /// The state `s` after the start of piece `q`, from `state` there.
@@ -252,7 +272,7 @@ impl Response {
     /// ```
     /// use jm::sim::{Piece, Plant, Response};
     /// let p = Plant::from_period(1.0, 0.0).unwrap();
-    /// let r = Response::new(p, &[Piece { t0: 0.0, dt: f64::INFINITY, p: 0.0, v: 1.0, a: 0.0 }], 0.0, 0.0);
+    /// let r = Response::new(p, &[Piece { t0: 0.0, dt: f64::INFINITY, p: 0.0, v: 1.0, a: 0.0 }], 0.0, 0.0).unwrap();
     /// // A ramp from rest: x = t - sin(w t)/w.
     /// let w = 2.0 * std::f64::consts::PI;
     /// assert!((r.at(0.3).x - (0.3 - (w * 0.3).sin() / w)).abs() < 1e-12);
@@ -277,7 +297,7 @@ impl Response {
     /// ```
     /// use jm::sim::{Piece, Plant, Response};
     /// let p = Plant::from_period(1.0, 0.0).unwrap();
-    /// let r = Response::new(p, &[Piece { t0: 0.0, dt: f64::INFINITY, p: 1.0, v: 0.0, a: 0.0 }], 0.0, 0.0);
+    /// let r = Response::new(p, &[Piece { t0: 0.0, dt: f64::INFINITY, p: 1.0, v: 0.0, a: 0.0 }], 0.0, 0.0).unwrap();
     /// let tr = r.trace(0.0, 1.0, 100.0).unwrap();
     /// assert_eq!(tr.len(), 101);
     /// assert!((tr[50].x - 2.0).abs() < 1e-12);
@@ -321,7 +341,7 @@ impl Response {
     /// ```
     /// use jm::sim::{Piece, Plant, Response};
     /// let p = Plant::from_period(1.0, 0.0).unwrap();
-    /// let step = Response::new(p, &[Piece { t0: 0.0, dt: f64::INFINITY, p: 1.0, v: 0.0, a: 0.0 }], 0.0, 0.0);
+    /// let step = Response::new(p, &[Piece { t0: 0.0, dt: f64::INFINITY, p: 1.0, v: 0.0, a: 0.0 }], 0.0, 0.0).unwrap();
     /// assert!((step.ringing_after(0.0) - 1.0).abs() < 1e-12);
     /// ```
     #[must_use]
@@ -347,7 +367,7 @@ impl Response {
     /// ```
     /// use jm::sim::{Piece, Plant, Response};
     /// let p = Plant::from_period(1.0, 0.0).unwrap();
-    /// let step = Response::new(p, &[Piece { t0: 0.0, dt: f64::INFINITY, p: 1.0, v: 0.0, a: 0.0 }], 0.0, 0.0);
+    /// let step = Response::new(p, &[Piece { t0: 0.0, dt: f64::INFINITY, p: 1.0, v: 0.0, a: 0.0 }], 0.0, 0.0).unwrap();
     /// assert!((step.peak_error(0.0, 2.0, 400).unwrap() - 1.0).abs() < 1e-9);
     /// ```
     pub fn peak_error(&self, from: f64, to: f64, per_period: usize) -> Result<f64, SimError> {
@@ -449,7 +469,7 @@ mod tests {
                 },
                 step(t0, 0.),
             ];
-            let r = Response::new(plant, &pieces, 0., 0.);
+            let r = Response::new(plant, &pieces, 0., 0.).unwrap();
             let expect = 2. * (w * t0 / 2.).sin().abs();
             assert_relative_eq!(
                 r.ringing_after(t0 + 0.123),
@@ -478,7 +498,7 @@ mod tests {
         let plant = Plant::from_period(0.77, 0.08).unwrap();
         let (w, z) = (plant.omega, plant.zeta);
         let wd = w * (1. - z * z).sqrt();
-        let r = Response::new(plant, &[step(0., 1.)], 0., 0.);
+        let r = Response::new(plant, &[step(0., 1.)], 0., 0.).unwrap();
         for t in [0.05, 0.3, 1.1, 4.0] {
             let x = 1. - (-z * w * t).exp() * ((wd * t).cos() + z * w / wd * (wd * t).sin());
             assert_relative_eq!(r.at(t).x, x, epsilon = 1e-12, max_relative = 1e-9);
@@ -508,7 +528,7 @@ mod tests {
         }];
         let plant = Plant::from_period(1.0, 0.0).unwrap();
         let w2 = plant.omega * plant.omega;
-        let r = Response::new(plant, &ramp, 0., 0.);
+        let r = Response::new(plant, &ramp, 0., 0.).unwrap();
         for t in [0.2, 0.9, 7.3] {
             let s = r.at(t);
             assert_relative_eq!(
@@ -521,7 +541,7 @@ mod tests {
         let damped = Plant::from_period(1.0, 0.1).unwrap();
         let (w2, beta) = (damped.omega * damped.omega, 2. * 0.1 * damped.omega);
         let q1 = -beta * a / w2;
-        let r = Response::new(damped, &ramp, 0., 0.);
+        let r = Response::new(damped, &ramp, 0., 0.).unwrap();
         let s = r.at(60.); // the ringing has decayed by exp(-38)
         assert_relative_eq!(
             s.x - s.y,
@@ -550,12 +570,51 @@ mod tests {
             },
             step(0.8, 0.16),
         ];
-        let r = Response::new(plant, &pieces, 0., 0.);
+        let r = Response::new(plant, &pieces, 0., 0.).unwrap();
         for t in [0.4, 0.8] {
             let (a, b) = (r.at(t - 1e-10), r.at(t + 1e-10));
             assert_relative_eq!(a.x, b.x, epsilon = 1e-9);
             assert_relative_eq!(a.v, b.v, epsilon = 1e-8);
         }
+    }
+
+    #[test]
+    fn bad_pieces_are_refused() {
+        let p = Plant::from_period(1., 0.).unwrap();
+        assert_eq!(Response::new(p, &[], 0., 0.), Err(SimError::BadPieces));
+        assert_eq!(
+            Response::new(p, &[step(0., f64::NAN)], 0., 0.),
+            Err(SimError::BadPieces)
+        );
+        assert_eq!(
+            Response::new(p, &[step(0., 1.)], f64::INFINITY, 0.),
+            Err(SimError::BadPieces)
+        );
+        let out_of_order = [
+            Piece {
+                t0: 1.,
+                dt: 1.,
+                p: 0.,
+                v: 0.,
+                a: 0.,
+            },
+            step(0., 1.),
+        ];
+        assert_eq!(
+            Response::new(p, &out_of_order, 0., 0.),
+            Err(SimError::BadPieces)
+        );
+        let zero = [
+            Piece {
+                t0: 0.,
+                dt: 0.,
+                p: 0.,
+                v: 0.,
+                a: 0.,
+            },
+            step(0., 1.),
+        ];
+        assert_eq!(Response::new(p, &zero, 0., 0.), Err(SimError::BadPieces));
     }
 
     #[test]

@@ -207,6 +207,12 @@ pub unsafe extern "C" fn hirdlsTableFromCsv(
         let text = unsafe { CStr::from_ptr(csv) }.to_string_lossy();
         // SAFETY: NULL or valid.
         let init = unsafe { initial.as_ref() }.copied().unwrap_or_default();
+        if ![init.az, init.el, init.az_rate, init.el_rate]
+            .iter()
+            .all(|x| x.is_finite())
+        {
+            return Err(HirdlsStatus::hirdlsBadNumber);
+        }
         match h::ScanTable::from_csv(init, &text) {
             Ok(t) => {
                 // SAFETY: out is non-NULL (checked) and valid for writing.
@@ -342,7 +348,8 @@ pub unsafe extern "C" fn hirdlsPretest(
         let t = unsafe { t.as_ref() }.ok_or(HirdlsStatus::hirdlsNullPointer)?;
         // SAFETY: NULL or valid.
         let c = unsafe { config(cfg) }?;
-        let r = h::Report::new(&t.0, &c, to_profile(profile)?);
+        let r = h::Report::new(&t.0, &c, to_profile(profile)?)
+            .map_err(|_| HirdlsStatus::hirdlsBadConfig)?;
         let rep = HirdlsReport {
             duration: r.duration,
             az: r.az,
@@ -378,7 +385,8 @@ pub unsafe extern "C" fn hirdlsSafeFromState(
         {
             return Err(HirdlsStatus::hirdlsBadNumber);
         }
-        let plan = h::SafingPlan::from_state(s, t0, &c, p);
+        let plan =
+            h::SafingPlan::from_state(s, t0, &c, p).map_err(|_| HirdlsStatus::hirdlsBadNumber)?;
         // SAFETY: NULL or valid for writing.
         unsafe { put(out, safing(&plan)) }
     })
@@ -404,7 +412,7 @@ pub unsafe extern "C" fn hirdlsSafeDuring(
         if !t.is_finite() {
             return Err(HirdlsStatus::hirdlsBadNumber);
         }
-        let plan = h::SafingPlan::during(&m.0, t, &c);
+        let plan = h::SafingPlan::during(&m.0, t, &c).map_err(|_| HirdlsStatus::hirdlsBadNumber)?;
         // SAFETY: NULL or valid for writing.
         unsafe { put(out, safing(&plan)) }
     })
@@ -450,7 +458,9 @@ pub unsafe extern "C" fn hirdlsEmergencyMonitor(
         if out.is_null() || stopped.is_null() {
             return Err(HirdlsStatus::hirdlsNullPointer);
         }
-        let stop = h::Monitor::LookAhead.run(&m.0, &c, rate_hz);
+        let stop = h::Monitor::LookAhead
+            .run(&m.0, &c, rate_hz)
+            .map_err(|_| HirdlsStatus::hirdlsBadNumber)?;
         // SAFETY: both non-NULL (checked) and valid for writing.
         unsafe {
             *stopped = c_int::from(stop.is_some());

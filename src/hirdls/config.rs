@@ -205,6 +205,12 @@ impl Config {
         Ok(())
     }
 
+    /// [`Config::check`] as an [`InputError`](super::InputError).
+    pub(crate) fn validated(&self) -> Result<(), super::InputError> {
+        self.check()
+            .map_err(|k| super::InputError::new(format!("config {k}"), "is not usable"))
+    }
+
     /// The configuration of one axis.
     ///
     /// ```

@@ -85,7 +85,7 @@ impl Braking {
 /// use jm::hirdls::{Config, Monitor, Motion, ScanTable, AccelProfile};
 /// let c = Config::example();
 /// let t = ScanTable::from_csv(c.initial, "dt,az,el,az_rate,el_rate\n1,60000,0,0,0\n").unwrap();
-/// let stop = Monitor::LookAhead.run(&Motion::new(&t, AccelProfile::Constant), &c, 100.0).unwrap();
+/// let stop = Monitor::LookAhead.run(&Motion::new(&t, AccelProfile::Constant), &c, 100.0).unwrap().unwrap();
 /// assert!(stop.az.stop_angle <= c.az.max);
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -107,7 +107,7 @@ impl EStop {
     /// # use jm::hirdls::{Config, Monitor, Motion, ScanTable, AccelProfile};
     /// # let c = Config::example();
     /// # let t = ScanTable::from_csv(c.initial, "dt,az,el,az_rate,el_rate\n1,60000,0,0,0\n").unwrap();
-    /// # let stop = Monitor::LookAhead.run(&Motion::new(&t, AccelProfile::Constant), &c, 100.0).unwrap();
+    /// # let stop = Monitor::LookAhead.run(&Motion::new(&t, AccelProfile::Constant), &c, 100.0).unwrap().unwrap();
     /// assert!(stop.inside(&c));
     /// ```
     #[must_use]
@@ -135,12 +135,25 @@ pub enum Monitor {
 
 impl Monitor {
     /// Samples `motion` at `rate_hz` from 0 to its end and returns the
-    /// emergency stop, if one is needed. `None` also for a rate that is not
-    /// positive and finite (nothing is sampled).
-    pub fn run(self, motion: &Motion, cfg: &Config, rate_hz: f64) -> Option<EStop> {
+    /// emergency stop, if one is needed. A rate that is not positive and
+    /// finite, or an unusable configuration, is an error (never "no stop").
+    pub fn run(
+        self,
+        motion: &Motion,
+        cfg: &Config,
+        rate_hz: f64,
+    ) -> Result<Option<EStop>, super::InputError> {
         if !(rate_hz > 0. && rate_hz.is_finite()) {
-            return None;
+            return Err(super::InputError::new(
+                "rate",
+                "must be positive and finite",
+            ));
         }
+        cfg.validated()?;
+        Ok(self.scan(motion, cfg, rate_hz))
+    }
+
+    fn scan(self, motion: &Motion, cfg: &Config, rate_hz: f64) -> Option<EStop> {
         let state = |t: f64| {
             (
                 motion.eval(MirrorAxis::Az, t),
@@ -228,7 +241,8 @@ mod tests {
                     az_rate: rate,
                     el_rate: 0.,
                 }],
-            );
+            )
+            .unwrap();
             if !can_stop(&c.az, az0, rate) {
                 continue; // already too late at the start: not a fair case
             }
@@ -236,11 +250,12 @@ mod tests {
             let hz = r.next(20., 200.);
             let stop = Monitor::LookAhead
                 .run(&m, &c, hz)
+                .unwrap()
                 .expect("the ramp passes the limit");
             assert!(stop.inside(&c), "{stop:?}");
             assert!(stop.az.stop_angle <= c.az.max && stop.az.stop_angle >= c.az.min);
             stopped += 1;
-            if let Some(s) = Monitor::CurrentSample.run(&m, &c, hz) {
+            if let Some(s) = Monitor::CurrentSample.run(&m, &c, hz).unwrap() {
                 late += usize::from(!s.inside(&c));
             }
         }
@@ -258,7 +273,9 @@ mod tests {
         )
         .unwrap();
         assert_eq!(
-            Monitor::LookAhead.run(&Motion::new(&t, AccelProfile::Versine), &c, 100.),
+            Monitor::LookAhead
+                .run(&Motion::new(&t, AccelProfile::Versine), &c, 100.)
+                .unwrap(),
             None
         );
     }

@@ -378,7 +378,7 @@ impl Motion {
     ///
     /// ```
     /// # use jm::hirdls::{AccelProfile, MirrorState, Motion, ScanTable};
-    /// let m = Motion::new(&ScanTable::new(MirrorState::default(), vec![]), AccelProfile::Constant);
+    /// let m = Motion::new(&ScanTable::new(MirrorState::default(), vec![]).unwrap(), AccelProfile::Constant);
     /// assert_eq!(m.duration(), 0.0);
     /// ```
     #[must_use]
@@ -418,7 +418,7 @@ impl Motion {
     ///
     /// ```
     /// # use jm::hirdls::{AccelProfile, MirrorState, Motion, ScanTable};
-    /// # let m = Motion::new(&ScanTable::new(MirrorState::default(), vec![]), AccelProfile::Versine);
+    /// # let m = Motion::new(&ScanTable::new(MirrorState::default(), vec![]).unwrap(), AccelProfile::Versine);
     /// assert_eq!(m.profile(), AccelProfile::Versine);
     /// ```
     #[must_use]
@@ -430,7 +430,7 @@ impl Motion {
     ///
     /// ```
     /// # use jm::hirdls::{AccelProfile, MirrorAxis, MirrorState, Motion, ScanTable};
-    /// # let m = Motion::new(&ScanTable::new(MirrorState::default(), vec![]), AccelProfile::Versine);
+    /// # let m = Motion::new(&ScanTable::new(MirrorState::default(), vec![]).unwrap(), AccelProfile::Versine);
     /// assert!(m.segments(MirrorAxis::El).is_empty());
     /// ```
     #[must_use]
@@ -445,7 +445,7 @@ impl Motion {
     ///
     /// ```
     /// # use jm::hirdls::{AccelProfile, MirrorState, Motion, ScanTable};
-    /// # let m = Motion::new(&ScanTable::new(MirrorState::default(), vec![]), AccelProfile::Versine);
+    /// # let m = Motion::new(&ScanTable::new(MirrorState::default(), vec![]).unwrap(), AccelProfile::Versine);
     /// assert_eq!(m.duration(), 0.0);
     /// ```
     #[must_use]
@@ -524,7 +524,7 @@ impl Motion {
     ///
     /// ```
     /// # use jm::hirdls::{AccelProfile, MirrorAxis, MirrorState, Motion, ScanTable};
-    /// # let m = Motion::new(&ScanTable::new(MirrorState { el: 5.0, ..Default::default() }, vec![]), AccelProfile::Versine);
+    /// # let m = Motion::new(&ScanTable::new(MirrorState { el: 5.0, ..Default::default() }, vec![]).unwrap(), AccelProfile::Versine);
     /// assert_eq!(m.eval(MirrorAxis::El, 3.0).angle, 5.0); // an empty table holds the initial state
     /// ```
     #[must_use]
@@ -597,6 +597,7 @@ mod tests {
                 e(4.0, -10., 0., 0., 0.),
             ],
         )
+        .unwrap()
     }
 
     /// Eqs. 1–3 reproduce each entry's end angle and rate, for all profiles.

@@ -20,6 +20,7 @@
 //! ```
 
 mod config;
+mod error;
 mod estop;
 mod interp;
 mod report;
@@ -27,6 +28,7 @@ mod safing;
 mod table;
 
 pub use config::{AxisConfig, Config};
+pub use error::InputError;
 pub use estop::{can_stop, critical_rate, Braking, EStop, Monitor};
 pub use interp::{AccelProfile, AxisState, MirrorAxis, Motion, Segment};
 pub use report::{AxisReport, Report, Violation, ViolationKind};

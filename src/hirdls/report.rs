@@ -95,7 +95,7 @@ pub struct Violation {
 /// use jm::hirdls::{AccelProfile, Config, Report, ScanTable};
 /// let c = Config::example();
 /// let t = ScanTable::from_csv(c.initial, "dt,az,el,az_rate,el_rate\n0.5,1000,0,0,0\n")?;
-/// let r = Report::new(&t, &c, AccelProfile::Constant);
+/// let r = Report::new(&t, &c, AccelProfile::Constant).unwrap();
 /// assert!(r.violations.is_empty());
 /// assert_eq!(r.az.peak_accel, 16_000.0); // 4*1000/0.5²
 /// # Ok::<(), jm::hirdls::CsvError>(())
@@ -217,9 +217,14 @@ fn entry_stats(
 }
 
 impl Report {
-    /// Pretests `table` under `cfg` with `profile`. The configuration is
-    /// assumed valid ([`Config::check`]).
-    pub fn new(table: &ScanTable, cfg: &Config, profile: AccelProfile) -> Report {
+    /// Pretests `table` under `cfg` with `profile`; an unusable
+    /// configuration ([`Config::check`]) is an error.
+    pub fn new(
+        table: &ScanTable,
+        cfg: &Config,
+        profile: AccelProfile,
+    ) -> Result<Report, super::InputError> {
+        cfg.validated()?;
         let nodes = Nodes::new(profile);
         let mut violations = Vec::new();
         let init = table.initial();
@@ -294,13 +299,13 @@ impl Report {
                 0.
             };
         }
-        Report {
+        Ok(Report {
             profile,
             duration,
             az: axes[0].1,
             el: axes[1].1,
             violations,
-        }
+        })
     }
 
     /// The report as one JSON object (the `jm scan check --json` format).
@@ -309,7 +314,7 @@ impl Report {
     /// use jm::hirdls::{AccelProfile, Config, Report, ScanTable};
     /// let c = Config::example();
     /// let t = ScanTable::from_csv(c.initial, "dt,az,el,az_rate,el_rate\n0.5,1000,0,0,0\n").unwrap();
-    /// let j = Report::new(&t, &c, AccelProfile::Constant).to_json();
+    /// let j = Report::new(&t, &c, AccelProfile::Constant).unwrap().to_json();
     /// assert!(j.starts_with("{\"profile\":\"const\",\"duration\":0.5,"));
     /// assert!(j.ends_with("\"violations\":[]}"));
     /// ```
@@ -360,7 +365,7 @@ impl Report {
     /// use jm::hirdls::{AccelProfile, Config, Report, ScanTable};
     /// let c = Config::example();
     /// let t = ScanTable::from_csv(c.initial, "dt,az,el,az_rate,el_rate\n0.5,1000,0,0,0\n").unwrap();
-    /// let text = Report::new(&t, &c, AccelProfile::Versine).to_text();
+    /// let text = Report::new(&t, &c, AccelProfile::Versine).unwrap().to_text();
     /// assert!(text.contains("no limit violated"));
     /// ```
     #[must_use]
@@ -469,14 +474,15 @@ mod tests {
                 ..Default::default()
             },
             vec![e(1., 100., 0., 0., 0.)],
-        );
+        )
+        .unwrap();
         let c = Config::example();
         for p in [
             AccelProfile::Constant,
             AccelProfile::SineBell,
             AccelProfile::Versine,
         ] {
-            let r = Report::new(&t, &c, p);
+            let r = Report::new(&t, &c, p).unwrap();
             assert!(r.az.max_angle > 100.0, "{p:?}: {}", r.az.max_angle);
             assert!(r.az.max_angle_time > 0. && r.az.max_angle_time < 0.5);
             // A true maximum: a fine scan of the motion finds nothing higher.
@@ -490,7 +496,7 @@ mod tests {
             assert!(m.eval(MirrorAxis::Az, r.az.max_angle_time).rate.abs() < 1e-6);
         }
         // Constant acceleration, closed form: w0²/(2|a_F|) at s = w0/|a_F|.
-        let r = Report::new(&t, &c, AccelProfile::Constant);
+        let r = Report::new(&t, &c, AccelProfile::Constant).unwrap();
         assert_relative_eq!(
             r.az.max_angle,
             1000. * 1000. / (2. * 2600.),
@@ -506,8 +512,9 @@ mod tests {
         let t = ScanTable::new(
             MirrorState::default(),
             vec![e(0.5, 1000., 200., 0., 100.), e(0.25, 900., 300., 50., 0.)],
-        );
-        let r = Report::new(&t, &c, AccelProfile::Constant);
+        )
+        .unwrap();
+        let r = Report::new(&t, &c, AccelProfile::Constant).unwrap();
         // Azimuth has no spring: loss R*(J*a/K_t)² constant in each half.
         let m = Motion::new(&t, AccelProfile::Constant);
         let a = &c.az;
@@ -542,13 +549,14 @@ mod tests {
                 e(0.25, 900., 3000., 50., 0.),
                 e(1.0, 0., -500., 0., 0.),
             ],
-        );
+        )
+        .unwrap();
         for p in [
             AccelProfile::Constant,
             AccelProfile::SineBell,
             AccelProfile::Versine,
         ] {
-            let r = Report::new(&t, &c, p);
+            let r = Report::new(&t, &c, p).unwrap();
             let m = Motion::new(&t, p);
             for (axis, got) in [
                 (MirrorAxis::Az, r.az.avg_power),
@@ -583,8 +591,9 @@ mod tests {
                 e(0.1, 1000., 60_000., 0., 0.),
                 e(1., 1000., 0., 30_000., 0.),
             ],
-        );
-        let r = Report::new(&t, &c, AccelProfile::Constant);
+        )
+        .unwrap();
+        let r = Report::new(&t, &c, AccelProfile::Constant).unwrap();
         let kinds: Vec<(usize, MirrorAxis, ViolationKind)> = r
             .violations
             .iter()

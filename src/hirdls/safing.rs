@@ -50,7 +50,7 @@ pub struct AxisSafing {
 /// ```
 /// use jm::hirdls::{AccelProfile, Config, MirrorState, SafingPlan};
 /// let c = Config::example();
-/// let p = SafingPlan::from_state(MirrorState { az: 1000.0, ..Default::default() }, 0.0, &c, AccelProfile::Constant);
+/// let p = SafingPlan::from_state(MirrorState { az: 1000.0, ..Default::default() }, 0.0, &c, AccelProfile::Constant).unwrap();
 /// let end = p.eval(p.start_time + p.interval);
 /// assert!((end.0.angle - c.az.safe).abs() < 1e-9 && end.0.rate.abs() < 1e-9);
 /// ```
@@ -116,13 +116,17 @@ fn speed_interval(d: f64, wi: f64, r: f64) -> f64 {
 
 impl SafingPlan {
     /// Safes from a given state at time `t0` (the command is obeyed at once).
-    /// The configuration is assumed valid ([`Config::check`]).
+    /// A state or time that is not finite, or an unusable configuration
+    /// ([`Config::check`]), is an error.
     pub fn from_state(
         start: MirrorState,
         t0: f64,
         cfg: &Config,
         profile: AccelProfile,
-    ) -> SafingPlan {
+    ) -> Result<SafingPlan, super::InputError> {
+        start.check("state ")?;
+        super::error::finite("", &[("t0", t0)])?;
+        cfg.validated()?;
         let axes = [
             (start.az, start.az_rate, &cfg.az),
             (start.el, start.el_rate, &cfg.el),
@@ -161,7 +165,7 @@ impl SafingPlan {
                 accel_second: a_s,
             }
         };
-        SafingPlan {
+        Ok(SafingPlan {
             start_time: t0,
             start,
             interval,
@@ -171,7 +175,7 @@ impl SafingPlan {
             speed_limit_met: met,
             profile,
             safe: (cfg.az.safe, cfg.el.safe),
-        }
+        })
     }
 
     /// Safes during a scan (the memo's release behaviour, alternative 2): a
@@ -184,10 +188,11 @@ impl SafingPlan {
     /// let c = Config::example();
     /// let t = ScanTable::from_csv(c.initial, "dt,az,el,az_rate,el_rate\n1,1000,0,0,0\n").unwrap();
     /// let m = Motion::new(&t, AccelProfile::Constant);
-    /// let p = SafingPlan::during(&m, 0.3, &c);
+    /// let p = SafingPlan::during(&m, 0.3, &c).unwrap();
     /// assert_eq!(p.start_time, 0.5); // the mid-point of the first interval
     /// ```
-    pub fn during(motion: &Motion, t: f64, cfg: &Config) -> SafingPlan {
+    pub fn during(motion: &Motion, t: f64, cfg: &Config) -> Result<SafingPlan, super::InputError> {
+        super::error::finite("", &[("t", t)])?;
         let start_time = motion
             .segments(MirrorAxis::Az)
             .iter()
@@ -213,7 +218,7 @@ impl SafingPlan {
     /// ```
     /// use jm::hirdls::{AccelProfile, Config, MirrorState, SafingPlan};
     /// let c = Config::example();
-    /// let p = SafingPlan::from_state(MirrorState { el: -2000.0, ..Default::default() }, 0.0, &c, AccelProfile::Versine);
+    /// let p = SafingPlan::from_state(MirrorState { el: -2000.0, ..Default::default() }, 0.0, &c, AccelProfile::Versine).unwrap();
     /// assert_eq!(p.table().entries().len(), 1);
     /// ```
     #[must_use]
@@ -229,14 +234,14 @@ impl SafingPlan {
         } else {
             Vec::new()
         };
-        ScanTable::new(self.start, entries)
+        ScanTable::trusted(self.start, entries)
     }
 
     /// The safing motion itself, on a clock that starts at `start_time`.
     ///
     /// ```
     /// use jm::hirdls::{AccelProfile, Config, MirrorState, SafingPlan};
-    /// let p = SafingPlan::from_state(MirrorState { az: 10.0, ..Default::default() }, 0.0, &Config::example(), AccelProfile::Constant);
+    /// let p = SafingPlan::from_state(MirrorState { az: 10.0, ..Default::default() }, 0.0, &Config::example(), AccelProfile::Constant).unwrap();
     /// assert_eq!(p.motion().duration(), p.interval);
     /// ```
     #[must_use]
@@ -250,7 +255,7 @@ impl SafingPlan {
     /// ```
     /// use jm::hirdls::{AccelProfile, Config, MirrorState, SafingPlan};
     /// let c = Config::example();
-    /// let p = SafingPlan::from_state(MirrorState { az: 500.0, ..Default::default() }, 2.0, &c, AccelProfile::SineBell);
+    /// let p = SafingPlan::from_state(MirrorState { az: 500.0, ..Default::default() }, 2.0, &c, AccelProfile::SineBell).unwrap();
     /// assert_eq!(p.eval(1.0).0.angle, 500.0);
     /// ```
     #[must_use]
@@ -329,7 +334,7 @@ mod tests {
                     az_rate: r.next(-20_000., 20_000.),
                     el_rate: r.next(-20_000., 20_000.),
                 };
-                let plan = SafingPlan::from_state(s, r.next(0., 10.), &c, p);
+                let plan = SafingPlan::from_state(s, r.next(0., 10.), &c, p).unwrap();
                 cases[plan.az.case as usize] += 1;
                 check_plan(&plan, &c, p);
             }
@@ -347,7 +352,7 @@ mod tests {
         let ax = c.az.safing_accel;
         for p in [AccelProfile::Constant, AccelProfile::Versine] {
             // At rest at the safe angles: nothing to do.
-            let plan = SafingPlan::from_state(MirrorState::default(), 1.0, &c, p);
+            let plan = SafingPlan::from_state(MirrorState::default(), 1.0, &c, p).unwrap();
             assert_eq!(plan.interval, 0.);
             check_plan(&plan, &c, p);
             // At rest elsewhere: accelerate, then decelerate, h = sqrt(d/ax).
@@ -359,7 +364,8 @@ mod tests {
                 0.,
                 &c,
                 p,
-            );
+            )
+            .unwrap();
             assert_relative_eq!(
                 plan.az.half,
                 (4000. / (ax / p.peak_factor())).sqrt(),
@@ -379,7 +385,8 @@ mod tests {
                 0.,
                 &c,
                 p,
-            );
+            )
+            .unwrap();
             assert_eq!(plan.az.case, 2);
             assert_relative_eq!(plan.az.half, w / ae, max_relative = 1e-12);
             assert_relative_eq!(plan.az.accel_second, 0., epsilon = 1e-6 * ae);
@@ -393,7 +400,8 @@ mod tests {
                 0.,
                 &c,
                 p,
-            );
+            )
+            .unwrap();
             assert_eq!(plan.el.case, 2);
             check_plan(&plan, &c, p);
         }
@@ -413,7 +421,8 @@ mod tests {
             0.,
             &c,
             AccelProfile::Constant,
-        );
+        )
+        .unwrap();
         assert!(plan.extended && plan.speed_limit_met);
         // The shortest that meets it: |w_m| = 2*3000/dt = 2000 exactly.
         assert_relative_eq!(plan.interval, 3., max_relative = 1e-12);
@@ -427,7 +436,8 @@ mod tests {
             0.,
             &c,
             AccelProfile::Constant,
-        );
+        )
+        .unwrap();
         assert!(!plan.speed_limit_met);
         // Needing more than 10x: capped, and reported.
         c.az.rate_max = 10.;
@@ -439,7 +449,8 @@ mod tests {
             0.,
             &c,
             AccelProfile::Constant,
-        );
+        )
+        .unwrap();
         assert!(plan.extended && !plan.speed_limit_met);
         let base = 2. * (40_000. / c.az.safing_accel).sqrt();
         assert_relative_eq!(plan.interval, 10. * base, max_relative = 1e-12);
@@ -466,7 +477,8 @@ mod tests {
                     el_rate: 0.,
                 },
             ],
-        );
+        )
+        .unwrap();
         let m = Motion::new(&t, AccelProfile::SineBell);
         for (cmd, start) in [
             (0.0, 0.0),
@@ -477,7 +489,7 @@ mod tests {
             (1.3, 1.4),
             (3.0, 3.0),
         ] {
-            let p = SafingPlan::during(&m, cmd, &c);
+            let p = SafingPlan::during(&m, cmd, &c).unwrap();
             assert_relative_eq!(p.start_time, start, epsilon = 1e-12);
             // It starts from the table's state at that boundary, continuously.
             let (az, el) = (m.eval(MirrorAxis::Az, start), m.eval(MirrorAxis::El, start));

@@ -51,6 +51,21 @@ pub struct Entry {
     pub el_rate: f64,
 }
 
+impl MirrorState {
+    /// Every value finite (`prefix` starts the error's location).
+    pub(crate) fn check(&self, prefix: &str) -> Result<(), super::InputError> {
+        super::error::finite(
+            prefix,
+            &[
+                ("az", self.az),
+                ("el", self.el),
+                ("az_rate", self.az_rate),
+                ("el_rate", self.el_rate),
+            ],
+        )
+    }
+}
+
 impl Entry {
     /// The mirror state this entry reaches.
     ///
@@ -150,15 +165,31 @@ fn fields(line: &str) -> Vec<(usize, &str)> {
 }
 
 impl ScanTable {
-    /// A table from its parts.
+    /// A table from its parts: every value finite and every `dt > 0`, else
+    /// the error names the first that is not (entries count from 1).
     ///
     /// ```
     /// use jm::hirdls::{Entry, MirrorState, ScanTable};
-    /// let t = ScanTable::new(MirrorState::default(), vec![]);
+    /// let t = ScanTable::new(MirrorState::default(), vec![]).unwrap();
     /// assert!(t.entries().is_empty());
     /// ```
-    #[must_use]
-    pub fn new(initial: MirrorState, entries: Vec<Entry>) -> ScanTable {
+    pub fn new(initial: MirrorState, entries: Vec<Entry>) -> Result<ScanTable, super::InputError> {
+        initial.check("initial ")?;
+        for (i, e) in entries.iter().enumerate() {
+            let at = format!("entry {} ", i + 1);
+            if !(e.dt > 0. && e.dt.is_finite()) {
+                return Err(super::InputError::new(
+                    format!("{at}dt"),
+                    "must be positive and finite",
+                ));
+            }
+            e.state().check(&at)?;
+        }
+        Ok(ScanTable { initial, entries })
+    }
+
+    /// A table from values already known to be usable (a safing plan's).
+    pub(crate) fn trusted(initial: MirrorState, entries: Vec<Entry>) -> ScanTable {
         ScanTable { initial, entries }
     }
 
@@ -245,7 +276,7 @@ impl ScanTable {
     ///
     /// ```
     /// # use jm::hirdls::{MirrorState, ScanTable};
-    /// assert_eq!(ScanTable::new(MirrorState::default(), vec![]).initial().az, 0.0);
+    /// assert_eq!(ScanTable::new(MirrorState::default(), vec![]).unwrap().initial().az, 0.0);
     /// ```
     #[must_use]
     pub fn initial(&self) -> MirrorState {
@@ -256,7 +287,7 @@ impl ScanTable {
     ///
     /// ```
     /// # use jm::hirdls::{MirrorState, ScanTable};
-    /// assert!(ScanTable::new(MirrorState::default(), vec![]).entries().is_empty());
+    /// assert!(ScanTable::new(MirrorState::default(), vec![]).unwrap().entries().is_empty());
     /// ```
     #[must_use]
     pub fn entries(&self) -> &[Entry] {

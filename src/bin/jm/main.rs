@@ -416,7 +416,8 @@ fn run(cli: Cli) -> Result<ExitCode, String> {
             json,
         }) => {
             let cfg = load(&config)?;
-            let r = Report::new(&table(&t, &cfg)?, &cfg, profile.into());
+            let r =
+                Report::new(&table(&t, &cfg)?, &cfg, profile.into()).map_err(|e| e.to_string())?;
             if json {
                 writeln!(out, "{}", r.to_json()).map_err(io)?;
             } else {
@@ -462,12 +463,14 @@ fn run(cli: Cli) -> Result<ExitCode, String> {
             let plan = match (state, t, at) {
                 (Some(s), _, _) => {
                     SafingPlan::from_state(parse_state(&s)?, 0., &cfg, profile.into())
+                        .map_err(|e| e.to_string())?
                 }
                 (None, Some(t), Some(at)) => {
                     if !at.is_finite() {
                         return Err(format!("--at {at}: must be a finite time"));
                     }
                     SafingPlan::during(&Motion::new(&table(&t, &cfg)?, profile.into()), at, &cfg)
+                        .map_err(|e| e.to_string())?
                 }
                 _ => return Err("give --state, or --table with --at".into()),
             };

@@ -1,0 +1,119 @@
+//! The one error of the HIRDLS API outside CSV parsing: which input, and why.
+
+/// An unusable input: where it is (`entry 3 dt`, `state az_rate`,
+/// `config el.max`, `rate`) and why.
+///
+/// ```
+/// use jm::hirdls::{Entry, MirrorState, ScanTable};
+/// let bad = Entry { dt: 0.0, az: 0.0, el: 0.0, az_rate: 0.0, el_rate: 0.0 };
+/// let e = ScanTable::new(MirrorState::default(), vec![bad]).unwrap_err();
+/// assert_eq!(e.to_string(), "entry 1 dt: must be positive and finite");
+/// ```
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("{location}: {reason}")]
+pub struct InputError {
+    /// Which input.
+    pub location: String,
+    /// What is wrong with it.
+    pub reason: &'static str,
+}
+
+impl InputError {
+    pub(crate) fn new(location: impl Into<String>, reason: &'static str) -> InputError {
+        InputError {
+            location: location.into(),
+            reason,
+        }
+    }
+}
+
+/// Every value finite, else the error names the first that is not.
+pub(crate) fn finite(prefix: &str, values: &[(&str, f64)]) -> Result<(), InputError> {
+    match values.iter().find(|(_, v)| !v.is_finite()) {
+        Some((name, _)) => Err(InputError::new(format!("{prefix}{name}"), "must be finite")),
+        None => Ok(()),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::hirdls::{
+        AccelProfile, Config, Entry, MirrorState, Monitor, Motion, Report, SafingPlan, ScanTable,
+    };
+
+    fn e(dt: f64, az: f64) -> Entry {
+        Entry {
+            dt,
+            az,
+            el: 0.,
+            az_rate: 0.,
+            el_rate: 0.,
+        }
+    }
+
+    /// Every HIRDLS entry point refuses unusable input with a named location
+    /// instead of computing garbage (or, for the monitor, "no stop").
+    #[test]
+    fn unusable_inputs_are_named() {
+        let s0 = MirrorState::default();
+        let msg = |r: Result<ScanTable, super::InputError>| r.unwrap_err().to_string();
+        assert_eq!(
+            msg(ScanTable::new(s0, vec![e(1., 0.), e(-1., 0.)])),
+            "entry 2 dt: must be positive and finite"
+        );
+        assert_eq!(
+            msg(ScanTable::new(s0, vec![e(f64::NAN, 0.)])),
+            "entry 1 dt: must be positive and finite"
+        );
+        assert_eq!(
+            msg(ScanTable::new(s0, vec![e(1., f64::INFINITY)])),
+            "entry 1 az: must be finite"
+        );
+        let bad_start = MirrorState {
+            el_rate: f64::NAN,
+            ..s0
+        };
+        assert_eq!(
+            msg(ScanTable::new(bad_start, vec![])),
+            "initial el_rate: must be finite"
+        );
+
+        let t = ScanTable::new(s0, vec![e(1., 100.)]).unwrap();
+        let mut cfg = Config::example();
+        cfg.az.torque_constant = 0.;
+        assert_eq!(
+            Report::new(&t, &cfg, AccelProfile::Constant)
+                .unwrap_err()
+                .to_string(),
+            "config az.torque_constant: is not usable"
+        );
+        let cfg = Config::example();
+        let m = Motion::new(&t, AccelProfile::Constant);
+        let nan = MirrorState { az: f64::NAN, ..s0 };
+        assert_eq!(
+            SafingPlan::from_state(nan, 0., &cfg, AccelProfile::Constant)
+                .unwrap_err()
+                .location,
+            "state az"
+        );
+        assert_eq!(
+            SafingPlan::from_state(s0, f64::NAN, &cfg, AccelProfile::Constant)
+                .unwrap_err()
+                .location,
+            "t0"
+        );
+        assert_eq!(
+            SafingPlan::during(&m, f64::INFINITY, &cfg)
+                .unwrap_err()
+                .location,
+            "t"
+        );
+        for rate in [0., -5., f64::NAN, f64::INFINITY] {
+            assert_eq!(
+                Monitor::LookAhead.run(&m, &cfg, rate).unwrap_err().location,
+                "rate"
+            );
+        }
+        assert_eq!(Monitor::LookAhead.run(&m, &cfg, 100.), Ok(None));
+    }
+}
