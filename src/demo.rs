@@ -13,9 +13,17 @@ use crate::{Error, Generator, Move, Profile};
 use std::io::{self, Write};
 
 /// The step of the demonstration, 20 ms.
+///
+/// ```
+/// assert_eq!(jm::demo::DT, 0.02);
+/// ```
 pub const DT: f64 = 0.020;
 
 /// The time at which the demonstration evaluates the trajectory.
+///
+/// ```
+/// assert_eq!(jm::demo::T_E, 9.0137);
+/// ```
 pub const T_E: f64 = 9.0137;
 
 /// The demonstration's inputs: two axes, jmTylerB, osculating at `tf = 9.9`

@@ -29,6 +29,10 @@ use crate::trajectory::{AxisHeader, Header};
 use std::io::{self, Write};
 
 /// Longest label printed, in characters (the memo's "up to 40 char").
+///
+/// ```
+/// assert_eq!(jm::print::MAX_LABEL, 40);
+/// ```
 pub const MAX_LABEL: usize = 40;
 
 /// Formats `x` like C's `printf("%.{prec}g", x)`.

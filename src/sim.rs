@@ -168,6 +168,12 @@ impl Response {
     /// Responds to `pieces` (contiguous, in time order, the last one
     /// unbounded) from the state `(x0, v0)` at the first piece's start.
     /// Empty, non-finite or disordered pieces are [`SimError::BadPieces`].
+    ///
+    /// ```
+    /// use jm::sim::{Piece, Plant, Response, SimError};
+    /// let p = Plant::from_period(1.0, 0.0).unwrap();
+    /// assert_eq!(Response::new(p, &[], 0.0, 0.0).unwrap_err(), SimError::BadPieces);
+    /// ```
     pub fn new(plant: Plant, pieces: &[Piece], x0: f64, v0: f64) -> Result<Response, SimError> {
         let finite = pieces.iter().all(|q| {
             q.t0.is_finite() && q.p.is_finite() && q.v.is_finite() && q.a.is_finite() && q.dt > 0.
@@ -415,6 +421,14 @@ pub struct Residuals {
 impl Residuals {
     /// Simulates axis `axis` of `t` on `plant`, `periods_after` periods past
     /// the end (200 samples a period for the peaks).
+    ///
+    /// ```
+    /// use jm::{Generator, Move, Profile, sim::{Plant, Residuals}};
+    /// let t = Generator::new(Profile::TylerB, 0.02).axis(Move::new(0.0, 1.0, 0.67, 0.2)).fastest()?;
+    /// let r = Residuals::of(&t, 0, Plant::from_memo(1.0, 0.05).unwrap(), 5.0).unwrap();
+    /// assert!(r.ringing < 3e-4 && r.peak_during > r.peak_after); // "about one arcsecond"
+    /// # Ok::<(), jm::Error>(())
+    /// ```
     pub fn of(
         t: &Trajectory,
         axis: usize,

@@ -158,6 +158,12 @@ impl<'a> TableRef<'a> {
     /// table, a straight line at `v0` before it, and the `pf, vf, af` parabola
     /// after it. A non-finite `t` gives non-finite values; the public
     /// [`Trajectory::eval`](crate::Trajectory::eval) refuses it first.
+    ///
+    /// ```
+    /// let (p, v, a) = ([0.0], [2.0], [4.0]);
+    /// let tab = jm::TableRef::new(1.0, 0.5, 2.0, 0.5, 0.0, 0.0, &p, &v, &a).unwrap();
+    /// assert_eq!(tab.eval(1.25), jm::Pva { p: 0.625, v: 3.0, a: 4.0 }); // 2*0.25 + 4*0.25²/2
+    /// ```
     #[inline]
     #[must_use]
     pub fn eval(&self, t: f64) -> Pva {

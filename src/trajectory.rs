@@ -12,9 +12,17 @@ use crate::table::{fit, Columns, Pva, TableRef};
 use crate::{Error, Family, Profile};
 
 /// The most axes one trajectory may have (`MAXNAXES`).
+///
+/// ```
+/// assert_eq!(jm::MAX_AXES, 6);
+/// ```
 pub const MAX_AXES: usize = 6;
 
 /// Tolerance on `T/dt` being a whole number (the memo's `eps = 1e-8`).
+///
+/// ```
+/// assert_eq!(jm::trajectory::T_MULTIPLE_EPS, 1e-8);
+/// ```
 pub const T_MULTIPLE_EPS: f64 = 1e-8;
 
 /// One axis's move: start state, target, limits and optional Posicast mode.

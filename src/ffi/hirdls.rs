@@ -139,9 +139,27 @@ pub struct HirdlsEStop {
 }
 
 /// An opaque scan table.
+///
+/// ```
+/// use jm::ffi::hirdls::*;
+/// let mut t = std::ptr::null_mut();
+/// assert_eq!(unsafe { hirdlsTableFromCsv(c"dt,az,el,az_rate,el_rate\n1,100,0,0,0\n".as_ptr(), std::ptr::null(), &mut t, std::ptr::null_mut(), std::ptr::null_mut()) }, 0);
+/// assert_eq!(unsafe { hirdlsTableLength(t) }, 1);
+/// unsafe { hirdlsTableFree(t) };
+/// ```
 pub struct HirdlsTable(h::ScanTable);
 
 /// An opaque interpolated motion.
+///
+/// ```
+/// use jm::ffi::hirdls::*;
+/// let mut t = std::ptr::null_mut();
+/// assert_eq!(unsafe { hirdlsTableFromCsv(c"dt,az,el,az_rate,el_rate\n1,100,0,0,0\n".as_ptr(), std::ptr::null(), &mut t, std::ptr::null_mut(), std::ptr::null_mut()) }, 0);
+/// let mut m = std::ptr::null_mut();
+/// assert_eq!(unsafe { hirdlsMotionNew(t, 0, &mut m) }, 0);
+/// assert_eq!(unsafe { hirdlsMotionDuration(m) }, 1.0);
+/// unsafe { hirdlsMotionFree(m); hirdlsTableFree(t) };
+/// ```
 pub struct HirdlsMotion(h::Motion);
 
 fn guard(body: impl FnOnce() -> Result<(), HirdlsStatus>) -> c_int {
@@ -191,6 +209,14 @@ unsafe fn put<T>(out: *mut T, v: T) -> Result<(), HirdlsStatus> {
 /// # Safety
 /// `csv` is NULL or NUL-terminated; `initial` NULL or valid; `out`, `line`,
 /// `column` NULL or valid for writing. Free the table with `hirdlsTableFree`.
+///
+/// ```
+/// use jm::ffi::hirdls::*;
+/// let (mut t, mut line, mut col) = (std::ptr::null_mut(), 0, 0);
+/// let bad = c"dt,az,el,az_rate,el_rate\n1,x,0,0,0\n";
+/// assert_eq!(unsafe { hirdlsTableFromCsv(bad.as_ptr(), std::ptr::null(), &mut t, &mut line, &mut col) }, HirdlsStatus::hirdlsCsvError as i32);
+/// assert_eq!((line, col), (2, 3));
+/// ```
 #[no_mangle]
 pub unsafe extern "C" fn hirdlsTableFromCsv(
     csv: *const c_char,
@@ -239,6 +265,11 @@ pub unsafe extern "C" fn hirdlsTableFromCsv(
 ///
 /// # Safety
 /// `t` is NULL or a table from `hirdlsTableFromCsv`.
+///
+/// ```
+/// use jm::ffi::hirdls::*;
+/// assert_eq!(unsafe { hirdlsTableLength(std::ptr::null()) }, 0);
+/// ```
 #[no_mangle]
 pub unsafe extern "C" fn hirdlsTableLength(t: *const HirdlsTable) -> c_int {
     // SAFETY: NULL or valid, per the contract.
@@ -251,6 +282,11 @@ pub unsafe extern "C" fn hirdlsTableLength(t: *const HirdlsTable) -> c_int {
 ///
 /// # Safety
 /// `t` is NULL or a table from `hirdlsTableFromCsv`, not used afterwards.
+///
+/// ```
+/// use jm::ffi::hirdls::*;
+/// unsafe { hirdlsTableFree(std::ptr::null_mut()) }; // NULL is ignored
+/// ```
 #[no_mangle]
 pub unsafe extern "C" fn hirdlsTableFree(t: *mut HirdlsTable) {
     if !t.is_null() {
@@ -264,6 +300,15 @@ pub unsafe extern "C" fn hirdlsTableFree(t: *mut HirdlsTable) {
 /// # Safety
 /// `t` is NULL or a valid table; `out` NULL or valid for writing. Free the
 /// motion with `hirdlsMotionFree`.
+///
+/// ```
+/// use jm::ffi::hirdls::*;
+/// let mut t = std::ptr::null_mut();
+/// assert_eq!(unsafe { hirdlsTableFromCsv(c"dt,az,el,az_rate,el_rate\n1,100,0,0,0\n".as_ptr(), std::ptr::null(), &mut t, std::ptr::null_mut(), std::ptr::null_mut()) }, 0);
+/// let mut m = std::ptr::null_mut();
+/// assert_eq!(unsafe { hirdlsMotionNew(t, 9, &mut m) }, HirdlsStatus::hirdlsBadProfile as i32);
+/// unsafe { hirdlsTableFree(t) };
+/// ```
 #[no_mangle]
 pub unsafe extern "C" fn hirdlsMotionNew(
     t: *const HirdlsTable,
@@ -287,6 +332,11 @@ pub unsafe extern "C" fn hirdlsMotionNew(
 ///
 /// # Safety
 /// `m` is NULL or a valid motion.
+///
+/// ```
+/// use jm::ffi::hirdls::*;
+/// assert!(unsafe { hirdlsMotionDuration(std::ptr::null()) }.is_nan());
+/// ```
 #[no_mangle]
 pub unsafe extern "C" fn hirdlsMotionDuration(m: *const HirdlsMotion) -> f64 {
     // SAFETY: NULL or valid, per the contract.
@@ -297,6 +347,18 @@ pub unsafe extern "C" fn hirdlsMotionDuration(m: *const HirdlsMotion) -> f64 {
 ///
 /// # Safety
 /// `m` is NULL or a valid motion; `out` NULL or valid for writing.
+///
+/// ```
+/// use jm::ffi::hirdls::*;
+/// let mut t = std::ptr::null_mut();
+/// assert_eq!(unsafe { hirdlsTableFromCsv(c"dt,az,el,az_rate,el_rate\n1,100,0,0,0\n".as_ptr(), std::ptr::null(), &mut t, std::ptr::null_mut(), std::ptr::null_mut()) }, 0);
+/// let mut m = std::ptr::null_mut();
+/// assert_eq!(unsafe { hirdlsMotionNew(t, 0, &mut m) }, 0);
+/// let mut s = jm::hirdls::AxisState::default();
+/// assert_eq!(unsafe { hirdlsMotionEval(m, 0, 1.0, &mut s) }, 0);
+/// assert!((s.angle - 100.0).abs() < 1e-9);
+/// unsafe { hirdlsMotionFree(m); hirdlsTableFree(t) };
+/// ```
 #[no_mangle]
 pub unsafe extern "C" fn hirdlsMotionEval(
     m: *const HirdlsMotion,
@@ -324,6 +386,11 @@ pub unsafe extern "C" fn hirdlsMotionEval(
 ///
 /// # Safety
 /// `m` is NULL or a motion from `hirdlsMotionNew`, not used afterwards.
+///
+/// ```
+/// use jm::ffi::hirdls::*;
+/// unsafe { hirdlsMotionFree(std::ptr::null_mut()) }; // NULL is ignored
+/// ```
 #[no_mangle]
 pub unsafe extern "C" fn hirdlsMotionFree(m: *mut HirdlsMotion) {
     if !m.is_null() {
@@ -336,6 +403,17 @@ pub unsafe extern "C" fn hirdlsMotionFree(m: *mut HirdlsMotion) {
 ///
 /// # Safety
 /// `t`, `cfg` NULL or valid; `out` NULL or valid for writing.
+///
+/// ```
+/// use jm::ffi::hirdls::*;
+/// let mut t = std::ptr::null_mut();
+/// assert_eq!(unsafe { hirdlsTableFromCsv(c"dt,az,el,az_rate,el_rate\n1,100,0,0,0\n".as_ptr(), std::ptr::null(), &mut t, std::ptr::null_mut(), std::ptr::null_mut()) }, 0);
+/// let c = jm::hirdls::Config::example();
+/// let mut r = HirdlsReport::default();
+/// assert_eq!(unsafe { hirdlsPretest(t, &c, 0, &mut r) }, 0);
+/// assert_eq!(r.az.peak_accel, 400.0); // 4*100/1²
+/// unsafe { hirdlsTableFree(t) };
+/// ```
 #[no_mangle]
 pub unsafe extern "C" fn hirdlsPretest(
     t: *const HirdlsTable,
@@ -365,6 +443,15 @@ pub unsafe extern "C" fn hirdlsPretest(
 ///
 /// # Safety
 /// `cfg`, `state` NULL or valid; `out` NULL or valid for writing.
+///
+/// ```
+/// use jm::ffi::hirdls::*;
+/// let c = jm::hirdls::Config::example();
+/// let s = jm::hirdls::MirrorState { az: 4000.0, ..Default::default() };
+/// let mut p = HirdlsSafing::default();
+/// assert_eq!(unsafe { hirdlsSafeFromState(&c, &s, 0.0, 0, &mut p) }, 0);
+/// assert_eq!(p.az_case, 3);
+/// ```
 #[no_mangle]
 pub unsafe extern "C" fn hirdlsSafeFromState(
     cfg: *const h::Config,
@@ -397,6 +484,19 @@ pub unsafe extern "C" fn hirdlsSafeFromState(
 ///
 /// # Safety
 /// `m`, `cfg` NULL or valid; `out` NULL or valid for writing.
+///
+/// ```
+/// use jm::ffi::hirdls::*;
+/// let mut t = std::ptr::null_mut();
+/// assert_eq!(unsafe { hirdlsTableFromCsv(c"dt,az,el,az_rate,el_rate\n1,100,0,0,0\n".as_ptr(), std::ptr::null(), &mut t, std::ptr::null_mut(), std::ptr::null_mut()) }, 0);
+/// let mut m = std::ptr::null_mut();
+/// assert_eq!(unsafe { hirdlsMotionNew(t, 0, &mut m) }, 0);
+/// let c = jm::hirdls::Config::example();
+/// let mut p = HirdlsSafing::default();
+/// assert_eq!(unsafe { hirdlsSafeDuring(m, &c, 0.2, &mut p) }, 0);
+/// assert_eq!(p.start_time, 0.5);
+/// unsafe { hirdlsMotionFree(m); hirdlsTableFree(t) };
+/// ```
 #[no_mangle]
 pub unsafe extern "C" fn hirdlsSafeDuring(
     m: *const HirdlsMotion,
@@ -439,6 +539,19 @@ fn safing(p: &h::SafingPlan) -> HirdlsSafing {
 ///
 /// # Safety
 /// `m`, `cfg` NULL or valid; `out`, `stopped` NULL or valid for writing.
+///
+/// ```
+/// use jm::ffi::hirdls::*;
+/// let mut t = std::ptr::null_mut();
+/// assert_eq!(unsafe { hirdlsTableFromCsv(c"dt,az,el,az_rate,el_rate\n1,100,0,0,0\n".as_ptr(), std::ptr::null(), &mut t, std::ptr::null_mut(), std::ptr::null_mut()) }, 0);
+/// let mut m = std::ptr::null_mut();
+/// assert_eq!(unsafe { hirdlsMotionNew(t, 0, &mut m) }, 0);
+/// let c = jm::hirdls::Config::example();
+/// let (mut e, mut stopped) = (HirdlsEStop::default(), -1);
+/// assert_eq!(unsafe { hirdlsEmergencyMonitor(m, &c, 100.0, &mut e, &mut stopped) }, 0);
+/// assert_eq!(stopped, 0);
+/// unsafe { hirdlsMotionFree(m); hirdlsTableFree(t) };
+/// ```
 #[no_mangle]
 pub unsafe extern "C" fn hirdlsEmergencyMonitor(
     m: *const HirdlsMotion,
@@ -481,6 +594,12 @@ pub unsafe extern "C" fn hirdlsEmergencyMonitor(
 ///
 /// # Safety
 /// None: any value is accepted; the result is never NULL.
+///
+/// ```
+/// use jm::ffi::hirdls::*;
+/// let m = unsafe { std::ffi::CStr::from_ptr(hirdlsStrError(4)) };
+/// assert_eq!(m.to_str().unwrap(), "malformed scan-table CSV");
+/// ```
 #[no_mangle]
 pub extern "C" fn hirdlsStrError(status: c_int) -> *const c_char {
     usize::try_from(status)

@@ -4,12 +4,24 @@
 use std::os::raw::c_int;
 
 /// Size of the per-axis arrays in `struct jmPS` (`MAXNAXES`).
+///
+/// ```
+/// assert_eq!(jm::ffi::MAXNAXES, jm::MAX_AXES);
+/// ```
 pub const MAXNAXES: usize = 6;
 
 /// Buffer size `jmStrError` may fill, NUL included.
+///
+/// ```
+/// assert_eq!(jm::ffi::JM_MAX_ERROR_MSG_LENGTH, 80);
+/// ```
 pub const JM_MAX_ERROR_MSG_LENGTH: usize = 80;
 
 /// PI as the legacy header defines it.
+///
+/// ```
+/// assert_eq!(jm::ffi::PI, std::f64::consts::PI);
+/// ```
 #[allow(clippy::approx_constant, clippy::excessive_precision)]
 pub const PI: f64 = 3.1415926535897932;
 
@@ -223,6 +235,10 @@ impl From<crate::Error> for Status {
 
 impl Status {
     /// `jmNoError`.
+    ///
+    /// ```
+    /// assert_eq!(jm::ffi::Status::OK, jm::ffi::Status(0));
+    /// ```
     pub const OK: Status = Status(0);
 }
 

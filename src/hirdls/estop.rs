@@ -137,6 +137,15 @@ impl Monitor {
     /// Samples `motion` at `rate_hz` from 0 to its end and returns the
     /// emergency stop, if one is needed. A rate that is not positive and
     /// finite, or an unusable configuration, is an error (never "no stop").
+    ///
+    /// ```
+    /// use jm::hirdls::{AccelProfile, Config, Monitor, Motion, ScanTable};
+    /// let c = Config::example();
+    /// let t = ScanTable::from_csv(c.initial, "dt,az,el,az_rate,el_rate\n1,1000,0,0,0\n").unwrap();
+    /// let m = Motion::new(&t, AccelProfile::Constant);
+    /// assert_eq!(Monitor::LookAhead.run(&m, &c, 100.0), Ok(None)); // inside the limits
+    /// assert!(Monitor::LookAhead.run(&m, &c, 0.0).is_err());
+    /// ```
     pub fn run(
         self,
         motion: &Motion,

@@ -118,6 +118,14 @@ impl SafingPlan {
     /// Safes from a given state at time `t0` (the command is obeyed at once).
     /// A state or time that is not finite, or an unusable configuration
     /// ([`Config::check`]), is an error.
+    ///
+    /// ```
+    /// use jm::hirdls::{AccelProfile, Config, MirrorState, SafingPlan};
+    /// let c = Config::example();
+    /// let s = MirrorState { az: 2000.0, az_rate: 3000.0, ..Default::default() };
+    /// let p = SafingPlan::from_state(s, 0.0, &c, AccelProfile::Constant).unwrap();
+    /// assert_eq!(p.az.case, 1); // moving away from the safe angle 0
+    /// ```
     pub fn from_state(
         start: MirrorState,
         t0: f64,

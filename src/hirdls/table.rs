@@ -150,6 +150,10 @@ pub struct CsvError {
 }
 
 /// The header every scan table starts with.
+///
+/// ```
+/// assert_eq!(jm::hirdls::CSV_HEADER.join(","), "dt,az,el,az_rate,el_rate");
+/// ```
 pub const CSV_HEADER: [&str; 5] = ["dt", "az", "el", "az_rate", "el_rate"];
 
 /// Splits a line into `(column, trimmed field)` pairs.
