@@ -136,9 +136,12 @@ static void test_generators(void)
   reset(); pf[0] = 10.; vf[0] = 0.67;
   CHECK_CODE(calc(jmFastestTime, jmTylerA, 0.1, 1, 1e-6, 0.), jmcKbigFailure);
   CHECK_CODE(posi(jmFastestTime, jmTylerA, 0.1, 1, 1e-6, 0.), jmpKbigFailure);
-  reset();
-  CHECK_CODE(calc(jmFastestTime, jmTylerA, 1e-4, 1, 0., 0.), jmcBigKtotalError);
-  CHECK_CODE(posi(jmFastestTime, jmTylerA, 1e-4, 1, 0., 0.), jmpBigKtotalError);
+  /* Past the memo's 30 trials (2^15 steps) the answer is still the first
+     feasible multiple of dt: 44,722 steps of 1e-4 (jm?BigKtotalError is no
+     longer returned). */
+  reset(); ps = SENTINEL; T = 0.;
+  CHECK_CODE(jmCalcTrajectory(jmFastestTime, jmTylerA, 1e-4, 1, p0, v0, pf, vf, af, 0., v_max, a_max, &T, &ps), jmNoError);
+  CHECK(ps == NULL && T == 44722. * 1e-4);
   /* jmFastestTime returns T and a NULL trajectory */
   reset(); ps = SENTINEL; T = 0.;
   CHECK_CODE(jmCalcTrajectory(jmFastestTime, jmTylerA, 0.1, 1, p0, v0, pf, vf, af, 0., v_max, a_max, &T, &ps), jmNoError);

@@ -39,6 +39,7 @@
 // fails every check instead of slipping through one.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
+pub mod closed;
 pub mod demo;
 pub mod error;
 pub mod hirdls;

@@ -152,7 +152,7 @@ impl Problem<'_> {
         // Tq is a whole multiple of dt, so of dtp; the rounding only absorbs
         // the floating-point error of the subtraction.
         let n_q = (tq / dtp).round() as usize;
-        let cols = fit(n_q, 0., dtp, Family::Posicast, |t| inner.position(t))?;
+        let cols = fit(n_q, 0., dtp, Family::Posicast, &inner)?;
         Ok(Shaped {
             inner,
             cols,
@@ -182,9 +182,29 @@ impl Shaped {
     }
 
     /// The output position: the weighted sum of the inner table at `t ± P/4`.
-    pub(crate) fn sampler(&self) -> impl Fn(f64) -> f64 + '_ {
-        let q = self.inner_table();
+    pub(crate) fn sampler(&self) -> Convolved<'_> {
+        Convolved {
+            q: self.inner_table(),
+            weights: self.weights,
+            quarter: self.quarter,
+        }
+    }
+}
+
+/// The Posicast output `A*q(t + P/4) + B*q(t - P/4)` as a table sampler.
+pub(crate) struct Convolved<'a> {
+    q: TableRef<'a>,
+    weights: (f64, f64),
+    quarter: f64,
+}
+
+impl crate::table::Sampler for Convolved<'_> {
+    fn position(&self, t: f64) -> f64 {
         let (a, b) = self.weights;
-        move |t| a * q.eval(t + self.quarter).p + b * q.eval(t - self.quarter).p
+        a * self.q.eval(t + self.quarter).p + b * self.q.eval(t - self.quarter).p
+    }
+    fn rise(&self, t: f64, tau: f64) -> f64 {
+        let (a, b) = self.weights;
+        a * self.q.rise(t + self.quarter, tau) + b * self.q.rise(t - self.quarter, tau)
     }
 }

@@ -184,6 +184,52 @@ impl Profile {
         }
     }
 
+    /// `F(y, tr) - F(x, tr)` for `0 <= x <= y <= tr`, computed without
+    /// cancellation: differences of sines and cosines become products
+    /// (`cos b - cos a = -2 sin((a+b)/2) sin((b-a)/2)`), so the result is
+    /// accurate relative to itself however far into the region `x` is. The
+    /// PVA fit takes its velocities and accelerations from these rises.
+    ///
+    /// ```
+    /// use jm::Profile;
+    /// for p in Profile::ALL {
+    ///     let direct = p.shape(1.3, 2.0) - p.shape(1.2, 2.0);
+    ///     assert!((p.shape_rise(1.2, 1.3, 2.0) - direct).abs() < 1e-14);
+    /// }
+    /// ```
+    #[must_use]
+    pub fn shape_rise(self, x: f64, y: f64, tr: f64) -> f64 {
+        if tr <= 0. {
+            return 0.;
+        }
+        let l = y - x;
+        let mid = 0.5 * (x + y);
+        match self {
+            Profile::TylerA => l * mid,
+            Profile::TylerB | Profile::TylerC => {
+                let w = 2. * PI / tr;
+                let g = tr * tr / (4. * PI * PI);
+                l * mid - 2. * g * (w * mid).sin() * (0.5 * w * l).sin()
+            }
+            Profile::SvH3 => {
+                let nu = PI / tr;
+                let g = tr * tr / (48. * PI);
+                0.5 * tr * l
+                    + 2. * g
+                        * ((3. * nu * mid).cos() * (1.5 * nu * l).sin()
+                            - 27. * (nu * mid).cos() * (0.5 * nu * l).sin())
+            }
+            Profile::SvH4 => {
+                let w = 2. * PI / tr;
+                let c = tr * tr / (48. * PI * PI);
+                l * mid
+                    - 2. * c
+                        * (16. * (w * mid).sin() * (0.5 * w * l).sin()
+                            - (2. * w * mid).sin() * (w * l).sin())
+            }
+        }
+    }
+
     /// `F'(t, tr)`: the velocity shape.
     ///
     /// ```

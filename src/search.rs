@@ -1,13 +1,200 @@
 //! The fastest feasible whole multiple of `dt` (memo Steps 11 and 27).
 //!
-//! This is the memo's binary search, trial for trial: the same sequence of
-//! `T = (k + k_trial)*dt`, the same 30-trial limit and the same 2^30 limit.
-//! It is shared by the plain generator and Posicast; the feasibility test is a
-//! closure, and nothing here builds a table.
+//! [`fastest`] is the memo's binary search, trial for trial: the same
+//! sequence of `T = (k + k_trial)*dt`, the same 30-trial limit and the same
+//! 2^30 limit. It is the reference, and what [`steps`] falls back to.
+//!
+//! [`steps`] gives the same `T`, bit for bit, wherever the memo's search
+//! succeeds, without its limits and usually without its trials:
+//!
+//! - Where the axis's feasible times are an up-set `[T*, ∞)` (see
+//!   [`crate::closed`]), the memo's search can only return the first feasible
+//!   multiple of `dt`, so `steps` takes `n = ceil(T*/dt)` and confirms it with
+//!   the memo's own trial: `n` feasible and `n - 1` not (moving `n` by a step
+//!   or two where rounding puts `T*` on the other side).
+//! - Where they are not (moving ends, memo footnote 5), `steps` runs the
+//!   memo's search and keeps its answer, or with [`SearchRule::Shortest`]
+//!   takes the first feasible multiple of `dt`.
+//! - Where the memo's search fails only by its trial limits, or because its
+//!   doubling jumped over a window of feasible times, `steps` returns the
+//!   first feasible multiple of `dt` instead of `…BigKtotalError` or
+//!   `…KbigFailure`. `…KbigFailure` remains for "no multiple of `dt` up to
+//!   2^53 steps is feasible"; `…BigKtotalError` cannot be returned.
+//! - TylerC, whose real-velocity check is not polynomial in `T`, has no
+//!   closed form: it runs the memo's search, and past its limits the same
+//!   search without them.
+//!
+//! Nothing here builds a table, and nothing allocates.
 
+use crate::closed::Windows;
 use crate::{Error, Family};
 
-/// Searches for the smallest `T = n*dt` for which `feasible(T)` holds.
+/// Which answer the fastest-time search gives where feasibility is not
+/// monotone in `T` (moving ends, memo footnote 5).
+///
+/// ```
+/// use jm::{search::SearchRule, Generator, Move, Profile};
+/// // Coasting through a target 0.3 away at 0.6: feasible from 0.48 s to
+/// // 0.52 s, then not until 11.48 s. The memo's doubling (0.1, 0.2, 0.4,
+/// // 0.8, ...) never lands in the first window.
+/// let g = Generator::new(Profile::TylerA, 0.1)
+///     .axis(Move::new(0.0, 0.3, 0.67, 0.2).velocities(0.6, 0.6));
+/// assert!((g.fastest_time()? - 11.5).abs() < 1e-9);
+/// let shortest = g.clone().search_rule(SearchRule::Shortest).fastest_time()?;
+/// assert!((shortest - 0.5).abs() < 1e-9);
+/// # Ok::<(), jm::Error>(())
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+#[non_exhaustive]
+pub enum SearchRule {
+    /// The memo's answer wherever its search succeeds (the default, and what
+    /// the C ABI gives).
+    #[default]
+    Memo,
+    /// The smallest feasible whole multiple of `dt`.
+    Shortest,
+    /// The 1999 search trial for trial, its limits included: `T/dt` above
+    /// about 2^15 is `…BigKtotalError`, a window the doubling jumps over is
+    /// `…KbigFailure`. The reference the tests hold [`SearchRule::Memo`] to.
+    Literal,
+}
+
+/// The largest step count whose `T = n*dt` is exact (2^53).
+pub const MAX_STEPS: f64 = 9_007_199_254_740_992.;
+
+fn is_limit(e: Error) -> bool {
+    matches!(
+        e,
+        Error::CBigKtotalError | Error::PBigKtotalError | Error::CKbigFailure | Error::PKbigFailure
+    )
+}
+
+/// The fastest feasible `T = n*dt` of one axis (module docs).
+///
+/// `windows` is the axis's feasible set from [`crate::closed`], if it has
+/// one; `feasible` is the memo's trial. Errors other than `jmFailed` from the
+/// trial end the search with that error.
+///
+/// ```
+/// use jm::{closed, search::{self, SearchRule}, Family, Move, Profile, Solution};
+/// // A full azimuth slew at 100 Hz: 36,000 steps, past the memo's limits.
+/// let m = Move::new(0.0, 360.0, 0.67, 0.2);
+/// let w = closed::plain(Profile::TylerA, &m, 0.0);
+/// let trial = |t| Solution::trial(Profile::TylerA, &m, 0.0, t);
+/// assert_eq!(search::fastest(0.01, Family::Calc, trial), Err(jm::Error::CBigKtotalError));
+/// let t = search::steps(0.01, Family::Calc, SearchRule::Memo, w, trial)?;
+/// assert!(trial(t)? && !trial(t - 0.01)?);
+/// # Ok::<(), jm::Error>(())
+/// ```
+pub fn steps(
+    dt: f64,
+    family: Family,
+    rule: SearchRule,
+    windows: Option<Windows>,
+    mut feasible: impl FnMut(f64) -> Result<bool, Error>,
+) -> Result<f64, Error> {
+    if rule == SearchRule::Literal {
+        return fastest(dt, family, feasible);
+    }
+    match windows {
+        Some(w) if w.is_up_set() => {
+            let (lo, hi) = w.iter().next().unwrap_or((0., f64::INFINITY));
+            if let Some(n) = first_multiple(dt, family, lo, hi, &mut feasible)? {
+                return Ok(n * dt);
+            }
+        }
+        Some(w) => {
+            if rule == SearchRule::Memo {
+                match fastest(dt, family, &mut feasible) {
+                    Err(e) if is_limit(e) => {}
+                    other => return other,
+                }
+            }
+            for (lo, hi) in w.iter() {
+                if let Some(n) = first_multiple(dt, family, lo, hi, &mut feasible)? {
+                    return Ok(n * dt);
+                }
+            }
+            // The analysis missed nothing the memo's search would find.
+            if rule == SearchRule::Shortest {
+                return fastest(dt, family, &mut feasible);
+            }
+            return Err(family.k_big());
+        }
+        None => {}
+    }
+    match fastest(dt, family, &mut feasible) {
+        Err(e) if is_limit(e) => unlimited(dt, family, feasible),
+        other => other,
+    }
+}
+
+/// The first feasible multiple of `dt` in the window `[lo, hi]`, confirmed by
+/// the trial (`n` feasible, `n - 1` not); `None` if a few steps around
+/// `ceil(lo/dt)` do not confirm it.
+fn first_multiple(
+    dt: f64,
+    family: Family,
+    lo: f64,
+    hi: f64,
+    feasible: &mut impl FnMut(f64) -> Result<bool, Error>,
+) -> Result<Option<f64>, Error> {
+    let mut n = (lo / dt).ceil().max(1.);
+    if !(n <= MAX_STEPS) {
+        return Err(family.k_big());
+    }
+    let mut found = false;
+    for _ in 0..4 {
+        if feasible(n * dt)? {
+            found = true;
+            break;
+        }
+        n += 1.;
+        if n * dt > hi + dt {
+            break;
+        }
+    }
+    if !found {
+        return Ok(None);
+    }
+    for _ in 0..4 {
+        if n <= 1. || !feasible((n - 1.) * dt)? {
+            return Ok(Some(n));
+        }
+        n -= 1.;
+    }
+    Ok(None)
+}
+
+/// The memo's search without its trial limit, doubling up to 2^53 steps.
+fn unlimited(
+    dt: f64,
+    family: Family,
+    mut feasible: impl FnMut(f64) -> Result<bool, Error>,
+) -> Result<f64, Error> {
+    let mut k_trial: u64 = 1;
+    while !feasible(k_trial as f64 * dt)? {
+        k_trial *= 2;
+        if k_trial as f64 > MAX_STEPS {
+            return Err(family.k_big());
+        }
+    }
+    // Invariant: k infeasible (or 0), k + 2*step feasible.
+    let mut hi = k_trial;
+    let mut k = k_trial / 2;
+    while hi - k > 1 {
+        let mid = k + (hi - k) / 2;
+        if feasible(mid as f64 * dt)? {
+            hi = mid;
+        } else {
+            k = mid;
+        }
+    }
+    Ok(hi as f64 * dt)
+}
+
+/// Searches for the smallest `T = n*dt` for which `feasible(T)` holds: the
+/// memo's binary search, limits and all.
 ///
 /// `feasible` returns `Ok(true)` for a feasible `T`, `Ok(false)` for an
 /// infeasible one (`jmFailed`), and `Err` for anything else, which ends the

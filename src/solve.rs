@@ -334,6 +334,61 @@ impl Solution {
         }
     }
 
+    /// `p(t + tau) - p(t)` for `tau >= 0`, summed region by region from
+    /// local rises ([`Profile::shape_rise`]), never by differencing absolute
+    /// positions: accurate relative to the rise itself, whatever `p0` is.
+    ///
+    /// ```
+    /// use jm::{Move, Profile, Solution};
+    /// // A 1-unit move near 0, and the same move at an encoder count of 1e10:
+    /// // the rises are the same, bit for bit.
+    /// let near = Solution::solve(Profile::TylerB, &Move::new(0.0, 1.0, 0.67, 0.2), 0.0, 6.4).unwrap();
+    /// let far = Solution::solve(Profile::TylerB, &Move::new(1e10, 1e10 + 1.0, 0.67, 0.2), 0.0, 6.4).unwrap();
+    /// assert_eq!(near.rise(1.0, 1e-3), far.rise(1.0, 1e-3));
+    /// assert!((near.rise(1.0, 1e-3) - (near.position(1.001) - near.position(1.0))).abs() < 1e-15);
+    /// ```
+    #[must_use]
+    pub fn rise(&self, t: f64, tau: f64) -> f64 {
+        let end = t + tau;
+        let mut sum = 0.;
+        let mut a = t;
+        for edge in [0., self.t1, self.t12(), self.t_total, f64::INFINITY] {
+            if edge > a {
+                let b = edge.min(end);
+                if b > a {
+                    sum += self.piece_rise(a, b);
+                    a = b;
+                }
+                if a >= end {
+                    break;
+                }
+            }
+        }
+        sum
+    }
+
+    /// `p(b) - p(a)` where `[a, b]` lies within one region.
+    fn piece_rise(&self, a: f64, b: f64) -> f64 {
+        let p = self.profile;
+        let l = b - a;
+        let mid = 0.5 * (a + b);
+        let frame = self.af * l * mid;
+        if mid < 0. {
+            self.v0 * l
+        } else if mid < self.t1 {
+            self.v0 * l + self.a1 * p.shape_rise(a, b, self.t1) + frame
+        } else if mid < self.t12() {
+            self.v2 * l + frame
+        } else if mid < self.t_total {
+            let ve = self.frame_end().1;
+            let (sb, sa) = (self.t_total - b, self.t_total - a);
+            ve * l - self.a3 * p.shape_rise(sb, sa, self.t3) + frame
+        } else {
+            let mid_after = mid - self.t_total;
+            self.vfp * l + self.af * l * mid_after
+        }
+    }
+
     /// The continuous velocity `p'(t)`.
     ///
     /// ```

@@ -31,14 +31,64 @@ pub(crate) struct Columns {
     pub a: Vec<f64>,
 }
 
-fn column(n: usize, err: Error) -> Result<Vec<f64>, Error> {
+/// A position to tabulate: its value, and its rise over a step computed
+/// without differencing absolute positions (so a table far from 0 keeps
+/// its velocities and accelerations).
+pub(crate) trait Sampler {
+    /// `p(t)`.
+    fn position(&self, t: f64) -> f64;
+    /// `p(t + tau) - p(t)`, accurate relative to itself.
+    fn rise(&self, t: f64, tau: f64) -> f64;
+}
+
+impl Sampler for crate::Solution {
+    fn position(&self, t: f64) -> f64 {
+        crate::Solution::position(self, t)
+    }
+    fn rise(&self, t: f64, tau: f64) -> f64 {
+        crate::Solution::rise(self, t, tau)
+    }
+}
+
+/// A zeroed column of `n` doubles; allocation failure is `err`.
+pub(crate) fn column(n: usize, err: Error) -> Result<Vec<f64>, Error> {
     let mut c = Vec::new();
     c.try_reserve_exact(n).map_err(|_| err)?;
+    c.resize(n, 0.);
     Ok(c)
 }
 
-/// Fits the PVA table for `n_t` steps of `dt` from `t_first`, sampling the
-/// position at every half step (memo Step 9): `2*n_t + 1` calls of `p`.
+/// Fits the PVA table into `p`, `v`, `a` (of equal length `n_T`) for steps
+/// of `dt` from `t_first` (memo Step 9), in one pass.
+///
+/// The parabola through the samples at the start, the half step and the end
+/// of each step is the memo's, `V = (-3 p_s + 4 p_h - p_e)/dt` and
+/// `A = (4 p_s - 8 p_h + 4 p_e)/dt²`, written with the rises
+/// `d_h = p_h - p_s` and `d_e = p_e - p_s` from the sampler:
+/// `V = (4 d_h - d_e)/dt`, `A = 4 (d_e - 2 d_h)/dt²`. `P` is the sampled
+/// position itself, as before.
+pub(crate) fn fit_into(
+    t_first: f64,
+    dt: f64,
+    s: &impl Sampler,
+    p: &mut [f64],
+    v: &mut [f64],
+    a: &mut [f64],
+) {
+    let half = dt / 2.;
+    let inv_dt = 1. / dt;
+    let inv_dt2 = 4. / (dt * dt);
+    for (j, ((pj, vj), aj)) in p.iter_mut().zip(v.iter_mut()).zip(a.iter_mut()).enumerate() {
+        let t = t_first + (2 * j) as f64 * half;
+        let d_h = s.rise(t, half);
+        let d_e = s.rise(t, dt);
+        *pj = s.position(t);
+        *vj = (4. * d_h - d_e) * inv_dt;
+        *aj = (d_e - 2. * d_h) * inv_dt2;
+    }
+}
+
+/// Fits a table of `n_t` steps into fresh columns (see [`fit_into`]).
 ///
 /// Allocation failure gives the family's P/V/A allocation code.
 pub(crate) fn fit(
@@ -46,25 +96,14 @@ pub(crate) fn fit(
     t_first: f64,
     dt: f64,
     family: Family,
-    mut p: impl FnMut(f64) -> f64,
+    s: &impl Sampler,
 ) -> Result<Columns, Error> {
     let mut cols = Columns {
         p: column(n_t, family.p_aloc())?,
         v: column(n_t, family.v_aloc())?,
         a: column(n_t, family.a_aloc())?,
     };
-    let half = dt / 2.;
-    let mut p_start = p(t_first);
-    for j in 0..n_t {
-        let i = 2 * j;
-        let p_half = p(t_first + (i + 1) as f64 * half);
-        let p_end = p(t_first + (i + 2) as f64 * half);
-        cols.p.push(p_start);
-        cols.v.push((-3. * p_start + 4. * p_half - p_end) / dt);
-        cols.a
-            .push((4. * p_start - 8. * p_half + 4. * p_end) / (dt * dt));
-        p_start = p_end;
-    }
+    fit_into(t_first, dt, s, &mut cols.p, &mut cols.v, &mut cols.a);
     Ok(cols)
 }
 
@@ -154,6 +193,59 @@ impl<'a> TableRef<'a> {
         })
     }
 
+    /// `p(t + tau) - p(t)` along the table for `tau >= 0`, summed segment
+    /// by segment from each parabola's own rise (and the extrapolations'),
+    /// never by differencing absolute positions. It follows each segment's
+    /// parabola to its end, so a rounding-level step between one segment's
+    /// end and the next segment's `P` (or `pf`) is not counted.
+    ///
+    /// ```
+    /// let (p, v, a) = ([1e10, 1e10 + 1.0], [1.0, 1.0], [0.0, 0.0]);
+    /// let t = jm::TableRef::new(0.0, 1.0, 1.0, 1e10 + 2.0, 1.0, 0.0, &p, &v, &a).unwrap();
+    /// assert_eq!(t.rise(0.5, 2.0), 2.0); // across a segment and past the end
+    /// ```
+    #[must_use]
+    pub fn rise(&self, t: f64, tau: f64) -> f64 {
+        let end = t + tau;
+        let n = self.p.len() as i64;
+        let jf = ((t - self.t_first) / self.dt).floor();
+        let mut j = if jf < 0. {
+            -1
+        } else if jf >= n as f64 {
+            n
+        } else {
+            jf as i64
+        };
+        let mut a = t;
+        let mut sum = 0.;
+        loop {
+            let seg_end = if j < 0 {
+                self.t_first
+            } else if j >= n {
+                f64::INFINITY
+            } else {
+                self.t_first + (j + 1) as f64 * self.dt
+            };
+            let b = end.min(seg_end).max(a);
+            let l = b - a;
+            sum += if j < 0 {
+                self.v0 * l
+            } else if j >= n {
+                let t_end = self.t_first + n as f64 * self.dt;
+                l * (self.vf + self.af * (0.5 * (a + b) - t_end))
+            } else {
+                let k = j as usize;
+                let x0 = self.t_first + j as f64 * self.dt;
+                l * (self.v[k] + self.a[k] * (0.5 * (a + b) - x0))
+            };
+            a = b;
+            if a >= end || j >= n {
+                return sum;
+            }
+            j += 1;
+        }
+    }
+
     /// Evaluates at time `t` (SPEC §4): the segment's parabola inside the
     /// table, a straight line at `v0` before it, and the `pf, vf, af` parabola
     /// after it. A non-finite `t` gives non-finite values; the public
@@ -200,10 +292,21 @@ mod tests {
     use super::*;
     use approx::assert_relative_eq;
 
+    /// A sampler from a closure, its rises by plain differences.
+    struct F<G: Fn(f64) -> f64>(G);
+    impl<G: Fn(f64) -> f64> Sampler for F<G> {
+        fn position(&self, t: f64) -> f64 {
+            (self.0)(t)
+        }
+        fn rise(&self, t: f64, tau: f64) -> f64 {
+            (self.0)(t + tau) - (self.0)(t)
+        }
+    }
+
     #[test]
     fn fit_reproduces_a_parabola_exactly() {
         let f = |t: f64| 1. + 2. * t - 0.75 * t * t;
-        let c = fit(10, 0.5, 0.1, Family::Calc, f).unwrap();
+        let c = fit(10, 0.5, 0.1, Family::Calc, &F(f)).unwrap();
         for j in 0..10 {
             let t0 = 0.5 + j as f64 * 0.1;
             assert_relative_eq!(c.p[j], f(t0), epsilon = 1e-12);
@@ -216,7 +319,7 @@ mod tests {
     fn each_segment_passes_through_its_three_samples() {
         let f = |t: f64| (3. * t).sin();
         let dt = 0.2;
-        let c = fit(7, 0., dt, Family::Calc, f).unwrap();
+        let c = fit(7, 0., dt, Family::Calc, &F(f)).unwrap();
         let t = TableRef::new(
             0.,
             dt,

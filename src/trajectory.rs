@@ -6,9 +6,9 @@
 //! → fit the PVA table → [`Trajectory`].
 
 use crate::posicast::{Posicast, Problem};
-use crate::search;
+use crate::search::{self, SearchRule};
 use crate::solve::{target, Solution};
-use crate::table::{fit, Columns, Pva, TableRef};
+use crate::table::{fit_into, Columns, Pva, TableRef};
 use crate::{Error, Family, Profile};
 
 /// The most axes one trajectory may have (`MAXNAXES`).
@@ -152,6 +152,7 @@ pub struct Generator {
     profile: Profile,
     dt: f64,
     tf: f64,
+    rule: SearchRule,
     axes: Vec<Move>,
 }
 
@@ -597,6 +598,61 @@ fn steps(family: Family, t_total: f64, dt: f64) -> Result<usize, Error> {
     Ok(n.round() as usize)
 }
 
+/// The Posicast problem of axis `m`.
+fn problem<'a>(profile: Profile, dt: f64, tf: f64, m: &'a Move, pc: &'a Posicast) -> Problem<'a> {
+    Problem {
+        profile,
+        mv: m,
+        pc,
+        tf,
+        dt,
+    }
+}
+
+/// The fastest time of one validated axis (SPEC §2's search, through
+/// [`search::steps`]).
+fn axis_fastest(
+    profile: Profile,
+    dt: f64,
+    tf: f64,
+    rule: SearchRule,
+    m: &Move,
+) -> Result<f64, Error> {
+    match m.shaper() {
+        Some(pc) => {
+            let pr = problem(profile, dt, tf, m, pc);
+            let w = crate::closed::posicast(profile, m, pc, tf, dt);
+            search::steps(dt, Family::Posicast, rule, w, |t| pr.feasible(t))
+        }
+        None => {
+            let w = crate::closed::plain(profile, m, tf);
+            search::steps(dt, Family::Calc, rule, w, |t| {
+                Solution::trial(profile, m, tf, t)
+            })
+        }
+    }
+}
+
+/// The fastest time of validated axes and the first slowest axis (SPEC §3),
+/// from a borrowed slice: no allocation, so the C ABI's `jmFastestTime` uses
+/// it directly.
+pub(crate) fn fastest_of(
+    profile: Profile,
+    dt: f64,
+    tf: f64,
+    rule: SearchRule,
+    axes: &[Move],
+) -> Result<(f64, usize), Error> {
+    let mut best = (0., 0);
+    for (i, m) in axes.iter().enumerate() {
+        let t = axis_fastest(profile, dt, tf, rule, m)?;
+        if t > best.0 {
+            best = (t, i);
+        }
+    }
+    Ok(best)
+}
+
 impl Generator {
     /// A generator with no axes yet, `tf = 0`.
     ///
@@ -610,6 +666,7 @@ impl Generator {
             profile,
             dt,
             tf: 0.,
+            rule: SearchRule::Memo,
             axes: Vec::new(),
         }
     }
@@ -667,41 +724,48 @@ impl Generator {
         Ok(family)
     }
 
-    /// The Posicast problem of axis `m`.
-    fn shaper<'a>(&self, m: &'a Move, pc: &'a Posicast) -> Problem<'a> {
-        Problem {
-            profile: self.profile,
-            mv: m,
-            pc,
-            tf: self.tf,
-            dt: self.dt,
-        }
-    }
-
-    /// Trial: can axis `m` make its move in `t_total`?
-    fn feasible(&self, m: &Move, t_total: f64) -> Result<bool, Error> {
-        match m.shaper() {
-            Some(pc) => self.shaper(m, pc).feasible(t_total),
-            None => Solution::trial(self.profile, m, self.tf, t_total),
-        }
+    /// Chooses the answer where feasibility is not monotone in `T` (see
+    /// [`SearchRule`]); the default is the memo's.
+    ///
+    /// ```
+    /// use jm::{search::SearchRule, Generator, Move, Profile};
+    /// let g = Generator::new(Profile::TylerA, 0.1)
+    ///     .axis(Move::new(0.0, 0.3, 0.67, 0.2).velocities(0.6, 0.6))
+    ///     .search_rule(SearchRule::Shortest);
+    /// assert!((g.fastest_time()? - 0.5).abs() < 1e-9); // the memo's search: 11.5
+    /// # Ok::<(), jm::Error>(())
+    /// ```
+    #[must_use]
+    pub fn search_rule(self, rule: SearchRule) -> Generator {
+        Generator { rule, ..self }
     }
 
     /// The fastest time of every axis and the first slowest axis, without
     /// building any table. Inputs must be validated.
     fn search(&self) -> Result<(f64, usize), Error> {
-        let mut best = (0., 0);
-        for (i, m) in self.axes.iter().enumerate() {
-            let family = if m.shaper().is_some() {
-                Family::Posicast
-            } else {
-                Family::Calc
+        fastest_of(self.profile, self.dt, self.tf, self.rule, &self.axes)
+    }
+
+    /// The memo's trial (`jmTrial`): can every axis make its move in
+    /// `t_total`? Validates first; builds nothing.
+    ///
+    /// ```
+    /// let g = jm::Generator::new(jm::Profile::TylerA, 0.1).axis(jm::Move::new(0.0, 1.0, 0.67, 0.2));
+    /// assert_eq!(g.trial(4.5), Ok(true));
+    /// assert_eq!(g.trial(4.4), Ok(false));
+    /// ```
+    pub fn trial(&self, t_total: f64) -> Result<bool, Error> {
+        self.validate()?;
+        for m in &self.axes {
+            let ok = match m.shaper() {
+                Some(pc) => problem(self.profile, self.dt, self.tf, m, pc).feasible(t_total)?,
+                None => Solution::trial(self.profile, m, self.tf, t_total)?,
             };
-            let t = search::fastest(self.dt, family, |t| self.feasible(m, t))?;
-            if t > best.0 {
-                best = (t, i);
+            if !ok {
+                return Ok(false);
             }
         }
-        Ok(best)
+        Ok(true)
     }
 
     /// The fastest feasible total time, a whole multiple of `dt`
@@ -728,10 +792,7 @@ impl Generator {
     /// # Ok::<(), jm::Error>(())
     /// ```
     pub fn fastest(&self) -> Result<Trajectory, Error> {
-        let family = self.validate()?;
-        let (t_total, slowest) = self.search()?;
-        let n = steps(family, t_total, self.dt)?;
-        self.build(family, t_total, n, Some(slowest))
+        self.generate(Timing::Fastest)
     }
 
     /// The trajectory with total time `t_total` (`jmSpecifyTime`): a positive
@@ -747,9 +808,7 @@ impl Generator {
     /// # Ok::<(), jm::Error>(())
     /// ```
     pub fn with_duration(&self, t_total: f64) -> Result<Trajectory, Error> {
-        let family = self.validate()?;
-        let n = steps(family, t_total, self.dt)?;
-        self.build(family, t_total, n, None)
+        self.generate(Timing::Fixed(t_total))
     }
 
     /// Either of [`Generator::fastest`] and [`Generator::with_duration`].
@@ -760,10 +819,103 @@ impl Generator {
     /// # Ok::<(), jm::Error>(())
     /// ```
     pub fn generate(&self, timing: Timing) -> Result<Trajectory, Error> {
-        match timing {
-            Timing::Fastest => self.fastest(),
-            Timing::Fixed(t) => self.with_duration(t),
+        let mut sink = VecSink(Vec::new());
+        let spec = Spec {
+            profile: self.profile,
+            dt: self.dt,
+            tf: self.tf,
+            rule: self.rule,
+            axes: &self.axes,
+        };
+        let built = spec.generate_into(timing, &mut sink)?;
+        let axes = built
+            .axes
+            .iter()
+            .zip(sink.0)
+            .map(|(&header, cols)| Axis { header, cols })
+            .collect();
+        Ok(Trajectory {
+            header: built.header,
+            axes,
+        })
+    }
+}
+
+/// Where a trajectory's columns go: owned `Vec`s for the Rust API,
+/// `malloc`'d columns for the C ABI (so C gets one copy, built in place).
+pub(crate) trait Sink {
+    /// Three zeroed columns of `n` doubles for the next axis; allocation
+    /// failure is the family's P/V/A allocation code.
+    fn columns(&mut self, n: usize, family: Family) -> Result<[&mut [f64]; 3], Error>;
+}
+
+struct VecSink(Vec<Columns>);
+
+impl Sink for VecSink {
+    fn columns(&mut self, n: usize, family: Family) -> Result<[&mut [f64]; 3], Error> {
+        self.0.try_reserve(1).map_err(|_| family.p_aloc())?;
+        self.0.push(Columns {
+            p: crate::table::column(n, family.p_aloc())?,
+            v: crate::table::column(n, family.v_aloc())?,
+            a: crate::table::column(n, family.a_aloc())?,
+        });
+        let c = self.0.last_mut().expect("just pushed");
+        Ok([&mut c.p, &mut c.v, &mut c.a])
+    }
+}
+
+/// A generator's inputs over borrowed axes: what the Rust API and the C ABI
+/// share (the C layer reads the moves into a stack array, so the search
+/// allocates nothing).
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Spec<'a> {
+    pub profile: Profile,
+    pub dt: f64,
+    pub tf: f64,
+    pub rule: SearchRule,
+    pub axes: &'a [Move],
+}
+
+/// The header values of a built trajectory; its columns are in the sink.
+#[derive(Debug, Clone)]
+pub(crate) struct Built {
+    pub t_total: f64,
+    pub header: Header,
+    pub axes: Vec<AxisHeader>,
+}
+
+impl Spec<'_> {
+    fn family(&self) -> Family {
+        if self.axes.iter().any(|m| m.posicast.is_some()) {
+            Family::Posicast
+        } else {
+            Family::Calc
         }
+    }
+
+    /// `jmFastestTime`: validates and searches; allocates nothing.
+    pub(crate) fn fastest_time(&self) -> Result<f64, Error> {
+        validate(self.family(), self.profile, self.dt, self.tf, self.axes)?;
+        Ok(fastest_of(self.profile, self.dt, self.tf, self.rule, self.axes)?.0)
+    }
+
+    /// `jmFastest` or `jmSpecifyTime`, with the columns written into `sink`.
+    pub(crate) fn generate_into(
+        &self,
+        timing: Timing,
+        sink: &mut impl Sink,
+    ) -> Result<Built, Error> {
+        let family = self.family();
+        validate(family, self.profile, self.dt, self.tf, self.axes)?;
+        let (t_total, slowest) = match timing {
+            Timing::Fastest => {
+                let (t, i) = fastest_of(self.profile, self.dt, self.tf, self.rule, self.axes)?;
+                (t, Some(i))
+            }
+            Timing::Fixed(t) => (t, None),
+        };
+        let n = steps(family, t_total, self.dt)?;
+        self.build(family, t_total, n, slowest, sink)
     }
 
     /// Solves and tabulates every axis at `t_total` (SPEC §3); the header comes
@@ -774,7 +926,8 @@ impl Generator {
         t_total: f64,
         n: usize,
         slowest: Option<usize>,
-    ) -> Result<Trajectory, Error> {
+        sink: &mut impl Sink,
+    ) -> Result<Built, Error> {
         let dt = self.dt;
         let lead = slowest.unwrap_or(0);
         let mut header = Header {
@@ -787,20 +940,18 @@ impl Generator {
         };
         let mut axes = Vec::with_capacity(self.axes.len());
         for (i, m) in self.axes.iter().enumerate() {
-            let (sol, cols, (pf, vf)) = match m.shaper() {
+            let (sol, (pf, vf)) = match m.shaper() {
                 Some(pc) => {
-                    let shaped = self.shaper(m, pc).shaped(t_total)?;
-                    let cols = fit(n, 0., dt, family, shaped.sampler())?;
-                    (
-                        shaped.inner,
-                        cols,
-                        target(m.pf, m.vf, m.af, self.tf, t_total),
-                    )
+                    let shaped = problem(self.profile, dt, self.tf, m, pc).shaped(t_total)?;
+                    let [p, v, a] = sink.columns(n, family)?;
+                    fit_into(0., dt, &shaped.sampler(), p, v, a);
+                    (shaped.inner, target(m.pf, m.vf, m.af, self.tf, t_total))
                 }
                 None => {
                     let s = Solution::solve(self.profile, m, self.tf, t_total)?;
-                    let cols = fit(n, 0., dt, family, |t| s.position(t))?;
-                    (s, cols, (s.pfp, s.vfp))
+                    let [p, v, a] = sink.columns(n, family)?;
+                    fit_into(0., dt, &s, p, v, a);
+                    (s, (s.pfp, s.vfp))
                 }
             };
             if i == lead {
@@ -808,23 +959,24 @@ impl Generator {
                 header.t2 = sol.t2;
                 header.t3 = sol.t3;
             }
-            axes.push(Axis {
-                header: AxisHeader {
-                    slowest: slowest == Some(i),
-                    v0: m.v0,
-                    pf,
-                    vf,
-                    af: sol.af,
-                    x: sol.x,
-                    y: sol.y,
-                    a1: sol.a1,
-                    v2: sol.v2,
-                    a3: sol.a3,
-                },
-                cols,
+            axes.push(AxisHeader {
+                slowest: slowest == Some(i),
+                v0: m.v0,
+                pf,
+                vf,
+                af: sol.af,
+                x: sol.x,
+                y: sol.y,
+                a1: sol.a1,
+                v2: sol.v2,
+                a3: sol.a3,
             });
         }
-        Ok(Trajectory { header, axes })
+        Ok(Built {
+            t_total,
+            header,
+            axes,
+        })
     }
 }
 

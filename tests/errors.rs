@@ -196,11 +196,18 @@ fn search_limits() {
         .target_time(1e-6)
         .axis(away.posicast(1., 0.));
     assert_eq!(g.fastest_time().unwrap_err(), Error::PKbigFailure);
-    // T/dt above 2^15 needs more than 30 trials (SPEC §5 known limit).
+    // T/dt above 2^15 took the memo's search more than 30 trials
+    // (jm?BigKtotalError); now it is the first feasible multiple of dt:
+    // 2*sqrt(1/0.2) = 4.47213... s, so 44,722 steps.
     let g = Generator::new(Profile::TylerA, 1e-4).axis(step());
-    assert_eq!(g.fastest_time().unwrap_err(), Error::CBigKtotalError);
+    assert_eq!(g.fastest_time(), Ok(44722. * 1e-4));
     let g = Generator::new(Profile::TylerA, 1e-4).axis(step().posicast(1., 0.));
-    assert_eq!(g.fastest_time().unwrap_err(), Error::PBigKtotalError);
+    let t = g.fastest_time().unwrap();
+    let n = (t / 1e-4).round();
+    assert_eq!(t, n * 1e-4);
+    // Posicast adds the lead and lag, 2 * ceil(0.25/1e-4) steps, to an inner
+    // move that needs 44,722 steps.
+    assert_eq!(n, 44722. + 5000.);
 }
 
 #[test]

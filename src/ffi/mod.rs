@@ -38,8 +38,10 @@ pub use types::{
 };
 use types::{AlocMode, PublicMode};
 
+use crate::search::SearchRule;
 use crate::trajectory::{AxisHeader, Header};
-use crate::{Error, Family, Generator, Move, Posicast, Profile, TableRef, Trajectory};
+use crate::trajectory::{Built, Sink, Spec};
+use crate::{Error, Family, Move, Posicast, Profile, TableRef, Timing};
 use std::ffi::CStr;
 use std::os::raw::{c_char, c_int};
 use std::panic::{catch_unwind, AssertUnwindSafe};
@@ -72,17 +74,16 @@ struct Inputs {
 }
 
 impl Inputs {
-    /// Reads `n` axes; `None` if any array is NULL.
+    /// Reads `n <= MAXNAXES` axes into a stack array (no allocation);
+    /// `None` if any array is NULL.
     ///
     /// # Safety
     /// Every non-NULL pointer must point to at least `n` readable doubles.
-    unsafe fn moves(&self, n: usize) -> Option<Vec<Move>> {
-        let mut all = vec![
-            self.p0, self.v0, self.pf, self.vf, self.af, self.v_max, self.a_max,
+    unsafe fn moves(&self, n: usize) -> Option<[Move; MAXNAXES]> {
+        let shaped = self.posicast.unwrap_or((self.p0, self.p0));
+        let all = [
+            self.p0, self.v0, self.pf, self.vf, self.af, self.v_max, self.a_max, shaped.0, shaped.1,
         ];
-        if let Some((p, z)) = self.posicast {
-            all.extend([p, z]);
-        }
         if all.iter().any(|p| p.is_null()) {
             return None;
         }
@@ -91,23 +92,23 @@ impl Inputs {
             // n readable doubles; i < n.
             unsafe { *p.add(i) }
         };
-        Some(
-            (0..n)
-                .map(|i| Move {
-                    p0: read(self.p0, i),
-                    v0: read(self.v0, i),
-                    pf: read(self.pf, i),
-                    vf: read(self.vf, i),
-                    af: read(self.af, i),
-                    v_max: read(self.v_max, i),
-                    a_max: read(self.a_max, i),
-                    posicast: self.posicast.map(|(p, z)| Posicast {
-                        period: read(p, i),
-                        zeta: read(z, i),
-                    }),
-                })
-                .collect(),
-        )
+        let mut moves = [Move::new(0., 0., 0., 0.); MAXNAXES];
+        for (i, m) in moves.iter_mut().enumerate().take(n) {
+            *m = Move {
+                p0: read(self.p0, i),
+                v0: read(self.v0, i),
+                pf: read(self.pf, i),
+                vf: read(self.vf, i),
+                af: read(self.af, i),
+                v_max: read(self.v_max, i),
+                a_max: read(self.a_max, i),
+                posicast: self.posicast.map(|(p, z)| Posicast {
+                    period: read(p, i),
+                    zeta: read(z, i),
+                }),
+            };
+        }
+        Some(moves)
     }
 }
 
@@ -147,10 +148,16 @@ unsafe fn generate(
     if p_ts.is_null() {
         return Err(family.ts_aloc());
     }
-    let gen = Generator::new(profile, dt).target_time(tf).axes(moves);
-    let traj = match mode {
+    let spec = Spec {
+        profile,
+        dt,
+        tf,
+        rule: SearchRule::Memo,
+        axes: &moves[..n],
+    };
+    let timing = match mode {
         PublicMode::FastestTime => {
-            let t = gen.fastest_time()?;
+            let t = spec.fastest_time()?;
             // SAFETY: both pointers were checked non-NULL above and point to
             // caller-owned storage.
             unsafe {
@@ -159,33 +166,103 @@ unsafe fn generate(
             }
             return Ok(());
         }
-        PublicMode::Fastest => gen.fastest()?,
+        PublicMode::Fastest => Timing::Fastest,
         // SAFETY: time_interval is non-NULL (checked above).
-        PublicMode::SpecifyTime => gen.with_duration(unsafe { *time_interval })?,
+        PublicMode::SpecifyTime => Timing::Fixed(unsafe { *time_interval }),
     };
-    let ps = export(&traj, family)?;
+    let mut sink = MallocSink::default();
+    let built = spec.generate_into(timing, &mut sink)?;
+    let ps = sink.into_struct(&built, family)?;
     // SAFETY: both pointers were checked non-NULL above.
     unsafe {
         if mode == PublicMode::Fastest {
-            *time_interval = traj.duration();
+            *time_interval = built.t_total;
         }
         *p_ts = ps;
     }
     Ok(())
 }
 
-/// `malloc`s a copy of a column.
-fn column(values: &[f64]) -> Option<*mut f64> {
-    // SAFETY: malloc has no preconditions; the size cannot overflow since
-    // n_T <= i32::MAX.
-    let p = unsafe { libc::malloc(std::mem::size_of_val(values)) }.cast::<f64>();
-    if p.is_null() {
-        return None;
+/// Columns `calloc`'d for C and filled in place by the core: the only copy
+/// of the table. Whatever is not handed over in a struct is freed on drop.
+struct MallocSink {
+    cols: [[*mut f64; 3]; MAXNAXES],
+    axes: usize,
+}
+
+impl Default for MallocSink {
+    fn default() -> Self {
+        MallocSink {
+            cols: [[ptr::null_mut(); 3]; MAXNAXES],
+            axes: 0,
+        }
     }
-    // SAFETY: p holds values.len() doubles, freshly allocated, so it does not
-    // overlap values.
-    unsafe { ptr::copy_nonoverlapping(values.as_ptr(), p, values.len()) };
-    Some(p)
+}
+
+impl Sink for MallocSink {
+    fn columns(&mut self, n: usize, family: Family) -> Result<[&mut [f64]; 3], Error> {
+        if self.axes >= MAXNAXES || n > isize::MAX as usize / std::mem::size_of::<f64>() {
+            return Err(family.p_aloc());
+        }
+        let slot = &mut self.cols[self.axes];
+        self.axes += 1;
+        for (col, err) in slot
+            .iter_mut()
+            .zip([family.p_aloc(), family.v_aloc(), family.a_aloc()])
+        {
+            // SAFETY: calloc has no preconditions; it checks n*8 for overflow
+            // and zeroes the doubles.
+            *col = unsafe { libc::calloc(n.max(1), std::mem::size_of::<f64>()) }.cast::<f64>();
+            if col.is_null() {
+                return Err(err);
+            }
+        }
+        // SAFETY: three distinct fresh allocations of n zeroed doubles each,
+        // owned by this sink and not aliased until handed to C.
+        Ok(slot.map(|c| unsafe { std::slice::from_raw_parts_mut(c, n) }))
+    }
+}
+
+impl MallocSink {
+    /// A `calloc`'d `struct jmPS` that takes over the columns.
+    fn into_struct(mut self, b: &Built, family: Family) -> Result<*mut jmPS, Error> {
+        // SAFETY: calloc has no preconditions.
+        let ps = unsafe { libc::calloc(1, std::mem::size_of::<jmPS>()) }.cast::<jmPS>();
+        if ps.is_null() {
+            return Err(family.ts_aloc());
+        }
+        let h = &b.header;
+        let mut s = jmPS {
+            nAxes: b.axes.len() as c_int,
+            n_T: h.n_t as c_int,
+            t_first: h.t_first,
+            dt: h.dt,
+            t1: h.t1,
+            t2: h.t2,
+            t3: h.t3,
+            ..jmPS::EMPTY
+        };
+        for (i, ah) in b.axes.iter().enumerate() {
+            s.slowest[i] = c_int::from(ah.slowest);
+            (s.v0[i], s.pf[i], s.vf[i], s.af[i]) = (ah.v0, ah.pf, ah.vf, ah.af);
+            (s.x[i], s.y[i], s.a1[i], s.v2[i], s.a3[i]) = (ah.x, ah.y, ah.a1, ah.v2, ah.a3);
+            [s.pP[i], s.pV[i], s.pA[i]] = self.cols[i];
+            self.cols[i] = [ptr::null_mut(); 3];
+        }
+        // SAFETY: ps is a fresh, suitably aligned allocation of one jmPS.
+        unsafe { ps.write(s) };
+        Ok(ps)
+    }
+}
+
+impl Drop for MallocSink {
+    fn drop(&mut self) {
+        for col in self.cols.iter_mut().flatten() {
+            // SAFETY: each column is NULL or a calloc'd block this sink still
+            // owns (handed-over ones were set to NULL).
+            unsafe { libc::free(col.cast()) };
+        }
+    }
 }
 
 /// Frees the columns of the first `n` axes and the struct.
@@ -205,54 +282,6 @@ unsafe fn release(ps: *mut jmPS, n: usize) {
     }
     // SAFETY: the struct came from calloc/malloc.
     unsafe { libc::free(ps.cast()) };
-}
-
-/// Copies a trajectory into a freshly allocated `struct jmPS`.
-fn export(t: &Trajectory, family: Family) -> Result<*mut jmPS, Error> {
-    // SAFETY: calloc has no preconditions.
-    let ps = unsafe { libc::calloc(1, std::mem::size_of::<jmPS>()) }.cast::<jmPS>();
-    if ps.is_null() {
-        return Err(family.ts_aloc());
-    }
-    let h = t.header();
-    let mut s = jmPS {
-        nAxes: t.axes().len() as c_int,
-        n_T: h.n_t as c_int,
-        t_first: h.t_first,
-        dt: h.dt,
-        t1: h.t1,
-        t2: h.t2,
-        t3: h.t3,
-        ..jmPS::EMPTY
-    };
-    let mut failed = None;
-    for (i, a) in t.axes().iter().enumerate() {
-        let ah = &a.header;
-        s.slowest[i] = c_int::from(ah.slowest);
-        (s.v0[i], s.pf[i], s.vf[i], s.af[i]) = (ah.v0, ah.pf, ah.vf, ah.af);
-        (s.x[i], s.y[i], s.a1[i], s.v2[i], s.a3[i]) = (ah.x, ah.y, ah.a1, ah.v2, ah.a3);
-        let cols = [
-            (a.positions(), &mut s.pP[i], family.p_aloc()),
-            (a.velocities(), &mut s.pV[i], family.v_aloc()),
-            (a.accelerations(), &mut s.pA[i], family.a_aloc()),
-        ];
-        for (values, slot, err) in cols {
-            match column(values) {
-                Some(p) => *slot = p,
-                None => failed = failed.or(Some(err)),
-            }
-        }
-    }
-    // SAFETY: ps is a fresh, suitably aligned allocation of one jmPS.
-    unsafe { ps.write(s) };
-    match failed {
-        None => Ok(ps),
-        Some(e) => {
-            // SAFETY: ps was allocated above and its columns are NULL or ours.
-            unsafe { release(ps, MAXNAXES) };
-            Err(e)
-        }
-    }
 }
 
 /// Checks a struct's header and returns its axis count.

@@ -1,0 +1,449 @@
+//! Closed-form feasibility: for which total times `T` can one axis make its
+//! move? (The analysis behind the fastest-time search, memo Step 11.)
+//!
+//! Every profile but TylerC shares Tyler's three-region solve with a mean
+//! acceleration `am`, so an axis is feasible at `T` exactly when a
+//! bang-coast-bang motion at `±am` with coast velocity `|v2| <= v_max` makes
+//! the move in `T`. Write the target as polynomials in the solve's own time
+//! `τ`: the position change `dp(τ) = c0 + c1 τ + c2 τ²` and the target
+//! velocity `vF(τ) = d0 + d1 τ` (a fixed target, a moving one, or one that
+//! accelerates; Posicast's inner move is the same with `T = τ + 2 t_before`).
+//! Every condition of the memo's trial is then a polynomial of degree two at
+//! most in `τ`:
+//!
+//! - Figure 1's boundary, `Q_up(τ) >= 0` and `Q_lo(τ) >= 0`;
+//! - the coast velocity at `±v_max`, where the motion that coasts at `v_max`
+//!   makes exactly the move: `v_max τ - ((v_max-v0)² + (v_max-vF)²)/(2am) = dp`;
+//! - the target's own speed, `|vF(τ)| <= v_max`, and `am τ >= |vF - v0|`.
+//!
+//! Between consecutive roots of these polynomials the trial's answer cannot
+//! change, so the feasible times are a finite union of intervals
+//! ([`Windows`]); one trial inside each interval classifies it.
+//!
+//! For a target without acceleration (`c2 = d1 = 0`, the common case) the
+//! structure is simpler and needs no trial at all. With `D_max(τ)` the largest
+//! displacement reachable in `τ` (ending at `vF`, within `am` and `v_max`),
+//! `g_up = D_max - dp` is convex: a quadratic up to the time the fastest
+//! motion reaches `v_max`, then linear with slope `v_max - c1 >= 0`. So the
+//! infeasible set `{g_up < 0}` is one interval, and likewise `{g_lo < 0}` for
+//! the smallest displacement. The feasible times are `[T0, ∞)` less these two
+//! gaps: an up-set `[T*, ∞)` unless a gap lies past `T*` (the memo's
+//! footnote 5, where feasibility is not monotone in `T`).
+//!
+//! The analysis only proposes; the search confirms every answer with the
+//! memo's own trial (see [`crate::search`]).
+
+use crate::posicast::Posicast;
+use crate::{Move, Profile};
+
+/// Most intervals a feasible set can have here (13 candidate roots).
+const MAX_WINDOWS: usize = 14;
+
+/// The feasible total times of one axis: sorted, disjoint intervals
+/// `[lo, hi]`, the last possibly unbounded (`hi = ∞`).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Windows {
+    lo: [f64; MAX_WINDOWS],
+    hi: [f64; MAX_WINDOWS],
+    len: usize,
+}
+
+impl Windows {
+    const EMPTY: Windows = Windows {
+        lo: [0.; MAX_WINDOWS],
+        hi: [0.; MAX_WINDOWS],
+        len: 0,
+    };
+
+    /// Appends `[a, b]`, merging it with the last interval when they touch.
+    fn push(&mut self, a: f64, b: f64) {
+        if !(a <= b) {
+            return;
+        }
+        if self.len > 0 && a <= self.hi[self.len - 1] {
+            self.hi[self.len - 1] = self.hi[self.len - 1].max(b);
+        } else if self.len < MAX_WINDOWS {
+            self.lo[self.len] = a;
+            self.hi[self.len] = b;
+            self.len += 1;
+        }
+    }
+
+    /// Whether the feasible set is `[T*, ∞)`: feasibility is monotone in `T`.
+    ///
+    /// ```
+    /// use jm::{closed, Move, Profile};
+    /// let w = closed::plain(Profile::TylerA, &Move::new(0.0, 1.0, 0.67, 0.2), 0.0).unwrap();
+    /// assert!(w.is_up_set());
+    /// ```
+    #[must_use]
+    pub fn is_up_set(&self) -> bool {
+        self.len == 1 && self.hi[0] == f64::INFINITY
+    }
+
+    /// The intervals, in increasing order.
+    ///
+    /// ```
+    /// use jm::{closed, Move, Profile};
+    /// let w = closed::plain(Profile::TylerA, &Move::new(0.0, 1.0, 0.67, 0.2), 0.0).unwrap();
+    /// let (lo, hi) = w.iter().next().unwrap();
+    /// assert!((lo - 4.47213595499958).abs() < 1e-9 && hi.is_infinite()); // 2*sqrt(1/0.2)
+    /// ```
+    pub fn iter(&self) -> impl Iterator<Item = (f64, f64)> + '_ {
+        (0..self.len).map(|i| (self.lo[i], self.hi[i]))
+    }
+
+    /// Moves every interval by `s` (from the solve's time to the output's).
+    fn shift(mut self, s: f64) -> Windows {
+        for i in 0..self.len {
+            self.lo[i] += s;
+            self.hi[i] += s;
+        }
+        self
+    }
+}
+
+/// One axis's target as polynomials in the solve's time `τ` (module docs).
+#[derive(Debug, Clone, Copy)]
+struct Poly {
+    v0: f64,
+    am: f64,
+    v_max: f64,
+    /// `dp(τ) = c[0] + c[1] τ + c[2] τ²`.
+    c: [f64; 3],
+    /// `vF(τ) = d[0] + d[1] τ`.
+    d: [f64; 2],
+}
+
+/// The target position and velocity at output time `T` as polynomials in
+/// `T` (SPEC §2's `pfp`, `vfp`): `([P0, P1, P2], [V0, V1])`.
+fn target_poly(m: &Move, tf: f64) -> ([f64; 3], [f64; 2]) {
+    if tf == 0. {
+        ([m.pf, 0., 0.], [m.vf, 0.])
+    } else {
+        let v = m.vf - m.af * tf;
+        (
+            [m.pf - m.vf * tf + 0.5 * m.af * tf * tf, v, 0.5 * m.af],
+            [v, m.af],
+        )
+    }
+}
+
+/// `p(τ + s)` for a quadratic `p`.
+fn compose(p: [f64; 3], s: f64) -> [f64; 3] {
+    [p[0] + p[1] * s + p[2] * s * s, p[1] + 2. * p[2] * s, p[2]]
+}
+
+/// The feasible total times of a plain axis (no Posicast) at target time
+/// `tf`, or `None` for TylerC, whose real-velocity check is not polynomial.
+///
+/// The trial classifies the intervals; for a target without acceleration
+/// none is needed.
+///
+/// ```
+/// use jm::{closed, Move, Profile};
+/// // Coasting through a fixed target at 0.6: feasible from 0.48 s to 0.52 s,
+/// // then not until 11.48 s (the mirror cannot stay near pf).
+/// let m = Move::new(0.0, 0.3, 0.67, 0.2).velocities(0.6, 0.6);
+/// let w = closed::plain(Profile::TylerA, &m, 0.0).unwrap();
+/// let v: Vec<_> = w.iter().collect();
+/// assert_eq!(v.len(), 2);
+/// assert!((v[0].0 - 0.4807).abs() < 1e-4 && (v[1].0 - 11.4772).abs() < 1e-4);
+/// ```
+#[must_use]
+pub fn plain(profile: Profile, m: &Move, tf: f64) -> Option<Windows> {
+    if profile.accelerated_frame() {
+        return None;
+    }
+    let (p, v) = target_poly(m, tf);
+    let poly = Poly {
+        v0: m.v0,
+        am: profile.mean_accel(m.a_max, m.af),
+        v_max: m.v_max,
+        c: [p[0] - m.p0, p[1], p[2]],
+        d: v,
+    };
+    poly.windows(0., 0., |t| {
+        crate::Solution::trial(profile, m, tf, t).unwrap_or(false)
+    })
+}
+
+/// The feasible total times of a Posicast axis, or `None` for TylerC.
+///
+/// The inner move (SPEC §5) starts at `p0 + v0*t_before` and runs for
+/// `τ = T - 2*t_before`; its target is the output's target at `T` moved back
+/// by `t_after`.
+///
+/// ```
+/// use jm::{closed, Move, Posicast, Profile};
+/// let m = Move::new(0.0, 1.0, 0.67, 0.2);
+/// let pc = Posicast { period: 1.0, zeta: 0.0 };
+/// let w = closed::posicast(Profile::TylerA, &m, &pc, 0.0, 0.1).unwrap();
+/// assert!(w.is_up_set());
+/// ```
+#[must_use]
+pub fn posicast(profile: Profile, m: &Move, pc: &Posicast, tf: f64, dt: f64) -> Option<Windows> {
+    if profile.accelerated_frame() {
+        return None;
+    }
+    let tb = pc.lead(dt);
+    let s = 2. * tb;
+    let (p, v) = target_poly(m, tf);
+    // The inner target at output time T: pfp - vfp*ta + af*ta²/2, vfp - af*ta.
+    let pq = [
+        p[0] - v[0] * tb + 0.5 * m.af * tb * tb,
+        p[1] - v[1] * tb,
+        p[2],
+    ];
+    let vq = [v[0] - m.af * tb, v[1]];
+    let c = compose(pq, s);
+    let d = [vq[0] + vq[1] * s, vq[1]];
+    let poly = Poly {
+        v0: m.v0,
+        am: profile.mean_accel(m.a_max, 0.),
+        v_max: m.v_max,
+        c: [c[0] - (m.p0 + m.v0 * tb), c[1], c[2]],
+        d,
+    };
+    let problem = crate::posicast::Problem {
+        profile,
+        mv: m,
+        pc,
+        tf,
+        dt,
+    };
+    poly.windows(0.5 * dt, s, |t| problem.feasible(t).unwrap_or(false))
+}
+
+/// Real roots of `a x² + b x + c` (a linear or constant polynomial too).
+fn roots(a: f64, b: f64, c: f64) -> ([f64; 2], usize) {
+    if a == 0. {
+        return if b == 0. {
+            ([0.; 2], 0)
+        } else {
+            ([-c / b, 0.], 1)
+        };
+    }
+    let disc = b * b - 4. * a * c;
+    if !(disc >= 0.) {
+        return ([0.; 2], 0);
+    }
+    let q = -0.5 * (b + disc.sqrt().copysign(b));
+    if q == 0. {
+        ([0., 0.], 1)
+    } else {
+        ([q / a, c / q], 2)
+    }
+}
+
+/// `{τ >= T0 : D_max(τ) - c - k τ < 0}` for a target moving at constant
+/// velocity `vf` (`dp = c + k τ`), as `(start, end)`; see the module docs.
+fn gap(v0: f64, vf: f64, c: f64, k: f64, am: f64, v_max: f64) -> Option<(f64, f64)> {
+    let t0 = (vf - v0).abs() / am;
+    let tv = (2. * v_max - v0 - vf) / am;
+    // Quadratic piece on [T0, Tv]: am/4 τ² + b τ + e.
+    let b = 0.5 * (v0 + vf) - k;
+    let e = -(vf - v0) * (vf - v0) / (4. * am) - c;
+    let (r, nr) = roots(0.25 * am, b, e);
+    let quad = (nr == 2).then(|| {
+        let (r1, r2) = (r[0].min(r[1]), r[0].max(r[1]));
+        (r1.max(t0), r2.min(tv))
+    });
+    let quad = quad.filter(|(s, e)| s < e);
+    // Linear piece on [Tv, ∞): (v_max - k) τ - K.
+    let slope = v_max - k;
+    let big_k = ((v_max - v0) * (v_max - v0) + (v_max - vf) * (v_max - vf)) / (2. * am) + c;
+    let lin_end = if slope > 0. {
+        big_k / slope
+    } else if big_k > 0. {
+        f64::INFINITY
+    } else {
+        f64::NEG_INFINITY
+    };
+    let lin = (lin_end > tv).then_some((tv, lin_end));
+    match (quad, lin) {
+        (Some((s, _)), Some((_, e))) => Some((s, e)),
+        (q, l) => q.or(l),
+    }
+}
+
+impl Poly {
+    /// The feasible set for `τ >= lo`, moved to output time by `shift`.
+    /// `trial` (in output time) classifies the intervals of the general case.
+    fn windows(&self, lo: f64, shift: f64, mut trial: impl FnMut(f64) -> bool) -> Option<Windows> {
+        let finite = self.c.iter().chain(&self.d).all(|x| x.is_finite())
+            && self.am > 0.
+            && self.am.is_finite();
+        if !finite {
+            return None;
+        }
+        let w = if self.c[2] == 0. && self.d[1] == 0. {
+            self.windows_constant_velocity(lo)
+        } else {
+            self.windows_general(lo, shift, &mut trial)
+        };
+        Some(w.shift(shift))
+    }
+
+    /// The no-trial case (module docs): `[max(T0, lo), ∞)` less two gaps.
+    fn windows_constant_velocity(&self, lo: f64) -> Windows {
+        let (v0, vf, c, k) = (self.v0, self.d[0], self.c[0], self.c[1]);
+        let (am, vm) = (self.am, self.v_max);
+        let mut gaps = [gap(v0, vf, c, k, am, vm), gap(-v0, -vf, -c, -k, am, vm)];
+        if let [Some(a), Some(b)] = gaps {
+            if b.0 < a.0 {
+                gaps = [Some(b), Some(a)];
+            }
+        }
+        let mut w = Windows::EMPTY;
+        let mut cur = ((vf - v0).abs() / am).max(lo);
+        for (gs, ge) in gaps.into_iter().flatten() {
+            if ge <= cur {
+                continue;
+            }
+            if gs > cur {
+                w.push(cur, gs);
+            }
+            cur = cur.max(ge);
+        }
+        if cur.is_finite() {
+            w.push(cur, f64::INFINITY);
+        }
+        w
+    }
+
+    /// The general case: every root of the trial's polynomials, and one trial
+    /// per interval between them.
+    fn windows_general(&self, lo: f64, shift: f64, trial: &mut impl FnMut(f64) -> bool) -> Windows {
+        let (am, vm, v0) = (self.am, self.v_max, self.v0);
+        let [c0, c1, c2] = self.c;
+        let [d0, d1] = self.d;
+        let (y0, y1) = (d0 - v0, d1);
+        let (m0, n0) = (vm - d0, vm + d0);
+        let polys: [[f64; 3]; 8] = [
+            [0., am - y1, -y0],
+            [0., am + y1, y0],
+            [0., d1, d0 - vm],
+            [0., d1, d0 + vm],
+            [
+                am * am + 2. * am * y1 - y1 * y1 - 4. * am * c2,
+                2. * am * y0 - 2. * y0 * y1 - 4. * am * (c1 - v0),
+                -y0 * y0 - 4. * am * c0,
+            ],
+            [
+                am * am - 2. * am * y1 - y1 * y1 + 4. * am * c2,
+                -2. * am * y0 - 2. * y0 * y1 + 4. * am * (c1 - v0),
+                -y0 * y0 + 4. * am * c0,
+            ],
+            [
+                -d1 * d1 / (2. * am) - c2,
+                vm + m0 * d1 / am - c1,
+                -((vm - v0) * (vm - v0) + m0 * m0) / (2. * am) - c0,
+            ],
+            [
+                d1 * d1 / (2. * am) - c2,
+                -vm + n0 * d1 / am - c1,
+                ((vm + v0) * (vm + v0) + n0 * n0) / (2. * am) - c0,
+            ],
+        ];
+        let mut pts = [0.; 17];
+        pts[0] = lo;
+        let mut n = 1;
+        for [a, b, c] in polys {
+            let (r, nr) = roots(a, b, c);
+            for &x in &r[..nr] {
+                if x > lo && x.is_finite() {
+                    pts[n] = x;
+                    n += 1;
+                }
+            }
+        }
+        let pts = &mut pts[..n];
+        pts.sort_unstable_by(f64::total_cmp);
+        let mut w = Windows::EMPTY;
+        for i in 0..n {
+            let a = pts[i];
+            let (b, probe) = if i + 1 < n {
+                (pts[i + 1], 0.5 * (a + pts[i + 1]))
+            } else {
+                (f64::INFINITY, a + a.max(1.))
+            };
+            if b > a && trial(probe + shift) {
+                w.push(a, b);
+            }
+        }
+        w
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn general(p: &Poly, lo: f64, trial: impl FnMut(f64) -> bool) -> Windows {
+        let mut trial = trial;
+        p.windows_general(lo, 0., &mut trial)
+    }
+
+    /// For constant-velocity targets the trial-free analysis and the general
+    /// one (roots plus trials) find the same first feasible time.
+    #[test]
+    fn both_methods_agree_on_constant_velocity_targets() {
+        let mut seed = 7u64;
+        let mut rnd = |lo: f64, hi: f64| {
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            lo + (hi - lo) * ((seed >> 11) as f64 / (1u64 << 53) as f64)
+        };
+        let mut checked = 0;
+        for _ in 0..5000 {
+            let m = Move {
+                p0: rnd(-5., 5.),
+                v0: rnd(-0.6, 0.6),
+                pf: rnd(-5., 5.),
+                vf: rnd(-0.6, 0.6),
+                af: 0.,
+                v_max: 0.67,
+                a_max: 0.2,
+                posicast: None,
+            };
+            let tf = if rnd(0., 1.) < 0.5 { 0. } else { rnd(1., 20.) };
+            let profile = Profile::TylerA;
+            let (p, v) = target_poly(&m, tf);
+            let poly = Poly {
+                v0: m.v0,
+                am: 0.2,
+                v_max: 0.67,
+                c: [p[0] - m.p0, p[1], p[2]],
+                d: v,
+            };
+            let fast = poly.windows_constant_velocity(0.);
+            let slow = general(&poly, 0., |t| {
+                crate::Solution::trial(profile, &m, tf, t).unwrap()
+            });
+            let (a, b) = (fast.iter().next(), slow.iter().next());
+            match (a, b) {
+                (Some((a, _)), Some((b, _))) => {
+                    assert!((a - b).abs() <= 1e-9 * (1. + a), "{m:?} {tf} {a} {b}");
+                    assert_eq!(fast.is_up_set(), slow.is_up_set(), "{m:?} {tf}");
+                    checked += 1;
+                }
+                (None, None) => {}
+                other => panic!("{m:?} {tf}: {other:?}"),
+            }
+        }
+        assert!(checked > 4000, "{checked}");
+    }
+
+    #[test]
+    fn roots_are_stable_and_complete() {
+        assert_eq!(roots(0., 0., 1.).1, 0);
+        assert_eq!(roots(0., 2., -4.), ([2., 0.], 1));
+        let (r, n) = roots(1., -1e8, 1.);
+        assert_eq!(n, 2);
+        // The small root keeps full precision (no cancellation).
+        assert!((r.iter().copied().fold(f64::INFINITY, f64::min) - 1e-8).abs() < 1e-22);
+        assert_eq!(roots(1., 0., 1.).1, 0);
+    }
+}
