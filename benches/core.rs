@@ -10,59 +10,224 @@ use jm::{Generator, Move, Profile};
 use rsruckig::prelude::*;
 
 fn demo() -> Generator {
-    Generator::new(Profile::TylerB, 0.020)
-        .target_time(9.9)
-        .axis(Move::new(104.144423, 106.603651, 0.66, 0.2).velocities(-0.000404, 0.003625))
-        .axis(Move::new(48.766487, 47.693706, 0.33, 0.2).velocities(0.0, 0.003136))
+    jm::demo::generator()
 }
 
 fn step() -> Move {
     Move::new(0.0, 1.0, 0.67, 0.2)
 }
 
-/// The 1-axis problems both libraries solve: (name, dt, start velocity, target velocity).
-const PROBLEMS: [(&str, f64, f64, f64); 2] = [
-    ("step_dt0.1", 0.1, 0.0, 0.0),
-    ("moving_dt0.02", 0.02, 0.1, -0.05),
-];
+#[path = "../tests/common/mod.rs"]
+mod common;
+
+/// One single-axis fastest-time problem for both libraries: start state,
+/// target state, limits and dt. jm solves it with TylerA (constant
+/// acceleration, as rsruckig with unlimited jerk) and, where `tf != 0`,
+/// osculates with the moving target; rsruckig is given the target's state at
+/// `tf` (it has no moving targets), Discrete durations at the same dt.
+#[derive(Clone, Copy)]
+struct Case {
+    name: &'static str,
+    dt: f64,
+    tf: f64,
+    m: Move,
+}
+
+fn named_cases() -> Vec<Case> {
+    let d = jm::demo::inputs();
+    vec![
+        Case {
+            name: "step_1deg_dt0.1",
+            dt: 0.1,
+            tf: 0.,
+            m: step(),
+        },
+        Case {
+            name: "step_1deg_dt0.001",
+            dt: 0.001,
+            tf: 0.,
+            m: step(),
+        },
+        Case {
+            name: "demo_axis0_dt0.02",
+            dt: 0.02,
+            tf: 9.9,
+            m: d[0],
+        },
+        Case {
+            name: "demo_axis1_dt0.02",
+            dt: 0.02,
+            tf: 9.9,
+            m: d[1],
+        },
+        Case {
+            name: "flyback_moving_ends_dt0.02",
+            dt: 0.02,
+            tf: 0.,
+            m: Move::new(0.0, -1.0, 0.67, 0.2).velocities(0.1, 0.1),
+        },
+        Case {
+            name: "cruise_10deg_dt0.01",
+            dt: 0.01,
+            tf: 0.,
+            m: Move::new(0.0, 10.0, 0.67, 0.2),
+        },
+    ]
+}
+
+/// 1,024 seeded problems: rest-to-rest and moving ends, 0.01..100 units,
+/// dt from 0.001 to 0.1, so that no branch predictor learns one.
+fn random_cases() -> Vec<Case> {
+    let mut r = common::Rng::new(0xbe_0008);
+    (0..1024)
+        .map(|_| {
+            let v_max = r.range(0.1, 1.0);
+            let a_max = r.range(0.05, 0.5);
+            let d = 10f64.powf(r.range(-2., 2.)) * if r.chance(0.5) { 1. } else { -1. };
+            let (v0, vf) = if r.chance(0.5) {
+                (0., 0.)
+            } else {
+                (r.range(-0.5, 0.5) * v_max, r.range(-0.5, 0.5) * v_max)
+            };
+            Case {
+                name: "random",
+                dt: [0.1, 0.02, 0.01, 0.001][r.below(4)],
+                tf: 0.,
+                m: Move::new(0., d, v_max, a_max).velocities(v0, vf),
+            }
+        })
+        .collect()
+}
+
+struct Ruck {
+    otg: Ruckig<1, ThrowErrorHandler>,
+    input: InputParameter<1>,
+    traj: Trajectory<1>,
+}
+
+fn ruckig(c: &Case) -> Ruck {
+    let m = &c.m;
+    let (pf, vf) = jm::solve::target(m.pf, m.vf, m.af, c.tf, c.tf);
+    let otg = Ruckig::<1, ThrowErrorHandler>::new(None, c.dt);
+    let mut input = InputParameter::new(None);
+    input.current_position = daov_stack![m.p0];
+    input.current_velocity = daov_stack![m.v0];
+    input.target_position = daov_stack![pf];
+    input.target_velocity = daov_stack![vf];
+    input.max_velocity = daov_stack![m.v_max];
+    input.max_acceleration = daov_stack![m.a_max];
+    input.duration_discretization = DurationDiscretization::Discrete;
+    Ruck {
+        otg,
+        input,
+        traj: Trajectory::new(None),
+    }
+}
+
+/// `jmCalcTrajectory(jmFastestTime, jmTylerA, …)` for one axis.
+fn c_fastest_time(c: &Case) -> f64 {
+    use jm::ffi::{jmCalcTrajectory, FunctArg, ModeArg};
+    let m = c.m;
+    let (mut p0, mut v0, mut pf, mut vf, mut af) = ([m.p0], [m.v0], [m.pf], [m.vf], [m.af]);
+    let (mut vm, mut am, mut t) = ([m.v_max], [m.a_max], 0.0);
+    let mut ps = std::ptr::null_mut();
+    let s = unsafe {
+        jmCalcTrajectory(
+            ModeArg(1),
+            FunctArg(0),
+            c.dt,
+            1,
+            p0.as_mut_ptr(),
+            v0.as_mut_ptr(),
+            pf.as_mut_ptr(),
+            vf.as_mut_ptr(),
+            af.as_mut_ptr(),
+            c.tf,
+            vm.as_mut_ptr(),
+            am.as_mut_ptr(),
+            &mut t,
+            &mut ps,
+        )
+    };
+    assert_eq!(s.0, 0);
+    t
+}
+
+fn gen(c: &Case) -> Generator {
+    Generator::new(Profile::TylerA, c.dt)
+        .target_time(c.tf)
+        .axis(c.m)
+}
 
 fn fastest_time(c: &mut Criterion) {
     let mut g = c.benchmark_group("fastest_time_1axis");
-    for (name, dt, v0, vf) in PROBLEMS {
-        let gen = Generator::new(Profile::TylerA, dt).axis(step().velocities(v0, vf));
-        g.bench_function(format!("jm_TylerA/{name}"), |b| {
-            b.iter(|| black_box(&gen).fastest_time().unwrap())
+    for case in named_cases() {
+        let jm = gen(&case);
+        let jm_t = jm.fastest_time().unwrap();
+        assert_eq!(c_fastest_time(&case), jm_t);
+        g.bench_function(format!("jm_rust/{}", case.name), |b| {
+            b.iter(|| black_box(&jm).fastest_time().unwrap())
         });
-        let gen_b = Generator::new(Profile::TylerB, dt).axis(step().velocities(v0, vf));
-        g.bench_function(format!("jm_TylerB/{name}"), |b| {
-            b.iter(|| black_box(&gen_b).fastest_time().unwrap())
+        g.bench_function(format!("jm_c/{}", case.name), |b| {
+            b.iter(|| c_fastest_time(black_box(&case)))
         });
-
-        let mut otg = Ruckig::<1, ThrowErrorHandler>::new(None, dt);
-        let mut input = InputParameter::new(None);
-        input.current_position = daov_stack![0.0];
-        input.current_velocity = daov_stack![v0];
-        input.target_position = daov_stack![1.0];
-        input.target_velocity = daov_stack![vf];
-        input.max_velocity = daov_stack![0.67];
-        input.max_acceleration = daov_stack![0.2];
-        input.duration_discretization = DurationDiscretization::Discrete;
-        let mut traj = Trajectory::new(None);
-        otg.calculate(&input, &mut traj).unwrap();
-        // Same problem: both find the same whole number of steps.
-        let jm_t = gen.fastest_time().unwrap();
-        assert!(
-            (traj.get_duration() - jm_t).abs() < 1e-9,
-            "ruckig {} vs jm {jm_t}",
-            traj.get_duration()
-        );
-        g.bench_function(format!("rsruckig_discrete/{name}"), |b| {
-            b.iter(|| {
-                otg.calculate(black_box(&input), black_box(&mut traj))
-                    .unwrap()
-            })
+        let mut r = ruckig(&case);
+        r.otg.calculate(&r.input, &mut r.traj).unwrap();
+        if case.tf == 0. {
+            // Same problem: both find the same whole number of steps.
+            assert!((r.traj.get_duration() - jm_t).abs() < 1e-9, "{}", case.name);
+        }
+        g.bench_function(format!("rsruckig_discrete/{}", case.name), |b| {
+            b.iter(|| r.otg.calculate(black_box(&r.input), &mut r.traj).unwrap())
         });
     }
+    let cases = random_cases();
+    let gens: Vec<Generator> = cases.iter().map(gen).collect();
+    let mut rucks: Vec<Ruck> = cases.iter().map(ruckig).collect();
+    for (c, (j, r)) in cases.iter().zip(gens.iter().zip(rucks.iter_mut())) {
+        let t = j.fastest_time().unwrap();
+        r.otg.calculate(&r.input, &mut r.traj).unwrap();
+        // Rest to rest, both find the same whole number of steps (with moving
+        // ends rsruckig gives the true minimum, jm the memo's answer).
+        if c.m.v0 == 0. && c.m.vf == 0. {
+            assert!(
+                (r.traj.get_duration() - t).abs() < 1e-6 * t.max(1.),
+                "{} vs {t}",
+                r.traj.get_duration()
+            );
+        }
+        assert_eq!(c_fastest_time(c), t);
+    }
+    let mut i = 0;
+    g.bench_function("jm_rust/random_mix_1024", |b| {
+        b.iter(|| {
+            i = (i + 1) & 1023;
+            black_box(&gens[i]).fastest_time().unwrap()
+        })
+    });
+    g.bench_function("jm_c/random_mix_1024", |b| {
+        b.iter(|| {
+            i = (i + 1) & 1023;
+            c_fastest_time(black_box(&cases[i]))
+        })
+    });
+    g.bench_function("rsruckig_discrete/random_mix_1024", |b| {
+        b.iter(|| {
+            i = (i + 1) & 1023;
+            let r = &mut rucks[i];
+            r.otg.calculate(black_box(&r.input), &mut r.traj).unwrap()
+        })
+    });
+    // A full azimuth slew at 1 kHz costs what a 1-degree step at 10 Hz does.
+    let slew = gen(&Case {
+        name: "",
+        dt: 0.001,
+        tf: 0.,
+        m: Move::new(0., 360., 0.67, 0.2),
+    });
+    g.bench_function("jm_rust/slew_360deg_dt0.001", |b| {
+        b.iter(|| black_box(&slew).fastest_time().unwrap())
+    });
     g.finish();
 
     let six = Generator::new(Profile::TylerB, 0.02).axes((0..6).map(|i| {
@@ -77,6 +242,10 @@ fn tables(c: &mut Criterion) {
     let g = demo();
     c.bench_function("demo_fastest_with_table", |b| {
         b.iter(|| black_box(&g).fastest().unwrap())
+    });
+    let slew = Generator::new(Profile::TylerB, 0.001).axis(Move::new(0., 360., 0.67, 0.2));
+    c.bench_function("slew_360deg_dt0.001_with_table", |b| {
+        b.iter(|| black_box(&slew).fastest().unwrap())
     });
     let pc = Generator::new(Profile::TylerA, 0.02).axis(step().posicast(1.0, 0.0));
     c.bench_function("posicast_step_fastest_with_table", |b| {

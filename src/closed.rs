@@ -36,35 +36,35 @@
 use crate::posicast::Posicast;
 use crate::{Move, Profile};
 
-/// Most intervals a feasible set can have here (13 candidate roots).
-const MAX_WINDOWS: usize = 14;
+/// Most intervals a feasible set can have here: `lo` and at most 12 roots
+/// bound 13 pieces, and feasible pieces that touch are merged, so at most 7.
+/// (Under 128 bytes, `Windows` is copied without a call to `memmove`.)
+const MAX_WINDOWS: usize = 7;
 
 /// The feasible total times of one axis: sorted, disjoint intervals
 /// `[lo, hi]`, the last possibly unbounded (`hi = ∞`).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Windows {
-    lo: [f64; MAX_WINDOWS],
-    hi: [f64; MAX_WINDOWS],
+    w: [(f64, f64); MAX_WINDOWS],
     len: usize,
 }
 
 impl Windows {
     const EMPTY: Windows = Windows {
-        lo: [0.; MAX_WINDOWS],
-        hi: [0.; MAX_WINDOWS],
+        w: [(0., 0.); MAX_WINDOWS],
         len: 0,
     };
 
     /// Appends `[a, b]`, merging it with the last interval when they touch.
+    #[inline(always)]
     fn push(&mut self, a: f64, b: f64) {
         if !(a <= b) {
             return;
         }
-        if self.len > 0 && a <= self.hi[self.len - 1] {
-            self.hi[self.len - 1] = self.hi[self.len - 1].max(b);
+        if self.len > 0 && a <= self.w[self.len - 1].1 {
+            self.w[self.len - 1].1 = self.w[self.len - 1].1.max(b);
         } else if self.len < MAX_WINDOWS {
-            self.lo[self.len] = a;
-            self.hi[self.len] = b;
+            self.w[self.len] = (a, b);
             self.len += 1;
         }
     }
@@ -78,7 +78,7 @@ impl Windows {
     /// ```
     #[must_use]
     pub fn is_up_set(&self) -> bool {
-        self.len == 1 && self.hi[0] == f64::INFINITY
+        self.len == 1 && self.w[0].1 == f64::INFINITY
     }
 
     /// The intervals, in increasing order.
@@ -90,16 +90,16 @@ impl Windows {
     /// assert!((lo - 4.47213595499958).abs() < 1e-9 && hi.is_infinite()); // 2*sqrt(1/0.2)
     /// ```
     pub fn iter(&self) -> impl Iterator<Item = (f64, f64)> + '_ {
-        (0..self.len).map(|i| (self.lo[i], self.hi[i]))
+        self.w[..self.len].iter().copied()
     }
 
     /// Moves every interval by `s` (from the solve's time to the output's).
-    fn shift(mut self, s: f64) -> Windows {
-        for i in 0..self.len {
-            self.lo[i] += s;
-            self.hi[i] += s;
+    #[inline(always)]
+    fn shift(&mut self, s: f64) {
+        for w in &mut self.w[..self.len] {
+            w.0 += s;
+            w.1 += s;
         }
-        self
     }
 }
 
@@ -117,6 +117,7 @@ struct Poly {
 
 /// The target position and velocity at output time `T` as polynomials in
 /// `T` (SPEC §2's `pfp`, `vfp`): `([P0, P1, P2], [V0, V1])`.
+#[inline(always)]
 fn target_poly(m: &Move, tf: f64) -> ([f64; 3], [f64; 2]) {
     if tf == 0. {
         ([m.pf, 0., 0.], [m.vf, 0.])
@@ -151,6 +152,7 @@ fn compose(p: [f64; 3], s: f64) -> [f64; 3] {
 /// assert!((v[0].0 - 0.4807).abs() < 1e-4 && (v[1].0 - 11.4772).abs() < 1e-4);
 /// ```
 #[must_use]
+#[inline(always)]
 pub fn plain(profile: Profile, m: &Move, tf: f64) -> Option<Windows> {
     if profile.accelerated_frame() {
         return None;
@@ -182,6 +184,7 @@ pub fn plain(profile: Profile, m: &Move, tf: f64) -> Option<Windows> {
 /// assert!(w.is_up_set());
 /// ```
 #[must_use]
+#[inline(always)]
 pub fn posicast(profile: Profile, m: &Move, pc: &Posicast, tf: f64, dt: f64) -> Option<Windows> {
     if profile.accelerated_frame() {
         return None;
@@ -216,6 +219,7 @@ pub fn posicast(profile: Profile, m: &Move, pc: &Posicast, tf: f64, dt: f64) -> 
 }
 
 /// Real roots of `a x² + b x + c` (a linear or constant polynomial too).
+#[inline(always)]
 fn roots(a: f64, b: f64, c: f64) -> ([f64; 2], usize) {
     if a == 0. {
         return if b == 0. {
@@ -238,21 +242,27 @@ fn roots(a: f64, b: f64, c: f64) -> ([f64; 2], usize) {
 
 /// `{τ >= T0 : D_max(τ) - c - k τ < 0}` for a target moving at constant
 /// velocity `vf` (`dp = c + k τ`), as `(start, end)`; see the module docs.
+#[inline(always)]
 fn gap(v0: f64, vf: f64, c: f64, k: f64, am: f64, v_max: f64) -> Option<(f64, f64)> {
-    let t0 = (vf - v0).abs() / am;
-    let tv = (2. * v_max - v0 - vf) / am;
-    // Quadratic piece on [T0, Tv]: am/4 τ² + b τ + e.
+    let inv_am = 1. / am;
+    let dv = vf - v0;
+    let t0 = dv.abs() * inv_am;
+    let tv = (2. * v_max - v0 - vf) * inv_am;
+    // Quadratic piece on [T0, Tv]: am/4 τ² + b τ + e, with roots
+    // 2(-b ± sqrt(b² - am e))/am.
     let b = 0.5 * (v0 + vf) - k;
-    let e = -(vf - v0) * (vf - v0) / (4. * am) - c;
-    let (r, nr) = roots(0.25 * am, b, e);
-    let quad = (nr == 2).then(|| {
-        let (r1, r2) = (r[0].min(r[1]), r[0].max(r[1]));
-        (r1.max(t0), r2.min(tv))
-    });
-    let quad = quad.filter(|(s, e)| s < e);
+    let e = -0.25 * dv * dv * inv_am - c;
+    let disc = b * b - am * e;
+    let quad = if disc > 0. {
+        let q = -(b + disc.sqrt().copysign(b));
+        let (x, y) = (2. * q * inv_am, 2. * e / q);
+        Some((x.min(y).max(t0), x.max(y).min(tv))).filter(|(s, e)| s < e)
+    } else {
+        None
+    };
     // Linear piece on [Tv, ∞): (v_max - k) τ - K.
     let slope = v_max - k;
-    let big_k = ((v_max - v0) * (v_max - v0) + (v_max - vf) * (v_max - vf)) / (2. * am) + c;
+    let big_k = 0.5 * ((v_max - v0) * (v_max - v0) + (v_max - vf) * (v_max - vf)) * inv_am + c;
     let lin_end = if slope > 0. {
         big_k / slope
     } else if big_k > 0. {
@@ -270,6 +280,7 @@ fn gap(v0: f64, vf: f64, c: f64, k: f64, am: f64, v_max: f64) -> Option<(f64, f6
 impl Poly {
     /// The feasible set for `τ >= lo`, moved to output time by `shift`.
     /// `trial` (in output time) classifies the intervals of the general case.
+    #[inline(always)]
     fn windows(&self, lo: f64, shift: f64, mut trial: impl FnMut(f64) -> bool) -> Option<Windows> {
         let finite = self.c.iter().chain(&self.d).all(|x| x.is_finite())
             && self.am > 0.
@@ -277,15 +288,17 @@ impl Poly {
         if !finite {
             return None;
         }
-        let w = if self.c[2] == 0. && self.d[1] == 0. {
+        let mut w = if self.c[2] == 0. && self.d[1] == 0. {
             self.windows_constant_velocity(lo)
         } else {
             self.windows_general(lo, shift, &mut trial)
         };
-        Some(w.shift(shift))
+        w.shift(shift);
+        Some(w)
     }
 
     /// The no-trial case (module docs): `[max(T0, lo), ∞)` less two gaps.
+    #[inline(always)]
     fn windows_constant_velocity(&self, lo: f64) -> Windows {
         let (v0, vf, c, k) = (self.v0, self.d[0], self.c[0], self.c[1]);
         let (am, vm) = (self.am, self.v_max);
@@ -296,12 +309,14 @@ impl Poly {
             }
         }
         let mut w = Windows::EMPTY;
-        let mut cur = ((vf - v0).abs() / am).max(lo);
+        let mut cur = ((vf - v0).abs() * (1. / am)).max(lo);
         for (gs, ge) in gaps.into_iter().flatten() {
             if ge <= cur {
                 continue;
             }
-            if gs > cur {
+            // A gap that starts within rounding of `cur` starts at `cur`
+            // (T0 and a root that equals it are computed differently).
+            if gs > cur + 1e-12 * cur {
                 w.push(cur, gs);
             }
             cur = cur.max(ge);

@@ -26,6 +26,45 @@ pub const DT: f64 = 0.020;
 /// ```
 pub const T_E: f64 = 9.0137;
 
+/// The time at which the demonstration's targets are at `pf` with `vf`.
+///
+/// ```
+/// assert_eq!(jm::demo::TF, 9.9);
+/// ```
+pub const TF: f64 = 9.9;
+
+/// The demonstration's two moves: targets moving at about the sidereal rate.
+///
+/// ```
+/// let [az, el] = jm::demo::inputs();
+/// assert_eq!((az.v_max, el.v_max), (0.66, 0.33));
+/// ```
+#[must_use]
+pub fn inputs() -> [Move; 2] {
+    [
+        Move {
+            p0: 104.144423,
+            v0: -0.000404,
+            pf: 106.603651,
+            vf: 0.003625,
+            af: 0.,
+            v_max: 0.66,
+            a_max: 0.2,
+            posicast: None,
+        },
+        Move {
+            p0: 48.766487,
+            v0: 0.000000,
+            pf: 47.693706,
+            vf: 0.003136,
+            af: 0.,
+            v_max: 0.33,
+            a_max: 0.2,
+            posicast: None,
+        },
+    ]
+}
+
 /// The demonstration's inputs: two axes, jmTylerB, osculating at `tf = 9.9`
 /// with targets moving at about the sidereal rate.
 ///
@@ -37,27 +76,8 @@ pub const T_E: f64 = 9.0137;
 #[must_use]
 pub fn generator() -> Generator {
     Generator::new(Profile::TylerB, DT)
-        .target_time(9.9)
-        .axis(Move {
-            p0: 104.144423,
-            v0: -0.000404,
-            pf: 106.603651,
-            vf: 0.003625,
-            af: 0.,
-            v_max: 0.66,
-            a_max: 0.2,
-            posicast: None,
-        })
-        .axis(Move {
-            p0: 48.766487,
-            v0: 0.000000,
-            pf: 47.693706,
-            vf: 0.003136,
-            af: 0.,
-            v_max: 0.33,
-            a_max: 0.2,
-            posicast: None,
-        })
+        .target_time(TF)
+        .axes(inputs())
 }
 
 fn status<W: Write>(out: &mut W, call: &str, e: Error) -> io::Result<()> {

@@ -86,6 +86,7 @@ fn is_limit(e: Error) -> bool {
 /// assert!(trial(t)? && !trial(t - 0.01)?);
 /// # Ok::<(), jm::Error>(())
 /// ```
+#[inline(always)]
 pub fn steps(
     dt: f64,
     family: Family,

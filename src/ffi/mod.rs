@@ -74,12 +74,16 @@ struct Inputs {
 }
 
 impl Inputs {
-    /// Reads `n <= MAXNAXES` axes into a stack array (no allocation);
-    /// `None` if any array is NULL.
+    /// Reads `n <= MAXNAXES` axes into `moves` (a stack array: no
+    /// allocation, no copy); `None` if any array is NULL.
     ///
     /// # Safety
     /// Every non-NULL pointer must point to at least `n` readable doubles.
-    unsafe fn moves(&self, n: usize) -> Option<[Move; MAXNAXES]> {
+    unsafe fn read_into<'m>(
+        &self,
+        n: usize,
+        moves: &'m mut [Move; MAXNAXES],
+    ) -> Option<&'m [Move]> {
         let shaped = self.posicast.unwrap_or((self.p0, self.p0));
         let all = [
             self.p0, self.v0, self.pf, self.vf, self.af, self.v_max, self.a_max, shaped.0, shaped.1,
@@ -92,7 +96,6 @@ impl Inputs {
             // n readable doubles; i < n.
             unsafe { *p.add(i) }
         };
-        let mut moves = [Move::new(0., 0., 0., 0.); MAXNAXES];
         for (i, m) in moves.iter_mut().enumerate().take(n) {
             *m = Move {
                 p0: read(self.p0, i),
@@ -108,7 +111,7 @@ impl Inputs {
                 }),
             };
         }
-        Some(moves)
+        Some(&moves[..n])
     }
 }
 
@@ -140,8 +143,9 @@ unsafe fn generate(
         }
     })?;
     let profile = Profile::try_from(funct)?;
+    let mut storage = [Move::new(0., 0., 0., 0.); MAXNAXES];
     // SAFETY: the caller guarantees nAxes readable doubles in every array.
-    let moves = unsafe { inputs.moves(n) }.ok_or(family.n_axes())?;
+    let moves = unsafe { inputs.read_into(n, &mut storage) }.ok_or(family.n_axes())?;
     if time_interval.is_null() {
         return Err(family.bad_t());
     }
@@ -153,7 +157,7 @@ unsafe fn generate(
         dt,
         tf,
         rule: SearchRule::Memo,
-        axes: &moves[..n],
+        axes: moves,
     };
     let timing = match mode {
         PublicMode::FastestTime => {
