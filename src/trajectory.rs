@@ -618,18 +618,24 @@ fn axis_fastest(
     rule: SearchRule,
     m: &Move,
 ) -> Result<f64, Error> {
+    let trial = |t| axis_trial(profile, dt, tf, m, t);
     match m.shaper() {
         Some(pc) => {
-            let pr = problem(profile, dt, tf, m, pc);
             let w = crate::closed::posicast(profile, m, pc, tf, dt);
-            search::steps(dt, Family::Posicast, rule, w, |t| pr.feasible(t))
+            search::steps(dt, Family::Posicast, rule, w, trial)
         }
         None => {
             let w = crate::closed::plain(profile, m, tf);
-            search::steps(dt, Family::Calc, rule, w, |t| {
-                Solution::trial(profile, m, tf, t)
-            })
+            search::steps(dt, Family::Calc, rule, w, trial)
         }
+    }
+}
+
+/// The memo's trial for one validated axis: Posicast's or the plain one.
+fn axis_trial(profile: Profile, dt: f64, tf: f64, m: &Move, t_total: f64) -> Result<bool, Error> {
+    match m.shaper() {
+        Some(pc) => problem(profile, dt, tf, m, pc).feasible(t_total),
+        None => Solution::trial(profile, m, tf, t_total),
     }
 }
 
@@ -709,19 +715,15 @@ impl Generator {
         self
     }
 
-    /// `jmp…` codes once any axis carries Posicast parameters.
-    fn family(&self) -> Family {
-        if self.axes.iter().any(|m| m.posicast.is_some()) {
-            Family::Posicast
-        } else {
-            Family::Calc
+    /// The inputs over borrowed axes, shared with the C ABI.
+    fn spec(&self) -> Spec<'_> {
+        Spec {
+            profile: self.profile,
+            dt: self.dt,
+            tf: self.tf,
+            rule: self.rule,
+            axes: &self.axes,
         }
-    }
-
-    fn validate(&self) -> Result<Family, Error> {
-        let family = self.family();
-        validate(family, self.profile, self.dt, self.tf, &self.axes)?;
-        Ok(family)
     }
 
     /// Chooses the answer where feasibility is not monotone in `T` (see
@@ -740,12 +742,6 @@ impl Generator {
         Generator { rule, ..self }
     }
 
-    /// The fastest time of every axis and the first slowest axis, without
-    /// building any table. Inputs must be validated.
-    fn search(&self) -> Result<(f64, usize), Error> {
-        fastest_of(self.profile, self.dt, self.tf, self.rule, &self.axes)
-    }
-
     /// The memo's trial (`jmTrial`): can every axis make its move in
     /// `t_total`? Validates first; builds nothing.
     ///
@@ -755,17 +751,7 @@ impl Generator {
     /// assert_eq!(g.trial(4.4), Ok(false));
     /// ```
     pub fn trial(&self, t_total: f64) -> Result<bool, Error> {
-        self.validate()?;
-        for m in &self.axes {
-            let ok = match m.shaper() {
-                Some(pc) => problem(self.profile, self.dt, self.tf, m, pc).feasible(t_total)?,
-                None => Solution::trial(self.profile, m, self.tf, t_total)?,
-            };
-            if !ok {
-                return Ok(false);
-            }
-        }
-        Ok(true)
+        self.spec().trial(t_total)
     }
 
     /// The fastest feasible total time, a whole multiple of `dt`
@@ -777,8 +763,7 @@ impl Generator {
     /// # Ok::<(), jm::Error>(())
     /// ```
     pub fn fastest_time(&self) -> Result<f64, Error> {
-        self.validate()?;
-        Ok(self.search()?.0)
+        self.spec().fastest_time()
     }
 
     /// The fastest trajectory (`jmFastest`); the slowest axis is flagged.
@@ -820,14 +805,7 @@ impl Generator {
     /// ```
     pub fn generate(&self, timing: Timing) -> Result<Trajectory, Error> {
         let mut sink = VecSink(Vec::new());
-        let spec = Spec {
-            profile: self.profile,
-            dt: self.dt,
-            tf: self.tf,
-            rule: self.rule,
-            axes: &self.axes,
-        };
-        let built = spec.generate_into(timing, &mut sink)?;
+        let built = self.spec().generate_into(timing, &mut sink)?;
         let axes = built
             .axes
             .iter()
@@ -885,12 +863,24 @@ pub(crate) struct Built {
 }
 
 impl Spec<'_> {
+    /// `jmp…` codes once any axis carries Posicast parameters.
     fn family(&self) -> Family {
         if self.axes.iter().any(|m| m.posicast.is_some()) {
             Family::Posicast
         } else {
             Family::Calc
         }
+    }
+
+    /// `jmTrial` over every axis: validates, then the memo's trial per axis.
+    fn trial(&self, t_total: f64) -> Result<bool, Error> {
+        validate(self.family(), self.profile, self.dt, self.tf, self.axes)?;
+        for m in self.axes {
+            if !axis_trial(self.profile, self.dt, self.tf, m, t_total)? {
+                return Ok(false);
+            }
+        }
+        Ok(true)
     }
 
     /// `jmFastestTime`: validates and searches; allocates nothing.
