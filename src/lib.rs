@@ -49,6 +49,7 @@ pub mod profile;
 pub mod search;
 pub mod sim;
 pub mod solve;
+mod sweep;
 pub mod table;
 pub mod trajectory;
 

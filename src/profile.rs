@@ -168,20 +168,7 @@ impl Profile {
         if tr <= 0. {
             return 0.;
         }
-        match self {
-            Profile::TylerA => (t * t) / 2.,
-            Profile::TylerB | Profile::TylerC => {
-                0.5 * t * t + (tr * tr / (4. * PI * PI)) * ((2. * PI * t / tr).cos() - 1.)
-            }
-            Profile::SvH3 => {
-                let z = PI * t / tr;
-                0.5 * t * tr + ((tr * tr) / (48. * PI)) * ((3. * z).sin() - 27. * z.sin())
-            }
-            Profile::SvH4 => {
-                let z = 2. * PI * t / tr;
-                0.5 * t * t + (tr * tr / (48. * PI * PI)) * (-15. + 16. * z.cos() - (2. * z).cos())
-            }
-        }
+        self.shape_at(t, tr, Direct(self.angle(t, tr)))
     }
 
     /// `F(y, tr) - F(x, tr)` for `0 <= x <= y <= tr`, computed without
@@ -199,33 +186,82 @@ impl Profile {
     /// ```
     #[must_use]
     pub fn shape_rise(self, x: f64, y: f64, tr: f64) -> f64 {
+        self.shape_rise_by(y - x, 0.5 * (x + y), tr)
+    }
+
+    /// [`Self::shape_rise`] over the step of length `l` centred on `mid`.
+    pub(crate) fn shape_rise_by(self, l: f64, mid: f64, tr: f64) -> f64 {
         if tr <= 0. {
             return 0.;
         }
-        let l = y - x;
-        let mid = 0.5 * (x + y);
+        let k = self.rise_factors(l, tr);
+        self.shape_rise_at(l, (mid, 0.), tr, Direct(self.angle(mid, tr)), k)
+    }
+
+    /// The base angle of the shape's trig terms at `x` in a region of length
+    /// `tr` (`2πx/tr`, SvH3 `πx/tr`); the terms are its first three harmonics.
+    #[inline(always)]
+    pub(crate) fn angle(self, x: f64, tr: f64) -> f64 {
         match self {
-            Profile::TylerA => l * mid,
+            Profile::SvH3 => PI * x / tr,
+            _ => 2. * PI * x / tr,
+        }
+    }
+
+    /// `F(x, tr)` for `tr > 0`, given the base angle at `x` ([`Self::angle`]).
+    #[inline(always)]
+    pub(crate) fn shape_at(self, t: f64, tr: f64, z: impl Phase) -> f64 {
+        match self {
+            Profile::TylerA => (t * t) / 2.,
             Profile::TylerB | Profile::TylerC => {
-                let w = 2. * PI / tr;
+                0.5 * t * t + (tr * tr / (4. * PI * PI)) * (z.cos(1) - 1.)
+            }
+            Profile::SvH3 => 0.5 * t * tr + ((tr * tr) / (48. * PI)) * (z.sin(3) - 27. * z.sin(1)),
+            Profile::SvH4 => {
+                0.5 * t * t + (tr * tr / (48. * PI * PI)) * (-15. + 16. * z.cos(1) - z.cos(2))
+            }
+        }
+    }
+
+    /// The sine factors of a rise over a step of length `l`
+    /// ([`Self::shape_rise_at`]): constant along a table.
+    #[inline(always)]
+    pub(crate) fn rise_factors(self, l: f64, tr: f64) -> [f64; 2] {
+        let h = self.angle(0.5 * l, tr);
+        match self {
+            Profile::TylerA => [0., 0.],
+            Profile::TylerB | Profile::TylerC => [h.sin(), 0.],
+            Profile::SvH3 => [(3. * h).sin(), h.sin()],
+            Profile::SvH4 => [h.sin(), (2. * h).sin()],
+        }
+    }
+
+    /// `F(mid + l/2) - F(mid - l/2)` for `tr > 0`, given the base angle at
+    /// `mid` and the step's [`Self::rise_factors`]. `mid` is the sum
+    /// `mid.0 + mid.1`, kept unrounded.
+    #[inline(always)]
+    pub(crate) fn shape_rise_at(
+        self,
+        l: f64,
+        mid: (f64, f64),
+        tr: f64,
+        z: impl Phase,
+        k: [f64; 2],
+    ) -> f64 {
+        let lm = l * mid.0 + l * mid.1;
+        match self {
+            Profile::TylerA => lm,
+            Profile::TylerB | Profile::TylerC => {
                 let g = tr * tr / (4. * PI * PI);
-                l * mid - 2. * g * (w * mid).sin() * (0.5 * w * l).sin()
+                lm - 2. * g * z.sin(1) * k[0]
             }
             Profile::SvH3 => {
-                let nu = PI / tr;
                 let g = tr * tr / (48. * PI);
-                0.5 * tr * l
-                    + 2. * g
-                        * ((3. * nu * mid).cos() * (1.5 * nu * l).sin()
-                            - 27. * (nu * mid).cos() * (0.5 * nu * l).sin())
+                0.5 * tr * l + 2. * g * (z.cos(3) * k[0] - 27. * z.cos(1) * k[1])
             }
             Profile::SvH4 => {
-                let w = 2. * PI / tr;
                 let c = tr * tr / (48. * PI * PI);
-                l * mid
-                    - 2. * c
-                        * (16. * (w * mid).sin() * (0.5 * w * l).sin()
-                            - (2. * w * mid).sin() * (w * l).sin())
+                lm - 2. * c * (16. * z.sin(1) * k[0] - z.sin(2) * k[1])
             }
         }
     }
@@ -269,6 +305,64 @@ impl Profile {
             Profile::TylerB | Profile::TylerC => 1. - (2. * PI * t / tr).cos(),
             Profile::SvH3 => 3. * PI / 4. * (PI * t / tr).sin().powi(3),
             Profile::SvH4 => 8. / 3. * (PI * t / tr).sin().powi(4),
+        }
+    }
+}
+
+/// The harmonics `cos(kθ)`, `sin(kθ)` (`k = 1, 2, 3`) of a shape's base
+/// angle `θ`: computed directly, or from a rotated `(cos θ, sin θ)`.
+pub(crate) trait Phase: Copy {
+    fn cos(self, k: u8) -> f64;
+    fn sin(self, k: u8) -> f64;
+}
+
+/// The angle itself: each harmonic by one call to `cos` or `sin`.
+#[derive(Clone, Copy)]
+pub(crate) struct Direct(pub f64);
+
+impl Phase for Direct {
+    #[inline(always)]
+    fn cos(self, k: u8) -> f64 {
+        if k == 1 {
+            self.0.cos()
+        } else {
+            (f64::from(k) * self.0).cos()
+        }
+    }
+    #[inline(always)]
+    fn sin(self, k: u8) -> f64 {
+        if k == 1 {
+            self.0.sin()
+        } else {
+            (f64::from(k) * self.0).sin()
+        }
+    }
+}
+
+/// `(cos θ, sin θ)`, the harmonics by Chebyshev's recurrences
+/// (`cos 2θ = c² - s²`, `sin 2θ = 2sc`, `cos 3θ = c(4c² - 3)`,
+/// `sin 3θ = s(3 - 4s²)`): a few ulps, no call to `sin`.
+#[derive(Clone, Copy)]
+pub(crate) struct Unit {
+    pub c: f64,
+    pub s: f64,
+}
+
+impl Phase for Unit {
+    #[inline(always)]
+    fn cos(self, k: u8) -> f64 {
+        match k {
+            1 => self.c,
+            2 => self.c * self.c - self.s * self.s,
+            _ => self.c * (4. * self.c * self.c - 3.),
+        }
+    }
+    #[inline(always)]
+    fn sin(self, k: u8) -> f64 {
+        match k {
+            1 => self.s,
+            2 => 2. * self.s * self.c,
+            _ => self.s * (3. - 4. * self.s * self.s),
         }
     }
 }

@@ -313,21 +313,14 @@ impl Solution {
     #[must_use]
     pub fn position(&self, t: f64) -> f64 {
         let p = self.profile;
-        let frame = 0.5 * self.af * t * t;
         if t < 0. {
             self.p0 + self.v0 * t
         } else if t < self.t1 {
-            self.p0 + self.v0 * t + self.a1 * p.shape(t, self.t1) + frame
+            self.position_1(t, p.shape(t, self.t1))
         } else if t < self.t12() {
-            self.p0
-                + self.v0 * self.t1
-                + self.v2 * (t - self.t1)
-                + 0.5 * self.a1 * self.t1 * self.t1
-                + frame
+            self.position_2(t)
         } else if t < self.t_total {
-            let tmt = self.t_total - t;
-            let (pe, ve) = self.frame_end();
-            pe - ve * tmt + self.a3 * p.shape(tmt, self.t3) + frame
+            self.position_3(t, p.shape(self.t_total - t, self.t3))
         } else {
             let tmt = t - self.t_total;
             self.pfp + self.vfp * tmt + 0.5 * self.af * tmt * tmt
@@ -349,40 +342,101 @@ impl Solution {
     /// ```
     #[must_use]
     pub fn rise(&self, t: f64, tau: f64) -> f64 {
-        let end = t + tau;
+        // The pieces' lengths add up to `tau` itself, not to `fl(t + tau) - t`:
+        // far from t = 0 the two differ by an ulp of t, which the fit's
+        // `(d_e - 2 d_h)/dt²` would magnify.
         let mut sum = 0.;
-        let mut a = t;
-        for edge in [0., self.t1, self.t12(), self.t_total, f64::INFINITY] {
+        let (mut a, mut left) = (t, tau);
+        for edge in [0., self.t1, self.t12(), self.t_total] {
             if edge > a {
-                let b = edge.min(end);
-                if b > a {
-                    sum += self.piece_rise(a, b);
-                    a = b;
-                }
-                if a >= end {
+                let l = edge - a;
+                if l >= left {
                     break;
                 }
+                sum += self.piece_rise(a, l);
+                a = edge;
+                left -= l;
             }
+        }
+        if left > 0. {
+            sum += self.piece_rise(a, left);
         }
         sum
     }
 
-    /// `p(b) - p(a)` where `[a, b]` lies within one region.
-    fn piece_rise(&self, a: f64, b: f64) -> f64 {
+    /// Region 1's `p(t)`, given the shape `f = F(t, t1)`.
+    #[inline(always)]
+    pub(crate) fn position_1(&self, t: f64, f: f64) -> f64 {
+        self.with_frame(self.p0 + self.v0 * t + self.a1 * f, t)
+    }
+
+    /// `p + af t²/2`: TylerC's accelerated frame (`af = 0` adds nothing).
+    #[inline(always)]
+    fn with_frame(&self, p: f64, t: f64) -> f64 {
+        if self.af == 0. {
+            p
+        } else {
+            p + 0.5 * self.af * t * t
+        }
+    }
+
+    /// `d + af l mid`: the frame's rise over a step of length `l` centred on
+    /// `mid`.
+    #[inline(always)]
+    fn with_frame_rise(&self, d: f64, l: f64, mid: f64) -> f64 {
+        if self.af == 0. {
+            d
+        } else {
+            d + self.af * l * mid
+        }
+    }
+
+    /// Region 2's `p(t)`: the coast.
+    #[inline(always)]
+    pub(crate) fn position_2(&self, t: f64) -> f64 {
+        let p = self.p0 + self.v0 * self.t1 + self.v2 * (t - self.t1);
+        self.with_frame(p + 0.5 * self.a1 * self.t1 * self.t1, t)
+    }
+
+    /// Region 2's rise over a step of length `l` centred on `mid`.
+    #[inline(always)]
+    pub(crate) fn rise_2(&self, l: f64, mid: f64) -> f64 {
+        self.with_frame_rise(self.v2 * l, l, mid)
+    }
+
+    /// Region 3's `p(t)`, given the shape `f = F(T - t, t3)`.
+    #[inline(always)]
+    pub(crate) fn position_3(&self, t: f64, f: f64) -> f64 {
+        let (pe, ve) = self.frame_end();
+        self.with_frame(pe - ve * (self.t_total - t) + self.a3 * f, t)
+    }
+
+    /// Region 1's rise over a step of length `l` centred on `mid`, given the
+    /// shape's rise `fr` over it.
+    #[inline(always)]
+    pub(crate) fn rise_1(&self, l: f64, mid: f64, fr: f64) -> f64 {
+        self.with_frame_rise(self.v0 * l + self.a1 * fr, l, mid)
+    }
+
+    /// Region 3's rise over a step of length `l` centred on `mid`, given the
+    /// shape's rise `fr` over the mirrored step (centred on `T - mid`).
+    #[inline(always)]
+    pub(crate) fn rise_3(&self, l: f64, mid: f64, fr: f64) -> f64 {
+        self.with_frame_rise(self.frame_end().1 * l - self.a3 * fr, l, mid)
+    }
+
+    /// `p(a + l) - p(a)` where `[a, a + l]` lies within one region.
+    fn piece_rise(&self, a: f64, l: f64) -> f64 {
         let p = self.profile;
-        let l = b - a;
-        let mid = 0.5 * (a + b);
-        let frame = self.af * l * mid;
+        let mid = a + 0.5 * l;
         if mid < 0. {
             self.v0 * l
         } else if mid < self.t1 {
-            self.v0 * l + self.a1 * p.shape_rise(a, b, self.t1) + frame
+            self.rise_1(l, mid, p.shape_rise_by(l, mid, self.t1))
         } else if mid < self.t12() {
-            self.v2 * l + frame
+            self.rise_2(l, mid)
         } else if mid < self.t_total {
-            let ve = self.frame_end().1;
-            let (sb, sa) = (self.t_total - b, self.t_total - a);
-            ve * l - self.a3 * p.shape_rise(sb, sa, self.t3) + frame
+            self.rise_3(l, mid, p.shape_rise_by(l, self.t_total - mid, self.t3))
         } else {
             let mid_after = mid - self.t_total;
             self.vfp * l + self.af * l * mid_after

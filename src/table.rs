@@ -39,6 +39,39 @@ pub(crate) trait Sampler {
     fn position(&self, t: f64) -> f64;
     /// `p(t + tau) - p(t)`, accurate relative to itself.
     fn rise(&self, t: f64, tau: f64) -> f64;
+    /// Fits the rows of [`fit_into`]; by default each row is sampled
+    /// directly ([`fit_rows`]).
+    fn fill(&self, t_first: f64, dt: f64, p: &mut [f64], v: &mut [f64], a: &mut [f64]) {
+        fit_rows(self, t_first, dt, 0..p.len(), p, v, a);
+    }
+}
+
+/// One row's entry from its position and its rises to the half step
+/// (`d_h`) and to the end (`d_e`): the parabola through the three samples.
+#[inline(always)]
+pub(crate) fn entry(p: f64, d_h: f64, d_e: f64, dt: f64) -> (f64, f64, f64) {
+    (
+        p,
+        (4. * d_h - d_e) * (1. / dt),
+        (d_e - 2. * d_h) * (4. / (dt * dt)),
+    )
+}
+
+/// Rows `rows` of [`fit_into`], each sampled directly.
+pub(crate) fn fit_rows<S: Sampler + ?Sized>(
+    s: &S,
+    t_first: f64,
+    dt: f64,
+    rows: std::ops::Range<usize>,
+    p: &mut [f64],
+    v: &mut [f64],
+    a: &mut [f64],
+) {
+    let half = dt / 2.;
+    for j in rows {
+        let t = t_first + (2 * j) as f64 * half;
+        (p[j], v[j], a[j]) = entry(s.position(t), s.rise(t, half), s.rise(t, dt), dt);
+    }
 }
 
 impl Sampler for crate::Solution {
@@ -47,6 +80,9 @@ impl Sampler for crate::Solution {
     }
     fn rise(&self, t: f64, tau: f64) -> f64 {
         crate::Solution::rise(self, t, tau)
+    }
+    fn fill(&self, t_first: f64, dt: f64, p: &mut [f64], v: &mut [f64], a: &mut [f64]) {
+        crate::sweep::fill(self, t_first, dt, p, v, a);
     }
 }
 
@@ -75,17 +111,7 @@ pub(crate) fn fit_into(
     v: &mut [f64],
     a: &mut [f64],
 ) {
-    let half = dt / 2.;
-    let inv_dt = 1. / dt;
-    let inv_dt2 = 4. / (dt * dt);
-    for (j, ((pj, vj), aj)) in p.iter_mut().zip(v.iter_mut()).zip(a.iter_mut()).enumerate() {
-        let t = t_first + (2 * j) as f64 * half;
-        let d_h = s.rise(t, half);
-        let d_e = s.rise(t, dt);
-        *pj = s.position(t);
-        *vj = (4. * d_h - d_e) * inv_dt;
-        *aj = (d_e - 2. * d_h) * inv_dt2;
-    }
+    s.fill(t_first, dt, p, v, a);
 }
 
 /// Fits a table of `n_t` steps into fresh columns (see [`fit_into`]).
