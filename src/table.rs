@@ -285,32 +285,73 @@ impl<'a> TableRef<'a> {
     #[inline]
     #[must_use]
     pub fn eval(&self, t: f64) -> Pva {
+        self.at(self.locate(t))
+    }
+
+    /// Where `t` falls: it depends only on `t_first`, `dt` and `n_T`, which
+    /// every axis of a trajectory shares, so a multi-axis evaluation locates
+    /// once.
+    #[inline]
+    pub(crate) fn locate(&self, t: f64) -> Place {
         let rel = t - self.t_first;
-        let jf = (rel / self.dt).floor();
+        // Segment index: `floor` by truncation once negatives are out (no
+        // call to libm's `floor`); NaN falls through to segment 0.
+        let jf = rel / self.dt;
         if jf < 0. {
-            Pva {
+            Place::Before(rel)
+        } else if jf >= self.p.len() as f64 {
+            Place::After(t - (self.t_first + self.p.len() as f64 * self.dt))
+        } else {
+            let j = jf as usize;
+            Place::Segment(j, t - (self.t_first + j as f64 * self.dt))
+        }
+    }
+
+    /// The value at a [`Place`] from [`Self::locate`] (of this table or of
+    /// one with the same `t_first`, `dt` and `n_T`).
+    #[inline]
+    pub(crate) fn at(&self, place: Place) -> Pva {
+        match place {
+            Place::Before(rel) => Pva {
                 p: self.p[0] + self.v0 * rel,
                 v: self.v0,
                 a: 0.,
-            }
-        } else if jf >= self.p.len() as f64 {
-            let tau = t - (self.t_first + self.p.len() as f64 * self.dt);
-            Pva {
+            },
+            Place::After(tau) => Pva {
                 p: self.pf + self.vf * tau + self.af * tau * tau / 2.,
                 v: self.vf + self.af * tau,
                 a: self.af,
-            }
-        } else {
-            let j = jf as usize;
-            let tau = t - (self.t_first + j as f64 * self.dt);
-            let (p, v, a) = (self.p[j], self.v[j], self.a[j]);
-            Pva {
-                p: p + v * tau + a * tau * tau / 2.,
-                v: v + a * tau,
-                a,
+            },
+            Place::Segment(j, tau) => {
+                let (p, v, a) = match (self.p.get(j), self.v.get(j), self.a.get(j)) {
+                    (Some(&p), Some(&v), Some(&a)) => (p, v, a),
+                    _ => return self.eval_slow(j, tau),
+                };
+                Pva {
+                    p: p + v * tau + a * tau * tau / 2.,
+                    v: v + a * tau,
+                    a,
+                }
             }
         }
     }
+
+    /// A segment past this table's end (a [`Place`] from a longer table):
+    /// its after-end extrapolation.
+    #[cold]
+    fn eval_slow(&self, j: usize, tau: f64) -> Pva {
+        let n = self.p.len() as f64;
+        self.at(Place::After(tau + (j as f64 - n) * self.dt))
+    }
+}
+
+/// Where a time falls in a table: before its start (time since `t_first`),
+/// in segment `j` (time since its start), or after its end (time since it).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) enum Place {
+    Before(f64),
+    Segment(usize, f64),
+    After(f64),
 }
 
 #[cfg(test)]

@@ -551,9 +551,12 @@ pub unsafe extern "C" fn jmEvalTrajectory(
             if !t.is_finite() {
                 return Err(Error::PEvalError);
             }
+            // Every axis shares t_first, dt and n_T: locate once.
+            // SAFETY: columns hold n_T doubles, per the contract.
+            let place = unsafe { table(s, 0) }?.locate(t);
             for i in 0..n {
                 // SAFETY: columns hold n_T doubles, per the contract.
-                let e = unsafe { table(s, i) }?.eval(t);
+                let e = unsafe { table(s, i) }?.at(place);
                 // SAFETY: outputs are non-NULL (checked) and hold nAxes doubles.
                 unsafe {
                     *p.add(i) = e.p;
