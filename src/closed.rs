@@ -50,7 +50,7 @@ pub struct Windows {
 }
 
 impl Windows {
-    const EMPTY: Windows = Windows {
+    pub(crate) const EMPTY: Windows = Windows {
         w: [(0., 0.); MAX_WINDOWS],
         len: 0,
     };
@@ -91,15 +91,6 @@ impl Windows {
     /// ```
     pub fn iter(&self) -> impl Iterator<Item = (f64, f64)> + '_ {
         self.w[..self.len].iter().copied()
-    }
-
-    /// Moves every interval by `s` (from the solve's time to the output's).
-    #[inline(always)]
-    fn shift(&mut self, s: f64) {
-        for w in &mut self.w[..self.len] {
-            w.0 += s;
-            w.1 += s;
-        }
     }
 }
 
@@ -152,10 +143,20 @@ fn compose(p: [f64; 3], s: f64) -> [f64; 3] {
 /// assert!((v[0].0 - 0.4807).abs() < 1e-4 && (v[1].0 - 11.4772).abs() < 1e-4);
 /// ```
 #[must_use]
-#[inline(always)]
 pub fn plain(profile: Profile, m: &Move, tf: f64) -> Option<Windows> {
+    let mut w = Windows::EMPTY;
+    plain_into(profile, m, tf, &mut w).then_some(w)
+}
+
+/// [`plain`] into `w`, in place; `false` where `plain` is `None`.
+///
+/// (Filled where it is read: returning the intervals by value made the
+/// caller copy them with 16-byte loads over 8-byte stores, a stall that cost
+/// more than the analysis.)
+#[inline(always)]
+pub(crate) fn plain_into(profile: Profile, m: &Move, tf: f64, w: &mut Windows) -> bool {
     if profile.accelerated_frame() {
-        return None;
+        return false;
     }
     let (p, v) = target_poly(m, tf);
     let poly = Poly {
@@ -165,9 +166,8 @@ pub fn plain(profile: Profile, m: &Move, tf: f64) -> Option<Windows> {
         c: [p[0] - m.p0, p[1], p[2]],
         d: v,
     };
-    poly.windows(0., 0., |t| {
-        crate::Solution::trial(profile, m, tf, t).unwrap_or(false)
-    })
+    let trial = |t| crate::Solution::trial(profile, m, tf, t).unwrap_or(false);
+    poly.windows(0., 0., trial, w)
 }
 
 /// The feasible total times of a Posicast axis, or `None` for TylerC.
@@ -184,10 +184,23 @@ pub fn plain(profile: Profile, m: &Move, tf: f64) -> Option<Windows> {
 /// assert!(w.is_up_set());
 /// ```
 #[must_use]
-#[inline(always)]
 pub fn posicast(profile: Profile, m: &Move, pc: &Posicast, tf: f64, dt: f64) -> Option<Windows> {
+    let mut w = Windows::EMPTY;
+    posicast_into(profile, m, pc, tf, dt, &mut w).then_some(w)
+}
+
+/// [`posicast`] into `w`, in place; `false` where `posicast` is `None`.
+#[inline(always)]
+pub(crate) fn posicast_into(
+    profile: Profile,
+    m: &Move,
+    pc: &Posicast,
+    tf: f64,
+    dt: f64,
+    w: &mut Windows,
+) -> bool {
     if profile.accelerated_frame() {
-        return None;
+        return false;
     }
     let tb = pc.lead(dt);
     let s = 2. * tb;
@@ -215,7 +228,7 @@ pub fn posicast(profile: Profile, m: &Move, pc: &Posicast, tf: f64, dt: f64) -> 
         tf,
         dt,
     };
-    poly.windows(0.5 * dt, s, |t| problem.feasible(t).unwrap_or(false))
+    poly.windows(0.5 * dt, s, |t| problem.feasible(t).unwrap_or(false), w)
 }
 
 /// Real roots of `a x² + b x + c` (a linear or constant polynomial too).
@@ -280,26 +293,33 @@ fn gap(v0: f64, vf: f64, c: f64, k: f64, am: f64, v_max: f64) -> Option<(f64, f6
 impl Poly {
     /// The feasible set for `τ >= lo`, moved to output time by `shift`.
     /// `trial` (in output time) classifies the intervals of the general case.
+    /// `false` (and `w` empty) where the polynomials are not finite.
     #[inline(always)]
-    fn windows(&self, lo: f64, shift: f64, mut trial: impl FnMut(f64) -> bool) -> Option<Windows> {
+    fn windows(
+        &self,
+        lo: f64,
+        shift: f64,
+        mut trial: impl FnMut(f64) -> bool,
+        w: &mut Windows,
+    ) -> bool {
+        w.len = 0;
         let finite = self.c.iter().chain(&self.d).all(|x| x.is_finite())
             && self.am > 0.
             && self.am.is_finite();
         if !finite {
-            return None;
+            return false;
         }
-        let mut w = if self.c[2] == 0. && self.d[1] == 0. {
-            self.windows_constant_velocity(lo)
+        if self.c[2] == 0. && self.d[1] == 0. {
+            self.windows_constant_velocity(lo, shift, w);
         } else {
-            self.windows_general(lo, shift, &mut trial)
-        };
-        w.shift(shift);
-        Some(w)
+            self.windows_general(lo, shift, &mut trial, w);
+        }
+        true
     }
 
     /// The no-trial case (module docs): `[max(T0, lo), ∞)` less two gaps.
     #[inline(always)]
-    fn windows_constant_velocity(&self, lo: f64) -> Windows {
+    fn windows_constant_velocity(&self, lo: f64, shift: f64, w: &mut Windows) {
         let (v0, vf, c, k) = (self.v0, self.d[0], self.c[0], self.c[1]);
         let (am, vm) = (self.am, self.v_max);
         let mut gaps = [gap(v0, vf, c, k, am, vm), gap(-v0, -vf, -c, -k, am, vm)];
@@ -308,7 +328,6 @@ impl Poly {
                 gaps = [Some(b), Some(a)];
             }
         }
-        let mut w = Windows::EMPTY;
         let mut cur = ((vf - v0).abs() * (1. / am)).max(lo);
         for (gs, ge) in gaps.into_iter().flatten() {
             if ge <= cur {
@@ -317,19 +336,24 @@ impl Poly {
             // A gap that starts within rounding of `cur` starts at `cur`
             // (T0 and a root that equals it are computed differently).
             if gs > cur + 1e-12 * cur {
-                w.push(cur, gs);
+                w.push(cur + shift, gs + shift);
             }
             cur = cur.max(ge);
         }
         if cur.is_finite() {
-            w.push(cur, f64::INFINITY);
+            w.push(cur + shift, f64::INFINITY);
         }
-        w
     }
 
     /// The general case: every root of the trial's polynomials, and one trial
     /// per interval between them.
-    fn windows_general(&self, lo: f64, shift: f64, trial: &mut impl FnMut(f64) -> bool) -> Windows {
+    fn windows_general(
+        &self,
+        lo: f64,
+        shift: f64,
+        trial: &mut impl FnMut(f64) -> bool,
+        w: &mut Windows,
+    ) {
         let (am, vm, v0) = (self.am, self.v_max, self.v0);
         let [c0, c1, c2] = self.c;
         let [d0, d1] = self.d;
@@ -375,7 +399,6 @@ impl Poly {
         }
         let pts = &mut pts[..n];
         pts.sort_unstable_by(f64::total_cmp);
-        let mut w = Windows::EMPTY;
         for i in 0..n {
             let a = pts[i];
             let (b, probe) = if i + 1 < n {
@@ -384,10 +407,9 @@ impl Poly {
                 (f64::INFINITY, a + a.max(1.))
             };
             if b > a && trial(probe + shift) {
-                w.push(a, b);
+                w.push(a + shift, b + shift);
             }
         }
-        w
     }
 }
 
@@ -396,8 +418,9 @@ mod tests {
     use super::*;
 
     fn general(p: &Poly, lo: f64, trial: impl FnMut(f64) -> bool) -> Windows {
-        let mut trial = trial;
-        p.windows_general(lo, 0., &mut trial)
+        let (mut trial, mut w) = (trial, Windows::EMPTY);
+        p.windows_general(lo, 0., &mut trial, &mut w);
+        w
     }
 
     /// For constant-velocity targets the trial-free analysis and the general
@@ -433,7 +456,8 @@ mod tests {
                 c: [p[0] - m.p0, p[1], p[2]],
                 d: v,
             };
-            let fast = poly.windows_constant_velocity(0.);
+            let mut fast = Windows::EMPTY;
+            poly.windows_constant_velocity(0., 0., &mut fast);
             let slow = general(&poly, 0., |t| {
                 crate::Solution::trial(profile, &m, tf, t).unwrap()
             });

@@ -82,7 +82,7 @@ fn is_limit(e: Error) -> bool {
 /// let w = closed::plain(Profile::TylerA, &m, 0.0);
 /// let trial = |t| Solution::trial(Profile::TylerA, &m, 0.0, t);
 /// assert_eq!(search::fastest(0.01, Family::Calc, trial), Err(jm::Error::CBigKtotalError));
-/// let t = search::steps(0.01, Family::Calc, SearchRule::Memo, w, trial)?;
+/// let t = search::steps(0.01, Family::Calc, SearchRule::Memo, w.as_ref(), trial)?;
 /// assert!(trial(t)? && !trial(t - 0.01)?);
 /// # Ok::<(), jm::Error>(())
 /// ```
@@ -91,7 +91,7 @@ pub fn steps(
     dt: f64,
     family: Family,
     rule: SearchRule,
-    windows: Option<Windows>,
+    windows: Option<&Windows>,
     mut feasible: impl FnMut(f64) -> Result<bool, Error>,
 ) -> Result<f64, Error> {
     if rule == SearchRule::Literal {
@@ -140,7 +140,19 @@ fn first_multiple(
     hi: f64,
     feasible: &mut impl FnMut(f64) -> Result<bool, Error>,
 ) -> Result<Option<f64>, Error> {
-    let mut n = (lo / dt).ceil().max(1.);
+    let x = lo / dt;
+    // ceil(x) for x > 1 without a call to libm (the cast truncates; huge and
+    // infinite x saturate past MAX_STEPS); NaN and x <= 1 give 1.
+    let mut n = if x > 1. {
+        let t = x as u64 as f64;
+        if t < x {
+            t + 1.
+        } else {
+            t
+        }
+    } else {
+        1.
+    };
     if !(n <= MAX_STEPS) {
         return Err(family.k_big());
     }

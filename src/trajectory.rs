@@ -619,16 +619,18 @@ fn axis_fastest(
     m: &Move,
 ) -> Result<f64, Error> {
     let trial = |t| axis_trial(profile, dt, tf, m, t);
-    match m.shaper() {
-        Some(pc) => {
-            let w = crate::closed::posicast(profile, m, pc, tf, dt);
-            search::steps(dt, Family::Posicast, rule, w, trial)
-        }
-        None => {
-            let w = crate::closed::plain(profile, m, tf);
-            search::steps(dt, Family::Calc, rule, w, trial)
-        }
-    }
+    let mut w = crate::closed::Windows::EMPTY;
+    let (known, family) = match m.shaper() {
+        Some(pc) => (
+            crate::closed::posicast_into(profile, m, pc, tf, dt, &mut w),
+            Family::Posicast,
+        ),
+        None => (
+            crate::closed::plain_into(profile, m, tf, &mut w),
+            Family::Calc,
+        ),
+    };
+    search::steps(dt, family, rule, known.then_some(&w), trial)
 }
 
 /// The memo's trial for one validated axis: Posicast's or the plain one.

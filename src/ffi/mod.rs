@@ -43,6 +43,7 @@ use crate::trajectory::{AxisHeader, Header};
 use crate::trajectory::{Built, Sink, Spec};
 use crate::{Error, Family, Move, Posicast, Profile, TableRef, Timing};
 use std::ffi::CStr;
+use std::mem::MaybeUninit;
 use std::os::raw::{c_char, c_int};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::ptr;
@@ -74,15 +75,17 @@ struct Inputs {
 }
 
 impl Inputs {
-    /// Reads `n <= MAXNAXES` axes into `moves` (a stack array: no
-    /// allocation, no copy); `None` if any array is NULL.
+    /// Reads `n <= MAXNAXES` axes into `moves` (a stack array, written only
+    /// where it is read: no allocation, no initialisation of the unused
+    /// slots); `None` if any array is NULL.
     ///
     /// # Safety
     /// Every non-NULL pointer must point to at least `n` readable doubles.
+    #[inline(always)]
     unsafe fn read_into<'m>(
         &self,
         n: usize,
-        moves: &'m mut [Move; MAXNAXES],
+        moves: &'m mut [MaybeUninit<Move>; MAXNAXES],
     ) -> Option<&'m [Move]> {
         let shaped = self.posicast.unwrap_or((self.p0, self.p0));
         let all = [
@@ -96,8 +99,9 @@ impl Inputs {
             // n readable doubles; i < n.
             unsafe { *p.add(i) }
         };
+        let n = n.min(MAXNAXES);
         for (i, m) in moves.iter_mut().enumerate().take(n) {
-            *m = Move {
+            m.write(Move {
                 p0: read(self.p0, i),
                 v0: read(self.v0, i),
                 pf: read(self.pf, i),
@@ -109,9 +113,11 @@ impl Inputs {
                     period: read(p, i),
                     zeta: read(z, i),
                 }),
-            };
+            });
         }
-        Some(&moves[..n])
+        // SAFETY: the first n slots were written just above, and
+        // MaybeUninit<Move> has Move's layout.
+        Some(unsafe { std::slice::from_raw_parts(moves.as_ptr().cast::<Move>(), n) })
     }
 }
 
@@ -119,7 +125,11 @@ impl Inputs {
 ///
 /// # Safety
 /// As for those functions.
+/// Inlined into both: built in place, `Inputs` stays in registers (a
+/// by-value copy read the caller's 8-byte stack arguments with 16-byte
+/// loads, a store-forwarding stall on every call).
 #[allow(clippy::too_many_arguments)]
+#[inline(always)]
 unsafe fn generate(
     family: Family,
     mode: ModeArg,
@@ -143,7 +153,7 @@ unsafe fn generate(
         }
     })?;
     let profile = Profile::try_from(funct)?;
-    let mut storage = [Move::new(0., 0., 0., 0.); MAXNAXES];
+    let mut storage = [const { MaybeUninit::<Move>::uninit() }; MAXNAXES];
     // SAFETY: the caller guarantees nAxes readable doubles in every array.
     let moves = unsafe { inputs.read_into(n, &mut storage) }.ok_or(family.n_axes())?;
     if time_interval.is_null() {
