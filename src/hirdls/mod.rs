@@ -32,7 +32,7 @@ pub use error::InputError;
 pub use estop::{can_stop, critical_rate, Braking, EStop, Monitor};
 pub use interp::{AccelProfile, AxisState, MirrorAxis, Motion, Segment};
 pub use report::{AxisReport, Report, Violation, ViolationKind};
-pub use safing::{AxisSafing, SafingPlan};
+pub use safing::{AxisSafing, Piece, Pieces, SafingMethod, SafingPlan, Travel, SAFING_MONITOR_HZ};
 pub use table::{CsvError, CsvErrorKind, Entry, MirrorState, ScanTable, CSV_HEADER};
 
 /// A seeded generator for the module's randomised tests.

@@ -20,17 +20,179 @@
 //! times the first interval (the memo's bound). When even that cannot meet
 //! the limit (or `|wi|` itself is above it), the plan says so.
 
-use super::config::Config;
-use super::interp::{AccelProfile, AxisState, MirrorAxis, Motion, Segment};
+use super::config::{AxisConfig, Config};
+use super::estop::{Braking, EStop, Monitor};
+use super::interp::{AccelProfile, AxisState, Half, MirrorAxis, Motion, Segment};
 use super::table::{Entry, MirrorState, ScanTable};
+
+/// The rate at which the look-ahead e-stop watches a safing plan that would
+/// pass a limit (the flight software's servo rate is not in the
+/// configuration; 1 kHz is finer than any HIRDLS half-interval).
+pub const SAFING_MONITOR_HZ: f64 = 1000.;
+
+/// Retimed plans are looked for on this many intervals between the memo's
+/// (or the rate limit's) and 10 times the memo's, spaced geometrically.
+const RETIME_STEPS: usize = 400;
+
+/// One piece of an axis's safing motion: `duration` at mean acceleration
+/// `accel`, shaped by the plan's [`AccelProfile`] (constant pieces for the
+/// constant profile and for the e-stop's braking).
+///
+/// ```
+/// let p = jm::hirdls::Piece { duration: 0.5, accel: -2.0 };
+/// assert_eq!(p.duration * p.accel, -1.0); // the rate it changes by
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Piece {
+    /// Length of the piece.
+    pub duration: f64,
+    /// Mean acceleration over it.
+    pub accel: f64,
+}
+
+/// Up to three pieces, in order, from the plan's start until the axis rests.
+///
+/// ```
+/// use jm::hirdls::{AccelProfile, Config, MirrorState, SafingPlan};
+/// let p = SafingPlan::from_state(MirrorState { az: 1000.0, ..Default::default() }, 0.0, &Config::example(), AccelProfile::Constant).unwrap();
+/// assert_eq!(p.az.pieces.as_slice().len(), 2); // the memo's two half-intervals
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Pieces {
+    p: [Piece; 3],
+    len: usize,
+}
+
+impl Pieces {
+    /// The pieces.
+    ///
+    /// ```
+    /// assert!(jm::hirdls::Pieces::default().as_slice().is_empty());
+    /// ```
+    #[must_use]
+    pub fn as_slice(&self) -> &[Piece] {
+        &self.p[..self.len]
+    }
+
+    fn of(pieces: &[Piece]) -> Pieces {
+        let mut out = Pieces::default();
+        for &q in pieces.iter().filter(|q| q.duration > 0.).take(3) {
+            out.p[out.len] = q;
+            out.len += 1;
+        }
+        out
+    }
+
+    /// The halves (start angle and rate chained piece to piece) from
+    /// `(th, w)` at time 0.
+    fn halves(&self, th: f64, w: f64) -> impl Iterator<Item = Half> + '_ {
+        let mut cur = (0., th, w);
+        self.as_slice().iter().map(move |q| {
+            let h = Half {
+                t0: cur.0,
+                th: cur.1,
+                w: cur.2,
+                a: q.accel,
+                h: q.duration,
+            };
+            let (th1, w1) = h.end();
+            cur = (cur.0 + q.duration, th1, w1);
+            h
+        })
+    }
+
+    /// Total duration.
+    fn duration(&self) -> f64 {
+        self.as_slice().iter().map(|q| q.duration).sum()
+    }
+}
+
+/// The lowest and highest angle an axis reaches over a plan, turning points
+/// inside a piece included.
+///
+/// ```
+/// let t = jm::hirdls::Travel { min: -10.0, max: 5.0 };
+/// assert!(t.min <= t.max);
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Travel {
+    /// Lowest angle.
+    pub min: f64,
+    /// Highest angle.
+    pub max: f64,
+}
+
+impl Travel {
+    /// The travel of pieces from `(th, w)` under `profile`.
+    fn of(pieces: &Pieces, th: f64, w: f64, profile: AccelProfile) -> Travel {
+        let mut t = Travel { min: th, max: th };
+        let mut see = |x: f64| {
+            t.min = t.min.min(x);
+            t.max = t.max.max(x);
+        };
+        for h in pieces.halves(th, w) {
+            see(h.end().0);
+            if let Some(s) = h.turn(profile) {
+                see(h.at(profile, s).angle);
+            }
+        }
+        t
+    }
+
+    /// Whether it stays within `[min, max]` of the axis.
+    fn inside(&self, c: &AxisConfig) -> bool {
+        c.min <= self.min && self.max <= c.max
+    }
+}
+
+/// How a safing plan was made.
+///
+/// ```
+/// use jm::hirdls::{AccelProfile, Config, MirrorState, SafingMethod, SafingPlan};
+/// let p = SafingPlan::from_state(MirrorState::default(), 0.0, &Config::example(), AccelProfile::Constant).unwrap();
+/// assert_eq!(p.method, SafingMethod::Memo);
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum SafingMethod {
+    /// The memo's Eqs. 4–9: two equal half-intervals (lengthened for the
+    /// rate limit where needed, [`SafingPlan::extended`]).
+    Memo,
+    /// The memo's two half-intervals at a longer interval, the shortest
+    /// found that keeps both axes inside their limits.
+    Retimed,
+    /// Each axis brakes to rest at `alpha_x` first, then moves from rest to
+    /// the safe angle (within `alpha_x` and `rate_max`).
+    BrakeFirst,
+    /// No plan found stays inside the limits: the memo's plan runs and the
+    /// look-ahead e-stop (Eq. 10) brakes it ([`SafingPlan::estop`]).
+    EStop,
+}
+
+impl SafingMethod {
+    /// The name `jm scan safe` prints: `memo`, `retimed`, `brake-first`,
+    /// `estop`.
+    ///
+    /// ```
+    /// assert_eq!(jm::hirdls::SafingMethod::BrakeFirst.name(), "brake-first");
+    /// ```
+    #[must_use]
+    pub fn name(self) -> &'static str {
+        match self {
+            SafingMethod::Memo => "memo",
+            SafingMethod::Retimed => "retimed",
+            SafingMethod::BrakeFirst => "brake-first",
+            SafingMethod::EStop => "estop",
+        }
+    }
+}
 
 /// How one axis is safed.
 ///
 /// ```
-/// let a = jm::hirdls::AxisSafing { case: 3, half: 0.1, accel_first: 1.0, accel_second: -1.0 };
+/// let a = jm::hirdls::AxisSafing { case: 3, half: 0.1, accel_first: 1.0, accel_second: -1.0, ..Default::default() };
 /// assert_eq!(a.case, 3);
 /// ```
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct AxisSafing {
     /// The memo's case: 1 moving away, 2 too fast to stop in time (also: at
     /// the safe angle while moving, or exactly the right speed), 3 able to
@@ -42,6 +204,12 @@ pub struct AxisSafing {
     pub accel_first: f64,
     /// Mean acceleration of the second half (Eq. 3).
     pub accel_second: f64,
+    /// The motion the plan commands, from its start until the axis rests
+    /// at the safe angle (for [`SafingMethod::EStop`]: the memo's plan,
+    /// which the e-stop interrupts).
+    pub pieces: Pieces,
+    /// The angles those pieces reach.
+    pub travel: Travel,
 }
 
 /// A safing motion: from `start` at `start_time` to rest at the safe angles
@@ -71,6 +239,16 @@ pub struct SafingPlan {
     pub extended: bool,
     /// The peak |rate| is within `rate_max` on both axes.
     pub speed_limit_met: bool,
+    /// How the plan was made.
+    pub method: SafingMethod,
+    /// Both axes stay within `[min, max]` for the whole plan (for
+    /// [`SafingMethod::EStop`]: both come to rest inside them).
+    pub within_limits: bool,
+    /// The axis and the limit the memo's plan would pass, if it would.
+    pub limit_passed: Option<(MirrorAxis, f64)>,
+    /// The e-stop that takes over ([`SafingMethod::EStop`] only), on the
+    /// plan's clock (its `time` counts from `start_time`).
+    pub estop: Option<EStop>,
     profile: AccelProfile,
     /// The safe angles `(az, el)` the plan ends at.
     safe: (f64, f64),
@@ -135,14 +313,9 @@ impl SafingPlan {
         start.check("state ")?;
         super::error::finite("", &[("t0", t0)])?;
         cfg.validated()?;
-        let axes = [
-            (start.az, start.az_rate, &cfg.az),
-            (start.el, start.el_rate, &cfg.el),
-        ];
-        let halves: Vec<(u8, f64)> = axes
-            .iter()
-            .map(|(th, w, c)| axis_half(*th, *w, c.safe, c.safing_accel / profile.peak_factor()))
-            .collect();
+        let axes = Self::axes(&start, cfg);
+        let halves =
+            axes.map(|(th, w, c)| axis_half(th, w, c.safe, c.safing_accel / profile.peak_factor()));
         let base = 2. * halves[0].1.max(halves[1].1);
         let needed = axes
             .iter()
@@ -156,34 +329,253 @@ impl SafingPlan {
         } else {
             (10. * base, true, false)
         };
-        let seg = |(th, w, c): &(f64, f64, &super::AxisConfig)| {
-            Segment::new(0., interval, *th, *w, c.safe, 0.)
+        let memo = Self::two_halves(start, t0, cfg, profile, halves, interval, extended, met);
+        if memo.within_limits {
+            return Ok(memo);
+        }
+        // The memo's plan would pass a limit: the shortest of the other plans
+        // that stays inside, preferring one that also meets the rate limit.
+        let retimed = (base > 0.)
+            .then(|| {
+                let lo = base.max(needed.min(10. * base));
+                let ratio = (10. * base / lo).max(1.);
+                (1..=RETIME_STEPS).find_map(|k| {
+                    let dt = lo * ratio.powf(k as f64 / RETIME_STEPS as f64);
+                    let p = Self::two_halves(
+                        start,
+                        t0,
+                        cfg,
+                        profile,
+                        halves,
+                        dt,
+                        true,
+                        rates_ok && dt >= needed,
+                    );
+                    p.within_limits.then_some(p)
+                })
+            })
+            .flatten()
+            .map(|mut p| {
+                p.method = SafingMethod::Retimed;
+                p.limit_passed = memo.limit_passed;
+                p
+            });
+        // Braking at alpha_x first; failing that, at the axis's accel_max.
+        let brake = |hard: bool| {
+            let mut p = Self::brake_first(start, t0, cfg, profile, hard);
+            p.limit_passed = memo.limit_passed;
+            p
         };
+        let soft = brake(false);
+        let hard = (!soft.within_limits).then(|| brake(true));
+        let best = [retimed, Some(soft), hard]
+            .into_iter()
+            .flatten()
+            .filter(|p| p.within_limits)
+            .min_by(|a, b| {
+                (!a.speed_limit_met, a.duration())
+                    .partial_cmp(&(!b.speed_limit_met, b.duration()))
+                    .unwrap_or(std::cmp::Ordering::Equal)
+            });
+        if let Some(p) = best {
+            return Ok(p);
+        }
+        // Nothing stays inside: the memo's plan runs and the e-stop brakes it.
+        let estop = match memo.motion() {
+            Some(m) => Monitor::LookAhead.run(&m, cfg, SAFING_MONITOR_HZ)?,
+            None => None,
+        };
+        Ok(SafingPlan {
+            method: SafingMethod::EStop,
+            within_limits: estop.is_some_and(|e| e.inside(cfg)),
+            estop,
+            ..memo
+        })
+    }
+
+    /// Each axis's `(angle, rate, config)` at the start.
+    fn axes<'c>(start: &MirrorState, cfg: &'c Config) -> [(f64, f64, &'c AxisConfig); 2] {
+        [
+            (start.az, start.az_rate, &cfg.az),
+            (start.el, start.el_rate, &cfg.el),
+        ]
+    }
+
+    /// The memo's plan shape, two equal halves of `interval / 2` from the
+    /// start to rest at the safe angles, with its pieces and travel.
+    #[allow(clippy::too_many_arguments)]
+    fn two_halves(
+        start: MirrorState,
+        t0: f64,
+        cfg: &Config,
+        profile: AccelProfile,
+        halves: [(u8, f64); 2],
+        interval: f64,
+        extended: bool,
+        met: bool,
+    ) -> SafingPlan {
+        let axes = Self::axes(&start, cfg);
         let axis = |i: usize| {
+            let (th, w, c) = axes[i];
             let (a_f, a_s) = if interval > 0. {
-                let s = seg(&axes[i]);
+                let s = Segment::new(0., interval, th, w, c.safe, 0.);
                 (s.a_first, s.a_second)
             } else {
                 (0., 0.)
             };
+            let h = interval / 2.;
+            let pieces = Pieces::of(&[
+                Piece {
+                    duration: h,
+                    accel: a_f,
+                },
+                Piece {
+                    duration: h,
+                    accel: a_s,
+                },
+            ]);
             AxisSafing {
                 case: halves[i].0,
                 half: halves[i].1,
                 accel_first: a_f,
                 accel_second: a_s,
+                pieces,
+                travel: Travel::of(&pieces, th, w, profile),
             }
         };
-        Ok(SafingPlan {
+        Self::assemble(
+            start,
+            t0,
+            cfg,
+            profile,
+            [axis(0), axis(1)],
+            SafingMethod::Memo,
+            interval,
+            extended,
+            met,
+        )
+    }
+
+    /// Each axis brakes to rest at `alpha_x` (`hard`: at `accel_max`, the
+    /// axis's own limit), then moves from rest to the safe angle in two
+    /// equal halves within `alpha_x` and `rate_max`.
+    fn brake_first(
+        start: MirrorState,
+        t0: f64,
+        cfg: &Config,
+        profile: AccelProfile,
+        hard: bool,
+    ) -> SafingPlan {
+        let axes = Self::axes(&start, cfg);
+        let axis = |i: usize| {
+            let (th, w, c) = axes[i];
+            let ax = c.safing_accel / profile.peak_factor();
+            let ab = if hard {
+                c.accel_max.max(c.safing_accel) / profile.peak_factor()
+            } else {
+                ax
+            };
+            let t_b = w.abs() / ab;
+            // (f64::signum(0.0) is 1: at rest there is no braking.)
+            let brake = if w == 0. { 0. } else { -w.signum() * ab };
+            let stop = th + w * t_b / 2.;
+            let d = c.safe - stop;
+            let h = (d.abs() / ax).sqrt().max(d.abs() / c.rate_max);
+            let a2 = if h > 0. { d / (h * h) } else { 0. };
+            let pieces = Pieces::of(&[
+                Piece {
+                    duration: t_b,
+                    accel: brake,
+                },
+                Piece {
+                    duration: h,
+                    accel: a2,
+                },
+                Piece {
+                    duration: h,
+                    accel: 0. - a2,
+                },
+            ]);
+            AxisSafing {
+                case: axis_half(th, w, c.safe, ax).0,
+                half: t_b + h,
+                accel_first: brake,
+                accel_second: 0. - a2,
+                pieces,
+                travel: Travel::of(&pieces, th, w, profile),
+            }
+        };
+        let [az, el] = [axis(0), axis(1)];
+        let interval = az.pieces.duration().max(el.pieces.duration());
+        let met = axes.iter().all(|(_, w, c)| w.abs() <= c.rate_max);
+        Self::assemble(
+            start,
+            t0,
+            cfg,
+            profile,
+            [az, el],
+            SafingMethod::BrakeFirst,
+            interval,
+            false,
+            met,
+        )
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    fn assemble(
+        start: MirrorState,
+        t0: f64,
+        cfg: &Config,
+        profile: AccelProfile,
+        [az, el]: [AxisSafing; 2],
+        method: SafingMethod,
+        interval: f64,
+        extended: bool,
+        met: bool,
+    ) -> SafingPlan {
+        let passed = |a: &AxisSafing, c: &AxisConfig| {
+            if a.travel.max > c.max {
+                Some(c.max)
+            } else if a.travel.min < c.min {
+                Some(c.min)
+            } else {
+                None
+            }
+        };
+        let limit_passed = passed(&az, &cfg.az)
+            .map(|l| (MirrorAxis::Az, l))
+            .or_else(|| passed(&el, &cfg.el).map(|l| (MirrorAxis::El, l)));
+        SafingPlan {
             start_time: t0,
             start,
             interval,
-            az: axis(0),
-            el: axis(1),
+            within_limits: az.travel.inside(&cfg.az) && el.travel.inside(&cfg.el),
+            limit_passed,
+            az,
+            el,
             extended,
             speed_limit_met: met,
+            method,
+            estop: None,
             profile,
             safe: (cfg.az.safe, cfg.el.safe),
-        })
+        }
+    }
+
+    /// When the last axis comes to rest, counted from `start_time` (for an
+    /// e-stop: when both have braked to rest).
+    ///
+    /// ```
+    /// use jm::hirdls::{AccelProfile, Config, MirrorState, SafingPlan};
+    /// let p = SafingPlan::from_state(MirrorState { az: 10.0, ..Default::default() }, 0.0, &Config::example(), AccelProfile::Constant).unwrap();
+    /// assert_eq!(p.duration(), p.interval);
+    /// ```
+    #[must_use]
+    pub fn duration(&self) -> f64 {
+        match &self.estop {
+            Some(e) => e.az.stop_time.max(e.el.stop_time),
+            None => self.az.pieces.duration().max(self.el.pieces.duration()),
+        }
     }
 
     /// Safes during a scan (the memo's release behaviour, alternative 2): a
@@ -221,16 +613,22 @@ impl SafingPlan {
     }
 
     /// The safing motion as a scan table from the start state: one entry to
-    /// the safe angles at rest (none when already there).
+    /// the safe angles at rest (none when already there). A
+    /// [`SafingMethod::BrakeFirst`] plan has no such table (its axes have
+    /// pieces of their own lengths): `None`. For [`SafingMethod::EStop`] it
+    /// is the memo's plan that the e-stop interrupts.
     ///
     /// ```
     /// use jm::hirdls::{AccelProfile, Config, MirrorState, SafingPlan};
     /// let c = Config::example();
     /// let p = SafingPlan::from_state(MirrorState { el: -2000.0, ..Default::default() }, 0.0, &c, AccelProfile::Versine).unwrap();
-    /// assert_eq!(p.table().entries().len(), 1);
+    /// assert_eq!(p.table().unwrap().entries().len(), 1);
     /// ```
     #[must_use]
-    pub fn table(&self) -> ScanTable {
+    pub fn table(&self) -> Option<ScanTable> {
+        if self.method == SafingMethod::BrakeFirst {
+            return None;
+        }
         let entries = if self.interval > 0. {
             vec![Entry {
                 dt: self.interval,
@@ -242,23 +640,37 @@ impl SafingPlan {
         } else {
             Vec::new()
         };
-        ScanTable::trusted(self.start, entries)
+        Some(ScanTable::trusted(self.start, entries))
     }
 
-    /// The safing motion itself, on a clock that starts at `start_time`.
+    /// The motion of [`Self::table`], on a clock that starts at
+    /// `start_time`.
     ///
     /// ```
     /// use jm::hirdls::{AccelProfile, Config, MirrorState, SafingPlan};
     /// let p = SafingPlan::from_state(MirrorState { az: 10.0, ..Default::default() }, 0.0, &Config::example(), AccelProfile::Constant).unwrap();
-    /// assert_eq!(p.motion().duration(), p.interval);
+    /// assert_eq!(p.motion().unwrap().duration(), p.interval);
     /// ```
     #[must_use]
-    pub fn motion(&self) -> Motion {
-        Motion::new(&self.table(), self.profile)
+    pub fn motion(&self) -> Option<Motion> {
+        Some(Motion::new(&self.table()?, self.profile))
+    }
+
+    /// The profile that shapes the plan's pieces.
+    ///
+    /// ```
+    /// use jm::hirdls::{AccelProfile, Config, MirrorState, SafingPlan};
+    /// let p = SafingPlan::from_state(MirrorState::default(), 0.0, &Config::example(), AccelProfile::Versine).unwrap();
+    /// assert_eq!(p.profile(), AccelProfile::Versine);
+    /// ```
+    #[must_use]
+    pub fn profile(&self) -> AccelProfile {
+        self.profile
     }
 
     /// Both axes at time `t` (of the same clock as `start_time`): the state
-    /// at the start before it, the safing motion, then rest at the safe angles.
+    /// at the start before it, the plan's pieces (until the e-stop, if it
+    /// takes over, then its braking at `alpha_E`), then rest.
     ///
     /// ```
     /// use jm::hirdls::{AccelProfile, Config, MirrorState, SafingPlan};
@@ -268,9 +680,64 @@ impl SafingPlan {
     /// ```
     #[must_use]
     pub fn eval(&self, t: f64) -> (AxisState, AxisState) {
-        let mv = self.motion();
         let s = (t - self.start_time).max(0.);
-        (mv.eval(MirrorAxis::Az, s), mv.eval(MirrorAxis::El, s))
+        if let Some(e) = &self.estop {
+            if s >= e.time {
+                return (braking_at(&e.az, e.time, s), braking_at(&e.el, e.time, s));
+            }
+        }
+        (
+            pieces_at(
+                &self.az.pieces,
+                self.start.az,
+                self.start.az_rate,
+                s,
+                self.profile,
+            ),
+            pieces_at(
+                &self.el.pieces,
+                self.start.el,
+                self.start.el_rate,
+                s,
+                self.profile,
+            ),
+        )
+    }
+}
+
+/// An axis `s` after the start of its pieces; at rest after the last.
+fn pieces_at(p: &Pieces, th: f64, w: f64, s: f64, profile: AccelProfile) -> AxisState {
+    let mut end = (th, w);
+    for h in p.halves(th, w) {
+        if s < h.t0 + h.h {
+            return h.at(profile, s - h.t0);
+        }
+        end = h.end();
+    }
+    AxisState {
+        angle: end.0,
+        rate: if p.as_slice().is_empty() { w } else { 0. },
+        accel: 0.,
+    }
+}
+
+/// An axis braking from plan time `t_b` at plan time `s >= t_b`: constant
+/// deceleration to rest at its stop angle.
+fn braking_at(b: &Braking, t_b: f64, s: f64) -> AxisState {
+    let (w, len) = (b.from.rate, b.stop_time - t_b);
+    if s >= b.stop_time || len <= 0. {
+        return AxisState {
+            angle: b.stop_angle,
+            rate: 0.,
+            accel: 0.,
+        };
+    }
+    let a = -w / len;
+    let tau = s - t_b;
+    AxisState {
+        angle: b.from.angle + w * tau + a * tau * tau / 2.,
+        rate: w + a * tau,
+        accel: a,
     }
 }
 
@@ -282,6 +749,12 @@ mod tests {
     use crate::hirdls::TestRng;
 
     fn check_plan(p: &SafingPlan, c: &Config, profile: AccelProfile) {
+        if p.method == SafingMethod::EStop {
+            // Refused for a stated cause (tests/safing_limits.rs checks
+            // where the e-stop stops).
+            assert!(p.estop.is_some() && p.limit_passed.is_some() && p.table().is_some());
+            return;
+        }
         let end = p.eval(p.start_time + p.interval);
         for (s, a) in [(end.0, &c.az), (end.1, &c.el)] {
             assert!(
@@ -293,7 +766,7 @@ mod tests {
         // Later: at rest there.
         let later = p.eval(p.start_time + p.interval + 5.);
         assert!((later.0.angle - c.az.safe).abs() <= 1e-9 * 5e4 && later.0.rate.abs() < 1e-9);
-        if !p.extended && p.interval > 0. {
+        if p.method == SafingMethod::Memo && !p.extended && p.interval > 0. {
             // The limiting axis (the larger h) stays within alpha_x.
             let (lim, a) = if p.az.half >= p.el.half {
                 (&p.az, &c.az)
@@ -307,10 +780,16 @@ mod tests {
                 a.safing_accel
             );
         }
-        // Both axes stay within alpha_x wherever the interval was not cut short.
+        // Both axes stay within alpha_x (a brake-first plan may brake at
+        // the axis's accel_max).
         for (ax, a) in [(&p.az, &c.az), (&p.el, &c.el)] {
             let peak = ax.accel_first.abs().max(ax.accel_second.abs()) * profile.peak_factor();
-            assert!(peak <= a.safing_accel * (1. + 1e-9), "{p:?}");
+            let limit = if p.method == SafingMethod::BrakeFirst {
+                a.accel_max.max(a.safing_accel)
+            } else {
+                a.safing_accel
+            };
+            assert!(peak <= limit * (1. + 1e-9), "{p:?}");
         }
         if p.speed_limit_met {
             for i in 0..=200 {

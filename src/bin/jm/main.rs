@@ -479,11 +479,14 @@ fn run(cli: Cli) -> Result<ExitCode, String> {
             } else {
                 write!(out, "{}", safing_text(&plan)).map_err(io)?;
             }
-            Ok(if plan.speed_limit_met {
-                ExitCode::SUCCESS
-            } else {
-                ExitCode::from(1)
-            })
+            // 0 only for a plan inside every limit (rate and position).
+            Ok(
+                if plan.speed_limit_met && plan.within_limits && plan.estop.is_none() {
+                    ExitCode::SUCCESS
+                } else {
+                    ExitCode::from(1)
+                },
+            )
         }
     }
 }
@@ -511,14 +514,51 @@ fn parse_state(s: &str) -> Result<MirrorState, String> {
 }
 
 fn safing_json(p: &SafingPlan) -> String {
+    let pieces = |ps: &jm::hirdls::Pieces| {
+        let v: Vec<String> = ps
+            .as_slice()
+            .iter()
+            .map(|q| format!("{{\"duration\":{},\"accel\":{}}}", q.duration, q.accel))
+            .collect();
+        format!("[{}]", v.join(","))
+    };
     let axis = |a: &jm::hirdls::AxisSafing| {
         format!(
-            "{{\"case\":{},\"accel_first\":{},\"accel_second\":{}}}",
-            a.case, a.accel_first, a.accel_second
+            "{{\"case\":{},\"accel_first\":{},\"accel_second\":{},\"pieces\":{},\"travel\":{{\"min\":{},\"max\":{}}}}}",
+            a.case,
+            a.accel_first,
+            a.accel_second,
+            pieces(&a.pieces),
+            a.travel.min,
+            a.travel.max
         )
     };
+    let limit = match p.limit_passed {
+        Some((ax, l)) => format!("{{\"axis\":\"{}\",\"limit\":{l}}}", axis_name(ax)),
+        None => "null".into(),
+    };
+    let estop = match &p.estop {
+        None => String::new(),
+        Some(e) => {
+            let brake = |b: &jm::hirdls::Braking| {
+                let len = b.stop_time - e.time;
+                let accel = if len > 0. { -b.from.rate / len } else { 0. };
+                format!(
+                    "{{\"from\":{{\"angle\":{},\"rate\":{}}},\"pieces\":[{{\"duration\":{len},\"accel\":{accel}}}],\"stop_time\":{},\"stop_angle\":{}}}",
+                    b.from.angle, b.from.rate, b.stop_time, b.stop_angle
+                )
+            };
+            format!(
+                ",\"estop\":{{\"time\":{},\"axis\":\"{}\",\"limit\":{limit},\"az\":{},\"el\":{}}}",
+                e.time,
+                axis_name(e.axis),
+                brake(&e.az),
+                brake(&e.el)
+            )
+        }
+    };
     format!(
-        "{{\"interval\":{},\"start_time\":{},\"start\":{{\"az\":{},\"el\":{},\"az_rate\":{},\"el_rate\":{}}},\"az\":{},\"el\":{},\"extended\":{},\"speed_limit_met\":{}}}",
+        "{{\"interval\":{},\"start_time\":{},\"start\":{{\"az\":{},\"el\":{},\"az_rate\":{},\"el_rate\":{}}},\"az\":{},\"el\":{},\"extended\":{},\"speed_limit_met\":{},\"method\":\"{}\",\"profile\":\"{}\",\"within_limits\":{},\"limit_passed\":{limit},\"duration\":{}{estop}}}",
         p.interval,
         p.start_time,
         p.start.az,
@@ -528,8 +568,19 @@ fn safing_json(p: &SafingPlan) -> String {
         axis(&p.az),
         axis(&p.el),
         p.extended,
-        p.speed_limit_met
+        p.speed_limit_met,
+        p.method.name(),
+        p.profile().name(),
+        p.within_limits,
+        p.duration()
     )
+}
+
+fn axis_name(a: jm::hirdls::MirrorAxis) -> &'static str {
+    match a {
+        jm::hirdls::MirrorAxis::Az => "az",
+        jm::hirdls::MirrorAxis::El => "el",
+    }
 }
 
 fn safing_text(p: &SafingPlan) -> String {
@@ -548,13 +599,60 @@ fn safing_text(p: &SafingPlan) -> String {
             ""
         }
     );
-    for (name, a) in [("az", &p.az), ("el", &p.el)] {
+    if let Some((ax, l)) = p.limit_passed {
         s += &format!(
-            "{name}: case {}, accelerations {} then {}\n",
+            "the memo's plan would pass the {} limit {}: ",
+            axis_name(ax),
+            g(l)
+        );
+        s += match p.method {
+            jm::hirdls::SafingMethod::Retimed => "retimed to a longer interval that stays inside\n",
+            jm::hirdls::SafingMethod::BrakeFirst => {
+                "each axis brakes to rest first, then moves to the safe angle\n"
+            }
+            _ => "no plan found stays inside; the e-stop takes over\n",
+        };
+    }
+    for (name, a) in [("az", &p.az), ("el", &p.el)] {
+        let ps: Vec<String> = a
+            .pieces
+            .as_slice()
+            .iter()
+            .map(|q| format!("{} s at {}", g(q.duration), g(q.accel)))
+            .collect();
+        s += &format!(
+            "{name}: case {}, accelerations {} then {}; pieces {}; travel {} to {}\n",
             a.case,
             g(a.accel_first),
-            g(a.accel_second)
+            g(a.accel_second),
+            if ps.is_empty() {
+                "none".into()
+            } else {
+                ps.join(", ")
+            },
+            g(a.travel.min),
+            g(a.travel.max)
         );
+    }
+    if let Some(e) = &p.estop {
+        s += &format!(
+            "E-STOP at t = {} (set off by {}): az stops at {} (t = {}), el at {} (t = {}){}\n",
+            g(p.start_time + e.time),
+            axis_name(e.axis),
+            g(e.az.stop_angle),
+            g(p.start_time + e.az.stop_time),
+            g(e.el.stop_angle),
+            g(p.start_time + e.el.stop_time),
+            if p.within_limits {
+                ", inside the limits"
+            } else {
+                ", OUTSIDE the limits"
+            }
+        );
+    } else if p.within_limits {
+        s += "position limits met\n";
+    } else {
+        s += "POSITION LIMITS NOT MET\n";
     }
     s += if p.speed_limit_met {
         "rate limit met\n"
