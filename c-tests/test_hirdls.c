@@ -86,8 +86,24 @@ int main(void)
   st.az = 4000.; st.el = -3000.; st.az_rate = 0.; st.el_rate = -500.; /* el moving away: case 1 */
   CHECK_CODE(hirdlsSafeFromState(&c, &st, 0., 0, &sf), hirdlsOk);
   CHECK(sf.interval > 0. && sf.speed_limit_met == 1 && sf.az_case == 3 && sf.el_case == 1);
+  CHECK(sf.method == 0 && sf.within_limits == 1 && sf.limit_axis == -1 && sf.estop == 0);
+  CHECK(sf.az_n_pieces == 2 && sf.el_n_pieces == 2 && sf.el_travel_max <= 0.);
   CHECK_CODE(hirdlsSafeDuring(m, &c, 0.2, &sf), hirdlsOk);
   CHECK(sf.start_time == 0.25 && fabs(sf.start.az - 500.) < 1e-9);
+  /* issue 9's reproducer (rates as examples/limits.toml): the memo's plan
+     would pass az max 50000; braking first stops at 46125 and stays inside */
+  c.az.rate_max = 40000.; c.el.rate_max = 40000.; c.el.safe = -10000.;
+  st.az = 40000.; st.el = -10000.; st.az_rate = 35000.; st.el_rate = 0.;
+  CHECK_CODE(hirdlsSafeFromState(&c, &st, 0., 0, &sf), hirdlsOk);
+  CHECK(sf.method == 2 && sf.within_limits == 1 && sf.speed_limit_met == 1 && sf.estop == 0);
+  CHECK(sf.limit_axis == 0 && sf.limit == 50000.);
+  CHECK(sf.az_n_pieces == 3 && fabs(sf.az_travel_max - 46125.) < 1e-6 && sf.az_travel_max <= 50000.);
+  CHECK(fabs(sf.az_pieces[0].duration - 0.35) < 1e-12 && sf.az_pieces[0].accel == -100000.);
+  /* unstoppable even at alpha_E: the e-stop takes over, and says where it ends */
+  st.az = 49900.; st.az_rate = 19000.;
+  CHECK_CODE(hirdlsSafeFromState(&c, &st, 0., 0, &sf), hirdlsOk);
+  CHECK(sf.method == 3 && sf.estop == 1 && sf.within_limits == 0 && sf.estop_info.az_stop_angle > 50000.);
+  c = config();
   st.az = 1. / 0.;
   CHECK_CODE(hirdlsSafeFromState(&c, &st, 0., 0, &sf), hirdlsBadNumber);
   CHECK_CODE(hirdlsSafeFromState(&c, NULL, 0., 0, &sf), hirdlsNullPointer);

@@ -233,6 +233,50 @@ typedef struct HirdlsReport {
 } HirdlsReport;
 
 /*
+ One piece of a safing motion: a duration at a mean acceleration.
+ */
+typedef struct HirdlsPiece {
+  /*
+   Length of the piece.
+   */
+  double duration;
+  /*
+   Mean acceleration over it.
+   */
+  double accel;
+} HirdlsPiece;
+
+/*
+ An emergency stop.
+ */
+typedef struct HirdlsEStop {
+  /*
+   When braking began.
+   */
+  double time;
+  /*
+   The axis that set it off (0 az, 1 el).
+   */
+  int axis;
+  /*
+   When and where azimuth came to rest.
+   */
+  double az_stop_time;
+  /*
+   Azimuth stop angle.
+   */
+  double az_stop_angle;
+  /*
+   When elevation came to rest.
+   */
+  double el_stop_time;
+  /*
+   Elevation stop angle.
+   */
+  double el_stop_angle;
+} HirdlsEStop;
+
+/*
  A safing plan.
  */
 typedef struct HirdlsSafing {
@@ -280,37 +324,63 @@ typedef struct HirdlsSafing {
    1 if the rate limit is met.
    */
   int speed_limit_met;
+  /*
+   Method: 0 memo (Eqs. 4-9), 1 retimed, 2 brake first, 3 e-stop.
+   */
+  int method;
+  /*
+   1 if both axes stay within [min, max] (method 3: stop inside them).
+   */
+  int within_limits;
+  /*
+   The axis whose limit the memo's plan would pass (0 az, 1 el), or -1.
+   */
+  int limit_axis;
+  /*
+   That limit (0 when limit_axis is -1).
+   */
+  double limit;
+  /*
+   Number of azimuth pieces (0 to 3).
+   */
+  int az_n_pieces;
+  /*
+   The azimuth pieces, from start_time until it rests.
+   */
+  struct HirdlsPiece az_pieces[3];
+  /*
+   The lowest and highest azimuth angle over the plan.
+   */
+  double az_travel_min;
+  /*
+   Highest azimuth angle.
+   */
+  double az_travel_max;
+  /*
+   Number of elevation pieces (0 to 3).
+   */
+  int el_n_pieces;
+  /*
+   The elevation pieces.
+   */
+  struct HirdlsPiece el_pieces[3];
+  /*
+   Lowest elevation angle.
+   */
+  double el_travel_min;
+  /*
+   Highest elevation angle.
+   */
+  double el_travel_max;
+  /*
+   1 if the e-stop takes over (method 3); see estop_info.
+   */
+  int estop;
+  /*
+   The e-stop, when estop is 1 (else zeroed).
+   */
+  struct HirdlsEStop estop_info;
 } HirdlsSafing;
-
-/*
- An emergency stop.
- */
-typedef struct HirdlsEStop {
-  /*
-   When braking began.
-   */
-  double time;
-  /*
-   The axis that set it off (0 az, 1 el).
-   */
-  int axis;
-  /*
-   When and where azimuth came to rest.
-   */
-  double az_stop_time;
-  /*
-   Azimuth stop angle.
-   */
-  double az_stop_angle;
-  /*
-   When elevation came to rest.
-   */
-  double el_stop_time;
-  /*
-   Elevation stop angle.
-   */
-  double el_stop_angle;
-} HirdlsEStop;
 
 #ifdef __cplusplus
 extern "C" {

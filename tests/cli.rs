@@ -218,6 +218,50 @@ fn scan_safe_from_a_state_and_during_a_table() {
     let o = jm(&["scan", "safe", "--config", CFG, "--state", "0,0,45000,0"]);
     assert_eq!(o.status.code(), Some(1));
     assert!(stdout(&o).contains("RATE LIMIT NOT MET"));
+    // Issue 9's reproducer: the memo's plan would pass az max; the plan
+    // taken brakes first and stays inside (exit 0), and the JSON shows it
+    // as motion.
+    let state = [
+        "scan",
+        "safe",
+        "--config",
+        CFG,
+        "--state",
+        "40000,-10000,35000,0",
+    ];
+    let o = jm(&state);
+    assert!(o.status.success(), "{}", stdout(&o));
+    assert!(stdout(&o).contains("the memo's plan would pass the az limit 50000"));
+    assert!(stdout(&o).contains("travel -7.275958e-12 to 46125\n"));
+    let o = jm(&[&state[..], &["--json"]].concat());
+    let j = stdout(&o);
+    for key in [
+        "\"method\":\"brake-first\"",
+        "\"within_limits\":true",
+        "\"limit_passed\":{\"axis\":\"az\",\"limit\":50000}",
+        "\"pieces\":[{\"duration\":0.35,\"accel\":-100000}",
+        "\"travel\":{\"min\":",
+        ",\"max\":46125}",
+    ] {
+        assert!(j.contains(key), "{key} in {j}");
+    }
+    assert!(!j.contains("\"estop\""));
+    // Beyond Eq. 10's critical rate: the e-stop takes over, exit 1.
+    let o = jm(&[
+        "scan",
+        "safe",
+        "--config",
+        CFG,
+        "--state",
+        "49900,-10000,19000,0",
+        "--json",
+    ]);
+    assert_eq!(o.status.code(), Some(1));
+    let j = stdout(&o);
+    assert!(
+        j.contains("\"method\":\"estop\"") && j.contains("\"estop\":{\"time\":0,\"axis\":\"az\""),
+        "{j}"
+    );
 }
 
 #[test]

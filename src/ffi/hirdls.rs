@@ -114,6 +114,52 @@ pub struct HirdlsSafing {
     pub extended: c_int,
     /// 1 if the rate limit is met.
     pub speed_limit_met: c_int,
+    /// Method: 0 memo (Eqs. 4-9), 1 retimed, 2 brake first, 3 e-stop.
+    ///
+    /// As `jm::hirdls::SafingMethod`.
+    pub method: c_int,
+    /// 1 if both axes stay within [min, max] (method 3: stop inside them).
+    pub within_limits: c_int,
+    /// The axis whose limit the memo's plan would pass (0 az, 1 el), or -1.
+    pub limit_axis: c_int,
+    /// That limit (0 when limit_axis is -1).
+    pub limit: f64,
+    /// Number of azimuth pieces (0 to 3).
+    pub az_n_pieces: c_int,
+    /// The azimuth pieces, from start_time until it rests.
+    pub az_pieces: [HirdlsPiece; 3],
+    /// The lowest and highest azimuth angle over the plan.
+    pub az_travel_min: f64,
+    /// Highest azimuth angle.
+    pub az_travel_max: f64,
+    /// Number of elevation pieces (0 to 3).
+    pub el_n_pieces: c_int,
+    /// The elevation pieces.
+    pub el_pieces: [HirdlsPiece; 3],
+    /// Lowest elevation angle.
+    pub el_travel_min: f64,
+    /// Highest elevation angle.
+    pub el_travel_max: f64,
+    /// 1 if the e-stop takes over (method 3); see estop_info.
+    ///
+    /// Its time counts from `start_time`.
+    pub estop: c_int,
+    /// The e-stop, when estop is 1 (else zeroed).
+    pub estop_info: HirdlsEStop,
+}
+
+/// One piece of a safing motion: a duration at a mean acceleration.
+///
+/// ```
+/// assert_eq!(jm::ffi::hirdls::HirdlsPiece::default().duration, 0.0);
+/// ```
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct HirdlsPiece {
+    /// Length of the piece.
+    pub duration: f64,
+    /// Mean acceleration over it.
+    pub accel: f64,
 }
 
 /// An emergency stop.
@@ -518,7 +564,31 @@ pub unsafe extern "C" fn hirdlsSafeDuring(
     })
 }
 
+fn estop(s: &h::EStop) -> HirdlsEStop {
+    HirdlsEStop {
+        time: s.time,
+        axis: c_int::from(s.axis == MirrorAxis::El),
+        az_stop_time: s.az.stop_time,
+        az_stop_angle: s.az.stop_angle,
+        el_stop_time: s.el.stop_time,
+        el_stop_angle: s.el.stop_angle,
+    }
+}
+
+fn pieces(p: &h::Pieces) -> (c_int, [HirdlsPiece; 3]) {
+    let mut out = [HirdlsPiece::default(); 3];
+    for (o, q) in out.iter_mut().zip(p.as_slice()) {
+        *o = HirdlsPiece {
+            duration: q.duration,
+            accel: q.accel,
+        };
+    }
+    (p.as_slice().len() as c_int, out)
+}
+
 fn safing(p: &h::SafingPlan) -> HirdlsSafing {
+    let (az_n_pieces, az_pieces) = pieces(&p.az.pieces);
+    let (el_n_pieces, el_pieces) = pieces(&p.el.pieces);
     HirdlsSafing {
         start_time: p.start_time,
         start: p.start,
@@ -531,6 +601,27 @@ fn safing(p: &h::SafingPlan) -> HirdlsSafing {
         el_accel_second: p.el.accel_second,
         extended: c_int::from(p.extended),
         speed_limit_met: c_int::from(p.speed_limit_met),
+        method: match p.method {
+            h::SafingMethod::Memo => 0,
+            h::SafingMethod::Retimed => 1,
+            h::SafingMethod::BrakeFirst => 2,
+            h::SafingMethod::EStop => 3,
+        },
+        within_limits: c_int::from(p.within_limits),
+        limit_axis: p
+            .limit_passed
+            .map_or(-1, |(a, _)| c_int::from(a == MirrorAxis::El)),
+        limit: p.limit_passed.map_or(0., |(_, l)| l),
+        az_n_pieces,
+        az_pieces,
+        az_travel_min: p.az.travel.min,
+        az_travel_max: p.az.travel.max,
+        el_n_pieces,
+        el_pieces,
+        el_travel_min: p.el.travel.min,
+        el_travel_max: p.el.travel.max,
+        estop: c_int::from(p.estop.is_some()),
+        estop_info: p.estop.as_ref().map_or(HirdlsEStop::default(), estop),
     }
 }
 
@@ -577,14 +668,7 @@ pub unsafe extern "C" fn hirdlsEmergencyMonitor(
         // SAFETY: both non-NULL (checked) and valid for writing.
         unsafe {
             *stopped = c_int::from(stop.is_some());
-            *out = stop.map_or(HirdlsEStop::default(), |s| HirdlsEStop {
-                time: s.time,
-                axis: c_int::from(s.axis == MirrorAxis::El),
-                az_stop_time: s.az.stop_time,
-                az_stop_angle: s.az.stop_angle,
-                el_stop_time: s.el.stop_time,
-                el_stop_angle: s.el.stop_angle,
-            });
+            *out = stop.as_ref().map_or(HirdlsEStop::default(), estop);
         }
         Ok(())
     })
