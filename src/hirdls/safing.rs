@@ -833,6 +833,40 @@ mod tests {
         );
     }
 
+    /// The memo says case 3's second half has the limiting acceleration;
+    /// with half-intervals of t_d, Eqs. 1–3 give both halves below alpha_x
+    /// (README, HIRDLS choices).
+    #[test]
+    fn case_3_second_half_is_below_alpha_x() {
+        let c = Config::example();
+        let ax = c.az.safing_accel;
+        let mut r = TestRng(3);
+        for _ in 0..1000 {
+            let az = r.next(1000., 40_000.);
+            // Moving toward 0 slowly enough to stop in time: case 3.
+            let w = -r.next(0.01, 0.99) * (2. * ax * az).sqrt();
+            let s = MirrorState {
+                az,
+                az_rate: w,
+                ..Default::default()
+            };
+            let p = SafingPlan::from_state(s, 0., &c, AccelProfile::Constant).unwrap();
+            assert_eq!(p.az.case, 3);
+            assert!(
+                p.az.accel_second.abs() < ax && p.az.accel_first.abs() < ax,
+                "{p:?}"
+            );
+        }
+        let s = MirrorState {
+            az: 10_000.,
+            az_rate: -5000.,
+            ..Default::default()
+        };
+        let p = SafingPlan::from_state(s, 0., &c, AccelProfile::Constant).unwrap();
+        assert_relative_eq!(p.az.accel_first, -33_750., max_relative = 1e-12);
+        assert_relative_eq!(p.az.accel_second, 45_000., max_relative = 1e-12);
+    }
+
     #[test]
     fn borderlines() {
         let c = Config::example();
