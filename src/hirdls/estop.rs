@@ -69,6 +69,36 @@ pub struct Braking {
 }
 
 impl Braking {
+    /// The axis at time `s`, braking having begun at `t_b` (the stop's
+    /// `time`): constant deceleration from `from` to rest at `stop_angle`,
+    /// then rest.
+    ///
+    /// ```
+    /// use jm::hirdls::{AxisState, Braking};
+    /// let b = Braking { from: AxisState { angle: 0.0, rate: 10.0, accel: 0.0 }, stop_time: 3.0, stop_angle: 10.0 };
+    /// assert_eq!(b.at(1.0, 1.0).accel, -5.0);
+    /// assert_eq!(b.at(1.0, 2.0).angle, 7.5);
+    /// assert_eq!(b.at(1.0, 5.0).angle, 10.0);
+    /// ```
+    #[must_use]
+    pub fn at(&self, t_b: f64, s: f64) -> AxisState {
+        let (w, len) = (self.from.rate, self.stop_time - t_b);
+        if s >= self.stop_time || len <= 0. {
+            return AxisState {
+                angle: self.stop_angle,
+                rate: 0.,
+                accel: 0.,
+            };
+        }
+        let a = -w / len;
+        let tau = s - t_b;
+        AxisState {
+            angle: self.from.angle + w * tau + a * tau * tau / 2.,
+            rate: w + a * tau,
+            accel: a,
+        }
+    }
+
     fn new(c: &AxisConfig, t: f64, from: AxisState) -> Braking {
         let a = c.emergency_accel;
         Braking {

@@ -21,7 +21,7 @@
 //! the limit (or `|wi|` itself is above it), the plan says so.
 
 use super::config::{AxisConfig, Config};
-use super::estop::{Braking, EStop, Monitor};
+use super::estop::{EStop, Monitor};
 use super::interp::{AccelProfile, AxisState, Half, MirrorAxis, Motion, Segment};
 use super::table::{Entry, MirrorState, ScanTable};
 
@@ -683,7 +683,7 @@ impl SafingPlan {
         let s = (t - self.start_time).max(0.);
         if let Some(e) = &self.estop {
             if s >= e.time {
-                return (braking_at(&e.az, e.time, s), braking_at(&e.el, e.time, s));
+                return (e.az.at(e.time, s), e.el.at(e.time, s));
             }
         }
         (
@@ -718,26 +718,6 @@ fn pieces_at(p: &Pieces, th: f64, w: f64, s: f64, profile: AccelProfile) -> Axis
         angle: end.0,
         rate: if p.as_slice().is_empty() { w } else { 0. },
         accel: 0.,
-    }
-}
-
-/// An axis braking from plan time `t_b` at plan time `s >= t_b`: constant
-/// deceleration to rest at its stop angle.
-fn braking_at(b: &Braking, t_b: f64, s: f64) -> AxisState {
-    let (w, len) = (b.from.rate, b.stop_time - t_b);
-    if s >= b.stop_time || len <= 0. {
-        return AxisState {
-            angle: b.stop_angle,
-            rate: 0.,
-            accel: 0.,
-        };
-    }
-    let a = -w / len;
-    let tau = s - t_b;
-    AxisState {
-        angle: b.from.angle + w * tau + a * tau * tau / 2.,
-        rate: w + a * tau,
-        accel: a,
     }
 }
 

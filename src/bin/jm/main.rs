@@ -542,7 +542,7 @@ fn safing_json(p: &SafingPlan) -> String {
         Some(e) => {
             let brake = |b: &jm::hirdls::Braking| {
                 let len = b.stop_time - e.time;
-                let accel = if len > 0. { -b.from.rate / len } else { 0. };
+                let accel = b.at(e.time, e.time).accel;
                 format!(
                     "{{\"from\":{{\"angle\":{},\"rate\":{}}},\"pieces\":[{{\"duration\":{len},\"accel\":{accel}}}],\"stop_time\":{},\"stop_angle\":{}}}",
                     b.from.angle, b.from.rate, b.stop_time, b.stop_angle
