@@ -427,13 +427,8 @@ mod tests {
     /// one (roots plus trials) find the same first feasible time.
     #[test]
     fn both_methods_agree_on_constant_velocity_targets() {
-        let mut seed = 7u64;
-        let mut rnd = |lo: f64, hi: f64| {
-            seed = seed
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            lo + (hi - lo) * ((seed >> 11) as f64 / (1u64 << 53) as f64)
-        };
+        let mut rng = crate::TestRng(7);
+        let mut rnd = |lo: f64, hi: f64| rng.next(lo, hi);
         let mut checked = 0;
         for _ in 0..5000 {
             let m = Move {

@@ -557,13 +557,8 @@ mod tests {
     /// rejected only by this check really passes it, and there are some.
     #[test]
     fn tyler_c_real_speed_check_is_exact() {
-        let mut seed = 12345u64;
-        let mut rnd = |lo: f64, hi: f64| {
-            seed = seed
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            lo + (hi - lo) * ((seed >> 11) as f64 / (1u64 << 53) as f64)
-        };
+        let mut rng = crate::TestRng(12345);
+        let mut rnd = |lo: f64, hi: f64| rng.next(lo, hi);
         let (mut accepted, mut rejected) = (0, 0);
         for _ in 0..3000 {
             let m = Move {

@@ -42,16 +42,8 @@ fn limits_toml() -> Config {
     }
 }
 
-struct Rng(u64);
-impl Rng {
-    fn next(&mut self, lo: f64, hi: f64) -> f64 {
-        self.0 = self
-            .0
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        lo + (hi - lo) * ((self.0 >> 11) as f64 / (1u64 << 53) as f64)
-    }
-}
+mod common;
+use common::Rng;
 
 /// The profile's acceleration `s` into a piece of length `h` and mean `a`.
 fn accel(p: AccelProfile, a: f64, h: f64, s: f64) -> f64 {
@@ -87,10 +79,10 @@ fn integrate(p: AccelProfile, pieces: &[Piece], th: f64, w: f64) -> [f64; 6] {
 
 fn random_state(r: &mut Rng, c: &Config) -> MirrorState {
     MirrorState {
-        az: r.next(c.az.min, c.az.max),
-        el: r.next(c.el.min, c.el.max),
-        az_rate: r.next(-c.az.rate_max, c.az.rate_max),
-        el_rate: r.next(-c.el.rate_max, c.el.rate_max),
+        az: r.range(c.az.min, c.az.max),
+        el: r.range(c.el.min, c.el.max),
+        az_rate: r.range(-c.az.rate_max, c.az.rate_max),
+        el_rate: r.range(-c.el.rate_max, c.el.rate_max),
     }
 }
 
@@ -103,7 +95,7 @@ fn braking_alone_stays_inside(c: &AxisConfig, th: f64, w: f64, p: AccelProfile) 
 
 #[test]
 fn no_plan_passes_a_limit() {
-    let mut r = Rng(9);
+    let mut r = Rng::new(9);
     let mut counts = std::collections::BTreeMap::new();
     let mut checked = 0;
     for (name, c) in [

@@ -35,18 +35,5 @@ pub use report::{AxisReport, Report, Violation, ViolationKind};
 pub use safing::{AxisSafing, Piece, Pieces, SafingMethod, SafingPlan, Travel, SAFING_MONITOR_HZ};
 pub use table::{CsvError, CsvErrorKind, Entry, MirrorState, ScanTable, CSV_HEADER};
 
-/// A seeded generator for the module's randomised tests.
 #[cfg(test)]
-pub(crate) struct TestRng(pub(crate) u64);
-
-#[cfg(test)]
-impl TestRng {
-    /// Uniform in `[lo, hi)`.
-    pub(crate) fn next(&mut self, lo: f64, hi: f64) -> f64 {
-        self.0 = self
-            .0
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        lo + (hi - lo) * ((self.0 >> 11) as f64 / (1u64 << 53) as f64)
-    }
-}
+pub(crate) use crate::TestRng;
