@@ -90,6 +90,41 @@ int main(void)
   CHECK(sf.az_n_pieces == 2 && sf.el_n_pieces == 2 && sf.el_travel_max <= 0.);
   CHECK_CODE(hirdlsSafeDuring(m, &c, 0.2, &sf), hirdlsOk);
   CHECK(sf.start_time == 0.25 && fabs(sf.start.az - 500.) < 1e-9);
+  /* the memo's three alternatives at t = 0.2, where az accelerates at 16000
+     and el at -32000: (1) at once, (2) at the half-interval, (3) by threshold */
+  CHECK_CODE(hirdlsSafeWhen(m, &c, 0.2, 1, 0., &sf), hirdlsOk);
+  CHECK(sf.start_time == 0.2 && fabs(sf.start.az - 320.) < 1e-9 && fabs(sf.start.el_rate + 6400.) < 1e-9);
+  CHECK_CODE(hirdlsSafeWhen(m, &c, 0.2, 2, 0., &sf), hirdlsOk);
+  CHECK(sf.start_time == 0.25);
+  CHECK_CODE(hirdlsSafeWhen(m, &c, 0.2, 3, 40000., &sf), hirdlsOk);
+  CHECK(sf.start_time == 0.2);
+  CHECK_CODE(hirdlsSafeWhen(m, &c, 0.2, 3, 20000., &sf), hirdlsOk);
+  CHECK(sf.start_time == 0.25); /* el's 32000 is above it */
+  CHECK_CODE(hirdlsSafeWhen(m, &c, 0.2, 3, -1., &sf), hirdlsBadNumber);
+  CHECK_CODE(hirdlsSafeWhen(m, &c, 0.2, 0, 0., &sf), hirdlsBadAlternative);
+  CHECK_CODE(hirdlsSafeWhen(m, &c, 0.2, 4, 0., &sf), hirdlsBadAlternative);
+  CHECK_CODE(hirdlsSafeWhen(NULL, &c, 0.2, 1, 0., &sf), hirdlsNullPointer);
+  CHECK_CODE(hirdlsSafeWhen(m, &c, 0.2, 1, 0., NULL), hirdlsNullPointer);
+  /* alpha_x and alpha_E from the drives (the memo's derivation): 2 drives of
+     50, spring 0.5 over +-40, inertia 2: (100 - 0.5*40)/2 and (100 + 0.5*30)/2 */
+  {
+    HirdlsAxisConfig ax = c.el, out;
+    HirdlsMotor mo;
+    ax.inertia = 2.; ax.spring = 0.5; ax.min = -40.; ax.max = 40.; ax.neutral = 0.;
+    mo.torque = 50.; mo.drives = 2; mo.working = 2;
+    CHECK_CODE(hirdlsAxisWithMotor(&ax, &mo, &out), hirdlsOk);
+    CHECK(out.safing_accel == 40. && out.emergency_accel == 57.5 && out.max == 40.);
+    mo.working = 1; /* one elevation drive out */
+    CHECK_CODE(hirdlsAxisWithMotor(&ax, &mo, &ax), hirdlsOk); /* in place */
+    CHECK(ax.safing_accel == 15. && ax.emergency_accel == 32.5);
+    mo.working = 3;
+    CHECK_CODE(hirdlsAxisWithMotor(&ax, &mo, &out), hirdlsBadConfig);
+    mo.working = 1; mo.torque = 10.; /* cannot hold the spring at the limit */
+    CHECK_CODE(hirdlsAxisWithMotor(&ax, &mo, &out), hirdlsBadConfig);
+    CHECK_CODE(hirdlsAxisWithMotor(NULL, &mo, &out), hirdlsNullPointer);
+    CHECK_CODE(hirdlsAxisWithMotor(&ax, NULL, &out), hirdlsNullPointer);
+    CHECK_CODE(hirdlsAxisWithMotor(&ax, &mo, NULL), hirdlsNullPointer);
+  }
   /* issue 9's reproducer (rates as examples/limits.toml): the memo's plan
      would pass az max 50000; braking first stops at 46125 and stays inside */
   c.az.rate_max = 40000.; c.el.rate_max = 40000.; c.el.safe = -10000.;
@@ -127,7 +162,7 @@ int main(void)
   hirdlsMotionFree(NULL);
 
   /* messages */
-  for (i = 0; i <= hirdlsInternalError; i++) CHECK(hirdlsStrError(i) != NULL && strlen(hirdlsStrError(i)) > 0);
+  for (i = 0; i <= hirdlsBadAlternative; i++) CHECK(hirdlsStrError(i) != NULL && strlen(hirdlsStrError(i)) > 0);
   CHECK(strcmp(hirdlsStrError(hirdlsCsvError), "malformed scan-table CSV") == 0);
   CHECK(strcmp(hirdlsStrError(99), "unknown HIRDLS status") == 0);
   return check_summary("test_hirdls");

@@ -11,6 +11,7 @@
 #define HIRDLS_H
 
 #include <stddef.h>
+#include <stdint.h>
 
 /*
  Status codes of the HIRDLS C API.
@@ -47,7 +48,11 @@ typedef enum HirdlsStatus {
   /*
    An internal error (a caught panic).
    */
-  hirdlsInternalError
+  hirdlsInternalError,
+  /*
+   The safing alternative is not 1, 2 or 3.
+   */
+  hirdlsBadAlternative
 } HirdlsStatus;
 
 /*
@@ -145,11 +150,11 @@ typedef struct HirdlsAxisConfig {
    */
   double safe;
   /*
-   Maximum acceleration `alpha_x` for safing.
+   Maximum acceleration `alpha_x` for safing (given, or from a Motor).
    */
   double safing_accel;
   /*
-   Emergency acceleration `alpha_E` for the e-stop.
+   Emergency acceleration `alpha_E` for the e-stop (given, or from a Motor).
    */
   double emergency_accel;
 } HirdlsAxisConfig;
@@ -382,6 +387,24 @@ typedef struct HirdlsSafing {
   struct HirdlsEStop estop_info;
 } HirdlsSafing;
 
+/*
+ The drives of one axis, from which `alpha_x` and `alpha_E` are derived.
+ */
+typedef struct HirdlsMotor {
+  /*
+   Peak torque of one drive.
+   */
+  double torque;
+  /*
+   Number of drives on the axis.
+   */
+  uint32_t drives;
+  /*
+   Number of them working (the memo: elevation may run on one of two).
+   */
+  uint32_t working;
+} HirdlsMotor;
+
 #ifdef __cplusplus
 extern "C" {
 #endif /* __cplusplus */
@@ -443,7 +466,7 @@ int hirdlsSafeFromState(const struct HirdlsConfig *cfg,
                         struct HirdlsSafing *out);
 
 /*
- Plans safing for a command at time `t` during a motion (release
+ Plans safing for a command at time `t` during a motion (alternative 2).
  */
 int hirdlsSafeDuring(const struct HirdlsMotion *m,
                      const struct HirdlsConfig *cfg,
@@ -451,7 +474,24 @@ int hirdlsSafeDuring(const struct HirdlsMotion *m,
                      struct HirdlsSafing *out);
 
 /*
- Monitors a motion sampled at `rate_hz`, looking one sample ahead. Sets
+ Plans safing for a command at time `t` during a motion, by alternative.
+ */
+int hirdlsSafeWhen(const struct HirdlsMotion *m,
+                   const struct HirdlsConfig *cfg,
+                   double t,
+                   int alternative,
+                   double threshold,
+                   struct HirdlsSafing *out);
+
+/*
+ Derives an axis's safing and emergency accelerations from its drives.
+ */
+int hirdlsAxisWithMotor(const struct HirdlsAxisConfig *axis,
+                        const struct HirdlsMotor *motor,
+                        struct HirdlsAxisConfig *out);
+
+/*
+ Monitors a motion sampled at `rate_hz`, looking one sample ahead.
  */
 int hirdlsEmergencyMonitor(const struct HirdlsMotion *m,
                            const struct HirdlsConfig *cfg,

@@ -8,7 +8,8 @@
 //! own travel field or its `eval`.
 
 use jm::hirdls::{
-    can_stop, AccelProfile, AxisConfig, Config, MirrorState, Piece, SafingMethod, SafingPlan,
+    can_stop, AccelProfile, AxisConfig, Config, MirrorState, Monitor, Piece, SafingMethod,
+    SafingPlan, SAFING_MONITOR_HZ,
 };
 use std::f64::consts::PI;
 
@@ -125,6 +126,14 @@ fn no_plan_passes_a_limit() {
                         "{name} {p:?} {s:?}: {plan:?}"
                     );
                 }
+                // The flight monitor, watching what the plan commands, agrees:
+                // it brakes exactly an e-stop plan (the same stop), never a
+                // plan inside the limits.
+                assert_eq!(
+                    Monitor::LookAhead.run_plan(&plan, &c, SAFING_MONITOR_HZ),
+                    Ok(plan.estop),
+                    "{name} {p:?} {s:?}: {plan:?}"
+                );
                 if plan.method == SafingMethod::EStop {
                     // Refused for a stated cause, and the e-stop stops inside.
                     assert!(plan.limit_passed.is_some(), "{plan:?}");
@@ -149,9 +158,9 @@ fn no_plan_passes_a_limit() {
                     assert!((end - a.safe).abs() <= tol, "{end} {plan:?}");
                     assert!(v_end.abs() <= 1e-6 * a.rate_max, "{v_end} {plan:?}");
                     // Within alpha_x, except a brake-first plan's braking,
-                    // which may use the axis's accel_max.
+                    // which may brake up to accel_max capped at alpha_E.
                     let limit = if plan.method == SafingMethod::BrakeFirst {
-                        a.accel_max.max(a.safing_accel)
+                        a.accel_max.min(a.emergency_accel).max(a.safing_accel)
                     } else {
                         a.safing_accel
                     };
@@ -195,4 +204,36 @@ fn the_reproducer_stays_inside() {
     assert!(plan.az.travel.max <= 50_000.);
     // Braking at 1e5 from 35,000/s stops 6,125 further: 46,125.
     assert!((plan.az.travel.max - 46_125.).abs() < 1e-6, "{plan:?}");
+}
+
+/// The memo's own plan under the flight monitor: where it would pass a
+/// limit the look-ahead e-stop brakes it, inside the limits whenever the
+/// start could still stop there (Eq. 10); a memo plan inside the limits
+/// (all within alpha_x <= alpha_E) is never braked.
+#[test]
+fn the_monitor_brakes_every_memo_plan_that_passes_a_limit() {
+    let mut r = Rng::new(10);
+    let mut braked = 0;
+    for c in [Config::example(), limits_toml()] {
+        for p in [AccelProfile::Constant, AccelProfile::Versine] {
+            for _ in 0..1500 {
+                let s = random_state(&mut r, &c);
+                let memo = SafingPlan::memo(s, 0., &c, p).unwrap();
+                assert_eq!(memo.method, SafingMethod::Memo);
+                let stop = Monitor::LookAhead
+                    .run_plan(&memo, &c, SAFING_MONITOR_HZ)
+                    .unwrap();
+                if memo.within_limits {
+                    assert_eq!(stop, None, "{s:?}: {memo:?}");
+                    continue;
+                }
+                let e = stop.expect("a plan passing a limit is braked");
+                let stoppable =
+                    can_stop(&c.az, s.az, s.az_rate) && can_stop(&c.el, s.el, s.el_rate);
+                assert_eq!(e.inside(&c), stoppable, "{s:?}: {e:?}");
+                braked += 1;
+            }
+        }
+    }
+    assert!(braked > 300, "{braked}");
 }

@@ -34,10 +34,12 @@ pub enum HirdlsStatus {
     hirdlsBadNumber,
     /// An internal error (a caught panic).
     hirdlsInternalError,
+    /// The safing alternative is not 1, 2 or 3.
+    hirdlsBadAlternative,
 }
 
 impl HirdlsStatus {
-    const ALL: [HirdlsStatus; 8] = [
+    const ALL: [HirdlsStatus; 9] = [
         HirdlsStatus::hirdlsOk,
         HirdlsStatus::hirdlsNullPointer,
         HirdlsStatus::hirdlsBadProfile,
@@ -46,6 +48,7 @@ impl HirdlsStatus {
         HirdlsStatus::hirdlsBadConfig,
         HirdlsStatus::hirdlsBadNumber,
         HirdlsStatus::hirdlsInternalError,
+        HirdlsStatus::hirdlsBadAlternative,
     ];
 
     fn message(self) -> &'static CStr {
@@ -58,6 +61,9 @@ impl HirdlsStatus {
             HirdlsStatus::hirdlsBadConfig => c"unusable configuration value",
             HirdlsStatus::hirdlsBadNumber => c"time or rate not finite or not positive",
             HirdlsStatus::hirdlsInternalError => c"internal error",
+            HirdlsStatus::hirdlsBadAlternative => {
+                c"unknown safing alternative (1 at once, 2 finish the half-interval, 3 by threshold)"
+            }
         }
     }
 }
@@ -525,8 +531,10 @@ pub unsafe extern "C" fn hirdlsSafeFromState(
     })
 }
 
-/// Plans safing for a command at time `t` during a motion (release
-/// behaviour: the motion finishes to the next half-interval boundary).
+/// Plans safing for a command at time `t` during a motion (alternative 2).
+///
+/// The memo's release behaviour: the motion finishes to the next
+/// half-interval boundary, then safes from there.
 ///
 /// # Safety
 /// `m`, `cfg` NULL or valid; `out` NULL or valid for writing.
@@ -561,6 +569,102 @@ pub unsafe extern "C" fn hirdlsSafeDuring(
         let plan = h::SafingPlan::during(&m.0, t, &c).map_err(|_| HirdlsStatus::hirdlsBadNumber)?;
         // SAFETY: NULL or valid for writing.
         unsafe { put(out, safing(&plan)) }
+    })
+}
+
+/// Plans safing for a command at time `t` during a motion, by alternative.
+///
+/// The memo's alternatives: 1 starts at once; 2 finishes the motion to the
+/// next half-interval boundary first (as `hirdlsSafeDuring`); 3 finishes it
+/// only when the commanded |acceleration| on either axis at `t` is above
+/// `threshold`, else starts at once. `threshold` is read for 3 only, and
+/// must then be finite and not negative (else `hirdlsBadNumber`); another
+/// alternative is `hirdlsBadAlternative`.
+///
+/// # Safety
+/// `m`, `cfg` NULL or valid; `out` NULL or valid for writing.
+///
+/// ```
+/// use jm::ffi::hirdls::*;
+/// let mut t = std::ptr::null_mut();
+/// assert_eq!(unsafe { hirdlsTableFromCsv(c"dt,az,el,az_rate,el_rate\n1,1000,0,0,0\n".as_ptr(), std::ptr::null(), &mut t, std::ptr::null_mut(), std::ptr::null_mut()) }, 0);
+/// let mut m = std::ptr::null_mut();
+/// assert_eq!(unsafe { hirdlsMotionNew(t, 0, &mut m) }, 0);
+/// let c = jm::hirdls::Config::example();
+/// let mut p = HirdlsSafing::default();
+/// assert_eq!(unsafe { hirdlsSafeWhen(m, &c, 0.2, 3, 5000.0, &mut p) }, 0);
+/// assert_eq!(p.start_time, 0.2); // |accel| 4000 is not above 5000
+/// assert_eq!(unsafe { hirdlsSafeWhen(m, &c, 0.2, 4, 0.0, &mut p) }, HirdlsStatus::hirdlsBadAlternative as i32);
+/// unsafe { hirdlsMotionFree(m); hirdlsTableFree(t) };
+/// ```
+#[no_mangle]
+pub unsafe extern "C" fn hirdlsSafeWhen(
+    m: *const HirdlsMotion,
+    cfg: *const h::Config,
+    t: f64,
+    alternative: c_int,
+    threshold: f64,
+    out: *mut HirdlsSafing,
+) -> c_int {
+    guard(|| {
+        // SAFETY: NULL or valid, per the contract.
+        let m = unsafe { m.as_ref() }.ok_or(HirdlsStatus::hirdlsNullPointer)?;
+        // SAFETY: NULL or valid.
+        let c = unsafe { config(cfg) }?;
+        let start = match alternative {
+            1 => h::SafingStart::Immediately,
+            2 => h::SafingStart::FinishHalf,
+            3 => h::SafingStart::Threshold(threshold),
+            _ => return Err(HirdlsStatus::hirdlsBadAlternative),
+        };
+        let plan =
+            h::SafingPlan::when(&m.0, t, &c, start).map_err(|_| HirdlsStatus::hirdlsBadNumber)?;
+        // SAFETY: NULL or valid for writing.
+        unsafe { put(out, safing(&plan)) }
+    })
+}
+
+/// Derives an axis's safing and emergency accelerations from its drives.
+///
+/// `*out` is `*axis` with `safing_accel` (alpha_x) and `emergency_accel`
+/// (alpha_E) computed from `motor` as the HIRDLS memo does (Rust
+/// `jm::hirdls::Motor`): the working drives' torque less the spring's at
+/// the limit farthest from neutral, and plus the spring's at 3/4 of the
+/// excursion to the nearer limit, over the inertia. `hirdlsBadConfig` when
+/// the motor or axis data are unusable or the drives cannot overcome the
+/// spring; `out` may be `axis`.
+///
+/// # Safety
+/// `axis`, `motor` NULL or valid; `out` NULL or valid for writing.
+///
+/// ```
+/// use jm::ffi::hirdls::*;
+/// use jm::hirdls::{AxisConfig, Motor};
+/// let mut a = AxisConfig { inertia: 0.25, ..AxisConfig::example() };
+/// let m = Motor { torque: 25_000.0, drives: 2, working: 1 };
+/// assert_eq!(unsafe { hirdlsAxisWithMotor(&a, &m, &mut a) }, 0);
+/// assert_eq!(a.safing_accel, 100_000.0);
+/// ```
+#[no_mangle]
+pub unsafe extern "C" fn hirdlsAxisWithMotor(
+    axis: *const h::AxisConfig,
+    motor: *const h::Motor,
+    out: *mut h::AxisConfig,
+) -> c_int {
+    guard(|| {
+        // SAFETY: NULL or valid, per the contract.
+        let a = *unsafe { axis.as_ref() }.ok_or(HirdlsStatus::hirdlsNullPointer)?;
+        // SAFETY: NULL or valid.
+        let m = *unsafe { motor.as_ref() }.ok_or(HirdlsStatus::hirdlsNullPointer)?;
+        if out.is_null() {
+            return Err(HirdlsStatus::hirdlsNullPointer);
+        }
+        let derived = a
+            .with_motor(&m)
+            .map_err(|_| HirdlsStatus::hirdlsBadConfig)?;
+        // SAFETY: NULL or valid for writing (it may alias `axis`, which was
+        // copied out above).
+        unsafe { put(out, derived) }
     })
 }
 
@@ -625,8 +729,9 @@ fn safing(p: &h::SafingPlan) -> HirdlsSafing {
     }
 }
 
-/// Monitors a motion sampled at `rate_hz`, looking one sample ahead. Sets
-/// `*stopped` to 1 and fills `out` when an emergency stop is needed, else 0.
+/// Monitors a motion sampled at `rate_hz`, looking one sample ahead.
+///
+/// Sets `*stopped` to 1 and fills `out` when an emergency stop is needed, else 0.
 ///
 /// # Safety
 /// `m`, `cfg` NULL or valid; `out`, `stopped` NULL or valid for writing.

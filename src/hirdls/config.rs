@@ -17,7 +17,7 @@ use super::table::MirrorState;
 #[cfg_attr(
     feature = "cli",
     derive(serde::Deserialize),
-    serde(deny_unknown_fields)
+    serde(try_from = "AxisSpec")
 )]
 pub struct AxisConfig {
     /// Lowest allowed angle.
@@ -41,10 +41,233 @@ pub struct AxisConfig {
     pub neutral: f64,
     /// The safe angle.
     pub safe: f64,
-    /// Maximum acceleration `alpha_x` for safing.
+    /// Maximum acceleration `alpha_x` for safing (given, or from a Motor).
+    ///
+    /// [`Motor::safing_accel`] derives it from the drives.
     pub safing_accel: f64,
-    /// Emergency acceleration `alpha_E` for the e-stop.
+    /// Emergency acceleration `alpha_E` for the e-stop (given, or from a Motor).
+    ///
+    /// [`Motor::emergency_accel`] derives it from the drives.
     pub emergency_accel: f64,
+}
+
+/// The drives of one axis, from which `alpha_x` and `alpha_E` are derived.
+///
+/// The derivation is the HIRDLS memo's.
+///
+/// Torques and inertia are in the config's units, so that torque / inertia
+/// is an acceleration (with `examples/limits.toml`: N*m and N*m per
+/// urad/s^2, giving urad/s^2). The memo's derivation, made explicit:
+///
+/// - `alpha_x` (safing, [`Motor::safing_accel`]) is "determined by the
+///   maximum torque from the motor(s) (which may vary, depending on whether
+///   both of the elevation drives are operational), the restorative torque
+///   (for elevation), and the moment of inertia". Safing must be able to
+///   accelerate either way from anywhere in the travel, so the spring is
+///   taken at its strongest against the drives, at the limit farthest from
+///   `neutral`: `(working*torque - spring*max(|max - neutral|, |min -
+///   neutral|)) / inertia`.
+/// - `alpha_E` (e-stop, [`Motor::emergency_accel`]) "includes the
+///   restorative torque", which near a limit points back toward `neutral`
+///   and helps the brake; the memo sets it "to the torque at some angle
+///   (say, at 3/4ths of the maximum excursion)", not at the limit. One
+///   constant serves both limits, so the side that gives the smaller value
+///   is taken: `(working*torque + spring*0.75*min(max - neutral, neutral -
+///   min)) / inertia`.
+///
+/// ```
+/// use jm::hirdls::{AxisConfig, Motor};
+/// let el = AxisConfig { min: -40.0, max: 40.0, neutral: 0.0, spring: 0.5, inertia: 2.0, ..AxisConfig::example() };
+/// let both = Motor { torque: 50.0, drives: 2, working: 2 };
+/// assert_eq!(both.safing_accel(&el), Ok((100.0 - 0.5 * 40.0) / 2.0));
+/// assert_eq!(both.emergency_accel(&el), Ok((100.0 + 0.5 * 30.0) / 2.0));
+/// let one = Motor { working: 1, ..both };
+/// assert_eq!(one.safing_accel(&el), Ok((50.0 - 20.0) / 2.0));
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[repr(C)]
+#[cfg_attr(feature = "cli", derive(serde::Deserialize), serde(from = "MotorSpec"))]
+pub struct Motor {
+    /// Peak torque of one drive.
+    pub torque: f64,
+    /// Number of drives on the axis.
+    pub drives: u32,
+    /// Number of them working (the memo: elevation may run on one of two).
+    pub working: u32,
+}
+
+impl Motor {
+    /// The first unusable field, by name: `torque` positive and finite,
+    /// `working` at least 1 and at most `drives`.
+    ///
+    /// ```
+    /// let m = jm::hirdls::Motor { torque: 1.0, drives: 2, working: 3 };
+    /// assert_eq!(m.check(), Err("working"));
+    /// ```
+    pub fn check(&self) -> Result<(), &'static str> {
+        if !(self.torque > 0. && self.torque.is_finite()) {
+            Err("torque")
+        } else if self.drives == 0 {
+            Err("drives")
+        } else if self.working == 0 || self.working > self.drives {
+            Err("working")
+        } else {
+            Ok(())
+        }
+    }
+
+    fn per_inertia(&self, axis: &AxisConfig, spring_torque: f64) -> Result<f64, &'static str> {
+        self.check()?;
+        if !(axis.inertia > 0. && axis.inertia.is_finite()) {
+            return Err("inertia");
+        }
+        if !axis.spring.is_finite() {
+            return Err("spring");
+        }
+        if !(axis.min < axis.max && axis.neutral.is_finite()) {
+            return Err(if axis.min < axis.max {
+                "neutral"
+            } else {
+                "max"
+            });
+        }
+        let a = (f64::from(self.working) * self.torque + spring_torque) / axis.inertia;
+        if a > 0. && a.is_finite() {
+            Ok(a)
+        } else {
+            // The drives cannot overcome the spring: no usable acceleration.
+            Err("torque")
+        }
+    }
+
+    /// `alpha_x`: the working drives' torque less the spring's at the
+    /// limit farthest from neutral, over the inertia. An error names the
+    /// unusable value (`torque` when the drives cannot overcome the spring).
+    ///
+    /// ```
+    /// use jm::hirdls::{AxisConfig, Motor};
+    /// let a = AxisConfig { inertia: 1e-8, spring: 0.0, ..AxisConfig::example() };
+    /// assert_eq!(Motor { torque: 1e-3, drives: 1, working: 1 }.safing_accel(&a), Ok(1e-3 / 1e-8));
+    /// let weak = AxisConfig { spring: 1.0, ..a };
+    /// assert_eq!(Motor { torque: 1e-3, drives: 1, working: 1 }.safing_accel(&weak), Err("torque"));
+    /// ```
+    pub fn safing_accel(&self, axis: &AxisConfig) -> Result<f64, &'static str> {
+        let reach = (axis.max - axis.neutral)
+            .abs()
+            .max((axis.min - axis.neutral).abs());
+        self.per_inertia(axis, -axis.spring.abs() * reach)
+    }
+
+    /// `alpha_E`: the working drives' torque plus the spring's at 3/4 of
+    /// the excursion from neutral to the nearer limit, over the inertia.
+    ///
+    /// ```
+    /// use jm::hirdls::{AxisConfig, Motor};
+    /// let a = AxisConfig { min: -100.0, max: 60.0, neutral: 0.0, spring: 1.0, inertia: 1.0, ..AxisConfig::example() };
+    /// assert_eq!(Motor { torque: 10.0, drives: 1, working: 1 }.emergency_accel(&a), Ok(10.0 + 45.0));
+    /// ```
+    pub fn emergency_accel(&self, axis: &AxisConfig) -> Result<f64, &'static str> {
+        let excursion = (axis.max - axis.neutral).min(axis.neutral - axis.min);
+        self.per_inertia(axis, axis.spring * 0.75 * excursion)
+    }
+}
+
+impl AxisConfig {
+    /// This axis with `safing_accel` and `emergency_accel` derived from its
+    /// drives ([`Motor`]); an error names the unusable value.
+    ///
+    /// ```
+    /// use jm::hirdls::{AxisConfig, Motor};
+    /// let a = AxisConfig { inertia: 0.25, ..AxisConfig::example() }
+    ///     .with_motor(&Motor { torque: 25_000.0, drives: 1, working: 1 })
+    ///     .unwrap();
+    /// assert_eq!((a.safing_accel, a.emergency_accel), (100_000.0, 100_000.0)); // no spring
+    /// ```
+    pub fn with_motor(self, motor: &Motor) -> Result<AxisConfig, &'static str> {
+        Ok(AxisConfig {
+            safing_accel: motor.safing_accel(&self)?,
+            emergency_accel: motor.emergency_accel(&self)?,
+            ..self
+        })
+    }
+}
+
+/// `[az]`/`[el]` as written in a TOML configuration: either the two
+/// accelerations or a `motor` table to derive them from.
+#[cfg(feature = "cli")]
+#[derive(serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+struct AxisSpec {
+    min: f64,
+    max: f64,
+    rate_max: f64,
+    accel_max: f64,
+    inertia: f64,
+    torque_constant: f64,
+    resistance: f64,
+    #[serde(default)]
+    spring: f64,
+    neutral: f64,
+    safe: f64,
+    safing_accel: Option<f64>,
+    emergency_accel: Option<f64>,
+    motor: Option<Motor>,
+}
+
+#[cfg(feature = "cli")]
+impl TryFrom<AxisSpec> for AxisConfig {
+    type Error = String;
+
+    fn try_from(s: AxisSpec) -> Result<AxisConfig, String> {
+        let base = AxisConfig {
+            min: s.min,
+            max: s.max,
+            rate_max: s.rate_max,
+            accel_max: s.accel_max,
+            inertia: s.inertia,
+            torque_constant: s.torque_constant,
+            resistance: s.resistance,
+            spring: s.spring,
+            neutral: s.neutral,
+            safe: s.safe,
+            safing_accel: s.safing_accel.unwrap_or(f64::NAN),
+            emergency_accel: s.emergency_accel.unwrap_or(f64::NAN),
+        };
+        match (s.safing_accel, s.emergency_accel, s.motor) {
+            (Some(_), Some(_), None) => Ok(base),
+            (None, None, Some(m)) => base
+                .with_motor(&m)
+                .map_err(|k| format!("motor: `{k}` is not usable (alpha_x or alpha_E would not be positive)")),
+            (_, _, Some(_)) => Err(
+                "give `safing_accel` and `emergency_accel`, or a `motor` table to derive them from, not both"
+                    .into(),
+            ),
+            (None, _, None) => Err("missing field `safing_accel` (or a `motor` table)".into()),
+            (_, None, None) => Err("missing field `emergency_accel` (or a `motor` table)".into()),
+        }
+    }
+}
+
+/// `motor` as written in a TOML configuration (`working` defaults to
+/// `drives`).
+#[cfg(feature = "cli")]
+#[derive(serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+struct MotorSpec {
+    torque: f64,
+    drives: u32,
+    working: Option<u32>,
+}
+
+#[cfg(feature = "cli")]
+impl From<MotorSpec> for Motor {
+    fn from(s: MotorSpec) -> Motor {
+        Motor {
+            torque: s.torque,
+            drives: s.drives,
+            working: s.working.unwrap_or(s.drives),
+        }
+    }
 }
 
 impl AxisConfig {

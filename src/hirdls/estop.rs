@@ -189,16 +189,69 @@ impl Monitor {
             ));
         }
         cfg.validated()?;
-        Ok(self.scan(motion, cfg, rate_hz))
-    }
-
-    fn scan(self, motion: &Motion, cfg: &Config, rate_hz: f64) -> Option<EStop> {
-        let state = |t: f64| {
+        Ok(self.scan(motion.duration(), cfg, rate_hz, |t| {
             (
                 motion.eval(MirrorAxis::Az, t),
                 motion.eval(MirrorAxis::El, t),
             )
-        };
+        }))
+    }
+
+    /// Samples a safing plan's commanded motion ([`SafingPlan::commanded`],
+    /// without any e-stop of its own) at `rate_hz` from `start_time` to
+    /// its end, and returns the emergency stop, if one is needed, on the
+    /// plan's clock (`time` counts from `start_time`). For a
+    /// [`SafingMethod::EStop`](super::SafingMethod::EStop) plan at
+    /// [`SAFING_MONITOR_HZ`](super::SAFING_MONITOR_HZ) it is the plan's own
+    /// `estop`; for a plan inside the limits within `alpha_E` it is `None`.
+    ///
+    /// ```
+    /// use jm::hirdls::{AccelProfile, Config, MirrorState, Monitor, SafingPlan};
+    /// let c = Config::example();
+    /// let s = MirrorState { az: 40_000.0, az_rate: 20_000.0, ..Default::default() };
+    /// let memo = SafingPlan::memo(s, 0.0, &c, AccelProfile::Constant).unwrap();
+    /// let stop = Monitor::LookAhead.run_plan(&memo, &c, 1000.0).unwrap().unwrap();
+    /// assert!(stop.inside(&c)); // the memo's plan would pass az max; braked in time
+    /// let jm_plan = SafingPlan::from_state(s, 0.0, &c, AccelProfile::Constant).unwrap();
+    /// assert_eq!(Monitor::LookAhead.run_plan(&jm_plan, &c, 1000.0), Ok(None));
+    /// ```
+    pub fn run_plan(
+        self,
+        plan: &super::SafingPlan,
+        cfg: &Config,
+        rate_hz: f64,
+    ) -> Result<Option<EStop>, super::InputError> {
+        if !(rate_hz > 0. && rate_hz.is_finite()) {
+            return Err(super::InputError::new(
+                "rate",
+                "must be positive and finite",
+            ));
+        }
+        cfg.validated()?;
+        Ok(self.watch_plan(plan, cfg, rate_hz))
+    }
+
+    /// [`Self::run_plan`] with the inputs known to be usable.
+    pub(crate) fn watch_plan(
+        self,
+        plan: &super::SafingPlan,
+        cfg: &Config,
+        rate_hz: f64,
+    ) -> Option<EStop> {
+        let len = plan
+            .interval
+            .max(plan.az.pieces.duration())
+            .max(plan.el.pieces.duration());
+        self.scan(len, cfg, rate_hz, |s| plan.commanded(plan.start_time + s))
+    }
+
+    fn scan(
+        self,
+        duration: f64,
+        cfg: &Config,
+        rate_hz: f64,
+        state: impl Fn(f64) -> (AxisState, AxisState),
+    ) -> Option<EStop> {
         let unsafe_axis = |(az, el): (AxisState, AxisState)| {
             if !can_stop(&cfg.az, az.angle, az.rate) {
                 Some(MirrorAxis::Az)
@@ -217,7 +270,7 @@ impl Monitor {
                 el: Braking::new(&cfg.el, t, el),
             }
         };
-        let n = (motion.duration() * rate_hz).ceil() as usize;
+        let n = (duration * rate_hz).ceil() as usize;
         let t = |k: usize| k as f64 / rate_hz;
         // The first sample can only be judged as it is.
         if let Some(axis) = unsafe_axis(state(0.)) {

@@ -27,12 +27,14 @@ mod report;
 mod safing;
 mod table;
 
-pub use config::{AxisConfig, Config};
+pub use config::{AxisConfig, Config, Motor};
 pub use error::InputError;
 pub use estop::{can_stop, critical_rate, Braking, EStop, Monitor};
 pub use interp::{AccelProfile, AxisState, MirrorAxis, Motion, Segment};
 pub use report::{AxisReport, Report, Violation, ViolationKind};
-pub use safing::{AxisSafing, Piece, Pieces, SafingMethod, SafingPlan, Travel, SAFING_MONITOR_HZ};
+pub use safing::{
+    AxisSafing, Piece, Pieces, SafingMethod, SafingPlan, SafingStart, Travel, SAFING_MONITOR_HZ,
+};
 pub use table::{CsvError, CsvErrorKind, Entry, MirrorState, ScanTable, CSV_HEADER};
 
 #[cfg(test)]

@@ -101,8 +101,15 @@ impl Pieces {
         })
     }
 
-    /// Total duration.
-    fn duration(&self) -> f64 {
+    /// Total duration: when the axis comes to rest, from the plan's start.
+    ///
+    /// ```
+    /// use jm::hirdls::{AccelProfile, Config, MirrorState, SafingPlan};
+    /// let p = SafingPlan::from_state(MirrorState { az: 1000.0, ..Default::default() }, 0.0, &Config::example(), AccelProfile::Constant).unwrap();
+    /// assert_eq!(p.az.pieces.duration(), p.interval);
+    /// ```
+    #[must_use]
+    pub fn duration(&self) -> f64 {
         self.as_slice().iter().map(|q| q.duration).sum()
     }
 }
@@ -160,8 +167,9 @@ pub enum SafingMethod {
     /// The memo's two half-intervals at a longer interval, the shortest
     /// found that keeps both axes inside their limits.
     Retimed,
-    /// Each axis brakes to rest at `alpha_x` first, then moves from rest to
-    /// the safe angle (within `alpha_x` and `rate_max`).
+    /// Each axis brakes to rest at `alpha_x` first (where that would pass a
+    /// limit: at the smaller of `accel_max` and `alpha_E`), then moves from
+    /// rest to the safe angle (within `alpha_x` and `rate_max`).
     BrakeFirst,
     /// No plan found stays inside the limits: the memo's plan runs and the
     /// look-ahead e-stop (Eq. 10) brakes it ([`SafingPlan::estop`]).
@@ -184,6 +192,36 @@ impl SafingMethod {
             SafingMethod::EStop => "estop",
         }
     }
+}
+
+/// When a safing command that arrives during a scan starts: the memo's
+/// three alternatives ("to be considered prior to coding").
+///
+/// ```
+/// use jm::hirdls::{AccelProfile, Config, Motion, SafingPlan, SafingStart, ScanTable};
+/// let c = Config::example();
+/// let t = ScanTable::from_csv(c.initial, "dt,az,el,az_rate,el_rate\n1,1000,0,0,0\n").unwrap();
+/// let m = Motion::new(&t, AccelProfile::Constant); // 4,000 urad/s^2 in the first half
+/// let at = |start| SafingPlan::when(&m, 0.3, &c, start).unwrap().start_time;
+/// assert_eq!(at(SafingStart::Immediately), 0.3);
+/// assert_eq!(at(SafingStart::FinishHalf), 0.5);
+/// assert_eq!(at(SafingStart::Threshold(1000.0)), 0.5); // |accel| 4000 is above it
+/// assert_eq!(at(SafingStart::Threshold(5000.0)), 0.3); // below it: at once
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum SafingStart {
+    /// Alternative (1): start moving toward the safe position at once.
+    Immediately,
+    /// Alternative (2), the memo's release version: finish the motion in
+    /// progress to the next half-interval boundary, then safe from there
+    /// (it avoids a jerk).
+    FinishHalf,
+    /// Alternative (3): finish the half-interval as (2) when the magnitude
+    /// of the commanded acceleration, on either axis at the command time,
+    /// is above this threshold; otherwise start at once as (1). A jerk is
+    /// a jump of acceleration, so a small acceleration costs little to
+    /// leave. The threshold must be finite and not negative.
+    Threshold(f64),
 }
 
 /// How one axis is safed.
@@ -254,6 +292,12 @@ pub struct SafingPlan {
     safe: (f64, f64),
 }
 
+/// The brake-first plan's harder braking: `accel_max` capped at `alpha_E`,
+/// never below `alpha_x`.
+fn hard_brake(c: &AxisConfig) -> f64 {
+    c.accel_max.min(c.emergency_accel).max(c.safing_accel)
+}
+
 /// Eqs. 4–9 for one axis: the case and the half-interval.
 fn axis_half(thi: f64, wi: f64, ths: f64, ax: f64) -> (u8, f64) {
     let d = ths - thi;
@@ -313,6 +357,43 @@ impl SafingPlan {
         start.check("state ")?;
         super::error::finite("", &[("t0", t0)])?;
         cfg.validated()?;
+        Ok(Self::plan(start, t0, cfg, profile, true))
+    }
+
+    /// The memo's own plan from a state, as its release code would command
+    /// it: Eqs. 4–9 and the rate limit's lengthening (up to 10x), with no
+    /// replanning for the position limits ([`SafingMethod::Memo`] always;
+    /// `within_limits` and `limit_passed` still say whether it passes one,
+    /// and [`Monitor::run_plan`] finds the e-stop that would brake it).
+    ///
+    /// ```
+    /// use jm::hirdls::{AccelProfile, Config, MirrorState, SafingMethod, SafingPlan};
+    /// let s = MirrorState { az: 40_000.0, az_rate: 20_000.0, ..Default::default() };
+    /// let p = SafingPlan::memo(s, 0.0, &Config::example(), AccelProfile::Constant).unwrap();
+    /// assert_eq!(p.method, SafingMethod::Memo);
+    /// assert!(!p.within_limits); // it would pass az max = 50,000
+    /// ```
+    pub fn memo(
+        start: MirrorState,
+        t0: f64,
+        cfg: &Config,
+        profile: AccelProfile,
+    ) -> Result<SafingPlan, super::InputError> {
+        start.check("state ")?;
+        super::error::finite("", &[("t0", t0)])?;
+        cfg.validated()?;
+        Ok(Self::plan(start, t0, cfg, profile, false))
+    }
+
+    /// The memo's plan, and (`replan`) the limit-safe choice where it would
+    /// pass a limit. Inputs already checked.
+    fn plan(
+        start: MirrorState,
+        t0: f64,
+        cfg: &Config,
+        profile: AccelProfile,
+        replan: bool,
+    ) -> SafingPlan {
         let axes = Self::axes(&start, cfg);
         let halves =
             axes.map(|(th, w, c)| axis_half(th, w, c.safe, c.safing_accel / profile.peak_factor()));
@@ -330,8 +411,8 @@ impl SafingPlan {
             (10. * base, true, false)
         };
         let memo = Self::two_halves(start, t0, cfg, profile, halves, interval, extended, met);
-        if memo.within_limits {
-            return Ok(memo);
+        if memo.within_limits || !replan {
+            return memo;
         }
         // The memo's plan would pass a limit: the shortest of the other plans
         // that stays inside, preferring one that also meets the rate limit.
@@ -360,7 +441,7 @@ impl SafingPlan {
                 p.limit_passed = memo.limit_passed;
                 p
             });
-        // Braking at alpha_x first; failing that, at the axis's accel_max.
+        // Braking at alpha_x first; failing that, harder (up to alpha_E).
         let brake = |hard: bool| {
             let mut p = Self::brake_first(start, t0, cfg, profile, hard);
             p.limit_passed = memo.limit_passed;
@@ -378,19 +459,16 @@ impl SafingPlan {
                     .unwrap_or(std::cmp::Ordering::Equal)
             });
         if let Some(p) = best {
-            return Ok(p);
+            return p;
         }
         // Nothing stays inside: the memo's plan runs and the e-stop brakes it.
-        let estop = match memo.motion() {
-            Some(m) => Monitor::LookAhead.run(&m, cfg, SAFING_MONITOR_HZ)?,
-            None => None,
-        };
-        Ok(SafingPlan {
+        let estop = Monitor::LookAhead.watch_plan(&memo, cfg, SAFING_MONITOR_HZ);
+        SafingPlan {
             method: SafingMethod::EStop,
             within_limits: estop.is_some_and(|e| e.inside(cfg)),
             estop,
             ..memo
-        })
+        }
     }
 
     /// Each axis's `(angle, rate, config)` at the start.
@@ -456,9 +534,12 @@ impl SafingPlan {
         )
     }
 
-    /// Each axis brakes to rest at `alpha_x` (`hard`: at `accel_max`, the
-    /// axis's own limit), then moves from rest to the safe angle in two
-    /// equal halves within `alpha_x` and `rate_max`.
+    /// Each axis brakes to rest at `alpha_x` (`hard`: at the smaller of
+    /// `accel_max` and `alpha_E`, if more than `alpha_x`), then moves from
+    /// rest to the safe angle in two equal halves within `alpha_x` and
+    /// `rate_max`. Braking harder than `alpha_E` would gain nothing: a state
+    /// that cannot stop inside at `alpha_E` sets off the e-stop at once,
+    /// and a plan that brakes harder near a limit would set it off too.
     fn brake_first(
         start: MirrorState,
         t0: f64,
@@ -471,7 +552,7 @@ impl SafingPlan {
             let (th, w, c) = axes[i];
             let ax = c.safing_accel / profile.peak_factor();
             let ab = if hard {
-                c.accel_max.max(c.safing_accel) / profile.peak_factor()
+                hard_brake(c) / profile.peak_factor()
             } else {
                 ax
             };
@@ -592,13 +673,52 @@ impl SafingPlan {
     /// assert_eq!(p.start_time, 0.5); // the mid-point of the first interval
     /// ```
     pub fn during(motion: &Motion, t: f64, cfg: &Config) -> Result<SafingPlan, super::InputError> {
+        SafingPlan::when(motion, t, cfg, SafingStart::FinishHalf)
+    }
+
+    /// Safes for a command at time `t` during `motion`, starting as
+    /// `start` says (the memo's alternatives 1–3). A threshold that is
+    /// negative or not finite is an error.
+    ///
+    /// ```
+    /// use jm::hirdls::{AccelProfile, Config, Motion, SafingPlan, SafingStart, ScanTable};
+    /// let c = Config::example();
+    /// let t = ScanTable::from_csv(c.initial, "dt,az,el,az_rate,el_rate\n1,1000,0,0,0\n").unwrap();
+    /// let m = Motion::new(&t, AccelProfile::Versine);
+    /// let p = SafingPlan::when(&m, 0.25, &c, SafingStart::Immediately).unwrap();
+    /// assert_eq!((p.start_time, p.start.az), (0.25, m.eval(jm::hirdls::MirrorAxis::Az, 0.25).angle));
+    /// assert!(SafingPlan::when(&m, 0.25, &c, SafingStart::Threshold(-1.0)).is_err());
+    /// ```
+    pub fn when(
+        motion: &Motion,
+        t: f64,
+        cfg: &Config,
+        start: SafingStart,
+    ) -> Result<SafingPlan, super::InputError> {
         super::error::finite("", &[("t", t)])?;
-        let start_time = motion
-            .segments(MirrorAxis::Az)
-            .iter()
-            .flat_map(|s| [s.t0, s.t0 + s.dt / 2., s.t0 + s.dt])
-            .find(|&b| b >= t)
-            .unwrap_or(t);
+        let finish = match start {
+            SafingStart::Immediately => false,
+            SafingStart::FinishHalf => true,
+            SafingStart::Threshold(a) => {
+                if !(a >= 0. && a.is_finite()) {
+                    return Err(super::InputError::new(
+                        "threshold",
+                        "must be finite and not negative",
+                    ));
+                }
+                [MirrorAxis::Az, MirrorAxis::El]
+                    .iter()
+                    .any(|&x| motion.eval(x, t).accel.abs() > a)
+            }
+        };
+        let next_boundary = || {
+            motion
+                .segments(MirrorAxis::Az)
+                .iter()
+                .flat_map(|s| [s.t0, s.t0 + s.dt / 2., s.t0 + s.dt])
+                .find(|&b| b >= t)
+        };
+        let start_time = if finish { next_boundary() } else { None }.unwrap_or(t);
         let (az, el) = (
             motion.eval(MirrorAxis::Az, start_time),
             motion.eval(MirrorAxis::El, start_time),
@@ -686,6 +806,27 @@ impl SafingPlan {
                 return (e.az.at(e.time, s), e.el.at(e.time, s));
             }
         }
+        self.commanded(t)
+    }
+
+    /// Both axes at time `t` as the plan commands them, with no e-stop: the
+    /// start state before `start_time`, the pieces, then rest (for
+    /// [`SafingMethod::EStop`], the memo's plan that the e-stop
+    /// interrupts; [`Self::eval`] follows the braking instead).
+    ///
+    /// ```
+    /// use jm::hirdls::{AccelProfile, Config, MirrorState, SafingMethod, SafingPlan};
+    /// let c = Config::example();
+    /// // Too fast to stop inside even at alpha_E: the e-stop brakes at once.
+    /// let p = SafingPlan::from_state(MirrorState { az: 49_000.0, az_rate: 20_000.0, ..Default::default() }, 0.0, &c, AccelProfile::Constant).unwrap();
+    /// assert_eq!(p.method, SafingMethod::EStop);
+    /// let late = p.start_time + p.interval.max(p.duration());
+    /// assert!((p.commanded(late).0.angle - c.az.safe).abs() < 1e-6);
+    /// assert_eq!(p.eval(late).0.angle, p.estop.unwrap().az.stop_angle);
+    /// ```
+    #[must_use]
+    pub fn commanded(&self, t: f64) -> (AxisState, AxisState) {
+        let s = (t - self.start_time).max(0.);
         (
             pieces_at(
                 &self.az.pieces,
@@ -765,7 +906,7 @@ mod tests {
         for (ax, a) in [(&p.az, &c.az), (&p.el, &c.el)] {
             let peak = ax.accel_first.abs().max(ax.accel_second.abs()) * profile.peak_factor();
             let limit = if p.method == SafingMethod::BrakeFirst {
-                a.accel_max.max(a.safing_accel)
+                hard_brake(a)
             } else {
                 a.safing_accel
             };
@@ -955,6 +1096,65 @@ mod tests {
         assert!(plan.extended && !plan.speed_limit_met);
         let base = 2. * (40_000. / c.az.safing_accel).sqrt();
         assert_relative_eq!(plan.interval, 10. * base, max_relative = 1e-12);
+    }
+
+    /// Alternative 3 is alternative 2 when the commanded |accel| on either
+    /// axis is above the threshold, else alternative 1; each starts from the
+    /// table's own state at its start time.
+    #[test]
+    fn alternative_3_finishes_only_above_the_threshold() {
+        let c = Config::example();
+        let csv = "dt,az,el,az_rate,el_rate\n1,1000,200,500,0\n0.4,1500,0,0,0\n2,-3000,800,0,100\n";
+        let mut r = TestRng(31);
+        let (mut finished, mut at_once) = (0, 0);
+        for p in [
+            AccelProfile::Constant,
+            AccelProfile::SineBell,
+            AccelProfile::Versine,
+        ] {
+            let m = Motion::new(&ScanTable::from_csv(c.initial, csv).unwrap(), p);
+            for _ in 0..500 {
+                let t = r.next(-0.5, 4.);
+                let thr = r.next(0., 20_000.);
+                let a = SafingPlan::when(&m, t, &c, SafingStart::Threshold(thr)).unwrap();
+                let big = [MirrorAxis::Az, MirrorAxis::El]
+                    .iter()
+                    .any(|&x| m.eval(x, t).accel.abs() > thr);
+                let alt = if big {
+                    finished += 1;
+                    SafingStart::FinishHalf
+                } else {
+                    at_once += 1;
+                    SafingStart::Immediately
+                };
+                assert_eq!(a, SafingPlan::when(&m, t, &c, alt).unwrap(), "{t} {thr}");
+                let (az, el) = (
+                    m.eval(MirrorAxis::Az, a.start_time),
+                    m.eval(MirrorAxis::El, a.start_time),
+                );
+                assert_eq!((a.start.az, a.start.el_rate), (az.angle, el.rate));
+                assert!(a.start_time >= t || t < 0.);
+                check_plan(&a, &c, p);
+            }
+            // The extremes: a zero threshold finishes wherever the mirror
+            // accelerates; an infinite one is refused, a huge one is (1).
+            let t = 0.3;
+            assert_eq!(
+                SafingPlan::when(&m, t, &c, SafingStart::Threshold(0.)).unwrap(),
+                SafingPlan::during(&m, t, &c).unwrap()
+            );
+            assert_eq!(
+                SafingPlan::when(&m, t, &c, SafingStart::Threshold(1e300))
+                    .unwrap()
+                    .start_time,
+                t
+            );
+            for bad in [f64::INFINITY, f64::NAN, -1.] {
+                let e = SafingPlan::when(&m, t, &c, SafingStart::Threshold(bad)).unwrap_err();
+                assert_eq!(e.to_string(), "threshold: must be finite and not negative");
+            }
+        }
+        assert!(finished > 200 && at_once > 200, "{finished} {at_once}");
     }
 
     #[test]
