@@ -271,6 +271,7 @@ fn every_subcommand_has_help_with_an_example() {
         &["scan", "check", "--help"],
         &["scan", "sample", "--help"],
         &["scan", "safe", "--help"],
+        &["scan", "estop", "--help"],
     ] {
         let o = jm(args);
         assert!(o.status.success());

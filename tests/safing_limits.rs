@@ -13,38 +13,8 @@ use jm::hirdls::{
 };
 use std::f64::consts::PI;
 
-/// `examples/limits.toml`, written out (the TOML reader is the CLI's).
-fn limits_toml() -> Config {
-    let az = AxisConfig {
-        min: -50_000.,
-        max: 50_000.,
-        rate_max: 40_000.,
-        accel_max: 200_000.,
-        inertia: 2.0e-8,
-        torque_constant: 0.5,
-        resistance: 4.0,
-        spring: 0.,
-        neutral: 0.,
-        safe: 0.,
-        safing_accel: 100_000.,
-        emergency_accel: 150_000.,
-    };
-    Config {
-        initial: MirrorState {
-            el: -20_000.,
-            ..Default::default()
-        },
-        az,
-        el: AxisConfig {
-            spring: 2.0e-7,
-            safe: -10_000.,
-            ..az
-        },
-    }
-}
-
 mod common;
-use common::Rng;
+use common::{limits_toml, Rng};
 
 /// The profile's acceleration `s` into a piece of length `h` and mean `a`.
 fn accel(p: AccelProfile, a: f64, h: f64, s: f64) -> f64 {

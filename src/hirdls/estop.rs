@@ -55,13 +55,16 @@ pub fn can_stop(c: &AxisConfig, angle: f64, rate: f64) -> bool {
 /// One axis braking at `alpha_E` from a state to rest.
 ///
 /// ```
-/// let b = jm::hirdls::Braking { from: jm::hirdls::AxisState { angle: 0.0, rate: 10.0, accel: 0.0 }, stop_time: 2.0, stop_angle: 10.0 };
+/// let b = jm::hirdls::Braking { from: jm::hirdls::AxisState { angle: 0.0, rate: 10.0, accel: 0.0 }, accel: -5.0, stop_time: 2.0, stop_angle: 10.0 };
 /// assert_eq!(b.stop_angle, 10.0);
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Braking {
     /// The state braking starts from.
     pub from: AxisState,
+    /// The constant braking acceleration: `-alpha_E` moving up, `+alpha_E`
+    /// moving down, 0 at rest.
+    pub accel: f64,
     /// When the axis comes to rest.
     pub stop_time: f64,
     /// Where it comes to rest.
@@ -75,22 +78,21 @@ impl Braking {
     ///
     /// ```
     /// use jm::hirdls::{AxisState, Braking};
-    /// let b = Braking { from: AxisState { angle: 0.0, rate: 10.0, accel: 0.0 }, stop_time: 3.0, stop_angle: 10.0 };
+    /// let b = Braking { from: AxisState { angle: 0.0, rate: 10.0, accel: 0.0 }, accel: -5.0, stop_time: 3.0, stop_angle: 10.0 };
     /// assert_eq!(b.at(1.0, 1.0).accel, -5.0);
     /// assert_eq!(b.at(1.0, 2.0).angle, 7.5);
     /// assert_eq!(b.at(1.0, 5.0).angle, 10.0);
     /// ```
     #[must_use]
     pub fn at(&self, t_b: f64, s: f64) -> AxisState {
-        let (w, len) = (self.from.rate, self.stop_time - t_b);
-        if s >= self.stop_time || len <= 0. {
+        let (w, a) = (self.from.rate, self.accel);
+        if s >= self.stop_time || self.stop_time <= t_b {
             return AxisState {
                 angle: self.stop_angle,
                 rate: 0.,
                 accel: 0.,
             };
         }
-        let a = -w / len;
         let tau = s - t_b;
         AxisState {
             angle: self.from.angle + w * tau + a * tau * tau / 2.,
@@ -103,6 +105,11 @@ impl Braking {
         let a = c.emergency_accel;
         Braking {
             from,
+            accel: if from.rate == 0. {
+                0.
+            } else {
+                -from.rate.signum() * a
+            },
             stop_time: t + from.rate.abs() / a,
             stop_angle: from.angle + from.rate * from.rate.abs() / (2. * a),
         }
@@ -197,7 +204,7 @@ impl Monitor {
         }))
     }
 
-    /// Samples a safing plan's commanded motion ([`SafingPlan::commanded`],
+    /// Samples a safing plan's commanded motion ([`SafingPlan::commanded`](super::SafingPlan::commanded),
     /// without any e-stop of its own) at `rate_hz` from `start_time` to
     /// its end, and returns the emergency stop, if one is needed, on the
     /// plan's clock (`time` counts from `start_time`). For a

@@ -41,3 +41,33 @@ pub fn demo() -> Generator {
 pub fn step() -> Move {
     Move::new(0.0, 1.0, 0.67, 0.2)
 }
+
+/// `examples/limits.toml`, written out (the TOML reader is the CLI's).
+pub fn limits_toml() -> jm::hirdls::Config {
+    let az = jm::hirdls::AxisConfig {
+        min: -50_000.,
+        max: 50_000.,
+        rate_max: 40_000.,
+        accel_max: 200_000.,
+        inertia: 2.0e-8,
+        torque_constant: 0.5,
+        resistance: 4.0,
+        spring: 0.,
+        neutral: 0.,
+        safe: 0.,
+        safing_accel: 100_000.,
+        emergency_accel: 150_000.,
+    };
+    jm::hirdls::Config {
+        initial: jm::hirdls::MirrorState {
+            el: -20_000.,
+            ..Default::default()
+        },
+        az,
+        el: jm::hirdls::AxisConfig {
+            spring: 2.0e-7,
+            safe: -10_000.,
+            ..az
+        },
+    }
+}

@@ -18,7 +18,14 @@
 //! safing_accel = 100000.0
 //! emergency_accel = 150000.0
 //! ```
-//! An unknown key or a missing required key is an error naming it.
+//! Instead of `safing_accel` and `emergency_accel`, an axis may give its
+//! drives, and alpha_x and alpha_E are derived from them as the HIRDLS memo
+//! does (`jm::hirdls::Motor`; `examples/drives.toml`):
+//! ```toml
+//! motor = { torque = 0.0025, drives = 2, working = 1 }  # working defaults to drives
+//! ```
+//! An unknown key or a missing required key is an error naming it, with
+//! its line.
 
 use jm::hirdls::Config;
 
@@ -26,9 +33,21 @@ use jm::hirdls::Config;
 /// straight onto `jm::hirdls::Config` (its serde derive, feature "cli"),
 /// which refuses unknown keys and names missing ones.
 pub fn parse(path: &str, text: &str) -> Result<Config, String> {
-    let c: Config = toml::from_str(text)
-        .map_err(|e| format!("{path}: {}", e.to_string().replace('\n', " ").trim()))?;
+    let c: Config = toml::from_str(text).map_err(|e| toml_error(path, text, &e))?;
     c.check()
         .map_err(|k| format!("{path}: `{k}` is not usable"))?;
     Ok(c)
+}
+
+/// A TOML error as one line: `PATH: line N: message` (the line of the
+/// table or key it is about, when the parser knows it).
+pub fn toml_error(path: &str, text: &str, e: &toml::de::Error) -> String {
+    let msg = e.message().replace('\n', " ");
+    match e.span() {
+        Some(span) => {
+            let line = text[..span.start.min(text.len())].matches('\n').count() + 1;
+            format!("{path}: line {line}: {}", msg.trim())
+        }
+        None => format!("{path}: {}", msg.trim()),
+    }
 }

@@ -177,8 +177,7 @@ fn from_file(path: &str) -> Result<Job, String> {
     let f: JobFile = if path.ends_with(".json") {
         serde_json::from_str(&text).map_err(|e| format!("{path}: {e}"))?
     } else {
-        toml::from_str(&text)
-            .map_err(|e| format!("{path}: {}", e.to_string().replace('\n', " ").trim()))?
+        toml::from_str(&text).map_err(|e| crate::config::toml_error(path, &text, &e))?
     };
     let profile: Profile = f.profile.parse().map_err(|e| format!("{path}: {e}"))?;
     let any_posicast = f.axis.iter().any(|a| a.period.is_some());

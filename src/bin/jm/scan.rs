@@ -1,7 +1,10 @@
 //! `jm scan …`: HIRDLS scan tables (pretest, sample, safe, e-stop).
 
-use clap::{Subcommand, ValueEnum};
-use jm::hirdls::{AccelProfile, Config, MirrorState, Motion, Report, SafingPlan, ScanTable};
+use clap::{Args, Subcommand, ValueEnum};
+use jm::hirdls::{
+    AccelProfile, Config, EStop, MirrorAxis, MirrorState, Monitor, Motion, Report, SafingPlan,
+    SafingStart, ScanTable,
+};
 use std::io::Write;
 use std::process::ExitCode;
 
@@ -60,7 +63,7 @@ pub enum Scan {
     },
     /// Plan safing from a state, or from a time during a table.
     #[command(
-        after_help = "Examples:\n  jm scan safe --config examples/limits.toml --state 12000,-30000,5000,0\n  jm scan safe --config examples/limits.toml --table examples/limb_scan.csv --at 6.3 --json\n\nExit status 1 when the rate limit cannot be met."
+        after_help = "Examples:\n  jm scan safe --config examples/limits.toml --state 12000,-30000,5000,0\n  jm scan safe --config examples/limits.toml --table examples/limb_scan.csv --at 6.3 --json\n  jm scan safe --config examples/limits.toml --table examples/limb_scan.csv --at 6.3 --start threshold --threshold 5000\n\nExit status 1 when the rate limit cannot be met, or the plan would pass a\nposition limit (the e-stop takes over)."
     )]
     Safe {
         /// The configuration.
@@ -69,12 +72,11 @@ pub enum Scan {
         /// Start state AZ,EL,AZ_RATE,EL_RATE.
         #[arg(long, allow_hyphen_values = true, conflicts_with_all = ["table", "at"], required_unless_present = "table")]
         state: Option<String>,
-        /// The table being executed when the safing command arrives.
+        /// The table being executed when the safing command arrives ("-": stdin).
         #[arg(long, requires = "at")]
         table: Option<String>,
-        /// When the command arrives.
-        #[arg(long, allow_hyphen_values = true, requires = "table")]
-        at: Option<f64>,
+        #[command(flatten)]
+        plan: PlanArgs,
         /// Acceleration profile.
         #[arg(long, value_enum, default_value = "const")]
         profile: ProfileArg,
@@ -82,9 +84,123 @@ pub enum Scan {
         #[arg(long)]
         json: bool,
     },
+    /// Run the look-ahead emergency stop (Eq. 10) over a table's motion, or a safing plan.
+    #[command(
+        after_help = "Examples:\n  jm scan estop examples/limb_scan.csv --config examples/limits.toml\n  jm scan estop --config examples/limits.toml --state 40000,-10000,35000,0 --memo --json\n  jm scan estop examples/limb_scan.csv --config examples/limits.toml --at 6.3 --rate 200\n\nWith a table alone the monitor watches the table's motion; with --state, or\nthe table and --at, it watches the safing plan jm commands from there (--memo:\nthe memo's own plan). Times are on the table's clock (--state: from 0).\nExit status 0 when the monitor never fires, 1 when it brakes."
+    )]
+    Estop {
+        /// The scan table ("-": stdin).
+        #[arg(required_unless_present = "state")]
+        table: Option<String>,
+        /// The configuration (limits and alpha_E).
+        #[arg(long)]
+        config: String,
+        /// Watch the safing plan from this state AZ,EL,AZ_RATE,EL_RATE.
+        #[arg(long, allow_hyphen_values = true, conflicts_with_all = ["table", "at"])]
+        state: Option<String>,
+        #[command(flatten)]
+        plan: PlanArgs,
+        /// Samples per second the monitor takes.
+        #[arg(long, allow_hyphen_values = true, default_value_t = 1000.0)]
+        rate: f64,
+        /// Look one sample ahead (the memo's monitor done right), or judge the present sample only.
+        #[arg(long, value_enum, default_value = "look-ahead")]
+        monitor: MonitorArg,
+        /// Acceleration profile.
+        #[arg(long, value_enum, default_value = "const")]
+        profile: ProfileArg,
+        /// Print the result as JSON.
+        #[arg(long)]
+        json: bool,
+    },
 }
 
+/// How a safing plan is made (`scan safe`, `scan estop`).
+#[derive(Args)]
+pub struct PlanArgs {
+    /// When the safing command arrives during the table.
+    #[arg(long, allow_hyphen_values = true, requires = "table")]
+    at: Option<f64>,
+    /// When a command during the table starts: the memo's alternative 1 (immediately), 2 (finish-half, its release choice) or 3 (threshold).
+    #[arg(long, value_enum, requires = "at")]
+    start: Option<StartArg>,
+    /// Alternative 3: finish the half-interval only when |accel| on either axis is above this.
+    #[arg(long, allow_hyphen_values = true, required_if_eq("start", "threshold"))]
+    threshold: Option<f64>,
+    /// The memo's own plan (Eqs. 4-9, rate lengthening only), not jm's limit-safe one.
+    #[arg(long)]
+    memo: bool,
+}
+
+#[derive(Clone, Copy, PartialEq, ValueEnum)]
+pub enum StartArg {
+    Immediately,
+    FinishHalf,
+    Threshold,
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+pub enum MonitorArg {
+    LookAhead,
+    CurrentSample,
+}
+
+impl PlanArgs {
+    /// The plan from a state (at time 0) or for a command during a table.
+    fn plan(
+        &self,
+        state: Option<&str>,
+        table: Option<&ScanTable>,
+        cfg: &Config,
+        profile: AccelProfile,
+    ) -> Result<SafingPlan, String> {
+        if self.threshold.is_some() && self.start != Some(StartArg::Threshold) {
+            return Err("--threshold is for --start threshold".into());
+        }
+        if self.at.is_none() && (self.start.is_some() || self.threshold.is_some()) {
+            return Err("--start and --threshold are for a command during a table (--at)".into());
+        }
+        let plan = match (state, table, self.at) {
+            (Some(s), _, _) => SafingPlan::from_state(parse_state(s)?, 0., cfg, profile)
+                .map_err(|e| e.to_string())?,
+            (None, Some(t), Some(at)) => {
+                if !at.is_finite() {
+                    return Err(format!("--at {at}: must be a finite time"));
+                }
+                let start = match self.start {
+                    Some(StartArg::Immediately) => SafingStart::Immediately,
+                    None | Some(StartArg::FinishHalf) => SafingStart::FinishHalf,
+                    Some(StartArg::Threshold) => {
+                        SafingStart::Threshold(self.threshold.unwrap_or(0.))
+                    }
+                };
+                SafingPlan::when(&Motion::new(t, profile), at, cfg, start).map_err(
+                    |e| match self.threshold {
+                        Some(a) if e.location == "threshold" => {
+                            format!("--threshold {a}: {}", e.reason)
+                        }
+                        _ => e.to_string(),
+                    },
+                )?
+            }
+            _ => return Err("give --state, or a table with --at".into()),
+        };
+        if self.memo {
+            SafingPlan::memo(plan.start, plan.start_time, cfg, profile).map_err(|e| e.to_string())
+        } else {
+            Ok(plan)
+        }
+    }
+}
+
+/// A file's text; "-" reads standard input.
 fn read(path: &str) -> Result<String, String> {
+    if path == "-" {
+        let mut s = String::new();
+        std::io::Read::read_to_string(&mut std::io::stdin(), &mut s)
+            .map_err(|e| format!("stdin: {e}"))?;
+        return Ok(s);
+    }
     std::fs::read_to_string(path).map_err(|e| format!("{path}: {e}"))
 }
 
@@ -93,7 +209,8 @@ fn load(config: &str) -> Result<Config, String> {
 }
 
 fn table(path: &str, cfg: &Config) -> Result<ScanTable, String> {
-    ScanTable::from_csv(cfg.initial, &read(path)?).map_err(|e| format!("{path}: {e}"))
+    let name = if path == "-" { "stdin" } else { path };
+    ScanTable::from_csv(cfg.initial, &read(path)?).map_err(|e| format!("{name}: {e}"))
 }
 
 /// Runs one `jm scan` subcommand, writing to `out`.
@@ -146,29 +263,17 @@ pub fn run(scan: Scan, out: &mut impl Write) -> Result<ExitCode, String> {
             config,
             state,
             table: t,
-            at,
+            plan,
             profile,
             json,
         } => {
             let cfg = load(&config)?;
-            let plan = match (state, t, at) {
-                (Some(s), _, _) => {
-                    SafingPlan::from_state(parse_state(&s)?, 0., &cfg, profile.into())
-                        .map_err(|e| e.to_string())?
-                }
-                (None, Some(t), Some(at)) => {
-                    if !at.is_finite() {
-                        return Err(format!("--at {at}: must be a finite time"));
-                    }
-                    SafingPlan::during(&Motion::new(&table(&t, &cfg)?, profile.into()), at, &cfg)
-                        .map_err(|e| e.to_string())?
-                }
-                _ => return Err("give --state, or --table with --at".into()),
-            };
+            let t = t.map(|t| table(&t, &cfg)).transpose()?;
+            let plan = plan.plan(state.as_deref(), t.as_ref(), &cfg, profile.into())?;
             if json {
-                writeln!(out, "{}", safing_json(&plan)).map_err(io)?;
+                writeln!(out, "{}", safing_json(&plan, &cfg)).map_err(io)?;
             } else {
-                write!(out, "{}", safing_text(&plan)).map_err(io)?;
+                write!(out, "{}", safing_text(&plan, &cfg)).map_err(io)?;
             }
             // 0 only for a plan inside every limit (rate and position).
             Ok(
@@ -179,7 +284,266 @@ pub fn run(scan: Scan, out: &mut impl Write) -> Result<ExitCode, String> {
                 },
             )
         }
+        Scan::Estop {
+            table: t,
+            config,
+            state,
+            plan,
+            rate,
+            monitor,
+            profile,
+            json,
+        } => {
+            let cfg = load(&config)?;
+            if !(rate > 0. && rate.is_finite()) {
+                return Err(format!("--rate {rate}: must be a positive number"));
+            }
+            let monitor = match monitor {
+                MonitorArg::LookAhead => Monitor::LookAhead,
+                MonitorArg::CurrentSample => Monitor::CurrentSample,
+            };
+            let name = t.clone().unwrap_or_default();
+            let t = t.map(|t| table(&t, &cfg)).transpose()?;
+            let watched = match (&t, state.is_some() || plan.at.is_some()) {
+                (Some(t), false) => {
+                    if plan.memo || plan.threshold.is_some() || plan.start.is_some() {
+                        return Err("--memo, --start and --threshold need --state or --at".into());
+                    }
+                    Watched::table(name, Motion::new(t, profile.into()), &cfg, monitor, rate)
+                }
+                _ => {
+                    let p = plan.plan(state.as_deref(), t.as_ref(), &cfg, profile.into())?;
+                    Watched::plan(p, plan.memo, &cfg, monitor, rate)
+                }
+            }
+            .map_err(|e| e.to_string())?;
+            if json {
+                writeln!(out, "{}", watched.json(&cfg)).map_err(io)?;
+            } else {
+                write!(out, "{}", watched.text(&cfg)).map_err(io)?;
+            }
+            Ok(if watched.stop.is_some() {
+                ExitCode::from(1)
+            } else {
+                ExitCode::SUCCESS
+            })
+        }
     }
+}
+
+/// What `scan estop` watched, and what the monitor did; times on the
+/// table's clock.
+struct Watched {
+    /// "table FILE", "jm's safing plan", "the memo's safing plan".
+    source: String,
+    monitor: Monitor,
+    rate: f64,
+    /// The watched motion's span.
+    start: f64,
+    end: f64,
+    /// The stop, its `time` and stop times moved onto the table's clock.
+    stop: Option<EStop>,
+    /// Where each axis ends: at rest after the stop, or the motion's end.
+    last: [(f64, f64); 2],
+}
+
+impl Watched {
+    fn table(
+        name: String,
+        m: Motion,
+        cfg: &Config,
+        monitor: Monitor,
+        rate: f64,
+    ) -> Result<Watched, jm::hirdls::InputError> {
+        let stop = monitor.run(&m, cfg, rate)?;
+        let end = m.duration();
+        let at = |a| m.eval(a, end);
+        let last = [at(MirrorAxis::Az), at(MirrorAxis::El)].map(|s| (s.angle, s.rate));
+        Ok(Watched::new(
+            format!("table {name}"),
+            monitor,
+            rate,
+            0.,
+            end,
+            stop,
+            last,
+        ))
+    }
+
+    fn plan(
+        p: SafingPlan,
+        memo: bool,
+        cfg: &Config,
+        monitor: Monitor,
+        rate: f64,
+    ) -> Result<Watched, jm::hirdls::InputError> {
+        let stop = monitor.run_plan(&p, cfg, rate)?.map(|mut e| {
+            e.time += p.start_time;
+            e.az.stop_time += p.start_time;
+            e.el.stop_time += p.start_time;
+            e
+        });
+        let end = p.start_time
+            + p.interval
+                .max(p.az.pieces.duration())
+                .max(p.el.pieces.duration());
+        // At rest after the last piece (evaluated past it, free of the
+        // rounding of the pieces' summed lengths).
+        let (az, el) = p.commanded(f64::INFINITY);
+        let source = if memo {
+            "the memo's safing plan"
+        } else {
+            "jm's safing plan"
+        };
+        let source = format!("{source} ({}) from t = {}", p.method.name(), p.start_time);
+        let last = [(az.angle, az.rate), (el.angle, el.rate)];
+        Ok(Watched::new(
+            source,
+            monitor,
+            rate,
+            p.start_time,
+            end,
+            stop,
+            last,
+        ))
+    }
+
+    fn new(
+        source: String,
+        monitor: Monitor,
+        rate: f64,
+        start: f64,
+        end: f64,
+        stop: Option<EStop>,
+        last: [(f64, f64); 2],
+    ) -> Watched {
+        let last = match &stop {
+            Some(e) => [(e.az.stop_angle, 0.), (e.el.stop_angle, 0.)],
+            None => last,
+        };
+        Watched {
+            source,
+            monitor,
+            rate,
+            start,
+            end,
+            stop,
+            last,
+        }
+    }
+
+    fn monitor_name(&self) -> &'static str {
+        match self.monitor {
+            Monitor::LookAhead => "look-ahead",
+            Monitor::CurrentSample => "current-sample",
+        }
+    }
+
+    fn inside(&self, cfg: &Config) -> [bool; 2] {
+        [(self.last[0].0, &cfg.az), (self.last[1].0, &cfg.el)]
+            .map(|(x, a)| a.min <= x && x <= a.max)
+    }
+
+    fn json(&self, cfg: &Config) -> String {
+        let inside = self.inside(cfg);
+        let stop = self.stop.as_ref().map_or("null".into(), |e| {
+            format!(
+                "{{\"time\":{},\"axis\":\"{}\",\"az\":{},\"el\":{}}}",
+                e.time,
+                axis_name(e.axis),
+                braking_json(&e.az, e.time),
+                braking_json(&e.el, e.time)
+            )
+        });
+        let end = |i: usize| {
+            format!(
+                "{{\"angle\":{},\"rate\":{},\"inside\":{}}}",
+                self.last[i].0, self.last[i].1, inside[i]
+            )
+        };
+        format!(
+            "{{\"source\":\"{}\",\"monitor\":\"{}\",\"rate\":{},\"start\":{},\"end\":{},\"stopped\":{},\"estop\":{stop},\"last\":{{\"az\":{},\"el\":{}}},\"inside\":{}}}",
+            self.source.replace('"', "'"),
+            self.monitor_name(),
+            self.rate,
+            self.start,
+            self.end,
+            self.stop.is_some(),
+            end(0),
+            end(1),
+            inside[0] && inside[1]
+        )
+    }
+
+    fn text(&self, cfg: &Config) -> String {
+        let g = |x: f64| jm::print::fmt_g(x, 7);
+        let mut s = format!(
+            "{} monitor at {} Hz over {}, t = {} to {}\n",
+            self.monitor_name(),
+            g(self.rate),
+            self.source,
+            g(self.start),
+            g(self.end)
+        );
+        let inside = self.inside(cfg);
+        let limits = |i: usize| {
+            let a = if i == 0 { &cfg.az } else { &cfg.el };
+            format!(
+                "{} [{}, {}]",
+                if inside[i] { "inside" } else { "OUTSIDE" },
+                g(a.min),
+                g(a.max)
+            )
+        };
+        match &self.stop {
+            None => {
+                s += "no e-stop: every sample can still stop inside the limits at alpha_E\n";
+                for (i, n) in ["az", "el"].iter().enumerate() {
+                    s += &format!(
+                        "{n} ends at {} (rate {}), {}\n",
+                        g(self.last[i].0),
+                        g(self.last[i].1),
+                        limits(i)
+                    );
+                }
+            }
+            Some(e) => {
+                s += &format!(
+                    "E-STOP at t = {}: {} {} beyond Eq. 10's critical rate\n",
+                    g(e.time),
+                    axis_name(e.axis),
+                    match self.monitor {
+                        Monitor::LookAhead => "would be, at the next sample,",
+                        Monitor::CurrentSample => "is",
+                    }
+                );
+                for (i, (n, b)) in [("az", &e.az), ("el", &e.el)].into_iter().enumerate() {
+                    let a = b.accel;
+                    s += &format!(
+                        "{n}: brakes at {} from {} (rate {}) for {} s; stops at {} at t = {}, {}\n",
+                        g(a),
+                        g(b.from.angle),
+                        g(b.from.rate),
+                        g(b.stop_time - e.time),
+                        g(b.stop_angle),
+                        g(b.stop_time),
+                        limits(i)
+                    );
+                }
+            }
+        }
+        s
+    }
+}
+
+/// One axis's e-stop braking as JSON: the state it starts from, its one
+/// constant piece, and where and when it rests.
+fn braking_json(b: &jm::hirdls::Braking, t_b: f64) -> String {
+    let len = b.stop_time - t_b;
+    format!(
+        "{{\"from\":{{\"angle\":{},\"rate\":{}}},\"pieces\":[{{\"duration\":{len},\"accel\":{}}}],\"stop_time\":{},\"stop_angle\":{}}}",
+        b.from.angle, b.from.rate, b.accel, b.stop_time, b.stop_angle
+    )
 }
 
 fn parse_state(s: &str) -> Result<MirrorState, String> {
@@ -204,7 +568,7 @@ fn parse_state(s: &str) -> Result<MirrorState, String> {
     }
 }
 
-fn safing_json(p: &SafingPlan) -> String {
+fn safing_json(p: &SafingPlan, cfg: &Config) -> String {
     let pieces = |ps: &jm::hirdls::Pieces| {
         let v: Vec<String> = ps
             .as_slice()
@@ -213,15 +577,17 @@ fn safing_json(p: &SafingPlan) -> String {
             .collect();
         format!("[{}]", v.join(","))
     };
-    let axis = |a: &jm::hirdls::AxisSafing| {
+    let axis = |a: &jm::hirdls::AxisSafing, c: &jm::hirdls::AxisConfig| {
         format!(
-            "{{\"case\":{},\"accel_first\":{},\"accel_second\":{},\"pieces\":{},\"travel\":{{\"min\":{},\"max\":{}}}}}",
+            "{{\"case\":{},\"accel_first\":{},\"accel_second\":{},\"pieces\":{},\"travel\":{{\"min\":{},\"max\":{}}},\"safing_accel\":{},\"emergency_accel\":{}}}",
             a.case,
             a.accel_first,
             a.accel_second,
             pieces(&a.pieces),
             a.travel.min,
-            a.travel.max
+            a.travel.max,
+            c.safing_accel,
+            c.emergency_accel
         )
     };
     let limit = match p.limit_passed {
@@ -231,14 +597,7 @@ fn safing_json(p: &SafingPlan) -> String {
     let estop = match &p.estop {
         None => String::new(),
         Some(e) => {
-            let brake = |b: &jm::hirdls::Braking| {
-                let len = b.stop_time - e.time;
-                let accel = b.at(e.time, e.time).accel;
-                format!(
-                    "{{\"from\":{{\"angle\":{},\"rate\":{}}},\"pieces\":[{{\"duration\":{len},\"accel\":{accel}}}],\"stop_time\":{},\"stop_angle\":{}}}",
-                    b.from.angle, b.from.rate, b.stop_time, b.stop_angle
-                )
-            };
+            let brake = |b: &jm::hirdls::Braking| braking_json(b, e.time);
             format!(
                 ",\"estop\":{{\"time\":{},\"axis\":\"{}\",\"limit\":{limit},\"az\":{},\"el\":{}}}",
                 e.time,
@@ -256,8 +615,8 @@ fn safing_json(p: &SafingPlan) -> String {
         p.start.el,
         p.start.az_rate,
         p.start.el_rate,
-        axis(&p.az),
-        axis(&p.el),
+        axis(&p.az, &cfg.az),
+        axis(&p.el, &cfg.el),
         p.extended,
         p.speed_limit_met,
         p.method.name(),
@@ -274,15 +633,19 @@ fn axis_name(a: jm::hirdls::MirrorAxis) -> &'static str {
     }
 }
 
-fn safing_text(p: &SafingPlan) -> String {
+fn safing_text(p: &SafingPlan, cfg: &Config) -> String {
     let g = |x: f64| jm::print::fmt_g(x, 7);
     let mut s = format!(
-        "safing from t = {}: az {} (rate {}), el {} (rate {})\ninterval {}{}\n",
+        "safing from t = {}: az {} (rate {}), el {} (rate {})\nalpha_x az {}, el {}; alpha_E az {}, el {}\ninterval {}{}\n",
         g(p.start_time),
         g(p.start.az),
         g(p.start.az_rate),
         g(p.start.el),
         g(p.start.el_rate),
+        g(cfg.az.safing_accel),
+        g(cfg.el.safing_accel),
+        g(cfg.az.emergency_accel),
+        g(cfg.el.emergency_accel),
         g(p.interval),
         if p.extended {
             " (lengthened for the rate limit)"
