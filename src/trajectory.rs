@@ -25,6 +25,81 @@ pub const MAX_AXES: usize = 6;
 /// ```
 pub const T_MULTIPLE_EPS: f64 = 1e-8;
 
+/// The numeric domain: every input value (positions, velocities,
+/// accelerations, limits, `dt`, `tf`, the Posicast period and damping) is 0
+/// or has a magnitude in `[DOMAIN_MIN, DOMAIN_MAX]`.
+///
+/// Inside it no product or quotient of the solver's intermediate values can
+/// overflow or lose itself in the subnormals, so every trajectory it returns
+/// is finite and within its bounds. A value outside it is refused with
+/// [`Error::Failed`](crate::Error::Failed) (C: `jmFailed`, "Specified
+/// trajectory is not feasible"); [`out_of_domain`] names the value. The 1999
+/// code had no such check: at `|p| ~ 1e308` it returned NaN rows, and at
+/// `1e-170` a wrong `T`, both as success.
+///
+/// ```
+/// assert_eq!(jm::trajectory::DOMAIN_MAX, 1e100);
+/// ```
+pub const DOMAIN_MAX: f64 = 1e100;
+
+/// The smallest non-zero magnitude in the numeric domain ([`DOMAIN_MAX`]).
+///
+/// ```
+/// assert_eq!(jm::trajectory::DOMAIN_MIN, 1e-100);
+/// ```
+pub const DOMAIN_MIN: f64 = 1e-100;
+
+/// Whether `x` is in the numeric domain: 0, or finite with a magnitude in
+/// `[DOMAIN_MIN, DOMAIN_MAX]`.
+///
+/// ```
+/// use jm::trajectory::in_domain;
+/// assert!(in_domain(0.0) && in_domain(-3.5) && in_domain(1e100));
+/// assert!(!in_domain(1e308) && !in_domain(1e-170) && !in_domain(f64::NAN));
+/// ```
+#[must_use]
+pub fn in_domain(x: f64) -> bool {
+    x == 0. || (DOMAIN_MIN..=DOMAIN_MAX).contains(&x.abs())
+}
+
+/// The first input outside the numeric domain ([`DOMAIN_MAX`]), by name
+/// (`"dt"`, `"tf"`, `"axis 1 p0"`, `"axis 0 period"`, …), or `None`.
+///
+/// ```
+/// use jm::{trajectory::out_of_domain, Move};
+/// let ok = Move::new(0.0, 1.0, 0.67, 0.2);
+/// assert_eq!(out_of_domain(0.1, 0.0, &[ok]), None);
+/// let far = Move::new(1e308, -1e308, 0.67, 0.2);
+/// assert_eq!(out_of_domain(0.1, 0.0, &[ok, far]), Some("axis 1 p0".to_string()));
+/// ```
+#[must_use]
+pub fn out_of_domain(dt: f64, tf: f64, axes: &[Move]) -> Option<String> {
+    for (name, x) in [("dt", dt), ("tf", tf)] {
+        if !in_domain(x) {
+            return Some(name.into());
+        }
+    }
+    for (i, m) in axes.iter().enumerate() {
+        let (period, zeta) = m.posicast.map_or((0., 0.), |p| (p.period, p.zeta));
+        for (name, x) in [
+            ("p0", m.p0),
+            ("v0", m.v0),
+            ("pf", m.pf),
+            ("vf", m.vf),
+            ("af", m.af),
+            ("v_max", m.v_max),
+            ("a_max", m.a_max),
+            ("period", period),
+            ("zeta", zeta),
+        ] {
+            if !in_domain(x) {
+                return Some(format!("axis {i} {name}"));
+            }
+        }
+    }
+    None
+}
+
 /// One axis's move: start state, target, limits and optional Posicast mode.
 ///
 /// The target is `(pf, vf, af)`: at the end of the motion when the
@@ -578,18 +653,20 @@ fn validate(
             }
         }
     }
+    // Every value is now finite and of the right sign: the magnitudes last.
+    if out_of_domain(dt, tf, axes).is_some() {
+        return Err(Error::Failed);
+    }
     Ok(())
 }
 
 /// `n_T` for a specified total time: a positive whole multiple of `dt`
-/// within [`T_MULTIPLE_EPS`], and small enough for the C struct's `int`.
+/// within [`T_MULTIPLE_EPS`] (or, for large multiples, within the rounding
+/// of `k*dt/dt`: 4 ulps of `n`), and small enough for the C struct's `int`.
 fn steps(family: Family, t_total: f64, dt: f64) -> Result<usize, Error> {
     let n = t_total / dt;
-    if !(t_total > 0.
-        && n.is_finite()
-        && (n - n.round()).abs() <= T_MULTIPLE_EPS
-        && n.round() >= 1.)
-    {
+    let tol = T_MULTIPLE_EPS.max(4. * f64::EPSILON * n.abs());
+    if !(t_total > 0. && n.is_finite() && (n - n.round()).abs() <= tol && n.round() >= 1.) {
         return Err(family.bad_t());
     }
     if n.round() > f64::from(i32::MAX) {
@@ -995,5 +1072,25 @@ mod tests {
             Err(Error::CBadTError)
         );
         assert_eq!(steps(Family::Calc, 1e10, 1e-3), Err(Error::CPAlocError));
+    }
+
+    /// Issue 10: `k*dt` is a whole multiple for every `k` the C struct can
+    /// hold, at dt values that are not exact in binary; half-way is not.
+    #[test]
+    fn large_whole_multiples_are_accepted() {
+        let mut r = crate::TestRng(14);
+        for _ in 0..20_000 {
+            let dt = [1e-3, 0.01, 0.02, 0.1, 1. / 3., 7e-5][(r.next(0., 6.)) as usize % 6];
+            let k = r.next(1e3, f64::from(i32::MAX)).floor();
+            assert_eq!(steps(Family::Calc, k * dt, dt), Ok(k as usize), "{k} {dt}");
+            assert_eq!(
+                steps(Family::Calc, (k + 0.5) * dt, dt),
+                Err(Error::CBadTError)
+            );
+            assert_eq!(
+                steps(Family::Calc, (k + 1e-4) * dt, dt),
+                Err(Error::CBadTError)
+            );
+        }
     }
 }
