@@ -89,18 +89,37 @@ fn g(x: f64) -> String {
 /// ```
 #[must_use]
 pub fn selected_rows(n: usize, k_rows: i32) -> Vec<usize> {
+    rows(n, k_rows).collect()
+}
+
+/// The rows of [`selected_rows`], one at a time (the dump streams them:
+/// no list of `n` indices is built).
+///
+/// ```
+/// assert_eq!(jm::print::rows(8, -3).collect::<Vec<_>>(), vec![0, 3, 6, 7]);
+/// assert_eq!(jm::print::rows(usize::MAX, 2).take(3).collect::<Vec<_>>(), vec![0, 1, usize::MAX - 2]);
+/// ```
+pub fn rows(n: usize, k_rows: i32) -> impl Iterator<Item = usize> {
     let k = k_rows.unsigned_abs() as usize;
-    let mut rows: Vec<usize> = (0..n)
-        .filter(|&j| match k_rows {
-            0 | 1 => true,
-            k_rows if k_rows < 0 => j % k == 0,
-            _ => j < k || j + k >= n,
-        })
-        .collect();
-    if n > 0 && rows.last() != Some(&(n - 1)) {
-        rows.push(n - 1);
-    }
-    rows
+    let last = n.checked_sub(1);
+    let keep = move |j: usize| match k_rows {
+        0 | 1 => true,
+        k_rows if k_rows < 0 => j % k == 0,
+        _ => j < k || j >= n.saturating_sub(k),
+    };
+    // The positive case jumps the middle instead of testing every row.
+    let head = match k_rows {
+        2.. => k.min(n),
+        _ => n,
+    };
+    let tail_start = match k_rows {
+        2.. => n.saturating_sub(k).max(head),
+        _ => n,
+    };
+    (0..head)
+        .chain(tail_start..n)
+        .filter(move |&j| keep(j))
+        .chain(last.filter(move |&l| !keep(l)))
 }
 
 /// Truncates a label to [`MAX_LABEL`] characters.
@@ -173,7 +192,7 @@ pub(crate) fn write<W: Write>(
     };
     let t0 = h.t_first;
     row(w, -1, t0 - h.dt, &mut at(t0 - h.dt))?;
-    for j in selected_rows(h.n_t, k_rows) {
+    for j in rows(h.n_t, k_rows) {
         let t = t0 + j as f64 * h.dt;
         let mut entries = axes
             .iter()
@@ -213,6 +232,33 @@ mod tests {
     fn rows_positive_k_larger_than_table_prints_each_once() {
         assert_eq!(selected_rows(3, 5), vec![0, 1, 2]);
         assert_eq!(selected_rows(4, i32::MIN), vec![0, 3]);
+    }
+
+    /// The streamed rows are the SPEC's selection, written out plainly.
+    #[test]
+    fn rows_match_the_plain_selection() {
+        let plain = |n: usize, k_rows: i32| {
+            let k = k_rows.unsigned_abs() as usize;
+            let mut v: Vec<usize> = (0..n)
+                .filter(|&j| match k_rows {
+                    0 | 1 => true,
+                    k_rows if k_rows < 0 => j % k == 0,
+                    _ => j < k || j + k >= n,
+                })
+                .collect();
+            if n > 0 && v.last() != Some(&(n - 1)) {
+                v.push(n - 1);
+            }
+            v
+        };
+        for n in 0..40 {
+            for k in -12..12 {
+                assert_eq!(rows(n, k).collect::<Vec<_>>(), plain(n, k), "{n} {k}");
+            }
+            for k in [i32::MIN, i32::MAX] {
+                assert_eq!(rows(n, k).collect::<Vec<_>>(), plain(n, k), "{n} {k}");
+            }
+        }
     }
 
     #[test]

@@ -674,21 +674,38 @@ pub unsafe extern "C" fn jmPrintTrajectory(
             };
             // SAFETY: string is NULL or NUL-terminated; at most 40 bytes read.
             let label = unsafe { label(string) };
-            let mut out = Vec::new();
-            crate::print::write(&mut out, &label, &header, &axes, k_rows)
-                .map_err(|_| Error::Failed)?;
             if fp.is_null() {
                 return Err(Error::Failed);
             }
-            // SAFETY: fp is an open stream; out is a valid buffer.
-            let written = unsafe { libc::fwrite(out.as_ptr().cast(), 1, out.len(), fp) };
-            if written == out.len() {
-                Ok(())
-            } else {
-                Err(Error::Failed)
-            }
+            // Streamed through a 64 KiB buffer: constant memory for any
+            // table size (issue 10); a failed write is jmFailed.
+            let mut out = std::io::BufWriter::with_capacity(1 << 16, CFile(fp));
+            crate::print::write(&mut out, &label, &header, &axes, k_rows)
+                .and_then(|()| std::io::Write::flush(&mut out))
+                .map_err(|_| Error::Failed)
         })())
     })
+}
+
+/// A C stream as a [`std::io::Write`]: `fwrite` each buffer; a short
+/// write is an error. Flushing leaves the stream's own buffer to the caller.
+struct CFile(*mut libc::FILE);
+
+impl std::io::Write for CFile {
+    fn write(&mut self, buf: &[u8]) -> std::io::Result<usize> {
+        // SAFETY: the stream is open (jmPrintTrajectory's contract) and buf
+        // is a valid slice of buf.len() bytes.
+        let n = unsafe { libc::fwrite(buf.as_ptr().cast(), 1, buf.len(), self.0) };
+        if n == buf.len() {
+            Ok(n)
+        } else {
+            Err(std::io::Error::other("fwrite wrote less than asked"))
+        }
+    }
+
+    fn flush(&mut self) -> std::io::Result<()> {
+        Ok(())
+    }
 }
 
 /// Reads a label of at most 40 bytes.
