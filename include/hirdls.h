@@ -14,6 +14,11 @@
 #include <stdint.h>
 
 /*
+ The most samples one request may take (C: hirdlsEmergencyMonitor): 10^8.
+ */
+#define HIRDLS_MAX_SAMPLES 100000000
+
+/*
  Status codes of the HIRDLS C API.
  */
 typedef enum HirdlsStatus {

@@ -74,6 +74,33 @@ pub fn fmt_g(x: f64, prec: usize) -> String {
     }
 }
 
+/// The longest piece of a user's input an error message quotes, in
+/// characters.
+///
+/// ```
+/// assert_eq!(jm::print::MAX_QUOTE, 80);
+/// ```
+pub const MAX_QUOTE: usize = 80;
+
+/// `s` as an error message quotes it: whole up to [`MAX_QUOTE`] characters,
+/// else its start, an ellipsis and its length (a 50 MB CSV field is not
+/// echoed whole).
+///
+/// ```
+/// use jm::print::shorten;
+/// assert_eq!(shorten("x1"), "x1");
+/// let long = "y".repeat(1000);
+/// assert_eq!(shorten(&long), format!("{}... (1000 bytes)", "y".repeat(60)));
+/// ```
+#[must_use]
+pub fn shorten(s: &str) -> String {
+    if s.chars().count() <= MAX_QUOTE {
+        return s.to_string();
+    }
+    let head: String = s.chars().take(60).collect();
+    format!("{head}... ({} bytes)", s.len())
+}
+
 fn g(x: f64) -> String {
     fmt_g(x, 6)
 }

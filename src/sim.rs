@@ -54,6 +54,28 @@ pub enum SimError {
         "the command must be one or more finite pieces in time order, each of positive duration"
     )]
     BadPieces,
+    /// The request needs more than [`MAX_SAMPLES`] samples (a span of too
+    /// many periods, or a rate too high), or more memory than there is.
+    #[error("the request needs more than 10^8 samples (too many periods, or too high a rate)")]
+    TooManySamples,
+}
+
+/// The most samples one simulation request may take: 10^8 (about two
+/// seconds of work; [`Response::trace`] would hold 3.2 GB).
+///
+/// ```
+/// assert_eq!(jm::sim::MAX_SAMPLES, 100_000_000);
+/// ```
+pub const MAX_SAMPLES: u64 = 100_000_000;
+
+/// A sample count `span * per_unit`, checked against [`MAX_SAMPLES`].
+fn sample_count(span: f64, per_unit: f64) -> Result<usize, SimError> {
+    let n = span * per_unit;
+    if n < MAX_SAMPLES as f64 {
+        Ok(n.max(0.) as usize)
+    } else {
+        Err(SimError::TooManySamples)
+    }
 }
 
 impl Plant {
@@ -317,25 +339,28 @@ impl Response {
         {
             return Err(SimError::BadSpan);
         }
-        let n = ((to - from) * rate_hz + 1e-9).floor() as usize;
+        let n = sample_count(to - from, rate_hz)?;
+        let n = ((to - from) * rate_hz + 1e-9).floor().min(n as f64 + 1.) as usize;
+        let mut out = Vec::new();
+        out.try_reserve_exact(n + 1)
+            .map_err(|_| SimError::TooManySamples)?;
         let mut i = self.piece(from);
-        Ok((0..=n)
-            .map(|k| {
-                let t = from + k as f64 / rate_hz;
-                while i + 1 < self.pieces.len() && self.pieces[i].t0 + self.pieces[i].dt <= t {
-                    i += 1;
-                }
-                let q = &self.pieces[i];
-                let s = (t - q.t0).max(0.);
-                let (x, v) = Self::advance(self.plant, q, self.starts[i], s);
-                Sample {
-                    t,
-                    x,
-                    v,
-                    y: q.p + q.v * s + q.a * s * s / 2.,
-                }
-            })
-            .collect())
+        out.extend((0..=n).map(|k| {
+            let t = from + k as f64 / rate_hz;
+            while i + 1 < self.pieces.len() && self.pieces[i].t0 + self.pieces[i].dt <= t {
+                i += 1;
+            }
+            let q = &self.pieces[i];
+            let s = (t - q.t0).max(0.);
+            let (x, v) = Self::advance(self.plant, q, self.starts[i], s);
+            Sample {
+                t,
+                x,
+                v,
+                y: q.p + q.v * s + q.a * s * s / 2.,
+            }
+        }));
+        Ok(out)
     }
 
     /// The amplitude of the free oscillation of `x - y` left at time `t`,
@@ -380,6 +405,7 @@ impl Response {
         if !(from.is_finite() && to.is_finite() && to >= from) || per_period == 0 {
             return Err(SimError::BadSpan);
         }
+        sample_count((to - from) / self.plant.period(), per_period as f64)?;
         let n = (((to - from) / self.plant.period()) * per_period as f64)
             .ceil()
             .max(1.) as usize;

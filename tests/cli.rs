@@ -183,9 +183,9 @@ fn scan_safe_from_a_state_and_during_a_table() {
     assert!(o.status.success(), "{}", stderr(&o));
     let j = stdout(&o);
     for key in [
-        "\"interval\":1,",
-        "\"start_time\":0,",
-        "\"start\":{\"az\":12000,\"el\":-30000,",
+        "\"interval\":1.0,",
+        "\"start_time\":0.0,",
+        "\"start\":{\"az\":12000.0,\"el\":-30000.0,",
         "\"az\":{\"case\":1,\"accel_first\":",
         "\"el\":{\"case\":3,",
         "\"extended\":true",
@@ -238,10 +238,10 @@ fn scan_safe_from_a_state_and_during_a_table() {
     for key in [
         "\"method\":\"brake-first\"",
         "\"within_limits\":true",
-        "\"limit_passed\":{\"axis\":\"az\",\"limit\":50000}",
-        "\"pieces\":[{\"duration\":0.35,\"accel\":-100000}",
+        "\"limit_passed\":{\"axis\":\"az\",\"limit\":50000.0}",
+        "\"pieces\":[{\"duration\":0.35,\"accel\":-100000.0}",
         "\"travel\":{\"min\":",
-        ",\"max\":46125}",
+        ",\"max\":46125.0}",
     ] {
         assert!(j.contains(key), "{key} in {j}");
     }
@@ -259,7 +259,7 @@ fn scan_safe_from_a_state_and_during_a_table() {
     assert_eq!(o.status.code(), Some(1));
     let j = stdout(&o);
     assert!(
-        j.contains("\"method\":\"estop\"") && j.contains("\"estop\":{\"time\":0,\"axis\":\"az\""),
+        j.contains("\"method\":\"estop\"") && j.contains("\"estop\":{\"time\":0.0,\"axis\":\"az\""),
         "{j}"
     );
 }
@@ -447,7 +447,7 @@ fn simulate_and_plot() {
     let o = jm(&args);
     assert!(o.status.success(), "{}", stderr(&o));
     let j = stdout(&o);
-    assert!(j.starts_with("{\"duration\":4.5,\"period\":1,"), "{j}");
+    assert!(j.starts_with("{\"duration\":4.5,\"period\":1.0,"), "{j}");
     assert!(j.contains("\"ringing\":"));
     let mut bad = args.clone();
     let i = bad.iter().position(|a| *a == "--period").unwrap();

@@ -105,7 +105,7 @@ impl Motor {
     /// assert_eq!(m.check(), Err("working"));
     /// ```
     pub fn check(&self) -> Result<(), &'static str> {
-        if !(self.torque > 0. && self.torque.is_finite()) {
+        if !(self.torque > 0. && crate::trajectory::in_domain(self.torque)) {
             Err("torque")
         } else if self.drives == 0 {
             Err("drives")
@@ -132,7 +132,7 @@ impl Motor {
             });
         }
         let a = (f64::from(self.working) * self.torque + spring_torque) / axis.inertia;
-        if a > 0. && a.is_finite() {
+        if a > 0. && crate::trajectory::in_domain(a) {
             Ok(a)
         } else {
             // The drives cannot overcome the spring: no usable acceleration.
@@ -295,7 +295,8 @@ impl AxisConfig {
         }
     }
 
-    /// The first parameter that is not usable, by name: every value finite,
+    /// The first parameter that is not usable, by name: every value finite
+    /// and in the numeric domain (0, or a magnitude from 1e-100 to 1e100),
     /// `min < max`, the limits and accelerations positive, `K_t` non-zero.
     ///
     /// ```
@@ -318,7 +319,7 @@ impl AxisConfig {
             ("safing_accel", self.safing_accel),
             ("emergency_accel", self.emergency_accel),
         ];
-        if let Some((name, _)) = all.iter().find(|(_, v)| !v.is_finite()) {
+        if let Some((name, _)) = all.iter().find(|(_, v)| !crate::trajectory::in_domain(*v)) {
             return Err(name);
         }
         if !(self.min < self.max) {
@@ -421,7 +422,7 @@ impl Config {
             ("az_rate", s.az_rate),
             ("el_rate", s.el_rate),
         ] {
-            if !v.is_finite() {
+            if !crate::trajectory::in_domain(v) {
                 return Err(format!("initial.{n}"));
             }
         }

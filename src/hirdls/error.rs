@@ -27,12 +27,23 @@ impl InputError {
     }
 }
 
-/// Every value finite, else the error names the first that is not.
+/// The reason given for a finite value outside the numeric domain.
+pub(crate) const OUT_OF_DOMAIN: &str =
+    "is outside the numeric domain (0, or a magnitude from 1e-100 to 1e100)";
+
+/// Every value finite and in the numeric domain
+/// ([`crate::trajectory::in_domain`]), else the error names the first that
+/// is not.
 pub(crate) fn finite(prefix: &str, values: &[(&str, f64)]) -> Result<(), InputError> {
-    match values.iter().find(|(_, v)| !v.is_finite()) {
-        Some((name, _)) => Err(InputError::new(format!("{prefix}{name}"), "must be finite")),
-        None => Ok(()),
+    for (name, v) in values {
+        if !v.is_finite() {
+            return Err(InputError::new(format!("{prefix}{name}"), "must be finite"));
+        }
+        if !crate::trajectory::in_domain(*v) {
+            return Err(InputError::new(format!("{prefix}{name}"), OUT_OF_DOMAIN));
+        }
     }
+    Ok(())
 }
 
 #[cfg(test)]

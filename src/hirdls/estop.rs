@@ -189,13 +189,8 @@ impl Monitor {
         cfg: &Config,
         rate_hz: f64,
     ) -> Result<Option<EStop>, super::InputError> {
-        if !(rate_hz > 0. && rate_hz.is_finite()) {
-            return Err(super::InputError::new(
-                "rate",
-                "must be positive and finite",
-            ));
-        }
         cfg.validated()?;
+        check_samples(motion.duration(), rate_hz)?;
         Ok(self.scan(motion.duration(), cfg, rate_hz, |t| {
             (
                 motion.eval(MirrorAxis::Az, t),
@@ -228,13 +223,8 @@ impl Monitor {
         cfg: &Config,
         rate_hz: f64,
     ) -> Result<Option<EStop>, super::InputError> {
-        if !(rate_hz > 0. && rate_hz.is_finite()) {
-            return Err(super::InputError::new(
-                "rate",
-                "must be positive and finite",
-            ));
-        }
         cfg.validated()?;
+        check_samples(plan_span(plan), rate_hz)?;
         Ok(self.watch_plan(plan, cfg, rate_hz))
     }
 
@@ -245,11 +235,9 @@ impl Monitor {
         cfg: &Config,
         rate_hz: f64,
     ) -> Option<EStop> {
-        let len = plan
-            .interval
-            .max(plan.az.pieces.duration())
-            .max(plan.el.pieces.duration());
-        self.scan(len, cfg, rate_hz, |s| plan.commanded(plan.start_time + s))
+        self.scan(plan_span(plan), cfg, rate_hz, |s| {
+            plan.commanded(plan.start_time + s)
+        })
     }
 
     fn scan(
@@ -277,8 +265,10 @@ impl Monitor {
                 el: Braking::new(&cfg.el, t, el),
             }
         };
+        // Samples every 1/rate_hz, and the look-ahead's last one at the end
+        // itself: what lies past the end is not the motion watched.
         let n = (duration * rate_hz).ceil() as usize;
-        let t = |k: usize| k as f64 / rate_hz;
+        let t = |k: usize| (k as f64 / rate_hz).min(duration);
         // The first sample can only be judged as it is.
         if let Some(axis) = unsafe_axis(state(0.)) {
             return Some(brake(0., axis));
@@ -298,6 +288,27 @@ impl Monitor {
             }
         }
         None
+    }
+}
+
+/// How long a safing plan's commanded motion lasts, from its start.
+fn plan_span(plan: &super::SafingPlan) -> f64 {
+    plan.interval
+        .max(plan.az.pieces.duration())
+        .max(plan.el.pieces.duration())
+}
+
+/// A monitor's rate: positive, in the numeric domain, and at most
+/// [`MAX_SAMPLES`](super::MAX_SAMPLES) samples over `duration`.
+fn check_samples(duration: f64, rate_hz: f64) -> Result<(), super::InputError> {
+    super::interp::positive_rate(rate_hz)?;
+    if (duration * rate_hz).ceil() < super::MAX_SAMPLES as f64 {
+        Ok(())
+    } else {
+        Err(super::InputError::new(
+            "rate",
+            "gives more than 10^8 samples",
+        ))
     }
 }
 

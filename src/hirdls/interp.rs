@@ -352,6 +352,21 @@ pub enum MirrorAxis {
     El,
 }
 
+impl MirrorAxis {
+    /// `"az"` or `"el"`, as the reports and the command line write it.
+    ///
+    /// ```
+    /// assert_eq!(jm::hirdls::MirrorAxis::El.name(), "el");
+    /// ```
+    #[must_use]
+    pub fn name(self) -> &'static str {
+        match self {
+            MirrorAxis::Az => "az",
+            MirrorAxis::El => "el",
+        }
+    }
+}
+
 /// A scan table interpolated with one profile: evaluable at any time.
 ///
 /// Outside the table the motion is extrapolated at constant rate, as jm's
@@ -453,9 +468,55 @@ impl Motion {
         self.az.last().map_or(0., |s| s.t0 + s.dt)
     }
 
-    /// Samples both axes every `1/rate_hz` from 0 to the end (inclusive when
-    /// the duration is a whole number of steps): rows `(t, az, el)`.
-    /// `None` for a rate that is not positive and finite.
+    /// The number of rows [`Motion::samples`] gives at `rate_hz`: one every
+    /// `1/rate_hz` from 0 to the end (inclusive when the duration is a whole
+    /// number of steps). An error for a rate that is not positive and in the
+    /// numeric domain, or more than [`MAX_SAMPLES`] rows.
+    ///
+    /// ```
+    /// use jm::hirdls::{AccelProfile, MirrorState, Motion, ScanTable};
+    /// let t = ScanTable::from_csv(MirrorState::default(), "dt,az,el,az_rate,el_rate\n2,4,0,0,0\n").unwrap();
+    /// let m = Motion::new(&t, AccelProfile::Constant);
+    /// assert_eq!(m.sample_count(10.0), Ok(21));
+    /// assert_eq!(m.sample_count(1e9).unwrap_err().to_string(), "rate: gives more than 10^8 samples");
+    /// ```
+    pub fn sample_count(&self, rate_hz: f64) -> Result<usize, super::InputError> {
+        positive_rate(rate_hz)?;
+        let steps = (self.duration() * rate_hz + 1e-9).floor();
+        if !(steps < MAX_SAMPLES as f64) {
+            return Err(super::InputError::new(
+                "rate",
+                "gives more than 10^8 samples",
+            ));
+        }
+        Ok(steps as usize + 1)
+    }
+
+    /// Samples both axes every `1/rate_hz` from 0 to the end, one row
+    /// `(t, az, el)` at a time, in constant memory ([`Motion::sample_count`]
+    /// rows; the same errors).
+    ///
+    /// ```
+    /// use jm::hirdls::{AccelProfile, MirrorState, Motion, ScanTable};
+    /// let t = ScanTable::from_csv(MirrorState::default(), "dt,az,el,az_rate,el_rate\n2,4,0,0,0\n").unwrap();
+    /// let m = Motion::new(&t, AccelProfile::Constant);
+    /// let last = m.samples(10.0).unwrap().last().unwrap();
+    /// assert!((last.0 - 2.0).abs() < 1e-12 && (last.1.angle - 4.0).abs() < 1e-12);
+    /// ```
+    pub fn samples(&self, rate_hz: f64) -> Result<Samples<'_>, super::InputError> {
+        let n = self.sample_count(rate_hz)?;
+        Ok(Samples {
+            motion: self,
+            rate_hz,
+            n,
+            next: 0,
+            az: Vec::new(),
+            el: Vec::new(),
+        })
+    }
+
+    /// All of [`Motion::samples`] in one `Vec`; memory that cannot be had
+    /// is an error, not an abort.
     ///
     /// ```
     /// use jm::hirdls::{AccelProfile, MirrorState, Motion, ScanTable};
@@ -464,36 +525,42 @@ impl Motion {
     /// assert_eq!(rows.len(), 21);
     /// assert!((rows[20].1.angle - 4.0).abs() < 1e-12);
     /// ```
-    #[must_use]
-    pub fn sample(&self, rate_hz: f64) -> Option<Vec<(f64, AxisState, AxisState)>> {
-        if !(rate_hz > 0. && rate_hz.is_finite()) {
-            return None;
-        }
-        let n = (self.duration() * rate_hz + 1e-9).floor() as usize;
-        let az = self.sample_axis(MirrorAxis::Az, rate_hz, n);
-        let el = self.sample_axis(MirrorAxis::El, rate_hz, n);
-        Some(
-            az.into_iter()
-                .zip(el)
-                .enumerate()
-                .map(|(i, (a, e))| (i as f64 / rate_hz, a, e))
-                .collect(),
-        )
+    pub fn sample(
+        &self,
+        rate_hz: f64,
+    ) -> Result<Vec<(f64, AxisState, AxisState)>, super::InputError> {
+        let rows = self.samples(rate_hz)?;
+        let mut out = Vec::new();
+        out.try_reserve_exact(rows.n)
+            .map_err(|_| super::InputError::new("rate", "gives more samples than memory holds"))?;
+        out.extend(rows);
+        Ok(out)
     }
 
-    /// Samples `0..=n` of one axis at `rate_hz`, half-interval by half-interval.
+    /// Samples `i0..=i1` of one axis at `rate_hz` into `out`, half-interval
+    /// by half-interval.
     ///
     /// Within a half the profile's phase grows by a constant step per sample,
     /// so its sine and cosine advance by a rotation instead of a `sin_cos`
     /// call per sample; they are recomputed at the start of every half. A
     /// time on a boundary goes where [`Motion::eval`] puts it: a half's start
     /// to that half, a segment's end to that segment.
-    fn sample_axis(&self, axis: MirrorAxis, rate_hz: f64, n: usize) -> Vec<AxisState> {
+    fn fill_axis(
+        &self,
+        axis: MirrorAxis,
+        rate_hz: f64,
+        i0: usize,
+        i1: usize,
+        out: &mut Vec<AxisState>,
+    ) {
         let segs = self.segments(axis);
-        let mut out = Vec::with_capacity(n + 1);
-        let mut i = 0;
         let t = |i: usize| i as f64 / rate_hz;
-        for seg in segs {
+        let first = segs.partition_point(|s| s.t0 + s.dt < t(i0));
+        let mut i = i0;
+        for seg in &segs[first..] {
+            if i > i1 {
+                break;
+            }
             let end = seg.t0 + seg.dt;
             for (k, half) in seg.halves().iter().enumerate() {
                 let stop = |t: f64| {
@@ -503,21 +570,20 @@ impl Motion {
                         t <= end
                     }
                 };
-                if i > n || !stop(t(i)) {
+                if i > i1 || !stop(t(i)) {
                     continue;
                 }
                 let speed = self.profile.phase(1., half.h);
                 let (mut sn, mut cs) = (speed * (t(i) - half.t0)).sin_cos();
                 let (sd, cd) = (speed / rate_hz).sin_cos();
-                while i <= n && stop(t(i)) {
+                while i <= i1 && stop(t(i)) {
                     out.push(half.at_phase(self.profile, t(i) - half.t0, sn, cs));
                     (sn, cs) = (sn * cd + cs * sd, cs * cd - sn * sd);
                     i += 1;
                 }
             }
         }
-        out.extend((i..=n).map(|i| self.eval(axis, t(i))));
-        out
+        out.extend((i..=i1).map(|i| self.eval(axis, t(i))));
     }
 
     /// The state of `axis` at time `t`.
@@ -563,6 +629,78 @@ impl Motion {
         segs[i].eval(self.profile, t)
     }
 }
+
+/// The most samples one request may take (C: hirdlsEmergencyMonitor): 10^8.
+///
+/// It bounds [`Motion::samples`] and the e-stop [`Monitor`](super::Monitor):
+/// a 100 s table at 1 MHz.
+///
+/// ```
+/// assert_eq!(jm::hirdls::MAX_SAMPLES, 100_000_000);
+/// ```
+pub const MAX_SAMPLES: u64 = 100_000_000;
+
+/// A sampling rate: positive and in the numeric domain.
+pub(crate) fn positive_rate(rate_hz: f64) -> Result<(), super::InputError> {
+    if rate_hz > 0. && crate::trajectory::in_domain(rate_hz) {
+        Ok(())
+    } else {
+        Err(super::InputError::new(
+            "rate",
+            "must be positive and finite, from 1e-100 to 1e100",
+        ))
+    }
+}
+
+/// The rows of [`Motion::samples`]: `(t, az, el)`, made 4,096 at a time.
+///
+/// ```
+/// use jm::hirdls::{AccelProfile, MirrorState, Motion, ScanTable};
+/// let t = ScanTable::from_csv(MirrorState::default(), "dt,az,el,az_rate,el_rate\n1,4,0,0,0\n").unwrap();
+/// assert_eq!(Motion::new(&t, AccelProfile::Versine).samples(100.0).unwrap().len(), 101);
+/// ```
+#[derive(Debug)]
+pub struct Samples<'a> {
+    motion: &'a Motion,
+    rate_hz: f64,
+    n: usize,
+    next: usize,
+    az: Vec<AxisState>,
+    el: Vec<AxisState>,
+}
+
+impl Iterator for Samples<'_> {
+    type Item = (f64, AxisState, AxisState);
+
+    fn next(&mut self) -> Option<Self::Item> {
+        const CHUNK: usize = 4096;
+        if self.next >= self.n {
+            return None;
+        }
+        let k = self.next % CHUNK;
+        if k == 0 {
+            let i1 = (self.next + CHUNK).min(self.n) - 1;
+            for (axis, buf) in [
+                (MirrorAxis::Az, &mut self.az),
+                (MirrorAxis::El, &mut self.el),
+            ] {
+                buf.clear();
+                self.motion
+                    .fill_axis(axis, self.rate_hz, self.next, i1, buf);
+            }
+        }
+        let row = (self.next as f64 / self.rate_hz, self.az[k], self.el[k]);
+        self.next += 1;
+        Some(row)
+    }
+
+    fn size_hint(&self) -> (usize, Option<usize>) {
+        let left = self.n - self.next;
+        (left, Some(left))
+    }
+}
+
+impl ExactSizeIterator for Samples<'_> {}
 
 #[cfg(test)]
 mod tests {

@@ -30,7 +30,7 @@ mod table;
 pub use config::{AxisConfig, Config, Motor};
 pub use error::InputError;
 pub use estop::{can_stop, critical_rate, Braking, EStop, Monitor};
-pub use interp::{AccelProfile, AxisState, MirrorAxis, Motion, Segment};
+pub use interp::{AccelProfile, AxisState, MirrorAxis, Motion, Samples, Segment, MAX_SAMPLES};
 pub use report::{AxisReport, Report, Violation, ViolationKind};
 pub use safing::{
     AxisSafing, Piece, Pieces, SafingMethod, SafingPlan, SafingStart, Travel, SAFING_MONITOR_HZ,

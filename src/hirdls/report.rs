@@ -299,6 +299,23 @@ impl Report {
                 0.
             };
         }
+        // Inside the numeric domain the motion is finite, but the power
+        // model multiplies three inputs: never report an overflow as a value.
+        for (axis, r, _) in &axes {
+            let all = [
+                r.peak_accel,
+                r.peak_rate,
+                r.min_angle,
+                r.max_angle,
+                r.avg_power,
+            ];
+            if !all.iter().all(|x| x.is_finite()) {
+                return Err(super::InputError::new(
+                    format!("config {}", axis.name()),
+                    "gives a result that is not finite (the table's and the motor model's numbers are too large together)",
+                ));
+            }
+        }
         Ok(Report {
             profile,
             duration,
@@ -349,7 +366,7 @@ impl Report {
                 "{}{{\"entry\":{},\"axis\":\"{}\",\"kind\":\"{}\",\"value\":{},\"limit\":{}}}",
                 if i > 0 { "," } else { "" },
                 v.entry,
-                axis_name(v.axis),
+                v.axis.name(),
                 v.kind.name(),
                 num(v.value),
                 num(v.limit)
@@ -419,7 +436,7 @@ impl Report {
                     s,
                     "  entry {}: {} {} {} beyond limit {}",
                     v.entry,
-                    axis_name(v.axis),
+                    v.axis.name(),
                     v.kind.name(),
                     g(v.value),
                     g(v.limit)
@@ -427,13 +444,6 @@ impl Report {
             }
         }
         s
-    }
-}
-
-fn axis_name(a: MirrorAxis) -> &'static str {
-    match a {
-        MirrorAxis::Az => "az",
-        MirrorAxis::El => "el",
     }
 }
 

@@ -357,7 +357,7 @@ impl SafingPlan {
         start.check("state ")?;
         super::error::finite("", &[("t0", t0)])?;
         cfg.validated()?;
-        Ok(Self::plan(start, t0, cfg, profile, true))
+        Self::plan(start, t0, cfg, profile, true).finite()
     }
 
     /// The memo's own plan from a state, as its release code would command
@@ -382,7 +382,48 @@ impl SafingPlan {
         start.check("state ")?;
         super::error::finite("", &[("t0", t0)])?;
         cfg.validated()?;
-        Ok(Self::plan(start, t0, cfg, profile, false))
+        Self::plan(start, t0, cfg, profile, false).finite()
+    }
+
+    /// The plan, if every number in it is finite; else an error (inside
+    /// the numeric domain a plan's products of three inputs can still
+    /// overflow: never report that as a plan).
+    fn finite(self) -> Result<SafingPlan, super::InputError> {
+        let mut all = vec![self.interval, self.duration()];
+        for a in [&self.az, &self.el] {
+            all.extend([
+                a.half,
+                a.accel_first,
+                a.accel_second,
+                a.travel.min,
+                a.travel.max,
+            ]);
+            all.extend(
+                a.pieces
+                    .as_slice()
+                    .iter()
+                    .flat_map(|q| [q.duration, q.accel]),
+            );
+        }
+        if let Some(e) = &self.estop {
+            for b in [&e.az, &e.el] {
+                all.extend([
+                    b.from.angle,
+                    b.from.rate,
+                    b.accel,
+                    b.stop_time,
+                    b.stop_angle,
+                ]);
+            }
+        }
+        if all.iter().all(|x| x.is_finite()) {
+            Ok(self)
+        } else {
+            Err(super::InputError::new(
+                "state",
+                "gives a safing plan that is not finite (the state's and the configuration's numbers are too large together)",
+            ))
+        }
     }
 
     /// The memo's plan, and (`replan`) the limit-safe choice where it would
@@ -462,7 +503,12 @@ impl SafingPlan {
             return p;
         }
         // Nothing stays inside: the memo's plan runs and the e-stop brakes it.
-        let estop = Monitor::LookAhead.watch_plan(&memo, cfg, SAFING_MONITOR_HZ);
+        // At 1 kHz, or coarser for a plan so long that 1 kHz would pass
+        // MAX_SAMPLES (only far outside any real configuration).
+        let span = memo.interval.max(memo.duration());
+        let hz =
+            SAFING_MONITOR_HZ.min(super::MAX_SAMPLES as f64 / 2. / span.max(f64::MIN_POSITIVE));
+        let estop = Monitor::LookAhead.watch_plan(&memo, cfg, hz);
         SafingPlan {
             method: SafingMethod::EStop,
             within_limits: estop.is_some_and(|e| e.inside(cfg)),

@@ -121,6 +121,10 @@ pub enum CsvErrorKind {
     /// NaN or an infinity.
     #[error("`{0}` is not finite")]
     NotFinite(String),
+    /// A finite number outside the numeric domain (0, or a magnitude from
+    /// 1e-100 to 1e100).
+    #[error("`{0}` is outside the numeric domain (0, or a magnitude from 1e-100 to 1e100)")]
+    OutOfDomain(String),
     /// `dt <= 0`.
     #[error("dt must be greater than zero, not {0}")]
     NonPositiveDt(String),
@@ -169,8 +173,9 @@ fn fields(line: &str) -> Vec<(usize, &str)> {
 }
 
 impl ScanTable {
-    /// A table from its parts: every value finite and every `dt > 0`, else
-    /// the error names the first that is not (entries count from 1).
+    /// A table from its parts: every value finite and in the numeric domain
+    /// (0, or a magnitude from 1e-100 to 1e100) and every `dt > 0`, else the
+    /// error names the first that is not (entries count from 1).
     ///
     /// ```
     /// use jm::hirdls::{Entry, MirrorState, ScanTable};
@@ -187,6 +192,7 @@ impl ScanTable {
                     "must be positive and finite",
                 ));
             }
+            super::error::finite(&at, &[("dt", e.dt)])?;
             e.state().check(&at)?;
         }
         Ok(ScanTable { initial, entries })
@@ -208,7 +214,18 @@ impl ScanTable {
     pub fn from_csv(initial: MirrorState, text: &str) -> Result<ScanTable, CsvError> {
         let mut entries = Vec::new();
         let mut header_seen = false;
-        for (i, raw) in text.lines().enumerate() {
+        // A UTF-8 byte-order mark and old-Mac CR-only line ends are read as
+        // a user would expect, not as a bad header.
+        let text = text.strip_prefix('\u{FEFF}').unwrap_or(text);
+        let cr_only = text.contains('\r') && !text.contains('\n');
+        let lines = || -> Box<dyn Iterator<Item = &str>> {
+            if cr_only {
+                Box::new(text.split('\r'))
+            } else {
+                Box::new(text.lines())
+            }
+        };
+        for (i, raw) in lines().enumerate() {
             let line = i + 1;
             let trimmed = raw.trim();
             if trimmed.is_empty() || trimmed.starts_with('#') {
@@ -247,14 +264,18 @@ impl ScanTable {
                 if s.is_empty() {
                     return Err(err(CsvErrorKind::MissingField));
                 }
+                let quoted = || crate::print::shorten(s);
                 let x: f64 = s
                     .parse()
-                    .map_err(|_| err(CsvErrorKind::NotANumber(s.into())))?;
+                    .map_err(|_| err(CsvErrorKind::NotANumber(quoted())))?;
                 if !x.is_finite() {
-                    return Err(err(CsvErrorKind::NotFinite(s.into())));
+                    return Err(err(CsvErrorKind::NotFinite(quoted())));
                 }
                 if k == 0 && x <= 0. {
-                    return Err(err(CsvErrorKind::NonPositiveDt(s.into())));
+                    return Err(err(CsvErrorKind::NonPositiveDt(quoted())));
+                }
+                if !crate::trajectory::in_domain(x) {
+                    return Err(err(CsvErrorKind::OutOfDomain(quoted())));
                 }
                 v[k] = x;
             }
@@ -268,7 +289,7 @@ impl ScanTable {
         }
         if !header_seen {
             return Err(CsvError {
-                line: text.lines().count().max(1),
+                line: lines().count().max(1),
                 column: 1,
                 kind: CsvErrorKind::Empty,
             });

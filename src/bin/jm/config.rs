@@ -33,6 +33,7 @@ use jm::hirdls::Config;
 /// straight onto `jm::hirdls::Config` (its serde derive, feature "cli"),
 /// which refuses unknown keys and names missing ones.
 pub fn parse(path: &str, text: &str) -> Result<Config, String> {
+    let text = text.strip_prefix('\u{FEFF}').unwrap_or(text);
     let c: Config = toml::from_str(text).map_err(|e| toml_error(path, text, &e))?;
     c.check()
         .map_err(|k| format!("{path}: `{k}` is not usable"))?;
@@ -42,7 +43,7 @@ pub fn parse(path: &str, text: &str) -> Result<Config, String> {
 /// A TOML error as one line: `PATH: line N: message` (the line of the
 /// table or key it is about, when the parser knows it).
 pub fn toml_error(path: &str, text: &str, e: &toml::de::Error) -> String {
-    let msg = e.message().replace('\n', " ");
+    let msg = short_quotes(&e.message().replace('\n', " "));
     match e.span() {
         Some(span) => {
             let line = text[..span.start.min(text.len())].matches('\n').count() + 1;
@@ -50,4 +51,20 @@ pub fn toml_error(path: &str, text: &str, e: &toml::de::Error) -> String {
         }
         None => format!("{path}: {}", msg.trim()),
     }
+}
+
+/// A parser's message with each `quoted` piece of the input (a key, a
+/// value) cut to at most 80 characters (`jm::print::shorten`).
+pub fn short_quotes(msg: &str) -> String {
+    msg.split('`')
+        .enumerate()
+        .map(|(i, part)| {
+            if i % 2 == 1 {
+                jm::print::shorten(part)
+            } else {
+                part.to_string()
+            }
+        })
+        .collect::<Vec<_>>()
+        .join("`")
 }

@@ -238,6 +238,12 @@ pub fn table(rows: &[Row]) -> String {
 
 /// Writes every plot (SVG and PNG) and the table into `dir`.
 pub fn write_all(dir: &str) -> Result<String, String> {
+    if dir.is_empty() {
+        return Err(
+            "OUTDIR is empty: give a directory, e.g. jm figures figures (\".\" for this one)"
+                .into(),
+        );
+    }
     std::fs::create_dir_all(dir).map_err(|e| format!("{dir}: {e}"))?;
     let mut all = Vec::new();
     let mut fontless = false;

@@ -174,10 +174,12 @@ impl JobArgs {
 
 fn from_file(path: &str) -> Result<Job, String> {
     let text = std::fs::read_to_string(path).map_err(|e| format!("{path}: {e}"))?;
+    let text = text.strip_prefix('\u{FEFF}').unwrap_or(&text);
     let f: JobFile = if path.ends_with(".json") {
-        serde_json::from_str(&text).map_err(|e| format!("{path}: {e}"))?
+        serde_json::from_str(text)
+            .map_err(|e| format!("{path}: {}", crate::config::short_quotes(&e.to_string())))?
     } else {
-        toml::from_str(&text).map_err(|e| crate::config::toml_error(path, &text, &e))?
+        toml::from_str(text).map_err(|e| crate::config::toml_error(path, text, &e))?
     };
     let profile: Profile = f.profile.parse().map_err(|e| format!("{path}: {e}"))?;
     let any_posicast = f.axis.iter().any(|a| a.period.is_some());

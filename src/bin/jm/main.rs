@@ -12,6 +12,7 @@
 mod config;
 mod figures;
 mod job;
+mod json;
 mod plot;
 mod scan;
 
@@ -130,48 +131,106 @@ fn jm_error(e: jm::Error) -> String {
     format!("{}: {}", e.c_name(), e)
 }
 
-fn calc_csv(t: &jm::Trajectory) -> String {
-    let mut s = String::from("t");
+/// The PVA rows as CSV, streamed.
+fn calc_csv(out: &mut impl Write, t: &jm::Trajectory) -> std::io::Result<()> {
+    let mut w = std::io::BufWriter::new(out);
+    write!(w, "t")?;
     for i in 0..t.axes().len() {
-        s += &format!(",p{i},v{i},a{i}");
+        write!(w, ",p{i},v{i},a{i}")?;
     }
-    s.push('\n');
+    writeln!(w)?;
     for row in t.rows() {
-        s += &format!("{}", row.t());
+        write!(w, "{}", row.t())?;
         for i in 0..t.axes().len() {
             if let Some(e) = row.pva(i) {
-                s += &format!(",{},{},{}", e.p, e.v, e.a);
+                write!(w, ",{},{},{}", e.p, e.v, e.a)?;
             }
         }
-        s.push('\n');
+        writeln!(w)?;
     }
-    s
+    w.flush()
 }
 
-fn calc_json(t: &jm::Trajectory) -> String {
+#[derive(serde::Serialize)]
+struct CalcDoc {
+    duration: serde_json::Value,
+    n_t: usize,
+    dt: serde_json::Value,
+    t_first: serde_json::Value,
+    t1: serde_json::Value,
+    t2: serde_json::Value,
+    t3: serde_json::Value,
+    axes: [(); 0],
+}
+
+/// The trajectory as JSON, its columns streamed (a non-finite value
+/// anywhere is an error before anything is written).
+fn calc_json(out: &mut impl Write, t: &jm::Trajectory) -> Result<(), String> {
+    use json::num;
     let h = t.header();
-    let nums = |v: &[f64]| {
-        v.iter()
-            .map(|x| format!("{x}"))
-            .collect::<Vec<_>>()
-            .join(",")
-    };
-    let axes: Vec<String> = t
+    for a in t.axes() {
+        for c in [a.positions(), a.velocities(), a.accelerations()] {
+            if let Some(x) = c.iter().find(|x| !x.is_finite()) {
+                return Err(format!("a table value is {x}: JSON has no such number"));
+            }
+        }
+    }
+    let axes = t
         .axes()
         .iter()
         .map(|a| {
             let x = a.header;
-            format!(
-                "{{\"slowest\":{},\"v0\":{},\"pf\":{},\"vf\":{},\"af\":{},\"x\":{},\"y\":{},\"a1\":{},\"v2\":{},\"a3\":{},\"p\":[{}],\"v\":[{}],\"a\":[{}]}}",
-                x.slowest, x.v0, x.pf, x.vf, x.af, x.x, x.y, x.a1, x.v2, x.a3,
-                nums(a.positions()), nums(a.velocities()), nums(a.accelerations())
-            )
+            let mut m = serde_json::Map::new();
+            m.insert("slowest".into(), x.slowest.into());
+            for (k, v) in [
+                ("v0", x.v0),
+                ("pf", x.pf),
+                ("vf", x.vf),
+                ("af", x.af),
+                ("x", x.x),
+                ("y", x.y),
+                ("a1", x.a1),
+                ("v2", x.v2),
+                ("a3", x.a3),
+            ] {
+                m.insert(k.into(), num(k, v)?);
+            }
+            Ok(m)
         })
-        .collect();
-    format!(
-        "{{\"duration\":{},\"n_t\":{},\"dt\":{},\"t_first\":{},\"t1\":{},\"t2\":{},\"t3\":{},\"axes\":[{}]}}",
-        t.duration(), h.n_t, h.dt, h.t_first, h.t1, h.t2, h.t3, axes.join(",")
-    )
+        .collect::<Result<Vec<_>, String>>()?;
+    // The header, then each axis with its three columns written in place.
+    let doc = CalcDoc {
+        duration: num("duration", t.duration())?,
+        n_t: h.n_t,
+        dt: num("dt", h.dt)?,
+        t_first: num("t_first", h.t_first)?,
+        t1: num("t1", h.t1)?,
+        t2: num("t2", h.t2)?,
+        t3: num("t3", h.t3)?,
+        axes: [],
+    };
+    let mut w = std::io::BufWriter::new(out);
+    let head = serde_json::to_string(&doc).map_err(|e| e.to_string())?;
+    let io = |e: std::io::Error| e.to_string();
+    // `{..."axes":[]}`: open the array, write the axes, close it.
+    let head = head.strip_suffix("[]}").ok_or("unexpected JSON header")?;
+    write!(w, "{head}[").map_err(io)?;
+    for (i, (a, m)) in t.axes().iter().zip(axes).enumerate() {
+        let fields = serde_json::to_string(&m).map_err(|e| e.to_string())?;
+        let fields = fields.strip_suffix('}').ok_or("unexpected JSON axis")?;
+        write!(w, "{}{fields}", if i > 0 { "," } else { "" }).map_err(io)?;
+        for (k, c) in [
+            ("p", a.positions()),
+            ("v", a.velocities()),
+            ("a", a.accelerations()),
+        ] {
+            write!(w, ",\"{k}\":").map_err(io)?;
+            serde_json::to_writer(&mut w, &json::Column(c)).map_err(|e| e.to_string())?;
+        }
+        write!(w, "}}").map_err(io)?;
+    }
+    writeln!(w, "]}}").map_err(io)?;
+    w.flush().map_err(io)
 }
 
 fn run(cli: Cli) -> Result<ExitCode, String> {
@@ -187,8 +246,8 @@ fn run(cli: Cli) -> Result<ExitCode, String> {
             let t = j.generator.generate(j.timing).map_err(jm_error)?;
             match format {
                 Format::Table => t.print(&mut out, "jm calc", rows).map_err(io)?,
-                Format::Csv => write!(out, "{}", calc_csv(&t)).map_err(io)?,
-                Format::Json => writeln!(out, "{}", calc_json(&t)).map_err(io)?,
+                Format::Csv => calc_csv(&mut out, &t).map_err(io)?,
+                Format::Json => calc_json(&mut out, &t)?,
             }
             Ok(ExitCode::SUCCESS)
         }
@@ -218,23 +277,27 @@ fn run(cli: Cli) -> Result<ExitCode, String> {
             let res: Vec<jm::sim::Residuals> = (0..t.axes().len())
                 .map(|i| jm::sim::Residuals::of(&t, i, plant, periods_after))
                 .collect::<Result<_, _>>()
-                .map_err(|e| format!("--periods-after {periods_after}: {e}"))?;
+                .map_err(|e| format!("--period {period}, --periods-after {periods_after}: {e}"))?;
             if json {
-                let axes: Vec<String> = res
+                use json::num;
+                let axes = res
                     .iter()
                     .map(|r| {
-                        format!(
-                            "{{\"peak_during\":{},\"peak_after\":{},\"ringing\":{}}}",
-                            r.peak_during, r.peak_after, r.ringing
-                        )
+                        Ok(serde_json::json!({
+                            "peak_during": num("peak_during", r.peak_during)?,
+                            "peak_after": num("peak_after", r.peak_after)?,
+                            "ringing": num("ringing", r.ringing)?,
+                        }))
                     })
-                    .collect();
-                writeln!(
-                    out,
-                    "{{\"duration\":{},\"period\":{},\"zeta\":{},\"periods_after\":{},\"axes\":[{}]}}",
-                    t.duration(), period, zeta, periods_after, axes.join(",")
-                )
-                .map_err(io)?;
+                    .collect::<Result<Vec<_>, String>>()?;
+                let doc = serde_json::json!({
+                    "duration": num("duration", t.duration())?,
+                    "period": num("period", period)?,
+                    "zeta": num("zeta", zeta)?,
+                    "periods_after": num("periods_after", periods_after)?,
+                    "axes": axes,
+                });
+                json::write(&mut out, &doc)?;
             } else {
                 let g = |x: f64| jm::print::fmt_g(x, 6);
                 writeln!(
@@ -273,6 +336,15 @@ fn run(cli: Cli) -> Result<ExitCode, String> {
             magnify,
             out: path,
         } => {
+            // A stem: "dir/" or "" would write the hidden files ".svg"/".png".
+            let stem = std::path::Path::new(&path)
+                .file_name()
+                .map(|f| f.to_string_lossy());
+            if path.ends_with('/') || !stem.is_some_and(|f| !f.is_empty() && !f.starts_with('.')) {
+                return Err(format!(
+                    "--out {path:?}: give a file name without extension, e.g. --out plots/step (writes plots/step.svg and plots/step.png)"
+                ));
+            }
             let j = job.job()?;
             let t = j.generator.generate(j.timing).map_err(jm_error)?;
             let zeta = zeta

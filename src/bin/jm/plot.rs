@@ -38,6 +38,15 @@ pub fn curves(
     t_end: f64,
 ) -> Result<(Curve, Curve, Curve), String> {
     let r = jm::sim::Response::of(t, axis, plant).ok_or_else(|| format!("no axis {axis}"))?;
+    let span = t_end - t.t_first();
+    if !(span * 50. <= MAX_POINTS) {
+        return Err(format!(
+            "the plot would span {} s, more than {} s at 50 points a second ({} points): use a shorter --period",
+            jm::print::fmt_g(span, 6),
+            MAX_POINTS / 50.,
+            MAX_POINTS
+        ));
+    }
     let tr = r
         .trace(t.t_first(), t_end, 50.)
         .map_err(|e| e.to_string())?;
@@ -57,6 +66,9 @@ pub fn curves(
         ),
     ))
 }
+
+/// The most points one plotted curve may have (a 20,000 s plot at 50 Hz).
+pub const MAX_POINTS: f64 = 1e6;
 
 pub const PALETTE: [(u8, u8, u8); 6] = [
     (31, 119, 180),
@@ -148,7 +160,9 @@ impl Layout {
     }
 }
 
-/// Round tick positions covering [lo, hi].
+/// Round tick positions covering [lo, hi]: at most about `2n`, and just
+/// the two ends when the span is too narrow (a few ulps) or not finite to
+/// have round steps.
 fn ticks(lo: f64, hi: f64, n: usize) -> Vec<f64> {
     let raw = (hi - lo) / n as f64;
     let mag = 10f64.powf(raw.log10().floor());
@@ -157,13 +171,55 @@ fn ticks(lo: f64, hi: f64, n: usize) -> Vec<f64> {
         .map(|m| m * mag)
         .find(|s| *s >= raw)
         .unwrap_or(10. * mag);
-    let mut v = (lo / step).ceil() * step;
-    let mut out = Vec::new();
-    while v <= hi + 1e-12 * step {
-        out.push(if v.abs() < 1e-12 * step { 0. } else { v });
-        v += step;
+    let first = (lo / step).ceil() * step;
+    let count = ((hi - first) / step + 1e-12).floor() + 1.;
+    // A step below the ulp of the values would never advance.
+    if !(step > 0. && count.is_finite() && count >= 1. && count <= 4. * n as f64)
+        || first + step == first
+    {
+        return if lo.is_finite() && hi.is_finite() {
+            vec![lo, hi]
+        } else {
+            vec![]
+        };
     }
-    out
+    (0..count as usize)
+        .map(|k| first + k as f64 * step)
+        .map(|v| if v.abs() < 1e-12 * step { 0. } else { v })
+        .collect()
+}
+
+/// The part of a segment inside `[-2, w + 2] x [-2, h + 2]` (Liang-Barsky),
+/// or None when none of it is (or an end is not finite).
+fn clip(a: (f64, f64), b: (f64, f64), w: f64, h: f64) -> Option<((f64, f64), (f64, f64))> {
+    if ![a.0, a.1, b.0, b.1].iter().all(|v| v.is_finite()) {
+        return None;
+    }
+    let (dx, dy) = (b.0 - a.0, b.1 - a.1);
+    let (mut u0, mut u1) = (0f64, 1f64);
+    for (p, q) in [
+        (-dx, a.0 + 2.),
+        (dx, w + 2. - a.0),
+        (-dy, a.1 + 2.),
+        (dy, h + 2. - a.1),
+    ] {
+        if p == 0. {
+            if q < 0. {
+                return None;
+            }
+        } else {
+            let r = q / p;
+            if p < 0. {
+                u0 = u0.max(r);
+            } else {
+                u1 = u1.min(r);
+            }
+        }
+    }
+    (u0 <= u1).then_some((
+        (a.0 + u0 * dx, a.1 + u0 * dy),
+        (a.0 + u1 * dx, a.1 + u1 * dy),
+    ))
 }
 
 fn label(v: f64) -> String {
@@ -215,7 +271,10 @@ pub fn svg(f: &Figure) -> String {
             let pts: Vec<String> = c
                 .points
                 .iter()
-                .map(|&(t, v)| format!("{:.2},{:.2}", l.x(t), l.y(p, v)))
+                .map(|&(t, v)| (l.x(t), l.y(p, v)))
+                .filter(|(x, y)| x.is_finite() && y.is_finite())
+                // Far off the canvas the exact place does not show.
+                .map(|(x, y)| format!("{:.2},{:.2}", x, y.clamp(-H, 2. * H)))
                 .collect();
             let dash = if c.dashed {
                 " stroke-dasharray=\"6,4\""
@@ -305,6 +364,14 @@ impl Canvas {
         dash: f64,
         phase: &mut f64,
     ) {
+        // Only the part on the canvas is drawn (a huge or non-finite end,
+        // e.g. a residual magnified by 1e308, would otherwise cost without
+        // bound).
+        let Some(((x0, y0), (x1, y1))) = clip((x0, y0), (x1, y1), self.w as f64, self.h as f64)
+        else {
+            *phase += (x1 - x0).hypot(y1 - y0);
+            return;
+        };
         let len = (x1 - x0).hypot(y1 - y0);
         let n = (len * 2.).ceil().max(1.) as usize;
         for k in 0..=n {

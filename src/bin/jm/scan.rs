@@ -1,10 +1,12 @@
 //! `jm scan …`: HIRDLS scan tables (pretest, sample, safe, e-stop).
 
+use crate::json::{self, num};
 use clap::{Args, Subcommand, ValueEnum};
 use jm::hirdls::{
     AccelProfile, Config, EStop, MirrorAxis, MirrorState, Monitor, Motion, Report, SafingPlan,
     SafingStart, ScanTable,
 };
+use serde_json::{json, Value};
 use std::io::Write;
 use std::process::ExitCode;
 
@@ -245,18 +247,21 @@ pub fn run(scan: Scan, out: &mut impl Write) -> Result<ExitCode, String> {
         } => {
             let cfg = load(&config)?;
             let m = Motion::new(&table(&t, &cfg)?, profile.into());
+            // Streamed: constant memory for any count up to MAX_SAMPLES.
             let rows = m
-                .sample(rate)
-                .ok_or_else(|| format!("--rate {rate}: must be a positive number"))?;
-            writeln!(out, "t,az,az_rate,az_accel,el,el_rate,el_accel").map_err(io)?;
+                .samples(rate)
+                .map_err(|e| format!("--rate {rate}: {}", e.reason))?;
+            let mut w = std::io::BufWriter::new(&mut *out);
+            writeln!(w, "t,az,az_rate,az_accel,el,el_rate,el_accel").map_err(io)?;
             for (t, az, el) in rows {
                 writeln!(
-                    out,
+                    w,
                     "{t},{},{},{},{},{},{}",
                     az.angle, az.rate, az.accel, el.angle, el.rate, el.accel
                 )
                 .map_err(io)?;
             }
+            w.flush().map_err(io)?;
             Ok(ExitCode::SUCCESS)
         }
         Scan::Safe {
@@ -271,7 +276,7 @@ pub fn run(scan: Scan, out: &mut impl Write) -> Result<ExitCode, String> {
             let t = t.map(|t| table(&t, &cfg)).transpose()?;
             let plan = plan.plan(state.as_deref(), t.as_ref(), &cfg, profile.into())?;
             if json {
-                writeln!(out, "{}", safing_json(&plan, &cfg)).map_err(io)?;
+                json::write(out, &safing_json(&plan, &cfg)?)?;
             } else {
                 write!(out, "{}", safing_text(&plan, &cfg)).map_err(io)?;
             }
@@ -318,7 +323,7 @@ pub fn run(scan: Scan, out: &mut impl Write) -> Result<ExitCode, String> {
             }
             .map_err(|e| e.to_string())?;
             if json {
-                writeln!(out, "{}", watched.json(&cfg)).map_err(io)?;
+                json::write(out, &watched.json(&cfg)?)?;
             } else {
                 write!(out, "{}", watched.text(&cfg)).map_err(io)?;
             }
@@ -444,35 +449,35 @@ impl Watched {
             .map(|(x, a)| a.min <= x && x <= a.max)
     }
 
-    fn json(&self, cfg: &Config) -> String {
+    fn json(&self, cfg: &Config) -> Result<Value, String> {
         let inside = self.inside(cfg);
-        let stop = self.stop.as_ref().map_or("null".into(), |e| {
-            format!(
-                "{{\"time\":{},\"axis\":\"{}\",\"az\":{},\"el\":{}}}",
-                e.time,
-                axis_name(e.axis),
-                braking_json(&e.az, e.time),
-                braking_json(&e.el, e.time)
-            )
-        });
-        let end = |i: usize| {
-            format!(
-                "{{\"angle\":{},\"rate\":{},\"inside\":{}}}",
-                self.last[i].0, self.last[i].1, inside[i]
-            )
+        let stop = match &self.stop {
+            Some(e) => json!({
+                "time": num("time", e.time)?,
+                "axis": e.axis.name(),
+                "az": braking_json(&e.az, e.time)?,
+                "el": braking_json(&e.el, e.time)?,
+            }),
+            None => Value::Null,
         };
-        format!(
-            "{{\"source\":\"{}\",\"monitor\":\"{}\",\"rate\":{},\"start\":{},\"end\":{},\"stopped\":{},\"estop\":{stop},\"last\":{{\"az\":{},\"el\":{}}},\"inside\":{}}}",
-            self.source.replace('"', "'"),
-            self.monitor_name(),
-            self.rate,
-            self.start,
-            self.end,
-            self.stop.is_some(),
-            end(0),
-            end(1),
-            inside[0] && inside[1]
-        )
+        let end = |i: usize| -> Result<Value, String> {
+            Ok(json!({
+                "angle": num("angle", self.last[i].0)?,
+                "rate": num("rate", self.last[i].1)?,
+                "inside": inside[i],
+            }))
+        };
+        Ok(json!({
+            "source": self.source,
+            "monitor": self.monitor_name(),
+            "rate": num("rate", self.rate)?,
+            "start": num("start", self.start)?,
+            "end": num("end", self.end)?,
+            "stopped": self.stop.is_some(),
+            "estop": stop,
+            "last": {"az": end(0)?, "el": end(1)?},
+            "inside": inside[0] && inside[1],
+        }))
     }
 
     fn text(&self, cfg: &Config) -> String {
@@ -511,7 +516,7 @@ impl Watched {
                 s += &format!(
                     "E-STOP at t = {}: {} {} beyond Eq. 10's critical rate\n",
                     g(e.time),
-                    axis_name(e.axis),
+                    e.axis.name(),
                     match self.monitor {
                         Monitor::LookAhead => "would be, at the next sample,",
                         Monitor::CurrentSample => "is",
@@ -538,12 +543,13 @@ impl Watched {
 
 /// One axis's e-stop braking as JSON: the state it starts from, its one
 /// constant piece, and where and when it rests.
-fn braking_json(b: &jm::hirdls::Braking, t_b: f64) -> String {
-    let len = b.stop_time - t_b;
-    format!(
-        "{{\"from\":{{\"angle\":{},\"rate\":{}}},\"pieces\":[{{\"duration\":{len},\"accel\":{}}}],\"stop_time\":{},\"stop_angle\":{}}}",
-        b.from.angle, b.from.rate, b.accel, b.stop_time, b.stop_angle
-    )
+fn braking_json(b: &jm::hirdls::Braking, t_b: f64) -> Result<Value, String> {
+    Ok(json!({
+        "from": {"angle": num("angle", b.from.angle)?, "rate": num("rate", b.from.rate)?},
+        "pieces": [{"duration": num("duration", b.stop_time - t_b)?, "accel": num("accel", b.accel)?}],
+        "stop_time": num("stop_time", b.stop_time)?,
+        "stop_angle": num("stop_angle", b.stop_angle)?,
+    }))
 }
 
 fn parse_state(s: &str) -> Result<MirrorState, String> {
@@ -552,7 +558,10 @@ fn parse_state(s: &str) -> Result<MirrorState, String> {
         .map(|x| x.trim().parse::<f64>().ok().filter(|v| v.is_finite()))
         .collect::<Option<_>>()
         .ok_or_else(|| {
-            format!("--state {s}: expected four finite numbers AZ,EL,AZ_RATE,EL_RATE")
+            format!(
+                "--state {}: expected four finite numbers AZ,EL,AZ_RATE,EL_RATE",
+                jm::print::shorten(s)
+            )
         })?;
     match v[..] {
         [az, el, az_rate, el_rate] => Ok(MirrorState {
@@ -562,75 +571,64 @@ fn parse_state(s: &str) -> Result<MirrorState, String> {
             el_rate,
         }),
         _ => Err(format!(
-            "--state {s}: expected four numbers AZ,EL,AZ_RATE,EL_RATE, got {}",
+            "--state {}: expected four numbers AZ,EL,AZ_RATE,EL_RATE, got {}",
+            jm::print::shorten(s),
             v.len()
         )),
     }
 }
 
-fn safing_json(p: &SafingPlan, cfg: &Config) -> String {
+fn safing_json(p: &SafingPlan, cfg: &Config) -> Result<Value, String> {
     let pieces = |ps: &jm::hirdls::Pieces| {
-        let v: Vec<String> = ps
-            .as_slice()
+        ps.as_slice()
             .iter()
-            .map(|q| format!("{{\"duration\":{},\"accel\":{}}}", q.duration, q.accel))
-            .collect();
-        format!("[{}]", v.join(","))
+            .map(|q| Ok(json!({"duration": num("duration", q.duration)?, "accel": num("accel", q.accel)?})))
+            .collect::<Result<Vec<Value>, String>>()
     };
-    let axis = |a: &jm::hirdls::AxisSafing, c: &jm::hirdls::AxisConfig| {
-        format!(
-            "{{\"case\":{},\"accel_first\":{},\"accel_second\":{},\"pieces\":{},\"travel\":{{\"min\":{},\"max\":{}}},\"safing_accel\":{},\"emergency_accel\":{}}}",
-            a.case,
-            a.accel_first,
-            a.accel_second,
-            pieces(&a.pieces),
-            a.travel.min,
-            a.travel.max,
-            c.safing_accel,
-            c.emergency_accel
-        )
+    let axis = |a: &jm::hirdls::AxisSafing, c: &jm::hirdls::AxisConfig| -> Result<Value, String> {
+        Ok(json!({
+            "case": a.case,
+            "accel_first": num("accel_first", a.accel_first)?,
+            "accel_second": num("accel_second", a.accel_second)?,
+            "pieces": pieces(&a.pieces)?,
+            "travel": {"min": num("travel", a.travel.min)?, "max": num("travel", a.travel.max)?},
+            "safing_accel": num("safing_accel", c.safing_accel)?,
+            "emergency_accel": num("emergency_accel", c.emergency_accel)?,
+        }))
     };
     let limit = match p.limit_passed {
-        Some((ax, l)) => format!("{{\"axis\":\"{}\",\"limit\":{l}}}", axis_name(ax)),
-        None => "null".into(),
+        Some((ax, l)) => json!({"axis": ax.name(), "limit": num("limit", l)?}),
+        None => Value::Null,
     };
-    let estop = match &p.estop {
-        None => String::new(),
-        Some(e) => {
-            let brake = |b: &jm::hirdls::Braking| braking_json(b, e.time);
-            format!(
-                ",\"estop\":{{\"time\":{},\"axis\":\"{}\",\"limit\":{limit},\"az\":{},\"el\":{}}}",
-                e.time,
-                axis_name(e.axis),
-                brake(&e.az),
-                brake(&e.el)
-            )
-        }
-    };
-    format!(
-        "{{\"interval\":{},\"start_time\":{},\"start\":{{\"az\":{},\"el\":{},\"az_rate\":{},\"el_rate\":{}}},\"az\":{},\"el\":{},\"extended\":{},\"speed_limit_met\":{},\"method\":\"{}\",\"profile\":\"{}\",\"within_limits\":{},\"limit_passed\":{limit},\"duration\":{}{estop}}}",
-        p.interval,
-        p.start_time,
-        p.start.az,
-        p.start.el,
-        p.start.az_rate,
-        p.start.el_rate,
-        axis(&p.az, &cfg.az),
-        axis(&p.el, &cfg.el),
-        p.extended,
-        p.speed_limit_met,
-        p.method.name(),
-        p.profile().name(),
-        p.within_limits,
-        p.duration()
-    )
-}
-
-fn axis_name(a: jm::hirdls::MirrorAxis) -> &'static str {
-    match a {
-        jm::hirdls::MirrorAxis::Az => "az",
-        jm::hirdls::MirrorAxis::El => "el",
+    let mut doc = json!({
+        "interval": num("interval", p.interval)?,
+        "start_time": num("start_time", p.start_time)?,
+        "start": {
+            "az": num("az", p.start.az)?,
+            "el": num("el", p.start.el)?,
+            "az_rate": num("az_rate", p.start.az_rate)?,
+            "el_rate": num("el_rate", p.start.el_rate)?,
+        },
+        "az": axis(&p.az, &cfg.az)?,
+        "el": axis(&p.el, &cfg.el)?,
+        "extended": p.extended,
+        "speed_limit_met": p.speed_limit_met,
+        "method": p.method.name(),
+        "profile": p.profile().name(),
+        "within_limits": p.within_limits,
+        "limit_passed": limit.clone(),
+        "duration": num("duration", p.duration())?,
+    });
+    if let Some(e) = &p.estop {
+        doc["estop"] = json!({
+            "time": num("time", e.time)?,
+            "axis": e.axis.name(),
+            "limit": limit,
+            "az": braking_json(&e.az, e.time)?,
+            "el": braking_json(&e.el, e.time)?,
+        });
     }
+    Ok(doc)
 }
 
 fn safing_text(p: &SafingPlan, cfg: &Config) -> String {
@@ -656,7 +654,7 @@ fn safing_text(p: &SafingPlan, cfg: &Config) -> String {
     if let Some((ax, l)) = p.limit_passed {
         s += &format!(
             "the memo's plan would pass the {} limit {}: ",
-            axis_name(ax),
+            ax.name(),
             g(l)
         );
         s += match p.method {
@@ -692,7 +690,7 @@ fn safing_text(p: &SafingPlan, cfg: &Config) -> String {
         s += &format!(
             "E-STOP at t = {} (set off by {}): az stops at {} (t = {}), el at {} (t = {}){}\n",
             g(p.start_time + e.time),
-            axis_name(e.axis),
+            e.axis.name(),
             g(e.az.stop_angle),
             g(p.start_time + e.az.stop_time),
             g(e.el.stop_angle),

@@ -1,0 +1,56 @@
+//! JSON output, always RFC 8259: numbers go through [`num`], which refuses
+//! NaN and infinities (serde_json would write them as `null`), and strings
+//! are escaped by serde_json. Large arrays stream ([`Column`]).
+
+use serde::ser::{Error as _, SerializeSeq};
+use serde_json::Value;
+use std::io::Write;
+
+/// A finite number as JSON; a non-finite one is an error naming `what`.
+pub fn num(what: &str, x: f64) -> Result<Value, String> {
+    serde_json::Number::from_f64(x)
+        .map(Value::Number)
+        .ok_or_else(|| format!("{what} is {x}: JSON has no such number"))
+}
+
+/// Writes `v` and a newline through a buffer.
+pub fn write(out: &mut impl Write, v: &impl serde::Serialize) -> Result<(), String> {
+    let mut w = std::io::BufWriter::new(out);
+    serde_json::to_writer(&mut w, v).map_err(|e| e.to_string())?;
+    writeln!(w).map_err(|e| e.to_string())?;
+    w.flush().map_err(|e| e.to_string())
+}
+
+/// A column of numbers serialized as a JSON array as it is written (no
+/// copy); a non-finite value is an error.
+pub struct Column<'a>(pub &'a [f64]);
+
+impl serde::Serialize for Column<'_> {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        let mut seq = s.serialize_seq(Some(self.0.len()))?;
+        for &x in self.0 {
+            if !x.is_finite() {
+                return Err(S::Error::custom(format!("a table value is {x}")));
+            }
+            seq.serialize_element(&x)?;
+        }
+        seq.end()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn non_finite_numbers_are_errors() {
+        assert_eq!(num("x", 1.5), Ok(serde_json::json!(1.5)));
+        assert!(num("x", f64::NAN).unwrap_err().contains("x is NaN"));
+        assert!(num("x", f64::INFINITY).is_err());
+        let mut out = Vec::new();
+        assert!(write(&mut out, &Column(&[1., f64::NAN])).is_err());
+        let mut out = Vec::new();
+        write(&mut out, &Column(&[1., -0.5])).unwrap();
+        assert_eq!(String::from_utf8(out).unwrap(), "[1.0,-0.5]\n");
+    }
+}
