@@ -794,6 +794,19 @@ impl Generator {
         self
     }
 
+    /// The first input outside the numeric domain ([`DOMAIN_MAX`]), by
+    /// name: why a request was refused with [`Error::Failed`] when it was.
+    ///
+    /// ```
+    /// let g = jm::Generator::new(jm::Profile::TylerA, 0.1).axis(jm::Move::new(0.0, 1e300, 0.67, 0.2));
+    /// assert_eq!(g.fastest().unwrap_err(), jm::Error::Failed);
+    /// assert_eq!(g.out_of_domain(), Some("axis 0 pf".to_string()));
+    /// ```
+    #[must_use]
+    pub fn out_of_domain(&self) -> Option<String> {
+        out_of_domain(self.dt, self.tf, &self.axes)
+    }
+
     /// The inputs over borrowed axes, shared with the C ABI.
     fn spec(&self) -> Spec<'_> {
         Spec {

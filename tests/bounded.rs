@@ -191,3 +191,590 @@ fn rust_tables_too_big_for_memory_are_aloc_errors() {
         assert_eq!(c, 0, "{err}");
     }
 }
+
+/// Runs the `jm` binary with `headroom` bytes of address space above a
+/// small program's (the limit is set in the child before exec) and a
+/// timeout; stdin from `stdin`. Returns (exit code, stdout line count,
+/// the first 64 KiB of stdout, stderr).
+#[cfg(feature = "cli")]
+fn jm_bounded(
+    args: &[&str],
+    headroom: u64,
+    timeout: Duration,
+    stdin: &str,
+) -> (i32, usize, String, String) {
+    use std::io::{Read, Write};
+    use std::os::unix::process::CommandExt;
+    let mut cmd = Command::new(env!("CARGO_BIN_EXE_jm"));
+    cmd.args(args)
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .stdin(std::process::Stdio::piped())
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped());
+    // A Rust program maps about 10 MB before main; the limit is above that.
+    let limit = 16 * MB + headroom;
+    // SAFETY: setrlimit is async-signal-safe; the closure allocates nothing.
+    unsafe {
+        cmd.pre_exec(move || {
+            let lim = libc::rlimit {
+                rlim_cur: limit,
+                rlim_max: limit,
+            };
+            if libc::setrlimit(libc::RLIMIT_AS, &lim) == 0 {
+                Ok(())
+            } else {
+                Err(std::io::Error::last_os_error())
+            }
+        });
+    }
+    let mut child = cmd.spawn().unwrap();
+    let mut input = child.stdin.take().unwrap();
+    let stdin = stdin.to_string();
+    let feeder = std::thread::spawn(move || {
+        let _ = input.write_all(stdin.as_bytes());
+    });
+    let mut out = child.stdout.take().unwrap();
+    let reader = std::thread::spawn(move || {
+        let (mut lines, mut head, mut buf) = (0, Vec::new(), vec![0u8; 1 << 16]);
+        loop {
+            match out.read(&mut buf) {
+                Ok(0) | Err(_) => break,
+                Ok(n) => {
+                    lines += buf[..n].iter().filter(|&&b| b == b'\n').count();
+                    if head.len() < 1 << 16 {
+                        head.extend_from_slice(&buf[..n.min((1 << 16) - head.len())]);
+                    }
+                }
+            }
+        }
+        (lines, String::from_utf8_lossy(&head).into_owned())
+    });
+    let mut err = child.stderr.take().unwrap();
+    let err_reader = std::thread::spawn(move || {
+        let mut e = Vec::new();
+        let _ = err.read_to_end(&mut e);
+        String::from_utf8_lossy(&e).into_owned()
+    });
+    let start = Instant::now();
+    let status = loop {
+        if let Some(s) = child.try_wait().unwrap() {
+            break s;
+        }
+        if start.elapsed() > timeout {
+            child.kill().unwrap();
+            child.wait().unwrap();
+            panic!("jm {args:?}: still running after {timeout:?}");
+        }
+        std::thread::sleep(Duration::from_millis(20));
+    };
+    feeder.join().unwrap();
+    let (lines, head) = reader.join().unwrap();
+    (
+        status.code().unwrap_or(-1),
+        lines,
+        head,
+        err_reader.join().unwrap(),
+    )
+}
+
+/// Exit 2 with one short line on stderr that contains `needle`.
+#[cfg(feature = "cli")]
+fn refused(r: &(i32, usize, String, String), needle: &str) {
+    let (code, _, _, err) = r;
+    assert_eq!(*code, 2, "{err}");
+    assert!(err.contains(needle), "{err:?} lacks {needle:?}");
+    assert_eq!(err.lines().count(), 1, "{err}");
+    assert!(err.len() < 400, "{} bytes: {}", err.len(), &err[..200]);
+}
+
+#[cfg(feature = "cli")]
+const CFG: &str = "examples/limits.toml";
+#[cfg(feature = "cli")]
+const TABLE: &str = "examples/limb_scan.csv";
+#[cfg(feature = "cli")]
+const SEC: Duration = Duration::from_secs(10);
+
+/// Row 3: sampling refuses a count above 10^8 at once, streams a large one
+/// in constant memory, and refuses rows whose times would not be finite.
+#[cfg(feature = "cli")]
+#[test]
+fn scan_sample_is_bounded() {
+    let r = jm_bounded(
+        &["scan", "sample", TABLE, "--config", CFG, "--rate", "1e9"],
+        200 * MB,
+        SEC,
+        "",
+    );
+    refused(&r, "--rate 1000000000: gives more than 10^8 samples");
+    // 4.7 million rows (about 500 MB of states if held) in 100 MB.
+    let (code, lines, _, err) = jm_bounded(
+        &["scan", "sample", TABLE, "--config", CFG, "--rate", "2e5"],
+        100 * MB,
+        Duration::from_secs(120),
+        "",
+    );
+    assert_eq!(code, 0, "{err}");
+    assert_eq!(lines, 1 + 23.5e5 as usize * 2 + 1); // header, then 0..=23.5*2e5
+    let big = "dt,az,el,az_rate,el_rate\n1e308,1,1,0,0\n1e308,2,2,0,0\n";
+    let r = jm_bounded(
+        &["scan", "sample", "-", "--config", CFG, "--rate", "1"],
+        200 * MB,
+        SEC,
+        big,
+    );
+    refused(
+        &r,
+        "stdin: line 2, column 1: `1e308` is outside the numeric domain",
+    );
+}
+
+/// Row 4: `jm calc` streams CSV and JSON: 2 million rows (a 48 MB table,
+/// 100+ MB of text) in 100 MB of headroom.
+#[cfg(feature = "cli")]
+#[test]
+fn calc_output_streams() {
+    let base = [
+        "calc",
+        "--profile",
+        "TylerA",
+        "--dt",
+        "0.001",
+        "--time",
+        "2000",
+        "--p0",
+        "0",
+        "--pf",
+        "1",
+        "--v-max",
+        "1",
+        "--a-max",
+        "1",
+    ];
+    for (format, lines) in [("csv", 2_000_001), ("json", 1)] {
+        let args = [&base[..], &["--format", format]].concat();
+        let (code, n, head, err) = jm_bounded(&args, 100 * MB, Duration::from_secs(120), "");
+        assert_eq!(code, 0, "{format}: {err}");
+        assert_eq!(n, lines, "{format}");
+        if format == "json" {
+            assert!(
+                head.starts_with("{\"duration\":2000.0,\"n_t\":2000000,"),
+                "{}",
+                &head[..80]
+            );
+        }
+    }
+}
+
+/// Row 5: `jm plot` of a 1-ulp move and of a residual magnified by
+/// 1.7e308 finishes; a trace longer than 10^6 points is refused.
+#[cfg(feature = "cli")]
+#[test]
+fn plot_is_bounded() {
+    let dir = std::env::temp_dir().join(format!("jm-bounded-plot-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let out = dir.join("p");
+    let out = out.to_str().unwrap();
+    let plot = |extra: &[&str]| {
+        let args = [
+            &[
+                "plot",
+                "--profile",
+                "TylerA",
+                "--dt",
+                "0.1",
+                "--v-max",
+                "0.67",
+                "--a-max",
+                "0.2",
+                "--out",
+                out,
+            ][..],
+            extra,
+        ]
+        .concat();
+        jm_bounded(&args, 400 * MB, Duration::from_secs(30), "")
+    };
+    let r = plot(&["--p0", "1", "--pf", "1.0000000000000002", "--period", "1"]);
+    assert_eq!(r.0, 0, "{}", r.3);
+    let r = plot(&[
+        "--p0",
+        "0",
+        "--pf",
+        "1",
+        "--period",
+        "1",
+        "--magnify",
+        "1.7e308",
+    ]);
+    assert_eq!(r.0, 0, "{}", r.3);
+    assert!(std::fs::metadata(format!("{out}.png")).unwrap().len() > 1000);
+    let r = plot(&["--p0", "0", "--pf", "1", "--period", "1e6"]);
+    refused(&r, "more than 20000 s at 50 points a second");
+}
+
+/// Row 6: a simulation of more than 10^8 samples is refused at once.
+#[cfg(feature = "cli")]
+#[test]
+fn simulate_is_bounded() {
+    let base = [
+        "simulate",
+        "--profile",
+        "TylerA",
+        "--dt",
+        "0.1",
+        "--p0",
+        "0",
+        "--pf",
+        "1",
+        "--v-max",
+        "0.67",
+        "--a-max",
+        "0.2",
+    ];
+    for extra in [
+        &["--period", "1e-9"][..],
+        &["--period", "1", "--periods-after", "1e9"],
+    ] {
+        let r = jm_bounded(&[&base[..], extra].concat(), 200 * MB, SEC, "");
+        refused(&r, "more than 10^8 samples");
+    }
+}
+
+/// Row 7: the e-stop monitor refuses more than 10^8 samples at once, and
+/// a rate outside the domain; a very slow monitor samples no later than
+/// the motion's end, so it does not fire on the extrapolation past it.
+#[test]
+fn monitor_is_bounded() {
+    use jm::hirdls::{AccelProfile, Config, Monitor, Motion, ScanTable};
+    let r = bounded("monitor_is_bounded", Some(200 * MB), SEC, || {
+        let c = Config::example();
+        // Ends at az 1000 still moving at 15,000/s: stoppable (1,750 more).
+        let t =
+            ScanTable::from_csv(c.initial, "dt,az,el,az_rate,el_rate\n1,1000,0,15000,0\n").unwrap();
+        let m = Motion::new(&t, AccelProfile::Constant);
+        for hz in [1e12, 4.9e-324, f64::NAN] {
+            assert!(Monitor::LookAhead.run(&m, &c, hz).is_err(), "{hz}");
+        }
+        assert_eq!(Monitor::LookAhead.run(&m, &c, 0.01), Ok(None));
+        assert_eq!(Monitor::LookAhead.run(&m, &c, 1e7), Ok(None));
+        // The C API: hirdlsBadNumber, at once.
+        use jm::ffi::hirdls::*;
+        let mut ht = std::ptr::null_mut();
+        let csv = c"dt,az,el,az_rate,el_rate\n1,1000,0,15000,0\n";
+        // SAFETY: valid C strings and out-pointers; freed below.
+        unsafe {
+            assert_eq!(
+                hirdlsTableFromCsv(
+                    csv.as_ptr(),
+                    &c.initial,
+                    &mut ht,
+                    std::ptr::null_mut(),
+                    std::ptr::null_mut()
+                ),
+                0
+            );
+            let mut hm = std::ptr::null_mut();
+            assert_eq!(hirdlsMotionNew(ht, 0, &mut hm), 0);
+            let (mut e, mut stopped) = (HirdlsEStop::default(), -1);
+            assert_eq!(
+                hirdlsEmergencyMonitor(hm, &c, 1e12, &mut e, &mut stopped),
+                HirdlsStatus::hirdlsBadNumber as i32
+            );
+            assert_eq!(
+                hirdlsEmergencyMonitor(hm, &c, 0.01, &mut e, &mut stopped),
+                0
+            );
+            assert_eq!(stopped, 0);
+            hirdlsMotionFree(hm);
+            hirdlsTableFree(ht);
+        }
+    });
+    if let Some((code, err)) = r {
+        assert_eq!(code, 0, "{err}");
+    }
+}
+
+/// Row 8: JSON never carries NaN or infinities: requests that would are
+/// refused, and what is printed parses as JSON.
+#[cfg(feature = "cli")]
+#[test]
+fn json_is_rfc_8259() {
+    let r = jm_bounded(
+        &[
+            "scan",
+            "safe",
+            "--config",
+            CFG,
+            "--state",
+            "0,0,1e308,0",
+            "--json",
+        ],
+        200 * MB,
+        SEC,
+        "",
+    );
+    refused(&r, "state az_rate: is outside the numeric domain");
+    let calc = [
+        "--profile",
+        "TylerA",
+        "--dt",
+        "0.1",
+        "--p0",
+        "1e308",
+        "--pf",
+        "1e308",
+        "--v-max",
+        "0.67",
+        "--a-max",
+        "0.2",
+    ];
+    let r = jm_bounded(
+        &[&["calc"][..], &calc, &["--format", "json"]].concat(),
+        200 * MB,
+        SEC,
+        "",
+    );
+    refused(&r, "jmFailed: Specified trajectory is not feasible (axis 0 p0 is outside");
+    let r = jm_bounded(
+        &[&["simulate"][..], &calc, &["--period", "1", "--json"]].concat(),
+        200 * MB,
+        SEC,
+        "",
+    );
+    refused(&r, "jmFailed");
+    for args in [
+        &[
+            "scan",
+            "safe",
+            "--config",
+            CFG,
+            "--state",
+            "40000,-10000,35000,0",
+            "--json",
+        ][..],
+        &[
+            "scan",
+            "safe",
+            "--config",
+            CFG,
+            "--state",
+            "49900,-10000,19000,0",
+            "--json",
+        ],
+        &["scan", "estop", TABLE, "--config", CFG, "--json"],
+        &["scan", "check", TABLE, "--config", CFG, "--json"],
+        &[
+            "calc",
+            "--profile",
+            "TylerB",
+            "--dt",
+            "0.1",
+            "--p0",
+            "0",
+            "--pf",
+            "1",
+            "--v-max",
+            "0.67",
+            "--a-max",
+            "0.2",
+            "--format",
+            "json",
+        ],
+        &[
+            "simulate",
+            "--profile",
+            "TylerB",
+            "--dt",
+            "0.1",
+            "--p0",
+            "0",
+            "--pf",
+            "1",
+            "--v-max",
+            "0.67",
+            "--a-max",
+            "0.2",
+            "--period",
+            "1",
+            "--json",
+        ],
+    ] {
+        let (code, _, head, err) = jm_bounded(args, 200 * MB, SEC, "");
+        assert!(code == 0 || code == 1, "{args:?}: {err}");
+        let v: serde_json::Value =
+            serde_json::from_str(&head).unwrap_or_else(|e| panic!("{args:?}: {e}: {head}"));
+        assert!(v.is_object());
+    }
+}
+
+/// Row 11: HIRDLS physical parameters outside the domain are refused by
+/// name; inside it, a power model that overflows is refused, not reported.
+#[cfg(feature = "cli")]
+#[test]
+fn hirdls_parameters_are_in_the_domain() {
+    let good = std::fs::read_to_string(std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(CFG))
+        .unwrap();
+    let dir = std::env::temp_dir().join(format!("jm-bounded-cfg-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let cfg = |name: &str, from: &str, to: &str| {
+        assert!(good.contains(from), "{from}");
+        let p = dir.join(name);
+        std::fs::write(&p, good.replacen(from, to, 1)).unwrap();
+        p.to_string_lossy().into_owned()
+    };
+    for (from, to, key) in [
+        (
+            "torque_constant = 0.5",
+            "torque_constant = 4.9e-324",
+            "az.torque_constant",
+        ),
+        ("inertia = 2.0e-8", "inertia = 1e300", "az.inertia"),
+        (
+            "safing_accel = 100000.0",
+            "safing_accel = 4.9e-324",
+            "az.safing_accel",
+        ),
+    ] {
+        let c = cfg("bad.toml", from, to);
+        let r = jm_bounded(&["scan", "check", TABLE, "--config", &c], 200 * MB, SEC, "");
+        refused(&r, &format!("`{key}` is not usable"));
+    }
+    // Each in the domain, together too large: J*alpha/K_t squared overflows.
+    let c = cfg(
+        "over.toml",
+        "inertia = 2.0e-8\ntorque_constant = 0.5\nresistance = 4.0",
+        "inertia = 1e100\ntorque_constant = 1e-100\nresistance = 1e100",
+    );
+    let r = jm_bounded(&["scan", "check", TABLE, "--config", &c], 200 * MB, SEC, "");
+    refused(&r, "config az: gives a result that is not finite");
+}
+
+/// Row 12: a 50 MB CSV field and a 20 MB TOML key are quoted in at most
+/// 80 characters.
+#[cfg(feature = "cli")]
+#[test]
+fn errors_quote_little_of_the_input() {
+    let field = "x".repeat(50 << 20);
+    let csv = format!("dt,az,el,az_rate,el_rate\n1,{field},0,0,0\n");
+    let r = jm_bounded(
+        &["scan", "check", "-", "--config", CFG],
+        400 * MB,
+        Duration::from_secs(60),
+        &csv,
+    );
+    refused(&r, "stdin: line 2, column 3: `xxxxxxxxxx");
+    assert!(
+        r.3.contains("... (52428800 bytes)` is not a number"),
+        "{}",
+        r.3
+    );
+    let dir = std::env::temp_dir().join(format!("jm-bounded-key-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let p = dir.join("key.toml");
+    let good = std::fs::read_to_string(std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(CFG))
+        .unwrap();
+    std::fs::write(
+        &p,
+        good.replacen(
+            "[az]\n",
+            &format!("[az]\n{} = 1\n", "k".repeat(20 << 20)),
+            1,
+        ),
+    )
+    .unwrap();
+    let r = jm_bounded(
+        &["scan", "check", TABLE, "--config", p.to_str().unwrap()],
+        600 * MB,
+        Duration::from_secs(60),
+        "",
+    );
+    refused(&r, "unknown field `kkkkkkkk");
+}
+
+/// Row 13: a UTF-8 BOM and CR-only line ends are read as the plain file.
+#[cfg(feature = "cli")]
+#[test]
+fn bom_and_cr_only_tables_are_read() {
+    let table =
+        std::fs::read_to_string(std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(TABLE))
+            .unwrap();
+    let plain = jm_bounded(
+        &["scan", "check", TABLE, "--config", CFG, "--json"],
+        200 * MB,
+        SEC,
+        "",
+    );
+    assert_eq!(plain.0, 0, "{}", plain.3);
+    for text in [
+        format!("\u{FEFF}{table}"),
+        table.replace('\n', "\r"),
+        table.replace('\n', "\r\n"),
+    ] {
+        let r = jm_bounded(
+            &["scan", "check", "-", "--config", CFG, "--json"],
+            200 * MB,
+            SEC,
+            &text,
+        );
+        assert_eq!((r.0, &r.2), (0, &plain.2), "{}", r.3);
+    }
+    let good = std::fs::read_to_string(std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(CFG))
+        .unwrap();
+    let dir = std::env::temp_dir().join(format!("jm-bounded-bom-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let p = dir.join("bom.toml");
+    std::fs::write(&p, format!("\u{FEFF}{good}")).unwrap();
+    let r = jm_bounded(
+        &[
+            "scan",
+            "check",
+            TABLE,
+            "--config",
+            p.to_str().unwrap(),
+            "--json",
+        ],
+        200 * MB,
+        SEC,
+        "",
+    );
+    assert_eq!((r.0, &r.2), (0, &plain.2), "{}", r.3);
+}
+
+/// Row 15: `--out dir/` and an empty OUTDIR are refused, writing nothing.
+#[cfg(feature = "cli")]
+#[test]
+fn output_paths_are_checked() {
+    let dir = std::env::temp_dir().join(format!("jm-bounded-out-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let slash = format!("{}/", dir.display());
+    for out in [slash.as_str(), ""] {
+        let r = jm_bounded(
+            &[
+                "plot",
+                "--profile",
+                "TylerA",
+                "--dt",
+                "0.1",
+                "--p0",
+                "0",
+                "--pf",
+                "1",
+                "--v-max",
+                "0.67",
+                "--a-max",
+                "0.2",
+                "--period",
+                "1",
+                "--out",
+                out,
+            ],
+            200 * MB,
+            SEC,
+            "",
+        );
+        refused(&r, "give a file name without extension");
+    }
+    assert!(!dir.join(".svg").exists() && !dir.join(".png").exists());
+    let r = jm_bounded(&["figures", ""], 200 * MB, SEC, "");
+    refused(&r, "OUTDIR is empty");
+}

@@ -127,8 +127,17 @@ enum Format {
     Json,
 }
 
-fn jm_error(e: jm::Error) -> String {
-    format!("{}: {}", e.c_name(), e)
+/// A generator's error as one line; `jmFailed` from an input outside the
+/// numeric domain says which.
+fn jm_error(g: &jm::Generator, e: jm::Error) -> String {
+    match g.out_of_domain() {
+        Some(what) if e == jm::Error::Failed => format!(
+            "{}: {} ({what} is outside jm's numeric domain: 0, or a magnitude from 1e-100 to 1e100)",
+            e.c_name(),
+            e
+        ),
+        _ => format!("{}: {}", e.c_name(), e),
+    }
 }
 
 /// The PVA rows as CSV, streamed.
@@ -243,7 +252,10 @@ fn run(cli: Cli) -> Result<ExitCode, String> {
         }
         Command::Calc { job, format, rows } => {
             let j = job.job()?;
-            let t = j.generator.generate(j.timing).map_err(jm_error)?;
+            let t = j
+                .generator
+                .generate(j.timing)
+                .map_err(|e| jm_error(&j.generator, e))?;
             match format {
                 Format::Table => t.print(&mut out, "jm calc", rows).map_err(io)?,
                 Format::Csv => calc_csv(&mut out, &t).map_err(io)?,
@@ -261,7 +273,10 @@ fn run(cli: Cli) -> Result<ExitCode, String> {
             json,
         } => {
             let j = job.job()?;
-            let t = j.generator.generate(j.timing).map_err(jm_error)?;
+            let t = j
+                .generator
+                .generate(j.timing)
+                .map_err(|e| jm_error(&j.generator, e))?;
             let period = match (period, frequency) {
                 (Some(p), _) => p,
                 (None, Some(f)) if f > 0. => 1. / f,
@@ -346,7 +361,10 @@ fn run(cli: Cli) -> Result<ExitCode, String> {
                 ));
             }
             let j = job.job()?;
-            let t = j.generator.generate(j.timing).map_err(jm_error)?;
+            let t = j
+                .generator
+                .generate(j.timing)
+                .map_err(|e| jm_error(&j.generator, e))?;
             let zeta = zeta
                 .or(qd.map(|q| q / (2. * std::f64::consts::PI)))
                 .unwrap_or(0.);
