@@ -732,6 +732,9 @@ fn safing(p: &h::SafingPlan) -> HirdlsSafing {
 /// Monitors a motion sampled at `rate_hz`, looking one sample ahead.
 ///
 /// Sets `*stopped` to 1 and fills `out` when an emergency stop is needed, else 0.
+/// A rate that is not positive and in the numeric domain, or that would take
+/// more than `HIRDLS_MAX_SAMPLES` samples over the motion, is
+/// `hirdlsBadNumber` (refused at once). The last sample is the motion's end.
 ///
 /// # Safety
 /// `m`, `cfg` NULL or valid; `out`, `stopped` NULL or valid for writing.
