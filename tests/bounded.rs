@@ -534,7 +534,10 @@ fn json_is_rfc_8259() {
         SEC,
         "",
     );
-    refused(&r, "jmFailed: Specified trajectory is not feasible (axis 0 p0 is outside");
+    refused(
+        &r,
+        "jmFailed: Specified trajectory is not feasible (axis 0 p0 is outside",
+    );
     let r = jm_bounded(
         &[&["simulate"][..], &calc, &["--period", "1", "--json"]].concat(),
         200 * MB,
