@@ -32,7 +32,7 @@ pub const T_MULTIPLE_EPS: f64 = 1e-8;
 /// Inside it no product or quotient of the solver's intermediate values can
 /// overflow or lose itself in the subnormals, so every trajectory it returns
 /// is finite and within its bounds. A value outside it is refused with
-/// [`Error::Failed`](crate::Error::Failed) (C: `jmFailed`, "Specified
+/// [`Error::Failed`] (C: `jmFailed`, "Specified
 /// trajectory is not feasible"); [`out_of_domain`] names the value. The 1999
 /// code had no such check: at `|p| ~ 1e308` it returned NaN rows, and at
 /// `1e-170` a wrong `T`, both as success.
