@@ -128,6 +128,34 @@ impl Plant {
     fn omega_d(&self) -> f64 {
         self.omega * (1. - self.zeta * self.zeta).sqrt()
     }
+
+    /// The largest `|u(t)|`, `t >= 0`, of the free oscillation with
+    /// `u(0) = u0`, `u'(0) = du0`.
+    ///
+    /// `u(t) = exp(-sigma t) (u0 cos(wd t) + B sin(wd t))`, with
+    /// `B = (du0 + sigma u0)/wd`. Its extrema after 0 are where
+    /// `tan(wd t) = du0 wd / (sigma du0 + w² u0)`, a half period of `wd`
+    /// apart, each smaller than the one before: the largest is at 0 or at
+    /// the first of them. Undamped it is the amplitude `hypot(u0, du0/w)`.
+    /// Near critical damping (`wd -> 0`) it stays the largest excursion,
+    /// where an amplitude `hypot(u0, B)` would grow without bound.
+    fn free_peak(&self, u0: f64, du0: f64) -> f64 {
+        let (w, wd) = (self.omega, self.omega_d());
+        let sigma = self.zeta * w;
+        if self.zeta == 0. {
+            return u0.hypot(du0 / w);
+        }
+        let mut theta = (du0 * wd).atan2(sigma * du0 + w * w * u0);
+        if theta <= 0. {
+            theta += PI;
+        }
+        // t* = theta / wd; sin(wd t*)/wd = t* sin(theta)/theta, finite as
+        // wd -> 0.
+        let t = theta / wd;
+        let b_sin = (du0 + sigma * u0) * t * (theta.sin() / theta);
+        let at = (-sigma * t).exp() * (u0 * theta.cos() + b_sin);
+        u0.abs().max(at.abs())
+    }
 }
 
 /// One quadratic piece of the command: `y = p + v*s + a*s²/2` for
@@ -363,11 +391,12 @@ impl Response {
         Ok(out)
     }
 
-    /// The amplitude of the free oscillation of `x - y` left at time `t`,
-    /// once the command is a single quadratic from there on (e.g. after the
-    /// trajectory ends): `sqrt(u² + ((u' + sigma*u)/w_d)²)` for the
-    /// homogeneous part `u` of the last piece holding `t`. It decays as
-    /// `exp(-zeta*w*t)`; with no damping it is the exact ringing amplitude.
+    /// The ringing left at time `t`, once the command is a single quadratic
+    /// from there on (e.g. after the trajectory ends): the largest `|u|`
+    /// the free oscillation `u` (the homogeneous part of `x - y` for the
+    /// piece holding `t`) reaches from `t` on. Undamped it is the exact
+    /// amplitude `sqrt(u² + (u'/w)²)`; damped, the first extremum (it is at
+    /// most that, and stays finite near critical damping).
     ///
     /// ```
     /// use jm::sim::{Piece, Plant, Response};
@@ -378,8 +407,49 @@ impl Response {
     #[must_use]
     pub fn ringing_after(&self, t: f64) -> f64 {
         let i = self.piece(t);
+        let ((u, du), _) = self.free(i, (t - self.pieces[i].t0).max(0.));
+        self.plant.free_peak(u, du)
+    }
+
+    /// [`Response::ringing_after`] the end of the command: the free
+    /// oscillation of the last piece (the one that lasts for ever, e.g. a
+    /// table's extrapolation) at its start. Unlike `ringing_after(T)` it
+    /// never reads the piece before, which a time rounded a hair below the
+    /// last piece's start would.
+    ///
+    /// ```
+    /// use jm::sim::{Piece, Plant, Response};
+    /// let p = Plant::from_period(1.0, 0.0).unwrap();
+    /// let hold = Response::new(p, &[Piece { t0: 0.0, dt: f64::INFINITY, p: 0.0, v: 0.0, a: 0.0 }], 0.0, 0.0).unwrap();
+    /// assert_eq!(hold.ringing_at_end(), 0.0); // at rest where it is told to be
+    /// ```
+    #[must_use]
+    pub fn ringing_at_end(&self) -> f64 {
+        let ((u, du), _) = self.free(self.pieces.len() - 1, 0.);
+        self.plant.free_peak(u, du)
+    }
+
+    /// `x - y` at the start of the last piece without its free oscillation:
+    /// where the mass settles relative to the command (`-a/w²` for a
+    /// constant acceleration `a`, undamped: the spring must push the mass
+    /// along).
+    ///
+    /// ```
+    /// use jm::sim::{Piece, Plant, Response};
+    /// let p = Plant::from_period(1.0, 0.0).unwrap();
+    /// let push = Response::new(p, &[Piece { t0: 0.0, dt: f64::INFINITY, p: 0.0, v: 0.0, a: 0.5 }], 0.0, 0.0).unwrap();
+    /// let w = 2.0 * std::f64::consts::PI;
+    /// assert!((push.offset_at_end() + 0.5 / (w * w)).abs() < 1e-15);
+    /// ```
+    #[must_use]
+    pub fn offset_at_end(&self) -> f64 {
+        self.free(self.pieces.len() - 1, 0.).1
+    }
+
+    /// The free oscillation `(u, u')` of piece `i` at `s` into it, and the
+    /// particular solution minus the command there.
+    fn free(&self, i: usize, s: f64) -> ((f64, f64), f64) {
         let q = &self.pieces[i];
-        let s = (t - q.t0).max(0.);
         let (x, v) = Self::advance(self.plant, q, self.starts[i], s);
         let w2 = self.plant.omega * self.plant.omega;
         let beta = self.plant.beta();
@@ -387,9 +457,8 @@ impl Response {
         let q1 = q.v - beta * q.a / w2;
         let q0 = q.p - (q.a + beta * q1) / w2;
         let (xp, vp) = (q0 + q1 * s + q.a / 2. * s * s, q1 + q.a * s);
-        let (u, du) = (x - xp, v - vp);
-        let sigma = self.plant.zeta * self.plant.omega;
-        u.hypot((du + sigma * u) / self.plant.omega_d())
+        let y = q.p + q.v * s + q.a * s * s / 2.;
+        ((x - xp, v - vp), xp - y)
     }
 
     /// The largest `|x - y|` over `[from, to]`, sampled `per_period` times a
@@ -438,8 +507,13 @@ pub struct Residuals {
     pub peak_during: f64,
     /// Largest `|x - y|` over the stated number of periods after the end.
     pub peak_after: f64,
-    /// The free-oscillation amplitude at the end ([`Response::ringing_after`]).
+    /// The largest excursion of the free oscillation left at the end
+    /// ([`Response::ringing_at_end`]): 0 for a cancelled mode.
     pub ringing: f64,
+    /// Where `x - y` settles at the end without the ringing
+    /// ([`Response::offset_at_end`]): the constant offset of an
+    /// accelerating target (memo Fig. 14).
+    pub offset: f64,
     /// How many periods after the end `peak_after` covers.
     pub periods_after: f64,
 }
@@ -470,7 +544,8 @@ impl Residuals {
             duration: t.duration(),
             peak_during: r.peak_error(t0, t1, 200)?,
             peak_after: r.peak_error(t1, t1 + periods_after * plant.period(), 200)?,
-            ringing: r.ringing_after(t1),
+            ringing: r.ringing_at_end(),
+            offset: r.offset_at_end(),
             periods_after,
         })
     }
@@ -543,12 +618,30 @@ mod tests {
             let x = 1. - (-z * w * t).exp() * ((wd * t).cos() + z * w / wd * (wd * t).sin());
             assert_relative_eq!(r.at(t).x, x, epsilon = 1e-12, max_relative = 1e-9);
         }
-        // The envelope decays as exp(-zeta w t).
-        assert_relative_eq!(
-            r.ringing_after(2.0) / r.ringing_after(1.0),
-            (-z * w).exp(),
-            max_relative = 1e-9
-        );
+    }
+
+    /// The ringing is the largest |x - y| the free oscillation reaches from
+    /// then on (here the command is a constant step, so x - y is all free
+    /// oscillation): against a dense sampling over ten periods, whose own
+    /// error at the peak is (w dt)^2/2 < 1e-7 of it, for light, strong and
+    /// near-critical damping (where an amplitude sqrt(u² + B²) would read
+    /// millions of times too high).
+    #[test]
+    fn ringing_is_the_largest_excursion_left() {
+        for z in [0., 0.008, 0.08, 0.5, 0.9999999] {
+            let plant = Plant::from_period(0.77, z).unwrap();
+            let r = Response::new(plant, &[step(0., 1.)], 0., 0.).unwrap();
+            for t0 in [0., 0.3, 1.0, 2.05] {
+                let n = 200_000;
+                let span = 10. * plant.period();
+                let peak = (0..=n)
+                    .map(|k| (r.at(t0 + span * k as f64 / n as f64).x - 1.).abs())
+                    .fold(0., f64::max);
+                let ring = r.ringing_after(t0);
+                assert!(ring >= peak * (1. - 1e-12), "{z} {t0}: {ring} < {peak}");
+                assert_relative_eq!(ring, peak, max_relative = 1e-7, epsilon = 1e-300);
+            }
+        }
     }
 
     /// A constant acceleration from rest: undamped, e = x - y is exactly

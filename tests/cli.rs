@@ -280,24 +280,28 @@ fn every_subcommand_has_help_with_an_example() {
     assert_bad_input(&jm(&["scan", "frobnicate"]), "frobnicate");
 }
 
-/// The figures table: (figure, curve) -> [T, ringing, peak after, start step, end step].
-fn figures_table(text: &str) -> Vec<(String, String, [f64; 5])> {
+/// The figures table: (figure, curve) -> [T, ringing, peak after, offset,
+/// start step, end step].
+fn figures_table(text: &str) -> Vec<(String, String, [f64; 6])> {
     text.lines()
         .skip(1)
         .take_while(|l| !l.trim().is_empty())
         .map(|l| {
             let w: Vec<&str> = l.split_whitespace().collect();
             let n = w.len();
-            let nums: Vec<f64> = w[n - 5..].iter().map(|x| x.parse().unwrap()).collect();
+            let nums: Vec<f64> = w[n - 6..].iter().map(|x| x.parse().unwrap()).collect();
             (
                 w[0].to_string(),
-                w[1..n - 5].join(" "),
-                [nums[0], nums[1], nums[2], nums[3], nums[4]],
+                w[1..n - 6].join(" "),
+                nums.try_into().unwrap(),
             )
         })
         .collect()
 }
 
+/// Every claim of the memo's Figures 7, 9 and 12-14 that `jm figures`
+/// draws, read from its table (columns: T, ringing, peak after, offset).
+/// An arcsecond is 1/3600 degree.
 #[test]
 fn figures_show_what_the_memo_shows() {
     let dir = std::env::temp_dir().join(format!("jm-figures-{}", std::process::id()));
@@ -315,50 +319,93 @@ fn figures_show_what_the_memo_shows() {
             .unwrap_or_else(|| panic!("{f} {c}"))
             .2
     };
-    // TylerA + Posicast leaves under 1% of plain TylerA's residual.
-    assert!(get("fig12", "TylerA+Posicast")[1] < 0.01 * get("fig12", "TylerA fastest")[1]);
-    // The undamped flyback at P = 0.77 s: Posicast is both the fastest and
-    // the least ringing of TylerB, SvH3 and TylerA + Posicast.
+    let arcsec = 1. / 3600.;
+    // Fig. 7: "6.3 versus 4.5 s"; TylerA "about +-0.01 degree"; TylerB
+    // "about one arcsecond"; SvH3 and SvH4 "even smaller vibration levels";
+    // T grows from TylerA to SvH4 (the vertical lines).
+    let (a, b, s3, s4) = (
+        get("fig07", "TylerA"),
+        get("fig07", "TylerB"),
+        get("fig07", "SvH3"),
+        get("fig07", "SvH4"),
+    );
+    assert!(
+        (a[0] - 4.5).abs() < 0.05 && (b[0] - 6.3).abs() < 0.05,
+        "{a:?} {b:?}"
+    );
+    assert!(a[0] < b[0] && b[0] < s3[0] && s3[0] < s4[0]);
+    assert!((0.005..0.02).contains(&a[2]), "TylerA {}", a[2]);
+    assert!(
+        (0.5 * arcsec..2. * arcsec).contains(&b[2]),
+        "TylerB {}",
+        b[2]
+    );
+    assert!(
+        s3[1] < b[1] && s4[1] < b[1],
+        "SvH3 {} SvH4 {} TylerB {}",
+        s3[1],
+        s4[1],
+        b[1]
+    );
+    // Fig. 9 (damped): the six-period TylerA leaves "much less than an
+    // arcsecond"; SvH3 less than the fastest TylerA, but it "cannot compete
+    // with the exact-timing technique".
+    let six = get("fig09", "TylerA T=6P");
+    assert_eq!(six[0], 6.);
+    assert!(six[1] < 0.25 * arcsec, "{}", six[1]);
+    let s3 = get("fig09", "SvH3");
+    assert!(s3[1] < get("fig09", "TylerA fastest")[1] && six[1] < s3[1]);
+    // Fig. 12 (undamped): six periods and Posicast cancel to rounding
+    // (1e-14 measured; 1e-12 asserted); Posicast is "one-half cycle longer
+    // than the fastest possible trajectory" (to a step).
+    let fast = get("fig12", "TylerA fastest");
+    let pc = get("fig12", "TylerA+Posicast");
+    assert!(fast[1] > 0.005);
+    assert!(
+        get("fig12", "TylerA T=6P")[1] <= 1e-12 && pc[1] <= 1e-12,
+        "{pc:?}"
+    );
+    assert!(
+        (pc[0] - (fast[0] + 0.5)).abs() <= 0.001 + 1e-9,
+        "{pc:?} {fast:?}"
+    );
+    // Fig. 13: TylerB "about +-5 arcsec", SvH3 "about half as much", and
+    // TylerA + Posicast "perfect" and "the fastest trajectory shown".
     let (b, s3, pc) = (
         get("fig13", "TylerB"),
         get("fig13", "SvH3"),
         get("fig13", "TylerA+Posicast"),
     );
+    assert!(
+        (3. * arcsec..8. * arcsec).contains(&b[2]),
+        "TylerB {}",
+        b[2] / arcsec
+    );
+    assert!(
+        (0.4..0.65).contains(&(s3[2] / b[2])),
+        "SvH3/TylerB {}",
+        s3[2] / b[2]
+    );
+    assert!(pc[1] <= 1e-12 && pc[2] <= 1e-12, "{pc:?}");
     assert!(pc[0] < b[0] && pc[0] < s3[0], "T {pc:?} {b:?} {s3:?}");
-    assert!(pc[1] < b[1] && pc[1] < s3[1], "ringing {pc:?} {b:?} {s3:?}");
-    // Every baseline really rings (no accidental cancellation).
-    for (f, c) in [
-        ("fig07", "TylerA"),
-        ("fig07", "TylerB"),
-        ("fig13", "TylerB"),
-        ("fig13", "SvH3"),
-        ("fig14", "TylerC"),
-    ] {
-        assert!(get(f, c)[1] > 1e-5, "{f} {c} does not ring");
-    }
-    // The six-period TylerA rings far less than the fastest TylerA.
-    assert!(get("fig09", "TylerA T=6P")[1] < 0.02 * get("fig09", "TylerA fastest")[1]);
-    assert!(get("fig12", "TylerA T=6P")[1] < 1e-9);
-    // Damped Posicast with a moving start and end: the 1999 step of
-    // v*(P/4)*(A - B) at both ends (P = 1, zeta = 0.05/(2 pi), v0 = 0.05,
-    // vfp = vf + af*T with af = 0.015).
-    let pc = get("fig14", "TylerC+Posicast");
-    let zeta = 0.05 / (2. * std::f64::consts::PI);
-    let a = 1. / (1. + (-std::f64::consts::PI * zeta).exp());
-    let ab = a - (1. - a);
+    // Fig. 14 (undamped, P = 1 s): with Posicast only the constant offset
+    // -af/w^2 is left, and "the pure jmTylerC vibrating trace ... is offset
+    // by exactly the same amount".
+    let w = 2. * std::f64::consts::PI;
+    let offset = -0.015 / (w * w);
+    let (c, pc) = (get("fig14", "TylerC"), get("fig14", "TylerC+Posicast"));
+    assert!(pc[1] <= 1e-12, "ringing {}", pc[1]);
+    // The table prints 4 significant digits.
     assert!(
-        (pc[3] - 0.05 * 0.25 * ab).abs() < 1e-3 * pc[3],
-        "start step {}",
-        pc[3]
+        (pc[3] - offset).abs() <= 5e-4 * offset.abs() && c[3] == pc[3],
+        "{pc:?} {c:?}"
     );
-    let vfp = 0.05 + 0.015 * pc[0];
     assert!(
-        (pc[4] - vfp * 0.25 * ab).abs() < 2e-3 * pc[4],
-        "end step {}",
-        pc[4]
+        (pc[2] - offset.abs()).abs() <= 5e-4 * offset.abs(),
+        "peak after {}",
+        pc[2]
     );
-    assert!(get("fig14", "TylerC")[3] == 0.0);
-    assert!(text.contains("v*(P/4)*(A - B) at both ends"));
+    assert!(c[1] > 1e-3, "plain TylerC rings: {}", c[1]);
     // The plots: valid SVG and PNG of non-trivial size.
     for stem in ["fig07", "fig09", "fig12", "fig13", "fig14"] {
         let svg = std::fs::read_to_string(dir.join(format!("{stem}.svg"))).unwrap();
@@ -493,5 +540,54 @@ fn committed_figures_table_is_current() {
                 x.1
             );
         }
+    }
+}
+
+/// Issue 14: `jm simulate` reports no ringing for a cancelled mode (it
+/// reads the free oscillation after the end, not the last table segment),
+/// at dt 0.1, 0.02 and 0.001; near critical damping the ringing is the
+/// largest excursion left, which the 5-period peak samples (200 a period:
+/// within 2e-4 of it), not an amplitude that grows without bound.
+#[test]
+fn simulate_reports_no_ringing_for_a_cancelled_mode() {
+    let run = |dt: &str, extra: &[&str]| {
+        let base = [
+            "simulate",
+            "--profile",
+            "TylerA",
+            "--dt",
+            dt,
+            "--p0",
+            "0",
+            "--pf",
+            "1",
+            "--v-max",
+            "0.67",
+            "--a-max",
+            "0.2",
+            "--json",
+        ];
+        let o = jm(&[&base[..], extra].concat());
+        assert!(o.status.success(), "{}", stderr(&o));
+        let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+        let a = &v["axes"][0];
+        (
+            a["ringing"].as_f64().unwrap(),
+            a["peak_after"].as_f64().unwrap(),
+        )
+    };
+    for dt in ["0.1", "0.02", "0.001"] {
+        let (ring, peak) = run(dt, &["--posicast-period", "1", "--period", "1"]);
+        assert!(
+            ring <= 1e-12 && peak <= 1e-12,
+            "dt {dt}: ringing {ring}, peak after {peak}"
+        );
+    }
+    for zeta in ["0.9999999", "0.5", "0.01"] {
+        let (ring, peak) = run("0.02", &["--period", "1", "--zeta", zeta]);
+        assert!(
+            ring > 0. && (ring - peak).abs() <= 2e-4 * ring,
+            "zeta {zeta}: {ring} vs {peak}"
+        );
     }
 }

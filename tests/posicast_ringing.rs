@@ -2,11 +2,10 @@
 //!
 //! An undamped oscillator of period P is driven through a spring by the
 //! commanded position y(t): x'' = -w²(x - y). After the motion y is a straight
-//! line, so e = x - y rings with a constant amplitude sqrt(e² + (e'/w)²). We
-//! integrate with fixed-step RK4 (h = 1 ms, w*h = 0.006, global error far
-//! below the amplitudes compared) and compare that amplitude for plain TylerA
-//! and TylerA + Posicast on the 1-degree step at dt = 0.02, where plain TylerA
-//! really rings (at dt = 0.1 its 2.0 s pulses would cancel a 1 s mode).
+//! line, so e = x - y rings with a constant amplitude sqrt(e² + (e'/w)²).
+//! Posicast's cancellation is checked with the exact simulator (`jm::sim`)
+//! at the level it reaches; an independent RK4 integration (h = 1 ms)
+//! checks the simulator on plain TylerA against the closed form.
 
 mod common;
 use common::step;
@@ -44,26 +43,45 @@ fn residual_of(y: impl Fn(f64) -> (f64, f64), duration: f64, period: f64) -> f64
     e.hypot(de / w2.sqrt())
 }
 
+/// Posicast cancels the mode to rounding wherever its half period is a
+/// whole number of steps (so the shifted copy's table segments line up):
+/// every profile, dt from 0.1 to 0.001, P = 1 and 0.8 s, undamped, with the
+/// exact simulator (measured up to 1.1e-14 deg; 1e-12 asserted). Plain
+/// TylerA at dt = 0.02 rings 6e-3.
 #[test]
-fn posicast_leaves_under_one_percent_of_plain_tyler_a_ringing() {
-    let period = 1.0;
+fn posicast_cancels_to_rounding() {
+    use jm::sim::{Plant, Residuals};
+    let profiles = [
+        Profile::TylerA,
+        Profile::TylerB,
+        Profile::TylerC,
+        Profile::SvH3,
+        Profile::SvH4,
+    ];
+    for period in [1.0, 0.8] {
+        let plant = Plant::from_period(period, 0.).unwrap();
+        for dt in [0.1, 0.02, 0.001] {
+            for p in profiles {
+                let shaped = Generator::new(p, dt)
+                    .axis(step().posicast(period, 0.0))
+                    .fastest()
+                    .unwrap();
+                let r = Residuals::of(&shaped, 0, plant, 5.0).unwrap();
+                assert!(
+                    r.ringing <= 1e-12 && r.peak_after <= 1e-12,
+                    "{p:?} dt {dt} P {period}: {r:?}"
+                );
+            }
+        }
+    }
     let plain = Generator::new(Profile::TylerA, 0.02)
         .axis(step())
         .fastest()
         .unwrap();
-    let shaped = Generator::new(Profile::TylerA, 0.02)
-        .axis(step().posicast(period, 0.0))
-        .fastest()
-        .unwrap();
-    let (r_plain, r_shaped) = (residual(&plain, period), residual(&shaped, period));
-    // Plain TylerA really rings: its amplitude is a sizeable fraction of the
-    // static deflection a_max/w² = 0.2/(2π)² = 0.005 deg.
-    eprintln!("residual amplitude: plain TylerA {r_plain:.3e}, Posicast {r_shaped:.3e}");
-    assert!(r_plain > 1e-3, "plain residual {r_plain}");
-    assert!(
-        r_shaped < 0.01 * r_plain,
-        "posicast {r_shaped} vs plain {r_plain}"
-    );
+    let r = Residuals::of(&plain, 0, Plant::from_period(1.0, 0.).unwrap(), 5.0).unwrap();
+    assert!(r.ringing > 5e-3, "{r:?}");
+    // The RK4 integration below agrees on the plain ringing.
+    assert!((residual(&plain, 1.0) - r.ringing).abs() <= 1e-4 * r.ringing);
 }
 
 #[test]
