@@ -46,6 +46,7 @@ step build-loop        $c89   "$here/test_loop.c" -L"$lib" -ljm -lm -o "$build/t
 step build-errors      $posix "$here/test_errors.c" -L"$lib" -ljm -lm -o "$build/test_errors"
 step build-threads     $posix "$here/test_threads.c" -L"$lib" -ljm -lm -o "$build/test_threads"
 step build-hirdls      $c89   "$here/test_hirdls.c" -L"$lib" -ljm -lm -o "$build/test_hirdls"
+step build-multifault  $c89   "$here/test_multifault.c" -L"$lib" -ljm -lm -o "$build/test_multifault"
 
 vg="valgrind -q --error-exitcode=99 --leak-check=full --errors-for-leak-kinds=definite,indirect,possible"
 export LD_LIBRARY_PATH="$lib${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}"
@@ -54,7 +55,7 @@ for prog in jmDemoProgram jmDemoProgram-static; do
   step "run-$prog" bash -c "cd '$build' && $vg ./$prog"
   step "golden-$prog" cmp "$build/jmDemoProgramOut.txt" "$here/expected/jmDemoProgramOut.txt"
 done
-for t in test_layout test_errors test_loop test_threads test_hirdls; do
+for t in test_layout test_errors test_loop test_threads test_hirdls test_multifault; do
   step "run-$t" bash -c "cd '$build' && $vg ./$t"
   grep -h "passed," "$build/run-$t.log" | sed 's/^/     /'
 done

@@ -104,6 +104,10 @@ struct Poly {
     c: [f64; 3],
     /// `vF(τ) = d[0] + d[1] τ`.
     d: [f64; 2],
+    /// What Posicast's convolution adds to `vF` where it reads past the
+    /// inner trajectory's end (`af*(t_after + P/4)`; 0 for a plain axis):
+    /// that velocity must be within `v_max` too.
+    read: f64,
 }
 
 /// The target position and velocity at output time `T` as polynomials in
@@ -165,6 +169,7 @@ pub(crate) fn plain_into(profile: Profile, m: &Move, tf: f64, w: &mut Windows) -
         v_max: m.v_max,
         c: [p[0] - m.p0, p[1], p[2]],
         d: v,
+        read: 0.,
     };
     let trial = |t| crate::Solution::trial(profile, m, tf, t).unwrap_or(false);
     poly.windows(0., 0., trial, w)
@@ -205,9 +210,10 @@ pub(crate) fn posicast_into(
     let tb = pc.lead(dt);
     let s = 2. * tb;
     let (p, v) = target_poly(m, tf);
-    // The inner target at output time T: pfp - vfp*ta + af*ta²/2, vfp - af*ta.
+    // The inner target at output time T: pfp - vfp*ta + af*ta²/2, vfp - af*ta,
+    // less the bisector correction af*P²/32 (posicast.rs).
     let pq = [
-        p[0] - v[0] * tb + 0.5 * m.af * tb * tb,
+        p[0] - v[0] * tb + 0.5 * m.af * tb * tb - m.af * pc.period * pc.period / 32.,
         p[1] - v[1] * tb,
         p[2],
     ];
@@ -220,6 +226,7 @@ pub(crate) fn posicast_into(
         v_max: m.v_max,
         c: [c[0] - (m.p0 + m.v0 * tb), c[1], c[2]],
         d,
+        read: m.af * (tb + 0.25 * pc.period),
     };
     let problem = crate::posicast::Problem {
         profile,
@@ -359,7 +366,10 @@ impl Poly {
         let [d0, d1] = self.d;
         let (y0, y1) = (d0 - v0, d1);
         let (m0, n0) = (vm - d0, vm + d0);
-        let polys: [[f64; 3]; 8] = [
+        let r = self.read;
+        let polys: [[f64; 3]; 10] = [
+            [0., d1, d0 + r - vm],
+            [0., d1, d0 + r + vm],
             [0., am - y1, -y0],
             [0., am + y1, y0],
             [0., d1, d0 - vm],
@@ -385,7 +395,7 @@ impl Poly {
                 ((vm + v0) * (vm + v0) + n0 * n0) / (2. * am) - c0,
             ],
         ];
-        let mut pts = [0.; 17];
+        let mut pts = [0.; 21];
         pts[0] = lo;
         let mut n = 1;
         for [a, b, c] in polys {
@@ -450,6 +460,7 @@ mod tests {
                 v_max: 0.67,
                 c: [p[0] - m.p0, p[1], p[2]],
                 d: v,
+                read: 0.,
             };
             let mut fast = Windows::EMPTY;
             poly.windows_constant_velocity(0., 0., &mut fast);

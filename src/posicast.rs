@@ -61,6 +61,8 @@ impl Posicast {
 pub(crate) struct Shaped {
     /// The inner solution (its header values go to the output).
     pub inner: Solution,
+    /// The inner trajectory's acceleration past its end (the target's).
+    after_end_accel: f64,
     cols: Columns,
     t_first: f64,
     dtp: f64,
@@ -98,9 +100,12 @@ impl Problem<'_> {
         let mut pfpq = pfp + vfp * td + 0.5 * mv.af * (td * td);
         let vfpq = vfp + mv.af * td;
         let accelerated = self.profile.accelerated_frame();
-        if accelerated {
-            pfpq -= (mv.af * pc.period * pc.period) / 32.;
-        }
+        // The weighted sum of a parabola at t +- P/4 lies af*(P/4)^2/2 off
+        // it (the memo's TylerC correction). Every profile gets it: past its
+        // end the inner trajectory follows the accelerating target
+        // (`after_end_accel`), so the output lands on the target at T in
+        // position and velocity (undamped), whatever the profile.
+        pfpq -= (mv.af * pc.period * pc.period) / 32.;
         let q = Move {
             p0: mv.p0 + mv.v0 * t_before,
             v0: mv.v0,
@@ -119,12 +124,13 @@ impl Problem<'_> {
     /// weighted mean of `q`'s, so `q` must keep `|v| <= v_max` there too (not
     /// checked by the 1999 listing). `q` ends with `vfpq` and accelerates at
     /// `af` (TylerC) for `t_after + P/4`.
+    /// The inner trajectory's acceleration past its end: the target's.
+    fn after_end_accel(&self) -> f64 {
+        self.mv.af
+    }
+
     fn reads_within_limit(&self, q: &Move, t_after: f64) -> bool {
-        let af = if self.profile.accelerated_frame() {
-            q.af
-        } else {
-            0.
-        };
+        let af = self.after_end_accel();
         (q.vf + af * (t_after + 0.25 * self.pc.period)).abs() <= q.v_max
     }
 
@@ -155,6 +161,7 @@ impl Problem<'_> {
         let cols = fit(n_q, 0., dtp, Family::Posicast, &inner)?;
         Ok(Shaped {
             inner,
+            after_end_accel: self.after_end_accel(),
             cols,
             t_first: t_before,
             dtp,
@@ -173,7 +180,7 @@ impl Shaped {
             self.inner.v0,
             self.inner.pfp,
             self.inner.vfp,
-            self.inner.af,
+            self.after_end_accel,
             &self.cols.p,
             &self.cols.v,
             &self.cols.a,

@@ -595,75 +595,114 @@ impl Trajectory {
     }
 }
 
-/// Checks every input in the order of SPEC §2 (and §5 for Posicast).
-///
-/// Per axis, in axis order: `v_max`, `a_max`, `v0`, `vf`, `af`, the
-/// `af != 0` rule, then the positions, then `P` and `zeta`. A NaN or an
-/// infinity fails the check it belongs to; a non-finite position or `tf` is
-/// [`Error::Failed`].
-fn validate(
-    family: Family,
+/// Checks every input: the axis count, then each axis in turn
+/// ([`validate_axis`]).
+fn validate(entry: Family, profile: Profile, dt: f64, tf: f64, axes: &[Move]) -> Result<(), Error> {
+    axis_count(entry, axes)?;
+    axes.iter()
+        .try_for_each(|m| validate_axis(entry, profile, dt, tf, m))
+}
+
+/// 1 to [`MAX_AXES`] axes (E1 / E21), else the entry's `…NAxesError`.
+fn axis_count(entry: Family, axes: &[Move]) -> Result<(), Error> {
+    if axes.is_empty() || axes.len() > MAX_AXES {
+        return Err(entry.n_axes());
+    }
+    Ok(())
+}
+
+/// The memo's checks of one axis, in its order (memo §2.1 E2–E8; §3.1
+/// E22–E29 for Posicast, whose `af != 0` rule comes from the inner
+/// `jmCalcTrajectory`, so after them), then what the memo did not check:
+/// a non-finite position or `tf`, or a value outside the numeric domain, is
+/// [`Error::Failed`]. A NaN or an infinity fails the check it belongs to.
+pub(crate) fn validate_axis(
+    entry: Family,
     profile: Profile,
     dt: f64,
     tf: f64,
-    axes: &[Move],
+    m: &Move,
 ) -> Result<(), Error> {
-    if axes.is_empty() || axes.len() > MAX_AXES {
-        return Err(family.n_axes());
-    }
+    early_checks(entry, profile.accelerated_frame(), dt, m)?;
+    af_nonzero(profile.accelerated_frame(), tf, m)?;
+    finite_in_domain(dt, tf, m)
+}
+
+/// E2–E7 (E22–E27) and, for Posicast, E28–E29: `dt`, `v_max`, `a_max`,
+/// `v0`, `vf`, `af` (`>= a_max` refused for TylerC, SPEC §2), `P`, `zeta`,
+/// with the entry point's codes.
+pub(crate) fn early_checks(entry: Family, tyler_c: bool, dt: f64, m: &Move) -> Result<(), Error> {
     if !(dt > 0. && dt.is_finite()) {
-        return Err(family.neg_dt());
+        return Err(entry.neg_dt());
     }
-    if !tf.is_finite() {
+    if !(m.v_max > 0. && m.v_max.is_finite()) {
+        return Err(entry.neg_vmax());
+    }
+    if !(m.a_max > 0. && m.a_max.is_finite()) {
+        return Err(entry.neg_amax());
+    }
+    if !(m.v0.abs() <= m.v_max) {
+        return Err(entry.v0_big());
+    }
+    if !(m.vf.abs() <= m.v_max) {
+        return Err(entry.vf_big());
+    }
+    let af_ok = if tyler_c {
+        m.af.abs() < m.a_max
+    } else {
+        m.af.abs() <= m.a_max
+    };
+    if !af_ok {
+        return Err(entry.af_big());
+    }
+    if let Some(pc) = &m.posicast {
+        if !(pc.period >= 0. && pc.period.is_finite()) {
+            return Err(Error::PNegP0Error);
+        }
+        if !(pc.zeta >= 0. && pc.zeta.is_finite()) {
+            return Err(Error::PNegZetaError);
+        }
+    }
+    Ok(())
+}
+
+/// E8: a final acceleration needs a moving target (`tf != 0`) or TylerC;
+/// always `jmcAfNonzeroError` (Posicast hands it to `jmCalcTrajectory`).
+pub(crate) fn af_nonzero(tyler_c: bool, tf: f64, m: &Move) -> Result<(), Error> {
+    if tf == 0. && m.af != 0. && !tyler_c {
+        return Err(Error::CAfNonzeroError);
+    }
+    Ok(())
+}
+
+/// Finite positions and `tf`, and every value in the numeric domain, else
+/// [`Error::Failed`].
+pub(crate) fn finite_in_domain(dt: f64, tf: f64, m: &Move) -> Result<(), Error> {
+    if !(tf.is_finite() && m.p0.is_finite() && m.pf.is_finite()) {
         return Err(Error::Failed);
     }
-    for m in axes {
-        if !(m.v_max > 0. && m.v_max.is_finite()) {
-            return Err(family.neg_vmax());
-        }
-        if !(m.a_max > 0. && m.a_max.is_finite()) {
-            return Err(family.neg_amax());
-        }
-        if !(m.v0.abs() <= m.v_max) {
-            return Err(family.v0_big());
-        }
-        if !(m.vf.abs() <= m.v_max) {
-            return Err(family.vf_big());
-        }
-        let af_ok = if profile.accelerated_frame() {
-            m.af.abs() < m.a_max
-        } else {
-            m.af.abs() <= m.a_max
-        };
-        if !af_ok {
-            return Err(family.af_big());
-        }
-        if tf == 0. && m.af != 0. && !profile.accelerated_frame() {
-            return Err(Error::CAfNonzeroError);
-        }
-        if !(m.p0.is_finite() && m.pf.is_finite()) {
-            return Err(Error::Failed);
-        }
-        if let Some(pc) = &m.posicast {
-            if !(pc.period >= 0. && pc.period.is_finite()) {
-                return Err(Error::PNegP0Error);
-            }
-            if !(pc.zeta >= 0. && pc.zeta.is_finite()) {
-                return Err(Error::PNegZetaError);
-            }
-        }
-    }
     // Every value is now finite and of the right sign: the magnitudes last.
-    if out_of_domain(dt, tf, axes).is_some() {
+    if out_of_domain(dt, tf, std::slice::from_ref(m)).is_some() {
         return Err(Error::Failed);
     }
     Ok(())
 }
 
+/// The codes of an axis's later faults (its `T`, its search, its
+/// columns): Posicast's where its mode is cancelled (`P > 0`), else
+/// `jmCalcTrajectory`'s, which the memo hands `P = 0` to.
+pub(crate) fn late_family(m: &Move) -> Family {
+    if m.shaper().is_some() {
+        Family::Posicast
+    } else {
+        Family::Calc
+    }
+}
+
 /// `n_T` for a specified total time: a positive whole multiple of `dt`
 /// within [`T_MULTIPLE_EPS`] (or, for large multiples, within the rounding
 /// of `k*dt/dt`: 4 ulps of `n`), and small enough for the C struct's `int`.
-fn steps(family: Family, t_total: f64, dt: f64) -> Result<usize, Error> {
+pub(crate) fn steps(family: Family, t_total: f64, dt: f64) -> Result<usize, Error> {
     let n = t_total / dt;
     let tol = T_MULTIPLE_EPS.max(4. * f64::EPSILON * n.abs());
     if !(t_total > 0. && n.is_finite() && (n - n.round()).abs() <= tol && n.round() >= 1.) {
@@ -721,7 +760,11 @@ fn axis_trial(profile: Profile, dt: f64, tf: f64, m: &Move, t_total: f64) -> Res
 /// The fastest time of validated axes and the first slowest axis (SPEC §3),
 /// from a borrowed slice: no allocation, so the C ABI's `jmFastestTime` uses
 /// it directly.
+/// Each axis is checked just before it is searched, as the memo's
+/// multi-axis loop calls `jmCalcTrajectory` per axis: a later axis's bad
+/// input is found only after the earlier axes' searches succeed.
 pub(crate) fn fastest_of(
+    entry: Family,
     profile: Profile,
     dt: f64,
     tf: f64,
@@ -730,6 +773,7 @@ pub(crate) fn fastest_of(
 ) -> Result<(f64, usize), Error> {
     let mut best = (0., 0);
     for (i, m) in axes.iter().enumerate() {
+        validate_axis(entry, profile, dt, tf, m)?;
         let t = axis_fastest(profile, dt, tf, rule, m)?;
         if t > best.0 {
             best = (t, i);
@@ -955,8 +999,10 @@ pub(crate) struct Built {
 }
 
 impl Spec<'_> {
-    /// `jmp…` codes once any axis carries Posicast parameters.
-    fn family(&self) -> Family {
+    /// The entry point whose codes the input checks give: `jmp…` once any
+    /// axis carries Posicast parameters (the C `jmPosicastTrajectory` gives
+    /// every axis some).
+    fn entry(&self) -> Family {
         if self.axes.iter().any(|m| m.posicast.is_some()) {
             Family::Posicast
         } else {
@@ -966,7 +1012,7 @@ impl Spec<'_> {
 
     /// `jmTrial` over every axis: validates, then the memo's trial per axis.
     fn trial(&self, t_total: f64) -> Result<bool, Error> {
-        validate(self.family(), self.profile, self.dt, self.tf, self.axes)?;
+        validate(self.entry(), self.profile, self.dt, self.tf, self.axes)?;
         for m in self.axes {
             if !axis_trial(self.profile, self.dt, self.tf, m, t_total)? {
                 return Ok(false);
@@ -975,36 +1021,50 @@ impl Spec<'_> {
         Ok(true)
     }
 
-    /// `jmFastestTime`: validates and searches; allocates nothing.
+    /// `jmFastestTime`: checks and searches axis by axis; allocates nothing.
     pub(crate) fn fastest_time(&self) -> Result<f64, Error> {
-        validate(self.family(), self.profile, self.dt, self.tf, self.axes)?;
-        Ok(fastest_of(self.profile, self.dt, self.tf, self.rule, self.axes)?.0)
+        axis_count(self.entry(), self.axes)?;
+        Ok(fastest_of(
+            self.entry(),
+            self.profile,
+            self.dt,
+            self.tf,
+            self.rule,
+            self.axes,
+        )?
+        .0)
     }
 
     /// `jmFastest` or `jmSpecifyTime`, with the columns written into `sink`.
+    /// In the memo's order: for a given time axis 0 is checked, then the
+    /// time (E9), then each axis is solved, a later one checked only after
+    /// the earlier ones are solved.
     pub(crate) fn generate_into(
         &self,
         timing: Timing,
         sink: &mut impl Sink,
     ) -> Result<Built, Error> {
-        let family = self.family();
-        validate(family, self.profile, self.dt, self.tf, self.axes)?;
+        let entry = self.entry();
+        axis_count(entry, self.axes)?;
         let (t_total, slowest) = match timing {
             Timing::Fastest => {
-                let (t, i) = fastest_of(self.profile, self.dt, self.tf, self.rule, self.axes)?;
+                let (t, i) =
+                    fastest_of(entry, self.profile, self.dt, self.tf, self.rule, self.axes)?;
                 (t, Some(i))
             }
-            Timing::Fixed(t) => (t, None),
+            Timing::Fixed(t) => {
+                validate_axis(entry, self.profile, self.dt, self.tf, &self.axes[0])?;
+                (t, None)
+            }
         };
-        let n = steps(family, t_total, self.dt)?;
-        self.build(family, t_total, n, slowest, sink)
+        let n = steps(late_family(&self.axes[0]), t_total, self.dt)?;
+        self.build(t_total, n, slowest, sink)
     }
 
     /// Solves and tabulates every axis at `t_total` (SPEC §3); the header comes
     /// from the slowest axis (or axis 0 for a specified time).
     fn build(
         &self,
-        family: Family,
         t_total: f64,
         n: usize,
         slowest: Option<usize>,
@@ -1022,6 +1082,11 @@ impl Spec<'_> {
         };
         let mut axes = Vec::with_capacity(self.axes.len());
         for (i, m) in self.axes.iter().enumerate() {
+            // A searched time has checked every axis; a given one only axis 0.
+            if slowest.is_none() && i > 0 {
+                validate_axis(self.entry(), self.profile, dt, self.tf, m)?;
+            }
+            let family = late_family(m);
             let (sol, (pf, vf)) = match m.shaper() {
                 Some(pc) => {
                     let shaped = problem(self.profile, dt, self.tf, m, pc).shaped(t_total)?;

@@ -113,6 +113,9 @@ fn same_answer_as_the_memo_search_wherever_it_succeeds() {
                         one.fastest_time(),
                     ) {
                         (Ok(a), b) => assert_eq!(b, Ok(a), "case {i}: {one:?}"),
+                        // A later axis's bad input, which the memo's order
+                        // reaches only after an earlier axis's search.
+                        (Err(a), Err(b)) if !limit(b) => assert_eq!(a, b, "case {i}: {one:?}"),
                         (Err(_), Ok(t)) => {
                             past_limits += 1;
                             assert_eq!(one.trial(t), Ok(true), "case {i}: {one:?}");

@@ -141,27 +141,62 @@ unsafe fn generate(
     time_interval: *mut f64,
     p_ts: *mut *mut jmPS,
 ) -> Result<(), Error> {
+    // The memo's order (§2.1 E1–E10, §3.1 E21–E30): the axis count, then
+    // axis 0's numbers, then the mode, then (for a given time) the time,
+    // then the profile; later axes are checked by the core as it reaches
+    // them. `family` is the entry point's.
     let n = usize::try_from(n_axes)
         .ok()
         .filter(|n| (1..=MAXNAXES).contains(n))
         .ok_or(family.n_axes())?;
-    let mode = PublicMode::try_from(mode).map_err(|()| {
-        if n == 1 {
-            family.unrec_mode1()
-        } else {
-            family.unrec_mode2()
-        }
-    })?;
-    let profile = Profile::try_from(funct)?;
     let mut storage = [const { MaybeUninit::<Move>::uninit() }; MAXNAXES];
     // SAFETY: the caller guarantees nAxes readable doubles in every array.
     let moves = unsafe { inputs.read_into(n, &mut storage) }.ok_or(family.n_axes())?;
+    let m0 = &moves[0];
+    let tyler_c = funct.0 == jmFunct::jmTylerC as c_int;
+    crate::trajectory::early_checks(family, tyler_c, dt, m0)?;
+    // Posicast with P = 0 on one axis is jmCalcTrajectory's (Step 22), with
+    // its codes from here on; with several axes the mode is checked first.
+    let period0 = m0.posicast.map_or(0., |p| p.period);
+    let handed_over = family == Family::Posicast && n == 1 && period0 == 0.;
+    let top = if handed_over { Family::Calc } else { family };
+    if family == Family::Calc || handed_over {
+        crate::trajectory::af_nonzero(tyler_c, tf, m0)?;
+    }
+    crate::trajectory::finite_in_domain(dt, tf, m0)?;
+    let mode = PublicMode::try_from(mode).map_err(|()| {
+        if n == 1 {
+            top.unrec_mode1()
+        } else {
+            top.unrec_mode2()
+        }
+    })?;
     if time_interval.is_null() {
-        return Err(family.bad_t());
+        return Err(top.bad_t());
     }
     if p_ts.is_null() {
-        return Err(family.ts_aloc());
+        return Err(top.ts_aloc());
     }
+    let late0 = if period0 > 0. {
+        Family::Posicast
+    } else {
+        Family::Calc
+    };
+    if family == Family::Posicast && !handed_over && period0 == 0. {
+        // Several axes, axis 0 without Posicast: its jmCalcTrajectory call
+        // checks af before the time.
+        crate::trajectory::af_nonzero(tyler_c, tf, m0)?;
+    }
+    if mode == PublicMode::SpecifyTime {
+        // SAFETY: time_interval is non-NULL (checked above).
+        let t = unsafe { *time_interval };
+        crate::trajectory::steps(late0, t, dt)?;
+    }
+    if family == Family::Posicast && period0 > 0. {
+        // Posicast's inner jmCalcTrajectory checks af after the time.
+        crate::trajectory::af_nonzero(tyler_c, tf, m0)?;
+    }
+    let profile = Profile::try_from(funct)?;
     let spec = Spec {
         profile,
         dt,
