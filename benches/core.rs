@@ -285,6 +285,56 @@ fn eval(c: &mut Criterion) {
     });
 }
 
+/// The Rust loop that the Python package's vectorised `Trajectory.eval`
+/// runs (python/bench_eval.py times the Python call on the same 10^6
+/// times): the demo's two axes, p, v, a into preallocated columns.
+fn eval_1e6(c: &mut Criterion) {
+    let t = demo().fastest().unwrap();
+    let n = 1_000_000;
+    let times: Vec<f64> = (0..n)
+        .map(|i| -0.5 + 10.9 * i as f64 / (n - 1) as f64)
+        .collect();
+    let tables: Vec<_> = (0..2).map(|i| t.table(i).unwrap()).collect();
+    let mut out = vec![0.; 3 * 2 * n];
+    let mut g = c.benchmark_group("eval_1e6_times");
+    g.sample_size(20);
+    g.bench_function("rust_loop_2axes", |b| {
+        b.iter(|| {
+            for (j, &s) in black_box(&times).iter().enumerate() {
+                for (i, tab) in tables.iter().enumerate() {
+                    let e = tab.eval(s);
+                    let k = 2 * j + i;
+                    out[k] = e.p;
+                    out[2 * n + k] = e.v;
+                    out[4 * n + k] = e.a;
+                }
+            }
+            black_box(&out);
+        })
+    });
+    // The same with three fresh columns a call, as a function returning
+    // new arrays (the Python call) must allocate.
+    g.bench_function("rust_loop_2axes_fresh_columns", |b| {
+        b.iter(|| {
+            let (mut p, mut v, mut a) = (
+                Vec::with_capacity(2 * n),
+                Vec::with_capacity(2 * n),
+                Vec::with_capacity(2 * n),
+            );
+            for &s in black_box(&times).iter() {
+                for tab in &tables {
+                    let e = tab.eval(s);
+                    p.push(e.p);
+                    v.push(e.v);
+                    a.push(e.a);
+                }
+            }
+            black_box((p, v, a))
+        })
+    });
+    g.finish();
+}
+
 fn print(c: &mut Criterion) {
     let t = demo().fastest().unwrap();
     let mut buf = Vec::with_capacity(1 << 16);
@@ -372,5 +422,13 @@ fn c_layer(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, fastest_time, tables, eval, print, c_layer);
+criterion_group!(
+    benches,
+    fastest_time,
+    tables,
+    eval,
+    eval_1e6,
+    print,
+    c_layer
+);
 criterion_main!(benches);

@@ -43,6 +43,8 @@ pub mod closed;
 pub mod demo;
 pub mod error;
 pub mod hirdls;
+#[cfg(feature = "cli")]
+pub mod json;
 pub mod posicast;
 pub mod print;
 pub mod profile;

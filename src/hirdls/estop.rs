@@ -116,6 +116,29 @@ impl Braking {
     }
 }
 
+#[cfg(feature = "cli")]
+impl Braking {
+    /// This braking as JSON, braking having begun at `t_b` (feature "cli"):
+    /// the state it starts from, its one constant piece, and where and when
+    /// it rests.
+    ///
+    /// ```
+    /// use jm::hirdls::{AxisState, Braking};
+    /// let b = Braking { from: AxisState { angle: 0.0, rate: 10.0, accel: 0.0 }, accel: -5.0, stop_time: 3.0, stop_angle: 10.0 };
+    /// assert_eq!(b.json(1.0).unwrap()["pieces"][0]["duration"], 2.0);
+    /// ```
+    pub fn json(&self, t_b: f64) -> Result<serde_json::Value, String> {
+        let b = self;
+        use crate::json::num;
+        Ok(serde_json::json!({
+            "from": {"angle": num("angle", b.from.angle)?, "rate": num("rate", b.from.rate)?},
+            "pieces": [{"duration": num("duration", b.stop_time - t_b)?, "accel": num("accel", b.accel)?}],
+            "stop_time": num("stop_time", b.stop_time)?,
+            "stop_angle": num("stop_angle", b.stop_angle)?,
+        }))
+    }
+}
+
 /// An emergency stop: when, which axis set it off, and how both axes braked.
 ///
 /// ```

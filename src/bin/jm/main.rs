@@ -12,7 +12,6 @@
 mod config;
 mod figures;
 mod job;
-mod json;
 mod plot;
 mod scan;
 
@@ -175,7 +174,7 @@ struct CalcDoc {
 /// The trajectory as JSON, its columns streamed (a non-finite value
 /// anywhere is an error before anything is written).
 fn calc_json(out: &mut impl Write, t: &jm::Trajectory) -> Result<(), String> {
-    use json::num;
+    use jm::json::num;
     let h = t.header();
     for a in t.axes() {
         for c in [a.positions(), a.velocities(), a.accelerations()] {
@@ -234,7 +233,7 @@ fn calc_json(out: &mut impl Write, t: &jm::Trajectory) -> Result<(), String> {
             ("a", a.accelerations()),
         ] {
             write!(w, ",\"{k}\":").map_err(io)?;
-            serde_json::to_writer(&mut w, &json::Column(c)).map_err(|e| e.to_string())?;
+            serde_json::to_writer(&mut w, &jm::json::Column(c)).map_err(|e| e.to_string())?;
         }
         write!(w, "}}").map_err(io)?;
     }
@@ -294,7 +293,7 @@ fn run(cli: Cli) -> Result<ExitCode, String> {
                 .collect::<Result<_, _>>()
                 .map_err(|e| format!("--period {period}, --periods-after {periods_after}: {e}"))?;
             if json {
-                use json::num;
+                use jm::json::num;
                 let axes = res
                     .iter()
                     .map(|r| {
@@ -312,7 +311,7 @@ fn run(cli: Cli) -> Result<ExitCode, String> {
                     "periods_after": num("periods_after", periods_after)?,
                     "axes": axes,
                 });
-                json::write(&mut out, &doc)?;
+                jm::json::write(&mut out, &doc)?;
             } else {
                 let g = |x: f64| jm::print::fmt_g(x, 6);
                 writeln!(

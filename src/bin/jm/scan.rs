@@ -1,11 +1,11 @@
 //! `jm scan …`: HIRDLS scan tables (pretest, sample, safe, e-stop).
 
-use crate::json::{self, num};
 use clap::{Args, Subcommand, ValueEnum};
 use jm::hirdls::{
     AccelProfile, Config, EStop, MirrorAxis, MirrorState, Monitor, Motion, Report, SafingPlan,
     SafingStart, ScanTable,
 };
+use jm::json::{self, num};
 use serde_json::{json, Value};
 use std::io::Write;
 use std::process::ExitCode;
@@ -276,7 +276,7 @@ pub fn run(scan: Scan, out: &mut impl Write) -> Result<ExitCode, String> {
             let t = t.map(|t| table(&t, &cfg)).transpose()?;
             let plan = plan.plan(state.as_deref(), t.as_ref(), &cfg, profile.into())?;
             if json {
-                json::write(out, &safing_json(&plan, &cfg)?)?;
+                json::write(out, &plan.json(&cfg)?)?;
             } else {
                 write!(out, "{}", safing_text(&plan, &cfg)).map_err(io)?;
             }
@@ -455,8 +455,8 @@ impl Watched {
             Some(e) => json!({
                 "time": num("time", e.time)?,
                 "axis": e.axis.name(),
-                "az": braking_json(&e.az, e.time)?,
-                "el": braking_json(&e.el, e.time)?,
+                "az": e.az.json(e.time)?,
+                "el": e.el.json(e.time)?,
             }),
             None => Value::Null,
         };
@@ -541,17 +541,6 @@ impl Watched {
     }
 }
 
-/// One axis's e-stop braking as JSON: the state it starts from, its one
-/// constant piece, and where and when it rests.
-fn braking_json(b: &jm::hirdls::Braking, t_b: f64) -> Result<Value, String> {
-    Ok(json!({
-        "from": {"angle": num("angle", b.from.angle)?, "rate": num("rate", b.from.rate)?},
-        "pieces": [{"duration": num("duration", b.stop_time - t_b)?, "accel": num("accel", b.accel)?}],
-        "stop_time": num("stop_time", b.stop_time)?,
-        "stop_angle": num("stop_angle", b.stop_angle)?,
-    }))
-}
-
 fn parse_state(s: &str) -> Result<MirrorState, String> {
     let v: Vec<f64> = s
         .split(',')
@@ -576,59 +565,6 @@ fn parse_state(s: &str) -> Result<MirrorState, String> {
             v.len()
         )),
     }
-}
-
-fn safing_json(p: &SafingPlan, cfg: &Config) -> Result<Value, String> {
-    let pieces = |ps: &jm::hirdls::Pieces| {
-        ps.as_slice()
-            .iter()
-            .map(|q| Ok(json!({"duration": num("duration", q.duration)?, "accel": num("accel", q.accel)?})))
-            .collect::<Result<Vec<Value>, String>>()
-    };
-    let axis = |a: &jm::hirdls::AxisSafing, c: &jm::hirdls::AxisConfig| -> Result<Value, String> {
-        Ok(json!({
-            "case": a.case,
-            "accel_first": num("accel_first", a.accel_first)?,
-            "accel_second": num("accel_second", a.accel_second)?,
-            "pieces": pieces(&a.pieces)?,
-            "travel": {"min": num("travel", a.travel.min)?, "max": num("travel", a.travel.max)?},
-            "safing_accel": num("safing_accel", c.safing_accel)?,
-            "emergency_accel": num("emergency_accel", c.emergency_accel)?,
-        }))
-    };
-    let limit = match p.limit_passed {
-        Some((ax, l)) => json!({"axis": ax.name(), "limit": num("limit", l)?}),
-        None => Value::Null,
-    };
-    let mut doc = json!({
-        "interval": num("interval", p.interval)?,
-        "start_time": num("start_time", p.start_time)?,
-        "start": {
-            "az": num("az", p.start.az)?,
-            "el": num("el", p.start.el)?,
-            "az_rate": num("az_rate", p.start.az_rate)?,
-            "el_rate": num("el_rate", p.start.el_rate)?,
-        },
-        "az": axis(&p.az, &cfg.az)?,
-        "el": axis(&p.el, &cfg.el)?,
-        "extended": p.extended,
-        "speed_limit_met": p.speed_limit_met,
-        "method": p.method.name(),
-        "profile": p.profile().name(),
-        "within_limits": p.within_limits,
-        "limit_passed": limit.clone(),
-        "duration": num("duration", p.duration())?,
-    });
-    if let Some(e) = &p.estop {
-        doc["estop"] = json!({
-            "time": num("time", e.time)?,
-            "axis": e.axis.name(),
-            "limit": limit,
-            "az": braking_json(&e.az, e.time)?,
-            "el": braking_json(&e.el, e.time)?,
-        });
-    }
-    Ok(doc)
 }
 
 fn safing_text(p: &SafingPlan, cfg: &Config) -> String {

@@ -1,12 +1,19 @@
-//! JSON output, always RFC 8259: numbers go through [`num`], which refuses
-//! NaN and infinities (serde_json would write them as `null`), and strings
-//! are escaped by serde_json. Large arrays stream ([`Column`]).
+//! JSON output (feature "cli"), always RFC 8259: numbers go through
+//! [`num`], which refuses NaN and infinities (serde_json would write them as
+//! `null`), and strings are escaped by serde_json. Large arrays stream
+//! ([`Column`]). The command line and the Python package share it, so their
+//! JSON is the same.
 
 use serde::ser::{Error as _, SerializeSeq};
 use serde_json::Value;
 use std::io::Write;
 
 /// A finite number as JSON; a non-finite one is an error naming `what`.
+///
+/// ```
+/// assert_eq!(jm::json::num("x", 0.5), Ok(serde_json::json!(0.5)));
+/// assert!(jm::json::num("x", f64::NAN).is_err());
+/// ```
 pub fn num(what: &str, x: f64) -> Result<Value, String> {
     serde_json::Number::from_f64(x)
         .map(Value::Number)
@@ -14,6 +21,12 @@ pub fn num(what: &str, x: f64) -> Result<Value, String> {
 }
 
 /// Writes `v` and a newline through a buffer.
+///
+/// ```
+/// let mut out = Vec::new();
+/// jm::json::write(&mut out, &serde_json::json!({"a": 1})).unwrap();
+/// assert_eq!(out, b"{\"a\":1}\n");
+/// ```
 pub fn write(out: &mut impl Write, v: &impl serde::Serialize) -> Result<(), String> {
     let mut w = std::io::BufWriter::new(out);
     serde_json::to_writer(&mut w, v).map_err(|e| e.to_string())?;
@@ -23,6 +36,11 @@ pub fn write(out: &mut impl Write, v: &impl serde::Serialize) -> Result<(), Stri
 
 /// A column of numbers serialized as a JSON array as it is written (no
 /// copy); a non-finite value is an error.
+///
+/// ```
+/// let s = serde_json::to_string(&jm::json::Column(&[1.0, 2.5])).unwrap();
+/// assert_eq!(s, "[1.0,2.5]");
+/// ```
 pub struct Column<'a>(pub &'a [f64]);
 
 impl serde::Serialize for Column<'_> {

@@ -1,0 +1,58 @@
+"""jm: jerk-minimizing trajectories and HIRDLS scan tables.
+
+Python bindings of the jm Rust crate, a port of D. Wells' 1999 NRAO package
+(Tyler's three-region profiles TylerA/B/C, von Hoerner's SvH3/SvH4, the
+fastest-time search, PVA half-step tables, Smith's Posicast) and of the
+HIRDLS scan-table algorithms. Every number comes from the Rust code; this
+package only converts.
+
+    >>> import jm
+    >>> t = jm.fastest("TylerA", 0.1, [jm.Move(0.0, 1.0, v_max=0.67, a_max=0.2)])
+    >>> t.duration
+    4.5
+    >>> t_, P, V, A = t.table()
+    >>> P.shape
+    (46, 1)
+"""
+
+from ._native import (
+    JmError,
+    Move,
+    Trajectory,
+    demo,
+    fastest,
+    fastest_time,
+    with_duration,
+)
+from . import hirdls, sim
+
+__all__ = [
+    "JmError",
+    "Move",
+    "Trajectory",
+    "demo",
+    "fastest",
+    "fastest_time",
+    "with_duration",
+    "to_pandas",
+    "hirdls",
+    "sim",
+    "PROFILES",
+]
+
+#: The profile names the functions take.
+PROFILES = ("TylerA", "TylerB", "TylerC", "SvH3", "SvH4")
+
+
+def to_pandas(trajectory):
+    """The table as a pandas DataFrame indexed by t, with columns p_i, v_i, a_i
+    per axis (the last row is the end state at T). Needs pandas."""
+    import pandas as pd
+
+    t, P, V, A = trajectory.table()
+    data = {}
+    for i in range(trajectory.n_axes):
+        data[f"p_{i}"] = P[:, i]
+        data[f"v_{i}"] = V[:, i]
+        data[f"a_{i}"] = A[:, i]
+    return pd.DataFrame(data, index=pd.Index(t, name="t"))

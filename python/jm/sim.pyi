@@ -1,0 +1,22 @@
+from typing import Optional, Tuple
+
+import numpy as np
+import numpy.typing as npt
+
+from . import Trajectory
+
+class Plant:
+    def __init__(
+        self,
+        period: Optional[float] = None,
+        frequency: Optional[float] = None,
+        zeta: Optional[float] = None,
+        qd: Optional[float] = None,
+    ) -> None: ...
+    period: float
+    zeta: float
+
+def residuals(trajectory: Trajectory, plant: Plant, axis: int = 0, periods_after: float = 5.0) -> dict: ...
+def respond(
+    trajectory: Trajectory, plant: Plant, times: npt.NDArray[np.float64], axis: int = 0
+) -> Tuple[npt.NDArray[np.float64], npt.NDArray[np.float64]]: ...
