@@ -62,6 +62,13 @@ fn main() {
         println!("cargo:rerun-if-changed={f}");
     }
     println!("cargo:rerun-if-env-changed=JM_UPDATE_HEADERS");
+    // The shared library's SONAME, libjm.so.<major>. (Symbol versions need
+    // a relink: rustc's own version script comes first and linkers take
+    // only the first; `make install` relinks libjm.a with jm.map.)
+    if std::env::var("CARGO_CFG_TARGET_OS").as_deref() == Ok("linux") {
+        let major = std::env::var("CARGO_PKG_VERSION_MAJOR").unwrap();
+        println!("cargo:rustc-cdylib-link-arg=-Wl,-soname,libjm.so.{major}");
+    }
     let headers = [
         (
             "jmInclude.h",

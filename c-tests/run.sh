@@ -48,8 +48,10 @@ step build-threads     $posix "$here/test_threads.c" -L"$lib" -ljm -lm -o "$buil
 step build-hirdls      $c89   "$here/test_hirdls.c" -L"$lib" -ljm -lm -o "$build/test_hirdls"
 step build-multifault  $c89   "$here/test_multifault.c" -L"$lib" -ljm -lm -o "$build/test_multifault"
 
+# The library's SONAME is libjm.so.0: the loader looks for that name.
+ln -sf "$lib/libjm.so" "$build/libjm.so.0"
 vg="valgrind -q --error-exitcode=99 --leak-check=full --errors-for-leak-kinds=definite,indirect,possible"
-export LD_LIBRARY_PATH="$lib${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}"
+export LD_LIBRARY_PATH="$build:$lib${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}"
 for prog in jmDemoProgram jmDemoProgram-static; do
   rm -f "$build/jmDemoProgramOut.txt"
   step "run-$prog" bash -c "cd '$build' && $vg ./$prog"

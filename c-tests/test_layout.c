@@ -65,5 +65,11 @@ int main(void)
   /* math.h, stdio.h and stdlib.h come with the header, as in the original */
   CHECK(sqrt(4.0) == 2.0);
   CHECK(EXIT_SUCCESS == 0 && EOF < 0);
+  /* the version macros match the library's version string */
+  {
+    char v[32];
+    sprintf(v, "%d.%d.%d", JM_VERSION_MAJOR, JM_VERSION_MINOR, JM_VERSION_PATCH);
+    CHECK(strcmp(v, jmVersion()) == 0);
+  }
   return check_summary("test_layout");
 }

@@ -27,6 +27,21 @@
 #define JM_MAX_ERROR_MSG_LENGTH 80
 
 /*
+ The library's major version (also the SONAME's: `libjm.so.0`).
+ */
+#define JM_VERSION_MAJOR 0
+
+/*
+ The library's minor version.
+ */
+#define JM_VERSION_MINOR 1
+
+/*
+ The library's patch version.
+ */
+#define JM_VERSION_PATCH 0
+
+/*
  PI as the legacy header defines it.
  */
 #define PI 3.1415926535897932
@@ -297,6 +312,11 @@ enum jmErrorCodes jmFreeTrajectory(struct jmPS **pTS);
  Prints a trajectory through the caller's FILE * (memo sec. 2.3).
  */
 enum jmErrorCodes jmPrintTrajectory(FILE *fp, struct jmPS *pPS, char string[], int k_rows);
+
+/*
+ The library's version, "MAJOR.MINOR.PATCH" (a static string).
+ */
+const char *jmVersion(void);
 
 /*
  Copies the message for an error code into string (memo appendix A).

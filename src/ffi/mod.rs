@@ -34,7 +34,7 @@ mod types;
 
 pub use types::{
     jmCalc, jmErrorCodes, jmFunct, jmPS, FunctArg, ModeArg, Status, JM_MAX_ERROR_MSG_LENGTH,
-    MAXNAXES, PI,
+    JM_VERSION_MAJOR, JM_VERSION_MINOR, JM_VERSION_PATCH, MAXNAXES, PI,
 };
 use types::{AlocMode, PublicMode};
 
@@ -762,6 +762,29 @@ unsafe fn label(s: *const c_char) -> String {
         bytes.push(b);
     }
     String::from_utf8_lossy(&bytes).into_owned()
+}
+
+/// The library's version, "MAJOR.MINOR.PATCH" (a static string).
+///
+/// The header's `JM_VERSION_MAJOR`/`MINOR`/`PATCH` give the version a
+/// program was compiled against; this gives the one it runs with.
+///
+/// # Safety
+/// None: the result is a static NUL-terminated string, never NULL.
+///
+/// ```
+/// let v = unsafe { std::ffi::CStr::from_ptr(jm::ffi::jmVersion()) };
+/// assert_eq!(v.to_str().unwrap(), env!("CARGO_PKG_VERSION"));
+/// ```
+#[no_mangle]
+pub extern "C" fn jmVersion() -> *const c_char {
+    const V: &std::ffi::CStr = match std::ffi::CStr::from_bytes_with_nul(
+        concat!(env!("CARGO_PKG_VERSION"), "\0").as_bytes(),
+    ) {
+        Ok(v) => v,
+        Err(_) => c"",
+    };
+    V.as_ptr()
 }
 
 /// Copies the message for an error code into string (memo appendix A).

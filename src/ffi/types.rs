@@ -17,6 +17,27 @@ pub const MAXNAXES: usize = 6;
 /// ```
 pub const JM_MAX_ERROR_MSG_LENGTH: usize = 80;
 
+/// The library's major version (also the SONAME's: `libjm.so.0`).
+///
+/// ```
+/// assert_eq!(jm::ffi::JM_VERSION_MAJOR.to_string(), env!("CARGO_PKG_VERSION_MAJOR"));
+/// ```
+pub const JM_VERSION_MAJOR: i32 = 0;
+
+/// The library's minor version.
+///
+/// ```
+/// assert_eq!(jm::ffi::JM_VERSION_MINOR.to_string(), env!("CARGO_PKG_VERSION_MINOR"));
+/// ```
+pub const JM_VERSION_MINOR: i32 = 1;
+
+/// The library's patch version.
+///
+/// ```
+/// assert_eq!(jm::ffi::JM_VERSION_PATCH.to_string(), env!("CARGO_PKG_VERSION_PATCH"));
+/// ```
+pub const JM_VERSION_PATCH: i32 = 0;
+
 /// PI as the legacy header defines it.
 ///
 /// ```
