@@ -43,6 +43,28 @@ pub fn write(out: &mut impl Write, v: &impl serde::Serialize) -> Result<(), Stri
 /// ```
 pub struct Column<'a>(pub &'a [f64]);
 
+/// A column and one value more at its end, as [`Column`] (a table's rows
+/// and its end state).
+///
+/// ```
+/// let s = serde_json::to_string(&jm::json::ColumnThen(&[1.0], 3.0)).unwrap();
+/// assert_eq!(s, "[1.0,3.0]");
+/// ```
+pub struct ColumnThen<'a>(pub &'a [f64], pub f64);
+
+impl serde::Serialize for ColumnThen<'_> {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        let mut seq = s.serialize_seq(Some(self.0.len() + 1))?;
+        for &x in self.0.iter().chain(std::iter::once(&self.1)) {
+            if !x.is_finite() {
+                return Err(S::Error::custom(format!("a table value is {x}")));
+            }
+            seq.serialize_element(&x)?;
+        }
+        seq.end()
+    }
+}
+
 impl serde::Serialize for Column<'_> {
     fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
         let mut seq = s.serialize_seq(Some(self.0.len()))?;

@@ -770,10 +770,13 @@ pub(crate) fn fastest_of(
     tf: f64,
     rule: SearchRule,
     axes: &[Move],
+    axis0_checked: bool,
 ) -> Result<(f64, usize), Error> {
     let mut best = (0., 0);
     for (i, m) in axes.iter().enumerate() {
-        validate_axis(entry, profile, dt, tf, m)?;
+        if i > 0 || !axis0_checked {
+            validate_axis(entry, profile, dt, tf, m)?;
+        }
         let t = axis_fastest(profile, dt, tf, rule, m)?;
         if t > best.0 {
             best = (t, i);
@@ -859,6 +862,7 @@ impl Generator {
             tf: self.tf,
             rule: self.rule,
             axes: &self.axes,
+            axis0_checked: false,
         }
     }
 
@@ -988,6 +992,9 @@ pub(crate) struct Spec<'a> {
     pub tf: f64,
     pub rule: SearchRule,
     pub axes: &'a [Move],
+    /// Axis 0 has been checked already ([`validate_axis`]; the C layer
+    /// checks it in the memo's order before the mode): not again.
+    pub axis0_checked: bool,
 }
 
 /// The header values of a built trajectory; its columns are in the sink.
@@ -1031,6 +1038,7 @@ impl Spec<'_> {
             self.tf,
             self.rule,
             self.axes,
+            self.axis0_checked,
         )?
         .0)
     }
@@ -1048,12 +1056,21 @@ impl Spec<'_> {
         axis_count(entry, self.axes)?;
         let (t_total, slowest) = match timing {
             Timing::Fastest => {
-                let (t, i) =
-                    fastest_of(entry, self.profile, self.dt, self.tf, self.rule, self.axes)?;
+                let (t, i) = fastest_of(
+                    entry,
+                    self.profile,
+                    self.dt,
+                    self.tf,
+                    self.rule,
+                    self.axes,
+                    self.axis0_checked,
+                )?;
                 (t, Some(i))
             }
             Timing::Fixed(t) => {
-                validate_axis(entry, self.profile, self.dt, self.tf, &self.axes[0])?;
+                if !self.axis0_checked {
+                    validate_axis(entry, self.profile, self.dt, self.tf, &self.axes[0])?;
+                }
                 (t, None)
             }
         };

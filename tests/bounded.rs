@@ -350,7 +350,7 @@ fn calc_output_streams() {
         "--a-max",
         "1",
     ];
-    for (format, lines) in [("csv", 2_000_001), ("json", 1)] {
+    for (format, lines) in [("csv", 2_000_002), ("json", 1)] {
         let args = [&base[..], &["--format", format]].concat();
         let (code, n, head, err) = jm_bounded(&args, 100 * MB, Duration::from_secs(120), "");
         assert_eq!(code, 0, "{format}: {err}");

@@ -466,8 +466,10 @@ fn calc_from_flags_and_job_files() {
     let o = jm(&["calc", "--job", &json, "--format", "csv"]);
     assert!(o.status.success(), "{}", stderr(&o));
     let csv = stdout(&o);
-    assert!(csv.starts_with("t,p0,v0,a0\n0,0,"));
-    assert_eq!(csv.lines().count(), 1 + 160);
+    assert!(csv.starts_with("t,p_0,v_0,a_0\n0,0,"));
+    // The header, the 160 rows and the end state at T = 8.
+    assert_eq!(csv.lines().count(), 1 + 160 + 1);
+    assert!(csv.ends_with("\n8,1,0,0\n"), "{}", &csv[csv.len() - 40..]);
     // Bad input: a jm error code, a bad list, a bad job file.
     let mut bad = vec!["calc"];
     bad.extend(STEP);

@@ -4,31 +4,12 @@
 #![cfg(feature = "cli")]
 
 mod common;
-use common::{limits_toml, Rng};
+use common::{jm_with_stdin, limits_toml, Rng};
 use jm::hirdls::can_stop;
-use std::io::Write;
-use std::process::{Command, Output, Stdio};
+use std::process::Output;
 
 const CFG: &str = "examples/limits.toml";
 const TABLE: &str = "examples/limb_scan.csv";
-
-fn jm_with_stdin(args: &[&str], stdin: &str) -> Output {
-    let mut child = Command::new(env!("CARGO_BIN_EXE_jm"))
-        .args(args)
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .expect("run jm");
-    child
-        .stdin
-        .take()
-        .unwrap()
-        .write_all(stdin.as_bytes())
-        .unwrap();
-    child.wait_with_output().unwrap()
-}
 
 fn jm(args: &[&str]) -> Output {
     jm_with_stdin(args, "")

@@ -203,6 +203,7 @@ unsafe fn generate(
         tf,
         rule: SearchRule::Memo,
         axes: moves,
+        axis0_checked: true,
     };
     let timing = match mode {
         PublicMode::FastestTime => {

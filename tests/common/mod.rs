@@ -71,3 +71,31 @@ pub fn limits_toml() -> jm::hirdls::Config {
         },
     }
 }
+
+/// Runs the `jm` binary (feature "cli") in the crate's directory with
+/// `stdin` on its standard input.
+pub fn jm_with_stdin(args: &[&str], stdin: &str) -> std::process::Output {
+    use std::io::Write;
+    use std::process::{Command, Stdio};
+    // Tests without feature "cli" include this module too: no binary there.
+    let Some(exe) = option_env!("CARGO_BIN_EXE_jm") else {
+        panic!("the jm binary needs feature \"cli\"");
+    };
+    let mut child = Command::new(exe)
+        .args(args)
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("run jm");
+    let mut input = child.stdin.take().unwrap();
+    let text = stdin.to_string();
+    // Written from a thread: a child that does not read stdin must not block us.
+    let feeder = std::thread::spawn(move || {
+        let _ = input.write_all(text.as_bytes());
+    });
+    let out = child.wait_with_output().unwrap();
+    feeder.join().unwrap();
+    out
+}

@@ -209,18 +209,21 @@ pub fn figure(s: &Scenario) -> Result<Figure, String> {
     let mut marks = Vec::new();
     for (i, c) in s.cases.iter().enumerate() {
         let color = PALETTE[i % PALETTE.len()];
-        let (y, x, e) = plot::curves(c.label, &c.traj, 0, s.plant, s.magnify, color, t_end)?;
-        top.extend([y, x]);
-        bottom.push(e);
+        let cv = plot::curves(c.label, &c.traj, 0, s.plant, s.magnify, color, t_end)?;
+        top.extend([cv.y, cv.x]);
+        bottom.push(cv.residual);
         marks.push((c.traj.duration(), color));
     }
     Ok(Figure {
         title: s.title.into(),
         x_label: "time [s]".into(),
-        top_label: "position [deg]: command y (solid), response x (dashed)".into(),
-        top,
-        bottom_label: format!("residual x - y, magnified x{}", s.magnify),
-        bottom,
+        panels: vec![
+            (
+                "position [deg]: command y (solid), response x (dashed)".into(),
+                top,
+            ),
+            (format!("residual x - y, magnified x{}", s.magnify), bottom),
+        ],
         marks,
     })
 }

@@ -23,7 +23,7 @@ use serde::Deserialize;
 
 #[derive(Args, Debug, Default)]
 pub struct JobArgs {
-    /// A TOML or JSON job file (instead of the flags below).
+    /// A TOML or JSON job file instead of the flags below ("-": stdin; format: examples/job.toml).
     #[arg(long, conflicts_with_all = ["profile", "p0", "pf"])]
     pub job: Option<String>,
     /// Profile: TylerA, TylerB, TylerC, SvH3 or SvH4.
@@ -173,9 +173,11 @@ impl JobArgs {
 }
 
 fn from_file(path: &str) -> Result<Job, String> {
-    let text = std::fs::read_to_string(path).map_err(|e| format!("{path}: {e}"))?;
+    let text = crate::scan::read(path)?;
     let text = text.strip_prefix('\u{FEFF}').unwrap_or(&text);
-    let f: JobFile = if path.ends_with(".json") {
+    // JSON by its extension, or (from stdin) by its first character.
+    let json = path.ends_with(".json") || (path == "-" && text.trim_start().starts_with('{'));
+    let f: JobFile = if json {
         serde_json::from_str(text)
             .map_err(|e| format!("{path}: {}", crate::config::short_quotes(&e.to_string())))?
     } else {

@@ -2,9 +2,13 @@
 //!
 //! `jm demo` prints the memo's demonstration; `jm calc` computes a
 //! trajectory; `jm simulate` reports the ringing it leaves in a resonant
-//! mode; `jm scan …` pretests, samples and safes HIRDLS scan tables. Exit status: 0 success, 1 a limit is
-//! violated (`scan check`) or the speed limit cannot be met (`scan safe`),
-//! 2 bad input (one line on stderr, never a backtrace).
+//! mode; `jm scan …` pretests, samples and safes HIRDLS scan tables;
+//! `jm completions SHELL` and `jm man` print a completion script and the
+//! manual page. Exit status: 0 success; 1 a request that cannot be met (no
+//! feasible trajectory, the search failing, a table too big for memory), a
+//! limit violated (`scan check`), a plan outside the limits (`scan safe`),
+//! an e-stop (`scan estop`); 2 a usage or input error (one line on stderr,
+//! never a backtrace). Every file argument takes `-` for stdin.
 
 // `!(a < b)` is deliberate: it is true for NaN, so NaN fails the check.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
@@ -117,6 +121,15 @@ enum Command {
         after_help = "Example:\n  jm scan check examples/limb_scan.csv --config examples/limits.toml"
     )]
     Scan(scan::Scan),
+    /// Print a shell completion script (bash, zsh, fish, elvish, powershell).
+    #[command(after_help = "Example:\n  jm completions bash > /etc/bash_completion.d/jm")]
+    Completions {
+        /// The shell.
+        shell: clap_complete::Shell,
+    },
+    /// Print the manual page (roff).
+    #[command(after_help = "Example:\n  jm man > jm.1 && man ./jm.1")]
+    Man,
 }
 
 #[derive(Clone, Copy, ValueEnum)]
@@ -124,6 +137,39 @@ enum Format {
     Table,
     Csv,
     Json,
+}
+
+/// Runs a job: the trajectory, or, for a request jm cannot meet (no
+/// feasible trajectory, the search's failures, a table too big for memory)
+/// the message on stderr and exit status 1. Bad input is `Err` (exit 2),
+/// as for every other command.
+fn generate(j: &job::Job) -> Result<Result<jm::Trajectory, ExitCode>, String> {
+    use jm::Error as E;
+    match j.generator.generate(j.timing) {
+        Ok(t) => Ok(Ok(t)),
+        Err(e) => {
+            let refused = matches!(
+                e,
+                E::CKbigFailure
+                    | E::PKbigFailure
+                    | E::CBigKtotalError
+                    | E::PBigKtotalError
+                    | E::CImpossError
+                    | E::CPAlocError
+                    | E::CVAlocError
+                    | E::CAAlocError
+                    | E::PPAlocError
+                    | E::PVAlocError
+                    | E::PAAlocError
+            ) || (e == E::Failed && j.generator.out_of_domain().is_none());
+            if refused {
+                eprintln!("jm: {}", jm_error(&j.generator, e));
+                Ok(Err(ExitCode::from(1)))
+            } else {
+                Err(jm_error(&j.generator, e))
+            }
+        }
+    }
 }
 
 /// A generator's error as one line; `jmFailed` from an input outside the
@@ -139,12 +185,21 @@ fn jm_error(g: &jm::Generator, e: jm::Error) -> String {
     }
 }
 
-/// The PVA rows as CSV, streamed.
+/// The end state at T of every axis (the table's extrapolation there).
+fn end_row(t: &jm::Trajectory) -> Vec<jm::Pva> {
+    let end = t.t_first() + t.duration();
+    (0..t.axes().len())
+        .filter_map(|i| t.eval_axis(i, end).ok())
+        .collect()
+}
+
+/// The PVA rows as CSV, streamed: `t,p_0,v_0,a_0,p_1,…`, one row per step
+/// and the end state at T last.
 fn calc_csv(out: &mut impl Write, t: &jm::Trajectory) -> std::io::Result<()> {
     let mut w = std::io::BufWriter::new(out);
     write!(w, "t")?;
     for i in 0..t.axes().len() {
-        write!(w, ",p{i},v{i},a{i}")?;
+        write!(w, ",p_{i},v_{i},a_{i}")?;
     }
     writeln!(w)?;
     for row in t.rows() {
@@ -156,6 +211,11 @@ fn calc_csv(out: &mut impl Write, t: &jm::Trajectory) -> std::io::Result<()> {
         }
         writeln!(w)?;
     }
+    write!(w, "{}", t.t_first() + t.duration())?;
+    for e in end_row(t) {
+        write!(w, ",{},{},{}", e.p, e.v, e.a)?;
+    }
+    writeln!(w)?;
     w.flush()
 }
 
@@ -172,7 +232,9 @@ struct CalcDoc {
 }
 
 /// The trajectory as JSON, its columns streamed (a non-finite value
-/// anywhere is an error before anything is written).
+/// anywhere is an error before anything is written): the header, `"t"`
+/// (the row times and T), and per axis `"p"`, `"v"`, `"a"` with the end
+/// state at T last, as the CSV.
 fn calc_json(out: &mut impl Write, t: &jm::Trajectory) -> Result<(), String> {
     use jm::json::num;
     let h = t.header();
@@ -220,20 +282,35 @@ fn calc_json(out: &mut impl Write, t: &jm::Trajectory) -> Result<(), String> {
     let mut w = std::io::BufWriter::new(out);
     let head = serde_json::to_string(&doc).map_err(|e| e.to_string())?;
     let io = |e: std::io::Error| e.to_string();
-    // `{..."axes":[]}`: open the array, write the axes, close it.
-    let head = head.strip_suffix("[]}").ok_or("unexpected JSON header")?;
-    write!(w, "{head}[").map_err(io)?;
+    // `{...,"axes":[]}`: the times, then open the array, write the axes,
+    // close it.
+    let head = head
+        .strip_suffix("\"axes\":[]}")
+        .ok_or("unexpected JSON header")?;
+    let times: Vec<f64> = (0..t.n_t())
+        .map(|j| t.t_first() + j as f64 * t.dt())
+        .collect();
+    write!(w, "{head}\"t\":").map_err(io)?;
+    serde_json::to_writer(
+        &mut w,
+        &jm::json::ColumnThen(&times, t.t_first() + t.duration()),
+    )
+    .map_err(|e| e.to_string())?;
+    write!(w, ",\"axes\":[").map_err(io)?;
+    let end = end_row(t);
     for (i, (a, m)) in t.axes().iter().zip(axes).enumerate() {
         let fields = serde_json::to_string(&m).map_err(|e| e.to_string())?;
         let fields = fields.strip_suffix('}').ok_or("unexpected JSON axis")?;
         write!(w, "{}{fields}", if i > 0 { "," } else { "" }).map_err(io)?;
-        for (k, c) in [
-            ("p", a.positions()),
-            ("v", a.velocities()),
-            ("a", a.accelerations()),
+        let e = end[i];
+        for (k, c, last) in [
+            ("p", a.positions(), e.p),
+            ("v", a.velocities(), e.v),
+            ("a", a.accelerations(), e.a),
         ] {
             write!(w, ",\"{k}\":").map_err(io)?;
-            serde_json::to_writer(&mut w, &jm::json::Column(c)).map_err(|e| e.to_string())?;
+            serde_json::to_writer(&mut w, &jm::json::ColumnThen(c, last))
+                .map_err(|e| e.to_string())?;
         }
         write!(w, "}}").map_err(io)?;
     }
@@ -251,10 +328,10 @@ fn run(cli: Cli) -> Result<ExitCode, String> {
         }
         Command::Calc { job, format, rows } => {
             let j = job.job()?;
-            let t = j
-                .generator
-                .generate(j.timing)
-                .map_err(|e| jm_error(&j.generator, e))?;
+            let t = match generate(&j)? {
+                Ok(t) => t,
+                Err(code) => return Ok(code),
+            };
             match format {
                 Format::Table => t.print(&mut out, "jm calc", rows).map_err(io)?,
                 Format::Csv => calc_csv(&mut out, &t).map_err(io)?,
@@ -272,10 +349,10 @@ fn run(cli: Cli) -> Result<ExitCode, String> {
             json,
         } => {
             let j = job.job()?;
-            let t = j
-                .generator
-                .generate(j.timing)
-                .map_err(|e| jm_error(&j.generator, e))?;
+            let t = match generate(&j)? {
+                Ok(t) => t,
+                Err(code) => return Ok(code),
+            };
             let period = match (period, frequency) {
                 (Some(p), _) => p,
                 (None, Some(f)) if f > 0. => 1. / f,
@@ -360,10 +437,10 @@ fn run(cli: Cli) -> Result<ExitCode, String> {
                 ));
             }
             let j = job.job()?;
-            let t = j
-                .generator
-                .generate(j.timing)
-                .map_err(|e| jm_error(&j.generator, e))?;
+            let t = match generate(&j)? {
+                Ok(t) => t,
+                Err(code) => return Ok(code),
+            };
             let zeta = zeta
                 .or(qd.map(|q| q / (2. * std::f64::consts::PI)))
                 .unwrap_or(0.);
@@ -372,27 +449,34 @@ fn run(cli: Cli) -> Result<ExitCode, String> {
                 return Err(format!("--magnify {magnify}: must be positive"));
             }
             let t_end = t.duration() + 3. * plant.period();
-            let mut fig = plot::Figure {
+            let (mut pos, mut vel, mut acc, mut res) = (vec![], vec![], vec![], vec![]);
+            for i in 0..t.axes().len() {
+                let color = plot::PALETTE[i % plot::PALETTE.len()];
+                let cv = plot::curves(&format!("axis {i}"), &t, i, plant, magnify, color, t_end)?;
+                pos.extend([cv.y, cv.x]);
+                vel.push(cv.v);
+                acc.push(cv.a);
+                res.push(cv.residual);
+            }
+            let fig = plot::Figure {
                 title: format!(
                     "T = {} s, P = {} s, zeta = {}",
                     jm::print::fmt_g(t.duration(), 6),
                     jm::print::fmt_g(period, 6),
                     jm::print::fmt_g(zeta, 4)
                 ),
-                x_label: "time".into(),
-                top_label: "position: command y (solid), response x (dashed)".into(),
-                top: vec![],
-                bottom_label: format!("residual x - y, magnified x{magnify}"),
-                bottom: vec![],
+                x_label: "time [s]".into(),
+                panels: vec![
+                    (
+                        "position: command y (solid), response x (dashed)".into(),
+                        pos,
+                    ),
+                    ("velocity (command)".into(), vel),
+                    ("acceleration (command)".into(), acc),
+                    (format!("residual x - y, magnified x{magnify}"), res),
+                ],
                 marks: vec![(t.duration(), (0, 0, 0))],
             };
-            for i in 0..t.axes().len() {
-                let color = plot::PALETTE[i % plot::PALETTE.len()];
-                let (y, x, e) =
-                    plot::curves(&format!("axis {i}"), &t, i, plant, magnify, color, t_end)?;
-                fig.top.extend([y, x]);
-                fig.bottom.push(e);
-            }
             std::fs::write(format!("{path}.svg"), plot::svg(&fig))
                 .map_err(|e| format!("{path}.svg: {e}"))?;
             let (png, font) = plot::png(&fig)?;
@@ -408,6 +492,16 @@ fn run(cli: Cli) -> Result<ExitCode, String> {
             Ok(ExitCode::SUCCESS)
         }
         Command::Scan(s) => scan::run(s, &mut out),
+        Command::Completions { shell } => {
+            let mut cmd = <Cli as clap::CommandFactory>::command();
+            clap_complete::generate(shell, &mut cmd, "jm", &mut out);
+            Ok(ExitCode::SUCCESS)
+        }
+        Command::Man => {
+            let cmd = <Cli as clap::CommandFactory>::command();
+            clap_mangen::Man::new(cmd).render(&mut out).map_err(io)?;
+            Ok(ExitCode::SUCCESS)
+        }
     }
 }
 

@@ -14,14 +14,11 @@ pub struct Curve {
     pub dashed: bool,
 }
 
-/// A two-panel figure.
+/// A figure of panels stacked over one time axis: (label, curves) each.
 pub struct Figure {
     pub title: String,
     pub x_label: String,
-    pub top_label: String,
-    pub top: Vec<Curve>,
-    pub bottom_label: String,
-    pub bottom: Vec<Curve>,
+    pub panels: Vec<(String, Vec<Curve>)>,
     /// Vertical markers: (time, colour).
     pub marks: Vec<(f64, (u8, u8, u8))>,
 }
@@ -36,7 +33,7 @@ pub fn curves(
     magnify: f64,
     color: (u8, u8, u8),
     t_end: f64,
-) -> Result<(Curve, Curve, Curve), String> {
+) -> Result<Curves, String> {
     let r = jm::sim::Response::of(t, axis, plant).ok_or_else(|| format!("no axis {axis}"))?;
     let span = t_end - t.t_first();
     if !(span * 50. <= MAX_POINTS) {
@@ -56,15 +53,37 @@ pub fn curves(
         color,
         dashed,
     };
-    Ok((
-        curve("y", &|s| s.y, false),
-        curve("x", &|s| s.x, true),
-        curve(
+    let pva = |s: &jm::sim::Sample| {
+        t.eval_axis(axis, s.t).unwrap_or(jm::Pva {
+            p: f64::NAN,
+            v: f64::NAN,
+            a: f64::NAN,
+        })
+    };
+    Ok(Curves {
+        y: curve("y", &|s| s.y, false),
+        x: curve("x", &|s| s.x, true),
+        v: curve("v", &|s| pva(s).v, false),
+        a: curve("a", &|s| pva(s).a, false),
+        residual: curve(
             &format!("(x-y)x{magnify}"),
             &|s| (s.x - s.y) * magnify,
             false,
         ),
-    ))
+    })
+}
+
+/// One axis's curves for a plot.
+pub struct Curves {
+    /// The command y (position).
+    pub y: Curve,
+    /// The response x (dashed).
+    pub x: Curve,
+    /// The command's velocity and acceleration.
+    pub v: Curve,
+    pub a: Curve,
+    /// The residual x - y, magnified.
+    pub residual: Curve,
 }
 
 /// The most points one plotted curve may have (a 20,000 s plot at 50 Hz).
@@ -94,7 +113,7 @@ struct Panel {
 struct Layout {
     t_lo: f64,
     t_hi: f64,
-    panels: [Panel; 2],
+    panels: Vec<Panel>,
 }
 
 fn range(curves: &[Curve]) -> (f64, f64) {
@@ -118,7 +137,7 @@ fn range(curves: &[Curve]) -> (f64, f64) {
 impl Figure {
     fn layout(&self) -> Layout {
         let (mut t_lo, mut t_hi) = (f64::INFINITY, f64::NEG_INFINITY);
-        for c in self.top.iter().chain(&self.bottom) {
+        for c in self.panels.iter().flat_map(|(_, c)| c) {
             for &(t, _) in &c.points {
                 t_lo = t_lo.min(t);
                 t_hi = t_hi.max(t);
@@ -127,25 +146,27 @@ impl Figure {
         if !(t_lo < t_hi) {
             (t_lo, t_hi) = (0., 1.);
         }
-        let (a, b) = range(&self.top);
-        let (c, d) = range(&self.bottom);
+        // The panels share 50..580 px, 30 px apart.
+        let n = self.panels.len().max(1) as f64;
+        let h = (530. - 30. * (n - 1.)) / n;
         Layout {
             t_lo,
             t_hi,
-            panels: [
-                Panel {
-                    y0: 50.,
-                    y1: 330.,
-                    lo: a,
-                    hi: b,
-                },
-                Panel {
-                    y0: 380.,
-                    y1: 580.,
-                    lo: c,
-                    hi: d,
-                },
-            ],
+            panels: self
+                .panels
+                .iter()
+                .enumerate()
+                .map(|(i, (_, curves))| {
+                    let (lo, hi) = range(curves);
+                    let y0 = 50. + i as f64 * (h + 30.);
+                    Panel {
+                        y0,
+                        y1: y0 + h,
+                        lo,
+                        hi,
+                    }
+                })
+                .collect(),
         }
     }
 }
@@ -247,10 +268,7 @@ pub fn svg(f: &Figure) -> String {
         W / 2.,
         esc(&f.title)
     );
-    for (p, (curves, name)) in [(&f.top, &f.top_label), (&f.bottom, &f.bottom_label)]
-        .into_iter()
-        .enumerate()
-    {
+    for (p, (curves, name)) in f.panels.iter().map(|(l, c)| (c, l)).enumerate() {
         let q = &l.panels[p];
         let _ = writeln!(s, "<rect x=\"{LEFT}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"none\" stroke=\"black\"/>", q.y0, W - LEFT - RIGHT, q.y1 - q.y0);
         for v in ticks(q.lo, q.hi, 5) {
@@ -305,7 +323,7 @@ pub fn svg(f: &Figure) -> String {
         H - 20.,
         esc(&f.x_label)
     );
-    for (i, c) in f.top.iter().chain(&f.bottom).enumerate() {
+    for (i, c) in f.panels.iter().flat_map(|(_, c)| c).enumerate() {
         let y = 60. + 18. * i as f64;
         let dash = if c.dashed {
             " stroke-dasharray=\"6,4\""
@@ -441,10 +459,7 @@ pub fn png(f: &Figure) -> Result<(Vec<u8>, bool), String> {
     let grey = (200, 200, 200);
     let black = (0, 0, 0);
     c.text(&f.title, W / 2., 28., 16., 0.5);
-    for (p, (curves, name)) in [(&f.top, &f.top_label), (&f.bottom, &f.bottom_label)]
-        .into_iter()
-        .enumerate()
-    {
+    for (p, (curves, name)) in f.panels.iter().map(|(l, c)| (c, l)).enumerate() {
         let q = &l.panels[p];
         for v in ticks(q.lo, q.hi, 5) {
             let y = l.y(p, v);
@@ -488,7 +503,7 @@ pub fn png(f: &Figure) -> Result<(Vec<u8>, bool), String> {
         c.text(&label(t), l.x(t), l.panels[1].y1 + 18., 12., 0.5);
     }
     c.text(&f.x_label, (LEFT + W - RIGHT) / 2., H - 20., 12., 0.5);
-    for (i, cv) in f.top.iter().chain(&f.bottom).enumerate() {
+    for (i, cv) in f.panels.iter().flat_map(|(_, c)| c).enumerate() {
         let y = 60. + 18. * i as f64;
         c.line(
             (W - RIGHT + 12., y),

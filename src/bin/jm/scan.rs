@@ -196,7 +196,7 @@ impl PlanArgs {
 }
 
 /// A file's text; "-" reads standard input.
-fn read(path: &str) -> Result<String, String> {
+pub fn read(path: &str) -> Result<String, String> {
     if path == "-" {
         let mut s = String::new();
         std::io::Read::read_to_string(&mut std::io::stdin(), &mut s)
