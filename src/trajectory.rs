@@ -58,8 +58,10 @@ pub const DOMAIN_MIN: f64 = 1e-100;
 /// assert!(!in_domain(1e308) && !in_domain(1e-170) && !in_domain(f64::NAN));
 /// ```
 #[must_use]
+#[inline]
 pub fn in_domain(x: f64) -> bool {
-    x == 0. || (DOMAIN_MIN..=DOMAIN_MAX).contains(&x.abs())
+    let a = x.abs();
+    x == 0. || (a >= DOMAIN_MIN && a <= DOMAIN_MAX)
 }
 
 /// The first input outside the numeric domain ([`DOMAIN_MAX`]), by name
@@ -681,8 +683,13 @@ pub(crate) fn finite_in_domain(dt: f64, tf: f64, m: &Move) -> Result<(), Error> 
     if !(tf.is_finite() && m.p0.is_finite() && m.pf.is_finite()) {
         return Err(Error::Failed);
     }
-    // Every value is now finite and of the right sign: the magnitudes last.
-    if out_of_domain(dt, tf, std::slice::from_ref(m)).is_some() {
+    // Every value is now finite and of the right sign: the magnitudes last
+    // (`out_of_domain` names the value; this is the same test, unnamed).
+    let (period, zeta) = m.posicast.map_or((0., 0.), |p| (p.period, p.zeta));
+    let all = [
+        dt, tf, m.p0, m.v0, m.pf, m.vf, m.af, m.v_max, m.a_max, period, zeta,
+    ];
+    if !all.iter().all(|&x| in_domain(x)) {
         return Err(Error::Failed);
     }
     Ok(())
