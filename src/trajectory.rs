@@ -61,7 +61,7 @@ pub const DOMAIN_MIN: f64 = 1e-100;
 #[inline]
 pub fn in_domain(x: f64) -> bool {
     let a = x.abs();
-    x == 0. || (a >= DOMAIN_MIN && a <= DOMAIN_MAX)
+    x == 0. || (DOMAIN_MIN..=DOMAIN_MAX).contains(&a)
 }
 
 /// The first input outside the numeric domain ([`DOMAIN_MAX`]), by name
