@@ -7,8 +7,10 @@
 //! half-cycle Posicast vibration cancelling ([`Posicast`]).
 //!
 //! The safe core is plain data in, plain data out. The C ABI of the original
-//! (`jmInclude.h`, `-ljm`) lives in the `ffi` module and only checks, converts
-//! and delegates.
+//! (`jmInclude.h`, `-ljm`) lives in a hidden `ffi` module, not part of the
+//! Rust API, and only checks, converts and delegates. Feature `serde` derives
+//! Serialize/Deserialize on the public data types; `cli` builds the `jm`
+//! command line.
 //!
 //! ```
 //! use jm::{Generator, Move, Profile};
@@ -55,7 +57,11 @@ mod sweep;
 pub mod table;
 pub mod trajectory;
 
+/// The C ABI (`jmInclude.h`, `hirdls.h`): not part of the Rust API (hidden
+/// from the docs and free to change with the C side); Rust programs use the
+/// types above.
 #[allow(unsafe_code)]
+#[doc(hidden)]
 pub mod ffi;
 
 pub use error::{Error, Family};

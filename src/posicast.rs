@@ -20,6 +20,7 @@ use std::f64::consts::PI;
 /// assert_eq!(m.weights(), (0.5, 0.5));
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct Posicast {
     /// Period of the resonant mode (same time unit as `dt`).
     pub period: f64,

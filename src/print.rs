@@ -131,7 +131,7 @@ pub fn rows(n: usize, k_rows: i32) -> impl Iterator<Item = usize> {
     let last = n.checked_sub(1);
     let keep = move |j: usize| match k_rows {
         0 | 1 => true,
-        k_rows if k_rows < 0 => j % k == 0,
+        k_rows if k_rows < 0 => j.is_multiple_of(k),
         _ => j < k || j >= n.saturating_sub(k),
     };
     // The positive case jumps the middle instead of testing every row.
@@ -269,7 +269,7 @@ mod tests {
             let mut v: Vec<usize> = (0..n)
                 .filter(|&j| match k_rows {
                     0 | 1 => true,
-                    k_rows if k_rows < 0 => j % k == 0,
+                    k_rows if k_rows < 0 => j.is_multiple_of(k),
                     _ => j < k || j + k >= n,
                 })
                 .collect();

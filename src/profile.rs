@@ -22,6 +22,8 @@ use std::f64::consts::PI;
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 #[repr(i32)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[non_exhaustive]
 pub enum Profile {
     /// Constant maximum acceleration: fastest, and the jerkiest.
     TylerA = 0,

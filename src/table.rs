@@ -14,6 +14,7 @@ use crate::{Error, Family};
 /// assert_eq!(s.p, 1.0);
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct Pva {
     /// Position.
     pub p: f64,

@@ -115,6 +115,7 @@ pub fn out_of_domain(dt: f64, tf: f64, axes: &[Move]) -> Option<String> {
 /// assert_eq!(m.posicast.unwrap().period, 1.0);
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct Move {
     /// Initial position.
     pub p0: f64,
@@ -245,6 +246,7 @@ pub struct Generator {
 /// # Ok::<(), jm::Error>(())
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct Header {
     /// Number of PVA segments.
     pub n_t: usize,
@@ -270,6 +272,7 @@ pub struct Header {
 /// # Ok::<(), jm::Error>(())
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct AxisHeader {
     /// This axis set `T` in a fastest-time trajectory.
     pub slowest: bool,

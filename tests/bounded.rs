@@ -291,7 +291,6 @@ fn refused(r: &(i32, usize, String, String), needle: &str) {
 const CFG: &str = "examples/limits.toml";
 #[cfg(feature = "cli")]
 const TABLE: &str = "examples/limb_scan.csv";
-#[cfg(feature = "cli")]
 const SEC: Duration = Duration::from_secs(10);
 
 /// Row 3: sampling refuses a count above 10^8 at once, streams a large one

@@ -22,6 +22,7 @@ fn accel(p: AccelProfile, a: f64, h: f64, s: f64) -> f64 {
         AccelProfile::Constant => a,
         AccelProfile::SineBell => a * PI / 2. * (PI * s / h).sin(),
         AccelProfile::Versine => a * (1. - (2. * PI * s / h).cos()),
+        other => panic!("no written-out acceleration for {other:?}"),
     }
 }
 

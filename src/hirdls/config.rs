@@ -15,8 +15,8 @@ use super::table::MirrorState;
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[repr(C)]
 #[cfg_attr(
-    feature = "cli",
-    derive(serde::Deserialize),
+    feature = "serde",
+    derive(serde::Serialize, serde::Deserialize),
     serde(try_from = "AxisSpec")
 )]
 pub struct AxisConfig {
@@ -35,7 +35,7 @@ pub struct AxisConfig {
     /// Winding resistance `R`.
     pub resistance: f64,
     /// Restoring spring constant (torque per unit angle; 0 for none).
-    #[cfg_attr(feature = "cli", serde(default))]
+    #[cfg_attr(feature = "serde", serde(default))]
     pub spring: f64,
     /// Angle at which the spring exerts no torque.
     pub neutral: f64,
@@ -86,7 +86,11 @@ pub struct AxisConfig {
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[repr(C)]
-#[cfg_attr(feature = "cli", derive(serde::Deserialize), serde(from = "MotorSpec"))]
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Serialize, serde::Deserialize),
+    serde(from = "MotorSpec")
+)]
 pub struct Motor {
     /// Peak torque of one drive.
     pub torque: f64,
@@ -194,7 +198,7 @@ impl AxisConfig {
 
 /// `[az]`/`[el]` as written in a TOML configuration: either the two
 /// accelerations or a `motor` table to derive them from.
-#[cfg(feature = "cli")]
+#[cfg(feature = "serde")]
 #[derive(serde::Deserialize)]
 #[serde(deny_unknown_fields)]
 struct AxisSpec {
@@ -214,7 +218,7 @@ struct AxisSpec {
     motor: Option<Motor>,
 }
 
-#[cfg(feature = "cli")]
+#[cfg(feature = "serde")]
 impl TryFrom<AxisSpec> for AxisConfig {
     type Error = String;
 
@@ -250,7 +254,7 @@ impl TryFrom<AxisSpec> for AxisConfig {
 
 /// `motor` as written in a TOML configuration (`working` defaults to
 /// `drives`).
-#[cfg(feature = "cli")]
+#[cfg(feature = "serde")]
 #[derive(serde::Deserialize)]
 #[serde(deny_unknown_fields)]
 struct MotorSpec {
@@ -259,7 +263,7 @@ struct MotorSpec {
     working: Option<u32>,
 }
 
-#[cfg(feature = "cli")]
+#[cfg(feature = "serde")]
 impl From<MotorSpec> for Motor {
     fn from(s: MotorSpec) -> Motor {
         Motor {
@@ -372,13 +376,13 @@ impl AxisConfig {
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[repr(C)]
 #[cfg_attr(
-    feature = "cli",
-    derive(serde::Deserialize),
+    feature = "serde",
+    derive(serde::Serialize, serde::Deserialize),
     serde(deny_unknown_fields)
 )]
 pub struct Config {
     /// The mirror state before entry 1 (each value defaults to 0).
-    #[cfg_attr(feature = "cli", serde(default))]
+    #[cfg_attr(feature = "serde", serde(default))]
     pub initial: MirrorState,
     /// Azimuth.
     pub az: AxisConfig,

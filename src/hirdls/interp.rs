@@ -25,6 +25,7 @@ use std::f64::consts::PI;
 /// assert_eq!("sine-bell".parse(), Ok(AccelProfile::SineBell));
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+#[non_exhaustive]
 pub enum AccelProfile {
     /// Constant acceleration (the memo's derivation).
     Constant,

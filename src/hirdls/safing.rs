@@ -164,6 +164,7 @@ impl Travel {
 /// assert_eq!(p.method, SafingMethod::Memo);
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[non_exhaustive]
 pub enum SafingMethod {
     /// The memo's Eqs. 4–9: two equal half-intervals (lengthened for the
     /// rate limit where needed, [`SafingPlan::extended`]).
@@ -213,6 +214,7 @@ impl SafingMethod {
 /// assert_eq!(at(SafingStart::Threshold(5000.0)), 0.3); // below it: at once
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[non_exhaustive]
 pub enum SafingStart {
     /// Alternative (1): start moving toward the safe position at once.
     Immediately,

@@ -15,8 +15,8 @@
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 #[repr(C)]
 #[cfg_attr(
-    feature = "cli",
-    derive(serde::Deserialize),
+    feature = "serde",
+    derive(serde::Serialize, serde::Deserialize),
     serde(deny_unknown_fields, default)
 )]
 pub struct MirrorState {
