@@ -1,6 +1,7 @@
 # The C library as C libraries are installed.
 #
-#   make                      target/release/libjm.so and libjm.a (cargo build), and
+#   make                      target/release/libjm.so and libjm.a (cargo rustc with
+#                             feature capi: a Rust dependent builds neither), and
 #                             the link libjm.so.$(MAJOR) the loader looks for (SONAME)
 #   make install PREFIX=/usr/local [DESTDIR=...]
 #       $(LIBDIR)/libjm.so.$(VERSION), its links libjm.so.$(MAJOR) (the SONAME)
@@ -24,7 +25,8 @@ SO := $(REL)/libjm.so.$(VERSION)
 .PHONY: all install uninstall clean
 
 all:
-	$(CARGO) build --release --lib
+	$(CARGO) rustc --release --lib --features capi --crate-type cdylib,staticlib -- \
+	  -C link-arg=-Wl,-soname,libjm.so.$(MAJOR)
 	ln -sf libjm.so $(REL)/libjm.so.$(MAJOR)
 
 # rustc's own version script wins when it links the cdylib, so the versioned

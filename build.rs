@@ -1,13 +1,15 @@
-//! Generates `jmInclude.h` and `hirdls.h` with cbindgen into `OUT_DIR`, normalised to
+//! With feature "capi": generates `jmInclude.h` and `hirdls.h` with cbindgen into `OUT_DIR`, normalised to
 //! C89-clean text. The committed copy in `include/` is held to it by the test
-//! `ffi::header::committed_header_is_current`; `JM_UPDATE_HEADERS=1 cargo build`
+//! `ffi::header::committed_header_is_current`; `JM_UPDATE_HEADERS=1 cargo build --features capi`
 //! rewrites the committed copy.
 
+#[cfg(feature = "capi")]
 use std::path::{Path, PathBuf};
 
 /// cbindgen's raw C has two things `gcc -std=c89 -pedantic` rejects: a comma
 /// after the last enumerator, and `//` comments (after `#endif`, and on the
 /// `extern "C"` guard). This turns both into C89.
+#[cfg(feature = "capi")]
 fn c89(raw: &str) -> String {
     let mut out = String::with_capacity(raw.len());
     let lines: Vec<&str> = raw.lines().collect();
@@ -29,6 +31,7 @@ fn c89(raw: &str) -> String {
     out
 }
 
+#[cfg(feature = "capi")]
 fn generate(crate_dir: &Path, config: &str, sources: &[&str], out: &Path) {
     let config = cbindgen::Config::from_file(crate_dir.join(config)).expect("cbindgen config");
     let mut raw = Vec::new();
@@ -45,6 +48,15 @@ fn generate(crate_dir: &Path, config: &str, sources: &[&str], out: &Path) {
 }
 
 fn main() {
+    // Without the C ABI there is nothing to generate (and no cbindgen).
+    #[cfg(feature = "capi")]
+    capi();
+}
+
+/// The headers. (The shared library's SONAME is a link argument of the
+/// `cargo rustc` that builds it: `make`, `tests/c_suite.rs`.)
+#[cfg(feature = "capi")]
+fn capi() {
     let crate_dir = PathBuf::from(std::env::var("CARGO_MANIFEST_DIR").unwrap());
     let out_dir = PathBuf::from(std::env::var("OUT_DIR").unwrap());
     for f in [
@@ -62,13 +74,6 @@ fn main() {
         println!("cargo:rerun-if-changed={f}");
     }
     println!("cargo:rerun-if-env-changed=JM_UPDATE_HEADERS");
-    // The shared library's SONAME, libjm.so.<major>. (Symbol versions need
-    // a relink: rustc's own version script comes first and linkers take
-    // only the first; `make install` relinks libjm.a with jm.map.)
-    if std::env::var("CARGO_CFG_TARGET_OS").as_deref() == Ok("linux") {
-        let major = std::env::var("CARGO_PKG_VERSION_MAJOR").unwrap();
-        println!("cargo:rustc-cdylib-link-arg=-Wl,-soname,libjm.so.{major}");
-    }
     let headers = [
         (
             "jmInclude.h",

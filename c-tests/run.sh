@@ -2,8 +2,8 @@
 # c-tests/run.sh [LIBDIR] -- the C regression suite for libjm.
 #
 # Builds every C program against the libjm in LIBDIR (default
-# target/release; `cargo test` passes the directory of the library it just
-# built), runs each under valgrind with zero errors and zero leaks allowed,
+# target/release, as `make` builds it; `cargo test` builds one in
+# target/capi and passes that), runs each under valgrind with zero errors and zero leaks allowed,
 # compares the demonstration's output byte for byte with the golden file,
 # and checks that jmInclude.h and hirdls.h compile warning-free as C89, C11
 # and C++.
@@ -20,7 +20,7 @@ ok()   { passed=$((passed + 1)); echo "ok   $1"; }
 fail() { failed=$((failed + 1)); echo "FAIL $1"; }
 step() { local name=$1; shift; if "$@" >"$build/$name.log" 2>&1; then ok "$name"; else fail "$name"; sed 's/^/     /' "$build/$name.log" | tail -30; fi; }
 
-[ -f "$lib/libjm.so" ] && [ -f "$lib/libjm.a" ] || { echo "no libjm.so/libjm.a in $lib (run cargo build --release)"; exit 1; }
+[ -f "$lib/libjm.so" ] && [ -f "$lib/libjm.a" ] || { echo "no libjm.so/libjm.a in $lib (run make)"; exit 1; }
 command -v valgrind >/dev/null || { echo "valgrind is not installed (apt-get install valgrind; .ci/run does)"; exit 1; }
 
 # The header alone, under each dialect the issue names.

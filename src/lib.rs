@@ -7,8 +7,8 @@
 //! half-cycle Posicast vibration cancelling ([`Posicast`]).
 //!
 //! The safe core is plain data in, plain data out. The C ABI of the original
-//! (`jmInclude.h`, `-ljm`) lives in a hidden `ffi` module, not part of the
-//! Rust API, and only checks, converts and delegates. Feature `serde` derives
+//! (`jmInclude.h`, `-ljm`) lives in a hidden `ffi` module (feature `capi`),
+//! not part of the Rust API, and only checks, converts and delegates. Feature `serde` derives
 //! Serialize/Deserialize on the public data types; `cli` builds the `jm`
 //! command line.
 //!
@@ -60,6 +60,7 @@ pub mod trajectory;
 /// The C ABI (`jmInclude.h`, `hirdls.h`): not part of the Rust API (hidden
 /// from the docs and free to change with the C side); Rust programs use the
 /// types above.
+#[cfg(feature = "capi")]
 #[allow(unsafe_code)]
 #[doc(hidden)]
 pub mod ffi;

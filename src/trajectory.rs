@@ -1010,6 +1010,8 @@ pub(crate) struct Spec<'a> {
 /// The header values of a built trajectory; its columns are in the sink.
 #[derive(Debug, Clone)]
 pub(crate) struct Built {
+    /// Read by the C layer (jmFastest returns it).
+    #[cfg_attr(not(feature = "capi"), allow(dead_code))]
     pub t_total: f64,
     pub header: Header,
     pub axes: Vec<AxisHeader>,

@@ -85,6 +85,7 @@ const MB: u64 = 1 << 20;
 
 /// A C trajectory of `n` steps of 1 ms on one axis (a slow TylerA move),
 /// by `jmCalcTrajectory(jmSpecifyTime)`: the status and the struct.
+#[cfg(feature = "capi")]
 fn c_table(n: usize) -> (i32, *mut jm::ffi::jmPS) {
     use jm::ffi::*;
     let dt = 1e-3;
@@ -117,6 +118,7 @@ fn c_table(n: usize) -> (i32, *mut jm::ffi::jmPS) {
 /// Row 1: printing a 2-million-row table (a 150 MB dump) to /dev/null with
 /// 100 MB of address space to spare beyond the 48 MB table: the dump is
 /// streamed, not built in memory.
+#[cfg(feature = "capi")]
 #[test]
 fn print_streams_a_big_table() {
     let r = bounded(
@@ -147,6 +149,7 @@ fn print_streams_a_big_table() {
 /// Row 2: a table the address space cannot hold is the memo's allocation
 /// code for the column that did not fit, never an abort: 100 M steps need
 /// 800 MB a column.
+#[cfg(feature = "capi")]
 #[test]
 fn c_tables_too_big_for_memory_are_aloc_errors() {
     use jm::ffi::jmErrorCodes as E;
@@ -442,6 +445,7 @@ fn simulate_is_bounded() {
 /// Row 7: the e-stop monitor refuses more than 10^8 samples at once, and
 /// a rate outside the domain; a very slow monitor samples no later than
 /// the motion's end, so it does not fire on the extrapolation past it.
+#[cfg(feature = "capi")]
 #[test]
 fn monitor_is_bounded() {
     use jm::hirdls::{AccelProfile, Config, Monitor, Motion, ScanTable};

@@ -260,6 +260,7 @@ fn outside_the_domain_is_failed() {
 
 /// Through C: rows 9 and 10 of the issue are `jmFailed`, with no table.
 #[test]
+#[cfg(feature = "capi")]
 fn outside_the_domain_is_jm_failed_in_c() {
     use jm::ffi::*;
     for (p0, pf, v, a) in [(1e308, -1e308, 0.67, 0.2), (0., 1e-170, 1e-170, 1e-170)] {

@@ -952,7 +952,7 @@ mod header {
         let committed = include_str!("../../include/jmInclude.h");
         assert!(
             generated == committed,
-            "include/jmInclude.h is stale: regenerate it with `JM_UPDATE_HEADERS=1 cargo build` and commit it"
+            "include/jmInclude.h is stale: regenerate it with `JM_UPDATE_HEADERS=1 cargo build --features capi` and commit it"
         );
     }
 
@@ -965,7 +965,7 @@ mod header {
         let committed = include_str!("../../include/hirdls.h");
         assert!(
             generated == committed,
-            "include/hirdls.h is stale: regenerate it with `JM_UPDATE_HEADERS=1 cargo build` and commit it"
+            "include/hirdls.h is stale: regenerate it with `JM_UPDATE_HEADERS=1 cargo build --features capi` and commit it"
         );
     }
 
