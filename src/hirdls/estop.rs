@@ -247,7 +247,7 @@ impl Monitor {
         rate_hz: f64,
     ) -> Result<Option<EStop>, super::InputError> {
         cfg.validated()?;
-        check_samples(plan_span(plan), rate_hz)?;
+        check_samples(plan.commanded_duration(), rate_hz)?;
         Ok(self.watch_plan(plan, cfg, rate_hz))
     }
 
@@ -258,7 +258,7 @@ impl Monitor {
         cfg: &Config,
         rate_hz: f64,
     ) -> Option<EStop> {
-        self.scan(plan_span(plan), cfg, rate_hz, |s| {
+        self.scan(plan.commanded_duration(), cfg, rate_hz, |s| {
             plan.commanded(plan.start_time + s)
         })
     }
@@ -312,13 +312,6 @@ impl Monitor {
         }
         None
     }
-}
-
-/// How long a safing plan's commanded motion lasts, from its start.
-fn plan_span(plan: &super::SafingPlan) -> f64 {
-    plan.interval
-        .max(plan.az.pieces.duration())
-        .max(plan.el.pieces.duration())
 }
 
 /// A monitor's rate: positive, in the numeric domain, and at most

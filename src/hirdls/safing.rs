@@ -360,10 +360,7 @@ impl SafingPlan {
         cfg: &Config,
         profile: AccelProfile,
     ) -> Result<SafingPlan, super::InputError> {
-        start.check("state ")?;
-        super::error::finite("", &[("t0", t0)])?;
-        cfg.validated()?;
-        Self::plan(start, t0, cfg, profile, true).finite()
+        Self::checked(start, t0, cfg, profile, true)
     }
 
     /// The memo's own plan from a state, as its release code would command
@@ -385,10 +382,21 @@ impl SafingPlan {
         cfg: &Config,
         profile: AccelProfile,
     ) -> Result<SafingPlan, super::InputError> {
+        Self::checked(start, t0, cfg, profile, false)
+    }
+
+    /// [`Self::plan`] after checking its inputs, and only if it is finite.
+    fn checked(
+        start: MirrorState,
+        t0: f64,
+        cfg: &Config,
+        profile: AccelProfile,
+        replan: bool,
+    ) -> Result<SafingPlan, super::InputError> {
         start.check("state ")?;
         super::error::finite("", &[("t0", t0)])?;
         cfg.validated()?;
-        Self::plan(start, t0, cfg, profile, false).finite()
+        Self::plan(start, t0, cfg, profile, replan).finite()
     }
 
     /// The plan, if every number in it is finite; else an error (inside
@@ -511,7 +519,7 @@ impl SafingPlan {
         // Nothing stays inside: the memo's plan runs and the e-stop brakes it.
         // At 1 kHz, or coarser for a plan so long that 1 kHz would pass
         // MAX_SAMPLES (only far outside any real configuration).
-        let span = memo.interval.max(memo.duration());
+        let span = memo.commanded_duration();
         let hz =
             SAFING_MONITOR_HZ.min(super::MAX_SAMPLES as f64 / 2. / span.max(f64::MIN_POSITIVE));
         let estop = Monitor::LookAhead.watch_plan(&memo, cfg, hz);
@@ -709,6 +717,23 @@ impl SafingPlan {
             Some(e) => e.az.stop_time.max(e.el.stop_time),
             None => self.az.pieces.duration().max(self.el.pieces.duration()),
         }
+    }
+
+    /// How long the commanded motion lasts from `start_time` (the interval,
+    /// or the longer axis's pieces; for [`SafingMethod::EStop`] the memo's
+    /// plan that the e-stop interrupts, which [`Self::duration`] does not
+    /// count).
+    ///
+    /// ```
+    /// use jm::hirdls::{AccelProfile, Config, MirrorState, SafingPlan};
+    /// let p = SafingPlan::from_state(MirrorState { az: 10.0, ..Default::default() }, 0.0, &Config::example(), AccelProfile::Constant).unwrap();
+    /// assert_eq!(p.commanded_duration(), p.interval);
+    /// ```
+    #[must_use]
+    pub fn commanded_duration(&self) -> f64 {
+        self.interval
+            .max(self.az.pieces.duration())
+            .max(self.el.pieces.duration())
     }
 
     /// Safes during a scan (the memo's release behaviour, alternative 2): a

@@ -388,10 +388,7 @@ impl Watched {
             e.el.stop_time += p.start_time;
             e
         });
-        let end = p.start_time
-            + p.interval
-                .max(p.az.pieces.duration())
-                .max(p.el.pieces.duration());
+        let end = p.start_time + p.commanded_duration();
         // At rest after the last piece (evaluated past it, free of the
         // rounding of the pieces' summed lengths).
         let (az, el) = p.commanded(f64::INFINITY);
