@@ -54,28 +54,34 @@ pub struct ColumnThen<'a>(pub &'a [f64], pub f64);
 
 impl serde::Serialize for ColumnThen<'_> {
     fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
-        let mut seq = s.serialize_seq(Some(self.0.len() + 1))?;
-        for &x in self.0.iter().chain(std::iter::once(&self.1)) {
-            if !x.is_finite() {
-                return Err(S::Error::custom(format!("a table value is {x}")));
-            }
-            seq.serialize_element(&x)?;
-        }
-        seq.end()
+        finite_seq(
+            s,
+            self.0.len() + 1,
+            self.0.iter().chain(std::iter::once(&self.1)),
+        )
     }
 }
 
 impl serde::Serialize for Column<'_> {
     fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
-        let mut seq = s.serialize_seq(Some(self.0.len()))?;
-        for &x in self.0 {
-            if !x.is_finite() {
-                return Err(S::Error::custom(format!("a table value is {x}")));
-            }
-            seq.serialize_element(&x)?;
-        }
-        seq.end()
+        finite_seq(s, self.0.len(), self.0.iter())
     }
+}
+
+/// A JSON array of `len` numbers, refusing any that is not finite.
+fn finite_seq<'a, S: serde::Serializer>(
+    s: S,
+    len: usize,
+    values: impl Iterator<Item = &'a f64>,
+) -> Result<S::Ok, S::Error> {
+    let mut seq = s.serialize_seq(Some(len))?;
+    for &x in values {
+        if !x.is_finite() {
+            return Err(S::Error::custom(format!("a table value is {x}")));
+        }
+        seq.serialize_element(&x)?;
+    }
+    seq.end()
 }
 
 #[cfg(test)]

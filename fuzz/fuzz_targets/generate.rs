@@ -48,19 +48,13 @@ fuzz_target!(|data: &[u8]| {
     }
     let mut t = value(&mut d);
     let [mut p0, mut v0, mut pf, mut vf, mut af, mut vm, mut am] = cols;
-    // Never build a table too long to fill in a fuzzing run (more than
-    // 10^5 steps): the time is asked for first. A time that is not finite
-    // still goes through, to be refused.
-    let steps = if mode == jmCalc::jmSpecifyTime as i32 {
-        t / dt
-    } else if mode == jmCalc::jmFastest as i32 {
-        let mut ft = 0.;
-        let mut ps = std::ptr::null_mut();
+    // One call of jmCalcTrajectory on these inputs with `mode`.
+    let mut calc = |mode: i32, t: &mut f64, ps: &mut *mut jmPS| {
         // SAFETY: six-element arrays (the C layer refuses nAxes above 6
         // before reading); valid out-pointers.
-        let s = unsafe {
+        unsafe {
             jmCalcTrajectory(
-                ModeArg(jmCalc::jmFastestTime as i32),
+                ModeArg(mode),
                 FunctArg(funct),
                 dt,
                 n_axes,
@@ -72,11 +66,19 @@ fuzz_target!(|data: &[u8]| {
                 tf,
                 vm.as_mut_ptr(),
                 am.as_mut_ptr(),
-                &mut ft,
-                &mut ps,
+                t,
+                ps,
             )
-        };
-        if s.0 == 0 {
+        }
+    };
+    // Never build a table too long to fill in a fuzzing run (more than
+    // 10^5 steps): the time is asked for first. A time that is not finite
+    // still goes through, to be refused.
+    let steps = if mode == jmCalc::jmSpecifyTime as i32 {
+        t / dt
+    } else if mode == jmCalc::jmFastest as i32 {
+        let (mut ft, mut ps) = (0., std::ptr::null_mut());
+        if calc(jmCalc::jmFastestTime as i32, &mut ft, &mut ps).0 == 0 {
             ft / dt
         } else {
             0.
@@ -88,25 +90,7 @@ fuzz_target!(|data: &[u8]| {
         return;
     }
     let mut ps = std::ptr::null_mut();
-    // SAFETY: as above.
-    let s = unsafe {
-        jmCalcTrajectory(
-            ModeArg(mode),
-            FunctArg(funct),
-            dt,
-            n_axes,
-            p0.as_mut_ptr(),
-            v0.as_mut_ptr(),
-            pf.as_mut_ptr(),
-            vf.as_mut_ptr(),
-            af.as_mut_ptr(),
-            tf,
-            vm.as_mut_ptr(),
-            am.as_mut_ptr(),
-            &mut t,
-            &mut ps,
-        )
-    };
+    let s = calc(mode, &mut t, &mut ps);
     assert!(jm::Error::from_code(s.0).is_some(), "status {}", s.0);
     if std::env::var_os("JM_FUZZ_SHOW").is_some() {
         eprintln!(

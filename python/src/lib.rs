@@ -31,16 +31,8 @@ fn jm_err(py: Python<'_>, e: jm::Error) -> PyErr {
 }
 
 fn profile(name: &str) -> PyResult<jm::Profile> {
-    match name {
-        "TylerA" => Ok(jm::Profile::TylerA),
-        "TylerB" => Ok(jm::Profile::TylerB),
-        "TylerC" => Ok(jm::Profile::TylerC),
-        "SvH3" => Ok(jm::Profile::SvH3),
-        "SvH4" => Ok(jm::Profile::SvH4),
-        _ => Err(PyValueError::new_err(format!(
-            "profile {name:?}: expected \"TylerA\", \"TylerB\", \"TylerC\", \"SvH3\" or \"SvH4\""
-        ))),
-    }
+    // The same names (and messages) as the command line's --profile.
+    name.parse().map_err(PyValueError::new_err)
 }
 
 /// One axis's move: start, target, limits, and an optional Posicast mode
