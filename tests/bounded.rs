@@ -87,32 +87,8 @@ const MB: u64 = 1 << 20;
 /// by `jmCalcTrajectory(jmSpecifyTime)`: the status and the struct.
 #[cfg(feature = "capi")]
 fn c_table(n: usize) -> (i32, *mut jm::ffi::jmPS) {
-    use jm::ffi::*;
     let dt = 1e-3;
-    let (mut p0, mut v0, mut pf, mut vf, mut af) = ([0.], [0.], [1.], [0.], [0.]);
-    let (mut vm, mut am) = ([1.], [1.]);
-    let mut t = n as f64 * dt;
-    let mut ps = std::ptr::null_mut();
-    // SAFETY: one-element arrays for nAxes = 1; valid out-pointers.
-    let s = unsafe {
-        jmCalcTrajectory(
-            ModeArg(jmCalc::jmSpecifyTime as i32),
-            FunctArg(jmFunct::jmTylerA as i32),
-            dt,
-            1,
-            p0.as_mut_ptr(),
-            v0.as_mut_ptr(),
-            pf.as_mut_ptr(),
-            vf.as_mut_ptr(),
-            af.as_mut_ptr(),
-            0.,
-            vm.as_mut_ptr(),
-            am.as_mut_ptr(),
-            &mut t,
-            &mut ps,
-        )
-    };
-    (s.0, ps)
+    common::c_specify_time_tyler_a(jm::Move::new(0., 1., 1., 1.), dt, n as f64 * dt)
 }
 
 /// Row 1: printing a 2-million-row table (a 150 MB dump) to /dev/null with

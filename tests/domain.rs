@@ -262,32 +262,9 @@ fn outside_the_domain_is_failed() {
 #[test]
 #[cfg(feature = "capi")]
 fn outside_the_domain_is_jm_failed_in_c() {
-    use jm::ffi::*;
     for (p0, pf, v, a) in [(1e308, -1e308, 0.67, 0.2), (0., 1e-170, 1e-170, 1e-170)] {
-        let (mut p0, mut v0, mut pf, mut vf, mut af) = ([p0], [0.], [pf], [0.], [0.]);
-        let (mut vm, mut am) = ([v], [a]);
-        let mut t = 10.0;
-        let mut ps = std::ptr::null_mut();
-        // SAFETY: one-element arrays for nAxes = 1; valid out-pointers.
-        let s = unsafe {
-            jmCalcTrajectory(
-                ModeArg(jmCalc::jmSpecifyTime as i32),
-                FunctArg(jmFunct::jmTylerA as i32),
-                0.1,
-                1,
-                p0.as_mut_ptr(),
-                v0.as_mut_ptr(),
-                pf.as_mut_ptr(),
-                vf.as_mut_ptr(),
-                af.as_mut_ptr(),
-                0.,
-                vm.as_mut_ptr(),
-                am.as_mut_ptr(),
-                &mut t,
-                &mut ps,
-            )
-        };
-        assert_eq!(s.0, jmErrorCodes::jmFailed as i32, "{p0:?} {pf:?}");
+        let (s, ps) = common::c_specify_time_tyler_a(Move::new(p0, pf, v, a), 0.1, 10.0);
+        assert_eq!(s, jm::ffi::jmErrorCodes::jmFailed as i32, "{p0:?} {pf:?}");
         assert!(ps.is_null());
     }
 }

@@ -99,3 +99,33 @@ pub fn jm_with_stdin(args: &[&str], stdin: &str) -> std::process::Output {
     feeder.join().unwrap();
     out
 }
+
+/// `jmCalcTrajectory(jmSpecifyTime, jmTylerA, dt, 1, …)` for one
+/// axis `m` and total time `t`: the status and the struct (feature "capi").
+#[cfg(feature = "capi")]
+pub fn c_specify_time_tyler_a(m: Move, dt: f64, t: f64) -> (i32, *mut jm::ffi::jmPS) {
+    use jm::ffi::*;
+    let (mut p0, mut v0, mut pf, mut vf, mut af) = ([m.p0], [m.v0], [m.pf], [m.vf], [m.af]);
+    let (mut vm, mut am, mut t) = ([m.v_max], [m.a_max], t);
+    let mut ps = std::ptr::null_mut();
+    // SAFETY: one-element arrays for nAxes = 1; valid out-pointers.
+    let s = unsafe {
+        jmCalcTrajectory(
+            ModeArg(jmCalc::jmSpecifyTime as i32),
+            FunctArg(jmFunct::jmTylerA as i32),
+            dt,
+            1,
+            p0.as_mut_ptr(),
+            v0.as_mut_ptr(),
+            pf.as_mut_ptr(),
+            vf.as_mut_ptr(),
+            af.as_mut_ptr(),
+            0.,
+            vm.as_mut_ptr(),
+            am.as_mut_ptr(),
+            &mut t,
+            &mut ps,
+        )
+    };
+    (s.0, ps)
+}
