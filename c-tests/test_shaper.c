@@ -50,7 +50,16 @@ int main(void)
                                 amax, n_modes, ids, period, zeta, 0., &t, &ps), jmNoError);
   CHECK(ps == NULL && fabs(t - (plain + 1.)) < 1e-9);
 
+  /* Double-cycle Posicast adds one and a half periods. */
+  ids[0] = jmsPosicastDouble;
+  CHECK_CODE(jmShapedTrajectory(jmFastestTime, jmTylerA, 0.01, 1, p0, v0, pf, vf, af, 0., vmax,
+                                amax, n_modes, ids, period, zeta, 0., &t, &ps), jmNoError);
+  CHECK(ps == NULL && fabs(t - (plain + 1.5)) < 1e-9);
+
   /* Bad input: each its code, *pTS untouched. */
+  ids[0] = jmsPosicastDouble + 1;
+  CHECK_CODE(jmShapedTrajectory(jmFastest, jmTylerA, 0.01, 1, p0, v0, pf, vf, af, 0., vmax, amax,
+                                n_modes, ids, period, zeta, 0., &t, &ps), jmpUnrecShapeError);
   ids[0] = 99;
   CHECK_CODE(jmShapedTrajectory(jmFastest, jmTylerA, 0.01, 1, p0, v0, pf, vf, af, 0., vmax, amax,
                                 n_modes, ids, period, zeta, 0., &t, &ps), jmpUnrecShapeError);

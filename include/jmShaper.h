@@ -55,7 +55,11 @@ enum jmShaperId {
   /*
    Smith's quarter-cycle Posicast (a negative middle impulse).
    */
-  jmsPosicastQuarter = 8
+  jmsPosicastQuarter = 8,
+  /*
+   Double-cycle Posicast (von Hoerner's even-cycle move as a shaper:
+   */
+  jmsPosicastDouble = 9
 };
 
 #ifdef __cplusplus

@@ -33,7 +33,7 @@ fn same(a: &[f64], b: &[f64]) -> bool {
             .all(|(x, y)| (x - y).abs() <= 4. * f64::EPSILON * y.abs())
 }
 
-const NAMES: [&str; 9] = [
+const NAMES: [&str; 10] = [
     "zv",
     "zvd",
     "zvdd",
@@ -43,6 +43,7 @@ const NAMES: [&str; 9] = [
     "3hump_ei",
     "posicast",
     "posicast_quarter",
+    "posicast_double",
 ];
 
 /// Every shaper, by its name, with impulses from 0 that sum to 1, spaced by
@@ -98,7 +99,17 @@ fn text_lists_every_shaper() {
             "{n} missing: {text}"
         );
     }
-    assert!(text.contains("zvd              3          1            0    0.8564..1.1436"));
+    assert!(text.contains("zvd                     3          1            0    0.8564..1.1436"));
+}
+
+/// `--shaper`'s help names every shaper.
+#[test]
+fn help_names_every_shaper() {
+    let o = jm(&["calc", "--help"]);
+    let help = String::from_utf8(o.stdout).unwrap().replace('\n', " ");
+    for n in NAMES {
+        assert!(help.contains(n), "{n} missing from --shaper's help");
+    }
 }
 
 /// The robust choice stays within V_tol over the whole range (checked here

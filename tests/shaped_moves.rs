@@ -124,6 +124,7 @@ fn zero_vibration_shapers_cancel_their_mode_in_the_simulator() {
             Design::Zvdd,
             Design::Mzv,
             Design::PosicastQuarter,
+            Design::PosicastDouble,
         ] {
             let s = Shaper::design(d, mode).unwrap();
             for p in [Profile::TylerA, Profile::TylerB, Profile::SvH3] {

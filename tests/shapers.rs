@@ -285,7 +285,7 @@ fn bad_modes_and_tolerances_are_errors() {
     );
     assert_eq!(
         "zz".parse::<Design>().unwrap_err(),
-        "unknown shaper `zz` (one of zv, zvd, zvdd, mzv, ei, 2hump_ei, 3hump_ei, posicast, posicast_quarter)"
+        "unknown shaper `zz` (one of zv, zvd, zvdd, mzv, ei, 2hump_ei, 3hump_ei, posicast, posicast_quarter, posicast_double)"
     );
 }
 
@@ -390,6 +390,7 @@ fn readme_table_is_the_residuals() {
         Design::Zvd,
         Design::Ei { vtol: 0.05 },
         Design::ThreeHumpEi { vtol: 0.05 },
+        Design::PosicastDouble,
     ] {
         let s = Shaper::design(d, design).unwrap();
         let cells: Vec<String> = periods
@@ -413,7 +414,7 @@ fn readme_table_is_the_residuals() {
         assert!(readme.contains(&row), "README lacks {row}");
         rows += 1;
     }
-    assert_eq!(rows, 4);
+    assert_eq!(rows, 5);
 }
 
 /// Smith's quarter-cycle Posicast as the memo gives it: impulses at 0, P/8
@@ -446,5 +447,67 @@ fn quarter_cycle_posicast_is_the_memos() {
         );
         assert!((s.amplitudes().iter().sum::<f64>() - 1.).abs() <= 1e-12);
         assert!((s.duration() - mode.damped_period() / 4.).abs() <= 1e-15);
+    }
+}
+
+/// Double-cycle Posicast, von Hoerner's even-cycle move as a shaper: a step
+/// shaped by its continuous limit is his two-cycle move (accelerate for one
+/// cycle, decelerate for the next), and jm's set samples each one-cycle box
+/// at quarters: undamped, impulses `k/4` of a period apart with weights
+/// `1, 2, 3, 4, 3, 2, 1` (/16); vibration `(sin(PI r) / (4 sin(PI r / 4)))²`
+/// at a frequency ratio `r`, so a double zero at the mode and zeros at its
+/// second and third harmonics; exact damped, all weights positive, and more
+/// robust than ZVD off the mode.
+#[test]
+fn double_cycle_posicast_is_von_hoerners_even_cycle_move() {
+    let undamped = Mode {
+        period: 1.0,
+        zeta: 0.0,
+    };
+    let s = Shaper::design(Design::PosicastDouble, undamped).unwrap();
+    let w = [1., 2., 3., 4., 3., 2., 1.].map(|x| x / 16.);
+    assert!(close(s.amplitudes(), &w, 1e-15), "{s:?}");
+    let t: Vec<f64> = (0..7).map(|k| f64::from(k) * 0.25).collect();
+    assert!(close(s.times(), &t, 1e-15));
+    assert_eq!(s.gain(), 1.0);
+    for r in [0.5, 0.8, 0.9, 1.1, 1.3, 1.7, 2.5] {
+        let v = s.residual(Mode {
+            period: 1. / r,
+            zeta: 0.,
+        });
+        let box_v = (PI * r).sin() / (4. * (PI * r / 4.).sin());
+        assert!((v - box_v * box_v).abs() <= 1e-12, "r {r}: {v}");
+    }
+    for r in [2., 3.] {
+        let v = s.residual(Mode {
+            period: 1. / r,
+            zeta: 0.,
+        });
+        assert!(v <= 1e-12, "harmonic {r}: {v}");
+    }
+    // More robust than ZVD, a half cycle longer.
+    let zvd = Shaper::design(Design::Zvd, undamped).unwrap();
+    for p in [0.8, 0.9, 1.1, 1.2] {
+        let m = Mode {
+            period: p,
+            zeta: 0.,
+        };
+        assert!(s.residual(m) < zvd.residual(m), "P {p}");
+    }
+    assert_eq!(s.duration() - zvd.duration(), 0.5);
+    for zeta in DAMPINGS {
+        let mode = Mode { period: 0.9, zeta };
+        let s = Shaper::design(Design::PosicastDouble, mode).unwrap();
+        assert!(s.residual(mode) <= 1e-12, "zeta {zeta}");
+        assert!((s.amplitudes().iter().sum::<f64>() - 1.).abs() <= 1e-12);
+        assert!((s.duration() - 1.5 * mode.damped_period()).abs() <= 1e-15);
+        // A double zero: flat at the mode, as ZVD's.
+        let near = |f: f64| {
+            s.residual(Mode {
+                period: 0.9 / f,
+                zeta,
+            })
+        };
+        assert!(near(1.001) <= 1e-5 && near(0.999) <= 1e-5, "zeta {zeta}");
     }
 }

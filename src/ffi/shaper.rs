@@ -44,6 +44,9 @@ pub enum jmShaperId {
     jmsPosicast = 7,
     /// Smith's quarter-cycle Posicast (a negative middle impulse).
     jmsPosicastQuarter = 8,
+    /// Double-cycle Posicast (von Hoerner's even-cycle move as a shaper:
+    /// seven impulses over 1.5 damped periods).
+    jmsPosicastDouble = 9,
 }
 
 /// A shaper id as it arrives (any `int`); out of range is

@@ -23,6 +23,9 @@
 //!   `V_tol`. Undamped they have Singhose's closed forms. Damped, the same
 //!   constraint equations are solved by Newton's method from the undamped
 //!   solution ([`Design::Ei`] says which equations).
+//! - Smith's quarter-cycle Posicast ([`Design::PosicastQuarter`]) and the
+//!   memo's "double-cycle" one, von Hoerner's even-cycle move written as a
+//!   shaper ([`Design::PosicastDouble`]): exact for any damping.
 //!
 //! [`Shaper::residual`] is the percentage vibration of Singer & Seering,
 //! the amplitude of the free oscillation a shaped step leaves, relative to
@@ -103,7 +106,7 @@ pub enum ShaperError {
 ///
 /// ```
 /// use jm::shaper::Design;
-/// assert_eq!(Design::ALL.map(Design::name), ["zv", "zvd", "zvdd", "mzv", "ei", "2hump_ei", "3hump_ei", "posicast", "posicast_quarter"]);
+/// assert_eq!(Design::ALL.map(Design::name), ["zv", "zvd", "zvdd", "mzv", "ei", "2hump_ei", "3hump_ei", "posicast", "posicast_quarter", "posicast_double"]);
 /// assert_eq!("2hump_ei".parse::<Design>(), Ok(Design::TwoHumpEi { vtol: 0.05 }));
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -145,6 +148,20 @@ pub enum Design {
     /// unity (1.707)"), exact for any damping. A shaped move keeps its
     /// limits by giving the inner move `1/sum|A|` of them.
     PosicastQuarter,
+    /// Double-cycle Posicast, the memo's name for von Hoerner's even-cycle
+    /// technique: his step move accelerates for one whole cycle and
+    /// decelerates for the next, the second half duplicating the first, so
+    /// its velocity is a triangle two cycles long, the convolution of two
+    /// one-cycle boxes (a force held for exactly one period leaves no
+    /// vibration, the memo's eq. 11 and footnote 8). As a shaper, each box
+    /// is sampled at quarter cycles (`0, Td/4, Td/2, 3Td/4`, weights
+    /// decaying as `exp(-zeta*w*t)`), so the set is seven impulses over
+    /// `1.5*Td`, weights `1, 2, 3, 4, 3, 2, 1` (/16) undamped. It cancels
+    /// the mode doubly (zero vibration and derivative, as ZVD) and its
+    /// second and third harmonics too, exactly for any damping; all
+    /// impulses are positive, so it keeps the limits. Slow, as the memo
+    /// says: one and a half cycles against ZVD's one.
+    PosicastDouble,
 }
 
 /// The largest frequency ratio [`Shaper::band`] searches to.
@@ -170,7 +187,7 @@ pub const DEFAULT_VTOL: f64 = 0.05;
 
 impl Design {
     /// Every design, the EI family at [`DEFAULT_VTOL`].
-    pub const ALL: [Design; 9] = [
+    pub const ALL: [Design; 10] = [
         Design::Zv,
         Design::Zvd,
         Design::Zvdd,
@@ -180,6 +197,7 @@ impl Design {
         Design::ThreeHumpEi { vtol: DEFAULT_VTOL },
         Design::Posicast,
         Design::PosicastQuarter,
+        Design::PosicastDouble,
     ];
 
     /// The design's name (`jm shapers` and `--shaper`).
@@ -199,6 +217,7 @@ impl Design {
             Design::ThreeHumpEi { .. } => "3hump_ei",
             Design::Posicast => "posicast",
             Design::PosicastQuarter => "posicast_quarter",
+            Design::PosicastDouble => "posicast_double",
         }
     }
 
@@ -321,6 +340,20 @@ impl Shaper {
                 let w = [1., -(2f64.sqrt()) * e, e * e];
                 let sum: f64 = w.iter().sum();
                 spaced(w.iter().map(|x| x / sum).collect(), 0.125 * td)
+            }
+            Design::PosicastDouble => {
+                // One damped cycle's box sampled at quarters has equal
+                // B_i = A_i exp(zeta w t_i) at phases 0, PI/2, PI, 3PI/2,
+                // summing to zero (also at 2w and 3w). The set is that box
+                // convolved with itself: B = 1, 2, 3, 4, 3, 2, 1.
+                let e = (-0.5 * mode.zeta * PI / root).exp(); // exp(-zeta w Td/4)
+                let w: Vec<f64> = [1., 2., 3., 4., 3., 2., 1.]
+                    .iter()
+                    .zip(0..)
+                    .map(|(b, i)| b * e.powi(i))
+                    .collect();
+                let sum: f64 = w.iter().sum();
+                spaced(w.iter().map(|x| x / sum).collect(), 0.25 * td)
             }
             Design::Posicast => {
                 let (a, b) = Posicast {

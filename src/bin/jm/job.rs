@@ -72,7 +72,8 @@ pub struct JobArgs {
     #[arg(long, allow_hyphen_values = true)]
     pub posicast_zeta: Option<String>,
     /// Input shapers, one per axis (comma-separated; `none` for an axis
-    /// without): zv, zvd, zvdd, mzv, ei, 2hump_ei, 3hump_ei or posicast;
+    /// without): zv, zvd, zvdd, mzv, ei, 2hump_ei, 3hump_ei, posicast,
+    /// posicast_quarter or posicast_double (`jm shapers` lists them);
     /// several modes on one axis joined by `+` (`zv+zvd`).
     #[arg(long, conflicts_with = "posicast_period")]
     pub shaper: Option<String>,

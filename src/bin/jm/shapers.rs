@@ -202,7 +202,7 @@ pub fn run(a: &ShapersArgs, out: &mut impl Write) -> Result<ExitCode, String> {
         .map_err(io)?;
         writeln!(
             out,
-            "{:<9} {:>8} {:>10} {:>12} {:>17}  impulses (time: amplitude)",
+            "{:<16} {:>8} {:>10} {:>12} {:>17}  impulses (time: amplitude)",
             "shaper", "impulses", "duration", "residual", "band"
         )
         .map_err(io)?;
@@ -220,7 +220,7 @@ pub fn run(a: &ShapersArgs, out: &mut impl Write) -> Result<ExitCode, String> {
                         .collect();
                     writeln!(
                         out,
-                        "{:<9} {:>8} {:>10} {:>12} {:>17}  {}",
+                        "{:<16} {:>8} {:>10} {:>12} {:>17}  {}",
                         d.name(),
                         s.times().len(),
                         g(s.duration()),
@@ -230,7 +230,7 @@ pub fn run(a: &ShapersArgs, out: &mut impl Write) -> Result<ExitCode, String> {
                     )
                     .map_err(io)?;
                 }
-                Err(e) => writeln!(out, "{:<9} {e}", d.name()).map_err(io)?,
+                Err(e) => writeln!(out, "{:<16} {e}", d.name()).map_err(io)?,
             }
         }
         if let (Some((lo, hi)), Some(c)) = (range, &chosen) {
