@@ -66,8 +66,12 @@ pub const DOMAIN_MIN: f64 = 1e-100;
 #[must_use]
 #[inline]
 pub fn in_domain(x: f64) -> bool {
-    let a = x.abs();
-    x == 0. || (DOMAIN_MIN..=DOMAIN_MAX).contains(&a)
+    // On the bits of |x|, whose order is that of the magnitudes (NaN and
+    // infinity above every finite value): one subtraction and two
+    // comparisons, no branch, so a caller can test many values at once.
+    let a = x.to_bits() & !(1 << 63);
+    let (lo, hi) = (DOMAIN_MIN.to_bits(), DOMAIN_MAX.to_bits());
+    (a == 0) | (a.wrapping_sub(lo) <= hi - lo)
 }
 
 /// The first input outside the numeric domain ([`DOMAIN_MAX`]), by name
@@ -288,17 +292,24 @@ pub(crate) fn validate_axis(
     finite_in_domain(dt, tf, m)
 }
 
+/// `0 < x < ∞` (NaN is not): two float comparisons. (`x > 0. &&
+/// x.is_finite()` compiled to some twenty integer instructions.)
+#[inline(always)]
+fn positive_finite(x: f64) -> bool {
+    x > 0. && x < f64::INFINITY
+}
+
 /// E2–E7 (E22–E27) and, for Posicast, E28–E29: `dt`, `v_max`, `a_max`,
 /// `v0`, `vf`, `af` (`>= a_max` refused for TylerC, SPEC §2), `P`, `zeta`,
 /// with the entry point's codes.
 pub(crate) fn early_checks(entry: Family, tyler_c: bool, dt: f64, m: &Move) -> Result<(), Error> {
-    if !(dt > 0. && dt.is_finite()) {
+    if !positive_finite(dt) {
         return Err(entry.neg_dt());
     }
-    if !(m.v_max > 0. && m.v_max.is_finite()) {
+    if !positive_finite(m.v_max) {
         return Err(entry.neg_vmax());
     }
-    if !(m.a_max > 0. && m.a_max.is_finite()) {
+    if !positive_finite(m.a_max) {
         return Err(entry.neg_amax());
     }
     if !(m.v0.abs() <= m.v_max) {
@@ -316,10 +327,10 @@ pub(crate) fn early_checks(entry: Family, tyler_c: bool, dt: f64, m: &Move) -> R
         return Err(entry.af_big());
     }
     if let Some(pc) = &m.posicast {
-        if !(pc.period >= 0. && pc.period.is_finite()) {
+        if !(pc.period >= 0. && pc.period < f64::INFINITY) {
             return Err(Error::PNegP0Error);
         }
-        if !(pc.zeta >= 0. && pc.zeta.is_finite()) {
+        if !(pc.zeta >= 0. && pc.zeta < f64::INFINITY) {
             return Err(Error::PNegZetaError);
         }
     }
@@ -337,17 +348,17 @@ pub(crate) fn af_nonzero(tyler_c: bool, tf: f64, m: &Move) -> Result<(), Error> 
 
 /// Finite positions and `tf`, and every value in the numeric domain, else
 /// [`Error::Failed`].
+#[inline]
 pub(crate) fn finite_in_domain(dt: f64, tf: f64, m: &Move) -> Result<(), Error> {
-    if !(tf.is_finite() && m.p0.is_finite() && m.pf.is_finite()) {
-        return Err(Error::Failed);
-    }
-    // Every value is now finite and of the right sign: the magnitudes last
-    // (`out_of_domain` names the value; this is the same test, unnamed).
+    // The earlier checks left the signs and the limits' finiteness; the
+    // domain test refuses infinities and NaN too (`out_of_domain` names
+    // the value; this is the same test, unnamed). All eleven at once: a
+    // fold with `&` has no branch per value.
     let (period, zeta) = m.posicast.map_or((0., 0.), |p| (p.period, p.zeta));
     let all = [
         dt, tf, m.p0, m.v0, m.pf, m.vf, m.af, m.v_max, m.a_max, period, zeta,
     ];
-    if !all.iter().all(|&x| in_domain(x)) {
+    if !all.iter().fold(true, |ok, &x| ok & in_domain(x)) {
         return Err(Error::Failed);
     }
     Ok(())

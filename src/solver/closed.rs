@@ -266,30 +266,39 @@ fn roots(a: f64, b: f64, c: f64) -> ([f64; 2], usize) {
 
 /// `{τ >= T0 : D_max(τ) - c - k τ < 0}` for a target moving at constant
 /// velocity `vf` (`dp = c + k τ`), as `(start, end)`; see the module docs.
+/// `inv_am` is `1/am`.
+///
+/// Written so that its one square root and its one division do not wait
+/// for each other or for `1/am`: this is the fastest-time path's critical
+/// chain. The roots are proposals only (the search confirms its answer with
+/// the memo's trial), so their rounding differs harmlessly from the
+/// textbook forms.
 #[inline(always)]
-fn gap(v0: f64, vf: f64, c: f64, k: f64, am: f64, v_max: f64) -> Option<(f64, f64)> {
-    let inv_am = 1. / am;
+fn gap(v0: f64, vf: f64, c: f64, k: f64, am: f64, inv_am: f64, v_max: f64) -> Option<(f64, f64)> {
     let dv = vf - v0;
     let t0 = dv.abs() * inv_am;
     let tv = (2. * v_max - v0 - vf) * inv_am;
-    // Quadratic piece on [T0, Tv]: am/4 τ² + b τ + e, with roots
-    // 2(-b ± sqrt(b² - am e))/am.
+    // Quadratic piece on [T0, Tv]: am/4 τ² + b τ + e with
+    // e = -dv²/(4am) - c, roots 2(-b ± sqrt(b² - am e))/am, and
+    // b² - am e = b² + dv²/4 + am c (no division before the root).
     let b = 0.5 * (v0 + vf) - k;
-    let e = -0.25 * dv * dv * inv_am - c;
-    let disc = b * b - am * e;
+    let disc = b * b + 0.25 * dv * dv + am * c;
     let quad = if disc > 0. {
-        let q = -(b + disc.sqrt().copysign(b));
-        let (x, y) = (2. * q * inv_am, 2. * e / q);
-        Some((x.min(y).max(t0), x.max(y).min(tv))).filter(|(s, e)| s < e)
+        let r = disc.sqrt();
+        let two = 2. * inv_am;
+        let (x, y) = ((-b - r) * two, (r - b) * two);
+        Some((x.max(t0), y.min(tv))).filter(|(s, e)| s < e)
     } else {
         None
     };
-    // Linear piece on [Tv, ∞): (v_max - k) τ - K.
+    // Linear piece on [Tv, ∞): (v_max - k) τ - K with
+    // K = ((v_max - v0)² + (v_max - vf)²)/(2am) + c; its root K/slope as
+    // one division.
     let slope = v_max - k;
-    let big_k = 0.5 * ((v_max - v0) * (v_max - v0) + (v_max - vf) * (v_max - vf)) * inv_am + c;
+    let big_k_am = 0.5 * ((v_max - v0) * (v_max - v0) + (v_max - vf) * (v_max - vf)) + c * am;
     let lin_end = if slope > 0. {
-        big_k / slope
-    } else if big_k > 0. {
+        big_k_am / (slope * am)
+    } else if big_k_am > 0. {
         f64::INFINITY
     } else {
         f64::NEG_INFINITY
@@ -314,9 +323,13 @@ impl Poly {
         w: &mut Windows,
     ) -> bool {
         w.len = 0;
-        let finite = self.c.iter().chain(&self.d).all(|x| x.is_finite())
-            && self.am > 0.
-            && self.am.is_finite();
+        // All at once (`&`, no branch per value): |x| < ∞ is false for NaN.
+        let finite = self
+            .c
+            .iter()
+            .chain(&self.d)
+            .chain(&[self.am])
+            .fold(self.am > 0., |ok, x| ok & (x.abs() < f64::INFINITY));
         if !finite {
             return false;
         }
@@ -333,13 +346,17 @@ impl Poly {
     fn windows_constant_velocity(&self, lo: f64, shift: f64, w: &mut Windows) {
         let (v0, vf, c, k) = (self.v0, self.d[0], self.c[0], self.c[1]);
         let (am, vm) = (self.am, self.v_max);
-        let mut gaps = [gap(v0, vf, c, k, am, vm), gap(-v0, -vf, -c, -k, am, vm)];
+        let inv_am = 1. / am;
+        let mut gaps = [
+            gap(v0, vf, c, k, am, inv_am, vm),
+            gap(-v0, -vf, -c, -k, am, inv_am, vm),
+        ];
         if let [Some(a), Some(b)] = gaps {
             if b.0 < a.0 {
                 gaps = [Some(b), Some(a)];
             }
         }
-        let mut cur = ((vf - v0).abs() * (1. / am)).max(lo);
+        let mut cur = ((vf - v0).abs() * inv_am).max(lo);
         for (gs, ge) in gaps.into_iter().flatten() {
             if ge <= cur {
                 continue;

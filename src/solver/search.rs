@@ -143,7 +143,9 @@ fn first_multiple(
     hi: f64,
     feasible: &mut impl FnMut(f64) -> Result<bool, Error>,
 ) -> Result<Option<f64>, Error> {
-    let x = lo / dt;
+    // lo/dt, by a reciprocal the processor can take while `lo` is still
+    // being computed: a guess only, which the trials below confirm.
+    let x = lo * (1. / dt);
     // ceil(x) for x > 1 without a call to libm (the cast truncates; huge and
     // infinite x saturate past MAX_STEPS); NaN and x <= 1 give 1.
     let mut n = if x > 1. {

@@ -105,6 +105,9 @@ struct Frame {
 }
 
 impl Frame {
+    /// Inlined: the search's confirming trials read only whether it
+    /// succeeds, and inlined the unread fields are never stored.
+    #[inline(always)]
     fn new(profile: Profile, mv: &Move, tf: f64, t_total: f64) -> Result<Frame, Error> {
         let big_t = t_total;
         // Step 3: position and velocity change (TylerC: in the target's
@@ -151,7 +154,10 @@ impl Frame {
             (ys * ys * ef - 2. * xs) / (2. * (ys * ef - s))
         } else {
             let w = if e0 > ef { q_up } else { q_lo };
-            (ys * ef - s + w.sqrt()) / (ef - e0)
+            // ef - e0 = 2 ef = ±2: the division is exact, and so is the
+            // product by its reciprocal 0.5 ef, bit for bit the same value
+            // without a division's latency.
+            (ys * ef - s + w.sqrt()) * (0.5 * ef)
         };
         let v2 = s_y2 + mv.v0;
         // The region-2 velocity, and (not in the 1999 listing) the moving
