@@ -407,6 +407,7 @@ fn axis_fastest(
 }
 
 /// The memo's trial for one validated axis: Posicast's or the plain one.
+#[inline(always)]
 fn axis_trial(
     profile: Profile,
     dt: f64,

@@ -324,11 +324,10 @@ impl Poly {
     ) -> bool {
         w.len = 0;
         // All at once (`&`, no branch per value): |x| < ∞ is false for NaN.
-        let finite = self
-            .c
-            .iter()
-            .chain(&self.d)
-            .chain(&[self.am])
+        let [c0, c1, c2] = self.c;
+        let [d0, d1] = self.d;
+        let finite = [c0, c1, c2, d0, d1, self.am]
+            .into_iter()
             .fold(self.am > 0., |ok, x| ok & (x.abs() < f64::INFINITY));
         if !finite {
             return false;

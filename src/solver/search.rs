@@ -136,6 +136,7 @@ pub fn steps(
 /// The first feasible multiple of `dt` in the window `[lo, hi]`, confirmed by
 /// the trial (`n` feasible, `n - 1` not); `None` if a few steps around
 /// `ceil(lo/dt)` do not confirm it.
+#[inline(always)]
 fn first_multiple(
     dt: f64,
     family: Family,
@@ -160,6 +161,14 @@ fn first_multiple(
     };
     if !(n <= MAX_STEPS) {
         return Err(family.k_big());
+    }
+    // The usual answer first: `n` feasible and `n - 1` not, the two trials
+    // side by side so that the processor runs them together.
+    if n > 1. {
+        let (at, below) = (feasible(n * dt), feasible((n - 1.) * dt));
+        if let (Ok(true), Ok(false)) = (at, below) {
+            return Ok(Some(n));
+        }
     }
     let mut found = false;
     for _ in 0..4 {

@@ -223,6 +223,7 @@ impl Solution {
     /// assert_eq!(Solution::trial(Profile::TylerA, &m, 0.0, 4.5), Ok(true));
     /// assert_eq!(Solution::trial(Profile::TylerA, &m, 0.0, 4.4), Ok(false));
     /// ```
+    #[inline(always)]
     pub fn trial(profile: Profile, mv: &Move, tf: f64, t_total: f64) -> Result<bool, Error> {
         let outcome = if profile.accelerated_frame() {
             Solution::solve(profile, mv, tf, t_total).map(|_| ())
