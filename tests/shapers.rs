@@ -495,6 +495,14 @@ fn double_cycle_posicast_is_von_hoerners_even_cycle_move() {
         assert!(s.residual(m) < zvd.residual(m), "P {p}");
     }
     assert_eq!(s.duration() - zvd.duration(), 0.5);
+    // README: ZVDD, as long, has the wider 5% band (ZVD the narrower).
+    let width = |x: &Shaper| {
+        let (lo, hi) = x.band(undamped, DEFAULT_VTOL).unwrap();
+        hi - lo
+    };
+    let zvdd = Shaper::design(Design::Zvdd, undamped).unwrap();
+    assert_eq!(zvdd.duration(), s.duration());
+    assert!(width(&zvd) < width(&s) && width(&s) < width(&zvdd));
     for zeta in DAMPINGS {
         let mode = Mode { period: 0.9, zeta };
         let s = Shaper::design(Design::PosicastDouble, mode).unwrap();
