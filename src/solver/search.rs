@@ -162,29 +162,41 @@ fn first_multiple(
     if !(n <= MAX_STEPS) {
         return Err(family.k_big());
     }
-    // The usual answer first: `n` feasible and `n - 1` not, the two trials
-    // side by side so that the processor runs them together.
-    if n > 1. {
-        let (at, below) = (feasible(n * dt), feasible((n - 1.) * dt));
-        if let (Ok(true), Ok(false)) = (at, below) {
+    // The first two trials side by side, so that the processor runs them
+    // together: `n` and (the usual answer) `n - 1`, which is read only
+    // once `n` is feasible.
+    let at = feasible(n * dt);
+    let below = if n > 1. {
+        feasible((n - 1.) * dt)
+    } else {
+        Ok(false)
+    };
+    let mut down = 4;
+    if at? {
+        if !below? {
             return Ok(Some(n));
         }
-    }
-    let mut found = false;
-    for _ in 0..4 {
-        if feasible(n * dt)? {
-            found = true;
-            break;
+        n -= 1.;
+        down = 3;
+    } else {
+        // Up from `n`, at most four trials in all, not past the window.
+        let mut found = false;
+        for _ in 1..4 {
+            n += 1.;
+            if n * dt > hi + dt {
+                break;
+            }
+            if feasible(n * dt)? {
+                found = true;
+                break;
+            }
         }
-        n += 1.;
-        if n * dt > hi + dt {
-            break;
+        if !found {
+            return Ok(None);
         }
     }
-    if !found {
-        return Ok(None);
-    }
-    for _ in 0..4 {
+    // Down while `n - 1` is feasible, at most four trials in all.
+    for _ in 0..down {
         if n <= 1. || !feasible((n - 1.) * dt)? {
             return Ok(Some(n));
         }
