@@ -389,21 +389,67 @@ fn axis_fastest(
     if let Some(shaper) = shaper {
         // No closed form yet: the memo's search, without its limits.
         let shaping = Shaping::new(profile, m, shaper, tf, dt);
-        return search::steps(dt, Family::Posicast, rule, None, |t| shaping.feasible(t));
+        return search::steps_in(dt, Family::Posicast, rule, None, |t| shaping.feasible(t));
     }
-    let trial = |t| axis_trial(profile, dt, tf, (m, None), t);
-    let mut w = crate::closed::Windows::EMPTY;
-    let (known, family) = match m.cancelled_mode() {
-        Some(pc) => (
-            crate::closed::posicast_into(profile, m, pc, tf, dt, &mut w),
-            Family::Posicast,
-        ),
-        None => (
-            crate::closed::plain_into(profile, m, tf, &mut w),
-            Family::Calc,
-        ),
+    if let Some(pc) = m.cancelled_mode() {
+        let trial = |t| problem(profile, dt, tf, m, pc).feasible(t);
+        let scratch = &mut None;
+        let known = crate::closed::posicast_feasible(profile, m, pc, tf, dt, scratch);
+        return search::steps_in(dt, Family::Posicast, rule, known, trial);
+    }
+    // One function per profile (a const parameter, which the compiler cannot
+    // merge back into one call), so that in each the profile is a constant.
+    const A: i32 = Profile::TylerA as i32;
+    const B: i32 = Profile::TylerB as i32;
+    const C: i32 = Profile::TylerC as i32;
+    const S3: i32 = Profile::SvH3 as i32;
+    const S4: i32 = Profile::SvH4 as i32;
+    const AC: i32 = Profile::TylerAC as i32;
+    match profile {
+        Profile::TylerA => plain_fastest::<A>(dt, tf, rule, m),
+        Profile::TylerB => plain_fastest::<B>(dt, tf, rule, m),
+        Profile::TylerC => plain_fastest::<C>(dt, tf, rule, m),
+        Profile::SvH3 => plain_fastest::<S3>(dt, tf, rule, m),
+        Profile::SvH4 => plain_fastest::<S4>(dt, tf, rule, m),
+        Profile::TylerAC => plain_fastest::<AC>(dt, tf, rule, m),
+    }
+}
+
+/// [`axis_fastest`] of a plain axis (no shaper, no Posicast) of profile `P`.
+/// (Not inlined: inlined, the compiler merged the six copies back into one
+/// that reads the profile from memory.)
+#[inline(never)]
+fn plain_fastest<const P: i32>(dt: f64, tf: f64, rule: SearchRule, m: &Move) -> Result<f64, Error> {
+    let profile = PlainTrial::<P>::PROFILE;
+    let trial = PlainTrial::<P> { m, tf };
+    let scratch = &mut None;
+    let known = crate::closed::plain_feasible(profile, m, tf, scratch);
+    search::steps_in(dt, Family::Calc, rule, known, trial)
+}
+
+/// The memo's trial of a plain axis of profile `P`, inlined into the search
+/// (the profile a constant, not a value the trial reads from memory).
+struct PlainTrial<'a, const P: i32> {
+    m: &'a Move,
+    tf: f64,
+}
+
+impl<const P: i32> PlainTrial<'_, P> {
+    const PROFILE: Profile = match P {
+        0 => Profile::TylerA,
+        1 => Profile::TylerB,
+        2 => Profile::TylerC,
+        3 => Profile::SvH3,
+        4 => Profile::SvH4,
+        _ => Profile::TylerAC,
     };
-    search::steps(dt, family, rule, known.then_some(&w), trial)
+}
+
+impl<const P: i32> search::Trial for PlainTrial<'_, P> {
+    #[inline(always)]
+    fn feasible(&mut self, t_total: f64) -> Result<bool, Error> {
+        Solution::trial(Self::PROFILE, self.m, self.tf, t_total)
+    }
 }
 
 /// The memo's trial for one validated axis: Posicast's or the plain one.
@@ -741,8 +787,9 @@ impl Spec<'_> {
 
     /// `jmFastestTime`: checks and searches axis by axis; allocates nothing.
     pub(crate) fn fastest_time(&self) -> Result<f64, Error> {
-        axis_count(self.entry(), self.axes)?;
-        Ok(self.fastest_of(self.entry())?.0)
+        let entry = self.entry();
+        axis_count(entry, self.axes)?;
+        Ok(self.fastest_of(entry)?.0)
     }
 
     /// The fastest time of the axes and the first slowest axis (SPEC §3),

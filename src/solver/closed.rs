@@ -98,6 +98,40 @@ impl Windows {
     }
 }
 
+/// What the analysis found, as the search reads it: the common up-set
+/// `[T*, ∞)` by its start alone (a value kept in registers), or the
+/// intervals, which are stored (in the caller's scratch) only on that path.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) enum Feasible<'w> {
+    /// `[T*, ∞)`: feasibility is monotone in `T`.
+    From(f64),
+    /// Any other set (none, several intervals, or one bounded one).
+    Windows(&'w Windows),
+}
+
+impl<'w> Feasible<'w> {
+    /// From intervals, the up-set by its start.
+    pub(crate) fn of(w: &'w Windows) -> Feasible<'w> {
+        if w.is_up_set() {
+            Feasible::From(w.w[0].0)
+        } else {
+            Feasible::Windows(w)
+        }
+    }
+
+    /// As intervals.
+    fn windows(self) -> Windows {
+        match self {
+            Feasible::From(t) => {
+                let mut w = Windows::EMPTY;
+                w.push(t, f64::INFINITY);
+                w
+            }
+            Feasible::Windows(w) => *w,
+        }
+    }
+}
+
 /// One axis's target as polynomials in the solve's time `τ` (module docs).
 #[derive(Debug, Clone, Copy)]
 struct Poly {
@@ -152,19 +186,20 @@ fn compose(p: [f64; 3], s: f64) -> [f64; 3] {
 /// ```
 #[must_use]
 pub fn plain(profile: Profile, m: &Move, tf: f64) -> Option<Windows> {
-    let mut w = Windows::EMPTY;
-    plain_into(profile, m, tf, &mut w).then_some(w)
+    plain_feasible(profile, m, tf, &mut None).map(Feasible::windows)
 }
 
-/// [`plain`] into `w`, in place; `false` where `plain` is `None`.
-///
-/// (Filled where it is read: returning the intervals by value made the
-/// caller copy them with 16-byte loads over 8-byte stores, a stall that cost
-/// more than the analysis.)
+/// [`plain`] as the search reads it; intervals other than an up-set are
+/// stored in `scratch`.
 #[inline(always)]
-pub(crate) fn plain_into(profile: Profile, m: &Move, tf: f64, w: &mut Windows) -> bool {
+pub(crate) fn plain_feasible<'w>(
+    profile: Profile,
+    m: &Move,
+    tf: f64,
+    scratch: &'w mut Option<Windows>,
+) -> Option<Feasible<'w>> {
     if profile.accelerated_frame() {
-        return false;
+        return None;
     }
     let (p, v) = target_poly(m, tf);
     let poly = Poly {
@@ -176,7 +211,7 @@ pub(crate) fn plain_into(profile: Profile, m: &Move, tf: f64, w: &mut Windows) -
         read: 0.,
     };
     let trial = |t| Solution::trial(profile, m, tf, t).unwrap_or(false);
-    poly.windows(0., 0., trial, w)
+    poly.windows(0., 0., trial, scratch)
 }
 
 /// The feasible total times of a Posicast axis, or `None` for TylerC.
@@ -194,22 +229,22 @@ pub(crate) fn plain_into(profile: Profile, m: &Move, tf: f64, w: &mut Windows) -
 /// ```
 #[must_use]
 pub fn posicast(profile: Profile, m: &Move, pc: &Posicast, tf: f64, dt: f64) -> Option<Windows> {
-    let mut w = Windows::EMPTY;
-    posicast_into(profile, m, pc, tf, dt, &mut w).then_some(w)
+    posicast_feasible(profile, m, pc, tf, dt, &mut None).map(Feasible::windows)
 }
 
-/// [`posicast`] into `w`, in place; `false` where `posicast` is `None`.
+/// [`posicast`] as the search reads it; intervals other than an up-set are
+/// stored in `scratch`.
 #[inline(always)]
-pub(crate) fn posicast_into(
+pub(crate) fn posicast_feasible<'w>(
     profile: Profile,
     m: &Move,
     pc: &Posicast,
     tf: f64,
     dt: f64,
-    w: &mut Windows,
-) -> bool {
+    scratch: &'w mut Option<Windows>,
+) -> Option<Feasible<'w>> {
     if profile.accelerated_frame() {
-        return false;
+        return None;
     }
     let tb = pc.lead(dt);
     let s = 2. * tb;
@@ -239,7 +274,8 @@ pub(crate) fn posicast_into(
         tf,
         dt,
     };
-    poly.windows(0.5 * dt, s, |t| problem.feasible(t).unwrap_or(false), w)
+    let trial = |t| problem.feasible(t).unwrap_or(false);
+    poly.windows(0.5 * dt, s, trial, scratch)
 }
 
 /// Real roots of `a x² + b x + c` (a linear or constant polynomial too).
@@ -310,19 +346,39 @@ fn gap(v0: f64, vf: f64, c: f64, k: f64, am: f64, inv_am: f64, v_max: f64) -> Op
     }
 }
 
+/// Takes a gap out of the feasible set from `cur` on: the interval before it
+/// (if any) goes to `scratch`, and `cur` moves past it.
+#[inline(always)]
+fn pass_gap(g: Option<(f64, f64)>, cur: &mut f64, shift: f64, scratch: &mut Option<Windows>) {
+    let Some((gs, ge)) = g else { return };
+    if ge <= *cur {
+        return;
+    }
+    // A gap that starts within rounding of `cur` starts at `cur` (T0 and a
+    // root that equals it are computed differently).
+    if gs > *cur + 1e-12 * *cur {
+        scratch
+            .get_or_insert(Windows::EMPTY)
+            .push(*cur + shift, gs + shift);
+    }
+    // max(cur, ge) (ge > cur here, unless ge is NaN: then cur).
+    if ge > *cur {
+        *cur = ge;
+    }
+}
+
 impl Poly {
     /// The feasible set for `τ >= lo`, moved to output time by `shift`.
     /// `trial` (in output time) classifies the intervals of the general case.
-    /// `false` (and `w` empty) where the polynomials are not finite.
+    /// `None` where the polynomials are not finite.
     #[inline(always)]
-    fn windows(
-        &self,
+    fn windows<'w>(
+        self,
         lo: f64,
         shift: f64,
-        mut trial: impl FnMut(f64) -> bool,
-        w: &mut Windows,
-    ) -> bool {
-        w.len = 0;
+        trial: impl FnMut(f64) -> bool,
+        scratch: &'w mut Option<Windows>,
+    ) -> Option<Feasible<'w>> {
         // All at once (`&`, no branch per value): |x| < ∞ is false for NaN.
         let [c0, c1, c2] = self.c;
         let [d0, d1] = self.d;
@@ -330,57 +386,63 @@ impl Poly {
             .into_iter()
             .fold(self.am > 0., |ok, x| ok & (x.abs() < f64::INFINITY));
         if !finite {
-            return false;
+            return None;
         }
-        if self.c[2] == 0. && self.d[1] == 0. {
-            self.windows_constant_velocity(lo, shift, w);
+        Some(if self.c[2] == 0. && self.d[1] == 0. {
+            self.windows_constant_velocity(lo, shift, scratch)
         } else {
-            self.windows_general(lo, shift, &mut trial, w);
-        }
-        true
+            Feasible::of(scratch.insert(self.windows_general(lo, shift, trial)))
+        })
     }
 
     /// The no-trial case (module docs): `[max(T0, lo), ∞)` less two gaps.
+    /// The intervals go to `scratch` only where the set is not an up-set.
     #[inline(always)]
-    fn windows_constant_velocity(&self, lo: f64, shift: f64, w: &mut Windows) {
+    fn windows_constant_velocity<'w>(
+        &self,
+        lo: f64,
+        shift: f64,
+        scratch: &'w mut Option<Windows>,
+    ) -> Feasible<'w> {
         let (v0, vf, c, k) = (self.v0, self.d[0], self.c[0], self.c[1]);
         let (am, vm) = (self.am, self.v_max);
         let inv_am = 1. / am;
-        let mut gaps = [
+        let (mut a, mut b) = (
             gap(v0, vf, c, k, am, inv_am, vm),
             gap(-v0, -vf, -c, -k, am, inv_am, vm),
-        ];
-        if let [Some(a), Some(b)] = gaps {
-            if b.0 < a.0 {
-                gaps = [Some(b), Some(a)];
+        );
+        if let (Some(x), Some(y)) = (a, b) {
+            if y.0 < x.0 {
+                (a, b) = (b, a);
             }
         }
+        // The two gaps in order, written out (a loop over them kept them in
+        // memory). `scratch` is `None` on entry and stays so while the set
+        // is an up-set.
         let mut cur = ((vf - v0).abs() * inv_am).max(lo);
-        for (gs, ge) in gaps.into_iter().flatten() {
-            if ge <= cur {
-                continue;
+        pass_gap(a, &mut cur, shift, scratch);
+        pass_gap(b, &mut cur, shift, scratch);
+        match (scratch.is_none(), cur.is_finite()) {
+            (true, true) => Feasible::From(cur + shift),
+            (_, finite) => {
+                let w = scratch.get_or_insert(Windows::EMPTY);
+                if finite {
+                    w.push(cur + shift, f64::INFINITY);
+                }
+                Feasible::Windows(w)
             }
-            // A gap that starts within rounding of `cur` starts at `cur`
-            // (T0 and a root that equals it are computed differently).
-            if gs > cur + 1e-12 * cur {
-                w.push(cur + shift, gs + shift);
-            }
-            cur = cur.max(ge);
-        }
-        if cur.is_finite() {
-            w.push(cur + shift, f64::INFINITY);
         }
     }
 
     /// The general case: every root of the trial's polynomials, and one trial
     /// per interval between them.
-    fn windows_general(
-        &self,
-        lo: f64,
-        shift: f64,
-        trial: &mut impl FnMut(f64) -> bool,
-        w: &mut Windows,
-    ) {
+    ///
+    /// Takes its arguments by value and is not inlined, so that the caller
+    /// builds them only on this path (by reference, they were stored to
+    /// memory on every call, the common constant-velocity one too).
+    #[inline(never)]
+    fn windows_general(self, lo: f64, shift: f64, mut trial: impl FnMut(f64) -> bool) -> Windows {
+        let mut w = Windows::EMPTY;
         let (am, vm, v0) = (self.am, self.v_max, self.v0);
         let [c0, c1, c2] = self.c;
         let [d0, d1] = self.d;
@@ -440,6 +502,7 @@ impl Poly {
                 w.push(a + shift, b + shift);
             }
         }
+        w
     }
 }
 
@@ -448,9 +511,7 @@ mod tests {
     use super::*;
 
     fn general(p: &Poly, lo: f64, trial: impl FnMut(f64) -> bool) -> Windows {
-        let (mut trial, mut w) = (trial, Windows::EMPTY);
-        p.windows_general(lo, 0., &mut trial, &mut w);
-        w
+        p.windows_general(lo, 0., trial)
     }
 
     /// For constant-velocity targets the trial-free analysis and the general
@@ -474,8 +535,7 @@ mod tests {
                 d: v,
                 read: 0.,
             };
-            let mut fast = Windows::EMPTY;
-            poly.windows_constant_velocity(0., 0., &mut fast);
+            let fast = poly.windows_constant_velocity(0., 0., &mut None).windows();
             let slow = general(&poly, 0., |t| Solution::trial(profile, &m, tf, t).unwrap());
             let (a, b) = (fast.iter().next(), slow.iter().next());
             match (a, b) {

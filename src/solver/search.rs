@@ -29,7 +29,7 @@
 //! Layer 2 (the solver): uses the model and [`crate::closed`]; the trial it
 //! confirms with is passed in.
 
-use crate::closed::Windows;
+use crate::closed::{Feasible, Windows};
 use crate::error::{Error, Family};
 
 /// Which answer the fastest-time search gives where feasibility is not
@@ -62,6 +62,30 @@ pub enum SearchRule {
     Literal,
 }
 
+/// The memo's trial at one total time `T`: `Ok(true)` feasible, `Ok(false)`
+/// infeasible (`jmFailed`), `Err` for anything else, which ends the search.
+///
+/// Every `FnMut(f64) -> Result<bool, Error>` is one. A type of its own lets
+/// the solver mark its trial `#[inline(always)]`, which a closure cannot be
+/// on stable Rust, so the confirming trials compile into the search.
+///
+/// ```
+/// use jm::{search::Trial, Error};
+/// let mut t = |t: f64| Ok::<_, Error>(t >= 0.7);
+/// assert_eq!(t.feasible(0.8), Ok(true));
+/// ```
+pub trait Trial {
+    /// Whether `T = t_total` is feasible.
+    fn feasible(&mut self, t_total: f64) -> Result<bool, Error>;
+}
+
+impl<F: FnMut(f64) -> Result<bool, Error>> Trial for F {
+    #[inline(always)]
+    fn feasible(&mut self, t_total: f64) -> Result<bool, Error> {
+        self(t_total)
+    }
+}
+
 /// The largest step count whose `T = n*dt` is exact (2^53).
 pub const MAX_STEPS: f64 = 9_007_199_254_740_992.;
 
@@ -89,46 +113,56 @@ fn is_limit(e: Error) -> bool {
 /// assert!(trial(t)? && !trial(t - 0.01)?);
 /// # Ok::<(), jm::Error>(())
 /// ```
-#[inline(always)]
 pub fn steps(
     dt: f64,
     family: Family,
     rule: SearchRule,
     windows: Option<&Windows>,
-    mut feasible: impl FnMut(f64) -> Result<bool, Error>,
+    trial: impl Trial,
+) -> Result<f64, Error> {
+    steps_in(dt, family, rule, windows.map(Feasible::of), trial)
+}
+
+/// [`steps`] from the analysis as [`crate::closed`] gives it to the solver.
+#[inline(always)]
+pub(crate) fn steps_in(
+    dt: f64,
+    family: Family,
+    rule: SearchRule,
+    feasible: Option<Feasible<'_>>,
+    mut trial: impl Trial,
 ) -> Result<f64, Error> {
     if rule == SearchRule::Literal {
-        return fastest(dt, family, feasible);
+        return fastest(dt, family, |t| trial.feasible(t));
     }
-    match windows {
-        Some(w) if w.is_up_set() => {
-            let (lo, hi) = w.iter().next().unwrap_or((0., f64::INFINITY));
-            if let Some(n) = first_multiple(dt, family, lo, hi, &mut feasible)? {
+    match feasible {
+        Some(Feasible::From(lo)) => {
+            if let Some(n) = first_multiple(dt, family, lo, f64::INFINITY, &mut trial)? {
                 return Ok(n * dt);
             }
         }
-        Some(w) => {
+        Some(Feasible::Windows(w)) => {
             if rule == SearchRule::Memo {
-                match fastest(dt, family, &mut feasible) {
+                match fastest(dt, family, |t| trial.feasible(t)) {
                     Err(e) if is_limit(e) => {}
                     other => return other,
                 }
             }
             for (lo, hi) in w.iter() {
-                if let Some(n) = first_multiple(dt, family, lo, hi, &mut feasible)? {
+                if let Some(n) = first_multiple(dt, family, lo, hi, &mut trial)? {
                     return Ok(n * dt);
                 }
             }
             // The analysis missed nothing the memo's search would find.
             if rule == SearchRule::Shortest {
-                return fastest(dt, family, &mut feasible);
+                return fastest(dt, family, |t| trial.feasible(t));
             }
             return Err(family.k_big());
         }
         None => {}
     }
-    match fastest(dt, family, &mut feasible) {
-        Err(e) if is_limit(e) => unlimited(dt, family, feasible),
+    match fastest(dt, family, |t| trial.feasible(t)) {
+        Err(e) if is_limit(e) => unlimited(dt, family, |t| trial.feasible(t)),
         other => other,
     }
 }
@@ -142,15 +176,19 @@ fn first_multiple(
     family: Family,
     lo: f64,
     hi: f64,
-    feasible: &mut impl FnMut(f64) -> Result<bool, Error>,
+    trial: &mut impl Trial,
 ) -> Result<Option<f64>, Error> {
     // lo/dt, by a reciprocal the processor can take while `lo` is still
     // being computed: a guess only, which the trials below confirm.
     let x = lo * (1. / dt);
-    // ceil(x) for x > 1 without a call to libm (the cast truncates; huge and
-    // infinite x saturate past MAX_STEPS); NaN and x <= 1 give 1.
+    // ceil(x) past MAX_STEPS is refused.
+    if x > MAX_STEPS {
+        return Err(family.k_big());
+    }
+    // ceil(x) for 1 < x <= 2^53 without a call to libm (the cast to i64
+    // truncates, exactly); NaN and x <= 1 give 1.
     let mut n = if x > 1. {
-        let t = x as u64 as f64;
+        let t = x as i64 as f64;
         if t < x {
             t + 1.
         } else {
@@ -159,15 +197,12 @@ fn first_multiple(
     } else {
         1.
     };
-    if !(n <= MAX_STEPS) {
-        return Err(family.k_big());
-    }
     // The first two trials side by side, so that the processor runs them
     // together: `n` and (the usual answer) `n - 1`, which is read only
     // once `n` is feasible.
-    let at = feasible(n * dt);
+    let at = trial.feasible(n * dt);
     let below = if n > 1. {
-        feasible((n - 1.) * dt)
+        trial.feasible((n - 1.) * dt)
     } else {
         Ok(false)
     };
@@ -186,7 +221,7 @@ fn first_multiple(
             if n * dt > hi + dt {
                 break;
             }
-            if feasible(n * dt)? {
+            if trial.feasible(n * dt)? {
                 found = true;
                 break;
             }
@@ -197,7 +232,7 @@ fn first_multiple(
     }
     // Down while `n - 1` is feasible, at most four trials in all.
     for _ in 0..down {
-        if n <= 1. || !feasible((n - 1.) * dt)? {
+        if n <= 1. || !trial.feasible((n - 1.) * dt)? {
             return Ok(Some(n));
         }
         n -= 1.;
