@@ -94,49 +94,63 @@ impl Inputs {
         }
     }
 
-    /// Reads `n <= MAXNAXES` axes into `moves` (a stack array, written only
-    /// where it is read: no allocation, no initialisation of the unused
-    /// slots); `None` if any array is NULL.
+    /// Whether any array is NULL.
+    fn any_null(&self) -> bool {
+        let shaped = self.posicast.unwrap_or((self.p0, self.p0));
+        let all = [
+            self.p0, self.v0, self.pf, self.vf, self.af, self.v_max, self.a_max, shaped.0, shaped.1,
+        ];
+        all.iter().any(|p| p.is_null())
+    }
+
+    /// Axis `i`, by value (so that its checks run on registers, not on a
+    /// copy just stored).
     ///
     /// # Safety
-    /// Every non-NULL pointer must point to at least `n` readable doubles.
+    /// No array is NULL ([`Inputs::any_null`]), and each holds more than `i`
+    /// readable doubles.
+    #[inline(always)]
+    unsafe fn read(&self, i: usize) -> Move {
+        let read = |p: *const f64| {
+            // SAFETY: p is non-NULL and holds more than i doubles (the
+            // caller's contract).
+            unsafe { *p.add(i) }
+        };
+        Move {
+            p0: read(self.p0),
+            v0: read(self.v0),
+            pf: read(self.pf),
+            vf: read(self.vf),
+            af: read(self.af),
+            v_max: read(self.v_max),
+            a_max: read(self.a_max),
+            posicast: self.posicast.map(|(p, z)| Posicast {
+                period: read(p),
+                zeta: read(z),
+            }),
+        }
+    }
+
+    /// Reads `n <= MAXNAXES` axes into `moves` (a stack array, written only
+    /// where it is read: no allocation, no initialisation of the unused
+    /// slots).
+    ///
+    /// # Safety
+    /// As for [`Inputs::read`], with `n` doubles in each array.
     #[inline(always)]
     unsafe fn read_into<'m>(
         &self,
         n: usize,
         moves: &'m mut [MaybeUninit<Move>; MAXNAXES],
-    ) -> Option<&'m [Move]> {
-        let shaped = self.posicast.unwrap_or((self.p0, self.p0));
-        let all = [
-            self.p0, self.v0, self.pf, self.vf, self.af, self.v_max, self.a_max, shaped.0, shaped.1,
-        ];
-        if all.iter().any(|p| p.is_null()) {
-            return None;
-        }
-        let read = |p: *const f64, i: usize| {
-            // SAFETY: p is non-NULL (checked above) and the caller guarantees
-            // n readable doubles; i < n.
-            unsafe { *p.add(i) }
-        };
+    ) -> &'m [Move] {
         let n = n.min(MAXNAXES);
         for (i, m) in moves.iter_mut().enumerate().take(n) {
-            m.write(Move {
-                p0: read(self.p0, i),
-                v0: read(self.v0, i),
-                pf: read(self.pf, i),
-                vf: read(self.vf, i),
-                af: read(self.af, i),
-                v_max: read(self.v_max, i),
-                a_max: read(self.a_max, i),
-                posicast: self.posicast.map(|(p, z)| Posicast {
-                    period: read(p, i),
-                    zeta: read(z, i),
-                }),
-            });
+            // SAFETY: i < n (the caller's contract).
+            m.write(unsafe { self.read(i) });
         }
         // SAFETY: the first n slots were written just above, and
         // MaybeUninit<Move> has Move's layout.
-        Some(unsafe { std::slice::from_raw_parts(moves.as_ptr().cast::<Move>(), n) })
+        unsafe { std::slice::from_raw_parts(moves.as_ptr().cast::<Move>(), n) }
     }
 }
 
@@ -164,12 +178,19 @@ pub(crate) unsafe fn generate(
         .ok()
         .filter(|n| (1..=MAXNAXES).contains(n))
         .ok_or(family.n_axes())?;
-    let mut storage = [const { MaybeUninit::<Move>::uninit() }; MAXNAXES];
-    // SAFETY: the caller guarantees nAxes readable doubles in every array.
-    let moves = unsafe { inputs.read_into(n, &mut storage) }.ok_or(family.n_axes())?;
-    let m0 = &moves[0];
+    if inputs.any_null() {
+        return Err(family.n_axes());
+    }
+    // SAFETY: no array is NULL, and the caller guarantees nAxes >= 1
+    // readable doubles in each.
+    let m0 = &unsafe { inputs.read(0) };
     let tyler_c = funct.0 == jmFunct::jmTylerC as c_int;
-    crate::problem::early_checks(family, tyler_c, dt, m0)?;
+    // Good values (the usual case) pass all of axis 0's checks at once;
+    // only otherwise do they run one by one, to give the memo's first fault.
+    let ok0 = crate::problem::inputs_ok(tyler_c, dt, tf, m0);
+    if !ok0 {
+        crate::problem::early_checks(family, tyler_c, dt, m0)?;
+    }
     // Posicast with P = 0 on one axis is jmCalcTrajectory's (Step 22), with
     // its codes from here on; with several axes the mode is checked first.
     let period0 = m0.posicast.map_or(0., |p| p.period);
@@ -178,10 +199,12 @@ pub(crate) unsafe fn generate(
     let handed_over =
         family == Family::Posicast && inputs.posicast.is_some() && n == 1 && period0 == 0.;
     let top = if handed_over { Family::Calc } else { family };
-    if family == Family::Calc || handed_over {
+    if !ok0 && (family == Family::Calc || handed_over) {
         crate::problem::af_nonzero(tyler_c, tf, m0)?;
     }
-    crate::problem::finite_in_domain(dt, tf, m0)?;
+    if !ok0 {
+        crate::problem::finite_in_domain(dt, tf, m0)?;
+    }
     let mode = PublicMode::try_from(mode).map_err(|()| {
         if n == 1 {
             top.unrec_mode1()
@@ -200,7 +223,7 @@ pub(crate) unsafe fn generate(
     } else {
         Family::Calc
     };
-    if family == Family::Posicast && !handed_over && period0 == 0. {
+    if !ok0 && family == Family::Posicast && !handed_over && period0 == 0. {
         // Several axes, axis 0 without Posicast: its jmCalcTrajectory call
         // checks af before the time.
         crate::problem::af_nonzero(tyler_c, tf, m0)?;
@@ -210,11 +233,14 @@ pub(crate) unsafe fn generate(
         let t = unsafe { *time_interval };
         crate::problem::steps(late0, t, dt)?;
     }
-    if family == Family::Posicast && period0 > 0. {
+    if !ok0 && family == Family::Posicast && period0 > 0. {
         // Posicast's inner jmCalcTrajectory checks af after the time.
         crate::problem::af_nonzero(tyler_c, tf, m0)?;
     }
     let profile = Profile::try_from(funct)?;
+    let mut storage = [const { MaybeUninit::<Move>::uninit() }; MAXNAXES];
+    // SAFETY: as for axis 0 above, with nAxes doubles in each array.
+    let moves = unsafe { inputs.read_into(n, &mut storage) };
     let spec = Spec {
         profile,
         dt,

@@ -287,9 +287,48 @@ pub(crate) fn validate_axis(
     tf: f64,
     m: &Move,
 ) -> Result<(), Error> {
-    early_checks(entry, profile.accelerated_frame(), dt, m)?;
-    af_nonzero(profile.accelerated_frame(), tf, m)?;
+    let tyler_c = profile.accelerated_frame();
+    if inputs_ok(tyler_c, dt, tf, m) {
+        return Ok(());
+    }
+    early_checks(entry, tyler_c, dt, m)?;
+    af_nonzero(tyler_c, tf, m)?;
     finite_in_domain(dt, tf, m)
+}
+
+/// Whether one axis passes every check of [`early_checks`], [`af_nonzero`]
+/// and [`finite_in_domain`]: exactly their conjunction, computed at once,
+/// so that good input (the usual case) costs a few vector instructions, and
+/// only bad input runs the checks in the memo's order (which then find its
+/// first fault).
+///
+/// `|x|` is in the domain exactly when `|x| <= DOMAIN_MAX` (false for NaN)
+/// and not `0 < |x| < DOMAIN_MIN`, which is [`in_domain`].
+#[inline(always)]
+pub(crate) fn inputs_ok(tyler_c: bool, dt: f64, tf: f64, m: &Move) -> bool {
+    let (period, zeta) = m.posicast.map_or((0., 0.), |p| (p.period, p.zeta));
+    let all = [
+        dt, tf, m.p0, m.v0, m.pf, m.vf, m.af, m.v_max, m.a_max, period, zeta, 0.,
+    ];
+    let mut out = false;
+    for x in all {
+        let a = x.abs();
+        out |= !(a <= DOMAIN_MAX) | ((a < DOMAIN_MIN) & (a > 0.));
+    }
+    let af_ok = if tyler_c {
+        m.af.abs() < m.a_max
+    } else {
+        m.af.abs() <= m.a_max
+    };
+    !out & (dt > 0.)
+        & (m.v_max > 0.)
+        & (m.a_max > 0.)
+        & (m.v0.abs() <= m.v_max)
+        & (m.vf.abs() <= m.v_max)
+        & af_ok
+        & (period >= 0.)
+        & (zeta >= 0.)
+        & (tf != 0. || m.af == 0. || tyler_c)
 }
 
 /// `0 < x < ∞` (NaN is not): two float comparisons. (`x > 0. &&
@@ -399,5 +438,91 @@ pub(crate) fn entry_family(axes: &[Move]) -> Family {
         Family::Posicast
     } else {
         Family::Calc
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The ordered checks' verdict on one axis.
+    fn ordered(tyler_c: bool, dt: f64, tf: f64, m: &Move) -> bool {
+        early_checks(Family::Calc, tyler_c, dt, m).is_ok()
+            && af_nonzero(tyler_c, tf, m).is_ok()
+            && finite_in_domain(dt, tf, m).is_ok()
+    }
+
+    /// `inputs_ok` is exactly the conjunction of the ordered checks, on
+    /// every field drawn from the boundary values of each check (signed
+    /// zeros, the domain's ends and the doubles beside them, the limits,
+    /// infinities and NaN), 200,000 seeded combinations.
+    #[test]
+    fn the_quick_check_is_the_ordered_checks() {
+        let up = |x: f64| f64::from_bits(x.to_bits() + 1);
+        let down = |x: f64| f64::from_bits(x.to_bits() - 1);
+        let specials = [
+            0.,
+            -0.,
+            1.,
+            -1.,
+            0.2,
+            0.67,
+            -0.67,
+            up(0.67),
+            down(0.2),
+            up(0.2),
+            DOMAIN_MIN,
+            down(DOMAIN_MIN),
+            -DOMAIN_MIN,
+            DOMAIN_MAX,
+            up(DOMAIN_MAX),
+            -DOMAIN_MAX,
+            f64::MIN_POSITIVE,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::NAN,
+            -f64::NAN,
+        ];
+        let mut rng = crate::TestRng::new(8);
+        let (mut agree_ok, mut agree_bad) = (0, 0);
+        for _ in 0..200_000 {
+            // Each field a special value or a plain one, so that a single
+            // fault is common.
+            let mut pick = |plain: f64| {
+                if rng.chance(0.7) {
+                    plain
+                } else {
+                    specials[rng.below(specials.len())]
+                }
+            };
+            let (dt, tf) = (pick(0.1), pick(0.));
+            let mut m = Move::new(pick(0.), pick(1.), pick(0.67), pick(0.2))
+                .velocities(pick(0.1), pick(-0.1));
+            m.af = pick(0.);
+            let pc = Posicast {
+                period: pick(1.),
+                zeta: pick(0.05),
+            };
+            let (with_pc, tyler_c) = (pick(1.) > 0.5, pick(0.) > 0.5);
+            if with_pc {
+                m.posicast = Some(pc);
+            }
+            let want = ordered(tyler_c, dt, tf, &m);
+            assert_eq!(
+                inputs_ok(tyler_c, dt, tf, &m),
+                want,
+                "{tyler_c} {dt} {tf} {m:?}"
+            );
+            if want {
+                agree_ok += 1;
+            } else {
+                agree_bad += 1;
+            }
+        }
+        // Both verdicts well represented.
+        assert!(
+            agree_ok > 10_000 && agree_bad > 10_000,
+            "{agree_ok} {agree_bad}"
+        );
     }
 }
