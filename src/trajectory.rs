@@ -12,7 +12,7 @@ use crate::error::{Error, Family};
 use crate::output::shaped::{Shaped, ShapedBy};
 use crate::posicast::{Posicast, Problem, Shaping};
 use crate::problem::{axis_count, entry_family, late_family, steps, validate, validate_axis};
-use crate::profile::Profile;
+use crate::profile::{Const, Profile};
 use crate::search::{self, SearchRule};
 use crate::shaper::Shaper;
 use crate::solve::{target, Solution};
@@ -399,20 +399,7 @@ fn axis_fastest(
     }
     // One function per profile (a const parameter, which the compiler cannot
     // merge back into one call), so that in each the profile is a constant.
-    const A: i32 = Profile::TylerA as i32;
-    const B: i32 = Profile::TylerB as i32;
-    const C: i32 = Profile::TylerC as i32;
-    const S3: i32 = Profile::SvH3 as i32;
-    const S4: i32 = Profile::SvH4 as i32;
-    const AC: i32 = Profile::TylerAC as i32;
-    match profile {
-        Profile::TylerA => plain_fastest::<A>(dt, tf, rule, m),
-        Profile::TylerB => plain_fastest::<B>(dt, tf, rule, m),
-        Profile::TylerC => plain_fastest::<C>(dt, tf, rule, m),
-        Profile::SvH3 => plain_fastest::<S3>(dt, tf, rule, m),
-        Profile::SvH4 => plain_fastest::<S4>(dt, tf, rule, m),
-        Profile::TylerAC => plain_fastest::<AC>(dt, tf, rule, m),
-    }
+    crate::profile::per_profile!(profile, plain_fastest(dt, tf, rule, m))
 }
 
 /// [`axis_fastest`] of a plain axis (no shaper, no Posicast) of profile `P`.
@@ -420,7 +407,7 @@ fn axis_fastest(
 /// that reads the profile from memory.)
 #[inline(never)]
 fn plain_fastest<const P: i32>(dt: f64, tf: f64, rule: SearchRule, m: &Move) -> Result<f64, Error> {
-    let profile = PlainTrial::<P>::PROFILE;
+    let profile = Const::<P>::PROFILE;
     let trial = PlainTrial::<P> { m, tf };
     let scratch = &mut None;
     let known = crate::closed::plain_feasible(profile, m, tf, scratch);
@@ -434,21 +421,10 @@ struct PlainTrial<'a, const P: i32> {
     tf: f64,
 }
 
-impl<const P: i32> PlainTrial<'_, P> {
-    const PROFILE: Profile = match P {
-        0 => Profile::TylerA,
-        1 => Profile::TylerB,
-        2 => Profile::TylerC,
-        3 => Profile::SvH3,
-        4 => Profile::SvH4,
-        _ => Profile::TylerAC,
-    };
-}
-
 impl<const P: i32> search::Trial for PlainTrial<'_, P> {
     #[inline(always)]
     fn feasible(&mut self, t_total: f64) -> Result<bool, Error> {
-        Solution::trial(Self::PROFILE, self.m, self.tf, t_total)
+        Solution::trial(Const::<P>::PROFILE, self.m, self.tf, t_total)
     }
 }
 

@@ -361,7 +361,10 @@ impl jmPS {
             .ok()
             .filter(|n| (1..=MAXNAXES).contains(n))
             .ok_or(Error::FNAxesError)?;
-        if self.n_T < 1 || !(self.dt > 0. && self.dt.is_finite()) || !self.t_first.is_finite() {
+        // x - x == 0 exactly for a finite x (`is_finite` compiles to a
+        // dozen integer instructions).
+        let finite = |x: f64| x - x == 0.;
+        if self.n_T < 1 || !(self.dt > 0. && finite(self.dt)) || !finite(self.t_first) {
             return Err(Error::EPNullError);
         }
         Ok(n)

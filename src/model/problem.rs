@@ -310,11 +310,22 @@ pub(crate) fn inputs_ok(tyler_c: bool, dt: f64, tf: f64, m: &Move) -> bool {
     let all = [
         dt, tf, m.p0, m.v0, m.pf, m.vf, m.af, m.v_max, m.a_max, period, zeta, 0.,
     ];
-    let mut out = false;
-    for x in all {
-        let a = x.abs();
-        out |= !(a <= DOMAIN_MAX) | ((a < DOMAIN_MIN) & (a > 0.));
+    // Two lanes side by side (which the compiler makes one vector): the
+    // largest |x|, the smallest non-zero |x| (0 counts as DOMAIN_MAX), and
+    // the bits of x - x, which are 0 exactly for a finite x.
+    let (mut big, mut small, mut finite) = ([0.; 2], [DOMAIN_MAX; 2], [0u64; 2]);
+    for pair in all.chunks_exact(2) {
+        for l in 0..2 {
+            let (x, a) = (pair[l], pair[l].abs());
+            finite[l] |= (x - x).to_bits();
+            big[l] = if a > big[l] { a } else { big[l] };
+            let a = if a == 0. { DOMAIN_MAX } else { a };
+            small[l] = if a < small[l] { a } else { small[l] };
+        }
     }
+    let out = (finite[0] | finite[1]) != 0
+        || big[0].max(big[1]) > DOMAIN_MAX
+        || small[0].min(small[1]) < DOMAIN_MIN;
     let af_ok = if tyler_c {
         m.af.abs() < m.a_max
     } else {

@@ -44,6 +44,41 @@ pub enum Profile {
     TylerAC = 5,
 }
 
+/// A profile as a compile-time constant, for code compiled once per profile
+/// (the fastest-time search and the table fill), so that every `match` on
+/// the profile in its inner loop is resolved by the compiler. `P` is the
+/// profile's discriminant.
+pub(crate) struct Const<const P: i32>;
+
+impl<const P: i32> Const<P> {
+    /// The profile whose discriminant is `P`.
+    pub(crate) const PROFILE: Profile = match P {
+        0 => Profile::TylerA,
+        1 => Profile::TylerB,
+        2 => Profile::TylerC,
+        3 => Profile::SvH3,
+        4 => Profile::SvH4,
+        5 => Profile::TylerAC,
+        _ => panic!("not a profile"),
+    };
+}
+
+/// Calls `$f::<P>($args…)` with `P` the discriminant of the profile `$p`,
+/// one call per profile (one copy of `$f` each, with the profile a constant).
+macro_rules! per_profile {
+    ($p:expr, $f:ident($($arg:expr),* $(,)?)) => {
+        match $p {
+            $crate::profile::Profile::TylerA => $f::<0>($($arg),*),
+            $crate::profile::Profile::TylerB => $f::<1>($($arg),*),
+            $crate::profile::Profile::TylerC => $f::<2>($($arg),*),
+            $crate::profile::Profile::SvH3 => $f::<3>($($arg),*),
+            $crate::profile::Profile::SvH4 => $f::<4>($($arg),*),
+            $crate::profile::Profile::TylerAC => $f::<5>($($arg),*),
+        }
+    };
+}
+pub(crate) use per_profile;
+
 impl TryFrom<i32> for Profile {
     type Error = crate::error::Error;
 

@@ -18,7 +18,7 @@
 //! Layer 3 (the output): a [`Solution`] as a table [`Sampler`]; uses the
 //! solver's [`crate::solve`] and [`crate::table`].
 
-use crate::profile::Unit;
+use crate::profile::{Const, Unit};
 use crate::solve::Solution;
 use crate::table::{entry, fit_rows, Sampler};
 
@@ -81,6 +81,22 @@ pub(crate) fn fill(
     v: &mut [f64],
     a: &mut [f64],
 ) {
+    // One copy per profile, so that the profile's shape functions in the
+    // inner loop are resolved at compile time.
+    crate::profile::per_profile!(s.profile, fill_for(s, t_first, dt, p, v, a));
+}
+
+/// [`fill`] for a solution of profile `P`.
+#[inline(never)]
+fn fill_for<const P: i32>(
+    s: &Solution,
+    t_first: f64,
+    dt: f64,
+    p: &mut [f64],
+    v: &mut [f64],
+    a: &mut [f64],
+) {
+    let prof = Const::<P>::PROFILE;
     let half = dt / 2.;
     let n = p.len().min(v.len()).min(a.len());
     let row_t = |j: usize| t_first + (2 * j) as f64 * half;
@@ -126,7 +142,6 @@ pub(crate) fn fill(
         } else {
             (s.t3, -1.)
         };
-        let prof = s.profile;
         let x_of = |t: f64| if r == Region::One { t } else { s.t_total - t };
         let quarter = sign * prof.angle(0.25 * dt, tr);
         let (r1, r2, r4) = (unit(quarter), unit(2. * quarter), unit(4. * quarter));

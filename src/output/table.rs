@@ -358,8 +358,10 @@ impl<'a> TableRef<'a> {
         } else if jf >= self.p.len() as f64 {
             Place::After(t - (self.t_first + self.p.len() as f64 * self.dt))
         } else {
-            let j = jf as usize;
-            Place::Segment(j, t - (self.t_first + j as f64 * self.dt))
+            // 0 <= jf < n_T: through i64, a single conversion each way
+            // (usize to f64 takes several instructions).
+            let j = jf as i64;
+            Place::Segment(j as usize, t - (self.t_first + j as f64 * self.dt))
         }
     }
 

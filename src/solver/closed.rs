@@ -379,13 +379,13 @@ impl Poly {
         trial: impl FnMut(f64) -> bool,
         scratch: &'w mut Option<Windows>,
     ) -> Option<Feasible<'w>> {
-        // All at once (`&`, no branch per value): |x| < ∞ is false for NaN.
+        // All at once: x - x is 0 for a finite x and NaN otherwise, so the
+        // sum is 0 exactly when every value is finite.
         let [c0, c1, c2] = self.c;
         let [d0, d1] = self.d;
-        let finite = [c0, c1, c2, d0, d1, self.am]
-            .into_iter()
-            .fold(self.am > 0., |ok, x| ok & (x.abs() < f64::INFINITY));
-        if !finite {
+        let am = self.am;
+        let zero = (c0 - c0) + (c1 - c1) + (c2 - c2) + ((d0 - d0) + (d1 - d1) + (am - am));
+        if !(am > 0. && zero == 0.) {
             return None;
         }
         Some(if self.c[2] == 0. && self.d[1] == 0. {
