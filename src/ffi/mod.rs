@@ -566,8 +566,7 @@ pub unsafe extern "C" fn jmEvalTrajectory(
             if p.is_null() || v.is_null() || a.is_null() {
                 return Err(Error::EPNullError);
             }
-            // (t - t == 0 exactly for a finite t.)
-            if t - t != 0. {
+            if crate::problem::zero_if_finite(t) != 0. {
                 return Err(Error::PEvalError);
             }
             // Every axis shares t_first, dt and n_T: locate once.

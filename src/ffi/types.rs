@@ -361,9 +361,7 @@ impl jmPS {
             .ok()
             .filter(|n| (1..=MAXNAXES).contains(n))
             .ok_or(Error::FNAxesError)?;
-        // x - x == 0 exactly for a finite x (`is_finite` compiles to a
-        // dozen integer instructions).
-        let finite = |x: f64| x - x == 0.;
+        let finite = |x: f64| crate::problem::zero_if_finite(x) == 0.;
         if self.n_T < 1 || !(self.dt > 0. && finite(self.dt)) || !finite(self.t_first) {
             return Err(Error::EPNullError);
         }

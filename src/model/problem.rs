@@ -296,6 +296,16 @@ pub(crate) fn validate_axis(
     finite_in_domain(dt, tf, m)
 }
 
+/// `0` for a finite `x`, NaN for an infinite or NaN one: one subtraction,
+/// where `x.is_finite()` compiles to a dozen integer instructions. So
+/// `zero_if_finite(x) == 0.` is `x.is_finite()`, and a sum of them is 0
+/// exactly when every term is finite.
+#[inline(always)]
+#[allow(clippy::eq_op)] // x - x is the point: 0, or NaN for a non-finite x
+pub(crate) fn zero_if_finite(x: f64) -> f64 {
+    x - x
+}
+
 /// Whether one axis passes every check of [`early_checks`], [`af_nonzero`]
 /// and [`finite_in_domain`]: exactly their conjunction, computed at once,
 /// so that good input (the usual case) costs a few vector instructions, and
@@ -317,7 +327,7 @@ pub(crate) fn inputs_ok(tyler_c: bool, dt: f64, tf: f64, m: &Move) -> bool {
     for pair in all.chunks_exact(2) {
         for l in 0..2 {
             let (x, a) = (pair[l], pair[l].abs());
-            finite[l] |= (x - x).to_bits();
+            finite[l] |= zero_if_finite(x).to_bits();
             big[l] = if a > big[l] { a } else { big[l] };
             let a = if a == 0. { DOMAIN_MAX } else { a };
             small[l] = if a < small[l] { a } else { small[l] };

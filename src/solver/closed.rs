@@ -379,12 +379,12 @@ impl Poly {
         trial: impl FnMut(f64) -> bool,
         scratch: &'w mut Option<Windows>,
     ) -> Option<Feasible<'w>> {
-        // All at once: x - x is 0 for a finite x and NaN otherwise, so the
-        // sum is 0 exactly when every value is finite.
+        // All at once: the sum is 0 exactly when every value is finite.
         let [c0, c1, c2] = self.c;
         let [d0, d1] = self.d;
         let am = self.am;
-        let zero = (c0 - c0) + (c1 - c1) + (c2 - c2) + ((d0 - d0) + (d1 - d1) + (am - am));
+        let z = crate::problem::zero_if_finite;
+        let zero = z(c0) + z(c1) + z(c2) + (z(d0) + z(d1) + z(am));
         if !(am > 0. && zero == 0.) {
             return None;
         }
