@@ -466,6 +466,25 @@ pub(crate) fn entry_family(axes: &[Move]) -> Family {
 mod tests {
     use super::*;
 
+    #[test]
+    fn zero_if_finite_is_is_finite() {
+        for x in [
+            0.,
+            -0.,
+            1.,
+            -1e308,
+            f64::MAX,
+            f64::MIN,
+            f64::MIN_POSITIVE,
+            5e-324,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::NAN,
+        ] {
+            assert_eq!(zero_if_finite(x) == 0., x.is_finite(), "{x}");
+        }
+    }
+
     /// The ordered checks' verdict on one axis.
     fn ordered(tyler_c: bool, dt: f64, tf: f64, m: &Move) -> bool {
         early_checks(Family::Calc, tyler_c, dt, m).is_ok()
