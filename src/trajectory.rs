@@ -387,19 +387,44 @@ fn axis_fastest(
     (m, shaper): (&Move, Option<&Shaper>),
 ) -> Result<f64, Error> {
     if let Some(shaper) = shaper {
-        // No closed form yet: the memo's search, without its limits.
-        let shaping = Shaping::new(profile, m, shaper, tf, dt);
-        return search::steps_in(dt, Family::Posicast, rule, None, |t| shaping.feasible(t));
+        return shaped_fastest(profile, dt, tf, rule, (m, shaper));
     }
     if let Some(pc) = m.cancelled_mode() {
-        let trial = |t| problem(profile, dt, tf, m, pc).feasible(t);
-        let scratch = &mut None;
-        let known = crate::closed::posicast_feasible(profile, m, pc, tf, dt, scratch);
-        return search::steps_in(dt, Family::Posicast, rule, known, trial);
+        return posicast_fastest(profile, dt, tf, rule, (m, pc));
     }
     // One function per profile (a const parameter, which the compiler cannot
     // merge back into one call), so that in each the profile is a constant.
     crate::profile::per_profile!(profile, plain_fastest(dt, tf, rule, m))
+}
+
+/// [`axis_fastest`] of a shaped axis. (This and [`posicast_fastest`] are not
+/// inlined, so that the plain axis's path sets up nothing of theirs.)
+#[inline(never)]
+fn shaped_fastest(
+    profile: Profile,
+    dt: f64,
+    tf: f64,
+    rule: SearchRule,
+    (m, shaper): (&Move, &Shaper),
+) -> Result<f64, Error> {
+    // No closed form yet: the memo's search, without its limits.
+    let shaping = Shaping::new(profile, m, shaper, tf, dt);
+    search::steps_in(dt, Family::Posicast, rule, None, |t| shaping.feasible(t))
+}
+
+/// [`axis_fastest`] of an axis with Posicast.
+#[inline(never)]
+fn posicast_fastest(
+    profile: Profile,
+    dt: f64,
+    tf: f64,
+    rule: SearchRule,
+    (m, pc): (&Move, &Posicast),
+) -> Result<f64, Error> {
+    let trial = |t| problem(profile, dt, tf, m, pc).feasible(t);
+    let scratch = &mut None;
+    let known = crate::closed::posicast_feasible(profile, m, pc, tf, dt, scratch);
+    search::steps_in(dt, Family::Posicast, rule, known, trial)
 }
 
 /// [`axis_fastest`] of a plain axis (no shaper, no Posicast) of profile `P`.
