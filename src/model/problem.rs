@@ -333,9 +333,15 @@ pub(crate) fn inputs_ok(tyler_c: bool, dt: f64, tf: f64, m: &Move) -> bool {
             small[l] = if a < small[l] { a } else { small[l] };
         }
     }
-    let out = (finite[0] | finite[1]) != 0
-        || big[0].max(big[1]) > DOMAIN_MAX
-        || small[0].min(small[1]) < DOMAIN_MIN;
+    // (Without short circuits and NaN-aware max/min: every lane is finite
+    // once `finite` is 0.)
+    let big = if big[0] > big[1] { big[0] } else { big[1] };
+    let small = if small[0] < small[1] {
+        small[0]
+    } else {
+        small[1]
+    };
+    let out = ((finite[0] | finite[1]) != 0) | (big > DOMAIN_MAX) | (small < DOMAIN_MIN);
     let af_ok = if tyler_c {
         m.af.abs() < m.a_max
     } else {
