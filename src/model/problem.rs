@@ -307,41 +307,33 @@ pub(crate) fn zero_if_finite(x: f64) -> f64 {
 }
 
 /// Whether one axis passes every check of [`early_checks`], [`af_nonzero`]
-/// and [`finite_in_domain`]: exactly their conjunction, computed at once,
-/// so that good input (the usual case) costs a few vector instructions, and
-/// only bad input runs the checks in the memo's order (which then find its
-/// first fault).
+/// and [`finite_in_domain`]: exactly their conjunction, computed at once
+/// and without a branch per value, so that good input (the usual case)
+/// costs a few dozen instructions, and only bad input runs the checks in
+/// the memo's order (which then find its first fault).
 ///
 /// `|x|` is in the domain exactly when `|x| <= DOMAIN_MAX` (false for NaN)
-/// and not `0 < |x| < DOMAIN_MIN`, which is [`in_domain`].
+/// and not `0 < |x| < DOMAIN_MIN`, which is [`in_domain`]. (It must be
+/// given values in registers: read from a copy just stored, its wide loads
+/// wait for the narrow stores.)
 #[inline(always)]
 pub(crate) fn inputs_ok(tyler_c: bool, dt: f64, tf: f64, m: &Move) -> bool {
     let (period, zeta) = m.posicast.map_or((0., 0.), |p| (p.period, p.zeta));
     let all = [
         dt, tf, m.p0, m.v0, m.pf, m.vf, m.af, m.v_max, m.a_max, period, zeta, 0.,
     ];
-    // Two lanes side by side (which the compiler makes one vector): the
-    // largest |x|, the smallest non-zero |x| (0 counts as DOMAIN_MAX), and
-    // the bits of x - x, which are 0 exactly for a finite x.
-    let (mut big, mut small, mut finite) = ([0.; 2], [DOMAIN_MAX; 2], [0u64; 2]);
-    for pair in all.chunks_exact(2) {
-        for l in 0..2 {
-            let (x, a) = (pair[l], pair[l].abs());
-            finite[l] |= zero_if_finite(x).to_bits();
-            big[l] = if a > big[l] { a } else { big[l] };
-            let a = if a == 0. { DOMAIN_MAX } else { a };
-            small[l] = if a < small[l] { a } else { small[l] };
-        }
+    // On the bits of |x| (`a < 2^63`), whose order is that of the
+    // magnitudes: `hi - a` is negative above DOMAIN_MAX (NaN and ∞ are), and
+    // `(a - lo) ^ (a - 1)` is negative for 0 < a < DOMAIN_MIN (a - lo < 0
+    // <= a - 1); so the top bit of the OR of both over all values is the
+    // verdict.
+    let (lo, hi) = (DOMAIN_MIN.to_bits(), DOMAIN_MAX.to_bits());
+    let mut bad = 0u64;
+    for x in all {
+        let a = x.to_bits() & !(1 << 63);
+        bad |= hi.wrapping_sub(a) | (a.wrapping_sub(lo) ^ a.wrapping_sub(1));
     }
-    // (Without short circuits and NaN-aware max/min: every lane is finite
-    // once `finite` is 0.)
-    let big = if big[0] > big[1] { big[0] } else { big[1] };
-    let small = if small[0] < small[1] {
-        small[0]
-    } else {
-        small[1]
-    };
-    let out = ((finite[0] | finite[1]) != 0) | (big > DOMAIN_MAX) | (small < DOMAIN_MIN);
+    let out = bad >> 63 != 0;
     let af_ok = if tyler_c {
         m.af.abs() < m.a_max
     } else {
