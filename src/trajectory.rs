@@ -788,6 +788,13 @@ impl Spec<'_> {
 
     /// `jmFastestTime`: checks and searches axis by axis; allocates nothing.
     pub(crate) fn fastest_time(&self) -> Result<f64, Error> {
+        // One plain axis (the usual call): fastest_of's loop, unrolled.
+        if let ([m], None) = (self.axes, self.shaper(0)) {
+            if !self.axis0_checked {
+                validate_axis(entry_family(self.axes), self.profile, self.dt, self.tf, m)?;
+            }
+            return axis_fastest(self.profile, self.dt, self.tf, self.rule, (m, None));
+        }
         let entry = self.entry();
         axis_count(entry, self.axes)?;
         Ok(self.fastest_of(entry)?.0)
