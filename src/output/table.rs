@@ -351,15 +351,17 @@ impl<'a> TableRef<'a> {
     pub(crate) fn locate(&self, t: f64) -> Place {
         let rel = t - self.t_first;
         // Segment index: `floor` by truncation once negatives are out (no
-        // call to libm's `floor`); NaN falls through to segment 0.
+        // call to libm's `floor`); NaN falls through to segment 0. Counts
+        // convert through i64 (a slice's length is at most isize::MAX): one
+        // instruction, where usize to f64 takes several.
         let jf = rel / self.dt;
+        let n = self.p.len() as i64 as f64;
         if jf < 0. {
             Place::Before(rel)
-        } else if jf >= self.p.len() as f64 {
-            Place::After(t - (self.t_first + self.p.len() as f64 * self.dt))
+        } else if jf >= n {
+            Place::After(t - (self.t_first + n * self.dt))
         } else {
-            // 0 <= jf < n_T: through i64, a single conversion each way
-            // (usize to f64 takes several instructions).
+            // 0 <= jf < n_T.
             let j = jf as i64;
             Place::Segment(j as usize, t - (self.t_first + j as f64 * self.dt))
         }
