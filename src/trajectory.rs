@@ -284,6 +284,7 @@ impl Trajectory {
     /// # Ok::<(), jm::Error>(())
     /// ```
     #[must_use]
+    #[inline]
     pub fn table(&self, axis: usize) -> Option<TableRef<'_>> {
         let a = self.axes.get(axis)?;
         let h = &a.header;
@@ -312,6 +313,7 @@ impl Trajectory {
     /// assert!(t.eval_axis(0, f64::NAN).is_err());
     /// # Ok::<(), jm::Error>(())
     /// ```
+    #[inline]
     pub fn eval_axis(&self, axis: usize, t: f64) -> Result<Pva, Error> {
         if !t.is_finite() {
             return Err(Error::PEvalError);

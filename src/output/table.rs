@@ -377,15 +377,16 @@ impl<'a> TableRef<'a> {
                 v: self.v0,
                 a: 0.,
             },
-            Place::After(tau) => Pva {
-                p: self.pf + self.vf * tau + self.af * tau * tau / 2.,
-                v: self.vf + self.af * tau,
-                a: self.af,
-            },
+            Place::After(tau) => after((self.pf, self.vf, self.af), tau),
             Place::Segment(j, tau) => {
                 let (p, v, a) = match (self.p.get(j), self.v.get(j), self.a.get(j)) {
                     (Some(&p), Some(&v), Some(&a)) => (p, v, a),
-                    _ => return self.eval_slow(j, tau),
+                    // A segment past this table's end (a place from a
+                    // longer table): its after-end extrapolation.
+                    _ => {
+                        let past = (j - self.p.len()) as f64 * self.dt;
+                        return after_cold((self.pf, self.vf, self.af), tau + past);
+                    }
                 };
                 Pva {
                     p: p + v * tau + a * tau * tau / 2.,
@@ -395,14 +396,24 @@ impl<'a> TableRef<'a> {
             }
         }
     }
+}
 
-    /// A segment past this table's end (a [`Place`] from a longer table):
-    /// its after-end extrapolation.
-    #[cold]
-    fn eval_slow(&self, j: usize, tau: f64) -> Pva {
-        let n = self.p.len() as f64;
-        self.at(Place::After(tau + (j as f64 - n) * self.dt))
+/// The extrapolation `tau` after a table's end `(pf, vf, af)`.
+#[inline(always)]
+fn after((pf, vf, af): (f64, f64, f64), tau: f64) -> Pva {
+    Pva {
+        p: pf + vf * tau + af * tau * tau / 2.,
+        v: vf + af * tau,
+        a: af,
     }
+}
+
+/// [`after`] for the rare segment past a table's end. Cold and given its
+/// values, not `&TableRef`: a call taking the reference made every caller
+/// store the whole table reference on every evaluation.
+#[cold]
+fn after_cold(end: (f64, f64, f64), tau: f64) -> Pva {
+    after(end, tau)
 }
 
 /// Where a time falls in a table: before its start (time since `t_first`),
@@ -418,6 +429,35 @@ pub(crate) enum Place {
 mod tests {
     use super::*;
     use approx::assert_relative_eq;
+
+    /// A place located in a longer table (the C eval locates once for every
+    /// axis) gives, in a shorter one, that table's own after-end value.
+    #[test]
+    fn a_segment_past_the_end_is_the_extrapolation() {
+        let grid = Grid {
+            t_first: 0.5,
+            dt: 0.25,
+        };
+        let ends = Ends {
+            v0: 0.1,
+            pf: 2.0,
+            vf: 0.3,
+            af: -0.2,
+        };
+        let z = [0.0; 8];
+        let short = TableRef::new(grid, ends, &z[..2], &z[..2], &z[..2]).unwrap();
+        let long = TableRef::new(grid, ends, &z, &z, &z).unwrap();
+        for t in [1.0, 1.3, 2.4] {
+            let place = long.locate(t);
+            assert!(matches!(place, Place::Segment(j, _) if j >= 2), "{t}");
+            let (got, want) = (short.at(place), short.eval(t));
+            // The time past the end is summed in two steps there, in one
+            // here: the same to a few ulps.
+            for (g, w) in [(got.p, want.p), (got.v, want.v), (got.a, want.a)] {
+                assert_relative_eq!(g, w, max_relative = 1e-15);
+            }
+        }
+    }
 
     /// A sampler from a closure, its rises by plain differences.
     struct F<G: Fn(f64) -> f64>(G);
