@@ -114,6 +114,7 @@ fn fill_for<const P: i32>(
             .into_iter()
             .find(|&r| inside(r, t))
     };
+    let mut consts = None;
     let mut j = 0;
     while j < n {
         let t = row_t(j);
@@ -143,9 +144,20 @@ fn fill_for<const P: i32>(
             (s.t3, -1.)
         };
         let x_of = |t: f64| if r == Region::One { t } else { s.t_total - t };
-        let quarter = sign * prof.angle(0.25 * dt, tr);
-        let (r1, r2, r4) = (unit(quarter), unit(2. * quarter), unit(4. * quarter));
-        let (k_h, k_e) = (prof.rise_factors(half, tr), prof.rise_factors(dt, tr));
+        // The region's rotations and rise factors: computed once a region,
+        // not again at each resync (they are its constants).
+        let ((r1, r2, r4), (k_h, k_e)) = match consts {
+            Some((region, c)) if region == r => c,
+            _ => {
+                let quarter = sign * prof.angle(0.25 * dt, tr);
+                let c = (
+                    (unit(quarter), unit(2. * quarter), unit(4. * quarter)),
+                    (prof.rise_factors(half, tr), prof.rise_factors(dt, tr)),
+                );
+                consts = Some((r, c));
+                c
+            }
+        };
         let x_r = x_of(t);
         let mut z = unit(prof.angle(x_r, tr));
         // After k rows the phase is exact for x_r + sign*k*dt, while the
