@@ -5,6 +5,8 @@
 # target/release, as `make` builds it; `cargo test` builds one in
 # target/capi and passes that), runs each under valgrind with zero errors and zero leaks allowed,
 # compares the demonstration's output byte for byte with the golden file,
+# counts the heap blocks the generators take (jmFastestTime none, the table
+# modes only their table),
 # and checks that jmInclude.h and hirdls.h compile warning-free as C89, C11
 # and C++.
 # Ends with "N passed, N failed"; exits non-zero if anything failed.
@@ -54,6 +56,7 @@ step build-threads     $posix "$here/test_threads.c" -L"$lib" -ljm -lm -o "$buil
 step build-hirdls      $c89   "$here/test_hirdls.c" -L"$lib" -ljm -lm -o "$build/test_hirdls"
 step build-multifault  $c89   "$here/test_multifault.c" -L"$lib" -ljm -lm -o "$build/test_multifault"
 step build-shaper      $c89   "$here/test_shaper.c" -L"$lib" -ljm -lm -o "$build/test_shaper"
+step build-alloc       $c89   "$here/test_alloc.c" -L"$lib" -ljm -lm -o "$build/test_alloc"
 
 # The library's SONAME is libjm.so.0: the loader looks for that name.
 ln -sf "$lib/libjm.so" "$build/libjm.so.0"
@@ -64,10 +67,27 @@ for prog in jmDemoProgram jmDemoProgram-static; do
   step "run-$prog" bash -c "cd '$build' && $vg ./$prog"
   step "golden-$prog" cmp "$build/jmDemoProgramOut.txt" "$here/expected/jmDemoProgramOut.txt"
 done
-for t in test_layout test_errors test_loop test_threads test_hirdls test_multifault test_shaper; do
+for t in test_layout test_errors test_loop test_threads test_hirdls test_multifault test_shaper test_alloc; do
   step "run-$t" bash -c "cd '$build' && $vg ./$t"
   grep -h "passed," "$build/run-$t.log" | sed 's/^/     /'
 done
+
+# What the generators allocate (issue 8): valgrind's count of heap blocks
+# for 11 rounds of test_alloc less that for 1 round is 10 rounds' worth:
+# nothing for the four jmFastestTime calls, and for jmFastest on two axes
+# its table alone, three columns an axis and the struct (7 blocks).
+allocs() {
+  (cd "$build" && valgrind --error-exitcode=99 --leak-check=full ./test_alloc "$1" 2>&1) |
+    sed -n 's/.*total heap usage: \([0-9,]*\) allocs.*/\1/p' | tr -d ,
+}
+alloc_rounds() {
+  local one eleven
+  one=$(allocs 1) && eleven=$(allocs 11) || return 1
+  echo "heap blocks: $one for 1 round, $eleven for 11: $(( (eleven - one) / 10 )) a round"
+  [ -n "$one" ] && [ -n "$eleven" ] && [ $((eleven - one)) -eq 70 ]
+}
+step alloc-per-round alloc_rounds
+grep -h "heap blocks" "$build/alloc-per-round.log" | sed 's/^/     /'
 
 echo "c-tests: $passed passed, $failed failed"
 [ "$failed" -eq 0 ]

@@ -746,7 +746,49 @@ pub(crate) struct Built {
     #[cfg_attr(not(feature = "capi"), allow(dead_code))]
     pub t_total: f64,
     pub header: Header,
-    pub axes: Vec<AxisHeader>,
+    pub axes: AxisHeaders,
+}
+
+/// The axis headers of a built trajectory, at most [`MAX_AXES`] of them, in
+/// place: so the C table modes allocate nothing but their table.
+#[derive(Debug, Clone)]
+pub(crate) struct AxisHeaders {
+    h: [AxisHeader; MAX_AXES],
+    len: usize,
+}
+
+impl AxisHeaders {
+    const EMPTY: AxisHeaders = AxisHeaders {
+        h: [AxisHeader {
+            slowest: false,
+            v0: 0.,
+            pf: 0.,
+            vf: 0.,
+            af: 0.,
+            x: 0.,
+            y: 0.,
+            a1: 0.,
+            v2: 0.,
+            a3: 0.,
+        }; MAX_AXES],
+        len: 0,
+    };
+
+    /// Appends `a`; the callers have checked the axis count
+    /// ([`axis_count`]), so there is always room.
+    fn push(&mut self, a: AxisHeader) {
+        if let Some(slot) = self.h.get_mut(self.len) {
+            *slot = a;
+            self.len += 1;
+        }
+    }
+}
+
+impl std::ops::Deref for AxisHeaders {
+    type Target = [AxisHeader];
+    fn deref(&self) -> &[AxisHeader] {
+        &self.h[..self.len]
+    }
 }
 
 impl Spec<'_> {
@@ -870,7 +912,7 @@ impl Spec<'_> {
             t2: 0.,
             t3: 0.,
         };
-        let mut axes = Vec::with_capacity(self.axes.len());
+        let mut axes = AxisHeaders::EMPTY;
         for (i, m) in self.axes.iter().enumerate() {
             // A searched time has checked every axis; a given one only axis 0.
             if slowest.is_none() && i > 0 {
