@@ -67,14 +67,10 @@ pub enum SearchRule {
 ///
 /// Every `FnMut(f64) -> Result<bool, Error>` is one. A type of its own lets
 /// the solver mark its trial `#[inline(always)]`, which a closure cannot be
-/// on stable Rust, so the confirming trials compile into the search.
-///
-/// ```
-/// use jm::{search::Trial, Error};
-/// let mut t = |t: f64| Ok::<_, Error>(t >= 0.7);
-/// assert_eq!(t.feasible(0.8), Ok(true));
-/// ```
-pub trait Trial {
+/// on stable Rust, so the confirming trials compile into the search. (The
+/// public [`steps`] takes a closure, whose argument type the compiler then
+/// infers.)
+pub(crate) trait Trial {
     /// Whether `T = t_total` is feasible.
     fn feasible(&mut self, t_total: f64) -> Result<bool, Error>;
 }
@@ -118,9 +114,9 @@ pub fn steps(
     family: Family,
     rule: SearchRule,
     windows: Option<&Windows>,
-    trial: impl Trial,
+    feasible: impl FnMut(f64) -> Result<bool, Error>,
 ) -> Result<f64, Error> {
-    steps_in(dt, family, rule, windows.map(Feasible::of), trial)
+    steps_in(dt, family, rule, windows.map(Feasible::of), feasible)
 }
 
 /// [`steps`] from the analysis as [`crate::closed`] gives it to the solver.
