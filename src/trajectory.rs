@@ -832,16 +832,27 @@ impl Spec<'_> {
 
     /// `jmFastestTime`: checks and searches axis by axis; allocates nothing.
     pub(crate) fn fastest_time(&self) -> Result<f64, Error> {
-        // One plain axis (the usual call): fastest_of's loop, unrolled.
-        if let ([m], None) = (self.axes, self.shaper(0)) {
-            if !self.axis0_checked {
-                validate_axis(entry_family(self.axes), self.profile, self.dt, self.tf, m)?;
-            }
-            return axis_fastest(self.profile, self.dt, self.tf, self.rule, (m, None));
+        if let [_] = self.axes {
+            // The usual call: its one axis (a valid count), without the
+            // slowest-axis loop.
+            return self.axis_time(0, || self.entry());
         }
         let entry = self.entry();
         axis_count(entry, self.axes)?;
         Ok(self.fastest_of(entry)?.0)
+    }
+
+    /// Axis `i`'s fastest time, after its checks (axis 0's only if the
+    /// caller has not made them), which give the codes of `entry`'s family
+    /// (found only if they run).
+    #[inline(always)]
+    fn axis_time(&self, i: usize, entry: impl FnOnce() -> Family) -> Result<f64, Error> {
+        let (m, shaper) = (&self.axes[i], self.shaper(i));
+        if i > 0 || !self.axis0_checked {
+            validate_axis(entry(), self.profile, self.dt, self.tf, m)?;
+        }
+        shaper_in_domain(shaper)?;
+        axis_fastest(self.profile, self.dt, self.tf, self.rule, (m, shaper))
     }
 
     /// The fastest time of the axes and the first slowest axis (SPEC §3),
@@ -851,14 +862,9 @@ impl Spec<'_> {
     /// per axis: a later axis's bad input is found only after the earlier
     /// axes' searches succeed.
     fn fastest_of(&self, entry: Family) -> Result<(f64, usize), Error> {
-        let (profile, dt, tf) = (self.profile, self.dt, self.tf);
         let mut best = (0., 0);
-        for (i, m) in self.axes.iter().enumerate() {
-            if i > 0 || !self.axis0_checked {
-                validate_axis(entry, profile, dt, tf, m)?;
-            }
-            shaper_in_domain(self.shaper(i))?;
-            let t = axis_fastest(profile, dt, tf, self.rule, (m, self.shaper(i)))?;
+        for i in 0..self.axes.len() {
+            let t = self.axis_time(i, || entry)?;
             if t > best.0 {
                 best = (t, i);
             }
