@@ -66,12 +66,22 @@ pub const DOMAIN_MIN: f64 = 1e-100;
 #[must_use]
 #[inline]
 pub fn in_domain(x: f64) -> bool {
-    // On the bits of |x|, whose order is that of the magnitudes (NaN and
-    // infinity above every finite value): one subtraction and two
-    // comparisons, no branch, so a caller can test many values at once.
+    outside_domain(x) >> 63 == 0
+}
+
+/// A word whose top bit is set exactly when `x` is outside the numeric
+/// domain ([`in_domain`]), so that the OR over many values tests them all
+/// at once, without a branch.
+///
+/// On the bits `a` of `|x|` (`a < 2^63`), whose order is that of the
+/// magnitudes (NaN and infinity above every finite value): `hi - a` is
+/// negative above DOMAIN_MAX, and `(a - lo) ^ (a - 1)` is negative exactly
+/// for `0 < a < lo` (then `a - lo < 0 <= a - 1`).
+#[inline(always)]
+fn outside_domain(x: f64) -> u64 {
     let a = x.to_bits() & !(1 << 63);
     let (lo, hi) = (DOMAIN_MIN.to_bits(), DOMAIN_MAX.to_bits());
-    (a == 0) | (a.wrapping_sub(lo) <= hi - lo)
+    hi.wrapping_sub(a) | (a.wrapping_sub(lo) ^ a.wrapping_sub(1))
 }
 
 /// The first input outside the numeric domain ([`DOMAIN_MAX`]), by name
@@ -322,18 +332,7 @@ pub(crate) fn inputs_ok(tyler_c: bool, dt: f64, tf: f64, m: &Move) -> bool {
     let all = [
         dt, tf, m.p0, m.v0, m.pf, m.vf, m.af, m.v_max, m.a_max, period, zeta, 0.,
     ];
-    // On the bits of |x| (`a < 2^63`), whose order is that of the
-    // magnitudes: `hi - a` is negative above DOMAIN_MAX (NaN and ∞ are), and
-    // `(a - lo) ^ (a - 1)` is negative for 0 < a < DOMAIN_MIN (a - lo < 0
-    // <= a - 1); so the top bit of the OR of both over all values is the
-    // verdict.
-    let (lo, hi) = (DOMAIN_MIN.to_bits(), DOMAIN_MAX.to_bits());
-    let mut bad = 0u64;
-    for x in all {
-        let a = x.to_bits() & !(1 << 63);
-        bad |= hi.wrapping_sub(a) | (a.wrapping_sub(lo) ^ a.wrapping_sub(1));
-    }
-    let out = bad >> 63 != 0;
+    let out = all.into_iter().fold(0, |bad, x| bad | outside_domain(x)) >> 63 != 0;
     let af_ok = if tyler_c {
         m.af.abs() < m.a_max
     } else {
@@ -480,6 +479,36 @@ mod tests {
             f64::NAN,
         ] {
             assert_eq!(zero_if_finite(x) == 0., x.is_finite(), "{x}");
+        }
+    }
+
+    /// `in_domain` is the domain's definition, `|x| <= DOMAIN_MAX` and not
+    /// `0 < |x| < DOMAIN_MIN`, at its ends, beside them and beyond.
+    #[test]
+    fn in_domain_is_the_definition() {
+        let up = |x: f64| f64::from_bits(x.to_bits() + 1);
+        let down = |x: f64| f64::from_bits(x.to_bits() - 1);
+        for x in [
+            0.,
+            -0.,
+            1.,
+            DOMAIN_MIN,
+            up(DOMAIN_MIN),
+            down(DOMAIN_MIN),
+            DOMAIN_MAX,
+            up(DOMAIN_MAX),
+            down(DOMAIN_MAX),
+            5e-324,
+            f64::MIN_POSITIVE,
+            f64::MAX,
+            f64::INFINITY,
+            f64::NAN,
+        ] {
+            for x in [x, -x] {
+                let a = x.abs();
+                let want = a <= DOMAIN_MAX && !(a > 0. && a < DOMAIN_MIN);
+                assert_eq!(in_domain(x), want, "{x:e}");
+            }
         }
     }
 
