@@ -349,8 +349,8 @@ pub(crate) fn inputs_ok(tyler_c: bool, dt: f64, tf: f64, m: &Move) -> bool {
         & (tf != 0. || m.af == 0. || tyler_c)
 }
 
-/// `0 < x < ∞` (NaN is not): two float comparisons. (`x > 0. &&
-/// x.is_finite()` compiled to some twenty integer instructions.)
+/// `0 < x < ∞` (NaN is not). (Only bad input reaches the ordered checks;
+/// good input passes [`inputs_ok`].)
 #[inline(always)]
 fn positive_finite(x: f64) -> bool {
     x > 0. && x < f64::INFINITY
