@@ -1,6 +1,6 @@
 //! Tabulating a [`Solution`] fast: inside regions 1 and 3 the phase of the
 //! shape's trig terms is advanced by a rotation recurrence instead of
-//! calling `sin` and `cos` for every sample (memo Step 9, issue 8).
+//! calling `sin` and `cos` for every sample (memo Step 9).
 //!
 //! Along a table the samples of a region's base angle `θ` are equally
 //! spaced: a quarter step `dt/4` apart (row starts, the half steps' centres
@@ -247,8 +247,8 @@ mod tests {
 
     /// A known answer: row 2000 of a TylerB move at p0 = 1e8, dt = 0.001.
     /// The parabola through p(2), p(2.0005), p(2.001), evaluated in 50-digit
-    /// arithmetic (mpmath) from the solution's a1 = 0.1, t1 = 4.49999999999994
-    /// and v0 = 0.05, has A = 0.19399311286975881. Differencing positions
+    /// arithmetic (mpmath) from the solution's a1 = 0.1, t1 = 4.4999999999999405
+    /// and v0 = 0.05, has A = 0.19399311286975879. Differencing positions
     /// would lose every digit at 1e8; the rises keep 12.
     #[test]
     fn fit_far_from_zero_matches_extended_precision() {
@@ -258,10 +258,10 @@ mod tests {
             .fastest_time()
             .unwrap();
         let sol = Solution::solve(Profile::TylerB, &m, 0., t).unwrap();
-        assert_eq!((sol.a1, sol.t1), (0.1, 4.49999999999994));
+        assert_eq!((sol.a1, sol.t1), (0.1, 4.4999999999999405));
         let n = 2001;
         let (mut p, mut v, mut a) = (vec![0.; n], vec![0.; n], vec![0.; n]);
         fill(&sol, 0., 0.001, &mut p, &mut v, &mut a);
-        approx::assert_abs_diff_eq!(a[2000], 0.193_993_112_869_758_81, epsilon = 1e-12);
+        approx::assert_abs_diff_eq!(a[2000], 0.193_993_112_869_758_8, epsilon = 1e-12);
     }
 }

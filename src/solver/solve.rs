@@ -88,6 +88,26 @@ pub fn target(pf: f64, vf: f64, af: f64, tf: f64, t_total: f64) -> (f64, f64) {
 /// (`y*y/2 <= x` becomes `Y²/2 <= X`, and so on), and in the two opposite-sign
 /// regions `S²*ww` is `Q_up` or `Q_lo` itself. The trial and the solve run
 /// this same code, so they never disagree at the boundary.
+///
+/// Two things keep it exact over the whole numeric domain:
+///
+/// - **Scaled by a power of two.** `S`, `Y` and `X` are computed in units
+///   of `k`, a power of two with `S/k` near `2^250` (`X` in units of `k²`).
+///   Multiplying by a power of two is exact, so every comparison and every
+///   rounding is the unscaled formula's; but nothing overflows (`S²` and
+///   `X` reach `1e316` for inputs of `1e100` over `2^53` steps) and
+///   nothing is lost in the subnormals (`x` reaches `1e-430`, a tiny move
+///   over a huge `T`), anywhere in the numeric domain.
+/// - **Step 8 without cancellation.** In the opposite-sign regions the
+///   memo's `y2 = (y*ef - 1 + sqrt(ww))/(ef - e0)` subtracts two numbers
+///   close to 1 whenever the move is small beside what the axis could do in
+///   `T` (`a_max*T` much larger than `v_max`, a long specified time, a tiny
+///   move): at `x = 1e-20` it returns 0, a motion that never leaves `p0`.
+///   Multiplied by its conjugate it is a quotient of positive terms
+///   ([`Step8`]), exact to a few ulps at any size. And `v2` itself is not
+///   taken as `v0 + S*y2`, which loses a slow coast beside a fast start
+///   (`|v2| << |v0|`, over a long `T`), but solved for directly, as are the
+///   two velocity changes `v2 - v0` and `v_end - v2` that set `t1` and `t3`.
 #[derive(Debug, Clone, Copy)]
 struct Frame {
     pfp: f64,
@@ -95,13 +115,109 @@ struct Frame {
     af: f64,
     dp: f64,
     dv: f64,
-    /// `S = am*T`.
-    s: f64,
-    /// `X = x*S²`.
-    xs: f64,
+    /// Region 1's velocity change `v2 - v0` (`y2*S`).
+    u1: f64,
+    /// Region 3's velocity change `v_end - v2` (in the profile's frame).
+    u3: f64,
+    /// Tyler's normalised coordinates `x`, `y` (Step 5).
+    x: f64,
+    y: f64,
     a1: f64,
     a3: f64,
     v2: f64,
+}
+
+/// The exponent of `S/k` (see [`Frame`]): `S'² = 2^500 ≈ 3e150` leaves
+/// room for `x` from `1e-430` to `1e150` without underflow or overflow.
+const SCALE_EXP: u64 = 250;
+
+/// `(1/k, k)` for `k` the power of two with `2^250 k <= s < 2^251 k`, or
+/// `None` where `s` is too small for that (below `1e-230`, far outside the
+/// numeric domain, where `s >= 4e-201`).
+#[inline(always)]
+fn pow2_scale(s: f64) -> Option<(f64, f64)> {
+    let e = (s.to_bits() >> 52) & 0x7ff;
+    if e <= SCALE_EXP || e == 0x7ff {
+        return None;
+    }
+    let ek = e - SCALE_EXP;
+    Some((f64::from_bits((2046 - ek) << 52), f64::from_bits(ek << 52)))
+}
+
+/// Step 8's three velocities, each from a formula without cancellation,
+/// in units of `k` (see [`Frame`]).
+///
+/// With `v_end = v0 + dv`, region 1 changes the velocity by `u1 = v2 - v0`
+/// at `e0*am` and region 3 by `u3 = v_end - v2` at `ef*am`, and the move is
+/// `dp = (v0 + v2)/2 t1 + v2 t2 + (v2 + v_end)/2 t3`. Solved for `v2`:
+///
+/// - same signs (`e0 = ef = e`), a linear equation:
+///   `v2 = (2e*am*dp - dv*(v0 + v_end)) / (2(e*S - dv))`, and `u1` is the
+///   memo's `(Y²e - 2X)/(2(Ye - S))`;
+/// - opposite signs (`e0 = -ef = σ`), a quadratic whose discriminant is
+///   Tyler's `Q = S²*ww`; its root, `v2 = σ(B - sqrt(Q))/2` with
+///   `B = S + σ(v0 + v_end)`, is multiplied by its conjugate where `B > 0`,
+///   `v2 = σ(v0² + v_end² + 2σ*am*dp) / (B + sqrt(Q))`, and
+///   likewise `u1 = σ(Y² + 2σX) / (S + σY + sqrt(Q))`: quotients of terms
+///   that do not cancel on the region's own side of its boundary (the
+///   memo's `(Y*ef - S + sqrt(Q))/(ef - e0)` is the same number).
+///
+/// `u3` is `u1` of the same move run backwards in time (from `-v_end` to
+/// `-v0`, region 3 first), so it needs no difference either.
+struct Step8 {
+    /// `S` and `Y = dv` (units of `k`).
+    s: f64,
+    ys: f64,
+    /// `X = am*(dp - v0*T)` (units of `k²`).
+    xs: f64,
+    /// For `v2` solved directly: `am*dp` (units of `k²`), `v0` and `v_end`
+    /// (units of `k`). `None` where `|v0|` or `|v_end|` is above `2S`:
+    /// then `|v2| > |v0|/2` (a velocity change is at most `S`), and
+    /// `v0 + u1` loses nothing.
+    direct: Option<(f64, f64, f64)>,
+}
+
+impl Step8 {
+    /// `(u1, u3, v2)` in units of `k` for region signs `(e0, ef)` (`v2`:
+    /// `None` where `v0 + u1` is exact enough; see `direct`); `q` is `Q_up`
+    /// in region 3 and `Q_lo` in region 4.
+    #[inline(always)]
+    fn solve(&self, e0: f64, ef: f64, q: f64) -> (f64, f64, Option<f64>) {
+        let Step8 { s, ys, xs, direct } = *self;
+        // The backward move's X, am*(v_end*T - dp) = S*Y - X.
+        let xs_back = s * ys - xs;
+        if e0 == ef {
+            let e = ef;
+            let den = 2. * (ys * e - s);
+            (
+                (ys * ys * e - 2. * xs) / den,
+                (ys * ys * e - 2. * xs_back) / den,
+                direct.map(|(am_dp, v0, v_end)| (2. * am_dp - e * ys * (v0 + v_end)) / -den),
+            )
+        } else {
+            let sig = e0;
+            let root = q.sqrt();
+            // Each denominator is positive on the feasible area; it is 0
+            // only at a corner of it, where its numerator is 0 too.
+            let ratio = |num: f64, den: f64| if den > 0. { num / den } else { 0. };
+            (
+                ratio(sig * (ys * ys + 2. * sig * xs), s + sig * ys + root),
+                ratio(-sig * (ys * ys - 2. * sig * xs_back), s - sig * ys + root),
+                // v2 is the smaller root of its quadratic (so that t2 >= 0),
+                // (B - sqrt(Q))/2 with B = S + σ(v0 + v_end): by the
+                // conjugate where B >= 0, directly where B < 0 (then nothing
+                // cancels either).
+                direct.map(|(am_dp, v0, v_end)| {
+                    let b = s + sig * (v0 + v_end);
+                    sig * if b >= 0. {
+                        ratio(v0 * v0 + v_end * v_end + 2. * sig * am_dp, b + root)
+                    } else {
+                        0.5 * (b - root)
+                    }
+                }),
+            )
+        }
+    }
 }
 
 impl Frame {
@@ -126,10 +242,18 @@ impl Frame {
         }
         // Step 4: mean acceleration.
         let am = profile.mean_accel(mv.a_max, mv.af);
-        // Step 5: normalised coordinates, scaled by S and S².
-        let s = am * big_t;
-        let xs = am * (dp - mv.v0 * big_t);
-        let ys = dv;
+        // Step 5: normalised coordinates, scaled by S and S² (and all three
+        // by the power of two k <= S, exactly: see the type's docs).
+        let s_full = am * big_t;
+        let Some((inv_k, k)) = pow2_scale(s_full) else {
+            return Err(Error::Failed);
+        };
+        let s = s_full * inv_k;
+        let am_k = am * inv_k;
+        // X = am*(dp - v0 T)/k², scaled in this order so that no factor
+        // leaves the range of doubles anywhere in the domain.
+        let xs = (dp - mv.v0 * big_t) * inv_k * am_k;
+        let ys = dv * inv_k;
         // Step 6: Figure 1's outer boundary.
         let q_up = s * s + 2. * ys * s - ys * ys - 4. * xs;
         let q_lo = s * s - 2. * ys * s - ys * ys + 4. * xs;
@@ -149,17 +273,23 @@ impl Frame {
         } else {
             return Err(Error::CImpossError);
         };
-        // Step 8: accelerations and the region-2 velocity v2 = v0 + S*y2.
-        let s_y2 = if e0 == ef {
-            (ys * ys * ef - 2. * xs) / (2. * (ys * ef - s))
-        } else {
-            let w = if e0 > ef { q_up } else { q_lo };
-            // ef - e0 = 2 ef = ±2: the division is exact, and so is the
-            // product by its reciprocal 0.5 ef, bit for bit the same value
-            // without a division's latency.
-            (ys * ef - s + w.sqrt()) * (0.5 * ef)
+        // Step 8: accelerations, the region-2 velocity and the two
+        // velocity changes.
+        let v_end = mv.v0 + dv;
+        let near = |v: f64| v.abs() <= 2. * s_full;
+        let step8 = Step8 {
+            s,
+            ys,
+            xs,
+            direct: (near(mv.v0) && near(v_end)).then_some((
+                dp * inv_k * am_k,
+                mv.v0 * inv_k,
+                v_end * inv_k,
+            )),
         };
-        let v2 = s_y2 + mv.v0;
+        let (u1, u3, v2) = step8.solve(e0, ef, if e0 > ef { q_up } else { q_lo });
+        let (u1, u3) = (u1 * k, u3 * k);
+        let v2 = v2.map_or(mv.v0 + u1, |v2| v2 * k);
         // The region-2 velocity, and (not in the 1999 listing) the moving
         // target's own velocity at T: the profile's velocity is monotone in
         // each region, so with |v0| <= v_max these bound it everywhere.
@@ -172,8 +302,10 @@ impl Frame {
             af,
             dp,
             dv,
-            s,
-            xs,
+            u1,
+            u3,
+            x: xs / (s * s),
+            y: ys / s,
             a1: e0 * am,
             a3: ef * am,
             v2,
@@ -237,12 +369,20 @@ impl Solution {
         }
     }
 
+    /// Whether Steps 3–8 succeed without TylerC's real-velocity check (the
+    /// polynomial part of the trial, which [`crate::closed`] analyses).
+    pub(crate) fn frame_feasible(profile: Profile, mv: &Move, tf: f64, t_total: f64) -> bool {
+        Frame::new(profile, mv, tf, t_total).is_ok()
+    }
+
     /// Steps 3–8 without TylerC's real-velocity check.
     fn solve_frame(profile: Profile, mv: &Move, tf: f64, t_total: f64) -> Result<Solution, Error> {
         let f = Frame::new(profile, mv, tf, t_total)?;
         let big_t = t_total;
-        let t1 = (f.v2 - mv.v0) / f.a1;
-        let t3 = ((mv.v0 + f.dv) - f.v2) / f.a3;
+        // From the velocity changes themselves, not from v2 - v0 (which
+        // loses them beside a large v0).
+        let t1 = f.u1 / f.a1;
+        let t3 = f.u3 / f.a3;
         let mut t2 = big_t - t1 - t3;
         // In exact arithmetic t2 is T*sqrt(ww) or T*(1 -/+ y), never negative
         // for a feasible point; a negative value within rounding of zero is
@@ -253,7 +393,6 @@ impl Solution {
         if !(t2 >= 0.) {
             return Err(Error::Failed);
         }
-        let (s2, s) = (f.s * f.s, f.s);
         Ok(Solution {
             profile,
             t_total: big_t,
@@ -264,8 +403,8 @@ impl Solution {
             af: f.af,
             dp: f.dp,
             dv: f.dv,
-            x: f.xs / s2,
-            y: f.dv / s,
+            x: f.x,
+            y: f.y,
             a1: f.a1,
             v2: f.v2,
             a3: f.a3,
@@ -276,25 +415,41 @@ impl Solution {
     }
 
     /// The largest real `|v|` over `[0, T]`: at the region boundaries, at the
-    /// end, and where the real acceleration `a*(1 - cos) + af` vanishes inside
-    /// regions 1 and 3 (SPEC §2). Exact for TylerB/TylerC, whose shapes are a
-    /// raised cosine; for other profiles (`af = 0`) it is the boundary maximum,
-    /// which is exact too since their velocity is monotone in each region.
+    /// ends, and where the real acceleration `a*(1 - cos) + af` vanishes inside
+    /// regions 1 and 3. Exact for TylerB/TylerC, whose shapes are a raised
+    /// cosine; for other profiles (`af = 0`, or TylerAC's constant shape) it
+    /// is the boundary maximum, which is exact too since their velocity is
+    /// monotone in each region.
+    ///
+    /// Each velocity comes from its region's own formula at the region's own
+    /// time (`s` into region 1, `s` back from `T` in region 3), never from
+    /// an absolute time: `T - (t1 + t2)` loses a short region 3 beside a long
+    /// `T`, and the shape's rate read past its region's end is not the
+    /// motion's.
     fn peak_real_speed(&self) -> f64 {
-        let mut times = vec![self.t1, self.t1 + self.t2, self.t_total];
-        for (a, tr, from_end) in [(self.a1, self.t1, false), (self.a3, self.t3, true)] {
-            let c = 1. + self.af / a;
+        let p = self.profile;
+        let (t1, t3, big_t, af) = (self.t1, self.t3, self.t_total, self.af);
+        let v_end = self.v0 + self.dv;
+        let region_1 = |s: f64| self.v0 + self.a1 * p.shape_rate(s, t1) + af * s;
+        let region_3 = |s: f64| v_end - self.a3 * p.shape_rate(s, t3) + af * (big_t - s);
+        // The ends and the coast's two ends (v2 plus the frame's af t).
+        let mut peak = self
+            .v0
+            .abs()
+            .max(self.vfp.abs())
+            .max((self.v2 + af * t1).abs())
+            .max((self.v2 + af * (big_t - t3)).abs());
+        for (a, tr, from_end) in [(self.a1, t1, false), (self.a3, t3, true)] {
+            let c = 1. + af / a;
             if tr > 0. && c.abs() < 1. {
                 let s1 = tr / (2. * PI) * c.acos();
                 for s in [s1, tr - s1] {
-                    times.push(if from_end { self.t_total - s } else { s });
+                    let v = if from_end { region_3(s) } else { region_1(s) };
+                    peak = peak.max(v.abs());
                 }
             }
         }
-        times
-            .into_iter()
-            .map(|t| self.velocity(t).abs())
-            .fold(self.v0.abs(), f64::max)
+        peak
     }
 
     /// Start of region 3 (`t1 + t2`).
@@ -353,24 +508,59 @@ impl Solution {
     /// ```
     #[must_use]
     pub fn rise(&self, t: f64, tau: f64) -> f64 {
+        let p = self.profile;
+        let (t1, t3, big_t) = (self.t1, self.t3, self.t_total);
         // The pieces' lengths add up to `tau` itself, not to `fl(t + tau) - t`:
         // far from t = 0 the two differ by an ulp of t, which the fit's
         // `(d_e - 2 d_h)/dt²` would magnify.
+        //
+        // Region 3 and the time after the end are measured back from T
+        // (`d0`, `d1`: from the step's start and end to T, exact near T):
+        // a region 3 shorter than an ulp of T (a fast end velocity met in
+        // an instant of a long move) still contributes its whole rise,
+        // which `T - (t1 + t2)` would lose.
+        let d0 = big_t - t;
+        let d1 = d0 - tau;
+        if d1 >= 0. && d0 <= t3 {
+            // Wholly inside region 3: one piece of length tau, centred
+            // tau/2 before d0.
+            let fr = p.shape_rise_by(tau, d0 - 0.5 * tau, t3);
+            return self.rise_3(tau, t + 0.5 * tau, fr);
+        }
         let mut sum = 0.;
-        let (mut a, mut left) = (t, tau);
-        for edge in [0., self.t1, self.t12(), self.t_total] {
-            if edge > a {
-                let l = edge - a;
-                if l >= left {
-                    break;
-                }
-                sum += self.piece_rise(a, l);
-                a = edge;
-                left -= l;
-            }
+        let after = if d1 < 0. { (-d1).min(tau) } else { 0. };
+        if after > 0. {
+            let start = (-d0).max(0.);
+            sum += self.vfp * after + self.af * after * (start + 0.5 * after);
+        }
+        let (lo3, hi3) = (d1.max(0.), d0.min(t3));
+        let len3 = if hi3 > lo3 { hi3 - lo3 } else { 0. };
+        if len3 > 0. {
+            let mid_back = lo3 + 0.5 * len3;
+            let fr = p.shape_rise_by(len3, mid_back, t3);
+            sum += self.rise_3(len3, big_t - mid_back, fr);
+        }
+        // The rest lies before region 3: before the start, region 1, and
+        // the coast.
+        let mut left = if len3 == 0. && after == 0. {
+            tau
+        } else {
+            tau - len3 - after
+        };
+        let mut a = t;
+        if left > 0. && a < 0. {
+            let l = (-a).min(left);
+            sum += self.v0 * l;
+            (a, left) = (0., left - l);
+        }
+        if left > 0. && a < t1 {
+            let l = (t1 - a).min(left);
+            let mid = a + 0.5 * l;
+            sum += self.rise_1(l, mid, p.shape_rise_by(l, mid, t1));
+            (a, left) = (t1, left - l);
         }
         if left > 0. {
-            sum += self.piece_rise(a, left);
+            sum += self.rise_2(left, a + 0.5 * left);
         }
         sum
     }
@@ -434,24 +624,6 @@ impl Solution {
     #[inline(always)]
     pub(crate) fn rise_3(&self, l: f64, mid: f64, fr: f64) -> f64 {
         self.with_frame_rise(self.frame_end().1 * l - self.a3 * fr, l, mid)
-    }
-
-    /// `p(a + l) - p(a)` where `[a, a + l]` lies within one region.
-    fn piece_rise(&self, a: f64, l: f64) -> f64 {
-        let p = self.profile;
-        let mid = a + 0.5 * l;
-        if mid < 0. {
-            self.v0 * l
-        } else if mid < self.t1 {
-            self.rise_1(l, mid, p.shape_rise_by(l, mid, self.t1))
-        } else if mid < self.t12() {
-            self.rise_2(l, mid)
-        } else if mid < self.t_total {
-            self.rise_3(l, mid, p.shape_rise_by(l, self.t_total - mid, self.t3))
-        } else {
-            let mid_after = mid - self.t_total;
-            self.vfp * l + self.af * l * mid_after
-        }
     }
 
     /// The continuous velocity `p'(t)`.

@@ -3,6 +3,7 @@
 
 use jm::{Generator, Move};
 
+pub mod oracle;
 mod rng;
 #[allow(unused_imports)]
 pub use rng::Rng;

@@ -1,0 +1,347 @@
+//! The solver's accuracy guarantee (`tests/common/oracle.rs`) over the whole
+//! numeric domain, every input 0 or of magnitude 1e-100..1e100: each
+//! parameter scanned one at a time for every profile, with Posicast too,
+//! specified times from 1e-100 s to 1e100 s, and random mixes of every
+//! magnitude with Posicast and shaped axes. A refusal of a specified time
+//! must be a time below the optimum; a refusal of a fastest time, a step
+//! count past 2^53.
+
+mod common;
+use common::oracle::{check_table, rest_to_rest, steps_bounds, EXACT_STEPS, PROFILES};
+use common::Rng;
+use jm::search::SearchRule;
+use jm::shaper::{Design, Mode, Shaper};
+use jm::{Error, Generator, Move, Profile};
+
+/// The largest table a scan builds (rows); longer successes are checked by
+/// their time alone.
+const MAX_ROWS: f64 = 20_000.;
+
+/// A rest-to-rest move's fastest time and table against the oracle:
+/// `Ok(true)` checked, `Ok(false)` refused as outside what a double holds
+/// (a `T/dt` past 2^53 steps), `Err` a wrong answer. With Posicast (ζ = 0)
+/// the inner move runs for `T - 2 lead`, so `T` is the optimum rounded up
+/// plus the two leads.
+fn check_fastest(p: Profile, dt: f64, m: Move) -> Result<bool, String> {
+    let g = Generator::new(p, dt).axis(m);
+    let t_star = rest_to_rest(p, m.pf - m.p0, m.v_max, m.a_max);
+    let (mut lo, mut hi) = steps_bounds(t_star, dt);
+    if let Some(pc) = m.posicast {
+        let leads = 2. * (0.25 * pc.period / dt).ceil();
+        (lo, hi) = (lo + leads, hi + leads);
+    }
+    let t = match g.fastest_time() {
+        Ok(t) => t,
+        // Only a step count no double holds may be refused.
+        Err(Error::CKbigFailure | Error::PKbigFailure) if lo > 2f64.powi(53) => return Ok(false),
+        Err(e) => return Err(format!("{e:?} (T* {t_star:e}, {lo:e} steps)")),
+    };
+    let n = (t / dt).round();
+    if !(n >= lo && n <= hi) {
+        return Err(format!(
+            "T = {t:e} ({n} steps); the optimum {t_star:e} is {lo}..{hi} steps"
+        ));
+    }
+    if n <= MAX_ROWS {
+        let traj = g.fastest().map_err(|e| format!("fastest: {e:?}"))?;
+        check_table(&traj, p, &m)?;
+    }
+    Ok(true)
+}
+
+/// Scans one parameter over the domain in half decades, for every profile,
+/// plain and with Posicast (a 1 s mode).
+fn scan_one_parameter(name: &str, build: impl Fn(f64) -> (f64, Move)) {
+    let mut wrong = Vec::new();
+    let (mut checked, mut refused) = (0, 0);
+    for p in PROFILES {
+        for posicast in [false, true] {
+            for e in -200..=200 {
+                let x = 10f64.powf(e as f64 / 2.);
+                let (dt, mut m) = build(x);
+                if posicast {
+                    m = m.posicast(1., 0.);
+                }
+                match check_fastest(p, dt, m) {
+                    Ok(true) => checked += 1,
+                    Ok(false) => refused += 1,
+                    Err(s) => wrong.push(format!("{p:?} posicast {posicast} {name} = {x:e}: {s}")),
+                }
+            }
+        }
+    }
+    assert!(
+        wrong.is_empty(),
+        "{} of {} wrong:\n{}",
+        wrong.len(),
+        checked + refused + wrong.len(),
+        wrong.join("\n")
+    );
+    // Refusals are only step counts past 2^53 (checked above), as for a
+    // tiny dt or v_max.
+    assert!(checked > 2600, "{checked} checked, {refused} refused");
+}
+
+/// A 1-unit move at v_max 0.1, dt 0.01, a_max from 1e-100 to 1e100: the
+/// fastest time is 10 s from a_max ~ 1e14 on.
+#[test]
+fn a_max_over_the_domain() {
+    scan_one_parameter("a_max", |a| (0.01, Move::new(0., 1., 0.1, a)));
+}
+
+#[test]
+fn v_max_over_the_domain() {
+    scan_one_parameter("v_max", |v| (0.01, Move::new(0., 1., v, 0.2)));
+}
+
+#[test]
+fn move_size_over_the_domain() {
+    scan_one_parameter("dp", |d| (0.01, Move::new(0., d, 0.67, 0.2)));
+}
+
+#[test]
+fn dt_over_the_domain() {
+    scan_one_parameter("dt", |dt| (dt, Move::new(0., 1., 0.67, 0.2)));
+}
+
+/// The three limits and the move scaled together, the step fixed: a
+/// motion whose T is the same at every scale.
+#[test]
+fn a_max_with_a_fast_move_over_the_domain() {
+    scan_one_parameter("a_max (v_max 1e3)", |a| (1e-3, Move::new(-3., 5., 1e3, a)));
+}
+
+/// Specified times over the domain, from rest to rest: each success ends
+/// on target within its bounds, and each refusal is below the optimum.
+#[test]
+fn specified_time_over_the_domain() {
+    let mut wrong = Vec::new();
+    let mut counts = [0; 2];
+    for p in PROFILES {
+        for e in -200..=200 {
+            let t = 10f64.powf(e as f64 / 2.);
+            for (n, m) in [
+                (1000., Move::new(0., 1., 0.67, 0.2)),
+                (100., Move::new(5., -2., 1e50, 1e60)),
+                (1000., Move::new(0., 1e-40, 1e-45, 1e-50)),
+            ] {
+                let dt = t / n;
+                let t_star = rest_to_rest(p, m.pf - m.p0, m.v_max, m.a_max);
+                let g = Generator::new(p, dt).axis(m);
+                match g.with_duration(t) {
+                    Ok(traj) => {
+                        counts[0] += 1;
+                        if t < t_star * (1. - 1e-12) {
+                            wrong.push(format!("{p:?} T {t:e} {m:?}: below T* {t_star:e}"));
+                        } else if let Err(s) = check_table(&traj, p, &m) {
+                            wrong.push(format!("{p:?} T {t:e} {m:?}: {s}"));
+                        }
+                    }
+                    Err(Error::Failed) => {
+                        counts[1] += 1;
+                        if t > t_star * (1. + 1e-12) {
+                            wrong.push(format!("{p:?} T {t:e} {m:?}: refused above T* {t_star:e}"));
+                        }
+                    }
+                    Err(e) => wrong.push(format!("{p:?} T {t:e} {m:?}: {e:?}")),
+                }
+            }
+        }
+    }
+    assert!(
+        wrong.is_empty(),
+        "{} wrong:\n{}",
+        wrong.len(),
+        wrong.join("\n")
+    );
+    assert!(counts[0] > 1500 && counts[1] > 1500, "{counts:?}");
+}
+
+/// Long specified times: a 1-unit TylerA move over a day at 100 Hz
+/// (8.64 million rows), and over 1e8 and 1e9 s at 1,000 rows, all end on
+/// the target.
+#[test]
+fn long_specified_times_end_on_target() {
+    let m = Move::new(0., 1., 0.67, 0.2);
+    for (t, dt) in [(86_400., 0.01), (1e8, 1e5), (1e9, 1e6), (1e12, 1e9)] {
+        let traj = Generator::new(Profile::TylerA, dt)
+            .axis(m)
+            .with_duration(t)
+            .unwrap();
+        check_table(&traj, Profile::TylerA, &m).unwrap_or_else(|e| panic!("T {t}: {e}"));
+    }
+}
+
+/// Random mixes: every magnitude drawn over the domain, velocities at the
+/// ends, every profile, and Posicast and shaped axes. Each success ends on
+/// its target within its bounds, and `T - dt` is infeasible (the trial);
+/// from rest to rest `T` is the oracle's.
+#[test]
+fn random_mixes_over_the_domain() {
+    let mut r = Rng::new(23);
+    let mag = |r: &mut Rng| 10f64.powf(r.range(-100., 100.));
+    let mut wrong = Vec::new();
+    let (mut built, mut timed, mut refused) = (0, 0, 0);
+    for k in 0..30_000 {
+        let profile = PROFILES[k % 6];
+        // dt and the limits in a band wide enough that some moves are
+        // feasible in a sensible number of steps.
+        let dt = mag(&mut r);
+        let v_max = mag(&mut r);
+        let a_max = mag(&mut r);
+        let dp = mag(&mut r) * if r.chance(0.5) { 1. } else { -1. };
+        let p0 = if r.chance(0.5) { 0. } else { mag(&mut r) };
+        let rest = r.chance(0.5);
+        let mut m = Move::new(p0, p0 + dp, v_max, a_max);
+        if !rest {
+            m = m.velocities(r.range(-1., 1.) * v_max, r.range(-1., 1.) * v_max);
+        }
+        let mut g = Generator::new(profile, dt);
+        let kind = k % 5;
+        if kind == 3 && profile != Profile::TylerAC {
+            m = m.posicast(dt * r.range(0.5, 40.), 0.);
+        }
+        g = g.axis(m);
+        if kind == 4 && profile != Profile::TylerAC {
+            let mode = Mode {
+                period: dt * r.range(1., 40.),
+                zeta: 0.,
+            };
+            g = g.shaped(Shaper::design(Design::Zvd, mode).unwrap());
+        }
+        let t = match g.fastest_time() {
+            Ok(t) => t,
+            Err(_) => {
+                refused += 1;
+                continue;
+            }
+        };
+        let plain = kind < 3 || profile == Profile::TylerAC;
+        if rest && plain && p0 == 0. {
+            let t_star = rest_to_rest(profile, dp, v_max, a_max);
+            let (lo, hi) = steps_bounds(t_star, dt);
+            let n = (t / dt).round();
+            if !(n >= lo && n <= hi.max(1.)) {
+                wrong.push(format!(
+                    "{profile:?} dt {dt:e} {m:?}: {n} steps, T* {t_star:e}"
+                ));
+                continue;
+            }
+        }
+        // Where feasibility is not monotone (moving ends) the memo's answer
+        // can follow a window; the shortest feasible multiple is never
+        // after it, and the step before that is infeasible.
+        let short = g.clone().search_rule(SearchRule::Shortest).fastest_time();
+        let Ok(ts) = short else {
+            wrong.push(format!(
+                "{profile:?} dt {dt:e} {m:?}: shortest {short:?}, memo {t:e}"
+            ));
+            continue;
+        };
+        if ts > t {
+            wrong.push(format!(
+                "{profile:?} dt {dt:e} {m:?}: shortest {ts:e} > {t:e}"
+            ));
+            continue;
+        }
+        if ts / dt > 1.5 && ts / dt <= EXACT_STEPS && g.trial(ts - dt) == Ok(true) {
+            wrong.push(format!("{profile:?} dt {dt:e} {m:?}: T - dt feasible"));
+            continue;
+        }
+        timed += 1;
+        if t / dt <= MAX_ROWS {
+            match g.fastest() {
+                Ok(traj) => {
+                    built += 1;
+                    if let Err(s) = check_table(&traj, profile, &m) {
+                        wrong.push(format!("{profile:?} kind {kind} dt {dt:e} {m:?}: {s}"));
+                    }
+                }
+                Err(e) => wrong.push(format!("{profile:?} dt {dt:e} {m:?}: table {e:?}")),
+            }
+        }
+    }
+    assert!(
+        wrong.is_empty(),
+        "{} wrong:\n{}",
+        wrong.len(),
+        wrong.join("\n")
+    );
+    assert!(
+        built > 1000 && timed > 3000 && refused > 1000,
+        "{built} built, {timed} timed, {refused} refused"
+    );
+}
+
+/// A move of length zero at every scale of the domain: the header's
+/// normalised coordinates are 0 (not 0/0), the table stays at p0, and
+/// `jm calc --format json` (which refuses non-finite numbers) writes it.
+#[test]
+fn zero_length_moves_at_every_scale() {
+    for e in (-100..=100).step_by(10) {
+        // The decimal literal itself (10^e by powi can round past the
+        // domain's ends).
+        let x: f64 = format!("1e{e}").parse().unwrap();
+        for p in PROFILES {
+            let m = Move::new(x, x, x, x);
+            let t = Generator::new(p, x).axis(m).fastest().unwrap();
+            let h = &t.axes()[0].header;
+            assert_eq!((h.x, h.y), (0., 0.), "{p:?} at {x:e}");
+            assert!(t.axes()[0].positions().iter().all(|&q| q == x));
+        }
+    }
+    let x = "1e-90";
+    let out = common::jm_with_stdin(
+        &[
+            "calc",
+            "--profile",
+            "TylerB",
+            "--dt",
+            x,
+            "--p0",
+            x,
+            "--pf",
+            x,
+            "--v-max",
+            x,
+            "--a-max",
+            x,
+            "--format",
+            "json",
+        ],
+        "",
+    );
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = String::from_utf8(out.stdout).unwrap();
+    assert!(
+        text.contains("\"x\":0.0") && !text.contains("null"),
+        "{text}"
+    );
+}
+
+/// A 1-unit TylerA move at v_max 0.1 and dt 0.01 needs `10 + 0.1/a_max`
+/// seconds: 1001 steps up to a_max ~1e14, then 1000, however large a_max
+/// is (a huge a_max once gave 0.01 s at 1e100 and 9.99 s at 1e12, with a
+/// jump in the last step). The last segment ends on the target.
+#[test]
+fn a_huge_a_max_still_takes_the_coast() {
+    for (a, n) in [
+        (1e3, 1001),
+        (1e12, 1001),
+        (1e16, 1000),
+        (1e50, 1000),
+        (1e100, 1000),
+    ] {
+        let m = Move::new(0., 1., 0.1, a);
+        let t = Generator::new(Profile::TylerA, 0.01)
+            .axis(m)
+            .fastest()
+            .unwrap();
+        assert_eq!(t.n_t(), n, "a_max {a:e}");
+        check_table(&t, Profile::TylerA, &m).unwrap_or_else(|e| panic!("a_max {a:e}: {e}"));
+    }
+}
