@@ -174,6 +174,22 @@ static void test_struct_functions(void)
   CHECK_CODE(jmEvalTrajectory(ps, 1. / 0., p, v, a), jmpEvalError);
   CHECK_CODE(jmEvalTrajectory(ps, 100., p, v, a), jmNoError);
   CHECK(p[0] > 1. - 1e-12 && p[0] < 1. + 1e-12 && v[0] == 0. && a[0] == 0.);
+  {
+    /* Extrapolated past the doubles: TylerC ends on a target that goes on
+       accelerating at 0.05, so 1e300 s after the end p is out of range. */
+    struct jmPS *pc = NULL;
+    double Tc = 0.;
+    af[0] = 0.05;
+    CHECK_CODE(jmCalcTrajectory(jmFastest, jmTylerC, 0.1, 1, p0, v0, pf, vf, af, 0., v_max, a_max, &Tc, &pc), jmNoError);
+    af[0] = 0.;
+    p[0] = 42.;
+    CHECK_CODE(jmEvalTrajectory(pc, 1e10, p, v, a), jmNoError);
+    CHECK(p[0] > 2.4e18 && p[0] < 2.6e18);
+    p[0] = 42.;
+    CHECK_CODE(jmEvalTrajectory(pc, 1e300, p, v, a), jmpEvalError);
+    CHECK(p[0] == 42.);  /* nothing written */
+    jmFreeTrajectory(&pc);
+  }
   save = (double)ps->nAxes;
   ps->nAxes = 0;  CHECK_CODE(jmEvalTrajectory(ps, 1., p, v, a), jmfNAxesError);
   ps->nAxes = 7;  CHECK_CODE(jmEvalTrajectory(ps, 1., p, v, a), jmfNAxesError);
@@ -187,6 +203,15 @@ static void test_struct_functions(void)
   CHECK_CODE(jmPrintTrajectory(NULL, ps, "x", 0), jmFailed);
   CHECK_CODE(jmPrintTrajectory(devnull, ps, NULL, 0), jmNoError);
   CHECK_CODE(jmPrintTrajectory(devnull, ps, "a label that is far longer than forty characters", 3), jmNoError);
+  {
+    /* A full disk: the stream buffers the table, and the write fails
+       only when the buffer goes out, which jmPrintTrajectory waits for. */
+    FILE *full = fopen("/dev/full", "w");
+    if (full != NULL) {
+      CHECK_CODE(jmPrintTrajectory(full, ps, "x", 0), jmFailed);
+      fclose(full);
+    }
+  }
   /* jmFreeTrajectory */
   CHECK_CODE(jmFreeTrajectory(NULL), jmfTSNullError);
   nt = ps->nAxes; ps->nAxes = 9; CHECK_CODE(jmFreeTrajectory(&ps), jmfNAxesError); ps->nAxes = nt;

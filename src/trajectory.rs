@@ -303,14 +303,22 @@ impl Trajectory {
     /// Position, velocity and acceleration of `axis` at time `t`, with the
     /// extrapolation of SPEC §4 before the start and after the end.
     ///
-    /// A non-finite `t` is [`Error::PEvalError`]; an axis the trajectory does
-    /// not have is [`Error::FNAxesError`].
+    /// A non-finite `t`, or a `t` so far past the end that the
+    /// extrapolation leaves the doubles, is [`Error::PEvalError`]; an axis
+    /// the trajectory does not have is [`Error::FNAxesError`].
     ///
     /// ```
     /// # use jm::{Generator, Move, Profile};
     /// # let t = Generator::new(Profile::TylerA, 0.1).axis(Move::new(0.0, 1.0, 0.67, 0.2)).fastest()?;
     /// assert_eq!(t.eval_axis(0, -1.0)?.p, 0.0);
     /// assert!(t.eval_axis(0, f64::NAN).is_err());
+    /// // TylerC ending on a target that accelerates at 0.05: 1e10 s after
+    /// // the end it is 2.5e18 away, and 1e300 s after, past any double.
+    /// let c = Generator::new(Profile::TylerC, 0.1)
+    ///     .axis(Move::new(0.0, 1.0, 0.67, 0.2).final_accel(0.05))
+    ///     .fastest()?;
+    /// assert!((c.eval_axis(0, 1e10)?.p - 2.5e18).abs() < 1e6);
+    /// assert_eq!(c.eval_axis(0, 1e300), Err(jm::Error::PEvalError));
     /// # Ok::<(), jm::Error>(())
     /// ```
     #[inline]
@@ -318,7 +326,12 @@ impl Trajectory {
         if !t.is_finite() {
             return Err(Error::PEvalError);
         }
-        Ok(self.table(axis).ok_or(Error::FNAxesError)?.eval(t))
+        let e = self.table(axis).ok_or(Error::FNAxesError)?.eval(t);
+        if e.is_finite() {
+            Ok(e)
+        } else {
+            Err(Error::PEvalError)
+        }
     }
 
     /// Every axis at time `t` (see [`Trajectory::eval_axis`]).
@@ -411,7 +424,17 @@ fn shaped_fastest(
 ) -> Result<f64, Error> {
     // No closed form yet: the memo's search, without its limits.
     let shaping = Shaping::new(profile, m, shaper, tf, dt);
-    search::steps_in(dt, Family::Posicast, rule, None, |t| shaping.feasible(t))
+    let horizon = || {
+        within(crate::closed::horizon(
+            profile,
+            m,
+            tf,
+            shaper.duration() + dt,
+        ))
+    };
+    search::steps_in(dt, Family::Posicast, rule, None, horizon, |t| {
+        shaping.feasible(t)
+    })
 }
 
 /// [`axis_fastest`] of an axis with Posicast.
@@ -426,7 +449,15 @@ fn posicast_fastest(
     let trial = |t| problem(profile, dt, tf, m, pc).feasible(t);
     let scratch = &mut None;
     let known = crate::closed::posicast_feasible(profile, m, pc, tf, dt, scratch);
-    search::steps_in(dt, Family::Posicast, rule, known, trial)
+    let horizon = || {
+        within(crate::closed::horizon(
+            profile,
+            m,
+            tf,
+            pc.lead(dt) + pc.period,
+        ))
+    };
+    search::steps_in(dt, Family::Posicast, rule, known, horizon, trial)
 }
 
 /// [`axis_fastest`] of a plain axis (no shaper, no Posicast) of profile `P`.
@@ -438,7 +469,13 @@ fn plain_fastest<const P: i32>(dt: f64, tf: f64, rule: SearchRule, m: &Move) -> 
     let trial = PlainTrial::<P> { m, tf };
     let scratch = &mut None;
     let known = crate::closed::plain_feasible(profile, m, tf, scratch);
-    search::steps_in(dt, Family::Calc, rule, known, trial)
+    let superset = || crate::closed::accelerated_windows(profile, m, tf);
+    search::steps_in(dt, Family::Calc, rule, known, superset, trial)
+}
+
+/// `[0, horizon]` where the horizon is finite.
+fn within(horizon: f64) -> Option<crate::closed::Windows> {
+    (horizon < f64::INFINITY).then(|| crate::closed::Windows::up_to(horizon))
 }
 
 /// The memo's trial of a plain axis of profile `P`, inlined into the search

@@ -1,4 +1,4 @@
-//! The closed-form fastest time against the memo's binary search (issue 8).
+//! The closed-form fastest time against the memo's binary search.
 //!
 //! On seeded random problems covering every profile, fixed, moving and
 //! accelerating targets, Posicast and 1–6 axes: wherever the 1999 search
@@ -6,8 +6,9 @@
 //! bit for bit, and wherever it fails with an error other than its limits,
 //! the same error. Where it fails only by its limits, each axis's answer is
 //! a feasible whole multiple of `dt` whose predecessor is not; where no
-//! answer is given, no sampled multiple of `dt` is feasible (except for
-//! TylerC, which has no closed form).
+//! answer is given, no sampled multiple of `dt` is feasible. TylerC toward
+//! a target that accelerates away has a window of feasible times that
+//! closes; it is among the mix.
 
 mod common;
 use common::Rng;
@@ -39,7 +40,13 @@ impl Case {
 fn problem(r: &mut Rng) -> Case {
     let profile = Profile::ALL[r.below(5)];
     let dt = [0.1, 0.05, 0.02, 0.01, 0.001][r.below(5)] * if r.chance(0.2) { 0.37 } else { 1. };
-    let tf = if r.chance(0.5) { 0. } else { r.range(0.5, 30.) };
+    let tf = if r.chance(0.5) {
+        0.
+    } else if r.chance(0.2) {
+        1e-6
+    } else {
+        r.range(0.5, 30.)
+    };
     let posicast = r.chance(0.3);
     let n_axes = 1 + r.below(6);
     let mut moves = Vec::new();
@@ -55,8 +62,12 @@ fn problem(r: &mut Rng) -> Case {
         };
         let (v0, vf) = (vel(r), vel(r));
         let span = [1., 10., 200.][r.below(3)];
+        // TylerC toward a target that accelerates away (tf > 0, af up to
+        // 0.3 a_max): a window of feasible times that closes, which the
+        // memo's doubling can jump over.
         let af = if (tf != 0. || profile == Profile::TylerC) && r.chance(0.3) {
-            r.range(-0.3, 0.3) * a_max * if tf != 0. { 0.1 } else { 1. }
+            let wide = tf == 0. || profile == Profile::TylerC;
+            r.range(-0.3, 0.3) * a_max * if wide { 1. } else { 0.1 }
         } else {
             0.
         };
@@ -85,6 +96,7 @@ fn problem(r: &mut Rng) -> Case {
 fn same_answer_as_the_memo_search_wherever_it_succeeds() {
     let mut r = Rng::new(0x0008_c105_ed00);
     let (mut same_t, mut same_err, mut past_limits, mut none, mut shorter) = (0, 0, 0, 0, 0);
+    let mut unbounded = 0;
     let mut axes = 0;
     let cases = 100_000;
     for i in 0..cases {
@@ -127,9 +139,16 @@ fn same_answer_as_the_memo_search_wherever_it_succeeds() {
                         }
                         (Err(_), Err(e)) => {
                             assert!(limit(e), "case {i}: {e:?}");
-                            // TylerC has no closed form: like the 1999 search,
-                            // its doubling can miss a window (README, Known limits).
-                            if c.profile == Profile::TylerC {
+                            // Posicast TylerC toward a fixed target that it
+                            // meets accelerating has nothing that bounds its
+                            // feasible times: a window past the scan's dense
+                            // part can be missed (README, Known limits).
+                            if c.profile == Profile::TylerC
+                                && m.af != 0.
+                                && c.tf == 0.
+                                && m.posicast.is_some()
+                            {
+                                unbounded += 1;
                                 continue;
                             }
                             none += 1;
@@ -157,9 +176,51 @@ fn same_answer_as_the_memo_search_wherever_it_succeeds() {
     }
     eprintln!(
         "{cases} cases: same T {same_t}, same error {same_err}; of {axes} axes of the rest, \
-         {past_limits} answered past the memo's limits, {none} with no feasible multiple; \
-         shortest < memo in {shorter}"
+         {past_limits} answered past the memo's limits, {none} with no feasible multiple \
+         ({unbounded} more unbounded, not sampled); shortest < memo in {shorter}"
     );
     assert!(same_t > 50_000 && same_err > 1_000 && past_limits > 1_000 && none > 100);
     assert!(shorter > 0);
+}
+
+/// TylerC toward a moving target that accelerates away: its feasible times
+/// are one window, 10.26 s to 12.99 s (after that the target is faster
+/// than v_max), which the memo's doubling (…, 7.9 s, 15.9 s) jumps over.
+/// The answer is the window's first multiple of dt, 331 steps, where the
+/// step before is infeasible; the C entry point gives the same.
+#[test]
+fn tyler_c_toward_an_accelerating_target_finds_its_window() {
+    let m = Move::new(
+        -1.8795871220648452,
+        -2.2888763663982727,
+        0.18701465686915628,
+        0.07410559986519753,
+    )
+    .velocities(0., -0.056356706259285475)
+    .final_accel(0.018720905557411772);
+    let dt = 0.0310015;
+    let g = Generator::new(Profile::TylerC, dt)
+        .target_time(1e-6)
+        .axis(m);
+    let t = g.fastest_time().unwrap();
+    assert_eq!(t, 331. * dt);
+    approx::assert_relative_eq!(t, 10.2614965, max_relative = 1e-15);
+    assert_eq!(g.trial(330. * dt), Ok(false));
+    // Every multiple of dt from 10.29 s to 12.90 s is feasible, and none
+    // past 13 s: the window that closes.
+    for n in (332..=416).step_by(7) {
+        assert_eq!(g.trial(n as f64 * dt), Ok(true), "n {n}");
+    }
+    for n in [420, 512, 1024] {
+        assert_eq!(g.trial(n as f64 * dt), Ok(false), "n {n}");
+    }
+    let table = g.fastest().unwrap();
+    assert_eq!(table.n_t(), 331);
+    // With Posicast on the axis too, an answer rather than a refusal.
+    let pc = Generator::new(Profile::TylerC, dt)
+        .target_time(1e-6)
+        .axis(m.posicast(1.0, 0.0));
+    let tp = pc.fastest_time().unwrap();
+    assert_eq!(pc.trial(tp), Ok(true));
+    assert_eq!(pc.trial(tp - dt), Ok(false));
 }

@@ -572,9 +572,17 @@ pub unsafe extern "C" fn jmEvalTrajectory(
             // Every axis shares t_first, dt and n_T: locate once.
             // SAFETY: columns hold n_T doubles, per the contract.
             let place = unsafe { s.table(0) }?.locate(t);
-            for i in 0..n {
+            let mut out = [crate::table::Pva::default(); crate::problem::MAX_AXES];
+            for (i, o) in out.iter_mut().enumerate().take(n) {
                 // SAFETY: columns hold n_T doubles, per the contract.
-                let e = unsafe { s.table(i) }?.at(place);
+                *o = unsafe { s.table(i) }?.at(place);
+            }
+            // Extrapolated far enough, the motion leaves the doubles: no
+            // value is written then.
+            if !out[..n].iter().all(crate::table::Pva::is_finite) {
+                return Err(Error::PEvalError);
+            }
+            for (i, e) in out[..n].iter().enumerate() {
                 // SAFETY: outputs are non-NULL (checked) and hold nAxes doubles.
                 unsafe {
                     *p.add(i) = e.p;
@@ -677,7 +685,9 @@ pub unsafe extern "C" fn jmPrintTrajectory(
 }
 
 /// A C stream as a [`std::io::Write`]: `fwrite` each buffer; a short
-/// write is an error. Flushing leaves the stream's own buffer to the caller.
+/// write is an error. Flushing is `fflush`, so that a write the stream
+/// only buffered (a full disk is found when the buffer goes out) is
+/// reported too; it does not reorder the caller's own output on the stream.
 struct CFile(*mut libc::FILE);
 
 impl std::io::Write for CFile {
@@ -693,7 +703,12 @@ impl std::io::Write for CFile {
     }
 
     fn flush(&mut self) -> std::io::Result<()> {
-        Ok(())
+        // SAFETY: the stream is open (jmPrintTrajectory's contract).
+        if unsafe { libc::fflush(self.0) } == 0 {
+            Ok(())
+        } else {
+            Err(std::io::Error::other("fflush failed"))
+        }
     }
 }
 

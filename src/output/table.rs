@@ -30,6 +30,21 @@ pub struct Pva {
     pub a: f64,
 }
 
+impl Pva {
+    /// Whether all three values are finite.
+    ///
+    /// ```
+    /// assert!(jm::Pva { p: 1.0, v: 0.0, a: 0.0 }.is_finite());
+    /// assert!(!jm::Pva { p: f64::INFINITY, v: 0.0, a: 0.0 }.is_finite());
+    /// ```
+    #[must_use]
+    #[inline(always)]
+    pub fn is_finite(&self) -> bool {
+        let z = crate::problem::zero_if_finite;
+        z(self.p) + z(self.v) + z(self.a) == 0.
+    }
+}
+
 /// The three columns of one axis's table, `n_T` entries each.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub(crate) struct Columns {

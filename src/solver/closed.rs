@@ -40,10 +40,10 @@ use crate::problem::Move;
 use crate::profile::Profile;
 use crate::solve::Solution;
 
-/// Most intervals a feasible set can have here: `lo` and at most 12 roots
-/// bound 13 pieces, and feasible pieces that touch are merged, so at most 7.
-/// (Under 128 bytes, `Windows` is copied without a call to `memmove`.)
-const MAX_WINDOWS: usize = 7;
+/// Most intervals a feasible set can have here: `lo` and at most 22 roots
+/// (12, and the accelerated frame's 10 more) bound 23 pieces, and feasible
+/// pieces that touch are merged, so at most 12.
+const MAX_WINDOWS: usize = 12;
 
 /// The feasible total times of one axis: sorted, disjoint intervals
 /// `[lo, hi]`, the last possibly unbounded (`hi = ∞`).
@@ -71,6 +71,13 @@ impl Windows {
             self.w[self.len] = (a, b);
             self.len += 1;
         }
+    }
+
+    /// The one interval `[0, hi]`.
+    pub(crate) fn up_to(hi: f64) -> Windows {
+        let mut w = Windows::EMPTY;
+        w.push(0., hi);
+        w
     }
 
     /// Whether the feasible set is `[T*, ∞)`: feasibility is monotone in `T`.
@@ -278,6 +285,87 @@ pub(crate) fn posicast_feasible<'w>(
     poly.windows(0.5 * dt, s, trial, scratch)
 }
 
+/// A time after which an accelerated-frame axis (TylerC, TylerAC) cannot
+/// be feasible, plus `extra`, or infinity where none is known.
+///
+/// A moving target that accelerates (`tf != 0`, `af != 0`) passes `v_max`
+/// for good at `tf + (±v_max - vf)/af`, and a motion that ends on it then
+/// is infeasible (its end velocity is the target's). The feasible times of
+/// such an axis are then one window that closes, which the memo's doubling
+/// can jump over; the search scans up to this time instead. `extra` is
+/// what a Posicast or shaped axis adds (its inner move ends that much
+/// earlier). Every other axis gives infinity (it has a closed form, or its
+/// feasible times do not end).
+#[must_use]
+pub(crate) fn horizon(profile: Profile, m: &Move, tf: f64, extra: f64) -> f64 {
+    if !profile.accelerated_frame() || tf == 0. || m.af == 0. {
+        return f64::INFINITY;
+    }
+    let t = tf + (m.v_max.copysign(m.af) - m.vf) / m.af + extra;
+    if t.is_finite() {
+        t
+    } else {
+        f64::INFINITY
+    }
+}
+
+/// The times at which an accelerated-frame axis (TylerC, TylerAC) meets
+/// every condition of its trial but the real-velocity check: a superset of
+/// its feasible times, as intervals, or `None` where the polynomials are
+/// not finite.
+///
+/// In Tyler's accelerated frame the move is a plain one toward a target
+/// whose position and velocity are still polynomials in `T` (less
+/// `af T²/2` and `af T`), so the trial's polynomial conditions have the
+/// same roots as a plain axis's, and the real target speed `|vfp| <= v_max`
+/// adds two; between roots the frame's part of the trial cannot change.
+/// The real-velocity check (not polynomial) can only take times away; the
+/// search scans each interval for the first multiple of `dt` that passes
+/// it too.
+#[must_use]
+pub(crate) fn accelerated_windows(profile: Profile, m: &Move, tf: f64) -> Option<Windows> {
+    if !profile.accelerated_frame() {
+        return None;
+    }
+    let (p, v) = target_poly(m, tf);
+    let poly = Poly {
+        v0: m.v0,
+        am: profile.mean_accel(m.a_max, m.af),
+        v_max: m.v_max,
+        c: [p[0] - m.p0, p[1], p[2] - 0.5 * m.af],
+        d: [v[0], v[1] - m.af],
+        read: 0.,
+    };
+    if !poly.finite() {
+        return None;
+    }
+    // The real target speed at v_max, and the coast velocity of the
+    // same-sign regions at ±v_max: in the frame the target's velocity
+    // itself can pass v_max, so v2 = (2e am dp - dv (v0 + vF)) /
+    // (2(e am T - dv)) can too. Each is a quadratic in T (see `Step8` in
+    // the solve).
+    let mut extra = [f64::NAN; 10];
+    if v[1] != 0. {
+        extra[0] = (m.v_max - v[0]) / v[1];
+        extra[1] = (-m.v_max - v[0]) / v[1];
+    }
+    let (am, v0, [c0, c1, c2], [d0, d1]) = (poly.am, m.v0, poly.c, poly.d);
+    let mut k = 2;
+    for e in [1f64, -1.] {
+        for w in [m.v_max, -m.v_max] {
+            let (r, nr) = roots(
+                2. * e * am * c2 - d1 * d1,
+                2. * e * am * c1 - 2. * d0 * d1 - 2. * w * e * am + 2. * w * d1,
+                2. * e * am * c0 - d0 * d0 + v0 * v0 + 2. * w * d0 - 2. * w * v0,
+            );
+            extra[k..k + nr].copy_from_slice(&r[..nr]);
+            k += 2;
+        }
+    }
+    let trial = |t| Solution::frame_feasible(profile, m, tf, t);
+    Some(poly.windows_general(0., 0., trial, &extra))
+}
+
 /// Real roots of `a x² + b x + c` (a linear or constant polynomial too).
 #[inline(always)]
 fn roots(a: f64, b: f64, c: f64) -> ([f64; 2], usize) {
@@ -368,6 +456,17 @@ fn pass_gap(g: Option<(f64, f64)>, cur: &mut f64, shift: f64, scratch: &mut Opti
 }
 
 impl Poly {
+    /// Whether every coefficient is finite and `am > 0`, all at once (the
+    /// sum is 0 exactly when every value is finite).
+    #[inline(always)]
+    fn finite(&self) -> bool {
+        let [c0, c1, c2] = self.c;
+        let [d0, d1] = self.d;
+        let z = crate::problem::zero_if_finite;
+        let zero = z(c0) + z(c1) + z(c2) + (z(d0) + z(d1) + z(self.am));
+        self.am > 0. && zero == 0.
+    }
+
     /// The feasible set for `τ >= lo`, moved to output time by `shift`.
     /// `trial` (in output time) classifies the intervals of the general case.
     /// `None` where the polynomials are not finite.
@@ -380,18 +479,13 @@ impl Poly {
         scratch: &'w mut Option<Windows>,
     ) -> Option<Feasible<'w>> {
         // All at once: the sum is 0 exactly when every value is finite.
-        let [c0, c1, c2] = self.c;
-        let [d0, d1] = self.d;
-        let am = self.am;
-        let z = crate::problem::zero_if_finite;
-        let zero = z(c0) + z(c1) + z(c2) + (z(d0) + z(d1) + z(am));
-        if !(am > 0. && zero == 0.) {
+        if !self.finite() {
             return None;
         }
         Some(if self.c[2] == 0. && self.d[1] == 0. {
             self.windows_constant_velocity(lo, shift, scratch)
         } else {
-            Feasible::of(scratch.insert(self.windows_general(lo, shift, trial)))
+            Feasible::of(scratch.insert(self.windows_general(lo, shift, trial, &[])))
         })
     }
 
@@ -440,8 +534,16 @@ impl Poly {
     /// Takes its arguments by value and is not inlined, so that the caller
     /// builds them only on this path (by reference, they were stored to
     /// memory on every call, the common constant-velocity one too).
+    /// `extra` are further roots where the trial may change (the
+    /// accelerated frame's real target speed).
     #[inline(never)]
-    fn windows_general(self, lo: f64, shift: f64, mut trial: impl FnMut(f64) -> bool) -> Windows {
+    fn windows_general(
+        self,
+        lo: f64,
+        shift: f64,
+        mut trial: impl FnMut(f64) -> bool,
+        extra: &[f64],
+    ) -> Windows {
         let mut w = Windows::EMPTY;
         let (am, vm, v0) = (self.am, self.v_max, self.v0);
         let [c0, c1, c2] = self.c;
@@ -477,9 +579,15 @@ impl Poly {
                 ((vm + v0) * (vm + v0) + n0 * n0) / (2. * am) - c0,
             ],
         ];
-        let mut pts = [0.; 21];
+        let mut pts = [0.; 33];
         pts[0] = lo;
         let mut n = 1;
+        for &x in extra.iter().take(10) {
+            if x > lo && x.is_finite() {
+                pts[n] = x;
+                n += 1;
+            }
+        }
         for [a, b, c] in polys {
             let (r, nr) = roots(a, b, c);
             for &x in &r[..nr] {
@@ -511,7 +619,7 @@ mod tests {
     use super::*;
 
     fn general(p: &Poly, lo: f64, trial: impl FnMut(f64) -> bool) -> Windows {
-        p.windows_general(lo, 0., trial)
+        p.windows_general(lo, 0., trial, &[])
     }
 
     /// For constant-velocity targets the trial-free analysis and the general

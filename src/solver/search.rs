@@ -116,16 +116,31 @@ pub fn steps(
     windows: Option<&Windows>,
     feasible: impl FnMut(f64) -> Result<bool, Error>,
 ) -> Result<f64, Error> {
-    steps_in(dt, family, rule, windows.map(Feasible::of), feasible)
+    steps_in(
+        dt,
+        family,
+        rule,
+        windows.map(Feasible::of),
+        || None,
+        feasible,
+    )
 }
 
 /// [`steps`] from the analysis as [`crate::closed`] gives it to the solver.
+///
+/// `superset` gives, for an axis without a closed form, intervals that hold
+/// all its feasible times, where they are known
+/// ([`crate::closed::accelerated_windows`], [`crate::closed::horizon`]):
+/// where the memo's search fails by its limits, each is scanned ([`scan`])
+/// instead of doubling past a window; with [`SearchRule::Shortest`] they
+/// are scanned up to the memo's answer too. It is called only then.
 #[inline(always)]
 pub(crate) fn steps_in(
     dt: f64,
     family: Family,
     rule: SearchRule,
     feasible: Option<Feasible<'_>>,
+    superset: impl FnOnce() -> Option<Windows>,
     mut trial: impl Trial,
 ) -> Result<f64, Error> {
     if rule == SearchRule::Literal {
@@ -157,9 +172,162 @@ pub(crate) fn steps_in(
         }
         None => {}
     }
-    match fastest(dt, family, |t| trial.feasible(t)) {
-        Err(e) if is_limit(e) => unlimited(dt, family, |t| trial.feasible(t)),
-        other => other,
+    let memo = fastest(dt, family, |t| trial.feasible(t));
+    let cap = match memo {
+        // The memo's answer, which Shortest may undercut.
+        Ok(t) if rule == SearchRule::Shortest => t,
+        Err(e) if is_limit(e) => f64::INFINITY,
+        other => return other,
+    };
+    let found = match superset() {
+        Some(w) => scan_all(dt, &w, cap, |t| trial.feasible(t))?,
+        None if cap < f64::INFINITY => None,
+        // Nothing known: every multiple from the first, then doubling.
+        None => scan(dt, 0., f64::INFINITY, &mut |t| trial.feasible(t))?.map(|n| n * dt),
+    };
+    match found {
+        Some(t) => Ok(t),
+        // Shortest found nothing before the memo's answer: the start of the
+        // stretch of feasible multiples that holds it.
+        None if cap < f64::INFINITY => {
+            let n = (cap / dt).round();
+            Ok(stretch_start(dt, n, &mut |t| trial.feasible(t))? * dt)
+        }
+        None => Err(family.k_big()),
+    }
+}
+
+/// The first multiple of the stretch of feasible multiples of `dt` that
+/// holds the feasible `n`: back by doubling steps to an infeasible one (or
+/// to 0), then a bisection, so that the answer's predecessor is infeasible.
+fn stretch_start(
+    dt: f64,
+    n: f64,
+    feasible: &mut impl FnMut(f64) -> Result<bool, Error>,
+) -> Result<f64, Error> {
+    let (mut lo, mut hi, mut step) = (0., n, 1.);
+    loop {
+        let k = n - step;
+        if k < 1. {
+            break;
+        }
+        if feasible(k * dt)? {
+            hi = k;
+            step *= 2.;
+        } else {
+            lo = k;
+            break;
+        }
+    }
+    while hi - lo > 1. {
+        let mid = (0.5 * (lo + hi)).floor();
+        if feasible(mid * dt)? {
+            hi = mid;
+        } else {
+            lo = mid;
+        }
+    }
+    Ok(hi)
+}
+
+/// The first feasible multiple of `dt` in any of the intervals `w` before
+/// `cap`, in order ([`scan`]).
+fn scan_all(
+    dt: f64,
+    w: &Windows,
+    cap: f64,
+    mut feasible: impl FnMut(f64) -> Result<bool, Error>,
+) -> Result<Option<f64>, Error> {
+    for (lo, hi) in w.iter() {
+        if lo >= cap {
+            break;
+        }
+        if let Some(n) = scan(dt, lo, hi.min(cap), &mut feasible)? {
+            if n * dt <= cap {
+                return Ok(Some(n * dt));
+            }
+        }
+    }
+    Ok(None)
+}
+
+/// Multiples a scan tries one by one, and samples it takes of a longer
+/// interval before it bisects.
+const SCAN_SAMPLES: f64 = 4096.;
+
+/// Multiples a scan of an unbounded interval tries one by one before it
+/// doubles its steps (only where the memo's search failed by its limits
+/// and nothing bounds the feasible times).
+const SCAN_DENSE: f64 = 16384.;
+
+/// The first feasible multiple `n` of `dt` in `[lo, hi]` (`hi` may be
+/// infinite), for an axis whose feasible times lie in such intervals but
+/// have no closed form (TylerC: its real-velocity check can take times
+/// away from any of them).
+///
+/// Up to 4,096 multiples are tried in turn. Beyond, 4,096 evenly spaced
+/// multiples are (of an unbounded interval: the first 16,384, then ever
+/// doubling steps up to 2^53), and between the first feasible one and the
+/// infeasible probe before it a bisection finds where feasibility begins:
+/// `n` feasible and `n - 1` not, always. A stretch of feasible times
+/// shorter than the probes' spacing, before the first one found, would be
+/// passed over.
+fn scan(
+    dt: f64,
+    lo: f64,
+    hi: f64,
+    feasible: &mut impl FnMut(f64) -> Result<bool, Error>,
+) -> Result<Option<f64>, Error> {
+    // A margin either side for the rounding of the interval's ends (roots
+    // of polynomials, good to some ulps of their coefficients' size) and
+    // of lo/dt and hi/dt.
+    let n_lo = ((lo / dt * (1. - 1e-9)).floor() - 1.).max(1.);
+    let n_hi = if hi < f64::INFINITY {
+        ((hi / dt * (1. + 1e-9)).ceil() + 1.).min(MAX_STEPS)
+    } else {
+        MAX_STEPS
+    };
+    if !(n_lo <= n_hi) {
+        return Ok(None);
+    }
+    let stride = if hi < f64::INFINITY {
+        ((n_hi - n_lo) / SCAN_SAMPLES).max(1.)
+    } else {
+        1.
+    };
+    // The probes: n_lo + k*stride, and past 4,096 of them on an unbounded
+    // interval, doubling steps.
+    let mut below = n_lo - 1.;
+    let mut k = 0.;
+    loop {
+        let step = if hi == f64::INFINITY && k > SCAN_DENSE {
+            SCAN_DENSE * 2f64.powi((k - SCAN_DENSE) as i32)
+        } else {
+            k * stride
+        };
+        let n = (n_lo + step).floor().max(below + 1.);
+        if n > n_hi {
+            return Ok(None);
+        }
+        if feasible(n * dt)? {
+            if k == 0. {
+                // The interval's first multiple: its start may be rounded
+                // past the true one, so look back from it.
+                return stretch_start(dt, n, feasible).map(Some);
+            }
+            let (mut a, mut b) = (below, n);
+            while b - a > 1. {
+                let mid = (0.5 * (a + b)).floor();
+                if feasible(mid * dt)? {
+                    b = mid;
+                } else {
+                    a = mid;
+                }
+            }
+            return Ok(Some(b));
+        }
+        below = n;
+        k += 1.;
     }
 }
 
@@ -234,33 +402,6 @@ fn first_multiple(
         n -= 1.;
     }
     Ok(None)
-}
-
-/// The memo's search without its trial limit, doubling up to 2^53 steps.
-fn unlimited(
-    dt: f64,
-    family: Family,
-    mut feasible: impl FnMut(f64) -> Result<bool, Error>,
-) -> Result<f64, Error> {
-    let mut k_trial: u64 = 1;
-    while !feasible(k_trial as f64 * dt)? {
-        k_trial *= 2;
-        if k_trial as f64 > MAX_STEPS {
-            return Err(family.k_big());
-        }
-    }
-    // Invariant: k infeasible (or 0), k + 2*step feasible.
-    let mut hi = k_trial;
-    let mut k = k_trial / 2;
-    while hi - k > 1 {
-        let mid = k + (hi - k) / 2;
-        if feasible(mid as f64 * dt)? {
-            hi = mid;
-        } else {
-            k = mid;
-        }
-    }
-    Ok(hi as f64 * dt)
 }
 
 /// Searches for the smallest `T = n*dt` for which `feasible(T)` holds: the
