@@ -342,3 +342,68 @@ fn readme_transcripts_are_current() {
     }
     assert!(checked >= 2, "{checked}");
 }
+
+/// examples/limits.toml with az's safe angle set to `safe` (one file per
+/// value, in a per-process directory).
+fn config_with_az_safe(safe: &str) -> String {
+    let text = std::fs::read_to_string(std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(CFG))
+        .unwrap();
+    let (head, el) = text.split_once("[el]").unwrap();
+    assert_eq!(head.matches("safe = 0.0\n").count(), 1);
+    let text = format!(
+        "{}[el]{el}",
+        head.replace("safe = 0.0\n", &format!("safe = {safe}\n"))
+    );
+    let dir = std::env::temp_dir().join(format!("jm-safe-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join(format!("safe-{safe}.toml"));
+    std::fs::write(&path, text).unwrap();
+    path.to_string_lossy().into_owned()
+}
+
+/// A safe angle on a limit: `jm scan safe` accepts the plan from this
+/// state (exit 0) and `jm scan estop` watching the same plan does not
+/// brake it (exit 0; it used to, at the last sample, a rounding past
+/// az max). A safe angle beyond a limit is refused by the configuration
+/// check, naming the key.
+#[test]
+fn safe_and_estop_agree_on_a_safe_angle_at_a_limit() {
+    let p = config_with_az_safe("50000.0");
+    let state = "39393.902992125324,41269.016367907985,-15851.497958084907,-29473.204663059754";
+    let args = |cmd| {
+        [
+            "scan",
+            cmd,
+            "--config",
+            &p,
+            "--state",
+            state,
+            "--profile",
+            "versine",
+            "--json",
+        ]
+        .map(str::to_string)
+    };
+    let run = |cmd| {
+        let a = args(cmd);
+        jm(&a.iter().map(String::as_str).collect::<Vec<_>>())
+    };
+    let safe = run("safe");
+    assert_eq!(safe.status.code(), Some(0), "{safe:?}");
+    let j = json(&safe);
+    assert_eq!(j["within_limits"], true);
+    assert_eq!(j["estop"], serde_json::Value::Null);
+    let estop = run("estop");
+    assert_eq!(estop.status.code(), Some(0), "{estop:?}");
+    let j = json(&estop);
+    assert_eq!(j["stopped"], false);
+    assert_eq!(j["inside"], true);
+    assert!((f(&j["last"]["az"]["angle"]) - 50_000.).abs() < 1e-6, "{j}");
+    for bad in ["50000.5", "-60000.0"] {
+        let p = config_with_az_safe(bad);
+        assert_bad_input(
+            &jm(&["scan", "safe", "--config", &p, "--state", "0,0,0,0"]),
+            "`az.safe` must lie within the axis's limits [min, max]",
+        );
+    }
+}

@@ -211,3 +211,102 @@ fn the_monitor_brakes_every_memo_plan_that_passes_a_limit() {
     }
     assert!(braked > 300, "{braked}");
 }
+
+/// A safe angle on a position limit: the plans arrive at rest on the limit,
+/// their last samples only within rounding of it. `jm scan safe` and
+/// `jm scan estop` must agree on every such plan (random states, as
+/// examples/limits.toml with each axis's safe angle moved onto each of its
+/// limits in turn): a plan the safing accepts (rate and position limits
+/// met, no e-stop) is never braked by the look-ahead monitor, the monitor
+/// brakes exactly the plans the safing hands to the e-stop, and the memo's
+/// own plan is braked exactly when it passes a limit.
+#[test]
+fn a_safe_angle_on_a_limit_is_reached_without_an_estop() {
+    let mut r = Rng::new(44);
+    let (mut accepted, mut on_limit, mut memo_braked) = (0, 0, 0);
+    let base = limits_toml();
+    let mut variants = Vec::new();
+    for axis in [jm::hirdls::MirrorAxis::Az, jm::hirdls::MirrorAxis::El] {
+        for on_max in [true, false] {
+            let mut c = base;
+            let a = match axis {
+                jm::hirdls::MirrorAxis::Az => &mut c.az,
+                jm::hirdls::MirrorAxis::El => &mut c.el,
+            };
+            a.safe = if on_max { a.max } else { a.min };
+            variants.push((axis, c.check().unwrap()));
+        }
+    }
+    for (axis, c) in &variants {
+        let a = c.axis(*axis);
+        for p in [
+            AccelProfile::Constant,
+            AccelProfile::SineBell,
+            AccelProfile::Versine,
+        ] {
+            for _ in 0..400 {
+                let s = random_state(&mut r, c);
+                let plan = SafingPlan::from_state(s, 0., c, p).unwrap();
+                let stop = Monitor::LookAhead
+                    .run_plan(&plan, c, SAFING_MONITOR_HZ)
+                    .unwrap();
+                let ok = plan.speed_limit_met && plan.within_limits && plan.estop.is_none();
+                if ok {
+                    assert_eq!(stop, None, "{axis:?} {p:?} {s:?}: {plan:?}");
+                    accepted += 1;
+                    // It ends on the limit, to within rounding.
+                    let (az, el) = plan.commanded(f64::INFINITY);
+                    let end = match axis {
+                        jm::hirdls::MirrorAxis::Az => az.angle,
+                        jm::hirdls::MirrorAxis::El => el.angle,
+                    };
+                    assert!((end - a.safe).abs() <= a.limit_tolerance(), "{end}");
+                    on_limit += usize::from(plan.interval > 0.);
+                }
+                assert_eq!(stop, plan.estop, "{axis:?} {p:?} {s:?}: {plan:?}");
+                let memo = plan.memo(c).unwrap();
+                let memo_stop = Monitor::LookAhead
+                    .run_plan(&memo, c, SAFING_MONITOR_HZ)
+                    .unwrap();
+                assert_eq!(
+                    memo_stop.is_none(),
+                    memo.within_limits,
+                    "{axis:?} {p:?} {s:?}: {memo:?}"
+                );
+                memo_braked += usize::from(memo_stop.is_some());
+            }
+        }
+    }
+    // Most plans are accepted, and both outcomes of the memo's plan occur.
+    assert!(
+        accepted > 4000 && on_limit == accepted,
+        "{accepted} {on_limit}"
+    );
+    assert!(memo_braked > 500, "{memo_braked}");
+}
+
+/// The first plan the monitor used to brake: from this state with az's
+/// safe angle on az max, the versine plan's last sample lay a rounding
+/// beyond 50,000 with a rate of 1e-4 toward it.
+#[test]
+fn the_plan_ending_a_rounding_past_the_limit_is_not_braked() {
+    let mut c = limits_toml();
+    c.az.safe = c.az.max;
+    let c = c.check().unwrap();
+    let s = MirrorState {
+        az: 39393.902992125324,
+        el: 41269.016367907985,
+        az_rate: -15851.497958084907,
+        el_rate: -29473.204663059754,
+    };
+    let plan = SafingPlan::from_state(s, 0., &c, AccelProfile::Versine).unwrap();
+    assert!(plan.within_limits && plan.speed_limit_met && plan.estop.is_none());
+    assert_eq!(
+        Monitor::LookAhead.run_plan(&plan, &c, SAFING_MONITOR_HZ),
+        Ok(None)
+    );
+    // The tolerance is what it says: a rounding, not a margin.
+    assert_eq!(c.az.limit_tolerance(), 5e-5);
+    assert!(!can_stop(&c.az, c.az.max + 1e-4, 0.));
+    assert!(can_stop(&c.az, c.az.max + 1e-11, 1e-4));
+}

@@ -428,8 +428,7 @@ impl Watched {
     }
 
     fn inside(&self, cfg: &Config) -> [bool; 2] {
-        [(self.last[0].0, &cfg.az), (self.last[1].0, &cfg.el)]
-            .map(|(x, a)| a.min <= x && x <= a.max)
+        [(self.last[0].0, &cfg.az), (self.last[1].0, &cfg.el)].map(|(x, a)| a.within(x))
     }
 
     fn json(&self, cfg: &Config) -> Result<Value, String> {

@@ -5,6 +5,19 @@ use super::error::{InputError, UNUSABLE};
 
 use super::table::MirrorState;
 
+/// The relative tolerance on the position limits: an angle beyond a limit
+/// by at most this fraction of the limits' magnitude counts as on the limit
+/// ([`AxisConfig::limit_tolerance`]). 1e-9 is far above the rounding of a
+/// plan's or a table's angles (about 1e-16 of their magnitude, times the
+/// few operations that make them) and far below any physical meaning (0.05
+/// nrad for limits of 50,000 urad).
+///
+/// ```
+/// let a = jm::hirdls::AxisConfig::example();
+/// assert_eq!(a.limit_tolerance(), jm::hirdls::LIMIT_TOLERANCE * a.max);
+/// ```
+pub const LIMIT_TOLERANCE: f64 = 1e-9;
+
 /// One axis's limits and motor model.
 ///
 /// Power model (stated in the report): torque `= J*alpha + spring*(theta -
@@ -321,16 +334,29 @@ impl AxisConfig {
 
     /// The first parameter that is not usable, by name: every value finite
     /// and in the numeric domain (0, or a magnitude from 1e-100 to 1e100),
-    /// `min < max`, the limits and accelerations positive, `K_t` non-zero.
+    /// `min < max`, the limits and accelerations positive, `K_t` non-zero,
+    /// and the safe angle within `[min, max]` (on a limit is allowed).
     ///
     /// ```
     /// let mut a = jm::hirdls::AxisConfig::example();
     /// a.rate_max = 0.0;
     /// assert_eq!(a.check().unwrap_err().location, "rate_max");
+    /// let mut a = jm::hirdls::AxisConfig::example();
+    /// a.safe = a.max;
+    /// assert!(a.check().is_ok());
+    /// a.safe = a.max + 1.0;
+    /// assert_eq!(a.check().unwrap_err().to_string(), "safe: must lie within the axis's limits [min, max]");
     /// ```
     pub fn check(&self) -> Result<(), InputError> {
         self.unusable()
-            .map_err(|name| InputError::new(name, UNUSABLE))
+            .map_err(|name| InputError::new(name, UNUSABLE))?;
+        // Safing ends at rest at the safe angle: one outside the limits
+        // would be a plan that passes them by design.
+        InputError::require(
+            self.min <= self.safe && self.safe <= self.max,
+            "safe",
+            "must lie within the axis's limits [min, max]",
+        )
     }
 
     fn unusable(&self) -> Result<(), &'static str> {
@@ -375,6 +401,41 @@ impl AxisConfig {
             });
         }
         Ok(())
+    }
+
+    /// How far beyond a position limit an angle may lie and still count as
+    /// on it: [`LIMIT_TOLERANCE`] times the larger of `|min|` and `|max|`.
+    ///
+    /// A motion that arrives at rest on a limit (a safe angle on a limit, a
+    /// brake that stops there) ends there only to within rounding; the
+    /// safing plans ([`SafingPlan::within_limits`](super::SafingPlan::within_limits)),
+    /// the e-stop monitor ([`can_stop`](super::can_stop),
+    /// [`EStop::inside`](super::EStop::inside)) and the pretest all judge
+    /// the limits by [`AxisConfig::within`], so none of them refuses what
+    /// another accepts.
+    ///
+    /// ```
+    /// let a = jm::hirdls::AxisConfig { min: -50_000.0, max: 20_000.0, ..jm::hirdls::AxisConfig::example() };
+    /// assert_eq!(a.limit_tolerance(), 5e-5); // 1e-9 of 50,000
+    /// ```
+    #[must_use]
+    pub fn limit_tolerance(&self) -> f64 {
+        LIMIT_TOLERANCE * self.min.abs().max(self.max.abs())
+    }
+
+    /// Whether `angle` is within `[min, max]`, each limit widened by
+    /// [`AxisConfig::limit_tolerance`] (the one test of the position
+    /// limits).
+    ///
+    /// ```
+    /// let a = jm::hirdls::AxisConfig::example(); // +-50,000
+    /// assert!(a.within(50_000.0) && a.within(50_000.0 + 1e-6) && a.within(-50_000.0));
+    /// assert!(!a.within(50_000.001) && !a.within(f64::NAN));
+    /// ```
+    #[must_use]
+    pub fn within(&self, angle: f64) -> bool {
+        let tol = self.limit_tolerance();
+        self.min - tol <= angle && angle <= self.max + tol
     }
 
     /// Copper loss at acceleration `alpha` and angle `theta`: the power model

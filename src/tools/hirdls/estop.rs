@@ -32,19 +32,31 @@ pub fn critical_rate(c: &AxisConfig, angle: f64, rate: f64) -> f64 {
 }
 
 /// Whether a state can still stop inside the limits by braking at
-/// `alpha_E` (inside them and not beyond Eq. 10's critical rate).
+/// `alpha_E`: inside them and not beyond Eq. 10's critical rate, both
+/// judged with each limit widened by [`AxisConfig::limit_tolerance`], so
+/// that a motion arriving at rest on a limit (to within rounding) is not
+/// braked.
 ///
 /// ```
-/// let c = jm::hirdls::AxisConfig { max: 100.0, emergency_accel: 50.0, ..jm::hirdls::AxisConfig::example() };
-/// assert!(jm::hirdls::can_stop(&c, 0.0, 100.0));
-/// assert!(!jm::hirdls::can_stop(&c, 0.0, 100.1));
+/// use jm::hirdls::{can_stop, AxisConfig};
+/// let c = AxisConfig { max: 100.0, emergency_accel: 50.0, ..AxisConfig::example() };
+/// assert!(can_stop(&c, 0.0, 100.0));
+/// assert!(!can_stop(&c, 0.0, 100.1));
+/// // On the limit at rest, or a rounding past it creeping to rest: can stop.
+/// assert!(can_stop(&c, 100.0, 0.0) && can_stop(&c, 100.0 + 1e-12, 1e-6));
+/// assert!(!can_stop(&c, 100.001, 0.0));
 /// ```
 #[must_use]
 pub fn can_stop(c: &AxisConfig, angle: f64, rate: f64) -> bool {
-    if !(c.min <= angle && angle <= c.max) {
+    if !c.within(angle) {
         return false;
     }
-    let wc = critical_rate(c, angle, rate);
+    let widened = AxisConfig {
+        min: c.min - c.limit_tolerance(),
+        max: c.max + c.limit_tolerance(),
+        ..*c
+    };
+    let wc = critical_rate(&widened, angle, rate);
     if rate >= 0. {
         rate <= wc
     } else {
@@ -163,7 +175,8 @@ pub struct EStop {
 }
 
 impl EStop {
-    /// Whether both axes came to rest inside their limits.
+    /// Whether both axes came to rest inside their limits
+    /// ([`AxisConfig::within`]).
     ///
     /// ```
     /// # use jm::hirdls::{Config, Monitor, Motion, ScanTable, AccelProfile};
@@ -176,7 +189,7 @@ impl EStop {
     pub fn inside(&self, c: &Config) -> bool {
         [(&self.az, &c.az), (&self.el, &c.el)]
             .iter()
-            .all(|(b, a)| a.min <= b.stop_angle && b.stop_angle <= a.max)
+            .all(|(b, a)| a.within(b.stop_angle))
     }
 }
 

@@ -32,7 +32,7 @@ mod report;
 mod safing;
 mod table;
 
-pub use config::{AxisConfig, CheckedConfig, Config, Motor};
+pub use config::{AxisConfig, CheckedConfig, Config, Motor, LIMIT_TOLERANCE};
 pub use error::InputError;
 pub use estop::{can_stop, critical_rate, Braking, EStop, Monitor};
 pub use interp::{AccelProfile, AxisState, MirrorAxis, Motion, Samples, Segment, MAX_SAMPLES};

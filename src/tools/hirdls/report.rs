@@ -280,10 +280,10 @@ impl Report {
                         limit,
                     })
                 };
-                if st.min.0 < c.min {
+                if !c.within(st.min.0) {
                     flag(ViolationKind::Angle, st.min.0, c.min);
                 }
-                if st.max.0 > c.max {
+                if !c.within(st.max.0) {
                     flag(ViolationKind::Angle, st.max.0, c.max);
                 }
                 if st.rate.0.abs() > c.rate_max {

@@ -150,9 +150,10 @@ impl Travel {
         t
     }
 
-    /// Whether it stays within `[min, max]` of the axis.
+    /// Whether it stays within `[min, max]` of the axis
+    /// ([`AxisConfig::within`], as the e-stop monitor judges it).
     fn inside(&self, c: &AxisConfig) -> bool {
-        c.min <= self.min && self.max <= c.max
+        c.within(self.min) && c.within(self.max)
     }
 }
 
@@ -291,7 +292,10 @@ pub struct SafingPlan {
     /// How the plan was made.
     pub method: SafingMethod,
     /// Both axes stay within `[min, max]` for the whole plan (for
-    /// [`SafingMethod::EStop`]: both come to rest inside them).
+    /// [`SafingMethod::EStop`]: both come to rest inside them), judged as
+    /// the e-stop monitor judges them ([`AxisConfig::within`]): a plan
+    /// with this set that meets the rate limit is never braked by the
+    /// look-ahead [`Monitor`].
     pub within_limits: bool,
     /// The axis and the limit the memo's plan would pass, if it would.
     pub limit_passed: Option<(MirrorAxis, f64)>,
@@ -553,9 +557,9 @@ impl<'c> Request<'c> {
             profile,
         } = *self;
         let passed = |a: &AxisSafing, c: &AxisConfig| {
-            if a.travel.max > c.max {
+            if !c.within(a.travel.max) {
                 Some(c.max)
-            } else if a.travel.min < c.min {
+            } else if !c.within(a.travel.min) {
                 Some(c.min)
             } else {
                 None
