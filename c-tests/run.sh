@@ -25,7 +25,7 @@ step() { local name=$1; shift; if "$@" >"$build/$name.log" 2>&1; then ok "$name"
 [ -f "$lib/libjm.so" ] && [ -f "$lib/libjm.a" ] || { echo "no libjm.so/libjm.a in $lib (run make)"; exit 1; }
 command -v valgrind >/dev/null || { echo "valgrind is not installed (apt-get install valgrind; .ci/run does)"; exit 1; }
 
-# The header alone, under each dialect the issue names.
+# The header alone, as C89, C11 and C++.
 printf '#include "jmInclude.h"\nint main(void) { struct jmPS *p = 0; enum jmCalc m = jmFastest; (void)p; (void)m; return (int)jmNoError; }\n' > "$build/header_only.c"
 cp "$build/header_only.c" "$build/header_only.cpp"
 step header-c89 gcc -std=c89 -pedantic -Wall -Wextra -Werror $inc -c "$build/header_only.c" -o "$build/h89.o"
@@ -71,8 +71,12 @@ for t in test_layout test_errors test_loop test_threads test_hirdls test_multifa
   step "run-$t" bash -c "cd '$build' && $vg ./$t"
   grep -h "passed," "$build/run-$t.log" | sed 's/^/     /'
 done
+# Tables larger than a 683 MiB address space are hirdlsOutOfMemory, never
+# an abort (outside valgrind, which needs more than that itself).
+step run-test_hirdls-huge bash -c "ulimit -v 700000 && cd '$build' && ./test_hirdls huge"
+grep -h "passed," "$build/run-test_hirdls-huge.log" | sed 's/^/     /'
 
-# What the generators allocate (issue 8): valgrind's count of heap blocks
+# What the generators allocate: valgrind's count of heap blocks
 # for 11 rounds of test_alloc less that for 1 round is 10 rounds' worth:
 # nothing for the four jmFastestTime calls, and for jmFastest on two axes
 # its table alone, three columns an axis and the struct (7 blocks).

@@ -1,6 +1,9 @@
 /* test_hirdls.c -- the HIRDLS C API (hirdls.h): tables from CSV with line
    and column errors, interpolation, the pretest, safing, the emergency stop,
-   NULL pointers and bad enums, and every status message. */
+   NULL pointers and bad enums, and every status message.
+   `test_hirdls huge` instead feeds tables larger than the address space
+   that run.sh gives it (ulimit -v 700000, about 683 MiB; not under
+   valgrind): each is hirdlsOutOfMemory, never an abort. */
 #include <math.h>
 #include <string.h>
 #include "hirdls.h"
@@ -20,7 +23,42 @@ static HirdlsConfig config(void)
   return c;
 }
 
-int main(void)
+/* Tables too large for a 683 MiB address space. The text is rows of
+   "1,0,0,0,0" (10 bytes); an entry takes 40 bytes, its motion 128. */
+static int huge(void)
+{
+  const char *head = "dt,az,el,az_rate,el_rate\n";
+  size_t hl = strlen(head), n = 20000000UL, i;
+  HirdlsTable *t = NULL;
+  HirdlsMotion *m = NULL;
+  HirdlsReport r;
+  HirdlsConfig c = config();
+  int line = -1, col = -1;
+  char *csv = (char *)malloc(hl + n * 10 + 1); /* 200 MB */
+  CHECK(csv != NULL);
+  if (csv == NULL) return check_summary("test_hirdls huge");
+  memcpy(csv, head, hl);
+  for (i = 0; i < n; i++) memcpy(csv + hl + i * 10, "1,0,0,0,0\n", 10);
+  csv[hl + n * 10] = '\0';
+  /* 20 million entries (800 MB) do not fit beside their text */
+  CHECK_CODE(hirdlsTableFromCsv(csv, NULL, &t, &line, &col), hirdlsOutOfMemory);
+  CHECK(t == NULL && line == -1 && col == -1); /* nothing made, no position */
+  /* 5 million (200 MB, 335 MB reserved) fit; their motion (640 MB) does not */
+  csv[hl + 5000000UL * 10] = '\0';
+  CHECK_CODE(hirdlsTableFromCsv(csv, NULL, &t, &line, &col), hirdlsOk);
+  free(csv);
+  CHECK(hirdlsTableLength(t) == 5000000);
+  CHECK_CODE(hirdlsMotionNew(t, 2, &m), hirdlsOutOfMemory);
+  CHECK(m == NULL);
+  /* the pretest reads the entries in constant memory: it runs */
+  CHECK_CODE(hirdlsPretest(t, &c, 0, &r), hirdlsOk);
+  CHECK(r.n_violations == 0 && r.duration == 5e6);
+  hirdlsTableFree(t);
+  CHECK(strcmp(hirdlsStrError(hirdlsOutOfMemory), "out of memory: the table is too large for the memory available") == 0);
+  return check_summary("test_hirdls huge");
+}
+
+int main(int argc, char **argv)
 {
   const char *csv = "dt,az,el,az_rate,el_rate\n# two steps\n0.5,1000,-2000,0,0\n0.5,1000,-2000,0,0\n";
   HirdlsTable *t = NULL;
@@ -32,6 +70,7 @@ int main(void)
   HirdlsState st;
   HirdlsConfig c = config();
   int line = 0, col = 0, stopped = -1, i;
+  if (argc > 1 && strcmp(argv[1], "huge") == 0) return huge();
 
   /* tables */
   CHECK_CODE(hirdlsTableFromCsv(csv, &c.initial, &t, &line, &col), hirdlsOk);
@@ -125,7 +164,7 @@ int main(void)
     CHECK_CODE(hirdlsAxisWithMotor(&ax, NULL, &out), hirdlsNullPointer);
     CHECK_CODE(hirdlsAxisWithMotor(&ax, &mo, NULL), hirdlsNullPointer);
   }
-  /* issue 9's reproducer (rates as examples/limits.toml): the memo's plan
+  /* the first plan found to pass a limit (rates as examples/limits.toml): the memo's plan
      would pass az max 50000; braking first stops at 46125 and stays inside */
   c.az.rate_max = 40000.; c.el.rate_max = 40000.; c.el.safe = -10000.;
   st.az = 40000.; st.el = -10000.; st.az_rate = 35000.; st.el_rate = 0.;
@@ -162,7 +201,7 @@ int main(void)
   hirdlsMotionFree(NULL);
 
   /* messages */
-  for (i = 0; i <= hirdlsBadAlternative; i++) CHECK(hirdlsStrError(i) != NULL && strlen(hirdlsStrError(i)) > 0);
+  for (i = 0; i <= hirdlsOutOfMemory; i++) CHECK(hirdlsStrError(i) != NULL && strlen(hirdlsStrError(i)) > 0);
   CHECK(strcmp(hirdlsStrError(hirdlsCsvError), "malformed scan-table CSV") == 0);
   CHECK(strcmp(hirdlsStrError(99), "unknown HIRDLS status") == 0);
   return check_summary("test_hirdls");

@@ -14,6 +14,11 @@
 #include <stdint.h>
 
 /*
+ The tolerance on the position limits, relative to their magnitude.
+ */
+#define HIRDLS_LIMIT_TOLERANCE 1e-9
+
+/*
  The most samples one request may take (C: hirdlsEmergencyMonitor): 10^8.
  */
 #define HIRDLS_MAX_SAMPLES 100000000
@@ -57,7 +62,11 @@ typedef enum HirdlsStatus {
   /*
    The safing alternative is not 1, 2 or 3.
    */
-  hirdlsBadAlternative
+  hirdlsBadAlternative,
+  /*
+   Memory for a table, motion or report could not be had (nothing is made).
+   */
+  hirdlsOutOfMemory
 } HirdlsStatus;
 
 /*
@@ -415,7 +424,7 @@ extern "C" {
 #endif /* __cplusplus */
 
 /*
- Parses a scan table from CSV text (header `dt,az,el,az_rate,el_rate`).
+ Parses a scan table from CSV text; hirdlsOutOfMemory if it does not fit.
  */
 int hirdlsTableFromCsv(const char *csv,
                        const struct HirdlsState *initial,
@@ -434,7 +443,7 @@ int hirdlsTableLength(const struct HirdlsTable *t);
 void hirdlsTableFree(struct HirdlsTable *t);
 
 /*
- Interpolates a table with a profile (0 const, 1 sine bell, 2 versine).
+ Interpolates a table with a profile (0 const, 1 sine bell, 2 versine); may be hirdlsOutOfMemory.
  */
 int hirdlsMotionNew(const struct HirdlsTable *t, int profile, struct HirdlsMotion **out);
 
@@ -454,7 +463,7 @@ int hirdlsMotionEval(const struct HirdlsMotion *m, int axis, double t, struct Hi
 void hirdlsMotionFree(struct HirdlsMotion *m);
 
 /*
- The pretest report of a table under a configuration and profile.
+ The pretest report of a table under a configuration and profile; may be hirdlsOutOfMemory.
  */
 int hirdlsPretest(const struct HirdlsTable *t,
                   const struct HirdlsConfig *cfg,

@@ -626,12 +626,14 @@ fn hirdls_parameters_are_in_the_domain() {
     refused(&r, "config az: gives a result that is not finite");
 }
 
-/// Row 12: a 50 MB CSV field and a 20 MB TOML key are quoted in at most
+/// Row 12: a 10 MiB CSV field and a 3 MiB TOML key (each under its
+/// input's size cap) are quoted in at most
 /// 80 characters.
 #[cfg(feature = "cli")]
 #[test]
 fn errors_quote_little_of_the_input() {
-    let field = "x".repeat(50 << 20);
+    // Under the caps on a table (16 MiB) and a configuration (4 MiB).
+    let field = "x".repeat(10 << 20);
     let csv = format!("dt,az,el,az_rate,el_rate\n1,{field},0,0,0\n");
     let r = jm_bounded(
         &["scan", "check", "-", "--config", CFG],
@@ -641,7 +643,7 @@ fn errors_quote_little_of_the_input() {
     );
     refused(&r, "stdin: line 2, column 3: `xxxxxxxxxx");
     assert!(
-        r.3.contains("... (52428800 bytes)` is not a number"),
+        r.3.contains("... (10485760 bytes)` is not a number"),
         "{}",
         r.3
     );
@@ -652,11 +654,7 @@ fn errors_quote_little_of_the_input() {
         .unwrap();
     std::fs::write(
         &p,
-        good.replacen(
-            "[az]\n",
-            &format!("[az]\n{} = 1\n", "k".repeat(20 << 20)),
-            1,
-        ),
+        good.replacen("[az]\n", &format!("[az]\n{} = 1\n", "k".repeat(3 << 20)), 1),
     )
     .unwrap();
     let r = jm_bounded(
@@ -754,4 +752,166 @@ fn output_paths_are_checked() {
     assert!(!dir.join(".svg").exists() && !dir.join(".png").exists());
     let r = jm_bounded(&["figures", ""], 200 * MB, SEC, "");
     refused(&r, "OUTDIR is empty");
+}
+
+/// `n` scan-table rows of "1,0,0,0,0" (10 bytes each) under the header.
+fn rows(n: usize) -> String {
+    let mut s = String::from("dt,az,el,az_rate,el_rate\n");
+    s.reserve(10 * n);
+    for _ in 0..n {
+        s.push_str("1,0,0,0,0\n");
+    }
+    s
+}
+
+/// A scan table, its motion and its pretest's violations are held
+/// fallibly: past the memory there is, each is an error, never an abort.
+/// In 300 MB, 5 million entries (50 MB of text, 200 MB of entries as they
+/// grow to 335 MB) do not fit; 2 million entries fit in 120 MB, but not
+/// beside their motion (256 MB) in 250; 3 million entries each passing az
+/// max fit, but not beside their violations (134 MB as they grow) in 200.
+/// And a line of 50 million fields is an extra field in 150 MB: a line's
+/// fields are not collected.
+#[test]
+fn hirdls_tables_too_big_for_memory_are_errors() {
+    use jm::hirdls::{
+        AccelProfile, Config, CsvErrorKind, Entry, MirrorState, Motion, Report, ScanTable,
+    };
+    let name = "hirdls_tables_too_big_for_memory_are_errors";
+    for headroom in [300 * MB, 250 * MB, 200 * MB, 150 * MB] {
+        let r = bounded(name, Some(headroom), Duration::from_secs(120), || {
+            let h: u64 = std::env::var(HEADROOM).unwrap().parse().unwrap();
+            let s0 = MirrorState::default();
+            if h == 300 * MB {
+                let e = ScanTable::from_csv(s0, &rows(5_000_000)).unwrap_err();
+                assert_eq!(e.kind, CsvErrorKind::OutOfMemory);
+                assert!(e.line > 1_000_000 && e.line < 5_000_000, "{e}");
+                assert_eq!(
+                    e.to_string(),
+                    format!(
+                        "line {}, column 1: the table has more entries than memory holds",
+                        e.line
+                    )
+                );
+            } else if h == 250 * MB {
+                let t =
+                    ScanTable::new(s0, vec![Entry::new(1., 0., 0., 0., 0.); 2_000_000]).unwrap();
+                let e = Motion::try_new(&t, AccelProfile::Constant).unwrap_err();
+                assert!(e.is_out_of_memory());
+                assert_eq!(e.to_string(), "table: has more entries than memory holds");
+            } else if h == 150 * MB {
+                let wide = format!(
+                    "dt,az,el,az_rate,el_rate\n1,2,3,4,5{}\n",
+                    ",".repeat(50_000_000)
+                );
+                let e = ScanTable::from_csv(s0, &wide).unwrap_err();
+                assert_eq!(
+                    (e.line, e.column, e.kind),
+                    (2, 11, CsvErrorKind::ExtraField)
+                );
+            } else {
+                let t = ScanTable::new(s0, vec![Entry::new(1., 99_000., 0., 0., 0.); 3_000_000])
+                    .unwrap();
+                let c = Config::example().check().unwrap();
+                let e = Report::new(&t, &c, AccelProfile::Constant).unwrap_err();
+                assert!(e.is_out_of_memory());
+                assert_eq!(
+                    e.to_string(),
+                    "table: has more violations than memory holds"
+                );
+            }
+        });
+        if let Some((c, err)) = r {
+            assert_eq!(c, 0, "{headroom}: {err}");
+        }
+    }
+}
+
+/// Configuration, job and table files are read with a size cap checked
+/// before the text is held (`jm::hirdls::MAX_CONFIG_BYTES`, 4 MiB;
+/// `MAX_TABLE_BYTES`, 16 MiB), from a file by its length and from stdin by
+/// reading no more than the cap: a 100 MB TOML, which the parser would take
+/// some 700 MB to read, and a 5-million-row table (50 MB) are refused with
+/// one line in the address space of `ulimit -v 700000`, never aborted.
+#[cfg(feature = "cli")]
+#[test]
+fn inputs_beyond_their_cap_are_refused_unread() {
+    let headroom = 700_000 * 1024 - 16 * MB;
+    let dir = std::env::temp_dir().join(format!("jm-caps-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let big_toml = dir.join("big.toml");
+    std::fs::write(&big_toml, "# x\n".repeat(25_000_000)).unwrap();
+    let big = big_toml.to_string_lossy().into_owned();
+    let limit = "larger than 4 MiB, the limit for this input; refused unread";
+    for args in [
+        &["scan", "check", TABLE, "--config", &big][..],
+        &["scan", "safe", "--config", &big, "--state", "0,0,0,0"],
+        &["calc", "--job", &big],
+    ] {
+        let r = jm_bounded(args, headroom, SEC, "");
+        refused(&r, &format!("{big}: {limit}"));
+    }
+    let toml = std::fs::read_to_string(std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(CFG))
+        .unwrap();
+    let padded = format!("{toml}{}", "# x\n".repeat(25_000_000));
+    let r = jm_bounded(
+        &["scan", "check", TABLE, "--config", "-"],
+        headroom,
+        SEC,
+        &padded,
+    );
+    refused(&r, &format!("stdin: {limit}"));
+    let r = jm_bounded(&["calc", "--job", "-"], headroom, SEC, &padded);
+    refused(&r, &format!("stdin: {limit}"));
+
+    let table = rows(5_000_000);
+    let big_csv = dir.join("big.csv");
+    std::fs::write(&big_csv, &table).unwrap();
+    let csv = big_csv.to_string_lossy().into_owned();
+    let limit = "larger than 16 MiB, the limit for this input; refused unread";
+    for args in [
+        &["scan", "check", &csv, "--config", CFG][..],
+        &["scan", "sample", &csv, "--config", CFG, "--rate", "1"],
+        &["scan", "estop", &csv, "--config", CFG],
+    ] {
+        let r = jm_bounded(args, headroom, SEC, "");
+        refused(&r, &format!("{csv}: {limit}"));
+    }
+    for cmd in ["check", "sample"] {
+        let r = jm_bounded(
+            &["scan", cmd, "-", "--config", CFG, "--rate", "1"]
+                [..if cmd == "check" { 5 } else { 7 }],
+            headroom,
+            SEC,
+            &table,
+        );
+        refused(&r, &format!("stdin: {limit}"));
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+/// A table under the cap whose motion does not fit the memory there is:
+/// `jm scan sample` says so (one line, exit 2); `jm scan check`, which
+/// needs no motion, runs in the same space. 1.6 million rows (16 MB of
+/// text, 64 MB of entries) in 180 MB: the motion needs 205 MB more.
+#[cfg(feature = "cli")]
+#[test]
+fn a_motion_too_big_for_memory_is_an_error() {
+    let table = rows(1_600_000);
+    assert!(table.len() as u64 <= jm::hirdls::MAX_TABLE_BYTES);
+    let r = jm_bounded(
+        &["scan", "sample", "-", "--config", CFG, "--rate", "1"],
+        180 * MB,
+        Duration::from_secs(60),
+        &table,
+    );
+    refused(&r, "table: has more entries than memory holds");
+    let (code, _, out, err) = jm_bounded(
+        &["scan", "check", "-", "--config", CFG],
+        180 * MB,
+        Duration::from_secs(60),
+        &table,
+    );
+    assert_eq!(code, 0, "{err}");
+    assert!(out.contains("no limit violated"), "{out}");
 }

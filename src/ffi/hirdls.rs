@@ -36,10 +36,16 @@ pub enum HirdlsStatus {
     hirdlsInternalError,
     /// The safing alternative is not 1, 2 or 3.
     hirdlsBadAlternative,
+    /// Memory for a table, motion or report could not be had (nothing is made).
+    ///
+    /// Returned instead of an abort by `hirdlsTableFromCsv`,
+    /// `hirdlsMotionNew` and `hirdlsPretest`, whose memory grows with the
+    /// table (about 40 bytes an entry for a table, 128 for a motion).
+    hirdlsOutOfMemory,
 }
 
 impl HirdlsStatus {
-    const ALL: [HirdlsStatus; 9] = [
+    const ALL: [HirdlsStatus; 10] = [
         HirdlsStatus::hirdlsOk,
         HirdlsStatus::hirdlsNullPointer,
         HirdlsStatus::hirdlsBadProfile,
@@ -49,6 +55,7 @@ impl HirdlsStatus {
         HirdlsStatus::hirdlsBadNumber,
         HirdlsStatus::hirdlsInternalError,
         HirdlsStatus::hirdlsBadAlternative,
+        HirdlsStatus::hirdlsOutOfMemory,
     ];
 
     fn message(self) -> &'static CStr {
@@ -63,6 +70,9 @@ impl HirdlsStatus {
             HirdlsStatus::hirdlsInternalError => c"internal error",
             HirdlsStatus::hirdlsBadAlternative => {
                 c"unknown safing alternative (1 at once, 2 finish the half-interval, 3 by threshold)"
+            }
+            HirdlsStatus::hirdlsOutOfMemory => {
+                c"out of memory: the table is too large for the memory available"
             }
         }
     }
@@ -297,6 +307,26 @@ unsafe fn put_plan(
     unsafe { put(out, safing(&plan)) }
 }
 
+/// C text as UTF-8, each invalid sequence replaced by U+FFFD (as
+/// `String::from_utf8_lossy` does): borrowed when it is valid, else copied
+/// into memory reserved fallibly (the text is the caller's, of any size).
+fn lossy(bytes: &[u8]) -> Result<std::borrow::Cow<'_, str>, HirdlsStatus> {
+    if let Ok(s) = std::str::from_utf8(bytes) {
+        return Ok(s.into());
+    }
+    let mut s = String::new();
+    for chunk in bytes.utf8_chunks() {
+        let bad = !chunk.invalid().is_empty();
+        s.try_reserve(chunk.valid().len() + if bad { 3 } else { 0 })
+            .map_err(|_| HirdlsStatus::hirdlsOutOfMemory)?;
+        s.push_str(chunk.valid());
+        if bad {
+            s.push(char::REPLACEMENT_CHARACTER);
+        }
+    }
+    Ok(s.into())
+}
+
 /// Frees a handle made by `Box::into_raw`; NULL is ignored.
 ///
 /// # Safety
@@ -319,10 +349,12 @@ unsafe fn put<T>(out: *mut T, v: T) -> Result<(), HirdlsStatus> {
     Ok(())
 }
 
-/// Parses a scan table from CSV text (header `dt,az,el,az_rate,el_rate`).
+/// Parses a scan table from CSV text; hirdlsOutOfMemory if it does not fit.
 ///
-/// On a malformed line returns `hirdlsCsvError` and, when `line`/`column`
-/// are not NULL, where it is.
+/// The header is `dt,az,el,az_rate,el_rate`. On a malformed line returns
+/// `hirdlsCsvError` and, when `line`/`column` are not NULL, where it is.
+/// A table larger than the memory available is `hirdlsOutOfMemory` (its
+/// entries are held fallibly), never an abort; `*out` is then untouched.
 ///
 /// # Safety
 /// `csv` is NULL or NUL-terminated; `initial` NULL or valid; `out`, `line`,
@@ -348,7 +380,7 @@ pub unsafe extern "C" fn hirdlsTableFromCsv(
             return Err(HirdlsStatus::hirdlsNullPointer);
         }
         // SAFETY: non-NULL and NUL-terminated, per the contract.
-        let text = unsafe { CStr::from_ptr(csv) }.to_string_lossy();
+        let text = lossy(unsafe { CStr::from_ptr(csv) }.to_bytes())?;
         // SAFETY: NULL or valid.
         let init = unsafe { initial.as_ref() }.copied().unwrap_or_default();
         match h::ScanTable::from_csv(init, &text) {
@@ -359,6 +391,9 @@ pub unsafe extern "C" fn hirdlsTableFromCsv(
             }
             Err(e) if matches!(e.kind, h::CsvErrorKind::BadInitial(_)) => {
                 Err(HirdlsStatus::hirdlsBadNumber)
+            }
+            Err(e) if e.kind == h::CsvErrorKind::OutOfMemory => {
+                Err(HirdlsStatus::hirdlsOutOfMemory)
             }
             Err(e) => {
                 // SAFETY: NULL (skipped) or valid for writing.
@@ -410,7 +445,11 @@ pub unsafe extern "C" fn hirdlsTableFree(t: *mut HirdlsTable) {
     boundary(|| unsafe { free_box(t) })
 }
 
-/// Interpolates a table with a profile (0 const, 1 sine bell, 2 versine).
+/// Interpolates a table with a profile (0 const, 1 sine bell, 2 versine); may be hirdlsOutOfMemory.
+///
+/// A motion larger than the memory available is `hirdlsOutOfMemory`
+/// (its segments are allocated fallibly), never an abort; `*out` is then
+/// untouched.
 ///
 /// # Safety
 /// `t` is NULL or a valid table; `out` NULL or valid for writing. Free the
@@ -434,7 +473,8 @@ pub unsafe extern "C" fn hirdlsMotionNew(
         // SAFETY: NULL or valid, per the contract.
         let t = unsafe { t.as_ref() }.ok_or(HirdlsStatus::hirdlsNullPointer)?;
         let p = to_profile(profile)?;
-        let m = Box::into_raw(Box::new(HirdlsMotion(h::Motion::new(&t.0, p))));
+        let motion = h::Motion::try_new(&t.0, p).map_err(|_| HirdlsStatus::hirdlsOutOfMemory)?;
+        let m = Box::into_raw(Box::new(HirdlsMotion(motion)));
         // SAFETY: NULL or valid for writing; on NULL the motion is freed.
         unsafe { put(out, m) }.inspect_err(|_| {
             // SAFETY: m came from Box::into_raw just above.
@@ -514,7 +554,10 @@ pub unsafe extern "C" fn hirdlsMotionFree(m: *mut HirdlsMotion) {
     boundary(|| unsafe { free_box(m) })
 }
 
-/// The pretest report of a table under a configuration and profile.
+/// The pretest report of a table under a configuration and profile; may be hirdlsOutOfMemory.
+///
+/// Its violations are held fallibly: more than memory holds is
+/// `hirdlsOutOfMemory`.
 ///
 /// # Safety
 /// `t`, `cfg` NULL or valid; `out` NULL or valid for writing.
@@ -541,8 +584,13 @@ pub unsafe extern "C" fn hirdlsPretest(
         let t = unsafe { t.as_ref() }.ok_or(HirdlsStatus::hirdlsNullPointer)?;
         // SAFETY: NULL or valid.
         let c = unsafe { config(cfg) }?;
-        let r = h::Report::new(&t.0, &c, to_profile(profile)?)
-            .map_err(|_| HirdlsStatus::hirdlsBadConfig)?;
+        let r = h::Report::new(&t.0, &c, to_profile(profile)?).map_err(|e| {
+            if e.is_out_of_memory() {
+                HirdlsStatus::hirdlsOutOfMemory
+            } else {
+                HirdlsStatus::hirdlsBadConfig
+            }
+        })?;
         let rep = HirdlsReport {
             duration: r.duration,
             az: r.az,
@@ -848,6 +896,19 @@ pub extern "C" fn hirdlsStrError(status: c_int) -> *const c_char {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Invalid UTF-8 reads as `from_utf8_lossy` reads it.
+    #[test]
+    fn lossy_is_from_utf8_lossy() {
+        for bytes in [
+            &b"dt,az"[..],
+            b"1,\xff,2",
+            b"\xf0\x9f",
+            b"a\xc3\x28b\xe2\x82",
+        ] {
+            assert_eq!(lossy(bytes).unwrap(), String::from_utf8_lossy(bytes));
+        }
+    }
 
     #[test]
     fn every_status_has_a_message() {

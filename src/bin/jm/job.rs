@@ -305,7 +305,7 @@ impl JobArgs {
 }
 
 fn from_file(path: &str) -> Result<Job, String> {
-    let text = crate::scan::read(path)?;
+    let text = crate::scan::read(path, jm::hirdls::MAX_CONFIG_BYTES)?;
     let text = text.strip_prefix('\u{FEFF}').unwrap_or(&text);
     // JSON by its extension, or (from stdin) by its first character.
     let json = path.ends_with(".json") || (path == "-" && text.trim_start().starts_with('{'));

@@ -176,14 +176,13 @@ impl PlanArgs {
                         SafingStart::Threshold(self.threshold.unwrap_or(0.))
                     }
                 };
-                SafingPlan::when(&Motion::new(t, profile), at, cfg, start).map_err(
-                    |e| match self.threshold {
-                        Some(a) if e.location == "threshold" => {
-                            format!("--threshold {a}: {}", e.reason)
-                        }
-                        _ => e.to_string(),
-                    },
-                )?
+                let m = Motion::try_new(t, profile).map_err(|e| e.to_string())?;
+                SafingPlan::when(&m, at, cfg, start).map_err(|e| match self.threshold {
+                    Some(a) if e.location == "threshold" => {
+                        format!("--threshold {a}: {}", e.reason)
+                    }
+                    _ => e.to_string(),
+                })?
             }
             _ => return Err("give --state, or a table with --at".into()),
         };
@@ -195,24 +194,26 @@ impl PlanArgs {
     }
 }
 
-/// A file's text; "-" reads standard input.
-pub fn read(path: &str) -> Result<String, String> {
+/// A file's text of at most `limit` bytes (`jm::hirdls::MAX_CONFIG_BYTES`
+/// for a configuration or job, `MAX_TABLE_BYTES` for a table); "-" reads
+/// standard input, no further than the limit.
+pub fn read(path: &str, limit: u64) -> Result<String, String> {
     if path == "-" {
-        let mut s = String::new();
-        std::io::Read::read_to_string(&mut std::io::stdin(), &mut s)
-            .map_err(|e| format!("stdin: {e}"))?;
-        return Ok(s);
+        jm::hirdls::read_bounded(std::io::stdin().lock(), "stdin", limit)
+    } else {
+        jm::hirdls::read_text(path, limit)
     }
-    std::fs::read_to_string(path).map_err(|e| format!("{path}: {e}"))
+    .map_err(|e| e.to_string())
 }
 
 fn load(config: &str) -> Result<CheckedConfig, String> {
-    crate::config::parse(config, &read(config)?)
+    crate::config::parse(config, &read(config, jm::hirdls::MAX_CONFIG_BYTES)?)
 }
 
 fn table(path: &str, cfg: &Config) -> Result<ScanTable, String> {
     let name = if path == "-" { "stdin" } else { path };
-    ScanTable::from_csv(cfg.initial, &read(path)?).map_err(|e| format!("{name}: {e}"))
+    let text = read(path, jm::hirdls::MAX_TABLE_BYTES)?;
+    ScanTable::from_csv(cfg.initial, &text).map_err(|e| format!("{name}: {e}"))
 }
 
 /// Runs one `jm scan` subcommand, writing to `out`.
@@ -246,7 +247,8 @@ pub fn run(scan: Scan, out: &mut impl Write) -> Result<ExitCode, String> {
             profile,
         } => {
             let cfg = load(&config)?;
-            let m = Motion::new(&table(&t, &cfg)?, profile.into());
+            let m =
+                Motion::try_new(&table(&t, &cfg)?, profile.into()).map_err(|e| e.to_string())?;
             // Streamed: constant memory for any count up to MAX_SAMPLES.
             let rows = m
                 .samples(rate)
@@ -314,7 +316,8 @@ pub fn run(scan: Scan, out: &mut impl Write) -> Result<ExitCode, String> {
                     if plan.memo || plan.threshold.is_some() || plan.start.is_some() {
                         return Err("--memo, --start and --threshold need --state or --at".into());
                     }
-                    Watched::table(name, Motion::new(t, profile.into()), &cfg, monitor, rate)
+                    let m = Motion::try_new(t, profile.into()).map_err(|e| e.to_string())?;
+                    Watched::table(name, m, &cfg, monitor, rate)
                 }
                 _ => {
                     let p = plan.plan(state.as_deref(), t.as_ref(), &cfg, profile.into())?;

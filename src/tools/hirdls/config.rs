@@ -5,9 +5,11 @@ use super::error::{InputError, UNUSABLE};
 
 use super::table::MirrorState;
 
-/// The relative tolerance on the position limits: an angle beyond a limit
-/// by at most this fraction of the limits' magnitude counts as on the limit
-/// ([`AxisConfig::limit_tolerance`]). 1e-9 is far above the rounding of a
+/// The tolerance on the position limits, relative to their magnitude.
+///
+/// An angle beyond a limit by at most this fraction of the limits'
+/// magnitude counts as on the limit ([`AxisConfig::limit_tolerance`]; in C
+/// the safing plan's `within_limits` and the e-stop are judged so). 1e-9 is far above the rounding of a
 /// plan's or a table's angles (about 1e-16 of their magnitude, times the
 /// few operations that make them) and far below any physical meaning (0.05
 /// nrad for limits of 50,000 urad).
@@ -434,8 +436,42 @@ impl AxisConfig {
     /// ```
     #[must_use]
     pub fn within(&self, angle: f64) -> bool {
+        let (lo, hi) = self.widened_limits();
+        lo <= angle && angle <= hi
+    }
+
+    /// `[min, max]` with each limit widened by
+    /// [`AxisConfig::limit_tolerance`]: the bounds [`AxisConfig::within`]
+    /// and [`AxisConfig::limit_passed`] judge by.
+    ///
+    /// ```
+    /// assert_eq!(jm::hirdls::AxisConfig::example().widened_limits(), (-50_000.00005, 50_000.00005));
+    /// ```
+    #[must_use]
+    pub fn widened_limits(&self) -> (f64, f64) {
         let tol = self.limit_tolerance();
-        self.min - tol <= angle && angle <= self.max + tol
+        (self.min - tol, self.max + tol)
+    }
+
+    /// The limit `angle` lies beyond ([`AxisConfig::widened_limits`]):
+    /// `Some(max)` above it, `Some(min)` below it, `None` within them.
+    ///
+    /// ```
+    /// let a = jm::hirdls::AxisConfig::example(); // +-50,000
+    /// assert_eq!(a.limit_passed(50_001.0), Some(50_000.0));
+    /// assert_eq!(a.limit_passed(-50_001.0), Some(-50_000.0));
+    /// assert_eq!(a.limit_passed(50_000.0 + 1e-6), None);
+    /// ```
+    #[must_use]
+    pub fn limit_passed(&self, angle: f64) -> Option<f64> {
+        let (lo, hi) = self.widened_limits();
+        if angle > hi {
+            Some(self.max)
+        } else if angle < lo {
+            Some(self.min)
+        } else {
+            None
+        }
     }
 
     /// Copper loss at acceleration `alpha` and angle `theta`: the power model

@@ -18,10 +18,29 @@ pub struct InputError {
     pub reason: &'static str,
 }
 
+/// The reasons given when memory for something that grows with the input
+/// cannot be had ([`InputError::is_out_of_memory`]).
+pub(crate) const NO_MEMORY_ENTRIES: &str = "has more entries than memory holds";
+pub(crate) const NO_MEMORY_VIOLATIONS: &str = "has more violations than memory holds";
+pub(crate) const NO_MEMORY_SAMPLES: &str = "gives more samples than memory holds";
+
 /// The reason given for a configuration value that fails its check.
 pub(crate) const UNUSABLE: &str = "is not usable";
 
 impl InputError {
+    /// Whether this is memory that could not be had (a table, motion,
+    /// report or sample list larger than memory), not an unusable value.
+    ///
+    /// ```
+    /// use jm::hirdls::{Entry, MirrorState, ScanTable};
+    /// let bad = Entry::new(0.0, 0.0, 0.0, 0.0, 0.0);
+    /// assert!(!ScanTable::new(MirrorState::default(), vec![bad]).unwrap_err().is_out_of_memory());
+    /// ```
+    #[must_use]
+    pub fn is_out_of_memory(&self) -> bool {
+        [NO_MEMORY_ENTRIES, NO_MEMORY_VIOLATIONS, NO_MEMORY_SAMPLES].contains(&self.reason)
+    }
+
     /// This error with `prefix` before its location (`config el.` + `max`).
     pub(crate) fn within(self, prefix: &str) -> InputError {
         InputError {

@@ -51,11 +51,8 @@ pub fn can_stop(c: &AxisConfig, angle: f64, rate: f64) -> bool {
     if !c.within(angle) {
         return false;
     }
-    let widened = AxisConfig {
-        min: c.min - c.limit_tolerance(),
-        max: c.max + c.limit_tolerance(),
-        ..*c
-    };
+    let (min, max) = c.widened_limits();
+    let widened = AxisConfig { min, max, ..*c };
     let wc = critical_rate(&widened, angle, rate);
     if rate >= 0. {
         rate <= wc

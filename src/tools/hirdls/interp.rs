@@ -397,11 +397,53 @@ impl Motion {
     /// let m = Motion::new(&ScanTable::new(MirrorState::default(), vec![]).unwrap(), AccelProfile::Constant);
     /// assert_eq!(m.duration(), 0.0);
     /// ```
+    ///
+    /// Its two segments per entry are allocated as any `Vec` is (a failure
+    /// aborts the process): for a table of any size from outside,
+    /// [`Motion::try_new`] reports it instead.
     #[must_use]
     pub fn new(table: &ScanTable, profile: AccelProfile) -> Motion {
+        let n = table.entries().len();
+        Motion::with_segments(table, profile, Vec::with_capacity(n), Vec::with_capacity(n))
+    }
+
+    /// Interpolates `table` with `profile`, its segments allocated
+    /// fallibly: memory that cannot be had is an error (`table: has more
+    /// entries than memory holds`), not an abort.
+    ///
+    /// ```
+    /// # use jm::hirdls::{AccelProfile, MirrorState, Motion, ScanTable};
+    /// let t = ScanTable::from_csv(MirrorState::default(), "dt,az,el,az_rate,el_rate\n2,4,0,0,0\n")?;
+    /// let m = Motion::try_new(&t, AccelProfile::Constant)?;
+    /// assert_eq!(m, Motion::new(&t, AccelProfile::Constant));
+    /// # Ok::<(), Box<dyn std::error::Error>>(())
+    /// ```
+    pub fn try_new(table: &ScanTable, profile: AccelProfile) -> Result<Motion, super::InputError> {
+        let n = table.entries().len();
+        let reserved = || {
+            let mut v = Vec::new();
+            v.try_reserve_exact(n)
+                .map(|()| v)
+                .map_err(|_| super::InputError::new("table", super::error::NO_MEMORY_ENTRIES))
+        };
+        Ok(Motion::with_segments(
+            table,
+            profile,
+            reserved()?,
+            reserved()?,
+        ))
+    }
+
+    /// The motion, its segments pushed into `az` and `el` (each reserved
+    /// for one per entry, so pushing allocates nothing).
+    fn with_segments(
+        table: &ScanTable,
+        profile: AccelProfile,
+        mut az: Vec<Segment>,
+        mut el: Vec<Segment>,
+    ) -> Motion {
         let mut prev = table.initial();
         let mut t0 = 0.;
-        let (mut az, mut el) = (Vec::new(), Vec::new());
         for e in table.entries() {
             az.push(Segment::new(
                 t0,
@@ -533,7 +575,7 @@ impl Motion {
         let rows = self.samples(rate_hz)?;
         let mut out = Vec::new();
         out.try_reserve_exact(rows.n)
-            .map_err(|_| super::InputError::new("rate", "gives more samples than memory holds"))?;
+            .map_err(|_| super::InputError::new("rate", super::error::NO_MEMORY_SAMPLES))?;
         out.extend(rows);
         Ok(out)
     }

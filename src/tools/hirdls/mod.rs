@@ -8,7 +8,9 @@
 //! - [`Report`]: the pretest ("test algorithm") — peaks, extreme travel,
 //!   average power under a stated motor model, violations — as text or JSON;
 //! - [`SafingPlan`]: safing from any state or during a table (Eqs. 4–9);
-//! - [`Monitor`]: the emergency stop (Eq. 10) with a look-ahead monitor.
+//! - [`Monitor`]: the emergency stop (Eq. 10) with a look-ahead monitor;
+//! - [`read_text`]: a configuration, job file or table read with a size cap
+//!   ([`MAX_CONFIG_BYTES`], [`MAX_TABLE_BYTES`]).
 //!
 //! Layer 5 (the tools): uses the model ([`crate::problem`]'s numeric domain),
 //! [`crate::print`]'s number format, and `crate::json` (feature `cli`).
@@ -27,6 +29,7 @@
 mod config;
 mod error;
 mod estop;
+mod input;
 mod interp;
 mod report;
 mod safing;
@@ -35,6 +38,7 @@ mod table;
 pub use config::{AxisConfig, CheckedConfig, Config, Motor, LIMIT_TOLERANCE};
 pub use error::InputError;
 pub use estop::{can_stop, critical_rate, Braking, EStop, Monitor};
+pub use input::{read_bounded, read_text, ReadError, MAX_CONFIG_BYTES, MAX_TABLE_BYTES};
 pub use interp::{AccelProfile, AxisState, MirrorAxis, Motion, Samples, Segment, MAX_SAMPLES};
 pub use report::{AxisReport, Report, Violation, ViolationKind};
 pub use safing::{

@@ -224,7 +224,8 @@ fn entry_stats(
 
 impl Report {
     /// Pretests `table` under the checked configuration `cfg`
-    /// ([`CheckedConfig`]) with `profile`.
+    /// ([`CheckedConfig`]) with `profile`. The violations are held
+    /// fallibly: more than memory holds is an error (`table`), not an abort.
     pub fn new(
         table: &ScanTable,
         cfg: &CheckedConfig,
@@ -271,26 +272,32 @@ impl Report {
                 if st.max.0 > r.max_angle {
                     (r.max_angle, r.max_angle_time) = st.max;
                 }
+                // Held fallibly: a table can have millions of violations.
                 let mut flag = |kind, value, limit| {
+                    violations.try_reserve(1).map_err(|_| {
+                        super::InputError::new("table", super::error::NO_MEMORY_VIOLATIONS)
+                    })?;
                     violations.push(Violation {
                         entry: i + 1,
                         axis: *axis,
                         kind,
                         value,
                         limit,
-                    })
+                    });
+                    Ok::<(), super::InputError>(())
                 };
-                if !c.within(st.min.0) {
-                    flag(ViolationKind::Angle, st.min.0, c.min);
+                // Each side on its own (an entry can pass both).
+                if c.limit_passed(st.min.0) == Some(c.min) {
+                    flag(ViolationKind::Angle, st.min.0, c.min)?;
                 }
-                if !c.within(st.max.0) {
-                    flag(ViolationKind::Angle, st.max.0, c.max);
+                if c.limit_passed(st.max.0) == Some(c.max) {
+                    flag(ViolationKind::Angle, st.max.0, c.max)?;
                 }
                 if st.rate.0.abs() > c.rate_max {
-                    flag(ViolationKind::Rate, st.rate.0, c.rate_max);
+                    flag(ViolationKind::Rate, st.rate.0, c.rate_max)?;
                 }
                 if st.peak_accel > c.accel_max {
-                    flag(ViolationKind::Accel, st.peak_accel, c.accel_max);
+                    flag(ViolationKind::Accel, st.peak_accel, c.accel_max)?;
                 }
             }
             t0 += e.dt;

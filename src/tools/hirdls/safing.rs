@@ -557,13 +557,9 @@ impl<'c> Request<'c> {
             profile,
         } = *self;
         let passed = |a: &AxisSafing, c: &AxisConfig| {
-            if !c.within(a.travel.max) {
-                Some(c.max)
-            } else if !c.within(a.travel.min) {
-                Some(c.min)
-            } else {
-                None
-            }
+            c.limit_passed(a.travel.max)
+                .filter(|&l| l == c.max)
+                .or_else(|| c.limit_passed(a.travel.min).filter(|&l| l == c.min))
         };
         let limit_passed = passed(&az, &cfg.az)
             .map(|l| (MirrorAxis::Az, l))

@@ -151,6 +151,10 @@ pub enum CsvErrorKind {
     /// No header at all.
     #[error("the table is empty (no header)")]
     Empty,
+    /// The entries up to this line fill the memory there is (the line is
+    /// the first that did not fit).
+    #[error("the table has more entries than memory holds")]
+    OutOfMemory,
     /// The initial state (not a line of the text) is unusable: its
     /// [`InputError`](super::InputError) (line and column are 0).
     #[error("{0}")]
@@ -184,16 +188,20 @@ pub struct CsvError {
 /// ```
 pub const CSV_HEADER: [&str; 5] = ["dt", "az", "el", "az_rate", "el_rate"];
 
-/// Splits a line into `(column, trimmed field)` pairs.
-fn fields(line: &str) -> Vec<(usize, &str)> {
-    let mut out = Vec::new();
+/// The first six fields of a line as `(column, trimmed field)` pairs, and
+/// how many of them there are (six meaning "more than five": a line of any
+/// length takes no more memory than this).
+fn fields(line: &str) -> ([(usize, &str); 6], usize) {
+    let mut out = [(0, ""); 6];
     let mut start = 0;
-    for piece in line.split(',') {
+    let mut n = 0;
+    for (slot, piece) in out.iter_mut().zip(line.split(',')) {
         let lead = piece.len() - piece.trim_start().len();
-        out.push((start + lead + 1, piece.trim()));
+        *slot = (start + lead + 1, piece.trim());
         start += piece.len() + 1;
+        n += 1;
     }
-    out
+    (out, n)
 }
 
 impl ScanTable {
@@ -227,7 +235,9 @@ impl ScanTable {
         ScanTable { initial, entries }
     }
 
-    /// Parses CSV text (see the module docs), all or nothing.
+    /// Parses CSV text (see the module docs), all or nothing. The entries
+    /// are held fallibly: a table larger than memory is
+    /// [`CsvErrorKind::OutOfMemory`], never an abort.
     ///
     /// ```
     /// use jm::hirdls::{CsvErrorKind, MirrorState, ScanTable};
@@ -264,10 +274,10 @@ impl ScanTable {
             if trimmed.is_empty() || trimmed.starts_with('#') {
                 continue;
             }
-            let f = fields(raw);
+            let (f, n) = fields(raw);
+            let f = &f[..n];
             if !header_seen {
-                let names: Vec<&str> = f.iter().map(|(_, s)| *s).collect();
-                if names != CSV_HEADER {
+                if n != CSV_HEADER.len() || f.iter().zip(CSV_HEADER).any(|((_, s), h)| *s != h) {
                     return Err(CsvError {
                         line,
                         column: 1,
@@ -312,6 +322,11 @@ impl ScanTable {
                 }
                 v[k] = x;
             }
+            entries.try_reserve(1).map_err(|_| CsvError {
+                line,
+                column: 1,
+                kind: CsvErrorKind::OutOfMemory,
+            })?;
             entries.push(Entry {
                 dt: v[0],
                 az: v[1],
