@@ -5,11 +5,25 @@
 //! terms `K/M = (2*PI*nu)²` and `B/M = 2*Q_d*nu` (frequency `nu`, logarithmic
 //! damping decrement `Q_d`), so the damping ratio is `zeta = Q_d/(2*PI)`.
 //!
-//! A jm trajectory is piecewise quadratic, and for a quadratic input
-//! `y = P + V*s + A*s²/2` the equation has the quadratic particular solution
-//! `x_p = q0 + q1*s + q2*s²` with `q2 = A/2`, `q1 = V - beta*A/w²`,
-//! `q0 = P - (A + beta*q1)/w²`. The rest is a free damped oscillation, so each
-//! segment's response is closed form: no step size, no integration error.
+//! A jm trajectory is piecewise quadratic. On a piece `y = p + v*s + a*s²/2`
+//! the state is kept as the lag `e = x - y` and the mass's own velocity
+//! `x'`: `e' = x' - y'`, `x'' = -beta*x' - w²*e` (`beta = 2*zeta*w`), whose
+//! solution is
+//! `e(s) = e0*g + x0'*h - v*G1 - a*G2`,
+//! `x'(s) = e0*g' + x0'*h' + v*(1 - g) + a*(s - G1)`,
+//! with `g` and `h` the free responses to a unit displacement and a unit
+//! velocity, `G1 = ∫g` and `G2 = ∫G1`. Each segment's response is closed
+//! form: no step size, no integration error. The functions are evaluated
+//! in the dimensionless time `theta = w*s` (as `h = s*K(theta)`,
+//! `s - G1 = s*theta²*N(theta)`, …) by their power series below
+//! `theta = 1/2`, where `1 - cos` and the like would cancel, and by their
+//! closed forms above it, divided by `w` one power at a time. No `a/w²`
+//! particular solution is subtracted from the motion (the 1999-style
+//! `x_p = P - a/w²` cancels to nothing for a soft mode and overflows for a
+//! stiff one), and each quantity is kept where it is small: the lag for a
+//! stiff mode, which follows the command, and the velocity for a soft one,
+//! which barely moves. So every period from `2*PI/f64::MAX` to `f64::MAX`
+//! is simulated to rounding.
 //! The simulation starts at rest relative to the command (`x = y`,
 //! `x' = y'`) and follows the trajectory's extrapolation after its end.
 //!
@@ -41,8 +55,10 @@ pub struct Plant {
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq, Eq, thiserror::Error)]
 pub enum SimError {
-    /// The period or frequency is not positive and finite.
-    #[error("the period (or frequency) must be positive and finite")]
+    /// The period or frequency is not a positive normal number, or the
+    /// angular frequency `2*PI/period` is not finite (a period below
+    /// about 3.5e-308).
+    #[error("the period (or frequency) must be positive and finite, the period at least 3.5e-308")]
     BadPeriod,
     /// The damping is negative, not finite, or not below critical.
     #[error("the damping ratio must be at least 0 and below 1 (log decrement below 2*pi)")]
@@ -60,6 +76,11 @@ pub enum SimError {
     /// many periods, or a rate too high), or more memory than there is.
     #[error("the request needs more than 10^8 samples (too many periods, or too high a rate)")]
     TooManySamples,
+    /// An answer no double can hold: a mode so soft that the mass lags an
+    /// accelerating command by more than `f64::MAX`, or a time so far into
+    /// a stiff mode that its phase `w*t` is past it.
+    #[error("the response does not fit in a double (a mode too soft for this command)")]
+    Unrepresentable,
 }
 
 /// The most samples one simulation request may take: 10^8 (about two
@@ -93,17 +114,26 @@ impl Plant {
     /// let p = jm::sim::Plant::from_period(2.0, 0.0).unwrap();
     /// assert!((p.omega - std::f64::consts::PI).abs() < 1e-15);
     /// ```
+    ///
+    /// Every normal period whose angular frequency is finite is a plant,
+    /// from about 3.5e-308 to `f64::MAX`; a subnormal one is
+    /// [`SimError::BadPeriod`]:
+    ///
+    /// ```
+    /// use jm::sim::{Plant, SimError};
+    /// assert!(Plant::from_period(1e300, 0.0).is_ok() && Plant::from_period(1e-300, 0.0).is_ok());
+    /// assert_eq!(Plant::from_period(1e-310, 0.0), Err(SimError::BadPeriod));
+    /// assert_eq!(Plant::from_period(3e-308, 0.0), Err(SimError::BadPeriod)); // 2*PI/P overflows
+    /// ```
     pub fn from_period(period: f64, zeta: f64) -> Result<Plant, SimError> {
-        if !(period > 0. && period.is_finite()) {
+        let omega = 2. * PI / period;
+        if !(period > 0. && period.is_normal() && omega.is_finite()) {
             return Err(SimError::BadPeriod);
         }
         if !(0. ..1.).contains(&zeta) {
             return Err(SimError::BadDamping);
         }
-        Ok(Plant {
-            omega: 2. * PI / period,
-            zeta,
-        })
+        Ok(Plant { omega, zeta })
     }
 
     /// The memo's parameters: frequency `nu` and log decrement `Q_d`
@@ -113,7 +143,7 @@ impl Plant {
     /// assert!(jm::sim::Plant::from_memo(1.0, 7.0).is_err()); // over-damped
     /// ```
     pub fn from_memo(nu: f64, q_d: f64) -> Result<Plant, SimError> {
-        if !(nu > 0. && nu.is_finite()) {
+        if !(nu > 0. && nu.is_normal()) {
             return Err(SimError::BadPeriod);
         }
         Plant::from_period(1. / nu, q_d / (2. * PI))
@@ -129,40 +159,132 @@ impl Plant {
         2. * PI / self.omega
     }
 
-    fn beta(&self) -> f64 {
-        2. * self.zeta * self.omega
-    }
-
-    fn omega_d(&self) -> f64 {
-        self.omega * (1. - self.zeta * self.zeta).sqrt()
+    /// `sqrt(1 - zeta²)`, as `sqrt((1 - zeta)(1 + zeta))` (exact near
+    /// critical damping).
+    fn root(&self) -> f64 {
+        ((1. - self.zeta) * (1. + self.zeta)).sqrt()
     }
 
     /// The largest `|u(t)|`, `t >= 0`, of the free oscillation with
     /// `u(0) = u0`, `u'(0) = du0`.
     ///
-    /// `u(t) = exp(-sigma t) (u0 cos(wd t) + B sin(wd t))`, with
-    /// `B = (du0 + sigma u0)/wd`. Its extrema after 0 are where
-    /// `tan(wd t) = du0 wd / (sigma du0 + w² u0)`, a half period of `wd`
-    /// apart, each smaller than the one before: the largest is at 0 or at
-    /// the first of them. Undamped it is the amplitude `hypot(u0, du0/w)`.
-    /// Near critical damping (`wd -> 0`) it stays the largest excursion,
-    /// where an amplitude `hypot(u0, B)` would grow without bound.
+    /// In the dimensionless time `theta = w*t`, with `r = du0/w` and
+    /// `c = sqrt(1 - zeta²)`: `u = exp(-zeta theta) (u0 cos(c theta) +
+    /// B sin(c theta))`, `B = (r + zeta u0)/c`. Its extrema after 0 are where
+    /// `tan(c theta) = r c / (zeta r + u0)`, half a damped period apart,
+    /// each smaller than the one before: the largest is at 0 or at the
+    /// first of them. Undamped it is the amplitude `hypot(u0, du0/w)`.
+    /// Near critical damping (`c -> 0`) it stays the largest excursion,
+    /// where an amplitude `hypot(u0, B)` would grow without bound. Only
+    /// `du0/w` enters, never `w²`, which overflows or underflows for the
+    /// stiffest and softest modes.
     fn free_peak(&self, u0: f64, du0: f64) -> f64 {
-        let (w, wd) = (self.omega, self.omega_d());
-        let sigma = self.zeta * w;
+        let r = du0 / self.omega;
         if self.zeta == 0. {
-            return u0.hypot(du0 / w);
+            return u0.hypot(r);
         }
-        let mut theta = (du0 * wd).atan2(sigma * du0 + w * w * u0);
-        if theta <= 0. {
-            theta += PI;
+        let (z, c) = (self.zeta, self.root());
+        let mut phase = (r * c).atan2(z * r + u0);
+        if phase <= 0. {
+            phase += PI;
         }
-        // t* = theta / wd; sin(wd t*)/wd = t* sin(theta)/theta, finite as
-        // wd -> 0.
-        let t = theta / wd;
-        let b_sin = (du0 + sigma * u0) * t * (theta.sin() / theta);
-        let at = (-sigma * t).exp() * (u0 * theta.cos() + b_sin);
+        let at = (-z * phase / c).exp() * (u0 * phase.cos() + (r + z * u0) * (phase.sin() / c));
         u0.abs().max(at.abs())
+    }
+
+    /// The responses over a time `s` ([`Kernel`]).
+    fn kernel(&self, s: f64) -> Kernel {
+        let (w, z) = (self.omega, self.zeta);
+        let theta = w * s;
+        if theta < SERIES_BELOW {
+            // The displacement response c = sum c_i theta^i (c'' + 2 zeta c'
+            // + c = 0 in theta, c(0) = 1, c'(0) = 0) has the recurrence
+            // c_(i+2) = -(2 zeta (i+1) c_(i+1) + c_i) / ((i+2)(i+1)); with
+            // t_i = -c_i theta^(i-2) (i >= 2), m = 1 - c, k = -c',
+            // n = ∫m and o = ∫n: m/theta² = sum t_i, k/theta = sum i t_i,
+            // n/theta³ = sum t_i/(i+1), o/theta⁴ = sum t_i/((i+1)(i+2)).
+            let (mut t0, mut t1) = (0.5, -z * theta / 3.);
+            let mut m = t0 + t1;
+            let mut k = 2. * t0 + 3. * t1;
+            let mut n = t0 / 3. + t1 / 4.;
+            let mut o = t0 / 12. + t1 / 20.;
+            let mut i = 2.;
+            while t0.abs().max(t1.abs()) > 1e-18 && i < 60. {
+                let t2 =
+                    -(2. * z * (i + 1.) * t1 * theta + t0 * theta * theta) / ((i + 2.) * (i + 1.));
+                m += t2;
+                k += (i + 2.) * t2;
+                n += t2 / (i + 3.);
+                o += t2 / ((i + 3.) * (i + 4.));
+                (t0, t1) = (t1, t2);
+                i += 1.;
+            }
+            let (th2, kt) = (theta * theta, theta * k);
+            let g = 1. - th2 * m;
+            Kernel {
+                g,
+                dg: -w * kt,
+                h: s * k,
+                dh: g - 2. * z * kt,
+                one_less_g: th2 * m,
+                h_less_g1: -2. * z * s * theta * m,
+                s_less_g1: s * th2 * n,
+                g2: s * s * (0.5 - th2 * o),
+            }
+        } else {
+            let c = self.root();
+            let e = (-z * theta).exp();
+            let (sn, cs) = (c * theta).sin_cos();
+            let g = e * (cs + z / c * sn);
+            let k = e * (sn / c);
+            let m = 1. - g;
+            // G1 = (k + 2 zeta m)/w, G2 = (m + 2 zeta (theta - w G1))/w².
+            let s_less_g1 = s - (k + 2. * z * m) / w;
+            Kernel {
+                g,
+                dg: -w * k,
+                h: k / w,
+                dh: g - 2. * z * k,
+                one_less_g: m,
+                h_less_g1: -2. * z * m / w,
+                s_less_g1,
+                g2: (m / w + 2. * z * s_less_g1) / w,
+            }
+        }
+    }
+}
+
+/// Where the oscillator's functions switch from their power series to their
+/// closed forms, in `theta = w*s`. Below it `1 - g` (about `theta²/2`) and
+/// `theta - k - 2*zeta*(1 - g)` (about `theta³/6`) would lose
+/// `log10(1/theta²)` digits and more; at it the closed forms lose a few
+/// units in the last place, and the series (terms falling at least as
+/// `(2*theta)^i/i!`) needs about 20 terms for 1e-18.
+const SERIES_BELOW: f64 = 0.5;
+
+/// The responses of the oscillator (the memo's eq. 3 with its input held
+/// at 0) over a time `s`: `g` and `dg = g'` from a unit displacement, `h`
+/// and `dh = h'` from a unit velocity, `one_less_g = 1 - g`, and with
+/// `G1 = ∫g`: `h_less_g1 = h - G1` (`-2*zeta*(1 - g)/w`),
+/// `s_less_g1 = s - G1` and `g2 = ∫G1`, each computed without cancelling.
+struct Kernel {
+    g: f64,
+    dg: f64,
+    h: f64,
+    dh: f64,
+    one_less_g: f64,
+    h_less_g1: f64,
+    s_less_g1: f64,
+    g2: f64,
+}
+
+/// `a*b`, and 0 when `a` is 0 whatever `b` (an infinite response to a
+/// forcing that is not there is no response).
+fn times(a: f64, b: f64) -> f64 {
+    if a == 0. {
+        0.
+    } else {
+        a * b
     }
 }
 
@@ -185,6 +307,16 @@ pub struct Piece {
     pub v: f64,
     /// Acceleration.
     pub a: f64,
+}
+
+impl Piece {
+    /// The command `(y, y')` at `s` into the piece.
+    fn command(&self, s: f64) -> (f64, f64) {
+        (
+            self.p + self.v * s + times(self.a, s * s / 2.),
+            self.v + times(self.a, s),
+        )
+    }
 }
 
 /// The state of the mass at one time, and the command there.
@@ -218,7 +350,7 @@ pub struct Sample {
 pub struct Response {
     plant: Plant,
     pieces: Vec<Piece>,
-    /// State (x, x') at the start of each piece.
+    /// The lag `x - y` and the velocity `x'` at the start of each piece.
     starts: Vec<(f64, f64)>,
 }
 
@@ -248,11 +380,13 @@ impl Response {
     /// [`Response::new`] for pieces known to be usable.
     fn checked(plant: Plant, pieces: &[Piece], x0: f64, v0: f64) -> Response {
         let mut starts = Vec::with_capacity(pieces.len());
-        let mut state = (x0, v0);
-        for q in pieces {
+        // The lag and the velocity at the start of the next piece.
+        let mut state = (x0 - pieces[0].p, v0);
+        for (j, q) in pieces.iter().enumerate() {
             starts.push(state);
-            if q.dt.is_finite() {
-                state = Self::advance(plant, q, state, q.dt);
+            if let Some(next) = pieces.get(j + 1) {
+                let (e, v) = Self::advance(plant, q, state, q.dt);
+                state = (e + (q.command(q.dt).0 - next.p), v);
             }
         }
         Response {
@@ -305,22 +439,30 @@ impl Response {
         Some(Response::checked(plant, &pieces, first.p, h.v0))
     }
 
-    /// The state `s` after the start of piece `q`, from `state` there.
-    fn advance(plant: Plant, q: &Piece, (x0, v0): (f64, f64), s: f64) -> (f64, f64) {
-        let w2 = plant.omega * plant.omega;
-        let beta = plant.beta();
-        let q2 = q.a / 2.;
-        let q1 = q.v - beta * q.a / w2;
-        let q0 = q.p - (q.a + beta * q1) / w2;
-        let (u0, du0) = (x0 - q0, v0 - q1);
-        let sigma = plant.zeta * plant.omega;
-        let wd = plant.omega_d();
-        let (c1, c2) = (u0, (du0 + sigma * u0) / wd);
-        let (sn, cs) = (wd * s).sin_cos();
-        let damp = (-sigma * s).exp();
-        let u = damp * (c1 * cs + c2 * sn);
-        let du = damp * ((-sigma * c1 + wd * c2) * cs + (-sigma * c2 - wd * c1) * sn);
-        (q0 + q1 * s + q2 * s * s + u, q1 + 2. * q2 * s + du)
+    /// The lag `x - y` and the velocity `x'` at `s` into piece `q`, from
+    /// `(e0, v0)` at its start (module docs). The lag's `v0*h - v*G1` is
+    /// taken as `(v0 - v)*h + v*(h - G1)`, which does not cancel when the
+    /// mass moves with the command (a stiff mode); the velocity is kept
+    /// whole, which does not lose a soft mode's small one to rounding.
+    fn advance(plant: Plant, q: &Piece, (e0, v0): (f64, f64), s: f64) -> (f64, f64) {
+        let k = plant.kernel(s);
+        let e = times(e0, k.g) + times(v0 - q.v, k.h) + times(q.v, k.h_less_g1) - times(q.a, k.g2);
+        let v =
+            times(e0, k.dg) + times(v0, k.dh) + times(q.v, k.one_less_g) + times(q.a, k.s_less_g1);
+        (e, v)
+    }
+
+    /// The mass and the command at `s` into piece `i`.
+    fn sample(&self, i: usize, t: f64) -> Sample {
+        let q = &self.pieces[i];
+        let s = (t - q.t0).max(0.);
+        let (e, v) = Self::advance(self.plant, q, self.starts[i], s);
+        Sample {
+            t,
+            x: q.command(s).0 + e,
+            v,
+            y: q.command(s).0,
+        }
     }
 
     /// The piece that holds `t` (the first for earlier times).
@@ -343,20 +485,13 @@ impl Response {
     /// ```
     #[must_use]
     pub fn at(&self, t: f64) -> Sample {
-        let i = self.piece(t);
-        let q = &self.pieces[i];
-        let s = (t - q.t0).max(0.);
-        let (x, v) = Self::advance(self.plant, q, self.starts[i], s);
-        Sample {
-            t,
-            x,
-            v,
-            y: q.p + q.v * s + q.a * s * s / 2.,
-        }
+        self.sample(self.piece(t), t)
     }
 
     /// Samples `[from, to]` at `rate_hz` (both ends included when the span is
-    /// a whole number of steps), walking the pieces with a cursor.
+    /// a whole number of steps), walking the pieces with a cursor. A sample
+    /// that is not finite (a soft mode far behind an accelerating command)
+    /// is [`SimError::Unrepresentable`].
     ///
     /// ```
     /// use jm::sim::{Piece, Plant, Response};
@@ -386,16 +521,11 @@ impl Response {
             while i + 1 < self.pieces.len() && self.pieces[i].t0 + self.pieces[i].dt <= t {
                 i += 1;
             }
-            let q = &self.pieces[i];
-            let s = (t - q.t0).max(0.);
-            let (x, v) = Self::advance(self.plant, q, self.starts[i], s);
-            Sample {
-                t,
-                x,
-                v,
-                y: q.p + q.v * s + q.a * s * s / 2.,
-            }
+            self.sample(i, t)
         }));
+        if out.iter().any(|s| !(s.x.is_finite() && s.v.is_finite())) {
+            return Err(SimError::Unrepresentable);
+        }
         Ok(out)
     }
 
@@ -455,22 +585,25 @@ impl Response {
     }
 
     /// The free oscillation `(u, u')` of piece `i` at `s` into it, and the
-    /// particular solution minus the command there.
+    /// particular solution minus the command there (the lag the mass
+    /// settles to).
+    ///
+    /// The lag obeys `e'' + beta*e' + w²*e = -(a + beta*v) - beta*a*s` on
+    /// the piece, whose particular solution is
+    /// `e_p = -(a*(1 - 4*zeta²)/w + 2*zeta*(v + a*s))/w`, with
+    /// `e_p' = -2*zeta*a/w`: 0 for a held position, whatever the mode.
     fn free(&self, i: usize, s: f64) -> ((f64, f64), f64) {
         let q = &self.pieces[i];
-        let (x, v) = Self::advance(self.plant, q, self.starts[i], s);
-        let w2 = self.plant.omega * self.plant.omega;
-        let beta = self.plant.beta();
-        // The particular solution of the piece, at s.
-        let q1 = q.v - beta * q.a / w2;
-        let q0 = q.p - (q.a + beta * q1) / w2;
-        let (xp, vp) = (q0 + q1 * s + q.a / 2. * s * s, q1 + q.a * s);
-        let y = q.p + q.v * s + q.a * s * s / 2.;
-        ((x - xp, v - vp), xp - y)
+        let (e, v) = Self::advance(self.plant, q, self.starts[i], s);
+        let (w, z) = (self.plant.omega, self.plant.zeta);
+        let ep = -(times(q.a, (1. - 4. * z * z) / w) + times(2. * z, q.v + times(q.a, s))) / w;
+        let dep = -times(2. * z * q.a, 1. / w);
+        ((e - ep, v - q.command(s).1 - dep), ep)
     }
 
     /// The largest `|x - y|` over `[from, to]`, sampled `per_period` times a
-    /// period (and at both ends).
+    /// period (and at both ends); [`SimError::Unrepresentable`] if one is
+    /// not finite.
     ///
     /// ```
     /// use jm::sim::{Piece, Plant, Response};
@@ -486,12 +619,18 @@ impl Response {
         let n = (((to - from) / self.plant.period()) * per_period as f64)
             .ceil()
             .max(1.) as usize;
-        Ok((0..=n)
+        let peak = (0..=n)
             .map(|k| {
                 let s = self.at(from + (to - from) * k as f64 / n as f64);
                 (s.x - s.y).abs()
             })
-            .fold(0., f64::max))
+            // Not f64::max, which would pass over a NaN.
+            .fold(0., |m, e| if e > m || e.is_nan() { e } else { m });
+        if peak.is_finite() {
+            Ok(peak)
+        } else {
+            Err(SimError::Unrepresentable)
+        }
     }
 }
 
@@ -528,7 +667,22 @@ pub struct Residuals {
 
 impl Residuals {
     /// Simulates axis `axis` of `t` on `plant`, `periods_after` periods past
-    /// the end (200 samples a period for the peaks).
+    /// the end (200 samples a period for the peaks). A figure no double can
+    /// hold (a mode too soft for an accelerating target) is
+    /// [`SimError::Unrepresentable`], and a span of periods past `f64::MAX`
+    /// [`SimError::BadSpan`], never a NaN or an infinity.
+    ///
+    /// A mode far softer than the move barely moves: the mass lags the
+    /// whole move, so the ringing left is the move itself (here 1, to
+    /// rounding):
+    ///
+    /// ```
+    /// use jm::{Generator, Move, Profile, sim::{Plant, Residuals}};
+    /// let t = Generator::new(Profile::TylerA, 0.02).axis(Move::new(0.0, 1.0, 0.67, 0.2)).fastest()?;
+    /// let r = Residuals::of(&t, 0, Plant::from_period(1e200, 0.0).unwrap(), 5.0).unwrap();
+    /// assert!((r.ringing - 1.0).abs() < 1e-15 && (r.peak_after - 1.0).abs() < 1e-15);
+    /// # Ok::<(), jm::Error>(())
+    /// ```
     ///
     /// ```
     /// use jm::{Generator, Move, Profile, sim::{Plant, Residuals}};
@@ -548,12 +702,20 @@ impl Residuals {
         }
         let r = Response::of(t, axis, plant).ok_or(SimError::BadSpan)?;
         let (t0, t1) = (t.t_first(), t.t_first() + t.duration());
+        let end = t1 + periods_after * plant.period();
+        if !end.is_finite() {
+            return Err(SimError::BadSpan);
+        }
+        let (ringing, offset) = (r.ringing_at_end(), r.offset_at_end());
+        if !(ringing.is_finite() && offset.is_finite()) {
+            return Err(SimError::Unrepresentable);
+        }
         Ok(Residuals {
             duration: t.duration(),
             peak_during: r.peak_error(t0, t1, 200)?,
-            peak_after: r.peak_error(t1, t1 + periods_after * plant.period(), 200)?,
-            ringing: r.ringing_at_end(),
-            offset: r.offset_at_end(),
+            peak_after: r.peak_error(t1, end, 200)?,
+            ringing,
+            offset,
             periods_after,
         })
     }
@@ -758,6 +920,268 @@ mod tests {
         assert_eq!(Response::new(p, &zero, 0., 0.), Err(SimError::BadPieces));
     }
 
+    use crate::{Generator, Move, Profile};
+
+    /// The memo's unit step: TylerA from 0 to 1 at dt = 0.02 (T = 4.48 s).
+    fn unit_move() -> Trajectory {
+        Generator::new(Profile::TylerA, 0.02)
+            .axis(Move::new(0., 1., 0.67, 0.2))
+            .fastest()
+            .unwrap()
+    }
+
+    /// The periods of a sweep: `per_decade` a decade from `10^lo` to `10^hi`.
+    fn decades(lo: i32, hi: i32, per_decade: i32) -> impl Iterator<Item = f64> {
+        (lo * per_decade..=hi * per_decade).map(move |k| 10f64.powf(k as f64 / per_decade as f64))
+    }
+
+    /// A mode far softer than the move (`w*T` small) barely moves: to first
+    /// order in `w²`, undamped, `x(T) = w² I1` and `x'(T) = w² I0` with
+    /// `I1 = ∫(T - t) y dt`, `I0 = ∫y dt` (the mass starts at rest at 0), so
+    /// the ringing about the target 1, `hypot(1 - x(T), x'(T)/w)`, is
+    /// `1 - w² (I1 - I0²/2) + O(w⁴ T⁴)`. The integrals are Simpson's rule on
+    /// each piece, exact for the cubic `(T - t) y`. Against it the ringing
+    /// is checked from P = 100 s (w T = 0.28) to 1e7 s, where the rounding
+    /// of the ringing reaches the size of `w² K`: the relative tolerance is
+    /// the next order, `(w T)²`, plus that rounding over `w² K`. The lag
+    /// (about the whole move, 1) is carried from piece to piece, and each
+    /// of the `N` pieces rounds it by at most a few ulps: `4 N eps`. The
+    /// 1999-style particular solution `q0 = P - a/w²` cancelled to 3e-7 of
+    /// the move at 1e6 s, 6 times that tolerance, and to 2000 times the
+    /// move at 1e20 s.
+    #[test]
+    fn a_soft_mode_lags_the_whole_move() {
+        let t = unit_move();
+        let tt = t.duration();
+        let r0 = Response::of(&t, 0, Plant::from_period(1., 0.).unwrap()).unwrap();
+        let (mut i0, mut i1) = (0., 0.);
+        let last = r0.pieces.len() - 1;
+        for q in &r0.pieces[..last] {
+            let y = |s: f64| q.command(s).0;
+            let h = q.dt;
+            let f = |s: f64| (tt - (q.t0 - t.t_first() + s), y(s));
+            let (a, b, c) = (f(0.), f(h / 2.), f(h));
+            i0 += h / 6. * (a.1 + 4. * b.1 + c.1);
+            i1 += h / 6. * (a.0 * a.1 + 4. * b.0 * b.1 + c.0 * c.1);
+        }
+        let k = i1 - i0 * i0 / 2.;
+        assert!(k > 0.1 && k < tt * tt, "{k}");
+        let rounding = 4. * r0.pieces.len() as f64 * f64::EPSILON;
+        for p in decades(2, 7, 4) {
+            let plant = Plant::from_period(p, 0.).unwrap();
+            let w2 = plant.omega * plant.omega;
+            let r = Residuals::of(&t, 0, plant, 5.).unwrap();
+            let got = (1. - r.ringing) / w2;
+            let tol = w2 * tt * tt + rounding / (w2 * k);
+            assert_relative_eq!(got, k, max_relative = tol);
+        }
+    }
+
+    /// The unit move on modes from 1e6 s to the largest period (1e308):
+    /// the ringing is `1 - w² K` ([`a_soft_mode_lags_the_whole_move`]),
+    /// within `(w T)²` of 1 (`K < T²`, checked there) and the rounding of
+    /// the lag over the `N` pieces, `4 N eps` (1e-13), so 1 to rounding
+    /// beyond 1e8 s; the largest error during and after the move, `1 - x`,
+    /// is the same. Damped too (`zeta = 0.1`, where the
+    /// ringing is `|u(T)| = 1 - x(T)`, the first extremum after it being
+    /// smaller). Never NaN, never an infinity.
+    #[test]
+    fn the_softest_modes_ring_by_the_whole_move() {
+        let t = unit_move();
+        let tt = t.duration();
+        for zeta in [0., 0.1] {
+            for p in decades(6, 308, 2).chain([f64::MAX]) {
+                let plant = Plant::from_period(p, zeta).unwrap();
+                let r = Response::of(&t, 0, plant).unwrap();
+                let rounding = 4. * r.pieces.len() as f64 * f64::EPSILON;
+                let tol = (plant.omega * tt).powi(2) + rounding;
+                assert!(
+                    (r.ringing_at_end() - 1.).abs() <= tol,
+                    "P = {p:e}: {}",
+                    r.ringing_at_end()
+                );
+                assert!(r.offset_at_end() == 0., "P = {p:e}");
+                if p <= 1e200 {
+                    let res = Residuals::of(&t, 0, plant, 5.).unwrap();
+                    for x in [res.ringing, res.peak_during, res.peak_after] {
+                        assert!((x - 1.).abs() <= tol, "P = {p:e}, zeta {zeta}: {res:?}");
+                    }
+                }
+            }
+            // Five periods of 1e308 s are past f64::MAX.
+            let plant = Plant::from_period(1e308, zeta).unwrap();
+            assert_eq!(Residuals::of(&t, 0, plant, 5.), Err(SimError::BadSpan));
+        }
+    }
+
+    /// Where the lag is more than a double holds (a soft mode behind an
+    /// accelerating target: `-a/w²`), the figures are refused, not NaN.
+    #[test]
+    fn an_unrepresentable_lag_is_refused() {
+        let m = Move {
+            vf: 0.01,
+            af: 0.001,
+            ..Move::new(0., 1., 0.67, 0.2)
+        };
+        let t = Generator::new(Profile::TylerC, 0.02)
+            .axis(m)
+            .fastest()
+            .unwrap();
+        let ok = Residuals::of(&t, 0, Plant::from_period(1e100, 0.).unwrap(), 5.).unwrap();
+        let w = 2. * PI / 1e100;
+        assert_relative_eq!(ok.offset, -0.001 / (w * w), max_relative = 1e-12);
+        for p in [1e160, 1e200, 1e300] {
+            let plant = Plant::from_period(p, 0.).unwrap();
+            assert_eq!(
+                Residuals::of(&t, 0, plant, 5.),
+                Err(SimError::Unrepresentable)
+            );
+            let r = Response::of(&t, 0, plant).unwrap();
+            let span = r.trace(0., 1., 10.);
+            assert!(span.is_ok_and(|s| s.iter().all(|s| s.x.is_finite())));
+        }
+    }
+
+    /// The series and the closed forms meet at `theta = w s = 1/2`: across
+    /// it, and over `theta` from 1e-300 to 1e3, one piece with position,
+    /// velocity and acceleration, from a lag, on a damped mode, against a
+    /// fine Runge–Kutta integration of `e'' = -beta e' - w² e + f0 + f1 s`
+    /// in the time `theta` (4000 steps: error about 1e-13 of the state),
+    /// and undamped against `e = -(a/w²) 2 sin²(theta/2)` from rest.
+    #[test]
+    fn the_series_and_the_closed_forms_agree() {
+        let q = Piece {
+            t0: 0.,
+            dt: f64::INFINITY,
+            p: 0.3,
+            v: -0.7,
+            a: 1.9,
+        };
+        let (e0, v0) = (0.2, -0.45);
+        for zeta in [0.05, 0.7] {
+            let plant = Plant::from_period(2. * PI, zeta).unwrap(); // w = 1
+                                                                    // e' = x' - y', x'' = -2 zeta x' - e.
+            let rhs = |s: f64, (e, v): (f64, f64)| (v - q.v - q.a * s, -2. * zeta * v - e);
+            for theta in [1e-3, 0.1, 0.4999999, 0.5, 0.5000001, 1.3, 7.] {
+                let n = 4000;
+                let h = theta / n as f64;
+                let mut y = (e0, v0);
+                for i in 0..n {
+                    let s = i as f64 * h;
+                    let k1 = rhs(s, y);
+                    let k2 = rhs(s + h / 2., (y.0 + h / 2. * k1.0, y.1 + h / 2. * k1.1));
+                    let k3 = rhs(s + h / 2., (y.0 + h / 2. * k2.0, y.1 + h / 2. * k2.1));
+                    let k4 = rhs(s + h, (y.0 + h * k3.0, y.1 + h * k3.1));
+                    y.0 += h / 6. * (k1.0 + 2. * k2.0 + 2. * k3.0 + k4.0);
+                    y.1 += h / 6. * (k1.1 + 2. * k2.1 + 2. * k3.1 + k4.1);
+                }
+                let (e, v) = Response::advance(plant, &q, (e0, v0), theta);
+                assert_relative_eq!(e, y.0, epsilon = 1e-13, max_relative = 1e-12);
+                assert_relative_eq!(v, y.1, epsilon = 1e-13, max_relative = 1e-12);
+            }
+        }
+        for p in [1e-200, 1e-3, 1., 1e3, 1e200] {
+            let plant = Plant::from_period(p, 0.).unwrap();
+            let w = plant.omega;
+            for theta in [1e-300, 1e-9, 0.3, 0.4999999, 0.5, 0.5000001, 2., 1e3] {
+                let s = theta / w;
+                // At rest relative to the command: e = 0, x' = y' = v.
+                let (e, v) = Response::advance(plant, &q, (0., q.v), s);
+                // The phase of s itself (theta to rounding).
+                let (sh, ch) = (w * s / 2.).sin_cos();
+                // Products of finite factors, as is the answer.
+                let want = -2. * q.a * (sh / w) * (sh / w);
+                assert_relative_eq!(e, want, max_relative = 1e-13, epsilon = 1e-300);
+                // x' = y' + e', to rounding of y' (the velocity is kept whole).
+                let (dy, de) = (q.command(s).1, -2. * q.a * (sh / w) * ch);
+                assert!(
+                    (v - (dy + de)).abs() <= 1e-13 * (dy.abs() + de.abs()),
+                    "{v} {dy} {de}"
+                );
+            }
+        }
+    }
+
+    /// Stiff modes, down to the smallest period whose `w` is finite: a
+    /// unit step from rest rings by exactly 1 (`x = 1 - cos w t`), a
+    /// constant acceleration `a` settles at `-a/w²` and rings by `a/w²`
+    /// (where that is a normal number: P >= 1e-150), never NaN, at every
+    /// time whose phase `w t` is a double (beyond it the phase, and so the
+    /// state, is not a number: [`Response::trace`] and [`Residuals::of`]
+    /// refuse it).
+    #[test]
+    fn stiff_modes_are_exact() {
+        let a = 0.015;
+        let push = [Piece {
+            t0: 0.,
+            dt: f64::INFINITY,
+            p: 0.,
+            v: 0.,
+            a,
+        }];
+        let small = 2. * PI / f64::MAX * (1. + 4. * f64::EPSILON);
+        for p in decades(-307, -1, 1).chain([small]) {
+            let plant = Plant::from_period(p, 0.).unwrap();
+            let step = Response::new(plant, &[step(0., 1.)], 0., 0.).unwrap();
+            for t in [1e-3, 0.1, 7.]
+                .into_iter()
+                .filter(|t| (plant.omega * t).is_finite())
+            {
+                assert_relative_eq!(step.ringing_after(t), 1., max_relative = 1e-15);
+                let s = step.at(t);
+                assert!(s.x.is_finite() && s.v.is_finite() && (s.x - 1.).abs() <= 1.);
+            }
+            let w2 = plant.omega * plant.omega;
+            let r = Response::new(plant, &push, 0., 0.).unwrap();
+            if p >= 1e-150 {
+                assert_relative_eq!(r.offset_at_end(), -a / w2, max_relative = 1e-14);
+                assert_relative_eq!(r.ringing_after(1e-3), a / w2, max_relative = 1e-12);
+            } else {
+                assert!(r.offset_at_end() <= 0. && r.offset_at_end() > -1e-290);
+                assert!(r.ringing_after(1e-3) >= 0. && r.ringing_after(1e-3) < 1e-290);
+            }
+        }
+    }
+
+    /// The unit move on stiff modes: the mass follows the command, and what
+    /// rings after it is what its pieces' joins kick in. Undamped the free
+    /// oscillation's amplitude `hypot(u, u'/w)` is constant on a piece and
+    /// a join adds at most `|dp| + |dv|/w + |da|/w²` to it (the jumps of
+    /// the command and of its particular lag `-a/w²`), the start
+    /// `|a0|/w²`: the ringing is within the sum of these, finite, for
+    /// periods down to 1e-300 (where the rounding of the joins, 1e-17,
+    /// is all of it). The figures over time are refused, at 200 samples a
+    /// period, as too many samples.
+    #[test]
+    fn stiff_modes_ring_by_at_most_the_joins() {
+        let t = unit_move();
+        for p in [1e-3, 1e-6, 1e-20, 1e-100, 1e-300] {
+            let plant = Plant::from_period(p, 0.).unwrap();
+            let r = Response::of(&t, 0, plant).unwrap();
+            let w = plant.omega;
+            let mut bound = r.pieces[0].a.abs() / w / w + r.starts[0].1.abs() / w;
+            for j in 0..r.pieces.len() - 1 {
+                let (q, next) = (&r.pieces[j], &r.pieces[j + 1]);
+                let (y, dy) = q.command(q.dt);
+                bound +=
+                    (y - next.p).abs() + (dy - next.v).abs() / w + (q.a - next.a).abs() / w / w;
+            }
+            let ring = r.ringing_at_end();
+            assert!(
+                ring.is_finite() && ring <= bound * (1. + 1e-9),
+                "P = {p:e}: {ring} > {bound}"
+            );
+            if p <= 1e-6 {
+                assert_eq!(
+                    Residuals::of(&t, 0, plant, 5.),
+                    Err(SimError::TooManySamples)
+                );
+            }
+            let damped = Response::of(&t, 0, Plant::from_period(p, 0.1).unwrap()).unwrap();
+            assert!(damped.ringing_at_end().is_finite());
+        }
+    }
+
     #[test]
     fn bad_plants_are_refused() {
         assert_eq!(Plant::from_period(-1., 0.), Err(SimError::BadPeriod));
@@ -765,5 +1189,14 @@ mod tests {
         assert_eq!(Plant::from_period(1., 1.), Err(SimError::BadDamping));
         assert_eq!(Plant::from_period(1., -0.1), Err(SimError::BadDamping));
         assert_eq!(Plant::from_memo(0., 0.05), Err(SimError::BadPeriod));
+        // Subnormal periods and frequencies, and periods whose w overflows.
+        assert_eq!(Plant::from_period(1e-310, 0.), Err(SimError::BadPeriod));
+        assert_eq!(
+            Plant::from_period(f64::MIN_POSITIVE, 0.),
+            Err(SimError::BadPeriod)
+        );
+        assert_eq!(Plant::from_memo(1e-310, 0.05), Err(SimError::BadPeriod));
+        assert_eq!(Plant::from_memo(f64::MAX, 0.), Err(SimError::BadPeriod));
+        assert!(Plant::from_period(f64::MAX, 0.).is_ok());
     }
 }
