@@ -519,3 +519,85 @@ fn double_cycle_posicast_is_von_hoerners_even_cycle_move() {
         assert!(near(1.001) <= 1e-5 && near(0.999) <= 1e-5, "zeta {zeta}");
     }
 }
+
+/// Periods, damping ratios and tolerances outside jm's numeric domain
+/// (subnormal, below 1e-100, above 1e100) are refused by every design, as
+/// the C entry point, the CLI and Python all design through it; at its
+/// ends every design is one whose every number is finite.
+#[test]
+fn modes_outside_the_numeric_domain_are_refused() {
+    use jm::shaper::ShaperError as E;
+    use jm::trajectory::{DOMAIN_MAX, DOMAIN_MIN};
+    for d in Design::ALL {
+        for period in [
+            1e-310,
+            f64::MIN_POSITIVE,
+            DOMAIN_MIN / 2.,
+            DOMAIN_MAX * 2.,
+            1e300,
+        ] {
+            assert_eq!(
+                Shaper::design(d, Mode { period, zeta: 0. }),
+                Err(E::BadPeriod),
+                "{period:e}"
+            );
+        }
+        for zeta in [1e-310, DOMAIN_MIN / 2.] {
+            assert_eq!(
+                Shaper::design(d, Mode { period: 1., zeta }),
+                Err(E::BadZeta),
+                "{zeta:e}"
+            );
+        }
+        for period in [DOMAIN_MIN, DOMAIN_MAX] {
+            let mode = Mode { period, zeta: 0. };
+            let s = Shaper::design(d, mode).unwrap_or_else(|e| panic!("{d:?} {period:e}: {e}"));
+            let numbers = s.times().iter().chain(s.amplitudes()).copied();
+            let curve = s.sensitivity(mode, &[0.5, 1.0, 1.5]);
+            assert!(
+                numbers
+                    .chain(curve)
+                    .chain([s.residual(mode)])
+                    .all(f64::is_finite),
+                "{d:?} {period:e}"
+            );
+        }
+    }
+    assert_eq!(
+        Shaper::design(
+            Design::Ei { vtol: 1e-310 },
+            Mode {
+                period: 1.,
+                zeta: 0.
+            }
+        ),
+        Err(E::BadTolerance)
+    );
+}
+
+/// One shaper cancels at most MAX_MODES modes, the C cap per axis; the
+/// cap is checked before any design (a bad fifth mode is still "too
+/// many"), and at the cap the impulses are the product of the modes'.
+#[test]
+fn at_most_max_modes_are_shaped_at_once() {
+    use jm::shaper::{ShaperError as E, MAX_MODES};
+    #[cfg(feature = "capi")]
+    assert_eq!(MAX_MODES, jm::ffi::shaper::JM_MAX_MODES);
+    let m = |period| Mode { period, zeta: 0. };
+    // Periods whose half-period sums all differ: no impulses merge.
+    let four: Vec<(Design, Mode)> = [1., 1.3, 1.7, 2.9].map(|p| (Design::Zv, m(p))).to_vec();
+    assert_eq!(four.len(), MAX_MODES);
+    let s = Shaper::for_modes(&four).unwrap();
+    assert_eq!(s.times().len(), 1 << MAX_MODES);
+    for &(_, mode) in &four {
+        assert!(s.residual(mode) < 1e-12);
+    }
+    let mut more = four.clone();
+    more.push((Design::Zv, m(-1.)));
+    assert_eq!(Shaper::for_modes(&more), Err(E::TooManyModes));
+    assert_eq!(
+        E::TooManyModes.to_string(),
+        format!("at most {MAX_MODES} modes may be shaped at once (their impulses multiply)")
+    );
+    assert_eq!(Shaper::for_modes(&[(Design::Zv, m(0.))]), Err(E::BadPeriod));
+}

@@ -17,6 +17,9 @@ use std::os::raw::c_int;
 /// ```
 pub const JM_MAX_MODES: usize = 4;
 
+// The header needs the number itself; it is the library's cap.
+const _: () = assert!(JM_MAX_MODES == crate::shaper::MAX_MODES);
+
 /// The input shapers (`jm shapers` lists them).
 ///
 /// ```

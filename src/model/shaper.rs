@@ -35,8 +35,18 @@
 //!
 //! Layer 1 (the model): uses only [`crate::problem`]'s `Posicast`.
 
-use crate::problem::Posicast;
+use crate::problem::{in_domain, Posicast};
 use std::f64::consts::PI;
+
+/// The most modes one shaper may cancel ([`Shaper::for_modes`]; C:
+/// `JM_MAX_MODES` per axis): the impulses of the modes' shapers multiply,
+/// so at most 7^4 = 2401 (double-cycle Posicast), where 11 modes of ZV's
+/// two already take minutes to solve and 14 more memory than there is.
+///
+/// ```
+/// assert_eq!(jm::shaper::MAX_MODES, 4);
+/// ```
+pub const MAX_MODES: usize = 4;
 
 /// A resonant mode: its undamped period and damping ratio (`0 <= zeta < 1`).
 ///
@@ -64,13 +74,16 @@ impl Mode {
         self.period / (1. - self.zeta * self.zeta).sqrt()
     }
 
-    /// `Ok` for a usable mode: a positive finite period and
-    /// `0 <= zeta < 1`.
+    /// `Ok` for a usable mode: a positive period and `0 <= zeta < 1`, both
+    /// in jm's numeric domain ([`in_domain`]: 0 or a
+    /// magnitude from 1e-100 to 1e100), as a Posicast mode's are. A
+    /// subnormal period would give impulse times and a sensitivity curve
+    /// that are not numbers.
     fn check(&self) -> Result<(), ShaperError> {
-        if !(self.period > 0. && self.period.is_finite()) {
+        if !(self.period > 0. && in_domain(self.period)) {
             return Err(ShaperError::BadPeriod);
         }
-        if !(self.zeta >= 0. && self.zeta < 1.) {
+        if !(self.zeta >= 0. && self.zeta < 1. && in_domain(self.zeta)) {
             return Err(ShaperError::BadZeta);
         }
         Ok(())
@@ -83,20 +96,29 @@ impl Mode {
 /// use jm::shaper::{Design, Mode, Shaper, ShaperError};
 /// let e = Shaper::design(Design::Zv, Mode { period: 0.0, zeta: 0.0 }).unwrap_err();
 /// assert_eq!(e, ShaperError::BadPeriod);
-/// assert_eq!(e.to_string(), "the period must be positive and finite");
+/// assert_eq!(e.to_string(), "the period must be positive, from 1e-100 to 1e100");
+/// // Subnormal, and beyond jm's numeric domain:
+/// for period in [1e-310, 1e-101, 1e101, f64::INFINITY] {
+///     assert_eq!(Shaper::design(Design::Zv, Mode { period, zeta: 0.0 }), Err(ShaperError::BadPeriod));
+/// }
+/// assert_eq!(Shaper::design(Design::Zv, Mode { period: 1.0, zeta: 1e-310 }), Err(ShaperError::BadZeta));
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq, Eq, thiserror::Error)]
 #[non_exhaustive]
 pub enum ShaperError {
-    /// The period is not positive and finite.
-    #[error("the period must be positive and finite")]
+    /// The period is not positive or outside jm's numeric domain
+    /// (`1e-100..=1e100`).
+    #[error("the period must be positive, from 1e-100 to 1e100")]
     BadPeriod,
-    /// The damping ratio is not in `[0, 1)`.
-    #[error("the damping ratio must be at least 0 and below 1")]
+    /// The damping ratio is not in `[0, 1)`, or is below 1e-100 and not 0.
+    #[error("the damping ratio must be 0, or from 1e-100 to below 1")]
     BadZeta,
-    /// The vibration tolerance is not in `(0, 1)`.
-    #[error("the vibration tolerance must be above 0 and below 1")]
+    /// The vibration tolerance is not in `(0, 1)`, or is below 1e-100.
+    #[error("the vibration tolerance must be from 1e-100 to below 1")]
     BadTolerance,
+    /// More than [`MAX_MODES`] modes for one shaper.
+    #[error("at most 4 modes may be shaped at once (their impulses multiply)")]
+    TooManyModes,
     /// Newton's method found no damped EI design (high damping).
     #[error("no EI shaper of this kind exists at this damping (Newton's method did not converge)")]
     NoDesign,
@@ -367,7 +389,7 @@ impl Shaper {
                 }
             }
             Design::Ei { vtol } | Design::TwoHumpEi { vtol } | Design::ThreeHumpEi { vtol } => {
-                if !(vtol > 0. && vtol < 1.) {
+                if !(vtol > 0. && vtol < 1. && in_domain(vtol)) {
                     return Err(ShaperError::BadTolerance);
                 }
                 if mode.zeta == 0. {
@@ -454,6 +476,35 @@ impl Shaper {
             .zip(&self.amplitudes)
             .map(|(t, a)| t * a)
             .sum()
+    }
+
+    /// The shaper for several modes at once: each design for its mode,
+    /// convolved ([`Shaper::convolve`]). More than [`MAX_MODES`] is
+    /// [`ShaperError::TooManyModes`], before anything is designed (the
+    /// impulses multiply: 7 for a double-cycle Posicast, so 7^k for k
+    /// modes); none is the single unit impulse, which shapes nothing.
+    ///
+    /// ```
+    /// use jm::shaper::{Design, Mode, Shaper, ShaperError, MAX_MODES};
+    /// let (m1, m2) = (Mode { period: 1.0, zeta: 0.0 }, Mode { period: 0.3, zeta: 0.05 });
+    /// let both = Shaper::for_modes(&[(Design::Zv, m1), (Design::Zvd, m2)])?;
+    /// assert_eq!(both.times().len(), 6);
+    /// assert_eq!(Shaper::for_modes(&[])?.amplitudes(), [1.0]);
+    /// let five = [(Design::Zv, m1); MAX_MODES + 1];
+    /// assert_eq!(Shaper::for_modes(&five), Err(ShaperError::TooManyModes));
+    /// # Ok::<(), jm::shaper::ShaperError>(())
+    /// ```
+    pub fn for_modes(modes: &[(Design, Mode)]) -> Result<Shaper, ShaperError> {
+        if modes.len() > MAX_MODES {
+            return Err(ShaperError::TooManyModes);
+        }
+        let one = Shaper {
+            times: vec![0.],
+            amplitudes: vec![1.],
+        };
+        modes
+            .iter()
+            .try_fold(one, |out, &(d, m)| Ok(out.convolve(&Shaper::design(d, m)?)))
     }
 
     /// The shaper for two modes at once: every pair of impulses, times
