@@ -171,15 +171,15 @@ fn bad_input_is_exit_2() {
     for (args, msg) in [
         (
             &["shapers", "--period", "0"][..],
-            "the period must be positive and finite",
+            "the period must be positive, from 1e-100 to 1e100",
         ),
         (
             &["shapers", "--period", "1", "--zeta", "1"],
-            "the damping ratio must be at least 0 and below 1",
+            "the damping ratio must be 0, or from 1e-100 to below 1",
         ),
         (
             &["shapers", "--period", "1", "--vtol", "1"],
-            "--vtol 1: must be above 0 and below 1",
+            "--vtol 1.0: must be from 1e-100 to below 1",
         ),
         (
             &["shapers", "--period", "1", "--range", "2,1"],

@@ -7,8 +7,11 @@
 //! manual page. Exit status: 0 success; 1 a request that cannot be met (no
 //! feasible trajectory, the search failing, a table too big for memory), a
 //! limit violated (`scan check`), a plan outside the limits (`scan safe`),
-//! an e-stop (`scan estop`); 2 a usage or input error (one line on stderr,
-//! never a backtrace). Every file argument takes `-` for stdin.
+//! an e-stop (`scan estop`), or standard output that cannot be written
+//! (`cannot write to stdout: …` on stderr); 2 a usage or input error (one
+//! line on stderr, never a backtrace). Output into a pipe whose reader has
+//! gone (`jm calc … | head`) ends quietly with status 0. Every file
+//! argument takes `-` for stdin.
 
 // `!(a < b)` is deliberate: it is true for NaN, so NaN fails the check.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
@@ -158,8 +161,13 @@ impl ModeArgs {
     fn plant(&self) -> Result<(jm::sim::Plant, f64), String> {
         let period = match (self.period, self.frequency) {
             (Some(p), _) => p,
-            (None, Some(f)) if f > 0. => 1. / f,
-            (None, Some(f)) => return Err(format!("--frequency {f}: must be positive")),
+            (None, Some(f)) if f > 0. && f.is_normal() => 1. / f,
+            (None, Some(f)) => {
+                return Err(format!(
+                    "--frequency {}: must be positive, normal and finite",
+                    number(f)
+                ))
+            }
             (None, None) => return Err("give --period or --frequency".into()),
         };
         let plant = match (self.zeta, self.qd) {
@@ -168,7 +176,15 @@ impl ModeArgs {
                 .and_then(|m| jm::sim::Plant::from_period(period, m.zeta)),
             (z, _) => jm::sim::Plant::from_period(period, z.unwrap_or(0.)),
         };
-        Ok((plant.map_err(|e| e.to_string())?, period))
+        let plant = plant.map_err(|e| {
+            let damping = match (self.zeta, self.qd) {
+                (Some(z), _) => format!(" --zeta {}", number(z)),
+                (None, Some(q)) => format!(" --qd {}", number(q)),
+                (None, None) => String::new(),
+            };
+            format!("period {}{damping}: {e}", number(period))
+        })?;
+        Ok((plant, period))
     }
 }
 
@@ -204,7 +220,7 @@ fn trajectory(job: &job::JobArgs) -> Result<Option<jm::Trajectory>, String> {
                     | E::PAAlocError
             ) || (e == E::Failed && j.generator.out_of_domain().is_none());
             if refused {
-                eprintln!("jm: {}", jm_error(&j.generator, e));
+                warn(&jm_error(&j.generator, e));
                 Ok(None)
             } else {
                 Err(jm_error(&j.generator, e))
@@ -367,27 +383,29 @@ fn calc_json(out: &mut impl Write, t: &jm::Trajectory) -> Result<(), String> {
     jm::json::write(out, &doc)
 }
 
-fn run(cli: Cli) -> Result<ExitCode, String> {
-    let mut out = std::io::stdout().lock();
+fn run(cli: Cli, out: &mut Stdout) -> Result<ExitCode, String> {
     match cli.command {
-        Command::Demo => demo(&mut out),
-        Command::Calc(a) => calc(&a, &mut out),
-        Command::Simulate(a) => simulate(&a, &mut out),
-        Command::Plot(a) => plot(&a, &mut out),
+        Command::Demo => demo(out),
+        Command::Calc(a) => calc(&a, out),
+        Command::Simulate(a) => simulate(&a, out),
+        Command::Plot(a) => plot(&a, out),
         Command::Figures { outdir } => {
             write!(out, "{}", figures::write_all(&outdir)?).map_err(io)?;
             Ok(ExitCode::SUCCESS)
         }
-        Command::Scan(s) => scan::run(s, &mut out),
-        Command::Shapers(a) => shapers::run(&a, &mut out),
+        Command::Scan(s) => scan::run(s, out),
+        Command::Shapers(a) => shapers::run(&a, out),
         Command::Completions { shell } => {
             let mut cmd = <Cli as clap::CommandFactory>::command();
-            clap_complete::generate(shell, &mut cmd, "jm", &mut out);
+            // Into memory first: clap_complete panics on a write error.
+            let mut script = Vec::new();
+            clap_complete::generate(shell, &mut cmd, "jm", &mut script);
+            out.write_all(&script).map_err(io)?;
             Ok(ExitCode::SUCCESS)
         }
         Command::Man => {
             let cmd = <Cli as clap::CommandFactory>::command();
-            clap_mangen::Man::new(cmd).render(&mut out).map_err(io)?;
+            clap_mangen::Man::new(cmd).render(out).map_err(io)?;
             Ok(ExitCode::SUCCESS)
         }
     }
@@ -396,6 +414,69 @@ fn run(cli: Cli) -> Result<ExitCode, String> {
 /// An I/O error as the one-line message `main` prints.
 fn io(e: std::io::Error) -> String {
     e.to_string()
+}
+
+/// A number as an error message quotes it: Rust's shortest form that reads
+/// back as the same double, in exponent form when that is shorter (`1e300`,
+/// `1e-300`, `0.25`, `NaN`), so never the hundreds of digits that `{}`
+/// writes for 1e300; at most 24 characters.
+pub fn number(x: f64) -> String {
+    format!("{x:?}")
+}
+
+/// One line on stderr, `jm: msg`. A stderr that cannot be written has
+/// nowhere to report it; the exit status still tells.
+fn warn(msg: &str) {
+    let _ = writeln!(std::io::stderr(), "jm: {msg}");
+}
+
+/// Standard output, remembering the first error a write to it gave (the
+/// commands turn I/O errors into messages; `main` tells a closed pipe and
+/// a failed write apart by this).
+struct Stdout {
+    inner: std::io::StdoutLock<'static>,
+    error: Option<std::io::Error>,
+}
+
+impl Stdout {
+    fn new() -> Stdout {
+        Stdout {
+            inner: std::io::stdout().lock(),
+            error: None,
+        }
+    }
+
+    /// Keeps the first error of `r`.
+    fn note<T>(&mut self, r: std::io::Result<T>) -> std::io::Result<T> {
+        if let Err(e) = &r {
+            if self.error.is_none() {
+                self.error = Some(std::io::Error::new(e.kind(), e.to_string()));
+            }
+        }
+        r
+    }
+}
+
+impl Write for Stdout {
+    fn write(&mut self, buf: &[u8]) -> std::io::Result<usize> {
+        let r = self.inner.write(buf);
+        self.note(r)
+    }
+    fn flush(&mut self) -> std::io::Result<()> {
+        let r = self.inner.flush();
+        self.note(r)
+    }
+}
+
+/// The exit status for a failed write to stdout: 0, quietly, for a pipe
+/// whose reader has gone (as `head` leaves it), else the message on stderr
+/// and status 1.
+fn write_failed(e: &std::io::Error) -> ExitCode {
+    if e.kind() == std::io::ErrorKind::BrokenPipe {
+        return ExitCode::SUCCESS;
+    }
+    warn(&format!("cannot write to stdout: {e}"));
+    ExitCode::from(1)
 }
 
 /// `jm demo`: the memo's demonstration output.
@@ -447,7 +528,13 @@ fn simulate(a: &SimulateArgs, out: &mut impl Write) -> Result<ExitCode, String> 
     let res: Vec<jm::sim::Residuals> = (0..t.axes().len())
         .map(|i| jm::sim::Residuals::of(&t, i, plant, periods_after))
         .collect::<Result<_, _>>()
-        .map_err(|e| format!("--period {period}, --periods-after {periods_after}: {e}"))?;
+        .map_err(|e| {
+            format!(
+                "--period {}, --periods-after {}: {e}",
+                number(period),
+                number(periods_after)
+            )
+        })?;
     if a.json {
         use jm::json::num;
         let axes = res
@@ -518,7 +605,10 @@ fn plot(a: &PlotArgs, out: &mut impl Write) -> Result<ExitCode, String> {
     };
     let (plant, period) = a.mode.plant()?;
     if !(magnify.is_finite() && magnify > 0.) {
-        return Err(format!("--magnify {magnify}: must be positive"));
+        return Err(format!(
+            "--magnify {}: must be positive and finite",
+            number(magnify)
+        ));
     }
     let t_end = t.duration() + 3. * plant.period();
     let (mut pos, mut vel, mut acc, mut res) = (vec![], vec![], vec![], vec![]);
@@ -545,7 +635,10 @@ fn plot(a: &PlotArgs, out: &mut impl Write) -> Result<ExitCode, String> {
             ),
             ("velocity (command)".into(), vel),
             ("acceleration (command)".into(), acc),
-            (format!("residual x - y, magnified x{magnify}"), res),
+            (
+                format!("residual x - y, magnified x{}", number(magnify)),
+                res,
+            ),
         ],
         marks: vec![(t.duration(), (0, 0, 0))],
     };
@@ -554,9 +647,9 @@ fn plot(a: &PlotArgs, out: &mut impl Write) -> Result<ExitCode, String> {
     let (png, font) = plot::png(&fig)?;
     std::fs::write(format!("{path}.png"), png).map_err(|e| format!("{path}.png: {e}"))?;
     if !font {
-        eprintln!(
-            "jm: no DejaVu Sans font found: {path}.png has no text (install fonts-dejavu-core)"
-        );
+        warn(&format!(
+            "no DejaVu Sans font found: {path}.png has no text (install fonts-dejavu-core)"
+        ));
     }
     writeln!(out, "wrote {path}.svg and {path}.png").map_err(io)?;
     Ok(ExitCode::SUCCESS)
@@ -565,15 +658,29 @@ fn plot(a: &PlotArgs, out: &mut impl Write) -> Result<ExitCode, String> {
 fn main() -> ExitCode {
     let cli = match Cli::try_parse() {
         Ok(c) => c,
-        Err(e) => {
+        Err(e) if e.use_stderr() => {
             let _ = e.print();
-            return ExitCode::from(if e.use_stderr() { 2 } else { 0 });
+            return ExitCode::from(2);
+        }
+        // --help and --version, on stdout.
+        Err(e) => {
+            return match e.print().and_then(|()| std::io::stdout().flush()) {
+                Ok(()) => ExitCode::SUCCESS,
+                Err(e) => write_failed(&e),
+            }
         }
     };
-    match run(cli) {
+    let mut out = Stdout::new();
+    let result = run(cli, &mut out);
+    // What is still buffered, written now so that its error is seen.
+    let _ = out.flush();
+    if let Some(e) = &out.error {
+        return write_failed(e);
+    }
+    match result {
         Ok(code) => code,
         Err(msg) => {
-            eprintln!("jm: {msg}");
+            warn(&msg);
             ExitCode::from(2)
         }
     }

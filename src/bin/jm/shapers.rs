@@ -123,15 +123,22 @@ fn robust(range: (f64, f64), zeta: f64, vtol: f64) -> Option<Robust> {
     best
 }
 
-/// `PMIN,PMAX`: two positive periods, the first the smaller.
+/// `PMIN,PMAX`: two positive periods in jm's numeric domain, the first the
+/// smaller.
 fn parse_range(s: &str) -> Result<(f64, f64), String> {
-    let bad = || format!("--range {s:?}: give PMIN,PMAX, two positive periods, PMIN < PMAX");
+    let bad = || {
+        format!(
+            "--range {:?}: give PMIN,PMAX, two periods from 1e-100 to 1e100, PMIN < PMAX",
+            jm::print::shorten(s)
+        )
+    };
     let (a, b) = s.split_once(',').ok_or_else(bad)?;
     let (a, b): (f64, f64) = (
         a.trim().parse().map_err(|_| bad())?,
         b.trim().parse().map_err(|_| bad())?,
     );
-    if a > 0. && a < b && b.is_finite() {
+    let period = |p: f64| p > 0. && jm::trajectory::in_domain(p);
+    if period(a) && period(b) && a < b {
         Ok((a, b))
     } else {
         Err(bad())
@@ -144,8 +151,12 @@ pub fn run(a: &ShapersArgs, out: &mut impl Write) -> Result<ExitCode, String> {
         period: a.period,
         zeta: a.zeta,
     };
-    if !(a.vtol > 0. && a.vtol < 1.) {
-        return Err(format!("--vtol {}: must be above 0 and below 1", a.vtol));
+    let n = crate::number;
+    if !(a.vtol > 0. && a.vtol < 1. && jm::trajectory::in_domain(a.vtol)) {
+        return Err(format!(
+            "--vtol {}: must be from 1e-100 to below 1",
+            n(a.vtol)
+        ));
     }
     let range = a.range.as_deref().map(parse_range).transpose()?;
     let designs = Design::ALL.map(|d| d.with_vtol(a.vtol));
@@ -154,7 +165,13 @@ pub fn run(a: &ShapersArgs, out: &mut impl Write) -> Result<ExitCode, String> {
         match Shaper::design(d, mode) {
             Ok(s) => shapers.push((d, Ok(s))),
             Err(e @ jm::shaper::ShaperError::NoDesign) => shapers.push((d, Err(e))),
-            Err(e) => return Err(format!("--period {} --zeta {}: {e}", a.period, a.zeta)),
+            Err(e) => {
+                return Err(format!(
+                    "--period {} --zeta {}: {e}",
+                    n(a.period),
+                    n(a.zeta)
+                ))
+            }
         }
     }
     let chosen = range.map(|r| robust(r, a.zeta, a.vtol));
