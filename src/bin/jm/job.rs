@@ -100,6 +100,10 @@ pub fn shaper_of(
     if names == ["none"] {
         return Ok(None);
     }
+    if names.len() > jm::shaper::MAX_MODES {
+        let e = jm::shaper::ShaperError::TooManyModes;
+        return Err(format!("axis {axis}: {} modes: {e}", names.len()));
+    }
     if periods.len() != names.len() || zetas.len() != names.len() {
         return Err(format!(
             "axis {axis}: {} shaper(s), {} period(s), {} damping ratio(s): give one each per mode",
@@ -111,8 +115,10 @@ pub fn shaper_of(
     let mut out: Option<Shaper> = None;
     for ((name, &period), &zeta) in names.iter().zip(periods).zip(zetas) {
         let d: Design = name.parse()?;
-        let s = Shaper::design(d.with_vtol(vtol), Mode { period, zeta })
-            .map_err(|e| format!("axis {axis}: {name} for period {period}, zeta {zeta}: {e}"))?;
+        let s = Shaper::design(d.with_vtol(vtol), Mode { period, zeta }).map_err(|e| {
+            let (p, z) = (crate::number(period), crate::number(zeta));
+            format!("axis {axis}: {name} for period {p}, zeta {z}: {e}")
+        })?;
         out = Some(match out {
             Some(o) => o.convolve(&s),
             None => s,
