@@ -1,12 +1,15 @@
 """HIRDLS scan tables (L. Ames, 1998): the pretest, sampling and safing, as
 `jm scan check|sample|safe` computes them. The dicts equal the command
-line's --json output."""
+line's --json output.
+
+Bad files or values raise ValueError naming the file or the value; a
+configuration file larger than MAX_CONFIG_BYTES (16 MiB) is refused unread."""
 
 import json
 
-from ._native import hirdls_pretest_json, hirdls_safe_json, hirdls_sample
+from ._native import MAX_CONFIG_BYTES, hirdls_pretest_json, hirdls_safe_json, hirdls_sample
 
-__all__ = ["pretest", "sample", "safe"]
+__all__ = ["pretest", "sample", "safe", "MAX_CONFIG_BYTES"]
 
 
 def pretest(csv_path, config_path, profile="const"):
@@ -18,7 +21,9 @@ def pretest(csv_path, config_path, profile="const"):
 
 def sample(csv_path, config_path, rate, profile="const"):
     """The interpolated motion every 1/rate: a dict of numpy arrays t, az,
-    az_rate, az_accel, el, el_rate, el_accel (`jm scan sample`)."""
+    az_rate, az_accel, el, el_rate, el_accel (`jm scan sample`). A rate
+    giving more than 10^8 samples is a ValueError; arrays that cannot be
+    allocated are a MemoryError; Ctrl-C stops it with KeyboardInterrupt."""
     return hirdls_sample(str(csv_path), str(config_path), float(rate), profile)
 
 

@@ -19,4 +19,9 @@ class Plant:
 def residuals(trajectory: Trajectory, plant: Plant, axis: int = 0, periods_after: float = 5.0) -> dict: ...
 def respond(
     trajectory: Trajectory, plant: Plant, times: npt.NDArray[np.float64], axis: int = 0
-) -> Tuple[npt.NDArray[np.float64], npt.NDArray[np.float64]]: ...
+) -> Tuple[npt.NDArray[np.float64], npt.NDArray[np.float64]]:
+    """(x, y): the mass and the command of one axis at each time.
+
+    Raises ValueError for a time that is not finite or an axis the trajectory
+    does not have, MemoryError if the arrays cannot be allocated; Ctrl-C
+    stops it with KeyboardInterrupt."""

@@ -2,12 +2,14 @@
 //! values to the Rust API's and back (numpy arrays for tables) and copies
 //! nothing of the algorithms; `jm/__init__.py` is the public face.
 
-use numpy::ndarray::{Array1, Array2};
-use numpy::{AllowTypeChange, IntoPyArray, PyArray1, PyArray2, PyArrayLike1};
+use numpy::ndarray::Dimension;
+use numpy::{AllowTypeChange, PyArray, PyArray1, PyArray2, PyArrayLike1, PyArrayMethods};
 use pyo3::create_exception;
-use pyo3::exceptions::{PyException, PyValueError};
+use pyo3::exceptions::{PyException, PyMemoryError, PyValueError};
 use pyo3::prelude::*;
-use pyo3::types::PyDict;
+use pyo3::types::{PyDict, PyString, PyTuple};
+use std::io::{self, Read, Write};
+use std::ops::Range;
 
 /// A numpy vector and a numpy (rows, axes) array.
 type Col<'py> = Bound<'py, PyArray1<f64>>;
@@ -28,6 +30,177 @@ fn jm_err(py: Python<'_>, e: jm::Error) -> PyErr {
     let _ = v.setattr("name", e.c_name());
     let _ = v.setattr("message", e.message());
     err
+}
+
+/// Points, rows or samples computed between two looks for a pending signal
+/// (Ctrl-C raises KeyboardInterrupt within one such chunk).
+const CHUNK: usize = 1 << 16;
+
+/// Bytes of printed text between two looks for a pending signal.
+const CHUNK_BYTES: usize = 1 << 20;
+
+/// The largest configuration file the HIRDLS functions read: 16 MiB. A
+/// larger one is a ValueError, read no further than one byte past this
+/// (`jm.hirdls.MAX_CONFIG_BYTES`).
+const MAX_CONFIG_BYTES: u64 = 16 << 20;
+
+/// A new float64 numpy array of `shape` (C order; every element is written
+/// by the caller before it is returned). numpy allocates it, so memory it
+/// cannot have is numpy's MemoryError; a shape whose byte size does not fit
+/// an `isize` is a MemoryError here, before any product can overflow.
+fn new_array<'py, D: Dimension>(
+    py: Python<'py>,
+    shape: &[usize],
+) -> PyResult<Bound<'py, PyArray<f64, D>>> {
+    let fits = shape
+        .iter()
+        .try_fold(std::mem::size_of::<f64>(), |bytes, &d| bytes.checked_mul(d))
+        .is_some_and(|bytes| isize::try_from(bytes).is_ok());
+    if !fits {
+        return Err(PyMemoryError::new_err(format!(
+            "an array of shape {shape:?} of float64 is too large to allocate"
+        )));
+    }
+    let empty = py
+        .import(pyo3::intern!(py, "numpy"))?
+        .getattr(pyo3::intern!(py, "empty"))?;
+    let a = empty.call1((PyTuple::new(py, shape)?, pyo3::intern!(py, "float64")))?;
+    Ok(a.cast_into::<PyArray<f64, D>>()?)
+}
+
+/// Runs `step` on `0..n` cut into ranges of [`CHUNK`], in order, without
+/// the GIL, and looks for a pending signal (Ctrl-C) after each: its
+/// exception (KeyboardInterrupt) is the outer error. The first error of
+/// `step` stops the walk and is the inner one.
+fn by_chunks<E: Send>(
+    py: Python<'_>,
+    n: usize,
+    mut step: impl FnMut(Range<usize>) -> Result<(), E> + Send,
+) -> PyResult<Result<(), E>> {
+    let mut start = 0;
+    while start < n {
+        let end = n.min(start + CHUNK);
+        if let Err(e) = py.detach(|| step(start..end)) {
+            return Ok(Err(e));
+        }
+        py.check_signals()?;
+        start = end;
+    }
+    Ok(Ok(()))
+}
+
+/// [`by_chunks`] of a `step` that cannot fail.
+fn by_chunks_ok(
+    py: Python<'_>,
+    n: usize,
+    mut step: impl FnMut(Range<usize>) + Send,
+) -> PyResult<()> {
+    by_chunks(py, n, |r| {
+        step(r);
+        Ok::<(), std::convert::Infallible>(())
+    })?
+    .unwrap_or_else(|never| match never {});
+    Ok(())
+}
+
+/// Text for Python (the printed dump, a JSON report) as it is written: it
+/// grows fallibly (memory it cannot have is a MemoryError) and looks for a
+/// pending signal every [`CHUNK_BYTES`]. The Python exception that stopped
+/// the writing is kept in `halt`; the writer itself only reports an I/O
+/// error.
+struct Text<'py> {
+    py: Python<'py>,
+    buf: Vec<u8>,
+    /// Bytes written since the last look for a signal.
+    unlooked: usize,
+    halt: Option<PyErr>,
+}
+
+impl<'py> Text<'py> {
+    fn new(py: Python<'py>) -> Self {
+        Text {
+            py,
+            buf: Vec::new(),
+            unlooked: 0,
+            halt: None,
+        }
+    }
+
+    /// The text as a Python `str` when `written` (the writer's outcome) is
+    /// Ok, made fallibly (pyo3's conversion of a `String` would panic when
+    /// Python has no memory for it); else the exception that stopped the
+    /// writing, or ValueError for any other error.
+    fn into_str<E: std::fmt::Display>(
+        mut self,
+        written: Result<(), E>,
+    ) -> PyResult<Bound<'py, PyString>> {
+        if let Err(e) = written {
+            return Err(self
+                .halt
+                .take()
+                .unwrap_or_else(|| PyValueError::new_err(e.to_string())));
+        }
+        let text = std::mem::take(&mut self.buf);
+        PyString::from_bytes(self.py, &text)
+    }
+}
+
+impl Write for Text<'_> {
+    fn write(&mut self, bytes: &[u8]) -> io::Result<usize> {
+        if self.buf.try_reserve(bytes.len()).is_err() {
+            self.halt = Some(PyMemoryError::new_err(format!(
+                "the text, {} bytes so far, is too large to allocate",
+                self.buf.len()
+            )));
+            return Err(io::ErrorKind::OutOfMemory.into());
+        }
+        self.buf.extend_from_slice(bytes);
+        self.unlooked += bytes.len();
+        if self.unlooked >= CHUNK_BYTES {
+            self.unlooked = 0;
+            if let Err(e) = self.py.check_signals() {
+                self.halt = Some(e);
+                // Not ErrorKind::Interrupted, which write_all would retry.
+                return Err(io::Error::other("stopped by a signal"));
+            }
+        }
+        Ok(bytes.len())
+    }
+
+    fn flush(&mut self) -> io::Result<()> {
+        Ok(())
+    }
+}
+
+/// The moves of a call, from any iterable of `Move`s. At most one more
+/// than [`jm::MAX_AXES`] are read, so that a huge or endless iterable costs
+/// no copy and is the library's too-many-axes error. That error's code is
+/// the Posicast one (jmp) as soon as any move carries Posicast parameters,
+/// so the rest of a sized collection (a list, a tuple: finite, already in
+/// memory) is searched for one, which then takes the last kept place.
+fn moves(obj: &Bound<'_, PyAny>) -> PyResult<Vec<jm::Move>> {
+    fn one(m: PyResult<Bound<'_, PyAny>>) -> PyResult<jm::Move> {
+        Ok(m?.extract::<PyRef<'_, Move>>()?.inner)
+    }
+    let mut items = obj.try_iter()?;
+    let mut kept = Vec::with_capacity(jm::MAX_AXES + 1);
+    for m in items.by_ref().take(jm::MAX_AXES + 1) {
+        kept.push(one(m)?);
+    }
+    let plain = |ms: &[jm::Move]| ms.iter().all(|m| m.posicast.is_none());
+    if kept.len() > jm::MAX_AXES && plain(&kept) && obj.len().is_ok() {
+        for (i, m) in items.enumerate() {
+            let m = one(m)?;
+            if m.posicast.is_some() {
+                kept[jm::MAX_AXES] = m;
+                break;
+            }
+            if i % CHUNK == CHUNK - 1 {
+                obj.py().check_signals()?;
+            }
+        }
+    }
+    Ok(kept)
 }
 
 fn profile(name: &str) -> PyResult<jm::Profile> {
@@ -121,13 +294,13 @@ struct Trajectory {
 fn generator(
     profile_name: &str,
     dt: f64,
-    moves: Vec<PyRef<'_, Move>>,
+    given: &Bound<'_, PyAny>,
     tf: f64,
 ) -> PyResult<jm::Generator> {
     let p = profile(profile_name)?;
     Ok(jm::Generator::new(p, dt)
         .target_time(tf)
-        .axes(moves.iter().map(|m| m.inner)))
+        .axes(moves(given)?))
 }
 
 #[pymethods]
@@ -192,44 +365,70 @@ impl Trajectory {
     }
 
     /// `(t, P, V, A)`: t of shape (n_t + 1,), the rest (n_t + 1, n_axes);
-    /// the last row is the end state at T.
+    /// the last row is the end state at T. Raises MemoryError when the
+    /// arrays cannot be allocated; Ctrl-C stops it (KeyboardInterrupt).
     fn table<'py>(&self, py: Python<'py>) -> PyResult<(Col<'py>, Grid<'py>, Grid<'py>, Grid<'py>)> {
         let t = &self.inner;
         let (n, k) = (t.n_t(), t.axes().len());
-        let times = Array1::from_iter((0..=n).map(|j| t.t_first() + j as f64 * t.dt()));
-        let mut cols = [
-            Array2::zeros((n + 1, k)),
-            Array2::zeros((n + 1, k)),
-            Array2::zeros((n + 1, k)),
+        let axes = t.axes();
+        let whole = |ax: &jm::Axis| {
+            [ax.positions(), ax.velocities(), ax.accelerations()]
+                .iter()
+                .all(|c| c.len() == n)
+        };
+        if !axes.iter().all(whole) {
+            return Err(PyValueError::new_err(
+                "the trajectory's columns are not n_t rows long",
+            ));
+        }
+        let rows = n + 1;
+        let times = new_array(py, &[rows])?;
+        let grids: [Grid<'py>; 3] = [
+            new_array(py, &[rows, k])?,
+            new_array(py, &[rows, k])?,
+            new_array(py, &[rows, k])?,
         ];
-        for (i, ax) in t.axes().iter().enumerate() {
-            for (c, src) in
-                cols.iter_mut()
-                    .zip([ax.positions(), ax.velocities(), ax.accelerations()])
-            {
-                for (j, &x) in src.iter().enumerate() {
-                    c[[j, i]] = x;
+        {
+            let mut w = times.try_readwrite()?;
+            let out = w.as_slice_mut()?;
+            let (t0, dt) = (t.t_first(), t.dt());
+            by_chunks_ok(py, rows, |r| {
+                for j in r {
+                    out[j] = t0 + j as f64 * dt;
+                }
+            })?;
+        }
+        let [mut p, mut v, mut a] = [
+            grids[0].try_readwrite()?,
+            grids[1].try_readwrite()?,
+            grids[2].try_readwrite()?,
+        ];
+        let (p, v, a) = (p.as_slice_mut()?, v.as_slice_mut()?, a.as_slice_mut()?);
+        by_chunks_ok(py, n, |r| {
+            for j in r {
+                for (i, ax) in axes.iter().enumerate() {
+                    p[j * k + i] = ax.positions()[j];
+                    v[j * k + i] = ax.velocities()[j];
+                    a[j * k + i] = ax.accelerations()[j];
                 }
             }
+        })?;
+        for i in 0..k {
             let end = t
                 .eval_axis(i, t.t_first() + t.duration())
                 .map_err(|e| jm_err(py, e))?;
-            cols[0][[n, i]] = end.p;
-            cols[1][[n, i]] = end.v;
-            cols[2][[n, i]] = end.a;
+            p[n * k + i] = end.p;
+            v[n * k + i] = end.v;
+            a[n * k + i] = end.a;
         }
-        let [p, v, a] = cols;
-        Ok((
-            times.into_pyarray(py),
-            p.into_pyarray(py),
-            v.into_pyarray(py),
-            a.into_pyarray(py),
-        ))
+        let [p, v, a] = grids;
+        Ok((times, p, v, a))
     }
 
     /// `(p, v, a)` at each of `times`, each of shape (len(times), n_axes),
     /// extrapolated before the start and after the end as in C. A time that
-    /// is not finite raises JmError (jmpEvalError).
+    /// is not finite raises JmError (jmpEvalError); arrays that cannot be
+    /// allocated raise MemoryError; Ctrl-C stops it (KeyboardInterrupt).
     fn eval<'py>(
         &self,
         py: Python<'py>,
@@ -237,35 +436,44 @@ impl Trajectory {
     ) -> PyResult<(Grid<'py>, Grid<'py>, Grid<'py>)> {
         let ts = times.as_array();
         let t = &self.inner;
-        let k = t.axes().len();
-        if let Some(&bad) = ts.iter().find(|x| !x.is_finite()) {
-            let e = jm_err(py, jm::Error::PEvalError);
-            e.value(py).setattr("time", bad)?;
-            return Err(e);
-        }
-        let tables: Vec<_> = (0..k).filter_map(|i| t.table(i)).collect();
-        let n = ts.len();
-        // Row-major (time, axis), pushed in order: no zeroing, no index checks.
-        let (mut p, mut v, mut a) = (
-            Vec::with_capacity(n * k),
-            Vec::with_capacity(n * k),
-            Vec::with_capacity(n * k),
-        );
-        py.detach(|| {
-            for &s in ts.iter() {
-                for tab in &tables {
-                    let e = tab.eval(s);
-                    p.push(e.p);
-                    v.push(e.v);
-                    a.push(e.a);
+        let tables: Vec<_> = (0..t.axes().len()).filter_map(|i| t.table(i)).collect();
+        let (n, k) = (ts.len(), tables.len());
+        let grids: [Grid<'py>; 3] = [
+            new_array(py, &[n, k])?,
+            new_array(py, &[n, k])?,
+            new_array(py, &[n, k])?,
+        ];
+        {
+            let [mut p, mut v, mut a] = [
+                grids[0].try_readwrite()?,
+                grids[1].try_readwrite()?,
+                grids[2].try_readwrite()?,
+            ];
+            let (p, v, a) = (p.as_slice_mut()?, v.as_slice_mut()?, a.as_slice_mut()?);
+            // Row-major (time, axis); a time that is not finite stops the walk.
+            let walk = by_chunks(py, n, |r| {
+                for j in r {
+                    let s = ts[j];
+                    if !s.is_finite() {
+                        return Err(s);
+                    }
+                    for (i, tab) in tables.iter().enumerate() {
+                        let e = tab.eval(s);
+                        p[j * k + i] = e.p;
+                        v[j * k + i] = e.v;
+                        a[j * k + i] = e.a;
+                    }
                 }
+                Ok(())
+            })?;
+            if let Err(bad) = walk {
+                let e = jm_err(py, jm::Error::PEvalError);
+                e.value(py).setattr("time", bad)?;
+                return Err(e);
             }
-        });
-        let shape = |c: Vec<f64>| {
-            Array2::from_shape_vec((n, k), c).map_err(|e| PyValueError::new_err(e.to_string()))
-        };
-        let (p, v, a) = (shape(p)?, shape(v)?, shape(a)?);
-        Ok((p.into_pyarray(py), v.into_pyarray(py), a.into_pyarray(py)))
+        }
+        let [p, v, a] = grids;
+        Ok((p, v, a))
     }
 
     /// The table as a pandas DataFrame (jm.to_pandas; needs pandas).
@@ -273,14 +481,18 @@ impl Trajectory {
         slf.py().import("jm")?.getattr("to_pandas")?.call1((slf,))
     }
 
-    /// The jmPrintTrajectory text.
+    /// The jmPrintTrajectory text. Raises MemoryError when the text cannot
+    /// be held; Ctrl-C stops it (KeyboardInterrupt).
     #[pyo3(signature = (label="jm", k_rows=0))]
-    fn print(&self, label: &str, k_rows: i32) -> PyResult<String> {
-        let mut out = Vec::new();
-        self.inner
-            .print(&mut out, label, k_rows)
-            .map_err(|e| PyValueError::new_err(e.to_string()))?;
-        String::from_utf8(out).map_err(|e| PyValueError::new_err(e.to_string()))
+    fn print<'py>(
+        &self,
+        py: Python<'py>,
+        label: &str,
+        k_rows: i32,
+    ) -> PyResult<Bound<'py, PyString>> {
+        let mut out = Text::new(py);
+        let written = self.inner.print(&mut out, label, k_rows);
+        out.into_str(written)
     }
 
     fn __repr__(&self) -> String {
@@ -294,14 +506,17 @@ impl Trajectory {
     }
 }
 
-/// The fastest trajectory (jmFastest).
+/// The fastest trajectory (jmFastest). `moves`: 1 to 6 `Move`s, from any
+/// iterable, read no further than the seventh: too many is JmError
+/// jmcNAxesError, or jmpNAxesError when a Move of a list or tuple has
+/// Posicast parameters.
 #[pyfunction]
 #[pyo3(signature = (profile, dt, moves, tf=0.0))]
 fn fastest(
     py: Python<'_>,
     profile: &str,
     dt: f64,
-    moves: Vec<PyRef<'_, Move>>,
+    moves: &Bound<'_, PyAny>,
     tf: f64,
 ) -> PyResult<Trajectory> {
     let g = generator(profile, dt, moves, tf)?;
@@ -316,7 +531,7 @@ fn with_duration(
     py: Python<'_>,
     profile: &str,
     dt: f64,
-    moves: Vec<PyRef<'_, Move>>,
+    moves: &Bound<'_, PyAny>,
     t: f64,
     tf: f64,
 ) -> PyResult<Trajectory> {
@@ -334,7 +549,7 @@ fn fastest_time(
     py: Python<'_>,
     profile: &str,
     dt: f64,
-    moves: Vec<PyRef<'_, Move>>,
+    moves: &Bound<'_, PyAny>,
     tf: f64,
 ) -> PyResult<f64> {
     let g = generator(profile, dt, moves, tf)?;
@@ -441,7 +656,9 @@ fn residuals<'py>(
 }
 
 /// The mass `x` and the command `y` of one axis at `times`, simulated
-/// exactly (from rest relative to the command before the start).
+/// exactly (from rest relative to the command before the start). A time
+/// that is not finite raises ValueError; arrays that cannot be allocated
+/// raise MemoryError; Ctrl-C stops it (KeyboardInterrupt).
 #[pyfunction]
 #[pyo3(signature = (trajectory, plant, times, axis=0))]
 fn respond<'py>(
@@ -453,26 +670,66 @@ fn respond<'py>(
 ) -> PyResult<(Col<'py>, Col<'py>)> {
     let r = response(&trajectory, axis, &plant)?;
     let ts = times.as_array();
-    if ts.iter().any(|t| !t.is_finite()) {
-        return Err(PyValueError::new_err("times must be finite"));
+    let n = ts.len();
+    let (x, y): (Col<'py>, Col<'py>) = (new_array(py, &[n])?, new_array(py, &[n])?);
+    {
+        let (mut xw, mut yw) = (x.try_readwrite()?, y.try_readwrite()?);
+        let (xs, ys) = (xw.as_slice_mut()?, yw.as_slice_mut()?);
+        let first = trajectory.inner.t_first();
+        let walk = by_chunks(py, n, |rg| {
+            for j in rg {
+                let t = ts[j];
+                if !t.is_finite() {
+                    return Err(());
+                }
+                let s = r.at(t.max(first));
+                (xs[j], ys[j]) = (s.x, s.y);
+            }
+            Ok(())
+        })?;
+        if walk.is_err() {
+            return Err(PyValueError::new_err("times must be finite"));
+        }
     }
-    let first = trajectory.inner.t_first();
-    let (x, y): (Vec<f64>, Vec<f64>) = ts
-        .iter()
-        .map(|&t| {
-            let s = r.at(t.max(first));
-            (s.x, s.y)
-        })
-        .unzip();
-    Ok((x.into_pyarray(py), y.into_pyarray(py)))
+    Ok((x, y))
 }
 
+/// An I/O error on `path` as a Python exception: MemoryError when its
+/// contents could not be held, else ValueError.
+fn file_err(path: &str, e: &io::Error) -> PyErr {
+    let msg = format!("{path}: {e}");
+    if e.kind() == io::ErrorKind::OutOfMemory {
+        PyMemoryError::new_err(msg)
+    } else {
+        PyValueError::new_err(msg)
+    }
+}
+
+/// A scan table's text, read whole.
 fn read(path: &str) -> PyResult<String> {
-    std::fs::read_to_string(path).map_err(|e| PyValueError::new_err(format!("{path}: {e}")))
+    std::fs::read_to_string(path).map_err(|e| file_err(path, &e))
+}
+
+/// A configuration file's text: at most [`MAX_CONFIG_BYTES`] are read, and
+/// a file that holds more is a ValueError naming it and the limit.
+fn read_config(path: &str) -> PyResult<String> {
+    let file = std::fs::File::open(path).map_err(|e| file_err(path, &e))?;
+    let mut bytes = Vec::new();
+    file.take(MAX_CONFIG_BYTES + 1)
+        .read_to_end(&mut bytes)
+        .map_err(|e| file_err(path, &e))?;
+    if bytes.len() as u64 > MAX_CONFIG_BYTES {
+        return Err(PyValueError::new_err(format!(
+            "{path}: larger than {MAX_CONFIG_BYTES} bytes (16 MiB), \
+             the most a configuration file may hold"
+        )));
+    }
+    String::from_utf8(bytes)
+        .map_err(|_| PyValueError::new_err(format!("{path}: stream did not contain valid UTF-8")))
 }
 
 fn hirdls_config(path: &str) -> PyResult<jm::hirdls::CheckedConfig> {
-    let text = read(path)?;
+    let text = read_config(path)?;
     let text = text.strip_prefix('\u{FEFF}').unwrap_or(&text);
     let c: jm::hirdls::Config = toml::from_str(text).map_err(|e| {
         PyValueError::new_err(format!("{path}: {}", e.message().replace('\n', " ")))
@@ -502,26 +759,40 @@ fn hirdls_table(path: &str, cfg: &jm::hirdls::Config) -> PyResult<jm::hirdls::Sc
 /// The pretest report as JSON text (jm scan check --json).
 #[pyfunction]
 #[pyo3(signature = (csv_path, config_path, profile="const"))]
-fn hirdls_pretest_json(csv_path: &str, config_path: &str, profile: &str) -> PyResult<String> {
+fn hirdls_pretest_json<'py>(
+    py: Python<'py>,
+    csv_path: &str,
+    config_path: &str,
+    profile: &str,
+) -> PyResult<Bound<'py, PyString>> {
     let cfg = hirdls_config(config_path)?;
     let t = hirdls_table(csv_path, &cfg)?;
     let r = jm::hirdls::Report::new(&t, &cfg, hirdls_profile(profile)?)
         .map_err(|e| PyValueError::new_err(e.to_string()))?;
     let j = r.json().map_err(PyValueError::new_err)?;
-    Ok(j.to_string())
+    json_text(py, &j)
+}
+
+/// A JSON value as compact Python text (as `serde_json::to_string` writes
+/// it), through [`Text`].
+fn json_text<'py>(py: Python<'py>, v: &serde_json::Value) -> PyResult<Bound<'py, PyString>> {
+    let mut out = Text::new(py);
+    let written = serde_json::to_writer(&mut out, v);
+    out.into_str(written)
 }
 
 /// The safing plan as JSON text (jm scan safe --json), from a state or
 /// from a time during a table.
 #[pyfunction]
 #[pyo3(signature = (config_path, state=None, table=None, at=None, profile="const"))]
-fn hirdls_safe_json(
+fn hirdls_safe_json<'py>(
+    py: Python<'py>,
     config_path: &str,
     state: Option<(f64, f64, f64, f64)>,
     table: Option<&str>,
     at: Option<f64>,
     profile: &str,
-) -> PyResult<String> {
+) -> PyResult<Bound<'py, PyString>> {
     let cfg = hirdls_config(config_path)?;
     let p = hirdls_profile(profile)?;
     let err = |e: jm::hirdls::InputError| PyValueError::new_err(e.to_string());
@@ -546,11 +817,13 @@ fn hirdls_safe_json(
         }
     };
     let v = plan.json(&cfg).map_err(PyValueError::new_err)?;
-    serde_json::to_string(&v).map_err(|e| PyValueError::new_err(e.to_string()))
+    json_text(py, &v)
 }
 
 /// The interpolated motion sampled at `rate` (jm scan sample): a dict of
-/// numpy arrays t, az, az_rate, az_accel, el, el_rate, el_accel.
+/// numpy arrays t, az, az_rate, az_accel, el, el_rate, el_accel. Arrays
+/// that cannot be allocated raise MemoryError; Ctrl-C stops it
+/// (KeyboardInterrupt).
 #[pyfunction]
 #[pyo3(signature = (csv_path, config_path, rate, profile="const"))]
 fn hirdls_sample<'py>(
@@ -560,28 +833,56 @@ fn hirdls_sample<'py>(
     rate: f64,
     profile: &str,
 ) -> PyResult<Bound<'py, PyDict>> {
+    const KEYS: [&str; 7] = [
+        "t", "az", "az_rate", "az_accel", "el", "el_rate", "el_accel",
+    ];
     let cfg = hirdls_config(config_path)?;
     let m = jm::hirdls::Motion::new(&hirdls_table(csv_path, &cfg)?, hirdls_profile(profile)?);
-    let rows = m
-        .sample(rate)
-        .map_err(|e| PyValueError::new_err(e.to_string()))?;
-    let col = |f: &dyn Fn(&(f64, jm::hirdls::AxisState, jm::hirdls::AxisState)) -> f64| {
-        rows.iter().map(f).collect::<Vec<f64>>().into_pyarray(py)
-    };
+    let err = |e: jm::hirdls::InputError| PyValueError::new_err(e.to_string());
+    let n = m.sample_count(rate).map_err(err)?;
+    let mut rows = m.samples(rate).map_err(err)?;
+    let cols = KEYS
+        .iter()
+        .map(|_| new_array(py, &[n]))
+        .collect::<PyResult<Vec<Col<'py>>>>()?;
+    {
+        let mut ws = cols
+            .iter()
+            .map(|c| c.try_readwrite())
+            .collect::<Result<Vec<_>, _>>()?;
+        let mut outs = ws
+            .iter_mut()
+            .map(|w| w.as_slice_mut())
+            .collect::<Result<Vec<_>, _>>()?;
+        let walk = by_chunks(py, n, |r| {
+            for j in r {
+                let Some((t, az, el)) = rows.next() else {
+                    return Err(j);
+                };
+                let row = [t, az.angle, az.rate, az.accel, el.angle, el.rate, el.accel];
+                for (out, x) in outs.iter_mut().zip(row) {
+                    out[j] = x;
+                }
+            }
+            Ok(())
+        })?;
+        if let Err(j) = walk {
+            return Err(PyValueError::new_err(format!(
+                "the motion gave {j} of its {n} samples"
+            )));
+        }
+    }
     let d = PyDict::new(py);
-    d.set_item("t", col(&|r| r.0))?;
-    d.set_item("az", col(&|r| r.1.angle))?;
-    d.set_item("az_rate", col(&|r| r.1.rate))?;
-    d.set_item("az_accel", col(&|r| r.1.accel))?;
-    d.set_item("el", col(&|r| r.2.angle))?;
-    d.set_item("el_rate", col(&|r| r.2.rate))?;
-    d.set_item("el_accel", col(&|r| r.2.accel))?;
+    for (k, c) in KEYS.iter().zip(cols) {
+        d.set_item(k, c)?;
+    }
     Ok(d)
 }
 
 #[pymodule]
 fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("JmError", m.py().get_type::<JmError>())?;
+    m.add("MAX_CONFIG_BYTES", MAX_CONFIG_BYTES)?;
     m.add_class::<Move>()?;
     m.add_class::<Trajectory>()?;
     m.add_class::<Plant>()?;
