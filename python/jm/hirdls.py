@@ -3,13 +3,14 @@
 line's --json output.
 
 Bad files or values raise ValueError naming the file or the value; a
-configuration file larger than MAX_CONFIG_BYTES (16 MiB) is refused unread."""
+configuration file larger than MAX_CONFIG_BYTES (4 MiB), or a scan table larger
+than MAX_TABLE_BYTES (16 MiB), is refused unread."""
 
 import json
 
-from ._native import MAX_CONFIG_BYTES, hirdls_pretest_json, hirdls_safe_json, hirdls_sample
+from ._native import MAX_CONFIG_BYTES, MAX_TABLE_BYTES, hirdls_pretest_json, hirdls_safe_json, hirdls_sample
 
-__all__ = ["pretest", "sample", "safe", "MAX_CONFIG_BYTES"]
+__all__ = ["pretest", "sample", "safe", "MAX_CONFIG_BYTES", "MAX_TABLE_BYTES"]
 
 
 def pretest(csv_path, config_path, profile="const"):

@@ -4,6 +4,7 @@ from typing import Optional, Tuple, Union
 Path = Union[str, PathLike]
 
 MAX_CONFIG_BYTES: int
+MAX_TABLE_BYTES: int
 
 def pretest(csv_path: Path, config_path: Path, profile: str = "const") -> dict:
     """The pretest report (jm scan check --json). Raises ValueError for bad

@@ -8,7 +8,7 @@ use pyo3::create_exception;
 use pyo3::exceptions::{PyException, PyMemoryError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyString, PyTuple};
-use std::io::{self, Read, Write};
+use std::io::{self, Write};
 use std::ops::Range;
 
 /// A numpy vector and a numpy (rows, axes) array.
@@ -39,10 +39,6 @@ const CHUNK: usize = 1 << 16;
 /// Bytes of printed text between two looks for a pending signal.
 const CHUNK_BYTES: usize = 1 << 20;
 
-/// The largest configuration file the HIRDLS functions read: 16 MiB. A
-/// larger one is a ValueError, read no further than one byte past this
-/// (`jm.hirdls.MAX_CONFIG_BYTES`).
-const MAX_CONFIG_BYTES: u64 = 16 << 20;
 
 /// A new float64 numpy array of `shape` (C order; every element is written
 /// by the caller before it is returned). numpy allocates it, so memory it
@@ -694,38 +690,36 @@ fn respond<'py>(
     Ok((x, y))
 }
 
-/// An I/O error on `path` as a Python exception: MemoryError when its
-/// contents could not be held, else ValueError.
-fn file_err(path: &str, e: &io::Error) -> PyErr {
-    let msg = format!("{path}: {e}");
-    if e.kind() == io::ErrorKind::OutOfMemory {
-        PyMemoryError::new_err(msg)
-    } else {
-        PyValueError::new_err(msg)
-    }
+/// A file's text through the library's bounded reader: at most `limit`
+/// bytes (`jm.hirdls.MAX_CONFIG_BYTES` for a configuration,
+/// `MAX_TABLE_BYTES` for a scan table), a larger file a ValueError naming
+/// it and the limit, read no further than one byte past it; memory that
+/// cannot be had is a MemoryError.
+fn read_limited(path: &str, limit: u64) -> PyResult<String> {
+    jm::hirdls::read_text(path, limit).map_err(|e| match e {
+        jm::hirdls::ReadError::OutOfMemory { .. } => PyMemoryError::new_err(e.to_string()),
+        _ => PyValueError::new_err(e.to_string()),
+    })
 }
 
-/// A scan table's text, read whole.
+/// A scan table's text.
 fn read(path: &str) -> PyResult<String> {
-    std::fs::read_to_string(path).map_err(|e| file_err(path, &e))
+    read_limited(path, jm::hirdls::MAX_TABLE_BYTES)
 }
 
-/// A configuration file's text: at most [`MAX_CONFIG_BYTES`] are read, and
-/// a file that holds more is a ValueError naming it and the limit.
+/// A configuration file's text.
 fn read_config(path: &str) -> PyResult<String> {
-    let file = std::fs::File::open(path).map_err(|e| file_err(path, &e))?;
-    let mut bytes = Vec::new();
-    file.take(MAX_CONFIG_BYTES + 1)
-        .read_to_end(&mut bytes)
-        .map_err(|e| file_err(path, &e))?;
-    if bytes.len() as u64 > MAX_CONFIG_BYTES {
-        return Err(PyValueError::new_err(format!(
-            "{path}: larger than {MAX_CONFIG_BYTES} bytes (16 MiB), \
-             the most a configuration file may hold"
-        )));
+    read_limited(path, jm::hirdls::MAX_CONFIG_BYTES)
+}
+
+/// A motion that could not be built: MemoryError where its memory could
+/// not be had, else ValueError.
+fn motion_err(e: jm::hirdls::InputError) -> PyErr {
+    if e.is_out_of_memory() {
+        PyMemoryError::new_err(e.to_string())
+    } else {
+        PyValueError::new_err(e.to_string())
     }
-    String::from_utf8(bytes)
-        .map_err(|_| PyValueError::new_err(format!("{path}: stream did not contain valid UTF-8")))
 }
 
 fn hirdls_config(path: &str) -> PyResult<jm::hirdls::CheckedConfig> {
@@ -807,7 +801,7 @@ fn hirdls_safe_json<'py>(
             jm::hirdls::SafingPlan::from_state(s, 0., &cfg, p).map_err(err)?
         }
         (None, Some(path), Some(t)) => {
-            let m = jm::hirdls::Motion::new(&hirdls_table(path, &cfg)?, p);
+            let m = jm::hirdls::Motion::try_new(&hirdls_table(path, &cfg)?, p).map_err(motion_err)?;
             jm::hirdls::SafingPlan::during(&m, t, &cfg).map_err(err)?
         }
         _ => {
@@ -837,7 +831,8 @@ fn hirdls_sample<'py>(
         "t", "az", "az_rate", "az_accel", "el", "el_rate", "el_accel",
     ];
     let cfg = hirdls_config(config_path)?;
-    let m = jm::hirdls::Motion::new(&hirdls_table(csv_path, &cfg)?, hirdls_profile(profile)?);
+    let m = jm::hirdls::Motion::try_new(&hirdls_table(csv_path, &cfg)?, hirdls_profile(profile)?)
+        .map_err(motion_err)?;
     let err = |e: jm::hirdls::InputError| PyValueError::new_err(e.to_string());
     let n = m.sample_count(rate).map_err(err)?;
     let mut rows = m.samples(rate).map_err(err)?;
@@ -882,7 +877,8 @@ fn hirdls_sample<'py>(
 #[pymodule]
 fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("JmError", m.py().get_type::<JmError>())?;
-    m.add("MAX_CONFIG_BYTES", MAX_CONFIG_BYTES)?;
+    m.add("MAX_CONFIG_BYTES", jm::hirdls::MAX_CONFIG_BYTES)?;
+    m.add("MAX_TABLE_BYTES", jm::hirdls::MAX_TABLE_BYTES)?;
     m.add_class::<Move>()?;
     m.add_class::<Trajectory>()?;
     m.add_class::<Plant>()?;

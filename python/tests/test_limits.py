@@ -208,27 +208,38 @@ def test_hirdls_sample_stops_on_ctrl_c():
     assert_prompt(took, estimate)
 
 
-def test_a_config_over_16_mib_is_refused_by_size(tmp_path):
-    assert jm.hirdls.MAX_CONFIG_BYTES == 16 * 2**20
+def test_a_config_over_4_mib_is_refused_by_size(tmp_path):
+    assert jm.hirdls.MAX_CONFIG_BYTES == 4 * 2**20
     big = tmp_path / "big.toml"
     with open(big, "wb") as f:
-        f.truncate(16 * 2**20 + 1)  # sparse: written at once
+        f.truncate(4 * 2**20 + 1)  # sparse: written at once
     with pytest.raises(ValueError) as e:
         jm.hirdls.safe(big, state=(0, 0, 0, 0))
-    assert str(e.value) == (f"{big}: larger than 16777216 bytes (16 MiB), "
-                            "the most a configuration file may hold")
+    assert str(e.value) == (f"{big}: larger than 4 MiB, "
+                            "the limit for this input; refused unread")
     for call in (lambda: jm.hirdls.pretest(TABLE, big), lambda: jm.hirdls.sample(TABLE, big, 10)):
-        with pytest.raises(ValueError, match="larger than 16777216 bytes"):
+        with pytest.raises(ValueError, match="larger than 4 MiB"):
             call()
     # An endless file is read only up to the limit.
-    with pytest.raises(ValueError, match="larger than 16777216 bytes"):
+    with pytest.raises(ValueError, match="larger than 4 MiB"):
         jm.hirdls.safe("/dev/zero", state=(0, 0, 0, 0))
     # At the limit the file is read and parsed: its NUL bytes are not TOML.
     with open(big, "r+b") as f:
-        f.truncate(16 * 2**20)
+        f.truncate(4 * 2**20)
     with pytest.raises(ValueError) as e:
         jm.hirdls.safe(big, state=(0, 0, 0, 0))
     assert "larger than" not in str(e.value) and str(e.value).startswith(f"{big}: ")
+
+
+def test_a_table_over_16_mib_is_refused_by_size(tmp_path):
+    assert jm.hirdls.MAX_TABLE_BYTES == 16 * 2**20
+    big = tmp_path / "big.csv"
+    with open(big, "wb") as f:
+        f.truncate(16 * 2**20 + 1)
+    with pytest.raises(ValueError) as e:
+        jm.hirdls.sample(big, CFG, 10)
+    assert str(e.value) == (f"{big}: larger than 16 MiB, "
+                            "the limit for this input; refused unread")
 
 
 def test_moves_are_read_up_to_one_past_the_axis_limit():
