@@ -180,6 +180,46 @@ fn messages_quote_numbers_short() {
     }
 }
 
+/// The scan commands quote their numbers short too.
+#[test]
+fn scan_messages_quote_numbers_short() {
+    let cfg = ["--config", "examples/limits.toml"];
+    let cases: [(&[&str], &str); 3] = [
+        (
+            &["scan", "estop", "--state", "0,0,0,0", "--rate", "-1e300"],
+            "--rate -1e300: must be a positive number",
+        ),
+        (
+            &[
+                "scan",
+                "sample",
+                "examples/limb_scan.csv",
+                "--rate",
+                "1e300",
+            ],
+            "--rate 1e300: must be positive and finite, from 1e-100 to 1e100",
+        ),
+        (
+            &[
+                "scan",
+                "safe",
+                "--table",
+                "examples/limb_scan.csv",
+                "--at",
+                "1e999",
+            ],
+            "--at inf: must be a finite time",
+        ),
+    ];
+    for (args, needle) in cases {
+        let mut all: Vec<&str> = args.to_vec();
+        all.extend(cfg);
+        let o = jm(&all);
+        refused(&o, 2, needle);
+        assert!(!stderr(&o).contains("000000000000"), "{args:?}");
+    }
+}
+
 /// A shaper for five modes on one axis is refused, as C's `JM_MAX_MODES`
 /// refuses it (before: 11 modes ran past two minutes and 14 aborted); four
 /// are shaped.

@@ -167,7 +167,7 @@ impl PlanArgs {
                 .map_err(|e| e.to_string())?,
             (None, Some(t), Some(at)) => {
                 if !at.is_finite() {
-                    return Err(format!("--at {at}: must be a finite time"));
+                    return Err(format!("--at {}: must be a finite time", crate::number(at)));
                 }
                 let start = match self.start {
                     Some(StartArg::Immediately) => SafingStart::Immediately,
@@ -252,7 +252,7 @@ pub fn run(scan: Scan, out: &mut impl Write) -> Result<ExitCode, String> {
             // Streamed: constant memory for any count up to MAX_SAMPLES.
             let rows = m
                 .samples(rate)
-                .map_err(|e| format!("--rate {rate}: {}", e.reason))?;
+                .map_err(|e| format!("--rate {}: {}", crate::number(rate), e.reason))?;
             let mut w = std::io::BufWriter::new(&mut *out);
             writeln!(w, "t,az,az_rate,az_accel,el,el_rate,el_accel").map_err(io)?;
             for (t, az, el) in rows {
@@ -303,7 +303,10 @@ pub fn run(scan: Scan, out: &mut impl Write) -> Result<ExitCode, String> {
         } => {
             let cfg = load(&config)?;
             if !(rate > 0. && rate.is_finite()) {
-                return Err(format!("--rate {rate}: must be a positive number"));
+                return Err(format!(
+                    "--rate {}: must be a positive number",
+                    crate::number(rate)
+                ));
             }
             let monitor = match monitor {
                 MonitorArg::LookAhead => Monitor::LookAhead,
