@@ -207,7 +207,12 @@ fn random_mixes_over_the_domain() {
                 period: dt * r.range(1., 40.),
                 zeta: 0.,
             };
-            g = g.shaped(Shaper::design(Design::Zvd, mode).unwrap());
+            // A period past the numeric domain has no shaper: refused.
+            let Ok(zvd) = Shaper::design(Design::Zvd, mode) else {
+                refused += 1;
+                continue;
+            };
+            g = g.shaped(zvd);
         }
         let t = match g.fastest_time() {
             Ok(t) => t,

@@ -110,10 +110,12 @@ fn problem(r: &mut Rng) -> Problem {
         if cancel < 2 && profile != Profile::TylerAC {
             m = m.posicast(period, 0.);
         }
-        let shaper = (cancel == 2 && profile != Profile::TylerAC).then(|| {
-            let design = [Design::Zv, Design::Zvd, Design::Ei { vtol: 0.05 }][r.below(3)];
-            Shaper::design(design, Mode { period, zeta: 0. }).unwrap()
-        });
+        // (A period past the numeric domain has no shaper: the axis stays
+        // plain.)
+        let design = [Design::Zv, Design::Zvd, Design::Ei { vtol: 0.05 }][r.below(3)];
+        let shaper = (cancel == 2 && profile != Profile::TylerAC)
+            .then(|| Shaper::design(design, Mode { period, zeta: 0. }).ok())
+            .flatten();
         moves.push(m);
         shapers.push(shaper);
     }

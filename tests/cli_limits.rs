@@ -4,6 +4,7 @@
 //! quoted in messages, and a standard output that cannot be written.
 #![cfg(feature = "cli")]
 
+mod common;
 use std::process::{Command, Output, Stdio};
 
 fn jm(args: &[&str]) -> Output {
@@ -38,20 +39,8 @@ fn refused(o: &Output, code: i32, needle: &str) {
     assert!(!e.contains("panicked"), "{e}");
 }
 
-const STEP: [&str; 12] = [
-    "--profile",
-    "TylerA",
-    "--dt",
-    "0.02",
-    "--p0",
-    "0",
-    "--pf",
-    "1",
-    "--v-max",
-    "0.67",
-    "--a-max",
-    "0.2",
-];
+/// The 1-degree step at dt 0.02.
+const STEP: [&str; 12] = common::step_flags("0.02");
 
 fn simulate(extra: &[&str]) -> Output {
     let mut args = vec!["simulate"];

@@ -208,15 +208,7 @@ pub(crate) fn plain_feasible<'w>(
     if profile.accelerated_frame() {
         return None;
     }
-    let (p, v) = target_poly(m, tf);
-    let poly = Poly {
-        v0: m.v0,
-        am: profile.mean_accel(m.a_max, m.af),
-        v_max: m.v_max,
-        c: [p[0] - m.p0, p[1], p[2]],
-        d: v,
-        read: 0.,
-    };
+    let poly = Poly::plain(profile, m, tf, 0.);
     let trial = |t| Solution::trial(profile, m, tf, t).unwrap_or(false);
     poly.windows(0., 0., trial, scratch)
 }
@@ -327,15 +319,8 @@ pub(crate) fn accelerated_windows(profile: Profile, m: &Move, tf: f64) -> Option
     if !profile.accelerated_frame() {
         return None;
     }
-    let (p, v) = target_poly(m, tf);
-    let poly = Poly {
-        v0: m.v0,
-        am: profile.mean_accel(m.a_max, m.af),
-        v_max: m.v_max,
-        c: [p[0] - m.p0, p[1], p[2] - 0.5 * m.af],
-        d: [v[0], v[1] - m.af],
-        read: 0.,
-    };
+    let v = target_poly(m, tf).1;
+    let poly = Poly::plain(profile, m, tf, m.af);
     if !poly.finite() {
         return None;
     }
@@ -456,6 +441,22 @@ fn pass_gap(g: Option<(f64, f64)>, cur: &mut f64, shift: f64, scratch: &mut Opti
 }
 
 impl Poly {
+    /// A plain axis's target at output time `T`, in a frame accelerating
+    /// at `frame_af` (Tyler's accelerated frame; 0 for the other profiles):
+    /// less `frame_af T²/2` and `frame_af T`.
+    #[inline(always)]
+    fn plain(profile: Profile, m: &Move, tf: f64, frame_af: f64) -> Poly {
+        let (p, v) = target_poly(m, tf);
+        Poly {
+            v0: m.v0,
+            am: profile.mean_accel(m.a_max, m.af),
+            v_max: m.v_max,
+            c: [p[0] - m.p0, p[1], p[2] - 0.5 * frame_af],
+            d: [v[0], v[1] - frame_af],
+            read: 0.,
+        }
+    }
+
     /// Whether every coefficient is finite and `am > 0`, all at once (the
     /// sum is 0 exactly when every value is finite).
     #[inline(always)]

@@ -205,7 +205,7 @@ fn stretch_start(
     n: f64,
     feasible: &mut impl FnMut(f64) -> Result<bool, Error>,
 ) -> Result<f64, Error> {
-    let (mut lo, mut hi, mut step) = (0., n, 1.);
+    let (mut lo, mut hi, mut step) = (0f64, n, 1.);
     loop {
         let k = n - step;
         if k < 1. {
@@ -219,6 +219,18 @@ fn stretch_start(
             break;
         }
     }
+    bisect(dt, lo, hi, feasible)
+}
+
+/// Where feasibility begins between the infeasible multiple `lo` (or 0)
+/// and the feasible `hi`: a multiple that is feasible with its predecessor
+/// not.
+fn bisect(
+    dt: f64,
+    mut lo: f64,
+    mut hi: f64,
+    feasible: &mut impl FnMut(f64) -> Result<bool, Error>,
+) -> Result<f64, Error> {
     while hi - lo > 1. {
         let mid = (0.5 * (lo + hi)).floor();
         if feasible(mid * dt)? {
@@ -315,16 +327,7 @@ fn scan(
                 // past the true one, so look back from it.
                 return stretch_start(dt, n, feasible).map(Some);
             }
-            let (mut a, mut b) = (below, n);
-            while b - a > 1. {
-                let mid = (0.5 * (a + b)).floor();
-                if feasible(mid * dt)? {
-                    b = mid;
-                } else {
-                    a = mid;
-                }
-            }
-            return Ok(Some(b));
+            return bisect(dt, below, n, feasible).map(Some);
         }
         below = n;
         k += 1.;

@@ -17,14 +17,7 @@
 use jm::{Move, Profile, Trajectory};
 
 /// Every profile, the C enum's five and TylerAC.
-pub const PROFILES: [Profile; 6] = [
-    Profile::TylerA,
-    Profile::TylerB,
-    Profile::TylerC,
-    Profile::SvH3,
-    Profile::SvH4,
-    Profile::TylerAC,
-];
+pub const PROFILES: [Profile; 6] = Profile::ALL;
 
 /// Up to this many steps a step is far larger than the rounding of `T`
 /// itself, so the step below the answer is certainly infeasible; nearer
