@@ -73,8 +73,10 @@ pub fn check_axis(t: &Trajectory, i: usize, p: Profile, m: &Move) -> Result<(), 
     // come from local rises: the end carries the rounding of one position,
     // not of n. A position rounds by an ulp of the positions the path
     // passes through: its ends, or at most the distance it can travel in T
-    // (a fast start and a fast end both count, whatever the net move).
-    let travel = (m.v0.abs() + hd.v2.abs() + hd.vf.abs()) * t.duration();
+    // (a fast start and a fast end both count, whatever the net move;
+    // TylerC's accelerated frame adds af t to every velocity).
+    let big_t = t.duration();
+    let travel = (m.v0.abs() + hd.v2.abs() + hd.vf.abs()) * big_t + hd.af.abs() * big_t * big_t;
     let scale = m.p0.abs().max(pf.abs()) + travel;
     let tol = 1e-9 * move_size + 16. * f64::EPSILON * scale;
     let end = pos[n - 1] + v[n - 1] * dt + 0.5 * a[n - 1] * dt * dt;
