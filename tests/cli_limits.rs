@@ -87,7 +87,7 @@ fn stiff_and_unusable_modes_are_refused() {
     refused(
         &o,
         2,
-        "--period 1e-300, --periods-after 5.0: the request needs more than 10^8 samples",
+        "--period 1e-300, --periods-after 5: the request needs more than 10^8 samples",
     );
     let o = simulate(&["--period", "3e-308"]);
     refused(
@@ -106,7 +106,7 @@ fn stiff_and_unusable_modes_are_refused() {
     refused(
         &o,
         2,
-        "--period 1e308, --periods-after 5.0: the time span must be positive and finite",
+        "--period 1e308, --periods-after 5: the time span must be positive and finite",
     );
 }
 
@@ -120,7 +120,7 @@ fn shapers_refuse_periods_outside_the_domain() {
         refused(
             &o,
             2,
-            &format!("--period {p} --zeta 0.0: the period must be positive, from 1e-100 to 1e100"),
+            &format!("--period {p} --zeta 0: the period must be positive, from 1e-100 to 1e100"),
         );
         assert!(o.stdout.is_empty());
     }

@@ -179,7 +179,7 @@ fn bad_input_is_exit_2() {
         ),
         (
             &["shapers", "--period", "1", "--vtol", "1"],
-            "--vtol 1.0: must be from 1e-100 to below 1",
+            "--vtol 1: must be from 1e-100 to below 1",
         ),
         (
             &["shapers", "--period", "1", "--range", "2,1"],

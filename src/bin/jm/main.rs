@@ -416,12 +416,18 @@ fn io(e: std::io::Error) -> String {
     e.to_string()
 }
 
-/// A number as an error message quotes it: Rust's shortest form that reads
-/// back as the same double, in exponent form when that is shorter (`1e300`,
-/// `1e-300`, `0.25`, `NaN`), so never the hundreds of digits that `{}`
-/// writes for 1e300; at most 24 characters.
+/// A number as an error message quotes it: as the user would write it
+/// where that is short (`1000000000`, `0.25`, `1`), else Rust's shortest
+/// form that reads back as the same double, in exponent form (`1e300`,
+/// `1e-300`, `NaN`), so never the hundreds of digits that `{}` writes for
+/// 1e300; at most 24 characters.
 pub fn number(x: f64) -> String {
-    format!("{x:?}")
+    let plain = format!("{x}");
+    if plain.len() <= 20 {
+        plain
+    } else {
+        format!("{x:?}")
+    }
 }
 
 /// One line on stderr, `jm: msg`. A stderr that cannot be written has
