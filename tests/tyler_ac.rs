@@ -1,8 +1,9 @@
 //! The accelerated TylerA (the memo's "obviously we need"):
 //! TylerA in TylerC's accelerated frame, for a final acceleration with a
 //! fixed target time. It ends on the target, accelerating with it, keeps
-//! the real velocity and acceleration within their limits, and is faster
-//! than TylerC (its mean acceleration is a_max - |af|, TylerC's half that).
+//! the real velocity and acceleration within their limits, and, unless the
+//! real velocity binds, is faster than TylerC (its mean acceleration is
+//! a_max - |af|, TylerC's half that).
 
 mod common;
 use jm::search::SearchRule;
