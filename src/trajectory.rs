@@ -312,12 +312,13 @@ impl Trajectory {
     /// # let t = Generator::new(Profile::TylerA, 0.1).axis(Move::new(0.0, 1.0, 0.67, 0.2)).fastest()?;
     /// assert_eq!(t.eval_axis(0, -1.0)?.p, 0.0);
     /// assert!(t.eval_axis(0, f64::NAN).is_err());
-    /// // TylerC ending on a target that accelerates at 0.05: 1e10 s after
-    /// // the end it is 2.5e18 away, and 1e300 s after, past any double.
+    /// // TylerC ending on a target that accelerates at 0.05: about 1e10 s
+    /// // later it is 0.05 (1e10)²/2 = 2.5e18 away, and 1e300 s after, past
+    /// // any double.
     /// let c = Generator::new(Profile::TylerC, 0.1)
     ///     .axis(Move::new(0.0, 1.0, 0.67, 0.2).final_accel(0.05))
     ///     .fastest()?;
-    /// assert!((c.eval_axis(0, 1e10)?.p - 2.5e18).abs() < 1e6);
+    /// assert!((c.eval_axis(0, 1e10)?.p / 2.5e18 - 1.0).abs() < 1e-6);
     /// assert_eq!(c.eval_axis(0, 1e300), Err(jm::Error::PEvalError));
     /// # Ok::<(), jm::Error>(())
     /// ```
