@@ -1,4 +1,4 @@
-/* test_alloc.c -- what the generators allocate (issue 8). Run as
+/* test_alloc.c -- what the generators allocate. Run as
    `test_alloc N` under valgrind: each of the N rounds makes one
    jmFastestTime call of each kind below (one axis, the demo's two, six
    axes, Posicast) and one jmFastest call on the demo's two axes, which it

@@ -1,4 +1,4 @@
-/* test_shaper.c -- the input-shaper entry point (jmShaper.h, issue 15):
+/* test_shaper.c -- the input-shaper entry point (jmShaper.h):
    a ZVD-shaped step takes the plain fastest time plus ZVD's one period,
    starts at p0 and ends on the target; two modes on one axis; an unshaped
    axis beside a shaped one; bad ids, counts, periods and NULL arrays give
