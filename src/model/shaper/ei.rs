@@ -1,7 +1,12 @@
-//! The EI family's designs (Singhose): undamped closed forms and the damped
-//! constraint equations.
+//! The EI family's designs (Singhose): undamped closed forms, and the
+//! damped designs solved from their full constraint equations.
+//!
+//! Every design is computed for a mode of period 1 and its times are then
+//! multiplied by the mode's period, so a design does not depend on the
+//! unit of time: amplitudes are the same at any period, and times scale
+//! with it.
 
-use super::numeric::{gauss_newton, golden};
+use super::numeric::gauss_newton;
 use super::{phasor, Design, Mode, Shaper, ShaperError};
 use std::f64::consts::PI;
 
@@ -26,52 +31,116 @@ pub(super) fn ei_undamped(design: Design, v: f64, td: f64) -> Shaper {
     }
 }
 
-/// The damped EI family, solved from the undamped design on Singhose's
-/// constraint equations. Frequencies are ratios `r` to the mode's; `V(r)`
-/// is the complex vibration ([`Shaper::residual`] is its modulus). The
-/// equations:
+/// What the vibration curve does at a frequency the design constrains.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Feature {
+    /// `V = 0` (its real and imaginary parts).
+    Zero,
+    /// `|V| = vtol` with zero slope: a hump.
+    Hump,
+}
+
+/// The features of each design's vibration curve, at the mode and then
+/// outward from it on either side (the same on both), as the literature
+/// defines the family:
 ///
-/// - EI (3 impulses): `sum A = 1`; `|V(1)|² = vtol²` and `d|V|²/dr = 0`
-///   at 1 (the hump is at the mode); `V = 0` at a zero below and one above.
-/// - 2-hump EI (4 impulses): `sum A = 1`; `V(1) = 0`; `|V|² = vtol²` with
-///   zero slope at a hump below and one above.
-/// - 3-hump EI (5 impulses): `sum A = 1`; `|V|² = vtol²` with zero slope at
-///   the mode and at a hump below and one above; `V = 0` at the two zeros
-///   between them.
-///
-/// The unknowns are the amplitudes, every time but the first (0), and the
-/// frequencies of the zeros and outer humps: EI has as many unknowns as
-/// equations, 2-hump and 3-hump EI two more, and the solution taken is the
-/// one the damped minimum-norm Gauss-Newton steps (Levenberg–Marquardt)
-/// reach from the undamped design, the nearest to it.
-///
-/// The slopes are `d|V|²/dr`, from the phasor's exact derivative; the design
-/// is refused unless every equation holds to 1e-12, every amplitude is
-/// positive and the times increase.
-pub(super) fn ei_damped(design: Design, vtol: f64, mode: Mode) -> Result<Shaper, ShaperError> {
-    let w0 = 2. * PI / mode.period;
-    // The undamped design for the mode's own period, its zeros and humps.
-    let start = ei_undamped(design, vtol, mode.period);
-    let n = start.amplitudes.len();
-    let zero = |sign: f64| find_zero(&start, w0, sign);
-    let hump = |sign: f64| find_hump(&start, w0, sign);
-    // (zero ratios, hump ratios, the mode a zero?, a hump?)
-    let (zeros, humps, zero_at_mode, hump_at_mode) = match design {
-        Design::Ei { .. } => (vec![zero(-1.), zero(1.)], vec![], false, true),
-        Design::TwoHumpEi { .. } => (vec![], vec![hump(-1.), hump(1.)], true, false),
-        _ => (
-            vec![zero(-1.), zero(1.)],
-            vec![hump(-1.), hump(1.)],
-            false,
-            true,
-        ),
+/// - EI: a hump at the mode, then a zero either side;
+/// - 2-hump EI: a zero at the mode, then a hump and a zero either side;
+/// - 3-hump EI: a hump at the mode, then a zero, a hump and a zero either
+///   side.
+fn features(design: Design) -> (Feature, &'static [Feature]) {
+    use Feature::{Hump, Zero};
+    match design {
+        Design::Ei { .. } => (Hump, &[Zero]),
+        Design::TwoHumpEi { .. } => (Zero, &[Hump, Zero]),
+        _ => (Hump, &[Zero, Hump, Zero]),
+    }
+}
+
+/// The frequency ratios of the undamped design's features outward from the
+/// mode on the side `sign` (-1 below, +1 above): its local minima (zeros)
+/// and maxima (humps) of `|V|`, in order, found on a grid of step 1e-4 and
+/// refined by bisection on the slope.
+fn undamped_features(s: &Shaper, sign: f64, count: usize) -> Vec<f64> {
+    let w0 = 2. * PI;
+    let slope = |r: f64| {
+        let ((c, s_), (dc, ds)) = phasor(&s.times, &s.amplitudes, r * w0, 0.);
+        c * dc + s_ * ds
     };
-    let nz = zeros.len();
-    // x = [A_1..A_n, t_2..t_n, zero ratios, hump ratios].
+    let step = sign * 1e-4;
+    let mut out = Vec::with_capacity(count);
+    let mut r = 1. + step;
+    let mut last = slope(r);
+    while out.len() < count && (r - 1.).abs() < 0.95 {
+        let next = r + step;
+        let here = slope(next);
+        // d|V|²/dr changes sign at an extremum (exactly 0 at a zero of V
+        // is caught as a sign change too, the grid never lands on it).
+        if here.signum() != last.signum() {
+            let (mut a, mut b) = (r, next);
+            for _ in 0..60 {
+                let m = 0.5 * (a + b);
+                if slope(m).signum() == last.signum() {
+                    a = m;
+                } else {
+                    b = m;
+                }
+            }
+            out.push(0.5 * (a + b));
+        }
+        last = here;
+        r = next;
+    }
+    out
+}
+
+/// The damped EI family, solved from the undamped design on the full
+/// constraint equations of the literature (Singhose's extra-insensitive
+/// shapers). Frequencies are ratios `r` to the mode's, and `V(r)` is the
+/// complex vibration ([`Shaper::residual`] is its modulus). Besides
+/// `sum A = 1`, each feature of the curve ([`features`]) gives equations:
+/// a zero, `Re V = Im V = 0`; a hump, `|V|² = vtol²` and `d|V|²/dr = 0`.
+/// The unknowns are the amplitudes, every time but the first (0), and the
+/// ratio of each feature away from the mode, so the system is square:
+///
+/// | design | impulses | unknowns = equations |
+/// |---|---|---|
+/// | EI | 3 | 3 + 2 + 2 = 7 |
+/// | 2-hump EI | 4 | 4 + 3 + 4 = 11 |
+/// | 3-hump EI | 5 | 5 + 4 + 6 = 15 |
+///
+/// It is solved by continuation in the damping from the undamped design
+/// (steps of at most 0.01, halved down to 1e-5 where a step fails), each
+/// step by damped Gauss-Newton from the last. The design is refused
+/// ([`ShaperError::NoDesign`]) unless every equation holds to 1e-12, every
+/// amplitude is positive, the times increase and the features stay in
+/// order either side of the mode: past that damping the family's curve no
+/// longer exists.
+pub(super) fn ei_damped(design: Design, vtol: f64, mode: Mode) -> Result<Shaper, ShaperError> {
+    let unit = solve_unit(design, vtol, mode.zeta)?;
+    Ok(Shaper {
+        times: unit.times.iter().map(|t| t * mode.period).collect(),
+        amplitudes: unit.amplitudes,
+    })
+}
+
+/// [`ei_damped`] for a mode of period 1.
+fn solve_unit(design: Design, vtol: f64, zeta: f64) -> Result<Shaper, ShaperError> {
+    let w0 = 2. * PI;
+    let start = ei_undamped(design, vtol, 1.);
+    let n = start.amplitudes.len();
+    let (at_mode, outward) = features(design);
+    let k = outward.len();
+    // x = [A_1..A_n, t_2..t_n, below_1..below_k, above_1..above_k].
     let mut x: Vec<f64> = start.amplitudes.clone();
     x.extend(&start.times[1..]);
-    x.extend(&zeros);
-    x.extend(&humps);
+    let below = undamped_features(&start, -1., k);
+    let above = undamped_features(&start, 1., k);
+    if below.len() < k || above.len() < k {
+        return Err(ShaperError::NoDesign);
+    }
+    x.extend(&below);
+    x.extend(&above);
     let times_of = |x: &[f64]| -> Vec<f64> {
         std::iter::once(0.)
             .chain(x[n..2 * n - 1].iter().copied())
@@ -80,89 +149,59 @@ pub(super) fn ei_damped(design: Design, vtol: f64, mode: Mode) -> Result<Shaper,
     let eqs = |x: &[f64], z: f64| -> Vec<f64> {
         let amps = &x[..n];
         let times = times_of(x);
-        let zr = &x[2 * n - 1..2 * n - 1 + nz];
-        let hr = &x[2 * n - 1 + nz..];
-        let v2 = |r: f64| {
-            let (c, s) = phasor(&times, amps, r * w0, z).0;
-            c * c + s * s
-        };
-        // d|V|²/dr = 2 w0 (re d re/dw + im d im/dw).
-        let slope = |r: f64| {
+        let mut f = Vec::with_capacity(x.len());
+        f.push(amps.iter().sum::<f64>() - 1.);
+        let mut at = |r: f64, feature: Feature| {
             let ((c, s), (dc, ds)) = phasor(&times, amps, r * w0, z);
-            2. * w0 * (c * dc + s * ds)
+            match feature {
+                Feature::Zero => f.extend([c, s]),
+                // d|V|²/dr = 2 w0 (re d re/dw + im d im/dw).
+                Feature::Hump => {
+                    f.extend([c * c + s * s - vtol * vtol, 2. * w0 * (c * dc + s * ds)])
+                }
+            }
         };
-        let mut f = vec![amps.iter().sum::<f64>() - 1.];
-        let mut zero_at = |r: f64| {
-            let (c, s) = phasor(&times, amps, r * w0, z).0;
-            f.extend([c, s]);
-        };
-        if zero_at_mode {
-            zero_at(1.);
-        }
-        zr.iter().for_each(|&r| zero_at(r));
-        if hump_at_mode {
-            f.extend([v2(1.) - vtol * vtol, slope(1.)]);
-        }
-        for &r in hr {
-            f.extend([v2(r) - vtol * vtol, slope(r)]);
+        at(1., at_mode);
+        let r = &x[2 * n - 1..];
+        for (i, &feature) in outward.iter().enumerate() {
+            at(r[i], feature);
+            at(r[k + i], feature);
         }
         f
     };
-    // Continuation in the damping, in steps of at most 0.01, each solved
-    // from the last.
-    let steps = (mode.zeta / 0.01).ceil().max(1.) as usize;
-    for k in 1..=steps {
-        let z = mode.zeta * k as f64 / steps as f64;
-        x = gauss_newton(&|x: &[f64]| eqs(x, z), x);
-    }
-    let times = times_of(&x);
-    let ok = eqs(&x, mode.zeta).iter().all(|v| v.abs() < 1e-12)
-        && x[..n].iter().all(|a| *a > 0.)
-        && times.windows(2).all(|p| p[0] < p[1]);
-    if !ok {
-        return Err(ShaperError::NoDesign);
+    let valid = |x: &[f64], z: f64| {
+        let times = times_of(x);
+        let r = &x[2 * n - 1..];
+        // Below: 1 > r_1 > r_2 ... > 0; above: 1 < r_1 < r_2 ...
+        let ordered = (0..k).all(|i| {
+            let (lo_prev, hi_prev) = if i == 0 {
+                (1., 1.)
+            } else {
+                (r[i - 1], r[k + i - 1])
+            };
+            r[i] < lo_prev && r[i] > 0. && r[k + i] > hi_prev
+        });
+        eqs(x, z).iter().all(|v| v.is_finite() && v.abs() < 1e-12)
+            && x[..n].iter().all(|a| *a > 0.)
+            && times.windows(2).all(|p| p[0] < p[1])
+            && ordered
+    };
+    let (mut z, mut step) = (0., 0.01f64);
+    while z < zeta {
+        let next = (z + step).min(zeta);
+        let trial = gauss_newton(&|x: &[f64]| eqs(x, next), x.clone());
+        if valid(&trial, next) {
+            x = trial;
+            z = next;
+            step = (step * 2.).min(0.01);
+        } else if step > 1e-5 {
+            step *= 0.5;
+        } else {
+            return Err(ShaperError::NoDesign);
+        }
     }
     Ok(Shaper {
-        times,
+        times: times_of(&x),
         amplitudes: x[..n].to_vec(),
     })
-}
-
-/// The frequency ratio of the undamped shaper's first zero of vibration
-/// below (`sign < 0`) or above the mode (its own design, undamped).
-fn find_zero(s: &Shaper, w0: f64, sign: f64) -> f64 {
-    let v = |r: f64| s.vibration(r * w0, 0.);
-    // Scan for the minimum nearest 1, then refine by golden section.
-    let mut best = (f64::INFINITY, 1.);
-    let mut r = 1.;
-    for _ in 0..800 {
-        r += sign * 1e-3;
-        let x = v(r);
-        if x < best.0 {
-            best = (x, r);
-        } else if x > best.0 + 1e-3 && best.0 < 1e-3 {
-            break;
-        }
-    }
-    golden(&v, best.1 - 1e-3, best.1 + 1e-3)
-}
-
-/// The frequency ratio of the undamped shaper's first hump below or above
-/// the mode (a local maximum of the vibration), not counting a hump at the
-/// mode itself: walking outward in steps of 0.001, past any descent from
-/// the mode, to where the vibration stops rising.
-fn find_hump(s: &Shaper, w0: f64, sign: f64) -> f64 {
-    let v = |r: f64| s.vibration(r * w0, 0.);
-    let step = sign * 1e-3;
-    let mut r = 1. + step;
-    let mut rising = false;
-    while (r - 1.).abs() < 0.9 {
-        let up = v(r + step) > v(r);
-        if rising && !up {
-            return golden(&|x| -v(x), r - 1e-3, r + 1e-3);
-        }
-        rising |= up;
-        r += step;
-    }
-    r
 }

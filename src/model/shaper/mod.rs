@@ -20,9 +20,14 @@
 //! - EI, 2-hump EI, 3-hump EI (Singhose): "extra insensitive", leaving a
 //!   tolerated vibration `V_tol` (default 5%) at the mode, or zero for
 //!   2-hump EI, in exchange for a wide band where the vibration stays below
-//!   `V_tol`. Undamped they have Singhose's closed forms. Damped, the same
-//!   constraint equations are solved by Newton's method from the undamped
-//!   solution ([`Design::Ei`] says which equations).
+//!   `V_tol`. Undamped they have Singhose's closed forms. Damped, each is
+//!   solved from the full set of conditions that defines it: zero vibration
+//!   at each of its zeros, `V_tol` with zero slope at each hump
+//!   ([`Design::Ei`] lists them). Designs are computed in time normalised by
+//!   the period, so they are the same at any unit of time. At 5% a design
+//!   exists up to a damping of about 0.69 (EI), 0.44 (2-hump EI) and 0.27
+//!   (3-hump EI): past it the curve that defines it no longer exists, and
+//!   the design is [`ShaperError::NoDesign`].
 //! - Smith's quarter-cycle Posicast ([`Design::PosicastQuarter`]) and the
 //!   memo's "double-cycle" one, von Hoerner's even-cycle move written as a
 //!   shaper ([`Design::PosicastDouble`]): exact for any damping.
@@ -51,6 +56,14 @@ use std::f64::consts::PI;
 /// assert_eq!(jm::shaper::MAX_MODES, 4);
 /// ```
 pub const MAX_MODES: usize = 4;
+
+/// The most impulses a shaper may have: [`MAX_MODES`] double-cycle
+/// Posicasts' 7^4 (a shaper from [`Shaper::from_impulses`] is held to it).
+///
+/// ```
+/// assert_eq!(jm::shaper::MAX_IMPULSES, 7usize.pow(4));
+/// ```
+pub const MAX_IMPULSES: usize = 2401;
 
 /// A resonant mode: its undamped period and damping ratio (`0 <= zeta < 1`).
 ///
@@ -123,9 +136,13 @@ pub enum ShaperError {
     /// More than [`MAX_MODES`] modes for one shaper.
     #[error("at most 4 modes may be shaped at once (their impulses multiply)")]
     TooManyModes,
-    /// Newton's method found no damped EI design (high damping).
-    #[error("no EI shaper of this kind exists at this damping (Newton's method did not converge)")]
+    /// No EI design of this kind exists at this damping: its vibration
+    /// curve (the humps and zeros that define it) no longer exists there.
+    #[error("no EI shaper of this kind exists at this damping")]
     NoDesign,
+    /// Impulses given to [`Shaper::from_impulses`] that are not a shaper.
+    #[error("impulses must be finite, at most 2401, times from 0 increasing, amplitudes summing to a positive number")]
+    BadImpulses,
 }
 
 /// Which shaper to design for a mode.
@@ -147,19 +164,19 @@ pub enum Design {
     /// Modified ZV: three impulses over `0.75*Td`.
     Mzv,
     /// Extra insensitive: three impulses, vibration `vtol` at the mode and
-    /// zero derivative there, zero at two frequencies either side.
+    /// zero derivative there (a hump), zero at a frequency either side.
     Ei {
         /// The tolerated vibration (fraction, default 0.05).
         vtol: f64,
     },
-    /// Two-hump EI: four impulses, zero vibration at the mode, humps of
-    /// height `vtol` either side.
+    /// Two-hump EI: four impulses; zero vibration at the mode, then on
+    /// either side a hump of height `vtol` and a zero beyond it.
     TwoHumpEi {
         /// The tolerated vibration.
         vtol: f64,
     },
-    /// Three-hump EI: five impulses, vibration `vtol` at the mode and at two
-    /// humps either side.
+    /// Three-hump EI: five impulses; a hump of height `vtol` at the mode,
+    /// then on either side a zero, a hump of height `vtol` and a zero.
     ThreeHumpEi {
         /// The tolerated vibration.
         vtol: f64,
@@ -402,6 +419,40 @@ impl Shaper {
                     ei_damped(design, vtol, mode)?
                 }
             }
+        })
+    }
+
+    /// A shaper from its impulses: `times` from 0, strictly increasing, and
+    /// `amplitudes` of the same length, which are divided by their sum (a
+    /// published table often gives them unnormalised). Both finite, at most
+    /// [`MAX_IMPULSES`] impulses, and the sum positive; anything else is
+    /// [`ShaperError::BadImpulses`].
+    ///
+    /// ```
+    /// use jm::shaper::{Mode, Shaper, ShaperError};
+    /// let zv = Shaper::from_impulses(&[0.0, 0.5], &[1.0, 1.0])?;
+    /// assert_eq!(zv.amplitudes(), [0.5, 0.5]);
+    /// assert!(zv.residual(Mode { period: 1.0, zeta: 0.0 }) < 1e-15);
+    /// assert_eq!(Shaper::from_impulses(&[0.5, 0.0], &[1.0, 1.0]), Err(ShaperError::BadImpulses));
+    /// # Ok::<(), ShaperError>(())
+    /// ```
+    pub fn from_impulses(times: &[f64], amplitudes: &[f64]) -> Result<Shaper, ShaperError> {
+        let sum: f64 = amplitudes.iter().sum();
+        let ok = !times.is_empty()
+            && times.len() == amplitudes.len()
+            && times.len() <= MAX_IMPULSES
+            && times[0] == 0.
+            && times.iter().all(|t| t.is_finite())
+            && times.windows(2).all(|p| p[0] < p[1])
+            && amplitudes.iter().all(|a| a.is_finite())
+            && sum > 0.
+            && sum.is_finite();
+        if !ok {
+            return Err(ShaperError::BadImpulses);
+        }
+        Ok(Shaper {
+            times: times.to_vec(),
+            amplitudes: amplitudes.iter().map(|a| a / sum).collect(),
         })
     }
 

@@ -1,5 +1,5 @@
 //! Small numerical tools the shaper designs use: a damped Gauss-Newton
-//! solver, Gaussian elimination and a golden-section search.
+//! solver and Gaussian elimination.
 
 /// Solves `f(x) = 0` from `x` by damped minimum-norm Gauss-Newton steps
 /// (Levenberg–Marquardt), `dx = -J^T (J J^T + lambda I)^-1 f`, with a
@@ -59,21 +59,6 @@ pub(super) fn gauss_newton(f: &impl Fn(&[f64]) -> Vec<f64>, mut x: Vec<f64>) -> 
         }
     }
     x
-}
-
-/// The minimum of `f` on `[a, b]` by golden-section search.
-pub(super) fn golden(f: &impl Fn(f64) -> f64, mut a: f64, mut b: f64) -> f64 {
-    let g = (5f64.sqrt() - 1.) / 2.;
-    for _ in 0..80 {
-        let c = b - g * (b - a);
-        let d = a + g * (b - a);
-        if f(c) < f(d) {
-            b = d;
-        } else {
-            a = c;
-        }
-    }
-    0.5 * (a + b)
 }
 
 /// Solves `a x = b` by Gaussian elimination with partial pivoting; `None`
