@@ -117,10 +117,17 @@ fn help_names_every_shaper() {
 /// range no shaper covers is exit 1.
 #[test]
 fn robust_choice_covers_the_range() {
-    // README: for 0.9..1.1 s, EI designed for 0.9 s.
+    // README: for 0.9..1.1 s, EI designed for 0.8803 s, outside the range.
     let doc = json(&["shapers", "--period", "1", "--range", "0.9,1.1", "--json"]);
     assert_eq!(doc["robust"]["name"], "ei");
-    assert!((doc["robust"]["design_period"].as_f64().unwrap() - 0.9).abs() < 1e-12);
+    assert!((doc["robust"]["design_period"].as_f64().unwrap() - 0.8803).abs() < 1e-4);
+    let lib = jm::shaper::robust((0.9, 1.1), (0., 0.), 0.05)
+        .unwrap()
+        .unwrap();
+    assert!(same(
+        &[doc["robust"]["design_period"].as_f64().unwrap()],
+        &[lib.design_mode.period]
+    ));
     for (lo, hi) in [(0.9, 1.1), (0.95, 1.05), (0.8, 1.25)] {
         let range = format!("{lo},{hi}");
         let doc = json(&["shapers", "--period", "1", "--range", &range, "--json"]);
@@ -166,6 +173,70 @@ fn robust_choice_covers_the_range() {
     assert!(String::from_utf8_lossy(&o.stdout).contains("no shaper stays within V_tol = 0.05"));
 }
 
+/// Each shaper's figures in `--json`: smoothing at --accel and --scv,
+/// max_accel for --smoothing, and the vibration over --zeta-range, equal
+/// to the library's (to the JSON reader's rounding); the robust choice judged over the damping range.
+#[test]
+fn figures_and_damping_range_in_json() {
+    let doc = json(&[
+        "shapers",
+        "--period",
+        "0.02",
+        "--zeta",
+        "0.1",
+        "--zeta-range",
+        "0.075,0.15",
+        "--accel",
+        "3000",
+        "--scv",
+        "2",
+        "--smoothing",
+        "0.1",
+        "--range",
+        "0.019,0.021",
+        "--json",
+    ]);
+    assert_eq!(doc["zeta_range"], serde_json::json!([0.075, 0.15]));
+    let mode = Mode {
+        period: 0.02,
+        zeta: 0.1,
+    };
+    for e in doc["shapers"].as_array().unwrap() {
+        let d: Design = e["name"].as_str().unwrap().parse().unwrap();
+        let s = Shaper::design(d, mode).unwrap();
+        assert!(
+            same(
+                &[e["smoothing"].as_f64().unwrap()],
+                &[s.smoothing(3000., 2.)]
+            ),
+            "{d:?} smoothing"
+        );
+        assert!(
+            same(&[e["max_accel"].as_f64().unwrap()], &[s.max_accel(0.1, 2.)]),
+            "{d:?} max_accel"
+        );
+        assert!(
+            same(
+                &[e["vibration"].as_f64().unwrap()],
+                &[s.vibration_over(0.02, (0.075, 0.15))]
+            ),
+            "{d:?} vibration"
+        );
+    }
+    let lib = jm::shaper::robust((0.019, 0.021), (0.075, 0.15), 0.05)
+        .unwrap()
+        .unwrap();
+    assert_eq!(doc["robust"]["name"], lib.design.name());
+    assert!(same(
+        &[doc["robust"]["design_zeta"].as_f64().unwrap()],
+        &[lib.design_mode.zeta]
+    ));
+    assert!(same(
+        &[doc["robust"]["worst"].as_f64().unwrap()],
+        &[lib.worst]
+    ));
+}
+
 #[test]
 fn bad_input_is_exit_2() {
     for (args, msg) in [
@@ -184,6 +255,18 @@ fn bad_input_is_exit_2() {
         (
             &["shapers", "--period", "1", "--range", "2,1"],
             "--range \"2,1\": give PMIN,PMAX",
+        ),
+        (
+            &["shapers", "--period", "1", "--zeta-range", "0.2,0.1"],
+            "--zeta-range \"0.2,0.1\": give ZMIN,ZMAX, two damping ratios, 0 <= ZMIN <= ZMAX < 1",
+        ),
+        (
+            &["shapers", "--period", "1", "--accel", "-1"],
+            "--accel -1: must be positive, from 1e-100 to 1e100",
+        ),
+        (
+            &["shapers", "--period", "1", "--scv", "nan"],
+            "--scv NaN: must be positive, from 1e-100 to 1e100",
         ),
     ] {
         let o = jm(args);

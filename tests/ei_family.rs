@@ -300,3 +300,43 @@ fn three_hump_ei_is_klippers_published_fit() {
         }
     }
 }
+
+/// README's table of the damped designs (zeta 0.1 at design and actual
+/// mode): duration, 5% band and the vibration at periods off the design's
+/// 1 s.
+#[test]
+fn readme_damped_table_is_the_residuals() {
+    let readme = std::fs::read_to_string("README.md").unwrap();
+    let design = Mode {
+        period: 1.0,
+        zeta: 0.1,
+    };
+    for d in [
+        Design::Zvd,
+        Design::Ei { vtol: 0.05 },
+        Design::TwoHumpEi { vtol: 0.05 },
+        Design::ThreeHumpEi { vtol: 0.05 },
+    ] {
+        let s = Shaper::design(d, design).unwrap();
+        let (lo, hi) = s.band(design, 0.05).unwrap();
+        let cells: Vec<String> = [0.8, 0.9, 0.95, 1.05, 1.1, 1.2]
+            .iter()
+            .map(|&p| {
+                format!(
+                    "{:.1}%",
+                    100. * s.residual(Mode {
+                        period: p,
+                        zeta: 0.1
+                    })
+                )
+            })
+            .collect();
+        let row = format!(
+            "| {} | {:.3} s | {lo:.3}..{hi:.3} | {} |",
+            d.name(),
+            s.duration(),
+            cells.join(" | ")
+        );
+        assert!(readme.contains(&row), "README lacks {row}");
+    }
+}

@@ -1,7 +1,8 @@
 //! `jm shapers`: every input shaper for a mode (`jm::shaper`), with its
 //! impulses, duration, the vibration it leaves at the mode, its band within
-//! the tolerance and its sensitivity curve; the robust choice for a range
-//! of periods; the curves as a plot in the style of `jm figures`.
+//! the tolerance, its sensitivity curve, its smoothing and largest
+//! acceleration; the robust choice for a range of periods and dampings;
+//! the curves as a plot in the style of `jm figures`.
 
 use crate::plot::{self, Curve, Figure, PALETTE};
 use jm::shaper::{Design, Mode, Shaper};
@@ -23,10 +24,27 @@ pub struct ShapersArgs {
     #[arg(long, default_value_t = jm::shaper::DEFAULT_VTOL, allow_hyphen_values = true)]
     vtol: f64,
     /// The robust choice: the shortest shaper whose vibration stays within
-    /// --vtol for every period from PMIN to PMAX (its design period is
-    /// searched within the range; exit 1 if none does).
+    /// --vtol for every period from PMIN to PMAX (and every damping of
+    /// --zeta-range), designed for any period inside or outside the range
+    /// (exit 1 if none does).
     #[arg(long, value_name = "PMIN,PMAX")]
     range: Option<String>,
+    /// A range of dampings: the robust choice and each shaper's
+    /// "vibration" are judged at its ends and its middle (as a printer's
+    /// calibration judges 0.075,0.15). Without it, --zeta alone.
+    #[arg(long, value_name = "ZMIN,ZMAX")]
+    zeta_range: Option<String>,
+    /// The acceleration each shaper's smoothing is reported at (a
+    /// printer's 5000 mm/s² by default; give your motion's own).
+    #[arg(long, default_value_t = jm::shaper::PRINTER.accel, allow_hyphen_values = true)]
+    accel: f64,
+    /// The square-corner velocity of the smoothing and of max_accel (a
+    /// printer's 5 mm/s by default).
+    #[arg(long, default_value_t = jm::shaper::PRINTER.scv, allow_hyphen_values = true)]
+    scv: f64,
+    /// The smoothing max_accel aims at (a printer's 0.12 mm by default).
+    #[arg(long, default_value_t = jm::shaper::PRINTER.smoothing, allow_hyphen_values = true)]
+    smoothing: f64,
     /// Print JSON.
     #[arg(long)]
     json: bool,
@@ -51,6 +69,12 @@ struct Entry {
     residual: f64,
     /// The frequency ratios around 1 within which it stays <= vtol.
     band: Option<[f64; 2]>,
+    /// The offset at --accel and --scv.
+    smoothing: f64,
+    /// The largest acceleration whose smoothing is --smoothing at --scv.
+    max_accel: f64,
+    /// The largest vibration at the mode over the damping range.
+    vibration: f64,
     sensitivity: Sensitivity,
 }
 
@@ -65,8 +89,9 @@ struct Sensitivity {
 struct Robust {
     name: &'static str,
     design_period: f64,
+    design_zeta: f64,
     duration: f64,
-    /// The largest vibration over the range.
+    /// The largest vibration over the ranges.
     worst: f64,
     times: Vec<f64>,
     amplitudes: Vec<f64>,
@@ -77,71 +102,62 @@ struct Doc {
     period: f64,
     zeta: f64,
     vtol: f64,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    zeta_range: Option<[f64; 2]>,
+    accel: f64,
+    scv: f64,
+    target_smoothing: f64,
     shapers: Vec<serde_json::Value>,
     #[serde(skip_serializing_if = "Option::is_none")]
     robust: Option<Option<Robust>>,
 }
 
-/// The periods a range is checked at: 1001 from `lo` to `hi`.
-fn periods((lo, hi): (f64, f64)) -> Vec<f64> {
-    (0..=1000)
-        .map(|i| lo + (hi - lo) * i as f64 / 1000.)
-        .collect()
-}
-
-/// The shortest design whose vibration stays within `vtol` (to 1e-12) at
-/// every period of the range (checked at 1001), trying for each design 101
-/// design periods spread evenly over the range (the damping as given).
-fn robust(range: (f64, f64), zeta: f64, vtol: f64) -> Option<Robust> {
-    let check = periods(range);
-    let mut best: Option<Robust> = None;
-    for d in Design::ALL.map(|d| d.with_vtol(vtol)) {
-        for p in (0..=100).map(|i| range.0 + (range.1 - range.0) * i as f64 / 100.) {
-            let Ok(s) = Shaper::design(d, Mode { period: p, zeta }) else {
-                continue;
-            };
-            if best.as_ref().is_some_and(|b| b.duration <= s.duration()) {
-                continue;
-            }
-            let worst = check
-                .iter()
-                .map(|&q| s.residual(Mode { period: q, zeta }))
-                .fold(0., f64::max);
-            // Within rounding: EI and 3-hump EI reach vtol at their mode.
-            if worst <= vtol + 1e-12 {
-                best = Some(Robust {
-                    name: d.name(),
-                    design_period: p,
-                    duration: s.duration(),
-                    worst,
-                    times: s.times().to_vec(),
-                    amplitudes: s.amplitudes().to_vec(),
-                });
-            }
-        }
-    }
-    best
-}
-
-/// `PMIN,PMAX`: two positive periods in jm's numeric domain, the first the
-/// smaller.
-fn parse_range(s: &str) -> Result<(f64, f64), String> {
-    let bad = || {
-        format!(
-            "--range {:?}: give PMIN,PMAX, two periods from 1e-100 to 1e100, PMIN < PMAX",
-            jm::print::shorten(s)
-        )
-    };
+/// `A,B`: two numbers, `A <= B` (`A < B` if `strict`), each passing `ok`;
+/// `what` names the option and its form in the message.
+fn parse_pair(
+    s: &str,
+    what: &str,
+    ok: impl Fn(f64) -> bool,
+    strict: bool,
+) -> Result<(f64, f64), String> {
+    let bad = || format!("{what} {:?}", jm::print::shorten(s));
     let (a, b) = s.split_once(',').ok_or_else(bad)?;
     let (a, b): (f64, f64) = (
         a.trim().parse().map_err(|_| bad())?,
         b.trim().parse().map_err(|_| bad())?,
     );
-    let period = |p: f64| p > 0. && jm::trajectory::in_domain(p);
-    if period(a) && period(b) && a < b {
+    if ok(a) && ok(b) && (a < b || (!strict && a == b)) {
         Ok((a, b))
     } else {
         Err(bad())
+    }
+}
+
+/// `PMIN,PMAX`: two positive periods in jm's numeric domain, the first the
+/// smaller.
+fn parse_range(s: &str) -> Result<(f64, f64), String> {
+    let period = |p: f64| p > 0. && jm::trajectory::in_domain(p);
+    parse_pair(s, "--range", period, true)
+        .map_err(|e| format!("{e}: give PMIN,PMAX, two periods from 1e-100 to 1e100, PMIN < PMAX"))
+}
+
+/// `ZMIN,ZMAX`: two damping ratios, `0 <= ZMIN <= ZMAX < 1`.
+fn parse_zeta_range(s: &str) -> Result<(f64, f64), String> {
+    let zeta = |z: f64| (0. ..1.).contains(&z) && jm::trajectory::in_domain(z);
+    parse_pair(s, "--zeta-range", zeta, false)
+        .map_err(|e| format!("{e}: give ZMIN,ZMAX, two damping ratios, 0 <= ZMIN <= ZMAX < 1"))
+}
+
+/// A positive, finite number within jm's numeric domain, or the option's
+/// message.
+fn positive(name: &str, x: f64) -> Result<f64, String> {
+    if x > 0. && jm::trajectory::in_domain(x) {
+        Ok(x)
+    } else {
+        Err(format!(
+            "{name} {}: must be positive, from 1e-100 to 1e100",
+            crate::number(x)
+        ))
     }
 }
 
@@ -159,6 +175,17 @@ pub fn run(a: &ShapersArgs, out: &mut impl Write) -> Result<ExitCode, String> {
         ));
     }
     let range = a.range.as_deref().map(parse_range).transpose()?;
+    let zeta_range = a.zeta_range.as_deref().map(parse_zeta_range).transpose()?;
+    let judged = zeta_range.unwrap_or((a.zeta, a.zeta));
+    let (accel, target) = (
+        positive("--accel", a.accel)?,
+        positive("--smoothing", a.smoothing)?,
+    );
+    let scv = if a.scv == 0. {
+        0.
+    } else {
+        positive("--scv", a.scv)?
+    };
     let designs = Design::ALL.map(|d| d.with_vtol(a.vtol));
     let mut shapers = Vec::new();
     for d in designs {
@@ -174,7 +201,21 @@ pub fn run(a: &ShapersArgs, out: &mut impl Write) -> Result<ExitCode, String> {
             }
         }
     }
-    let chosen = range.map(|r| robust(r, a.zeta, a.vtol));
+    let chosen = range
+        .map(|r| jm::shaper::robust(r, judged, a.vtol))
+        .transpose()
+        .map_err(|e| e.to_string())?
+        .map(|c| {
+            c.map(|r| Robust {
+                name: r.design.name(),
+                design_period: r.design_mode.period,
+                design_zeta: r.design_mode.zeta,
+                duration: r.shaper.duration(),
+                worst: r.worst,
+                times: r.shaper.times().to_vec(),
+                amplitudes: r.shaper.amplitudes().to_vec(),
+            })
+        });
     if let Some(stem) = &a.plot {
         write_plot(stem, mode, a.vtol, &shapers)?;
     }
@@ -190,6 +231,9 @@ pub fn run(a: &ShapersArgs, out: &mut impl Write) -> Result<ExitCode, String> {
                     duration: s.duration(),
                     residual: s.residual(mode),
                     band: s.band(mode, a.vtol).map(|(lo, hi)| [lo, hi]),
+                    smoothing: s.smoothing(accel, scv),
+                    max_accel: s.max_accel(target, scv),
+                    vibration: s.vibration_over(a.period, judged),
                     sensitivity: Sensitivity {
                         ratio: ratios(),
                         residual: s.sensitivity(mode, &ratios()),
@@ -203,6 +247,10 @@ pub fn run(a: &ShapersArgs, out: &mut impl Write) -> Result<ExitCode, String> {
             period: a.period,
             zeta: a.zeta,
             vtol: a.vtol,
+            zeta_range: zeta_range.map(|(lo, hi)| [lo, hi]),
+            accel,
+            scv,
+            target_smoothing: target,
             shapers: entries,
             robust: chosen.clone(),
         };
@@ -219,8 +267,25 @@ pub fn run(a: &ShapersArgs, out: &mut impl Write) -> Result<ExitCode, String> {
         .map_err(io)?;
         writeln!(
             out,
-            "{:<16} {:>8} {:>10} {:>12} {:>17}  impulses (time: amplitude)",
-            "shaper", "impulses", "duration", "residual", "band"
+            "smoothing at accel {}, scv {}; max_accel for smoothing {}; vibration: the most left at the mode over zeta {}..{}",
+            g(accel),
+            g(scv),
+            g(target),
+            g(judged.0),
+            g(judged.1)
+        )
+        .map_err(io)?;
+        writeln!(
+            out,
+            "{:<16} {:>8} {:>10} {:>12} {:>17} {:>12} {:>12} {:>12}  impulses (time: amplitude)",
+            "shaper",
+            "impulses",
+            "duration",
+            "residual",
+            "band",
+            "smoothing",
+            "max_accel",
+            "vibration"
         )
         .map_err(io)?;
         for (d, s) in &shapers {
@@ -237,12 +302,15 @@ pub fn run(a: &ShapersArgs, out: &mut impl Write) -> Result<ExitCode, String> {
                         .collect();
                     writeln!(
                         out,
-                        "{:<16} {:>8} {:>10} {:>12} {:>17}  {}",
+                        "{:<16} {:>8} {:>10} {:>12} {:>17} {:>12} {:>12} {:>12}  {}",
                         d.name(),
                         s.times().len(),
                         g(s.duration()),
                         g(s.residual(mode)),
                         band,
+                        g(s.smoothing(accel, scv)),
+                        g(s.max_accel(target, scv)),
+                        g(s.vibration_over(a.period, judged)),
                         imp.join(", ")
                     )
                     .map_err(io)?;
@@ -254,19 +322,24 @@ pub fn run(a: &ShapersArgs, out: &mut impl Write) -> Result<ExitCode, String> {
             match c {
                 Some(r) => writeln!(
                     out,
-                    "robust for P from {} to {}: {} designed for P = {} (duration {}, at most {} over the range)",
+                    "robust for P from {} to {}, zeta {}..{}: {} designed for P = {}, zeta = {} (duration {}, at most {} over the ranges)",
                     g(lo),
                     g(hi),
+                    g(judged.0),
+                    g(judged.1),
                     r.name,
                     g(r.design_period),
+                    g(r.design_zeta),
                     g(r.duration),
                     g(r.worst)
                 ),
                 None => writeln!(
                     out,
-                    "robust for P from {} to {}: no shaper stays within V_tol = {} over the range",
+                    "robust for P from {} to {}, zeta {}..{}: no shaper stays within V_tol = {} over the ranges",
                     g(lo),
                     g(hi),
+                    g(judged.0),
+                    g(judged.1),
                     g(a.vtol)
                 ),
             }

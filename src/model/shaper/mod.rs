@@ -41,7 +41,10 @@
 //! Layer 1 (the model): uses only [`crate::problem`]'s `Posicast`.
 
 mod ei;
+mod figures;
 mod numeric;
+
+pub use figures::{robust, Corner, Robust, PRINTER};
 
 use crate::problem::{in_domain, Posicast};
 use ei::{ei_damped, ei_undamped};
