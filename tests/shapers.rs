@@ -456,8 +456,9 @@ fn quarter_cycle_posicast_is_the_memos() {
 /// at quarters: undamped, impulses `k/4` of a period apart with weights
 /// `1, 2, 3, 4, 3, 2, 1` (/16); vibration `(sin(PI r) / (4 sin(PI r / 4)))²`
 /// at a frequency ratio `r`, so a double zero at the mode and zeros at its
-/// second and third harmonics; exact damped, all weights positive, and more
-/// robust than ZVD off the mode.
+/// second and third harmonics (undamped only: `tests/posicast_double.rs`);
+/// exact at the mode damped, all weights positive, and more robust than ZVD
+/// off the mode.
 #[test]
 fn double_cycle_posicast_is_von_hoerners_even_cycle_move() {
     let undamped = Mode {

@@ -183,10 +183,13 @@ pub enum Design {
     /// is sampled at quarter cycles (`0, Td/4, Td/2, 3Td/4`, weights
     /// decaying as `exp(-zeta*w*t)`), so the set is seven impulses over
     /// `1.5*Td`, weights `1, 2, 3, 4, 3, 2, 1` (/16) undamped. It cancels
-    /// the mode doubly (zero vibration and derivative, as ZVD) and its
-    /// second and third harmonics too, exactly for any damping; all
-    /// impulses are positive, so it keeps the limits. Slow, as the memo
-    /// says: one and a half cycles against ZVD's one.
+    /// the mode doubly (zero vibration and derivative, as ZVD), exactly for
+    /// any damping. Undamped it also cancels the mode's second and third
+    /// harmonics exactly; damped it does not (the weights follow the mode's
+    /// decay, not the faster one of a harmonic): at `zeta = 0.1` a mode two
+    /// or three times as fast, with the same damping, is left 0.24% or
+    /// 1.27%. All impulses are positive, so it keeps the limits. Slow, as
+    /// the memo says: one and a half cycles against ZVD's one.
     PosicastDouble,
 }
 
