@@ -713,6 +713,63 @@ impl Generator {
         self.generate(Timing::Fixed(t_total))
     }
 
+    /// The unshaped move of axis `axis` in a trajectory of total time
+    /// `t_total`: the inner three-region move its shaper (or Posicast mode)
+    /// is convolved with, made alone, without the shaper, over the inner
+    /// move's duration (in steps of `dt`, or where the shaper does not last
+    /// a whole number of them, of the largest step below `dt` that divides
+    /// that duration). An axis
+    /// without a shaper is its own unshaped move (the same move, `tf` and
+    /// `t_total`). This is what a shaper's residual vibration is relative
+    /// to ([`crate::sim::Residuals::versus`]). An axis it does not have is
+    /// [`Error::CNAxesError`]; a `t_total` too short for the shaper is
+    /// [`Error::Failed`].
+    ///
+    /// ```
+    /// use jm::shaper::{Design, Mode, Shaper};
+    /// use jm::{Generator, Move, Profile};
+    /// let zvd = Shaper::design(Design::Zvd, Mode { period: 1.0, zeta: 0.0 })?;
+    /// let g = Generator::new(Profile::TylerA, 0.01).axis(Move::new(0.0, 1.0, 0.67, 0.2));
+    /// let shaped = g.clone().shaped(zvd);
+    /// let t = shaped.fastest()?;
+    /// // ZVD lasts 1 s: the unshaped move is the plain fastest one, 1 s shorter.
+    /// let (inner, plain) = (shaped.unshaped(0, t.duration())?, g.fastest()?);
+    /// assert_eq!(inner.axes()[0].positions(), plain.axes()[0].positions());
+    /// assert!((t.duration() - 1.0 - g.fastest()?.duration()).abs() < 1e-9);
+    /// # Ok::<(), Box<dyn std::error::Error>>(())
+    /// ```
+    pub fn unshaped(&self, axis: usize, t_total: f64) -> Result<Trajectory, Error> {
+        let m = self.axes.get(axis).ok_or(Error::CNAxesError)?;
+        let shaper = self.shapers.get(axis).and_then(Option::as_ref);
+        let (q, tq, tf) = match (shaper, m.cancelled_mode()) {
+            (Some(s), _) => {
+                let (q, tq) = Shaping::new(self.profile, m, s, self.tf, self.dt)
+                    .inner_move(t_total)
+                    .ok_or(Error::Failed)?;
+                (q, tq, 0.)
+            }
+            (None, Some(pc)) => {
+                let (q, tq, _) =
+                    problem(self.profile, self.dt, self.tf, m, pc).inner_move(t_total)?;
+                (q, tq, 0.)
+            }
+            (None, None) => (*m, t_total, self.tf),
+        };
+        // Over exactly `tq`, in the fewest steps no longer than `dt` (a
+        // hair over a whole number, from rounding, is not one step more).
+        let steps = (tq / self.dt - 1e-9).ceil().max(1.);
+        let dt = if steps * self.dt == tq {
+            self.dt
+        } else {
+            tq / steps
+        };
+        Generator::new(self.profile, dt)
+            .target_time(tf)
+            .search_rule(self.rule)
+            .axis(q)
+            .with_duration(steps * dt)
+    }
+
     /// Either of [`Generator::fastest`] and [`Generator::with_duration`].
     ///
     /// ```

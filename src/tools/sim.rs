@@ -192,6 +192,20 @@ impl Plant {
         u0.abs().max(at.abs())
     }
 
+    /// The amplitude of the free oscillation with `u(0) = u0`,
+    /// `u'(0) = du0`: `hypot(u0, B)` in [`Plant::free_peak`]'s notation, the
+    /// factor of its decaying envelope `exp(-zeta w t)` (undamped, the same
+    /// as the peak). The ratio of two of these is the shaper literature's
+    /// residual vibration; unlike the peak it does not depend on where in
+    /// its cycle the oscillation is at `t = 0`.
+    fn free_amplitude(&self, u0: f64, du0: f64) -> f64 {
+        let r = du0 / self.omega;
+        if self.zeta == 0. {
+            return u0.hypot(r);
+        }
+        u0.hypot((r + self.zeta * u0) / self.root())
+    }
+
     /// The responses over a time `s` ([`Kernel`]).
     fn kernel(&self, s: f64) -> Kernel {
         let (w, z) = (self.omega, self.zeta);
@@ -567,6 +581,27 @@ impl Response {
         self.plant.free_peak(u, du)
     }
 
+    /// The amplitude of the free oscillation left at the end (the start of
+    /// the last piece): the factor of its envelope `exp(-zeta w t)` from
+    /// there, `sqrt(u² + ((u' + zeta w u)/w_d)²)`. Undamped it is
+    /// [`Response::ringing_at_end`]; damped it is at least that (the first
+    /// extremum comes after some decay, or is `|u|` itself).
+    ///
+    /// ```
+    /// use jm::sim::{Piece, Plant, Response};
+    /// // A unit step on a damped mode: u = -1, u' = 0 at the step.
+    /// let p = Plant::from_period(1.0, 0.1).unwrap();
+    /// let step = Response::new(p, &[Piece { t0: 0.0, dt: f64::INFINITY, p: 1.0, v: 0.0, a: 0.0 }], 0.0, 0.0).unwrap();
+    /// let amplitude = 1.0 / (1.0f64 - 0.01).sqrt();
+    /// assert!((step.amplitude_at_end() - amplitude).abs() < 1e-15);
+    /// assert_eq!(step.ringing_at_end(), 1.0);
+    /// ```
+    #[must_use]
+    pub fn amplitude_at_end(&self) -> f64 {
+        let ((u, du), _) = self.free(self.pieces.len() - 1, 0.);
+        self.plant.free_amplitude(u, du)
+    }
+
     /// `x - y` at the start of the last piece without its free oscillation:
     /// where the mass settles relative to the command (`-a/w²` for a
     /// constant acceleration `a`, undamped: the spring must push the mass
@@ -663,6 +698,20 @@ pub struct Residuals {
     pub offset: f64,
     /// How many periods after the end `peak_after` covers.
     pub periods_after: f64,
+    /// The amplitude of the free oscillation left at the end
+    /// ([`Response::amplitude_at_end`]): the factor of its decaying
+    /// envelope, in the units of the move.
+    pub amplitude: f64,
+    /// The residual vibration as input shapers define it: `amplitude`
+    /// relative to that of the unshaped move (the same inner move without
+    /// the shaper, on the same mode), each taken when its own move ends.
+    /// A shaper promises this (its [`crate::shaper::Shaper::residual`]),
+    /// not a size of `ringing`, which is absolute and, damped, the first
+    /// peak rather than the envelope. [`Residuals::of`] takes the
+    /// trajectory as its own unshaped move (1); [`Residuals::versus`]
+    /// sets it from the actual unshaped move. `None` where the unshaped
+    /// move leaves no vibration (no ratio to take).
+    pub vs_unshaped: Option<f64>,
 }
 
 impl Residuals {
@@ -710,6 +759,10 @@ impl Residuals {
         if !(ringing.is_finite() && offset.is_finite()) {
             return Err(SimError::Unrepresentable);
         }
+        let amplitude = r.amplitude_at_end();
+        if !amplitude.is_finite() {
+            return Err(SimError::Unrepresentable);
+        }
         Ok(Residuals {
             duration: t.duration(),
             peak_during: r.peak_error(t0, t1, 200)?,
@@ -717,8 +770,52 @@ impl Residuals {
             ringing,
             offset,
             periods_after,
+            amplitude,
+            vs_unshaped: ratio(amplitude, amplitude),
         })
     }
+
+    /// These residuals with [`Residuals::vs_unshaped`] taken against axis
+    /// `axis` of `unshaped` (the unshaped move,
+    /// [`crate::Generator::unshaped`]) on the same `plant`. An axis it does
+    /// not have is [`SimError::BadSpan`]; an amplitude no double holds,
+    /// [`SimError::Unrepresentable`].
+    ///
+    /// ```
+    /// use jm::shaper::{Design, Mode, Shaper};
+    /// use jm::{Generator, Move, Profile, sim::{Plant, Residuals}};
+    /// let mode = Mode { period: 1.0, zeta: 0.0 };
+    /// let g = Generator::new(Profile::TylerA, 0.01)
+    ///     .axis(Move::new(0.0, 1.0, 0.67, 0.2))
+    ///     .shaped(Shaper::design(Design::Zv, mode)?);
+    /// let t = g.fastest()?;
+    /// let plant = Plant::from_period(1.0, 0.0)?;
+    /// let r = Residuals::of(&t, 0, plant, 5.0)?.versus(&g.unshaped(0, t.duration())?, 0, plant)?;
+    /// assert!(r.vs_unshaped.unwrap() < 1e-9); // ZV cancels its mode
+    /// # Ok::<(), Box<dyn std::error::Error>>(())
+    /// ```
+    pub fn versus(
+        self,
+        unshaped: &Trajectory,
+        axis: usize,
+        plant: Plant,
+    ) -> Result<Residuals, SimError> {
+        let reference = Response::of(unshaped, axis, plant)
+            .ok_or(SimError::BadSpan)?
+            .amplitude_at_end();
+        if !reference.is_finite() {
+            return Err(SimError::Unrepresentable);
+        }
+        Ok(Residuals {
+            vs_unshaped: ratio(self.amplitude, reference),
+            ..self
+        })
+    }
+}
+
+/// `a / b`, or `None` for `b = 0` (or a quotient no double holds).
+fn ratio(a: f64, b: f64) -> Option<f64> {
+    Some(a / b).filter(|q| b > 0. && q.is_finite())
 }
 
 #[cfg(test)]

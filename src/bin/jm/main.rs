@@ -200,10 +200,15 @@ enum Format {
 /// with the message on stderr (exit status [`REFUSED`]). Bad input is `Err` (exit 2),
 /// as for every other command.
 fn trajectory(job: &job::JobArgs) -> Result<Option<jm::Trajectory>, String> {
+    Ok(job_trajectory(job)?.map(|(t, _)| t))
+}
+
+/// [`trajectory`], with the job's generator (for what else it can make).
+fn job_trajectory(job: &job::JobArgs) -> Result<Option<(jm::Trajectory, jm::Generator)>, String> {
     use jm::Error as E;
     let j = job.job()?;
     match j.generator.generate(j.timing) {
-        Ok(t) => Ok(Some(t)),
+        Ok(t) => Ok(Some((t, j.generator))),
         Err(e) => {
             let refused = matches!(
                 e,
@@ -511,6 +516,9 @@ struct SimAxis {
     peak_during: serde_json::Value,
     peak_after: serde_json::Value,
     ringing: serde_json::Value,
+    /// The residual vibration relative to the unshaped move's (null where
+    /// that leaves none).
+    residual_vs_unshaped: serde_json::Value,
 }
 
 /// What `jm simulate --json` prints.
@@ -526,13 +534,24 @@ struct SimDoc {
 /// `jm simulate`: each axis's trajectory driving the mode, and its ringing.
 fn simulate(a: &SimulateArgs, out: &mut impl Write) -> Result<ExitCode, String> {
     let periods_after = a.periods_after;
-    let Some(t) = trajectory(&a.job)? else {
+    let Some((t, generator)) = job_trajectory(&a.job)? else {
         return Ok(REFUSED.into());
     };
     let (plant, period) = a.mode.plant()?;
     let zeta = plant.zeta;
+    let unshaped = (0..t.axes().len())
+        .map(|i| generator.unshaped(i, t.duration()))
+        .collect::<Result<Vec<_>, _>>()
+        .map_err(|e| {
+            format!(
+                "axis's move without its shaper: {}",
+                jm_error(&generator, e)
+            )
+        })?;
     let res: Vec<jm::sim::Residuals> = (0..t.axes().len())
-        .map(|i| jm::sim::Residuals::of(&t, i, plant, periods_after))
+        .map(|i| {
+            jm::sim::Residuals::of(&t, i, plant, periods_after)?.versus(&unshaped[i], 0, plant)
+        })
         .collect::<Result<_, _>>()
         .map_err(|e| {
             format!(
@@ -550,6 +569,10 @@ fn simulate(a: &SimulateArgs, out: &mut impl Write) -> Result<ExitCode, String> 
                     peak_during: num("peak_during", r.peak_during)?,
                     peak_after: num("peak_after", r.peak_after)?,
                     ringing: num("ringing", r.ringing)?,
+                    residual_vs_unshaped: match r.vs_unshaped {
+                        Some(v) => num("residual_vs_unshaped", v)?,
+                        None => serde_json::Value::Null,
+                    },
                 })
             })
             .collect::<Result<Vec<_>, String>>()?;
@@ -575,21 +598,23 @@ fn simulate(a: &SimulateArgs, out: &mut impl Write) -> Result<ExitCode, String> 
     .map_err(io)?;
     writeln!(
         out,
-        "{:<5} {:>14} {:>14} {:>14}",
-        "axis", "peak during", "peak after", "ringing"
+        "{:<5} {:>14} {:>14} {:>14} {:>20}",
+        "axis", "peak during", "peak after", "ringing", "residual vs unshaped"
     )
     .map_err(io)?;
     for (i, r) in res.iter().enumerate() {
         writeln!(
             out,
-            "{i:<5} {:>14} {:>14} {:>14}",
+            "{i:<5} {:>14} {:>14} {:>14} {:>20}",
             g(r.peak_during),
             g(r.peak_after),
-            g(r.ringing)
+            g(r.ringing),
+            r.vs_unshaped.map_or_else(|| "-".to_string(), g)
         )
         .map_err(io)?;
     }
     writeln!(out, "peak after: largest |x - y| over {} periods after the end; ringing: the free-oscillation amplitude at the end", g(periods_after)).map_err(io)?;
+    writeln!(out, "residual vs unshaped: that amplitude's envelope relative to the same move's without its shaper (what a shaper's tolerance bounds)").map_err(io)?;
     Ok(ExitCode::SUCCESS)
 }
 
