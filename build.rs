@@ -13,6 +13,7 @@ use std::path::{Path, PathBuf};
 fn c89(raw: &str) -> String {
     let mut out = String::with_capacity(raw.len());
     let lines: Vec<&str> = raw.lines().collect();
+    let mut in_comment = false;
     for (i, line) in lines.iter().enumerate() {
         let next = lines.get(i + 1).map(|l| l.trim_start()).unwrap_or("");
         let mut l = line.to_string();
@@ -21,6 +22,17 @@ fn c89(raw: &str) -> String {
         {
             l = l.trim_end().trim_end_matches(',').to_string();
         }
+        // Inside a block comment `//` is text (a C89 compiler reads it so).
+        match l.trim() {
+            "/*" => in_comment = true,
+            "*/" => in_comment = false,
+            _ => {}
+        }
+        if in_comment {
+            out.push_str(l.trim_end());
+            out.push('\n');
+            continue;
+        }
         if let Some(pos) = l.find("//") {
             let (code, comment) = l.split_at(pos);
             l = format!("{}/* {} */", code, comment.trim_start_matches('/').trim());
@@ -28,6 +40,84 @@ fn c89(raw: &str) -> String {
         out.push_str(l.trim_end());
         out.push('\n');
     }
+    out
+}
+
+/// cbindgen copies each doc comment whole; the Rust-only parts read as
+/// garbage in C. Inside each comment this drops the Rust code blocks
+/// (the doctests), turns a Markdown heading `# Safety` into `Safety:`,
+/// and an intra-doc link ``[`Foo`]`` (or ``[`Foo`](path)``) into `` `Foo` ``.
+#[cfg(feature = "capi")]
+fn c_docs(raw: &str) -> String {
+    let mut out = String::with_capacity(raw.len());
+    let (mut in_comment, mut in_code) = (false, false);
+    let mut blank = false;
+    for line in raw.lines() {
+        let t = line.trim_start();
+        if !in_comment && t == "/*" {
+            in_comment = true;
+        } else if in_comment && t == "*/" {
+            in_comment = false;
+            in_code = false;
+            // No blank line before the end of the comment.
+            while out.len() > 1 {
+                let start = out[..out.len() - 1].rfind('\n').map_or(0, |p| p + 1);
+                if !out[start..].trim().is_empty() {
+                    break;
+                }
+                out.truncate(start);
+            }
+        } else if in_comment {
+            if t.starts_with("```") {
+                in_code = !in_code;
+                continue;
+            }
+            if in_code {
+                continue;
+            }
+            let indent = &line[..line.len() - t.len()];
+            let text = match t.strip_prefix("# ") {
+                Some(h) => format!("{h}:"),
+                None => links(t),
+            };
+            let is_blank = text.is_empty();
+            if is_blank && blank {
+                continue;
+            }
+            blank = is_blank;
+            out.push_str(indent);
+            out.push_str(&text);
+            out.push('\n');
+            continue;
+        }
+        blank = false;
+        out.push_str(line);
+        out.push('\n');
+    }
+    out
+}
+
+/// ``[`Foo`]`` and ``[`Foo`](path)`` as `` `Foo` ``.
+#[cfg(feature = "capi")]
+fn links(s: &str) -> String {
+    let mut out = String::new();
+    let mut rest = s;
+    while let Some(i) = rest.find("[`") {
+        let Some(j) = rest[i + 2..].find("`]") else {
+            break;
+        };
+        out.push_str(&rest[..i]);
+        out.push('`');
+        out.push_str(&rest[i + 2..i + 2 + j]);
+        out.push('`');
+        rest = &rest[i + 2 + j + 2..];
+        if rest.starts_with('(') {
+            if let Some(k) = rest.find(')') {
+                rest = &rest[k + 1..];
+            }
+        }
+    }
+    out.push_str(rest);
     out
 }
 
@@ -43,7 +133,9 @@ fn generate(crate_dir: &Path, config: &str, sources: &[&str], out: &Path) {
         .generate()
         .expect("cbindgen could not generate the header")
         .write(&mut raw);
-    let text = c89(&String::from_utf8(raw).expect("cbindgen writes UTF-8"));
+    let text = c89(&c_docs(
+        &String::from_utf8(raw).expect("cbindgen writes UTF-8"),
+    ));
     std::fs::write(out, text).expect("write header");
 }
 

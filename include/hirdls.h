@@ -15,11 +15,21 @@
 
 /*
  The tolerance on the position limits, relative to their magnitude.
+
+ An angle beyond a limit by at most this fraction of the limits'
+ magnitude counts as on the limit (`AxisConfig::limit_tolerance`; in C
+ the safing plan's `within_limits` and the e-stop are judged so). 1e-9 is far above the rounding of a
+ plan's or a table's angles (about 1e-16 of their magnitude, times the
+ few operations that make them) and far below any physical meaning (0.05
+ nrad for limits of 50,000 urad).
  */
 #define HIRDLS_LIMIT_TOLERANCE 1e-9
 
 /*
  The most samples one request may take (C: hirdlsEmergencyMonitor): 10^8.
+
+ It bounds `Motion::samples` and the e-stop `Monitor`:
+ a 100 s table at 1 MHz.
  */
 #define HIRDLS_MAX_SAMPLES 100000000
 
@@ -65,6 +75,10 @@ typedef enum HirdlsStatus {
   hirdlsBadAlternative,
   /*
    Memory for a table, motion or report could not be had (nothing is made).
+
+   Returned instead of an abort by `hirdlsTableFromCsv`,
+   `hirdlsMotionNew` and `hirdlsPretest`, whose memory grows with the
+   table (about 40 bytes an entry for a table, 128 for a motion).
    */
   hirdlsOutOfMemory
 } HirdlsStatus;
@@ -121,6 +135,9 @@ typedef struct HirdlsAxisState {
 
 /*
  One axis's limits and motor model.
+
+ Power model (stated in the report): torque `= J*alpha + spring*(theta -
+ neutral)`, motor current `torque/K_t`, copper loss `R*current²`.
  */
 typedef struct HirdlsAxisConfig {
   /*
@@ -165,10 +182,14 @@ typedef struct HirdlsAxisConfig {
   double safe;
   /*
    Maximum acceleration `alpha_x` for safing (given, or from a Motor).
+
+   `Motor::safing_accel` derives it from the drives.
    */
   double safing_accel;
   /*
    Emergency acceleration `alpha_E` for the e-stop (given, or from a Motor).
+
+   `Motor::emergency_accel` derives it from the drives.
    */
   double emergency_accel;
 } HirdlsAxisConfig;
@@ -345,6 +366,8 @@ typedef struct HirdlsSafing {
   int speed_limit_met;
   /*
    Method: 0 memo (Eqs. 4-9), 1 retimed, 2 brake first, 3 e-stop.
+
+   As `jm::hirdls::SafingMethod`.
    */
   int method;
   /*
@@ -393,6 +416,8 @@ typedef struct HirdlsSafing {
   double el_travel_max;
   /*
    1 if the e-stop takes over (method 3); see estop_info.
+
+   Its time counts from `start_time`.
    */
   int estop;
   /*
@@ -403,6 +428,28 @@ typedef struct HirdlsSafing {
 
 /*
  The drives of one axis, from which `alpha_x` and `alpha_E` are derived.
+
+ The derivation is the HIRDLS memo's.
+
+ Torques and inertia are in the config's units, so that torque / inertia
+ is an acceleration (with `examples/limits.toml`: N*m and N*m per
+ urad/s^2, giving urad/s^2). The memo's derivation, made explicit:
+
+ - `alpha_x` (safing, `Motor::safing_accel`) is "determined by the
+   maximum torque from the motor(s) (which may vary, depending on whether
+   both of the elevation drives are operational), the restorative torque
+   (for elevation), and the moment of inertia". Safing must be able to
+   accelerate either way from anywhere in the travel, so the spring is
+   taken at its strongest against the drives, at the limit farthest from
+   `neutral`: `(working*torque - spring*max(|max - neutral|, |min -
+   neutral|)) / inertia`.
+ - `alpha_E` (e-stop, `Motor::emergency_accel`) "includes the
+   restorative torque", which near a limit points back toward `neutral`
+   and helps the brake; the memo sets it "to the torque at some angle
+   (say, at 3/4ths of the maximum excursion)", not at the limit. One
+   constant serves both limits, so the side that gives the smaller value
+   is taken: `(working*torque + spring*0.75*min(max - neutral, neutral -
+   min)) / inertia`.
  */
 typedef struct HirdlsMotor {
   /*
@@ -425,6 +472,15 @@ extern "C" {
 
 /*
  Parses a scan table from CSV text; hirdlsOutOfMemory if it does not fit.
+
+ The header is `dt,az,el,az_rate,el_rate`. On a malformed line returns
+ `hirdlsCsvError` and, when `line`/`column` are not NULL, where it is.
+ A table larger than the memory available is `hirdlsOutOfMemory` (its
+ entries are held fallibly), never an abort; `*out` is then untouched.
+
+ Safety:
+ `csv` is NULL or NUL-terminated; `initial` NULL or valid; `out`, `line`,
+ `column` NULL or valid for writing. Free the table with `hirdlsTableFree`.
  */
 int hirdlsTableFromCsv(const char *csv,
                        const struct HirdlsState *initial,
@@ -434,36 +490,70 @@ int hirdlsTableFromCsv(const char *csv,
 
 /*
  The number of entries of a table (0 for NULL).
+
+ Safety:
+ `t` is NULL or a table from `hirdlsTableFromCsv`.
  */
 int hirdlsTableLength(const struct HirdlsTable *t);
 
 /*
  Frees a table (NULL is ignored).
+
+ Safety:
+ `t` is NULL or a table from `hirdlsTableFromCsv`, not used afterwards.
  */
 void hirdlsTableFree(struct HirdlsTable *t);
 
 /*
  Interpolates a table with a profile (0 const, 1 sine bell, 2 versine); may be hirdlsOutOfMemory.
+
+ A motion larger than the memory available is `hirdlsOutOfMemory`
+ (its segments are allocated fallibly), never an abort; `*out` is then
+ untouched.
+
+ Safety:
+ `t` is NULL or a valid table; `out` NULL or valid for writing. Free the
+ motion with `hirdlsMotionFree`.
  */
-int hirdlsMotionNew(const struct HirdlsTable *t, int profile, struct HirdlsMotion **out);
+int hirdlsMotionNew(const struct HirdlsTable *t,
+                    int profile,
+                    struct HirdlsMotion **out);
 
 /*
  The total duration of a motion (NaN for NULL).
+
+ Safety:
+ `m` is NULL or a valid motion.
  */
 double hirdlsMotionDuration(const struct HirdlsMotion *m);
 
 /*
  One axis (0 az, 1 el) of a motion at time `t`.
+
+ Safety:
+ `m` is NULL or a valid motion; `out` NULL or valid for writing.
  */
-int hirdlsMotionEval(const struct HirdlsMotion *m, int axis, double t, struct HirdlsAxisState *out);
+int hirdlsMotionEval(const struct HirdlsMotion *m,
+                     int axis,
+                     double t,
+                     struct HirdlsAxisState *out);
 
 /*
  Frees a motion (NULL is ignored).
+
+ Safety:
+ `m` is NULL or a motion from `hirdlsMotionNew`, not used afterwards.
  */
 void hirdlsMotionFree(struct HirdlsMotion *m);
 
 /*
  The pretest report of a table under a configuration and profile; may be hirdlsOutOfMemory.
+
+ Its violations are held fallibly: more than memory holds is
+ `hirdlsOutOfMemory`.
+
+ Safety:
+ `t`, `cfg` NULL or valid; `out` NULL or valid for writing.
  */
 int hirdlsPretest(const struct HirdlsTable *t,
                   const struct HirdlsConfig *cfg,
@@ -472,6 +562,9 @@ int hirdlsPretest(const struct HirdlsTable *t,
 
 /*
  Plans safing from a state at time `t0` (the command obeyed at once).
+
+ Safety:
+ `cfg`, `state` NULL or valid; `out` NULL or valid for writing.
  */
 int hirdlsSafeFromState(const struct HirdlsConfig *cfg,
                         const struct HirdlsState *state,
@@ -481,6 +574,12 @@ int hirdlsSafeFromState(const struct HirdlsConfig *cfg,
 
 /*
  Plans safing for a command at time `t` during a motion (alternative 2).
+
+ The memo's release behaviour: the motion finishes to the next
+ half-interval boundary, then safes from there.
+
+ Safety:
+ `m`, `cfg` NULL or valid; `out` NULL or valid for writing.
  */
 int hirdlsSafeDuring(const struct HirdlsMotion *m,
                      const struct HirdlsConfig *cfg,
@@ -489,6 +588,16 @@ int hirdlsSafeDuring(const struct HirdlsMotion *m,
 
 /*
  Plans safing for a command at time `t` during a motion, by alternative.
+
+ The memo's alternatives: 1 starts at once; 2 finishes the motion to the
+ next half-interval boundary first (as `hirdlsSafeDuring`); 3 finishes it
+ only when the commanded |acceleration| on either axis at `t` is above
+ `threshold`, else starts at once. `threshold` is read for 3 only, and
+ must then be finite and not negative (else `hirdlsBadNumber`); another
+ alternative is `hirdlsBadAlternative`.
+
+ Safety:
+ `m`, `cfg` NULL or valid; `out` NULL or valid for writing.
  */
 int hirdlsSafeWhen(const struct HirdlsMotion *m,
                    const struct HirdlsConfig *cfg,
@@ -499,6 +608,17 @@ int hirdlsSafeWhen(const struct HirdlsMotion *m,
 
 /*
  Derives an axis's safing and emergency accelerations from its drives.
+
+ `*out` is `*axis` with `safing_accel` (alpha_x) and `emergency_accel`
+ (alpha_E) computed from `motor` as the HIRDLS memo does (Rust
+ `jm::hirdls::Motor`): the working drives' torque less the spring's at
+ the limit farthest from neutral, and plus the spring's at 3/4 of the
+ excursion to the nearer limit, over the inertia. `hirdlsBadConfig` when
+ the motor or axis data are unusable or the drives cannot overcome the
+ spring; `out` may be `axis`.
+
+ Safety:
+ `axis`, `motor` NULL or valid; `out` NULL or valid for writing.
  */
 int hirdlsAxisWithMotor(const struct HirdlsAxisConfig *axis,
                         const struct HirdlsMotor *motor,
@@ -506,6 +626,14 @@ int hirdlsAxisWithMotor(const struct HirdlsAxisConfig *axis,
 
 /*
  Monitors a motion sampled at `rate_hz`, looking one sample ahead.
+
+ Sets `*stopped` to 1 and fills `out` when an emergency stop is needed, else 0.
+ A rate that is not positive and in the numeric domain, or that would take
+ more than `HIRDLS_MAX_SAMPLES` samples over the motion, is
+ `hirdlsBadNumber` (refused at once). The last sample is the motion's end.
+
+ Safety:
+ `m`, `cfg` NULL or valid; `out`, `stopped` NULL or valid for writing.
  */
 int hirdlsEmergencyMonitor(const struct HirdlsMotion *m,
                            const struct HirdlsConfig *cfg,
@@ -515,6 +643,9 @@ int hirdlsEmergencyMonitor(const struct HirdlsMotion *m,
 
 /*
  The message for a status code (a static string; unknown codes too).
+
+ Safety:
+ None: any value is accepted; the result is never NULL.
  */
 const char *hirdlsStrError(int status);
 

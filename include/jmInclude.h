@@ -108,6 +108,9 @@ enum jmCalc {
 
 /*
  Status codes (`enum jmErrorCodes`), in the legacy order (memo Appendix B).
+
+ This mirror exists for the header; the numbers and messages live in
+ `crate::Error`, and a test holds the generated header to it.
  */
 enum jmErrorCodes {
   jmNoError = 0,
@@ -163,6 +166,10 @@ enum jmErrorCodes {
 
 /*
  The legacy private structure, field for field (memo Appendix B).
+
+ Trajectories made by the library own `pP[i]`, `pV[i]`, `pA[i]` for
+ `i < nAxes` (each `n_T` doubles, from `malloc`) and the struct itself;
+ `jmFreeTrajectory` frees them.
  */
 struct jmPS {
   /*
@@ -253,6 +260,27 @@ extern "C" {
 
 /*
  Computes a three-region trajectory (memo sec. 2.1).
+
+ Tyler's three-region profiles. `mode` is `jmFastest`, `jmFastestTime`
+ or `jmSpecifyTime`; `funct` one of the five profiles; `dt` the table
+ step (s); `nAxes` 1 to `MAXNAXES`; the arrays `p0`, `v0`, `pf`, `vf`,
+ `af` (start and target states), `v_max`, `a_max` (limits) hold `nAxes`
+ values each; `tf` is the time at which the targets are at `pf`, `vf`,
+ `af` (0: at the end). The result is returned in `*pTS` (NULL for
+ `jmFastestTime`), a new struct owned by the caller and freed only by
+ `jmFreeTrajectory`, and the total time in `*timeInterval` (an input for
+ `jmSpecifyTime`). On an error `*pTS` is left as it was.
+
+ Returns `jmNoError` or a `jmc...` code: `jmcNAxesError` for `nAxes` out
+ of range or a NULL array, `jmcBadTError` for a NULL `timeInterval` or a
+ time that is not a whole number of steps, `jmcTSAlocError` for a NULL
+ `pTS`, the `jmcNeg...`/`...BigError` codes for bad numbers, `jmFailed`
+ where no trajectory meets the limits (`jmStrError` gives each message).
+
+ Safety:
+ Each array must hold `nAxes` readable doubles (or be NULL, which is an
+ error); `timeInterval` and `pTS` must be NULL or valid for writing.
+ Free the result with `jmFreeTrajectory`.
  */
 enum jmErrorCodes jmCalcTrajectory(enum jmCalc mode,
                                    enum jmFunct funct,
@@ -271,6 +299,12 @@ enum jmErrorCodes jmCalcTrajectory(enum jmCalc mode,
 
 /*
  Computes a Posicast vibration-cancelling trajectory (memo sec. 3.1).
+
+ As `jmCalcTrajectory`, plus the period `P[]` and damping ratio `zeta[]` of
+ each axis's resonant mode (`P = 0`: no Posicast for that axis).
+
+ Safety:
+ As `jmCalcTrajectory`; `P` and `zeta` also hold `nAxes` doubles.
  */
 enum jmErrorCodes jmPosicastTrajectory(enum jmCalc mode,
                                        enum jmFunct funct,
@@ -291,6 +325,10 @@ enum jmErrorCodes jmPosicastTrajectory(enum jmCalc mode,
 
 /*
  Returns the key header values of a trajectory (memo sec. 2.2).
+
+ Safety:
+ `pTS` must be NULL or a valid struct; each output pointer must be NULL
+ (not written) or valid for writing.
  */
 enum jmErrorCodes jmHeadTrajectory(struct jmPS *pTS,
                                    int *nAxes,
@@ -300,38 +338,90 @@ enum jmErrorCodes jmHeadTrajectory(struct jmPS *pTS,
 
 /*
  Evaluates every axis at time t, with extrapolation (memo sec. 2.2).
+
+ Position, velocity and acceleration, extrapolating before the start and
+ after the end: before `t_first` the axis moves from `P[0]` at `v0`
+ (a = 0); inside the table segment `j` is `P + V*tau + A*tau^2/2`; after
+ the last segment it moves from `pf` at `vf` with acceleration `af`. The
+ values are written to `p[i]`, `v[i]`, `a[i]` for each axis `i`.
+ Returns `jmeTSNullError` for a NULL `pTS`, `jmfNAxesError` for a struct
+ whose `nAxes` is out of range, `jmePNullError` for a NULL output, an
+ empty table or a NULL column, `jmpEvalError` for a `t` that is not
+ finite or a value no double holds; nothing is written then.
+
+ Safety:
+ `pTS` must be NULL or a valid struct whose non-NULL columns hold `n_T`
+ doubles; `p`, `v`, `a` must be NULL or hold `nAxes` writable doubles.
  */
 enum jmErrorCodes jmEvalTrajectory(struct jmPS *pTS, double t, double p[], double v[], double a[]);
 
 /*
  Frees a trajectory and sets *pTS to NULL (memo sec. 2.2).
+
+ Safety:
+ `pTS` must be NULL or valid; `*pTS` must be NULL or a struct made by this
+ library (or one whose non-NULL columns and itself came from `malloc`).
  */
 enum jmErrorCodes jmFreeTrajectory(struct jmPS **pTS);
 
 /*
  Prints a trajectory through the caller's FILE * (memo sec. 2.3).
+
+ The header, the per-axis values and the table rows selected by `k_rows`
+ (0 or 1: all; negative: every `|k_rows|`-th; positive: the first and last
+ `k_rows`). `string` is a label of up to 40 characters.
+
+ Safety:
+ `fp` must be NULL or an open stream; `pPS` as for `jmEvalTrajectory`;
+ `string` must be NULL or NUL-terminated (at most 40 bytes are read).
  */
-enum jmErrorCodes jmPrintTrajectory(FILE *fp, struct jmPS *pPS, char string[], int k_rows);
+enum jmErrorCodes jmPrintTrajectory(FILE *fp,
+                                    struct jmPS *pPS,
+                                    char string[],
+                                    int k_rows);
 
 /*
  The library's version, "MAJOR.MINOR.PATCH" (a static string).
+
+ The header's `JM_VERSION_MAJOR`/`MINOR`/`PATCH` give the version a
+ program was compiled against; this gives the one it runs with.
+
+ Safety:
+ None: the result is a static NUL-terminated string, never NULL.
  */
 const char *jmVersion(void);
 
 /*
  Copies the message for an error code into string (memo appendix A).
+
+ At most `JM_MAX_ERROR_MSG_LENGTH` bytes with the NUL. Any number
+ is accepted: unknown ones read `unrecognized error number N`.
+
+ Safety:
+ `string` must be NULL (then `jmFailed` is returned) or hold
+ `JM_MAX_ERROR_MSG_LENGTH` writable bytes.
  */
 enum jmErrorCodes jmStrError(enum jmErrorCodes error, char string[]);
 
 /*
  Prints "string: message" for an error code on stderr, like perror.
+
+ Safety:
+ `string` must be NULL or NUL-terminated.
  */
 enum jmErrorCodes jmPerror(enum jmErrorCodes error, char string[]);
 
 /*
  Allocates or initialises a trajectory struct (private in the original).
+
+ `jmAlocAndInit` allocates, `jmInitOnly` initialises `*pTS`; a private function of the original, exported for legacy code.
+
+ Safety:
+ `pTS` must be NULL or valid; with `jmInitOnly`, `*pTS` must be NULL or a
+ writable struct (its old columns are not freed).
  */
-enum jmErrorCodes jmAlocTrajectory(struct jmPS **pTS, enum jmCalc mode);
+enum jmErrorCodes jmAlocTrajectory(struct jmPS **pTS,
+                                   enum jmCalc mode);
 
 #ifdef __cplusplus
 }  /* extern "C" */

@@ -9,7 +9,7 @@
 //!
 //! Choices where the memo is silent (documented in the README too):
 //! - the arguments are checked in this order: `nAxes`, `mode`, `funct`, the
-//!   pointers, then the numbers in SPEC §2 order;
+//!   pointers, then the numbers in the memo's order;
 //! - a NULL input array is `jm?NAxesError` (it holds no axes), a NULL
 //!   `timeInterval` is `jm?BadTError`, a NULL `pTS` is `jm?TSAlocError`;
 //! - on an error `*pTS` is left as it was;
@@ -364,10 +364,21 @@ unsafe fn release(ps: *mut jmPS, n: usize) {
 
 /// Computes a three-region trajectory (memo sec. 2.1).
 ///
-/// Tyler's three-region profiles: /// `mode` is `jmFastest`, `jmFastestTime` or `jmSpecifyTime`; `funct` one of
-/// the five profiles; the arrays hold `nAxes` values each. The result is
-/// returned in `*pTS` (NULL for `jmFastestTime`) and the total time in
-/// `*timeInterval` (an input for `jmSpecifyTime`).
+/// Tyler's three-region profiles. `mode` is `jmFastest`, `jmFastestTime`
+/// or `jmSpecifyTime`; `funct` one of the five profiles; `dt` the table
+/// step (s); `nAxes` 1 to `MAXNAXES`; the arrays `p0`, `v0`, `pf`, `vf`,
+/// `af` (start and target states), `v_max`, `a_max` (limits) hold `nAxes`
+/// values each; `tf` is the time at which the targets are at `pf`, `vf`,
+/// `af` (0: at the end). The result is returned in `*pTS` (NULL for
+/// `jmFastestTime`), a new struct owned by the caller and freed only by
+/// `jmFreeTrajectory`, and the total time in `*timeInterval` (an input for
+/// `jmSpecifyTime`). On an error `*pTS` is left as it was.
+///
+/// Returns `jmNoError` or a `jmc...` code: `jmcNAxesError` for `nAxes` out
+/// of range or a NULL array, `jmcBadTError` for a NULL `timeInterval` or a
+/// time that is not a whole number of steps, `jmcTSAlocError` for a NULL
+/// `pTS`, the `jmcNeg...`/`...BigError` codes for bad numbers, `jmFailed`
+/// where no trajectory meets the limits (`jmStrError` gives each message).
 ///
 /// # Safety
 /// Each array must hold `nAxes` readable doubles (or be NULL, which is an
@@ -530,7 +541,14 @@ pub unsafe extern "C" fn jmHeadTrajectory(
 /// Evaluates every axis at time t, with extrapolation (memo sec. 2.2).
 ///
 /// Position, velocity and acceleration, extrapolating before the start and
-/// after the end as SPEC sec. 4 gives.
+/// after the end: before `t_first` the axis moves from `P[0]` at `v0`
+/// (a = 0); inside the table segment `j` is `P + V*tau + A*tau^2/2`; after
+/// the last segment it moves from `pf` at `vf` with acceleration `af`. The
+/// values are written to `p[i]`, `v[i]`, `a[i]` for each axis `i`.
+/// Returns `jmeTSNullError` for a NULL `pTS`, `jmfNAxesError` for a struct
+/// whose `nAxes` is out of range, `jmePNullError` for a NULL output, an
+/// empty table or a NULL column, `jmpEvalError` for a `t` that is not
+/// finite or a value no double holds; nothing is written then.
 ///
 /// # Safety
 /// `pTS` must be NULL or a valid struct whose non-NULL columns hold `n_T`

@@ -1,4 +1,4 @@
-//! The C entry point for input shapers (issue 15): `jmShapedTrajectory`,
+//! The C entry point for input shapers: `jmShapedTrajectory`,
 //! declared in its own header, `include/jmShaper.h`, so that `jmInclude.h`
 //! stays the 1999 one. It checks and reads the shaper arrays, then runs
 //! the same body as `jmCalcTrajectory` and returns the same `struct jmPS`.
@@ -47,8 +47,8 @@ pub enum jmShaperId {
     jmsPosicast = 7,
     /// Smith's quarter-cycle Posicast (a negative middle impulse).
     jmsPosicastQuarter = 8,
-    /// Double-cycle Posicast (von Hoerner's even-cycle move as a shaper:
-    /// seven impulses over 1.5 damped periods).
+    /// Double-cycle Posicast (von Hoerner's even-cycle move as a shaper):
+    /// seven impulses over 1.5 damped periods.
     jmsPosicastDouble = 9,
 }
 
@@ -119,20 +119,38 @@ unsafe fn shapers(
         .collect()
 }
 
-/// Computes a trajectory whose axes are input-shaped (issue 15).
+/// Computes a trajectory whose axes are input-shaped.
 ///
-/// As `jmCalcTrajectory`, and axis `i` cancels `nModes[i]` modes (0: none,
-/// at most `JM_MAX_MODES`): `shaper[]`, `period[]` (undamped) and `zeta[]`
-/// hold one entry per mode, axis 0's first, `sum(nModes)` in all; an axis's
-/// shapers are convolved. `vtol` is the EI family's tolerated vibration (0:
-/// 0.05). The codes are `jmPosicastTrajectory`'s; also `jmpUnrecShapeError`
-/// for an unknown shaper id or a mode count out of range,
-/// `jmpNegP0Error`/`jmpNegZetaError` for a mode's period or damping, and
-/// `jmFailed` where no EI design exists at that damping.
+/// The arguments before `nModes` are `jmCalcTrajectory`'s: `mode`
+/// (`jmFastest`, `jmFastestTime` or `jmSpecifyTime`), `funct`, the table
+/// step `dt` (s), `nAxes` (1 to `MAXNAXES`), the arrays `p0`, `v0`, `pf`,
+/// `vf`, `af`, `v_max`, `a_max` of `nAxes` values each, the targets' time
+/// `tf` (s). Axis `i` cancels `nModes[i]` modes (0: none, at most
+/// `JM_MAX_MODES`). `shaper[]` (an `enum jmShaperId` value), `period[]`
+/// (the mode's undamped period, s, positive and finite) and `zeta[]` (its
+/// damping ratio, 0 <= zeta < 1) hold one entry per mode, axis 0's modes
+/// first, then axis 1's, and so on: `nModes[0] + ... + nModes[nAxes-1]`
+/// entries each. The shapers of one axis are convolved. `vtol` is the
+/// tolerated vibration of the EI designs at their mode, 0 < vtol < 1, or
+/// 0 for the default 5% (0.05); the other designs ignore it.
+///
+/// On success `*timeInterval` is the total time (s; an input for
+/// `jmSpecifyTime`) and `*pTS` a new trajectory (NULL for `jmFastestTime`),
+/// owned by the caller and freed only by `jmFreeTrajectory`. On an error
+/// `*pTS` is left as it was and nothing is allocated.
+///
+/// Returns `jmNoError`, or the codes of `jmPosicastTrajectory` (`jmp...`,
+/// e.g. `jmpNAxesError` for `nAxes` out of range or a NULL array), and:
+/// `jmpUnrecShapeError` for an unknown shaper id or a mode count out of
+/// range; `jmpNegP0Error` for a period that is not positive and finite;
+/// `jmpNegZetaError` for a damping ratio outside 0..1; `jmFailed` for a
+/// `vtol` outside 0..1 or where no design exists at that damping.
 ///
 /// # Safety
 /// As `jmCalcTrajectory`; `nModes` holds `nAxes` ints and `shaper`,
 /// `period`, `zeta` hold `sum(nModes)` values each (NULL if that is 0).
+///
+/// # Examples
 ///
 /// ```
 /// use jm::ffi::{shaper::*, *};
