@@ -393,7 +393,7 @@ impl Shaper {
             Design::PosicastDouble => {
                 // One damped cycle's box sampled at quarters has equal
                 // B_i = A_i exp(zeta w t_i) at phases 0, PI/2, PI, 3PI/2,
-                // summing to zero (also at 2w and 3w). The set is that box
+                // summing to zero (undamped, also at 2w and 3w). The set is that box
                 // convolved with itself: B = 1, 2, 3, 4, 3, 2, 1.
                 let e = (-0.5 * mode.zeta * PI / root).exp(); // exp(-zeta w Td/4)
                 let w: Vec<f64> = [1., 2., 3., 4., 3., 2., 1.]
