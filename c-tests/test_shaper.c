@@ -1,7 +1,7 @@
 /* test_shaper.c -- the input-shaper entry point (jmShaper.h):
    a ZVD-shaped step takes the plain fastest time plus ZVD's one period,
    starts at p0 and ends on the target; two modes on one axis; an unshaped
-   axis beside a shaped one; bad ids, counts, periods and NULL arrays give
+   axis beside a shaped one; 3-hump EI at a 40 Hz mode; bad ids, counts, periods and NULL arrays give
    their codes; every struct is freed (valgrind checks). */
 #include <math.h>
 #include "jmShaper.h"
@@ -55,6 +55,20 @@ int main(void)
   CHECK_CODE(jmShapedTrajectory(jmFastestTime, jmTylerA, 0.01, 1, p0, v0, pf, vf, af, 0., vmax,
                                 amax, n_modes, ids, period, zeta, 0., &t, &ps), jmNoError);
   CHECK(ps == NULL && fabs(t - (plain + 1.5)) < 1e-9);
+
+  /* 3-hump EI for a 40 Hz mode (P = 0.025 s, zeta 0.02), at dt 1 ms: the
+     design is the same at any unit of time, so it exists here as at 1 s.
+     It adds its duration, 0.0498 s, to within two steps. */
+  ids[0] = jms3HumpEI;
+  period[0] = 0.025;
+  zeta[0] = 0.02;
+  CHECK_CODE(jmCalcTrajectory(jmFastestTime, jmTylerA, 0.001, 1, p0, v0, pf, vf, af, 0.,
+                              vmax, amax, &plain, &ps), jmNoError);
+  CHECK_CODE(jmShapedTrajectory(jmFastestTime, jmTylerA, 0.001, 1, p0, v0, pf, vf, af, 0., vmax,
+                                amax, n_modes, ids, period, zeta, 0., &t, &ps), jmNoError);
+  CHECK(ps == NULL && fabs(t - plain - 0.0498) < 0.0021);
+  period[0] = 1.;
+  zeta[0] = 0.;
 
   /* Bad input: each its code, *pTS untouched. */
   ids[0] = jmsPosicastDouble + 1;
