@@ -154,7 +154,8 @@ fn covers(s: &Shaper, (lo, hi): (f64, f64), zetas: &[f64], vtol: f64) -> bool {
 /// design period on a grid from half the shortest period to 1.5 times the
 /// longest (steps of 1e-3 of the range's centre) and at any of the judged
 /// dampings, covers the ranges and is shorter by more than the grid's
-/// step. Its own design covers them.
+/// step, among the designs with positive impulses. Its own design covers
+/// them.
 #[test]
 fn robust_is_the_shortest_covering_design() {
     for (periods, zetas) in [
@@ -183,6 +184,10 @@ fn robust_is_the_shortest_covering_design() {
                 ) else {
                     continue;
                 };
+                // Negative impulses are not offered (quarter-cycle Posicast).
+                if unit.amplitudes().iter().any(|a| *a < 0.) {
+                    continue;
+                }
                 let mut p = 0.5 * periods.0;
                 while p < 1.5 * periods.1 {
                     let times: Vec<f64> = unit.times().iter().map(|t| t * p).collect();

@@ -55,9 +55,13 @@ impl Shaper {
     /// use jm::shaper::{Design, Mode, Shaper};
     /// // ZV at 50 Hz: impulses 1/100 s apart, d = -+1/200 s.
     /// let zv = Shaper::design(Design::Zv, Mode { period: 0.02, zeta: 0.0 })?;
-    /// let d = 1.0 / 400.0;
-    /// let turn = 2f64.sqrt() * 0.5 * (5.0 + 2500.0 * d) * d;
-    /// assert!((zv.smoothing(5000.0, 5.0) - turn).abs() < 1e-15);
+    /// let d = 1.0 / 200.0;
+    /// let turn = 2f64.sqrt() * 0.5 * (5.0 + 2500.0 * d) * d; // 0.0619
+    /// let reversal = 2500.0 * d * d; // 0.0625, the larger
+    /// assert!((zv.smoothing(5000.0, 5.0) - reversal).abs() < 1e-15);
+    /// // Faster through the corner, the turn is the larger.
+    /// let turn = 2f64.sqrt() * 0.5 * (20.0 + 2500.0 * d) * d;
+    /// assert!((zv.smoothing(5000.0, 20.0) - turn).abs() < 1e-15);
     /// # Ok::<(), jm::shaper::ShaperError>(())
     /// ```
     #[must_use]
@@ -240,7 +244,10 @@ fn intersect(a: &[(f64, f64)], b: &[(f64, f64)]) -> Vec<(f64, f64)> {
 /// damping from `zmin` to `zmax` (judged at its ends and middle, as
 /// [`Shaper::vibration_over`]).
 ///
-/// Every design is tried for the dampings `zmin`, the middle and `zmax`,
+/// Every design whose impulses are all positive is tried (quarter-cycle
+/// Posicast is not: its negative impulse makes a shaped move take a
+/// fraction of the limits, so it costs more than its duration), for the
+/// dampings `zmin`, the middle and `zmax`,
 /// and for any design period, inside or outside the range. A design's
 /// vibration depends only on the ratio of the actual frequency to its own,
 /// so each is solved once at period 1: the ratios where it stays within
@@ -301,6 +308,9 @@ pub fn robust(
             ) else {
                 continue;
             };
+            if unit.amplitudes().iter().any(|a| *a < 0.) {
+                continue;
+            }
             let mut ok = within(&unit, judged[0], vtol);
             for &z in &judged[1..] {
                 ok = intersect(&ok, &within(&unit, z, vtol));
