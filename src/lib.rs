@@ -55,7 +55,7 @@ mod tools;
 pub mod trajectory;
 #[cfg(feature = "cli")]
 pub use tools::json;
-pub use tools::{demo, hirdls, sim};
+pub use tools::{demo, hirdls, identify, sim};
 
 /// The C ABI (`jmInclude.h`, `hirdls.h`): not part of the Rust API (hidden
 /// from the docs and free to change with the C side); Rust programs use the

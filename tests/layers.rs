@@ -19,7 +19,7 @@ const LAYERS: &[(&str, &[&str])] = &[
     ("solver", &["solve", "posicast", "closed", "search"]),
     ("output", &["table", "sweep", "shaped", "print"]),
     ("api", &["trajectory"]),
-    ("tools", &["json", "demo", "sim", "hirdls"]),
+    ("tools", &["json", "demo", "sim", "hirdls", "identify"]),
 ];
 
 /// The crate root's re-exported items, by the module that defines them.

@@ -5,6 +5,7 @@ use jm::{Generator, Move};
 
 pub mod oracle;
 mod rng;
+pub mod synth;
 #[allow(unused_imports)]
 pub use rng::Rng;
 
