@@ -18,6 +18,7 @@
 
 mod config;
 mod figures;
+mod identify;
 mod job;
 mod plot;
 mod scan;
@@ -66,9 +67,9 @@ enum Command {
         /// Output directory.
         outdir: String,
     },
-    /// Input shapers for a mode: impulses, duration, residual, band, sensitivity; the robust choice.
+    /// Input shapers for a mode: impulses, duration, residual, band, sensitivity; the robust choice; the modes of a measurement and the shaper for them.
     #[command(
-        after_help = "Examples:\n  jm shapers --period 1 --zeta 0.05\n  jm shapers --period 1 --json\n  jm shapers --period 1 --range 0.9,1.1 --vtol 0.05\n  jm shapers --period 1 --plot sensitivity\n  (writes sensitivity.svg and sensitivity.png)"
+        after_help = "Examples:\n  jm shapers --period 1 --zeta 0.05\n  jm shapers --period 1 --json\n  jm shapers --period 1 --range 0.9,1.1 --vtol 0.05\n  jm shapers --period 1 --plot sensitivity\n  (writes sensitivity.svg and sensitivity.png)\n  jm shapers --identify decay.csv --json\n  jm shapers --identify sweep.csv --input-column 2 --plot modes"
     )]
     Shapers(shapers::ShapersArgs),
     /// HIRDLS scan tables: pretest, sample, safe.

@@ -12,9 +12,10 @@ use std::process::ExitCode;
 /// The arguments of `jm shapers`.
 #[derive(clap::Args)]
 pub struct ShapersArgs {
-    /// The mode's undamped period (as `jm simulate --period`).
-    #[arg(long, allow_hyphen_values = true)]
-    period: f64,
+    /// The mode's undamped period (as `jm simulate --period`); not with
+    /// --identify.
+    #[arg(long, allow_hyphen_values = true, required_unless_present = "identify")]
+    period: Option<f64>,
     /// Its damping ratio, 0 <= zeta < 1 (damped shapers space their impulses
     /// by the damped period P/sqrt(1 - zeta²)).
     #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
@@ -30,9 +31,22 @@ pub struct ShapersArgs {
     /// Print JSON.
     #[arg(long)]
     json: bool,
-    /// Also draw the sensitivity curves: OUT.svg and OUT.png.
+    /// Also draw the sensitivity curves: OUT.svg and OUT.png (with
+    /// --identify: the spectrum, the modes and the recommended shaper's
+    /// vibration against frequency).
     #[arg(long, value_name = "OUT")]
     plot: Option<String>,
+    /// Identify the modes of a measurement and recommend a shaper: FILE is
+    /// CSV, the time then one or more signal columns (a free decay from the
+    /// end of the excitation, or a sweep's response), an optional header
+    /// row; at most 256 MiB.
+    #[arg(long, value_name = "FILE", conflicts_with_all = ["period", "zeta", "range"])]
+    identify: Option<String>,
+    /// With --identify: signal column K (1 = the first after the time) is
+    /// the sweep's input (its command), fitted against as a frequency
+    /// response and not searched for modes.
+    #[arg(long, value_name = "K", requires = "identify")]
+    input_column: Option<usize>,
 }
 
 /// The sensitivity curve's frequency ratios: 0.5 to 1.5 in steps of 0.01.
@@ -147,10 +161,6 @@ fn parse_range(s: &str) -> Result<(f64, f64), String> {
 
 /// `jm shapers`.
 pub fn run(a: &ShapersArgs, out: &mut impl Write) -> Result<ExitCode, String> {
-    let mode = Mode {
-        period: a.period,
-        zeta: a.zeta,
-    };
     let n = crate::number;
     if !(a.vtol > 0. && a.vtol < 1. && jm::trajectory::in_domain(a.vtol)) {
         return Err(format!(
@@ -158,6 +168,14 @@ pub fn run(a: &ShapersArgs, out: &mut impl Write) -> Result<ExitCode, String> {
             n(a.vtol)
         ));
     }
+    if let Some(file) = &a.identify {
+        return crate::identify::run(file, a.input_column, a.vtol, a.json, a.plot.as_deref(), out);
+    }
+    let period = a.period.ok_or("give --period or --identify")?;
+    let mode = Mode {
+        period,
+        zeta: a.zeta,
+    };
     let range = a.range.as_deref().map(parse_range).transpose()?;
     let designs = Design::ALL.map(|d| d.with_vtol(a.vtol));
     let mut shapers = Vec::new();
@@ -165,13 +183,7 @@ pub fn run(a: &ShapersArgs, out: &mut impl Write) -> Result<ExitCode, String> {
         match Shaper::design(d, mode) {
             Ok(s) => shapers.push((d, Ok(s))),
             Err(e @ jm::shaper::ShaperError::NoDesign) => shapers.push((d, Err(e))),
-            Err(e) => {
-                return Err(format!(
-                    "--period {} --zeta {}: {e}",
-                    n(a.period),
-                    n(a.zeta)
-                ))
-            }
+            Err(e) => return Err(format!("--period {} --zeta {}: {e}", n(period), n(a.zeta))),
         }
     }
     let chosen = range.map(|r| robust(r, a.zeta, a.vtol));
@@ -200,7 +212,7 @@ pub fn run(a: &ShapersArgs, out: &mut impl Write) -> Result<ExitCode, String> {
             .collect::<Result<Vec<_>, _>>()
             .map_err(|e| e.to_string())?;
         let doc = Doc {
-            period: a.period,
+            period,
             zeta: a.zeta,
             vtol: a.vtol,
             shapers: entries,
@@ -212,7 +224,7 @@ pub fn run(a: &ShapersArgs, out: &mut impl Write) -> Result<ExitCode, String> {
         writeln!(
             out,
             "shapers for P = {}, zeta = {} (V_tol = {}; times from 0, band: actual/design frequency within V_tol)",
-            g(a.period),
+            g(period),
             g(a.zeta),
             g(a.vtol)
         )
