@@ -26,6 +26,9 @@ from ._native import (
 )
 from . import hirdls, sim
 
+# The modes of a measurement and the recommended shaper.
+from ._native import Identification, IdentifiedMode, ShaperChoice, identify
+
 __all__ = [
     "JmError",
     "Move",
@@ -38,6 +41,11 @@ __all__ = [
     "hirdls",
     "sim",
     "PROFILES",
+    # The identification block.
+    "identify",
+    "Identification",
+    "IdentifiedMode",
+    "ShaperChoice",
 ]
 
 #: The profile names the functions take.

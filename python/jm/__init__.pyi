@@ -77,3 +77,57 @@ def fastest_time(profile: str, dt: float, moves: Iterable[Move], tf: float = 0.0
     """The fastest total time (jmFastestTime); moves as for fastest."""
 def demo() -> Trajectory: ...
 def to_pandas(trajectory: Trajectory): ...
+
+# The modes of a measurement and the recommended shaper.
+
+class IdentifiedMode:
+    """A resonant mode: undamped frequency (per unit of the times), period
+    1/frequency, damping ratio, their uncertainties (the larger of the fit's
+    standard error and its difference from the spectral estimate), and the
+    method reported ("spectral", "time_domain" or "frequency_response")."""
+    frequency: float
+    period: float
+    zeta: float
+    frequency_sigma: float
+    period_sigma: float
+    zeta_sigma: float
+    method: str
+
+class ShaperChoice:
+    """A shaper for the modes: its name ("zv", or "zv+zv" for one per mode),
+    the period and damping each design is for, impulse times and amplitudes,
+    duration, the vibration left at the identified modes (largest), the
+    largest over their uncertainty (worst), and sum|amplitudes| (gain)."""
+    name: str
+    design_period: list[float]
+    zeta: list[float]
+    times: list[float]
+    amplitudes: list[float]
+    duration: float
+    vibration: float
+    worst: float
+    gain: float
+
+class Identification:
+    """What identify returns: the modes (lowest frequency first), the
+    recommended shaper, every candidate, and the spectrum searched
+    (frequency, relative power)."""
+    modes: list[IdentifiedMode]
+    recommended: ShaperChoice
+    shapers: list[ShaperChoice]
+    frequency: list[float]
+    power: list[float]
+
+def identify(
+    t: npt.ArrayLike,
+    signal: npt.ArrayLike,
+    input: Optional[int] = None,
+    max_modes: int = 4,
+    vtol: float = 0.05,
+) -> Identification:
+    """The resonant modes of a record (a free decay from the end of a move,
+    or a sweep's response) and the recommended shaper (jm shapers
+    --identify). t: sample times, nearly uniform; signal: 1-D, or 2-D with a
+    column per signal; input: the column (from 0) that is a sweep's command.
+    Raises ValueError for a bad record (too few samples, times not
+    increasing, values not finite, sizes that differ, no peak...)."""

@@ -39,7 +39,6 @@ const CHUNK: usize = 1 << 16;
 /// Bytes of printed text between two looks for a pending signal.
 const CHUNK_BYTES: usize = 1 << 20;
 
-
 /// A new float64 numpy array of `shape` (C order; every element is written
 /// by the caller before it is returned). numpy allocates it, so memory it
 /// cannot have is numpy's MemoryError; a shape whose byte size does not fit
@@ -801,7 +800,8 @@ fn hirdls_safe_json<'py>(
             jm::hirdls::SafingPlan::from_state(s, 0., &cfg, p).map_err(err)?
         }
         (None, Some(path), Some(t)) => {
-            let m = jm::hirdls::Motion::try_new(&hirdls_table(path, &cfg)?, p).map_err(motion_err)?;
+            let m =
+                jm::hirdls::Motion::try_new(&hirdls_table(path, &cfg)?, p).map_err(motion_err)?;
             jm::hirdls::SafingPlan::during(&m, t, &cfg).map_err(err)?
         }
         _ => {
@@ -874,6 +874,136 @@ fn hirdls_sample<'py>(
     Ok(d)
 }
 
+// The modes of a measurement and the recommended shaper (jm::identify).
+
+/// One identified mode (`jm.identify(...).modes`).
+#[pyclass(module = "jm", frozen, get_all, name = "IdentifiedMode")]
+#[derive(Clone)]
+struct PyIdentifiedMode {
+    frequency: f64,
+    period: f64,
+    zeta: f64,
+    frequency_sigma: f64,
+    period_sigma: f64,
+    zeta_sigma: f64,
+    method: &'static str,
+}
+
+#[pymethods]
+impl PyIdentifiedMode {
+    fn __repr__(&self) -> String {
+        format!(
+            "IdentifiedMode(frequency={}, period={}, zeta={}, frequency_sigma={}, zeta_sigma={}, method={:?})",
+            self.frequency, self.period, self.zeta, self.frequency_sigma, self.zeta_sigma, self.method
+        )
+    }
+}
+
+/// A candidate shaper (`.recommended`, `.shapers`).
+#[pyclass(module = "jm", frozen, get_all, name = "ShaperChoice")]
+#[derive(Clone)]
+struct PyShaperChoice {
+    name: String,
+    design_period: Vec<f64>,
+    zeta: Vec<f64>,
+    times: Vec<f64>,
+    amplitudes: Vec<f64>,
+    duration: f64,
+    vibration: f64,
+    worst: f64,
+    gain: f64,
+}
+
+#[pymethods]
+impl PyShaperChoice {
+    fn __repr__(&self) -> String {
+        format!(
+            "ShaperChoice(name={:?}, design_period={:?}, duration={}, vibration={})",
+            self.name, self.design_period, self.duration, self.vibration
+        )
+    }
+}
+
+impl From<jm::identify::Candidate> for PyShaperChoice {
+    fn from(c: jm::identify::Candidate) -> PyShaperChoice {
+        PyShaperChoice {
+            name: c.name,
+            design_period: c.design_period,
+            zeta: c.zeta,
+            times: c.times,
+            amplitudes: c.amplitudes,
+            duration: c.duration,
+            vibration: c.vibration,
+            worst: c.worst,
+            gain: c.gain,
+        }
+    }
+}
+
+/// What `jm.identify` returns: `.modes`, `.recommended`, `.shapers` and
+/// the spectrum (`.frequency`, `.power`).
+#[pyclass(module = "jm", frozen, get_all, name = "Identification")]
+struct PyIdentification {
+    modes: Vec<PyIdentifiedMode>,
+    recommended: PyShaperChoice,
+    shapers: Vec<PyShaperChoice>,
+    frequency: Vec<f64>,
+    power: Vec<f64>,
+}
+
+/// The resonant modes of a record and the recommended shaper. `t`: the
+/// sample times; `signal`: one column (1-D) or several (2-D, a column
+/// each); `input`: the column (from 0) that is a sweep's input. Bad input
+/// raises ValueError with the library's message.
+#[pyfunction]
+#[pyo3(signature = (t, signal, input=None, max_modes=4, vtol=0.05))]
+fn identify<'py>(
+    t: PyArrayLike1<'py, f64, AllowTypeChange>,
+    signal: numpy::PyArrayLikeDyn<'py, f64, AllowTypeChange>,
+    input: Option<usize>,
+    max_modes: usize,
+    vtol: f64,
+) -> PyResult<PyIdentification> {
+    let t = t.as_array().to_vec();
+    let s = signal.as_array();
+    let cols: Vec<Vec<f64>> = match s.ndim() {
+        1 => vec![s.iter().copied().collect()],
+        2 => (0..s.shape()[1])
+            .map(|c| (0..s.shape()[0]).map(|r| s[[r, c]]).collect())
+            .collect(),
+        d => {
+            return Err(PyValueError::new_err(format!(
+                "signal must be 1-D or 2-D (a column each), not {d}-D"
+            )))
+        }
+    };
+    let refs: Vec<&[f64]> = cols.iter().map(Vec::as_slice).collect();
+    let options = jm::identify::Options { max_modes, input };
+    let err = |e: jm::identify::IdentifyError| PyValueError::new_err(e.to_string());
+    let found = jm::identify::identify(&t, &refs, &options).map_err(err)?;
+    let rec = jm::identify::recommend(&found.modes, vtol).map_err(err)?;
+    Ok(PyIdentification {
+        modes: found
+            .modes
+            .iter()
+            .map(|m| PyIdentifiedMode {
+                frequency: m.frequency,
+                period: m.period,
+                zeta: m.zeta,
+                frequency_sigma: m.frequency_sigma,
+                period_sigma: m.period_sigma,
+                zeta_sigma: m.zeta_sigma,
+                method: m.method.name(),
+            })
+            .collect(),
+        recommended: rec.recommended.into(),
+        shapers: rec.shapers.into_iter().map(Into::into).collect(),
+        frequency: found.spectrum.frequency,
+        power: found.spectrum.power,
+    })
+}
+// End of the identification block.
+
 #[pymodule]
 fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("JmError", m.py().get_type::<JmError>())?;
@@ -891,5 +1021,10 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(hirdls_pretest_json, m)?)?;
     m.add_function(wrap_pyfunction!(hirdls_safe_json, m)?)?;
     m.add_function(wrap_pyfunction!(hirdls_sample, m)?)?;
+    // The identification block.
+    m.add_class::<PyIdentifiedMode>()?;
+    m.add_class::<PyShaperChoice>()?;
+    m.add_class::<PyIdentification>()?;
+    m.add_function(wrap_pyfunction!(identify, m)?)?;
     Ok(())
 }
