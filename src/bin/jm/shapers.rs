@@ -245,7 +245,7 @@ pub fn run(a: &ShapersArgs, out: &mut impl Write) -> Result<ExitCode, String> {
                     band: s.band(mode, a.vtol).map(|(lo, hi)| [lo, hi]),
                     smoothing: s.smoothing(accel, scv),
                     max_accel: s.max_accel(target, scv),
-                    vibration: s.vibration_over(a.period, judged),
+                    vibration: s.vibration_over(period, judged),
                     sensitivity: Sensitivity {
                         ratio: ratios(),
                         residual: s.sensitivity(mode, &ratios()),
@@ -322,7 +322,7 @@ pub fn run(a: &ShapersArgs, out: &mut impl Write) -> Result<ExitCode, String> {
                         band,
                         g(s.smoothing(accel, scv)),
                         g(s.max_accel(target, scv)),
-                        g(s.vibration_over(a.period, judged)),
+                        g(s.vibration_over(period, judged)),
                         imp.join(", ")
                     )
                     .map_err(io)?;
