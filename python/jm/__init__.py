@@ -13,6 +13,13 @@ package only converts.
     >>> t_, P, V, A = t.table()
     >>> P.shape
     (46, 1)
+
+Input shapers (jm.shaper, jm.shapers, jm.Shaper) cancel resonant modes;
+a Move takes one, or a list of them, with shaper=:
+
+    >>> zv = jm.shaper("zv", period=2.0)
+    >>> zv.times.tolist(), zv.amplitudes.tolist()
+    ([0.0, 1.0], [0.5, 0.5])
 """
 
 from ._native import (
@@ -24,6 +31,8 @@ from ._native import (
     fastest_time,
     with_duration,
 )
+# Input shapers.
+from ._native import MAX_MODES, SHAPERS, Shaper, shaper, shapers
 from . import hirdls, sim
 
 __all__ = [
@@ -38,6 +47,12 @@ __all__ = [
     "hirdls",
     "sim",
     "PROFILES",
+    # Input shapers.
+    "MAX_MODES",
+    "SHAPERS",
+    "Shaper",
+    "shaper",
+    "shapers",
 ]
 
 #: The profile names the functions take.

@@ -1,4 +1,4 @@
-from typing import Iterable, Optional, Tuple
+from typing import Iterable, List, Optional, Sequence, Tuple, Union
 
 import numpy as np
 import numpy.typing as npt
@@ -15,7 +15,15 @@ class JmError(Exception):
     message: str
 
 class Move:
-    """One axis's move: start, target (pf, vf, af), limits, optional Posicast (period, zeta)."""
+    """One axis's move: start, target (pf, vf, af), limits, and optionally a
+    Posicast mode (period, zeta) or an input shaper: a Shaper, or a list of
+    1 to MAX_MODES of them (convolved: each of their modes is cancelled).
+
+    A shaped axis's command is the move convolved with the shaper's impulses;
+    it starts at p0 and ends on the target within v_max and a_max, and its
+    errors carry Posicast's codes (jmp...). Raises ValueError for both
+    posicast= and shaper=, an empty list or more than MAX_MODES modes,
+    TypeError for a shaper= that is not a Shaper or a list of them."""
     def __init__(
         self,
         p0: float,
@@ -26,6 +34,7 @@ class Move:
         vf: float = 0.0,
         af: float = 0.0,
         posicast: Optional[Tuple[float, float]] = None,
+        shaper: Union[Shaper, Sequence[Shaper], None] = None,
     ) -> None: ...
     p0: float
     pf: float
@@ -35,6 +44,8 @@ class Move:
     v_max: float
     a_max: float
     posicast: Optional[Tuple[float, float]]
+    #: The axis's shaper (a list given is convolved into one), or None.
+    shaper: Optional[Shaper]
 
 class Trajectory:
     """A computed trajectory: header and PVA table."""
@@ -77,3 +88,98 @@ def fastest_time(profile: str, dt: float, moves: Iterable[Move], tf: float = 0.0
     """The fastest total time (jmFastestTime); moves as for fastest."""
 def demo() -> Trajectory: ...
 def to_pandas(trajectory: Trajectory): ...
+
+# Input shapers (jm::shaper). Every error of the library's shaper code
+# (a bad period, damping ratio or tolerance, too many modes, an EI design
+# that does not exist at the damping) is a ValueError with its message.
+
+#: The design names jm.shaper takes, in the order of jm.shapers.
+SHAPERS: Tuple[str, ...]
+#: The most modes one shaper may cancel (their impulses multiply).
+MAX_MODES: int
+
+class Shaper:
+    """An input shaper: impulses at times from 0 with amplitudes summing to 1,
+    designed for one mode (jm.shaper) or the convolution of several (s1 * s2:
+    it cancels each of their modes; at most MAX_MODES in all).
+
+    For a convolved shaper name, design_period, zeta and vtol are tuples,
+    one entry per mode in the order they were convolved."""
+    @property
+    def name(self) -> Union[str, Tuple[str, ...]]:
+        """The design's name (one of SHAPERS)."""
+    @property
+    def design_period(self) -> Union[float, Tuple[float, ...]]:
+        """The undamped period it was designed for (s)."""
+    @property
+    def zeta(self) -> Union[float, Tuple[float, ...]]:
+        """The damping ratio it was designed for."""
+    @property
+    def vtol(self) -> Union[Optional[float], Tuple[Optional[float], ...]]:
+        """The EI family's tolerated vibration at the mode; None for the other designs."""
+    @property
+    def parts(self) -> List[Shaper]:
+        """The single-mode shapers it is the convolution of ([self] for one mode)."""
+    @property
+    def times(self) -> npt.NDArray[np.float64]:
+        """The impulse times (s), from 0."""
+    @property
+    def amplitudes(self) -> npt.NDArray[np.float64]:
+        """The impulse amplitudes, summing to 1."""
+    @property
+    def duration(self) -> float:
+        """The last impulse's time (s): what the shaper adds to a move."""
+    @property
+    def gain(self) -> float:
+        """The sum of the amplitudes' magnitudes (above 1 only for posicast_quarter)."""
+    @property
+    def centroid(self) -> float:
+        """The amplitude-weighted mean impulse time (s)."""
+    def residual(self, period: float, zeta: Optional[float] = None) -> float:
+        """The vibration a shaped step leaves at the actual mode (undamped
+        period, damping ratio), as a fraction of the unshaped step's. zeta
+        defaults to the design's (a convolved shaper's modes must share it,
+        else give it). Raises ValueError for a period or zeta the designs refuse."""
+    def band(
+        self, vtol: Optional[float] = None, period: Optional[float] = None, zeta: Optional[float] = None
+    ) -> Optional[Tuple[float, float]]:
+        """(low, high): the actual/design frequency ratios around 1 within
+        which the vibration stays at or below vtol (default the vtol the
+        shaper was made with), capped at 10; None where it exceeds vtol at
+        the design mode. Relative to the design mode, or to period and zeta
+        (a convolved shaper needs period=). Raises ValueError for a bad vtol
+        or mode."""
+    def sensitivity(
+        self, ratios: npt.ArrayLike, period: Optional[float] = None, zeta: Optional[float] = None
+    ) -> npt.NDArray[np.float64]:
+        """The vibration (as residual) at each actual/design frequency ratio,
+        relative to the design mode or to period and zeta (a convolved
+        shaper needs period=). Raises ValueError for a ratio that is not
+        positive and finite; Ctrl-C stops it with KeyboardInterrupt."""
+    def __mul__(self, other: Shaper) -> Shaper:
+        """The convolution: a shaper cancelling the modes of both. Raises
+        ValueError past MAX_MODES modes."""
+
+def shaper(
+    name: str,
+    period: Optional[float] = None,
+    frequency: Optional[float] = None,
+    zeta: float = 0.0,
+    vtol: float = 0.05,
+) -> Shaper:
+    """The shaper name (one of SHAPERS) for the mode of undamped period (s)
+    or frequency (Hz; exactly one of them) and damping ratio zeta (0 <= zeta
+    < 1; damped designs space their impulses by the damped period). vtol is
+    the EI family's tolerated vibration and every shaper's default band
+    tolerance. Raises ValueError for both or neither of period and
+    frequency, an unknown name (the message lists SHAPERS), or a period,
+    zeta, vtol or EI design the library refuses."""
+def shapers(
+    period: Optional[float] = None,
+    frequency: Optional[float] = None,
+    zeta: float = 0.0,
+    vtol: float = 0.05,
+) -> List[Optional[Shaper]]:
+    """Every design for the mode, in the order of SHAPERS (the table of `jm
+    shapers`); None in the place of an EI design that does not exist at
+    this damping. Raises ValueError as shaper does."""

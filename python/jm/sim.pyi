@@ -16,7 +16,15 @@ class Plant:
     period: float
     zeta: float
 
-def residuals(trajectory: Trajectory, plant: Plant, axis: int = 0, periods_after: float = 5.0) -> dict: ...
+def residuals(trajectory: Trajectory, plant: Plant, axis: int = 0, periods_after: float = 5.0) -> dict:
+    """The ringing figures of one axis on the plant, as `jm simulate --json`
+    gives them: duration, peak_during, peak_after, ringing, offset,
+    periods_after. Any trajectory: plain, Posicast or shaped (a Move with
+    shaper=, whose design mode it then leaves still: ringing below 1e-9 for
+    the zero-vibration designs).
+
+    Raises ValueError for an axis the trajectory does not have or a span
+    or figure no double can hold."""
 def respond(
     trajectory: Trajectory, plant: Plant, times: npt.NDArray[np.float64], axis: int = 0
 ) -> Tuple[npt.NDArray[np.float64], npt.NDArray[np.float64]]:

@@ -2,12 +2,14 @@
 //! values to the Rust API's and back (numpy arrays for tables) and copies
 //! nothing of the algorithms; `jm/__init__.py` is the public face.
 
+use jm::shaper::{Design, Mode, ShaperError};
 use numpy::ndarray::Dimension;
 use numpy::{AllowTypeChange, PyArray, PyArray1, PyArray2, PyArrayLike1, PyArrayMethods};
 use pyo3::create_exception;
 use pyo3::exceptions::{PyException, PyMemoryError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyString, PyTuple};
+use pyo3::IntoPyObjectExt;
 use std::io::{self, Write};
 use std::ops::Range;
 
@@ -38,7 +40,6 @@ const CHUNK: usize = 1 << 16;
 
 /// Bytes of printed text between two looks for a pending signal.
 const CHUNK_BYTES: usize = 1 << 20;
-
 
 /// A new float64 numpy array of `shape` (C order; every element is written
 /// by the caller before it is returned). numpy allocates it, so memory it
@@ -168,26 +169,29 @@ impl Write for Text<'_> {
     }
 }
 
-/// The moves of a call, from any iterable of `Move`s. At most one more
-/// than [`jm::MAX_AXES`] are read, so that a huge or endless iterable costs
-/// no copy and is the library's too-many-axes error. That error's code is
-/// the Posicast one (jmp) as soon as any move carries Posicast parameters,
-/// so the rest of a sized collection (a list, a tuple: finite, already in
-/// memory) is searched for one, which then takes the last kept place.
-fn moves(obj: &Bound<'_, PyAny>) -> PyResult<Vec<jm::Move>> {
-    fn one(m: PyResult<Bound<'_, PyAny>>) -> PyResult<jm::Move> {
-        Ok(m?.extract::<PyRef<'_, Move>>()?.inner)
+/// The moves of a call, from any iterable of `Move`s, each with its
+/// shaper if it has one. At most one more than [`jm::MAX_AXES`] are read,
+/// so that a huge or endless iterable costs no copy and is the library's
+/// too-many-axes error. That error's code is the Posicast one (jmp) as soon
+/// as any move carries Posicast parameters or a shaper, so the rest of a
+/// sized collection (a list, a tuple: finite, already in memory) is
+/// searched for one, which then takes the last kept place.
+fn moves(obj: &Bound<'_, PyAny>) -> PyResult<Vec<(jm::Move, Option<jm::shaper::Shaper>)>> {
+    type Shaped = (jm::Move, Option<jm::shaper::Shaper>);
+    fn one(m: PyResult<Bound<'_, PyAny>>) -> PyResult<Shaped> {
+        let m = m?.extract::<PyRef<'_, Move>>()?;
+        Ok((m.inner, m.shaper.as_ref().map(|s| s.inner.clone())))
     }
+    let special = |(m, s): &Shaped| m.posicast.is_some() || s.is_some();
     let mut items = obj.try_iter()?;
     let mut kept = Vec::with_capacity(jm::MAX_AXES + 1);
     for m in items.by_ref().take(jm::MAX_AXES + 1) {
         kept.push(one(m)?);
     }
-    let plain = |ms: &[jm::Move]| ms.iter().all(|m| m.posicast.is_none());
-    if kept.len() > jm::MAX_AXES && plain(&kept) && obj.len().is_ok() {
+    if kept.len() > jm::MAX_AXES && !kept.iter().any(special) && obj.len().is_ok() {
         for (i, m) in items.enumerate() {
             let m = one(m)?;
-            if m.posicast.is_some() {
+            if special(&m) {
                 kept[jm::MAX_AXES] = m;
                 break;
             }
@@ -205,17 +209,20 @@ fn profile(name: &str) -> PyResult<jm::Profile> {
 }
 
 /// One axis's move: start, target, limits, and an optional Posicast mode
-/// `(period, zeta)`.
+/// `(period, zeta)` or input shaper (`jm.Shaper`, or a list of them: their
+/// convolution).
 #[pyclass(module = "jm", frozen)]
 #[derive(Clone)]
 struct Move {
     inner: jm::Move,
+    /// The axis's shaper (`Generator::shaped`), if it has one.
+    shaper: Option<Shaper>,
 }
 
 #[pymethods]
 impl Move {
     #[new]
-    #[pyo3(signature = (p0, pf, v_max, a_max, v0=0.0, vf=0.0, af=0.0, posicast=None))]
+    #[pyo3(signature = (p0, pf, v_max, a_max, v0=0.0, vf=0.0, af=0.0, posicast=None, shaper=None))]
     #[allow(clippy::too_many_arguments)]
     fn new(
         p0: f64,
@@ -226,14 +233,21 @@ impl Move {
         vf: f64,
         af: f64,
         posicast: Option<(f64, f64)>,
-    ) -> Move {
+        shaper: Option<&Bound<'_, PyAny>>,
+    ) -> PyResult<Move> {
         let mut m = jm::Move::new(p0, pf, v_max, a_max)
             .velocities(v0, vf)
             .final_accel(af);
         if let Some((period, zeta)) = posicast {
             m = m.posicast(period, zeta);
         }
-        Move { inner: m }
+        let shaper = shaper.map(Shaper::of_argument).transpose()?;
+        if posicast.is_some() && shaper.is_some() {
+            return Err(PyValueError::new_err(
+                "give posicast= or shaper=, not both (a shaper replaces the Posicast mode)",
+            ));
+        }
+        Ok(Move { inner: m, shaper })
     }
 
     #[getter]
@@ -268,14 +282,23 @@ impl Move {
     fn posicast(&self) -> Option<(f64, f64)> {
         self.inner.posicast.map(|p| (p.period, p.zeta))
     }
+    /// The axis's shaper (one `jm.Shaper`: a list given is convolved), or None.
+    #[getter]
+    fn shaper(&self) -> Option<Shaper> {
+        self.shaper.clone()
+    }
 
     fn __repr__(&self) -> String {
         let m = &self.inner;
         let pc = m.posicast.map_or(String::new(), |p| {
             format!(", posicast=({}, {})", p.period, p.zeta)
         });
+        let sh = self
+            .shaper
+            .as_ref()
+            .map_or(String::new(), |s| format!(", shaper={}", s.__repr__()));
         format!(
-            "Move(p0={}, pf={}, v_max={}, a_max={}, v0={}, vf={}, af={}{pc})",
+            "Move(p0={}, pf={}, v_max={}, a_max={}, v0={}, vf={}, af={}{pc}{sh})",
             m.p0, m.pf, m.v_max, m.a_max, m.v0, m.vf, m.af
         )
     }
@@ -294,9 +317,14 @@ fn generator(
     tf: f64,
 ) -> PyResult<jm::Generator> {
     let p = profile(profile_name)?;
-    Ok(jm::Generator::new(p, dt)
-        .target_time(tf)
-        .axes(moves(given)?))
+    let mut g = jm::Generator::new(p, dt).target_time(tf);
+    for (m, s) in moves(given)? {
+        g = g.axis(m);
+        if let Some(s) = s {
+            g = g.shaped(s);
+        }
+    }
+    Ok(g)
 }
 
 #[pymethods]
@@ -559,6 +587,434 @@ fn demo(py: Python<'_>) -> PyResult<Trajectory> {
     Ok(Trajectory { inner })
 }
 
+// ---- Input shapers (jm::shaper) -----------------------------------------
+//
+// A `jm.Shaper` is the library's shaper together with the modes it was
+// designed for: one, or several for the convolution of shapers (`s1 * s2`,
+// or a list given to `Move(shaper=...)`). The library's `ShaperError` is a
+// ValueError with its message, after what was asked for.
+
+/// A number for a message (`1.0`, `1e-100`), nan and inf spelt as Python
+/// spells them.
+fn num(x: f64) -> String {
+    match x {
+        _ if x.is_nan() => "nan".into(),
+        f64::INFINITY => "inf".into(),
+        f64::NEG_INFINITY => "-inf".into(),
+        _ => format!("{x:?}"),
+    }
+}
+
+/// The library's check of a mode: a ZV design (two impulses) checks the
+/// period and the damping ratio exactly as every design does, and costs no
+/// more than the check.
+fn checked_mode(period: f64, zeta: f64) -> Result<Mode, ShaperError> {
+    let mode = Mode { period, zeta };
+    jm::shaper::Shaper::design(Design::Zv, mode).map(|_| mode)
+}
+
+/// The library's check of a vibration tolerance: an undamped EI design
+/// (a closed form) checks it as every design does.
+fn checked_vtol(vtol: f64) -> Result<f64, ShaperError> {
+    let unit = Mode {
+        period: 1.,
+        zeta: 0.,
+    };
+    jm::shaper::Shaper::design(Design::Ei { vtol }, unit).map(|_| vtol)
+}
+
+/// A shaper error after the mode asked for, as a ValueError.
+fn shaper_err(what: &str, period: f64, zeta: f64, e: ShaperError) -> PyErr {
+    PyValueError::new_err(format!(
+        "{what} for period {}, zeta {}: {e}",
+        num(period),
+        num(zeta)
+    ))
+}
+
+/// The undamped period from `period=` (seconds) or `frequency=` (Hz):
+/// exactly one of them.
+fn period_of(period: Option<f64>, frequency: Option<f64>) -> PyResult<f64> {
+    match (period, frequency) {
+        (Some(p), None) => Ok(p),
+        (None, Some(f)) if f > 0. && f.is_finite() => Ok(1. / f),
+        (None, Some(f)) => Err(PyValueError::new_err(format!(
+            "frequency {}: must be positive and finite",
+            num(f)
+        ))),
+        (Some(_), Some(_)) => Err(PyValueError::new_err(
+            "give period= or frequency=, not both",
+        )),
+        (None, None) => Err(PyValueError::new_err(
+            "give period= (the undamped period, s) or frequency= (Hz)",
+        )),
+    }
+}
+
+/// The tolerated vibration of a design, for the EI family (None for the
+/// others).
+fn design_vtol(d: Design) -> Option<f64> {
+    match d {
+        Design::Ei { vtol } | Design::TwoHumpEi { vtol } | Design::ThreeHumpEi { vtol } => {
+            Some(vtol)
+        }
+        _ => None,
+    }
+}
+
+/// One mode a shaper was designed for.
+#[derive(Clone, Copy)]
+struct Part {
+    design: Design,
+    mode: Mode,
+    /// The tolerance given with the design (`vtol=`): the EI family's design
+    /// value, and every design's default band tolerance.
+    tolerance: f64,
+}
+
+/// An input shaper: impulse times from 0 and amplitudes summing to 1,
+/// designed for one mode (`jm.shaper`) or the convolution of several
+/// (`s1 * s2`).
+#[pyclass(module = "jm", frozen)]
+#[derive(Clone)]
+struct Shaper {
+    inner: jm::shaper::Shaper,
+    /// The modes it cancels, in the order they were convolved (one or more).
+    parts: Vec<Part>,
+}
+
+impl Shaper {
+    /// The design `name` for a mode, `vtol` checked whatever the design.
+    fn designed(name: &str, period: f64, zeta: f64, vtol: f64) -> PyResult<Shaper> {
+        let d: Design = name.parse().map_err(PyValueError::new_err)?;
+        Shaper::of_design(d, period, zeta, vtol)
+    }
+
+    fn of_design(d: Design, period: f64, zeta: f64, vtol: f64) -> PyResult<Shaper> {
+        let what = d.name();
+        checked_vtol(vtol).map_err(|e| shaper_err(what, period, zeta, e))?;
+        let mode = Mode { period, zeta };
+        let design = d.with_vtol(vtol);
+        let inner = jm::shaper::Shaper::design(design, mode)
+            .map_err(|e| shaper_err(what, period, zeta, e))?;
+        Ok(Shaper {
+            inner,
+            parts: vec![Part {
+                design,
+                mode,
+                tolerance: vtol,
+            }],
+        })
+    }
+
+    /// The convolution of shapers (`Shaper::for_modes` of all their modes):
+    /// at most `jm::shaper::MAX_MODES` modes in all.
+    fn product<'a>(shapers: impl IntoIterator<Item = &'a Shaper>) -> PyResult<Shaper> {
+        let parts: Vec<Part> = shapers
+            .into_iter()
+            .flat_map(|s| s.parts.iter().copied())
+            .collect();
+        let modes: Vec<(Design, Mode)> = parts.iter().map(|p| (p.design, p.mode)).collect();
+        let inner = jm::shaper::Shaper::for_modes(&modes)
+            .map_err(|e| PyValueError::new_err(format!("{} modes: {e}", modes.len())))?;
+        Ok(Shaper { inner, parts })
+    }
+
+    /// `Move(shaper=...)`: a `jm.Shaper`, or an iterable of them (their
+    /// convolution; at least one).
+    fn of_argument(obj: &Bound<'_, PyAny>) -> PyResult<Shaper> {
+        if let Ok(s) = obj.extract::<PyRef<'_, Shaper>>() {
+            return Ok(s.clone());
+        }
+        let mut list = Vec::new();
+        for item in obj.try_iter().map_err(|_| {
+            pyo3::exceptions::PyTypeError::new_err("shaper= takes a jm.Shaper or a list of them")
+        })? {
+            list.push(item?.extract::<PyRef<'_, Shaper>>()?.clone());
+            if list.len() > jm::shaper::MAX_MODES {
+                break;
+            }
+        }
+        if list.is_empty() {
+            return Err(PyValueError::new_err(
+                "shaper=[]: give a jm.Shaper or a list of 1 to 4 of them",
+            ));
+        }
+        Shaper::product(&list)
+    }
+
+    /// The single mode of a shaper designed for one, else None.
+    fn single(&self) -> Option<Part> {
+        match self.parts.as_slice() {
+            [p] => Some(*p),
+            _ => None,
+        }
+    }
+
+    /// A figure all the parts share, else ValueError telling to give `arg`.
+    fn common(&self, arg: &str, f: impl Fn(&Part) -> f64) -> PyResult<f64> {
+        let first = f(&self.parts[0]);
+        if self.parts.iter().all(|p| f(p) == first) {
+            Ok(first)
+        } else {
+            Err(PyValueError::new_err(format!(
+                "the modes of this convolved shaper differ in {arg}: give {arg}="
+            )))
+        }
+    }
+
+    /// The design mode a band or a sensitivity is relative to: the given
+    /// one, or the shaper's own (a convolved shaper has none).
+    fn relative_to(&self, period: Option<f64>, zeta: Option<f64>) -> PyResult<Mode> {
+        let period = match (period, self.single()) {
+            (Some(p), _) => p,
+            (None, Some(p)) => p.mode.period,
+            (None, None) => {
+                return Err(PyValueError::new_err(
+                    "a convolved shaper has several design modes: give period= (and zeta=)",
+                ))
+            }
+        };
+        let zeta = match zeta {
+            Some(z) => z,
+            None => self.common("zeta", |p| p.mode.zeta)?,
+        };
+        checked_mode(period, zeta).map_err(|e| shaper_err("the mode", period, zeta, e))
+    }
+
+    /// One figure per part: a float, or a tuple for a convolved shaper.
+    fn per_part<'py, T: IntoPyObject<'py>>(
+        &self,
+        py: Python<'py>,
+        f: impl Fn(&Part) -> T,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        if let Some(p) = self.single() {
+            return f(&p).into_bound_py_any(py);
+        }
+        let items = self
+            .parts
+            .iter()
+            .map(|p| f(p).into_bound_py_any(py))
+            .collect::<PyResult<Vec<_>>>()?;
+        Ok(PyTuple::new(py, items)?.into_any())
+    }
+}
+
+#[pymethods]
+impl Shaper {
+    /// The design's name (`jm.SHAPERS`); a tuple of them for a convolved
+    /// shaper.
+    #[getter]
+    fn name<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        self.per_part(py, |p| p.design.name())
+    }
+    /// The undamped period it was designed for (s); a tuple for a
+    /// convolved shaper.
+    #[getter]
+    fn design_period<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        self.per_part(py, |p| p.mode.period)
+    }
+    /// The damping ratio it was designed for; a tuple for a convolved shaper.
+    #[getter]
+    fn zeta<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        self.per_part(py, |p| p.mode.zeta)
+    }
+    /// The EI family's tolerated vibration at the mode (None for the other
+    /// designs); a tuple for a convolved shaper.
+    #[getter]
+    fn vtol<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        self.per_part(py, |p| design_vtol(p.design))
+    }
+    /// The single-mode shapers it is the convolution of (itself alone for
+    /// a shaper of one mode).
+    #[getter]
+    fn parts(&self) -> PyResult<Vec<Shaper>> {
+        self.parts
+            .iter()
+            .map(|p| Shaper::of_design(p.design, p.mode.period, p.mode.zeta, p.tolerance))
+            .collect()
+    }
+    /// The impulse times (s, from 0), a float64 array.
+    #[getter]
+    fn times<'py>(&self, py: Python<'py>) -> Col<'py> {
+        PyArray1::from_slice(py, self.inner.times())
+    }
+    /// The impulse amplitudes (summing to 1), a float64 array.
+    #[getter]
+    fn amplitudes<'py>(&self, py: Python<'py>) -> Col<'py> {
+        PyArray1::from_slice(py, self.inner.amplitudes())
+    }
+    /// The time of the last impulse (s): the time the shaper adds to a move.
+    #[getter]
+    fn duration(&self) -> f64 {
+        self.inner.duration()
+    }
+    /// The sum of the amplitudes' magnitudes: 1 for positive impulses;
+    /// above 1 (quarter-cycle Posicast) the shaped move gets 1/gain of
+    /// the limits.
+    #[getter]
+    fn gain(&self) -> f64 {
+        self.inner.gain()
+    }
+    /// The amplitude-weighted mean impulse time (s).
+    #[getter]
+    fn centroid(&self) -> f64 {
+        self.inner.centroid()
+    }
+
+    /// The vibration a shaped step leaves at an actual mode, as a fraction
+    /// of the unshaped step's: undamped `period` (s) and damping ratio
+    /// `zeta` (default the design's; a convolved shaper's modes must share
+    /// it, else give it). ValueError for a period or zeta the designs refuse.
+    #[pyo3(signature = (period, zeta=None))]
+    fn residual(&self, period: f64, zeta: Option<f64>) -> PyResult<f64> {
+        let zeta = match zeta {
+            Some(z) => z,
+            None => self.common("zeta", |p| p.mode.zeta)?,
+        };
+        let mode =
+            checked_mode(period, zeta).map_err(|e| shaper_err("residual", period, zeta, e))?;
+        Ok(self.inner.residual(mode))
+    }
+
+    /// `(low, high)`: the ratios of actual to design frequency around 1
+    /// within which the vibration stays at or below `vtol` (default the
+    /// `vtol` the shaper was made with), capped at 10; None where it
+    /// exceeds it at the design mode itself. Relative to the design mode,
+    /// or to `period` and `zeta` (a convolved shaper needs period=).
+    #[pyo3(signature = (vtol=None, period=None, zeta=None))]
+    fn band(
+        &self,
+        py: Python<'_>,
+        vtol: Option<f64>,
+        period: Option<f64>,
+        zeta: Option<f64>,
+    ) -> PyResult<Option<(f64, f64)>> {
+        let mode = self.relative_to(period, zeta)?;
+        let vtol = match vtol {
+            Some(v) => v,
+            None => self.common("vtol", |p| p.tolerance)?,
+        };
+        checked_vtol(vtol)
+            .map_err(|e| PyValueError::new_err(format!("band for vtol {}: {e}", num(vtol))))?;
+        Ok(py.detach(|| self.inner.band(mode, vtol)))
+    }
+
+    /// The vibration (as `residual`) at each ratio of actual to design
+    /// frequency in `ratios` (array-like), a float64 array. Relative to the
+    /// design mode, or to `period` and `zeta` (a convolved shaper needs
+    /// period=). A ratio whose period the designs refuse (not positive, not
+    /// finite) is a ValueError; Ctrl-C stops it (KeyboardInterrupt).
+    #[pyo3(signature = (ratios, period=None, zeta=None))]
+    fn sensitivity<'py>(
+        &self,
+        py: Python<'py>,
+        ratios: PyArrayLike1<'py, f64, AllowTypeChange>,
+        period: Option<f64>,
+        zeta: Option<f64>,
+    ) -> PyResult<Col<'py>> {
+        let mode = self.relative_to(period, zeta)?;
+        let rs = ratios.as_array();
+        let n = rs.len();
+        let out: Col<'py> = new_array(py, &[n])?;
+        {
+            let mut w = out.try_readwrite()?;
+            let vs = w.as_slice_mut()?;
+            let walk = by_chunks(py, n, |r| {
+                for j in r {
+                    let ratio = rs[j];
+                    checked_mode(mode.period / ratio, mode.zeta).map_err(|e| (ratio, e))?;
+                    vs[j] = self.inner.sensitivity(mode, &[ratio])[0];
+                }
+                Ok(())
+            })?;
+            if let Err((ratio, e)) = walk {
+                return Err(PyValueError::new_err(format!("ratio {}: {e}", num(ratio))));
+            }
+        }
+        Ok(out)
+    }
+
+    /// The convolution of two shapers: one that cancels the modes of both
+    /// (at most 4 modes in all, else ValueError).
+    fn __mul__(&self, other: PyRef<'_, Shaper>) -> PyResult<Shaper> {
+        Shaper::product([self, &*other])
+    }
+
+    fn __repr__(&self) -> String {
+        self.parts
+            .iter()
+            .map(|p| {
+                let v =
+                    design_vtol(p.design).map_or(String::new(), |v| format!(", vtol={}", num(v)));
+                format!(
+                    "jm.shaper({:?}, period={}, zeta={}{v})",
+                    p.design.name(),
+                    num(p.mode.period),
+                    num(p.mode.zeta)
+                )
+            })
+            .collect::<Vec<_>>()
+            .join(" * ")
+    }
+}
+
+/// The shaper `name` (one of `jm.SHAPERS`) for the mode of undamped
+/// `period` (s) or `frequency` (Hz; exactly one of the two) and damping
+/// ratio `zeta`; `vtol` is the EI family's tolerated vibration and every
+/// shaper's default band tolerance. ValueError for an unknown name (the
+/// message lists the names) or a mode, tolerance or design the library
+/// refuses.
+#[pyfunction]
+#[pyo3(signature = (name, period=None, frequency=None, zeta=0.0, vtol=jm::shaper::DEFAULT_VTOL))]
+fn shaper(
+    name: &str,
+    period: Option<f64>,
+    frequency: Option<f64>,
+    zeta: f64,
+    vtol: f64,
+) -> PyResult<Shaper> {
+    Shaper::designed(name, period_of(period, frequency)?, zeta, vtol)
+}
+
+/// Every design for one mode, in the order of `jm.SHAPERS` (`jm shapers`'
+/// table); None in the place of an EI design that does not exist at this
+/// damping. ValueError as `jm.shaper` for the mode or the tolerance.
+#[pyfunction]
+#[pyo3(signature = (period=None, frequency=None, zeta=0.0, vtol=jm::shaper::DEFAULT_VTOL))]
+fn shapers(
+    period: Option<f64>,
+    frequency: Option<f64>,
+    zeta: f64,
+    vtol: f64,
+) -> PyResult<Vec<Option<Shaper>>> {
+    let period = period_of(period, frequency)?;
+    checked_mode(period, zeta).map_err(|e| shaper_err("shapers", period, zeta, e))?;
+    checked_vtol(vtol).map_err(|e| shaper_err("shapers", period, zeta, e))?;
+    Design::ALL
+        .iter()
+        .map(
+            |&d| match jm::shaper::Shaper::design(d.with_vtol(vtol), Mode { period, zeta }) {
+                Err(ShaperError::NoDesign) => Ok(None),
+                _ => Shaper::of_design(d, period, zeta, vtol).map(Some),
+            },
+        )
+        .collect()
+}
+
+/// Registers the shaper API in `jm._native`.
+fn add_shapers(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_class::<Shaper>()?;
+    m.add_function(wrap_pyfunction!(shaper, m)?)?;
+    m.add_function(wrap_pyfunction!(shapers, m)?)?;
+    let names: Vec<&str> = Design::ALL.iter().map(|d| d.name()).collect();
+    m.add("SHAPERS", PyTuple::new(m.py(), names)?)?;
+    m.add("MAX_MODES", jm::shaper::MAX_MODES)?;
+    Ok(())
+}
+
+// ---- end of input shapers -----------------------------------------------
+
 /// The mode of a spring-mass plant: period and damping ratio.
 #[pyclass(module = "jm.sim", frozen)]
 #[derive(Clone, Copy)]
@@ -624,7 +1080,8 @@ fn response(t: &Trajectory, axis: usize, plant: &Plant) -> PyResult<jm::sim::Res
 }
 
 /// The ringing figures of one axis on a plant: duration, peak_during,
-/// peak_after, ringing, offset (jm simulate --json).
+/// peak_after, ringing, offset (jm simulate --json), of any trajectory:
+/// plain, Posicast or shaped (`Move(shaper=...)`).
 #[pyfunction]
 #[pyo3(signature = (trajectory, plant, axis=0, periods_after=5.0))]
 fn residuals<'py>(
@@ -801,7 +1258,8 @@ fn hirdls_safe_json<'py>(
             jm::hirdls::SafingPlan::from_state(s, 0., &cfg, p).map_err(err)?
         }
         (None, Some(path), Some(t)) => {
-            let m = jm::hirdls::Motion::try_new(&hirdls_table(path, &cfg)?, p).map_err(motion_err)?;
+            let m =
+                jm::hirdls::Motion::try_new(&hirdls_table(path, &cfg)?, p).map_err(motion_err)?;
             jm::hirdls::SafingPlan::during(&m, t, &cfg).map_err(err)?
         }
         _ => {
@@ -881,6 +1339,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("MAX_TABLE_BYTES", jm::hirdls::MAX_TABLE_BYTES)?;
     m.add_class::<Move>()?;
     m.add_class::<Trajectory>()?;
+    add_shapers(m)?;
     m.add_class::<Plant>()?;
     m.add_function(wrap_pyfunction!(fastest, m)?)?;
     m.add_function(wrap_pyfunction!(with_duration, m)?)?;
