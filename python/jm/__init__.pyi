@@ -156,9 +156,11 @@ class Shaper:
         relative to the design mode or to period and zeta (a convolved
         shaper needs period=). Raises ValueError for a ratio that is not
         positive and finite; Ctrl-C stops it with KeyboardInterrupt."""
-    def __mul__(self, other: Shaper) -> Shaper:
+    def __mul__(self, other: Shaper, /) -> Shaper:
         """The convolution: a shaper cancelling the modes of both. Raises
-        ValueError past MAX_MODES modes."""
+        ValueError past MAX_MODES modes; TypeError for anything but a Shaper."""
+    def __rmul__(self, other: Shaper, /) -> Shaper:
+        """other * self, as __mul__."""
 
 def shaper(
     name: str,

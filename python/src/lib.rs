@@ -965,8 +965,11 @@ impl Shaper {
 /// shaper's default band tolerance. ValueError for an unknown name (the
 /// message lists the names) or a mode, tolerance or design the library
 /// refuses.
+///
+/// The default `vtol`, 0.05, is the library's `DEFAULT_VTOL` (the command
+/// line's default; the tests compare them).
 #[pyfunction]
-#[pyo3(signature = (name, period=None, frequency=None, zeta=0.0, vtol=jm::shaper::DEFAULT_VTOL))]
+#[pyo3(signature = (name, period=None, frequency=None, zeta=0.0, vtol=0.05))]
 fn shaper(
     name: &str,
     period: Option<f64>,
@@ -981,7 +984,7 @@ fn shaper(
 /// table); None in the place of an EI design that does not exist at this
 /// damping. ValueError as `jm.shaper` for the mode or the tolerance.
 #[pyfunction]
-#[pyo3(signature = (period=None, frequency=None, zeta=0.0, vtol=jm::shaper::DEFAULT_VTOL))]
+#[pyo3(signature = (period=None, frequency=None, zeta=0.0, vtol=0.05))]
 fn shapers(
     period: Option<f64>,
     frequency: Option<f64>,

@@ -2,6 +2,7 @@
 Move(shaper=...)): closed-form answers, the command line's `jm shapers`,
 `jm calc` and `jm simulate` output, the simulator, and the errors."""
 
+import inspect
 import json
 import math
 
@@ -75,6 +76,10 @@ def test_frequency_and_period_give_the_same_shaper():
 
 def test_the_table_is_every_design_in_order_and_equals_the_cli():
     assert jm.SHAPERS == tuple(NAMES)
+    # The default tolerance is the command line's (the library's DEFAULT_VTOL).
+    default = json.loads(jm_cli("shapers", "--period", "1", "--json"))["vtol"]
+    for f in [jm.shaper, jm.shapers]:
+        assert inspect.signature(f).parameters["vtol"].default == default == 0.05
     for zeta in ["0", "0.05"]:
         table = jm.shapers(period=1.0, zeta=float(zeta))
         assert [s.name for s in table] == NAMES
