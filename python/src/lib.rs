@@ -687,18 +687,16 @@ impl Shaper {
     /// The design `name` for a mode, `vtol` checked whatever the design.
     fn designed(name: &str, period: f64, zeta: f64, vtol: f64) -> PyResult<Shaper> {
         let d: Design = name.parse().map_err(PyValueError::new_err)?;
-        Shaper::of_design(d, period, zeta, vtol)
+        Shaper::of_design(d, Mode { period, zeta }, vtol)
+            .map_err(|e| shaper_err(d.name(), period, zeta, e))
     }
 
-    fn of_design(d: Design, period: f64, zeta: f64, vtol: f64) -> PyResult<Shaper> {
-        let what = d.name();
-        checked_vtol(vtol).map_err(|e| shaper_err(what, period, zeta, e))?;
-        let mode = Mode { period, zeta };
+    /// The design `d` for `mode`, `vtol` checked whatever the design.
+    fn of_design(d: Design, mode: Mode, vtol: f64) -> Result<Shaper, ShaperError> {
+        checked_vtol(vtol)?;
         let design = d.with_vtol(vtol);
-        let inner = jm::shaper::Shaper::design(design, mode)
-            .map_err(|e| shaper_err(what, period, zeta, e))?;
         Ok(Shaper {
-            inner,
+            inner: jm::shaper::Shaper::design(design, mode)?,
             parts: vec![Part {
                 design,
                 mode,
@@ -831,7 +829,10 @@ impl Shaper {
     fn parts(&self) -> PyResult<Vec<Shaper>> {
         self.parts
             .iter()
-            .map(|p| Shaper::of_design(p.design, p.mode.period, p.mode.zeta, p.tolerance))
+            .map(|p| {
+                Shaper::of_design(p.design, p.mode, p.tolerance)
+                    .map_err(|e| shaper_err(p.design.name(), p.mode.period, p.mode.zeta, e))
+            })
             .collect()
     }
     /// The impulse times (s, from 0), a float64 array.
@@ -992,16 +993,16 @@ fn shapers(
     vtol: f64,
 ) -> PyResult<Vec<Option<Shaper>>> {
     let period = period_of(period, frequency)?;
+    let mode = Mode { period, zeta };
     checked_mode(period, zeta).map_err(|e| shaper_err("shapers", period, zeta, e))?;
     checked_vtol(vtol).map_err(|e| shaper_err("shapers", period, zeta, e))?;
     Design::ALL
         .iter()
-        .map(
-            |&d| match jm::shaper::Shaper::design(d.with_vtol(vtol), Mode { period, zeta }) {
-                Err(ShaperError::NoDesign) => Ok(None),
-                _ => Shaper::of_design(d, period, zeta, vtol).map(Some),
-            },
-        )
+        .map(|&d| match Shaper::of_design(d, mode, vtol) {
+            Ok(s) => Ok(Some(s)),
+            Err(ShaperError::NoDesign) => Ok(None),
+            Err(e) => Err(shaper_err(d.name(), period, zeta, e)),
+        })
         .collect()
 }
 
