@@ -32,7 +32,7 @@ from ._native import (
     with_duration,
 )
 # Input shapers.
-from ._native import MAX_MODES, SHAPERS, Shaper, shaper, shapers
+from ._native import MAX_MODES, SHAPERS, Shaper, robust, shaper, shapers
 from . import hirdls, sim
 
 __all__ = [
@@ -51,6 +51,7 @@ __all__ = [
     "MAX_MODES",
     "SHAPERS",
     "Shaper",
+    "robust",
     "shaper",
     "shapers",
 ]

@@ -185,3 +185,17 @@ def shapers(
     """Every design for the mode, in the order of SHAPERS (the table of `jm
     shapers`); None in the place of an EI design that does not exist at
     this damping. Raises ValueError as shaper does."""
+def robust(
+    period_range: Sequence[float],
+    zeta_range: Optional[Sequence[float]] = None,
+    vtol: float = 0.05,
+) -> Optional[Tuple[Shaper, float]]:
+    """The robust choice (`jm shapers --range`): the shortest shaper of any
+    design whose vibration stays within vtol at every period of period_range
+    (pmin, pmax) and every damping of zeta_range (zmin, zmax; default
+    undamped), its design period anywhere, inside or outside the range.
+    (shaper, worst): the shaper and the largest vibration it leaves over the
+    ranges (checked at 1001 periods and the dampings' ends and middle); None
+    when no design covers them. Raises ValueError for ranges that are not
+    0 < pmin < pmax and 0 <= zmin <= zmax < 1, a vtol outside (0, 1), or a
+    range that is not two numbers."""

@@ -1006,11 +1006,71 @@ fn shapers(
         .collect()
 }
 
+/// A pair `(low, high)` from any sequence of two numbers.
+fn pair(arg: &str, obj: &Bound<'_, PyAny>) -> PyResult<(f64, f64)> {
+    match obj.extract::<Vec<f64>>()?.as_slice() {
+        &[lo, hi] => Ok((lo, hi)),
+        other => Err(PyValueError::new_err(format!(
+            "{arg}: give two numbers (low, high), not {}",
+            other.len()
+        ))),
+    }
+}
+
+/// The robust choice (`jm::shaper::robust`, `jm shapers --range`): the
+/// shortest shaper of any design whose vibration stays within `vtol` at
+/// every period of `period_range` (pmin, pmax) and every damping of
+/// `zeta_range` (zmin, zmax; default undamped), with its design period
+/// anywhere, inside or outside the range. `(shaper, worst)`: the shaper and
+/// the largest vibration it leaves over the ranges (checked at 1001 periods
+/// and the dampings' ends and middle); None when no design covers them.
+/// ValueError for ranges that are not `0 < pmin < pmax`, `0 <= zmin <= zmax
+/// < 1`, or a `vtol` outside (0, 1).
+#[pyfunction]
+#[pyo3(signature = (period_range, zeta_range=None, vtol=0.05))]
+fn robust(
+    py: Python<'_>,
+    period_range: &Bound<'_, PyAny>,
+    zeta_range: Option<&Bound<'_, PyAny>>,
+    vtol: f64,
+) -> PyResult<Option<(Shaper, f64)>> {
+    let periods = pair("period_range", period_range)?;
+    let zetas = zeta_range
+        .map(|z| pair("zeta_range", z))
+        .transpose()?
+        .unwrap_or((0., 0.));
+    let chosen = py
+        .detach(|| jm::shaper::robust(periods, zetas, vtol))
+        .map_err(|e| {
+            PyValueError::new_err(format!(
+                "robust for periods ({}, {}), zeta ({}, {}), vtol {}: {e}",
+                num(periods.0),
+                num(periods.1),
+                num(zetas.0),
+                num(zetas.1),
+                num(vtol)
+            ))
+        })?;
+    Ok(chosen.map(|r| {
+        let part = Part {
+            design: r.design,
+            mode: r.design_mode,
+            tolerance: vtol,
+        };
+        let s = Shaper {
+            inner: r.shaper,
+            parts: vec![part],
+        };
+        (s, r.worst)
+    }))
+}
+
 /// Registers the shaper API in `jm._native`.
 fn add_shapers(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<Shaper>()?;
     m.add_function(wrap_pyfunction!(shaper, m)?)?;
     m.add_function(wrap_pyfunction!(shapers, m)?)?;
+    m.add_function(wrap_pyfunction!(robust, m)?)?;
     let names: Vec<&str> = Design::ALL.iter().map(|d| d.name()).collect();
     m.add("SHAPERS", PyTuple::new(m.py(), names)?)?;
     m.add("MAX_MODES", jm::shaper::MAX_MODES)?;

@@ -255,3 +255,45 @@ def test_the_package_readme_shaper_example_runs(capsys):
     assert jm.fastest_time("TylerA", 0.001, [step()]) == pytest.approx(4.473, abs=1e-12)
     ringing = [jm.sim.residuals(t, jm.sim.Plant(period=p))["ringing"] for p in (1.0, 0.4)]
     assert max(ringing) < 1e-13
+
+
+def test_the_robust_choice_equals_the_cli():
+    for pr, zr, flags in [((0.9, 1.1), None, ["--range", "0.9,1.1"]),
+                          ([1 / 52, 1 / 48], (0.075, 0.15), ["--range", f"{1 / 52!r},{1 / 48!r}",
+                                                             "--zeta-range", "0.075,0.15"])]:
+        s, worst = jm.robust(pr, zr)
+        if zr is None:  # python/README.md: EI designed for 0.88 s.
+            assert s.name == "ei" and round(s.design_period, 2) == 0.88
+        cli = json.loads(jm_cli("shapers", "--period", "1", *flags, "--json"))["robust"]
+        assert (s.name, s.design_period, s.zeta) == (cli["name"], cli["design_period"], cli["design_zeta"])
+        assert s.times.tolist() == cli["times"] and s.amplitudes.tolist() == cli["amplitudes"]
+        assert s.duration == cli["duration"] and worst == cli["worst"]
+        assert worst <= 0.05 + 1e-13
+        # The worst vibration is the largest at the periods and dampings judged.
+        zs = zr or (0.0, 0.0)
+        judged = [zs[0], 0.5 * (zs[0] + zs[1]), zs[1]]
+        periods = [pr[0] + (pr[1] - pr[0]) * i / 1000 for i in range(1001)]
+        assert worst == max(s.residual(q, zeta=z) for q in periods for z in judged)
+    # ZV for 1 s covers 0.99 to 1.01 s (its band is 1 -+ 3.2%), so the
+    # robust choice there is no longer than it.
+    s, worst = jm.robust((0.99, 1.01))
+    zv = jm.shaper("zv", period=1.0)
+    assert max(zv.residual(0.99 + 0.02 * i / 100) for i in range(101)) <= 0.05
+    assert s.duration <= zv.duration and worst <= 0.05 + 1e-13
+    # Nothing covers a factor of 10; the command line says so too.
+    assert jm.robust((0.1, 1.0)) is None
+    assert json.loads(jm_cli("shapers", "--period", "1", "--range", "0.1,1", "--json"))["robust"] is None
+
+
+def test_robust_bad_input():
+    with pytest.raises(ValueError, match=r"^robust for periods \(1.0, 0.5\), zeta \(0.0, 0.0\), vtol 0.05: "
+                                         "the period must be positive"):
+        jm.robust((1.0, 0.5))
+    with pytest.raises(ValueError, match="the damping ratio must be"):
+        jm.robust((0.9, 1.1), (0.2, 0.1))
+    with pytest.raises(ValueError, match="the vibration tolerance"):
+        jm.robust((0.9, 1.1), vtol=0.0)
+    with pytest.raises(ValueError, match=r"^period_range: give two numbers \(low, high\), not 3$"):
+        jm.robust((0.9, 1.0, 1.1))
+    with pytest.raises(TypeError):
+        jm.robust("0.9,1.1")
