@@ -16,25 +16,33 @@
 /*
  The tolerance on the position limits, relative to their magnitude.
 
- An angle beyond a limit by at most this fraction of the limits'
- magnitude counts as on the limit (`AxisConfig::limit_tolerance`; in C
- the safing plan's `within_limits` and the e-stop are judged so). 1e-9 is far above the rounding of a
- plan's or a table's angles (about 1e-16 of their magnitude, times the
- few operations that make them) and far below any physical meaning (0.05
- nrad for limits of 50,000 urad).
+ An angle beyond a limit by at most this fraction of the larger of the
+ axis's `|min|` and `|max|` counts as on the limit: the pretest, the
+ safing plans (their `within_limits`) and the e-stop all judge the limits
+ so. 1e-9 is far above the rounding of a plan's or a table's angles
+ (about 1e-16 of their magnitude, times the few operations that make
+ them) and far below any physical meaning (0.05 nrad for limits of
+ 50,000 urad).
  */
 #define HIRDLS_LIMIT_TOLERANCE 1e-9
 
 /*
  The most samples one request may take (C: hirdlsEmergencyMonitor): 10^8.
 
- It bounds `Motion::samples` and the e-stop `Monitor`:
- a 100 s table at 1 MHz.
+ It bounds the sampling of a motion and the e-stop monitor (whose
+ `rate_hz` times the motion's duration must stay below it): a 100 s
+ table at 1 MHz.
  */
 #define HIRDLS_MAX_SAMPLES 100000000
 
 /*
  Status codes of the HIRDLS C API.
+
+ Every function that returns an `int` status returns `hirdlsOk` (0) or
+ one of these; `hirdlsStrError` gives each one's message. On an error
+ nothing is written through the output pointers and nothing is
+ allocated, except that `hirdlsTableFromCsv` reports where a malformed
+ line is.
  */
 typedef enum HirdlsStatus {
   /*
@@ -66,7 +74,7 @@ typedef enum HirdlsStatus {
    */
   hirdlsBadNumber,
   /*
-   An internal error (a caught panic).
+   An internal error (not expected; nothing is written).
    */
   hirdlsInternalError,
   /*
@@ -84,17 +92,28 @@ typedef enum HirdlsStatus {
 } HirdlsStatus;
 
 /*
- An opaque interpolated motion.
+ An opaque interpolated motion: a table's entries as two half-intervals
+ per axis under one acceleration profile.
+
+ Made by `hirdlsMotionNew`, owned by the caller, freed only by
+ `hirdlsMotionFree`; it keeps no reference to the table it was made
+ from. The other functions only read it.
  */
 typedef struct HirdlsMotion HirdlsMotion;
 
 /*
- An opaque scan table.
+ An opaque scan table: the state before entry 1 and the entries.
+
+ Made by `hirdlsTableFromCsv`, owned by the caller, freed only by
+ `hirdlsTableFree`; the other functions only read it.
  */
 typedef struct HirdlsTable HirdlsTable;
 
 /*
  The mirror's state on both axes.
+
+ Angles and rates in the scan table's units (for example urad and
+ urad/s).
  */
 typedef struct HirdlsState {
   /*
@@ -106,17 +125,19 @@ typedef struct HirdlsState {
    */
   double el;
   /*
-   Azimuth rate.
+   Azimuth rate (angle per second).
    */
   double az_rate;
   /*
-   Elevation rate.
+   Elevation rate (angle per second).
    */
   double el_rate;
 } HirdlsState;
 
 /*
  Angle, rate and acceleration of one axis.
+
+ In the scan table's units (for example urad, urad/s, urad/s^2).
  */
 typedef struct HirdlsAxisState {
   /*
@@ -136,12 +157,15 @@ typedef struct HirdlsAxisState {
 /*
  One axis's limits and motor model.
 
- Power model (stated in the report): torque `= J*alpha + spring*(theta -
- neutral)`, motor current `torque/K_t`, copper loss `R*current²`.
+ Angles, rates and accelerations are in the scan table's units, which
+ need only be consistent (the memo: urad, urad/s, urad/s^2, with times
+ in seconds). Power model (stated in the report): torque `= J*alpha +
+ spring*(theta - neutral)`, motor current `torque/K_t`, copper loss
+ `R*current^2`.
  */
 typedef struct HirdlsAxisConfig {
   /*
-   Lowest allowed angle.
+   Lowest allowed angle (below `max`).
    */
   double min;
   /*
@@ -149,11 +173,11 @@ typedef struct HirdlsAxisConfig {
    */
   double max;
   /*
-   Largest allowed |rate|.
+   Largest allowed |rate| (positive).
    */
   double rate_max;
   /*
-   Largest allowed |acceleration|.
+   Largest allowed |acceleration| (positive).
    */
   double accel_max;
   /*
@@ -161,11 +185,11 @@ typedef struct HirdlsAxisConfig {
    */
   double inertia;
   /*
-   Motor torque constant `K_t` (torque per unit current).
+   Motor torque constant `K_t` (torque per unit current; not 0).
    */
   double torque_constant;
   /*
-   Winding resistance `R`.
+   Winding resistance `R` (not negative).
    */
   double resistance;
   /*
@@ -177,25 +201,31 @@ typedef struct HirdlsAxisConfig {
    */
   double neutral;
   /*
-   The safe angle.
+   The safe angle, which safing brings the axis to rest at (within
+   `[min, max]`).
    */
   double safe;
   /*
-   Maximum acceleration `alpha_x` for safing (given, or from a Motor).
-
-   `Motor::safing_accel` derives it from the drives.
+   Maximum acceleration `alpha_x` for safing (positive; given, or
+   derived from the axis's drives, see the motor model below).
    */
   double safing_accel;
   /*
-   Emergency acceleration `alpha_E` for the e-stop (given, or from a Motor).
-
-   `Motor::emergency_accel` derives it from the drives.
+   Emergency acceleration `alpha_E` for the e-stop (positive; given, or
+   derived from the axis's drives, see the motor model below).
    */
   double emergency_accel;
 } HirdlsAxisConfig;
 
 /*
  The whole configuration: the state before entry 1 and both axes.
+
+ It is usable when every value is finite and 0 or of a magnitude from
+ 1e-100 to 1e100, and on each axis `min < max`, `rate_max`, `accel_max`,
+ `safing_accel` and `emergency_accel` are positive, `torque_constant`
+ is not 0, `inertia` and `resistance` are not negative, and `safe` lies
+ within `[min, max]`; the functions that take one refuse any other with
+ the status for an unusable configuration.
  */
 typedef struct HirdlsConfig {
   /*
@@ -214,6 +244,10 @@ typedef struct HirdlsConfig {
 
 /*
  What one axis does over the whole table.
+
+ Times in seconds from the table's start; angles, rates and
+ accelerations in the table's units; power in the units the motor model
+ gives (`R*current^2`).
  */
 typedef struct HirdlsAxisReport {
   /*
@@ -221,7 +255,7 @@ typedef struct HirdlsAxisReport {
    */
   double peak_accel;
   /*
-   Largest |rate|.
+   Largest |rate| (the initial state's included).
    */
   double peak_rate;
   /*
@@ -229,7 +263,8 @@ typedef struct HirdlsAxisReport {
    */
   double peak_rate_time;
   /*
-   Lowest angle, including turning points inside intervals.
+   Lowest angle, including the initial state and turning points inside
+   intervals.
    */
   double min_angle;
   /*
@@ -237,7 +272,7 @@ typedef struct HirdlsAxisReport {
    */
   double min_angle_time;
   /*
-   Highest angle.
+   Highest angle (as `min_angle`).
    */
   double max_angle;
   /*
@@ -252,22 +287,28 @@ typedef struct HirdlsAxisReport {
 
 /*
  The pretest report: per-axis figures and the number of violations.
+
+ Written by `hirdlsPretest` into the caller's struct. Times in seconds
+ from the table's start; angles, rates and accelerations in the table's
+ units.
  */
 typedef struct HirdlsReport {
   /*
-   Total duration.
+   Total duration of the table, s (the sum of its entries' `dt`).
    */
   double duration;
   /*
-   Azimuth.
+   What azimuth does.
    */
   struct HirdlsAxisReport az;
   /*
-   Elevation.
+   What elevation does.
    */
   struct HirdlsAxisReport el;
   /*
-   How many limit violations the table has.
+   How many limit violations the table has: one for each entry, axis
+   and limit it passes (below `min`, above `max`, |rate| above
+   `rate_max`, peak |acceleration| above `accel_max`); at most INT_MAX.
    */
   int n_violations;
 } HirdlsReport;
@@ -277,21 +318,27 @@ typedef struct HirdlsReport {
  */
 typedef struct HirdlsPiece {
   /*
-   Length of the piece.
+   Length of the piece, s.
    */
   double duration;
   /*
-   Mean acceleration over it.
+   Mean acceleration over it (the plan's profile shapes it; constant
+   for profile 0).
    */
   double accel;
 } HirdlsPiece;
 
 /*
- An emergency stop.
+ An emergency stop: when braking began, which axis set it off, and
+ where both axes came to rest (the memo's "Emergency stop", Eq. 10).
+
+ Both axes brake at their `emergency_accel`. Times in seconds, on the
+ motion's clock for `hirdlsEmergencyMonitor` (from `start_time` inside a
+ safing plan); angles in the configuration's units.
  */
 typedef struct HirdlsEStop {
   /*
-   When braking began.
+   When braking began, s.
    */
   double time;
   /*
@@ -299,79 +346,91 @@ typedef struct HirdlsEStop {
    */
   int axis;
   /*
-   When and where azimuth came to rest.
+   When azimuth came to rest, s.
    */
   double az_stop_time;
   /*
-   Azimuth stop angle.
+   Where azimuth came to rest.
    */
   double az_stop_angle;
   /*
-   When elevation came to rest.
+   When elevation came to rest, s.
    */
   double el_stop_time;
   /*
-   Elevation stop angle.
+   Where elevation came to rest.
    */
   double el_stop_angle;
 } HirdlsEStop;
 
 /*
- A safing plan.
+ A safing plan: from `start` at `start_time` to rest at the safe angles.
+
+ Written by `hirdlsSafeFromState`, `hirdlsSafeDuring` and
+ `hirdlsSafeWhen` into the caller's struct (the memo's "Safing" and
+ "Emergency stop" sections). Times in seconds, angles, rates and
+ accelerations in the configuration's units.
  */
 typedef struct HirdlsSafing {
   /*
-   When safing starts.
+   When safing starts, s: the command time, or (finishing the motion
+   in progress) the next half-interval boundary after it.
    */
   double start_time;
   /*
-   The state it starts from.
+   The mirror state at `start_time`, which safing starts from.
    */
   struct HirdlsState start;
   /*
-   The interval.
+   The plan's interval, s: two equal halves, the longer axis's
+   (0 when already at rest at the safe angles).
    */
   double interval;
   /*
-   Azimuth case (1, 2 or 3).
+   Azimuth's case in the memo: 1 moving away from the safe angle, 2
+   too fast to stop in time, 3 able to stop in time (also: at rest).
    */
   int az_case;
   /*
-   Elevation case.
+   Elevation's case (as `az_case`).
    */
   int el_case;
   /*
-   Azimuth first- and second-half accelerations.
+   Azimuth's mean acceleration over the first half (Eq. 2).
    */
   double az_accel_first;
   /*
-   Azimuth second-half acceleration.
+   Azimuth's mean acceleration over the second half (Eq. 3).
    */
   double az_accel_second;
   /*
-   Elevation first-half acceleration.
+   Elevation's mean acceleration over the first half (Eq. 2).
    */
   double el_accel_first;
   /*
-   Elevation second-half acceleration.
+   Elevation's mean acceleration over the second half (Eq. 3).
    */
   double el_accel_second;
   /*
-   1 if the interval was lengthened for the rate limit.
+   1 if the interval was lengthened to meet `rate_max`, else 0.
    */
   int extended;
   /*
-   1 if the rate limit is met.
+   1 if the peak |rate| is within `rate_max` on both axes, else 0.
    */
   int speed_limit_met;
   /*
-   Method: 0 memo (Eqs. 4-9), 1 retimed, 2 brake first, 3 e-stop.
-
-   As `jm::hirdls::SafingMethod`.
+   How the plan was made: 0 the memo's Eqs. 4-9 (two equal halves,
+   lengthened for the rate limit where needed); 1 retimed (the memo's
+   two halves at the shortest longer interval that keeps both axes
+   inside their limits); 2 brake first (each axis brakes to rest, then
+   moves from rest to the safe angle); 3 e-stop (no plan stays inside
+   the limits: the memo's plan runs and the e-stop brakes it).
    */
   int method;
   /*
-   1 if both axes stay within [min, max] (method 3: stop inside them).
+   1 if both axes stay within [min, max] for the whole plan (method 3:
+   both come to rest inside them), to `HIRDLS_LIMIT_TOLERANCE`; else 0.
    */
   int within_limits;
   /*
@@ -379,49 +438,50 @@ typedef struct HirdlsSafing {
    */
   int limit_axis;
   /*
-   That limit (0 when limit_axis is -1).
+   That limit's angle (0 when limit_axis is -1).
    */
   double limit;
   /*
-   Number of azimuth pieces (0 to 3).
+   How many of `az_pieces` are used (0 to 3).
    */
   int az_n_pieces;
   /*
-   The azimuth pieces, from start_time until it rests.
+   The azimuth motion commanded from `start_time` until it rests at the
+   safe angle, piece after piece (method 3: the memo's plan, which the
+   e-stop interrupts).
    */
   struct HirdlsPiece az_pieces[3];
   /*
-   The lowest and highest azimuth angle over the plan.
+   The lowest azimuth angle those pieces reach.
    */
   double az_travel_min;
   /*
-   Highest azimuth angle.
+   The highest azimuth angle those pieces reach.
    */
   double az_travel_max;
   /*
-   Number of elevation pieces (0 to 3).
+   How many of `el_pieces` are used (0 to 3).
    */
   int el_n_pieces;
   /*
-   The elevation pieces.
+   The elevation pieces (as `az_pieces`).
    */
   struct HirdlsPiece el_pieces[3];
   /*
-   Lowest elevation angle.
+   The lowest elevation angle those pieces reach.
    */
   double el_travel_min;
   /*
-   Highest elevation angle.
+   The highest elevation angle those pieces reach.
    */
   double el_travel_max;
   /*
-   1 if the e-stop takes over (method 3); see estop_info.
-
-   Its time counts from `start_time`.
+   1 if the e-stop takes over (method 3), else 0; see `estop_info`.
    */
   int estop;
   /*
-   The e-stop, when estop is 1 (else zeroed).
+   The e-stop when `estop` is 1, its times counted from `start_time`;
+   all zero otherwise.
    */
   struct HirdlsEStop estop_info;
 } HirdlsSafing;
@@ -431,11 +491,11 @@ typedef struct HirdlsSafing {
 
  The derivation is the HIRDLS memo's.
 
- Torques and inertia are in the config's units, so that torque / inertia
- is an acceleration (with `examples/limits.toml`: N*m and N*m per
- urad/s^2, giving urad/s^2). The memo's derivation, made explicit:
+ Torques and inertia are in the configuration's units, so that torque /
+ inertia is an acceleration (for example N*m and N*m per urad/s^2,
+ giving urad/s^2). The memo's derivation, made explicit:
 
- - `alpha_x` (safing, `Motor::safing_accel`) is "determined by the
+ - `alpha_x` (safing) is "determined by the
    maximum torque from the motor(s) (which may vary, depending on whether
    both of the elevation drives are operational), the restorative torque
    (for elevation), and the moment of inertia". Safing must be able to
@@ -443,7 +503,7 @@ typedef struct HirdlsSafing {
    taken at its strongest against the drives, at the limit farthest from
    `neutral`: `(working*torque - spring*max(|max - neutral|, |min -
    neutral|)) / inertia`.
- - `alpha_E` (e-stop, `Motor::emergency_accel`) "includes the
+ - `alpha_E` (e-stop) "includes the
    restorative torque", which near a limit points back toward `neutral`
    and helps the brake; the memo sets it "to the torque at some angle
    (say, at 3/4ths of the maximum excursion)", not at the limit. One
@@ -453,7 +513,7 @@ typedef struct HirdlsSafing {
  */
 typedef struct HirdlsMotor {
   /*
-   Peak torque of one drive.
+   Peak torque of one drive (positive).
    */
   double torque;
   /*
@@ -461,7 +521,8 @@ typedef struct HirdlsMotor {
    */
   uint32_t drives;
   /*
-   Number of them working (the memo: elevation may run on one of two).
+   Number of them working, 1 to `drives` (the memo: elevation may run
+   on one of two).
    */
   uint32_t working;
 } HirdlsMotor;
@@ -473,10 +534,29 @@ extern "C" {
 /*
  Parses a scan table from CSV text; hirdlsOutOfMemory if it does not fit.
 
- The header is `dt,az,el,az_rate,el_rate`. On a malformed line returns
- `hirdlsCsvError` and, when `line`/`column` are not NULL, where it is.
- A table larger than the memory available is `hirdlsOutOfMemory` (its
- entries are held fallibly), never an abort; `*out` is then untouched.
+ `csv` is the whole text, NUL-terminated: the header line
+ `dt,az,el,az_rate,el_rate`, then one entry a line (blank lines and
+ lines starting with `#` are skipped). An entry (the memo's "Normal
+ Operation") is the time `dt` (s, positive) allowed to reach the angles
+ `az`, `el` with the rates `az_rate`, `el_rate`; the units need only be
+ consistent (the memo: urad, urad/s). Every number must be finite and 0
+ or of a magnitude from 1e-100 to 1e100. `initial` is the mirror state
+ before entry 1 (NULL: all zero). The text is only read; bytes that are
+ not UTF-8 read as a replacement character.
+
+ On success `*out` is a new table, owned by the caller and freed only by
+ `hirdlsTableFree`; the table keeps no reference to `csv` or `initial`.
+
+ Returns `hirdlsOk`, or: `hirdlsNullPointer` for a NULL `csv` or `out`;
+ `hirdlsBadNumber` for an `initial` state that is not finite or outside
+ the range above; `hirdlsCsvError` for a missing or wrong header, a
+ missing or extra field, a field that is not a number, not finite or
+ outside the range above, or a `dt` that is not positive, and then
+ `*line` (1-based) and `*column` (1-based byte offset in the line) say
+ where, each when not NULL; `hirdlsOutOfMemory` for a table larger than
+ the memory available (never an abort). On an error `*out` is left as it
+ was and nothing is allocated; `*line` and `*column` are written only for
+ `hirdlsCsvError`.
 
  Safety:
  `csv` is NULL or NUL-terminated; `initial` NULL or valid; `out`, `line`,
@@ -491,6 +571,9 @@ int hirdlsTableFromCsv(const char *csv,
 /*
  The number of entries of a table (0 for NULL).
 
+ The count of entry lines `hirdlsTableFromCsv` read (at most INT_MAX);
+ the table is only read.
+
  Safety:
  `t` is NULL or a table from `hirdlsTableFromCsv`.
  */
@@ -498,6 +581,9 @@ int hirdlsTableLength(const struct HirdlsTable *t);
 
 /*
  Frees a table (NULL is ignored).
+
+ Frees a table made by `hirdlsTableFromCsv`, once. Motions made from it
+ stay valid (they hold their own copy).
 
  Safety:
  `t` is NULL or a table from `hirdlsTableFromCsv`, not used afterwards.
@@ -507,9 +593,22 @@ void hirdlsTableFree(struct HirdlsTable *t);
 /*
  Interpolates a table with a profile (0 const, 1 sine bell, 2 versine); may be hirdlsOutOfMemory.
 
- A motion larger than the memory available is `hirdlsOutOfMemory`
- (its segments are allocated fallibly), never an abort; `*out` is then
- untouched.
+ The memo's "Normal Operation": from the table's initial state at time
+ 0, each entry takes each axis from the previous state to the entry's in
+ `dt`, over two equal halves whose mean accelerations are the memo's
+ Eqs. 2 and 3; `profile` shapes the acceleration within each half (0
+ constant, the memo's derivation; 1 sine bell, half a sine wave; 2
+ versine, sine squared). The table is only read.
+
+ On success `*out` is a new motion, owned by the caller and freed only
+ by `hirdlsMotionFree`; it does not refer to the table, which may be
+ freed first.
+
+ Returns `hirdlsOk`, or: `hirdlsNullPointer` for a NULL `t` or `out`;
+ `hirdlsBadProfile` for a `profile` other than 0, 1 and 2;
+ `hirdlsOutOfMemory` for a motion larger than the memory available
+ (never an abort). On an error `*out` is left as it was and nothing is
+ allocated.
 
  Safety:
  `t` is NULL or a valid table; `out` NULL or valid for writing. Free the
@@ -522,6 +621,9 @@ int hirdlsMotionNew(const struct HirdlsTable *t,
 /*
  The total duration of a motion (NaN for NULL).
 
+ The sum of its table's `dt`, s (0 for a table of no entries); the
+ motion is only read.
+
  Safety:
  `m` is NULL or a valid motion.
  */
@@ -529,6 +631,16 @@ double hirdlsMotionDuration(const struct HirdlsMotion *m);
 
 /*
  One axis (0 az, 1 el) of a motion at time `t`.
+
+ Writes the axis's angle, rate and acceleration at `t` (s, from the
+ table's start) into `*out`. Before 0 the axis moves on from the initial
+ state at its rate, after the end from the last entry's state at its
+ rate (acceleration 0 in both); a table of no entries holds the initial
+ state. The motion is only read.
+
+ Returns `hirdlsOk`, or: `hirdlsNullPointer` for a NULL `m` or `out`;
+ `hirdlsBadAxis` for an `axis` other than 0 and 1; `hirdlsBadNumber` for
+ a `t` that is not finite. Nothing is written on an error.
 
  Safety:
  `m` is NULL or a valid motion; `out` NULL or valid for writing.
@@ -541,6 +653,8 @@ int hirdlsMotionEval(const struct HirdlsMotion *m,
 /*
  Frees a motion (NULL is ignored).
 
+ Frees a motion made by `hirdlsMotionNew`, once.
+
  Safety:
  `m` is NULL or a motion from `hirdlsMotionNew`, not used afterwards.
  */
@@ -549,8 +663,22 @@ void hirdlsMotionFree(struct HirdlsMotion *m);
 /*
  The pretest report of a table under a configuration and profile; may be hirdlsOutOfMemory.
 
- Its violations are held fallibly: more than memory holds is
- `hirdlsOutOfMemory`.
+ The memo's test algorithm, run on a proposed table before it is used:
+ the table interpolated as `hirdlsMotionNew` does with `profile` (0, 1
+ or 2), from the table's own initial state, and checked against the
+ limits of `cfg` (whose `initial` must be usable but is not used). On
+ success `*out` holds each axis's peak |acceleration|, peak |rate| and
+ its time, lowest and highest angle and their times (turning points
+ inside intervals included), average copper loss, the table's duration
+ and the number of limit violations. The table and configuration are
+ only read.
+
+ Returns `hirdlsOk`, or: `hirdlsNullPointer` for a NULL `t`, `cfg` or
+ `out`; `hirdlsBadConfig` for an unusable configuration (see
+ `HirdlsConfig`) or one whose figures for this table are not finite;
+ `hirdlsBadProfile` for a `profile` other than 0, 1 and 2;
+ `hirdlsOutOfMemory` when the violations do not fit in memory. Nothing
+ is written on an error.
 
  Safety:
  `t`, `cfg` NULL or valid; `out` NULL or valid for writing.
@@ -562,6 +690,22 @@ int hirdlsPretest(const struct HirdlsTable *t,
 
 /*
  Plans safing from a state at time `t0` (the command obeyed at once).
+
+ The memo's "Safing" from `*state` at time `t0` (s): each axis to rest
+ at its `safe` angle, the two axes over one interval of two equal
+ halves (Eqs. 4-9, the longer axis's time), lengthened where needed to
+ meet `rate_max`; where that plan would pass a position limit a safer
+ one is chosen (see `HirdlsSafing.method`). `profile` (0 constant, 1
+ sine bell, 2 versine) shapes the acceleration. On success `*out` holds
+ the plan. The inputs are only read.
+
+ Returns `hirdlsOk`, or: `hirdlsNullPointer` for a NULL `cfg`, `state`
+ or `out`; `hirdlsBadConfig` for an unusable configuration (see
+ `HirdlsConfig`); `hirdlsBadProfile` for a `profile` other than 0, 1 and
+ 2; `hirdlsBadNumber` for a state value or `t0` that is not finite or
+ outside the numeric range (0, or a magnitude from 1e-100 to 1e100), or
+ a plan whose numbers would not be finite. Nothing is written on an
+ error.
 
  Safety:
  `cfg`, `state` NULL or valid; `out` NULL or valid for writing.
@@ -576,7 +720,17 @@ int hirdlsSafeFromState(const struct HirdlsConfig *cfg,
  Plans safing for a command at time `t` during a motion (alternative 2).
 
  The memo's release behaviour: the motion finishes to the next
- half-interval boundary, then safes from there.
+ half-interval boundary after `t` (s, from the table's start), then
+ safes from there as `hirdlsSafeFromState` does, with the motion's
+ profile. After the table's end there is nothing to finish: safing
+ starts at `t`. On success `*out` holds the plan; the inputs are only
+ read.
+
+ Returns `hirdlsOk`, or: `hirdlsNullPointer` for a NULL `m`, `cfg` or
+ `out`; `hirdlsBadConfig` for an unusable configuration (see
+ `HirdlsConfig`); `hirdlsBadNumber` for a `t` that is not finite or a
+ plan whose numbers would not be finite. Nothing is written on an
+ error.
 
  Safety:
  `m`, `cfg` NULL or valid; `out` NULL or valid for writing.
@@ -592,9 +746,17 @@ int hirdlsSafeDuring(const struct HirdlsMotion *m,
  The memo's alternatives: 1 starts at once; 2 finishes the motion to the
  next half-interval boundary first (as `hirdlsSafeDuring`); 3 finishes it
  only when the commanded |acceleration| on either axis at `t` is above
- `threshold`, else starts at once. `threshold` is read for 3 only, and
- must then be finite and not negative (else `hirdlsBadNumber`); another
- alternative is `hirdlsBadAlternative`.
+ `threshold` (angle/s^2), else starts at once. `t` is in seconds from
+ the table's start; the plan uses the motion's profile. On success
+ `*out` holds the plan; the inputs are only read.
+
+ Returns `hirdlsOk`, or: `hirdlsNullPointer` for a NULL `m`, `cfg` or
+ `out`; `hirdlsBadConfig` for an unusable configuration (see
+ `HirdlsConfig`); `hirdlsBadAlternative` for an `alternative` other than
+ 1, 2 and 3; `hirdlsBadNumber` for a `t` that is not finite, for
+ alternative 3 a `threshold` that is negative or not finite (it is read
+ for 3 only), or a plan whose numbers would not be finite. Nothing is
+ written on an error.
 
  Safety:
  `m`, `cfg` NULL or valid; `out` NULL or valid for writing.
@@ -609,13 +771,20 @@ int hirdlsSafeWhen(const struct HirdlsMotion *m,
 /*
  Derives an axis's safing and emergency accelerations from its drives.
 
- `*out` is `*axis` with `safing_accel` (alpha_x) and `emergency_accel`
- (alpha_E) computed from `motor` as the HIRDLS memo does (Rust
- `jm::hirdls::Motor`): the working drives' torque less the spring's at
- the limit farthest from neutral, and plus the spring's at 3/4 of the
- excursion to the nearer limit, over the inertia. `hirdlsBadConfig` when
- the motor or axis data are unusable or the drives cannot overcome the
- spring; `out` may be `axis`.
+ On success `*out` is `*axis` with `safing_accel` (alpha_x) and
+ `emergency_accel` (alpha_E) computed from `*motor` as the HIRDLS memo
+ does (see `HirdlsMotor`): the working drives' torque less the spring's
+ at the limit farthest from `neutral`, and plus the spring's at 3/4 of
+ the excursion to the nearer limit, over the inertia. The other fields
+ are copied unchanged. `out` may be `axis`; the inputs are only read.
+
+ Returns `hirdlsOk`, or: `hirdlsNullPointer` for a NULL `axis`, `motor`
+ or `out`; `hirdlsBadConfig` for a motor whose `torque` is not positive
+ and finite, whose `drives` is 0 or whose `working` is 0 or above
+ `drives`, for an axis whose `inertia` is not positive and finite, whose
+ `spring` or `neutral` is not finite or whose `min` is not below `max`,
+ or when the drives cannot overcome the spring (an acceleration that is
+ not positive). Nothing is written on an error.
 
  Safety:
  `axis`, `motor` NULL or valid; `out` NULL or valid for writing.
@@ -627,10 +796,20 @@ int hirdlsAxisWithMotor(const struct HirdlsAxisConfig *axis,
 /*
  Monitors a motion sampled at `rate_hz`, looking one sample ahead.
 
- Sets `*stopped` to 1 and fills `out` when an emergency stop is needed, else 0.
- A rate that is not positive and in the numeric domain, or that would take
- more than `HIRDLS_MAX_SAMPLES` samples over the motion, is
- `hirdlsBadNumber` (refused at once). The last sample is the motion's end.
+ The memo's "Emergency stop": the motion is sampled at `rate_hz` (Hz)
+ from time 0 to its end (the last sample is the end); when the next
+ sample's rate on either axis would be beyond the critical rate of
+ Eq. 10 toward a limit (`sqrt(2*emergency_accel*distance to the
+ limit)`), both axes brake at their `emergency_accel` from the present
+ sample. On success `*stopped` is 1 and `*out` the first such stop, or
+ `*stopped` is 0 and `*out` all zero. The inputs are only read.
+
+ Returns `hirdlsOk`, or: `hirdlsNullPointer` for a NULL `m`, `cfg`,
+ `out` or `stopped`; `hirdlsBadConfig` for an unusable configuration
+ (see `HirdlsConfig`); `hirdlsBadNumber` for a rate that is not positive
+ and finite (from 1e-100 to 1e100), or that would take
+ `HIRDLS_MAX_SAMPLES` samples or more over the motion (refused at once).
+ Nothing is written on an error.
 
  Safety:
  `m`, `cfg` NULL or valid; `out`, `stopped` NULL or valid for writing.
@@ -643,6 +822,9 @@ int hirdlsEmergencyMonitor(const struct HirdlsMotion *m,
 
 /*
  The message for a status code (a static string; unknown codes too).
+
+ A code that is no `HirdlsStatus` reads `unknown HIRDLS status`. The
+ string belongs to the library: do not modify or free it.
 
  Safety:
  None: any value is accepted; the result is never NULL.

@@ -51,7 +51,7 @@
  */
 enum jmFunct {
   /*
-   Constant acceleration.
+   Constant acceleration in each region.
    */
   jmTylerA,
   /*
@@ -59,7 +59,8 @@ enum jmFunct {
    */
   jmTylerB,
   /*
-   TylerB in the target's accelerated frame.
+   TylerB in the target's accelerated frame (allows `af != 0` with
+   `tf = 0`).
    */
   jmTylerC,
   /*
@@ -74,6 +75,9 @@ enum jmFunct {
 
 /*
  Modes (`enum jmCalc`): the first three are public, the rest private.
+
+ The generators take the first three; `jmAlocTrajectory` the last two;
+ `jmTrial` and `jmNoAloc` are refused everywhere.
  */
 enum jmCalc {
   /*
@@ -109,8 +113,15 @@ enum jmCalc {
 /*
  Status codes (`enum jmErrorCodes`), in the legacy order (memo Appendix B).
 
- This mirror exists for the header; the numbers and messages live in
- `crate::Error`, and a test holds the generated header to it.
+ Every function returns `jmNoError` (0) on success or one of these;
+ `jmStrError` and `jmPerror` give each one's message (memo Appendix A).
+ The letter after `jm` names the function that reports it: `c`
+ `jmCalcTrajectory`, `p` `jmPosicastTrajectory` (and
+ `jmShapedTrajectory`), `e` `jmEvalTrajectory` and `jmPrintTrajectory`,
+ `f` `jmFreeTrajectory`, `h` `jmHeadTrajectory`, `a`
+ `jmAlocTrajectory`. Should an internal error occur (none is expected),
+ a function returns `jmFailed`. The numbers and messages are defined
+ once, in the library's error type, and a test holds this list to it.
  */
 enum jmErrorCodes {
   jmNoError = 0,
@@ -167,89 +178,106 @@ enum jmErrorCodes {
 /*
  The legacy private structure, field for field (memo Appendix B).
 
+ A trajectory of `n_T` segments of length `dt`, the first at `t_first`.
+ Within segment `j` (`0 <= j < n_T`), at `tau = t - (t_first + j*dt)`,
+ axis `i` is at `pP[i][j] + pV[i][j]*tau + pA[i][j]*tau^2/2`.
+ Times are in seconds, positions in the caller's unit, velocities and
+ accelerations in that unit per second and per second squared.
+
  Trajectories made by the library own `pP[i]`, `pV[i]`, `pA[i]` for
  `i < nAxes` (each `n_T` doubles, from `malloc`) and the struct itself;
- `jmFreeTrajectory` frees them.
+ `jmFreeTrajectory` frees them, and nothing else should.
  */
 struct jmPS {
   /*
-   Number of axes.
+   Number of axes, 1 to `MAXNAXES` (0 in an empty struct from
+   `jmAlocTrajectory`); the per-axis arrays are used up to it.
    */
   int nAxes;
   /*
-   Number of PVA segments.
+   Number of PVA segments (table rows) per axis; the trajectory lasts
+   `n_T*dt`.
    */
   int n_T;
   /*
-   1 for the axis that set T in a fastest-time trajectory.
+   Per axis: 1 for the axis that set the time of a `jmFastest`
+   trajectory, else 0.
    */
   int slowest[MAXNAXES];
   /*
-   Time of the first segment.
+   Time of the first segment, s (0 for trajectories made by this
+   library).
    */
   double t_first;
   /*
-   Segment length.
+   Segment length, s (the `dt` the trajectory was made with).
    */
   double dt;
   /*
-   Initial velocity per axis.
+   Initial velocity per axis (held before the start).
    */
   double v0[MAXNAXES];
   /*
-   Final position per axis.
+   Final position per axis: where the axis is at the end of the table
+   (for a moving target, the target's position then).
    */
   double pf[MAXNAXES];
   /*
-   Final velocity per axis.
+   Final velocity per axis (the motion continues with it after the
+   end).
    */
   double vf[MAXNAXES];
   /*
-   Final acceleration per axis.
+   Final acceleration per axis (the motion continues with it after the
+   end).
    */
   double af[MAXNAXES];
   /*
-   Position column per axis.
+   Position column per axis: `pP[i][j]` is axis `i`'s position at the
+   start of segment `j`; `n_T` doubles, from `malloc`.
    */
   double *pP[MAXNAXES];
   /*
-   Velocity column per axis.
+   Velocity column per axis: `pV[i][j]` is the velocity at the start
+   of segment `j`; `n_T` doubles, from `malloc`.
    */
   double *pV[MAXNAXES];
   /*
-   Acceleration column per axis.
+   Acceleration column per axis: `pA[i][j]` is the constant
+   acceleration over segment `j`; `n_T` doubles, from `malloc`.
    */
   double *pA[MAXNAXES];
   /*
-   Region 1 duration (debug variable).
+   Region 1 duration, s, of the slowest axis (axis 0 for
+   `jmSpecifyTime`); a debug variable (memo sec. 2.3).
    */
   double t1;
   /*
-   Region 2 duration.
+   Region 2 duration, s (as `t1`).
    */
   double t2;
   /*
-   Region 3 duration.
+   Region 3 duration, s (as `t1`).
    */
   double t3;
   /*
-   Normalised position change per axis.
+   Normalised position change per axis (memo Step 5).
    */
   double x[MAXNAXES];
   /*
-   Normalised velocity change per axis.
+   Normalised velocity change per axis (memo Step 5).
    */
   double y[MAXNAXES];
   /*
-   Region-1 acceleration per axis.
+   Region-1 acceleration per axis (memo Step 8).
    */
   double a1[MAXNAXES];
   /*
-   Region-2 velocity per axis.
+   Region-2 (constant) velocity per axis (memo Step 8).
    */
   double v2[MAXNAXES];
   /*
-   Region-3 acceleration per axis.
+   Region-3 acceleration per axis (memo Step 8).
    */
   double a3[MAXNAXES];
 };
@@ -261,21 +289,59 @@ extern "C" {
 /*
  Computes a three-region trajectory (memo sec. 2.1).
 
- Tyler's three-region profiles. `mode` is `jmFastest`, `jmFastestTime`
- or `jmSpecifyTime`; `funct` one of the five profiles; `dt` the table
- step (s); `nAxes` 1 to `MAXNAXES`; the arrays `p0`, `v0`, `pf`, `vf`,
- `af` (start and target states), `v_max`, `a_max` (limits) hold `nAxes`
- values each; `tf` is the time at which the targets are at `pf`, `vf`,
- `af` (0: at the end). The result is returned in `*pTS` (NULL for
- `jmFastestTime`), a new struct owned by the caller and freed only by
- `jmFreeTrajectory`, and the total time in `*timeInterval` (an input for
- `jmSpecifyTime`). On an error `*pTS` is left as it was.
+ Tyler's three-region profiles (memo Steps 1-13): one axis, or several
+ that share one total time, the slowest axis's.
 
- Returns `jmNoError` or a `jmc...` code: `jmcNAxesError` for `nAxes` out
- of range or a NULL array, `jmcBadTError` for a NULL `timeInterval` or a
- time that is not a whole number of steps, `jmcTSAlocError` for a NULL
- `pTS`, the `jmcNeg...`/`...BigError` codes for bad numbers, `jmFailed`
- where no trajectory meets the limits (`jmStrError` gives each message).
+ Arguments: `mode` is `jmFastest` (search the shortest time that is a
+ whole number of steps, and return its trajectory), `jmFastestTime`
+ (search only: the time, no trajectory) or `jmSpecifyTime` (the
+ trajectory for the time given in `*timeInterval`); `funct` is one of the
+ five profiles of `enum jmFunct`; `dt` is the table step (s, positive);
+ `nAxes` is 1 to `MAXNAXES`. The arrays `p0`, `v0` (start position and
+ velocity), `pf`, `vf`, `af` (the target's position, velocity and
+ acceleration at time `tf`), `v_max`, `a_max` (the symmetric limits,
+ positive) hold `nAxes` values each, element `i` for axis `i`. `tf` (s)
+ is the time at which the target is at `pf`, `vf`, `af`; 0 means at the
+ end of the move, and then `af` must be 0 unless `funct` is `jmTylerC`.
+ Positions are in any one unit (the memo's examples: degrees), velocities
+ in that unit per second, accelerations per second squared. Every number
+ must be 0 or have a magnitude from 1e-100 to 1e100. The arrays are only
+ read.
+
+ On success `*timeInterval` is the total time T (s; for `jmSpecifyTime`
+ it is left as given) and `*pTS` a new struct of `n_T = T/dt` segments
+ (NULL for `jmFastestTime`), owned by the caller and freed only by
+ `jmFreeTrajectory`. The old value of `*pTS` is overwritten, never freed.
+ On an error nothing is written: `*timeInterval` and `*pTS` keep their
+ values and nothing stays allocated.
+
+ Returns `jmNoError` or the first fault found, in the memo's order
+ (`nAxes`, axis 0's numbers, the mode, the pointers, the time, the
+ profile, then each further axis as it is reached); `jmStrError` gives
+ each message:
+ - `jmcNAxesError`: `nAxes` outside 1 to `MAXNAXES`, or a NULL array;
+ - `jmcNegDtError`, `jmcNegVmaxError`, `jmcNegAmaxError`: `dt`,
+   `v_max[i]` or `a_max[i]` not positive and finite;
+ - `jmcV0BigError`, `jmcVfBigError`: `|v0[i]|` or `|vf[i]|` above
+   `v_max[i]` (or not a number);
+ - `jmcAfBigError`: `|af[i]|` above `a_max[i]` (for `jmTylerC`: not
+   below it);
+ - `jmcAfNonzeroError`: `tf` is 0 and `af[i]` is not, without `jmTylerC`;
+ - `jmcUnrecMode1Error` (one axis), `jmcUnrecMode2Error` (several):
+   `mode` is not one of the three public modes;
+ - `jmcBadTError`: a NULL `timeInterval`, or for `jmSpecifyTime` a time
+   that is not a positive whole number of steps (within 1e-8 of a step);
+ - `jmcTSAlocError`: a NULL `pTS`, or no memory for the struct;
+ - `jmcFunctEnumError`: `funct` is not one of the five profiles;
+ - `jmcPAlocError`, `jmcVAlocError`, `jmcAAlocError`: no memory for a
+   position, velocity or acceleration column (`jmcPAlocError` also for
+   more than INT_MAX segments);
+ - `jmcKbigFailure`, `jmcBigKtotalError`: the search for the fastest time
+   did not end (memo Step 11);
+ - `jmcImpossError`: the phase-space mapping failed (not expected);
+ - `jmFailed`: no trajectory meets the limits at the specified time, a
+   number that is not finite or outside the range above, or an internal
+   error.
 
  Safety:
  Each array must hold `nAxes` readable doubles (or be NULL, which is an
@@ -300,8 +366,37 @@ enum jmErrorCodes jmCalcTrajectory(enum jmCalc mode,
 /*
  Computes a Posicast vibration-cancelling trajectory (memo sec. 3.1).
 
- As `jmCalcTrajectory`, plus the period `P[]` and damping ratio `zeta[]` of
- each axis's resonant mode (`P = 0`: no Posicast for that axis).
+ Smith's Posicast (memo Steps 21-29): each axis's three-region move is
+ split into two copies, a quarter period ahead and behind, weighted `A`
+ and `B = 1 - A` with `B/A = exp(-PI*zeta)` (Step 23), so that the move
+ does not excite a resonance of period `P`. The lead and the lag, each
+ `P/4` rounded up to whole steps, lengthen the move by their sum.
+
+ The arguments and results are `jmCalcTrajectory`'s, plus `P[]`, the
+ period (s) of each axis's resonant mode, and `zeta[]`, its damping ratio,
+ `nAxes` values each, both 0 or positive and finite. `P[i] = 0` leaves
+ axis `i` unshaped; with one axis and `P[0] = 0` the call is
+ `jmCalcTrajectory`'s (Step 22). On success `*timeInterval` and `*pTS`
+ are written as there (the struct owned by the caller, freed only by
+ `jmFreeTrajectory`); on an error nothing is written and nothing stays
+ allocated.
+
+ Returns `jmNoError` or the first fault found, in the memo's order
+ (`nAxes`, axis 0's numbers, `P`, `zeta`, the mode, the pointers, the
+ time, then the inner `jmCalcTrajectory`'s checks and each further
+ axis): the `jmp...` codes of the faults listed for `jmCalcTrajectory`
+ (`jmpNAxesError`, `jmpNegDtError`, `jmpNegVmaxError`,
+ `jmpNegAmaxError`, `jmpV0BigError`, `jmpVfBigError`, `jmpAfBigError`,
+ `jmpUnrecMode1Error`, `jmpUnrecMode2Error`, `jmpBadTError`,
+ `jmpTSAlocError`, `jmpPAlocError`, `jmpVAlocError`, `jmpAAlocError`,
+ `jmpKbigFailure`, `jmpBigKtotalError`), `jmFailed` as there, and:
+ - `jmpNegP0Error`: `P[i]` negative or not finite;
+ - `jmpNegZetaError`: `zeta[i]` negative or not finite;
+ - `jmcAfNonzeroError`, `jmcFunctEnumError` and `jmcImpossError` keep
+   their `jmc` codes (the inner `jmCalcTrajectory` finds them);
+ - an axis with `P[i] = 0` is computed by `jmCalcTrajectory` after its
+   argument checks, so its time, search and allocation faults have `jmc`
+   codes; with one axis and `P[0] = 0` so do the mode and pointer faults.
 
  Safety:
  As `jmCalcTrajectory`; `P` and `zeta` also hold `nAxes` doubles.
@@ -326,6 +421,17 @@ enum jmErrorCodes jmPosicastTrajectory(enum jmCalc mode,
 /*
  Returns the key header values of a trajectory (memo sec. 2.2).
 
+ Copies the struct's number of axes, number of segments `n_T`, time of
+ the first segment `t_first` (s; 0 for trajectories made by this
+ library) and segment length `dt` (s) into `*nAxes`, `*n_T`, `*t_first`
+ and `*dt`; the trajectory lasts `n_T*dt`. Any of the four output
+ pointers may be NULL: that value is then not written. The values are
+ copied as they are, unchecked; the struct is only read and stays the
+ caller's.
+
+ Returns `jmNoError`, or `jmhTSNullError` for a NULL `pTS` (nothing is
+ written then).
+
  Safety:
  `pTS` must be NULL or a valid struct; each output pointer must be NULL
  (not written) or valid for writing.
@@ -339,15 +445,23 @@ enum jmErrorCodes jmHeadTrajectory(struct jmPS *pTS,
 /*
  Evaluates every axis at time t, with extrapolation (memo sec. 2.2).
 
- Position, velocity and acceleration, extrapolating before the start and
- after the end: before `t_first` the axis moves from `P[0]` at `v0`
- (a = 0); inside the table segment `j` is `P + V*tau + A*tau^2/2`; after
- the last segment it moves from `pf` at `vf` with acceleration `af`. The
- values are written to `p[i]`, `v[i]`, `a[i]` for each axis `i`.
- Returns `jmeTSNullError` for a NULL `pTS`, `jmfNAxesError` for a struct
- whose `nAxes` is out of range, `jmePNullError` for a NULL output, an
- empty table or a NULL column, `jmpEvalError` for a `t` that is not
- finite or a value no double holds; nothing is written then.
+ Position, velocity and acceleration at time `t` (s, on the struct's
+ clock), extrapolating before the start and after the end: before
+ `t_first` the axis moves from `pP[i][0]` at `v0[i]` (a = 0); inside the
+ table, in segment `j` with `tau = t - (t_first + j*dt)`, it is at
+ `P + V*tau + A*tau^2/2` with velocity `V + A*tau` from that segment's
+ `pP`, `pV`, `pA` entries; after the last segment it moves from `pf[i]`
+ at `vf[i]` with acceleration `af[i]`. On success the values are written
+ to `p[i]`, `v[i]`, `a[i]` for each axis `i < nAxes` (three caller-owned
+ arrays of `nAxes` doubles each); the struct is only read.
+
+ Returns `jmNoError`, or: `jmeTSNullError` for a NULL `pTS`;
+ `jmfNAxesError` for a struct whose `nAxes` is outside 1 to `MAXNAXES`
+ (so also one fresh from `jmAlocTrajectory`); `jmePNullError` for a NULL
+ `p`, `v` or `a`, an empty table (`n_T` below 1), a `dt` that is not
+ positive and finite, a `t_first` that is not finite, or a NULL column;
+ `jmpEvalError` for a `t` that is not finite or a value no double holds
+ (extrapolated too far). Nothing is written on an error.
 
  Safety:
  `pTS` must be NULL or a valid struct whose non-NULL columns hold `n_T`
@@ -358,6 +472,17 @@ enum jmErrorCodes jmEvalTrajectory(struct jmPS *pTS, double t, double p[], doubl
 /*
  Frees a trajectory and sets *pTS to NULL (memo sec. 2.2).
 
+ Frees the columns `pP[i]`, `pV[i]`, `pA[i]` of the axes `i < nAxes`
+ (NULL columns are skipped) and the struct itself, with `free`, then sets
+ `*pTS` to NULL. This is the one way to free a struct the library hands
+ out (from `jmCalcTrajectory`, `jmPosicastTrajectory`,
+ `jmShapedTrajectory` or `jmAlocTrajectory`); free each once. A struct
+ with `nAxes` 0 (fresh from `jmAlocTrajectory`) has only itself freed.
+
+ Returns `jmNoError`, or: `jmfTSNullError` for a NULL `pTS` or `*pTS`;
+ `jmfNAxesError` for a struct whose `nAxes` is negative or above
+ `MAXNAXES`. On an error nothing is freed and `*pTS` is left as it was.
+
  Safety:
  `pTS` must be NULL or valid; `*pTS` must be NULL or a struct made by this
  library (or one whose non-NULL columns and itself came from `malloc`).
@@ -367,9 +492,26 @@ enum jmErrorCodes jmFreeTrajectory(struct jmPS **pTS);
 /*
  Prints a trajectory through the caller's FILE * (memo sec. 2.3).
 
- The header, the per-axis values and the table rows selected by `k_rows`
- (0 or 1: all; negative: every `|k_rows|`-th; positive: the first and last
- `k_rows`). `string` is a label of up to 40 characters.
+ Writes text to `fp`: a title line with the label `string`, the header
+ (`nAxes`, `n_T`, `dt`, `t_first`, `t1`, `t2`, `t3`), each axis's values
+ (`slowest`, `v0`, `pf`, `vf`, `af`, `x`, `y`, `a1`, `v2`, `a3`), then one
+ line per table row, `j`, its time and each axis's P, V and A: the
+ extrapolated state one step before the start (row -1), the rows that
+ `k_rows` selects, and the state at the end (row `n_T`). `k_rows` 0 or 1
+ selects every row; a negative `k_rows` the rows `j` that are multiples
+ of `|k_rows|` (the memo's demonstration passes `-1/dt` for one row a
+ second); a positive one the first and the last `k_rows` rows; the last
+ row is always printed. `string` is the caller's label, NULL for none;
+ at most 40 characters of it are printed. The stream is flushed
+ (`fflush`), not closed; the struct is only read.
+
+ Returns `jmNoError`, or: `jmeTSNullError` for a NULL `pPS`;
+ `jmfNAxesError` for a struct whose `nAxes` is outside 1 to `MAXNAXES`;
+ `jmePNullError` for an empty table (`n_T` below 1), a `dt` that is not
+ positive and finite, a `t_first` that is not finite, or a NULL column;
+ `jmFailed` for a NULL `fp`. Nothing is printed after these. A write or
+ flush that fails is `jmFailed` too; what was written before stays
+ written.
 
  Safety:
  `fp` must be NULL or an open stream; `pPS` as for `jmEvalTrajectory`;
@@ -384,7 +526,8 @@ enum jmErrorCodes jmPrintTrajectory(FILE *fp,
  The library's version, "MAJOR.MINOR.PATCH" (a static string).
 
  The header's `JM_VERSION_MAJOR`/`MINOR`/`PATCH` give the version a
- program was compiled against; this gives the one it runs with.
+ program was compiled against; this gives the one it runs with. The
+ string belongs to the library: do not modify or free it.
 
  Safety:
  None: the result is a static NUL-terminated string, never NULL.
@@ -394,8 +537,14 @@ const char *jmVersion(void);
 /*
  Copies the message for an error code into string (memo appendix A).
 
- At most `JM_MAX_ERROR_MSG_LENGTH` bytes with the NUL. Any number
- is accepted: unknown ones read `unrecognized error number N`.
+ Writes the message of `error` (the memo's text, Steps 41-45) into the
+ caller's buffer `string` as a NUL-terminated string of at most
+ `JM_MAX_ERROR_MSG_LENGTH` bytes with the NUL (a longer one is cut).
+ Any number is accepted: one that is no code reads
+ `unrecognized error number N`.
+
+ Returns `jmNoError`, or `jmFailed` for a NULL `string` (nothing is
+ written then).
 
  Safety:
  `string` must be NULL (then `jmFailed` is returned) or hold
@@ -406,6 +555,11 @@ enum jmErrorCodes jmStrError(enum jmErrorCodes error, char string[]);
 /*
  Prints "string: message" for an error code on stderr, like perror.
 
+ Writes one line to the C library's `stderr`: `string`, a colon, a space
+ and the message `jmStrError` gives for `error`, or the message alone
+ when `string` is NULL or empty. Any number is accepted. Returns
+ `jmNoError` (a failed write is not reported).
+
  Safety:
  `string` must be NULL or NUL-terminated.
  */
@@ -414,7 +568,19 @@ enum jmErrorCodes jmPerror(enum jmErrorCodes error, char string[]);
 /*
  Allocates or initialises a trajectory struct (private in the original).
 
- `jmAlocAndInit` allocates, `jmInitOnly` initialises `*pTS`; a private function of the original, exported for legacy code.
+ A private function of the memo's package (sec. 2.2), exported for
+ legacy code. With `jmAlocAndInit` it allocates a new struct, empty
+ (every number 0, `nAxes` 0, every column NULL), and stores it in
+ `*pTS`; the old value of `*pTS` is overwritten, not freed. The struct
+ is the caller's, freed only by `jmFreeTrajectory`. With `jmInitOnly` it
+ empties the struct `*pTS` points to, in place; columns it held are not
+ freed (free them first, or they leak). An empty struct holds no
+ trajectory: `jmEvalTrajectory` and `jmPrintTrajectory` refuse it.
+
+ Returns `jmNoError`, or: `jmaUnrecModeError` for a `mode` other than
+ `jmAlocAndInit` and `jmInitOnly`; `jmaPSAlocError` for a NULL `pTS`,
+ for `jmInitOnly` with a NULL `*pTS`, or when no memory can be had.
+ Nothing is written on an error.
 
  Safety:
  `pTS` must be NULL or valid; with `jmInitOnly`, `*pTS` must be NULL or a

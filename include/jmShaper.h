@@ -17,7 +17,11 @@
 #define JM_MAX_MODES 4
 
 /*
- The input shapers (`jm shapers` lists them).
+ The input shapers `jmShapedTrajectory` takes, values 0..9.
+
+ Each is a train of impulses that cancels a resonant mode of a given
+ period and damping; the move is convolved with it, which lengthens it
+ by the shaper's duration.
  */
 enum jmShaperId {
   /*
@@ -98,8 +102,6 @@ extern "C" {
  Safety:
  As `jmCalcTrajectory`; `nModes` holds `nAxes` ints and `shaper`,
  `period`, `zeta` hold `sum(nModes)` values each (NULL if that is 0).
-
- Examples:
  */
 enum jmErrorCodes jmShapedTrajectory(enum jmCalc mode,
                                      enum jmFunct funct,

@@ -11,6 +11,12 @@ use std::os::raw::{c_char, c_int};
 
 /// Status codes of the HIRDLS C API.
 ///
+/// Every function that returns an `int` status returns `hirdlsOk` (0) or
+/// one of these; `hirdlsStrError` gives each one's message. On an error
+/// nothing is written through the output pointers and nothing is
+/// allocated, except that `hirdlsTableFromCsv` reports where a malformed
+/// line is.
+///
 /// ```
 /// assert_eq!(jm::ffi::hirdls::HirdlsStatus::hirdlsCsvError as i32, 4);
 /// ```
@@ -32,7 +38,7 @@ pub enum HirdlsStatus {
     hirdlsBadConfig,
     /// A time or rate that is not finite (or not positive where required).
     hirdlsBadNumber,
-    /// An internal error (a caught panic).
+    /// An internal error (not expected; nothing is written).
     hirdlsInternalError,
     /// The safing alternative is not 1, 2 or 3.
     hirdlsBadAlternative,
@@ -84,6 +90,10 @@ impl HirdlsStatus {
 
 /// The pretest report: per-axis figures and the number of violations.
 ///
+/// Written by `hirdlsPretest` into the caller's struct. Times in seconds
+/// from the table's start; angles, rates and accelerations in the table's
+/// units.
+///
 /// ```
 /// use jm::ffi::hirdls::*;
 /// let mut t = std::ptr::null_mut();
@@ -97,17 +107,24 @@ impl HirdlsStatus {
 #[repr(C)]
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct HirdlsReport {
-    /// Total duration.
+    /// Total duration of the table, s (the sum of its entries' `dt`).
     pub duration: f64,
-    /// Azimuth.
+    /// What azimuth does.
     pub az: h::AxisReport,
-    /// Elevation.
+    /// What elevation does.
     pub el: h::AxisReport,
-    /// How many limit violations the table has.
+    /// How many limit violations the table has: one for each entry, axis
+    /// and limit it passes (below `min`, above `max`, |rate| above
+    /// `rate_max`, peak |acceleration| above `accel_max`); at most INT_MAX.
     pub n_violations: c_int,
 }
 
-/// A safing plan.
+/// A safing plan: from `start` at `start_time` to rest at the safe angles.
+///
+/// Written by `hirdlsSafeFromState`, `hirdlsSafeDuring` and
+/// `hirdlsSafeWhen` into the caller's struct (the memo's "Safing" and
+/// "Emergency stop" sections). Times in seconds, angles, rates and
+/// accelerations in the configuration's units.
 ///
 /// ```
 /// use jm::ffi::hirdls::*;
@@ -121,59 +138,67 @@ pub struct HirdlsReport {
 #[repr(C)]
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct HirdlsSafing {
-    /// When safing starts.
+    /// When safing starts, s: the command time, or (finishing the motion
+    /// in progress) the next half-interval boundary after it.
     pub start_time: f64,
-    /// The state it starts from.
+    /// The mirror state at `start_time`, which safing starts from.
     pub start: h::MirrorState,
-    /// The interval.
+    /// The plan's interval, s: two equal halves, the longer axis's
+    /// (0 when already at rest at the safe angles).
     pub interval: f64,
-    /// Azimuth case (1, 2 or 3).
+    /// Azimuth's case in the memo: 1 moving away from the safe angle, 2
+    /// too fast to stop in time, 3 able to stop in time (also: at rest).
     pub az_case: c_int,
-    /// Elevation case.
+    /// Elevation's case (as `az_case`).
     pub el_case: c_int,
-    /// Azimuth first- and second-half accelerations.
+    /// Azimuth's mean acceleration over the first half (Eq. 2).
     pub az_accel_first: f64,
-    /// Azimuth second-half acceleration.
+    /// Azimuth's mean acceleration over the second half (Eq. 3).
     pub az_accel_second: f64,
-    /// Elevation first-half acceleration.
+    /// Elevation's mean acceleration over the first half (Eq. 2).
     pub el_accel_first: f64,
-    /// Elevation second-half acceleration.
+    /// Elevation's mean acceleration over the second half (Eq. 3).
     pub el_accel_second: f64,
-    /// 1 if the interval was lengthened for the rate limit.
+    /// 1 if the interval was lengthened to meet `rate_max`, else 0.
     pub extended: c_int,
-    /// 1 if the rate limit is met.
+    /// 1 if the peak |rate| is within `rate_max` on both axes, else 0.
     pub speed_limit_met: c_int,
-    /// Method: 0 memo (Eqs. 4-9), 1 retimed, 2 brake first, 3 e-stop.
-    ///
-    /// As `jm::hirdls::SafingMethod`.
+    /// How the plan was made: 0 the memo's Eqs. 4-9 (two equal halves,
+    /// lengthened for the rate limit where needed); 1 retimed (the memo's
+    /// two halves at the shortest longer interval that keeps both axes
+    /// inside their limits); 2 brake first (each axis brakes to rest, then
+    /// moves from rest to the safe angle); 3 e-stop (no plan stays inside
+    /// the limits: the memo's plan runs and the e-stop brakes it).
     pub method: c_int,
-    /// 1 if both axes stay within [min, max] (method 3: stop inside them).
+    /// 1 if both axes stay within [min, max] for the whole plan (method 3:
+    /// both come to rest inside them), to `HIRDLS_LIMIT_TOLERANCE`; else 0.
     pub within_limits: c_int,
     /// The axis whose limit the memo's plan would pass (0 az, 1 el), or -1.
     pub limit_axis: c_int,
-    /// That limit (0 when limit_axis is -1).
+    /// That limit's angle (0 when limit_axis is -1).
     pub limit: f64,
-    /// Number of azimuth pieces (0 to 3).
+    /// How many of `az_pieces` are used (0 to 3).
     pub az_n_pieces: c_int,
-    /// The azimuth pieces, from start_time until it rests.
+    /// The azimuth motion commanded from `start_time` until it rests at the
+    /// safe angle, piece after piece (method 3: the memo's plan, which the
+    /// e-stop interrupts).
     pub az_pieces: [HirdlsPiece; 3],
-    /// The lowest and highest azimuth angle over the plan.
+    /// The lowest azimuth angle those pieces reach.
     pub az_travel_min: f64,
-    /// Highest azimuth angle.
+    /// The highest azimuth angle those pieces reach.
     pub az_travel_max: f64,
-    /// Number of elevation pieces (0 to 3).
+    /// How many of `el_pieces` are used (0 to 3).
     pub el_n_pieces: c_int,
-    /// The elevation pieces.
+    /// The elevation pieces (as `az_pieces`).
     pub el_pieces: [HirdlsPiece; 3],
-    /// Lowest elevation angle.
+    /// The lowest elevation angle those pieces reach.
     pub el_travel_min: f64,
-    /// Highest elevation angle.
+    /// The highest elevation angle those pieces reach.
     pub el_travel_max: f64,
-    /// 1 if the e-stop takes over (method 3); see estop_info.
-    ///
-    /// Its time counts from `start_time`.
+    /// 1 if the e-stop takes over (method 3), else 0; see `estop_info`.
     pub estop: c_int,
-    /// The e-stop, when estop is 1 (else zeroed).
+    /// The e-stop when `estop` is 1, its times counted from `start_time`;
+    /// all zero otherwise.
     pub estop_info: HirdlsEStop,
 }
 
@@ -190,13 +215,19 @@ pub struct HirdlsSafing {
 #[repr(C)]
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct HirdlsPiece {
-    /// Length of the piece.
+    /// Length of the piece, s.
     pub duration: f64,
-    /// Mean acceleration over it.
+    /// Mean acceleration over it (the plan's profile shapes it; constant
+    /// for profile 0).
     pub accel: f64,
 }
 
-/// An emergency stop.
+/// An emergency stop: when braking began, which axis set it off, and
+/// where both axes came to rest (the memo's "Emergency stop", Eq. 10).
+///
+/// Both axes brake at their `emergency_accel`. Times in seconds, on the
+/// motion's clock for `hirdlsEmergencyMonitor` (from `start_time` inside a
+/// safing plan); angles in the configuration's units.
 ///
 /// ```
 /// use jm::ffi::hirdls::*;
@@ -214,21 +245,24 @@ pub struct HirdlsPiece {
 #[repr(C)]
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct HirdlsEStop {
-    /// When braking began.
+    /// When braking began, s.
     pub time: f64,
     /// The axis that set it off (0 az, 1 el).
     pub axis: c_int,
-    /// When and where azimuth came to rest.
+    /// When azimuth came to rest, s.
     pub az_stop_time: f64,
-    /// Azimuth stop angle.
+    /// Where azimuth came to rest.
     pub az_stop_angle: f64,
-    /// When elevation came to rest.
+    /// When elevation came to rest, s.
     pub el_stop_time: f64,
-    /// Elevation stop angle.
+    /// Where elevation came to rest.
     pub el_stop_angle: f64,
 }
 
-/// An opaque scan table.
+/// An opaque scan table: the state before entry 1 and the entries.
+///
+/// Made by `hirdlsTableFromCsv`, owned by the caller, freed only by
+/// `hirdlsTableFree`; the other functions only read it.
 ///
 /// ```
 /// use jm::ffi::hirdls::*;
@@ -239,7 +273,12 @@ pub struct HirdlsEStop {
 /// ```
 pub struct HirdlsTable(h::ScanTable);
 
-/// An opaque interpolated motion.
+/// An opaque interpolated motion: a table's entries as two half-intervals
+/// per axis under one acceleration profile.
+///
+/// Made by `hirdlsMotionNew`, owned by the caller, freed only by
+/// `hirdlsMotionFree`; it keeps no reference to the table it was made
+/// from. The other functions only read it.
 ///
 /// ```
 /// use jm::ffi::hirdls::*;
@@ -351,10 +390,29 @@ unsafe fn put<T>(out: *mut T, v: T) -> Result<(), HirdlsStatus> {
 
 /// Parses a scan table from CSV text; hirdlsOutOfMemory if it does not fit.
 ///
-/// The header is `dt,az,el,az_rate,el_rate`. On a malformed line returns
-/// `hirdlsCsvError` and, when `line`/`column` are not NULL, where it is.
-/// A table larger than the memory available is `hirdlsOutOfMemory` (its
-/// entries are held fallibly), never an abort; `*out` is then untouched.
+/// `csv` is the whole text, NUL-terminated: the header line
+/// `dt,az,el,az_rate,el_rate`, then one entry a line (blank lines and
+/// lines starting with `#` are skipped). An entry (the memo's "Normal
+/// Operation") is the time `dt` (s, positive) allowed to reach the angles
+/// `az`, `el` with the rates `az_rate`, `el_rate`; the units need only be
+/// consistent (the memo: urad, urad/s). Every number must be finite and 0
+/// or of a magnitude from 1e-100 to 1e100. `initial` is the mirror state
+/// before entry 1 (NULL: all zero). The text is only read; bytes that are
+/// not UTF-8 read as a replacement character.
+///
+/// On success `*out` is a new table, owned by the caller and freed only by
+/// `hirdlsTableFree`; the table keeps no reference to `csv` or `initial`.
+///
+/// Returns `hirdlsOk`, or: `hirdlsNullPointer` for a NULL `csv` or `out`;
+/// `hirdlsBadNumber` for an `initial` state that is not finite or outside
+/// the range above; `hirdlsCsvError` for a missing or wrong header, a
+/// missing or extra field, a field that is not a number, not finite or
+/// outside the range above, or a `dt` that is not positive, and then
+/// `*line` (1-based) and `*column` (1-based byte offset in the line) say
+/// where, each when not NULL; `hirdlsOutOfMemory` for a table larger than
+/// the memory available (never an abort). On an error `*out` is left as it
+/// was and nothing is allocated; `*line` and `*column` are written only for
+/// `hirdlsCsvError`.
 ///
 /// # Safety
 /// `csv` is NULL or NUL-terminated; `initial` NULL or valid; `out`, `line`,
@@ -413,6 +471,9 @@ pub unsafe extern "C" fn hirdlsTableFromCsv(
 
 /// The number of entries of a table (0 for NULL).
 ///
+/// The count of entry lines `hirdlsTableFromCsv` read (at most INT_MAX);
+/// the table is only read.
+///
 /// # Safety
 /// `t` is NULL or a table from `hirdlsTableFromCsv`.
 ///
@@ -432,6 +493,9 @@ pub unsafe extern "C" fn hirdlsTableLength(t: *const HirdlsTable) -> c_int {
 
 /// Frees a table (NULL is ignored).
 ///
+/// Frees a table made by `hirdlsTableFromCsv`, once. Motions made from it
+/// stay valid (they hold their own copy).
+///
 /// # Safety
 /// `t` is NULL or a table from `hirdlsTableFromCsv`, not used afterwards.
 ///
@@ -447,9 +511,22 @@ pub unsafe extern "C" fn hirdlsTableFree(t: *mut HirdlsTable) {
 
 /// Interpolates a table with a profile (0 const, 1 sine bell, 2 versine); may be hirdlsOutOfMemory.
 ///
-/// A motion larger than the memory available is `hirdlsOutOfMemory`
-/// (its segments are allocated fallibly), never an abort; `*out` is then
-/// untouched.
+/// The memo's "Normal Operation": from the table's initial state at time
+/// 0, each entry takes each axis from the previous state to the entry's in
+/// `dt`, over two equal halves whose mean accelerations are the memo's
+/// Eqs. 2 and 3; `profile` shapes the acceleration within each half (0
+/// constant, the memo's derivation; 1 sine bell, half a sine wave; 2
+/// versine, sine squared). The table is only read.
+///
+/// On success `*out` is a new motion, owned by the caller and freed only
+/// by `hirdlsMotionFree`; it does not refer to the table, which may be
+/// freed first.
+///
+/// Returns `hirdlsOk`, or: `hirdlsNullPointer` for a NULL `t` or `out`;
+/// `hirdlsBadProfile` for a `profile` other than 0, 1 and 2;
+/// `hirdlsOutOfMemory` for a motion larger than the memory available
+/// (never an abort). On an error `*out` is left as it was and nothing is
+/// allocated.
 ///
 /// # Safety
 /// `t` is NULL or a valid table; `out` NULL or valid for writing. Free the
@@ -485,6 +562,9 @@ pub unsafe extern "C" fn hirdlsMotionNew(
 
 /// The total duration of a motion (NaN for NULL).
 ///
+/// The sum of its table's `dt`, s (0 for a table of no entries); the
+/// motion is only read.
+///
 /// # Safety
 /// `m` is NULL or a valid motion.
 ///
@@ -501,6 +581,16 @@ pub unsafe extern "C" fn hirdlsMotionDuration(m: *const HirdlsMotion) -> f64 {
 }
 
 /// One axis (0 az, 1 el) of a motion at time `t`.
+///
+/// Writes the axis's angle, rate and acceleration at `t` (s, from the
+/// table's start) into `*out`. Before 0 the axis moves on from the initial
+/// state at its rate, after the end from the last entry's state at its
+/// rate (acceleration 0 in both); a table of no entries holds the initial
+/// state. The motion is only read.
+///
+/// Returns `hirdlsOk`, or: `hirdlsNullPointer` for a NULL `m` or `out`;
+/// `hirdlsBadAxis` for an `axis` other than 0 and 1; `hirdlsBadNumber` for
+/// a `t` that is not finite. Nothing is written on an error.
 ///
 /// # Safety
 /// `m` is NULL or a valid motion; `out` NULL or valid for writing.
@@ -541,6 +631,8 @@ pub unsafe extern "C" fn hirdlsMotionEval(
 
 /// Frees a motion (NULL is ignored).
 ///
+/// Frees a motion made by `hirdlsMotionNew`, once.
+///
 /// # Safety
 /// `m` is NULL or a motion from `hirdlsMotionNew`, not used afterwards.
 ///
@@ -556,8 +648,22 @@ pub unsafe extern "C" fn hirdlsMotionFree(m: *mut HirdlsMotion) {
 
 /// The pretest report of a table under a configuration and profile; may be hirdlsOutOfMemory.
 ///
-/// Its violations are held fallibly: more than memory holds is
-/// `hirdlsOutOfMemory`.
+/// The memo's test algorithm, run on a proposed table before it is used:
+/// the table interpolated as `hirdlsMotionNew` does with `profile` (0, 1
+/// or 2), from the table's own initial state, and checked against the
+/// limits of `cfg` (whose `initial` must be usable but is not used). On
+/// success `*out` holds each axis's peak |acceleration|, peak |rate| and
+/// its time, lowest and highest angle and their times (turning points
+/// inside intervals included), average copper loss, the table's duration
+/// and the number of limit violations. The table and configuration are
+/// only read.
+///
+/// Returns `hirdlsOk`, or: `hirdlsNullPointer` for a NULL `t`, `cfg` or
+/// `out`; `hirdlsBadConfig` for an unusable configuration (see
+/// `HirdlsConfig`) or one whose figures for this table are not finite;
+/// `hirdlsBadProfile` for a `profile` other than 0, 1 and 2;
+/// `hirdlsOutOfMemory` when the violations do not fit in memory. Nothing
+/// is written on an error.
 ///
 /// # Safety
 /// `t`, `cfg` NULL or valid; `out` NULL or valid for writing.
@@ -604,6 +710,22 @@ pub unsafe extern "C" fn hirdlsPretest(
 
 /// Plans safing from a state at time `t0` (the command obeyed at once).
 ///
+/// The memo's "Safing" from `*state` at time `t0` (s): each axis to rest
+/// at its `safe` angle, the two axes over one interval of two equal
+/// halves (Eqs. 4-9, the longer axis's time), lengthened where needed to
+/// meet `rate_max`; where that plan would pass a position limit a safer
+/// one is chosen (see `HirdlsSafing.method`). `profile` (0 constant, 1
+/// sine bell, 2 versine) shapes the acceleration. On success `*out` holds
+/// the plan. The inputs are only read.
+///
+/// Returns `hirdlsOk`, or: `hirdlsNullPointer` for a NULL `cfg`, `state`
+/// or `out`; `hirdlsBadConfig` for an unusable configuration (see
+/// `HirdlsConfig`); `hirdlsBadProfile` for a `profile` other than 0, 1 and
+/// 2; `hirdlsBadNumber` for a state value or `t0` that is not finite or
+/// outside the numeric range (0, or a magnitude from 1e-100 to 1e100), or
+/// a plan whose numbers would not be finite. Nothing is written on an
+/// error.
+///
 /// # Safety
 /// `cfg`, `state` NULL or valid; `out` NULL or valid for writing.
 ///
@@ -637,7 +759,17 @@ pub unsafe extern "C" fn hirdlsSafeFromState(
 /// Plans safing for a command at time `t` during a motion (alternative 2).
 ///
 /// The memo's release behaviour: the motion finishes to the next
-/// half-interval boundary, then safes from there.
+/// half-interval boundary after `t` (s, from the table's start), then
+/// safes from there as `hirdlsSafeFromState` does, with the motion's
+/// profile. After the table's end there is nothing to finish: safing
+/// starts at `t`. On success `*out` holds the plan; the inputs are only
+/// read.
+///
+/// Returns `hirdlsOk`, or: `hirdlsNullPointer` for a NULL `m`, `cfg` or
+/// `out`; `hirdlsBadConfig` for an unusable configuration (see
+/// `HirdlsConfig`); `hirdlsBadNumber` for a `t` that is not finite or a
+/// plan whose numbers would not be finite. Nothing is written on an
+/// error.
 ///
 /// # Safety
 /// `m`, `cfg` NULL or valid; `out` NULL or valid for writing.
@@ -674,9 +806,17 @@ pub unsafe extern "C" fn hirdlsSafeDuring(
 /// The memo's alternatives: 1 starts at once; 2 finishes the motion to the
 /// next half-interval boundary first (as `hirdlsSafeDuring`); 3 finishes it
 /// only when the commanded |acceleration| on either axis at `t` is above
-/// `threshold`, else starts at once. `threshold` is read for 3 only, and
-/// must then be finite and not negative (else `hirdlsBadNumber`); another
-/// alternative is `hirdlsBadAlternative`.
+/// `threshold` (angle/s^2), else starts at once. `t` is in seconds from
+/// the table's start; the plan uses the motion's profile. On success
+/// `*out` holds the plan; the inputs are only read.
+///
+/// Returns `hirdlsOk`, or: `hirdlsNullPointer` for a NULL `m`, `cfg` or
+/// `out`; `hirdlsBadConfig` for an unusable configuration (see
+/// `HirdlsConfig`); `hirdlsBadAlternative` for an `alternative` other than
+/// 1, 2 and 3; `hirdlsBadNumber` for a `t` that is not finite, for
+/// alternative 3 a `threshold` that is negative or not finite (it is read
+/// for 3 only), or a plan whose numbers would not be finite. Nothing is
+/// written on an error.
 ///
 /// # Safety
 /// `m`, `cfg` NULL or valid; `out` NULL or valid for writing.
@@ -719,13 +859,20 @@ pub unsafe extern "C" fn hirdlsSafeWhen(
 
 /// Derives an axis's safing and emergency accelerations from its drives.
 ///
-/// `*out` is `*axis` with `safing_accel` (alpha_x) and `emergency_accel`
-/// (alpha_E) computed from `motor` as the HIRDLS memo does (Rust
-/// `jm::hirdls::Motor`): the working drives' torque less the spring's at
-/// the limit farthest from neutral, and plus the spring's at 3/4 of the
-/// excursion to the nearer limit, over the inertia. `hirdlsBadConfig` when
-/// the motor or axis data are unusable or the drives cannot overcome the
-/// spring; `out` may be `axis`.
+/// On success `*out` is `*axis` with `safing_accel` (alpha_x) and
+/// `emergency_accel` (alpha_E) computed from `*motor` as the HIRDLS memo
+/// does (see `HirdlsMotor`): the working drives' torque less the spring's
+/// at the limit farthest from `neutral`, and plus the spring's at 3/4 of
+/// the excursion to the nearer limit, over the inertia. The other fields
+/// are copied unchanged. `out` may be `axis`; the inputs are only read.
+///
+/// Returns `hirdlsOk`, or: `hirdlsNullPointer` for a NULL `axis`, `motor`
+/// or `out`; `hirdlsBadConfig` for a motor whose `torque` is not positive
+/// and finite, whose `drives` is 0 or whose `working` is 0 or above
+/// `drives`, for an axis whose `inertia` is not positive and finite, whose
+/// `spring` or `neutral` is not finite or whose `min` is not below `max`,
+/// or when the drives cannot overcome the spring (an acceleration that is
+/// not positive). Nothing is written on an error.
 ///
 /// # Safety
 /// `axis`, `motor` NULL or valid; `out` NULL or valid for writing.
@@ -824,10 +971,20 @@ fn safing(p: &h::SafingPlan) -> HirdlsSafing {
 
 /// Monitors a motion sampled at `rate_hz`, looking one sample ahead.
 ///
-/// Sets `*stopped` to 1 and fills `out` when an emergency stop is needed, else 0.
-/// A rate that is not positive and in the numeric domain, or that would take
-/// more than `HIRDLS_MAX_SAMPLES` samples over the motion, is
-/// `hirdlsBadNumber` (refused at once). The last sample is the motion's end.
+/// The memo's "Emergency stop": the motion is sampled at `rate_hz` (Hz)
+/// from time 0 to its end (the last sample is the end); when the next
+/// sample's rate on either axis would be beyond the critical rate of
+/// Eq. 10 toward a limit (`sqrt(2*emergency_accel*distance to the
+/// limit)`), both axes brake at their `emergency_accel` from the present
+/// sample. On success `*stopped` is 1 and `*out` the first such stop, or
+/// `*stopped` is 0 and `*out` all zero. The inputs are only read.
+///
+/// Returns `hirdlsOk`, or: `hirdlsNullPointer` for a NULL `m`, `cfg`,
+/// `out` or `stopped`; `hirdlsBadConfig` for an unusable configuration
+/// (see `HirdlsConfig`); `hirdlsBadNumber` for a rate that is not positive
+/// and finite (from 1e-100 to 1e100), or that would take
+/// `HIRDLS_MAX_SAMPLES` samples or more over the motion (refused at once).
+/// Nothing is written on an error.
 ///
 /// # Safety
 /// `m`, `cfg` NULL or valid; `out`, `stopped` NULL or valid for writing.
@@ -874,6 +1031,9 @@ pub unsafe extern "C" fn hirdlsEmergencyMonitor(
 }
 
 /// The message for a status code (a static string; unknown codes too).
+///
+/// A code that is no `HirdlsStatus` reads `unknown HIRDLS status`. The
+/// string belongs to the library: do not modify or free it.
 ///
 /// # Safety
 /// None: any value is accepted; the result is never NULL.

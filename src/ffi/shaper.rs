@@ -20,7 +20,11 @@ pub const JM_MAX_MODES: usize = 4;
 // The header needs the number itself; it is the library's cap.
 const _: () = assert!(JM_MAX_MODES == crate::shaper::MAX_MODES);
 
-/// The input shapers (`jm shapers` lists them).
+/// The input shapers `jmShapedTrajectory` takes, values 0..9.
+///
+/// Each is a train of impulses that cancels a resonant mode of a given
+/// period and damping; the move is convolved with it, which lengthens it
+/// by the shaper's duration.
 ///
 /// ```
 /// assert_eq!(jm::ffi::shaper::jmShaperId::jmsPosicast as i32, 7);
@@ -149,8 +153,6 @@ unsafe fn shapers(
 /// # Safety
 /// As `jmCalcTrajectory`; `nModes` holds `nAxes` ints and `shaper`,
 /// `period`, `zeta` hold `sum(nModes)` values each (NULL if that is 0).
-///
-/// # Examples
 ///
 /// ```
 /// use jm::ffi::{shaper::*, *};

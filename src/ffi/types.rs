@@ -60,11 +60,12 @@ pub const PI: f64 = 3.1415926535897932;
 #[allow(non_camel_case_types, dead_code)]
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum jmFunct {
-    /// Constant acceleration.
+    /// Constant acceleration in each region.
     jmTylerA,
     /// Raised-cosine acceleration ("CPP-B").
     jmTylerB,
-    /// TylerB in the target's accelerated frame.
+    /// TylerB in the target's accelerated frame (allows `af != 0` with
+    /// `tf = 0`).
     jmTylerC,
     /// von Hoerner sin^3.
     jmSvH3,
@@ -73,6 +74,9 @@ pub enum jmFunct {
 }
 
 /// Modes (`enum jmCalc`): the first three are public, the rest private.
+///
+/// The generators take the first three; `jmAlocTrajectory` the last two;
+/// `jmTrial` and `jmNoAloc` are refused everywhere.
 ///
 /// ```
 /// assert_eq!(jm::ffi::jmCalc::jmInitOnly as i32, 6);
@@ -99,8 +103,15 @@ pub enum jmCalc {
 
 /// Status codes (`enum jmErrorCodes`), in the legacy order (memo Appendix B).
 ///
-/// This mirror exists for the header; the numbers and messages live in
-/// [`crate::Error`], and a test holds the generated header to it.
+/// Every function returns `jmNoError` (0) on success or one of these;
+/// `jmStrError` and `jmPerror` give each one's message (memo Appendix A).
+/// The letter after `jm` names the function that reports it: `c`
+/// `jmCalcTrajectory`, `p` `jmPosicastTrajectory` (and
+/// `jmShapedTrajectory`), `e` `jmEvalTrajectory` and `jmPrintTrajectory`,
+/// `f` `jmFreeTrajectory`, `h` `jmHeadTrajectory`, `a`
+/// `jmAlocTrajectory`. Should an internal error occur (none is expected),
+/// a function returns `jmFailed`. The numbers and messages are defined
+/// once, in the library's error type, and a test holds this list to it.
 ///
 /// ```
 /// assert_eq!(jm::ffi::jmErrorCodes::jmaUnrecModeError as i32, jm::Error::AUnrecModeError.code());
@@ -167,9 +178,15 @@ pub enum jmErrorCodes {
 
 /// The legacy private structure, field for field (memo Appendix B).
 ///
+/// A trajectory of `n_T` segments of length `dt`, the first at `t_first`.
+/// Within segment `j` (`0 <= j < n_T`), at `tau = t - (t_first + j*dt)`,
+/// axis `i` is at `pP[i][j] + pV[i][j]*tau + pA[i][j]*tau^2/2`.
+/// Times are in seconds, positions in the caller's unit, velocities and
+/// accelerations in that unit per second and per second squared.
+///
 /// Trajectories made by the library own `pP[i]`, `pV[i]`, `pA[i]` for
 /// `i < nAxes` (each `n_T` doubles, from `malloc`) and the struct itself;
-/// `jmFreeTrajectory` frees them.
+/// `jmFreeTrajectory` frees them, and nothing else should.
 ///
 /// ```
 /// // The legacy layout: 4-byte ints, then 8-byte doubles and pointers.
@@ -179,45 +196,56 @@ pub enum jmErrorCodes {
 #[allow(non_snake_case, non_camel_case_types)]
 #[derive(Debug)]
 pub struct jmPS {
-    /// Number of axes.
+    /// Number of axes, 1 to `MAXNAXES` (0 in an empty struct from
+    /// `jmAlocTrajectory`); the per-axis arrays are used up to it.
     pub nAxes: c_int,
-    /// Number of PVA segments.
+    /// Number of PVA segments (table rows) per axis; the trajectory lasts
+    /// `n_T*dt`.
     pub n_T: c_int,
-    /// 1 for the axis that set T in a fastest-time trajectory.
+    /// Per axis: 1 for the axis that set the time of a `jmFastest`
+    /// trajectory, else 0.
     pub slowest: [c_int; MAXNAXES],
-    /// Time of the first segment.
+    /// Time of the first segment, s (0 for trajectories made by this
+    /// library).
     pub t_first: f64,
-    /// Segment length.
+    /// Segment length, s (the `dt` the trajectory was made with).
     pub dt: f64,
-    /// Initial velocity per axis.
+    /// Initial velocity per axis (held before the start).
     pub v0: [f64; MAXNAXES],
-    /// Final position per axis.
+    /// Final position per axis: where the axis is at the end of the table
+    /// (for a moving target, the target's position then).
     pub pf: [f64; MAXNAXES],
-    /// Final velocity per axis.
+    /// Final velocity per axis (the motion continues with it after the
+    /// end).
     pub vf: [f64; MAXNAXES],
-    /// Final acceleration per axis.
+    /// Final acceleration per axis (the motion continues with it after the
+    /// end).
     pub af: [f64; MAXNAXES],
-    /// Position column per axis.
+    /// Position column per axis: `pP[i][j]` is axis `i`'s position at the
+    /// start of segment `j`; `n_T` doubles, from `malloc`.
     pub pP: [*mut f64; MAXNAXES],
-    /// Velocity column per axis.
+    /// Velocity column per axis: `pV[i][j]` is the velocity at the start
+    /// of segment `j`; `n_T` doubles, from `malloc`.
     pub pV: [*mut f64; MAXNAXES],
-    /// Acceleration column per axis.
+    /// Acceleration column per axis: `pA[i][j]` is the constant
+    /// acceleration over segment `j`; `n_T` doubles, from `malloc`.
     pub pA: [*mut f64; MAXNAXES],
-    /// Region 1 duration (debug variable).
+    /// Region 1 duration, s, of the slowest axis (axis 0 for
+    /// `jmSpecifyTime`); a debug variable (memo sec. 2.3).
     pub t1: f64,
-    /// Region 2 duration.
+    /// Region 2 duration, s (as `t1`).
     pub t2: f64,
-    /// Region 3 duration.
+    /// Region 3 duration, s (as `t1`).
     pub t3: f64,
-    /// Normalised position change per axis.
+    /// Normalised position change per axis (memo Step 5).
     pub x: [f64; MAXNAXES],
-    /// Normalised velocity change per axis.
+    /// Normalised velocity change per axis (memo Step 5).
     pub y: [f64; MAXNAXES],
-    /// Region-1 acceleration per axis.
+    /// Region-1 acceleration per axis (memo Step 8).
     pub a1: [f64; MAXNAXES],
-    /// Region-2 velocity per axis.
+    /// Region-2 (constant) velocity per axis (memo Step 8).
     pub v2: [f64; MAXNAXES],
-    /// Region-3 acceleration per axis.
+    /// Region-3 acceleration per axis (memo Step 8).
     pub a3: [f64; MAXNAXES],
 }
 

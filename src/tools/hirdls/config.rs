@@ -7,12 +7,13 @@ use super::table::MirrorState;
 
 /// The tolerance on the position limits, relative to their magnitude.
 ///
-/// An angle beyond a limit by at most this fraction of the limits'
-/// magnitude counts as on the limit ([`AxisConfig::limit_tolerance`]; in C
-/// the safing plan's `within_limits` and the e-stop are judged so). 1e-9 is far above the rounding of a
-/// plan's or a table's angles (about 1e-16 of their magnitude, times the
-/// few operations that make them) and far below any physical meaning (0.05
-/// nrad for limits of 50,000 urad).
+/// An angle beyond a limit by at most this fraction of the larger of the
+/// axis's `|min|` and `|max|` counts as on the limit: the pretest, the
+/// safing plans (their `within_limits`) and the e-stop all judge the limits
+/// so. 1e-9 is far above the rounding of a plan's or a table's angles
+/// (about 1e-16 of their magnitude, times the few operations that make
+/// them) and far below any physical meaning (0.05 nrad for limits of
+/// 50,000 urad).
 ///
 /// ```
 /// let a = jm::hirdls::AxisConfig::example();
@@ -22,8 +23,11 @@ pub const LIMIT_TOLERANCE: f64 = 1e-9;
 
 /// One axis's limits and motor model.
 ///
-/// Power model (stated in the report): torque `= J*alpha + spring*(theta -
-/// neutral)`, motor current `torque/K_t`, copper loss `R*current²`.
+/// Angles, rates and accelerations are in the scan table's units, which
+/// need only be consistent (the memo: urad, urad/s, urad/s^2, with times
+/// in seconds). Power model (stated in the report): torque `= J*alpha +
+/// spring*(theta - neutral)`, motor current `torque/K_t`, copper loss
+/// `R*current^2`.
 ///
 /// ```
 /// let a = jm::hirdls::AxisConfig::example();
@@ -34,34 +38,33 @@ pub const LIMIT_TOLERANCE: f64 = 1e-9;
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[cfg_attr(feature = "serde", serde(try_from = "AxisSpec"))]
 pub struct AxisConfig {
-    /// Lowest allowed angle.
+    /// Lowest allowed angle (below `max`).
     pub min: f64,
     /// Highest allowed angle.
     pub max: f64,
-    /// Largest allowed |rate|.
+    /// Largest allowed |rate| (positive).
     pub rate_max: f64,
-    /// Largest allowed |acceleration|.
+    /// Largest allowed |acceleration| (positive).
     pub accel_max: f64,
     /// Moment of inertia `J`.
     pub inertia: f64,
-    /// Motor torque constant `K_t` (torque per unit current).
+    /// Motor torque constant `K_t` (torque per unit current; not 0).
     pub torque_constant: f64,
-    /// Winding resistance `R`.
+    /// Winding resistance `R` (not negative).
     pub resistance: f64,
     /// Restoring spring constant (torque per unit angle; 0 for none).
     #[cfg_attr(feature = "serde", serde(default))]
     pub spring: f64,
     /// Angle at which the spring exerts no torque.
     pub neutral: f64,
-    /// The safe angle.
+    /// The safe angle, which safing brings the axis to rest at (within
+    /// `[min, max]`).
     pub safe: f64,
-    /// Maximum acceleration `alpha_x` for safing (given, or from a Motor).
-    ///
-    /// [`Motor::safing_accel`] derives it from the drives.
+    /// Maximum acceleration `alpha_x` for safing (positive; given, or
+    /// derived from the axis's drives, see the motor model below).
     pub safing_accel: f64,
-    /// Emergency acceleration `alpha_E` for the e-stop (given, or from a Motor).
-    ///
-    /// [`Motor::emergency_accel`] derives it from the drives.
+    /// Emergency acceleration `alpha_E` for the e-stop (positive; given, or
+    /// derived from the axis's drives, see the motor model below).
     pub emergency_accel: f64,
 }
 
@@ -69,11 +72,11 @@ pub struct AxisConfig {
 ///
 /// The derivation is the HIRDLS memo's.
 ///
-/// Torques and inertia are in the config's units, so that torque / inertia
-/// is an acceleration (with `examples/limits.toml`: N*m and N*m per
-/// urad/s^2, giving urad/s^2). The memo's derivation, made explicit:
+/// Torques and inertia are in the configuration's units, so that torque /
+/// inertia is an acceleration (for example N*m and N*m per urad/s^2,
+/// giving urad/s^2). The memo's derivation, made explicit:
 ///
-/// - `alpha_x` (safing, [`Motor::safing_accel`]) is "determined by the
+/// - `alpha_x` (safing) is "determined by the
 ///   maximum torque from the motor(s) (which may vary, depending on whether
 ///   both of the elevation drives are operational), the restorative torque
 ///   (for elevation), and the moment of inertia". Safing must be able to
@@ -81,7 +84,7 @@ pub struct AxisConfig {
 ///   taken at its strongest against the drives, at the limit farthest from
 ///   `neutral`: `(working*torque - spring*max(|max - neutral|, |min -
 ///   neutral|)) / inertia`.
-/// - `alpha_E` (e-stop, [`Motor::emergency_accel`]) "includes the
+/// - `alpha_E` (e-stop) "includes the
 ///   restorative torque", which near a limit points back toward `neutral`
 ///   and helps the brake; the memo sets it "to the torque at some angle
 ///   (say, at 3/4ths of the maximum excursion)", not at the limit. One
@@ -103,11 +106,12 @@ pub struct AxisConfig {
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[cfg_attr(feature = "serde", serde(from = "MotorSpec"))]
 pub struct Motor {
-    /// Peak torque of one drive.
+    /// Peak torque of one drive (positive).
     pub torque: f64,
     /// Number of drives on the axis.
     pub drives: u32,
-    /// Number of them working (the memo: elevation may run on one of two).
+    /// Number of them working, 1 to `drives` (the memo: elevation may run
+    /// on one of two).
     pub working: u32,
 }
 
@@ -526,6 +530,13 @@ impl TryFrom<Config> for CheckedConfig {
 }
 
 /// The whole configuration: the state before entry 1 and both axes.
+///
+/// It is usable when every value is finite and 0 or of a magnitude from
+/// 1e-100 to 1e100, and on each axis `min < max`, `rate_max`, `accel_max`,
+/// `safing_accel` and `emergency_accel` are positive, `torque_constant`
+/// is not 0, `inertia` and `resistance` are not negative, and `safe` lies
+/// within `[min, max]`; the functions that take one refuse any other with
+/// the status for an unusable configuration.
 ///
 /// ```
 /// let c = jm::hirdls::Config::example();

@@ -213,6 +213,8 @@ impl Half {
 
 /// Angle, rate and acceleration of one axis.
 ///
+/// In the scan table's units (for example urad, urad/s, urad/s^2).
+///
 /// ```
 /// let s = jm::hirdls::AxisState { angle: 1.0, rate: 0.0, accel: 0.0 };
 /// assert_eq!(s.angle, 1.0);
@@ -675,8 +677,9 @@ impl Motion {
 
 /// The most samples one request may take (C: hirdlsEmergencyMonitor): 10^8.
 ///
-/// It bounds [`Motion::samples`] and the e-stop [`Monitor`](super::Monitor):
-/// a 100 s table at 1 MHz.
+/// It bounds the sampling of a motion and the e-stop monitor (whose
+/// `rate_hz` times the motion's duration must stay below it): a 100 s
+/// table at 1 MHz.
 ///
 /// ```
 /// use jm::hirdls::{AccelProfile, MirrorState, Motion, ScanTable, MAX_SAMPLES};

@@ -11,6 +11,10 @@ use std::fmt::Write as _;
 
 /// What one axis does over the whole table.
 ///
+/// Times in seconds from the table's start; angles, rates and
+/// accelerations in the table's units; power in the units the motor model
+/// gives (`R*current^2`).
+///
 /// ```
 /// let r = jm::hirdls::AxisReport::default();
 /// assert_eq!(r.peak_accel, 0.0);
@@ -20,15 +24,16 @@ use std::fmt::Write as _;
 pub struct AxisReport {
     /// Largest |acceleration| (the profile's peak, not its mean).
     pub peak_accel: f64,
-    /// Largest |rate|.
+    /// Largest |rate| (the initial state's included).
     pub peak_rate: f64,
     /// When the largest |rate| occurs.
     pub peak_rate_time: f64,
-    /// Lowest angle, including turning points inside intervals.
+    /// Lowest angle, including the initial state and turning points inside
+    /// intervals.
     pub min_angle: f64,
     /// When the lowest angle occurs.
     pub min_angle_time: f64,
-    /// Highest angle.
+    /// Highest angle (as `min_angle`).
     pub max_angle: f64,
     /// When the highest angle occurs.
     pub max_angle_time: f64,

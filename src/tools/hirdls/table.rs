@@ -8,6 +8,9 @@
 
 /// The mirror's state on both axes.
 ///
+/// Angles and rates in the scan table's units (for example urad and
+/// urad/s).
+///
 /// ```
 /// let s = jm::hirdls::MirrorState { az: 1.0, ..Default::default() };
 /// assert_eq!((s.az, s.el_rate), (1.0, 0.0));
@@ -24,9 +27,9 @@ pub struct MirrorState {
     pub az: f64,
     /// Elevation angle.
     pub el: f64,
-    /// Azimuth rate.
+    /// Azimuth rate (angle per second).
     pub az_rate: f64,
-    /// Elevation rate.
+    /// Elevation rate (angle per second).
     pub el_rate: f64,
 }
 
