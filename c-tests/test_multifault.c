@@ -29,7 +29,7 @@ struct row {
 
 #define AX2(a, b) {a, b}
 static const struct row rows[] = {
-  /* the table */
+  /* several faults at once */
   {"E2 before the mode", 0, 99, jmTylerA, 1, -0.1, 0, 0,
    AX2(0, 0), AX2(0, 0), AX2(1, 1), AX2(0, 0), AX2(0, 0), AX2(0.67, 0.67), AX2(0.2, 0.2), AX2(0, 0), AX2(0, 0), jmcNegDtError},
   {"E3 before E10", 0, jmFastest, 99, 1, 0.1, 0, 0,

@@ -207,12 +207,12 @@ typedef struct HirdlsAxisConfig {
   double safe;
   /*
    Maximum acceleration `alpha_x` for safing (positive; given, or
-   derived from the axis's drives, see the motor model below).
+   derived from the axis's drives; C: `hirdlsAxisWithMotor`).
    */
   double safing_accel;
   /*
    Emergency acceleration `alpha_E` for the e-stop (positive; given, or
-   derived from the axis's drives, see the motor model below).
+   derived from the axis's drives; C: `hirdlsAxisWithMotor`).
    */
   double emergency_accel;
 } HirdlsAxisConfig;

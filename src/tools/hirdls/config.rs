@@ -61,10 +61,10 @@ pub struct AxisConfig {
     /// `[min, max]`).
     pub safe: f64,
     /// Maximum acceleration `alpha_x` for safing (positive; given, or
-    /// derived from the axis's drives, see the motor model below).
+    /// derived from the axis's drives; C: `hirdlsAxisWithMotor`).
     pub safing_accel: f64,
     /// Emergency acceleration `alpha_E` for the e-stop (positive; given, or
-    /// derived from the axis's drives, see the motor model below).
+    /// derived from the axis's drives; C: `hirdlsAxisWithMotor`).
     pub emergency_accel: f64,
 }
 
