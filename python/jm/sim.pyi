@@ -19,7 +19,11 @@ class Plant:
 def residuals(trajectory: Trajectory, plant: Plant, axis: int = 0, periods_after: float = 5.0) -> dict:
     """The ringing figures of one axis on the plant, as `jm simulate --json`
     gives them: duration, peak_during, peak_after, ringing, offset,
-    periods_after. Any trajectory: plain, Posicast or shaped (a Move with
+    periods_after, amplitude (the free vibration's envelope at the end, in
+    the move's units) and vs_unshaped (that amplitude relative to the same
+    move's without its shaper or Posicast: the residual vibration a
+    shaper's tolerance bounds; 1 for a plain move; None where the unshaped
+    move leaves no vibration). Any trajectory: plain, Posicast or shaped (a Move with
     shaper=, whose design mode it then leaves still: ringing below 1e-9 for
     the zero-vibration designs).
 

@@ -308,6 +308,9 @@ impl Move {
 #[pyclass(module = "jm", frozen)]
 struct Trajectory {
     inner: jm::Trajectory,
+    /// What built it: `jm.sim.residuals` takes each axis's unshaped move
+    /// from it.
+    generator: jm::Generator,
 }
 
 fn generator(
@@ -545,7 +548,10 @@ fn fastest(
 ) -> PyResult<Trajectory> {
     let g = generator(profile, dt, moves, tf)?;
     let inner = py.detach(|| g.fastest()).map_err(|e| jm_err(py, e))?;
-    Ok(Trajectory { inner })
+    Ok(Trajectory {
+        inner,
+        generator: g,
+    })
 }
 
 /// The trajectory of total time T (jmSpecifyTime).
@@ -563,7 +569,10 @@ fn with_duration(
     let inner = py
         .detach(|| g.with_duration(t))
         .map_err(|e| jm_err(py, e))?;
-    Ok(Trajectory { inner })
+    Ok(Trajectory {
+        inner,
+        generator: g,
+    })
 }
 
 /// The fastest total time (jmFastestTime).
@@ -583,8 +592,12 @@ fn fastest_time(
 /// The memo's demonstration trajectory (two axes, TylerB, dt 0.02, tf 9.9).
 #[pyfunction]
 fn demo(py: Python<'_>) -> PyResult<Trajectory> {
-    let inner = jm::demo::generator().fastest().map_err(|e| jm_err(py, e))?;
-    Ok(Trajectory { inner })
+    let g = jm::demo::generator();
+    let inner = g.fastest().map_err(|e| jm_err(py, e))?;
+    Ok(Trajectory {
+        inner,
+        generator: g,
+    })
 }
 
 // ---- Input shapers (jm::shaper) -----------------------------------------
@@ -1144,8 +1157,12 @@ fn response(t: &Trajectory, axis: usize, plant: &Plant) -> PyResult<jm::sim::Res
 }
 
 /// The ringing figures of one axis on a plant: duration, peak_during,
-/// peak_after, ringing, offset (jm simulate --json), of any trajectory:
-/// plain, Posicast or shaped (`Move(shaper=...)`).
+/// peak_after, ringing, offset, amplitude and vs_unshaped (jm simulate
+/// --json), of any trajectory: plain, Posicast or shaped
+/// (`Move(shaper=...)`). `vs_unshaped` is the residual vibration as
+/// shapers define it, the amplitude relative to the same move's without
+/// its shaper or Posicast (1 for a plain move), None where that move
+/// leaves no vibration.
 #[pyfunction]
 #[pyo3(signature = (trajectory, plant, axis=0, periods_after=5.0))]
 fn residuals<'py>(
@@ -1156,7 +1173,12 @@ fn residuals<'py>(
     periods_after: f64,
 ) -> PyResult<Bound<'py, PyDict>> {
     let _ = response(&trajectory, axis, &plant)?;
+    let unshaped = trajectory
+        .generator
+        .unshaped(axis, trajectory.inner.duration())
+        .map_err(|e| jm_err(py, e))?;
     let r = jm::sim::Residuals::of(&trajectory.inner, axis, plant.inner, periods_after)
+        .and_then(|r| r.versus(&unshaped, 0, plant.inner))
         .map_err(|e| PyValueError::new_err(e.to_string()))?;
     let d = PyDict::new(py);
     for (k, v) in [
@@ -1166,9 +1188,11 @@ fn residuals<'py>(
         ("ringing", r.ringing),
         ("offset", r.offset),
         ("periods_after", r.periods_after),
+        ("amplitude", r.amplitude),
     ] {
         d.set_item(k, v)?;
     }
+    d.set_item("vs_unshaped", r.vs_unshaped)?;
     Ok(d)
 }
 

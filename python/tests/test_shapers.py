@@ -229,6 +229,26 @@ def test_residuals_of_a_shaped_trajectory_equal_the_cli():
         assert r["ringing"] < 1e-9
 
 
+def test_residual_vs_unshaped_is_what_a_shaper_promises():
+    # EI at 5%, damped 0.1, on its own mode: the amplitude left relative to
+    # the unshaped move's is the shaper's residual there (to 1e-6: the table
+    # fits the convolution by quadratic segments where impulses fall inside
+    # steps), and the command line's figure.
+    ei = jm.shaper("ei", period=1.0, zeta=0.1)
+    t = jm.fastest("TylerA", 0.001, [step(shaper=ei)])
+    r = jm.sim.residuals(t, jm.sim.Plant(period=1.0, zeta=0.1))
+    assert abs(r["vs_unshaped"] - ei.residual(1.0)) < 1e-6
+    cli = json.loads(jm_cli("simulate", "--profile", "TylerA", "--dt", "0.001", "--p0", "0",
+                            "--pf", "1", "--v-max", "0.67", "--a-max", "0.2", "--period", "1",
+                            "--zeta", "0.1", "--shaper", "ei", "--shaper-period", "1",
+                            "--shaper-zeta", "0.1", "--json"))
+    assert r["vs_unshaped"] == cli["axes"][0]["residual_vs_unshaped"]
+    # A plain move is its own unshaped move.
+    plain = jm.fastest("TylerA", 0.001, [step()])
+    r = jm.sim.residuals(plain, jm.sim.Plant(period=1.0, zeta=0.1))
+    assert abs(r["vs_unshaped"] - 1.0) < 1e-12 and r["amplitude"] > 0.0
+
+
 def test_shaper_errors_in_a_trajectory_carry_posicasts_codes():
     # A shaped axis's faults are Posicast's (jmp...), as in Rust and C.
     with pytest.raises(jm.JmError) as e:
