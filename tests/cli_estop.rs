@@ -318,7 +318,8 @@ fn config_with_initial(az: f64, el: f64, az_rate: f64, el_rate: f64) -> String {
 }
 
 /// Every transcript in the README (a ```text block whose first line is
-/// `$ jm …`) is what the binary prints now, line for line.
+/// `$ jm …`, continued on the next lines while a line ends in `\`) is what
+/// the binary prints now, line for line.
 #[test]
 fn readme_transcripts_are_current() {
     let readme =
@@ -327,12 +328,17 @@ fn readme_transcripts_are_current() {
     let mut checked = 0;
     for block in readme.split("```text\n").skip(1) {
         let body = block.split("```").next().unwrap();
-        let Some(cmd) = body.lines().next().and_then(|l| l.strip_prefix("$ jm ")) else {
+        let Some(first) = body.lines().next().and_then(|l| l.strip_prefix("$ jm ")) else {
             continue;
         };
+        let mut lines = body.lines().skip(1);
+        let mut cmd = first.to_string();
+        while let Some(head) = cmd.strip_suffix('\\') {
+            cmd = format!("{head} {}", lines.next().expect("a continued command"));
+        }
         let args: Vec<&str> = cmd.split_whitespace().collect();
         let o = jm(&args);
-        let shown: String = body.lines().skip(1).map(|l| format!("{l}\n")).collect();
+        let shown: String = lines.map(|l| format!("{l}\n")).collect();
         assert_eq!(
             String::from_utf8_lossy(&o.stdout),
             shown,
