@@ -105,6 +105,53 @@ fn machine_free_decay() {
     assert_eq!(m, [Method::TimeDomain; 2]);
 }
 
+/// A record that is mostly noise after the modes have decayed (2 s of a
+/// machine's 45 Hz and 110 Hz, noise 20% of the record's rms): the
+/// spectrum's noise bumps on the modes' tails are not reported as modes,
+/// the two modes are, from the time-domain fit.
+#[test]
+fn a_long_noisy_tail_adds_no_modes() {
+    for seed in 4..8 {
+        let rec = free_decay(MACHINE, 2000., 2.0, 0.2, seed);
+        let m = check(&rec, MACHINE, &Options::default());
+        assert_eq!(m, [Method::TimeDomain; 2], "seed {seed}");
+    }
+}
+
+/// Long telescope records, where a fast-decaying mode rings for a few
+/// seconds of minutes: 5 s (zeta 0.01) and 1 s (zeta 0.05) at 10 Hz over
+/// 100 s and 300 s, noise-free and with noise; and 10 s with 0.5 s at
+/// 100 Hz over 300 s. Both modes are found.
+#[test]
+fn long_records_keep_the_fast_decaying_mode() {
+    let slow = [
+        TrueMode {
+            period: 5.0,
+            zeta: 0.01,
+        },
+        TrueMode {
+            period: 1.0,
+            zeta: 0.05,
+        },
+    ];
+    for (span, noise) in [(100., 0.), (300., 0.), (100., 0.05), (300., 0.05)] {
+        let rec = free_decay(slow, 10., span, noise, 9);
+        check(&rec, slow, &Options::default());
+    }
+    let wide = [
+        TrueMode {
+            period: 10.0,
+            zeta: 0.01,
+        },
+        TrueMode {
+            period: 0.5,
+            zeta: 0.05,
+        },
+    ];
+    let rec = free_decay(wide, 100., 300., 0.02, 10);
+    check(&rec, wide, &Options::default());
+}
+
 #[test]
 fn telescope_chirp() {
     let rec = chirp(TELESCOPE, 20., (0.05, 2.0), 300., 60., 0.02, 3);

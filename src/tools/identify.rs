@@ -23,11 +23,16 @@
 //!    a power of two of at least four times the samples (at most
 //!    [`MAX_FFT`]) and transformed by a radix-2 FFT; the columns' power
 //!    spectra are summed. Peaks are the local maxima between two cycles per
-//!    record and 0.45 cycles per sample that reach 1/1000 of the highest
-//!    peak and thirty times the spectrum's median (the noise floor: white
-//!    noise passes it in one bin in 10^9), and stand
-//!    out by 3 dB from the lowest point between them and any higher peak;
-//!    the [`Options::max_modes`] highest are taken. A free decay's
+//!    record and 0.45 cycles per sample that stand out by 3 dB from the
+//!    lowest point between them and any higher peak. Those that reach
+//!    1/1000 of the highest peak and thirty times the spectrum's median
+//!    (the noise floor: white noise passes it in one bin in 10^9) stand
+//!    out on their own: the [`Options::max_modes`] highest of them are
+//!    reported when no fit below is accepted (none is
+//!    [`IdentifyError::NoModes`]). The candidates for the fits reach only
+//!    1e-6 of the highest and ten times the median (white noise passes it
+//!    in about one bin in a thousand): the `2 max_modes + 2` highest of
+//!    them and the former, and the fits decide which are modes. A free decay's
 //!    spectrum near its peak is a Lorentzian, `P ∝ 1/((w - w_d)² + s²)`
 //!    with `s = zeta*w_n`, so `1/P` is fitted by a parabola over the
 //!    half-power points (linear least squares): its vertex is the damped
@@ -46,7 +51,13 @@
 //!    residual variance times the inverse of `J^T J` (J the Jacobian of the
 //!    projected residual). The fit is accepted when it explains at least
 //!    90% of the signals' variance and every mode stays within a factor
-//!    1.25 of its start and `0 <= zeta < 0.95`.
+//!    1.25 of its start, `0 <= zeta < 0.95`, with a standard error of its
+//!    damping smaller than the damping. The modes are chosen among the
+//!    candidates by forward selection on the fit's information criterion
+//!    (BIC): the candidate that lowers it most is added while one does and
+//!    leaves at most 90% of the variance left unexplained, so that a
+//!    sidelobe or a noise bump is not reported and a weak, fast-decaying
+//!    mode whose peak is lower than such bumps is still found.
 //! 3. **Frequency response** (a sweep whose input column is given,
 //!    [`Options::input`]): the ratio of each response's spectrum to the
 //!    input's, where the input has at least 5% of its largest magnitude, is
@@ -55,7 +66,8 @@
 //!    acceleration response are all of this form), weighted by the input's
 //!    magnitude (the output error), by the same nonlinear least squares.
 //!    Accepted when it explains at least half of the weighted variance, with
-//!    the same bounds on the modes.
+//!    the same bounds on the modes and the same selection among the
+//!    candidates.
 //!
 //! The reported mode is the time-domain fit if accepted, else the
 //! frequency-response fit if accepted, else the spectral estimate: a fitted
@@ -508,18 +520,32 @@ pub fn identify(
             *p += re * re + im * im;
         }
     }
-    let peaks = find_peaks(&power, n, m, options.max_modes);
-    if peaks.is_empty() {
+    // The peaks that stand out on their own (reported when no fit is
+    // accepted), and the candidates for the fits: twice as many peaks as
+    // modes sought and two more, down to a lower floor.
+    let strong = find_peaks(&power, n, m, options.max_modes, 30., 1e-3);
+    if strong.is_empty() {
         return Err(IdentifyError::NoModes);
+    }
+    let mut peaks = find_peaks(&power, n, m, 2 * options.max_modes + 2, 10., 1e-6);
+    for k in &strong {
+        if !peaks.contains(k) {
+            peaks.push(*k);
+        }
     }
     // Spectral estimates in rad/sample.
     let spectral: Vec<Est> = peaks.iter().map(|&k| lorentzian(&power, k, m)).collect();
     let starts: Vec<(f64, f64)> = spectral.iter().map(|e| (e.w, e.zeta)).collect();
-    let time = time_fit(&tau, &prepared, &starts);
+    // A sweep's record is not a free decay: only its frequency response is
+    // fitted.
+    let time = match options.input {
+        None => time_fit(&tau, &prepared, &starts, options.max_modes),
+        Some(_) => None,
+    };
     let response = match options.input {
         Some(c) => {
             let input = prepare(&tau, signals[c]);
-            frequency_response_fit(&mut buf, &input, &prepared, &starts)
+            frequency_response_fit(&mut buf, &input, &prepared, &starts, options.max_modes)
         }
         None => None,
     };
@@ -530,12 +556,19 @@ pub fn identify(
         frequency_sigma: e.w_sigma / (2. * PI * h),
         zeta_sigma: e.zeta_sigma,
     };
+    // With an accepted fit, the candidates it left out are not modes;
+    // without one, the peaks that stand out on their own are reported.
+    let fitted = time.as_ref().or(response.as_ref());
     let mut modes: Vec<IdentifiedMode> = (0..spectral.len())
+        .filter(|&k| match fitted {
+            Some(v) => v[k].is_some(),
+            None => strong.contains(&peaks[k]),
+        })
         .map(|k| {
             IdentifiedMode::from_estimates(
                 unit(&spectral[k]),
-                time.as_ref().map(|v| unit(&v[k])),
-                response.as_ref().map(|v| unit(&v[k])),
+                time.as_ref().and_then(|v| v[k].as_ref()).map(unit),
+                response.as_ref().and_then(|v| v[k].as_ref()).map(unit),
             )
         })
         .collect();
@@ -696,7 +729,7 @@ fn fft(buf: &mut [(f64, f64)]) {
 }
 
 /// The bins of the highest peaks (module docs), at most `max`.
-fn find_peaks(p: &[f64], n: usize, m: usize, max: usize) -> Vec<usize> {
+fn find_peaks(p: &[f64], n: usize, m: usize, max: usize, noise: f64, rel: f64) -> Vec<usize> {
     let lo = (2 * m).div_ceil(n).max(1);
     let hi = ((0.45 * m as f64) as usize).min(p.len() - 2);
     if lo + 2 > hi {
@@ -706,7 +739,7 @@ fn find_peaks(p: &[f64], n: usize, m: usize, max: usize) -> Vec<usize> {
     let top = band.iter().fold(0., |a: f64, v| a.max(*v));
     let mut sorted = band.to_vec();
     sorted.sort_by(f64::total_cmp);
-    let floor = (30. * sorted[sorted.len() / 2]).max(1e-3 * top);
+    let floor = (noise * sorted[sorted.len() / 2]).max(rel * top);
     if !(top > 0.) {
         return Vec::new();
     }
@@ -931,6 +964,11 @@ struct FitResult {
     theta: Vec<f64>,
     cov: Vec<Vec<f64>>,
     explained: f64,
+    /// The Bayesian information criterion of the fit,
+    /// `N ln(RSS/N) + k ln N` over its `N` values and `k` parameters
+    /// (linear and nonlinear): lower is better, and a mode that does not
+    /// pay for its four parameters per column raises it.
+    bic: f64,
 }
 
 impl Separable<'_> {
@@ -1070,20 +1108,20 @@ impl Separable<'_> {
                 y.iter().map(|v| (v - mean).powi(2)).sum::<f64>()
             })
             .sum();
+        let k = (n_linear * self.data.len() + np) as f64;
+        let nf = rows as f64;
         Some(FitResult {
             theta,
             cov,
             explained: 1. - cost / total.max(f64::MIN_POSITIVE),
+            bic: nf * (cost.max(f64::MIN_POSITIVE) / nf).ln() + k * nf.ln(),
         })
     }
 }
 
 /// The fitted modes from `(ln w_n, zeta)` pairs, if each stayed within a
 /// factor 1.25 of its start and `0 <= zeta < 0.95`.
-fn accept(fit: &FitResult, starts: &[(f64, f64)], need: f64) -> Option<Vec<Est>> {
-    if !(fit.explained >= need) {
-        return None;
-    }
+fn within_bounds(fit: &FitResult, starts: &[(f64, f64)]) -> Option<Vec<Est>> {
     starts
         .iter()
         .enumerate()
@@ -1091,7 +1129,12 @@ fn accept(fit: &FitResult, starts: &[(f64, f64)], need: f64) -> Option<Vec<Est>>
             let (lw, zeta) = (fit.theta[2 * k], fit.theta[2 * k + 1]);
             let w = lw.exp();
             let (vw, vz) = (fit.cov[2 * k][2 * k], fit.cov[2 * k + 1][2 * k + 1]);
-            let ok = w >= w0 / 1.25 && w <= w0 * 1.25 && (0. ..0.95).contains(&zeta);
+            // A mode whose damping the data do not determine (its standard
+            // error as large as itself) is not one.
+            let ok = w >= w0 / 1.25
+                && w <= w0 * 1.25
+                && (0. ..0.95).contains(&zeta)
+                && vz.max(0.).sqrt() < zeta;
             ok.then(|| Est {
                 w,
                 zeta,
@@ -1111,9 +1154,15 @@ fn theta0(starts: &[(f64, f64)]) -> Vec<f64> {
 }
 
 /// The time-domain fit of a free decay (module docs).
-fn time_fit(tau: &[f64], cols: &[Vec<f64>], starts: &[(f64, f64)]) -> Option<Vec<Est>> {
-    let w_max = starts.iter().fold(0., |a: f64, s| a.max(s.0));
-    // About ten samples per period of the fastest mode.
+fn time_fit(
+    tau: &[f64],
+    cols: &[Vec<f64>],
+    candidates: &[(f64, f64)],
+    max: usize,
+) -> Option<Vec<Option<Est>>> {
+    // About ten samples per period of the fastest candidate, the same
+    // samples for every subset so that their criteria compare.
+    let w_max = candidates.iter().fold(0., |a: f64, s| a.max(s.0));
     let stride = ((2. * PI / w_max / 10.).floor() as usize).max(1);
     let rows = (MAX_FIT_ROWS / cols.len()).min(tau.len().div_ceil(stride));
     let idx: Vec<usize> = (0..rows).map(|i| i * stride).collect();
@@ -1148,8 +1197,85 @@ fn time_fit(tau: &[f64], cols: &[Vec<f64>], starts: &[(f64, f64)]) -> Option<Vec
         data: &data,
         basis: &basis,
     };
-    let fit = problem.fit(theta0(starts), 2 + 2 * starts.len())?;
-    accept(&fit, starts, 0.9)
+    select(candidates, max, 0.9, |starts| {
+        let fit = problem.fit(theta0(starts), 2 + 2 * starts.len())?;
+        Some((within_bounds(&fit, starts)?, fit.bic, fit.explained))
+    })
+}
+
+/// Forward selection of the modes among the spectral peaks `candidates`:
+/// starting from none, the candidate whose addition gives the fit with the
+/// lowest information criterion is added while that lowers it, up to `max`
+/// modes (a spectral peak that is not a mode, such as a sidelobe or a noise
+/// bump on the tails of overlapping modes, does not pay for its
+/// parameters, and its fit is often singular; a weak mode whose peak is
+/// lower than such bumps is still found). An added mode must also leave at
+/// most 90% of the variance the model without it left unexplained, and
+/// none is added once the model explains
+/// all but 1e-12 of the data's variance (rounding). `fit` gives, for a subset's
+/// starts, its estimates (each within the bounds), criterion and explained
+/// fraction. The model taken must explain at least `need` of the data.
+/// Returns, for each candidate, its fitted estimate or `None` where it
+/// was left out; `None` when no model is accepted.
+fn select(
+    candidates: &[(f64, f64)],
+    max: usize,
+    need: f64,
+    fit: impl Fn(&[(f64, f64)]) -> Option<(Vec<Est>, f64, f64)>,
+) -> Option<Vec<Option<Est>>> {
+    let mut keep: Vec<usize> = Vec::new();
+    let mut best: Option<(Vec<Est>, f64, f64)> = None;
+    while keep.len() < max.min(candidates.len()) {
+        if best.as_ref().is_some_and(|b| b.2 >= 1. - 1e-12) {
+            // All but rounding explained: nothing is left to be a mode.
+            break;
+        }
+        let trials: Vec<(Vec<usize>, (Vec<Est>, f64, f64))> = (0..candidates.len())
+            .filter(|j| !keep.contains(j))
+            .filter_map(|j| {
+                let mut k = keep.clone();
+                k.push(j);
+                let starts: Vec<(f64, f64)> = k.iter().map(|&i| candidates[i]).collect();
+                fit(&starts).map(|f| (k, f))
+            })
+            .collect();
+        let Some(low) = trials.iter().map(|t| t.1 .1).reduce(f64::min) else {
+            break;
+        };
+        // Two candidates can reach the same fit (a peak that is not a mode
+        // moving onto one): of the fits as good as the best, the one whose
+        // new mode moved least from its peak.
+        let moved = |(k, (est, _, _)): &(Vec<usize>, (Vec<Est>, f64, f64))| {
+            let j = k[k.len() - 1];
+            (est[est.len() - 1].w / candidates[j].0).ln().abs()
+        };
+        let trial = trials
+            .into_iter()
+            .filter(|t| t.1 .1 <= low + 1e-9 * low.abs().max(1.))
+            .min_by(|a, b| moved(a).total_cmp(&moved(b)));
+        // A mode must lower the criterion and leave at most 90% of what
+        // the model without it left unexplained.
+        let better = |f: &(Vec<Est>, f64, f64)| match &best {
+            None => true,
+            Some(b) => f.1 < b.1 && 1. - f.2 <= 0.9 * (1. - b.2),
+        };
+        match trial {
+            Some((k, f)) if better(&f) => {
+                keep = k;
+                best = Some(f);
+            }
+            _ => break,
+        }
+    }
+    let (est, _, explained) = best?;
+    if !(explained >= need) {
+        return None;
+    }
+    let mut out = vec![None; candidates.len()];
+    for (i, e) in keep.into_iter().zip(est) {
+        out[i] = Some(e);
+    }
+    Some(out)
 }
 
 /// The frequency-response fit of a sweep (module docs).
@@ -1157,8 +1283,9 @@ fn frequency_response_fit(
     buf: &mut [(f64, f64)],
     input: &[f64],
     responses: &[Vec<f64>],
-    starts: &[(f64, f64)],
-) -> Option<Vec<Est>> {
+    candidates: &[(f64, f64)],
+    max: usize,
+) -> Option<Vec<Option<Est>>> {
     let m = buf.len();
     load(buf, input);
     fft(buf);
@@ -1174,7 +1301,7 @@ fn frequency_response_fit(
         let step = bins.len().div_ceil(keep);
         bins = bins.into_iter().step_by(step).collect();
     }
-    if bins.len() < 4 * starts.len() + 4 {
+    if bins.len() < 4 * max.min(candidates.len()) + 4 {
         return None;
     }
     let ws: Vec<f64> = bins
@@ -1233,8 +1360,10 @@ fn frequency_response_fit(
         data: &data,
         basis: &basis,
     };
-    let fit = problem.fit(theta0(starts), 2 + 2 * starts.len())?;
-    accept(&fit, starts, 0.5)
+    select(candidates, max, 0.5, |starts| {
+        let fit = problem.fit(theta0(starts), 2 + 2 * starts.len())?;
+        Some((within_bounds(&fit, starts)?, fit.bic, fit.explained))
+    })
 }
 
 /// The spectrum relative to its largest value, at most 4097 points, each
