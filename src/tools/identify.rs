@@ -1203,6 +1203,10 @@ fn time_fit(
     })
 }
 
+/// One model's fit: its estimates, information criterion and explained
+/// fraction of the data's variance.
+type Scored = (Vec<Est>, f64, f64);
+
 /// Forward selection of the modes among the spectral peaks `candidates`:
 /// starting from none, the candidate whose addition gives the fit with the
 /// lowest information criterion is added while that lowers it, up to `max`
@@ -1221,16 +1225,16 @@ fn select(
     candidates: &[(f64, f64)],
     max: usize,
     need: f64,
-    fit: impl Fn(&[(f64, f64)]) -> Option<(Vec<Est>, f64, f64)>,
+    fit: impl Fn(&[(f64, f64)]) -> Option<Scored>,
 ) -> Option<Vec<Option<Est>>> {
     let mut keep: Vec<usize> = Vec::new();
-    let mut best: Option<(Vec<Est>, f64, f64)> = None;
+    let mut best: Option<Scored> = None;
     while keep.len() < max.min(candidates.len()) {
         if best.as_ref().is_some_and(|b| b.2 >= 1. - 1e-12) {
             // All but rounding explained: nothing is left to be a mode.
             break;
         }
-        let trials: Vec<(Vec<usize>, (Vec<Est>, f64, f64))> = (0..candidates.len())
+        let trials: Vec<(Vec<usize>, Scored)> = (0..candidates.len())
             .filter(|j| !keep.contains(j))
             .filter_map(|j| {
                 let mut k = keep.clone();
@@ -1245,7 +1249,7 @@ fn select(
         // Two candidates can reach the same fit (a peak that is not a mode
         // moving onto one): of the fits as good as the best, the one whose
         // new mode moved least from its peak.
-        let moved = |(k, (est, _, _)): &(Vec<usize>, (Vec<Est>, f64, f64))| {
+        let moved = |(k, (est, _, _)): &(Vec<usize>, Scored)| {
             let j = k[k.len() - 1];
             (est[est.len() - 1].w / candidates[j].0).ln().abs()
         };
@@ -1255,7 +1259,7 @@ fn select(
             .min_by(|a, b| moved(a).total_cmp(&moved(b)));
         // A mode must lower the criterion and leave at most 90% of what
         // the model without it left unexplained.
-        let better = |f: &(Vec<Est>, f64, f64)| match &best {
+        let better = |f: &Scored| match &best {
             None => true,
             Some(b) => f.1 < b.1 && 1. - f.2 <= 0.9 * (1. - b.2),
         };
