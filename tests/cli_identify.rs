@@ -136,6 +136,23 @@ fn text_for_a_sweep_with_its_input() {
     assert_eq!(o.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&o.stderr).contains("--input-column 3: "));
     std::fs::remove_file(path).unwrap();
+    // One signal column: it cannot be the input and the response too.
+    let one = write(
+        "sweep1.csv",
+        &csv(
+            None,
+            (0..rec.t.len()).map(|i| vec![rec.t[i], rec.signal[i]]),
+        ),
+    );
+    let o = jm(&["shapers", "--identify", &one, "--input-column", "1"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        String::from_utf8_lossy(&o.stderr).contains("--input-column 1: ")
+            && String::from_utf8_lossy(&o.stderr).contains(
+                "has one signal column; a sweep needs a response column besides its input"
+            )
+    );
+    std::fs::remove_file(one).unwrap();
 }
 
 #[test]

@@ -227,23 +227,23 @@ fn robust_designs_outside_the_range() {
 fn robust_refuses_bad_ranges() {
     assert_eq!(
         robust((1.1, 0.9), (0., 0.), 0.05),
-        Err(ShaperError::BadPeriod)
+        Err(ShaperError::BadPeriodRange)
     );
     assert_eq!(
         robust((0., 1.), (0., 0.), 0.05),
-        Err(ShaperError::BadPeriod)
+        Err(ShaperError::BadPeriodRange)
     );
     assert_eq!(
         robust((1., f64::NAN), (0., 0.), 0.05),
-        Err(ShaperError::BadPeriod)
+        Err(ShaperError::BadPeriodRange)
     );
     assert_eq!(
         robust((0.9, 1.1), (0.2, 0.1), 0.05),
-        Err(ShaperError::BadZeta)
+        Err(ShaperError::BadZetaRange)
     );
     assert_eq!(
         robust((0.9, 1.1), (0., 1.), 0.05),
-        Err(ShaperError::BadZeta)
+        Err(ShaperError::BadZetaRange)
     );
     assert_eq!(
         robust((0.9, 1.1), (0., 0.), 0.),

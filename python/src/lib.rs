@@ -937,7 +937,15 @@ impl Shaper {
             let walk = by_chunks(py, n, |r| {
                 for j in r {
                     let ratio = rs[j];
-                    checked_mode(mode.period / ratio, mode.zeta).map_err(|e| (ratio, e))?;
+                    if !(ratio > 0. && ratio.is_finite()) {
+                        return Err((
+                            ratio,
+                            "an actual/design frequency ratio must be positive and finite"
+                                .to_string(),
+                        ));
+                    }
+                    checked_mode(mode.period / ratio, mode.zeta)
+                        .map_err(|e| (ratio, e.to_string()))?;
                     vs[j] = self.inner.sensitivity(mode, &[ratio])[0];
                 }
                 Ok(())

@@ -156,9 +156,9 @@ def test_bad_input_raises_the_documented_errors():
         zv.residual(0.0)
     with pytest.raises(ValueError, match="the damping ratio"):
         zv.residual(1.0, zeta=1.0)
-    with pytest.raises(ValueError, match=r"^ratio 0.0: the period must be positive"):
+    with pytest.raises(ValueError, match=r"^ratio 0.0: an actual/design frequency ratio must be positive and finite$"):
         zv.sensitivity([1.0, 0.0])
-    with pytest.raises(ValueError, match=r"^ratio inf: the period must be positive"):
+    with pytest.raises(ValueError, match=r"^ratio inf: an actual/design frequency ratio must be positive and finite$"):
         zv.sensitivity([np.inf])
     with pytest.raises(ValueError, match="band for vtol 0.0: the vibration tolerance"):
         zv.band(vtol=0.0)
@@ -307,10 +307,13 @@ def test_the_robust_choice_equals_the_cli():
 
 def test_robust_bad_input():
     with pytest.raises(ValueError, match=r"^robust for periods \(1.0, 0.5\), zeta \(0.0, 0.0\), vtol 0.05: "
-                                         "the period must be positive"):
+                                         "the period range must be two periods from 1e-100 to 1e100, "
+                                         "the smaller first$"):
         jm.robust((1.0, 0.5))
-    with pytest.raises(ValueError, match="the damping ratio must be"):
+    with pytest.raises(ValueError, match="the damping range must be two damping ratios"):
         jm.robust((0.9, 1.1), (0.2, 0.1))
+    with pytest.raises(ValueError, match=r"^ratio -1.0: an actual/design frequency ratio must be positive and finite$"):
+        jm.shaper("zv", period=1.0).sensitivity([1.0, -1.0])
     with pytest.raises(ValueError, match="the vibration tolerance"):
         jm.robust((0.9, 1.1), vtol=0.0)
     with pytest.raises(ValueError, match=r"^period_range: give two numbers \(low, high\), not 3$"):

@@ -132,6 +132,11 @@ pub fn run(
     let table = parse(file, &text)?;
     let n_cols = table.cols.len();
     let input = match input {
+        Some(k) if n_cols < 2 => {
+            return Err(format!(
+                "--input-column {k}: {file} has one signal column; a sweep needs a response column besides its input"
+            ))
+        }
         Some(k) if k >= 1 && k <= n_cols => Some(k - 1),
         Some(k) => {
             return Err(format!(

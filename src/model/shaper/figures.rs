@@ -260,8 +260,8 @@ fn intersect(a: &[(f64, f64)], b: &[(f64, f64)]) -> Vec<(f64, f64)> {
 /// ([`ShaperError::NoDesign`]) is skipped.
 ///
 /// Errors: a period range that is not `0 < pmin < pmax` within jm's
-/// numeric domain is [`ShaperError::BadPeriod`]; a damping range not
-/// `0 <= zmin <= zmax < 1`, [`ShaperError::BadZeta`]; `vtol` outside
+/// numeric domain is [`ShaperError::BadPeriodRange`]; a damping range not
+/// `0 <= zmin <= zmax < 1`, [`ShaperError::BadZetaRange`]; `vtol` outside
 /// `(0, 1)`, [`ShaperError::BadTolerance`].
 ///
 /// ```
@@ -284,11 +284,11 @@ pub fn robust(
 ) -> Result<Option<Robust>, ShaperError> {
     let period = |p: f64| p > 0. && in_domain(p);
     if !(period(pmin) && period(pmax) && pmin < pmax) {
-        return Err(ShaperError::BadPeriod);
+        return Err(ShaperError::BadPeriodRange);
     }
     let zeta = |z: f64| (0. ..1.).contains(&z) && in_domain(z);
     if !(zeta(zmin) && zeta(zmax) && zmin <= zmax) {
-        return Err(ShaperError::BadZeta);
+        return Err(ShaperError::BadZetaRange);
     }
     if !(vtol > 0. && vtol < 1. && in_domain(vtol)) {
         return Err(ShaperError::BadTolerance);

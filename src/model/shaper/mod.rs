@@ -143,6 +143,14 @@ pub enum ShaperError {
     /// curve (the humps and zeros that define it) no longer exists there.
     #[error("no EI shaper of this kind exists at this damping")]
     NoDesign,
+    /// A period range that is not two periods from 1e-100 to 1e100, the
+    /// smaller first ([`robust`]).
+    #[error("the period range must be two periods from 1e-100 to 1e100, the smaller first")]
+    BadPeriodRange,
+    /// A damping range that is not two damping ratios in `[0, 1)`, the
+    /// smaller first ([`robust`]).
+    #[error("the damping range must be two damping ratios from 0 to below 1, the smaller first")]
+    BadZetaRange,
     /// Impulses given to [`Shaper::from_impulses`] that are not a shaper.
     #[error("impulses must be finite, at most 2401, times from 0 increasing, amplitudes summing to a positive number")]
     BadImpulses,
