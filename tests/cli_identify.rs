@@ -73,7 +73,17 @@ fn json_gives_the_modes_and_the_recommendation() {
         .keys()
         .map(String::as_str)
         .collect();
-    assert_eq!(keys, ["modes", "recommended", "shapers"]);
+    assert_eq!(
+        keys,
+        [
+            "modes",
+            "recommended",
+            "shapers",
+            "accel",
+            "scv",
+            "target_smoothing"
+        ]
+    );
     let modes = doc["modes"].as_array().unwrap();
     assert_eq!(modes.len(), 2);
     for (m, t) in modes.iter().zip([MODES[1], MODES[0]]) {
@@ -111,6 +121,19 @@ fn json_gives_the_modes_and_the_recommendation() {
     assert_eq!(r["name"], lib.recommended.name.as_str());
     let d = r["duration"].as_f64().unwrap();
     assert!((d - lib.recommended.duration).abs() <= 1e-12 * d);
+    // Its figures at a printer's corner (the defaults), as the library
+    // gives them for its impulses (to the JSON reader's rounding).
+    let s = jm::shaper::Shaper::from_impulses(&lib.recommended.times, &lib.recommended.amplitudes)
+        .unwrap();
+    let close = |a: f64, b: f64| (a - b).abs() <= 1e-14 * b.abs();
+    assert!(close(
+        r["smoothing"].as_f64().unwrap(),
+        s.smoothing(5000., 5.)
+    ));
+    assert!(close(
+        r["max_accel"].as_f64().unwrap(),
+        s.max_accel(0.12, 5.)
+    ));
     std::fs::remove_file(path).unwrap();
 }
 

@@ -4,6 +4,7 @@
 
 use crate::plot::{self, Curve, Figure, PALETTE};
 use jm::identify::{identify, recommend, Candidate, Identification, IdentifyError, Options};
+use jm::shaper::{Corner, Shaper};
 use serde::Serialize;
 use std::io::Write;
 use std::process::ExitCode;
@@ -111,11 +112,37 @@ struct ModeDoc {
     method: &'static str,
 }
 
+/// A candidate with its figures at the corner given (`--accel`, `--scv`,
+/// `--smoothing`, as `jm shapers` reports them for a mode).
+#[derive(Serialize)]
+struct Figured<'a> {
+    #[serde(flatten)]
+    candidate: &'a Candidate,
+    smoothing: f64,
+    /// `null` (infinite) for a shaper that does not smooth.
+    max_accel: Option<f64>,
+}
+
+impl<'a> Figured<'a> {
+    fn of(c: &'a Candidate, corner: Corner) -> Result<Figured<'a>, String> {
+        let s = Shaper::from_impulses(&c.times, &c.amplitudes).map_err(|e| e.to_string())?;
+        let a = s.max_accel(corner.smoothing, corner.scv);
+        Ok(Figured {
+            candidate: c,
+            smoothing: s.smoothing(corner.accel, corner.scv),
+            max_accel: a.is_finite().then_some(a),
+        })
+    }
+}
+
 #[derive(Serialize)]
 struct Doc<'a> {
     modes: Vec<ModeDoc>,
-    recommended: &'a Candidate,
-    shapers: &'a [Candidate],
+    recommended: Figured<'a>,
+    shapers: Vec<Figured<'a>>,
+    accel: f64,
+    scv: f64,
+    target_smoothing: f64,
 }
 
 /// `jm shapers --identify FILE [--input-column K] [--vtol V] [--json]
@@ -124,6 +151,7 @@ pub fn run(
     file: &str,
     input: Option<usize>,
     vtol: f64,
+    corner: Corner,
     json: bool,
     plot_stem: Option<&str>,
     out: &mut impl Write,
@@ -171,8 +199,15 @@ pub fn run(
                     method: m.method.name(),
                 })
                 .collect(),
-            recommended: &rec.recommended,
-            shapers: &rec.shapers,
+            recommended: Figured::of(&rec.recommended, corner)?,
+            shapers: rec
+                .shapers
+                .iter()
+                .map(|c| Figured::of(c, corner))
+                .collect::<Result<_, _>>()?,
+            accel: corner.accel,
+            scv: corner.scv,
+            target_smoothing: corner.smoothing,
         };
         jm::json::write(out, &doc)?;
         return Ok(ExitCode::SUCCESS);
@@ -225,6 +260,17 @@ pub fn run(
         .map(|(t, a)| format!("{}: {}", g(*t), g(*a)))
         .collect();
     writeln!(out, "impulses (time: amplitude): {}", imp.join(", ")).map_err(io)?;
+    let fig = Figured::of(r, corner)?;
+    writeln!(
+        out,
+        "smoothing {} at accel {}, scv {}; max_accel {} for smoothing {}",
+        g(fig.smoothing),
+        g(corner.accel),
+        g(corner.scv),
+        fig.max_accel.map_or_else(|| "inf".to_string(), g),
+        g(corner.smoothing)
+    )
+    .map_err(io)?;
     writeln!(
         out,
         "{:<36} {:>10} {:>12} {:>12} {:>8}",

@@ -185,7 +185,24 @@ pub fn run(a: &ShapersArgs, out: &mut impl Write) -> Result<ExitCode, String> {
         ));
     }
     if let Some(file) = &a.identify {
-        return crate::identify::run(file, a.input_column, a.vtol, a.json, a.plot.as_deref(), out);
+        let corner = jm::shaper::Corner {
+            accel: positive("--accel", a.accel)?,
+            scv: if a.scv == 0. {
+                0.
+            } else {
+                positive("--scv", a.scv)?
+            },
+            smoothing: positive("--smoothing", a.smoothing)?,
+        };
+        return crate::identify::run(
+            file,
+            a.input_column,
+            a.vtol,
+            corner,
+            a.json,
+            a.plot.as_deref(),
+            out,
+        );
     }
     let period = a.period.ok_or("give --period or --identify")?;
     let mode = Mode {
