@@ -206,6 +206,22 @@ fn cubic(c: [f64; 4], z: f64) -> f64 {
     ((c[3] * z + c[2]) * z + c[1]) * z + c[0]
 }
 
+/// At damping `z` (period 1): jm's `design`, and the shaper of a published
+/// fit whose times `t` and amplitudes `a` are cubics in the damping.
+fn design_and_fit(design: Design, t: &[[f64; 4]], a: &[[f64; 4]], z: f64) -> (Shaper, Shaper) {
+    let s = Shaper::design(
+        design,
+        Mode {
+            period: 1.0,
+            zeta: z,
+        },
+    )
+    .unwrap();
+    let kt: Vec<f64> = t.iter().map(|c| cubic(*c, z)).collect();
+    let ka: Vec<f64> = a.iter().map(|c| cubic(*c, z)).collect();
+    (s, Shaper::from_impulses(&kt, &ka).unwrap())
+}
+
 /// Klipper's published 2-hump EI (5%), its cubic fits in the damping of
 /// each impulse's time in undamped periods and its amplitude (normalised
 /// here). Over the fit's range, zeta 0 to 0.3, jm's design is within the
@@ -230,17 +246,7 @@ fn two_hump_ei_is_klippers_published_fit() {
     let (mut da, mut dt) = (0f64, 0f64);
     for k in 0..=30 {
         let z = k as f64 / 100.;
-        let s = Shaper::design(
-            Design::TwoHumpEi { vtol: 0.05 },
-            Mode {
-                period: 1.0,
-                zeta: z,
-            },
-        )
-        .unwrap();
-        let kt: Vec<f64> = t.iter().map(|c| cubic(*c, z)).collect();
-        let ka: Vec<f64> = a.iter().map(|c| cubic(*c, z)).collect();
-        let fit = Shaper::from_impulses(&kt, &ka).unwrap();
+        let (s, fit) = design_and_fit(Design::TwoHumpEi { vtol: 0.05 }, &t, &a, z);
         for (x, y) in s.amplitudes().iter().zip(fit.amplitudes()) {
             da = da.max((x - y).abs());
         }
@@ -276,17 +282,7 @@ fn three_hump_ei_is_klippers_published_fit() {
     ];
     for k in 0..=20 {
         let z = k as f64 / 100.;
-        let s = Shaper::design(
-            Design::ThreeHumpEi { vtol: 0.05 },
-            Mode {
-                period: 1.0,
-                zeta: z,
-            },
-        )
-        .unwrap();
-        let kt: Vec<f64> = t.iter().map(|c| cubic(*c, z)).collect();
-        let ka: Vec<f64> = a.iter().map(|c| cubic(*c, z)).collect();
-        let fit = Shaper::from_impulses(&kt, &ka).unwrap();
+        let (s, fit) = design_and_fit(Design::ThreeHumpEi { vtol: 0.05 }, &t, &a, z);
         for (x, y) in s.amplitudes().iter().zip(fit.amplitudes()) {
             assert!((x - y).abs() < 1e-3, "{z}: {x} {y}");
         }
