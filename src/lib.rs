@@ -30,8 +30,9 @@
 //! # Ok::<(), jm::Error>(())
 //! ```
 //!
-//! Where this port differs from the 1999 listing, SPEC.md wins and the
-//! difference is documented on the item concerned (TylerC's mean
+//! Where this port differs from the 1999 listing (whose scan lost or
+//! garbled parts), it follows the memo's prose, and the difference is
+//! documented on the item concerned (TylerC's mean
 //! acceleration, TylerC's real-velocity check, the Posicast bisector sign).
 
 #![deny(unsafe_code)]

@@ -1,6 +1,6 @@
 //! The jm error codes: one Rust type, one-to-one with the C `enum jmErrorCodes`.
 //!
-//! Every value of the legacy enumeration (memo Appendix B, SPEC §1) is a variant
+//! Every value of the legacy enumeration (memo Appendix B) is a variant
 //! here, with the same number ([`Error::code`]) and the same `jmStrError` text
 //! ([`Error::message`], also the `Display` text). This module is the only place
 //! the numbers and messages are written down: the C layer, the printers and the

@@ -357,7 +357,7 @@ fn positive_finite(x: f64) -> bool {
 }
 
 /// E2–E7 (E22–E27) and, for Posicast, E28–E29: `dt`, `v_max`, `a_max`,
-/// `v0`, `vf`, `af` (`>= a_max` refused for TylerC, SPEC §2), `P`, `zeta`,
+/// `v0`, `vf`, `af` (`>= a_max` refused for TylerC: its mean acceleration would not be positive), `P`, `zeta`,
 /// with the entry point's codes.
 pub(crate) fn early_checks(entry: Family, tyler_c: bool, dt: f64, m: &Move) -> Result<(), Error> {
     if !positive_finite(dt) {

@@ -39,7 +39,7 @@ pub enum Profile {
     SvH4 = 4,
     /// TylerA in TylerC's frame accelerating with the target (`af != 0`):
     /// the constant profile's counterpart of TylerC, which the memo says
-    /// "obviously we need" (issue 15). Rust and the command line only: the
+    /// "obviously we need". Rust and the command line only: the
     /// C `enum jmFunct` keeps the memo's five.
     TylerAC = 5,
 }
@@ -179,11 +179,11 @@ impl Profile {
         matches!(self, Profile::TylerC | Profile::TylerAC)
     }
 
-    /// Mean acceleration `am` over regions 1 and 3 (memo Step 4, SPEC §2).
+    /// Mean acceleration `am` over regions 1 and 3 (memo Step 4).
     ///
-    /// TylerC uses `(a_max - |af|)/2`, not the listing's `a_max - |af|/2`
-    /// (see SPEC §2): its real acceleration `a1*(1 - cos) + af` then peaks at
-    /// exactly `a_max`, and at `af = 0` it is TylerB.
+    /// TylerC uses `(a_max - |af|)/2`, not the scanned listing's
+    /// `a_max - |af|/2`: its real acceleration `a1*(1 - cos) + af` then
+    /// peaks at exactly `a_max`, and at `af = 0` it is TylerB.
     ///
     /// ```
     /// use jm::Profile;
