@@ -160,10 +160,10 @@ fn capi() {
         "src/ffi/mod.rs",
         "src/ffi/types.rs",
         "build.rs",
-        "src/tools/hirdls/table.rs",
-        "src/tools/hirdls/config.rs",
-        "src/tools/hirdls/interp.rs",
-        "src/tools/hirdls/report.rs",
+        "crates/jm-hirdls/src/table.rs",
+        "crates/jm-hirdls/src/config.rs",
+        "crates/jm-hirdls/src/interp.rs",
+        "crates/jm-hirdls/src/report.rs",
     ] {
         println!("cargo:rerun-if-changed={f}");
     }
@@ -184,10 +184,10 @@ fn capi() {
             "cbindgen-hirdls.toml",
             &[
                 "src/ffi/hirdls.rs",
-                "src/tools/hirdls/table.rs",
-                "src/tools/hirdls/config.rs",
-                "src/tools/hirdls/interp.rs",
-                "src/tools/hirdls/report.rs",
+                "crates/jm-hirdls/src/table.rs",
+                "crates/jm-hirdls/src/config.rs",
+                "crates/jm-hirdls/src/interp.rs",
+                "crates/jm-hirdls/src/report.rs",
             ][..],
         ),
     ];

@@ -4,13 +4,23 @@
 //! Trajectory Generator in C"): Tyler's three-region trajectories with five
 //! acceleration profiles ([`Profile`]), the fastest-time binary search, the
 //! piecewise-parabolic (PVA) tables with extrapolating evaluation, and Smith's
-//! half-cycle Posicast vibration cancelling ([`Posicast`]).
+//! half-cycle Posicast vibration cancelling ([`Posicast`]); with the HIRDLS
+//! scan-mirror algorithms ([`hirdls`]) and the memo's spring-mass simulator
+//! ([`sim`]).
 //!
-//! The safe core is plain data in, plain data out. The C ABI of the original
-//! (`jmInclude.h`, `-ljm`) lives in a hidden `ffi` module (feature `capi`),
-//! not part of the Rust API, and only checks, converts and delegates. Feature `serde` derives
-//! Serialize/Deserialize on the public data types; `cli` builds the `jm`
-//! command line.
+//! This crate is the front door: it re-exports the products, each a crate of
+//! its own, so the compiler keeps them apart:
+//!
+//! - `jm-core` — the trajectories (everything at this crate's root); no
+//!   `unsafe`, and no C, command-line or HIRDLS dependency;
+//! - `jm-hirdls` — [`hirdls`], built on `jm-core`'s public API;
+//! - `jm-sim` — [`sim`] and [`identify`], likewise.
+//!
+//! The C ABI of the original (`jmInclude.h`, `-ljm`) lives here, in a hidden
+//! `ffi` module (feature `capi`), not part of the Rust API; it only checks,
+//! converts and delegates, through the same public API. Feature `serde`
+//! derives Serialize/Deserialize on the public data types, `json` adds the
+//! JSON helpers, and `cli` builds the `jm` command line.
 //!
 //! ```
 //! use jm::{Generator, Move, Profile};
@@ -32,8 +42,8 @@
 //!
 //! Where this port differs from the 1999 listing (whose scan lost or
 //! garbled parts), it follows the memo's prose, and the difference is
-//! documented on the item concerned (TylerC's mean
-//! acceleration, TylerC's real-velocity check, the Posicast bisector sign).
+//! documented on the item concerned (TylerC's mean acceleration, TylerC's
+//! real-velocity check, the Posicast bisector sign).
 
 #![deny(unsafe_code)]
 #![deny(unsafe_op_in_unsafe_fn)]
@@ -42,48 +52,24 @@
 // fails every check instead of slipping through one.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
-// The layers, each importing only from those above it in this list (see
-// ARCHITECTURE.md; `tests/layers.rs` checks it). The folders are private and
-// their modules are re-exported here, so the public paths stay `jm::solve`,
-// `jm::table`, ...
-mod model;
-pub use model::{error, header, problem, profile, shaper};
-mod solver;
-pub use solver::{closed, posicast, search, solve};
-mod output;
-pub use output::{print, table};
-mod tools;
-pub mod trajectory;
-#[cfg(feature = "cli")]
-pub use tools::json;
-pub use tools::{demo, hirdls, identify, sim};
+#[doc(inline)]
+pub use jm_core::*;
+#[doc(inline)]
+pub use jm_hirdls as hirdls;
+#[doc(inline)]
+pub use jm_sim as sim;
+#[doc(inline)]
+pub use jm_sim::identify;
 
-/// The C ABI (`jmInclude.h`, `hirdls.h`): not part of the Rust API (hidden
-/// from the docs and free to change with the C side); Rust programs use the
-/// types above.
+/// The C ABI (`jmInclude.h`, `hirdls.h`, `jmShaper.h`): not part of the Rust
+/// API (hidden from the docs and free to change with the C side); Rust
+/// programs use the types above.
 #[cfg(feature = "capi")]
 #[allow(unsafe_code)]
 #[doc(hidden)]
 pub mod ffi;
 
-pub use error::{Error, Family};
-
 /// The README's Rust examples run as doctests, so they stay true.
 #[cfg(doctest)]
 #[doc = include_str!("../README.md")]
 struct ReadmeDoctests;
-pub use posicast::Posicast;
-pub use profile::Profile;
-pub use solve::Solution;
-pub use table::{Pva, TableRef};
-pub use trajectory::{
-    Axis, AxisHeader, Generator, Header, Move, Row, Timing, Trajectory, MAX_AXES,
-};
-
-/// The seeded generator of the crate's randomised unit tests: the one the
-/// integration tests and benches use (`tests/common/rng.rs`).
-#[cfg(test)]
-#[path = "../tests/common/rng.rs"]
-mod test_rng;
-#[cfg(test)]
-pub(crate) use test_rng::Rng as TestRng;

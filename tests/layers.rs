@@ -10,6 +10,10 @@
 use std::collections::BTreeSet;
 use std::path::Path;
 
+/// The core crate's sources: the other products are crates of their own,
+/// which the compiler keeps to the core's public API.
+const CORE: &str = "crates/jm-core/src";
+
 /// The layers, bottom first, and the modules of each in their allowed order.
 const LAYERS: &[(&str, &[&str])] = &[
     (
@@ -18,8 +22,8 @@ const LAYERS: &[(&str, &[&str])] = &[
     ),
     ("solver", &["solve", "posicast", "closed", "search"]),
     ("output", &["table", "sweep", "shaped", "print"]),
-    ("api", &["trajectory"]),
-    ("tools", &["json", "demo", "sim", "hirdls", "identify"]),
+    ("api", &["pipeline", "trajectory"]),
+    ("tools", &["json", "demo"]),
 ];
 
 /// The crate root's re-exported items, by the module that defines them.
@@ -43,7 +47,7 @@ const ITEMS: &[(&str, &str)] = &[
 ];
 
 /// The folders that only group modules (`crate::solver::closed` is `closed`).
-const FOLDERS: &[&str] = &["model", "solver", "output", "tools"];
+const FOLDERS: &[&str] = &["model", "solver", "output"];
 
 /// `(layer, position in layer)` of a module.
 fn rank(module: &str) -> Option<(usize, usize)> {
@@ -120,7 +124,7 @@ fn rust_files(dir: &Path, out: &mut Vec<std::path::PathBuf>) {
 /// The module a library file belongs to (`src/tools/hirdls/safing.rs` is
 /// `hirdls`), or `None` for the crate root, the C layer and the binaries.
 fn module_of(path: &Path) -> Option<String> {
-    let rel = path.strip_prefix("src").unwrap();
+    let rel = path.strip_prefix(CORE).unwrap();
     let parts: Vec<&str> = rel.iter().map(|s| s.to_str().unwrap()).collect();
     match parts.as_slice() {
         ["lib.rs"] | ["ffi", ..] | ["bin", ..] | [_, "mod.rs"] => None,
@@ -136,7 +140,7 @@ fn module_of(path: &Path) -> Option<String> {
 #[test]
 fn every_library_module_imports_downward_only() {
     let mut files = Vec::new();
-    rust_files(Path::new("src"), &mut files);
+    rust_files(Path::new(CORE), &mut files);
     files.sort();
     let mut checked = 0;
     let mut wrong = Vec::new();

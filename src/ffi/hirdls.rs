@@ -950,6 +950,8 @@ fn safing(p: &h::SafingPlan) -> HirdlsSafing {
             h::SafingMethod::Retimed => 1,
             h::SafingMethod::BrakeFirst => 2,
             h::SafingMethod::EStop => 3,
+            // A method added to the Rust enum later has no C number yet.
+            _ => -1,
         },
         within_limits: c_int::from(p.within_limits),
         limit_axis: p

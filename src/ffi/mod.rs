@@ -45,8 +45,8 @@ pub use types::{
 };
 use types::{AlocMode, PublicMode};
 
+use crate::pipeline::{Built, Sink, Spec};
 use crate::search::SearchRule;
-use crate::trajectory::{Built, Sink, Spec};
 use crate::{Error, Family, Move, Posicast, Profile, Timing};
 use std::ffi::CStr;
 use std::mem::MaybeUninit;

@@ -3,8 +3,8 @@
 
 use crate::error::Error;
 use crate::header::{AxisHeader, Header};
+use crate::pipeline::Built;
 use crate::table::{Ends, Grid, TableRef};
-use crate::trajectory::Built;
 use std::os::raw::c_int;
 use std::ptr;
 

@@ -1,0 +1,601 @@
+//! What a problem is: one axis's [`Move`], the Posicast mode it may
+//! cancel, the numeric domain, and the checks of every input in the memo's
+//! order (the first step of the data path, before anything is solved).
+//!
+//! Layer 1 (the model): uses only [`crate::error`] and [`crate::profile`].
+
+use crate::error::{Error, Family};
+use crate::profile::Profile;
+use std::f64::consts::PI;
+
+/// The most axes one trajectory may have (`MAXNAXES`).
+///
+/// ```
+/// use jm_core::{Error, Generator, Move, Profile, MAX_AXES};
+/// let m = Move::new(0.0, 1.0, 0.67, 0.2);
+/// assert!(Generator::new(Profile::TylerA, 0.1).axes([m; MAX_AXES]).fastest().is_ok());
+/// let seven = Generator::new(Profile::TylerA, 0.1).axes([m; MAX_AXES + 1]);
+/// assert_eq!(seven.fastest_time(), Err(Error::CNAxesError));
+/// ```
+pub const MAX_AXES: usize = 6;
+
+/// Tolerance on `T/dt` being a whole number (the memo's `eps = 1e-8`).
+///
+/// ```
+/// use jm_core::{trajectory::T_MULTIPLE_EPS, Error, Generator, Move, Profile};
+/// let g = Generator::new(Profile::TylerA, 1.0).axis(Move::new(0.0, 1.0, 0.67, 0.2));
+/// assert!(g.with_duration(5.0 + T_MULTIPLE_EPS / 2.0).is_ok()); // 5 steps, within eps
+/// assert_eq!(g.with_duration(5.0 + 10.0 * T_MULTIPLE_EPS).unwrap_err(), Error::CBadTError);
+/// ```
+pub const T_MULTIPLE_EPS: f64 = 1e-8;
+
+/// The numeric domain: every input value (positions, velocities,
+/// accelerations, limits, `dt`, `tf`, the Posicast period and damping) is 0
+/// or has a magnitude in `[DOMAIN_MIN, DOMAIN_MAX]`.
+///
+/// Inside it no product or quotient of the solver's intermediate values can
+/// overflow or lose itself in the subnormals, so every trajectory it returns
+/// is finite and within its bounds. A value outside it is refused with
+/// [`Error::Failed`] (C: `jmFailed`, "Specified
+/// trajectory is not feasible"); [`out_of_domain`] names the value. The 1999
+/// code had no such check: at `|p| ~ 1e308` it returned NaN rows, and at
+/// `1e-170` a wrong `T`, both as success.
+///
+/// ```
+/// use jm_core::trajectory::{in_domain, DOMAIN_MAX};
+/// assert!(in_domain(DOMAIN_MAX) && in_domain(-DOMAIN_MAX) && !in_domain(2.0 * DOMAIN_MAX));
+/// ```
+pub const DOMAIN_MAX: f64 = 1e100;
+
+/// The smallest non-zero magnitude in the numeric domain ([`DOMAIN_MAX`]).
+///
+/// ```
+/// use jm_core::trajectory::{in_domain, DOMAIN_MIN};
+/// assert!(in_domain(DOMAIN_MIN) && !in_domain(DOMAIN_MIN / 2.0) && in_domain(0.0));
+/// ```
+pub const DOMAIN_MIN: f64 = 1e-100;
+
+/// Whether `x` is in the numeric domain: 0, or finite with a magnitude in
+/// `[DOMAIN_MIN, DOMAIN_MAX]`.
+///
+/// ```
+/// use jm_core::trajectory::in_domain;
+/// assert!(in_domain(0.0) && in_domain(-3.5) && in_domain(1e100));
+/// assert!(!in_domain(1e308) && !in_domain(1e-170) && !in_domain(f64::NAN));
+/// ```
+#[must_use]
+#[inline]
+pub fn in_domain(x: f64) -> bool {
+    outside_domain(x) >> 63 == 0
+}
+
+/// A word whose top bit is set exactly when `x` is outside the numeric
+/// domain ([`in_domain`]), so that the OR over many values tests them all
+/// at once, without a branch.
+///
+/// On the bits `a` of `|x|` (`a < 2^63`), whose order is that of the
+/// magnitudes (NaN and infinity above every finite value): `hi - a` is
+/// negative above DOMAIN_MAX, and `(a - lo) ^ (a - 1)` is negative exactly
+/// for `0 < a < lo` (then `a - lo < 0 <= a - 1`).
+#[inline(always)]
+fn outside_domain(x: f64) -> u64 {
+    let a = x.to_bits() & !(1 << 63);
+    let (lo, hi) = (DOMAIN_MIN.to_bits(), DOMAIN_MAX.to_bits());
+    hi.wrapping_sub(a) | (a.wrapping_sub(lo) ^ a.wrapping_sub(1))
+}
+
+/// The first input outside the numeric domain ([`DOMAIN_MAX`]), by name
+/// (`"dt"`, `"tf"`, `"axis 1 p0"`, `"axis 0 period"`, …), or `None`.
+///
+/// ```
+/// use jm_core::{trajectory::out_of_domain, Move};
+/// let ok = Move::new(0.0, 1.0, 0.67, 0.2);
+/// assert_eq!(out_of_domain(0.1, 0.0, &[ok]), None);
+/// let far = Move::new(1e308, -1e308, 0.67, 0.2);
+/// assert_eq!(out_of_domain(0.1, 0.0, &[ok, far]), Some("axis 1 p0".to_string()));
+/// ```
+#[must_use]
+pub fn out_of_domain(dt: f64, tf: f64, axes: &[Move]) -> Option<String> {
+    for (name, x) in [("dt", dt), ("tf", tf)] {
+        if !in_domain(x) {
+            return Some(name.into());
+        }
+    }
+    for (i, m) in axes.iter().enumerate() {
+        let (period, zeta) = m.posicast.map_or((0., 0.), |p| (p.period, p.zeta));
+        for (name, x) in [
+            ("p0", m.p0),
+            ("v0", m.v0),
+            ("pf", m.pf),
+            ("vf", m.vf),
+            ("af", m.af),
+            ("v_max", m.v_max),
+            ("a_max", m.a_max),
+            ("period", period),
+            ("zeta", zeta),
+        ] {
+            if !in_domain(x) {
+                return Some(format!("axis {i} {name}"));
+            }
+        }
+    }
+    None
+}
+
+/// One axis's move: start state, target, limits and optional Posicast mode.
+///
+/// The target is `(pf, vf, af)`: at the end of the motion when the
+/// generator's `tf` is 0, otherwise a moving target that is at `pf` with
+/// velocity `vf` and acceleration `af` at time `tf` (memo §2.1). `af != 0`
+/// with `tf == 0` needs [`Profile::TylerC`].
+///
+/// ```
+/// let m = jm_core::Move::new(0.0, 1.0, 0.67, 0.2).velocities(0.0, 0.01).posicast(1.0, 0.0);
+/// assert_eq!(m.vf, 0.01);
+/// assert_eq!(m.posicast.unwrap().period, 1.0);
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct Move {
+    /// Initial position.
+    pub p0: f64,
+    /// Initial velocity.
+    pub v0: f64,
+    /// Final (target) position.
+    pub pf: f64,
+    /// Final (target) velocity.
+    pub vf: f64,
+    /// Final (target) acceleration.
+    pub af: f64,
+    /// Velocity limit (symmetric, `> 0`).
+    pub v_max: f64,
+    /// Acceleration limit (symmetric, `> 0`).
+    pub a_max: f64,
+    /// The resonant mode to cancel, if any.
+    pub posicast: Option<Posicast>,
+}
+
+impl Move {
+    /// A rest-to-rest move from `p0` to `pf` within `v_max` and `a_max`.
+    ///
+    /// ```
+    /// let m = jm_core::Move::new(2.0, 3.0, 1.0, 0.5);
+    /// assert_eq!((m.v0, m.vf, m.af), (0.0, 0.0, 0.0));
+    /// ```
+    #[must_use]
+    pub fn new(p0: f64, pf: f64, v_max: f64, a_max: f64) -> Move {
+        Move {
+            p0,
+            v0: 0.,
+            pf,
+            vf: 0.,
+            af: 0.,
+            v_max,
+            a_max,
+            posicast: None,
+        }
+    }
+
+    /// Sets the initial and final velocities.
+    ///
+    /// ```
+    /// assert_eq!(jm_core::Move::new(0.0, 1.0, 1.0, 1.0).velocities(0.1, 0.2).v0, 0.1);
+    /// ```
+    #[must_use]
+    pub fn velocities(self, v0: f64, vf: f64) -> Move {
+        Move { v0, vf, ..self }
+    }
+
+    /// Sets the final acceleration (TylerC, or a moving target with `tf != 0`).
+    ///
+    /// ```
+    /// assert_eq!(jm_core::Move::new(0.0, 1.0, 1.0, 1.0).final_accel(0.015).af, 0.015);
+    /// ```
+    #[must_use]
+    pub fn final_accel(self, af: f64) -> Move {
+        Move { af, ..self }
+    }
+
+    /// Cancels a resonant mode of period `period` and damping ratio `zeta`
+    /// with Posicast.
+    ///
+    /// ```
+    /// assert!(jm_core::Move::new(0.0, 1.0, 1.0, 1.0).posicast(1.0, 0.05).posicast.is_some());
+    /// ```
+    #[must_use]
+    pub fn posicast(self, period: f64, zeta: f64) -> Move {
+        Move {
+            posicast: Some(Posicast { period, zeta }),
+            ..self
+        }
+    }
+
+    /// The mode this axis cancels: its Posicast parameters when the period
+    /// is above zero (`P = 0` turns Posicast off for the axis, memo §3.1).
+    /// This is the one rule for "is this axis shaped"; which entry point's
+    /// codes the checks give is [`entry_family`].
+    pub(crate) fn cancelled_mode(&self) -> Option<&Posicast> {
+        self.posicast.as_ref().filter(|p| p.period > 0.)
+    }
+}
+
+/// The resonant mode a Posicast trajectory cancels: period `P` and damping
+/// ratio `zeta`. A period of zero turns Posicast off for that axis.
+///
+/// ```
+/// let m = jm_core::Posicast { period: 1.0, zeta: 0.0 };
+/// assert_eq!(m.weights(), (0.5, 0.5));
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct Posicast {
+    /// Period of the resonant mode (same time unit as `dt`).
+    pub period: f64,
+    /// Damping ratio of the mode.
+    pub zeta: f64,
+}
+
+impl Posicast {
+    /// The impulse weights `(A, B)`: `A` for the impulse at `+P/4` (ahead),
+    /// `B = 1 - A` at `-P/4`, with `B/A = exp(-PI*zeta)` (the memo's
+    /// approximation of the exact `exp(-PI*zeta/sqrt(1 - zeta²))`).
+    ///
+    /// ```
+    /// let (a, b) = jm_core::Posicast { period: 1.0, zeta: 0.1 }.weights();
+    /// assert!((b / a - (-std::f64::consts::PI * 0.1).exp()).abs() < 1e-15);
+    /// ```
+    #[must_use]
+    pub fn weights(&self) -> (f64, f64) {
+        let a = 1. / (1. + (-PI * self.zeta).exp());
+        (a, 1.0 - a)
+    }
+
+    /// The lead (`t_before`) and lag (`t_after`): `P/4` rounded up to a whole
+    /// multiple of `dt`.
+    ///
+    /// ```
+    /// let m = jm_core::Posicast { period: 1.0, zeta: 0.0 };
+    /// assert!((m.lead(0.1) - 0.3).abs() < 1e-12);
+    /// ```
+    #[must_use]
+    pub fn lead(&self, dt: f64) -> f64 {
+        ((0.25 * self.period) / dt).ceil() * dt
+    }
+}
+
+/// Checks every input: the axis count, then each axis in turn
+/// ([`validate_axis`]).
+pub(crate) fn validate(
+    entry: Family,
+    profile: Profile,
+    dt: f64,
+    tf: f64,
+    axes: &[Move],
+) -> Result<(), Error> {
+    axis_count(entry, axes)?;
+    axes.iter()
+        .try_for_each(|m| validate_axis(entry, profile, dt, tf, m))
+}
+
+/// 1 to [`MAX_AXES`] axes (E1 / E21), else the entry's `…NAxesError`.
+pub(crate) fn axis_count(entry: Family, axes: &[Move]) -> Result<(), Error> {
+    if axes.is_empty() || axes.len() > MAX_AXES {
+        return Err(entry.n_axes());
+    }
+    Ok(())
+}
+
+/// The memo's checks of one axis, in its order (memo §2.1 E2–E8; §3.1
+/// E22–E29 for Posicast, whose `af != 0` rule comes from the inner
+/// `jmCalcTrajectory`, so after them), then what the memo did not check:
+/// a non-finite position or `tf`, or a value outside the numeric domain, is
+/// [`Error::Failed`]. A NaN or an infinity fails the check it belongs to.
+pub(crate) fn validate_axis(
+    entry: Family,
+    profile: Profile,
+    dt: f64,
+    tf: f64,
+    m: &Move,
+) -> Result<(), Error> {
+    let tyler_c = profile.accelerated_frame();
+    if inputs_ok(tyler_c, dt, tf, m) {
+        return Ok(());
+    }
+    early_checks(entry, tyler_c, dt, m)?;
+    af_nonzero(tyler_c, tf, m)?;
+    finite_in_domain(dt, tf, m)
+}
+
+/// `0` for a finite `x`, NaN for an infinite or NaN one: one subtraction,
+/// where `x.is_finite()` compiles to a dozen integer instructions. So
+/// `zero_if_finite(x) == 0.` is `x.is_finite()`, and a sum of them is 0
+/// exactly when every term is finite.
+#[inline(always)]
+#[allow(clippy::eq_op)] // x - x is the point: 0, or NaN for a non-finite x
+#[doc(hidden)]
+pub fn zero_if_finite(x: f64) -> f64 {
+    x - x
+}
+
+/// Whether one axis passes every check of [`early_checks`], [`af_nonzero`]
+/// and [`finite_in_domain`]: exactly their conjunction, computed at once
+/// and without a branch per value, so that good input (the usual case)
+/// costs a few dozen instructions, and only bad input runs the checks in
+/// the memo's order (which then find its first fault).
+///
+/// `|x|` is in the domain exactly when `|x| <= DOMAIN_MAX` (false for NaN)
+/// and not `0 < |x| < DOMAIN_MIN`, which is [`in_domain`]. (It must be
+/// given values in registers: read from a copy just stored, its wide loads
+/// wait for the narrow stores.)
+#[inline(always)]
+#[doc(hidden)]
+pub fn inputs_ok(tyler_c: bool, dt: f64, tf: f64, m: &Move) -> bool {
+    let (period, zeta) = m.posicast.map_or((0., 0.), |p| (p.period, p.zeta));
+    let all = [
+        dt, tf, m.p0, m.v0, m.pf, m.vf, m.af, m.v_max, m.a_max, period, zeta, 0.,
+    ];
+    let out = all.into_iter().fold(0, |bad, x| bad | outside_domain(x)) >> 63 != 0;
+    let af_ok = if tyler_c {
+        m.af.abs() < m.a_max
+    } else {
+        m.af.abs() <= m.a_max
+    };
+    !out & (dt > 0.)
+        & (m.v_max > 0.)
+        & (m.a_max > 0.)
+        & (m.v0.abs() <= m.v_max)
+        & (m.vf.abs() <= m.v_max)
+        & af_ok
+        & (period >= 0.)
+        & (zeta >= 0.)
+        & (tf != 0. || m.af == 0. || tyler_c)
+}
+
+/// `0 < x < ∞` (NaN is not). (Only bad input reaches the ordered checks;
+/// good input passes [`inputs_ok`].)
+#[inline(always)]
+fn positive_finite(x: f64) -> bool {
+    x > 0. && x < f64::INFINITY
+}
+
+/// E2–E7 (E22–E27) and, for Posicast, E28–E29: `dt`, `v_max`, `a_max`,
+/// `v0`, `vf`, `af` (`>= a_max` refused for TylerC: its mean acceleration would not be positive), `P`, `zeta`,
+/// with the entry point's codes.
+#[doc(hidden)]
+pub fn early_checks(entry: Family, tyler_c: bool, dt: f64, m: &Move) -> Result<(), Error> {
+    if !positive_finite(dt) {
+        return Err(entry.neg_dt());
+    }
+    if !positive_finite(m.v_max) {
+        return Err(entry.neg_vmax());
+    }
+    if !positive_finite(m.a_max) {
+        return Err(entry.neg_amax());
+    }
+    if !(m.v0.abs() <= m.v_max) {
+        return Err(entry.v0_big());
+    }
+    if !(m.vf.abs() <= m.v_max) {
+        return Err(entry.vf_big());
+    }
+    let af_ok = if tyler_c {
+        m.af.abs() < m.a_max
+    } else {
+        m.af.abs() <= m.a_max
+    };
+    if !af_ok {
+        return Err(entry.af_big());
+    }
+    if let Some(pc) = &m.posicast {
+        if !(pc.period >= 0. && pc.period < f64::INFINITY) {
+            return Err(Error::PNegP0Error);
+        }
+        if !(pc.zeta >= 0. && pc.zeta < f64::INFINITY) {
+            return Err(Error::PNegZetaError);
+        }
+    }
+    Ok(())
+}
+
+/// E8: a final acceleration needs a moving target (`tf != 0`) or TylerC;
+/// always `jmcAfNonzeroError` (Posicast hands it to `jmCalcTrajectory`).
+#[doc(hidden)]
+pub fn af_nonzero(tyler_c: bool, tf: f64, m: &Move) -> Result<(), Error> {
+    if tf == 0. && m.af != 0. && !tyler_c {
+        return Err(Error::CAfNonzeroError);
+    }
+    Ok(())
+}
+
+/// Finite positions and `tf`, and every value in the numeric domain, else
+/// [`Error::Failed`].
+#[inline]
+#[doc(hidden)]
+pub fn finite_in_domain(dt: f64, tf: f64, m: &Move) -> Result<(), Error> {
+    // The earlier checks left the signs and the limits' finiteness; the
+    // domain test refuses infinities and NaN too (`out_of_domain` names
+    // the value; this is the same test, unnamed). All eleven at once: a
+    // fold with `&` has no branch per value.
+    let (period, zeta) = m.posicast.map_or((0., 0.), |p| (p.period, p.zeta));
+    let all = [
+        dt, tf, m.p0, m.v0, m.pf, m.vf, m.af, m.v_max, m.a_max, period, zeta,
+    ];
+    if !all.iter().fold(true, |ok, &x| ok & in_domain(x)) {
+        return Err(Error::Failed);
+    }
+    Ok(())
+}
+
+/// The codes of an axis's later faults (its `T`, its search, its
+/// columns): Posicast's where its mode is cancelled (`P > 0`), else
+/// `jmCalcTrajectory`'s, which the memo hands `P = 0` to.
+pub(crate) fn late_family(m: &Move) -> Family {
+    if m.cancelled_mode().is_some() {
+        Family::Posicast
+    } else {
+        Family::Calc
+    }
+}
+
+/// `n_T` for a specified total time: a positive whole multiple of `dt`
+/// within [`T_MULTIPLE_EPS`] (or, for large multiples, within the rounding
+/// of `k*dt/dt`: 4 ulps of `n`), and small enough for the C struct's `int`.
+#[doc(hidden)]
+pub fn steps(family: Family, t_total: f64, dt: f64) -> Result<usize, Error> {
+    let n = t_total / dt;
+    let tol = T_MULTIPLE_EPS.max(4. * f64::EPSILON * n.abs());
+    if !(t_total > 0. && n.is_finite() && (n - n.round()).abs() <= tol && n.round() >= 1.) {
+        return Err(family.bad_t());
+    }
+    if n.round() > f64::from(i32::MAX) {
+        return Err(family.p_aloc());
+    }
+    Ok(n.round() as usize)
+}
+
+/// The entry point whose codes the input checks give: `jmPosicastTrajectory`'s
+/// (`jmp…`) once any axis carries Posicast parameters, even with `P = 0`
+/// (the C `jmPosicastTrajectory` gives every axis some), else
+/// `jmCalcTrajectory`'s. Which axes are shaped is [`Move::cancelled_mode`].
+pub(crate) fn entry_family(axes: &[Move]) -> Family {
+    if axes.iter().any(|m| m.posicast.is_some()) {
+        Family::Posicast
+    } else {
+        Family::Calc
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn zero_if_finite_is_is_finite() {
+        for x in [
+            0.,
+            -0.,
+            1.,
+            -1e308,
+            f64::MAX,
+            f64::MIN,
+            f64::MIN_POSITIVE,
+            5e-324,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::NAN,
+        ] {
+            assert_eq!(zero_if_finite(x) == 0., x.is_finite(), "{x}");
+        }
+    }
+
+    /// `in_domain` is the domain's definition, `|x| <= DOMAIN_MAX` and not
+    /// `0 < |x| < DOMAIN_MIN`, at its ends, beside them and beyond.
+    #[test]
+    fn in_domain_is_the_definition() {
+        let up = |x: f64| f64::from_bits(x.to_bits() + 1);
+        let down = |x: f64| f64::from_bits(x.to_bits() - 1);
+        for x in [
+            0.,
+            -0.,
+            1.,
+            DOMAIN_MIN,
+            up(DOMAIN_MIN),
+            down(DOMAIN_MIN),
+            DOMAIN_MAX,
+            up(DOMAIN_MAX),
+            down(DOMAIN_MAX),
+            5e-324,
+            f64::MIN_POSITIVE,
+            f64::MAX,
+            f64::INFINITY,
+            f64::NAN,
+        ] {
+            for x in [x, -x] {
+                let a = x.abs();
+                let want = a <= DOMAIN_MAX && !(a > 0. && a < DOMAIN_MIN);
+                assert_eq!(in_domain(x), want, "{x:e}");
+            }
+        }
+    }
+
+    /// The ordered checks' verdict on one axis.
+    fn ordered(tyler_c: bool, dt: f64, tf: f64, m: &Move) -> bool {
+        early_checks(Family::Calc, tyler_c, dt, m).is_ok()
+            && af_nonzero(tyler_c, tf, m).is_ok()
+            && finite_in_domain(dt, tf, m).is_ok()
+    }
+
+    /// `inputs_ok` is exactly the conjunction of the ordered checks, on
+    /// every field drawn from the boundary values of each check (signed
+    /// zeros, the domain's ends and the doubles beside them, the limits,
+    /// infinities and NaN), 200,000 seeded combinations.
+    #[test]
+    fn the_quick_check_is_the_ordered_checks() {
+        let up = |x: f64| f64::from_bits(x.to_bits() + 1);
+        let down = |x: f64| f64::from_bits(x.to_bits() - 1);
+        let specials = [
+            0.,
+            -0.,
+            1.,
+            -1.,
+            0.2,
+            0.67,
+            -0.67,
+            up(0.67),
+            down(0.2),
+            up(0.2),
+            DOMAIN_MIN,
+            down(DOMAIN_MIN),
+            -DOMAIN_MIN,
+            DOMAIN_MAX,
+            up(DOMAIN_MAX),
+            -DOMAIN_MAX,
+            f64::MIN_POSITIVE,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::NAN,
+            -f64::NAN,
+        ];
+        let mut rng = crate::TestRng::new(8);
+        let (mut agree_ok, mut agree_bad) = (0, 0);
+        for _ in 0..200_000 {
+            // Each field a special value or a plain one, so that a single
+            // fault is common.
+            let mut pick = |plain: f64| {
+                if rng.chance(0.7) {
+                    plain
+                } else {
+                    specials[rng.below(specials.len())]
+                }
+            };
+            let (dt, tf) = (pick(0.1), pick(0.));
+            let mut m = Move::new(pick(0.), pick(1.), pick(0.67), pick(0.2))
+                .velocities(pick(0.1), pick(-0.1));
+            m.af = pick(0.);
+            let pc = Posicast {
+                period: pick(1.),
+                zeta: pick(0.05),
+            };
+            let (with_pc, tyler_c) = (pick(1.) > 0.5, pick(0.) > 0.5);
+            if with_pc {
+                m.posicast = Some(pc);
+            }
+            let want = ordered(tyler_c, dt, tf, &m);
+            assert_eq!(
+                inputs_ok(tyler_c, dt, tf, &m),
+                want,
+                "{tyler_c} {dt} {tf} {m:?}"
+            );
+            if want {
+                agree_ok += 1;
+            } else {
+                agree_bad += 1;
+            }
+        }
+        // Both verdicts well represented.
+        assert!(
+            agree_ok > 10_000 && agree_bad > 10_000,
+            "{agree_ok} {agree_bad}"
+        );
+    }
+}

@@ -1,0 +1,310 @@
+//! The `jmPrintTrajectory` dump (memo §2.2–2.3), to any
+//! [`std::io::Write`].
+//!
+//! The memo's Figure 4 is lost, so the layout is this crate's, fixed by the
+//! golden file `c-tests/expected/jmDemoProgramOut.txt`:
+//!
+//! ```text
+//! jmPrintTrajectory: <label, at most 40 characters>
+//! nAxes=2 n_T=495 dt=0.02 t_first=0
+//! t1=… t2=… t3=…
+//! axis j=0: slowest=1
+//!   v0=… pf=… vf=… af=…
+//!   x=… y=… a1=… v2=… a3=…
+//! axis j=1: …
+//!     j          t  P[0]  V[0]  A[0]  P[1] …
+//!    -1      -0.02  …   (one step before the start, extrapolated)
+//!     0          0  …   (the selected table rows)
+//!   494       9.88  …   (always the last row, j = n_T - 1)
+//!   495        9.9  …   (the end time, extrapolated)
+//! ```
+//!
+//! Numbers are printed like C's `%.10g` (`%g` for times and header values).
+//! Rows: `k_rows` 0 or 1 prints every row; a negative `k_rows` prints the rows
+//! with `j % |k_rows| == 0`; a positive one prints the first and the last
+//! `k_rows` rows.
+//!
+//! Layer 3 (the output): uses [`crate::table`] and [`crate::header`].
+
+use crate::header::{AxisHeader, Header};
+use crate::table::TableRef;
+use std::io::{self, Write};
+
+/// Longest label printed, in characters (the memo's "up to 40 char").
+///
+/// ```
+/// # use jm_core::{Generator, Move, Profile};
+/// let t = Generator::new(Profile::TylerA, 0.1).axis(Move::new(0.0, 1.0, 0.67, 0.2)).fastest()?;
+/// let mut out = Vec::new();
+/// t.print(&mut out, &"x".repeat(100), 1)?;
+/// let text = String::from_utf8(out).unwrap();
+/// assert!(text.contains(&"x".repeat(jm_core::print::MAX_LABEL)));
+/// assert!(!text.contains(&"x".repeat(jm_core::print::MAX_LABEL + 1)));
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
+pub const MAX_LABEL: usize = 40;
+
+/// Formats `x` like C's `printf("%.{prec}g", x)`.
+///
+/// ```
+/// use jm_core::print::fmt_g;
+/// assert_eq!(fmt_g(9.9, 6), "9.9");
+/// assert_eq!(fmt_g(0.000404, 6), "0.000404");
+/// assert_eq!(fmt_g(-4.04e-5, 6), "-4.04e-05");
+/// assert_eq!(fmt_g(104.144423, 10), "104.144423");
+/// assert_eq!(fmt_g(1e20, 6), "1e+20");
+/// assert_eq!(fmt_g(0.0, 6), "0");
+/// ```
+#[must_use]
+pub fn fmt_g(x: f64, prec: usize) -> String {
+    if x.is_nan() {
+        return if x.is_sign_negative() { "-nan" } else { "nan" }.into();
+    }
+    if x.is_infinite() {
+        return if x < 0. { "-inf" } else { "inf" }.into();
+    }
+    let p = prec.max(1);
+    let sci = format!("{:.*e}", p - 1, x);
+    let (mant, exp) = sci.split_once('e').unwrap_or((&sci, "0"));
+    let exp: i32 = exp.parse().unwrap_or(0);
+    let trim = |s: &str| -> String {
+        if s.contains('.') {
+            s.trim_end_matches('0').trim_end_matches('.').to_string()
+        } else {
+            s.to_string()
+        }
+    };
+    if exp < -4 || exp >= p as i32 {
+        let sign = if exp < 0 { '-' } else { '+' };
+        format!("{}e{}{:02}", trim(mant), sign, exp.unsigned_abs())
+    } else {
+        let decimals = (p as i32 - 1 - exp).max(0) as usize;
+        trim(&format!("{x:.decimals$}"))
+    }
+}
+
+/// The longest piece of a user's input an error message quotes, in
+/// characters.
+///
+/// ```
+/// use jm_core::print::{shorten, MAX_QUOTE};
+/// let at_most = "z".repeat(MAX_QUOTE);
+/// assert_eq!(shorten(&at_most), at_most); // quoted whole
+/// assert!(shorten(&"z".repeat(MAX_QUOTE + 1)).ends_with("(81 bytes)"));
+/// ```
+pub const MAX_QUOTE: usize = 80;
+
+/// `s` as an error message quotes it: whole up to [`MAX_QUOTE`] characters,
+/// else its start, an ellipsis and its length (a 50 MB CSV field is not
+/// echoed whole).
+///
+/// ```
+/// use jm_core::print::shorten;
+/// assert_eq!(shorten("x1"), "x1");
+/// let long = "y".repeat(1000);
+/// assert_eq!(shorten(&long), format!("{}... (1000 bytes)", "y".repeat(60)));
+/// ```
+#[must_use]
+pub fn shorten(s: &str) -> String {
+    if s.chars().count() <= MAX_QUOTE {
+        return s.to_string();
+    }
+    let head: String = s.chars().take(60).collect();
+    format!("{head}... ({} bytes)", s.len())
+}
+
+fn g(x: f64) -> String {
+    fmt_g(x, 6)
+}
+
+/// Which rows `k_rows` selects out of `n` (memo §2.2–2.3), always with the last.
+///
+/// ```
+/// use jm_core::print::selected_rows;
+/// assert_eq!(selected_rows(5, 0), vec![0, 1, 2, 3, 4]);
+/// assert_eq!(selected_rows(7, -3), vec![0, 3, 6]);
+/// assert_eq!(selected_rows(8, -3), vec![0, 3, 6, 7]);
+/// assert_eq!(selected_rows(10, 2), vec![0, 1, 8, 9]);
+/// ```
+#[must_use]
+pub fn selected_rows(n: usize, k_rows: i32) -> Vec<usize> {
+    rows(n, k_rows).collect()
+}
+
+/// The rows of [`selected_rows`], one at a time (the dump streams them:
+/// no list of `n` indices is built).
+///
+/// ```
+/// assert_eq!(jm_core::print::rows(8, -3).collect::<Vec<_>>(), vec![0, 3, 6, 7]);
+/// assert_eq!(jm_core::print::rows(usize::MAX, 2).take(3).collect::<Vec<_>>(), vec![0, 1, usize::MAX - 2]);
+/// ```
+pub fn rows(n: usize, k_rows: i32) -> impl Iterator<Item = usize> {
+    let k = k_rows.unsigned_abs() as usize;
+    let last = n.checked_sub(1);
+    let keep = move |j: usize| match k_rows {
+        0 | 1 => true,
+        k_rows if k_rows < 0 => j.is_multiple_of(k),
+        _ => j < k || j >= n.saturating_sub(k),
+    };
+    // The positive case jumps the middle instead of testing every row.
+    let head = match k_rows {
+        2.. => k.min(n),
+        _ => n,
+    };
+    let tail_start = match k_rows {
+        2.. => n.saturating_sub(k).max(head),
+        _ => n,
+    };
+    (0..head)
+        .chain(tail_start..n)
+        .filter(move |&j| keep(j))
+        .chain(last.filter(move |&l| !keep(l)))
+}
+
+/// Truncates a label to [`MAX_LABEL`] characters.
+fn label(s: &str) -> &str {
+    s.char_indices().nth(MAX_LABEL).map_or(s, |(i, _)| &s[..i])
+}
+
+/// Writes the dump of a trajectory given as its header and axis views.
+#[doc(hidden)]
+pub fn write<W: Write>(
+    w: &mut W,
+    title: &str,
+    h: &Header,
+    axes: &[(AxisHeader, TableRef<'_>)],
+    k_rows: i32,
+) -> io::Result<()> {
+    writeln!(w, "jmPrintTrajectory: {}", label(title))?;
+    writeln!(
+        w,
+        "nAxes={} n_T={} dt={} t_first={}",
+        axes.len(),
+        h.n_t,
+        g(h.dt),
+        g(h.t_first)
+    )?;
+    writeln!(w, "t1={} t2={} t3={}", g(h.t1), g(h.t2), g(h.t3))?;
+    for (j, (a, _)) in axes.iter().enumerate() {
+        writeln!(w, "axis j={j}: slowest={}", i32::from(a.slowest))?;
+        writeln!(
+            w,
+            "  v0={} pf={} vf={} af={}",
+            g(a.v0),
+            g(a.pf),
+            g(a.vf),
+            g(a.af)
+        )?;
+        writeln!(
+            w,
+            "  x={} y={} a1={} v2={} a3={}",
+            g(a.x),
+            g(a.y),
+            g(a.a1),
+            g(a.v2),
+            g(a.a3)
+        )?;
+    }
+    write!(w, "{:>6} {:>10}", "j", "t")?;
+    for j in 0..axes.len() {
+        for c in ["P", "V", "A"] {
+            write!(w, " {:>17}", format!("{c}[{j}]"))?;
+        }
+    }
+    writeln!(w)?;
+    let row = |w: &mut W, j: i64, t: f64, vals: &mut dyn Iterator<Item = (f64, f64, f64)>| {
+        write!(w, "{j:>6} {:>10}", g(t))?;
+        for (p, v, a) in vals {
+            write!(
+                w,
+                " {:>17} {:>17} {:>17}",
+                fmt_g(p, 10),
+                fmt_g(v, 10),
+                fmt_g(a, 10)
+            )?;
+        }
+        writeln!(w)
+    };
+    let at = |t: f64| {
+        axes.iter()
+            .map(move |(_, tab)| tab.eval(t))
+            .map(|s| (s.p, s.v, s.a))
+    };
+    let t0 = h.t_first;
+    row(w, -1, t0 - h.dt, &mut at(t0 - h.dt))?;
+    for j in rows(h.n_t, k_rows) {
+        let t = t0 + j as f64 * h.dt;
+        let mut entries = axes
+            .iter()
+            .filter_map(|(_, tab)| tab.entry(j))
+            .map(|s| (s.p, s.v, s.a));
+        row(w, j as i64, t, &mut entries)?;
+    }
+    let t_end = t0 + h.n_t as f64 * h.dt;
+    row(w, h.n_t as i64, t_end, &mut at(t_end))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn fmt_g_matches_c_printf() {
+        // Expected strings are what glibc's printf("%g"/"%.10g") prints.
+        let cases: &[(f64, usize, &str)] = &[
+            (0.02, 6, "0.02"),
+            (100000., 6, "100000"),
+            (1000000., 6, "1e+06"),
+            (0.0001, 6, "0.0001"),
+            (0.00001, 6, "1e-05"),
+            (-0.1, 10, "-0.1"),
+            (2.0 / 3.0, 10, "0.6666666667"),
+            (123456789012.0, 10, "1.23456789e+11"),
+            (9.999999, 6, "10"),
+            (-0.0, 6, "-0"),
+        ];
+        for &(x, p, s) in cases {
+            assert_eq!(fmt_g(x, p), s, "{x} %.{p}g");
+        }
+    }
+
+    #[test]
+    fn rows_positive_k_larger_than_table_prints_each_once() {
+        assert_eq!(selected_rows(3, 5), vec![0, 1, 2]);
+        assert_eq!(selected_rows(4, i32::MIN), vec![0, 3]);
+    }
+
+    /// The streamed rows are that selection, written out plainly.
+    #[test]
+    fn rows_match_the_plain_selection() {
+        let plain = |n: usize, k_rows: i32| {
+            let k = k_rows.unsigned_abs() as usize;
+            let mut v: Vec<usize> = (0..n)
+                .filter(|&j| match k_rows {
+                    0 | 1 => true,
+                    k_rows if k_rows < 0 => j.is_multiple_of(k),
+                    _ => j < k || j + k >= n,
+                })
+                .collect();
+            if n > 0 && v.last() != Some(&(n - 1)) {
+                v.push(n - 1);
+            }
+            v
+        };
+        for n in 0..40 {
+            for k in -12..12 {
+                assert_eq!(rows(n, k).collect::<Vec<_>>(), plain(n, k), "{n} {k}");
+            }
+            for k in [i32::MIN, i32::MAX] {
+                assert_eq!(rows(n, k).collect::<Vec<_>>(), plain(n, k), "{n} {k}");
+            }
+        }
+    }
+
+    #[test]
+    fn label_is_cut_at_forty_characters() {
+        let long = "é".repeat(50);
+        assert_eq!(label(&long).chars().count(), 40);
+        assert_eq!(label("short"), "short");
+    }
+}

@@ -1,0 +1,177 @@
+//! The Posicast output as a table sampler (memo Steps 25–26): the inner
+//! trajectory's own PVA table, read at `t ± P/4` and weighted.
+//!
+//! Layer 3 (the output): uses the solver's [`crate::posicast`] problem and
+//! [`crate::table`].
+
+use crate::error::{Error, Family};
+use crate::posicast::{Problem, Shaping};
+use crate::solve::Solution;
+use crate::table::{fit, Columns, Ends, Grid, Sampler, TableRef};
+
+/// A solved inner trajectory and the weights to convolve it with: the
+/// sampler for one Posicast axis.
+#[derive(Debug, Clone)]
+pub(crate) struct Shaped {
+    /// The inner solution (its header values go to the output).
+    pub inner: Solution,
+    /// The inner trajectory's acceleration past its end (the target's).
+    after_end_accel: f64,
+    cols: Columns,
+    t_first: f64,
+    dtp: f64,
+    weights: (f64, f64),
+    quarter: f64,
+}
+
+impl Shaped {
+    /// Builds the inner trajectory for output time `T` (Steps 23–25).
+    pub(crate) fn new(problem: &Problem<'_>, t_total: f64) -> Result<Shaped, Error> {
+        let (q, tq, t_before) = problem.inner_move(t_total)?;
+        let inner = Solution::solve(problem.profile, &q, 0., tq)?;
+        if !problem.reads_within_limit(&q, t_before) {
+            return Err(Error::Failed);
+        }
+        let dtp = problem.dt / 4.;
+        // Tq is a whole multiple of dt, so of dtp; the rounding only absorbs
+        // the floating-point error of the subtraction.
+        let n_q = (tq / dtp).round() as usize;
+        let cols = fit(n_q, 0., dtp, Family::Posicast, &inner)?;
+        Ok(Shaped {
+            inner,
+            after_end_accel: problem.after_end_accel(),
+            cols,
+            t_first: t_before,
+            dtp,
+            weights: problem.pc.weights(),
+            quarter: 0.25 * problem.pc.period,
+        })
+    }
+
+    /// The inner table, in the output's time frame (`t_first = t_before`).
+    pub(crate) fn inner_table(&self) -> TableRef<'_> {
+        TableRef::new(
+            Grid {
+                t_first: self.t_first,
+                dt: self.dtp,
+            },
+            Ends {
+                v0: self.inner.v0,
+                pf: self.inner.pfp,
+                vf: self.inner.vfp,
+                af: self.after_end_accel,
+            },
+            &self.cols.p,
+            &self.cols.v,
+            &self.cols.a,
+        )
+        .expect("the inner table has Tq/dtp >= 1 entries")
+    }
+
+    /// The output position: the weighted sum of the inner table at `t ± P/4`.
+    pub(crate) fn sampler(&self) -> Convolved<'_> {
+        Convolved {
+            q: self.inner_table(),
+            weights: self.weights,
+            quarter: self.quarter,
+        }
+    }
+}
+
+/// The Posicast output `A*q(t + P/4) + B*q(t - P/4)` as a table sampler.
+pub(crate) struct Convolved<'a> {
+    q: TableRef<'a>,
+    weights: (f64, f64),
+    quarter: f64,
+}
+
+impl Sampler for Convolved<'_> {
+    fn position(&self, t: f64) -> f64 {
+        let (a, b) = self.weights;
+        a * self.q.eval(t + self.quarter).p + b * self.q.eval(t - self.quarter).p
+    }
+    fn rise(&self, t: f64, tau: f64) -> f64 {
+        let (a, b) = self.weights;
+        a * self.q.rise(t + self.quarter, tau) + b * self.q.rise(t - self.quarter, tau)
+    }
+}
+
+/// An axis shaped by any shaper, as a table sampler: the inner
+/// solution read at `t + c - τ_i` and weighted ([`Shaping`]). The inner
+/// move is evaluated exactly (not through a table), and past its end it
+/// follows the target, accelerating at `af`.
+#[derive(Debug, Clone)]
+pub(crate) struct ShapedBy {
+    /// The inner solution (its header values go to the output).
+    pub inner: Solution,
+    /// Where the inner move starts and ends, in output time.
+    lead: f64,
+    end: f64,
+    /// The target's acceleration, followed past the end.
+    af: f64,
+    /// `(A_i, c - τ_i)`.
+    reads: Vec<(f64, f64)>,
+}
+
+impl ShapedBy {
+    /// Solves the inner move for output time `T`.
+    pub(crate) fn new(s: &Shaping<'_>, t_total: f64) -> Result<ShapedBy, Error> {
+        let (q, tq) = s.inner_move(t_total).ok_or(Error::Failed)?;
+        let inner = Solution::solve(s.profile, &q, 0., tq)?;
+        if !s.reads_within_limit(&q) {
+            return Err(Error::Failed);
+        }
+        // The lead is the centroid: the reads are at t + c - τ_i.
+        let lead = s.lead;
+        Ok(ShapedBy {
+            inner,
+            lead,
+            end: lead + tq,
+            af: s.mv.af,
+            reads: s
+                .shaper
+                .times()
+                .iter()
+                .zip(s.shaper.amplitudes())
+                .map(|(t, a)| (*a, lead - t))
+                .collect(),
+        })
+    }
+
+    /// The inner move at output time `u`.
+    fn q(&self, u: f64) -> f64 {
+        if u <= self.end {
+            self.inner.position(u - self.lead)
+        } else {
+            let d = u - self.end;
+            self.inner.pfp + self.inner.vfp * d + 0.5 * self.af * d * d
+        }
+    }
+
+    /// `q(u + tau) - q(u)`, from rises, never by differencing positions.
+    fn q_rise(&self, u: f64, tau: f64) -> f64 {
+        // Past the end: vfp*(d2 - d1) + af*(d2² - d1²)/2.
+        let tail =
+            |d1: f64, d2: f64| self.inner.vfp * (d2 - d1) + 0.5 * self.af * (d2 - d1) * (d2 + d1);
+        if u + tau <= self.end {
+            self.inner.rise(u - self.lead, tau)
+        } else if u >= self.end {
+            tail(u - self.end, u + tau - self.end)
+        } else {
+            let inside = self.end - u;
+            self.inner.rise(u - self.lead, inside) + tail(0., tau - inside)
+        }
+    }
+}
+
+impl Sampler for ShapedBy {
+    fn position(&self, t: f64) -> f64 {
+        self.reads.iter().map(|(a, off)| a * self.q(t + off)).sum()
+    }
+    fn rise(&self, t: f64, tau: f64) -> f64 {
+        self.reads
+            .iter()
+            .map(|(a, off)| a * self.q_rise(t + off, tau))
+            .sum()
+    }
+}

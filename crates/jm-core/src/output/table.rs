@@ -1,0 +1,533 @@
+//! The piecewise-parabolic (PVA) table: fitting it from a position sampler
+//! (memo Step 9) and evaluating it at any time with extrapolation before the start and after the end.
+//!
+//! Segment `j` is `P[j] + V[j]*tau + A[j]*tau²/2` on
+//! `[t_first + j*dt, t_first + (j+1)*dt]`; each parabola passes through the
+//! sampled position at the start, the half step and the end of its interval.
+//!
+//! Layer 3 (the output): generic over what it samples (a `Sampler`); uses
+//! only [`crate::error`].
+
+use crate::error::{Error, Family};
+
+/// Position, velocity and acceleration at one time.
+///
+/// ```
+/// # use jm_core::{Generator, Move, Profile};
+/// let t = Generator::new(Profile::TylerA, 0.1).axis(Move::new(0.0, 1.0, 0.67, 0.2)).fastest()?;
+/// let s: jm_core::Pva = t.eval_axis(0, 10.0)?; // after the end: at rest on the target
+/// assert_eq!(s, jm_core::Pva { p: 1.0, v: 0.0, a: 0.0 });
+/// # Ok::<(), jm_core::Error>(())
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct Pva {
+    /// Position.
+    pub p: f64,
+    /// Velocity.
+    pub v: f64,
+    /// Acceleration.
+    pub a: f64,
+}
+
+impl Pva {
+    /// Whether all three values are finite.
+    ///
+    /// ```
+    /// assert!(jm_core::Pva { p: 1.0, v: 0.0, a: 0.0 }.is_finite());
+    /// assert!(!jm_core::Pva { p: f64::INFINITY, v: 0.0, a: 0.0 }.is_finite());
+    /// ```
+    #[must_use]
+    #[inline(always)]
+    pub fn is_finite(&self) -> bool {
+        let z = crate::problem::zero_if_finite;
+        z(self.p) + z(self.v) + z(self.a) == 0.
+    }
+}
+
+/// The three columns of one axis's table, `n_T` entries each.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub(crate) struct Columns {
+    pub p: Vec<f64>,
+    pub v: Vec<f64>,
+    pub a: Vec<f64>,
+}
+
+/// A position to tabulate: its value, and its rise over a step computed
+/// without differencing absolute positions (so a table far from 0 keeps
+/// its velocities and accelerations).
+pub(crate) trait Sampler {
+    /// `p(t)`.
+    fn position(&self, t: f64) -> f64;
+    /// `p(t + tau) - p(t)`, accurate relative to itself.
+    fn rise(&self, t: f64, tau: f64) -> f64;
+    /// Fits the rows of [`fit_into`]; by default each row is sampled
+    /// directly ([`fit_rows`]).
+    fn fill(&self, t_first: f64, dt: f64, p: &mut [f64], v: &mut [f64], a: &mut [f64]) {
+        fit_rows(self, t_first, dt, 0..p.len(), p, v, a);
+    }
+}
+
+/// One row's entry from its position and its rises to the half step
+/// (`d_h`) and to the end (`d_e`): the parabola through the three samples.
+#[inline(always)]
+pub(crate) fn entry(p: f64, d_h: f64, d_e: f64, dt: f64) -> (f64, f64, f64) {
+    (
+        p,
+        (4. * d_h - d_e) * (1. / dt),
+        (d_e - 2. * d_h) * (4. / (dt * dt)),
+    )
+}
+
+/// Rows `rows` of [`fit_into`], each sampled directly.
+pub(crate) fn fit_rows<S: Sampler + ?Sized>(
+    s: &S,
+    t_first: f64,
+    dt: f64,
+    rows: std::ops::Range<usize>,
+    p: &mut [f64],
+    v: &mut [f64],
+    a: &mut [f64],
+) {
+    let half = dt / 2.;
+    for j in rows {
+        let t = t_first + (2 * j) as f64 * half;
+        (p[j], v[j], a[j]) = entry(s.position(t), s.rise(t, half), s.rise(t, dt), dt);
+    }
+}
+
+/// A zeroed column of `n` doubles; allocation failure is `err`.
+pub(crate) fn column(n: usize, err: Error) -> Result<Vec<f64>, Error> {
+    let mut c = Vec::new();
+    c.try_reserve_exact(n).map_err(|_| err)?;
+    c.resize(n, 0.);
+    Ok(c)
+}
+
+/// Fits the PVA table into `p`, `v`, `a` (of equal length `n_T`) for steps
+/// of `dt` from `t_first` (memo Step 9), in one pass.
+///
+/// The parabola through the samples at the start, the half step and the end
+/// of each step is the memo's, `V = (-3 p_s + 4 p_h - p_e)/dt` and
+/// `A = (4 p_s - 8 p_h + 4 p_e)/dt²`, written with the rises
+/// `d_h = p_h - p_s` and `d_e = p_e - p_s` from the sampler:
+/// `V = (4 d_h - d_e)/dt`, `A = 4 (d_e - 2 d_h)/dt²`. `P` is the sampled
+/// position itself, as before.
+pub(crate) fn fit_into(
+    t_first: f64,
+    dt: f64,
+    s: &impl Sampler,
+    p: &mut [f64],
+    v: &mut [f64],
+    a: &mut [f64],
+) {
+    s.fill(t_first, dt, p, v, a);
+}
+
+/// Fits a table of `n_t` steps into fresh columns (see [`fit_into`]).
+///
+/// Allocation failure gives the family's P/V/A allocation code.
+pub(crate) fn fit(
+    n_t: usize,
+    t_first: f64,
+    dt: f64,
+    family: Family,
+    s: &impl Sampler,
+) -> Result<Columns, Error> {
+    let mut cols = Columns {
+        p: column(n_t, family.p_aloc())?,
+        v: column(n_t, family.v_aloc())?,
+        a: column(n_t, family.a_aloc())?,
+    };
+    fit_into(t_first, dt, s, &mut cols.p, &mut cols.v, &mut cols.a);
+    Ok(cols)
+}
+
+/// Where a table's segments lie: segment `j` starts at `t_first + j*dt`.
+///
+/// ```
+/// use jm_core::table::{Ends, Grid};
+/// let (p, v, a) = ([0.0, 1.0], [1.0, 1.0], [0.0, 0.0]);
+/// let t = jm_core::TableRef::new(Grid { t_first: 10.0, dt: 2.0 }, Ends::default(), &p, &v, &a).unwrap();
+/// assert_eq!(t.eval(12.5).p, 1.5); // segment 1, half a second in
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Grid {
+    /// Start of the first segment.
+    pub t_first: f64,
+    /// Length of every segment.
+    pub dt: f64,
+}
+
+/// What a table extrapolates with (before the start and after the end; the per-axis `v0`, `pf`, `vf`,
+/// `af` of `struct jmPS`): before the start the first position moves on at
+/// `v0`; after the end the motion is `pf` with velocity `vf` and
+/// acceleration `af`.
+///
+/// ```
+/// use jm_core::table::{Ends, Grid};
+/// let ends = Ends { v0: 1.0, pf: 2.0, vf: 0.5, af: 0.0 };
+/// let t = jm_core::TableRef::new(Grid { t_first: 0.0, dt: 1.0 }, ends, &[0.0], &[1.0], &[0.0]).unwrap();
+/// assert_eq!(t.eval(-2.0).p, -2.0); // 0 + v0*(t - t_first)
+/// assert_eq!(t.eval(3.0).p, 3.0);   // pf + vf*(t - 1)
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Ends {
+    /// Velocity before the start.
+    pub v0: f64,
+    /// Position at the end.
+    pub pf: f64,
+    /// Velocity at the end.
+    pub vf: f64,
+    /// Acceleration after the end.
+    pub af: f64,
+}
+
+impl From<&crate::header::AxisHeader> for Ends {
+    /// An axis header's extrapolation values.
+    ///
+    /// ```
+    /// # use jm_core::table::{Ends, Grid};
+    /// # use jm_core::{Generator, Move, Profile};
+    /// let t = Generator::new(Profile::TylerA, 0.1).axis(Move::new(0.0, 1.0, 0.67, 0.2)).fastest()?;
+    /// let e = Ends::from(&t.axes()[0].header);
+    /// assert_eq!((e.pf, e.vf), (1.0, 0.0));
+    /// # Ok::<(), jm_core::Error>(())
+    /// ```
+    fn from(h: &crate::header::AxisHeader) -> Ends {
+        Ends {
+            v0: h.v0,
+            pf: h.pf,
+            vf: h.vf,
+            af: h.af,
+        }
+    }
+}
+
+/// A borrowed view of one axis's table and the values its extrapolation needs.
+///
+/// The Rust [`Trajectory`](crate::Trajectory) and the C `struct jmPS` both
+/// evaluate through this one type.
+///
+/// ```
+/// use jm_core::{TableRef, Pva};
+/// use jm_core::table::{Ends, Grid};
+/// let (p, v, a) = ([0.0, 1.0], [1.0, 1.0], [0.0, 0.0]);
+/// let t = TableRef::new(Grid { t_first: 0.0, dt: 1.0 }, Ends { v0: 1.0, pf: 2.0, vf: 1.0, af: 0.0 }, &p, &v, &a).unwrap();
+/// assert_eq!(t.eval(1.5), Pva { p: 1.5, v: 1.0, a: 0.0 });
+/// assert_eq!(t.eval(-1.0).p, -1.0); // before the start: p0 + v0*(t - t_first)
+/// assert_eq!(t.eval(3.0).p, 3.0);   // after the end: pf + vf*tau
+/// ```
+#[derive(Debug, Clone, Copy)]
+pub struct TableRef<'a> {
+    t_first: f64,
+    dt: f64,
+    v0: f64,
+    pf: f64,
+    vf: f64,
+    af: f64,
+    p: &'a [f64],
+    v: &'a [f64],
+    a: &'a [f64],
+}
+
+impl<'a> TableRef<'a> {
+    /// A view over columns of equal, non-zero length, on `grid`,
+    /// extrapolating with `ends`; `None` if the columns are empty or of
+    /// different lengths.
+    ///
+    /// ```
+    /// use jm_core::table::{Ends, Grid};
+    /// let grid = Grid { t_first: 0.0, dt: 1.0 };
+    /// assert!(jm_core::TableRef::new(grid, Ends::default(), &[], &[], &[]).is_none());
+    /// assert!(jm_core::TableRef::new(grid, Ends::default(), &[0.0], &[0.0, 1.0], &[0.0]).is_none());
+    /// assert!(jm_core::TableRef::new(grid, Ends::default(), &[0.0], &[0.0], &[0.0]).is_some());
+    /// ```
+    #[must_use]
+    pub fn new(grid: Grid, ends: Ends, p: &'a [f64], v: &'a [f64], a: &'a [f64]) -> Option<Self> {
+        (!p.is_empty() && p.len() == v.len() && p.len() == a.len()).then_some(TableRef {
+            t_first: grid.t_first,
+            dt: grid.dt,
+            v0: ends.v0,
+            pf: ends.pf,
+            vf: ends.vf,
+            af: ends.af,
+            p,
+            v,
+            a,
+        })
+    }
+
+    /// Number of segments (`n_T`).
+    ///
+    /// ```
+    /// use jm_core::table::{Ends, Grid};
+    /// let t = jm_core::TableRef::new(Grid { t_first: 0.0, dt: 1.0 }, Ends { v0: 0.0, pf: 0.0, vf: 0.0, af: 0.0 }, &[0.0], &[0.0], &[0.0]).unwrap();
+    /// assert_eq!(t.len(), 1);
+    /// ```
+    #[must_use]
+    #[allow(clippy::len_without_is_empty)] // never empty by construction
+    pub fn len(&self) -> usize {
+        self.p.len()
+    }
+
+    /// Entry `j` of the table, if there is one.
+    ///
+    /// ```
+    /// use jm_core::table::{Ends, Grid};
+    /// let t = jm_core::TableRef::new(Grid { t_first: 0.0, dt: 1.0 }, Ends { v0: 0.0, pf: 0.0, vf: 0.0, af: 0.0 }, &[5.0], &[6.0], &[7.0]).unwrap();
+    /// assert_eq!(t.entry(0).unwrap().a, 7.0);
+    /// assert!(t.entry(1).is_none());
+    /// ```
+    #[must_use]
+    pub fn entry(&self, j: usize) -> Option<Pva> {
+        Some(Pva {
+            p: *self.p.get(j)?,
+            v: *self.v.get(j)?,
+            a: *self.a.get(j)?,
+        })
+    }
+
+    /// `p(t + tau) - p(t)` along the table for `tau >= 0`, summed segment
+    /// by segment from each parabola's own rise (and the extrapolations'),
+    /// never by differencing absolute positions. It follows each segment's
+    /// parabola to its end, so a rounding-level step between one segment's
+    /// end and the next segment's `P` (or `pf`) is not counted.
+    ///
+    /// ```
+    /// use jm_core::table::{Ends, Grid};
+    /// let (p, v, a) = ([1e10, 1e10 + 1.0], [1.0, 1.0], [0.0, 0.0]);
+    /// let t = jm_core::TableRef::new(Grid { t_first: 0.0, dt: 1.0 }, Ends { v0: 1.0, pf: 1e10 + 2.0, vf: 1.0, af: 0.0 }, &p, &v, &a).unwrap();
+    /// assert_eq!(t.rise(0.5, 2.0), 2.0); // across a segment and past the end
+    /// ```
+    #[must_use]
+    pub fn rise(&self, t: f64, tau: f64) -> f64 {
+        let end = t + tau;
+        let n = self.p.len() as i64;
+        let jf = ((t - self.t_first) / self.dt).floor();
+        let mut j = if jf < 0. {
+            -1
+        } else if jf >= n as f64 {
+            n
+        } else {
+            jf as i64
+        };
+        let mut a = t;
+        let mut sum = 0.;
+        loop {
+            let seg_end = if j < 0 {
+                self.t_first
+            } else if j >= n {
+                f64::INFINITY
+            } else {
+                self.t_first + (j + 1) as f64 * self.dt
+            };
+            let b = end.min(seg_end).max(a);
+            let l = b - a;
+            sum += if j < 0 {
+                self.v0 * l
+            } else if j >= n {
+                let t_end = self.t_first + n as f64 * self.dt;
+                l * (self.vf + self.af * (0.5 * (a + b) - t_end))
+            } else {
+                let k = j as usize;
+                let x0 = self.t_first + j as f64 * self.dt;
+                l * (self.v[k] + self.a[k] * (0.5 * (a + b) - x0))
+            };
+            a = b;
+            if a >= end || j >= n {
+                return sum;
+            }
+            j += 1;
+        }
+    }
+
+    /// Evaluates at time `t`: the segment's parabola inside the
+    /// table, a straight line at `v0` before it, and the `pf, vf, af` parabola
+    /// after it. A non-finite `t` gives non-finite values; the public
+    /// [`Trajectory::eval`](crate::Trajectory::eval) refuses it first.
+    ///
+    /// ```
+    /// use jm_core::table::{Ends, Grid};
+    /// let (p, v, a) = ([0.0], [2.0], [4.0]);
+    /// let tab = jm_core::TableRef::new(Grid { t_first: 1.0, dt: 0.5 }, Ends { v0: 2.0, pf: 0.5, vf: 0.0, af: 0.0 }, &p, &v, &a).unwrap();
+    /// assert_eq!(tab.eval(1.25), jm_core::Pva { p: 0.625, v: 3.0, a: 4.0 }); // 2*0.25 + 4*0.25²/2
+    /// ```
+    #[inline]
+    #[must_use]
+    pub fn eval(&self, t: f64) -> Pva {
+        self.at(self.locate(t))
+    }
+
+    /// Where `t` falls: it depends only on `t_first`, `dt` and `n_T`, which
+    /// every axis of a trajectory shares, so a multi-axis evaluation locates
+    /// once.
+    #[inline]
+    #[doc(hidden)]
+    pub fn locate(&self, t: f64) -> Place {
+        let rel = t - self.t_first;
+        // Segment index: `floor` by truncation once negatives are out (no
+        // call to libm's `floor`); NaN falls through to segment 0. Counts
+        // convert through i64 (a slice's length is at most isize::MAX): one
+        // instruction, where usize to f64 takes several.
+        let jf = rel / self.dt;
+        let n = self.p.len() as i64 as f64;
+        if jf < 0. {
+            Place::Before(rel)
+        } else if jf >= n {
+            Place::After(t - (self.t_first + n * self.dt))
+        } else {
+            // 0 <= jf < n_T.
+            let j = jf as i64;
+            Place::Segment(j as usize, t - (self.t_first + j as f64 * self.dt))
+        }
+    }
+
+    /// The value at a [`Place`] from [`Self::locate`] (of this table or of
+    /// one with the same `t_first`, `dt` and `n_T`).
+    #[inline]
+    #[doc(hidden)]
+    pub fn at(&self, place: Place) -> Pva {
+        match place {
+            Place::Before(rel) => Pva {
+                p: self.p[0] + self.v0 * rel,
+                v: self.v0,
+                a: 0.,
+            },
+            Place::After(tau) => after((self.pf, self.vf, self.af), tau),
+            Place::Segment(j, tau) => {
+                let (p, v, a) = match (self.p.get(j), self.v.get(j), self.a.get(j)) {
+                    (Some(&p), Some(&v), Some(&a)) => (p, v, a),
+                    // A segment past this table's end (a place from a
+                    // longer table): its after-end extrapolation.
+                    _ => {
+                        let past = (j - self.p.len()) as f64 * self.dt;
+                        return after_cold((self.pf, self.vf, self.af), tau + past);
+                    }
+                };
+                Pva {
+                    p: p + v * tau + a * tau * tau / 2.,
+                    v: v + a * tau,
+                    a,
+                }
+            }
+        }
+    }
+}
+
+/// The extrapolation `tau` after a table's end `(pf, vf, af)`.
+#[inline(always)]
+fn after((pf, vf, af): (f64, f64, f64), tau: f64) -> Pva {
+    Pva {
+        p: pf + vf * tau + af * tau * tau / 2.,
+        v: vf + af * tau,
+        a: af,
+    }
+}
+
+/// [`after`] for the rare segment past a table's end. Cold and given its
+/// values, not `&TableRef`: a call taking the reference made every caller
+/// store the whole table reference on every evaluation.
+#[cold]
+fn after_cold(end: (f64, f64, f64), tau: f64) -> Pva {
+    after(end, tau)
+}
+
+/// Where a time falls in a table: before its start (time since `t_first`),
+/// in segment `j` (time since its start), or after its end (time since it).
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[doc(hidden)]
+pub enum Place {
+    /// Before the table's start, by this much.
+    Before(f64),
+    /// In segment `j`, this far into it.
+    Segment(usize, f64),
+    /// After the table's end, by this much.
+    After(f64),
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use approx::assert_relative_eq;
+
+    /// A place located in a longer table (the C eval locates once for every
+    /// axis) gives, in a shorter one, that table's own after-end value.
+    #[test]
+    fn a_segment_past_the_end_is_the_extrapolation() {
+        let grid = Grid {
+            t_first: 0.5,
+            dt: 0.25,
+        };
+        let ends = Ends {
+            v0: 0.1,
+            pf: 2.0,
+            vf: 0.3,
+            af: -0.2,
+        };
+        let z = [0.0; 8];
+        let short = TableRef::new(grid, ends, &z[..2], &z[..2], &z[..2]).unwrap();
+        let long = TableRef::new(grid, ends, &z, &z, &z).unwrap();
+        for t in [1.0, 1.3, 2.4] {
+            let place = long.locate(t);
+            assert!(matches!(place, Place::Segment(j, _) if j >= 2), "{t}");
+            let (got, want) = (short.at(place), short.eval(t));
+            // The time past the end is summed in two steps there, in one
+            // here: the same to a few ulps.
+            for (g, w) in [(got.p, want.p), (got.v, want.v), (got.a, want.a)] {
+                assert_relative_eq!(g, w, max_relative = 1e-15);
+            }
+        }
+    }
+
+    /// A sampler from a closure, its rises by plain differences.
+    struct F<G: Fn(f64) -> f64>(G);
+    impl<G: Fn(f64) -> f64> Sampler for F<G> {
+        fn position(&self, t: f64) -> f64 {
+            (self.0)(t)
+        }
+        fn rise(&self, t: f64, tau: f64) -> f64 {
+            (self.0)(t + tau) - (self.0)(t)
+        }
+    }
+
+    #[test]
+    fn fit_reproduces_a_parabola_exactly() {
+        let f = |t: f64| 1. + 2. * t - 0.75 * t * t;
+        let c = fit(10, 0.5, 0.1, Family::Calc, &F(f)).unwrap();
+        for j in 0..10 {
+            let t0 = 0.5 + j as f64 * 0.1;
+            assert_relative_eq!(c.p[j], f(t0), epsilon = 1e-12);
+            assert_relative_eq!(c.v[j], 2. - 1.5 * t0, epsilon = 1e-10);
+            assert_relative_eq!(c.a[j], -1.5, epsilon = 1e-8);
+        }
+    }
+
+    #[test]
+    fn each_segment_passes_through_its_three_samples() {
+        let f = |t: f64| (3. * t).sin();
+        let dt = 0.2;
+        let c = fit(7, 0., dt, Family::Calc, &F(f)).unwrap();
+        let t = TableRef::new(
+            Grid { t_first: 0., dt },
+            Ends {
+                v0: 3.,
+                pf: f(1.4),
+                vf: 3. * (4.2f64).cos(),
+                af: 0.,
+            },
+            &c.p,
+            &c.v,
+            &c.a,
+        )
+        .unwrap();
+        for j in 0..7 {
+            let t0 = j as f64 * dt;
+            let seg = t.entry(j).unwrap();
+            for tau in [0., dt / 2., dt] {
+                let p = seg.p + seg.v * tau + seg.a * tau * tau / 2.;
+                assert_relative_eq!(p, f(t0 + tau), epsilon = 1e-12);
+            }
+        }
+    }
+}

@@ -1,0 +1,463 @@
+//! The data path shared by the Rust API ([`crate::Generator`]) and the C
+//! ABI: a request over borrowed axes ([`Spec`]), the fastest time of each
+//! axis (plain, Posicast or shaped), and the build of every axis's table at
+//! the slowest axis's time into a [`Sink`] (owned columns for Rust,
+//! `malloc`'d ones for C).
+//!
+//! Not part of the Rust API: hidden from the docs, public only so the C
+//! layer (a crate of its own) can build its tables in place.
+
+use crate::error::{Error, Family};
+use crate::header::{AxisHeader, Header};
+use crate::output::shaped::{Shaped, ShapedBy};
+use crate::posicast::{Posicast, Problem, Shaping};
+use crate::problem::in_domain;
+use crate::problem::{axis_count, entry_family, late_family, steps, validate, validate_axis};
+use crate::problem::{Move, MAX_AXES};
+use crate::profile::{Const, Profile};
+use crate::search::{self, SearchRule};
+use crate::shaper::Shaper;
+use crate::solve::{target, Solution};
+use crate::table::{fit_into, Columns};
+
+/// How long the motion takes.
+///
+/// ```
+/// assert_ne!(jm_core::Timing::Fastest, jm_core::Timing::Fixed(6.4));
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Timing {
+    /// The smallest whole multiple of `dt` that every axis can make
+    /// (`jmFastest`).
+    Fastest,
+    /// A given total time, a whole multiple of `dt` (`jmSpecifyTime`).
+    Fixed(f64),
+}
+
+/// The Posicast problem of axis `m`.
+pub(crate) fn problem<'a>(
+    profile: Profile,
+    dt: f64,
+    tf: f64,
+    m: &'a Move,
+    pc: &'a Posicast,
+) -> Problem<'a> {
+    Problem {
+        profile,
+        mv: m,
+        pc,
+        tf,
+        dt,
+    }
+}
+
+/// The fastest time of one validated axis (the memo's fastest-time search, through
+/// [`search::steps`]).
+fn axis_fastest(
+    profile: Profile,
+    dt: f64,
+    tf: f64,
+    rule: SearchRule,
+    (m, shaper): (&Move, Option<&Shaper>),
+) -> Result<f64, Error> {
+    if let Some(shaper) = shaper {
+        return shaped_fastest(profile, dt, tf, rule, (m, shaper));
+    }
+    if let Some(pc) = m.cancelled_mode() {
+        return posicast_fastest(profile, dt, tf, rule, (m, pc));
+    }
+    // One function per profile (a const parameter, which the compiler cannot
+    // merge back into one call), so that in each the profile is a constant.
+    crate::profile::per_profile!(profile, plain_fastest(dt, tf, rule, m))
+}
+
+/// [`axis_fastest`] of a shaped axis. (This and [`posicast_fastest`] are not
+/// inlined, so that the plain axis's path sets up nothing of theirs.)
+#[inline(never)]
+fn shaped_fastest(
+    profile: Profile,
+    dt: f64,
+    tf: f64,
+    rule: SearchRule,
+    (m, shaper): (&Move, &Shaper),
+) -> Result<f64, Error> {
+    // No closed form yet: the memo's search, without its limits.
+    let shaping = Shaping::new(profile, m, shaper, tf, dt);
+    let horizon = || {
+        within(crate::closed::horizon(
+            profile,
+            m,
+            tf,
+            shaper.duration() + dt,
+        ))
+    };
+    search::steps_in(dt, Family::Posicast, rule, None, horizon, |t| {
+        shaping.feasible(t)
+    })
+}
+
+/// [`axis_fastest`] of an axis with Posicast.
+#[inline(never)]
+fn posicast_fastest(
+    profile: Profile,
+    dt: f64,
+    tf: f64,
+    rule: SearchRule,
+    (m, pc): (&Move, &Posicast),
+) -> Result<f64, Error> {
+    let trial = |t| problem(profile, dt, tf, m, pc).feasible(t);
+    let scratch = &mut None;
+    let known = crate::closed::posicast_feasible(profile, m, pc, tf, dt, scratch);
+    let horizon = || {
+        within(crate::closed::horizon(
+            profile,
+            m,
+            tf,
+            pc.lead(dt) + pc.period,
+        ))
+    };
+    search::steps_in(dt, Family::Posicast, rule, known, horizon, trial)
+}
+
+/// [`axis_fastest`] of a plain axis (no shaper, no Posicast) of profile `P`.
+/// (Not inlined: inlined, the compiler merged the six copies back into one
+/// that reads the profile from memory.)
+#[inline(never)]
+fn plain_fastest<const P: i32>(dt: f64, tf: f64, rule: SearchRule, m: &Move) -> Result<f64, Error> {
+    let profile = Const::<P>::PROFILE;
+    let trial = PlainTrial::<P> { m, tf };
+    let scratch = &mut None;
+    let known = crate::closed::plain_feasible(profile, m, tf, scratch);
+    let superset = || crate::closed::accelerated_windows(profile, m, tf);
+    search::steps_in(dt, Family::Calc, rule, known, superset, trial)
+}
+
+/// `[0, horizon]` where the horizon is finite.
+fn within(horizon: f64) -> Option<crate::closed::Windows> {
+    (horizon < f64::INFINITY).then(|| crate::closed::Windows::up_to(horizon))
+}
+
+/// The memo's trial of a plain axis of profile `P`, inlined into the search
+/// (the profile a constant, not a value the trial reads from memory).
+struct PlainTrial<'a, const P: i32> {
+    m: &'a Move,
+    tf: f64,
+}
+
+impl<const P: i32> search::Trial for PlainTrial<'_, P> {
+    #[inline(always)]
+    fn feasible(&mut self, t_total: f64) -> Result<bool, Error> {
+        Solution::trial(Const::<P>::PROFILE, self.m, self.tf, t_total)
+    }
+}
+
+/// The memo's trial for one validated axis: Posicast's or the plain one.
+#[inline(always)]
+fn axis_trial(
+    profile: Profile,
+    dt: f64,
+    tf: f64,
+    (m, shaper): (&Move, Option<&Shaper>),
+    t_total: f64,
+) -> Result<bool, Error> {
+    if let Some(shaper) = shaper {
+        return Shaping::new(profile, m, shaper, tf, dt).feasible(t_total);
+    }
+    match m.cancelled_mode() {
+        Some(pc) => problem(profile, dt, tf, m, pc).feasible(t_total),
+        None => Solution::trial(profile, m, tf, t_total),
+    }
+}
+
+/// A shaper's impulses in the numeric domain ([`in_domain`]), else
+/// [`Error::Failed`] (a period near `DOMAIN_MAX` gives times past it).
+fn shaper_in_domain(shaper: Option<&Shaper>) -> Result<(), Error> {
+    match shaper {
+        Some(s)
+            if !s
+                .times()
+                .iter()
+                .chain(s.amplitudes())
+                .all(|&x| in_domain(x)) =>
+        {
+            Err(Error::Failed)
+        }
+        _ => Ok(()),
+    }
+}
+
+/// Where a trajectory's columns go: owned `Vec`s for the Rust API,
+/// `malloc`'d columns for the C ABI (so C gets one copy, built in place).
+#[doc(hidden)]
+pub trait Sink {
+    /// Three zeroed columns of `n` doubles for the next axis; allocation
+    /// failure is the family's P/V/A allocation code.
+    fn columns(&mut self, n: usize, family: Family) -> Result<[&mut [f64]; 3], Error>;
+}
+
+pub(crate) struct VecSink(pub(crate) Vec<Columns>);
+
+impl Sink for VecSink {
+    fn columns(&mut self, n: usize, family: Family) -> Result<[&mut [f64]; 3], Error> {
+        self.0.try_reserve(1).map_err(|_| family.p_aloc())?;
+        self.0.push(Columns {
+            p: crate::table::column(n, family.p_aloc())?,
+            v: crate::table::column(n, family.v_aloc())?,
+            a: crate::table::column(n, family.a_aloc())?,
+        });
+        let c = self.0.last_mut().expect("just pushed");
+        Ok([&mut c.p, &mut c.v, &mut c.a])
+    }
+}
+
+/// A generator's inputs over borrowed axes: what the Rust API and the C ABI
+/// share (the C layer reads the moves into a stack array, so the search
+/// allocates nothing).
+#[derive(Debug, Clone, Copy)]
+#[doc(hidden)]
+pub struct Spec<'a> {
+    pub profile: Profile,
+    pub dt: f64,
+    pub tf: f64,
+    pub rule: SearchRule,
+    pub axes: &'a [Move],
+    /// Axis 0 has been checked already ([`validate_axis`]; the C layer
+    /// checks it in the memo's order before the mode): not again.
+    pub axis0_checked: bool,
+    /// The shaper of each axis that has one ([`Generator::shaped`]; the C
+    /// ABI passes none).
+    pub shapers: &'a [Option<Shaper>],
+}
+
+/// The header values of a built trajectory; its columns are in the sink.
+#[derive(Debug, Clone)]
+#[doc(hidden)]
+pub struct Built {
+    /// Read by the C layer (jmFastest returns it).
+    pub t_total: f64,
+    pub header: Header,
+    pub axes: AxisHeaders,
+}
+
+/// The axis headers of a built trajectory, at most [`MAX_AXES`] of them, in
+/// place: so the C table modes allocate nothing but their table.
+#[derive(Debug, Clone)]
+#[doc(hidden)]
+pub struct AxisHeaders {
+    h: [AxisHeader; MAX_AXES],
+    len: usize,
+}
+
+impl AxisHeaders {
+    const EMPTY: AxisHeaders = AxisHeaders {
+        h: [AxisHeader {
+            slowest: false,
+            v0: 0.,
+            pf: 0.,
+            vf: 0.,
+            af: 0.,
+            x: 0.,
+            y: 0.,
+            a1: 0.,
+            v2: 0.,
+            a3: 0.,
+        }; MAX_AXES],
+        len: 0,
+    };
+
+    /// Appends `a`; the callers have checked the axis count
+    /// ([`axis_count`]), so there is always room.
+    fn push(&mut self, a: AxisHeader) {
+        if let Some(slot) = self.h.get_mut(self.len) {
+            *slot = a;
+            self.len += 1;
+        }
+    }
+}
+
+impl std::ops::Deref for AxisHeaders {
+    type Target = [AxisHeader];
+    fn deref(&self) -> &[AxisHeader] {
+        &self.h[..self.len]
+    }
+}
+
+impl Spec<'_> {
+    /// Axis `i`'s shaper, if it has one.
+    fn shaper(&self, i: usize) -> Option<&Shaper> {
+        self.shapers.get(i).and_then(Option::as_ref)
+    }
+
+    /// The entry point whose codes the input checks give: `jmp…` once any
+    /// axis carries Posicast parameters (the C `jmPosicastTrajectory` gives
+    /// every axis some).
+    fn entry(&self) -> Family {
+        if self.shapers.iter().any(Option::is_some) {
+            Family::Posicast
+        } else {
+            entry_family(self.axes)
+        }
+    }
+
+    /// The codes of axis `i`'s later faults: Posicast's for a shaped axis.
+    fn late(&self, i: usize) -> Family {
+        if self.shaper(i).is_some() {
+            Family::Posicast
+        } else {
+            late_family(&self.axes[i])
+        }
+    }
+
+    /// `jmTrial` over every axis: validates, then the memo's trial per axis.
+    pub(crate) fn trial(&self, t_total: f64) -> Result<bool, Error> {
+        validate(self.entry(), self.profile, self.dt, self.tf, self.axes)?;
+        for (i, m) in self.axes.iter().enumerate() {
+            let shaper = self.shaper(i);
+            shaper_in_domain(shaper)?;
+            if !axis_trial(self.profile, self.dt, self.tf, (m, shaper), t_total)? {
+                return Ok(false);
+            }
+        }
+        Ok(true)
+    }
+
+    /// `jmFastestTime`: checks and searches axis by axis; allocates nothing.
+    #[doc(hidden)]
+    pub fn fastest_time(&self) -> Result<f64, Error> {
+        if let [_] = self.axes {
+            // The usual call: its one axis (a valid count), without the
+            // slowest-axis loop.
+            return self.axis_time(0, || self.entry());
+        }
+        let entry = self.entry();
+        axis_count(entry, self.axes)?;
+        Ok(self.fastest_of(entry)?.0)
+    }
+
+    /// Axis `i`'s fastest time, after its checks (axis 0's only if the
+    /// caller has not made them), which give the codes of `entry`'s family
+    /// (found only if they run).
+    #[inline(always)]
+    fn axis_time(&self, i: usize, entry: impl FnOnce() -> Family) -> Result<f64, Error> {
+        let (m, shaper) = (&self.axes[i], self.shaper(i));
+        if i > 0 || !self.axis0_checked {
+            validate_axis(entry(), self.profile, self.dt, self.tf, m)?;
+        }
+        shaper_in_domain(shaper)?;
+        axis_fastest(self.profile, self.dt, self.tf, self.rule, (m, shaper))
+    }
+
+    /// The fastest time of the axes and the first slowest axis (every axis then runs at the slowest one's time),
+    /// from the borrowed slice: no allocation, so the C ABI's
+    /// `jmFastestTime` uses it directly. Each axis is checked just before it
+    /// is searched, as the memo's multi-axis loop calls `jmCalcTrajectory`
+    /// per axis: a later axis's bad input is found only after the earlier
+    /// axes' searches succeed.
+    fn fastest_of(&self, entry: Family) -> Result<(f64, usize), Error> {
+        let mut best = (0., 0);
+        for i in 0..self.axes.len() {
+            let t = self.axis_time(i, || entry)?;
+            if t > best.0 {
+                best = (t, i);
+            }
+        }
+        Ok(best)
+    }
+
+    /// `jmFastest` or `jmSpecifyTime`, with the columns written into `sink`.
+    /// In the memo's order: for a given time axis 0 is checked, then the
+    /// time (E9), then each axis is solved, a later one checked only after
+    /// the earlier ones are solved.
+    #[doc(hidden)]
+    pub fn generate_into(&self, timing: Timing, sink: &mut impl Sink) -> Result<Built, Error> {
+        let entry = self.entry();
+        axis_count(entry, self.axes)?;
+        let (t_total, slowest) = match timing {
+            Timing::Fastest => {
+                let (t, i) = self.fastest_of(entry)?;
+                (t, Some(i))
+            }
+            Timing::Fixed(t) => {
+                if !self.axis0_checked {
+                    validate_axis(entry, self.profile, self.dt, self.tf, &self.axes[0])?;
+                }
+                (t, None)
+            }
+        };
+        let n = steps(self.late(0), t_total, self.dt)?;
+        self.build(t_total, n, slowest, sink)
+    }
+
+    /// Solves and tabulates every axis at `t_total` (the slowest axis's time); the header comes
+    /// from the slowest axis (or axis 0 for a specified time).
+    fn build(
+        &self,
+        t_total: f64,
+        n: usize,
+        slowest: Option<usize>,
+        sink: &mut impl Sink,
+    ) -> Result<Built, Error> {
+        let dt = self.dt;
+        let lead = slowest.unwrap_or(0);
+        let mut header = Header {
+            n_t: n,
+            t_first: 0.,
+            dt,
+            t1: 0.,
+            t2: 0.,
+            t3: 0.,
+        };
+        let mut axes = AxisHeaders::EMPTY;
+        for (i, m) in self.axes.iter().enumerate() {
+            // A searched time has checked every axis; a given one only axis 0.
+            if slowest.is_none() && i > 0 {
+                validate_axis(self.entry(), self.profile, dt, self.tf, m)?;
+            }
+            let family = self.late(i);
+            shaper_in_domain(self.shaper(i))?;
+            let (sol, (pf, vf)) = match (self.shaper(i), m.cancelled_mode()) {
+                (Some(shaper), _) => {
+                    let shaping = Shaping::new(self.profile, m, shaper, self.tf, dt);
+                    let shaped = ShapedBy::new(&shaping, t_total)?;
+                    let [p, v, a] = sink.columns(n, family)?;
+                    fit_into(0., dt, &shaped, p, v, a);
+                    (shaped.inner, target(m.pf, m.vf, m.af, self.tf, t_total))
+                }
+                (None, Some(pc)) => {
+                    let shaped = Shaped::new(&problem(self.profile, dt, self.tf, m, pc), t_total)?;
+                    let [p, v, a] = sink.columns(n, family)?;
+                    fit_into(0., dt, &shaped.sampler(), p, v, a);
+                    (shaped.inner, target(m.pf, m.vf, m.af, self.tf, t_total))
+                }
+                (None, None) => {
+                    let s = Solution::solve(self.profile, m, self.tf, t_total)?;
+                    let [p, v, a] = sink.columns(n, family)?;
+                    fit_into(0., dt, &s, p, v, a);
+                    (s, (s.pfp, s.vfp))
+                }
+            };
+            if i == lead {
+                header.t1 = sol.t1;
+                header.t2 = sol.t2;
+                header.t3 = sol.t3;
+            }
+            axes.push(AxisHeader {
+                slowest: slowest == Some(i),
+                v0: m.v0,
+                pf,
+                vf,
+                af: sol.af,
+                x: sol.x,
+                y: sol.y,
+                a1: sol.a1,
+                v2: sol.v2,
+                a3: sol.a3,
+            });
+        }
+        Ok(Built {
+            t_total,
+            header,
+            axes,
+        })
+    }
+}

@@ -1,0 +1,781 @@
+//! One axis at a given total time `T`: Tyler's three-region solve
+//! (memo Steps 3–8) and the continuous profile `p(t)` (Step 10).
+//!
+//! The solve takes already-validated inputs (see `problem::validate`); it
+//! only decides feasibility, and returns [`Error::Failed`] when the axis cannot
+//! make the move in `T`.
+//!
+//! Layer 2 (the solver): uses the model only.
+
+use crate::error::Error;
+use crate::problem::Move;
+use crate::profile::Profile;
+use std::f64::consts::PI;
+
+/// The solved axis at time `T`: everything Tyler's algorithm computes, and what
+/// [`Solution::position`] needs to evaluate the continuous profile.
+///
+/// ```
+/// use jm_core::{Move, Profile, Solution};
+/// // 1-degree step from rest, TylerA at T = 4.5 s.
+/// let s = Solution::solve(Profile::TylerA, &Move::new(0.0, 1.0, 0.67, 0.2), 0.0, 4.5).unwrap();
+/// assert!((s.position(4.5) - 1.0).abs() < 1e-12);
+/// assert!((s.a1 - 0.2).abs() < 1e-15 && (s.a3 + 0.2).abs() < 1e-15);
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Solution {
+    /// The profile solved for.
+    pub profile: Profile,
+    /// Total time.
+    pub t_total: f64,
+    /// Start position and velocity.
+    pub p0: f64,
+    /// Start velocity.
+    pub v0: f64,
+    /// Target position at `T` (`pfp`: the moving target's position when `tf != 0`).
+    pub pfp: f64,
+    /// Target velocity at `T` (`vfp`).
+    pub vfp: f64,
+    /// The final acceleration the profile matches (TylerC's `af`, else 0).
+    pub af: f64,
+    /// Position change in the profile's frame (TylerC: the accelerated frame).
+    pub dp: f64,
+    /// Velocity change in the profile's frame.
+    pub dv: f64,
+    /// Normalised position change.
+    pub x: f64,
+    /// Normalised velocity change.
+    pub y: f64,
+    /// Region-1 mean acceleration (`e0 * am`).
+    pub a1: f64,
+    /// Region-2 velocity (TylerC: in the accelerated frame).
+    pub v2: f64,
+    /// Region-3 mean acceleration (`ef * am`).
+    pub a3: f64,
+    /// Duration of region 1.
+    pub t1: f64,
+    /// Duration of region 2.
+    pub t2: f64,
+    /// Duration of region 3.
+    pub t3: f64,
+}
+
+/// The target at total time `T` (the target moving on at `vf`): `(pfp, vfp)`.
+///
+/// With `tf == 0` the target is `(pf, vf)` at `T`; otherwise it is the parabola
+/// through `(pf, vf, af)` at `tf`, followed to `T`.
+///
+/// ```
+/// assert_eq!(jm_core::solve::target(1.0, 0.5, 0.0, 0.0, 3.0), (1.0, 0.5));
+/// assert_eq!(jm_core::solve::target(1.0, 0.5, 0.0, 1.0, 3.0), (2.0, 0.5));
+/// ```
+#[must_use]
+pub fn target(pf: f64, vf: f64, af: f64, tf: f64, t_total: f64) -> (f64, f64) {
+    if tf == 0. {
+        (pf, vf)
+    } else {
+        let td = t_total - tf;
+        (pf + vf * td + af * td * td / 2., vf + af * td)
+    }
+}
+
+/// Steps 3–8 up to the region-2 velocity, shared by the trial and the solve.
+///
+/// Tyler's normalised test is multiplied through by `S² = (am*T)² > 0`, so
+/// it needs no division: with `X = x*S² = am*(dp - v0*T)` and `Y = y*S = dv`,
+/// Figure 1's boundary is `Q_up = S² + 2YS - Y² - 4X >= 0` and
+/// `Q_lo = S² - 2YS - Y² + 4X >= 0`, the regions of eq. (10) keep their form
+/// (`y*y/2 <= x` becomes `Y²/2 <= X`, and so on), and in the two opposite-sign
+/// regions `S²*ww` is `Q_up` or `Q_lo` itself. The trial and the solve run
+/// this same code, so they never disagree at the boundary.
+///
+/// Two things keep it exact over the whole numeric domain:
+///
+/// - **Scaled by a power of two.** `S`, `Y` and `X` are computed in units
+///   of `k`, a power of two with `S/k` near `2^250` (`X` in units of `k²`).
+///   Multiplying by a power of two is exact, so every comparison and every
+///   rounding is the unscaled formula's; but nothing overflows (`S²` and
+///   `X` reach `1e316` for inputs of `1e100` over `2^53` steps) and
+///   nothing is lost in the subnormals (`x` reaches `1e-430`, a tiny move
+///   over a huge `T`), anywhere in the numeric domain.
+/// - **Step 8 without cancellation.** In the opposite-sign regions the
+///   memo's `y2 = (y*ef - 1 + sqrt(ww))/(ef - e0)` subtracts two numbers
+///   close to 1 whenever the move is small beside what the axis could do in
+///   `T` (`a_max*T` much larger than `v_max`, a long specified time, a tiny
+///   move): at `x = 1e-20` it returns 0, a motion that never leaves `p0`.
+///   Multiplied by its conjugate it is a quotient of positive terms
+///   ([`Step8`]), exact to a few ulps at any size. And `v2` itself is not
+///   taken as `v0 + S*y2`, which loses a slow coast beside a fast start
+///   (`|v2| << |v0|`, over a long `T`), but solved for directly, as are the
+///   two velocity changes `v2 - v0` and `v_end - v2` that set `t1` and `t3`.
+#[derive(Debug, Clone, Copy)]
+struct Frame {
+    pfp: f64,
+    vfp: f64,
+    af: f64,
+    dp: f64,
+    dv: f64,
+    /// Region 1's velocity change `v2 - v0` (`y2*S`).
+    u1: f64,
+    /// Region 3's velocity change `v_end - v2` (in the profile's frame).
+    u3: f64,
+    /// Tyler's normalised coordinates `x`, `y` (Step 5).
+    x: f64,
+    y: f64,
+    a1: f64,
+    a3: f64,
+    v2: f64,
+}
+
+/// The exponent of `S/k` (see [`Frame`]): `S'² = 2^500 ≈ 3e150` leaves
+/// room for `x` from `1e-430` to `1e150` without underflow or overflow.
+const SCALE_EXP: u64 = 250;
+
+/// `(1/k, k)` for `k` the power of two with `2^250 k <= s < 2^251 k`, or
+/// `None` where `s` is too small for that (below `1e-230`, far outside the
+/// numeric domain, where `s >= 4e-201`).
+#[inline(always)]
+fn pow2_scale(s: f64) -> Option<(f64, f64)> {
+    let e = (s.to_bits() >> 52) & 0x7ff;
+    if e <= SCALE_EXP || e == 0x7ff {
+        return None;
+    }
+    let ek = e - SCALE_EXP;
+    Some((f64::from_bits((2046 - ek) << 52), f64::from_bits(ek << 52)))
+}
+
+/// Step 8's three velocities, each from a formula without cancellation,
+/// in units of `k` (see [`Frame`]).
+///
+/// With `v_end = v0 + dv`, region 1 changes the velocity by `u1 = v2 - v0`
+/// at `e0*am` and region 3 by `u3 = v_end - v2` at `ef*am`, and the move is
+/// `dp = (v0 + v2)/2 t1 + v2 t2 + (v2 + v_end)/2 t3`. Solved for `v2`:
+///
+/// - same signs (`e0 = ef = e`), a linear equation:
+///   `v2 = (2e*am*dp - dv*(v0 + v_end)) / (2(e*S - dv))`, and `u1` is the
+///   memo's `(Y²e - 2X)/(2(Ye - S))`;
+/// - opposite signs (`e0 = -ef = σ`), a quadratic whose discriminant is
+///   Tyler's `Q = S²*ww`; its root, `v2 = σ(B - sqrt(Q))/2` with
+///   `B = S + σ(v0 + v_end)`, is multiplied by its conjugate where `B > 0`,
+///   `v2 = σ(v0² + v_end² + 2σ*am*dp) / (B + sqrt(Q))`, and
+///   likewise `u1 = σ(Y² + 2σX) / (S + σY + sqrt(Q))`: quotients of terms
+///   that do not cancel on the region's own side of its boundary (the
+///   memo's `(Y*ef - S + sqrt(Q))/(ef - e0)` is the same number).
+///
+/// `u3` is `u1` of the same move run backwards in time (from `-v_end` to
+/// `-v0`, region 3 first), so it needs no difference either.
+struct Step8 {
+    /// `S` and `Y = dv` (units of `k`).
+    s: f64,
+    ys: f64,
+    /// `X = am*(dp - v0*T)` (units of `k²`).
+    xs: f64,
+    /// For `v2` solved directly: `am*dp` (units of `k²`), `v0` and `v_end`
+    /// (units of `k`). `None` where `|v0|` or `|v_end|` is above `2S`:
+    /// then `|v2| > |v0|/2` (a velocity change is at most `S`), and
+    /// `v0 + u1` loses nothing.
+    direct: Option<(f64, f64, f64)>,
+}
+
+impl Step8 {
+    /// `(u1, u3, v2)` in units of `k` for region signs `(e0, ef)` (`v2`:
+    /// `None` where `v0 + u1` is exact enough; see `direct`); `q` is `Q_up`
+    /// in region 3 and `Q_lo` in region 4.
+    #[inline(always)]
+    fn solve(&self, e0: f64, ef: f64, q: f64) -> (f64, f64, Option<f64>) {
+        let Step8 { s, ys, xs, direct } = *self;
+        // The backward move's X, am*(v_end*T - dp) = S*Y - X.
+        let xs_back = s * ys - xs;
+        if e0 == ef {
+            let e = ef;
+            let den = 2. * (ys * e - s);
+            (
+                (ys * ys * e - 2. * xs) / den,
+                (ys * ys * e - 2. * xs_back) / den,
+                direct.map(|(am_dp, v0, v_end)| (2. * am_dp - e * ys * (v0 + v_end)) / -den),
+            )
+        } else {
+            let sig = e0;
+            let root = q.sqrt();
+            // Each denominator is positive on the feasible area; it is 0
+            // only at a corner of it, where its numerator is 0 too.
+            let ratio = |num: f64, den: f64| if den > 0. { num / den } else { 0. };
+            (
+                ratio(sig * (ys * ys + 2. * sig * xs), s + sig * ys + root),
+                ratio(-sig * (ys * ys - 2. * sig * xs_back), s - sig * ys + root),
+                // v2 is the smaller root of its quadratic (so that t2 >= 0),
+                // (B - sqrt(Q))/2 with B = S + σ(v0 + v_end): by the
+                // conjugate where B >= 0, directly where B < 0 (then nothing
+                // cancels either).
+                direct.map(|(am_dp, v0, v_end)| {
+                    let b = s + sig * (v0 + v_end);
+                    sig * if b >= 0. {
+                        ratio(v0 * v0 + v_end * v_end + 2. * sig * am_dp, b + root)
+                    } else {
+                        0.5 * (b - root)
+                    }
+                }),
+            )
+        }
+    }
+}
+
+impl Frame {
+    /// Inlined: the search's confirming trials read only whether it
+    /// succeeds, and inlined the unread fields are never stored.
+    #[inline(always)]
+    fn new(profile: Profile, mv: &Move, tf: f64, t_total: f64) -> Result<Frame, Error> {
+        let big_t = t_total;
+        // Step 3: position and velocity change (TylerC: in the target's
+        // accelerated frame [Tyl94 p.151]).
+        let (pfp, vfp) = target(mv.pf, mv.vf, mv.af, tf, big_t);
+        let af = if profile.accelerated_frame() {
+            mv.af
+        } else {
+            0.
+        };
+        let mut dp = pfp - mv.p0;
+        let mut dv = vfp - mv.v0;
+        if profile.accelerated_frame() {
+            dp -= af * big_t * big_t / 2.;
+            dv -= af * big_t;
+        }
+        // Step 4: mean acceleration.
+        let am = profile.mean_accel(mv.a_max, mv.af);
+        // Step 5: normalised coordinates, scaled by S and S² (and all three
+        // by the power of two k <= S, exactly: see the type's docs).
+        let s_full = am * big_t;
+        let Some((inv_k, k)) = pow2_scale(s_full) else {
+            return Err(Error::Failed);
+        };
+        let s = s_full * inv_k;
+        let am_k = am * inv_k;
+        // X = am*(dp - v0 T)/k², scaled in this order so that no factor
+        // leaves the range of doubles anywhere in the domain.
+        let xs = (dp - mv.v0 * big_t) * inv_k * am_k;
+        let ys = dv * inv_k;
+        // Step 6: Figure 1's outer boundary.
+        let q_up = s * s + 2. * ys * s - ys * ys - 4. * xs;
+        let q_lo = s * s - 2. * ys * s - ys * ys + 4. * xs;
+        if !(q_up >= 0. && q_lo >= 0.) {
+            return Err(Error::Failed);
+        }
+        // Step 7: which of four regions (Tyler's eq. 10 as corrected).
+        let h = ys * ys / 2.;
+        let (e0, ef) = if (ys <= 0.) && (ys * s + h <= xs) && (xs <= -h) {
+            (-1., -1.)
+        } else if (ys > 0.) && (h <= xs) && (xs <= ys * s - h) {
+            (1., 1.)
+        } else if ((ys > 0.) && (xs > ys * s - h)) || ((ys <= 0.) && (xs > -h)) {
+            (1., -1.)
+        } else if ((ys > 0.) && (xs < h)) || ((ys <= 0.) && (xs < ys * s + h)) {
+            (-1., 1.)
+        } else {
+            return Err(Error::CImpossError);
+        };
+        // Step 8: accelerations, the region-2 velocity and the two
+        // velocity changes.
+        let v_end = mv.v0 + dv;
+        let near = |v: f64| v.abs() <= 2. * s_full;
+        let step8 = Step8 {
+            s,
+            ys,
+            xs,
+            direct: (near(mv.v0) && near(v_end)).then_some((
+                dp * inv_k * am_k,
+                mv.v0 * inv_k,
+                v_end * inv_k,
+            )),
+        };
+        let (u1, u3, v2) = step8.solve(e0, ef, if e0 > ef { q_up } else { q_lo });
+        let (u1, u3) = (u1 * k, u3 * k);
+        let v2 = v2.map_or(mv.v0 + u1, |v2| v2 * k);
+        // The region-2 velocity, and (not in the 1999 listing) the moving
+        // target's own velocity at T: the profile's velocity is monotone in
+        // each region, so with |v0| <= v_max these bound it everywhere.
+        if !(v2.abs() <= mv.v_max && vfp.abs() <= mv.v_max) {
+            return Err(Error::Failed);
+        }
+        Ok(Frame {
+            pfp,
+            vfp,
+            af,
+            dp,
+            dv,
+            u1,
+            u3,
+            x: xs / (s * s),
+            y: ys / s,
+            a1: e0 * am,
+            a3: ef * am,
+            v2,
+        })
+    }
+}
+
+impl Solution {
+    /// Solves one axis for total time `t_total` (memo Steps 3–8).
+    ///
+    /// Returns [`Error::Failed`] when `(x, y)` is outside the feasible area of
+    /// Figure 1, when the region-2 velocity passes `v_max`, when `t2 < 0`, or
+    /// (TylerC) when the real velocity passes `v_max` anywhere in the motion.
+    /// The caller validates the inputs first.
+    ///
+    /// Two checks go beyond the 1999 listing, so that every trajectory keeps
+    /// `|v| <= v_max`: a moving target whose velocity at `T` (`vfp`) is above
+    /// `v_max` is infeasible (memo footnote 5 names the case), and so is a
+    /// TylerC motion whose real velocity passes `v_max` (the memo's prose on TylerC). A `t2`
+    /// that is negative only by rounding (within `1e-12*T` of zero, where the
+    /// exact value is zero) is taken as zero, so that the time the search
+    /// finds can always be built; the shared arithmetic (Tyler's test scaled by `(am*T)²`, free of
+    /// divisions) is documented in the source of `Frame`.
+    ///
+    /// ```
+    /// use jm_core::{Error, Move, Profile, Solution};
+    /// let m = Move::new(0.0, 1.0, 0.67, 0.2);
+    /// assert_eq!(Solution::solve(Profile::TylerA, &m, 0.0, 4.4).unwrap_err(), Error::Failed);
+    /// ```
+    pub fn solve(profile: Profile, mv: &Move, tf: f64, t_total: f64) -> Result<Solution, Error> {
+        let s = Solution::solve_frame(profile, mv, tf, t_total)?;
+        if profile.accelerated_frame() && s.peak_real_speed() > mv.v_max {
+            return Err(Error::Failed);
+        }
+        Ok(s)
+    }
+
+    /// Trial (the memo's `jmTrial` mode): is the axis feasible at `t_total`?
+    ///
+    /// It runs Steps 3–8 up to the region-2 velocity and its checks (and, for
+    /// TylerC, the real-velocity check), as the memo's trial does, without
+    /// the region times. The search calls it; it builds nothing.
+    ///
+    /// ```
+    /// use jm_core::{Move, Profile, Solution};
+    /// let m = Move::new(0.0, 1.0, 0.67, 0.2);
+    /// assert_eq!(Solution::trial(Profile::TylerA, &m, 0.0, 4.5), Ok(true));
+    /// assert_eq!(Solution::trial(Profile::TylerA, &m, 0.0, 4.4), Ok(false));
+    /// ```
+    #[inline(always)]
+    pub fn trial(profile: Profile, mv: &Move, tf: f64, t_total: f64) -> Result<bool, Error> {
+        let outcome = if profile.accelerated_frame() {
+            Solution::solve(profile, mv, tf, t_total).map(|_| ())
+        } else {
+            Frame::new(profile, mv, tf, t_total).map(|_| ())
+        };
+        match outcome {
+            Ok(()) => Ok(true),
+            Err(Error::Failed) => Ok(false),
+            Err(e) => Err(e),
+        }
+    }
+
+    /// Whether Steps 3–8 succeed without TylerC's real-velocity check (the
+    /// polynomial part of the trial, which [`crate::closed`] analyses).
+    pub(crate) fn frame_feasible(profile: Profile, mv: &Move, tf: f64, t_total: f64) -> bool {
+        Frame::new(profile, mv, tf, t_total).is_ok()
+    }
+
+    /// Steps 3–8 without TylerC's real-velocity check.
+    fn solve_frame(profile: Profile, mv: &Move, tf: f64, t_total: f64) -> Result<Solution, Error> {
+        let f = Frame::new(profile, mv, tf, t_total)?;
+        let big_t = t_total;
+        // From the velocity changes themselves, not from v2 - v0 (which
+        // loses them beside a large v0).
+        let t1 = f.u1 / f.a1;
+        let t3 = f.u3 / f.a3;
+        let mut t2 = big_t - t1 - t3;
+        // In exact arithmetic t2 is T*sqrt(ww) or T*(1 -/+ y), never negative
+        // for a feasible point; a negative value within rounding of zero is
+        // that zero (so the search's answer can always be built).
+        if t2 < 0. && t2 >= -1e-12 * big_t {
+            t2 = 0.;
+        }
+        if !(t2 >= 0.) {
+            return Err(Error::Failed);
+        }
+        Ok(Solution {
+            profile,
+            t_total: big_t,
+            p0: mv.p0,
+            v0: mv.v0,
+            pfp: f.pfp,
+            vfp: f.vfp,
+            af: f.af,
+            dp: f.dp,
+            dv: f.dv,
+            x: f.x,
+            y: f.y,
+            a1: f.a1,
+            v2: f.v2,
+            a3: f.a3,
+            t1,
+            t2,
+            t3,
+        })
+    }
+
+    /// The largest real `|v|` over `[0, T]`: at the region boundaries, at the
+    /// ends, and where the real acceleration `a*(1 - cos) + af` vanishes inside
+    /// regions 1 and 3. Exact for TylerB/TylerC, whose shapes are a raised
+    /// cosine; for other profiles (`af = 0`, or TylerAC's constant shape) it
+    /// is the boundary maximum, which is exact too since their velocity is
+    /// monotone in each region.
+    ///
+    /// Each velocity comes from its region's own formula at the region's own
+    /// time (`s` into region 1, `s` back from `T` in region 3), never from
+    /// an absolute time: `T - (t1 + t2)` loses a short region 3 beside a long
+    /// `T`, and the shape's rate read past its region's end is not the
+    /// motion's.
+    fn peak_real_speed(&self) -> f64 {
+        let p = self.profile;
+        let (t1, t3, big_t, af) = (self.t1, self.t3, self.t_total, self.af);
+        let v_end = self.v0 + self.dv;
+        let region_1 = |s: f64| self.v0 + self.a1 * p.shape_rate(s, t1) + af * s;
+        let region_3 = |s: f64| v_end - self.a3 * p.shape_rate(s, t3) + af * (big_t - s);
+        // The ends and the coast's two ends (v2 plus the frame's af t).
+        let mut peak = self
+            .v0
+            .abs()
+            .max(self.vfp.abs())
+            .max((self.v2 + af * t1).abs())
+            .max((self.v2 + af * (big_t - t3)).abs());
+        for (a, tr, from_end) in [(self.a1, t1, false), (self.a3, t3, true)] {
+            let c = 1. + af / a;
+            if tr > 0. && c.abs() < 1. {
+                let s1 = tr / (2. * PI) * c.acos();
+                for s in [s1, tr - s1] {
+                    let v = if from_end { region_3(s) } else { region_1(s) };
+                    peak = peak.max(v.abs());
+                }
+            }
+        }
+        peak
+    }
+
+    /// Start of region 3 (`t1 + t2`).
+    fn t12(&self) -> f64 {
+        self.t1 + self.t2
+    }
+
+    /// The position and velocity that region 3's mirrored formula runs back
+    /// from: the target itself, or (TylerC) the target in the accelerated frame.
+    fn frame_end(&self) -> (f64, f64) {
+        if self.profile.accelerated_frame() {
+            (self.p0 + self.dp, self.v0 + self.dv)
+        } else {
+            (self.pfp, self.vfp)
+        }
+    }
+
+    /// The continuous position `p(t)` (memo Step 10), with the before-start
+    /// and after-end extrapolations.
+    ///
+    /// ```
+    /// use jm_core::{Move, Profile, Solution};
+    /// let s = Solution::solve(Profile::SvH3, &Move::new(0.0, 1.0, 0.67, 0.2), 0.0, 7.0).unwrap();
+    /// assert_eq!(s.position(-1.0), 0.0);
+    /// assert!((s.position(8.0) - 1.0).abs() < 1e-12);
+    /// ```
+    #[must_use]
+    pub fn position(&self, t: f64) -> f64 {
+        let p = self.profile;
+        if t < 0. {
+            self.p0 + self.v0 * t
+        } else if t < self.t1 {
+            self.position_1(t, p.shape(t, self.t1))
+        } else if t < self.t12() {
+            self.position_2(t)
+        } else if t < self.t_total {
+            self.position_3(t, p.shape(self.t_total - t, self.t3))
+        } else {
+            let tmt = t - self.t_total;
+            self.pfp + self.vfp * tmt + 0.5 * self.af * tmt * tmt
+        }
+    }
+
+    /// `p(t + tau) - p(t)` for `tau >= 0`, summed region by region from
+    /// local rises ([`Profile::shape_rise`]), never by differencing absolute
+    /// positions: accurate relative to the rise itself, whatever `p0` is.
+    ///
+    /// ```
+    /// use jm_core::{Move, Profile, Solution};
+    /// // A 1-unit move near 0, and the same move at an encoder count of 1e10:
+    /// // the rises are the same, bit for bit.
+    /// let near = Solution::solve(Profile::TylerB, &Move::new(0.0, 1.0, 0.67, 0.2), 0.0, 6.4).unwrap();
+    /// let far = Solution::solve(Profile::TylerB, &Move::new(1e10, 1e10 + 1.0, 0.67, 0.2), 0.0, 6.4).unwrap();
+    /// assert_eq!(near.rise(1.0, 1e-3), far.rise(1.0, 1e-3));
+    /// assert!((near.rise(1.0, 1e-3) - (near.position(1.001) - near.position(1.0))).abs() < 1e-15);
+    /// ```
+    #[must_use]
+    pub fn rise(&self, t: f64, tau: f64) -> f64 {
+        let p = self.profile;
+        let (t1, t3, big_t) = (self.t1, self.t3, self.t_total);
+        // The pieces' lengths add up to `tau` itself, not to `fl(t + tau) - t`:
+        // far from t = 0 the two differ by an ulp of t, which the fit's
+        // `(d_e - 2 d_h)/dt²` would magnify.
+        //
+        // Region 3 and the time after the end are measured back from T
+        // (`d0`, `d1`: from the step's start and end to T, exact near T):
+        // a region 3 shorter than an ulp of T (a fast end velocity met in
+        // an instant of a long move) still contributes its whole rise,
+        // which `T - (t1 + t2)` would lose.
+        let d0 = big_t - t;
+        let d1 = d0 - tau;
+        if d1 >= 0. && d0 <= t3 {
+            // Wholly inside region 3: one piece of length tau, centred
+            // tau/2 before d0.
+            let fr = p.shape_rise_by(tau, d0 - 0.5 * tau, t3);
+            return self.rise_3(tau, t + 0.5 * tau, fr);
+        }
+        let mut sum = 0.;
+        let after = if d1 < 0. { (-d1).min(tau) } else { 0. };
+        if after > 0. {
+            let start = (-d0).max(0.);
+            sum += self.vfp * after + self.af * after * (start + 0.5 * after);
+        }
+        let (lo3, hi3) = (d1.max(0.), d0.min(t3));
+        let len3 = if hi3 > lo3 { hi3 - lo3 } else { 0. };
+        if len3 > 0. {
+            let mid_back = lo3 + 0.5 * len3;
+            let fr = p.shape_rise_by(len3, mid_back, t3);
+            sum += self.rise_3(len3, big_t - mid_back, fr);
+        }
+        // The rest lies before region 3: before the start, region 1, and
+        // the coast.
+        let mut left = if len3 == 0. && after == 0. {
+            tau
+        } else {
+            tau - len3 - after
+        };
+        let mut a = t;
+        if left > 0. && a < 0. {
+            let l = (-a).min(left);
+            sum += self.v0 * l;
+            (a, left) = (0., left - l);
+        }
+        if left > 0. && a < t1 {
+            let l = (t1 - a).min(left);
+            let mid = a + 0.5 * l;
+            sum += self.rise_1(l, mid, p.shape_rise_by(l, mid, t1));
+            (a, left) = (t1, left - l);
+        }
+        if left > 0. {
+            sum += self.rise_2(left, a + 0.5 * left);
+        }
+        sum
+    }
+
+    /// Region 1's `p(t)`, given the shape `f = F(t, t1)`.
+    #[inline(always)]
+    pub(crate) fn position_1(&self, t: f64, f: f64) -> f64 {
+        self.with_frame(self.p0 + self.v0 * t + self.a1 * f, t)
+    }
+
+    /// `p + af t²/2`: TylerC's accelerated frame (`af = 0` adds nothing).
+    #[inline(always)]
+    fn with_frame(&self, p: f64, t: f64) -> f64 {
+        if self.af == 0. {
+            p
+        } else {
+            p + 0.5 * self.af * t * t
+        }
+    }
+
+    /// `d + af l mid`: the frame's rise over a step of length `l` centred on
+    /// `mid`.
+    #[inline(always)]
+    fn with_frame_rise(&self, d: f64, l: f64, mid: f64) -> f64 {
+        if self.af == 0. {
+            d
+        } else {
+            d + self.af * l * mid
+        }
+    }
+
+    /// Region 2's `p(t)`: the coast.
+    #[inline(always)]
+    pub(crate) fn position_2(&self, t: f64) -> f64 {
+        let p = self.p0 + self.v0 * self.t1 + self.v2 * (t - self.t1);
+        self.with_frame(p + 0.5 * self.a1 * self.t1 * self.t1, t)
+    }
+
+    /// Region 2's rise over a step of length `l` centred on `mid`.
+    #[inline(always)]
+    pub(crate) fn rise_2(&self, l: f64, mid: f64) -> f64 {
+        self.with_frame_rise(self.v2 * l, l, mid)
+    }
+
+    /// Region 3's `p(t)`, given the shape `f = F(T - t, t3)`.
+    #[inline(always)]
+    pub(crate) fn position_3(&self, t: f64, f: f64) -> f64 {
+        let (pe, ve) = self.frame_end();
+        self.with_frame(pe - ve * (self.t_total - t) + self.a3 * f, t)
+    }
+
+    /// Region 1's rise over a step of length `l` centred on `mid`, given the
+    /// shape's rise `fr` over it.
+    #[inline(always)]
+    pub(crate) fn rise_1(&self, l: f64, mid: f64, fr: f64) -> f64 {
+        self.with_frame_rise(self.v0 * l + self.a1 * fr, l, mid)
+    }
+
+    /// Region 3's rise over a step of length `l` centred on `mid`, given the
+    /// shape's rise `fr` over the mirrored step (centred on `T - mid`).
+    #[inline(always)]
+    pub(crate) fn rise_3(&self, l: f64, mid: f64, fr: f64) -> f64 {
+        self.with_frame_rise(self.frame_end().1 * l - self.a3 * fr, l, mid)
+    }
+
+    /// The continuous velocity `p'(t)`.
+    ///
+    /// ```
+    /// use jm_core::{Move, Profile, Solution};
+    /// let s = Solution::solve(Profile::TylerB, &Move::new(0.0, 1.0, 0.67, 0.2), 0.0, 6.4).unwrap();
+    /// assert!((s.velocity(s.t1 + 0.5 * s.t2) - s.v2).abs() < 1e-12);
+    /// ```
+    #[must_use]
+    pub fn velocity(&self, t: f64) -> f64 {
+        let p = self.profile;
+        let frame = self.af * t;
+        if t < 0. {
+            self.v0
+        } else if t < self.t1 {
+            self.v0 + self.a1 * p.shape_rate(t, self.t1) + frame
+        } else if t < self.t12() {
+            self.v2 + frame
+        } else if t < self.t_total {
+            let tmt = self.t_total - t;
+            self.frame_end().1 - self.a3 * p.shape_rate(tmt, self.t3) + frame
+        } else {
+            self.vfp + self.af * (t - self.t_total)
+        }
+    }
+
+    /// The continuous acceleration `p''(t)`.
+    ///
+    /// ```
+    /// use jm_core::{Move, Profile, Solution};
+    /// let s = Solution::solve(Profile::TylerA, &Move::new(0.0, 1.0, 0.67, 0.2), 0.0, 4.5).unwrap();
+    /// assert_eq!(s.acceleration(0.1), 0.2);
+    /// ```
+    #[must_use]
+    pub fn acceleration(&self, t: f64) -> f64 {
+        let p = self.profile;
+        if t < 0. {
+            0.
+        } else if t < self.t1 {
+            self.a1 * p.shape_accel(t, self.t1) + self.af
+        } else if t < self.t12() {
+            self.af
+        } else if t < self.t_total {
+            self.a3 * p.shape_accel(self.t_total - t, self.t3) + self.af
+        } else {
+            self.af
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use approx::assert_relative_eq;
+
+    fn step() -> Move {
+        Move::new(0., 1., 0.67, 0.2)
+    }
+
+    #[test]
+    fn every_profile_is_continuous_and_lands_on_target() {
+        for p in Profile::ALL {
+            let m = Move {
+                v0: 0.05,
+                vf: -0.03,
+                ..step()
+            };
+            let s = Solution::solve(p, &m, 0.0, 9.0).unwrap();
+            assert_relative_eq!(s.position(9.0), -0.03 * 0.0 + 1.0, epsilon = 1e-12);
+            for t in [s.t1, s.t1 + s.t2] {
+                let h = 1e-9;
+                assert_relative_eq!(s.position(t - h), s.position(t + h), epsilon = 1e-8);
+                assert_relative_eq!(s.velocity(t - h), s.velocity(t + h), epsilon = 1e-8);
+            }
+            assert_relative_eq!(s.position(9.0 - 1e-12), 1.0, epsilon = 1e-10);
+            assert_relative_eq!(s.velocity(9.0 - 1e-12), -0.03, epsilon = 1e-10);
+        }
+    }
+
+    #[test]
+    fn tyler_c_lands_on_accelerated_target() {
+        let m = Move {
+            v0: 0.0,
+            vf: 0.02,
+            af: 0.015,
+            ..step()
+        };
+        let s = Solution::solve(Profile::TylerC, &m, 1e-6, 12.0).unwrap();
+        let (pfp, vfp) = target(m.pf, m.vf, m.af, 1e-6, 12.0);
+        let e = 12.0 - 1e-10;
+        assert_relative_eq!(s.position(e), pfp, epsilon = 1e-9);
+        assert_relative_eq!(s.velocity(e), vfp, epsilon = 1e-9);
+        assert_relative_eq!(s.acceleration(e), 0.015, epsilon = 1e-9);
+        // Real acceleration peaks at a_max, never above.
+        let peak = (0..12000)
+            .map(|i| s.acceleration(i as f64 * 1e-3).abs())
+            .fold(0., f64::max);
+        assert!(peak <= 0.2 + 1e-12 && peak > 0.19, "{peak}");
+    }
+
+    #[test]
+    fn infeasible_short_time_fails() {
+        assert_eq!(
+            Solution::solve(Profile::TylerB, &step(), 0., 6.2).unwrap_err(),
+            Error::Failed
+        );
+        assert!(Solution::solve(Profile::TylerB, &step(), 0., 6.4).is_ok());
+    }
+
+    /// TylerC's real-velocity check (the memo's prose on TylerC) rejects exactly the motions
+    /// whose real velocity passes v_max: over random accelerated targets,
+    /// every accepted motion stays within v_max on a fine grid, every motion
+    /// rejected only by this check really passes it, and there are some.
+    #[test]
+    fn tyler_c_real_speed_check_is_exact() {
+        let mut rng = crate::TestRng::new(12345);
+        let mut rnd = |lo: f64, hi: f64| rng.range(lo, hi);
+        let (mut accepted, mut rejected) = (0, 0);
+        for _ in 0..3000 {
+            let v0 = rnd(-0.59, 0.59);
+            let m = Move::new(0., rnd(-12., 12.), 0.6, 0.2)
+                .velocities(v0, rnd(-0.59, 0.59))
+                .final_accel(rnd(-0.06, 0.06));
+            let t = rnd(4., 40.);
+            let grid_peak = |s: &Solution| {
+                (0..=4000)
+                    .map(|i| s.velocity(t * i as f64 / 4000.).abs())
+                    .fold(0., f64::max)
+            };
+            match (
+                Solution::solve_frame(Profile::TylerC, &m, 0., t),
+                Solution::solve(Profile::TylerC, &m, 0., t),
+            ) {
+                (Ok(_), Ok(s)) => {
+                    accepted += 1;
+                    assert!(grid_peak(&s) <= 0.6 * (1. + 1e-12));
+                }
+                (Ok(s), Err(Error::Failed)) => {
+                    rejected += 1;
+                    // The analytic peak is at least the sampled one, and above v_max.
+                    assert!(s.peak_real_speed() > 0.6);
+                    assert!(s.peak_real_speed() >= grid_peak(&s) - 1e-12);
+                }
+                (Err(a), Err(b)) => assert_eq!(a, b),
+                other => panic!("{other:?}"),
+            }
+        }
+        eprintln!("{accepted} accepted, {rejected} rejected");
+        assert!(
+            accepted > 100 && rejected > 20,
+            "{accepted} accepted, {rejected} rejected"
+        );
+    }
+}
