@@ -972,6 +972,21 @@ struct FitResult {
 }
 
 impl Separable<'_> {
+    /// The modes [`select`] keeps among `candidates`, each model fitted
+    /// from its candidates' starts (two linear terms per column and two
+    /// parameters per mode).
+    fn select_modes(
+        &self,
+        candidates: &[(f64, f64)],
+        max: usize,
+        need: f64,
+    ) -> Option<Vec<Option<Est>>> {
+        select(candidates, max, need, |starts| {
+            let fit = self.fit(theta0(starts), 2 + 2 * starts.len())?;
+            Some((within_bounds(&fit, starts)?, fit.bic, fit.explained))
+        })
+    }
+
     /// The projected residual at `theta`: each column minus its
     /// least-squares combination of the basis, stacked.
     fn residual(&self, theta: &[f64]) -> Option<Vec<f64>> {
@@ -1193,14 +1208,11 @@ fn time_fit(
         }
         Some(out)
     };
-    let problem = Separable {
+    Separable {
         data: &data,
         basis: &basis,
-    };
-    select(candidates, max, 0.9, |starts| {
-        let fit = problem.fit(theta0(starts), 2 + 2 * starts.len())?;
-        Some((within_bounds(&fit, starts)?, fit.bic, fit.explained))
-    })
+    }
+    .select_modes(candidates, max, 0.9)
 }
 
 /// One model's fit: its estimates, information criterion and explained
@@ -1360,14 +1372,11 @@ fn frequency_response_fit(
         }
         Some(out)
     };
-    let problem = Separable {
+    Separable {
         data: &data,
         basis: &basis,
-    };
-    select(candidates, max, 0.5, |starts| {
-        let fit = problem.fit(theta0(starts), 2 + 2 * starts.len())?;
-        Some((within_bounds(&fit, starts)?, fit.bic, fit.explained))
-    })
+    }
+    .select_modes(candidates, max, 0.5)
 }
 
 /// The spectrum relative to its largest value, at most 4097 points, each

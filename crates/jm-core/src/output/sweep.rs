@@ -83,19 +83,13 @@ pub(crate) fn fill(
 ) {
     // One copy per profile, so that the profile's shape functions in the
     // inner loop are resolved at compile time.
-    crate::profile::per_profile!(s.profile, fill_for(s, t_first, dt, p, v, a));
+    crate::profile::per_profile!(s.profile, fill_for(s, (t_first, dt), [p, v, a]));
 }
 
-/// [`fill`] for a solution of profile `P`.
+/// [`fill`] for a solution of profile `P`: the grid `(t_first, dt)` into
+/// the columns `[p, v, a]`.
 #[inline(never)]
-fn fill_for<const P: i32>(
-    s: &Solution,
-    t_first: f64,
-    dt: f64,
-    p: &mut [f64],
-    v: &mut [f64],
-    a: &mut [f64],
-) {
+fn fill_for<const P: i32>(s: &Solution, (t_first, dt): (f64, f64), [p, v, a]: [&mut [f64]; 3]) {
     let prof = Const::<P>::PROFILE;
     let half = dt / 2.;
     let n = p.len().min(v.len()).min(a.len());
