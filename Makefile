@@ -1,13 +1,26 @@
 # The C library as C libraries are installed.
 #
-#   make                      target/release/libjm.so and libjm.a (cargo rustc with
-#                             feature capi: a Rust dependent builds neither), and
-#                             the link libjm.so.$(MAJOR) the loader looks for (SONAME)
+#   make          builds in $(REL) (target/release, or $CARGO_TARGET_DIR/release):
+#                   libjm.a             cargo rustc --crate-type staticlib with
+#                                       feature capi (a Rust dependent builds
+#                                       neither library), debug info stripped
+#                   libjm.so.$(VERSION)  linked from libjm.a, SONAME
+#                                       libjm.so.$(MAJOR), every symbol versioned
+#                                       JM_$(MAJOR) (jm.map)
+#                   libjm.so.$(MAJOR)    -> libjm.so.$(VERSION) (the loader's name)
+#                   libjm.so            -> libjm.so.$(MAJOR) (the linker's, -ljm)
+#                 Each is a file target: cargo runs again only when a Rust
+#                 source, a manifest, Cargo.lock or build.rs is newer than libjm.a.
 #   make install PREFIX=/usr/local [DESTDIR=...]
-#       $(LIBDIR)/libjm.so.$(VERSION), its links libjm.so.$(MAJOR) (the SONAME)
-#       and libjm.so, symbols versioned JM_$(MAJOR) (jm.map); libjm.a;
-#       $(INCLUDEDIR)/jmInclude.h, hirdls.h; $(LIBDIR)/pkgconfig/jm.pc
+#                 copies exactly what `make` built (building it first if it is
+#                 not up to date) into $(LIBDIR): libjm.so.$(VERSION) with its
+#                 links libjm.so.$(MAJOR) and libjm.so, and libjm.a; the headers
+#                 jmInclude.h, hirdls.h and jmShaper.h into $(INCLUDEDIR);
+#                 $(LIBDIR)/pkgconfig/jm.pc
 #   make uninstall PREFIX=... [DESTDIR=...]
+#   make check    the README's test command, cargo test --release --all-features
+#                 (every Rust test, the doctests, and the C suite under valgrind)
+#   make clean    cargo clean
 #
 # Then: cc prog.c $(pkg-config --cflags --libs jm)
 
@@ -17,33 +30,55 @@ LIBDIR ?= $(PREFIX)/lib
 INCLUDEDIR ?= $(PREFIX)/include
 CARGO ?= cargo
 CC ?= cc
+STRIP ?= strip
 VERSION := $(shell sed -n 's/^version = "\(.*\)"/\1/p' Cargo.toml | head -n 1)
 MAJOR := $(firstword $(subst ., ,$(VERSION)))
-REL := target/release
+# Cargo's target directory, as cargo itself chooses it from the environment.
+TARGET_DIR ?= $(or $(CARGO_TARGET_DIR),target)
+REL := $(TARGET_DIR)/release
+A := $(REL)/libjm.a
 SO := $(REL)/libjm.so.$(VERSION)
+SONAME := $(REL)/libjm.so.$(MAJOR)
+LINK := $(REL)/libjm.so
 
-.PHONY: all install uninstall clean
+# What the library is built from: the Rust sources of the crate and of any
+# workspace crates beside it, their manifests, the lock file and build.rs.
+RUST_SOURCES := $(shell find $(wildcard src crates/*/src) -name '*.rs' 2>/dev/null)
+LIB_INPUTS := $(RUST_SOURCES) Cargo.toml Cargo.lock build.rs \
+  $(wildcard crates/*/Cargo.toml crates/*/build.rs)
 
-all:
-	$(CARGO) rustc --release --lib --features capi --crate-type cdylib,staticlib -- \
-	  -C link-arg=-Wl,-soname,libjm.so.$(MAJOR)
-	ln -sf libjm.so $(REL)/libjm.so.$(MAJOR)
+.PHONY: all check install uninstall clean
 
-# rustc's own version script wins when it links the cdylib, so the versioned
-# library is linked again from the static one, with jm.map (as zlib-rs does).
-$(SO): all jm.map
-	$(CC) -shared -o $@ -Wl,--whole-archive $(REL)/libjm.a -Wl,--no-whole-archive \
+all: $(A) $(SO) $(SONAME) $(LINK)
+
+$(A): $(LIB_INPUTS)
+	$(CARGO) rustc --release --lib --features capi --crate-type staticlib \
+	  --target-dir $(TARGET_DIR)
+	$(STRIP) --strip-debug $@
+
+# rustc's own version script wins when it links a cdylib, so the shared
+# library is linked from the static one, with jm.map (as zlib-rs does).
+$(SO): $(A) jm.map
+	$(CC) -shared -o $@ -Wl,--whole-archive $(A) -Wl,--no-whole-archive \
 	  -Wl,--version-script=jm.map -Wl,-soname,libjm.so.$(MAJOR) -Wl,--gc-sections \
 	  -lpthread -ldl -lm -lc
-	strip --strip-debug $@
+	$(STRIP) --strip-debug $@
 
-install: $(SO)
+$(SONAME): $(SO)
+	ln -sf libjm.so.$(VERSION) $@
+
+$(LINK): $(SONAME)
+	ln -sf libjm.so.$(MAJOR) $@
+
+check:
+	$(CARGO) test --release --all-features
+
+install: all
 	install -d $(DESTDIR)$(LIBDIR)/pkgconfig $(DESTDIR)$(INCLUDEDIR)
 	install -m 755 $(SO) $(DESTDIR)$(LIBDIR)/libjm.so.$(VERSION)
 	ln -sf libjm.so.$(VERSION) $(DESTDIR)$(LIBDIR)/libjm.so.$(MAJOR)
 	ln -sf libjm.so.$(MAJOR) $(DESTDIR)$(LIBDIR)/libjm.so
-	install -m 644 $(REL)/libjm.a $(DESTDIR)$(LIBDIR)/libjm.a
-	strip --strip-debug $(DESTDIR)$(LIBDIR)/libjm.a
+	install -m 644 $(A) $(DESTDIR)$(LIBDIR)/libjm.a
 	install -m 644 include/jmInclude.h include/hirdls.h include/jmShaper.h $(DESTDIR)$(INCLUDEDIR)/
 	sed -e 's|@PREFIX@|$(PREFIX)|' -e 's|@LIBDIR@|$(LIBDIR)|' \
 	    -e 's|@INCLUDEDIR@|$(INCLUDEDIR)|' -e 's|@VERSION@|$(VERSION)|' \
@@ -57,4 +92,4 @@ uninstall:
 	  $(DESTDIR)$(LIBDIR)/pkgconfig/jm.pc
 
 clean:
-	$(CARGO) clean
+	$(CARGO) clean --target-dir $(TARGET_DIR)

@@ -1,14 +1,31 @@
 #!/usr/bin/env bash
-# Installs the C library into a temporary prefix with `make install`, then
-# builds the memo's demo with pkg-config alone, shared and static, runs both
-# and compares their output with the golden file; checks the SONAME and the
-# symbol versions. Run by .ci/run.
+# Builds the C library with `make`, then installs it into a temporary
+# prefix with `make install`, which must run no cargo and copy exactly the
+# files `make` built; builds the memo's demo with pkg-config alone, shared
+# and static, runs both and compares their output with the golden file;
+# checks the SONAME and the symbol versions. Run by .ci/run.
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
 prefix="$tmp/prefix"
+# Where `make` builds: cargo's target directory (relative to the root).
+target="${CARGO_TARGET_DIR:-target}"
+case "$target" in /*) ;; *) target="$root/$target" ;; esac
+rel="$target/release"
+make -C "$root" -s
+# Everything is built: make install only copies.
+if make -C "$root" -n install PREFIX="$prefix" | grep -E '(^|[ /])cargo |-shared '; then
+  echo "make install builds again after make"; exit 1
+fi
 make -C "$root" -s install PREFIX="$prefix"
+version="$(sed -n 's/^version = "\(.*\)"/\1/p' "$root/Cargo.toml" | head -n 1)"
+for f in "libjm.so.$version" libjm.a; do
+  cmp "$rel/$f" "$prefix/lib/$f" || { echo "the installed $f is not the one make built"; exit 1; }
+done
+[ "$(readlink "$rel/libjm.so")" = "$(readlink "$prefix/lib/libjm.so")" ] &&
+  [ "$(readlink "$rel/libjm.so.0")" = "$(readlink "$prefix/lib/libjm.so.0")" ] ||
+  { echo "the installed links are not the ones make made"; exit 1; }
 export PKG_CONFIG_PATH="$prefix/lib/pkgconfig"
 so="$(readlink -f "$prefix/lib/libjm.so")"
 readelf -d "$so" | grep -q 'SONAME.*\[libjm\.so\.0\]' || { echo "no SONAME libjm.so.0"; exit 1; }
@@ -29,4 +46,4 @@ cc -std=c89 -pedantic -Wall -Werror "$root/c-tests/jmDemoProgram.c" $(pkg-config
 if ldd ./demo-static | grep -q libjm; then echo "demo-static links libjm.so"; exit 1; fi
 ./demo-static
 cmp jmDemoProgramOut.txt "$root/c-tests/expected/jmDemoProgramOut.txt"
-echo "install: shared and static demos built with pkg-config match the golden file; SONAME libjm.so.0, symbols JM_0"
+echo "install: the files make built, no rebuild; shared and static demos built with pkg-config match the golden file; SONAME libjm.so.0, symbols JM_0"
