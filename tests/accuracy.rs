@@ -198,11 +198,12 @@ fn random_mixes_over_the_domain() {
         }
         let mut g = Generator::new(profile, dt);
         let kind = k % 5;
-        if kind == 3 && profile != Profile::TylerAC {
+        // Posicast (3) and ZVD (4) for every profile, TylerAC too.
+        if kind == 3 {
             m = m.posicast(dt * r.range(0.5, 40.), 0.);
         }
         g = g.axis(m);
-        if kind == 4 && profile != Profile::TylerAC {
+        if kind == 4 {
             let mode = Mode {
                 period: dt * r.range(1., 40.),
                 zeta: 0.,
@@ -221,7 +222,7 @@ fn random_mixes_over_the_domain() {
                 continue;
             }
         };
-        let plain = kind < 3 || profile == Profile::TylerAC;
+        let plain = kind < 3;
         if rest && plain && p0 == 0. {
             let t_star = rest_to_rest(profile, dp, v_max, a_max);
             let (lo, hi) = steps_bounds(t_star, dt);

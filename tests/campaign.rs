@@ -107,13 +107,16 @@ fn problem(r: &mut Rng) -> Problem {
             .velocities(v0 * scale, vf * scale)
             .final_accel(af * scale);
         let period = dt * r.range(1., 60.);
-        if cancel < 2 && profile != Profile::TylerAC {
+        // Every profile under Posicast and the shapers, TylerAC too (its
+        // acceleration jumps between regions, as TylerA's: the oracle gives
+        // both the same Posicast slack).
+        if cancel < 2 {
             m = m.posicast(period, 0.);
         }
         // (A period past the numeric domain has no shaper: the axis stays
         // plain.)
         let design = [Design::Zv, Design::Zvd, Design::Ei { vtol: 0.05 }][r.below(3)];
-        let shaper = (cancel == 2 && profile != Profile::TylerAC)
+        let shaper = (cancel == 2)
             .then(|| Shaper::design(design, Mode { period, zeta: 0. }).ok())
             .flatten();
         moves.push(m);

@@ -1,4 +1,4 @@
-//! Issue 10: the numeric domain. Inside it (every input 0 or of magnitude
+//! The numeric domain. Inside it (every input 0 or of magnitude
 //! 1e-100..1e100) a trajectory is finite and honours its bounds at any
 //! scale; outside it the request is refused with `Failed` (C: `jmFailed`),
 //! never answered with NaN rows or a wrong `T` as success.
@@ -8,19 +8,16 @@ use common::Rng;
 use jm::trajectory::{out_of_domain, DOMAIN_MAX, DOMAIN_MIN};
 use jm::{Error, Generator, Move, Profile, Trajectory};
 
-const PROFILES: [Profile; 5] = [
-    Profile::TylerA,
-    Profile::TylerB,
-    Profile::TylerC,
-    Profile::SvH3,
-    Profile::SvH4,
-];
+/// Every profile, the C enum's five and TylerAC: the domain and the scale
+/// invariance are the same for all.
+const PROFILES: [Profile; 6] = Profile::ALL;
 
-/// A moderate random move (the scale-1 problem).
+/// A moderate random move (the scale-1 problem); for the accelerated frame
+/// (TylerC, TylerAC), with a final acceleration.
 fn base(r: &mut Rng, profile: Profile) -> Move {
     let v_max = r.range(0.1, 2.);
     let a_max = r.range(0.05, 1.);
-    let af = if profile == Profile::TylerC {
+    let af = if profile.accelerated_frame() {
         r.range(-0.5, 0.5) * a_max
     } else {
         0.
@@ -76,8 +73,8 @@ fn any_scale_in_the_domain_gives_the_same_motion() {
     let mut r = Rng::new(10);
     let mut same = 0;
     for k in 0..2000 {
-        let profile = PROFILES[k % 5];
-        let dt = [0.02, 0.1, 0.05][k % 3];
+        let profile = PROFILES[k % 6];
+        let dt = [0.02, 0.1, 0.05][(k / 6) % 3];
         let m = base(&mut r, profile);
         let s = 10f64.powf(r.range(-90., 90.));
         let g = |m: Move| Generator::new(profile, dt).axis(m);
@@ -142,7 +139,7 @@ fn random_magnitudes_over_the_domain_are_refused_or_honoured() {
     let mag = |r: &mut Rng| 10f64.powf(r.range(-100., 100.));
     let (mut built, mut refused) = (0, 0);
     for k in 0..20_000 {
-        let profile = PROFILES[k % 5];
+        let profile = PROFILES[k % 6];
         let dt = mag(&mut r);
         let v_max = mag(&mut r);
         let a_max = mag(&mut r);
@@ -175,7 +172,8 @@ fn random_magnitudes_over_the_domain_are_refused_or_honoured() {
 }
 
 /// Just outside the domain, each input in turn is refused with `Failed`
-/// and named by `out_of_domain`; the issue's two cases among them.
+/// and named by `out_of_domain`; so are a move whose distance overflows
+/// and one whose limits are below the domain.
 #[test]
 fn outside_the_domain_is_failed() {
     let ok = Move::new(0., 1., 0.67, 0.2);
@@ -227,7 +225,8 @@ fn outside_the_domain_is_failed() {
         let g = Generator::new(Profile::TylerA, 0.1).axis(pc);
         assert_eq!(g.fastest().unwrap_err(), Error::Failed, "{name} period");
     }
-    // Issue 10 rows 9 and 10.
+    // A move from 1e308 to -1e308 (its distance overflows), and one of
+    // 1e-170 with limits of 1e-170 (below the domain).
     let huge = Move::new(1e308, -1e308, 0.67, 0.2);
     assert_eq!(
         Generator::new(Profile::TylerA, 0.1)
@@ -258,7 +257,8 @@ fn outside_the_domain_is_failed() {
     assert_eq!(t, unit);
 }
 
-/// Through C: rows 9 and 10 of the issue are `jmFailed`, with no table.
+/// Through C: the overflowing move and the one below the domain are
+/// `jmFailed`, with no table.
 #[test]
 #[cfg(feature = "capi")]
 fn outside_the_domain_is_jm_failed_in_c() {

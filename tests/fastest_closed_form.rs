@@ -1,14 +1,18 @@
 //! The closed-form fastest time against the memo's binary search.
 //!
-//! On seeded random problems covering every profile, fixed, moving and
-//! accelerating targets, Posicast and 1–6 axes: wherever the 1999 search
-//! (`SearchRule::Literal`) succeeds, the default search gives the same `T`
-//! bit for bit, and wherever it fails with an error other than its limits,
-//! the same error. Where it fails only by its limits, each axis's answer is
-//! a feasible whole multiple of `dt` whose predecessor is not; where no
-//! answer is given, no sampled multiple of `dt` is feasible. TylerC toward
-//! a target that accelerates away has a window of feasible times that
-//! closes; it is among the mix.
+//! On seeded random problems covering every profile (the C enum's five and
+//! TylerAC), fixed, moving and accelerating targets, Posicast and 1–6
+//! axes: wherever the 1999 search (`SearchRule::Literal`) succeeds, the
+//! default search gives the same `T` bit for bit, and wherever it fails
+//! with an error other than its limits, the same error. Where it fails only
+//! by its limits, each axis's answer is a feasible whole multiple of `dt`
+//! whose predecessor is not; where no answer is given, no sampled multiple
+//! of `dt` is feasible. TylerC toward a target that accelerates away has a
+//! window of feasible times that closes; it is among the mix. TylerAC,
+//! TylerA in TylerC's accelerated frame, gets TylerC's final accelerations
+//! and is held to the same properties, and more: where no answer is given
+//! under Posicast toward a fixed target it meets accelerating, its sampled
+//! multiples are checked too, where TylerC's are not.
 
 mod common;
 use common::Rng;
@@ -38,7 +42,7 @@ impl Case {
 }
 
 fn problem(r: &mut Rng) -> Case {
-    let profile = Profile::ALL[r.below(5)];
+    let profile = Profile::ALL[r.below(6)];
     let dt = [0.1, 0.05, 0.02, 0.01, 0.001][r.below(5)] * if r.chance(0.2) { 0.37 } else { 1. };
     let tf = if r.chance(0.5) {
         0.
@@ -62,11 +66,12 @@ fn problem(r: &mut Rng) -> Case {
         };
         let (v0, vf) = (vel(r), vel(r));
         let span = [1., 10., 200.][r.below(3)];
-        // TylerC toward a target that accelerates away (tf > 0, af up to
-        // 0.3 a_max): a window of feasible times that closes, which the
-        // memo's doubling can jump over.
-        let af = if (tf != 0. || profile == Profile::TylerC) && r.chance(0.3) {
-            let wide = tf == 0. || profile == Profile::TylerC;
+        // TylerC or TylerAC toward a target that accelerates away (tf > 0,
+        // af up to 0.3 a_max): a window of feasible times that closes,
+        // which the memo's doubling can jump over.
+        let frame = profile.accelerated_frame();
+        let af = if (tf != 0. || frame) && r.chance(0.3) {
+            let wide = tf == 0. || frame;
             r.range(-0.3, 0.3) * a_max * if wide { 1. } else { 0.1 }
         } else {
             0.
@@ -143,6 +148,8 @@ fn same_answer_as_the_memo_search_wherever_it_succeeds() {
                             // meets accelerating has nothing that bounds its
                             // feasible times: a window past the scan's dense
                             // part can be missed (README, Known limits).
+                            // TylerAC's are sampled as every other axis's
+                            // (none has been found feasible).
                             if c.profile == Profile::TylerC
                                 && m.af != 0.
                                 && c.tf == 0.

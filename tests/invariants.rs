@@ -1,6 +1,12 @@
-//! Invariants over 10,000 generated cases: every profile, 1–6 axes, `tf = 0`
-//! and `tf != 0`, TylerC with `af != 0`, and Posicast with a range of P and
-//! zeta. The generator is seeded, so every run checks the same cases.
+//! Invariants over 10,000 generated cases: every profile (the C enum's five
+//! and TylerAC), 1–6 axes, `tf = 0` and `tf != 0`, TylerC and TylerAC with
+//! `af != 0`, and Posicast with a range of P and zeta. The generator is
+//! seeded, so every run checks the same cases.
+//!
+//! TylerAC is held to the same properties as the others. Where it differs
+//! from TylerC, its accelerated-frame twin, it is in its shape: constant
+//! acceleration, which jumps between regions as TylerA's does, so under
+//! Posicast its acceleration gets TylerA's slack, not the smooth profiles'.
 
 mod common;
 use common::Rng;
@@ -19,7 +25,7 @@ struct Case {
 }
 
 fn case(r: &mut Rng) -> Case {
-    let profile = Profile::ALL[r.below(5)];
+    let profile = Profile::ALL[r.below(6)];
     let dt = [0.01, 0.02, 0.05, 0.1][r.below(4)];
     let n = 1 + r.below(6);
     let tf = if r.chance(0.5) {
@@ -48,10 +54,13 @@ fn case(r: &mut Rng) -> Case {
             let (v0, vf) = if rest { (0.0, 0.0) } else { (v0, vf) };
             let af = match profile {
                 _ if rest => 0.0,
-                Profile::TylerC if r.chance(0.8) => r.range(-0.3, 0.3) * a_max,
+                // The accelerated frame (TylerC, TylerAC) meets a final
+                // acceleration, with tf = 0 too.
+                p if p.accelerated_frame() && r.chance(0.8) => r.range(-0.3, 0.3) * a_max,
                 // A moving target may accelerate for any profile, but the
                 // plain profiles end with zero acceleration, and Posicast's
-                // inner trajectory only matches it for TylerC (SPEC §5).
+                // inner trajectory keeps the target's acceleration only in
+                // the accelerated frame.
                 _ if tf != 0.0 && !posicast && r.chance(0.3) => r.range(-0.05, 0.05) * a_max,
                 _ => 0.0,
             };
@@ -89,7 +98,10 @@ fn case(r: &mut Rng) -> Case {
 }
 
 /// Where the table should end for axis `m` at `T`: the target (`pfp`),
-/// offset for damped Posicast by the memo's `vfp*(P/4)*(A - B)` (SPEC §5).
+/// offset for damped Posicast by the memo's `vfp*(P/4)*(A - B)`: the two
+/// copies of the inner move, P/4 either side of the output, both follow the
+/// moving target at its end, and their weighted mean is that far off it
+/// when the weights A and B differ.
 fn expected_end(c: &Case, m: &Move, t_total: f64) -> (f64, f64) {
     let (pfp, vfp) = jm::solve::target(m.pf, m.vf, m.af, c.tf, t_total);
     let offset = match m.posicast.filter(|p| p.period > 0.0) {
@@ -116,19 +128,19 @@ fn check(c: &Case, t: &Trajectory) {
         // Peak acceleration: a_max, plus the rounding of a second difference
         // of positions of size `scale` divided by dt². Posicast reads a
         // piecewise-parabolic inner table whose V has small kinks, so its
-        // second differences may pass the peak slightly (SPEC "Properties":
-        // 0.1%). That holds for the smooth profiles; TylerA's acceleration
-        // jumps, and over these 10,000 cases its largest excess was 0.19%,
-        // so it gets 0.5%.
+        // second differences may pass the peak slightly: 0.1% for the
+        // smooth profiles. TylerA's and TylerAC's acceleration jumps, and
+        // over these 10,000 cases their largest excess was 0.33% (TylerA)
+        // and 0.29% (TylerAC), so they get 0.5%.
         let round = 16.0 * f64::EPSILON * scale / (dt * dt);
         let excess = match (shaped, c.profile) {
             (false, _) => 1.0,
-            (true, Profile::TylerA) => 1.005,
+            (true, Profile::TylerA | Profile::TylerAC) => 1.005,
             (true, _) => 1.001,
         };
         let a_lim = m.a_max * excess + round;
         // A parabola fit's V can pass v_max by about a_peak*dt/3 near a change
-        // of region (SPEC "Properties"; the largest seen here is 0.055*a*dt).
+        // of region (the largest seen here is 0.17*a*dt, TylerA's).
         let v_lim = m.v_max + m.a_max * dt / 3.0 + 1e-9;
         for j in 0..t.n_t() {
             assert!(
@@ -189,9 +201,11 @@ fn check(c: &Case, t: &Trajectory) {
 fn ten_thousand_generated_cases() {
     let mut r = Rng::new(0x1999_1231);
     let mut ok = 0;
-    let mut by_profile = [0usize; 5];
+    let mut by_profile = [0usize; 6];
     let mut by_axes = [0usize; 7];
     let (mut moving, mut shaped, mut accelerated, mut rest) = (0, 0, 0, 0);
+    // TylerAC toward an accelerating target, and that under Posicast.
+    let (mut ac_accelerated, mut ac_shaped) = (0, 0);
     let mut explained_failures = 0;
     for n in 0..CASES {
         let c = case(&mut r);
@@ -262,8 +276,12 @@ fn ten_thousand_generated_cases() {
         moving += usize::from(c.tf != 0.0);
         rest += usize::from(c.rest);
         shaped += usize::from(c.moves.iter().any(|m| m.posicast.is_some()));
-        accelerated +=
-            usize::from(c.profile == Profile::TylerC && c.moves.iter().any(|m| m.af != 0.0));
+        let af = c.moves.iter().any(|m| m.af != 0.0);
+        accelerated += usize::from(c.profile.accelerated_frame() && af);
+        if c.profile == Profile::TylerAC && af {
+            ac_accelerated += 1;
+            ac_shaped += usize::from(c.moves.iter().any(|m| m.posicast.is_some()));
+        }
     }
     // The checks above ran on a real spread of cases.
     assert!(ok >= CASES * 8 / 10, "only {ok} of {CASES} succeeded");
@@ -272,5 +290,9 @@ fn ten_thousand_generated_cases() {
     assert!(moving > CASES / 4 && shaped > CASES / 5 && accelerated > CASES / 20);
     assert!(rest > CASES / 10, "{rest}");
     assert!(explained_failures < CASES / 20, "{explained_failures}");
-    eprintln!("{ok} ok, by profile {by_profile:?}, by axes {by_axes:?}, moving {moving}, shaped {shaped}, accelerated {accelerated}, rest {rest}, explained failures {explained_failures}");
+    assert!(
+        ac_accelerated > CASES / 40 && ac_shaped > CASES / 200,
+        "TylerAC accelerated {ac_accelerated}, under Posicast {ac_shaped}"
+    );
+    eprintln!("{ok} ok, by profile {by_profile:?}, by axes {by_axes:?}, moving {moving}, shaped {shaped}, accelerated {accelerated} (TylerAC {ac_accelerated}, {ac_shaped} under Posicast), rest {rest}, explained failures {explained_failures}");
 }
