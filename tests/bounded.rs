@@ -1,4 +1,4 @@
-//! Issue 10: bounded and honest under extreme input. Each test runs its
+//! Bounded and honest under extreme input. Each test runs its
 //! body in a child process (this test binary, re-run for one test) under
 //! an address-space limit where the row is about memory, or a timeout where
 //! it is about time: the body must finish inside them with the documented

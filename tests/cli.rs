@@ -227,9 +227,9 @@ fn scan_safe_from_a_state_and_during_a_table() {
     let o = jm(&["scan", "safe", "--config", CFG, "--state", "0,0,45000,0"]);
     assert_eq!(o.status.code(), Some(1));
     assert!(stdout(&o).contains("RATE LIMIT NOT MET"));
-    // Issue 9's reproducer: the memo's plan would pass az max; the plan
-    // taken brakes first and stays inside (exit 0), and the JSON shows it
-    // as motion.
+    // From az 40,000 µrad at 35,000 µrad/s the memo's plan would pass az
+    // max (50,000); the plan taken brakes first and stays inside (exit 0),
+    // and the JSON shows it as motion.
     let state = [
         "scan",
         "safe",
@@ -569,7 +569,7 @@ fn committed_figures_table_is_current() {
     }
 }
 
-/// Issue 14: `jm simulate` reports no ringing for a cancelled mode (it
+/// `jm simulate` reports no ringing for a cancelled mode (it
 /// reads the free oscillation after the end, not the last table segment),
 /// at dt 0.1, 0.02 and 0.001; near critical damping the ringing is the
 /// largest excursion left, which the 5-period peak samples (200 a period:

@@ -1,4 +1,4 @@
-//! Issue 12: the command line keeps the conventions of command lines:
+//! The command line keeps the conventions of command lines:
 //! completions and a man page, `-` for stdin wherever a file is read, the
 //! end row in CSV and JSON, column names that say what they are, exit 1
 //! for a request that cannot be met and 2 for bad input, a documented job

@@ -1,4 +1,4 @@
-//! `jm scan estop` (issue 9): the look-ahead monitor on the command line,
+//! `jm scan estop`: the look-ahead monitor on the command line,
 //! over a table's motion or a safing plan, and `jm scan safe`'s memo
 //! alternatives and drive-derived accelerations.
 #![cfg(feature = "cli")]
@@ -55,9 +55,9 @@ fn the_example_table_is_never_stopped() {
     assert!(text.contains("no e-stop"), "{text}");
 }
 
-/// Issue 9's reproducer: the memo's own plan would pass az max, and the
-/// monitor brakes it inside the limits (exit 1); jm's plan from the same
-/// state is never braked (exit 0).
+/// From az 40,000 µrad at 35,000 µrad/s the memo's own plan would pass az
+/// max (50,000), and the monitor brakes it inside the limits (exit 1); jm's
+/// plan from the same state is never braked (exit 0).
 #[test]
 fn the_memo_plan_of_the_reproducer_is_braked_and_jms_is_not() {
     let base = [
@@ -226,7 +226,7 @@ fn accelerations_from_the_drives() {
     );
 }
 
-/// Issue 9: the e-stop subcommand stops every one of 2,000 random ramps
+/// The e-stop subcommand stops every one of 2,000 random ramps
 /// that start inside the limits, still able to stop there, and run at a
 /// constant rate toward (and past) a limit: each stops inside, between its
 /// start and the limit, braking at -alpha_E. The tables go in on stdin.

@@ -1,4 +1,4 @@
-//! `jm shapers` (issue 15): every shaper for a mode, as text and JSON, the
+//! `jm shapers`: every shaper for a mode, as text and JSON, the
 //! robust choice for a range of periods, and the sensitivity plot.
 #![cfg(feature = "cli")]
 

@@ -1,4 +1,6 @@
-//! Known answers from the memo (SPEC "Known answers").
+//! Known answers from the memo: the demonstration program's T, table
+//! size, slowest axis and accelerations, and the 1-degree step's fastest
+//! times for each profile, with and without Posicast.
 
 mod common;
 use approx::assert_relative_eq;
@@ -54,6 +56,9 @@ fn demo_fastest_minus_one_step_is_infeasible() {
 
 #[test]
 fn one_degree_step_times() {
+    // T is a whole number of steps of dt = 0.1, n*dt, so it is the
+    // memo's value to a few ulps; 1e-12 allows that rounding and nothing
+    // near a step.
     let a = Generator::new(Profile::TylerA, 0.1).axis(step());
     assert_relative_eq!(a.fastest_time().unwrap(), 4.5, epsilon = 1e-12);
     // Closed form: 2*sqrt(1/0.2) = 4.472 s, rounded up to dt.
@@ -61,8 +66,12 @@ fn one_degree_step_times() {
         .axis(step())
         .fastest_time()
         .unwrap();
-    assert!((6.3..=6.4 + 1e-12).contains(&b), "TylerB {b}");
-    // SPEC: at dt = 0.02 the TylerA step is 4.48 s.
+    // TylerB's mean acceleration is a_max/2 = 0.1 and its peak speed 0.32
+    // stays below v_max: 2*sqrt(1/0.1) = 6.325 s continuous (the memo's
+    // Figure 7 shows about 6.3 s), rounded up to dt: 64 steps, 6.4 s.
+    assert_relative_eq!(b, 6.4, epsilon = 1e-12);
+    // At dt = 0.02 the TylerA step is 4.472 s rounded up to 4.48 s (224
+    // steps).
     let a02 = Generator::new(Profile::TylerA, 0.02)
         .axis(step())
         .fastest_time()

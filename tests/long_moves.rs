@@ -1,4 +1,4 @@
-//! Long moves and large positions (issue 8): no artificial limit on `T/dt`,
+//! Long moves and large positions: no artificial limit on `T/dt`,
 //! and a PVA fit whose velocities and accelerations do not depend on where
 //! the move starts.
 

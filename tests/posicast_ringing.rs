@@ -1,4 +1,4 @@
-//! Posicast cancels the ringing (issue "Core engine", memo §3.2, Fig. 12).
+//! Posicast cancels the ringing (memo §3.2, Fig. 12).
 //!
 //! An undamped oscillator of period P is driven through a spring by the
 //! commanded position y(t): x'' = -w²(x - y). After the motion y is a straight

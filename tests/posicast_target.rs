@@ -1,4 +1,4 @@
-//! Issue 14: Posicast toward a moving, accelerating target (tf != 0,
+//! Posicast toward a moving, accelerating target (tf != 0,
 //! af != 0) lands on it at T for every profile, not af*lead²/2 away as
 //! the 1999 code did for all but TylerC.
 //!

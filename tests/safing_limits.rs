@@ -1,4 +1,4 @@
-//! Issue 9: a safing plan never passes a position limit. Every plan from
+//! A safing plan never passes a position limit. Every plan from
 //! random states inside the limits either stays inside `[min, max]` for its
 //! whole duration and ends at the safe angle at rest, or is refused for a
 //! stated cause (the e-stop takes over, or the rate limit cannot be met).
@@ -154,8 +154,8 @@ fn no_plan_passes_a_limit() {
         .any(|(n, m)| *n == "limits.toml" && *m != "memo"));
 }
 
-/// The issue's reproducer: the memo's lengthened plan peaks near 54,519
-/// µrad against max = 50,000; the plan now stays inside and says why.
+/// From az 40,000 µrad at 35,000 µrad/s the memo's lengthened plan peaks
+/// near 54,519 µrad against max = 50,000; the plan now stays inside and says why.
 #[test]
 fn the_reproducer_stays_inside() {
     let c = limits_toml().check().unwrap();

@@ -1,4 +1,4 @@
-//! Any shaper applied to a jm move (issue 15): the shaped trajectory starts
+//! Any shaper applied to a jm move: the shaped trajectory starts
 //! at p0 and ends on the target, keeps the limits, takes the fastest whole
 //! multiple of dt, and the simulator finds the mode cancelled.
 

@@ -1,4 +1,4 @@
-//! The shapers of issue 15: impulses against their closed forms (1e-12:
+//! The shapers: impulses against their closed forms (1e-12:
 //! they are computed from the same formulas in a different order, so they
 //! agree to rounding), the residual vibration each leaves at its design
 //! mode, and the damped EI family against its constraint equations.
@@ -375,7 +375,8 @@ fn bands_equal_the_written_out_vibration() {
     assert!(widths.windows(2).all(|w| w[0] < w[1]), "{widths:?}");
 }
 
-/// README's table of the ringing left off the design period.
+/// README's table of the ringing left off the design period: its rows are
+/// exactly these shapers' residuals, in this order, and nothing else.
 #[test]
 fn readme_table_is_the_residuals() {
     let readme = std::fs::read_to_string("README.md").unwrap();
@@ -384,14 +385,15 @@ fn readme_table_is_the_residuals() {
         zeta: 0.0,
     };
     let periods = [0.8, 0.9, 0.95, 1.05, 1.1, 1.2];
-    let mut rows = 0;
-    for d in [
+    let expected: Vec<String> = [
         Design::Posicast,
         Design::Zvd,
         Design::Ei { vtol: 0.05 },
         Design::ThreeHumpEi { vtol: 0.05 },
         Design::PosicastDouble,
-    ] {
+    ]
+    .into_iter()
+    .map(|d| {
         let s = Shaper::design(d, design).unwrap();
         let cells: Vec<String> = periods
             .iter()
@@ -405,16 +407,23 @@ fn readme_table_is_the_residuals() {
                 )
             })
             .collect();
-        let row = format!(
+        format!(
             "| {} | {} s | {} |",
             d.name(),
             s.duration(),
             cells.join(" | ")
-        );
-        assert!(readme.contains(&row), "README lacks {row}");
-        rows += 1;
-    }
-    assert_eq!(rows, 5);
+        )
+    })
+    .collect();
+    // The table under its header line, less the `|---|` rule.
+    let header = "| shaper | duration | P = 0.8 s | 0.9 s | 0.95 s | 1.05 s | 1.1 s | 1.2 s |";
+    let table: Vec<&str> = readme
+        .lines()
+        .skip_while(|l| *l != header)
+        .skip(2)
+        .take_while(|l| l.starts_with('|'))
+        .collect();
+    assert_eq!(table, expected, "README's undamped residual table");
 }
 
 /// Smith's quarter-cycle Posicast as the memo gives it: impulses at 0, P/8
