@@ -87,3 +87,14 @@ pub use trajectory::{
 mod test_rng;
 #[cfg(test)]
 pub(crate) use test_rng::Rng as TestRng;
+
+/// The guide's Rust examples (`docs/*.md` pages with Rust code blocks) run
+/// as doctests too, so every example in the guide compiles and does what it
+/// says.
+#[cfg(doctest)]
+mod guide_doctests {
+    #[doc = include_str!("../docs/rust.md")]
+    struct RustGuide;
+    #[doc = include_str!("../docs/shapers.md")]
+    struct ShapersGuide;
+}

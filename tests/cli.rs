@@ -541,9 +541,9 @@ fn simulate_and_plot() {
         .starts_with(b"\x89PNG\r\n\x1a\n"));
 }
 
-/// The README's figures (docs/figures) are what `jm figures` makes now: the
-/// committed table agrees with a fresh run (to 1e-6 relative, or 1e-12
-/// absolute for rounding-level values).
+/// docs/figures/figures.txt (the table docs/figures.md shows) is what
+/// `jm figures` makes now: the committed table agrees with a fresh run (to
+/// 1e-6 relative, or 1e-12 absolute for rounding-level values).
 #[test]
 fn committed_figures_table_is_current() {
     let dir = std::env::temp_dir().join(format!("jm-figures-doc-{}", std::process::id()));

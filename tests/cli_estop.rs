@@ -317,36 +317,62 @@ fn config_with_initial(az: f64, el: f64, az_rate: f64, el_rate: f64) -> String {
     path.to_string_lossy().into_owned()
 }
 
-/// Every transcript in the README (a ```text block whose first line is
-/// `$ jm …`, continued on the next lines while a line ends in `\`) is what
-/// the binary prints now, line for line.
+/// Every transcript in the README and in the guide's pages (`docs/*.md`): a
+/// ```text block whose first line is `$ jm …`, continued on the next lines
+/// while a line ends in `\`, is what the binary prints now, line for line.
 #[test]
 fn readme_transcripts_are_current() {
-    let readme =
-        std::fs::read_to_string(std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("README.md"))
-            .unwrap();
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+    let mut files = vec![root.join("README.md")];
+    let mut guide: Vec<_> = std::fs::read_dir(root.join("docs"))
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|x| x == "md"))
+        .collect();
+    guide.sort();
+    files.extend(guide);
     let mut checked = 0;
-    for block in readme.split("```text\n").skip(1) {
-        let body = block.split("```").next().unwrap();
-        let Some(first) = body.lines().next().and_then(|l| l.strip_prefix("$ jm ")) else {
-            continue;
-        };
-        let mut lines = body.lines().skip(1);
-        let mut cmd = first.to_string();
-        while let Some(head) = cmd.strip_suffix('\\') {
-            cmd = format!("{head} {}", lines.next().expect("a continued command"));
+    let mut per_file = Vec::new();
+    for file in &files {
+        let text = std::fs::read_to_string(file).unwrap();
+        let name = file.strip_prefix(root).unwrap().display().to_string();
+        let before = checked;
+        for block in text.split("```text\n").skip(1) {
+            let body = block.split("```").next().unwrap();
+            let Some(first) = body.lines().next().and_then(|l| l.strip_prefix("$ jm ")) else {
+                continue;
+            };
+            let mut lines = body.lines().skip(1);
+            let mut cmd = first.to_string();
+            while let Some(head) = cmd.strip_suffix('\\') {
+                cmd = format!("{head} {}", lines.next().expect("a continued command"));
+            }
+            let args: Vec<&str> = cmd.split_whitespace().collect();
+            let o = jm(&args);
+            let shown: String = lines.map(|l| format!("{l}\n")).collect();
+            assert_eq!(
+                String::from_utf8_lossy(&o.stdout),
+                shown,
+                "{name}: $ jm {cmd}"
+            );
+            checked += 1;
         }
-        let args: Vec<&str> = cmd.split_whitespace().collect();
-        let o = jm(&args);
-        let shown: String = lines.map(|l| format!("{l}\n")).collect();
-        assert_eq!(
-            String::from_utf8_lossy(&o.stdout),
-            shown,
-            "README: $ jm {cmd}"
-        );
-        checked += 1;
+        per_file.push((name, checked - before));
     }
-    assert!(checked >= 2, "{checked}");
+    // The pages known to hold transcripts: each still has its own.
+    for (page, at_least) in [
+        ("README.md", 1),
+        ("docs/cli.md", 5),
+        ("docs/figures.md", 3),
+        ("docs/hirdls.md", 3),
+        ("docs/shapers.md", 1),
+    ] {
+        let n = per_file.iter().find(|(f, _)| f == page).map_or(0, |x| x.1);
+        assert!(
+            n >= at_least,
+            "{page}: {n} transcripts, expected {at_least}"
+        );
+    }
 }
 
 /// examples/limits.toml with az's safe angle set to `safe` (one file per

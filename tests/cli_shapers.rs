@@ -117,7 +117,7 @@ fn help_names_every_shaper() {
 /// range no shaper covers is exit 1.
 #[test]
 fn robust_choice_covers_the_range() {
-    // README: for 0.9..1.1 s, EI designed for 0.8803 s, outside the range.
+    // docs/shapers.md: for 0.9..1.1 s, EI designed for 0.8803 s, outside the range.
     let doc = json(&["shapers", "--period", "1", "--range", "0.9,1.1", "--json"]);
     assert_eq!(doc["robust"]["name"], "ei");
     assert!((doc["robust"]["design_period"].as_f64().unwrap() - 0.8803).abs() < 1e-4);

@@ -297,12 +297,12 @@ fn three_hump_ei_is_klippers_published_fit() {
     }
 }
 
-/// README's table of the damped designs (zeta 0.1 at design and actual
-/// mode): duration, 5% band and the vibration at periods off the design's
-/// 1 s.
+/// docs/shapers.md's table of the damped designs (zeta 0.1 at design and
+/// actual mode): duration, 5% band and the vibration at periods off the
+/// design's 1 s.
 #[test]
-fn readme_damped_table_is_the_residuals() {
-    let readme = std::fs::read_to_string("README.md").unwrap();
+fn guide_damped_table_is_the_residuals() {
+    let guide = std::fs::read_to_string("docs/shapers.md").unwrap();
     let design = Mode {
         period: 1.0,
         zeta: 0.1,
@@ -333,6 +333,6 @@ fn readme_damped_table_is_the_residuals() {
             s.duration(),
             cells.join(" | ")
         );
-        assert!(readme.contains(&row), "README lacks {row}");
+        assert!(guide.contains(&row), "docs/shapers.md lacks {row}");
     }
 }

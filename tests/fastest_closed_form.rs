@@ -142,7 +142,7 @@ fn same_answer_as_the_memo_search_wherever_it_succeeds() {
                             // Posicast TylerC toward a fixed target that it
                             // meets accelerating has nothing that bounds its
                             // feasible times: a window past the scan's dense
-                            // part can be missed (README, Known limits).
+                            // part can be missed (docs/c.md, Known limits).
                             if c.profile == Profile::TylerC
                                 && m.af != 0.
                                 && c.tf == 0.

@@ -31,7 +31,7 @@ fn posicast_lands_on_an_accelerating_target() {
         let pi = k % 5;
         let profile = PROFILES[pi];
         let (v_max, a_max) = (r.range(0.3, 1.), r.range(0.1, 0.4));
-        // TylerC needs |af| < a_max/3 (README); the others any af.
+        // TylerC needs |af| < a_max/3 (docs/c.md); the others any af.
         let af = r.range(-0.3, 0.3) * a_max;
         let tf = r.range(0.5, 3.);
         let vf = r.range(-0.2, 0.2) * v_max;

@@ -196,7 +196,7 @@ fn each_shaper_costs_about_its_duration() {
                 (t - (inner + s.duration())).abs() <= 2. * dt,
                 "{d:?}: {t} vs {inner}"
             );
-            // README: "a 1° step at 1 ms: 12.3 s against 4.473 s plain".
+            // docs/shapers.md: "a 1° step at 1 ms: 12.3 s against 4.473 s plain".
             assert!(
                 (t - 12.3).abs() < 1e-9 && (plain - 4.473).abs() < 1e-9,
                 "{t} {plain}"

@@ -375,10 +375,10 @@ fn bands_equal_the_written_out_vibration() {
     assert!(widths.windows(2).all(|w| w[0] < w[1]), "{widths:?}");
 }
 
-/// README's table of the ringing left off the design period.
+/// docs/shapers.md's table of the ringing left off the design period.
 #[test]
-fn readme_table_is_the_residuals() {
-    let readme = std::fs::read_to_string("README.md").unwrap();
+fn guide_table_is_the_residuals() {
+    let guide = std::fs::read_to_string("docs/shapers.md").unwrap();
     let design = Mode {
         period: 1.0,
         zeta: 0.0,
@@ -411,7 +411,7 @@ fn readme_table_is_the_residuals() {
             s.duration(),
             cells.join(" | ")
         );
-        assert!(readme.contains(&row), "README lacks {row}");
+        assert!(guide.contains(&row), "docs/shapers.md lacks {row}");
         rows += 1;
     }
     assert_eq!(rows, 5);
@@ -496,7 +496,7 @@ fn double_cycle_posicast_is_von_hoerners_even_cycle_move() {
         assert!(s.residual(m) < zvd.residual(m), "P {p}");
     }
     assert_eq!(s.duration() - zvd.duration(), 0.5);
-    // README: ZVDD, as long, has the wider 5% band (ZVD the narrower).
+    // docs/shapers.md: ZVDD, as long, has the wider 5% band (ZVD the narrower).
     let width = |x: &Shaper| {
         let (lo, hi) = x.band(undamped, DEFAULT_VTOL).unwrap();
         hi - lo

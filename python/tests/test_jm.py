@@ -197,13 +197,34 @@ def test_the_plotting_example_runs(tmp_path):
     assert out.stat().st_size > 10_000
 
 
-def test_the_readme_example_runs():
-    """The README's Python block, run as it is (in a fresh venv after
-    `pip install ./python`, as the issue asks)."""
-    readme = (ROOT / "README.md").read_text()
-    block = readme.split("```python\n", 1)[1].split("```", 1)[0]
+def python_blocks(path):
+    """The ```python blocks of a Markdown file, in order."""
+    return [b.split("```", 1)[0] for b in path.read_text().split("```python\n")[1:]]
+
+
+def check_quick_start(block, name):
+    """The quick start (the README's and docs/python.md's first block) does
+    what its comments say: T = 5.0, numpy tables of n_t + 1 rows, one column
+    per axis."""
     scope = {}
-    exec(compile(block, "README.md", "exec"), scope)
+    exec(compile(block, name, "exec"), scope)
     t = scope["t"]
     assert t.duration == pytest.approx(5.0, abs=1e-12)
     assert scope["P"].shape == (t.n_t + 1, 1) and scope["p"].shape == (3, 1)
+
+
+def test_the_readme_example_runs():
+    """The README's Python block, run as it is (in a fresh venv after
+    `pip install ./python`, as a user would)."""
+    check_quick_start(python_blocks(ROOT / "README.md")[0], "README.md")
+
+
+def test_the_guide_examples_run(capsys):
+    """docs/python.md's Python blocks, run as they are: the quick start, and
+    the shaped move whose comments say it takes 5.473 s and leaves its mode
+    still."""
+    quick, shaped = python_blocks(ROOT / "docs" / "python.md")
+    check_quick_start(quick, "docs/python.md")
+    capsys.readouterr()
+    exec(compile(shaped, "docs/python.md", "exec"), {})
+    assert capsys.readouterr().out.splitlines() == ["5.473", "True"]
