@@ -73,3 +73,14 @@ pub mod ffi;
 #[cfg(doctest)]
 #[doc = include_str!("../README.md")]
 struct ReadmeDoctests;
+
+/// The guide's Rust examples (`docs/*.md` pages with Rust code blocks) run
+/// as doctests too, so every example in the guide compiles and does what it
+/// says.
+#[cfg(doctest)]
+mod guide_doctests {
+    #[doc = include_str!("../docs/rust.md")]
+    struct RustGuide;
+    #[doc = include_str!("../docs/shapers.md")]
+    struct ShapersGuide;
+}

@@ -375,11 +375,11 @@ fn bands_equal_the_written_out_vibration() {
     assert!(widths.windows(2).all(|w| w[0] < w[1]), "{widths:?}");
 }
 
-/// README's table of the ringing left off the design period: its rows are
+/// docs/shapers.md's table of the ringing left off the design period: its rows are
 /// exactly these shapers' residuals, in this order, and nothing else.
 #[test]
-fn readme_table_is_the_residuals() {
-    let readme = std::fs::read_to_string("README.md").unwrap();
+fn guide_table_is_the_residuals() {
+    let guide = std::fs::read_to_string("docs/shapers.md").unwrap();
     let design = Mode {
         period: 1.0,
         zeta: 0.0,
@@ -417,13 +417,13 @@ fn readme_table_is_the_residuals() {
     .collect();
     // The table under its header line, less the `|---|` rule.
     let header = "| shaper | duration | P = 0.8 s | 0.9 s | 0.95 s | 1.05 s | 1.1 s | 1.2 s |";
-    let table: Vec<&str> = readme
+    let table: Vec<&str> = guide
         .lines()
         .skip_while(|l| *l != header)
         .skip(2)
         .take_while(|l| l.starts_with('|'))
         .collect();
-    assert_eq!(table, expected, "README's undamped residual table");
+    assert_eq!(table, expected, "docs/shapers.md's undamped residual table");
 }
 
 /// Smith's quarter-cycle Posicast as the memo gives it: impulses at 0, P/8
@@ -505,7 +505,7 @@ fn double_cycle_posicast_is_von_hoerners_even_cycle_move() {
         assert!(s.residual(m) < zvd.residual(m), "P {p}");
     }
     assert_eq!(s.duration() - zvd.duration(), 0.5);
-    // README: ZVDD, as long, has the wider 5% band (ZVD the narrower).
+    // docs/shapers.md: ZVDD, as long, has the wider 5% band (ZVD the narrower).
     let width = |x: &Shaper| {
         let (lo, hi) = x.band(undamped, DEFAULT_VTOL).unwrap();
         hi - lo
