@@ -121,8 +121,8 @@ fn rust_files(dir: &Path, out: &mut Vec<std::path::PathBuf>) {
     }
 }
 
-/// The module a library file belongs to (`src/tools/hirdls/safing.rs` is
-/// `hirdls`), or `None` for the crate root, the C layer and the binaries.
+/// The module a core file belongs to (`output/shaped.rs` is `shaped`), or
+/// `None` for the crate root and the folders' `mod.rs`.
 fn module_of(path: &Path) -> Option<String> {
     let rel = path.strip_prefix(CORE).unwrap();
     let parts: Vec<&str> = rel.iter().map(|s| s.to_str().unwrap()).collect();

@@ -7,7 +7,7 @@
 //! [`FunctArg`], [`Status`]) and are converted with `TryFrom`, so any value
 //! gives a documented code.
 //!
-//! Choices where the memo is silent (documented in the README too):
+//! Choices where the memo is silent (documented in docs/c.md too):
 //! - the arguments are checked in this order: `nAxes`, `mode`, `funct`, the
 //!   pointers, then the numbers in the memo's order;
 //! - a NULL input array is `jm?NAxesError` (it holds no axes), a NULL

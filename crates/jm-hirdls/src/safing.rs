@@ -1090,7 +1090,7 @@ mod tests {
 
     /// The memo says case 3's second half has the limiting acceleration;
     /// with half-intervals of t_d, Eqs. 1–3 give both halves below alpha_x
-    /// (README, HIRDLS choices).
+    /// (docs/hirdls.md, "Choices where the HIRDLS memo is silent").
     #[test]
     fn case_3_second_half_is_below_alpha_x() {
         let c = Config::example().check().unwrap();

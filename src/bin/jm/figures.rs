@@ -3,7 +3,7 @@
 //!
 //! The memo does not give every parameter, and it says itself that
 //! "vibration levels depend on the exact timing of the trajectories". These
-//! are the ones under which each of its claims holds (README, "The memo's
+//! are the ones under which each of its claims holds (docs/figures.md, "The memo's
 //! figures"): dt = 1 ms throughout (at dt = 0.02 SvH3 rings more than
 //! TylerB in Fig. 7, and at dt = 0.1 TylerA's 2.0 s pulses cancel a 1 s
 //! mode); the flyback on an undamped P = 1.36 s mode (at P = 1 s TylerB's
