@@ -20,7 +20,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         (
             "TylerA+Posicast",
             Profile::TylerA,
-            step.posicast(1.0, plant.zeta),
+            step.posicast(1.0, plant.zeta()),
         ),
     ] {
         let t = Generator::new(p, 0.02).axis(m).fastest()?;

@@ -27,7 +27,7 @@ fn check_fastest(p: Profile, dt: f64, m: Move) -> Result<bool, String> {
     let t_star = rest_to_rest(p, m.pf - m.p0, m.v_max, m.a_max);
     let (mut lo, mut hi) = steps_bounds(t_star, dt);
     if let Some(pc) = m.posicast {
-        let leads = 2. * (0.25 * pc.period / dt).ceil();
+        let leads = 2. * (0.25 * pc.mode.period / dt).ceil();
         (lo, hi) = (lo + leads, hi + leads);
     }
     let t = match g.fastest_time() {

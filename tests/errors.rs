@@ -20,10 +20,9 @@ fn fastest(p: Profile, dt: f64, m: Move) -> Error {
 fn both(m: Move, dt: f64, calc: Error, posi: Error) {
     assert_eq!(fastest(Profile::TylerB, dt, m), calc, "{m:?}");
     let mp = Move {
-        posicast: m.posicast.or(Some(jm::Posicast {
-            period: 1.0,
-            zeta: 0.0,
-        })),
+        posicast: m
+            .posicast
+            .or(Some(jm::Posicast::new(jm::Mode::new(1.0, 0.0)))),
         ..m
     };
     assert_eq!(fastest(Profile::TylerB, dt, mp), posi, "{mp:?}");

@@ -4,7 +4,7 @@
 
 mod common;
 use common::Rng;
-use jm::{Error, Generator, Move, Posicast, Profile, Trajectory};
+use jm::{Error, Generator, Mode, Move, Posicast, Profile, Trajectory};
 
 const CASES: usize = 10_000;
 
@@ -55,13 +55,15 @@ fn case(r: &mut Rng) -> Case {
                 _ if tf != 0.0 && !posicast && r.chance(0.3) => r.range(-0.05, 0.05) * a_max,
                 _ => 0.0,
             };
-            let posicast = (posicast && r.chance(0.85)).then(|| Posicast {
-                period: r.range(0.3, 3.0),
-                zeta: if r.chance(0.4) {
-                    0.0
-                } else {
-                    r.range(0.0, 0.3)
-                },
+            let posicast = (posicast && r.chance(0.85)).then(|| {
+                Posicast::new(Mode {
+                    period: r.range(0.3, 3.0),
+                    zeta: if r.chance(0.4) {
+                        0.0
+                    } else {
+                        r.range(0.0, 0.3)
+                    },
+                })
             });
             Move {
                 p0,
@@ -92,10 +94,10 @@ fn case(r: &mut Rng) -> Case {
 /// offset for damped Posicast by the memo's `vfp*(P/4)*(A - B)` (SPEC §5).
 fn expected_end(c: &Case, m: &Move, t_total: f64) -> (f64, f64) {
     let (pfp, vfp) = jm::solve::target(m.pf, m.vf, m.af, c.tf, t_total);
-    let offset = match m.posicast.filter(|p| p.period > 0.0) {
+    let offset = match m.posicast.filter(|p| p.mode.period > 0.0) {
         Some(pc) => {
             let (a, b) = pc.weights();
-            vfp * (pc.period / 4.0) * (a - b)
+            vfp * (pc.mode.period / 4.0) * (a - b)
         }
         None => 0.0,
     };
@@ -112,7 +114,7 @@ fn check(c: &Case, t: &Trajectory) {
         let table = t.table(i).unwrap();
         let (p, v, a) = (ax.positions(), ax.velocities(), ax.accelerations());
         let scale = 1.0 + m.p0.abs().max(m.pf.abs()) + 10.0 * m.v_max;
-        let shaped = m.posicast.is_some_and(|p| p.period > 0.0);
+        let shaped = m.posicast.is_some_and(|p| p.mode.period > 0.0);
         // Peak acceleration: a_max, plus the rounding of a second difference
         // of positions of size `scale` divided by dt². Posicast reads a
         // piecewise-parabolic inner table whose V has small kinks, so its

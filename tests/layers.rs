@@ -18,7 +18,9 @@ const CORE: &str = "crates/jm-core/src";
 const LAYERS: &[(&str, &[&str])] = &[
     (
         "model",
-        &["error", "profile", "header", "problem", "shaper"],
+        &[
+            "error", "profile", "domain", "mode", "header", "shaper", "problem",
+        ],
     ),
     ("solver", &["solve", "posicast", "closed", "search"]),
     ("output", &["table", "sweep", "shaped", "print"]),
@@ -34,7 +36,8 @@ const ITEMS: &[(&str, &str)] = &[
     ("Header", "header"),
     ("AxisHeader", "header"),
     ("Move", "problem"),
-    ("Posicast", "problem"),
+    ("Mode", "mode"),
+    ("Posicast", "mode"),
     ("MAX_AXES", "problem"),
     ("Solution", "solve"),
     ("Pva", "table"),

@@ -129,11 +129,7 @@ fn posicast_is_the_memos() {
         zeta: 0.1,
     };
     let s = Shaper::design(Design::Posicast, mode).unwrap();
-    let (a, b) = jm::Posicast {
-        period: 1.0,
-        zeta: 0.1,
-    }
-    .weights();
+    let (a, b) = jm::Posicast::new(mode).weights();
     assert_eq!(s.amplitudes(), [a, b]);
     assert_eq!(s.times(), [0., 0.5]);
     let undamped = Mode {

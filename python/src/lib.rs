@@ -280,7 +280,7 @@ impl Move {
     }
     #[getter]
     fn posicast(&self) -> Option<(f64, f64)> {
-        self.inner.posicast.map(|p| (p.period, p.zeta))
+        self.inner.posicast.map(|p| (p.mode.period, p.mode.zeta))
     }
     /// The axis's shaper (one `jm.Shaper`: a list given is convolved), or None.
     #[getter]
@@ -291,7 +291,7 @@ impl Move {
     fn __repr__(&self) -> String {
         let m = &self.inner;
         let pc = m.posicast.map_or(String::new(), |p| {
-            format!(", posicast=({}, {})", p.period, p.zeta)
+            format!(", posicast=({}, {})", p.mode.period, p.mode.zeta)
         });
         let sh = self
             .shaper
@@ -1134,7 +1134,7 @@ impl Plant {
             (None, None) => 0.,
             _ => return Err(PyValueError::new_err("give zeta or qd, not both")),
         };
-        jm::sim::Plant::from_period(period, zeta)
+        jm::sim::Plant::new(jm::Mode::new(period, zeta))
             .map(|inner| Plant { inner })
             .map_err(|e| PyValueError::new_err(e.to_string()))
     }
@@ -1144,13 +1144,13 @@ impl Plant {
     }
     #[getter]
     fn zeta(&self) -> f64 {
-        self.inner.zeta
+        self.inner.zeta()
     }
     fn __repr__(&self) -> String {
         format!(
             "Plant(period={}, zeta={})",
             self.inner.period(),
-            self.inner.zeta
+            self.inner.zeta()
         )
     }
 }

@@ -47,7 +47,7 @@ use types::{AlocMode, PublicMode};
 
 use crate::pipeline::{Built, Sink, Spec};
 use crate::search::SearchRule;
-use crate::{Error, Family, Move, Posicast, Profile, Timing};
+use crate::{Error, Family, Mode, Move, Posicast, Profile, Timing};
 use std::ffi::CStr;
 use std::mem::MaybeUninit;
 use std::os::raw::{c_char, c_int};
@@ -124,10 +124,9 @@ impl Inputs {
             af: read(self.af),
             v_max: read(self.v_max),
             a_max: read(self.a_max),
-            posicast: self.posicast.map(|(p, z)| Posicast {
-                period: read(p),
-                zeta: read(z),
-            }),
+            posicast: self
+                .posicast
+                .map(|(p, z)| Posicast::new(Mode::new(read(p), read(z)))),
         }
     }
 
@@ -193,7 +192,7 @@ pub(crate) unsafe fn generate(
     }
     // Posicast with P = 0 on one axis is jmCalcTrajectory's (Step 22), with
     // its codes from here on; with several axes the mode is checked first.
-    let period0 = m0.posicast.map_or(0., |p| p.period);
+    let period0 = m0.posicast.map_or(0., |p| p.mode.period);
     // (jmShapedTrajectory has no Posicast arrays: nothing is handed over.)
     let shaped0 = shapers.first().is_some_and(Option::is_some);
     let handed_over =

@@ -48,7 +48,8 @@
 // their modules are re-exported here, so the public paths stay
 // `jm_core::solve`, `jm_core::table`, ...
 mod model;
-pub use model::{error, header, problem, profile, shaper};
+use model::domain;
+pub use model::{error, header, mode, problem, profile, shaper};
 mod solver;
 pub use solver::{closed, posicast, search, solve};
 mod output;
@@ -61,7 +62,7 @@ pub mod pipeline;
 pub mod trajectory;
 
 pub use error::{Error, Family};
-pub use posicast::Posicast;
+pub use mode::{Mode, Posicast};
 pub use profile::Profile;
 pub use solve::Solution;
 pub use table::{Pva, TableRef};

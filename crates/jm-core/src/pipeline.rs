@@ -113,7 +113,7 @@ fn posicast_fastest(
             profile,
             m,
             tf,
-            pc.lead(dt) + pc.period,
+            pc.lead(dt) + pc.mode.period,
         ))
     };
     search::steps_in(dt, Family::Posicast, rule, known, horizon, trial)

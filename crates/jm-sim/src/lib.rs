@@ -39,22 +39,31 @@
 pub mod identify;
 
 use jm_core::trajectory::Trajectory;
+use jm_core::Mode;
 use std::f64::consts::PI;
 
-/// The driven mode: natural angular frequency `w` and damping ratio `zeta`
-/// (`0 <= zeta < 1`).
+/// The driven mode, a [`Mode`] checked for simulation: its natural angular
+/// frequency `w = 2*PI/period` and damping ratio `zeta` (`0 <= zeta < 1`).
 ///
 /// ```
-/// let p = jm_sim::Plant::from_memo(1.0, 0.05).unwrap(); // the memo's Figure 7
-/// assert!((p.period() - 1.0).abs() < 1e-15);
-/// assert!((p.zeta - 0.05 / (2.0 * std::f64::consts::PI)).abs() < 1e-15);
+/// use jm_core::Mode;
+/// use jm_sim::Plant;
+/// let p = Plant::new(Mode::new(1.0, 0.05))?;
+/// assert_eq!(p.mode(), Mode::new(1.0, 0.05));
+/// assert!((p.omega() - 2.0 * std::f64::consts::PI).abs() < 1e-15);
+/// let memo = Plant::from_memo(1.0, 0.05)?; // the memo's Figure 7
+/// assert!((memo.period() - 1.0).abs() < 1e-15);
+/// assert!((memo.zeta() - 0.05 / (2.0 * std::f64::consts::PI)).abs() < 1e-15);
+/// # Ok::<(), jm_sim::SimError>(())
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Plant {
+    /// The undamped period, as given.
+    period: f64,
     /// Natural angular frequency `sqrt(K/M)`.
-    pub omega: f64,
+    omega: f64,
     /// Damping ratio `(B/M)/(2*omega)`.
-    pub zeta: f64,
+    zeta: f64,
 }
 
 /// Why a plant or simulation was refused.
@@ -117,24 +126,25 @@ fn sample_count(span: f64, per_unit: f64) -> Result<usize, SimError> {
 }
 
 impl Plant {
-    /// A mode of period `period` and damping ratio `zeta`.
+    /// The plant of `mode`: every normal period whose angular frequency
+    /// `2*PI/period` is finite, from about 3.5e-308 to `f64::MAX`, and a
+    /// damping ratio `0 <= zeta < 1`. A subnormal period is
+    /// [`SimError::BadPeriod`], a damping outside that range
+    /// [`SimError::BadDamping`].
     ///
     /// ```
-    /// let p = jm_sim::Plant::from_period(2.0, 0.0).unwrap();
-    /// assert!((p.omega - std::f64::consts::PI).abs() < 1e-15);
-    /// ```
-    ///
-    /// Every normal period whose angular frequency is finite is a plant,
-    /// from about 3.5e-308 to `f64::MAX`; a subnormal one is
-    /// [`SimError::BadPeriod`]:
-    ///
-    /// ```
+    /// use jm_core::Mode;
     /// use jm_sim::{Plant, SimError};
-    /// assert!(Plant::from_period(1e300, 0.0).is_ok() && Plant::from_period(1e-300, 0.0).is_ok());
-    /// assert_eq!(Plant::from_period(1e-310, 0.0), Err(SimError::BadPeriod));
-    /// assert_eq!(Plant::from_period(3e-308, 0.0), Err(SimError::BadPeriod)); // 2*PI/P overflows
+    /// let p = Plant::new(Mode::new(2.0, 0.0))?;
+    /// assert!((p.omega() - std::f64::consts::PI).abs() < 1e-15);
+    /// assert!(Plant::new(Mode::new(1e300, 0.0)).is_ok() && Plant::new(Mode::new(1e-300, 0.0)).is_ok());
+    /// assert_eq!(Plant::new(Mode::new(1e-310, 0.0)), Err(SimError::BadPeriod));
+    /// assert_eq!(Plant::new(Mode::new(3e-308, 0.0)), Err(SimError::BadPeriod)); // 2*PI/P overflows
+    /// assert_eq!(Plant::new(Mode::new(1.0, 1.0)), Err(SimError::BadDamping));
+    /// # Ok::<(), SimError>(())
     /// ```
-    pub fn from_period(period: f64, zeta: f64) -> Result<Plant, SimError> {
+    pub fn new(mode: Mode) -> Result<Plant, SimError> {
+        let Mode { period, zeta } = mode;
         let omega = 2. * PI / period;
         if !(period > 0. && period.is_normal() && omega.is_finite()) {
             return Err(SimError::BadPeriod);
@@ -142,7 +152,24 @@ impl Plant {
         if !(0. ..1.).contains(&zeta) {
             return Err(SimError::BadDamping);
         }
-        Ok(Plant { omega, zeta })
+        Ok(Plant {
+            period,
+            omega,
+            zeta,
+        })
+    }
+
+    /// The plant of period `period` and damping ratio `zeta`:
+    /// [`Plant::new`] of that [`Mode`].
+    ///
+    /// ```
+    /// use jm_core::Mode;
+    /// use jm_sim::{Plant, SimError};
+    /// assert_eq!(Plant::from_period(2.0, 0.1), Plant::new(Mode::new(2.0, 0.1)));
+    /// assert_eq!(Plant::from_period(1e-310, 0.0), Err(SimError::BadPeriod));
+    /// ```
+    pub fn from_period(period: f64, zeta: f64) -> Result<Plant, SimError> {
+        Plant::new(Mode::new(period, zeta))
     }
 
     /// The memo's parameters: frequency `nu` and log decrement `Q_d`
@@ -155,17 +182,50 @@ impl Plant {
         if !(nu > 0. && nu.is_normal()) {
             return Err(SimError::BadPeriod);
         }
-        Plant::from_period(1. / nu, q_d / (2. * PI))
+        Plant::new(Mode::new(1. / nu, q_d / (2. * PI)))
     }
 
-    /// The natural period `2*PI/omega`.
+    /// The mode simulated: its undamped period and damping ratio.
+    ///
+    /// ```
+    /// use jm_core::Mode;
+    /// let p = jm_sim::Plant::from_memo(2.0, 0.0).unwrap();
+    /// assert_eq!(p.mode(), Mode::new(0.5, 0.0));
+    /// ```
+    #[must_use]
+    pub fn mode(&self) -> Mode {
+        Mode::new(self.period, self.zeta)
+    }
+
+    /// The natural period, as given (`2*PI/omega` up to rounding).
     ///
     /// ```
     /// assert!((jm_sim::Plant::from_period(0.77, 0.0).unwrap().period() - 0.77).abs() < 1e-15);
     /// ```
     #[must_use]
     pub fn period(&self) -> f64 {
-        2. * PI / self.omega
+        self.period
+    }
+
+    /// The natural angular frequency `2*PI/period` (`sqrt(K/M)`).
+    ///
+    /// ```
+    /// let p = jm_sim::Plant::from_period(0.5, 0.0).unwrap();
+    /// assert!((p.omega() - 4.0 * std::f64::consts::PI).abs() < 1e-14);
+    /// ```
+    #[must_use]
+    pub fn omega(&self) -> f64 {
+        self.omega
+    }
+
+    /// The damping ratio `(B/M)/(2*omega)`.
+    ///
+    /// ```
+    /// assert_eq!(jm_sim::Plant::from_period(1.0, 0.05).unwrap().zeta(), 0.05);
+    /// ```
+    #[must_use]
+    pub fn zeta(&self) -> f64 {
+        self.zeta
     }
 
     /// `sqrt(1 - zeta²)`, as `sqrt((1 - zeta)(1 + zeta))` (exact near
@@ -274,6 +334,22 @@ impl Plant {
                 g2: (m / w + 2. * z * s_less_g1) / w,
             }
         }
+    }
+}
+
+impl TryFrom<Mode> for Plant {
+    type Error = SimError;
+    /// [`Plant::new`].
+    ///
+    /// ```
+    /// use jm_core::Mode;
+    /// use jm_sim::{Plant, SimError};
+    /// assert_eq!(Plant::try_from(Mode::new(1.0, 0.1))?.period(), 1.0);
+    /// assert_eq!(Plant::try_from(Mode::new(-1.0, 0.0)), Err(SimError::BadPeriod));
+    /// # Ok::<(), SimError>(())
+    /// ```
+    fn try_from(mode: Mode) -> Result<Plant, SimError> {
+        Plant::new(mode)
     }
 }
 

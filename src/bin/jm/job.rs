@@ -259,10 +259,9 @@ impl JobArgs {
             af: af[i],
             v_max: v_max[i],
             a_max: a_max[i],
-            posicast: period.as_ref().map(|p| jm::Posicast {
-                period: p[i],
-                zeta: zeta[i],
-            }),
+            posicast: period
+                .as_ref()
+                .map(|p| jm::Posicast::new(Mode::new(p[i], zeta[i]))),
         });
         let mut generator = Generator::new(profile, dt).target_time(self.tf);
         for (m, s) in moves.zip(shapers) {
@@ -331,10 +330,8 @@ fn from_file(path: &str) -> Result<Job, String> {
         af: a.af,
         v_max: a.v_max,
         a_max: a.a_max,
-        posicast: any_posicast.then(|| jm::Posicast {
-            period: a.period.unwrap_or(0.),
-            zeta: a.zeta,
-        }),
+        posicast: any_posicast
+            .then(|| jm::Posicast::new(Mode::new(a.period.unwrap_or(0.), a.zeta))),
     });
     let mut generator = Generator::new(profile, f.dt).target_time(f.tf);
     for (i, (m, a)) in moves.zip(&f.axis).enumerate() {

@@ -174,7 +174,7 @@ impl ModeArgs {
         let plant = match (self.zeta, self.qd) {
             // The memo's Q_d -> zeta, at the period as given.
             (None, Some(q)) => jm::sim::Plant::from_memo(1. / period, q)
-                .and_then(|m| jm::sim::Plant::from_period(period, m.zeta)),
+                .and_then(|m| jm::sim::Plant::new(jm::Mode::new(period, m.zeta()))),
             (z, _) => jm::sim::Plant::from_period(period, z.unwrap_or(0.)),
         };
         let plant = plant.map_err(|e| {
@@ -539,7 +539,7 @@ fn simulate(a: &SimulateArgs, out: &mut impl Write) -> Result<ExitCode, String> 
         return Ok(REFUSED.into());
     };
     let (plant, period) = a.mode.plant()?;
-    let zeta = plant.zeta;
+    let zeta = plant.zeta();
     let unshaped = (0..t.axes().len())
         .map(|i| generator.unshaped(i, t.duration()))
         .collect::<Result<Vec<_>, _>>()
@@ -657,7 +657,7 @@ fn plot(a: &PlotArgs, out: &mut impl Write) -> Result<ExitCode, String> {
             "T = {} s, P = {} s, zeta = {}",
             jm::print::fmt_g(t.duration(), 6),
             jm::print::fmt_g(period, 6),
-            jm::print::fmt_g(plant.zeta, 4)
+            jm::print::fmt_g(plant.zeta(), 4)
         ),
         x_label: "time [s]".into(),
         panels: vec![

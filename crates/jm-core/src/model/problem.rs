@@ -4,9 +4,12 @@
 //!
 //! Layer 1 (the model): uses only [`crate::error`] and [`crate::profile`].
 
+use crate::domain::outside_domain;
+pub use crate::domain::{in_domain, DOMAIN_MAX, DOMAIN_MIN};
 use crate::error::{Error, Family};
+use crate::mode::Mode;
+pub use crate::mode::Posicast;
 use crate::profile::Profile;
-use std::f64::consts::PI;
 
 /// The most axes one trajectory may have (`MAXNAXES`).
 ///
@@ -29,61 +32,6 @@ pub const MAX_AXES: usize = 6;
 /// ```
 pub const T_MULTIPLE_EPS: f64 = 1e-8;
 
-/// The numeric domain: every input value (positions, velocities,
-/// accelerations, limits, `dt`, `tf`, the Posicast period and damping) is 0
-/// or has a magnitude in `[DOMAIN_MIN, DOMAIN_MAX]`.
-///
-/// Inside it no product or quotient of the solver's intermediate values can
-/// overflow or lose itself in the subnormals, so every trajectory it returns
-/// is finite and within its bounds. A value outside it is refused with
-/// [`Error::Failed`] (C: `jmFailed`, "Specified
-/// trajectory is not feasible"); [`out_of_domain`] names the value. The 1999
-/// code had no such check: at `|p| ~ 1e308` it returned NaN rows, and at
-/// `1e-170` a wrong `T`, both as success.
-///
-/// ```
-/// use jm_core::trajectory::{in_domain, DOMAIN_MAX};
-/// assert!(in_domain(DOMAIN_MAX) && in_domain(-DOMAIN_MAX) && !in_domain(2.0 * DOMAIN_MAX));
-/// ```
-pub const DOMAIN_MAX: f64 = 1e100;
-
-/// The smallest non-zero magnitude in the numeric domain ([`DOMAIN_MAX`]).
-///
-/// ```
-/// use jm_core::trajectory::{in_domain, DOMAIN_MIN};
-/// assert!(in_domain(DOMAIN_MIN) && !in_domain(DOMAIN_MIN / 2.0) && in_domain(0.0));
-/// ```
-pub const DOMAIN_MIN: f64 = 1e-100;
-
-/// Whether `x` is in the numeric domain: 0, or finite with a magnitude in
-/// `[DOMAIN_MIN, DOMAIN_MAX]`.
-///
-/// ```
-/// use jm_core::trajectory::in_domain;
-/// assert!(in_domain(0.0) && in_domain(-3.5) && in_domain(1e100));
-/// assert!(!in_domain(1e308) && !in_domain(1e-170) && !in_domain(f64::NAN));
-/// ```
-#[must_use]
-#[inline]
-pub fn in_domain(x: f64) -> bool {
-    outside_domain(x) >> 63 == 0
-}
-
-/// A word whose top bit is set exactly when `x` is outside the numeric
-/// domain ([`in_domain`]), so that the OR over many values tests them all
-/// at once, without a branch.
-///
-/// On the bits `a` of `|x|` (`a < 2^63`), whose order is that of the
-/// magnitudes (NaN and infinity above every finite value): `hi - a` is
-/// negative above DOMAIN_MAX, and `(a - lo) ^ (a - 1)` is negative exactly
-/// for `0 < a < lo` (then `a - lo < 0 <= a - 1`).
-#[inline(always)]
-fn outside_domain(x: f64) -> u64 {
-    let a = x.to_bits() & !(1 << 63);
-    let (lo, hi) = (DOMAIN_MIN.to_bits(), DOMAIN_MAX.to_bits());
-    hi.wrapping_sub(a) | (a.wrapping_sub(lo) ^ a.wrapping_sub(1))
-}
-
 /// The first input outside the numeric domain ([`DOMAIN_MAX`]), by name
 /// (`"dt"`, `"tf"`, `"axis 1 p0"`, `"axis 0 period"`, …), or `None`.
 ///
@@ -102,7 +50,7 @@ pub fn out_of_domain(dt: f64, tf: f64, axes: &[Move]) -> Option<String> {
         }
     }
     for (i, m) in axes.iter().enumerate() {
-        let (period, zeta) = m.posicast.map_or((0., 0.), |p| (p.period, p.zeta));
+        let (period, zeta) = m.posicast_values();
         for (name, x) in [
             ("p0", m.p0),
             ("v0", m.v0),
@@ -132,7 +80,7 @@ pub fn out_of_domain(dt: f64, tf: f64, axes: &[Move]) -> Option<String> {
 /// ```
 /// let m = jm_core::Move::new(0.0, 1.0, 0.67, 0.2).velocities(0.0, 0.01).posicast(1.0, 0.0);
 /// assert_eq!(m.vf, 0.01);
-/// assert_eq!(m.posicast.unwrap().period, 1.0);
+/// assert_eq!(m.posicast.unwrap().mode.period, 1.0);
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
@@ -205,7 +153,7 @@ impl Move {
     #[must_use]
     pub fn posicast(self, period: f64, zeta: f64) -> Move {
         Move {
-            posicast: Some(Posicast { period, zeta }),
+            posicast: Some(Posicast::new(Mode::new(period, zeta))),
             ..self
         }
     }
@@ -215,51 +163,15 @@ impl Move {
     /// This is the one rule for "is this axis shaped"; which entry point's
     /// codes the checks give is [`entry_family`].
     pub(crate) fn cancelled_mode(&self) -> Option<&Posicast> {
-        self.posicast.as_ref().filter(|p| p.period > 0.)
-    }
-}
-
-/// The resonant mode a Posicast trajectory cancels: period `P` and damping
-/// ratio `zeta`. A period of zero turns Posicast off for that axis.
-///
-/// ```
-/// let m = jm_core::Posicast { period: 1.0, zeta: 0.0 };
-/// assert_eq!(m.weights(), (0.5, 0.5));
-/// ```
-#[derive(Debug, Clone, Copy, PartialEq)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-pub struct Posicast {
-    /// Period of the resonant mode (same time unit as `dt`).
-    pub period: f64,
-    /// Damping ratio of the mode.
-    pub zeta: f64,
-}
-
-impl Posicast {
-    /// The impulse weights `(A, B)`: `A` for the impulse at `+P/4` (ahead),
-    /// `B = 1 - A` at `-P/4`, with `B/A = exp(-PI*zeta)` (the memo's
-    /// approximation of the exact `exp(-PI*zeta/sqrt(1 - zeta²))`).
-    ///
-    /// ```
-    /// let (a, b) = jm_core::Posicast { period: 1.0, zeta: 0.1 }.weights();
-    /// assert!((b / a - (-std::f64::consts::PI * 0.1).exp()).abs() < 1e-15);
-    /// ```
-    #[must_use]
-    pub fn weights(&self) -> (f64, f64) {
-        let a = 1. / (1. + (-PI * self.zeta).exp());
-        (a, 1.0 - a)
+        self.posicast.as_ref().filter(|p| p.mode.period > 0.)
     }
 
-    /// The lead (`t_before`) and lag (`t_after`): `P/4` rounded up to a whole
-    /// multiple of `dt`.
-    ///
-    /// ```
-    /// let m = jm_core::Posicast { period: 1.0, zeta: 0.0 };
-    /// assert!((m.lead(0.1) - 0.3).abs() < 1e-12);
-    /// ```
-    #[must_use]
-    pub fn lead(&self, dt: f64) -> f64 {
-        ((0.25 * self.period) / dt).ceil() * dt
+    /// The Posicast period and damping ratio the checks see: `(0, 0)` for
+    /// an axis without Posicast.
+    #[inline(always)]
+    fn posicast_values(&self) -> (f64, f64) {
+        self.posicast
+            .map_or((0., 0.), |p| (p.mode.period, p.mode.zeta))
     }
 }
 
@@ -330,7 +242,7 @@ pub fn zero_if_finite(x: f64) -> f64 {
 #[inline(always)]
 #[doc(hidden)]
 pub fn inputs_ok(tyler_c: bool, dt: f64, tf: f64, m: &Move) -> bool {
-    let (period, zeta) = m.posicast.map_or((0., 0.), |p| (p.period, p.zeta));
+    let (period, zeta) = m.posicast_values();
     let all = [
         dt, tf, m.p0, m.v0, m.pf, m.vf, m.af, m.v_max, m.a_max, period, zeta, 0.,
     ];
@@ -387,10 +299,10 @@ pub fn early_checks(entry: Family, tyler_c: bool, dt: f64, m: &Move) -> Result<(
         return Err(entry.af_big());
     }
     if let Some(pc) = &m.posicast {
-        if !(pc.period >= 0. && pc.period < f64::INFINITY) {
+        if !(pc.mode.period >= 0. && pc.mode.period < f64::INFINITY) {
             return Err(Error::PNegP0Error);
         }
-        if !(pc.zeta >= 0. && pc.zeta < f64::INFINITY) {
+        if !(pc.mode.zeta >= 0. && pc.mode.zeta < f64::INFINITY) {
             return Err(Error::PNegZetaError);
         }
     }
@@ -416,7 +328,7 @@ pub fn finite_in_domain(dt: f64, tf: f64, m: &Move) -> Result<(), Error> {
     // domain test refuses infinities and NaN too (`out_of_domain` names
     // the value; this is the same test, unnamed). All eleven at once: a
     // fold with `&` has no branch per value.
-    let (period, zeta) = m.posicast.map_or((0., 0.), |p| (p.period, p.zeta));
+    let (period, zeta) = m.posicast_values();
     let all = [
         dt, tf, m.p0, m.v0, m.pf, m.vf, m.af, m.v_max, m.a_max, period, zeta,
     ];
@@ -572,10 +484,7 @@ mod tests {
             let mut m = Move::new(pick(0.), pick(1.), pick(0.67), pick(0.2))
                 .velocities(pick(0.1), pick(-0.1));
             m.af = pick(0.);
-            let pc = Posicast {
-                period: pick(1.),
-                zeta: pick(0.05),
-            };
+            let pc = Posicast::new(Mode::new(pick(1.), pick(0.05)));
             let (with_pc, tyler_c) = (pick(1.) > 0.5, pick(0.) > 0.5);
             if with_pc {
                 m.posicast = Some(pc);

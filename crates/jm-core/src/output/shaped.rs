@@ -44,7 +44,7 @@ impl Shaped {
             t_first: t_before,
             dtp,
             weights: problem.pc.weights(),
-            quarter: 0.25 * problem.pc.period,
+            quarter: 0.25 * problem.pc.mode.period,
         })
     }
 

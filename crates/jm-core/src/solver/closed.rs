@@ -220,9 +220,9 @@ pub(crate) fn plain_feasible<'w>(
 /// by `t_after`.
 ///
 /// ```
-/// use jm_core::{closed, Move, Posicast, Profile};
+/// use jm_core::{closed, Mode, Move, Posicast, Profile};
 /// let m = Move::new(0.0, 1.0, 0.67, 0.2);
-/// let pc = Posicast { period: 1.0, zeta: 0.0 };
+/// let pc = Posicast::new(Mode::new(1.0, 0.0));
 /// let w = closed::posicast(Profile::TylerA, &m, &pc, 0.0, 0.1).unwrap();
 /// assert!(w.is_up_set());
 /// ```
@@ -251,7 +251,7 @@ pub(crate) fn posicast_feasible<'w>(
     // The inner target at output time T: pfp - vfp*ta + af*ta²/2, vfp - af*ta,
     // less the bisector correction af*P²/32 (posicast.rs).
     let pq = [
-        p[0] - v[0] * tb + 0.5 * m.af * tb * tb - m.af * pc.period * pc.period / 32.,
+        p[0] - v[0] * tb + 0.5 * m.af * tb * tb - m.af * pc.mode.period * pc.mode.period / 32.,
         p[1] - v[1] * tb,
         p[2],
     ];
@@ -264,7 +264,7 @@ pub(crate) fn posicast_feasible<'w>(
         v_max: m.v_max,
         c: [c[0] - (m.p0 + m.v0 * tb), c[1], c[2]],
         d,
-        read: m.af * (tb + 0.25 * pc.period),
+        read: m.af * (tb + 0.25 * pc.mode.period),
     };
     let problem = Problem {
         profile,

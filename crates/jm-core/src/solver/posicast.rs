@@ -18,7 +18,7 @@ use crate::problem::Move;
 use crate::profile::Profile;
 use crate::solve::{target, Solution};
 
-pub use crate::problem::Posicast;
+pub use crate::mode::Posicast;
 
 /// One Posicast axis to solve: everything but the output time `T`.
 #[derive(Debug, Clone, Copy)]
@@ -55,7 +55,7 @@ impl Problem<'_> {
         // end the inner trajectory follows the accelerating target
         // (`after_end_accel`), so the output lands on the target at T in
         // position and velocity (undamped), whatever the profile.
-        pfpq -= (mv.af * pc.period * pc.period) / 32.;
+        pfpq -= (mv.af * pc.mode.period * pc.mode.period) / 32.;
         let q = Move {
             p0: mv.p0 + mv.v0 * t_before,
             v0: mv.v0,
@@ -81,7 +81,7 @@ impl Problem<'_> {
 
     pub(crate) fn reads_within_limit(&self, q: &Move, t_after: f64) -> bool {
         let af = self.after_end_accel();
-        (q.vf + af * (t_after + 0.25 * self.pc.period)).abs() <= q.v_max
+        (q.vf + af * (t_after + 0.25 * self.pc.mode.period)).abs() <= q.v_max
     }
 
     /// Trial: is the Posicast axis feasible at output time `T`? (It is iff

@@ -5,7 +5,7 @@
 //! over a range of periods and dampings.
 
 use super::{Design, Mode, Shaper, ShaperError, MAX_RATIO};
-use crate::problem::in_domain;
+use crate::domain::in_domain;
 
 /// The defaults of a printer's calibration, in millimetres and seconds:
 /// acceleration 5000 mm/s², square-corner velocity 5 mm/s, and a target

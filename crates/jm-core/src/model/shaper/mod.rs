@@ -38,7 +38,8 @@
 //! stays at or below a tolerance. [`Shaper::convolve`] combines shapers for
 //! several modes.
 //!
-//! Layer 1 (the model): uses only [`crate::problem`]'s `Posicast`.
+//! Layer 1 (the model): uses the numeric domain and [`crate::mode`]'s
+//! [`Mode`] and `Posicast`.
 
 mod ei;
 mod figures;
@@ -46,7 +47,11 @@ mod numeric;
 
 pub use figures::{robust, Corner, Robust, PRINTER};
 
-use crate::problem::{in_domain, Posicast};
+use crate::domain::in_domain;
+/// The resonant mode a shaper is designed for (the crate's one [`Mode`],
+/// re-exported here).
+pub use crate::mode::Mode;
+use crate::mode::Posicast;
 use ei::{ei_damped, ei_undamped};
 use std::f64::consts::PI;
 
@@ -68,46 +73,18 @@ pub const MAX_MODES: usize = 4;
 /// ```
 pub const MAX_IMPULSES: usize = 2401;
 
-/// A resonant mode: its undamped period and damping ratio (`0 <= zeta < 1`).
-///
-/// ```
-/// let m = jm_core::shaper::Mode { period: 1.0, zeta: 0.6 };
-/// assert!((m.damped_period() - 1.25).abs() < 1e-15); // P/sqrt(1 - 0.36)
-/// ```
-#[derive(Debug, Clone, Copy, PartialEq)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-pub struct Mode {
-    /// The undamped period (as `jm simulate --period`).
-    pub period: f64,
-    /// The damping ratio.
-    pub zeta: f64,
-}
-
-impl Mode {
-    /// The period of the damped oscillation, `P/sqrt(1 - zeta²)`.
-    ///
-    /// ```
-    /// assert_eq!(jm_core::shaper::Mode { period: 2.0, zeta: 0.0 }.damped_period(), 2.0);
-    /// ```
-    #[must_use]
-    pub fn damped_period(&self) -> f64 {
-        self.period / (1. - self.zeta * self.zeta).sqrt()
+/// A shaper's mode: `Ok` for a positive period and `0 <= zeta < 1`, both
+/// in jm's numeric domain ([`in_domain`]: 0 or a magnitude from 1e-100 to
+/// 1e100), as a Posicast mode's are. A subnormal period would give impulse
+/// times and a sensitivity curve that are not numbers.
+fn check(mode: &Mode) -> Result<(), ShaperError> {
+    if !(mode.period > 0. && in_domain(mode.period)) {
+        return Err(ShaperError::BadPeriod);
     }
-
-    /// `Ok` for a usable mode: a positive period and `0 <= zeta < 1`, both
-    /// in jm's numeric domain ([`in_domain`]: 0 or a
-    /// magnitude from 1e-100 to 1e100), as a Posicast mode's are. A
-    /// subnormal period would give impulse times and a sensitivity curve
-    /// that are not numbers.
-    fn check(&self) -> Result<(), ShaperError> {
-        if !(self.period > 0. && in_domain(self.period)) {
-            return Err(ShaperError::BadPeriod);
-        }
-        if !(self.zeta >= 0. && self.zeta < 1. && in_domain(self.zeta)) {
-            return Err(ShaperError::BadZeta);
-        }
-        Ok(())
+    if !(mode.zeta >= 0. && mode.zeta < 1. && in_domain(mode.zeta)) {
+        return Err(ShaperError::BadZeta);
     }
+    Ok(())
 }
 
 /// Why a shaper cannot be designed.
@@ -371,7 +348,7 @@ impl Shaper {
     /// # Ok::<(), jm_core::shaper::ShaperError>(())
     /// ```
     pub fn design(design: Design, mode: Mode) -> Result<Shaper, ShaperError> {
-        mode.check()?;
+        check(&mode)?;
         let td = mode.damped_period();
         let root = (1. - mode.zeta * mode.zeta).sqrt();
         let k = (-mode.zeta * PI / root).exp();
@@ -413,11 +390,7 @@ impl Shaper {
                 spaced(w.iter().map(|x| x / sum).collect(), 0.25 * td)
             }
             Design::Posicast => {
-                let (a, b) = Posicast {
-                    period: mode.period,
-                    zeta: mode.zeta,
-                }
-                .weights();
+                let (a, b) = Posicast::new(mode).weights();
                 Shaper {
                     times: vec![0., 0.5 * mode.period],
                     amplitudes: vec![a, b],
