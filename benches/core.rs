@@ -25,7 +25,7 @@ mod common;
 /// acceleration, as rsruckig with unlimited jerk) and, where `tf != 0`,
 /// osculates with the moving target; rsruckig is given the target's state at
 /// `tf` (it has no moving targets), Discrete durations at the same dt.
-#[derive(Clone, Copy)]
+#[derive(Clone)]
 struct Case {
     name: &'static str,
     dt: f64,
@@ -52,13 +52,13 @@ fn named_cases() -> Vec<Case> {
             name: "demo_axis0_dt0.02",
             dt: 0.02,
             tf: jm::demo::TF,
-            m: d[0],
+            m: d[0].clone(),
         },
         Case {
             name: "demo_axis1_dt0.02",
             dt: 0.02,
             tf: jm::demo::TF,
-            m: d[1],
+            m: d[1].clone(),
         },
         Case {
             name: "flyback_moving_ends_dt0.02",
@@ -127,7 +127,7 @@ fn ruckig(c: &Case) -> Ruck {
 /// `jmCalcTrajectory(jmFastestTime, jmTylerA, …)` for one axis.
 fn c_fastest_time(c: &Case) -> f64 {
     use jm::ffi::{jmCalcTrajectory, FunctArg, ModeArg};
-    let m = c.m;
+    let m = &c.m;
     let (mut p0, mut v0, mut pf, mut vf, mut af) = ([m.p0], [m.v0], [m.pf], [m.vf], [m.af]);
     let (mut vm, mut am, mut t) = ([m.v_max], [m.a_max], 0.0);
     let mut ps = std::ptr::null_mut();
@@ -156,7 +156,7 @@ fn c_fastest_time(c: &Case) -> f64 {
 fn gen(c: &Case) -> Generator {
     Generator::new(Profile::TylerA, c.dt)
         .target_time(c.tf)
-        .axis(c.m)
+        .axis(c.m.clone())
 }
 
 fn fastest_time(c: &mut Criterion) {

@@ -13,10 +13,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         "profile", "T [s]", "peak during", "peak after", "ringing"
     );
     for (name, p, m) in [
-        ("TylerA", Profile::TylerA, step),
-        ("TylerB", Profile::TylerB, step),
-        ("SvH3", Profile::SvH3, step),
-        ("SvH4", Profile::SvH4, step),
+        ("TylerA", Profile::TylerA, step.clone()),
+        ("TylerB", Profile::TylerB, step.clone()),
+        ("SvH3", Profile::SvH3, step.clone()),
+        ("SvH4", Profile::SvH4, step.clone()),
         (
             "TylerA+Posicast",
             Profile::TylerA,

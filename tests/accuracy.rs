@@ -23,10 +23,10 @@ const MAX_ROWS: f64 = 20_000.;
 /// the inner move runs for `T - 2 lead`, so `T` is the optimum rounded up
 /// plus the two leads.
 fn check_fastest(p: Profile, dt: f64, m: Move) -> Result<bool, String> {
-    let g = Generator::new(p, dt).axis(m);
+    let g = Generator::new(p, dt).axis(m.clone());
     let t_star = rest_to_rest(p, m.pf - m.p0, m.v_max, m.a_max);
     let (mut lo, mut hi) = steps_bounds(t_star, dt);
-    if let Some(pc) = m.posicast {
+    if let Some(pc) = m.cancel.posicast() {
         let leads = 2. * (0.25 * pc.mode.period / dt).ceil();
         (lo, hi) = (lo + leads, hi + leads);
     }
@@ -127,7 +127,7 @@ fn specified_time_over_the_domain() {
             ] {
                 let dt = t / n;
                 let t_star = rest_to_rest(p, m.pf - m.p0, m.v_max, m.a_max);
-                let g = Generator::new(p, dt).axis(m);
+                let g = Generator::new(p, dt).axis(m.clone());
                 match g.with_duration(t) {
                     Ok(traj) => {
                         counts[0] += 1;
@@ -165,7 +165,7 @@ fn long_specified_times_end_on_target() {
     let m = Move::new(0., 1., 0.67, 0.2);
     for (t, dt) in [(86_400., 0.01), (1e8, 1e5), (1e9, 1e6), (1e12, 1e9)] {
         let traj = Generator::new(Profile::TylerA, dt)
-            .axis(m)
+            .axis(m.clone())
             .with_duration(t)
             .unwrap();
         check_table(&traj, Profile::TylerA, &m).unwrap_or_else(|e| panic!("T {t}: {e}"));
@@ -201,7 +201,6 @@ fn random_mixes_over_the_domain() {
         if kind == 3 && profile != Profile::TylerAC {
             m = m.posicast(dt * r.range(0.5, 40.), 0.);
         }
-        g = g.axis(m);
         if kind == 4 && profile != Profile::TylerAC {
             let mode = Mode {
                 period: dt * r.range(1., 40.),
@@ -212,8 +211,9 @@ fn random_mixes_over_the_domain() {
                 refused += 1;
                 continue;
             };
-            g = g.shaped(zvd);
+            m = m.shaped(zvd);
         }
+        g = g.axis(m.clone());
         let t = match g.fastest_time() {
             Ok(t) => t,
             Err(_) => {
@@ -343,7 +343,7 @@ fn a_huge_a_max_still_takes_the_coast() {
     ] {
         let m = Move::new(0., 1., 0.1, a);
         let t = Generator::new(Profile::TylerA, 0.01)
-            .axis(m)
+            .axis(m.clone())
             .fastest()
             .unwrap();
         assert_eq!(t.n_t(), n, "a_max {a:e}");

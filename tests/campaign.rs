@@ -33,7 +33,6 @@ struct Problem {
     profile: Profile,
     tf: f64,
     moves: Vec<Move>,
-    shapers: Vec<Option<Shaper>>,
     dt: f64,
     rest: bool,
 }
@@ -69,7 +68,6 @@ fn problem(r: &mut Rng) -> Problem {
     let rest = r.chance(0.3);
     let cancel = r.below(10); // 0-1 Posicast, 2 shaped, else plain
     let mut moves = Vec::new();
-    let mut shapers = Vec::new();
     for _ in 0..n_axes {
         let (v_max, a_max) = if wild {
             (magnitude(r), magnitude(r))
@@ -116,23 +114,20 @@ fn problem(r: &mut Rng) -> Problem {
         let shaper = (cancel == 2 && profile != Profile::TylerAC)
             .then(|| Shaper::design(design, Mode { period, zeta: 0. }).ok())
             .flatten();
-        moves.push(m);
-        shapers.push(shaper);
+        moves.push(match shaper {
+            Some(s) => m.shaped(s),
+            None => m,
+        });
     }
-    let mut g = Generator::new(profile, dt).target_time(tf);
-    for (m, s) in moves.iter().zip(&shapers) {
-        g = g.axis(*m);
-        if let Some(s) = s {
-            g = g.shaped(s.clone());
-        }
-    }
+    let g = Generator::new(profile, dt)
+        .target_time(tf)
+        .axes(moves.iter().cloned());
     let rest = tf == 0. && cancel > 2 && at_rest(&moves);
     Problem {
         g,
         profile,
         tf,
         moves,
-        shapers,
         dt,
         rest,
     }
@@ -147,13 +142,9 @@ fn at_rest(moves: &[Move]) -> bool {
 impl Problem {
     /// Axis `i` alone.
     fn axis(&self, i: usize) -> Generator {
-        let g = Generator::new(self.profile, self.dt)
+        Generator::new(self.profile, self.dt)
             .target_time(self.tf)
-            .axis(self.moves[i]);
-        match &self.shapers[i] {
-            Some(s) => g.shaped(s.clone()),
-            None => g,
-        }
+            .axis(self.moves[i].clone())
     }
 }
 
@@ -258,7 +249,7 @@ fn check(pr: &Problem, r: &mut Rng, worst: &mut f64) -> Result<&'static str, Str
         };
         for (i, m) in pr.moves.iter().enumerate() {
             check_axis(&t, i, pr.profile, m).map_err(|e| format!("axis {i}: {e}"))?;
-            if m.posicast.is_some() {
+            if m.cancel.posicast().is_some() {
                 let peak = t.axes()[i]
                     .accelerations()
                     .iter()

@@ -39,7 +39,7 @@ fn scaled(m: &Move, s: f64) -> Move {
         af: m.af * s,
         v_max: m.v_max * s,
         a_max: m.a_max * s,
-        posicast: m.posicast,
+        cancel: m.cancel.clone(),
     }
 }
 
@@ -81,7 +81,7 @@ fn any_scale_in_the_domain_gives_the_same_motion() {
         let m = base(&mut r, profile);
         let s = 10f64.powf(r.range(-90., 90.));
         let g = |m: Move| Generator::new(profile, dt).axis(m);
-        let (one, big) = (g(m).fastest(), g(scaled(&m, s)).fastest());
+        let (one, big) = (g(m.clone()).fastest(), g(scaled(&m, s)).fastest());
         let (one, big) = match (one, big) {
             (Ok(a), Ok(b)) => (a, b),
             // An infeasible move is refused alike at every scale.
@@ -154,7 +154,7 @@ fn random_magnitudes_over_the_domain_are_refused_or_honoured() {
             a_max,
         )
         .velocities(r.range(-1., 1.) * v_max, r.range(-1., 1.) * v_max);
-        let g = Generator::new(profile, dt).axis(m);
+        let g = Generator::new(profile, dt).axis(m.clone());
         match g.fastest_time() {
             Err(_) => refused += 1,
             Ok(t) => {
@@ -162,7 +162,8 @@ fn random_magnitudes_over_the_domain_are_refused_or_honoured() {
                 // Only tables of a sensible size are built.
                 if t / dt <= 20_000. {
                     let traj = g.fastest().expect("fastest_time succeeded");
-                    honours(&traj, &[m], dt).unwrap_or_else(|e| panic!("{m:?} dt {dt}: {e}"));
+                    honours(&traj, std::slice::from_ref(&m), dt)
+                        .unwrap_or_else(|e| panic!("{m:?} dt {dt}: {e}"));
                     built += 1;
                 }
             }
@@ -181,49 +182,78 @@ fn outside_the_domain_is_failed() {
     let ok = Move::new(0., 1., 0.67, 0.2);
     for (x, name) in [(DOMAIN_MAX * 1.0001, "big"), (DOMAIN_MIN * 0.9999, "small")] {
         let fields: [(&str, Move); 7] = [
-            ("p0", Move { p0: x, ..ok }),
+            (
+                "p0",
+                Move {
+                    p0: x,
+                    ..ok.clone()
+                },
+            ),
             (
                 "v0",
                 Move {
                     v0: x.min(0.5),
-                    ..ok
+                    ..ok.clone()
                 },
             ),
-            ("pf", Move { pf: x, ..ok }),
+            (
+                "pf",
+                Move {
+                    pf: x,
+                    ..ok.clone()
+                },
+            ),
             (
                 "vf",
                 Move {
                     vf: x.min(0.5),
-                    ..ok
+                    ..ok.clone()
                 },
             ),
             (
                 "af",
                 Move {
                     af: x.min(0.1),
-                    ..ok
+                    ..ok.clone()
                 },
             ),
-            ("v_max", Move { v_max: x, ..ok }),
-            ("a_max", Move { a_max: x, ..ok }),
+            (
+                "v_max",
+                Move {
+                    v_max: x,
+                    ..ok.clone()
+                },
+            ),
+            (
+                "a_max",
+                Move {
+                    a_max: x,
+                    ..ok.clone()
+                },
+            ),
         ];
         for (field, m) in fields {
             if field.starts_with('v') && field != "v_max" && x > 1. || field == "af" && x > 1. {
                 continue; // would be refused as v0/vf/af too big first
             }
-            let g = Generator::new(Profile::TylerC, 0.1).axis(m);
+            let g = Generator::new(Profile::TylerC, 0.1).axis(m.clone());
             assert_eq!(g.fastest().unwrap_err(), Error::Failed, "{name} {field}");
             assert_eq!(
                 out_of_domain(0.1, 0., &[m]),
                 Some(format!("axis 0 {field}"))
             );
         }
-        let g = Generator::new(Profile::TylerA, x).axis(ok);
+        let g = Generator::new(Profile::TylerA, x).axis(ok.clone());
         assert_eq!(g.fastest().unwrap_err(), Error::Failed, "{name} dt");
-        let g = Generator::new(Profile::TylerA, 0.1).target_time(x).axis(ok);
+        let g = Generator::new(Profile::TylerA, 0.1)
+            .target_time(x)
+            .axis(ok.clone());
         assert_eq!(g.fastest().unwrap_err(), Error::Failed, "{name} tf");
-        let pc = ok.posicast(x, 0.);
-        assert_eq!(out_of_domain(0.1, 0., &[pc]), Some("axis 0 period".into()));
+        let pc = ok.clone().posicast(x, 0.);
+        assert_eq!(
+            out_of_domain(0.1, 0., std::slice::from_ref(&pc)),
+            Some("axis 0 period".into())
+        );
         let g = Generator::new(Profile::TylerA, 0.1).axis(pc);
         assert_eq!(g.fastest().unwrap_err(), Error::Failed, "{name} period");
     }

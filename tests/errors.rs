@@ -7,7 +7,7 @@
 
 mod common;
 use common::step;
-use jm::{Error, Generator, Move, Profile};
+use jm::{Cancel, Error, Generator, Move, Profile};
 
 const BAD: [f64; 3] = [f64::NAN, f64::INFINITY, f64::NEG_INFINITY];
 
@@ -18,14 +18,15 @@ fn fastest(p: Profile, dt: f64, m: Move) -> Error {
 /// Runs `fastest` once plain and once with Posicast parameters, expecting
 /// the `jmc…` and the `jmp…` code.
 fn both(m: Move, dt: f64, calc: Error, posi: Error) {
-    assert_eq!(fastest(Profile::TylerB, dt, m), calc, "{m:?}");
+    assert_eq!(fastest(Profile::TylerB, dt, m.clone()), calc, "{m:?}");
     let mp = Move {
-        posicast: m
-            .posicast
-            .or(Some(jm::Posicast::new(jm::Mode::new(1.0, 0.0)))),
+        cancel: match m.cancel {
+            Cancel::None => Cancel::Posicast(jm::Posicast::new(jm::Mode::new(1.0, 0.0))),
+            ref other => other.clone(),
+        },
         ..m
     };
-    assert_eq!(fastest(Profile::TylerB, dt, mp), posi, "{mp:?}");
+    assert_eq!(fastest(Profile::TylerB, dt, mp.clone()), posi, "{mp:?}");
 }
 
 #[test]
@@ -190,7 +191,7 @@ fn search_limits() {
     };
     let g = Generator::new(Profile::TylerA, 0.1)
         .target_time(1e-6)
-        .axis(away);
+        .axis(away.clone());
     assert_eq!(g.fastest_time().unwrap_err(), Error::CKbigFailure);
     let g = Generator::new(Profile::TylerA, 0.1)
         .target_time(1e-6)

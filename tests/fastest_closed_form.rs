@@ -33,7 +33,7 @@ impl Case {
     fn gen(&self, moves: &[Move]) -> Generator {
         Generator::new(self.profile, self.dt)
             .target_time(self.tf)
-            .axes(moves.iter().copied())
+            .axes(moves.iter().cloned())
     }
 }
 
@@ -146,7 +146,7 @@ fn same_answer_as_the_memo_search_wherever_it_succeeds() {
                             if c.profile == Profile::TylerC
                                 && m.af != 0.
                                 && c.tf == 0.
-                                && m.posicast.is_some()
+                                && m.cancel.posicast().is_some()
                             {
                                 unbounded += 1;
                                 continue;
@@ -201,7 +201,7 @@ fn tyler_c_toward_an_accelerating_target_finds_its_window() {
     let dt = 0.0310015;
     let g = Generator::new(Profile::TylerC, dt)
         .target_time(1e-6)
-        .axis(m);
+        .axis(m.clone());
     let t = g.fastest_time().unwrap();
     assert_eq!(t, 331. * dt);
     approx::assert_relative_eq!(t, 10.2614965, max_relative = 1e-15);

@@ -4,7 +4,7 @@
 
 mod common;
 use common::Rng;
-use jm::{Error, Generator, Mode, Move, Posicast, Profile, Trajectory};
+use jm::{Cancel, Error, Generator, Mode, Move, Posicast, Profile, Trajectory};
 
 const CASES: usize = 10_000;
 
@@ -73,13 +73,13 @@ fn case(r: &mut Rng) -> Case {
                 af,
                 v_max,
                 a_max,
-                posicast,
+                cancel: posicast.map_or(Cancel::None, Cancel::Posicast),
             }
         })
         .collect();
     let gen = Generator::new(profile, dt)
         .target_time(tf)
-        .axes(moves.iter().copied());
+        .axes(moves.iter().cloned());
     Case {
         gen,
         rest,
@@ -94,7 +94,7 @@ fn case(r: &mut Rng) -> Case {
 /// offset for damped Posicast by the memo's `vfp*(P/4)*(A - B)` (SPEC §5).
 fn expected_end(c: &Case, m: &Move, t_total: f64) -> (f64, f64) {
     let (pfp, vfp) = jm::solve::target(m.pf, m.vf, m.af, c.tf, t_total);
-    let offset = match m.posicast.filter(|p| p.mode.period > 0.0) {
+    let offset = match m.cancel.posicast().filter(|p| p.mode.period > 0.0) {
         Some(pc) => {
             let (a, b) = pc.weights();
             vfp * (pc.mode.period / 4.0) * (a - b)
@@ -114,7 +114,7 @@ fn check(c: &Case, t: &Trajectory) {
         let table = t.table(i).unwrap();
         let (p, v, a) = (ax.positions(), ax.velocities(), ax.accelerations());
         let scale = 1.0 + m.p0.abs().max(m.pf.abs()) + 10.0 * m.v_max;
-        let shaped = m.posicast.is_some_and(|p| p.mode.period > 0.0);
+        let shaped = m.cancel.posicast().is_some_and(|p| p.mode.period > 0.0);
         // Peak acceleration: a_max, plus the rounding of a second difference
         // of positions of size `scale` divided by dt². Posicast reads a
         // piecewise-parabolic inner table whose V has small kinks, so its
@@ -214,7 +214,7 @@ fn ten_thousand_generated_cases() {
                 let alone = |m: &Move| {
                     Generator::new(c.profile, c.dt)
                         .target_time(c.tf)
-                        .axis(*m)
+                        .axis(m.clone())
                         .with_duration(t_common)
                 };
                 assert!(
@@ -263,7 +263,7 @@ fn ten_thousand_generated_cases() {
         by_axes[c.moves.len()] += 1;
         moving += usize::from(c.tf != 0.0);
         rest += usize::from(c.rest);
-        shaped += usize::from(c.moves.iter().any(|m| m.posicast.is_some()));
+        shaped += usize::from(c.moves.iter().any(|m| m.cancel.posicast().is_some()));
         accelerated +=
             usize::from(c.profile == Profile::TylerC && c.moves.iter().any(|m| m.af != 0.0));
     }

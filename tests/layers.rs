@@ -36,6 +36,7 @@ const ITEMS: &[(&str, &str)] = &[
     ("Header", "header"),
     ("AxisHeader", "header"),
     ("Move", "problem"),
+    ("Cancel", "problem"),
     ("Mode", "mode"),
     ("Posicast", "mode"),
     ("MAX_AXES", "problem"),

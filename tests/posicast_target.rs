@@ -48,7 +48,7 @@ fn posicast_lands_on_an_accelerating_target() {
             .posicast(period, 0.);
         let Ok(t) = Generator::new(profile, dt)
             .target_time(tf)
-            .axis(m)
+            .axis(m.clone())
             .fastest()
         else {
             continue; // an infeasible target (it outruns v_max)

@@ -23,8 +23,17 @@ fn mode(zeta: f64) -> Mode {
     }
 }
 
+fn step() -> Move {
+    Move::new(0.0, 1.0, 0.67, 0.2)
+}
+
 fn plain() -> Generator {
-    Generator::new(Profile::TylerA, 0.01).axis(Move::new(0.0, 1.0, 0.67, 0.2))
+    Generator::new(Profile::TylerA, 0.01).axis(step())
+}
+
+/// The plain move shaped by `s`.
+fn shaped(s: Shaper) -> Generator {
+    Generator::new(Profile::TylerA, 0.01).axis(step().shaped(s))
 }
 
 /// The residuals of `g`'s fastest trajectory on `m`, against its unshaped
@@ -52,7 +61,7 @@ fn ei_leaves_its_tolerance_of_the_unshaped_vibration() {
     let ei = Shaper::design(Design::Ei { vtol: 0.05 }, m).unwrap();
     let expect = ei.residual(m);
     assert!((expect - 0.05).abs() < 1e-12, "{expect}");
-    let r = residuals(&plain().shaped(ei), m);
+    let r = residuals(&shaped(ei), m);
     let v = r.vs_unshaped.unwrap();
     assert!((v - expect).abs() < 1e-6, "{v} against {expect}");
     assert!(r.amplitude >= r.ringing);
@@ -64,7 +73,7 @@ fn zv_leaves_nothing() {
     for zeta in [0., 0.1] {
         let m = mode(zeta);
         let zv = Shaper::design(Design::Zv, m).unwrap();
-        let v = residuals(&plain().shaped(zv), m).vs_unshaped.unwrap();
+        let v = residuals(&shaped(zv), m).vs_unshaped.unwrap();
         assert!(v < 1e-9, "zeta {zeta}: {v}");
     }
 }
@@ -78,9 +87,7 @@ fn off_the_mode_the_ratio_is_the_shapers_curve() {
         period: 0.9,
         zeta: 0.05,
     };
-    let v = residuals(&plain().shaped(zvd.clone()), actual)
-        .vs_unshaped
-        .unwrap();
+    let v = residuals(&shaped(zvd.clone()), actual).vs_unshaped.unwrap();
     let expect = zvd.residual(actual);
     assert!(expect > 1e-3);
     assert!((v - expect).abs() < 1e-9, "{v} against {expect}");
@@ -136,7 +143,7 @@ fn simulate_prints_the_residual_vs_unshaped() {
     let v = axis["residual_vs_unshaped"].as_f64().unwrap();
     assert!((v - 0.05).abs() < 1e-6, "{v}");
     let ei = Shaper::design(Design::Ei { vtol: 0.05 }, m).unwrap();
-    let lib = residuals(&plain().shaped(ei), m);
+    let lib = residuals(&shaped(ei), m);
     assert_eq!(axis["ringing"].as_f64().unwrap(), lib.ringing);
     let one = json(&plain_args)["axes"][0]["residual_vs_unshaped"]
         .as_f64()

@@ -12,8 +12,7 @@ fn step() -> Move {
 
 fn shaped(p: Profile, dt: f64, m: Move, s: &Shaper) -> Trajectory {
     Generator::new(p, dt)
-        .axis(m)
-        .shaped(s.clone())
+        .axis(m.shaped(s.clone()))
         .fastest()
         .unwrap()
 }
@@ -45,11 +44,11 @@ fn shaped_moves_start_end_and_keep_the_limits() {
                 for dt in [0.01, 0.001] {
                     let ctx = format!("{d:?} {p:?} move {k} dt {dt}");
                     if m.v0.abs().max(m.vf.abs()) > m.v_max / s.gain() {
-                        let g = Generator::new(p, dt).axis(*m).shaped(s.clone());
+                        let g = Generator::new(p, dt).axis(m.clone().shaped(s.clone()));
                         assert_eq!(g.fastest_time(), Err(jm::Error::PKbigFailure), "{ctx}");
                         continue;
                     }
-                    let t = shaped(p, dt, *m, &s);
+                    let t = shaped(p, dt, m.clone(), &s);
                     let a = &t.axes()[0];
                     assert!((a.positions()[0] - m.p0).abs() <= 1e-12, "{ctx}: start");
                     let end = t.eval_axis(0, t.duration()).unwrap();
@@ -66,8 +65,7 @@ fn shaped_moves_start_end_and_keep_the_limits() {
                     let n = (t.duration() / dt).round();
                     assert!((t.duration() - n * dt).abs() <= 1e-9 * t.duration());
                     let shorter = Generator::new(p, dt)
-                        .axis(*m)
-                        .shaped(s.clone())
+                        .axis(m.clone().shaped(s.clone()))
                         .with_duration((n - 1.) * dt);
                     assert!(
                         shorter.is_err(),
@@ -92,8 +90,7 @@ fn shaped_moves_meet_a_moving_target() {
         let s = Shaper::design(d, mode).unwrap();
         let t = Generator::new(Profile::TylerB, 0.02)
             .target_time(jm::demo::TF)
-            .axis(m0)
-            .shaped(s)
+            .axis(m0.clone().shaped(s))
             .fastest()
             .unwrap();
         let (pf, vf) = jm::solve::target(m0.pf, m0.vf, m0.af, jm::demo::TF, t.duration());

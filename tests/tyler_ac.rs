@@ -20,7 +20,10 @@ fn accelerated_tyler_a_meets_an_accelerating_target() {
             .velocities(next(-0.5, 0.5) * v_max, next(-0.5, 0.5) * v_max)
             .final_accel(next(-0.5, 0.5) * a_max);
         let dt = [0.1, 0.02, 0.01][checked % 3];
-        let Ok(ac) = Generator::new(Profile::TylerAC, dt).axis(m).fastest() else {
+        let Ok(ac) = Generator::new(Profile::TylerAC, dt)
+            .axis(m.clone())
+            .fastest()
+        else {
             continue;
         };
         let end = ac.eval_axis(0, ac.duration()).unwrap();
@@ -49,7 +52,7 @@ fn accelerated_tyler_a_meets_an_accelerating_target() {
         // search may answer a later one for either).
         let shortest = |p| {
             Generator::new(p, dt)
-                .axis(m)
+                .axis(m.clone())
                 .search_rule(SearchRule::Shortest)
                 .fastest_time()
         };
@@ -82,7 +85,7 @@ fn accelerated_tyler_a_meets_an_accelerating_target() {
 fn without_a_final_acceleration_it_is_tyler_a() {
     let m = Move::new(0.0, 1.0, 0.67, 0.2).velocities(0.1, -0.05);
     let a = Generator::new(Profile::TylerA, 0.02)
-        .axis(m)
+        .axis(m.clone())
         .fastest()
         .unwrap();
     let ac = Generator::new(Profile::TylerAC, 0.02)

@@ -176,13 +176,11 @@ impl Write for Text<'_> {
 /// as any move carries Posicast parameters or a shaper, so the rest of a
 /// sized collection (a list, a tuple: finite, already in memory) is
 /// searched for one, which then takes the last kept place.
-fn moves(obj: &Bound<'_, PyAny>) -> PyResult<Vec<(jm::Move, Option<jm::shaper::Shaper>)>> {
-    type Shaped = (jm::Move, Option<jm::shaper::Shaper>);
-    fn one(m: PyResult<Bound<'_, PyAny>>) -> PyResult<Shaped> {
-        let m = m?.extract::<PyRef<'_, Move>>()?;
-        Ok((m.inner, m.shaper.as_ref().map(|s| s.inner.clone())))
+fn moves(obj: &Bound<'_, PyAny>) -> PyResult<Vec<jm::Move>> {
+    fn one(m: PyResult<Bound<'_, PyAny>>) -> PyResult<jm::Move> {
+        Ok(m?.extract::<PyRef<'_, Move>>()?.inner.clone())
     }
-    let special = |(m, s): &Shaped| m.posicast.is_some() || s.is_some();
+    let special = |m: &jm::Move| !m.cancel.is_none();
     let mut items = obj.try_iter()?;
     let mut kept = Vec::with_capacity(jm::MAX_AXES + 1);
     for m in items.by_ref().take(jm::MAX_AXES + 1) {
@@ -214,8 +212,10 @@ fn profile(name: &str) -> PyResult<jm::Profile> {
 #[pyclass(module = "jm", frozen)]
 #[derive(Clone)]
 struct Move {
+    /// The move, with its Posicast mode or its shaper's impulses.
     inner: jm::Move,
-    /// The axis's shaper (`Generator::shaped`), if it has one.
+    /// The axis's shaper as given (its `inner` is in `inner.cancel`), if
+    /// it has one.
     shaper: Option<Shaper>,
 }
 
@@ -246,6 +246,9 @@ impl Move {
             return Err(PyValueError::new_err(
                 "give posicast= or shaper=, not both (a shaper replaces the Posicast mode)",
             ));
+        }
+        if let Some(s) = &shaper {
+            m = m.shaped(s.inner.clone());
         }
         Ok(Move { inner: m, shaper })
     }
@@ -280,7 +283,10 @@ impl Move {
     }
     #[getter]
     fn posicast(&self) -> Option<(f64, f64)> {
-        self.inner.posicast.map(|p| (p.mode.period, p.mode.zeta))
+        self.inner
+            .cancel
+            .posicast()
+            .map(|p| (p.mode.period, p.mode.zeta))
     }
     /// The axis's shaper (one `jm.Shaper`: a list given is convolved), or None.
     #[getter]
@@ -290,7 +296,7 @@ impl Move {
 
     fn __repr__(&self) -> String {
         let m = &self.inner;
-        let pc = m.posicast.map_or(String::new(), |p| {
+        let pc = m.cancel.posicast().map_or(String::new(), |p| {
             format!(", posicast=({}, {})", p.mode.period, p.mode.zeta)
         });
         let sh = self
@@ -320,14 +326,9 @@ fn generator(
     tf: f64,
 ) -> PyResult<jm::Generator> {
     let p = profile(profile_name)?;
-    let mut g = jm::Generator::new(p, dt).target_time(tf);
-    for (m, s) in moves(given)? {
-        g = g.axis(m);
-        if let Some(s) = s {
-            g = g.shaped(s);
-        }
-    }
-    Ok(g)
+    Ok(jm::Generator::new(p, dt)
+        .target_time(tf)
+        .axes(moves(given)?))
 }
 
 #[pymethods]

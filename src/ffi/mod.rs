@@ -47,7 +47,7 @@ use types::{AlocMode, PublicMode};
 
 use crate::pipeline::{Built, Sink, Spec};
 use crate::search::SearchRule;
-use crate::{Error, Family, Mode, Move, Posicast, Profile, Timing};
+use crate::{Cancel, Error, Family, Mode, Move, Posicast, Profile, Timing};
 use std::ffi::CStr;
 use std::mem::MaybeUninit;
 use std::os::raw::{c_char, c_int};
@@ -124,9 +124,10 @@ impl Inputs {
             af: read(self.af),
             v_max: read(self.v_max),
             a_max: read(self.a_max),
-            posicast: self
-                .posicast
-                .map(|(p, z)| Posicast::new(Mode::new(read(p), read(z)))),
+            cancel: match self.posicast {
+                Some((p, z)) => Cancel::Posicast(Posicast::new(Mode::new(read(p), read(z)))),
+                None => Cancel::None,
+            },
         }
     }
 
@@ -192,7 +193,7 @@ pub(crate) unsafe fn generate(
     }
     // Posicast with P = 0 on one axis is jmCalcTrajectory's (Step 22), with
     // its codes from here on; with several axes the mode is checked first.
-    let period0 = m0.posicast.map_or(0., |p| p.mode.period);
+    let period0 = m0.cancel.posicast().map_or(0., |p| p.mode.period);
     // (jmShapedTrajectory has no Posicast arrays: nothing is handed over.)
     let shaped0 = shapers.first().is_some_and(Option::is_some);
     let handed_over =
@@ -240,6 +241,23 @@ pub(crate) unsafe fn generate(
     let mut storage = [const { MaybeUninit::<Move>::uninit() }; MAXNAXES];
     // SAFETY: as for axis 0 above, with nAxes doubles in each array.
     let moves = unsafe { inputs.read_into(n, &mut storage) };
+    // jmShapedTrajectory's axes carry their shapers, which own memory: in a
+    // Vec that drops them (the stack array is never dropped, and the moves
+    // read from C own nothing).
+    let with_shapers: Vec<Move>;
+    let moves = if shapers.is_empty() {
+        moves
+    } else {
+        with_shapers = moves
+            .iter()
+            .zip(shapers)
+            .map(|(m, s)| match s {
+                Some(s) => m.clone().shaped(s.clone()),
+                None => m.clone(),
+            })
+            .collect();
+        &with_shapers
+    };
     let spec = Spec {
         profile,
         dt,
@@ -247,7 +265,6 @@ pub(crate) unsafe fn generate(
         rule: SearchRule::Memo,
         axes: moves,
         axis0_checked: true,
-        shapers,
     };
     let timing = match mode {
         PublicMode::FastestTime => {

@@ -91,7 +91,7 @@ pub fn check_axis(t: &Trajectory, i: usize, p: Profile, m: &Move) -> Result<(), 
     if off0.is_nan() || off0 > 16. * f64::EPSILON * scale {
         return Err(format!("starts at {:e}, not p0 {:e}", pos[0], m.p0));
     }
-    let a_slack = if m.posicast.is_some() {
+    let a_slack = if m.cancel.posicast().is_some() {
         posicast_a_slack(p)
     } else {
         1e-6

@@ -12,7 +12,7 @@
 
 use crate::error::Error;
 use crate::print::fmt_g;
-use crate::problem::Move;
+use crate::problem::{Cancel, Move};
 use crate::profile::Profile;
 use crate::trajectory::Generator;
 use std::io::{self, Write};
@@ -55,7 +55,7 @@ pub fn inputs() -> [Move; 2] {
             af: 0.,
             v_max: 0.66,
             a_max: 0.2,
-            posicast: None,
+            cancel: Cancel::None,
         },
         Move {
             p0: 48.766487,
@@ -65,7 +65,7 @@ pub fn inputs() -> [Move; 2] {
             af: 0.,
             v_max: 0.33,
             a_max: 0.2,
-            posicast: None,
+            cancel: Cancel::None,
         },
     ]
 }

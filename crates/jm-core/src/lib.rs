@@ -63,6 +63,7 @@ pub mod trajectory;
 
 pub use error::{Error, Family};
 pub use mode::{Mode, Posicast};
+pub use problem::Cancel;
 pub use profile::Profile;
 pub use solve::Solution;
 pub use table::{Pva, TableRef};

@@ -224,9 +224,6 @@ pub struct Spec<'a> {
     /// Axis 0 has been checked already ([`validate_axis`]; the C layer
     /// checks it in the memo's order before the mode): not again.
     pub axis0_checked: bool,
-    /// The shaper of each axis that has one ([`Generator::shaped`]; the C
-    /// ABI passes none).
-    pub shapers: &'a [Option<Shaper>],
 }
 
 /// The header values of a built trajectory; its columns are in the sink.
@@ -285,27 +282,19 @@ impl std::ops::Deref for AxisHeaders {
 impl Spec<'_> {
     /// Axis `i`'s shaper, if it has one.
     fn shaper(&self, i: usize) -> Option<&Shaper> {
-        self.shapers.get(i).and_then(Option::as_ref)
+        self.axes[i].cancel.shaper()
     }
 
     /// The entry point whose codes the input checks give: `jmp…` once any
     /// axis carries Posicast parameters (the C `jmPosicastTrajectory` gives
-    /// every axis some).
+    /// every axis some) or a shaper.
     fn entry(&self) -> Family {
-        if self.shapers.iter().any(Option::is_some) {
-            Family::Posicast
-        } else {
-            entry_family(self.axes)
-        }
+        entry_family(self.axes)
     }
 
     /// The codes of axis `i`'s later faults: Posicast's for a shaped axis.
     fn late(&self, i: usize) -> Family {
-        if self.shaper(i).is_some() {
-            Family::Posicast
-        } else {
-            late_family(&self.axes[i])
-        }
+        late_family(&self.axes[i])
     }
 
     /// `jmTrial` over every axis: validates, then the memo's trial per axis.

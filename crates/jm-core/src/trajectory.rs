@@ -15,7 +15,6 @@ use crate::pipeline::{problem, Spec, VecSink};
 use crate::posicast::Shaping;
 use crate::profile::Profile;
 use crate::search::SearchRule;
-use crate::shaper::Shaper;
 use crate::table::{Columns, Ends, Grid, Pva, TableRef};
 
 pub use crate::header::{AxisHeader, Header};
@@ -27,7 +26,8 @@ pub use crate::problem::{
 /// and one [`Move`] per axis.
 ///
 /// The error codes are the `jmc…` ones, or the `jmp…` ones as soon as one
-/// axis carries Posicast parameters (as `jmPosicastTrajectory` would give).
+/// axis carries Posicast parameters or a shaper (as `jmPosicastTrajectory`
+/// would give).
 ///
 /// ```
 /// use jm_core::{Generator, Move, Profile};
@@ -45,8 +45,6 @@ pub struct Generator {
     tf: f64,
     rule: SearchRule,
     axes: Vec<Move>,
-    /// One per axis: its shaper, if [`Generator::shaped`] gave it one.
-    shapers: Vec<Option<Shaper>>,
 }
 
 /// One axis of a [`Trajectory`]: its header values and PVA table.
@@ -384,7 +382,6 @@ impl Generator {
             tf: 0.,
             rule: SearchRule::Memo,
             axes: Vec::new(),
-            shapers: Vec::new(),
         }
     }
 
@@ -400,7 +397,8 @@ impl Generator {
         Generator { tf, ..self }
     }
 
-    /// Adds an axis.
+    /// Adds an axis. How it cancels a resonant mode is the move's own
+    /// ([`Move::posicast`], [`Move::shaped`]).
     ///
     /// ```
     /// let g = jm_core::Generator::new(jm_core::Profile::TylerA, 0.1).axis(jm_core::Move::new(0.0, 1.0, 1.0, 1.0));
@@ -409,37 +407,6 @@ impl Generator {
     #[must_use]
     pub fn axis(mut self, m: Move) -> Generator {
         self.axes.push(m);
-        self.shapers.push(None);
-        self
-    }
-
-    /// Shapes the last axis added with `shaper`: its command is
-    /// the convolution of a three-region move with the shaper's impulses,
-    /// timed about their centroid, so that it starts at `p0` and ends on
-    /// the target, within `v_max` and `a_max`, at the fastest whole multiple
-    /// of `dt` (or the given time). It replaces the axis's Posicast mode, if
-    /// it had one; the error codes are Posicast's (`jmp…`). With no axis yet
-    /// it does nothing.
-    ///
-    /// ```
-    /// use jm_core::shaper::{Design, Mode, Shaper};
-    /// use jm_core::{Generator, Move, Profile};
-    /// let mode = Mode { period: 1.0, zeta: 0.0 };
-    /// let zvd = Shaper::design(Design::Zvd, mode)?;
-    /// let t = Generator::new(Profile::TylerA, 0.01)
-    ///     .axis(Move::new(0.0, 1.0, 0.67, 0.2))
-    ///     .shaped(zvd)
-    ///     .fastest()?;
-    /// assert!((t.eval_axis(0, 0.0)?.p).abs() < 1e-12);
-    /// assert!((t.eval_axis(0, t.duration())?.p - 1.0).abs() < 1e-12);
-    /// # Ok::<(), Box<dyn std::error::Error>>(())
-    /// ```
-    #[must_use]
-    pub fn shaped(mut self, shaper: Shaper) -> Generator {
-        if let (Some(m), Some(s)) = (self.axes.last_mut(), self.shapers.last_mut()) {
-            m.posicast = None;
-            *s = Some(shaper);
-        }
         self
     }
 
@@ -447,14 +414,13 @@ impl Generator {
     ///
     /// ```
     /// let m = jm_core::Move::new(0.0, 1.0, 1.0, 1.0);
-    /// let g = jm_core::Generator::new(jm_core::Profile::TylerA, 0.1).axes([m, m]);
+    /// let g = jm_core::Generator::new(jm_core::Profile::TylerA, 0.1).axes([m.clone(), m]);
     /// assert_eq!(g.fastest()?.axes().len(), 2);
     /// # Ok::<(), jm_core::Error>(())
     /// ```
     #[must_use]
     pub fn axes(mut self, ms: impl IntoIterator<Item = Move>) -> Generator {
         self.axes.extend(ms);
-        self.shapers.resize(self.axes.len(), None);
         self
     }
 
@@ -480,7 +446,6 @@ impl Generator {
             rule: self.rule,
             axes: &self.axes,
             axis0_checked: false,
-            shapers: &self.shapers,
         }
     }
 
@@ -570,8 +535,9 @@ impl Generator {
     /// use jm_core::shaper::{Design, Mode, Shaper};
     /// use jm_core::{Generator, Move, Profile};
     /// let zvd = Shaper::design(Design::Zvd, Mode { period: 1.0, zeta: 0.0 })?;
-    /// let g = Generator::new(Profile::TylerA, 0.01).axis(Move::new(0.0, 1.0, 0.67, 0.2));
-    /// let shaped = g.clone().shaped(zvd);
+    /// let step = Move::new(0.0, 1.0, 0.67, 0.2);
+    /// let g = Generator::new(Profile::TylerA, 0.01).axis(step.clone());
+    /// let shaped = Generator::new(Profile::TylerA, 0.01).axis(step.shaped(zvd));
     /// let t = shaped.fastest()?;
     /// // ZVD lasts 1 s: the unshaped move is the plain fastest one, 1 s shorter.
     /// let (inner, plain) = (shaped.unshaped(0, t.duration())?, g.fastest()?);
@@ -581,8 +547,7 @@ impl Generator {
     /// ```
     pub fn unshaped(&self, axis: usize, t_total: f64) -> Result<Trajectory, Error> {
         let m = self.axes.get(axis).ok_or(Error::CNAxesError)?;
-        let shaper = self.shapers.get(axis).and_then(Option::as_ref);
-        let (q, tq, tf) = match (shaper, m.cancelled_mode()) {
+        let (q, tq, tf) = match (m.cancel.shaper(), m.cancelled_mode()) {
             (Some(s), _) => {
                 let (q, tq) = Shaping::new(self.profile, m, s, self.tf, self.dt)
                     .inner_move(t_total)
@@ -594,7 +559,7 @@ impl Generator {
                     problem(self.profile, self.dt, self.tf, m, pc).inner_move(t_total)?;
                 (q, tq, 0.)
             }
-            (None, None) => (*m, t_total, self.tf),
+            (None, None) => (m.clone(), t_total, self.tf),
         };
         // Over exactly `tq`, in the fewest steps no longer than `dt` (a
         // hair over a whole number, from rounding, is not one step more).

@@ -876,10 +876,9 @@ impl Residuals {
     /// use jm_sim::{Plant, Residuals};
     /// let mode = Mode { period: 1.0, zeta: 0.0 };
     /// let g = Generator::new(Profile::TylerA, 0.01)
-    ///     .axis(Move::new(0.0, 1.0, 0.67, 0.2))
-    ///     .shaped(Shaper::design(Design::Zv, mode)?);
+    ///     .axis(Move::new(0.0, 1.0, 0.67, 0.2).shaped(Shaper::design(Design::Zv, mode)?));
     /// let t = g.fastest()?;
-    /// let plant = Plant::from_period(1.0, 0.0)?;
+    /// let plant = Plant::new(mode)?;
     /// let r = Residuals::of(&t, 0, plant, 5.0)?.versus(&g.unshaped(0, t.duration())?, 0, plant)?;
     /// assert!(r.vs_unshaped.unwrap() < 1e-9); // ZV cancels its mode
     /// # Ok::<(), Box<dyn std::error::Error>>(())

@@ -56,7 +56,7 @@ fn case(
 ) -> Result<Case, String> {
     let traj = Generator::new(p, DT)
         .target_time(tf)
-        .axis(mv)
+        .axis(mv.clone())
         .generate(timing)
         .map_err(|e| format!("{label}: {e}"))?;
     Ok(Case { label, traj, mv })
@@ -69,7 +69,10 @@ fn fastest(label: &'static str, p: Profile, mv: Move) -> Result<Case, String> {
 
 /// The fastest motion of `mv` with each of `profiles`, labelled by name.
 fn fastest_each(profiles: &[Profile], mv: Move) -> Result<Vec<Case>, String> {
-    profiles.iter().map(|&p| fastest(p.name(), p, mv)).collect()
+    profiles
+        .iter()
+        .map(|&p| fastest(p.name(), p, mv.clone()))
+        .collect()
 }
 
 /// The step of every scenario: 1 ms (a servo rate of 1 kHz).
@@ -112,28 +115,28 @@ pub fn scenarios() -> Result<Vec<Scenario>, String> {
     let undamped = Plant::from_period(1.0, 0.).map_err(|e| e.to_string())?;
     let fly_plant = Plant::from_period(FLY_P, 0.).map_err(|e| e.to_string())?;
     let flyback = Move::new(0.6, 0.0, 0.67, 0.2).velocities(0.05, 0.05);
-    let target = flyback.final_accel(0.015);
+    let target = flyback.clone().final_accel(0.015);
     let accelerated = |label, mv| case(label, TylerC, 1e-6, mv, Timing::Fastest);
     // Figs. 9 and 12 both show the fastest TylerA beside the six-period one.
     let six_p = || -> Result<Vec<Case>, String> {
         Ok(vec![
-            fastest("TylerA fastest", TylerA, step)?,
-            case("TylerA T=6P", TylerA, 0., step, Timing::Fixed(6.0))?,
+            fastest("TylerA fastest", TylerA, step.clone())?,
+            case("TylerA T=6P", TylerA, 0., step.clone(), Timing::Fixed(6.0))?,
         ])
     };
-    let c07 = fastest_each(&[TylerA, TylerB, SvH3, SvH4], step)?;
+    let c07 = fastest_each(&[TylerA, TylerB, SvH3, SvH4], step.clone())?;
     let mut c09 = six_p()?;
-    c09.push(fastest("SvH3", SvH3, step)?);
+    c09.push(fastest("SvH3", SvH3, step.clone())?);
     let mut c12 = six_p()?;
     c12.push(fastest("TylerA+Posicast", TylerA, step.posicast(1.0, 0.))?);
-    let mut c13 = fastest_each(&[TylerB, SvH3], flyback)?;
+    let mut c13 = fastest_each(&[TylerB, SvH3], flyback.clone())?;
     c13.push(fastest(
         "TylerA+Posicast",
         TylerA,
         flyback.posicast(FLY_P, 0.),
     )?);
     let c14 = vec![
-        accelerated("TylerC", target)?,
+        accelerated("TylerC", target.clone())?,
         accelerated("TylerC+Posicast", target.posicast(1.0, 0.))?,
     ];
     Ok(vec![

@@ -24,7 +24,7 @@
 
 use clap::Args;
 use jm::shaper::{Design, Mode, Shaper};
-use jm::{Generator, Move, Profile, Timing};
+use jm::{Cancel, Generator, Move, Profile, Timing};
 use serde::Deserialize;
 
 #[derive(Args, Debug, Default)]
@@ -259,16 +259,16 @@ impl JobArgs {
             af: af[i],
             v_max: v_max[i],
             a_max: a_max[i],
-            posicast: period
-                .as_ref()
-                .map(|p| jm::Posicast::new(Mode::new(p[i], zeta[i]))),
+            cancel: period.as_ref().map_or(Cancel::None, |p| {
+                Cancel::Posicast(jm::Posicast::new(Mode::new(p[i], zeta[i])))
+            }),
         });
         let mut generator = Generator::new(profile, dt).target_time(self.tf);
         for (m, s) in moves.zip(shapers) {
-            generator = generator.axis(m);
-            if let Some(s) = s {
-                generator = generator.shaped(s);
-            }
+            generator = generator.axis(match s {
+                Some(s) => m.shaped(s),
+                None => m,
+            });
         }
         Ok(Job {
             generator,
@@ -330,12 +330,14 @@ fn from_file(path: &str) -> Result<Job, String> {
         af: a.af,
         v_max: a.v_max,
         a_max: a.a_max,
-        posicast: any_posicast
-            .then(|| jm::Posicast::new(Mode::new(a.period.unwrap_or(0.), a.zeta))),
+        cancel: if any_posicast {
+            Cancel::Posicast(jm::Posicast::new(Mode::new(a.period.unwrap_or(0.), a.zeta)))
+        } else {
+            Cancel::None
+        },
     });
     let mut generator = Generator::new(profile, f.dt).target_time(f.tf);
-    for (i, (m, a)) in moves.zip(&f.axis).enumerate() {
-        generator = generator.axis(m);
+    for (i, (mut m, a)) in moves.zip(&f.axis).enumerate() {
         if let Some(names) = &a.shaper {
             if a.period.is_some() {
                 return Err(format!(
@@ -352,9 +354,10 @@ fn from_file(path: &str) -> Result<Job, String> {
             if let Some(s) =
                 shaper_of(i, &names, &periods, &zetas, vtol).map_err(|e| format!("{path}: {e}"))?
             {
-                generator = generator.shaped(s);
+                m = m.shaped(s);
             }
         }
+        generator = generator.axis(m);
     }
     Ok(Job {
         generator,

@@ -1,8 +1,9 @@
-//! What a problem is: one axis's [`Move`], the Posicast mode it may
-//! cancel, the numeric domain, and the checks of every input in the memo's
-//! order (the first step of the data path, before anything is solved).
+//! What a problem is: one axis's [`Move`], how it cancels a resonant mode
+//! ([`Cancel`]), and the checks of every input in the memo's order (the
+//! first step of the data path, before anything is solved).
 //!
-//! Layer 1 (the model): uses only [`crate::error`] and [`crate::profile`].
+//! Layer 1 (the model): uses the rest of the model (the numeric domain, the
+//! mode and the shapers) and [`crate::error`] and [`crate::profile`].
 
 use crate::domain::outside_domain;
 pub use crate::domain::{in_domain, DOMAIN_MAX, DOMAIN_MIN};
@@ -10,14 +11,15 @@ use crate::error::{Error, Family};
 use crate::mode::Mode;
 pub use crate::mode::Posicast;
 use crate::profile::Profile;
+use crate::shaper::Shaper;
 
 /// The most axes one trajectory may have (`MAXNAXES`).
 ///
 /// ```
 /// use jm_core::{Error, Generator, Move, Profile, MAX_AXES};
 /// let m = Move::new(0.0, 1.0, 0.67, 0.2);
-/// assert!(Generator::new(Profile::TylerA, 0.1).axes([m; MAX_AXES]).fastest().is_ok());
-/// let seven = Generator::new(Profile::TylerA, 0.1).axes([m; MAX_AXES + 1]);
+/// assert!(Generator::new(Profile::TylerA, 0.1).axes(vec![m.clone(); MAX_AXES]).fastest().is_ok());
+/// let seven = Generator::new(Profile::TylerA, 0.1).axes(vec![m; MAX_AXES + 1]);
 /// assert_eq!(seven.fastest_time(), Err(Error::CNAxesError));
 /// ```
 pub const MAX_AXES: usize = 6;
@@ -38,7 +40,7 @@ pub const T_MULTIPLE_EPS: f64 = 1e-8;
 /// ```
 /// use jm_core::{trajectory::out_of_domain, Move};
 /// let ok = Move::new(0.0, 1.0, 0.67, 0.2);
-/// assert_eq!(out_of_domain(0.1, 0.0, &[ok]), None);
+/// assert_eq!(out_of_domain(0.1, 0.0, std::slice::from_ref(&ok)), None);
 /// let far = Move::new(1e308, -1e308, 0.67, 0.2);
 /// assert_eq!(out_of_domain(0.1, 0.0, &[ok, far]), Some("axis 1 p0".to_string()));
 /// ```
@@ -70,7 +72,91 @@ pub fn out_of_domain(dt: f64, tf: f64, axes: &[Move]) -> Option<String> {
     None
 }
 
-/// One axis's move: start state, target, limits and optional Posicast mode.
+/// How one axis cancels a resonant mode: not at all, with the memo's
+/// Posicast, or with any input shaper.
+///
+/// ```
+/// use jm_core::shaper::{Design, Shaper};
+/// use jm_core::{Cancel, Mode, Move};
+/// let plain = Move::new(0.0, 1.0, 0.67, 0.2);
+/// assert_eq!(plain.cancel, Cancel::None);
+/// let pc = plain.clone().posicast(1.0, 0.0);
+/// assert_eq!(pc.cancel.posicast().unwrap().mode, Mode::new(1.0, 0.0));
+/// let zvd = Shaper::design(Design::Zvd, Mode::new(1.0, 0.0))?;
+/// let shaped = pc.shaped(zvd.clone()); // replaces the Posicast mode
+/// assert_eq!(shaped.cancel, Cancel::Shaper(zvd));
+/// assert!(shaped.cancel.posicast().is_none());
+/// # Ok::<(), jm_core::shaper::ShaperError>(())
+/// ```
+#[derive(Debug, Clone, PartialEq, Default)]
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Serialize, serde::Deserialize),
+    serde(rename_all = "snake_case")
+)]
+pub enum Cancel {
+    /// A plain three-region move.
+    #[default]
+    None,
+    /// Smith's half-cycle Posicast, as the memo makes it (Steps 23–26; a
+    /// period of 0 turns it off, but the errors are still
+    /// `jmPosicastTrajectory`'s).
+    Posicast(Posicast),
+    /// The three-region move convolved with the shaper's impulses, timed
+    /// about their centroid, so that it starts at `p0` and ends on the
+    /// target, within `v_max` and `a_max`, at the fastest whole multiple of
+    /// `dt` (or the given time); its errors are Posicast's (`jmp…`).
+    Shaper(Shaper),
+}
+
+impl Cancel {
+    /// The Posicast mode, if this is Posicast.
+    ///
+    /// ```
+    /// let m = jm_core::Move::new(0.0, 1.0, 1.0, 1.0).posicast(1.0, 0.05);
+    /// assert_eq!(m.cancel.posicast().unwrap().mode.zeta, 0.05);
+    /// assert!(jm_core::Cancel::None.posicast().is_none());
+    /// ```
+    #[must_use]
+    pub fn posicast(&self) -> Option<&Posicast> {
+        match self {
+            Cancel::Posicast(p) => Some(p),
+            _ => None,
+        }
+    }
+
+    /// The shaper, if this is one.
+    ///
+    /// ```
+    /// use jm_core::shaper::{Design, Shaper};
+    /// let zv = Shaper::design(Design::Zv, jm_core::Mode::new(1.0, 0.0))?;
+    /// let m = jm_core::Move::new(0.0, 1.0, 1.0, 1.0).shaped(zv);
+    /// assert_eq!(m.cancel.shaper().unwrap().times(), [0.0, 0.5]);
+    /// assert!(jm_core::Cancel::None.shaper().is_none());
+    /// # Ok::<(), jm_core::shaper::ShaperError>(())
+    /// ```
+    #[must_use]
+    pub fn shaper(&self) -> Option<&Shaper> {
+        match self {
+            Cancel::Shaper(s) => Some(s),
+            _ => None,
+        }
+    }
+
+    /// Whether this is [`Cancel::None`], a plain move.
+    ///
+    /// ```
+    /// assert!(jm_core::Cancel::None.is_none());
+    /// assert!(!jm_core::Move::new(0.0, 1.0, 1.0, 1.0).posicast(0.0, 0.0).cancel.is_none());
+    /// ```
+    #[must_use]
+    pub fn is_none(&self) -> bool {
+        matches!(self, Cancel::None)
+    }
+}
+
+/// One axis's move: start state, target, limits, and how it cancels a
+/// resonant mode ([`Cancel`]).
 ///
 /// The target is `(pf, vf, af)`: at the end of the motion when the
 /// generator's `tf` is 0, otherwise a moving target that is at `pf` with
@@ -80,9 +166,9 @@ pub fn out_of_domain(dt: f64, tf: f64, axes: &[Move]) -> Option<String> {
 /// ```
 /// let m = jm_core::Move::new(0.0, 1.0, 0.67, 0.2).velocities(0.0, 0.01).posicast(1.0, 0.0);
 /// assert_eq!(m.vf, 0.01);
-/// assert_eq!(m.posicast.unwrap().mode.period, 1.0);
+/// assert_eq!(m.cancel.posicast().unwrap().mode.period, 1.0);
 /// ```
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct Move {
     /// Initial position.
@@ -99,8 +185,9 @@ pub struct Move {
     pub v_max: f64,
     /// Acceleration limit (symmetric, `> 0`).
     pub a_max: f64,
-    /// The resonant mode to cancel, if any.
-    pub posicast: Option<Posicast>,
+    /// How the axis cancels a resonant mode ([`Cancel::None`]: it does not).
+    #[cfg_attr(feature = "serde", serde(default))]
+    pub cancel: Cancel,
 }
 
 impl Move {
@@ -120,7 +207,7 @@ impl Move {
             af: 0.,
             v_max,
             a_max,
-            posicast: None,
+            cancel: Cancel::None,
         }
     }
 
@@ -145,32 +232,67 @@ impl Move {
     }
 
     /// Cancels a resonant mode of period `period` and damping ratio `zeta`
-    /// with Posicast.
+    /// with Posicast ([`Cancel::Posicast`]), in place of any shaper.
     ///
     /// ```
-    /// assert!(jm_core::Move::new(0.0, 1.0, 1.0, 1.0).posicast(1.0, 0.05).posicast.is_some());
+    /// assert!(jm_core::Move::new(0.0, 1.0, 1.0, 1.0).posicast(1.0, 0.05).cancel.posicast().is_some());
     /// ```
     #[must_use]
     pub fn posicast(self, period: f64, zeta: f64) -> Move {
         Move {
-            posicast: Some(Posicast::new(Mode::new(period, zeta))),
+            cancel: Cancel::Posicast(Posicast::new(Mode::new(period, zeta))),
             ..self
         }
     }
 
-    /// The mode this axis cancels: its Posicast parameters when the period
-    /// is above zero (`P = 0` turns Posicast off for the axis, memo §3.1).
-    /// This is the one rule for "is this axis shaped"; which entry point's
-    /// codes the checks give is [`entry_family`].
+    /// Shapes the move with `shaper` ([`Cancel::Shaper`]), in place of any
+    /// Posicast mode: the command is the convolution of a three-region move
+    /// with the shaper's impulses, timed about their centroid, so that it
+    /// starts at `p0` and ends on the target, within `v_max` and `a_max`,
+    /// at the fastest whole multiple of `dt` (or the given time). The error
+    /// codes are Posicast's (`jmp…`).
+    ///
+    /// ```
+    /// use jm_core::shaper::{Design, Mode, Shaper};
+    /// use jm_core::{Generator, Move, Profile};
+    /// let mode = Mode { period: 1.0, zeta: 0.0 };
+    /// let zvd = Shaper::design(Design::Zvd, mode)?;
+    /// let t = Generator::new(Profile::TylerA, 0.01)
+    ///     .axis(Move::new(0.0, 1.0, 0.67, 0.2).shaped(zvd))
+    ///     .fastest()?;
+    /// assert!((t.eval_axis(0, 0.0)?.p).abs() < 1e-12);
+    /// assert!((t.eval_axis(0, t.duration())?.p - 1.0).abs() < 1e-12);
+    /// # Ok::<(), Box<dyn std::error::Error>>(())
+    /// ```
+    #[must_use]
+    pub fn shaped(self, shaper: Shaper) -> Move {
+        Move {
+            cancel: Cancel::Shaper(shaper),
+            ..self
+        }
+    }
+
+    /// The mode this axis cancels with Posicast: its Posicast parameters
+    /// when the period is above zero (`P = 0` turns Posicast off for the
+    /// axis, memo §3.1).
     pub(crate) fn cancelled_mode(&self) -> Option<&Posicast> {
-        self.posicast.as_ref().filter(|p| p.mode.period > 0.)
+        self.cancel.posicast().filter(|p| p.mode.period > 0.)
+    }
+
+    /// Whether the axis's command is not its own three-region move: Posicast
+    /// with a period above zero, or a shaper. This is the one rule for "is
+    /// this axis shaped"; which entry point's codes the checks give is
+    /// [`entry_family`].
+    pub(crate) fn is_shaped(&self) -> bool {
+        self.cancelled_mode().is_some() || self.cancel.shaper().is_some()
     }
 
     /// The Posicast period and damping ratio the checks see: `(0, 0)` for
     /// an axis without Posicast.
     #[inline(always)]
     fn posicast_values(&self) -> (f64, f64) {
-        self.posicast
+        self.cancel
+            .posicast()
             .map_or((0., 0.), |p| (p.mode.period, p.mode.zeta))
     }
 }
@@ -298,7 +420,7 @@ pub fn early_checks(entry: Family, tyler_c: bool, dt: f64, m: &Move) -> Result<(
     if !af_ok {
         return Err(entry.af_big());
     }
-    if let Some(pc) = &m.posicast {
+    if let Some(pc) = m.cancel.posicast() {
         if !(pc.mode.period >= 0. && pc.mode.period < f64::INFINITY) {
             return Err(Error::PNegP0Error);
         }
@@ -339,10 +461,10 @@ pub fn finite_in_domain(dt: f64, tf: f64, m: &Move) -> Result<(), Error> {
 }
 
 /// The codes of an axis's later faults (its `T`, its search, its
-/// columns): Posicast's where its mode is cancelled (`P > 0`), else
-/// `jmCalcTrajectory`'s, which the memo hands `P = 0` to.
+/// columns): Posicast's where it is shaped (Posicast with `P > 0`, or a
+/// shaper), else `jmCalcTrajectory`'s, which the memo hands `P = 0` to.
 pub(crate) fn late_family(m: &Move) -> Family {
-    if m.cancelled_mode().is_some() {
+    if m.is_shaped() {
         Family::Posicast
     } else {
         Family::Calc
@@ -367,10 +489,10 @@ pub fn steps(family: Family, t_total: f64, dt: f64) -> Result<usize, Error> {
 
 /// The entry point whose codes the input checks give: `jmPosicastTrajectory`'s
 /// (`jmp…`) once any axis carries Posicast parameters, even with `P = 0`
-/// (the C `jmPosicastTrajectory` gives every axis some), else
-/// `jmCalcTrajectory`'s. Which axes are shaped is [`Move::cancelled_mode`].
+/// (the C `jmPosicastTrajectory` gives every axis some), or a shaper, else
+/// `jmCalcTrajectory`'s. Which axes are shaped is [`Move::is_shaped`].
 pub(crate) fn entry_family(axes: &[Move]) -> Family {
-    if axes.iter().any(|m| m.posicast.is_some()) {
+    if axes.iter().any(|m| !m.cancel.is_none()) {
         Family::Posicast
     } else {
         Family::Calc
@@ -487,7 +609,7 @@ mod tests {
             let pc = Posicast::new(Mode::new(pick(1.), pick(0.05)));
             let (with_pc, tyler_c) = (pick(1.) > 0.5, pick(0.) > 0.5);
             if with_pc {
-                m.posicast = Some(pc);
+                m.cancel = Cancel::Posicast(pc);
             }
             let want = ordered(tyler_c, dt, tf, &m);
             assert_eq!(

@@ -220,7 +220,7 @@ mod tests {
                 let m = Move::new(p0, p0 + 2.5, 0.67, 0.2).velocities(0.05, -0.02);
                 let tf = 0.;
                 let t = crate::Generator::new(prof, dt)
-                    .axis(m)
+                    .axis(m.clone())
                     .fastest_time()
                     .unwrap();
                 let sol = Solution::solve(prof, &m, tf, t).unwrap();
@@ -254,7 +254,7 @@ mod tests {
     fn fit_far_from_zero_matches_extended_precision() {
         let m = Move::new(1e8, 1e8 + 2.5, 0.67, 0.2).velocities(0.05, -0.02);
         let t = crate::Generator::new(Profile::TylerB, 0.001)
-            .axis(m)
+            .axis(m.clone())
             .fastest_time()
             .unwrap();
         let sol = Solution::solve(Profile::TylerB, &m, 0., t).unwrap();

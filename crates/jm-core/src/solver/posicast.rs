@@ -14,7 +14,7 @@
 //! Layer 2 (the solver): uses the model and [`crate::solve`].
 
 use crate::error::Error;
-use crate::problem::Move;
+use crate::problem::{Cancel, Move};
 use crate::profile::Profile;
 use crate::solve::{target, Solution};
 
@@ -64,7 +64,7 @@ impl Problem<'_> {
             af: if accelerated { mv.af } else { 0. },
             v_max: mv.v_max,
             a_max: mv.a_max,
-            posicast: None,
+            cancel: Cancel::None,
         };
         Ok((q, tq, t_before))
     }
@@ -183,7 +183,7 @@ impl<'a> Shaping<'a> {
             // would not, so q gets 1/gain of them.
             v_max: mv.v_max / self.gain,
             a_max: mv.a_max / self.gain,
-            posicast: None,
+            cancel: Cancel::None,
         };
         Some((q, tq))
     }

@@ -314,9 +314,31 @@ impl std::str::FromStr for Design {
 /// # Ok::<(), jm_core::shaper::ShaperError>(())
 /// ```
 #[derive(Debug, Clone, PartialEq)]
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Serialize, serde::Deserialize),
+    serde(try_from = "Impulses")
+)]
 pub struct Shaper {
     times: Vec<f64>,
     amplitudes: Vec<f64>,
+}
+
+/// A shaper as it is read (feature `serde`): its impulses, checked by
+/// [`Shaper::from_impulses`].
+#[cfg(feature = "serde")]
+#[derive(serde::Deserialize)]
+struct Impulses {
+    times: Vec<f64>,
+    amplitudes: Vec<f64>,
+}
+
+#[cfg(feature = "serde")]
+impl TryFrom<Impulses> for Shaper {
+    type Error = ShaperError;
+    fn try_from(i: Impulses) -> Result<Shaper, ShaperError> {
+        Shaper::from_impulses(&i.times, &i.amplitudes)
+    }
 }
 
 /// Binomial weights `C(n, k) K^k`, normalised.
