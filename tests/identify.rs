@@ -56,7 +56,7 @@ fn check(rec: &Record, truth: [TrueMode; 2], options: &Options) -> [Method; 2] {
         assert!(m.frequency_sigma >= 0. && m.zeta_sigma >= 0.);
     }
     let r = recommend(&found.modes, RECOMMEND_VTOL).unwrap();
-    let s = Shaper::for_modes(
+    let s = Shaper::for_designs(
         &r.recommended
             .design_period
             .iter()

@@ -584,17 +584,20 @@ fn at_most_max_modes_are_shaped_at_once() {
     // Periods whose half-period sums all differ: no impulses merge.
     let four: Vec<(Design, Mode)> = [1., 1.3, 1.7, 2.9].map(|p| (Design::Zv, m(p))).to_vec();
     assert_eq!(four.len(), MAX_MODES);
-    let s = Shaper::for_modes(&four).unwrap();
+    let s = Shaper::for_designs(&four).unwrap();
     assert_eq!(s.times().len(), 1 << MAX_MODES);
     for &(_, mode) in &four {
         assert!(s.residual(mode) < 1e-12);
     }
     let mut more = four.clone();
     more.push((Design::Zv, m(-1.)));
-    assert_eq!(Shaper::for_modes(&more), Err(E::TooManyModes));
+    assert_eq!(Shaper::for_designs(&more), Err(E::TooManyModes));
     assert_eq!(
         E::TooManyModes.to_string(),
         format!("at most {MAX_MODES} modes may be shaped at once (their impulses multiply)")
     );
-    assert_eq!(Shaper::for_modes(&[(Design::Zv, m(0.))]), Err(E::BadPeriod));
+    assert_eq!(
+        Shaper::for_designs(&[(Design::Zv, m(0.))]),
+        Err(E::BadPeriod)
+    );
 }

@@ -719,7 +719,7 @@ impl Shaper {
         })
     }
 
-    /// The convolution of shapers (`Shaper::for_modes` of all their modes):
+    /// The convolution of shapers (`Shaper::for_designs` of all their modes):
     /// at most `jm::shaper::MAX_MODES` modes in all.
     fn product<'a>(shapers: impl IntoIterator<Item = &'a Shaper>) -> PyResult<Shaper> {
         let parts: Vec<Part> = shapers
@@ -727,7 +727,7 @@ impl Shaper {
             .flat_map(|s| s.parts.iter().copied())
             .collect();
         let modes: Vec<(Design, Mode)> = parts.iter().map(|p| (p.design, p.mode)).collect();
-        let inner = jm::shaper::Shaper::for_modes(&modes)
+        let inner = jm::shaper::Shaper::for_designs(&modes)
             .map_err(|e| PyValueError::new_err(format!("{} modes: {e}", modes.len())))?;
         Ok(Shaper { inner, parts })
     }

@@ -1519,7 +1519,7 @@ pub fn recommend(modes: &[IdentifiedMode], vtol: f64) -> Result<Recommendation, 
         .collect();
     let mut shapers = Vec::new();
     let mut add = |designs: &[(Design, Mode)]| {
-        let Ok(s) = Shaper::for_modes(designs) else {
+        let Ok(s) = Shaper::for_designs(designs) else {
             return;
         };
         let vibration = modes

@@ -314,7 +314,7 @@ fn write_plot(stem: &str, found: &Identification, r: &Candidate) -> Result<(), S
             Some((name.parse().ok()?, jm::shaper::Mode { period, zeta }))
         })
         .collect();
-    let s = jm::shaper::Shaper::for_modes(&modes).map_err(|e| e.to_string())?;
+    let s = jm::shaper::Shaper::for_designs(&modes).map_err(|e| e.to_string())?;
     let vib: Vec<(f64, f64)> = (1..=1000)
         .map(|i| {
             let f = f_max * i as f64 / 1000.;

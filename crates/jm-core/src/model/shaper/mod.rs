@@ -35,8 +35,8 @@
 //! [`Shaper::residual`] is the percentage vibration of Singer & Seering,
 //! the amplitude of the free oscillation a shaped step leaves, relative to
 //! the unshaped step's, at any actual mode; [`Shaper::band`] is where it
-//! stays at or below a tolerance. [`Shaper::convolve`] combines shapers for
-//! several modes.
+//! stays at or below a tolerance. [`Shaper::for_modes`] cancels several
+//! modes at once (one design for each, convolved: [`Shaper::convolve`]).
 //!
 //! Layer 1 (the model): uses the numeric domain and [`crate::mode`]'s
 //! [`Mode`] and `Posicast`.
@@ -55,7 +55,8 @@ use crate::mode::Posicast;
 use ei::{ei_damped, ei_undamped};
 use std::f64::consts::PI;
 
-/// The most modes one shaper may cancel ([`Shaper::for_modes`]; C:
+/// The most modes one shaper may cancel ([`Shaper::for_modes`],
+/// [`Shaper::for_designs`]; C:
 /// `JM_MAX_MODES` per axis): the impulses of the modes' shapers multiply,
 /// so at most 7^4 = 2401 (double-cycle Posicast), where 11 modes of ZV's
 /// two already take minutes to solve and 14 more memory than there is.
@@ -542,33 +543,72 @@ impl Shaper {
             .sum()
     }
 
-    /// The shaper for several modes at once: each design for its mode,
-    /// convolved ([`Shaper::convolve`]). More than [`MAX_MODES`] is
+    /// The shaper that cancels several modes at once: `design` for each of
+    /// `modes`, convolved ([`Shaper::convolve`]), so that it cancels what
+    /// each of them cancels (zero residual at every mode, for the
+    /// zero-vibration designs). More than [`MAX_MODES`] modes is
     /// [`ShaperError::TooManyModes`], before anything is designed (the
     /// impulses multiply: 7 for a double-cycle Posicast, so 7^k for k
-    /// modes); none is the single unit impulse, which shapes nothing.
+    /// modes); none is the single unit impulse, which shapes nothing. A
+    /// different design for each mode is [`Shaper::for_designs`].
+    ///
+    /// ```
+    /// use jm_core::shaper::{Design, Shaper, ShaperError, MAX_MODES};
+    /// use jm_core::Mode;
+    /// let modes = [Mode::new(1.0, 0.0), Mode::new(0.3, 0.05), Mode::new(0.11, 0.02)];
+    /// let s = Shaper::for_modes(&modes, Design::Zvd)?;
+    /// assert_eq!(s.times().len(), 27); // 3 impulses per mode
+    /// for m in modes {
+    ///     assert!(s.residual(m) < 1e-12, "{m:?}: {}", s.residual(m));
+    /// }
+    /// // Each mode alone is left, by ZVD for another mode, far from still.
+    /// let one = Shaper::design(Design::Zvd, modes[0])?;
+    /// assert!(one.residual(modes[1]) > 0.1);
+    /// assert_eq!(Shaper::for_modes(&[], Design::Zv)?.amplitudes(), [1.0]);
+    /// let five = [modes[0]; MAX_MODES + 1];
+    /// assert_eq!(Shaper::for_modes(&five, Design::Zv), Err(ShaperError::TooManyModes));
+    /// # Ok::<(), ShaperError>(())
+    /// ```
+    pub fn for_modes(modes: &[Mode], design: Design) -> Result<Shaper, ShaperError> {
+        if modes.len() > MAX_MODES {
+            return Err(ShaperError::TooManyModes);
+        }
+        modes.iter().try_fold(Shaper::unit(), |out, &m| {
+            Ok(out.convolve(&Shaper::design(design, m)?))
+        })
+    }
+
+    /// The shaper for several modes at once, a design of its own for each
+    /// mode: each design for its mode, convolved ([`Shaper::convolve`]), as
+    /// [`Shaper::for_modes`] (at most [`MAX_MODES`]; none is the unit
+    /// impulse).
     ///
     /// ```
     /// use jm_core::shaper::{Design, Mode, Shaper, ShaperError, MAX_MODES};
     /// let (m1, m2) = (Mode { period: 1.0, zeta: 0.0 }, Mode { period: 0.3, zeta: 0.05 });
-    /// let both = Shaper::for_modes(&[(Design::Zv, m1), (Design::Zvd, m2)])?;
+    /// let both = Shaper::for_designs(&[(Design::Zv, m1), (Design::Zvd, m2)])?;
     /// assert_eq!(both.times().len(), 6);
-    /// assert_eq!(Shaper::for_modes(&[])?.amplitudes(), [1.0]);
+    /// assert!(both.residual(m1) < 1e-12 && both.residual(m2) < 1e-12);
+    /// assert_eq!(Shaper::for_designs(&[])?.amplitudes(), [1.0]);
     /// let five = [(Design::Zv, m1); MAX_MODES + 1];
-    /// assert_eq!(Shaper::for_modes(&five), Err(ShaperError::TooManyModes));
+    /// assert_eq!(Shaper::for_designs(&five), Err(ShaperError::TooManyModes));
     /// # Ok::<(), jm_core::shaper::ShaperError>(())
     /// ```
-    pub fn for_modes(modes: &[(Design, Mode)]) -> Result<Shaper, ShaperError> {
-        if modes.len() > MAX_MODES {
+    pub fn for_designs(designs: &[(Design, Mode)]) -> Result<Shaper, ShaperError> {
+        if designs.len() > MAX_MODES {
             return Err(ShaperError::TooManyModes);
         }
-        let one = Shaper {
+        designs.iter().try_fold(Shaper::unit(), |out, &(d, m)| {
+            Ok(out.convolve(&Shaper::design(d, m)?))
+        })
+    }
+
+    /// The single unit impulse at 0, which shapes nothing.
+    fn unit() -> Shaper {
+        Shaper {
             times: vec![0.],
             amplitudes: vec![1.],
-        };
-        modes
-            .iter()
-            .try_fold(one, |out, &(d, m)| Ok(out.convolve(&Shaper::design(d, m)?)))
+        }
     }
 
     /// The shaper for two modes at once: every pair of impulses, times
