@@ -9,7 +9,7 @@
 
 use crate::error::{Error, Family};
 use crate::header::{AxisHeader, Header};
-use crate::output::shaped::{Shaped, ShapedBy};
+use crate::output::shaped::{PosicastInner, ShaperSampler};
 use crate::posicast::{Posicast, Problem, Shaping};
 use crate::problem::in_domain;
 use crate::problem::{axis_count, entry_family, late_family, steps, validate, validate_axis};
@@ -407,13 +407,14 @@ impl Spec<'_> {
             let (sol, (pf, vf)) = match (self.shaper(i), m.cancelled_mode()) {
                 (Some(shaper), _) => {
                     let shaping = Shaping::new(self.profile, m, shaper, self.tf, dt);
-                    let shaped = ShapedBy::new(&shaping, t_total)?;
+                    let shaped = ShaperSampler::new(&shaping, t_total)?;
                     let [p, v, a] = sink.columns(n, family)?;
                     fit_into(0., dt, &shaped, p, v, a);
                     (shaped.inner, target(m.pf, m.vf, m.af, self.tf, t_total))
                 }
                 (None, Some(pc)) => {
-                    let shaped = Shaped::new(&problem(self.profile, dt, self.tf, m, pc), t_total)?;
+                    let shaped =
+                        PosicastInner::new(&problem(self.profile, dt, self.tf, m, pc), t_total)?;
                     let [p, v, a] = sink.columns(n, family)?;
                     fit_into(0., dt, &shaped.sampler(), p, v, a);
                     (shaped.inner, target(m.pf, m.vf, m.af, self.tf, t_total))

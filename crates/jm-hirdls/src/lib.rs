@@ -49,7 +49,8 @@ pub use input::{read_bounded, read_text, ReadError, MAX_CONFIG_BYTES, MAX_TABLE_
 pub use interp::{AccelProfile, AxisState, MirrorAxis, Motion, Samples, Segment, MAX_SAMPLES};
 pub use report::{AxisReport, Report, Violation, ViolationKind};
 pub use safing::{
-    AxisSafing, Piece, Pieces, SafingMethod, SafingPlan, SafingStart, Travel, SAFING_MONITOR_HZ,
+    AxisSafing, Piece, Pieces, SafingCase, SafingMethod, SafingPlan, SafingStart, Travel,
+    SAFING_MONITOR_HZ,
 };
 pub use table::{CsvError, CsvErrorKind, Entry, MirrorState, ScanTable, CSV_HEADER};
 

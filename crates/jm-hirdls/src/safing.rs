@@ -231,6 +231,44 @@ pub enum SafingStart {
     Threshold(f64),
 }
 
+/// The memo's case of one axis's safing (Eqs. 4–9), by where the axis is
+/// going: [`SafingCase::number`] is the memo's number (C: `az_case`,
+/// `el_case`; JSON: `"case"`).
+///
+/// ```
+/// use jm_hirdls::{AccelProfile, Config, MirrorState, SafingCase, SafingPlan};
+/// let c = Config::example().check().unwrap();
+/// // Moving toward the safe angle 0, slowly enough to stop in time.
+/// let s = MirrorState { az: 2000.0, az_rate: -300.0, ..Default::default() };
+/// let p = SafingPlan::from_state(s, 0.0, &c, AccelProfile::Constant)?;
+/// assert_eq!(p.az.case, SafingCase::StopsInTime);
+/// assert_eq!(p.az.case.number(), 3);
+/// # Ok::<(), jm_hirdls::InputError>(())
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum SafingCase {
+    /// Case 1: moving away from the safe angle.
+    MovingAway = 1,
+    /// Case 2: moving toward it too fast to stop in time (also: at the safe
+    /// angle while moving, or exactly the right speed).
+    TooFast = 2,
+    /// Case 3: moving toward it, able to stop in time (also: at rest).
+    StopsInTime = 3,
+}
+
+impl SafingCase {
+    /// The memo's number of the case: 1, 2 or 3.
+    ///
+    /// ```
+    /// use jm_hirdls::SafingCase;
+    /// assert_eq!([SafingCase::MovingAway, SafingCase::TooFast].map(SafingCase::number), [1, 2]);
+    /// ```
+    #[must_use]
+    pub const fn number(self) -> u8 {
+        self as u8
+    }
+}
+
 /// How one axis is safed.
 ///
 /// ```
@@ -242,12 +280,10 @@ pub enum SafingStart {
 /// assert_eq!(az.pieces.as_slice().len(), 2);
 /// # Ok::<(), jm_hirdls::InputError>(())
 /// ```
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub struct AxisSafing {
-    /// The memo's case: 1 moving away, 2 too fast to stop in time (also: at
-    /// the safe angle while moving, or exactly the right speed), 3 able to
-    /// stop in time (also: at rest).
-    pub case: u8,
+    /// The memo's case: moving away, too fast to stop in time, or able to.
+    pub case: SafingCase,
     /// This axis's own half-interval `h` (Eqs. 4–8).
     pub half: f64,
     /// Mean acceleration of the first half of the chosen interval (Eq. 2).
@@ -314,12 +350,12 @@ fn hard_brake(c: &AxisConfig) -> f64 {
 }
 
 /// Eqs. 4–9 for one axis: the case and the half-interval.
-fn axis_half(thi: f64, wi: f64, ths: f64, ax: f64) -> (u8, f64) {
+fn axis_half(thi: f64, wi: f64, ths: f64, ax: f64) -> (SafingCase, f64) {
     let d = ths - thi;
     let stop = wi * wi / (2. * ax);
     if wi * d > 0. && stop < d.abs() {
         let thx = thi - wi.signum() * stop;
-        (3, ((ths - thx).abs() / ax).sqrt())
+        (SafingCase::StopsInTime, ((ths - thx).abs() / ax).sqrt())
     } else {
         let thx = if wi == 0. {
             thi
@@ -327,11 +363,11 @@ fn axis_half(thi: f64, wi: f64, ths: f64, ax: f64) -> (u8, f64) {
             thi + wi.signum() * stop
         };
         let case = if wi == 0. {
-            3
+            SafingCase::StopsInTime
         } else if wi * d < 0. {
-            1
+            SafingCase::MovingAway
         } else {
-            2
+            SafingCase::TooFast
         };
         (case, wi.abs() / ax + ((ths - thx).abs() / ax).sqrt())
     }
@@ -452,7 +488,7 @@ impl<'c> Request<'c> {
     /// start to rest at the safe angles, with its pieces and travel.
     fn two_halves(
         &self,
-        halves: [(u8, f64); 2],
+        halves: [(SafingCase, f64); 2],
         interval: f64,
         extended: bool,
         met: bool,
@@ -592,7 +628,7 @@ impl SafingPlan {
     /// let c = Config::example().check().unwrap();
     /// let s = MirrorState { az: 2000.0, az_rate: 3000.0, ..Default::default() };
     /// let p = SafingPlan::from_state(s, 0.0, &c, AccelProfile::Constant).unwrap();
-    /// assert_eq!(p.az.case, 1); // moving away from the safe angle 0
+    /// assert_eq!(p.az.case.number(), 1); // moving away from the safe angle 0
     /// ```
     pub fn from_state(
         start: MirrorState,
@@ -934,7 +970,7 @@ impl SafingPlan {
         };
         let axis = |a: &AxisSafing, c: &AxisConfig| -> Result<Value, String> {
             Ok(json!({
-                "case": a.case,
+                "case": a.case.number(),
                 "accel_first": num("accel_first", a.accel_first)?,
                 "accel_second": num("accel_second", a.accel_second)?,
                 "pieces": pieces(&a.pieces)?,
@@ -1077,7 +1113,7 @@ mod tests {
                     el_rate: r.range(-20_000., 20_000.),
                 };
                 let plan = SafingPlan::from_state(s, r.range(0., 10.), &c, p).unwrap();
-                cases[plan.az.case as usize] += 1;
+                cases[usize::from(plan.az.case.number())] += 1;
                 check_plan(&plan, &c, p);
             }
         }
@@ -1106,7 +1142,7 @@ mod tests {
                 ..Default::default()
             };
             let p = SafingPlan::from_state(s, 0., &c, AccelProfile::Constant).unwrap();
-            assert_eq!(p.az.case, 3);
+            assert_eq!(p.az.case, SafingCase::StopsInTime);
             assert!(
                 p.az.accel_second.abs() < ax && p.az.accel_first.abs() < ax,
                 "{p:?}"
@@ -1163,7 +1199,7 @@ mod tests {
                 p,
             )
             .unwrap();
-            assert_eq!(plan.az.case, 2);
+            assert_eq!(plan.az.case, SafingCase::TooFast);
             assert_relative_eq!(plan.az.half, w / ae, max_relative = 1e-12);
             assert_relative_eq!(plan.az.accel_second, 0., epsilon = 1e-6 * ae);
             check_plan(&plan, &c, p);
@@ -1178,7 +1214,7 @@ mod tests {
                 p,
             )
             .unwrap();
-            assert_eq!(plan.el.case, 2);
+            assert_eq!(plan.el.case, SafingCase::TooFast);
             check_plan(&plan, &c, p);
         }
     }

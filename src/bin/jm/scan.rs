@@ -598,7 +598,7 @@ fn safing_text(p: &SafingPlan, cfg: &Config) -> String {
             .collect();
         s += &format!(
             "{name}: case {}, accelerations {} then {}; pieces {}; travel {} to {}\n",
-            a.case,
+            a.case.number(),
             g(a.accel_first),
             g(a.accel_second),
             if ps.is_empty() {

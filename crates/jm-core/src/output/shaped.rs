@@ -1,5 +1,7 @@
-//! The Posicast output as a table sampler (memo Steps 25–26): the inner
-//! trajectory's own PVA table, read at `t ± P/4` and weighted.
+//! The shaped outputs as table samplers: Posicast's (memo Steps 25–26),
+//! the inner trajectory's own PVA table read at `t ± P/4` and weighted
+//! ([`PosicastInner`], [`PosicastSampler`]), and any shaper's, the inner
+//! move read at each impulse and weighted ([`ShaperSampler`]).
 //!
 //! Layer 3 (the output): uses the solver's [`crate::posicast`] problem and
 //! [`crate::table`].
@@ -9,10 +11,11 @@ use crate::posicast::{Problem, Shaping};
 use crate::solve::Solution;
 use crate::table::{fit, Columns, Ends, Grid, Sampler, TableRef};
 
-/// A solved inner trajectory and the weights to convolve it with: the
-/// sampler for one Posicast axis.
+/// One Posicast axis's solved inner trajectory, tabulated at `dt/4`, and
+/// the weights to convolve it with: what its sampler
+/// ([`PosicastInner::sampler`]) reads.
 #[derive(Debug, Clone)]
-pub(crate) struct Shaped {
+pub(crate) struct PosicastInner {
     /// The inner solution (its header values go to the output).
     pub inner: Solution,
     /// The inner trajectory's acceleration past its end (the target's).
@@ -24,9 +27,9 @@ pub(crate) struct Shaped {
     quarter: f64,
 }
 
-impl Shaped {
+impl PosicastInner {
     /// Builds the inner trajectory for output time `T` (Steps 23–25).
-    pub(crate) fn new(problem: &Problem<'_>, t_total: f64) -> Result<Shaped, Error> {
+    pub(crate) fn new(problem: &Problem<'_>, t_total: f64) -> Result<PosicastInner, Error> {
         let (q, tq, t_before) = problem.inner_move(t_total)?;
         let inner = Solution::solve(problem.profile, &q, 0., tq)?;
         if !problem.reads_within_limit(&q, t_before) {
@@ -37,7 +40,7 @@ impl Shaped {
         // the floating-point error of the subtraction.
         let n_q = (tq / dtp).round() as usize;
         let cols = fit(n_q, 0., dtp, Family::Posicast, &inner)?;
-        Ok(Shaped {
+        Ok(PosicastInner {
             inner,
             after_end_accel: problem.after_end_accel(),
             cols,
@@ -69,8 +72,8 @@ impl Shaped {
     }
 
     /// The output position: the weighted sum of the inner table at `t ± P/4`.
-    pub(crate) fn sampler(&self) -> Convolved<'_> {
-        Convolved {
+    pub(crate) fn sampler(&self) -> PosicastSampler<'_> {
+        PosicastSampler {
             q: self.inner_table(),
             weights: self.weights,
             quarter: self.quarter,
@@ -79,13 +82,13 @@ impl Shaped {
 }
 
 /// The Posicast output `A*q(t + P/4) + B*q(t - P/4)` as a table sampler.
-pub(crate) struct Convolved<'a> {
+pub(crate) struct PosicastSampler<'a> {
     q: TableRef<'a>,
     weights: (f64, f64),
     quarter: f64,
 }
 
-impl Sampler for Convolved<'_> {
+impl Sampler for PosicastSampler<'_> {
     fn position(&self, t: f64) -> f64 {
         let (a, b) = self.weights;
         a * self.q.eval(t + self.quarter).p + b * self.q.eval(t - self.quarter).p
@@ -101,7 +104,7 @@ impl Sampler for Convolved<'_> {
 /// move is evaluated exactly (not through a table), and past its end it
 /// follows the target, accelerating at `af`.
 #[derive(Debug, Clone)]
-pub(crate) struct ShapedBy {
+pub(crate) struct ShaperSampler {
     /// The inner solution (its header values go to the output).
     pub inner: Solution,
     /// Where the inner move starts and ends, in output time.
@@ -113,9 +116,9 @@ pub(crate) struct ShapedBy {
     reads: Vec<(f64, f64)>,
 }
 
-impl ShapedBy {
+impl ShaperSampler {
     /// Solves the inner move for output time `T`.
-    pub(crate) fn new(s: &Shaping<'_>, t_total: f64) -> Result<ShapedBy, Error> {
+    pub(crate) fn new(s: &Shaping<'_>, t_total: f64) -> Result<ShaperSampler, Error> {
         let (q, tq) = s.inner_move(t_total).ok_or(Error::Failed)?;
         let inner = Solution::solve(s.profile, &q, 0., tq)?;
         if !s.reads_within_limit(&q) {
@@ -123,7 +126,7 @@ impl ShapedBy {
         }
         // The lead is the centroid: the reads are at t + c - τ_i.
         let lead = s.lead;
-        Ok(ShapedBy {
+        Ok(ShaperSampler {
             inner,
             lead,
             end: lead + tq,
@@ -164,7 +167,7 @@ impl ShapedBy {
     }
 }
 
-impl Sampler for ShapedBy {
+impl Sampler for ShaperSampler {
     fn position(&self, t: f64) -> f64 {
         self.reads.iter().map(|(a, off)| a * self.q(t + off)).sum()
     }
