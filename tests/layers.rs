@@ -23,7 +23,7 @@ const LAYERS: &[(&str, &[&str])] = &[
         ],
     ),
     ("solver", &["solve", "posicast", "closed", "search"]),
-    ("output", &["table", "sweep", "shaped", "print"]),
+    ("output", &["text", "table", "sweep", "shaped", "print"]),
     ("api", &["pipeline", "trajectory"]),
     ("tools", &["json", "demo"]),
 ];

@@ -11,9 +11,9 @@
 //! Layer 5 (the tools): uses the public API and [`crate::print`].
 
 use crate::error::Error;
-use crate::print::fmt_g;
 use crate::problem::{Cancel, Move};
 use crate::profile::Profile;
+use crate::text::fmt_g;
 use crate::trajectory::Generator;
 use std::io::{self, Write};
 

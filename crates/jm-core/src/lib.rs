@@ -53,7 +53,7 @@ pub use model::{error, header, mode, problem, profile, shaper};
 mod solver;
 pub use solver::{closed, posicast, search, solve};
 mod output;
-pub use output::{print, table};
+pub use output::{print, table, text};
 pub mod demo;
 #[cfg(feature = "json")]
 pub mod json;

@@ -403,7 +403,7 @@ impl Report {
     /// ```
     #[must_use]
     pub fn to_text(&self) -> String {
-        use jm_core::print::fmt_g;
+        use jm_core::text::fmt_g;
         let g = |x: f64| fmt_g(x, 7);
         let mut s = String::new();
         let _ = writeln!(

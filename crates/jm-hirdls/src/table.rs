@@ -310,7 +310,7 @@ impl ScanTable {
                 if s.is_empty() {
                     return Err(err(CsvErrorKind::MissingField));
                 }
-                let quoted = || jm_core::print::shorten(s);
+                let quoted = || jm_core::text::shorten(s);
                 let x: f64 = s
                     .parse()
                     .map_err(|_| err(CsvErrorKind::NotANumber(quoted())))?;

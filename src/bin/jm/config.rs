@@ -55,13 +55,13 @@ pub fn toml_error(path: &str, text: &str, e: &toml::de::Error) -> String {
 }
 
 /// A parser's message with each `quoted` piece of the input (a key, a
-/// value) cut to at most 80 characters (`jm::print::shorten`).
+/// value) cut to at most 80 characters (`jm::text::shorten`).
 pub fn short_quotes(msg: &str) -> String {
     msg.split('`')
         .enumerate()
         .map(|(i, part)| {
             if i % 2 == 1 {
-                jm::print::shorten(part)
+                jm::text::shorten(part)
             } else {
                 part.to_string()
             }

@@ -203,7 +203,7 @@ pub fn figure(s: &Scenario) -> Result<Figure, String> {
 
 /// The figures table as text.
 pub fn table(rows: &[Row]) -> String {
-    let g = |x: f64| jm::print::fmt_g(x, 4);
+    let g = |x: f64| jm::text::fmt_g(x, 4);
     let mut s = format!(
         "{:<7} {:<16} {:>6} {:>11} {:>11} {:>11} {:>11} {:>11}\n",
         "figure", "curve", "T [s]", "ringing", "peak after", "offset", "start step", "end step"

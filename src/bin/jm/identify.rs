@@ -68,7 +68,7 @@ fn parse(name: &str, text: &str) -> Result<Table, String> {
                     format!(
                         "{name} line {line_no}, column {}: {:?} is not a finite number",
                         c + 1,
-                        jm::print::shorten(cell)
+                        jm::text::shorten(cell)
                     )
                 })?;
             if c == 0 {
@@ -212,7 +212,7 @@ pub fn run(
         jm::json::write(out, &doc)?;
         return Ok(ExitCode::SUCCESS);
     }
-    let g = |x: f64| jm::print::fmt_g(x, 6);
+    let g = |x: f64| jm::text::fmt_g(x, 6);
     writeln!(
         out,
         "modes of {file} ({} samples, {n_cols} signal column{}):",
@@ -336,7 +336,7 @@ fn write_plot(stem: &str, found: &Identification, r: &Candidate) -> Result<(), S
             found
                 .modes
                 .iter()
-                .map(|m| jm::print::fmt_g(m.frequency, 4))
+                .map(|m| jm::text::fmt_g(m.frequency, 4))
                 .collect::<Vec<_>>()
                 .join(", "),
             r.name

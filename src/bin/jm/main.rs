@@ -588,7 +588,7 @@ fn simulate(a: &SimulateArgs, out: &mut impl Write) -> Result<ExitCode, String> 
         jm::json::write(out, &doc)?;
         return Ok(ExitCode::SUCCESS);
     }
-    let g = |x: f64| jm::print::fmt_g(x, 6);
+    let g = |x: f64| jm::text::fmt_g(x, 6);
     writeln!(
         out,
         "T = {} (period {}, zeta {})",
@@ -655,9 +655,9 @@ fn plot(a: &PlotArgs, out: &mut impl Write) -> Result<ExitCode, String> {
     let fig = plot::Figure {
         title: format!(
             "T = {} s, P = {} s, zeta = {}",
-            jm::print::fmt_g(t.duration(), 6),
-            jm::print::fmt_g(period, 6),
-            jm::print::fmt_g(plant.zeta(), 4)
+            jm::text::fmt_g(t.duration(), 6),
+            jm::text::fmt_g(period, 6),
+            jm::text::fmt_g(plant.zeta(), 4)
         ),
         x_label: "time [s]".into(),
         panels: vec![

@@ -39,7 +39,7 @@ pub fn curves(
     if !(span * 50. <= MAX_POINTS) {
         return Err(format!(
             "the plot would span {} s, more than {} s at 50 points a second ({} points): use a shorter --period",
-            jm::print::fmt_g(span, 6),
+            jm::text::fmt_g(span, 6),
             MAX_POINTS / 50.,
             MAX_POINTS
         ));
@@ -244,7 +244,7 @@ fn clip(a: (f64, f64), b: (f64, f64), w: f64, h: f64) -> Option<((f64, f64), (f6
 }
 
 fn label(v: f64) -> String {
-    jm::print::fmt_g(v, 4)
+    jm::text::fmt_g(v, 4)
 }
 
 fn rgb((r, g, b): (u8, u8, u8)) -> String {

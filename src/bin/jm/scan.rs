@@ -469,7 +469,7 @@ impl Watched {
     }
 
     fn text(&self, cfg: &Config) -> String {
-        let g = |x: f64| jm::print::fmt_g(x, 7);
+        let g = |x: f64| jm::text::fmt_g(x, 7);
         let mut s = format!(
             "{} monitor at {} Hz over {}, t = {} to {}\n",
             self.monitor_name(),
@@ -537,7 +537,7 @@ fn parse_state(s: &str) -> Result<MirrorState, String> {
         .ok_or_else(|| {
             format!(
                 "--state {}: expected four finite numbers AZ,EL,AZ_RATE,EL_RATE",
-                jm::print::shorten(s)
+                jm::text::shorten(s)
             )
         })?;
     match v[..] {
@@ -549,14 +549,14 @@ fn parse_state(s: &str) -> Result<MirrorState, String> {
         }),
         _ => Err(format!(
             "--state {}: expected four numbers AZ,EL,AZ_RATE,EL_RATE, got {}",
-            jm::print::shorten(s),
+            jm::text::shorten(s),
             v.len()
         )),
     }
 }
 
 fn safing_text(p: &SafingPlan, cfg: &Config) -> String {
-    let g = |x: f64| jm::print::fmt_g(x, 7);
+    let g = |x: f64| jm::text::fmt_g(x, 7);
     let mut s = format!(
         "safing from t = {}: az {} (rate {}), el {} (rate {})\nalpha_x az {}, el {}; alpha_E az {}, el {}\ninterval {}{}\n",
         g(p.start_time),

@@ -134,7 +134,7 @@ fn parse_pair(
     ok: impl Fn(f64) -> bool,
     strict: bool,
 ) -> Result<(f64, f64), String> {
-    let bad = || format!("{what} {:?}", jm::print::shorten(s));
+    let bad = || format!("{what} {:?}", jm::text::shorten(s));
     let (a, b) = s.split_once(',').ok_or_else(bad)?;
     let (a, b): (f64, f64) = (
         a.trim().parse().map_err(|_| bad())?,
@@ -285,7 +285,7 @@ pub fn run(a: &ShapersArgs, out: &mut impl Write) -> Result<ExitCode, String> {
         };
         jm::json::write(out, &doc)?;
     } else {
-        let g = |x: f64| jm::print::fmt_g(x, 6);
+        let g = |x: f64| jm::text::fmt_g(x, 6);
         writeln!(
             out,
             "shapers for P = {}, zeta = {} (V_tol = {}; times from 0, band: actual/design frequency within V_tol)",
@@ -409,8 +409,8 @@ fn write_plot(
     let fig = Figure {
         title: format!(
             "Shaper sensitivity, designed for P = {} s, zeta = {}",
-            jm::print::fmt_g(mode.period, 6),
-            jm::print::fmt_g(mode.zeta, 4)
+            jm::text::fmt_g(mode.period, 6),
+            jm::text::fmt_g(mode.zeta, 4)
         ),
         x_label: "actual / design frequency".into(),
         panels: vec![("residual vibration [%]".into(), curves)],
