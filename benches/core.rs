@@ -334,7 +334,8 @@ fn print(c: &mut Criterion) {
     c.bench_function("print_demo", |b| {
         b.iter(|| {
             buf.clear();
-            t.print(&mut buf, "jmDemoProgram output", -50).unwrap();
+            t.print(&mut buf, "jmDemoProgram output", jm::print::Rows::Every(50))
+                .unwrap();
             black_box(buf.len())
         })
     });

@@ -155,10 +155,7 @@ fn long_records_keep_the_fast_decaying_mode() {
 #[test]
 fn telescope_chirp() {
     let rec = chirp(TELESCOPE, 20., (0.05, 2.0), 300., 60., 0.02, 3);
-    let o = Options {
-        input: Some(1),
-        ..Options::default()
-    };
+    let o = Options::default().with_input(Some(1));
     let m = check(&rec, TELESCOPE, &o);
     assert_eq!(m, [Method::FrequencyResponse; 2]);
 }
@@ -166,10 +163,7 @@ fn telescope_chirp() {
 #[test]
 fn machine_chirp() {
     let rec = chirp(MACHINE, 2000., (10., 300.), 3., 0.5, 0.02, 4);
-    let o = Options {
-        input: Some(1),
-        ..Options::default()
-    };
+    let o = Options::default().with_input(Some(1));
     let m = check(&rec, MACHINE, &o);
     assert_eq!(m, [Method::FrequencyResponse; 2]);
 }
@@ -205,10 +199,7 @@ fn chirp_without_input_is_spectral() {
 #[test]
 fn max_modes_takes_the_highest_peaks() {
     let rec = free_decay(TELESCOPE, 20., 120., 0.02, 1);
-    let o = Options {
-        max_modes: 1,
-        ..Options::default()
-    };
+    let o = Options::default().with_max_modes(1);
     let found = identify(&rec.t, &[&rec.signal], &o).unwrap();
     assert_eq!(found.modes.len(), 1);
     let all = identify(&rec.t, &[&rec.signal], &Options::default()).unwrap();
@@ -281,20 +272,17 @@ fn bad_records_are_refused() {
     assert_eq!(e(&t, &[&flat], &o), IdentifyError::NoSignalVariation);
     let line: Vec<f64> = t.iter().map(|t| 2. * t - 1.).collect();
     assert_eq!(e(&t, &[&line], &o), IdentifyError::NoSignalVariation);
-    let o1 = Options {
-        input: Some(1),
-        ..o
-    };
+    let o1 = o.with_input(Some(1));
     assert_eq!(
         e(&t, &[&y], &o1),
         IdentifyError::BadInputColumn { column: 1, n: 1 }
     );
     assert_eq!(
-        e(&t, &[&y], &Options { max_modes: 5, ..o }),
+        e(&t, &[&y], &o.with_max_modes(5)),
         IdentifyError::BadMaxModes(5)
     );
     assert_eq!(
-        e(&t, &[&y], &Options { max_modes: 0, ..o }),
+        e(&t, &[&y], &o.with_max_modes(0)),
         IdentifyError::BadMaxModes(0)
     );
     let cols = vec![&y[..]; 17];

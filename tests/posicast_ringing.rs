@@ -101,8 +101,9 @@ fn integrator_matches_the_closed_form_for_tyler_a() {
         );
         (a / w * im, -a / w * re)
     };
-    let (r1, i1) = pulse(s.a1, 0.0, s.t1);
-    let (r3, i3) = pulse(s.a3, 4.48 - s.t3, 4.48);
+    let ((a1, _, a3), [t1, _, t3]) = (s.regions(), s.durations());
+    let (r1, i1) = pulse(a1, 0.0, t1);
+    let (r3, i3) = pulse(a3, 4.48 - t3, 4.48);
     let exact = (r1 + r3).hypot(i1 + i3) / w;
     let rk4 = residual_of(|t| (s.position(t), s.velocity(t)), 4.48, period);
     assert!(exact > 1e-3, "{exact}");

@@ -280,7 +280,7 @@ fn bad_modes_and_tolerances_are_errors() {
         Err(E::BadTolerance)
     );
     assert_eq!(
-        "zz".parse::<Design>().unwrap_err(),
+        "zz".parse::<Design>().unwrap_err().to_string(),
         "unknown shaper `zz` (one of zv, zvd, zvdd, mzv, ei, 2hump_ei, 3hump_ei, posicast, posicast_quarter, posicast_double)"
     );
 }

@@ -203,7 +203,8 @@ fn moves(obj: &Bound<'_, PyAny>) -> PyResult<Vec<jm::Move>> {
 
 fn profile(name: &str) -> PyResult<jm::Profile> {
     // The same names (and messages) as the command line's --profile.
-    name.parse().map_err(PyValueError::new_err)
+    name.parse()
+        .map_err(|e: jm::ParseProfileError| PyValueError::new_err(e.to_string()))
 }
 
 /// One axis's move: start, target, limits, and an optional Posicast mode
@@ -519,7 +520,9 @@ impl Trajectory {
         k_rows: i32,
     ) -> PyResult<Bound<'py, PyString>> {
         let mut out = Text::new(py);
-        let written = self.inner.print(&mut out, label, k_rows);
+        let written = self
+            .inner
+            .print(&mut out, label, jm::print::Rows::from_k_rows(k_rows));
         out.into_str(written)
     }
 
@@ -700,7 +703,9 @@ struct Shaper {
 impl Shaper {
     /// The design `name` for a mode, `vtol` checked whatever the design.
     fn designed(name: &str, period: f64, zeta: f64, vtol: f64) -> PyResult<Shaper> {
-        let d: Design = name.parse().map_err(PyValueError::new_err)?;
+        let d: Design = name
+            .parse()
+            .map_err(|e: jm::shaper::ParseDesignError| PyValueError::new_err(e.to_string()))?;
         Shaper::of_design(d, Mode { period, zeta }, vtol)
             .map_err(|e| shaper_err(d.name(), period, zeta, e))
     }
@@ -1533,7 +1538,9 @@ fn identify<'py>(
         }
     };
     let refs: Vec<&[f64]> = cols.iter().map(Vec::as_slice).collect();
-    let options = jm::identify::Options { max_modes, input };
+    let options = jm::identify::Options::default()
+        .with_max_modes(max_modes)
+        .with_input(input);
     let err = |e: jm::identify::IdentifyError| PyValueError::new_err(e.to_string());
     let found = jm::identify::identify(&t, &refs, &options).map_err(err)?;
     let rec = jm::identify::recommend(&found.modes, vtol).map_err(err)?;

@@ -825,7 +825,8 @@ pub unsafe extern "C" fn jmPrintTrajectory(
             // Streamed through a 64 KiB buffer: constant memory for any
             // table size; a failed write is jmFailed.
             let mut out = std::io::BufWriter::with_capacity(1 << 16, CFile(fp));
-            crate::print::write(&mut out, &label, &header, &axes, k_rows)
+            let rows = crate::print::Rows::from_k_rows(k_rows);
+            crate::print::write(&mut out, &label, &header, &axes, rows)
                 .and_then(|()| std::io::Write::flush(&mut out))
                 .map_err(|_| Error::Failed)
         })())

@@ -398,30 +398,23 @@ impl jmPS {
 
     /// The trajectory's header.
     pub(crate) fn header(&self) -> Header {
-        Header {
-            n_t: self.n_T as usize,
-            t_first: self.t_first,
-            dt: self.dt,
-            t1: self.t1,
-            t2: self.t2,
-            t3: self.t3,
-        }
+        // (Field by field: the Rust header may grow, so it has no literal.)
+        let mut h = Header::default();
+        h.n_t = self.n_T as usize;
+        h.t_first = self.t_first;
+        h.dt = self.dt;
+        (h.t1, h.t2, h.t3) = (self.t1, self.t2, self.t3);
+        h
     }
 
     /// Axis `i`'s header values (`i < MAXNAXES`).
     pub(crate) fn axis_header(&self, i: usize) -> AxisHeader {
-        AxisHeader {
-            slowest: self.slowest[i] != 0,
-            v0: self.v0[i],
-            pf: self.pf[i],
-            vf: self.vf[i],
-            af: self.af[i],
-            x: self.x[i],
-            y: self.y[i],
-            a1: self.a1[i],
-            v2: self.v2[i],
-            a3: self.a3[i],
-        }
+        let mut a = AxisHeader::default();
+        a.slowest = self.slowest[i] != 0;
+        (a.v0, a.pf, a.vf, a.af) = (self.v0[i], self.pf[i], self.vf[i], self.af[i]);
+        (a.x, a.y) = (self.x[i], self.y[i]);
+        (a.a1, a.v2, a.a3) = (self.a1[i], self.v2[i], self.a3[i]);
+        a
     }
 
     /// The evaluation view of axis `i` (`i < MAXNAXES`, `n_T >= 1`, as

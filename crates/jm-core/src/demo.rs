@@ -11,6 +11,7 @@
 //! Layer 5 (the tools): uses the public API and [`crate::print`].
 
 use crate::error::Error;
+use crate::print::Rows;
 use crate::problem::{Cancel, Move};
 use crate::profile::Profile;
 use crate::text::fmt_g;
@@ -122,8 +123,8 @@ pub fn write<W: Write>(out: &mut W) -> io::Result<()> {
         fmt_g(pva[1].v, 6),
         fmt_g(pva[1].a, 6)
     )?;
-    let n_rows = (1.0 / DT) as i32; // one row a second, as in the memo
-    traj.print(out, "jmDemoProgram output", -n_rows)?;
+    let n_rows = (1.0 / DT) as usize; // one row a second, as in the memo
+    traj.print(out, "jmDemoProgram output", Rows::Every(n_rows))?;
     status(out, "jmPrintTrajectory", Error::NoError)?;
     drop(traj);
     status(out, "jmFreeTrajectory", Error::NoError)

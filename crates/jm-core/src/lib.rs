@@ -5,7 +5,8 @@
 //! three-region trajectories with the acceleration profiles of [`Profile`],
 //! the fastest-time search, the piecewise-parabolic (PVA) tables with
 //! extrapolating evaluation, Smith's Posicast vibration cancelling
-//! ([`Posicast`]) and the other input shapers ([`shaper`]).
+//! ([`Posicast`]) and the other input shapers ([`shaper`]), each for a
+//! resonant [`Mode`] and chosen per axis ([`Cancel`]).
 //!
 //! Plain data in, plain data out, and no `unsafe`. It depends on nothing but
 //! `thiserror` (and `serde`/`serde_json` with features `serde` and `json`).
@@ -51,11 +52,15 @@ mod model;
 use model::domain;
 pub use model::{error, header, mode, problem, profile, shaper};
 mod solver;
-pub use solver::{closed, posicast, search, solve};
+use solver::closed;
+pub use solver::{posicast, search, solve};
 mod output;
 pub use output::{print, table, text};
 pub mod demo;
+// The JSON writers the command line, the Python package and the HIRDLS
+// reports share (feature `json`): not part of the Rust API.
 #[cfg(feature = "json")]
+#[doc(hidden)]
 pub mod json;
 #[doc(hidden)]
 pub mod pipeline;
@@ -64,7 +69,7 @@ pub mod trajectory;
 pub use error::{Error, Family};
 pub use mode::{Mode, Posicast};
 pub use problem::Cancel;
-pub use profile::Profile;
+pub use profile::{ParseProfileError, Profile};
 pub use solve::Solution;
 pub use table::{Pva, TableRef};
 pub use trajectory::{

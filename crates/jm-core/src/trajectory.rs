@@ -13,6 +13,7 @@ use crate::error::Error;
 pub use crate::pipeline::Timing;
 use crate::pipeline::{problem, Spec, VecSink};
 use crate::posicast::Shaping;
+use crate::print::Rows;
 use crate::profile::Profile;
 use crate::search::SearchRule;
 use crate::table::{Columns, Ends, Grid, Pva, TableRef};
@@ -344,13 +345,15 @@ impl Trajectory {
         (0..self.header.n_t).map(move |j| Row { traj: self, j })
     }
 
-    /// Writes the `jmPrintTrajectory` dump (see [`crate::print`]).
+    /// Writes the `jmPrintTrajectory` dump (see [`crate::print`]), of the
+    /// rows `rows` selects.
     ///
     /// ```
     /// # use jm_core::{Generator, Move, Profile};
+    /// use jm_core::print::Rows;
     /// # let t = Generator::new(Profile::TylerA, 0.1).axis(Move::new(0.0, 1.0, 0.67, 0.2)).fastest()?;
     /// let mut out = Vec::new();
-    /// t.print(&mut out, "step", 3).unwrap();
+    /// t.print(&mut out, "step", Rows::FirstAndLast(3)).unwrap();
     /// assert!(String::from_utf8(out).unwrap().starts_with("jmPrintTrajectory: step"));
     /// # Ok::<(), jm_core::Error>(())
     /// ```
@@ -358,12 +361,12 @@ impl Trajectory {
         &self,
         w: &mut W,
         label: &str,
-        k_rows: i32,
+        rows: Rows,
     ) -> std::io::Result<()> {
         let axes: Vec<_> = (0..self.axes.len())
             .filter_map(|i| Some((self.axes[i].header, self.table(i)?)))
             .collect();
-        crate::print::write(w, label, &self.header, &axes, k_rows)
+        crate::print::write(w, label, &self.header, &axes, rows)
     }
 }
 

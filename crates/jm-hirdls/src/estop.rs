@@ -160,6 +160,7 @@ impl Braking {
 /// assert!(stop.az.stop_angle <= c.az.max);
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[non_exhaustive]
 pub struct EStop {
     /// When braking began.
     pub time: f64,

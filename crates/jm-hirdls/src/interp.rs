@@ -35,16 +35,42 @@ pub enum AccelProfile {
     Versine,
 }
 
+/// A name that is no acceleration profile ([`AccelProfile`]'s `FromStr`):
+/// the name as given, and a message listing the profiles.
+///
+/// ```
+/// let e = "cubic".parse::<jm_hirdls::AccelProfile>().unwrap_err();
+/// assert_eq!(e.name(), "cubic");
+/// assert_eq!(e.to_string(), "unknown profile `cubic` (const, sine-bell, versine)");
+/// ```
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("unknown profile `{name}` (const, sine-bell, versine)")]
+pub struct ParseAccelProfileError {
+    name: String,
+}
+
+impl ParseAccelProfileError {
+    /// The name that was given.
+    ///
+    /// ```
+    /// assert_eq!("x".parse::<jm_hirdls::AccelProfile>().unwrap_err().name(), "x");
+    /// ```
+    #[must_use]
+    pub fn name(&self) -> &str {
+        &self.name
+    }
+}
+
 impl std::str::FromStr for AccelProfile {
-    type Err = String;
+    type Err = ParseAccelProfileError;
 
     /// `const`, `sine-bell` or `versine`.
-    fn from_str(s: &str) -> Result<Self, String> {
+    fn from_str(s: &str) -> Result<Self, ParseAccelProfileError> {
         match s {
             "const" | "constant" => Ok(AccelProfile::Constant),
             "sine-bell" | "sinebell" => Ok(AccelProfile::SineBell),
             "versine" => Ok(AccelProfile::Versine),
-            _ => Err(format!("unknown profile `{s}` (const, sine-bell, versine)")),
+            _ => Err(ParseAccelProfileError { name: s.into() }),
         }
     }
 }

@@ -46,7 +46,10 @@ pub use config::{AxisConfig, CheckedConfig, Config, Motor, LIMIT_TOLERANCE};
 pub use error::InputError;
 pub use estop::{can_stop, critical_rate, Braking, EStop, Monitor};
 pub use input::{read_bounded, read_text, ReadError, MAX_CONFIG_BYTES, MAX_TABLE_BYTES};
-pub use interp::{AccelProfile, AxisState, MirrorAxis, Motion, Samples, Segment, MAX_SAMPLES};
+pub use interp::{
+    AccelProfile, AxisState, MirrorAxis, Motion, ParseAccelProfileError, Samples, Segment,
+    MAX_SAMPLES,
+};
 pub use report::{AxisReport, Report, Violation, ViolationKind};
 pub use safing::{
     AxisSafing, Piece, Pieces, SafingCase, SafingMethod, SafingPlan, SafingStart, Travel,

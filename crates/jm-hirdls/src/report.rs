@@ -21,6 +21,7 @@ use std::fmt::Write as _;
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 #[repr(C)]
+#[non_exhaustive]
 pub struct AxisReport {
     /// Largest |acceleration| (the profile's peak, not its mean).
     pub peak_accel: f64,
@@ -47,6 +48,7 @@ pub struct AxisReport {
 /// assert_eq!(jm_hirdls::ViolationKind::Rate.name(), "rate");
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+#[non_exhaustive]
 pub enum ViolationKind {
     /// The angle leaves `[min, max]`.
     Angle,
@@ -87,6 +89,7 @@ impl ViolationKind {
 /// # Ok::<(), jm_hirdls::InputError>(())
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[non_exhaustive]
 pub struct Violation {
     /// Entry number, from 1.
     pub entry: usize,
@@ -112,6 +115,7 @@ pub struct Violation {
 /// # Ok::<(), jm_hirdls::CsvError>(())
 /// ```
 #[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
 pub struct Report {
     /// The profile evaluated.
     pub profile: AccelProfile,

@@ -128,6 +128,7 @@ pub struct ScanTable {
 /// assert_eq!(jm_hirdls::CsvErrorKind::MissingField.to_string(), "missing field");
 /// ```
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[non_exhaustive]
 pub enum CsvErrorKind {
     /// The first non-comment line is not `dt,az,el,az_rate,el_rate`.
     #[error("expected the header `dt,az,el,az_rate,el_rate`")]

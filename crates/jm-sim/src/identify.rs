@@ -252,6 +252,7 @@ pub enum IdentifyError {
 /// assert_eq!((o.max_modes, o.input), (4, None));
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[non_exhaustive]
 pub struct Options {
     /// The most modes to report (1 to [`MAX_MODES`]; default 4): the
     /// highest peaks of the spectrum.
@@ -271,6 +272,31 @@ impl Default for Options {
     }
 }
 
+impl Options {
+    /// The same options, reporting at most `max_modes` modes.
+    ///
+    /// ```
+    /// let o = jm_sim::identify::Options::default().with_max_modes(2);
+    /// assert_eq!((o.max_modes, o.input), (2, None));
+    /// ```
+    #[must_use]
+    pub fn with_max_modes(self, max_modes: usize) -> Options {
+        Options { max_modes, ..self }
+    }
+
+    /// The same options, with signal column `input` (from 0) as the
+    /// excitation of a sweep, or none.
+    ///
+    /// ```
+    /// let o = jm_sim::identify::Options::default().with_input(Some(1));
+    /// assert_eq!((o.max_modes, o.input), (4, Some(1)));
+    /// ```
+    #[must_use]
+    pub fn with_input(self, input: Option<usize>) -> Options {
+        Options { input, ..self }
+    }
+}
+
 /// Which estimate a mode is reported from (module docs).
 ///
 /// ```
@@ -279,6 +305,7 @@ impl Default for Options {
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[cfg_attr(feature = "serde", serde(rename_all = "snake_case"))]
+#[non_exhaustive]
 pub enum Method {
     /// The Lorentzian fit of the spectral peak.
     Spectral,
@@ -352,6 +379,7 @@ impl Estimate {
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[non_exhaustive]
 pub struct IdentifiedMode {
     /// The undamped natural frequency (per unit of the times).
     pub frequency: f64,
@@ -447,6 +475,7 @@ impl IdentifiedMode {
 /// # Ok::<(), jm_sim::identify::IdentifyError>(())
 /// ```
 #[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
 pub struct Identification {
     /// The modes, lowest frequency first.
     pub modes: Vec<IdentifiedMode>,
@@ -1404,6 +1433,7 @@ fn thin_spectrum(p: &[f64], m: usize, h: f64) -> Spectrum {
 /// ```
 #[derive(Debug, Clone, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[non_exhaustive]
 pub struct Candidate {
     /// The design's name, or the names of the designs for several modes
     /// joined by `+` (as `jm simulate --shaper` takes them).
@@ -1437,6 +1467,7 @@ pub struct Candidate {
 /// ```
 #[derive(Debug, Clone, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[non_exhaustive]
 pub struct Recommendation {
     /// The choice.
     pub recommended: Candidate,

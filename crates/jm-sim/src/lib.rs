@@ -72,6 +72,7 @@ pub struct Plant {
 /// assert!(jm_sim::Plant::from_period(0.0, 0.0).is_err());
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq, Eq, thiserror::Error)]
+#[non_exhaustive]
 pub enum SimError {
     /// The period or frequency is not a positive normal number, or the
     /// angular frequency `2*PI/period` is not finite (a period below
@@ -769,6 +770,7 @@ impl Response {
 /// # Ok::<(), jm_core::Error>(())
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[non_exhaustive]
 pub struct Residuals {
     /// Trajectory duration `T`.
     pub duration: f64,

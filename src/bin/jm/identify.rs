@@ -174,10 +174,7 @@ pub fn run(
         None => None,
     };
     let cols: Vec<&[f64]> = table.cols.iter().map(Vec::as_slice).collect();
-    let options = Options {
-        input,
-        ..Options::default()
-    };
+    let options = Options::default().with_input(input);
     let found = identify(&table.t, &cols, &options).map_err(|e| explain(file, &table, &e))?;
     let rec = recommend(&found.modes, vtol).map_err(|e| format!("{file}: {e}"))?;
     if let Some(stem) = plot_stem {

@@ -114,7 +114,9 @@ pub fn shaper_of(
     }
     let mut out: Option<Shaper> = None;
     for ((name, &period), &zeta) in names.iter().zip(periods).zip(zetas) {
-        let d: Design = name.parse()?;
+        let d: Design = name
+            .parse()
+            .map_err(|e: jm::shaper::ParseDesignError| e.to_string())?;
         let s = Shaper::design(d.with_vtol(vtol), Mode { period, zeta }).map_err(|e| {
             let (p, z) = (crate::number(period), crate::number(zeta));
             format!("axis {axis}: {name} for period {p}, zeta {z}: {e}")
@@ -234,7 +236,8 @@ impl JobArgs {
             .profile
             .as_deref()
             .ok_or("give --profile (or --job FILE)")?
-            .parse()?;
+            .parse()
+            .map_err(|e: jm::ParseProfileError| e.to_string())?;
         let dt = self.dt.ok_or("give --dt")?;
         let p0 = list("p0", &self.p0, None)?.ok_or("give --p0, one value per axis")?;
         let n = Some(p0.len());

@@ -504,7 +504,9 @@ fn calc(a: &CalcArgs, out: &mut impl Write) -> Result<ExitCode, String> {
         return Ok(REFUSED.into());
     };
     match format {
-        Format::Table => t.print(out, "jm calc", rows).map_err(io)?,
+        Format::Table => t
+            .print(out, "jm calc", jm::print::Rows::from_k_rows(rows))
+            .map_err(io)?,
         Format::Csv => calc_csv(out, &t).map_err(io)?,
         Format::Json => calc_json(out, &t)?,
     }

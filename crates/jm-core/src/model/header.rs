@@ -14,8 +14,9 @@
 /// assert!((h.t1 + h.t2 + h.t3 - 7.0).abs() < 1e-12);
 /// # Ok::<(), jm_core::Error>(())
 /// ```
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[non_exhaustive]
 pub struct Header {
     /// Number of PVA segments.
     pub n_t: usize,
@@ -42,6 +43,7 @@ pub struct Header {
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[non_exhaustive]
 pub struct AxisHeader {
     /// This axis set `T` in a fastest-time trajectory.
     pub slowest: bool,

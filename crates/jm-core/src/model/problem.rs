@@ -94,6 +94,7 @@ pub fn out_of_domain(dt: f64, tf: f64, axes: &[Move]) -> Option<String> {
     derive(serde::Serialize, serde::Deserialize),
     serde(rename_all = "snake_case")
 )]
+#[non_exhaustive]
 pub enum Cancel {
     /// A plain three-region move.
     #[default]

@@ -92,8 +92,34 @@ impl TryFrom<i32> for Profile {
     }
 }
 
+/// A name that is no profile ([`Profile`]'s `FromStr`): the name as given,
+/// and a message listing the profiles.
+///
+/// ```
+/// let e = "TylerD".parse::<jm_core::Profile>().unwrap_err();
+/// assert_eq!(e.name(), "TylerD");
+/// assert_eq!(e.to_string(), "unknown profile `TylerD` (TylerA, TylerB, TylerC, SvH3, SvH4, TylerAC)");
+/// ```
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("unknown profile `{name}` (TylerA, TylerB, TylerC, SvH3, SvH4, TylerAC)")]
+pub struct ParseProfileError {
+    name: String,
+}
+
+impl ParseProfileError {
+    /// The name that was given.
+    ///
+    /// ```
+    /// assert_eq!("x".parse::<jm_core::Profile>().unwrap_err().name(), "x");
+    /// ```
+    #[must_use]
+    pub fn name(&self) -> &str {
+        &self.name
+    }
+}
+
 impl std::str::FromStr for Profile {
-    type Err = String;
+    type Err = ParseProfileError;
 
     /// Parses a profile name, with or without the `jm` prefix, in any case.
     ///
@@ -107,9 +133,7 @@ impl std::str::FromStr for Profile {
             .iter()
             .copied()
             .find(|p| p.name().eq_ignore_ascii_case(bare))
-            .ok_or_else(|| {
-                format!("unknown profile `{s}` (TylerA, TylerB, TylerC, SvH3, SvH4, TylerAC)")
-            })
+            .ok_or_else(|| ParseProfileError { name: s.into() })
     }
 }
 

@@ -20,9 +20,8 @@
 //! ```
 //!
 //! Numbers are printed like C's `%.10g` (`%g` for times and header values).
-//! Rows: `k_rows` 0 or 1 prints every row; a negative `k_rows` prints the rows
-//! with `j % |k_rows| == 0`; a positive one prints the first and the last
-//! `k_rows` rows.
+//! Which rows is [`Rows`]: every row, every `n`th, or the first and the
+//! last `n` (the memo's `k_rows` 0 or 1, `-n` and `n`: [`Rows::from_k_rows`]).
 //!
 //! Layer 3 (the output): uses [`crate::table`], [`crate::text`] and
 //! [`crate::header`].
@@ -35,10 +34,10 @@ use std::io::{self, Write};
 /// Longest label printed, in characters (the memo's "up to 40 char").
 ///
 /// ```
-/// # use jm_core::{Generator, Move, Profile};
+/// # use jm_core::{print::Rows, Generator, Move, Profile};
 /// let t = Generator::new(Profile::TylerA, 0.1).axis(Move::new(0.0, 1.0, 0.67, 0.2)).fastest()?;
 /// let mut out = Vec::new();
-/// t.print(&mut out, &"x".repeat(100), 1)?;
+/// t.print(&mut out, &"x".repeat(100), Rows::All)?;
 /// let text = String::from_utf8(out).unwrap();
 /// assert!(text.contains(&"x".repeat(jm_core::print::MAX_LABEL)));
 /// assert!(!text.contains(&"x".repeat(jm_core::print::MAX_LABEL + 1)));
@@ -50,44 +49,84 @@ fn g(x: f64) -> String {
     fmt_g(x, 6)
 }
 
-/// Which rows `k_rows` selects out of `n` (memo §2.2–2.3), always with the last.
+/// Which rows of the table the dump prints (memo §2.2–2.3); the last row
+/// (`j = n_T - 1`) is printed whichever this is.
 ///
 /// ```
-/// use jm_core::print::selected_rows;
-/// assert_eq!(selected_rows(5, 0), vec![0, 1, 2, 3, 4]);
-/// assert_eq!(selected_rows(7, -3), vec![0, 3, 6]);
-/// assert_eq!(selected_rows(8, -3), vec![0, 3, 6, 7]);
-/// assert_eq!(selected_rows(10, 2), vec![0, 1, 8, 9]);
+/// use jm_core::print::{selected_rows, Rows};
+/// assert_eq!(selected_rows(5, Rows::All), vec![0, 1, 2, 3, 4]);
+/// assert_eq!(selected_rows(7, Rows::Every(3)), vec![0, 3, 6]);
+/// assert_eq!(selected_rows(8, Rows::Every(3)), vec![0, 3, 6, 7]);
+/// assert_eq!(selected_rows(10, Rows::FirstAndLast(2)), vec![0, 1, 8, 9]);
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Rows {
+    /// Every row.
+    All,
+    /// The rows `j` that are multiples of `n` (`Every(0)` and `Every(1)`:
+    /// every row).
+    Every(usize),
+    /// The first `n` rows and the last `n`.
+    FirstAndLast(usize),
+}
+
+impl Rows {
+    /// The memo's `k_rows` (`jmPrintTrajectory`'s argument): 0 or 1 every
+    /// row, a negative `k_rows` every `|k_rows|`th row (the memo's
+    /// demonstration passes `-1/dt`, one row a second), a positive one the
+    /// first and the last `k_rows` rows.
+    ///
+    /// ```
+    /// use jm_core::print::Rows;
+    /// assert_eq!(Rows::from_k_rows(0), Rows::All);
+    /// assert_eq!(Rows::from_k_rows(1), Rows::All);
+    /// assert_eq!(Rows::from_k_rows(-50), Rows::Every(50));
+    /// assert_eq!(Rows::from_k_rows(3), Rows::FirstAndLast(3));
+    /// assert_eq!(Rows::from_k_rows(i32::MIN), Rows::Every(1 << 31));
+    /// ```
+    #[must_use]
+    pub fn from_k_rows(k_rows: i32) -> Rows {
+        let k = k_rows.unsigned_abs() as usize;
+        match k_rows {
+            0 | 1 => Rows::All,
+            ..0 => Rows::Every(k),
+            _ => Rows::FirstAndLast(k),
+        }
+    }
+}
+
+/// Which rows `rows` selects out of `n` (memo §2.2–2.3), always with the
+/// last.
+///
+/// ```
+/// use jm_core::print::{selected_rows, Rows};
+/// assert_eq!(selected_rows(5, Rows::from_k_rows(0)), vec![0, 1, 2, 3, 4]);
+/// assert_eq!(selected_rows(7, Rows::from_k_rows(-3)), vec![0, 3, 6]);
+/// assert_eq!(selected_rows(8, Rows::from_k_rows(-3)), vec![0, 3, 6, 7]);
+/// assert_eq!(selected_rows(10, Rows::from_k_rows(2)), vec![0, 1, 8, 9]);
 /// ```
 #[must_use]
-pub fn selected_rows(n: usize, k_rows: i32) -> Vec<usize> {
-    rows(n, k_rows).collect()
+pub fn selected_rows(n: usize, rows: Rows) -> Vec<usize> {
+    row_indices(n, rows).collect()
 }
 
 /// The rows of [`selected_rows`], one at a time (the dump streams them:
 /// no list of `n` indices is built).
-///
-/// ```
-/// assert_eq!(jm_core::print::rows(8, -3).collect::<Vec<_>>(), vec![0, 3, 6, 7]);
-/// assert_eq!(jm_core::print::rows(usize::MAX, 2).take(3).collect::<Vec<_>>(), vec![0, 1, usize::MAX - 2]);
-/// ```
-pub fn rows(n: usize, k_rows: i32) -> impl Iterator<Item = usize> {
-    let k = k_rows.unsigned_abs() as usize;
+fn row_indices(n: usize, rows: Rows) -> impl Iterator<Item = usize> {
+    // Every `every`th row, or (`ends`) the first and the last `k`.
+    let (every, ends) = match rows {
+        Rows::All => (1, None),
+        Rows::Every(k) => (k.max(1), None),
+        Rows::FirstAndLast(k) => (1, Some(k)),
+    };
     let last = n.checked_sub(1);
-    let keep = move |j: usize| match k_rows {
-        0 | 1 => true,
-        k_rows if k_rows < 0 => j.is_multiple_of(k),
-        _ => j < k || j >= n.saturating_sub(k),
+    let keep = move |j: usize| match ends {
+        None => j.is_multiple_of(every),
+        Some(k) => j < k || j >= n.saturating_sub(k),
     };
-    // The positive case jumps the middle instead of testing every row.
-    let head = match k_rows {
-        2.. => k.min(n),
-        _ => n,
-    };
-    let tail_start = match k_rows {
-        2.. => n.saturating_sub(k).max(head),
-        _ => n,
-    };
+    // The first-and-last case jumps the middle instead of testing every row.
+    let head = ends.map_or(n, |k| k.min(n));
+    let tail_start = ends.map_or(n, |k| n.saturating_sub(k).max(head));
     (0..head)
         .chain(tail_start..n)
         .filter(move |&j| keep(j))
@@ -106,7 +145,7 @@ pub fn write<W: Write>(
     title: &str,
     h: &Header,
     axes: &[(AxisHeader, TableRef<'_>)],
-    k_rows: i32,
+    rows: Rows,
 ) -> io::Result<()> {
     writeln!(w, "jmPrintTrajectory: {}", label(title))?;
     writeln!(
@@ -165,7 +204,7 @@ pub fn write<W: Write>(
     };
     let t0 = h.t_first;
     row(w, -1, t0 - h.dt, &mut at(t0 - h.dt))?;
-    for j in rows(h.n_t, k_rows) {
+    for j in row_indices(h.n_t, rows) {
         let t = t0 + j as f64 * h.dt;
         let mut entries = axes
             .iter()
@@ -183,8 +222,8 @@ mod tests {
 
     #[test]
     fn rows_positive_k_larger_than_table_prints_each_once() {
-        assert_eq!(selected_rows(3, 5), vec![0, 1, 2]);
-        assert_eq!(selected_rows(4, i32::MIN), vec![0, 3]);
+        assert_eq!(selected_rows(3, Rows::from_k_rows(5)), vec![0, 1, 2]);
+        assert_eq!(selected_rows(4, Rows::from_k_rows(i32::MIN)), vec![0, 3]);
     }
 
     /// The streamed rows are that selection, written out plainly.
@@ -206,10 +245,12 @@ mod tests {
         };
         for n in 0..40 {
             for k in -12..12 {
-                assert_eq!(rows(n, k).collect::<Vec<_>>(), plain(n, k), "{n} {k}");
+                let got: Vec<_> = row_indices(n, Rows::from_k_rows(k)).collect();
+                assert_eq!(got, plain(n, k), "{n} {k}");
             }
             for k in [i32::MIN, i32::MAX] {
-                assert_eq!(rows(n, k).collect::<Vec<_>>(), plain(n, k), "{n} {k}");
+                let got: Vec<_> = row_indices(n, Rows::from_k_rows(k)).collect();
+                assert_eq!(got, plain(n, k), "{n} {k}");
             }
         }
     }

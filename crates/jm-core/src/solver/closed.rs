@@ -48,7 +48,7 @@ const MAX_WINDOWS: usize = 12;
 /// The feasible total times of one axis: sorted, disjoint intervals
 /// `[lo, hi]`, the last possibly unbounded (`hi = ∞`).
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Windows {
+pub(crate) struct Windows {
     w: [(f64, f64); MAX_WINDOWS],
     len: usize,
 }
@@ -81,26 +81,13 @@ impl Windows {
     }
 
     /// Whether the feasible set is `[T*, ∞)`: feasibility is monotone in `T`.
-    ///
-    /// ```
-    /// use jm_core::{closed, Move, Profile};
-    /// let w = closed::plain(Profile::TylerA, &Move::new(0.0, 1.0, 0.67, 0.2), 0.0).unwrap();
-    /// assert!(w.is_up_set());
-    /// ```
     #[must_use]
-    pub fn is_up_set(&self) -> bool {
+    pub(crate) fn is_up_set(&self) -> bool {
         self.len == 1 && self.w[0].1 == f64::INFINITY
     }
 
     /// The intervals, in increasing order.
-    ///
-    /// ```
-    /// use jm_core::{closed, Move, Profile};
-    /// let w = closed::plain(Profile::TylerA, &Move::new(0.0, 1.0, 0.67, 0.2), 0.0).unwrap();
-    /// let (lo, hi) = w.iter().next().unwrap();
-    /// assert!((lo - 4.47213595499958).abs() < 1e-9 && hi.is_infinite()); // 2*sqrt(1/0.2)
-    /// ```
-    pub fn iter(&self) -> impl Iterator<Item = (f64, f64)> + '_ {
+    pub(crate) fn iter(&self) -> impl Iterator<Item = (f64, f64)> + '_ {
         self.w[..self.len].iter().copied()
     }
 }
@@ -127,6 +114,7 @@ impl<'w> Feasible<'w> {
     }
 
     /// As intervals.
+    #[cfg(test)]
     fn windows(self) -> Windows {
         match self {
             Feasible::From(t) => {
@@ -179,20 +167,11 @@ fn compose(p: [f64; 3], s: f64) -> [f64; 3] {
 /// `tf`, or `None` for TylerC, whose real-velocity check is not polynomial.
 ///
 /// The trial classifies the intervals; for a target without acceleration
-/// none is needed.
-///
-/// ```
-/// use jm_core::{closed, Move, Profile};
-/// // Coasting through a fixed target at 0.6: feasible from 0.48 s to 0.52 s,
-/// // then not until 11.48 s (the mirror cannot stay near pf).
-/// let m = Move::new(0.0, 0.3, 0.67, 0.2).velocities(0.6, 0.6);
-/// let w = closed::plain(Profile::TylerA, &m, 0.0).unwrap();
-/// let v: Vec<_> = w.iter().collect();
-/// assert_eq!(v.len(), 2);
-/// assert!((v[0].0 - 0.4807).abs() < 1e-4 && (v[1].0 - 11.4772).abs() < 1e-4);
-/// ```
+/// none is needed. (The search reads [`plain_feasible`]; this is its
+/// answer as intervals, for the tests.)
+#[cfg(test)]
 #[must_use]
-pub fn plain(profile: Profile, m: &Move, tf: f64) -> Option<Windows> {
+pub(crate) fn plain(profile: Profile, m: &Move, tf: f64) -> Option<Windows> {
     plain_feasible(profile, m, tf, &mut None).map(Feasible::windows)
 }
 
@@ -217,17 +196,17 @@ pub(crate) fn plain_feasible<'w>(
 ///
 /// The Posicast inner move (memo Steps 23–26) starts at `p0 + v0*t_before` and runs for
 /// `τ = T - 2*t_before`; its target is the output's target at `T` moved back
-/// by `t_after`.
-///
-/// ```
-/// use jm_core::{closed, Mode, Move, Posicast, Profile};
-/// let m = Move::new(0.0, 1.0, 0.67, 0.2);
-/// let pc = Posicast::new(Mode::new(1.0, 0.0));
-/// let w = closed::posicast(Profile::TylerA, &m, &pc, 0.0, 0.1).unwrap();
-/// assert!(w.is_up_set());
-/// ```
+/// by `t_after`. (The search reads [`posicast_feasible`]; this is its
+/// answer as intervals, for the tests.)
+#[cfg(test)]
 #[must_use]
-pub fn posicast(profile: Profile, m: &Move, pc: &Posicast, tf: f64, dt: f64) -> Option<Windows> {
+pub(crate) fn posicast(
+    profile: Profile,
+    m: &Move,
+    pc: &Posicast,
+    tf: f64,
+    dt: f64,
+) -> Option<Windows> {
     posicast_feasible(profile, m, pc, tf, dt, &mut None).map(Feasible::windows)
 }
 
@@ -618,6 +597,37 @@ impl Poly {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::mode::Mode;
+
+    /// A rest-to-rest move's feasible times are an up-set from the
+    /// optimum, `2*sqrt(1/0.2)` for this step.
+    #[test]
+    fn a_step_is_feasible_from_its_optimum_on() {
+        let w = plain(Profile::TylerA, &Move::new(0.0, 1.0, 0.67, 0.2), 0.0).unwrap();
+        assert!(w.is_up_set());
+        let (lo, hi) = w.iter().next().unwrap();
+        assert!((lo - 4.47213595499958).abs() < 1e-9 && hi.is_infinite()); // 2*sqrt(1/0.2)
+    }
+
+    /// Coasting through a fixed target at 0.6: feasible from 0.48 s to
+    /// 0.52 s, then not until 11.48 s (the mirror cannot stay near pf).
+    #[test]
+    fn coasting_through_a_target_has_two_windows() {
+        let m = Move::new(0.0, 0.3, 0.67, 0.2).velocities(0.6, 0.6);
+        let w = plain(Profile::TylerA, &m, 0.0).unwrap();
+        let v: Vec<_> = w.iter().collect();
+        assert_eq!(v.len(), 2);
+        assert!((v[0].0 - 0.4807).abs() < 1e-4 && (v[1].0 - 11.4772).abs() < 1e-4);
+    }
+
+    /// A Posicast step's feasible times are an up-set too.
+    #[test]
+    fn a_posicast_step_is_an_up_set() {
+        let m = Move::new(0.0, 1.0, 0.67, 0.2);
+        let pc = Posicast::new(Mode::new(1.0, 0.0));
+        let w = posicast(Profile::TylerA, &m, &pc, 0.0, 0.1).unwrap();
+        assert!(w.is_up_set());
+    }
 
     fn general(p: &Poly, lo: f64, trial: impl FnMut(f64) -> bool) -> Windows {
         p.windows_general(lo, 0., trial, &[])

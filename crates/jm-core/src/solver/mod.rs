@@ -2,11 +2,11 @@
 //! three regions that make the move in it.
 //!
 //! [`solve`] (Tyler's three-region solve and the memo's trial), [`posicast`]
-//! (Posicast's inner move and its trial), [`closed`] (the closed-form
-//! feasible times) and [`search`] (the fastest whole multiple of `dt`), in
+//! (Posicast's inner move and its trial), `closed` (the closed-form
+//! feasible times, crate-private) and [`search`] (the fastest whole multiple of `dt`), in
 //! that order: each uses only the model and the modules before it.
 
-pub mod closed;
+pub(crate) mod closed;
 pub mod posicast;
 pub mod search;
 pub mod solve;

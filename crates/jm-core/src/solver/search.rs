@@ -2,13 +2,14 @@
 //!
 //! [`fastest`] is the memo's binary search, trial for trial: the same
 //! sequence of `T = (k + k_trial)*dt`, the same 30-trial limit and the same
-//! 2^30 limit. It is the reference, and what [`steps`] falls back to.
+//! 2^30 limit. It is the reference, and what the solver's search (`steps`)
+//! falls back to.
 //!
-//! [`steps`] gives the same `T`, bit for bit, wherever the memo's search
+//! `steps` gives the same `T`, bit for bit, wherever the memo's search
 //! succeeds, without its limits and usually without its trials:
 //!
 //! - Where the axis's feasible times are an up-set `[T*, ∞)` (see
-//!   [`crate::closed`]), the memo's search can only return the first feasible
+//!   the solver's `closed` analysis), the memo's search can only return the first feasible
 //!   multiple of `dt`, so `steps` takes `n = ceil(T*/dt)` and confirms it with
 //!   the memo's own trial: `n` feasible and `n - 1` not (moving `n` by a step
 //!   or two where rounding puts `T*` on the other side).
@@ -26,7 +27,7 @@
 //!
 //! Nothing here builds a table, and nothing allocates.
 //!
-//! Layer 2 (the solver): uses the model and [`crate::closed`]; the trial it
+//! Layer 2 (the solver): uses the model and `closed`; the trial it
 //! confirms with is passed in.
 
 use crate::closed::{Feasible, Windows};
@@ -68,7 +69,7 @@ pub enum SearchRule {
 /// Every `FnMut(f64) -> Result<bool, Error>` is one. A type of its own lets
 /// the solver mark its trial `#[inline(always)]`, which a closure cannot be
 /// on stable Rust, so the confirming trials compile into the search. (The
-/// public [`steps`] takes a closure, whose argument type the compiler then
+/// tests' [`steps`] takes a closure, whose argument type the compiler then
 /// infers.)
 pub(crate) trait Trial {
     /// Whether `T = t_total` is feasible.
@@ -83,7 +84,7 @@ impl<F: FnMut(f64) -> Result<bool, Error>> Trial for F {
 }
 
 /// The largest step count whose `T = n*dt` is exact (2^53).
-pub const MAX_STEPS: f64 = 9_007_199_254_740_992.;
+pub(crate) const MAX_STEPS: f64 = 9_007_199_254_740_992.;
 
 fn is_limit(e: Error) -> bool {
     matches!(
@@ -92,24 +93,13 @@ fn is_limit(e: Error) -> bool {
     )
 }
 
-/// The fastest feasible `T = n*dt` of one axis (module docs).
-///
-/// `windows` is the axis's feasible set from [`crate::closed`], if it has
-/// one; `feasible` is the memo's trial. Errors other than `jmFailed` from the
-/// trial end the search with that error.
-///
-/// ```
-/// use jm_core::{closed, search::{self, SearchRule}, Family, Move, Profile, Solution};
-/// // A full azimuth slew at 100 Hz: 36,000 steps, past the memo's limits.
-/// let m = Move::new(0.0, 360.0, 0.67, 0.2);
-/// let w = closed::plain(Profile::TylerA, &m, 0.0);
-/// let trial = |t| Solution::trial(Profile::TylerA, &m, 0.0, t);
-/// assert_eq!(search::fastest(0.01, Family::Calc, trial), Err(jm_core::Error::CBigKtotalError));
-/// let t = search::steps(0.01, Family::Calc, SearchRule::Memo, w.as_ref(), trial)?;
-/// assert!(trial(t)? && !trial(t - 0.01)?);
-/// # Ok::<(), jm_core::Error>(())
-/// ```
-pub fn steps(
+/// The fastest feasible `T = n*dt` of one axis (module docs), from the
+/// axis's feasible set as [`crate::closed`] gives it (`windows`, if it has
+/// one) and the memo's trial (`feasible`). Errors other than `jmFailed`
+/// from the trial end the search with that error. (The solver calls
+/// [`steps_in`]; this is its form for the tests.)
+#[cfg(test)]
+pub(crate) fn steps(
     dt: f64,
     family: Family,
     rule: SearchRule,
@@ -466,6 +456,24 @@ pub fn fastest(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::problem::Move;
+    use crate::profile::Profile;
+    use crate::solve::Solution;
+
+    /// A full azimuth slew at 100 Hz: 36,000 steps, past the memo's
+    /// limits, which `steps` finds: feasible, and one step less is not.
+    #[test]
+    fn steps_goes_past_the_memos_limits() {
+        let m = Move::new(0.0, 360.0, 0.67, 0.2);
+        let w = crate::closed::plain(Profile::TylerA, &m, 0.0);
+        let trial = |t| Solution::trial(Profile::TylerA, &m, 0.0, t);
+        assert_eq!(
+            fastest(0.01, Family::Calc, trial),
+            Err(Error::CBigKtotalError)
+        );
+        let t = steps(0.01, Family::Calc, SearchRule::Memo, w.as_ref(), trial).unwrap();
+        assert!(trial(t).unwrap() && !trial(t - 0.01).unwrap());
+    }
 
     /// The trial sequence for an optimum of n steps, computed by hand from the
     /// memo's listing: doubling 1, 2, 4, 8 (8 >= 7 succeeds), then k = 4,

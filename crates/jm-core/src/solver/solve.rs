@@ -13,51 +13,54 @@ use crate::profile::Profile;
 use std::f64::consts::PI;
 
 /// The solved axis at time `T`: everything Tyler's algorithm computes, and what
-/// [`Solution::position`] needs to evaluate the continuous profile.
+/// [`Solution::position`] needs to evaluate the continuous profile. Its
+/// values are read through [`Solution::regions`], [`Solution::durations`]
+/// and the other accessors.
 ///
 /// ```
 /// use jm_core::{Move, Profile, Solution};
 /// // 1-degree step from rest, TylerA at T = 4.5 s.
 /// let s = Solution::solve(Profile::TylerA, &Move::new(0.0, 1.0, 0.67, 0.2), 0.0, 4.5).unwrap();
 /// assert!((s.position(4.5) - 1.0).abs() < 1e-12);
-/// assert!((s.a1 - 0.2).abs() < 1e-15 && (s.a3 + 0.2).abs() < 1e-15);
+/// let (a1, _, a3) = s.regions();
+/// assert!((a1 - 0.2).abs() < 1e-15 && (a3 + 0.2).abs() < 1e-15);
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Solution {
     /// The profile solved for.
-    pub profile: Profile,
+    pub(crate) profile: Profile,
     /// Total time.
-    pub t_total: f64,
+    pub(crate) t_total: f64,
     /// Start position and velocity.
-    pub p0: f64,
+    pub(crate) p0: f64,
     /// Start velocity.
-    pub v0: f64,
+    pub(crate) v0: f64,
     /// Target position at `T` (`pfp`: the moving target's position when `tf != 0`).
-    pub pfp: f64,
+    pub(crate) pfp: f64,
     /// Target velocity at `T` (`vfp`).
-    pub vfp: f64,
+    pub(crate) vfp: f64,
     /// The final acceleration the profile matches (TylerC's `af`, else 0).
-    pub af: f64,
+    pub(crate) af: f64,
     /// Position change in the profile's frame (TylerC: the accelerated frame).
-    pub dp: f64,
+    pub(crate) dp: f64,
     /// Velocity change in the profile's frame.
-    pub dv: f64,
+    pub(crate) dv: f64,
     /// Normalised position change.
-    pub x: f64,
+    pub(crate) x: f64,
     /// Normalised velocity change.
-    pub y: f64,
+    pub(crate) y: f64,
     /// Region-1 mean acceleration (`e0 * am`).
-    pub a1: f64,
+    pub(crate) a1: f64,
     /// Region-2 velocity (TylerC: in the accelerated frame).
-    pub v2: f64,
+    pub(crate) v2: f64,
     /// Region-3 mean acceleration (`ef * am`).
-    pub a3: f64,
+    pub(crate) a3: f64,
     /// Duration of region 1.
-    pub t1: f64,
+    pub(crate) t1: f64,
     /// Duration of region 2.
-    pub t2: f64,
+    pub(crate) t2: f64,
     /// Duration of region 3.
-    pub t3: f64,
+    pub(crate) t3: f64,
 }
 
 /// The target at total time `T` (the target moving on at `vf`): `(pfp, vfp)`.
@@ -76,6 +79,134 @@ pub fn target(pf: f64, vf: f64, af: f64, tf: f64, t_total: f64) -> (f64, f64) {
     } else {
         let td = t_total - tf;
         (pf + vf * td + af * td * td / 2., vf + af * td)
+    }
+}
+
+impl Solution {
+    /// The profile solved for.
+    ///
+    /// ```
+    /// use jm_core::{Move, Profile, Solution};
+    /// let s = Solution::solve(Profile::SvH3, &Move::new(0.0, 1.0, 0.67, 0.2), 0.0, 7.0)?;
+    /// assert_eq!(s.profile(), Profile::SvH3);
+    /// # Ok::<(), jm_core::Error>(())
+    /// ```
+    #[must_use]
+    pub fn profile(&self) -> Profile {
+        self.profile
+    }
+
+    /// The total time `T`.
+    ///
+    /// ```
+    /// use jm_core::{Move, Profile, Solution};
+    /// let s = Solution::solve(Profile::TylerA, &Move::new(0.0, 1.0, 0.67, 0.2), 0.0, 4.5)?;
+    /// assert_eq!(s.t_total(), 4.5);
+    /// # Ok::<(), jm_core::Error>(())
+    /// ```
+    #[must_use]
+    pub fn t_total(&self) -> f64 {
+        self.t_total
+    }
+
+    /// The start: position and velocity `(p0, v0)`.
+    ///
+    /// ```
+    /// use jm_core::{Move, Profile, Solution};
+    /// let m = Move::new(2.0, 3.0, 0.67, 0.2).velocities(0.1, 0.0);
+    /// assert_eq!(Solution::solve(Profile::TylerA, &m, 0.0, 6.0)?.start(), (2.0, 0.1));
+    /// # Ok::<(), jm_core::Error>(())
+    /// ```
+    #[must_use]
+    pub fn start(&self) -> (f64, f64) {
+        (self.p0, self.v0)
+    }
+
+    /// The target at `T`: position and velocity `(pfp, vfp)`, the moving
+    /// target's where `tf != 0` ([`target`]).
+    ///
+    /// ```
+    /// use jm_core::{Move, Profile, Solution};
+    /// // A target at 1 at tf = 2 s moving at 0.01: at T = 6 s it is at 1.04.
+    /// let m = Move::new(0.0, 1.0, 0.67, 0.2).velocities(0.0, 0.01);
+    /// let (pfp, vfp) = Solution::solve(Profile::TylerA, &m, 2.0, 6.0)?.end();
+    /// assert!((pfp - 1.04).abs() < 1e-15 && vfp == 0.01);
+    /// # Ok::<(), jm_core::Error>(())
+    /// ```
+    #[must_use]
+    pub fn end(&self) -> (f64, f64) {
+        (self.pfp, self.vfp)
+    }
+
+    /// The final acceleration the profile matches: TylerC's `af`, else 0.
+    ///
+    /// ```
+    /// use jm_core::{Move, Profile, Solution};
+    /// let m = Move::new(0.0, 1.0, 0.67, 0.2).final_accel(0.015);
+    /// assert_eq!(Solution::solve(Profile::TylerC, &m, 0.0, 7.0)?.final_accel(), 0.015);
+    /// # Ok::<(), jm_core::Error>(())
+    /// ```
+    #[must_use]
+    pub fn final_accel(&self) -> f64 {
+        self.af
+    }
+
+    /// The position and velocity changes in the profile's frame (TylerC:
+    /// the target's accelerated frame), `(dp, dv)` (Step 3).
+    ///
+    /// ```
+    /// use jm_core::{Move, Profile, Solution};
+    /// let m = Move::new(0.0, 1.0, 0.67, 0.2).velocities(0.1, 0.0);
+    /// assert_eq!(Solution::solve(Profile::TylerA, &m, 0.0, 6.0)?.change(), (1.0, -0.1));
+    /// # Ok::<(), jm_core::Error>(())
+    /// ```
+    #[must_use]
+    pub fn change(&self) -> (f64, f64) {
+        (self.dp, self.dv)
+    }
+
+    /// Tyler's normalised coordinates `(x, y)` (Step 5), where the region
+    /// test of Figure 1 is made.
+    ///
+    /// ```
+    /// use jm_core::{Move, Profile, Solution};
+    /// // From rest to rest: y = 0, and x = dp/(am T²) = 1/(0.2*25).
+    /// let (x, y) = Solution::solve(Profile::TylerA, &Move::new(0.0, 1.0, 0.67, 0.2), 0.0, 5.0)?.normalised();
+    /// assert!((x - 0.2).abs() < 1e-15 && y == 0.0);
+    /// # Ok::<(), jm_core::Error>(())
+    /// ```
+    #[must_use]
+    pub fn normalised(&self) -> (f64, f64) {
+        (self.x, self.y)
+    }
+
+    /// The three regions: region 1's mean acceleration `a1`, region 2's
+    /// velocity `v2` (TylerC: in the accelerated frame) and region 3's mean
+    /// acceleration `a3`.
+    ///
+    /// ```
+    /// use jm_core::{Move, Profile, Solution};
+    /// let (a1, v2, a3) = Solution::solve(Profile::TylerA, &Move::new(0.0, 1.0, 0.67, 0.2), 0.0, 5.0)?.regions();
+    /// assert_eq!((a1, a3), (0.2, -0.2));
+    /// assert!(v2 > 0.0 && v2 < 0.67);
+    /// # Ok::<(), jm_core::Error>(())
+    /// ```
+    #[must_use]
+    pub fn regions(&self) -> (f64, f64, f64) {
+        (self.a1, self.v2, self.a3)
+    }
+
+    /// The durations of the three regions, `[t1, t2, t3]`, which sum to `T`.
+    ///
+    /// ```
+    /// use jm_core::{Move, Profile, Solution};
+    /// let [t1, t2, t3] = Solution::solve(Profile::TylerA, &Move::new(0.0, 1.0, 0.67, 0.2), 0.0, 5.0)?.durations();
+    /// assert!((t1 + t2 + t3 - 5.0).abs() < 1e-12 && t1 == t3);
+    /// # Ok::<(), jm_core::Error>(())
+    /// ```
+    #[must_use]
+    pub fn durations(&self) -> [f64; 3] {
+        [self.t1, self.t2, self.t3]
     }
 }
 
@@ -370,7 +501,7 @@ impl Solution {
     }
 
     /// Whether Steps 3–8 succeed without TylerC's real-velocity check (the
-    /// polynomial part of the trial, which [`crate::closed`] analyses).
+    /// polynomial part of the trial, which the solver's `closed` analyses).
     pub(crate) fn frame_feasible(profile: Profile, mv: &Move, tf: f64, t_total: f64) -> bool {
         Frame::new(profile, mv, tf, t_total).is_ok()
     }
@@ -631,7 +762,8 @@ impl Solution {
     /// ```
     /// use jm_core::{Move, Profile, Solution};
     /// let s = Solution::solve(Profile::TylerB, &Move::new(0.0, 1.0, 0.67, 0.2), 0.0, 6.4).unwrap();
-    /// assert!((s.velocity(s.t1 + 0.5 * s.t2) - s.v2).abs() < 1e-12);
+    /// let ([t1, t2, _], (_, v2, _)) = (s.durations(), s.regions());
+    /// assert!((s.velocity(t1 + 0.5 * t2) - v2).abs() < 1e-12);
     /// ```
     #[must_use]
     pub fn velocity(&self, t: f64) -> f64 {

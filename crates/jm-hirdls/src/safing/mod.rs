@@ -284,6 +284,7 @@ impl SafingCase {
 /// # Ok::<(), jm_hirdls::InputError>(())
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[non_exhaustive]
 pub struct AxisSafing {
     /// The memo's case: moving away, too fast to stop in time, or able to.
     pub case: SafingCase,
@@ -312,6 +313,7 @@ pub struct AxisSafing {
 /// assert!((end.0.angle - c.az.safe).abs() < 1e-9 && end.0.rate.abs() < 1e-9);
 /// ```
 #[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
 pub struct SafingPlan {
     /// When safing starts (the next half-interval boundary after the
     /// command, or the command time for a plain state).

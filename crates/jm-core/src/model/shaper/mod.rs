@@ -291,16 +291,60 @@ impl Design {
     }
 }
 
+/// A name that is no design ([`Design`]'s `FromStr`): the name as given,
+/// and a message listing the designs.
+///
+/// ```
+/// let e = "zz".parse::<jm_core::shaper::Design>().unwrap_err();
+/// assert_eq!(e.name(), "zz");
+/// assert!(e.to_string().starts_with("unknown shaper `zz` (one of zv, zvd,"));
+/// ```
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct ParseDesignError {
+    name: String,
+}
+
+impl ParseDesignError {
+    /// The name that was given.
+    ///
+    /// ```
+    /// assert_eq!("ZV".parse::<jm_core::shaper::Design>().unwrap_err().name(), "ZV");
+    /// ```
+    #[must_use]
+    pub fn name(&self) -> &str {
+        &self.name
+    }
+}
+
+impl std::fmt::Display for ParseDesignError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "unknown shaper `{}` (one of ", self.name)?;
+        for (i, d) in Design::ALL.iter().enumerate() {
+            let sep = if i == 0 { "" } else { ", " };
+            write!(f, "{sep}{}", d.name())?;
+        }
+        f.write_str(")")
+    }
+}
+
+impl std::error::Error for ParseDesignError {}
+
 impl std::str::FromStr for Design {
-    type Err = String;
-    fn from_str(s: &str) -> Result<Design, String> {
+    type Err = ParseDesignError;
+
+    /// A design by its name ([`Design::name`]), the EI family at
+    /// [`DEFAULT_VTOL`].
+    ///
+    /// ```
+    /// use jm_core::shaper::Design;
+    /// assert_eq!("mzv".parse::<Design>(), Ok(Design::Mzv));
+    /// assert!("MZV".parse::<Design>().is_err());
+    /// ```
+    fn from_str(s: &str) -> Result<Design, ParseDesignError> {
         Design::ALL
             .into_iter()
             .find(|d| d.name() == s)
-            .ok_or_else(|| {
-                let names: Vec<&str> = Design::ALL.iter().map(|d| d.name()).collect();
-                format!("unknown shaper `{s}` (one of {})", names.join(", "))
-            })
+            .ok_or_else(|| ParseDesignError { name: s.into() })
     }
 }
 
