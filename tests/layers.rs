@@ -18,10 +18,12 @@ const CORE: &str = "crates/jm-core/src";
 const LAYERS: &[(&str, &[&str])] = &[
     (
         "model",
-        &["error", "profile", "header", "problem", "shaper"],
+        &[
+            "error", "profile", "domain", "mode", "header", "shaper", "problem",
+        ],
     ),
     ("solver", &["solve", "posicast", "closed", "search"]),
-    ("output", &["table", "sweep", "shaped", "print"]),
+    ("output", &["text", "table", "sweep", "shaped", "print"]),
     ("api", &["pipeline", "trajectory"]),
     ("tools", &["json", "demo"]),
 ];
@@ -34,7 +36,9 @@ const ITEMS: &[(&str, &str)] = &[
     ("Header", "header"),
     ("AxisHeader", "header"),
     ("Move", "problem"),
-    ("Posicast", "problem"),
+    ("Cancel", "problem"),
+    ("Mode", "mode"),
+    ("Posicast", "mode"),
     ("MAX_AXES", "problem"),
     ("Solution", "solve"),
     ("Pva", "table"),

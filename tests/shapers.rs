@@ -129,11 +129,7 @@ fn posicast_is_the_memos() {
         zeta: 0.1,
     };
     let s = Shaper::design(Design::Posicast, mode).unwrap();
-    let (a, b) = jm::Posicast {
-        period: 1.0,
-        zeta: 0.1,
-    }
-    .weights();
+    let (a, b) = jm::Posicast::new(mode).weights();
     assert_eq!(s.amplitudes(), [a, b]);
     assert_eq!(s.times(), [0., 0.5]);
     let undamped = Mode {
@@ -284,7 +280,7 @@ fn bad_modes_and_tolerances_are_errors() {
         Err(E::BadTolerance)
     );
     assert_eq!(
-        "zz".parse::<Design>().unwrap_err(),
+        "zz".parse::<Design>().unwrap_err().to_string(),
         "unknown shaper `zz` (one of zv, zvd, zvdd, mzv, ei, 2hump_ei, 3hump_ei, posicast, posicast_quarter, posicast_double)"
     );
 }
@@ -597,17 +593,20 @@ fn at_most_max_modes_are_shaped_at_once() {
     // Periods whose half-period sums all differ: no impulses merge.
     let four: Vec<(Design, Mode)> = [1., 1.3, 1.7, 2.9].map(|p| (Design::Zv, m(p))).to_vec();
     assert_eq!(four.len(), MAX_MODES);
-    let s = Shaper::for_modes(&four).unwrap();
+    let s = Shaper::for_designs(&four).unwrap();
     assert_eq!(s.times().len(), 1 << MAX_MODES);
     for &(_, mode) in &four {
         assert!(s.residual(mode) < 1e-12);
     }
     let mut more = four.clone();
     more.push((Design::Zv, m(-1.)));
-    assert_eq!(Shaper::for_modes(&more), Err(E::TooManyModes));
+    assert_eq!(Shaper::for_designs(&more), Err(E::TooManyModes));
     assert_eq!(
         E::TooManyModes.to_string(),
         format!("at most {MAX_MODES} modes may be shaped at once (their impulses multiply)")
     );
-    assert_eq!(Shaper::for_modes(&[(Design::Zv, m(0.))]), Err(E::BadPeriod));
+    assert_eq!(
+        Shaper::for_designs(&[(Design::Zv, m(0.))]),
+        Err(E::BadPeriod)
+    );
 }

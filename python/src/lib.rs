@@ -176,13 +176,11 @@ impl Write for Text<'_> {
 /// as any move carries Posicast parameters or a shaper, so the rest of a
 /// sized collection (a list, a tuple: finite, already in memory) is
 /// searched for one, which then takes the last kept place.
-fn moves(obj: &Bound<'_, PyAny>) -> PyResult<Vec<(jm::Move, Option<jm::shaper::Shaper>)>> {
-    type Shaped = (jm::Move, Option<jm::shaper::Shaper>);
-    fn one(m: PyResult<Bound<'_, PyAny>>) -> PyResult<Shaped> {
-        let m = m?.extract::<PyRef<'_, Move>>()?;
-        Ok((m.inner, m.shaper.as_ref().map(|s| s.inner.clone())))
+fn moves(obj: &Bound<'_, PyAny>) -> PyResult<Vec<jm::Move>> {
+    fn one(m: PyResult<Bound<'_, PyAny>>) -> PyResult<jm::Move> {
+        Ok(m?.extract::<PyRef<'_, Move>>()?.inner.clone())
     }
-    let special = |(m, s): &Shaped| m.posicast.is_some() || s.is_some();
+    let special = |m: &jm::Move| !m.cancel.is_none();
     let mut items = obj.try_iter()?;
     let mut kept = Vec::with_capacity(jm::MAX_AXES + 1);
     for m in items.by_ref().take(jm::MAX_AXES + 1) {
@@ -205,7 +203,8 @@ fn moves(obj: &Bound<'_, PyAny>) -> PyResult<Vec<(jm::Move, Option<jm::shaper::S
 
 fn profile(name: &str) -> PyResult<jm::Profile> {
     // The same names (and messages) as the command line's --profile.
-    name.parse().map_err(PyValueError::new_err)
+    name.parse()
+        .map_err(|e: jm::ParseProfileError| PyValueError::new_err(e.to_string()))
 }
 
 /// One axis's move: start, target, limits, and an optional Posicast mode
@@ -214,8 +213,10 @@ fn profile(name: &str) -> PyResult<jm::Profile> {
 #[pyclass(module = "jm", frozen)]
 #[derive(Clone)]
 struct Move {
+    /// The move, with its Posicast mode or its shaper's impulses.
     inner: jm::Move,
-    /// The axis's shaper (`Generator::shaped`), if it has one.
+    /// The axis's shaper as given (its `inner` is in `inner.cancel`), if
+    /// it has one.
     shaper: Option<Shaper>,
 }
 
@@ -246,6 +247,9 @@ impl Move {
             return Err(PyValueError::new_err(
                 "give posicast= or shaper=, not both (a shaper replaces the Posicast mode)",
             ));
+        }
+        if let Some(s) = &shaper {
+            m = m.shaped(s.inner.clone());
         }
         Ok(Move { inner: m, shaper })
     }
@@ -280,7 +284,10 @@ impl Move {
     }
     #[getter]
     fn posicast(&self) -> Option<(f64, f64)> {
-        self.inner.posicast.map(|p| (p.period, p.zeta))
+        self.inner
+            .cancel
+            .posicast()
+            .map(|p| (p.mode.period, p.mode.zeta))
     }
     /// The axis's shaper (one `jm.Shaper`: a list given is convolved), or None.
     #[getter]
@@ -290,8 +297,8 @@ impl Move {
 
     fn __repr__(&self) -> String {
         let m = &self.inner;
-        let pc = m.posicast.map_or(String::new(), |p| {
-            format!(", posicast=({}, {})", p.period, p.zeta)
+        let pc = m.cancel.posicast().map_or(String::new(), |p| {
+            format!(", posicast=({}, {})", p.mode.period, p.mode.zeta)
         });
         let sh = self
             .shaper
@@ -320,14 +327,9 @@ fn generator(
     tf: f64,
 ) -> PyResult<jm::Generator> {
     let p = profile(profile_name)?;
-    let mut g = jm::Generator::new(p, dt).target_time(tf);
-    for (m, s) in moves(given)? {
-        g = g.axis(m);
-        if let Some(s) = s {
-            g = g.shaped(s);
-        }
-    }
-    Ok(g)
+    Ok(jm::Generator::new(p, dt)
+        .target_time(tf)
+        .axes(moves(given)?))
 }
 
 #[pymethods]
@@ -518,7 +520,9 @@ impl Trajectory {
         k_rows: i32,
     ) -> PyResult<Bound<'py, PyString>> {
         let mut out = Text::new(py);
-        let written = self.inner.print(&mut out, label, k_rows);
+        let written = self
+            .inner
+            .print(&mut out, label, jm::print::Rows::from_k_rows(k_rows));
         out.into_str(written)
     }
 
@@ -699,7 +703,9 @@ struct Shaper {
 impl Shaper {
     /// The design `name` for a mode, `vtol` checked whatever the design.
     fn designed(name: &str, period: f64, zeta: f64, vtol: f64) -> PyResult<Shaper> {
-        let d: Design = name.parse().map_err(PyValueError::new_err)?;
+        let d: Design = name
+            .parse()
+            .map_err(|e: jm::shaper::ParseDesignError| PyValueError::new_err(e.to_string()))?;
         Shaper::of_design(d, Mode { period, zeta }, vtol)
             .map_err(|e| shaper_err(d.name(), period, zeta, e))
     }
@@ -718,7 +724,7 @@ impl Shaper {
         })
     }
 
-    /// The convolution of shapers (`Shaper::for_modes` of all their modes):
+    /// The convolution of shapers (`Shaper::for_designs` of all their modes):
     /// at most `jm::shaper::MAX_MODES` modes in all.
     fn product<'a>(shapers: impl IntoIterator<Item = &'a Shaper>) -> PyResult<Shaper> {
         let parts: Vec<Part> = shapers
@@ -726,7 +732,7 @@ impl Shaper {
             .flat_map(|s| s.parts.iter().copied())
             .collect();
         let modes: Vec<(Design, Mode)> = parts.iter().map(|p| (p.design, p.mode)).collect();
-        let inner = jm::shaper::Shaper::for_modes(&modes)
+        let inner = jm::shaper::Shaper::for_designs(&modes)
             .map_err(|e| PyValueError::new_err(format!("{} modes: {e}", modes.len())))?;
         Ok(Shaper { inner, parts })
     }
@@ -1134,7 +1140,7 @@ impl Plant {
             (None, None) => 0.,
             _ => return Err(PyValueError::new_err("give zeta or qd, not both")),
         };
-        jm::sim::Plant::from_period(period, zeta)
+        jm::sim::Plant::new(jm::Mode::new(period, zeta))
             .map(|inner| Plant { inner })
             .map_err(|e| PyValueError::new_err(e.to_string()))
     }
@@ -1144,13 +1150,13 @@ impl Plant {
     }
     #[getter]
     fn zeta(&self) -> f64 {
-        self.inner.zeta
+        self.inner.zeta()
     }
     fn __repr__(&self) -> String {
         format!(
             "Plant(period={}, zeta={})",
             self.inner.period(),
-            self.inner.zeta
+            self.inner.zeta()
         )
     }
 }
@@ -1532,7 +1538,9 @@ fn identify<'py>(
         }
     };
     let refs: Vec<&[f64]> = cols.iter().map(Vec::as_slice).collect();
-    let options = jm::identify::Options { max_modes, input };
+    let options = jm::identify::Options::default()
+        .with_max_modes(max_modes)
+        .with_input(input);
     let err = |e: jm::identify::IdentifyError| PyValueError::new_err(e.to_string());
     let found = jm::identify::identify(&t, &refs, &options).map_err(err)?;
     let rec = jm::identify::recommend(&found.modes, vtol).map_err(err)?;

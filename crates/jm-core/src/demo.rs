@@ -11,9 +11,10 @@
 //! Layer 5 (the tools): uses the public API and [`crate::print`].
 
 use crate::error::Error;
-use crate::print::fmt_g;
-use crate::problem::Move;
+use crate::print::Rows;
+use crate::problem::{Cancel, Move};
 use crate::profile::Profile;
+use crate::text::fmt_g;
 use crate::trajectory::Generator;
 use std::io::{self, Write};
 
@@ -55,7 +56,7 @@ pub fn inputs() -> [Move; 2] {
             af: 0.,
             v_max: 0.66,
             a_max: 0.2,
-            posicast: None,
+            cancel: Cancel::None,
         },
         Move {
             p0: 48.766487,
@@ -65,7 +66,7 @@ pub fn inputs() -> [Move; 2] {
             af: 0.,
             v_max: 0.33,
             a_max: 0.2,
-            posicast: None,
+            cancel: Cancel::None,
         },
     ]
 }
@@ -122,8 +123,8 @@ pub fn write<W: Write>(out: &mut W) -> io::Result<()> {
         fmt_g(pva[1].v, 6),
         fmt_g(pva[1].a, 6)
     )?;
-    let n_rows = (1.0 / DT) as i32; // one row a second, as in the memo
-    traj.print(out, "jmDemoProgram output", -n_rows)?;
+    let n_rows = (1.0 / DT) as usize; // one row a second, as in the memo
+    traj.print(out, "jmDemoProgram output", Rows::Every(n_rows))?;
     status(out, "jmPrintTrajectory", Error::NoError)?;
     drop(traj);
     status(out, "jmFreeTrajectory", Error::NoError)

@@ -9,7 +9,7 @@
 
 use crate::error::{Error, Family};
 use crate::header::{AxisHeader, Header};
-use crate::output::shaped::{Shaped, ShapedBy};
+use crate::output::shaped::{PosicastInner, ShaperSampler};
 use crate::posicast::{Posicast, Problem, Shaping};
 use crate::problem::in_domain;
 use crate::problem::{axis_count, entry_family, late_family, steps, validate, validate_axis};
@@ -113,7 +113,7 @@ fn posicast_fastest(
             profile,
             m,
             tf,
-            pc.lead(dt) + pc.period,
+            pc.lead(dt) + pc.mode.period,
         ))
     };
     search::steps_in(dt, Family::Posicast, rule, known, horizon, trial)
@@ -224,9 +224,6 @@ pub struct Spec<'a> {
     /// Axis 0 has been checked already ([`validate_axis`]; the C layer
     /// checks it in the memo's order before the mode): not again.
     pub axis0_checked: bool,
-    /// The shaper of each axis that has one ([`Generator::shaped`]; the C
-    /// ABI passes none).
-    pub shapers: &'a [Option<Shaper>],
 }
 
 /// The header values of a built trajectory; its columns are in the sink.
@@ -285,27 +282,19 @@ impl std::ops::Deref for AxisHeaders {
 impl Spec<'_> {
     /// Axis `i`'s shaper, if it has one.
     fn shaper(&self, i: usize) -> Option<&Shaper> {
-        self.shapers.get(i).and_then(Option::as_ref)
+        self.axes[i].cancel.shaper()
     }
 
     /// The entry point whose codes the input checks give: `jmp…` once any
     /// axis carries Posicast parameters (the C `jmPosicastTrajectory` gives
-    /// every axis some).
+    /// every axis some) or a shaper.
     fn entry(&self) -> Family {
-        if self.shapers.iter().any(Option::is_some) {
-            Family::Posicast
-        } else {
-            entry_family(self.axes)
-        }
+        entry_family(self.axes)
     }
 
     /// The codes of axis `i`'s later faults: Posicast's for a shaped axis.
     fn late(&self, i: usize) -> Family {
-        if self.shaper(i).is_some() {
-            Family::Posicast
-        } else {
-            late_family(&self.axes[i])
-        }
+        late_family(&self.axes[i])
     }
 
     /// `jmTrial` over every axis: validates, then the memo's trial per axis.
@@ -418,13 +407,14 @@ impl Spec<'_> {
             let (sol, (pf, vf)) = match (self.shaper(i), m.cancelled_mode()) {
                 (Some(shaper), _) => {
                     let shaping = Shaping::new(self.profile, m, shaper, self.tf, dt);
-                    let shaped = ShapedBy::new(&shaping, t_total)?;
+                    let shaped = ShaperSampler::new(&shaping, t_total)?;
                     let [p, v, a] = sink.columns(n, family)?;
                     fit_into(0., dt, &shaped, p, v, a);
                     (shaped.inner, target(m.pf, m.vf, m.af, self.tf, t_total))
                 }
                 (None, Some(pc)) => {
-                    let shaped = Shaped::new(&problem(self.profile, dt, self.tf, m, pc), t_total)?;
+                    let shaped =
+                        PosicastInner::new(&problem(self.profile, dt, self.tf, m, pc), t_total)?;
                     let [p, v, a] = sink.columns(n, family)?;
                     fit_into(0., dt, &shaped.sampler(), p, v, a);
                     (shaped.inner, target(m.pf, m.vf, m.af, self.tf, t_total))

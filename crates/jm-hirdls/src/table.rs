@@ -128,6 +128,7 @@ pub struct ScanTable {
 /// assert_eq!(jm_hirdls::CsvErrorKind::MissingField.to_string(), "missing field");
 /// ```
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[non_exhaustive]
 pub enum CsvErrorKind {
     /// The first non-comment line is not `dt,az,el,az_rate,el_rate`.
     #[error("expected the header `dt,az,el,az_rate,el_rate`")]
@@ -310,7 +311,7 @@ impl ScanTable {
                 if s.is_empty() {
                     return Err(err(CsvErrorKind::MissingField));
                 }
-                let quoted = || jm_core::print::shorten(s);
+                let quoted = || jm_core::text::shorten(s);
                 let x: f64 = s
                     .parse()
                     .map_err(|_| err(CsvErrorKind::NotANumber(quoted())))?;

@@ -68,7 +68,7 @@ fn parse(name: &str, text: &str) -> Result<Table, String> {
                     format!(
                         "{name} line {line_no}, column {}: {:?} is not a finite number",
                         c + 1,
-                        jm::print::shorten(cell)
+                        jm::text::shorten(cell)
                     )
                 })?;
             if c == 0 {
@@ -174,10 +174,7 @@ pub fn run(
         None => None,
     };
     let cols: Vec<&[f64]> = table.cols.iter().map(Vec::as_slice).collect();
-    let options = Options {
-        input,
-        ..Options::default()
-    };
+    let options = Options::default().with_input(input);
     let found = identify(&table.t, &cols, &options).map_err(|e| explain(file, &table, &e))?;
     let rec = recommend(&found.modes, vtol).map_err(|e| format!("{file}: {e}"))?;
     if let Some(stem) = plot_stem {
@@ -212,7 +209,7 @@ pub fn run(
         jm::json::write(out, &doc)?;
         return Ok(ExitCode::SUCCESS);
     }
-    let g = |x: f64| jm::print::fmt_g(x, 6);
+    let g = |x: f64| jm::text::fmt_g(x, 6);
     writeln!(
         out,
         "modes of {file} ({} samples, {n_cols} signal column{}):",
@@ -314,7 +311,7 @@ fn write_plot(stem: &str, found: &Identification, r: &Candidate) -> Result<(), S
             Some((name.parse().ok()?, jm::shaper::Mode { period, zeta }))
         })
         .collect();
-    let s = jm::shaper::Shaper::for_modes(&modes).map_err(|e| e.to_string())?;
+    let s = jm::shaper::Shaper::for_designs(&modes).map_err(|e| e.to_string())?;
     let vib: Vec<(f64, f64)> = (1..=1000)
         .map(|i| {
             let f = f_max * i as f64 / 1000.;
@@ -336,7 +333,7 @@ fn write_plot(stem: &str, found: &Identification, r: &Candidate) -> Result<(), S
             found
                 .modes
                 .iter()
-                .map(|m| jm::print::fmt_g(m.frequency, 4))
+                .map(|m| jm::text::fmt_g(m.frequency, 4))
                 .collect::<Vec<_>>()
                 .join(", "),
             r.name

@@ -24,7 +24,7 @@
 
 use clap::Args;
 use jm::shaper::{Design, Mode, Shaper};
-use jm::{Generator, Move, Profile, Timing};
+use jm::{Cancel, Generator, Move, Profile, Timing};
 use serde::Deserialize;
 
 #[derive(Args, Debug, Default)]
@@ -114,7 +114,9 @@ pub fn shaper_of(
     }
     let mut out: Option<Shaper> = None;
     for ((name, &period), &zeta) in names.iter().zip(periods).zip(zetas) {
-        let d: Design = name.parse()?;
+        let d: Design = name
+            .parse()
+            .map_err(|e: jm::shaper::ParseDesignError| e.to_string())?;
         let s = Shaper::design(d.with_vtol(vtol), Mode { period, zeta }).map_err(|e| {
             let (p, z) = (crate::number(period), crate::number(zeta));
             format!("axis {axis}: {name} for period {p}, zeta {z}: {e}")
@@ -234,7 +236,8 @@ impl JobArgs {
             .profile
             .as_deref()
             .ok_or("give --profile (or --job FILE)")?
-            .parse()?;
+            .parse()
+            .map_err(|e: jm::ParseProfileError| e.to_string())?;
         let dt = self.dt.ok_or("give --dt")?;
         let p0 = list("p0", &self.p0, None)?.ok_or("give --p0, one value per axis")?;
         let n = Some(p0.len());
@@ -259,17 +262,16 @@ impl JobArgs {
             af: af[i],
             v_max: v_max[i],
             a_max: a_max[i],
-            posicast: period.as_ref().map(|p| jm::Posicast {
-                period: p[i],
-                zeta: zeta[i],
+            cancel: period.as_ref().map_or(Cancel::None, |p| {
+                Cancel::Posicast(jm::Posicast::new(Mode::new(p[i], zeta[i])))
             }),
         });
         let mut generator = Generator::new(profile, dt).target_time(self.tf);
         for (m, s) in moves.zip(shapers) {
-            generator = generator.axis(m);
-            if let Some(s) = s {
-                generator = generator.shaped(s);
-            }
+            generator = generator.axis(match s {
+                Some(s) => m.shaped(s),
+                None => m,
+            });
         }
         Ok(Job {
             generator,
@@ -331,14 +333,14 @@ fn from_file(path: &str) -> Result<Job, String> {
         af: a.af,
         v_max: a.v_max,
         a_max: a.a_max,
-        posicast: any_posicast.then(|| jm::Posicast {
-            period: a.period.unwrap_or(0.),
-            zeta: a.zeta,
-        }),
+        cancel: if any_posicast {
+            Cancel::Posicast(jm::Posicast::new(Mode::new(a.period.unwrap_or(0.), a.zeta)))
+        } else {
+            Cancel::None
+        },
     });
     let mut generator = Generator::new(profile, f.dt).target_time(f.tf);
-    for (i, (m, a)) in moves.zip(&f.axis).enumerate() {
-        generator = generator.axis(m);
+    for (i, (mut m, a)) in moves.zip(&f.axis).enumerate() {
         if let Some(names) = &a.shaper {
             if a.period.is_some() {
                 return Err(format!(
@@ -355,9 +357,10 @@ fn from_file(path: &str) -> Result<Job, String> {
             if let Some(s) =
                 shaper_of(i, &names, &periods, &zetas, vtol).map_err(|e| format!("{path}: {e}"))?
             {
-                generator = generator.shaped(s);
+                m = m.shaped(s);
             }
         }
+        generator = generator.axis(m);
     }
     Ok(Job {
         generator,

@@ -20,23 +20,24 @@
 //! ```
 //!
 //! Numbers are printed like C's `%.10g` (`%g` for times and header values).
-//! Rows: `k_rows` 0 or 1 prints every row; a negative `k_rows` prints the rows
-//! with `j % |k_rows| == 0`; a positive one prints the first and the last
-//! `k_rows` rows.
+//! Which rows is [`Rows`]: every row, every `n`th, or the first and the
+//! last `n` (the memo's `k_rows` 0 or 1, `-n` and `n`: [`Rows::from_k_rows`]).
 //!
-//! Layer 3 (the output): uses [`crate::table`] and [`crate::header`].
+//! Layer 3 (the output): uses [`crate::table`], [`crate::text`] and
+//! [`crate::header`].
 
 use crate::header::{AxisHeader, Header};
 use crate::table::TableRef;
+use crate::text::fmt_g;
 use std::io::{self, Write};
 
 /// Longest label printed, in characters (the memo's "up to 40 char").
 ///
 /// ```
-/// # use jm_core::{Generator, Move, Profile};
+/// # use jm_core::{print::Rows, Generator, Move, Profile};
 /// let t = Generator::new(Profile::TylerA, 0.1).axis(Move::new(0.0, 1.0, 0.67, 0.2)).fastest()?;
 /// let mut out = Vec::new();
-/// t.print(&mut out, &"x".repeat(100), 1)?;
+/// t.print(&mut out, &"x".repeat(100), Rows::All)?;
 /// let text = String::from_utf8(out).unwrap();
 /// assert!(text.contains(&"x".repeat(jm_core::print::MAX_LABEL)));
 /// assert!(!text.contains(&"x".repeat(jm_core::print::MAX_LABEL + 1)));
@@ -44,117 +45,88 @@ use std::io::{self, Write};
 /// ```
 pub const MAX_LABEL: usize = 40;
 
-/// Formats `x` like C's `printf("%.{prec}g", x)`.
-///
-/// ```
-/// use jm_core::print::fmt_g;
-/// assert_eq!(fmt_g(9.9, 6), "9.9");
-/// assert_eq!(fmt_g(0.000404, 6), "0.000404");
-/// assert_eq!(fmt_g(-4.04e-5, 6), "-4.04e-05");
-/// assert_eq!(fmt_g(104.144423, 10), "104.144423");
-/// assert_eq!(fmt_g(1e20, 6), "1e+20");
-/// assert_eq!(fmt_g(0.0, 6), "0");
-/// ```
-#[must_use]
-pub fn fmt_g(x: f64, prec: usize) -> String {
-    if x.is_nan() {
-        return if x.is_sign_negative() { "-nan" } else { "nan" }.into();
-    }
-    if x.is_infinite() {
-        return if x < 0. { "-inf" } else { "inf" }.into();
-    }
-    let p = prec.max(1);
-    let sci = format!("{:.*e}", p - 1, x);
-    let (mant, exp) = sci.split_once('e').unwrap_or((&sci, "0"));
-    let exp: i32 = exp.parse().unwrap_or(0);
-    let trim = |s: &str| -> String {
-        if s.contains('.') {
-            s.trim_end_matches('0').trim_end_matches('.').to_string()
-        } else {
-            s.to_string()
-        }
-    };
-    if exp < -4 || exp >= p as i32 {
-        let sign = if exp < 0 { '-' } else { '+' };
-        format!("{}e{}{:02}", trim(mant), sign, exp.unsigned_abs())
-    } else {
-        let decimals = (p as i32 - 1 - exp).max(0) as usize;
-        trim(&format!("{x:.decimals$}"))
-    }
-}
-
-/// The longest piece of a user's input an error message quotes, in
-/// characters.
-///
-/// ```
-/// use jm_core::print::{shorten, MAX_QUOTE};
-/// let at_most = "z".repeat(MAX_QUOTE);
-/// assert_eq!(shorten(&at_most), at_most); // quoted whole
-/// assert!(shorten(&"z".repeat(MAX_QUOTE + 1)).ends_with("(81 bytes)"));
-/// ```
-pub const MAX_QUOTE: usize = 80;
-
-/// `s` as an error message quotes it: whole up to [`MAX_QUOTE`] characters,
-/// else its start, an ellipsis and its length (a 50 MB CSV field is not
-/// echoed whole).
-///
-/// ```
-/// use jm_core::print::shorten;
-/// assert_eq!(shorten("x1"), "x1");
-/// let long = "y".repeat(1000);
-/// assert_eq!(shorten(&long), format!("{}... (1000 bytes)", "y".repeat(60)));
-/// ```
-#[must_use]
-pub fn shorten(s: &str) -> String {
-    if s.chars().count() <= MAX_QUOTE {
-        return s.to_string();
-    }
-    let head: String = s.chars().take(60).collect();
-    format!("{head}... ({} bytes)", s.len())
-}
-
 fn g(x: f64) -> String {
     fmt_g(x, 6)
 }
 
-/// Which rows `k_rows` selects out of `n` (memo §2.2–2.3), always with the last.
+/// Which rows of the table the dump prints (memo §2.2–2.3); the last row
+/// (`j = n_T - 1`) is printed whichever this is.
 ///
 /// ```
-/// use jm_core::print::selected_rows;
-/// assert_eq!(selected_rows(5, 0), vec![0, 1, 2, 3, 4]);
-/// assert_eq!(selected_rows(7, -3), vec![0, 3, 6]);
-/// assert_eq!(selected_rows(8, -3), vec![0, 3, 6, 7]);
-/// assert_eq!(selected_rows(10, 2), vec![0, 1, 8, 9]);
+/// use jm_core::print::{selected_rows, Rows};
+/// assert_eq!(selected_rows(5, Rows::All), vec![0, 1, 2, 3, 4]);
+/// assert_eq!(selected_rows(7, Rows::Every(3)), vec![0, 3, 6]);
+/// assert_eq!(selected_rows(8, Rows::Every(3)), vec![0, 3, 6, 7]);
+/// assert_eq!(selected_rows(10, Rows::FirstAndLast(2)), vec![0, 1, 8, 9]);
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Rows {
+    /// Every row.
+    All,
+    /// The rows `j` that are multiples of `n` (`Every(0)` and `Every(1)`:
+    /// every row).
+    Every(usize),
+    /// The first `n` rows and the last `n`.
+    FirstAndLast(usize),
+}
+
+impl Rows {
+    /// The memo's `k_rows` (`jmPrintTrajectory`'s argument): 0 or 1 every
+    /// row, a negative `k_rows` every `|k_rows|`th row (the memo's
+    /// demonstration passes `-1/dt`, one row a second), a positive one the
+    /// first and the last `k_rows` rows.
+    ///
+    /// ```
+    /// use jm_core::print::Rows;
+    /// assert_eq!(Rows::from_k_rows(0), Rows::All);
+    /// assert_eq!(Rows::from_k_rows(1), Rows::All);
+    /// assert_eq!(Rows::from_k_rows(-50), Rows::Every(50));
+    /// assert_eq!(Rows::from_k_rows(3), Rows::FirstAndLast(3));
+    /// assert_eq!(Rows::from_k_rows(i32::MIN), Rows::Every(1 << 31));
+    /// ```
+    #[must_use]
+    pub fn from_k_rows(k_rows: i32) -> Rows {
+        let k = k_rows.unsigned_abs() as usize;
+        match k_rows {
+            0 | 1 => Rows::All,
+            ..0 => Rows::Every(k),
+            _ => Rows::FirstAndLast(k),
+        }
+    }
+}
+
+/// Which rows `rows` selects out of `n` (memo §2.2–2.3), always with the
+/// last.
+///
+/// ```
+/// use jm_core::print::{selected_rows, Rows};
+/// assert_eq!(selected_rows(5, Rows::from_k_rows(0)), vec![0, 1, 2, 3, 4]);
+/// assert_eq!(selected_rows(7, Rows::from_k_rows(-3)), vec![0, 3, 6]);
+/// assert_eq!(selected_rows(8, Rows::from_k_rows(-3)), vec![0, 3, 6, 7]);
+/// assert_eq!(selected_rows(10, Rows::from_k_rows(2)), vec![0, 1, 8, 9]);
 /// ```
 #[must_use]
-pub fn selected_rows(n: usize, k_rows: i32) -> Vec<usize> {
-    rows(n, k_rows).collect()
+pub fn selected_rows(n: usize, rows: Rows) -> Vec<usize> {
+    row_indices(n, rows).collect()
 }
 
 /// The rows of [`selected_rows`], one at a time (the dump streams them:
 /// no list of `n` indices is built).
-///
-/// ```
-/// assert_eq!(jm_core::print::rows(8, -3).collect::<Vec<_>>(), vec![0, 3, 6, 7]);
-/// assert_eq!(jm_core::print::rows(usize::MAX, 2).take(3).collect::<Vec<_>>(), vec![0, 1, usize::MAX - 2]);
-/// ```
-pub fn rows(n: usize, k_rows: i32) -> impl Iterator<Item = usize> {
-    let k = k_rows.unsigned_abs() as usize;
+fn row_indices(n: usize, rows: Rows) -> impl Iterator<Item = usize> {
+    // Every `every`th row, or (`ends`) the first and the last `k`.
+    let (every, ends) = match rows {
+        Rows::All => (1, None),
+        Rows::Every(k) => (k.max(1), None),
+        Rows::FirstAndLast(k) => (1, Some(k)),
+    };
     let last = n.checked_sub(1);
-    let keep = move |j: usize| match k_rows {
-        0 | 1 => true,
-        k_rows if k_rows < 0 => j.is_multiple_of(k),
-        _ => j < k || j >= n.saturating_sub(k),
+    let keep = move |j: usize| match ends {
+        None => j.is_multiple_of(every),
+        Some(k) => j < k || j >= n.saturating_sub(k),
     };
-    // The positive case jumps the middle instead of testing every row.
-    let head = match k_rows {
-        2.. => k.min(n),
-        _ => n,
-    };
-    let tail_start = match k_rows {
-        2.. => n.saturating_sub(k).max(head),
-        _ => n,
-    };
+    // The first-and-last case jumps the middle instead of testing every row.
+    let head = ends.map_or(n, |k| k.min(n));
+    let tail_start = ends.map_or(n, |k| n.saturating_sub(k).max(head));
     (0..head)
         .chain(tail_start..n)
         .filter(move |&j| keep(j))
@@ -173,7 +145,7 @@ pub fn write<W: Write>(
     title: &str,
     h: &Header,
     axes: &[(AxisHeader, TableRef<'_>)],
-    k_rows: i32,
+    rows: Rows,
 ) -> io::Result<()> {
     writeln!(w, "jmPrintTrajectory: {}", label(title))?;
     writeln!(
@@ -232,7 +204,7 @@ pub fn write<W: Write>(
     };
     let t0 = h.t_first;
     row(w, -1, t0 - h.dt, &mut at(t0 - h.dt))?;
-    for j in rows(h.n_t, k_rows) {
+    for j in row_indices(h.n_t, rows) {
         let t = t0 + j as f64 * h.dt;
         let mut entries = axes
             .iter()
@@ -249,29 +221,9 @@ mod tests {
     use super::*;
 
     #[test]
-    fn fmt_g_matches_c_printf() {
-        // Expected strings are what glibc's printf("%g"/"%.10g") prints.
-        let cases: &[(f64, usize, &str)] = &[
-            (0.02, 6, "0.02"),
-            (100000., 6, "100000"),
-            (1000000., 6, "1e+06"),
-            (0.0001, 6, "0.0001"),
-            (0.00001, 6, "1e-05"),
-            (-0.1, 10, "-0.1"),
-            (2.0 / 3.0, 10, "0.6666666667"),
-            (123456789012.0, 10, "1.23456789e+11"),
-            (9.999999, 6, "10"),
-            (-0.0, 6, "-0"),
-        ];
-        for &(x, p, s) in cases {
-            assert_eq!(fmt_g(x, p), s, "{x} %.{p}g");
-        }
-    }
-
-    #[test]
     fn rows_positive_k_larger_than_table_prints_each_once() {
-        assert_eq!(selected_rows(3, 5), vec![0, 1, 2]);
-        assert_eq!(selected_rows(4, i32::MIN), vec![0, 3]);
+        assert_eq!(selected_rows(3, Rows::from_k_rows(5)), vec![0, 1, 2]);
+        assert_eq!(selected_rows(4, Rows::from_k_rows(i32::MIN)), vec![0, 3]);
     }
 
     /// The streamed rows are that selection, written out plainly.
@@ -293,10 +245,12 @@ mod tests {
         };
         for n in 0..40 {
             for k in -12..12 {
-                assert_eq!(rows(n, k).collect::<Vec<_>>(), plain(n, k), "{n} {k}");
+                let got: Vec<_> = row_indices(n, Rows::from_k_rows(k)).collect();
+                assert_eq!(got, plain(n, k), "{n} {k}");
             }
             for k in [i32::MIN, i32::MAX] {
-                assert_eq!(rows(n, k).collect::<Vec<_>>(), plain(n, k), "{n} {k}");
+                let got: Vec<_> = row_indices(n, Rows::from_k_rows(k)).collect();
+                assert_eq!(got, plain(n, k), "{n} {k}");
             }
         }
     }

@@ -35,10 +35,11 @@
 //! [`Shaper::residual`] is the percentage vibration of Singer & Seering,
 //! the amplitude of the free oscillation a shaped step leaves, relative to
 //! the unshaped step's, at any actual mode; [`Shaper::band`] is where it
-//! stays at or below a tolerance. [`Shaper::convolve`] combines shapers for
-//! several modes.
+//! stays at or below a tolerance. [`Shaper::for_modes`] cancels several
+//! modes at once (one design for each, convolved: [`Shaper::convolve`]).
 //!
-//! Layer 1 (the model): uses only [`crate::problem`]'s `Posicast`.
+//! Layer 1 (the model): uses the numeric domain and [`crate::mode`]'s
+//! [`Mode`] and `Posicast`.
 
 mod ei;
 mod figures;
@@ -46,11 +47,16 @@ mod numeric;
 
 pub use figures::{robust, Corner, Robust, PRINTER};
 
-use crate::problem::{in_domain, Posicast};
+use crate::domain::in_domain;
+/// The resonant mode a shaper is designed for (the crate's one [`Mode`],
+/// re-exported here).
+pub use crate::mode::Mode;
+use crate::mode::Posicast;
 use ei::{ei_damped, ei_undamped};
 use std::f64::consts::PI;
 
-/// The most modes one shaper may cancel ([`Shaper::for_modes`]; C:
+/// The most modes one shaper may cancel ([`Shaper::for_modes`],
+/// [`Shaper::for_designs`]; C:
 /// `JM_MAX_MODES` per axis): the impulses of the modes' shapers multiply,
 /// so at most 7^4 = 2401 (double-cycle Posicast), where 11 modes of ZV's
 /// two already take minutes to solve and 14 more memory than there is.
@@ -68,46 +74,18 @@ pub const MAX_MODES: usize = 4;
 /// ```
 pub const MAX_IMPULSES: usize = 2401;
 
-/// A resonant mode: its undamped period and damping ratio (`0 <= zeta < 1`).
-///
-/// ```
-/// let m = jm_core::shaper::Mode { period: 1.0, zeta: 0.6 };
-/// assert!((m.damped_period() - 1.25).abs() < 1e-15); // P/sqrt(1 - 0.36)
-/// ```
-#[derive(Debug, Clone, Copy, PartialEq)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-pub struct Mode {
-    /// The undamped period (as `jm simulate --period`).
-    pub period: f64,
-    /// The damping ratio.
-    pub zeta: f64,
-}
-
-impl Mode {
-    /// The period of the damped oscillation, `P/sqrt(1 - zeta²)`.
-    ///
-    /// ```
-    /// assert_eq!(jm_core::shaper::Mode { period: 2.0, zeta: 0.0 }.damped_period(), 2.0);
-    /// ```
-    #[must_use]
-    pub fn damped_period(&self) -> f64 {
-        self.period / (1. - self.zeta * self.zeta).sqrt()
+/// A shaper's mode: `Ok` for a positive period and `0 <= zeta < 1`, both
+/// in jm's numeric domain ([`in_domain`]: 0 or a magnitude from 1e-100 to
+/// 1e100), as a Posicast mode's are. A subnormal period would give impulse
+/// times and a sensitivity curve that are not numbers.
+fn check(mode: &Mode) -> Result<(), ShaperError> {
+    if !(mode.period > 0. && in_domain(mode.period)) {
+        return Err(ShaperError::BadPeriod);
     }
-
-    /// `Ok` for a usable mode: a positive period and `0 <= zeta < 1`, both
-    /// in jm's numeric domain ([`in_domain`]: 0 or a
-    /// magnitude from 1e-100 to 1e100), as a Posicast mode's are. A
-    /// subnormal period would give impulse times and a sensitivity curve
-    /// that are not numbers.
-    fn check(&self) -> Result<(), ShaperError> {
-        if !(self.period > 0. && in_domain(self.period)) {
-            return Err(ShaperError::BadPeriod);
-        }
-        if !(self.zeta >= 0. && self.zeta < 1. && in_domain(self.zeta)) {
-            return Err(ShaperError::BadZeta);
-        }
-        Ok(())
+    if !(mode.zeta >= 0. && mode.zeta < 1. && in_domain(mode.zeta)) {
+        return Err(ShaperError::BadZeta);
     }
+    Ok(())
 }
 
 /// Why a shaper cannot be designed.
@@ -313,16 +291,60 @@ impl Design {
     }
 }
 
+/// A name that is no design ([`Design`]'s `FromStr`): the name as given,
+/// and a message listing the designs.
+///
+/// ```
+/// let e = "zz".parse::<jm_core::shaper::Design>().unwrap_err();
+/// assert_eq!(e.name(), "zz");
+/// assert!(e.to_string().starts_with("unknown shaper `zz` (one of zv, zvd,"));
+/// ```
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct ParseDesignError {
+    name: String,
+}
+
+impl ParseDesignError {
+    /// The name that was given.
+    ///
+    /// ```
+    /// assert_eq!("ZV".parse::<jm_core::shaper::Design>().unwrap_err().name(), "ZV");
+    /// ```
+    #[must_use]
+    pub fn name(&self) -> &str {
+        &self.name
+    }
+}
+
+impl std::fmt::Display for ParseDesignError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "unknown shaper `{}` (one of ", self.name)?;
+        for (i, d) in Design::ALL.iter().enumerate() {
+            let sep = if i == 0 { "" } else { ", " };
+            write!(f, "{sep}{}", d.name())?;
+        }
+        f.write_str(")")
+    }
+}
+
+impl std::error::Error for ParseDesignError {}
+
 impl std::str::FromStr for Design {
-    type Err = String;
-    fn from_str(s: &str) -> Result<Design, String> {
+    type Err = ParseDesignError;
+
+    /// A design by its name ([`Design::name`]), the EI family at
+    /// [`DEFAULT_VTOL`].
+    ///
+    /// ```
+    /// use jm_core::shaper::Design;
+    /// assert_eq!("mzv".parse::<Design>(), Ok(Design::Mzv));
+    /// assert!("MZV".parse::<Design>().is_err());
+    /// ```
+    fn from_str(s: &str) -> Result<Design, ParseDesignError> {
         Design::ALL
             .into_iter()
             .find(|d| d.name() == s)
-            .ok_or_else(|| {
-                let names: Vec<&str> = Design::ALL.iter().map(|d| d.name()).collect();
-                format!("unknown shaper `{s}` (one of {})", names.join(", "))
-            })
+            .ok_or_else(|| ParseDesignError { name: s.into() })
     }
 }
 
@@ -337,9 +359,31 @@ impl std::str::FromStr for Design {
 /// # Ok::<(), jm_core::shaper::ShaperError>(())
 /// ```
 #[derive(Debug, Clone, PartialEq)]
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Serialize, serde::Deserialize),
+    serde(try_from = "Impulses")
+)]
 pub struct Shaper {
     times: Vec<f64>,
     amplitudes: Vec<f64>,
+}
+
+/// A shaper as it is read (feature `serde`): its impulses, checked by
+/// [`Shaper::from_impulses`].
+#[cfg(feature = "serde")]
+#[derive(serde::Deserialize)]
+struct Impulses {
+    times: Vec<f64>,
+    amplitudes: Vec<f64>,
+}
+
+#[cfg(feature = "serde")]
+impl TryFrom<Impulses> for Shaper {
+    type Error = ShaperError;
+    fn try_from(i: Impulses) -> Result<Shaper, ShaperError> {
+        Shaper::from_impulses(&i.times, &i.amplitudes)
+    }
 }
 
 /// Binomial weights `C(n, k) K^k`, normalised.
@@ -371,7 +415,7 @@ impl Shaper {
     /// # Ok::<(), jm_core::shaper::ShaperError>(())
     /// ```
     pub fn design(design: Design, mode: Mode) -> Result<Shaper, ShaperError> {
-        mode.check()?;
+        check(&mode)?;
         let td = mode.damped_period();
         let root = (1. - mode.zeta * mode.zeta).sqrt();
         let k = (-mode.zeta * PI / root).exp();
@@ -413,11 +457,7 @@ impl Shaper {
                 spaced(w.iter().map(|x| x / sum).collect(), 0.25 * td)
             }
             Design::Posicast => {
-                let (a, b) = Posicast {
-                    period: mode.period,
-                    zeta: mode.zeta,
-                }
-                .weights();
+                let (a, b) = Posicast::new(mode).weights();
                 Shaper {
                     times: vec![0., 0.5 * mode.period],
                     amplitudes: vec![a, b],
@@ -547,33 +587,72 @@ impl Shaper {
             .sum()
     }
 
-    /// The shaper for several modes at once: each design for its mode,
-    /// convolved ([`Shaper::convolve`]). More than [`MAX_MODES`] is
+    /// The shaper that cancels several modes at once: `design` for each of
+    /// `modes`, convolved ([`Shaper::convolve`]), so that it cancels what
+    /// each of them cancels (zero residual at every mode, for the
+    /// zero-vibration designs). More than [`MAX_MODES`] modes is
     /// [`ShaperError::TooManyModes`], before anything is designed (the
     /// impulses multiply: 7 for a double-cycle Posicast, so 7^k for k
-    /// modes); none is the single unit impulse, which shapes nothing.
+    /// modes); none is the single unit impulse, which shapes nothing. A
+    /// different design for each mode is [`Shaper::for_designs`].
+    ///
+    /// ```
+    /// use jm_core::shaper::{Design, Shaper, ShaperError, MAX_MODES};
+    /// use jm_core::Mode;
+    /// let modes = [Mode::new(1.0, 0.0), Mode::new(0.3, 0.05), Mode::new(0.11, 0.02)];
+    /// let s = Shaper::for_modes(&modes, Design::Zvd)?;
+    /// assert_eq!(s.times().len(), 27); // 3 impulses per mode
+    /// for m in modes {
+    ///     assert!(s.residual(m) < 1e-12, "{m:?}: {}", s.residual(m));
+    /// }
+    /// // Each mode alone is left, by ZVD for another mode, far from still.
+    /// let one = Shaper::design(Design::Zvd, modes[0])?;
+    /// assert!(one.residual(modes[1]) > 0.1);
+    /// assert_eq!(Shaper::for_modes(&[], Design::Zv)?.amplitudes(), [1.0]);
+    /// let five = [modes[0]; MAX_MODES + 1];
+    /// assert_eq!(Shaper::for_modes(&five, Design::Zv), Err(ShaperError::TooManyModes));
+    /// # Ok::<(), ShaperError>(())
+    /// ```
+    pub fn for_modes(modes: &[Mode], design: Design) -> Result<Shaper, ShaperError> {
+        if modes.len() > MAX_MODES {
+            return Err(ShaperError::TooManyModes);
+        }
+        modes.iter().try_fold(Shaper::unit(), |out, &m| {
+            Ok(out.convolve(&Shaper::design(design, m)?))
+        })
+    }
+
+    /// The shaper for several modes at once, a design of its own for each
+    /// mode: each design for its mode, convolved ([`Shaper::convolve`]), as
+    /// [`Shaper::for_modes`] (at most [`MAX_MODES`]; none is the unit
+    /// impulse).
     ///
     /// ```
     /// use jm_core::shaper::{Design, Mode, Shaper, ShaperError, MAX_MODES};
     /// let (m1, m2) = (Mode { period: 1.0, zeta: 0.0 }, Mode { period: 0.3, zeta: 0.05 });
-    /// let both = Shaper::for_modes(&[(Design::Zv, m1), (Design::Zvd, m2)])?;
+    /// let both = Shaper::for_designs(&[(Design::Zv, m1), (Design::Zvd, m2)])?;
     /// assert_eq!(both.times().len(), 6);
-    /// assert_eq!(Shaper::for_modes(&[])?.amplitudes(), [1.0]);
+    /// assert!(both.residual(m1) < 1e-12 && both.residual(m2) < 1e-12);
+    /// assert_eq!(Shaper::for_designs(&[])?.amplitudes(), [1.0]);
     /// let five = [(Design::Zv, m1); MAX_MODES + 1];
-    /// assert_eq!(Shaper::for_modes(&five), Err(ShaperError::TooManyModes));
+    /// assert_eq!(Shaper::for_designs(&five), Err(ShaperError::TooManyModes));
     /// # Ok::<(), jm_core::shaper::ShaperError>(())
     /// ```
-    pub fn for_modes(modes: &[(Design, Mode)]) -> Result<Shaper, ShaperError> {
-        if modes.len() > MAX_MODES {
+    pub fn for_designs(designs: &[(Design, Mode)]) -> Result<Shaper, ShaperError> {
+        if designs.len() > MAX_MODES {
             return Err(ShaperError::TooManyModes);
         }
-        let one = Shaper {
+        designs.iter().try_fold(Shaper::unit(), |out, &(d, m)| {
+            Ok(out.convolve(&Shaper::design(d, m)?))
+        })
+    }
+
+    /// The single unit impulse at 0, which shapes nothing.
+    fn unit() -> Shaper {
+        Shaper {
             times: vec![0.],
             amplitudes: vec![1.],
-        };
-        modes
-            .iter()
-            .try_fold(one, |out, &(d, m)| Ok(out.convolve(&Shaper::design(d, m)?)))
+        }
     }
 
     /// The shaper for two modes at once: every pair of impulses, times
