@@ -160,10 +160,6 @@ fn capi() {
         "src/ffi/mod.rs",
         "src/ffi/types.rs",
         "build.rs",
-        "crates/jm-hirdls/src/table.rs",
-        "crates/jm-hirdls/src/config.rs",
-        "crates/jm-hirdls/src/interp.rs",
-        "crates/jm-hirdls/src/report.rs",
     ] {
         println!("cargo:rerun-if-changed={f}");
     }
@@ -179,16 +175,12 @@ fn capi() {
             "cbindgen-shaper.toml",
             &["src/ffi/shaper.rs"][..],
         ),
+        // The HIRDLS structs are the C layer's own (converted at the
+        // boundary), so the header is that file's alone.
         (
             "hirdls.h",
             "cbindgen-hirdls.toml",
-            &[
-                "src/ffi/hirdls.rs",
-                "crates/jm-hirdls/src/table.rs",
-                "crates/jm-hirdls/src/config.rs",
-                "crates/jm-hirdls/src/interp.rs",
-                "crates/jm-hirdls/src/report.rs",
-            ][..],
+            &["src/ffi/hirdls.rs"][..],
         ),
     ];
     for (name, config, sources) in headers {

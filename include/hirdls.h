@@ -5,6 +5,13 @@
  * Regenerate with: JM_UPDATE_HEADERS=1 cargo build --features capi
  * Every function returns 0 (hirdlsOk) or a HirdlsStatus code;
  * hirdlsStrError() gives its message.
+ *
+ * Pointers (the library's pointer contract): each pointer argument is NULL
+ * (reported with the function's code, never read, unless the function
+ * says it is skipped) or valid for what the function does with it for the
+ * whole call; an array holds the number of values its function states; no
+ * output overlaps an input or another output; nothing is kept after the
+ * call but the handles the library hands out.
  */
 
 #ifndef HIRDLS_H

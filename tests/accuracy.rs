@@ -11,7 +11,7 @@ use common::oracle::{check_table, rest_to_rest, steps_bounds, EXACT_STEPS, PROFI
 use common::Rng;
 use jm::search::SearchRule;
 use jm::shaper::{Design, Mode, Shaper};
-use jm::{Error, Generator, Move, Profile};
+use jm::{ErrorKind, Generator, Move, Profile};
 
 /// The largest table a scan builds (rows); longer successes are checked by
 /// their time alone.
@@ -33,7 +33,7 @@ fn check_fastest(p: Profile, dt: f64, m: Move) -> Result<bool, String> {
     let t = match g.fastest_time() {
         Ok(t) => t,
         // Only a step count no double holds may be refused.
-        Err(Error::CKbigFailure | Error::PKbigFailure) if lo > 2f64.powi(53) => return Ok(false),
+        Err(e) if e.kind() == ErrorKind::SearchLimit && lo > 2f64.powi(53) => return Ok(false),
         Err(e) => return Err(format!("{e:?} (T* {t_star:e}, {lo:e} steps)")),
     };
     let n = (t / dt).round();
@@ -137,7 +137,11 @@ fn specified_time_over_the_domain() {
                             wrong.push(format!("{p:?} T {t:e} {m:?}: {s}"));
                         }
                     }
-                    Err(Error::Failed) => {
+                    // Refused (jmFailed): no trajectory takes T, or its dt
+                    // (a fraction of T) is outside the numeric domain.
+                    Err(e)
+                        if matches!(e.kind(), ErrorKind::Infeasible | ErrorKind::OutOfDomain) =>
+                    {
                         counts[1] += 1;
                         if t > t_star * (1. + 1e-12) {
                             wrong.push(format!("{p:?} T {t:e} {m:?}: refused above T* {t_star:e}"));

@@ -161,10 +161,12 @@ fn rust_tables_too_big_for_memory_are_aloc_errors() {
     let name = "rust_tables_too_big_for_memory_are_aloc_errors";
     let r = bounded(name, Some(1200 * MB), Duration::from_secs(60), || {
         let g = jm::Generator::new(jm::Profile::TylerA, 1e-3).axis(jm::Move::new(0., 1., 1., 1.));
+        let e = g.with_duration(100_000.).unwrap_err();
         assert_eq!(
-            g.with_duration(100_000.).unwrap_err(),
-            jm::Error::CVAlocError
+            (e.kind(), e.field(), e.axis()),
+            (jm::ErrorKind::Alloc, Some("v"), Some(0))
         );
+        assert_eq!(e.code(g.entry()), jm::Code::CVAlocError);
     });
     if let Some((c, err)) = r {
         assert_eq!(c, 0, "{err}");
@@ -433,6 +435,7 @@ fn monitor_is_bounded() {
         );
         // The C API: hirdlsBadNumber, at once.
         use jm::ffi::hirdls::*;
+        let c = HirdlsConfig::from(c);
         let mut ht = std::ptr::null_mut();
         let csv = c"dt,az,el,az_rate,el_rate\n1,1000,0,15000,0\n";
         // SAFETY: valid C strings and out-pointers; freed below.
@@ -510,7 +513,7 @@ fn json_is_rfc_8259() {
     );
     refused(
         &r,
-        "jmFailed: Specified trajectory is not feasible (axis 0 p0 is outside",
+        "jmFailed: axis 0: p0 must be 0 or of a magnitude from 1e-100 to 1e100, got 1e308",
     );
     let r = jm_bounded(
         &[&["simulate"][..], &calc, &["--period", "1", "--json"]].concat(),

@@ -21,7 +21,7 @@ use common::oracle::{check_axis, rest_to_rest, steps_bounds, EXACT_STEPS, PROFIL
 use common::Rng;
 use jm::search::SearchRule;
 use jm::shaper::{Design, Mode, Shaper};
-use jm::{Error, Generator, Move, Profile};
+use jm::{ErrorKind, Generator, Move, Profile};
 
 /// Tables up to this many rows are built and checked row by row.
 const MAX_ROWS: f64 = 2_000.;
@@ -243,7 +243,7 @@ fn check(pr: &Problem, r: &mut Rng, worst: &mut f64) -> Result<&'static str, Str
             Ok(t) => t,
             // Feasibility is not monotone for a moving end: some axis's
             // trial must say so.
-            Err(Error::Failed | Error::PKbigFailure | Error::CKbigFailure) => {
+            Err(e) if matches!(e.kind(), ErrorKind::Infeasible | ErrorKind::SearchLimit) => {
                 let refused = (0..pr.moves.len()).any(|i| pr.axis(i).trial(at) == Ok(false));
                 return if refused {
                     Ok("window")

@@ -498,7 +498,10 @@ fn calc_from_flags_and_job_files() {
     let mut bad = vec!["calc"];
     bad.extend(STEP);
     bad.extend(["--a-max", "-1"]);
-    assert_bad_input(&jm(&bad), "jmcNegAmaxError: Amax is less than zero");
+    assert_bad_input(
+        &jm(&bad),
+        "jmcNegAmaxError: axis 0: a_max must be positive and finite, got -1",
+    );
     let mut bad = vec!["calc"];
     bad.extend(STEP);
     bad.extend(["--a-max", "0.2,0.3"]);

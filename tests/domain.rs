@@ -6,7 +6,7 @@
 mod common;
 use common::Rng;
 use jm::trajectory::{out_of_domain, DOMAIN_MAX, DOMAIN_MIN};
-use jm::{Error, Generator, Move, Profile, Trajectory};
+use jm::{Code, ErrorKind, Generator, Move, Profile, Trajectory};
 
 const PROFILES: [Profile; 5] = [
     Profile::TylerA,
@@ -212,20 +212,39 @@ fn outside_the_domain_is_failed() {
                 continue; // would be refused as v0/vf/af too big first
             }
             let g = Generator::new(Profile::TylerC, 0.1).axis(m);
-            assert_eq!(g.fastest().unwrap_err(), Error::Failed, "{name} {field}");
+            let e = g.fastest().unwrap_err();
+            assert_eq!(e.kind(), ErrorKind::OutOfDomain, "{name} {field}");
+            assert_eq!((e.axis(), e.field()), (Some(0), Some(field)), "{name}");
+            assert_eq!(e.code(g.entry()), Code::Failed);
             assert_eq!(
                 out_of_domain(0.1, 0., &[m]),
                 Some(format!("axis 0 {field}"))
             );
         }
         let g = Generator::new(Profile::TylerA, x).axis(ok);
-        assert_eq!(g.fastest().unwrap_err(), Error::Failed, "{name} dt");
+        let e = g.fastest().unwrap_err();
+        assert_eq!(
+            (e.kind(), e.axis(), e.field()),
+            (ErrorKind::OutOfDomain, None, Some("dt")),
+            "{name}"
+        );
         let g = Generator::new(Profile::TylerA, 0.1).target_time(x).axis(ok);
-        assert_eq!(g.fastest().unwrap_err(), Error::Failed, "{name} tf");
+        let e = g.fastest().unwrap_err();
+        assert_eq!(
+            (e.kind(), e.axis(), e.field()),
+            (ErrorKind::OutOfDomain, None, Some("tf")),
+            "{name}"
+        );
         let pc = ok.posicast(x, 0.);
         assert_eq!(out_of_domain(0.1, 0., &[pc]), Some("axis 0 period".into()));
         let g = Generator::new(Profile::TylerA, 0.1).axis(pc);
-        assert_eq!(g.fastest().unwrap_err(), Error::Failed, "{name} period");
+        let e = g.fastest().unwrap_err();
+        assert_eq!(
+            (e.kind(), e.field()),
+            (ErrorKind::OutOfDomain, Some("period")),
+            "{name}"
+        );
+        assert_eq!(e.code(g.entry()), Code::Failed);
     }
     // Issue 10 rows 9 and 10.
     let huge = Move::new(1e308, -1e308, 0.67, 0.2);
@@ -233,16 +252,18 @@ fn outside_the_domain_is_failed() {
         Generator::new(Profile::TylerA, 0.1)
             .axis(huge)
             .with_duration(10.)
-            .unwrap_err(),
-        Error::Failed
+            .unwrap_err()
+            .field(),
+        Some("p0")
     );
     let tiny = Move::new(0., 1e-170, 1e-170, 1e-170);
     assert_eq!(
         Generator::new(Profile::TylerA, 0.1)
             .axis(tiny)
             .fastest()
-            .unwrap_err(),
-        Error::Failed
+            .unwrap_err()
+            .kind(),
+        ErrorKind::OutOfDomain
     );
     // At the edge of the domain the same problem is solved, with T = 2
     // (d/v + v/a for TylerA from rest: 1 + 1).

@@ -1,13 +1,15 @@
-//! Every error code that an input to the Rust API can cause, caused.
-//! (The C-only codes — NULL pointers, bad enum values, freeing — are in
-//! c-tests/.) `jmcImpossError` and `jmcUnrecFunctError` cannot be reached:
-//! the four regions cover the feasible area and the profile is a Rust enum.
+//! Every error an input to the Rust API can cause, caused: what it says
+//! (kind, axis, field, value) and the legacy code the C entry point gives
+//! for the same request (`Error::code` of `Generator::entry`). (The C-only
+//! codes — NULL pointers, bad enum values, freeing — are in c-tests/.)
+//! `jmcImpossError` and `jmcUnrecFunctError` cannot be reached: the four
+//! regions cover the feasible area and the profile is a Rust enum.
 //! `jmpUnrecShapeError` comes only from the C shaper entry point
 //! (`jmShapedTrajectory`, c-tests/test_shaper.c): a Rust shaper is a type.
 
 mod common;
 use common::step;
-use jm::{Error, Generator, Move, Profile};
+use jm::{Code, Entry, Error, ErrorKind, Generator, Move, Profile};
 
 const BAD: [f64; 3] = [f64::NAN, f64::INFINITY, f64::NEG_INFINITY];
 
@@ -15,10 +17,25 @@ fn fastest(p: Profile, dt: f64, m: Move) -> Error {
     Generator::new(p, dt).axis(m).fastest().unwrap_err()
 }
 
-/// Runs `fastest` once plain and once with Posicast parameters, expecting
+/// The legacy code of `g`'s error (C parity).
+fn code(g: &Generator, e: Error) -> Code {
+    e.code(g.entry())
+}
+
+/// `(kind, axis, field)` of an error.
+fn what(e: Error) -> (ErrorKind, Option<usize>, Option<&'static str>) {
+    (e.kind(), e.axis(), e.field())
+}
+
+/// Runs `fastest` once plain and once with Posicast parameters: the same
+/// error (`kind`, on `axis` 0 unless it is about `dt`, about `field`), with
 /// the `jmc…` and the `jmp…` code.
-fn both(m: Move, dt: f64, calc: Error, posi: Error) {
-    assert_eq!(fastest(Profile::TylerB, dt, m), calc, "{m:?}");
+fn both(m: Move, dt: f64, kind: ErrorKind, field: &str, calc: Code, posi: Code) {
+    let axis = (field != "dt" && field != "tf").then_some(0);
+    let g = Generator::new(Profile::TylerB, dt).axis(m);
+    let e = g.fastest().unwrap_err();
+    assert_eq!(what(e), (kind, axis, Some(field)), "{m:?}");
+    assert_eq!(code(&g, e), calc, "{m:?}");
     let mp = Move {
         posicast: m.posicast.or(Some(jm::Posicast {
             period: 1.0,
@@ -26,20 +43,31 @@ fn both(m: Move, dt: f64, calc: Error, posi: Error) {
         })),
         ..m
     };
-    assert_eq!(fastest(Profile::TylerB, dt, mp), posi, "{mp:?}");
+    let g = Generator::new(Profile::TylerB, dt).axis(mp);
+    let e = g.fastest().unwrap_err();
+    assert_eq!(what(e), (kind, axis, Some(field)), "{mp:?}");
+    assert_eq!(code(&g, e), posi, "{mp:?}");
 }
 
 #[test]
 fn axis_count() {
     for n in [0, 7] {
         let g = Generator::new(Profile::TylerA, 0.1).axes(std::iter::repeat_n(step(), n));
-        assert_eq!(g.fastest().unwrap_err(), Error::CNAxesError);
-        assert_eq!(g.fastest_time().unwrap_err(), Error::CNAxesError);
-        assert_eq!(g.with_duration(5.0).unwrap_err(), Error::CNAxesError);
+        for e in [
+            g.fastest().unwrap_err(),
+            g.fastest_time().unwrap_err(),
+            g.with_duration(5.0).unwrap_err(),
+        ] {
+            assert_eq!(what(e), (ErrorKind::NAxes, None, Some("axes")));
+            assert_eq!(e.value(), Some(n as f64));
+            assert_eq!(code(&g, e), Code::CNAxesError);
+        }
         let gp = Generator::new(Profile::TylerA, 0.1)
             .axes(std::iter::repeat_n(step().posicast(1., 0.), n));
         if n > 0 {
-            assert_eq!(gp.fastest().unwrap_err(), Error::PNAxesError);
+            let e = gp.fastest().unwrap_err();
+            assert_eq!(e.kind(), ErrorKind::NAxes);
+            assert_eq!(code(&gp, e), Code::PNAxesError);
         }
     }
 }
@@ -47,8 +75,20 @@ fn axis_count() {
 #[test]
 fn dt() {
     for dt in [0.0, -0.1].into_iter().chain(BAD) {
-        both(step(), dt, Error::CNegDtError, Error::PNegDtError);
+        both(
+            step(),
+            dt,
+            ErrorKind::BadDt,
+            "dt",
+            Code::CNegDtError,
+            Code::PNegDtError,
+        );
     }
+    // What it says: the value it was, not "less than zero".
+    let e = fastest(Profile::TylerA, 0.0, step());
+    assert_eq!(e.to_string(), "dt must be positive and finite, got 0");
+    let e = fastest(Profile::TylerA, f64::NAN, step());
+    assert_eq!(e.to_string(), "dt must be positive and finite, got NaN");
 }
 
 #[test]
@@ -57,16 +97,32 @@ fn limits() {
         both(
             Move { v_max: v, ..step() },
             0.1,
-            Error::CNegVmaxError,
-            Error::PNegVmaxError,
+            ErrorKind::BadVMax,
+            "v_max",
+            Code::CNegVmaxError,
+            Code::PNegVmaxError,
         );
         both(
             Move { a_max: v, ..step() },
             0.1,
-            Error::CNegAmaxError,
-            Error::PNegAmaxError,
+            ErrorKind::BadAMax,
+            "a_max",
+            Code::CNegAmaxError,
+            Code::PNegAmaxError,
         );
     }
+    let e = fastest(
+        Profile::TylerA,
+        0.1,
+        Move {
+            v_max: 0.0,
+            ..step()
+        },
+    );
+    assert_eq!(
+        e.to_string(),
+        "axis 0: v_max must be positive and finite, got 0"
+    );
 }
 
 #[test]
@@ -75,14 +131,18 @@ fn velocities() {
         both(
             step().velocities(v, 0.),
             0.1,
-            Error::CV0BigError,
-            Error::PV0BigError,
+            ErrorKind::V0TooBig,
+            "v0",
+            Code::CV0BigError,
+            Code::PV0BigError,
         );
         both(
             step().velocities(0., v),
             0.1,
-            Error::CVfBigError,
-            Error::PVfBigError,
+            ErrorKind::VfTooBig,
+            "vf",
+            Code::CVfBigError,
+            Code::PVfBigError,
         );
     }
     // Exactly v_max is allowed.
@@ -100,19 +160,23 @@ fn final_acceleration() {
         let g = Generator::new(Profile::TylerB, 0.1)
             .target_time(5.0)
             .axis(m(af));
-        assert_eq!(g.fastest().unwrap_err(), Error::CAfBigError);
+        let e = g.fastest().unwrap_err();
+        assert_eq!(what(e), (ErrorKind::AfTooBig, Some(0), Some("af")));
+        assert_eq!(code(&g, e), Code::CAfBigError);
         let g = Generator::new(Profile::TylerB, 0.1)
             .target_time(5.0)
             .axis(m(af).posicast(1., 0.));
-        assert_eq!(g.fastest().unwrap_err(), Error::PAfBigError);
+        assert_eq!(code(&g, g.fastest().unwrap_err()), Code::PAfBigError);
     }
     // TylerC: |af| == a_max is already too big (its am would be zero).
-    assert_eq!(fastest(Profile::TylerC, 0.1, m(0.2)), Error::CAfBigError);
+    let e = fastest(Profile::TylerC, 0.1, m(0.2));
+    assert_eq!(e.kind(), ErrorKind::AfTooBig);
+    assert_eq!(e.code(Entry::Calc), Code::CAfBigError);
     // TylerB with af == a_max and a moving target passes validation.
     let g = Generator::new(Profile::TylerB, 0.1)
         .target_time(0.5)
         .axis(m(0.2));
-    assert!(!matches!(g.fastest_time(), Err(Error::CAfBigError)));
+    assert!(!matches!(g.fastest_time(), Err(e) if e.kind() == ErrorKind::AfTooBig));
     // af != 0 with tf == 0 needs TylerC, for every other profile.
     for p in [
         Profile::TylerA,
@@ -120,11 +184,13 @@ fn final_acceleration() {
         Profile::SvH3,
         Profile::SvH4,
     ] {
-        assert_eq!(fastest(p, 0.1, m(0.01)), Error::CAfNonzeroError);
-        assert_eq!(
-            fastest(p, 0.1, m(0.01).posicast(1., 0.)),
-            Error::CAfNonzeroError
-        );
+        for mv in [m(0.01), m(0.01).posicast(1., 0.)] {
+            let g = Generator::new(p, 0.1).axis(mv);
+            let e = g.fastest().unwrap_err();
+            assert_eq!(what(e), (ErrorKind::AfNeedsTylerC, Some(0), Some("af")));
+            assert_eq!(e.value(), Some(0.01));
+            assert_eq!(code(&g, e), Code::CAfNonzeroError);
+        }
     }
     assert!(Generator::new(Profile::TylerC, 0.1)
         .axis(m(0.01))
@@ -135,27 +201,72 @@ fn final_acceleration() {
 #[test]
 fn positions_and_target_time_that_are_not_finite_fail() {
     for x in BAD {
-        both(Move { p0: x, ..step() }, 0.1, Error::Failed, Error::Failed);
-        both(Move { pf: x, ..step() }, 0.1, Error::Failed, Error::Failed);
+        both(
+            Move { p0: x, ..step() },
+            0.1,
+            ErrorKind::OutOfDomain,
+            "p0",
+            Code::Failed,
+            Code::Failed,
+        );
+        both(
+            Move { pf: x, ..step() },
+            0.1,
+            ErrorKind::OutOfDomain,
+            "pf",
+            Code::Failed,
+            Code::Failed,
+        );
         let g = Generator::new(Profile::TylerA, 0.1)
             .target_time(x)
             .axis(step());
-        assert_eq!(g.fastest().unwrap_err(), Error::Failed);
+        let e = g.fastest().unwrap_err();
+        assert_eq!(what(e), (ErrorKind::OutOfDomain, None, Some("tf")));
+        assert_eq!(code(&g, e), Code::Failed);
     }
+    let e = fastest(Profile::TylerA, 0.1, Move::new(0.0, f64::NAN, 1.0, 1.0));
+    assert_eq!(
+        e.to_string(),
+        "axis 0: pf must be 0 or of a magnitude from 1e-100 to 1e100, got NaN"
+    );
 }
 
 #[test]
 fn posicast_parameters() {
     for p in [-1.0].into_iter().chain(BAD) {
+        let e = fastest(Profile::TylerA, 0.1, step().posicast(p, 0.));
         assert_eq!(
-            fastest(Profile::TylerA, 0.1, step().posicast(p, 0.)),
-            Error::PNegP0Error
+            what(e),
+            (ErrorKind::PosicastPeriod, Some(0), Some("period"))
         );
-        assert_eq!(
-            fastest(Profile::TylerA, 0.1, step().posicast(1., p)),
-            Error::PNegZetaError
-        );
+        assert_eq!(e.code(Entry::Posicast), Code::PNegP0Error);
+        let e = fastest(Profile::TylerA, 0.1, step().posicast(1., p));
+        assert_eq!(what(e), (ErrorKind::PosicastDamping, Some(0), Some("zeta")));
+        assert_eq!(e.code(Entry::Posicast), Code::PNegZetaError);
     }
+}
+
+/// An axis with Posicast parameters of period 0 is unshaped: its checks
+/// say the same as a plain axis's, and only the legacy code's family
+/// follows the entry point (`jmPosicastTrajectory`'s).
+#[test]
+fn a_period_of_zero_changes_the_code_not_the_error() {
+    let bad = Move {
+        v_max: 0.0,
+        ..step()
+    };
+    let plain = Generator::new(Profile::TylerA, 0.1).axis(bad);
+    let zero = Generator::new(Profile::TylerA, 0.1).axis(bad.posicast(0.0, 0.0));
+    let (a, b) = (plain.fastest().unwrap_err(), zero.fastest().unwrap_err());
+    assert_eq!(a, b);
+    assert_eq!(
+        (code(&plain, a), code(&zero, b)),
+        (Code::CNegVmaxError, Code::PNegVmaxError)
+    );
+    // Its time is jmCalcTrajectory's (Step 22): jmc.
+    let zero = Generator::new(Profile::TylerA, 0.1).axis(step().posicast(0.0, 0.0));
+    let e = zero.with_duration(4.55).unwrap_err();
+    assert_eq!(code(&zero, e), Code::CBadTError);
 }
 
 #[test]
@@ -163,21 +274,46 @@ fn specified_time() {
     let g = Generator::new(Profile::TylerA, 0.1).axis(step());
     let gp = Generator::new(Profile::TylerA, 0.1).axis(step().posicast(1., 0.));
     for t in [4.55, 0.0, -5.0, 1e-9].into_iter().chain(BAD) {
-        assert_eq!(g.with_duration(t).unwrap_err(), Error::CBadTError, "T {t}");
-        assert_eq!(gp.with_duration(t).unwrap_err(), Error::PBadTError, "T {t}");
+        let e = g.with_duration(t).unwrap_err();
+        assert_eq!(
+            what(e),
+            (ErrorKind::BadTime, None, Some("t_total")),
+            "T {t}"
+        );
+        assert_eq!(e.value().map(f64::to_bits), Some(t.to_bits()));
+        assert_eq!(code(&g, e), Code::CBadTError, "T {t}");
+        assert_eq!(
+            code(&gp, gp.with_duration(t).unwrap_err()),
+            Code::PBadTError,
+            "T {t}"
+        );
     }
     // Below the fastest: not feasible.
-    assert_eq!(g.with_duration(4.4).unwrap_err(), Error::Failed);
-    assert_eq!(gp.with_duration(4.4).unwrap_err(), Error::Failed);
+    for g in [&g, &gp] {
+        let e = g.with_duration(4.4).unwrap_err();
+        assert_eq!(
+            (e.kind(), e.axis(), e.value()),
+            (ErrorKind::Infeasible, Some(0), Some(4.4))
+        );
+        assert!(e.is_infeasible() && !e.is_invalid_input());
+        assert_eq!(code(g, e), Code::Failed);
+    }
     // Posicast shorter than its lead and lag: Tq <= 0.
-    assert_eq!(gp.with_duration(0.6).unwrap_err(), Error::Failed);
+    let e = gp.with_duration(0.6).unwrap_err();
+    assert_eq!(e.kind(), ErrorKind::Infeasible);
+    assert_eq!(code(&gp, e), Code::Failed);
     // A multiple within 1e-8 of a whole number is accepted.
     assert_eq!(g.with_duration(5.0 + 1e-12).unwrap().n_t(), 50);
     // Too many steps for the C struct's int: the table cannot be allocated.
     let long = Generator::new(Profile::TylerA, 1e-3).axis(step());
-    assert_eq!(long.with_duration(1e7).unwrap_err(), Error::CPAlocError);
+    let e = long.with_duration(1e7).unwrap_err();
+    assert!(e.kind() == ErrorKind::TooBig && e.is_too_big());
+    assert_eq!(code(&long, e), Code::CPAlocError);
     let long = Generator::new(Profile::TylerA, 1e-3).axis(step().posicast(1., 0.));
-    assert_eq!(long.with_duration(1e7).unwrap_err(), Error::PPAlocError);
+    assert_eq!(
+        code(&long, long.with_duration(1e7).unwrap_err()),
+        Code::PPAlocError
+    );
 }
 
 #[test]
@@ -192,16 +328,23 @@ fn search_limits() {
     let g = Generator::new(Profile::TylerA, 0.1)
         .target_time(1e-6)
         .axis(away);
-    assert_eq!(g.fastest_time().unwrap_err(), Error::CKbigFailure);
+    let e = g.fastest_time().unwrap_err();
+    assert_eq!((e.kind(), e.axis()), (ErrorKind::SearchLimit, Some(0)));
+    assert!(e.is_infeasible());
+    assert_eq!(code(&g, e), Code::CKbigFailure);
     let g = Generator::new(Profile::TylerA, 0.1)
         .target_time(1e-6)
         .axis(away.posicast(1., 0.));
-    assert_eq!(g.fastest_time().unwrap_err(), Error::PKbigFailure);
+    assert_eq!(code(&g, g.fastest_time().unwrap_err()), Code::PKbigFailure);
     // T/dt above 2^15 took the memo's search more than 30 trials
     // (jm?BigKtotalError); now it is the first feasible multiple of dt:
     // 2*sqrt(1/0.2) = 4.47213... s, so 44,722 steps.
     let g = Generator::new(Profile::TylerA, 1e-4).axis(step());
     assert_eq!(g.fastest_time(), Ok(44722. * 1e-4));
+    let literal = g.clone().search_rule(jm::search::SearchRule::Literal);
+    let e = literal.fastest_time().unwrap_err();
+    assert_eq!(e.kind(), ErrorKind::TooManyTrials);
+    assert_eq!(code(&literal, e), Code::CBigKtotalError);
     let g = Generator::new(Profile::TylerA, 1e-4).axis(step().posicast(1., 0.));
     let t = g.fastest_time().unwrap();
     let n = (t / 1e-4).round();
@@ -218,10 +361,14 @@ fn evaluation() {
         .fastest()
         .unwrap();
     for x in BAD {
-        assert_eq!(t.eval(x).unwrap_err(), Error::PEvalError);
-        assert_eq!(t.eval_axis(0, x).unwrap_err(), Error::PEvalError);
+        for e in [t.eval(x).unwrap_err(), t.eval_axis(0, x).unwrap_err()] {
+            assert_eq!(what(e), (ErrorKind::BadEvalTime, None, Some("t")));
+            assert_eq!(e.code(Entry::Eval), Code::PEvalError);
+        }
     }
-    assert_eq!(t.eval_axis(1, 0.0).unwrap_err(), Error::FNAxesError);
+    let e = t.eval_axis(1, 0.0).unwrap_err();
+    assert_eq!(what(e), (ErrorKind::NoSuchAxis, Some(1), Some("axis")));
+    assert_eq!(e.code(Entry::Eval), Code::FNAxesError);
 }
 
 #[test]
@@ -233,5 +380,59 @@ fn first_bad_axis_reports_in_axis_order() {
             ..step()
         })
         .axis(step().velocities(5.0, 0.0));
-    assert_eq!(g.fastest().unwrap_err(), Error::CNegVmaxError);
+    let e = g.fastest().unwrap_err();
+    assert_eq!(what(e), (ErrorKind::BadVMax, Some(1), Some("v_max")));
+    assert_eq!(e.value(), Some(-1.0));
+    assert_eq!(code(&g, e), Code::CNegVmaxError);
+}
+
+/// The checks' one order (`problem::Checks`) is the pipeline's: on inputs
+/// whose searches all succeed, the first fault a request reports is the
+/// one `first_fault` names, for every entry point and timing; a request
+/// without a fault is built.
+#[test]
+fn the_pipeline_reports_the_first_fault_of_the_checks() {
+    use jm::problem::{Checks, Timing};
+    let ok = step();
+    let faults = [
+        Move { v_max: -1.0, ..ok },
+        Move {
+            a_max: f64::NAN,
+            ..ok
+        },
+        ok.velocities(0.9, 0.0),
+        ok.final_accel(0.01),
+        Move { pf: 1e200, ..ok },
+        ok.posicast(-1.0, 0.0),
+        ok.final_accel(0.01).posicast(1.0, 0.0),
+        ok.final_accel(0.01).posicast(0.0, 0.0),
+        ok.posicast(1.0, 0.0),
+        ok.posicast(0.0, 0.0),
+        ok,
+    ];
+    let singles = faults.iter().map(|&a| vec![a]);
+    let pairs = faults
+        .iter()
+        .flat_map(|&a| faults.iter().map(move |&b| vec![a, b]));
+    let requests: Vec<Vec<Move>> = singles.chain(pairs).collect();
+    let (mut compared, mut faulty) = (0, 0);
+    for dt in [0.1, -0.1] {
+        for axes in &requests {
+            for timing in [Timing::Fastest, Timing::Fixed(10.0), Timing::Fixed(4.55)] {
+                let g = Generator::new(Profile::TylerA, dt).axes(axes.clone());
+                let checks = Checks::new(g.entry(), Profile::TylerA, dt, 0.0);
+                let want = checks.first_fault(timing, axes, false);
+                let got = g.generate(timing).err();
+                assert_eq!(got, want, "{axes:?} {timing:?} dt {dt}");
+                compared += 1;
+                faulty += usize::from(want.is_some());
+            }
+        }
+    }
+    assert_eq!(compared, 2 * (11 + 11 * 11) * 3);
+    // Most have a fault, and some none (they were built).
+    assert!(
+        faulty > compared / 2 && faulty < compared,
+        "{faulty} of {compared}"
+    );
 }

@@ -13,13 +13,10 @@
 mod common;
 use common::Rng;
 use jm::search::SearchRule;
-use jm::{Error, Generator, Move, Profile};
+use jm::{Error, ErrorKind, Generator, Move, Profile};
 
 fn limit(e: Error) -> bool {
-    matches!(
-        e,
-        Error::CBigKtotalError | Error::PBigKtotalError | Error::CKbigFailure | Error::PKbigFailure
-    )
+    matches!(e.kind(), ErrorKind::TooManyTrials | ErrorKind::SearchLimit)
 }
 
 struct Case {

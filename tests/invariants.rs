@@ -4,7 +4,7 @@
 
 mod common;
 use common::Rng;
-use jm::{Error, Generator, Move, Posicast, Profile, Trajectory};
+use jm::{ErrorKind, Generator, Move, Posicast, Profile, Trajectory};
 
 const CASES: usize = 10_000;
 
@@ -201,13 +201,16 @@ fn ten_thousand_generated_cases() {
             // A moving or accelerating target may be out of reach, or its
             // feasible window of T may be jumped over by the doubling (memo
             // footnote 5).
-            Err(Error::Failed | Error::CKbigFailure | Error::PKbigFailure) if target_moves => {
+            Err(e)
+                if target_moves
+                    && matches!(e.kind(), ErrorKind::Infeasible | ErrorKind::SearchLimit) =>
+            {
                 continue
             }
             // With moving start or end states feasibility is not monotone in
             // T, so another axis may be infeasible at the slowest axis's T
             // (as in the 1999 code). Then that axis alone must fail there.
-            Err(Error::Failed) if c.moves.len() > 1 && !c.rest => {
+            Err(e) if e.kind() == ErrorKind::Infeasible && c.moves.len() > 1 && !c.rest => {
                 let t_common = c.gen.fastest_time().unwrap();
                 let alone = |m: &Move| {
                     Generator::new(c.profile, c.dt)
@@ -216,7 +219,9 @@ fn ten_thousand_generated_cases() {
                         .with_duration(t_common)
                 };
                 assert!(
-                    c.moves.iter().any(|m| alone(m) == Err(Error::Failed)),
+                    c.moves
+                        .iter()
+                        .any(|m| alone(m).is_err_and(|e| e.kind() == ErrorKind::Infeasible)),
                     "case {n}"
                 );
                 explained_failures += 1;
@@ -231,8 +236,8 @@ fn ten_thousand_generated_cases() {
         if traj.n_t() > 1 {
             let shorter = c.gen.with_duration(t_total - c.dt);
             assert_eq!(
-                shorter.unwrap_err(),
-                Error::Failed,
+                shorter.unwrap_err().kind(),
+                ErrorKind::Infeasible,
                 "case {n}: T - dt feasible, {:?}",
                 c.moves
             );
@@ -245,8 +250,8 @@ fn ten_thousand_generated_cases() {
                 let k = 1 + r.below(traj.n_t() - 1);
                 let shorter = c.gen.with_duration(t_total - k as f64 * c.dt);
                 assert_eq!(
-                    shorter.unwrap_err(),
-                    Error::Failed,
+                    shorter.unwrap_err().kind(),
+                    ErrorKind::Infeasible,
                     "case {n}: T - {k} dt feasible"
                 );
             }

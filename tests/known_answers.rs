@@ -49,7 +49,9 @@ fn demo_program_facts() {
 fn demo_fastest_minus_one_step_is_infeasible() {
     let g = demo();
     assert_eq!(g.fastest_time().unwrap(), 9.9);
-    assert_eq!(g.with_duration(9.88).unwrap_err(), jm::Error::Failed);
+    let e = g.with_duration(9.88).unwrap_err();
+    assert!(e.is_infeasible(), "{e}");
+    assert_eq!(e.code(g.entry()), jm::Code::Failed);
 }
 
 #[test]

@@ -29,6 +29,9 @@ const LAYERS: &[(&str, &[&str])] = &[
 /// The crate root's re-exported items, by the module that defines them.
 const ITEMS: &[(&str, &str)] = &[
     ("Error", "error"),
+    ("ErrorKind", "error"),
+    ("Code", "error"),
+    ("Entry", "error"),
     ("Family", "error"),
     ("Profile", "profile"),
     ("Header", "header"),
@@ -42,7 +45,7 @@ const ITEMS: &[(&str, &str)] = &[
     ("Axis", "trajectory"),
     ("Generator", "trajectory"),
     ("Row", "trajectory"),
-    ("Timing", "trajectory"),
+    ("Timing", "problem"),
     ("Trajectory", "trajectory"),
 ];
 

@@ -46,7 +46,9 @@ fn shaped_moves_start_end_and_keep_the_limits() {
                     let ctx = format!("{d:?} {p:?} move {k} dt {dt}");
                     if m.v0.abs().max(m.vf.abs()) > m.v_max / s.gain() {
                         let g = Generator::new(p, dt).axis(*m).shaped(s.clone());
-                        assert_eq!(g.fastest_time(), Err(jm::Error::PKbigFailure), "{ctx}");
+                        let e = g.fastest_time().unwrap_err();
+                        assert_eq!(e.kind(), jm::ErrorKind::SearchLimit, "{ctx}");
+                        assert_eq!(e.code(g.entry()), jm::Code::PKbigFailure, "{ctx}");
                         continue;
                     }
                     let t = shaped(p, dt, *m, &s);

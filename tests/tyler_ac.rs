@@ -7,7 +7,7 @@
 
 mod common;
 use jm::search::SearchRule;
-use jm::{Error, Generator, Move, Profile};
+use jm::{Code, Entry, ErrorKind, Generator, Move, Profile};
 
 #[test]
 fn accelerated_tyler_a_meets_an_accelerating_target() {
@@ -101,10 +101,16 @@ fn without_a_final_acceleration_it_is_tyler_a() {
 #[test]
 fn its_limits_are_tyler_cs() {
     let m = Move::new(0.0, 1.0, 0.67, 0.2).final_accel(0.2);
+    let e = Generator::new(Profile::TylerAC, 0.1)
+        .axis(m)
+        .fastest_time()
+        .unwrap_err();
     assert_eq!(
-        Generator::new(Profile::TylerAC, 0.1).axis(m).fastest_time(),
-        Err(Error::CAfBigError)
+        (e.kind(), e.field(), e.axis()),
+        (ErrorKind::AfTooBig, Some("af"), Some(0))
     );
-    assert_eq!(Profile::try_from(5), Err(Error::CFunctEnumError));
+    assert_eq!(e.code(Entry::Calc), Code::CAfBigError);
+    let e = Profile::try_from(5).unwrap_err();
+    assert_eq!(e.code(Entry::Calc), Code::CFunctEnumError);
     assert_eq!("TylerAC".parse::<Profile>(), Ok(Profile::TylerAC));
 }

@@ -91,7 +91,7 @@ fuzz_target!(|data: &[u8]| {
     }
     let mut ps = std::ptr::null_mut();
     let s = calc(mode, &mut t, &mut ps);
-    assert!(jm::Error::from_code(s.0).is_some(), "status {}", s.0);
+    assert!(jm::Code::from_number(s.0).is_some(), "status {}", s.0);
     if std::env::var_os("JM_FUZZ_SHOW").is_some() {
         eprintln!(
             "mode {mode} funct {funct} nAxes {n_axes}: status {}, table {}",

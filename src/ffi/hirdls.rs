@@ -2,12 +2,47 @@
 //! motions, plain structs for states, configuration and results, integer
 //! status codes with messages, and free functions. Like the jm layer, each
 //! function only checks, converts and delegates to `crate::hirdls`, inside the
-//! one panic boundary (`super::boundary`).
+//! one panic boundary (`super::boundary`), under the pointer contract of
+//! the `ffi` module.
+//!
+//! The plain structs are this layer's own, `#[repr(C)]` in the header's
+//! layout, and converted at the boundary: the Rust types of
+//! `crate::hirdls` are free to change without changing `hirdls.h`.
 
-use super::boundary::boundary;
+use super::boundary::{ffi_panic_boundary, try_ref, OnPanic};
 use crate::hirdls::{self as h, AccelProfile, MirrorAxis};
 use std::ffi::CStr;
 use std::os::raw::{c_char, c_int};
+
+/// The tolerance on the position limits, relative to their magnitude.
+///
+/// An angle beyond a limit by at most this fraction of the larger of the
+/// axis's `|min|` and `|max|` counts as on the limit: the pretest, the
+/// safing plans (their `within_limits`) and the e-stop all judge the limits
+/// so. 1e-9 is far above the rounding of a plan's or a table's angles
+/// (about 1e-16 of their magnitude, times the few operations that make
+/// them) and far below any physical meaning (0.05 nrad for limits of
+/// 50,000 urad).
+///
+/// ```
+/// assert_eq!(jm::ffi::hirdls::HIRDLS_LIMIT_TOLERANCE, jm::hirdls::LIMIT_TOLERANCE);
+/// ```
+pub const HIRDLS_LIMIT_TOLERANCE: f64 = 1e-9;
+
+/// The most samples one request may take (C: hirdlsEmergencyMonitor): 10^8.
+///
+/// It bounds the sampling of a motion and the e-stop monitor (whose
+/// `rate_hz` times the motion's duration must stay below it): a 100 s
+/// table at 1 MHz.
+///
+/// ```
+/// assert_eq!(jm::ffi::hirdls::HIRDLS_MAX_SAMPLES, jm::hirdls::MAX_SAMPLES);
+/// ```
+pub const HIRDLS_MAX_SAMPLES: u64 = 100_000_000;
+
+// The header needs the numbers themselves; they are the library's.
+const _: () = assert!(HIRDLS_MAX_SAMPLES == h::MAX_SAMPLES);
+const _: () = assert!(HIRDLS_LIMIT_TOLERANCE == h::LIMIT_TOLERANCE);
 
 /// Status codes of the HIRDLS C API.
 ///
@@ -84,9 +119,160 @@ impl HirdlsStatus {
     }
 }
 
-// The plain core structs (`MirrorState`, `AxisConfig`, `Config`, `AxisState`,
-// `AxisReport`) are #[repr(C)] and used here as they are; the header names
-// them `HirdlsState`, `HirdlsAxisConfig`, ... (cbindgen-hirdls.toml).
+/// A required pointer that is NULL, as a function body's result.
+const NULL: Result<(), HirdlsStatus> = Err(HirdlsStatus::hirdlsNullPointer);
+
+/// A HIRDLS status as the body of an exported function returns it; a
+/// panic is `hirdlsInternalError`.
+impl OnPanic for Result<(), HirdlsStatus> {
+    fn on_panic() -> Self {
+        Err(HirdlsStatus::hirdlsInternalError)
+    }
+}
+
+/// The mirror's state on both axes.
+///
+/// Angles and rates in the scan table's units (for example urad and
+/// urad/s).
+///
+/// ```
+/// use jm::ffi::hirdls::HirdlsState;
+/// let s = HirdlsState { az: 1.0, ..Default::default() };
+/// assert_eq!(jm::hirdls::MirrorState::from(s).az, 1.0);
+/// ```
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct HirdlsState {
+    /// Azimuth angle.
+    pub az: f64,
+    /// Elevation angle.
+    pub el: f64,
+    /// Azimuth rate (angle per second).
+    pub az_rate: f64,
+    /// Elevation rate (angle per second).
+    pub el_rate: f64,
+}
+
+/// Angle, rate and acceleration of one axis.
+///
+/// In the scan table's units (for example urad, urad/s, urad/s^2).
+///
+/// ```
+/// let s = jm::ffi::hirdls::HirdlsAxisState::from(jm::hirdls::AxisState { angle: 1.0, rate: 2.0, accel: 3.0 });
+/// assert_eq!((s.angle, s.rate, s.accel), (1.0, 2.0, 3.0));
+/// ```
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct HirdlsAxisState {
+    /// Angle.
+    pub angle: f64,
+    /// Angular rate.
+    pub rate: f64,
+    /// Angular acceleration.
+    pub accel: f64,
+}
+
+/// One axis's limits and motor model.
+///
+/// Angles, rates and accelerations are in the scan table's units, which
+/// need only be consistent (the memo: urad, urad/s, urad/s^2, with times
+/// in seconds). Power model (stated in the report): torque `= J*alpha +
+/// spring*(theta - neutral)`, motor current `torque/K_t`, copper loss
+/// `R*current^2`.
+///
+/// ```
+/// use jm::ffi::hirdls::HirdlsAxisConfig;
+/// let a = HirdlsAxisConfig::from(jm::hirdls::AxisConfig::example());
+/// assert!(a.min < a.safe && a.safe < a.max);
+/// ```
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct HirdlsAxisConfig {
+    /// Lowest allowed angle (below `max`).
+    pub min: f64,
+    /// Highest allowed angle.
+    pub max: f64,
+    /// Largest allowed |rate| (positive).
+    pub rate_max: f64,
+    /// Largest allowed |acceleration| (positive).
+    pub accel_max: f64,
+    /// Moment of inertia `J`.
+    pub inertia: f64,
+    /// Motor torque constant `K_t` (torque per unit current; not 0).
+    pub torque_constant: f64,
+    /// Winding resistance `R` (not negative).
+    pub resistance: f64,
+    /// Restoring spring constant (torque per unit angle; 0 for none).
+    pub spring: f64,
+    /// Angle at which the spring exerts no torque.
+    pub neutral: f64,
+    /// The safe angle, which safing brings the axis to rest at (within
+    /// `[min, max]`).
+    pub safe: f64,
+    /// Maximum acceleration `alpha_x` for safing (positive; given, or
+    /// derived from the axis's drives; C: `hirdlsAxisWithMotor`).
+    pub safing_accel: f64,
+    /// Emergency acceleration `alpha_E` for the e-stop (positive; given, or
+    /// derived from the axis's drives; C: `hirdlsAxisWithMotor`).
+    pub emergency_accel: f64,
+}
+
+/// The whole configuration: the state before entry 1 and both axes.
+///
+/// It is usable when every value is finite and 0 or of a magnitude from
+/// 1e-100 to 1e100, and on each axis `min < max`, `rate_max`, `accel_max`,
+/// `safing_accel` and `emergency_accel` are positive, `torque_constant`
+/// is not 0, `inertia` and `resistance` are not negative, and `safe` lies
+/// within `[min, max]`; the functions that take one refuse any other with
+/// the status for an unusable configuration.
+///
+/// ```
+/// use jm::ffi::hirdls::HirdlsConfig;
+/// let c = HirdlsConfig::from(jm::hirdls::Config::example());
+/// assert_eq!(jm::hirdls::Config::from(c), jm::hirdls::Config::example());
+/// ```
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct HirdlsConfig {
+    /// The mirror state before entry 1 (each value defaults to 0).
+    pub initial: HirdlsState,
+    /// Azimuth.
+    pub az: HirdlsAxisConfig,
+    /// Elevation.
+    pub el: HirdlsAxisConfig,
+}
+
+/// What one axis does over the whole table.
+///
+/// Times in seconds from the table's start; angles, rates and
+/// accelerations in the table's units; power in the units the motor model
+/// gives (`R*current^2`).
+///
+/// ```
+/// let r = jm::ffi::hirdls::HirdlsAxisReport::default();
+/// assert_eq!(r.peak_accel, 0.0);
+/// ```
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct HirdlsAxisReport {
+    /// Largest |acceleration| (the profile's peak, not its mean).
+    pub peak_accel: f64,
+    /// Largest |rate| (the initial state's included).
+    pub peak_rate: f64,
+    /// When the largest |rate| occurs.
+    pub peak_rate_time: f64,
+    /// Lowest angle, including the initial state and turning points inside
+    /// intervals.
+    pub min_angle: f64,
+    /// When the lowest angle occurs.
+    pub min_angle_time: f64,
+    /// Highest angle (as `min_angle`).
+    pub max_angle: f64,
+    /// When the highest angle occurs.
+    pub max_angle_time: f64,
+    /// Copper loss averaged over the table's duration.
+    pub avg_power: f64,
+}
 
 /// The pretest report: per-axis figures and the number of violations.
 ///
@@ -100,7 +286,8 @@ impl HirdlsStatus {
 /// let csv = c"dt,az,el,az_rate,el_rate\n1,1000,0,0,0\n1,1000,99000,0,0\n";
 /// assert_eq!(unsafe { hirdlsTableFromCsv(csv.as_ptr(), std::ptr::null(), &mut t, std::ptr::null_mut(), std::ptr::null_mut()) }, 0);
 /// let mut r = HirdlsReport::default();
-/// assert_eq!(unsafe { hirdlsPretest(t, &jm::hirdls::Config::example(), 0, &mut r) }, 0);
+/// let c = HirdlsConfig::from(jm::hirdls::Config::example());
+/// assert_eq!(unsafe { hirdlsPretest(t, &c, 0, &mut r) }, 0);
 /// assert!(r.n_violations > 0 && r.duration == 2.0); // el 99,000 is past its limit
 /// unsafe { hirdlsTableFree(t) };
 /// ```
@@ -110,9 +297,9 @@ pub struct HirdlsReport {
     /// Total duration of the table, s (the sum of its entries' `dt`).
     pub duration: f64,
     /// What azimuth does.
-    pub az: h::AxisReport,
+    pub az: HirdlsAxisReport,
     /// What elevation does.
-    pub el: h::AxisReport,
+    pub el: HirdlsAxisReport,
     /// How many limit violations the table has: one for each entry, axis
     /// and limit it passes (below `min`, above `max`, |rate| above
     /// `rate_max`, peak |acceleration| above `accel_max`); at most INT_MAX.
@@ -128,9 +315,10 @@ pub struct HirdlsReport {
 ///
 /// ```
 /// use jm::ffi::hirdls::*;
-/// let s = jm::hirdls::MirrorState { az: 4000.0, ..Default::default() };
+/// let s = HirdlsState { az: 4000.0, ..Default::default() };
 /// let mut p = HirdlsSafing::default();
-/// assert_eq!(unsafe { hirdlsSafeFromState(&jm::hirdls::Config::example(), &s, 0.0, 0, &mut p) }, 0);
+/// let c = HirdlsConfig::from(jm::hirdls::Config::example());
+/// assert_eq!(unsafe { hirdlsSafeFromState(&c, &s, 0.0, 0, &mut p) }, 0);
 /// // From rest: accelerate toward the safe angle 0, then brake, in two pieces.
 /// assert_eq!((p.az_n_pieces, p.estop), (2, 0));
 /// assert!(p.az_pieces[0].accel < 0.0 && p.az_pieces[1].accel > 0.0);
@@ -142,7 +330,7 @@ pub struct HirdlsSafing {
     /// in progress) the next half-interval boundary after it.
     pub start_time: f64,
     /// The mirror state at `start_time`, which safing starts from.
-    pub start: h::MirrorState,
+    pub start: HirdlsState,
     /// The plan's interval, s: two equal halves, the longer axis's
     /// (0 when already at rest at the safe angles).
     pub interval: f64,
@@ -206,9 +394,10 @@ pub struct HirdlsSafing {
 ///
 /// ```
 /// use jm::ffi::hirdls::*;
-/// let s = jm::hirdls::MirrorState { az: 4000.0, ..Default::default() };
+/// let s = HirdlsState { az: 4000.0, ..Default::default() };
 /// let mut p = HirdlsSafing::default();
-/// assert_eq!(unsafe { hirdlsSafeFromState(&jm::hirdls::Config::example(), &s, 0.0, 0, &mut p) }, 0);
+/// let c = HirdlsConfig::from(jm::hirdls::Config::example());
+/// assert_eq!(unsafe { hirdlsSafeFromState(&c, &s, 0.0, 0, &mut p) }, 0);
 /// let [a, b, _] = p.az_pieces; // equal halves of the interval
 /// assert!(a.duration == b.duration && a.duration * 2.0 == p.interval);
 /// ```
@@ -237,7 +426,8 @@ pub struct HirdlsPiece {
 /// let mut m = std::ptr::null_mut();
 /// assert_eq!(unsafe { hirdlsMotionNew(t, 0, &mut m) }, 0);
 /// let (mut e, mut stopped) = (HirdlsEStop::default(), 0);
-/// assert_eq!(unsafe { hirdlsEmergencyMonitor(m, &jm::hirdls::Config::example(), 100.0, &mut e, &mut stopped) }, 0);
+/// let c = HirdlsConfig::from(jm::hirdls::Config::example());
+/// assert_eq!(unsafe { hirdlsEmergencyMonitor(m, &c, 100.0, &mut e, &mut stopped) }, 0);
 /// assert_eq!((stopped, e.axis), (1, 0)); // azimuth set it off
 /// assert!(e.az_stop_angle <= 50_000.0);
 /// unsafe { hirdlsMotionFree(m); hirdlsTableFree(t) };
@@ -257,6 +447,158 @@ pub struct HirdlsEStop {
     pub el_stop_time: f64,
     /// Where elevation came to rest.
     pub el_stop_angle: f64,
+}
+
+/// The drives of one axis, from which `alpha_x` and `alpha_E` are derived.
+///
+/// The derivation is the HIRDLS memo's.
+///
+/// Torques and inertia are in the configuration's units, so that torque /
+/// inertia is an acceleration (for example N*m and N*m per urad/s^2,
+/// giving urad/s^2). The memo's derivation, made explicit:
+///
+/// - `alpha_x` (safing) is "determined by the
+///   maximum torque from the motor(s) (which may vary, depending on whether
+///   both of the elevation drives are operational), the restorative torque
+///   (for elevation), and the moment of inertia". Safing must be able to
+///   accelerate either way from anywhere in the travel, so the spring is
+///   taken at its strongest against the drives, at the limit farthest from
+///   `neutral`: `(working*torque - spring*max(|max - neutral|, |min -
+///   neutral|)) / inertia`.
+/// - `alpha_E` (e-stop) "includes the
+///   restorative torque", which near a limit points back toward `neutral`
+///   and helps the brake; the memo sets it "to the torque at some angle
+///   (say, at 3/4ths of the maximum excursion)", not at the limit. One
+///   constant serves both limits, so the side that gives the smaller value
+///   is taken: `(working*torque + spring*0.75*min(max - neutral, neutral -
+///   min)) / inertia`.
+///
+/// ```
+/// use jm::ffi::hirdls::HirdlsMotor;
+/// let m = jm::hirdls::Motor::from(HirdlsMotor { torque: 50.0, drives: 2, working: 1 });
+/// assert_eq!((m.drives, m.working), (2, 1));
+/// ```
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct HirdlsMotor {
+    /// Peak torque of one drive (positive).
+    pub torque: f64,
+    /// Number of drives on the axis.
+    pub drives: u32,
+    /// Number of them working, 1 to `drives` (the memo: elevation may run
+    /// on one of two).
+    pub working: u32,
+}
+
+// The conversions between the C structs and the Rust types, field by field.
+
+impl From<HirdlsState> for h::MirrorState {
+    fn from(s: HirdlsState) -> h::MirrorState {
+        let HirdlsState {
+            az,
+            el,
+            az_rate,
+            el_rate,
+        } = s;
+        h::MirrorState {
+            az,
+            el,
+            az_rate,
+            el_rate,
+        }
+    }
+}
+
+impl From<h::MirrorState> for HirdlsState {
+    fn from(s: h::MirrorState) -> HirdlsState {
+        let h::MirrorState {
+            az,
+            el,
+            az_rate,
+            el_rate,
+        } = s;
+        HirdlsState {
+            az,
+            el,
+            az_rate,
+            el_rate,
+        }
+    }
+}
+
+impl From<h::AxisState> for HirdlsAxisState {
+    fn from(s: h::AxisState) -> HirdlsAxisState {
+        let h::AxisState { angle, rate, accel } = s;
+        HirdlsAxisState { angle, rate, accel }
+    }
+}
+
+/// The same fields, in both directions.
+macro_rules! same_fields {
+    ($c:ident, $rust:path, $($f:ident),*) => {
+        impl From<$c> for $rust {
+            fn from(c: $c) -> $rust {
+                let $c { $($f),* } = c;
+                $rust { $($f),* }
+            }
+        }
+        impl From<$rust> for $c {
+            fn from(r: $rust) -> $c {
+                let $rust { $($f),* } = r;
+                $c { $($f),* }
+            }
+        }
+    };
+}
+
+same_fields!(
+    HirdlsAxisConfig,
+    h::AxisConfig,
+    min,
+    max,
+    rate_max,
+    accel_max,
+    inertia,
+    torque_constant,
+    resistance,
+    spring,
+    neutral,
+    safe,
+    safing_accel,
+    emergency_accel
+);
+same_fields!(HirdlsMotor, h::Motor, torque, drives, working);
+same_fields!(
+    HirdlsAxisReport,
+    h::AxisReport,
+    peak_accel,
+    peak_rate,
+    peak_rate_time,
+    min_angle,
+    min_angle_time,
+    max_angle,
+    max_angle_time,
+    avg_power
+);
+
+impl From<HirdlsConfig> for h::Config {
+    fn from(c: HirdlsConfig) -> h::Config {
+        h::Config {
+            initial: c.initial.into(),
+            az: c.az.into(),
+            el: c.el.into(),
+        }
+    }
+}
+
+impl From<h::Config> for HirdlsConfig {
+    fn from(c: h::Config) -> HirdlsConfig {
+        HirdlsConfig {
+            initial: c.initial.into(),
+            az: c.az.into(),
+            el: c.el.into(),
+        }
+    }
 }
 
 /// An opaque scan table: the state before entry 1 and the entries.
@@ -312,10 +654,12 @@ fn to_profile(p: c_int) -> Result<AccelProfile, HirdlsStatus> {
 ///
 /// # Safety
 /// `c` is NULL or valid.
-unsafe fn config(c: *const h::Config) -> Result<h::CheckedConfig, HirdlsStatus> {
-    // SAFETY: NULL or valid, per the contract.
+unsafe fn config(c: *const HirdlsConfig) -> Result<h::CheckedConfig, HirdlsStatus> {
+    // SAFETY: NULL (refused) or valid for reads, per the pointer contract.
     let c = unsafe { c.as_ref() }.ok_or(HirdlsStatus::hirdlsNullPointer)?;
-    c.check().map_err(|_| HirdlsStatus::hirdlsBadConfig)
+    h::Config::from(*c)
+        .check()
+        .map_err(|_| HirdlsStatus::hirdlsBadConfig)
 }
 
 /// A motion and its checked configuration.
@@ -324,9 +668,9 @@ unsafe fn config(c: *const h::Config) -> Result<h::CheckedConfig, HirdlsStatus> 
 /// `m` is NULL or a valid motion (which outlives `'a`); `cfg` NULL or valid.
 unsafe fn motion_config<'a>(
     m: *const HirdlsMotion,
-    cfg: *const h::Config,
+    cfg: *const HirdlsConfig,
 ) -> Result<(&'a h::Motion, h::CheckedConfig), HirdlsStatus> {
-    // SAFETY: NULL or valid, per the contract.
+    // SAFETY: NULL (refused) or valid for reads, per the pointer contract.
     let m = unsafe { m.as_ref() }.ok_or(HirdlsStatus::hirdlsNullPointer)?;
     // SAFETY: NULL or valid, per the contract.
     Ok((&m.0, unsafe { config(cfg) }?))
@@ -428,19 +772,19 @@ unsafe fn put<T>(out: *mut T, v: T) -> Result<(), HirdlsStatus> {
 #[no_mangle]
 pub unsafe extern "C" fn hirdlsTableFromCsv(
     csv: *const c_char,
-    initial: *const h::MirrorState,
+    initial: *const HirdlsState,
     out: *mut *mut HirdlsTable,
     line: *mut c_int,
     column: *mut c_int,
 ) -> c_int {
-    code(boundary(|| {
+    code(ffi_panic_boundary! {
         if csv.is_null() || out.is_null() {
             return Err(HirdlsStatus::hirdlsNullPointer);
         }
         // SAFETY: non-NULL and NUL-terminated, per the contract.
         let text = lossy(unsafe { CStr::from_ptr(csv) }.to_bytes())?;
-        // SAFETY: NULL or valid.
-        let init = unsafe { initial.as_ref() }.copied().unwrap_or_default();
+        // SAFETY: NULL or valid (the pointer contract).
+        let init = unsafe { initial.as_ref() }.map_or_else(h::MirrorState::default, |s| (*s).into());
         match h::ScanTable::from_csv(init, &text) {
             Ok(t) => {
                 // SAFETY: out is non-NULL (checked) and valid for writing.
@@ -466,7 +810,7 @@ pub unsafe extern "C" fn hirdlsTableFromCsv(
                 Err(HirdlsStatus::hirdlsCsvError)
             }
         }
-    }))
+    })
 }
 
 /// The number of entries of a table (0 for NULL).
@@ -483,12 +827,12 @@ pub unsafe extern "C" fn hirdlsTableFromCsv(
 /// ```
 #[no_mangle]
 pub unsafe extern "C" fn hirdlsTableLength(t: *const HirdlsTable) -> c_int {
-    boundary(|| {
+    ffi_panic_boundary! {
         // SAFETY: NULL or valid, per the contract.
         unsafe { t.as_ref() }.map_or(0, |t| {
             c_int::try_from(t.0.entries().len()).unwrap_or(c_int::MAX)
         })
-    })
+    }
 }
 
 /// Frees a table (NULL is ignored).
@@ -505,8 +849,10 @@ pub unsafe extern "C" fn hirdlsTableLength(t: *const HirdlsTable) -> c_int {
 /// ```
 #[no_mangle]
 pub unsafe extern "C" fn hirdlsTableFree(t: *mut HirdlsTable) {
-    // SAFETY: NULL or from Box::into_raw, freed once, per the contract.
-    boundary(|| unsafe { free_box(t) })
+    ffi_panic_boundary! {
+        // SAFETY: NULL or from Box::into_raw, freed once, per the contract.
+        unsafe { free_box(t) }
+    }
 }
 
 /// Interpolates a table with a profile (0 const, 1 sine bell, 2 versine); may be hirdlsOutOfMemory.
@@ -546,9 +892,8 @@ pub unsafe extern "C" fn hirdlsMotionNew(
     profile: c_int,
     out: *mut *mut HirdlsMotion,
 ) -> c_int {
-    code(boundary(|| {
-        // SAFETY: NULL or valid, per the contract.
-        let t = unsafe { t.as_ref() }.ok_or(HirdlsStatus::hirdlsNullPointer)?;
+    code(ffi_panic_boundary! {
+        let t = try_ref!(t, NULL);
         let p = to_profile(profile)?;
         let motion = h::Motion::try_new(&t.0, p).map_err(|_| HirdlsStatus::hirdlsOutOfMemory)?;
         let m = Box::into_raw(Box::new(HirdlsMotion(motion)));
@@ -557,7 +902,7 @@ pub unsafe extern "C" fn hirdlsMotionNew(
             // SAFETY: m came from Box::into_raw just above.
             drop(unsafe { Box::from_raw(m) });
         })
-    }))
+    })
 }
 
 /// The total duration of a motion (NaN for NULL).
@@ -574,10 +919,10 @@ pub unsafe extern "C" fn hirdlsMotionNew(
 /// ```
 #[no_mangle]
 pub unsafe extern "C" fn hirdlsMotionDuration(m: *const HirdlsMotion) -> f64 {
-    boundary(|| {
+    ffi_panic_boundary! {
         // SAFETY: NULL or valid, per the contract.
         unsafe { m.as_ref() }.map_or(f64::NAN, |m| m.0.duration())
-    })
+    }
 }
 
 /// One axis (0 az, 1 el) of a motion at time `t`.
@@ -601,7 +946,7 @@ pub unsafe extern "C" fn hirdlsMotionDuration(m: *const HirdlsMotion) -> f64 {
 /// assert_eq!(unsafe { hirdlsTableFromCsv(c"dt,az,el,az_rate,el_rate\n1,100,0,0,0\n".as_ptr(), std::ptr::null(), &mut t, std::ptr::null_mut(), std::ptr::null_mut()) }, 0);
 /// let mut m = std::ptr::null_mut();
 /// assert_eq!(unsafe { hirdlsMotionNew(t, 0, &mut m) }, 0);
-/// let mut s = jm::hirdls::AxisState::default();
+/// let mut s = HirdlsAxisState::default();
 /// assert_eq!(unsafe { hirdlsMotionEval(m, 0, 1.0, &mut s) }, 0);
 /// assert!((s.angle - 100.0).abs() < 1e-9);
 /// unsafe { hirdlsMotionFree(m); hirdlsTableFree(t) };
@@ -611,11 +956,10 @@ pub unsafe extern "C" fn hirdlsMotionEval(
     m: *const HirdlsMotion,
     axis: c_int,
     t: f64,
-    out: *mut h::AxisState,
+    out: *mut HirdlsAxisState,
 ) -> c_int {
-    code(boundary(|| {
-        // SAFETY: NULL or valid, per the contract.
-        let m = unsafe { m.as_ref() }.ok_or(HirdlsStatus::hirdlsNullPointer)?;
+    code(ffi_panic_boundary! {
+        let m = try_ref!(m, NULL);
         let axis = match axis {
             0 => MirrorAxis::Az,
             1 => MirrorAxis::El,
@@ -625,8 +969,8 @@ pub unsafe extern "C" fn hirdlsMotionEval(
             return Err(HirdlsStatus::hirdlsBadNumber);
         }
         // SAFETY: NULL or valid for writing.
-        unsafe { put(out, m.0.eval(axis, t)) }
-    }))
+        unsafe { put(out, m.0.eval(axis, t).into()) }
+    })
 }
 
 /// Frees a motion (NULL is ignored).
@@ -642,8 +986,10 @@ pub unsafe extern "C" fn hirdlsMotionEval(
 /// ```
 #[no_mangle]
 pub unsafe extern "C" fn hirdlsMotionFree(m: *mut HirdlsMotion) {
-    // SAFETY: NULL or from Box::into_raw, freed once, per the contract.
-    boundary(|| unsafe { free_box(m) })
+    ffi_panic_boundary! {
+        // SAFETY: NULL or from Box::into_raw, freed once, per the contract.
+        unsafe { free_box(m) }
+    }
 }
 
 /// The pretest report of a table under a configuration and profile; may be hirdlsOutOfMemory.
@@ -672,7 +1018,7 @@ pub unsafe extern "C" fn hirdlsMotionFree(m: *mut HirdlsMotion) {
 /// use jm::ffi::hirdls::*;
 /// let mut t = std::ptr::null_mut();
 /// assert_eq!(unsafe { hirdlsTableFromCsv(c"dt,az,el,az_rate,el_rate\n1,100,0,0,0\n".as_ptr(), std::ptr::null(), &mut t, std::ptr::null_mut(), std::ptr::null_mut()) }, 0);
-/// let c = jm::hirdls::Config::example();
+/// let c = HirdlsConfig::from(jm::hirdls::Config::example());
 /// let mut r = HirdlsReport::default();
 /// assert_eq!(unsafe { hirdlsPretest(t, &c, 0, &mut r) }, 0);
 /// assert_eq!(r.az.peak_accel, 400.0); // 4*100/1²
@@ -681,13 +1027,12 @@ pub unsafe extern "C" fn hirdlsMotionFree(m: *mut HirdlsMotion) {
 #[no_mangle]
 pub unsafe extern "C" fn hirdlsPretest(
     t: *const HirdlsTable,
-    cfg: *const h::Config,
+    cfg: *const HirdlsConfig,
     profile: c_int,
     out: *mut HirdlsReport,
 ) -> c_int {
-    code(boundary(|| {
-        // SAFETY: NULL or valid, per the contract.
-        let t = unsafe { t.as_ref() }.ok_or(HirdlsStatus::hirdlsNullPointer)?;
+    code(ffi_panic_boundary! {
+        let t = try_ref!(t, NULL);
         // SAFETY: NULL or valid.
         let c = unsafe { config(cfg) }?;
         let r = h::Report::new(&t.0, &c, to_profile(profile)?).map_err(|e| {
@@ -699,13 +1044,13 @@ pub unsafe extern "C" fn hirdlsPretest(
         })?;
         let rep = HirdlsReport {
             duration: r.duration,
-            az: r.az,
-            el: r.el,
+            az: r.az.into(),
+            el: r.el.into(),
             n_violations: c_int::try_from(r.violations.len()).unwrap_or(c_int::MAX),
         };
         // SAFETY: NULL or valid for writing.
         unsafe { put(out, rep) }
-    }))
+    })
 }
 
 /// Plans safing from a state at time `t0` (the command obeyed at once).
@@ -731,29 +1076,28 @@ pub unsafe extern "C" fn hirdlsPretest(
 ///
 /// ```
 /// use jm::ffi::hirdls::*;
-/// let c = jm::hirdls::Config::example();
-/// let s = jm::hirdls::MirrorState { az: 4000.0, ..Default::default() };
+/// let c = HirdlsConfig::from(jm::hirdls::Config::example());
+/// let s = HirdlsState { az: 4000.0, ..Default::default() };
 /// let mut p = HirdlsSafing::default();
 /// assert_eq!(unsafe { hirdlsSafeFromState(&c, &s, 0.0, 0, &mut p) }, 0);
 /// assert_eq!(p.az_case, 3);
 /// ```
 #[no_mangle]
 pub unsafe extern "C" fn hirdlsSafeFromState(
-    cfg: *const h::Config,
-    state: *const h::MirrorState,
+    cfg: *const HirdlsConfig,
+    state: *const HirdlsState,
     t0: f64,
     profile: c_int,
     out: *mut HirdlsSafing,
 ) -> c_int {
-    code(boundary(|| {
+    code(ffi_panic_boundary! {
         // SAFETY: NULL or valid, per the contract.
         let c = unsafe { config(cfg) }?;
-        // SAFETY: NULL or valid.
-        let s = *unsafe { state.as_ref() }.ok_or(HirdlsStatus::hirdlsNullPointer)?;
+        let s = *try_ref!(state, NULL);
         let p = to_profile(profile)?;
         // SAFETY: NULL or valid for writing.
-        unsafe { put_plan(out, h::SafingPlan::from_state(s, t0, &c, p)) }
-    }))
+        unsafe { put_plan(out, h::SafingPlan::from_state(s.into(), t0, &c, p)) }
+    })
 }
 
 /// Plans safing for a command at time `t` during a motion (alternative 2).
@@ -780,7 +1124,7 @@ pub unsafe extern "C" fn hirdlsSafeFromState(
 /// assert_eq!(unsafe { hirdlsTableFromCsv(c"dt,az,el,az_rate,el_rate\n1,100,0,0,0\n".as_ptr(), std::ptr::null(), &mut t, std::ptr::null_mut(), std::ptr::null_mut()) }, 0);
 /// let mut m = std::ptr::null_mut();
 /// assert_eq!(unsafe { hirdlsMotionNew(t, 0, &mut m) }, 0);
-/// let c = jm::hirdls::Config::example();
+/// let c = HirdlsConfig::from(jm::hirdls::Config::example());
 /// let mut p = HirdlsSafing::default();
 /// assert_eq!(unsafe { hirdlsSafeDuring(m, &c, 0.2, &mut p) }, 0);
 /// assert_eq!(p.start_time, 0.5);
@@ -789,16 +1133,16 @@ pub unsafe extern "C" fn hirdlsSafeFromState(
 #[no_mangle]
 pub unsafe extern "C" fn hirdlsSafeDuring(
     m: *const HirdlsMotion,
-    cfg: *const h::Config,
+    cfg: *const HirdlsConfig,
     t: f64,
     out: *mut HirdlsSafing,
 ) -> c_int {
-    code(boundary(|| {
+    code(ffi_panic_boundary! {
         // SAFETY: NULL or valid, per the contract.
         let (m, c) = unsafe { motion_config(m, cfg) }?;
         // SAFETY: NULL or valid for writing.
         unsafe { put_plan(out, h::SafingPlan::during(m, t, &c)) }
-    }))
+    })
 }
 
 /// Plans safing for a command at time `t` during a motion, by alternative.
@@ -827,7 +1171,7 @@ pub unsafe extern "C" fn hirdlsSafeDuring(
 /// assert_eq!(unsafe { hirdlsTableFromCsv(c"dt,az,el,az_rate,el_rate\n1,1000,0,0,0\n".as_ptr(), std::ptr::null(), &mut t, std::ptr::null_mut(), std::ptr::null_mut()) }, 0);
 /// let mut m = std::ptr::null_mut();
 /// assert_eq!(unsafe { hirdlsMotionNew(t, 0, &mut m) }, 0);
-/// let c = jm::hirdls::Config::example();
+/// let c = HirdlsConfig::from(jm::hirdls::Config::example());
 /// let mut p = HirdlsSafing::default();
 /// assert_eq!(unsafe { hirdlsSafeWhen(m, &c, 0.2, 3, 5000.0, &mut p) }, 0);
 /// assert_eq!(p.start_time, 0.2); // |accel| 4000 is not above 5000
@@ -837,13 +1181,13 @@ pub unsafe extern "C" fn hirdlsSafeDuring(
 #[no_mangle]
 pub unsafe extern "C" fn hirdlsSafeWhen(
     m: *const HirdlsMotion,
-    cfg: *const h::Config,
+    cfg: *const HirdlsConfig,
     t: f64,
     alternative: c_int,
     threshold: f64,
     out: *mut HirdlsSafing,
 ) -> c_int {
-    code(boundary(|| {
+    code(ffi_panic_boundary! {
         // SAFETY: NULL or valid, per the contract.
         let (m, c) = unsafe { motion_config(m, cfg) }?;
         let start = match alternative {
@@ -854,7 +1198,7 @@ pub unsafe extern "C" fn hirdlsSafeWhen(
         };
         // SAFETY: NULL or valid for writing.
         unsafe { put_plan(out, h::SafingPlan::when(m, t, &c, start)) }
-    }))
+    })
 }
 
 /// Derives an axis's safing and emergency accelerations from its drives.
@@ -879,33 +1223,30 @@ pub unsafe extern "C" fn hirdlsSafeWhen(
 ///
 /// ```
 /// use jm::ffi::hirdls::*;
-/// use jm::hirdls::{AxisConfig, Motor};
-/// let mut a = AxisConfig { inertia: 0.25, ..AxisConfig::example() };
-/// let m = Motor { torque: 25_000.0, drives: 2, working: 1 };
+/// let mut a = HirdlsAxisConfig { inertia: 0.25, ..jm::hirdls::AxisConfig::example().into() };
+/// let m = HirdlsMotor { torque: 25_000.0, drives: 2, working: 1 };
 /// assert_eq!(unsafe { hirdlsAxisWithMotor(&a, &m, &mut a) }, 0);
 /// assert_eq!(a.safing_accel, 100_000.0);
 /// ```
 #[no_mangle]
 pub unsafe extern "C" fn hirdlsAxisWithMotor(
-    axis: *const h::AxisConfig,
-    motor: *const h::Motor,
-    out: *mut h::AxisConfig,
+    axis: *const HirdlsAxisConfig,
+    motor: *const HirdlsMotor,
+    out: *mut HirdlsAxisConfig,
 ) -> c_int {
-    code(boundary(|| {
-        // SAFETY: NULL or valid, per the contract.
-        let a = *unsafe { axis.as_ref() }.ok_or(HirdlsStatus::hirdlsNullPointer)?;
-        // SAFETY: NULL or valid.
-        let m = *unsafe { motor.as_ref() }.ok_or(HirdlsStatus::hirdlsNullPointer)?;
+    code(ffi_panic_boundary! {
+        let a = *try_ref!(axis, NULL);
+        let m = *try_ref!(motor, NULL);
         if out.is_null() {
             return Err(HirdlsStatus::hirdlsNullPointer);
         }
-        let derived = a
-            .with_motor(&m)
+        let derived = h::AxisConfig::from(a)
+            .with_motor(&m.into())
             .map_err(|_| HirdlsStatus::hirdlsBadConfig)?;
         // SAFETY: NULL or valid for writing (it may alias `axis`, which was
         // copied out above).
-        unsafe { put(out, derived) }
-    }))
+        unsafe { put(out, HirdlsAxisConfig::from(derived)) }
+    })
 }
 
 fn estop(s: &h::EStop) -> HirdlsEStop {
@@ -935,7 +1276,7 @@ fn safing(p: &h::SafingPlan) -> HirdlsSafing {
     let (el_n_pieces, el_pieces) = pieces(&p.el.pieces);
     HirdlsSafing {
         start_time: p.start_time,
-        start: p.start,
+        start: p.start.into(),
         interval: p.interval,
         az_case: c_int::from(p.az.case),
         el_case: c_int::from(p.el.case),
@@ -997,7 +1338,7 @@ fn safing(p: &h::SafingPlan) -> HirdlsSafing {
 /// assert_eq!(unsafe { hirdlsTableFromCsv(c"dt,az,el,az_rate,el_rate\n1,100,0,0,0\n".as_ptr(), std::ptr::null(), &mut t, std::ptr::null_mut(), std::ptr::null_mut()) }, 0);
 /// let mut m = std::ptr::null_mut();
 /// assert_eq!(unsafe { hirdlsMotionNew(t, 0, &mut m) }, 0);
-/// let c = jm::hirdls::Config::example();
+/// let c = HirdlsConfig::from(jm::hirdls::Config::example());
 /// let (mut e, mut stopped) = (HirdlsEStop::default(), -1);
 /// assert_eq!(unsafe { hirdlsEmergencyMonitor(m, &c, 100.0, &mut e, &mut stopped) }, 0);
 /// assert_eq!(stopped, 0);
@@ -1006,12 +1347,12 @@ fn safing(p: &h::SafingPlan) -> HirdlsSafing {
 #[no_mangle]
 pub unsafe extern "C" fn hirdlsEmergencyMonitor(
     m: *const HirdlsMotion,
-    cfg: *const h::Config,
+    cfg: *const HirdlsConfig,
     rate_hz: f64,
     out: *mut HirdlsEStop,
     stopped: *mut c_int,
 ) -> c_int {
-    code(boundary(|| {
+    code(ffi_panic_boundary! {
         // SAFETY: NULL or valid, per the contract.
         let (m, c) = unsafe { motion_config(m, cfg) }?;
         if !(rate_hz > 0. && rate_hz.is_finite()) {
@@ -1029,7 +1370,7 @@ pub unsafe extern "C" fn hirdlsEmergencyMonitor(
             *out = stop.as_ref().map_or(HirdlsEStop::default(), estop);
         }
         Ok(())
-    }))
+    })
 }
 
 /// The message for a status code (a static string; unknown codes too).
@@ -1047,12 +1388,12 @@ pub unsafe extern "C" fn hirdlsEmergencyMonitor(
 /// ```
 #[no_mangle]
 pub extern "C" fn hirdlsStrError(status: c_int) -> *const c_char {
-    boundary(|| {
+    ffi_panic_boundary! {
         usize::try_from(status)
             .ok()
             .and_then(|i| HirdlsStatus::ALL.get(i))
             .map_or(c"unknown HIRDLS status".as_ptr(), |s| s.message().as_ptr())
-    })
+    }
 }
 
 #[cfg(test)]

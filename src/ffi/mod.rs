@@ -1,15 +1,51 @@
 //! The drop-in C ABI of the 1999 jm package (`jmInclude.h`, `-ljm`).
 //!
-//! Every function here only checks its arguments, converts them and delegates
-//! to the safe core; the numbers are the core's, bit for bit. Each body runs
-//! inside the one panic boundary (`boundary`): a panic becomes `jmFailed`, never an
-//! unwind into C. Enum arguments arrive as plain `int`s ([`ModeArg`],
-//! [`FunctArg`], [`Status`]) and are converted with `TryFrom`, so any value
-//! gives a documented code.
+//! Every function here only checks its pointers, converts its arguments and
+//! delegates to the safe core: the memo's checks and their order are the
+//! core's (`problem::Checks`, which the Rust API runs too), the numbers are
+//! the core's, bit for bit, and each code is the core error's
+//! [`Error::code`] for the entry point. Only the codes no Rust input can
+//! cause come from here: a NULL pointer, an allocation only this layer
+//! makes, an enum argument out of range. Each body is one
+//! `ffi_panic_boundary!` (`boundary.rs`): a panic becomes `jmFailed` (or the
+//! function's failure value), never an unwind into C. Enum arguments arrive
+//! as plain `int`s ([`ModeArg`], [`FunctArg`], [`Status`]) and are converted
+//! with `TryFrom`, so any value gives a documented code.
+//!
+//! # Safety: the pointer contract
+//!
+//! Every pointer argument of every function of the C ABI (here, in
+//! `hirdls` and in `shaper`) must satisfy this; each function's own
+//! `# Safety` adds only how many elements its arrays hold.
+//!
+//! - It is NULL, or valid for what the function does through it (reads an
+//!   input, writes an output) for the whole call: allocated, properly
+//!   aligned for its type, and initialised where it is read. A NULL is
+//!   reported with the function's documented code (or skipped, where the
+//!   function says so), never dereferenced.
+//! - An array said to hold `n` values is valid for `n` of them; an output
+//!   array is writable for its `n`.
+//! - No output overlaps an input or another output, except where the
+//!   function says it may.
+//! - A `struct jmPS *` is NULL, or a struct the library made and has not
+//!   freed, or one the caller filled in whose non-NULL columns hold `n_T`
+//!   doubles each (and, to be freed by `jmFreeTrajectory`, came from
+//!   `malloc` with the struct itself). A HIRDLS handle is NULL or one the
+//!   library made and has not freed.
+//! - A string is NULL or NUL-terminated (a `jmPrintTrajectory` label may
+//!   instead hold 40 readable bytes).
+//! - No struct, handle or array is written by another thread during the
+//!   call. The library keeps no global state: calls on different data may
+//!   run at once, and one struct may be read by several at once.
+//! - Nothing is kept after the call: the library holds no pointer argument
+//!   once it returns, except the structs and handles it hands out, which
+//!   the caller owns and frees with the function named for them.
 //!
 //! Choices where the memo is silent (documented in the README too):
-//! - the arguments are checked in this order: `nAxes`, `mode`, `funct`, the
-//!   pointers, then the numbers in the memo's order;
+//! - the arguments are checked in this order: `nAxes`, the arrays, axis
+//!   0's numbers, `mode`, the pointers, the time, `funct`, then the later
+//!   axes as they are reached (the memo's order, `problem::Checks`, with
+//!   this layer's own checks in the gaps it leaves);
 //! - a NULL input array is `jm?NAxesError` (it holds no axes), a NULL
 //!   `timeInterval` is `jm?BadTError`, a NULL `pTS` is `jm?TSAlocError`;
 //! - on an error `*pTS` is left as it was;
@@ -26,7 +62,7 @@
 // the doc comments, where rustdoc would read them as links.
 #![allow(rustdoc::broken_intra_doc_links)]
 
-mod boundary;
+pub(crate) mod boundary;
 /// The HIRDLS C API, which has its own header (`include/hirdls.h`).
 ///
 /// cbindgen:ignore
@@ -38,27 +74,21 @@ pub mod hirdls;
 pub mod shaper;
 mod types;
 
-use boundary::boundary;
+use boundary::{ffi_panic_boundary, try_mut, try_ref};
 pub use types::{
     jmCalc, jmErrorCodes, jmFunct, jmPS, FunctArg, ModeArg, Status, JM_MAX_ERROR_MSG_LENGTH,
     JM_VERSION_MAJOR, JM_VERSION_MINOR, JM_VERSION_PATCH, MAXNAXES, PI,
 };
 use types::{AlocMode, PublicMode};
 
-use crate::pipeline::{Built, Sink, Spec};
+use crate::pipeline::{Built, Column, Sink, Spec};
+use crate::problem::{Checks, Timing};
 use crate::search::SearchRule;
-use crate::{Error, Family, Move, Posicast, Profile, Timing};
+use crate::{Code, Entry, Error, Move, Posicast, Profile};
 use std::ffi::CStr;
 use std::mem::MaybeUninit;
 use std::os::raw::{c_char, c_int};
 use std::ptr;
-
-pub(crate) fn status(r: Result<(), Error>) -> Status {
-    match r {
-        Ok(()) => Status::OK,
-        Err(e) => e.into(),
-    }
-}
 
 /// The per-axis input arrays of the two generators.
 pub(crate) struct Inputs {
@@ -154,94 +184,67 @@ impl Inputs {
     }
 }
 
-/// The shared body of `jmCalcTrajectory` and `jmPosicastTrajectory`.
+/// The shared body of `jmCalcTrajectory`, `jmPosicastTrajectory` and
+/// `jmShapedTrajectory` (`entry`): the memo's checks (`problem::Checks`)
+/// with this layer's own in their gaps, then the core's data path.
 ///
 /// # Safety
 /// As for those functions.
-/// Inlined into both: built in place, `Inputs` stays in registers (a
+/// Inlined into each: built in place, `Inputs` stays in registers (a
 /// by-value copy read the caller's 8-byte stack arguments with 16-byte
 /// loads, a store-forwarding stall on every call).
 #[inline(always)]
 pub(crate) unsafe fn generate(
-    family: Family,
+    entry: Entry,
     (mode, funct): (ModeArg, FunctArg),
     (dt, n_axes, tf): (f64, c_int, f64),
     inputs: Inputs,
     (time_interval, p_ts): (*mut f64, *mut *mut jmPS),
     shapers: &[Option<crate::shaper::Shaper>],
-) -> Result<(), Error> {
-    // The memo's order (§2.1 E1–E10, §3.1 E21–E30): the axis count, then
-    // axis 0's numbers, then the mode, then (for a given time) the time,
-    // then the profile; later axes are checked by the core as it reaches
-    // them. `family` is the entry point's.
-    let n = usize::try_from(n_axes)
-        .ok()
-        .filter(|n| (1..=MAXNAXES).contains(n))
-        .ok_or(family.n_axes())?;
+) -> Result<(), Code> {
+    let code = |e: Error| e.code(entry);
+    let checks = Checks {
+        entry,
+        tyler_c: funct.0 == jmFunct::jmTylerC as c_int,
+        dt,
+        tf,
+    };
+    // A negative count is no count from 1 to MAXNAXES either.
+    let n = usize::try_from(n_axes).unwrap_or(usize::MAX);
+    checks.axis_count(n).map_err(code)?;
     if inputs.any_null() {
-        return Err(family.n_axes());
+        return Err(entry.family().n_axes());
     }
-    // SAFETY: no array is NULL, and the caller guarantees nAxes >= 1
-    // readable doubles in each.
+    // SAFETY: no array is NULL, and each holds nAxes >= 1 readable doubles
+    // (the pointer contract).
     let m0 = &unsafe { inputs.read(0) };
-    let tyler_c = funct.0 == jmFunct::jmTylerC as c_int;
-    // Good values (the usual case) pass all of axis 0's checks at once;
-    // only otherwise do they run one by one, to give the memo's first fault.
-    let ok0 = crate::problem::inputs_ok(tyler_c, dt, tf, m0);
-    if !ok0 {
-        crate::problem::early_checks(family, tyler_c, dt, m0)?;
-    }
-    // Posicast with P = 0 on one axis is jmCalcTrajectory's (Step 22), with
-    // its codes from here on; with several axes the mode is checked first.
-    let period0 = m0.posicast.map_or(0., |p| p.period);
-    // (jmShapedTrajectory has no Posicast arrays: nothing is handed over.)
-    let shaped0 = shapers.first().is_some_and(Option::is_some);
-    let handed_over =
-        family == Family::Posicast && inputs.posicast.is_some() && n == 1 && period0 == 0.;
-    let top = if handed_over { Family::Calc } else { family };
-    if !ok0 && (family == Family::Calc || handed_over) {
-        crate::problem::af_nonzero(tyler_c, tf, m0)?;
-    }
-    if !ok0 {
-        crate::problem::finite_in_domain(dt, tf, m0)?;
-    }
+    let axis0 = checks.axis0(n, m0);
+    axis0.before_mode().map_err(code)?;
+    // The mode and the output pointers, in the family the checks give them
+    // (found only on a fault: the usual call skips it).
     let mode = PublicMode::try_from(mode).map_err(|()| {
         if n == 1 {
-            top.unrec_mode1()
+            axis0.family().unrec_mode1()
         } else {
-            top.unrec_mode2()
+            axis0.family().unrec_mode2()
         }
     })?;
-    if time_interval.is_null() {
-        return Err(top.bad_t());
-    }
+    let time_interval = try_mut!(time_interval, Err(axis0.family().bad_t()));
     if p_ts.is_null() {
-        return Err(top.ts_aloc());
+        return Err(axis0.family().ts_aloc());
     }
-    let late0 = if period0 > 0. || shaped0 {
-        Family::Posicast
-    } else {
-        Family::Calc
+    let timing = match mode {
+        PublicMode::SpecifyTime => Timing::Fixed(*time_interval),
+        PublicMode::Fastest | PublicMode::FastestTime => Timing::Fastest,
     };
-    if !ok0 && family == Family::Posicast && !handed_over && period0 == 0. {
-        // Several axes, axis 0 without Posicast: its jmCalcTrajectory call
-        // checks af before the time.
-        crate::problem::af_nonzero(tyler_c, tf, m0)?;
-    }
-    if mode == PublicMode::SpecifyTime {
-        // SAFETY: time_interval is non-NULL (checked above).
-        let t = unsafe { *time_interval };
-        crate::problem::steps(late0, t, dt)?;
-    }
-    if !ok0 && family == Family::Posicast && period0 > 0. {
-        // Posicast's inner jmCalcTrajectory checks af after the time.
-        crate::problem::af_nonzero(tyler_c, tf, m0)?;
-    }
-    let profile = Profile::try_from(funct)?;
+    let shaper0 = shapers.first().is_some_and(Option::is_some);
+    axis0.after_mode(timing, shaper0).map_err(code)?;
+    let profile = Profile::try_from(funct).map_err(code)?;
     let mut storage = [const { MaybeUninit::<Move>::uninit() }; MAXNAXES];
     // SAFETY: as for axis 0 above, with nAxes doubles in each array.
     let moves = unsafe { inputs.read_into(n, &mut storage) };
     let spec = Spec {
+        entry,
         profile,
         dt,
         tf,
@@ -250,31 +253,21 @@ pub(crate) unsafe fn generate(
         axis0_checked: true,
         shapers,
     };
-    let timing = match mode {
-        PublicMode::FastestTime => {
-            let t = spec.fastest_time()?;
-            // SAFETY: both pointers were checked non-NULL above and point to
-            // caller-owned storage.
-            unsafe {
-                *time_interval = t;
-                *p_ts = ptr::null_mut();
-            }
-            return Ok(());
-        }
-        PublicMode::Fastest => Timing::Fastest,
-        // SAFETY: time_interval is non-NULL (checked above).
-        PublicMode::SpecifyTime => Timing::Fixed(unsafe { *time_interval }),
-    };
-    let mut sink = MallocSink::default();
-    let built = spec.generate_into(timing, &mut sink)?;
-    let ps = sink.into_struct(&built, family)?;
-    // SAFETY: both pointers were checked non-NULL above.
-    unsafe {
-        if mode == PublicMode::Fastest {
-            *time_interval = built.t_total;
-        }
-        *p_ts = ps;
+    if mode == PublicMode::FastestTime {
+        *time_interval = spec.fastest_time().map_err(code)?;
+        // SAFETY: p_ts was checked non-NULL above and is valid for writing
+        // (the pointer contract).
+        unsafe { *p_ts = ptr::null_mut() };
+        return Ok(());
     }
+    let mut sink = MallocSink::default();
+    let built = spec.generate_into(timing, &mut sink).map_err(code)?;
+    let ps = sink.into_struct(&built, entry)?;
+    if mode == PublicMode::Fastest {
+        *time_interval = built.t_total;
+    }
+    // SAFETY: p_ts was checked non-NULL above and is valid for writing.
+    unsafe { *p_ts = ps };
     Ok(())
 }
 
@@ -295,16 +288,13 @@ impl Default for MallocSink {
 }
 
 impl Sink for MallocSink {
-    fn columns(&mut self, n: usize, family: Family) -> Result<[&mut [f64]; 3], Error> {
+    fn columns(&mut self, n: usize) -> Result<[&mut [f64]; 3], Column> {
         if self.axes >= MAXNAXES || n > isize::MAX as usize / std::mem::size_of::<f64>() {
-            return Err(family.p_aloc());
+            return Err(Column::P);
         }
         let slot = &mut self.cols[self.axes];
         self.axes += 1;
-        for (col, err) in slot
-            .iter_mut()
-            .zip([family.p_aloc(), family.v_aloc(), family.a_aloc()])
-        {
+        for (col, err) in slot.iter_mut().zip([Column::P, Column::V, Column::A]) {
             // SAFETY: calloc has no preconditions; it checks n*8 for overflow
             // and zeroes the doubles.
             *col = unsafe { libc::calloc(n.max(1), std::mem::size_of::<f64>()) }.cast::<f64>();
@@ -319,12 +309,13 @@ impl Sink for MallocSink {
 }
 
 impl MallocSink {
-    /// A `calloc`'d `struct jmPS` that takes over the columns.
-    fn into_struct(mut self, b: &Built, family: Family) -> Result<*mut jmPS, Error> {
+    /// A `calloc`'d `struct jmPS` that takes over the columns; no memory
+    /// for it is the entry point's `…TSAlocError`.
+    fn into_struct(mut self, b: &Built, entry: Entry) -> Result<*mut jmPS, Code> {
         // SAFETY: calloc has no preconditions.
         let ps = unsafe { libc::calloc(1, std::mem::size_of::<jmPS>()) }.cast::<jmPS>();
         if ps.is_null() {
-            return Err(family.ts_aloc());
+            return Err(entry.family().ts_aloc());
         }
         let s = jmPS::from_built(b, &mut self.cols);
         // SAFETY: ps is a fresh, suitably aligned allocation of one jmPS.
@@ -419,9 +410,9 @@ unsafe fn release(ps: *mut jmPS, n: usize) {
 ///   error.
 ///
 /// # Safety
-/// Each array must hold `nAxes` readable doubles (or be NULL, which is an
-/// error); `timeInterval` and `pTS` must be NULL or valid for writing.
-/// Free the result with `jmFreeTrajectory`.
+/// The pointer contract: each array holds `nAxes` doubles (a NULL one is
+/// an error); `timeInterval` and `pTS` are written. Free the result with
+/// `jmFreeTrajectory`.
 ///
 /// ```
 /// use jm::ffi::*;
@@ -456,21 +447,14 @@ pub unsafe extern "C" fn jmCalcTrajectory(
     timeInterval: *mut f64,
     pTS: *mut *mut jmPS,
 ) -> Status {
-    boundary(|| {
+    ffi_panic_boundary! {
         let inputs = Inputs::new([p0, v0, pf, vf, af, v_max, a_max], None);
         let out = (timeInterval, pTS);
         // SAFETY: forwarded from this function's contract.
-        status(unsafe {
-            generate(
-                Family::Calc,
-                (mode, funct),
-                (dt, nAxes, tf),
-                inputs,
-                out,
-                &[],
-            )
+        Status::from(unsafe {
+            generate(Entry::Calc, (mode, funct), (dt, nAxes, tf), inputs, out, &[])
         })
-    })
+    }
 }
 
 /// Computes a Posicast vibration-cancelling trajectory (memo sec. 3.1).
@@ -508,7 +492,8 @@ pub unsafe extern "C" fn jmCalcTrajectory(
 ///   codes; with one axis and `P[0] = 0` so do the mode and pointer faults.
 ///
 /// # Safety
-/// As `jmCalcTrajectory`; `P` and `zeta` also hold `nAxes` doubles.
+/// The pointer contract, as `jmCalcTrajectory`; `P` and `zeta` also hold
+/// `nAxes` doubles.
 ///
 /// ```
 /// use jm::ffi::*;
@@ -544,21 +529,14 @@ pub unsafe extern "C" fn jmPosicastTrajectory(
     timeInterval: *mut f64,
     pTS: *mut *mut jmPS,
 ) -> Status {
-    boundary(|| {
+    ffi_panic_boundary! {
         let inputs = Inputs::new([p0, v0, pf, vf, af, v_max, a_max], Some((P, zeta)));
         let out = (timeInterval, pTS);
         // SAFETY: forwarded from this function's contract.
-        status(unsafe {
-            generate(
-                Family::Posicast,
-                (mode, funct),
-                (dt, nAxes, tf),
-                inputs,
-                out,
-                &[],
-            )
+        Status::from(unsafe {
+            generate(Entry::Posicast, (mode, funct), (dt, nAxes, tf), inputs, out, &[])
         })
-    })
+    }
 }
 
 /// Returns the key header values of a trajectory (memo sec. 2.2).
@@ -575,8 +553,8 @@ pub unsafe extern "C" fn jmPosicastTrajectory(
 /// written then).
 ///
 /// # Safety
-/// `pTS` must be NULL or a valid struct; each output pointer must be NULL
-/// (not written) or valid for writing.
+/// The pointer contract: `pTS` is read; each output pointer is NULL (not
+/// written) or written.
 ///
 /// ```
 /// use jm::ffi::*;
@@ -592,12 +570,10 @@ pub unsafe extern "C" fn jmHeadTrajectory(
     t_first: *mut f64,
     dt: *mut f64,
 ) -> Status {
-    boundary(|| {
-        // SAFETY: pTS is NULL or valid, per the contract.
-        let Some(s) = (unsafe { pTS.as_ref() }) else {
-            return Error::HTSNullError.into();
-        };
-        // SAFETY: each output is NULL (skipped) or valid for writing.
+    ffi_panic_boundary! {
+        let s = try_ref!(pTS, Code::HTSNullError);
+        // SAFETY: each output is NULL (skipped) or valid for writing (the
+        // pointer contract).
         unsafe {
             if let Some(o) = nAxes.as_mut() {
                 *o = s.nAxes;
@@ -613,7 +589,7 @@ pub unsafe extern "C" fn jmHeadTrajectory(
             }
         }
         Status::OK
-    })
+    }
 }
 
 /// Evaluates every axis at time t, with extrapolation (memo sec. 2.2).
@@ -637,8 +613,8 @@ pub unsafe extern "C" fn jmHeadTrajectory(
 /// (extrapolated too far). Nothing is written on an error.
 ///
 /// # Safety
-/// `pTS` must be NULL or a valid struct whose non-NULL columns hold `n_T`
-/// doubles; `p`, `v`, `a` must be NULL or hold `nAxes` writable doubles.
+/// The pointer contract: `pTS` is read, its non-NULL columns hold `n_T`
+/// doubles; `p`, `v`, `a` hold `nAxes` doubles each, written.
 ///
 /// ```
 /// use jm::ffi::*;
@@ -660,34 +636,31 @@ pub unsafe extern "C" fn jmEvalTrajectory(
     v: *mut f64,
     a: *mut f64,
 ) -> Status {
-    boundary(|| {
-        // SAFETY: pTS is NULL or valid, per the contract.
-        let Some(s) = (unsafe { pTS.as_ref() }) else {
-            return Error::ETSNullError.into();
-        };
-        status((|| {
+    ffi_panic_boundary! {
+        let s = try_ref!(pTS, Code::ETSNullError);
+        let code = |e: Error| e.code(Entry::Eval);
+        Status::from((|| {
             let n = s.axis_count()?;
             if p.is_null() || v.is_null() || a.is_null() {
-                return Err(Error::EPNullError);
+                return Err(Code::EPNullError);
             }
-            if crate::problem::zero_if_finite(t) != 0. {
-                return Err(Error::PEvalError);
-            }
+            let t = crate::table::eval_time(t).map_err(code)?;
             // Every axis shares t_first, dt and n_T: locate once.
-            // SAFETY: columns hold n_T doubles, per the contract.
+            // SAFETY: columns hold n_T doubles (the pointer contract).
             let place = unsafe { s.table(0) }?.locate(t);
             let mut out = [crate::table::Pva::default(); crate::problem::MAX_AXES];
             for (i, o) in out.iter_mut().enumerate().take(n) {
-                // SAFETY: columns hold n_T doubles, per the contract.
+                // SAFETY: columns hold n_T doubles (the pointer contract).
                 *o = unsafe { s.table(i) }?.at(place);
             }
             // Extrapolated far enough, the motion leaves the doubles: no
             // value is written then.
-            if !out[..n].iter().all(crate::table::Pva::is_finite) {
-                return Err(Error::PEvalError);
+            for o in &out[..n] {
+                o.representable(t).map_err(code)?;
             }
             for (i, e) in out[..n].iter().enumerate() {
-                // SAFETY: outputs are non-NULL (checked) and hold nAxes doubles.
+                // SAFETY: outputs are non-NULL (checked) and hold nAxes
+                // doubles (the pointer contract).
                 unsafe {
                     *p.add(i) = e.p;
                     *v.add(i) = e.v;
@@ -696,7 +669,7 @@ pub unsafe extern "C" fn jmEvalTrajectory(
             }
             Ok(())
         })())
-    })
+    }
 }
 
 /// Frees a trajectory and sets *pTS to NULL (memo sec. 2.2).
@@ -713,8 +686,9 @@ pub unsafe extern "C" fn jmEvalTrajectory(
 /// `MAXNAXES`. On an error nothing is freed and `*pTS` is left as it was.
 ///
 /// # Safety
-/// `pTS` must be NULL or valid; `*pTS` must be NULL or a struct made by this
-/// library (or one whose non-NULL columns and itself came from `malloc`).
+/// The pointer contract: `*pTS` is NULL or a struct made by this library
+/// (or one whose non-NULL columns and itself came from `malloc`), not used
+/// afterwards.
 ///
 /// ```
 /// use jm::ffi::*;
@@ -726,25 +700,19 @@ pub unsafe extern "C" fn jmEvalTrajectory(
 /// ```
 #[no_mangle]
 pub unsafe extern "C" fn jmFreeTrajectory(pTS: *mut *mut jmPS) -> Status {
-    boundary(|| {
-        // SAFETY: pTS is NULL or valid, per the contract.
-        let Some(slot) = (unsafe { pTS.as_mut() }) else {
-            return Error::FTSNullError.into();
-        };
-        // SAFETY: *pTS is NULL or a valid struct.
-        let Some(s) = (unsafe { slot.as_ref() }) else {
-            return Error::FTSNullError.into();
-        };
+    ffi_panic_boundary! {
+        let slot = try_mut!(pTS, Code::FTSNullError);
+        let s = try_ref!(*slot, Code::FTSNullError);
         // 0 is a struct fresh from jmAlocTrajectory: it has no columns.
         let Some(n) = usize::try_from(s.nAxes).ok().filter(|n| *n <= MAXNAXES) else {
-            return Error::FNAxesError.into();
+            return Code::FNAxesError.into();
         };
         // SAFETY: the struct is ours per the contract, and is dropped from the
         // caller's pointer right after.
         unsafe { release(*slot, n) };
         *slot = ptr::null_mut();
         Status::OK
-    })
+    }
 }
 
 /// Prints a trajectory through the caller's FILE * (memo sec. 2.3).
@@ -771,8 +739,8 @@ pub unsafe extern "C" fn jmFreeTrajectory(pTS: *mut *mut jmPS) -> Status {
 /// written.
 ///
 /// # Safety
-/// `fp` must be NULL or an open stream; `pPS` as for `jmEvalTrajectory`;
-/// `string` must be NULL or NUL-terminated (at most 40 bytes are read).
+/// The pointer contract: `fp` is NULL or an open stream; `pPS` as for
+/// `jmEvalTrajectory`; at most 40 bytes of `string` are read.
 ///
 /// ```
 /// use jm::ffi::*;
@@ -788,12 +756,9 @@ pub unsafe extern "C" fn jmPrintTrajectory(
     string: *mut c_char,
     k_rows: c_int,
 ) -> Status {
-    boundary(|| {
-        // SAFETY: pPS is NULL or valid, per the contract.
-        let Some(s) = (unsafe { pPS.as_ref() }) else {
-            return Error::ETSNullError.into();
-        };
-        status((|| {
+    ffi_panic_boundary! {
+        let s = try_ref!(pPS, Code::ETSNullError);
+        Status::from((|| {
             let n = s.axis_count()?;
             let mut axes = Vec::with_capacity(n);
             for i in 0..n {
@@ -804,16 +769,16 @@ pub unsafe extern "C" fn jmPrintTrajectory(
             // SAFETY: string is NULL or NUL-terminated; at most 40 bytes read.
             let label = unsafe { label(string) };
             if fp.is_null() {
-                return Err(Error::Failed);
+                return Err(Code::Failed);
             }
             // Streamed through a 64 KiB buffer: constant memory for any
             // table size; a failed write is jmFailed.
             let mut out = std::io::BufWriter::with_capacity(1 << 16, CFile(fp));
             crate::print::write(&mut out, &label, &header, &axes, k_rows)
                 .and_then(|()| std::io::Write::flush(&mut out))
-                .map_err(|_| Error::Failed)
+                .map_err(|_| Code::Failed)
         })())
-    })
+    }
 }
 
 /// A C stream as a [`std::io::Write`]: `fwrite` each buffer; a short
@@ -880,7 +845,7 @@ unsafe fn label(s: *const c_char) -> String {
 /// ```
 #[no_mangle]
 pub extern "C" fn jmVersion() -> *const c_char {
-    boundary(|| {
+    ffi_panic_boundary! {
         const V: &std::ffi::CStr = match std::ffi::CStr::from_bytes_with_nul(
             concat!(env!("CARGO_PKG_VERSION"), "\0").as_bytes(),
         ) {
@@ -888,7 +853,7 @@ pub extern "C" fn jmVersion() -> *const c_char {
             Err(_) => c"",
         };
         V.as_ptr()
-    })
+    }
 }
 
 /// Copies the message for an error code into string (memo appendix A).
@@ -903,8 +868,8 @@ pub extern "C" fn jmVersion() -> *const c_char {
 /// written then).
 ///
 /// # Safety
-/// `string` must be NULL (then `jmFailed` is returned) or hold
-/// `JM_MAX_ERROR_MSG_LENGTH` writable bytes.
+/// The pointer contract: `string` holds `JM_MAX_ERROR_MSG_LENGTH` bytes,
+/// written.
 ///
 /// ```
 /// use jm::ffi::*;
@@ -917,11 +882,11 @@ pub extern "C" fn jmVersion() -> *const c_char {
 /// cbindgen:ptrs-as-arrays=[[string;]]
 #[no_mangle]
 pub unsafe extern "C" fn jmStrError(error: Status, string: *mut c_char) -> Status {
-    boundary(|| {
+    ffi_panic_boundary! {
         if string.is_null() {
-            return Error::Failed.into();
+            return Code::Failed.into();
         }
-        let msg = Error::describe(error.0);
+        let msg = Code::describe(error.0);
         let bytes = &msg.as_bytes()[..msg.len().min(JM_MAX_ERROR_MSG_LENGTH - 1)];
         // SAFETY: string holds JM_MAX_ERROR_MSG_LENGTH bytes; we write at most
         // that many, the NUL included.
@@ -930,7 +895,7 @@ pub unsafe extern "C" fn jmStrError(error: Status, string: *mut c_char) -> Statu
             *string.add(bytes.len()) = 0;
         }
         Status::OK
-    })
+    }
 }
 
 /// Prints "string: message" for an error code on stderr, like perror.
@@ -941,7 +906,7 @@ pub unsafe extern "C" fn jmStrError(error: Status, string: *mut c_char) -> Statu
 /// `jmNoError` (a failed write is not reported).
 ///
 /// # Safety
-/// `string` must be NULL or NUL-terminated.
+/// The pointer contract: `string` is NULL or NUL-terminated.
 ///
 /// ```
 /// use jm::ffi::*;
@@ -951,8 +916,8 @@ pub unsafe extern "C" fn jmStrError(error: Status, string: *mut c_char) -> Statu
 /// cbindgen:ptrs-as-arrays=[[string;]]
 #[no_mangle]
 pub unsafe extern "C" fn jmPerror(error: Status, string: *mut c_char) -> Status {
-    boundary(|| {
-        let msg = Error::describe(error.0);
+    ffi_panic_boundary! {
+        let msg = Code::describe(error.0);
         let prefix = if string.is_null() {
             String::new()
         } else {
@@ -972,7 +937,7 @@ pub unsafe extern "C" fn jmPerror(error: Status, string: *mut c_char) -> Status 
         // the process; line is a valid buffer.
         unsafe { libc::fwrite(line.as_ptr().cast(), 1, line.len(), c_stderr()) };
         Status::OK
-    })
+    }
 }
 
 /// C's `stderr` stream.
@@ -1011,8 +976,8 @@ unsafe fn c_stderr() -> *mut libc::FILE {
 /// Nothing is written on an error.
 ///
 /// # Safety
-/// `pTS` must be NULL or valid; with `jmInitOnly`, `*pTS` must be NULL or a
-/// writable struct (its old columns are not freed).
+/// The pointer contract; with `jmInitOnly`, `*pTS` is NULL or a struct,
+/// written (its old columns are not freed).
 ///
 /// ```
 /// use jm::ffi::*;
@@ -1025,21 +990,18 @@ unsafe fn c_stderr() -> *mut libc::FILE {
 /// ```
 #[no_mangle]
 pub unsafe extern "C" fn jmAlocTrajectory(pTS: *mut *mut jmPS, mode: ModeArg) -> Status {
-    boundary(|| {
+    ffi_panic_boundary! {
         let mode = match AlocMode::try_from(mode) {
             Ok(m) => m,
             Err(e) => return e.into(),
         };
-        // SAFETY: pTS is NULL or valid, per the contract.
-        let Some(slot) = (unsafe { pTS.as_mut() }) else {
-            return Error::APSAlocError.into();
-        };
+        let slot = try_mut!(pTS, Code::APSAlocError);
         match mode {
             AlocMode::AlocAndInit => {
                 // SAFETY: calloc has no preconditions.
                 let ps = unsafe { libc::calloc(1, std::mem::size_of::<jmPS>()) }.cast::<jmPS>();
                 if ps.is_null() {
-                    return Error::APSAlocError.into();
+                    return Code::APSAlocError.into();
                 }
                 // SAFETY: a fresh allocation of one jmPS.
                 unsafe { ps.write(jmPS::EMPTY) };
@@ -1047,14 +1009,14 @@ pub unsafe extern "C" fn jmAlocTrajectory(pTS: *mut *mut jmPS, mode: ModeArg) ->
             }
             AlocMode::InitOnly => {
                 if slot.is_null() {
-                    return Error::APSAlocError.into();
+                    return Code::APSAlocError.into();
                 }
                 // SAFETY: *pTS is a writable struct, per the contract.
                 unsafe { slot.write(jmPS::EMPTY) };
             }
         }
         Status::OK
-    })
+    }
 }
 
 #[cfg(test)]
@@ -1088,7 +1050,7 @@ mod header {
     }
 
     /// The header's `enum jmErrorCodes` lists exactly the codes of
-    /// `crate::Error`, in order (the numbers' one source of truth).
+    /// `crate::Code`, in order (the numbers' one source of truth).
     #[test]
     fn header_error_codes_match_the_error_type() {
         let h = include_str!("../../include/jmInclude.h");
@@ -1100,7 +1062,7 @@ mod header {
             .map(|l| l.trim().trim_end_matches(',').trim_end_matches(" = 0"))
             .filter(|l| !l.is_empty())
             .collect();
-        let expect: Vec<&str> = crate::Error::ALL.iter().map(|e| e.c_name()).collect();
+        let expect: Vec<&str> = crate::Code::ALL.iter().map(|e| e.c_name()).collect();
         assert_eq!(names, expect);
     }
 }

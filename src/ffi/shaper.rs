@@ -3,11 +3,11 @@
 //! stays the 1999 one. It checks and reads the shaper arrays, then runs
 //! the same body as `jmCalcTrajectory` and returns the same `struct jmPS`.
 
-use super::boundary::boundary;
+use super::boundary::ffi_panic_boundary;
 use super::types::{jmPS, FunctArg, ModeArg, Status, MAXNAXES};
-use super::{generate, status, Inputs};
-use crate::error::{Error, Family};
+use super::{generate, Inputs};
 use crate::shaper::{Design, Mode, Shaper, DEFAULT_VTOL};
+use crate::{Code, Entry};
 use std::os::raw::c_int;
 
 /// The most modes one axis may cancel (its shapers are convolved).
@@ -58,27 +58,28 @@ pub enum jmShaperId {
 
 /// A shaper id as it arrives (any `int`); out of range is
 /// `jmpUnrecShapeError`.
-fn design(id: c_int, vtol: f64) -> Result<Design, Error> {
+fn design(id: c_int, vtol: f64) -> Result<Design, Code> {
     usize::try_from(id)
         .ok()
         .and_then(|i| Design::ALL.get(i).copied())
         .map(|d| d.with_vtol(vtol))
-        .ok_or(Error::PUnrecShapeError)
+        .ok_or(Code::PUnrecShapeError)
 }
 
-/// Each axis's shaper from the C arrays.
+/// Each axis's shaper from the C arrays (their conversion is this layer's:
+/// the Rust API takes shapers as a type, so their codes are C-only).
 ///
 /// # Safety
-/// `n_modes` holds `n` ints; `shaper`, `period`, `zeta` hold the sum of
-/// them (or are NULL when it is 0).
+/// The pointer contract; `n_modes` holds `n` ints; `shaper`, `period`,
+/// `zeta` hold the sum of them (or are NULL when it is 0).
 unsafe fn shapers(
     n: usize,
     n_modes: *const c_int,
     (shaper, period, zeta): (*const c_int, *const f64, *const f64),
     vtol: f64,
-) -> Result<Vec<Option<Shaper>>, Error> {
+) -> Result<Vec<Option<Shaper>>, Code> {
     if n_modes.is_null() {
-        return Err(Error::PNAxesError);
+        return Err(Code::PNAxesError);
     }
     // SAFETY: n_modes holds n ints, per the contract.
     let counts = unsafe { std::slice::from_raw_parts(n_modes, n) };
@@ -86,14 +87,14 @@ unsafe fn shapers(
         .iter()
         .map(|&k| usize::try_from(k).ok().filter(|k| *k <= JM_MAX_MODES))
         .collect::<Option<_>>()
-        .ok_or(Error::PUnrecShapeError)?;
+        .ok_or(Code::PUnrecShapeError)?;
     let total: usize = counts.iter().sum();
     if total > 0 && (shaper.is_null() || period.is_null() || zeta.is_null()) {
-        return Err(Error::PNAxesError);
+        return Err(Code::PNAxesError);
     }
     let vtol = if vtol == 0. { DEFAULT_VTOL } else { vtol };
     if !(vtol > 0. && vtol < 1.) {
-        return Err(Error::Failed);
+        return Err(Code::Failed);
     }
     let mut next = 0;
     counts
@@ -105,13 +106,12 @@ unsafe fn shapers(
                 let (id, p, z) = unsafe { (*shaper.add(j), *period.add(j), *zeta.add(j)) };
                 let d = design(id, vtol)?;
                 if !(p > 0. && p.is_finite()) {
-                    return Err(Error::PNegP0Error);
+                    return Err(Code::PNegP0Error);
                 }
                 if !(0. ..1.).contains(&z) {
-                    return Err(Error::PNegZetaError);
+                    return Err(Code::PNegZetaError);
                 }
-                let s =
-                    Shaper::design(d, Mode { period: p, zeta: z }).map_err(|_| Error::Failed)?;
+                let s = Shaper::design(d, Mode { period: p, zeta: z }).map_err(|_| Code::Failed)?;
                 out = Some(match out {
                     Some(o) => o.convolve(&s),
                     None => s,
@@ -151,8 +151,9 @@ unsafe fn shapers(
 /// `vtol` outside 0..1 or where no design exists at that damping.
 ///
 /// # Safety
-/// As `jmCalcTrajectory`; `nModes` holds `nAxes` ints and `shaper`,
-/// `period`, `zeta` hold `sum(nModes)` values each (NULL if that is 0).
+/// As `jmCalcTrajectory` (the pointer contract); `nModes` holds `nAxes`
+/// ints and `shaper`, `period`, `zeta` hold `sum(nModes)` values each (NULL
+/// if that is 0).
 ///
 /// ```
 /// use jm::ffi::{shaper::*, *};
@@ -195,10 +196,10 @@ pub unsafe extern "C" fn jmShapedTrajectory(
     timeInterval: *mut f64,
     pTS: *mut *mut jmPS,
 ) -> Status {
-    boundary(|| {
+    ffi_panic_boundary! {
         let n = match usize::try_from(nAxes) {
             Ok(n) if (1..=MAXNAXES).contains(&n) => n,
-            _ => return Error::PNAxesError.into(),
+            _ => return Code::PNAxesError.into(),
         };
         let arrays = (shaper.cast_const(), period.cast_const(), zeta.cast_const());
         // SAFETY: forwarded from this function's contract.
@@ -208,17 +209,53 @@ pub unsafe extern "C" fn jmShapedTrajectory(
         };
         let inputs = Inputs::new([p0, v0, pf, vf, af, v_max, a_max], None);
         let out = (timeInterval, pTS);
-        let family = Family::Posicast;
         // SAFETY: forwarded from this function's contract.
-        status(unsafe {
-            generate(
-                family,
-                (mode, funct),
-                (dt, nAxes, tf),
-                inputs,
-                out,
-                &shapers,
-            )
+        Status::from(unsafe {
+            generate(Entry::Shaped, (mode, funct), (dt, nAxes, tf), inputs, out, &shapers)
         })
-    })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::types::{jmCalc, jmErrorCodes};
+    use super::*;
+
+    /// Every code is the entry point's family, `jmp…`, as documented: axis
+    /// 1's too, and with no axis shaped (`nModes` all 0).
+    #[test]
+    fn every_axis_has_posicast_codes() {
+        let (mut p0, mut v0, mut pf, mut vf, mut af) =
+            ([0.0; 2], [0.0; 2], [1.0; 2], [0.0; 2], [0.0; 2]);
+        let (mut v_max, mut a_max, mut t) = ([0.67, 0.0], [0.2; 2], 0.0);
+        let mut n_modes = [0, 0];
+        let mut ps = std::ptr::null_mut();
+        // SAFETY: every array holds 2 values; no modes, so the shaper
+        // arrays may be NULL; t and ps are valid outputs.
+        let s = unsafe {
+            jmShapedTrajectory(
+                ModeArg(jmCalc::jmFastest as i32),
+                FunctArg(0),
+                0.1,
+                2,
+                p0.as_mut_ptr(),
+                v0.as_mut_ptr(),
+                pf.as_mut_ptr(),
+                vf.as_mut_ptr(),
+                af.as_mut_ptr(),
+                0.0,
+                v_max.as_mut_ptr(),
+                a_max.as_mut_ptr(),
+                n_modes.as_mut_ptr(),
+                std::ptr::null_mut(),
+                std::ptr::null_mut(),
+                std::ptr::null_mut(),
+                0.0,
+                &mut t,
+                &mut ps,
+            )
+        };
+        assert_eq!(s, Status(jmErrorCodes::jmpNegVmaxError as i32));
+        assert!(ps.is_null());
+    }
 }

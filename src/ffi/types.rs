@@ -1,10 +1,10 @@
 //! The C types of `jmInclude.h`: the three enums, `struct jmPS`, and the
 //! integer wrappers through which enum arguments arrive.
 
-use crate::error::Error;
 use crate::header::{AxisHeader, Header};
 use crate::pipeline::Built;
 use crate::table::{Ends, Grid, TableRef};
+use crate::Code;
 use std::os::raw::c_int;
 use std::ptr;
 
@@ -111,10 +111,11 @@ pub enum jmCalc {
 /// `f` `jmFreeTrajectory`, `h` `jmHeadTrajectory`, `a`
 /// `jmAlocTrajectory`. Should an internal error occur (none is expected),
 /// a function returns `jmFailed`. The numbers and messages are defined
-/// once, in the library's error type, and a test holds this list to it.
+/// once, in the library's legacy codes (`jm::Code`), and a test holds this
+/// list to them.
 ///
 /// ```
-/// assert_eq!(jm::ffi::jmErrorCodes::jmaUnrecModeError as i32, jm::Error::AUnrecModeError.code());
+/// assert_eq!(jm::ffi::jmErrorCodes::jmaUnrecModeError as i32, jm::Code::AUnrecModeError.number());
 /// ```
 #[repr(C)]
 #[allow(
@@ -283,15 +284,25 @@ pub struct FunctArg(pub c_int);
 /// An `enum jmErrorCodes` value, as returned or received: any `int`.
 ///
 /// ```
-/// assert_eq!(jm::ffi::Status::from(jm::Error::Failed), jm::ffi::Status(1));
+/// assert_eq!(jm::ffi::Status::from(jm::Code::Failed), jm::ffi::Status(1));
 /// ```
 #[repr(transparent)]
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct Status(pub c_int);
 
-impl From<crate::Error> for Status {
-    fn from(e: crate::Error) -> Status {
-        Status(e.code())
+impl From<Code> for Status {
+    fn from(c: Code) -> Status {
+        Status(c.number())
+    }
+}
+
+impl From<Result<(), Code>> for Status {
+    /// `jmNoError`, or the code.
+    fn from(r: Result<(), Code>) -> Status {
+        match r {
+            Ok(()) => Status::OK,
+            Err(c) => c.into(),
+        }
     }
 }
 
@@ -334,13 +345,13 @@ pub(crate) enum AlocMode {
 }
 
 impl TryFrom<ModeArg> for AlocMode {
-    type Error = crate::Error;
+    type Error = Code;
 
-    fn try_from(m: ModeArg) -> Result<Self, crate::Error> {
+    fn try_from(m: ModeArg) -> Result<Self, Code> {
         match m.0 {
             5 => Ok(AlocMode::AlocAndInit),
             6 => Ok(AlocMode::InitOnly),
-            _ => Err(crate::Error::AUnrecModeError),
+            _ => Err(Code::AUnrecModeError),
         }
     }
 }
@@ -384,14 +395,14 @@ impl jmPS {
     /// The axis count of a struct whose header can be read: 1 to
     /// `MAXNAXES` axes (else `jmfNAxesError`), at least one segment, a
     /// positive finite `dt` and a finite `t_first` (else `jmePNullError`).
-    pub(crate) fn axis_count(&self) -> Result<usize, Error> {
+    pub(crate) fn axis_count(&self) -> Result<usize, Code> {
         let n = usize::try_from(self.nAxes)
             .ok()
             .filter(|n| (1..=MAXNAXES).contains(n))
-            .ok_or(Error::FNAxesError)?;
+            .ok_or(Code::FNAxesError)?;
         let finite = |x: f64| crate::problem::zero_if_finite(x) == 0.;
         if self.n_T < 1 || !(self.dt > 0. && finite(self.dt)) || !finite(self.t_first) {
-            return Err(Error::EPNullError);
+            return Err(Code::EPNullError);
         }
         Ok(n)
     }
@@ -429,11 +440,11 @@ impl jmPS {
     ///
     /// # Safety
     /// Non-NULL columns hold `n_T` readable doubles for as long as `'a`.
-    pub(crate) unsafe fn table(&self, i: usize) -> Result<TableRef<'_>, Error> {
+    pub(crate) unsafe fn table(&self, i: usize) -> Result<TableRef<'_>, Code> {
         let n = self.n_T as usize;
         let (p, v, a) = (self.pP[i], self.pV[i], self.pA[i]);
         if p.is_null() || v.is_null() || a.is_null() {
-            return Err(Error::EPNullError);
+            return Err(Code::EPNullError);
         }
         // SAFETY: non-NULL columns of n_T doubles, per the contract.
         let (p, v, a) = unsafe {
@@ -447,7 +458,7 @@ impl jmPS {
             t_first: self.t_first,
             dt: self.dt,
         };
-        TableRef::new(grid, Ends::from(&self.axis_header(i)), p, v, a).ok_or(Error::EPNullError)
+        TableRef::new(grid, Ends::from(&self.axis_header(i)), p, v, a).ok_or(Code::EPNullError)
     }
 }
 
@@ -492,16 +503,11 @@ mod tests {
                 Ok(e as i32)
             );
         }
-        assert_eq!(
-            crate::Profile::try_from(FunctArg(5)),
-            Err(crate::Error::CFunctEnumError)
-        );
+        let bad = crate::Profile::try_from(FunctArg(5)).unwrap_err();
+        assert_eq!(bad.code(crate::Entry::Calc), Code::CFunctEnumError);
         for v in [3, 4, 5, 6, -1, 7, i32::MAX] {
             assert!(PublicMode::try_from(ModeArg(v)).is_err(), "{v}");
         }
-        assert_eq!(
-            AlocMode::try_from(ModeArg(0)),
-            Err(crate::Error::AUnrecModeError)
-        );
+        assert_eq!(AlocMode::try_from(ModeArg(0)), Err(Code::AUnrecModeError));
     }
 }

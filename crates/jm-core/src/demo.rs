@@ -10,7 +10,7 @@
 //!
 //! Layer 5 (the tools): uses the public API and [`crate::print`].
 
-use crate::error::Error;
+use crate::error::{Code, Entry, Error};
 use crate::print::fmt_g;
 use crate::problem::Move;
 use crate::profile::Profile;
@@ -85,8 +85,14 @@ pub fn generator() -> Generator {
         .axes(inputs())
 }
 
-fn status<W: Write>(out: &mut W, call: &str, e: Error) -> io::Result<()> {
-    writeln!(out, "{call}() status: {e}")
+/// The demonstration's status line: the `jmStrError` text of `code`.
+fn status<W: Write>(out: &mut W, call: &str, code: Code) -> io::Result<()> {
+    writeln!(out, "{call}() status: {code}")
+}
+
+/// The status line of a failed call through `entry`.
+fn failed<W: Write>(out: &mut W, call: &str, entry: Entry, e: Error) -> io::Result<()> {
+    status(out, call, e.code(entry))
 }
 
 /// Writes the demonstration's output.
@@ -100,15 +106,15 @@ fn status<W: Write>(out: &mut W, call: &str, e: Error) -> io::Result<()> {
 pub fn write<W: Write>(out: &mut W) -> io::Result<()> {
     let traj = match generator().fastest() {
         Ok(t) => t,
-        Err(e) => return status(out, "jmCalcTrajectory", e),
+        Err(e) => return failed(out, "jmCalcTrajectory", Entry::Calc, e),
     };
-    status(out, "jmCalcTrajectory", Error::NoError)?;
-    status(out, "jmHeadTrajectory", Error::NoError)?;
+    status(out, "jmCalcTrajectory", Code::NoError)?;
+    status(out, "jmHeadTrajectory", Code::NoError)?;
     let pva = match traj.eval(T_E) {
         Ok(p) => p,
-        Err(e) => return status(out, "jmEvalTrajectory", e),
+        Err(e) => return failed(out, "jmEvalTrajectory", Entry::Eval, e),
     };
-    status(out, "jmEvalTrajectory", Error::NoError)?;
+    status(out, "jmEvalTrajectory", Code::NoError)?;
     let h = traj.header();
     writeln!(
         out,
@@ -124,7 +130,7 @@ pub fn write<W: Write>(out: &mut W) -> io::Result<()> {
     )?;
     let n_rows = (1.0 / DT) as i32; // one row a second, as in the memo
     traj.print(out, "jmDemoProgram output", -n_rows)?;
-    status(out, "jmPrintTrajectory", Error::NoError)?;
+    status(out, "jmPrintTrajectory", Code::NoError)?;
     drop(traj);
-    status(out, "jmFreeTrajectory", Error::NoError)
+    status(out, "jmFreeTrajectory", Code::NoError)
 }

@@ -60,7 +60,7 @@ pub mod json;
 pub mod pipeline;
 pub mod trajectory;
 
-pub use error::{Error, Family};
+pub use error::{Code, Entry, Error, ErrorKind, Family};
 pub use posicast::Posicast;
 pub use profile::Profile;
 pub use solve::Solution;

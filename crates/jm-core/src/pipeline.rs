@@ -7,12 +7,11 @@
 //! Not part of the Rust API: hidden from the docs, public only so the C
 //! layer (a crate of its own) can build its tables in place.
 
-use crate::error::{Error, Family};
+use crate::error::{Entry, Error, ErrorKind, Field};
 use crate::header::{AxisHeader, Header};
 use crate::output::shaped::{Shaped, ShapedBy};
 use crate::posicast::{Posicast, Problem, Shaping};
-use crate::problem::in_domain;
-use crate::problem::{axis_count, entry_family, late_family, steps, validate, validate_axis};
+use crate::problem::{in_domain, runs_shaped, steps, Checks};
 use crate::problem::{Move, MAX_AXES};
 use crate::profile::{Const, Profile};
 use crate::search::{self, SearchRule};
@@ -20,19 +19,7 @@ use crate::shaper::Shaper;
 use crate::solve::{target, Solution};
 use crate::table::{fit_into, Columns};
 
-/// How long the motion takes.
-///
-/// ```
-/// assert_ne!(jm_core::Timing::Fastest, jm_core::Timing::Fixed(6.4));
-/// ```
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub enum Timing {
-    /// The smallest whole multiple of `dt` that every axis can make
-    /// (`jmFastest`).
-    Fastest,
-    /// A given total time, a whole multiple of `dt` (`jmSpecifyTime`).
-    Fixed(f64),
-}
+pub use crate::problem::Timing;
 
 /// The Posicast problem of axis `m`.
 pub(crate) fn problem<'a>(
@@ -91,9 +78,7 @@ fn shaped_fastest(
             shaper.duration() + dt,
         ))
     };
-    search::steps_in(dt, Family::Posicast, rule, None, horizon, |t| {
-        shaping.feasible(t)
-    })
+    search::steps_in(dt, rule, None, horizon, |t| shaping.feasible(t))
 }
 
 /// [`axis_fastest`] of an axis with Posicast.
@@ -116,7 +101,7 @@ fn posicast_fastest(
             pc.lead(dt) + pc.period,
         ))
     };
-    search::steps_in(dt, Family::Posicast, rule, known, horizon, trial)
+    search::steps_in(dt, rule, known, horizon, trial)
 }
 
 /// [`axis_fastest`] of a plain axis (no shaper, no Posicast) of profile `P`.
@@ -129,7 +114,7 @@ fn plain_fastest<const P: i32>(dt: f64, tf: f64, rule: SearchRule, m: &Move) -> 
     let scratch = &mut None;
     let known = crate::closed::plain_feasible(profile, m, tf, scratch);
     let superset = || crate::closed::accelerated_windows(profile, m, tf);
-    search::steps_in(dt, Family::Calc, rule, known, superset, trial)
+    search::steps_in(dt, rule, known, superset, trial)
 }
 
 /// `[0, horizon]` where the horizon is finite.
@@ -170,19 +155,42 @@ fn axis_trial(
 }
 
 /// A shaper's impulses in the numeric domain ([`in_domain`]), else
-/// [`Error::Failed`] (a period near `DOMAIN_MAX` gives times past it).
+/// [`ErrorKind::OutOfDomain`] (a period near `DOMAIN_MAX` gives times past
+/// it).
 fn shaper_in_domain(shaper: Option<&Shaper>) -> Result<(), Error> {
-    match shaper {
-        Some(s)
-            if !s
-                .times()
-                .iter()
-                .chain(s.amplitudes())
-                .all(|&x| in_domain(x)) =>
-        {
-            Err(Error::Failed)
-        }
-        _ => Ok(()),
+    let Some(s) = shaper else { return Ok(()) };
+    match s
+        .times()
+        .iter()
+        .chain(s.amplitudes())
+        .find(|&&x| !in_domain(x))
+    {
+        Some(&x) => Err(Error::of(ErrorKind::OutOfDomain, Field::Shaper, x)),
+        None => Ok(()),
+    }
+}
+
+/// A table column: which one could not be had ([`Sink::columns`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[doc(hidden)]
+pub enum Column {
+    /// Positions.
+    P,
+    /// Velocities.
+    V,
+    /// Accelerations.
+    A,
+}
+
+impl Column {
+    /// [`ErrorKind::Alloc`] of this column, of `n` segments.
+    fn error(self, n: usize) -> Error {
+        let field = match self {
+            Column::P => Field::P,
+            Column::V => Field::V,
+            Column::A => Field::A,
+        };
+        Error::of(ErrorKind::Alloc, field, n as f64)
     }
 }
 
@@ -190,20 +198,21 @@ fn shaper_in_domain(shaper: Option<&Shaper>) -> Result<(), Error> {
 /// `malloc`'d columns for the C ABI (so C gets one copy, built in place).
 #[doc(hidden)]
 pub trait Sink {
-    /// Three zeroed columns of `n` doubles for the next axis; allocation
-    /// failure is the family's P/V/A allocation code.
-    fn columns(&mut self, n: usize, family: Family) -> Result<[&mut [f64]; 3], Error>;
+    /// Three zeroed columns of `n` doubles for the next axis; `Err` names
+    /// the column that could not be had.
+    fn columns(&mut self, n: usize) -> Result<[&mut [f64]; 3], Column>;
 }
 
 pub(crate) struct VecSink(pub(crate) Vec<Columns>);
 
 impl Sink for VecSink {
-    fn columns(&mut self, n: usize, family: Family) -> Result<[&mut [f64]; 3], Error> {
-        self.0.try_reserve(1).map_err(|_| family.p_aloc())?;
+    fn columns(&mut self, n: usize) -> Result<[&mut [f64]; 3], Column> {
+        let column = |which, c| crate::table::column(n, which).map_err(|_| c);
+        self.0.try_reserve(1).map_err(|_| Column::P)?;
         self.0.push(Columns {
-            p: crate::table::column(n, family.p_aloc())?,
-            v: crate::table::column(n, family.v_aloc())?,
-            a: crate::table::column(n, family.a_aloc())?,
+            p: column(Field::P, Column::P)?,
+            v: column(Field::V, Column::V)?,
+            a: column(Field::A, Column::A)?,
         });
         let c = self.0.last_mut().expect("just pushed");
         Ok([&mut c.p, &mut c.v, &mut c.a])
@@ -216,13 +225,17 @@ impl Sink for VecSink {
 #[derive(Debug, Clone, Copy)]
 #[doc(hidden)]
 pub struct Spec<'a> {
+    /// The entry point (its checks' order and codes: [`Checks`]).
+    pub entry: Entry,
     pub profile: Profile,
     pub dt: f64,
     pub tf: f64,
     pub rule: SearchRule,
     pub axes: &'a [Move],
-    /// Axis 0 has been checked already ([`validate_axis`]; the C layer
-    /// checks it in the memo's order before the mode): not again.
+    /// The axis count and axis 0's checks
+    /// ([`crate::problem::Axis0::before_mode`] and `after_mode`) have been
+    /// made already: the C layer makes them in the memo's order around its
+    /// own arguments' checks.
     pub axis0_checked: bool,
     /// The shaper of each axis that has one ([`Generator::shaped`]; the C
     /// ABI passes none).
@@ -266,7 +279,7 @@ impl AxisHeaders {
     };
 
     /// Appends `a`; the callers have checked the axis count
-    /// ([`axis_count`]), so there is always room.
+    /// ([`Checks::axis_count`]), so there is always room.
     fn push(&mut self, a: AxisHeader) {
         if let Some(slot) = self.h.get_mut(self.len) {
             *slot = a;
@@ -288,33 +301,52 @@ impl Spec<'_> {
         self.shapers.get(i).and_then(Option::as_ref)
     }
 
-    /// The entry point whose codes the input checks give: `jmp…` once any
-    /// axis carries Posicast parameters (the C `jmPosicastTrajectory` gives
-    /// every axis some).
-    fn entry(&self) -> Family {
-        if self.shapers.iter().any(Option::is_some) {
-            Family::Posicast
-        } else {
-            entry_family(self.axes)
-        }
+    /// Whether axis `i` runs shaped (a shaper, or Posicast with a period
+    /// above 0), which gives its later faults Posicast's codes.
+    fn shaped(&self, i: usize) -> bool {
+        runs_shaped(&self.axes[i], self.shaper(i).is_some())
     }
 
-    /// The codes of axis `i`'s later faults: Posicast's for a shaped axis.
-    fn late(&self, i: usize) -> Family {
-        if self.shaper(i).is_some() {
-            Family::Posicast
-        } else {
-            late_family(&self.axes[i])
-        }
+    /// The memo's checks of this request.
+    fn checks(&self) -> Checks {
+        Checks::new(self.entry, self.profile, self.dt, self.tf)
     }
 
-    /// `jmTrial` over every axis: validates, then the memo's trial per axis.
+    /// The axis count and axis 0's checks for `timing`, unless the caller
+    /// has made them.
+    #[inline(always)]
+    fn head(&self, timing: Timing) -> Result<(), Error> {
+        if self.axis0_checked {
+            return Ok(());
+        }
+        let (c, n) = (self.checks(), self.axes.len());
+        c.axis_count(n)?;
+        let axis0 = c.axis0(n, &self.axes[0]);
+        axis0.before_mode()?;
+        axis0.after_mode(timing, self.shaper(0).is_some())
+    }
+
+    /// An error met on axis `i`, as reported: about that axis, with the
+    /// codes of its run ([`Error::code`]).
+    fn on(&self, i: usize) -> impl Fn(Error) -> Error + '_ {
+        move |e| e.on_axis(i).when_shaped(self.shaped(i))
+    }
+
+    /// `jmTrial` over every axis: checks every input ([`Checks::first_fault`]),
+    /// then the memo's trial per axis.
     pub(crate) fn trial(&self, t_total: f64) -> Result<bool, Error> {
-        validate(self.entry(), self.profile, self.dt, self.tf, self.axes)?;
+        if let Some(e) =
+            self.checks()
+                .first_fault(Timing::Fastest, self.axes, self.shaper(0).is_some())
+        {
+            return Err(e);
+        }
         for (i, m) in self.axes.iter().enumerate() {
             let shaper = self.shaper(i);
-            shaper_in_domain(shaper)?;
-            if !axis_trial(self.profile, self.dt, self.tf, (m, shaper), t_total)? {
+            let feasible = shaper_in_domain(shaper)
+                .and_then(|()| axis_trial(self.profile, self.dt, self.tf, (m, shaper), t_total))
+                .map_err(self.on(i))?;
+            if !feasible {
                 return Ok(false);
             }
         }
@@ -324,27 +356,33 @@ impl Spec<'_> {
     /// `jmFastestTime`: checks and searches axis by axis; allocates nothing.
     #[doc(hidden)]
     pub fn fastest_time(&self) -> Result<f64, Error> {
-        if let [_] = self.axes {
+        if let [m] = self.axes {
             // The usual call: its one axis (a valid count), without the
             // slowest-axis loop.
-            return self.axis_time(0, || self.entry());
+            if !self.axis0_checked {
+                let c = self.checks();
+                let axis0 = c.axis0(1, m);
+                axis0.before_mode()?;
+                axis0.after_mode(Timing::Fastest, self.shaper(0).is_some())?;
+            }
+            return self.axis_time(0);
         }
-        let entry = self.entry();
-        axis_count(entry, self.axes)?;
-        Ok(self.fastest_of(entry)?.0)
+        self.head(Timing::Fastest)?;
+        Ok(self.fastest_of()?.0)
     }
 
-    /// Axis `i`'s fastest time, after its checks (axis 0's only if the
-    /// caller has not made them), which give the codes of `entry`'s family
-    /// (found only if they run).
+    /// Axis `i`'s fastest time, after its checks (axis 0's are
+    /// [`Spec::head`]'s).
     #[inline(always)]
-    fn axis_time(&self, i: usize, entry: impl FnOnce() -> Family) -> Result<f64, Error> {
+    fn axis_time(&self, i: usize) -> Result<f64, Error> {
         let (m, shaper) = (&self.axes[i], self.shaper(i));
-        if i > 0 || !self.axis0_checked {
-            validate_axis(entry(), self.profile, self.dt, self.tf, m)?;
+        if i > 0 {
+            self.checks().axis(i, m)?;
         }
-        shaper_in_domain(shaper)?;
-        axis_fastest(self.profile, self.dt, self.tf, self.rule, (m, shaper))
+        if let Err(e) = shaper_in_domain(shaper) {
+            return Err(self.on(i)(e));
+        }
+        axis_fastest(self.profile, self.dt, self.tf, self.rule, (m, shaper)).map_err(self.on(i))
     }
 
     /// The fastest time of the axes and the first slowest axis (every axis then runs at the slowest one's time),
@@ -353,10 +391,10 @@ impl Spec<'_> {
     /// is searched, as the memo's multi-axis loop calls `jmCalcTrajectory`
     /// per axis: a later axis's bad input is found only after the earlier
     /// axes' searches succeed.
-    fn fastest_of(&self, entry: Family) -> Result<(f64, usize), Error> {
+    fn fastest_of(&self) -> Result<(f64, usize), Error> {
         let mut best = (0., 0);
         for i in 0..self.axes.len() {
-            let t = self.axis_time(i, || entry)?;
+            let t = self.axis_time(i)?;
             if t > best.0 {
                 best = (t, i);
             }
@@ -365,27 +403,55 @@ impl Spec<'_> {
     }
 
     /// `jmFastest` or `jmSpecifyTime`, with the columns written into `sink`.
-    /// In the memo's order: for a given time axis 0 is checked, then the
-    /// time (E9), then each axis is solved, a later one checked only after
-    /// the earlier ones are solved.
+    /// In the memo's order ([`Checks`]): the axis count, axis 0, for a given
+    /// time the time, then each axis is searched or solved, a later one
+    /// checked only after the earlier ones are.
     #[doc(hidden)]
     pub fn generate_into(&self, timing: Timing, sink: &mut impl Sink) -> Result<Built, Error> {
-        let entry = self.entry();
-        axis_count(entry, self.axes)?;
+        self.head(timing)?;
         let (t_total, slowest) = match timing {
             Timing::Fastest => {
-                let (t, i) = self.fastest_of(entry)?;
+                let (t, i) = self.fastest_of()?;
                 (t, Some(i))
             }
-            Timing::Fixed(t) => {
-                if !self.axis0_checked {
-                    validate_axis(entry, self.profile, self.dt, self.tf, &self.axes[0])?;
-                }
-                (t, None)
-            }
+            Timing::Fixed(t) => (t, None),
         };
-        let n = steps(self.late(0), t_total, self.dt)?;
+        let n = steps(t_total, self.dt).map_err(|e| e.when_shaped(self.shaped(0)))?;
         self.build(t_total, n, slowest, sink)
+    }
+
+    /// Solves and tabulates axis `i` at `t_total` into the sink: its
+    /// solution and its end `(pf, vf)`.
+    fn build_axis(
+        &self,
+        i: usize,
+        t_total: f64,
+        n: usize,
+        sink: &mut impl Sink,
+    ) -> Result<(Solution, (f64, f64)), Error> {
+        let (m, dt) = (&self.axes[i], self.dt);
+        shaper_in_domain(self.shaper(i))?;
+        Ok(match (self.shaper(i), m.cancelled_mode()) {
+            (Some(shaper), _) => {
+                let shaping = Shaping::new(self.profile, m, shaper, self.tf, dt);
+                let shaped = ShapedBy::new(&shaping, t_total)?;
+                let [p, v, a] = sink.columns(n).map_err(|c| c.error(n))?;
+                fit_into(0., dt, &shaped, p, v, a);
+                (shaped.inner, target(m.pf, m.vf, m.af, self.tf, t_total))
+            }
+            (None, Some(pc)) => {
+                let shaped = Shaped::new(&problem(self.profile, dt, self.tf, m, pc), t_total)?;
+                let [p, v, a] = sink.columns(n).map_err(|c| c.error(n))?;
+                fit_into(0., dt, &shaped.sampler(), p, v, a);
+                (shaped.inner, target(m.pf, m.vf, m.af, self.tf, t_total))
+            }
+            (None, None) => {
+                let s = Solution::solve(self.profile, m, self.tf, t_total)?;
+                let [p, v, a] = sink.columns(n).map_err(|c| c.error(n))?;
+                fit_into(0., dt, &s, p, v, a);
+                (s, (s.pfp, s.vfp))
+            }
+        })
     }
 
     /// Solves and tabulates every axis at `t_total` (the slowest axis's time); the header comes
@@ -411,31 +477,9 @@ impl Spec<'_> {
         for (i, m) in self.axes.iter().enumerate() {
             // A searched time has checked every axis; a given one only axis 0.
             if slowest.is_none() && i > 0 {
-                validate_axis(self.entry(), self.profile, dt, self.tf, m)?;
+                self.checks().axis(i, m)?;
             }
-            let family = self.late(i);
-            shaper_in_domain(self.shaper(i))?;
-            let (sol, (pf, vf)) = match (self.shaper(i), m.cancelled_mode()) {
-                (Some(shaper), _) => {
-                    let shaping = Shaping::new(self.profile, m, shaper, self.tf, dt);
-                    let shaped = ShapedBy::new(&shaping, t_total)?;
-                    let [p, v, a] = sink.columns(n, family)?;
-                    fit_into(0., dt, &shaped, p, v, a);
-                    (shaped.inner, target(m.pf, m.vf, m.af, self.tf, t_total))
-                }
-                (None, Some(pc)) => {
-                    let shaped = Shaped::new(&problem(self.profile, dt, self.tf, m, pc), t_total)?;
-                    let [p, v, a] = sink.columns(n, family)?;
-                    fit_into(0., dt, &shaped.sampler(), p, v, a);
-                    (shaped.inner, target(m.pf, m.vf, m.af, self.tf, t_total))
-                }
-                (None, None) => {
-                    let s = Solution::solve(self.profile, m, self.tf, t_total)?;
-                    let [p, v, a] = sink.columns(n, family)?;
-                    fit_into(0., dt, &s, p, v, a);
-                    (s, (s.pfp, s.vfp))
-                }
-            };
+            let (sol, (pf, vf)) = self.build_axis(i, t_total, n, sink).map_err(self.on(i))?;
             if i == lead {
                 header.t1 = sol.t1;
                 header.t2 = sol.t2;

@@ -9,7 +9,7 @@
 //! Layer 4 (the public API): uses every layer below it; the C layer and the
 //! command line build on it.
 
-use crate::error::Error;
+use crate::error::{Entry, Error, ErrorKind, Field};
 pub use crate::pipeline::Timing;
 use crate::pipeline::{problem, Spec, VecSink};
 use crate::posicast::Shaping;
@@ -26,8 +26,9 @@ pub use crate::problem::{
 /// Builds trajectories: a profile, a step `dt`, an optional target time `tf`,
 /// and one [`Move`] per axis.
 ///
-/// The error codes are the `jmc…` ones, or the `jmp…` ones as soon as one
-/// axis carries Posicast parameters (as `jmPosicastTrajectory` would give).
+/// Its errors say which input of which axis is wrong ([`Error`]); the
+/// legacy code a C caller would get for one is [`Error::code`] of the
+/// generator's [`Generator::entry`].
 ///
 /// ```
 /// use jm_core::{Generator, Move, Profile};
@@ -47,6 +48,10 @@ pub struct Generator {
     axes: Vec<Move>,
     /// One per axis: its shaper, if [`Generator::shaped`] gave it one.
     shapers: Vec<Option<Shaper>>,
+    /// The entry point of the request ([`Generator::entry`]), kept as axes
+    /// and shapers are added (it only moves from `Calc` to `Posicast` to
+    /// `Shaped`), so that a request does not look for it.
+    entry: Entry,
 }
 
 /// One axis of a [`Trajectory`]: its header values and PVA table.
@@ -290,9 +295,11 @@ impl Trajectory {
     /// extrapolation before the start and after the end that the memo's
     /// `jmEvalTrajectory` gives.
     ///
-    /// A non-finite `t`, or a `t` so far past the end that the
-    /// extrapolation leaves the doubles, is [`Error::PEvalError`]; an axis
-    /// the trajectory does not have is [`Error::FNAxesError`].
+    /// A non-finite `t` is [`ErrorKind::BadEvalTime`], a `t` so far past the
+    /// end that the extrapolation leaves the doubles
+    /// [`ErrorKind::EvalOverflow`] (both `jmpEvalError` in C), and an axis
+    /// the trajectory does not have [`ErrorKind::NoSuchAxis`]
+    /// (`jmfNAxesError`).
     ///
     /// ```
     /// # use jm_core::{Generator, Move, Profile};
@@ -306,20 +313,18 @@ impl Trajectory {
     ///     .axis(Move::new(0.0, 1.0, 0.67, 0.2).final_accel(0.05))
     ///     .fastest()?;
     /// assert!((c.eval_axis(0, 1e10)?.p / 2.5e18 - 1.0).abs() < 1e-6);
-    /// assert_eq!(c.eval_axis(0, 1e300), Err(jm_core::Error::PEvalError));
+    /// let far = c.eval_axis(0, 1e300).unwrap_err();
+    /// assert_eq!((far.kind(), far.axis()), (jm_core::ErrorKind::EvalOverflow, Some(0)));
+    /// assert_eq!(far.code(jm_core::Entry::Eval), jm_core::Code::PEvalError);
     /// # Ok::<(), jm_core::Error>(())
     /// ```
     #[inline]
     pub fn eval_axis(&self, axis: usize, t: f64) -> Result<Pva, Error> {
-        if !t.is_finite() {
-            return Err(Error::PEvalError);
-        }
-        let e = self.table(axis).ok_or(Error::FNAxesError)?.eval(t);
-        if e.is_finite() {
-            Ok(e)
-        } else {
-            Err(Error::PEvalError)
-        }
+        let t = crate::table::eval_time(t)?;
+        self.table(axis)
+            .ok_or_else(|| no_such_axis(axis))?
+            .try_eval(t)
+            .map_err(|e| e.on_axis(axis))
     }
 
     /// Every axis at time `t` (see [`Trajectory::eval_axis`]).
@@ -385,6 +390,7 @@ impl Generator {
             rule: SearchRule::Memo,
             axes: Vec::new(),
             shapers: Vec::new(),
+            entry: Entry::Calc,
         }
     }
 
@@ -410,6 +416,7 @@ impl Generator {
     pub fn axis(mut self, m: Move) -> Generator {
         self.axes.push(m);
         self.shapers.push(None);
+        self.entry = entry_with(self.entry, &m);
         self
     }
 
@@ -439,6 +446,7 @@ impl Generator {
         if let (Some(m), Some(s)) = (self.axes.last_mut(), self.shapers.last_mut()) {
             m.posicast = None;
             *s = Some(shaper);
+            self.entry = Entry::Shaped;
         }
         self
     }
@@ -453,17 +461,21 @@ impl Generator {
     /// ```
     #[must_use]
     pub fn axes(mut self, ms: impl IntoIterator<Item = Move>) -> Generator {
+        let old = self.axes.len();
         self.axes.extend(ms);
         self.shapers.resize(self.axes.len(), None);
+        self.entry = self.axes[old..].iter().fold(self.entry, entry_with);
         self
     }
 
     /// The first input outside the numeric domain ([`DOMAIN_MAX`]), by
-    /// name: why a request was refused with [`Error::Failed`] when it was.
+    /// name (the request's error names it too, as its
+    /// [`Error::field`] and [`Error::axis`]).
     ///
     /// ```
     /// let g = jm_core::Generator::new(jm_core::Profile::TylerA, 0.1).axis(jm_core::Move::new(0.0, 1e300, 0.67, 0.2));
-    /// assert_eq!(g.fastest().unwrap_err(), jm_core::Error::Failed);
+    /// let e = g.fastest().unwrap_err();
+    /// assert_eq!((e.kind(), e.axis(), e.field()), (jm_core::ErrorKind::OutOfDomain, Some(0), Some("pf")));
     /// assert_eq!(g.out_of_domain(), Some("axis 0 pf".to_string()));
     /// ```
     #[must_use]
@@ -471,9 +483,31 @@ impl Generator {
         out_of_domain(self.dt, self.tf, &self.axes)
     }
 
+    /// The C entry point this generator's request is: `jmShapedTrajectory`
+    /// once an axis has a shaper, else `jmPosicastTrajectory` once an axis
+    /// carries Posicast parameters (even with a period of 0), else
+    /// `jmCalcTrajectory`. [`Error::code`] of it is the code a C caller
+    /// would get for the same request.
+    ///
+    /// ```
+    /// use jm_core::{Code, Entry, Generator, Move, Profile};
+    /// let m = Move::new(0.0, 1.0, 0.0, 0.2); // v_max 0
+    /// let g = Generator::new(Profile::TylerA, 0.1).axis(m);
+    /// assert_eq!(g.entry(), Entry::Calc);
+    /// assert_eq!(g.fastest().unwrap_err().code(g.entry()), Code::CNegVmaxError);
+    /// let g = Generator::new(Profile::TylerA, 0.1).axis(m.posicast(0.0, 0.0));
+    /// assert_eq!(g.entry(), Entry::Posicast);
+    /// assert_eq!(g.fastest().unwrap_err().code(g.entry()), Code::PNegVmaxError);
+    /// ```
+    #[must_use]
+    pub fn entry(&self) -> Entry {
+        self.entry
+    }
+
     /// The inputs over borrowed axes, shared with the C ABI.
     fn spec(&self) -> Spec<'_> {
         Spec {
+            entry: self.entry(),
             profile: self.profile,
             dt: self.dt,
             tf: self.tf,
@@ -539,15 +573,15 @@ impl Generator {
     }
 
     /// The trajectory with total time `t_total` (`jmSpecifyTime`): a positive
-    /// whole multiple of `dt`, else `…BadTError`; shorter than the fastest
-    /// time is [`Error::Failed`].
+    /// whole multiple of `dt`, else [`ErrorKind::BadTime`]; shorter than the
+    /// fastest time is [`ErrorKind::Infeasible`].
     ///
     /// ```
-    /// use jm_core::{Error, Generator, Move, Profile};
+    /// use jm_core::{ErrorKind, Generator, Move, Profile};
     /// let g = Generator::new(Profile::TylerA, 0.1).axis(Move::new(0.0, 1.0, 0.67, 0.2));
     /// assert_eq!(g.with_duration(5.0)?.n_t(), 50);
-    /// assert_eq!(g.with_duration(4.4).unwrap_err(), Error::Failed);
-    /// assert_eq!(g.with_duration(4.55).unwrap_err(), Error::CBadTError);
+    /// assert_eq!(g.with_duration(4.4).unwrap_err().kind(), ErrorKind::Infeasible);
+    /// assert_eq!(g.with_duration(4.55).unwrap_err().kind(), ErrorKind::BadTime);
     /// # Ok::<(), jm_core::Error>(())
     /// ```
     pub fn with_duration(&self, t_total: f64) -> Result<Trajectory, Error> {
@@ -563,8 +597,8 @@ impl Generator {
     /// without a shaper is its own unshaped move (the same move, `tf` and
     /// `t_total`). This is what a shaper's residual vibration is relative
     /// to (`jm::sim::Residuals::versus`). An axis it does not have is
-    /// [`Error::CNAxesError`]; a `t_total` too short for the shaper is
-    /// [`Error::Failed`].
+    /// [`ErrorKind::NoSuchAxis`]; a `t_total` too short for the shaper is
+    /// [`ErrorKind::Infeasible`].
     ///
     /// ```
     /// use jm_core::shaper::{Design, Mode, Shaper};
@@ -580,18 +614,19 @@ impl Generator {
     /// # Ok::<(), Box<dyn std::error::Error>>(())
     /// ```
     pub fn unshaped(&self, axis: usize, t_total: f64) -> Result<Trajectory, Error> {
-        let m = self.axes.get(axis).ok_or(Error::CNAxesError)?;
+        let m = self.axes.get(axis).ok_or_else(|| no_such_axis(axis))?;
         let shaper = self.shapers.get(axis).and_then(Option::as_ref);
         let (q, tq, tf) = match (shaper, m.cancelled_mode()) {
             (Some(s), _) => {
                 let (q, tq) = Shaping::new(self.profile, m, s, self.tf, self.dt)
                     .inner_move(t_total)
-                    .ok_or(Error::Failed)?;
+                    .ok_or(Error::infeasible(t_total).on_axis(axis))?;
                 (q, tq, 0.)
             }
             (None, Some(pc)) => {
-                let (q, tq, _) =
-                    problem(self.profile, self.dt, self.tf, m, pc).inner_move(t_total)?;
+                let (q, tq, _) = problem(self.profile, self.dt, self.tf, m, pc)
+                    .inner_move(t_total)
+                    .map_err(|e| e.on_axis(axis))?;
                 (q, tq, 0.)
             }
             (None, None) => (*m, t_total, self.tf),
@@ -634,10 +669,25 @@ impl Generator {
     }
 }
 
+/// The entry point once axis `m` is added to a request through `entry`:
+/// `jmPosicastTrajectory` once an axis carries Posicast parameters (even
+/// with `P = 0`: the C `jmPosicastTrajectory` gives every axis some), unless
+/// it is `jmShapedTrajectory` already.
+fn entry_with(entry: Entry, m: &Move) -> Entry {
+    match entry {
+        Entry::Calc if m.posicast.is_some() => Entry::Posicast,
+        e => e,
+    }
+}
+
+/// [`ErrorKind::NoSuchAxis`] for index `axis`.
+fn no_such_axis(axis: usize) -> Error {
+    Error::of(ErrorKind::NoSuchAxis, Field::Axis, axis as f64).on_axis(axis)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::error::Family;
     use crate::problem::steps;
 
     #[test]
@@ -649,16 +699,16 @@ mod tests {
 
     #[test]
     fn steps_checks_whole_multiples() {
-        assert_eq!(steps(Family::Calc, 6.4, 0.1), Ok(64));
-        assert_eq!(steps(Family::Calc, 6.45, 0.1), Err(Error::CBadTError));
-        assert_eq!(steps(Family::Posicast, 0., 0.1), Err(Error::PBadTError));
-        assert_eq!(steps(Family::Calc, -1., 0.1), Err(Error::CBadTError));
-        assert_eq!(steps(Family::Calc, f64::NAN, 0.1), Err(Error::CBadTError));
-        assert_eq!(
-            steps(Family::Calc, f64::INFINITY, 0.1),
-            Err(Error::CBadTError)
-        );
-        assert_eq!(steps(Family::Calc, 1e10, 1e-3), Err(Error::CPAlocError));
+        let kind = |t, dt| steps(t, dt).unwrap_err().kind();
+        assert_eq!(steps(6.4, 0.1), Ok(64));
+        for t in [6.45, 0., -1., f64::NAN, f64::INFINITY] {
+            assert_eq!(kind(t, 0.1), ErrorKind::BadTime, "{t}");
+            assert_eq!(
+                steps(t, 0.1).unwrap_err().value().map(f64::to_bits),
+                Some(t.to_bits())
+            );
+        }
+        assert_eq!(kind(1e10, 1e-3), ErrorKind::TooBig);
     }
 
     /// `k*dt` is a whole multiple for every `k` the C struct can
@@ -669,15 +719,11 @@ mod tests {
         for _ in 0..20_000 {
             let dt = [1e-3, 0.01, 0.02, 0.1, 1. / 3., 7e-5][(r.range(0., 6.)) as usize % 6];
             let k = r.range(1e3, f64::from(i32::MAX)).floor();
-            assert_eq!(steps(Family::Calc, k * dt, dt), Ok(k as usize), "{k} {dt}");
-            assert_eq!(
-                steps(Family::Calc, (k + 0.5) * dt, dt),
-                Err(Error::CBadTError)
-            );
-            assert_eq!(
-                steps(Family::Calc, (k + 1e-4) * dt, dt),
-                Err(Error::CBadTError)
-            );
+            assert_eq!(steps(k * dt, dt), Ok(k as usize), "{k} {dt}");
+            for off in [0.5, 1e-4] {
+                let e = steps((k + off) * dt, dt).unwrap_err();
+                assert_eq!(e.kind(), ErrorKind::BadTime, "{k} {dt} {off}");
+            }
         }
     }
 }

@@ -34,7 +34,6 @@ pub const LIMIT_TOLERANCE: f64 = 1e-9;
 /// assert!(a.min < a.safe && a.safe < a.max);
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
-#[repr(C)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[cfg_attr(feature = "serde", serde(try_from = "AxisSpec"))]
 pub struct AxisConfig {
@@ -102,7 +101,6 @@ pub struct AxisConfig {
 /// assert_eq!(one.safing_accel(&el), Ok((50.0 - 20.0) / 2.0));
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
-#[repr(C)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[cfg_attr(feature = "serde", serde(from = "MotorSpec"))]
 pub struct Motor {
@@ -543,7 +541,6 @@ impl TryFrom<Config> for CheckedConfig {
 /// assert!(c.check().is_ok());
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
-#[repr(C)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
 pub struct Config {

@@ -220,7 +220,6 @@ impl Half {
 /// assert_eq!(s.angle, 1.0);
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
-#[repr(C)]
 pub struct AxisState {
     /// Angle.
     pub angle: f64,

@@ -20,7 +20,6 @@ use std::fmt::Write as _;
 /// assert_eq!(r.peak_accel, 0.0);
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
-#[repr(C)]
 pub struct AxisReport {
     /// Largest |acceleration| (the profile's peak, not its mean).
     pub peak_accel: f64,

@@ -16,7 +16,6 @@
 /// assert_eq!((s.az, s.el_rate), (1.0, 0.0));
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
-#[repr(C)]
 #[cfg_attr(
     feature = "serde",
     derive(serde::Serialize, serde::Deserialize),

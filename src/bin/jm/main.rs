@@ -206,32 +206,15 @@ fn trajectory(job: &job::JobArgs) -> Result<Option<jm::Trajectory>, String> {
 
 /// [`trajectory`], with the job's generator (for what else it can make).
 fn job_trajectory(job: &job::JobArgs) -> Result<Option<(jm::Trajectory, jm::Generator)>, String> {
-    use jm::Error as E;
     let j = job.job()?;
     match j.generator.generate(j.timing) {
         Ok(t) => Ok(Some((t, j.generator))),
-        Err(e) => {
-            let refused = matches!(
-                e,
-                E::CKbigFailure
-                    | E::PKbigFailure
-                    | E::CBigKtotalError
-                    | E::PBigKtotalError
-                    | E::CImpossError
-                    | E::CPAlocError
-                    | E::CVAlocError
-                    | E::CAAlocError
-                    | E::PPAlocError
-                    | E::PVAlocError
-                    | E::PAAlocError
-            ) || (e == E::Failed && j.generator.out_of_domain().is_none());
-            if refused {
-                warn(&jm_error(&j.generator, e));
-                Ok(None)
-            } else {
-                Err(jm_error(&j.generator, e))
-            }
+        // Usable input that jm cannot meet: infeasible, too big, internal.
+        Err(e) if !e.is_invalid_input() => {
+            warn(&jm_error(&j.generator, e));
+            Ok(None)
         }
+        Err(e) => Err(jm_error(&j.generator, e)),
     }
 }
 
@@ -239,17 +222,10 @@ fn job_trajectory(job: &job::JobArgs) -> Result<Option<(jm::Trajectory, jm::Gene
 /// stderr already).
 const REFUSED: u8 = 1;
 
-/// A generator's error as one line; `jmFailed` from an input outside the
-/// numeric domain says which.
+/// A generator's error as one line: the legacy code the C library gives
+/// for the same request, then what is wrong with which input.
 fn jm_error(g: &jm::Generator, e: jm::Error) -> String {
-    match g.out_of_domain() {
-        Some(what) if e == jm::Error::Failed => format!(
-            "{}: {} ({what} is outside jm's numeric domain: 0, or a magnitude from 1e-100 to 1e100)",
-            e.c_name(),
-            e
-        ),
-        _ => format!("{}: {}", e.c_name(), e),
-    }
+    format!("{}: {e}", e.code(g.entry()).c_name())
 }
 
 /// The end state at T of every axis (the table's extrapolation there).

@@ -1,30 +1,41 @@
-//! The jm error codes: one Rust type, one-to-one with the C `enum jmErrorCodes`.
+//! What went wrong: [`Error`], which says which input is wrong, on which
+//! axis, and what it was; and the 49 legacy C codes, [`Code`], which C
+//! callers (and the Python and command-line parity fields) see.
 //!
-//! Every value of the legacy enumeration (memo Appendix B) is a variant
-//! here, with the same number ([`Error::code`]) and the same `jmStrError` text
-//! ([`Error::message`], also the `Display` text). This module is the only place
-//! the numbers and messages are written down: the C layer, the printers and the
-//! tests read them from here.
+//! The Rust API returns [`Error`]: a [`kind`](Error::kind), the
+//! [`axis`](Error::axis) it concerns, the [`field`](Error::field) (the
+//! input's name, `"v_max"`, `"dt"`, …) and its [`value`](Error::value).
+//! Its `Display` names them: `axis 0: v_max must be positive and finite,
+//! got 0`. What it is does not depend on the entry point the request would
+//! be in C, nor on whether an axis carries Posicast parameters.
+//!
+//! The legacy codes (the C `enum jmErrorCodes`, memo Appendix B) are data
+//! here: each [`Code`] has its number, its C name and its exact `jmStrError`
+//! text, written down only in this module. [`Error::code`] gives the code an
+//! entry point ([`Entry`]) returns for an error, so that the C layer, the
+//! Python package and the command line keep exact parity with the 1999
+//! library. The codes no Rust input can cause (a NULL pointer, an
+//! allocation only the C layer makes, an enum argument out of range,
+//! `jmNoError`) come from the C layer alone.
 //!
 //! The prefixes follow the original: `C…` codes come from the plain generator
 //! (`jmCalcTrajectory`), `P…` from Posicast (`jmPosicastTrajectory`), `E…` from
 //! evaluation, `F…` from freeing, `H…` from `jmHeadTrajectory`, `A…` from
 //! allocation.
 //!
-//! [`Error::NoError`] exists so that the type covers the whole C enumeration
-//! (`Error::from_code(0)`); the Rust API never returns it inside an `Err`.
-//!
 //! Layer 1 (the model): imports nothing from the crate.
 
-/// Which entry point an error belongs to: the plain generator (`jmc…` codes) or
-/// Posicast (`jmp…` codes).
+use std::fmt;
+
+/// Which legacy code family a check reports in: the plain generator's
+/// (`jmc…` codes) or Posicast's (`jmp…` codes).
 ///
 /// The two share their checks; only the numbers differ.
 ///
 /// ```
-/// use jm_core::{Error, Family};
-/// assert_eq!(Family::Calc.neg_dt(), Error::CNegDtError);
-/// assert_eq!(Family::Posicast.neg_dt(), Error::PNegDtError);
+/// use jm_core::{Code, Family};
+/// assert_eq!(Family::Calc.neg_dt(), Code::CNegDtError);
+/// assert_eq!(Family::Posicast.neg_dt(), Code::PNegDtError);
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum Family {
@@ -46,10 +57,10 @@ macro_rules! family_codes {
                 /// assert_eq!(c.message(), p.message());
                 /// ```
                 #[must_use]
-                pub const fn $name(self) -> Error {
+                pub const fn $name(self) -> Code {
                     match self {
-                        Family::Calc => Error::$calc,
-                        Family::Posicast => Error::$posi,
+                        Family::Calc => Code::$calc,
+                        Family::Posicast => Code::$posi,
                     }
                 }
             )*
@@ -92,64 +103,65 @@ family_codes! {
     ts_aloc => CTSAlocError, PTSAlocError;
 }
 
-macro_rules! error_codes {
+macro_rules! legacy_codes {
     ($($(#[$doc:meta])* $variant:ident = $code:literal, $c:literal, $msg:literal;)*) => {
-        /// A jm status: the C `enum jmErrorCodes`, one variant per value.
+        /// A legacy jm status: the C `enum jmErrorCodes`, one variant per
+        /// value, with its number, C name and `jmStrError` text.
         ///
         /// ```
-        /// use jm_core::Error;
-        /// assert_eq!(Error::Failed.code(), 1);
-        /// assert_eq!(Error::Failed.to_string(), "Specified trajectory is not feasible");
-        /// assert_eq!(Error::from_code(48), Some(Error::AUnrecModeError));
+        /// use jm_core::Code;
+        /// assert_eq!(Code::Failed.number(), 1);
+        /// assert_eq!(Code::Failed.to_string(), "Specified trajectory is not feasible");
+        /// assert_eq!(Code::from_number(48), Some(Code::AUnrecModeError));
         /// ```
-        #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, thiserror::Error)]
+        #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
         #[repr(i32)]
         #[non_exhaustive]
-        pub enum Error {
+        pub enum Code {
             $(
                 $(#[$doc])*
                 #[doc = concat!("\n\nC name `", $c, "` = ", stringify!($code), ": \"", $msg, "\".")]
-                #[error($msg)]
                 $variant = $code,
             )*
         }
 
-        impl Error {
-            /// Every code, in numeric order (`ALL[i].code() == i`).
+        impl Code {
+            /// Every code, in numeric order (`ALL[i].number() == i`).
             ///
             /// ```
-            /// assert_eq!(jm_core::Error::ALL.len(), 49);
+            /// assert_eq!(jm_core::Code::ALL.len(), 49);
             /// ```
-            pub const ALL: &'static [Error] = &[$(Error::$variant),*];
+            pub const ALL: &'static [Code] = &[$(Code::$variant),*];
 
             /// The exact `jmStrError` text.
             ///
             /// ```
-            /// assert_eq!(jm_core::Error::CNegDtError.message(), "dt is less than zero");
+            /// assert_eq!(jm_core::Code::CNegDtError.message(), "dt is less than zero");
             /// ```
             #[must_use]
             pub const fn message(self) -> &'static str {
-                match self { $(Error::$variant => $msg,)* }
+                match self { $(Code::$variant => $msg,)* }
             }
 
             /// The C enumerator's name, e.g. `"jmcV0BigError"`.
             ///
             /// ```
-            /// assert_eq!(jm_core::Error::PNegP0Error.c_name(), "jmpNegP0Error");
+            /// assert_eq!(jm_core::Code::PNegP0Error.c_name(), "jmpNegP0Error");
             /// ```
             #[must_use]
             pub const fn c_name(self) -> &'static str {
-                match self { $(Error::$variant => $c,)* }
+                match self { $(Code::$variant => $c,)* }
             }
         }
     };
 }
 
-error_codes! {
-    /// Success (never inside an `Err` from the Rust API).
+legacy_codes! {
+    /// Success.
     NoError = 0, "jmNoError", "Normal successful return";
     /// The trajectory cannot be done: infeasible at the specified time, or the
-    /// velocity limit would be passed. Also for non-finite positions or `tf`.
+    /// velocity limit would be passed. Also for non-finite positions or `tf`,
+    /// and any value outside the numeric domain.
     Failed = 1, "jmFailed", "Specified trajectory is not feasible";
     /// `jmAlocTrajectory` could not allocate the struct.
     APSAlocError = 2, "jmaPSAlocError", "jmAlocTrajectory failed";
@@ -171,7 +183,8 @@ error_codes! {
     CNegDtError = 10, "jmcNegDtError", "dt is less than zero";
     /// `v_max <= 0`.
     CNegVmaxError = 11, "jmcNegVmaxError", "Vmax is less than zero";
-    /// The P array could not be allocated.
+    /// The P array could not be allocated (also: more segments than an
+    /// `int` counts).
     CPAlocError = 12, "jmcPAlocError", "malloc error allocating P array";
     /// The trajectory struct could not be allocated.
     CTSAlocError = 13, "jmcTSAlocError", "jmAlocTrajectory failed";
@@ -248,43 +261,658 @@ error_codes! {
     AUnrecModeError = 48, "jmaUnrecModeError", "Unrecognized mode value (e.g. not jmInitOnly)";
 }
 
-impl Error {
+impl Code {
     /// The C value of this code (`enum jmErrorCodes`).
     ///
     /// ```
-    /// assert_eq!(jm_core::Error::AUnrecModeError.code(), 48);
+    /// assert_eq!(jm_core::Code::AUnrecModeError.number(), 48);
     /// ```
     #[must_use]
-    pub const fn code(self) -> i32 {
+    pub const fn number(self) -> i32 {
         self as i32
     }
 
-    /// The code with C value `code`, if there is one.
+    /// The code with C value `number`, if there is one.
     ///
     /// ```
-    /// assert_eq!(jm_core::Error::from_code(1), Some(jm_core::Error::Failed));
-    /// assert_eq!(jm_core::Error::from_code(49), None);
+    /// assert_eq!(jm_core::Code::from_number(1), Some(jm_core::Code::Failed));
+    /// assert_eq!(jm_core::Code::from_number(49), None);
     /// ```
     #[must_use]
-    pub fn from_code(code: i32) -> Option<Error> {
-        usize::try_from(code)
+    pub fn from_number(number: i32) -> Option<Code> {
+        usize::try_from(number)
             .ok()
-            .and_then(|i| Error::ALL.get(i).copied())
+            .and_then(|i| Code::ALL.get(i).copied())
     }
 
     /// The `jmStrError` text for any number: the message of a known code, or
     /// `unrecognized error number N`.
     ///
     /// ```
-    /// assert_eq!(jm_core::Error::describe(0), "Normal successful return");
-    /// assert_eq!(jm_core::Error::describe(-3), "unrecognized error number -3");
+    /// assert_eq!(jm_core::Code::describe(0), "Normal successful return");
+    /// assert_eq!(jm_core::Code::describe(-3), "unrecognized error number -3");
     /// ```
     #[must_use]
-    pub fn describe(code: i32) -> std::borrow::Cow<'static, str> {
-        match Error::from_code(code) {
+    pub fn describe(number: i32) -> std::borrow::Cow<'static, str> {
+        match Code::from_number(number) {
             Some(e) => e.message().into(),
-            None => format!("unrecognized error number {code}").into(),
+            None => format!("unrecognized error number {number}").into(),
         }
+    }
+}
+
+impl fmt::Display for Code {
+    /// The `jmStrError` text.
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.message())
+    }
+}
+
+/// The C entry point an error is reported through, which decides its
+/// legacy code ([`Error::code`]).
+///
+/// A [`Generator`](crate::Generator) is [`Entry::Calc`]'s
+/// `jmCalcTrajectory` unless an axis carries Posicast parameters (then
+/// `jmPosicastTrajectory`, even with a period of 0) or a shaper (then
+/// `jmShapedTrajectory`): [`Generator::entry`](crate::Generator::entry).
+/// `jmHeadTrajectory`, `jmFreeTrajectory` and `jmAlocTrajectory` have no
+/// entry here: every fault they report is the C layer's own (a NULL
+/// pointer, a struct the caller filled in).
+///
+/// ```
+/// use jm_core::{Entry, Family};
+/// assert_eq!(Entry::Shaped.family(), Family::Posicast);
+/// assert_eq!(Entry::Calc.family(), Family::Calc);
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+#[non_exhaustive]
+pub enum Entry {
+    /// `jmCalcTrajectory`.
+    Calc,
+    /// `jmPosicastTrajectory`.
+    Posicast,
+    /// `jmShapedTrajectory` (`jmShaper.h`), whose codes are Posicast's.
+    Shaped,
+    /// `jmEvalTrajectory`.
+    Eval,
+}
+
+impl Entry {
+    /// The code family of the entry point's own checks: Posicast's for
+    /// `jmPosicastTrajectory` and `jmShapedTrajectory`, else the plain
+    /// generator's.
+    ///
+    /// ```
+    /// assert_eq!(jm_core::Entry::Posicast.family(), jm_core::Family::Posicast);
+    /// ```
+    #[must_use]
+    pub const fn family(self) -> Family {
+        match self {
+            Entry::Posicast | Entry::Shaped => Family::Posicast,
+            Entry::Calc | Entry::Eval => Family::Calc,
+        }
+    }
+}
+
+/// What is wrong ([`Error::kind`]).
+///
+/// The kinds are the faults of the legacy codes a Rust input can cause,
+/// one kind for each, made more precise where one code had several causes
+/// (`jmFailed` is [`OutOfDomain`](ErrorKind::OutOfDomain) or
+/// [`Infeasible`](ErrorKind::Infeasible)).
+///
+/// ```
+/// use jm_core::{ErrorKind, Generator, Move, Profile};
+/// let e = Generator::new(Profile::TylerA, 0.1).axis(Move::new(0.0, 1.0, 0.0, 0.2)).fastest().unwrap_err();
+/// assert_eq!(e.kind(), ErrorKind::BadVMax);
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+#[non_exhaustive]
+pub enum ErrorKind {
+    /// The number of axes is not 1 to [`MAX_AXES`](crate::MAX_AXES) (memo E1, E21).
+    NAxes,
+    /// An axis index the generator or trajectory does not have.
+    NoSuchAxis,
+    /// `dt` is not positive and finite (E2, E22).
+    BadDt,
+    /// `v_max` is not positive and finite (E3, E23).
+    BadVMax,
+    /// `a_max` is not positive and finite (E4, E24).
+    BadAMax,
+    /// `|v0|` is above `v_max`, or `v0` is not a number (E5, E25).
+    V0TooBig,
+    /// `|vf|` is above `v_max`, or `vf` is not a number (E6, E26).
+    VfTooBig,
+    /// `|af|` is above `a_max` (for TylerC: not below it), or `af` is not a
+    /// number (E7, E27).
+    AfTooBig,
+    /// `af` is not 0 while `tf` is 0, without TylerC (E8).
+    AfNeedsTylerC,
+    /// A Posicast period that is negative or not finite (E28).
+    PosicastPeriod,
+    /// A Posicast damping ratio that is negative or not finite (E29).
+    PosicastDamping,
+    /// A value outside the numeric domain ([`DOMAIN_MAX`](crate::problem::DOMAIN_MAX)),
+    /// a position or `tf` that is not finite, or a shaper whose impulses
+    /// leave the domain.
+    OutOfDomain,
+    /// A specified total time that is not a positive whole multiple of
+    /// `dt` (E9, E30).
+    BadTime,
+    /// A table of more segments than the C struct's `int` counts.
+    TooBig,
+    /// No memory for a table column ([`Error::field`]: `"p"`, `"v"` or
+    /// `"a"`; [`Error::value`]: its length).
+    Alloc,
+    /// No trajectory within the limits takes the time given (or the
+    /// searched one): the move cannot be made then.
+    Infeasible,
+    /// The fastest-time search found no feasible time within its limit
+    /// (the memo's `k_trial reached 2**30`).
+    SearchLimit,
+    /// The memo's literal search needed more than its 30 trials
+    /// ([`SearchRule::Literal`](crate::search::SearchRule::Literal) only).
+    TooManyTrials,
+    /// The phase-space point fell in no region: an internal error, not
+    /// expected.
+    Impossible,
+    /// A C profile number that is none of `enum jmFunct`'s.
+    BadProfile,
+    /// An evaluation time that is not finite.
+    BadEvalTime,
+    /// The motion at the evaluation time is beyond the range of a double
+    /// (extrapolated too far).
+    EvalOverflow,
+}
+
+/// The input an error is about (stored as a byte; [`Error::field`] gives
+/// its name).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+#[repr(u8)]
+pub(crate) enum Field {
+    None,
+    Dt,
+    Tf,
+    P0,
+    V0,
+    Pf,
+    Vf,
+    Af,
+    VMax,
+    AMax,
+    Period,
+    Zeta,
+    TTotal,
+    T,
+    Axes,
+    Axis,
+    Profile,
+    P,
+    V,
+    A,
+    Shaper,
+}
+
+impl Field {
+    const fn name(self) -> Option<&'static str> {
+        Some(match self {
+            Field::None => return None,
+            Field::Dt => "dt",
+            Field::Tf => "tf",
+            Field::P0 => "p0",
+            Field::V0 => "v0",
+            Field::Pf => "pf",
+            Field::Vf => "vf",
+            Field::Af => "af",
+            Field::VMax => "v_max",
+            Field::AMax => "a_max",
+            Field::Period => "period",
+            Field::Zeta => "zeta",
+            Field::TTotal => "t_total",
+            Field::T => "t",
+            Field::Axes => "axes",
+            Field::Axis => "axis",
+            Field::Profile => "profile",
+            Field::P => "p",
+            Field::V => "v",
+            Field::A => "a",
+            Field::Shaper => "shaper",
+        })
+    }
+}
+
+/// No axis named yet ([`Error::axis`] is `None`; [`Error::on_axis`] names
+/// one).
+const NO_AXIS: u32 = u32::MAX;
+/// About no axis, for good (`dt`, `tf`, a total time, the axis count).
+const GLOBAL: u32 = u32::MAX - 1;
+
+/// A jm error: what is wrong ([`kind`](Error::kind)), on which axis
+/// ([`axis`](Error::axis)), with which input ([`field`](Error::field)) and
+/// its value ([`value`](Error::value)).
+///
+/// Its `Display` says so in one line:
+///
+/// ```
+/// use jm_core::{Entry, ErrorKind, Generator, Move, Profile};
+/// let g = Generator::new(Profile::TylerA, 0.1).axis(Move::new(0.0, 1.0, 0.0, 0.2));
+/// let e = g.fastest().unwrap_err();
+/// assert_eq!(e.to_string(), "axis 0: v_max must be positive and finite, got 0");
+/// assert_eq!((e.kind(), e.axis(), e.field(), e.value()), (ErrorKind::BadVMax, Some(0), Some("v_max"), Some(0.0)));
+/// assert!(e.is_invalid_input());
+/// // The code jmCalcTrajectory returns for it, and jmPosicastTrajectory:
+/// assert_eq!(e.code(Entry::Calc).c_name(), "jmcNegVmaxError");
+/// assert_eq!(e.code(Entry::Posicast).c_name(), "jmpNegVmaxError");
+/// ```
+///
+/// Two errors are equal when every part is, the value bit for bit (so a
+/// NaN value equals itself).
+#[derive(Clone, Copy, thiserror::Error)]
+#[non_exhaustive]
+pub struct Error {
+    value: f64,
+    axis: u32,
+    kind: ErrorKind,
+    field: Field,
+    has_value: bool,
+    /// Met while the axis ran shaped (Posicast with a period above 0, or
+    /// a shaper): its later faults (the time, the search, the columns)
+    /// then have Posicast's codes, else the plain generator's, which the
+    /// memo hands an unshaped axis to.
+    shaped: bool,
+}
+
+impl Error {
+    /// An error of `kind` about no particular axis or input.
+    pub(crate) const fn new(kind: ErrorKind) -> Error {
+        Error {
+            value: 0.,
+            axis: NO_AXIS,
+            kind,
+            field: Field::None,
+            has_value: false,
+            shaped: false,
+        }
+    }
+
+    /// An error of `kind` about `field`, whose value is `value`.
+    pub(crate) const fn of(kind: ErrorKind, field: Field, value: f64) -> Error {
+        Error {
+            value,
+            field,
+            has_value: true,
+            ..Error::new(kind)
+        }
+    }
+
+    /// No trajectory within the limits takes `t_total`
+    /// ([`ErrorKind::Infeasible`]).
+    pub(crate) const fn infeasible(t_total: f64) -> Error {
+        Error::of(ErrorKind::Infeasible, Field::TTotal, t_total)
+    }
+
+    /// A C profile number `v` that is none of `enum jmFunct`'s
+    /// ([`ErrorKind::BadProfile`]).
+    pub(crate) const fn bad_profile(v: i32) -> Error {
+        Error::of(ErrorKind::BadProfile, Field::Profile, v as f64).global()
+    }
+
+    /// The same error, about axis `axis` (kept if it names one already,
+    /// or is about no axis: [`Error::global`]). Indices past `2^32 - 3`
+    /// read as that.
+    #[must_use]
+    pub(crate) const fn on_axis(self, axis: usize) -> Error {
+        if self.axis != NO_AXIS {
+            return self;
+        }
+        let axis = if axis >= GLOBAL as usize {
+            GLOBAL - 1
+        } else {
+            axis as u32
+        };
+        Error { axis, ..self }
+    }
+
+    /// The same error, about no axis however it is passed on (a fault of
+    /// `dt`, `tf`, a total time or the axis count).
+    #[must_use]
+    pub(crate) const fn global(self) -> Error {
+        Error {
+            axis: GLOBAL,
+            ..self
+        }
+    }
+
+    /// The same error, met while its axis ran shaped (or not): what decides
+    /// the family of a later fault's code.
+    #[must_use]
+    pub(crate) const fn when_shaped(self, shaped: bool) -> Error {
+        Error { shaped, ..self }
+    }
+
+    /// What is wrong.
+    ///
+    /// ```
+    /// use jm_core::{ErrorKind, Generator, Move, Profile};
+    /// let g = Generator::new(Profile::TylerA, 0.1).axis(Move::new(0.0, 1.0, 0.67, 0.2));
+    /// assert_eq!(g.with_duration(4.4).unwrap_err().kind(), ErrorKind::Infeasible);
+    /// ```
+    #[must_use]
+    pub const fn kind(&self) -> ErrorKind {
+        self.kind
+    }
+
+    /// The axis the error is about, if one (its index in the request).
+    ///
+    /// ```
+    /// use jm_core::{Generator, Move, Profile};
+    /// let ok = Move::new(0.0, 1.0, 0.67, 0.2);
+    /// let g = Generator::new(Profile::TylerA, 0.1).axis(ok).axis(Move { a_max: -1.0, ..ok });
+    /// assert_eq!(g.fastest().unwrap_err().axis(), Some(1));
+    /// assert_eq!(Generator::new(Profile::TylerA, -0.1).axis(ok).fastest().unwrap_err().axis(), None);
+    /// ```
+    #[must_use]
+    pub const fn axis(&self) -> Option<usize> {
+        if self.axis >= GLOBAL {
+            None
+        } else {
+            Some(self.axis as usize)
+        }
+    }
+
+    /// The input the error is about, by the name the Rust API gives it:
+    /// `"dt"`, `"tf"`, a [`Move`](crate::Move)'s `"p0"`, `"v0"`, `"pf"`,
+    /// `"vf"`, `"af"`, `"v_max"`, `"a_max"`, its Posicast `"period"` and
+    /// `"zeta"`, `"t_total"` (a total time), `"t"` (an evaluation time),
+    /// `"axes"` (their number), `"axis"` (an index), `"profile"` (a C
+    /// profile number), a column `"p"`, `"v"` or `"a"`, or `"shaper"`.
+    ///
+    /// ```
+    /// use jm_core::{Generator, Move, Profile};
+    /// let g = Generator::new(Profile::TylerA, 0.1).axis(Move::new(0.0, f64::NAN, 0.67, 0.2));
+    /// assert_eq!(g.fastest().unwrap_err().field(), Some("pf"));
+    /// ```
+    #[must_use]
+    pub const fn field(&self) -> Option<&'static str> {
+        self.field.name()
+    }
+
+    /// The value of the input ([`Error::field`]), where there is one.
+    ///
+    /// ```
+    /// use jm_core::{Generator, Move, Profile};
+    /// let g = Generator::new(Profile::TylerA, 0.1).axis(Move::new(0.0, 1.0, 0.67, 0.2));
+    /// assert_eq!(g.with_duration(4.55).unwrap_err().value(), Some(4.55));
+    /// ```
+    #[must_use]
+    pub const fn value(&self) -> Option<f64> {
+        if self.has_value {
+            Some(self.value)
+        } else {
+            None
+        }
+    }
+
+    /// Whether an input is unusable: a number out of its range, a time
+    /// that is not a whole multiple of `dt`, an axis count or index, a C
+    /// profile number, an evaluation time that is not finite. The same
+    /// request fails again; a different one may not.
+    ///
+    /// ```
+    /// use jm_core::{Generator, Move, Profile};
+    /// let g = Generator::new(Profile::TylerA, 0.0).axis(Move::new(0.0, 1.0, 0.67, 0.2));
+    /// assert!(g.fastest().unwrap_err().is_invalid_input());
+    /// ```
+    #[must_use]
+    pub const fn is_invalid_input(&self) -> bool {
+        use ErrorKind as K;
+        matches!(
+            self.kind,
+            K::NAxes
+                | K::NoSuchAxis
+                | K::BadDt
+                | K::BadVMax
+                | K::BadAMax
+                | K::V0TooBig
+                | K::VfTooBig
+                | K::AfTooBig
+                | K::AfNeedsTylerC
+                | K::PosicastPeriod
+                | K::PosicastDamping
+                | K::OutOfDomain
+                | K::BadTime
+                | K::BadProfile
+                | K::BadEvalTime
+        )
+    }
+
+    /// Whether no trajectory was found for usable inputs: none meets the
+    /// limits in the time given ([`ErrorKind::Infeasible`]), or the search
+    /// for the fastest time found none within its limits
+    /// ([`ErrorKind::SearchLimit`], [`ErrorKind::TooManyTrials`]).
+    ///
+    /// ```
+    /// use jm_core::{Generator, Move, Profile};
+    /// let g = Generator::new(Profile::TylerA, 0.1).axis(Move::new(0.0, 1.0, 0.67, 0.2));
+    /// assert!(g.with_duration(4.4).unwrap_err().is_infeasible()); // the fastest is 4.5
+    /// ```
+    #[must_use]
+    pub const fn is_infeasible(&self) -> bool {
+        matches!(
+            self.kind,
+            ErrorKind::Infeasible | ErrorKind::SearchLimit | ErrorKind::TooManyTrials
+        )
+    }
+
+    /// Whether the answer is too big to hold: a table of more segments
+    /// than an `int` counts ([`ErrorKind::TooBig`]), a column the memory
+    /// cannot hold ([`ErrorKind::Alloc`]), or a motion beyond the range of
+    /// a double ([`ErrorKind::EvalOverflow`]).
+    ///
+    /// ```
+    /// use jm_core::{Generator, Move, Profile};
+    /// let g = Generator::new(Profile::TylerA, 1e-3).axis(Move::new(0.0, 1.0, 0.67, 0.2));
+    /// assert!(g.with_duration(1e7).unwrap_err().is_too_big()); // 1e10 segments
+    /// ```
+    #[must_use]
+    pub const fn is_too_big(&self) -> bool {
+        matches!(
+            self.kind,
+            ErrorKind::TooBig | ErrorKind::Alloc | ErrorKind::EvalOverflow
+        )
+    }
+
+    /// Whether the error is an internal one ([`ErrorKind::Impossible`]),
+    /// which no input should cause.
+    ///
+    /// ```
+    /// use jm_core::{Generator, Move, Profile};
+    /// let g = Generator::new(Profile::TylerA, 0.1).axis(Move::new(0.0, 1.0, 0.67, 0.2));
+    /// assert!(!g.with_duration(4.4).unwrap_err().is_internal());
+    /// ```
+    #[must_use]
+    pub const fn is_internal(&self) -> bool {
+        matches!(self.kind, ErrorKind::Impossible)
+    }
+
+    /// The legacy code entry point `entry` returns for this error, exactly
+    /// as the 1999 library does (C callers see it; the Python package and
+    /// the command line show it).
+    ///
+    /// The checks of the entry point's own arguments have its family's
+    /// code (`jmp…` for `jmPosicastTrajectory` and `jmShapedTrajectory`);
+    /// an axis's later faults (its time, its search, its columns) have
+    /// Posicast's codes where the axis runs shaped, and the plain
+    /// generator's where it does not (the memo hands such an axis to
+    /// `jmCalcTrajectory`); the final-acceleration rule, the profile and
+    /// the phase-space mapping keep their `jmc` codes; evaluation has
+    /// `jmpEvalError` and `jmfNAxesError`.
+    ///
+    /// ```
+    /// use jm_core::{Code, Entry, Generator, Move, Profile};
+    /// let m = Move::new(0.0, 1.0, 0.67, 0.2);
+    /// let plain = Generator::new(Profile::TylerA, 0.1).axis(m).axis(m.posicast(1.0, 0.0));
+    /// let e = plain.with_duration(4.55).unwrap_err(); // axis 0 is not shaped
+    /// assert_eq!(e.code(Entry::Posicast), Code::CBadTError);
+    /// let shaped = Generator::new(Profile::TylerA, 0.1).axis(m.posicast(1.0, 0.0)).axis(m);
+    /// assert_eq!(shaped.with_duration(4.55).unwrap_err().code(Entry::Posicast), Code::PBadTError);
+    /// ```
+    #[must_use]
+    pub const fn code(&self, entry: Entry) -> Code {
+        use ErrorKind as K;
+        let own = entry.family();
+        let late = match (entry, self.shaped) {
+            (Entry::Posicast | Entry::Shaped, true) => Family::Posicast,
+            _ => Family::Calc,
+        };
+        match self.kind {
+            K::NAxes | K::NoSuchAxis => match entry {
+                Entry::Eval => Code::FNAxesError,
+                _ => own.n_axes(),
+            },
+            K::BadDt => own.neg_dt(),
+            K::BadVMax => own.neg_vmax(),
+            K::BadAMax => own.neg_amax(),
+            K::V0TooBig => own.v0_big(),
+            K::VfTooBig => own.vf_big(),
+            K::AfTooBig => own.af_big(),
+            K::AfNeedsTylerC => Code::CAfNonzeroError,
+            K::PosicastPeriod => Code::PNegP0Error,
+            K::PosicastDamping => Code::PNegZetaError,
+            K::OutOfDomain | K::Infeasible => Code::Failed,
+            K::BadTime => late.bad_t(),
+            K::TooBig => late.p_aloc(),
+            K::Alloc => match self.field {
+                Field::V => late.v_aloc(),
+                Field::A => late.a_aloc(),
+                _ => late.p_aloc(),
+            },
+            K::SearchLimit => late.k_big(),
+            K::TooManyTrials => late.big_k_total(),
+            K::Impossible => Code::CImpossError,
+            K::BadProfile => Code::CFunctEnumError,
+            K::BadEvalTime | K::EvalOverflow => Code::PEvalError,
+        }
+    }
+
+    /// What the value must be, for `Display` (after the field's name).
+    fn rule(&self) -> &'static str {
+        use ErrorKind as K;
+        match self.kind {
+            K::NAxes => "must be 1 to 6",
+            K::BadDt | K::BadVMax | K::BadAMax => "must be positive and finite",
+            K::V0TooBig | K::VfTooBig => "must not exceed v_max in magnitude",
+            K::AfTooBig => "must not exceed a_max in magnitude (with TylerC: must be below it)",
+            K::AfNeedsTylerC => "must be 0 when tf is 0, except with TylerC",
+            K::PosicastPeriod | K::PosicastDamping => "must be 0 or positive, and finite",
+            K::OutOfDomain => "must be 0 or of a magnitude from 1e-100 to 1e100",
+            K::BadTime => "must be a positive whole multiple of dt",
+            K::BadProfile => "must be one of jmFunct's 0 to 4",
+            K::BadEvalTime => "must be finite",
+            _ => "",
+        }
+    }
+}
+
+/// A number as the messages write it: `0`, `-1`, `0.68`, `1e300`, `NaN`,
+/// `inf`.
+struct Num(f64);
+
+impl fmt::Display for Num {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let x = self.0;
+        let a = x.abs();
+        if a.is_finite() && a != 0. && !(1e-4..1e16).contains(&a) {
+            write!(f, "{x:e}")
+        } else {
+            write!(f, "{x}")
+        }
+    }
+}
+
+impl fmt::Display for Error {
+    /// One line: the axis, the input, what it must be and what it was.
+    ///
+    /// ```
+    /// use jm_core::{Generator, Move, Profile};
+    /// let m = Move::new(0.0, 1e300, 0.67, 0.2);
+    /// let e = Generator::new(Profile::TylerA, 0.1).axis(m).fastest().unwrap_err();
+    /// assert_eq!(e.to_string(), "axis 0: pf must be 0 or of a magnitude from 1e-100 to 1e100, got 1e300");
+    /// ```
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        use ErrorKind as K;
+        if let Some(i) = self.axis() {
+            write!(f, "axis {i}: ")?;
+        }
+        let name = self.field().unwrap_or("");
+        let got = Num(self.value);
+        match self.kind {
+            K::NAxes => write!(f, "the number of axes {}, got {got}", self.rule()),
+            K::NoSuchAxis => f.write_str("no such axis"),
+            K::TooBig => write!(
+                f,
+                "a total time of {got} is more segments of dt than a table can count (2147483647)"
+            ),
+            K::Alloc => write!(
+                f,
+                "no memory for the table's {name} column of {got} segments"
+            ),
+            K::Infeasible if self.has_value => write!(
+                f,
+                "no trajectory within the limits takes a total time of {got}"
+            ),
+            K::Infeasible => f.write_str("no trajectory within the limits takes this time"),
+            K::SearchLimit => f.write_str(
+                "the fastest-time search found no feasible time within its limit (2^30 steps of dt)",
+            ),
+            K::TooManyTrials => {
+                f.write_str("the memo's fastest-time search needed more than its 30 trials")
+            }
+            K::Impossible => {
+                f.write_str("the phase-space point fell in no region (an internal error)")
+            }
+            K::EvalOverflow => write!(
+                f,
+                "the motion at t = {got} is beyond the range of a double"
+            ),
+            K::OutOfDomain if self.field == Field::Shaper => write!(
+                f,
+                "the shaper's impulse times and amplitudes {}, got {got}",
+                self.rule()
+            ),
+            _ if self.has_value => write!(f, "{name} {}, got {got}", self.rule()),
+            _ => write!(f, "{name} {}", self.rule()),
+        }
+    }
+}
+
+impl fmt::Debug for Error {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.debug_struct("Error")
+            .field("kind", &self.kind)
+            .field("axis", &self.axis())
+            .field("field", &self.field())
+            .field("value", &self.value())
+            .finish()
+    }
+}
+
+impl PartialEq for Error {
+    fn eq(&self, other: &Error) -> bool {
+        self.kind == other.kind
+            && self.axis() == other.axis()
+            && self.field == other.field
+            && self.value().map(f64::to_bits) == other.value().map(f64::to_bits)
+            && self.shaped == other.shaped
+    }
+}
+
+impl Eq for Error {}
+
+impl std::hash::Hash for Error {
+    fn hash<H: std::hash::Hasher>(&self, h: &mut H) {
+        (self.kind, self.axis(), self.field, self.shaped).hash(h);
+        self.value().map(f64::to_bits).hash(h);
     }
 }
 
@@ -294,22 +922,22 @@ mod tests {
 
     #[test]
     fn codes_are_dense_and_in_legacy_order() {
-        assert_eq!(Error::ALL.len(), 49);
-        for (i, e) in Error::ALL.iter().enumerate() {
-            assert_eq!(e.code() as usize, i, "{e:?}");
-            assert_eq!(Error::from_code(i as i32), Some(*e));
+        assert_eq!(Code::ALL.len(), 49);
+        for (i, e) in Code::ALL.iter().enumerate() {
+            assert_eq!(e.number() as usize, i, "{e:?}");
+            assert_eq!(Code::from_number(i as i32), Some(*e));
         }
-        assert_eq!(Error::from_code(-1), None);
+        assert_eq!(Code::from_number(-1), None);
         // Spot checks against the memo's Appendix B order.
-        assert_eq!(Error::CV0BigError.code(), 17);
-        assert_eq!(Error::PV0BigError.code(), 40);
-        assert_eq!(Error::PNegP0Error.code(), 32);
-        assert_eq!(Error::CKbigFailure.code(), 43);
+        assert_eq!(Code::CV0BigError.number(), 17);
+        assert_eq!(Code::PV0BigError.number(), 40);
+        assert_eq!(Code::PNegP0Error.number(), 32);
+        assert_eq!(Code::CKbigFailure.number(), 43);
     }
 
     #[test]
     fn c_names_match_variant_names() {
-        for e in Error::ALL {
+        for e in Code::ALL {
             let rust = format!("{e:?}");
             let c = e.c_name();
             let expect = if rust.starts_with(|c: char| c.is_ascii_uppercase())
@@ -350,5 +978,101 @@ mod tests {
                 assert!(e.c_name().starts_with(p), "{e:?}");
             }
         }
+    }
+
+    /// The codes no Rust input can cause are never an error's: a NULL
+    /// pointer, an allocation only the C layer makes, an enum argument out
+    /// of range, success, the unreachable profile code, and the shaper ids
+    /// (a Rust shaper is a type).
+    #[test]
+    fn no_error_has_a_c_only_code() {
+        let kinds = [
+            ErrorKind::NAxes,
+            ErrorKind::NoSuchAxis,
+            ErrorKind::BadDt,
+            ErrorKind::BadVMax,
+            ErrorKind::BadAMax,
+            ErrorKind::V0TooBig,
+            ErrorKind::VfTooBig,
+            ErrorKind::AfTooBig,
+            ErrorKind::AfNeedsTylerC,
+            ErrorKind::PosicastPeriod,
+            ErrorKind::PosicastDamping,
+            ErrorKind::OutOfDomain,
+            ErrorKind::BadTime,
+            ErrorKind::TooBig,
+            ErrorKind::Alloc,
+            ErrorKind::Infeasible,
+            ErrorKind::SearchLimit,
+            ErrorKind::TooManyTrials,
+            ErrorKind::Impossible,
+            ErrorKind::BadProfile,
+            ErrorKind::BadEvalTime,
+            ErrorKind::EvalOverflow,
+        ];
+        let c_only = [
+            Code::NoError,
+            Code::APSAlocError,
+            Code::CTSAlocError,
+            Code::PTSAlocError,
+            Code::CUnrecFunctError,
+            Code::CUnrecMode1Error,
+            Code::CUnrecMode2Error,
+            Code::PUnrecMode1Error,
+            Code::PUnrecMode2Error,
+            Code::EPNullError,
+            Code::ETSNullError,
+            Code::FTSNullError,
+            Code::HTSNullError,
+            Code::PUnrecShapeError,
+            Code::AUnrecModeError,
+        ];
+        let mut reached = std::collections::HashSet::new();
+        for k in kinds {
+            for field in [Field::None, Field::P, Field::V, Field::A] {
+                for shaped in [false, true] {
+                    let e = Error::of(k, field, 1.).when_shaped(shaped);
+                    for entry in [Entry::Calc, Entry::Posicast, Entry::Shaped, Entry::Eval] {
+                        let c = e.code(entry);
+                        assert!(!c_only.contains(&c), "{e:?} {entry:?}: {c:?}");
+                        reached.insert(c);
+                    }
+                }
+            }
+        }
+        // Every other code is some error's.
+        assert_eq!(reached.len() + c_only.len(), Code::ALL.len());
+        // For jmCalcTrajectory whether an axis ran shaped does not matter:
+        // no axis of it is.
+        for k in kinds {
+            let e = Error::new(k);
+            assert_eq!(
+                e.when_shaped(true).code(Entry::Calc),
+                e.code(Entry::Calc),
+                "{k:?}"
+            );
+        }
+    }
+
+    #[test]
+    fn numbers_read_as_written() {
+        let s = |x| Num(x).to_string();
+        assert_eq!(s(0.), "0");
+        assert_eq!(s(-1.), "-1");
+        assert_eq!(s(0.68), "0.68");
+        assert_eq!(s(4.55), "4.55");
+        assert_eq!(s(1e300), "1e300");
+        assert_eq!(s(-1e-170), "-1e-170");
+        assert_eq!(s(1e7), "10000000");
+        assert_eq!(s(f64::NAN), "NaN");
+        assert_eq!(s(f64::NEG_INFINITY), "-inf");
+    }
+
+    /// An error is two words, so that a `Result<bool, Error>` (the
+    /// search's trial) stays small.
+    #[test]
+    fn an_error_is_sixteen_bytes() {
+        assert_eq!(std::mem::size_of::<Error>(), 16);
+        assert_eq!(std::mem::size_of::<Result<bool, Error>>(), 16);
     }
 }

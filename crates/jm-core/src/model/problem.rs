@@ -4,28 +4,29 @@
 //!
 //! Layer 1 (the model): uses only [`crate::error`] and [`crate::profile`].
 
-use crate::error::{Error, Family};
+use crate::error::{Entry, Error, ErrorKind, Family, Field};
 use crate::profile::Profile;
 use std::f64::consts::PI;
 
 /// The most axes one trajectory may have (`MAXNAXES`).
 ///
 /// ```
-/// use jm_core::{Error, Generator, Move, Profile, MAX_AXES};
+/// use jm_core::{ErrorKind, Generator, Move, Profile, MAX_AXES};
 /// let m = Move::new(0.0, 1.0, 0.67, 0.2);
 /// assert!(Generator::new(Profile::TylerA, 0.1).axes([m; MAX_AXES]).fastest().is_ok());
 /// let seven = Generator::new(Profile::TylerA, 0.1).axes([m; MAX_AXES + 1]);
-/// assert_eq!(seven.fastest_time(), Err(Error::CNAxesError));
+/// assert_eq!(seven.fastest_time().unwrap_err().kind(), ErrorKind::NAxes);
 /// ```
 pub const MAX_AXES: usize = 6;
 
 /// Tolerance on `T/dt` being a whole number (the memo's `eps = 1e-8`).
 ///
 /// ```
-/// use jm_core::{trajectory::T_MULTIPLE_EPS, Error, Generator, Move, Profile};
+/// use jm_core::{trajectory::T_MULTIPLE_EPS, ErrorKind, Generator, Move, Profile};
 /// let g = Generator::new(Profile::TylerA, 1.0).axis(Move::new(0.0, 1.0, 0.67, 0.2));
 /// assert!(g.with_duration(5.0 + T_MULTIPLE_EPS / 2.0).is_ok()); // 5 steps, within eps
-/// assert_eq!(g.with_duration(5.0 + 10.0 * T_MULTIPLE_EPS).unwrap_err(), Error::CBadTError);
+/// let late = g.with_duration(5.0 + 10.0 * T_MULTIPLE_EPS).unwrap_err();
+/// assert_eq!(late.kind(), ErrorKind::BadTime);
 /// ```
 pub const T_MULTIPLE_EPS: f64 = 1e-8;
 
@@ -36,8 +37,8 @@ pub const T_MULTIPLE_EPS: f64 = 1e-8;
 /// Inside it no product or quotient of the solver's intermediate values can
 /// overflow or lose itself in the subnormals, so every trajectory it returns
 /// is finite and within its bounds. A value outside it is refused with
-/// [`Error::Failed`] (C: `jmFailed`, "Specified
-/// trajectory is not feasible"); [`out_of_domain`] names the value. The 1999
+/// [`ErrorKind::OutOfDomain`], which names it (C: `jmFailed`, "Specified
+/// trajectory is not feasible"; [`out_of_domain`] names it too). The 1999
 /// code had no such check: at `|p| ~ 1e308` it returned NaN rows, and at
 /// `1e-170` a wrong `T`, both as success.
 ///
@@ -212,8 +213,8 @@ impl Move {
 
     /// The mode this axis cancels: its Posicast parameters when the period
     /// is above zero (`P = 0` turns Posicast off for the axis, memo §3.1).
-    /// This is the one rule for "is this axis shaped"; which entry point's
-    /// codes the checks give is [`entry_family`].
+    /// With [`runs_shaped`] this is the one rule for "is this axis
+    /// shaped"; which entry point's codes the checks give is [`Entry`]'s.
     pub(crate) fn cancelled_mode(&self) -> Option<&Posicast> {
         self.posicast.as_ref().filter(|p| p.period > 0.)
     }
@@ -263,47 +264,325 @@ impl Posicast {
     }
 }
 
-/// Checks every input: the axis count, then each axis in turn
-/// ([`validate_axis`]).
-pub(crate) fn validate(
-    entry: Family,
-    profile: Profile,
-    dt: f64,
-    tf: f64,
-    axes: &[Move],
-) -> Result<(), Error> {
-    axis_count(entry, axes)?;
-    axes.iter()
-        .try_for_each(|m| validate_axis(entry, profile, dt, tf, m))
+/// How long the motion takes.
+///
+/// ```
+/// assert_ne!(jm_core::Timing::Fastest, jm_core::Timing::Fixed(6.4));
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Timing {
+    /// The smallest whole multiple of `dt` that every axis can make
+    /// (`jmFastest`, and `jmFastestTime`, which builds no table).
+    Fastest,
+    /// A given total time, a whole multiple of `dt` (`jmSpecifyTime`).
+    Fixed(f64),
 }
 
-/// 1 to [`MAX_AXES`] axes (E1 / E21), else the entry's `…NAxesError`.
-pub(crate) fn axis_count(entry: Family, axes: &[Move]) -> Result<(), Error> {
-    if axes.is_empty() || axes.len() > MAX_AXES {
-        return Err(entry.n_axes());
-    }
-    Ok(())
+/// The memo's checks of a request's inputs, in the memo's order: the one
+/// place that order is written down. The Rust API and the C ABI both run
+/// them, so the first fault of any input is the same through either.
+///
+/// The order (memo §2.1 E1–E10, §3.1 E21–E30), in steps whose gaps are
+/// where the C ABI checks its own arguments:
+///
+/// 1. [`Checks::axis_count`]: the number of axes (E1, E21). (C: then the
+///    NULL arrays.)
+/// 2. [`Axis0::before_mode`] (of [`Checks::axis0`]): axis 0's `dt`, `v_max`, `a_max`, `v0`, `vf`, `af`
+///    and Posicast `period`, `zeta` (E2–E7, E22–E29); then, where the plain
+///    generator checks axis 0 itself (`jmCalcTrajectory`, or
+///    `jmPosicastTrajectory` handing one axis of period 0 to it, Step 22),
+///    the final-acceleration rule (E8); then that every value is in the
+///    numeric domain. (C: then the mode and the output pointers.)
+/// 3. [`Axis0::after_mode`]: the final-acceleration rule where an unshaped axis 0
+///    of several (or of `jmShapedTrajectory`) has it, before the time; the
+///    specified time (E9, E30); the final-acceleration rule of a shaped
+///    axis 0, which its inner `jmCalcTrajectory` checks after the time.
+///    (C: then the profile.)
+/// 4. [`Checks::axis`], for each later axis when the solver reaches it
+///    (after the earlier axes are searched or solved, as the memo's Step 13
+///    calls the generator once per axis): the axis's numbers, E8, the
+///    domain.
+///
+/// [`Checks::first_fault`] runs them all in that order. Good input passes
+/// each axis's checks in one branch-free test ([`inputs_ok`]); only bad
+/// input runs them one by one.
+///
+/// ```
+/// use jm_core::problem::{Checks, Timing};
+/// use jm_core::{Entry, ErrorKind, Move, Profile};
+/// let checks = Checks::new(Entry::Calc, Profile::TylerA, 0.1, 0.0);
+/// let ok = Move::new(0.0, 1.0, 0.67, 0.2);
+/// // Axis 1's v_max, and a time that is no whole number of steps: the
+/// // time (axis 0's request) comes first.
+/// let axes = [ok, Move { v_max: -1.0, ..ok }];
+/// let e = checks.first_fault(Timing::Fixed(4.55), &axes, false).unwrap();
+/// assert_eq!(e.kind(), ErrorKind::BadTime);
+/// let e = checks.first_fault(Timing::Fastest, &axes, false).unwrap();
+/// assert_eq!((e.kind(), e.axis()), (ErrorKind::BadVMax, Some(1)));
+/// assert_eq!(checks.first_fault(Timing::Fastest, &[ok], false), None);
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Checks {
+    /// The entry point: it decides where axis 0's final-acceleration rule
+    /// is checked, and the codes ([`Error::code`]).
+    pub entry: Entry,
+    /// The profile is TylerC (or TylerAC), whose `af` may be non-zero with
+    /// `tf = 0` and must be below `a_max`.
+    pub tyler_c: bool,
+    /// The table step.
+    pub dt: f64,
+    /// The targets' time.
+    pub tf: f64,
 }
 
-/// The memo's checks of one axis, in its order (memo §2.1 E2–E8; §3.1
-/// E22–E29 for Posicast, whose `af != 0` rule comes from the inner
-/// `jmCalcTrajectory`, so after them), then what the memo did not check:
-/// a non-finite position or `tf`, or a value outside the numeric domain, is
-/// [`Error::Failed`]. A NaN or an infinity fails the check it belongs to.
-pub(crate) fn validate_axis(
-    entry: Family,
-    profile: Profile,
-    dt: f64,
-    tf: f64,
-    m: &Move,
-) -> Result<(), Error> {
-    let tyler_c = profile.accelerated_frame();
-    if inputs_ok(tyler_c, dt, tf, m) {
-        return Ok(());
+impl Checks {
+    /// The checks of a request through `entry` with `profile`, `dt` and
+    /// `tf`.
+    ///
+    /// ```
+    /// use jm_core::{problem::Checks, Entry, Profile};
+    /// assert!(Checks::new(Entry::Calc, Profile::TylerC, 0.1, 0.0).tyler_c);
+    /// ```
+    #[must_use]
+    pub fn new(entry: Entry, profile: Profile, dt: f64, tf: f64) -> Checks {
+        Checks {
+            entry,
+            tyler_c: profile.accelerated_frame(),
+            dt,
+            tf,
+        }
     }
-    early_checks(entry, tyler_c, dt, m)?;
-    af_nonzero(tyler_c, tf, m)?;
-    finite_in_domain(dt, tf, m)
+
+    /// Step 1: 1 to [`MAX_AXES`] axes (E1, E21).
+    ///
+    /// ```
+    /// use jm_core::{problem::Checks, Entry, ErrorKind, Profile};
+    /// let c = Checks::new(Entry::Calc, Profile::TylerA, 0.1, 0.0);
+    /// assert_eq!(c.axis_count(7).unwrap_err().kind(), ErrorKind::NAxes);
+    /// assert!(c.axis_count(6).is_ok());
+    /// ```
+    #[inline(always)]
+    pub fn axis_count(&self, n: usize) -> Result<(), Error> {
+        if n == 0 || n > MAX_AXES {
+            return Err(Error::of(ErrorKind::NAxes, Field::Axes, n as f64).global());
+        }
+        Ok(())
+    }
+
+    /// Axis 0 of a request of `n` axes, with its branch-free verdict
+    /// ([`inputs_ok`]), for its checks: [`Axis0::before_mode`] (step 2),
+    /// then, after the entry point's own checks, [`Axis0::after_mode`]
+    /// (step 3). Nothing is checked yet.
+    ///
+    /// ```
+    /// use jm_core::{problem::Checks, Entry, ErrorKind, Move, Profile};
+    /// let c = Checks::new(Entry::Calc, Profile::TylerA, 0.1, 0.0);
+    /// let m = Move::new(0.0, 1.0, 0.67, 0.2).velocities(0.7, 0.0);
+    /// assert_eq!(c.axis0(1, &m).before_mode().unwrap_err().kind(), ErrorKind::V0TooBig);
+    /// ```
+    #[inline(always)]
+    #[must_use]
+    pub fn axis0<'a>(&self, n: usize, m0: &'a Move) -> Axis0<'a> {
+        Axis0 {
+            checks: *self,
+            m0,
+            n,
+            ok: inputs_ok(self.tyler_c, self.dt, self.tf, m0),
+        }
+    }
+
+    /// Step 4: a later axis `i`'s checks, in the memo's order: its numbers
+    /// (E2–E7, E22–E29), E8, the domain.
+    ///
+    /// ```
+    /// use jm_core::{problem::Checks, Entry, ErrorKind, Move, Profile};
+    /// let c = Checks::new(Entry::Posicast, Profile::TylerA, 0.1, 0.0);
+    /// let e = c.axis(2, &Move::new(0.0, 1.0, 0.67, 0.2).posicast(-1.0, 0.0)).unwrap_err();
+    /// assert_eq!((e.kind(), e.axis(), e.field()), (ErrorKind::PosicastPeriod, Some(2), Some("period")));
+    /// ```
+    #[inline(always)]
+    pub fn axis(&self, i: usize, m: &Move) -> Result<(), Error> {
+        if inputs_ok(self.tyler_c, self.dt, self.tf, m) {
+            return Ok(());
+        }
+        self.ordered(i, m).map_err(|e| e.on_axis(i))
+    }
+
+    /// Axis `i`'s checks one by one (for input [`inputs_ok`] refused).
+    fn ordered(&self, i: usize, m: &Move) -> Result<(), Error> {
+        early_checks(self.tyler_c, self.dt, m)?;
+        af_nonzero(self.tyler_c, self.tf, m)?;
+        finite_in_domain(self.dt, self.tf, m).map_err(|e| e.on_axis(i))
+    }
+
+    /// The first fault of a request's inputs in the memo's order (steps 1
+    /// to 4), or `None`; `shaper0` says whether axis 0 has a shaper (which,
+    /// like a Posicast period above 0, gives its time Posicast's code). A
+    /// later axis's fault is found here even where the solver would first
+    /// fail on an earlier axis's search.
+    ///
+    /// ```
+    /// use jm_core::problem::{Checks, Timing};
+    /// use jm_core::{Code, Entry, Move, Profile};
+    /// let c = Checks::new(Entry::Posicast, Profile::TylerA, 0.1, 0.0);
+    /// let m = Move::new(0.0, 1.0, 0.67, 0.2).posicast(1.0, 0.0);
+    /// let e = c.first_fault(Timing::Fixed(4.55), &[m], false).unwrap();
+    /// assert_eq!(e.code(Entry::Posicast), Code::PBadTError);
+    /// ```
+    #[must_use]
+    pub fn first_fault(&self, timing: Timing, axes: &[Move], shaper0: bool) -> Option<Error> {
+        let all = || -> Result<(), Error> {
+            self.axis_count(axes.len())?;
+            let axis0 = self.axis0(axes.len(), &axes[0]);
+            axis0.before_mode()?;
+            axis0.after_mode(timing, shaper0)?;
+            for (i, m) in axes.iter().enumerate().skip(1) {
+                self.axis(i, m)?;
+            }
+            Ok(())
+        };
+        all().err()
+    }
+}
+
+/// Axis 0 of a request and its checks ([`Checks::axis0`]): those before
+/// the mode ([`Axis0::before_mode`]) and those after it
+/// ([`Axis0::after_mode`]), in that order.
+#[derive(Debug, Clone, Copy)]
+pub struct Axis0<'a> {
+    checks: Checks,
+    m0: &'a Move,
+    n: usize,
+    /// Axis 0 passed every check at once ([`inputs_ok`]).
+    ok: bool,
+}
+
+/// Where axis 0's final-acceleration rule (E8) is checked.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum AfPlace {
+    /// With axis 0's numbers, before the domain and the mode: the plain
+    /// generator's own check.
+    BeforeMode,
+    /// After the mode, before the time: an unshaped axis 0 of a Posicast or
+    /// shaped request, checked by its own `jmCalcTrajectory` call.
+    BeforeTime,
+    /// After the time: a shaped axis 0's inner `jmCalcTrajectory`.
+    AfterTime,
+}
+
+impl Axis0<'_> {
+    /// `jmPosicastTrajectory` with one axis of period 0 is
+    /// `jmCalcTrajectory`'s from here on (memo Step 22).
+    fn handed_over(&self) -> bool {
+        let period0 = self.m0.posicast.map_or(0., |p| p.period);
+        self.checks.entry == Entry::Posicast && self.n == 1 && period0 == 0.
+    }
+
+    /// Where E8 is checked for this axis 0.
+    fn af_place(&self) -> AfPlace {
+        let period0 = self.m0.posicast.map_or(0., |p| p.period);
+        match self.checks.entry.family() {
+            Family::Calc => AfPlace::BeforeMode,
+            Family::Posicast if self.handed_over() => AfPlace::BeforeMode,
+            Family::Posicast if period0 > 0. => AfPlace::AfterTime,
+            Family::Posicast => AfPlace::BeforeTime,
+        }
+    }
+
+    /// The code family of the entry point's own checks between step 2 and
+    /// step 3 (in C: the mode and the output pointers): the plain
+    /// generator's where `jmPosicastTrajectory` hands its one axis of
+    /// period 0 to it (Step 22), else the entry point's.
+    ///
+    /// ```
+    /// use jm_core::{problem::Checks, Entry, Family, Move, Profile};
+    /// let c = Checks::new(Entry::Posicast, Profile::TylerA, 0.1, 0.0);
+    /// let m = Move::new(0.0, 1.0, 0.67, 0.2);
+    /// assert_eq!(c.axis0(1, &m.posicast(0.0, 0.0)).family(), Family::Calc);
+    /// assert_eq!(c.axis0(2, &m.posicast(0.0, 0.0)).family(), Family::Posicast);
+    /// assert_eq!(c.axis0(1, &m.posicast(1.0, 0.0)).family(), Family::Posicast);
+    /// ```
+    #[must_use]
+    pub fn family(&self) -> Family {
+        if self.handed_over() {
+            Family::Calc
+        } else {
+            self.checks.entry.family()
+        }
+    }
+
+    /// Step 2: axis 0's checks up to the mode (its numbers, E8 where the
+    /// plain generator checks it, the domain), one by one only if the
+    /// branch-free verdict refused them.
+    ///
+    /// ```
+    /// use jm_core::{problem::Checks, Entry, ErrorKind, Move, Profile};
+    /// let m = Move::new(0.0, 1.0, 0.67, 0.2).final_accel(0.01);
+    /// // jmCalcTrajectory checks af here; a shaped Posicast axis's inner
+    /// // generator, after the time.
+    /// let calc = Checks::new(Entry::Calc, Profile::TylerA, 0.1, 0.0);
+    /// assert_eq!(calc.axis0(1, &m).before_mode().unwrap_err().kind(), ErrorKind::AfNeedsTylerC);
+    /// let posicast = Checks::new(Entry::Posicast, Profile::TylerA, 0.1, 0.0);
+    /// assert!(posicast.axis0(1, &m.posicast(1.0, 0.0)).before_mode().is_ok());
+    /// ```
+    #[inline(always)]
+    pub fn before_mode(&self) -> Result<(), Error> {
+        if self.ok {
+            return Ok(());
+        }
+        self.ordered_before_mode()
+    }
+
+    /// Step 2's checks one by one.
+    fn ordered_before_mode(&self) -> Result<(), Error> {
+        let c = &self.checks;
+        let on0 = |e: Error| e.on_axis(0);
+        early_checks(c.tyler_c, c.dt, self.m0).map_err(on0)?;
+        if self.af_place() == AfPlace::BeforeMode {
+            af_nonzero(c.tyler_c, c.tf, self.m0).map_err(on0)?;
+        }
+        finite_in_domain(c.dt, c.tf, self.m0).map_err(on0)
+    }
+
+    /// Step 3: the final-acceleration rule where it comes after the mode,
+    /// and for `timing` a given time, the time; `shaper0` says whether
+    /// axis 0 has a shaper (then, as with a Posicast period above 0, the
+    /// time's codes are Posicast's).
+    ///
+    /// ```
+    /// use jm_core::{problem::{Checks, Timing}, Entry, ErrorKind, Move, Profile};
+    /// let c = Checks::new(Entry::Posicast, Profile::TylerA, 0.1, 0.0);
+    /// // A shaped axis 0's inner generator checks af after the time.
+    /// let m = Move::new(0.0, 1.0, 0.67, 0.2).final_accel(0.01).posicast(1.0, 0.0);
+    /// let axis0 = c.axis0(1, &m);
+    /// assert!(axis0.before_mode().is_ok());
+    /// assert_eq!(axis0.after_mode(Timing::Fixed(4.55), false).unwrap_err().kind(), ErrorKind::BadTime);
+    /// assert_eq!(axis0.after_mode(Timing::Fixed(10.0), false).unwrap_err().kind(), ErrorKind::AfNeedsTylerC);
+    /// ```
+    #[inline(always)]
+    pub fn after_mode(&self, timing: Timing, shaper0: bool) -> Result<(), Error> {
+        let c = &self.checks;
+        let af = |place| {
+            if !self.ok && self.af_place() == place {
+                af_nonzero(c.tyler_c, c.tf, self.m0).map_err(|e| e.on_axis(0))
+            } else {
+                Ok(())
+            }
+        };
+        af(AfPlace::BeforeTime)?;
+        if let Timing::Fixed(t) = timing {
+            steps(t, c.dt).map_err(|e| e.when_shaped(runs_shaped(self.m0, shaper0)))?;
+        }
+        af(AfPlace::AfterTime)
+    }
+}
+
+/// Whether an axis runs shaped: it has a shaper (`has_shaper`), or it
+/// cancels a Posicast mode of period above 0. Its later faults (its time,
+/// its search, its columns) then have Posicast's codes; an unshaped axis's
+/// have the plain generator's, which the memo hands it to.
+pub(crate) fn runs_shaped(m: &Move, has_shaper: bool) -> bool {
+    has_shaper || m.cancelled_mode().is_some()
 }
 
 /// `0` for a finite `x`, NaN for an infinite or NaN one: one subtraction,
@@ -317,8 +596,8 @@ pub fn zero_if_finite(x: f64) -> f64 {
     x - x
 }
 
-/// Whether one axis passes every check of [`early_checks`], [`af_nonzero`]
-/// and [`finite_in_domain`]: exactly their conjunction, computed at once
+/// Whether one axis passes every check of the memo's order (its numbers,
+/// E8 and the domain): exactly their conjunction, computed at once
 /// and without a branch per value, so that good input (the usual case)
 /// costs a few dozen instructions, and only bad input runs the checks in
 /// the memo's order (which then find its first fault).
@@ -359,24 +638,24 @@ fn positive_finite(x: f64) -> bool {
 }
 
 /// E2–E7 (E22–E27) and, for Posicast, E28–E29: `dt`, `v_max`, `a_max`,
-/// `v0`, `vf`, `af` (`>= a_max` refused for TylerC: its mean acceleration would not be positive), `P`, `zeta`,
-/// with the entry point's codes.
-#[doc(hidden)]
-pub fn early_checks(entry: Family, tyler_c: bool, dt: f64, m: &Move) -> Result<(), Error> {
+/// `v0`, `vf`, `af` (`>= a_max` refused for TylerC: its mean acceleration
+/// would not be positive), `P`, `zeta`. (The caller names the axis.)
+fn early_checks(tyler_c: bool, dt: f64, m: &Move) -> Result<(), Error> {
+    use ErrorKind as K;
     if !positive_finite(dt) {
-        return Err(entry.neg_dt());
+        return Err(Error::of(K::BadDt, Field::Dt, dt).global());
     }
     if !positive_finite(m.v_max) {
-        return Err(entry.neg_vmax());
+        return Err(Error::of(K::BadVMax, Field::VMax, m.v_max));
     }
     if !positive_finite(m.a_max) {
-        return Err(entry.neg_amax());
+        return Err(Error::of(K::BadAMax, Field::AMax, m.a_max));
     }
     if !(m.v0.abs() <= m.v_max) {
-        return Err(entry.v0_big());
+        return Err(Error::of(K::V0TooBig, Field::V0, m.v0));
     }
     if !(m.vf.abs() <= m.v_max) {
-        return Err(entry.vf_big());
+        return Err(Error::of(K::VfTooBig, Field::Vf, m.vf));
     }
     let af_ok = if tyler_c {
         m.af.abs() < m.a_max
@@ -384,85 +663,71 @@ pub fn early_checks(entry: Family, tyler_c: bool, dt: f64, m: &Move) -> Result<(
         m.af.abs() <= m.a_max
     };
     if !af_ok {
-        return Err(entry.af_big());
+        return Err(Error::of(K::AfTooBig, Field::Af, m.af));
     }
     if let Some(pc) = &m.posicast {
         if !(pc.period >= 0. && pc.period < f64::INFINITY) {
-            return Err(Error::PNegP0Error);
+            return Err(Error::of(K::PosicastPeriod, Field::Period, pc.period));
         }
         if !(pc.zeta >= 0. && pc.zeta < f64::INFINITY) {
-            return Err(Error::PNegZetaError);
+            return Err(Error::of(K::PosicastDamping, Field::Zeta, pc.zeta));
         }
     }
     Ok(())
 }
 
-/// E8: a final acceleration needs a moving target (`tf != 0`) or TylerC;
-/// always `jmcAfNonzeroError` (Posicast hands it to `jmCalcTrajectory`).
-#[doc(hidden)]
-pub fn af_nonzero(tyler_c: bool, tf: f64, m: &Move) -> Result<(), Error> {
+/// E8: a final acceleration needs a moving target (`tf != 0`) or TylerC
+/// (Posicast hands it to `jmCalcTrajectory`, whose code it keeps).
+fn af_nonzero(tyler_c: bool, tf: f64, m: &Move) -> Result<(), Error> {
     if tf == 0. && m.af != 0. && !tyler_c {
-        return Err(Error::CAfNonzeroError);
+        return Err(Error::of(ErrorKind::AfNeedsTylerC, Field::Af, m.af));
     }
     Ok(())
 }
 
 /// Finite positions and `tf`, and every value in the numeric domain, else
-/// [`Error::Failed`].
-#[inline]
-#[doc(hidden)]
-pub fn finite_in_domain(dt: f64, tf: f64, m: &Move) -> Result<(), Error> {
-    // The earlier checks left the signs and the limits' finiteness; the
-    // domain test refuses infinities and NaN too (`out_of_domain` names
-    // the value; this is the same test, unnamed). All eleven at once: a
-    // fold with `&` has no branch per value.
+/// [`ErrorKind::OutOfDomain`] naming the first value that is not (in
+/// [`out_of_domain`]'s order; `dt` and `tf` are no axis's).
+fn finite_in_domain(dt: f64, tf: f64, m: &Move) -> Result<(), Error> {
+    for (field, x) in [(Field::Dt, dt), (Field::Tf, tf)] {
+        if !in_domain(x) {
+            return Err(Error::of(ErrorKind::OutOfDomain, field, x).global());
+        }
+    }
     let (period, zeta) = m.posicast.map_or((0., 0.), |p| (p.period, p.zeta));
-    let all = [
-        dt, tf, m.p0, m.v0, m.pf, m.vf, m.af, m.v_max, m.a_max, period, zeta,
-    ];
-    if !all.iter().fold(true, |ok, &x| ok & in_domain(x)) {
-        return Err(Error::Failed);
+    for (field, x) in [
+        (Field::P0, m.p0),
+        (Field::V0, m.v0),
+        (Field::Pf, m.pf),
+        (Field::Vf, m.vf),
+        (Field::Af, m.af),
+        (Field::VMax, m.v_max),
+        (Field::AMax, m.a_max),
+        (Field::Period, period),
+        (Field::Zeta, zeta),
+    ] {
+        if !in_domain(x) {
+            return Err(Error::of(ErrorKind::OutOfDomain, field, x));
+        }
     }
     Ok(())
 }
 
-/// The codes of an axis's later faults (its `T`, its search, its
-/// columns): Posicast's where its mode is cancelled (`P > 0`), else
-/// `jmCalcTrajectory`'s, which the memo hands `P = 0` to.
-pub(crate) fn late_family(m: &Move) -> Family {
-    if m.cancelled_mode().is_some() {
-        Family::Posicast
-    } else {
-        Family::Calc
-    }
-}
-
 /// `n_T` for a specified total time: a positive whole multiple of `dt`
 /// within [`T_MULTIPLE_EPS`] (or, for large multiples, within the rounding
-/// of `k*dt/dt`: 4 ulps of `n`), and small enough for the C struct's `int`.
+/// of `k*dt/dt`: 4 ulps of `n`), else [`ErrorKind::BadTime`]; and small
+/// enough for the C struct's `int`, else [`ErrorKind::TooBig`].
 #[doc(hidden)]
-pub fn steps(family: Family, t_total: f64, dt: f64) -> Result<usize, Error> {
+pub fn steps(t_total: f64, dt: f64) -> Result<usize, Error> {
     let n = t_total / dt;
     let tol = T_MULTIPLE_EPS.max(4. * f64::EPSILON * n.abs());
     if !(t_total > 0. && n.is_finite() && (n - n.round()).abs() <= tol && n.round() >= 1.) {
-        return Err(family.bad_t());
+        return Err(Error::of(ErrorKind::BadTime, Field::TTotal, t_total).global());
     }
     if n.round() > f64::from(i32::MAX) {
-        return Err(family.p_aloc());
+        return Err(Error::of(ErrorKind::TooBig, Field::TTotal, t_total).global());
     }
     Ok(n.round() as usize)
-}
-
-/// The entry point whose codes the input checks give: `jmPosicastTrajectory`'s
-/// (`jmp…`) once any axis carries Posicast parameters, even with `P = 0`
-/// (the C `jmPosicastTrajectory` gives every axis some), else
-/// `jmCalcTrajectory`'s. Which axes are shaped is [`Move::cancelled_mode`].
-pub(crate) fn entry_family(axes: &[Move]) -> Family {
-    if axes.iter().any(|m| m.posicast.is_some()) {
-        Family::Posicast
-    } else {
-        Family::Calc
-    }
 }
 
 #[cfg(test)]
@@ -520,9 +785,13 @@ mod tests {
 
     /// The ordered checks' verdict on one axis.
     fn ordered(tyler_c: bool, dt: f64, tf: f64, m: &Move) -> bool {
-        early_checks(Family::Calc, tyler_c, dt, m).is_ok()
-            && af_nonzero(tyler_c, tf, m).is_ok()
-            && finite_in_domain(dt, tf, m).is_ok()
+        let c = Checks {
+            entry: Entry::Calc,
+            tyler_c,
+            dt,
+            tf,
+        };
+        c.ordered(0, m).is_ok()
     }
 
     /// `inputs_ok` is exactly the conjunction of the ordered checks, on

@@ -83,12 +83,13 @@ impl TryFrom<i32> for Profile {
     type Error = crate::error::Error;
 
     /// Converts a C `enum jmFunct` value; anything else is
-    /// [`Error::CFunctEnumError`](crate::error::Error::CFunctEnumError).
+    /// [`ErrorKind::BadProfile`](crate::error::ErrorKind::BadProfile)
+    /// (C: `jmcFunctEnumError`).
     fn try_from(v: i32) -> Result<Self, Self::Error> {
-        Profile::C_ENUM
-            .get(usize::try_from(v).map_err(|_| crate::error::Error::CFunctEnumError)?)
-            .copied()
-            .ok_or(crate::error::Error::CFunctEnumError)
+        usize::try_from(v)
+            .ok()
+            .and_then(|i| Profile::C_ENUM.get(i).copied())
+            .ok_or_else(|| crate::error::Error::bad_profile(v))
     }
 }
 
@@ -124,7 +125,8 @@ impl Profile {
     ///
     /// ```
     /// assert_eq!(jm_core::Profile::C_ENUM.len(), 5);
-    /// assert_eq!(jm_core::Profile::try_from(5), Err(jm_core::Error::CFunctEnumError)); // TylerAC is Rust's
+    /// let e = jm_core::Profile::try_from(5).unwrap_err(); // TylerAC is Rust's
+    /// assert_eq!((e.kind(), e.value()), (jm_core::ErrorKind::BadProfile, Some(5.0)));
     /// ```
     pub const C_ENUM: [Profile; 5] = [
         Profile::TylerA,
@@ -482,14 +484,17 @@ mod tests {
         for (i, p) in Profile::C_ENUM.iter().enumerate() {
             assert_eq!(Profile::try_from(i as i32), Ok(*p));
         }
-        assert_eq!(
-            Profile::try_from(5),
-            Err(crate::error::Error::CFunctEnumError)
-        );
-        assert_eq!(
-            Profile::try_from(-1),
-            Err(crate::error::Error::CFunctEnumError)
-        );
+        for v in [5, -1, i32::MAX] {
+            let e = Profile::try_from(v).unwrap_err();
+            assert_eq!(
+                e.code(crate::error::Entry::Calc),
+                crate::error::Code::CFunctEnumError
+            );
+            assert_eq!(
+                (e.field(), e.value()),
+                (Some("profile"), Some(f64::from(v)))
+            );
+        }
         assert!("TylerD".parse::<Profile>().is_err());
     }
 }

@@ -4,10 +4,22 @@
 //! Layer 3 (the output): uses the solver's [`crate::posicast`] problem and
 //! [`crate::table`].
 
-use crate::error::{Error, Family};
+use crate::error::{Error, ErrorKind};
 use crate::posicast::{Problem, Shaping};
 use crate::solve::Solution;
 use crate::table::{fit, Columns, Ends, Grid, Sampler, TableRef};
+
+/// The inner move's infeasibility as the output's: no trajectory takes
+/// the output time `t_total` (the inner time is the solver's business).
+fn at(t_total: f64) -> impl Fn(Error) -> Error {
+    move |e| {
+        if e.kind() == ErrorKind::Infeasible {
+            Error::infeasible(t_total)
+        } else {
+            e
+        }
+    }
+}
 
 /// A solved inner trajectory and the weights to convolve it with: the
 /// sampler for one Posicast axis.
@@ -28,15 +40,15 @@ impl Shaped {
     /// Builds the inner trajectory for output time `T` (Steps 23–25).
     pub(crate) fn new(problem: &Problem<'_>, t_total: f64) -> Result<Shaped, Error> {
         let (q, tq, t_before) = problem.inner_move(t_total)?;
-        let inner = Solution::solve(problem.profile, &q, 0., tq)?;
+        let inner = Solution::solve(problem.profile, &q, 0., tq).map_err(at(t_total))?;
         if !problem.reads_within_limit(&q, t_before) {
-            return Err(Error::Failed);
+            return Err(Error::infeasible(t_total));
         }
         let dtp = problem.dt / 4.;
         // Tq is a whole multiple of dt, so of dtp; the rounding only absorbs
         // the floating-point error of the subtraction.
         let n_q = (tq / dtp).round() as usize;
-        let cols = fit(n_q, 0., dtp, Family::Posicast, &inner)?;
+        let cols = fit(n_q, 0., dtp, &inner)?;
         Ok(Shaped {
             inner,
             after_end_accel: problem.after_end_accel(),
@@ -116,10 +128,10 @@ pub(crate) struct ShapedBy {
 impl ShapedBy {
     /// Solves the inner move for output time `T`.
     pub(crate) fn new(s: &Shaping<'_>, t_total: f64) -> Result<ShapedBy, Error> {
-        let (q, tq) = s.inner_move(t_total).ok_or(Error::Failed)?;
-        let inner = Solution::solve(s.profile, &q, 0., tq)?;
+        let (q, tq) = s.inner_move(t_total).ok_or(Error::infeasible(t_total))?;
+        let inner = Solution::solve(s.profile, &q, 0., tq).map_err(at(t_total))?;
         if !s.reads_within_limit(&q) {
-            return Err(Error::Failed);
+            return Err(Error::infeasible(t_total));
         }
         // The lead is the centroid: the reads are at t + c - τ_i.
         let lead = s.lead;

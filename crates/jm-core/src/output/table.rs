@@ -8,7 +8,7 @@
 //! Layer 3 (the output): generic over what it samples (a `Sampler`); uses
 //! only [`crate::error`].
 
-use crate::error::{Error, Family};
+use crate::error::{Error, ErrorKind, Field};
 
 /// Position, velocity and acceleration at one time.
 ///
@@ -42,6 +42,42 @@ impl Pva {
     pub fn is_finite(&self) -> bool {
         let z = crate::problem::zero_if_finite;
         z(self.p) + z(self.v) + z(self.a) == 0.
+    }
+
+    /// The values at evaluation time `t` if a double holds them all, else
+    /// [`ErrorKind::EvalOverflow`] (`jmEvalTrajectory`'s last check).
+    ///
+    /// ```
+    /// use jm_core::{ErrorKind, Pva};
+    /// let far = Pva { p: f64::INFINITY, v: 1e300, a: 1.0 };
+    /// assert_eq!(far.representable(1e300).unwrap_err().kind(), ErrorKind::EvalOverflow);
+    /// assert!(Pva { p: 1.0, v: 0.0, a: 0.0 }.representable(2.0).is_ok());
+    /// ```
+    #[inline(always)]
+    pub fn representable(self, t: f64) -> Result<Pva, Error> {
+        if self.is_finite() {
+            Ok(self)
+        } else {
+            Err(Error::of(ErrorKind::EvalOverflow, Field::T, t))
+        }
+    }
+}
+
+/// An evaluation time that is finite, else [`ErrorKind::BadEvalTime`]
+/// (`jmEvalTrajectory`'s first check).
+///
+/// ```
+/// use jm_core::{table::eval_time, ErrorKind};
+/// assert_eq!(eval_time(2.5), Ok(2.5));
+/// let e = eval_time(f64::NAN).unwrap_err();
+/// assert_eq!((e.kind(), e.field(), e.axis()), (ErrorKind::BadEvalTime, Some("t"), None));
+/// ```
+#[inline(always)]
+pub fn eval_time(t: f64) -> Result<f64, Error> {
+    if crate::problem::zero_if_finite(t) == 0. {
+        Ok(t)
+    } else {
+        Err(Error::of(ErrorKind::BadEvalTime, Field::T, t).global())
     }
 }
 
@@ -96,10 +132,12 @@ pub(crate) fn fit_rows<S: Sampler + ?Sized>(
     }
 }
 
-/// A zeroed column of `n` doubles; allocation failure is `err`.
-pub(crate) fn column(n: usize, err: Error) -> Result<Vec<f64>, Error> {
+/// A zeroed column of `n` doubles; allocation failure is
+/// [`ErrorKind::Alloc`] of the column `which` (`Field::P`, `V` or `A`).
+pub(crate) fn column(n: usize, which: Field) -> Result<Vec<f64>, Error> {
     let mut c = Vec::new();
-    c.try_reserve_exact(n).map_err(|_| err)?;
+    c.try_reserve_exact(n)
+        .map_err(|_| Error::of(ErrorKind::Alloc, which, n as f64))?;
     c.resize(n, 0.);
     Ok(c)
 }
@@ -126,18 +164,12 @@ pub(crate) fn fit_into(
 
 /// Fits a table of `n_t` steps into fresh columns (see [`fit_into`]).
 ///
-/// Allocation failure gives the family's P/V/A allocation code.
-pub(crate) fn fit(
-    n_t: usize,
-    t_first: f64,
-    dt: f64,
-    family: Family,
-    s: &impl Sampler,
-) -> Result<Columns, Error> {
+/// Allocation failure is [`ErrorKind::Alloc`], naming the column.
+pub(crate) fn fit(n_t: usize, t_first: f64, dt: f64, s: &impl Sampler) -> Result<Columns, Error> {
     let mut cols = Columns {
-        p: column(n_t, family.p_aloc())?,
-        v: column(n_t, family.v_aloc())?,
-        a: column(n_t, family.a_aloc())?,
+        p: column(n_t, Field::P)?,
+        v: column(n_t, Field::V)?,
+        a: column(n_t, Field::A)?,
     };
     fit_into(t_first, dt, s, &mut cols.p, &mut cols.v, &mut cols.a);
     Ok(cols)
@@ -359,6 +391,27 @@ impl<'a> TableRef<'a> {
         self.at(self.locate(t))
     }
 
+    /// [`TableRef::eval`] with `jmEvalTrajectory`'s checks: a `t` that is
+    /// not finite is [`ErrorKind::BadEvalTime`] ([`eval_time`]), and values
+    /// no double holds (extrapolated too far) [`ErrorKind::EvalOverflow`]
+    /// ([`Pva::representable`]).
+    ///
+    /// ```
+    /// use jm_core::table::{Ends, Grid};
+    /// use jm_core::ErrorKind;
+    /// let (p, v, a) = ([0.0], [0.0], [0.0]);
+    /// let ends = Ends { v0: 0.0, pf: 0.0, vf: 0.0, af: 1.0 };
+    /// let tab = jm_core::TableRef::new(Grid { t_first: 0.0, dt: 1.0 }, ends, &p, &v, &a).unwrap();
+    /// assert_eq!(tab.try_eval(3.0)?.p, 2.0); // af (t - 1)²/2 after the end
+    /// assert_eq!(tab.try_eval(f64::INFINITY).unwrap_err().kind(), ErrorKind::BadEvalTime);
+    /// assert_eq!(tab.try_eval(1e300).unwrap_err().kind(), ErrorKind::EvalOverflow);
+    /// # Ok::<(), jm_core::Error>(())
+    /// ```
+    #[inline]
+    pub fn try_eval(&self, t: f64) -> Result<Pva, Error> {
+        self.eval(eval_time(t)?).representable(t)
+    }
+
     /// Where `t` falls: it depends only on `t_first`, `dt` and `n_T`, which
     /// every axis of a trajectory shares, so a multi-axis evaluation locates
     /// once.
@@ -494,7 +547,7 @@ mod tests {
     #[test]
     fn fit_reproduces_a_parabola_exactly() {
         let f = |t: f64| 1. + 2. * t - 0.75 * t * t;
-        let c = fit(10, 0.5, 0.1, Family::Calc, &F(f)).unwrap();
+        let c = fit(10, 0.5, 0.1, &F(f)).unwrap();
         for j in 0..10 {
             let t0 = 0.5 + j as f64 * 0.1;
             assert_relative_eq!(c.p[j], f(t0), epsilon = 1e-12);
@@ -507,7 +560,7 @@ mod tests {
     fn each_segment_passes_through_its_three_samples() {
         let f = |t: f64| (3. * t).sin();
         let dt = 0.2;
-        let c = fit(7, 0., dt, Family::Calc, &F(f)).unwrap();
+        let c = fit(7, 0., dt, &F(f)).unwrap();
         let t = TableRef::new(
             Grid { t_first: 0., dt },
             Ends {

@@ -13,7 +13,7 @@
 //!
 //! Layer 2 (the solver): uses the model and [`crate::solve`].
 
-use crate::error::Error;
+use crate::error::{Error, ErrorKind};
 use crate::problem::Move;
 use crate::profile::Profile;
 use crate::solve::{target, Solution};
@@ -43,7 +43,7 @@ impl Problem<'_> {
         // Tq is a whole multiple of dt: anything under half a step is Tq <= 0
         // up to rounding, and would leave the inner table empty.
         if !(tq >= 0.5 * dt) {
-            return Err(Error::Failed);
+            return Err(Error::infeasible(t_total));
         }
         let (pfp, vfp) = target(mv.pf, mv.vf, mv.af, self.tf, t_total);
         let td = -t_after;
@@ -92,7 +92,7 @@ impl Problem<'_> {
                 Ok(Solution::trial(self.profile, &q, 0., tq)?
                     && self.reads_within_limit(&q, t_before))
             }
-            Err(Error::Failed) => Ok(false),
+            Err(e) if e.kind() == ErrorKind::Infeasible => Ok(false),
             Err(e) => Err(e),
         }
     }

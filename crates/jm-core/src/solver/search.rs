@@ -30,7 +30,7 @@
 //! confirms with is passed in.
 
 use crate::closed::{Feasible, Windows};
-use crate::error::{Error, Family};
+use crate::error::{Error, ErrorKind};
 
 /// Which answer the fastest-time search gives where feasibility is not
 /// monotone in `T` (moving ends, memo footnote 5).
@@ -86,10 +86,12 @@ impl<F: FnMut(f64) -> Result<bool, Error>> Trial for F {
 pub const MAX_STEPS: f64 = 9_007_199_254_740_992.;
 
 fn is_limit(e: Error) -> bool {
-    matches!(
-        e,
-        Error::CBigKtotalError | Error::PBigKtotalError | Error::CKbigFailure | Error::PKbigFailure
-    )
+    matches!(e.kind(), ErrorKind::TooManyTrials | ErrorKind::SearchLimit)
+}
+
+/// No feasible time within the search's limit ([`ErrorKind::SearchLimit`]).
+const fn limit() -> Error {
+    Error::new(ErrorKind::SearchLimit)
 }
 
 /// The fastest feasible `T = n*dt` of one axis (module docs).
@@ -99,31 +101,23 @@ fn is_limit(e: Error) -> bool {
 /// trial end the search with that error.
 ///
 /// ```
-/// use jm_core::{closed, search::{self, SearchRule}, Family, Move, Profile, Solution};
+/// use jm_core::{closed, search::{self, SearchRule}, ErrorKind, Move, Profile, Solution};
 /// // A full azimuth slew at 100 Hz: 36,000 steps, past the memo's limits.
 /// let m = Move::new(0.0, 360.0, 0.67, 0.2);
 /// let w = closed::plain(Profile::TylerA, &m, 0.0);
 /// let trial = |t| Solution::trial(Profile::TylerA, &m, 0.0, t);
-/// assert_eq!(search::fastest(0.01, Family::Calc, trial), Err(jm_core::Error::CBigKtotalError));
-/// let t = search::steps(0.01, Family::Calc, SearchRule::Memo, w.as_ref(), trial)?;
+/// assert_eq!(search::fastest(0.01, trial).unwrap_err().kind(), ErrorKind::TooManyTrials);
+/// let t = search::steps(0.01, SearchRule::Memo, w.as_ref(), trial)?;
 /// assert!(trial(t)? && !trial(t - 0.01)?);
 /// # Ok::<(), jm_core::Error>(())
 /// ```
 pub fn steps(
     dt: f64,
-    family: Family,
     rule: SearchRule,
     windows: Option<&Windows>,
     feasible: impl FnMut(f64) -> Result<bool, Error>,
 ) -> Result<f64, Error> {
-    steps_in(
-        dt,
-        family,
-        rule,
-        windows.map(Feasible::of),
-        || None,
-        feasible,
-    )
+    steps_in(dt, rule, windows.map(Feasible::of), || None, feasible)
 }
 
 /// [`steps`] from the analysis as [`crate::closed`] gives it to the solver.
@@ -137,42 +131,41 @@ pub fn steps(
 #[inline(always)]
 pub(crate) fn steps_in(
     dt: f64,
-    family: Family,
     rule: SearchRule,
     feasible: Option<Feasible<'_>>,
     superset: impl FnOnce() -> Option<Windows>,
     mut trial: impl Trial,
 ) -> Result<f64, Error> {
     if rule == SearchRule::Literal {
-        return fastest(dt, family, |t| trial.feasible(t));
+        return fastest(dt, |t| trial.feasible(t));
     }
     match feasible {
         Some(Feasible::From(lo)) => {
-            if let Some(n) = first_multiple(dt, family, lo, f64::INFINITY, &mut trial)? {
+            if let Some(n) = first_multiple(dt, lo, f64::INFINITY, &mut trial)? {
                 return Ok(n * dt);
             }
         }
         Some(Feasible::Windows(w)) => {
             if rule == SearchRule::Memo {
-                match fastest(dt, family, |t| trial.feasible(t)) {
+                match fastest(dt, |t| trial.feasible(t)) {
                     Err(e) if is_limit(e) => {}
                     other => return other,
                 }
             }
             for (lo, hi) in w.iter() {
-                if let Some(n) = first_multiple(dt, family, lo, hi, &mut trial)? {
+                if let Some(n) = first_multiple(dt, lo, hi, &mut trial)? {
                     return Ok(n * dt);
                 }
             }
             // The analysis missed nothing the memo's search would find.
             if rule == SearchRule::Shortest {
-                return fastest(dt, family, |t| trial.feasible(t));
+                return fastest(dt, |t| trial.feasible(t));
             }
-            return Err(family.k_big());
+            return Err(limit());
         }
         None => {}
     }
-    let memo = fastest(dt, family, |t| trial.feasible(t));
+    let memo = fastest(dt, |t| trial.feasible(t));
     let cap = match memo {
         // The memo's answer, which Shortest may undercut.
         Ok(t) if rule == SearchRule::Shortest => t,
@@ -193,7 +186,7 @@ pub(crate) fn steps_in(
             let n = (cap / dt).round();
             Ok(stretch_start(dt, n, &mut |t| trial.feasible(t))? * dt)
         }
-        None => Err(family.k_big()),
+        None => Err(limit()),
     }
 }
 
@@ -338,19 +331,13 @@ fn scan(
 /// the trial (`n` feasible, `n - 1` not); `None` if a few steps around
 /// `ceil(lo/dt)` do not confirm it.
 #[inline(always)]
-fn first_multiple(
-    dt: f64,
-    family: Family,
-    lo: f64,
-    hi: f64,
-    trial: &mut impl Trial,
-) -> Result<Option<f64>, Error> {
+fn first_multiple(dt: f64, lo: f64, hi: f64, trial: &mut impl Trial) -> Result<Option<f64>, Error> {
     // lo/dt, by a reciprocal the processor can take while `lo` is still
     // being computed: a guess only, which the trials below confirm.
     let x = lo * (1. / dt);
     // ceil(x) past MAX_STEPS is refused.
     if x > MAX_STEPS {
-        return Err(family.k_big());
+        return Err(limit());
     }
     // ceil(x) for 1 < x <= 2^53 without a call to libm (the cast to i64
     // truncates, exactly); NaN and x <= 1 give 1.
@@ -412,18 +399,18 @@ fn first_multiple(
 ///
 /// `feasible` returns `Ok(true)` for a feasible `T`, `Ok(false)` for an
 /// infeasible one (`jmFailed`), and `Err` for anything else, which ends the
-/// search with that error. More than 30 trials give the family's
-/// `…BigKtotalError`; doubling `k_trial` to 2^30 gives `…KbigFailure`.
+/// search with that error. More than 30 trials give
+/// [`ErrorKind::TooManyTrials`] (`…BigKtotalError`); doubling `k_trial` to
+/// 2^30 gives [`ErrorKind::SearchLimit`] (`…KbigFailure`).
 ///
 /// ```
-/// use jm_core::{search::fastest, Family};
+/// use jm_core::search::fastest;
 /// // Feasible from T = 0.7 on, dt = 0.1.
-/// let t = fastest(0.1, Family::Calc, |t| Ok(t >= 0.7 - 1e-9)).unwrap();
+/// let t = fastest(0.1, |t| Ok(t >= 0.7 - 1e-9)).unwrap();
 /// assert!((t - 0.7).abs() < 1e-12);
 /// ```
 pub fn fastest(
     dt: f64,
-    family: Family,
     mut feasible: impl FnMut(f64) -> Result<bool, Error>,
 ) -> Result<f64, Error> {
     let mut k_trial: i64 = 1;
@@ -436,13 +423,13 @@ pub fn fastest(
         let ok = feasible(t)?;
         k_total += 1;
         if k_total > 30 {
-            return Err(family.big_k_total());
+            return Err(Error::new(ErrorKind::TooManyTrials));
         }
         if !ok {
             if k_first {
                 k_trial *= 2; // first pass: keep doubling until a success
                 if k_trial >= 1 << 30 {
-                    return Err(family.k_big());
+                    return Err(limit());
                 }
             } else {
                 k += k_trial;
@@ -473,7 +460,7 @@ mod tests {
     #[test]
     fn trial_sequence_matches_the_memo() {
         let mut seen = Vec::new();
-        let t = fastest(1.0, Family::Calc, |t| {
+        let t = fastest(1.0, |t| {
             seen.push(t);
             Ok(t >= 7.0)
         })
@@ -485,36 +472,26 @@ mod tests {
     #[test]
     fn finds_every_optimum_up_to_a_thousand() {
         for n in 1..=1000 {
-            let t = fastest(1.0, Family::Calc, |t| Ok(t >= n as f64)).unwrap();
+            let t = fastest(1.0, |t| Ok(t >= n as f64)).unwrap();
             assert_eq!(t, n as f64, "n = {n}");
         }
     }
 
     #[test]
-    fn limits_give_the_family_codes() {
+    fn limits_give_their_kinds() {
         // 2^15 steps take 16 doublings and 15 halvings: 31 trials, over the limit.
         let big = (1u64 << 15) as f64 + 1.0;
+        let kind = |r: Result<f64, Error>| r.unwrap_err().kind();
         assert_eq!(
-            fastest(1.0, Family::Calc, |t| Ok(t >= big)),
-            Err(Error::CBigKtotalError)
+            kind(fastest(1.0, |t| Ok(t >= big))),
+            ErrorKind::TooManyTrials
         );
-        assert_eq!(
-            fastest(1.0, Family::Posicast, |t| Ok(t >= big)),
-            Err(Error::PBigKtotalError)
-        );
+        // One step fewer takes 30 trials: found.
+        assert_eq!(fastest(1.0, |t| Ok(t >= big - 1.0)), Ok(big - 1.0));
         // Never feasible: the doubling reaches 2^30 after 30 trials.
-        assert_eq!(
-            fastest(1.0, Family::Calc, |_| Ok(false)),
-            Err(Error::CKbigFailure)
-        );
-        assert_eq!(
-            fastest(1.0, Family::Posicast, |_| Ok(false)),
-            Err(Error::PKbigFailure)
-        );
-        // Any other error ends the search at once.
-        assert_eq!(
-            fastest(1.0, Family::Calc, |_| Err(Error::CImpossError)),
-            Err(Error::CImpossError)
-        );
+        assert_eq!(kind(fastest(1.0, |_| Ok(false))), ErrorKind::SearchLimit);
+        // Any other error ends the search at once, as it is.
+        let other = Error::new(ErrorKind::Impossible).on_axis(3);
+        assert_eq!(fastest(1.0, |_| Err(other)), Err(other));
     }
 }

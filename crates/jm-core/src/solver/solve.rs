@@ -2,12 +2,12 @@
 //! (memo Steps 3–8) and the continuous profile `p(t)` (Step 10).
 //!
 //! The solve takes already-validated inputs (see `problem::validate`); it
-//! only decides feasibility, and returns [`Error::Failed`] when the axis cannot
-//! make the move in `T`.
+//! only decides feasibility, and returns [`ErrorKind::Infeasible`] when the
+//! axis cannot make the move in `T`.
 //!
 //! Layer 2 (the solver): uses the model only.
 
-use crate::error::Error;
+use crate::error::{Error, ErrorKind};
 use crate::problem::Move;
 use crate::profile::Profile;
 use std::f64::consts::PI;
@@ -246,7 +246,7 @@ impl Frame {
         // by the power of two k <= S, exactly: see the type's docs).
         let s_full = am * big_t;
         let Some((inv_k, k)) = pow2_scale(s_full) else {
-            return Err(Error::Failed);
+            return Err(Error::infeasible(t_total));
         };
         let s = s_full * inv_k;
         let am_k = am * inv_k;
@@ -258,7 +258,7 @@ impl Frame {
         let q_up = s * s + 2. * ys * s - ys * ys - 4. * xs;
         let q_lo = s * s - 2. * ys * s - ys * ys + 4. * xs;
         if !(q_up >= 0. && q_lo >= 0.) {
-            return Err(Error::Failed);
+            return Err(Error::infeasible(t_total));
         }
         // Step 7: which of four regions (Tyler's eq. 10 as corrected).
         let h = ys * ys / 2.;
@@ -271,7 +271,7 @@ impl Frame {
         } else if ((ys > 0.) && (xs < h)) || ((ys <= 0.) && (xs < ys * s + h)) {
             (-1., 1.)
         } else {
-            return Err(Error::CImpossError);
+            return Err(Error::new(ErrorKind::Impossible));
         };
         // Step 8: accelerations, the region-2 velocity and the two
         // velocity changes.
@@ -294,7 +294,7 @@ impl Frame {
         // target's own velocity at T: the profile's velocity is monotone in
         // each region, so with |v0| <= v_max these bound it everywhere.
         if !(v2.abs() <= mv.v_max && vfp.abs() <= mv.v_max) {
-            return Err(Error::Failed);
+            return Err(Error::infeasible(t_total));
         }
         Ok(Frame {
             pfp,
@@ -316,7 +316,7 @@ impl Frame {
 impl Solution {
     /// Solves one axis for total time `t_total` (memo Steps 3–8).
     ///
-    /// Returns [`Error::Failed`] when `(x, y)` is outside the feasible area of
+    /// Returns [`ErrorKind::Infeasible`] when `(x, y)` is outside the feasible area of
     /// Figure 1, when the region-2 velocity passes `v_max`, when `t2 < 0`, or
     /// (TylerC) when the real velocity passes `v_max` anywhere in the motion.
     /// The caller validates the inputs first.
@@ -331,14 +331,15 @@ impl Solution {
     /// divisions) is documented in the source of `Frame`.
     ///
     /// ```
-    /// use jm_core::{Error, Move, Profile, Solution};
+    /// use jm_core::{ErrorKind, Move, Profile, Solution};
     /// let m = Move::new(0.0, 1.0, 0.67, 0.2);
-    /// assert_eq!(Solution::solve(Profile::TylerA, &m, 0.0, 4.4).unwrap_err(), Error::Failed);
+    /// let e = Solution::solve(Profile::TylerA, &m, 0.0, 4.4).unwrap_err();
+    /// assert_eq!((e.kind(), e.value()), (ErrorKind::Infeasible, Some(4.4)));
     /// ```
     pub fn solve(profile: Profile, mv: &Move, tf: f64, t_total: f64) -> Result<Solution, Error> {
         let s = Solution::solve_frame(profile, mv, tf, t_total)?;
         if profile.accelerated_frame() && s.peak_real_speed() > mv.v_max {
-            return Err(Error::Failed);
+            return Err(Error::infeasible(t_total));
         }
         Ok(s)
     }
@@ -364,7 +365,7 @@ impl Solution {
         };
         match outcome {
             Ok(()) => Ok(true),
-            Err(Error::Failed) => Ok(false),
+            Err(e) if e.kind() == ErrorKind::Infeasible => Ok(false),
             Err(e) => Err(e),
         }
     }
@@ -391,7 +392,7 @@ impl Solution {
             t2 = 0.;
         }
         if !(t2 >= 0.) {
-            return Err(Error::Failed);
+            return Err(Error::infeasible(t_total));
         }
         Ok(Solution {
             profile,
@@ -729,7 +730,7 @@ mod tests {
     fn infeasible_short_time_fails() {
         assert_eq!(
             Solution::solve(Profile::TylerB, &step(), 0., 6.2).unwrap_err(),
-            Error::Failed
+            Error::infeasible(6.2)
         );
         assert!(Solution::solve(Profile::TylerB, &step(), 0., 6.4).is_ok());
     }
@@ -762,7 +763,7 @@ mod tests {
                     accepted += 1;
                     assert!(grid_peak(&s) <= 0.6 * (1. + 1e-12));
                 }
-                (Ok(s), Err(Error::Failed)) => {
+                (Ok(s), Err(e)) if e.kind() == ErrorKind::Infeasible => {
                     rejected += 1;
                     // The analytic peak is at least the sampled one, and above v_max.
                     assert!(s.peak_real_speed() > 0.6);
