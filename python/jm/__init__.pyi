@@ -9,10 +9,21 @@ from . import sim as sim
 PROFILES: Tuple[str, ...]
 
 class JmError(Exception):
-    """A jm error: the C code number, its C name and the memo's message."""
+    """A jm error. str(e) says what is wrong with which input, after the C
+    code's name: "jmcNegVmaxError: axis 0: v_max must be positive and
+    finite, got 0". .field names the input ("dt", "tf", a Move's "p0",
+    "v0", "pf", "vf", "af", "v_max", "a_max", its posicast "period" and
+    "zeta", "t_total" for with_duration's t, "t" for eval's, "axes" for
+    their number), .axis the axis (an index into moves), .value what it
+    was; each None where the error is about none. .code, .name and
+    .message are what the C library returns for the same request: the code
+    number, its C name and the memo's message (jmStrError)."""
     code: int
     name: str
     message: str
+    field: Optional[str]
+    axis: Optional[int]
+    value: Optional[float]
 
 class Move:
     """One axis's move: start, target (pf, vf, af), limits, and optionally a

@@ -21,16 +21,25 @@ create_exception!(
     _native,
     JmError,
     PyException,
-    "A jm error: .code, .name and the memo's message."
+    "A jm error: what is wrong (.field, .axis, .value; str() says it), and the \
+     C library's code for the same request (.code, .name, .message)."
 );
 
-/// A jm error as a Python `JmError` with `.code`, `.name` and `.message`.
-fn jm_err(py: Python<'_>, e: jm::Error) -> PyErr {
-    let err = JmError::new_err(format!("{}: {}", e.c_name(), e.message()));
+/// A jm error as a Python `JmError`: its text is the C code's name and the
+/// error's own message (`jmcNegDtError: dt must be positive and finite, got
+/// -0.1`); `.code`, `.name` and `.message` are the legacy code entry point
+/// `entry` gives for it (C parity), `.field`, `.axis` and `.value` what it
+/// is about (None where it is about none).
+fn jm_err(py: Python<'_>, e: jm::Error, entry: jm::Entry) -> PyErr {
+    let code = e.code(entry);
+    let err = JmError::new_err(format!("{}: {e}", code.c_name()));
     let v = err.value(py);
-    let _ = v.setattr("code", e.code());
-    let _ = v.setattr("name", e.c_name());
-    let _ = v.setattr("message", e.message());
+    let _ = v.setattr("code", code.number());
+    let _ = v.setattr("name", code.c_name());
+    let _ = v.setattr("message", code.message());
+    let _ = v.setattr("field", e.field());
+    let _ = v.setattr("axis", e.axis());
+    let _ = v.setattr("value", e.value());
     err
 }
 
@@ -443,7 +452,7 @@ impl Trajectory {
         for i in 0..k {
             let end = t
                 .eval_axis(i, t.t_first() + t.duration())
-                .map_err(|e| jm_err(py, e))?;
+                .map_err(|e| jm_err(py, e, jm::Entry::Eval))?;
             p[n * k + i] = end.p;
             v[n * k + i] = end.v;
             a[n * k + i] = end.a;
@@ -454,8 +463,9 @@ impl Trajectory {
 
     /// `(p, v, a)` at each of `times`, each of shape (len(times), n_axes),
     /// extrapolated before the start and after the end as in C. A time that
-    /// is not finite raises JmError (jmpEvalError); arrays that cannot be
-    /// allocated raise MemoryError; Ctrl-C stops it (KeyboardInterrupt).
+    /// is not finite raises JmError (jmpEvalError, field "t", with .time);
+    /// arrays that cannot be allocated raise MemoryError; Ctrl-C stops it
+    /// (KeyboardInterrupt).
     fn eval<'py>(
         &self,
         py: Python<'py>,
@@ -481,8 +491,8 @@ impl Trajectory {
             let walk = by_chunks(py, n, |r| {
                 for j in r {
                     let s = ts[j];
-                    if !s.is_finite() {
-                        return Err(s);
+                    if let Err(e) = jm::table::eval_time(s) {
+                        return Err((s, e));
                     }
                     for (i, tab) in tables.iter().enumerate() {
                         let e = tab.eval(s);
@@ -493,8 +503,8 @@ impl Trajectory {
                 }
                 Ok(())
             })?;
-            if let Err(bad) = walk {
-                let e = jm_err(py, jm::Error::PEvalError);
+            if let Err((bad, e)) = walk {
+                let e = jm_err(py, e, jm::Entry::Eval);
                 e.value(py).setattr("time", bad)?;
                 return Err(e);
             }
@@ -547,7 +557,9 @@ fn fastest(
     tf: f64,
 ) -> PyResult<Trajectory> {
     let g = generator(profile, dt, moves, tf)?;
-    let inner = py.detach(|| g.fastest()).map_err(|e| jm_err(py, e))?;
+    let inner = py
+        .detach(|| g.fastest())
+        .map_err(|e| jm_err(py, e, g.entry()))?;
     Ok(Trajectory {
         inner,
         generator: g,
@@ -568,7 +580,7 @@ fn with_duration(
     let g = generator(profile, dt, moves, tf)?;
     let inner = py
         .detach(|| g.with_duration(t))
-        .map_err(|e| jm_err(py, e))?;
+        .map_err(|e| jm_err(py, e, g.entry()))?;
     Ok(Trajectory {
         inner,
         generator: g,
@@ -586,14 +598,15 @@ fn fastest_time(
     tf: f64,
 ) -> PyResult<f64> {
     let g = generator(profile, dt, moves, tf)?;
-    py.detach(|| g.fastest_time()).map_err(|e| jm_err(py, e))
+    py.detach(|| g.fastest_time())
+        .map_err(|e| jm_err(py, e, g.entry()))
 }
 
 /// The memo's demonstration trajectory (two axes, TylerB, dt 0.02, tf 9.9).
 #[pyfunction]
 fn demo(py: Python<'_>) -> PyResult<Trajectory> {
     let g = jm::demo::generator();
-    let inner = g.fastest().map_err(|e| jm_err(py, e))?;
+    let inner = g.fastest().map_err(|e| jm_err(py, e, g.entry()))?;
     Ok(Trajectory {
         inner,
         generator: g,
@@ -1184,7 +1197,7 @@ fn residuals<'py>(
     let unshaped = trajectory
         .generator
         .unshaped(axis, trajectory.inner.duration())
-        .map_err(|e| jm_err(py, e))?;
+        .map_err(|e| jm_err(py, e, trajectory.generator.entry()))?;
     let r = jm::sim::Residuals::of(&trajectory.inner, axis, plant.inner, periods_after)
         .and_then(|r| r.versus(&unshaped, 0, plant.inner))
         .map_err(|e| PyValueError::new_err(e.to_string()))?;

@@ -122,6 +122,35 @@ def test_errors_carry_the_c_code():
     assert e.value.name == "jmcNAxesError"
 
 
+def test_errors_say_which_input_is_wrong():
+    # A NaN target: jmFailed in C, and it names pf on axis 0.
+    with pytest.raises(jm.JmError) as e:
+        jm.fastest("TylerA", 0.1, [jm.Move(0, float("nan"), 1, 1)])
+    assert (e.value.field, e.value.axis, e.value.name) == ("pf", 0, "jmFailed")
+    assert math.isnan(e.value.value)
+    assert str(e.value) == "jmFailed: axis 0: pf must be 0 or of a magnitude from 1e-100 to 1e100, got NaN"
+    # dt = 0 is not "less than zero": it says what it was, on no axis.
+    with pytest.raises(jm.JmError) as e:
+        jm.fastest("TylerA", 0.0, [step()])
+    assert (e.value.field, e.value.axis, e.value.value) == ("dt", None, 0.0)
+    assert str(e.value) == "jmcNegDtError: dt must be positive and finite, got 0"
+    # The second axis's v_max; Posicast parameters (even of period 0) make
+    # the C code jmPosicastTrajectory's, not the error.
+    for posicast, name in [(None, "jmcNegVmaxError"), ((0.0, 0.0), "jmpNegVmaxError")]:
+        with pytest.raises(jm.JmError) as e:
+            jm.fastest("TylerA", 0.1, [step(), jm.Move(0, 1, 0.0, 0.2, posicast=posicast)])
+        assert (e.value.field, e.value.axis, e.value.name) == ("v_max", 1, name)
+        assert "axis 1: v_max must be positive and finite, got 0" in str(e.value)
+    # A time that is not a whole number of steps; a NaN evaluation time.
+    with pytest.raises(jm.JmError) as e:
+        jm.with_duration("TylerA", 0.1, [step()], 4.55)
+    assert (e.value.field, e.value.axis, e.value.value) == ("t_total", None, 4.55)
+    t = jm.fastest("TylerA", 0.1, [step()])
+    with pytest.raises(jm.JmError) as e:
+        t.eval([float("inf")])
+    assert (e.value.field, e.value.name, e.value.time) == ("t", "jmpEvalError", math.inf)
+
+
 def test_bad_python_input_raises_clearly():
     with pytest.raises(ValueError, match="TylerZ"):
         jm.fastest("TylerZ", 0.1, [step()])
