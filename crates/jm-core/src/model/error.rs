@@ -1076,3 +1076,84 @@ mod tests {
         assert_eq!(std::mem::size_of::<Result<bool, Error>>(), 16);
     }
 }
+
+#[cfg(test)]
+mod display_tests {
+    use super::*;
+
+    /// Each message names the input and says what was wrong with it.
+    #[test]
+    fn every_kind_reads_as_a_sentence() {
+        let cases = [
+            (
+                Error::of(ErrorKind::NAxes, Field::Axes, 7.).global(),
+                "the number of axes must be 1 to 6, got 7",
+            ),
+            (
+                Error::of(ErrorKind::NoSuchAxis, Field::Axis, 3.).on_axis(3),
+                "axis 3: no such axis",
+            ),
+            (
+                Error::of(ErrorKind::V0TooBig, Field::V0, 0.68).on_axis(1),
+                "axis 1: v0 must not exceed v_max in magnitude, got 0.68",
+            ),
+            (
+                Error::of(ErrorKind::AfNeedsTylerC, Field::Af, 0.01).on_axis(0),
+                "axis 0: af must be 0 when tf is 0, except with TylerC, got 0.01",
+            ),
+            (
+                Error::of(ErrorKind::PosicastPeriod, Field::Period, -1.).on_axis(0),
+                "axis 0: period must be 0 or positive, and finite, got -1",
+            ),
+            (
+                Error::of(ErrorKind::BadTime, Field::TTotal, 4.55).global(),
+                "t_total must be a positive whole multiple of dt, got 4.55",
+            ),
+            (
+                Error::of(ErrorKind::TooBig, Field::TTotal, 1e7).global(),
+                "a total time of 10000000 is more segments of dt than a table can count (2147483647)",
+            ),
+            (
+                Error::of(ErrorKind::Alloc, Field::V, 1e8).on_axis(0),
+                "axis 0: no memory for the table's v column of 100000000 segments",
+            ),
+            (
+                Error::infeasible(4.4).on_axis(0),
+                "axis 0: no trajectory within the limits takes a total time of 4.4",
+            ),
+            (
+                Error::new(ErrorKind::SearchLimit).on_axis(0),
+                "axis 0: the fastest-time search found no feasible time within its limit (2^30 steps of dt)",
+            ),
+            (
+                Error::bad_profile(9),
+                "profile must be one of jmFunct's 0 to 4, got 9",
+            ),
+            (
+                Error::of(ErrorKind::EvalOverflow, Field::T, 1e300).on_axis(0),
+                "axis 0: the motion at t = 1e300 is beyond the range of a double",
+            ),
+            (
+                Error::of(ErrorKind::OutOfDomain, Field::Shaper, 1e120).on_axis(2),
+                "axis 2: the shaper's impulse times and amplitudes must be 0 or of a magnitude from 1e-100 to 1e100, got 1e120",
+            ),
+        ];
+        for (e, text) in cases {
+            assert_eq!(e.to_string(), text, "{e:?}");
+        }
+    }
+
+    /// A global error stays about no axis however it is passed on; an
+    /// axis's error keeps the first axis named.
+    #[test]
+    fn the_axis_is_named_once() {
+        let dt = Error::of(ErrorKind::BadDt, Field::Dt, 0.).global();
+        assert_eq!(dt.on_axis(2).axis(), None);
+        let e = Error::new(ErrorKind::Impossible).on_axis(1).on_axis(2);
+        assert_eq!(e.axis(), Some(1));
+        assert_eq!(
+            Error::new(ErrorKind::Impossible).on_axis(usize::MAX).axis(),
+            Some(GLOBAL as usize - 1)
+        );
+    }
+}
