@@ -66,7 +66,7 @@ pub mod json;
 pub mod pipeline;
 pub mod trajectory;
 
-pub use error::{Error, Family};
+pub use error::{Code, Entry, Error, ErrorKind, Family};
 pub use mode::{Mode, Posicast};
 pub use problem::Cancel;
 pub use profile::{ParseProfileError, Profile};
