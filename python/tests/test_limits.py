@@ -170,9 +170,12 @@ except KeyboardInterrupt:
     return float(out.split()[1]), estimate
 
 
-def assert_prompt(took, estimate):
-    # The call stopped soon after the signal, well before it would end.
-    assert took < estimate / 3, (took, estimate)
+def assert_prompt(took, estimate, delay=0.3):
+    # The call stopped soon after the signal, well before it would end: of
+    # what was left of it when the signal came (its estimated duration less
+    # the delay), at most a third ran. (The call was still running then:
+    # `interrupted` checked it ended in KeyboardInterrupt, not a return.)
+    assert took < delay + (estimate - delay) / 3, (took, estimate, delay)
 
 
 def test_eval_stops_on_ctrl_c():
@@ -184,7 +187,7 @@ def test_eval_stops_on_ctrl_c():
 def test_table_stops_on_ctrl_c():
     took, estimate = interrupted("t = steps(5 * 10**7); small = steps(5 * 10**6)",
                                  "t.table()", "small.table()", 10, delay=0.2)
-    assert_prompt(took, estimate)
+    assert_prompt(took, estimate, delay=0.2)
 
 
 def test_print_stops_on_ctrl_c():
