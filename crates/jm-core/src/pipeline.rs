@@ -38,6 +38,10 @@ pub(crate) fn problem<'a>(
     }
 }
 
+/// What a search of one axis is for: the profile, `dt`, `tf` and the
+/// search rule.
+type Search = (Profile, f64, f64, SearchRule);
+
 /// The fastest time of one validated axis (the memo's fastest-time search, through
 /// [`search::steps`]).
 fn axis_fastest(
@@ -48,10 +52,10 @@ fn axis_fastest(
     (m, shaper): (&Move, Option<&Shaper>),
 ) -> Result<f64, Error> {
     if let Some(shaper) = shaper {
-        return shaped_fastest(profile, dt, tf, rule, (m, shaper));
+        return shaped_fastest((profile, dt, tf, rule), m, shaper);
     }
     if let Some(pc) = m.cancelled_mode() {
-        return posicast_fastest(profile, dt, tf, rule, (m, pc));
+        return posicast_fastest((profile, dt, tf, rule), m, pc);
     }
     // One function per profile (a const parameter, which the compiler cannot
     // merge back into one call), so that in each the profile is a constant.
@@ -61,13 +65,8 @@ fn axis_fastest(
 /// [`axis_fastest`] of a shaped axis. (This and [`posicast_fastest`] are not
 /// inlined, so that the plain axis's path sets up nothing of theirs.)
 #[inline(never)]
-fn shaped_fastest(
-    profile: Profile,
-    dt: f64,
-    tf: f64,
-    rule: SearchRule,
-    (m, shaper): (&Move, &Shaper),
-) -> Result<f64, Error> {
+fn shaped_fastest(search: Search, m: &Move, shaper: &Shaper) -> Result<f64, Error> {
+    let (profile, dt, tf, rule) = search;
     // No closed form yet: the memo's search, without its limits.
     let shaping = Shaping::new(profile, m, shaper, tf, dt);
     let horizon = || {
@@ -83,13 +82,8 @@ fn shaped_fastest(
 
 /// [`axis_fastest`] of an axis with Posicast.
 #[inline(never)]
-fn posicast_fastest(
-    profile: Profile,
-    dt: f64,
-    tf: f64,
-    rule: SearchRule,
-    (m, pc): (&Move, &Posicast),
-) -> Result<f64, Error> {
+fn posicast_fastest(search: Search, m: &Move, pc: &Posicast) -> Result<f64, Error> {
+    let (profile, dt, tf, rule) = search;
     let trial = |t| problem(profile, dt, tf, m, pc).feasible(t);
     let scratch = &mut None;
     let known = crate::closed::posicast_feasible(profile, m, pc, tf, dt, scratch);

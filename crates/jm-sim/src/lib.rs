@@ -912,6 +912,17 @@ fn ratio(a: f64, b: f64) -> Option<f64> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// A constant acceleration `a` from rest at 0, for ever.
+    fn push(a: f64) -> [Piece; 1] {
+        [Piece {
+            t0: 0.,
+            dt: f64::INFINITY,
+            p: 0.,
+            v: 0.,
+            a,
+        }]
+    }
     use approx::assert_relative_eq;
 
     fn step(t0: f64, height: f64) -> Piece {
@@ -1010,13 +1021,7 @@ mod tests {
     #[test]
     fn constant_acceleration_offsets_by_a_over_w_squared() {
         let a = 0.015;
-        let ramp = [Piece {
-            t0: 0.,
-            dt: f64::INFINITY,
-            p: 0.,
-            v: 0.,
-            a,
-        }];
+        let ramp = push(a);
         let plant = Plant::from_period(1.0, 0.0).unwrap();
         let w2 = plant.omega * plant.omega;
         let r = Response::new(plant, &ramp, 0., 0.).unwrap();
@@ -1300,13 +1305,7 @@ mod tests {
     #[test]
     fn stiff_modes_are_exact() {
         let a = 0.015;
-        let push = [Piece {
-            t0: 0.,
-            dt: f64::INFINITY,
-            p: 0.,
-            v: 0.,
-            a,
-        }];
+        let push = push(a);
         let small = 2. * PI / f64::MAX * (1. + 4. * f64::EPSILON);
         for p in decades(-307, -1, 1).chain([small]) {
             let plant = Plant::from_period(p, 0.).unwrap();
