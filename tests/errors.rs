@@ -427,7 +427,7 @@ fn the_pipeline_reports_the_first_fault_of_the_checks() {
             for timing in [Timing::Fastest, Timing::Fixed(10.0), Timing::Fixed(4.55)] {
                 let g = Generator::new(Profile::TylerA, dt).axes(axes.clone());
                 let checks = Checks::new(g.entry(), Profile::TylerA, dt, 0.0);
-                let want = checks.first_fault(timing, axes, false);
+                let want = checks.first_fault(timing, axes);
                 let got = g.generate(timing).err();
                 assert_eq!(got, want, "{axes:?} {timing:?} dt {dt}");
                 compared += 1;

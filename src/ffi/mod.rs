@@ -217,7 +217,12 @@ pub(crate) unsafe fn generate(
     }
     // SAFETY: no array is NULL, and each holds nAxes >= 1 readable doubles
     // (the pointer contract).
-    let m0 = &unsafe { inputs.read(0) };
+    let m0 = unsafe { inputs.read(0) };
+    // Axis 0 carries its shaper (jmShapedTrajectory), as the checks see it.
+    let m0 = &match shapers.first() {
+        Some(Some(s)) => m0.shaped(s.clone()),
+        _ => m0,
+    };
     let axis0 = checks.axis0(n, m0);
     axis0.before_mode().map_err(code)?;
     // The mode and the output pointers, in the family the checks give them
@@ -237,8 +242,7 @@ pub(crate) unsafe fn generate(
         PublicMode::SpecifyTime => Timing::Fixed(*time_interval),
         PublicMode::Fastest | PublicMode::FastestTime => Timing::Fastest,
     };
-    let shaper0 = shapers.first().is_some_and(Option::is_some);
-    axis0.after_mode(timing, shaper0).map_err(code)?;
+    axis0.after_mode(timing).map_err(code)?;
     let profile = Profile::try_from(funct).map_err(code)?;
     let mut storage = [const { MaybeUninit::<Move>::uninit() }; MAXNAXES];
     // SAFETY: as for axis 0 above, with nAxes doubles in each array.

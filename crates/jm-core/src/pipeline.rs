@@ -11,7 +11,7 @@ use crate::error::{Entry, Error, ErrorKind, Field};
 use crate::header::{AxisHeader, Header};
 use crate::output::shaped::{PosicastInner, ShaperSampler};
 use crate::posicast::{Posicast, Problem, Shaping};
-use crate::problem::{in_domain, runs_shaped, steps, Checks};
+use crate::problem::{in_domain, steps, Checks};
 use crate::problem::{Move, MAX_AXES};
 use crate::profile::{Const, Profile};
 use crate::search::{self, SearchRule};
@@ -295,7 +295,7 @@ impl Spec<'_> {
     /// Whether axis `i` runs shaped (a shaper, or Posicast with a period
     /// above 0), which gives its later faults Posicast's codes.
     fn shaped(&self, i: usize) -> bool {
-        runs_shaped(&self.axes[i], self.shaper(i).is_some())
+        self.axes[i].is_shaped()
     }
 
     /// The memo's checks of this request.
@@ -314,7 +314,7 @@ impl Spec<'_> {
         c.axis_count(n)?;
         let axis0 = c.axis0(n, &self.axes[0]);
         axis0.before_mode()?;
-        axis0.after_mode(timing, self.shaper(0).is_some())
+        axis0.after_mode(timing)
     }
 
     /// An error met on axis `i`, as reported: about that axis, with the
@@ -326,10 +326,7 @@ impl Spec<'_> {
     /// `jmTrial` over every axis: checks every input ([`Checks::first_fault`]),
     /// then the memo's trial per axis.
     pub(crate) fn trial(&self, t_total: f64) -> Result<bool, Error> {
-        if let Some(e) =
-            self.checks()
-                .first_fault(Timing::Fastest, self.axes, self.shaper(0).is_some())
-        {
+        if let Some(e) = self.checks().first_fault(Timing::Fastest, self.axes) {
             return Err(e);
         }
         for (i, m) in self.axes.iter().enumerate() {
@@ -354,7 +351,7 @@ impl Spec<'_> {
                 let c = self.checks();
                 let axis0 = c.axis0(1, m);
                 axis0.before_mode()?;
-                axis0.after_mode(Timing::Fastest, self.shaper(0).is_some())?;
+                axis0.after_mode(Timing::Fastest)?;
             }
             return self.axis_time(0);
         }

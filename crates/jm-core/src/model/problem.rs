@@ -276,16 +276,18 @@ impl Move {
 
     /// The mode this axis cancels with Posicast: its Posicast parameters
     /// when the period is above zero (`P = 0` turns Posicast off for the
-    /// axis, memo §3.1). With [`runs_shaped`] this is the one rule for "is
-    /// this axis shaped"; which entry point's codes the checks give is
-    /// [`Entry`]'s.
+    /// axis, memo §3.1). With a shaper it is the rule for "is this axis
+    /// shaped" ([`Move::is_shaped`]); which entry point's codes the checks
+    /// give is [`Entry`]'s.
     pub(crate) fn cancelled_mode(&self) -> Option<&Posicast> {
         self.cancel.posicast().filter(|p| p.mode.period > 0.)
     }
 
     /// Whether the axis's command is not its own three-region move: Posicast
     /// with a period above zero, or a shaper. This is the one rule for "is
-    /// this axis shaped", as [`runs_shaped`] sees it.
+    /// this axis shaped": its later faults (its time, its search, its
+    /// columns) then have Posicast's codes, and an unshaped axis's the plain
+    /// generator's, which the memo hands it to.
     pub(crate) fn is_shaped(&self) -> bool {
         self.cancelled_mode().is_some() || self.cancel.shaper().is_some()
     }
@@ -351,11 +353,11 @@ pub enum Timing {
 /// // Axis 1's v_max, and a time that is no whole number of steps: the
 /// // time (axis 0's request) comes first.
 /// let axes = [ok.clone(), Move { v_max: -1.0, ..ok.clone() }];
-/// let e = checks.first_fault(Timing::Fixed(4.55), &axes, false).unwrap();
+/// let e = checks.first_fault(Timing::Fixed(4.55), &axes).unwrap();
 /// assert_eq!(e.kind(), ErrorKind::BadTime);
-/// let e = checks.first_fault(Timing::Fastest, &axes, false).unwrap();
+/// let e = checks.first_fault(Timing::Fastest, &axes).unwrap();
 /// assert_eq!((e.kind(), e.axis()), (ErrorKind::BadVMax, Some(1)));
-/// assert_eq!(checks.first_fault(Timing::Fastest, std::slice::from_ref(&ok), false), None);
+/// assert_eq!(checks.first_fault(Timing::Fastest, std::slice::from_ref(&ok)), None);
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Checks {
@@ -452,8 +454,8 @@ impl Checks {
     }
 
     /// The first fault of a request's inputs in the memo's order (steps 1
-    /// to 4), or `None`; `shaper0` says whether axis 0 has a shaper (which,
-    /// like a Posicast period above 0, gives its time Posicast's code). A
+    /// to 4), or `None` (an axis 0 with a shaper, like one with a Posicast
+    /// period above 0, gives its time Posicast's code). A
     /// later axis's fault is found here even where the solver would first
     /// fail on an earlier axis's search.
     ///
@@ -462,16 +464,16 @@ impl Checks {
     /// use jm_core::{Code, Entry, Move, Profile};
     /// let c = Checks::new(Entry::Posicast, Profile::TylerA, 0.1, 0.0);
     /// let m = Move::new(0.0, 1.0, 0.67, 0.2).posicast(1.0, 0.0);
-    /// let e = c.first_fault(Timing::Fixed(4.55), &[m], false).unwrap();
+    /// let e = c.first_fault(Timing::Fixed(4.55), &[m]).unwrap();
     /// assert_eq!(e.code(Entry::Posicast), Code::PBadTError);
     /// ```
     #[must_use]
-    pub fn first_fault(&self, timing: Timing, axes: &[Move], shaper0: bool) -> Option<Error> {
+    pub fn first_fault(&self, timing: Timing, axes: &[Move]) -> Option<Error> {
         let all = || -> Result<(), Error> {
             self.axis_count(axes.len())?;
             let axis0 = self.axis0(axes.len(), &axes[0]);
             axis0.before_mode()?;
-            axis0.after_mode(timing, shaper0)?;
+            axis0.after_mode(timing)?;
             for (i, m) in axes.iter().enumerate().skip(1) {
                 self.axis(i, m)?;
             }
@@ -581,9 +583,8 @@ impl Axis0<'_> {
     }
 
     /// Step 3: the final-acceleration rule where it comes after the mode,
-    /// and for `timing` a given time, the time; `shaper0` says whether
-    /// axis 0 has a shaper (then, as with a Posicast period above 0, the
-    /// time's codes are Posicast's).
+    /// and for `timing` a given time, the time (whose codes are Posicast's
+    /// where axis 0 is shaped: Posicast with a period above 0, or a shaper).
     ///
     /// ```
     /// use jm_core::{problem::{Checks, Timing}, Entry, ErrorKind, Move, Profile};
@@ -592,11 +593,11 @@ impl Axis0<'_> {
     /// let m = Move::new(0.0, 1.0, 0.67, 0.2).final_accel(0.01).posicast(1.0, 0.0);
     /// let axis0 = c.axis0(1, &m);
     /// assert!(axis0.before_mode().is_ok());
-    /// assert_eq!(axis0.after_mode(Timing::Fixed(4.55), false).unwrap_err().kind(), ErrorKind::BadTime);
-    /// assert_eq!(axis0.after_mode(Timing::Fixed(10.0), false).unwrap_err().kind(), ErrorKind::AfNeedsTylerC);
+    /// assert_eq!(axis0.after_mode(Timing::Fixed(4.55)).unwrap_err().kind(), ErrorKind::BadTime);
+    /// assert_eq!(axis0.after_mode(Timing::Fixed(10.0)).unwrap_err().kind(), ErrorKind::AfNeedsTylerC);
     /// ```
     #[inline(always)]
-    pub fn after_mode(&self, timing: Timing, shaper0: bool) -> Result<(), Error> {
+    pub fn after_mode(&self, timing: Timing) -> Result<(), Error> {
         let c = &self.checks;
         let af = |place| {
             if !self.ok && self.af_place() == place {
@@ -607,19 +608,10 @@ impl Axis0<'_> {
         };
         af(AfPlace::BeforeTime)?;
         if let Timing::Fixed(t) = timing {
-            steps(t, c.dt).map_err(|e| e.when_shaped(runs_shaped(self.m0, shaper0)))?;
+            steps(t, c.dt).map_err(|e| e.when_shaped(self.m0.is_shaped()))?;
         }
         af(AfPlace::AfterTime)
     }
-}
-
-/// Whether an axis runs shaped ([`Move::is_shaped`]: it carries a shaper, or
-/// cancels a Posicast mode of period above 0), or is handed a shaper
-/// beside it (`has_shaper`). Its later faults (its time,
-/// its search, its columns) then have Posicast's codes; an unshaped axis's
-/// have the plain generator's, which the memo hands it to.
-pub(crate) fn runs_shaped(m: &Move, has_shaper: bool) -> bool {
-    has_shaper || m.is_shaped()
 }
 
 /// `0` for a finite `x`, NaN for an infinite or NaN one: one subtraction,
