@@ -37,6 +37,7 @@ fn scaled(m: &Move, s: f64) -> Move {
         v_max: m.v_max * s,
         a_max: m.a_max * s,
         cancel: m.cancel.clone(),
+        a0: m.a0.map(|a| a * s),
     }
 }
 

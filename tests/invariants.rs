@@ -83,6 +83,7 @@ fn case(r: &mut Rng) -> Case {
                 v_max,
                 a_max,
                 cancel: posicast.map_or(Cancel::None, Cancel::Posicast),
+                a0: None,
             }
         })
         .collect();

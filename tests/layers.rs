@@ -22,9 +22,12 @@ const LAYERS: &[(&str, &[&str])] = &[
             "error", "profile", "domain", "mode", "header", "shaper", "problem",
         ],
     ),
-    ("solver", &["solve", "posicast", "closed", "search"]),
+    (
+        "solver",
+        &["solve", "posicast", "closed", "search", "state"],
+    ),
     ("output", &["text", "table", "sweep", "shaped", "print"]),
-    ("api", &["pipeline", "trajectory"]),
+    ("api", &["pipeline", "trajectory", "plan"]),
     ("tools", &["json", "demo"]),
 ];
 

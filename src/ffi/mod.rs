@@ -158,6 +158,7 @@ impl Inputs {
                 Some((p, z)) => Cancel::Posicast(Posicast::new(Mode::new(read(p), read(z)))),
                 None => Cancel::None,
             },
+            a0: None,
         }
     }
 

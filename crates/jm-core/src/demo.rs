@@ -57,6 +57,7 @@ pub fn inputs() -> [Move; 2] {
             v_max: 0.66,
             a_max: 0.2,
             cancel: Cancel::None,
+            a0: None,
         },
         Move {
             p0: 48.766487,
@@ -67,6 +68,7 @@ pub fn inputs() -> [Move; 2] {
             v_max: 0.33,
             a_max: 0.2,
             cancel: Cancel::None,
+            a0: None,
         },
     ]
 }

@@ -53,7 +53,7 @@ use model::domain;
 pub use model::{error, header, mode, problem, profile, shaper};
 mod solver;
 use solver::closed;
-pub use solver::{posicast, search, solve};
+pub use solver::{posicast, search, solve, state};
 mod output;
 pub use output::{print, table, text};
 pub mod demo;
@@ -64,13 +64,16 @@ pub mod demo;
 pub mod json;
 #[doc(hidden)]
 pub mod pipeline;
+pub mod plan;
 pub mod trajectory;
 
 pub use error::{Code, Entry, Error, ErrorKind, Family};
 pub use mode::{Mode, Posicast};
+pub use plan::{Online, Plan};
 pub use problem::Cancel;
 pub use profile::{ParseProfileError, Profile};
 pub use solve::Solution;
+pub use state::Pvaj;
 pub use table::{Pva, TableRef};
 pub use trajectory::{
     Axis, AxisHeader, Generator, Header, Move, Row, Timing, Trajectory, MAX_AXES,

@@ -17,9 +17,14 @@ use crate::profile::{Const, Profile};
 use crate::search::{self, SearchRule};
 use crate::shaper::Shaper;
 use crate::solve::{target, Solution};
+use crate::state::{AxisPlan, Convolved, Lead, Motion};
 use crate::table::{fit_into, Columns};
 
 pub use crate::problem::Timing;
+
+/// The most steps past the slowest axis's fastest time that
+/// [`Spec::plan_plain_into`] tries for a time every axis can make.
+pub(crate) const COMMON_TRIES: usize = 64;
 
 /// The Posicast problem of axis `m`.
 pub(crate) fn problem<'a>(
@@ -51,6 +56,11 @@ fn axis_fastest(
     rule: SearchRule,
     (m, shaper): (&Move, Option<&Shaper>),
 ) -> Result<f64, Error> {
+    if m.has_state() {
+        if let Some(lead) = lead_of(profile, dt, m)? {
+            return lead_fastest((profile, dt, tf, rule), m, &lead);
+        }
+    }
     if let Some(shaper) = shaper {
         return shaped_fastest((profile, dt, tf, rule), m, shaper);
     }
@@ -111,6 +121,60 @@ fn plain_fastest<const P: i32>(dt: f64, tf: f64, rule: SearchRule, m: &Move) -> 
     search::steps_in(dt, rule, known, superset, trial)
 }
 
+/// The lead-in of an axis that starts from a state ([`Lead`]), if it
+/// needs one; an axis that cancels a mode cannot have one
+/// ([`ErrorKind::StateWithCancel`]).
+pub(crate) fn lead_of(profile: Profile, dt: f64, m: &Move) -> Result<Option<Lead>, Error> {
+    if !m.has_state() {
+        return Ok(None);
+    }
+    let lead = Lead::new(profile, m, dt)?;
+    if lead.is_some() && m.is_shaped() {
+        return Err(Error::new(ErrorKind::StateWithCancel));
+    }
+    Ok(lead)
+}
+
+/// [`axis_fastest`] of an axis with a lead-in: its steps, then the memo's
+/// fastest time of the rest (a whole number of steps, so the sum is).
+#[inline(never)]
+fn lead_fastest(search: Search, m: &Move, lead: &Lead) -> Result<f64, Error> {
+    let (profile, dt, tf, rule) = search;
+    let (q, tf2) = lead.rest(m, tf);
+    let t = crate::profile::per_profile!(profile, plain_fastest(dt, tf2, rule, &q))?;
+    Ok((lead.steps() + (t / dt).round()) * dt)
+}
+
+/// The time left for the memo's plan after a lead-in, in a total of
+/// `t_total` (a whole number of steps): `None` where none is left.
+pub(crate) fn main_time(lead: &Lead, t_total: f64, dt: f64) -> Option<f64> {
+    let k = (t_total / dt).round() - lead.steps();
+    (k >= 1.).then_some(k * dt)
+}
+
+/// A plain axis planned at `t_total`: with its lead-in, if it has one.
+pub(crate) fn axis_plan(
+    profile: Profile,
+    dt: f64,
+    tf: f64,
+    m: &Move,
+    t_total: f64,
+) -> Result<AxisPlan, Error> {
+    match lead_of(profile, dt, m)? {
+        None => Solution::solve(profile, m, tf, t_total).map(AxisPlan::plain),
+        Some(lead) => {
+            let main = main_time(&lead, t_total, dt).ok_or(Error::infeasible(t_total))?;
+            AxisPlan::with_lead(profile, m, tf, lead, main).map_err(|e| {
+                if e.is_infeasible() {
+                    Error::infeasible(t_total)
+                } else {
+                    e
+                }
+            })
+        }
+    }
+}
+
 /// `[0, horizon]` where the horizon is finite.
 fn within(horizon: f64) -> Option<crate::closed::Windows> {
     (horizon < f64::INFINITY).then(|| crate::closed::Windows::up_to(horizon))
@@ -139,6 +203,15 @@ fn axis_trial(
     (m, shaper): (&Move, Option<&Shaper>),
     t_total: f64,
 ) -> Result<bool, Error> {
+    if m.has_state() {
+        if let Some(lead) = lead_of(profile, dt, m)? {
+            let (q, tf2) = lead.rest(m, tf);
+            return match main_time(&lead, t_total, dt) {
+                Some(t) => Solution::trial(profile, &q, tf2, t),
+                None => Ok(false),
+            };
+        }
+    }
     if let Some(shaper) = shaper {
         return Shaping::new(profile, m, shaper, tf, dt).feasible(t_total);
     }
@@ -408,6 +481,91 @@ impl Spec<'_> {
         self.build(t_total, n, slowest, sink)
     }
 
+    /// Every axis's motion at the fastest or the given time, without a
+    /// table (so its cost does not grow with `T/dt`), in the checks' order
+    /// of [`Spec::generate_into`]: the total time, the first slowest axis
+    /// (for the fastest time) and the motions.
+    pub(crate) fn plan(&self, timing: Timing) -> Result<(f64, Option<usize>, Vec<Motion>), Error> {
+        self.head(timing)?;
+        let (t_total, slowest) = match timing {
+            Timing::Fastest => {
+                let (t, i) = self.fastest_of()?;
+                (t, Some(i))
+            }
+            Timing::Fixed(t) => (t, None),
+        };
+        let mut axes = Vec::with_capacity(self.axes.len());
+        for (i, m) in self.axes.iter().enumerate() {
+            if slowest.is_none() && i > 0 {
+                self.checks().axis(i, m)?;
+            }
+            axes.push(self.motion(i, t_total).map_err(self.on(i))?);
+        }
+        Ok((t_total, slowest, axes))
+    }
+
+    /// Axis `i`'s motion at `t_total`.
+    fn motion(&self, i: usize, t_total: f64) -> Result<Motion, Error> {
+        let (m, dt, profile) = (&self.axes[i], self.dt, self.profile);
+        shaper_in_domain(self.shaper(i))?;
+        lead_of(profile, dt, m)?;
+        Ok(match (self.shaper(i), m.cancelled_mode()) {
+            (Some(shaper), _) => Motion::Shaped(Convolved::shaper(
+                &Shaping::new(profile, m, shaper, self.tf, dt),
+                t_total,
+            )?),
+            (None, Some(pc)) => Motion::Shaped(Convolved::posicast(
+                &problem(profile, dt, self.tf, m, pc),
+                t_total,
+            )?),
+            (None, None) => Motion::Plan(axis_plan(profile, dt, self.tf, m, t_total)?),
+        })
+    }
+
+    /// The plans of plain axes at their fastest common time, into `out`,
+    /// without allocating: what an online planner re-plans with. Where
+    /// an axis cannot make the move at the slowest axis's time (its
+    /// feasible times need not be an up-set), the time grows a step at a
+    /// time, up to [`COMMON_TRIES`] steps, until every axis can.
+    pub(crate) fn plan_plain_into(&self, out: &mut [Option<AxisPlan>]) -> Result<f64, Error> {
+        if let Some(e) = self.checks().first_fault(Timing::Fastest, self.axes) {
+            return Err(e);
+        }
+        let (t_fast, _) = self.fastest_of()?;
+        let mut last = Error::infeasible(t_fast);
+        for k in 0..=COMMON_TRIES {
+            let t_total = t_fast + k as f64 * self.dt;
+            let mut all = true;
+            for (i, m) in self.axes.iter().enumerate() {
+                match axis_plan(self.profile, self.dt, self.tf, m, t_total) {
+                    Ok(p) => out[i] = Some(p),
+                    Err(e) if e.is_infeasible() => {
+                        last = e.on_axis(i);
+                        all = false;
+                        break;
+                    }
+                    Err(e) => return Err(e.on_axis(i)),
+                }
+            }
+            if all {
+                return Ok(t_total);
+            }
+        }
+        Err(last)
+    }
+
+    /// The tables of a plan already made ([`Spec::plan`]) at `t_total`,
+    /// with its slowest axis: what [`Spec::generate_into`] builds.
+    pub(crate) fn build_at(
+        &self,
+        t_total: f64,
+        slowest: Option<usize>,
+        sink: &mut impl Sink,
+    ) -> Result<Built, Error> {
+        let n = steps(t_total, self.dt).map_err(|e| e.when_shaped(self.shaped(0)))?;
+        self.build(t_total, n, slowest, sink)
+    }
+
     /// Solves and tabulates axis `i` at `t_total` into the sink: its
     /// solution and its end `(pf, vf)`.
     fn build_axis(
@@ -419,6 +577,13 @@ impl Spec<'_> {
     ) -> Result<(Solution, (f64, f64)), Error> {
         let (m, dt) = (&self.axes[i], self.dt);
         shaper_in_domain(self.shaper(i))?;
+        if m.has_state() && lead_of(self.profile, dt, m)?.is_some() {
+            let plan = axis_plan(self.profile, dt, self.tf, m, t_total)?;
+            let [p, v, a] = sink.columns(n).map_err(|c| c.error(n))?;
+            fit_into(0., dt, &plan, p, v, a);
+            let s = plan.main;
+            return Ok((s, s.end()));
+        }
         Ok(match (self.shaper(i), m.cancelled_mode()) {
             (Some(shaper), _) => {
                 let shaping = Shaping::new(self.profile, m, shaper, self.tf, dt);

@@ -473,7 +473,7 @@ impl Generator {
     }
 
     /// The inputs over borrowed axes, shared with the C ABI.
-    fn spec(&self) -> Spec<'_> {
+    pub(crate) fn spec(&self) -> Spec<'_> {
         Spec {
             entry: self.entry(),
             profile: self.profile,
@@ -623,16 +623,23 @@ impl Generator {
     pub fn generate(&self, timing: Timing) -> Result<Trajectory, Error> {
         let mut sink = VecSink(Vec::new());
         let built = self.spec().generate_into(timing, &mut sink)?;
+        Ok(Trajectory::from_built(built, sink))
+    }
+}
+
+impl Trajectory {
+    /// The trajectory of a build and the columns it wrote.
+    pub(crate) fn from_built(built: crate::pipeline::Built, sink: VecSink) -> Trajectory {
         let axes = built
             .axes
             .iter()
             .zip(sink.0)
             .map(|(&header, cols)| Axis { header, cols })
             .collect();
-        Ok(Trajectory {
+        Trajectory {
             header: built.header,
             axes,
-        })
+        }
     }
 }
 
@@ -649,7 +656,7 @@ fn entry_with(entry: Entry, m: &Move) -> Entry {
 }
 
 /// [`ErrorKind::NoSuchAxis`] for index `axis`.
-fn no_such_axis(axis: usize) -> Error {
+pub(crate) fn no_such_axis(axis: usize) -> Error {
     Error::of(ErrorKind::NoSuchAxis, Field::Axis, axis as f64).on_axis(axis)
 }
 

@@ -265,6 +265,7 @@ impl JobArgs {
             cancel: period.as_ref().map_or(Cancel::None, |p| {
                 Cancel::Posicast(jm::Posicast::new(Mode::new(p[i], zeta[i])))
             }),
+            a0: None,
         });
         let mut generator = Generator::new(profile, dt).target_time(self.tf);
         for (m, s) in moves.zip(shapers) {
@@ -338,6 +339,7 @@ fn from_file(path: &str) -> Result<Job, String> {
         } else {
             Cancel::None
         },
+        a0: None,
     });
     let mut generator = Generator::new(profile, f.dt).target_time(f.tf);
     for (i, (mut m, a)) in moves.zip(&f.axis).enumerate() {

@@ -423,6 +423,11 @@ pub enum ErrorKind {
     /// The motion at the evaluation time is beyond the range of a double
     /// (extrapolated too far).
     EvalOverflow,
+    /// An axis that starts from a state ([`Move::initial_accel`](crate::Move::initial_accel))
+    /// while it cancels a resonant mode: a one-shot plan shapes a move from
+    /// rest; an online planner ([`crate::plan::Online`]) re-plans a shaped
+    /// axis's inner move instead. (C: `jmFailed`; no C entry makes one.)
+    StateWithCancel,
 }
 
 /// The input an error is about (stored as a byte; [`Error::field`] gives
@@ -435,6 +440,7 @@ pub(crate) enum Field {
     Tf,
     P0,
     V0,
+    A0,
     Pf,
     Vf,
     Af,
@@ -461,6 +467,7 @@ impl Field {
             Field::Tf => "tf",
             Field::P0 => "p0",
             Field::V0 => "v0",
+            Field::A0 => "a0",
             Field::Pf => "pf",
             Field::Vf => "vf",
             Field::Af => "af",
@@ -780,7 +787,7 @@ impl Error {
             K::AfNeedsTylerC => Code::CAfNonzeroError,
             K::PosicastPeriod => Code::PNegP0Error,
             K::PosicastDamping => Code::PNegZetaError,
-            K::OutOfDomain | K::Infeasible => Code::Failed,
+            K::OutOfDomain | K::Infeasible | K::StateWithCancel => Code::Failed,
             K::BadTime => late.bad_t(),
             K::TooBig => late.p_aloc(),
             K::Alloc => match self.field {
@@ -875,6 +882,9 @@ impl fmt::Display for Error {
             K::EvalOverflow => write!(
                 f,
                 "the motion at t = {got} is beyond the range of a double"
+            ),
+            K::StateWithCancel => f.write_str(
+                "an initial acceleration cannot be given to an axis that cancels a mode (plan it online)",
             ),
             K::OutOfDomain if self.field == Field::Shaper => write!(
                 f,
@@ -1010,6 +1020,7 @@ mod tests {
             ErrorKind::BadProfile,
             ErrorKind::BadEvalTime,
             ErrorKind::EvalOverflow,
+            ErrorKind::StateWithCancel,
         ];
         let c_only = [
             Code::NoError,

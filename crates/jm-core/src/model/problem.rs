@@ -57,6 +57,7 @@ pub fn out_of_domain(dt: f64, tf: f64, axes: &[Move]) -> Option<String> {
         for (name, x) in [
             ("p0", m.p0),
             ("v0", m.v0),
+            ("a0", m.a0.unwrap_or(0.)),
             ("pf", m.pf),
             ("vf", m.vf),
             ("af", m.af),
@@ -190,6 +191,13 @@ pub struct Move {
     /// How the axis cancels a resonant mode ([`Cancel::None`]: it does not).
     #[cfg_attr(feature = "serde", serde(default))]
     pub cancel: Cancel,
+    /// The initial acceleration, where the move starts from a measured
+    /// state ([`Move::initial_accel`]); `None` is the memo's start: 0, or
+    /// with TylerC and TylerAC the target's `af` (their frame accelerates
+    /// from the start). A move with a state may start outside its limits
+    /// (`|v0| > v_max`, `|a0| > a_max`): its plan first brings it inside.
+    #[cfg_attr(feature = "serde", serde(default))]
+    pub a0: Option<f64>,
 }
 
 impl Move {
@@ -210,6 +218,7 @@ impl Move {
             v_max,
             a_max,
             cancel: Cancel::None,
+            a0: None,
         }
     }
 
@@ -231,6 +240,37 @@ impl Move {
     #[must_use]
     pub fn final_accel(self, af: f64) -> Move {
         Move { af, ..self }
+    }
+
+    /// Starts the move from a state with acceleration `a0` (beside
+    /// [`Move::final_accel`]): the plan starts exactly at `(p0, v0, a0)`.
+    /// For the smooth profiles (TylerB, TylerC, SvH3, SvH4) its acceleration
+    /// is continuous from `a0` on; TylerA and TylerAC step to their own
+    /// constant accelerations at once, as they do from rest. The state may
+    /// be outside the limits (`|v0| > v_max`, `|a0| > a_max`): the plan
+    /// first brings it inside them.
+    ///
+    /// ```
+    /// use jm_core::{Generator, Move, Profile};
+    /// let m = Move::new(0.0, 1.0, 0.67, 0.2).velocities(0.1, 0.0).initial_accel(0.15);
+    /// let plan = Generator::new(Profile::TylerB, 0.01).axis(m).plan()?;
+    /// let s = plan.eval_axis(0, 0.0)?;
+    /// assert_eq!((s.p, s.v, s.a), (0.0, 0.1, 0.15));
+    /// # Ok::<(), jm_core::Error>(())
+    /// ```
+    #[must_use]
+    pub fn initial_accel(self, a0: f64) -> Move {
+        Move {
+            a0: Some(a0),
+            ..self
+        }
+    }
+
+    /// Whether the move starts from a measured state ([`Move::initial_accel`]),
+    /// which may be outside the limits.
+    #[inline(always)]
+    pub(crate) fn has_state(&self) -> bool {
+        self.a0.is_some()
     }
 
     /// Cancels a resonant mode of period `period` and damping ratio `zeta`
@@ -640,7 +680,18 @@ pub fn zero_if_finite(x: f64) -> f64 {
 pub fn inputs_ok(tyler_c: bool, dt: f64, tf: f64, m: &Move) -> bool {
     let (period, zeta) = m.posicast_values();
     let all = [
-        dt, tf, m.p0, m.v0, m.pf, m.vf, m.af, m.v_max, m.a_max, period, zeta, 0.,
+        dt,
+        tf,
+        m.p0,
+        m.v0,
+        m.a0.unwrap_or(0.),
+        m.pf,
+        m.vf,
+        m.af,
+        m.v_max,
+        m.a_max,
+        period,
+        zeta,
     ];
     let out = all.into_iter().fold(0, |bad, x| bad | outside_domain(x)) >> 63 != 0;
     let af_ok = if tyler_c {
@@ -651,7 +702,7 @@ pub fn inputs_ok(tyler_c: bool, dt: f64, tf: f64, m: &Move) -> bool {
     !out & (dt > 0.)
         & (m.v_max > 0.)
         & (m.a_max > 0.)
-        & (m.v0.abs() <= m.v_max)
+        & ((m.v0.abs() <= m.v_max) | m.has_state())
         & (m.vf.abs() <= m.v_max)
         & af_ok
         & (period >= 0.)
@@ -680,7 +731,9 @@ fn early_checks(tyler_c: bool, dt: f64, m: &Move) -> Result<(), Error> {
     if !positive_finite(m.a_max) {
         return Err(Error::of(K::BadAMax, Field::AMax, m.a_max));
     }
-    if !(m.v0.abs() <= m.v_max) {
+    // A measured state may be above the limit (its domain is checked
+    // later, with the other values).
+    if !(m.v0.abs() <= m.v_max) && !m.has_state() {
         return Err(Error::of(K::V0TooBig, Field::V0, m.v0));
     }
     if !(m.vf.abs() <= m.v_max) {
@@ -727,6 +780,7 @@ fn finite_in_domain(dt: f64, tf: f64, m: &Move) -> Result<(), Error> {
     for (field, x) in [
         (Field::P0, m.p0),
         (Field::V0, m.v0),
+        (Field::A0, m.a0.unwrap_or(0.)),
         (Field::Pf, m.pf),
         (Field::Vf, m.vf),
         (Field::Af, m.af),

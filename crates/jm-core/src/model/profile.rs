@@ -400,6 +400,29 @@ impl Profile {
             Profile::SvH4 => 8. / 3. * (PI * t / tr).sin().powi(4),
         }
     }
+
+    /// The jerk shape `F'''(t, tr)`, the derivative of [`Self::shape_accel`]
+    /// (0 for the constant profiles, whose steps are not counted).
+    ///
+    /// ```
+    /// use jm_core::Profile;
+    /// // TylerB's sin²: the jerk peaks a quarter into the region, at 2π/tr.
+    /// assert!((Profile::TylerB.shape_jerk(0.25, 1.0) - 2.0 * std::f64::consts::PI).abs() < 1e-12);
+    /// assert_eq!(Profile::TylerA.shape_jerk(0.25, 1.0), 0.0);
+    /// ```
+    #[must_use]
+    pub fn shape_jerk(self, t: f64, tr: f64) -> f64 {
+        if tr <= 0. {
+            return 0.;
+        }
+        let z = PI * t / tr;
+        match self {
+            Profile::TylerA | Profile::TylerAC => 0.,
+            Profile::TylerB | Profile::TylerC => 2. * PI / tr * (2. * z).sin(),
+            Profile::SvH3 => 9. * PI * PI / (4. * tr) * z.sin().powi(2) * z.cos(),
+            Profile::SvH4 => 32. * PI / (3. * tr) * z.sin().powi(3) * z.cos(),
+        }
+    }
 }
 
 /// The harmonics `cos(kθ)`, `sin(kθ)` (`k = 1, 2, 3`) of a shape's base
@@ -478,6 +501,8 @@ mod tests {
                 let d2 = (p.shape_rate(t + h, tr) - p.shape_rate(t - h, tr)) / (2. * h);
                 assert_relative_eq!(d1, p.shape_rate(t, tr), epsilon = 1e-8);
                 assert_relative_eq!(d2, p.shape_accel(t, tr), epsilon = 1e-7);
+                let d3 = (p.shape_accel(t + h, tr) - p.shape_accel(t - h, tr)) / (2. * h);
+                assert_relative_eq!(d3, p.shape_jerk(t, tr), epsilon = 1e-6);
                 assert!(p.shape_accel(t, tr) <= p.peak_factor() + 1e-12);
                 mean += p.shape_accel(t, tr) / n as f64;
             }

@@ -20,6 +20,7 @@
 
 use crate::profile::{Const, Unit};
 use crate::solve::Solution;
+use crate::state::AxisPlan;
 use crate::table::{entry, fit_rows, Sampler};
 
 impl Sampler for Solution {
@@ -31,6 +32,31 @@ impl Sampler for Solution {
     }
     fn fill(&self, t_first: f64, dt: f64, p: &mut [f64], v: &mut [f64], a: &mut [f64]) {
         fill(self, t_first, dt, p, v, a);
+    }
+}
+
+/// A plan from a state: its lead-in's rows sampled directly, the memo's
+/// plan's rows by its own fast fill, on its own clock (the lead-in is a
+/// whole number of steps, so no row straddles the two).
+impl Sampler for AxisPlan {
+    fn position(&self, t: f64) -> f64 {
+        AxisPlan::position(self, t)
+    }
+    fn rise(&self, t: f64, tau: f64) -> f64 {
+        AxisPlan::rise(self, t, tau)
+    }
+    fn fill(&self, t_first: f64, dt: f64, p: &mut [f64], v: &mut [f64], a: &mut [f64]) {
+        let Some(lead) = &self.lead else {
+            return fill(&self.main, t_first, dt, p, v, a);
+        };
+        // t_first is 0 for every table the crate builds; another start
+        // samples every row directly.
+        let n = lead.steps() as usize;
+        if t_first != 0. || n >= p.len() {
+            return fit_rows(self, t_first, dt, 0..p.len(), p, v, a);
+        }
+        fit_rows(self, 0., dt, 0..n, p, v, a);
+        fill(&self.main, 0., dt, &mut p[n..], &mut v[n..], &mut a[n..]);
     }
 }
 

@@ -65,6 +65,7 @@ impl Problem<'_> {
             v_max: mv.v_max,
             a_max: mv.a_max,
             cancel: Cancel::None,
+            a0: None,
         };
         Ok((q, tq, t_before))
     }
@@ -184,6 +185,7 @@ impl<'a> Shaping<'a> {
             v_max: mv.v_max / self.gain,
             a_max: mv.a_max / self.gain,
             cancel: Cancel::None,
+            a0: None,
         };
         Some((q, tq))
     }

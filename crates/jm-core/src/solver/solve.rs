@@ -808,6 +808,32 @@ impl Solution {
     }
 }
 
+impl Solution {
+    /// The continuous jerk, the derivative of [`Solution::acceleration`]
+    /// (0 outside regions 1 and 3; the steps of TylerA and TylerAC are not
+    /// counted).
+    ///
+    /// ```
+    /// use jm_core::{Move, Profile, Solution};
+    /// let s = Solution::solve(Profile::TylerB, &Move::new(0.0, 1.0, 0.67, 0.2), 0.0, 6.4).unwrap();
+    /// let t1 = s.durations()[0];
+    /// assert!(s.jerk(t1 / 4.0) > 0.0 && s.jerk(3.0 * t1 / 4.0) < 0.0);
+    /// ```
+    #[must_use]
+    pub fn jerk(&self, t: f64) -> f64 {
+        let p = self.profile;
+        if t < 0. || t >= self.t_total {
+            0.
+        } else if t < self.t1 {
+            self.a1 * p.shape_jerk(t, self.t1)
+        } else if t < self.t12() {
+            0.
+        } else {
+            -self.a3 * p.shape_jerk(self.t_total - t, self.t3)
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

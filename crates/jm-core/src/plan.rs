@@ -1,0 +1,494 @@
+//! Plans evaluated exactly, without a table ([`Plan`]), and the online
+//! planner of a control loop ([`Online`]), which re-plans from the axis's
+//! state whenever the state or the target leaves the current plan.
+//!
+//! A plan is the motion itself: the memo's three regions (after a lead-in
+//! from the state's acceleration, [`crate::state`]), or a Posicast or
+//! shaped axis's convolution of its inner move. Planning costs the search
+//! and one solve per axis, whatever `T/dt`; the memo's PVA table is built
+//! only when asked for ([`Plan::table`]).
+//!
+//! Layer 4 (the public API): uses [`crate::pipeline`] and
+//! [`crate::trajectory`].
+
+use crate::error::{Entry, Error, ErrorKind, Field};
+use crate::pipeline::{Spec, Timing, VecSink};
+use crate::problem::{Cancel, Move, MAX_AXES};
+use crate::profile::Profile;
+use crate::search::SearchRule;
+use crate::state::{AxisPlan, Motion, Pvaj};
+use crate::trajectory::{no_such_axis, Generator, Trajectory};
+
+/// A planned motion of every axis, evaluated exactly at any time.
+///
+/// ```
+/// use jm_core::{Generator, Move, Profile};
+/// let g = Generator::new(Profile::TylerB, 0.1).axis(Move::new(0.0, 1.0, 0.67, 0.2));
+/// let plan = g.plan()?;
+/// assert!((plan.duration() - 6.4).abs() < 1e-9); // the memo's 1° TylerB step
+/// let end = plan.eval_axis(0, plan.duration())?;
+/// assert!((end.p - 1.0).abs() < 1e-12 && end.v.abs() < 1e-12);
+/// // The table on demand is the one fastest() builds.
+/// assert_eq!(plan.table()?, g.fastest()?);
+/// # Ok::<(), jm_core::Error>(())
+/// ```
+#[derive(Debug, Clone, PartialEq)]
+pub struct Plan {
+    generator: Generator,
+    t_total: f64,
+    slowest: Option<usize>,
+    axes: Vec<Motion>,
+}
+
+impl Generator {
+    /// The fastest plan (the time [`Generator::fastest`] finds), without
+    /// its table: each axis's motion, evaluated exactly
+    /// ([`Plan::eval_axis`]). Its cost does not grow with `T/dt`.
+    ///
+    /// ```
+    /// use jm_core::{Generator, Move, Profile};
+    /// let g = Generator::new(Profile::TylerA, 0.001).axis(Move::new(0.0, 360.0, 0.67, 0.2));
+    /// assert_eq!(g.plan()?.duration(), g.fastest_time()?);
+    /// # Ok::<(), jm_core::Error>(())
+    /// ```
+    pub fn plan(&self) -> Result<Plan, Error> {
+        self.plan_for(Timing::Fastest)
+    }
+
+    /// The plan of total time `t_total` (a whole multiple of `dt`, as for
+    /// [`Generator::with_duration`]).
+    ///
+    /// ```
+    /// use jm_core::{Generator, Move, Profile};
+    /// let g = Generator::new(Profile::SvH4, 0.1).axis(Move::new(0.0, 1.0, 0.67, 0.2));
+    /// let plan = g.plan_with_duration(10.0)?;
+    /// assert_eq!(plan.duration(), 10.0);
+    /// assert!(g.plan_with_duration(10.05).is_err()); // not a whole number of steps
+    /// # Ok::<(), jm_core::Error>(())
+    /// ```
+    pub fn plan_with_duration(&self, t_total: f64) -> Result<Plan, Error> {
+        self.plan_for(Timing::Fixed(t_total))
+    }
+
+    fn plan_for(&self, timing: Timing) -> Result<Plan, Error> {
+        let (t_total, slowest, axes) = self.spec().plan(timing)?;
+        Ok(Plan {
+            generator: self.clone(),
+            t_total,
+            slowest,
+            axes,
+        })
+    }
+}
+
+impl Plan {
+    /// The total time `T`.
+    ///
+    /// ```
+    /// use jm_core::{Generator, Move, Profile};
+    /// let plan = Generator::new(Profile::TylerA, 0.1).axis(Move::new(0.0, 1.0, 0.67, 0.2)).plan()?;
+    /// assert!((plan.duration() - 4.5).abs() < 1e-12);
+    /// # Ok::<(), jm_core::Error>(())
+    /// ```
+    #[must_use]
+    pub fn duration(&self) -> f64 {
+        self.t_total
+    }
+
+    /// The number of axes.
+    ///
+    /// ```
+    /// use jm_core::{Generator, Move, Profile};
+    /// let m = Move::new(0.0, 1.0, 0.67, 0.2);
+    /// let plan = Generator::new(Profile::TylerA, 0.1).axes([m.clone(), m]).plan()?;
+    /// assert_eq!(plan.n_axes(), 2);
+    /// # Ok::<(), jm_core::Error>(())
+    /// ```
+    #[must_use]
+    pub fn n_axes(&self) -> usize {
+        self.axes.len()
+    }
+
+    /// Axis `axis` at time `t`: position, velocity, acceleration and jerk
+    /// of the motion itself, extrapolated before the start (at the start's
+    /// velocity) and after the end (with the target) as the memo's eval
+    /// is. A non-finite `t` is [`ErrorKind::BadEvalTime`], a motion past
+    /// the range of a double [`ErrorKind::EvalOverflow`], a missing axis
+    /// [`ErrorKind::NoSuchAxis`].
+    ///
+    /// ```
+    /// use jm_core::{ErrorKind, Generator, Move, Profile};
+    /// let m = Move::new(0.0, 1.0, 0.67, 0.2).initial_accel(-0.1);
+    /// let plan = Generator::new(Profile::SvH3, 0.01).axis(m).plan()?;
+    /// assert_eq!(plan.eval_axis(0, 0.0)?.a, -0.1); // starts at a0
+    /// assert_eq!(plan.eval_axis(0, f64::NAN).unwrap_err().kind(), ErrorKind::BadEvalTime);
+    /// assert_eq!(plan.eval_axis(1, 0.0).unwrap_err().kind(), ErrorKind::NoSuchAxis);
+    /// # Ok::<(), jm_core::Error>(())
+    /// ```
+    pub fn eval_axis(&self, axis: usize, t: f64) -> Result<Pvaj, Error> {
+        let t = crate::table::eval_time(t)?;
+        let m = self.axes.get(axis).ok_or_else(|| no_such_axis(axis))?;
+        let s = m.at(t);
+        if s.is_finite() {
+            Ok(s)
+        } else {
+            Err(Error::of(ErrorKind::EvalOverflow, Field::T, t).on_axis(axis))
+        }
+    }
+
+    /// Every axis at time `t` ([`Plan::eval_axis`]).
+    ///
+    /// ```
+    /// use jm_core::{Generator, Move, Profile};
+    /// let m = Move::new(0.0, 1.0, 0.67, 0.2);
+    /// let plan = Generator::new(Profile::TylerB, 0.1).axes([m.clone(), m.velocities(0.0, 0.0)]).plan()?;
+    /// let at = plan.eval(1.0)?;
+    /// assert_eq!(at.len(), 2);
+    /// assert_eq!(at[0], at[1]);
+    /// # Ok::<(), jm_core::Error>(())
+    /// ```
+    pub fn eval(&self, t: f64) -> Result<Vec<Pvaj>, Error> {
+        (0..self.axes.len()).map(|i| self.eval_axis(i, t)).collect()
+    }
+
+    /// The memo's PVA table of this plan: the one [`Generator::fastest`]
+    /// (or [`Generator::with_duration`]) builds, bit for bit.
+    ///
+    /// ```
+    /// use jm_core::{Generator, Move, Profile};
+    /// let g = Generator::new(Profile::TylerB, 0.1).axis(Move::new(0.0, 1.0, 0.67, 0.2).initial_accel(0.1));
+    /// let t = g.plan()?.table()?;
+    /// assert_eq!(t, g.fastest()?);
+    /// assert_eq!(t.axes()[0].accelerations()[0] > 0.09, true); // starts accelerating
+    /// # Ok::<(), jm_core::Error>(())
+    /// ```
+    pub fn table(&self) -> Result<Trajectory, Error> {
+        let mut sink = VecSink(Vec::new());
+        let built = self
+            .generator
+            .spec()
+            .build_at(self.t_total, self.slowest, &mut sink)?;
+        Ok(Trajectory::from_built(built, sink))
+    }
+}
+
+/// The state of one axis: position, velocity and acceleration.
+///
+/// ```
+/// let s = jm_core::plan::State { p: 1.0, v: 0.0, a: 0.0 };
+/// assert_eq!(s, jm_core::plan::State::at_rest(1.0));
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct State {
+    /// Position.
+    pub p: f64,
+    /// Velocity.
+    pub v: f64,
+    /// Acceleration.
+    pub a: f64,
+}
+
+impl State {
+    /// At rest at `p`.
+    ///
+    /// ```
+    /// assert_eq!(jm_core::plan::State::at_rest(2.0).v, 0.0);
+    /// ```
+    #[must_use]
+    pub fn at_rest(p: f64) -> State {
+        State { p, v: 0., a: 0. }
+    }
+
+    /// Moved on by `t` as a parabola (a moving target's state `t` later).
+    fn moved(self, t: f64) -> State {
+        State {
+            p: self.p + self.v * t + 0.5 * self.a * t * t,
+            v: self.v + self.a * t,
+            a: self.a,
+        }
+    }
+}
+
+/// One axis's limits for [`Online`].
+///
+/// ```
+/// let l = jm_core::plan::Limits { v_max: 0.67, a_max: 0.2 };
+/// assert!(jm_core::plan::Online::new(jm_core::Profile::TylerB, 0.001, &[l]).is_ok());
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Limits {
+    /// Velocity limit (`> 0`).
+    pub v_max: f64,
+    /// Acceleration limit (`> 0`).
+    pub a_max: f64,
+}
+
+/// The relative tolerance within which a state or a target is "on the
+/// plan" ([`Online::update`]): far below any change a loop makes, far
+/// above the rounding of moving a target on by its own velocity.
+pub const ON_PLAN_TOL: f64 = 1e-9;
+
+/// An online planner, in the style of Ruckig's `update`: each control
+/// cycle it takes the axes' state and the target now, and returns the
+/// commanded state one `dt` later on the fastest plan to that target.
+///
+/// It re-plans only when the state or the target leaves the current plan
+/// (beyond [`ON_PLAN_TOL`]); given its own previous output and an
+/// unchanged target (a moving target moved on by its own velocity and
+/// acceleration), it continues the plan exactly. Every plan starts at the
+/// state given, acceleration included, so the commands are continuous in
+/// acceleration for the smooth profiles; a state outside the limits is
+/// brought inside first ([`crate::state`]). `update` allocates nothing.
+///
+/// ```
+/// use jm_core::plan::{Limits, Online, State};
+/// use jm_core::Profile;
+/// let mut online = Online::new(Profile::TylerB, 0.01, &[Limits { v_max: 0.67, a_max: 0.2 }])?;
+/// let mut s = [State::at_rest(0.0)];
+/// let target = [State::at_rest(1.0)];
+/// for _ in 0..700 {
+///     s[0] = online.update(&s, &target)?[0];
+/// }
+/// assert!((s[0].p - 1.0).abs() < 1e-12 && s[0].v.abs() < 1e-12);
+/// assert_eq!(online.replans(), 1); // planned once, then followed
+/// # Ok::<(), jm_core::Error>(())
+/// ```
+#[derive(Debug, Clone)]
+pub struct Online {
+    profile: Profile,
+    dt: f64,
+    n: usize,
+    limits: [Limits; MAX_AXES],
+    plans: [Option<AxisPlan>; MAX_AXES],
+    /// The time on the current plan of the last output.
+    t: f64,
+    /// The target at the current plan's start (time 0), moving on.
+    target: [State; MAX_AXES],
+    out: [State; MAX_AXES],
+    planned: bool,
+    replans: u64,
+}
+
+impl Online {
+    /// An online planner for `limits.len()` axes (1 to [`MAX_AXES`]) with
+    /// `profile` and the control period `dt`. Bad limits or `dt` get the
+    /// errors the generator gives them.
+    ///
+    /// ```
+    /// use jm_core::plan::{Limits, Online};
+    /// use jm_core::{ErrorKind, Profile};
+    /// let e = Online::new(Profile::TylerB, 0.001, &[Limits { v_max: 0.0, a_max: 0.2 }]).unwrap_err();
+    /// assert_eq!(e.kind(), ErrorKind::BadVMax);
+    /// assert_eq!(Online::new(Profile::TylerB, 0.001, &[]).unwrap_err().kind(), ErrorKind::NAxes);
+    /// ```
+    pub fn new(profile: Profile, dt: f64, limits: &[Limits]) -> Result<Online, Error> {
+        let checks = crate::problem::Checks::new(Entry::Calc, profile, dt, 0.);
+        checks.axis_count(limits.len())?;
+        for (i, l) in limits.iter().enumerate() {
+            let m = Move::new(0., 0., l.v_max, l.a_max);
+            if let Some(e) = checks.first_fault(Timing::Fastest, std::slice::from_ref(&m)) {
+                return Err(if i > 0 { e.on_axis(i) } else { e });
+            }
+        }
+        let mut lim = [Limits {
+            v_max: 1.,
+            a_max: 1.,
+        }; MAX_AXES];
+        lim[..limits.len()].copy_from_slice(limits);
+        Ok(Online {
+            profile,
+            dt,
+            n: limits.len(),
+            limits: lim,
+            plans: [None; MAX_AXES],
+            t: 0.,
+            target: [State::default(); MAX_AXES],
+            out: [State::default(); MAX_AXES],
+            planned: false,
+            replans: 0,
+        })
+    }
+
+    /// The number of axes.
+    ///
+    /// ```
+    /// use jm_core::plan::{Limits, Online};
+    /// let l = Limits { v_max: 1.0, a_max: 1.0 };
+    /// assert_eq!(Online::new(jm_core::Profile::TylerA, 0.01, &[l, l])?.n_axes(), 2);
+    /// # Ok::<(), jm_core::Error>(())
+    /// ```
+    #[must_use]
+    pub fn n_axes(&self) -> usize {
+        self.n
+    }
+
+    /// How many times [`Online::update`] has planned.
+    ///
+    /// ```
+    /// use jm_core::plan::{Limits, Online, State};
+    /// let mut o = Online::new(jm_core::Profile::TylerB, 0.01, &[Limits { v_max: 1.0, a_max: 1.0 }])?;
+    /// let s = o.update(&[State::at_rest(0.0)], &[State::at_rest(1.0)])?[0];
+    /// o.update(&[s], &[State::at_rest(2.0)])?; // the target moved: a new plan
+    /// assert_eq!(o.replans(), 2);
+    /// # Ok::<(), jm_core::Error>(())
+    /// ```
+    #[must_use]
+    pub fn replans(&self) -> u64 {
+        self.replans
+    }
+
+    /// The current plan's total time (0 before the first update).
+    ///
+    /// ```
+    /// use jm_core::plan::{Limits, Online, State};
+    /// let mut o = Online::new(jm_core::Profile::TylerB, 0.1, &[Limits { v_max: 0.67, a_max: 0.2 }])?;
+    /// o.update(&[State::at_rest(0.0)], &[State::at_rest(1.0)])?;
+    /// assert!((o.duration() - 6.4).abs() < 1e-9);
+    /// # Ok::<(), jm_core::Error>(())
+    /// ```
+    #[must_use]
+    pub fn duration(&self) -> f64 {
+        if !self.planned {
+            return 0.;
+        }
+        self.plans[..self.n]
+            .iter()
+            .flatten()
+            .map(AxisPlan::duration)
+            .fold(0., f64::max)
+    }
+
+    /// The time on the current plan of the last command.
+    ///
+    /// ```
+    /// use jm_core::plan::{Limits, Online, State};
+    /// let mut o = Online::new(jm_core::Profile::TylerB, 0.01, &[Limits { v_max: 0.67, a_max: 0.2 }])?;
+    /// let s = o.update(&[State::at_rest(0.0)], &[State::at_rest(1.0)])?[0];
+    /// o.update(&[s], &[State::at_rest(1.0)])?;
+    /// assert!((o.time() - 0.02).abs() < 1e-15);
+    /// # Ok::<(), jm_core::Error>(())
+    /// ```
+    #[must_use]
+    pub fn time(&self) -> f64 {
+        self.t
+    }
+
+    /// One control cycle: `current` is each axis's state now, `target`
+    /// each axis's target now (moving on at its velocity and
+    /// acceleration, as the memo's moving target does). Returns each
+    /// axis's commanded state one `dt` later, on the current plan if the
+    /// state and the target are still on it, else on a new fastest plan
+    /// from `current` (a whole number of `dt`, every axis finishing
+    /// together).
+    ///
+    /// Errors: a count of states or targets other than the axes'
+    /// ([`ErrorKind::NAxes`]), and the generator's errors for the values
+    /// (a target faster than `v_max` is [`ErrorKind::VfTooBig`], a value
+    /// outside the numeric domain [`ErrorKind::OutOfDomain`]). A state
+    /// outside the limits is not an error. After an error the planner
+    /// keeps its last plan.
+    ///
+    /// ```
+    /// use jm_core::plan::{Limits, Online, State};
+    /// use jm_core::{ErrorKind, Profile};
+    /// let mut o = Online::new(Profile::SvH4, 0.001, &[Limits { v_max: 0.67, a_max: 0.2 }])?;
+    /// // Moving at twice the (lowered) limit: braked, never refused.
+    /// let s = o.update(&[State { p: 0.0, v: 1.34, a: 0.0 }], &[State::at_rest(5.0)])?[0];
+    /// assert!(s.v < 1.34 && s.v > 1.3);
+    /// let e = o.update(&[s], &[State { p: 5.0, v: 1.0, a: 0.0 }]).unwrap_err();
+    /// assert_eq!(e.kind(), ErrorKind::VfTooBig);
+    /// # Ok::<(), jm_core::Error>(())
+    /// ```
+    pub fn update(&mut self, current: &[State], target: &[State]) -> Result<&[State], Error> {
+        let n = self.n;
+        for len in [current.len(), target.len()] {
+            if len != n {
+                return Err(Error::of(ErrorKind::NAxes, Field::Axes, len as f64).global());
+            }
+        }
+        if self.on_plan(current, target) {
+            self.t += self.dt;
+        } else {
+            self.replan(current, target)?;
+            self.t = self.dt;
+        }
+        for i in 0..n {
+            if let Some(p) = &self.plans[i] {
+                let s = p.at(self.t);
+                self.out[i] = State {
+                    p: s.p,
+                    v: s.v,
+                    a: s.a,
+                };
+            }
+        }
+        Ok(&self.out[..n])
+    }
+
+    /// Whether every axis's state and target are the current plan's.
+    fn on_plan(&self, current: &[State], target: &[State]) -> bool {
+        if !self.planned {
+            return false;
+        }
+        let close =
+            |x: f64, y: f64, floor: f64| (x - y).abs() <= ON_PLAN_TOL * (x.abs() + y.abs()) + floor;
+        let near = |a: State, b: State, l: &Limits| {
+            let (vs, as_) = (l.v_max * self.dt, l.a_max * self.dt);
+            close(a.p, b.p, 1e-12 * vs)
+                && close(a.v, b.v, 1e-12 * as_)
+                && close(a.a, b.a, 1e-12 * l.a_max)
+        };
+        (0..self.n).all(|i| {
+            let Some(p) = &self.plans[i] else {
+                return false;
+            };
+            let s = p.at(self.t);
+            let on = State {
+                p: s.p,
+                v: s.v,
+                a: s.a,
+            };
+            let l = &self.limits[i];
+            near(current[i], on, l) && near(target[i], self.target[i].moved(self.t), l)
+        })
+    }
+
+    /// A new plan from `current` to `target`, into the planner's own
+    /// arrays; on an error the old plan stays.
+    fn replan(&mut self, current: &[State], target: &[State]) -> Result<(), Error> {
+        let (n, dt) = (self.n, self.dt);
+        // The target now, referred to one step on (tf = dt): the memo's
+        // tf = 0 would mean "at the end", not "now".
+        let mut moves: [Move; MAX_AXES] = std::array::from_fn(|_| Move::new(0., 0., 1., 1.));
+        for i in 0..n {
+            let (c, g, l) = (current[i], target[i].moved(dt), self.limits[i]);
+            moves[i] = Move {
+                p0: c.p,
+                v0: c.v,
+                pf: g.p,
+                vf: g.v,
+                af: g.a,
+                v_max: l.v_max,
+                a_max: l.a_max,
+                cancel: Cancel::None,
+                a0: Some(c.a),
+            };
+        }
+        let spec = Spec {
+            entry: Entry::Calc,
+            profile: self.profile,
+            dt,
+            tf: dt,
+            rule: SearchRule::Memo,
+            axes: &moves[..n],
+            axis0_checked: false,
+        };
+        let mut plans = [None; MAX_AXES];
+        spec.plan_plain_into(&mut plans[..n])?;
+        self.plans = plans;
+        self.target[..n].copy_from_slice(target);
+        self.planned = true;
+        self.replans += 1;
+        Ok(())
+    }
+}

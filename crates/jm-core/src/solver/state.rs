@@ -1,0 +1,677 @@
+//! Planning from a state `(p0, v0, a0)`: the lead-in that takes the axis
+//! from its own acceleration (and, outside the limits, its own velocity)
+//! to where the memo's three-region plan starts, then that plan.
+//!
+//! # The construction
+//!
+//! The memo's regions 1 and 3 start and end at the acceleration of the
+//! profile's frame (0, or TylerC's `af`). TylerC matches an end
+//! acceleration by a frame the whole motion shares; an initial one is met
+//! the same way, by the profile's own shape, but over a region of its own
+//! before region 1, in which the acceleration falls from `a0` to the
+//! frame's `a_s`:
+//!
+//! ```text
+//! a(t) = a_s + (a0 - a_s) F''(τ + t, 2τ) / k,   0 <= t <= τ
+//! ```
+//!
+//! the second half of a region of length `2τ` (`k` its peak factor): the
+//! acceleration starts at exactly `a0`, level as at the shape's peak, and
+//! reaches `a_s` as smoothly as region 1 leaves it.
+//! Its velocity gain is `τ (a_s + (a0 - a_s)/k)` and it is at most as
+//! jerky as the profile's own region 1 of a move to full speed: `τ` is the
+//! time that region takes to bring its acceleration from `|a0 - a_s|` to 0,
+//!
+//! ```text
+//! τ = |a0 - a_s| v_max / (2 k am²),   am = the profile's mean acceleration
+//! ```
+//!
+//! rounded up to a whole number of `dt` (at least one), and shortened
+//! where the velocity would otherwise pass `v_max` (to no less than one
+//! `dt`). TylerA and TylerAC step to their constant accelerations at the
+//! start anyway, so for them there is no such region: `a0` is where they
+//! step from.
+//!
+//! A state outside the limits is brought inside first: above `v_max`, the
+//! lead-in brakes with a plateau `a_p` (at most `a_max`) between two more
+//! such blends, `a_s → a_p → a_s`, whose velocity change is exactly the
+//! excess, so that region 1 starts at `±v_max`; an `|a0|` above `a_max`
+//! falls inside the limit within the first region. The lead-in is fixed
+//! by the state; the memo's search then gives the fastest whole multiple of
+//! `dt` for the rest, so the plan's total time is the fastest of this
+//! construction (its closed forms included). With `a0` at the frame's own
+//! acceleration and `|v0| <= v_max` there is no lead-in at all, and the
+//! plan is the memo's, bit for bit.
+//!
+//! Layer 2 (the solver): uses the model and [`crate::solve`].
+
+use crate::error::{Error, ErrorKind, Field};
+use crate::problem::Move;
+use crate::profile::Profile;
+use crate::solve::Solution;
+
+/// The most segments a lead-in has: a blend to the frame's acceleration,
+/// or a blend to a braking plateau, the plateau, and a blend back.
+const MAX_SEGMENTS: usize = 3;
+
+/// The most steps of `dt` a lead-in segment may take (`2^53`).
+const MAX_STEPS: f64 = 9_007_199_254_740_992.;
+
+/// Position, velocity, acceleration and jerk at one time.
+///
+/// ```
+/// use jm_core::{Generator, Move, Profile};
+/// let plan = Generator::new(Profile::TylerB, 0.1).axis(Move::new(0.0, 1.0, 0.67, 0.2)).plan()?;
+/// let s = plan.eval_axis(0, 3.2)?; // the middle of the 6.4 s move: full speed, no acceleration
+/// assert!((s.p - 0.5).abs() < 1e-12 && s.a.abs() < 1e-12);
+/// # Ok::<(), jm_core::Error>(())
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct Pvaj {
+    /// Position.
+    pub p: f64,
+    /// Velocity.
+    pub v: f64,
+    /// Acceleration.
+    pub a: f64,
+    /// Jerk.
+    pub j: f64,
+}
+
+impl Pvaj {
+    /// Whether every value is finite.
+    ///
+    /// ```
+    /// assert!(jm_core::Pvaj::default().is_finite());
+    /// ```
+    #[must_use]
+    pub fn is_finite(&self) -> bool {
+        self.p.is_finite() && self.v.is_finite() && self.a.is_finite() && self.j.is_finite()
+    }
+}
+
+/// One segment of a lead-in: a blend of the acceleration from `a_s` to
+/// `a_e` along a profile's falling half region, or (no profile) a hold of
+/// `a_s`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Segment {
+    len: f64,
+    p: f64,
+    v: f64,
+    a_s: f64,
+    a_e: f64,
+    blend: Option<Profile>,
+}
+
+impl Segment {
+    const NONE: Segment = Segment {
+        len: 0.,
+        p: 0.,
+        v: 0.,
+        a_s: 0.,
+        a_e: 0.,
+        blend: None,
+    };
+
+    /// The velocity it gains over its whole length (for the tests).
+    #[cfg(test)]
+    fn gain(&self) -> f64 {
+        match self.blend {
+            Some(pr) => self.len * mean(pr, self.a_s, self.a_e),
+            None => self.a_s * self.len,
+        }
+    }
+
+    /// `(p - p_start, v - v_start, a, j)` at `x` into the segment,
+    /// `0 <= x <= len`.
+    fn local(&self, x: f64) -> (f64, f64, f64, f64) {
+        let Some(pr) = self.blend else {
+            let a = self.a_s;
+            return (self.v * x + 0.5 * a * x * x, a * x, a, 0.);
+        };
+        if x == 0. {
+            return (0., 0., self.a_s, 0.);
+        }
+        let (tau, l) = (self.len, 2. * self.len);
+        let k = (self.a_s - self.a_e) / pr.peak_factor();
+        let y = tau + x;
+        // F'(τ, 2τ) = τ: the shapes are symmetric about their middle.
+        let dv = self.a_e * x + k * (pr.shape_rate(y, l) - tau);
+        let dp =
+            self.v * x + 0.5 * self.a_e * x * x + k * (pr.shape(y, l) - pr.shape(tau, l) - x * tau);
+        (
+            dp,
+            dv,
+            self.a_e + k * pr.shape_accel(y, l),
+            k * pr.shape_jerk(y, l),
+        )
+    }
+
+    fn at(&self, x: f64) -> Pvaj {
+        let (dp, dv, a, j) = self.local(x);
+        Pvaj {
+            p: self.p + dp,
+            v: self.v + dv,
+            a,
+            j,
+        }
+    }
+}
+
+/// The mean acceleration of a blend from `a_s` to `a_e`: the falling half
+/// of a region has the mean of the whole, `1/k` of its peak.
+fn mean(pr: Profile, a_s: f64, a_e: f64) -> f64 {
+    a_e + (a_s - a_e) / pr.peak_factor()
+}
+
+/// The steps of a blend that changes the acceleration by `da` (module
+/// docs), at least one.
+fn blend_steps(pr: Profile, da: f64, mv: &Move, dt: f64) -> Result<f64, Error> {
+    let am = pr.mean_accel(mv.a_max, 0.);
+    let tau = da.abs() * mv.v_max / (2. * pr.peak_factor() * am * am);
+    let n = (tau / dt).ceil().max(1.);
+    if !(n <= MAX_STEPS) {
+        return Err(Error::of(ErrorKind::TooBig, Field::A0, da));
+    }
+    Ok(n)
+}
+
+/// The lead-in of one axis: up to three segments from the state to where
+/// the memo's plan starts.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct Lead {
+    segs: [Segment; MAX_SEGMENTS],
+    n: usize,
+    /// Its whole length, in steps of `dt`.
+    steps: f64,
+    dt: f64,
+    /// Where it ends: the memo's plan's `(p0, v0)`.
+    end: (f64, f64),
+}
+
+impl Lead {
+    /// The lead-in of `mv` from its state, or `None` where it needs none
+    /// (the memo's start: `a0` at the frame's acceleration, or not given,
+    /// and `|v0| <= v_max`).
+    pub(crate) fn new(profile: Profile, mv: &Move, dt: f64) -> Result<Option<Lead>, Error> {
+        let Some(a0) = mv.a0 else {
+            return Ok(None);
+        };
+        let smooth = !matches!(profile, Profile::TylerA | Profile::TylerAC);
+        let a_s = if profile.accelerated_frame() {
+            mv.af
+        } else {
+            0.
+        };
+        let a0 = if smooth { a0 } else { a_s };
+        if a0 == a_s && mv.v0.abs() <= mv.v_max {
+            return Ok(None);
+        }
+        let mut lead = Lead {
+            segs: [Segment::NONE; MAX_SEGMENTS],
+            n: 0,
+            steps: 0.,
+            dt,
+            end: (mv.p0, mv.v0),
+        };
+        let v_max = mv.v_max;
+        if a0 != a_s {
+            let mut n = blend_steps(profile, a0 - a_s, mv, dt)?;
+            // Shortened, to no less than one step, where the velocity would
+            // pass v_max (it is monotone over the blend's end values).
+            let r = mean(profile, a0, a_s);
+            if r != 0. && mv.v0.abs() <= v_max {
+                let room = v_max - mv.v0 * r.signum();
+                n = n.min((room / (r.abs() * dt)).floor().max(1.));
+            }
+            lead.push(n, a0, a_s, Some(profile));
+        }
+        let v1 = lead.end.1;
+        if !(v1.abs() <= v_max) {
+            lead.brake(profile, smooth, a_s, v1.signum() * v_max, mv)?;
+        }
+        Ok(Some(lead))
+    }
+
+    /// Appends a segment of `n` steps.
+    fn push(&mut self, n: f64, a_s: f64, a_e: f64, blend: Option<Profile>) {
+        let seg = Segment {
+            len: n * self.dt,
+            p: self.end.0,
+            v: self.end.1,
+            a_s,
+            a_e,
+            blend,
+        };
+        let e = seg.at(seg.len);
+        self.segs[self.n] = seg;
+        self.n += 1;
+        self.steps += n;
+        self.end = (e.p, e.v);
+    }
+
+    /// Brakes from the current end velocity to `v_target` (`±v_max`):
+    /// a plateau `a_p` with a blend into it and out of it (smooth), or a
+    /// hold (TylerA, TylerAC), whose velocity change is the excess.
+    fn brake(
+        &mut self,
+        pr: Profile,
+        smooth: bool,
+        a_s: f64,
+        v_target: f64,
+        mv: &Move,
+    ) -> Result<(), Error> {
+        let dt = self.dt;
+        let need = v_target - self.end.1;
+        let sign = need.signum();
+        let too_big = || Error::of(ErrorKind::TooBig, Field::V0, mv.v0);
+        if !smooth {
+            let n = (need.abs() / (mv.a_max * dt)).ceil().max(1.);
+            if !(n <= MAX_STEPS) {
+                return Err(too_big());
+            }
+            self.push(n, need / (n * dt), need / (n * dt), None);
+        } else {
+            // Blends a_s → a_p → a_s of nb steps each, and a hold of nh:
+            // the velocity change is a_p (τb + τh) + a_s τb (the two
+            // blends' means add to a_p + a_s), linear in a_p.
+            let solve = |nb: f64, nh: f64| (need - a_s * nb * dt) / ((nb + nh) * dt);
+            let mut nb = blend_steps(pr, sign * mv.a_max - a_s, mv, dt)?;
+            let mut nh = 0.;
+            let mut a_p = solve(nb, nh);
+            if a_p.abs() <= mv.a_max && a_p * sign > 0. {
+                // A shorter blend for the smaller plateau, where it still
+                // keeps the plateau within a_max.
+                let nb2 = blend_steps(pr, a_p - a_s, mv, dt)?;
+                let a2 = solve(nb2, 0.);
+                if a2.abs() <= mv.a_max && a2 * sign > 0. {
+                    (nb, a_p) = (nb2, a2);
+                }
+            } else {
+                let per_step = (sign * mv.a_max) * dt;
+                nh = ((need - a_s * nb * dt) / per_step - nb).ceil().max(0.);
+                if !(nh <= MAX_STEPS) {
+                    return Err(too_big());
+                }
+                a_p = solve(nb, nh);
+            }
+            self.push(nb, a_s, a_p, Some(pr));
+            if nh > 0. {
+                self.push(nh, a_p, a_p, None);
+            }
+            self.push(nb, a_p, a_s, Some(pr));
+        }
+        // Exactly the limit, as the memo's plan requires of its start.
+        self.end.1 = v_target;
+        Ok(())
+    }
+
+    /// Its length in steps of `dt`.
+    pub(crate) fn steps(&self) -> f64 {
+        self.steps
+    }
+
+    /// Its length.
+    pub(crate) fn len(&self) -> f64 {
+        self.steps * self.dt
+    }
+
+    /// The move the memo's plan makes after the lead-in, and its target
+    /// time: from the lead-in's end, the target's clock moved on by the
+    /// lead-in's length.
+    pub(crate) fn rest(&self, mv: &Move, tf: f64) -> (Move, f64) {
+        let mut q = mv.clone();
+        (q.p0, q.v0) = self.end;
+        q.a0 = None;
+        if tf == 0. {
+            return (q, tf);
+        }
+        let shift = self.len();
+        let tf2 = tf - shift;
+        if tf2 != 0. {
+            return (q, tf2);
+        }
+        // tf = 0 means "at the end"; refer the target to another time.
+        let (pf, vf) = crate::solve::target(mv.pf, mv.vf, mv.af, tf, tf + shift);
+        (q.pf, q.vf) = (pf, vf);
+        (q, shift)
+    }
+
+    /// The state `x` into the lead-in, `0 <= x < len`.
+    fn at(&self, x: f64) -> Pvaj {
+        let mut start = 0.;
+        for s in &self.segs[..self.n] {
+            if x < start + s.len {
+                return s.at(x - start);
+            }
+            start += s.len;
+        }
+        let last = &self.segs[self.n - 1];
+        last.at(last.len)
+    }
+
+    /// `p(x + tau) - p(x)` within the lead-in (`x + tau <= len`), from the
+    /// segments' local rises.
+    fn rise(&self, x: f64, tau: f64) -> f64 {
+        let (mut start, mut sum) = (0., 0.);
+        let (lo, hi) = (x, x + tau);
+        for s in &self.segs[..self.n] {
+            let (a, b) = (lo.max(start), hi.min(start + s.len));
+            if b > a {
+                sum += s.local(b - start).0 - s.local(a - start).0;
+            }
+            start += s.len;
+        }
+        sum
+    }
+
+    /// The velocity the lead-in gains (for the tests).
+    #[cfg(test)]
+    fn gain(&self) -> f64 {
+        self.segs[..self.n].iter().map(Segment::gain).sum()
+    }
+}
+
+/// One axis planned from its state: its lead-in, then the memo's plan.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct AxisPlan {
+    pub(crate) lead: Option<Lead>,
+    pub(crate) main: Solution,
+    /// The start `(p0, v0)`, for the extrapolation before it.
+    start: (f64, f64),
+}
+
+impl AxisPlan {
+    /// The memo's plan without a lead-in.
+    pub(crate) fn plain(main: Solution) -> AxisPlan {
+        AxisPlan {
+            lead: None,
+            start: main.start(),
+            main,
+        }
+    }
+
+    /// The lead-in and then the memo's plan of `main_steps` steps (solved).
+    pub(crate) fn with_lead(
+        profile: Profile,
+        mv: &Move,
+        tf: f64,
+        lead: Lead,
+        main_time: f64,
+    ) -> Result<AxisPlan, Error> {
+        let (q, tf2) = lead.rest(mv, tf);
+        let main = Solution::solve(profile, &q, tf2, main_time)?;
+        Ok(AxisPlan {
+            lead: Some(lead),
+            main,
+            start: (mv.p0, mv.v0),
+        })
+    }
+
+    /// The lead-in's length.
+    fn lead_len(&self) -> f64 {
+        self.lead.as_ref().map_or(0., Lead::len)
+    }
+
+    /// The total time.
+    pub(crate) fn duration(&self) -> f64 {
+        self.lead_len() + self.main.t_total()
+    }
+
+    /// The state at `t`, extrapolated before the start as the memo's eval
+    /// is (at the start's velocity) and after the end as the target moves.
+    pub(crate) fn at(&self, t: f64) -> Pvaj {
+        if t < 0. {
+            let (p0, v0) = self.start;
+            return Pvaj {
+                p: p0 + v0 * t,
+                v: v0,
+                a: 0.,
+                j: 0.,
+            };
+        }
+        match &self.lead {
+            Some(l) if t < l.len() => l.at(t),
+            Some(l) => self.main_at(t - l.len()),
+            None => self.main_at(t),
+        }
+    }
+
+    fn main_at(&self, t: f64) -> Pvaj {
+        let s = &self.main;
+        Pvaj {
+            p: s.position(t),
+            v: s.velocity(t),
+            a: s.acceleration(t),
+            j: s.jerk(t),
+        }
+    }
+
+    /// `p(t)`.
+    pub(crate) fn position(&self, t: f64) -> f64 {
+        match &self.lead {
+            None => self.main.position(t),
+            Some(_) => self.at(t).p,
+        }
+    }
+
+    /// `p(t + tau) - p(t)`, from the pieces' own rises.
+    pub(crate) fn rise(&self, t: f64, tau: f64) -> f64 {
+        let Some(l) = &self.lead else {
+            return self.main.rise(t, tau);
+        };
+        let len = l.len();
+        let (lo, hi) = (t, t + tau);
+        let mut sum = 0.;
+        if lo < 0. {
+            sum += self.start.1 * (hi.min(0.) - lo);
+        }
+        let (a, b) = (lo.max(0.), hi.min(len));
+        if b > a {
+            sum += l.rise(a, b - a);
+        }
+        let a = lo.max(len);
+        if hi > a {
+            sum += self.main.rise(a - len, hi - a);
+        }
+        sum
+    }
+}
+
+/// A shaped axis as a plan: the continuous inner move, read at each
+/// impulse and weighted (`sum w_i q(t + o_i)`), the motion that the
+/// shaped table is fitted to. (The memo's Posicast reads the inner move's
+/// own PVA table at `t ± P/4`; this reads the inner move itself, so it
+/// differs from that table by the table's fit, as every table does.)
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) struct Convolved {
+    inner: Solution,
+    /// The inner move's start, for its extrapolation before it.
+    q0: (f64, f64),
+    /// The acceleration the inner move follows after its end.
+    after_af: f64,
+    /// The reads `(w_i, o_i)`.
+    reads: Vec<(f64, f64)>,
+}
+
+impl Convolved {
+    /// The Posicast output of the inner move `q` of `tq` (read at
+    /// `u - t_before` of its own clock).
+    pub(crate) fn posicast(
+        problem: &crate::posicast::Problem<'_>,
+        t_total: f64,
+    ) -> Result<Convolved, Error> {
+        let (q, tq, t_before) = problem.inner_move(t_total)?;
+        let inner =
+            Solution::solve(problem.profile, &q, 0., tq).map_err(|e| at_total(e, t_total))?;
+        if !problem.reads_within_limit(&q, t_before) {
+            return Err(Error::infeasible(t_total));
+        }
+        let (a, b) = problem.pc.weights();
+        let quarter = 0.25 * problem.pc.mode.period;
+        Ok(Convolved {
+            inner,
+            q0: (q.p0, q.v0),
+            after_af: problem.after_end_accel(),
+            reads: vec![(a, quarter - t_before), (b, -quarter - t_before)],
+        })
+    }
+
+    /// A shaper's output of its inner move.
+    pub(crate) fn shaper(
+        s: &crate::posicast::Shaping<'_>,
+        t_total: f64,
+    ) -> Result<Convolved, Error> {
+        let (q, tq) = s.inner_move(t_total).ok_or(Error::infeasible(t_total))?;
+        let inner = Solution::solve(s.profile, &q, 0., tq).map_err(|e| at_total(e, t_total))?;
+        if !s.reads_within_limit(&q) {
+            return Err(Error::infeasible(t_total));
+        }
+        let reads = s
+            .shaper
+            .times()
+            .iter()
+            .zip(s.shaper.amplitudes())
+            .map(|(t, w)| (*w, -t))
+            .collect();
+        Ok(Convolved {
+            inner,
+            q0: (q.p0, q.v0),
+            after_af: s.mv.af,
+            reads,
+        })
+    }
+
+    /// The inner move at `u` of its own clock, extrapolated.
+    fn q(&self, u: f64) -> Pvaj {
+        let s = &self.inner;
+        let tq = s.t_total();
+        if u < 0. {
+            let (p0, v0) = self.q0;
+            return Pvaj {
+                p: p0 + v0 * u,
+                v: v0,
+                a: 0.,
+                j: 0.,
+            };
+        }
+        if u >= tq {
+            let (pf, vf) = s.end();
+            let d = u - tq;
+            return Pvaj {
+                p: pf + vf * d + 0.5 * self.after_af * d * d,
+                v: vf + self.after_af * d,
+                a: self.after_af,
+                j: 0.,
+            };
+        }
+        Pvaj {
+            p: s.position(u),
+            v: s.velocity(u),
+            a: s.acceleration(u),
+            j: s.jerk(u),
+        }
+    }
+
+    fn at(&self, t: f64) -> Pvaj {
+        self.reads.iter().fold(Pvaj::default(), |acc, &(w, o)| {
+            let q = self.q(t + o);
+            Pvaj {
+                p: acc.p + w * q.p,
+                v: acc.v + w * q.v,
+                a: acc.a + w * q.a,
+                j: acc.j + w * q.j,
+            }
+        })
+    }
+}
+
+/// An infeasible inner move is the whole motion's infeasibility at `t_total`.
+fn at_total(e: Error, t_total: f64) -> Error {
+    if e.kind() == ErrorKind::Infeasible {
+        Error::infeasible(t_total)
+    } else {
+        e
+    }
+}
+
+/// One axis of a plan: planned from its state, or shaped.
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) enum Motion {
+    /// A plain axis, with its lead-in if it has one.
+    Plan(AxisPlan),
+    /// A Posicast or shaped axis.
+    Shaped(Convolved),
+}
+
+impl Motion {
+    /// The state at `t`.
+    pub(crate) fn at(&self, t: f64) -> Pvaj {
+        match self {
+            Motion::Plan(p) => p.at(t),
+            Motion::Shaped(c) => c.at(t),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use approx::assert_relative_eq;
+
+    fn plan(profile: Profile, mv: &Move, dt: f64) -> AxisPlan {
+        let lead = Lead::new(profile, mv, dt).unwrap().unwrap();
+        let (q, tf2) = lead.rest(mv, 0.);
+        let t = crate::search::fastest(dt, |t| Solution::trial(profile, &q, tf2, t)).unwrap();
+        AxisPlan::with_lead(profile, mv, 0., lead, t).unwrap()
+    }
+
+    /// A blend starts at a0 and ends at the frame's acceleration, with the
+    /// velocity it says it gains, continuous in p, v and a.
+    #[test]
+    fn blends_start_at_the_state_and_join_the_plan() {
+        for pr in [
+            Profile::TylerB,
+            Profile::SvH3,
+            Profile::SvH4,
+            Profile::TylerC,
+        ] {
+            let mv = Move::new(0., 2., 0.67, 0.2)
+                .velocities(0.1, 0.)
+                .initial_accel(0.15);
+            let ap = plan(pr, &mv, 0.01);
+            let s = ap.at(0.);
+            assert_eq!((s.p, s.v, s.a), (0., 0.1, 0.15), "{pr}");
+            let l = ap.lead.unwrap();
+            assert_relative_eq!(l.end.1 - 0.1, l.gain(), epsilon = 1e-15);
+            let h = 1e-9;
+            for t in [l.len(), l.len() + ap.main.durations()[0]] {
+                let (a, b) = (ap.at(t - h), ap.at(t + h));
+                assert!((a.p - b.p).abs() < 1e-9, "{pr} {t}");
+                assert!((a.v - b.v).abs() < 1e-8, "{pr} {t}");
+                assert!((a.a - b.a).abs() < 1e-6, "{pr} {t}: {} {}", a.a, b.a);
+            }
+        }
+    }
+
+    /// Above v_max the lead-in brakes to exactly v_max within a_max.
+    #[test]
+    fn braking_reaches_the_limit() {
+        for pr in Profile::ALL {
+            let mv = Move::new(0., 50., 0.67, 0.2)
+                .velocities(1.2, 0.)
+                .initial_accel(0.);
+            let ap = plan(pr, &mv, 0.01);
+            let l = ap.lead.unwrap();
+            assert_eq!(l.end.1, 0.67, "{pr}");
+            assert_relative_eq!(1.2 + l.gain(), 0.67, epsilon = 1e-12);
+            let n = (ap.duration() / 0.001) as usize;
+            for i in 0..n {
+                let s = ap.at(i as f64 * 0.001);
+                assert!(s.a.abs() <= 0.2 * (1. + 1e-12), "{pr} {i} {}", s.a);
+            }
+            assert_relative_eq!(ap.at(ap.duration()).p, 50., epsilon = 1e-9);
+        }
+    }
+}
