@@ -240,6 +240,19 @@ pub const ON_PLAN_TOL: f64 = 1e-9;
 /// acceleration for the smooth profiles; a state outside the limits is
 /// brought inside first ([`crate::state`]). `update` allocates nothing.
 ///
+/// An axis may cancel a resonant mode ([`Online::with_cancel`]): then the
+/// planner plans the axis's *reference* online, and commands the
+/// reference convolved with the shaper's impulses (Posicast's two, or any
+/// [`crate::shaper::Shaper`]'s). A re-plan changes only the reference, from
+/// the reference's own state, so the command is always the convolution of
+/// one continuous reference: its acceleration stays continuous, its
+/// limits hold (the reference keeps `v_max` and `a_max` over the shaper's
+/// gain), and once the reference is steady the command is steady one
+/// shaper duration later with the mode's residual vibration cancelled,
+/// however often the move was re-planned on the way (the cancellation is
+/// linear in the reference). The reference aims at the target moved on by
+/// the shaper's centroid, so the command itself ends on a moving target.
+///
 /// ```
 /// use jm_core::plan::{Limits, Online, State};
 /// use jm_core::Profile;
@@ -259,15 +272,131 @@ pub struct Online {
     dt: f64,
     n: usize,
     limits: [Limits; MAX_AXES],
-    plans: [Option<AxisPlan>; MAX_AXES],
-    /// The time on the current plan of the last output.
-    t: f64,
-    /// The target at the current plan's start (time 0), moving on.
+    axes: Vec<Reference>,
+    /// The step of the last `current` (time `k*dt` of the planner's clock).
+    k: u64,
+    /// The target of the last update, at step `target_step`.
     target: [State; MAX_AXES],
+    target_step: u64,
     out: [State; MAX_AXES],
     planned: bool,
     replans: u64,
 }
+
+/// One axis's reference: where it was steady before its first plan, its
+/// plans with the step each starts at (the newest last, the older ones
+/// kept while the shaper still reads them), and its shaper's impulses.
+#[derive(Debug, Clone)]
+struct Reference {
+    /// The steady line `(p, v)` at step `base.2`, before the first plan.
+    base: (f64, f64, u64),
+    plans: std::collections::VecDeque<(u64, AxisPlan)>,
+    /// The impulses `(t_i, w_i)` (a single `(0, 1)` for a plain axis).
+    impulses: Vec<(f64, f64)>,
+    /// The centroid `L`, the spread `Var` and the gain `sum |w_i|`.
+    lead: f64,
+    var: f64,
+    gain: f64,
+}
+
+impl Reference {
+    fn new(cancel: &Cancel, dt: f64) -> Result<Reference, Error> {
+        let impulses: Vec<(f64, f64)> = match cancel {
+            Cancel::Shaper(s) => s
+                .times()
+                .iter()
+                .copied()
+                .zip(s.amplitudes().iter().copied())
+                .collect(),
+            Cancel::Posicast(pc) if pc.mode.period > 0. => {
+                let (a, b) = pc.weights();
+                vec![(0., a), (0.5 * pc.mode.period, b)]
+            }
+            _ => vec![(0., 1.)],
+        };
+        let lead: f64 = impulses.iter().map(|(t, w)| t * w).sum();
+        let var = impulses
+            .iter()
+            .map(|(t, w)| w * (t - lead) * (t - lead))
+            .sum();
+        let gain = impulses.iter().map(|(_, w)| w.abs()).sum();
+        let span = impulses.iter().map(|(t, _)| *t).fold(0., f64::max);
+        // Each update adds at most one plan, and a plan is dropped once
+        // the shaper reads only later ones: at most span/dt + 2 are kept.
+        let cap = (span / dt).ceil() + 3.;
+        if !(cap <= MAX_HISTORY) {
+            return Err(Error::of(ErrorKind::TooBig, Field::Period, span));
+        }
+        Ok(Reference {
+            base: (0., 0., 0),
+            plans: std::collections::VecDeque::with_capacity(cap as usize),
+            impulses,
+            lead,
+            var,
+            gain,
+        })
+    }
+
+    /// The reference at step `k` plus `x` (x >= 0 or the past).
+    fn at(&self, t: f64, dt: f64) -> Pvaj {
+        for (start, plan) in self.plans.iter().rev() {
+            let t0 = *start as f64 * dt;
+            if t >= t0 {
+                return plan.at(t - t0);
+            }
+        }
+        let (p, v, k0) = self.base;
+        Pvaj {
+            p: p + v * (t - k0 as f64 * dt),
+            v,
+            a: 0.,
+            j: 0.,
+        }
+    }
+
+    /// The command at `t`: the reference read at each impulse, weighted.
+    fn command(&self, t: f64, dt: f64) -> State {
+        let mut s = State::default();
+        for &(ti, w) in &self.impulses {
+            let r = self.at(t - ti, dt);
+            s.p += w * r.p;
+            s.v += w * r.v;
+            s.a += w * r.a;
+        }
+        s
+    }
+
+    /// Restarts the reference as a steady line whose command is at
+    /// `(p, v)` at step `k` (a shaped axis restarts from steady motion).
+    fn restart(&mut self, c: State, k: u64) {
+        self.plans.clear();
+        self.base = (c.p + c.v * self.lead, c.v, k);
+    }
+
+    /// Drops the plans that no read from `t` on needs.
+    fn prune(&mut self, t: f64, dt: f64) {
+        let span = self.impulses.iter().map(|(t, _)| *t).fold(0., f64::max);
+        while self.plans.len() >= 2 && (self.plans[1].0 as f64 * dt) <= t - span {
+            self.plans.pop_front();
+        }
+    }
+
+    fn push(&mut self, k: u64, plan: AxisPlan) {
+        if self.plans.len() == self.plans.capacity() {
+            self.plans.pop_front();
+        }
+        self.plans.push_back((k, plan));
+    }
+
+    fn shaped(&self) -> bool {
+        self.impulses.len() > 1
+    }
+}
+
+/// The most plans a shaped axis's history may need
+/// ([`Online::with_cancel`]): a shaper longer than this many steps of `dt`
+/// is [`ErrorKind::TooBig`].
+const MAX_HISTORY: f64 = 1_048_576.;
 
 impl Online {
     /// An online planner for `limits.len()` axes (1 to [`MAX_AXES`]) with
@@ -282,13 +411,57 @@ impl Online {
     /// assert_eq!(Online::new(Profile::TylerB, 0.001, &[]).unwrap_err().kind(), ErrorKind::NAxes);
     /// ```
     pub fn new(profile: Profile, dt: f64, limits: &[Limits]) -> Result<Online, Error> {
+        let none: [Cancel; MAX_AXES] = Default::default();
+        let n = limits.len().min(MAX_AXES);
+        Online::with_cancel(profile, dt, limits, &none[..n])
+    }
+
+    /// An online planner whose axis `i` cancels a mode as `cancel[i]`
+    /// says (one per axis; [`Cancel::None`] for a plain axis). A Posicast
+    /// mode is its two impulses, `A` at 0 and `B` half a period later.
+    /// A shaper longer than 2^20 steps is [`ErrorKind::TooBig`].
+    ///
+    /// ```
+    /// use jm_core::plan::{Limits, Online, State};
+    /// use jm_core::shaper::{Design, Shaper};
+    /// use jm_core::{Cancel, Mode, Profile};
+    /// let zvd = Shaper::design(Design::Zvd, Mode::new(0.5, 0.0))?;
+    /// let l = Limits { v_max: 0.67, a_max: 0.2 };
+    /// let mut o = Online::with_cancel(Profile::TylerB, 0.01, &[l], &[Cancel::Shaper(zvd)])?;
+    /// let mut s = [State::at_rest(0.0)];
+    /// for _ in 0..800 {
+    ///     s[0] = o.update(&s, &[State::at_rest(1.0)])?[0];
+    /// }
+    /// assert!((s[0].p - 1.0).abs() < 1e-12 && s[0].v.abs() < 1e-12);
+    /// # Ok::<(), Box<dyn std::error::Error>>(())
+    /// ```
+    pub fn with_cancel(
+        profile: Profile,
+        dt: f64,
+        limits: &[Limits],
+        cancel: &[Cancel],
+    ) -> Result<Online, Error> {
         let checks = crate::problem::Checks::new(Entry::Calc, profile, dt, 0.);
         checks.axis_count(limits.len())?;
-        for (i, l) in limits.iter().enumerate() {
-            let m = Move::new(0., 0., l.v_max, l.a_max);
+        if cancel.len() != limits.len() {
+            return Err(Error::of(ErrorKind::NAxes, Field::Axes, cancel.len() as f64).global());
+        }
+        let mut axes = Vec::with_capacity(limits.len());
+        for (i, (l, c)) in limits.iter().zip(cancel).enumerate() {
+            let m = Move {
+                cancel: c.clone(),
+                ..Move::new(0., 0., l.v_max, l.a_max)
+            };
+            let entry = if c.is_none() {
+                Entry::Calc
+            } else {
+                Entry::Posicast
+            };
+            let checks = crate::problem::Checks::new(entry, profile, dt, 0.);
             if let Some(e) = checks.first_fault(Timing::Fastest, std::slice::from_ref(&m)) {
                 return Err(if i > 0 { e.on_axis(i) } else { e });
             }
+            axes.push(Reference::new(c, dt).map_err(|e| e.on_axis(i))?);
         }
         let mut lim = [Limits {
             v_max: 1.,
@@ -300,9 +473,10 @@ impl Online {
             dt,
             n: limits.len(),
             limits: lim,
-            plans: [None; MAX_AXES],
-            t: 0.,
+            axes,
+            k: 0,
             target: [State::default(); MAX_AXES],
+            target_step: 0,
             out: [State::default(); MAX_AXES],
             planned: false,
             replans: 0,
@@ -337,7 +511,8 @@ impl Online {
         self.replans
     }
 
-    /// The current plan's total time (0 before the first update).
+    /// The current plan's total time (0 before the first update): how
+    /// long the newest reference plan takes from its start.
     ///
     /// ```
     /// use jm_core::plan::{Limits, Online, State};
@@ -348,13 +523,10 @@ impl Online {
     /// ```
     #[must_use]
     pub fn duration(&self) -> f64 {
-        if !self.planned {
-            return 0.;
-        }
-        self.plans[..self.n]
+        self.axes
             .iter()
-            .flatten()
-            .map(AxisPlan::duration)
+            .filter_map(|r| r.plans.back())
+            .map(|(_, p)| p.duration())
             .fold(0., f64::max)
     }
 
@@ -370,7 +542,14 @@ impl Online {
     /// ```
     #[must_use]
     pub fn time(&self) -> f64 {
-        self.t
+        let start = self
+            .axes
+            .iter()
+            .filter_map(|r| r.plans.back())
+            .map(|(k, _)| *k)
+            .max()
+            .unwrap_or(self.k);
+        (self.k + 1 - start.min(self.k + 1)) as f64 * self.dt
     }
 
     /// One control cycle: `current` is each axis's state now, `target`
@@ -400,35 +579,32 @@ impl Online {
     /// # Ok::<(), jm_core::Error>(())
     /// ```
     pub fn update(&mut self, current: &[State], target: &[State]) -> Result<&[State], Error> {
-        let n = self.n;
+        let (n, dt) = (self.n, self.dt);
         for len in [current.len(), target.len()] {
             if len != n {
                 return Err(Error::of(ErrorKind::NAxes, Field::Axes, len as f64).global());
             }
         }
-        if self.on_plan(current, target) {
-            self.t += self.dt;
-        } else {
-            self.replan(current, target)?;
-            self.t = self.dt;
+        let k = if self.planned { self.k + 1 } else { 0 };
+        let (state_on, target_on) = self.on_plan(current, target, k);
+        if !(state_on && target_on) {
+            self.replan(current, target, k, state_on)?;
         }
+        self.k = k;
+        let t = (k + 1) as f64 * dt;
         for i in 0..n {
-            if let Some(p) = &self.plans[i] {
-                let s = p.at(self.t);
-                self.out[i] = State {
-                    p: s.p,
-                    v: s.v,
-                    a: s.a,
-                };
-            }
+            let r = &mut self.axes[i];
+            r.prune(t, dt);
+            self.out[i] = r.command(t, dt);
         }
         Ok(&self.out[..n])
     }
 
-    /// Whether every axis's state and target are the current plan's.
-    fn on_plan(&self, current: &[State], target: &[State]) -> bool {
+    /// Whether every axis's state is the planner's last command, and
+    /// whether every target is the last one moved on, at step `k`.
+    fn on_plan(&self, current: &[State], target: &[State], k: u64) -> (bool, bool) {
         if !self.planned {
-            return false;
+            return (false, false);
         }
         let close =
             |x: f64, y: f64, floor: f64| (x - y).abs() <= ON_PLAN_TOL * (x.abs() + y.abs()) + floor;
@@ -438,38 +614,64 @@ impl Online {
                 && close(a.v, b.v, 1e-12 * as_)
                 && close(a.a, b.a, 1e-12 * l.a_max)
         };
-        (0..self.n).all(|i| {
-            let Some(p) = &self.plans[i] else {
-                return false;
-            };
-            let s = p.at(self.t);
-            let on = State {
-                p: s.p,
-                v: s.v,
-                a: s.a,
-            };
-            let l = &self.limits[i];
-            near(current[i], on, l) && near(target[i], self.target[i].moved(self.t), l)
-        })
+        let since = (k - self.target_step) as f64 * self.dt;
+        let state = (0..self.n).all(|i| near(current[i], self.out[i], &self.limits[i]));
+        let goal =
+            (0..self.n).all(|i| near(target[i], self.target[i].moved(since), &self.limits[i]));
+        (state, goal)
     }
 
-    /// A new plan from `current` to `target`, into the planner's own
-    /// arrays; on an error the old plan stays.
-    fn replan(&mut self, current: &[State], target: &[State]) -> Result<(), Error> {
+    /// New reference plans at step `k` from each reference's state to the
+    /// target; on an error nothing changes. Where the state is not the
+    /// last command (`state_on` false), each reference restarts from the
+    /// state given.
+    fn replan(
+        &mut self,
+        current: &[State],
+        target: &[State],
+        k: u64,
+        state_on: bool,
+    ) -> Result<(), Error> {
         let (n, dt) = (self.n, self.dt);
-        // The target now, referred to one step on (tf = dt): the memo's
-        // tf = 0 would mean "at the end", not "now".
+        let now = k as f64 * dt;
+        let mut starts = [State::default(); MAX_AXES];
+        for i in 0..n {
+            let r = &self.axes[i];
+            starts[i] = if !r.shaped() {
+                current[i]
+            } else if state_on {
+                let s = r.at(now, dt);
+                State {
+                    p: s.p,
+                    v: s.v,
+                    a: s.a,
+                }
+            } else {
+                // A shaped axis restarts from steady motion at the state.
+                let c = current[i];
+                State {
+                    p: c.p + c.v * r.lead,
+                    v: c.v,
+                    a: 0.,
+                }
+            };
+        }
+        // The target now, referred to one step on (tf = dt: the memo's
+        // tf = 0 would mean "at the end", not "now"); a shaped axis's
+        // reference aims at it moved on by the centroid, less a·Var/2.
         let mut moves: [Move; MAX_AXES] = std::array::from_fn(|_| Move::new(0., 0., 1., 1.));
         for i in 0..n {
-            let (c, g, l) = (current[i], target[i].moved(dt), self.limits[i]);
+            let (r, l, c) = (&self.axes[i], self.limits[i], starts[i]);
+            let mut g = target[i].moved(dt + r.lead);
+            g.p -= 0.5 * target[i].a * r.var;
             moves[i] = Move {
                 p0: c.p,
                 v0: c.v,
                 pf: g.p,
                 vf: g.v,
                 af: g.a,
-                v_max: l.v_max,
-                a_max: l.a_max,
+                v_max: l.v_max / r.gain,
+                a_max: l.a_max / r.gain,
                 cancel: Cancel::None,
                 a0: Some(c.a),
             };
@@ -485,8 +687,17 @@ impl Online {
         };
         let mut plans = [None; MAX_AXES];
         spec.plan_plain_into(&mut plans[..n])?;
-        self.plans = plans;
+        for i in 0..n {
+            let r = &mut self.axes[i];
+            if !state_on && r.shaped() {
+                r.restart(current[i], k);
+            }
+            if let Some(p) = plans[i] {
+                r.push(k, p);
+            }
+        }
         self.target[..n].copy_from_slice(target);
+        self.target_step = k;
         self.planned = true;
         self.replans += 1;
         Ok(())

@@ -17,13 +17,18 @@
 //!
 //! the second half of a region of length `2τ` (`k` its peak factor): the
 //! acceleration starts at exactly `a0`, level as at the shape's peak, and
-//! reaches `a_s` as smoothly as region 1 leaves it.
-//! Its velocity gain is `τ (a_s + (a0 - a_s)/k)` and it is at most as
-//! jerky as the profile's own region 1 of a move to full speed: `τ` is the
-//! time that region takes to bring its acceleration from `|a0 - a_s|` to 0,
+//! reaches `a_s` as smoothly as region 1 leaves it. Its velocity gain is
+//! `τ (a_s + (a0 - a_s)/k)`. The memo's profiles have no jerk limit, so
+//! the blend's length is a choice: long enough to keep the jerk of the
+//! order of the profile's own, short enough that a re-planned move does
+//! not carry the old acceleration far (a blend as long as the profile's
+//! region 1 of a full-speed slew overshoots a reversed target by more than
+//! the move). jm takes a blend of the whole `a_max` to last an eighth of
+//! the time the axis takes to reach full speed at full acceleration, and
+//! a smaller change proportionally less:
 //!
 //! ```text
-//! τ = |a0 - a_s| v_max / (2 k am²),   am = the profile's mean acceleration
+//! τ = |a0 - a_s| / a_max · v_max / (8 a_max)
 //! ```
 //!
 //! rounded up to a whole number of `dt` (at least one), and shortened
@@ -166,16 +171,21 @@ fn mean(pr: Profile, a_s: f64, a_e: f64) -> f64 {
 }
 
 /// The steps of a blend that changes the acceleration by `da` (module
-/// docs), at least one.
-fn blend_steps(pr: Profile, da: f64, mv: &Move, dt: f64) -> Result<f64, Error> {
-    let am = pr.mean_accel(mv.a_max, 0.);
-    let tau = da.abs() * mv.v_max / (2. * pr.peak_factor() * am * am);
+/// docs): `|da|/a_max` of [`BLEND_TIME`] `v_max/a_max`, in whole steps, at
+/// least one.
+fn blend_steps(da: f64, mv: &Move, dt: f64) -> Result<f64, Error> {
+    let tau = BLEND_TIME * (da.abs() / mv.a_max) * (mv.v_max / mv.a_max);
     let n = (tau / dt).ceil().max(1.);
     if !(n <= MAX_STEPS) {
         return Err(Error::of(ErrorKind::TooBig, Field::A0, da));
     }
     Ok(n)
 }
+
+/// How long a blend of the whole `a_max` takes, as a fraction of the
+/// time `v_max/a_max` the axis takes to reach full speed at full
+/// acceleration: an eighth.
+pub const BLEND_TIME: f64 = 0.125;
 
 /// The lead-in of one axis: up to three segments from the state to where
 /// the memo's plan starts.
@@ -217,7 +227,7 @@ impl Lead {
         };
         let v_max = mv.v_max;
         if a0 != a_s {
-            let mut n = blend_steps(profile, a0 - a_s, mv, dt)?;
+            let mut n = blend_steps(a0 - a_s, mv, dt)?;
             // Shortened, to no less than one step, where the velocity would
             // pass v_max (it is monotone over the blend's end values).
             let r = mean(profile, a0, a_s);
@@ -277,13 +287,13 @@ impl Lead {
             // the velocity change is a_p (τb + τh) + a_s τb (the two
             // blends' means add to a_p + a_s), linear in a_p.
             let solve = |nb: f64, nh: f64| (need - a_s * nb * dt) / ((nb + nh) * dt);
-            let mut nb = blend_steps(pr, sign * mv.a_max - a_s, mv, dt)?;
+            let mut nb = blend_steps(sign * mv.a_max - a_s, mv, dt)?;
             let mut nh = 0.;
             let mut a_p = solve(nb, nh);
             if a_p.abs() <= mv.a_max && a_p * sign > 0. {
                 // A shorter blend for the smaller plateau, where it still
                 // keeps the plateau within a_max.
-                let nb2 = blend_steps(pr, a_p - a_s, mv, dt)?;
+                let nb2 = blend_steps(a_p - a_s, mv, dt)?;
                 let a2 = solve(nb2, 0.);
                 if a2.abs() <= mv.a_max && a2 * sign > 0. {
                     (nb, a_p) = (nb2, a2);
