@@ -83,4 +83,6 @@ mod guide_doctests {
     struct RustGuide;
     #[doc = include_str!("../docs/shapers.md")]
     struct ShapersGuide;
+    #[doc = include_str!("../docs/online.md")]
+    struct OnlineGuide;
 }
