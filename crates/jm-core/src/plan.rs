@@ -199,6 +199,25 @@ impl State {
         State { p, v: 0., a: 0. }
     }
 
+    /// With each value below the numeric domain's smallest magnitude
+    /// ([`crate::problem::DOMAIN_MIN`], 1e-100) taken as 0: a loop's own
+    /// commands come that close to 0 (an acceleration `1e-132` at the end
+    /// of a region), and the planner takes them as the zero they are.
+    fn flushed(self) -> State {
+        let f = |x: f64| {
+            if x.abs() < crate::problem::DOMAIN_MIN {
+                0.
+            } else {
+                x
+            }
+        };
+        State {
+            p: f(self.p),
+            v: f(self.v),
+            a: f(self.a),
+        }
+    }
+
     /// Moved on by `t` as a parabola (a moving target's state `t` later).
     fn moved(self, t: f64) -> State {
         State {
@@ -564,8 +583,10 @@ impl Online {
     /// ([`ErrorKind::NAxes`]), and the generator's errors for the values
     /// (a target faster than `v_max` is [`ErrorKind::VfTooBig`], a value
     /// outside the numeric domain [`ErrorKind::OutOfDomain`]). A state
-    /// outside the limits is not an error. After an error the planner
-    /// keeps its last plan.
+    /// outside the limits is not an error, and a value of a state or a
+    /// target below the domain's smallest magnitude (`1e-100`) is taken as
+    /// 0 (a loop's own commands come that close to it). After an error
+    /// the planner keeps its last plan.
     ///
     /// ```
     /// use jm_core::plan::{Limits, Online, State};
@@ -661,9 +682,11 @@ impl Online {
         // reference aims at it moved on by the centroid, less a·Var/2.
         let mut moves: [Move; MAX_AXES] = std::array::from_fn(|_| Move::new(0., 0., 1., 1.));
         for i in 0..n {
-            let (r, l, c) = (&self.axes[i], self.limits[i], starts[i]);
+            let (r, l) = (&self.axes[i], self.limits[i]);
+            let c = starts[i].flushed();
             let mut g = target[i].moved(dt + r.lead);
             g.p -= 0.5 * target[i].a * r.var;
+            let g = g.flushed();
             moves[i] = Move {
                 p0: c.p,
                 v0: c.v,
