@@ -726,3 +726,41 @@ impl Online {
         Ok(())
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Re-planning every cycle from its own commands, toward a target that
+    /// moves by a hair each cycle, never fails (its commands reach values
+    /// far below 1e-100, which the checks refuse unless taken as 0), keeps
+    /// the limits, and for the smooth profiles starts every plan at the
+    /// acceleration it was at, so the command never jumps.
+    #[test]
+    fn replanning_every_cycle_never_fails_or_jumps() {
+        let l = Limits {
+            v_max: 0.67,
+            a_max: 0.2,
+        };
+        for p in Profile::ALL {
+            let mut o = Online::new(p, 1e-3, &[l]).unwrap();
+            let mut s = [State::at_rest(0.)];
+            let mut worst: f64 = 0.;
+            for k in 0..20_000 {
+                let g = 1. + 1e-3 * (k % 7) as f64;
+                let next = o.update(&s, &[State::at_rest(g)]).unwrap()[0];
+                assert!(next.v.abs() <= l.v_max * (1. + 1e-12), "{p} {k}");
+                assert!(next.a.abs() <= l.a_max * (1. + 1e-12), "{p} {k}");
+                worst = worst.max((next.a - s[0].a).abs());
+                s = [next];
+            }
+            assert_eq!(o.replans(), 20_000, "{p}");
+            if !matches!(p, Profile::TylerA | Profile::TylerAC) {
+                // Measured: 2e-7 a step at most (TylerB); restarting each
+                // plan from a = 0, as a plan from (p, v) alone does, moves
+                // it by a_max/2 and more in a step (TylerA: 0.4).
+                assert!(worst < 1e-5, "{p}: {worst}");
+            }
+        }
+    }
+}
