@@ -531,16 +531,47 @@ impl Spec<'_> {
         if let Some(e) = self.checks().first_fault(Timing::Fastest, self.axes) {
             return Err(e);
         }
-        let (t_fast, _) = self.fastest_of()?;
+        let (profile, dt) = (self.profile, self.dt);
+        // Each axis's lead-in (made once), the move after it, and its
+        // fastest time: the checks above are every check the search makes.
+        let mut rest: [Option<(Lead, Move, f64)>; MAX_AXES] = Default::default();
+        let mut t_fast: f64 = 0.;
+        for (i, m) in self.axes.iter().enumerate() {
+            let lead = lead_of(profile, dt, m).map_err(|e| e.on_axis(i))?;
+            let t = match lead {
+                None => {
+                    crate::profile::per_profile!(profile, plain_fastest(dt, self.tf, self.rule, m))
+                }
+                Some(lead) => {
+                    let (q, tf2) = lead.rest(m, self.tf);
+                    let t = crate::profile::per_profile!(
+                        profile,
+                        plain_fastest(dt, tf2, self.rule, &q)
+                    );
+                    rest[i] = Some((lead, q, tf2));
+                    t.map(|t| (lead.steps() + (t / dt).round()) * dt)
+                }
+            }
+            .map_err(|e| e.on_axis(i))?;
+            t_fast = t_fast.max(t);
+        }
         let mut last = Error::infeasible(t_fast);
         for k in 0..=COMMON_TRIES {
-            let t_total = t_fast + k as f64 * self.dt;
+            let t_total = t_fast + k as f64 * dt;
             let mut all = true;
             for (i, m) in self.axes.iter().enumerate() {
-                match axis_plan(self.profile, self.dt, self.tf, m, t_total) {
+                let plan = match &rest[i] {
+                    None => Solution::solve(profile, m, self.tf, t_total).map(AxisPlan::plain),
+                    Some((lead, q, tf2)) => match main_time(lead, t_total, dt) {
+                        Some(t) => Solution::solve(profile, q, *tf2, t)
+                            .map(|main| AxisPlan::after(*lead, main, (m.p0, m.v0))),
+                        None => Err(Error::infeasible(t_total)),
+                    },
+                };
+                match plan {
                     Ok(p) => out[i] = Some(p),
                     Err(e) if e.is_infeasible() => {
-                        last = e.on_axis(i);
+                        last = Error::infeasible(t_total).on_axis(i);
                         all = false;
                         break;
                     }

@@ -300,6 +300,8 @@ pub struct Online {
     out: [State; MAX_AXES],
     planned: bool,
     replans: u64,
+    /// The moves of a re-plan, kept so that a re-plan builds none.
+    moves: [Move; MAX_AXES],
 }
 
 /// One axis's reference: where it was steady before its first plan, its
@@ -499,6 +501,7 @@ impl Online {
             out: [State::default(); MAX_AXES],
             planned: false,
             replans: 0,
+            moves: std::array::from_fn(|_| Move::new(0., 0., 1., 1.)),
         })
     }
 
@@ -680,24 +683,16 @@ impl Online {
         // The target now, referred to one step on (tf = dt: the memo's
         // tf = 0 would mean "at the end", not "now"); a shaped axis's
         // reference aims at it moved on by the centroid, less a·Var/2.
-        let mut moves: [Move; MAX_AXES] = std::array::from_fn(|_| Move::new(0., 0., 1., 1.));
         for i in 0..n {
             let (r, l) = (&self.axes[i], self.limits[i]);
             let c = starts[i].flushed();
             let mut g = target[i].moved(dt + r.lead);
             g.p -= 0.5 * target[i].a * r.var;
             let g = g.flushed();
-            moves[i] = Move {
-                p0: c.p,
-                v0: c.v,
-                pf: g.p,
-                vf: g.v,
-                af: g.a,
-                v_max: l.v_max / r.gain,
-                a_max: l.a_max / r.gain,
-                cancel: Cancel::None,
-                a0: Some(c.a),
-            };
+            let m = &mut self.moves[i];
+            (m.p0, m.v0, m.a0) = (c.p, c.v, Some(c.a));
+            (m.pf, m.vf, m.af) = (g.p, g.v, g.a);
+            (m.v_max, m.a_max) = (l.v_max / r.gain, l.a_max / r.gain);
         }
         let spec = Spec {
             entry: Entry::Calc,
@@ -705,7 +700,7 @@ impl Online {
             dt,
             tf: dt,
             rule: SearchRule::Memo,
-            axes: &moves[..n],
+            axes: &self.moves[..n],
             axis0_checked: false,
         };
         let mut plans = [None; MAX_AXES];

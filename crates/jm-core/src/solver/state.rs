@@ -419,6 +419,16 @@ impl AxisPlan {
         })
     }
 
+    /// The lead-in and the memo's plan `main` already solved for the move
+    /// after it; `start` is the state's `(p0, v0)`.
+    pub(crate) fn after(lead: Lead, main: Solution, start: (f64, f64)) -> AxisPlan {
+        AxisPlan {
+            lead: Some(lead),
+            main,
+            start,
+        }
+    }
+
     /// The lead-in's length.
     fn lead_len(&self) -> f64 {
         self.lead.as_ref().map_or(0., Lead::len)
