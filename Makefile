@@ -15,7 +15,8 @@
 #                 copies exactly what `make` built (building it first if it is
 #                 not up to date) into $(LIBDIR): libjm.so.$(VERSION) with its
 #                 links libjm.so.$(MAJOR) and libjm.so, and libjm.a; the headers
-#                 jmInclude.h, hirdls.h and jmShaper.h into $(INCLUDEDIR);
+#                 jmInclude.h, hirdls.h, jmShaper.h and jmOnline.h into
+#                 $(INCLUDEDIR);
 #                 $(LIBDIR)/pkgconfig/jm.pc
 #   make uninstall PREFIX=... [DESTDIR=...]
 #   make check    the README's test command, cargo test --release --all-features
@@ -79,7 +80,8 @@ install: all
 	ln -sf libjm.so.$(VERSION) $(DESTDIR)$(LIBDIR)/libjm.so.$(MAJOR)
 	ln -sf libjm.so.$(MAJOR) $(DESTDIR)$(LIBDIR)/libjm.so
 	install -m 644 $(A) $(DESTDIR)$(LIBDIR)/libjm.a
-	install -m 644 include/jmInclude.h include/hirdls.h include/jmShaper.h $(DESTDIR)$(INCLUDEDIR)/
+	install -m 644 include/jmInclude.h include/hirdls.h include/jmShaper.h include/jmOnline.h \
+	  $(DESTDIR)$(INCLUDEDIR)/
 	sed -e 's|@PREFIX@|$(PREFIX)|' -e 's|@LIBDIR@|$(LIBDIR)|' \
 	    -e 's|@INCLUDEDIR@|$(INCLUDEDIR)|' -e 's|@VERSION@|$(VERSION)|' \
 	    jm.pc.in > $(DESTDIR)$(LIBDIR)/pkgconfig/jm.pc
@@ -88,7 +90,7 @@ uninstall:
 	rm -f $(DESTDIR)$(LIBDIR)/libjm.so.$(VERSION) $(DESTDIR)$(LIBDIR)/libjm.so.$(MAJOR) \
 	  $(DESTDIR)$(LIBDIR)/libjm.so $(DESTDIR)$(LIBDIR)/libjm.a \
 	  $(DESTDIR)$(INCLUDEDIR)/jmInclude.h $(DESTDIR)$(INCLUDEDIR)/hirdls.h \
-	  $(DESTDIR)$(INCLUDEDIR)/jmShaper.h \
+	  $(DESTDIR)$(INCLUDEDIR)/jmShaper.h $(DESTDIR)$(INCLUDEDIR)/jmOnline.h \
 	  $(DESTDIR)$(LIBDIR)/pkgconfig/jm.pc
 
 clean:

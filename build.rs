@@ -1,4 +1,5 @@
-//! With feature "capi": generates `jmInclude.h` and `hirdls.h` with cbindgen into `OUT_DIR`, normalised to
+//! With feature "capi": generates `jmInclude.h`, `jmShaper.h`, `jmOnline.h`
+//! and `hirdls.h` with cbindgen into `OUT_DIR`, normalised to
 //! C89-clean text. The committed copy in `include/` is held to it by the test
 //! `ffi::header::committed_headers_are_current`; `JM_UPDATE_HEADERS=1 cargo build --features capi`
 //! rewrites the committed copy.
@@ -155,7 +156,9 @@ fn capi() {
         "cbindgen.toml",
         "cbindgen-hirdls.toml",
         "cbindgen-shaper.toml",
+        "cbindgen-online.toml",
         "src/ffi/shaper.rs",
+        "src/ffi/online.rs",
         "src/ffi/hirdls.rs",
         "src/ffi/mod.rs",
         "src/ffi/types.rs",
@@ -174,6 +177,11 @@ fn capi() {
             "jmShaper.h",
             "cbindgen-shaper.toml",
             &["src/ffi/shaper.rs"][..],
+        ),
+        (
+            "jmOnline.h",
+            "cbindgen-online.toml",
+            &["src/ffi/online.rs"][..],
         ),
         // The HIRDLS structs are the C layer's own (converted at the
         // boundary), so the header is that file's alone.

@@ -3,7 +3,8 @@
 # prefix with `make install`, which must run no cargo and copy exactly the
 # files `make` built; builds the memo's demo with pkg-config alone, shared
 # and static, runs both and compares their output with the golden file;
-# checks the SONAME and the symbol versions. Run by .ci/run.
+# checks that every header is installed, the SONAME and the symbol
+# versions. Run by .ci/run.
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 tmp="$(mktemp -d)"
@@ -26,11 +27,16 @@ done
 [ "$(readlink "$rel/libjm.so")" = "$(readlink "$prefix/lib/libjm.so")" ] &&
   [ "$(readlink "$rel/libjm.so.0")" = "$(readlink "$prefix/lib/libjm.so.0")" ] ||
   { echo "the installed links are not the ones make made"; exit 1; }
+# Every committed header is installed, as committed.
+for h in "$root"/include/*.h; do
+  cmp "$h" "$prefix/include/$(basename "$h")" || { echo "$(basename "$h") is not installed as committed"; exit 1; }
+done
 export PKG_CONFIG_PATH="$prefix/lib/pkgconfig"
 so="$(readlink -f "$prefix/lib/libjm.so")"
 readelf -d "$so" | grep -q 'SONAME.*\[libjm\.so\.0\]' || { echo "no SONAME libjm.so.0"; exit 1; }
 objdump -T "$so" | grep -q 'JM_0.*jmCalcTrajectory' || { echo "jmCalcTrajectory is not versioned JM_0"; exit 1; }
 objdump -T "$so" | grep -q 'JM_0.*hirdlsSafeFromState' || { echo "hirdlsSafeFromState is not versioned"; exit 1; }
+objdump -T "$so" | grep -q 'JM_0.*jmOnlineUpdate' || { echo "jmOnlineUpdate is not versioned"; exit 1; }
 if objdump -T "$so" | grep -q ' rust_\| _ZN'; then echo "Rust symbols exported"; exit 1; fi
 cd "$tmp"
 # Shared: pkg-config alone.

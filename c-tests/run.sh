@@ -6,8 +6,9 @@
 # target/capi and passes that), runs each under valgrind with zero errors and zero leaks allowed,
 # compares the demonstration's output byte for byte with the golden file,
 # counts the heap blocks the generators take (jmFastestTime none, the table
-# modes only their table),
-# and checks that jmInclude.h and hirdls.h compile warning-free as C89, C11
+# modes only their table) and the online planner takes (jmOnlineUpdate
+# none, jmOnlineNew one), builds and runs the control-loop example of
+# docs/c.md, and checks that every header compiles warning-free as C89, C11
 # and C++.
 # Ends with "N passed, N failed"; exits non-zero if anything failed.
 set -uo pipefail
@@ -43,6 +44,12 @@ step shaper-header-c89 gcc -std=c89 -pedantic -Wall -Wextra -Werror $inc -c "$bu
 step shaper-header-c11 gcc -std=c11 -Wall -Wextra -Werror $inc -c "$build/shaper_only.c" -o "$build/s11.o"
 step shaper-header-c++ g++ -Wall -Wextra -Werror $inc -c "$build/shaper_only.cpp" -o "$build/sxx.o"
 
+printf '#include "jmOnline.h"\nint main(void) { struct jmOnline *o = 0; enum jmErrorCodes s = jmoNullError; (void)o; return (int)s - 49; }\n' > "$build/online_only.c"
+cp "$build/online_only.c" "$build/online_only.cpp"
+step online-header-c89 gcc -std=c89 -pedantic -Wall -Wextra -Werror $inc -c "$build/online_only.c" -o "$build/o89.o"
+step online-header-c11 gcc -std=c11 -Wall -Wextra -Werror $inc -c "$build/online_only.c" -o "$build/o11.o"
+step online-header-c++ g++ -Wall -Wextra -Werror $inc -c "$build/online_only.cpp" -o "$build/oxx.o"
+
 # The programs: the memo's demo and the layout/loop tests are C89; the
 # error and thread tests use POSIX (dup2, pthreads).
 c89="gcc -std=c89 -pedantic -Wall -Wextra -Werror -g $inc"
@@ -57,6 +64,17 @@ step build-hirdls      $c89   "$here/test_hirdls.c" -L"$lib" -ljm -lm -o "$build
 step build-multifault  $c89   "$here/test_multifault.c" -L"$lib" -ljm -lm -o "$build/test_multifault"
 step build-shaper      $c89   "$here/test_shaper.c" -L"$lib" -ljm -lm -o "$build/test_shaper"
 step build-alloc       $c89   "$here/test_alloc.c" -L"$lib" -ljm -lm -o "$build/test_alloc"
+step build-state       $c89   "$here/test_state.c" -L"$lib" -ljm -lm -o "$build/test_state"
+step build-online      $c89   "$here/test_online.c" -L"$lib" -ljm -lm -o "$build/test_online"
+step build-online-alloc $c89  "$here/test_online_alloc.c" -L"$lib" -ljm -lm -o "$build/test_online_alloc"
+# The guide's control loop (docs/c.md, "A control loop"): its C block, and
+# the output its sh block gives after "./loop   # ".
+doc_loop() {
+  awk '/^## A control loop/ { s = 1 } s && /^```c$/ { c = 1; next } c && /^```$/ { exit } c' \
+    "$root/docs/c.md" > "$build/loop.c"
+  [ -s "$build/loop.c" ] && $c89 "$build/loop.c" -L"$lib" -ljm -lm -o "$build/loop"
+}
+step build-doc-loop doc_loop
 
 # The library's SONAME is libjm.so.0: the loader looks for that name.
 ln -sf "$lib/libjm.so" "$build/libjm.so.0"
@@ -67,10 +85,20 @@ for prog in jmDemoProgram jmDemoProgram-static; do
   step "run-$prog" bash -c "cd '$build' && $vg ./$prog"
   step "golden-$prog" cmp "$build/jmDemoProgramOut.txt" "$here/expected/jmDemoProgramOut.txt"
 done
-for t in test_layout test_errors test_loop test_threads test_hirdls test_multifault test_shaper test_alloc; do
+for t in test_layout test_errors test_loop test_threads test_hirdls test_multifault test_shaper test_alloc \
+         test_state test_online test_online_alloc; do
   step "run-$t" bash -c "cd '$build' && $vg ./$t"
   grep -h "passed," "$build/run-$t.log" | sed 's/^/     /'
 done
+run_doc_loop() {
+  local want got
+  want=$(sed -n 's|^LD_LIBRARY_PATH=target/release ./loop *# ||p' "$root/docs/c.md")
+  got=$(cd "$build" && $vg ./loop) || return 1
+  echo "docs/c.md says: $want"
+  echo "loop printed:   $got"
+  [ -n "$want" ] && [ "$got" = "$want" ]
+}
+step run-doc-loop run_doc_loop
 # Tables larger than a 683 MiB address space are hirdlsOutOfMemory, never
 # an abort (outside valgrind, which needs more than that itself).
 step run-test_hirdls-huge bash -c "ulimit -v 700000 && cd '$build' && ./test_hirdls huge"
@@ -81,17 +109,28 @@ grep -h "passed," "$build/run-test_hirdls-huge.log" | sed 's/^/     /'
 # nothing for the four jmFastestTime calls, and for jmFastest on two axes
 # its table alone, three columns an axis and the struct (7 blocks).
 allocs() {
-  (cd "$build" && valgrind --error-exitcode=99 --leak-check=full ./test_alloc "$1" 2>&1) |
+  local prog=$1; shift
+  (cd "$build" && valgrind --error-exitcode=99 --leak-check=full "./$prog" "$@" 2>&1) |
     sed -n 's/.*total heap usage: \([0-9,]*\) allocs.*/\1/p' | tr -d ,
 }
+# alloc_rounds PROG BLOCKS [ARG]: PROG N [ARG] must take BLOCKS heap blocks
+# a round, measured over 10 rounds (11 less 1).
 alloc_rounds() {
-  local one eleven
-  one=$(allocs 1) && eleven=$(allocs 11) || return 1
+  local prog=$1 want=$2 one eleven; shift 2
+  one=$(allocs "$prog" 1 "$@") && eleven=$(allocs "$prog" 11 "$@") || return 1
+  [ -n "$one" ] && [ -n "$eleven" ] || return 1
   echo "heap blocks: $one for 1 round, $eleven for 11: $(( (eleven - one) / 10 )) a round"
-  [ -n "$one" ] && [ -n "$eleven" ] && [ $((eleven - one)) -eq 70 ]
+  [ $((eleven - one)) -eq $((10 * want)) ]
 }
-step alloc-per-round alloc_rounds
+step alloc-per-round alloc_rounds test_alloc 7
 grep -h "heap blocks" "$build/alloc-per-round.log" | sed 's/^/     /'
+# The online planner: no block for 12,000 cycles of jmOnlineUpdate with
+# their re-plans a round, one block for a jmOnlineNew (freed by
+# jmOnlineFree).
+step online-update-allocs alloc_rounds test_online_alloc 0
+grep -h "heap blocks" "$build/online-update-allocs.log" | sed 's/^/     /'
+step online-new-allocs alloc_rounds test_online_alloc 1 new
+grep -h "heap blocks" "$build/online-new-allocs.log" | sed 's/^/     /'
 
 echo "c-tests: $passed passed, $failed failed"
 [ "$failed" -eq 0 ]

@@ -1,5 +1,6 @@
 /* test_errors.c -- every error path of the C API, with its exact code, and
-   the exact jmStrError text of all 49 codes and of unknown numbers. */
+   the exact jmStrError text of all 52 codes (the memo's 49 and the online
+   planner's three) and of unknown numbers. */
 #define _POSIX_C_SOURCE 200809L
 #include <unistd.h>
 #include "jmInclude.h"
@@ -234,8 +235,9 @@ static void test_struct_functions(void)
   fclose(devnull);
 }
 
-/* Appendix A's table, transcribed: code, exact text. */
-static const char *const MESSAGES[49] = {
+/* Appendix A's table, transcribed: code, exact text; then the online
+   planner's three (jmOnline.h), numbered after it. */
+static const char *const MESSAGES[52] = {
   "Normal successful return", "Specified trajectory is not feasible", "jmAlocTrajectory failed",
   "malloc error allocating A array", "Final acceleration is greater than Amax",
   "Time is not an integral multiple of dt", "Unrecognized function (e.g. not jmTylerB)",
@@ -255,20 +257,22 @@ static const char *const MESSAGES[49] = {
   "Initial velocity is greater than Vmax", "malloc error allocating V array",
   "Final velocity is greater than Vmax", "k_trial reached 2**30",
   "Nonzero final acceleration requires jmTylerC", "k_total reached 30", "k_trial reached 2**30",
-  "k_total reached 30", "Unrecognized mode value (e.g. not jmInitOnly)"
+  "k_total reached 30", "Unrecognized mode value (e.g. not jmInitOnly)",
+  "online planner is NULL", "Null array given to the online planner",
+  "malloc error allocating the online planner"
 };
 
 static void test_messages(void)
 {
   char buf[JM_MAX_ERROR_MSG_LENGTH];
   int i;
-  for (i = 0; i < 49; i++) {
+  for (i = 0; i < 52; i++) {
     memset(buf, 'x', sizeof buf);
     CHECK_CODE(jmStrError((enum jmErrorCodes)i, buf), jmNoError);
     if (strcmp(buf, MESSAGES[i]) != 0) fprintf(stderr, "code %d: \"%s\"\n", i, buf);
     CHECK(strcmp(buf, MESSAGES[i]) == 0);
   }
-  jmStrError((enum jmErrorCodes)49, buf);   CHECK(strcmp(buf, "unrecognized error number 49") == 0);
+  jmStrError((enum jmErrorCodes)52, buf);   CHECK(strcmp(buf, "unrecognized error number 52") == 0);
   jmStrError((enum jmErrorCodes)-7, buf);   CHECK(strcmp(buf, "unrecognized error number -7") == 0);
   jmStrError((enum jmErrorCodes)2147483647, buf);
   CHECK(strcmp(buf, "unrecognized error number 2147483647") == 0);

@@ -1,6 +1,7 @@
 /* test_layout.c -- the generated header against the legacy definitions,
-   transcribed from the memo's Appendix B: every enum value, the #defines,
-   and sizeof/offsetof of every struct jmPS field. */
+   transcribed from the memo's Appendix B: every enum value (and the online
+   planner's codes after the legacy ones), the #defines, and
+   sizeof/offsetof of every struct jmPS field. */
 #include <stddef.h>
 #include "jmInclude.h"
 #include "check.h"
@@ -39,11 +40,14 @@ int main(void)
                    jmpUnrecMode2Error, jmpUnrecShapeError,
                    jmpV0BigError, jmpVAlocError, jmpVfBigError,
                    jmcKbigFailure, jmcAfNonzeroError, jmcBigKtotalError,
-                   jmpKbigFailure, jmpBigKtotalError, jmaUnrecModeError};
+                   jmpKbigFailure, jmpBigKtotalError, jmaUnrecModeError,
+                   /* after the legacy codes, never renumbering them */
+                   jmoNullError, jmoArrayNullError, jmoAlocError};
   int i;
-  CHECK(sizeof codes / sizeof codes[0] == 49);
-  for (i = 0; i < 49; i++) CHECK(codes[i] == i);
+  CHECK(sizeof codes / sizeof codes[0] == 52);
+  for (i = 0; i < 52; i++) CHECK(codes[i] == i);
   CHECK(jmaUnrecModeError == 48);
+  CHECK(jmoNullError == 49 && jmoArrayNullError == 50 && jmoAlocError == 51);
   /* the letter-O spellings */
   CHECK(jmcVOBigError == jmcV0BigError && jmpVOBigError == jmpV0BigError && jmpNegPOError == jmpNegP0Error);
   /* enum jmFunct and enum jmCalc */

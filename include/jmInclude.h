@@ -126,10 +126,12 @@ enum jmCalc {
  `jmCalcTrajectory`, `p` `jmPosicastTrajectory` (and
  `jmShapedTrajectory`), `e` `jmEvalTrajectory` and `jmPrintTrajectory`,
  `f` `jmFreeTrajectory`, `h` `jmHeadTrajectory`, `a`
- `jmAlocTrajectory`. Should an internal error occur (none is expected),
- a function returns `jmFailed`. The numbers and messages are defined
- once, in the library's legacy codes (`jm::Code`), and a test holds this
- list to them.
+ `jmAlocTrajectory`. `jmStateTrajectory` has `jmCalcTrajectory`'s
+ codes. The three after the legacy ones, `jmo...`, are the online
+ planner's (`jmOnline.h`): new values, never renumbering an old one.
+ Should an internal error occur (none is expected), a function returns
+ `jmFailed`. The numbers and messages are defined once, in the
+ library's codes (`jm::Code`), and a test holds this list to them.
  */
 enum jmErrorCodes {
   jmNoError = 0,
@@ -180,7 +182,10 @@ enum jmErrorCodes {
   jmcBigKtotalError,
   jmpKbigFailure,
   jmpBigKtotalError,
-  jmaUnrecModeError
+  jmaUnrecModeError,
+  jmoNullError,
+  jmoArrayNullError,
+  jmoAlocError
 };
 
 /*
@@ -370,6 +375,64 @@ enum jmErrorCodes jmCalcTrajectory(enum jmCalc mode,
                                    double a_max[],
                                    double *timeInterval,
                                    struct jmPS **pTS);
+
+/*
+ Computes a three-region trajectory from a state `(p0, v0, a0)`.
+
+ `jmCalcTrajectory` with each axis's initial acceleration: the arguments
+ and results are `jmCalcTrajectory`'s (the modes `jmFastest`,
+ `jmFastestTime` and `jmSpecifyTime`; `jmTrial` and the other private
+ modes are refused as there), with `a0[]` (`nAxes` doubles, in the
+ acceleration unit) after `v0[]`. The trajectory starts exactly at
+ `p0[i]`, `v0[i]`, `a0[i]`: with `jmTylerB`, `jmTylerC`, `jmSvH3` and
+ `jmSvH4` a lead-in of whole steps brings the acceleration smoothly from
+ `a0[i]` to where the memo's region 1 starts (0, or `af[i]` for
+ `jmTylerC`), then the memo's three regions follow; `jmTylerA` steps to
+ its constant accelerations at once, as it does from rest. The state may
+ be outside the limits: `|v0[i]|` above `v_max[i]` (not
+ `jmcV0BigError` here) or `|a0[i]|` above `a_max[i]`; the lead-in then
+ brakes it inside them first. The fastest time is the lead-in's steps
+ plus the memo's fastest time for the rest; a `jmSpecifyTime` time must
+ leave at least one step after the lead-in. An axis with `a0[i] = 0`
+ (for `jmTylerC`, `a0[i] = af[i]`) and `|v0[i]| <= v_max[i]` has no
+ lead-in: its table is `jmCalcTrajectory`'s, bit for bit.
+
+ The struct is `jmCalcTrajectory`'s. Its first segment's `pA[i][0]` is
+ the parabola fitted to the first step (memo Step 9): for the smooth
+ profiles close to `a0[i]` (the acceleration is level at the start, so
+ they differ by about `7 a''(0) dt^2/48`, `a''` the acceleration's
+ second derivative), for `jmTylerA` its constant region-1 acceleration.
+ `v0[i]` is the start velocity as given, and `t1`,
+ `t2`, `t3`, `x`, `y`, `a1`, `v2`, `a3` are those of the memo's plan
+ after the lead-in. Before `t_first` the struct extrapolates at `v0[i]`
+ without acceleration, as every struct does. On an error nothing is
+ written and nothing stays allocated.
+
+ Returns `jmNoError` or `jmCalcTrajectory`'s codes, in its order, with:
+ `jmcNAxesError` for a NULL `a0` (as for the other arrays); `jmFailed`
+ for an `a0[i]` or a `v0[i]` that is not finite or outside the numeric
+ domain (a `v0[i]` above the limit is no error here); `jmcPAlocError`
+ for a lead-in of more than 2^53 steps.
+
+ Safety:
+ The pointer contract, as `jmCalcTrajectory`; `a0` also holds `nAxes`
+ doubles.
+ */
+enum jmErrorCodes jmStateTrajectory(enum jmCalc mode,
+                                    enum jmFunct funct,
+                                    double dt,
+                                    int nAxes,
+                                    double p0[],
+                                    double v0[],
+                                    double a0[],
+                                    double pf[],
+                                    double vf[],
+                                    double af[],
+                                    double tf,
+                                    double v_max[],
+                                    double a_max[],
+                                    double *timeInterval,
+                                    struct jmPS **pTS);
 
 /*
  Computes a Posicast vibration-cancelling trajectory (memo sec. 3.1).

@@ -179,6 +179,7 @@ mod tests {
         for h in [
             include_str!("../../include/jmInclude.h"),
             include_str!("../../include/jmShaper.h"),
+            include_str!("../../include/jmOnline.h"),
             include_str!("../../include/hirdls.h"),
         ] {
             // A declaration: code (not in a comment) with a `(` whose
@@ -222,6 +223,7 @@ mod tests {
             ("mod.rs", include_str!("mod.rs")),
             ("hirdls.rs", include_str!("hirdls.rs")),
             ("shaper.rs", include_str!("shaper.rs")),
+            ("online.rs", include_str!("online.rs")),
         ] {
             let mut rest = text;
             while let Some(i) = rest.find("extern \"C\" fn ") {

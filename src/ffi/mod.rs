@@ -15,7 +15,7 @@
 //! # Safety: the pointer contract
 //!
 //! Every pointer argument of every function of the C ABI (here, in
-//! `hirdls` and in `shaper`) must satisfy this; each function's own
+//! `hirdls`, in `shaper` and in `online`) must satisfy this; each function's own
 //! `# Safety` adds only how many elements its arrays hold.
 //!
 //! - It is NULL, or valid for what the function does through it (reads an
@@ -30,8 +30,9 @@
 //! - A `struct jmPS *` is NULL, or a struct the library made and has not
 //!   freed, or one the caller filled in whose non-NULL columns hold `n_T`
 //!   doubles each (and, to be freed by `jmFreeTrajectory`, came from
-//!   `malloc` with the struct itself). A HIRDLS handle is NULL or one the
-//!   library made and has not freed.
+//!   `malloc` with the struct itself). A HIRDLS handle, or an online
+//!   planner (`struct jmOnline *`), is NULL or one the library made and
+//!   has not freed.
 //! - A string is NULL or NUL-terminated (a `jmPrintTrajectory` label may
 //!   instead hold 40 readable bytes).
 //! - No struct, handle or array is written by another thread during the
@@ -46,7 +47,8 @@
 //!   0's numbers, `mode`, the pointers, the time, `funct`, then the later
 //!   axes as they are reached (the memo's order, `problem::Checks`, with
 //!   this layer's own checks in the gaps it leaves);
-//! - a NULL input array is `jm?NAxesError` (it holds no axes), a NULL
+//! - a NULL input array is `jm?NAxesError` (it holds no axes; so is a
+//!   NULL `a0` of `jmStateTrajectory`), a NULL
 //!   `timeInterval` is `jm?BadTError`, a NULL `pTS` is `jm?TSAlocError`;
 //! - on an error `*pTS` is left as it was;
 //! - `jmHeadTrajectory` skips NULL output pointers; `jmEvalTrajectory`
@@ -67,6 +69,11 @@ pub(crate) mod boundary;
 ///
 /// cbindgen:ignore
 pub mod hirdls;
+/// The online planner of a control loop, which has its own header
+/// (`include/jmOnline.h`).
+///
+/// cbindgen:ignore
+pub mod online;
 /// The input-shaper entry point, which has its own header
 /// (`include/jmShaper.h`).
 ///
@@ -101,6 +108,8 @@ pub(crate) struct Inputs {
     a_max: *const f64,
     /// `P` and `zeta` for `jmPosicastTrajectory`.
     posicast: Option<(*const f64, *const f64)>,
+    /// `a0` for `jmStateTrajectory`.
+    a0: Option<*const f64>,
 }
 
 impl Inputs {
@@ -121,14 +130,27 @@ impl Inputs {
             v_max: c(v_max),
             a_max: c(a_max),
             posicast: posicast.map(|(p, z)| (c(p), c(z))),
+            a0: None,
+        }
+    }
+
+    /// The same arrays with `a0`, each axis's initial acceleration
+    /// (`jmStateTrajectory`).
+    #[inline(always)]
+    pub(crate) fn with_a0(self, a0: *mut f64) -> Inputs {
+        Inputs {
+            a0: Some(a0.cast_const()),
+            ..self
         }
     }
 
     /// Whether any array is NULL.
     fn any_null(&self) -> bool {
         let shaped = self.posicast.unwrap_or((self.p0, self.p0));
+        let a0 = self.a0.unwrap_or(self.p0);
         let all = [
-            self.p0, self.v0, self.pf, self.vf, self.af, self.v_max, self.a_max, shaped.0, shaped.1,
+            self.p0, self.v0, self.pf, self.vf, self.af, self.v_max, self.a_max, shaped.0,
+            shaped.1, a0,
         ];
         all.iter().any(|p| p.is_null())
     }
@@ -158,7 +180,7 @@ impl Inputs {
                 Some((p, z)) => Cancel::Posicast(Posicast::new(Mode::new(read(p), read(z)))),
                 None => Cancel::None,
             },
-            a0: None,
+            a0: self.a0.map(read),
         }
     }
 
@@ -470,6 +492,97 @@ pub unsafe extern "C" fn jmCalcTrajectory(
 ) -> Status {
     ffi_panic_boundary! {
         let inputs = Inputs::new([p0, v0, pf, vf, af, v_max, a_max], None);
+        let out = (timeInterval, pTS);
+        // SAFETY: forwarded from this function's contract.
+        Status::from(unsafe {
+            generate(Entry::Calc, (mode, funct), (dt, nAxes, tf), inputs, out, &[])
+        })
+    }
+}
+
+/// Computes a three-region trajectory from a state `(p0, v0, a0)`.
+///
+/// `jmCalcTrajectory` with each axis's initial acceleration: the arguments
+/// and results are `jmCalcTrajectory`'s (the modes `jmFastest`,
+/// `jmFastestTime` and `jmSpecifyTime`; `jmTrial` and the other private
+/// modes are refused as there), with `a0[]` (`nAxes` doubles, in the
+/// acceleration unit) after `v0[]`. The trajectory starts exactly at
+/// `p0[i]`, `v0[i]`, `a0[i]`: with `jmTylerB`, `jmTylerC`, `jmSvH3` and
+/// `jmSvH4` a lead-in of whole steps brings the acceleration smoothly from
+/// `a0[i]` to where the memo's region 1 starts (0, or `af[i]` for
+/// `jmTylerC`), then the memo's three regions follow; `jmTylerA` steps to
+/// its constant accelerations at once, as it does from rest. The state may
+/// be outside the limits: `|v0[i]|` above `v_max[i]` (not
+/// `jmcV0BigError` here) or `|a0[i]|` above `a_max[i]`; the lead-in then
+/// brakes it inside them first. The fastest time is the lead-in's steps
+/// plus the memo's fastest time for the rest; a `jmSpecifyTime` time must
+/// leave at least one step after the lead-in. An axis with `a0[i] = 0`
+/// (for `jmTylerC`, `a0[i] = af[i]`) and `|v0[i]| <= v_max[i]` has no
+/// lead-in: its table is `jmCalcTrajectory`'s, bit for bit.
+///
+/// The struct is `jmCalcTrajectory`'s. Its first segment's `pA[i][0]` is
+/// the parabola fitted to the first step (memo Step 9): for the smooth
+/// profiles close to `a0[i]` (the acceleration is level at the start, so
+/// they differ by about `7 a''(0) dt^2/48`, `a''` the acceleration's
+/// second derivative), for `jmTylerA` its constant region-1 acceleration.
+/// `v0[i]` is the start velocity as given, and `t1`,
+/// `t2`, `t3`, `x`, `y`, `a1`, `v2`, `a3` are those of the memo's plan
+/// after the lead-in. Before `t_first` the struct extrapolates at `v0[i]`
+/// without acceleration, as every struct does. On an error nothing is
+/// written and nothing stays allocated.
+///
+/// Returns `jmNoError` or `jmCalcTrajectory`'s codes, in its order, with:
+/// `jmcNAxesError` for a NULL `a0` (as for the other arrays); `jmFailed`
+/// for an `a0[i]` or a `v0[i]` that is not finite or outside the numeric
+/// domain (a `v0[i]` above the limit is no error here); `jmcPAlocError`
+/// for a lead-in of more than 2^53 steps.
+///
+/// # Safety
+/// The pointer contract, as `jmCalcTrajectory`; `a0` also holds `nAxes`
+/// doubles.
+///
+/// ```
+/// use jm::ffi::*;
+/// let (mut p0, mut v0, mut pf, mut vf, mut af) = ([0.0], [0.0], [1.0], [0.0], [0.0]);
+/// let (mut v_max, mut a_max, mut t) = ([0.67], [0.2], 0.0);
+/// let mut ps = std::ptr::null_mut();
+/// let mut state = |a0: f64, t: &mut f64, ps: &mut *mut jmPS| unsafe {
+///     jmStateTrajectory(ModeArg(jmCalc::jmFastest as i32), FunctArg(jmFunct::jmTylerB as i32), 0.1, 1,
+///         p0.as_mut_ptr(), v0.as_mut_ptr(), [a0].as_mut_ptr(), pf.as_mut_ptr(), vf.as_mut_ptr(),
+///         af.as_mut_ptr(), 0.0, v_max.as_mut_ptr(), a_max.as_mut_ptr(), t, ps)
+/// };
+/// // From rest: the memo's 1-degree TylerB step.
+/// assert_eq!(state(0.0, &mut t, &mut ps), Status::OK);
+/// assert!((t - 6.4).abs() < 1e-9);
+/// assert_eq!(unsafe { jmFreeTrajectory(&mut ps) }, Status::OK);
+/// // Already accelerating at 0.1: the table starts so.
+/// assert_eq!(state(0.1, &mut t, &mut ps), Status::OK);
+/// let a_first = unsafe { *(*ps).pA[0] };
+/// assert!((a_first - 0.1).abs() < 0.01);
+/// assert_eq!(unsafe { jmFreeTrajectory(&mut ps) }, Status::OK);
+/// ```
+///
+/// cbindgen:ptrs-as-arrays=[[p0;], [v0;], [a0;], [pf;], [vf;], [af;], [v_max;], [a_max;]]
+#[no_mangle]
+pub unsafe extern "C" fn jmStateTrajectory(
+    mode: ModeArg,
+    funct: FunctArg,
+    dt: f64,
+    nAxes: c_int,
+    p0: *mut f64,
+    v0: *mut f64,
+    a0: *mut f64,
+    pf: *mut f64,
+    vf: *mut f64,
+    af: *mut f64,
+    tf: f64,
+    v_max: *mut f64,
+    a_max: *mut f64,
+    timeInterval: *mut f64,
+    pTS: *mut *mut jmPS,
+) -> Status {
+    ffi_panic_boundary! {
+        let inputs = Inputs::new([p0, v0, pf, vf, af, v_max, a_max], None).with_a0(a0);
         let out = (timeInterval, pTS);
         // SAFETY: forwarded from this function's contract.
         Status::from(unsafe {
@@ -1068,6 +1181,11 @@ mod header {
             "jmShaper.h",
             include_str!(concat!(env!("OUT_DIR"), "/jmShaper.h")),
             include_str!("../../include/jmShaper.h"),
+        );
+        assert_current(
+            "jmOnline.h",
+            include_str!(concat!(env!("OUT_DIR"), "/jmOnline.h")),
+            include_str!("../../include/jmOnline.h"),
         );
     }
 

@@ -109,10 +109,12 @@ pub enum jmCalc {
 /// `jmCalcTrajectory`, `p` `jmPosicastTrajectory` (and
 /// `jmShapedTrajectory`), `e` `jmEvalTrajectory` and `jmPrintTrajectory`,
 /// `f` `jmFreeTrajectory`, `h` `jmHeadTrajectory`, `a`
-/// `jmAlocTrajectory`. Should an internal error occur (none is expected),
-/// a function returns `jmFailed`. The numbers and messages are defined
-/// once, in the library's legacy codes (`jm::Code`), and a test holds this
-/// list to them.
+/// `jmAlocTrajectory`. `jmStateTrajectory` has `jmCalcTrajectory`'s
+/// codes. The three after the legacy ones, `jmo...`, are the online
+/// planner's (`jmOnline.h`): new values, never renumbering an old one.
+/// Should an internal error occur (none is expected), a function returns
+/// `jmFailed`. The numbers and messages are defined once, in the
+/// library's codes (`jm::Code`), and a test holds this list to them.
 ///
 /// ```
 /// assert_eq!(jm::ffi::jmErrorCodes::jmaUnrecModeError as i32, jm::Code::AUnrecModeError.number());
@@ -175,6 +177,10 @@ pub enum jmErrorCodes {
     jmpKbigFailure,
     jmpBigKtotalError,
     jmaUnrecModeError,
+    // The online planner's (jmOnline.h), after the legacy codes.
+    jmoNullError,
+    jmoArrayNullError,
+    jmoAlocError,
 }
 
 /// The legacy private structure, field for field (memo Appendix B).

@@ -1,6 +1,7 @@
 //! What went wrong: [`Error`], which says which input is wrong, on which
-//! axis, and what it was; and the 49 legacy C codes, [`Code`], which C
-//! callers (and the Python and command-line parity fields) see.
+//! axis, and what it was; and the C codes, [`Code`] (the 49 legacy ones and
+//! the online planner's three), which C callers (and the Python and
+//! command-line parity fields) see.
 //!
 //! The Rust API returns [`Error`]: a [`kind`](Error::kind), the
 //! [`axis`](Error::axis) it concerns, the [`field`](Error::field) (the
@@ -21,7 +22,8 @@
 //! The prefixes follow the original: `C…` codes come from the plain generator
 //! (`jmCalcTrajectory`), `P…` from Posicast (`jmPosicastTrajectory`), `E…` from
 //! evaluation, `F…` from freeing, `H…` from `jmHeadTrajectory`, `A…` from
-//! allocation.
+//! allocation; the codes after the legacy ones, `O…`, from the online
+//! planner's C functions (`jmOnline.h`).
 //!
 //! Layer 1 (the model): imports nothing from the crate.
 
@@ -105,8 +107,10 @@ family_codes! {
 
 macro_rules! legacy_codes {
     ($($(#[$doc:meta])* $variant:ident = $code:literal, $c:literal, $msg:literal;)*) => {
-        /// A legacy jm status: the C `enum jmErrorCodes`, one variant per
-        /// value, with its number, C name and `jmStrError` text.
+        /// A jm status: the C `enum jmErrorCodes`, one variant per value,
+        /// with its number, C name and `jmStrError` text: the 49 legacy
+        /// codes (0 to 48, memo Appendix B) and, after them, the online
+        /// planner's (49 to 51).
         ///
         /// ```
         /// use jm_core::Code;
@@ -129,7 +133,7 @@ macro_rules! legacy_codes {
             /// Every code, in numeric order (`ALL[i].number() == i`).
             ///
             /// ```
-            /// assert_eq!(jm_core::Code::ALL.len(), 49);
+            /// assert_eq!(jm_core::Code::ALL.len(), 52);
             /// ```
             pub const ALL: &'static [Code] = &[$(Code::$variant),*];
 
@@ -259,6 +263,16 @@ legacy_codes! {
     PBigKtotalError = 47, "jmpBigKtotalError", "k_total reached 30";
     /// `jmAlocTrajectory` was given a mode other than jmAlocAndInit/jmInitOnly.
     AUnrecModeError = 48, "jmaUnrecModeError", "Unrecognized mode value (e.g. not jmInitOnly)";
+    /// The online planner's C handle is NULL (`jmOnline.h`): `jmOnlineNew`
+    /// given no place for it, `jmOnlineUpdate` no planner, `jmOnlineFree`
+    /// a NULL pointer or a NULL planner (as it leaves one it freed).
+    /// (This and the next two follow the legacy codes: they are the
+    /// online planner's own.)
+    ONullError = 49, "jmoNullError", "online planner is NULL";
+    /// A NULL array given to `jmOnlineNew` or `jmOnlineUpdate`.
+    OArrayNullError = 50, "jmoArrayNullError", "Null array given to the online planner";
+    /// `jmOnlineNew` could not allocate the planner.
+    OAlocError = 51, "jmoAlocError", "malloc error allocating the online planner";
 }
 
 impl Code {
@@ -276,7 +290,8 @@ impl Code {
     ///
     /// ```
     /// assert_eq!(jm_core::Code::from_number(1), Some(jm_core::Code::Failed));
-    /// assert_eq!(jm_core::Code::from_number(49), None);
+    /// assert_eq!(jm_core::Code::from_number(51), Some(jm_core::Code::OAlocError));
+    /// assert_eq!(jm_core::Code::from_number(52), None);
     /// ```
     #[must_use]
     pub fn from_number(number: i32) -> Option<Code> {
@@ -933,7 +948,7 @@ mod tests {
 
     #[test]
     fn codes_are_dense_and_in_legacy_order() {
-        assert_eq!(Code::ALL.len(), 49);
+        assert_eq!(Code::ALL.len(), 52);
         for (i, e) in Code::ALL.iter().enumerate() {
             assert_eq!(e.number() as usize, i, "{e:?}");
             assert_eq!(Code::from_number(i as i32), Some(*e));
@@ -944,6 +959,101 @@ mod tests {
         assert_eq!(Code::PV0BigError.number(), 40);
         assert_eq!(Code::PNegP0Error.number(), 32);
         assert_eq!(Code::CKbigFailure.number(), 43);
+        assert_eq!(Code::AUnrecModeError.number(), 48);
+        // The online planner's, after the legacy ones.
+        assert_eq!(Code::ONullError.number(), 49);
+        assert_eq!(Code::OArrayNullError.number(), 50);
+        assert_eq!(Code::OAlocError.number(), 51);
+    }
+
+    /// The legacy codes' C names and messages, byte for byte (memo
+    /// Appendices A and B; the scan's `VO`/`PO` read with the digit 0).
+    #[test]
+    fn legacy_names_and_messages_are_the_memos() {
+        let legacy: [(&str, &str); 49] = [
+            ("jmNoError", "Normal successful return"),
+            ("jmFailed", "Specified trajectory is not feasible"),
+            ("jmaPSAlocError", "jmAlocTrajectory failed"),
+            ("jmcAAlocError", "malloc error allocating A array"),
+            ("jmcAfBigError", "Final acceleration is greater than Amax"),
+            ("jmcBadTError", "Time is not an integral multiple of dt"),
+            (
+                "jmcFunctEnumError",
+                "Unrecognized function (e.g. not jmTylerB)",
+            ),
+            ("jmcImpossError", "Phase-space mapping error"),
+            ("jmcNAxesError", "Number of axes incorrect"),
+            ("jmcNegAmaxError", "Amax is less than zero"),
+            ("jmcNegDtError", "dt is less than zero"),
+            ("jmcNegVmaxError", "Vmax is less than zero"),
+            ("jmcPAlocError", "malloc error allocating P array"),
+            ("jmcTSAlocError", "jmAlocTrajectory failed"),
+            (
+                "jmcUnrecFunctError",
+                "Unrecognized function (e.g. not jmTylerB)",
+            ),
+            (
+                "jmcUnrecMode1Error",
+                "Unrecognized jmMode value (e.g. not jmFastest)",
+            ),
+            (
+                "jmcUnrecMode2Error",
+                "Unrecognized jmMode value (e.g. not jmFastest)",
+            ),
+            ("jmcV0BigError", "Initial velocity is greater than Vmax"),
+            ("jmcVAlocError", "malloc error allocating V array"),
+            ("jmcVfBigError", "Final velocity is greater than Vmax"),
+            ("jmePNullError", "Null trajectory"),
+            ("jmeTSNullError", "Null trajectory Object"),
+            ("jmfNAxesError", "unreasonable nAxes in private struct"),
+            ("jmfTSNullError", "private struct is NULL"),
+            ("jmhTSNullError", "private struct is NULL"),
+            ("jmpAAlocError", "malloc error allocating A array"),
+            ("jmpAfBigError", "Final acceleration is greater than Amax"),
+            ("jmpBadTError", "Time is not an integral multiple of dt"),
+            ("jmpEvalError", "jmEvalTrajectory failed"),
+            ("jmpNAxesError", "Number of axes incorrect"),
+            ("jmpNegAmaxError", "Amax is less than zero"),
+            ("jmpNegDtError", "dt is less than zero"),
+            ("jmpNegP0Error", "Period is less than zero"),
+            ("jmpNegVmaxError", "Vmax is less than zero"),
+            ("jmpNegZetaError", "Damping factor is less than zero"),
+            ("jmpPAlocError", "malloc error allocating P array"),
+            ("jmpTSAlocError", "jmAlocTrajectory failed"),
+            (
+                "jmpUnrecMode1Error",
+                "Unrecognized jmMode value (e.g. not jmFastest)",
+            ),
+            (
+                "jmpUnrecMode2Error",
+                "Unrecognized jmMode value (e.g. not jmFastest)",
+            ),
+            ("jmpUnrecShapeError", "Unrecognized shape"),
+            ("jmpV0BigError", "Initial velocity is greater than Vmax"),
+            ("jmpVAlocError", "malloc error allocating V array"),
+            ("jmpVfBigError", "Final velocity is greater than Vmax"),
+            ("jmcKbigFailure", "k_trial reached 2**30"),
+            (
+                "jmcAfNonzeroError",
+                "Nonzero final acceleration requires jmTylerC",
+            ),
+            ("jmcBigKtotalError", "k_total reached 30"),
+            ("jmpKbigFailure", "k_trial reached 2**30"),
+            ("jmpBigKtotalError", "k_total reached 30"),
+            (
+                "jmaUnrecModeError",
+                "Unrecognized mode value (e.g. not jmInitOnly)",
+            ),
+        ];
+        for (i, (name, msg)) in legacy.iter().enumerate() {
+            let c = Code::ALL[i];
+            assert_eq!((c.c_name(), c.message()), (*name, *msg), "code {i}");
+        }
+        // Every message fits jmStrError's buffer (80 bytes, the NUL
+        // included) whole, the new ones too.
+        for c in Code::ALL {
+            assert!(c.message().len() < 80, "{c:?}");
+        }
     }
 
     #[test]
@@ -953,7 +1063,7 @@ mod tests {
             let c = e.c_name();
             let expect = if rust.starts_with(|c: char| c.is_ascii_uppercase())
                 && rust.len() > 1
-                && matches!(&rust[..1], "A" | "C" | "P" | "E" | "F" | "H")
+                && matches!(&rust[..1], "A" | "C" | "P" | "E" | "F" | "H" | "O")
                 && rust.as_bytes()[1].is_ascii_uppercase()
             {
                 format!("jm{}{}", rust[..1].to_ascii_lowercase(), &rust[1..])
@@ -1038,6 +1148,9 @@ mod tests {
             Code::HTSNullError,
             Code::PUnrecShapeError,
             Code::AUnrecModeError,
+            Code::ONullError,
+            Code::OArrayNullError,
+            Code::OAlocError,
         ];
         let mut reached = std::collections::HashSet::new();
         for k in kinds {
