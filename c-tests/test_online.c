@@ -117,8 +117,8 @@ static void test_update_codes(void)
   CHECK_CODE(update(o, 0., 0., 0., 1., 0.7, 0.), jmcVfBigError);
   CHECK_CODE(update(o, 0., 0., 0., 1., nan, 0.), jmcVfBigError);
   CHECK_CODE(update(o, 0., 0., 0., 1., 0., 0.25), jmcAfBigError);
-  /* a NaN af makes the target's velocity one step on a NaN too */
-  CHECK_CODE(update(o, 0., 0., 0., 1., 0., nan), jmcVfBigError);
+  /* a NaN af is the acceleration's own fault */
+  CHECK_CODE(update(o, 0., 0., 0., 1., 0., nan), jmcAfBigError);
   /* the velocity checked is the target's one step on, vf + af dt: here
      0.67 + 1e-4, above v_max though vf is not */
   CHECK_CODE(update(o, 0., 0., 0., 1., 0.67, 0.1), jmcVfBigError);

@@ -183,10 +183,9 @@ pub unsafe extern "C" fn jmOnlineNew(
 /// - `jmoNullError`: a NULL `pOnline`;
 /// - `jmoArrayNullError`: any of the nine arrays is NULL;
 /// - `jmcVfBigError`: the target's velocity one `dt` on,
-///   `|vf[i] + af[i]*dt|`, above `v_max[i]` or not a number (so also for
-///   an `af[i]` that is not a number);
+///   `|vf[i] + af[i]*dt|`, above `v_max[i]` or not a number;
 /// - `jmcAfBigError`: a target acceleration `|af[i]|` above `a_max[i]`
-///   (for `jmTylerC`: not below it);
+///   (for `jmTylerC`: not below it), or not a number;
 /// - `jmFailed`: a state or target value that is not finite or outside the
 ///   numeric domain, or no common time within the limits for the axes;
 /// - `jmcKbigFailure`: the fastest-time search found no time within its

@@ -254,7 +254,10 @@ pub const ON_PLAN_TOL: f64 = 1e-9;
 /// It re-plans only when the state or the target leaves the current plan
 /// (beyond [`ON_PLAN_TOL`]); given its own previous output and an
 /// unchanged target (a moving target moved on by its own velocity and
-/// acceleration), it continues the plan exactly. Every plan starts at the
+/// acceleration), it continues the plan exactly. Each plan takes the
+/// shortest feasible whole multiple of `dt` ([`SearchRule::Shortest`]): a
+/// control loop wants the fastest motion, where the memo's search may stop
+/// at a later window of a moving start. Every plan starts at the
 /// state given, acceleration included, so the commands are continuous in
 /// acceleration for the smooth profiles; a state outside the limits is
 /// brought inside first ([`crate::state`]). `update` allocates nothing.
@@ -686,8 +689,13 @@ impl Online {
         for i in 0..n {
             let (r, l) = (&self.axes[i], self.limits[i]);
             let c = starts[i].flushed();
-            let mut g = target[i].moved(dt + r.lead);
-            g.p -= 0.5 * target[i].a * r.var;
+            // A target's acceleration that is not a number is its own
+            // fault (AfTooBig), not its velocity's a step on.
+            let goal = target[i];
+            let a_ok = if goal.a.is_finite() { goal.a } else { 0. };
+            let mut g = State { a: a_ok, ..goal }.moved(dt + r.lead);
+            g.p -= 0.5 * a_ok * r.var;
+            g.a = goal.a;
             let g = g.flushed();
             let m = &mut self.moves[i];
             (m.p0, m.v0, m.a0) = (c.p, c.v, Some(c.a));
@@ -699,7 +707,7 @@ impl Online {
             profile: self.profile,
             dt,
             tf: dt,
-            rule: SearchRule::Memo,
+            rule: SearchRule::Shortest,
             axes: &self.moves[..n],
             axis0_checked: false,
         };

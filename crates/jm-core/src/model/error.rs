@@ -872,6 +872,14 @@ impl fmt::Display for Error {
         match self.kind {
             K::NAxes => write!(f, "the number of axes {}, got {got}", self.rule()),
             K::NoSuchAxis => f.write_str("no such axis"),
+            K::TooBig if matches!(self.field, Field::A0 | Field::V0) => write!(
+                f,
+                "the lead-in from this state ({name} {got}) takes more than 2^53 steps of dt"
+            ),
+            K::TooBig if self.field == Field::Period => write!(
+                f,
+                "a shaper {got} long is more than 2^20 steps of dt for the online planner's history"
+            ),
             K::TooBig => write!(
                 f,
                 "a total time of {got} is more segments of dt than a table can count (2147483647)"
@@ -1237,6 +1245,14 @@ mod display_tests {
             (
                 Error::of(ErrorKind::TooBig, Field::TTotal, 1e7).global(),
                 "a total time of 10000000 is more segments of dt than a table can count (2147483647)",
+            ),
+            (
+                Error::of(ErrorKind::TooBig, Field::A0, 1e90).on_axis(0),
+                "axis 0: the lead-in from this state (a0 1e90) takes more than 2^53 steps of dt",
+            ),
+            (
+                Error::of(ErrorKind::TooBig, Field::Period, 1e4).on_axis(1),
+                "axis 1: a shaper 10000 long is more than 2^20 steps of dt for the online planner's history",
             ),
             (
                 Error::of(ErrorKind::Alloc, Field::V, 1e8).on_axis(0),

@@ -56,8 +56,9 @@ use crate::profile::Profile;
 use crate::solve::Solution;
 
 /// The most segments a lead-in has: a blend to the frame's acceleration,
-/// or a blend to a braking plateau, the plateau, and a blend back.
-const MAX_SEGMENTS: usize = 3;
+/// then (above `v_max`) a blend to a braking plateau, the plateau, and a
+/// blend back.
+const MAX_SEGMENTS: usize = 4;
 
 /// The most steps of `dt` a lead-in segment may take (`2^53`).
 const MAX_STEPS: f64 = 9_007_199_254_740_992.;
@@ -187,7 +188,7 @@ fn blend_steps(da: f64, mv: &Move, dt: f64) -> Result<f64, Error> {
 /// acceleration: an eighth.
 pub const BLEND_TIME: f64 = 0.125;
 
-/// The lead-in of one axis: up to three segments from the state to where
+/// The lead-in of one axis: up to four segments from the state to where
 /// the memo's plan starts.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(crate) struct Lead {
