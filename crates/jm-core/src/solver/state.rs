@@ -28,7 +28,8 @@
 //!
 //! rounded up to a whole number of `dt` (at least one), and shortened
 //! where the velocity would otherwise pass `v_max` (to no less than one
-//! `dt`). TylerA and TylerAC step to their constant accelerations at the
+//! `dt`): at the blend's end, or, where `a0` and TylerC's `a_s` have
+//! opposite signs, where the acceleration crosses 0 inside it. TylerA and TylerAC step to their constant accelerations at the
 //! start anyway, so for them there is no such region: `a0` is where they
 //! step from.
 //!
@@ -51,8 +52,9 @@ use crate::profile::Profile;
 use crate::solve::Solution;
 
 /// The most segments a lead-in has: a blend to the frame's acceleration,
-/// or a blend to a braking plateau, the plateau, and a blend back.
-const MAX_SEGMENTS: usize = 3;
+/// then (above `v_max`) a blend to a braking plateau, the plateau, and a
+/// blend back.
+const MAX_SEGMENTS: usize = 4;
 
 /// The most steps of `dt` a lead-in segment may take (`2^53`).
 const MAX_STEPS: f64 = 9_007_199_254_740_992.;
@@ -165,6 +167,36 @@ fn mean(pr: Profile, a_s: f64, a_e: f64) -> f64 {
     a_e + (a_s - a_e) / pr.peak_factor()
 }
 
+/// The velocity a blend from `a0` to `a_e` of unit length gains up to
+/// where its acceleration crosses 0, where they have opposite signs (a
+/// TylerC frame accelerating against `a0`): the velocity's extreme inside
+/// the blend, which it reaches before turning back towards its end value.
+/// The blend's acceleration is monotone, so the crossing is found by
+/// bisection.
+fn gain_to_crossing(pr: Profile, a0: f64, a_e: f64) -> Option<f64> {
+    if !(a0 * a_e < 0.) {
+        return None;
+    }
+    let unit = Segment {
+        len: 1.,
+        a_s: a0,
+        a_e,
+        blend: Some(pr),
+        ..Segment::NONE
+    };
+    // a(lo) has a0's sign, a(hi) does not.
+    let (mut lo, mut hi) = (0f64, 1f64);
+    for _ in 0..64 {
+        let mid = 0.5 * (lo + hi);
+        if unit.local(mid).2 * a0 > 0. {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    Some(unit.local(hi).1)
+}
+
 /// The steps of a blend that changes the acceleration by `da` (module
 /// docs), at least one.
 fn blend_steps(pr: Profile, da: f64, mv: &Move, dt: f64) -> Result<f64, Error> {
@@ -177,7 +209,7 @@ fn blend_steps(pr: Profile, da: f64, mv: &Move, dt: f64) -> Result<f64, Error> {
     Ok(n)
 }
 
-/// The lead-in of one axis: up to three segments from the state to where
+/// The lead-in of one axis: up to four segments from the state to where
 /// the memo's plan starts.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(crate) struct Lead {
@@ -219,11 +251,19 @@ impl Lead {
         if a0 != a_s {
             let mut n = blend_steps(profile, a0 - a_s, mv, dt)?;
             // Shortened, to no less than one step, where the velocity would
-            // pass v_max (it is monotone over the blend's end values).
-            let r = mean(profile, a0, a_s);
-            if r != 0. && mv.v0.abs() <= v_max {
-                let room = v_max - mv.v0 * r.signum();
-                n = n.min((room / (r.abs() * dt)).floor().max(1.));
+            // pass v_max: at the blend's end, or where a0 and a_s have
+            // opposite signs (TylerC's frame), at its extreme inside the
+            // blend, where the acceleration crosses 0. Both gains grow
+            // with the blend's length in proportion.
+            if mv.v0.abs() <= v_max {
+                let gains = [
+                    Some(mean(profile, a0, a_s)),
+                    gain_to_crossing(profile, a0, a_s),
+                ];
+                for g in gains.into_iter().flatten().filter(|&g| g != 0.) {
+                    let room = v_max - mv.v0 * g.signum();
+                    n = n.min((room / (g.abs() * dt)).floor().max(1.));
+                }
             }
             lead.push(n, a0, a_s, Some(profile));
         }
@@ -653,6 +693,79 @@ mod tests {
                 assert!((a.a - b.a).abs() < 1e-6, "{pr} {t}: {} {}", a.a, b.a);
             }
         }
+    }
+
+    /// An acceleration pushing further past v_max, far above it: a blend
+    /// back to the frame's acceleration, then a braking blend, a plateau
+    /// at the limit and a blend back, four segments in all.
+    #[test]
+    fn blend_then_braking_hold() {
+        for pr in [
+            Profile::TylerB,
+            Profile::SvH3,
+            Profile::SvH4,
+            Profile::TylerC,
+        ] {
+            let mv = Move::new(0., 50., 0.67, 0.2)
+                .velocities(2., 0.)
+                .initial_accel(0.3);
+            let ap = plan(pr, &mv, 0.01);
+            let l = ap.lead.unwrap();
+            assert_eq!(l.n, 4, "{pr}");
+            let s = ap.at(0.);
+            assert_eq!((s.p, s.v, s.a), (0., 2., 0.3), "{pr}");
+            assert_eq!(l.end.1, 0.67, "{pr}");
+            assert_relative_eq!(2. + l.gain(), 0.67, epsilon = 1e-12);
+            // The excess needs a hold, at a plateau within the limit.
+            let hold = l.segs[2];
+            assert!(hold.blend.is_none() && hold.a_s == hold.a_e, "{pr}");
+            assert!(hold.a_s < -0.19 && hold.a_s >= -0.2, "{pr}: {}", hold.a_s);
+            assert_relative_eq!(ap.at(ap.duration()).p, 50., epsilon = 1e-9);
+        }
+    }
+
+    /// TylerC's frame accelerating against a0: the velocity's extreme is
+    /// inside the blend, where the acceleration crosses 0, and the blend
+    /// is shortened so that it stays within v_max there, not only at the
+    /// blend's end (this state passed v_max by 5e-4 when only the end was
+    /// kept within it).
+    #[test]
+    fn blend_against_the_frame_keeps_v_max_inside() {
+        let (v0, a0, af, v_max) = (
+            -0.8821031320414852,
+            -0.3536406704432271,
+            0.06317528124143246,
+            1.2890961761669615,
+        );
+        let mv = Move::new(
+            -9.772907179116942,
+            -12.016732846255877,
+            v_max,
+            0.4304535737586308,
+        )
+        .velocities(v0, -0.19594719908158342)
+        .final_accel(af)
+        .initial_accel(a0);
+        let ap = plan(Profile::TylerC, &mv, 0.001);
+        let l = ap.lead.unwrap();
+        let peak = (0..=10_000)
+            .map(|i| ap.at(l.len() * i as f64 / 10_000.).v.abs())
+            .fold(0., f64::max);
+        assert!(peak <= v_max, "{peak} > {v_max}");
+        // The gain to the crossing is the unit blend's extreme velocity.
+        let unit = Segment {
+            len: 1.,
+            a_s: a0,
+            a_e: af,
+            blend: Some(Profile::TylerC),
+            ..Segment::NONE
+        };
+        let lowest = (0..=100_000)
+            .map(|i| unit.local(i as f64 / 100_000.).1)
+            .fold(f64::INFINITY, f64::min);
+        let g = gain_to_crossing(Profile::TylerC, a0, af).unwrap();
+        assert!(g <= lowest && lowest - g < 1e-9, "{g} {lowest}");
+        assert!(gain_to_crossing(Profile::TylerC, a0, -af).is_none());
     }
 
     /// Above v_max the lead-in brakes to exactly v_max within a_max.

@@ -1,0 +1,444 @@
+//! Online loops ([`Online::update`]) whose targets jump at random cycles:
+//! seeded, every profile, 1 and 3 axes, at 1 kHz and 100 Hz. Each loop
+//! feeds the planner its own previous command, as a controller that
+//! tracks perfectly would, while the target jumps (now and then, and in
+//! bursts of one jump every cycle) to random positions, at rest or moving
+//! at a constant velocity, and at the end holds still.
+//!
+//! Each loop is held to:
+//!
+//! - *the plan*: beside the planner runs its shadow, the [`Plan`] that
+//!   [`Generator::plan`] makes from the same state to the same target
+//!   (the target one step on, `tf = dt`, and where several axes cannot
+//!   share the slowest axis's time, the next whole steps, as the planner
+//!   tries them) whenever [`Online::replans`] grows. Every command is that
+//!   plan at the planner's own clock ([`Online::time`]) bit for bit; the
+//!   plan at `k dt` differs from it only by the clock's rounding (`k`
+//!   additions of `dt`, each rounding by half an ulp of the sum), bounded
+//!   by `v_max k² ε dt` in position;
+//! - *continuity*: each new plan starts at the state it is given (`p` and
+//!   `v`, and `a` for the smooth profiles): exactly where it has a lead-in
+//!   (a smooth profile's state with `a != 0`), within `1e-12` of the scales
+//!   where it is the memo's own plan, whose region 1 evaluated at 0 rounds
+//!   by an ulp or so; so the commands are one continuous motion. Step to
+//!   step, `|Δv| <= a_max dt` and `|Δp - v dt| <= a_max dt²/2` (within
+//!   `1e-9` relative, and for `Δp` the rounding of positions evaluated
+//!   across the loop's span of a few units), which follow from
+//!   `|a| <= a_max`, and for the smooth profiles `|Δa| <= 1.5 dt max|j|`
+//!   over the step (`j` sampled at 16 points of the plan in force) plus
+//!   `1e-12 a_max`;
+//! - *the limits*: `|a| <= a_max` and `|v| <= v_max` within `1e-12`
+//!   relative, but for the velocity just after a jump: a state on a plan
+//!   that is still accelerating towards `v_max` within a step or so of
+//!   reaching it cannot have its acceleration brought back (in whole steps
+//!   of `dt`, at least one) without passing `v_max`, by at most what a
+//!   one-step blend gains, `|a| dt / k <= a_max dt / k` (`k` the profile's
+//!   peak factor; the loops print the largest excess they saw);
+//! - *arrival*: once the target holds still, the command is on it within
+//!   `64 ε` of the scales by the end of the plan (at its last cycle, to the
+//!   clock's rounding too: the planner's clock may fall short of `T` by
+//!   it, where the velocity is still `a` times the shortfall), stays there
+//!   with no acceleration, and
+//!   `replans()` grows no more: the loop follows the plan exactly.
+//!
+//! The errors for a wrong number of states or targets are checked too.
+
+mod common;
+use common::Rng;
+use jm::plan::{Limits, Online, Plan, State};
+use jm::{ErrorKind, Generator, Move, Profile};
+
+/// One axis's target, moved on by `t` as the planner moves a target
+/// (a parabola; the loops' targets do not accelerate).
+fn moved(s: State, t: f64) -> State {
+    State {
+        p: s.p + s.v * t + 0.5 * s.a * t * t,
+        v: s.v + s.a * t,
+        a: s.a,
+    }
+}
+
+fn smooth(p: Profile) -> bool {
+    !matches!(p, Profile::TylerA | Profile::TylerAC)
+}
+
+/// The plan the planner makes from `current` to `target` (module docs).
+fn shadow(profile: Profile, dt: f64, lim: &[Limits], current: &[State], target: &[State]) -> Plan {
+    let moves: Vec<Move> = (0..lim.len())
+        .map(|i| {
+            let (c, g, l) = (current[i], moved(target[i], dt), lim[i]);
+            Move {
+                p0: c.p,
+                v0: c.v,
+                pf: g.p,
+                vf: g.v,
+                af: g.a,
+                v_max: l.v_max,
+                a_max: l.a_max,
+                cancel: jm::Cancel::None,
+                a0: Some(c.a),
+            }
+        })
+        .collect();
+    let g = Generator::new(profile, dt).target_time(dt).axes(moves);
+    let fast = g.fastest_time().expect("the shadow's time");
+    (0..=64)
+        .find_map(|k| g.plan_with_duration(fast + k as f64 * dt).ok())
+        .expect("a common time within 64 steps")
+}
+
+/// What one loop saw.
+#[derive(Debug, Default)]
+struct Seen {
+    cycles: u64,
+    replans: u64,
+    /// The largest `|v| - v_max` just after a jump, in units of `a_max dt`.
+    v_excess: f64,
+    /// The largest distance of a command from the plan at `k dt`, over
+    /// its bound.
+    clock: f64,
+}
+
+fn random_target(r: &mut Rng, lim: &Limits, moving: bool) -> State {
+    State {
+        p: r.range(-2., 2.),
+        v: if moving {
+            r.range(-0.5, 0.5) * lim.v_max
+        } else {
+            0.
+        },
+        a: 0.,
+    }
+}
+
+/// One loop (module docs); panics with the cycle and the values on the
+/// first broken check.
+fn run_loop(profile: Profile, dt: f64, n_axes: usize, seed: u64) -> Seen {
+    let mut r = Rng::new(seed);
+    let lim: Vec<Limits> = (0..n_axes)
+        .map(|_| Limits {
+            v_max: r.range(0.3, 1.5),
+            a_max: r.range(0.1, 1.0),
+        })
+        .collect();
+    let mut online = Online::new(profile, dt, &lim).unwrap();
+    let mut state: Vec<State> = (0..n_axes)
+        .map(|_| State::at_rest(r.range(-1., 1.)))
+        .collect();
+    let mut target: Vec<State> = lim
+        .iter()
+        .map(|l| random_target(&mut r, l, false))
+        .collect();
+    let (jumping, cycles_per_s) = (20.0, 1. / dt);
+    let jump_cycles = (jumping * cycles_per_s) as u64;
+    let p_jump = 5. / jump_cycles as f64; // about five jumps, and bursts
+    let mut burst = 0u32;
+    let mut seen = Seen::default();
+    let mut plan: Option<(Plan, u64)> = None; // the shadow and its first cycle
+    let mut replans = 0;
+    let mut held_from: Option<u64> = None; // the plans made once still
+    let tag = |k: u64| format!("{profile} dt {dt} {n_axes} axes seed {seed:#x}, cycle {k}");
+    for k in 0.. {
+        let jumps_now = k < jump_cycles && (burst > 0 || r.chance(p_jump));
+        if jumps_now {
+            burst = match burst {
+                0 if r.chance(0.5) => 200,
+                0 => 0,
+                b => b - 1,
+            };
+            let moving = r.chance(0.5);
+            target = lim
+                .iter()
+                .map(|l| random_target(&mut r, l, moving))
+                .collect();
+        } else if k == jump_cycles {
+            // Hold still from here: where the target is now, at rest.
+            target = target.iter().map(|t| State::at_rest(t.p)).collect();
+        } else if k > 0 {
+            // A moving target moves on by itself: no new plan for that.
+            target = target.iter().map(|t| moved(*t, dt)).collect();
+        }
+        let prev = state.clone();
+        let out = online
+            .update(&state, &target)
+            .unwrap_or_else(|e| panic!("{}: {e:?}", tag(k)))
+            .to_vec();
+        seen.cycles += 1;
+        if online.replans() != replans {
+            assert_eq!(online.replans(), replans + 1, "{}", tag(k));
+            replans = online.replans();
+            let p = shadow(profile, dt, &lim, &prev, &target);
+            // The new plan starts at the state given: exactly after a
+            // lead-in; the memo's own plan (a state at its frame's
+            // acceleration, or any for TylerA and TylerAC) evaluates its
+            // region 1 at 0, within an ulp or so of the scales.
+            for (i, s) in prev.iter().enumerate() {
+                let e = p.eval_axis(i, 0.).unwrap();
+                let l = &lim[i];
+                let near = |x: f64, y: f64, sc: f64| (x - y).abs() <= 1e-12 * sc;
+                let a_ok = !smooth(profile) || near(e.a, s.a, l.a_max);
+                assert!(
+                    near(e.p, s.p, s.p.abs() + 2.) && near(e.v, s.v, l.v_max) && a_ok,
+                    "{}: axis {i} starts at {e:?}, not {s:?}",
+                    tag(k)
+                );
+                if s.a != 0. && smooth(profile) {
+                    assert!(
+                        (e.p, e.v, e.a) == (s.p, s.v, s.a),
+                        "{}: axis {i} starts at {e:?}, not {s:?}",
+                        tag(k)
+                    );
+                }
+            }
+            // The planner sums its lead-in and the memo's plan; the plan
+            // counts their steps: the same time to an ulp or two.
+            let (d0, d1) = (online.duration(), p.duration());
+            assert!(
+                (d0 - d1).abs() <= 4. * f64::EPSILON * d1,
+                "{}: {d0} {d1}",
+                tag(k)
+            );
+            plan = Some((p, k));
+        }
+        let (p, k0) = plan.as_ref().expect("planned");
+        let t = online.time();
+        let steps = (k - k0 + 1) as f64;
+        for (i, o) in out.iter().enumerate() {
+            let l = &lim[i];
+            // On the shadow at the planner's clock, bit for bit.
+            let e = p.eval_axis(i, t).unwrap();
+            assert!(
+                (e.p, e.v, e.a) == (o.p, o.v, o.a),
+                "{}: axis {i}: {o:?}, the plan at {t} {e:?}",
+                tag(k)
+            );
+            // At k dt, within the clock's rounding.
+            let at_k = p.eval_axis(i, steps * dt).unwrap();
+            let bound =
+                l.v_max * steps * steps * f64::EPSILON * dt + 64. * f64::EPSILON * (o.p.abs() + 2.);
+            seen.clock = seen.clock.max((at_k.p - o.p).abs() / bound);
+            assert!(
+                (at_k.p - o.p).abs() <= bound,
+                "{}: axis {i}: {} at k dt, {} on the clock",
+                tag(k),
+                at_k.p,
+                o.p
+            );
+            // The limits.
+            assert!(
+                o.a.abs() <= l.a_max * (1. + 1e-12),
+                "{}: axis {i}: a {}",
+                tag(k),
+                o.a
+            );
+            let excess = o.v.abs() / l.v_max - 1.;
+            if excess > 1e-12 {
+                seen.v_excess = seen.v_excess.max((o.v.abs() - l.v_max) / (l.a_max * dt));
+                assert!(
+                    o.v.abs() <= l.v_max * (1. + 1e-12) + l.a_max * dt / profile.peak_factor(),
+                    "{}: axis {i}: v {} past v_max {}",
+                    tag(k),
+                    o.v,
+                    l.v_max
+                );
+            }
+            // Step to step.
+            let s = &prev[i];
+            let (dv, dp) = (o.v - s.v, o.p - s.p - s.v * dt);
+            assert!(
+                dv.abs() <= l.a_max * dt * (1. + 1e-9),
+                "{}: axis {i}: Δv {dv}",
+                tag(k)
+            );
+            assert!(
+                dp.abs()
+                    <= 0.5 * l.a_max * dt * dt * (1. + 1e-9)
+                        + 64. * f64::EPSILON * (4. + s.p.abs() + o.p.abs()),
+                "{}: axis {i}: Δp - v dt {dp}, from {s:?} to {o:?}",
+                tag(k)
+            );
+            if smooth(profile) {
+                let t0 = t - dt;
+                let j = (0..=16)
+                    .map(|m| p.eval_axis(i, t0 + dt * m as f64 / 16.).unwrap().j.abs())
+                    .fold(0., f64::max);
+                let da = (o.a - s.a).abs();
+                assert!(
+                    da <= 1.5 * dt * j + 1e-12 * l.a_max,
+                    "{}: axis {i}: Δa {da}, jerk {j}",
+                    tag(k)
+                );
+            }
+        }
+        state = out;
+        if k >= jump_cycles {
+            // Still from here: no more plans, and on target by the end of
+            // the plan in force (the command at cycle k is that plan at
+            // (k - k0 + 1) dt), then staying there.
+            let n_still = *held_from.get_or_insert(replans);
+            assert_eq!(
+                replans,
+                n_still,
+                "{}: re-planned after the target held still",
+                tag(k)
+            );
+            // At that cycle the planner's clock may still be short of T
+            // by its rounding (module docs), where the velocity is its
+            // acceleration times the shortfall; a cycle later it is past.
+            let arrive_by = k0 + (p.duration() / dt).round() as u64 - 1;
+            if k >= arrive_by {
+                let short = if k == arrive_by {
+                    steps * steps * f64::EPSILON * dt
+                } else {
+                    0.
+                };
+                for (i, (o, g)) in state.iter().zip(&target).enumerate() {
+                    let l = &lim[i];
+                    let sc = g.p.abs() + 2. + l.v_max;
+                    assert!(
+                        (o.p - g.p).abs() <= 64. * f64::EPSILON * sc + l.v_max * short
+                            && o.v.abs() <= 64. * f64::EPSILON * sc + l.a_max * short,
+                        "{}: axis {i} at {o:?}, target {g:?}",
+                        tag(k)
+                    );
+                    if k > arrive_by {
+                        assert!(o.a == 0., "{}: axis {i} at {o:?}", tag(k));
+                    }
+                }
+            }
+            if k > arrive_by + 200 {
+                break;
+            }
+        }
+    }
+    seen.replans = replans;
+    seen
+}
+
+#[test]
+fn loops_with_jumping_targets() {
+    let mut report = Vec::new();
+    let (mut replans, mut cycles, mut excess, mut clock) = (0, 0, 0f64, 0f64);
+    for (n, profile) in Profile::ALL.into_iter().enumerate() {
+        for dt in [0.001, 0.01] {
+            for n_axes in [1, 3] {
+                for s in 0..2u64 {
+                    let seed = 0x0e1_0000
+                        + ((n as u64) << 12)
+                        + ((n_axes as u64) << 8)
+                        + s
+                        + if dt == 0.01 { 64 } else { 0 };
+                    let seen = run_loop(profile, dt, n_axes, seed);
+                    // Every loop re-planned for its jumps and its bursts.
+                    assert!(seen.replans >= 2, "{profile} {dt} {n_axes}: {seen:?}");
+                    replans += seen.replans;
+                    cycles += seen.cycles;
+                    excess = excess.max(seen.v_excess);
+                    clock = clock.max(seen.clock);
+                    report.push(seen);
+                }
+            }
+        }
+    }
+    eprintln!(
+        "online: {} loops, {cycles} cycles, {replans} plans; largest |v| past v_max after a jump \
+         {:.2e} a_max dt; largest clock drift {:.3} of its bound",
+        report.len(),
+        excess,
+        clock
+    );
+}
+
+/// A state given back unchanged with an unchanged target continues the
+/// plan: the command at cycle `k` is the plan at `k dt`, to the clock's
+/// rounding, and nothing is re-planned.
+#[test]
+fn fed_its_own_output_it_follows_the_plan() {
+    for profile in Profile::ALL {
+        let lim = [
+            Limits {
+                v_max: 0.67,
+                a_max: 0.2,
+            },
+            Limits {
+                v_max: 0.4,
+                a_max: 0.5,
+            },
+        ];
+        let dt = 0.01;
+        let mut o = Online::new(profile, dt, &lim).unwrap();
+        let start = [
+            State {
+                p: 0.1,
+                v: 0.2,
+                a: 0.05,
+            },
+            State {
+                p: -1.,
+                v: -0.3,
+                a: -0.2,
+            },
+        ];
+        let target = [
+            State::at_rest(2.),
+            State {
+                p: 0.5,
+                v: 0.1,
+                a: 0.,
+            },
+        ];
+        let plan = shadow(profile, dt, &lim, &start, &target);
+        let mut s = start.to_vec();
+        let mut g = target.to_vec();
+        let n = (plan.duration() / dt).round() as usize + 100;
+        for k in 1..=n {
+            s = o.update(&s, &g).unwrap().to_vec();
+            g = g.iter().map(|t| moved(*t, dt)).collect();
+            for (i, c) in s.iter().enumerate() {
+                let e = plan.eval_axis(i, k as f64 * dt).unwrap();
+                let tol = 1e-12 * (1. + e.p.abs());
+                assert!(
+                    (e.p - c.p).abs() <= tol && (e.v - c.v).abs() <= tol,
+                    "{profile} {k} {i}: {c:?} {e:?}"
+                );
+            }
+        }
+        assert_eq!(o.replans(), 1, "{profile}");
+        // On the moving target at the end.
+        let (end, gt) = (s[1], g[1]);
+        assert!(
+            (end.p - gt.p).abs() < 1e-12 && (end.v - gt.v).abs() < 1e-12,
+            "{profile}: {end:?} {gt:?}"
+        );
+    }
+}
+
+/// A wrong number of states or targets is refused, and the planner keeps
+/// its plan: the next good call continues it.
+#[test]
+fn wrong_lengths_are_errors() {
+    let l = Limits {
+        v_max: 0.67,
+        a_max: 0.2,
+    };
+    let mut o = Online::new(Profile::TylerB, 0.01, &[l, l]).unwrap();
+    let s = [State::at_rest(0.), State::at_rest(1.)];
+    let g = [State::at_rest(1.), State::at_rest(0.)];
+    let first = o.update(&s, &g).unwrap().to_vec();
+    for (c, t) in [
+        (&s[..1], &g[..]),
+        (&s[..], &g[..1]),
+        (&[][..], &[][..]),
+        (&[s[0]; 3][..], &[g[0]; 3][..]),
+    ] {
+        let e = o.update(c, t).unwrap_err();
+        assert_eq!(e.kind(), ErrorKind::NAxes, "{} {}", c.len(), t.len());
+        assert_eq!(e.axis(), None);
+    }
+    let second = o.update(&first, &g).unwrap().to_vec();
+    assert_eq!(o.replans(), 1);
+    assert!((o.time() - 0.02).abs() < 1e-15);
+    assert_ne!(first, second);
+    let plan = shadow(Profile::TylerB, 0.01, &[l, l], &s, &g);
+    assert_eq!(plan.eval_axis(0, o.time()).unwrap().p, second[0].p);
+}
