@@ -44,16 +44,22 @@
 //!   ([`Generator::trial`] is `Ok(false)`);
 //! - on a grid of 384 intervals over `[0, T]` and their mid-points,
 //!   `|v| <= v_max` and `|a| <= a_max`, each within `1e-12` relative (the
-//!   rounding of the velocity's and acceleration's own terms; a state
-//!   outside the limits from the first time both are inside on);
-//! - for the smooth profiles, no acceleration jump: over each interval
-//!   `[t, t + h]`, `|a(t + h) - a(t)| <= 2 h max|j|` (`j` sampled at the
-//!   ends and the middle) plus `1e-12` of the accelerations' scale; an
+//!   rounding of the velocity's and acceleration's own terms). A state
+//!   outside the limits is held to them from the end of its lead-in on
+//!   (`T` less the memo's three regions of the axis alone at `T`, from its
+//!   table's header, where that table has at most 40,000 rows; the campaign
+//!   prints how many axes it could not do so for), and at the lead-in's end
+//!   itself; before it, `|a|` never passes its start's `max(a_max, |a0|)`;
+//! - no jump of `p` or `v` for any profile, nor of `a` for the smooth ones:
+//!   over each interval `[t, t + h]`, with `A` that bound on `|a|`,
+//!   `|Δp| <= h (max|v| + A h/4)`, `|Δv| <= A h`, and
+//!   `|a(t + h) - a(t)| <= 2 h max|j|` (`v` and `j` sampled at the ends and
+//!   the middle), each plus `64 ε` of its scale; an
 //!   interval that fails is halved, 40 times over, and only a failure
 //!   that survives to `h 2^-40` counts (a jump keeps its size as `h`
 //!   shrinks, a steep but continuous `a` does not). The first 64 steps of
-//!   `dt`, where the lead-in's segments join, are also checked from
-//!   `1e-9 dt` either side;
+//!   `dt`, where the lead-in's segments join, and the lead-in's end where
+//!   it is found, are also checked so from `1e-9 dt` either side;
 //! - for a state the memo's plan starts from (`a0` not given or at `a_s`,
 //!   and for TylerA and TylerAC any `a0`; `|v0| <= v_max`), the plan is the
 //!   memo's bit for bit: `plan.duration()` is
@@ -497,7 +503,10 @@ fn check_motion(
     // Where a state outside the limits has its lead-in end (module docs).
     let lead_end = match pr.kind {
         Kind::Inside => 0.,
-        Kind::Outside => lead_length(pr, i, t_total)?.unwrap_or(t_total),
+        Kind::Outside => lead_length(pr, i, t_total)?.unwrap_or_else(|| {
+            UNKNOWN_LEADS.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+            t_total
+        }),
     };
     // The limits on the grid, and the continuity of p, v and a.
     let (v_lim, a_lim) = (m.v_max * (1. + LIMIT_SLACK), m.a_max * (1. + LIMIT_SLACK));
@@ -580,6 +589,11 @@ fn check_motion(
     }
     Ok(())
 }
+
+/// Axes outside the limits whose lead-in's end was not found (their
+/// tables too long to build here): only `|a|` within its start's bound is
+/// checked on them, not the limits after the lead-in.
+static UNKNOWN_LEADS: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(0);
 
 /// Where axis `i`'s lead-in ends: `T` less the memo's three regions of the
 /// axis alone at `T` (its table's header), in whole steps; `None` where
@@ -758,14 +772,15 @@ fn state_campaign() {
     eprintln!(
         "state campaign: {total} problems; inside the limits {} checked, {} windows, {} out of \
          reach of the memo's plan too, {} accelerating away, {} TylerC frames after the lead-in; \
-         outside {} checked, {} windows; {failures} failures{}{}; worst end {:.1} ε (p), \
-         {:.1} ε (v) of scale",
+         outside {} checked ({} axes without their lead-in's end found), {} windows; \
+         {failures} failures{}{}; worst end {:.1} ε (p), {:.1} ε (v) of scale",
         ok[0][0],
         ok[0][1],
         ok[0][2],
         ok[0][3],
         ok[0][4],
         ok[1][0],
+        UNKNOWN_LEADS.load(std::sync::atomic::Ordering::Relaxed),
         ok[1][1],
         if summary.is_empty() { "" } else { ": " },
         summary.join(", "),
