@@ -792,20 +792,19 @@ fn state_campaign() {
     // Most problems are checked in full; few are windows or out of reach,
     // and TylerC's frame after a lead-in refuses few.
     assert!(ok[0][0] + ok[1][0] > total * 8 / 10, "{ok:?}");
-    assert!(ok[0][4] * 200 < total, "{ok:?}");
+    assert!(ok[0][4] * 2000 < total, "{ok:?}");
 }
 
-/// A known limitation, not fixed: TylerC's lead-in can end where TylerC's
-/// accelerated frame cannot plan. From this state inside the limits the
-/// blend from `a0 = -0.18` to the frame's `af = -0.0136` is shortened to
-/// 22 steps so that it ends within `v_max`, at `v = -0.5226`; from there
-/// the frame, accelerating at `af` away from the limit's inside, takes the
-/// velocity past `-v_max` at once, so no `T` is feasible and the plan is
-/// refused (`SearchLimit`). The memo's plan of the same move without `a0`
-/// takes 6.52 s. (The campaign counts such refusals as "TylerC frames
-/// after the lead-in", 63 in its 100,000 problems.)
+/// TylerC's lead-in must end where TylerC's accelerated frame can plan.
+/// From this state inside the limits, a blend from `a0 = -0.18` to the
+/// frame's `af = -0.0136` as long as the profile's region 1 of a
+/// full-speed slew had to be shortened to end at `v = -0.5226`, next to
+/// `-v_max`, and from there the frame, accelerating outward, passed
+/// `-v_max` at once: no `T` was feasible. The blend is now an eighth of
+/// that and ends at `-0.49`, and the plan is made. (Where the frame still
+/// pushes a lead-in's end past the limit, the campaign counts the refusal
+/// as a "TylerC frame after the lead-in": 8 in its 100,000 problems.)
 #[test]
-#[ignore = "known limitation: TylerC's lead-in can end where its accelerated frame cannot plan"]
 fn tyler_c_lead_in_ends_where_its_frame_can_plan() {
     let m = Move::new(0.0, 0.1, 0.523, 0.4055)
         .velocities(-0.48, 0.0)
