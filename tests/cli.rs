@@ -277,6 +277,8 @@ fn scan_safe_from_a_state_and_during_a_table() {
 fn every_subcommand_has_help_with_an_example() {
     for args in [
         &["demo", "--help"][..],
+        &["calc", "--help"],
+        &["online", "--help"],
         &["scan", "check", "--help"],
         &["scan", "sample", "--help"],
         &["scan", "safe", "--help"],

@@ -157,6 +157,7 @@ fn the_job_file_example_is_the_demo() {
         "time",
         "[[axis]]",
         "v_max",
+        "a0",
         "period",
         "zeta",
         "shaper",

@@ -9,6 +9,8 @@
 //! [[axis]]
 //! p0 = 104.144423
 //! v0 = -0.000404         # v0, vf, af default to 0
+//! a0 = 0.001             # optional: the initial acceleration (default:
+//!                        # the memo's start, 0 or TylerC's frame's af)
 //! pf = 106.603651
 //! vf = 0.003625
 //! v_max = 0.66
@@ -50,6 +52,9 @@ pub struct JobArgs {
     /// Start velocities (default 0).
     #[arg(long, allow_hyphen_values = true)]
     pub v0: Option<String>,
+    /// Start accelerations (default: the memo's start, 0, or af for TylerC and TylerAC).
+    #[arg(long, allow_hyphen_values = true)]
+    pub a0: Option<String>,
     /// Target positions.
     #[arg(long, allow_hyphen_values = true)]
     pub pf: Option<String>,
@@ -163,6 +168,8 @@ struct AxisFile {
     p0: f64,
     #[serde(default)]
     v0: f64,
+    /// The initial acceleration (none: the memo's start).
+    a0: Option<f64>,
     pf: f64,
     #[serde(default)]
     vf: f64,
@@ -203,6 +210,16 @@ pub struct Job {
 }
 
 fn list(name: &str, s: &Option<String>, n: Option<usize>) -> Result<Option<Vec<f64>>, String> {
+    list_of(name, s, n.map(|n| (n, "--p0")))
+}
+
+/// A comma-separated list of numbers given as `--NAME`, of `n.0` values
+/// (one per axis, as `n.1` has) where `n` is given.
+pub fn list_of(
+    name: &str,
+    s: &Option<String>,
+    n: Option<(usize, &str)>,
+) -> Result<Option<Vec<f64>>, String> {
     let Some(s) = s else { return Ok(None) };
     let v: Vec<f64> = s
         .split(',')
@@ -212,10 +229,10 @@ fn list(name: &str, s: &Option<String>, n: Option<usize>) -> Result<Option<Vec<f
                 .map_err(|_| format!("--{name} {s}: `{}` is not a number", x.trim()))
         })
         .collect::<Result<_, _>>()?;
-    if let Some(n) = n {
+    if let Some((n, what)) = n {
         if v.len() != n {
             return Err(format!(
-                "--{name} has {} values, --p0 has {n}: give one per axis",
+                "--{name} has {} values, {what} has {n}: give one per axis",
                 v.len()
             ));
         }
@@ -249,6 +266,7 @@ impl JobArgs {
         let v_max = need("v_max", &self.v_max)?;
         let a_max = need("a_max", &self.a_max)?;
         let v0 = list("v0", &self.v0, n)?.unwrap_or_else(zeros);
+        let a0 = list("a0", &self.a0, n)?;
         let vf = list("vf", &self.vf, n)?.unwrap_or_else(zeros);
         let af = list("af", &self.af, n)?.unwrap_or_else(zeros);
         let period = list("posicast-period", &self.posicast_period, n)?;
@@ -265,7 +283,7 @@ impl JobArgs {
             cancel: period.as_ref().map_or(Cancel::None, |p| {
                 Cancel::Posicast(jm::Posicast::new(Mode::new(p[i], zeta[i])))
             }),
-            a0: None,
+            a0: a0.as_ref().map(|a| a[i]),
         });
         let mut generator = Generator::new(profile, dt).target_time(self.tf);
         for (m, s) in moves.zip(shapers) {
@@ -282,35 +300,51 @@ impl JobArgs {
 
     /// Each axis's shaper from --shaper, --shaper-period and --shaper-zeta.
     fn shapers(&self, n: usize) -> Result<Vec<Option<Shaper>>, String> {
-        let Some(names) = &self.shaper else {
-            if self.shaper_period.is_some() || self.shaper_zeta.is_some() {
-                return Err("--shaper-period and --shaper-zeta need --shaper".into());
-            }
-            return Ok(vec![None; n]);
-        };
-        let names: Vec<Vec<&str>> = names
-            .split(',')
-            .map(|a| a.split('+').map(str::trim).collect())
-            .collect();
-        let periods = modes(
-            "shaper-period",
-            self.shaper_period
-                .as_deref()
-                .ok_or("give --shaper-period with --shaper")?,
-        )?;
-        let zetas = match &self.shaper_zeta {
-            Some(z) => modes("shaper-zeta", z)?,
-            None => names.iter().map(|a| vec![0.; a.len()]).collect(),
-        };
-        if names.len() != n || periods.len() != n || zetas.len() != n {
-            return Err(format!(
-                "--shaper, --shaper-period and --shaper-zeta need one entry per axis ({n})"
-            ));
-        }
-        (0..n)
-            .map(|i| shaper_of(i, &names[i], &periods[i], &zetas[i], self.shaper_vtol))
-            .collect()
+        shapers(
+            n,
+            self.shaper.as_deref(),
+            self.shaper_period.as_deref(),
+            self.shaper_zeta.as_deref(),
+            self.shaper_vtol,
+        )
     }
+}
+
+/// Each of `n` axes' shaper from the flags --shaper, --shaper-period,
+/// --shaper-zeta and --shaper-vtol (`jm calc`'s and `jm online`'s).
+pub fn shapers(
+    n: usize,
+    names: Option<&str>,
+    periods: Option<&str>,
+    zetas: Option<&str>,
+    vtol: f64,
+) -> Result<Vec<Option<Shaper>>, String> {
+    let Some(names) = names else {
+        if periods.is_some() || zetas.is_some() {
+            return Err("--shaper-period and --shaper-zeta need --shaper".into());
+        }
+        return Ok(vec![None; n]);
+    };
+    let names: Vec<Vec<&str>> = names
+        .split(',')
+        .map(|a| a.split('+').map(str::trim).collect())
+        .collect();
+    let periods = modes(
+        "shaper-period",
+        periods.ok_or("give --shaper-period with --shaper")?,
+    )?;
+    let zetas = match zetas {
+        Some(z) => modes("shaper-zeta", z)?,
+        None => names.iter().map(|a| vec![0.; a.len()]).collect(),
+    };
+    if names.len() != n || periods.len() != n || zetas.len() != n {
+        return Err(format!(
+            "--shaper, --shaper-period and --shaper-zeta need one entry per axis ({n})"
+        ));
+    }
+    (0..n)
+        .map(|i| shaper_of(i, &names[i], &periods[i], &zetas[i], vtol))
+        .collect()
 }
 
 fn from_file(path: &str) -> Result<Job, String> {
@@ -339,7 +373,7 @@ fn from_file(path: &str) -> Result<Job, String> {
         } else {
             Cancel::None
         },
-        a0: None,
+        a0: a.a0,
     });
     let mut generator = Generator::new(profile, f.dt).target_time(f.tf);
     for (i, (mut m, a)) in moves.zip(&f.axis).enumerate() {

@@ -1,7 +1,8 @@
 //! `jm`: the command line of the jm crate (feature "cli").
 //!
 //! `jm demo` prints the memo's demonstration; `jm calc` computes a
-//! trajectory; `jm simulate` reports the ringing it leaves in a resonant
+//! trajectory; `jm online` replays a file of targets through the online
+//! planner; `jm simulate` reports the ringing it leaves in a resonant
 //! mode; `jm scan …` pretests, samples and safes HIRDLS scan tables;
 //! `jm completions SHELL` and `jm man` print a completion script and the
 //! manual page. Exit status: 0 success; 1 a request that cannot be met (no
@@ -20,6 +21,7 @@ mod config;
 mod figures;
 mod identify;
 mod job;
+mod online;
 mod plot;
 mod scan;
 mod shapers;
@@ -49,6 +51,11 @@ enum Command {
         after_help = "Examples:\n  jm calc --profile TylerA --dt 0.1 --p0 0 --pf 1 --v-max 0.67 --a-max 0.2\n  jm calc --job job.toml --format json\n  jm calc --profile TylerA --dt 0.02 --p0 0 --pf 1 --v-max 0.67 --a-max 0.2 --posicast-period 1 --format csv"
     )]
     Calc(CalcArgs),
+    /// Replay a file of targets through the online planner, cycle by cycle, and print the commanded states.
+    #[command(
+        after_help = "Examples:\n  jm online examples/retarget.csv --profile TylerB --dt 0.5 --v-max 0.67 --a-max 0.2 --p0 0\n  jm online targets.csv --profile SvH4 --dt 0.001 --v-max 1,1 --a-max 0.5,0.5 --shaper zvd,none --shaper-period 0.4,0 --json"
+    )]
+    Online(online::OnlineArgs),
     /// Compute a trajectory, drive a resonant mode with it, and report the ringing.
     #[command(
         after_help = "Example:\n  jm simulate --profile TylerA --dt 0.02 --p0 0 --pf 1 --v-max 0.67 --a-max 0.2 --period 1 --qd 0.05"
@@ -369,6 +376,7 @@ fn run(cli: Cli, out: &mut Stdout) -> Result<ExitCode, String> {
     match cli.command {
         Command::Demo => demo(out),
         Command::Calc(a) => calc(&a, out),
+        Command::Online(a) => online::run(&a, out),
         Command::Simulate(a) => simulate(&a, out),
         Command::Plot(a) => plot(&a, out),
         Command::Figures { outdir } => {
