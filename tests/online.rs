@@ -80,7 +80,11 @@ fn shadow(profile: Profile, dt: f64, lim: &[Limits], current: &[State], target: 
             }
         })
         .collect();
-    let g = Generator::new(profile, dt).target_time(dt).axes(moves);
+    // The online planner takes the shortest feasible time.
+    let g = Generator::new(profile, dt)
+        .target_time(dt)
+        .search_rule(jm::search::SearchRule::Shortest)
+        .axes(moves);
     let fast = g.fastest_time().expect("the shadow's time");
     (0..=64)
         .find_map(|k| g.plan_with_duration(fast + k as f64 * dt).ok())

@@ -534,7 +534,7 @@ impl Spec<'_> {
         let (profile, dt) = (self.profile, self.dt);
         // Each axis's lead-in (made once), the move after it, and its
         // fastest time: the checks above are every check the search makes.
-        let mut rest: [Option<(Lead, Move, f64)>; MAX_AXES] = Default::default();
+        let mut leads: [Option<Lead>; MAX_AXES] = [None; MAX_AXES];
         let mut t_fast: f64 = 0.;
         for (i, m) in self.axes.iter().enumerate() {
             let lead = lead_of(profile, dt, m).map_err(|e| e.on_axis(i))?;
@@ -548,7 +548,7 @@ impl Spec<'_> {
                         profile,
                         plain_fastest(dt, tf2, self.rule, &q)
                     );
-                    rest[i] = Some((lead, q, tf2));
+                    leads[i] = Some(lead);
                     t.map(|t| (lead.steps() + (t / dt).round()) * dt)
                 }
             }
@@ -560,11 +560,14 @@ impl Spec<'_> {
             let t_total = t_fast + k as f64 * dt;
             let mut all = true;
             for (i, m) in self.axes.iter().enumerate() {
-                let plan = match &rest[i] {
+                let plan = match &leads[i] {
                     None => Solution::solve(profile, m, self.tf, t_total).map(AxisPlan::plain),
-                    Some((lead, q, tf2)) => match main_time(lead, t_total, dt) {
-                        Some(t) => Solution::solve(profile, q, *tf2, t)
-                            .map(|main| AxisPlan::after(*lead, main, (m.p0, m.v0))),
+                    Some(lead) => match main_time(lead, t_total, dt) {
+                        Some(t) => {
+                            let (q, tf2) = lead.rest(m, self.tf);
+                            Solution::solve(profile, &q, tf2, t)
+                                .map(|main| AxisPlan::after(*lead, main, (m.p0, m.v0)))
+                        }
                         None => Err(Error::infeasible(t_total)),
                     },
                 };

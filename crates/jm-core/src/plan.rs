@@ -303,8 +303,10 @@ pub struct Online {
     out: [State; MAX_AXES],
     planned: bool,
     replans: u64,
-    /// The moves of a re-plan, kept so that a re-plan builds none.
+    /// The moves of a re-plan, kept so that a re-plan builds none, and
+    /// the plans it makes before they are taken.
     moves: [Move; MAX_AXES],
+    scratch: [Option<AxisPlan>; MAX_AXES],
 }
 
 /// One axis's reference: where it was steady before its first plan, its
@@ -361,28 +363,40 @@ impl Reference {
         })
     }
 
-    /// The reference at step `k` plus `x` (x >= 0 or the past).
-    fn at(&self, t: f64, dt: f64) -> Pvaj {
+    /// The reference `ti` before step `k`: each plan read at its own
+    /// time `(k - start) dt - ti`, a whole number of steps exactly where
+    /// `ti` is 0, so that a plain axis's commands are its plan's own at
+    /// `j dt`.
+    fn at(&self, k: u64, ti: f64, dt: f64) -> Pvaj {
+        let since = |start: u64| {
+            let steps = if k >= start {
+                (k - start) as f64
+            } else {
+                -((start - k) as f64)
+            };
+            steps * dt - ti
+        };
         for (start, plan) in self.plans.iter().rev() {
-            let t0 = *start as f64 * dt;
-            if t >= t0 {
-                return plan.at(t - t0);
+            let t = since(*start);
+            if t >= 0. {
+                return plan.at(t);
             }
         }
         let (p, v, k0) = self.base;
         Pvaj {
-            p: p + v * (t - k0 as f64 * dt),
+            p: p + v * since(k0),
             v,
             a: 0.,
             j: 0.,
         }
     }
 
-    /// The command at `t`: the reference read at each impulse, weighted.
-    fn command(&self, t: f64, dt: f64) -> State {
+    /// The command at step `k`: the reference read at each impulse,
+    /// weighted.
+    fn command(&self, k: u64, dt: f64) -> State {
         let mut s = State::default();
         for &(ti, w) in &self.impulses {
-            let r = self.at(t - ti, dt);
+            let r = self.at(k, ti, dt);
             s.p += w * r.p;
             s.v += w * r.v;
             s.a += w * r.a;
@@ -397,12 +411,19 @@ impl Reference {
         self.base = (c.p + c.v * self.lead, c.v, k);
     }
 
-    /// Drops the plans that no read from `t` on needs.
-    fn prune(&mut self, t: f64, dt: f64) {
+    /// Drops the plans that no read from step `k` on needs.
+    fn prune(&mut self, k: u64, dt: f64) {
         let span = self.impulses.iter().map(|(t, _)| *t).fold(0., f64::max);
-        while self.plans.len() >= 2 && (self.plans[1].0 as f64 * dt) <= t - span {
+        while self.plans.len() >= 2 && self.at_or_after(k, span, dt) {
             self.plans.pop_front();
         }
+    }
+
+    /// Whether the second plan starts no later than `span` before step
+    /// `k` (then no read from `k` on needs the first).
+    fn at_or_after(&self, k: u64, span: f64, dt: f64) -> bool {
+        let start = self.plans[1].0;
+        k >= start && (k - start) as f64 * dt >= span
     }
 
     fn push(&mut self, k: u64, plan: AxisPlan) {
@@ -505,6 +526,7 @@ impl Online {
             planned: false,
             replans: 0,
             moves: std::array::from_fn(|_| Move::new(0., 0., 1., 1.)),
+            scratch: [None; MAX_AXES],
         })
     }
 
@@ -618,11 +640,10 @@ impl Online {
             self.replan(current, target, k, state_on)?;
         }
         self.k = k;
-        let t = (k + 1) as f64 * dt;
         for i in 0..n {
             let r = &mut self.axes[i];
-            r.prune(t, dt);
-            self.out[i] = r.command(t, dt);
+            r.prune(k + 1, dt);
+            self.out[i] = r.command(k + 1, dt);
         }
         Ok(&self.out[..n])
     }
@@ -660,14 +681,13 @@ impl Online {
         state_on: bool,
     ) -> Result<(), Error> {
         let (n, dt) = (self.n, self.dt);
-        let now = k as f64 * dt;
         let mut starts = [State::default(); MAX_AXES];
         for i in 0..n {
             let r = &self.axes[i];
             starts[i] = if !r.shaped() {
                 current[i]
             } else if state_on {
-                let s = r.at(now, dt);
+                let s = r.at(k, 0., dt);
                 State {
                     p: s.p,
                     v: s.v,
@@ -711,14 +731,14 @@ impl Online {
             axes: &self.moves[..n],
             axis0_checked: false,
         };
-        let mut plans = [None; MAX_AXES];
+        let plans = &mut self.scratch;
         spec.plan_plain_into(&mut plans[..n])?;
         for i in 0..n {
             let r = &mut self.axes[i];
             if !state_on && r.shaped() {
                 r.restart(current[i], k);
             }
-            if let Some(p) = plans[i] {
+            if let Some(p) = plans[i].take() {
                 r.push(k, p);
             }
         }
