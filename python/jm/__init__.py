@@ -31,6 +31,8 @@ from ._native import (
     fastest_time,
     with_duration,
 )
+# Plans evaluated exactly, and the online planner of a control loop.
+from ._native import Online, Plan, plan
 # Input shapers.
 from ._native import MAX_MODES, SHAPERS, Shaper, robust, shaper, shapers
 from . import hirdls, sim
@@ -46,6 +48,9 @@ __all__ = [
     "fastest",
     "fastest_time",
     "with_duration",
+    "plan",
+    "Plan",
+    "Online",
     "to_pandas",
     "hirdls",
     "sim",

@@ -34,7 +34,18 @@ class Move:
     it starts at p0 and ends on the target within v_max and a_max, and its
     errors carry Posicast's codes (jmp...). Raises ValueError for both
     posicast= and shaper=, an empty list or more than MAX_MODES modes,
-    TypeError for a shaper= that is not a Shaper or a list of them."""
+    TypeError for a shaper= that is not a Shaper or a list of them.
+
+    a0 is the initial acceleration of a move from a measured state: the
+    plan starts exactly at (p0, v0, a0), and for the smooth profiles
+    (TylerB, TylerC, SvH3, SvH4) its acceleration is continuous from a0 on;
+    TylerA and TylerAC step to their constant accelerations at once. None
+    is the memo's start: acceleration 0, or for TylerC (and TylerAC) the
+    target's af, so for TylerB, SvH3 and SvH4 a0=None and a0=0.0 give the
+    same trajectory, bit for bit, while for TylerC a0=0.0 starts from 0
+    rather than af. A move with a0 may start outside its limits (|v0| >
+    v_max, |a0| > a_max): its plan first brings it inside them. A move
+    with a0 and posicast= or shaper= is JmError (jmFailed, axis set)."""
     def __init__(
         self,
         p0: float,
@@ -46,6 +57,7 @@ class Move:
         af: float = 0.0,
         posicast: Optional[Tuple[float, float]] = None,
         shaper: Union[Shaper, Sequence[Shaper], None] = None,
+        a0: Optional[float] = None,
     ) -> None: ...
     p0: float
     pf: float
@@ -57,6 +69,8 @@ class Move:
     posicast: Optional[Tuple[float, float]]
     #: The axis's shaper (a list given is convolved into one), or None.
     shaper: Optional[Shaper]
+    #: The initial acceleration given, or None (the memo's start).
+    a0: Optional[float]
 
 class Trajectory:
     """A computed trajectory: header and PVA table."""
@@ -98,6 +112,97 @@ def with_duration(profile: str, dt: float, moves: Iterable[Move], t: float, tf: 
 def fastest_time(profile: str, dt: float, moves: Iterable[Move], tf: float = 0.0) -> float:
     """The fastest total time (jmFastestTime); moves as for fastest."""
 def demo() -> Trajectory: ...
+
+# Plans evaluated exactly, and the online planner of a control loop.
+
+_Values = Union[float, Sequence[float], npt.NDArray[np.float64]]
+_Arrays = Tuple[npt.NDArray[np.float64], npt.NDArray[np.float64], npt.NDArray[np.float64]]
+
+class Plan:
+    """A planned motion of every axis (jm.plan): the memo's regions after a
+    lead-in from each axis's state, or a Posicast or shaped axis's
+    convolution, evaluated exactly at any time; its PVA table is built
+    only when asked for."""
+    duration: float
+    n_axes: int
+    dt: float
+    profile: str
+    def eval(
+        self, times: Union[float, npt.ArrayLike]
+    ) -> Tuple[npt.NDArray[np.float64], npt.NDArray[np.float64], npt.NDArray[np.float64], npt.NDArray[np.float64]]:
+        """(p, v, a, j) at each time (a number is one time), each of shape
+        (len(times), n_axes): the motion itself, extrapolated before the
+        start (at the start's velocity) and after the end (with the target).
+
+        Raises JmError (jmpEvalError, field "t", with .time) for a time that
+        is not finite, MemoryError if the arrays cannot be allocated; Ctrl-C
+        stops it with KeyboardInterrupt."""
+    def table(self) -> Trajectory:
+        """The memo's PVA table of the plan: the Trajectory jm.fastest (or
+        jm.with_duration) gives for the same request, bit for bit."""
+
+def plan(
+    profile: str, dt: float, moves: Iterable[Move], tf: float = 0.0, duration: Optional[float] = None
+) -> Plan:
+    """The fastest plan of moves (as for fastest), or the plan of total time
+    duration (as for with_duration), without its table: planning costs the
+    same whatever duration/dt. Raises the JmErrors of fastest and
+    with_duration."""
+
+class Online:
+    """The online planner of a control loop: each cycle, update takes the
+    axes' state and the target now and returns the commanded state one dt
+    later, on the fastest plan from that state (acceleration included) to
+    the target. It re-plans only when the state or the target leaves the
+    current plan (beyond a relative 1e-9): fed back its own output and an
+    unchanged target (a moving target moved on at its vf and af), it
+    continues the plan exactly. Every plan starts at the state given, so
+    the commands are continuous in acceleration for the smooth profiles; a
+    state outside the limits is brought inside first.
+
+    v_max and a_max give each axis's limits (1 to 6 axes; a number is one
+    axis). Raises JmError for bad limits, dt or axis count (the
+    generator's codes), ValueError for v_max and a_max of different
+    lengths."""
+    def __init__(self, profile: str, dt: float, v_max: _Values, a_max: _Values) -> None: ...
+    def update(
+        self,
+        p: Optional[_Values],
+        v: Optional[_Values],
+        a: Optional[_Values],
+        pf: Optional[_Values],
+        vf: Optional[_Values] = None,
+        af: Optional[_Values] = None,
+        *,
+        out: Optional[_Arrays] = None,
+    ) -> _Arrays:
+        """One cycle: p, v, a the state now, pf, vf, af the target now, each
+        n_axes numbers (None is zeros: v=None, a=None is a state at rest).
+        Returns (p, v, a) one dt later as new float64 arrays of n_axes, or
+        written into out (three writeable float64 arrays of n_axes; they may
+        be the inputs), which is then returned.
+
+        Raises JmError for a count other than n_axes (jmcNAxesError, naming
+        the argument, .value its length), a value that is not finite or
+        outside the numeric domain (jmFailed, .field "p0", "v0", "a0" or
+        "pf", .axis), a target velocity faster than v_max or not finite
+        (jmcVfBigError, .field "vf"); the planner then keeps its plan.
+        TypeError or ValueError for a bad out (checked before the update)."""
+    @property
+    def n_axes(self) -> int: ...
+    @property
+    def dt(self) -> float: ...
+    @property
+    def profile(self) -> str: ...
+    @property
+    def replans(self) -> int:
+        """How many times update has planned."""
+    @property
+    def duration(self) -> float:
+        """The current plan's total time (0 before the first update)."""
+    @property
+    def time(self) -> float:
+        """The time on the current plan of the last command."""
 def to_pandas(trajectory: Trajectory): ...
 
 # The modes of a measurement and the recommended shaper.

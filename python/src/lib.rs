@@ -4,7 +4,10 @@
 
 use jm::shaper::{Design, Mode, ShaperError};
 use numpy::ndarray::Dimension;
-use numpy::{AllowTypeChange, PyArray, PyArray1, PyArray2, PyArrayLike1, PyArrayMethods};
+use numpy::{
+    AllowTypeChange, PyArray, PyArray1, PyArray2, PyArrayLike1, PyArrayMethods,
+    PyUntypedArrayMethods,
+};
 use pyo3::create_exception;
 use pyo3::exceptions::{PyException, PyMemoryError, PyValueError};
 use pyo3::prelude::*;
@@ -218,7 +221,9 @@ fn profile(name: &str) -> PyResult<jm::Profile> {
 
 /// One axis's move: start, target, limits, and an optional Posicast mode
 /// `(period, zeta)` or input shaper (`jm.Shaper`, or a list of them: their
-/// convolution).
+/// convolution). `a0` is the initial acceleration of a move from a
+/// measured state (None: the memo's start, 0, or the target's `af` for
+/// TylerC and TylerAC).
 #[pyclass(module = "jm", frozen)]
 #[derive(Clone)]
 struct Move {
@@ -232,7 +237,7 @@ struct Move {
 #[pymethods]
 impl Move {
     #[new]
-    #[pyo3(signature = (p0, pf, v_max, a_max, v0=0.0, vf=0.0, af=0.0, posicast=None, shaper=None))]
+    #[pyo3(signature = (p0, pf, v_max, a_max, v0=0.0, vf=0.0, af=0.0, posicast=None, shaper=None, a0=None))]
     #[allow(clippy::too_many_arguments)]
     fn new(
         p0: f64,
@@ -244,10 +249,14 @@ impl Move {
         af: f64,
         posicast: Option<(f64, f64)>,
         shaper: Option<&Bound<'_, PyAny>>,
+        a0: Option<f64>,
     ) -> PyResult<Move> {
         let mut m = jm::Move::new(p0, pf, v_max, a_max)
             .velocities(v0, vf)
             .final_accel(af);
+        if let Some(a0) = a0 {
+            m = m.initial_accel(a0);
+        }
         if let Some((period, zeta)) = posicast {
             m = m.posicast(period, zeta);
         }
@@ -283,6 +292,11 @@ impl Move {
     fn af(&self) -> f64 {
         self.inner.af
     }
+    /// The initial acceleration given (`a0=`), or None: the memo's start.
+    #[getter]
+    fn a0(&self) -> Option<f64> {
+        self.inner.a0
+    }
     #[getter]
     fn v_max(&self) -> f64 {
         self.inner.v_max
@@ -313,8 +327,9 @@ impl Move {
             .shaper
             .as_ref()
             .map_or(String::new(), |s| format!(", shaper={}", s.__repr__()));
+        let a0 = m.a0.map_or(String::new(), |a0| format!(", a0={a0}"));
         format!(
-            "Move(p0={}, pf={}, v_max={}, a_max={}, v0={}, vf={}, af={}{pc}{sh})",
+            "Move(p0={}, pf={}, v_max={}, a_max={}, v0={}, vf={}, af={}{pc}{sh}{a0})",
             m.p0, m.pf, m.v_max, m.a_max, m.v0, m.vf, m.af
         )
     }
@@ -615,6 +630,560 @@ fn demo(py: Python<'_>) -> PyResult<Trajectory> {
         inner,
         generator: g,
     })
+}
+
+// ---- Plans and the online planner (jm::Plan, jm::plan::Online) ----------
+
+/// A planned motion of every axis (`jm.plan`), evaluated exactly at any
+/// time; its PVA table is built only when asked for.
+#[pyclass(module = "jm", frozen)]
+struct Plan {
+    inner: jm::Plan,
+    /// What planned it: the table's `jm.Trajectory` keeps it.
+    generator: jm::Generator,
+    profile: jm::Profile,
+    dt: f64,
+}
+
+/// One number, or a 1-D float64 numpy array of them: an argument that
+/// takes either (`Plan.eval`'s times, `Online`'s values).
+enum Numbers<'py> {
+    One(f64),
+    Many(Bound<'py, PyArray1<f64>>),
+}
+
+impl<'py> Numbers<'py> {
+    /// `obj` as numbers: a Python float or int, or a 1-D float64 array, as
+    /// it is; anything else through `numpy.asarray(obj, dtype="float64")`,
+    /// whose 0-D result (a numpy scalar, a 0-D array) is one number. Any
+    /// other dimension is a TypeError naming `what`, None too (numpy would
+    /// read it as nan).
+    fn of(obj: &Bound<'py, PyAny>, what: &str) -> PyResult<Numbers<'py>> {
+        if let Ok(x) = obj.cast::<pyo3::types::PyFloat>() {
+            return Ok(Numbers::One(x.value()));
+        }
+        if let Ok(a) = obj.cast::<PyArray1<f64>>() {
+            return Ok(Numbers::Many(a.clone()));
+        }
+        if obj.is_instance_of::<pyo3::types::PyInt>() {
+            return Ok(Numbers::One(obj.extract()?));
+        }
+        let not = |what_it_is: String| {
+            pyo3::exceptions::PyTypeError::new_err(format!(
+                "{what} must be a number or a 1-D sequence of numbers, not {what_it_is}"
+            ))
+        };
+        if obj.is_none() {
+            return Err(not("None".into()));
+        }
+        let py = obj.py();
+        let a = py
+            .import(pyo3::intern!(py, "numpy"))?
+            .getattr(pyo3::intern!(py, "asarray"))?
+            .call1((obj, pyo3::intern!(py, "float64")))?;
+        let ndim = a.cast::<numpy::PyUntypedArray>()?.ndim();
+        match ndim {
+            0 => Ok(Numbers::One(a.extract()?)),
+            1 => Ok(Numbers::Many(a.cast_into::<PyArray1<f64>>()?)),
+            d => Err(not(format!("a {d}-D array"))),
+        }
+    }
+}
+
+#[pymethods]
+impl Plan {
+    /// Total time T.
+    #[getter]
+    fn duration(&self) -> f64 {
+        self.inner.duration()
+    }
+    /// Number of axes.
+    #[getter]
+    fn n_axes(&self) -> usize {
+        self.inner.n_axes()
+    }
+    /// The step of the plan's times (its total time is a whole number of them).
+    #[getter]
+    fn dt(&self) -> f64 {
+        self.dt
+    }
+    /// The profile's name.
+    #[getter]
+    fn profile(&self) -> &str {
+        self.profile.name()
+    }
+
+    /// `(p, v, a, j)` at each of `times` (a number is one time), each of
+    /// shape (len(times), n_axes): the motion itself, exactly, extrapolated
+    /// before the start (at the start's velocity) and after the end (with
+    /// the target). A time that is not finite raises JmError (jmpEvalError,
+    /// field "t", with .time); arrays that cannot be allocated raise
+    /// MemoryError; Ctrl-C stops it (KeyboardInterrupt).
+    #[allow(clippy::type_complexity)]
+    fn eval<'py>(
+        &self,
+        py: Python<'py>,
+        times: &Bound<'py, PyAny>,
+    ) -> PyResult<(Grid<'py>, Grid<'py>, Grid<'py>, Grid<'py>)> {
+        let (one, many);
+        let ts = match Numbers::of(times, "times")? {
+            Numbers::One(t) => {
+                one = [t];
+                numpy::ndarray::ArrayView1::from(&one[..])
+            }
+            Numbers::Many(a) => {
+                many = a.try_readonly()?;
+                many.as_array()
+            }
+        };
+        let plan = &self.inner;
+        let (n, k) = (ts.len(), plan.n_axes());
+        let grids: [Grid<'py>; 4] = [
+            new_array(py, &[n, k])?,
+            new_array(py, &[n, k])?,
+            new_array(py, &[n, k])?,
+            new_array(py, &[n, k])?,
+        ];
+        {
+            let [mut p, mut v, mut a, mut j] = [
+                grids[0].try_readwrite()?,
+                grids[1].try_readwrite()?,
+                grids[2].try_readwrite()?,
+                grids[3].try_readwrite()?,
+            ];
+            let (p, v, a, j) = (
+                p.as_slice_mut()?,
+                v.as_slice_mut()?,
+                a.as_slice_mut()?,
+                j.as_slice_mut()?,
+            );
+            // Row-major (time, axis); the first error stops the walk.
+            let walk = by_chunks(py, n, |r| {
+                for row in r {
+                    let t = ts[row];
+                    for i in 0..k {
+                        let s = plan.eval_axis(i, t).map_err(|e| (t, e))?;
+                        let at = row * k + i;
+                        (p[at], v[at], a[at], j[at]) = (s.p, s.v, s.a, s.j);
+                    }
+                }
+                Ok(())
+            })?;
+            if let Err((bad, e)) = walk {
+                let e = jm_err(py, e, jm::Entry::Eval);
+                e.value(py).setattr("time", bad)?;
+                return Err(e);
+            }
+        }
+        let [p, v, a, j] = grids;
+        Ok((p, v, a, j))
+    }
+
+    /// The memo's PVA table of this plan: the `jm.Trajectory` that
+    /// `jm.fastest` (or `jm.with_duration`) gives for the same request, bit
+    /// for bit.
+    fn table(&self, py: Python<'_>) -> PyResult<Trajectory> {
+        let inner = py
+            .detach(|| self.inner.table())
+            .map_err(|e| jm_err(py, e, self.generator.entry()))?;
+        Ok(Trajectory {
+            inner,
+            generator: self.generator.clone(),
+        })
+    }
+
+    fn __repr__(&self) -> String {
+        format!(
+            "Plan(profile='{}', dt={}, duration={}, n_axes={})",
+            self.profile.name(),
+            self.dt,
+            self.inner.duration(),
+            self.inner.n_axes()
+        )
+    }
+}
+
+/// The plan of `moves` (as for `fastest`): the fastest, or of total time
+/// `duration` (as for `with_duration`), evaluated exactly without a table.
+#[pyfunction]
+#[pyo3(signature = (profile, dt, moves, tf=0.0, duration=None))]
+fn plan(
+    py: Python<'_>,
+    profile: &str,
+    dt: f64,
+    moves: &Bound<'_, PyAny>,
+    tf: f64,
+    duration: Option<f64>,
+) -> PyResult<Plan> {
+    let g = generator(profile, dt, moves, tf)?;
+    let inner = py
+        .detach(|| match duration {
+            None => g.plan(),
+            Some(t) => g.plan_with_duration(t),
+        })
+        .map_err(|e| jm_err(py, e, g.entry()))?;
+    Ok(Plan {
+        inner,
+        generator: g,
+        profile: self::profile(profile)?,
+        dt,
+    })
+}
+
+/// The most values an `Online` argument is read for: one past the most
+/// axes, so that a longer one is the library's wrong-count error.
+const READ: usize = jm::MAX_AXES + 1;
+
+/// Up to [`READ`] numbers of an `Online` argument into `buf`; returns how
+/// many it has (a longer one is not read past the first [`READ`]). None is
+/// `n` zeros; otherwise as [`Numbers::of`], lists and tuples read in
+/// place.
+fn read_values(
+    obj: Option<&Bound<'_, PyAny>>,
+    what: &str,
+    n: usize,
+    buf: &mut [f64; READ],
+) -> PyResult<usize> {
+    let Some(obj) = obj else {
+        *buf = [0.; READ];
+        return Ok(n);
+    };
+    if let Ok(l) = obj.cast::<pyo3::types::PyList>() {
+        for (b, x) in buf.iter_mut().zip(l.iter()) {
+            *b = x.extract()?;
+        }
+        return Ok(l.len());
+    }
+    if let Ok(t) = obj.cast::<pyo3::types::PyTuple>() {
+        for (b, x) in buf.iter_mut().zip(t.iter()) {
+            *b = x.extract()?;
+        }
+        return Ok(t.len());
+    }
+    let a = match Numbers::of(obj, what)? {
+        Numbers::One(x) => {
+            buf[0] = x;
+            return Ok(1);
+        }
+        Numbers::Many(a) => a,
+    };
+    let (len, stride, base) = (a.len(), a.strides()[0], a.data().cast::<u8>());
+    for (i, b) in buf.iter_mut().enumerate().take(len) {
+        // SAFETY: element i < len of a 1-D numpy array is the float64 at
+        // data + i * strides[0] bytes (any stride: negative, zero, not a
+        // multiple of 8), read unaligned; the GIL held, the array's memory
+        // cannot be freed meanwhile. numpy's own C code reads arrays so;
+        // rust-numpy's borrow tracking (try_readonly) would cost more than
+        // the update itself, and no array given to this module is ever
+        // borrowed mutably by it.
+        #[allow(unsafe_code)]
+        let x = unsafe {
+            base.offset(i as isize * stride)
+                .cast::<f64>()
+                .read_unaligned()
+        };
+        *b = x;
+    }
+    Ok(len)
+}
+
+/// A wrong-count JmError told with `text` and the whole `count` as its
+/// value (the library is given no more than [`READ`] values).
+fn recount(py: Python<'_>, err: &PyErr, text: String, count: usize) {
+    let v = err.value(py);
+    let _ = v.setattr("args", (text,));
+    let _ = v.setattr("value", count as f64);
+}
+
+/// A new 1-D float64 numpy array holding `xs`, made by numpy's C API
+/// (the control loop's three small outputs: `numpy.empty` through Python
+/// would cost more than the update itself). Memory numpy cannot have is
+/// its MemoryError.
+#[allow(unsafe_code)]
+fn small_col<'py>(py: Python<'py>, xs: &[f64]) -> PyResult<Col<'py>> {
+    use numpy::npyffi::{npy_intp, NpyTypes, PY_ARRAY_API};
+    use numpy::{Element, PyArrayDescrMethods};
+    let mut dims = [xs.len() as npy_intp];
+    // SAFETY: PyArray_NewFromDescr with null strides and data allocates a
+    // new C-contiguous array of `dims` and steals the descriptor's
+    // reference (`into_dtype_ptr` hands one over); it returns a new
+    // reference or null with a Python exception set, which
+    // `from_owned_ptr_or_err` takes. The descriptor is float64's, so the
+    // array is a PyArray1<f64>, and its `xs.len()` elements are ours alone
+    // until it is returned.
+    unsafe {
+        let ptr = PY_ARRAY_API.PyArray_NewFromDescr(
+            py,
+            PY_ARRAY_API.get_type_object(py, NpyTypes::PyArray_Type),
+            f64::get_dtype(py).into_dtype_ptr(),
+            1,
+            dims.as_mut_ptr(),
+            std::ptr::null_mut(),
+            std::ptr::null_mut(),
+            0,
+            std::ptr::null_mut(),
+        );
+        let col = Bound::from_owned_ptr_or_err(py, ptr)?.cast_into_unchecked::<PyArray1<f64>>();
+        std::ptr::copy_nonoverlapping(xs.as_ptr(), col.data(), xs.len());
+        Ok(col)
+    }
+}
+
+/// The three arrays of `Online.update(..., out=(p, v, a))`: for each, its
+/// data pointer and its stride in bytes, checked to be a writeable 1-D
+/// float64 array of the axes' count.
+struct Sinks<'py> {
+    cols: [(*mut u8, isize); 3],
+    /// The arrays, held while their data is written.
+    _arrays: [Bound<'py, PyArray1<f64>>; 3],
+}
+
+impl<'py> Sinks<'py> {
+    fn of(out: &Bound<'py, PyAny>, n: usize) -> PyResult<Sinks<'py>> {
+        let bad = || {
+            pyo3::exceptions::PyTypeError::new_err(
+                "out= takes a tuple or list (p, v, a) of three float64 numpy arrays",
+            )
+        };
+        let items: [Bound<'py, PyAny>; 3] = if let Ok(t) = out.cast::<PyTuple>() {
+            if t.len() != 3 {
+                return Err(bad());
+            }
+            [t.get_item(0)?, t.get_item(1)?, t.get_item(2)?]
+        } else if let Ok(l) = out.cast::<pyo3::types::PyList>() {
+            if l.len() != 3 {
+                return Err(bad());
+            }
+            [l.get_item(0)?, l.get_item(1)?, l.get_item(2)?]
+        } else {
+            return Err(bad());
+        };
+        let mut cols = [(std::ptr::null_mut(), 0); 3];
+        let mut arrays = items.map(|item| item.cast_into::<PyArray1<f64>>());
+        for (k, a) in arrays.iter_mut().enumerate() {
+            let a = a.as_mut().map_err(|_| bad())?;
+            if a.len() != n {
+                return Err(PyValueError::new_err(format!(
+                    "out[{k}] has {} values for the planner's {n} axes",
+                    a.len()
+                )));
+            }
+            // SAFETY: the array object is alive (we hold a reference) and
+            // its flags are a plain field of it.
+            #[allow(unsafe_code)]
+            let flags = unsafe { (*a.as_array_ptr()).flags };
+            if flags & numpy::npyffi::NPY_ARRAY_WRITEABLE == 0 {
+                return Err(PyValueError::new_err(format!("out[{k}] is not writeable")));
+            }
+            cols[k] = (a.data().cast::<u8>(), a.strides()[0]);
+        }
+        let [Ok(a0), Ok(a1), Ok(a2)] = arrays else {
+            return Err(bad());
+        };
+        Ok(Sinks {
+            cols,
+            _arrays: [a0, a1, a2],
+        })
+    }
+
+    /// Writes `vals[k][..n]` into array k.
+    fn write(&self, vals: &[[f64; jm::MAX_AXES]; 3], n: usize) {
+        for (&(base, stride), xs) in self.cols.iter().zip(vals) {
+            for (i, &x) in xs[..n].iter().enumerate() {
+                // SAFETY: element i < n of a writeable 1-D numpy array of
+                // n elements is the float64 at data + i * strides[0] bytes,
+                // written unaligned; the arrays are held and the GIL too,
+                // so their memory stays.
+                #[allow(unsafe_code)]
+                unsafe {
+                    base.offset(i as isize * stride)
+                        .cast::<f64>()
+                        .write_unaligned(x);
+                }
+            }
+        }
+    }
+}
+
+/// The online planner of a control loop (the Rust `jm::plan::Online`):
+/// each cycle, `update` takes the axes' state and the target now and
+/// returns the commanded state one `dt` later on the fastest plan to the
+/// target, re-planning only when the state or the target leaves the
+/// current plan.
+#[pyclass(module = "jm")]
+struct Online {
+    inner: jm::plan::Online,
+    profile: jm::Profile,
+    dt: f64,
+}
+
+#[pymethods]
+impl Online {
+    /// `v_max` and `a_max`: each axis's limits (1 to 6 axes, the same
+    /// number of each; a number is one axis). Bad limits or `dt` raise the
+    /// JmError the generator gives them.
+    #[new]
+    #[pyo3(signature = (profile, dt, v_max, a_max))]
+    fn new(
+        py: Python<'_>,
+        profile: &str,
+        dt: f64,
+        v_max: &Bound<'_, PyAny>,
+        a_max: &Bound<'_, PyAny>,
+    ) -> PyResult<Online> {
+        let pr = self::profile(profile)?;
+        let (mut vs, mut as_) = ([0.; READ], [0.; READ]);
+        let nv = read_values(Some(v_max), "v_max", 0, &mut vs)?;
+        let na = read_values(Some(a_max), "a_max", 0, &mut as_)?;
+        if nv != na {
+            return Err(PyValueError::new_err(format!(
+                "v_max has {nv} values and a_max {na}: give one of each per axis"
+            )));
+        }
+        let limits: Vec<jm::plan::Limits> = vs[..nv.min(READ)]
+            .iter()
+            .zip(&as_[..na.min(READ)])
+            .map(|(&v_max, &a_max)| jm::plan::Limits { v_max, a_max })
+            .collect();
+        let inner = jm::plan::Online::new(pr, dt, &limits).map_err(|e| {
+            let err = jm_err(py, e, jm::Entry::Calc);
+            if nv > READ {
+                // Read no further than one past the most axes: the whole count.
+                let text = format!(
+                    "{}: v_max and a_max have {nv} values: the most axes are {}",
+                    e.code(jm::Entry::Calc).c_name(),
+                    jm::MAX_AXES
+                );
+                recount(py, &err, text, nv);
+            }
+            err
+        })?;
+        Ok(Online {
+            inner,
+            profile: pr,
+            dt,
+        })
+    }
+
+    /// One control cycle: `p`, `v`, `a` are each axis's state now, `pf`,
+    /// `vf`, `af` its target now (moving on at `vf` and `af`), each of
+    /// n_axes numbers (None is zeros). Returns `(p, v, a)`, the commanded
+    /// state one `dt` later, as new numpy float64 arrays of n_axes, or
+    /// written into `out` (three writeable float64 arrays of n_axes, which
+    /// may be the inputs), which is then returned. A wrong count, a value
+    /// that is not finite and a target faster than `v_max` raise JmError;
+    /// after one the planner keeps its plan.
+    #[pyo3(signature = (p, v, a, pf, vf=None, af=None, *, out=None))]
+    #[allow(clippy::too_many_arguments)]
+    fn update<'py>(
+        &mut self,
+        py: Python<'py>,
+        p: Option<&Bound<'py, PyAny>>,
+        v: Option<&Bound<'py, PyAny>>,
+        a: Option<&Bound<'py, PyAny>>,
+        pf: Option<&Bound<'py, PyAny>>,
+        vf: Option<&Bound<'py, PyAny>>,
+        af: Option<&Bound<'py, PyAny>>,
+        out: Option<&Bound<'py, PyAny>>,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        const NAMES: [&str; 6] = ["p", "v", "a", "pf", "vf", "af"];
+        let n = self.inner.n_axes();
+        let mut vals = [[0.; READ]; 6];
+        let mut lens = [0; 6];
+        for (k, obj) in [p, v, a, pf, vf, af].into_iter().enumerate() {
+            lens[k] = read_values(obj, NAMES[k], n, &mut vals[k])?;
+        }
+        // Checked before the update: a bad `out` leaves the planner as it was.
+        let sinks = out.map(|o| Sinks::of(o, n)).transpose()?;
+        // A count other than n_axes is the library's error for it.
+        let wrong = lens.iter().position(|&l| l != n);
+        let count = |r: Range<usize>| match wrong {
+            Some(k) if r.contains(&k) => lens[k].min(READ),
+            _ => n,
+        };
+        let (nc, nt) = (count(0..3), count(3..6));
+        let state = |k: usize, i: usize| jm::plan::State {
+            p: vals[k][i],
+            v: vals[k + 1][i],
+            a: vals[k + 2][i],
+        };
+        let current: [jm::plan::State; READ] = std::array::from_fn(|i| state(0, i));
+        let target: [jm::plan::State; READ] = std::array::from_fn(|i| state(3, i));
+        let next = match self.inner.update(&current[..nc], &target[..nt]) {
+            Ok(next) => next,
+            Err(e) => {
+                let err = jm_err(py, e, jm::Entry::Calc);
+                if let Some(k) = wrong {
+                    // Which argument, and its whole length.
+                    let text = format!(
+                        "{}: {} has {} values for the planner's {n} axes",
+                        e.code(jm::Entry::Calc).c_name(),
+                        NAMES[k],
+                        lens[k]
+                    );
+                    recount(py, &err, text, lens[k]);
+                }
+                return Err(err);
+            }
+        };
+        let mut cols = [[0.; jm::MAX_AXES]; 3];
+        for (i, s) in next.iter().enumerate() {
+            (cols[0][i], cols[1][i], cols[2][i]) = (s.p, s.v, s.a);
+        }
+        if let (Some(sinks), Some(out)) = (sinks, out) {
+            sinks.write(&cols, n);
+            return Ok(out.clone());
+        }
+        (
+            small_col(py, &cols[0][..n])?,
+            small_col(py, &cols[1][..n])?,
+            small_col(py, &cols[2][..n])?,
+        )
+            .into_bound_py_any(py)
+    }
+
+    /// Number of axes.
+    #[getter]
+    fn n_axes(&self) -> usize {
+        self.inner.n_axes()
+    }
+    /// The control period.
+    #[getter]
+    fn dt(&self) -> f64 {
+        self.dt
+    }
+    /// The profile's name.
+    #[getter]
+    fn profile(&self) -> &str {
+        self.profile.name()
+    }
+    /// How many times `update` has planned.
+    #[getter]
+    fn replans(&self) -> u64 {
+        self.inner.replans()
+    }
+    /// The current plan's total time (0 before the first update).
+    #[getter]
+    fn duration(&self) -> f64 {
+        self.inner.duration()
+    }
+    /// The time on the current plan of the last command.
+    #[getter]
+    fn time(&self) -> f64 {
+        self.inner.time()
+    }
+
+    fn __repr__(&self) -> String {
+        format!(
+            "Online(profile='{}', dt={}, n_axes={}, replans={}, time={}, duration={})",
+            self.profile.name(),
+            self.dt,
+            self.inner.n_axes(),
+            self.inner.replans(),
+            self.inner.time(),
+            self.inner.duration()
+        )
+    }
 }
 
 // ---- Input shapers (jm::shaper) -----------------------------------------
@@ -1592,6 +2161,9 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(with_duration, m)?)?;
     m.add_function(wrap_pyfunction!(fastest_time, m)?)?;
     m.add_function(wrap_pyfunction!(demo, m)?)?;
+    m.add_class::<Plan>()?;
+    m.add_class::<Online>()?;
+    m.add_function(wrap_pyfunction!(plan, m)?)?;
     m.add_function(wrap_pyfunction!(residuals, m)?)?;
     m.add_function(wrap_pyfunction!(respond, m)?)?;
     m.add_function(wrap_pyfunction!(hirdls_pretest_json, m)?)?;
