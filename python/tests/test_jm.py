@@ -249,11 +249,19 @@ def test_the_readme_example_runs():
 
 
 def test_the_guide_examples_run(capsys):
-    """docs/python.md's Python blocks, run as they are: the quick start, and
-    the shaped move whose comments say it takes 5.473 s and leaves its mode
-    still."""
-    quick, shaped = python_blocks(ROOT / "docs" / "python.md")
+    """docs/python.md's Python blocks, run as they are: the quick start; the
+    plan from a state, which starts at (0, 0.1, 0.15) and ends at rest on
+    1; the control loop, which plans twice and arrives on the jumped
+    target; and the shaped move whose comments say it takes 5.473 s and
+    leaves its mode still. Each prints what its comments say."""
+    quick, plan, loop, shaped = python_blocks(ROOT / "docs" / "python.md")
     check_quick_start(quick, "docs/python.md")
-    capsys.readouterr()
-    exec(compile(shaped, "docs/python.md", "exec"), {})
-    assert capsys.readouterr().out.splitlines() == ["5.473", "True"]
+    expected = [
+        (plan, ["[0.0, 1.0] [0.1, 0.0] [0.15, 0.0]", "True"]),
+        (loop, ["2 [0.5, 0.5] [0.0, 0.0] [0.0, 0.0]"]),
+        (shaped, ["5.473", "True"]),
+    ]
+    for block, lines in expected:
+        capsys.readouterr()
+        exec(compile(block, "docs/python.md", "exec"), {})
+        assert capsys.readouterr().out.splitlines() == lines
