@@ -173,21 +173,18 @@ class Online:
         pf: Optional[_Values],
         vf: Optional[_Values] = None,
         af: Optional[_Values] = None,
-        *,
-        out: Optional[_Arrays] = None,
     ) -> _Arrays:
         """One cycle: p, v, a the state now, pf, vf, af the target now, each
         n_axes numbers (None is zeros: v=None, a=None is a state at rest).
-        Returns (p, v, a) one dt later as new float64 arrays of n_axes, or
-        written into out (three writeable float64 arrays of n_axes; they may
-        be the inputs), which is then returned.
+        Returns (p, v, a) one dt later as new float64 arrays of n_axes.
 
         Raises JmError for a count other than n_axes (jmcNAxesError, naming
         the argument, .value its length), a value that is not finite or
         outside the numeric domain (jmFailed, .field "p0", "v0", "a0" or
         "pf", .axis), a target velocity faster than v_max or not finite
         (jmcVfBigError, .field "vf"); the planner then keeps its plan.
-        TypeError or ValueError for a bad out (checked before the update)."""
+        TypeError for an argument that is not numbers or a 1-D sequence of
+        them."""
     @property
     def n_axes(self) -> int: ...
     @property

@@ -929,82 +929,6 @@ fn small_col<'py>(py: Python<'py>, xs: &[f64]) -> PyResult<Col<'py>> {
     }
 }
 
-/// The three arrays of `Online.update(..., out=(p, v, a))`: for each, its
-/// data pointer and its stride in bytes, checked to be a writeable 1-D
-/// float64 array of the axes' count.
-struct Sinks<'py> {
-    cols: [(*mut u8, isize); 3],
-    /// The arrays, held while their data is written.
-    _arrays: [Bound<'py, PyArray1<f64>>; 3],
-}
-
-impl<'py> Sinks<'py> {
-    fn of(out: &Bound<'py, PyAny>, n: usize) -> PyResult<Sinks<'py>> {
-        let bad = || {
-            pyo3::exceptions::PyTypeError::new_err(
-                "out= takes a tuple or list (p, v, a) of three float64 numpy arrays",
-            )
-        };
-        let items: [Bound<'py, PyAny>; 3] = if let Ok(t) = out.cast::<PyTuple>() {
-            if t.len() != 3 {
-                return Err(bad());
-            }
-            [t.get_item(0)?, t.get_item(1)?, t.get_item(2)?]
-        } else if let Ok(l) = out.cast::<pyo3::types::PyList>() {
-            if l.len() != 3 {
-                return Err(bad());
-            }
-            [l.get_item(0)?, l.get_item(1)?, l.get_item(2)?]
-        } else {
-            return Err(bad());
-        };
-        let mut cols = [(std::ptr::null_mut(), 0); 3];
-        let mut arrays = items.map(|item| item.cast_into::<PyArray1<f64>>());
-        for (k, a) in arrays.iter_mut().enumerate() {
-            let a = a.as_mut().map_err(|_| bad())?;
-            if a.len() != n {
-                return Err(PyValueError::new_err(format!(
-                    "out[{k}] has {} values for the planner's {n} axes",
-                    a.len()
-                )));
-            }
-            // SAFETY: the array object is alive (we hold a reference) and
-            // its flags are a plain field of it.
-            #[allow(unsafe_code)]
-            let flags = unsafe { (*a.as_array_ptr()).flags };
-            if flags & numpy::npyffi::NPY_ARRAY_WRITEABLE == 0 {
-                return Err(PyValueError::new_err(format!("out[{k}] is not writeable")));
-            }
-            cols[k] = (a.data().cast::<u8>(), a.strides()[0]);
-        }
-        let [Ok(a0), Ok(a1), Ok(a2)] = arrays else {
-            return Err(bad());
-        };
-        Ok(Sinks {
-            cols,
-            _arrays: [a0, a1, a2],
-        })
-    }
-
-    /// Writes `vals[k][..n]` into array k.
-    fn write(&self, vals: &[[f64; jm::MAX_AXES]; 3], n: usize) {
-        for (&(base, stride), xs) in self.cols.iter().zip(vals) {
-            for (i, &x) in xs[..n].iter().enumerate() {
-                // SAFETY: element i < n of a writeable 1-D numpy array of
-                // n elements is the float64 at data + i * strides[0] bytes,
-                // written unaligned; the arrays are held and the GIL too,
-                // so their memory stays.
-                #[allow(unsafe_code)]
-                unsafe {
-                    base.offset(i as isize * stride)
-                        .cast::<f64>()
-                        .write_unaligned(x);
-                }
-            }
-        }
-    }
-}
-
 /// The online planner of a control loop (the Rust `jm::plan::Online`):
 /// each cycle, `update` takes the axes' state and the target now and
 /// returns the commanded state one `dt` later on the fastest plan to the
@@ -1068,12 +992,10 @@ impl Online {
     /// One control cycle: `p`, `v`, `a` are each axis's state now, `pf`,
     /// `vf`, `af` its target now (moving on at `vf` and `af`), each of
     /// n_axes numbers (None is zeros). Returns `(p, v, a)`, the commanded
-    /// state one `dt` later, as new numpy float64 arrays of n_axes, or
-    /// written into `out` (three writeable float64 arrays of n_axes, which
-    /// may be the inputs), which is then returned. A wrong count, a value
-    /// that is not finite and a target faster than `v_max` raise JmError;
-    /// after one the planner keeps its plan.
-    #[pyo3(signature = (p, v, a, pf, vf=None, af=None, *, out=None))]
+    /// state one `dt` later, as new numpy float64 arrays of n_axes. A wrong
+    /// count, a value that is not finite and a target faster than `v_max`
+    /// raise JmError; after one the planner keeps its plan.
+    #[pyo3(signature = (p, v, a, pf, vf=None, af=None))]
     #[allow(clippy::too_many_arguments)]
     fn update<'py>(
         &mut self,
@@ -1084,8 +1006,7 @@ impl Online {
         pf: Option<&Bound<'py, PyAny>>,
         vf: Option<&Bound<'py, PyAny>>,
         af: Option<&Bound<'py, PyAny>>,
-        out: Option<&Bound<'py, PyAny>>,
-    ) -> PyResult<Bound<'py, PyAny>> {
+    ) -> PyResult<(Col<'py>, Col<'py>, Col<'py>)> {
         const NAMES: [&str; 6] = ["p", "v", "a", "pf", "vf", "af"];
         let n = self.inner.n_axes();
         let mut vals = [[0.; READ]; 6];
@@ -1093,8 +1014,6 @@ impl Online {
         for (k, obj) in [p, v, a, pf, vf, af].into_iter().enumerate() {
             lens[k] = read_values(obj, NAMES[k], n, &mut vals[k])?;
         }
-        // Checked before the update: a bad `out` leaves the planner as it was.
-        let sinks = out.map(|o| Sinks::of(o, n)).transpose()?;
         // A count other than n_axes is the library's error for it.
         let wrong = lens.iter().position(|&l| l != n);
         let count = |r: Range<usize>| match wrong {
@@ -1130,16 +1049,11 @@ impl Online {
         for (i, s) in next.iter().enumerate() {
             (cols[0][i], cols[1][i], cols[2][i]) = (s.p, s.v, s.a);
         }
-        if let (Some(sinks), Some(out)) = (sinks, out) {
-            sinks.write(&cols, n);
-            return Ok(out.clone());
-        }
-        (
+        Ok((
             small_col(py, &cols[0][..n])?,
             small_col(py, &cols[1][..n])?,
             small_col(py, &cols[2][..n])?,
-        )
-            .into_bound_py_any(py)
+        ))
     }
 
     /// Number of axes.

@@ -310,38 +310,15 @@ def test_online_inputs_and_outputs():
     # Fed its own output, it follows without planning.
     nxt = online.update(*got, [1.0, 2.0], [0, 0], np.zeros(2, dtype=np.float32))
     assert online.replans == 1 and online.time == pytest.approx(0.02, abs=1e-15)
+    assert all(np.array_equal(x, y) for x, y in zip(nxt, ref.update(*first, [1.0, 2.0])))
+    # Each cycle's command is new arrays: the last ones are left as they were.
+    assert all(x is not y for x, y in zip(nxt, got)) and all(np.array_equal(x, y) for x, y in zip(got, first))
     # None is zeros, for the state as for the target's vf and af.
     fresh = jm.Online("TylerB", 0.01, v_max=[V_MAX, V_MAX], a_max=[A_MAX, A_MAX])
     assert all(np.array_equal(x, y) for x, y in zip(fresh.update(None, None, None, [1.0, 2.0]), first))
-    # out=: written in place (here into the inputs), the same numbers as
-    # new arrays, and returned.
-    ref.update(*first, [1.0, 2.0])
-    state = tuple(x.copy() for x in nxt)
-    back = online.update(*state, [1.0, 2.0], out=state)
-    expect = ref.update(*nxt, [1.0, 2.0])
-    assert back is state and all(np.array_equal(x, y) for x, y in zip(state, expect))
-    assert online.replans == 1
     r = repr(online)
-    assert r.startswith("Online(profile='TylerB', dt=0.01, n_axes=2, replans=1, time=0.03")
-
-
-def test_online_bad_out_is_refused_before_the_update():
-    online = jm.Online("TylerB", 0.01, v_max=V_MAX, a_max=np.float32(A_MAX))
-    assert online.n_axes == 1
-    z = np.zeros(1)
-    ro = np.zeros(1)
-    ro.flags.writeable = False
-    bads = [
-        ((z, z), TypeError),
-        ([z, z, np.zeros(1, dtype=np.float32)], TypeError),
-        ((z, z, np.zeros(2)), ValueError),
-        ((z, z, ro), ValueError),
-        (np.zeros((3, 1)), TypeError),
-    ]
-    for out, kind in bads:
-        with pytest.raises(kind):
-            online.update(z, z, z, [1.0], out=out)
-    assert online.replans == 0 and online.time == 0.0
+    assert r.startswith("Online(profile='TylerB', dt=0.01, n_axes=2, replans=1, time=0.02")
+    assert r.endswith(f", duration={online.duration})")
 
 
 def test_online_errors():
