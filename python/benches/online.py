@@ -113,7 +113,8 @@ def time_ruckig(axes, goal):
 
 
 def count_ruckig(axes, goal, jerks):
-    """How many of the cycles ruckig planned anew (out.new_calculation)."""
+    """How many of the cycles ruckig planned anew (out.new_calculation),
+    each cycle checked to have succeeded."""
     n = len(axes)
     otg = ruckig.Ruckig(n, DT)
     inp = ruckig.InputParameter(n)
@@ -129,7 +130,8 @@ def count_ruckig(axes, goal, jerks):
     count = 0
     for g in goal:
         inp.target_position = g
-        otg.update(inp, out)
+        result = otg.update(inp, out)
+        assert result in (ruckig.Result.Working, ruckig.Result.Finished), result
         count += out.new_calculation
         out.pass_to_input(inp)
     return count
