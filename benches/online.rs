@@ -153,6 +153,84 @@ impl Jm {
     }
 }
 
+/// The same planner through the C ABI (`jmOnlineUpdate`), fed its own
+/// output: what a C control loop pays per cycle.
+struct JmC {
+    online: *mut jm::ffi::online::jmOnline,
+    p: Vec<f64>,
+    v: Vec<f64>,
+    a: Vec<f64>,
+    pf: Vec<f64>,
+    vf: Vec<f64>,
+    af: Vec<f64>,
+}
+
+impl JmC {
+    fn new(profile: Profile, start: &[State]) -> JmC {
+        let n = start.len();
+        let mut vm: Vec<f64> = LIMITS[..n].iter().map(|l| l.v_max).collect();
+        let mut am: Vec<f64> = LIMITS[..n].iter().map(|l| l.a_max).collect();
+        let mut online = std::ptr::null_mut();
+        // SAFETY: the pointers are to live vectors of n doubles each.
+        let s = unsafe {
+            jm::ffi::online::jmOnlineNew(
+                &mut online,
+                jm::ffi::FunctArg(profile as i32),
+                DT,
+                n as i32,
+                vm.as_mut_ptr(),
+                am.as_mut_ptr(),
+            )
+        };
+        assert_eq!(s.0, 0);
+        JmC {
+            online,
+            p: start.iter().map(|s| s.p).collect(),
+            v: start.iter().map(|s| s.v).collect(),
+            a: start.iter().map(|s| s.a).collect(),
+            pf: vec![0.; n],
+            vf: vec![0.; n],
+            af: vec![0.; n],
+        }
+    }
+
+    #[inline]
+    fn cycle(&mut self, target: &[State]) {
+        for (i, t) in target.iter().enumerate() {
+            (self.pf[i], self.vf[i], self.af[i]) = (t.p, t.v, t.a);
+        }
+        let (p, v, a) = (
+            self.p.as_mut_ptr(),
+            self.v.as_mut_ptr(),
+            self.a.as_mut_ptr(),
+        );
+        // SAFETY: every array holds the planner's n doubles, and the
+        // outputs may be the inputs.
+        let s = unsafe {
+            jm::ffi::online::jmOnlineUpdate(
+                self.online,
+                p,
+                v,
+                a,
+                self.pf.as_mut_ptr(),
+                self.vf.as_mut_ptr(),
+                self.af.as_mut_ptr(),
+                p,
+                v,
+                a,
+            )
+        };
+        assert_eq!(s.0, 0);
+    }
+}
+
+impl Drop for JmC {
+    fn drop(&mut self) {
+        // SAFETY: the planner jmOnlineNew made, freed once.
+        unsafe { jm::ffi::online::jmOnlineFree(&mut self.online) };
+    }
+}
+
 fn replan_group<const N: usize>(c: &mut Criterion) {
     let mut g = c.benchmark_group(format!("online_replan_{N}axes"));
     let mut cases = named(N);
@@ -167,6 +245,19 @@ fn replan_group<const N: usize>(c: &mut Criterion) {
             assert_eq!(jm.online.replans(), 2048, "{}", case.name);
             let mut k = 0;
             g.bench_function(format!("jm_{profile}/{}", case.name), |b| {
+                b.iter(|| {
+                    k = (k + 1) & 1023;
+                    jm.cycle(black_box(&case.targets[k]));
+                })
+            });
+        }
+        for profile in [Profile::TylerA, Profile::TylerB] {
+            let mut jm = JmC::new(profile, &case.start);
+            for k in 0..2048 {
+                jm.cycle(&case.targets[k & 1023]);
+            }
+            let mut k = 0;
+            g.bench_function(format!("jm_c_{profile}/{}", case.name), |b| {
                 b.iter(|| {
                     k = (k + 1) & 1023;
                     jm.cycle(black_box(&case.targets[k]));

@@ -163,3 +163,26 @@ fn the_figures_page_shows_the_committed_table() {
     let table = std::fs::read_to_string(root().join("docs/figures/figures.txt")).unwrap();
     assert!(page.contains(&format!("```text\n{table}```\n")));
 }
+
+/// The README's control loops in C and Python are the guide's, which the
+/// C suite compiles and runs (docs/c.md) and the Python tests run
+/// (docs/python.md): the same blocks, so the README's run too.
+#[test]
+fn readme_control_loops_are_the_guides() {
+    fn block<'a>(text: &'a str, heading: &str, lang: &str) -> &'a str {
+        let at = text.find(heading).expect(heading);
+        let open = format!("```{lang}\n");
+        let start = at + text[at..].find(&open).expect("a block") + open.len();
+        let len = text[start..].find("\n```\n").expect("its end");
+        &text[start..start + len]
+    }
+    let read = |p: &str| std::fs::read_to_string(root().join(p)).unwrap();
+    let readme = read("README.md");
+    for (page, lang) in [("docs/c.md", "c"), ("docs/python.md", "python")] {
+        assert_eq!(
+            block(&readme, "### A control loop", lang),
+            block(&read(page), "## A control loop", lang),
+            "{page}"
+        );
+    }
+}

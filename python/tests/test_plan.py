@@ -360,8 +360,6 @@ def test_online_errors():
         online.update(z, z, z, ["x", "y"])
 
 
-@pytest.mark.xfail(strict=True, reason="the core's Online::update moves the target on by dt before "
-                   "checking it, so a non-finite af is reported as the moved target's vf")
 def test_online_names_a_bad_target_acceleration():
     online = jm.Online("TylerB", 0.001, v_max=[V_MAX, 0.5], a_max=[A_MAX, 0.3])
     z = np.zeros(2)
@@ -370,8 +368,6 @@ def test_online_names_a_bad_target_acceleration():
     assert (e.value.field, e.value.axis) == ("af", 1)
 
 
-@pytest.mark.xfail(strict=True, reason="the core's test of whether a target is still the plan's "
-                   "is relative, |x - y| <= tol (|x| + |y|), which an infinite x passes")
 @pytest.mark.parametrize("which", ["p", "pf"])
 def test_online_refuses_an_infinite_value_while_following(which):
     online = jm.Online("TylerB", 0.001, v_max=[V_MAX], a_max=[A_MAX])
@@ -382,8 +378,6 @@ def test_online_refuses_an_infinite_value_while_following(which):
         online.update(**args)
 
 
-@pytest.mark.xfail(strict=True, reason="the core's Online::new checks each axis's limits as a "
-                   "one-axis problem, whose axis 0 its error keeps")
 def test_online_names_the_axis_of_a_bad_limit():
     with pytest.raises(jm.JmError) as e:
         jm.Online("TylerB", 0.001, v_max=[V_MAX, V_MAX], a_max=[A_MAX, -1.0])

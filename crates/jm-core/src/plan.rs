@@ -503,9 +503,9 @@ impl Online {
                 Entry::Posicast
             };
             let checks = crate::problem::Checks::new(entry, profile, dt, 0.);
-            if let Some(e) = checks.first_fault(Timing::Fastest, std::slice::from_ref(&m)) {
-                return Err(if i > 0 { e.on_axis(i) } else { e });
-            }
+            // Axis i's checks, which name it (as a request's later axes'
+            // do), after the count's.
+            checks.axis(i, &m)?;
             axes.push(Reference::new(c, dt).map_err(|e| e.on_axis(i))?);
         }
         let mut lim = [Limits {
@@ -577,7 +577,8 @@ impl Online {
             .fold(0., f64::max)
     }
 
-    /// The time on the current plan of the last command.
+    /// The time on the current plan of the last command (0 before the
+    /// first update).
     ///
     /// ```
     /// use jm_core::plan::{Limits, Online, State};
@@ -589,6 +590,9 @@ impl Online {
     /// ```
     #[must_use]
     pub fn time(&self) -> f64 {
+        if !self.planned {
+            return 0.;
+        }
         let start = self
             .axes
             .iter()
@@ -654,8 +658,11 @@ impl Online {
         if !self.planned {
             return (false, false);
         }
-        let close =
-            |x: f64, y: f64, floor: f64| (x - y).abs() <= ON_PLAN_TOL * (x.abs() + y.abs()) + floor;
+        // A value that is not finite is on no plan (the re-plan's checks
+        // then say what is wrong with it).
+        let close = |x: f64, y: f64, floor: f64| {
+            x.is_finite() && (x - y).abs() <= ON_PLAN_TOL * (x.abs() + y.abs()) + floor
+        };
         let near = |a: State, b: State, l: &Limits| {
             let (vs, as_) = (l.v_max * self.dt, l.a_max * self.dt);
             close(a.p, b.p, 1e-12 * vs)
@@ -709,9 +716,20 @@ impl Online {
         for i in 0..n {
             let (r, l) = (&self.axes[i], self.limits[i]);
             let c = starts[i].flushed();
-            // A target's acceleration that is not a number is its own
-            // fault (AfTooBig), not its velocity's a step on.
+            // The target as given first: its velocity and acceleration
+            // are its own faults, not those of the target a step on.
             let goal = target[i];
+            let af_ok = if self.profile.accelerated_frame() {
+                goal.a.abs() < l.a_max
+            } else {
+                goal.a.abs() <= l.a_max
+            };
+            if !(goal.v.abs() <= l.v_max) {
+                return Err(Error::of(ErrorKind::VfTooBig, Field::Vf, goal.v).on_axis(i));
+            }
+            if !af_ok {
+                return Err(Error::of(ErrorKind::AfTooBig, Field::Af, goal.a).on_axis(i));
+            }
             let a_ok = if goal.a.is_finite() { goal.a } else { 0. };
             let mut g = State { a: a_ok, ..goal }.moved(dt + r.lead);
             g.p -= 0.5 * a_ok * r.var;
