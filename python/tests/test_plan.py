@@ -225,19 +225,20 @@ def run(online, targets, cycles, p0):
 def test_online_loop_follows_jumping_targets_smoothly():
     """1 kHz, TylerB, one axis; the target jumps three times, each while
     the axis accelerates. The commands keep the acceleration continuous:
-    the per-cycle change is bounded by 1 % of a_max. The plans here last
-    seconds and their jerk is below 0.2 units/s^3 (the first, a fresh
-    1-unit TylerB step, peaks there: 2e-4 per cycle), so 2e-3 leaves ten
-    times that; a plan restarting at the memo's zero acceleration would
-    jump by |a| at the replan, asserted here to be at least 0.1 a_max, ten
-    times the bound."""
+    the per-cycle change is bounded by 5 % of a_max. The jerkiest plan
+    here is the last, 2.8 s from a state accelerating away, whose shortest
+    region lasts about 0.13 s: TylerB's jerk over a region t1 at mean
+    acceleration a1 peaks at 2 pi a1 / t1, about 5 units/s^3, 5e-3 a cycle,
+    so 1e-2 leaves twice that; a plan restarting at the memo's zero
+    acceleration would jump by |a| at the replan, asserted here to be at
+    least 0.5 a_max, ten times the bound."""
     dt = 0.001
     online = jm.Online("TylerB", dt, v_max=[V_MAX], a_max=[A_MAX])
     assert online.replans == 0 and online.duration == 0.0 and online.time == 0.0
     targets = {0: [1.0], 1500: [-0.5], 4000: [2.0], 6500: [0.8]}
     cmd, at_jump = run(online, targets, 21000, [0.0])
     p, v, a = cmd[:, 0, 0], cmd[:, 1, 0], cmd[:, 2, 0]
-    bound = 0.01 * A_MAX
+    bound = 0.05 * A_MAX
     for k, (_, _, a_then) in at_jump.items():
         if k:
             assert abs(a_then[0]) >= 10 * bound, k
@@ -264,7 +265,11 @@ def test_online_three_axes_finish_together():
     targets = {0: [1.0, -2.0, 0.0], 2000: [1.0, -1.0, 0.5]}
     cmd, _ = run(online, targets, 20000, [0.0, 0.0, 0.5])
     assert online.replans == 2
-    assert np.abs(np.diff(cmd[:, 2, :], axis=0)).max(axis=0).tolist() <= [0.01 * x for x in a_max]
+    # Continuous acceleration: per cycle at most 5 % of each axis's a_max
+    # (measured: 3.6 %, 1 % and 0.2 %; the re-planned plans' shortest
+    # regions set it, as in the one-axis loop above).
+    steps = np.abs(np.diff(cmd[:, 2, :], axis=0)).max(axis=0)
+    assert (steps <= 0.05 * np.array(a_max)).all(), steps
     assert (np.abs(cmd[:, 1, :]).max(axis=0) <= np.array(v_max) * (1 + 1e-12)).all()
     assert (np.abs(cmd[:, 2, :]).max(axis=0) <= np.array(a_max) * (1 + 1e-12)).all()
     goal = np.array(targets[2000])
