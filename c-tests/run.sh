@@ -125,11 +125,12 @@ alloc_rounds() {
 step alloc-per-round alloc_rounds test_alloc 7
 grep -h "heap blocks" "$build/alloc-per-round.log" | sed 's/^/     /'
 # The online planner: no block for 12,000 cycles of jmOnlineUpdate with
-# their re-plans a round, one block for a jmOnlineNew (freed by
-# jmOnlineFree).
+# their re-plans a round; a jmOnlineNew of two axes takes its blocks once
+# (freed by jmOnlineFree): the planner, its list of axes, and each axis's
+# plan history and impulses, 2 + 2*2.
 step online-update-allocs alloc_rounds test_online_alloc 0
 grep -h "heap blocks" "$build/online-update-allocs.log" | sed 's/^/     /'
-step online-new-allocs alloc_rounds test_online_alloc 1 new
+step online-new-allocs alloc_rounds test_online_alloc 6 new
 grep -h "heap blocks" "$build/online-new-allocs.log" | sed 's/^/     /'
 
 echo "c-tests: $passed passed, $failed failed"

@@ -134,7 +134,9 @@ static void test_update_codes(void)
   CHECK_CODE(update(o, nan, 0., 0., 1., 0., 0.), jmFailed);
   CHECK_CODE(update(o, 0., inf, 0., 1., 0., 0.), jmFailed);
   CHECK_CODE(update(o, 0., 0., nan, 1., 0., 0.), jmFailed);
-  CHECK_CODE(update(o, 0., 0., 1e-101, 1., 0., 0.), jmFailed);
+  /* below the domain's smallest magnitude a value is taken as 0 (a
+     loop's own commands come that close to it) */
+  CHECK_CODE(update(o, 0., 0., 1e-101, 1., 0., 0.), jmNoError);
   /* a state so far outside the limits that its lead-in passes 2^53 steps */
   CHECK_CODE(update(o, 0., 1e50, 0., 1., 0., 0.), jmcPAlocError);
   /* after the errors the planner goes on: the same request, the same

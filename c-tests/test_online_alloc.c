@@ -5,8 +5,9 @@
    round, and continues its plan in between), ending on the round's last
    target. `test_online_alloc N new` also makes and frees one more planner
    each round. run.sh compares valgrind's heap counts for two N:
-   jmOnlineUpdate must take no heap block at all, and jmOnlineNew exactly
-   one (the planner). */
+   jmOnlineUpdate must take no heap block at all, and a jmOnlineNew of two
+   axes six (the planner, its axes, and each axis's plan history and
+   impulses), all freed by jmOnlineFree. */
 #include "jmOnline.h"
 #include "check.h"
 

@@ -116,17 +116,29 @@ static void test_memo_start_is_jmCalcTrajectory(void)
 /* The acceleration the first segment's parabola gives for a smooth
    profile's level start at a0 (jmInclude.h: memo Step 9's fit): a0 plus
    7 a''(0) dt^2/48 to leading order. The lead-in blends a0 to 0 along the
-   falling half of a region of length 2 tau, tau = |a0| v_max/(2 k am^2)
-   rounded up to whole steps (k the peak factor, am the mean acceleration),
-   shortened to the steps in which its mean acceleration a0/k keeps the
-   velocity within v_max; so for TylerB (k = 2, am = a_max/2, a raised
-   cosine) a(t) = a0 (1 + cos(pi t/tau))/2 and a''(0) = -a0 pi^2/(2 tau^2). */
+   falling half of a region of length 2 tau, tau = |a0|/a_max v_max/(8 a_max)
+   rounded up to whole steps, shortened to the steps in which its mean
+   acceleration a0/k (k the peak factor) keeps the velocity within v_max;
+   so for TylerB (k = 2, a raised cosine) a(t) = a0 (1 + cos(pi t/tau))/2
+   and a''(0) = -a0 pi^2/(2 tau^2). */
 static double tyler_b_first_a(double a0_, double v0_, double v_max_, double a_max_, double dt)
 {
-  double am = a_max_ / 2., r = a0_ / 2., room = v_max_ - (r > 0. ? v0_ : -v0_);
-  double steps = ceil(fabs(a0_) * v_max_ / (2. * 2. * am * am) / dt - 1e-9), most = floor(room / (fabs(r) * dt));
+  double r = a0_ / 2., room = v_max_ - (r > 0. ? v0_ : -v0_);
+  double steps = ceil(0.125 * fabs(a0_) / a_max_ * v_max_ / a_max_ / dt - 1e-9), most = floor(room / (fabs(r) * dt));
   double tau = (steps < most ? steps : most) * dt;
   return a0_ - 7. / 48. * a0_ * PI * PI / (2. * tau * tau) * dt * dt;
+}
+
+/* The blend's length tau, as above (the rule is the same for every
+   profile), which bounds the fit's first A: off a0 by at most
+   |a0| (pi dt/tau)^2 (the leading order is 7/48 |a''(0)| dt^2, and
+   |a''(0)| <= pi^2 |a0|/tau^2 for every shape), and off the leading-order
+   prediction by at most |a0| (pi dt/tau)^4 (the next order). */
+static double blend_tau(double a0_, double v0_, double v_max_, double a_max_, double dt)
+{
+  double r = a0_ / 2., room = v_max_ - (r > 0. ? v0_ : -v0_);
+  double steps = ceil(0.125 * fabs(a0_) / a_max_ * v_max_ / a_max_ / dt - 1e-9), most = floor(room / (fabs(r) * dt));
+  return (steps < most ? steps : most) * dt;
 }
 
 /* With a0 != 0 the table starts at (p0, v0, a0) and ends on the target. */
@@ -157,16 +169,18 @@ static void test_start_from_a0(void)
         CHECK(calc != NULL && same_struct(ps, calc) && Tc == T);
         if (calc != NULL) jmFreeTrajectory(&calc);
       } else if (f == jmTylerB) {
-        /* The fit's offset from a0 predicted to leading order; the next
-           order is a'''' dt^4 ~ |a0| (pi/tau)^4 dt^4, below 1e-9 here.
-           (a0 = 0.3 is above a_max: the plan starts there all the same.) */
+        /* The fit's offset from a0 predicted to leading order, within the
+           next order. (a0 = 0.3 is above a_max: the plan starts there all
+           the same.) */
         double want = tyler_b_first_a(a0s[j], 0.05, 0.67, 0.2, dt);
-        CHECK(fabs(ps->pA[0][0] - want) < 1e-9);
-        CHECK(fabs(ps->pA[0][0] - a0s[j]) < 1e-5);
+        double x = PI * dt / blend_tau(a0s[j], 0.05, 0.67, 0.2, dt);
+        CHECK(fabs(ps->pA[0][0] - want) <= fabs(a0s[j]) * x * x * x * x);
+        CHECK(fabs(ps->pA[0][0] - a0s[j]) <= fabs(a0s[j]) * x * x);
       } else {
         /* TylerC (a frame at af = 0 here) and the von Hoerner shapes are
-           level at the start too; their a'' is of the same size. */
-        CHECK(fabs(ps->pA[0][0] - a0s[j]) < 1e-5);
+           level at the start too, within the same bound. */
+        double x = PI * dt / blend_tau(a0s[j], 0.05, 0.67, 0.2, dt);
+        CHECK(fabs(ps->pA[0][0] - a0s[j]) <= fabs(a0s[j]) * x * x);
       }
       /* The end of the last segment is the target (the fitted parabola
          passes through the step's end sample), and so is the
@@ -195,7 +209,9 @@ static void test_start_from_a0(void)
     for (k = 0; k < ps->n_T; k++) {
       if (first_inside < 0 && fabs(ps->pV[0][k]) <= 0.67) first_inside = k;
       if (first_inside >= 0 && fabs(ps->pV[0][k]) > 0.67 * (1. + 1e-12)) stays = 0;
-      if (fabs(ps->pA[0][k]) > 0.2 * (1. + 1e-12)) stays = 0;
+      /* The brake holds exactly a_max; its fitted A, a second difference
+         of positions near 1, is off by the rounding (3e-11 of it here). */
+      if (fabs(ps->pA[0][k]) > 0.2 * (1. + 1e-9)) stays = 0;
     }
     CHECK(first_inside > 0 && stays);
     jmFreeTrajectory(&ps);
@@ -208,7 +224,10 @@ static void test_start_from_a0(void)
     CHECK(ps->slowest[0] + ps->slowest[1] == 1);
     CHECK_CODE(jmEvalTrajectory(ps, T, p, v, a), jmNoError);
     CHECK(fabs(p[0] - 1.) < 1e-12 && fabs(p[1] + 2.) < 1e-12);
-    CHECK(fabs(ps->pA[0][0] - 0.1) < 1e-5 && fabs(ps->pA[1][0] + 0.1) < 1e-5);
+    {
+      double x0 = PI * dt / blend_tau(0.1, 0., 0.67, 0.2, dt), x1 = PI * dt / blend_tau(-0.1, 0.2, 0.67, 0.2, dt);
+      CHECK(fabs(ps->pA[0][0] - 0.1) <= 0.1 * x0 * x0 && fabs(ps->pA[1][0] + 0.1) <= 0.1 * x1 * x1);
+    }
     jmFreeTrajectory(&ps);
   }
   /* jmFastestTime gives jmFastest's T and no struct; jmSpecifyTime at

@@ -94,8 +94,9 @@ enum jmErrorCodes jmOnlineNew(struct jmOnline **pOnline,
    `|vf[i] + af[i]*dt|`, above `v_max[i]` or not a number;
  - `jmcAfBigError`: a target acceleration `|af[i]|` above `a_max[i]`
    (for `jmTylerC`: not below it), or not a number;
- - `jmFailed`: a state or target value that is not finite or outside the
-   numeric domain, or no common time within the limits for the axes;
+ - `jmFailed`: a state or target value that is not finite or above the
+   numeric domain (one below its smallest magnitude, 1e-100, is taken as
+   0), or no common time within the limits for the axes;
  - `jmcKbigFailure`: the fastest-time search found no time within its
    limit (2^30 steps), as for a target that accelerates away until it
    is faster than `v_max`;

@@ -353,9 +353,15 @@ impl Reference {
         if !(cap <= MAX_HISTORY) {
             return Err(Error::of(ErrorKind::TooBig, Field::Period, span));
         }
+        // A long shaper's history is large (up to 2^20 plans): no memory
+        // for it is an error, not an abort.
+        let mut plans = std::collections::VecDeque::new();
+        plans
+            .try_reserve_exact(cap as usize)
+            .map_err(|_| Error::of(ErrorKind::Alloc, Field::Period, span))?;
         Ok(Reference {
             base: (0., 0., 0),
-            plans: std::collections::VecDeque::with_capacity(cap as usize),
+            plans,
             impulses,
             lead,
             var,

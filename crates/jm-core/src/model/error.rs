@@ -884,6 +884,10 @@ impl fmt::Display for Error {
                 f,
                 "a total time of {got} is more segments of dt than a table can count (2147483647)"
             ),
+            K::Alloc if self.field == Field::Period => write!(
+                f,
+                "no memory for the online planner's history of a shaper {got} long"
+            ),
             K::Alloc => write!(
                 f,
                 "no memory for the table's {name} column of {got} segments"
