@@ -355,3 +355,133 @@ fn a_huge_a_max_still_takes_the_coast() {
         check_table(&t, Profile::TylerA, &m).unwrap_or_else(|e| panic!("a_max {a:e}: {e}"));
     }
 }
+
+/// A chase of a target one unit ahead, both moving at 1 (v_max 4), for
+/// profile `p` at a_max over `rows` steps of its optimum, plain (`kind`
+/// 0), with Posicast (1) or with a ZVD shaper (2), whose mode is a tenth
+/// of that optimum: `None` if the shortest feasible multiple of dt is past
+/// twice the largest table built, else the table against the oracle.
+fn check_chase(p: Profile, kind: usize, a_max: f64, rows: f64) -> Option<Result<(), String>> {
+    let t_star = rest_to_rest(p, 1., 3., a_max);
+    let dt = t_star / rows;
+    let mut m = Move::new(0., 1., 4., a_max).velocities(1., 1.);
+    let mode = Mode {
+        period: t_star / 10.,
+        zeta: 0.,
+    };
+    match kind {
+        1 => m = m.posicast(mode.period, mode.zeta),
+        2 => m = m.shaped(Shaper::design(Design::Zvd, mode).unwrap()),
+        _ => {}
+    }
+    // The target moves on from tf: at T it is 1 - 1e-3 ahead of the
+    // coast at 1.
+    let g = Generator::new(p, dt)
+        .target_time(1e-3)
+        .axis(m.clone())
+        .search_rule(SearchRule::Shortest);
+    let t = g.fastest_time().ok()?;
+    if t / dt > 2. * MAX_ROWS {
+        return None;
+    }
+    Some(
+        g.fastest()
+            .map_err(|e| format!("{e:?}"))
+            .and_then(|traj| check_table(&traj, p, &m)),
+    )
+}
+
+/// Fast chases with tiny accelerations: the speed over a step is far above
+/// `a_max dt` (up to 10^20 times it). A taken from the rises' second
+/// difference `d_e - 2 d_h` carried their rounding, an ulp of `|v| dt`,
+/// over `dt²/4`: 4 eps |v|/(a_max dt) of a_max, which passed the oracle's
+/// 1e-6 (Posicast's 1e-3) in 1,355 of these tables, up to 10^4 a_max plain
+/// and 10^10 a_max shaped. Every profile, plain, Posicast and ZVD, a_max
+/// from 1e-2 to 1e-40 over 2 to 10^4 steps: all are built and within the
+/// oracle's bounds.
+#[test]
+fn fast_chases_keep_their_acceleration() {
+    let mut wrong = Vec::new();
+    let mut checked = 0;
+    for p in PROFILES {
+        for kind in 0..3 {
+            for e in 4..=80 {
+                let a_max = 10f64.powf(-f64::from(e) / 2.);
+                for rows in [2., 30., 1e4] {
+                    match check_chase(p, kind, a_max, rows) {
+                        Some(Ok(())) => checked += 1,
+                        Some(Err(s)) => wrong.push(format!(
+                            "{p:?} kind {kind} a_max {a_max:e} rows {rows}: {s}"
+                        )),
+                        None => {}
+                    }
+                }
+            }
+        }
+    }
+    assert!(
+        wrong.is_empty(),
+        "{} wrong:\n{}",
+        wrong.len(),
+        wrong.join("\n")
+    );
+    assert_eq!(checked, 6 * 3 * 77 * 3);
+}
+
+/// The request the C entry point's fuzzer found (jmFastest, jmSvH3, one
+/// axis): a target moving at 0.99997 from 0.99997 at tf = 2^-12, chased
+/// from 0 at 0.99997, v_max 4, a_max 2.3e-12, dt 21. Its table
+/// (96,327 rows) had |A| 1.9e-6 of a_max past a_max at row 23992; now it
+/// is within a_max, and the C table is the Rust one.
+#[test]
+fn the_fuzzed_fast_chase_stays_within_a_max() {
+    let (v, a_max, dt, tf) = (
+        0.999_969_482_421_875,
+        2.302_605_156_878_482_6e-12,
+        21.,
+        1. / 4096.,
+    );
+    let m = Move::new(0., v, 4., a_max).velocities(v, v);
+    let traj = Generator::new(Profile::SvH3, dt)
+        .target_time(tf)
+        .axis(m.clone())
+        .fastest()
+        .unwrap();
+    assert_eq!(traj.n_t(), 96_327);
+    check_table(&traj, Profile::SvH3, &m).unwrap();
+    #[cfg(feature = "capi")]
+    {
+        use jm::ffi::*;
+        let (mut p0, mut v0, mut pf, mut vf, mut af) = ([0.], [v], [v], [v], [0.]);
+        let (mut vm, mut am, mut t) = ([4.], [a_max], 0.);
+        let mut ps = std::ptr::null_mut();
+        // SAFETY: one-element arrays for nAxes = 1; valid out-pointers.
+        let s = unsafe {
+            jmCalcTrajectory(
+                ModeArg(jmCalc::jmFastest as i32),
+                FunctArg(jmFunct::jmSvH3 as i32),
+                dt,
+                1,
+                p0.as_mut_ptr(),
+                v0.as_mut_ptr(),
+                pf.as_mut_ptr(),
+                vf.as_mut_ptr(),
+                af.as_mut_ptr(),
+                tf,
+                vm.as_mut_ptr(),
+                am.as_mut_ptr(),
+                &mut t,
+                &mut ps,
+            )
+        };
+        assert_eq!(s.0, 0);
+        // SAFETY: the table the call just returned, n_T rows a column.
+        let a = unsafe {
+            let st = &*ps;
+            std::slice::from_raw_parts(st.pA[0], usize::try_from(st.n_T).unwrap()).to_vec()
+        };
+        // SAFETY: the library's own table, freed once.
+        assert_eq!(unsafe { jmFreeTrajectory(&mut ps) }.0, 0);
+        assert_eq!(a, traj.axes()[0].accelerations());
+    }
+}

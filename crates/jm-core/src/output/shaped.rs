@@ -9,7 +9,7 @@
 use crate::error::{Error, ErrorKind};
 use crate::posicast::{Problem, Shaping};
 use crate::solve::Solution;
-use crate::table::{fit, Columns, Ends, Grid, Sampler, TableRef};
+use crate::table::{fit, plain_bends_suffice, Columns, Ends, Grid, Sampler, TableRef};
 
 /// The inner move's infeasibility as the output's: no trajectory takes
 /// the output time `t_total` (the inner time is the solver's business).
@@ -26,12 +26,28 @@ fn at(t_total: f64) -> impl Fn(Error) -> Error {
 /// One Posicast axis's solved inner trajectory, tabulated at `dt/4`, and
 /// the weights to convolve it with: what its sampler
 /// ([`PosicastInner::sampler`]) reads.
+///
+/// Where the inner motion is fast beside its acceleration over a quarter
+/// step (past [`plain_bends_suffice`]), the table is the inner trajectory
+/// seen from a frame moving at its start velocity `u`
+/// ([`Solution::seen_from`]): `q(s) - u (s - t_before)`, the same piecewise
+/// parabolas less a line, which the sampler adds back. Its `V` column is
+/// then the inner velocity's change, rounded to an ulp of that change and
+/// not of the speed: the velocity steps between one segment's end and the
+/// next segment's `V` that rounding leaves in a table are what the
+/// output's second differences see, and there an ulp of the speed is a
+/// visible part of `a_max dt`. Every other table is the inner
+/// trajectory's own, as in the memo.
 #[derive(Debug, Clone)]
 pub(crate) struct PosicastInner {
     /// The inner solution (its header values go to the output).
     pub inner: Solution,
     /// The inner trajectory's acceleration past its end (the target's).
     after_end_accel: f64,
+    /// The velocity `u` of the frame the table is in, if it moves.
+    frame: Option<f64>,
+    /// The inner trajectory in that frame (the inner one if none).
+    seen: Solution,
     cols: Columns,
     t_first: f64,
     dtp: f64,
@@ -51,10 +67,14 @@ impl PosicastInner {
         // Tq is a whole multiple of dt, so of dtp; the rounding only absorbs
         // the floating-point error of the subtraction.
         let n_q = (tq / dtp).round() as usize;
-        let cols = fit(n_q, 0., dtp, &inner)?;
+        let frame = (!plain_bends_suffice(inner.speed_per_accel(), dtp)).then_some(inner.v0);
+        let seen = frame.map_or(inner, |u| inner.seen_from(u));
+        let cols = fit(n_q, 0., dtp, &seen)?;
         Ok(PosicastInner {
             inner,
             after_end_accel: problem.after_end_accel(),
+            frame,
+            seen,
             cols,
             t_first: t_before,
             dtp,
@@ -63,7 +83,9 @@ impl PosicastInner {
         })
     }
 
-    /// The inner table, in the output's time frame (`t_first = t_before`).
+    /// The inner table, in the output's time frame (`t_first = t_before`),
+    /// seen from the frame moving at `u` if there is one (its start and end
+    /// velocities and its end position too).
     pub(crate) fn inner_table(&self) -> TableRef<'_> {
         TableRef::new(
             Grid {
@@ -71,9 +93,9 @@ impl PosicastInner {
                 dt: self.dtp,
             },
             Ends {
-                v0: self.inner.v0,
-                pf: self.inner.pfp,
-                vf: self.inner.vfp,
+                v0: self.seen.v0,
+                pf: self.seen.pfp,
+                vf: self.seen.vfp,
                 af: self.after_end_accel,
             },
             &self.cols.p,
@@ -87,27 +109,55 @@ impl PosicastInner {
     pub(crate) fn sampler(&self) -> PosicastSampler<'_> {
         PosicastSampler {
             q: self.inner_table(),
+            frame: self.frame.map(|u| (u, self.t_first)),
             weights: self.weights,
             quarter: self.quarter,
+            speed_per_accel: self.inner.speed_per_accel(),
         }
     }
 }
 
-/// The Posicast output `A*q(t + P/4) + B*q(t - P/4)` as a table sampler.
+/// The Posicast output `A*q(t + P/4) + B*q(t - P/4)` as a table sampler,
+/// `q` read from the inner table (plus its frame's line, if it moves).
 pub(crate) struct PosicastSampler<'a> {
+    /// The inner table, in the frame moving at `frame.0` if there is one.
     q: TableRef<'a>,
+    /// That frame's velocity `u` and the time it starts from: `q(s)` is
+    /// the table's position plus `u (s - t_before)`.
+    frame: Option<(f64, f64)>,
     weights: (f64, f64),
     quarter: f64,
+    /// The inner solution's.
+    speed_per_accel: f64,
 }
 
 impl Sampler for PosicastSampler<'_> {
     fn position(&self, t: f64) -> f64 {
         let (a, b) = self.weights;
-        a * self.q.eval(t + self.quarter).p + b * self.q.eval(t - self.quarter).p
+        let q = |s: f64| match self.frame {
+            None => self.q.eval(s).p,
+            Some((u, t0)) => self.q.eval(s).p + u * (s - t0),
+        };
+        a * q(t + self.quarter) + b * q(t - self.quarter)
     }
     fn rise(&self, t: f64, tau: f64) -> f64 {
         let (a, b) = self.weights;
-        a * self.q.rise(t + self.quarter, tau) + b * self.q.rise(t - self.quarter, tau)
+        let q = |s: f64| match self.frame {
+            None => self.q.rise(s, tau),
+            Some((u, _)) => self.q.rise(s, tau) + u * tau,
+        };
+        a * q(t + self.quarter) + b * q(t - self.quarter)
+    }
+    fn rise_in_frame(&self, t: f64, tau: f64, v: f64) -> f64 {
+        let (a, b) = self.weights;
+        // A table in a frame moving at u is seen from the one moving at v
+        // by taking off v - u.
+        let w = self.frame.map_or(v, |(u, _)| v - u);
+        let q = |s: f64| self.q.rise_in_frame(s, tau, w);
+        a * q(t + self.quarter) + b * q(t - self.quarter)
+    }
+    fn speed_per_accel(&self) -> f64 {
+        self.speed_per_accel
     }
 }
 
@@ -163,18 +213,19 @@ impl ShaperSampler {
         }
     }
 
-    /// `q(u + tau) - q(u)`, from rises, never by differencing positions.
-    fn q_rise(&self, u: f64, tau: f64) -> f64 {
+    /// `q(u + tau) - q(u)` of the inner solution `inner` (this sampler's,
+    /// or it seen from a moving frame, [`Solution::seen_from`]), from
+    /// rises, never by differencing positions.
+    fn q_rise(&self, inner: &Solution, u: f64, tau: f64) -> f64 {
         // Past the end: vfp*(d2 - d1) + af*(d2² - d1²)/2.
-        let tail =
-            |d1: f64, d2: f64| self.inner.vfp * (d2 - d1) + 0.5 * self.af * (d2 - d1) * (d2 + d1);
+        let tail = |d1: f64, d2: f64| inner.vfp * (d2 - d1) + 0.5 * self.af * (d2 - d1) * (d2 + d1);
         if u + tau <= self.end {
-            self.inner.rise(u - self.lead, tau)
+            inner.rise(u - self.lead, tau)
         } else if u >= self.end {
             tail(u - self.end, u + tau - self.end)
         } else {
             let inside = self.end - u;
-            self.inner.rise(u - self.lead, inside) + tail(0., tau - inside)
+            inner.rise(u - self.lead, inside) + tail(0., tau - inside)
         }
     }
 }
@@ -186,7 +237,18 @@ impl Sampler for ShaperSampler {
     fn rise(&self, t: f64, tau: f64) -> f64 {
         self.reads
             .iter()
-            .map(|(a, off)| a * self.q_rise(t + off, tau))
+            .map(|(a, off)| a * self.q_rise(&self.inner, t + off, tau))
             .sum()
+    }
+    fn rise_in_frame(&self, t: f64, tau: f64, v: f64) -> f64 {
+        let inner = self.inner.seen_from(v);
+        self.reads
+            .iter()
+            .map(|(a, off)| a * self.q_rise(&inner, t + off, tau))
+            .sum()
+    }
+    /// The inner solution's (its tail past the end moves at its `vfp`).
+    fn speed_per_accel(&self) -> f64 {
+        self.inner.speed_per_accel()
     }
 }

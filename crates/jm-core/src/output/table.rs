@@ -97,6 +97,18 @@ pub(crate) trait Sampler {
     fn position(&self, t: f64) -> f64;
     /// `p(t + tau) - p(t)`, accurate relative to itself.
     fn rise(&self, t: f64, tau: f64) -> f64;
+    /// The rise seen from a frame moving at `v`: `p(t + tau) - p(t) - v*tau`
+    /// (a weighted sum of reads may take `v*tau` off each read, its
+    /// weights summing to 1 only to rounding: the second differences of
+    /// [`bend`] are the same). Each piece of the motion subtracts `v` from
+    /// its own velocity before multiplying by its length, so with `v` near
+    /// the motion's velocity the result is small and keeps the digits that
+    /// rounding a rise of about `v*tau` would lose.
+    fn rise_in_frame(&self, t: f64, tau: f64, v: f64) -> f64;
+    /// The largest speed in the motion's formulas over its largest
+    /// acceleration: a time, against which [`plain_bends_suffice`] judges
+    /// whether the rises' own second differences are precise.
+    fn speed_per_accel(&self) -> f64;
     /// Fits the rows of [`fit_into`]; by default each row is sampled
     /// directly ([`fit_rows`]).
     fn fill(&self, t_first: f64, dt: f64, p: &mut [f64], v: &mut [f64], a: &mut [f64]) {
@@ -104,15 +116,48 @@ pub(crate) trait Sampler {
     }
 }
 
-/// One row's entry from its position and its rises to the half step
-/// (`d_h`) and to the end (`d_e`): the parabola through the three samples.
+/// One row's entry from its position, its rises to the half step (`d_h`)
+/// and to the end (`d_e`), and its second difference `bend`
+/// (`p_e - 2 p_h + p_s`): the parabola through the three samples, with
+/// `A = 4 bend/dt²`. The bend is `d_e - 2 d_h` where that is precise
+/// ([`plain_bends_suffice`]), else from rises in a moving frame ([`bend`]).
 #[inline(always)]
-pub(crate) fn entry(p: f64, d_h: f64, d_e: f64, dt: f64) -> (f64, f64, f64) {
-    (
-        p,
-        (4. * d_h - d_e) * (1. / dt),
-        (d_e - 2. * d_h) * (4. / (dt * dt)),
-    )
+pub(crate) fn entry(p: f64, d_h: f64, d_e: f64, bend: f64, dt: f64) -> (f64, f64, f64) {
+    (p, (4. * d_h - d_e) * (1. / dt), bend * (4. / (dt * dt)))
+}
+
+/// The second difference `p(t + dt) - 2 p(t + dt/2) + p(t)` of a step from
+/// the sampler's rises in a frame moving at `v`
+/// ([`Sampler::rise_in_frame`]): a motion linear in time has none, so any
+/// `v` gives it in exact arithmetic, and a `v` near the step's velocity
+/// keeps its rounding to that of the velocity's change over the motion,
+/// not of the velocity itself.
+///
+/// In exact arithmetic it is `(dt²/4)` times the mean of the acceleration
+/// over the step weighted by the tent `min(s, dt - s)`, so the fit's `A`
+/// never exceeds the largest `|a|` of its step.
+#[inline(always)]
+pub(crate) fn bend<S: Sampler + ?Sized>(s: &S, t: f64, dt: f64, v: f64) -> f64 {
+    s.rise_in_frame(t, dt, v) - 2. * s.rise_in_frame(t, 0.5 * dt, v)
+}
+
+/// The most a table's `A` may carry of the rises' rounding, relative to the
+/// motion's peak acceleration, for `d_e - 2 d_h` to be its second
+/// difference.
+const PLAIN_BEND_TOL: f64 = 1e-8;
+
+/// Whether the rises' own second difference `d_e - 2 d_h` is precise enough
+/// for a table of step `dt` whose motion has the given
+/// [`Sampler::speed_per_accel`] `k`. Each rise is of a speed times a step
+/// at most and rounds by a few (4) ulps of that, so `d_e - 2 d_h` by 8 ulps
+/// of `speed dt`, and `A = 4 (d_e - 2 d_h)/dt²` by `32 eps k/dt` of the
+/// peak acceleration: within [`PLAIN_BEND_TOL`] of it the plain difference
+/// is kept (the memo's formula, bit for bit); past it (a fast motion
+/// beside a tiny `a_max dt`) the rises' rounding would be a visible part
+/// of `a_max`, and the bend is taken in a frame moving with the step.
+#[inline(always)]
+pub(crate) fn plain_bends_suffice(k: f64, dt: f64) -> bool {
+    !(32. * f64::EPSILON * k > PLAIN_BEND_TOL * dt)
 }
 
 /// Rows `rows` of [`fit_into`], each sampled directly.
@@ -126,9 +171,19 @@ pub(crate) fn fit_rows<S: Sampler + ?Sized>(
     a: &mut [f64],
 ) {
     let half = dt / 2.;
+    let plain = plain_bends_suffice(s.speed_per_accel(), dt);
     for j in rows {
         let t = t_first + (2 * j) as f64 * half;
-        (p[j], v[j], a[j]) = entry(s.position(t), s.rise(t, half), s.rise(t, dt), dt);
+        let (d_h, d_e) = (s.rise(t, half), s.rise(t, dt));
+        let b = if plain {
+            d_e - 2. * d_h
+        } else {
+            // The step's mean velocity is the frame of its second
+            // difference (none if it is not finite: then neither is V).
+            let mean = d_e / dt;
+            bend(s, t, dt, if mean.is_finite() { mean } else { 0. })
+        };
+        (p[j], v[j], a[j]) = entry(s.position(t), d_h, d_e, b, dt);
     }
 }
 
@@ -149,8 +204,11 @@ pub(crate) fn column(n: usize, which: Field) -> Result<Vec<f64>, Error> {
 /// of each step is the memo's, `V = (-3 p_s + 4 p_h - p_e)/dt` and
 /// `A = (4 p_s - 8 p_h + 4 p_e)/dt²`, written with the rises
 /// `d_h = p_h - p_s` and `d_e = p_e - p_s` from the sampler:
-/// `V = (4 d_h - d_e)/dt`, `A = 4 (d_e - 2 d_h)/dt²`. `P` is the sampled
-/// position itself, as before.
+/// `V = (4 d_h - d_e)/dt`, and `A = 4 (d_e - 2 d_h)/dt²`, the second
+/// difference `d_e - 2 d_h` taken from rises in a frame moving with the
+/// step ([`bend`]) where the rises' own rounding would be a visible part
+/// of `A` ([`plain_bends_suffice`]). `P` is the sampled position itself, as
+/// before.
 pub(crate) fn fit_into(
     t_first: f64,
     dt: f64,
@@ -334,6 +392,15 @@ impl<'a> TableRef<'a> {
     /// ```
     #[must_use]
     pub fn rise(&self, t: f64, tau: f64) -> f64 {
+        // `x - 0.` is `x`: the rise itself, bit for bit.
+        self.rise_in_frame(t, tau, 0.)
+    }
+
+    /// [`TableRef::rise`] seen from a frame moving at `u`: `p(t + tau) -
+    /// p(t) - u*tau`, each piece's velocity less `u` before it is
+    /// multiplied by the piece's length (see the table samplers'
+    /// `rise_in_frame`).
+    pub(crate) fn rise_in_frame(&self, t: f64, tau: f64, u: f64) -> f64 {
         let end = t + tau;
         let n = self.p.len() as i64;
         let jf = ((t - self.t_first) / self.dt).floor();
@@ -357,14 +424,14 @@ impl<'a> TableRef<'a> {
             let b = end.min(seg_end).max(a);
             let l = b - a;
             sum += if j < 0 {
-                self.v0 * l
+                (self.v0 - u) * l
             } else if j >= n {
                 let t_end = self.t_first + n as f64 * self.dt;
-                l * (self.vf + self.af * (0.5 * (a + b) - t_end))
+                l * ((self.vf - u) + self.af * (0.5 * (a + b) - t_end))
             } else {
                 let k = j as usize;
                 let x0 = self.t_first + j as f64 * self.dt;
-                l * (self.v[k] + self.a[k] * (0.5 * (a + b) - x0))
+                l * ((self.v[k] - u) + self.a[k] * (0.5 * (a + b) - x0))
             };
             a = b;
             if a >= end || j >= n {
@@ -541,6 +608,12 @@ mod tests {
         }
         fn rise(&self, t: f64, tau: f64) -> f64 {
             (self.0)(t + tau) - (self.0)(t)
+        }
+        fn rise_in_frame(&self, t: f64, tau: f64, v: f64) -> f64 {
+            self.rise(t, tau) - v * tau
+        }
+        fn speed_per_accel(&self) -> f64 {
+            1.
         }
     }
 
