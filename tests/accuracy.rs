@@ -452,29 +452,8 @@ fn the_fuzzed_fast_chase_stays_within_a_max() {
     #[cfg(feature = "capi")]
     {
         use jm::ffi::*;
-        let (mut p0, mut v0, mut pf, mut vf, mut af) = ([0.], [v], [v], [v], [0.]);
-        let (mut vm, mut am, mut t) = ([4.], [a_max], 0.);
-        let mut ps = std::ptr::null_mut();
-        // SAFETY: one-element arrays for nAxes = 1; valid out-pointers.
-        let s = unsafe {
-            jmCalcTrajectory(
-                ModeArg(jmCalc::jmFastest as i32),
-                FunctArg(jmFunct::jmSvH3 as i32),
-                dt,
-                1,
-                p0.as_mut_ptr(),
-                v0.as_mut_ptr(),
-                pf.as_mut_ptr(),
-                vf.as_mut_ptr(),
-                af.as_mut_ptr(),
-                tf,
-                vm.as_mut_ptr(),
-                am.as_mut_ptr(),
-                &mut t,
-                &mut ps,
-            )
-        };
-        assert_eq!(s.0, 0);
+        let (s, mut ps, _) = common::c_calc_one(jmCalc::jmFastest, jmFunct::jmSvH3, &m, dt, tf, 0.);
+        assert_eq!(s, 0);
         // SAFETY: the table the call just returned, n_T rows a column.
         let a = unsafe {
             let st = &*ps;

@@ -99,6 +99,23 @@ pub fn jm_with_stdin(args: &[&str], stdin: &str) -> std::process::Output {
 /// axis `m` and total time `t`: the status and the struct (feature "capi").
 #[cfg(feature = "capi")]
 pub fn c_specify_time_tyler_a(m: Move, dt: f64, t: f64) -> (i32, *mut jm::ffi::jmPS) {
+    use jm::ffi::{jmCalc, jmFunct};
+    let (s, ps, _) = c_calc_one(jmCalc::jmSpecifyTime, jmFunct::jmTylerA, &m, dt, 0., t);
+    (s, ps)
+}
+
+/// `jmCalcTrajectory(mode, funct, dt, 1, …)` for one axis `m`, target time
+/// `tf` and (for jmSpecifyTime) total time `t`: the status, the struct and
+/// the time it gave (feature "capi").
+#[cfg(feature = "capi")]
+pub fn c_calc_one(
+    mode: jm::ffi::jmCalc,
+    funct: jm::ffi::jmFunct,
+    m: &Move,
+    dt: f64,
+    tf: f64,
+    t: f64,
+) -> (i32, *mut jm::ffi::jmPS, f64) {
     use jm::ffi::*;
     let (mut p0, mut v0, mut pf, mut vf, mut af) = ([m.p0], [m.v0], [m.pf], [m.vf], [m.af]);
     let (mut vm, mut am, mut t) = ([m.v_max], [m.a_max], t);
@@ -106,8 +123,8 @@ pub fn c_specify_time_tyler_a(m: Move, dt: f64, t: f64) -> (i32, *mut jm::ffi::j
     // SAFETY: one-element arrays for nAxes = 1; valid out-pointers.
     let s = unsafe {
         jmCalcTrajectory(
-            ModeArg(jmCalc::jmSpecifyTime as i32),
-            FunctArg(jmFunct::jmTylerA as i32),
+            ModeArg(mode as i32),
+            FunctArg(funct as i32),
             dt,
             1,
             p0.as_mut_ptr(),
@@ -115,12 +132,12 @@ pub fn c_specify_time_tyler_a(m: Move, dt: f64, t: f64) -> (i32, *mut jm::ffi::j
             pf.as_mut_ptr(),
             vf.as_mut_ptr(),
             af.as_mut_ptr(),
-            0.,
+            tf,
             vm.as_mut_ptr(),
             am.as_mut_ptr(),
             &mut t,
             &mut ps,
         )
     };
-    (s.0, ps)
+    (s.0, ps, t)
 }

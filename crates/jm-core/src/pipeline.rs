@@ -152,25 +152,22 @@ pub(crate) fn main_time(lead: &Lead, t_total: f64, dt: f64) -> Option<f64> {
     (k >= 1.).then_some(k * dt)
 }
 
-/// A plain axis planned at `t_total`: with its lead-in, if it has one.
-pub(crate) fn axis_plan(
+/// A plain axis planned at `t_total`, after its lead-in ([`lead_of`]) if it
+/// has one.
+pub(crate) fn plan_with(
     profile: Profile,
     dt: f64,
     tf: f64,
     m: &Move,
+    lead: Option<&Lead>,
     t_total: f64,
 ) -> Result<AxisPlan, Error> {
-    match lead_of(profile, dt, m)? {
+    match lead {
         None => Solution::solve(profile, m, tf, t_total).map(AxisPlan::plain),
         Some(lead) => {
-            let main = main_time(&lead, t_total, dt).ok_or(Error::infeasible(t_total))?;
-            AxisPlan::with_lead(profile, m, tf, lead, main).map_err(|e| {
-                if e.is_infeasible() {
-                    Error::infeasible(t_total)
-                } else {
-                    e
-                }
-            })
+            let main = main_time(lead, t_total, dt).ok_or(Error::infeasible(t_total))?;
+            AxisPlan::with_lead(profile, m, tf, *lead, main)
+                .map_err(crate::state::infeasible_at(t_total))
         }
     }
 }
@@ -508,7 +505,7 @@ impl Spec<'_> {
     fn motion(&self, i: usize, t_total: f64) -> Result<Motion, Error> {
         let (m, dt, profile) = (&self.axes[i], self.dt, self.profile);
         shaper_in_domain(self.shaper(i))?;
-        lead_of(profile, dt, m)?;
+        let lead = lead_of(profile, dt, m)?;
         Ok(match (self.shaper(i), m.cancelled_mode()) {
             (Some(shaper), _) => Motion::Shaped(Convolved::shaper(
                 &Shaping::new(profile, m, shaper, self.tf, dt),
@@ -518,7 +515,9 @@ impl Spec<'_> {
                 &problem(profile, dt, self.tf, m, pc),
                 t_total,
             )?),
-            (None, None) => Motion::Plan(axis_plan(profile, dt, self.tf, m, t_total)?),
+            (None, None) => {
+                Motion::Plan(plan_with(profile, dt, self.tf, m, lead.as_ref(), t_total)?)
+            }
         })
     }
 
@@ -538,21 +537,14 @@ impl Spec<'_> {
         let mut t_fast: f64 = 0.;
         for (i, m) in self.axes.iter().enumerate() {
             let lead = lead_of(profile, dt, m).map_err(|e| e.on_axis(i))?;
-            let t = match lead {
+            let t = match &lead {
                 None => {
                     crate::profile::per_profile!(profile, plain_fastest(dt, self.tf, self.rule, m))
                 }
-                Some(lead) => {
-                    let (q, tf2) = lead.rest(m, self.tf);
-                    let t = crate::profile::per_profile!(
-                        profile,
-                        plain_fastest(dt, tf2, self.rule, &q)
-                    );
-                    leads[i] = Some(lead);
-                    t.map(|t| (lead.steps() + (t / dt).round()) * dt)
-                }
+                Some(lead) => lead_fastest((profile, dt, self.tf, self.rule), m, lead),
             }
             .map_err(|e| e.on_axis(i))?;
+            leads[i] = lead;
             t_fast = t_fast.max(t);
         }
         let mut last = Error::infeasible(t_fast);
@@ -560,17 +552,7 @@ impl Spec<'_> {
             let t_total = t_fast + k as f64 * dt;
             let mut all = true;
             for (i, m) in self.axes.iter().enumerate() {
-                let plan = match &leads[i] {
-                    None => Solution::solve(profile, m, self.tf, t_total).map(AxisPlan::plain),
-                    Some(lead) => match main_time(lead, t_total, dt) {
-                        Some(t) => {
-                            let (q, tf2) = lead.rest(m, self.tf);
-                            Solution::solve(profile, &q, tf2, t)
-                                .map(|main| AxisPlan::after(*lead, main, (m.p0, m.v0)))
-                        }
-                        None => Err(Error::infeasible(t_total)),
-                    },
-                };
+                let plan = plan_with(profile, dt, self.tf, m, leads[i].as_ref(), t_total);
                 match plan {
                     Ok(p) => out[i] = Some(p),
                     Err(e) if e.is_infeasible() => {
@@ -611,8 +593,8 @@ impl Spec<'_> {
     ) -> Result<(Solution, (f64, f64)), Error> {
         let (m, dt) = (&self.axes[i], self.dt);
         shaper_in_domain(self.shaper(i))?;
-        if m.has_state() && lead_of(self.profile, dt, m)?.is_some() {
-            let plan = axis_plan(self.profile, dt, self.tf, m, t_total)?;
+        if let Some(lead) = lead_of(self.profile, dt, m)? {
+            let plan = plan_with(self.profile, dt, self.tf, m, Some(&lead), t_total)?;
             let [p, v, a] = sink.columns(n).map_err(|c| c.error(n))?;
             fit_into(0., dt, &plan, p, v, a);
             let s = plan.main;

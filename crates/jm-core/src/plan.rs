@@ -319,10 +319,12 @@ struct Reference {
     plans: std::collections::VecDeque<(u64, AxisPlan)>,
     /// The impulses `(t_i, w_i)` (a single `(0, 1)` for a plain axis).
     impulses: Vec<(f64, f64)>,
-    /// The centroid `L`, the spread `Var` and the gain `sum |w_i|`.
+    /// The centroid `L`, the spread `Var`, the gain `sum |w_i|`, and the
+    /// last impulse's time (how far back the command reads).
     lead: f64,
     var: f64,
     gain: f64,
+    span: f64,
 }
 
 impl Reference {
@@ -366,6 +368,7 @@ impl Reference {
             lead,
             var,
             gain,
+            span,
         })
     }
 
@@ -419,8 +422,7 @@ impl Reference {
 
     /// Drops the plans that no read from step `k` on needs.
     fn prune(&mut self, k: u64, dt: f64) {
-        let span = self.impulses.iter().map(|(t, _)| *t).fold(0., f64::max);
-        while self.plans.len() >= 2 && self.at_or_after(k, span, dt) {
+        while self.plans.len() >= 2 && self.at_or_after(k, self.span, dt) {
             self.plans.pop_front();
         }
     }

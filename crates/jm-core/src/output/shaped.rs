@@ -6,22 +6,11 @@
 //! Layer 3 (the output): uses the solver's [`crate::posicast`] problem and
 //! [`crate::table`].
 
-use crate::error::{Error, ErrorKind};
+use crate::error::Error;
 use crate::posicast::{Problem, Shaping};
 use crate::solve::Solution;
+use crate::state::infeasible_at;
 use crate::table::{fit, plain_bends_suffice, Columns, Ends, Grid, Sampler, TableRef};
-
-/// The inner move's infeasibility as the output's: no trajectory takes
-/// the output time `t_total` (the inner time is the solver's business).
-fn at(t_total: f64) -> impl Fn(Error) -> Error {
-    move |e| {
-        if e.kind() == ErrorKind::Infeasible {
-            Error::infeasible(t_total)
-        } else {
-            e
-        }
-    }
-}
 
 /// One Posicast axis's solved inner trajectory, tabulated at `dt/4`, and
 /// the weights to convolve it with: what its sampler
@@ -59,7 +48,7 @@ impl PosicastInner {
     /// Builds the inner trajectory for output time `T` (Steps 23–25).
     pub(crate) fn new(problem: &Problem<'_>, t_total: f64) -> Result<PosicastInner, Error> {
         let (q, tq, t_before) = problem.inner_move(t_total)?;
-        let inner = Solution::solve(problem.profile, &q, 0., tq).map_err(at(t_total))?;
+        let inner = Solution::solve(problem.profile, &q, 0., tq).map_err(infeasible_at(t_total))?;
         if !problem.reads_within_limit(&q, t_before) {
             return Err(Error::infeasible(t_total));
         }
@@ -182,7 +171,7 @@ impl ShaperSampler {
     /// Solves the inner move for output time `T`.
     pub(crate) fn new(s: &Shaping<'_>, t_total: f64) -> Result<ShaperSampler, Error> {
         let (q, tq) = s.inner_move(t_total).ok_or(Error::infeasible(t_total))?;
-        let inner = Solution::solve(s.profile, &q, 0., tq).map_err(at(t_total))?;
+        let inner = Solution::solve(s.profile, &q, 0., tq).map_err(infeasible_at(t_total))?;
         if !s.reads_within_limit(&q) {
             return Err(Error::infeasible(t_total));
         }

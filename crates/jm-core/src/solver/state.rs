@@ -442,7 +442,8 @@ impl AxisPlan {
         }
     }
 
-    /// The lead-in and then the memo's plan of `main_steps` steps (solved).
+    /// The lead-in and then the memo's plan of the move after it, solved
+    /// for `main_time`.
     pub(crate) fn with_lead(
         profile: Profile,
         mv: &Move,
@@ -457,16 +458,6 @@ impl AxisPlan {
             main,
             start: (mv.p0, mv.v0),
         })
-    }
-
-    /// The lead-in and the memo's plan `main` already solved for the move
-    /// after it; `start` is the state's `(p0, v0)`.
-    pub(crate) fn after(lead: Lead, main: Solution, start: (f64, f64)) -> AxisPlan {
-        AxisPlan {
-            lead: Some(lead),
-            main,
-            start,
-        }
     }
 
     /// The lead-in's length.
@@ -563,8 +554,7 @@ impl Convolved {
         t_total: f64,
     ) -> Result<Convolved, Error> {
         let (q, tq, t_before) = problem.inner_move(t_total)?;
-        let inner =
-            Solution::solve(problem.profile, &q, 0., tq).map_err(|e| at_total(e, t_total))?;
+        let inner = Solution::solve(problem.profile, &q, 0., tq).map_err(infeasible_at(t_total))?;
         if !problem.reads_within_limit(&q, t_before) {
             return Err(Error::infeasible(t_total));
         }
@@ -584,7 +574,7 @@ impl Convolved {
         t_total: f64,
     ) -> Result<Convolved, Error> {
         let (q, tq) = s.inner_move(t_total).ok_or(Error::infeasible(t_total))?;
-        let inner = Solution::solve(s.profile, &q, 0., tq).map_err(|e| at_total(e, t_total))?;
+        let inner = Solution::solve(s.profile, &q, 0., tq).map_err(infeasible_at(t_total))?;
         if !s.reads_within_limit(&q) {
             return Err(Error::infeasible(t_total));
         }
@@ -647,12 +637,16 @@ impl Convolved {
     }
 }
 
-/// An infeasible inner move is the whole motion's infeasibility at `t_total`.
-fn at_total(e: Error, t_total: f64) -> Error {
-    if e.kind() == ErrorKind::Infeasible {
-        Error::infeasible(t_total)
-    } else {
-        e
+/// A part's infeasibility (an inner move's, or the memo's plan after a
+/// lead-in) as the whole motion's: no trajectory takes `t_total` (the
+/// part's own time is the solver's business).
+pub(crate) fn infeasible_at(t_total: f64) -> impl Fn(Error) -> Error {
+    move |e| {
+        if e.kind() == ErrorKind::Infeasible {
+            Error::infeasible(t_total)
+        } else {
+            e
+        }
     }
 }
 
