@@ -124,6 +124,7 @@ fn plain_fastest<const P: i32>(dt: f64, tf: f64, rule: SearchRule, m: &Move) -> 
 /// The lead-in of an axis that starts from a state ([`Lead`]), if it
 /// needs one; an axis that cancels a mode cannot have one
 /// ([`ErrorKind::StateWithCancel`]).
+#[inline]
 pub(crate) fn lead_of(profile: Profile, dt: f64, m: &Move) -> Result<Option<Lead>, Error> {
     if !m.has_state() {
         return Ok(None);
@@ -154,6 +155,7 @@ pub(crate) fn main_time(lead: &Lead, t_total: f64, dt: f64) -> Option<f64> {
 
 /// A plain axis planned at `t_total`, after its lead-in ([`lead_of`]) if it
 /// has one.
+#[inline]
 pub(crate) fn plan_with(
     profile: Profile,
     dt: f64,

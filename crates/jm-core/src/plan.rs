@@ -434,6 +434,7 @@ impl Reference {
         k >= start && (k - start) as f64 * dt >= span
     }
 
+    #[inline]
     fn push(&mut self, k: u64, plan: AxisPlan) {
         if self.plans.len() == self.plans.capacity() {
             self.plans.pop_front();

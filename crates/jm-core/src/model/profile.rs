@@ -425,6 +425,60 @@ impl Profile {
     }
 }
 
+impl Profile {
+    /// `[F, F', F'', F''']` at `t` in a region of length `tr`: exactly
+    /// [`Self::shape`], [`Self::shape_rate`], [`Self::shape_accel`] and
+    /// [`Self::shape_jerk`], bit for bit, with each sine and cosine that
+    /// two of them share taken once (a plan read at a time needs all four).
+    #[inline]
+    pub(crate) fn shapes(self, t: f64, tr: f64) -> [f64; 4] {
+        if tr <= 0. {
+            return [0.; 4];
+        }
+        match self {
+            Profile::TylerA | Profile::TylerAC => [(t * t) / 2., t, 1., 0.],
+            Profile::TylerB | Profile::TylerC => {
+                let th = 2. * PI * t / tr;
+                let (s, c) = (th.sin(), th.cos());
+                // The jerk's own angle, 2(πt/tr): the same number but
+                // where a subnormal rounds otherwise.
+                let zj = 2. * (PI * t / tr);
+                let sj = if zj == th { s } else { zj.sin() };
+                [
+                    0.5 * t * t + (tr * tr / (4. * PI * PI)) * (c - 1.),
+                    t - tr / (2. * PI) * s,
+                    1. - c,
+                    2. * PI / tr * sj,
+                ]
+            }
+            Profile::SvH3 => {
+                let z = PI * t / tr;
+                let (s1, c1) = (z.sin(), z.cos());
+                let (s3, c3) = ((3. * z).sin(), (3. * z).cos());
+                [
+                    0.5 * t * tr + ((tr * tr) / (48. * PI)) * (s3 - 27. * s1),
+                    tr / 2. + tr / 48. * (3. * c3 - 27. * c1),
+                    3. * PI / 4. * s1.powi(3),
+                    9. * PI * PI / (4. * tr) * s1.powi(2) * c1,
+                ]
+            }
+            Profile::SvH4 => {
+                let th = 2. * PI * t / tr;
+                let (s1, c1) = (th.sin(), th.cos());
+                let (s2, c2) = ((2. * th).sin(), (2. * th).cos());
+                let h = PI * t / tr;
+                let (sh, ch) = (h.sin(), h.cos());
+                [
+                    0.5 * t * t + (tr * tr / (48. * PI * PI)) * (-15. + 16. * c1 - c2),
+                    t - tr / (12. * PI) * (8. * s1 - s2),
+                    8. / 3. * sh.powi(4),
+                    32. * PI / (3. * tr) * sh.powi(3) * ch,
+                ]
+            }
+        }
+    }
+}
+
 /// The harmonics `cos(kθ)`, `sin(kθ)` (`k = 1, 2, 3`) of a shape's base
 /// angle `θ`: computed directly, or from a rotated `(cos θ, sin θ)`.
 pub(crate) trait Phase: Copy {
@@ -480,6 +534,43 @@ impl Phase for Unit {
 mod tests {
     use super::*;
     use approx::assert_relative_eq;
+
+    /// The fused shapes are the four shape functions, bit for bit, over
+    /// times across the region and past it, tiny and huge lengths.
+    #[test]
+    fn fused_shapes_equal_the_separate_ones() {
+        let mut x: u64 = 0x9e37_79b9_7f4a_7c15;
+        let mut next = || {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            (x >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let check = |p: Profile, t: f64, tr: f64| {
+            let want = [
+                p.shape(t, tr),
+                p.shape_rate(t, tr),
+                p.shape_accel(t, tr),
+                p.shape_jerk(t, tr),
+            ];
+            let got = p.shapes(t, tr);
+            for k in 0..4 {
+                assert_eq!(got[k].to_bits(), want[k].to_bits(), "{p} {t} {tr} {k}");
+            }
+        };
+        for _ in 0..20_000 {
+            let tr = 10f64.powf(next() * 16. - 8.);
+            let t = tr * (next() * 1.2 - 0.1);
+            for p in Profile::ALL {
+                check(p, t, tr);
+            }
+        }
+        for p in Profile::ALL {
+            check(p, 0.3, 0.);
+            check(p, 1e-310, 1.);
+            check(p, 3e-308, 7.);
+        }
+    }
 
     /// Numerical derivative checks: F' and F'' are the derivatives of F, the
     /// mean of F'' is 1, and the ends match (F(0) = F'(0) = 0, F(tr) = tr²/2,

@@ -809,6 +809,52 @@ impl Solution {
 }
 
 impl Solution {
+    /// `[p, v, a, j]` at `t`: exactly [`Solution::position`],
+    /// [`Solution::velocity`], [`Solution::acceleration`] and
+    /// [`Solution::jerk`], bit for bit, from one look-up of the region and
+    /// one set of shapes ([`Profile::shapes`]).
+    #[inline]
+    pub(crate) fn pvaj(&self, t: f64) -> [f64; 4] {
+        let p = self.profile;
+        if t < 0. {
+            [self.p0 + self.v0 * t, self.v0, 0., 0.]
+        } else if t < self.t1 {
+            let [f, fr, fa, fj] = p.shapes(t, self.t1);
+            [
+                self.position_1(t, f),
+                self.v0 + self.a1 * fr + self.af * t,
+                self.a1 * fa + self.af,
+                self.a1 * fj,
+            ]
+        } else if t < self.t12() {
+            [self.position_2(t), self.v2 + self.af * t, self.af, 0.]
+        } else if t < self.t_total {
+            let tmt = self.t_total - t;
+            let [f, fr, fa, fj] = p.shapes(tmt, self.t3);
+            [
+                self.position_3(t, f),
+                self.frame_end().1 - self.a3 * fr + self.af * t,
+                self.a3 * fa + self.af,
+                -self.a3 * fj,
+            ]
+        } else {
+            let tmt = t - self.t_total;
+            // Past the end (or not a number, which the jerk reads as
+            // region 3, as `jerk` does).
+            let j = if t >= self.t_total {
+                0.
+            } else {
+                -self.a3 * p.shape_jerk(self.t_total - t, self.t3)
+            };
+            [
+                self.pfp + self.vfp * tmt + 0.5 * self.af * tmt * tmt,
+                self.vfp + self.af * tmt,
+                self.af,
+                j,
+            ]
+        }
+    }
+
     /// The continuous jerk, the derivative of [`Solution::acceleration`]
     /// (0 outside regions 1 and 3; the steps of TylerA and TylerAC are not
     /// counted).

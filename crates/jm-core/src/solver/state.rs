@@ -109,6 +109,8 @@ struct Segment {
     a_s: f64,
     a_e: f64,
     blend: Option<Profile>,
+    /// The blend's `F(τ, 2τ)`, where its falling half starts.
+    f_mid: f64,
 }
 
 impl Segment {
@@ -119,7 +121,21 @@ impl Segment {
         a_s: 0.,
         a_e: 0.,
         blend: None,
+        f_mid: 0.,
     };
+
+    /// A segment of length `len` from `(p, v)`.
+    fn new(len: f64, (p, v): (f64, f64), a_s: f64, a_e: f64, blend: Option<Profile>) -> Segment {
+        Segment {
+            len,
+            p,
+            v,
+            a_s,
+            a_e,
+            blend,
+            f_mid: blend.map_or(0., |pr| pr.shape(len, 2. * len)),
+        }
+    }
 
     /// The velocity it gains over its whole length (for the tests).
     #[cfg(test)]
@@ -143,16 +159,25 @@ impl Segment {
         let (tau, l) = (self.len, 2. * self.len);
         let k = (self.a_s - self.a_e) / pr.peak_factor();
         let y = tau + x;
+        let [f, fr, fa, fj] = pr.shapes(y, l);
         // F'(τ, 2τ) = τ: the shapes are symmetric about their middle.
-        let dv = self.a_e * x + k * (pr.shape_rate(y, l) - tau);
-        let dp =
-            self.v * x + 0.5 * self.a_e * x * x + k * (pr.shape(y, l) - pr.shape(tau, l) - x * tau);
-        (
-            dp,
-            dv,
-            self.a_e + k * pr.shape_accel(y, l),
-            k * pr.shape_jerk(y, l),
-        )
+        let dv = self.a_e * x + k * (fr - tau);
+        let dp = self.v * x + 0.5 * self.a_e * x * x + k * (f - self.f_mid - x * tau);
+        (dp, dv, self.a_e + k * fa, k * fj)
+    }
+
+    /// `p - p_start` at `x` into the segment (the first of [`Self::local`]).
+    fn local_p(&self, x: f64) -> f64 {
+        let Some(pr) = self.blend else {
+            return self.v * x + 0.5 * self.a_s * x * x;
+        };
+        if x == 0. {
+            return 0.;
+        }
+        let (tau, l) = (self.len, 2. * self.len);
+        let k = (self.a_s - self.a_e) / pr.peak_factor();
+        let y = tau + x;
+        self.v * x + 0.5 * self.a_e * x * x + k * (pr.shape(y, l) - self.f_mid - x * tau)
     }
 
     fn at(&self, x: f64) -> Pvaj {
@@ -182,13 +207,7 @@ fn gain_to_crossing(pr: Profile, a0: f64, a_e: f64) -> Option<f64> {
     if !(a0 * a_e < 0.) {
         return None;
     }
-    let unit = Segment {
-        len: 1.,
-        a_s: a0,
-        a_e,
-        blend: Some(pr),
-        ..Segment::NONE
-    };
+    let unit = Segment::new(1., (0., 0.), a0, a_e, Some(pr));
     // a(lo) has a0's sign, a(hi) does not.
     let (mut lo, mut hi) = (0f64, 1f64);
     for _ in 0..64 {
@@ -236,6 +255,7 @@ impl Lead {
     /// The lead-in of `mv` from its state, or `None` where it needs none
     /// (the memo's start: `a0` at the frame's acceleration, or not given,
     /// and `|v0| <= v_max`).
+    #[inline]
     pub(crate) fn new(profile: Profile, mv: &Move, dt: f64) -> Result<Option<Lead>, Error> {
         let Some(a0) = mv.a0 else {
             return Ok(None);
@@ -286,14 +306,7 @@ impl Lead {
 
     /// Appends a segment of `n` steps.
     fn push(&mut self, n: f64, a_s: f64, a_e: f64, blend: Option<Profile>) {
-        let seg = Segment {
-            len: n * self.dt,
-            p: self.end.0,
-            v: self.end.1,
-            a_s,
-            a_e,
-            blend,
-        };
+        let seg = Segment::new(n * self.dt, self.end, a_s, a_e, blend);
         let e = seg.at(seg.len);
         self.segs[self.n] = seg;
         self.n += 1;
@@ -409,7 +422,7 @@ impl Lead {
         for s in &self.segs[..self.n] {
             let (a, b) = (lo.max(start), hi.min(start + s.len));
             if b > a {
-                sum += s.local(b - start).0 - s.local(a - start).0;
+                sum += s.local_p(b - start) - s.local_p(a - start);
             }
             start += s.len;
         }
@@ -444,6 +457,7 @@ impl AxisPlan {
 
     /// The lead-in and then the memo's plan of the move after it, solved
     /// for `main_time`.
+    #[inline]
     pub(crate) fn with_lead(
         profile: Profile,
         mv: &Move,
@@ -490,13 +504,8 @@ impl AxisPlan {
     }
 
     fn main_at(&self, t: f64) -> Pvaj {
-        let s = &self.main;
-        Pvaj {
-            p: s.position(t),
-            v: s.velocity(t),
-            a: s.acceleration(t),
-            j: s.jerk(t),
-        }
+        let [p, v, a, j] = self.main.pvaj(t);
+        Pvaj { p, v, a, j }
     }
 
     /// `p(t)`.
@@ -651,6 +660,9 @@ pub(crate) fn infeasible_at(t_total: f64) -> impl Fn(Error) -> Error {
 }
 
 /// One axis of a plan: planned from its state, or shaped.
+// A plain axis's plan is kept inline, not boxed: a plan is one value an
+// axis, and a box would be an allocation in every plan for no saving.
+#[allow(clippy::large_enum_variant)]
 #[derive(Debug, Clone, PartialEq)]
 pub(crate) enum Motion {
     /// A plain axis, with its lead-in if it has one.
@@ -767,13 +779,7 @@ mod tests {
             .fold(0., f64::max);
         assert!(peak <= v_max, "{peak} > {v_max}");
         // The gain to the crossing is the unit blend's extreme velocity.
-        let unit = Segment {
-            len: 1.,
-            a_s: a0,
-            a_e: af,
-            blend: Some(Profile::TylerC),
-            ..Segment::NONE
-        };
+        let unit = Segment::new(1., (0., 0.), a0, af, Some(Profile::TylerC));
         let lowest = (0..=100_000)
             .map(|i| unit.local(i as f64 / 100_000.).1)
             .fold(f64::INFINITY, f64::min);
