@@ -464,3 +464,103 @@ fn the_fuzzed_fast_chase_stays_within_a_max() {
         assert_eq!(a, traj.axes()[0].accelerations());
     }
 }
+
+/// Near the corners of the memo's Figure 1, `(x, y) -> (±1/2, ±1)`, the
+/// whole of `T` is spent at full acceleration one way: the coast shrinks to
+/// nothing and the split of `T` between regions 1 and 3 is ill-conditioned
+/// (any split is nearly the same motion). Its three velocities came from
+/// three quotients by the same vanishing denominator and disagreed: the
+/// velocity jumped between the regions (by 3e-5 of v0 at `y = -1 + 2.4e-13`)
+/// and the table's A passed a_max. Now, at every scale and every distance
+/// from the corner, for every profile, `v2 = v0 + a1 t1` and
+/// `v_end = v2 + a3 t3` hold to a few roundings (1e-14 of the velocities'
+/// scale `|v0| + |v_end| + a_max T`), `t1, t3 >= 0`, and the sum is `T`.
+#[test]
+fn the_corners_of_figure_1_keep_the_velocity_continuous() {
+    let mut checked = 0;
+    for p in PROFILES {
+        for scale in [3.3e-28, 7e-9, 1., 4e9] {
+            for k in 1..=15 {
+                let delta = 10f64.powi(-k);
+                for (sx, sy) in [(1., 1.), (-1., -1.)] {
+                    for v0 in [0., 0.3 * scale, -2. * scale, 50. * scale] {
+                        let (a_max, big_t) = (scale, 1.);
+                        let am = p.mean_accel(a_max, 0.);
+                        let y = sy * (1. - delta);
+                        let x = sx * (0.5 - 0.5 * delta);
+                        let dv = y * am * big_t;
+                        let dp = x * am * big_t * big_t + v0 * big_t;
+                        let m = Move::new(0., dp, 100. * scale, a_max).velocities(v0, v0 + dv);
+                        let what = format!("{p:?} scale {scale:e} delta {delta:e} {sx} v0 {v0:e}");
+                        // Within 1e-13 of the corner the inputs' own rounding
+                        // may put the point just outside Figure 1: refused.
+                        let s = match jm::Solution::solve(p, &m, 0., big_t) {
+                            Ok(s) => s,
+                            Err(e) if k >= 14 && e.kind() == ErrorKind::Infeasible => continue,
+                            Err(e) => panic!("{what}: {e}"),
+                        };
+                        let ([t1, t2, t3], (a1, v2, a3)) = (s.durations(), s.regions());
+                        let v_end = v0 + dv;
+                        let tol = 1e-14 * (v0.abs() + v_end.abs() + a_max * big_t);
+                        assert!(t1 >= 0. && t2 >= 0. && t3 >= 0., "{what}: {t1} {t2} {t3}");
+                        assert!((t1 + t2 + t3 - big_t).abs() <= 1e-14 * big_t, "{what}");
+                        assert!(
+                            (v0 + a1 * t1 - v2).abs() <= tol,
+                            "{what}: region 1 ends at {} not {v2}",
+                            v0 + a1 * t1
+                        );
+                        assert!(
+                            (v2 + a3 * t3 - v_end).abs() <= tol,
+                            "{what}: region 3 ends at {} not {v_end}",
+                            v2 + a3 * t3
+                        );
+                        checked += 1;
+                    }
+                }
+            }
+        }
+    }
+    // Every case to 1e-13 of the corner (TylerC's af is 0 here: TylerB's
+    // plan), and most of those closer.
+    assert!(checked >= 6 * 4 * 13 * 2 * 4 + 50, "{checked}");
+}
+
+/// The two requests the C entry point's fuzzer found at those corners
+/// (jmFastest, jmTylerA, one axis, a target moving with acceleration):
+/// their tables had |A| at 9.8 a_max and 1.000034 a_max; now both keep
+/// the oracle's bounds.
+#[test]
+fn the_fuzzed_corner_requests_stay_within_a_max() {
+    let x = 3.310_369_715_525_099e-28;
+    let w = 7.041_529_113_171_147e-9;
+    let cases = [
+        (
+            0.016_601_562_5,
+            3.281_661_365_719_409e-28,
+            Move::new(x, x, 1.371_479_540_523_300_4e-27, x)
+                .velocities(x, x)
+                .final_accel(x),
+        ),
+        (
+            1. / 16.,
+            2.,
+            Move::new(0., w, w, w)
+                .velocities(7.041_529_113_169_453e-9, w)
+                .final_accel(w),
+        ),
+    ];
+    for (dt, tf, m) in cases {
+        let traj = Generator::new(Profile::TylerA, dt)
+            .target_time(tf)
+            .axis(m.clone())
+            .fastest()
+            .unwrap();
+        check_table(&traj, Profile::TylerA, &m).unwrap();
+        let worst = traj.axes()[0]
+            .accelerations()
+            .iter()
+            .fold(0f64, |w, a| w.max(a.abs()));
+        // The rises' rounding at these few rows: well within 1e-12 of a_max.
+        assert!(worst <= m.a_max * (1. + 1e-12), "{worst} > {}", m.a_max);
+    }
+}

@@ -308,6 +308,16 @@ struct Step8 {
     direct: Option<(f64, f64, f64)>,
 }
 
+/// `v` kept between `a` and `b` (either order); not a number stays so, for
+/// the checks after it to refuse.
+#[inline(always)]
+fn between(v: f64, a: f64, b: f64) -> f64 {
+    if v.is_nan() {
+        return v;
+    }
+    v.max(a.min(b)).min(a.max(b))
+}
+
 impl Step8 {
     /// `(u1, u3, v2)` in units of `k` for region signs `(e0, ef)` (`v2`:
     /// `None` where `v0 + u1` is exact enough; see `direct`); `q` is `Q_up`
@@ -315,18 +325,32 @@ impl Step8 {
     #[inline(always)]
     fn solve(&self, e0: f64, ef: f64, q: f64) -> (f64, f64, Option<f64>) {
         let Step8 { s, ys, xs, direct } = *self;
-        // The backward move's X, am*(v_end*T - dp) = S*Y - X.
-        let xs_back = s * ys - xs;
         if e0 == ef {
+            // Both regions change the velocity the same way, by Y in all, so
+            // v2 lies between v0 and v_end. Near the corners of Figure 1
+            // (|y| -> 1, |x| -> 1/2: the whole of T at full acceleration)
+            // the denominator vanishes and the split between the regions is
+            // ill-conditioned: any split is nearly the same motion (t2 ->
+            // 0), but three separately rounded quotients would disagree and
+            // make the velocity jump between the regions. So one quantity is
+            // solved for, kept between the ends, and the others follow from
+            // it: v2 where it is solved directly, else u1; u1 + u3 = Y.
             let e = ef;
             let den = 2. * (ys * e - s);
-            (
-                (ys * ys * e - 2. * xs) / den,
-                (ys * ys * e - 2. * xs_back) / den,
-                direct.map(|(am_dp, v0, v_end)| (2. * am_dp - e * ys * (v0 + v_end)) / -den),
-            )
+            match direct {
+                Some((am_dp, v0, v_end)) => {
+                    let v2 = between((2. * am_dp - e * ys * (v0 + v_end)) / -den, v0, v_end);
+                    (v2 - v0, v_end - v2, Some(v2))
+                }
+                None => {
+                    let u1 = between((ys * ys * e - 2. * xs) / den, 0., ys);
+                    (u1, ys - u1, None)
+                }
+            }
         } else {
             let sig = e0;
+            // The backward move's X, am*(v_end*T - dp) = S*Y - X.
+            let xs_back = s * ys - xs;
             let root = q.sqrt();
             // Each denominator is positive on the feasible area; it is 0
             // only at a corner of it, where its numerator is 0 too.
