@@ -21,6 +21,12 @@
 #   make uninstall PREFIX=... [DESTDIR=...]
 #   make check    the README's test command, cargo test --release --all-features
 #                 (every Rust test, the doctests, and the C suite under valgrind)
+#   make wheel [PYTHON=python3]
+#                 the Python package as one wheel, $(REL)/wheels/
+#                 jm_trajectories-$(PYVERSION)-cp39-abi3-<platform>.whl: pip wheel
+#                 --no-deps (maturin, with cargo's progress shown), the
+#                 directory's older jm wheels removed first; the extension is
+#                 abi3, so the one wheel serves every CPython from 3.9 on
 #   make clean    cargo clean
 #
 # Then: cc prog.c $(pkg-config --cflags --libs jm)
@@ -30,6 +36,9 @@ DESTDIR ?=
 LIBDIR ?= $(PREFIX)/lib
 INCLUDEDIR ?= $(PREFIX)/include
 CARGO ?= cargo
+PYTHON ?= python3
+# The Python package's own version (its wheel's name).
+PYVERSION := $(shell sed -n 's/^version = "\(.*\)"/\1/p' python/pyproject.toml | head -n 1)
 CC ?= cc
 STRIP ?= strip
 VERSION := $(shell sed -n 's/^version = "\(.*\)"/\1/p' Cargo.toml | head -n 1)
@@ -48,7 +57,7 @@ RUST_SOURCES := $(shell find $(wildcard src crates/*/src) -name '*.rs' 2>/dev/nu
 LIB_INPUTS := $(RUST_SOURCES) Cargo.toml Cargo.lock build.rs \
   $(wildcard crates/*/Cargo.toml crates/*/build.rs)
 
-.PHONY: all check install uninstall clean
+.PHONY: all check install uninstall clean wheel
 
 all: $(A) $(SO) $(SONAME) $(LINK)
 
@@ -92,6 +101,14 @@ uninstall:
 	  $(DESTDIR)$(INCLUDEDIR)/jmInclude.h $(DESTDIR)$(INCLUDEDIR)/hirdls.h \
 	  $(DESTDIR)$(INCLUDEDIR)/jmShaper.h $(DESTDIR)$(INCLUDEDIR)/jmOnline.h \
 	  $(DESTDIR)$(LIBDIR)/pkgconfig/jm.pc
+
+WHEELS := $(REL)/wheels
+
+wheel:
+	mkdir -p $(WHEELS)
+	rm -f $(WHEELS)/jm_trajectories-*.whl
+	$(PYTHON) -m pip wheel --no-deps -v ./python -w $(WHEELS)
+	@ls $(WHEELS)/jm_trajectories-$(PYVERSION)-cp39-abi3-*.whl
 
 clean:
 	$(CARGO) clean --target-dir $(TARGET_DIR)
