@@ -1,8 +1,10 @@
 //! With feature "capi": generates `jmInclude.h`, `jmShaper.h`, `jmOnline.h`
 //! and `hirdls.h` with cbindgen into `OUT_DIR`, normalised to
-//! C89-clean text. The committed copy in `include/` is held to it by the test
-//! `ffi::header::committed_headers_are_current`; `JM_UPDATE_HEADERS=1 cargo build --features capi`
-//! rewrites the committed copy.
+//! C89-clean text, with the legacy macros (`PI`, `MAXNAXES`) guarded and
+//! every other macro checked to be jm's. The committed copy in `include/`
+//! is held to it by the test `ffi::header::committed_headers_are_current`;
+//! `JM_UPDATE_HEADERS=1 cargo build --features capi` rewrites the committed
+//! copy.
 
 #[cfg(feature = "capi")]
 use std::path::{Path, PathBuf};
@@ -98,6 +100,45 @@ fn c_docs(raw: &str) -> String {
     out
 }
 
+/// The macros the legacy header defines under names that are not jm's:
+/// each is kept for the memo's callers, beside its namespaced `JM_` twin.
+#[cfg(feature = "capi")]
+const LEGACY_MACROS: [&str; 2] = ["PI", "MAXNAXES"];
+
+/// Wraps each `#define` of a [`LEGACY_MACROS`] name in `#ifndef NAME` …
+/// `#endif`, so that a caller who defined the name before the include
+/// keeps its own (no redefinition, no warning). Then checks the header's
+/// hygiene: every other macro it defines is namespaced (`JM_`, `jm`,
+/// `HIRDLS_`); a new un-namespaced one fails the build.
+#[cfg(feature = "capi")]
+fn guard_legacy(text: &str, header: &str) -> String {
+    let mut out = String::with_capacity(text.len() + 64);
+    for line in text.lines() {
+        let name = line
+            .strip_prefix("#define ")
+            .and_then(|rest| rest.split_whitespace().next());
+        match name {
+            Some(n) if LEGACY_MACROS.contains(&n) => {
+                out.push_str(&format!("#ifndef {n}\n{line}\n#endif\n"));
+            }
+            Some(n) => {
+                assert!(
+                    ["JM_", "jm", "HIRDLS_"].iter().any(|p| n.starts_with(p)),
+                    "{header} defines the macro {n}, outside jm's names (JM_..., jm..., \
+                     HIRDLS_...): rename it, or list it in LEGACY_MACROS"
+                );
+                out.push_str(line);
+                out.push('\n');
+            }
+            None => {
+                out.push_str(line);
+                out.push('\n');
+            }
+        }
+    }
+    out
+}
+
 /// ``[`Foo`]`` and ``[`Foo`](path)`` as `` `Foo` ``.
 #[cfg(feature = "capi")]
 fn links(s: &str) -> String {
@@ -134,9 +175,12 @@ fn generate(crate_dir: &Path, config: &str, sources: &[&str], out: &Path) {
         .generate()
         .expect("cbindgen could not generate the header")
         .write(&mut raw);
-    let text = c89(&c_docs(
-        &String::from_utf8(raw).expect("cbindgen writes UTF-8"),
-    ));
+    let text = guard_legacy(
+        &c89(&c_docs(
+            &String::from_utf8(raw).expect("cbindgen writes UTF-8"),
+        )),
+        &out.file_name().unwrap().to_string_lossy(),
+    );
     std::fs::write(out, text).expect("write header");
 }
 

@@ -10,6 +10,14 @@
  * whole call; an array holds the number of values its function states; no
  * output overlaps an input or another output; nothing is kept after the
  * call but the structs the library hands out.
+ *
+ * Names: every macro, type and function is jm's (jm..., JM_...) but the
+ * memo's PI and MAXNAXES, kept beside their twins JM_PI and JM_MAXNAXES.
+ * Each legacy one is defined only where the caller has not defined it
+ * before the include (#ifndef): a caller's own PI or MAXNAXES stays as it
+ * is, with no warning, and the headers use neither (struct jmPS is sized
+ * with JM_MAXNAXES), so the declarations and the layout are the same.
+ * String inputs are const char (a literal may be passed, in C++ too).
  */
 
 #ifndef JM_INCLUDE_H
@@ -24,9 +32,30 @@
 #define jmpNegPOError jmpNegP0Error
 
 /*
- Size of the per-axis arrays in `struct jmPS` (`MAXNAXES`).
+ Size of the per-axis arrays in `struct jmPS`: the most axes a
+ trajectory has (the legacy `MAXNAXES`, under jm's own prefix).
+
+ The header sizes `struct jmPS` with this name, never with `MAXNAXES`,
+ so the struct's layout does not depend on what a caller defines.
  */
+#define JM_MAXNAXES 6
+
+/*
+ The legacy name of `JM_MAXNAXES`, 6 (the memo's Appendix B).
+
+ The header defines it only where the caller has not defined `MAXNAXES`
+ before including it (`#ifndef MAXNAXES`). A caller's own `MAXNAXES`
+ is then left as it is, whatever its value, and no diagnostic is given:
+ the headers do not use it (`struct jmPS` is sized with `JM_MAXNAXES`,
+ so its layout is the same), and it means only what the caller made it
+ mean. Code that sizes or indexes the struct's per-axis arrays should
+ use `JM_MAXNAXES` where `MAXNAXES` may be the caller's. Defined after
+ the include, a `MAXNAXES` replaces the header's, as any redefinition
+ does (the compiler warns unless it is the same `6`).
+ */
+#ifndef MAXNAXES
 #define MAXNAXES 6
+#endif
 
 /*
  Buffer size `jmStrError` may fill, NUL included.
@@ -49,9 +78,23 @@
 #define JM_VERSION_PATCH 0
 
 /*
- PI as the legacy header defines it.
+ Pi, the double nearest it (the legacy `PI`, under jm's own prefix).
  */
+#define JM_PI 3.1415926535897932
+
+/*
+ PI as the legacy header defines it: `JM_PI`'s value, spelled the same.
+
+ The header defines it only where the caller has not defined `PI`
+ before including it (`#ifndef PI`). A caller's own `PI` is then left as
+ it is, whatever its value, and no diagnostic is given: the headers do
+ not use it, and `JM_PI` is still the library's value. Defined after the
+ include, a `PI` replaces the header's, as any redefinition does (the
+ compiler warns unless it is the same `3.1415926535897932`).
+ */
+#ifndef PI
 #define PI 3.1415926535897932
+#endif
 
 /*
  Profile functions (`enum jmFunct`), values 0..4.
@@ -92,7 +135,7 @@ enum jmCalc {
    */
   jmFastest,
   /*
-   Fastest time only (`*pTS = NULL`).
+   Fastest time only (`*pTS` is set to NULL).
    */
   jmFastestTime,
   /*
@@ -197,8 +240,20 @@ enum jmErrorCodes {
  Times are in seconds, positions in the caller's unit, velocities and
  accelerations in that unit per second and per second squared.
 
+ Column lengths: in a trajectory made by the library, `pP[i]`, `pV[i]`
+ and `pA[i]` for each axis `i < nAxes` hold exactly `n_T` doubles each
+ (`n_T >= 1`): the valid indices are `pP[i][0]` to `pP[i][n_T - 1]`, one
+ per segment, and likewise for `pV` and `pA`. There is no `pP[i][n_T]`:
+ reading it reads past the end of the column. Segment `n_T - 1` ends at
+ `t_first + n_T*dt`; from there on the end state `pf[i]`, `vf[i]`,
+ `af[i]` takes over, and no column holds a row for it. (Python's
+ `table()` adds the state evaluated at `t_first + n_T*dt` as a last
+ row, so it has `n_T + 1` rows where each column has `n_T`;
+ `jmPrintTrajectory`'s dump prints it as row `n_T`.) For `i >= nAxes`
+ the columns are NULL and the per-axis numbers 0.
+
  Trajectories made by the library own `pP[i]`, `pV[i]`, `pA[i]` for
- `i < nAxes` (each `n_T` doubles, from `malloc`) and the struct itself;
+ `i < nAxes` (from `calloc`) and the struct itself;
  `jmFreeTrajectory` frees them, and nothing else should.
  */
 struct jmPS {
@@ -208,15 +263,15 @@ struct jmPS {
    */
   int nAxes;
   /*
-   Number of PVA segments (table rows) per axis; the trajectory lasts
-   `n_T*dt`.
+   Number of PVA segments (table rows) per axis, and the length of
+   each column; the trajectory lasts `n_T*dt`.
    */
   int n_T;
   /*
    Per axis: 1 for the axis that set the time of a `jmFastest`
    trajectory, else 0.
    */
-  int slowest[MAXNAXES];
+  int slowest[JM_MAXNAXES];
   /*
    Time of the first segment, s (0 for trajectories made by this
    library).
@@ -229,37 +284,40 @@ struct jmPS {
   /*
    Initial velocity per axis (held before the start).
    */
-  double v0[MAXNAXES];
+  double v0[JM_MAXNAXES];
   /*
    Final position per axis: where the axis is at the end of the table
    (for a moving target, the target's position then).
    */
-  double pf[MAXNAXES];
+  double pf[JM_MAXNAXES];
   /*
    Final velocity per axis (the motion continues with it after the
    end).
    */
-  double vf[MAXNAXES];
+  double vf[JM_MAXNAXES];
   /*
    Final acceleration per axis (the motion continues with it after the
    end).
    */
-  double af[MAXNAXES];
+  double af[JM_MAXNAXES];
   /*
    Position column per axis: `pP[i][j]` is axis `i`'s position at the
-   start of segment `j`; `n_T` doubles, from `malloc`.
+   start of segment `j`; `n_T` doubles, valid indices `0` to
+   `n_T - 1` (the end position is `pf[i]`); NULL for `i >= nAxes`.
    */
-  double *pP[MAXNAXES];
+  double *pP[JM_MAXNAXES];
   /*
    Velocity column per axis: `pV[i][j]` is the velocity at the start
-   of segment `j`; `n_T` doubles, from `malloc`.
+   of segment `j`; `n_T` doubles, valid indices `0` to `n_T - 1` (the
+   end velocity is `vf[i]`); NULL for `i >= nAxes`.
    */
-  double *pV[MAXNAXES];
+  double *pV[JM_MAXNAXES];
   /*
    Acceleration column per axis: `pA[i][j]` is the constant
-   acceleration over segment `j`; `n_T` doubles, from `malloc`.
+   acceleration over segment `j`; `n_T` doubles, valid indices `0` to
+   `n_T - 1` (the end acceleration is `af[i]`); NULL for `i >= nAxes`.
    */
-  double *pA[MAXNAXES];
+  double *pA[JM_MAXNAXES];
   /*
    Region 1 duration, s, of the slowest axis (axis 0 for
    `jmSpecifyTime`); a debug variable (memo sec. 2.3).
@@ -276,23 +334,23 @@ struct jmPS {
   /*
    Normalised position change per axis (memo Step 5).
    */
-  double x[MAXNAXES];
+  double x[JM_MAXNAXES];
   /*
    Normalised velocity change per axis (memo Step 5).
    */
-  double y[MAXNAXES];
+  double y[JM_MAXNAXES];
   /*
    Region-1 acceleration per axis (memo Step 8).
    */
-  double a1[MAXNAXES];
+  double a1[JM_MAXNAXES];
   /*
    Region-2 (constant) velocity per axis (memo Step 8).
    */
-  double v2[MAXNAXES];
+  double v2[JM_MAXNAXES];
   /*
    Region-3 acceleration per axis (memo Step 8).
    */
-  double a3[MAXNAXES];
+  double a3[JM_MAXNAXES];
 };
 
 #ifdef __cplusplus
@@ -324,9 +382,15 @@ extern "C" {
  On success `*timeInterval` is the total time T (s; for `jmSpecifyTime`
  it is left as given) and `*pTS` a new struct of `n_T = T/dt` segments
  (NULL for `jmFastestTime`), owned by the caller and freed only by
- `jmFreeTrajectory`. The old value of `*pTS` is overwritten, never freed.
- On an error nothing is written: `*timeInterval` and `*pTS` keep their
- values and nothing stays allocated.
+ `jmFreeTrajectory`. On an error nothing is written: `*timeInterval` and
+ `*pTS` keep their values and nothing stays allocated.
+
+ `*pTS` need not be NULL on entry. The library never reads its old value
+ (it may be uninitialised), never dereferences it and never frees it: on
+ success it is overwritten (with the new struct, or with NULL for
+ `jmFastestTime`), on an error left as it was. A struct it pointed to is
+ untouched and stays the caller's: free it with `jmFreeTrajectory`
+ before the call, or keep another pointer to it, or it leaks.
 
  Returns `jmNoError` or the first fault found, in the memo's order
  (`nAxes`, axis 0's numbers, the mode, the pointers, the time, the
@@ -405,8 +469,10 @@ enum jmErrorCodes jmCalcTrajectory(enum jmCalc mode,
  `v0[i]` is the start velocity as given, and `t1`,
  `t2`, `t3`, `x`, `y`, `a1`, `v2`, `a3` are those of the memo's plan
  after the lead-in. Before `t_first` the struct extrapolates at `v0[i]`
- without acceleration, as every struct does. On an error nothing is
- written and nothing stays allocated.
+ without acceleration, as every struct does. `*pTS` is written as by
+ `jmCalcTrajectory`: it need not be NULL on entry, its old value is
+ never read or freed, and on an error nothing is written and nothing
+ stays allocated.
 
  Returns `jmNoError` or `jmCalcTrajectory`'s codes, in its order, with:
  `jmcNAxesError` for a NULL `a0` (as for the other arrays); `jmFailed`
@@ -449,8 +515,9 @@ enum jmErrorCodes jmStateTrajectory(enum jmCalc mode,
  axis `i` unshaped; with one axis and `P[0] = 0` the call is
  `jmCalcTrajectory`'s (Step 22). On success `*timeInterval` and `*pTS`
  are written as there (the struct owned by the caller, freed only by
- `jmFreeTrajectory`); on an error nothing is written and nothing stays
- allocated.
+ `jmFreeTrajectory`; `*pTS` need not be NULL on entry, and its old
+ value is never read or freed); on an error nothing is written and
+ nothing stays allocated.
 
  Returns `jmNoError` or the first fault found, in the memo's order
  (`nAxes`, axis 0's numbers, `P`, `zeta`, the mode, the pointers, the
@@ -574,8 +641,9 @@ enum jmErrorCodes jmFreeTrajectory(struct jmPS **pTS);
  selects every row; a negative `k_rows` the rows `j` that are multiples
  of `|k_rows|` (the memo's demonstration passes `-1/dt` for one row a
  second); a positive one the first and the last `k_rows` rows; the last
- row is always printed. `string` is the caller's label, NULL for none;
- at most 40 characters of it are printed. The stream is flushed
+ row is always printed. `string` is the caller's label, NULL for none,
+ only read (`const`: a string literal may be passed, in C++ too); at
+ most 40 characters of it are printed. The stream is flushed
  (`fflush`), not closed; the struct is only read.
 
  Returns `jmNoError`, or: `jmeTSNullError` for a NULL `pPS`;
@@ -592,7 +660,7 @@ enum jmErrorCodes jmFreeTrajectory(struct jmPS **pTS);
  */
 enum jmErrorCodes jmPrintTrajectory(FILE *fp,
                                     struct jmPS *pPS,
-                                    char string[],
+                                    const char string[],
                                     int k_rows);
 
 /*
@@ -630,13 +698,14 @@ enum jmErrorCodes jmStrError(enum jmErrorCodes error, char string[]);
 
  Writes one line to the C library's `stderr`: `string`, a colon, a space
  and the message `jmStrError` gives for `error`, or the message alone
- when `string` is NULL or empty. Any number is accepted. Returns
- `jmNoError` (a failed write is not reported).
+ when `string` is NULL or empty. `string` is only read (`const`: a
+ string literal may be passed, in C++ too). Any number is accepted.
+ Returns `jmNoError` (a failed write is not reported).
 
  Safety:
  The pointer contract: `string` is NULL or NUL-terminated.
  */
-enum jmErrorCodes jmPerror(enum jmErrorCodes error, char string[]);
+enum jmErrorCodes jmPerror(enum jmErrorCodes error, const char string[]);
 
 /*
  Allocates or initialises a trajectory struct (private in the original).

@@ -83,8 +83,9 @@ mod types;
 
 use boundary::{ffi_panic_boundary, try_mut, try_ref};
 pub use types::{
-    jmCalc, jmErrorCodes, jmFunct, jmPS, FunctArg, ModeArg, Status, JM_MAX_ERROR_MSG_LENGTH,
-    JM_VERSION_MAJOR, JM_VERSION_MINOR, JM_VERSION_PATCH, MAXNAXES, PI,
+    jmCalc, jmErrorCodes, jmFunct, jmPS, FunctArg, ModeArg, Status, JM_MAXNAXES,
+    JM_MAX_ERROR_MSG_LENGTH, JM_PI, JM_VERSION_MAJOR, JM_VERSION_MINOR, JM_VERSION_PATCH, MAXNAXES,
+    PI,
 };
 use types::{AlocMode, PublicMode};
 
@@ -420,9 +421,15 @@ unsafe fn release(ps: *mut jmPS, n: usize) {
 /// On success `*timeInterval` is the total time T (s; for `jmSpecifyTime`
 /// it is left as given) and `*pTS` a new struct of `n_T = T/dt` segments
 /// (NULL for `jmFastestTime`), owned by the caller and freed only by
-/// `jmFreeTrajectory`. The old value of `*pTS` is overwritten, never freed.
-/// On an error nothing is written: `*timeInterval` and `*pTS` keep their
-/// values and nothing stays allocated.
+/// `jmFreeTrajectory`. On an error nothing is written: `*timeInterval` and
+/// `*pTS` keep their values and nothing stays allocated.
+///
+/// `*pTS` need not be NULL on entry. The library never reads its old value
+/// (it may be uninitialised), never dereferences it and never frees it: on
+/// success it is overwritten (with the new struct, or with NULL for
+/// `jmFastestTime`), on an error left as it was. A struct it pointed to is
+/// untouched and stays the caller's: free it with `jmFreeTrajectory`
+/// before the call, or keep another pointer to it, or it leaks.
 ///
 /// Returns `jmNoError` or the first fault found, in the memo's order
 /// (`nAxes`, axis 0's numbers, the mode, the pointers, the time, the
@@ -469,7 +476,16 @@ unsafe fn release(ps: *mut jmPS, n: usize) {
 /// };
 /// assert_eq!((s, t), (Status::OK, 4.5));
 /// assert_eq!(unsafe { (*ps).n_T }, 45);
-/// assert_eq!(unsafe { jmFreeTrajectory(&mut ps) }, Status::OK);
+/// // A non-NULL *pTS is overwritten, not freed: here with NULL.
+/// let mut old = ps;
+/// let s = unsafe {
+///     jmCalcTrajectory(ModeArg(jmCalc::jmFastestTime as i32), FunctArg(jmFunct::jmTylerA as i32), 0.1, 1,
+///         p0.as_mut_ptr(), v0.as_mut_ptr(), pf.as_mut_ptr(), vf.as_mut_ptr(), af.as_mut_ptr(), 0.0,
+///         v_max.as_mut_ptr(), a_max.as_mut_ptr(), &mut t, &mut ps)
+/// };
+/// assert_eq!((s, ps), (Status::OK, std::ptr::null_mut()));
+/// assert_eq!(unsafe { (*old).n_T }, 45); // still the caller's
+/// assert_eq!(unsafe { jmFreeTrajectory(&mut old) }, Status::OK);
 /// ```
 ///
 /// cbindgen:ptrs-as-arrays=[[p0;], [v0;], [pf;], [vf;], [af;], [v_max;], [a_max;]]
@@ -528,8 +544,10 @@ pub unsafe extern "C" fn jmCalcTrajectory(
 /// `v0[i]` is the start velocity as given, and `t1`,
 /// `t2`, `t3`, `x`, `y`, `a1`, `v2`, `a3` are those of the memo's plan
 /// after the lead-in. Before `t_first` the struct extrapolates at `v0[i]`
-/// without acceleration, as every struct does. On an error nothing is
-/// written and nothing stays allocated.
+/// without acceleration, as every struct does. `*pTS` is written as by
+/// `jmCalcTrajectory`: it need not be NULL on entry, its old value is
+/// never read or freed, and on an error nothing is written and nothing
+/// stays allocated.
 ///
 /// Returns `jmNoError` or `jmCalcTrajectory`'s codes, in its order, with:
 /// `jmcNAxesError` for a NULL `a0` (as for the other arrays); `jmFailed`
@@ -605,8 +623,9 @@ pub unsafe extern "C" fn jmStateTrajectory(
 /// axis `i` unshaped; with one axis and `P[0] = 0` the call is
 /// `jmCalcTrajectory`'s (Step 22). On success `*timeInterval` and `*pTS`
 /// are written as there (the struct owned by the caller, freed only by
-/// `jmFreeTrajectory`); on an error nothing is written and nothing stays
-/// allocated.
+/// `jmFreeTrajectory`; `*pTS` need not be NULL on entry, and its old
+/// value is never read or freed); on an error nothing is written and
+/// nothing stays allocated.
 ///
 /// Returns `jmNoError` or the first fault found, in the memo's order
 /// (`nAxes`, axis 0's numbers, `P`, `zeta`, the mode, the pointers, the
@@ -860,8 +879,9 @@ pub unsafe extern "C" fn jmFreeTrajectory(pTS: *mut *mut jmPS) -> Status {
 /// selects every row; a negative `k_rows` the rows `j` that are multiples
 /// of `|k_rows|` (the memo's demonstration passes `-1/dt` for one row a
 /// second); a positive one the first and the last `k_rows` rows; the last
-/// row is always printed. `string` is the caller's label, NULL for none;
-/// at most 40 characters of it are printed. The stream is flushed
+/// row is always printed. `string` is the caller's label, NULL for none,
+/// only read (`const`: a string literal may be passed, in C++ too); at
+/// most 40 characters of it are printed. The stream is flushed
 /// (`fflush`), not closed; the struct is only read.
 ///
 /// Returns `jmNoError`, or: `jmeTSNullError` for a NULL `pPS`;
@@ -878,7 +898,7 @@ pub unsafe extern "C" fn jmFreeTrajectory(pTS: *mut *mut jmPS) -> Status {
 ///
 /// ```
 /// use jm::ffi::*;
-/// let s = unsafe { jmPrintTrajectory(std::ptr::null_mut(), std::ptr::null_mut(), std::ptr::null_mut(), 0) };
+/// let s = unsafe { jmPrintTrajectory(std::ptr::null_mut(), std::ptr::null_mut(), c"label".as_ptr(), 0) };
 /// assert_eq!(s, Status(jmErrorCodes::jmeTSNullError as i32));
 /// ```
 ///
@@ -887,7 +907,7 @@ pub unsafe extern "C" fn jmFreeTrajectory(pTS: *mut *mut jmPS) -> Status {
 pub unsafe extern "C" fn jmPrintTrajectory(
     fp: *mut libc::FILE,
     pPS: *mut jmPS,
-    string: *mut c_char,
+    string: *const c_char,
     k_rows: c_int,
 ) -> Status {
     ffi_panic_boundary! {
@@ -1037,20 +1057,21 @@ pub unsafe extern "C" fn jmStrError(error: Status, string: *mut c_char) -> Statu
 ///
 /// Writes one line to the C library's `stderr`: `string`, a colon, a space
 /// and the message `jmStrError` gives for `error`, or the message alone
-/// when `string` is NULL or empty. Any number is accepted. Returns
-/// `jmNoError` (a failed write is not reported).
+/// when `string` is NULL or empty. `string` is only read (`const`: a
+/// string literal may be passed, in C++ too). Any number is accepted.
+/// Returns `jmNoError` (a failed write is not reported).
 ///
 /// # Safety
 /// The pointer contract: `string` is NULL or NUL-terminated.
 ///
 /// ```
 /// use jm::ffi::*;
-/// assert_eq!(unsafe { jmPerror(Status(1), c"demo".as_ptr().cast_mut()) }, Status::OK);
+/// assert_eq!(unsafe { jmPerror(Status(1), c"demo".as_ptr()) }, Status::OK);
 /// ```
 ///
 /// cbindgen:ptrs-as-arrays=[[string;]]
 #[no_mangle]
-pub unsafe extern "C" fn jmPerror(error: Status, string: *mut c_char) -> Status {
+pub unsafe extern "C" fn jmPerror(error: Status, string: *const c_char) -> Status {
     ffi_panic_boundary! {
         let msg = Code::describe(error.0);
         let prefix = if string.is_null() {

@@ -140,8 +140,10 @@ unsafe fn shapers(
 ///
 /// On success `*timeInterval` is the total time (s; an input for
 /// `jmSpecifyTime`) and `*pTS` a new trajectory (NULL for `jmFastestTime`),
-/// owned by the caller and freed only by `jmFreeTrajectory`. On an error
-/// `*pTS` is left as it was and nothing is allocated.
+/// owned by the caller and freed only by `jmFreeTrajectory`. `*pTS` need
+/// not be NULL on entry: as for `jmCalcTrajectory`, its old value is never
+/// read or freed, only overwritten on success. On an error `*pTS` is left
+/// as it was and nothing is allocated.
 ///
 /// Returns `jmNoError`, or the codes of `jmPosicastTrajectory` (`jmp...`,
 /// e.g. `jmpNAxesError` for `nAxes` out of range or a NULL array), and:

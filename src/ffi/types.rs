@@ -8,10 +8,34 @@ use crate::Code;
 use std::os::raw::c_int;
 use std::ptr;
 
-/// Size of the per-axis arrays in `struct jmPS` (`MAXNAXES`).
+/// Size of the per-axis arrays in `struct jmPS`: the most axes a
+/// trajectory has (the legacy `MAXNAXES`, under jm's own prefix).
+///
+/// The header sizes `struct jmPS` with this name, never with `MAXNAXES`,
+/// so the struct's layout does not depend on what a caller defines.
 ///
 /// ```
-/// assert_eq!(jm::ffi::MAXNAXES, jm::MAX_AXES);
+/// assert_eq!(jm::ffi::JM_MAXNAXES, jm::MAX_AXES);
+/// // An all-zero struct is an empty one (NULL columns).
+/// let ps: jm::ffi::jmPS = unsafe { std::mem::zeroed() };
+/// assert_eq!((ps.slowest.len(), ps.pP.len(), ps.a3.len()), (6, 6, 6));
+/// ```
+pub const JM_MAXNAXES: usize = 6;
+
+/// The legacy name of `JM_MAXNAXES`, 6 (the memo's Appendix B).
+///
+/// The header defines it only where the caller has not defined `MAXNAXES`
+/// before including it (`#ifndef MAXNAXES`). A caller's own `MAXNAXES`
+/// is then left as it is, whatever its value, and no diagnostic is given:
+/// the headers do not use it (`struct jmPS` is sized with `JM_MAXNAXES`,
+/// so its layout is the same), and it means only what the caller made it
+/// mean. Code that sizes or indexes the struct's per-axis arrays should
+/// use `JM_MAXNAXES` where `MAXNAXES` may be the caller's. Defined after
+/// the include, a `MAXNAXES` replaces the header's, as any redefinition
+/// does (the compiler warns unless it is the same `6`).
+///
+/// ```
+/// assert_eq!(jm::ffi::MAXNAXES, jm::ffi::JM_MAXNAXES);
 /// ```
 pub const MAXNAXES: usize = 6;
 
@@ -43,10 +67,25 @@ pub const JM_VERSION_MINOR: i32 = 1;
 /// ```
 pub const JM_VERSION_PATCH: i32 = 0;
 
-/// PI as the legacy header defines it.
+/// Pi, the double nearest it (the legacy `PI`, under jm's own prefix).
 ///
 /// ```
-/// assert_eq!(jm::ffi::PI, std::f64::consts::PI);
+/// assert_eq!(jm::ffi::JM_PI, std::f64::consts::PI);
+/// ```
+#[allow(clippy::approx_constant, clippy::excessive_precision)]
+pub const JM_PI: f64 = 3.1415926535897932;
+
+/// PI as the legacy header defines it: `JM_PI`'s value, spelled the same.
+///
+/// The header defines it only where the caller has not defined `PI`
+/// before including it (`#ifndef PI`). A caller's own `PI` is then left as
+/// it is, whatever its value, and no diagnostic is given: the headers do
+/// not use it, and `JM_PI` is still the library's value. Defined after the
+/// include, a `PI` replaces the header's, as any redefinition does (the
+/// compiler warns unless it is the same `3.1415926535897932`).
+///
+/// ```
+/// assert_eq!(jm::ffi::PI.to_bits(), jm::ffi::JM_PI.to_bits());
 /// ```
 #[allow(clippy::approx_constant, clippy::excessive_precision)]
 pub const PI: f64 = 3.1415926535897932;
@@ -87,7 +126,7 @@ pub enum jmFunct {
 pub enum jmCalc {
     /// Fastest time and its trajectory.
     jmFastest,
-    /// Fastest time only (`*pTS = NULL`).
+    /// Fastest time only (`*pTS` is set to NULL).
     jmFastestTime,
     /// The trajectory for `*timeInterval`.
     jmSpecifyTime,
@@ -191,8 +230,20 @@ pub enum jmErrorCodes {
 /// Times are in seconds, positions in the caller's unit, velocities and
 /// accelerations in that unit per second and per second squared.
 ///
+/// Column lengths: in a trajectory made by the library, `pP[i]`, `pV[i]`
+/// and `pA[i]` for each axis `i < nAxes` hold exactly `n_T` doubles each
+/// (`n_T >= 1`): the valid indices are `pP[i][0]` to `pP[i][n_T - 1]`, one
+/// per segment, and likewise for `pV` and `pA`. There is no `pP[i][n_T]`:
+/// reading it reads past the end of the column. Segment `n_T - 1` ends at
+/// `t_first + n_T*dt`; from there on the end state `pf[i]`, `vf[i]`,
+/// `af[i]` takes over, and no column holds a row for it. (Python's
+/// `table()` adds the state evaluated at `t_first + n_T*dt` as a last
+/// row, so it has `n_T + 1` rows where each column has `n_T`;
+/// `jmPrintTrajectory`'s dump prints it as row `n_T`.) For `i >= nAxes`
+/// the columns are NULL and the per-axis numbers 0.
+///
 /// Trajectories made by the library own `pP[i]`, `pV[i]`, `pA[i]` for
-/// `i < nAxes` (each `n_T` doubles, from `malloc`) and the struct itself;
+/// `i < nAxes` (from `calloc`) and the struct itself;
 /// `jmFreeTrajectory` frees them, and nothing else should.
 ///
 /// ```
@@ -206,37 +257,40 @@ pub struct jmPS {
     /// Number of axes, 1 to `MAXNAXES` (0 in an empty struct from
     /// `jmAlocTrajectory`); the per-axis arrays are used up to it.
     pub nAxes: c_int,
-    /// Number of PVA segments (table rows) per axis; the trajectory lasts
-    /// `n_T*dt`.
+    /// Number of PVA segments (table rows) per axis, and the length of
+    /// each column; the trajectory lasts `n_T*dt`.
     pub n_T: c_int,
     /// Per axis: 1 for the axis that set the time of a `jmFastest`
     /// trajectory, else 0.
-    pub slowest: [c_int; MAXNAXES],
+    pub slowest: [c_int; JM_MAXNAXES],
     /// Time of the first segment, s (0 for trajectories made by this
     /// library).
     pub t_first: f64,
     /// Segment length, s (the `dt` the trajectory was made with).
     pub dt: f64,
     /// Initial velocity per axis (held before the start).
-    pub v0: [f64; MAXNAXES],
+    pub v0: [f64; JM_MAXNAXES],
     /// Final position per axis: where the axis is at the end of the table
     /// (for a moving target, the target's position then).
-    pub pf: [f64; MAXNAXES],
+    pub pf: [f64; JM_MAXNAXES],
     /// Final velocity per axis (the motion continues with it after the
     /// end).
-    pub vf: [f64; MAXNAXES],
+    pub vf: [f64; JM_MAXNAXES],
     /// Final acceleration per axis (the motion continues with it after the
     /// end).
-    pub af: [f64; MAXNAXES],
+    pub af: [f64; JM_MAXNAXES],
     /// Position column per axis: `pP[i][j]` is axis `i`'s position at the
-    /// start of segment `j`; `n_T` doubles, from `malloc`.
-    pub pP: [*mut f64; MAXNAXES],
+    /// start of segment `j`; `n_T` doubles, valid indices `0` to
+    /// `n_T - 1` (the end position is `pf[i]`); NULL for `i >= nAxes`.
+    pub pP: [*mut f64; JM_MAXNAXES],
     /// Velocity column per axis: `pV[i][j]` is the velocity at the start
-    /// of segment `j`; `n_T` doubles, from `malloc`.
-    pub pV: [*mut f64; MAXNAXES],
+    /// of segment `j`; `n_T` doubles, valid indices `0` to `n_T - 1` (the
+    /// end velocity is `vf[i]`); NULL for `i >= nAxes`.
+    pub pV: [*mut f64; JM_MAXNAXES],
     /// Acceleration column per axis: `pA[i][j]` is the constant
-    /// acceleration over segment `j`; `n_T` doubles, from `malloc`.
-    pub pA: [*mut f64; MAXNAXES],
+    /// acceleration over segment `j`; `n_T` doubles, valid indices `0` to
+    /// `n_T - 1` (the end acceleration is `af[i]`); NULL for `i >= nAxes`.
+    pub pA: [*mut f64; JM_MAXNAXES],
     /// Region 1 duration, s, of the slowest axis (axis 0 for
     /// `jmSpecifyTime`); a debug variable (memo sec. 2.3).
     pub t1: f64,
@@ -245,15 +299,15 @@ pub struct jmPS {
     /// Region 3 duration, s (as `t1`).
     pub t3: f64,
     /// Normalised position change per axis (memo Step 5).
-    pub x: [f64; MAXNAXES],
+    pub x: [f64; JM_MAXNAXES],
     /// Normalised velocity change per axis (memo Step 5).
-    pub y: [f64; MAXNAXES],
+    pub y: [f64; JM_MAXNAXES],
     /// Region-1 acceleration per axis (memo Step 8).
-    pub a1: [f64; MAXNAXES],
+    pub a1: [f64; JM_MAXNAXES],
     /// Region-2 (constant) velocity per axis (memo Step 8).
-    pub v2: [f64; MAXNAXES],
+    pub v2: [f64; JM_MAXNAXES],
     /// Region-3 acceleration per axis (memo Step 8).
-    pub a3: [f64; MAXNAXES],
+    pub a3: [f64; JM_MAXNAXES],
 }
 
 /// An `enum jmCalc` argument as it arrives: any `int`.
