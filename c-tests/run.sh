@@ -8,8 +8,9 @@
 # counts the heap blocks the generators take (jmFastestTime none, the table
 # modes only their table) and the online planner takes (jmOnlineUpdate
 # none, jmOnlineNew one), builds and runs the control-loop example of
-# docs/c.md, and checks that every header compiles warning-free as C89, C11
-# and C++.
+# docs/c.md, checks that every header compiles warning-free as C89, C11
+# and C++, and builds a caller of string literals and of its own PI and
+# MAXNAXES as C89 and as C++ (test_header).
 # Ends with "N passed, N failed"; exits non-zero if anything failed.
 set -uo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
@@ -67,6 +68,14 @@ step build-alloc       $c89   "$here/test_alloc.c" -L"$lib" -ljm -lm -o "$build/
 step build-state       $c89   "$here/test_state.c" -L"$lib" -ljm -lm -o "$build/test_state"
 step build-online      $c89   "$here/test_online.c" -L"$lib" -ljm -lm -o "$build/test_online"
 step build-online-alloc $c89  "$here/test_online_alloc.c" -L"$lib" -ljm -lm -o "$build/test_online_alloc"
+# What the header promises a caller (test_header.c): string literals and
+# const strings as labels without a diagnostic, in C89 with -Wwrite-strings
+# (literals then are const) and in C++; JM_PI, JM_MAXNAXES and the guarded
+# legacy PI and MAXNAXES, with test_header_pi.c, a caller that defines its
+# own PI and MAXNAXES before the include, linked in.
+step build-header      $c89 -Wwrite-strings "$here/test_header.c" "$here/test_header_pi.c" -L"$lib" -ljm -lm -o "$build/test_header"
+step build-header-c++  g++ -Wall -Wextra -Werror -g $inc -x c++ "$here/test_header.c" "$here/test_header_pi.c" -x none \
+                         -L"$lib" -ljm -lm -o "$build/test_header_cxx"
 # The guide's control loop (docs/c.md, "A control loop"): its C block, and
 # the output its sh block gives after "./loop   # ".
 doc_loop() {
@@ -86,7 +95,7 @@ for prog in jmDemoProgram jmDemoProgram-static; do
   step "golden-$prog" cmp "$build/jmDemoProgramOut.txt" "$here/expected/jmDemoProgramOut.txt"
 done
 for t in test_layout test_errors test_loop test_threads test_hirdls test_multifault test_shaper test_alloc \
-         test_state test_online test_online_alloc; do
+         test_state test_online test_online_alloc test_header test_header_cxx; do
   step "run-$t" bash -c "cd '$build' && $vg ./$t"
   grep -h "passed," "$build/run-$t.log" | sed 's/^/     /'
 done
