@@ -71,8 +71,10 @@ fn boxed(h: jmOnline) -> Result<*mut jmOnline, Code> {
 /// `v_max[i]` and `a_max[i]` (positive; `nAxes` doubles each, only read).
 /// On success `*pOnline` is the new planner, owned by the caller and freed
 /// only by `jmOnlineFree`; its old value is overwritten, never freed. This
-/// is the one call that allocates (one heap block, the planner); on an
-/// error nothing is written and nothing stays allocated.
+/// is the one call that allocates: the planner, its list of axes, and
+/// each axis's plan history and impulses (2 + 2 `nAxes` heap blocks, all
+/// freed by `jmOnlineFree`); on an error nothing is written and nothing
+/// stays allocated.
 ///
 /// Returns `jmNoError` or the first fault found, in this order:
 /// - `jmoNullError`: a NULL `pOnline`;
