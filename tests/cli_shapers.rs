@@ -275,7 +275,9 @@ fn bad_input_is_exit_2() {
     }
 }
 
-/// The plot: an SVG with one curve per shaper and the tolerance, and a PNG.
+/// The plot: an SVG with one curve per shaper and the tolerance (each
+/// curve tagged with its name; the grid, ticks and legend are polylines
+/// too), each named in the legend, and a PNG.
 #[test]
 fn plot_draws_every_curve() {
     let dir = std::env::temp_dir().join(format!("jm-shapers-{}", std::process::id()));
@@ -284,8 +286,13 @@ fn plot_draws_every_curve() {
     let o = jm(&["shapers", "--period", "1", "--plot", stem.to_str().unwrap()]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let svg = std::fs::read_to_string(stem.with_extension("svg")).unwrap();
-    assert_eq!(svg.matches("<polyline").count(), NAMES.len() + 1);
+    assert_eq!(svg.matches("class=\"curve\"").count(), NAMES.len() + 1);
     for n in NAMES {
+        assert_eq!(
+            svg.matches(&format!("data-label=\"{n}\"")).count(),
+            1,
+            "{n}"
+        );
         assert!(svg.contains(&format!(">{n}</text>")), "{n}");
     }
     let png = std::fs::read(stem.with_extension("png")).unwrap();

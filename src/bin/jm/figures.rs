@@ -10,8 +10,9 @@
 //! pulses last whole periods and cancel it); Fig. 14 undamped, where
 //! Posicast cancels exactly and only the constant offset is left.
 
-use crate::plot::{self, Figure, PALETTE};
-use jm::sim::{Plant, Residuals};
+use crate::motion;
+use crate::plot::{Curve, Figure, Panel, Style, PALETTE};
+use jm::sim::{Plant, Residuals, Response};
 use jm::{Generator, Move, Profile, Timing, Trajectory};
 
 /// One curve of a scenario.
@@ -27,7 +28,6 @@ pub struct Scenario {
     pub stem: &'static str,
     pub title: &'static str,
     pub plant: Plant,
-    pub magnify: f64,
     pub cases: Vec<Case>,
 }
 
@@ -90,19 +90,16 @@ const FIG12: &str = "Fig. 12: TylerA + Posicast, undamped (P = 1 s)";
 const FIG13: &str = "Fig. 13: flyback 0.6 deg from v = 0.05, undamped (P = 1.36 s)";
 const FIG14: &str = "Fig. 14: accelerated target af = 0.015, undamped (P = 1 s)";
 
-/// A scenario: its stem (`fig07`, ...), title, plant, the residual's
-/// magnification, and its curves.
+/// A scenario: its stem (`fig07`, ...), title, plant and curves.
 fn scenario(
     (stem, title): (&'static str, &'static str),
     plant: Plant,
-    magnify: f64,
     cases: Vec<Case>,
 ) -> Scenario {
     Scenario {
         stem,
         title,
         plant,
-        magnify,
         cases,
     }
 }
@@ -140,11 +137,11 @@ pub fn scenarios() -> Result<Vec<Scenario>, String> {
         accelerated("TylerC+Posicast", target.posicast(1.0, 0.))?,
     ];
     Ok(vec![
-        scenario(("fig07", FIG07), fig7, 10., c07),
-        scenario(("fig09", FIG09), fig7, 10., c09),
-        scenario(("fig12", FIG12), undamped, 10., c12),
-        scenario(("fig13", FIG13), fly_plant, 100., c13),
-        scenario(("fig14", FIG14), undamped, 10., c14),
+        scenario(("fig07", FIG07), fig7, c07),
+        scenario(("fig09", FIG09), fig7, c09),
+        scenario(("fig12", FIG12), undamped, c12),
+        scenario(("fig13", FIG13), fly_plant, c13),
+        scenario(("fig14", FIG14), undamped, c14),
     ])
 }
 
@@ -173,37 +170,59 @@ pub fn rows(s: &Scenario) -> Result<Vec<Row>, String> {
         .collect()
 }
 
-/// The plot of a scenario.
+/// The plot of a scenario: the commands (solid) and the responses
+/// (dashed) above, the residuals `x - y` below in degrees, at the largest
+/// 1-2-5 magnification of the position scale at which they fit (the memo
+/// draws them magnified 10 or 100 times on the position axes; here they
+/// have a panel of their own, the magnification stated), each `T` marked.
 pub fn figure(s: &Scenario) -> Result<Figure, String> {
     let t_end =
         s.cases.iter().map(|c| c.traj.duration()).fold(0., f64::max) + 3. * s.plant.period();
+    let rate = motion::rate(t_end, Some(s.plant.period()))?;
     let mut top = Vec::new();
     let mut bottom = Vec::new();
     let mut marks = Vec::new();
     for (i, c) in s.cases.iter().enumerate() {
         let color = PALETTE[i % PALETTE.len()];
-        let cv = plot::curves(c.label, &c.traj, 0, s.plant, s.magnify, color, t_end)?;
-        top.extend([cv.y, cv.x]);
-        bottom.push(cv.residual);
+        let r = Response::of(&c.traj, 0, s.plant).ok_or("no axis 0")?;
+        let tr = r
+            .trace(c.traj.t_first(), t_end, rate)
+            .map_err(|e| e.to_string())?;
+        top.push(Curve::new(
+            c.label,
+            tr.iter().map(|q| (q.t, q.y)).collect(),
+            color,
+        ));
+        top.push(
+            Curve::new("", tr.iter().map(|q| (q.t, q.x)).collect(), color).styled(Style::Dashed),
+        );
+        bottom.push(Curve::new(
+            c.label,
+            tr.iter().map(|q| (q.t, q.x - q.y)).collect(),
+            color,
+        ));
         marks.push((c.traj.duration(), color));
     }
+    let mut pos = Panel::new("position [deg]", top);
+    pos.keys = vec![
+        ("command y".into(), (0, 0, 0), Style::Solid),
+        ("response x".into(), (0, 0, 0), Style::Dashed),
+    ];
+    let (res, _, _) = motion::residual_panel("residual x − y [deg]".into(), &pos, bottom, None);
     Ok(Figure {
         title: s.title.into(),
         x_label: "time [s]".into(),
-        panels: vec![
-            (
-                "position [deg]: command y (solid), response x (dashed)".into(),
-                top,
-            ),
-            (format!("residual x - y, magnified x{}", s.magnify), bottom),
-        ],
+        top_axis: None,
+        x_range: None,
+        panels: vec![pos, res],
         marks,
     })
 }
 
 /// The figures table as text.
 pub fn table(rows: &[Row]) -> String {
-    let g = |x: f64| jm::text::fmt_g(x, 4);
+    // -0 (an offset of exactly nothing, negated) as 0.
+    let g = |x: f64| jm::text::fmt_g(x + 0., 4);
     let mut s = format!(
         "{:<7} {:<16} {:>6} {:>11} {:>11} {:>11} {:>11} {:>11}\n",
         "figure", "curve", "T [s]", "ringing", "peak after", "offset", "start step", "end step"
@@ -237,22 +256,15 @@ pub fn write_all(dir: &str) -> Result<String, String> {
     }
     std::fs::create_dir_all(dir).map_err(|e| format!("{dir}: {e}"))?;
     let mut all = Vec::new();
-    let mut fontless = false;
     for s in scenarios()? {
         all.extend(rows(&s)?);
         let f = figure(&s)?;
         let base = std::path::Path::new(dir).join(s.stem);
-        std::fs::write(base.with_extension("svg"), plot::svg(&f)).map_err(|e| e.to_string())?;
-        let (png, font) = plot::png(&f)?;
-        fontless |= !font;
-        std::fs::write(base.with_extension("png"), png).map_err(|e| e.to_string())?;
+        crate::write_figure(&base.to_string_lossy(), &f)?;
     }
     let t = table(&all);
-    std::fs::write(std::path::Path::new(dir).join("figures.txt"), &t).map_err(|e| e.to_string())?;
-    if fontless {
-        eprintln!(
-            "jm: no DejaVu Sans font found: the PNG plots have no text (install fonts-dejavu-core)"
-        );
-    }
+    let txt = std::path::Path::new(dir).join("figures.txt");
+    std::fs::write(&txt, &t).map_err(|e| format!("{}: {e}", txt.display()))?;
+    crate::note(&format!("wrote {}", txt.display()));
     Ok(t)
 }

@@ -2,7 +2,7 @@
 //! (`jm::identify`) and the recommended shaper, as text, JSON or a plot of
 //! the spectrum with the shaper's sensitivity.
 
-use crate::plot::{self, Curve, Figure, PALETTE};
+use crate::plot::{Curve, Figure, Panel, PALETTE};
 use jm::identify::{identify, recommend, Candidate, Identification, IdentifyError, Options};
 use jm::shaper::{Corner, Shaper};
 use serde::Serialize;
@@ -178,7 +178,7 @@ pub fn run(
     let found = identify(&table.t, &cols, &options).map_err(|e| explain(file, &table, &e))?;
     let rec = recommend(&found.modes, vtol).map_err(|e| format!("{file}: {e}"))?;
     if let Some(stem) = plot_stem {
-        write_plot(stem, &found, &rec.recommended)?;
+        crate::write_figure(stem, &figure(&found, &rec.recommended)?)?;
     }
     let io = |e: std::io::Error| e.to_string();
     if json {
@@ -292,7 +292,7 @@ pub fn run(
 /// The spectrum in dB with the modes marked, and the recommended shaper's
 /// vibration against frequency (each frequency at the damping of the
 /// nearest mode), up to three times the highest mode's frequency.
-fn write_plot(stem: &str, found: &Identification, r: &Candidate) -> Result<(), String> {
+fn figure(found: &Identification, r: &Candidate) -> Result<Figure, String> {
     let f_top = found.modes.iter().fold(0., |a: f64, m| a.max(m.frequency));
     let f_max = (3. * f_top).min(*found.spectrum.frequency.last().unwrap_or(&f_top));
     let spectrum: Vec<(f64, f64)> = found
@@ -327,7 +327,7 @@ fn write_plot(stem: &str, found: &Identification, r: &Candidate) -> Result<(), S
             (f, 100. * v)
         })
         .collect();
-    let fig = Figure {
+    Ok(Figure {
         title: format!(
             "Identified modes ({}) and the {} shaper",
             found
@@ -339,24 +339,13 @@ fn write_plot(stem: &str, found: &Identification, r: &Candidate) -> Result<(), S
             r.name
         ),
         x_label: "frequency [1/time unit]".into(),
+        top_axis: None,
+        x_range: None,
         panels: vec![
-            (
-                "power [dB]".into(),
-                vec![Curve {
-                    label: "spectrum".into(),
-                    points: spectrum,
-                    color: PALETTE[0],
-                    dashed: false,
-                }],
-            ),
-            (
-                "residual vibration [%]".into(),
-                vec![Curve {
-                    label: r.name.clone(),
-                    points: vib,
-                    color: PALETTE[1],
-                    dashed: false,
-                }],
+            Panel::new("power [dB]", vec![Curve::new("", spectrum, PALETTE[0])]),
+            Panel::new(
+                "residual vibration [%]",
+                vec![Curve::new("", vib, PALETTE[1])],
             ),
         ],
         marks: found
@@ -364,9 +353,5 @@ fn write_plot(stem: &str, found: &Identification, r: &Candidate) -> Result<(), S
             .iter()
             .map(|m| (m.frequency, (200, 0, 0)))
             .collect(),
-    };
-    std::fs::write(format!("{stem}.svg"), plot::svg(&fig))
-        .map_err(|e| format!("{stem}.svg: {e}"))?;
-    let (png, _) = plot::png(&fig)?;
-    std::fs::write(format!("{stem}.png"), png).map_err(|e| format!("{stem}.png: {e}"))
+    })
 }

@@ -35,8 +35,8 @@ pub struct JobArgs {
     #[arg(long, conflicts_with_all = ["profile", "p0", "pf"])]
     pub job: Option<String>,
     /// Profile: TylerA, TylerB, TylerC, SvH3, SvH4 or TylerAC (TylerA accelerated as TylerC).
-    #[arg(long)]
-    pub profile: Option<String>,
+    #[arg(long, value_enum, ignore_case = true, hide_possible_values = true)]
+    pub profile: Option<crate::values::ProfileArg>,
     /// Table step.
     #[arg(long, allow_hyphen_values = true)]
     pub dt: Option<f64>,
@@ -80,11 +80,14 @@ pub struct JobArgs {
     /// without): zv, zvd, zvdd, mzv, ei, 2hump_ei, 3hump_ei, posicast,
     /// posicast_quarter or posicast_double (`jm shapers` lists them);
     /// several modes on one axis joined by `+` (`zv+zvd`).
-    #[arg(long, conflicts_with = "posicast_period")]
+    #[arg(long, conflicts_with = "posicast_period", value_parser = crate::values::SHAPERS, hide_possible_values = true)]
     pub shaper: Option<String>,
     /// The shaped modes' undamped periods, in the form of --shaper (`1,1+0.4`).
     #[arg(long, allow_hyphen_values = true)]
     pub shaper_period: Option<String>,
+    /// Or their undamped frequencies (1/period: `50,50+120` for modes at 50 and 120 Hz).
+    #[arg(long, allow_hyphen_values = true, conflicts_with = "shaper_period")]
+    pub shaper_frequency: Option<String>,
     /// Their damping ratios, in the same form (default 0).
     #[arg(long, allow_hyphen_values = true)]
     pub shaper_zeta: Option<String>,
@@ -207,6 +210,20 @@ impl OneOrMore {
 pub struct Job {
     pub generator: Generator,
     pub timing: Timing,
+    /// Whether an axis starts from a given acceleration (`a0`).
+    pub from_state: bool,
+    pub profile: Profile,
+}
+
+impl Job {
+    /// The job's plan: its motion, evaluated exactly (the table is built
+    /// from it).
+    pub fn plan(&self) -> Result<jm::Plan, jm::Error> {
+        match self.timing {
+            Timing::Fastest => self.generator.plan(),
+            Timing::Fixed(t) => self.generator.plan_with_duration(t),
+        }
+    }
 }
 
 fn list(name: &str, s: &Option<String>, n: Option<usize>) -> Result<Option<Vec<f64>>, String> {
@@ -249,12 +266,7 @@ impl JobArgs {
     }
 
     fn flags_job(&self) -> Result<Job, String> {
-        let profile: Profile = self
-            .profile
-            .as_deref()
-            .ok_or("give --profile (or --job FILE)")?
-            .parse()
-            .map_err(|e: jm::ParseProfileError| e.to_string())?;
+        let profile: Profile = self.profile.ok_or("give --profile (or --job FILE)")?.into();
         let dt = self.dt.ok_or("give --dt")?;
         let p0 = list("p0", &self.p0, None)?.ok_or("give --p0, one value per axis")?;
         let n = Some(p0.len());
@@ -295,44 +307,103 @@ impl JobArgs {
         Ok(Job {
             generator,
             timing: self.time.map_or(Timing::Fastest, Timing::Fixed),
+            from_state: a0.is_some(),
+            profile,
         })
     }
 
-    /// Each axis's shaper from --shaper, --shaper-period and --shaper-zeta.
+    /// Each axis's shaper from --shaper, --shaper-period (or
+    /// --shaper-frequency) and --shaper-zeta.
     fn shapers(&self, n: usize) -> Result<Vec<Option<Shaper>>, String> {
         shapers(
             n,
             self.shaper.as_deref(),
-            self.shaper_period.as_deref(),
+            ModePeriods::of(
+                self.shaper_period.as_deref(),
+                self.shaper_frequency.as_deref(),
+            ),
             self.shaper_zeta.as_deref(),
             self.shaper_vtol,
         )
     }
 }
 
-/// Each of `n` axes' shaper from the flags --shaper, --shaper-period,
-/// --shaper-zeta and --shaper-vtol (`jm calc`'s and `jm online`'s).
+/// The shaped modes' periods as given: `--shaper-period`, or
+/// `--shaper-frequency` (their reciprocals), or neither.
+pub enum ModePeriods<'a> {
+    Periods(&'a str),
+    Frequencies(&'a str),
+    None,
+}
+
+impl<'a> ModePeriods<'a> {
+    /// From the two flags (clap keeps them apart).
+    pub fn of(periods: Option<&'a str>, frequencies: Option<&'a str>) -> ModePeriods<'a> {
+        match (periods, frequencies) {
+            (Some(p), _) => ModePeriods::Periods(p),
+            (None, Some(f)) => ModePeriods::Frequencies(f),
+            (None, None) => ModePeriods::None,
+        }
+    }
+
+    /// The periods, per axis and mode.
+    fn periods(&self) -> Result<Option<Vec<Vec<f64>>>, String> {
+        match self {
+            ModePeriods::Periods(p) => modes("shaper-period", p).map(Some),
+            ModePeriods::Frequencies(f) => {
+                let v = modes("shaper-frequency", f)?;
+                v.into_iter()
+                    .map(|axis| {
+                        axis.into_iter()
+                            .map(|x| {
+                                if x > 0. && x.is_normal() && (1. / x).is_finite() {
+                                    Ok(1. / x)
+                                } else {
+                                    Err(format!(
+                                        "--shaper-frequency {f}: `{}` must be positive, normal and finite",
+                                        crate::number(x)
+                                    ))
+                                }
+                            })
+                            .collect()
+                    })
+                    .collect::<Result<_, _>>()
+                    .map(Some)
+            }
+            ModePeriods::None => Ok(None),
+        }
+    }
+}
+
+/// Each of `n` axes' shaper from the flags --shaper, --shaper-period (or
+/// --shaper-frequency), --shaper-zeta and --shaper-vtol (`jm calc`'s and
+/// `jm online`'s).
 pub fn shapers(
     n: usize,
     names: Option<&str>,
-    periods: Option<&str>,
+    periods: ModePeriods,
     zetas: Option<&str>,
     vtol: f64,
 ) -> Result<Vec<Option<Shaper>>, String> {
     let Some(names) = names else {
-        if periods.is_some() || zetas.is_some() {
-            return Err("--shaper-period and --shaper-zeta need --shaper".into());
+        match periods {
+            ModePeriods::Frequencies(_) => return Err("--shaper-frequency needs --shaper".into()),
+            ModePeriods::Periods(_) => {
+                return Err("--shaper-period and --shaper-zeta need --shaper".into())
+            }
+            ModePeriods::None if zetas.is_some() => {
+                return Err("--shaper-period and --shaper-zeta need --shaper".into())
+            }
+            ModePeriods::None => return Ok(vec![None; n]),
         }
-        return Ok(vec![None; n]);
     };
     let names: Vec<Vec<&str>> = names
         .split(',')
         .map(|a| a.split('+').map(str::trim).collect())
         .collect();
-    let periods = modes(
-        "shaper-period",
-        periods.ok_or("give --shaper-period with --shaper")?,
-    )?;
+    let periods = periods
+        .periods()?
+        .ok_or("give --shaper-period with --shaper (or --shaper-frequency)")?;
     let zetas = match zetas {
         Some(z) => modes("shaper-zeta", z)?,
         None => names.iter().map(|a| vec![0.; a.len()]).collect(),
@@ -401,5 +472,7 @@ fn from_file(path: &str) -> Result<Job, String> {
     Ok(Job {
         generator,
         timing: f.time.map_or(Timing::Fastest, Timing::Fixed),
+        from_state: f.axis.iter().any(|a| a.a0.is_some()),
+        profile,
     })
 }

@@ -3,9 +3,12 @@
 //! `jm demo` prints the memo's demonstration; `jm calc` computes a
 //! trajectory; `jm online` replays a file of targets through the online
 //! planner; `jm simulate` reports the ringing it leaves in a resonant
-//! mode; `jm scan …` pretests, samples and safes HIRDLS scan tables;
-//! `jm completions SHELL` and `jm man` print a completion script and the
-//! manual page. Exit status: 0 success; 1 a request that cannot be met (no
+//! mode; `jm plot` draws a trajectory (and a mode's response);
+//! `jm shapers` designs input shapers; `jm scan …` pretests, samples,
+//! safes and e-stops HIRDLS scan tables; `jm completions SHELL` and `jm
+//! man [SUBCOMMAND]` print a completion script and the manual pages. What
+//! a command says besides its output (`jm: wrote step.svg and step.png`,
+//! warnings, errors) is one line on stderr, `jm: …`. Exit status: 0 success; 1 a request that cannot be met (no
 //! feasible trajectory, the search failing, a table too big for memory), a
 //! limit violated (`scan check`), a plan outside the limits (`scan safe`),
 //! an e-stop (`scan estop`), or standard output that cannot be written
@@ -21,10 +24,12 @@ mod config;
 mod figures;
 mod identify;
 mod job;
+mod motion;
 mod online;
 mod plot;
 mod scan;
 mod shapers;
+mod values;
 
 use clap::{Parser, Subcommand, ValueEnum};
 use std::io::Write;
@@ -61,9 +66,10 @@ enum Command {
         after_help = "Example:\n  jm simulate --profile TylerA --dt 0.02 --p0 0 --pf 1 --v-max 0.67 --a-max 0.2 --period 1 --qd 0.05"
     )]
     Simulate(SimulateArgs),
-    /// Plot a trajectory driving a resonant mode: SVG and PNG in the memo's style.
+    /// Plot a trajectory: position, velocity, acceleration and jerk; with a mode (--period or --frequency) also its response and the residual. SVG and PNG.
     #[command(
-        after_help = "Example:\n  jm plot --profile TylerA --dt 0.02 --p0 0 --pf 1 --v-max 0.67 --a-max 0.2 --period 1 --qd 0.05 --out step\n  (writes step.svg and step.png)"
+        override_usage = "jm plot [MOVE: --profile P --dt DT --p0 .. --pf .. --v-max .. --a-max .. | --job FILE] [--period P | --frequency F] [--zeta Z | --qd Q] [--units U] [--magnify M] --out OUT",
+        after_help = "Examples:\n  jm plot --profile TylerB --dt 0.02 --p0 0 --pf 1 --v-max 0.67 --a-max 0.2 --out step\n  (writes step.svg and step.png: position, velocity, acceleration, jerk)\n  jm plot --profile TylerA --dt 0.02 --p0 0 --pf 1 --v-max 0.67 --a-max 0.2 --period 1 --qd 0.05 --out ringing\n  (and the response to a 1 s mode, and the residual in real units)"
     )]
     Plot(PlotArgs),
     /// Regenerate the memo's Figures 7, 9 and 12-14 as plots, with a table of T and residuals.
@@ -79,7 +85,7 @@ enum Command {
         after_help = "Examples:\n  jm shapers --period 1 --zeta 0.05\n  jm shapers --period 1 --json\n  jm shapers --period 1 --range 0.9,1.1 --vtol 0.05\n  jm shapers --period 1 --plot sensitivity\n  (writes sensitivity.svg and sensitivity.png)\n  jm shapers --identify decay.csv --json\n  jm shapers --identify sweep.csv --input-column 2 --plot modes"
     )]
     Shapers(shapers::ShapersArgs),
-    /// HIRDLS scan tables: pretest, sample, safe.
+    /// HIRDLS scan tables: pretest (check), sample, safe, e-stop (estop).
     #[command(
         subcommand,
         after_help = "Example:\n  jm scan check examples/limb_scan.csv --config examples/limits.toml"
@@ -91,9 +97,23 @@ enum Command {
         /// The shell.
         shell: clap_complete::Shell,
     },
-    /// Print the manual page (roff).
-    #[command(after_help = "Example:\n  jm man > jm.1 && man ./jm.1")]
-    Man,
+    /// Print a manual page (roff): jm(1), or a subcommand's (jm-calc(1) is `jm man calc`); --out DIR writes them all.
+    #[command(
+        after_help = "Examples:\n  jm man > jm.1 && man ./jm.1\n  jm man calc | man -l -\n  jm man scan check\n  jm man --out man/   (writes man/jm.1, man/jm-calc.1, ...)"
+    )]
+    Man(ManArgs),
+}
+
+/// The arguments of `jm man`.
+#[derive(clap::Args)]
+struct ManArgs {
+    /// The subcommand whose page to print: `calc`, `scan check` (or
+    /// `scan-check`, `jm-scan-check`); none: jm(1).
+    #[arg(value_parser = values::PAGES, hide_possible_values = true)]
+    page: Vec<String>,
+    /// Write every page (jm.1, jm-calc.1, ..., jm-scan-check.1, ...) into DIR instead.
+    #[arg(long, value_name = "DIR", conflicts_with = "page", value_hint = clap::ValueHint::DirPath)]
+    out: Option<String>,
 }
 
 /// The arguments of `jm calc`.
@@ -130,13 +150,36 @@ struct PlotArgs {
     #[command(flatten)]
     job: job::JobArgs,
     #[command(flatten)]
-    mode: ModeArgs,
-    /// Residual magnification.
-    #[arg(long, allow_hyphen_values = true, default_value_t = 10.0)]
-    magnify: f64,
+    mode: PlotModeArgs,
+    /// The residual panel's scale as a multiple of the position panel's
+    /// (its values are shown in real units; default: the largest of 1, 2,
+    /// 5, 10, 20, ... at which the residual fits).
+    #[arg(long, allow_hyphen_values = true)]
+    magnify: Option<f64>,
+    /// The unit of the positions, for the axes' labels: position [U],
+    /// velocity [U/s], acceleration [U/s²], jerk [U/s³].
+    #[arg(long, default_value = "deg", value_name = "U")]
+    units: String,
     /// Output path without extension.
     #[arg(long)]
     out: String,
+}
+
+/// `jm plot`'s mode, optional: without one it draws the motion alone.
+#[derive(clap::Args)]
+struct PlotModeArgs {
+    /// Period of a mode to drive (its response and residual are drawn too).
+    #[arg(long, allow_hyphen_values = true, conflicts_with = "frequency")]
+    period: Option<f64>,
+    /// Or its frequency (1/period).
+    #[arg(long, allow_hyphen_values = true)]
+    frequency: Option<f64>,
+    /// Damping ratio (default 0).
+    #[arg(long, allow_hyphen_values = true, conflicts_with = "qd")]
+    zeta: Option<f64>,
+    /// Logarithmic decrement Q_d (the memo's damping parameter).
+    #[arg(long, allow_hyphen_values = true)]
+    qd: Option<f64>,
 }
 
 /// The resonant mode that `jm simulate` and `jm plot` drive: its period
@@ -163,37 +206,67 @@ struct ModeArgs {
 }
 
 impl ModeArgs {
-    /// The plant and its period as given: `--period` (or `1/--frequency`)
-    /// with `--zeta`, or `--qd` converted as the memo does
-    /// ([`jm::sim::Plant::from_memo`]).
+    /// The plant and its period as given ([`plant`]).
     fn plant(&self) -> Result<(jm::sim::Plant, f64), String> {
-        let period = match (self.period, self.frequency) {
-            (Some(p), _) => p,
-            (None, Some(f)) if f > 0. && f.is_normal() => 1. / f,
-            (None, Some(f)) => {
-                return Err(format!(
-                    "--frequency {}: must be positive, normal and finite",
-                    number(f)
-                ))
-            }
-            (None, None) => return Err("give --period or --frequency".into()),
-        };
-        let plant = match (self.zeta, self.qd) {
-            // The memo's Q_d -> zeta, at the period as given.
-            (None, Some(q)) => jm::sim::Plant::from_memo(1. / period, q)
-                .and_then(|m| jm::sim::Plant::new(jm::Mode::new(period, m.zeta()))),
-            (z, _) => jm::sim::Plant::from_period(period, z.unwrap_or(0.)),
-        };
-        let plant = plant.map_err(|e| {
-            let damping = match (self.zeta, self.qd) {
-                (Some(z), _) => format!(" --zeta {}", number(z)),
-                (None, Some(q)) => format!(" --qd {}", number(q)),
-                (None, None) => String::new(),
-            };
-            format!("period {}{damping}: {e}", number(period))
-        })?;
-        Ok((plant, period))
+        plant(self.period, self.frequency, self.zeta, self.qd)
     }
+}
+
+impl PlotModeArgs {
+    /// The plant and its period, if a mode is given ([`plant`]).
+    fn plant(&self) -> Result<Option<(jm::sim::Plant, f64)>, String> {
+        if self.period.is_none() && self.frequency.is_none() {
+            if self.zeta.is_some() || self.qd.is_some() {
+                return Err("--zeta and --qd are a mode's: give --period or --frequency".into());
+            }
+            return Ok(None);
+        }
+        plant(self.period, self.frequency, self.zeta, self.qd).map(Some)
+    }
+}
+
+/// A frequency's period, `1/f`, or the option's message for one that is
+/// not positive, normal and finite.
+pub fn period_of(flag: &str, f: f64) -> Result<f64, String> {
+    if f > 0. && f.is_normal() && (1. / f).is_finite() {
+        Ok(1. / f)
+    } else {
+        Err(format!(
+            "{flag} {}: must be positive, normal and finite",
+            number(f)
+        ))
+    }
+}
+
+/// The plant and its period as given: `--period` (or `1/--frequency`)
+/// with `--zeta`, or `--qd` converted as the memo does
+/// ([`jm::sim::Plant::from_memo`]).
+fn plant(
+    period: Option<f64>,
+    frequency: Option<f64>,
+    zeta: Option<f64>,
+    qd: Option<f64>,
+) -> Result<(jm::sim::Plant, f64), String> {
+    let period = match (period, frequency) {
+        (Some(p), _) => p,
+        (None, Some(f)) => period_of("--frequency", f)?,
+        (None, None) => return Err("give --period or --frequency".into()),
+    };
+    let plant = match (zeta, qd) {
+        // The memo's Q_d -> zeta, at the period as given.
+        (None, Some(q)) => jm::sim::Plant::from_memo(1. / period, q)
+            .and_then(|m| jm::sim::Plant::new(jm::Mode::new(period, m.zeta()))),
+        (z, _) => jm::sim::Plant::from_period(period, z.unwrap_or(0.)),
+    };
+    let plant = plant.map_err(|e| {
+        let damping = match (zeta, qd) {
+            (Some(z), _) => format!(" --zeta {}", number(z)),
+            (None, Some(q)) => format!(" --qd {}", number(q)),
+            (None, None) => String::new(),
+        };
+        format!("period {}{damping}: {e}", number(period))
+    })?;
+    Ok((plant, period))
 }
 
 #[derive(Clone, Copy, ValueEnum)]
@@ -378,7 +451,7 @@ fn run(cli: Cli, out: &mut Stdout) -> Result<ExitCode, String> {
         Command::Calc(a) => calc(&a, out),
         Command::Online(a) => online::run(&a, out),
         Command::Simulate(a) => simulate(&a, out),
-        Command::Plot(a) => plot(&a, out),
+        Command::Plot(a) => plot(&a),
         Command::Figures { outdir } => {
             write!(out, "{}", figures::write_all(&outdir)?).map_err(io)?;
             Ok(ExitCode::SUCCESS)
@@ -393,12 +466,91 @@ fn run(cli: Cli, out: &mut Stdout) -> Result<ExitCode, String> {
             out.write_all(&script).map_err(io)?;
             Ok(ExitCode::SUCCESS)
         }
-        Command::Man => {
-            let cmd = <Cli as clap::CommandFactory>::command();
-            clap_mangen::Man::new(cmd).render(out).map_err(io)?;
-            Ok(ExitCode::SUCCESS)
-        }
+        Command::Man(a) => man(&a, out),
     }
+}
+
+/// The command tree as the manual pages show it (no `help` subcommands),
+/// built, so that each subcommand knows its page's name (`jm-calc`).
+fn man_tree() -> clap::Command {
+    let mut cmd = <Cli as clap::CommandFactory>::command().disable_help_subcommand(true);
+    cmd.build();
+    cmd
+}
+
+/// A command's page, headed with jm's name and version (a subcommand has
+/// no version of its own).
+fn man_page(cmd: clap::Command) -> clap_mangen::Man {
+    clap_mangen::Man::new(cmd).source(concat!("jm ", env!("CARGO_PKG_VERSION")))
+}
+
+/// Every page's command, depth first, jm's first.
+fn man_pages(cmd: &clap::Command) -> Vec<clap::Command> {
+    let mut out = vec![cmd.clone()];
+    for sub in cmd.get_subcommands().filter(|s| !s.is_hide_set()) {
+        out.extend(man_pages(sub));
+    }
+    out
+}
+
+/// `jm man [PAGE...]`: jm(1), or the page of the subcommand the words
+/// name (`calc`, `scan check`, `scan-check`, `jm-scan-check`); `jm man
+/// --out DIR`: every page, as `DIR/jm.1`, `DIR/jm-calc.1`, ...
+fn man(a: &ManArgs, out: &mut impl Write) -> Result<ExitCode, String> {
+    let tree = man_tree();
+    if let Some(dir) = &a.out {
+        if dir.is_empty() {
+            return Err("--out is empty: give a directory, e.g. jm man --out man".into());
+        }
+        std::fs::create_dir_all(dir).map_err(|e| format!("{dir}: {e}"))?;
+        let pages = man_pages(&tree);
+        for p in &pages {
+            man_page(p.clone())
+                .generate_to(dir)
+                .map_err(|e| format!("{dir}: {e}"))?;
+        }
+        let names: Vec<String> = pages
+            .iter()
+            .map(|p| format!("{}.1", p.get_display_name().unwrap_or(p.get_name())))
+            .collect();
+        note(&format!(
+            "wrote {} manual pages in {dir}: {}",
+            names.len(),
+            names.join(", ")
+        ));
+        return Ok(ExitCode::SUCCESS);
+    }
+    let words: Vec<String> = a
+        .page
+        .iter()
+        .flat_map(|w| {
+            w.trim_start_matches("jm-")
+                .split('-')
+                .map(str::to_string)
+                .collect::<Vec<_>>()
+        })
+        .filter(|w| !(w.is_empty() || w == "jm"))
+        .collect();
+    let mut cmd = tree.clone();
+    for w in &words {
+        let Some(sub) = cmd.find_subcommand(w).cloned() else {
+            let all: Vec<String> = man_pages(&tree)[1..]
+                .iter()
+                .filter_map(|p| p.get_display_name())
+                .map(|n| n.trim_start_matches("jm-").replace('-', " "))
+                .collect();
+            return Err(format!(
+                "no manual page `{}` (give one of: {})",
+                a.page.join(" "),
+                all.join(", ")
+            ));
+        };
+        cmd = sub;
+    }
+    let mut page = Vec::new();
+    man_page(cmd).render(&mut page).map_err(io)?;
+    out.write_all(&page).map_err(io)?;
+    Ok(ExitCode::SUCCESS)
 }
 
 /// An I/O error as the one-line message `main` prints.
@@ -424,6 +576,26 @@ pub fn number(x: f64) -> String {
 /// nowhere to report it; the exit status still tells.
 fn warn(msg: &str) {
     let _ = writeln!(std::io::stderr(), "jm: {msg}");
+}
+
+/// What a command did besides its output (`jm: wrote step.svg and
+/// step.png`): one line on stderr, as a warning is, so that standard
+/// output carries the output alone.
+pub fn note(msg: &str) {
+    warn(msg);
+}
+
+/// Writes figure `f` as `STEM.svg` and `STEM.png` and says so on stderr
+/// (with a warning if the PNG has no text: no font found).
+pub fn write_figure(stem: &str, f: &plot::Figure) -> Result<(), String> {
+    let font = plot::write(stem, f)?;
+    note(&format!("wrote {stem}.svg and {stem}.png"));
+    if !font {
+        warn(&format!(
+            "no DejaVu Sans font found: {stem}.png has no text (install fonts-dejavu-core)"
+        ));
+    }
+    Ok(())
 }
 
 /// Standard output, remembering the first error a write to it gave (the
@@ -605,10 +777,10 @@ fn simulate(a: &SimulateArgs, out: &mut impl Write) -> Result<ExitCode, String> 
     Ok(ExitCode::SUCCESS)
 }
 
-/// `jm plot`: the four panels (position and response, velocity,
-/// acceleration, magnified residual) as SVG and PNG.
-fn plot(a: &PlotArgs, out: &mut impl Write) -> Result<ExitCode, String> {
-    let (magnify, path) = (a.magnify, a.out.as_str());
+/// `jm plot`: the motion's position, velocity, acceleration and jerk
+/// (and with a mode its response and the residual), as SVG and PNG.
+fn plot(a: &PlotArgs) -> Result<ExitCode, String> {
+    let path = a.out.as_str();
     // A stem: "dir/" or "" would write the hidden files ".svg"/".png".
     let stem = std::path::Path::new(path)
         .file_name()
@@ -618,58 +790,49 @@ fn plot(a: &PlotArgs, out: &mut impl Write) -> Result<ExitCode, String> {
             "--out {path:?}: give a file name without extension, e.g. --out plots/step (writes plots/step.svg and plots/step.png)"
         ));
     }
-    let Some(t) = trajectory(&a.job)? else {
-        return Ok(REFUSED.into());
+    let j = a.job.job()?;
+    let (t, plan) = match j
+        .generator
+        .generate(j.timing)
+        .and_then(|t| Ok((t, j.plan()?)))
+    {
+        Ok(tp) => tp,
+        Err(e) if !e.is_invalid_input() => {
+            warn(&jm_error(&j.generator, e));
+            return Ok(REFUSED.into());
+        }
+        Err(e) => return Err(jm_error(&j.generator, e)),
     };
-    let (plant, period) = a.mode.plant()?;
-    if !(magnify.is_finite() && magnify > 0.) {
-        return Err(format!(
-            "--magnify {}: must be positive and finite",
-            number(magnify)
-        ));
+    let mode = a.mode.plant()?;
+    if let Some(m) = a.magnify {
+        if !(m.is_finite() && m > 0.) {
+            return Err(format!(
+                "--magnify {}: must be positive and finite",
+                number(m)
+            ));
+        }
+        if mode.is_none() {
+            return Err(
+                "--magnify is the residual's: give a mode (--period or --frequency)".into(),
+            );
+        }
     }
-    let t_end = t.duration() + 3. * plant.period();
-    let (mut pos, mut vel, mut acc, mut res) = (vec![], vec![], vec![], vec![]);
-    for i in 0..t.axes().len() {
-        let color = plot::PALETTE[i % plot::PALETTE.len()];
-        let cv = plot::curves(&format!("axis {i}"), &t, i, plant, magnify, color, t_end)?;
-        pos.extend([cv.y, cv.x]);
-        vel.push(cv.v);
-        acc.push(cv.a);
-        res.push(cv.residual);
-    }
-    let fig = plot::Figure {
-        title: format!(
-            "T = {} s, P = {} s, zeta = {}",
-            jm::text::fmt_g(t.duration(), 6),
-            jm::text::fmt_g(period, 6),
-            jm::text::fmt_g(plant.zeta(), 4)
-        ),
-        x_label: "time [s]".into(),
-        panels: vec![
-            (
-                "position: command y (solid), response x (dashed)".into(),
-                pos,
-            ),
-            ("velocity (command)".into(), vel),
-            ("acceleration (command)".into(), acc),
-            (
-                format!("residual x - y, magnified x{}", number(magnify)),
-                res,
-            ),
-        ],
-        marks: vec![(t.duration(), (0, 0, 0))],
-    };
-    std::fs::write(format!("{path}.svg"), plot::svg(&fig))
-        .map_err(|e| format!("{path}.svg: {e}"))?;
-    let (png, font) = plot::png(&fig)?;
-    std::fs::write(format!("{path}.png"), png).map_err(|e| format!("{path}.png: {e}"))?;
-    if !font {
+    let (fig, clipped) = motion::figure(&motion::Request {
+        traj: &t,
+        plan: &plan,
+        profile: j.profile,
+        mode,
+        magnify: a.magnify,
+        units: &a.units,
+        from_state: j.from_state,
+    })?;
+    write_figure(path, &fig)?;
+    if clipped {
         warn(&format!(
-            "no DejaVu Sans font found: {path}.png has no text (install fonts-dejavu-core)"
+            "the residual does not fit its panel at --magnify {}: drawn clipped",
+            number(a.magnify.unwrap_or(1.))
         ));
     }
-    writeln!(out, "wrote {path}.svg and {path}.png").map_err(io)?;
     Ok(ExitCode::SUCCESS)
 }
 

@@ -48,8 +48,8 @@ pub struct OnlineArgs {
     /// The targets: CSV with a header `t,pf_0[,pf_1...]` and optional `vf_K`, `af_K` columns ("-": stdin; format: examples/retarget.csv).
     targets: String,
     /// Profile: TylerA, TylerB, TylerC, SvH3, SvH4 or TylerAC (TylerA accelerated as TylerC).
-    #[arg(long)]
-    profile: String,
+    #[arg(long, value_enum, ignore_case = true, hide_possible_values = true)]
+    profile: crate::values::ProfileArg,
     /// The control period: one cycle, one row of output.
     #[arg(long, allow_hyphen_values = true)]
     dt: f64,
@@ -75,11 +75,14 @@ pub struct OnlineArgs {
     #[arg(long, allow_hyphen_values = true)]
     posicast_zeta: Option<String>,
     /// Input shapers, one per axis, as for `jm calc` (`none` for an axis without; `zv+zvd` for two modes).
-    #[arg(long, conflicts_with = "posicast_period")]
+    #[arg(long, conflicts_with = "posicast_period", value_parser = crate::values::SHAPERS, hide_possible_values = true)]
     shaper: Option<String>,
     /// The shaped modes' undamped periods, in the form of --shaper (`1,1+0.4`).
     #[arg(long, allow_hyphen_values = true)]
     shaper_period: Option<String>,
+    /// Or their undamped frequencies (1/period: `50,50+120`).
+    #[arg(long, allow_hyphen_values = true, conflicts_with = "shaper_period")]
+    shaper_frequency: Option<String>,
     /// Their damping ratios, in the same form (default 0).
     #[arg(long, allow_hyphen_values = true)]
     shaper_zeta: Option<String>,
@@ -377,10 +380,7 @@ impl OnlineArgs {
     /// The planner, the start and the cycles for `tg`.
     fn setup(&self, tg: &Targets) -> Result<Setup, String> {
         let n = tg.n;
-        let profile: Profile = self
-            .profile
-            .parse()
-            .map_err(|e: jm::ParseProfileError| e.to_string())?;
+        let profile: Profile = self.profile.into();
         let v_max = self.per_axis("v-max", &Some(self.v_max.clone()), n)?;
         let a_max = self.per_axis("a-max", &Some(self.a_max.clone()), n)?;
         let (v_max, a_max) = (v_max.unwrap_or_default(), a_max.unwrap_or_default());
@@ -479,7 +479,10 @@ impl OnlineArgs {
         let shapers = job::shapers(
             n,
             self.shaper.as_deref(),
-            self.shaper_period.as_deref(),
+            job::ModePeriods::of(
+                self.shaper_period.as_deref(),
+                self.shaper_frequency.as_deref(),
+            ),
             self.shaper_zeta.as_deref(),
             self.shaper_vtol,
         )?;

@@ -1,95 +1,161 @@
-//! Plots in the memo's style (Figures 7, 9, 12–14): the commanded motions
-//! and the responses above, the residuals `x - y` magnified below, and each
-//! trajectory's `T` marked by a vertical line. Written as SVG (text as SVG
-//! text) and PNG (drawn here; text with the DejaVu Sans font when the
-//! system has it, e.g. Debian's fonts-dejavu-core).
+//! The command line's plots (`jm plot`, `jm figures`, `jm shapers --plot`):
+//! panels stacked over one x axis (and, where a figure has one, a second x
+//! axis above in other units), each panel with its y axis's name and
+//! units, its own legend in the corner its curves leave most free, and the
+//! vertical marks (each trajectory's `T`, a design frequency). One drawing
+//! routine writes both the SVG (text as SVG text) and the PNG (drawn here;
+//! text with the DejaVu Sans font when the system has it, e.g. Debian's
+//! fonts-dejavu-core), so the two show the same.
 
 use std::fmt::Write as _;
 
-/// One curve: points, colour, and whether it is dashed.
+/// A colour.
+pub type Rgb = (u8, u8, u8);
+
+/// How a curve is stroked.
+#[derive(Clone, Copy, PartialEq, Eq, Debug)]
+pub enum Style {
+    Solid,
+    Dashed,
+    Dotted,
+    DashDot,
+}
+
+impl Style {
+    /// The dash pattern in pixels: on, off, on, off… (empty: solid).
+    fn pattern(self) -> &'static [f64] {
+        match self {
+            Style::Solid => &[],
+            Style::Dashed => &[7., 4.],
+            Style::Dotted => &[2., 3.],
+            Style::DashDot => &[9., 3., 2., 3.],
+        }
+    }
+
+    /// Whether arc length `s` along a stroke falls in a dash.
+    fn on(self, s: f64) -> bool {
+        let p = self.pattern();
+        let period: f64 = p.iter().sum();
+        if p.is_empty() || !(period > 0.) {
+            return true;
+        }
+        let mut r = s.rem_euclid(period);
+        for (i, len) in p.iter().enumerate() {
+            if r < *len {
+                return i % 2 == 0;
+            }
+            r -= len;
+        }
+        true
+    }
+}
+
+/// One curve: its legend label (empty: not in the legend), points, colour,
+/// stroke and line width. A non-finite point breaks the line.
 pub struct Curve {
     pub label: String,
     pub points: Vec<(f64, f64)>,
-    pub color: (u8, u8, u8),
-    pub dashed: bool,
+    pub color: Rgb,
+    pub style: Style,
+    pub width: f64,
 }
 
-/// A figure of panels stacked over one time axis: (label, curves) each.
+impl Curve {
+    /// A solid curve.
+    pub fn new(label: impl Into<String>, points: Vec<(f64, f64)>, color: Rgb) -> Curve {
+        Curve {
+            label: label.into(),
+            points,
+            color,
+            style: Style::Solid,
+            width: 1.6,
+        }
+    }
+
+    /// The same curve stroked with `style`.
+    pub fn styled(mut self, style: Style) -> Curve {
+        self.style = style;
+        self
+    }
+}
+
+/// A panel's vertical scale.
+#[derive(Clone, Copy, PartialEq, Eq, Debug)]
+pub enum Scale {
+    Linear,
+    /// Decades; values at or below 0 are drawn off the bottom.
+    Log,
+}
+
+/// An impulse (a step of the curve's integral, e.g. of the acceleration
+/// where the jerk is plotted): an arrow from 0 to the panel's edge.
+pub struct Impulse {
+    pub x: f64,
+    pub up: bool,
+    pub color: Rgb,
+}
+
+/// One panel: its y axis's name with units, curves, and what else it shows.
+pub struct Panel {
+    pub y_label: String,
+    pub curves: Vec<Curve>,
+    pub scale: Scale,
+    /// A fixed range instead of the curves' own ([`data_range`]).
+    pub range: Option<(f64, f64)>,
+    /// Legend entries that are not curves (what solid and dashed mean).
+    pub keys: Vec<(String, Rgb, Style)>,
+    /// A line written inside the panel's top left corner.
+    pub note: Option<String>,
+    /// Labels at data coordinates, written right-aligned just above them.
+    pub texts: Vec<(f64, f64, String)>,
+    pub impulses: Vec<Impulse>,
+}
+
+impl Panel {
+    /// A linear panel of `curves`, nothing else.
+    pub fn new(y_label: impl Into<String>, curves: Vec<Curve>) -> Panel {
+        Panel {
+            y_label: y_label.into(),
+            curves,
+            scale: Scale::Linear,
+            range: None,
+            keys: vec![],
+            note: None,
+            texts: vec![],
+            impulses: vec![],
+        }
+    }
+
+    /// The legend: each distinct labelled curve once (a wide one wide
+    /// in it too), then the keys.
+    fn legend(&self) -> Vec<(String, Rgb, Style, f64)> {
+        let mut out: Vec<(String, Rgb, Style, f64)> = Vec::new();
+        for c in &self.curves {
+            if !c.label.is_empty() && !out.iter().any(|e| e.0 == c.label) {
+                out.push((c.label.clone(), c.color, c.style, c.width.max(2.)));
+            }
+        }
+        out.extend(self.keys.iter().map(|(l, c, s)| (l.clone(), *c, *s, 2.)));
+        out
+    }
+}
+
+/// A figure of panels stacked over one x axis.
 pub struct Figure {
     pub title: String,
     pub x_label: String,
-    pub panels: Vec<(String, Vec<Curve>)>,
-    /// Vertical markers: (time, colour).
-    pub marks: Vec<(f64, (u8, u8, u8))>,
+    /// A second x axis above the first panel: its name and the factor its
+    /// values are of the x values (ratio = Hz × factor).
+    pub top_axis: Option<(String, f64)>,
+    /// A fixed x range instead of the curves' own.
+    pub x_range: Option<(f64, f64)>,
+    pub panels: Vec<Panel>,
+    /// Vertical markers through every panel: (x, colour).
+    pub marks: Vec<(f64, Rgb)>,
 }
 
-/// The command `y` (solid), the response `x` (dashed) and the magnified
-/// residual of axis `axis` of `t` on `plant`, traced at 50 Hz to `t_end`.
-pub fn curves(
-    label: &str,
-    t: &jm::Trajectory,
-    axis: usize,
-    plant: jm::sim::Plant,
-    magnify: f64,
-    color: (u8, u8, u8),
-    t_end: f64,
-) -> Result<Curves, String> {
-    let r = jm::sim::Response::of(t, axis, plant).ok_or_else(|| format!("no axis {axis}"))?;
-    let span = t_end - t.t_first();
-    if !(span * 50. <= MAX_POINTS) {
-        return Err(format!(
-            "the plot would span {} s, more than {} s at 50 points a second ({} points): use a shorter --period",
-            jm::text::fmt_g(span, 6),
-            MAX_POINTS / 50.,
-            MAX_POINTS
-        ));
-    }
-    let tr = r
-        .trace(t.t_first(), t_end, 50.)
-        .map_err(|e| e.to_string())?;
-    let curve = |suffix: &str, f: &dyn Fn(&jm::sim::Sample) -> f64, dashed| Curve {
-        label: format!("{label} {suffix}"),
-        points: tr.iter().map(|s| (s.t, f(s))).collect(),
-        color,
-        dashed,
-    };
-    let pva = |s: &jm::sim::Sample| {
-        t.eval_axis(axis, s.t).unwrap_or(jm::Pva {
-            p: f64::NAN,
-            v: f64::NAN,
-            a: f64::NAN,
-        })
-    };
-    Ok(Curves {
-        y: curve("y", &|s| s.y, false),
-        x: curve("x", &|s| s.x, true),
-        v: curve("v", &|s| pva(s).v, false),
-        a: curve("a", &|s| pva(s).a, false),
-        residual: curve(
-            &format!("(x-y)x{magnify}"),
-            &|s| (s.x - s.y) * magnify,
-            false,
-        ),
-    })
-}
-
-/// One axis's curves for a plot.
-pub struct Curves {
-    /// The command y (position).
-    pub y: Curve,
-    /// The response x (dashed).
-    pub x: Curve,
-    /// The command's velocity and acceleration.
-    pub v: Curve,
-    pub a: Curve,
-    /// The residual x - y, magnified.
-    pub residual: Curve,
-}
-
-/// The most points one plotted curve may have (a 20,000 s plot at 50 Hz).
-pub const MAX_POINTS: f64 = 1e6;
-
-pub const PALETTE: [(u8, u8, u8); 6] = [
+/// One colour per trajectory or axis.
+pub const PALETTE: [Rgb; 6] = [
     (31, 119, 180),
     (214, 39, 40),
     (44, 160, 44),
@@ -98,86 +164,174 @@ pub const PALETTE: [(u8, u8, u8); 6] = [
     (23, 190, 207),
 ];
 
+/// Ten distinct colours (matplotlib's tab10), for the shapers.
+pub const TEN: [Rgb; 10] = [
+    (31, 119, 180),
+    (255, 127, 14),
+    (44, 160, 44),
+    (214, 39, 40),
+    (148, 103, 189),
+    (140, 86, 75),
+    (227, 119, 194),
+    (127, 127, 127),
+    (188, 189, 34),
+    (23, 190, 207),
+];
+
+const BLACK: Rgb = (0, 0, 0);
+
 const W: f64 = 900.;
+/// The least height of a figure.
 const H: f64 = 640.;
-const LEFT: f64 = 90.;
-const RIGHT: f64 = 200.;
+const LEFT: f64 = 86.;
+const RIGHT: f64 = 24.;
+const GAP: f64 = 18.;
+const BOTTOM: f64 = 58.;
+/// Legend rows and the sample line's length.
+const ROW: f64 = 16.;
+const SAMPLE: f64 = 24.;
 
-struct Panel {
-    y0: f64,
-    y1: f64,
-    lo: f64,
-    hi: f64,
-}
-
-struct Layout {
-    t_lo: f64,
-    t_hi: f64,
-    panels: Vec<Panel>,
-}
-
-fn range(curves: &[Curve]) -> (f64, f64) {
+/// The range of `curves`' finite values (positive ones on a log scale),
+/// padded by 6% (a twentieth of a decade on a log scale); a flat or empty
+/// set gets a range of its own around its value.
+pub fn data_range(curves: &[Curve], scale: Scale) -> (f64, f64) {
     let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
     for c in curves {
         for &(_, y) in &c.points {
-            if y.is_finite() {
+            if y.is_finite() && (scale == Scale::Linear || y > 0.) {
                 lo = lo.min(y);
                 hi = hi.max(y);
             }
         }
     }
-    if !(lo < hi) {
-        let m = if lo.is_finite() { lo } else { 0. };
-        return (m - 1., m + 1.);
+    match scale {
+        Scale::Linear => {
+            if !(lo < hi) {
+                let m = if lo.is_finite() { lo } else { 0. };
+                let half = if m == 0. { 1. } else { 0.1 * m.abs() };
+                return (m - half, m + half);
+            }
+            let pad = 0.06 * (hi - lo);
+            (lo - pad, hi + pad)
+        }
+        Scale::Log => {
+            if !(lo < hi) {
+                let m = if lo.is_finite() { lo } else { 1. };
+                return (m / 10., m * 10.);
+            }
+            let pad = 0.05 * (hi / lo).log10();
+            (lo / 10f64.powf(pad), hi * 10f64.powf(pad))
+        }
     }
-    let pad = 0.06 * (hi - lo);
-    (lo - pad, hi + pad)
 }
 
-impl Figure {
-    fn layout(&self) -> Layout {
-        let (mut t_lo, mut t_hi) = (f64::INFINITY, f64::NEG_INFINITY);
-        for c in self.panels.iter().flat_map(|(_, c)| c) {
-            for &(t, _) in &c.points {
-                t_lo = t_lo.min(t);
-                t_hi = t_hi.max(t);
+/// A rectangle: x0, y0, x1, y1 in pixels.
+#[derive(Clone, Copy, PartialEq, Debug)]
+struct Rect {
+    x0: f64,
+    y0: f64,
+    x1: f64,
+    y1: f64,
+}
+
+impl Rect {
+    fn contains(&self, (x, y): (f64, f64), margin: f64) -> bool {
+        x >= self.x0 - margin
+            && x <= self.x1 + margin
+            && y >= self.y0 - margin
+            && y <= self.y1 + margin
+    }
+}
+
+/// A panel placed: its rectangle and its y range.
+struct Placed {
+    rect: Rect,
+    lo: f64,
+    hi: f64,
+    scale: Scale,
+}
+
+impl Placed {
+    fn f(&self, v: f64) -> f64 {
+        match self.scale {
+            Scale::Linear => v,
+            Scale::Log => {
+                if v > 0. {
+                    v.log10()
+                } else {
+                    // Far below the bottom: a notch to zero runs off it.
+                    self.lo.log10() - 50.
+                }
             }
         }
-        if !(t_lo < t_hi) {
-            (t_lo, t_hi) = (0., 1.);
-        }
-        // The panels share 50..580 px, 30 px apart.
-        let n = self.panels.len().max(1) as f64;
-        let h = (530. - 30. * (n - 1.)) / n;
-        Layout {
-            t_lo,
-            t_hi,
-            panels: self
-                .panels
-                .iter()
-                .enumerate()
-                .map(|(i, (_, curves))| {
-                    let (lo, hi) = range(curves);
-                    let y0 = 50. + i as f64 * (h + 30.);
-                    Panel {
-                        y0,
-                        y1: y0 + h,
-                        lo,
-                        hi,
-                    }
-                })
-                .collect(),
-        }
     }
+    fn y(&self, v: f64) -> f64 {
+        let (a, b) = (self.f(self.lo), self.f(self.hi));
+        self.rect.y1 - (self.f(v) - a) / (b - a) * (self.rect.y1 - self.rect.y0)
+    }
+}
+
+/// The figure's layout: canvas height, x range and the placed panels.
+struct Layout {
+    h: f64,
+    top: f64,
+    x_lo: f64,
+    x_hi: f64,
+    panels: Vec<Placed>,
 }
 
 impl Layout {
-    fn x(&self, t: f64) -> f64 {
-        LEFT + (t - self.t_lo) / (self.t_hi - self.t_lo) * (W - LEFT - RIGHT)
+    fn of(f: &Figure) -> Layout {
+        let (mut x_lo, mut x_hi) = (f64::INFINITY, f64::NEG_INFINITY);
+        for c in f.panels.iter().flat_map(|p| &p.curves) {
+            for &(x, _) in &c.points {
+                if x.is_finite() {
+                    x_lo = x_lo.min(x);
+                    x_hi = x_hi.max(x);
+                }
+            }
+        }
+        if let Some(r) = f.x_range {
+            (x_lo, x_hi) = r;
+        }
+        if !(x_lo < x_hi) {
+            (x_lo, x_hi) = (0., 1.);
+        }
+        // 900 x 640 px, taller where the panels would be under 140 px.
+        let n = f.panels.len().max(1);
+        let top = if f.top_axis.is_some() { 86. } else { 46. };
+        let ph = ((H - top - BOTTOM - GAP * (n - 1) as f64) / n as f64).max(140.);
+        let panels = f
+            .panels
+            .iter()
+            .enumerate()
+            .map(|(i, p)| {
+                let (lo, hi) = p.range.unwrap_or_else(|| data_range(&p.curves, p.scale));
+                let y0 = top + i as f64 * (ph + GAP);
+                Placed {
+                    rect: Rect {
+                        x0: LEFT,
+                        y0,
+                        x1: W - RIGHT,
+                        y1: y0 + ph,
+                    },
+                    lo,
+                    hi,
+                    scale: p.scale,
+                }
+            })
+            .collect();
+        Layout {
+            h: top + n as f64 * ph + (n - 1) as f64 * GAP + BOTTOM,
+            top,
+            x_lo,
+            x_hi,
+            panels,
+        }
     }
-    fn y(&self, p: usize, v: f64) -> f64 {
-        let q = &self.panels[p];
-        q.y1 - (v - q.lo) / (q.hi - q.lo) * (q.y1 - q.y0)
+
+    fn x(&self, x: f64) -> f64 {
+        LEFT + (x - self.x_lo) / (self.x_hi - self.x_lo) * (W - LEFT - RIGHT)
     }
 }
 
@@ -210,44 +364,327 @@ fn ticks(lo: f64, hi: f64, n: usize) -> Vec<f64> {
         .collect()
 }
 
-/// The part of a segment inside `[-2, w + 2] x [-2, h + 2]` (Liang-Barsky),
-/// or None when none of it is (or an end is not finite).
-fn clip(a: (f64, f64), b: (f64, f64), w: f64, h: f64) -> Option<((f64, f64), (f64, f64))> {
-    if ![a.0, a.1, b.0, b.1].iter().all(|v| v.is_finite()) {
-        return None;
+/// Ticks of a log axis: the decades in [lo, hi] (every other one past 8),
+/// with 2 and 5 between them when fewer than three decades show.
+fn log_ticks(lo: f64, hi: f64) -> Vec<f64> {
+    if !(lo > 0. && hi > lo && hi.is_finite()) {
+        return vec![];
     }
-    let (dx, dy) = (b.0 - a.0, b.1 - a.1);
-    let (mut u0, mut u1) = (0f64, 1f64);
-    for (p, q) in [
-        (-dx, a.0 + 2.),
-        (dx, w + 2. - a.0),
-        (-dy, a.1 + 2.),
-        (dy, h + 2. - a.1),
-    ] {
-        if p == 0. {
-            if q < 0. {
-                return None;
-            }
-        } else {
-            let r = q / p;
-            if p < 0. {
-                u0 = u0.max(r);
-            } else {
-                u1 = u1.min(r);
+    let (a, b) = (lo.log10().ceil() as i32, hi.log10().floor() as i32);
+    let every = if b - a > 8 { 2 } else { 1 };
+    let mut out: Vec<f64> = (a..=b)
+        .filter(|k| (k - a) % every == 0)
+        .map(|k| 10f64.powi(k))
+        .collect();
+    if b - a < 3 {
+        for k in (a - 1)..=b {
+            for m in [2., 5.] {
+                let v = m * 10f64.powi(k);
+                if v >= lo && v <= hi {
+                    out.push(v);
+                }
             }
         }
+        out.sort_by(f64::total_cmp);
     }
-    (u0 <= u1).then_some((
-        (a.0 + u0 * dx, a.1 + u0 * dy),
-        (a.0 + u1 * dx, a.1 + u1 * dy),
-    ))
+    out
 }
 
 fn label(v: f64) -> String {
     jm::text::fmt_g(v, 4)
 }
 
-fn rgb((r, g, b): (u8, u8, u8)) -> String {
+/// The width of `s` in DejaVu Sans at `size` px, estimated from its
+/// characters' classes (the layout is the same for SVG and PNG).
+fn text_width(s: &str, size: f64) -> f64 {
+    s.chars()
+        .map(|c| match c {
+            ' ' | '.' | ',' | ':' | ';' | '(' | ')' | '[' | ']' | 'i' | 'l' | 'j' | '|' | '/'
+            | 't' | 'f' | 'r' | '\'' => 0.36,
+            'm' | 'w' | 'M' | 'W' | '×' | '≥' | '−' | '²' | '³' => 0.84,
+            c if c.is_ascii_uppercase() || c.is_ascii_digit() => 0.68,
+            _ => 0.61,
+        })
+        .sum::<f64>()
+        * size
+}
+
+/// The part of segment `a`–`b` inside `r` (Liang-Barsky), as parameters
+/// `(u0, u1)` along it, or None when none of it is (or an end is not
+/// finite).
+fn clip(a: (f64, f64), b: (f64, f64), r: Rect) -> Option<(f64, f64)> {
+    if ![a.0, a.1, b.0, b.1].iter().all(|v| v.is_finite()) {
+        return None;
+    }
+    let (dx, dy) = (b.0 - a.0, b.1 - a.1);
+    let (mut u0, mut u1) = (0f64, 1f64);
+    for (p, q) in [
+        (-dx, a.0 - r.x0),
+        (dx, r.x1 - a.0),
+        (-dy, a.1 - r.y0),
+        (dy, r.y1 - a.1),
+    ] {
+        if p == 0. {
+            if q < 0. {
+                return None;
+            }
+        } else {
+            let t = q / p;
+            if p < 0. {
+                u0 = u0.max(t);
+            } else {
+                u1 = u1.min(t);
+            }
+        }
+    }
+    (u0 <= u1).then_some((u0, u1))
+}
+
+/// What the drawing routine draws on: the SVG writer or the PNG canvas.
+trait Surface {
+    /// A polyline, clipped to `clip`, dashes continuing along it.
+    fn polyline(&mut self, pts: &[(f64, f64)], c: Rgb, style: Style, width: f64, clip: Rect) {
+        self.stroke(pts, c, style, width, clip, None);
+    }
+    /// The same, a data curve's if `curve` names it (the SVG tags it
+    /// `class="curve" data-label="…"`).
+    fn stroke(
+        &mut self,
+        pts: &[(f64, f64)],
+        c: Rgb,
+        style: Style,
+        width: f64,
+        clip: Rect,
+        curve: Option<&str>,
+    );
+    /// A filled rectangle, `alpha` opaque.
+    fn fill(&mut self, r: Rect, c: Rgb, alpha: f64);
+    /// Text with its baseline at `y`; `anchor` 0 left, 0.5 centre, 1
+    /// right; `vertical`: rotated to read upwards, `(x, y)` then the
+    /// baseline's point.
+    fn text(&mut self, s: &str, x: f64, y: f64, size: f64, anchor: f64, vertical: bool);
+}
+
+/// The whole canvas, as a clip rectangle.
+fn canvas(h: f64) -> Rect {
+    Rect {
+        x0: -2.,
+        y0: -2.,
+        x1: W + 2.,
+        y1: h + 2.,
+    }
+}
+
+/// Draws `f` laid out as `l` on `s`.
+fn draw(f: &Figure, l: &Layout, s: &mut dyn Surface) {
+    let all = canvas(l.h);
+    let grid = (222, 222, 222);
+    s.text(&f.title, W / 2., 26., 16., 0.5, false);
+    let xt = ticks(l.x_lo, l.x_hi, 8);
+    for (p, q) in f.panels.iter().zip(&l.panels) {
+        let r = q.rect;
+        let yt = match q.scale {
+            Scale::Linear => ticks(q.lo, q.hi, 4),
+            Scale::Log => log_ticks(q.lo, q.hi),
+        };
+        for &v in &yt {
+            let y = q.y(v);
+            s.polyline(&[(r.x0, y), (r.x1, y)], grid, Style::Solid, 1., all);
+            s.polyline(&[(r.x0 - 4., y), (r.x0, y)], BLACK, Style::Solid, 1., all);
+            s.text(&label(v), r.x0 - 7., y + 4., 12., 1., false);
+        }
+        for &v in &xt {
+            let x = l.x(v);
+            s.polyline(&[(x, r.y0), (x, r.y1)], grid, Style::Solid, 1., all);
+        }
+        s.text(&p.y_label, 20., (r.y0 + r.y1) / 2., 13., 0.5, true);
+        for &(x, c) in &f.marks {
+            let x = l.x(x);
+            s.polyline(&[(x, r.y0), (x, r.y1)], c, Style::Dotted, 1.2, r);
+        }
+        for c in &p.curves {
+            let pts: Vec<(f64, f64)> = c.points.iter().map(|&(x, v)| (l.x(x), q.y(v))).collect();
+            for run in pts.split(|(x, y)| !(x.is_finite() && y.is_finite())) {
+                if run.len() >= 2 {
+                    s.stroke(run, c.color, c.style, c.width, r, Some(&c.label));
+                }
+            }
+        }
+        for i in &p.impulses {
+            let x = l.x(i.x);
+            let base = q.y(0.).clamp(r.y0, r.y1);
+            let tip = if i.up { r.y0 + 2. } else { r.y1 - 2. };
+            let back = if i.up { 7. } else { -7. };
+            s.polyline(&[(x, base), (x, tip)], i.color, Style::Solid, 1.6, r);
+            s.polyline(
+                &[(x - 4., tip + back), (x, tip), (x + 4., tip + back)],
+                i.color,
+                Style::Solid,
+                1.6,
+                r,
+            );
+        }
+        for (x, y, t) in &p.texts {
+            s.text(t, l.x(*x) - 4., q.y(*y) - 4., 12., 1., false);
+        }
+        s.polyline(
+            &[
+                (r.x0, r.y0),
+                (r.x1, r.y0),
+                (r.x1, r.y1),
+                (r.x0, r.y1),
+                (r.x0, r.y0),
+            ],
+            BLACK,
+            Style::Solid,
+            1.,
+            all,
+        );
+        if let Some(n) = &p.note {
+            let w = text_width(n, 12.) + 10.;
+            s.fill(
+                Rect {
+                    x0: r.x0 + 1.,
+                    y0: r.y0 + 1.,
+                    x1: r.x0 + 1. + w,
+                    y1: r.y0 + 19.,
+                },
+                (255, 255, 255),
+                0.85,
+            );
+            s.text(n, r.x0 + 6., r.y0 + 14., 12., 0., false);
+        }
+        legend(p, q, l, s);
+    }
+    let bottom = l.panels.last().map_or(l.top, |q| q.rect.y1);
+    for &v in &xt {
+        let x = l.x(v);
+        s.polyline(
+            &[(x, bottom), (x, bottom + 4.)],
+            BLACK,
+            Style::Solid,
+            1.,
+            all,
+        );
+        s.text(&label(v), x, bottom + 18., 12., 0.5, false);
+    }
+    s.text(
+        &f.x_label,
+        (LEFT + W - RIGHT) / 2.,
+        bottom + 40.,
+        13.,
+        0.5,
+        false,
+    );
+    if let (Some((name, factor)), Some(q)) = (&f.top_axis, l.panels.first()) {
+        let y0 = q.rect.y0;
+        let (a, b) = (l.x_lo * factor, l.x_hi * factor);
+        let (a, b) = if a <= b { (a, b) } else { (b, a) };
+        for v in ticks(a, b, 8) {
+            let x = l.x(v / factor);
+            s.polyline(&[(x, y0 - 4.), (x, y0)], BLACK, Style::Solid, 1., all);
+            s.text(&label(v), x, y0 - 8., 12., 0.5, false);
+        }
+        s.text(name, (LEFT + W - RIGHT) / 2., y0 - 26., 13., 0.5, false);
+    }
+}
+
+/// A panel's legend, where its curves leave the most room: the corner (or
+/// the middle of the top or bottom edge) whose box covers the fewest of
+/// their points. Nothing for a panel of one unlabelled kind of curve.
+fn legend(p: &Panel, q: &Placed, l: &Layout, s: &mut dyn Surface) {
+    let entries = p.legend();
+    if entries.is_empty() {
+        return;
+    }
+    let r = q.rect;
+    // Two columns for many entries: a shorter box.
+    let cols = if entries.len() > 6 { 2 } else { 1 };
+    let rows = entries.len().div_ceil(cols);
+    let col_w = entries
+        .iter()
+        .map(|e| text_width(&e.0, 12.))
+        .fold(0., f64::max)
+        + SAMPLE
+        + 20.;
+    let width = col_w * cols as f64;
+    let height = ROW * rows as f64 + 8.;
+    // Every curve's points on the panel, every 3 px along each segment.
+    let mut pts = Vec::new();
+    for c in &p.curves {
+        let px: Vec<(f64, f64)> = c.points.iter().map(|&(x, v)| (l.x(x), q.y(v))).collect();
+        for w in px.windows(2) {
+            let (a, b) = (w[0], w[1]);
+            if let Some((u0, u1)) = clip(a, b, r) {
+                let len = (b.0 - a.0).hypot(b.1 - a.1) * (u1 - u0);
+                let n = (len / 3.).ceil().max(1.) as usize;
+                for k in 0..=n {
+                    let u = u0 + (u1 - u0) * k as f64 / n as f64;
+                    pts.push((a.0 + (b.0 - a.0) * u, a.1 + (b.1 - a.1) * u));
+                }
+            }
+        }
+    }
+    let (xl, xr, xm) = (r.x0 + 8., r.x1 - 8. - width, (r.x0 + r.x1 - width) / 2.);
+    let (yt, yb) = (r.y0 + 8., r.y1 - 8. - height);
+    let candidates = [(xr, yt), (xl, yt), (xm, yt), (xr, yb), (xl, yb), (xm, yb)];
+    let note_box = p.note.as_ref().map(|n| Rect {
+        x0: r.x0,
+        y0: r.y0,
+        x1: r.x0 + text_width(n, 12.) + 12.,
+        y1: r.y0 + 20.,
+    });
+    let (bx, by) = candidates
+        .iter()
+        .copied()
+        .min_by_key(|&(x, y)| {
+            let b = Rect {
+                x0: x,
+                y0: y,
+                x1: x + width,
+                y1: y + height,
+            };
+            let over_note =
+                note_box.is_some_and(|n| n.x0 < b.x1 && b.x0 < n.x1 && n.y0 < b.y1 && b.y0 < n.y1);
+            pts.iter().filter(|&&pt| b.contains(pt, 3.)).count()
+                + if over_note { 1_000_000 } else { 0 }
+        })
+        .unwrap_or((xr, yt));
+    let b = Rect {
+        x0: bx,
+        y0: by,
+        x1: bx + width,
+        y1: by + height,
+    };
+    s.fill(b, (255, 255, 255), 0.88);
+    s.polyline(
+        &[
+            (b.x0, b.y0),
+            (b.x1, b.y0),
+            (b.x1, b.y1),
+            (b.x0, b.y1),
+            (b.x0, b.y0),
+        ],
+        (170, 170, 170),
+        Style::Solid,
+        1.,
+        canvas(l.h),
+    );
+    for (i, (t, c, st, w)) in entries.iter().enumerate() {
+        let y = by + 4. + ROW * ((i % rows) as f64 + 0.5);
+        let x = bx + col_w * (i / rows) as f64;
+        s.polyline(
+            &[(x + 8., y), (x + 8. + SAMPLE, y)],
+            *c,
+            *st,
+            *w,
+            canvas(l.h),
+        );
+        s.text(t, x + 14. + SAMPLE, y + 4., 12., 0., false);
+    }
+}
+
+fn rgb((r, g, b): Rgb) -> String {
     format!("rgb({r},{g},{b})")
 }
 
@@ -257,83 +694,109 @@ fn esc(s: &str) -> String {
         .replace('>', "&gt;")
 }
 
+/// The SVG writer.
+struct Svg {
+    out: String,
+    clips: Vec<Rect>,
+}
+
+impl Surface for Svg {
+    fn stroke(
+        &mut self,
+        pts: &[(f64, f64)],
+        c: Rgb,
+        style: Style,
+        width: f64,
+        clip: Rect,
+        curve: Option<&str>,
+    ) {
+        let id = match self.clips.iter().position(|r| *r == clip) {
+            Some(i) => i,
+            None => {
+                self.clips.push(clip);
+                let i = self.clips.len() - 1;
+                let _ = writeln!(
+                    self.out,
+                    "<clipPath id=\"c{i}\"><rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\"/></clipPath>",
+                    clip.x0,
+                    clip.y0,
+                    clip.x1 - clip.x0,
+                    clip.y1 - clip.y0
+                );
+                i
+            }
+        };
+        let h = clip.y1 - clip.y0;
+        let pts: Vec<String> = pts
+            .iter()
+            // Far off the panel the exact place does not show.
+            .map(|&(x, y)| format!("{x:.2},{:.2}", y.clamp(clip.y0 - h, clip.y1 + h)))
+            .collect();
+        let dash = style.pattern();
+        let dash = if dash.is_empty() {
+            String::new()
+        } else {
+            let d: Vec<String> = dash.iter().map(|v| format!("{v}")).collect();
+            format!(" stroke-dasharray=\"{}\"", d.join(","))
+        };
+        let tag = curve.map_or(String::new(), |l| {
+            format!(
+                " class=\"curve\" data-label=\"{}\"",
+                esc(l).replace('"', "&quot;")
+            )
+        });
+        let _ = writeln!(
+            self.out,
+            "<polyline{tag} fill=\"none\" stroke=\"{}\" stroke-width=\"{width}\"{dash} clip-path=\"url(#c{id})\" points=\"{}\"/>",
+            rgb(c),
+            pts.join(" ")
+        );
+    }
+
+    fn fill(&mut self, r: Rect, c: Rgb, alpha: f64) {
+        let _ = writeln!(
+            self.out,
+            "<rect x=\"{:.1}\" y=\"{:.1}\" width=\"{:.1}\" height=\"{:.1}\" fill=\"{}\" fill-opacity=\"{alpha}\"/>",
+            r.x0,
+            r.y0,
+            r.x1 - r.x0,
+            r.y1 - r.y0,
+            rgb(c)
+        );
+    }
+
+    fn text(&mut self, s: &str, x: f64, y: f64, size: f64, anchor: f64, vertical: bool) {
+        let a = if anchor < 0.25 {
+            "start"
+        } else if anchor > 0.75 {
+            "end"
+        } else {
+            "middle"
+        };
+        let rot = if vertical {
+            format!(" transform=\"rotate(-90 {x:.1} {y:.1})\"")
+        } else {
+            String::new()
+        };
+        let _ = writeln!(
+            self.out,
+            "<text x=\"{x:.1}\" y=\"{y:.1}\" font-size=\"{size}\" text-anchor=\"{a}\"{rot}>{}</text>",
+            esc(s)
+        );
+    }
+}
+
 /// The figure as an SVG document.
 pub fn svg(f: &Figure) -> String {
-    let l = f.layout();
-    let mut s = String::new();
-    let _ = write!(s, "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{W}\" height=\"{H}\" viewBox=\"0 0 {W} {H}\" font-family=\"DejaVu Sans, sans-serif\" font-size=\"12\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n");
-    let _ = writeln!(
-        s,
-        "<text x=\"{}\" y=\"28\" font-size=\"16\" text-anchor=\"middle\">{}</text>",
-        W / 2.,
-        esc(&f.title)
-    );
-    for (p, (curves, name)) in f.panels.iter().map(|(l, c)| (c, l)).enumerate() {
-        let q = &l.panels[p];
-        let _ = writeln!(s, "<rect x=\"{LEFT}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"none\" stroke=\"black\"/>", q.y0, W - LEFT - RIGHT, q.y1 - q.y0);
-        for v in ticks(q.lo, q.hi, 5) {
-            let y = l.y(p, v);
-            let _ = writeln!(s, "<line x1=\"{LEFT}\" y1=\"{y:.1}\" x2=\"{:.1}\" y2=\"{y:.1}\" stroke=\"#ddd\"/><text x=\"{}\" y=\"{:.1}\" text-anchor=\"end\">{}</text>", W - RIGHT, LEFT - 6., y + 4., label(v));
-        }
-        let _ = writeln!(
-            s,
-            "<text transform=\"translate(18,{:.1}) rotate(-90)\" text-anchor=\"middle\">{}</text>",
-            (q.y0 + q.y1) / 2.,
-            esc(name)
-        );
-        for &(t, c) in &f.marks {
-            let x = l.x(t);
-            let _ = writeln!(s, "<line x1=\"{x:.1}\" y1=\"{}\" x2=\"{x:.1}\" y2=\"{}\" stroke=\"{}\" stroke-dasharray=\"2,3\"/>", q.y0, q.y1, rgb(c));
-        }
-        for c in curves.iter() {
-            let pts: Vec<String> = c
-                .points
-                .iter()
-                .map(|&(t, v)| (l.x(t), l.y(p, v)))
-                .filter(|(x, y)| x.is_finite() && y.is_finite())
-                // Far off the canvas the exact place does not show.
-                .map(|(x, y)| format!("{:.2},{:.2}", x, y.clamp(-H, 2. * H)))
-                .collect();
-            let dash = if c.dashed {
-                " stroke-dasharray=\"6,4\""
-            } else {
-                ""
-            };
-            let _ = writeln!(
-                s,
-                "<polyline fill=\"none\" stroke=\"{}\" stroke-width=\"1.5\"{dash} points=\"{}\"/>",
-                rgb(c.color),
-                pts.join(" ")
-            );
-        }
-    }
-    for t in ticks(l.t_lo, l.t_hi, 8) {
-        let x = l.x(t);
-        let _ = writeln!(
-            s,
-            "<text x=\"{x:.1}\" y=\"{}\" text-anchor=\"middle\">{}</text>",
-            l.panels.last().map_or(0., |p| p.y1) + 16.,
-            label(t)
-        );
-    }
-    let _ = writeln!(
-        s,
-        "<text x=\"{}\" y=\"{}\" text-anchor=\"middle\">{}</text>",
-        (LEFT + W - RIGHT) / 2.,
-        H - 20.,
-        esc(&f.x_label)
-    );
-    for (i, c) in f.panels.iter().flat_map(|(_, c)| c).enumerate() {
-        let y = 60. + 18. * i as f64;
-        let dash = if c.dashed {
-            " stroke-dasharray=\"6,4\""
-        } else {
-            ""
-        };
-        let _ = writeln!(s, "<line x1=\"{}\" y1=\"{y}\" x2=\"{}\" y2=\"{y}\" stroke=\"{}\" stroke-width=\"2\"{dash}/><text x=\"{}\" y=\"{}\">{}</text>", W - RIGHT + 12., W - RIGHT + 40., rgb(c.color), W - RIGHT + 46., y + 4., esc(&c.label));
-    }
-    s.push_str("</svg>\n");
-    s
+    let l = Layout::of(f);
+    let mut s = Svg {
+        out: String::new(),
+        clips: vec![],
+    };
+    let _ = write!(s.out, "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{W}\" height=\"{}\" viewBox=\"0 0 {W} {}\" font-family=\"DejaVu Sans, sans-serif\" font-size=\"12\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n", l.h, l.h);
+    draw(f, &l, &mut s);
+    s.out.push_str("</svg>\n");
+    s.out
 }
 
 /// An RGB canvas.
@@ -342,6 +805,9 @@ struct Canvas {
     h: usize,
     px: Vec<u8>,
     font: Option<fontdue::Font>,
+    /// A polyline's coverage of each pixel (its largest), reset after it.
+    cover: Vec<f32>,
+    touched: Vec<usize>,
 }
 
 impl Canvas {
@@ -359,10 +825,12 @@ impl Canvas {
             h,
             px: vec![255; w * h * 3],
             font,
+            cover: vec![0.; w * h],
+            touched: vec![],
         }
     }
 
-    fn blend(&mut self, x: i64, y: i64, c: (u8, u8, u8), a: f64) {
+    fn blend(&mut self, x: i64, y: i64, c: Rgb, a: f64) {
         if x < 0 || y < 0 || x >= self.w as i64 || y >= self.h as i64 {
             return;
         }
@@ -373,63 +841,72 @@ impl Canvas {
         }
     }
 
-    /// A line of width ~1.6 px, anti-aliased by coverage; `dash` in px (0: solid).
-    fn line(
-        &mut self,
-        (x0, y0): (f64, f64),
-        (x1, y1): (f64, f64),
-        c: (u8, u8, u8),
-        dash: f64,
-        phase: &mut f64,
-    ) {
-        // Only the part on the canvas is drawn (a huge or non-finite end,
-        // e.g. a residual magnified by 1e308, would otherwise cost without
-        // bound).
-        let Some(((x0, y0), (x1, y1))) = clip((x0, y0), (x1, y1), self.w as f64, self.h as f64)
-        else {
-            *phase += (x1 - x0).hypot(y1 - y0);
+    /// Marks the pixels within `width/2` of segment `a`–`b` (of arc length
+    /// `s0` at `a` along its polyline), where the dash pattern is on.
+    fn cover_segment(&mut self, a: (f64, f64), b: (f64, f64), s0: f64, style: Style, width: f64) {
+        let r = width / 2.;
+        let (dx, dy) = (b.0 - a.0, b.1 - a.1);
+        let len2 = dx * dx + dy * dy;
+        let (x0, x1) = (a.0.min(b.0) - r - 1., a.0.max(b.0) + r + 1.);
+        let (y0, y1) = (a.1.min(b.1) - r - 1., a.1.max(b.1) + r + 1.);
+        let (x0, x1) = (
+            x0.max(0.).floor() as usize,
+            x1.min(self.w as f64 - 1.).ceil(),
+        );
+        let (y0, y1) = (
+            y0.max(0.).floor() as usize,
+            y1.min(self.h as f64 - 1.).ceil(),
+        );
+        if x1 < 0. || y1 < 0. {
             return;
-        };
-        let len = (x1 - x0).hypot(y1 - y0);
-        let n = (len * 2.).ceil().max(1.) as usize;
-        for k in 0..=n {
-            let u = k as f64 / n as f64;
-            let d = *phase + u * len;
-            if dash > 0. && (d / dash) as i64 % 2 == 1 {
-                continue;
-            }
-            let (x, y) = (x0 + (x1 - x0) * u, y0 + (y1 - y0) * u);
-            for dy in -1..=1 {
-                for dx in -1..=1 {
-                    let (px, py) = (x.round() as i64 + dx, y.round() as i64 + dy);
-                    let dist = (px as f64 - x).hypot(py as f64 - y);
-                    self.blend(px, py, c, (1.3 - dist).clamp(0., 1.) * 0.6);
+        }
+        let len = len2.sqrt();
+        for py in y0..=y1 as usize {
+            for px in x0..=x1 as usize {
+                let (cx, cy) = (px as f64 + 0.5, py as f64 + 0.5);
+                let u = if len2 > 0. {
+                    (((cx - a.0) * dx + (cy - a.1) * dy) / len2).clamp(0., 1.)
+                } else {
+                    0.
+                };
+                let d = (cx - a.0 - u * dx).hypot(cy - a.1 - u * dy);
+                let cov = (r + 0.5 - d).clamp(0., 1.);
+                if cov <= 0. || !style.on(s0 + u * len) {
+                    continue;
                 }
+                let i = py * self.w + px;
+                if self.cover[i] == 0. {
+                    self.touched.push(i);
+                }
+                self.cover[i] = self.cover[i].max(cov as f32);
             }
         }
-        *phase += len;
     }
 
-    fn text(&mut self, s: &str, x: f64, y: f64, size: f32, anchor: f64) {
+    fn text_at(&mut self, s: &str, x: f64, y: f64, size: f64, anchor: f64, vertical: bool) {
         let Some(font) = self.font.take() else { return };
+        let size = size as f32;
         let width: f32 = s
             .chars()
             .map(|ch| font.metrics(ch, size).advance_width)
             .sum();
-        let mut pen = x - f64::from(width) * anchor;
+        let mut pen = -f64::from(width) * anchor;
         for ch in s.chars() {
             let (m, bitmap) = font.rasterize(ch, size);
-            let top = y - f64::from(m.height as i32 + m.ymin);
-            for r in 0..m.height {
+            let top = -f64::from(m.height as i32 + m.ymin);
+            for row in 0..m.height {
                 for col in 0..m.width {
-                    let a = f64::from(bitmap[r * m.width + col]) / 255.;
+                    let a = f64::from(bitmap[row * m.width + col]) / 255.;
                     if a > 0. {
-                        self.blend(
-                            (pen + f64::from(m.xmin)) as i64 + col as i64,
-                            top as i64 + r as i64,
-                            (0, 0, 0),
-                            a,
-                        );
+                        // Offsets along the baseline (u) and down from it (v).
+                        let u = (pen + f64::from(m.xmin)).round() + col as f64;
+                        let v = top.round() + row as f64;
+                        let (px, py) = if vertical {
+                            (x + v, y - u)
+                        } else {
+                            (x + u, y + v)
+                        };
+                        self.blend(px as i64, py as i64, BLACK, a);
                     }
                 }
             }
@@ -450,75 +927,106 @@ impl Canvas {
     }
 }
 
-/// The figure as a PNG image; `false` in the flag when no font was found
-/// (the plot is drawn without text).
-pub fn png(f: &Figure) -> Result<(Vec<u8>, bool), String> {
-    let l = f.layout();
-    let mut c = Canvas::new(W as usize, H as usize);
-    let has_font = c.font.is_some();
-    let grey = (200, 200, 200);
-    let black = (0, 0, 0);
-    c.text(&f.title, W / 2., 28., 16., 0.5);
-    for (p, (curves, name)) in f.panels.iter().map(|(l, c)| (c, l)).enumerate() {
-        let q = &l.panels[p];
-        for v in ticks(q.lo, q.hi, 5) {
-            let y = l.y(p, v);
-            c.line((LEFT, y), (W - RIGHT, y), grey, 0., &mut 0.);
-            c.text(&label(v), LEFT - 6., y + 4., 12., 1.);
+impl Surface for Canvas {
+    fn stroke(
+        &mut self,
+        pts: &[(f64, f64)],
+        c: Rgb,
+        style: Style,
+        width: f64,
+        clip_to: Rect,
+        _curve: Option<&str>,
+    ) {
+        let mut s = 0.;
+        for w in pts.windows(2) {
+            let (a, b) = (w[0], w[1]);
+            let len = (b.0 - a.0).hypot(b.1 - a.1);
+            // Only the part inside is drawn (a huge or non-finite end, e.g.
+            // a residual far off its panel, would otherwise cost without
+            // bound).
+            if let Some((u0, u1)) = clip(a, b, clip_to) {
+                let at = |u: f64| (a.0 + (b.0 - a.0) * u, a.1 + (b.1 - a.1) * u);
+                self.cover_segment(at(u0), at(u1), s + u0 * len, style, width);
+            }
+            if len.is_finite() {
+                s += len;
+            }
         }
-        let corners = [
-            (LEFT, q.y0),
-            (W - RIGHT, q.y0),
-            (W - RIGHT, q.y1),
-            (LEFT, q.y1),
-            (LEFT, q.y0),
-        ];
-        for w in corners.windows(2) {
-            c.line(w[0], w[1], black, 0., &mut 0.);
+        for i in std::mem::take(&mut self.touched) {
+            let a = f64::from(self.cover[i]);
+            self.cover[i] = 0.;
+            self.blend((i % self.w) as i64, (i / self.w) as i64, c, a);
         }
-        c.text(name, 8., q.y0 - 6., 12., 0.);
-        for &(t, col) in &f.marks {
-            let x = l.x(t);
-            c.line((x, q.y0), (x, q.y1), col, 3., &mut 0.);
-        }
-        for cv in curves.iter() {
-            let mut phase = 0.;
-            let pts: Vec<(f64, f64)> = cv
-                .points
-                .iter()
-                .map(|&(t, v)| (l.x(t), l.y(p, v)))
-                .collect();
-            for w in pts.windows(2) {
-                c.line(
-                    w[0],
-                    w[1],
-                    cv.color,
-                    if cv.dashed { 6. } else { 0. },
-                    &mut phase,
-                );
+    }
+
+    fn fill(&mut self, r: Rect, c: Rgb, alpha: f64) {
+        for y in r.y0.max(0.).round() as i64..r.y1.min(self.h as f64).round() as i64 {
+            for x in r.x0.max(0.).round() as i64..r.x1.min(self.w as f64).round() as i64 {
+                self.blend(x, y, c, alpha);
             }
         }
     }
-    for t in ticks(l.t_lo, l.t_hi, 8) {
-        c.text(
-            &label(t),
-            l.x(t),
-            l.panels.last().map_or(0., |p| p.y1) + 18.,
-            12.,
-            0.5,
-        );
+
+    fn text(&mut self, s: &str, x: f64, y: f64, size: f64, anchor: f64, vertical: bool) {
+        self.text_at(s, x, y, size, anchor, vertical);
     }
-    c.text(&f.x_label, (LEFT + W - RIGHT) / 2., H - 20., 12., 0.5);
-    for (i, cv) in f.panels.iter().flat_map(|(_, c)| c).enumerate() {
-        let y = 60. + 18. * i as f64;
-        c.line(
-            (W - RIGHT + 12., y),
-            (W - RIGHT + 40., y),
-            cv.color,
-            if cv.dashed { 6. } else { 0. },
-            &mut 0.,
-        );
-        c.text(&cv.label, W - RIGHT + 46., y + 4., 12., 0.);
-    }
+}
+
+/// The figure as a PNG image; `false` in the flag when no font was found
+/// (the plot is drawn without text).
+pub fn png(f: &Figure) -> Result<(Vec<u8>, bool), String> {
+    let l = Layout::of(f);
+    let mut c = Canvas::new(W as usize, l.h.ceil() as usize);
+    let has_font = c.font.is_some();
+    draw(f, &l, &mut c);
     Ok((c.png()?, has_font))
+}
+
+/// Writes `f` as `STEM.svg` and `STEM.png`; `false` when the PNG has no
+/// text (no font found).
+pub fn write(stem: &str, f: &Figure) -> Result<bool, String> {
+    std::fs::write(format!("{stem}.svg"), svg(f)).map_err(|e| format!("{stem}.svg: {e}"))?;
+    let (png, font) = png(f)?;
+    std::fs::write(format!("{stem}.png"), png).map_err(|e| format!("{stem}.png: {e}"))?;
+    Ok(font)
+}
+
+/// The largest 1-2-5 number at most `x` (for a magnification that reads
+/// round), or None for a non-positive or non-finite `x`.
+pub fn round_down_125(x: f64) -> Option<f64> {
+    if !(x > 0. && x.is_finite()) {
+        return None;
+    }
+    let mag = 10f64.powf(x.log10().floor());
+    [5., 2., 1.]
+        .iter()
+        .map(|m| m * mag)
+        .find(|v| *v <= x * (1. + 1e-12))
+        .or(Some(mag))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn dash_patterns_alternate() {
+        assert!(Style::Solid.on(123.4));
+        assert!(Style::Dashed.on(1.) && !Style::Dashed.on(8.) && Style::Dashed.on(12.));
+        assert!(Style::DashDot.on(13.) && !Style::DashDot.on(15.5));
+    }
+
+    #[test]
+    fn round_magnifications() {
+        assert_eq!(round_down_125(46.), Some(20.));
+        assert_eq!(round_down_125(10.), Some(10.));
+        assert_eq!(round_down_125(0.7), Some(0.5));
+        assert_eq!(round_down_125(0.), None);
+    }
+
+    #[test]
+    fn log_ticks_are_decades() {
+        assert_eq!(log_ticks(0.005, 150.), vec![0.01, 0.1, 1., 10., 100.]);
+        assert_eq!(log_ticks(1.5, 30.), vec![2., 5., 10., 20.]);
+    }
 }

@@ -4,7 +4,7 @@
 //! acceleration; the robust choice for a range of periods and dampings;
 //! the curves as a plot in the style of `jm figures`.
 
-use crate::plot::{self, Curve, Figure, PALETTE};
+use crate::plot::{Curve, Figure, Panel, Scale, Style, TEN};
 use jm::shaper::{Design, Mode, Shaper};
 use serde::Serialize;
 use std::io::Write;
@@ -15,8 +15,16 @@ use std::process::ExitCode;
 pub struct ShapersArgs {
     /// The mode's undamped period (as `jm simulate --period`); not with
     /// --identify.
-    #[arg(long, allow_hyphen_values = true, required_unless_present = "identify")]
+    #[arg(
+        long,
+        allow_hyphen_values = true,
+        required_unless_present_any = ["identify", "frequency"],
+        conflicts_with = "frequency"
+    )]
     period: Option<f64>,
+    /// Or its undamped frequency, 1/period (a printer's shaper_freq).
+    #[arg(long, allow_hyphen_values = true)]
+    frequency: Option<f64>,
     /// Its damping ratio, 0 <= zeta < 1 (damped shapers space their impulses
     /// by the damped period P/sqrt(1 - zeta²)).
     #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
@@ -28,8 +36,11 @@ pub struct ShapersArgs {
     /// --vtol for every period from PMIN to PMAX (and every damping of
     /// --zeta-range), designed for any period inside or outside the range
     /// (exit 1 if none does).
-    #[arg(long, value_name = "PMIN,PMAX")]
+    #[arg(long, value_name = "PMIN,PMAX", conflicts_with = "frequency_range")]
     range: Option<String>,
+    /// Or the range as frequencies: the same as --range 1/FMAX,1/FMIN.
+    #[arg(long, value_name = "FMIN,FMAX")]
+    frequency_range: Option<String>,
     /// A range of dampings: the robust choice and each shaper's
     /// "vibration" are judged at its ends and its middle (as a printer's
     /// calibration judges 0.075,0.15). Without it, --zeta alone.
@@ -54,17 +65,31 @@ pub struct ShapersArgs {
     /// vibration against frequency).
     #[arg(long, value_name = "OUT")]
     plot: Option<String>,
+    /// The plot's vibration axis: linear (percent) or log (decades of
+    /// percent, for the small vibration near the design frequency).
+    #[arg(long, value_enum, default_value = "linear", requires = "plot")]
+    plot_scale: PlotScale,
+    /// ASCII text: `>=` for `≥` (a band that reaches the search's end).
+    #[arg(long)]
+    ascii: bool,
     /// Identify the modes of a measurement and recommend a shaper: FILE is
     /// CSV, the time then one or more signal columns (a free decay from the
     /// end of the excitation, or a sweep's response), an optional header
     /// row; at most 256 MiB.
-    #[arg(long, value_name = "FILE", conflicts_with_all = ["period", "zeta", "range"])]
+    #[arg(long, value_name = "FILE", conflicts_with_all = ["period", "frequency", "zeta", "range", "frequency_range"])]
     identify: Option<String>,
     /// With --identify: signal column K (1 = the first after the time) is
     /// the sweep's input (its command), fitted against as a frequency
     /// response and not searched for modes.
     #[arg(long, value_name = "K", requires = "identify")]
     input_column: Option<usize>,
+}
+
+/// The vibration axis of `jm shapers --plot`.
+#[derive(Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum PlotScale {
+    Linear,
+    Log,
 }
 
 /// The sensitivity curve's frequency ratios: 0.5 to 1.5 in steps of 0.01.
@@ -83,6 +108,9 @@ struct Entry {
     residual: f64,
     /// The frequency ratios around 1 within which it stays <= vtol.
     band: Option<[f64; 2]>,
+    /// Whether the band's high end is the search's end
+    /// (`jm::shaper::MAX_RATIO`): it extends at least that far.
+    band_capped: bool,
     /// The offset at --accel and --scv.
     smoothing: f64,
     /// The largest acceleration whose smoothing is --smoothing at --scv.
@@ -114,6 +142,7 @@ struct Robust {
 #[derive(Serialize)]
 struct Doc {
     period: f64,
+    frequency: f64,
     zeta: f64,
     vtol: f64,
     #[serde(skip_serializing_if = "Option::is_none")]
@@ -153,6 +182,16 @@ fn parse_range(s: &str) -> Result<(f64, f64), String> {
     let period = |p: f64| p > 0. && jm::trajectory::in_domain(p);
     parse_pair(s, "--range", period, true)
         .map_err(|e| format!("{e}: give PMIN,PMAX, two periods from 1e-100 to 1e100, PMIN < PMAX"))
+}
+
+/// `FMIN,FMAX`: two positive frequencies, the first the smaller, as the
+/// periods `(1/FMAX, 1/FMIN)`.
+fn parse_frequency_range(s: &str) -> Result<(f64, f64), String> {
+    let ok = |f: f64| f > 0. && jm::trajectory::in_domain(f);
+    let (lo, hi) = parse_pair(s, "--frequency-range", ok, true).map_err(|e| {
+        format!("{e}: give FMIN,FMAX, two frequencies from 1e-100 to 1e100, FMIN < FMAX")
+    })?;
+    Ok((1. / hi, 1. / lo))
 }
 
 /// `ZMIN,ZMAX`: two damping ratios, `0 <= ZMIN <= ZMAX < 1`.
@@ -204,12 +243,20 @@ pub fn run(a: &ShapersArgs, out: &mut impl Write) -> Result<ExitCode, String> {
             out,
         );
     }
-    let period = a.period.ok_or("give --period or --identify")?;
+    let period = match (a.period, a.frequency) {
+        (Some(p), _) => p,
+        (None, Some(f)) => crate::period_of("--frequency", f)?,
+        (None, None) => return Err("give --period, --frequency or --identify".into()),
+    };
     let mode = Mode {
         period,
         zeta: a.zeta,
     };
-    let range = a.range.as_deref().map(parse_range).transpose()?;
+    let range = match (&a.range, &a.frequency_range) {
+        (Some(r), _) => Some(parse_range(r)?),
+        (None, Some(f)) => Some(parse_frequency_range(f)?),
+        (None, None) => None,
+    };
     let zeta_range = a.zeta_range.as_deref().map(parse_zeta_range).transpose()?;
     let judged = zeta_range.unwrap_or((a.zeta, a.zeta));
     let (accel, target) = (
@@ -227,7 +274,13 @@ pub fn run(a: &ShapersArgs, out: &mut impl Write) -> Result<ExitCode, String> {
         match Shaper::design(d, mode) {
             Ok(s) => shapers.push((d, Ok(s))),
             Err(e @ jm::shaper::ShaperError::NoDesign) => shapers.push((d, Err(e))),
-            Err(e) => return Err(format!("--period {} --zeta {}: {e}", n(period), n(a.zeta))),
+            Err(e) => {
+                let given = match a.frequency {
+                    Some(f) if a.period.is_none() => format!("--frequency {}", n(f)),
+                    _ => format!("--period {}", n(period)),
+                };
+                return Err(format!("{given} --zeta {}: {e}", n(a.zeta)));
+            }
         }
     }
     let chosen = range
@@ -246,8 +299,10 @@ pub fn run(a: &ShapersArgs, out: &mut impl Write) -> Result<ExitCode, String> {
             })
         });
     if let Some(stem) = &a.plot {
-        write_plot(stem, mode, a.vtol, &shapers)?;
+        let fig = figure(mode, a.vtol, &shapers, a.plot_scale);
+        crate::write_figure(stem, &fig)?;
     }
+    let cap = |hi: f64| hi >= jm::shaper::MAX_RATIO;
     let io = |e: std::io::Error| e.to_string();
     if a.json {
         let entries = shapers
@@ -260,6 +315,7 @@ pub fn run(a: &ShapersArgs, out: &mut impl Write) -> Result<ExitCode, String> {
                     duration: s.duration(),
                     residual: s.residual(mode),
                     band: s.band(mode, a.vtol).map(|(lo, hi)| [lo, hi]),
+                    band_capped: s.band(mode, a.vtol).is_some_and(|(_, hi)| cap(hi)),
                     smoothing: s.smoothing(accel, scv),
                     max_accel: s.max_accel(target, scv),
                     vibration: s.vibration_over(period, judged),
@@ -274,6 +330,7 @@ pub fn run(a: &ShapersArgs, out: &mut impl Write) -> Result<ExitCode, String> {
             .map_err(|e| e.to_string())?;
         let doc = Doc {
             period,
+            frequency: 1. / period,
             zeta: a.zeta,
             vtol: a.vtol,
             zeta_range: zeta_range.map(|(lo, hi)| [lo, hi]),
@@ -288,8 +345,9 @@ pub fn run(a: &ShapersArgs, out: &mut impl Write) -> Result<ExitCode, String> {
         let g = |x: f64| jm::text::fmt_g(x, 6);
         writeln!(
             out,
-            "shapers for P = {}, zeta = {} (V_tol = {}; times from 0, band: actual/design frequency within V_tol)",
+            "shapers for P = {} (f = {}), zeta = {} (V_tol = {}; times from 0, band: actual/design frequency within V_tol)",
             g(period),
+            g(1. / period),
             g(a.zeta),
             g(a.vtol)
         )
@@ -317,12 +375,19 @@ pub fn run(a: &ShapersArgs, out: &mut impl Write) -> Result<ExitCode, String> {
             "vibration"
         )
         .map_err(io)?;
+        let ge = if a.ascii { ">=" } else { "≥" };
+        let mut capped = false;
         for (d, s) in &shapers {
             match s {
                 Ok(s) => {
-                    let band = s
-                        .band(mode, a.vtol)
-                        .map_or("-".into(), |(lo, hi)| format!("{:.4}..{:.4}", lo, hi));
+                    let band = s.band(mode, a.vtol).map_or("-".into(), |(lo, hi)| {
+                        if cap(hi) {
+                            capped = true;
+                            format!("{lo:.4}..{ge} {}", g(jm::shaper::MAX_RATIO))
+                        } else {
+                            format!("{lo:.4}..{hi:.4}")
+                        }
+                    });
                     let imp: Vec<String> = s
                         .times()
                         .iter()
@@ -346,6 +411,15 @@ pub fn run(a: &ShapersArgs, out: &mut impl Write) -> Result<ExitCode, String> {
                 }
                 Err(e) => writeln!(out, "{:<16} {e}", d.name()).map_err(io)?,
             }
+        }
+        if capped {
+            writeln!(
+                out,
+                "{ge} {}: the band reaches the end of the search ({} times the design frequency) and may extend beyond it",
+                g(jm::shaper::MAX_RATIO),
+                g(jm::shaper::MAX_RATIO)
+            )
+            .map_err(io)?;
         }
         if let (Some((lo, hi)), Some(c)) = (range, &chosen) {
             match c {
@@ -381,43 +455,87 @@ pub fn run(a: &ShapersArgs, out: &mut impl Write) -> Result<ExitCode, String> {
     })
 }
 
-/// The sensitivity curves, in percent, with the tolerance dashed.
-fn write_plot(
-    stem: &str,
+/// The shapers' strokes: a family each (ZV's solid, EI's dashed,
+/// Posicast's dash-dotted), so that a design whose curve is another's
+/// (Posicast's is ZV's undamped) still shows on top of it.
+fn style(d: Design) -> Style {
+    match d.name() {
+        "ei" | "2hump_ei" | "3hump_ei" => Style::Dashed,
+        n if n.starts_with("posicast") => Style::DashDot,
+        _ => Style::Solid,
+    }
+}
+
+/// The sensitivity curves in percent against the mode's frequency in Hz
+/// (the ratio to the design's above), the tolerance and the design
+/// frequency marked; the vibration linear or in decades.
+fn figure(
     mode: Mode,
     vtol: f64,
     shapers: &[(Design, Result<Shaper, jm::shaper::ShaperError>)],
-) -> Result<(), String> {
-    let r: Vec<f64> = (0..=500).map(|i| 0.5 + i as f64 * 0.002).collect();
+    scale: PlotScale,
+) -> Figure {
+    let f0 = 1. / mode.period;
+    let r: Vec<f64> = (0..=1000).map(|i| 0.5 + i as f64 * 0.001).collect();
     let mut curves = Vec::new();
     for (i, (d, s)) in shapers.iter().enumerate() {
         let Ok(s) = s else { continue };
         let v = s.sensitivity(mode, &r);
-        curves.push(Curve {
-            label: d.name().into(),
-            points: r.iter().zip(v).map(|(x, y)| (*x, 100. * y)).collect(),
-            color: PALETTE[i % PALETTE.len()],
-            dashed: i >= PALETTE.len(),
-        });
+        curves.push(
+            Curve::new(
+                d.name(),
+                r.iter().zip(v).map(|(x, y)| (x * f0, 100. * y)).collect(),
+                TEN[i % TEN.len()],
+            )
+            .styled(style(*d)),
+        );
     }
-    curves.push(Curve {
-        label: "V_tol".into(),
-        points: vec![(0.5, 100. * vtol), (1.5, 100. * vtol)],
-        color: (0, 0, 0),
-        dashed: true,
-    });
-    let fig = Figure {
+    let tol = 100. * vtol;
+    let g = |x: f64| jm::text::fmt_g(x, 4);
+    curves.push(
+        Curve::new(
+            format!("V_tol = {}%", g(tol)),
+            vec![(0.5 * f0, tol), (1.5 * f0, tol)],
+            (0, 0, 0),
+        )
+        .styled(Style::Dotted),
+    );
+    // A curve that another coincides with (ZV and Posicast undamped) is
+    // drawn wider, so that both show.
+    for i in 0..curves.len() {
+        let same = |a: &Curve, b: &Curve| {
+            a.points.len() == b.points.len()
+                && a.points
+                    .iter()
+                    .zip(&b.points)
+                    .all(|(p, q)| (p.1 - q.1).abs() <= 1e-6)
+        };
+        if curves[i + 1..].iter().any(|c| same(&curves[i], c)) {
+            curves[i].width = 4.;
+        }
+    }
+    let mut panel = Panel::new("residual vibration [%]", curves);
+    if scale == PlotScale::Log {
+        let top = panel
+            .curves
+            .iter()
+            .flat_map(|c| c.points.iter().map(|p| p.1))
+            .filter(|v| v.is_finite())
+            .fold(tol, f64::max);
+        panel.scale = Scale::Log;
+        panel.range = Some(((tol / 100.).min(0.01), 1.5 * top));
+    }
+    Figure {
         title: format!(
-            "Shaper sensitivity, designed for P = {} s, zeta = {}",
+            "Residual vibration of shapers designed for f = {} Hz (P = {} s), zeta = {}",
+            jm::text::fmt_g(f0, 6),
             jm::text::fmt_g(mode.period, 6),
             jm::text::fmt_g(mode.zeta, 4)
         ),
-        x_label: "actual / design frequency".into(),
-        panels: vec![("residual vibration [%]".into(), curves)],
-        marks: vec![(1.0, (0, 0, 0))],
-    };
-    std::fs::write(format!("{stem}.svg"), plot::svg(&fig))
-        .map_err(|e| format!("{stem}.svg: {e}"))?;
-    let (png, _) = plot::png(&fig)?;
-    std::fs::write(format!("{stem}.png"), png).map_err(|e| format!("{stem}.png: {e}"))
+        x_label: "mode frequency [Hz]".into(),
+        top_axis: Some(("actual / design frequency".into(), mode.period)),
+        x_range: Some((0.5 * f0, 1.5 * f0)),
+        panels: vec![panel],
+        marks: vec![(f0, (0, 0, 0))],
+    }
 }
