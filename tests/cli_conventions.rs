@@ -203,3 +203,516 @@ fn plot_has_velocity_and_acceleration_panels() {
     }
     assert!(svg.matches("<polyline").count() >= 5);
 }
+
+/// Runs `jm args` with its standard output a pipe whose reader goes after
+/// reading `keep` bytes (0: before the first byte): the status and stderr.
+fn with_reader_gone(args: &[&str], keep: usize) -> (std::process::ExitStatus, String) {
+    use std::io::Read;
+    use std::process::{Command, Stdio};
+    let mut child = Command::new(env!("CARGO_BIN_EXE_jm"))
+        .args(args)
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .stdin(Stdio::null())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let mut stdout = child.stdout.take().unwrap();
+    // Up to `keep` bytes (fewer if the output is shorter).
+    let mut buf = vec![0; keep];
+    let mut got = 0;
+    while got < keep {
+        match stdout.read(&mut buf[got..]) {
+            Ok(0) | Err(_) => break,
+            Ok(n) => got += n,
+        }
+    }
+    drop(stdout);
+    let o = child.wait_with_output().unwrap();
+    (o.status, String::from_utf8_lossy(&o.stderr).into_owned())
+}
+
+/// Status 0, or death by SIGPIPE (the default for a program that does not
+/// ignore it): both are how `… | head` ends quietly.
+fn quiet(status: std::process::ExitStatus) -> bool {
+    #[cfg(unix)]
+    {
+        use std::os::unix::process::ExitStatusExt;
+        if status.signal() == Some(13) {
+            return true;
+        }
+    }
+    status.code() == Some(0)
+}
+
+/// Every subcommand that prints ends quietly when the reader of its output
+/// has gone, before the first byte or after a few: status 0 (or SIGPIPE)
+/// and nothing on stderr (never `jm: Broken pipe (os error 32)` with the
+/// usage status 2). `jm figures` says on stderr only what it wrote.
+#[test]
+fn a_closed_pipe_ends_every_subcommand_quietly() {
+    let fine = common::step_flags("0.0001");
+    let step = |extra: &[&'static str]| -> Vec<&'static str> { [&fine[..], extra].concat() };
+    let figures = std::env::temp_dir().join(format!("jm-pipe-figures-{}", std::process::id()));
+    let figures = figures.to_str().unwrap().to_string();
+    let cfg = ["--config", "examples/limits.toml"];
+    let table = "examples/limb_scan.csv";
+    let cases: Vec<Vec<&str>> = vec![
+        vec!["demo"],
+        [&["calc"][..], &step(&[])].concat(),
+        [&["calc"][..], &step(&["--format", "csv"])].concat(),
+        [&["calc"][..], &step(&["--format", "json"])].concat(),
+        [&["simulate"][..], &step(&["--period", "1"])].concat(),
+        [&["simulate"][..], &step(&["--period", "1", "--json"])].concat(),
+        vec![
+            "online",
+            "examples/retarget.csv",
+            "--profile",
+            "TylerB",
+            "--dt",
+            "0.001",
+            "--v-max",
+            "0.67",
+            "--a-max",
+            "0.2",
+        ],
+        vec![
+            "online",
+            "examples/retarget.csv",
+            "--profile",
+            "TylerB",
+            "--dt",
+            "0.001",
+            "--v-max",
+            "0.67",
+            "--a-max",
+            "0.2",
+            "--json",
+        ],
+        vec!["shapers", "--period", "1"],
+        vec!["shapers", "--frequency", "40", "--json"],
+        [&["scan", "check", table][..], &cfg].concat(),
+        [&["scan", "check", table, "--json"][..], &cfg].concat(),
+        [&["scan", "sample", table, "--rate", "2000"][..], &cfg].concat(),
+        [
+            &["scan", "safe", "--state", "12000,-30000,5000,0"][..],
+            &cfg,
+        ]
+        .concat(),
+        [
+            &["scan", "safe", "--state", "12000,-30000,5000,0", "--json"][..],
+            &cfg,
+        ]
+        .concat(),
+        [&["scan", "estop", table][..], &cfg].concat(),
+        [&["scan", "estop", table, "--json"][..], &cfg].concat(),
+        vec!["figures", &figures],
+        vec!["completions", "bash"],
+        vec!["completions", "zsh"],
+        vec!["man"],
+        vec!["man", "calc"],
+        vec!["man", "scan", "estop"],
+        vec!["--help"],
+        vec!["scan", "--help"],
+        vec!["--version"],
+    ];
+    for args in &cases {
+        for keep in [0, 10] {
+            let (status, err) = with_reader_gone(args, keep);
+            assert!(
+                quiet(status),
+                "{args:?} (after {keep} bytes): {status:?} {err}"
+            );
+            let errors: Vec<&str> = err
+                .lines()
+                .filter(|l| !(args[0] == "figures" && l.starts_with("jm: wrote ")))
+                .collect();
+            assert!(errors.is_empty(), "{args:?} (after {keep} bytes): {err}");
+        }
+    }
+    std::fs::remove_dir_all(&figures).unwrap();
+}
+
+/// The completion scripts offer the values of every option that takes one
+/// from a set (the profiles, the shapers, the formats, the plot scale, the
+/// shells, the manual pages), never file names for them.
+#[test]
+fn completions_offer_the_values_not_file_names() {
+    let bash = out(&jm(&["completions", "bash"]));
+    let profiles = "TylerA TylerB TylerC SvH3 SvH4 TylerAC";
+    // calc, online, simulate and plot take a profile.
+    assert_eq!(
+        bash.matches(&format!("compgen -W \"{profiles}\"")).count(),
+        4,
+        "{bash}"
+    );
+    for (option, words) in [
+        ("--profile", None),
+        (
+            "--shaper",
+            Some("zv zvd zvdd mzv ei 2hump_ei 3hump_ei posicast posicast_quarter posicast_double none"),
+        ),
+        ("--format", Some("table csv json")),
+        ("--plot-scale", Some("linear log")),
+        ("--monitor", Some("look-ahead current-sample")),
+        ("--start", Some("immediately finish-half threshold")),
+    ] {
+        let cases: Vec<&str> = bash
+            .split(&format!("                {option})\n"))
+            .skip(1)
+            .collect();
+        assert!(!cases.is_empty(), "{option}");
+        for case in cases {
+            let reply = case.lines().next().unwrap();
+            assert!(
+                reply.contains("compgen -W") && !reply.contains("compgen -f"),
+                "{option}: {reply}"
+            );
+            if let Some(w) = words {
+                assert!(reply.contains(&format!("\"{w}\"")), "{option}: {reply}");
+            }
+        }
+    }
+    assert!(
+        bash.contains("bash elvish fish powershell zsh"),
+        "the shells"
+    );
+    for shell in ["zsh", "fish"] {
+        let s = out(&jm(&["completions", shell]));
+        for p in profiles
+            .split(' ')
+            .chain(["2hump_ei", "posicast_double", "estop"])
+        {
+            assert!(s.contains(p), "{shell}: {p}");
+        }
+    }
+}
+
+/// `jm man` lists the subcommands' pages, and `jm man SUBCOMMAND` prints
+/// each (`jm man calc` is jm-calc(1); `scan check`, `scan-check` and
+/// `jm-scan-check` name the same page); `jm man --out DIR` writes them
+/// all, the same pages, and says so on stderr.
+#[test]
+fn man_prints_every_page_it_lists() {
+    let top = out(&jm(&["man"]));
+    let listed: Vec<String> = top
+        .split("jm\\-")
+        .skip(1)
+        .filter_map(|s| {
+            s.split_once("(1)")
+                .map(|(name, _)| name.replace("\\-", "-"))
+        })
+        .filter(|n| !n.contains(' '))
+        .collect();
+    for page in [
+        "demo",
+        "calc",
+        "online",
+        "simulate",
+        "plot",
+        "figures",
+        "shapers",
+        "scan",
+        "completions",
+        "man",
+    ] {
+        assert!(
+            listed.iter().any(|l| l == page),
+            "jm(1) lists {page}: {listed:?}"
+        );
+    }
+    let calc = jm(&["man", "calc"]);
+    assert!(
+        calc.status.success(),
+        "{}",
+        String::from_utf8_lossy(&calc.stderr)
+    );
+    let calc = out(&calc);
+    assert!(calc.contains(".TH jm-calc 1"), "{}", &calc[..200]);
+    assert!(
+        calc.contains("jm\\-calc \\- Compute a trajectory"),
+        "{calc}"
+    );
+    assert!(calc.contains("\\-\\-profile") && !calc.contains(".TH jm 1"));
+    for page in &listed {
+        let o = jm(&["man", page]);
+        assert!(o.status.success(), "jm man {page}");
+        assert!(
+            out(&o).contains(&format!(".TH jm-{page} 1")),
+            "jm man {page}"
+        );
+    }
+    let check = out(&jm(&["man", "scan", "check"]));
+    assert!(check.contains(".TH jm-scan-check 1") && check.contains("\\-\\-config"));
+    assert_eq!(out(&jm(&["man", "scan-check"])), check);
+    assert_eq!(out(&jm(&["man", "jm-scan-check"])), check);
+    let scan = out(&jm(&["man", "scan"]));
+    for sub in ["check", "sample", "safe", "estop"] {
+        assert!(
+            scan.contains(&format!("jm\\-scan\\-{sub}(1)")),
+            "jm-scan(1) lists {sub}"
+        );
+    }
+    let o = jm(&["man", "frobnicate"]);
+    assert_eq!(o.status.code(), Some(2));
+    let e = String::from_utf8_lossy(&o.stderr);
+    assert!(
+        e.starts_with("jm: no manual page `frobnicate`") && e.contains("scan estop"),
+        "{e}"
+    );
+    let dir = std::env::temp_dir().join(format!("jm-man-{}", std::process::id()));
+    let o = jm(&["man", "--out", dir.to_str().unwrap()]);
+    assert!(o.status.success() && o.stdout.is_empty());
+    let e = String::from_utf8_lossy(&o.stderr);
+    assert!(
+        e.starts_with("jm: wrote 15 manual pages in ") && e.lines().count() == 1,
+        "{e}"
+    );
+    let mut files: Vec<String> = std::fs::read_dir(&dir)
+        .unwrap()
+        .map(|f| f.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    files.sort();
+    assert_eq!(files.len(), 15, "{files:?}");
+    assert_eq!(std::fs::read_to_string(dir.join("jm.1")).unwrap(), top);
+    assert_eq!(
+        std::fs::read_to_string(dir.join("jm-calc.1")).unwrap(),
+        calc
+    );
+    assert_eq!(
+        std::fs::read_to_string(dir.join("jm-scan-check.1")).unwrap(),
+        check
+    );
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+/// `--frequency F` is `--period 1/F` wherever a period is taken: the same
+/// output, byte for byte, for frequencies whose period is a short decimal
+/// (1/4 = 0.25 exactly as a double); and a frequency that is not positive
+/// is refused naming it.
+#[test]
+fn frequency_is_the_period_of_its_reciprocal() {
+    let same = |a: &[&str], b: &[&str]| {
+        let (x, y) = (jm(a), jm(b));
+        assert!(
+            x.status.success(),
+            "{a:?}: {}",
+            String::from_utf8_lossy(&x.stderr)
+        );
+        assert_eq!(x.stdout, y.stdout, "{a:?} vs {b:?}");
+        assert_eq!(x.status.code(), y.status.code());
+    };
+    for (f, p) in [("4", "0.25"), ("0.5", "2"), ("50", "0.02")] {
+        same(&["shapers", "--frequency", f], &["shapers", "--period", p]);
+        same(
+            &["shapers", "--frequency", f, "--zeta", "0.1", "--json"],
+            &["shapers", "--period", p, "--zeta", "0.1", "--json"],
+        );
+        let sim = [&["simulate"][..], &STEP, &["--json", "--qd", "0.05"]].concat();
+        same(
+            &[&sim[..], &["--frequency", f]].concat(),
+            &[&sim[..], &["--period", p]].concat(),
+        );
+        let calc = [
+            &["calc"][..],
+            &STEP,
+            &["--format", "csv", "--shaper", "zvd"],
+        ]
+        .concat();
+        same(
+            &[&calc[..], &["--shaper-frequency", f]].concat(),
+            &[&calc[..], &["--shaper-period", p]].concat(),
+        );
+    }
+    // Two modes on one axis, and the robust choice over a range.
+    let calc = [
+        &["calc"][..],
+        &STEP,
+        &["--format", "json", "--shaper", "zv+zvd"],
+    ]
+    .concat();
+    same(
+        &[&calc[..], &["--shaper-frequency", "2+4"]].concat(),
+        &[&calc[..], &["--shaper-period", "0.5+0.25"]].concat(),
+    );
+    same(
+        &[
+            "shapers",
+            "--frequency",
+            "1",
+            "--frequency-range",
+            "0.8,1.25",
+        ],
+        &["shapers", "--period", "1", "--range", "0.8,1.25"],
+    );
+    let online = [
+        "online",
+        "examples/retarget.csv",
+        "--profile",
+        "TylerB",
+        "--dt",
+        "0.01",
+        "--v-max",
+        "0.67",
+        "--a-max",
+        "0.2",
+        "--shaper",
+        "zvd",
+    ];
+    same(
+        &[&online[..], &["--shaper-frequency", "4"]].concat(),
+        &[&online[..], &["--shaper-period", "0.25"]].concat(),
+    );
+    // The shapers' header gives both.
+    assert!(out(&jm(&["shapers", "--frequency", "4"]))
+        .starts_with("shapers for P = 0.25 (f = 4), zeta = 0"));
+    for (args, needle) in [
+        (
+            vec!["shapers", "--frequency", "0"],
+            "--frequency 0: must be positive",
+        ),
+        (
+            vec!["shapers", "--frequency", "-3"],
+            "--frequency -3: must be positive",
+        ),
+        (
+            [
+                &["calc"][..],
+                &STEP,
+                &["--shaper", "zv", "--shaper-frequency", "0"],
+            ]
+            .concat(),
+            "--shaper-frequency 0: `0` must be positive",
+        ),
+        (
+            [&["calc"][..], &STEP, &["--shaper-frequency", "2"]].concat(),
+            "--shaper-frequency needs --shaper",
+        ),
+    ] {
+        let o = jm(&args);
+        assert_eq!(o.status.code(), Some(2), "{args:?}");
+        let e = String::from_utf8_lossy(&o.stderr);
+        assert!(e.starts_with("jm: ") && e.contains(needle), "{args:?}: {e}");
+    }
+    // One or the other.
+    let o = jm(&["shapers", "--frequency", "1", "--period", "1"]);
+    assert_eq!(o.status.code(), Some(2));
+}
+
+/// A band that reaches the end of the search (10 times the design
+/// frequency) is shown as `≥ 10` (`>= 10` with --ascii), with a line
+/// saying what that means, never as the value 10.0000; JSON keeps the
+/// number and says `band_capped`.
+#[test]
+fn search_caps_are_shown_as_at_least() {
+    let text = out(&jm(&["shapers", "--period", "1", "--zeta", "0.5"]));
+    assert!(!text.contains("10.0000"), "{text}");
+    let row = |t: &str, name: &str| -> String {
+        t.lines()
+            .find(|l| l.split_whitespace().next() == Some(name))
+            .unwrap_or_else(|| panic!("no {name} in {t}"))
+            .to_string()
+    };
+    assert!(
+        row(&text, "zvd").contains(" 0.6654..≥ 10 "),
+        "{}",
+        row(&text, "zvd")
+    );
+    // ZV's band ends inside the search.
+    assert!(
+        row(&text, "zv").contains(" 0.9092..1.1089 "),
+        "{}",
+        row(&text, "zv")
+    );
+    assert!(
+        text.contains(
+            "≥ 10: the band reaches the end of the search (10 times the design frequency)"
+        ),
+        "{text}"
+    );
+    let ascii = out(&jm(&[
+        "shapers", "--period", "1", "--zeta", "0.5", "--ascii",
+    ]));
+    assert!(ascii.is_ascii(), "{ascii}");
+    assert!(row(&ascii, "zvd").contains(" 0.6654..>= 10 "));
+    // Undamped, no band reaches it: no such line.
+    let undamped = out(&jm(&["shapers", "--period", "1"]));
+    assert!(!undamped.contains('≥') && !undamped.contains("end of the search"));
+    let j: serde_json::Value = serde_json::from_slice(
+        &jm(&["shapers", "--period", "1", "--zeta", "0.5", "--json"]).stdout,
+    )
+    .unwrap();
+    let entry = |n: &str| {
+        j["shapers"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|s| s["name"] == n)
+            .unwrap()
+            .clone()
+    };
+    assert_eq!(entry("zvd")["band_capped"], true);
+    assert_eq!(entry("zvd")["band"][1].as_f64(), Some(10.0));
+    assert_eq!(entry("zv")["band_capped"], false);
+    assert!(entry("zv")["band"][1].as_f64().unwrap() < 10.);
+}
+
+/// `jm scan --help` (and `jm --help`'s line for it) names every scan
+/// subcommand, estop too.
+#[test]
+fn scan_help_lists_every_subcommand() {
+    let help = out(&jm(&["scan", "--help"]));
+    let about = help.lines().next().unwrap();
+    for sub in ["check", "sample", "safe", "estop"] {
+        assert!(about.contains(sub), "{about}");
+        assert!(
+            help.lines()
+                .any(|l| l.trim_start().starts_with(&format!("{sub} "))),
+            "{sub} in {help}"
+        );
+    }
+    let top = out(&jm(&["--help"]));
+    let line = top
+        .lines()
+        .find(|l| l.trim_start().starts_with("scan "))
+        .unwrap();
+    assert!(line.contains("estop"), "{line}");
+}
+
+/// What a command wrote, besides its output, is one line on stderr, the
+/// same for every subcommand that writes files: `jm: wrote A.svg and
+/// A.png`; its standard output carries its output alone (nothing for
+/// `jm plot`).
+#[test]
+fn what_was_written_is_said_on_stderr_alike() {
+    let dir = std::env::temp_dir().join(format!("jm-wrote-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let stem = |n: &str| dir.join(n).to_str().unwrap().to_string();
+    let (plot, sens) = (stem("plot"), stem("sens"));
+    let said = |o: &std::process::Output| String::from_utf8_lossy(&o.stderr).into_owned();
+    let o = jm(&[&["plot"][..], &STEP, &["--out", &plot]].concat());
+    assert!(o.status.success() && o.stdout.is_empty(), "{}", said(&o));
+    assert_eq!(said(&o), format!("jm: wrote {plot}.svg and {plot}.png\n"));
+    let o = jm(&["shapers", "--period", "1", "--plot", &sens]);
+    assert!(o.status.success());
+    assert_eq!(said(&o), format!("jm: wrote {sens}.svg and {sens}.png\n"));
+    assert!(out(&o).starts_with("shapers for P = 1"));
+    let figs = stem("figs");
+    let o = jm(&["figures", &figs]);
+    assert!(o.status.success());
+    let mut want: String = ["fig07", "fig09", "fig12", "fig13", "fig14"]
+        .iter()
+        .map(|f| format!("jm: wrote {figs}/{f}.svg and {figs}/{f}.png\n"))
+        .collect();
+    want += &format!("jm: wrote {figs}/figures.txt\n");
+    assert_eq!(said(&o), want);
+    assert!(out(&o).starts_with("figure  curve"));
+    for f in [
+        format!("{plot}.png"),
+        format!("{sens}.svg"),
+        format!("{figs}/fig13.png"),
+    ] {
+        assert!(std::fs::metadata(&f).unwrap().len() > 1000, "{f}");
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}
