@@ -9,7 +9,7 @@ use jm::{Plan, Trajectory};
 /// The most points one plotted curve may have.
 pub const MAX_POINTS: f64 = 1e6;
 
-/// The samples a second a plot of `span` seconds takes: enough for 2,000
+/// The samples a second a plot of `span` seconds takes: enough for 1,000
 /// points across it and 40 a period of the mode, at least 50; an error
 /// when even 50 a second would pass [`MAX_POINTS`].
 pub fn rate(span: f64, period: Option<f64>) -> Result<f64, String> {
@@ -21,7 +21,7 @@ pub fn rate(span: f64, period: Option<f64>) -> Result<f64, String> {
             MAX_POINTS
         ));
     }
-    let want = (2000. / span).max(50.).max(period.map_or(0., |p| 40. / p));
+    let want = (1000. / span).max(50.).max(period.map_or(0., |p| 40. / p));
     Ok(want.min(MAX_POINTS / span).max(50.))
 }
 

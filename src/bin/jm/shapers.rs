@@ -476,7 +476,7 @@ fn figure(
     scale: PlotScale,
 ) -> Figure {
     let f0 = 1. / mode.period;
-    let r: Vec<f64> = (0..=1000).map(|i| 0.5 + i as f64 * 0.001).collect();
+    let r: Vec<f64> = (0..=500).map(|i| 0.5 + i as f64 * 0.002).collect();
     let mut curves = Vec::new();
     for (i, (d, s)) in shapers.iter().enumerate() {
         let Ok(s) = s else { continue };
