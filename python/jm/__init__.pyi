@@ -177,6 +177,11 @@ class Online:
         """One cycle: p, v, a the state now, pf, vf, af the target now, each
         n_axes numbers (None is zeros: v=None, a=None is a state at rest).
         Returns (p, v, a) one dt later as new float64 arrays of n_axes.
+        The planner keeps its last two results and writes one again in
+        place of a new array once nothing else holds it (no variable, view,
+        buffer or weak reference): a result counts one reference more than
+        a new array (ndarray.resize in place needs refcheck=False), and a
+        weak reference to one let go lives until the planner lets it go.
 
         Raises JmError for a count other than n_axes (jmcNAxesError, naming
         the argument, .value its length), a value that is not finite or

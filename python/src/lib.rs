@@ -11,7 +11,7 @@ use numpy::{
 use pyo3::create_exception;
 use pyo3::exceptions::{PyException, PyMemoryError, PyValueError};
 use pyo3::prelude::*;
-use pyo3::types::{PyDict, PyString, PyTuple};
+use pyo3::types::{PyDict, PyFloat, PyList, PyString, PyTuple};
 use pyo3::IntoPyObjectExt;
 use std::io::{self, Write};
 use std::ops::Range;
@@ -834,41 +834,214 @@ fn plan(
 /// axes, so that a longer one is the library's wrong-count error.
 const READ: usize = jm::MAX_AXES + 1;
 
+/// numpy's ndarray type and its float64 descriptor, which numpy keeps for
+/// as long as it is loaded (held here all the same): what an `Online`
+/// argument is compared with to be read at once (see [`read_values`]).
+struct NumpyKinds {
+    ndarray: Py<PyAny>,
+    float64: Py<PyAny>,
+    /// Whether numpy's arrays have memory handlers (numpy 1.22 on).
+    handlers: bool,
+}
+
+/// The memory handler numpy would allocate a new array's data with now.
+enum Handler<'py> {
+    /// numpy before 1.22: arrays have none.
+    NoHandlers,
+    Current(Bound<'py, PyAny>),
+}
+
+impl NumpyKinds {
+    fn new(py: Python<'_>) -> NumpyKinds {
+        use numpy::npyffi::{NpyTypes, PY_ARRAY_API};
+        use numpy::Element;
+        // SAFETY: the type object numpy's C API gives for ndarray is a
+        // static type of numpy's module (a borrowed pointer, valid for as
+        // long as numpy is loaded: for good, once imported); a new
+        // reference to it is taken before it is kept.
+        #[allow(unsafe_code)]
+        let ndarray = unsafe {
+            let ty = PY_ARRAY_API.get_type_object(py, NpyTypes::PyArray_Type);
+            Bound::from_borrowed_ptr(py, ty.cast()).unbind()
+        };
+        // SAFETY: a function of numpy's C API every numpy has.
+        #[allow(unsafe_code)]
+        let version = unsafe { PY_ARRAY_API.PyArray_GetNDArrayCFeatureVersion(py) };
+        NumpyKinds {
+            ndarray,
+            float64: f64::get_dtype(py).into_any().unbind(),
+            // NPY_1_22_API_VERSION: the version that gave arrays handlers.
+            handlers: version >= 0x0f,
+        }
+    }
+
+    /// The memory handler of a new array now (numpy's context variable:
+    /// what `PyArray_NewFromDescr` takes); None if numpy cannot say, its
+    /// error cleared (a new array then reports it itself).
+    fn handler<'py>(&self, py: Python<'py>) -> Option<Handler<'py>> {
+        use numpy::npyffi::PY_ARRAY_API;
+        if !self.handlers {
+            return Some(Handler::NoHandlers);
+        }
+        // SAFETY: PyDataMem_GetHandler (numpy 1.22 on, checked above)
+        // returns a new reference to the current handler, or null with a
+        // Python exception set.
+        #[allow(unsafe_code)]
+        let h = unsafe { Bound::from_owned_ptr_or_opt(py, PY_ARRAY_API.PyDataMem_GetHandler(py)) };
+        if h.is_none() {
+            drop(PyErr::take(py));
+        }
+        h.map(Handler::Current)
+    }
+
+    /// `obj` as a 1-D float64 array if it is exactly numpy's ndarray, of
+    /// one dimension and numpy's own float64 descriptor (what numpy's
+    /// arrays of float64 have, and what this module makes): an array
+    /// `obj.cast::<PyArray1<f64>>()` would take too.
+    fn f64_vector<'a, 'py>(
+        &self,
+        obj: &'a Bound<'py, PyAny>,
+    ) -> Option<&'a Bound<'py, PyArray1<f64>>> {
+        if obj.get_type_ptr().cast() != self.ndarray.as_ptr() {
+            return None;
+        }
+        // SAFETY: `obj`'s type is exactly ndarray, so it is a
+        // PyArrayObject, whose `nd` and `descr` are read (the GIL held).
+        #[allow(unsafe_code)]
+        unsafe {
+            let arr = obj.as_ptr().cast::<numpy::npyffi::PyArrayObject>();
+            let ok = (*arr).nd == 1 && (*arr).descr.cast() == self.float64.as_ptr();
+            ok.then(|| obj.cast_unchecked::<PyArray1<f64>>())
+        }
+    }
+}
+
+/// Where the numbers of an `Online` argument go: the `i`th into place
+/// `i` (`i` < [`READ`]).
+trait Sink {
+    fn put(&mut self, i: usize, x: f64);
+}
+
+/// A limit's numbers, one per axis.
+impl Sink for [f64; READ] {
+    fn put(&mut self, i: usize, x: f64) {
+        self[i] = x;
+    }
+}
+
+/// Which of the three numbers of each axis's state an argument gives.
+#[derive(Clone, Copy)]
+enum StatePart {
+    P,
+    V,
+    A,
+}
+
+impl StatePart {
+    fn of(self, s: &jm::plan::State) -> f64 {
+        match self {
+            StatePart::P => s.p,
+            StatePart::V => s.v,
+            StatePart::A => s.a,
+        }
+    }
+}
+
+/// One part of each axis's state (the state now, or the target).
+impl Sink for ([jm::plan::State; READ], StatePart) {
+    fn put(&mut self, i: usize, x: f64) {
+        let s = &mut self.0[i];
+        match self.1 {
+            StatePart::P => s.p = x,
+            StatePart::V => s.v = x,
+            StatePart::A => s.a = x,
+        }
+    }
+}
+
 /// Up to [`READ`] numbers of an `Online` argument into `buf`; returns how
 /// many it has (a longer one is not read past the first [`READ`]). None is
-/// `n` zeros; otherwise as [`Numbers::of`], lists and tuples read in
-/// place.
+/// `n` zeros, left as `buf` has them (zeros, all of them); otherwise as
+/// [`Numbers::of`], lists and tuples read in place. The common cases are
+/// read first, each as the general reading would read it but with the
+/// fewest calls: an exact 1-D float64 ndarray (of numpy's own float64
+/// descriptor), an exact float and an exact list of exact floats.
 fn read_values(
     obj: Option<&Bound<'_, PyAny>>,
     what: &str,
     n: usize,
-    buf: &mut [f64; READ],
+    buf: &mut impl Sink,
+    kinds: &NumpyKinds,
 ) -> PyResult<usize> {
     let Some(obj) = obj else {
-        *buf = [0.; READ];
         return Ok(n);
     };
-    if let Ok(l) = obj.cast::<pyo3::types::PyList>() {
-        for (b, x) in buf.iter_mut().zip(l.iter()) {
-            *b = x.extract()?;
+    if let Some(a) = kinds.f64_vector(obj) {
+        return Ok(read_array(a, buf));
+    }
+    if let Ok(x) = obj.cast_exact::<PyFloat>() {
+        buf.put(0, x.value());
+        return Ok(1);
+    }
+    if let Ok(l) = obj.cast_exact::<PyList>() {
+        if let Some(len) = read_floats(l, buf) {
+            return Ok(len);
+        }
+    }
+    if let Ok(l) = obj.cast::<PyList>() {
+        for (i, x) in l.iter().take(READ).enumerate() {
+            buf.put(i, x.extract()?);
         }
         return Ok(l.len());
     }
-    if let Ok(t) = obj.cast::<pyo3::types::PyTuple>() {
-        for (b, x) in buf.iter_mut().zip(t.iter()) {
-            *b = x.extract()?;
+    if let Ok(t) = obj.cast::<PyTuple>() {
+        for (i, x) in t.iter().take(READ).enumerate() {
+            buf.put(i, x.extract()?);
         }
         return Ok(t.len());
     }
-    let a = match Numbers::of(obj, what)? {
+    match Numbers::of(obj, what)? {
         Numbers::One(x) => {
-            buf[0] = x;
-            return Ok(1);
+            buf.put(0, x);
+            Ok(1)
         }
-        Numbers::Many(a) => a,
-    };
+        Numbers::Many(a) => Ok(read_array(&a, buf)),
+    }
+}
+
+/// An exact list's first [`READ`] items into `buf` if each is an exact
+/// float (read as `extract` reads it; no Python code runs meanwhile, so
+/// the list cannot change), and its length; None as soon as one is not.
+fn read_floats(l: &Bound<'_, PyList>, buf: &mut impl Sink) -> Option<usize> {
+    let len = l.len();
+    for i in 0..len.min(READ) {
+        // SAFETY: `i` < the list's length, so PyList_GetItem returns a
+        // borrowed reference to its item; the list holds it while it is
+        // read: no Python code runs in between (a type comparison and an
+        // exact float's value).
+        #[allow(unsafe_code)]
+        let x = unsafe {
+            let x = pyo3::ffi::PyList_GetItem(l.as_ptr(), i as pyo3::ffi::Py_ssize_t);
+            if x.is_null() {
+                // Not for an index in range; the general reading says.
+                drop(PyErr::take(l.py()));
+                return None;
+            }
+            if pyo3::ffi::Py_TYPE(x) != std::ptr::addr_of_mut!(pyo3::ffi::PyFloat_Type) {
+                return None;
+            }
+            pyo3::ffi::PyFloat_AsDouble(x)
+        };
+        buf.put(i, x);
+    }
+    Some(len)
+}
+
+/// Up to [`READ`] elements of a 1-D float64 array into `buf`; returns its
+/// length.
+fn read_array(a: &Bound<'_, PyArray1<f64>>, buf: &mut impl Sink) -> usize {
     let (len, stride, base) = (a.len(), a.strides()[0], a.data().cast::<u8>());
-    for (i, b) in buf.iter_mut().enumerate().take(len) {
+    for i in 0..len.min(READ) {
         // SAFETY: element i < len of a 1-D numpy array is the float64 at
         // data + i * strides[0] bytes (any stride: negative, zero, not a
         // multiple of 8), read unaligned; the GIL held, the array's memory
@@ -882,9 +1055,9 @@ fn read_values(
                 .cast::<f64>()
                 .read_unaligned()
         };
-        *b = x;
+        buf.put(i, x);
     }
-    Ok(len)
+    len
 }
 
 /// A wrong-count JmError told with `text` and the whole `count` as its
@@ -900,22 +1073,21 @@ fn recount(py: Python<'_>, err: &PyErr, text: String, count: usize) {
 /// would cost more than the update itself). Memory numpy cannot have is
 /// its MemoryError.
 #[allow(unsafe_code)]
-fn small_col<'py>(py: Python<'py>, xs: &[f64]) -> PyResult<Col<'py>> {
-    use numpy::npyffi::{npy_intp, NpyTypes, PY_ARRAY_API};
-    use numpy::{Element, PyArrayDescrMethods};
+fn small_col<'py>(py: Python<'py>, xs: &[f64], kinds: &NumpyKinds) -> PyResult<Col<'py>> {
+    use numpy::npyffi::{npy_intp, PY_ARRAY_API};
     let mut dims = [xs.len() as npy_intp];
     // SAFETY: PyArray_NewFromDescr with null strides and data allocates a
-    // new C-contiguous array of `dims` and steals the descriptor's
-    // reference (`into_dtype_ptr` hands one over); it returns a new
-    // reference or null with a Python exception set, which
+    // new C-contiguous array of `dims` of ndarray's own type and steals
+    // the descriptor's reference (`into_ptr` hands over a new one); it
+    // returns a new reference or null with a Python exception set, which
     // `from_owned_ptr_or_err` takes. The descriptor is float64's, so the
     // array is a PyArray1<f64>, and its `xs.len()` elements are ours alone
     // until it is returned.
     unsafe {
         let ptr = PY_ARRAY_API.PyArray_NewFromDescr(
             py,
-            PY_ARRAY_API.get_type_object(py, NpyTypes::PyArray_Type),
-            f64::get_dtype(py).into_dtype_ptr(),
+            kinds.ndarray.as_ptr().cast(),
+            kinds.float64.clone_ref(py).into_ptr().cast(),
             1,
             dims.as_mut_ptr(),
             std::ptr::null_mut(),
@@ -929,6 +1101,143 @@ fn small_col<'py>(py: Python<'py>, xs: &[f64]) -> PyResult<Col<'py>> {
     }
 }
 
+/// numpy's array object as its headers lay it out from numpy 1.22 on
+/// (where arrays have memory handlers): the fields rust-numpy declares,
+/// then the buffer protocol's cache and the handler that allocated the
+/// data.
+#[repr(C)]
+struct ArrayWithHandler {
+    fields: numpy::npyffi::PyArrayObject,
+    _buffer_info: *mut std::ffi::c_void,
+    mem_handler: *mut pyo3::ffi::PyObject,
+}
+
+/// One result array of `Online.update` kept by the planner, and the flags
+/// numpy made it with.
+struct Kept {
+    array: Py<PyArray1<f64>>,
+    flags: std::ffi::c_int,
+}
+
+/// The result arrays of an `Online`'s last two updates, kept so that a
+/// set nothing else holds any more serves again in place of three new
+/// arrays (numpy's allocation and freeing of them cost more than the
+/// update itself). In a loop that feeds back each command, `p, v, a =
+/// online.update(p, v, a, target)`, the set returned two cycles ago is the
+/// one let go; the one returned last cycle is the loop's arguments.
+#[derive(Default)]
+struct Results {
+    sets: [[Option<Kept>; 3]; 2],
+    /// Which set the last update returned.
+    last: usize,
+}
+
+impl Results {
+    /// New 1-D float64 arrays holding the p, v and a of each of `next`
+    /// (at most [`jm::MAX_AXES`]): the arrays of the set not returned
+    /// last, each written in place where [`Results::unseen`] says nothing
+    /// can tell it from a new one, else made anew (and that set's old
+    /// array let go).
+    fn fresh<'py>(
+        &mut self,
+        py: Python<'py>,
+        next: &[jm::plan::State],
+        kinds: &NumpyKinds,
+    ) -> PyResult<(Col<'py>, Col<'py>, Col<'py>)> {
+        let s = 1 - self.last;
+        let n = next.len().min(jm::MAX_AXES);
+        let handler = kinds.handler(py);
+        let [p, v, a] = &mut self.sets[s];
+        let one = |slot: &mut Option<Kept>, part: StatePart| -> PyResult<Col<'py>> {
+            let mut col = [0.; jm::MAX_AXES];
+            for (x, s) in col.iter_mut().zip(next) {
+                *x = part.of(s);
+            }
+            let xs = &col[..n];
+            if let Some(kept) = slot {
+                if Self::unseen(kept, n, kinds, handler.as_ref()) {
+                    let array = kept.array.bind(py);
+                    // SAFETY: `unseen`: the array is this planner's alone
+                    // and a 1-D C-contiguous writeable float64 array of n
+                    // elements owning its data; the GIL held, nothing else
+                    // runs meanwhile.
+                    #[allow(unsafe_code)]
+                    unsafe {
+                        std::ptr::copy_nonoverlapping(xs.as_ptr(), array.data(), n);
+                    }
+                    return Ok(array.clone());
+                }
+            }
+            let array = small_col(py, xs, kinds)?;
+            // SAFETY: a new PyArrayObject's flags, read with the GIL held.
+            #[allow(unsafe_code)]
+            let flags = unsafe { (*array.as_array_ptr()).flags };
+            *slot = Some(Kept {
+                array: array.clone().unbind(),
+                flags,
+            });
+            Ok(array)
+        };
+        let out = (
+            one(p, StatePart::P)?,
+            one(v, StatePart::V)?,
+            one(a, StatePart::A)?,
+        );
+        self.last = s;
+        Ok(out)
+    }
+
+    /// Whether a kept array can be written again and returned as a new one
+    /// without anything telling the difference: nothing holds it but this
+    /// planner (its reference count is 1, the one `kept` has; a view, a
+    /// memoryview, a buffer, a ctypes object or any variable would hold
+    /// one more), nothing can reach it (no weak reference to it, and
+    /// numpy's arrays are not tracked by the garbage collector, so
+    /// `gc.get_objects` does not list it), and it is still what numpy made:
+    /// ndarray itself, one dimension of `n` float64 elements 8 bytes apart,
+    /// of numpy's own float64 descriptor, owning its data (no base), its
+    /// flags as numpy set them (writeable, contiguous, aligned), and, where
+    /// numpy has memory handlers, allocated by the handler a new array
+    /// would be (`handler`; None where that cannot be told: not reused).
+    fn unseen(kept: &Kept, n: usize, kinds: &NumpyKinds, handler: Option<&Handler>) -> bool {
+        let ob = kept.array.as_ptr();
+        // SAFETY: `ob` is a live object (`kept` holds a reference), read
+        // with the GIL held: its reference count and type, then, once its
+        // type is exactly ndarray, its PyArrayObject fields; its dimensions
+        // and strides only when it has one dimension (numpy allocates one
+        // of each per dimension); its memory handler only where numpy's
+        // arrays have one (`handler` is `Handler::Current` only there). An
+        // abi3 build runs on no free-threaded Python, so a reference count
+        // of 1 with the GIL held cannot change while this planner is the
+        // only holder.
+        #[allow(unsafe_code)]
+        unsafe {
+            if pyo3::ffi::Py_REFCNT(ob) != 1
+                || pyo3::ffi::Py_TYPE(ob).cast() != kinds.ndarray.as_ptr()
+            {
+                return false;
+            }
+            let arr = ob.cast::<numpy::npyffi::PyArrayObject>();
+            let f = &*arr;
+            let same = f.nd == 1
+                && *f.dimensions == n as numpy::npyffi::npy_intp
+                && *f.strides == 8
+                && f.descr.cast() == kinds.float64.as_ptr()
+                && f.base.is_null()
+                && f.weakreflist.is_null()
+                && f.flags == kept.flags
+                && !f.data.is_null();
+            same && match handler {
+                Some(Handler::NoHandlers) => true,
+                Some(Handler::Current(h)) => {
+                    (*ob.cast::<ArrayWithHandler>()).mem_handler == h.as_ptr()
+                }
+                None => false,
+            }
+        }
+    }
+}
+
 /// The online planner of a control loop (the Rust `jm::plan::Online`):
 /// each cycle, `update` takes the axes' state and the target now and
 /// returns the commanded state one `dt` later on the fastest plan to the
@@ -939,6 +1248,8 @@ struct Online {
     inner: jm::plan::Online,
     profile: jm::Profile,
     dt: f64,
+    kinds: NumpyKinds,
+    results: Results,
 }
 
 #[pymethods]
@@ -956,9 +1267,10 @@ impl Online {
         a_max: &Bound<'_, PyAny>,
     ) -> PyResult<Online> {
         let pr = self::profile(profile)?;
+        let kinds = NumpyKinds::new(py);
         let (mut vs, mut as_) = ([0.; READ], [0.; READ]);
-        let nv = read_values(Some(v_max), "v_max", 0, &mut vs)?;
-        let na = read_values(Some(a_max), "a_max", 0, &mut as_)?;
+        let nv = read_values(Some(v_max), "v_max", 0, &mut vs, &kinds)?;
+        let na = read_values(Some(a_max), "a_max", 0, &mut as_, &kinds)?;
         if nv != na {
             return Err(PyValueError::new_err(format!(
                 "v_max has {nv} values and a_max {na}: give one of each per axis"
@@ -986,6 +1298,8 @@ impl Online {
             inner,
             profile: pr,
             dt,
+            kinds,
+            results: Results::default(),
         })
     }
 
@@ -995,6 +1309,12 @@ impl Online {
     /// state one `dt` later, as new numpy float64 arrays of n_axes. A wrong
     /// count, a value that is not finite and a target faster than `v_max`
     /// raise JmError; after one the planner keeps its plan.
+    ///
+    /// The planner keeps its last two results, and writes one again in
+    /// place of a new array once nothing else holds it (no variable, view,
+    /// buffer or weak reference): a result counts one reference more than
+    /// a new array (`ndarray.resize` in place needs `refcheck=False`), and
+    /// a weak reference to one let go lives until the planner lets it go.
     #[pyo3(signature = (p, v, a, pf, vf=None, af=None))]
     #[allow(clippy::too_many_arguments)]
     fn update<'py>(
@@ -1008,12 +1328,17 @@ impl Online {
         af: Option<&Bound<'py, PyAny>>,
     ) -> PyResult<(Col<'py>, Col<'py>, Col<'py>)> {
         const NAMES: [&str; 6] = ["p", "v", "a", "pf", "vf", "af"];
+        const PARTS: [StatePart; 3] = [StatePart::P, StatePart::V, StatePart::A];
         let n = self.inner.n_axes();
-        let mut vals = [[0.; READ]; 6];
+        let none = [jm::plan::State::default(); READ];
+        let (mut current, mut target) = ((none, StatePart::P), (none, StatePart::P));
         let mut lens = [0; 6];
         for (k, obj) in [p, v, a, pf, vf, af].into_iter().enumerate() {
-            lens[k] = read_values(obj, NAMES[k], n, &mut vals[k])?;
+            let states = if k < 3 { &mut current } else { &mut target };
+            states.1 = PARTS[k % 3];
+            lens[k] = read_values(obj, NAMES[k], n, states, &self.kinds)?;
         }
+        let (current, target) = (&current.0, &target.0);
         // A count other than n_axes is the library's error for it.
         let wrong = lens.iter().position(|&l| l != n);
         let count = |r: Range<usize>| match wrong {
@@ -1021,13 +1346,6 @@ impl Online {
             _ => n,
         };
         let (nc, nt) = (count(0..3), count(3..6));
-        let state = |k: usize, i: usize| jm::plan::State {
-            p: vals[k][i],
-            v: vals[k + 1][i],
-            a: vals[k + 2][i],
-        };
-        let current: [jm::plan::State; READ] = std::array::from_fn(|i| state(0, i));
-        let target: [jm::plan::State; READ] = std::array::from_fn(|i| state(3, i));
         let next = match self.inner.update(&current[..nc], &target[..nt]) {
             Ok(next) => next,
             Err(e) => {
@@ -1045,15 +1363,7 @@ impl Online {
                 return Err(err);
             }
         };
-        let mut cols = [[0.; jm::MAX_AXES]; 3];
-        for (i, s) in next.iter().enumerate() {
-            (cols[0][i], cols[1][i], cols[2][i]) = (s.p, s.v, s.a);
-        }
-        Ok((
-            small_col(py, &cols[0][..n])?,
-            small_col(py, &cols[1][..n])?,
-            small_col(py, &cols[2][..n])?,
-        ))
+        self.results.fresh(py, next, &self.kinds)
     }
 
     /// Number of axes.

@@ -3,8 +3,10 @@ control loop (jm.Online): against the tables of jm.fastest and
 jm.with_duration, the states they start and end at, the limits, and the
 errors."""
 
+import gc
 import math
 import pathlib
+import weakref
 
 import numpy as np
 import pytest
@@ -423,3 +425,160 @@ def test_the_package_readme_online_example_runs(capsys):
     capsys.readouterr()
     exec(compile(block, "python/README.md", "exec"), {})
     assert capsys.readouterr().out.splitlines() == ["[1.] 1"]
+
+
+def same_bits(x, y):
+    """Two float64 arrays of the same shape holding the same bits."""
+    return x.dtype == y.dtype == np.float64 and x.shape == y.shape and x.tobytes() == y.tobytes()
+
+
+def test_online_reads_every_kind_of_number_alike():
+    """Exact float64 arrays, exact floats and lists of exact floats are
+    read at once, everything else through the general reading: every kind
+    of the same numbers gives a fresh planner the same command, bit for
+    bit (the values have bits set low in the mantissa, so a conversion
+    through float32 or a rounding would show)."""
+    p0, v0 = [0.1, -1 / 3], [0.3, 0.0]
+
+    class Floats(list):
+        pass
+
+    class Sub(np.ndarray):
+        pass
+
+    def command(p):
+        online = jm.Online("TylerB", 0.001, v_max=[V_MAX, 0.5], a_max=[A_MAX, 0.3])
+        return online.update(p, v0, None, [1.0, 2.0])
+
+    ref = command(np.array(p0))
+    kinds = [
+        p0,
+        tuple(p0),
+        Floats(p0),
+        [p0[0], np.float64(p0[1])],
+        np.array(p0, dtype=">f8"),
+        np.array(p0).view(Sub),
+        np.array([p0])[0],
+        np.array([p0[0], 9.0, p0[1]])[::2],
+        np.array([p0[1], p0[0]])[::-1],
+        np.array([[p0[0]], [p0[1]]])[:, 0],
+    ]
+    readonly = np.array(p0)
+    readonly.flags.writeable = False
+    kinds.append(readonly)
+    for p in kinds:
+        assert all(same_bits(x, y) for x, y in zip(command(p), ref)), p
+    # One axis: a float, a numpy scalar, a 0-D array, a list, an array.
+    one = jm.Online("TylerB", 0.001, v_max=V_MAX, a_max=A_MAX).update(0.1, 0.3, 0.0, 1.0)
+    for p in (np.float64(0.1), np.array(0.1), [0.1], np.array([0.1])):
+        got = jm.Online("TylerB", 0.001, v_max=V_MAX, a_max=A_MAX).update(p, 0.3, 0.0, 1.0)
+        assert all(same_bits(x, y) for x, y in zip(got, one)), p
+    # A list read at once up to a value that is not an exact float goes on
+    # through the general reading: its errors are those of the value.
+    online = jm.Online("TylerB", 0.001, v_max=[V_MAX, 0.5], a_max=[A_MAX, 0.3])
+    with pytest.raises(TypeError, match="must be real number, not str"):
+        online.update([0.0, "x"], v0, None, [1.0, 2.0])
+    with pytest.raises(jm.JmError) as e:
+        online.update([0.0] * 9, v0, None, [1.0, 2.0])
+    assert e.value.value == 9 and "p has 9 values" in str(e.value)
+    assert online.replans == 0
+
+
+def loop_commands(keep, cycles=60):
+    """A two-axis 1 kHz loop fed back its own commands, the target
+    jumping at cycle 20: each cycle's (p, v, a) as bytes. With keep, every
+    result is held to the end (so the planner can write none of them
+    again); without, each is let go as the loop moves on."""
+    online = jm.Online("TylerB", 0.001, v_max=[V_MAX, 0.5], a_max=[A_MAX, 0.3])
+    p, v, a = np.zeros(2), np.zeros(2), np.zeros(2)
+    held, out = [], []
+    for k in range(cycles):
+        p, v, a = online.update(p, v, a, [1.0, -1.0] if k < 20 else [0.5, 0.25])
+        out.append(b"".join(x.tobytes() for x in (p, v, a)))
+        if keep:
+            held.append((p, v, a))
+    return out, online.replans
+
+
+def test_online_results_are_the_same_whether_kept_or_let_go():
+    """The planner writes a let-go result array again in place of a new
+    one: the commands are the same bits as those of a loop that keeps
+    every result (none written again)."""
+    kept, plans = loop_commands(keep=True)
+    dropped, plans_dropped = loop_commands(keep=False)
+    assert plans == plans_dropped == 2
+    assert kept == dropped
+    assert len(set(kept)) == len(kept)  # every cycle's command differs
+
+
+def test_online_never_changes_a_result_anything_can_see():
+    """Whatever still reaches an earlier result (the array itself, a view,
+    a memoryview, a buffer made from it, a weak reference) sees it as it
+    was returned, however many cycles later; each result is a new,
+    writeable, C-contiguous float64 array owning its data, whatever was
+    done to the arrays let go before (made read-only, reshaped or resized
+    in place, written)."""
+    assert not gc.is_tracked(np.zeros(2))  # nothing lists a let-go result
+    online = jm.Online("TylerB", 0.001, v_max=[V_MAX, 0.5], a_max=[A_MAX, 0.3])
+    p, v, a = np.zeros(2), np.zeros(2), np.zeros(2)
+    handles = []  # (k, a handle, how to read it, the bytes then)
+    weak = []  # (weak reference, the bytes then)
+    for k in range(80):
+        last = (p, v, a)
+        p, v, a = online.update(*last, [1.0, -1.0] if k < 30 else [0.25, 0.5])
+        for x in (p, v, a):
+            assert type(x) is np.ndarray and x.dtype == np.float64 and x.shape == (2,)
+            assert x.base is None and x.flags.owndata and x.flags.writeable
+            assert x.flags.c_contiguous and x.flags.aligned
+            assert all(x is not y for y in last)
+        then = p.tobytes()
+        kind = k % 8
+        if kind == 0:
+            handles.append((k, p, lambda h: h.tobytes(), then))
+        elif kind == 1:
+            handles.append((k, p[:], lambda h: h.tobytes(), then))
+        elif kind == 2:
+            handles.append((k, memoryview(p), lambda h: h.tobytes(), then))
+        elif kind == 3:
+            handles.append((k, np.frombuffer(memoryview(p)), lambda h: h.tobytes(), then))
+        elif kind == 4:
+            weak.append((weakref.ref(p), then))
+        # Last cycle's v and a (no handle on them), no longer fed back, are
+        # done with: tampered with, then let go.
+        if k % 4 == 1:
+            last[1].flags.writeable = False
+        elif k % 4 == 2:
+            last[1].shape = (2, 1)
+            last[2].resize(5, refcheck=False)  # the planner holds it too
+        elif k % 4 == 3:
+            last[1][:] = 7.0
+            last[2][:] = np.nan
+        del last
+        # Held from earlier cycles: never the same arrays.
+        assert all(x is not h for _, h, _, _ in handles[:-1] for x in (p, v, a))
+    for k, h, read, then in handles:
+        assert read(h) == then, k
+    alive = 0
+    for w, then in weak:
+        x = w()
+        if x is not None:
+            alive += 1
+            assert x.tobytes() == then
+    # The planner lets a weakly referenced result go when it would have
+    # written it again: no more than its last two sets stay alive.
+    assert alive <= 2
+
+
+def test_online_results_count_one_more_reference():
+    """The planner holds its last two results (to write one again once it
+    is let go), so a result is referenced once more than a new array:
+    ndarray.resize in place refuses it unless told refcheck=False."""
+    online = jm.Online("TylerB", 0.001, v_max=[V_MAX], a_max=[A_MAX])
+    p, v, a = online.update(0.0, 0.0, 0.0, 1.0)
+    with pytest.raises(ValueError, match="cannot resize"):
+        p.resize(4)
+    before = p[0]
+    p.resize(4, refcheck=False)
+    assert p[0] == before and p.shape == (4,)
+    q, w, b = online.update(*online.update(0.0, 0.0, 0.0, 1.0), 1.0)
+    assert q.shape == (1,) and q is not p
