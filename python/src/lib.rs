@@ -1157,10 +1157,19 @@ impl Results {
             if let Some(kept) = slot {
                 if Self::unseen(kept, n, kinds, handler.as_ref()) {
                     let array = kept.array.bind(py);
-                    // SAFETY: `unseen`: the array is this planner's alone
-                    // and a 1-D C-contiguous writeable float64 array of n
-                    // elements owning its data; the GIL held, nothing else
-                    // runs meanwhile.
+                    // SAFETY: `unseen` holds. The planner's reference is
+                    // the array's only one (count 1, no weak reference,
+                    // not listed by the garbage collector), so no
+                    // variable, view, memoryview, buffer or export reads
+                    // it now or later except through what this returns;
+                    // and it is a 1-D C-contiguous writeable float64 array
+                    // of n elements owning its data (no base), so `data()`
+                    // is n f64s of its own allocation. The GIL held (an
+                    // abi3 build runs on no free-threaded Python), nothing
+                    // else runs while they are written. What is returned
+                    // is thus indistinguishable from a new array holding
+                    // `xs`: numpy's type, shape, strides, descriptor,
+                    // flags and memory handler for a new one.
                     #[allow(unsafe_code)]
                     unsafe {
                         std::ptr::copy_nonoverlapping(xs.as_ptr(), array.data(), n);

@@ -468,6 +468,8 @@ def test_online_reads_every_kind_of_number_alike():
     kinds.append(readonly)
     for p in kinds:
         assert all(same_bits(x, y) for x, y in zip(command(p), ref)), p
+    # The comparison sees a rounding: through float32, the command differs.
+    assert not same_bits(command(np.array(p0, dtype=np.float32))[0], ref[0])
     # One axis: a float, a numpy scalar, a 0-D array, a list, an array.
     one = jm.Online("TylerB", 0.001, v_max=V_MAX, a_max=A_MAX).update(0.1, 0.3, 0.0, 1.0)
     for p in (np.float64(0.1), np.array(0.1), [0.1], np.array([0.1])):
