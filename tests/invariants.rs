@@ -304,3 +304,62 @@ fn ten_thousand_generated_cases() {
     );
     eprintln!("{ok} ok, by profile {by_profile:?}, by axes {by_axes:?}, moving {moving}, shaped {shaped}, accelerated {accelerated} (TylerAC {ac_accelerated}, {ac_shaped} under Posicast), rest {rest}, explained failures {explained_failures}");
 }
+
+/// At its end, `t_first + n_T dt`, a trajectory is its end state, exactly:
+/// `pf`, `vf` and `af` of the target there, never the last segment's
+/// acceleration (which `(n_T dt)/dt` rounding below `n_T`, for about one
+/// `n_T` in 16 at dt 0.01, used to read: a = -0.00482 at the end of a
+/// TylerB step of 0.00197 that ends at rest). Every profile, rest to rest,
+/// across dt and move sizes; and through the C entry point.
+#[test]
+fn at_its_end_a_trajectory_is_its_end_state() {
+    let mut checked = 0;
+    for p in jm::Profile::ALL {
+        for dt in [0.01, 0.02, 0.1, 0.03, 1. / 3.] {
+            for i in 1..=60 {
+                let pf = 0.00197 * f64::from(i) * f64::from(i);
+                let traj = Generator::new(p, dt)
+                    .axis(Move::new(0., pf, 0.67, 0.2))
+                    .fastest()
+                    .unwrap();
+                let end = traj.t_first() + traj.n_t() as f64 * traj.dt();
+                let s = traj.eval(end).unwrap()[0];
+                assert_eq!((s.p, s.v, s.a), (pf, 0., 0.), "{p} dt {dt} pf {pf}");
+                #[cfg(feature = "capi")]
+                {
+                    use jm::ffi::{jmCalc, jmEvalTrajectory, jmFreeTrajectory, jmFunct};
+                    let funct = [
+                        jmFunct::jmTylerA,
+                        jmFunct::jmTylerB,
+                        jmFunct::jmTylerC,
+                        jmFunct::jmSvH3,
+                        jmFunct::jmSvH4,
+                    ];
+                    let Some(&f) = funct.get(p as usize) else {
+                        checked += 1;
+                        continue;
+                    };
+                    let m = Move::new(0., pf, 0.67, 0.2);
+                    let (st, mut ps, _) = common::c_calc_one(jmCalc::jmFastest, f, &m, dt, 0., 0.);
+                    assert_eq!(st, 0);
+                    let (mut q, mut v, mut a) = ([0.], [0.], [0.]);
+                    // SAFETY: the struct the call just made, one axis; freed once.
+                    unsafe {
+                        let st = jmEvalTrajectory(
+                            ps,
+                            end,
+                            q.as_mut_ptr(),
+                            v.as_mut_ptr(),
+                            a.as_mut_ptr(),
+                        );
+                        assert_eq!(st.0, 0);
+                        assert_eq!(jmFreeTrajectory(&mut ps).0, 0);
+                    }
+                    assert_eq!((q[0], v[0], a[0]), (pf, 0., 0.), "C: {p} dt {dt} pf {pf}");
+                }
+                checked += 1;
+            }
+        }
+    }
+    assert_eq!(checked, 6 * 5 * 60);
+}

@@ -492,10 +492,15 @@ impl<'a> TableRef<'a> {
         // instruction, where usize to f64 takes several.
         let jf = rel / self.dt;
         let n = self.p.len() as i64 as f64;
+        // The end `t_first + n_T dt`, as the trajectory's end is computed:
+        // from there on the end state holds, even where `rel/dt` rounds to
+        // just below `n_T` (about one `n_T` in 16 at dt 0.01), which would
+        // read the last segment's acceleration at the end.
+        let end = self.t_first + n * self.dt;
         if jf < 0. {
             Place::Before(rel)
-        } else if jf >= n {
-            Place::After(t - (self.t_first + n * self.dt))
+        } else if jf >= n || t >= end {
+            Place::After(t - end)
         } else {
             // 0 <= jf < n_T.
             let j = jf as i64;
