@@ -678,10 +678,19 @@ impl Online {
                 && close(a.v, b.v, 1e-12 * as_)
                 && close(a.a, b.a, 1e-12 * l.a_max)
         };
+        // First the common case of a loop that feeds its commands back and
+        // holds its target: the same numbers, which are on the plan (the
+        // planner's commands and targets are finite).
+        let same = |a: State, b: State| a.p == b.p && a.v == b.v && a.a == b.a;
         let since = (k - self.target_step) as f64 * self.dt;
-        let state = (0..self.n).all(|i| near(current[i], self.out[i], &self.limits[i]));
-        let goal =
-            (0..self.n).all(|i| near(target[i], self.target[i].moved(since), &self.limits[i]));
+        let state = (0..self.n).all(|i| {
+            same(current[i], self.out[i]) || near(current[i], self.out[i], &self.limits[i])
+        });
+        let goal = (0..self.n).all(|i| {
+            let held = self.target[i];
+            (held.v == 0. && held.a == 0. && same(target[i], held))
+                || near(target[i], held.moved(since), &self.limits[i])
+        });
         (state, goal)
     }
 
