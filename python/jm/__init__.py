@@ -20,15 +20,29 @@ a Move takes one, or a list of them, with shaper=:
     >>> zv = jm.shaper("zv", period=2.0)
     >>> zv.times.tolist(), zv.amplitudes.tolist()
     ([0.0, 1.0], [0.5, 0.5])
+
+Where a call takes several numbers (times, ratios, a Posicast mode, a
+range) it takes any sequence or array-like of them: a list, a tuple or a
+numpy array; times and ratios of any shape S give results of shape S (eval:
+S + (n_axes,)), and a number is one value, as [number].
 """
 
+import dataclasses
+import enum
+from typing import Union
+
 from ._native import (
+    DOMAIN_MAX,
+    DOMAIN_MIN,
     JmError,
     Move,
     Trajectory,
+    __version__,
     demo,
     fastest,
     fastest_time,
+    in_domain,
+    out_of_domain,
     with_duration,
 )
 # Plans evaluated exactly, and the online planner of a control loop.
@@ -41,6 +55,13 @@ from . import hirdls, sim
 from ._native import Identification, IdentifiedMode, ShaperChoice, identify
 
 __all__ = [
+    "__version__",
+    "AxisHeader",
+    "SearchRule",
+    "DOMAIN_MAX",
+    "DOMAIN_MIN",
+    "in_domain",
+    "out_of_domain",
     "JmError",
     "Move",
     "Trajectory",
@@ -73,9 +94,87 @@ __all__ = [
 PROFILES = ("TylerA", "TylerB", "TylerC", "SvH3", "SvH4", "TylerAC")
 
 
+class SearchRule(str, enum.Enum):
+    """Which answer the fastest-time search gives where feasibility is not
+    monotone in T (moving ends, memo footnote 5): the rule= of jm.fastest,
+    jm.fastest_time and jm.plan (the Rust SearchRule). Each member is also
+    its value, a str: rule="shortest" is rule=jm.SearchRule.SHORTEST.
+
+    MEMO: the memo's answer wherever its search succeeds (the default, and
+    what the C library gives). SHORTEST: the smallest feasible whole
+    multiple of dt. LITERAL: the 1999 search trial for trial, its limits
+    included (T/dt above about 2^15 is jmcBigKtotalError, a window its
+    doubling jumps over jmcKbigFailure).
+
+    >>> coast = [jm.Move(0.0, 0.3, v_max=0.67, a_max=0.2, v0=0.6, vf=0.6)]
+    >>> jm.fastest_time("TylerA", 0.1, coast) > 11
+    True
+    >>> jm.fastest_time("TylerA", 0.1, coast, rule=jm.SearchRule.SHORTEST)
+    0.5
+    >>> jm.SearchRule("literal") is jm.SearchRule.LITERAL
+    True
+    """
+
+    MEMO = "memo"
+    SHORTEST = "shortest"
+    LITERAL = "literal"
+
+    def __str__(self) -> str:
+        return self.value
+
+
+@dataclasses.dataclass(frozen=True)
+class AxisHeader:
+    """One axis's header of a Trajectory (Trajectory.headers): the memo's
+    values. slowest: whether this axis set the total time; v0, the initial
+    velocity; pf, vf, af, the target at T (a moving target moved on to T);
+    x and y, the memo's distance and velocity terms; a1, v2, a3: region 1's
+    mean acceleration, region 2's velocity, region 3's mean acceleration.
+
+    A frozen dataclass: its fields cannot be set, == compares them, and
+    h["a1"] reads a field by name as the dicts of earlier versions did.
+
+    >>> import dataclasses
+    >>> h = jm.fastest("TylerA", 0.1, [jm.Move(0.0, 1.0, v_max=0.67, a_max=0.2)]).headers[0]
+    >>> h.slowest, h.pf, round(h.a1, 12), h["v2"] == h.v2
+    (True, 1.0, 0.2, True)
+    >>> dataclasses.asdict(h)["vf"]
+    0.0
+    """
+
+    slowest: bool
+    v0: float
+    pf: float
+    vf: float
+    af: float
+    x: float
+    y: float
+    a1: float
+    v2: float
+    a3: float
+
+    def __getitem__(self, key: str) -> Union[bool, float]:
+        """The field named key (KeyError for any other name)."""
+        if key not in _HEADER_FIELDS:
+            raise KeyError(key)
+        return getattr(self, key)
+
+    def __repr__(self) -> str:
+        fields = ", ".join(f"{f}={getattr(self, f)!r}" for f in _HEADER_FIELDS)
+        return f"jm.AxisHeader({fields})"
+
+
+_HEADER_FIELDS = tuple(f.name for f in dataclasses.fields(AxisHeader))
+
+
 def to_pandas(trajectory):
     """The table as a pandas DataFrame indexed by t, with columns p_i, v_i, a_i
-    per axis (the last row is the end state at T). Needs pandas."""
+    per axis (the last row is the end state at T). Needs pandas.
+
+    >>> df = jm.to_pandas(jm.fastest("TylerA", 0.1, [jm.Move(0.0, 1.0, v_max=0.67, a_max=0.2)]))
+    >>> list(df.columns), len(df), df.index.name
+    (['p_0', 'v_0', 'a_0'], 46, 't')
+    """
     import pandas as pd
 
     t, P, V, A = trajectory.table()

@@ -1,4 +1,6 @@
-from typing import Iterable, List, Optional, Sequence, Tuple, Union
+import enum
+from dataclasses import dataclass
+from typing import Any, Iterable, List, Literal, Optional, Sequence, Tuple, Union
 
 import numpy as np
 import numpy.typing as npt
@@ -6,7 +8,64 @@ import numpy.typing as npt
 from . import hirdls as hirdls
 from . import sim as sim
 
+#: The package's version (pyproject.toml's, the extension's crate's).
+__version__: str
+
 PROFILES: Tuple[str, ...]
+
+#: A float64 numpy array (of the shape each call says).
+_Array = npt.NDArray[np.float64]
+#: Times, ratios: a number (one, as [number]) or any array-like of numbers
+#: (a list, a tuple, nested ones, a numpy array of any shape).
+_Times = npt.ArrayLike
+#: A few numbers of fixed count (posicast=(period, zeta), a range): a tuple,
+#: a list or a numpy array.
+_Numbers = Union[Sequence[float], npt.NDArray[Any]]
+
+class SearchRule(str, enum.Enum):
+    """Which answer the fastest-time search gives where feasibility is not
+    monotone in T (the Rust SearchRule): MEMO, the memo's (the default and
+    the C library's); SHORTEST, the smallest feasible whole multiple of dt;
+    LITERAL, the 1999 search trial for trial, its limits included. Each
+    member is its value, a str ("memo", "shortest", "literal")."""
+    MEMO = "memo"
+    SHORTEST = "shortest"
+    LITERAL = "literal"
+
+#: rule=: a SearchRule, or its value.
+_Rule = Union[SearchRule, Literal["memo", "shortest", "literal"]]
+
+#: The numeric domain: every input value is 0 or of a magnitude from
+#: DOMAIN_MIN to DOMAIN_MAX (1e-100 to 1e100).
+DOMAIN_MIN: float
+DOMAIN_MAX: float
+
+def in_domain(x: float) -> bool:
+    """Whether x is in the numeric domain: 0, or finite with a magnitude
+    from DOMAIN_MIN to DOMAIN_MAX."""
+def out_of_domain(dt: float, moves: Iterable[Move], tf: float = 0.0) -> Optional[str]:
+    """The first input outside the numeric domain, by name ("dt", "tf",
+    "axis 1 p0", "axis 0 period", ...), or None: the check every call makes
+    first (its JmError names the same input)."""
+
+@dataclass(frozen=True)
+class AxisHeader:
+    """One axis's header (Trajectory.headers): slowest, whether this axis
+    set the total time; v0, the initial velocity; pf, vf, af, the target at
+    T; x, y, the memo's distance and velocity terms; a1, v2, a3, region 1's
+    mean acceleration, region 2's velocity, region 3's mean acceleration.
+    h["a1"] reads a field by name."""
+    slowest: bool
+    v0: float
+    pf: float
+    vf: float
+    af: float
+    x: float
+    y: float
+    a1: float
+    v2: float
+    a3: float
+    def __getitem__(self, key: str) -> Union[bool, float]: ...
 
 class JmError(Exception):
     """A jm error. str(e) says what is wrong with which input, after the C
@@ -24,6 +83,8 @@ class JmError(Exception):
     field: Optional[str]
     axis: Optional[int]
     value: Optional[float]
+    #: The time of an evaluation error (jmpEvalError).
+    time: float
 
 class Move:
     """One axis's move: start, target (pf, vf, af), limits, and optionally a
@@ -45,7 +106,12 @@ class Move:
     same trajectory, bit for bit, while for TylerC a0=0.0 starts from 0
     rather than af. A move with a0 may start outside its limits (|v0| >
     v_max, |a0| > a_max): its plan first brings it inside them. A move
-    with a0 and posicast= or shaper= is JmError (jmFailed, axis set)."""
+    with a0 and posicast= or shaper= is JmError (jmFailed, axis set).
+
+    posicast= is any sequence of two numbers (a tuple, a list, a numpy
+    array). A Move is an immutable value: == compares every argument (as
+    Python compares floats), equal Moves hash alike, repr is the call that
+    makes it again (eval(repr(m)) == m after import jm), and it pickles."""
     def __init__(
         self,
         p0: float,
@@ -55,98 +121,147 @@ class Move:
         v0: float = 0.0,
         vf: float = 0.0,
         af: float = 0.0,
-        posicast: Optional[Tuple[float, float]] = None,
+        posicast: Optional[_Numbers] = None,
         shaper: Union[Shaper, Sequence[Shaper], None] = None,
         a0: Optional[float] = None,
     ) -> None: ...
-    p0: float
-    pf: float
-    v0: float
-    vf: float
-    af: float
-    v_max: float
-    a_max: float
-    posicast: Optional[Tuple[float, float]]
-    #: The axis's shaper (a list given is convolved into one), or None.
-    shaper: Optional[Shaper]
-    #: The initial acceleration given, or None (the memo's start).
-    a0: Optional[float]
+    @property
+    def p0(self) -> float: ...
+    @property
+    def pf(self) -> float: ...
+    @property
+    def v0(self) -> float: ...
+    @property
+    def vf(self) -> float: ...
+    @property
+    def af(self) -> float: ...
+    @property
+    def v_max(self) -> float: ...
+    @property
+    def a_max(self) -> float: ...
+    @property
+    def posicast(self) -> Optional[Tuple[float, float]]:
+        """The Posicast mode (period, zeta), or None."""
+    @property
+    def shaper(self) -> Optional[Shaper]:
+        """The axis's shaper (a list given is convolved into one), or None."""
+    @property
+    def a0(self) -> Optional[float]:
+        """The initial acceleration given, or None (the memo's start)."""
+    def __eq__(self, other: object) -> bool: ...
+    def __hash__(self) -> int: ...
 
 class Trajectory:
-    """A computed trajectory: header and PVA table."""
-    duration: float
-    n_t: int
-    dt: float
-    t_first: float
-    n_axes: int
-    regions: Tuple[float, float, float]
-    headers: list
-    def table(
-        self,
-    ) -> Tuple[npt.NDArray[np.float64], npt.NDArray[np.float64], npt.NDArray[np.float64], npt.NDArray[np.float64]]:
+    """A computed trajectory: header and PVA table.
+
+    duration is n_t * dt, one IEEE product (the Rust Trajectory::duration,
+    and the T the fastest search solved at): 7 steps of 0.1 are
+    0.7000000000000001, as 7 * 0.1 is in binary. The table's times are
+    t_first + j * dt, each one product. Immutable: == compares the request
+    (profile, dt, moves, tf, rule) and the table; it pickles (made again
+    from its request, checked bit for bit against the pickled table) and
+    deep-copies."""
+    @property
+    def duration(self) -> float: ...
+    @property
+    def n_t(self) -> int: ...
+    @property
+    def dt(self) -> float: ...
+    @property
+    def t_first(self) -> float: ...
+    @property
+    def n_axes(self) -> int: ...
+    @property
+    def regions(self) -> Tuple[float, float, float]: ...
+    @property
+    def headers(self) -> List[AxisHeader]:
+        """Each axis's header."""
+    def table(self) -> Tuple[_Array, _Array, _Array, _Array]:
         """(t, P, V, A): t shape (n_t+1,), the rest (n_t+1, n_axes); the last row is T.
 
         Raises MemoryError if the arrays cannot be allocated; Ctrl-C stops it
         with KeyboardInterrupt."""
-    def eval(
-        self, times: npt.NDArray[np.float64]
-    ) -> Tuple[npt.NDArray[np.float64], npt.NDArray[np.float64], npt.NDArray[np.float64]]:
-        """(p, v, a) at each time, each (len(times), n_axes), extrapolated as in C.
+    def eval(self, times: _Times) -> Tuple[_Array, _Array, _Array]:
+        """(p, v, a) at each time, extrapolated as in C: times of shape S
+        (a number is [number]) give arrays of shape S + (n_axes,).
 
         Raises JmError (jmpEvalError, with .time) for a time that is not
-        finite, MemoryError if the arrays cannot be allocated; Ctrl-C stops it
-        with KeyboardInterrupt."""
+        finite, TypeError or ValueError for times that are not numbers,
+        MemoryError if the arrays cannot be allocated; Ctrl-C stops it with
+        KeyboardInterrupt."""
     def print(self, label: str = "jm", k_rows: int = 0) -> str:
         """The jmPrintTrajectory text.
 
         Raises MemoryError if the text cannot be held; Ctrl-C stops it with
         KeyboardInterrupt."""
-    def to_pandas(self): ...
+    def to_pandas(self) -> Any:
+        """The table as a pandas DataFrame (needs pandas)."""
+    def __eq__(self, other: object) -> bool: ...
+    def __hash__(self) -> int: ...
 
-def fastest(profile: str, dt: float, moves: Iterable[Move], tf: float = 0.0) -> Trajectory:
+def fastest(
+    profile: str, dt: float, moves: Iterable[Move], tf: float = 0.0, rule: _Rule = SearchRule.MEMO
+) -> Trajectory:
     """The fastest trajectory (jmFastest). moves: 1 to 6 Moves (any iterable;
     past the seventh it is not read: too many is JmError jmcNAxesError, or
-    jmpNAxesError when a Move of a list or tuple has Posicast parameters)."""
+    jmpNAxesError when a Move of a list or tuple has Posicast parameters).
+    rule: the search's answer where feasibility is not monotone in T."""
 def with_duration(profile: str, dt: float, moves: Iterable[Move], t: float, tf: float = 0.0) -> Trajectory:
     """The trajectory of total time t (jmSpecifyTime); moves as for fastest."""
-def fastest_time(profile: str, dt: float, moves: Iterable[Move], tf: float = 0.0) -> float:
-    """The fastest total time (jmFastestTime); moves as for fastest."""
-def demo() -> Trajectory: ...
+def fastest_time(
+    profile: str, dt: float, moves: Iterable[Move], tf: float = 0.0, rule: _Rule = SearchRule.MEMO
+) -> float:
+    """The fastest total time (jmFastestTime), n * dt; moves and rule as for fastest."""
+def demo() -> Trajectory:
+    """The memo's demonstration trajectory (two axes, TylerB, dt 0.02, tf 9.9)."""
 
 # Plans evaluated exactly, and the online planner of a control loop.
 
 _Values = Union[float, Sequence[float], npt.NDArray[np.float64]]
-_Arrays = Tuple[npt.NDArray[np.float64], npt.NDArray[np.float64], npt.NDArray[np.float64]]
+_Arrays = Tuple[_Array, _Array, _Array]
 
 class Plan:
     """A planned motion of every axis (jm.plan): the memo's regions after a
     lead-in from each axis's state, or a Posicast or shaped axis's
     convolution, evaluated exactly at any time; its PVA table is built
-    only when asked for."""
-    duration: float
-    n_axes: int
-    dt: float
-    profile: str
-    def eval(
-        self, times: Union[float, npt.ArrayLike]
-    ) -> Tuple[npt.NDArray[np.float64], npt.NDArray[np.float64], npt.NDArray[np.float64], npt.NDArray[np.float64]]:
-        """(p, v, a, j) at each time (a number is one time), each of shape
-        (len(times), n_axes): the motion itself, extrapolated before the
-        start (at the start's velocity) and after the end (with the target).
+    only when asked for. Immutable: == compares the request and the plan;
+    it pickles (planned again, checked bit for bit) and deep-copies."""
+    @property
+    def duration(self) -> float:
+        """The fastest n * dt, or the duration given (as given)."""
+    @property
+    def n_axes(self) -> int: ...
+    @property
+    def dt(self) -> float: ...
+    @property
+    def profile(self) -> str: ...
+    def eval(self, times: _Times) -> Tuple[_Array, _Array, _Array, _Array]:
+        """(p, v, a, j) at each time: times of shape S (a number is
+        [number]) give arrays of shape S + (n_axes,): the motion itself,
+        extrapolated before the start (at the start's velocity) and after
+        the end (with the target).
 
         Raises JmError (jmpEvalError, field "t", with .time) for a time that
-        is not finite, MemoryError if the arrays cannot be allocated; Ctrl-C
-        stops it with KeyboardInterrupt."""
+        is not finite, TypeError or ValueError for times that are not
+        numbers, MemoryError if the arrays cannot be allocated; Ctrl-C stops
+        it with KeyboardInterrupt."""
     def table(self) -> Trajectory:
         """The memo's PVA table of the plan: the Trajectory jm.fastest (or
         jm.with_duration) gives for the same request, bit for bit."""
+    def __eq__(self, other: object) -> bool: ...
+    def __hash__(self) -> int: ...
 
 def plan(
-    profile: str, dt: float, moves: Iterable[Move], tf: float = 0.0, duration: Optional[float] = None
+    profile: str,
+    dt: float,
+    moves: Iterable[Move],
+    tf: float = 0.0,
+    duration: Optional[float] = None,
+    rule: _Rule = SearchRule.MEMO,
 ) -> Plan:
-    """The fastest plan of moves (as for fastest), or the plan of total time
-    duration (as for with_duration), without its table: planning costs the
-    same whatever duration/dt. Raises the JmErrors of fastest and
+    """The fastest plan of moves (as for fastest, rule too), or the plan of
+    total time duration (as for with_duration), without its table: planning
+    costs the same whatever duration/dt. Raises the JmErrors of fastest and
     with_duration."""
 
 class Online:
@@ -200,7 +315,9 @@ class Online:
     @property
     def time(self) -> float:
         """The time on the current plan of the last command."""
-def to_pandas(trajectory: Trajectory): ...
+def to_pandas(trajectory: Trajectory) -> Any:
+    """The table as a pandas DataFrame indexed by t, columns p_i, v_i, a_i
+    per axis (needs pandas)."""
 
 # The modes of a measurement and the recommended shaper.
 
@@ -209,38 +326,59 @@ class IdentifiedMode:
     1/frequency, damping ratio, their uncertainties (the larger of the fit's
     standard error and its difference from the spectral estimate), and the
     method reported ("spectral", "time_domain" or "frequency_response")."""
-    frequency: float
-    period: float
-    zeta: float
-    frequency_sigma: float
-    period_sigma: float
-    zeta_sigma: float
-    method: str
+    @property
+    def frequency(self) -> float: ...
+    @property
+    def period(self) -> float: ...
+    @property
+    def zeta(self) -> float: ...
+    @property
+    def frequency_sigma(self) -> float: ...
+    @property
+    def period_sigma(self) -> float: ...
+    @property
+    def zeta_sigma(self) -> float: ...
+    @property
+    def method(self) -> str: ...
 
 class ShaperChoice:
     """A shaper for the modes: its name ("zv", or "zv+zv" for one per mode),
     the period and damping each design is for, impulse times and amplitudes,
     duration, the vibration left at the identified modes (largest), the
     largest over their uncertainty (worst), and sum|amplitudes| (gain)."""
-    name: str
-    design_period: list[float]
-    zeta: list[float]
-    times: list[float]
-    amplitudes: list[float]
-    duration: float
-    vibration: float
-    worst: float
-    gain: float
+    @property
+    def name(self) -> str: ...
+    @property
+    def design_period(self) -> List[float]: ...
+    @property
+    def zeta(self) -> List[float]: ...
+    @property
+    def times(self) -> List[float]: ...
+    @property
+    def amplitudes(self) -> List[float]: ...
+    @property
+    def duration(self) -> float: ...
+    @property
+    def vibration(self) -> float: ...
+    @property
+    def worst(self) -> float: ...
+    @property
+    def gain(self) -> float: ...
 
 class Identification:
     """What identify returns: the modes (lowest frequency first), the
     recommended shaper, every candidate, and the spectrum searched
     (frequency, relative power)."""
-    modes: list[IdentifiedMode]
-    recommended: ShaperChoice
-    shapers: list[ShaperChoice]
-    frequency: list[float]
-    power: list[float]
+    @property
+    def modes(self) -> List[IdentifiedMode]: ...
+    @property
+    def recommended(self) -> ShaperChoice: ...
+    @property
+    def shapers(self) -> List[ShaperChoice]: ...
+    @property
+    def frequency(self) -> List[float]: ...
+    @property
+    def power(self) -> List[float]: ...
 
 def identify(
     t: npt.ArrayLike,
@@ -271,7 +409,9 @@ class Shaper:
     it cancels each of their modes; at most MAX_MODES in all).
 
     For a convolved shaper name, design_period, zeta and vtol are tuples,
-    one entry per mode in the order they were convolved."""
+    one entry per mode in the order they were convolved. Immutable: ==
+    compares the designs, modes and tolerances in order, equal shapers hash
+    alike, repr is the call that makes it again, and it pickles."""
     @property
     def name(self) -> Union[str, Tuple[str, ...]]:
         """The design's name (one of SHAPERS)."""
@@ -317,10 +457,10 @@ class Shaper:
         (a convolved shaper needs period=). Raises ValueError for a bad vtol
         or mode."""
     def sensitivity(
-        self, ratios: npt.ArrayLike, period: Optional[float] = None, zeta: Optional[float] = None
-    ) -> npt.NDArray[np.float64]:
-        """The vibration (as residual) at each actual/design frequency ratio,
-        relative to the design mode or to period and zeta (a convolved
+        self, ratios: _Times, period: Optional[float] = None, zeta: Optional[float] = None
+    ) -> _Array:
+        """The vibration (as residual) at each actual/design frequency ratio
+        (an array of the ratios' shape; a number is [number]), relative to the design mode or to period and zeta (a convolved
         shaper needs period=). Raises ValueError for a ratio that is not
         positive and finite; Ctrl-C stops it with KeyboardInterrupt."""
     def __mul__(self, other: Shaper, /) -> Shaper:
@@ -328,6 +468,8 @@ class Shaper:
         ValueError past MAX_MODES modes; TypeError for anything but a Shaper."""
     def __rmul__(self, other: Shaper, /) -> Shaper:
         """other * self, as __mul__."""
+    def __eq__(self, other: object) -> bool: ...
+    def __hash__(self) -> int: ...
 
 def shaper(
     name: str,
@@ -353,8 +495,8 @@ def shapers(
     shapers`); None in the place of an EI design that does not exist at
     this damping. Raises ValueError as shaper does."""
 def robust(
-    period_range: Sequence[float],
-    zeta_range: Optional[Sequence[float]] = None,
+    period_range: _Numbers,
+    zeta_range: Optional[_Numbers] = None,
     vtol: float = 0.05,
 ) -> Optional[Tuple[Shaper, float]]:
     """The robust choice (`jm shapers --range`): the shortest shaper of any

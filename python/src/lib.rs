@@ -2,30 +2,40 @@
 //! values to the Rust API's and back (numpy arrays for tables) and copies
 //! nothing of the algorithms; `jm/__init__.py` is the public face.
 
+use jm::search::SearchRule;
 use jm::shaper::{Design, Mode, ShaperError};
 use numpy::ndarray::Dimension;
 use numpy::{
-    AllowTypeChange, PyArray, PyArray1, PyArray2, PyArrayLike1, PyArrayMethods,
+    AllowTypeChange, PyArray, PyArray1, PyArray2, PyArrayDyn, PyArrayLike1, PyArrayMethods,
     PyUntypedArrayMethods,
 };
+use pyo3::basic::CompareOp;
 use pyo3::create_exception;
-use pyo3::exceptions::{PyException, PyMemoryError, PyValueError};
+use pyo3::exceptions::{PyException, PyMemoryError, PyTypeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyString, PyTuple};
 use pyo3::IntoPyObjectExt;
+use std::hash::{Hash, Hasher};
 use std::io::{self, Write};
 use std::ops::Range;
 
 /// A numpy vector and a numpy (rows, axes) array.
 type Col<'py> = Bound<'py, PyArray1<f64>>;
 type Grid<'py> = Bound<'py, PyArray2<f64>>;
+/// A numpy array of any shape: what an array-like of times gives back.
+type Cube<'py> = Bound<'py, PyArrayDyn<f64>>;
 
 create_exception!(
     _native,
     JmError,
     PyException,
     "A jm error: what is wrong (.field, .axis, .value; str() says it), and the \
-     C library's code for the same request (.code, .name, .message)."
+     C library's code for the same request (.code, .name, .message).\n\n    \
+     >>> try:\n    \
+     ...     jm.fastest(\"TylerA\", 0.1, [jm.Move(0.0, 1.0, v_max=0.0, a_max=0.2)])\n    \
+     ... except jm.JmError as e:\n    \
+     ...     print(e.name, e.code, e.field, e.axis, e.value)\n    \
+     jmcNegVmaxError 11 v_max 0 0.0\n"
 );
 
 /// A jm error as a Python `JmError`: its text is the C code's name and the
@@ -181,6 +191,169 @@ impl Write for Text<'_> {
     }
 }
 
+// ---- Values: array-likes in; literals, hashes and fingerprints out ------
+
+/// An array-like argument, read in place: its numbers in C order (a
+/// numpy float64 array of any strides, a broadcast view too, is not
+/// copied) and the shape of the results, the argument's (a number's is
+/// `(1,)`, as `[number]`).
+struct Values<'py> {
+    array: numpy::PyReadonlyArrayDyn<'py, f64>,
+    shape: Vec<usize>,
+}
+
+impl<'py> Values<'py> {
+    /// `obj` as numbers: a number (a Python int or float, a numpy scalar,
+    /// a 0-D array) is one; anything else goes through
+    /// `numpy.asarray(obj, dtype="float64")` and keeps its shape (a list
+    /// or tuple of numbers, nested ones, a numpy array of any shape and of
+    /// any dtype that converts; a float64 array as it is). A str, bytes or
+    /// None is a TypeError naming `what` (numpy would read "1.5" as a
+    /// number and None as nan); numpy's TypeError or ValueError for what
+    /// it cannot convert is raised again with `what` in front.
+    fn of(obj: &Bound<'py, PyAny>, what: &str) -> PyResult<Values<'py>> {
+        let py = obj.py();
+        if obj.is_none()
+            || obj.is_instance_of::<PyString>()
+            || obj.is_instance_of::<pyo3::types::PyBytes>()
+        {
+            return Err(PyTypeError::new_err(format!(
+                "{what} must be a number or an array-like of numbers, not {}",
+                obj.get_type().name()?
+            )));
+        }
+        let a = py
+            .import(pyo3::intern!(py, "numpy"))?
+            .getattr(pyo3::intern!(py, "asarray"))?
+            .call1((obj, pyo3::intern!(py, "float64")))
+            .map_err(|e| {
+                let told = format!("{what}: {}", e.value(py));
+                if e.is_instance_of::<PyTypeError>(py) {
+                    PyTypeError::new_err(told)
+                } else if e.is_instance_of::<PyValueError>(py) {
+                    PyValueError::new_err(told)
+                } else {
+                    e
+                }
+            })?
+            .cast_into::<PyArrayDyn<f64>>()?;
+        let shape = match a.shape() {
+            [] => vec![1],
+            s => s.to_vec(),
+        };
+        Ok(Values {
+            array: a.try_readonly()?,
+            shape,
+        })
+    }
+
+    /// How many numbers.
+    fn len(&self) -> usize {
+        self.array.len()
+    }
+
+    /// The numbers, in C order.
+    fn numbers(&self) -> impl Iterator<Item = f64> + Send + '_ {
+        self.array.as_array().into_iter().copied()
+    }
+
+    /// The results' shape with `last` appended (eval's axes).
+    fn shape_and(&self, last: usize) -> Vec<usize> {
+        let mut s = self.shape.clone();
+        s.push(last);
+        s
+    }
+}
+
+/// `x` as Python source that evaluates to it: the shortest decimal that
+/// reads back as the same double (`0.1`, `1e300`, `-0.0`), and
+/// `float('nan')`, `float('inf')`, `-float('inf')` for the others.
+fn lit(x: f64) -> String {
+    if x.is_nan() {
+        "float('nan')".into()
+    } else if x == f64::INFINITY {
+        "float('inf')".into()
+    } else if x == f64::NEG_INFINITY {
+        "-float('inf')".into()
+    } else {
+        format!("{x:?}")
+    }
+}
+
+/// `x` into a hash as Python's `==` compares it: 0.0 and -0.0 alike
+/// (a NaN equals nothing, so how it hashes does not matter).
+fn hash_num<H: Hasher>(x: f64, h: &mut H) {
+    let bits = if x == 0. { 0 } else { x.to_bits() };
+    bits.hash(h);
+}
+
+/// A hash of `f`'s feed for Python's `__hash__`.
+fn hash_of(f: impl FnOnce(&mut std::collections::hash_map::DefaultHasher)) -> u64 {
+    let mut h = std::collections::hash_map::DefaultHasher::new();
+    f(&mut h);
+    h.finish()
+}
+
+/// `==` and `!=` by `same` for two objects of class `T`; any other
+/// comparison, or another class, is NotImplemented (Python then tries
+/// the other side, and `==` falls back to identity).
+fn compare<T: pyo3::PyClass<Frozen = pyo3::pyclass::boolean_struct::True> + Sync>(
+    py: Python<'_>,
+    other: &Bound<'_, PyAny>,
+    op: CompareOp,
+    same: impl FnOnce(&T) -> bool,
+) -> PyResult<Py<PyAny>> {
+    let Ok(o) = other.cast::<T>() else {
+        return Ok(py.NotImplemented());
+    };
+    match op {
+        CompareOp::Eq => same(o.get()).into_py_any(py),
+        CompareOp::Ne => (!same(o.get())).into_py_any(py),
+        _ => Ok(py.NotImplemented()),
+    }
+}
+
+/// A fingerprint of doubles: FNV-1a over their bit patterns, a word at a
+/// time, so that any one value changed in any bit changes it (each step is
+/// a bijection of the running hash). Its arithmetic is fixed here (the
+/// standard library's hasher may change between builds), so a pickle made
+/// by one build of jm is checked by another.
+struct Fingerprint(u64);
+
+impl Fingerprint {
+    fn new() -> Fingerprint {
+        Fingerprint(0xcbf2_9ce4_8422_2325)
+    }
+    fn word(&mut self, w: u64) {
+        self.0 = (self.0 ^ w).wrapping_mul(0x0000_0100_0000_01b3);
+    }
+    fn num(&mut self, x: f64) {
+        self.word(x.to_bits());
+    }
+}
+
+/// The search rules by their Python names (`jm.SearchRule`'s values).
+const RULES: [(&str, SearchRule); 3] = [
+    ("memo", SearchRule::Memo),
+    ("shortest", SearchRule::Shortest),
+    ("literal", SearchRule::Literal),
+];
+
+/// The name (from [`RULES`]) and the rule of `rule=`: a `jm.SearchRule`
+/// (a str enum) or its value.
+fn search_rule(name: &str) -> PyResult<(&'static str, SearchRule)> {
+    RULES
+        .iter()
+        .find(|(n, _)| *n == name)
+        .copied()
+        .ok_or_else(|| {
+            PyValueError::new_err(format!(
+                "rule {name:?}: expected jm.SearchRule.MEMO (\"memo\"), SHORTEST (\"shortest\") \
+                 or LITERAL (\"literal\")"
+            ))
+        })
+}
+
 /// The moves of a call, from any iterable of `Move`s, each with its
 /// shaper if it has one. At most one more than [`jm::MAX_AXES`] are read,
 /// so that a huge or endless iterable costs no copy and is the library's
@@ -188,11 +361,11 @@ impl Write for Text<'_> {
 /// as any move carries Posicast parameters or a shaper, so the rest of a
 /// sized collection (a list, a tuple: finite, already in memory) is
 /// searched for one, which then takes the last kept place.
-fn moves(obj: &Bound<'_, PyAny>) -> PyResult<Vec<jm::Move>> {
-    fn one(m: PyResult<Bound<'_, PyAny>>) -> PyResult<jm::Move> {
-        Ok(m?.extract::<PyRef<'_, Move>>()?.inner.clone())
+fn moves(obj: &Bound<'_, PyAny>) -> PyResult<Vec<Move>> {
+    fn one(m: PyResult<Bound<'_, PyAny>>) -> PyResult<Move> {
+        Ok(m?.extract::<PyRef<'_, Move>>()?.clone())
     }
-    let special = |m: &jm::Move| !m.cancel.is_none();
+    let special = |m: &Move| !m.inner.cancel.is_none();
     let mut items = obj.try_iter()?;
     let mut kept = Vec::with_capacity(jm::MAX_AXES + 1);
     for m in items.by_ref().take(jm::MAX_AXES + 1) {
@@ -219,11 +392,46 @@ fn profile(name: &str) -> PyResult<jm::Profile> {
         .map_err(|e: jm::ParseProfileError| PyValueError::new_err(e.to_string()))
 }
 
+/// `posicast=`: any sequence of two numbers (a tuple, a list, a numpy
+/// array), `(period, zeta)`.
+fn posicast_of(obj: &Bound<'_, PyAny>) -> PyResult<(f64, f64)> {
+    let xs: Vec<f64> = obj.extract().map_err(|_| {
+        PyTypeError::new_err(format!(
+            "posicast must be (period, zeta), two numbers, not {}",
+            obj.get_type()
+                .name()
+                .map_or_else(|_| "that".into(), |n| n.to_string())
+        ))
+    })?;
+    match xs.as_slice() {
+        &[period, zeta] => Ok((period, zeta)),
+        other => Err(PyValueError::new_err(format!(
+            "posicast: give two numbers (period, zeta), not {}",
+            other.len()
+        ))),
+    }
+}
+
 /// One axis's move: start, target, limits, and an optional Posicast mode
-/// `(period, zeta)` or input shaper (`jm.Shaper`, or a list of them: their
-/// convolution). `a0` is the initial acceleration of a move from a
-/// measured state (None: the memo's start, 0, or the target's `af` for
-/// TylerC and TylerAC).
+/// (period, zeta) or input shaper (a jm.Shaper, or a list of them: their
+/// convolution). a0 is the initial acceleration of a move from a measured
+/// state (None: the memo's start, 0, or the target's af for TylerC and
+/// TylerAC).
+///
+/// A Move is an immutable value: its attributes cannot be set, two are
+/// equal (==) when every argument is (as Python compares floats: 0.0 ==
+/// -0.0, and a Move with a NaN equals none), equal Moves hash alike, and
+/// its repr is the call that makes it again. It pickles and copies.
+///
+///     >>> m = jm.Move(0.0, 1.0, v_max=0.67, a_max=0.2, posicast=[1.0, 0.0])
+///     >>> m
+///     jm.Move(p0=0.0, pf=1.0, v_max=0.67, a_max=0.2, v0=0.0, vf=0.0, af=0.0, posicast=(1.0, 0.0))
+///     >>> eval(repr(m)) == m, m == jm.Move(0, 1, 0.67, 0.2, posicast=(1, 0)), len({m, eval(repr(m))})
+///     (True, True, 1)
+///     >>> m.pf = 2.0
+///     Traceback (most recent call last):
+///     ...
+///     AttributeError: ...
 #[pyclass(module = "jm", frozen)]
 #[derive(Clone)]
 struct Move {
@@ -232,6 +440,50 @@ struct Move {
     /// The axis's shaper as given (its `inner` is in `inner.cancel`), if
     /// it has one.
     shaper: Option<Shaper>,
+}
+
+impl Move {
+    /// The arguments in the constructor's order but for the shaper:
+    /// `(p0, pf, v_max, a_max, v0, vf, af)`.
+    fn numbers(&self) -> [f64; 7] {
+        let m = &self.inner;
+        [m.p0, m.pf, m.v_max, m.a_max, m.v0, m.vf, m.af]
+    }
+
+    fn posicast_mode(&self) -> Option<(f64, f64)> {
+        self.inner
+            .cancel
+            .posicast()
+            .map(|p| (p.mode.period, p.mode.zeta))
+    }
+
+    /// Every argument equal, as Python compares floats.
+    fn same(&self, other: &Move) -> bool {
+        self.numbers() == other.numbers()
+            && self.posicast_mode() == other.posicast_mode()
+            && self.inner.a0 == other.inner.a0
+            && match (&self.shaper, &other.shaper) {
+                (None, None) => true,
+                (Some(a), Some(b)) => a.same(b),
+                _ => false,
+            }
+    }
+
+    fn hash_into<H: Hasher>(&self, h: &mut H) {
+        for x in self.numbers() {
+            hash_num(x, h);
+        }
+        if let Some((period, zeta)) = self.posicast_mode() {
+            hash_num(period, h);
+            hash_num(zeta, h);
+        }
+        if let Some(a0) = self.inner.a0 {
+            hash_num(a0, h);
+        }
+        if let Some(s) = &self.shaper {
+            s.hash_into(h);
+        }
+    }
 }
 
 #[pymethods]
@@ -247,10 +499,11 @@ impl Move {
         v0: f64,
         vf: f64,
         af: f64,
-        posicast: Option<(f64, f64)>,
+        posicast: Option<&Bound<'_, PyAny>>,
         shaper: Option<&Bound<'_, PyAny>>,
         a0: Option<f64>,
     ) -> PyResult<Move> {
+        let posicast = posicast.map(posicast_of).transpose()?;
         let mut m = jm::Move::new(p0, pf, v_max, a_max)
             .velocities(v0, vf)
             .final_accel(af);
@@ -305,12 +558,10 @@ impl Move {
     fn a_max(&self) -> f64 {
         self.inner.a_max
     }
+    /// The Posicast mode (period, zeta), a tuple, or None.
     #[getter]
     fn posicast(&self) -> Option<(f64, f64)> {
-        self.inner
-            .cancel
-            .posicast()
-            .map(|p| (p.mode.period, p.mode.zeta))
+        self.posicast_mode()
     }
     /// The axis's shaper (one `jm.Shaper`: a list given is convolved), or None.
     #[getter]
@@ -318,47 +569,243 @@ impl Move {
         self.shaper.clone()
     }
 
+    fn __richcmp__(
+        &self,
+        py: Python<'_>,
+        other: &Bound<'_, PyAny>,
+        op: CompareOp,
+    ) -> PyResult<Py<PyAny>> {
+        compare::<Move>(py, other, op, |o| self.same(o))
+    }
+
+    fn __hash__(&self) -> u64 {
+        hash_of(|h| self.hash_into(h))
+    }
+
+    /// Pickles as the call that makes it: `jm.Move(*args)`.
+    fn __reduce__<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyTuple>> {
+        let [p0, pf, v_max, a_max, v0, vf, af] = self.numbers();
+        let args = (
+            p0,
+            pf,
+            v_max,
+            a_max,
+            v0,
+            vf,
+            af,
+            self.posicast_mode(),
+            self.shaper.clone(),
+            self.inner.a0,
+        )
+            .into_pyobject(py)?;
+        PyTuple::new(py, [py.get_type::<Move>().into_any(), args.into_any()])
+    }
+
+    /// An immutable value is its own copy.
+    fn __copy__(slf: Bound<'_, Self>) -> Bound<'_, Self> {
+        slf
+    }
+    fn __deepcopy__<'py>(slf: Bound<'py, Self>, _memo: &Bound<'py, PyAny>) -> Bound<'py, Self> {
+        slf
+    }
+
     fn __repr__(&self) -> String {
         let m = &self.inner;
-        let pc = m.cancel.posicast().map_or(String::new(), |p| {
-            format!(", posicast=({}, {})", p.mode.period, p.mode.zeta)
-        });
+        let pc = self
+            .posicast_mode()
+            .map_or(String::new(), |(period, zeta)| {
+                format!(", posicast=({}, {})", lit(period), lit(zeta))
+            });
         let sh = self
             .shaper
             .as_ref()
             .map_or(String::new(), |s| format!(", shaper={}", s.__repr__()));
-        let a0 = m.a0.map_or(String::new(), |a0| format!(", a0={a0}"));
+        let a0 = m.a0.map_or(String::new(), |a0| format!(", a0={}", lit(a0)));
         format!(
-            "Move(p0={}, pf={}, v_max={}, a_max={}, v0={}, vf={}, af={}{pc}{sh}{a0})",
-            m.p0, m.pf, m.v_max, m.a_max, m.v0, m.vf, m.af
+            "jm.Move(p0={}, pf={}, v_max={}, a_max={}, v0={}, vf={}, af={}{pc}{sh}{a0})",
+            lit(m.p0),
+            lit(m.pf),
+            lit(m.v_max),
+            lit(m.a_max),
+            lit(m.v0),
+            lit(m.vf),
+            lit(m.af)
         )
     }
 }
 
-/// A computed trajectory: its header and its PVA table.
-#[pyclass(module = "jm", frozen)]
-struct Trajectory {
-    inner: jm::Trajectory,
-    /// What built it: `jm.sim.residuals` takes each axis's unshaped move
-    /// from it.
+/// What a trajectory or a plan was made from: the call's profile, dt,
+/// moves (as given: each shaper with its designs), tf, search rule and
+/// timing, and the generator they make. It is how they pickle (made
+/// again from it) and, timing aside, part of what they compare by.
+#[derive(Clone)]
+struct Request {
+    profile: jm::Profile,
+    dt: f64,
+    tf: f64,
+    /// The search rule's name (one of [`RULES`]).
+    rule: &'static str,
+    moves: Vec<Move>,
+    timing: jm::Timing,
     generator: jm::Generator,
 }
 
-fn generator(
-    profile_name: &str,
-    dt: f64,
-    given: &Bound<'_, PyAny>,
-    tf: f64,
-) -> PyResult<jm::Generator> {
-    let p = profile(profile_name)?;
-    Ok(jm::Generator::new(p, dt)
-        .target_time(tf)
-        .axes(moves(given)?))
+impl Request {
+    fn new(
+        profile: jm::Profile,
+        dt: f64,
+        tf: f64,
+        rule: (&'static str, SearchRule),
+        moves: Vec<Move>,
+        timing: jm::Timing,
+    ) -> Request {
+        let generator = jm::Generator::new(profile, dt)
+            .target_time(tf)
+            .search_rule(rule.1)
+            .axes(moves.iter().map(|m| m.inner.clone()));
+        Request {
+            profile,
+            dt,
+            tf,
+            rule: rule.0,
+            moves,
+            timing,
+            generator,
+        }
+    }
+
+    /// The request of a call's arguments, read in the order the errors
+    /// are told: the profile's name, the moves, the rule.
+    fn of_call(
+        profile_name: &str,
+        dt: f64,
+        given: &Bound<'_, PyAny>,
+        tf: f64,
+        rule: &str,
+        timing: jm::Timing,
+    ) -> PyResult<Request> {
+        let p = profile(profile_name)?;
+        let ms = moves(given)?;
+        Ok(Request::new(p, dt, tf, search_rule(rule)?, ms, timing))
+    }
+
+    /// The same profile, dt, tf, rule and moves (the timing aside: a
+    /// table at the fastest time and one at that time given are told
+    /// apart by their headers).
+    fn same(&self, other: &Request) -> bool {
+        self.profile == other.profile
+            && self.dt == other.dt
+            && self.tf == other.tf
+            && self.rule == other.rule
+            && self.moves.len() == other.moves.len()
+            && self.moves.iter().zip(&other.moves).all(|(a, b)| a.same(b))
+    }
+
+    fn hash_into<H: Hasher>(&self, h: &mut H) {
+        self.profile.hash(h);
+        hash_num(self.dt, h);
+        hash_num(self.tf, h);
+        self.rule.hash(h);
+        for m in &self.moves {
+            m.hash_into(h);
+        }
+    }
+
+    /// The arguments its restoring function takes, `fingerprint` last:
+    /// `(profile, dt, moves, tf, rule, duration or None, fingerprint)`.
+    fn args<'py>(&self, py: Python<'py>, fingerprint: u64) -> PyResult<Bound<'py, PyTuple>> {
+        let duration = match self.timing {
+            jm::Timing::Fixed(t) => Some(t),
+            _ => None,
+        };
+        let moves = PyTuple::new(py, self.moves.iter().cloned())?;
+        (
+            self.profile.name(),
+            self.dt,
+            moves,
+            self.tf,
+            self.rule,
+            duration,
+            fingerprint,
+        )
+            .into_pyobject(py)
+    }
+
+    fn timing_of(duration: Option<f64>) -> jm::Timing {
+        duration.map_or(jm::Timing::Fastest, jm::Timing::Fixed)
+    }
+}
+
+/// A computed trajectory: its header (duration, n_t, dt, t_first,
+/// n_axes, regions, headers) and its PVA table (table(), eval(times)).
+///
+/// duration is the Rust Trajectory::duration, n_t * dt: one IEEE
+/// product, the T the fastest search solved at (n * dt, so it equals
+/// jm.fastest_time's bit for bit). 7 steps of 0.1 are 0.7000000000000001,
+/// since 0.1 is not a tenth in binary; repr shows that double exactly
+/// (the shortest text that reads back as it). The table's times are
+/// t_first + j * dt, each one product, its last row t_first + duration.
+///
+/// A Trajectory is immutable: it compares equal (==) to another made by
+/// the same request (profile, dt, moves, tf, rule) with the same table,
+/// hashes by its request, and pickles and deep-copies. Unpickled, it is
+/// made again from its request and checked against a fingerprint of the
+/// pickled table: the same table bit for bit, or a ValueError.
+///
+///     >>> t = jm.fastest("TylerA", 0.1, [jm.Move(0.0, 0.1, v_max=1.0, a_max=1.0)])
+///     >>> t.n_t, t.duration, t.duration == t.n_t * t.dt
+///     (7, 0.7000000000000001, True)
+///     >>> import pickle, copy
+///     >>> pickle.loads(pickle.dumps(t)) == t == copy.deepcopy(t)
+///     True
+#[pyclass(module = "jm", frozen)]
+#[derive(Clone)]
+struct Trajectory {
+    inner: jm::Trajectory,
+    /// What made it: `jm.sim.residuals` takes each axis's unshaped move
+    /// from its generator, and it pickles by it.
+    request: Request,
+}
+
+impl Trajectory {
+    /// The request's trajectory (the call's work, without the GIL).
+    fn made(py: Python<'_>, request: Request) -> PyResult<Trajectory> {
+        let g = &request.generator;
+        let inner = py
+            .detach(|| g.generate(request.timing))
+            .map_err(|e| jm_err(py, e, g.entry()))?;
+        Ok(Trajectory { inner, request })
+    }
+
+    /// Every number of the header and the table, in a fixed order.
+    fn fingerprint(&self) -> u64 {
+        let t = &self.inner;
+        let mut f = Fingerprint::new();
+        let h = t.header();
+        f.word(h.n_t as u64);
+        for x in [h.t_first, h.dt, h.t1, h.t2, h.t3] {
+            f.num(x);
+        }
+        for ax in t.axes() {
+            let a = ax.header;
+            f.word(u64::from(a.slowest));
+            for x in [a.v0, a.pf, a.vf, a.af, a.x, a.y, a.a1, a.v2, a.a3] {
+                f.num(x);
+            }
+            for col in [ax.positions(), ax.velocities(), ax.accelerations()] {
+                f.word(col.len() as u64);
+                for &x in col {
+                    f.num(x);
+                }
+            }
+        }
+        f.0
+    }
 }
 
 #[pymethods]
 impl Trajectory {
-    /// Total time T.
+    /// Total time T: n_t * dt, one product (the Rust Trajectory::duration).
     #[getter]
     fn duration(&self) -> f64 {
         self.inner.duration()
@@ -389,9 +836,11 @@ impl Trajectory {
         let h = self.inner.header();
         (h.t1, h.t2, h.t3)
     }
-    /// Each axis's header (the memo's x, y, a1, v2, a3, slowest, ...).
+    /// Each axis's header, a jm.AxisHeader (the memo's x, y, a1, v2, a3,
+    /// slowest, ...).
     #[getter]
-    fn headers<'py>(&self, py: Python<'py>) -> PyResult<Vec<Bound<'py, PyDict>>> {
+    fn headers<'py>(&self, py: Python<'py>) -> PyResult<Vec<Bound<'py, PyAny>>> {
+        let class = py.import("jm")?.getattr("AxisHeader")?;
         self.inner
             .axes()
             .iter()
@@ -412,14 +861,23 @@ impl Trajectory {
                 ] {
                     d.set_item(k, v)?;
                 }
-                Ok(d)
+                class.call((), Some(&d))
             })
             .collect()
     }
 
-    /// `(t, P, V, A)`: t of shape (n_t + 1,), the rest (n_t + 1, n_axes);
-    /// the last row is the end state at T. Raises MemoryError when the
-    /// arrays cannot be allocated; Ctrl-C stops it (KeyboardInterrupt).
+    /// (t, P, V, A): t of shape (n_t + 1,), the rest (n_t + 1, n_axes);
+    /// the last row is the end state at T. t[j] is t_first + j * dt, each
+    /// one product (so t[-1] is t_first + duration). Raises MemoryError
+    /// when the arrays cannot be allocated; Ctrl-C stops it
+    /// (KeyboardInterrupt).
+    ///
+    ///     >>> t = jm.fastest("TylerA", 0.1, [jm.Move(0.0, 1.0, v_max=0.67, a_max=0.2)])
+    ///     >>> times, P, V, A = t.table()
+    ///     >>> times.shape, P.shape, float(times[3]), float(times[-1]) == t.duration
+    ///     ((46,), (46, 1), 0.30000000000000004, True)
+    ///     >>> float(P[-1, 0]), float(V[-1, 0])
+    ///     (1.0, 0.0)
     fn table<'py>(&self, py: Python<'py>) -> PyResult<(Col<'py>, Grid<'py>, Grid<'py>, Grid<'py>)> {
         let t = &self.inner;
         let (n, k) = (t.n_t(), t.axes().len());
@@ -478,24 +936,38 @@ impl Trajectory {
         Ok((times, p, v, a))
     }
 
-    /// `(p, v, a)` at each of `times`, each of shape (len(times), n_axes),
-    /// extrapolated before the start and after the end as in C. A time that
-    /// is not finite raises JmError (jmpEvalError, field "t", with .time);
+    /// (p, v, a) at each of times, extrapolated before the start and after
+    /// the end as in C. times: a number (one time, as [number]) or any
+    /// array-like of numbers (a list, a tuple, nested ones, a numpy array
+    /// of any shape); each result has the shape of times with the axis
+    /// added last: times of shape S give arrays of shape S + (n_axes,),
+    /// so one time gives (1, n_axes), a list of n (n, n_axes), a (2, 2)
+    /// array (2, 2, n_axes). A time that is not finite raises JmError
+    /// (jmpEvalError, field "t", with .time); a str, None or what numpy
+    /// cannot read as float64 raises TypeError or ValueError naming times;
     /// arrays that cannot be allocated raise MemoryError; Ctrl-C stops it
     /// (KeyboardInterrupt).
+    ///
+    ///     >>> t = jm.fastest("TylerA", 0.1, [jm.Move(0.0, 1.0, v_max=0.67, a_max=0.2)])
+    ///     >>> p, v, a = t.eval([0.0, 1.0, 9.0])
+    ///     >>> p.shape, [round(float(x), 12) for x in p[:, 0]]
+    ///     ((3, 1), [0.0, 0.1, 1.0])
+    ///     >>> t.eval(np.zeros((2, 2)))[0].shape
+    ///     (2, 2, 1)
     fn eval<'py>(
         &self,
         py: Python<'py>,
-        times: PyArrayLike1<'py, f64, AllowTypeChange>,
-    ) -> PyResult<(Grid<'py>, Grid<'py>, Grid<'py>)> {
-        let ts = times.as_array();
+        times: &Bound<'py, PyAny>,
+    ) -> PyResult<(Cube<'py>, Cube<'py>, Cube<'py>)> {
+        let given = Values::of(times, "times")?;
         let t = &self.inner;
         let tables: Vec<_> = (0..t.axes().len()).filter_map(|i| t.table(i)).collect();
-        let (n, k) = (ts.len(), tables.len());
-        let grids: [Grid<'py>; 3] = [
-            new_array(py, &[n, k])?,
-            new_array(py, &[n, k])?,
-            new_array(py, &[n, k])?,
+        let (n, k) = (given.len(), tables.len());
+        let shape = given.shape_and(k);
+        let grids: [Cube<'py>; 3] = [
+            new_array(py, &shape)?,
+            new_array(py, &shape)?,
+            new_array(py, &shape)?,
         ];
         {
             let [mut p, mut v, mut a] = [
@@ -505,9 +977,9 @@ impl Trajectory {
             ];
             let (p, v, a) = (p.as_slice_mut()?, v.as_slice_mut()?, a.as_slice_mut()?);
             // Row-major (time, axis); a time that is not finite stops the walk.
+            let mut ts = given.numbers();
             let walk = by_chunks(py, n, |r| {
-                for j in r {
-                    let s = ts[j];
+                for (j, s) in r.zip(ts.by_ref()) {
                     if let Err(e) = jm::table::eval_time(s) {
                         return Err((s, e));
                     }
@@ -531,12 +1003,20 @@ impl Trajectory {
     }
 
     /// The table as a pandas DataFrame (jm.to_pandas; needs pandas).
+    ///
+    ///     >>> df = jm.demo().to_pandas()
+    ///     >>> list(df.columns)[:3], df.index.name
+    ///     (['p_0', 'v_0', 'a_0'], 't')
     fn to_pandas<'py>(slf: Bound<'py, Self>) -> PyResult<Bound<'py, PyAny>> {
         slf.py().import("jm")?.getattr("to_pandas")?.call1((slf,))
     }
 
     /// The jmPrintTrajectory text. Raises MemoryError when the text cannot
     /// be held; Ctrl-C stops it (KeyboardInterrupt).
+    ///
+    ///     >>> t = jm.fastest("TylerA", 0.1, [jm.Move(0.0, 1.0, v_max=0.67, a_max=0.2)])
+    ///     >>> print(t.print("step", 3).splitlines()[1])
+    ///     nAxes=1 n_T=45 dt=0.1 t_first=0
     #[pyo3(signature = (label="jm", k_rows=0))]
     fn print<'py>(
         &self,
@@ -551,6 +1031,38 @@ impl Trajectory {
         out.into_str(written)
     }
 
+    fn __richcmp__(
+        &self,
+        py: Python<'_>,
+        other: &Bound<'_, PyAny>,
+        op: CompareOp,
+    ) -> PyResult<Py<PyAny>> {
+        compare::<Trajectory>(py, other, op, |o| {
+            self.request.same(&o.request) && self.inner == o.inner
+        })
+    }
+
+    fn __hash__(&self) -> u64 {
+        hash_of(|h| self.request.hash_into(h))
+    }
+
+    /// Pickles as its request and a fingerprint of its table
+    /// (`jm._native._trajectory`).
+    fn __reduce__<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyTuple>> {
+        let remake = py.import("jm._native")?.getattr("_trajectory")?;
+        let args = self.request.args(py, self.fingerprint())?;
+        PyTuple::new(py, [remake, args.into_any()])
+    }
+
+    /// An immutable value is its own copy; a deep copy is another object
+    /// holding the same table.
+    fn __copy__(slf: Bound<'_, Self>) -> Bound<'_, Self> {
+        slf
+    }
+    fn __deepcopy__(&self, _memo: &Bound<'_, PyAny>) -> Trajectory {
+        self.clone()
+    }
+
     fn __repr__(&self) -> String {
         format!(
             "Trajectory(duration={}, n_t={}, dt={}, n_axes={})",
@@ -562,30 +1074,68 @@ impl Trajectory {
     }
 }
 
-/// The fastest trajectory (jmFastest). `moves`: 1 to 6 `Move`s, from any
+/// Remakes a pickled trajectory (Trajectory.__reduce__): its request
+/// again, whose table must have the pickled fingerprint, else ValueError.
+#[pyfunction]
+#[pyo3(name = "_trajectory")]
+#[allow(clippy::too_many_arguments)]
+fn remake_trajectory(
+    py: Python<'_>,
+    profile: &str,
+    dt: f64,
+    moves: &Bound<'_, PyAny>,
+    tf: f64,
+    rule: &str,
+    duration: Option<f64>,
+    fingerprint: u64,
+) -> PyResult<Trajectory> {
+    let timing = Request::timing_of(duration);
+    let t = Trajectory::made(py, Request::of_call(profile, dt, moves, tf, rule, timing)?)?;
+    if t.fingerprint() != fingerprint {
+        return Err(PyValueError::new_err(format!(
+            "the pickled trajectory's table is not the one this jm ({}) computes for its \
+             request: it was pickled by a jm that computes differently; make it again with \
+             jm.fastest or jm.with_duration",
+            env!("CARGO_PKG_VERSION")
+        )));
+    }
+    Ok(t)
+}
+
+/// The fastest trajectory (jmFastest). moves: 1 to 6 Moves, from any
 /// iterable, read no further than the seventh: too many is JmError
 /// jmcNAxesError, or jmpNAxesError when a Move of a list or tuple has
-/// Posicast parameters.
+/// Posicast parameters. rule: the fastest-time search's answer where
+/// feasibility is not monotone in T (a jm.SearchRule or its value; the
+/// memo's by default).
+///
+///     >>> t = jm.fastest("TylerA", 0.1, [jm.Move(0.0, 1.0, v_max=0.67, a_max=0.2)])
+///     >>> t.duration, t.n_t, t.n_axes
+///     (4.5, 45, 1)
+///     >>> coast = [jm.Move(0.0, 0.3, v_max=0.67, a_max=0.2, v0=0.6, vf=0.6)]
+///     >>> jm.fastest("TylerA", 0.1, coast).duration, jm.fastest("TylerA", 0.1, coast, rule=jm.SearchRule.SHORTEST).duration
+///     (11.5, 0.5)
 #[pyfunction]
-#[pyo3(signature = (profile, dt, moves, tf=0.0))]
+#[pyo3(signature = (profile, dt, moves, tf=0.0, rule="memo"))]
 fn fastest(
     py: Python<'_>,
     profile: &str,
     dt: f64,
     moves: &Bound<'_, PyAny>,
     tf: f64,
+    rule: &str,
 ) -> PyResult<Trajectory> {
-    let g = generator(profile, dt, moves, tf)?;
-    let inner = py
-        .detach(|| g.fastest())
-        .map_err(|e| jm_err(py, e, g.entry()))?;
-    Ok(Trajectory {
-        inner,
-        generator: g,
-    })
+    let r = Request::of_call(profile, dt, moves, tf, rule, jm::Timing::Fastest)?;
+    Trajectory::made(py, r)
 }
 
-/// The trajectory of total time T (jmSpecifyTime).
+/// The trajectory of total time t (jmSpecifyTime): a whole number of
+/// steps of dt (within the memo's 1e-8), solved at t as given; its table
+/// has n_t = t / dt rows, and its duration is n_t * dt.
+///
+///     >>> t = jm.with_duration("TylerA", 0.1, [jm.Move(0.0, 1.0, v_max=0.67, a_max=0.2)], 5.0)
+///     >>> t.n_t, t.duration
+///     (50, 5.0)
 #[pyfunction]
 #[pyo3(signature = (profile, dt, moves, t, tf=0.0))]
 fn with_duration(
@@ -596,53 +1146,157 @@ fn with_duration(
     t: f64,
     tf: f64,
 ) -> PyResult<Trajectory> {
-    let g = generator(profile, dt, moves, tf)?;
-    let inner = py
-        .detach(|| g.with_duration(t))
-        .map_err(|e| jm_err(py, e, g.entry()))?;
-    Ok(Trajectory {
-        inner,
-        generator: g,
-    })
+    let r = Request::of_call(profile, dt, moves, tf, "memo", jm::Timing::Fixed(t))?;
+    Trajectory::made(py, r)
 }
 
-/// The fastest total time (jmFastestTime).
+/// The fastest total time (jmFastestTime): n * dt for the fewest whole
+/// steps n, one product, equal bit for bit to jm.fastest's duration.
+/// rule as for fastest.
+///
+///     >>> jm.fastest_time("TylerB", 0.1, [jm.Move(0.0, 1.0, v_max=0.67, a_max=0.2)])
+///     6.4
 #[pyfunction]
-#[pyo3(signature = (profile, dt, moves, tf=0.0))]
+#[pyo3(signature = (profile, dt, moves, tf=0.0, rule="memo"))]
 fn fastest_time(
     py: Python<'_>,
     profile: &str,
     dt: f64,
     moves: &Bound<'_, PyAny>,
     tf: f64,
+    rule: &str,
 ) -> PyResult<f64> {
-    let g = generator(profile, dt, moves, tf)?;
+    let r = Request::of_call(profile, dt, moves, tf, rule, jm::Timing::Fastest)?;
+    let g = &r.generator;
     py.detach(|| g.fastest_time())
         .map_err(|e| jm_err(py, e, g.entry()))
 }
 
 /// The memo's demonstration trajectory (two axes, TylerB, dt 0.02, tf 9.9).
+///
+///     >>> t = jm.demo()
+///     >>> t.n_t, t.n_axes, [h.slowest for h in t.headers]
+///     (495, 2, [True, False])
 #[pyfunction]
 fn demo(py: Python<'_>) -> PyResult<Trajectory> {
-    let g = jm::demo::generator();
-    let inner = g.fastest().map_err(|e| jm_err(py, e, g.entry()))?;
-    Ok(Trajectory {
-        inner,
-        generator: g,
-    })
+    let moves = jm::demo::inputs()
+        .into_iter()
+        .map(|inner| Move {
+            inner,
+            shaper: None,
+        })
+        .collect();
+    let r = Request::new(
+        jm::Profile::TylerB,
+        jm::demo::DT,
+        jm::demo::TF,
+        RULES[0],
+        moves,
+        jm::Timing::Fastest,
+    );
+    Trajectory::made(py, r)
+}
+
+/// The first input outside the numeric domain (every value 0 or of a
+/// magnitude from DOMAIN_MIN to DOMAIN_MAX, 1e-100 to 1e100), by name:
+/// "dt", "tf", "axis 1 p0", "axis 0 period", ...; None when every input is
+/// inside it. The check jm.fastest and the others make first (their
+/// JmError names the same input as .field and .axis). moves: any iterable
+/// of Moves, every one read.
+///
+///     >>> ok = jm.Move(0.0, 1.0, v_max=0.67, a_max=0.2)
+///     >>> jm.out_of_domain(0.1, [ok]) is None
+///     True
+///     >>> jm.out_of_domain(0.1, [ok, jm.Move(1e308, -1e308, 0.67, 0.2)])
+///     'axis 1 p0'
+///     >>> jm.out_of_domain(1e-200, [ok])
+///     'dt'
+#[pyfunction]
+#[pyo3(signature = (dt, moves, tf=0.0))]
+fn out_of_domain(dt: f64, moves: &Bound<'_, PyAny>, tf: f64) -> PyResult<Option<String>> {
+    let ms = moves
+        .try_iter()?
+        .map(|m| Ok(m?.extract::<PyRef<'_, Move>>()?.inner.clone()))
+        .collect::<PyResult<Vec<jm::Move>>>()?;
+    Ok(jm::problem::out_of_domain(dt, tf, &ms))
+}
+
+/// Whether x is in the numeric domain: 0, or finite with a magnitude from
+/// DOMAIN_MIN to DOMAIN_MAX (1e-100 to 1e100).
+///
+///     >>> jm.in_domain(0.0), jm.in_domain(-3.5), jm.in_domain(jm.DOMAIN_MAX)
+///     (True, True, True)
+///     >>> jm.in_domain(1e308), jm.in_domain(1e-170), jm.in_domain(float("nan"))
+///     (False, False, False)
+#[pyfunction]
+fn in_domain(x: f64) -> bool {
+    jm::problem::in_domain(x)
 }
 
 // ---- Plans and the online planner (jm::Plan, jm::plan::Online) ----------
 
-/// A planned motion of every axis (`jm.plan`), evaluated exactly at any
-/// time; its PVA table is built only when asked for.
+/// A planned motion of every axis (jm.plan): the memo's regions after a
+/// lead-in from each axis's state, or a Posicast or shaped axis's
+/// convolution, evaluated exactly at any time; its PVA table is built
+/// only when asked for.
+///
+/// A Plan is immutable: it compares equal (==) to another planned from
+/// the same request (profile, dt, moves, tf, rule) with the same motion,
+/// hashes by its request, and pickles and deep-copies (unpickled, it is
+/// planned again and checked against a fingerprint of the pickled one's
+/// duration and motion: the same bit for bit, or a ValueError).
+///
+///     >>> plan = jm.plan("TylerB", 0.1, [jm.Move(0.0, 1.0, v_max=0.67, a_max=0.2)])
+///     >>> plan.duration, plan.n_axes, plan.profile
+///     (6.4, 1, 'TylerB')
+///     >>> import pickle
+///     >>> pickle.loads(pickle.dumps(plan)) == plan
+///     True
 #[pyclass(module = "jm", frozen)]
+#[derive(Clone)]
 struct Plan {
     inner: jm::Plan,
-    /// What planned it: the table's `jm.Trajectory` keeps it.
-    generator: jm::Generator,
-    profile: jm::Profile,
-    dt: f64,
+    /// What planned it: the table's `jm.Trajectory` keeps it, and it
+    /// pickles by it.
+    request: Request,
+}
+
+impl Plan {
+    /// The request's plan (without the GIL).
+    fn made(py: Python<'_>, request: Request) -> PyResult<Plan> {
+        let g = &request.generator;
+        let inner = py
+            .detach(|| match request.timing {
+                jm::Timing::Fixed(t) => g.plan_with_duration(t),
+                _ => g.plan(),
+            })
+            .map_err(|e| jm_err(py, e, g.entry()))?;
+        Ok(Plan { inner, request })
+    }
+
+    /// Its duration, and p, v, a, j of every axis at the start, at each
+    /// quarter of T and at the end.
+    fn fingerprint(&self) -> u64 {
+        let plan = &self.inner;
+        let mut f = Fingerprint::new();
+        let t_total = plan.duration();
+        f.num(t_total);
+        f.word(plan.n_axes() as u64);
+        for q in 0..=4 {
+            let t = t_total * f64::from(q) / 4.;
+            for i in 0..plan.n_axes() {
+                match plan.eval_axis(i, t) {
+                    Ok(s) => {
+                        for x in [s.p, s.v, s.a, s.j] {
+                            f.num(x);
+                        }
+                    }
+                    Err(_) => f.word(u64::MAX),
+                }
+            }
+        }
+        f.0
+    }
 }
 
 /// One number, or a 1-D float64 numpy array of them: an argument that
@@ -692,7 +1346,9 @@ impl<'py> Numbers<'py> {
 
 #[pymethods]
 impl Plan {
-    /// Total time T.
+    /// Total time T: the fastest n * dt (one product), or the duration
+    /// given (as given: its table's duration, n_t * dt, may differ from
+    /// it in the last bit, 0.7000000000000001 for 0.7 at dt 0.1).
     #[getter]
     fn duration(&self) -> f64 {
         self.inner.duration()
@@ -705,44 +1361,47 @@ impl Plan {
     /// The step of the plan's times (its total time is a whole number of them).
     #[getter]
     fn dt(&self) -> f64 {
-        self.dt
+        self.request.dt
     }
     /// The profile's name.
     #[getter]
     fn profile(&self) -> &str {
-        self.profile.name()
+        self.request.profile.name()
     }
 
-    /// `(p, v, a, j)` at each of `times` (a number is one time), each of
-    /// shape (len(times), n_axes): the motion itself, exactly, extrapolated
-    /// before the start (at the start's velocity) and after the end (with
-    /// the target). A time that is not finite raises JmError (jmpEvalError,
-    /// field "t", with .time); arrays that cannot be allocated raise
-    /// MemoryError; Ctrl-C stops it (KeyboardInterrupt).
+    /// (p, v, a, j) at each of times: the motion itself, exactly,
+    /// extrapolated before the start (at the start's velocity) and after
+    /// the end (with the target). times: a number (one time, as [number])
+    /// or any array-like of numbers (a list, a tuple, nested ones, a numpy
+    /// array of any shape); times of shape S give arrays of shape S +
+    /// (n_axes,): one time (1, n_axes), a list of n (n, n_axes), a (2, 2)
+    /// array (2, 2, n_axes). A time that is not finite raises JmError
+    /// (jmpEvalError, field "t", with .time); a str, None or what numpy
+    /// cannot read as float64 raises TypeError or ValueError naming times;
+    /// arrays that cannot be allocated raise MemoryError; Ctrl-C stops it
+    /// (KeyboardInterrupt).
+    ///
+    ///     >>> plan = jm.plan("SvH3", 0.01, [jm.Move(0.0, 1.0, v_max=0.67, a_max=0.2, v0=0.1, a0=0.15)])
+    ///     >>> p, v, a, j = plan.eval([0.0, plan.duration])
+    ///     >>> p.shape, float(v[0, 0]), float(a[0, 0]), round(float(p[1, 0]), 12)
+    ///     ((2, 1), 0.1, 0.15, 1.0)
+    ///     >>> plan.eval(0.0)[0].shape, plan.eval(np.zeros((2, 3)))[0].shape
+    ///     ((1, 1), (2, 3, 1))
     #[allow(clippy::type_complexity)]
     fn eval<'py>(
         &self,
         py: Python<'py>,
         times: &Bound<'py, PyAny>,
-    ) -> PyResult<(Grid<'py>, Grid<'py>, Grid<'py>, Grid<'py>)> {
-        let (one, many);
-        let ts = match Numbers::of(times, "times")? {
-            Numbers::One(t) => {
-                one = [t];
-                numpy::ndarray::ArrayView1::from(&one[..])
-            }
-            Numbers::Many(a) => {
-                many = a.try_readonly()?;
-                many.as_array()
-            }
-        };
+    ) -> PyResult<(Cube<'py>, Cube<'py>, Cube<'py>, Cube<'py>)> {
+        let given = Values::of(times, "times")?;
         let plan = &self.inner;
-        let (n, k) = (ts.len(), plan.n_axes());
-        let grids: [Grid<'py>; 4] = [
-            new_array(py, &[n, k])?,
-            new_array(py, &[n, k])?,
-            new_array(py, &[n, k])?,
-            new_array(py, &[n, k])?,
+        let (n, k) = (given.len(), plan.n_axes());
+        let shape = given.shape_and(k);
+        let grids: [Cube<'py>; 4] = [
+            new_array(py, &shape)?,
+            new_array(py, &shape)?,
+            new_array(py, &shape)?,
+            new_array(py, &shape)?,
         ];
         {
             let [mut p, mut v, mut a, mut j] = [
@@ -758,9 +1417,9 @@ impl Plan {
                 j.as_slice_mut()?,
             );
             // Row-major (time, axis); the first error stops the walk.
+            let mut ts = given.numbers();
             let walk = by_chunks(py, n, |r| {
-                for row in r {
-                    let t = ts[row];
+                for (row, t) in r.zip(ts.by_ref()) {
                     for i in 0..k {
                         let s = plan.eval_axis(i, t).map_err(|e| (t, e))?;
                         let at = row * k + i;
@@ -779,34 +1438,103 @@ impl Plan {
         Ok((p, v, a, j))
     }
 
-    /// The memo's PVA table of this plan: the `jm.Trajectory` that
-    /// `jm.fastest` (or `jm.with_duration`) gives for the same request, bit
+    /// The memo's PVA table of this plan: the jm.Trajectory that
+    /// jm.fastest (or jm.with_duration) gives for the same request, bit
     /// for bit.
+    ///
+    ///     >>> ms = [jm.Move(0.0, 1.0, v_max=0.67, a_max=0.2)]
+    ///     >>> jm.plan("TylerB", 0.1, ms).table() == jm.fastest("TylerB", 0.1, ms)
+    ///     True
     fn table(&self, py: Python<'_>) -> PyResult<Trajectory> {
         let inner = py
             .detach(|| self.inner.table())
-            .map_err(|e| jm_err(py, e, self.generator.entry()))?;
+            .map_err(|e| jm_err(py, e, self.request.generator.entry()))?;
         Ok(Trajectory {
             inner,
-            generator: self.generator.clone(),
+            request: self.request.clone(),
         })
+    }
+
+    fn __richcmp__(
+        &self,
+        py: Python<'_>,
+        other: &Bound<'_, PyAny>,
+        op: CompareOp,
+    ) -> PyResult<Py<PyAny>> {
+        compare::<Plan>(py, other, op, |o| {
+            self.request.same(&o.request) && self.inner == o.inner
+        })
+    }
+
+    fn __hash__(&self) -> u64 {
+        hash_of(|h| self.request.hash_into(h))
+    }
+
+    /// Pickles as its request and a fingerprint of its motion
+    /// (`jm._native._plan`).
+    fn __reduce__<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyTuple>> {
+        let remake = py.import("jm._native")?.getattr("_plan")?;
+        let args = self.request.args(py, self.fingerprint())?;
+        PyTuple::new(py, [remake, args.into_any()])
+    }
+
+    /// An immutable value is its own copy; a deep copy is another object
+    /// holding the same plan.
+    fn __copy__(slf: Bound<'_, Self>) -> Bound<'_, Self> {
+        slf
+    }
+    fn __deepcopy__(&self, _memo: &Bound<'_, PyAny>) -> Plan {
+        self.clone()
     }
 
     fn __repr__(&self) -> String {
         format!(
             "Plan(profile='{}', dt={}, duration={}, n_axes={})",
-            self.profile.name(),
-            self.dt,
+            self.request.profile.name(),
+            self.request.dt,
             self.inner.duration(),
             self.inner.n_axes()
         )
     }
 }
 
-/// The plan of `moves` (as for `fastest`): the fastest, or of total time
-/// `duration` (as for `with_duration`), evaluated exactly without a table.
+/// Remakes a pickled plan (Plan.__reduce__): its request planned again,
+/// whose motion must have the pickled fingerprint, else ValueError.
 #[pyfunction]
-#[pyo3(signature = (profile, dt, moves, tf=0.0, duration=None))]
+#[pyo3(name = "_plan")]
+#[allow(clippy::too_many_arguments)]
+fn remake_plan(
+    py: Python<'_>,
+    profile: &str,
+    dt: f64,
+    moves: &Bound<'_, PyAny>,
+    tf: f64,
+    rule: &str,
+    duration: Option<f64>,
+    fingerprint: u64,
+) -> PyResult<Plan> {
+    let timing = Request::timing_of(duration);
+    let p = Plan::made(py, Request::of_call(profile, dt, moves, tf, rule, timing)?)?;
+    if p.fingerprint() != fingerprint {
+        return Err(PyValueError::new_err(format!(
+            "the pickled plan is not the one this jm ({}) plans for its request: it was \
+             pickled by a jm that computes differently; plan it again with jm.plan",
+            env!("CARGO_PKG_VERSION")
+        )));
+    }
+    Ok(p)
+}
+
+/// The plan of moves (as for fastest): the fastest (by rule, as for
+/// fastest), or the one of total time duration (as for with_duration),
+/// evaluated exactly without a table: planning costs the same whatever
+/// duration / dt. Raises the JmErrors of fastest and with_duration.
+///
+///     >>> ms = [jm.Move(0.0, 1.0, v_max=0.67, a_max=0.2)]
+///     >>> jm.plan("TylerB", 0.1, ms).duration, jm.plan("TylerB", 0.1, ms, duration=8.0).duration
+///     (6.4, 8.0)
+#[pyfunction]
+#[pyo3(signature = (profile, dt, moves, tf=0.0, duration=None, rule="memo"))]
 fn plan(
     py: Python<'_>,
     profile: &str,
@@ -814,20 +1542,10 @@ fn plan(
     moves: &Bound<'_, PyAny>,
     tf: f64,
     duration: Option<f64>,
+    rule: &str,
 ) -> PyResult<Plan> {
-    let g = generator(profile, dt, moves, tf)?;
-    let inner = py
-        .detach(|| match duration {
-            None => g.plan(),
-            Some(t) => g.plan_with_duration(t),
-        })
-        .map_err(|e| jm_err(py, e, g.entry()))?;
-    Ok(Plan {
-        inner,
-        generator: g,
-        profile: self::profile(profile)?,
-        dt,
-    })
+    let timing = Request::timing_of(duration);
+    Plan::made(py, Request::of_call(profile, dt, moves, tf, rule, timing)?)
 }
 
 /// The most values an `Online` argument is read for: one past the most
@@ -934,6 +1652,13 @@ fn small_col<'py>(py: Python<'py>, xs: &[f64]) -> PyResult<Col<'py>> {
 /// returns the commanded state one `dt` later on the fastest plan to the
 /// target, re-planning only when the state or the target leaves the
 /// current plan.
+///
+///     >>> online = jm.Online("TylerB", 0.01, v_max=[0.67], a_max=[0.2])
+///     >>> p, v, a = online.update(0.0, 0.0, 0.0, [1.0])
+///     >>> for k in range(700):
+///     ...     p, v, a = online.update(p, v, a, [1.0])
+///     >>> p.tolist(), v.tolist(), online.replans
+///     ([1.0], [0.0], 1)
 #[pyclass(module = "jm")]
 struct Online {
     inner: jm::plan::Online,
@@ -1185,9 +1910,25 @@ struct Part {
     tolerance: f64,
 }
 
-/// An input shaper: impulse times from 0 and amplitudes summing to 1,
-/// designed for one mode (`jm.shaper`) or the convolution of several
-/// (`s1 * s2`).
+/// An input shaper: impulses at times from 0 with amplitudes summing to 1,
+/// designed for one mode (jm.shaper) or the convolution of several (s1 *
+/// s2: it cancels each of their modes; at most MAX_MODES in all). For a
+/// convolved shaper name, design_period, zeta and vtol are tuples, one
+/// entry per mode in the order they were convolved.
+///
+/// A Shaper is an immutable value: two are equal (==) when made for the
+/// same designs, modes and tolerances in the same order (s1 * s2 and
+/// s2 * s1 differ: their names' order does), equal shapers hash alike,
+/// its repr is the call that makes it again, and it pickles and copies.
+///
+///     >>> zv = jm.shaper("zv", period=1.0)
+///     >>> zv, zv.times.tolist(), zv.amplitudes.tolist()
+///     (jm.shaper("zv", period=1.0, zeta=0.0), [0.0, 0.5], [0.5, 0.5])
+///     >>> two = zv * jm.shaper("ei", period=0.4, vtol=0.1)
+///     >>> two
+///     jm.shaper("zv", period=1.0, zeta=0.0) * jm.shaper("ei", period=0.4, zeta=0.0, vtol=0.1)
+///     >>> eval(repr(two)) == two, two.name
+///     (True, ('zv', 'ei'))
 #[pyclass(module = "jm", frozen)]
 #[derive(Clone)]
 struct Shaper {
@@ -1254,6 +1995,47 @@ impl Shaper {
             ));
         }
         Shaper::product(&list)
+    }
+
+    /// The same designs, modes and tolerances, in the same order.
+    fn same(&self, other: &Shaper) -> bool {
+        self.parts.len() == other.parts.len()
+            && self.parts.iter().zip(&other.parts).all(|(a, b)| {
+                a.design == b.design
+                    && a.mode.period == b.mode.period
+                    && a.mode.zeta == b.mode.zeta
+                    && a.tolerance == b.tolerance
+            })
+    }
+
+    fn hash_into<H: Hasher>(&self, h: &mut H) {
+        for p in &self.parts {
+            p.design.name().hash(h);
+            for x in [p.mode.period, p.mode.zeta, p.tolerance] {
+                hash_num(x, h);
+            }
+            if let Some(v) = design_vtol(p.design) {
+                hash_num(v, h);
+            }
+        }
+    }
+
+    /// The call `jm.shaper(...)` of one part: `vtol=` where it is the
+    /// EI family's design value or not the default band tolerance.
+    fn part_call(p: &Part) -> String {
+        let v = match design_vtol(p.design) {
+            Some(v) => format!(", vtol={}", num(v)),
+            None if p.tolerance != jm::shaper::DEFAULT_VTOL => {
+                format!(", vtol={}", num(p.tolerance))
+            }
+            None => String::new(),
+        };
+        format!(
+            "jm.shaper({:?}, period={}, zeta={}{v})",
+            p.design.name(),
+            num(p.mode.period),
+            num(p.mode.zeta)
+        )
     }
 
     /// The single mode of a shaper designed for one, else None.
@@ -1382,6 +2164,10 @@ impl Shaper {
     /// of the unshaped step's: undamped `period` (s) and damping ratio
     /// `zeta` (default the design's; a convolved shaper's modes must share
     /// it, else give it). ValueError for a period or zeta the designs refuse.
+    ///
+    ///     >>> zv = jm.shaper("zv", period=1.0)
+    ///     >>> zv.residual(1.0) < 1e-12, round(zv.residual(1.1), 4)
+    ///     (True, 0.1423)
     #[pyo3(signature = (period, zeta=None))]
     fn residual(&self, period: f64, zeta: Option<f64>) -> PyResult<f64> {
         let zeta = match zeta {
@@ -1398,6 +2184,10 @@ impl Shaper {
     /// `vtol` the shaper was made with), capped at 10; None where it
     /// exceeds it at the design mode itself. Relative to the design mode,
     /// or to `period` and `zeta` (a convolved shaper needs period=).
+    ///
+    ///     >>> low, high = jm.shaper("zv", period=1.0).band()
+    ///     >>> round(low, 4), round(high, 4)
+    ///     (0.9682, 1.0318)
     #[pyo3(signature = (vtol=None, period=None, zeta=None))]
     fn band(
         &self,
@@ -1417,28 +2207,34 @@ impl Shaper {
     }
 
     /// The vibration (as `residual`) at each ratio of actual to design
-    /// frequency in `ratios` (array-like), a float64 array. Relative to the
-    /// design mode, or to `period` and `zeta` (a convolved shaper needs
-    /// period=). A ratio whose period the designs refuse (not positive, not
-    /// finite) is a ValueError; Ctrl-C stops it (KeyboardInterrupt).
+    /// frequency in `ratios`, a float64 array of the ratios' shape: a
+    /// number (as [number]) or any array-like of numbers (a list, nested
+    /// ones, a numpy array of any shape). Relative to the design mode, or
+    /// to `period` and `zeta` (a convolved shaper needs period=). A ratio
+    /// whose period the designs refuse (not positive, not finite) is a
+    /// ValueError; Ctrl-C stops it (KeyboardInterrupt).
+    ///
+    ///     >>> s = jm.shaper("zv", period=1.0).sensitivity([[1.0, 1.1], [0.9, 2.0]])
+    ///     >>> s.shape, s.round(4).tolist()
+    ///     ((2, 2), [[0.0, 0.1564], [0.1564, 1.0]])
     #[pyo3(signature = (ratios, period=None, zeta=None))]
     fn sensitivity<'py>(
         &self,
         py: Python<'py>,
-        ratios: PyArrayLike1<'py, f64, AllowTypeChange>,
+        ratios: &Bound<'py, PyAny>,
         period: Option<f64>,
         zeta: Option<f64>,
-    ) -> PyResult<Col<'py>> {
+    ) -> PyResult<Cube<'py>> {
         let mode = self.relative_to(period, zeta)?;
-        let rs = ratios.as_array();
-        let n = rs.len();
-        let out: Col<'py> = new_array(py, &[n])?;
+        let given = Values::of(ratios, "ratios")?;
+        let n = given.len();
+        let out: Cube<'py> = new_array(py, &given.shape)?;
         {
             let mut w = out.try_readwrite()?;
             let vs = w.as_slice_mut()?;
+            let mut rs = given.numbers();
             let walk = by_chunks(py, n, |r| {
-                for j in r {
-                    let ratio = rs[j];
+                for (j, ratio) in r.zip(rs.by_ref()) {
                     if !(ratio > 0. && ratio.is_finite()) {
                         return Err((
                             ratio,
@@ -1461,23 +2257,59 @@ impl Shaper {
 
     /// The convolution of two shapers: one that cancels the modes of both
     /// (at most 4 modes in all, else ValueError).
+    ///
+    ///     >>> s = jm.shaper("zv", period=1.0) * jm.shaper("zv", period=0.5)
+    ///     >>> s.name, s.times.tolist()
+    ///     (('zv', 'zv'), [0.0, 0.25, 0.5, 0.75])
     fn __mul__(&self, other: PyRef<'_, Shaper>) -> PyResult<Shaper> {
         Shaper::product([self, &*other])
+    }
+
+    fn __richcmp__(
+        &self,
+        py: Python<'_>,
+        other: &Bound<'_, PyAny>,
+        op: CompareOp,
+    ) -> PyResult<Py<PyAny>> {
+        compare::<Shaper>(py, other, op, |o| self.same(o))
+    }
+
+    fn __hash__(&self) -> u64 {
+        hash_of(|h| self.hash_into(h))
+    }
+
+    /// Pickles as the calls that make it: `jm.shaper(...)` for one mode,
+    /// `jm._native._shaper_product(parts)` for a convolution.
+    fn __reduce__<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyTuple>> {
+        let native = py.import("jm._native")?;
+        if let Some(p) = self.single() {
+            let args = (
+                p.design.name(),
+                p.mode.period,
+                None::<f64>,
+                p.mode.zeta,
+                p.tolerance,
+            )
+                .into_pyobject(py)?;
+            return PyTuple::new(py, [native.getattr("shaper")?, args.into_any()]);
+        }
+        let parts = PyTuple::new(py, self.parts()?)?;
+        let args = PyTuple::new(py, [parts])?;
+        PyTuple::new(py, [native.getattr("_shaper_product")?, args.into_any()])
+    }
+
+    /// An immutable value is its own copy.
+    fn __copy__(slf: Bound<'_, Self>) -> Bound<'_, Self> {
+        slf
+    }
+    fn __deepcopy__<'py>(slf: Bound<'py, Self>, _memo: &Bound<'py, PyAny>) -> Bound<'py, Self> {
+        slf
     }
 
     fn __repr__(&self) -> String {
         self.parts
             .iter()
-            .map(|p| {
-                let v =
-                    design_vtol(p.design).map_or(String::new(), |v| format!(", vtol={}", num(v)));
-                format!(
-                    "jm.shaper({:?}, period={}, zeta={}{v})",
-                    p.design.name(),
-                    num(p.mode.period),
-                    num(p.mode.zeta)
-                )
-            })
+            .map(Shaper::part_call)
             .collect::<Vec<_>>()
             .join(" * ")
     }
@@ -1492,6 +2324,10 @@ impl Shaper {
 ///
 /// The default `vtol`, 0.05, is the library's `DEFAULT_VTOL` (the command
 /// line's default; the tests compare them).
+///
+///     >>> zvd = jm.shaper("zvd", frequency=2.0)
+///     >>> zvd.name, zvd.design_period, zvd.times.tolist(), zvd.amplitudes.tolist()
+///     ('zvd', 0.5, [0.0, 0.25, 0.5], [0.25, 0.5, 0.25])
 #[pyfunction]
 #[pyo3(signature = (name, period=None, frequency=None, zeta=0.0, vtol=0.05))]
 fn shaper(
@@ -1504,9 +2340,21 @@ fn shaper(
     Shaper::designed(name, period_of(period, frequency)?, zeta, vtol)
 }
 
+/// The convolution of the single-mode shapers `parts`, in order: how a
+/// convolved shaper unpickles (Shaper.__reduce__).
+#[pyfunction]
+#[pyo3(name = "_shaper_product")]
+fn shaper_product(parts: Vec<PyRef<'_, Shaper>>) -> PyResult<Shaper> {
+    Shaper::product(parts.iter().map(|s| &**s))
+}
+
 /// Every design for one mode, in the order of `jm.SHAPERS` (`jm shapers`'
 /// table); None in the place of an EI design that does not exist at this
 /// damping. ValueError as `jm.shaper` for the mode or the tolerance.
+///
+///     >>> table = jm.shapers(period=1.0)
+///     >>> [s.name for s in table][:3] == list(jm.SHAPERS[:3]), table[0].duration
+///     (True, 0.5)
 #[pyfunction]
 #[pyo3(signature = (period=None, frequency=None, zeta=0.0, vtol=0.05))]
 fn shapers(
@@ -1548,7 +2396,14 @@ fn pair(arg: &str, obj: &Bound<'_, PyAny>) -> PyResult<(f64, f64)> {
 /// the largest vibration it leaves over the ranges (checked at 1001 periods
 /// and the dampings' ends and middle); None when no design covers them.
 /// ValueError for ranges that are not `0 < pmin < pmax`, `0 <= zmin <= zmax
-/// < 1`, or a `vtol` outside (0, 1).
+/// < 1`, or a `vtol` outside (0, 1). The ranges are any sequences of two
+/// numbers (tuples, lists, numpy arrays).
+///
+///     >>> s, worst = jm.robust((0.9, 1.1))
+///     >>> s.name, round(s.design_period, 4), worst <= 0.05 + 1e-13
+///     ('ei', 0.8803, True)
+///     >>> jm.robust([0.1, 1.0]) is None
+///     True
 #[pyfunction]
 #[pyo3(signature = (period_range, zeta_range=None, vtol=0.05))]
 fn robust(
@@ -1594,6 +2449,7 @@ fn add_shapers(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(shaper, m)?)?;
     m.add_function(wrap_pyfunction!(shapers, m)?)?;
     m.add_function(wrap_pyfunction!(robust, m)?)?;
+    m.add_function(wrap_pyfunction!(shaper_product, m)?)?;
     let names: Vec<&str> = Design::ALL.iter().map(|d| d.name()).collect();
     m.add("SHAPERS", PyTuple::new(m.py(), names)?)?;
     m.add("MAX_MODES", jm::shaper::MAX_MODES)?;
@@ -1602,7 +2458,17 @@ fn add_shapers(m: &Bound<'_, PyModule>) -> PyResult<()> {
 
 // ---- end of input shapers -----------------------------------------------
 
-/// The mode of a spring-mass plant: period and damping ratio.
+/// The mode of a spring-mass plant: period and damping ratio, from a
+/// period or a frequency and a damping ratio zeta or the memo's log
+/// decrement qd (default undamped). An immutable value: == compares
+/// period and zeta, equal plants hash alike, its repr is the call that
+/// makes it again, and it pickles and copies.
+///
+///     >>> p = jm.sim.Plant(frequency=2.0, qd=0.05)
+///     >>> p.period, round(p.zeta, 6)
+///     (0.5, 0.007958)
+///     >>> eval(repr(p)) == p
+///     True
 #[pyclass(module = "jm.sim", frozen)]
 #[derive(Clone, Copy)]
 struct Plant {
@@ -1648,11 +2514,43 @@ impl Plant {
     fn zeta(&self) -> f64 {
         self.inner.zeta()
     }
+    fn __richcmp__(
+        &self,
+        py: Python<'_>,
+        other: &Bound<'_, PyAny>,
+        op: CompareOp,
+    ) -> PyResult<Py<PyAny>> {
+        compare::<Plant>(py, other, op, |o| {
+            (self.inner.period(), self.inner.zeta()) == (o.inner.period(), o.inner.zeta())
+        })
+    }
+
+    fn __hash__(&self) -> u64 {
+        hash_of(|h| {
+            hash_num(self.inner.period(), h);
+            hash_num(self.inner.zeta(), h);
+        })
+    }
+
+    /// Pickles as `jm.sim.Plant(period=..., zeta=...)`.
+    fn __reduce__<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyTuple>> {
+        let args = (self.inner.period(), None::<f64>, self.inner.zeta()).into_pyobject(py)?;
+        PyTuple::new(py, [py.get_type::<Plant>().into_any(), args.into_any()])
+    }
+
+    /// An immutable value is its own copy.
+    fn __copy__(slf: Bound<'_, Self>) -> Bound<'_, Self> {
+        slf
+    }
+    fn __deepcopy__<'py>(slf: Bound<'py, Self>, _memo: &Bound<'py, PyAny>) -> Bound<'py, Self> {
+        slf
+    }
+
     fn __repr__(&self) -> String {
         format!(
-            "Plant(period={}, zeta={})",
-            self.inner.period(),
-            self.inner.zeta()
+            "jm.sim.Plant(period={}, zeta={})",
+            lit(self.inner.period()),
+            lit(self.inner.zeta())
         )
     }
 }
@@ -1673,6 +2571,14 @@ fn response(t: &Trajectory, axis: usize, plant: &Plant) -> PyResult<jm::sim::Res
 /// shapers define it, the amplitude relative to the same move's without
 /// its shaper or Posicast (1 for a plain move), None where that move
 /// leaves no vibration.
+///
+///     >>> step = jm.Move(0.0, 1.0, v_max=0.67, a_max=0.2)
+///     >>> plant = jm.sim.Plant(period=1.0)
+///     >>> plain = jm.sim.residuals(jm.fastest("TylerA", 0.02, [step]), plant)
+///     >>> pc = jm.Move(0.0, 1.0, v_max=0.67, a_max=0.2, posicast=(1.0, 0.0))
+///     >>> shaped = jm.sim.residuals(jm.fastest("TylerA", 0.02, [pc]), plant)
+///     >>> plain["ringing"] > 5e-3, shaped["ringing"] < 1e-12, plain["vs_unshaped"]
+///     (True, True, 1.0)
 #[pyfunction]
 #[pyo3(signature = (trajectory, plant, axis=0, periods_after=5.0))]
 fn residuals<'py>(
@@ -1683,10 +2589,10 @@ fn residuals<'py>(
     periods_after: f64,
 ) -> PyResult<Bound<'py, PyDict>> {
     let _ = response(&trajectory, axis, &plant)?;
-    let unshaped = trajectory
-        .generator
+    let g = &trajectory.request.generator;
+    let unshaped = g
         .unshaped(axis, trajectory.inner.duration())
-        .map_err(|e| jm_err(py, e, trajectory.generator.entry()))?;
+        .map_err(|e| jm_err(py, e, g.entry()))?;
     let r = jm::sim::Residuals::of(&trajectory.inner, axis, plant.inner, periods_after)
         .and_then(|r| r.versus(&unshaped, 0, plant.inner))
         .map_err(|e| PyValueError::new_err(e.to_string()))?;
@@ -1707,29 +2613,37 @@ fn residuals<'py>(
 }
 
 /// The mass `x` and the command `y` of one axis at `times`, simulated
-/// exactly (from rest relative to the command before the start). A time
-/// that is not finite raises ValueError; arrays that cannot be allocated
-/// raise MemoryError; Ctrl-C stops it (KeyboardInterrupt).
+/// exactly (from rest relative to the command before the start), each a
+/// float64 array of the times' shape: a number (as [number]) or any
+/// array-like of numbers (a list, nested ones, a numpy array of any
+/// shape). A time that is not finite raises ValueError; arrays that cannot
+/// be allocated raise MemoryError; Ctrl-C stops it (KeyboardInterrupt).
+///
+///     >>> t = jm.fastest("TylerA", 0.02, [jm.Move(0.0, 1.0, v_max=0.67, a_max=0.2)])
+///     >>> x, y = jm.sim.respond(t, jm.sim.Plant(period=1.0), [0.0, 20.0])
+///     >>> x.shape, float(y[0]), float(y[1]), abs(float(x[1]) - 1.0) < 0.01
+///     ((2,), 0.0, 1.0, True)
 #[pyfunction]
 #[pyo3(signature = (trajectory, plant, times, axis=0))]
 fn respond<'py>(
     py: Python<'py>,
     trajectory: PyRef<'_, Trajectory>,
     plant: PyRef<'_, Plant>,
-    times: PyArrayLike1<'py, f64, AllowTypeChange>,
+    times: &Bound<'py, PyAny>,
     axis: usize,
-) -> PyResult<(Col<'py>, Col<'py>)> {
+) -> PyResult<(Cube<'py>, Cube<'py>)> {
     let r = response(&trajectory, axis, &plant)?;
-    let ts = times.as_array();
-    let n = ts.len();
-    let (x, y): (Col<'py>, Col<'py>) = (new_array(py, &[n])?, new_array(py, &[n])?);
+    let given = Values::of(times, "times")?;
+    let n = given.len();
+    let (x, y): (Cube<'py>, Cube<'py>) =
+        (new_array(py, &given.shape)?, new_array(py, &given.shape)?);
     {
         let (mut xw, mut yw) = (x.try_readwrite()?, y.try_readwrite()?);
         let (xs, ys) = (xw.as_slice_mut()?, yw.as_slice_mut()?);
         let first = trajectory.inner.t_first();
+        let mut ts = given.numbers();
         let walk = by_chunks(py, n, |rg| {
-            for j in rg {
-                let t = ts[j];
+            for (j, t) in rg.zip(ts.by_ref()) {
                 if !t.is_finite() {
                     return Err(());
                 }
@@ -1805,20 +2719,63 @@ fn hirdls_table(path: &str, cfg: &jm::hirdls::Config) -> PyResult<jm::hirdls::Sc
         .map_err(|e| PyValueError::new_err(format!("{path}: {e}")))
 }
 
-/// The pretest report as JSON text (jm scan check --json).
+/// A configuration that judges nothing, for a pretest without one: each
+/// axis's limits at the numeric domain's edge (`DOMAIN_MAX`) and no motor
+/// loss (no resistance, inertia or spring), the initial state a
+/// configuration's default (at rest at 0). The report's motion (peaks,
+/// extreme travel) does not depend on the limits or the motor model.
+fn judging_nothing() -> PyResult<jm::hirdls::CheckedConfig> {
+    let edge = jm::problem::DOMAIN_MAX;
+    let mut axis = jm::hirdls::AxisConfig::example();
+    (axis.min, axis.max, axis.rate_max, axis.accel_max) = (-edge, edge, edge, edge);
+    (axis.inertia, axis.resistance, axis.spring) = (0., 0., 0.);
+    (axis.neutral, axis.safe) = (0., 0.);
+    jm::hirdls::Config {
+        initial: jm::hirdls::MirrorState::default(),
+        az: axis,
+        el: axis,
+    }
+    .check()
+    .map_err(|e| PyValueError::new_err(e.to_string()))
+}
+
+/// The pretest report as JSON text: with a configuration, `jm scan check
+/// --json`'s; without one (`config_path` None), its motion alone, the
+/// report without what needs the configuration (the violations, each
+/// axis's avg_power), from a table starting at rest at 0.
 #[pyfunction]
 #[pyo3(signature = (csv_path, config_path, profile="const"))]
 fn hirdls_pretest_json<'py>(
     py: Python<'py>,
     csv_path: &str,
-    config_path: &str,
+    config_path: Option<&str>,
     profile: &str,
 ) -> PyResult<Bound<'py, PyString>> {
-    let cfg = hirdls_config(config_path)?;
+    let cfg = match config_path {
+        Some(path) => hirdls_config(path)?,
+        None => judging_nothing()?,
+    };
     let t = hirdls_table(csv_path, &cfg)?;
-    let r = jm::hirdls::Report::new(&t, &cfg, hirdls_profile(profile)?)
-        .map_err(|e| PyValueError::new_err(e.to_string()))?;
-    let j = r.json().map_err(PyValueError::new_err)?;
+    let r = jm::hirdls::Report::new(&t, &cfg, hirdls_profile(profile)?).map_err(|e| {
+        match config_path {
+            Some(_) => PyValueError::new_err(e.to_string()),
+            // Without a configuration only the table's numbers can be at fault.
+            None => PyValueError::new_err(format!("{csv_path}: {}", e.reason)),
+        }
+    })?;
+    let mut j = r.json().map_err(PyValueError::new_err)?;
+    if config_path.is_none() {
+        if let Some(report) = j.as_object_mut() {
+            report.shift_remove("violations");
+            if let Some(axes) = report.get_mut("axes").and_then(|a| a.as_object_mut()) {
+                for (_, axis) in axes.iter_mut() {
+                    if let Some(axis) = axis.as_object_mut() {
+                        axis.shift_remove("avg_power");
+                    }
+                }
+            }
+        }
+    }
     json_text(py, &j)
 }
 
@@ -1932,7 +2889,14 @@ fn hirdls_sample<'py>(
 
 // The modes of a measurement and the recommended shaper (jm::identify).
 
-/// One identified mode (`jm.identify(...).modes`).
+/// One identified mode (`jm.identify(...).modes`): frequency, period,
+/// zeta, their uncertainties and the method reported.
+///
+///     >>> t = np.arange(0.0, 30.0, 0.01)
+///     >>> decay = np.exp(-0.02 * 2 * np.pi * t) * np.cos(2 * np.pi * t * np.sqrt(1 - 0.02**2))
+///     >>> mode = jm.identify(t, decay).modes[0]
+///     >>> round(mode.period, 3), round(mode.frequency, 3), round(mode.zeta, 3), mode.method
+///     (1.0, 1.0, 0.02, 'time_domain')
 #[pyclass(module = "jm", frozen, get_all, name = "IdentifiedMode")]
 #[derive(Clone)]
 struct PyIdentifiedMode {
@@ -1955,7 +2919,15 @@ impl PyIdentifiedMode {
     }
 }
 
-/// A candidate shaper (`.recommended`, `.shapers`).
+/// A candidate shaper (`.recommended`, `.shapers`): its name, design
+/// periods and dampings, impulses, duration, the vibration it leaves at
+/// the modes, the worst over their uncertainty, and its gain.
+///
+///     >>> t = np.arange(0.0, 30.0, 0.01)
+///     >>> decay = np.exp(-0.02 * 2 * np.pi * t) * np.cos(2 * np.pi * t * np.sqrt(1 - 0.02**2))
+///     >>> best = jm.identify(t, decay).recommended
+///     >>> best.name, [round(p, 3) for p in best.design_period], len(best.times)
+///     ('zv', [1.0], 2)
 #[pyclass(module = "jm", frozen, get_all, name = "ShaperChoice")]
 #[derive(Clone)]
 struct PyShaperChoice {
@@ -1998,6 +2970,12 @@ impl From<jm::identify::Candidate> for PyShaperChoice {
 
 /// What `jm.identify` returns: `.modes`, `.recommended`, `.shapers` and
 /// the spectrum (`.frequency`, `.power`).
+///
+///     >>> t = np.arange(0.0, 30.0, 0.01)
+///     >>> decay = np.exp(-0.02 * 2 * np.pi * t) * np.cos(2 * np.pi * t * np.sqrt(1 - 0.02**2))
+///     >>> found = jm.identify(t, decay)
+///     >>> len(found.modes), found.recommended.name in [s.name for s in found.shapers]
+///     (1, True)
 #[pyclass(module = "jm", frozen, get_all, name = "Identification")]
 struct PyIdentification {
     modes: Vec<PyIdentifiedMode>,
@@ -2011,6 +2989,13 @@ struct PyIdentification {
 /// sample times; `signal`: one column (1-D) or several (2-D, a column
 /// each); `input`: the column (from 0) that is a sweep's input. Bad input
 /// raises ValueError with the library's message.
+///
+///     >>> t = np.arange(0.0, 30.0, 0.01)
+///     >>> decay = np.exp(-0.02 * 2 * np.pi * t) * np.cos(2 * np.pi * t * np.sqrt(1 - 0.02**2))
+///     >>> found = jm.identify(t, decay)
+///     >>> mode = found.modes[0]
+///     >>> round(mode.period, 3), round(mode.zeta, 3), found.recommended.name
+///     (1.0, 0.02, 'zv')
 #[pyfunction]
 #[pyo3(signature = (t, signal, input=None, max_modes=4, vtol=0.05))]
 fn identify<'py>(
@@ -2067,6 +3052,9 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("JmError", m.py().get_type::<JmError>())?;
     m.add("MAX_CONFIG_BYTES", jm::hirdls::MAX_CONFIG_BYTES)?;
     m.add("MAX_TABLE_BYTES", jm::hirdls::MAX_TABLE_BYTES)?;
+    let example = toml::to_string(&jm::hirdls::Config::example())
+        .map_err(|e| PyValueError::new_err(e.to_string()))?;
+    m.add("EXAMPLE_CONFIG", example)?;
     m.add_class::<Move>()?;
     m.add_class::<Trajectory>()?;
     add_shapers(m)?;
@@ -2075,6 +3063,15 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(with_duration, m)?)?;
     m.add_function(wrap_pyfunction!(fastest_time, m)?)?;
     m.add_function(wrap_pyfunction!(demo, m)?)?;
+    m.add_function(wrap_pyfunction!(remake_trajectory, m)?)?;
+    m.add_function(wrap_pyfunction!(remake_plan, m)?)?;
+    m.add_function(wrap_pyfunction!(out_of_domain, m)?)?;
+    m.add_function(wrap_pyfunction!(in_domain, m)?)?;
+    m.add("DOMAIN_MIN", jm::problem::DOMAIN_MIN)?;
+    m.add("DOMAIN_MAX", jm::problem::DOMAIN_MAX)?;
+    // The package's version (python/Cargo.toml's, which the tests hold
+    // equal to pyproject.toml's).
+    m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     m.add_class::<Plan>()?;
     m.add_class::<Online>()?;
     m.add_function(wrap_pyfunction!(plan, m)?)?;

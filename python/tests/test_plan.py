@@ -166,10 +166,18 @@ def test_plan_eval_shapes_and_values():
         got = plan.eval(one)
         assert got[0].shape == (1, 2)
         assert np.array_equal(got[0], plan.eval(float(one))[0])
-    for bad in ([[0.0, 1.0]], np.zeros((2, 2)), None):
-        with pytest.raises(TypeError, match="times must be a number or a 1-D sequence"):
+    # Times of any shape S give arrays of shape S + (n_axes,), each the
+    # same values as the times one by one.
+    for times in ([[0.0, 1.0]], np.zeros((2, 2)), np.linspace(0.0, 7.0, 24).reshape(2, 3, 4)):
+        out = plan.eval(times)
+        shape = np.shape(times)
+        assert all(x.shape == (*shape, 2) for x in out)
+        flat = plan.eval(np.ravel(times))
+        assert all(np.array_equal(x.reshape(-1, 2), y) for x, y in zip(out, flat))
+    for bad in (None, "1.5", b"1.5"):
+        with pytest.raises(TypeError, match="times must be a number or an array-like of numbers"):
             plan.eval(bad)
-    with pytest.raises(ValueError):
+    with pytest.raises(ValueError, match="^times: could not convert"):
         plan.eval(["x"])
 
 
