@@ -41,9 +41,9 @@ def test_the_pages_have_their_examples():
     """The pages have the blocks the tests below run (so that a block
     dropped by a bad edit, a fence misspelt, is noticed): the README's
     quick start and control loop, the package README's quick start, control
-    loop and shapers, the guide's four."""
+    loop and shapers, the guide's five."""
     counts = {p: sum(1 for q, _, _ in all_blocks() if q == p) for p in {q for q, _, _ in all_blocks()}}
-    assert counts == {"README.md": 2, "python/README.md": 3, "docs/python.md": 4}
+    assert counts == {"README.md": 2, "python/README.md": 3, "docs/python.md": 5}
 
 
 @pytest.mark.parametrize("page,index,block", all_blocks(), ids=lambda x: str(x)[:20])
@@ -57,15 +57,20 @@ def test_every_page_example_runs(page, index, block, capsys, tmp_path, monkeypat
 
 
 def mypy_or_skip():
+    """Skips when mypy is not installed, unless JM_REQUIRE_MYPY=1 (CI), which
+    makes its absence a failure."""
     if importlib.util.find_spec("mypy") is None:
-        pytest.skip("mypy is not installed: `pip install mypy` to check the stubs and the examples")
+        message = "mypy is not installed: `pip install mypy` to check the stubs and the examples"
+        if os.environ.get("JM_REQUIRE_MYPY") == "1":
+            pytest.fail(f"JM_REQUIRE_MYPY=1 but {message}")
+        pytest.skip(message)
 
 
 def run_mypy(*args, cwd):
-    """mypy --strict on args, with the installed jm's stubs first on the path.
-    Its cache is kept beside the tests' temporary files."""
-    package_dir = pathlib.Path(jm.__file__).resolve().parents[1]
-    env = dict(os.environ, MYPYPATH=str(package_dir))
+    """mypy --strict on args in cwd, run by this interpreter, so that it
+    finds the jm this suite imports (installed, or a development install's
+    path) and its stubs (py.typed)."""
+    env = {k: v for k, v in os.environ.items() if k != "MYPYPATH"}
     cmd = [sys.executable, "-m", "mypy", "--strict", "--no-error-summary", "--cache-dir", str(cwd / ".mypy_cache"), *args]
     return subprocess.run(cmd, cwd=cwd, env=env, capture_output=True, text=True)
 
@@ -85,9 +90,17 @@ def test_the_examples_pass_mypy_strict(tmp_path):
 
 
 def test_the_stubs_pass_mypy_strict(tmp_path):
-    """The stubs themselves (jm, jm.sim, jm.hirdls) pass `mypy --strict`."""
+    """The stubs themselves (jm, jm.sim, jm.hirdls), as the package ships
+    them, pass `mypy --strict` (checked as files of their own: mypy does
+    not report an installed package's errors)."""
     mypy_or_skip()
-    out = run_mypy("-p", "jm", cwd=tmp_path)
+    shipped = pathlib.Path(jm.__file__).resolve().parent
+    stubs = sorted(p.name for p in shipped.glob("*.pyi"))
+    assert stubs == ["__init__.pyi", "hirdls.pyi", "sim.pyi"] and (shipped / "py.typed").exists()
+    (tmp_path / "jm").mkdir()
+    for name in stubs:
+        (tmp_path / "jm" / name).write_text((shipped / name).read_text())
+    out = run_mypy(*(f"jm/{name}" for name in stubs), cwd=tmp_path)
     assert out.returncode == 0, out.stdout + out.stderr
 
 

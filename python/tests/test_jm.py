@@ -250,13 +250,16 @@ def test_the_readme_example_runs():
 
 def test_the_guide_examples_run(capsys):
     """docs/python.md's Python blocks, run as they are: the quick start; the
-    plan from a state, which starts at (0, 0.1, 0.15) and ends at rest on
-    1; the control loop, which plans twice and arrives on the jumped
-    target; and the shaped move whose comments say it takes 5.473 s and
-    leaves its mode still. Each prints what its comments say."""
-    quick, plan, loop, shaped = python_blocks(ROOT / "docs" / "python.md")
+    values (a Move made again from its repr, a trajectory of a (2, 3) array
+    of times, pickled and copied); the plan from a state, which starts at
+    (0, 0.1, 0.15) and ends at rest on 1; the control loop, which plans
+    twice and arrives on the jumped target; and the shaped move whose
+    comments say it takes 5.473 s and leaves its mode still. Each prints
+    what its comments say."""
+    quick, values, plan, loop, shaped = python_blocks(ROOT / "docs" / "python.md")
     check_quick_start(quick, "docs/python.md")
     expected = [
+        (values, ["True 1", "(2, 3, 1) True", "True True"]),
         (plan, ["[0.0, 1.0] [0.1, 0.0] [0.15, 0.0]", "True"]),
         (loop, ["2 [0.5, 0.5] [0.0, 0.0] [0.0, 0.0]"]),
         (shaped, ["5.473", "True"]),
