@@ -1299,8 +1299,8 @@ impl Plan {
     }
 }
 
-/// One number, or a 1-D float64 numpy array of them: an argument that
-/// takes either (`Plan.eval`'s times, `Online`'s values).
+/// One number, or a 1-D float64 numpy array of them: an argument of
+/// `Online.update` that takes either.
 enum Numbers<'py> {
     One(f64),
     Many(Bound<'py, PyArray1<f64>>),
@@ -2049,6 +2049,15 @@ impl Online {
     /// buffer or weak reference): a result counts one reference more than
     /// a new array (`ndarray.resize` in place needs `refcheck=False`), and
     /// a weak reference to one let go lives until the planner lets it go.
+    ///
+    /// >>> import jm
+    /// >>> online = jm.Online("TylerB", 0.001, v_max=[0.67], a_max=[0.2])
+    /// >>> p, v, a = online.update([0.0], [0.0], [0.0], [1.0])
+    /// >>> bool(0.0 < p[0] < v[0] < a[0] < 0.2), online.replans
+    /// (True, 1)
+    /// >>> p, v, a = online.update(p, v, a, [1.0])  # on the plan: followed
+    /// >>> online.replans
+    /// 1
     #[pyo3(signature = (p, v, a, pf, vf=None, af=None))]
     #[allow(clippy::too_many_arguments)]
     fn update<'py>(

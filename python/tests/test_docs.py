@@ -147,7 +147,7 @@ def public_api():
 
 #: Methods whose docstrings another change owns; each is shown by an
 #: example in its class's docstring instead (Online's: a control loop).
-EXAMPLE_ELSEWHERE = {"jm.Online.update": "jm.Online"}
+EXAMPLE_ELSEWHERE: dict = {}
 
 
 def test_every_public_function_has_an_example():
