@@ -23,15 +23,20 @@ from ._native import (
 __all__ = ["pretest", "sample", "safe", "EXAMPLE_CONFIG", "MAX_CONFIG_BYTES", "MAX_TABLE_BYTES"]
 
 
-def pretest(csv_path, config_path=None, profile="const"):
+def pretest(csv_path, config_path=None, profile="const", initial=None):
     r"""The pretest report of a scan table (CSV) under a configuration (TOML):
     a dict equal to `jm scan check TABLE --config CONFIG --json`.
     profile: "const", "sine-bell" or "versine".
 
     Without a configuration (config_path None) it reports the table's motion
     alone: the same dict without what needs one (the "violations" list and
-    each axis's "avg_power"), the table starting at rest at 0 (the initial
-    state of a configuration without [initial]).
+    each axis's "avg_power"). The table's first entry is a move from the
+    mirror's start, which the table does not hold: give it as initial,
+    (az, el) at rest or (az, el, az_rate, el_rate), or the table starts at
+    rest at 0 (the start of a configuration without [initial]), and a
+    table that begins elsewhere then reports the jump there as its first
+    move. With a configuration its [initial] is the start, and initial
+    must be None.
 
     >>> import pathlib, tempfile
     >>> csv = pathlib.Path(tempfile.mkdtemp()) / "step.csv"
@@ -41,9 +46,20 @@ def pretest(csv_path, config_path=None, profile="const"):
     (0.5, 16000.0, 1000.0)
     >>> "violations" in r, sorted(r["axes"]["el"])[:3]
     (False, ['max_angle', 'max_angle_time', 'min_angle'])
+    >>> jm.hirdls.pretest(csv, initial=(1000.0, 0.0))["axes"]["az"]["peak_accel"]
+    0.0
     """
     config = None if config_path is None else str(config_path)
-    return json.loads(hirdls_pretest_json(str(csv_path), config, profile))
+    start = None
+    if initial is not None:
+        start = tuple(float(x) for x in initial)
+        if len(start) == 2:
+            start = start + (0.0, 0.0)
+        if len(start) != 4:
+            raise ValueError(
+                f"initial: give (az, el) or (az, el, az_rate, el_rate), not {len(start)} numbers"
+            )
+    return json.loads(hirdls_pretest_json(str(csv_path), config, profile, start))
 
 
 def sample(csv_path, config_path, rate, profile="const"):

@@ -11,12 +11,18 @@ MAX_TABLE_BYTES: int
 #: The TOML text of the library's example configuration.
 EXAMPLE_CONFIG: str
 
-def pretest(csv_path: Path, config_path: Optional[Path] = None, profile: str = "const") -> Dict[str, Any]:
+def pretest(
+    csv_path: Path,
+    config_path: Optional[Path] = None,
+    profile: str = "const",
+    initial: Optional[Union[Sequence[float], npt.NDArray[Any]]] = None,
+) -> Dict[str, Any]:
     """The pretest report (jm scan check --json). Without a configuration,
     the table's motion alone: the report without "violations" and each
-    axis's "avg_power", the table starting at rest at 0. Raises ValueError
-    for bad files or values, among them a configuration over
-    MAX_CONFIG_BYTES."""
+    axis's "avg_power", from initial, (az, el) at rest or (az, el, az_rate,
+    el_rate), or at rest at 0 when it is None. With a configuration its
+    [initial] is the start and initial must be None. Raises ValueError for
+    bad files or values, among them a configuration over MAX_CONFIG_BYTES."""
 def sample(csv_path: Path, config_path: Path, rate: float, profile: str = "const") -> Dict[str, npt.NDArray[np.float64]]:
     """The motion every 1/rate (jm scan sample): a dict of numpy arrays.
     Raises ValueError as pretest does and for a rate giving more than 10^8

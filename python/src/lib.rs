@@ -3052,14 +3052,14 @@ fn hirdls_table(path: &str, cfg: &jm::hirdls::Config) -> PyResult<jm::hirdls::Sc
 /// loss (no resistance, inertia or spring), the initial state a
 /// configuration's default (at rest at 0). The report's motion (peaks,
 /// extreme travel) does not depend on the limits or the motor model.
-fn judging_nothing() -> PyResult<jm::hirdls::CheckedConfig> {
+fn judging_nothing(initial: jm::hirdls::MirrorState) -> PyResult<jm::hirdls::CheckedConfig> {
     let edge = jm::problem::DOMAIN_MAX;
     let mut axis = jm::hirdls::AxisConfig::example();
     (axis.min, axis.max, axis.rate_max, axis.accel_max) = (-edge, edge, edge, edge);
     (axis.inertia, axis.resistance, axis.spring) = (0., 0., 0.);
     (axis.neutral, axis.safe) = (0., 0.);
     jm::hirdls::Config {
-        initial: jm::hirdls::MirrorState::default(),
+        initial,
         az: axis,
         el: axis,
     }
@@ -3070,18 +3070,35 @@ fn judging_nothing() -> PyResult<jm::hirdls::CheckedConfig> {
 /// The pretest report as JSON text: with a configuration, `jm scan check
 /// --json`'s; without one (`config_path` None), its motion alone, the
 /// report without what needs the configuration (the violations, each
-/// axis's avg_power), from a table starting at rest at 0.
+/// axis's avg_power), from `initial` `(az, el, az_rate, el_rate)` (at
+/// rest at 0 when None); with one, `initial` must be None (its `[initial]`
+/// is the start).
 #[pyfunction]
-#[pyo3(signature = (csv_path, config_path, profile="const"))]
+#[pyo3(signature = (csv_path, config_path, profile="const", initial=None))]
 fn hirdls_pretest_json<'py>(
     py: Python<'py>,
     csv_path: &str,
     config_path: Option<&str>,
     profile: &str,
+    initial: Option<(f64, f64, f64, f64)>,
 ) -> PyResult<Bound<'py, PyString>> {
-    let cfg = match config_path {
-        Some(path) => hirdls_config(path)?,
-        None => judging_nothing()?,
+    let cfg = match (config_path, initial) {
+        (Some(path), None) => hirdls_config(path)?,
+        (Some(path), Some(_)) => {
+            return Err(PyValueError::new_err(format!(
+                "initial: {path} gives the start in its [initial]; give the start there or \
+                 pretest without the configuration"
+            )))
+        }
+        (None, s) => {
+            let (az, el, az_rate, el_rate) = s.unwrap_or_default();
+            judging_nothing(jm::hirdls::MirrorState {
+                az,
+                el,
+                az_rate,
+                el_rate,
+            })?
+        }
     };
     let t = hirdls_table(csv_path, &cfg)?;
     let r = jm::hirdls::Report::new(&t, &cfg, hirdls_profile(profile)?).map_err(|e| {

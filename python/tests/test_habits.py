@@ -411,6 +411,28 @@ def test_pretest_without_a_config_reports_the_motion(tmp_path):
         jm.hirdls.pretest("no/such.csv")
 
 
+def test_pretest_from_a_given_start_equals_the_configurations(tmp_path):
+    """initial= is the start a configuration's [initial] gives: the example
+    table, which starts at el = -20000 (examples/limits.toml), reports the
+    configuration's peaks from initial=(0, -20000), not the jump from 0
+    that the table at rest at 0 shows; both forms of initial agree, and a
+    start given beside a configuration, or of the wrong length, is refused."""
+    for profile in ("const", "versine"):
+        full = jm.hirdls.pretest(TABLE, CFG, profile=profile)
+        given = jm.hirdls.pretest(TABLE, initial=(0.0, -20000.0), profile=profile)
+        assert given == jm.hirdls.pretest(TABLE, initial=[0.0, -20000.0, 0.0, 0.0], profile=profile)
+        for axis in ("az", "el"):
+            want = {k: v for k, v in full["axes"][axis].items() if k != "avg_power"}
+            assert given["axes"][axis] == want
+    from_zero = jm.hirdls.pretest(TABLE)
+    el_given = jm.hirdls.pretest(TABLE, initial=(0.0, -20000.0))["axes"]["el"]["peak_accel"]
+    assert from_zero["axes"]["el"]["peak_accel"] > 10 * el_given
+    with pytest.raises(ValueError, match="initial: .* gives the start in its \\[initial\\]"):
+        jm.hirdls.pretest(TABLE, CFG, initial=(0.0, 0.0))
+    with pytest.raises(ValueError, match="initial: give \\(az, el\\) or"):
+        jm.hirdls.pretest(TABLE, initial=(1.0, 2.0, 3.0))
+
+
 def test_the_example_config_is_usable(tmp_path):
     cfg = tmp_path / "example.toml"
     cfg.write_text(jm.hirdls.EXAMPLE_CONFIG)
