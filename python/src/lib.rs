@@ -2993,6 +2993,13 @@ fn respond<'py>(
 /// it and the limit, read no further than one byte past it; memory that
 /// cannot be had is a MemoryError.
 fn read_limited(path: &str, limit: u64) -> PyResult<String> {
+    // A file's text passed where its path is meant: say so, not echo it.
+    if path.contains('\n') {
+        return Err(PyValueError::new_err(format!(
+            "expected a path to a file, got text of {} lines (write it to a file and pass the path)",
+            path.lines().count()
+        )));
+    }
     jm::hirdls::read_text(path, limit).map_err(|e| match e {
         jm::hirdls::ReadError::OutOfMemory { .. } => PyMemoryError::new_err(e.to_string()),
         _ => PyValueError::new_err(e.to_string()),

@@ -433,6 +433,18 @@ def test_pretest_from_a_given_start_equals_the_configurations(tmp_path):
         jm.hirdls.pretest(TABLE, initial=(1.0, 2.0, 3.0))
 
 
+def test_a_table_s_text_for_its_path_is_named_so():
+    """The table's text passed for its path is refused in one line, not
+    echoed back as a file name that does not exist."""
+    text = TABLE.read_text()
+    with pytest.raises(ValueError) as e:
+        jm.hirdls.pretest(text)
+    assert str(e.value) == (
+        f"expected a path to a file, got text of {len(text.splitlines())} lines "
+        "(write it to a file and pass the path)"
+    )
+
+
 def test_the_example_config_is_usable(tmp_path):
     cfg = tmp_path / "example.toml"
     cfg.write_text(jm.hirdls.EXAMPLE_CONFIG)
