@@ -508,11 +508,20 @@ fn frequency_is_the_period_of_its_reciprocal() {
             &["shapers", "--frequency", f, "--zeta", "0.1", "--json"],
             &["shapers", "--period", p, "--zeta", "0.1", "--json"],
         );
+        // jm simulate's JSON adds the frequency given; the rest is the
+        // period's, number for number.
         let sim = [&["simulate"][..], &STEP, &["--json", "--qd", "0.05"]].concat();
-        same(
-            &[&sim[..], &["--frequency", f]].concat(),
-            &[&sim[..], &["--period", p]].concat(),
-        );
+        let doc = |args: &[&str]| -> serde_json::Value {
+            let o = jm(args);
+            assert!(o.status.success(), "{args:?}");
+            serde_json::from_slice(&o.stdout).unwrap()
+        };
+        let mut by_f = doc(&[&sim[..], &["--frequency", f]].concat());
+        let by_p = doc(&[&sim[..], &["--period", p]].concat());
+        assert_eq!(by_f["frequency"].as_f64(), f.parse().ok());
+        assert!(by_p.get("frequency").is_none(), "{by_p}");
+        by_f.as_object_mut().unwrap().remove("frequency");
+        assert_eq!(by_f, by_p);
         let calc = [
             &["calc"][..],
             &STEP,
@@ -569,11 +578,11 @@ fn frequency_is_the_period_of_its_reciprocal() {
     for (args, needle) in [
         (
             vec!["shapers", "--frequency", "0"],
-            "--frequency 0: must be positive",
+            "--frequency 0: the frequency must be positive",
         ),
         (
             vec!["shapers", "--frequency", "-3"],
-            "--frequency -3: must be positive",
+            "--frequency -3: the frequency must be positive",
         ),
         (
             [
@@ -715,4 +724,429 @@ fn what_was_written_is_said_on_stderr_alike() {
         assert!(std::fs::metadata(&f).unwrap().len() > 1000, "{f}");
     }
     std::fs::remove_dir_all(&dir).unwrap();
+}
+
+/// The pages the completions offer for `jm man`, in bash and zsh, are
+/// exactly the pages `jm man` prints, each a word it takes (`scan-check`,
+/// not `check`, which names no page) and each the page `jm man --out`
+/// writes under that name.
+#[test]
+fn man_completions_are_the_pages_it_accepts() {
+    let dir = std::env::temp_dir().join(format!("jm-man-words-{}", std::process::id()));
+    let o = jm(&["man", "--out", dir.to_str().unwrap()]);
+    assert!(o.status.success());
+    let mut written: Vec<String> = std::fs::read_dir(&dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .filter(|n| n != "jm.1")
+        .map(|n| {
+            n.trim_start_matches("jm-")
+                .trim_end_matches(".1")
+                .to_string()
+        })
+        .collect();
+    written.sort();
+    let bash = out(&jm(&["completions", "bash"]));
+    let opts = bash
+        .split("        jm__subcmd__man)\n")
+        .nth(1)
+        .and_then(|c| c.lines().next())
+        .and_then(|l| l.trim().strip_prefix("opts=\""))
+        .and_then(|l| l.strip_suffix('"'))
+        .expect("bash's case for jm man");
+    let bash_words: Vec<&str> = opts.split(' ').filter(|w| !w.starts_with('-')).collect();
+    let zsh = out(&jm(&["completions", "zsh"]));
+    let line = zsh
+        .lines()
+        .find(|l| l.starts_with("'*::page -- "))
+        .expect("zsh's page argument");
+    let zsh_words: Vec<&str> = line
+        .rsplit_once(":(")
+        .and_then(|(_, w)| w.strip_suffix(")' \\"))
+        .expect("zsh's values")
+        .split(' ')
+        .collect();
+    assert_eq!(bash_words, zsh_words);
+    let mut offered: Vec<String> = bash_words.iter().map(|w| w.to_string()).collect();
+    offered.sort();
+    assert_eq!(offered, written, "the completions are the pages");
+    for w in &bash_words {
+        let o = jm(&["man", w]);
+        assert!(
+            o.status.success(),
+            "jm man {w}: {}",
+            String::from_utf8_lossy(&o.stderr)
+        );
+        let page = std::fs::read_to_string(dir.join(format!("jm-{w}.1"))).unwrap();
+        assert_eq!(out(&o), page, "jm man {w}");
+    }
+    assert!(!bash_words.contains(&"check"));
+    assert_eq!(jm(&["man", "check"]).status.code(), Some(2));
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+/// `jm plot --units` takes text, not a path: the completions offer no
+/// file names for it (before, bash's `compgen -f` and zsh's `_default`).
+#[test]
+fn units_complete_as_text_not_file_names() {
+    let bash = out(&jm(&["completions", "bash"]));
+    let case = bash
+        .split("                --units)\n")
+        .nth(1)
+        .expect("bash's case for --units");
+    let body: String = case
+        .lines()
+        .take_while(|l| !l.trim().ends_with(";;"))
+        .collect();
+    assert!(
+        !body.contains("compgen -f") && !body.contains("compgen -d"),
+        "{body}"
+    );
+    let zsh = out(&jm(&["completions", "zsh"]));
+    let line = zsh
+        .lines()
+        .find(|l| l.starts_with("'--units=["))
+        .expect("zsh's --units");
+    assert!(line.ends_with("]:U:' \\"), "{line}");
+}
+
+/// The two kinds of error docs/cli.md describes: a usage error that clap
+/// catches (an unknown option, a value that is not a number or not one of
+/// a set, a missing or conflicting option) is clap's message, `error: …`,
+/// with the usage line where the options' form is wrong, ending `For more
+/// information, try '--help'.`, status 2; every other error is one line,
+/// `jm: …`, status 2; and neither writes to standard output.
+#[test]
+fn usage_errors_are_clap_s_and_input_errors_one_line() {
+    let usage: [(&[&str], bool); 6] = [
+        (&["calc", "--frobnicate"], true),
+        (&["simulate", "--profile", "TylerA", "--period", "x"], false),
+        (&["calc", "--profile", "Foo"], false),
+        (&["shapers"], true),
+        (&["shapers", "--period", "1", "--frequency", "1"], true),
+        (&["man", "--out"], false),
+    ];
+    for (args, with_usage) in usage {
+        let o = jm(args);
+        let e = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{args:?}");
+        assert!(o.stdout.is_empty(), "{args:?}");
+        assert!(e.starts_with("error: "), "{args:?}: {e}");
+        assert!(
+            e.ends_with("\n\nFor more information, try '--help'.\n"),
+            "{args:?}: {e}"
+        );
+        assert_eq!(e.contains("\nUsage: jm "), with_usage, "{args:?}: {e}");
+    }
+    let input: [&[&str]; 4] = [
+        &["shapers", "--period", "0"],
+        &["man", "check"],
+        &["calc", "--job", "no-such-job.toml"],
+        &[
+            "simulate",
+            "--profile",
+            "TylerA",
+            "--dt",
+            "0.1",
+            "--p0",
+            "0",
+            "--pf",
+            "1",
+            "--v-max",
+            "0.67",
+            "--a-max",
+            "0.2",
+            "--frequency",
+            "-1",
+        ],
+    ];
+    for args in input {
+        let o = jm(args);
+        let e = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{args:?}");
+        assert!(o.stdout.is_empty(), "{args:?}");
+        assert!(
+            e.starts_with("jm: ") && e.lines().count() == 1,
+            "{args:?}: {e}"
+        );
+    }
+    let doc = std::fs::read_to_string("docs/cli.md").unwrap();
+    let conventions = doc
+        .split("## Conventions")
+        .nth(1)
+        .and_then(|c| c.split("\n## ").next())
+        .unwrap()
+        .split_whitespace()
+        .collect::<Vec<_>>()
+        .join(" ");
+    assert!(
+        conventions.contains("starting `error:`")
+            && conventions.contains("`For more information, try '--help'.`")
+            && !conventions.contains("usage or input error, with one line on stderr"),
+        "docs/cli.md's Conventions describe clap's usage errors"
+    );
+}
+
+/// `--posicast-frequency F` is `--posicast-period 1/F` for `jm calc`,
+/// `jm simulate`, `jm plot` and `jm online`, byte for byte (0: none for
+/// that axis, as a period of 0), and a job file's `frequency` and
+/// `shaper_frequency` are its `period` and `shaper_period`; the two forms
+/// together are refused, naming both.
+#[test]
+fn posicast_and_job_file_frequencies_are_their_periods() {
+    let same = |a: &[&str], b: &[&str]| {
+        let (x, y) = (jm(a), jm(b));
+        assert!(
+            x.status.success(),
+            "{a:?}: {}",
+            String::from_utf8_lossy(&x.stderr)
+        );
+        assert_eq!(out(&x), out(&y), "{a:?} vs {b:?}");
+        assert_eq!(x.stderr, y.stderr, "{a:?} vs {b:?}");
+    };
+    let two = [
+        "--profile",
+        "TylerB",
+        "--dt",
+        "0.02",
+        "--p0",
+        "0,0",
+        "--pf",
+        "1,-0.5",
+        "--v-max",
+        "0.67,0.67",
+        "--a-max",
+        "0.2,0.2",
+        "--posicast-zeta",
+        "0.05,0",
+    ];
+    for (f, p) in [("4", "0.25"), ("0.5,0", "2,0"), ("2,0.8", "0.5,1.25")] {
+        let by_f = ["--posicast-frequency", f];
+        let by_p = ["--posicast-period", p];
+        for fmt in ["table", "csv", "json"] {
+            let calc = [&["calc"][..], &two, &["--format", fmt]].concat();
+            if f == "4" {
+                // One value for two axes: refused alike.
+                let (x, y) = (
+                    jm(&[&calc[..], &by_f].concat()),
+                    jm(&[&calc[..], &by_p].concat()),
+                );
+                assert_eq!(x.status.code(), Some(2));
+                assert!(String::from_utf8_lossy(&x.stderr)
+                    .contains("--posicast-frequency has 1 values"));
+                assert!(
+                    String::from_utf8_lossy(&y.stderr).contains("--posicast-period has 1 values")
+                );
+                continue;
+            }
+            same(&[&calc[..], &by_f].concat(), &[&calc[..], &by_p].concat());
+        }
+        if f == "4" {
+            continue;
+        }
+        let sim = [&["simulate"][..], &two, &["--period", "1", "--json"]].concat();
+        same(&[&sim[..], &by_f].concat(), &[&sim[..], &by_p].concat());
+        let dir = std::env::temp_dir();
+        let stem = |n: &str| {
+            dir.join(format!("jm-posicast-f-{}-{n}", std::process::id()))
+                .to_str()
+                .unwrap()
+                .to_string()
+        };
+        let (sf, sp) = (stem("f"), stem("p"));
+        let plot = [&["plot"][..], &two, &["--period", "1"]].concat();
+        assert!(jm(&[&plot[..], &by_f, &["--out", &sf]].concat())
+            .status
+            .success());
+        assert!(jm(&[&plot[..], &by_p, &["--out", &sp]].concat())
+            .status
+            .success());
+        for ext in ["svg", "png"] {
+            let (a, b) = (format!("{sf}.{ext}"), format!("{sp}.{ext}"));
+            assert_eq!(
+                std::fs::read(&a).unwrap(),
+                std::fs::read(&b).unwrap(),
+                "{ext}"
+            );
+            std::fs::remove_file(a).unwrap();
+            std::fs::remove_file(b).unwrap();
+        }
+    }
+    let online = [
+        "online",
+        "examples/retarget.csv",
+        "--profile",
+        "TylerB",
+        "--dt",
+        "0.05",
+        "--v-max",
+        "0.67",
+        "--a-max",
+        "0.2",
+        "--posicast-zeta",
+        "0.05",
+    ];
+    same(
+        &[&online[..], &["--posicast-frequency", "4"]].concat(),
+        &[&online[..], &["--posicast-period", "0.25"]].concat(),
+    );
+    same(
+        &[&online[..], &["--posicast-frequency", "4", "--json"]].concat(),
+        &[&online[..], &["--posicast-period", "0.25", "--json"]].concat(),
+    );
+    // A frequency that is no mode's, and both forms.
+    let step = [&["calc"][..], &STEP].concat();
+    for (extra, needle) in [
+        (
+            &["--posicast-frequency", "-4"][..],
+            "jm: --posicast-frequency -4: `-4` must be 0 (none) or positive, from 1e-100 to 1e100",
+        ),
+        (
+            &["--posicast-frequency", "1e200"],
+            "jm: --posicast-frequency 1e200: `1e200` must be 0 (none) or positive",
+        ),
+        (
+            &["--posicast-frequency", "4", "--posicast-period", "0.25"],
+            "error: the argument '--posicast-frequency <POSICAST_FREQUENCY>' cannot be used with '--posicast-period <POSICAST_PERIOD>'",
+        ),
+        (
+            &["--posicast-frequency", "4", "--shaper", "zv"],
+            "cannot be used with",
+        ),
+    ] {
+        let o = jm(&[&step[..], extra].concat());
+        assert_eq!(o.status.code(), Some(2), "{extra:?}");
+        let e = String::from_utf8_lossy(&o.stderr);
+        assert!(e.starts_with(needle) || e.contains(needle), "{extra:?}: {e}");
+    }
+    // The job file: frequency for period, shaper_frequency for
+    // shaper_period, output for output.
+    let dir = std::env::temp_dir().join(format!("jm-job-freq-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let job = |name: &str, axis: &str| {
+        let path = dir.join(name);
+        std::fs::write(
+            &path,
+            format!(
+                "profile = \"TylerA\"\ndt = 0.01\n[[axis]]\np0 = 0\npf = 1\nv_max = 0.67\na_max = 0.2\n{axis}\n"
+            ),
+        )
+        .unwrap();
+        path.to_str().unwrap().to_string()
+    };
+    for (by_f, by_p) in [
+        ("frequency = 4.0\nzeta = 0.05", "period = 0.25\nzeta = 0.05"),
+        ("frequency = 0.0", "period = 0.0"),
+        (
+            "shaper = \"zv+zvd\"\nshaper_frequency = [2.0, 4.0]",
+            "shaper = \"zv+zvd\"\nshaper_period = [0.5, 0.25]",
+        ),
+        (
+            "shaper = \"zvd\"\nshaper_frequency = 0.5",
+            "shaper = \"zvd\"\nshaper_period = 2.0",
+        ),
+    ] {
+        let (f, p) = (job("f.toml", by_f), job("p.toml", by_p));
+        for fmt in ["table", "json"] {
+            let (x, y) = (
+                jm(&["calc", "--job", &f, "--format", fmt]),
+                jm(&["calc", "--job", &p, "--format", fmt]),
+            );
+            assert!(
+                x.status.success(),
+                "{by_f}: {}",
+                String::from_utf8_lossy(&x.stderr)
+            );
+            assert_eq!(out(&x), out(&y), "{by_f} vs {by_p}");
+        }
+        let (x, y) = (
+            jm(&["simulate", "--job", &f, "--period", "1"]),
+            jm(&["simulate", "--job", &p, "--period", "1"]),
+        );
+        assert!(x.status.success());
+        assert_eq!(out(&x), out(&y), "{by_f} vs {by_p}");
+    }
+    for (axis, needle) in [
+        (
+            "period = 0.25\nfrequency = 4.0",
+            "axis 0: give period or frequency (the Posicast mode's), not both",
+        ),
+        (
+            "shaper = \"zv\"\nshaper_period = 0.25\nshaper_frequency = 4.0",
+            "axis 0: give shaper_period or shaper_frequency (the shaped modes'), not both",
+        ),
+        (
+            "frequency = -4.0",
+            "axis 0: frequency -4: must be 0 (none) or positive, from 1e-100 to 1e100",
+        ),
+        (
+            "shaper = \"zv\"\nshaper_frequency = 0.0",
+            "axis 0: shaper_frequency 0: must be positive, from 1e-100 to 1e100",
+        ),
+        (
+            "shaper = \"zv\"\nshaper_frequency = 4.0\nfrequency = 4.0",
+            "axis 0: give frequency (Posicast) or shaper, not both",
+        ),
+    ] {
+        let path = job("bad.toml", axis);
+        let o = jm(&["calc", "--job", &path]);
+        let e = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{axis}: {e}");
+        assert_eq!(e, format!("jm: {path}: {needle}\n"), "{axis}");
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+/// A mode given by its frequency is shown by it too: `jm simulate`'s text
+/// and JSON and `jm plot`'s title give the frequency with the period, as
+/// `jm shapers --plot`'s title does; given by its period, as before.
+#[test]
+fn a_frequency_given_is_shown() {
+    let sim = [&["simulate"][..], &STEP, &["--zeta", "0.1"]].concat();
+    let text = out(&jm(&[&sim[..], &["--frequency", "42"]].concat()));
+    assert!(
+        text.starts_with("T = 4.5 (frequency 42, period 0.0238095, zeta 0.1)\n"),
+        "{text}"
+    );
+    let text = out(&jm(&[&sim[..], &["--period", "0.5"]].concat()));
+    assert!(
+        text.starts_with("T = 4.5 (period 0.5, zeta 0.1)\n"),
+        "{text}"
+    );
+    let j: serde_json::Value =
+        serde_json::from_slice(&jm(&[&sim[..], &["--frequency", "42", "--json"]].concat()).stdout)
+            .unwrap();
+    assert_eq!(j["frequency"].as_f64(), Some(42.));
+    assert_eq!(j["period"].as_f64(), Some(1. / 42.));
+    let s = std::env::temp_dir()
+        .join(format!("jm-title-{}", std::process::id()))
+        .to_str()
+        .unwrap()
+        .to_string();
+    let title = |mode: &[&str]| {
+        let o = jm(&[&["plot"][..], &STEP, mode, &["--zeta", "0.1", "--out", &s]].concat());
+        assert!(o.status.success());
+        let svg = std::fs::read_to_string(format!("{s}.svg")).unwrap();
+        let t = svg
+            .lines()
+            .find(|l| l.starts_with("<text ") && l.contains("font-size=\"16\""))
+            .unwrap()
+            .to_string();
+        t
+    };
+    assert!(
+        title(&["--frequency", "42"]).contains(
+            ">TylerA: T = 4.5 s, dt = 0.1 s; mode f = 42 Hz (P = 0.0238095 s), zeta = 0.1</text>"
+        ),
+        "{}",
+        title(&["--frequency", "42"])
+    );
+    assert!(
+        title(&["--period", "0.5"]).contains("; mode P = 0.5 s, zeta = 0.1</text>"),
+        "{}",
+        title(&["--period", "0.5"])
+    );
+    for ext in ["svg", "png"] {
+        std::fs::remove_file(format!("{s}.{ext}")).unwrap();
+    }
 }

@@ -50,21 +50,29 @@ fn simulate(extra: &[&str]) -> Output {
     jm(&args)
 }
 
-/// `jm simulate` of the unit move on modes from 1e6 s to 1e300 s: the
-/// mass barely moves, so the ringing, the peak during and the peak after
-/// are the whole move, 1, within `(w T)²` (the mass's own motion, at most
-/// 8e-10 at 1e6 s) and the rounding of the lag over the move's 225
-/// pieces (4 ulps each: 2e-13). Before, the particular solution
-/// `P - a/w²` cancelled: 2043 at 1e20 s, 5.3e83 at 1e100 s, `-nan` with
-/// exit 0 at 1e200 s.
+/// `jm simulate` of the unit move on modes from 1e6 s to 1e100 s (the
+/// numeric domain's end): the mass barely moves, so the ringing, the peak
+/// during and the peak after are the whole move, 1, within `(w T)²` (the
+/// mass's own motion, at most 8e-10 at 1e6 s) and the rounding of the lag
+/// over the move's 225 pieces (4 ulps each: 2e-13). Before, the
+/// particular solution `P - a/w²` cancelled: 2043 at 1e20 s, 5.3e83 at
+/// 1e100 s. Past the domain's end (`-nan` with exit 0 at 1e200 s once) a
+/// period is refused, as `jm shapers` refuses it.
 #[test]
 fn soft_modes_ring_by_the_whole_move() {
+    for p in ["1e200", "1e300"] {
+        let o = simulate(&["--period", p]);
+        refused(
+            &o,
+            2,
+            &format!("--period {p}: the period must be positive, from 1e-100 to 1e100"),
+        );
+    }
     for (p, zeta) in [
         ("1e6", "0"),
         ("1e20", "0"),
+        ("1e50", "0.5"),
         ("1e100", "0.1"),
-        ("1e200", "0"),
-        ("1e300", "0.5"),
     ] {
         let o = simulate(&["--period", p, "--zeta", zeta]);
         assert!(o.status.success(), "{p}: {}", stderr(&o));
@@ -79,34 +87,44 @@ fn soft_modes_ring_by_the_whole_move() {
 }
 
 /// Stiff modes: 200 samples a period over the move is too many, refused
-/// with the period quoted short; a period whose `2*PI/P` overflows or a
-/// subnormal frequency is refused, never a NaN with exit 0.
+/// with the period quoted short (at the domain's end, 1e-100 s, and as a
+/// frequency); a period or frequency outside the domain (whose `2*PI/P`
+/// would overflow, or subnormal) is refused naming the option, never a NaN
+/// with exit 0; and a span past the largest double is refused.
 #[test]
 fn stiff_and_unusable_modes_are_refused() {
-    let o = simulate(&["--period", "1e-300"]);
+    let o = simulate(&["--period", "1e-100"]);
     refused(
         &o,
         2,
-        "--period 1e-300, --periods-after 5: the request needs more than 10^8 samples",
+        "--period 1e-100, --periods-after 5: the request needs more than 10^8 samples",
     );
-    let o = simulate(&["--period", "3e-308"]);
+    let o = simulate(&["--frequency", "1e100"]);
     refused(
         &o,
         2,
-        "period 3e-308: the period (or frequency) must be positive and finite",
+        "--frequency 1e100, --periods-after 5: the request needs more than 10^8 samples",
     );
-    let o = simulate(&["--frequency", "1e-310"]);
+    for (flag, what, x) in [
+        ("--period", "period", "1e-300"),
+        ("--period", "period", "3e-308"),
+        ("--period", "period", "1e308"),
+        ("--frequency", "frequency", "1e-310"),
+        ("--frequency", "frequency", "1e300"),
+    ] {
+        let o = simulate(&[flag, x]);
+        refused(
+            &o,
+            2,
+            &format!("{flag} {x}: the {what} must be positive, from 1e-100 to 1e100"),
+        );
+    }
+    // 1e300 periods of 1e100 s are past the largest double.
+    let o = simulate(&["--period", "1e100", "--periods-after", "1e300"]);
     refused(
         &o,
         2,
-        "--frequency 1e-310: must be positive, normal and finite",
-    );
-    // Five periods of 1e308 s are past the largest double.
-    let o = simulate(&["--period", "1e308"]);
-    refused(
-        &o,
-        2,
-        "--period 1e308, --periods-after 5: the time span must be positive and finite",
+        "--period 1e100, --periods-after 1e300: the time span must be positive and finite",
     );
 }
 
@@ -120,7 +138,7 @@ fn shapers_refuse_periods_outside_the_domain() {
         refused(
             &o,
             2,
-            &format!("--period {p} --zeta 0: the period must be positive, from 1e-100 to 1e100"),
+            &format!("--period {p}: the period must be positive, from 1e-100 to 1e100"),
         );
         assert!(o.stdout.is_empty());
     }
@@ -288,4 +306,68 @@ fn a_closed_pipe_ends_quietly() {
         assert_eq!(o.status.code(), Some(0), "{args:?}: {}", stderr(&o));
         assert!(o.stderr.is_empty(), "{args:?}: {}", stderr(&o));
     }
+}
+
+/// One check for a mode's period or frequency, worded alike by every
+/// subcommand that takes a mode (`jm simulate`, `jm plot`, `jm shapers`)
+/// and naming the option given: positive, from 1e-100 to 1e100 (the
+/// numeric domain `jm shapers` always enforced; before, `jm simulate`
+/// took 1e200 and worded 0 as "the period at least 3.5e-308").
+#[test]
+fn one_wording_for_a_modes_period_everywhere() {
+    let plot_out = std::env::temp_dir()
+        .join(format!("jm-domain-{}", std::process::id()))
+        .to_str()
+        .unwrap()
+        .to_string();
+    for (flag, what) in [("--period", "period"), ("--frequency", "frequency")] {
+        for x in ["0", "-1", "1e200", "1e-101", "1e101", "NaN", "inf"] {
+            let want = format!(
+                "jm: {flag} {}: the {what} must be positive, from 1e-100 to 1e100\n",
+                if x == "inf" { "inf" } else { x }
+            );
+            let runs: [Vec<&str>; 3] = [
+                [&["simulate"][..], &STEP, &[flag, x]].concat(),
+                [&["plot"][..], &STEP, &[flag, x, "--out", &plot_out]].concat(),
+                vec!["shapers", flag, x],
+            ];
+            for args in runs {
+                let o = jm(&args);
+                assert_eq!(o.status.code(), Some(2), "{args:?}");
+                assert_eq!(stderr(&o), want, "{args:?}");
+                assert!(o.stdout.is_empty());
+            }
+        }
+        // The domain's ends are modes.
+        for x in ["1e-100", "1e100"] {
+            assert!(jm(&["shapers", flag, x]).status.success(), "{flag} {x}");
+        }
+    }
+    assert!(!std::path::Path::new(&format!("{plot_out}.svg")).exists());
+    // A mode too soft to plot: what to change, in the option given.
+    for (mode, fix) in [
+        (["--period", "1e6"], "use a shorter --period"),
+        (["--frequency", "1e-6"], "use a higher --frequency"),
+    ] {
+        let o = jm(&[&["plot"][..], &STEP, &mode, &["--out", &plot_out]].concat());
+        refused(
+            &o,
+            2,
+            &format!("more than 20000 s at 50 points a second (1000000 points): {fix}"),
+        );
+    }
+    // A damping the plant refuses names the option the mode was given by.
+    let o = jm(&[
+        &["simulate"][..],
+        &STEP,
+        &["--frequency", "42", "--zeta", "2"],
+    ]
+    .concat());
+    refused(
+        &o,
+        2,
+        "jm: --frequency 42 --zeta 2: the damping ratio must be",
+    );
+    let o = jm(&[&["simulate"][..], &STEP, &["--period", "1", "--qd", "-1"]].concat());
+    refused(&o, 2, "jm: --period 1 --qd -1: the damping ratio must be");
 }

@@ -425,3 +425,216 @@ fn identify_plot_says_what_it_wrote() {
     assert_units(&svg, "frequency [1/time unit]");
     std::fs::remove_file(path).unwrap();
 }
+
+/// The panels' frames (a black 1 px rectangle each), top to bottom, as
+/// (y0, y1).
+fn frames(svg: &str) -> Vec<(f64, f64)> {
+    let mut out: Vec<(f64, f64)> = svg
+        .lines()
+        .filter(|l| l.contains("stroke=\"rgb(0,0,0)\" stroke-width=\"1\""))
+        .filter_map(|l| attr(l, "points"))
+        .filter(|p| p.split(' ').count() == 5)
+        .map(|p| {
+            let ys: Vec<f64> = p
+                .split(' ')
+                .map(|q| q.split(',').nth(1).unwrap().parse().unwrap())
+                .collect();
+            (
+                ys.iter().copied().fold(f64::MAX, f64::min),
+                ys.iter().copied().fold(f64::MIN, f64::max),
+            )
+        })
+        .collect();
+    out.sort_by(|a, b| a.0.total_cmp(&b.0));
+    out
+}
+
+/// The y ticks' labels as written, panel by panel (as [`y_ticks`]).
+fn y_tick_labels(svg: &str) -> Vec<Vec<String>> {
+    let mut out: Vec<Vec<String>> = Vec::new();
+    let mut last = f64::INFINITY;
+    for t in texts(svg) {
+        if t.anchor != "end" || t.vertical || t.x > 80. {
+            continue;
+        }
+        if t.y > last || out.is_empty() {
+            out.push(vec![]);
+        }
+        last = t.y;
+        out.last_mut().unwrap().push(t.body);
+    }
+    out
+}
+
+/// The residual panel's magnification is written above the panel, in the
+/// gap between its frame and the jerk panel's, so it covers no curve
+/// (before, a white box inside the panel's top left corner hid the
+/// residual where autoscale put its peak there: this move's axis 1). Its
+/// text, 12 px high, fits the gap whole; the same in `jm figures`.
+#[test]
+fn the_magnification_is_written_outside_the_panel() {
+    let s = stem("two");
+    let svg = written(
+        &[
+            "plot",
+            "--profile",
+            "SvH3",
+            "--dt",
+            "0.001",
+            "--p0",
+            "0,10",
+            "--pf",
+            "50,-20",
+            "--v-max",
+            "100,80",
+            "--a-max",
+            "1000,500",
+            "--frequency",
+            "42",
+            "--zeta",
+            "0.1",
+            "--units",
+            "mm",
+            "--out",
+            &s,
+        ],
+        &s,
+    );
+    let check = |svg: &str, panels: usize| {
+        let f = frames(svg);
+        assert_eq!(f.len(), panels, "{f:?}");
+        let note = texts(svg)
+            .into_iter()
+            .find(|t| t.body.starts_with("drawn at "))
+            .expect("the magnification stated");
+        let (above, residual) = (f[panels - 2], f[panels - 1]);
+        // The baseline above the frame by the descenders, the cap height
+        // (9 px at 12 px) below the panel above.
+        assert!(
+            note.y <= residual.0 - 3. && note.y - 12. >= above.1,
+            "the note at y = {} between {above:?} and {residual:?}",
+            note.y
+        );
+        assert!(
+            !svg.contains("fill-opacity=\"0.85\""),
+            "no box over the data"
+        );
+    };
+    check(&svg, 5);
+    let dir = stem("figs-note");
+    assert!(jm(&["figures", &dir]).status.success());
+    for fig in ["fig07", "fig13"] {
+        let svg = std::fs::read_to_string(format!("{dir}/{fig}.svg")).unwrap();
+        check(&svg, 2);
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+/// Every panel's ticks read in plain digits: the jerk of this move, up to
+/// 16,000 mm/s³, is `10000` and `-10000` (before, `1e+04`).
+#[test]
+fn tick_labels_are_plain_digits_in_every_panel() {
+    let s = stem("jerk-ticks");
+    let svg = written(
+        &[
+            "plot",
+            "--profile",
+            "SvH3",
+            "--dt",
+            "0.001",
+            "--p0",
+            "0,10",
+            "--pf",
+            "50,-20",
+            "--v-max",
+            "100,80",
+            "--a-max",
+            "1000,500",
+            "--units",
+            "mm",
+            "--out",
+            &s,
+        ],
+        &s,
+    );
+    let labels = y_tick_labels(&svg);
+    assert_eq!(labels.len(), 4);
+    for l in labels.iter().flatten() {
+        assert!(
+            !l.contains('e') && l.parse::<f64>().is_ok(),
+            "{l}: {labels:?}"
+        );
+    }
+    assert!(
+        labels[3].contains(&"10000".to_string()) && labels[3].contains(&"-10000".to_string()),
+        "{:?}",
+        labels[3]
+    );
+    assert_eq!(labels[2], ["-1000", "0", "1000"]);
+}
+
+/// TylerA's jerk is 0 between its impulses: its axis has the one tick 0
+/// (before, ±1 deg/s³ that meant nothing), the impulses are arrows to the
+/// panel's edges in the axis's colour, and the legend keys them with an
+/// arrow of that colour (before, a black line).
+#[test]
+fn jerk_impulses_are_keyed_by_their_own_arrow() {
+    let s = stem("impulses");
+    let svg = written(&[&["plot"][..], &STEP, &["--out", &s]].concat(), &s);
+    let labels = y_tick_labels(&svg);
+    assert_eq!(labels[3], ["0"], "{labels:?}");
+    let blue = "stroke=\"rgb(31,119,180)\"";
+    let key = texts(&svg)
+        .into_iter()
+        .find(|t| t.body == "acceleration step: jerk impulse")
+        .expect("the impulses' key");
+    let points = |l: &str| -> Vec<(f64, f64)> {
+        attr(l, "points")
+            .unwrap()
+            .split(' ')
+            .map(|p| {
+                let (x, y) = p.split_once(',').unwrap();
+                (x.parse().unwrap(), y.parse().unwrap())
+            })
+            .collect()
+    };
+    // The swatch: what is drawn just left of the key's text, on its row.
+    let swatch: Vec<&str> = svg
+        .lines()
+        .filter(|l| l.starts_with("<polyline") && !l.contains("class=\"curve\""))
+        .filter(|l| {
+            points(l)
+                .iter()
+                .all(|&(x, y)| x < key.x && x > key.x - 40. && y > key.y - 14. && y < key.y + 6.)
+        })
+        .collect();
+    assert!(!swatch.is_empty());
+    for l in &swatch {
+        assert!(l.contains(blue), "{l}");
+    }
+    let vertical = swatch.iter().any(|l| {
+        let p = points(l);
+        p.len() == 2 && p[0].0 == p[1].0 && p[0].1 > p[1].1
+    });
+    assert!(vertical, "an upward arrow: {swatch:?}");
+    // The impulses: TylerA's four steps, two up (start, end) and two down,
+    // each an arrow of the axis's colour reaching a frame's edge.
+    let jerk = frames(&svg)[3];
+    let arrows: Vec<Vec<(f64, f64)>> = svg
+        .lines()
+        .filter(|l| {
+            l.starts_with("<polyline") && l.contains(blue) && l.contains("stroke-width=\"1.6\"")
+        })
+        .map(points)
+        .filter(|p| p.len() == 2 && p[0].0 == p[1].0 && p[0].1 > jerk.0 && p[0].1 < jerk.1)
+        .collect();
+    let up = arrows
+        .iter()
+        .filter(|p| (p[1].1 - (jerk.0 + 2.)).abs() < 0.01)
+        .count();
+    let down = arrows
+        .iter()
+        .filter(|p| (p[1].1 - (jerk.1 - 2.)).abs() < 0.01)
+        .count();
+    assert_eq!((up, down), (2, 2), "{arrows:?}");
+}

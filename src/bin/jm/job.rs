@@ -15,13 +15,14 @@
 //! vf = 0.003625
 //! v_max = 0.66
 //! a_max = 0.2
-//! period = 1.0           # optional Posicast mode: period and damping ratio
-//! zeta = 0.0
+//! period = 1.0           # optional Posicast mode: period (or frequency,
+//! zeta = 0.0             # not both) and damping ratio
 //! ```
 //!
 //! Instead of a Posicast mode an axis may have input shapers (`jm shapers`):
-//! `shaper = "zvd"` with `shaper_period = 1.0` (and `shaper_zeta`), or
-//! several modes, `shaper = "zv+zvd"`, `shaper_period = [1.0, 0.4]`; a
+//! `shaper = "zvd"` with `shaper_period = 1.0` or `shaper_frequency = 1.0`
+//! (and `shaper_zeta`), or several modes, `shaper = "zv+zvd"`,
+//! `shaper_period = [1.0, 0.4]` (`shaper_frequency = [1.0, 2.5]`); a
 //! top-level `shaper_vtol` sets the EI family's tolerance.
 
 use clap::Args;
@@ -73,6 +74,9 @@ pub struct JobArgs {
     /// Posicast periods (0: none for that axis).
     #[arg(long, allow_hyphen_values = true)]
     pub posicast_period: Option<String>,
+    /// Or their frequencies (1/period; 0: none for that axis).
+    #[arg(long, allow_hyphen_values = true, conflicts_with = "posicast_period")]
+    pub posicast_frequency: Option<String>,
     /// Posicast damping ratios (default 0).
     #[arg(long, allow_hyphen_values = true)]
     pub posicast_zeta: Option<String>,
@@ -80,7 +84,7 @@ pub struct JobArgs {
     /// without): zv, zvd, zvdd, mzv, ei, 2hump_ei, 3hump_ei, posicast,
     /// posicast_quarter or posicast_double (`jm shapers` lists them);
     /// several modes on one axis joined by `+` (`zv+zvd`).
-    #[arg(long, conflicts_with = "posicast_period", value_parser = crate::values::SHAPERS, hide_possible_values = true)]
+    #[arg(long, conflicts_with_all = ["posicast_period", "posicast_frequency"], value_parser = crate::values::SHAPERS, hide_possible_values = true)]
     pub shaper: Option<String>,
     /// The shaped modes' undamped periods, in the form of --shaper (`1,1+0.4`).
     #[arg(long, allow_hyphen_values = true)]
@@ -180,13 +184,55 @@ struct AxisFile {
     af: f64,
     v_max: f64,
     a_max: f64,
+    /// The Posicast mode's period (0: none), or its frequency.
     period: Option<f64>,
+    frequency: Option<f64>,
     #[serde(default)]
     zeta: f64,
     /// `"zvd"` or several modes `"zv+zvd"`.
     shaper: Option<String>,
+    /// The shaped modes' periods, or their frequencies.
     shaper_period: Option<OneOrMore>,
+    shaper_frequency: Option<OneOrMore>,
     shaper_zeta: Option<OneOrMore>,
+}
+
+impl AxisFile {
+    /// The Posicast period from `period` or `frequency` (its reciprocal;
+    /// 0: none), not both; None when neither is given.
+    fn posicast_period(&self) -> Result<Option<f64>, String> {
+        match (self.period, self.frequency) {
+            (Some(_), Some(_)) => {
+                Err("give period or frequency (the Posicast mode's), not both".into())
+            }
+            (Some(p), None) => Ok(Some(p)),
+            (None, Some(f)) => crate::mode::reciprocal(f, true)
+                .map(Some)
+                .map_err(|must| format!("frequency {}: {must}", crate::number(f))),
+            (None, None) => Ok(None),
+        }
+    }
+
+    /// The shaped modes' periods from `shaper_period` or
+    /// `shaper_frequency` (their reciprocals), not both; none when neither
+    /// is given.
+    fn shaper_periods(&self) -> Result<Vec<f64>, String> {
+        match (&self.shaper_period, &self.shaper_frequency) {
+            (Some(_), Some(_)) => {
+                Err("give shaper_period or shaper_frequency (the shaped modes'), not both".into())
+            }
+            (Some(p), None) => Ok(p.values()),
+            (None, Some(f)) => f
+                .values()
+                .into_iter()
+                .map(|x| {
+                    crate::mode::reciprocal(x, false)
+                        .map_err(|must| format!("shaper_frequency {}: {must}", crate::number(x)))
+                })
+                .collect(),
+            (None, None) => Ok(vec![]),
+        }
+    }
 }
 
 /// A number, or a list of them (one per shaped mode).
@@ -281,7 +327,7 @@ impl JobArgs {
         let a0 = list("a0", &self.a0, n)?;
         let vf = list("vf", &self.vf, n)?.unwrap_or_else(zeros);
         let af = list("af", &self.af, n)?.unwrap_or_else(zeros);
-        let period = list("posicast-period", &self.posicast_period, n)?;
+        let period = posicast_periods(&self.posicast_period, &self.posicast_frequency, n)?;
         let zeta = list("posicast-zeta", &self.posicast_zeta, n)?.unwrap_or_else(zeros);
         let shapers = self.shapers(p0.len())?;
         let moves = (0..p0.len()).map(|i| Move {
@@ -328,6 +374,45 @@ impl JobArgs {
     }
 }
 
+/// Each axis's Posicast period (0: none) from `--posicast-period` or
+/// `--posicast-frequency` (its reciprocal; 0: none), one per axis (`n`, as
+/// `--p0` has, where given).
+fn posicast_periods(
+    periods: &Option<String>,
+    frequencies: &Option<String>,
+    n: Option<usize>,
+) -> Result<Option<Vec<f64>>, String> {
+    let n = n.map(|n| (n, "--p0"));
+    if periods.is_some() {
+        return list_of("posicast-period", periods, n);
+    }
+    match frequencies {
+        Some(f) => {
+            let v = list_of("posicast-frequency", frequencies, n)?.unwrap_or_default();
+            posicast_reciprocals(f, v).map(Some)
+        }
+        None => Ok(None),
+    }
+}
+
+/// The Posicast periods of the frequencies `v` given as
+/// `--posicast-frequency given` (0: none for that axis), or the message
+/// naming the value that is not a mode's frequency (`jm calc`'s and `jm
+/// online`'s).
+pub fn posicast_reciprocals(given: &str, v: Vec<f64>) -> Result<Vec<f64>, String> {
+    v.into_iter()
+        .map(|x| {
+            crate::mode::reciprocal(x, true).map_err(|must| {
+                format!(
+                    "--posicast-frequency {}: `{}` {must}",
+                    jm::text::shorten(given),
+                    crate::number(x)
+                )
+            })
+        })
+        .collect()
+}
+
 /// The shaped modes' periods as given: `--shaper-period`, or
 /// `--shaper-frequency` (their reciprocals), or neither.
 pub enum ModePeriods<'a> {
@@ -356,14 +441,13 @@ impl<'a> ModePeriods<'a> {
                     .map(|axis| {
                         axis.into_iter()
                             .map(|x| {
-                                if x > 0. && x.is_normal() && (1. / x).is_finite() {
-                                    Ok(1. / x)
-                                } else {
-                                    Err(format!(
-                                        "--shaper-frequency {f}: `{}` must be positive, normal and finite",
+                                crate::mode::reciprocal(x, false).map_err(|must| {
+                                    format!(
+                                        "--shaper-frequency {}: `{}` {must}",
+                                        jm::text::shorten(f),
                                         crate::number(x)
-                                    ))
-                                }
+                                    )
+                                })
                             })
                             .collect()
                     })
@@ -430,8 +514,17 @@ fn from_file(path: &str) -> Result<Job, String> {
         toml::from_str(text).map_err(|e| crate::config::toml_error(path, text, &e))?
     };
     let profile: Profile = f.profile.parse().map_err(|e| format!("{path}: {e}"))?;
-    let any_posicast = f.axis.iter().any(|a| a.period.is_some());
-    let moves = f.axis.iter().map(|a| Move {
+    let posicast = f
+        .axis
+        .iter()
+        .enumerate()
+        .map(|(i, a)| {
+            a.posicast_period()
+                .map_err(|e| format!("{path}: axis {i}: {e}"))
+        })
+        .collect::<Result<Vec<_>, _>>()?;
+    let any_posicast = posicast.iter().any(Option::is_some);
+    let moves = f.axis.iter().zip(&posicast).map(|(a, period)| Move {
         p0: a.p0,
         v0: a.v0,
         pf: a.pf,
@@ -440,7 +533,7 @@ fn from_file(path: &str) -> Result<Job, String> {
         v_max: a.v_max,
         a_max: a.a_max,
         cancel: if any_posicast {
-            Cancel::Posicast(jm::Posicast::new(Mode::new(a.period.unwrap_or(0.), a.zeta)))
+            Cancel::Posicast(jm::Posicast::new(Mode::new(period.unwrap_or(0.), a.zeta)))
         } else {
             Cancel::None
         },
@@ -448,14 +541,21 @@ fn from_file(path: &str) -> Result<Job, String> {
     });
     let mut generator = Generator::new(profile, f.dt).target_time(f.tf);
     for (i, (mut m, a)) in moves.zip(&f.axis).enumerate() {
+        let periods = a
+            .shaper_periods()
+            .map_err(|e| format!("{path}: axis {i}: {e}"))?;
         if let Some(names) = &a.shaper {
-            if a.period.is_some() {
+            if posicast[i].is_some() {
+                let key = if a.period.is_some() {
+                    "period"
+                } else {
+                    "frequency"
+                };
                 return Err(format!(
-                    "{path}: axis {i}: give period (Posicast) or shaper, not both"
+                    "{path}: axis {i}: give {key} (Posicast) or shaper, not both"
                 ));
             }
             let names: Vec<&str> = names.split('+').map(str::trim).collect();
-            let periods = a.shaper_period.as_ref().map_or(vec![], OneOrMore::values);
             let zetas = a
                 .shaper_zeta
                 .as_ref()

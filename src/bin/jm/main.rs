@@ -8,12 +8,15 @@
 //! safes and e-stops HIRDLS scan tables; `jm completions SHELL` and `jm
 //! man [SUBCOMMAND]` print a completion script and the manual pages. What
 //! a command says besides its output (`jm: wrote step.svg and step.png`,
-//! warnings, errors) is one line on stderr, `jm: …`. Exit status: 0 success; 1 a request that cannot be met (no
-//! feasible trajectory, the search failing, a table too big for memory), a
-//! limit violated (`scan check`), a plan outside the limits (`scan safe`),
-//! an e-stop (`scan estop`), or standard output that cannot be written
-//! (`cannot write to stdout: …` on stderr); 2 a usage or input error (one
-//! line on stderr, never a backtrace). Output into a pipe whose reader has
+//! warnings, errors) is one line on stderr, `jm: …`, but for the usage
+//! errors clap catches as it parses the options, which are clap's own
+//! message (`error: …`, a tip or the usage where it has one, and `For
+//! more information, try '--help'.`). Exit status: 0 success; 1 a request
+//! that cannot be met (no feasible trajectory, the search failing, a table
+//! too big for memory), a limit violated (`scan check`), a plan outside the
+//! limits (`scan safe`), an e-stop (`scan estop`), or standard output that
+//! cannot be written (`cannot write to stdout: …` on stderr); 2 a usage or
+//! input error (never a backtrace). Output into a pipe whose reader has
 //! gone (`jm calc … | head`) ends quietly with status 0. Every file
 //! argument takes `-` for stdin.
 
@@ -24,6 +27,7 @@ mod config;
 mod figures;
 mod identify;
 mod job;
+mod mode;
 mod motion;
 mod online;
 mod plot;
@@ -108,7 +112,8 @@ enum Command {
 #[derive(clap::Args)]
 struct ManArgs {
     /// The subcommand whose page to print: `calc`, `scan check` (or
-    /// `scan-check`, `jm-scan-check`); none: jm(1).
+    /// `scan-check`, `jm-scan-check`; the completions offer each page's
+    /// one-word form); none: jm(1).
     #[arg(value_parser = values::PAGES, hide_possible_values = true)]
     page: Vec<String>,
     /// Write every page (jm.1, jm-calc.1, ..., jm-scan-check.1, ...) into DIR instead.
@@ -158,7 +163,7 @@ struct PlotArgs {
     magnify: Option<f64>,
     /// The unit of the positions, for the axes' labels: position [U],
     /// velocity [U/s], acceleration [U/s²], jerk [U/s³].
-    #[arg(long, default_value = "deg", value_name = "U")]
+    #[arg(long, default_value = "deg", value_name = "U", value_hint = clap::ValueHint::Other)]
     units: String,
     /// Output path without extension.
     #[arg(long)]
@@ -206,52 +211,44 @@ struct ModeArgs {
 }
 
 impl ModeArgs {
-    /// The plant and its period as given ([`plant`]).
-    fn plant(&self) -> Result<(jm::sim::Plant, f64), String> {
-        plant(self.period, self.frequency, self.zeta, self.qd)
+    /// The plant, its period and how the mode was given ([`plant`]).
+    fn plant(&self) -> Result<Driven, String> {
+        let given =
+            mode::Given::of(self.period, self.frequency).ok_or("give --period or --frequency")?;
+        plant(given, self.zeta, self.qd)
     }
 }
 
 impl PlotModeArgs {
-    /// The plant and its period, if a mode is given ([`plant`]).
-    fn plant(&self) -> Result<Option<(jm::sim::Plant, f64)>, String> {
-        if self.period.is_none() && self.frequency.is_none() {
+    /// The plant, its period and how the mode was given, if a mode is
+    /// given ([`plant`]).
+    fn plant(&self) -> Result<Option<Driven>, String> {
+        let Some(given) = mode::Given::of(self.period, self.frequency) else {
             if self.zeta.is_some() || self.qd.is_some() {
                 return Err("--zeta and --qd are a mode's: give --period or --frequency".into());
             }
             return Ok(None);
-        }
-        plant(self.period, self.frequency, self.zeta, self.qd).map(Some)
+        };
+        plant(given, self.zeta, self.qd).map(Some)
     }
 }
 
-/// A frequency's period, `1/f`, or the option's message for one that is
-/// not positive, normal and finite.
-pub fn period_of(flag: &str, f: f64) -> Result<f64, String> {
-    if f > 0. && f.is_normal() && (1. / f).is_finite() {
-        Ok(1. / f)
-    } else {
-        Err(format!(
-            "{flag} {}: must be positive, normal and finite",
-            number(f)
-        ))
-    }
+/// The mode `jm simulate` and `jm plot` drive: the plant, its period, and
+/// how it was given (the output shows a frequency given as one).
+#[derive(Clone, Copy)]
+pub struct Driven {
+    pub plant: jm::sim::Plant,
+    pub period: f64,
+    pub given: mode::Given,
 }
 
-/// The plant and its period as given: `--period` (or `1/--frequency`)
-/// with `--zeta`, or `--qd` converted as the memo does
-/// ([`jm::sim::Plant::from_memo`]).
-fn plant(
-    period: Option<f64>,
-    frequency: Option<f64>,
-    zeta: Option<f64>,
-    qd: Option<f64>,
-) -> Result<(jm::sim::Plant, f64), String> {
-    let period = match (period, frequency) {
-        (Some(p), _) => p,
-        (None, Some(f)) => period_of("--frequency", f)?,
-        (None, None) => return Err("give --period or --frequency".into()),
-    };
+/// The plant of the mode as given: `--period` (or `1/--frequency`),
+/// checked as every mode's is ([`mode::checked`]), with `--zeta`, or
+/// `--qd` converted as the memo does ([`jm::sim::Plant::from_memo`]); a
+/// damping the plant refuses is named with the option the mode was given
+/// by (`--frequency 42 --zeta 2: …`).
+fn plant(given: mode::Given, zeta: Option<f64>, qd: Option<f64>) -> Result<Driven, String> {
+    let period = given.period()?;
     let plant = match (zeta, qd) {
         // The memo's Q_d -> zeta, at the period as given.
         (None, Some(q)) => jm::sim::Plant::from_memo(1. / period, q)
@@ -264,9 +261,13 @@ fn plant(
             (None, Some(q)) => format!(" --qd {}", number(q)),
             (None, None) => String::new(),
         };
-        format!("period {}{damping}: {e}", number(period))
+        format!("{}{damping}: {e}", given.flag())
     })?;
-    Ok((plant, period))
+    Ok(Driven {
+        plant,
+        period,
+        given,
+    })
 }
 
 #[derive(Clone, Copy, ValueEnum)]
@@ -685,6 +686,9 @@ struct SimAxis {
 struct SimDoc {
     duration: serde_json::Value,
     period: serde_json::Value,
+    /// The mode's frequency, where it was given as one (`--frequency`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    frequency: Option<serde_json::Value>,
     zeta: serde_json::Value,
     periods_after: serde_json::Value,
     axes: Vec<SimAxis>,
@@ -696,7 +700,11 @@ fn simulate(a: &SimulateArgs, out: &mut impl Write) -> Result<ExitCode, String> 
     let Some((t, generator)) = job_trajectory(&a.job)? else {
         return Ok(REFUSED.into());
     };
-    let (plant, period) = a.mode.plant()?;
+    let Driven {
+        plant,
+        period,
+        given,
+    } = a.mode.plant()?;
     let zeta = plant.zeta();
     let unshaped = (0..t.axes().len())
         .map(|i| generator.unshaped(i, t.duration()))
@@ -714,8 +722,8 @@ fn simulate(a: &SimulateArgs, out: &mut impl Write) -> Result<ExitCode, String> 
         .collect::<Result<_, _>>()
         .map_err(|e| {
             format!(
-                "--period {}, --periods-after {}: {e}",
-                number(period),
+                "{}, --periods-after {}: {e}",
+                given.flag(),
                 number(periods_after)
             )
         })?;
@@ -738,6 +746,7 @@ fn simulate(a: &SimulateArgs, out: &mut impl Write) -> Result<ExitCode, String> 
         let doc = SimDoc {
             duration: num("duration", t.duration())?,
             period: num("period", period)?,
+            frequency: given.frequency().map(|f| num("frequency", f)).transpose()?,
             zeta: num("zeta", zeta)?,
             periods_after: num("periods_after", periods_after)?,
             axes,
@@ -747,9 +756,12 @@ fn simulate(a: &SimulateArgs, out: &mut impl Write) -> Result<ExitCode, String> 
         return Ok(ExitCode::SUCCESS);
     }
     let g = |x: f64| jm::text::fmt_g(x, 6);
+    let frequency = given
+        .frequency()
+        .map_or(String::new(), |f| format!("frequency {}, ", g(f)));
     writeln!(
         out,
-        "T = {} (period {}, zeta {})",
+        "T = {} ({frequency}period {}, zeta {})",
         g(t.duration()),
         g(period),
         g(zeta)

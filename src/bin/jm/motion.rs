@@ -15,7 +15,7 @@ pub const MAX_POINTS: f64 = 1e6;
 pub fn rate(span: f64, period: Option<f64>) -> Result<f64, String> {
     if !(span * 50. <= MAX_POINTS) {
         return Err(format!(
-            "the plot would span {} s, more than {} s at 50 points a second ({} points): use a shorter --period",
+            "the plot would span {} s, more than {} s at 50 points a second ({} points)",
             jm::text::fmt_g(span, 6),
             MAX_POINTS / 50.,
             MAX_POINTS
@@ -175,8 +175,8 @@ pub struct Request<'a> {
     pub traj: &'a Trajectory,
     pub plan: &'a Plan,
     pub profile: jm::Profile,
-    /// The mode and its period as given.
-    pub mode: Option<(Plant, f64)>,
+    /// The mode, its period and how it was given.
+    pub mode: Option<crate::Driven>,
     pub magnify: Option<f64>,
     pub units: &'a str,
     /// Whether the move starts from a given acceleration (`--a0`).
@@ -192,11 +192,18 @@ pub fn figure(r: &Request) -> Result<(Figure, bool), String> {
     let u = r.units;
     let end = t.t_first() + t.duration();
     let after = match r.mode {
-        Some((p, _)) => 3. * p.period(),
+        Some(m) => 3. * m.plant.period(),
         None => 0.1 * t.duration().max(t.dt()),
     };
     let t_end = end + after;
-    let rate = rate(t_end - t.t_first(), r.mode.map(|(p, _)| p.period()))?;
+    // What to change: the mode's three periods after the end, or the move.
+    let fix = match r.mode.map(|m| m.given) {
+        Some(crate::mode::Given::Period(_)) => "use a shorter --period",
+        Some(crate::mode::Given::Frequency(_)) => "use a higher --frequency",
+        None => "plot a shorter move",
+    };
+    let rate = rate(t_end - t.t_first(), r.mode.map(|m| m.plant.period()))
+        .map_err(|e| format!("{e}: {fix}"))?;
     let n = t.axes().len();
     let name = |i: usize, single: &str| {
         if n == 1 {
@@ -216,7 +223,7 @@ pub fn figure(r: &Request) -> Result<(Figure, bool), String> {
             t,
             r.plan,
             i,
-            r.mode.map(|(p, _)| p),
+            r.mode.map(|m| m.plant),
             t_end,
             rate,
             !r.from_state,
@@ -254,11 +261,17 @@ pub fn figure(r: &Request) -> Result<(Figure, bool), String> {
         ];
     }
     if !jerk.impulses.is_empty() {
-        jerk.keys.push((
-            "acceleration step: jerk impulse".into(),
-            (0, 0, 0),
-            Style::Solid,
-        ));
+        jerk.impulse_key = Some("acceleration step: jerk impulse".into());
+        // Between its impulses the jerk is 0 (TylerA, TylerAC): its axis
+        // has no other value to show than 0.
+        let finite = jerk
+            .curves
+            .iter()
+            .flat_map(|c| &c.points)
+            .any(|&(_, j)| j.is_finite() && j != 0.);
+        if !finite {
+            jerk.ticks = Some(vec![0.]);
+        }
     }
     let g = |x: f64| jm::text::fmt_g(x, 6);
     let mut title = format!(
@@ -270,12 +283,16 @@ pub fn figure(r: &Request) -> Result<(Figure, bool), String> {
     let mut clipped = false;
     let mut panels = vec![];
     let residual = match r.mode {
-        Some((plant, period)) => {
-            title += &format!(
-                "; mode P = {} s, zeta = {}",
-                g(period),
-                jm::text::fmt_g(plant.zeta(), 4)
-            );
+        Some(m) => {
+            let zeta = jm::text::fmt_g(m.plant.zeta(), 4);
+            title += &match m.given.frequency() {
+                Some(f) => format!(
+                    "; mode f = {} Hz (P = {} s), zeta = {zeta}",
+                    g(f),
+                    g(m.period)
+                ),
+                None => format!("; mode P = {} s, zeta = {zeta}", g(m.period)),
+            };
             let (p, _, c) = residual_panel(format!("residual x − y [{u}]"), &pos, res, r.magnify);
             clipped = c;
             Some(p)

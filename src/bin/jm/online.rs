@@ -71,11 +71,14 @@ pub struct OnlineArgs {
     /// Posicast periods (0: none for that axis).
     #[arg(long, allow_hyphen_values = true)]
     posicast_period: Option<String>,
+    /// Or their frequencies (1/period; 0: none for that axis).
+    #[arg(long, allow_hyphen_values = true, conflicts_with = "posicast_period")]
+    posicast_frequency: Option<String>,
     /// Posicast damping ratios (default 0).
     #[arg(long, allow_hyphen_values = true)]
     posicast_zeta: Option<String>,
     /// Input shapers, one per axis, as for `jm calc` (`none` for an axis without; `zv+zvd` for two modes).
-    #[arg(long, conflicts_with = "posicast_period", value_parser = crate::values::SHAPERS, hide_possible_values = true)]
+    #[arg(long, conflicts_with_all = ["posicast_period", "posicast_frequency"], value_parser = crate::values::SHAPERS, hide_possible_values = true)]
     shaper: Option<String>,
     /// The shaped modes' undamped periods, in the form of --shaper (`1,1+0.4`).
     #[arg(long, allow_hyphen_values = true)]
@@ -463,7 +466,14 @@ impl OnlineArgs {
 
     /// Each axis's way of cancelling a mode, as `jm calc` reads it.
     fn cancel(&self, n: usize) -> Result<Vec<Cancel>, String> {
-        if let Some(periods) = self.per_axis("posicast-period", &self.posicast_period, n)? {
+        let periods = match &self.posicast_frequency {
+            Some(f) => self
+                .per_axis("posicast-frequency", &self.posicast_frequency, n)?
+                .map(|v| job::posicast_reciprocals(f, v))
+                .transpose()?,
+            None => self.per_axis("posicast-period", &self.posicast_period, n)?,
+        };
+        if let Some(periods) = periods {
             let zetas = self
                 .per_axis("posicast-zeta", &self.posicast_zeta, n)?
                 .unwrap_or_else(|| vec![0.; n]);
@@ -474,7 +484,7 @@ impl OnlineArgs {
                 .collect());
         }
         if self.posicast_zeta.is_some() {
-            return Err("--posicast-zeta needs --posicast-period".into());
+            return Err("--posicast-zeta needs --posicast-period (or --posicast-frequency)".into());
         }
         let shapers = job::shapers(
             n,

@@ -88,7 +88,9 @@ pub enum Scale {
 }
 
 /// An impulse (a step of the curve's integral, e.g. of the acceleration
-/// where the jerk is plotted): an arrow from 0 to the panel's edge.
+/// where the jerk is plotted): an arrow from 0 to the panel's edge, up for
+/// a step up; its length is not a value (an impulse has none), and the
+/// legend keys it with an arrow of its colour ([`Panel::impulse_key`]).
 pub struct Impulse {
     pub x: f64,
     pub up: bool,
@@ -104,7 +106,15 @@ pub struct Panel {
     pub range: Option<(f64, f64)>,
     /// Legend entries that are not curves (what solid and dashed mean).
     pub keys: Vec<(String, Rgb, Style)>,
-    /// A line written inside the panel's top left corner.
+    /// The legend's entry for the impulses, keyed by an arrow of their
+    /// colour (black if they have several).
+    pub impulse_key: Option<String>,
+    /// The y ticks, instead of round ones over the range (a jerk that is
+    /// 0 between its impulses has the one tick 0: no other value on its
+    /// axis means anything).
+    pub ticks: Option<Vec<f64>>,
+    /// A line written above the panel, at its left (what its scale is),
+    /// where it covers no data: the figure leaves room for it.
     pub note: Option<String>,
     /// Labels at data coordinates, written right-aligned just above them.
     pub texts: Vec<(f64, f64, String)>,
@@ -120,6 +130,8 @@ impl Panel {
             scale: Scale::Linear,
             range: None,
             keys: vec![],
+            impulse_key: None,
+            ticks: None,
             note: None,
             texts: vec![],
             impulses: vec![],
@@ -127,15 +139,25 @@ impl Panel {
     }
 
     /// The legend: each distinct labelled curve once (a wide one wide
-    /// in it too), then the keys.
-    fn legend(&self) -> Vec<(String, Rgb, Style, f64)> {
-        let mut out: Vec<(String, Rgb, Style, f64)> = Vec::new();
+    /// in it too), then the keys, then the impulses' key (`true`: keyed
+    /// by an arrow).
+    fn legend(&self) -> Vec<(String, Rgb, Style, f64, bool)> {
+        let mut out: Vec<(String, Rgb, Style, f64, bool)> = Vec::new();
         for c in &self.curves {
             if !c.label.is_empty() && !out.iter().any(|e| e.0 == c.label) {
-                out.push((c.label.clone(), c.color, c.style, c.width.max(2.)));
+                out.push((c.label.clone(), c.color, c.style, c.width.max(2.), false));
             }
         }
-        out.extend(self.keys.iter().map(|(l, c, s)| (l.clone(), *c, *s, 2.)));
+        out.extend(
+            self.keys
+                .iter()
+                .map(|(l, c, s)| (l.clone(), *c, *s, 2., false)),
+        );
+        if let (Some(key), Some(first)) = (&self.impulse_key, self.impulses.first()) {
+            let one = self.impulses.iter().all(|i| i.color == first.color);
+            let c = if one { first.color } else { BLACK };
+            out.push((key.clone(), c, Style::Solid, 1.6, true));
+        }
         out
     }
 }
@@ -186,6 +208,8 @@ const H: f64 = 640.;
 const LEFT: f64 = 86.;
 const RIGHT: f64 = 24.;
 const GAP: f64 = 18.;
+/// The room a panel's note takes above it, besides the gap.
+const NOTE: f64 = 14.;
 const BOTTOM: f64 = 58.;
 /// Legend rows and the sample line's length.
 const ROW: f64 = 16.;
@@ -297,24 +321,30 @@ impl Layout {
         if !(x_lo < x_hi) {
             (x_lo, x_hi) = (0., 1.);
         }
-        // 900 x 640 px, taller where the panels would be under 140 px.
+        // 900 x 640 px, taller where the panels would be under 140 px; a
+        // panel's note has a line of its own above it.
         let n = f.panels.len().max(1);
         let top = if f.top_axis.is_some() { 86. } else { 46. };
-        let ph = ((H - top - BOTTOM - GAP * (n - 1) as f64) / n as f64).max(140.);
+        let notes = f.panels.iter().filter(|p| p.note.is_some()).count() as f64 * NOTE;
+        let ph = ((H - top - BOTTOM - GAP * (n - 1) as f64 - notes) / n as f64).max(140.);
+        let mut y0 = top;
         let panels = f
             .panels
             .iter()
-            .enumerate()
-            .map(|(i, p)| {
+            .map(|p| {
                 let (lo, hi) = p.range.unwrap_or_else(|| data_range(&p.curves, p.scale));
-                let y0 = top + i as f64 * (ph + GAP);
+                if p.note.is_some() {
+                    y0 += NOTE;
+                }
+                let rect = Rect {
+                    x0: LEFT,
+                    y0,
+                    x1: W - RIGHT,
+                    y1: y0 + ph,
+                };
+                y0 += ph + GAP;
                 Placed {
-                    rect: Rect {
-                        x0: LEFT,
-                        y0,
-                        x1: W - RIGHT,
-                        y1: y0 + ph,
-                    },
+                    rect,
                     lo,
                     hi,
                     scale: p.scale,
@@ -322,7 +352,7 @@ impl Layout {
             })
             .collect();
         Layout {
-            h: top + n as f64 * ph + (n - 1) as f64 * GAP + BOTTOM,
+            h: y0 - GAP + BOTTOM,
             top,
             x_lo,
             x_hi,
@@ -335,10 +365,10 @@ impl Layout {
     }
 }
 
-/// Round tick positions covering [lo, hi]: at most about `2n`, and just
-/// the two ends when the span is too narrow (a few ulps) or not finite to
-/// have round steps.
-fn ticks(lo: f64, hi: f64, n: usize) -> Vec<f64> {
+/// Round tick positions covering [lo, hi] and their step: at most about
+/// `2n`, and just the two ends (no step) when the span is too narrow (a
+/// few ulps) or not finite to have round steps.
+fn ticks(lo: f64, hi: f64, n: usize) -> (Vec<f64>, Option<f64>) {
     let raw = (hi - lo) / n as f64;
     let mag = 10f64.powf(raw.log10().floor());
     let step = [1., 2., 5., 10.]
@@ -353,15 +383,16 @@ fn ticks(lo: f64, hi: f64, n: usize) -> Vec<f64> {
         || first + step == first
     {
         return if lo.is_finite() && hi.is_finite() {
-            vec![lo, hi]
+            (vec![lo, hi], None)
         } else {
-            vec![]
+            (vec![], None)
         };
     }
-    (0..count as usize)
+    let at = (0..count as usize)
         .map(|k| first + k as f64 * step)
         .map(|v| if v.abs() < 1e-12 * step { 0. } else { v })
-        .collect()
+        .collect();
+    (at, Some(step))
 }
 
 /// Ticks of a log axis: the decades in [lo, hi] (every other one past 8),
@@ -390,8 +421,34 @@ fn log_ticks(lo: f64, hi: f64) -> Vec<f64> {
     out
 }
 
-fn label(v: f64) -> String {
-    jm::text::fmt_g(v, 4)
+/// A tick's label, written as the panels all write them: in plain digits
+/// with as many decimals as the ticks' `step` has, trailing zeros dropped
+/// (`10000`, `0.5`, `1`, `-0.05`), for steps from 1e-4 and values below 1e7 in magnitude; else
+/// in short exponent form (`1e8`, `2.5e-5`); without a step (two ends of
+/// a span too narrow for round ticks), to 6 digits.
+fn label(v: f64, step: Option<f64>) -> String {
+    let Some(step) = step else {
+        return jm::text::fmt_g(v, 6);
+    };
+    if v == 0. {
+        return "0".into();
+    }
+    if step >= 1e-4 && v.abs() < 1e7 {
+        let decimals = (-step.log10().floor()).max(0.) as usize;
+        let s = format!("{v:.decimals$}");
+        return if s.contains('.') {
+            s.trim_end_matches('0').trim_end_matches('.').to_string()
+        } else {
+            s
+        };
+    }
+    let e = format!("{v:.3e}");
+    match e.split_once('e') {
+        Some((m, x)) if m.contains('.') => {
+            format!("{}e{x}", m.trim_end_matches('0').trim_end_matches('.'))
+        }
+        _ => e,
+    }
 }
 
 /// The width of `s` in DejaVu Sans at `size` px, estimated from its
@@ -480,18 +537,26 @@ fn draw(f: &Figure, l: &Layout, s: &mut dyn Surface) {
     let all = canvas(l.h);
     let grid = (222, 222, 222);
     s.text(&f.title, W / 2., 26., 16., 0.5, false);
-    let xt = ticks(l.x_lo, l.x_hi, 8);
+    let (xt, x_step) = ticks(l.x_lo, l.x_hi, 8);
     for (p, q) in f.panels.iter().zip(&l.panels) {
         let r = q.rect;
-        let yt = match q.scale {
-            Scale::Linear => ticks(q.lo, q.hi, 4),
-            Scale::Log => log_ticks(q.lo, q.hi),
+        // A log tick m·10^k is labelled with the decimals of 10^k.
+        let yt: Vec<(f64, Option<f64>)> = match (&p.ticks, q.scale) {
+            (Some(t), _) => t.iter().map(|&v| (v, None)).collect(),
+            (None, Scale::Linear) => {
+                let (t, step) = ticks(q.lo, q.hi, 4);
+                t.into_iter().map(|v| (v, step)).collect()
+            }
+            (None, Scale::Log) => log_ticks(q.lo, q.hi)
+                .into_iter()
+                .map(|v| (v, Some(v)))
+                .collect(),
         };
-        for &v in &yt {
+        for &(v, step) in &yt {
             let y = q.y(v);
             s.polyline(&[(r.x0, y), (r.x1, y)], grid, Style::Solid, 1., all);
             s.polyline(&[(r.x0 - 4., y), (r.x0, y)], BLACK, Style::Solid, 1., all);
-            s.text(&label(v), r.x0 - 7., y + 4., 12., 1., false);
+            s.text(&label(v, step), r.x0 - 7., y + 4., 12., 1., false);
         }
         for &v in &xt {
             let x = l.x(v);
@@ -511,13 +576,12 @@ fn draw(f: &Figure, l: &Layout, s: &mut dyn Surface) {
             }
         }
         for i in &p.impulses {
-            let x = l.x(i.x);
-            let base = q.y(0.).clamp(r.y0, r.y1);
-            let tip = if i.up { r.y0 + 2. } else { r.y1 - 2. };
+            let (base, tip) = arrow(i, q, l);
+            s.polyline(&[base, tip], i.color, Style::Solid, 1.6, r);
+            let (x, y) = tip;
             let back = if i.up { 7. } else { -7. };
-            s.polyline(&[(x, base), (x, tip)], i.color, Style::Solid, 1.6, r);
             s.polyline(
-                &[(x - 4., tip + back), (x, tip), (x + 4., tip + back)],
+                &[(x - 4., y + back), (x, y), (x + 4., y + back)],
                 i.color,
                 Style::Solid,
                 1.6,
@@ -541,18 +605,7 @@ fn draw(f: &Figure, l: &Layout, s: &mut dyn Surface) {
             all,
         );
         if let Some(n) = &p.note {
-            let w = text_width(n, 12.) + 10.;
-            s.fill(
-                Rect {
-                    x0: r.x0 + 1.,
-                    y0: r.y0 + 1.,
-                    x1: r.x0 + 1. + w,
-                    y1: r.y0 + 19.,
-                },
-                (255, 255, 255),
-                0.85,
-            );
-            s.text(n, r.x0 + 6., r.y0 + 14., 12., 0., false);
+            s.text(n, r.x0, r.y0 - 5., 12., 0., false);
         }
         legend(p, q, l, s);
     }
@@ -566,7 +619,7 @@ fn draw(f: &Figure, l: &Layout, s: &mut dyn Surface) {
             1.,
             all,
         );
-        s.text(&label(v), x, bottom + 18., 12., 0.5, false);
+        s.text(&label(v, x_step), x, bottom + 18., 12., 0.5, false);
     }
     s.text(
         &f.x_label,
@@ -580,13 +633,25 @@ fn draw(f: &Figure, l: &Layout, s: &mut dyn Surface) {
         let y0 = q.rect.y0;
         let (a, b) = (l.x_lo * factor, l.x_hi * factor);
         let (a, b) = if a <= b { (a, b) } else { (b, a) };
-        for v in ticks(a, b, 8) {
+        let (top_ticks, step) = ticks(a, b, 8);
+        for v in top_ticks {
             let x = l.x(v / factor);
             s.polyline(&[(x, y0 - 4.), (x, y0)], BLACK, Style::Solid, 1., all);
-            s.text(&label(v), x, y0 - 8., 12., 0.5, false);
+            s.text(&label(v, step), x, y0 - 8., 12., 0.5, false);
         }
         s.text(name, (LEFT + W - RIGHT) / 2., y0 - 26., 13., 0.5, false);
     }
+}
+
+/// An impulse's arrow on its panel, in pixels: from the panel's 0 (or
+/// the edge nearer it) to the edge it points at, kept off the panel's
+/// left and right edges so that the frame does not hide it.
+fn arrow(i: &Impulse, q: &Placed, l: &Layout) -> ((f64, f64), (f64, f64)) {
+    let r = q.rect;
+    let x = l.x(i.x).clamp(r.x0 + 3., r.x1 - 3.);
+    let base = q.y(0.).clamp(r.y0, r.y1);
+    let tip = if i.up { r.y0 + 2. } else { r.y1 - 2. };
+    ((x, base), (x, tip))
 }
 
 /// A panel's legend, where its curves leave the most room: the corner (or
@@ -625,15 +690,17 @@ fn legend(p: &Panel, q: &Placed, l: &Layout, s: &mut dyn Surface) {
             }
         }
     }
+    // And the impulses' arrows, every 3 px, with their heads' width.
+    for i in &p.impulses {
+        let ((x, y0), (_, y1)) = arrow(i, q, l);
+        let n = ((y1 - y0).abs() / 3.).ceil().max(1.) as usize;
+        for dx in [-5., 0., 5.] {
+            pts.extend((0..=n).map(|k| (x + dx, y0 + (y1 - y0) * k as f64 / n as f64)));
+        }
+    }
     let (xl, xr, xm) = (r.x0 + 8., r.x1 - 8. - width, (r.x0 + r.x1 - width) / 2.);
     let (yt, yb) = (r.y0 + 8., r.y1 - 8. - height);
     let candidates = [(xr, yt), (xl, yt), (xm, yt), (xr, yb), (xl, yb), (xm, yb)];
-    let note_box = p.note.as_ref().map(|n| Rect {
-        x0: r.x0,
-        y0: r.y0,
-        x1: r.x0 + text_width(n, 12.) + 12.,
-        y1: r.y0 + 20.,
-    });
     let (bx, by) = candidates
         .iter()
         .copied()
@@ -644,10 +711,7 @@ fn legend(p: &Panel, q: &Placed, l: &Layout, s: &mut dyn Surface) {
                 x1: x + width,
                 y1: y + height,
             };
-            let over_note =
-                note_box.is_some_and(|n| n.x0 < b.x1 && b.x0 < n.x1 && n.y0 < b.y1 && b.y0 < n.y1);
             pts.iter().filter(|&&pt| b.contains(pt, 3.)).count()
-                + if over_note { 1_000_000 } else { 0 }
         })
         .unwrap_or((xr, yt));
     let b = Rect {
@@ -670,16 +734,30 @@ fn legend(p: &Panel, q: &Placed, l: &Layout, s: &mut dyn Surface) {
         1.,
         canvas(l.h),
     );
-    for (i, (t, c, st, w)) in entries.iter().enumerate() {
+    for (i, (t, c, st, w, is_arrow)) in entries.iter().enumerate() {
         let y = by + 4. + ROW * ((i % rows) as f64 + 0.5);
         let x = bx + col_w * (i / rows) as f64;
-        s.polyline(
-            &[(x + 8., y), (x + 8. + SAMPLE, y)],
-            *c,
-            *st,
-            *w,
-            canvas(l.h),
-        );
+        if *is_arrow {
+            // An upward arrow, as the impulses are drawn.
+            let xa = x + 8. + SAMPLE / 2.;
+            let (top, bottom) = (y - 6., y + 6.);
+            s.polyline(&[(xa, bottom), (xa, top)], *c, *st, *w, canvas(l.h));
+            s.polyline(
+                &[(xa - 4., top + 5.), (xa, top), (xa + 4., top + 5.)],
+                *c,
+                *st,
+                *w,
+                canvas(l.h),
+            );
+        } else {
+            s.polyline(
+                &[(x + 8., y), (x + 8. + SAMPLE, y)],
+                *c,
+                *st,
+                *w,
+                canvas(l.h),
+            );
+        }
         s.text(t, x + 14. + SAMPLE, y + 4., 12., 0., false);
     }
 }
@@ -1022,6 +1100,29 @@ mod tests {
         assert_eq!(round_down_125(10.), Some(10.));
         assert_eq!(round_down_125(0.7), Some(0.5));
         assert_eq!(round_down_125(0.), None);
+    }
+
+    /// Ticks read in plain digits at the step's decimals, trailing zeros
+    /// dropped (a jerk of 1e4 is `10000`, not `1e+04`; 1 at a step of 0.5
+    /// is `1`), and in short exponents far from 1.
+    #[test]
+    fn tick_labels_are_plain() {
+        let (t, step) = ticks(-13000., 13000., 4);
+        let l: Vec<String> = t.iter().map(|&v| label(v, step)).collect();
+        assert_eq!(l, ["-10000", "0", "10000"]);
+        let (t, step) = ticks(-0.07, 0.07, 4);
+        let l: Vec<String> = t.iter().map(|&v| label(v, step)).collect();
+        assert_eq!(l, ["-0.05", "0", "0.05"]);
+        let (t, step) = ticks(0., 1.05, 4);
+        let l: Vec<String> = t.iter().map(|&v| label(v, step)).collect();
+        assert_eq!(l, ["0", "0.5", "1"]);
+        assert_eq!(label(0.30000000000000004, Some(0.1)), "0.3");
+        assert_eq!(label(2.5e-5, Some(5e-6)), "2.5e-5");
+        assert_eq!(label(1e8, Some(5e7)), "1e8");
+        assert_eq!(label(0.01, Some(0.01)), "0.01");
+        assert_eq!(label(1., Some(0.5)), "1");
+        assert_eq!(label(1.5, Some(0.5)), "1.5");
+        assert_eq!(label(200., Some(200.)), "200");
     }
 
     #[test]

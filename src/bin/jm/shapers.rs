@@ -243,11 +243,9 @@ pub fn run(a: &ShapersArgs, out: &mut impl Write) -> Result<ExitCode, String> {
             out,
         );
     }
-    let period = match (a.period, a.frequency) {
-        (Some(p), _) => p,
-        (None, Some(f)) => crate::period_of("--frequency", f)?,
-        (None, None) => return Err("give --period, --frequency or --identify".into()),
-    };
+    let given = crate::mode::Given::of(a.period, a.frequency)
+        .ok_or("give --period, --frequency or --identify")?;
+    let period = given.period()?;
     let mode = Mode {
         period,
         zeta: a.zeta,
@@ -274,13 +272,7 @@ pub fn run(a: &ShapersArgs, out: &mut impl Write) -> Result<ExitCode, String> {
         match Shaper::design(d, mode) {
             Ok(s) => shapers.push((d, Ok(s))),
             Err(e @ jm::shaper::ShaperError::NoDesign) => shapers.push((d, Err(e))),
-            Err(e) => {
-                let given = match a.frequency {
-                    Some(f) if a.period.is_none() => format!("--frequency {}", n(f)),
-                    _ => format!("--period {}", n(period)),
-                };
-                return Err(format!("{given} --zeta {}: {e}", n(a.zeta)));
-            }
+            Err(e) => return Err(format!("{} --zeta {}: {e}", given.flag(), n(a.zeta))),
         }
     }
     let chosen = range

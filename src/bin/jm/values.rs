@@ -75,7 +75,9 @@ pub const SHAPERS: Words = Words(&[
     "none",
 ]);
 
-/// The words of `jm man`'s pages: the subcommands, and `scan`'s.
+/// The pages of `jm man`, each in the one-word form it takes (as a
+/// shell completes one word): the subcommands, and `scan`'s as
+/// `scan-check` (jm-scan-check(1)).
 pub const PAGES: Words = Words(&[
     "demo",
     "calc",
@@ -85,10 +87,10 @@ pub const PAGES: Words = Words(&[
     "figures",
     "shapers",
     "scan",
-    "check",
-    "sample",
-    "safe",
-    "estop",
+    "scan-check",
+    "scan-sample",
+    "scan-safe",
+    "scan-estop",
     "completions",
     "man",
 ]);
@@ -96,6 +98,23 @@ pub const PAGES: Words = Words(&[
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The pages offered are exactly the pages there are, each named as
+    /// `jm man --out` names its file, without `jm-` and `.1`.
+    #[test]
+    fn the_pages_are_the_manuals() {
+        let tree = crate::man_tree();
+        let names: Vec<String> = crate::man_pages(&tree)[1..]
+            .iter()
+            .map(|p| {
+                p.get_display_name()
+                    .unwrap()
+                    .trim_start_matches("jm-")
+                    .to_string()
+            })
+            .collect();
+        assert_eq!(names, PAGES.0);
+    }
 
     /// Every profile is a value, under its own name; and every shaper.
     #[test]
