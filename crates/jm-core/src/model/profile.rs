@@ -247,6 +247,32 @@ impl Profile {
         }
     }
 
+    /// The peak of `|F'''|` over a region of unit length: a region of
+    /// length `t` whose mean acceleration is `a` peaks at jerk
+    /// `|a| * jerk_factor() / t`. TylerB and TylerC `2π`, SvH3 `√3 π²/2`
+    /// (`sin² z cos z` peaks where `cos z = 1/√3`), SvH4 `2√3 π`
+    /// (`sin³ z cos z` peaks where `tan² z = 3`); TylerA and TylerAC step
+    /// their acceleration, so their jerk is unbounded: infinity.
+    ///
+    /// ```
+    /// use jm_core::Profile;
+    /// let p = Profile::SvH4;
+    /// let sampled = (0..=100_000)
+    ///     .map(|i| p.shape_jerk(f64::from(i) / 100_000.0, 1.0).abs())
+    ///     .fold(0.0, f64::max);
+    /// assert!(sampled <= p.jerk_factor() && p.jerk_factor() - sampled < 1e-8);
+    /// assert_eq!(Profile::TylerA.jerk_factor(), f64::INFINITY);
+    /// ```
+    #[must_use]
+    pub fn jerk_factor(self) -> f64 {
+        match self {
+            Profile::TylerA | Profile::TylerAC => f64::INFINITY,
+            Profile::TylerB | Profile::TylerC => 2. * PI,
+            Profile::SvH3 => 3f64.sqrt() * PI * PI / 2.,
+            Profile::SvH4 => 2. * 3f64.sqrt() * PI,
+        }
+    }
+
     /// The region shape `F(t, tr)` for `0 <= t <= tr`, in the memo's Step 10
     /// formulas. An empty region (`tr <= 0`) contributes nothing.
     ///

@@ -879,6 +879,28 @@ impl Solution {
         }
     }
 
+    /// The peak `|jerk|` of the motion: `|a1| k / t1` and `|a3| k / t3` for
+    /// the profile's [`Profile::jerk_factor`] `k`, over the regions that
+    /// take time (0 for a motion that is one coast). TylerA and TylerAC
+    /// step their acceleration: infinity where a region takes time.
+    /// TylerC's frame adds a constant acceleration, no jerk.
+    ///
+    /// ```
+    /// use jm_core::{Move, Profile, Solution};
+    /// let s = Solution::solve(Profile::TylerB, &Move::new(0.0, 1.0, 0.67, 0.2), 0.0, 6.4)?;
+    /// let sampled = (0..=64_000)
+    ///     .map(|i| s.jerk(f64::from(i) * 1e-4).abs())
+    ///     .fold(0.0, f64::max);
+    /// assert!(sampled <= s.peak_jerk() && s.peak_jerk() - sampled < 1e-6 * s.peak_jerk());
+    /// # Ok::<(), jm_core::Error>(())
+    /// ```
+    #[must_use]
+    pub fn peak_jerk(&self) -> f64 {
+        let k = self.profile.jerk_factor();
+        let region = |a: f64, t: f64| if t > 0. { a.abs() * k / t } else { 0. };
+        region(self.a1, self.t1).max(region(self.a3, self.t3))
+    }
+
     /// The continuous jerk, the derivative of [`Solution::acceleration`]
     /// (0 outside regions 1 and 3; the steps of TylerA and TylerAC are not
     /// counted).
@@ -911,6 +933,58 @@ mod tests {
 
     fn step() -> Move {
         Move::new(0., 1., 0.67, 0.2)
+    }
+
+    /// The closed-form peak jerk is the jerk at the shape's peak, in each
+    /// region (TylerB a quarter in, SvH3 where cos(πx) = 1/√3, SvH4 a
+    /// third in), to rounding, and nothing sampled passes it: every smooth
+    /// profile over seeded moves, rest to rest and moving; TylerA's is
+    /// infinite.
+    #[test]
+    fn peak_jerk_is_the_shapes_peak() {
+        let mut x: u64 = 0x5eed_0123_4567_89ab;
+        let mut next = || {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            (x >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let peak_at = |p: Profile| match p {
+            Profile::SvH3 => (1. / 3f64.sqrt()).acos() / PI,
+            Profile::SvH4 => 1. / 3.,
+            _ => 0.25,
+        };
+        let mut checked = 0;
+        for _ in 0..300 {
+            let m = Move::new(0., next() * 10. - 5., 0.67, 0.2)
+                .velocities(0.3 * (next() - 0.5), 0.3 * (next() - 0.5));
+            for p in [
+                Profile::TylerB,
+                Profile::TylerC,
+                Profile::SvH3,
+                Profile::SvH4,
+            ] {
+                let t_total = 30. + 10. * next();
+                let Ok(s) = Solution::solve(p, &m, 0., t_total) else {
+                    continue;
+                };
+                let pk = s.peak_jerk();
+                let [t1, _, t3] = s.durations();
+                let at_peak = s
+                    .jerk(peak_at(p) * t1)
+                    .abs()
+                    .max(s.jerk(t_total - peak_at(p) * t3).abs());
+                assert!((at_peak - pk).abs() <= 1e-12 * pk, "{p}: {at_peak} {pk}");
+                let sampled = (0..=20_000)
+                    .map(|i| s.jerk(t_total * f64::from(i) / 20_000.).abs())
+                    .fold(0., f64::max);
+                assert!(sampled <= pk * (1. + 1e-12), "{p}: {sampled} > {pk}");
+                checked += 1;
+            }
+        }
+        assert!(checked > 1000, "{checked}");
+        let a = Solution::solve(Profile::TylerA, &step(), 0., 4.5).unwrap();
+        assert_eq!(a.peak_jerk(), f64::INFINITY);
     }
 
     #[test]
