@@ -267,45 +267,30 @@ fn check(pr: &Problem, r: &mut Rng, worst: &mut f64) -> Result<&'static str, Str
 
 #[test]
 fn randomized_campaign() {
-    let total: u64 = std::env::var("JM_CAMPAIGN")
-        .ok()
-        .and_then(|s| s.parse().ok())
-        .unwrap_or(1_000_000);
-    let threads = std::thread::available_parallelism().map_or(1, |n| n.get()) as u64;
-    let per = total.div_ceil(threads);
-    let results: Vec<_> = std::thread::scope(|s| {
-        (0..threads)
-            .map(|k| {
-                s.spawn(move || {
-                    let mut r = Rng::new(0x2303_0000 + k);
-                    let mut counts = [0u64; 5];
-                    let mut wrong = Vec::new();
-                    let mut worst = 0f64;
-                    for i in 0..per.min(total.saturating_sub(k * per)) {
-                        let pr = problem(&mut r);
-                        match check(&pr, &mut r, &mut worst) {
-                            Ok(what) => {
-                                let j = ["refused", "timed", "table", "window"]
-                                    .iter()
-                                    .position(|w| *w == what)
-                                    .unwrap();
-                                counts[j] += 1;
-                            }
-                            Err(e) => {
-                                counts[4] += 1;
-                                if wrong.len() < 20 {
-                                    wrong.push(format!("thread {k} problem {i}: {e}: {:?}", pr.g));
-                                }
-                            }
-                        }
+    let total = common::campaign_size("JM_CAMPAIGN", 1_000_000);
+    let results = common::split_campaign(total, 0x2303_0000, |k, r, problems| {
+        let mut counts = [0u64; 5];
+        let mut wrong = Vec::new();
+        let mut worst = 0f64;
+        for i in problems {
+            let pr = problem(r);
+            match check(&pr, r, &mut worst) {
+                Ok(what) => {
+                    let j = ["refused", "timed", "table", "window"]
+                        .iter()
+                        .position(|w| *w == what)
+                        .unwrap();
+                    counts[j] += 1;
+                }
+                Err(e) => {
+                    counts[4] += 1;
+                    if wrong.len() < 20 {
+                        wrong.push(format!("thread {k} problem {i}: {e}: {:?}", pr.g));
                     }
-                    (counts, wrong, worst)
-                })
-            })
-            .collect::<Vec<_>>()
-            .into_iter()
-            .map(|h| h.join().unwrap())
-            .collect()
+                }
+            }
+        }
+        (counts, wrong, worst)
     });
     let mut counts = [0u64; 5];
     let mut wrong = Vec::new();

@@ -706,45 +706,26 @@ fn check_memo(pr: &Problem, g: &Generator, plan: &Plan, n: f64) -> Result<(), Fa
 
 #[test]
 fn state_campaign() {
-    let total: u64 = std::env::var("JM_STATE_CAMPAIGN")
-        .ok()
-        .and_then(|s| s.parse().ok())
-        .unwrap_or(100_000);
-    let threads = std::thread::available_parallelism().map_or(1, |n| n.get()) as u64;
-    let per = total.div_ceil(threads);
-    let results: Vec<_> = std::thread::scope(|s| {
-        (0..threads)
-            .map(|k| {
-                s.spawn(move || {
-                    let mut r = Rng::new(0x5747_0000 + k);
-                    let mut ok = [[0u64; OUTCOMES.len()]; 2];
-                    let mut bad = [0u64; KINDS.len()];
-                    let mut wrong = Vec::new();
-                    let mut worst = Worst::default();
-                    for i in 0..per.min(total.saturating_sub(k * per)) {
-                        let pr = problem(&mut r);
-                        let side = (pr.kind == Kind::Outside) as usize;
-                        match check(&pr, &mut worst) {
-                            Ok(what) => {
-                                ok[side][OUTCOMES.iter().position(|w| *w == what).unwrap()] += 1
-                            }
-                            Err(Fail(kind, msg)) => {
-                                bad[KINDS.iter().position(|w| *w == kind).unwrap()] += 1;
-                                if wrong.len() < 20 {
-                                    wrong.push(format!(
-                                        "thread {k} problem {i}: {kind}: {msg}: {pr:?}"
-                                    ));
-                                }
-                            }
-                        }
+    let total = common::campaign_size("JM_STATE_CAMPAIGN", 100_000);
+    let results = common::split_campaign(total, 0x5747_0000, |k, r, problems| {
+        let mut ok = [[0u64; OUTCOMES.len()]; 2];
+        let mut bad = [0u64; KINDS.len()];
+        let mut wrong = Vec::new();
+        let mut worst = Worst::default();
+        for i in problems {
+            let pr = problem(r);
+            let side = (pr.kind == Kind::Outside) as usize;
+            match check(&pr, &mut worst) {
+                Ok(what) => ok[side][OUTCOMES.iter().position(|w| *w == what).unwrap()] += 1,
+                Err(Fail(kind, msg)) => {
+                    bad[KINDS.iter().position(|w| *w == kind).unwrap()] += 1;
+                    if wrong.len() < 20 {
+                        wrong.push(format!("thread {k} problem {i}: {kind}: {msg}: {pr:?}"));
                     }
-                    (ok, bad, wrong, worst)
-                })
-            })
-            .collect::<Vec<_>>()
-            .into_iter()
-            .map(|h| h.join().unwrap())
-            .collect()
+                }
+            }
+        }
+        (ok, bad, wrong, worst)
     });
     let mut ok = [[0u64; OUTCOMES.len()]; 2];
     let mut bad = [0u64; KINDS.len()];

@@ -141,3 +141,39 @@ pub fn c_calc_one(
     };
     (s.0, ps, t)
 }
+
+/// How many problems a random campaign runs: the environment variable
+/// `var` where it holds a number, else `default`.
+pub fn campaign_size(var: &str, default: u64) -> u64 {
+    std::env::var(var)
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(default)
+}
+
+/// `total` seeded problems split over the machine's threads: thread `k`
+/// runs `run(k, rng, indices)` with its own `Rng::new(seed + k)` and its
+/// share of the problem indices; the results come back in thread order.
+pub fn split_campaign<R: Send>(
+    total: u64,
+    seed: u64,
+    run: impl Fn(u64, &mut Rng, std::ops::Range<u64>) -> R + Sync,
+) -> Vec<R> {
+    let threads = std::thread::available_parallelism().map_or(1, |n| n.get()) as u64;
+    let per = total.div_ceil(threads);
+    let run = &run;
+    std::thread::scope(|s| {
+        (0..threads)
+            .map(|k| {
+                s.spawn(move || {
+                    let mut r = Rng::new(seed + k);
+                    let n = per.min(total.saturating_sub(k * per));
+                    run(k, &mut r, 0..n)
+                })
+            })
+            .collect::<Vec<_>>()
+            .into_iter()
+            .map(|h| h.join().unwrap())
+            .collect()
+    })
+}
