@@ -565,13 +565,8 @@ mod tests {
     /// times across the region and past it, tiny and huge lengths.
     #[test]
     fn fused_shapes_equal_the_separate_ones() {
-        let mut x: u64 = 0x9e37_79b9_7f4a_7c15;
-        let mut next = || {
-            x ^= x << 13;
-            x ^= x >> 7;
-            x ^= x << 17;
-            (x >> 11) as f64 / (1u64 << 53) as f64
-        };
+        let mut rng = crate::TestRng::new(0x9e37_79b9);
+        let mut next = || rng.range(0., 1.);
         let check = |p: Profile, t: f64, tr: f64| {
             let want = [
                 p.shape(t, tr),

@@ -942,13 +942,8 @@ mod tests {
     /// infinite.
     #[test]
     fn peak_jerk_is_the_shapes_peak() {
-        let mut x: u64 = 0x5eed_0123_4567_89ab;
-        let mut next = || {
-            x ^= x << 13;
-            x ^= x >> 7;
-            x ^= x << 17;
-            (x >> 11) as f64 / (1u64 << 53) as f64
-        };
+        let mut rng = crate::TestRng::new(0x5eed);
+        let mut next = || rng.range(0., 1.);
         let peak_at = |p: Profile| match p {
             Profile::SvH3 => (1. / 3f64.sqrt()).acos() / PI,
             Profile::SvH4 => 1. / 3.,

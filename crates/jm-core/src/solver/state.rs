@@ -162,11 +162,18 @@ impl Segment {
         let [f, fr, fa, fj] = pr.shapes(y, l);
         // F'(τ, 2τ) = τ: the shapes are symmetric about their middle.
         let dv = self.a_e * x + k * (fr - tau);
-        let dp = self.v * x + 0.5 * self.a_e * x * x + k * (f - self.f_mid - x * tau);
-        (dp, dv, self.a_e + k * fa, k * fj)
+        (self.blend_rise(k, x, f), dv, self.a_e + k * fa, k * fj)
     }
 
-    /// `p - p_start` at `x` into the segment (the first of [`Self::local`]).
+    /// A blend's `p - p_start` at `x` into it, given its scale `k` and the
+    /// shape `f = F(τ + x, 2τ)`.
+    #[inline(always)]
+    fn blend_rise(&self, k: f64, x: f64, f: f64) -> f64 {
+        self.v * x + 0.5 * self.a_e * x * x + k * (f - self.f_mid - x * self.len)
+    }
+
+    /// `p - p_start` at `x` into the segment (the first of [`Self::local`],
+    /// from the one shape it needs).
     fn local_p(&self, x: f64) -> f64 {
         let Some(pr) = self.blend else {
             return self.v * x + 0.5 * self.a_s * x * x;
@@ -174,10 +181,8 @@ impl Segment {
         if x == 0. {
             return 0.;
         }
-        let (tau, l) = (self.len, 2. * self.len);
         let k = (self.a_s - self.a_e) / pr.peak_factor();
-        let y = tau + x;
-        self.v * x + 0.5 * self.a_e * x * x + k * (pr.shape(y, l) - self.f_mid - x * tau)
+        self.blend_rise(k, x, pr.shape(self.len + x, 2. * self.len))
     }
 
     fn at(&self, x: f64) -> Pvaj {
