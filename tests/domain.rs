@@ -38,6 +38,8 @@ fn scaled(m: &Move, s: f64) -> Move {
         a_max: m.a_max * s,
         cancel: m.cancel.clone(),
         a0: m.a0.map(|a| a * s),
+        j_max: m.j_max.map(|j| j * s),
+        p_limits: m.p_limits.map(|(lo, hi)| (lo * s, hi * s)),
     }
 }
 

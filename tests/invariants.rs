@@ -84,6 +84,8 @@ fn case(r: &mut Rng) -> Case {
                 a_max,
                 cancel: posicast.map_or(Cancel::None, Cancel::Posicast),
                 a0: None,
+                j_max: None,
+                p_limits: None,
             }
         })
         .collect();

@@ -77,6 +77,8 @@ fn shadow(profile: Profile, dt: f64, lim: &[Limits], current: &[State], target: 
                 a_max: l.a_max,
                 cancel: jm::Cancel::None,
                 a0: Some(c.a),
+                j_max: None,
+                p_limits: None,
             }
         })
         .collect();

@@ -182,6 +182,8 @@ impl Inputs {
                 None => Cancel::None,
             },
             a0: self.a0.map(read),
+            j_max: None,
+            p_limits: None,
         }
     }
 
@@ -232,6 +234,9 @@ pub(crate) unsafe fn generate(
         tyler_c: funct.0 == jmFunct::jmTylerC as c_int,
         dt,
         tf,
+        // Read only for a jerk limit, which the legacy entries never carry;
+        // a bad profile number is refused later, in the memo's order.
+        smooth: Profile::try_from(funct).is_ok_and(Profile::smooth),
     };
     // A negative count is no count from 1 to MAXNAXES either.
     let n = usize::try_from(n_axes).unwrap_or(usize::MAX);
@@ -294,6 +299,7 @@ pub(crate) unsafe fn generate(
         dt,
         tf,
         rule: SearchRule::Memo,
+        sync: jm_core::Sync::Time,
         axes: moves,
         axis0_checked: true,
     };

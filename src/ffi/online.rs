@@ -122,7 +122,7 @@ pub unsafe extern "C" fn jmOnlineNew(
         // The core's axis count check (a negative count is no count from 1
         // to MAXNAXES either).
         let n = usize::try_from(nAxes).unwrap_or(usize::MAX);
-        let checks = Checks { entry: Entry::Calc, tyler_c: false, dt, tf: 0. };
+        let checks = Checks { entry: Entry::Calc, tyler_c: false, dt, tf: 0., smooth: true };
         if let Err(e) = checks.axis_count(n) {
             return code(e);
         }

@@ -150,7 +150,9 @@ pub enum jmCalc {
 /// `f` `jmFreeTrajectory`, `h` `jmHeadTrajectory`, `a`
 /// `jmAlocTrajectory`. `jmStateTrajectory` has `jmCalcTrajectory`'s
 /// codes. The three after the legacy ones, `jmo...`, are the online
-/// planner's (`jmOnline.h`): new values, never renumbering an old one.
+/// planner's (`jmOnline.h`), and the five after them, `jml...`, those of
+/// the limited generator (`jmLimitedTrajectory`): new values, never
+/// renumbering an old one.
 /// Should an internal error occur (none is expected), a function returns
 /// `jmFailed`. The numbers and messages are defined once, in the
 /// library's codes (`jm::Code`), and a test holds this list to them.
@@ -220,6 +222,12 @@ pub enum jmErrorCodes {
     jmoNullError,
     jmoArrayNullError,
     jmoAlocError,
+    // The limited generator's (jerk and position limits, sync).
+    jmlJerkProfileError,
+    jmlNegJmaxError,
+    jmlPosLimitsError,
+    jmlOutsideError,
+    jmlSyncEnumError,
 }
 
 /// The legacy private structure, field for field (memo Appendix B).

@@ -58,6 +58,8 @@ pub fn inputs() -> [Move; 2] {
             a_max: 0.2,
             cancel: Cancel::None,
             a0: None,
+            j_max: None,
+            p_limits: None,
         },
         Move {
             p0: 48.766487,
@@ -69,6 +71,8 @@ pub fn inputs() -> [Move; 2] {
             a_max: 0.2,
             cancel: Cancel::None,
             a0: None,
+            j_max: None,
+            p_limits: None,
         },
     ]
 }

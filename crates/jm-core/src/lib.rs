@@ -70,7 +70,7 @@ pub mod trajectory;
 pub use error::{Code, Entry, Error, ErrorKind, Family};
 pub use mode::{Mode, Posicast};
 pub use plan::{Online, Plan};
-pub use problem::Cancel;
+pub use problem::{Cancel, Sync};
 pub use profile::{ParseProfileError, Profile};
 pub use solve::Solution;
 pub use state::Pvaj;

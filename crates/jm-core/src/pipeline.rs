@@ -12,7 +12,7 @@ use crate::header::{AxisHeader, Header};
 use crate::output::shaped::{PosicastInner, ShaperSampler};
 use crate::posicast::{Posicast, Problem, Shaping};
 use crate::problem::{in_domain, steps, Checks};
-use crate::problem::{Move, MAX_AXES};
+use crate::problem::{Move, Sync, MAX_AXES};
 use crate::profile::{Const, Profile};
 use crate::search::{self, SearchRule};
 use crate::shaper::Shaper;
@@ -297,6 +297,8 @@ pub struct Spec<'a> {
     pub dt: f64,
     pub tf: f64,
     pub rule: SearchRule,
+    /// How the axes share their time (the legacy entry points: [`Sync::Time`]).
+    pub sync: Sync,
     pub axes: &'a [Move],
     /// The axis count and axis 0's checks
     /// ([`crate::problem::Axis0::before_mode`] and `after_mode`) have been

@@ -764,6 +764,7 @@ impl Online {
             dt,
             tf: dt,
             rule: SearchRule::Shortest,
+            sync: crate::problem::Sync::Time,
             axes: &self.moves[..n],
             axis0_checked: false,
         };

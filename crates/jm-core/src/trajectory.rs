@@ -14,7 +14,7 @@ pub use crate::pipeline::Timing;
 use crate::pipeline::{problem, Spec, VecSink};
 use crate::posicast::Shaping;
 use crate::print::Rows;
-use crate::problem::Cancel;
+use crate::problem::{Cancel, Sync};
 use crate::profile::Profile;
 use crate::search::SearchRule;
 use crate::table::{Columns, Ends, Grid, Pva, TableRef};
@@ -46,6 +46,7 @@ pub struct Generator {
     dt: f64,
     tf: f64,
     rule: SearchRule,
+    sync: Sync,
     axes: Vec<Move>,
     /// The entry point of the request ([`Generator::entry`]), kept as axes
     /// are added (it only moves from `Calc` to `Posicast` to `Shaped`), so
@@ -389,6 +390,7 @@ impl Generator {
             dt,
             tf: 0.,
             rule: SearchRule::Memo,
+            sync: Sync::Time,
             axes: Vec::new(),
             entry: Entry::Calc,
         }
@@ -480,9 +482,34 @@ impl Generator {
             dt: self.dt,
             tf: self.tf,
             rule: self.rule,
+            sync: self.sync,
             axes: &self.axes,
             axis0_checked: false,
         }
+    }
+
+    /// Chooses how the axes share their time ([`Sync`]); the default is
+    /// [`Sync::Time`], the memo's.
+    ///
+    /// ```
+    /// use jm_core::{Generator, Profile, Sync};
+    /// let g = Generator::new(Profile::TylerB, 0.01).sync(Sync::Phase);
+    /// assert_eq!(g.sync_mode(), Sync::Phase);
+    /// ```
+    #[must_use]
+    pub fn sync(self, sync: Sync) -> Generator {
+        Generator { sync, ..self }
+    }
+
+    /// How the axes share their time ([`Generator::sync`]).
+    ///
+    /// ```
+    /// use jm_core::{Generator, Profile, Sync};
+    /// assert_eq!(Generator::new(Profile::TylerB, 0.01).sync_mode(), Sync::Time);
+    /// ```
+    #[must_use]
+    pub fn sync_mode(&self) -> Sync {
+        self.sync
     }
 
     /// Chooses the answer where feasibility is not monotone in `T` (see
@@ -667,7 +694,7 @@ mod tests {
 
     #[test]
     fn trajectory_is_send_and_sync() {
-        fn check<T: Send + Sync>() {}
+        fn check<T: Send + std::marker::Sync>() {}
         check::<Trajectory>();
         check::<Generator>();
     }

@@ -342,6 +342,8 @@ impl JobArgs {
                 Cancel::Posicast(jm::Posicast::new(Mode::new(p[i], zeta[i])))
             }),
             a0: a0.as_ref().map(|a| a[i]),
+            j_max: None,
+            p_limits: None,
         });
         let mut generator = Generator::new(profile, dt).target_time(self.tf);
         for (m, s) in moves.zip(shapers) {
@@ -538,6 +540,8 @@ fn from_file(path: &str) -> Result<Job, String> {
             Cancel::None
         },
         a0: a.a0,
+        j_max: None,
+        p_limits: None,
     });
     let mut generator = Generator::new(profile, f.dt).target_time(f.tf);
     for (i, (mut m, a)) in moves.zip(&f.axis).enumerate() {

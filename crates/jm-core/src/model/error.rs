@@ -133,7 +133,7 @@ macro_rules! legacy_codes {
             /// Every code, in numeric order (`ALL[i].number() == i`).
             ///
             /// ```
-            /// assert_eq!(jm_core::Code::ALL.len(), 52);
+            /// assert_eq!(jm_core::Code::ALL.len(), 57);
             /// ```
             pub const ALL: &'static [Code] = &[$(Code::$variant),*];
 
@@ -273,6 +273,18 @@ legacy_codes! {
     OArrayNullError = 50, "jmoArrayNullError", "Null array given to the online planner";
     /// `jmOnlineNew` could not allocate the planner.
     OAlocError = 51, "jmoAlocError", "malloc error allocating the online planner";
+    /// A jerk limit on jmTylerA or jmTylerAC, whose jerk is unbounded
+    /// (`jmLimitedTrajectory`; this and the next four are its own).
+    LJerkProfileError = 52, "jmlJerkProfileError", "A jerk limit needs a smooth profile (not jmTylerA or jmTylerAC)";
+    /// A jerk limit that is not positive and finite.
+    LNegJmaxError = 53, "jmlNegJmaxError", "Jerk limit is not positive";
+    /// Position limits not finite with p_min <= p_max, or a start or
+    /// target outside them.
+    LPosLimitsError = 54, "jmlPosLimitsError", "Position limits are invalid or exclude the start or target";
+    /// No trajectory keeps the path within the position limits.
+    LOutsideError = 55, "jmlOutsideError", "No trajectory stays within the position limits";
+    /// A sync value that is none of `enum jmSync`'s.
+    LSyncEnumError = 56, "jmlSyncEnumError", "Unrecognized sync mode (e.g. not jmSyncTime)";
 }
 
 impl Code {
@@ -291,7 +303,7 @@ impl Code {
     /// ```
     /// assert_eq!(jm_core::Code::from_number(1), Some(jm_core::Code::Failed));
     /// assert_eq!(jm_core::Code::from_number(51), Some(jm_core::Code::OAlocError));
-    /// assert_eq!(jm_core::Code::from_number(52), None);
+    /// assert_eq!(jm_core::Code::from_number(57), None);
     /// ```
     #[must_use]
     pub fn from_number(number: i32) -> Option<Code> {
@@ -443,6 +455,18 @@ pub enum ErrorKind {
     /// rest; an online planner ([`crate::plan::Online`]) re-plans a shaped
     /// axis's inner move instead. (C: `jmFailed`; no C entry makes one.)
     StateWithCancel,
+    /// A jerk limit on TylerA or TylerAC, whose acceleration steps: their
+    /// jerk is unbounded ([`Move::jerk_limit`](crate::Move::jerk_limit)).
+    JerkUnbounded,
+    /// A jerk limit that is not positive and finite.
+    BadJerkLimit,
+    /// Position limits that are not finite with `p_min <= p_max`, or a
+    /// start or target outside them.
+    BadPositionLimits,
+    /// No plan can keep the path within the position limits (for example,
+    /// the start's velocity carries the axis past one before any braking
+    /// within `a_max` can stop it).
+    OutsidePositionLimits,
 }
 
 /// The input an error is about (stored as a byte; [`Error::field`] gives
@@ -472,6 +496,7 @@ pub(crate) enum Field {
     V,
     A,
     Shaper,
+    JMax,
 }
 
 impl Field {
@@ -499,6 +524,7 @@ impl Field {
             Field::V => "v",
             Field::A => "a",
             Field::Shaper => "shaper",
+            Field::JMax => "j_max",
         })
     }
 }
@@ -706,6 +732,9 @@ impl Error {
                 | K::BadTime
                 | K::BadProfile
                 | K::BadEvalTime
+                | K::JerkUnbounded
+                | K::BadJerkLimit
+                | K::BadPositionLimits
         )
     }
 
@@ -814,6 +843,10 @@ impl Error {
             K::TooManyTrials => late.big_k_total(),
             K::Impossible => Code::CImpossError,
             K::BadProfile => Code::CFunctEnumError,
+            K::JerkUnbounded => Code::LJerkProfileError,
+            K::BadJerkLimit => Code::LNegJmaxError,
+            K::BadPositionLimits => Code::LPosLimitsError,
+            K::OutsidePositionLimits => Code::LOutsideError,
             K::BadEvalTime | K::EvalOverflow => Code::PEvalError,
         }
     }
@@ -913,6 +946,20 @@ impl fmt::Display for Error {
             K::StateWithCancel => f.write_str(
                 "an initial acceleration cannot be given to an axis that cancels a mode (plan it online)",
             ),
+            K::JerkUnbounded => f.write_str(
+                "a jerk limit needs a smooth profile (TylerB, TylerC, SvH3 or SvH4): TylerA's and TylerAC's acceleration steps, so their jerk is unbounded",
+            ),
+            K::BadJerkLimit => write!(f, "j_max must be positive and finite, got {got}"),
+            K::BadPositionLimits if self.has_value => write!(
+                f,
+                "{name} {got} is outside the position limits"
+            ),
+            K::BadPositionLimits => {
+                f.write_str("the position limits must be finite with p_min <= p_max")
+            }
+            K::OutsidePositionLimits => f.write_str(
+                "no trajectory keeps the path within the position limits",
+            ),
             K::OutOfDomain if self.field == Field::Shaper => write!(
                 f,
                 "the shaper's impulse times and amplitudes {}, got {got}",
@@ -960,7 +1007,7 @@ mod tests {
 
     #[test]
     fn codes_are_dense_and_in_legacy_order() {
-        assert_eq!(Code::ALL.len(), 52);
+        assert_eq!(Code::ALL.len(), 57);
         for (i, e) in Code::ALL.iter().enumerate() {
             assert_eq!(e.number() as usize, i, "{e:?}");
             assert_eq!(Code::from_number(i as i32), Some(*e));
@@ -1075,7 +1122,7 @@ mod tests {
             let c = e.c_name();
             let expect = if rust.starts_with(|c: char| c.is_ascii_uppercase())
                 && rust.len() > 1
-                && matches!(&rust[..1], "A" | "C" | "P" | "E" | "F" | "H" | "O")
+                && matches!(&rust[..1], "A" | "C" | "P" | "E" | "F" | "H" | "O" | "L")
                 && rust.as_bytes()[1].is_ascii_uppercase()
             {
                 format!("jm{}{}", rust[..1].to_ascii_lowercase(), &rust[1..])
@@ -1143,6 +1190,10 @@ mod tests {
             ErrorKind::BadEvalTime,
             ErrorKind::EvalOverflow,
             ErrorKind::StateWithCancel,
+            ErrorKind::JerkUnbounded,
+            ErrorKind::BadJerkLimit,
+            ErrorKind::BadPositionLimits,
+            ErrorKind::OutsidePositionLimits,
         ];
         let c_only = [
             Code::NoError,
@@ -1163,6 +1214,7 @@ mod tests {
             Code::ONullError,
             Code::OArrayNullError,
             Code::OAlocError,
+            Code::LSyncEnumError,
         ];
         let mut reached = std::collections::HashSet::new();
         for k in kinds {

@@ -198,6 +198,14 @@ pub struct Move {
     /// (`|v0| > v_max`, `|a0| > a_max`): its plan first brings it inside.
     #[cfg_attr(feature = "serde", serde(default))]
     pub a0: Option<f64>,
+    /// The jerk limit ([`Move::jerk_limit`]): `None` is the memo's
+    /// generator, whose jerk follows from the move and `T`.
+    #[cfg_attr(feature = "serde", serde(default))]
+    pub j_max: Option<f64>,
+    /// The position limits `(p_min, p_max)` the path may not leave
+    /// ([`Move::position_limits`]); `None`: no limits.
+    #[cfg_attr(feature = "serde", serde(default))]
+    pub p_limits: Option<(f64, f64)>,
 }
 
 impl Move {
@@ -219,6 +227,8 @@ impl Move {
             a_max,
             cancel: Cancel::None,
             a0: None,
+            j_max: None,
+            p_limits: None,
         }
     }
 
@@ -264,6 +274,43 @@ impl Move {
             a0: Some(a0),
             ..self
         }
+    }
+
+    /// Limits the jerk to `j_max` (`> 0`, finite): the fastest whole
+    /// multiple of `dt` whose peak `|jerk|` is at most `j_max`, for the
+    /// smooth profiles (TylerB, TylerC, SvH3, SvH4). TylerA and TylerAC,
+    /// whose acceleration steps, refuse it ([`ErrorKind::JerkUnbounded`]).
+    ///
+    /// ```
+    /// assert_eq!(jm_core::Move::new(0.0, 1.0, 0.67, 0.2).jerk_limit(0.1).j_max, Some(0.1));
+    /// ```
+    #[must_use]
+    pub fn jerk_limit(self, j_max: f64) -> Move {
+        Move {
+            j_max: Some(j_max),
+            ..self
+        }
+    }
+
+    /// Keeps the path within `[p_min, p_max]` (finite, `p_min <= p_max`).
+    ///
+    /// ```
+    /// let m = jm_core::Move::new(0.0, 1.0, 0.67, 0.2).position_limits(-0.5, 1.5);
+    /// assert_eq!(m.p_limits, Some((-0.5, 1.5)));
+    /// ```
+    #[must_use]
+    pub fn position_limits(self, p_min: f64, p_max: f64) -> Move {
+        Move {
+            p_limits: Some((p_min, p_max)),
+            ..self
+        }
+    }
+
+    /// Whether the move has a jerk or position limit (the memo's
+    /// generator has neither).
+    #[inline(always)]
+    pub(crate) fn has_limits(&self) -> bool {
+        self.j_max.is_some() || self.p_limits.is_some()
     }
 
     /// Whether the move starts from a measured state ([`Move::initial_accel`]),
@@ -342,6 +389,31 @@ impl Move {
     }
 }
 
+/// How the axes of a request share their time (memo Step 13 runs every
+/// axis at the slowest one's `T`).
+///
+/// ```
+/// assert_eq!(jm_core::Sync::default(), jm_core::Sync::Time);
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "lowercase"))]
+#[non_exhaustive]
+pub enum Sync {
+    /// Every axis ends at the slowest axis's `T` (memo Step 13): the
+    /// default, and what the legacy C entry points do.
+    #[default]
+    Time,
+    /// Every axis on one straight line in joint space: each a scaled copy
+    /// of one normalised motion, where the start and end states allow it
+    /// (rest to rest, or start and end velocities along the move);
+    /// otherwise as [`Sync::Time`], and the header says so.
+    Phase,
+    /// Each axis at its own fastest `T`; a shorter axis holds its end
+    /// state until the longest ends.
+    None,
+}
+
 /// How long the motion takes.
 ///
 /// ```
@@ -411,6 +483,9 @@ pub struct Checks {
     pub dt: f64,
     /// The targets' time.
     pub tf: f64,
+    /// The profile's acceleration is continuous (not TylerA or TylerAC),
+    /// so a jerk limit applies to it.
+    pub smooth: bool,
 }
 
 impl Checks {
@@ -428,6 +503,7 @@ impl Checks {
             tyler_c: profile.accelerated_frame(),
             dt,
             tf,
+            smooth: profile.smooth(),
         }
     }
 
@@ -490,7 +566,8 @@ impl Checks {
     fn ordered(&self, i: usize, m: &Move) -> Result<(), Error> {
         early_checks(self.tyler_c, self.dt, m)?;
         af_nonzero(self.tyler_c, self.tf, m)?;
-        finite_in_domain(self.dt, self.tf, m).map_err(|e| e.on_axis(i))
+        finite_in_domain(self.dt, self.tf, m).map_err(|e| e.on_axis(i))?;
+        limit_checks(self.smooth, m)
     }
 
     /// The first fault of a request's inputs in the memo's order (steps 1
@@ -619,7 +696,8 @@ impl Axis0<'_> {
         if self.af_place() == AfPlace::BeforeMode {
             af_nonzero(c.tyler_c, c.tf, self.m0).map_err(on0)?;
         }
-        finite_in_domain(c.dt, c.tf, self.m0).map_err(on0)
+        finite_in_domain(c.dt, c.tf, self.m0).map_err(on0)?;
+        limit_checks(c.smooth, self.m0).map_err(on0)
     }
 
     /// Step 3: the final-acceleration rule where it comes after the mode,
@@ -708,6 +786,33 @@ pub fn inputs_ok(tyler_c: bool, dt: f64, tf: f64, m: &Move) -> bool {
         & (period >= 0.)
         & (zeta >= 0.)
         & (tf != 0. || m.af == 0. || tyler_c)
+        & !m.has_limits()
+}
+
+/// The checks of a move's jerk and position limits, after the memo's
+/// (which know nothing of them): a jerk limit is positive and finite, on a
+/// profile whose acceleration is continuous (`smooth`); position limits
+/// are finite, `p_min <= p_max`, and hold the start and the target.
+fn limit_checks(smooth: bool, m: &Move) -> Result<(), Error> {
+    if let Some(j) = m.j_max {
+        if !positive_finite(j) {
+            return Err(Error::of(ErrorKind::BadJerkLimit, Field::JMax, j));
+        }
+        if !smooth {
+            return Err(Error::new(ErrorKind::JerkUnbounded));
+        }
+    }
+    if let Some((lo, hi)) = m.p_limits {
+        if !(lo.is_finite() && hi.is_finite() && lo <= hi) {
+            return Err(Error::new(ErrorKind::BadPositionLimits));
+        }
+        for (field, x) in [(Field::P0, m.p0), (Field::Pf, m.pf)] {
+            if !(lo <= x && x <= hi) {
+                return Err(Error::of(ErrorKind::BadPositionLimits, field, x));
+            }
+        }
+    }
+    Ok(())
 }
 
 /// `0 < x < ∞` (NaN is not). (Only bad input reaches the ordered checks;
@@ -873,6 +978,7 @@ mod tests {
             tyler_c,
             dt,
             tf,
+            smooth: true,
         };
         c.ordered(0, m).is_ok()
     }

@@ -205,6 +205,19 @@ impl Profile {
         matches!(self, Profile::TylerC | Profile::TylerAC)
     }
 
+    /// Whether the profile's acceleration is continuous, so that its jerk
+    /// is bounded (TylerB, TylerC, SvH3, SvH4), not a step (TylerA,
+    /// TylerAC).
+    ///
+    /// ```
+    /// assert!(jm_core::Profile::SvH3.smooth());
+    /// assert!(!jm_core::Profile::TylerAC.smooth());
+    /// ```
+    #[must_use]
+    pub const fn smooth(self) -> bool {
+        !matches!(self, Profile::TylerA | Profile::TylerAC)
+    }
+
     /// Mean acceleration `am` over regions 1 and 3 (memo Step 4).
     ///
     /// TylerC uses `(a_max - |af|)/2`, not the scanned listing's

@@ -66,6 +66,10 @@ impl Problem<'_> {
             a_max: mv.a_max,
             cancel: Cancel::None,
             a0: None,
+            // Posicast's impulses are positive and sum to 1: the output's
+            // jerk is a weighted mean of q's.
+            j_max: mv.j_max,
+            p_limits: None,
         };
         Ok((q, tq, t_before))
     }
@@ -186,6 +190,8 @@ impl<'a> Shaping<'a> {
             a_max: mv.a_max / self.gain,
             cancel: Cancel::None,
             a0: None,
+            j_max: mv.j_max.map(|j| j / self.gain),
+            p_limits: None,
         };
         Some((q, tq))
     }
