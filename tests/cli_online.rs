@@ -188,6 +188,9 @@ fn a0_per_axis_from_flags_and_job_files() {
 /// Without `--a0` every output is what the command printed before the
 /// flag existed: the files in tests/golden/cli were written by that
 /// binary, before any of this file's commands could start from a state.
+/// (One field joined the JSON axis header since, `peak_jerk`; that golden
+/// file was rewritten then, and differs from the old one by that field
+/// alone.)
 #[test]
 fn without_a0_the_output_is_unchanged() {
     let cases = [

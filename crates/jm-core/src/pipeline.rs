@@ -339,6 +339,7 @@ impl AxisHeaders {
             a1: 0.,
             v2: 0.,
             a3: 0.,
+            peak_jerk: 0.,
         }; MAX_AXES],
         len: 0,
     };
@@ -594,7 +595,7 @@ impl Spec<'_> {
         t_total: f64,
         n: usize,
         sink: &mut impl Sink,
-    ) -> Result<(Solution, (f64, f64)), Error> {
+    ) -> Result<(Solution, (f64, f64), f64), Error> {
         let (m, dt) = (&self.axes[i], self.dt);
         shaper_in_domain(self.shaper(i))?;
         if let Some(lead) = lead_of(self.profile, dt, m)? {
@@ -602,7 +603,7 @@ impl Spec<'_> {
             let [p, v, a] = sink.columns(n).map_err(|c| c.error(n))?;
             fit_into(0., dt, &plan, p, v, a);
             let s = plan.main;
-            return Ok((s, s.end()));
+            return Ok((s, s.end(), plan.peak_jerk()));
         }
         Ok(match (self.shaper(i), m.cancelled_mode()) {
             (Some(shaper), _) => {
@@ -610,20 +611,22 @@ impl Spec<'_> {
                 let shaped = ShaperSampler::new(&shaping, t_total)?;
                 let [p, v, a] = sink.columns(n).map_err(|c| c.error(n))?;
                 fit_into(0., dt, &shaped, p, v, a);
-                (shaped.inner, target(m.pf, m.vf, m.af, self.tf, t_total))
+                let end = target(m.pf, m.vf, m.af, self.tf, t_total);
+                (shaped.inner, end, shaped.inner.peak_jerk())
             }
             (None, Some(pc)) => {
                 let shaped =
                     PosicastInner::new(&problem(self.profile, dt, self.tf, m, pc), t_total)?;
                 let [p, v, a] = sink.columns(n).map_err(|c| c.error(n))?;
                 fit_into(0., dt, &shaped.sampler(), p, v, a);
-                (shaped.inner, target(m.pf, m.vf, m.af, self.tf, t_total))
+                let end = target(m.pf, m.vf, m.af, self.tf, t_total);
+                (shaped.inner, end, shaped.inner.peak_jerk())
             }
             (None, None) => {
                 let s = Solution::solve(self.profile, m, self.tf, t_total)?;
                 let [p, v, a] = sink.columns(n).map_err(|c| c.error(n))?;
                 fit_into(0., dt, &s, p, v, a);
-                (s, (s.pfp, s.vfp))
+                (s, (s.pfp, s.vfp), s.peak_jerk())
             }
         })
     }
@@ -653,7 +656,8 @@ impl Spec<'_> {
             if slowest.is_none() && i > 0 {
                 self.checks().axis(i, m)?;
             }
-            let (sol, (pf, vf)) = self.build_axis(i, t_total, n, sink).map_err(self.on(i))?;
+            let (sol, (pf, vf), peak_jerk) =
+                self.build_axis(i, t_total, n, sink).map_err(self.on(i))?;
             if i == lead {
                 header.t1 = sol.t1;
                 header.t2 = sol.t2;
@@ -670,6 +674,7 @@ impl Spec<'_> {
                 a1: sol.a1,
                 v2: sol.v2,
                 a3: sol.a3,
+                peak_jerk,
             });
         }
         Ok(Built {

@@ -410,10 +410,13 @@ fn calc_json(out: &mut impl Write, t: &jm::Trajectory) -> Result<(), String> {
         .zip(&end)
         .map(|(a, e)| {
             // AxisHeader's serde derive; a non-finite number would be null.
+            // The one null it may hold is TylerA's and TylerAC's unbounded
+            // peak jerk.
             let header = serde_json::to_value(a.header).map_err(|e| e.to_string())?;
+            let unbounded = |k: &str| k == "peak_jerk" && a.header.peak_jerk == f64::INFINITY;
             if header
                 .as_object()
-                .is_none_or(|m| m.values().any(|v| v.is_null()))
+                .is_none_or(|m| m.iter().any(|(k, v)| v.is_null() && !unbounded(k)))
             {
                 return Err(format!(
                     "an axis header has a number JSON cannot hold: {header}"

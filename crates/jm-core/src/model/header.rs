@@ -39,6 +39,9 @@ pub struct Header {
 /// let t = Generator::new(Profile::TylerB, 0.1).axis(Move::new(0.0, 1.0, 0.67, 0.2)).fastest()?;
 /// let a = t.axes()[0].header;
 /// assert!(a.slowest && a.a1 == 0.1 && a.a3 == -0.1);
+/// // TylerB's sin² regions: the peak jerk is 2π a1 / t1.
+/// let t1 = t.header().t1;
+/// assert!((a.peak_jerk - 2.0 * std::f64::consts::PI * 0.1 / t1).abs() < 1e-12);
 /// # Ok::<(), jm_core::Error>(())
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -65,4 +68,12 @@ pub struct AxisHeader {
     pub v2: f64,
     /// Region-3 acceleration.
     pub a3: f64,
+    /// The motion's peak `|jerk|`, in closed form from its regions
+    /// (`|a| J_p / t` for each; a lead-in's blends too): infinite for
+    /// TylerA and TylerAC, whose acceleration steps. For a Posicast or
+    /// shaped axis it is its inner move's, which bounds the command's
+    /// (the command is a weighted mean of the inner move over the
+    /// impulses, which sum to 1; with negative impulses the inner move's
+    /// limits are divided by their gain).
+    pub peak_jerk: f64,
 }

@@ -35,6 +35,7 @@
 //!
 //! Layer 2 (the solver): uses the model, [`crate::solve`] and [`crate::posicast`].
 
+use crate::jerk::{self, RegionLimits};
 use crate::posicast::{Posicast, Problem};
 use crate::problem::Move;
 use crate::profile::Profile;
@@ -184,6 +185,20 @@ pub(crate) fn plain_feasible<'w>(
     tf: f64,
     scratch: &'w mut Option<Windows>,
 ) -> Option<Feasible<'w>> {
+    // The analysis below is of the memo's regions at full a_m; under a
+    // jerk limit only a move from rest to rest has its closed form (the
+    // memo's search covers the others).
+    if let Some(j_max) = m.j_max {
+        let rest = m.v0 == 0. && m.vf == 0. && m.af == 0. && tf == 0.;
+        return rest.then(|| {
+            let lim = RegionLimits::new(
+                profile.mean_accel(m.a_max, 0.),
+                profile.jerk_factor(),
+                j_max,
+            );
+            Feasible::From(jerk::Problem::rest_to_rest_time(m.pf - m.p0, m.v_max, lim))
+        });
+    }
     if profile.accelerated_frame() {
         return None;
     }
@@ -221,6 +236,11 @@ pub(crate) fn posicast_feasible<'w>(
     dt: f64,
     scratch: &'w mut Option<Windows>,
 ) -> Option<Feasible<'w>> {
+    // Its analysis is of the memo's regions at full a_m, not of
+    // jerk-limited ones (the memo's search covers those).
+    if m.j_max.is_some() {
+        return None;
+    }
     if profile.accelerated_frame() {
         return None;
     }
@@ -295,6 +315,11 @@ pub(crate) fn horizon(profile: Profile, m: &Move, tf: f64, extra: f64) -> f64 {
 /// it too.
 #[must_use]
 pub(crate) fn accelerated_windows(profile: Profile, m: &Move, tf: f64) -> Option<Windows> {
+    // Its analysis is of the memo's regions at full a_m, not of
+    // jerk-limited ones (the memo's search covers those).
+    if m.j_max.is_some() {
+        return None;
+    }
     if !profile.accelerated_frame() {
         return None;
     }

@@ -8,6 +8,7 @@
 //! Layer 2 (the solver): uses the model only.
 
 use crate::error::{Error, ErrorKind};
+use crate::jerk::{self, RegionLimits};
 use crate::problem::Move;
 use crate::profile::Profile;
 use std::f64::consts::PI;
@@ -492,7 +493,10 @@ impl Solution {
     /// assert_eq!((e.kind(), e.value()), (ErrorKind::Infeasible, Some(4.4)));
     /// ```
     pub fn solve(profile: Profile, mv: &Move, tf: f64, t_total: f64) -> Result<Solution, Error> {
-        let s = Solution::solve_frame(profile, mv, tf, t_total)?;
+        let s = match mv.j_max {
+            None => Solution::solve_frame(profile, mv, tf, t_total)?,
+            Some(j_max) => Solution::solve_limited(profile, mv, tf, t_total, j_max)?,
+        };
         if profile.accelerated_frame() && s.peak_real_speed() > mv.v_max {
             return Err(Error::infeasible(t_total));
         }
@@ -513,7 +517,7 @@ impl Solution {
     /// ```
     #[inline(always)]
     pub fn trial(profile: Profile, mv: &Move, tf: f64, t_total: f64) -> Result<bool, Error> {
-        let outcome = if profile.accelerated_frame() {
+        let outcome = if profile.accelerated_frame() || mv.j_max.is_some() {
             Solution::solve(profile, mv, tf, t_total).map(|_| ())
         } else {
             Frame::new(profile, mv, tf, t_total).map(|_| ())
@@ -529,6 +533,82 @@ impl Solution {
     /// polynomial part of the trial, which the solver's `closed` analyses).
     pub(crate) fn frame_feasible(profile: Profile, mv: &Move, tf: f64, t_total: f64) -> bool {
         Frame::new(profile, mv, tf, t_total).is_ok()
+    }
+
+    /// Steps 3–8 under a jerk limit, without TylerC's real-velocity check:
+    /// the memo's three regions, each as short as `a_m` and `j_max` let it
+    /// be (the solver's `jerk` module).
+    fn solve_limited(
+        profile: Profile,
+        mv: &Move,
+        tf: f64,
+        t_total: f64,
+        j_max: f64,
+    ) -> Result<Solution, Error> {
+        if !profile.smooth() {
+            return Err(Error::new(ErrorKind::JerkUnbounded));
+        }
+        // Where the memo's own motion keeps the limit, it is the answer
+        // (each of its regions is then as short as a_m lets it be, which
+        // is the rule below), bit for bit.
+        if let Ok(s) = Solution::solve_frame(profile, mv, tf, t_total) {
+            if s.peak_jerk() <= j_max {
+                return Ok(s);
+            }
+        }
+        let big_t = t_total;
+        let (pfp, vfp) = target(mv.pf, mv.vf, mv.af, tf, big_t);
+        let af = if profile.accelerated_frame() {
+            mv.af
+        } else {
+            0.
+        };
+        let (dp, dv) = (
+            pfp - mv.p0 - af * big_t * big_t / 2.,
+            vfp - mv.v0 - af * big_t,
+        );
+        let am = profile.mean_accel(mv.a_max, mv.af);
+        if !(vfp.abs() <= mv.v_max && big_t > 0.) {
+            return Err(Error::infeasible(t_total));
+        }
+        let lim = RegionLimits::new(am, profile.jerk_factor(), j_max);
+        let problem = jerk::Problem {
+            v0: mv.v0,
+            v_end: mv.v0 + dv,
+            dp,
+            t_total: big_t,
+            v_max: mv.v_max,
+            lim,
+        };
+        let r = problem.solve().ok_or(Error::infeasible(t_total))?;
+        let mut t2 = big_t - r.t1 - r.t3;
+        // As the memo's: a t2 negative only by rounding is 0.
+        if t2 < 0. && t2 >= -1e-12 * big_t {
+            t2 = 0.;
+        }
+        if !(t2 >= 0.) {
+            return Err(Error::infeasible(t_total));
+        }
+        let mean = |u: f64, t: f64| if t > 0. { u / t } else { 0. };
+        Ok(Solution {
+            profile,
+            t_total: big_t,
+            p0: mv.p0,
+            v0: mv.v0,
+            pfp,
+            vfp,
+            af,
+            dp,
+            dv,
+            x: (dp - mv.v0 * big_t) / (am * big_t * big_t),
+            y: dv / (am * big_t),
+            a1: mean(r.u1, r.t1),
+            v2: r.v2,
+            a3: mean(r.u3, r.t3),
+            t1: r.t1,
+            t2,
+            t3: r.t3,
+        })
     }
 
     /// Steps 3–8 without TylerC's real-velocity check.

@@ -229,8 +229,15 @@ fn gain_to_crossing(pr: Profile, a0: f64, a_e: f64) -> Option<f64> {
 /// The steps of a blend that changes the acceleration by `da` (module
 /// docs): `|da|/a_max` of [`BLEND_TIME`] `v_max/a_max`, in whole steps, at
 /// least one.
-fn blend_steps(da: f64, mv: &Move, dt: f64) -> Result<f64, Error> {
-    let tau = BLEND_TIME * (da.abs() / mv.a_max) * (mv.v_max / mv.a_max);
+///
+/// Under a jerk limit the blend is long enough to keep it: its jerk peaks
+/// at `|da|/k · J_p/(2τ)` (a falling half region of `2τ`, `k` the shape's
+/// peak over its mean), so `τ >= |da| J_p / (2 k j_max)`.
+fn blend_steps(da: f64, mv: &Move, dt: f64, pr: Profile) -> Result<f64, Error> {
+    let mut tau = BLEND_TIME * (da.abs() / mv.a_max) * (mv.v_max / mv.a_max);
+    if let Some(j_max) = mv.j_max {
+        tau = tau.max(da.abs() * pr.jerk_factor() / (2. * pr.peak_factor() * j_max));
+    }
     let n = (tau / dt).ceil().max(1.);
     if !(n <= MAX_STEPS) {
         return Err(Error::of(ErrorKind::TooBig, Field::A0, da));
@@ -284,7 +291,7 @@ impl Lead {
         };
         let v_max = mv.v_max;
         if a0 != a_s {
-            let mut n = blend_steps(a0 - a_s, mv, dt)?;
+            let mut n = blend_steps(a0 - a_s, mv, dt, profile)?;
             // Shortened, to no less than one step, where the velocity would
             // pass v_max: at the blend's end, or where a0 and a_s have
             // opposite signs (TylerC's frame), at its extreme inside the
@@ -345,13 +352,13 @@ impl Lead {
             // the velocity change is a_p (τb + τh) + a_s τb (the two
             // blends' means add to a_p + a_s), linear in a_p.
             let solve = |nb: f64, nh: f64| (need - a_s * nb * dt) / ((nb + nh) * dt);
-            let mut nb = blend_steps(sign * mv.a_max - a_s, mv, dt)?;
+            let mut nb = blend_steps(sign * mv.a_max - a_s, mv, dt, pr)?;
             let mut nh = 0.;
             let mut a_p = solve(nb, nh);
             if a_p.abs() <= mv.a_max && a_p * sign > 0. {
                 // A shorter blend for the smaller plateau, where it still
                 // keeps the plateau within a_max.
-                let nb2 = blend_steps(a_p - a_s, mv, dt)?;
+                let nb2 = blend_steps(a_p - a_s, mv, dt, pr)?;
                 let a2 = solve(nb2, 0.);
                 if a2.abs() <= mv.a_max && a2 * sign > 0. {
                     (nb, a_p) = (nb2, a2);
@@ -373,6 +380,24 @@ impl Lead {
         // Exactly the limit, as the memo's plan requires of its start.
         self.end.1 = v_target;
         Ok(())
+    }
+
+    /// Its peak `|jerk|`, in closed form: each blend's `|a_s - a_e|/k ·
+    /// J_p/(2τ)` (`k` the shape's peak over its mean); holds have none.
+    /// TylerA and TylerAC have no blends, so none.
+    pub(crate) fn peak_jerk(&self) -> f64 {
+        self.segs[..self.n]
+            .iter()
+            .filter_map(|s| {
+                let pr = s.blend?;
+                let da = (s.a_s - s.a_e).abs();
+                Some(if da == 0. {
+                    0.
+                } else {
+                    da / pr.peak_factor() * pr.jerk_factor() / (2. * s.len)
+                })
+            })
+            .fold(0., f64::max)
     }
 
     /// Its length in steps of `dt`.
@@ -480,6 +505,13 @@ impl AxisPlan {
     }
 
     /// The lead-in's length.
+    /// Its peak `|jerk|` in closed form: the lead-in's blends' and the
+    /// memo's plan's ([`Solution::peak_jerk`]).
+    pub(crate) fn peak_jerk(&self) -> f64 {
+        let lead = self.lead.as_ref().map_or(0., Lead::peak_jerk);
+        lead.max(self.main.peak_jerk())
+    }
+
     fn lead_len(&self) -> f64 {
         self.lead.as_ref().map_or(0., Lead::len)
     }

@@ -1,0 +1,252 @@
+//! The jerk limit ([`Move::jerk_limit`]): the fastest whole multiple of
+//! `dt` whose peak `|jerk|` is at most `j_max`, for the smooth profiles and
+//! shaped axes; TylerA and TylerAC refuse it.
+//!
+//! What holds for every success, axis by axis, sampled densely from the
+//! exact plan:
+//!
+//! - the peak `|jerk|` is at most `j_max` (to the rounding of the shape's
+//!   jerk, `1e-9` relative), and the header's closed-form peak is the
+//!   sampled one's bound;
+//! - `T - dt` is refused as infeasible: `T` is the fastest;
+//! - the motion ends on its target, within `v_max` and `a_max` (the same
+//!   relative slack);
+//! - with a limit the memo's motion keeps anyway, the trajectory is the
+//!   memo's, bit for bit.
+
+mod common;
+use common::{campaign_size, split_campaign, Rng};
+use jm::shaper::{Design, Mode, Shaper};
+use jm::{Code, ErrorKind, Generator, Move, Profile};
+use std::f64::consts::PI;
+
+const SMOOTH: [Profile; 4] = [
+    Profile::TylerB,
+    Profile::TylerC,
+    Profile::SvH3,
+    Profile::SvH4,
+];
+
+/// Samples per plan.
+const SAMPLES: usize = 4000;
+
+/// The relative slack on sampled values: the shapes' jerk, acceleration
+/// and velocity are closed forms good to some ulps of their size.
+const REL: f64 = 1e-9;
+
+/// A random move of one axis: rest to rest, from and to a velocity, or
+/// (TylerC) toward an accelerating end; limits over three decades.
+fn random_move(rng: &mut Rng, profile: Profile) -> Move {
+    let scale = 10f64.powf(rng.range(-2., 2.));
+    let v_max = rng.range(0.2, 2.) * scale;
+    let a_max = rng.range(0.1, 1.) * scale;
+    let dp = rng.range(-5., 5.) * scale;
+    let mut m = Move::new(0., dp, v_max, a_max);
+    if rng.chance(0.5) {
+        m = m.velocities(rng.range(-0.9, 0.9) * v_max, rng.range(-0.9, 0.9) * v_max);
+    }
+    if profile == Profile::TylerC && rng.chance(0.5) {
+        m = m.final_accel(rng.range(-0.5, 0.5) * a_max);
+    }
+    // From a tenth to ten times the memo's own peak jerk at full speed.
+    let j_scale = a_max * a_max / v_max;
+    m.jerk_limit(j_scale * 10f64.powf(rng.range(-1.5, 1.)))
+}
+
+/// Every check of the module docs on one generator's fastest plan;
+/// `false` where the request fails (it may be infeasible: a moving end
+/// the memo's search finds no time for).
+fn check(g: &Generator, moves: &[Move], dt: f64) -> bool {
+    let plan = match g.plan() {
+        Ok(p) => p,
+        Err(e) => {
+            assert!(e.is_infeasible(), "{g:?}: {e}");
+            return false;
+        }
+    };
+    let t = plan.duration();
+    let traj = g.fastest().expect("the plan's table");
+    assert_eq!(traj.duration(), t);
+    for (i, m) in moves.iter().enumerate() {
+        let j_max = m.j_max.unwrap();
+        let mut peak: f64 = 0.;
+        for k in 0..=SAMPLES {
+            let s = plan.eval_axis(i, t * k as f64 / SAMPLES as f64).unwrap();
+            peak = peak.max(s.j.abs());
+            assert!(s.v.abs() <= m.v_max * (1. + REL), "{m:?}: v {}", s.v);
+            assert!(s.a.abs() <= m.a_max * (1. + REL), "{m:?}: a {}", s.a);
+        }
+        assert!(
+            peak <= j_max * (1. + REL),
+            "{m:?}: sampled jerk {peak} > {j_max}"
+        );
+        let header = traj.axes()[i].header.peak_jerk;
+        assert!(
+            header <= j_max * (1. + 1e-12),
+            "{m:?}: header jerk {header}"
+        );
+        assert!(
+            peak <= header * (1. + REL),
+            "{m:?}: {peak} > header {header}"
+        );
+        // Ends on the target (pf moved on where tf != 0).
+        let end = plan.eval_axis(i, t).unwrap();
+        let span = m.pf.abs().max(m.v_max * t).max(1e-300);
+        approx::assert_abs_diff_eq!(end.p, traj.axes()[i].header.pf, epsilon = 1e-9 * span);
+    }
+    let before = g.with_duration(t - dt).unwrap_err();
+    assert!(before.is_infeasible(), "{g:?}: T - dt: {before}");
+    true
+}
+
+/// The campaign: 10^4 random moves by default (`JM_JERK_CAMPAIGN` sets
+/// another count), one to three axes, over the smooth profiles. Some
+/// random requests have no feasible time at all (a TylerC end accelerating
+/// faster than the frame's mean acceleration lets it follow, a moving end
+/// the memo's search finds no time for); the jerk limit must not add many
+/// to those the memo's generator already refuses.
+#[test]
+fn random_jerk_limited_moves_keep_every_limit_and_are_the_fastest() {
+    let total = campaign_size("JM_JERK_CAMPAIGN", 10_000);
+    let counts: Vec<(u64, u64)> = split_campaign(total, 0x4a65726b, |_, rng, range| {
+        let (mut ok, mut memo_ok) = (0, 0);
+        for _ in range {
+            let profile = SMOOTH[rng.below(4)];
+            let n = 1 + rng.below(3);
+            let dt = 10f64.powf(rng.range(-3., -1.5));
+            let moves: Vec<Move> = (0..n).map(|_| random_move(rng, profile)).collect();
+            let g = Generator::new(profile, dt).axes(moves.clone());
+            ok += u64::from(check(&g, &moves, dt));
+            let memo = moves.iter().map(|m| Move {
+                j_max: None,
+                ..m.clone()
+            });
+            memo_ok += u64::from(Generator::new(profile, dt).axes(memo).plan().is_ok());
+        }
+        (ok, memo_ok)
+    });
+    let (solved, memo) = counts.iter().fold((0, 0), |s, c| (s.0 + c.0, s.1 + c.1));
+    assert!(
+        solved * 100 >= memo * 95,
+        "{solved} solved, the memo's generator {memo}, of {total}"
+    );
+}
+
+/// Moving targets (`tf != 0`) under a jerk limit.
+#[test]
+fn moving_targets_keep_the_jerk_limit() {
+    let mut rng = Rng::new(0x6d6f7665);
+    let mut solved = 0;
+    for _ in 0..2_000 {
+        let profile = SMOOTH[rng.below(4)];
+        let mut m = random_move(&mut rng, profile);
+        m.vf = rng.range(-0.3, 0.3) * m.v_max;
+        m.af = 0.;
+        let g = Generator::new(profile, 0.01)
+            .target_time(rng.range(0.5, 5.))
+            .axis(m.clone());
+        solved += i32::from(check(&g, &[m], 0.01));
+    }
+    assert!(solved > 1_000, "{solved}");
+}
+
+/// A Posicast or shaped axis keeps the limit with its command, the
+/// convolution of its inner move.
+#[test]
+fn shaped_axes_keep_the_jerk_limit() {
+    let mut rng = Rng::new(0x73686170);
+    for k in 0..300 {
+        let profile = SMOOTH[rng.below(4)];
+        let m = Move::new(0., rng.range(0.5, 5.), 0.67, 0.2).jerk_limit(rng.range(0.01, 0.3));
+        let period = rng.range(0.2, 3.);
+        let m = match k % 3 {
+            0 => m.posicast(period, rng.range(0., 0.2)),
+            1 => m.shaped(Shaper::design(Design::Zvd, Mode { period, zeta: 0.05 }).unwrap()),
+            _ => m.shaped(Shaper::design(Design::Zv, Mode { period, zeta: 0. }).unwrap()),
+        };
+        assert!(check(
+            &Generator::new(profile, 0.01).axis(m.clone()),
+            &[m],
+            0.01
+        ));
+    }
+}
+
+/// From rest to rest, with neither `v_max` nor `a_max` reached, the
+/// regions meet with no coast and the jerk at the limit: each region lasts
+/// `t` with `v2 = a t`, `a J_p/t = j_max` and `v2 t = dp`, so `T = 2 t =
+/// 2 (J_p dp / j_max)^(1/3)`; the answer is its next multiple of `dt`.
+#[test]
+fn a_jerk_bound_step_takes_the_closed_form_time() {
+    let factor = [
+        (Profile::TylerB, 2. * PI),
+        (Profile::TylerC, 2. * PI),
+        (Profile::SvH3, 3f64.sqrt() * PI * PI / 2.),
+        (Profile::SvH4, 2. * 3f64.sqrt() * PI),
+    ];
+    for (profile, jp) in factor {
+        for (dp, j_max) in [(1., 0.05), (0.3, 0.02), (2.5, 0.01)] {
+            let dt = 1e-3;
+            let m = Move::new(0., dp, 0.67, 0.2).jerk_limit(j_max);
+            let t = Generator::new(profile, dt).axis(m).fastest_time().unwrap();
+            let exact = 2. * (jp * dp / j_max).cbrt();
+            // The a_max and v_max of the answer are not reached.
+            assert!(dp / exact * 2. < 0.67 && 2. * dp / (exact * exact / 4.) / 2. < 0.2);
+            assert_eq!(
+                (t / dt).round(),
+                (exact / dt).ceil(),
+                "{profile:?} {dp} {j_max}"
+            );
+        }
+    }
+}
+
+/// A limit above the memo's own peak jerk changes nothing, bit for bit.
+#[test]
+fn a_limit_the_memo_keeps_changes_nothing() {
+    let mut rng = Rng::new(0x6d656d6f);
+    for _ in 0..500 {
+        let profile = SMOOTH[rng.below(4)];
+        let m = random_move(&mut rng, profile);
+        let memo = Move {
+            j_max: None,
+            ..m.clone()
+        };
+        let g = Generator::new(profile, 0.01).axis(memo.clone());
+        let Ok(t) = g.fastest() else { continue };
+        let peak = t.axes()[0].header.peak_jerk;
+        let limited = Generator::new(profile, 0.01).axis(memo.jerk_limit(peak * 1.000001));
+        assert_eq!(limited.fastest().unwrap(), t, "{m:?}");
+    }
+}
+
+/// TylerA and TylerAC step their acceleration: a jerk limit on them is
+/// refused, with its own code; a limit that is not positive and finite
+/// is refused on every profile.
+#[test]
+fn unbounded_profiles_and_bad_limits_are_refused() {
+    let m = Move::new(0., 1., 0.67, 0.2);
+    for profile in [Profile::TylerA, Profile::TylerAC] {
+        let g = Generator::new(profile, 0.01).axis(m.clone().jerk_limit(0.1));
+        let e = g.fastest().unwrap_err();
+        assert_eq!(e.kind(), ErrorKind::JerkUnbounded);
+        assert_eq!(e.code(g.entry()), Code::LJerkProfileError);
+        assert!(e.to_string().contains("jerk is unbounded"), "{e}");
+        assert_eq!(
+            g.fastest_time().unwrap_err().kind(),
+            ErrorKind::JerkUnbounded
+        );
+    }
+    for bad in [0., -1., f64::NAN, f64::INFINITY] {
+        let g = Generator::new(Profile::TylerB, 0.01).axis(m.clone().jerk_limit(bad));
+        let e = g.plan().unwrap_err();
+        assert_eq!(
+            (e.kind(), e.axis(), e.field()),
+            (ErrorKind::BadJerkLimit, Some(0), Some("j_max"))
+        );
+        assert_eq!(e.code(g.entry()), Code::LNegJmaxError);
+    }
+    // Axis 1's bad limit is axis 1's.
+    let g = Generator::new(Profile::SvH3, 0.01).axes([m.clone(), m.jerk_limit(-2.)]);
+    assert_eq!(g.fastest().unwrap_err().axis(), Some(1));
+}
