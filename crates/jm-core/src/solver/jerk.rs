@@ -57,6 +57,11 @@ impl RegionLimits {
         }
     }
 
+    /// The mean acceleration limit `a_m`.
+    pub(crate) fn am(&self) -> f64 {
+        self.am
+    }
+
     /// The shortest region that changes the velocity by `u`.
     #[inline]
     pub(crate) fn t_min(&self, u: f64) -> f64 {
@@ -145,8 +150,84 @@ impl Problem {
     }
 
     /// Where `S` crosses `T` between `good` (`S <= T`) and `bad` (`S >
-    /// T`), `S` monotone between them: the last admissible double.
-    fn crossing(&self, mut good: f64, mut bad: f64) -> f64 {
+    /// T`), `S` monotone between them and each of its terms of one form
+    /// (linear, or the square root of a linear function): the root of that
+    /// form's equation, a linear or quadratic one ([`Self::crossing_roots`]),
+    /// kept where it is admissible; by bisection where rounding leaves no
+    /// candidate between the two.
+    fn crossing(&self, good: f64, bad: f64) -> f64 {
+        let t = self.t_total;
+        let (lo, hi) = (good.min(bad), good.max(bad));
+        let mut best: Option<f64> = None;
+        for v in self.crossing_roots(0.5 * (good + bad)).into_iter().flatten() {
+            if lo <= v && v <= hi && self.s(v) <= t {
+                // The admissible root nearest the inadmissible end.
+                if best.is_none_or(|b| (v - bad).abs() < (b - bad).abs()) {
+                    best = Some(v);
+                }
+            }
+        }
+        match best {
+            Some(v) if (self.s(v) - t).abs() <= 1e-12 * t => v,
+            _ => self.bisect_crossing(good, bad),
+        }
+    }
+
+    /// The roots of `S(v) = T` with each term of `S` of its form at `m`.
+    fn crossing_roots(&self, m: f64) -> [Option<f64>; 2] {
+        let (t, am, c, uc) = (self.t_total, self.lim.am, self.lim.c, self.lim.uc);
+        let k = c.sqrt();
+        let (w1, w3) = (self.v0, self.v_end);
+        let (s1, s3) = ((m - w1).signum(), (m - w3).signum());
+        let (r1, r3) = ((m - w1).abs() < uc, (m - w3).abs() < uc);
+        // Roots of A z² + B z + C = 0.
+        let quad = |a: f64, b: f64, cc: f64| -> [Option<f64>; 2] {
+            if a == 0. {
+                return [(b != 0.).then(|| -cc / b), None];
+            }
+            let disc = b * b - 4. * a * cc;
+            if !(disc >= 0.) {
+                return [None, None];
+            }
+            let q = -0.5 * (b + b.signum() * disc.sqrt());
+            [Some(q / a), (q != 0.).then(|| cc / q)]
+        };
+        match (r1, r3) {
+            (false, false) => {
+                // (s1 (v - w1) + s3 (v - w3))/am = T.
+                let n = s1 + s3;
+                [(n != 0.).then(|| (am * t + s1 * w1 + s3 * w3) / n), None]
+            }
+            (true, true) => {
+                // k(√p + √q) = T, p = s1 (v - w1), q = σ p + e.
+                let (sigma, e) = (s1 * s3, s3 * (w1 - w3));
+                let tau = t / k;
+                let from_z = |z: Option<f64>| z.filter(|z| *z >= 0.).map(|z| w1 + s1 * z * z);
+                if sigma > 0. {
+                    [from_z(Some((tau * tau - e) / (2. * tau))), None]
+                } else {
+                    // z² - τ z + (τ² - e)/2 = 0.
+                    let [a, b] = quad(1., -tau, 0.5 * (tau * tau - e));
+                    [from_z(a), from_z(b)]
+                }
+            }
+            (sqrt_1, _) => {
+                // One square root, k z with z² = s (v - w), beside a linear
+                // term s'(v - w')/am = s'(w + s z² - w')/am.
+                let (w, s, wl, sl) = if sqrt_1 {
+                    (w1, s1, w3, s3)
+                } else {
+                    (w3, s3, w1, s1)
+                };
+                let [a, b] = quad(s * sl / am, k, sl * (w - wl) / am - t);
+                let from_z = |z: Option<f64>| z.filter(|z| *z >= 0.).map(|z| w + s * z * z);
+                [from_z(a), from_z(b)]
+            }
+        }
+    }
+
+    /// [`Self::crossing`] by bisection: the last admissible double.
+    fn bisect_crossing(&self, mut good: f64, mut bad: f64) -> f64 {
         let t = self.t_total;
         for _ in 0..STEPS {
             let m = 0.5 * (good + bad);
@@ -198,15 +279,14 @@ impl Problem {
         (b, 8)
     }
 
-    /// The jerk-limited solve at `T` (module docs): the admissible coast
-    /// velocity of the lowest value whose motion covers `dp`, or `None`
-    /// where none does.
-    pub(crate) fn solve(&self) -> Option<Regions> {
-        let (b, n) = self.breakpoints();
+    /// The admissible piece whose motions cover `dp`, the lowest first:
+    /// `(from, to, D(from), D(to))`.
+    fn piece_of_dp(&self) -> Option<(f64, f64, f64, f64)> {
         let dp = self.dp;
         if !(self.t_total > 0.) || !dp.is_finite() {
             return None;
         }
+        let (b, n) = self.breakpoints();
         for w in b[..n].windows(2) {
             let (a, z) = (w[0], w[1]);
             if !(a <= z) {
@@ -215,15 +295,46 @@ impl Problem {
             for (lo, hi) in self.pieces(a, z).into_iter().flatten() {
                 let (d_lo, d_hi) = (self.d(lo), self.d(hi));
                 if d_lo <= dp && dp <= d_hi {
-                    return Some(self.regions(self.root(lo, hi, d_lo, d_hi)));
+                    return Some((lo, hi, d_lo, d_hi));
                 }
             }
         }
         None
     }
 
+    /// Whether the move can be made in `T` ([`Self::solve`] succeeds),
+    /// without solving for the coast velocity.
+    pub(crate) fn feasible(&self) -> bool {
+        self.piece_of_dp().is_some()
+    }
+
+    /// The jerk-limited solve at `T` (module docs): the admissible coast
+    /// velocity of the lowest value whose motion covers `dp`, or `None`
+    /// where none does.
+    pub(crate) fn solve(&self) -> Option<Regions> {
+        let (lo, hi, d_lo, d_hi) = self.piece_of_dp()?;
+        Some(self.regions(self.root(lo, hi, d_lo, d_hi)))
+    }
+
+    /// `D'(v)`: `T - (g'(v - v0) + g'(v - v_end))/2`, with `g'(u) =
+    /// 2|u|/a_m` or `3/2 sqrt(c|u|)`.
+    fn d_slope(&self, v: f64) -> f64 {
+        let l = &self.lim;
+        let g1 = |u: f64| {
+            let a = u.abs();
+            if a >= l.uc {
+                2. * a / l.am
+            } else {
+                1.5 * (l.c * a).sqrt()
+            }
+        };
+        self.t_total - 0.5 * (g1(v - self.v0) + g1(v - self.v_end))
+    }
+
     /// The coast velocity in `[lo, hi]` where `D = dp` (`D` monotone,
-    /// `D(lo) <= dp <= D(hi)`).
+    /// `D(lo) <= dp <= D(hi)`): Newton's steps kept inside the bracket,
+    /// which each step narrows (a bisection where a step would leave it),
+    /// to adjacent doubles or an exact root.
     fn root(&self, mut lo: f64, mut hi: f64, d_lo: f64, d_hi: f64) -> f64 {
         let dp = self.dp;
         if d_lo == dp {
@@ -232,23 +343,38 @@ impl Problem {
         if d_hi == dp {
             return hi;
         }
+        // The secant through the bracket's ends to start.
+        let mut v = lo + (hi - lo) * ((dp - d_lo) / (d_hi - d_lo));
         for _ in 0..STEPS {
-            let m = 0.5 * (lo + hi);
-            if m == lo || m == hi {
+            if !(lo < v && v < hi) {
+                v = 0.5 * (lo + hi);
+            }
+            if v == lo || v == hi {
                 break;
             }
-            if self.d(m) < dp {
-                lo = m;
-            } else {
-                hi = m;
+            let r = self.d(v) - dp;
+            if r == 0. {
+                return v;
             }
+            if r < 0. {
+                lo = v;
+            } else {
+                hi = v;
+            }
+            let slope = self.d_slope(v);
+            let next = v - r / slope;
+            // Converged: the step is below the bracket's rounding.
+            if next == v {
+                break;
+            }
+            v = next;
         }
-        // The nearer of the two.
-        if (self.d(hi) - dp).abs() < (dp - self.d(lo)).abs() {
-            hi
-        } else {
-            lo
-        }
+        // The nearer of the two ends and the last iterate.
+        [lo, hi, v]
+            .into_iter()
+            .filter(|x| x.is_finite())
+            .min_by(|a, b| (self.d(*a) - dp).abs().total_cmp(&(self.d(*b) - dp).abs()))
+            .unwrap_or(lo)
     }
 
     /// The regions at coast velocity `v2`.

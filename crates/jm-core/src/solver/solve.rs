@@ -517,8 +517,10 @@ impl Solution {
     /// ```
     #[inline(always)]
     pub fn trial(profile: Profile, mv: &Move, tf: f64, t_total: f64) -> Result<bool, Error> {
-        let outcome = if profile.accelerated_frame() || mv.j_max.is_some() {
+        let outcome = if profile.accelerated_frame() {
             Solution::solve(profile, mv, tf, t_total).map(|_| ())
+        } else if let Some(j_max) = mv.j_max {
+            Solution::limited_feasible(profile, mv, tf, t_total, j_max)
         } else {
             Frame::new(profile, mv, tf, t_total).map(|_| ())
         };
@@ -533,6 +535,63 @@ impl Solution {
     /// polynomial part of the trial, which the solver's `closed` analyses).
     pub(crate) fn frame_feasible(profile: Profile, mv: &Move, tf: f64, t_total: f64) -> bool {
         Frame::new(profile, mv, tf, t_total).is_ok()
+    }
+
+    /// Whether [`Solution::solve_limited`] succeeds (for a profile without
+    /// TylerC's real-velocity check), without solving for the regions.
+    fn limited_feasible(
+        profile: Profile,
+        mv: &Move,
+        tf: f64,
+        t_total: f64,
+        j_max: f64,
+    ) -> Result<(), Error> {
+        let problem = Solution::limited_problem(profile, mv, tf, t_total, j_max)?;
+        if problem.1.feasible() {
+            Ok(())
+        } else {
+            Err(Error::infeasible(t_total))
+        }
+    }
+
+    /// The jerk-limited problem at `T` in the profile's frame, with the
+    /// target `(pfp, vfp)` and the frame's `af`; infeasible where the
+    /// target's own velocity at `T` passes `v_max`.
+    #[allow(clippy::type_complexity)]
+    fn limited_problem(
+        profile: Profile,
+        mv: &Move,
+        tf: f64,
+        t_total: f64,
+        j_max: f64,
+    ) -> Result<((f64, f64, f64), jerk::Problem), Error> {
+        if !profile.smooth() {
+            return Err(Error::new(ErrorKind::JerkUnbounded));
+        }
+        let big_t = t_total;
+        let (pfp, vfp) = target(mv.pf, mv.vf, mv.af, tf, big_t);
+        let af = if profile.accelerated_frame() {
+            mv.af
+        } else {
+            0.
+        };
+        let (dp, dv) = (
+            pfp - mv.p0 - af * big_t * big_t / 2.,
+            vfp - mv.v0 - af * big_t,
+        );
+        if !(vfp.abs() <= mv.v_max && big_t > 0.) {
+            return Err(Error::infeasible(t_total));
+        }
+        let am = profile.mean_accel(mv.a_max, mv.af);
+        let problem = jerk::Problem {
+            v0: mv.v0,
+            v_end: mv.v0 + dv,
+            dp,
+            t_total: big_t,
+            v_max: mv.v_max,
+            lim: RegionLimits::new(am, profile.jerk_factor(), j_max),
+        };
+        Ok(((pfp, vfp, af), problem))
     }
 
     /// Steps 3–8 under a jerk limit, without TylerC's real-velocity check:
@@ -556,30 +615,11 @@ impl Solution {
                 return Ok(s);
             }
         }
-        let big_t = t_total;
-        let (pfp, vfp) = target(mv.pf, mv.vf, mv.af, tf, big_t);
-        let af = if profile.accelerated_frame() {
-            mv.af
-        } else {
-            0.
-        };
-        let (dp, dv) = (
-            pfp - mv.p0 - af * big_t * big_t / 2.,
-            vfp - mv.v0 - af * big_t,
-        );
-        let am = profile.mean_accel(mv.a_max, mv.af);
-        if !(vfp.abs() <= mv.v_max && big_t > 0.) {
-            return Err(Error::infeasible(t_total));
-        }
-        let lim = RegionLimits::new(am, profile.jerk_factor(), j_max);
-        let problem = jerk::Problem {
-            v0: mv.v0,
-            v_end: mv.v0 + dv,
-            dp,
-            t_total: big_t,
-            v_max: mv.v_max,
-            lim,
-        };
+        let ((pfp, vfp, af), problem) =
+            Solution::limited_problem(profile, mv, tf, t_total, j_max)?;
+        let (big_t, dp) = (t_total, problem.dp);
+        let dv = problem.v_end - mv.v0;
+        let am = problem.lim.am();
         let r = problem.solve().ok_or(Error::infeasible(t_total))?;
         let mut t2 = big_t - r.t1 - r.t3;
         // As the memo's: a t2 negative only by rounding is 0.
