@@ -41,6 +41,7 @@ const ITEMS: &[(&str, &str)] = &[
     ("Profile", "profile"),
     ("Header", "header"),
     ("AxisHeader", "header"),
+    ("Sync", "header"),
     ("Move", "problem"),
     ("Cancel", "problem"),
     ("Mode", "mode"),

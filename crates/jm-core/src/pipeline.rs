@@ -17,7 +17,7 @@ use crate::profile::{Const, Profile};
 use crate::search::{self, SearchRule};
 use crate::shaper::Shaper;
 use crate::solve::{target, Solution};
-use crate::state::{AxisPlan, Convolved, Lead, Motion};
+use crate::state::{AxisPlan, Convolved, Lead, Motion, Pvaj};
 use crate::table::{fit_into, Columns};
 
 pub use crate::problem::Timing;
@@ -339,6 +339,7 @@ impl AxisHeaders {
             a1: 0.,
             v2: 0.,
             a3: 0.,
+            duration: 0.,
         }; MAX_AXES],
         len: 0,
     };
@@ -400,6 +401,9 @@ impl Spec<'_> {
     /// `jmTrial` over every axis: checks every input ([`Checks::first_fault`]),
     /// then the memo's trial per axis.
     pub(crate) fn trial(&self, t_total: f64) -> Result<bool, Error> {
+        if let Some(line) = self.line(Timing::Fastest) {
+            return line.spec(self).trial(t_total).map_err(Error::global);
+        }
         if let Some(e) = self.checks().first_fault(Timing::Fastest, self.axes) {
             return Err(e);
         }
@@ -418,6 +422,10 @@ impl Spec<'_> {
     /// `jmFastestTime`: checks and searches axis by axis; allocates nothing.
     #[doc(hidden)]
     pub fn fastest_time(&self) -> Result<f64, Error> {
+        if let Some(line) = self.line(Timing::Fastest) {
+            return line.spec(self).fastest_time().map_err(Error::global);
+        }
+        // Sync::None's longest axis is Sync::Time's slowest: the same time.
         if let [m] = self.axes {
             // The usual call: its one axis (a valid count), without the
             // slowest-axis loop.
@@ -470,8 +478,16 @@ impl Spec<'_> {
     /// checked only after the earlier ones are.
     #[doc(hidden)]
     pub fn generate_into(&self, timing: Timing, sink: &mut impl Sink) -> Result<Built, Error> {
+        if let Some(line) = self.line(timing) {
+            let slowest = (timing == Timing::Fastest).then_some(line.binding);
+            return self.build_phase(&line, timing, slowest, sink);
+        }
         self.head(timing)?;
         let (t_total, slowest) = match timing {
+            Timing::Fastest if self.sync == Sync::None => {
+                let (times, slowest) = self.each_fastest()?;
+                return self.build_each(&times, slowest, sink);
+            }
             Timing::Fastest => {
                 let (t, i) = self.fastest_of()?;
                 (t, Some(i))
@@ -484,10 +500,31 @@ impl Spec<'_> {
 
     /// Every axis's motion at the fastest or the given time, without a
     /// table (so its cost does not grow with `T/dt`), in the checks' order
-    /// of [`Spec::generate_into`]: the total time, the first slowest axis
-    /// (for the fastest time) and the motions.
-    pub(crate) fn plan(&self, timing: Timing) -> Result<(f64, Option<usize>, Vec<Motion>), Error> {
+    /// of [`Spec::generate_into`]: how the axes share their time, and the
+    /// motions: one per axis, or for [`Sync::Phase`] the one normalised
+    /// motion, with its line.
+    pub(crate) fn plan(&self, timing: Timing) -> Result<PlannedAxes, Error> {
+        if let Some(line) = self.line(timing) {
+            let (timed, axes, _) = line.spec(self).plan(timing).map_err(Error::global)?;
+            let slowest = (timing == Timing::Fastest).then_some(line.binding);
+            let timed = Timed::common(Sync::Phase, timed.t_total, slowest);
+            return Ok((timed, axes, Some(line)));
+        }
         self.head(timing)?;
+        if self.sync == Sync::None && timing == Timing::Fastest {
+            let (times, slowest) = self.each_fastest()?;
+            let mut axes = Vec::with_capacity(self.axes.len());
+            for (i, &t) in times.iter().enumerate().take(self.axes.len()) {
+                axes.push(self.motion(i, t).map_err(self.on(i))?);
+            }
+            let timed = Timed {
+                sync: Sync::None,
+                t_total: times[slowest],
+                slowest: Some(slowest),
+                times,
+            };
+            return Ok((timed, axes, None));
+        }
         let (t_total, slowest) = match timing {
             Timing::Fastest => {
                 let (t, i) = self.fastest_of()?;
@@ -502,7 +539,7 @@ impl Spec<'_> {
             }
             axes.push(self.motion(i, t_total).map_err(self.on(i))?);
         }
-        Ok((t_total, slowest, axes))
+        Ok((Timed::common(Sync::Time, t_total, slowest), axes, None))
     }
 
     /// Axis `i`'s motion at `t_total`.
@@ -574,55 +611,95 @@ impl Spec<'_> {
         Err(last)
     }
 
-    /// The tables of a plan already made ([`Spec::plan`]) at `t_total`,
-    /// with its slowest axis: what [`Spec::generate_into`] builds.
+    /// The tables of a plan already made ([`Spec::plan`]), timed as it
+    /// was, with its line if it is phase-synchronised: what
+    /// [`Spec::generate_into`] builds.
     pub(crate) fn build_at(
         &self,
-        t_total: f64,
-        slowest: Option<usize>,
+        timed: &Timed,
+        line: Option<&Line>,
         sink: &mut impl Sink,
     ) -> Result<Built, Error> {
+        let (t_total, slowest) = (timed.t_total, timed.slowest);
+        if let Some(line) = line {
+            return self.build_phase(line, Timing::Fixed(t_total), slowest, sink);
+        }
+        if timed.sync == Sync::None {
+            return self.build_each(&timed.times, slowest.unwrap_or(0), sink);
+        }
         let n = steps(t_total, self.dt).map_err(|e| e.when_shaped(self.shaped(0)))?;
         self.build(t_total, n, slowest, sink)
     }
 
-    /// Solves and tabulates axis `i` at `t_total` into the sink: its
-    /// solution and its end `(pf, vf)`.
+    /// Solves and tabulates axis `i` at `t_total` (`n` steps) into the
+    /// sink's columns of `cols >= n` rows: its solution and its end
+    /// `(pf, vf)`. Rows past `n` hold the end state as the table's own
+    /// extrapolation past its end does ([`hold`]); with `cols == n` (every
+    /// table but a shorter axis's of [`Sync::None`]) there are none.
     fn build_axis(
         &self,
         i: usize,
         t_total: f64,
         n: usize,
+        cols: usize,
         sink: &mut impl Sink,
     ) -> Result<(Solution, (f64, f64)), Error> {
         let (m, dt) = (&self.axes[i], self.dt);
         shaper_in_domain(self.shaper(i))?;
         if let Some(lead) = lead_of(self.profile, dt, m)? {
             let plan = plan_with(self.profile, dt, self.tf, m, Some(&lead), t_total)?;
-            let [p, v, a] = sink.columns(n).map_err(|c| c.error(n))?;
-            fit_into(0., dt, &plan, p, v, a);
             let s = plan.main;
+            let [p, v, a] = sink.columns(cols).map_err(|c| c.error(cols))?;
+            fit_into(0., dt, &plan, &mut p[..n], &mut v[..n], &mut a[..n]);
+            hold(s.end(), s.af, dt, [&mut p[n..], &mut v[n..], &mut a[n..]]);
             return Ok((s, s.end()));
         }
         Ok(match (self.shaper(i), m.cancelled_mode()) {
             (Some(shaper), _) => {
                 let shaping = Shaping::new(self.profile, m, shaper, self.tf, dt);
                 let shaped = ShaperSampler::new(&shaping, t_total)?;
-                let [p, v, a] = sink.columns(n).map_err(|c| c.error(n))?;
-                fit_into(0., dt, &shaped, p, v, a);
-                (shaped.inner, target(m.pf, m.vf, m.af, self.tf, t_total))
+                let end = target(m.pf, m.vf, m.af, self.tf, t_total);
+                let [p, v, a] = sink.columns(cols).map_err(|c| c.error(cols))?;
+                fit_into(0., dt, &shaped, &mut p[..n], &mut v[..n], &mut a[..n]);
+                hold(
+                    end,
+                    shaped.inner.af,
+                    dt,
+                    [&mut p[n..], &mut v[n..], &mut a[n..]],
+                );
+                (shaped.inner, end)
             }
             (None, Some(pc)) => {
                 let shaped =
                     PosicastInner::new(&problem(self.profile, dt, self.tf, m, pc), t_total)?;
-                let [p, v, a] = sink.columns(n).map_err(|c| c.error(n))?;
-                fit_into(0., dt, &shaped.sampler(), p, v, a);
-                (shaped.inner, target(m.pf, m.vf, m.af, self.tf, t_total))
+                let end = target(m.pf, m.vf, m.af, self.tf, t_total);
+                let [p, v, a] = sink.columns(cols).map_err(|c| c.error(cols))?;
+                fit_into(
+                    0.,
+                    dt,
+                    &shaped.sampler(),
+                    &mut p[..n],
+                    &mut v[..n],
+                    &mut a[..n],
+                );
+                hold(
+                    end,
+                    shaped.inner.af,
+                    dt,
+                    [&mut p[n..], &mut v[n..], &mut a[n..]],
+                );
+                (shaped.inner, end)
             }
             (None, None) => {
                 let s = Solution::solve(self.profile, m, self.tf, t_total)?;
-                let [p, v, a] = sink.columns(n).map_err(|c| c.error(n))?;
-                fit_into(0., dt, &s, p, v, a);
+                let [p, v, a] = sink.columns(cols).map_err(|c| c.error(cols))?;
+                fit_into(0., dt, &s, &mut p[..n], &mut v[..n], &mut a[..n]);
+                hold(
+                    (s.pfp, s.vfp),
+                    s.af,
+                    dt,
+                    [&mut p[n..], &mut v[n..], &mut a[n..]],
+                );
                 (s, (s.pfp, s.vfp))
             }
         })
@@ -646,6 +723,7 @@ impl Spec<'_> {
             t1: 0.,
             t2: 0.,
             t3: 0.,
+            sync: Sync::Time,
         };
         let mut axes = AxisHeaders::EMPTY;
         for (i, m) in self.axes.iter().enumerate() {
@@ -653,7 +731,9 @@ impl Spec<'_> {
             if slowest.is_none() && i > 0 {
                 self.checks().axis(i, m)?;
             }
-            let (sol, (pf, vf)) = self.build_axis(i, t_total, n, sink).map_err(self.on(i))?;
+            let (sol, (pf, vf)) = self
+                .build_axis(i, t_total, n, n, sink)
+                .map_err(self.on(i))?;
             if i == lead {
                 header.t1 = sol.t1;
                 header.t2 = sol.t2;
@@ -670,6 +750,7 @@ impl Spec<'_> {
                 a1: sol.a1,
                 v2: sol.v2,
                 a3: sol.a3,
+                duration: t_total,
             });
         }
         Ok(Built {
@@ -677,5 +758,329 @@ impl Spec<'_> {
             header,
             axes,
         })
+    }
+}
+
+/// What [`Spec::plan`] makes: how the axes share their time, the motions,
+/// and for [`Sync::Phase`] the line the one motion is scaled along.
+pub(crate) type PlannedAxes = (Timed, Vec<Motion>, Option<Line>);
+
+/// How a planned request shares its time, from which its table is built
+/// again ([`Spec::build_at`]): the mode used, the total time (the longest
+/// axis's), the slowest axis of a fastest request, and each axis's own
+/// time.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct Timed {
+    pub(crate) sync: Sync,
+    pub(crate) t_total: f64,
+    pub(crate) slowest: Option<usize>,
+    pub(crate) times: [f64; MAX_AXES],
+}
+
+impl Timed {
+    /// Every axis at `t_total`.
+    fn common(sync: Sync, t_total: f64, slowest: Option<usize>) -> Timed {
+        Timed {
+            sync,
+            t_total,
+            slowest,
+            times: [t_total; MAX_AXES],
+        }
+    }
+}
+
+/// How far (relative) an axis's start or end velocity may be from the
+/// line's, `c·Δp_i`, for [`Sync::Phase`] to apply: a few thousand ulps, so
+/// that velocities computed as `c·Δp_i` by a caller pass, while any visible
+/// departure from the line does not. The motion then starts and ends at the
+/// line's velocities (the header and the extrapolations keep the given ones).
+const ALONG_TOL: f64 = 1e-12;
+
+/// A phase-synchronised request ([`Sync::Phase`]): one normalised move,
+/// which every axis scales, `p_i = p0_i + r_i·s`.
+///
+/// The normalised move runs from 0 to `len`, the longest axis's `|Δp|`,
+/// rather than to 1, and `r_i = Δp_i/len` is in `[-1, 1]`: the same motion
+/// as one from 0 to 1 scaled by `len`, but its limits (the least of
+/// `v_max_i/|r_i|`, ...) are at least the least of the axes' own and at most
+/// the longest axis's, so they are in the numeric domain whenever the
+/// axes' are (from 0 to 1, a move of 1e90 with limits of 1e-90 would ask
+/// for 1e-180), and where every axis moves alike the normalised move is
+/// their own move exactly (`r = ±1`), so it takes their time.
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) struct Line {
+    /// The normalised move, from 0 to `len`.
+    unit: Move,
+    len: f64,
+    /// The number of axes.
+    pub(crate) n: usize,
+    p0: [f64; MAX_AXES],
+    pf: [f64; MAX_AXES],
+    v0: [f64; MAX_AXES],
+    vf: [f64; MAX_AXES],
+    r: [f64; MAX_AXES],
+    /// The first axis whose acceleration limit is the normalised move's:
+    /// the one a fastest phase-synchronised trajectory flags as slowest.
+    binding: usize,
+}
+
+impl Line {
+    /// The request of the normalised move alone, as its own generator
+    /// ([`Sync::Time`] of one axis).
+    fn spec<'a>(&'a self, of: &Spec<'_>) -> Spec<'a> {
+        Spec {
+            entry: of.entry,
+            profile: of.profile,
+            dt: of.dt,
+            tf: 0.,
+            rule: of.rule,
+            sync: Sync::Time,
+            axes: std::slice::from_ref(&self.unit),
+            axis0_checked: false,
+        }
+    }
+
+    /// Axis `i` at `t`, from the normalised motion `unit` of total time
+    /// `t_total`: `p0_i + r_i·s(t)` until `T`, and from `T` on the target
+    /// `pf_i` exactly, plus `r_i` times the normalised motion's own
+    /// extrapolation past its end.
+    pub(crate) fn at(&self, i: usize, unit: &Motion, t: f64, t_total: f64) -> Pvaj {
+        let (u, r) = (unit.at(t), self.r[i]);
+        let p = if t < t_total {
+            self.p0[i] + r * u.p
+        } else {
+            self.pf[i] + r * (u.p - self.len)
+        };
+        Pvaj {
+            p,
+            v: r * u.v,
+            a: r * u.a,
+            j: r * u.j,
+        }
+    }
+}
+
+impl Spec<'_> {
+    /// The line of a [`Sync::Phase`] request whose inputs allow one (see
+    /// [`Sync`]), else `None`: then the request runs as [`Sync::Time`]. A
+    /// request with any fault runs as Time too, which reports it in the
+    /// memo's order, and so does one whose normalised move would not pass
+    /// the checks itself (a longest `|Δp|` past the numeric domain).
+    fn line(&self, timing: Timing) -> Option<Line> {
+        if self.sync != Sync::Phase || self.tf != 0. {
+            return None;
+        }
+        let axes = self.axes;
+        if self.checks().first_fault(timing, axes).is_some() {
+            return None;
+        }
+        let first = &axes[0];
+        let alike = axes.iter().all(|m| {
+            m.af == 0.
+                && m.a0.is_none_or(|a| a == 0.)
+                && m.v0.abs() <= m.v_max
+                && m.cancel == first.cancel
+        });
+        if !alike || shaper_in_domain(first.cancel.shaper()).is_err() {
+            return None;
+        }
+        let dp = |i: usize| axes[i].pf - axes[i].p0;
+        let k = (1..axes.len()).fold(0, |k, i| if dp(i).abs() > dp(k).abs() { i } else { k });
+        let len = dp(k).abs();
+        if !(len > 0.) {
+            return None; // no axis moves
+        }
+        let sign = dp(k).signum();
+        let (v0s, vfs) = (sign * axes[k].v0, sign * axes[k].vf);
+        let along = |x: f64, y: f64| (x - y).abs() <= ALONG_TOL * x.abs().max(y.abs());
+        let mut line = Line {
+            unit: Move::new(0., len, 1., 1.),
+            len,
+            n: axes.len(),
+            p0: [0.; MAX_AXES],
+            pf: [0.; MAX_AXES],
+            v0: [0.; MAX_AXES],
+            vf: [0.; MAX_AXES],
+            r: [0.; MAX_AXES],
+            binding: k,
+        };
+        let (mut v_lim, mut a_lim, mut j_lim) = (f64::INFINITY, f64::INFINITY, None::<f64>);
+        let (mut lo, mut hi, mut ranged) = (f64::NEG_INFINITY, f64::INFINITY, false);
+        for (i, m) in axes.iter().enumerate() {
+            let r = dp(i) / len;
+            if !(along(m.v0, r * v0s) && along(m.vf, r * vfs)) {
+                return None;
+            }
+            (line.p0[i], line.pf[i], line.v0[i], line.vf[i], line.r[i]) =
+                (m.p0, m.pf, m.v0, m.vf, r);
+            if r == 0. {
+                continue; // stands still: no limit of its own on the line
+            }
+            let q = r.abs();
+            v_lim = v_lim.min(m.v_max / q);
+            if m.a_max / q < a_lim {
+                (a_lim, line.binding) = (m.a_max / q, i);
+            }
+            if let Some(j) = m.j_max {
+                j_lim = Some(j_lim.map_or(j / q, |l| l.min(j / q)));
+            }
+            if let Some((p_min, p_max)) = m.p_limits {
+                // The positions of s that keep this axis within its range.
+                let (a, b) = ((p_min - m.p0) / r, (p_max - m.p0) / r);
+                let (a, b) = if r < 0. { (b, a) } else { (a, b) };
+                (lo, hi, ranged) = (lo.max(a), hi.min(b), true);
+            }
+        }
+        // Within the line's limits: each axis's own v0 and vf are, to the
+        // rounding of the ratios.
+        line.unit = Move {
+            v0: v0s.clamp(-v_lim, v_lim),
+            vf: vfs.clamp(-v_lim, v_lim),
+            v_max: v_lim,
+            a_max: a_lim,
+            cancel: first.cancel.clone(),
+            j_max: j_lim,
+            // The start and the target are in every axis's range, to the
+            // rounding of the ratios, which is taken off.
+            p_limits: ranged.then(|| (lo.min(0.).max(-f64::MAX), hi.max(len).min(f64::MAX))),
+            ..Move::new(0., len, v_lim, a_lim)
+        };
+        if self
+            .checks()
+            .first_fault(timing, std::slice::from_ref(&line.unit))
+            .is_some()
+        {
+            return None;
+        }
+        Some(line)
+    }
+
+    /// [`Sync::Phase`]: the normalised move's table (into a scratch of its
+    /// own), then each axis's as its scaled copy, `p0_i + r_i·P`, `r_i·V`,
+    /// `r_i·A`, with the given ends: `pf_i` exactly, `v0_i` and `vf_i`.
+    fn build_phase(
+        &self,
+        line: &Line,
+        timing: Timing,
+        slowest: Option<usize>,
+        sink: &mut impl Sink,
+    ) -> Result<Built, Error> {
+        let mut scratch = VecSink(Vec::new());
+        let unit = line
+            .spec(self)
+            .generate_into(timing, &mut scratch)
+            .map_err(Error::global)?;
+        let (n, s, cols) = (unit.header.n_t, unit.axes[0], &scratch.0[0]);
+        let mut axes = AxisHeaders::EMPTY;
+        for i in 0..line.n {
+            let (p0, r) = (line.p0[i], line.r[i]);
+            let [p, v, a] = sink.columns(n).map_err(|c| self.on(i)(c.error(n)))?;
+            for j in 0..n {
+                (p[j], v[j], a[j]) = (p0 + r * cols.p[j], r * cols.v[j], r * cols.a[j]);
+            }
+            let sign = if r == 0. { 0. } else { r.signum() };
+            axes.push(AxisHeader {
+                slowest: slowest == Some(i),
+                v0: line.v0[i],
+                pf: line.pf[i],
+                vf: line.vf[i],
+                af: 0.,
+                x: sign * s.x,
+                y: sign * s.y,
+                a1: r * s.a1,
+                v2: r * s.v2,
+                a3: r * s.a3,
+                duration: unit.t_total,
+            });
+        }
+        Ok(Built {
+            t_total: unit.t_total,
+            header: Header {
+                sync: Sync::Phase,
+                ..unit.header
+            },
+            axes,
+        })
+    }
+
+    /// Every axis's own fastest time, each axis checked just before it is
+    /// searched (as [`Spec::fastest_of`]), and the first slowest axis.
+    fn each_fastest(&self) -> Result<([f64; MAX_AXES], usize), Error> {
+        let (mut times, mut slowest) = ([0.; MAX_AXES], 0);
+        for i in 0..self.axes.len() {
+            times[i] = self.axis_time(i)?;
+            if times[i] > times[slowest] {
+                slowest = i;
+            }
+        }
+        Ok((times, slowest))
+    }
+
+    /// [`Sync::None`]: each axis solved at its own time `times[i]` into the
+    /// longest axis's number of rows, a shorter axis holding its end state
+    /// after its own end; the header's region times are the slowest
+    /// axis's, and each axis's `pf` and `vf` its state at the table's end.
+    fn build_each(
+        &self,
+        times: &[f64; MAX_AXES],
+        slowest: usize,
+        sink: &mut impl Sink,
+    ) -> Result<Built, Error> {
+        let dt = self.dt;
+        let shaped0 = self.shaped(0);
+        let cols = steps(times[slowest], dt).map_err(|e| e.when_shaped(shaped0))?;
+        let mut header = Header {
+            n_t: cols,
+            t_first: 0.,
+            dt,
+            t1: 0.,
+            t2: 0.,
+            t3: 0.,
+            sync: Sync::None,
+        };
+        let mut axes = AxisHeaders::EMPTY;
+        for (i, m) in self.axes.iter().enumerate() {
+            let t = times[i];
+            let n = steps(t, dt).map_err(self.on(i))?;
+            let (sol, end) = self.build_axis(i, t, n, cols, sink).map_err(self.on(i))?;
+            if i == slowest {
+                (header.t1, header.t2, header.t3) = (sol.t1, sol.t2, sol.t3);
+            }
+            let (pf, vf) = if n == cols {
+                end
+            } else {
+                let e = crate::table::after((end.0, end.1, sol.af), (cols - n) as f64 * dt);
+                (e.p, e.v)
+            };
+            axes.push(AxisHeader {
+                slowest: i == slowest,
+                v0: m.v0,
+                pf,
+                vf,
+                af: sol.af,
+                x: sol.x,
+                y: sol.y,
+                a1: sol.a1,
+                v2: sol.v2,
+                a3: sol.a3,
+                duration: t,
+            });
+        }
+        Ok(Built {
+            t_total: times[slowest],
+            header,
+            axes,
+        })
+    }
+}
+
+/// The rows after an axis's own end, holding its end state `(pf, vf)` with
+/// acceleration `af`: row `k` at `τ = k·dt` past the end is the table's own
+/// extrapolation there ([`crate::table::after`]), so each row's parabola
+/// is that extrapolation.
+fn hold((pf, vf): (f64, f64), af: f64, dt: f64, [p, v, a]: [&mut [f64]; 3]) {
+    for k in 0..p.len() {
+        let e = crate::table::after((pf, vf, af), k as f64 * dt);
+        (p[k], v[k], a[k]) = (e.p, e.v, e.a);
     }
 }

@@ -12,8 +12,8 @@
 //! [`crate::trajectory`].
 
 use crate::error::{Entry, Error, ErrorKind, Field};
-use crate::pipeline::{Spec, Timing, VecSink};
-use crate::problem::{Cancel, Move, MAX_AXES};
+use crate::pipeline::{Line, Spec, Timed, Timing, VecSink};
+use crate::problem::{Cancel, Move, Sync, MAX_AXES};
 use crate::profile::Profile;
 use crate::search::SearchRule;
 use crate::state::{AxisPlan, Motion, Pvaj};
@@ -35,9 +35,12 @@ use crate::trajectory::{no_such_axis, Generator, Trajectory};
 #[derive(Debug, Clone, PartialEq)]
 pub struct Plan {
     generator: Generator,
-    t_total: f64,
-    slowest: Option<usize>,
+    /// How the axes share their time, and each axis's own.
+    timed: Timed,
+    /// Each axis's motion, or for [`Sync::Phase`] the one normalised
+    /// motion that `line` scales.
     axes: Vec<Motion>,
+    line: Option<Line>,
 }
 
 impl Generator {
@@ -71,12 +74,12 @@ impl Generator {
     }
 
     fn plan_for(&self, timing: Timing) -> Result<Plan, Error> {
-        let (t_total, slowest, axes) = self.spec().plan(timing)?;
+        let (timed, axes, line) = self.spec().plan(timing)?;
         Ok(Plan {
             generator: self.clone(),
-            t_total,
-            slowest,
+            timed,
             axes,
+            line,
         })
     }
 }
@@ -92,7 +95,48 @@ impl Plan {
     /// ```
     #[must_use]
     pub fn duration(&self) -> f64 {
-        self.t_total
+        self.timed.t_total
+    }
+
+    /// How the axes share their time: the mode actually used, as
+    /// [`crate::Header::sync`] says for a table.
+    ///
+    /// ```
+    /// use jm_core::{Generator, Move, Profile, Sync};
+    /// let g = Generator::new(Profile::TylerB, 0.1)
+    ///     .axes([Move::new(0.0, 1.0, 0.67, 0.2), Move::new(0.0, -2.0, 0.67, 0.2)]);
+    /// assert_eq!(g.clone().sync(Sync::Phase).plan()?.sync(), Sync::Phase);
+    /// // A start velocity off the line: Time.
+    /// let off = g.axis(Move::new(0.0, 1.0, 0.67, 0.2).velocities(0.1, 0.0)).sync(Sync::Phase);
+    /// assert_eq!(off.plan()?.sync(), Sync::Time);
+    /// # Ok::<(), jm_core::Error>(())
+    /// ```
+    #[must_use]
+    pub fn sync(&self) -> Sync {
+        self.timed.sync
+    }
+
+    /// Axis `axis`'s own duration, after which it holds its end state:
+    /// [`Plan::duration`] for every axis but with [`Sync::None`], where it
+    /// is the axis's own fastest time. `None` for an axis the plan does not
+    /// have.
+    ///
+    /// ```
+    /// use jm_core::{Generator, Move, Profile, Sync};
+    /// let plan = Generator::new(Profile::TylerA, 0.1)
+    ///     .axes([Move::new(0.0, 1.0, 0.67, 0.2), Move::new(0.0, 0.25, 0.67, 0.2)])
+    ///     .sync(Sync::None)
+    ///     .plan()?;
+    /// assert!((plan.duration() - 4.5).abs() < 1e-9);
+    /// assert!((plan.axis_duration(1).unwrap() - 2.3).abs() < 1e-9);
+    /// let end = plan.eval_axis(1, 3.0)?; // after its own end: held
+    /// assert_eq!((end.p, end.v), (0.25, 0.0));
+    /// assert_eq!(plan.axis_duration(2), None);
+    /// # Ok::<(), jm_core::Error>(())
+    /// ```
+    #[must_use]
+    pub fn axis_duration(&self, axis: usize) -> Option<f64> {
+        (axis < self.n_axes()).then(|| self.timed.times[axis])
     }
 
     /// The number of axes.
@@ -106,7 +150,7 @@ impl Plan {
     /// ```
     #[must_use]
     pub fn n_axes(&self) -> usize {
-        self.axes.len()
+        self.line.as_ref().map_or(self.axes.len(), |l| l.n)
     }
 
     /// Axis `axis` at time `t`: position, velocity, acceleration and jerk
@@ -127,8 +171,11 @@ impl Plan {
     /// ```
     pub fn eval_axis(&self, axis: usize, t: f64) -> Result<Pvaj, Error> {
         let t = crate::table::eval_time(t)?;
-        let m = self.axes.get(axis).ok_or_else(|| no_such_axis(axis))?;
-        let s = m.at(t);
+        let s = match &self.line {
+            None => self.axes.get(axis).ok_or_else(|| no_such_axis(axis))?.at(t),
+            Some(line) if axis < line.n => line.at(axis, &self.axes[0], t, self.timed.t_total),
+            Some(_) => return Err(no_such_axis(axis)),
+        };
         if s.is_finite() {
             Ok(s)
         } else {
@@ -148,7 +195,7 @@ impl Plan {
     /// # Ok::<(), jm_core::Error>(())
     /// ```
     pub fn eval(&self, t: f64) -> Result<Vec<Pvaj>, Error> {
-        (0..self.axes.len()).map(|i| self.eval_axis(i, t)).collect()
+        (0..self.n_axes()).map(|i| self.eval_axis(i, t)).collect()
     }
 
     /// The memo's PVA table of this plan: the one [`Generator::fastest`]
@@ -167,7 +214,7 @@ impl Plan {
         let built = self
             .generator
             .spec()
-            .build_at(self.t_total, self.slowest, &mut sink)?;
+            .build_at(&self.timed, self.line.as_ref(), &mut sink)?;
         Ok(Trajectory::from_built(built, sink))
     }
 }

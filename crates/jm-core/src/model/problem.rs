@@ -8,6 +8,7 @@
 use crate::domain::outside_domain;
 pub use crate::domain::{in_domain, DOMAIN_MAX, DOMAIN_MIN};
 use crate::error::{Entry, Error, ErrorKind, Family, Field};
+pub use crate::header::Sync;
 use crate::mode::Mode;
 pub use crate::mode::Posicast;
 use crate::profile::Profile;
@@ -387,31 +388,6 @@ impl Move {
             .posicast()
             .map_or((0., 0.), |p| (p.mode.period, p.mode.zeta))
     }
-}
-
-/// How the axes of a request share their time (memo Step 13 runs every
-/// axis at the slowest one's `T`).
-///
-/// ```
-/// assert_eq!(jm_core::Sync::default(), jm_core::Sync::Time);
-/// ```
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-#[cfg_attr(feature = "serde", serde(rename_all = "lowercase"))]
-#[non_exhaustive]
-pub enum Sync {
-    /// Every axis ends at the slowest axis's `T` (memo Step 13): the
-    /// default, and what the legacy C entry points do.
-    #[default]
-    Time,
-    /// Every axis on one straight line in joint space: each a scaled copy
-    /// of one normalised motion, where the start and end states allow it
-    /// (rest to rest, or start and end velocities along the move);
-    /// otherwise as [`Sync::Time`], and the header says so.
-    Phase,
-    /// Each axis at its own fastest `T`; a shorter axis holds its end
-    /// state until the longest ends.
-    None,
 }
 
 /// How long the motion takes.

@@ -542,7 +542,7 @@ impl<'a> TableRef<'a> {
 
 /// The extrapolation `tau` after a table's end `(pf, vf, af)`.
 #[inline(always)]
-fn after((pf, vf, af): (f64, f64, f64), tau: f64) -> Pva {
+pub(crate) fn after((pf, vf, af): (f64, f64, f64), tau: f64) -> Pva {
     Pva {
         p: pf + vf * tau + af * tau * tau / 2.,
         v: vf + af * tau,
