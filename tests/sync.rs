@@ -148,8 +148,16 @@ fn phase_campaign(seed: u64, rest: bool) {
             // rounding of scaling the normalised move's limits back.
             for k in 0..=400 {
                 let s = plan.eval_axis(i, t_total * k as f64 / 400.0).unwrap();
-                assert!(s.v.abs() <= m.v_max * (1.0 + 1e-12), "{what} axis {i}: v {}", s.v);
-                assert!(s.a.abs() <= m.a_max * (1.0 + 1e-12), "{what} axis {i}: a {}", s.a);
+                assert!(
+                    s.v.abs() <= m.v_max * (1.0 + 1e-12),
+                    "{what} axis {i}: v {}",
+                    s.v
+                );
+                assert!(
+                    s.a.abs() <= m.a_max * (1.0 + 1e-12),
+                    "{what} axis {i}: a {}",
+                    s.a
+                );
             }
             // The table, with the invariants test's slack: the rounding of a
             // second difference of positions of `scale` over dt², and a
@@ -161,17 +169,27 @@ fn phase_campaign(seed: u64, rest: bool) {
             for j in 0..t.n_t() {
                 assert!(a[j].abs() <= a_lim, "{what} axis {i} row {j}: A {}", a[j]);
                 let v_end = v[j] + a[j] * dt;
-                assert!(v[j].abs().max(v_end.abs()) <= v_lim, "{what} axis {i} row {j}");
+                assert!(
+                    v[j].abs().max(v_end.abs()) <= v_lim,
+                    "{what} axis {i} row {j}"
+                );
             }
             // The end: exactly the target, in the header, the table's
             // evaluation and the plan's; the last row's parabola to its
             // rounding.
             assert_eq!(ax.header.pf, m.pf, "{what} axis {i}");
             assert_eq!(t.eval_axis(i, t_total).unwrap().p, m.pf, "{what} axis {i}");
-            assert_eq!(plan.eval_axis(i, t_total).unwrap().p, m.pf, "{what} axis {i}");
+            assert_eq!(
+                plan.eval_axis(i, t_total).unwrap().p,
+                m.pf,
+                "{what} axis {i}"
+            );
             let last = t.n_t() - 1;
             let p_end = p[last] + v[last] * dt + a[last] * dt * dt / 2.0;
-            assert!((p_end - m.pf).abs() <= 1e-9 * scale, "{what} axis {i}: {p_end}");
+            assert!(
+                (p_end - m.pf).abs() <= 1e-9 * scale,
+                "{what} axis {i}: {p_end}"
+            );
             assert_eq!(p[0], m.p0, "{what} axis {i}");
             assert_eq!(ax.header.duration, t_total, "{what} axis {i}");
             // An axis that does not move stands still.
@@ -218,7 +236,11 @@ fn equal_moves_take_the_time_of_time_sync() {
         let phase = c.generator(Sync::Phase).fastest().unwrap();
         let time = c.generator(Sync::Time).fastest().unwrap();
         assert_eq!(phase.header().sync, Sync::Phase, "case {case}");
-        assert_eq!(phase.duration(), time.duration(), "case {case} {profile:?} {dp}");
+        assert_eq!(
+            phase.duration(),
+            time.duration(),
+            "case {case} {profile:?} {dp}"
+        );
         for (a, b) in phase.axes().iter().zip(time.axes()) {
             for (x, y) in a.positions().iter().zip(b.positions()) {
                 assert!((x - y).abs() <= 1e-12 * (1.0 + y.abs()), "case {case}");
@@ -247,11 +269,18 @@ fn phase_known_answer() {
     let t = g.fastest().unwrap();
     let t_single = single.fastest_time().unwrap();
     assert_eq!(t.duration(), t_single);
-    assert!(t_single >= 4.0 - 1e-9 && t_single <= 4.0 + dt + 1e-9, "{t_single}");
+    assert!(
+        t_single >= 4.0 - 1e-9 && t_single <= 4.0 + dt + 1e-9,
+        "{t_single}"
+    );
     let one = single.fastest().unwrap();
     assert_eq!(t.axes()[1].positions(), one.axes()[0].positions());
     assert_eq!(t.axes()[1].accelerations(), one.axes()[0].accelerations());
-    for (half, full) in t.axes()[0].positions().iter().zip(one.axes()[0].positions()) {
+    for (half, full) in t.axes()[0]
+        .positions()
+        .iter()
+        .zip(one.axes()[0].positions())
+    {
         assert_eq!(*half, 0.5 * full);
     }
     // Axis 1 sets the limits, and is flagged.
@@ -322,7 +351,10 @@ fn phase_falls_back_to_time_bit_for_bit() {
             "v0 off the line",
             Profile::SvH3,
             0.0,
-            vec![a.clone().velocities(0.1, 0.0), b.clone().velocities(0.1, 0.0)],
+            vec![
+                a.clone().velocities(0.1, 0.0),
+                b.clone().velocities(0.1, 0.0),
+            ],
         ),
         (
             "vf off the line",
@@ -330,7 +362,12 @@ fn phase_falls_back_to_time_bit_for_bit() {
             0.0,
             vec![a.clone().velocities(0.0, 0.1), b.clone()],
         ),
-        ("one axis shaped", Profile::TylerB, 0.0, vec![a.clone().shaped(zv), b.clone()]),
+        (
+            "one axis shaped",
+            Profile::TylerB,
+            0.0,
+            vec![a.clone().shaped(zv), b.clone()],
+        ),
         (
             "Posicast on one axis",
             Profile::SvH4,
@@ -365,7 +402,11 @@ fn phase_falls_back_to_time_bit_for_bit() {
         let (tp, tt) = (phase.fastest_time().unwrap(), time.fastest_time().unwrap());
         assert_eq!(tp.to_bits(), tt.to_bits(), "{what}");
         let later = t.duration() + 1.0;
-        assert_eq!(phase.with_duration(later), time.with_duration(later), "{what}");
+        assert_eq!(
+            phase.with_duration(later),
+            time.with_duration(later),
+            "{what}"
+        );
         let (pp, pt) = (phase.plan().unwrap(), time.plan().unwrap());
         assert_eq!(pp.sync(), Sync::Time, "{what}");
         assert_eq!(pp.table().unwrap(), t, "{what}");
@@ -373,7 +414,11 @@ fn phase_falls_back_to_time_bit_for_bit() {
             let s = t.duration() * k as f64 / 50.0;
             assert_eq!(pp.eval(s).unwrap(), pt.eval(s).unwrap(), "{what}");
         }
-        assert_eq!(phase.trial(t.duration()), time.trial(t.duration()), "{what}");
+        assert_eq!(
+            phase.trial(t.duration()),
+            time.trial(t.duration()),
+            "{what}"
+        );
     }
     // Bad input: Time's first fault, in the memo's order.
     let bad = Generator::new(Profile::TylerA, 0.1).axes([a, Move { v_max: -1.0, ..b }]);
@@ -388,7 +433,10 @@ fn phase_falls_back_to_time_bit_for_bit() {
 /// along the longest axis they are within it, and the line holds.
 #[test]
 fn phase_across_the_domain() {
-    let moves = [Move::new(0.0, 1e90, 1e88, 1e87), Move::new(0.0, 1.0, 1.0, 1.0)];
+    let moves = [
+        Move::new(0.0, 1e90, 1e88, 1e87),
+        Move::new(0.0, 1.0, 1.0, 1.0),
+    ];
     let g = Generator::new(Profile::TylerA, 0.1)
         .axes(moves.iter().cloned())
         .sync(Sync::Phase);
@@ -433,7 +481,11 @@ fn none_runs_each_axis_at_its_own_time() {
         let longest = own.iter().copied().fold(0.0, f64::max);
         assert_eq!(t.duration(), longest, "{what}");
         assert_eq!(g.fastest_time().unwrap(), longest, "{what}");
-        assert_eq!(c.generator(Sync::Time).fastest_time().unwrap(), longest, "{what}");
+        assert_eq!(
+            c.generator(Sync::Time).fastest_time().unwrap(),
+            longest,
+            "{what}"
+        );
         for (i, m) in c.moves.iter().enumerate() {
             let ax = &t.axes()[i];
             assert_eq!(ax.header.duration, own[i], "{what} axis {i}");
@@ -442,22 +494,39 @@ fn none_runs_each_axis_at_its_own_time() {
             let alone = alone_g.fastest().unwrap();
             let alone_plan = alone_g.plan().unwrap();
             let n = alone.n_t();
-            assert_eq!(&ax.positions()[..n], alone.axes()[0].positions(), "{what} axis {i}");
-            assert_eq!(&ax.accelerations()[..n], alone.axes()[0].accelerations(), "{what}");
+            assert_eq!(
+                &ax.positions()[..n],
+                alone.axes()[0].positions(),
+                "{what} axis {i}"
+            );
+            assert_eq!(
+                &ax.accelerations()[..n],
+                alone.axes()[0].accelerations(),
+                "{what}"
+            );
             // Held: each later row is the single axis's extrapolation past
             // its end, to the rounding of the time since it.
             let scale = 1.0 + m.pf.abs() + m.v_max * t.duration();
             for j in n..t.n_t() {
                 let e = alone.eval_axis(0, j as f64 * c.dt).unwrap();
                 let row = t.table(i).unwrap().entry(j).unwrap();
-                assert!((row.p - e.p).abs() <= 1e-12 * scale, "{what} axis {i} row {j}");
+                assert!(
+                    (row.p - e.p).abs() <= 1e-12 * scale,
+                    "{what} axis {i} row {j}"
+                );
                 assert_eq!((row.v, row.a), (e.v, e.a), "{what} axis {i} row {j}");
             }
             for k in 0..=100 {
                 let s = t.duration() * (k as f64 / 100.0) * 1.1;
-                let (a, b) = (plan.eval_axis(i, s).unwrap(), alone_plan.eval_axis(0, s).unwrap());
+                let (a, b) = (
+                    plan.eval_axis(i, s).unwrap(),
+                    alone_plan.eval_axis(0, s).unwrap(),
+                );
                 assert_eq!(a, b, "{what} axis {i} at {s}");
-                let (x, y) = (t.eval_axis(i, s).unwrap().p, alone.eval_axis(0, s).unwrap().p);
+                let (x, y) = (
+                    t.eval_axis(i, s).unwrap().p,
+                    alone.eval_axis(0, s).unwrap().p,
+                );
                 assert!((x - y).abs() <= 1e-9 * scale, "{what} axis {i} at {s}");
             }
         }
