@@ -942,7 +942,7 @@ impl Spec<'_> {
             j_max: j_lim,
             // The start and the target are in every axis's range, to the
             // rounding of the ratios, which is taken off.
-            p_limits: ranged.then(|| (lo.min(0.).max(-f64::MAX), hi.max(len).min(f64::MAX))),
+            p_limits: ranged.then(|| (lo.clamp(-f64::MAX, 0.), hi.clamp(len, f64::MAX))),
             ..Move::new(0., len, v_lim, a_lim)
         };
         if self
