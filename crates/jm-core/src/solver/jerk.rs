@@ -159,7 +159,11 @@ impl Problem {
         let t = self.t_total;
         let (lo, hi) = (good.min(bad), good.max(bad));
         let mut best: Option<f64> = None;
-        for v in self.crossing_roots(0.5 * (good + bad)).into_iter().flatten() {
+        for v in self
+            .crossing_roots(0.5 * (good + bad))
+            .into_iter()
+            .flatten()
+        {
             if lo <= v && v <= hi && self.s(v) <= t {
                 // The admissible root nearest the inadmissible end.
                 if best.is_none_or(|b| (v - bad).abs() < (b - bad).abs()) {

@@ -615,8 +615,7 @@ impl Solution {
                 return Ok(s);
             }
         }
-        let ((pfp, vfp, af), problem) =
-            Solution::limited_problem(profile, mv, tf, t_total, j_max)?;
+        let ((pfp, vfp, af), problem) = Solution::limited_problem(profile, mv, tf, t_total, j_max)?;
         let (big_t, dp) = (t_total, problem.dp);
         let dv = problem.v_end - mv.v0;
         let am = problem.lim.am();
