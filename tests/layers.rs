@@ -24,7 +24,7 @@ const LAYERS: &[(&str, &[&str])] = &[
     ),
     (
         "solver",
-        &["solve", "posicast", "closed", "search", "state"],
+        &["solve", "posicast", "closed", "search", "state", "range"],
     ),
     ("output", &["text", "table", "sweep", "shaped", "print"]),
     ("api", &["pipeline", "trajectory", "plan"]),

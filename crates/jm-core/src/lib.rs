@@ -52,7 +52,7 @@ mod model;
 use model::domain;
 pub use model::{error, header, mode, problem, profile, shaper};
 mod solver;
-use solver::closed;
+use solver::{closed, range};
 pub use solver::{posicast, search, solve, state};
 mod output;
 pub use output::{print, table, text};

@@ -14,6 +14,7 @@ use crate::posicast::{Posicast, Problem, Shaping};
 use crate::problem::{in_domain, steps, Checks};
 use crate::problem::{Move, Sync, MAX_AXES};
 use crate::profile::{Const, Profile};
+use crate::range;
 use crate::search::{self, SearchRule};
 use crate::shaper::Shaper;
 use crate::solve::{target, Solution};
@@ -25,6 +26,11 @@ pub use crate::problem::Timing;
 /// The most steps past the slowest axis's fastest time that
 /// [`Spec::plan_plain_into`] tries for a time every axis can make.
 pub(crate) const COMMON_TRIES: usize = 64;
+
+/// The most steps past the fastest time that a request with position
+/// limits tries, one at a time, for a plan within them (`2^14`): the
+/// bound of that search ([`Move::position_limits`]).
+pub(crate) const LIMIT_TRIES: usize = 1 << 14;
 
 /// The Posicast problem of axis `m`.
 pub(crate) fn problem<'a>(
@@ -412,6 +418,9 @@ impl Spec<'_> {
                 return Ok(false);
             }
         }
+        if self.limited() {
+            return Ok(self.limits_at(t_total)?.is_none());
+        }
         Ok(true)
     }
 
@@ -427,7 +436,11 @@ impl Spec<'_> {
                 axis0.before_mode()?;
                 axis0.after_mode(Timing::Fastest)?;
             }
-            return self.axis_time(0);
+            let t = self.axis_time(0)?;
+            if m.p_limits.is_some() {
+                return Ok(self.limited_fastest(t, 0)?.0);
+            }
+            return Ok(t);
         }
         self.head(Timing::Fastest)?;
         Ok(self.fastest_of()?.0)
@@ -461,7 +474,132 @@ impl Spec<'_> {
                 best = (t, i);
             }
         }
+        if self.limited() {
+            return self.limited_fastest(best.0, best.1);
+        }
         Ok(best)
+    }
+
+    /// Whether any axis has position limits.
+    fn limited(&self) -> bool {
+        self.axes.iter().any(|m| m.p_limits.is_some())
+    }
+
+    /// The quickest-stop check of every axis with position limits
+    /// ([`range::quickest_stop`]), from where its plan starts: after its
+    /// lead-in, or at a shaped axis's inner move.
+    fn stop_checks(&self) -> Result<(), Error> {
+        let (profile, dt) = (self.profile, self.dt);
+        for (i, m) in self.axes.iter().enumerate() {
+            let Some(limits) = m.p_limits else { continue };
+            let check = || {
+                let lead = lead_of(profile, dt, m)?;
+                let (start, a_max) = match (self.shaper(i), m.cancelled_mode(), &lead) {
+                    (_, _, Some(l)) => (l.end(), m.a_max),
+                    (Some(s), _, None) => {
+                        let lead = Shaping::new(profile, m, s, self.tf, dt).lead;
+                        ((m.p0 + m.v0 * lead, m.v0), m.a_max / s.gain())
+                    }
+                    (None, Some(pc), None) => ((m.p0 + m.v0 * pc.lead(dt), m.v0), m.a_max),
+                    (None, None, None) => ((m.p0, m.v0), m.a_max),
+                };
+                let stop = (start, lead.as_ref(), a_max);
+                range::quickest_stop(stop, profile, m, limits, self.tf)
+            };
+            check().map_err(self.on(i))?;
+        }
+        Ok(())
+    }
+
+    /// Why axis `i`'s motion at `t_total` is not within its position
+    /// limits, if it has them and is not: its moving target outside them
+    /// at `t_total` (about `pf`, the target's position then), or its path
+    /// ([`ErrorKind::OutsidePositionLimits`] about `t_total`).
+    fn outside(&self, i: usize, motion: &Motion, t_total: f64) -> Option<Error> {
+        let m = &self.axes[i];
+        let limits = m.p_limits?;
+        let tol = range::tolerance(limits, m);
+        let out = |field, x| {
+            Some(self.on(i)(Error::of(
+                ErrorKind::OutsidePositionLimits,
+                field,
+                x,
+            )))
+        };
+        if self.tf != 0. {
+            let (pfp, _) = target(m.pf, m.vf, m.af, self.tf, t_total);
+            if !range::inside((pfp, pfp), limits, tol) {
+                return out(Field::Pf, pfp);
+            }
+        }
+        if !range::inside(range::motion_range(motion, t_total), limits, tol) {
+            return out(Field::TTotal, t_total);
+        }
+        None
+    }
+
+    /// Whether every axis can make its move at `t_total` and every axis
+    /// with position limits stays within them: `None` if so, else why not
+    /// (an axis infeasible there, or [`Spec::outside`]).
+    fn limits_at(&self, t_total: f64) -> Result<Option<Error>, Error> {
+        for i in 0..self.axes.len() {
+            let motion = match self.motion(i, t_total) {
+                Ok(motion) => motion,
+                Err(e) if e.is_infeasible() => return Ok(Some(self.on(i)(e))),
+                Err(e) => return Err(self.on(i)(e)),
+            };
+            if let Some(e) = self.outside(i, &motion, t_total) {
+                return Ok(Some(e));
+            }
+        }
+        Ok(None)
+    }
+
+    /// The fastest time within the position limits, from `t_fast`, the
+    /// fastest without them: the quickest-stop checks, then `t_fast` and
+    /// each later whole multiple of `dt` in turn, up to [`LIMIT_TRIES`]
+    /// steps past it, until every axis can make its move and every
+    /// limited axis stays within its limits. None is
+    /// [`ErrorKind::OutsidePositionLimits`]: about the moving target if it
+    /// was outside its limits at every time tried, else about no input.
+    fn limited_fastest(&self, t_fast: f64, slowest: usize) -> Result<(f64, usize), Error> {
+        self.stop_checks()?;
+        let n = (t_fast / self.dt).round();
+        let mut target_outside = true;
+        let mut first = None;
+        let mut axis = None;
+        for k in 0..=LIMIT_TRIES {
+            let t = if k == 0 {
+                t_fast
+            } else {
+                (n + k as f64) * self.dt
+            };
+            let Some(e) = self.limits_at(t)? else {
+                return Ok((t, slowest));
+            };
+            target_outside &= e.field() == Some("pf");
+            if e.kind() == ErrorKind::OutsidePositionLimits {
+                axis = e.axis();
+            }
+            first.get_or_insert(e);
+        }
+        match (first, axis) {
+            (Some(e), _) if target_outside => Err(e),
+            (_, Some(i)) => Err(Error::new(ErrorKind::OutsidePositionLimits).on_axis(i)),
+            _ => Err(Error::new(ErrorKind::OutsidePositionLimits)),
+        }
+    }
+
+    /// A given time's check of the position limits: the quickest-stop
+    /// checks, then each limited axis's motion at `t_total` within its
+    /// limits (an axis that cannot make its move then is left to the
+    /// solve, which says so).
+    fn fixed_limits(&self, t_total: f64) -> Result<(), Error> {
+        self.stop_checks()?;
+        match self.limits_at(t_total)? {
+            Some(e) if e.kind() == ErrorKind::OutsidePositionLimits => Err(e),
+            _ => Ok(()),
+        }
     }
 
     /// `jmFastest` or `jmSpecifyTime`, with the columns written into `sink`.
@@ -479,6 +617,9 @@ impl Spec<'_> {
             Timing::Fixed(t) => (t, None),
         };
         let n = steps(t_total, self.dt).map_err(|e| e.when_shaped(self.shaped(0)))?;
+        if slowest.is_none() && self.limited() {
+            self.fixed_limits(t_total)?;
+        }
         self.build(t_total, n, slowest, sink)
     }
 
@@ -501,6 +642,14 @@ impl Spec<'_> {
                 self.checks().axis(i, m)?;
             }
             axes.push(self.motion(i, t_total).map_err(self.on(i))?);
+        }
+        if slowest.is_none() && self.limited() {
+            self.stop_checks()?;
+            for (i, motion) in axes.iter().enumerate() {
+                if let Some(e) = self.outside(i, motion, t_total) {
+                    return Err(e);
+                }
+            }
         }
         Ok((t_total, slowest, axes))
     }

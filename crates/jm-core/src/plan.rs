@@ -136,6 +136,38 @@ impl Plan {
         }
     }
 
+    /// The position range `(p_lo, p_hi)` of axis `axis` over `[0, T]`.
+    /// For a plain axis, with or without a lead-in from its state, it is
+    /// exact to rounding: the ends, the region boundaries and the
+    /// positions where the velocity crosses 0 inside a region. For a
+    /// Posicast or shaped axis it is a bound: the inner move's range over
+    /// the times the convolution reads, widened by `N R` where the
+    /// shaper's impulses are negative (`N` the sum of their magnitudes,
+    /// `R` the inner range's width). A missing axis is
+    /// [`ErrorKind::NoSuchAxis`].
+    ///
+    /// ```
+    /// use jm_core::{Generator, Move, Profile};
+    /// // From 0.6 deg/s toward 1 deg: the fastest TylerB plan overshoots to
+    /// // 2.12; with p_max = 2 the fastest plan within it is longer, and stays
+    /// // below 2.
+    /// let m = Move::new(0.0, 1.0, 0.67, 0.2).velocities(0.6, 0.0);
+    /// let free = Generator::new(Profile::TylerB, 0.01).axis(m.clone()).plan()?;
+    /// let (_, hi) = free.position_range(0)?;
+    /// assert!(hi > 2.12);
+    /// let kept = Generator::new(Profile::TylerB, 0.01)
+    ///     .axis(m.position_limits(-1.0, 2.0))
+    ///     .plan()?;
+    /// let (lo, hi) = kept.position_range(0)?;
+    /// assert!(lo == 0.0 && hi <= 2.0 && kept.duration() > free.duration());
+    /// assert!(kept.position_range(1).is_err());
+    /// # Ok::<(), jm_core::Error>(())
+    /// ```
+    pub fn position_range(&self, axis: usize) -> Result<(f64, f64), Error> {
+        let m = self.axes.get(axis).ok_or_else(|| no_such_axis(axis))?;
+        Ok(crate::range::motion_range(m, self.t_total))
+    }
+
     /// Every axis at time `t` ([`Plan::eval_axis`]).
     ///
     /// ```

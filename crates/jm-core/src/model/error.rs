@@ -463,9 +463,24 @@ pub enum ErrorKind {
     /// Position limits that are not finite with `p_min <= p_max`, or a
     /// start or target outside them.
     BadPositionLimits,
-    /// No plan can keep the path within the position limits (for example,
-    /// the start's velocity carries the axis past one before any braking
-    /// within `a_max` can stop it).
+    /// No plan can keep the path within the position limits
+    /// ([`Move::position_limits`](crate::Move::position_limits)). Its
+    /// [`Error::field`] says why: `"v0"`, the start's velocity carries the
+    /// axis past a limit before the quickest stop can stop it; `"t_total"`,
+    /// the plan of that given total time leaves the limits; `"pf"`, the
+    /// moving target is outside them at the total time (the value is the
+    /// target's position then); none, the search found no plan within
+    /// its bound (16384 steps of `dt` past the fastest time).
+    ///
+    /// ```
+    /// use jm_core::{ErrorKind, Generator, Move, Profile};
+    /// // From 0.6 deg/s toward a target 1 deg away, TylerB needs 1.8 deg
+    /// // to stop (0.6²/(2 × 0.1)): a limit at 1.2 cannot be kept.
+    /// let m = Move::new(0.0, 1.0, 0.67, 0.2).velocities(0.6, 0.0).position_limits(-1.0, 1.2);
+    /// let e = Generator::new(Profile::TylerB, 0.01).axis(m).fastest().unwrap_err();
+    /// assert_eq!((e.kind(), e.axis(), e.field()), (ErrorKind::OutsidePositionLimits, Some(0), Some("v0")));
+    /// assert!(e.to_string().starts_with("axis 0: the start's velocity v0 0.6 carries the path past"));
+    /// ```
     OutsidePositionLimits,
 }
 
@@ -957,8 +972,20 @@ impl fmt::Display for Error {
             K::BadPositionLimits => {
                 f.write_str("the position limits must be finite with p_min <= p_max")
             }
+            K::OutsidePositionLimits if self.field == Field::V0 => write!(
+                f,
+                "the start's velocity v0 {got} carries the path past a position limit before the quickest stop (braking at the profile's mean acceleration) can stop it"
+            ),
+            K::OutsidePositionLimits if self.field == Field::TTotal => write!(
+                f,
+                "the trajectory of total time {got} leaves the position limits"
+            ),
+            K::OutsidePositionLimits if self.field == Field::Pf => write!(
+                f,
+                "the moving target is outside the position limits at the total time, at {got}"
+            ),
             K::OutsidePositionLimits => f.write_str(
-                "no trajectory keeps the path within the position limits",
+                "no trajectory of up to 16384 steps of dt past the fastest time keeps the path within the position limits",
             ),
             K::OutOfDomain if self.field == Field::Shaper => write!(
                 f,

@@ -292,11 +292,51 @@ impl Move {
         }
     }
 
-    /// Keeps the path within `[p_min, p_max]` (finite, `p_min <= p_max`).
+    /// Keeps the path within `[p_min, p_max]` (finite, `p_min <= p_max`,
+    /// holding `p0` and `pf`, else [`ErrorKind::BadPositionLimits`]) over
+    /// the motion, `[0, T]`.
+    ///
+    /// The generator's fastest time is then the fastest whole multiple of
+    /// `dt` at which every axis can make its move *and* every axis with
+    /// limits stays within them: the memo's fastest time `T*` first, then
+    /// each later multiple in turn, up to 16384 steps past `T*` (whether a
+    /// plan stays inside need not be monotone in `T`, so each is tried).
+    /// Where the fastest plan would leave the limits, the plan is
+    /// *lengthened*: the longer plans brake earlier, and the first one
+    /// inside is taken. A plan's range is exact for a plain axis and a
+    /// lead-in (the ends, the region boundaries, the zero-velocity
+    /// crossings), and for a shaped or Posicast axis the sound bound of
+    /// the inner move's range over the times its convolution reads
+    /// (widened where the shaper's impulses are negative), inside the
+    /// limits to 64 ulps of the largest position involved. Past `T` a
+    /// moving target's motion is the target's.
+    ///
+    /// [`ErrorKind::OutsidePositionLimits`] refuses: a start whose velocity
+    /// carries the axis past a limit before the quickest stop can stop it
+    /// (region 1 alone braking to rest, `v0|v0|/(2 am)`, where the target
+    /// makes the axis stop: at rest, or moving the other way, with `tf = 0`);
+    /// a lead-in from a state that leaves the limits; no plan within the
+    /// search's bound; a given time
+    /// ([`Generator::with_duration`](crate::Generator::with_duration),
+    /// [`Generator::plan_with_duration`](crate::Generator::plan_with_duration))
+    /// whose plan leaves the limits; a moving target outside them at `T`.
     ///
     /// ```
+    /// use jm_core::{ErrorKind, Generator, Move, Profile};
     /// let m = jm_core::Move::new(0.0, 1.0, 0.67, 0.2).position_limits(-0.5, 1.5);
     /// assert_eq!(m.p_limits, Some((-0.5, 1.5)));
+    /// // From 0.6 deg/s TylerB overshoots a 1-degree target to 2.12 at its
+    /// // fastest, 11.66 s; held below 2, it takes longer.
+    /// let g = |p_max| {
+    ///     let m = Move::new(0.0, 1.0, 0.67, 0.2).velocities(0.6, 0.0);
+    ///     Generator::new(Profile::TylerB, 0.01).axis(m.position_limits(0.0, p_max))
+    /// };
+    /// assert!(g(2.0).fastest_time()? > 11.66 + 0.005);
+    /// assert_eq!(g(2.0).with_duration(11.66).unwrap_err().kind(), ErrorKind::OutsidePositionLimits);
+    /// assert!(g(2.0).fastest()?.axes()[0].positions().iter().all(|&p| p <= 2.0));
+    /// // It needs 1.8 to stop: below that, no plan.
+    /// assert_eq!(g(1.7).fastest().unwrap_err().field(), Some("v0"));
+    /// # Ok::<(), jm_core::Error>(())
     /// ```
     #[must_use]
     pub fn position_limits(self, p_min: f64, p_max: f64) -> Move {

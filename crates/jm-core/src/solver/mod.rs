@@ -3,11 +3,13 @@
 //!
 //! [`solve`] (Tyler's three-region solve and the memo's trial), [`posicast`]
 //! (Posicast's inner move and its trial), `closed` (the closed-form
-//! feasible times, crate-private) and [`search`] (the fastest whole multiple of `dt`) and [`state`] (the lead-in
-//! from a state with an initial acceleration), in that order: each uses only the model and the modules before it.
+//! feasible times, crate-private) and [`search`] (the fastest whole multiple of `dt`) [`state`] (the lead-in
+//! from a state with an initial acceleration) and `range` (a planned motion's
+//! position range, crate-private), in that order: each uses only the model and the modules before it.
 
 pub(crate) mod closed;
 pub mod posicast;
+pub(crate) mod range;
 pub mod search;
 pub mod solve;
 pub mod state;

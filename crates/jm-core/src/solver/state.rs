@@ -102,7 +102,7 @@ impl Pvaj {
 /// `a_e` along a profile's falling half region, or (no profile) a hold of
 /// `a_s`.
 #[derive(Debug, Clone, Copy, PartialEq)]
-struct Segment {
+pub(crate) struct Segment {
     len: f64,
     p: f64,
     v: f64,
@@ -183,6 +183,16 @@ impl Segment {
         }
         let k = (self.a_s - self.a_e) / pr.peak_factor();
         self.blend_rise(k, x, pr.shape(self.len + x, 2. * self.len))
+    }
+
+    /// Its length.
+    pub(crate) fn len(&self) -> f64 {
+        self.len
+    }
+
+    /// The state `x` into it, `0 <= x <= len` (for the position range).
+    pub(crate) fn state(&self, x: f64) -> Pvaj {
+        self.at(x)
     }
 
     fn at(&self, x: f64) -> Pvaj {
@@ -373,6 +383,16 @@ impl Lead {
         // Exactly the limit, as the memo's plan requires of its start.
         self.end.1 = v_target;
         Ok(())
+    }
+
+    /// Its segments, in order.
+    pub(crate) fn segments(&self) -> &[Segment] {
+        &self.segs[..self.n]
+    }
+
+    /// Where it ends: the memo's plan's `(p0, v0)`.
+    pub(crate) fn end(&self) -> (f64, f64) {
+        self.end
     }
 
     /// Its length in steps of `dt`.
@@ -605,6 +625,21 @@ impl Convolved {
             after_af: s.mv.af,
             reads,
         })
+    }
+
+    /// The inner move.
+    pub(crate) fn inner(&self) -> &Solution {
+        &self.inner
+    }
+
+    /// The acceleration the inner move follows after its end.
+    pub(crate) fn after_accel(&self) -> f64 {
+        self.after_af
+    }
+
+    /// The reads `(w_i, o_i)`: the output at `t` is `sum w_i q(t + o_i)`.
+    pub(crate) fn reads(&self) -> &[(f64, f64)] {
+        &self.reads
     }
 
     /// The inner move at `u` of its own clock, extrapolated.

@@ -1,0 +1,404 @@
+//! The position range of a planned motion, and the quickest stop that
+//! position limits ([`Move::position_limits`]) are first checked against.
+//!
+//! # The range of the memo's regions
+//!
+//! In each of Tyler's regions the acceleration has one sign, so the
+//! velocity is monotone there and crosses 0 at most once; the position's
+//! extremes over `[0, T]` are therefore at the ends, at the region
+//! boundaries, and where the velocity crosses 0 inside a region. The
+//! crossing is found by bisection on the region's own velocity formula,
+//! and the position is evaluated there from the region's own formula, so
+//! the range is exact to rounding, not sampled (the position is flat at the
+//! crossing: an error `δ` in its time moves it by `a δ²/2`). TylerC's frame
+//! accelerates at `af`, so its real velocity is monotone only between the
+//! points where the real acceleration `a (1 - cos) + af` vanishes (those of
+//! `peak_real_speed` in the solve): each region is split there first.
+//!
+//! A lead-in from a state (`Move::initial_accel`) is a blend whose
+//! acceleration is monotone, or a hold: each is split where its
+//! acceleration crosses 0, and each piece is a monotone velocity again.
+//!
+//! # Shaped and Posicast axes: a bound
+//!
+//! Their output is `y(t) = Σ w_i q(t + o_i)`, a combination of the inner
+//! move `q`, extrapolated past its ends, whose weights sum to 1. Over the
+//! times the convolution reads (`[min o_i, T + max o_i]` of `q`'s clock,
+//! which holds all of `q`'s `[0, Tq]`), let `q` range over `[q_lo, q_hi]`,
+//! `R = q_hi - q_lo`, and `N = Σ_{w_i < 0} |w_i|` (`(gain - 1)/2`). Then
+//! `y(t) - c = Σ w_i (q - c)` for any `c`, so
+//!
+//! ```text
+//! q_lo - N R  <=  y(t)  <=  q_hi + N R
+//! ```
+//!
+//! With positive impulses (every shaper of gain 1, and Posicast) `N = 0`:
+//! the output stays within the inner move's range over the window. With
+//! negative impulses the bound is wider by `N R` at each side: sound, not
+//! tight (so such an axis needs a margin of `N R` inside its limits, and a
+//! rest-to-rest move whose limits are its own ends is refused). The range
+//! of a shaped axis is this bound, not its exact range.
+//!
+//! Layer 2 (the solver): uses the model, [`crate::solve`],
+//! [`crate::posicast`] and [`crate::state`].
+
+use crate::error::{Error, ErrorKind, Field};
+use crate::problem::Move;
+use crate::profile::Profile;
+use crate::solve::Solution;
+use crate::state::{AxisPlan, Convolved, Lead, Motion};
+use std::f64::consts::PI;
+
+/// A closed interval of positions, `lo <= hi`, grown point by point.
+#[derive(Debug, Clone, Copy)]
+struct Span {
+    lo: f64,
+    hi: f64,
+}
+
+impl Span {
+    const EMPTY: Span = Span {
+        lo: f64::INFINITY,
+        hi: f64::NEG_INFINITY,
+    };
+
+    fn add(&mut self, p: f64) {
+        // NaN is kept: a range with a NaN is inside no limits.
+        if p.is_nan() {
+            self.lo = f64::NAN;
+            self.hi = f64::NAN;
+        } else {
+            self.lo = self.lo.min(p);
+            self.hi = self.hi.max(p);
+        }
+    }
+
+    fn pair(self) -> (f64, f64) {
+        (self.lo, self.hi)
+    }
+}
+
+/// Where `f` crosses 0 in `[a, b]`, `f(a)` and `f(b)` of opposite signs
+/// and `f` monotone: bisection to the last bit, or 128 halvings (`2^-128`
+/// of the interval: near a crossing at 0 the halving would otherwise run
+/// on into the subnormals, and the position is flat there anyway).
+fn root(f: impl Fn(f64) -> f64, mut a: f64, mut b: f64) -> f64 {
+    let sa = f(a) > 0.;
+    for _ in 0..128 {
+        let m = 0.5 * a + 0.5 * b;
+        if !(m > a && m < b) {
+            break;
+        }
+        if (f(m) > 0.) == sa {
+            a = m;
+        } else {
+            b = m;
+        }
+    }
+    0.5 * a + 0.5 * b
+}
+
+/// Adds to `r` the position where the monotone velocity `v` crosses 0 in
+/// `[a, b]`, if it does (`p` the position formula of the same piece).
+fn crossing(r: &mut Span, v: &impl Fn(f64) -> f64, p: &impl Fn(f64) -> f64, a: f64, b: f64) {
+    if b > a && v(a) * v(b) < 0. {
+        r.add(p(root(v, a, b)));
+    }
+}
+
+/// The points in `(0, tr)` where a TylerC region of mean acceleration `a`
+/// in a frame accelerating at `af` has a real acceleration of 0, in order
+/// (`a (1 - cos(2π s/tr)) + af = 0`); none for the other profiles, whose
+/// velocity is monotone over the whole region.
+fn frame_splits(p: Profile, a: f64, af: f64, tr: f64) -> [f64; 2] {
+    let none = [tr, tr];
+    if p != Profile::TylerC || af == 0. || a == 0. {
+        return none;
+    }
+    let c = 1. + af / a;
+    if !(c.abs() < 1.) {
+        return none;
+    }
+    let s1 = tr / (2. * PI) * c.acos();
+    [s1.min(tr - s1), s1.max(tr - s1)]
+}
+
+/// The range over `[0, tr]` of a region, local time `s`, with velocity
+/// `v(s)` and position `p(s)`, split where its frame's acceleration
+/// vanishes (`splits`, in order, `tr` for none).
+fn region(r: &mut Span, tr: f64, splits: [f64; 2], v: impl Fn(f64) -> f64, p: impl Fn(f64) -> f64) {
+    if !(tr > 0.) {
+        return;
+    }
+    let mut a = 0.;
+    for b in [splits[0], splits[1], tr] {
+        let b = b.min(tr);
+        if b > a {
+            crossing(r, &v, &p, a, b);
+            r.add(p(b));
+            a = b;
+        }
+    }
+    r.add(p(0.));
+}
+
+impl Solution {
+    /// The exact range `(p_lo, p_hi)` of the position over `[0, T]`: the
+    /// least and greatest of the ends, the region boundaries, and the
+    /// positions where the velocity crosses 0 inside a region (found on
+    /// the region's own velocity, which is monotone there; TylerC's real
+    /// velocity is split where its acceleration vanishes first). Exact to
+    /// rounding, not sampled.
+    ///
+    /// ```
+    /// use jm_core::{Move, Profile, Solution};
+    /// // From 0.6 deg/s toward a target 1 deg away: the fastest TylerB
+    /// // plan overshoots, to 2.12, and comes back.
+    /// let m = Move::new(0.0, 1.0, 0.67, 0.2).velocities(0.6, 0.0);
+    /// let s = Solution::solve(Profile::TylerB, &m, 0.0, 11.66)?;
+    /// let (lo, hi) = s.position_range();
+    /// let sampled = (0..=100_000)
+    ///     .map(|i| s.position(11.66 * f64::from(i) / 100_000.0))
+    ///     .fold(f64::NEG_INFINITY, f64::max);
+    /// assert_eq!(lo, 0.0);
+    /// assert!(hi >= sampled && hi - sampled < 1e-9 && (hi - 2.121).abs() < 1e-3);
+    /// # Ok::<(), jm_core::Error>(())
+    /// ```
+    #[must_use]
+    pub fn position_range(&self) -> (f64, f64) {
+        let mut r = Span::EMPTY;
+        self.add_range(&mut r);
+        r.pair()
+    }
+
+    /// [`Solution::position_range`] into `r`.
+    fn add_range(&self, r: &mut Span) {
+        let pr = self.profile;
+        let (t1, t2, t3, big_t, af) = (self.t1, self.t2, self.t3, self.t_total, self.af);
+        r.add(self.p0);
+        r.add(self.pfp);
+        // Region 1, s from its start.
+        region(
+            r,
+            t1,
+            frame_splits(pr, self.a1, af, t1),
+            |s| self.v0 + self.a1 * pr.shape_rate(s, t1) + af * s,
+            |s| self.position_1(s, pr.shape(s, t1)),
+        );
+        // Region 2, the coast: a linear velocity (the frame's af t).
+        let t12 = t1 + t2;
+        if t2 > 0. {
+            let (a, b) = (t1, t12);
+            r.add(self.position_2(a));
+            r.add(self.position_2(b));
+            crossing(r, &|t| self.v2 + af * t, &|t| self.position_2(t), a, b);
+        }
+        // Region 3, s back from T.
+        let v_end = self.v0 + self.dv;
+        region(
+            r,
+            t3,
+            frame_splits(pr, self.a3, af, t3),
+            |s| v_end - self.a3 * pr.shape_rate(s, t3) + af * (big_t - s),
+            |s| self.position_3(big_t - s, pr.shape(s, t3)),
+        );
+    }
+
+    /// The range over `[lo, T + hi_past]` of the motion extrapolated past
+    /// its ends, `lo <= 0 <= hi_past`: before the start at `v0`, after the
+    /// end as a target accelerating at `after_af` (a shaped axis's inner
+    /// move, read by its convolution).
+    fn window_range(&self, lo: f64, hi_past: f64, after_af: f64) -> Span {
+        let mut r = Span::EMPTY;
+        self.add_range(&mut r);
+        if lo < 0. {
+            r.add(self.p0 + self.v0 * lo);
+        }
+        if hi_past > 0. {
+            let (pf, vf) = (self.pfp, self.vfp);
+            let p = |d: f64| pf + vf * d + 0.5 * after_af * d * d;
+            r.add(p(hi_past));
+            crossing(&mut r, &|d| vf + after_af * d, &p, 0., hi_past);
+        }
+        r
+    }
+}
+
+/// The range of a lead-in over its length: each segment split where its
+/// (monotone) acceleration crosses 0, then at the velocity's crossing in
+/// each piece.
+fn lead_range(lead: &Lead, r: &mut Span) {
+    for seg in lead.segments() {
+        let len = seg.len();
+        let (p, v, a) = (
+            |x: f64| seg.state(x).p,
+            |x: f64| seg.state(x).v,
+            |x: f64| seg.state(x).a,
+        );
+        r.add(p(0.));
+        r.add(p(len));
+        let mid = if a(0.) * a(len) < 0. {
+            root(a, 0., len)
+        } else {
+            len
+        };
+        crossing(r, &v, &p, 0., mid);
+        crossing(r, &v, &p, mid, len);
+    }
+}
+
+/// The range of an axis planned from its state over `[0, T]`: its lead-in
+/// and the memo's plan after it. Exact to rounding.
+pub(crate) fn plan_range(plan: &AxisPlan) -> (f64, f64) {
+    let mut r = Span::EMPTY;
+    if let Some(lead) = &plan.lead {
+        lead_range(lead, &mut r);
+    }
+    plan.main.add_range(&mut r);
+    r.pair()
+}
+
+/// The bound of a shaped axis's output over `[0, T]` (module docs): the
+/// inner move's range over the times the convolution reads, widened by
+/// `N R` where impulses are negative.
+pub(crate) fn convolved_range(c: &Convolved, t_total: f64) -> (f64, f64) {
+    let reads = c.reads();
+    let o_lo = reads.iter().map(|r| r.1).fold(f64::INFINITY, f64::min);
+    let o_hi = reads.iter().map(|r| r.1).fold(f64::NEG_INFINITY, f64::max);
+    let inner = c.inner();
+    let q_end = inner.t_total();
+    let lo = o_lo.min(0.);
+    let hi_past = (t_total + o_hi - q_end).max(0.);
+    let q = inner.window_range(lo, hi_past, c.after_accel());
+    let neg: f64 = reads.iter().map(|r| (-r.0).max(0.)).sum();
+    if neg == 0. {
+        return q.pair();
+    }
+    let widen = neg * (q.hi - q.lo);
+    (q.lo - widen, q.hi + widen)
+}
+
+/// The position range of one axis's motion of total time `t_total`
+/// (exact for a plain axis and a lead-in, a bound for a shaped one).
+pub(crate) fn motion_range(m: &Motion, t_total: f64) -> (f64, f64) {
+    match m {
+        Motion::Plan(p) => plan_range(p),
+        Motion::Shaped(c) => convolved_range(c, t_total),
+    }
+}
+
+/// The rounding a range may pass its limits by and still be inside them:
+/// 64 ulps of the largest position involved (the range's values come
+/// from a few operations on positions of that size).
+pub(crate) fn tolerance(limits: (f64, f64), m: &Move) -> f64 {
+    let scale = limits
+        .0
+        .abs()
+        .max(limits.1.abs())
+        .max(m.p0.abs())
+        .max(m.pf.abs())
+        .max(limits.1 - limits.0);
+    64. * f64::EPSILON * scale
+}
+
+/// Whether `range` lies within `limits`, to the rounding of
+/// [`tolerance`].
+pub(crate) fn inside(range: (f64, f64), limits: (f64, f64), tol: f64) -> bool {
+    range.0 >= limits.0 - tol && range.1 <= limits.1 + tol
+}
+
+/// The quickest stop of an axis's motion, checked against its position
+/// limits before any search: [`ErrorKind::OutsidePositionLimits`] about
+/// `v0` where the start's velocity carries the axis past a limit before
+/// the quickest stop can stop it, and the target (`vf` not along the
+/// velocity, `tf = 0`, `af = 0`) needs it to stop.
+///
+/// The quickest stop of the memo's plan is region 1 alone braking to
+/// `v2 = 0`, covering `v|v|/(2 am)` (`am` the profile's mean
+/// acceleration, [`Profile::mean_accel`]; in TylerC's or TylerAC's frame,
+/// `am + |af|`). It starts where the plan starts: after a lead-in (whose
+/// own range must be inside the limits: it is fixed by the state), or, for
+/// a shaped axis, at the inner move's start (`p0 + v0 L`, the inner move
+/// limited to `a_max/gain`), whose range bounds the output.
+pub(crate) fn quickest_stop(
+    (start, prefix, a_max): ((f64, f64), Option<&Lead>, f64),
+    profile: Profile,
+    m: &Move,
+    limits: (f64, f64),
+    tf: f64,
+) -> Result<(), Error> {
+    let refuse = || Err(Error::of(ErrorKind::OutsidePositionLimits, Field::V0, m.v0));
+    let tol = tolerance(limits, m);
+    if let Some(lead) = prefix {
+        let mut r = Span::EMPTY;
+        lead_range(lead, &mut r);
+        if !inside(r.pair(), limits, tol) {
+            return refuse();
+        }
+    }
+    let (p, v) = start;
+    // Only a target that makes the axis stop: at rest, or moving the other
+    // way, at a time that does not depend on T.
+    if v == 0. || tf != 0. || m.af != 0. || m.vf * v > 0. {
+        return Ok(());
+    }
+    let frame = if profile.accelerated_frame() {
+        m.af.abs()
+    } else {
+        0.
+    };
+    let am = profile.mean_accel(a_max, m.af) + frame;
+    let stop = p + v * v.abs() / (2. * am);
+    if !inside((stop, stop), limits, tol) {
+        return refuse();
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Over seeded moves of every profile and random times, the exact
+    /// range holds every sampled position and is within 1e-9 of the
+    /// sampled extremes (a grid of 20 000 points over T: the sampled
+    /// maximum misses the true one by at most `a (T/20000)²/8`, about
+    /// 1e-9 for these moves, plus rounding).
+    #[test]
+    fn the_range_holds_every_sample_and_is_reached() {
+        let mut rng = crate::TestRng::new(0x7a9e);
+        let mut checked = 0;
+        for _ in 0..3000 {
+            let p = Profile::ALL[rng.below(6)];
+            let af = if p.accelerated_frame() {
+                rng.range(-0.05, 0.05)
+            } else {
+                0.
+            };
+            let m = Move::new(rng.range(-2., 2.), rng.range(-2., 2.), 0.67, 0.2)
+                .velocities(rng.range(-0.6, 0.6), rng.range(-0.6, 0.6))
+                .final_accel(af);
+            let t = rng.range(2., 30.);
+            let Ok(s) = Solution::solve(p, &m, 0., t) else {
+                continue;
+            };
+            let (lo, hi) = s.position_range();
+            let n = 20_000;
+            let (mut slo, mut shi) = (f64::INFINITY, f64::NEG_INFINITY);
+            for i in 0..=n {
+                let x = s.position(t * f64::from(i) / f64::from(n));
+                slo = slo.min(x);
+                shi = shi.max(x);
+            }
+            let tol = 1e-12;
+            assert!(lo <= slo + tol && shi <= hi + tol, "{p} {m:?} {t}");
+            let near = 0.2 * (t / f64::from(n)).powi(2) + 1e-12;
+            assert!(
+                slo - lo <= near && hi - shi <= near,
+                "{p} {m:?} {t}: {lo} {slo} {shi} {hi}"
+            );
+            checked += 1;
+        }
+        assert!(checked > 1000, "{checked}");
+    }
+}
