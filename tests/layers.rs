@@ -24,7 +24,9 @@ const LAYERS: &[(&str, &[&str])] = &[
     ),
     (
         "solver",
-        &["jerk", "solve", "posicast", "closed", "search", "state"],
+        &[
+            "jerk", "solve", "posicast", "closed", "search", "state", "range",
+        ],
     ),
     ("output", &["text", "table", "sweep", "shaped", "print"]),
     ("api", &["pipeline", "trajectory", "plan"]),
