@@ -1,6 +1,7 @@
 /* test_errors.c -- every error path of the C API, with its exact code, and
-   the exact jmStrError text of all 52 codes (the memo's 49 and the online
-   planner's three) and of unknown numbers. */
+   the exact jmStrError text of all 57 codes (the memo's 49, the online
+   planner's three and the limited generator's five) and of unknown
+   numbers. */
 #define _POSIX_C_SOURCE 200809L
 #include <unistd.h>
 #include "jmInclude.h"
@@ -237,7 +238,7 @@ static void test_struct_functions(void)
 
 /* Appendix A's table, transcribed: code, exact text; then the online
    planner's three (jmOnline.h), numbered after it. */
-static const char *const MESSAGES[52] = {
+static const char *const MESSAGES[57] = {
   "Normal successful return", "Specified trajectory is not feasible", "jmAlocTrajectory failed",
   "malloc error allocating A array", "Final acceleration is greater than Amax",
   "Time is not an integral multiple of dt", "Unrecognized function (e.g. not jmTylerB)",
@@ -259,20 +260,25 @@ static const char *const MESSAGES[52] = {
   "Nonzero final acceleration requires jmTylerC", "k_total reached 30", "k_trial reached 2**30",
   "k_total reached 30", "Unrecognized mode value (e.g. not jmInitOnly)",
   "online planner is NULL", "Null array given to the online planner",
-  "malloc error allocating the online planner"
+  "malloc error allocating the online planner",
+  "A jerk limit needs a smooth profile (not jmTylerA or jmTylerAC)",
+  "Jerk limit is not positive",
+  "Position limits are invalid or exclude the start or target",
+  "No trajectory stays within the position limits",
+  "Unrecognized sync mode (e.g. not jmSyncTime)"
 };
 
 static void test_messages(void)
 {
   char buf[JM_MAX_ERROR_MSG_LENGTH];
   int i;
-  for (i = 0; i < 52; i++) {
+  for (i = 0; i < 57; i++) {
     memset(buf, 'x', sizeof buf);
     CHECK_CODE(jmStrError((enum jmErrorCodes)i, buf), jmNoError);
     if (strcmp(buf, MESSAGES[i]) != 0) fprintf(stderr, "code %d: \"%s\"\n", i, buf);
     CHECK(strcmp(buf, MESSAGES[i]) == 0);
   }
-  jmStrError((enum jmErrorCodes)52, buf);   CHECK(strcmp(buf, "unrecognized error number 52") == 0);
+  jmStrError((enum jmErrorCodes)57, buf);   CHECK(strcmp(buf, "unrecognized error number 57") == 0);
   jmStrError((enum jmErrorCodes)-7, buf);   CHECK(strcmp(buf, "unrecognized error number -7") == 0);
   jmStrError((enum jmErrorCodes)2147483647, buf);
   CHECK(strcmp(buf, "unrecognized error number 2147483647") == 0);

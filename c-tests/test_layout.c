@@ -42,10 +42,12 @@ int main(void)
                    jmcKbigFailure, jmcAfNonzeroError, jmcBigKtotalError,
                    jmpKbigFailure, jmpBigKtotalError, jmaUnrecModeError,
                    /* after the legacy codes, never renumbering them */
-                   jmoNullError, jmoArrayNullError, jmoAlocError};
+                   jmoNullError, jmoArrayNullError, jmoAlocError,
+                   jmlJerkProfileError, jmlNegJmaxError, jmlPosLimitsError,
+                   jmlOutsideError, jmlSyncEnumError};
   int i;
-  CHECK(sizeof codes / sizeof codes[0] == 52);
-  for (i = 0; i < 52; i++) CHECK(codes[i] == i);
+  CHECK(sizeof codes / sizeof codes[0] == 57);
+  for (i = 0; i < 57; i++) CHECK(codes[i] == i);
   CHECK(jmaUnrecModeError == 48);
   CHECK(jmoNullError == 49 && jmoArrayNullError == 50 && jmoAlocError == 51);
   /* the letter-O spellings */

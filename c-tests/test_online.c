@@ -155,7 +155,7 @@ static void test_messages(void)
   jmStrError(jmoNullError, buf);      CHECK(strcmp(buf, "online planner is NULL") == 0);
   jmStrError(jmoArrayNullError, buf); CHECK(strcmp(buf, "Null array given to the online planner") == 0);
   jmStrError(jmoAlocError, buf);      CHECK(strcmp(buf, "malloc error allocating the online planner") == 0);
-  jmStrError((enum jmErrorCodes)52, buf); CHECK(strcmp(buf, "unrecognized error number 52") == 0);
+  jmStrError((enum jmErrorCodes)57, buf); CHECK(strcmp(buf, "unrecognized error number 57") == 0);
 }
 
 /* The control loop: 1 kHz, TylerB, two axes, the target jumping at a few
