@@ -73,9 +73,61 @@ fn axis_fastest(
     if let Some(pc) = m.cancelled_mode() {
         return posicast_fastest((profile, dt, tf, rule), m, pc);
     }
+    if let Some(j_max) = m.j_max {
+        return limited_fastest(profile, dt, tf, rule, m, j_max);
+    }
     // One function per profile (a const parameter, which the compiler cannot
     // merge back into one call), so that in each the profile is a constant.
     crate::profile::per_profile!(profile, plain_fastest(dt, tf, rule, m))
+}
+
+/// The fastest time of a plain jerk-limited axis:
+///
+/// - from rest to rest, the closed form's next multiple of `dt` (confirmed
+///   by the trial only where it lies within rounding of a multiple);
+/// - else the memo's own answer where its motion keeps the limit and a
+///   step less is infeasible under it (a limit the memo keeps changes
+///   nothing);
+/// - else, with fixed ends, the memo's doubling search without its
+///   limits from the bound no faster motion can beat
+///   ([`crate::jerk::lower_bound`]); with a moving or accelerating target,
+///   the memo's search and, past its limits, a scan up to the time the
+///   target leaves `v_max` for good, as for the memo's generator.
+#[inline(never)]
+fn limited_fastest(
+    profile: Profile,
+    dt: f64,
+    tf: f64,
+    rule: SearchRule,
+    m: &Move,
+    j_max: f64,
+) -> Result<f64, Error> {
+    let trial = |t| Solution::trial(profile, m, tf, t);
+    if let Some(t_star) = crate::closed::jerk_rest_time(profile, m, tf, j_max) {
+        let n = (t_star / dt).ceil().max(1.);
+        // Clear of the rounding of T* on both sides: n is feasible and
+        // n - 1 is not, by the closed form alone.
+        let margin = 1e-9 * t_star;
+        if n <= search::MAX_STEPS && n * dt >= t_star + margin && (n - 1.) * dt <= t_star - margin {
+            return Ok(n * dt);
+        }
+        return search::doubling_from(dt, t_star * (1. - 1e-9), trial);
+    }
+    let memo = Move {
+        j_max: None,
+        ..m.clone()
+    };
+    if let Ok(t) = crate::profile::per_profile!(profile, plain_fastest(dt, tf, rule, &memo)) {
+        let keeps = Solution::solve(profile, &memo, tf, t).is_ok_and(|s| s.peak_jerk() <= j_max);
+        if keeps && (t - dt <= 0.5 * dt || !trial(t - dt)?) {
+            return Ok(t);
+        }
+    }
+    if tf == 0. && !profile.accelerated_frame() {
+        return search::doubling_from(dt, crate::jerk::lower_bound(profile, m, tf, j_max), trial);
+    }
+    let horizon = || within(crate::closed::horizon(profile, m, tf, 0.));
+    search::steps_in(dt, rule, None, horizon, trial)
 }
 
 /// [`axis_fastest`] of a shaped axis. (This and [`posicast_fastest`] are not
@@ -148,7 +200,10 @@ pub(crate) fn lead_of(profile: Profile, dt: f64, m: &Move) -> Result<Option<Lead
 fn lead_fastest(search: Search, m: &Move, lead: &Lead) -> Result<f64, Error> {
     let (profile, dt, tf, rule) = search;
     let (q, tf2) = lead.rest(m, tf);
-    let t = crate::profile::per_profile!(profile, plain_fastest(dt, tf2, rule, &q))?;
+    let t = match q.j_max {
+        Some(j_max) => limited_fastest(profile, dt, tf2, rule, &q, j_max),
+        None => crate::profile::per_profile!(profile, plain_fastest(dt, tf2, rule, &q)),
+    }?;
     Ok((lead.steps() + (t / dt).round()) * dt)
 }
 

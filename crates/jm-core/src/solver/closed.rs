@@ -185,19 +185,10 @@ pub(crate) fn plain_feasible<'w>(
     tf: f64,
     scratch: &'w mut Option<Windows>,
 ) -> Option<Feasible<'w>> {
-    // The analysis below is of the memo's regions at full a_m; under a
-    // jerk limit only a move from rest to rest has its closed form (the
-    // memo's search covers the others).
-    if let Some(j_max) = m.j_max {
-        let rest = m.v0 == 0. && m.vf == 0. && m.af == 0. && tf == 0.;
-        return rest.then(|| {
-            let lim = RegionLimits::new(
-                profile.mean_accel(m.a_max, 0.),
-                profile.jerk_factor(),
-                j_max,
-            );
-            Feasible::From(jerk::Problem::rest_to_rest_time(m.pf - m.p0, m.v_max, lim))
-        });
+    // The analysis below is of the memo's regions at full a_m, not of
+    // jerk-limited ones ([`jerk_rest_time`] and the search cover those).
+    if m.j_max.is_some() {
+        return None;
     }
     if profile.accelerated_frame() {
         return None;
@@ -274,6 +265,21 @@ pub(crate) fn posicast_feasible<'w>(
     };
     let trial = |t| problem.feasible(t).unwrap_or(false);
     poly.windows(0.5 * dt, s, trial, scratch)
+}
+
+/// The fastest continuous time of a jerk-limited move from rest to rest
+/// (`v0 = vf = af = 0`, `tf = 0`), in closed form
+/// ([`jerk::Problem::rest_to_rest_time`]); `None` for any other move.
+pub(crate) fn jerk_rest_time(profile: Profile, m: &Move, tf: f64, j_max: f64) -> Option<f64> {
+    let rest = m.v0 == 0. && m.vf == 0. && m.af == 0. && tf == 0. && profile.smooth();
+    rest.then(|| {
+        let lim = RegionLimits::new(
+            profile.mean_accel(m.a_max, 0.),
+            profile.jerk_factor(),
+            j_max,
+        );
+        jerk::Problem::rest_to_rest_time(m.pf - m.p0, m.v_max, lim)
+    })
 }
 
 /// A time after which an accelerated-frame axis (TylerC, TylerAC) cannot

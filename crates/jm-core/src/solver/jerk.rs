@@ -158,23 +158,29 @@ impl Problem {
     fn crossing(&self, good: f64, bad: f64) -> f64 {
         let t = self.t_total;
         let (lo, hi) = (good.min(bad), good.max(bad));
-        let mut best: Option<f64> = None;
-        for v in self
-            .crossing_roots(0.5 * (good + bad))
+        let near = |v: f64| lo <= v && v <= hi && (self.s(v) - t).abs() <= 1e-12 * t;
+        let roots = self.crossing_roots(0.5 * (good + bad));
+        // The root nearest the inadmissible end, of those on this side.
+        let best = roots
             .into_iter()
             .flatten()
-        {
-            if lo <= v && v <= hi && self.s(v) <= t {
-                // The admissible root nearest the inadmissible end.
-                if best.is_none_or(|b| (v - bad).abs() < (b - bad).abs()) {
-                    best = Some(v);
+            .filter(|&v| near(v))
+            .min_by(|a, b| (a - bad).abs().total_cmp(&(b - bad).abs()));
+        if let Some(mut v) = best {
+            // Rounded past the crossing by an ulp or so: back towards the
+            // admissible end until S <= T.
+            let step = (good - v) * 1e-15;
+            for _ in 0..64 {
+                if self.s(v) <= t {
+                    return v;
+                }
+                v += step.abs().max(f64::MIN_POSITIVE) * (good - v).signum();
+                if (good - v) * (good - bad) > 0. {
+                    break;
                 }
             }
         }
-        match best {
-            Some(v) if (self.s(v) - t).abs() <= 1e-12 * t => v,
-            _ => self.bisect_crossing(good, bad),
-        }
+        self.bisect_crossing(good, bad)
     }
 
     /// The roots of `S(v) = T` with each term of `S` of its form at `m`.
@@ -413,6 +419,34 @@ impl Problem {
             (x * lim.am).sqrt()
         };
         2. * lim.t_min(v)
+    }
+}
+
+/// A time below which no jerk-limited motion of `m` is feasible: with
+/// fixed ends (`tf = 0`, no accelerated frame) the longer of the time the
+/// velocity change takes at its shortest, `t_min(|vf - v0|)` (no coast
+/// velocity changes it faster: `t_min` is subadditive), and `|dp|/v_max`;
+/// 0 otherwise.
+pub(crate) fn lower_bound(
+    profile: crate::profile::Profile,
+    m: &crate::problem::Move,
+    tf: f64,
+    j_max: f64,
+) -> f64 {
+    if tf != 0. || profile.accelerated_frame() || !profile.smooth() {
+        return 0.;
+    }
+    let lim = RegionLimits::new(
+        profile.mean_accel(m.a_max, 0.),
+        profile.jerk_factor(),
+        j_max,
+    );
+    let t = lim.t_min(m.vf - m.v0).max((m.pf - m.p0).abs() / m.v_max);
+    // Below the rounding of either.
+    if t.is_finite() {
+        t * (1. - 1e-9)
+    } else {
+        0.
     }
 }
 

@@ -180,6 +180,39 @@ pub(crate) fn steps_in(
     }
 }
 
+/// The memo's doubling search without its limits, from the bound `lo`
+/// below which no time is feasible (for a move the solver has no closed
+/// form of: a jerk-limited one with moving ends): `n = ceil(lo/dt)`, then
+/// `n + 1, n + 2, n + 4, ...` up to the first feasible multiple, and a
+/// bisection back to where its stretch of feasible multiples begins, so
+/// that the answer's predecessor is infeasible. As the memo's, it can pass
+/// over a window of feasible times shorter than its doubling steps.
+/// `SearchLimit` past 2^53 steps.
+pub(crate) fn doubling_from(
+    dt: f64,
+    lo: f64,
+    mut feasible: impl FnMut(f64) -> Result<bool, Error>,
+) -> Result<f64, Error> {
+    let n0 = (lo / dt).ceil().max(1.);
+    if !(n0 <= MAX_STEPS) {
+        return Err(limit());
+    }
+    if feasible(n0 * dt)? {
+        return Ok(stretch_start(dt, n0, &mut feasible)? * dt);
+    }
+    let (mut below, mut step) = (n0, 1.);
+    loop {
+        let n = (n0 + step).min(MAX_STEPS);
+        if feasible(n * dt)? {
+            return Ok(bisect(dt, below, n, &mut feasible)? * dt);
+        }
+        if n >= MAX_STEPS {
+            return Err(limit());
+        }
+        (below, step) = (n, step * 2.);
+    }
+}
+
 /// The first multiple of the stretch of feasible multiples of `dt` that
 /// holds the feasible `n`: back by doubling steps to an infeasible one (or
 /// to 0), then a bisection, so that the answer's predecessor is infeasible.
