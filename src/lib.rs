@@ -85,4 +85,6 @@ mod guide_doctests {
     struct ShapersGuide;
     #[doc = include_str!("../docs/online.md")]
     struct OnlineGuide;
+    #[doc = include_str!("../docs/limits.md")]
+    struct LimitsGuide;
 }

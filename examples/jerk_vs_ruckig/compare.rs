@@ -23,8 +23,8 @@ pub const DT: f64 = 0.01;
 pub const V_MAX: f64 = 0.67;
 /// The peak acceleration, units/s² (the memo's 0.2 deg/s²).
 pub const A_MAX: f64 = 0.2;
-/// The jerk limit, units/s³: half the peak jerk of the memo's TylerB
-/// 1-degree step, so that it binds there.
+/// The jerk limit, units/s³: about half the peak jerk of the memo's
+/// TylerB 1-degree step (0.207), so that it binds there.
 pub const J_MAX: f64 = 0.1;
 /// The modes the commands are simulated on: (period s, damping ratio).
 pub const MODES: [(f64, f64); 2] = [(1.0, 0.01), (0.25, 0.01)];
@@ -139,9 +139,35 @@ fn hold(steps: usize, m: &Move) -> Piece {
     }
 }
 
+/// A command sampled from its exact positions `y(t)` (one per axis) into
+/// pieces of `DT / k` fitted as the table is, and the hold after `steps`
+/// steps of `DT`.
+fn sampled(y: &dyn Fn(f64) -> Vec<f64>, moves: &[Move], steps: usize, k: usize) -> Vec<Vec<Piece>> {
+    let h = DT / k as f64;
+    let mut axes: Vec<Vec<Piece>> = vec![Vec::with_capacity(steps * k + 1); moves.len()];
+    for j in 0..steps * k {
+        let t0 = j as f64 * h;
+        let (y0, ym, ye) = (y(t0), y(t0 + h / 2.), y(t0 + h));
+        for (i, axis) in axes.iter_mut().enumerate() {
+            let (d_m, d_e) = (ym[i] - y0[i], ye[i] - y0[i]);
+            axis.push(Piece {
+                t0,
+                dt: h,
+                p: y0[i],
+                v: (4. * d_m - d_e) / h,
+                a: 4. * (d_e - 2. * d_m) / (h * h),
+            });
+        }
+    }
+    for (axis, m) in axes.iter_mut().zip(moves) {
+        axis.push(hold(steps, m));
+    }
+    axes
+}
+
 /// jm's command: its duration, peak jerk (the headers') and residuals,
 /// its own PVA table simulated.
-fn jm_command(profile: Profile, c: &Case) -> (f64, f64, [f64; 2]) {
+fn jm_command(profile: Profile, c: &Case, k: usize) -> (f64, f64, [f64; 2]) {
     let t = Generator::new(profile, DT)
         .axes(c.axes.clone())
         .fastest()
@@ -151,6 +177,20 @@ fn jm_command(profile: Profile, c: &Case) -> (f64, f64, [f64; 2]) {
         .iter()
         .map(|a| a.header.peak_jerk)
         .fold(0., f64::max);
+    if k > 1 {
+        let plan = Generator::new(profile, DT)
+            .axes(c.axes.clone())
+            .plan()
+            .unwrap();
+        assert_eq!(plan.duration(), t.duration());
+        let y = |s: f64| plan.eval(s).unwrap().iter().map(|q| q.p).collect();
+        let steps = t.n_t();
+        return (
+            t.duration(),
+            peak,
+            residuals(&sampled(&y, &c.axes, steps, k), &c.axes),
+        );
+    }
     let axes: Vec<Vec<Piece>> = t
         .axes()
         .iter()
@@ -176,7 +216,7 @@ fn jm_command(profile: Profile, c: &Case) -> (f64, f64, [f64; 2]) {
 /// ruckig's command under the same bounds: its duration, peak jerk (the
 /// largest of its constant-jerk phases that last) and residuals, its
 /// trajectory sampled into a table at `DT` as jm's is fitted.
-fn ruckig_command(c: &Case) -> (f64, f64, [f64; 2]) {
+fn ruckig_command(c: &Case, k: usize) -> (f64, f64, [f64; 2]) {
     let n = c.axes.len();
     let daov = |f: &dyn Fn(&Move) -> f64| {
         let mut d = DataArrayOrVec::<f64, 0>::new(Some(n), 0.);
@@ -205,41 +245,42 @@ fn ruckig_command(c: &Case) -> (f64, f64, [f64; 2]) {
         .flat_map(|p| {
             let phases = p.t.iter().zip(p.j);
             let brake = p.brake.t.iter().zip(p.brake.j);
-            phases.chain(brake).filter(|(t, _)| **t > 0.).map(|(_, j)| j.abs())
+            phases
+                .chain(brake)
+                .filter(|(t, _)| **t > 0.)
+                .map(|(_, j)| j.abs())
         })
         .fold(0., f64::max);
     let steps = (duration / DT).round() as usize;
-    let at = |t: f64| {
+    let y = |t: f64| {
         let mut p = DataArrayOrVec::<f64, 0>::new(Some(n), 0.);
-        traj.at_time(t, &mut Some(&mut p), &mut None, &mut None, &mut None, &mut None);
-        p
+        traj.at_time(
+            t,
+            &mut Some(&mut p),
+            &mut None,
+            &mut None,
+            &mut None,
+            &mut None,
+        );
+        p.to_vec()
     };
-    let mut pieces: Vec<Vec<Piece>> = vec![Vec::with_capacity(steps + 1); n];
-    for j in 0..steps {
-        let t0 = j as f64 * DT;
-        let (y0, yh, ye) = (at(t0), at(t0 + DT / 2.), at(t0 + DT));
-        for (i, axis) in pieces.iter_mut().enumerate() {
-            let (h, e) = (yh[i] - y0[i], ye[i] - y0[i]);
-            axis.push(Piece {
-                t0,
-                dt: DT,
-                p: y0[i],
-                v: (4. * h - e) / DT,
-                a: 4. * (e - 2. * h) / (DT * DT),
-            });
-        }
-    }
-    for (axis, m) in pieces.iter_mut().zip(&c.axes) {
-        axis.push(hold(steps, m));
-    }
+    let pieces = sampled(&y, &c.axes, steps, k);
     (duration, peak, residuals(&pieces, &c.axes))
 }
 
-/// Every move of [`cases`], by ruckig and then by each of [`PROFILES`].
+/// Every move of [`cases`], by ruckig and then by each of [`PROFILES`]:
+/// jm's own table and ruckig's sampled at `DT`.
 pub fn rows() -> Vec<Row> {
+    rows_sampled(1)
+}
+
+/// [`rows`] with each command sampled from its exact motion (jm's plan,
+/// ruckig's trajectory) at `DT / k` instead (for `k > 1`): how much the
+/// table's fit at `DT` changes the residuals.
+pub fn rows_sampled(k: usize) -> Vec<Row> {
     let mut out = Vec::new();
     for c in cases() {
-        let (t_r, peak, residual) = ruckig_command(&c);
+        let (t_r, peak, residual) = ruckig_command(&c, k);
         out.push(Row {
             case: c.name,
             step: c.step,
@@ -250,7 +291,7 @@ pub fn rows() -> Vec<Row> {
             residual,
         });
         for (name, profile) in PROFILES {
-            let (t, peak, residual) = jm_command(profile, &c);
+            let (t, peak, residual) = jm_command(profile, &c, k);
             out.push(Row {
                 case: c.name,
                 step: c.step,
