@@ -90,6 +90,13 @@ fn the_setup_is_the_computations() {
     ));
     assert_eq!(MODES[0].1, MODES[1].1);
     // The J_p the page lists are the profiles'.
+    for (formula, p) in [
+        ("2π", Profile::TylerB),
+        ("√3π²/2", Profile::SvH3),
+        ("2√3π", Profile::SvH4),
+    ] {
+        states(&format!("`{formula}` = {:.3}", p.jerk_factor()));
+    }
     for (p, v) in [
         (Profile::TylerB, 2. * PI),
         (Profile::TylerC, 2. * PI),
@@ -280,6 +287,11 @@ fn on_the_long_period_svh4_leaves_less_and_tylerb_not_always() {
         .map(|(r, _)| r.case)
         .collect();
     assert_eq!(more, ["step 3", "step 10", "step 30"]);
+    for case in ["step 10", "step 30"] {
+        let more = row("jm TylerB", case).residual[0] / row(RUCKIG, case).residual[0];
+        assert!(more < 1.03, "{case}: {more}");
+    }
+    states("by 2% on the steps of 10 and 30");
     let step3 = row("jm TylerB", "step 3").residual[0] / row(RUCKIG, "step 3").residual[0];
     states(&format!("by {}× on the step of 3", sig2(step3)));
 }
