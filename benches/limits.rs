@@ -103,9 +103,8 @@ fn gen(c: &Case) -> Generator {
 
 fn fastest_time(c: &mut Criterion) {
     let mut g = c.benchmark_group("jerk_limited_fastest_time_1axis");
-    let mut all = named_cases();
     let random = random_cases();
-    for case in &mut all {
+    for case in &named_cases() {
         let jm = gen(case);
         jm.fastest_time().unwrap();
         g.bench_function(format!("jm_rust/{}", case.name), |b| {
@@ -140,5 +139,98 @@ fn fastest_time(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, fastest_time);
+/// Position limits around the move, some of them binding: a start
+/// velocity toward a limit the fastest motion would pass, and random
+/// moves whose limits lie from 2% to 50% of the move beyond its ends.
+fn position_cases() -> Vec<Case> {
+    let mut cases = vec![
+        Case {
+            name: "overshoot_v0.6_pmax2_dt0.01",
+            dt: 0.01,
+            m: Move::new(0.0, 1.0, 0.67, 0.2)
+                .velocities(0.6, 0.0)
+                .jerk_limit(1.0)
+                .position_limits(-1.0, 2.0),
+        },
+        Case {
+            name: "step_within_pm1_dt0.001",
+            dt: 0.001,
+            m: Move::new(0.0, 1.0, 0.67, 0.2)
+                .jerk_limit(0.05)
+                .position_limits(-1.0, 2.0),
+        },
+    ];
+    let mut r = rng::Rng::new(0x706f_7369);
+    for _ in 0..1024 {
+        let v_max = r.range(0.1, 1.0);
+        let a_max = r.range(0.05, 0.5);
+        let d = 10f64.powf(r.range(-1., 1.5)) * if r.chance(0.5) { 1. } else { -1. };
+        let v0 = r.range(-0.5, 0.5) * v_max;
+        let j = a_max * a_max / v_max * 10f64.powf(r.range(-1., 1.));
+        let (lo, hi) = (d.min(0.), d.max(0.));
+        let slack = d.abs() * r.range(0.02, 0.5);
+        cases.push(Case {
+            name: "random",
+            dt: [0.02, 0.01, 0.001][r.below(3)],
+            m: Move::new(0., d, v_max, a_max)
+                .velocities(v0, 0.)
+                .jerk_limit(j)
+                .position_limits(lo - slack, hi + slack),
+        });
+    }
+    cases
+}
+
+fn ruckig_limited(c: &Case) -> Ruck {
+    let mut r = ruckig(c);
+    let (lo, hi) = c.m.p_limits.unwrap();
+    r.input.min_position = Some(daov_stack![lo]);
+    r.input.max_position = Some(daov_stack![hi]);
+    r
+}
+
+fn position_limited(c: &mut Criterion) {
+    let mut g = c.benchmark_group("position_limited_fastest_time_1axis");
+    let all = position_cases();
+    // Both succeed on the same requests: the random mix keeps those.
+    let kept: Vec<&Case> = all
+        .iter()
+        .filter(|c| {
+            let mut r = ruckig_limited(c);
+            gen(c).fastest_time().is_ok() && r.otg.calculate(&r.input, &mut r.traj).is_ok()
+        })
+        .collect();
+    for case in kept.iter().filter(|c| c.name != "random") {
+        let jm = gen(case);
+        g.bench_function(format!("jm_rust/{}", case.name), |b| {
+            b.iter(|| black_box(&jm).fastest_time().unwrap())
+        });
+        let mut r = ruckig_limited(case);
+        g.bench_function(format!("rsruckig_discrete/{}", case.name), |b| {
+            b.iter(|| r.otg.calculate(black_box(&r.input), &mut r.traj).unwrap())
+        });
+    }
+    let random: Vec<&&Case> = kept.iter().filter(|c| c.name == "random").collect();
+    let n = random.len().next_power_of_two() / 2;
+    let gens: Vec<Generator> = random[..n].iter().map(|c| gen(c)).collect();
+    let mut rucks: Vec<Ruck> = random[..n].iter().map(|c| ruckig_limited(c)).collect();
+    let mask = n - 1;
+    let mut i = 0;
+    g.bench_function(format!("jm_rust/random_mix_{n}"), |b| {
+        b.iter(|| {
+            i = (i + 1) & mask;
+            black_box(&gens[i]).fastest_time().unwrap()
+        })
+    });
+    g.bench_function(format!("rsruckig_discrete/random_mix_{n}"), |b| {
+        b.iter(|| {
+            i = (i + 1) & mask;
+            let r = &mut rucks[i];
+            r.otg.calculate(black_box(&r.input), &mut r.traj).unwrap()
+        })
+    });
+    g.finish();
+}
+
+criterion_group!(benches, fastest_time, position_limited);
 criterion_main!(benches);
