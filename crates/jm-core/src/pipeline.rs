@@ -124,6 +124,20 @@ fn limited_fastest(
         }
     }
     if tf == 0. && !profile.accelerated_frame() {
+        // The candidate fastest time, confirmed: feasible, and a step less
+        // not.
+        let lim = crate::jerk::RegionLimits::new(
+            profile.mean_accel(m.a_max, 0.),
+            profile.jerk_factor(),
+            j_max,
+        );
+        let dp = m.pf - m.p0;
+        if let Some(t_star) = crate::jerk::fixed_end_time(m.v0, m.vf, dp, m.v_max, lim) {
+            let n = (t_star * (1. - 1e-12) / dt).ceil().max(1.);
+            if n <= search::MAX_STEPS && trial(n * dt)? && (n == 1. || !trial((n - 1.) * dt)?) {
+                return Ok(n * dt);
+            }
+        }
         return search::doubling_from(dt, crate::jerk::lower_bound(profile, m, tf, j_max), trial);
     }
     let horizon = || within(crate::closed::horizon(profile, m, tf, 0.));

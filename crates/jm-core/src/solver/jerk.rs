@@ -73,6 +73,20 @@ impl RegionLimits {
         }
     }
 
+    /// `d t_min(v - w)/dv` at `u = v - w`.
+    #[inline]
+    fn t_min_slope(&self, u: f64) -> f64 {
+        let a = u.abs();
+        let slope = if a >= self.uc {
+            1. / self.am
+        } else if a > 0. {
+            0.5 * (self.c / a).sqrt()
+        } else {
+            f64::INFINITY
+        };
+        u.signum() * slope
+    }
+
     /// `u t_min(u)`: twice what the region covers beyond its start
     /// velocity's run.
     #[inline]
@@ -420,6 +434,94 @@ impl Problem {
         };
         2. * lim.t_min(v)
     }
+}
+
+/// A candidate for the fastest continuous time of a jerk-limited move with
+/// fixed ends (`v0`, `v_end`, `dp`), for the search to confirm: the
+/// shortest of the motions that coast at `±v_max` or not at all (the time
+/// optimum of three regions does one or the other), over the coast
+/// velocities below, between and above the end velocities. Where no
+/// motion without a coast covers `dp` in one of the three stretches by a
+/// change of sign of `P(v) - dp` at its ends, that stretch offers none; the
+/// search's trials decide in the end.
+pub(crate) fn fixed_end_time(
+    v0: f64,
+    v_end: f64,
+    dp: f64,
+    v_max: f64,
+    lim: RegionLimits,
+) -> Option<f64> {
+    // The distance of the motion that coasts at v for no time, and its
+    // slope: each region covers its mean velocity times its length.
+    let p = |v: f64| 0.5 * ((v0 + v) * lim.t_min(v - v0) + (v + v_end) * lim.t_min(v - v_end));
+    let dp_dv = |v: f64| {
+        let (t1, t3) = (lim.t_min(v - v0), lim.t_min(v - v_end));
+        0.5 * (t1
+            + t3
+            + (v0 + v) * lim.t_min_slope(v - v0)
+            + (v + v_end) * lim.t_min_slope(v - v_end))
+    };
+    let s = |v: f64| lim.t_min(v - v0) + lim.t_min(v - v_end);
+    let (lo, hi) = (v0.min(v_end), v0.max(v_end));
+    let mut best = f64::INFINITY;
+    // Coasting at ±v_max: t2 = (dp - P(v))/v >= 0.
+    for v in [v_max, -v_max] {
+        let t2 = (dp - p(v)) / v;
+        if t2 >= 0. {
+            best = best.min(s(v) + t2);
+        }
+    }
+    for (a, b) in [(-v_max, lo), (lo, hi), (hi, v_max)] {
+        if !(a < b) {
+            continue;
+        }
+        let (fa, fb) = (p(a) - dp, p(b) - dp);
+        if fa == 0. {
+            best = best.min(s(a));
+        }
+        if fb == 0. {
+            best = best.min(s(b));
+        }
+        if fa * fb >= 0. {
+            continue;
+        }
+        let v = bracketed_root(|v| p(v) - dp, dp_dv, a, b, fa);
+        best = best.min(s(v));
+    }
+    best.is_finite().then_some(best)
+}
+
+/// The root of `f` in `[a, b]`, where `f` changes sign (`f(a) = fa`):
+/// Newton's steps with the slope `df`, kept inside the bracket, which each
+/// step narrows (a bisection where a step would leave it), to adjacent
+/// doubles or an exact root.
+fn bracketed_root(f: impl Fn(f64) -> f64, df: impl Fn(f64) -> f64, a: f64, b: f64, fa: f64) -> f64 {
+    let (mut lo, mut hi) = if fa < 0. { (a, b) } else { (b, a) };
+    let mut v = 0.5 * (a + b);
+    for _ in 0..STEPS {
+        let (x, y) = (lo.min(hi), lo.max(hi));
+        if !(x < v && v < y) {
+            v = 0.5 * (x + y);
+        }
+        if v == x || v == y {
+            break;
+        }
+        let r = f(v);
+        if r == 0. {
+            return v;
+        }
+        if r < 0. {
+            lo = v;
+        } else {
+            hi = v;
+        }
+        let next = v - r / df(v);
+        if next == v {
+            break;
+        }
+        v = next;
+    }
+    v
 }
 
 /// A time below which no jerk-limited motion of `m` is feasible: with
