@@ -634,32 +634,59 @@ impl Spec<'_> {
     }
 
     /// The fastest time within the position limits, from `t_fast`, the
-    /// fastest without them: the quickest-stop checks, then `t_fast` and
-    /// each later whole multiple of `dt` in turn, up to [`LIMIT_TRIES`]
-    /// steps past it, until every axis can make its move and every
-    /// limited axis stays within its limits. None is
+    /// fastest without them: the quickest-stop checks, then `t_fast`, then
+    /// later whole multiples of `dt` by doubling steps (`n + 1, n + 2, n +
+    /// 4, ...`, up to [`LIMIT_TRIES`] steps past it) and a bisection back
+    /// to where that stretch of times within the limits begins, so that a
+    /// step less leaves them (or cannot make the move). Where no doubling
+    /// step is within the limits, every multiple up to [`LIMIT_TRIES`]
+    /// steps past `t_fast` is tried in turn, so that a stretch between the
+    /// steps is not passed over before the request is refused. None is
     /// [`ErrorKind::OutsidePositionLimits`]: about the moving target if it
     /// was outside its limits at every time tried, else about no input.
     fn limited_fastest(&self, t_fast: f64, slowest: usize) -> Result<(f64, usize), Error> {
         self.stop_checks()?;
         let n = (t_fast / self.dt).round();
+        let at = |k: f64| if k == 0. { t_fast } else { (n + k) * self.dt };
         let mut target_outside = true;
         let mut first = None;
         let mut axis = None;
-        for k in 0..=LIMIT_TRIES {
-            let t = if k == 0 {
-                t_fast
-            } else {
-                (n + k as f64) * self.dt
-            };
-            let Some(e) = self.limits_at(t)? else {
-                return Ok((t, slowest));
-            };
+        let mut note = |e: Error| {
             target_outside &= e.field() == Some("pf");
             if e.kind() == ErrorKind::OutsidePositionLimits {
                 axis = e.axis();
             }
             first.get_or_insert(e);
+        };
+        // Doubling steps, then the bisection.
+        let (mut below, mut step) = (0., 1.);
+        match self.limits_at(at(0.))? {
+            None => return Ok((t_fast, slowest)),
+            Some(e) => note(e),
+        }
+        while step <= LIMIT_TRIES as f64 {
+            match self.limits_at(at(step))? {
+                None => {
+                    let mut hi = step;
+                    while hi - below > 1. {
+                        let mid = (0.5 * (below + hi)).floor();
+                        if self.limits_at(at(mid))?.is_none() {
+                            hi = mid;
+                        } else {
+                            below = mid;
+                        }
+                    }
+                    return Ok((at(hi), slowest));
+                }
+                Some(e) => note(e),
+            }
+            (below, step) = (step, step * 2.);
+        }
+        for k in 1..=LIMIT_TRIES {
+            match self.limits_at(at(k as f64))? {
+                None => return Ok((at(k as f64), slowest)),
+                Some(e) => note(e),
+            }
         }
         match (first, axis) {
             (Some(e), _) if target_outside => Err(e),
