@@ -15,7 +15,7 @@
 #                 copies exactly what `make` built (building it first if it is
 #                 not up to date) into $(LIBDIR): libjm.so.$(VERSION) with its
 #                 links libjm.so.$(MAJOR) and libjm.so, and libjm.a; the headers
-#                 jmInclude.h, hirdls.h, jmShaper.h and jmOnline.h into
+#                 jmInclude.h, hirdls.h, jmShaper.h, jmOnline.h and jmLimited.h into
 #                 $(INCLUDEDIR);
 #                 $(LIBDIR)/pkgconfig/jm.pc
 #   make uninstall PREFIX=... [DESTDIR=...]
@@ -90,6 +90,7 @@ install: all
 	ln -sf libjm.so.$(MAJOR) $(DESTDIR)$(LIBDIR)/libjm.so
 	install -m 644 $(A) $(DESTDIR)$(LIBDIR)/libjm.a
 	install -m 644 include/jmInclude.h include/hirdls.h include/jmShaper.h include/jmOnline.h \
+	  include/jmLimited.h \
 	  $(DESTDIR)$(INCLUDEDIR)/
 	sed -e 's|@PREFIX@|$(PREFIX)|' -e 's|@LIBDIR@|$(LIBDIR)|' \
 	    -e 's|@INCLUDEDIR@|$(INCLUDEDIR)|' -e 's|@VERSION@|$(VERSION)|' \
@@ -100,6 +101,7 @@ uninstall:
 	  $(DESTDIR)$(LIBDIR)/libjm.so $(DESTDIR)$(LIBDIR)/libjm.a \
 	  $(DESTDIR)$(INCLUDEDIR)/jmInclude.h $(DESTDIR)$(INCLUDEDIR)/hirdls.h \
 	  $(DESTDIR)$(INCLUDEDIR)/jmShaper.h $(DESTDIR)$(INCLUDEDIR)/jmOnline.h \
+	  $(DESTDIR)$(INCLUDEDIR)/jmLimited.h \
 	  $(DESTDIR)$(LIBDIR)/pkgconfig/jm.pc
 
 WHEELS := $(REL)/wheels

@@ -1,5 +1,5 @@
-//! With feature "capi": generates `jmInclude.h`, `jmShaper.h`, `jmOnline.h`
-//! and `hirdls.h` with cbindgen into `OUT_DIR`, normalised to
+//! With feature "capi": generates `jmInclude.h`, `jmShaper.h`, `jmOnline.h`,
+//! `jmLimited.h` and `hirdls.h` with cbindgen into `OUT_DIR`, normalised to
 //! C89-clean text, with the legacy macros (`PI`, `MAXNAXES`) guarded and
 //! every other macro checked to be jm's. The committed copy in `include/`
 //! is held to it by the test `ffi::header::committed_headers_are_current`;
@@ -201,7 +201,9 @@ fn capi() {
         "cbindgen-hirdls.toml",
         "cbindgen-shaper.toml",
         "cbindgen-online.toml",
+        "cbindgen-limited.toml",
         "src/ffi/shaper.rs",
+        "src/ffi/limited.rs",
         "src/ffi/online.rs",
         "src/ffi/hirdls.rs",
         "src/ffi/mod.rs",
@@ -226,6 +228,11 @@ fn capi() {
             "jmOnline.h",
             "cbindgen-online.toml",
             &["src/ffi/online.rs"][..],
+        ),
+        (
+            "jmLimited.h",
+            "cbindgen-limited.toml",
+            &["src/ffi/limited.rs"][..],
         ),
         // The HIRDLS structs are the C layer's own (converted at the
         // boundary), so the header is that file's alone.

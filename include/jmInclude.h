@@ -621,9 +621,11 @@ enum jmErrorCodes jmEvalTrajectory(struct jmPS *pTS, double t, double p[], doubl
  Frees the columns `pP[i]`, `pV[i]`, `pA[i]` of the axes `i < nAxes`
  (NULL columns are skipped) and the struct itself, with `free`, then sets
  `*pTS` to NULL. This is the one way to free a struct the library hands
- out (from `jmCalcTrajectory`, `jmPosicastTrajectory`,
- `jmShapedTrajectory` or `jmAlocTrajectory`); free each once. A struct
- with `nAxes` 0 (fresh from `jmAlocTrajectory`) has only itself freed.
+ out (from `jmCalcTrajectory`, `jmStateTrajectory`,
+ `jmPosicastTrajectory`, `jmShapedTrajectory`, `jmLimitedTrajectory` or
+ `jmAlocTrajectory`); free each once. A struct with `nAxes` 0 (fresh
+ from `jmAlocTrajectory`) has only itself freed. The peak jerks
+ `jmLimitedTrajectory` recorded for a struct are dropped with it.
 
  Returns `jmNoError`, or: `jmfTSNullError` for a NULL `pTS` or `*pTS`;
  `jmfNAxesError` for a struct whose `nAxes` is negative or above

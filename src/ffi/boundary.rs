@@ -180,6 +180,7 @@ mod tests {
             include_str!("../../include/jmInclude.h"),
             include_str!("../../include/jmShaper.h"),
             include_str!("../../include/jmOnline.h"),
+            include_str!("../../include/jmLimited.h"),
             include_str!("../../include/hirdls.h"),
         ] {
             // A declaration: code (not in a comment) with a `(` whose
@@ -224,6 +225,7 @@ mod tests {
             ("hirdls.rs", include_str!("hirdls.rs")),
             ("shaper.rs", include_str!("shaper.rs")),
             ("online.rs", include_str!("online.rs")),
+            ("limited.rs", include_str!("limited.rs")),
         ] {
             let mut rest = text;
             while let Some(i) = rest.find("extern \"C\" fn ") {

@@ -36,8 +36,11 @@
 //! - A string is NULL or NUL-terminated (a `jmPrintTrajectory` label may
 //!   instead hold 40 readable bytes).
 //! - No struct, handle or array is written by another thread during the
-//!   call. The library keeps no global state: calls on different data may
-//!   run at once, and one struct may be read by several at once.
+//!   call. The library keeps no global state but one, behind a lock: the
+//!   record of the peak jerks of the structs `jmLimitedTrajectory` hands
+//!   out (`jmLimited.h`), dropped by `jmFreeTrajectory`. Calls on
+//!   different data may run at once, and one struct may be read by
+//!   several at once.
 //! - Nothing is kept after the call: the library holds no pointer argument
 //!   once it returns, except the structs and handles it hands out, which
 //!   the caller owns and frees with the function named for them.
@@ -69,11 +72,17 @@ pub(crate) mod boundary;
 ///
 /// cbindgen:ignore
 pub mod hirdls;
+/// The limited generator (jerk and position limits, sync modes) and its
+/// peak-jerk accessor, which have their own header (`include/jmLimited.h`).
+///
+/// cbindgen:ignore
+pub mod limited;
 /// The online planner of a control loop, which has its own header
 /// (`include/jmOnline.h`).
 ///
 /// cbindgen:ignore
 pub mod online;
+mod peaks;
 /// The input-shaper entry point, which has its own header
 /// (`include/jmShaper.h`).
 ///
@@ -111,6 +120,8 @@ pub(crate) struct Inputs {
     posicast: Option<(*const f64, *const f64)>,
     /// `a0` for `jmStateTrajectory`.
     a0: Option<*const f64>,
+    /// The limits and the sync mode of `jmLimitedTrajectory`.
+    limited: Option<limited::Limited>,
 }
 
 impl Inputs {
@@ -132,6 +143,7 @@ impl Inputs {
             a_max: c(a_max),
             posicast: posicast.map(|(p, z)| (c(p), c(z))),
             a0: None,
+            limited: None,
         }
     }
 
@@ -145,7 +157,17 @@ impl Inputs {
         }
     }
 
-    /// Whether any array is NULL.
+    /// The same arrays with `jmLimitedTrajectory`'s limits and sync mode.
+    #[inline(always)]
+    pub(crate) fn with_limits(self, limited: limited::Limited) -> Inputs {
+        Inputs {
+            limited: Some(limited),
+            ..self
+        }
+    }
+
+    /// Whether any array is NULL (of the limit arrays, which may be NULL,
+    /// see [`limited::Limited::arrays_fault`]).
     fn any_null(&self) -> bool {
         let shaped = self.posicast.unwrap_or((self.p0, self.p0));
         let a0 = self.a0.unwrap_or(self.p0);
@@ -161,7 +183,9 @@ impl Inputs {
     ///
     /// # Safety
     /// No array is NULL ([`Inputs::any_null`]), and each holds more than `i`
-    /// readable doubles.
+    /// readable doubles; so does each limit array of `jmLimitedTrajectory`
+    /// that is not NULL, and `p_min` and `p_max` are both NULL or neither
+    /// ([`limited::Limited::arrays_fault`]).
     #[inline(always)]
     unsafe fn read(&self, i: usize) -> Move {
         let read = |p: *const f64| {
@@ -182,8 +206,12 @@ impl Inputs {
                 None => Cancel::None,
             },
             a0: self.a0.map(read),
-            j_max: None,
-            p_limits: None,
+            // SAFETY: each limit array is NULL (no limit) or holds more
+            // than i doubles, and not just one of p_min, p_max is NULL (the
+            // caller's contract).
+            j_max: self.limited.and_then(|l| unsafe { l.j_max(i) }),
+            // SAFETY: as for j_max.
+            p_limits: self.limited.and_then(|l| unsafe { l.p_limits(i) }),
         }
     }
 
@@ -235,14 +263,19 @@ pub(crate) unsafe fn generate(
         dt,
         tf,
         // Read only for a jerk limit, which the legacy entries never carry;
-        // a bad profile number is refused later, in the memo's order.
-        smooth: Profile::try_from(funct).is_ok_and(Profile::smooth),
+        // a bad profile number is refused later, in the memo's order (so
+        // it is taken as smooth here: its jerk limit is not what is wrong).
+        smooth: Profile::try_from(funct).map_or(true, Profile::smooth),
     };
     // A negative count is no count from 1 to MAXNAXES either.
     let n = usize::try_from(n_axes).unwrap_or(usize::MAX);
     checks.axis_count(n).map_err(code)?;
     if inputs.any_null() {
         return Err(entry.family().n_axes());
+    }
+    let limited = inputs.limited;
+    if let Some(fault) = limited.and_then(|l| l.arrays_fault()) {
+        return Err(fault);
     }
     // SAFETY: no array is NULL, and each holds nAxes >= 1 readable doubles
     // (the pointer contract).
@@ -273,6 +306,10 @@ pub(crate) unsafe fn generate(
     };
     axis0.after_mode(timing).map_err(code)?;
     let profile = Profile::try_from(funct).map_err(code)?;
+    let sync = match limited {
+        Some(l) => l.sync()?,
+        None => jm_core::Sync::Time,
+    };
     let mut storage = [const { MaybeUninit::<Move>::uninit() }; MAXNAXES];
     // SAFETY: as for axis 0 above, with nAxes doubles in each array.
     let moves = unsafe { inputs.read_into(n, &mut storage) };
@@ -299,7 +336,7 @@ pub(crate) unsafe fn generate(
         dt,
         tf,
         rule: SearchRule::Memo,
-        sync: jm_core::Sync::Time,
+        sync,
         axes: moves,
         axis0_checked: true,
     };
@@ -313,6 +350,13 @@ pub(crate) unsafe fn generate(
     let mut sink = MallocSink::default();
     let built = spec.generate_into(timing, &mut sink).map_err(code)?;
     let ps = sink.into_struct(&built, entry)?;
+    // jmLimitedTrajectory's struct carries its peak jerks in the record
+    // `jmPeakJerk` reads (`peaks`); no room for the record is no struct.
+    if limited.is_some() && peaks::record(ps, &built).is_err() {
+        // SAFETY: ps was made just above and is not handed out.
+        unsafe { release(ps, built.axes.len()) };
+        return Err(entry.family().ts_aloc());
+    }
     if mode == PublicMode::Fastest {
         *time_interval = built.t_total;
     }
@@ -836,9 +880,11 @@ pub unsafe extern "C" fn jmEvalTrajectory(
 /// Frees the columns `pP[i]`, `pV[i]`, `pA[i]` of the axes `i < nAxes`
 /// (NULL columns are skipped) and the struct itself, with `free`, then sets
 /// `*pTS` to NULL. This is the one way to free a struct the library hands
-/// out (from `jmCalcTrajectory`, `jmPosicastTrajectory`,
-/// `jmShapedTrajectory` or `jmAlocTrajectory`); free each once. A struct
-/// with `nAxes` 0 (fresh from `jmAlocTrajectory`) has only itself freed.
+/// out (from `jmCalcTrajectory`, `jmStateTrajectory`,
+/// `jmPosicastTrajectory`, `jmShapedTrajectory`, `jmLimitedTrajectory` or
+/// `jmAlocTrajectory`); free each once. A struct with `nAxes` 0 (fresh
+/// from `jmAlocTrajectory`) has only itself freed. The peak jerks
+/// `jmLimitedTrajectory` recorded for a struct are dropped with it.
 ///
 /// Returns `jmNoError`, or: `jmfTSNullError` for a NULL `pTS` or `*pTS`;
 /// `jmfNAxesError` for a struct whose `nAxes` is negative or above
@@ -866,6 +912,9 @@ pub unsafe extern "C" fn jmFreeTrajectory(pTS: *mut *mut jmPS) -> Status {
         let Some(n) = usize::try_from(s.nAxes).ok().filter(|n| *n <= MAXNAXES) else {
             return Code::FNAxesError.into();
         };
+        // A struct of jmLimitedTrajectory's has its peak jerks recorded:
+        // dropped with it (a later struct at the same address has none).
+        peaks::forget(*slot);
         // SAFETY: the struct is ours per the contract, and is dropped from the
         // caller's pointer right after.
         unsafe { release(*slot, n) };
@@ -1213,6 +1262,11 @@ mod header {
             "jmOnline.h",
             include_str!(concat!(env!("OUT_DIR"), "/jmOnline.h")),
             include_str!("../../include/jmOnline.h"),
+        );
+        assert_current(
+            "jmLimited.h",
+            include_str!(concat!(env!("OUT_DIR"), "/jmLimited.h")),
+            include_str!("../../include/jmLimited.h"),
         );
     }
 
