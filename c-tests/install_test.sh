@@ -37,6 +37,7 @@ readelf -d "$so" | grep -q 'SONAME.*\[libjm\.so\.0\]' || { echo "no SONAME libjm
 objdump -T "$so" | grep -q 'JM_0.*jmCalcTrajectory' || { echo "jmCalcTrajectory is not versioned JM_0"; exit 1; }
 objdump -T "$so" | grep -q 'JM_0.*hirdlsSafeFromState' || { echo "hirdlsSafeFromState is not versioned"; exit 1; }
 objdump -T "$so" | grep -q 'JM_0.*jmOnlineUpdate' || { echo "jmOnlineUpdate is not versioned"; exit 1; }
+objdump -T "$so" | grep -q 'JM_0.*jmLimitedTrajectory' || { echo "jmLimitedTrajectory is not versioned"; exit 1; }
 if objdump -T "$so" | grep -q ' rust_\| _ZN'; then echo "Rust symbols exported"; exit 1; fi
 cd "$tmp"
 # Shared: pkg-config alone.

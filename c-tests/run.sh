@@ -51,6 +51,12 @@ step online-header-c89 gcc -std=c89 -pedantic -Wall -Wextra -Werror $inc -c "$bu
 step online-header-c11 gcc -std=c11 -Wall -Wextra -Werror $inc -c "$build/online_only.c" -o "$build/o11.o"
 step online-header-c++ g++ -Wall -Wextra -Werror $inc -c "$build/online_only.cpp" -o "$build/oxx.o"
 
+printf '#include "jmLimited.h"\nint main(void) { enum jmSync y = jmSyncPhase; struct jmPS *p = 0; (void)p; return (int)y - 1 + (int)jmlSyncEnumError - 56; }\n' > "$build/limited_only.c"
+cp "$build/limited_only.c" "$build/limited_only.cpp"
+step limited-header-c89 gcc -std=c89 -pedantic -Wall -Wextra -Werror $inc -c "$build/limited_only.c" -o "$build/l89.o"
+step limited-header-c11 gcc -std=c11 -Wall -Wextra -Werror $inc -c "$build/limited_only.c" -o "$build/l11.o"
+step limited-header-c++ g++ -Wall -Wextra -Werror $inc -c "$build/limited_only.cpp" -o "$build/lxx.o"
+
 # The programs: the memo's demo and the layout/loop tests are C89; the
 # error and thread tests use POSIX (dup2, pthreads).
 c89="gcc -std=c89 -pedantic -Wall -Wextra -Werror -g $inc"
@@ -68,6 +74,7 @@ step build-alloc       $c89   "$here/test_alloc.c" -L"$lib" -ljm -lm -o "$build/
 step build-state       $c89   "$here/test_state.c" -L"$lib" -ljm -lm -o "$build/test_state"
 step build-online      $c89   "$here/test_online.c" -L"$lib" -ljm -lm -o "$build/test_online"
 step build-online-alloc $c89  "$here/test_online_alloc.c" -L"$lib" -ljm -lm -o "$build/test_online_alloc"
+step build-limited     $c89   "$here/test_limited.c" -L"$lib" -ljm -lm -o "$build/test_limited"
 # What the header promises a caller (test_header.c): string literals and
 # const strings as labels without a diagnostic, in C89 with -Wwrite-strings
 # (literals then are const) and in C++; JM_PI, JM_MAXNAXES and the guarded
@@ -95,7 +102,7 @@ for prog in jmDemoProgram jmDemoProgram-static; do
   step "golden-$prog" cmp "$build/jmDemoProgramOut.txt" "$here/expected/jmDemoProgramOut.txt"
 done
 for t in test_layout test_errors test_loop test_threads test_hirdls test_multifault test_shaper test_alloc \
-         test_state test_online test_online_alloc test_header test_header_cxx; do
+         test_state test_online test_online_alloc test_limited test_header test_header_cxx; do
   step "run-$t" bash -c "cd '$build' && $vg ./$t"
   grep -h "passed," "$build/run-$t.log" | sed 's/^/     /'
 done
