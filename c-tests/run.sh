@@ -7,8 +7,8 @@
 # compares the demonstration's output byte for byte with the golden file,
 # counts the heap blocks the generators take (jmFastestTime none, the table
 # modes only their table) and the online planner takes (jmOnlineUpdate
-# none, jmOnlineNew one), builds and runs the control-loop example of
-# docs/c.md, checks that every header compiles warning-free as C89, C11
+# none, jmOnlineNew one), builds and runs the control-loop and the
+# limited-generator examples of docs/c.md, checks that every header compiles warning-free as C89, C11
 # and C++, and builds a caller of string literals and of its own PI and
 # MAXNAXES as C89 and as C++ (test_header).
 # Ends with "N passed, N failed"; exits non-zero if anything failed.
@@ -91,6 +91,13 @@ doc_loop() {
   [ -s "$build/loop.c" ] && $c89 "$build/loop.c" -L"$lib" -ljm -lm -o "$build/loop"
 }
 step build-doc-loop doc_loop
+# The guide's limited generator (docs/c.md, "Jerk and position limits").
+doc_limited() {
+  awk '/^## Jerk and position limits/ { s = 1 } s && /^```c$/ { c = 1; next } c && /^```$/ { exit } c' \
+    "$root/docs/c.md" > "$build/limited.c"
+  [ -s "$build/limited.c" ] && $c89 "$build/limited.c" -L"$lib" -ljm -lm -o "$build/limited"
+}
+step build-doc-limited doc_limited
 
 # The library's SONAME is libjm.so.0: the loader looks for that name.
 ln -sf "$lib/libjm.so" "$build/libjm.so.0"
@@ -115,6 +122,15 @@ run_doc_loop() {
   [ -n "$want" ] && [ "$got" = "$want" ]
 }
 step run-doc-loop run_doc_loop
+run_doc_limited() {
+  local want got
+  want=$(sed -n 's|^LD_LIBRARY_PATH=target/release ./limited *# ||p' "$root/docs/c.md")
+  got=$(cd "$build" && $vg ./limited) || return 1
+  echo "docs/c.md says: $want"
+  echo "limited printed: $got"
+  [ -n "$want" ] && [ "$got" = "$want" ]
+}
+step run-doc-limited run_doc_limited
 # Tables larger than a 683 MiB address space are hirdlsOutOfMemory, never
 # an abort (outside valgrind, which needs more than that itself).
 step run-test_hirdls-huge bash -c "ulimit -v 700000 && cd '$build' && ./test_hirdls huge"

@@ -61,7 +61,7 @@ pub use jm_sim as sim;
 #[doc(inline)]
 pub use jm_sim::identify;
 
-/// The C ABI (`jmInclude.h`, `hirdls.h`, `jmShaper.h`, `jmOnline.h`): not part of the Rust
+/// The C ABI (`jmInclude.h`, `hirdls.h`, `jmShaper.h`, `jmOnline.h`, `jmLimited.h`): not part of the Rust
 /// API (hidden from the docs and free to change with the C side); Rust
 /// programs use the types above.
 #[cfg(feature = "capi")]

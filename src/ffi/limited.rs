@@ -274,8 +274,7 @@ pub unsafe extern "C" fn jmLimitedTrajectory(
 /// the closed form of the plan's regions (and of its lead-in, if it has
 /// one), not a difference of the table's rows. It is at most the axis's
 /// `j_max` where one was given; for `jmTylerA`, whose acceleration steps,
-/// it is `HUGE_VAL` (`INFINITY`). For an axis with a shaper or Posicast it
-/// is its inner move's.
+/// it is `HUGE_VAL` (`INFINITY`).
 ///
 /// The peak jerks are recorded by `jmLimitedTrajectory` beside the struct
 /// it returns (the legacy `struct jmPS` has no field for them, and no
