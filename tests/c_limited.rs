@@ -221,7 +221,7 @@ fn the_jerk_limited_step_is_the_known_answer() {
     assert_eq!(s, Status::OK);
     // At most j_max, and within the rounding up of T of it: (10.0178 s /
     // 10.018 s)^3 of it at least.
-    assert!(j <= 0.05 && j >= 0.05 * 0.9999, "{j}");
+    assert!((0.05 * 0.9999..=0.05).contains(&j), "{j}");
     free(ps);
     assert_same_as_rust(&c);
 }
@@ -469,8 +469,11 @@ fn each_refusal_has_its_code() {
     // NULL required arrays are jmCalcTrajectory's code; so is nAxes.
     let mut c = base.clone();
     let mut t = 3.5;
-    let mut ps: *mut jmPS = 8 as *mut jmPS; // never read or written on an error
-                                            // SAFETY: the non-NULL arrays hold 2 doubles; t and ps writable.
+    // A sentinel, never read or written on an error.
+    // SAFETY: an all-zero struct is an empty one (NULL columns).
+    let mut sentinel: jmPS = unsafe { std::mem::zeroed() };
+    let mut ps: *mut jmPS = &mut sentinel;
+    // SAFETY: the non-NULL arrays hold 2 doubles; t and ps writable.
     let s = unsafe {
         jmLimitedTrajectory(
             ModeArg(0),
@@ -495,7 +498,7 @@ fn each_refusal_has_its_code() {
         )
     };
     assert_eq!(s.0, E::jmcNAxesError as i32);
-    assert_eq!((t, ps as usize), (3.5, 8));
+    assert_eq!((t, ps), (3.5, &mut sentinel as *mut jmPS));
     // A NULL time or struct pointer: jmCalcTrajectory's codes.
     let mut c = base.clone();
     // SAFETY: the arrays hold 2 doubles; the NULL outputs are refused.
