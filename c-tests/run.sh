@@ -7,8 +7,8 @@
 # compares the demonstration's output byte for byte with the golden file,
 # counts the heap blocks the generators take (jmFastestTime none, the table
 # modes only their table) and the online planner takes (jmOnlineUpdate
-# none, jmOnlineNew one), builds and runs the control-loop example of
-# docs/c.md, checks that every header compiles warning-free as C89, C11
+# none, jmOnlineNew one), builds and runs the control-loop and the
+# limited-generator examples of docs/c.md, checks that every header compiles warning-free as C89, C11
 # and C++, and builds a caller of string literals and of its own PI and
 # MAXNAXES as C89 and as C++ (test_header).
 # Ends with "N passed, N failed"; exits non-zero if anything failed.
@@ -51,6 +51,12 @@ step online-header-c89 gcc -std=c89 -pedantic -Wall -Wextra -Werror $inc -c "$bu
 step online-header-c11 gcc -std=c11 -Wall -Wextra -Werror $inc -c "$build/online_only.c" -o "$build/o11.o"
 step online-header-c++ g++ -Wall -Wextra -Werror $inc -c "$build/online_only.cpp" -o "$build/oxx.o"
 
+printf '#include "jmLimited.h"\nint main(void) { enum jmSync y = jmSyncPhase; struct jmPS *p = 0; (void)p; return (int)y - 1 + (int)jmlSyncEnumError - 56; }\n' > "$build/limited_only.c"
+cp "$build/limited_only.c" "$build/limited_only.cpp"
+step limited-header-c89 gcc -std=c89 -pedantic -Wall -Wextra -Werror $inc -c "$build/limited_only.c" -o "$build/l89.o"
+step limited-header-c11 gcc -std=c11 -Wall -Wextra -Werror $inc -c "$build/limited_only.c" -o "$build/l11.o"
+step limited-header-c++ g++ -Wall -Wextra -Werror $inc -c "$build/limited_only.cpp" -o "$build/lxx.o"
+
 # The programs: the memo's demo and the layout/loop tests are C89; the
 # error and thread tests use POSIX (dup2, pthreads).
 c89="gcc -std=c89 -pedantic -Wall -Wextra -Werror -g $inc"
@@ -68,6 +74,7 @@ step build-alloc       $c89   "$here/test_alloc.c" -L"$lib" -ljm -lm -o "$build/
 step build-state       $c89   "$here/test_state.c" -L"$lib" -ljm -lm -o "$build/test_state"
 step build-online      $c89   "$here/test_online.c" -L"$lib" -ljm -lm -o "$build/test_online"
 step build-online-alloc $c89  "$here/test_online_alloc.c" -L"$lib" -ljm -lm -o "$build/test_online_alloc"
+step build-limited     $c89   "$here/test_limited.c" -L"$lib" -ljm -lm -o "$build/test_limited"
 # What the header promises a caller (test_header.c): string literals and
 # const strings as labels without a diagnostic, in C89 with -Wwrite-strings
 # (literals then are const) and in C++; JM_PI, JM_MAXNAXES and the guarded
@@ -84,6 +91,13 @@ doc_loop() {
   [ -s "$build/loop.c" ] && $c89 "$build/loop.c" -L"$lib" -ljm -lm -o "$build/loop"
 }
 step build-doc-loop doc_loop
+# The guide's limited generator (docs/c.md, "Jerk and position limits").
+doc_limited() {
+  awk '/^## Jerk and position limits/ { s = 1 } s && /^```c$/ { c = 1; next } c && /^```$/ { exit } c' \
+    "$root/docs/c.md" > "$build/limited.c"
+  [ -s "$build/limited.c" ] && $c89 "$build/limited.c" -L"$lib" -ljm -lm -o "$build/limited"
+}
+step build-doc-limited doc_limited
 
 # The library's SONAME is libjm.so.0: the loader looks for that name.
 ln -sf "$lib/libjm.so" "$build/libjm.so.0"
@@ -95,7 +109,7 @@ for prog in jmDemoProgram jmDemoProgram-static; do
   step "golden-$prog" cmp "$build/jmDemoProgramOut.txt" "$here/expected/jmDemoProgramOut.txt"
 done
 for t in test_layout test_errors test_loop test_threads test_hirdls test_multifault test_shaper test_alloc \
-         test_state test_online test_online_alloc test_header test_header_cxx; do
+         test_state test_online test_online_alloc test_limited test_header test_header_cxx; do
   step "run-$t" bash -c "cd '$build' && $vg ./$t"
   grep -h "passed," "$build/run-$t.log" | sed 's/^/     /'
 done
@@ -108,6 +122,15 @@ run_doc_loop() {
   [ -n "$want" ] && [ "$got" = "$want" ]
 }
 step run-doc-loop run_doc_loop
+run_doc_limited() {
+  local want got
+  want=$(sed -n 's|^LD_LIBRARY_PATH=target/release ./limited *# ||p' "$root/docs/c.md")
+  got=$(cd "$build" && $vg ./limited) || return 1
+  echo "docs/c.md says: $want"
+  echo "limited printed: $got"
+  [ -n "$want" ] && [ "$got" = "$want" ]
+}
+step run-doc-limited run_doc_limited
 # Tables larger than a 683 MiB address space are hirdlsOutOfMemory, never
 # an abort (outside valgrind, which needs more than that itself).
 step run-test_hirdls-huge bash -c "ulimit -v 700000 && cd '$build' && ./test_hirdls huge"
