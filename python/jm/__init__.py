@@ -58,6 +58,7 @@ __all__ = [
     "__version__",
     "AxisHeader",
     "SearchRule",
+    "Sync",
     "DOMAIN_MAX",
     "DOMAIN_MIN",
     "in_domain",
@@ -123,13 +124,47 @@ class SearchRule(str, enum.Enum):
         return self.value
 
 
+class Sync(str, enum.Enum):
+    """How the axes share their time: the sync= of jm.fastest,
+    jm.with_duration, jm.fastest_time and jm.plan (the Rust Sync). Each
+    member is also its value, a str: sync="phase" is sync=jm.Sync.PHASE.
+
+    TIME: every axis at the slowest axis's T, each with its own
+    three-region motion (the memo's Step 13; the default). PHASE: every
+    axis on one straight line in joint space, p_i(t) = p0_i + (pf_i -
+    p0_i) s(t) for one normalised motion s within every axis's limits,
+    where the ends allow it (tf 0, every af 0, no a0, the same mode
+    cancelled on every axis, velocities along the move); otherwise as
+    TIME. NONE: each axis at its own fastest T, holding its end state
+    until the longest ends (with a given total time, as TIME). A
+    trajectory's or plan's .sync is the mode used, as a str.
+
+    >>> line = [jm.Move(0.0, 1.0, v_max=0.67, a_max=0.2), jm.Move(0.0, -2.0, v_max=0.67, a_max=0.2)]
+    >>> jm.fastest("TylerB", 0.1, line, sync=jm.Sync.PHASE).sync == jm.Sync.PHASE
+    True
+    >>> jm.Sync("none") is jm.Sync.NONE
+    True
+    """
+
+    TIME = "time"
+    PHASE = "phase"
+    NONE = "none"
+
+    def __str__(self) -> str:
+        return self.value
+
+
 @dataclasses.dataclass(frozen=True)
 class AxisHeader:
     """One axis's header of a Trajectory (Trajectory.headers): the memo's
     values. slowest: whether this axis set the total time; v0, the initial
     velocity; pf, vf, af, the target at T (a moving target moved on to T);
     x and y, the memo's distance and velocity terms; a1, v2, a3: region 1's
-    mean acceleration, region 2's velocity, region 3's mean acceleration.
+    mean acceleration, region 2's velocity, region 3's mean acceleration;
+    peak_jerk, the motion's peak |jerk| in closed form (math.inf for TylerA
+    and TylerAC, whose acceleration steps; a Posicast or shaped axis's
+    inner move's); duration, this axis's own duration (the trajectory's,
+    but with sync "none" the axis's own fastest time).
 
     A frozen dataclass: its fields cannot be set, == compares them, and
     h["a1"] reads a field by name as the dicts of earlier versions did.
@@ -140,6 +175,8 @@ class AxisHeader:
     (True, 1.0, 0.2, True)
     >>> dataclasses.asdict(h)["vf"]
     0.0
+    >>> h.peak_jerk, h.duration
+    (inf, 4.5)
     """
 
     slowest: bool
@@ -152,6 +189,8 @@ class AxisHeader:
     a1: float
     v2: float
     a3: float
+    peak_jerk: float
+    duration: float
 
     def __getitem__(self, key: str) -> Union[bool, float]:
         """The field named key (KeyError for any other name)."""

@@ -35,6 +35,22 @@ class SearchRule(str, enum.Enum):
 #: rule=: a SearchRule, or its value.
 _Rule = Union[SearchRule, Literal["memo", "shortest", "literal"]]
 
+class Sync(str, enum.Enum):
+    """How the axes share their time (the Rust Sync): TIME, every axis at
+    the slowest one's T (the memo's, the default); PHASE, every axis on one
+    straight line in joint space where the ends allow it (else as TIME);
+    NONE, each axis at its own fastest T, holding its end state after it
+    (with a given total time, as TIME). Each member is its value, a str
+    ("time", "phase", "none")."""
+    TIME = "time"
+    PHASE = "phase"
+    NONE = "none"
+
+#: sync=: a Sync, or its value.
+_Sync = Union[Sync, Literal["time", "phase", "none"]]
+#: The sync mode a trajectory or plan used (.sync): a Sync's value.
+_SyncUsed = Literal["time", "phase", "none"]
+
 #: The numeric domain: every input value is 0 or of a magnitude from
 #: DOMAIN_MIN to DOMAIN_MAX (1e-100 to 1e100).
 DOMAIN_MIN: float
@@ -53,7 +69,9 @@ class AxisHeader:
     """One axis's header (Trajectory.headers): slowest, whether this axis
     set the total time; v0, the initial velocity; pf, vf, af, the target at
     T; x, y, the memo's distance and velocity terms; a1, v2, a3, region 1's
-    mean acceleration, region 2's velocity, region 3's mean acceleration.
+    mean acceleration, region 2's velocity, region 3's mean acceleration;
+    peak_jerk, the peak |jerk| (math.inf for TylerA and TylerAC); duration,
+    this axis's own duration (with sync "none", its own fastest time).
     h["a1"] reads a field by name."""
     slowest: bool
     v0: float
@@ -65,14 +83,16 @@ class AxisHeader:
     a1: float
     v2: float
     a3: float
+    peak_jerk: float
+    duration: float
     def __getitem__(self, key: str) -> Union[bool, float]: ...
 
 class JmError(Exception):
     """A jm error. str(e) says what is wrong with which input, after the C
     code's name: "jmcNegVmaxError: axis 0: v_max must be positive and
     finite, got 0". .field names the input ("dt", "tf", a Move's "p0",
-    "v0", "pf", "vf", "af", "v_max", "a_max", its posicast "period" and
-    "zeta", "t_total" for with_duration's t, "t" for eval's, "axes" for
+    "v0", "pf", "vf", "af", "v_max", "a_max", "j_max", its posicast
+    "period" and "zeta", "t_total" for with_duration's t, "t" for eval's, "axes" for
     their number), .axis the axis (an index into moves), .value what it
     was; each None where the error is about none. .code, .name and
     .message are what the C library returns for the same request: the code
@@ -108,6 +128,16 @@ class Move:
     v_max, |a0| > a_max): its plan first brings it inside them. A move
     with a0 and posicast= or shaper= is JmError (jmFailed, axis set).
 
+    j_max (positive, finite) limits the jerk: the fastest whole multiple of
+    dt whose peak |jerk| is at most j_max (TylerB, TylerC, SvH3, SvH4;
+    TylerA and TylerAC refuse it: JmError jmlJerkProfileError). p_min and
+    p_max, given together (one alone is a ValueError), keep the path within
+    [p_min, p_max] (finite, holding p0 and pf, else jmlPosLimitsError): the
+    fastest plan inside them is taken, lengthened where the fastest would
+    leave them; none can be is jmlOutsideError (.field "v0": the start
+    cannot stop in time; "t_total": a given time leaves them; "pf": a
+    moving target outside them; None: no plan within 16384 steps).
+
     posicast= is any sequence of two numbers (a tuple, a list, a numpy
     array). A Move is an immutable value: == compares every argument (as
     Python compares floats), equal Moves hash alike, repr is the call that
@@ -124,6 +154,9 @@ class Move:
         posicast: Optional[_Numbers] = None,
         shaper: Union[Shaper, Sequence[Shaper], None] = None,
         a0: Optional[float] = None,
+        j_max: Optional[float] = None,
+        p_min: Optional[float] = None,
+        p_max: Optional[float] = None,
     ) -> None: ...
     @property
     def p0(self) -> float: ...
@@ -148,6 +181,15 @@ class Move:
     @property
     def a0(self) -> Optional[float]:
         """The initial acceleration given, or None (the memo's start)."""
+    @property
+    def j_max(self) -> Optional[float]:
+        """The jerk limit given, or None."""
+    @property
+    def p_min(self) -> Optional[float]:
+        """The lower position limit given, or None."""
+    @property
+    def p_max(self) -> Optional[float]:
+        """The upper position limit given, or None."""
     def __eq__(self, other: object) -> bool: ...
     def __hash__(self) -> int: ...
 
@@ -173,6 +215,9 @@ class Trajectory:
     def n_axes(self) -> int: ...
     @property
     def regions(self) -> Tuple[float, float, float]: ...
+    @property
+    def sync(self) -> _SyncUsed:
+        """How the axes shared their time, the mode actually used."""
     @property
     def headers(self) -> List[AxisHeader]:
         """Each axis's header."""
@@ -200,18 +245,37 @@ class Trajectory:
     def __hash__(self) -> int: ...
 
 def fastest(
-    profile: str, dt: float, moves: Iterable[Move], tf: float = 0.0, rule: _Rule = SearchRule.MEMO
+    profile: str,
+    dt: float,
+    moves: Iterable[Move],
+    tf: float = 0.0,
+    rule: _Rule = SearchRule.MEMO,
+    sync: _Sync = Sync.TIME,
 ) -> Trajectory:
     """The fastest trajectory (jmFastest). moves: 1 to 6 Moves (any iterable;
     past the seventh it is not read: too many is JmError jmcNAxesError, or
     jmpNAxesError when a Move of a list or tuple has Posicast parameters).
-    rule: the search's answer where feasibility is not monotone in T."""
-def with_duration(profile: str, dt: float, moves: Iterable[Move], t: float, tf: float = 0.0) -> Trajectory:
-    """The trajectory of total time t (jmSpecifyTime); moves as for fastest."""
+    rule: the search's answer where feasibility is not monotone in T.
+    sync: how the axes share their time (a bad value is a ValueError)."""
+def with_duration(
+    profile: str,
+    dt: float,
+    moves: Iterable[Move],
+    t: float,
+    tf: float = 0.0,
+    sync: _Sync = Sync.TIME,
+) -> Trajectory:
+    """The trajectory of total time t (jmSpecifyTime); moves and sync as
+    for fastest ("none" runs as "time": a given time is every axis's)."""
 def fastest_time(
-    profile: str, dt: float, moves: Iterable[Move], tf: float = 0.0, rule: _Rule = SearchRule.MEMO
+    profile: str,
+    dt: float,
+    moves: Iterable[Move],
+    tf: float = 0.0,
+    rule: _Rule = SearchRule.MEMO,
+    sync: _Sync = Sync.TIME,
 ) -> float:
-    """The fastest total time (jmFastestTime), n * dt; moves and rule as for fastest."""
+    """The fastest total time (jmFastestTime), n * dt; moves, rule and sync as for fastest."""
 def demo() -> Trajectory:
     """The memo's demonstration trajectory (two axes, TylerB, dt 0.02, tf 9.9)."""
 
@@ -235,6 +299,18 @@ class Plan:
     def dt(self) -> float: ...
     @property
     def profile(self) -> str: ...
+    @property
+    def sync(self) -> _SyncUsed:
+        """How the axes share their time, the mode actually used."""
+    @property
+    def peak_jerk(self) -> _Array:
+        """Each axis's peak |jerk|, shape (n_axes,) (inf for TylerA, TylerAC)."""
+    @property
+    def position_range(self) -> _Array:
+        """Each axis's (lowest, highest) position over [0, T], shape (n_axes, 2)."""
+    @property
+    def axis_durations(self) -> _Array:
+        """Each axis's own duration, shape (n_axes,) (with sync "none", its own fastest time)."""
     def eval(self, times: _Times) -> Tuple[_Array, _Array, _Array, _Array]:
         """(p, v, a, j) at each time: times of shape S (a number is
         [number]) give arrays of shape S + (n_axes,): the motion itself,
@@ -258,8 +334,9 @@ def plan(
     tf: float = 0.0,
     duration: Optional[float] = None,
     rule: _Rule = SearchRule.MEMO,
+    sync: _Sync = Sync.TIME,
 ) -> Plan:
-    """The fastest plan of moves (as for fastest, rule too), or the plan of
+    """The fastest plan of moves (as for fastest, rule and sync too), or the plan of
     total time duration (as for with_duration), without its table: planning
     costs the same whatever duration/dt. Raises the JmErrors of fastest and
     with_duration."""

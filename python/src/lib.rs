@@ -418,6 +418,18 @@ fn posicast_of(obj: &Bound<'_, PyAny>) -> PyResult<(f64, f64)> {
 /// state (None: the memo's start, 0, or the target's af for TylerC and
 /// TylerAC).
 ///
+/// j_max limits the jerk: the fastest whole multiple of dt whose peak
+/// |jerk| is at most j_max (TylerB, TylerC, SvH3, SvH4 and shaped or
+/// Posicast axes; TylerA and TylerAC refuse it, JmError
+/// jmlJerkProfileError). p_min and p_max, given together (one alone is a
+/// ValueError), keep the path within [p_min, p_max]: the fastest plan that
+/// stays inside is taken, lengthened where the fastest would leave them.
+///
+///     >>> jm.fastest_time("TylerB", 0.001, [jm.Move(0.0, 1.0, v_max=0.67, a_max=0.2, j_max=0.05)])
+///     10.018
+///     >>> jm.Move(0.0, 1.0, v_max=0.67, a_max=0.2, p_min=-0.5, p_max=1.5)
+///     jm.Move(p0=0.0, pf=1.0, v_max=0.67, a_max=0.2, v0=0.0, vf=0.0, af=0.0, p_min=-0.5, p_max=1.5)
+///
 /// A Move is an immutable value: its attributes cannot be set, two are
 /// equal (==) when every argument is (as Python compares floats: 0.0 ==
 /// -0.0, and a Move with a NaN equals none), equal Moves hash alike, and
@@ -462,6 +474,8 @@ impl Move {
         self.numbers() == other.numbers()
             && self.posicast_mode() == other.posicast_mode()
             && self.inner.a0 == other.inner.a0
+            && self.inner.j_max == other.inner.j_max
+            && self.inner.p_limits == other.inner.p_limits
             && match (&self.shaper, &other.shaper) {
                 (None, None) => true,
                 (Some(a), Some(b)) => a.same(b),
@@ -483,13 +497,24 @@ impl Move {
         if let Some(s) = &self.shaper {
             s.hash_into(h);
         }
+        // Tagged: a jerk limit and position limits of the same numbers
+        // as an a0 hash apart.
+        if let Some(j) = self.inner.j_max {
+            "j_max".hash(h);
+            hash_num(j, h);
+        }
+        if let Some((lo, hi)) = self.inner.p_limits {
+            "p_limits".hash(h);
+            hash_num(lo, h);
+            hash_num(hi, h);
+        }
     }
 }
 
 #[pymethods]
 impl Move {
     #[new]
-    #[pyo3(signature = (p0, pf, v_max, a_max, v0=0.0, vf=0.0, af=0.0, posicast=None, shaper=None, a0=None))]
+    #[pyo3(signature = (p0, pf, v_max, a_max, v0=0.0, vf=0.0, af=0.0, posicast=None, shaper=None, a0=None, j_max=None, p_min=None, p_max=None))]
     #[allow(clippy::too_many_arguments)]
     fn new(
         p0: f64,
@@ -502,6 +527,9 @@ impl Move {
         posicast: Option<&Bound<'_, PyAny>>,
         shaper: Option<&Bound<'_, PyAny>>,
         a0: Option<f64>,
+        j_max: Option<f64>,
+        p_min: Option<f64>,
+        p_max: Option<f64>,
     ) -> PyResult<Move> {
         let posicast = posicast.map(posicast_of).transpose()?;
         let mut m = jm::Move::new(p0, pf, v_max, a_max)
@@ -509,6 +537,25 @@ impl Move {
             .final_accel(af);
         if let Some(a0) = a0 {
             m = m.initial_accel(a0);
+        }
+        if let Some(j) = j_max {
+            m = m.jerk_limit(j);
+        }
+        match (p_min, p_max) {
+            (Some(lo), Some(hi)) => m = m.position_limits(lo, hi),
+            (None, None) => {}
+            (lo, _) => {
+                let (given, missing) = if lo.is_some() {
+                    ("p_min", "p_max")
+                } else {
+                    ("p_max", "p_min")
+                };
+                return Err(PyValueError::new_err(format!(
+                    "{given} was given without {missing}: give p_min and p_max together (both \
+                     finite; for a limit on one side only, give the other side far beyond the \
+                     motion)"
+                )));
+            }
         }
         if let Some((period, zeta)) = posicast {
             m = m.posicast(period, zeta);
@@ -568,6 +615,21 @@ impl Move {
     fn shaper(&self) -> Option<Shaper> {
         self.shaper.clone()
     }
+    /// The jerk limit given (`j_max=`), or None.
+    #[getter]
+    fn j_max(&self) -> Option<f64> {
+        self.inner.j_max
+    }
+    /// The lower position limit given (`p_min=`), or None.
+    #[getter]
+    fn p_min(&self) -> Option<f64> {
+        self.inner.p_limits.map(|(lo, _)| lo)
+    }
+    /// The upper position limit given (`p_max=`), or None.
+    #[getter]
+    fn p_max(&self) -> Option<f64> {
+        self.inner.p_limits.map(|(_, hi)| hi)
+    }
 
     fn __richcmp__(
         &self,
@@ -584,20 +646,20 @@ impl Move {
 
     /// Pickles as the call that makes it: `jm.Move(*args)`.
     fn __reduce__<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyTuple>> {
-        let [p0, pf, v_max, a_max, v0, vf, af] = self.numbers();
-        let args = (
-            p0,
-            pf,
-            v_max,
-            a_max,
-            v0,
-            vf,
-            af,
-            self.posicast_mode(),
-            self.shaper.clone(),
-            self.inner.a0,
-        )
-            .into_pyobject(py)?;
+        let mut args = self
+            .numbers()
+            .iter()
+            .map(|x| x.into_bound_py_any(py))
+            .collect::<PyResult<Vec<_>>>()?;
+        args.extend([
+            self.posicast_mode().into_bound_py_any(py)?,
+            self.shaper.clone().into_bound_py_any(py)?,
+            self.inner.a0.into_bound_py_any(py)?,
+            self.inner.j_max.into_bound_py_any(py)?,
+            self.p_min().into_bound_py_any(py)?,
+            self.p_max().into_bound_py_any(py)?,
+        ]);
+        let args = PyTuple::new(py, args)?;
         PyTuple::new(py, [py.get_type::<Move>().into_any(), args.into_any()])
     }
 
@@ -621,8 +683,14 @@ impl Move {
             .as_ref()
             .map_or(String::new(), |s| format!(", shaper={}", s.__repr__()));
         let a0 = m.a0.map_or(String::new(), |a0| format!(", a0={}", lit(a0)));
+        let jerk = m
+            .j_max
+            .map_or(String::new(), |j| format!(", j_max={}", lit(j)));
+        let limits = m.p_limits.map_or(String::new(), |(lo, hi)| {
+            format!(", p_min={}, p_max={}", lit(lo), lit(hi))
+        });
         format!(
-            "jm.Move(p0={}, pf={}, v_max={}, a_max={}, v0={}, vf={}, af={}{pc}{sh}{a0})",
+            "jm.Move(p0={}, pf={}, v_max={}, a_max={}, v0={}, vf={}, af={}{pc}{sh}{a0}{jerk}{limits})",
             lit(m.p0),
             lit(m.pf),
             lit(m.v_max),
@@ -634,9 +702,38 @@ impl Move {
     }
 }
 
+/// The sync modes' names, as `sync=` takes them and `.sync` gives them.
+const SYNCS: [(&str, jm::Sync); 3] = [
+    ("time", jm::Sync::Time),
+    ("phase", jm::Sync::Phase),
+    ("none", jm::Sync::None),
+];
+
+/// The mode of `sync=`: a `jm.Sync` (a str enum) or its value.
+fn sync_of(name: &str) -> PyResult<jm::Sync> {
+    SYNCS
+        .iter()
+        .find(|(n, _)| *n == name)
+        .map(|&(_, s)| s)
+        .ok_or_else(|| {
+            PyValueError::new_err(format!(
+                "sync {name:?}: expected jm.Sync.TIME (\"time\"), PHASE (\"phase\") or NONE \
+                 (\"none\")"
+            ))
+        })
+}
+
+/// The name of a sync mode (one of [`SYNCS`]).
+fn sync_name(sync: jm::Sync) -> &'static str {
+    SYNCS
+        .iter()
+        .find(|&&(_, s)| s == sync)
+        .map_or("time", |&(n, _)| n)
+}
+
 /// What a trajectory or a plan was made from: the call's profile, dt,
-/// moves (as given: each shaper with its designs), tf, search rule and
-/// timing, and the generator they make. It is how they pickle (made
+/// moves (as given: each shaper with its designs), tf, search rule, sync
+/// mode (as asked for) and timing, and the generator they make. It is how they pickle (made
 /// again from it) and, timing aside, part of what they compare by.
 #[derive(Clone)]
 struct Request {
@@ -645,6 +742,8 @@ struct Request {
     tf: f64,
     /// The search rule's name (one of [`RULES`]).
     rule: &'static str,
+    /// The sync mode asked for (the header has the one used).
+    sync: jm::Sync,
     moves: Vec<Move>,
     timing: jm::Timing,
     generator: jm::Generator,
@@ -656,18 +755,21 @@ impl Request {
         dt: f64,
         tf: f64,
         rule: (&'static str, SearchRule),
+        sync: jm::Sync,
         moves: Vec<Move>,
         timing: jm::Timing,
     ) -> Request {
         let generator = jm::Generator::new(profile, dt)
             .target_time(tf)
             .search_rule(rule.1)
+            .sync(sync)
             .axes(moves.iter().map(|m| m.inner.clone()));
         Request {
             profile,
             dt,
             tf,
             rule: rule.0,
+            sync,
             moves,
             timing,
             generator,
@@ -675,28 +777,32 @@ impl Request {
     }
 
     /// The request of a call's arguments, read in the order the errors
-    /// are told: the profile's name, the moves, the rule.
+    /// are told: the profile's name, the moves, the rule, the sync mode.
+    #[allow(clippy::too_many_arguments)]
     fn of_call(
         profile_name: &str,
         dt: f64,
         given: &Bound<'_, PyAny>,
         tf: f64,
         rule: &str,
+        sync: &str,
         timing: jm::Timing,
     ) -> PyResult<Request> {
         let p = profile(profile_name)?;
         let ms = moves(given)?;
-        Ok(Request::new(p, dt, tf, search_rule(rule)?, ms, timing))
+        let rule = search_rule(rule)?;
+        Ok(Request::new(p, dt, tf, rule, sync_of(sync)?, ms, timing))
     }
 
-    /// The same profile, dt, tf, rule and moves (the timing aside: a
-    /// table at the fastest time and one at that time given are told
-    /// apart by their headers).
+    /// The same profile, dt, tf, rule, sync mode and moves (the timing
+    /// aside: a table at the fastest time and one at that time given are
+    /// told apart by their headers).
     fn same(&self, other: &Request) -> bool {
         self.profile == other.profile
             && self.dt == other.dt
             && self.tf == other.tf
             && self.rule == other.rule
+            && self.sync == other.sync
             && self.moves.len() == other.moves.len()
             && self.moves.iter().zip(&other.moves).all(|(a, b)| a.same(b))
     }
@@ -706,13 +812,16 @@ impl Request {
         hash_num(self.dt, h);
         hash_num(self.tf, h);
         self.rule.hash(h);
+        self.sync.hash(h);
         for m in &self.moves {
             m.hash_into(h);
         }
     }
 
     /// The arguments its restoring function takes, `fingerprint` last:
-    /// `(profile, dt, moves, tf, rule, duration or None, fingerprint)`.
+    /// `(profile, dt, moves, tf, rule, duration or None, sync,
+    /// fingerprint)` (a pickle without sync, which asked for the default,
+    /// still loads: [`sync_and_fingerprint`]).
     fn args<'py>(&self, py: Python<'py>, fingerprint: u64) -> PyResult<Bound<'py, PyTuple>> {
         let duration = match self.timing {
             jm::Timing::Fixed(t) => Some(t),
@@ -726,6 +835,7 @@ impl Request {
             self.tf,
             self.rule,
             duration,
+            sync_name(self.sync),
             fingerprint,
         )
             .into_pyobject(py)
@@ -836,8 +946,21 @@ impl Trajectory {
         let h = self.inner.header();
         (h.t1, h.t2, h.t3)
     }
+    /// How the axes shared their time, the mode actually used: "time",
+    /// "phase" or "none" (a jm.Sync's value). "phase" or "none" asked for
+    /// where it does not apply runs as "time", and this says so.
+    ///
+    ///     >>> line = [jm.Move(0.0, 1.0, v_max=0.67, a_max=0.2), jm.Move(0.0, -2.0, v_max=0.67, a_max=0.2)]
+    ///     >>> jm.fastest("TylerB", 0.1, line).sync, jm.fastest("TylerB", 0.1, line, sync="phase").sync
+    ///     ('time', 'phase')
+    ///     >>> jm.fastest("TylerB", 0.1, line, tf=9.0, sync="phase").sync  # a moving target's time: no line
+    ///     'time'
+    #[getter]
+    fn sync(&self) -> &'static str {
+        sync_name(self.inner.header().sync)
+    }
     /// Each axis's header, a jm.AxisHeader (the memo's x, y, a1, v2, a3,
-    /// slowest, ...).
+    /// slowest, ..., its peak jerk and its own duration).
     #[getter]
     fn headers<'py>(&self, py: Python<'py>) -> PyResult<Vec<Bound<'py, PyAny>>> {
         let class = py.import("jm")?.getattr("AxisHeader")?;
@@ -858,6 +981,8 @@ impl Trajectory {
                     ("a1", h.a1),
                     ("v2", h.v2),
                     ("a3", h.a3),
+                    ("peak_jerk", h.peak_jerk),
+                    ("duration", h.duration),
                 ] {
                     d.set_item(k, v)?;
                 }
@@ -1074,10 +1199,23 @@ impl Trajectory {
     }
 }
 
+/// The end of a pickle's arguments ([`Request::args`]): `(sync,
+/// fingerprint)`, or `(fingerprint,)` from a jm before sync=, whose
+/// requests all had the default, "time".
+fn sync_and_fingerprint(rest: &Bound<'_, PyTuple>) -> PyResult<(String, u64)> {
+    match rest.len() {
+        1 => Ok(("time".into(), rest.get_item(0)?.extract()?)),
+        2 => Ok((rest.get_item(0)?.extract()?, rest.get_item(1)?.extract()?)),
+        n => Err(PyTypeError::new_err(format!(
+            "a pickled request ends with (sync, fingerprint), not {n} values"
+        ))),
+    }
+}
+
 /// Remakes a pickled trajectory (Trajectory.__reduce__): its request
 /// again, whose table must have the pickled fingerprint, else ValueError.
 #[pyfunction]
-#[pyo3(name = "_trajectory")]
+#[pyo3(name = "_trajectory", signature = (profile, dt, moves, tf, rule, duration, *rest))]
 #[allow(clippy::too_many_arguments)]
 fn remake_trajectory(
     py: Python<'_>,
@@ -1087,10 +1225,12 @@ fn remake_trajectory(
     tf: f64,
     rule: &str,
     duration: Option<f64>,
-    fingerprint: u64,
+    rest: &Bound<'_, PyTuple>,
 ) -> PyResult<Trajectory> {
+    let (sync, fingerprint) = sync_and_fingerprint(rest)?;
     let timing = Request::timing_of(duration);
-    let t = Trajectory::made(py, Request::of_call(profile, dt, moves, tf, rule, timing)?)?;
+    let r = Request::of_call(profile, dt, moves, tf, rule, &sync, timing)?;
+    let t = Trajectory::made(py, r)?;
     if t.fingerprint() != fingerprint {
         return Err(PyValueError::new_err(format!(
             "the pickled trajectory's table is not the one this jm ({}) computes for its \
@@ -1107,7 +1247,12 @@ fn remake_trajectory(
 /// jmcNAxesError, or jmpNAxesError when a Move of a list or tuple has
 /// Posicast parameters. rule: the fastest-time search's answer where
 /// feasibility is not monotone in T (a jm.SearchRule or its value; the
-/// memo's by default).
+/// memo's by default). sync: how the axes share their time (a jm.Sync or
+/// its value): "time", every axis at the slowest one's T (the memo's, the
+/// default); "phase", every axis on one straight line where the ends
+/// allow it (else as "time"); "none", each axis at its own fastest time,
+/// holding its end state after it. The trajectory's .sync is the mode
+/// used.
 ///
 ///     >>> t = jm.fastest("TylerA", 0.1, [jm.Move(0.0, 1.0, v_max=0.67, a_max=0.2)])
 ///     >>> t.duration, t.n_t, t.n_axes
@@ -1115,8 +1260,13 @@ fn remake_trajectory(
 ///     >>> coast = [jm.Move(0.0, 0.3, v_max=0.67, a_max=0.2, v0=0.6, vf=0.6)]
 ///     >>> jm.fastest("TylerA", 0.1, coast).duration, jm.fastest("TylerA", 0.1, coast, rule=jm.SearchRule.SHORTEST).duration
 ///     (11.5, 0.5)
+///     >>> two = [jm.Move(0.0, 1.0, v_max=0.67, a_max=0.2), jm.Move(0.0, 0.25, v_max=0.67, a_max=0.2)]
+///     >>> own = jm.fastest("TylerA", 0.1, two, sync="none")
+///     >>> own.sync, [round(h.duration, 9) for h in own.headers]
+///     ('none', [4.5, 2.3])
 #[pyfunction]
-#[pyo3(signature = (profile, dt, moves, tf=0.0, rule="memo"))]
+#[pyo3(signature = (profile, dt, moves, tf=0.0, rule="memo", sync="time"))]
+#[allow(clippy::too_many_arguments)]
 fn fastest(
     py: Python<'_>,
     profile: &str,
@@ -1124,20 +1274,25 @@ fn fastest(
     moves: &Bound<'_, PyAny>,
     tf: f64,
     rule: &str,
+    sync: &str,
 ) -> PyResult<Trajectory> {
-    let r = Request::of_call(profile, dt, moves, tf, rule, jm::Timing::Fastest)?;
+    let r = Request::of_call(profile, dt, moves, tf, rule, sync, jm::Timing::Fastest)?;
     Trajectory::made(py, r)
 }
 
 /// The trajectory of total time t (jmSpecifyTime): a whole number of
 /// steps of dt (within the memo's 1e-8), solved at t as given; its table
-/// has n_t = t / dt rows, and its duration is n_t * dt.
+/// has n_t = t / dt rows, and its duration is n_t * dt. sync as for
+/// fastest, but a given time is every axis's: "none" runs as "time" (and
+/// .sync says so).
 ///
 ///     >>> t = jm.with_duration("TylerA", 0.1, [jm.Move(0.0, 1.0, v_max=0.67, a_max=0.2)], 5.0)
 ///     >>> t.n_t, t.duration
 ///     (50, 5.0)
+///     >>> jm.with_duration("TylerA", 0.1, [jm.Move(0.0, 1.0, v_max=0.67, a_max=0.2)], 5.0, sync="none").sync
+///     'time'
 #[pyfunction]
-#[pyo3(signature = (profile, dt, moves, t, tf=0.0))]
+#[pyo3(signature = (profile, dt, moves, t, tf=0.0, sync="time"))]
 fn with_duration(
     py: Python<'_>,
     profile: &str,
@@ -1145,19 +1300,25 @@ fn with_duration(
     moves: &Bound<'_, PyAny>,
     t: f64,
     tf: f64,
+    sync: &str,
 ) -> PyResult<Trajectory> {
-    let r = Request::of_call(profile, dt, moves, tf, "memo", jm::Timing::Fixed(t))?;
+    let r = Request::of_call(profile, dt, moves, tf, "memo", sync, jm::Timing::Fixed(t))?;
     Trajectory::made(py, r)
 }
 
 /// The fastest total time (jmFastestTime): n * dt for the fewest whole
 /// steps n, one product, equal bit for bit to jm.fastest's duration.
-/// rule as for fastest.
+/// rule and sync as for fastest (with sync="none", the longest axis's
+/// own time).
 ///
 ///     >>> jm.fastest_time("TylerB", 0.1, [jm.Move(0.0, 1.0, v_max=0.67, a_max=0.2)])
 ///     6.4
+///     >>> line = [jm.Move(0.0, 1.0, v_max=0.67, a_max=0.2), jm.Move(0.0, -2.0, v_max=0.67, a_max=0.2)]
+///     >>> jm.fastest_time("TylerB", 0.1, line, sync="phase") >= jm.fastest_time("TylerB", 0.1, line)
+///     True
 #[pyfunction]
-#[pyo3(signature = (profile, dt, moves, tf=0.0, rule="memo"))]
+#[pyo3(signature = (profile, dt, moves, tf=0.0, rule="memo", sync="time"))]
+#[allow(clippy::too_many_arguments)]
 fn fastest_time(
     py: Python<'_>,
     profile: &str,
@@ -1165,8 +1326,9 @@ fn fastest_time(
     moves: &Bound<'_, PyAny>,
     tf: f64,
     rule: &str,
+    sync: &str,
 ) -> PyResult<f64> {
-    let r = Request::of_call(profile, dt, moves, tf, rule, jm::Timing::Fastest)?;
+    let r = Request::of_call(profile, dt, moves, tf, rule, sync, jm::Timing::Fastest)?;
     let g = &r.generator;
     py.detach(|| g.fastest_time())
         .map_err(|e| jm_err(py, e, g.entry()))
@@ -1191,6 +1353,7 @@ fn demo(py: Python<'_>) -> PyResult<Trajectory> {
         jm::demo::DT,
         jm::demo::TF,
         RULES[0],
+        jm::Sync::Time,
         moves,
         jm::Timing::Fastest,
     );
@@ -1368,6 +1531,79 @@ impl Plan {
     fn profile(&self) -> &str {
         self.request.profile.name()
     }
+    /// How the axes share their time, the mode actually used (as
+    /// Trajectory.sync): "time", "phase" or "none".
+    ///
+    ///     >>> ms = [jm.Move(0.0, 1.0, v_max=0.67, a_max=0.2), jm.Move(0.0, 1.0, v_max=0.67, a_max=0.2, v0=0.1)]
+    ///     >>> jm.plan("TylerB", 0.1, ms, sync="phase").sync  # a start velocity off the line
+    ///     'time'
+    #[getter]
+    fn sync(&self) -> &'static str {
+        sync_name(self.inner.sync())
+    }
+    /// Each axis's peak |jerk|, in closed form from its regions: a float64
+    /// array of n_axes (inf for TylerA and TylerAC, whose acceleration
+    /// steps; a Posicast or shaped axis's inner move's, which bounds its
+    /// command's).
+    ///
+    ///     >>> m = jm.Move(0.0, 1.0, v_max=0.67, a_max=0.2)
+    ///     >>> jm.plan("TylerA", 0.01, [m]).peak_jerk.tolist()
+    ///     [inf]
+    ///     >>> bool(jm.plan("TylerB", 0.01, [jm.Move(0.0, 1.0, 0.67, 0.2, j_max=0.05)]).peak_jerk[0] <= 0.05)
+    ///     True
+    #[getter]
+    fn peak_jerk<'py>(&self, py: Python<'py>) -> PyResult<Col<'py>> {
+        let plan = &self.inner;
+        let xs = (0..plan.n_axes())
+            .map(|i| plan.peak_jerk(i))
+            .collect::<Result<Vec<f64>, _>>()
+            .map_err(|e| jm_err(py, e, jm::Entry::Eval))?;
+        Ok(PyArray1::from_vec(py, xs))
+    }
+    /// Each axis's position range over [0, T]: a float64 array of shape
+    /// (n_axes, 2), the rows (lowest, highest). Exact (to rounding) for a
+    /// plain axis, with or without a lead-in from its state; for a
+    /// Posicast or shaped axis a bound of its command's range.
+    ///
+    ///     >>> m = jm.Move(0.0, 1.0, v_max=0.67, a_max=0.2, v0=0.6)
+    ///     >>> free = jm.plan("TylerB", 0.01, [m]).position_range
+    ///     >>> free.shape, float(free[0, 0]), bool(free[0, 1] > 2.12)
+    ///     ((1, 2), 0.0, True)
+    ///     >>> kept = jm.plan("TylerB", 0.01, [jm.Move(0.0, 1.0, 0.67, 0.2, v0=0.6, p_min=-1.0, p_max=2.0)])
+    ///     >>> bool(kept.position_range[0, 1] <= 2.0)
+    ///     True
+    #[getter]
+    fn position_range<'py>(&self, py: Python<'py>) -> PyResult<Grid<'py>> {
+        let plan = &self.inner;
+        let k = plan.n_axes();
+        let grid: Grid<'py> = new_array(py, &[k, 2])?;
+        {
+            let mut w = grid.try_readwrite()?;
+            let out = w.as_slice_mut()?;
+            for i in 0..k {
+                let (lo, hi) = plan
+                    .position_range(i)
+                    .map_err(|e| jm_err(py, e, jm::Entry::Eval))?;
+                (out[2 * i], out[2 * i + 1]) = (lo, hi);
+            }
+        }
+        Ok(grid)
+    }
+    /// Each axis's own duration, after which it holds its end state: a
+    /// float64 array of n_axes, every one the plan's duration but with
+    /// sync "none", where each is the axis's own fastest time.
+    ///
+    ///     >>> ms = [jm.Move(0.0, 1.0, v_max=0.67, a_max=0.2), jm.Move(0.0, 0.25, v_max=0.67, a_max=0.2)]
+    ///     >>> [round(float(x), 9) for x in jm.plan("TylerA", 0.1, ms, sync="none").axis_durations]
+    ///     [4.5, 2.3]
+    #[getter]
+    fn axis_durations<'py>(&self, py: Python<'py>) -> Col<'py> {
+        let plan = &self.inner;
+        let xs = (0..plan.n_axes())
+            .map(|i| plan.axis_duration(i).unwrap_or(f64::NAN))
+            .collect();
+        PyArray1::from_vec(py, xs)
+    }
 
     /// (p, v, a, j) at each of times: the motion itself, exactly,
     /// extrapolated before the start (at the start's velocity) and after
@@ -1501,7 +1737,7 @@ impl Plan {
 /// Remakes a pickled plan (Plan.__reduce__): its request planned again,
 /// whose motion must have the pickled fingerprint, else ValueError.
 #[pyfunction]
-#[pyo3(name = "_plan")]
+#[pyo3(name = "_plan", signature = (profile, dt, moves, tf, rule, duration, *rest))]
 #[allow(clippy::too_many_arguments)]
 fn remake_plan(
     py: Python<'_>,
@@ -1511,10 +1747,12 @@ fn remake_plan(
     tf: f64,
     rule: &str,
     duration: Option<f64>,
-    fingerprint: u64,
+    rest: &Bound<'_, PyTuple>,
 ) -> PyResult<Plan> {
+    let (sync, fingerprint) = sync_and_fingerprint(rest)?;
     let timing = Request::timing_of(duration);
-    let p = Plan::made(py, Request::of_call(profile, dt, moves, tf, rule, timing)?)?;
+    let r = Request::of_call(profile, dt, moves, tf, rule, &sync, timing)?;
+    let p = Plan::made(py, r)?;
     if p.fingerprint() != fingerprint {
         return Err(PyValueError::new_err(format!(
             "the pickled plan is not the one this jm ({}) plans for its request: it was \
@@ -1528,13 +1766,18 @@ fn remake_plan(
 /// The plan of moves (as for fastest): the fastest (by rule, as for
 /// fastest), or the one of total time duration (as for with_duration),
 /// evaluated exactly without a table: planning costs the same whatever
-/// duration / dt. Raises the JmErrors of fastest and with_duration.
+/// duration / dt. sync as for fastest (with a duration, as for
+/// with_duration). Raises the JmErrors of fastest and with_duration.
 ///
 ///     >>> ms = [jm.Move(0.0, 1.0, v_max=0.67, a_max=0.2)]
 ///     >>> jm.plan("TylerB", 0.1, ms).duration, jm.plan("TylerB", 0.1, ms, duration=8.0).duration
 ///     (6.4, 8.0)
+///     >>> line = [jm.Move(0.0, 1.0, v_max=0.67, a_max=0.2), jm.Move(0.0, -2.0, v_max=0.67, a_max=0.2)]
+///     >>> jm.plan("TylerB", 0.1, line, sync="phase").sync
+///     'phase'
 #[pyfunction]
-#[pyo3(signature = (profile, dt, moves, tf=0.0, duration=None, rule="memo"))]
+#[pyo3(signature = (profile, dt, moves, tf=0.0, duration=None, rule="memo", sync="time"))]
+#[allow(clippy::too_many_arguments)]
 fn plan(
     py: Python<'_>,
     profile: &str,
@@ -1543,9 +1786,11 @@ fn plan(
     tf: f64,
     duration: Option<f64>,
     rule: &str,
+    sync: &str,
 ) -> PyResult<Plan> {
     let timing = Request::timing_of(duration);
-    Plan::made(py, Request::of_call(profile, dt, moves, tf, rule, timing)?)
+    let r = Request::of_call(profile, dt, moves, tf, rule, sync, timing)?;
+    Plan::made(py, r)
 }
 
 /// The most values an `Online` argument is read for: one past the most

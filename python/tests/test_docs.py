@@ -41,9 +41,9 @@ def test_the_pages_have_their_examples():
     """The pages have the blocks the tests below run (so that a block
     dropped by a bad edit, a fence misspelt, is noticed): the README's
     quick start and control loop, the package README's quick start, control
-    loop and shapers, the guide's five."""
+    loop and shapers, the guide's six."""
     counts = {p: sum(1 for q, _, _ in all_blocks() if q == p) for p in {q for q, _, _ in all_blocks()}}
-    assert counts == {"README.md": 2, "python/README.md": 3, "docs/python.md": 5}
+    assert counts == {"README.md": 2, "python/README.md": 3, "docs/python.md": 6}
 
 
 @pytest.mark.parametrize("page,index,block", all_blocks(), ids=lambda x: str(x)[:20])

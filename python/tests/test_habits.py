@@ -336,9 +336,12 @@ def test_headers_are_frozen_dataclasses():
     h = t.headers
     assert all(isinstance(x, jm.AxisHeader) for x in h) and len(h) == 2
     assert [f.name for f in dataclasses.fields(jm.AxisHeader)] == [
-        "slowest", "v0", "pf", "vf", "af", "x", "y", "a1", "v2", "a3"]
+        "slowest", "v0", "pf", "vf", "af", "x", "y", "a1", "v2", "a3", "peak_jerk", "duration"]
     assert h[0].slowest is True and h[1].slowest is False
-    assert all(isinstance(getattr(h[0], f), float) for f in ("v0", "pf", "vf", "af", "x", "y", "a1", "v2", "a3"))
+    assert all(isinstance(getattr(h[0], f), float)
+               for f in ("v0", "pf", "vf", "af", "x", "y", "a1", "v2", "a3", "peak_jerk", "duration"))
+    # Every axis of the memo's demonstration runs to its common T.
+    assert [x.duration for x in h] == [t.duration] * 2
     # The memo's demonstration: axis 0's target moved on to T = 9.9 s.
     assert h[0].pf == pytest.approx(106.603651, abs=1e-9) and h[0].vf == 0.003625
     with pytest.raises(dataclasses.FrozenInstanceError):

@@ -253,14 +253,16 @@ def test_the_guide_examples_run(capsys):
     values (a Move made again from its repr, a trajectory of a (2, 3) array
     of times, pickled and copied); the plan from a state, which starts at
     (0, 0.1, 0.15) and ends at rest on 1; the control loop, which plans
-    twice and arrives on the jumped target; and the shaped move whose
-    comments say it takes 5.473 s and leaves its mode still. Each prints
-    what its comments say."""
-    quick, values, plan, loop, shaped = python_blocks(ROOT / "docs" / "python.md")
+    twice and arrives on the jumped target; the limits (the jerk-limited
+    step's 10.018 s, a path held below 2, two axes at their own times); and
+    the shaped move whose comments say it takes 5.473 s and leaves its mode
+    still. Each prints what its comments say."""
+    quick, values, plan, limits, loop, shaped = python_blocks(ROOT / "docs" / "python.md")
     check_quick_start(quick, "docs/python.md")
     expected = [
         (values, ["True 1", "(2, 3, 1) True", "True True"]),
         (plan, ["[0.0, 1.0] [0.1, 0.0] [0.15, 0.0]", "True"]),
+        (limits, ["10.018", "True (1,)", "none [4.5, 2.3]"]),
         (loop, ["2 [0.5, 0.5] [0.0, 0.0] [0.0, 0.0]"]),
         (shaped, ["5.473", "True"]),
     ]
