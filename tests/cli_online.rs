@@ -188,9 +188,10 @@ fn a0_per_axis_from_flags_and_job_files() {
 /// Without `--a0` every output is what the command printed before the
 /// flag existed: the files in tests/golden/cli were written by that
 /// binary, before any of this file's commands could start from a state.
-/// (One field joined the JSON axis header since, `peak_jerk`; that golden
-/// file was rewritten then, and differs from the old one by that field
-/// alone.)
+/// (Fields joined since, and those golden files were rewritten by the
+/// binary then, each differing from the old one by them alone: the JSON
+/// axis header's `peak_jerk`; later the JSON's `sync` and each axis's
+/// `duration`, and the table's `  peak_jerk=…` line per axis.)
 #[test]
 fn without_a0_the_output_is_unchanged() {
     let cases = [

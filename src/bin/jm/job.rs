@@ -17,7 +17,13 @@
 //! a_max = 0.2
 //! period = 1.0           # optional Posicast mode: period (or frequency,
 //! zeta = 0.0             # not both) and damping ratio
+//! j_max = 0.05           # optional: the jerk limit (not TylerA, TylerAC)
+//! p_min = 100.0          # optional, both or neither: the path stays
+//! p_max = 110.0          # within [p_min, p_max]
 //! ```
+//!
+//! A top-level `sync = "time"` (the default), `"phase"` or `"none"` sets how
+//! the axes share their time, as `--sync` does.
 //!
 //! Instead of a Posicast mode an axis may have input shapers (`jm shapers`):
 //! `shaper = "zvd"` with `shaper_period = 1.0` or `shaper_frequency = 1.0`
@@ -33,7 +39,7 @@ use serde::Deserialize;
 #[derive(Args, Debug, Default)]
 pub struct JobArgs {
     /// A TOML or JSON job file instead of the flags below ("-": stdin; format: examples/job.toml).
-    #[arg(long, conflicts_with_all = ["profile", "p0", "pf"])]
+    #[arg(long, conflicts_with_all = ["profile", "p0", "pf", "j_max", "p_min", "p_max", "sync"])]
     pub job: Option<String>,
     /// Profile: TylerA, TylerB, TylerC, SvH3, SvH4 or TylerAC (TylerA accelerated as TylerC).
     #[arg(long, value_enum, ignore_case = true, hide_possible_values = true)]
@@ -98,6 +104,23 @@ pub struct JobArgs {
     /// The EI family's tolerated vibration (default 0.05).
     #[arg(long, default_value_t = jm::shaper::DEFAULT_VTOL, allow_hyphen_values = true)]
     pub shaper_vtol: f64,
+    /// Jerk limits, one per axis (`none` for an axis without): the fastest
+    /// multiple of dt whose peak |jerk| is within it (not TylerA, TylerAC).
+    #[arg(long, allow_hyphen_values = true)]
+    pub j_max: Option<String>,
+    /// Lower position limits, one per axis (`none` for an axis without;
+    /// with --p-max): the path stays within [p_min, p_max].
+    #[arg(long, allow_hyphen_values = true, requires = "p_max")]
+    pub p_min: Option<String>,
+    /// Upper position limits, one per axis (`none` for an axis without;
+    /// with --p-min).
+    #[arg(long, allow_hyphen_values = true, requires = "p_min")]
+    pub p_max: Option<String>,
+    /// How the axes share their time: time (every axis at the slowest
+    /// one's T), phase (on one straight line in joint space, where the ends
+    /// allow it) or none (each axis at its own fastest time).
+    #[arg(long, value_enum)]
+    pub sync: Option<crate::values::SyncArg>,
 }
 
 /// One axis's shaper from its names, periods and damping ratios (one each
@@ -164,6 +187,9 @@ struct JobFile {
     #[serde(default)]
     tf: f64,
     time: Option<f64>,
+    /// How the axes share their time: "time" (the default), "phase", "none".
+    #[serde(default)]
+    sync: jm::Sync,
     /// The EI family's tolerated vibration (default 0.05).
     shaper_vtol: Option<f64>,
     axis: Vec<AxisFile>,
@@ -195,9 +221,24 @@ struct AxisFile {
     shaper_period: Option<OneOrMore>,
     shaper_frequency: Option<OneOrMore>,
     shaper_zeta: Option<OneOrMore>,
+    /// The jerk limit.
+    j_max: Option<f64>,
+    /// The position limits, both or neither.
+    p_min: Option<f64>,
+    p_max: Option<f64>,
 }
 
 impl AxisFile {
+    /// The position limits from `p_min` and `p_max`: both or neither.
+    fn p_limits(&self) -> Result<Option<(f64, f64)>, String> {
+        match (self.p_min, self.p_max) {
+            (Some(lo), Some(hi)) => Ok(Some((lo, hi))),
+            (None, None) => Ok(None),
+            (Some(_), None) => Err("p_min without p_max: give both position limits".into()),
+            (None, Some(_)) => Err("p_max without p_min: give both position limits".into()),
+        }
+    }
+
     /// The Posicast period from `period` or `frequency` (its reciprocal;
     /// 0: none), not both; None when neither is given.
     fn posicast_period(&self) -> Result<Option<f64>, String> {
@@ -276,6 +317,61 @@ fn list(name: &str, s: &Option<String>, n: Option<usize>) -> Result<Option<Vec<f
     list_of(name, s, n.map(|n| (n, "--p0")))
 }
 
+/// A comma-separated list of `--NAME`, one per axis (`n`, as `--p0` has),
+/// each a number or `none` (no limit on that axis).
+fn limits_list(
+    name: &str,
+    s: &Option<String>,
+    n: usize,
+) -> Result<Option<Vec<Option<f64>>>, String> {
+    let Some(s) = s else { return Ok(None) };
+    let v: Vec<Option<f64>> = s
+        .split(',')
+        .map(|x| match x.trim() {
+            "none" => Ok(None),
+            x => x.parse::<f64>().map(Some).map_err(|_| {
+                format!(
+                    "--{name} {}: `{x}` is not a number or none",
+                    jm::text::shorten(s)
+                )
+            }),
+        })
+        .collect::<Result<_, _>>()?;
+    if v.len() != n {
+        return Err(format!(
+            "--{name} has {} values, --p0 has {n}: give one per axis",
+            v.len()
+        ));
+    }
+    Ok(Some(v))
+}
+
+/// Each of `n` axes' position limits from `--p-min` and `--p-max` (clap
+/// has them both or neither): both a number, or both `none`.
+fn position_limits(
+    p_min: &Option<String>,
+    p_max: &Option<String>,
+    n: usize,
+) -> Result<Vec<Option<(f64, f64)>>, String> {
+    let (Some(lo), Some(hi)) = (
+        limits_list("p-min", p_min, n)?,
+        limits_list("p-max", p_max, n)?,
+    ) else {
+        return Ok(vec![None; n]);
+    };
+    lo.into_iter()
+        .zip(hi)
+        .enumerate()
+        .map(|(i, pair)| match pair {
+            (Some(lo), Some(hi)) => Ok(Some((lo, hi))),
+            (None, None) => Ok(None),
+            _ => Err(format!(
+                "axis {i}: --p-min and --p-max are both a number or both none"
+            )),
+        })
+        .collect()
+}
+
 /// A comma-separated list of numbers given as `--NAME`, of `n.0` values
 /// (one per axis, as `n.1` has) where `n` is given.
 pub fn list_of(
@@ -330,6 +426,8 @@ impl JobArgs {
         let period = posicast_periods(&self.posicast_period, &self.posicast_frequency, n)?;
         let zeta = list("posicast-zeta", &self.posicast_zeta, n)?.unwrap_or_else(zeros);
         let shapers = self.shapers(p0.len())?;
+        let j_max = limits_list("j-max", &self.j_max, p0.len())?;
+        let p_limits = position_limits(&self.p_min, &self.p_max, p0.len())?;
         let moves = (0..p0.len()).map(|i| Move {
             p0: p0[i],
             v0: v0[i],
@@ -342,10 +440,11 @@ impl JobArgs {
                 Cancel::Posicast(jm::Posicast::new(Mode::new(p[i], zeta[i])))
             }),
             a0: a0.as_ref().map(|a| a[i]),
-            j_max: None,
-            p_limits: None,
+            j_max: j_max.as_ref().and_then(|j| j[i]),
+            p_limits: p_limits[i],
         });
-        let mut generator = Generator::new(profile, dt).target_time(self.tf);
+        let sync = self.sync.unwrap_or_default().into();
+        let mut generator = Generator::new(profile, dt).target_time(self.tf).sync(sync);
         for (m, s) in moves.zip(shapers) {
             generator = generator.axis(match s {
                 Some(s) => m.shaped(s),
@@ -526,24 +625,35 @@ fn from_file(path: &str) -> Result<Job, String> {
         })
         .collect::<Result<Vec<_>, _>>()?;
     let any_posicast = posicast.iter().any(Option::is_some);
-    let moves = f.axis.iter().zip(&posicast).map(|(a, period)| Move {
-        p0: a.p0,
-        v0: a.v0,
-        pf: a.pf,
-        vf: a.vf,
-        af: a.af,
-        v_max: a.v_max,
-        a_max: a.a_max,
-        cancel: if any_posicast {
-            Cancel::Posicast(jm::Posicast::new(Mode::new(period.unwrap_or(0.), a.zeta)))
-        } else {
-            Cancel::None
-        },
-        a0: a.a0,
-        j_max: None,
-        p_limits: None,
-    });
-    let mut generator = Generator::new(profile, f.dt).target_time(f.tf);
+    let p_limits = f
+        .axis
+        .iter()
+        .enumerate()
+        .map(|(i, a)| a.p_limits().map_err(|e| format!("{path}: axis {i}: {e}")))
+        .collect::<Result<Vec<_>, _>>()?;
+    let moves = f
+        .axis
+        .iter()
+        .zip(&posicast)
+        .zip(&p_limits)
+        .map(|((a, period), &p_limits)| Move {
+            p0: a.p0,
+            v0: a.v0,
+            pf: a.pf,
+            vf: a.vf,
+            af: a.af,
+            v_max: a.v_max,
+            a_max: a.a_max,
+            cancel: if any_posicast {
+                Cancel::Posicast(jm::Posicast::new(Mode::new(period.unwrap_or(0.), a.zeta)))
+            } else {
+                Cancel::None
+            },
+            a0: a.a0,
+            j_max: a.j_max,
+            p_limits,
+        });
+    let mut generator = Generator::new(profile, f.dt).target_time(f.tf).sync(f.sync);
     for (i, (mut m, a)) in moves.zip(&f.axis).enumerate() {
         let periods = a
             .shaper_periods()

@@ -356,11 +356,15 @@ struct CalcDoc<'a> {
     t1: serde_json::Value,
     t2: serde_json::Value,
     t3: serde_json::Value,
+    /// How the axes shared their time, the mode used: "time", "phase", "none".
+    sync: jm::Sync,
     t: Times,
     axes: Vec<AxisDoc<'a>>,
 }
 
-/// One axis of [`CalcDoc`].
+/// One axis of [`CalcDoc`]: its header values (the library's serde form,
+/// `peak_jerk` null where it is infinite, TylerA's and TylerAC's), then its
+/// own `duration`, then its columns.
 #[derive(serde::Serialize)]
 struct AxisDoc<'a> {
     #[serde(flatten)]
@@ -412,7 +416,7 @@ fn calc_json(out: &mut impl Write, t: &jm::Trajectory) -> Result<(), String> {
             // AxisHeader's serde derive; a non-finite number would be null.
             // The one null it may hold is TylerA's and TylerAC's unbounded
             // peak jerk.
-            let header = serde_json::to_value(a.header).map_err(|e| e.to_string())?;
+            let mut header = serde_json::to_value(a.header).map_err(|e| e.to_string())?;
             let unbounded = |k: &str| k == "peak_jerk" && a.header.peak_jerk == f64::INFINITY;
             if header
                 .as_object()
@@ -421,6 +425,10 @@ fn calc_json(out: &mut impl Write, t: &jm::Trajectory) -> Result<(), String> {
                 return Err(format!(
                     "an axis header has a number JSON cannot hold: {header}"
                 ));
+            }
+            // The axis's own duration, which the serde form leaves out.
+            if let Some(m) = header.as_object_mut() {
+                m.insert("duration".into(), num("duration", a.header.duration)?);
             }
             Ok(AxisDoc {
                 header,
@@ -438,6 +446,7 @@ fn calc_json(out: &mut impl Write, t: &jm::Trajectory) -> Result<(), String> {
         t1: num("t1", h.t1)?,
         t2: num("t2", h.t2)?,
         t3: num("t3", h.t3)?,
+        sync: h.sync,
         t: Times {
             t_first: t.t_first(),
             dt: t.dt(),
@@ -664,13 +673,84 @@ fn calc(a: &CalcArgs, out: &mut impl Write) -> Result<ExitCode, String> {
         return Ok(REFUSED.into());
     };
     match format {
-        Format::Table => t
-            .print(out, "jm calc", jm::print::Rows::from_k_rows(rows))
-            .map_err(io)?,
+        Format::Table => calc_table(out, &t, jm::print::Rows::from_k_rows(rows)).map_err(io)?,
         Format::Csv => calc_csv(out, &t).map_err(io)?,
         Format::Json => calc_json(out, &t)?,
     }
     Ok(ExitCode::SUCCESS)
+}
+
+/// A sync mode's name, as the JSON and `--sync` give it.
+fn sync_name(s: jm::Sync) -> String {
+    serde_json::to_value(s)
+        .ok()
+        .and_then(|v| v.as_str().map(str::to_string))
+        .unwrap_or_default()
+}
+
+/// `jm calc`'s table: jmPrintTrajectory's text, streamed, with the values
+/// the C struct has no field for below the header lines they belong with:
+/// `sync=…` after the region times where the mode used is not time, and
+/// after each axis's values `  peak_jerk=…` (`inf` for TylerA and TylerAC),
+/// with sync none also the axis's own `duration=…`.
+fn calc_table(
+    out: &mut impl Write,
+    t: &jm::Trajectory,
+    rows: jm::print::Rows,
+) -> std::io::Result<()> {
+    let g = |x: f64| jm::text::fmt_g(x, 6);
+    let h = t.header();
+    // (the line after which, the line): the print's lines are its title,
+    // nAxes, the region times, then three per axis.
+    let mut notes = Vec::new();
+    if h.sync != jm::Sync::Time {
+        notes.push((2, format!("sync={}", sync_name(h.sync))));
+    }
+    for (j, a) in t.axes().iter().enumerate() {
+        let mut line = format!("  peak_jerk={}", g(a.header.peak_jerk));
+        if h.sync == jm::Sync::None {
+            line += &format!(" duration={}", g(a.header.duration));
+        }
+        notes.push((2 + 3 * (j + 1), line));
+    }
+    let mut w = Annotated {
+        inner: std::io::BufWriter::new(out),
+        line: 0,
+        notes: notes.into_iter().peekable(),
+    };
+    t.print(&mut w, "jm calc", rows)?;
+    w.inner.flush()
+}
+
+/// A writer that adds lines after given lines of what passes through it
+/// (`notes`: the index of the line after which, and the line, in order).
+struct Annotated<W: Write, I: Iterator<Item = (usize, String)>> {
+    inner: W,
+    /// Lines passed so far.
+    line: usize,
+    notes: std::iter::Peekable<I>,
+}
+
+impl<W: Write, I: Iterator<Item = (usize, String)>> Write for Annotated<W, I> {
+    fn write(&mut self, buf: &[u8]) -> std::io::Result<usize> {
+        if self.notes.peek().is_none() {
+            return self.inner.write(buf);
+        }
+        // Up to the first line's end: then the notes that follow it.
+        let Some(end) = buf.iter().position(|&b| b == b'\n') else {
+            self.inner.write_all(buf)?;
+            return Ok(buf.len());
+        };
+        self.inner.write_all(&buf[..=end])?;
+        while let Some((_, note)) = self.notes.next_if(|(after, _)| *after == self.line) {
+            writeln!(self.inner, "{note}")?;
+        }
+        self.line += 1;
+        Ok(end + 1)
+    }
+    fn flush(&mut self) -> std::io::Result<()> {
+        self.inner.flush()
+    }
 }
 
 /// What `jm simulate --json` prints for one axis.

@@ -37,6 +37,29 @@ impl From<ProfileArg> for jm::Profile {
     }
 }
 
+/// How the axes share their time, as `--sync` takes it (the library's
+/// [`jm::Sync`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default, ValueEnum)]
+pub enum SyncArg {
+    /// Every axis at the slowest axis's T (the memo's, the default).
+    #[default]
+    Time,
+    /// Every axis on one straight line in joint space where the ends allow it (else as time).
+    Phase,
+    /// Each axis at its own fastest time, holding its end state after it.
+    None,
+}
+
+impl From<SyncArg> for jm::Sync {
+    fn from(s: SyncArg) -> jm::Sync {
+        match s {
+            SyncArg::Time => jm::Sync::Time,
+            SyncArg::Phase => jm::Sync::Phase,
+            SyncArg::None => jm::Sync::None,
+        }
+    }
+}
+
 /// Any text, with a set of words the completions offer for it (an option
 /// that takes a list of them, `zv,none` or `zv+zvd`, is checked by the
 /// command, not by clap).
@@ -128,5 +151,18 @@ mod tests {
         assert_eq!(ProfileArg::value_variants().len(), jm::Profile::ALL.len());
         let names: Vec<&str> = jm::shaper::Design::ALL.iter().map(|d| d.name()).collect();
         assert_eq!(names, SHAPERS.0[..SHAPERS.0.len() - 1]);
+    }
+
+    /// `--sync`'s values are the library's modes under the names its JSON
+    /// gives them (the job files' `sync`), time the default of both.
+    #[test]
+    fn the_sync_values_are_the_librarys() {
+        for v in SyncArg::value_variants() {
+            let name = v.to_possible_value().unwrap().get_name().to_string();
+            let s = jm::Sync::from(*v);
+            assert_eq!(serde_json::to_value(s).unwrap(), name.as_str());
+        }
+        assert_eq!(SyncArg::value_variants().len(), 3);
+        assert_eq!(jm::Sync::from(SyncArg::default()), jm::Sync::default());
     }
 }
