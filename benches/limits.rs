@@ -97,6 +97,46 @@ fn ruckig(c: &Case) -> Ruck {
     }
 }
 
+/// `jmLimitedTrajectory(jmFastestTime, jmTylerB, …)` for one axis, with
+/// its jerk limit and (where it has them) position limits.
+fn c_fastest_time(c: &Case) -> f64 {
+    use jm::ffi::limited::{jmLimitedTrajectory, SyncArg};
+    use jm::ffi::{FunctArg, ModeArg};
+    let m = &c.m;
+    let (mut p0, mut v0, mut pf, mut vf, mut af) = ([m.p0], [m.v0], [m.pf], [m.vf], [m.af]);
+    let (mut vm, mut am, mut jm) = ([m.v_max], [m.a_max], [m.j_max.unwrap()]);
+    let (lo, hi) = m.p_limits.unwrap_or((f64::NEG_INFINITY, f64::INFINITY));
+    let (mut p_min, mut p_max, mut t) = ([lo], [hi], 0.0);
+    let mut ps = std::ptr::null_mut();
+    // SAFETY: every array holds one double, as nAxes = 1 needs; jmFastestTime
+    // writes only the time.
+    let s = unsafe {
+        jmLimitedTrajectory(
+            ModeArg(1),
+            FunctArg(1),
+            c.dt,
+            1,
+            p0.as_mut_ptr(),
+            v0.as_mut_ptr(),
+            std::ptr::null_mut(),
+            pf.as_mut_ptr(),
+            vf.as_mut_ptr(),
+            af.as_mut_ptr(),
+            0.,
+            vm.as_mut_ptr(),
+            am.as_mut_ptr(),
+            jm.as_mut_ptr(),
+            p_min.as_mut_ptr(),
+            p_max.as_mut_ptr(),
+            SyncArg(0),
+            &mut t,
+            &mut ps,
+        )
+    };
+    assert_eq!(s.0, 0);
+    t
+}
+
 fn gen(c: &Case) -> Generator {
     Generator::new(Profile::TylerB, c.dt).axis(c.m.clone())
 }
@@ -106,9 +146,12 @@ fn fastest_time(c: &mut Criterion) {
     let random = random_cases();
     for case in &named_cases() {
         let jm = gen(case);
-        jm.fastest_time().unwrap();
+        assert_eq!(c_fastest_time(case), jm.fastest_time().unwrap());
         g.bench_function(format!("jm_rust/{}", case.name), |b| {
             b.iter(|| black_box(&jm).fastest_time().unwrap())
+        });
+        g.bench_function(format!("jm_c/{}", case.name), |b| {
+            b.iter(|| c_fastest_time(black_box(case)))
         });
         let mut r = ruckig(case);
         r.otg.calculate(&r.input, &mut r.traj).unwrap();
@@ -118,8 +161,8 @@ fn fastest_time(c: &mut Criterion) {
     }
     let gens: Vec<Generator> = random.iter().map(gen).collect();
     let mut rucks: Vec<Ruck> = random.iter().map(ruckig).collect();
-    for (j, r) in gens.iter().zip(rucks.iter_mut()) {
-        j.fastest_time().unwrap();
+    for (c, (j, r)) in random.iter().zip(gens.iter().zip(rucks.iter_mut())) {
+        assert_eq!(c_fastest_time(c), j.fastest_time().unwrap());
         r.otg.calculate(&r.input, &mut r.traj).unwrap();
     }
     let mut i = 0;
@@ -127,6 +170,12 @@ fn fastest_time(c: &mut Criterion) {
         b.iter(|| {
             i = (i + 1) & 1023;
             black_box(&gens[i]).fastest_time().unwrap()
+        })
+    });
+    g.bench_function("jm_c/random_mix_1024", |b| {
+        b.iter(|| {
+            i = (i + 1) & 1023;
+            c_fastest_time(black_box(&random[i]))
         })
     });
     g.bench_function("rsruckig_discrete/random_mix_1024", |b| {
@@ -202,8 +251,12 @@ fn position_limited(c: &mut Criterion) {
         .collect();
     for case in kept.iter().filter(|c| c.name != "random") {
         let jm = gen(case);
+        assert_eq!(c_fastest_time(case), jm.fastest_time().unwrap());
         g.bench_function(format!("jm_rust/{}", case.name), |b| {
             b.iter(|| black_box(&jm).fastest_time().unwrap())
+        });
+        g.bench_function(format!("jm_c/{}", case.name), |b| {
+            b.iter(|| c_fastest_time(black_box(case)))
         });
         let mut r = ruckig_limited(case);
         g.bench_function(format!("rsruckig_discrete/{}", case.name), |b| {
@@ -220,6 +273,12 @@ fn position_limited(c: &mut Criterion) {
         b.iter(|| {
             i = (i + 1) & mask;
             black_box(&gens[i]).fastest_time().unwrap()
+        })
+    });
+    g.bench_function(format!("jm_c/random_mix_{n}"), |b| {
+        b.iter(|| {
+            i = (i + 1) & mask;
+            c_fastest_time(black_box(random[i]))
         })
     });
     g.bench_function(format!("rsruckig_discrete/random_mix_{n}"), |b| {

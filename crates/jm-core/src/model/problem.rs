@@ -299,12 +299,12 @@ impl Move {
     ///
     /// The generator's fastest time is then the fastest whole multiple of
     /// `dt` at which every axis can make its move *and* every axis with
-    /// limits stays within them: the memo's fastest time `T*` first, then
-    /// each later multiple in turn, up to 16384 steps past `T*` (whether a
-    /// plan stays inside need not be monotone in `T`, so each is tried).
-    /// Where the fastest plan would leave the limits, the plan is
-    /// *lengthened*: the longer plans brake earlier, and the first one
-    /// inside is taken. A plan's range is exact for a plain axis and a
+    /// limits stays within them: the memo's fastest time `T*` first; where
+    /// its plan leaves the limits, the plan is *lengthened* (the longer
+    /// plans brake earlier): `T*` plus 1, 2, 4, ... steps up to 16384, then
+    /// a bisection back to where that stretch inside begins, so that a step
+    /// less leaves them; every step up to 16384 in turn only where no
+    /// doubling step is inside, before a refusal. A plan's range is exact for a plain axis and a
     /// lead-in (the ends, the region boundaries, the zero-velocity
     /// crossings), and for a shaped or Posicast axis the sound bound of
     /// the inner move's range over the times its convolution reads
