@@ -1249,7 +1249,9 @@ impl Spec<'_> {
                 a1: r * s.a1,
                 v2: r * s.v2,
                 a3: r * s.a3,
-                peak_jerk: r.abs() * s.peak_jerk,
+                // An axis that stands still has no jerk (0, not 0 times
+                // TylerA's infinity).
+                peak_jerk: if r == 0. { 0. } else { r.abs() * s.peak_jerk },
                 duration: unit.t_total,
             });
         }

@@ -245,7 +245,16 @@ impl Plan {
                 .get(axis)
                 .ok_or_else(|| no_such_axis(axis))?
                 .peak_jerk()),
-            Some(line) if axis < line.n => Ok(line.scale(axis).abs() * self.axes[0].peak_jerk()),
+            Some(line) if axis < line.n => {
+                // An axis that stands still has no jerk (0, not 0 times
+                // TylerA's infinity).
+                let r = line.scale(axis);
+                Ok(if r == 0. {
+                    0.
+                } else {
+                    r.abs() * self.axes[0].peak_jerk()
+                })
+            }
             Some(_) => Err(no_such_axis(axis)),
         }
     }
