@@ -79,20 +79,44 @@ impl Span {
 }
 
 /// Where `f` crosses 0 in `[a, b]`, `f(a)` and `f(b)` of opposite signs
-/// and `f` monotone: bisection to the last bit, or 128 halvings (`2^-128`
-/// of the interval: near a crossing at 0 the halving would otherwise run
-/// on into the subnormals, and the position is flat there anyway).
+/// and `f` monotone: the Illinois variant of regula falsi (the secant
+/// through the bracket's ends, the end kept twice in a row halved in
+/// weight), which converges superlinearly on a smooth velocity, with a
+/// bisection step whenever the secant's point falls outside the bracket;
+/// to adjacent doubles, an exact zero, or 128 steps (near a crossing at 0
+/// the bracket could otherwise shrink on into the subnormals, and the
+/// position is flat there anyway).
 fn root(f: impl Fn(f64) -> f64, mut a: f64, mut b: f64) -> f64 {
-    let sa = f(a) > 0.;
+    let (mut fa, mut fb) = (f(a), f(b));
+    let mut side = 0i8;
     for _ in 0..128 {
-        let m = 0.5 * a + 0.5 * b;
-        if !(m > a && m < b) {
+        let mut m = (a * fb - b * fa) / (fb - fa);
+        if !(m > a.min(b) && m < a.max(b)) {
+            m = 0.5 * a + 0.5 * b;
+        }
+        if !(m > a.min(b) && m < a.max(b)) {
             break;
         }
-        if (f(m) > 0.) == sa {
-            a = m;
+        let fm = f(m);
+        if fm == 0. {
+            return m;
+        }
+        if (fm > 0.) == (fa > 0.) {
+            (a, fa) = (m, fm);
+            if side == -1 {
+                fb *= 0.5;
+            }
+            side = -1;
         } else {
-            b = m;
+            (b, fb) = (m, fm);
+            if side == 1 {
+                fa *= 0.5;
+            }
+            side = 1;
+        }
+        // Stop once the bracket is below the rounding of its ends.
+        if (b - a).abs() <= 4. * f64::EPSILON * a.abs().max(b.abs()) {
+            break;
         }
     }
     0.5 * a + 0.5 * b
