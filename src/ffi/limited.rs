@@ -152,9 +152,9 @@ impl Limited {
 ///   unbounded) is `jmlJerkProfileError`.
 /// - `p_min[]` and `p_max[]`, each axis's position limits: the path stays
 ///   within `[p_min[i], p_max[i]]` over the whole motion; where the fastest
-///   plan would leave them the plan is lengthened, the first whole number
-///   of steps (up to 16384 past the fastest) whose plan stays inside being
-///   taken. The pair `-HUGE_VAL`, `HUGE_VAL` is no limit on that axis, and
+///   plan would leave them the plan is lengthened: doubling steps past the
+///   fastest, then a bisection back to where the plans inside begin, so
+///   that one step less leaves them. The pair `-HUGE_VAL`, `HUGE_VAL` is no limit on that axis, and
 ///   both arrays NULL none on any. A bound on one side only cannot be
 ///   given: the limits are checked to a tolerance relative to their span
 ///   (64 ulps of the largest of `|p_min|`, `|p_max|`, `|p0|`, `|pf|` and the
@@ -190,8 +190,9 @@ impl Limited {
 /// - `jmlOutsideError`: no plan stays within the position limits: the
 ///   start's velocity carries the axis past a limit before the quickest
 ///   stop can stop it, a `jmSpecifyTime` time whose plan leaves them, a
-///   moving target outside them at the end, or none within 16384 steps
-///   past the fastest time;
+///   moving target outside them at the end, or none found (no doubling
+///   step up to 2^53 steps, nor any of the 16384 steps past the fastest
+///   time, inside);
 /// - `jmcTSAlocError` also when no memory can be had for the record of
 ///   the struct's peak jerks.
 ///

@@ -504,7 +504,13 @@ impl Spec<'_> {
         if let Some(line) = self.line(Timing::Fastest) {
             return line.spec(self).fastest_time().map_err(Error::global);
         }
-        // Sync::None's longest axis is Sync::Time's slowest: the same time.
+        // Sync::None's longest axis is Sync::Time's slowest (the same time)
+        // but for position limits, which each axis keeps at its own time.
+        if self.sync == Sync::None && self.limited() && self.axes.len() > 1 {
+            self.head(Timing::Fastest)?;
+            let (times, slowest) = self.each_fastest()?;
+            return Ok(times[slowest]);
+        }
         if let [m] = self.axes {
             // The usual call: its one axis (a valid count), without the
             // slowest-axis loop.
@@ -636,7 +642,7 @@ impl Spec<'_> {
     /// The fastest time within the position limits, from `t_fast`, the
     /// fastest without them: the quickest-stop checks, then `t_fast`, then
     /// later whole multiples of `dt` by doubling steps (`n + 1, n + 2, n +
-    /// 4, ...`, up to [`LIMIT_TRIES`] steps past it) and a bisection back
+    /// 4, ...`, up to 2^53 steps) and a bisection back
     /// to where that stretch of times within the limits begins, so that a
     /// step less leaves them (or cannot make the move). Where no doubling
     /// step is within the limits, every multiple up to [`LIMIT_TRIES`]
@@ -664,7 +670,7 @@ impl Spec<'_> {
             None => return Ok((t_fast, slowest)),
             Some(e) => note(e),
         }
-        while step <= LIMIT_TRIES as f64 {
+        while n + step <= search::MAX_STEPS {
             match self.limits_at(at(step))? {
                 None => {
                     let mut hi = step;
@@ -1211,7 +1217,15 @@ impl Spec<'_> {
         {
             return None;
         }
-        Some(line)
+        // Where the normalised move has no plan (its position limits hold
+        // none, or its time has none), every axis on its own may still
+        // have one: Time sync, as the header then says.
+        let unit = line.spec(self);
+        let works = match timing {
+            Timing::Fastest => unit.fastest_time().is_ok(),
+            Timing::Fixed(t) => unit.trial(t) == Ok(true),
+        };
+        works.then_some(line)
     }
 
     /// [`Sync::Phase`]: the normalised move's table (into a scratch of its
@@ -1270,12 +1284,32 @@ impl Spec<'_> {
     fn each_fastest(&self) -> Result<([f64; MAX_AXES], usize), Error> {
         let (mut times, mut slowest) = ([0.; MAX_AXES], 0);
         for i in 0..self.axes.len() {
-            times[i] = self.axis_time(i)?;
+            times[i] = self.own_time(i)?;
             if times[i] > times[slowest] {
                 slowest = i;
             }
         }
         Ok((times, slowest))
+    }
+
+    /// Axis `i`'s own fastest time ([`Sync::None`]): [`Spec::axis_time`],
+    /// and with position limits the fastest that keeps it within them
+    /// ([`Spec::limited_fastest`] of the axis alone).
+    fn own_time(&self, i: usize) -> Result<f64, Error> {
+        let t = self.axis_time(i)?;
+        if self.axes[i].p_limits.is_none() {
+            return Ok(t);
+        }
+        let alone = Spec {
+            axes: std::slice::from_ref(&self.axes[i]),
+            sync: Sync::Time,
+            axis0_checked: true,
+            ..*self
+        };
+        alone
+            .limited_fastest(t, 0)
+            .map(|(t, _)| t)
+            .map_err(|e| e.from_axis_0(i))
     }
 
     /// [`Sync::None`]: each axis solved at its own time `times[i]` into the

@@ -470,7 +470,8 @@ pub enum ErrorKind {
     /// the plan of that given total time leaves the limits; `"pf"`, the
     /// moving target is outside them at the total time (the value is the
     /// target's position then); none, the search found no plan within
-    /// its bound (16384 steps of `dt` past the fastest time).
+    /// its bounds (no doubling step up to 2^53 steps of `dt`, nor any of the
+    /// 16384 steps past the fastest time).
     ///
     /// ```
     /// use jm_core::{ErrorKind, Generator, Move, Profile};
@@ -624,6 +625,20 @@ impl Error {
     /// or is about no axis: [`Error::global`]). Indices past `2^32 - 3`
     /// read as that.
     #[must_use]
+    /// The same error, moved from axis 0 to axis `axis` (an error of a
+    /// one-axis request made of axis `axis` of a larger one).
+    pub(crate) const fn from_axis_0(self, axis: usize) -> Error {
+        if self.axis == 0 {
+            Error {
+                axis: NO_AXIS,
+                ..self
+            }
+            .on_axis(axis)
+        } else {
+            self
+        }
+    }
+
     pub(crate) const fn on_axis(self, axis: usize) -> Error {
         if self.axis != NO_AXIS {
             return self;
@@ -985,7 +1000,7 @@ impl fmt::Display for Error {
                 "the moving target is outside the position limits at the total time, at {got}"
             ),
             K::OutsidePositionLimits => f.write_str(
-                "no trajectory of up to 16384 steps of dt past the fastest time keeps the path within the position limits",
+                "no trajectory the search tried (doubling steps of dt past the fastest time, and each of the first 16384) keeps the path within the position limits",
             ),
             K::OutOfDomain if self.field == Field::Shaper => write!(
                 f,

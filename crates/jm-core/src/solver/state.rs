@@ -368,9 +368,27 @@ impl Lead {
             if a_p.abs() <= mv.a_max && a_p * sign > 0. {
                 // A shorter blend for the smaller plateau, where it still
                 // keeps the plateau within a_max.
-                let nb2 = blend_steps(a_p - a_s, mv, dt, pr)?;
-                let a2 = solve(nb2, 0.);
-                if a2.abs() <= mv.a_max && a2 * sign > 0. {
+                let mut nb2 = blend_steps(a_p - a_s, mv, dt, pr)?;
+                let mut a2 = solve(nb2, 0.);
+                // Under a jerk limit the shorter blend must be long enough
+                // for its own plateau, which grows as the blend shortens:
+                // lengthened to the blend that plateau needs, until it is
+                // (the plateau falls as the blend grows, so this settles).
+                if mv.j_max.is_some() {
+                    for _ in 0..64 {
+                        let need_nb = blend_steps(a2 - a_s, mv, dt, pr)?;
+                        if need_nb <= nb2 {
+                            break;
+                        }
+                        (nb2, a2) = (need_nb, solve(need_nb, 0.));
+                    }
+                }
+                let keeps_jerk = mv.j_max.is_none() || blend_steps(a2 - a_s, mv, dt, pr)? <= nb2;
+                if a2.abs() <= mv.a_max
+                    && a2 * sign > 0.
+                    && keeps_jerk
+                    && (mv.j_max.is_none() || nb2 <= nb)
+                {
                     (nb, a_p) = (nb2, a2);
                 }
             } else {
