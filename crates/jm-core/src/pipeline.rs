@@ -1309,7 +1309,7 @@ impl Spec<'_> {
         alone
             .limited_fastest(t, 0)
             .map(|(t, _)| t)
-            .map_err(|e| e.from_axis_0(i))
+            .map_err(|e| e.moved_from_axis_0(i))
     }
 
     /// [`Sync::None`]: each axis solved at its own time `times[i]` into the

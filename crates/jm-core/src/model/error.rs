@@ -627,7 +627,7 @@ impl Error {
     #[must_use]
     /// The same error, moved from axis 0 to axis `axis` (an error of a
     /// one-axis request made of axis `axis` of a larger one).
-    pub(crate) const fn from_axis_0(self, axis: usize) -> Error {
+    pub(crate) const fn moved_from_axis_0(self, axis: usize) -> Error {
         if self.axis == 0 {
             Error {
                 axis: NO_AXIS,
