@@ -359,7 +359,7 @@ impl Problem {
     /// `D(lo) <= dp <= D(hi)`): Newton's steps kept inside the bracket,
     /// which each step narrows (a bisection where a step would leave it),
     /// to adjacent doubles or an exact root.
-    fn root(&self, mut lo: f64, mut hi: f64, d_lo: f64, d_hi: f64) -> f64 {
+    fn root(&self, lo: f64, hi: f64, d_lo: f64, d_hi: f64) -> f64 {
         let dp = self.dp;
         if d_lo == dp {
             return lo;
@@ -367,38 +367,7 @@ impl Problem {
         if d_hi == dp {
             return hi;
         }
-        // The secant through the bracket's ends to start.
-        let mut v = lo + (hi - lo) * ((dp - d_lo) / (d_hi - d_lo));
-        for _ in 0..STEPS {
-            if !(lo < v && v < hi) {
-                v = 0.5 * (lo + hi);
-            }
-            if v == lo || v == hi {
-                break;
-            }
-            let r = self.d(v) - dp;
-            if r == 0. {
-                return v;
-            }
-            if r < 0. {
-                lo = v;
-            } else {
-                hi = v;
-            }
-            let slope = self.d_slope(v);
-            let next = v - r / slope;
-            // Converged: the step is below the bracket's rounding.
-            if next == v {
-                break;
-            }
-            v = next;
-        }
-        // The nearer of the two ends and the last iterate.
-        [lo, hi, v]
-            .into_iter()
-            .filter(|x| x.is_finite())
-            .min_by(|a, b| (self.d(*a) - dp).abs().total_cmp(&(self.d(*b) - dp).abs()))
-            .unwrap_or(lo)
+        bracketed_root(|v| self.d(v) - dp, |v| self.d_slope(v), lo, hi, d_lo - dp)
     }
 
     /// The regions at coast velocity `v2`.
