@@ -249,6 +249,32 @@ pub(crate) fn plan_with(
     }
 }
 
+/// An axis's header from its solution: its end `(pf, vf)`, its peak jerk
+/// and its own duration.
+fn axis_header(
+    slowest: bool,
+    m: &Move,
+    sol: &Solution,
+    (pf, vf): (f64, f64),
+    peak_jerk: f64,
+    duration: f64,
+) -> AxisHeader {
+    AxisHeader {
+        slowest,
+        v0: m.v0,
+        pf,
+        vf,
+        af: sol.af,
+        x: sol.x,
+        y: sol.y,
+        a1: sol.a1,
+        v2: sol.v2,
+        a3: sol.a3,
+        peak_jerk,
+        duration,
+    }
+}
+
 /// `[0, horizon]` where the horizon is finite.
 fn within(horizon: f64) -> Option<crate::closed::Windows> {
     (horizon < f64::INFINITY).then(|| crate::closed::Windows::up_to(horizon))
@@ -991,20 +1017,14 @@ impl Spec<'_> {
                 header.t2 = sol.t2;
                 header.t3 = sol.t3;
             }
-            axes.push(AxisHeader {
-                slowest: slowest == Some(i),
-                v0: m.v0,
-                pf,
-                vf,
-                af: sol.af,
-                x: sol.x,
-                y: sol.y,
-                a1: sol.a1,
-                v2: sol.v2,
-                a3: sol.a3,
+            axes.push(axis_header(
+                slowest == Some(i),
+                m,
+                &sol,
+                (pf, vf),
                 peak_jerk,
-                duration: t_total,
-            });
+                t_total,
+            ));
         }
         Ok(Built {
             t_total,
@@ -1348,20 +1368,7 @@ impl Spec<'_> {
                 let e = crate::table::after((end.0, end.1, sol.af), (cols - n) as f64 * dt);
                 (e.p, e.v)
             };
-            axes.push(AxisHeader {
-                slowest: i == slowest,
-                v0: m.v0,
-                pf,
-                vf,
-                af: sol.af,
-                x: sol.x,
-                y: sol.y,
-                a1: sol.a1,
-                v2: sol.v2,
-                a3: sol.a3,
-                peak_jerk,
-                duration: t,
-            });
+            axes.push(axis_header(i == slowest, m, &sol, (pf, vf), peak_jerk, t));
         }
         Ok(Built {
             t_total: times[slowest],
