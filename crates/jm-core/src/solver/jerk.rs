@@ -268,18 +268,33 @@ impl Problem {
     }
 
     /// The admissible coast velocities in `[a, b]` (between neighbouring
-    /// breakpoints): at most two pieces, each given as `(from, to)`.
-    fn pieces(&self, a: f64, b: f64) -> [Option<(f64, f64)>; 2] {
+    /// breakpoints, `S(a) = sa`, `S(b) = sb`): at most two pieces, each
+    /// given as `(from, to)`. Outside `[v0, v_end]` `S` grows away from it,
+    /// so one end decides; inside, `S` is concave and its peak does.
+    fn pieces(&self, a: f64, b: f64, sa: f64, sb: f64) -> [Option<(f64, f64)>; 2] {
         let t = self.t_total;
-        let m = self.peak_of_s(a, b);
-        let (sa, sb) = (self.s(a), self.s(b));
-        if self.s(m) <= t {
+        let (lo, hi) = (self.v0.min(self.v_end), self.v0.max(self.v_end));
+        let m = if b <= lo {
+            a
+        } else if a >= hi {
+            b
+        } else {
+            self.peak_of_s(a, b)
+        };
+        let sm = if m == a {
+            sa
+        } else if m == b {
+            sb
+        } else {
+            self.s(m)
+        };
+        if sm <= t {
             return [Some((a, b)), None];
         }
         // S is concave on [a, b], so S > T at m leaves at most one piece
         // on each side.
-        let left = (sa <= t).then(|| (a, self.crossing(a, m)));
-        let right = (sb <= t).then(|| (self.crossing(b, m), b));
+        let left = (sa <= t && m != a).then(|| (a, self.crossing(a, m)));
+        let right = (sb <= t && m != b).then(|| (self.crossing(b, m), b));
         [left, right]
     }
 
@@ -306,24 +321,46 @@ impl Problem {
     /// The admissible piece whose motions cover `dp`, the lowest first:
     /// `(from, to, D(from), D(to))`.
     fn piece_of_dp(&self) -> Option<(f64, f64, f64, f64)> {
-        let dp = self.dp;
-        if !(self.t_total > 0.) || !dp.is_finite() {
+        let (dp, t) = (self.dp, self.t_total);
+        if !(t > 0.) || !dp.is_finite() {
+            return None;
+        }
+        // Every coast velocity takes at least the velocity change's own
+        // shortest time (t_min is subadditive).
+        if self.lim.t_min(self.v_end - self.v0) > t {
             return None;
         }
         let (b, n) = self.breakpoints();
-        for w in b[..n].windows(2) {
-            let (a, z) = (w[0], w[1]);
-            if !(a <= z) {
-                continue;
-            }
-            for (lo, hi) in self.pieces(a, z).into_iter().flatten() {
-                let (d_lo, d_hi) = (self.d(lo), self.d(hi));
-                if d_lo <= dp && dp <= d_hi {
-                    return Some((lo, hi, d_lo, d_hi));
+        // Pieces that meet are one interval on which D is monotone: its
+        // ends decide.
+        let mut run: Option<(f64, f64)> = None;
+        let check = |(lo, hi): (f64, f64)| {
+            let (d_lo, d_hi) = (self.d(lo), self.d(hi));
+            (d_lo <= dp && dp <= d_hi).then_some((lo, hi, d_lo, d_hi))
+        };
+        let mut s_a = self.s(b[0]);
+        for k in 0..n - 1 {
+            let (a, z) = (b[k], b[k + 1]);
+            let s_z = self.s(z);
+            if a < z {
+                for (lo, hi) in self.pieces(a, z, s_a, s_z).into_iter().flatten() {
+                    run = match run {
+                        Some((start, end)) if end == lo => Some((start, hi)),
+                        Some(done) => {
+                            if let Some(found) = check(done) {
+                                return Some(found);
+                            }
+                            Some((lo, hi))
+                        }
+                        None => Some((lo, hi)),
+                    };
                 }
+            } else if s_z <= t && run.is_none() {
+                run = Some((a, z));
             }
+            s_a = s_z;
         }
-        None
+        run.and_then(check)
     }
 
     /// Whether the move can be made in `T` ([`Self::solve`] succeeds),
