@@ -126,11 +126,7 @@ fn limited_fastest(
     if tf == 0. && !profile.accelerated_frame() {
         // The candidate fastest time, confirmed: feasible, and a step less
         // not.
-        let lim = crate::jerk::RegionLimits::new(
-            profile.mean_accel(m.a_max, 0.),
-            profile.jerk_factor(),
-            j_max,
-        );
+        let lim = crate::jerk::RegionLimits::of(profile, m, j_max);
         let dp = m.pf - m.p0;
         if let Some(t_star) = crate::jerk::fixed_end_time(m.v0, m.vf, dp, m.v_max, lim) {
             let n = (t_star * (1. - 1e-12) / dt).ceil().max(1.);
@@ -504,7 +500,12 @@ impl Spec<'_> {
     /// then the memo's trial per axis.
     pub(crate) fn trial(&self, t_total: f64) -> Result<bool, Error> {
         if let Some(line) = self.line(Timing::Fastest) {
-            return line.spec(self).trial(t_total).map_err(Error::global);
+            // On the line where the normalised move has a fastest time,
+            // as `fastest` takes it.
+            let unit = line.spec(self);
+            if unit.fastest_time().is_ok() {
+                return unit.trial(t_total).map_err(Error::global);
+            }
         }
         if let Some(e) = self.checks().first_fault(Timing::Fastest, self.axes) {
             return Err(e);
@@ -528,11 +529,13 @@ impl Spec<'_> {
     #[doc(hidden)]
     pub fn fastest_time(&self) -> Result<f64, Error> {
         if let Some(line) = self.line(Timing::Fastest) {
-            return line.spec(self).fastest_time().map_err(Error::global);
+            if let Ok(t) = line.spec(self).fastest_time() {
+                return Ok(t);
+            }
         }
-        // Sync::None's longest axis is Sync::Time's slowest (the same time)
-        // but for position limits, which each axis keeps at its own time.
-        if self.sync == Sync::None && self.limited() && self.axes.len() > 1 {
+        // Sync::None: the longest of the axes' own times (each keeping its
+        // position limits at its own time).
+        if self.sync == Sync::None && self.axes.len() > 1 {
             self.head(Timing::Fastest)?;
             let (times, slowest) = self.each_fastest()?;
             return Ok(times[slowest]);
@@ -746,8 +749,11 @@ impl Spec<'_> {
     #[doc(hidden)]
     pub fn generate_into(&self, timing: Timing, sink: &mut impl Sink) -> Result<Built, Error> {
         if let Some(line) = self.line(timing) {
-            let slowest = (timing == Timing::Fastest).then_some(line.binding);
-            return self.build_phase(&line, timing, slowest, sink);
+            let mut scratch = VecSink(Vec::new());
+            if let Ok(unit) = line.spec(self).generate_into(timing, &mut scratch) {
+                let slowest = (timing == Timing::Fastest).then_some(line.binding);
+                return self.build_phase(&line, (&unit, &scratch), slowest, sink);
+            }
         }
         self.head(timing)?;
         let (t_total, slowest) = match timing {
@@ -775,10 +781,11 @@ impl Spec<'_> {
     /// motion, with its line.
     pub(crate) fn plan(&self, timing: Timing) -> Result<PlannedAxes, Error> {
         if let Some(line) = self.line(timing) {
-            let (timed, axes, _) = line.spec(self).plan(timing).map_err(Error::global)?;
-            let slowest = (timing == Timing::Fastest).then_some(line.binding);
-            let timed = Timed::common(Sync::Phase, timed.t_total, slowest);
-            return Ok((timed, axes, Some(line)));
+            if let Ok((timed, axes, _)) = line.spec(self).plan(timing) {
+                let slowest = (timing == Timing::Fastest).then_some(line.binding);
+                let timed = Timed::common(Sync::Phase, timed.t_total, slowest);
+                return Ok((timed, axes, Some(line)));
+            }
         }
         self.head(timing)?;
         if self.sync == Sync::None && timing == Timing::Fastest {
@@ -900,7 +907,12 @@ impl Spec<'_> {
     ) -> Result<Built, Error> {
         let (t_total, slowest) = (timed.t_total, timed.slowest);
         if let Some(line) = line {
-            return self.build_phase(line, Timing::Fixed(t_total), slowest, sink);
+            let mut scratch = VecSink(Vec::new());
+            let unit = line
+                .spec(self)
+                .generate_into(Timing::Fixed(t_total), &mut scratch)
+                .map_err(Error::global)?;
+            return self.build_phase(line, (&unit, &scratch), slowest, sink);
         }
         if timed.sync == Sync::None {
             return self.build_each(&timed.times, slowest.unwrap_or(0), sink);
@@ -1150,7 +1162,10 @@ impl Spec<'_> {
     /// [`Sync`]), else `None`: then the request runs as [`Sync::Time`]. A
     /// request with any fault runs as Time too, which reports it in the
     /// memo's order, and so does one whose normalised move would not pass
-    /// the checks itself (a longest `|Δp|` past the numeric domain).
+    /// the checks itself (a longest `|Δp|` past the numeric domain). Its
+    /// callers run the normalised move and fall back to Time where it has
+    /// no plan (its position limits hold none, or the time has none),
+    /// every axis on its own may still have one: the header then says so.
     fn line(&self, timing: Timing) -> Option<Line> {
         if self.sync != Sync::Phase || self.tf != 0. {
             return None;
@@ -1237,32 +1252,19 @@ impl Spec<'_> {
         {
             return None;
         }
-        // Where the normalised move has no plan (its position limits hold
-        // none, or its time has none), every axis on its own may still
-        // have one: Time sync, as the header then says.
-        let unit = line.spec(self);
-        let works = match timing {
-            Timing::Fastest => unit.fastest_time().is_ok(),
-            Timing::Fixed(t) => unit.trial(t) == Ok(true),
-        };
-        works.then_some(line)
+        Some(line)
     }
 
-    /// [`Sync::Phase`]: the normalised move's table (into a scratch of its
-    /// own), then each axis's as its scaled copy, `p0_i + r_i·P`, `r_i·V`,
+    /// [`Sync::Phase`]: from the normalised move's table (`unit`, built
+    /// into a scratch of its own), each axis's as its scaled copy, `p0_i + r_i·P`, `r_i·V`,
     /// `r_i·A`, with the given ends: `pf_i` exactly, `v0_i` and `vf_i`.
     fn build_phase(
         &self,
         line: &Line,
-        timing: Timing,
+        (unit, scratch): (&Built, &VecSink),
         slowest: Option<usize>,
         sink: &mut impl Sink,
     ) -> Result<Built, Error> {
-        let mut scratch = VecSink(Vec::new());
-        let unit = line
-            .spec(self)
-            .generate_into(timing, &mut scratch)
-            .map_err(Error::global)?;
         let (n, s, cols) = (unit.header.n_t, unit.axes[0], &scratch.0[0]);
         let mut axes = AxisHeaders::EMPTY;
         for i in 0..line.n {

@@ -273,12 +273,7 @@ pub(crate) fn posicast_feasible<'w>(
 pub(crate) fn jerk_rest_time(profile: Profile, m: &Move, tf: f64, j_max: f64) -> Option<f64> {
     let rest = m.v0 == 0. && m.vf == 0. && m.af == 0. && tf == 0. && profile.smooth();
     rest.then(|| {
-        let lim = RegionLimits::new(
-            profile.mean_accel(m.a_max, 0.),
-            profile.jerk_factor(),
-            j_max,
-        );
-        jerk::Problem::rest_to_rest_time(m.pf - m.p0, m.v_max, lim)
+        jerk::Problem::rest_to_rest_time(m.pf - m.p0, m.v_max, RegionLimits::of(profile, m, j_max))
     })
 }
 

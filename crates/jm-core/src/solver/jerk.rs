@@ -57,6 +57,21 @@ impl RegionLimits {
         }
     }
 
+    /// The limits of axis `m`'s regions with `profile` under `j_max`: its
+    /// mean acceleration (memo Step 4, TylerC's from its `af`) and the
+    /// shape's jerk factor.
+    pub(crate) fn of(
+        profile: crate::profile::Profile,
+        m: &crate::problem::Move,
+        j_max: f64,
+    ) -> RegionLimits {
+        RegionLimits::new(
+            profile.mean_accel(m.a_max, m.af),
+            profile.jerk_factor(),
+            j_max,
+        )
+    }
+
     /// The mean acceleration limit `a_m`.
     pub(crate) fn am(&self) -> f64 {
         self.am
@@ -544,11 +559,7 @@ pub(crate) fn lower_bound(
     if tf != 0. || profile.accelerated_frame() || !profile.smooth() {
         return 0.;
     }
-    let lim = RegionLimits::new(
-        profile.mean_accel(m.a_max, 0.),
-        profile.jerk_factor(),
-        j_max,
-    );
+    let lim = RegionLimits::of(profile, m, j_max);
     let t = lim.t_min(m.vf - m.v0).max((m.pf - m.p0).abs() / m.v_max);
     // Below the rounding of either.
     if t.is_finite() {

@@ -582,14 +582,13 @@ impl Solution {
         if !(vfp.abs() <= mv.v_max && big_t > 0.) {
             return Err(Error::infeasible(t_total));
         }
-        let am = profile.mean_accel(mv.a_max, mv.af);
         let problem = jerk::Problem {
             v0: mv.v0,
             v_end: mv.v0 + dv,
             dp,
             t_total: big_t,
             v_max: mv.v_max,
-            lim: RegionLimits::new(am, profile.jerk_factor(), j_max),
+            lim: RegionLimits::of(profile, mv, j_max),
         };
         Ok(((pfp, vfp, af), problem))
     }
