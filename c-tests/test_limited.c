@@ -8,6 +8,7 @@
 #include <stddef.h>
 #include "jmLimited.h"
 #include "check.h"
+#include "same_struct.h"
 
 #define N 3
 static double p0[N], v0[N], a0[N], pf[N], vf[N], af[N], v_max[N], a_max[N], j_max[N], p_min[N],
@@ -52,32 +53,6 @@ static int code(int funct, int n, double *jm, double *lo, double *hi, int sync)
   int s = limited(jmFastest, funct, 0.01, n, NULL, jm, lo, hi, sync, &t, &ps);
   if (ps != NULL) jmFreeTrajectory(&ps);
   return s;
-}
-
-/* Whether two arrays of doubles hold the same bytes. */
-static int same_doubles(const double *x, const double *y, int n)
-{
-  return memcmp(x, y, (size_t)n * sizeof(double)) == 0;
-}
-
-/* Whether two structs are the same trajectory, byte for byte: every
-   header field and every column of every axis. */
-static int same_struct(const struct jmPS *x, const struct jmPS *y)
-{
-  int i, n = x->nAxes;
-  if (x->nAxes != y->nAxes || x->n_T != y->n_T) return 0;
-  if (memcmp(x->slowest, y->slowest, sizeof x->slowest) != 0) return 0;
-  if (!same_doubles(&x->t_first, &y->t_first, 1) || !same_doubles(&x->dt, &y->dt, 1)) return 0;
-  if (!same_doubles(&x->t1, &y->t1, 1) || !same_doubles(&x->t2, &y->t2, 1) ||
-      !same_doubles(&x->t3, &y->t3, 1)) return 0;
-  if (!same_doubles(x->v0, y->v0, n) || !same_doubles(x->pf, y->pf, n) ||
-      !same_doubles(x->vf, y->vf, n) || !same_doubles(x->af, y->af, n)) return 0;
-  if (!same_doubles(x->x, y->x, n) || !same_doubles(x->y, y->y, n) || !same_doubles(x->a1, y->a1, n) ||
-      !same_doubles(x->v2, y->v2, n) || !same_doubles(x->a3, y->a3, n)) return 0;
-  for (i = 0; i < n; i++)
-    if (!same_doubles(x->pP[i], y->pP[i], x->n_T) || !same_doubles(x->pV[i], y->pV[i], x->n_T) ||
-        !same_doubles(x->pA[i], y->pA[i], x->n_T)) return 0;
-  return 1;
 }
 
 /* The largest table position of axis i. */

@@ -5,6 +5,7 @@
 #include <stddef.h>
 #include "jmInclude.h"
 #include "check.h"
+#include "same_struct.h"
 
 static double p0[MAXNAXES], v0[MAXNAXES], a0[MAXNAXES], pf[MAXNAXES], vf[MAXNAXES],
               af[MAXNAXES], v_max[MAXNAXES], a_max[MAXNAXES];
@@ -32,32 +33,6 @@ static int state(int mode, int funct, double dt, int n, double tf, double T)
   if (s == jmNoError && ps != NULL) jmFreeTrajectory(&ps);
   else if (s != jmNoError) CHECK(ps == SENTINEL);
   return s;
-}
-
-/* Whether two arrays of doubles hold the same bytes. */
-static int same_doubles(const double *x, const double *y, int n)
-{
-  return memcmp(x, y, (size_t)n * sizeof(double)) == 0;
-}
-
-/* Whether two structs are the same trajectory, byte for byte: every
-   header field and every column of every axis. */
-static int same_struct(const struct jmPS *x, const struct jmPS *y)
-{
-  int i, n = x->nAxes;
-  if (x->nAxes != y->nAxes || x->n_T != y->n_T) return 0;
-  if (memcmp(x->slowest, y->slowest, sizeof x->slowest) != 0) return 0;
-  if (!same_doubles(&x->t_first, &y->t_first, 1) || !same_doubles(&x->dt, &y->dt, 1)) return 0;
-  if (!same_doubles(&x->t1, &y->t1, 1) || !same_doubles(&x->t2, &y->t2, 1) ||
-      !same_doubles(&x->t3, &y->t3, 1)) return 0;
-  if (!same_doubles(x->v0, y->v0, n) || !same_doubles(x->pf, y->pf, n) ||
-      !same_doubles(x->vf, y->vf, n) || !same_doubles(x->af, y->af, n)) return 0;
-  if (!same_doubles(x->x, y->x, n) || !same_doubles(x->y, y->y, n) || !same_doubles(x->a1, y->a1, n) ||
-      !same_doubles(x->v2, y->v2, n) || !same_doubles(x->a3, y->a3, n)) return 0;
-  for (i = 0; i < n; i++)
-    if (!same_doubles(x->pP[i], y->pP[i], x->n_T) || !same_doubles(x->pV[i], y->pV[i], x->n_T) ||
-        !same_doubles(x->pA[i], y->pA[i], x->n_T)) return 0;
-  return 1;
 }
 
 /* A move of n axes for both generators: jmCalcTrajectory, then
