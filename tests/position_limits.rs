@@ -273,6 +273,11 @@ fn random_move(r: &mut Rng, profile: Profile, moving: bool, shaped: bool) -> Mov
         }
     };
     let (lo, hi) = (p0.min(pf) - margin(), p0.max(pf) + margin());
+    // A jerk limit on a third of the smooth axes, binding on most: it
+    // lengthens the quickest stop.
+    if profile.smooth() && r.chance(0.3) {
+        m = m.jerk_limit(a_max * a_max / v_max * 10f64.powf(r.range(-1.5, 0.5)));
+    }
     m.position_limits(lo, hi)
 }
 
@@ -322,7 +327,7 @@ fn random_case(r: &mut Rng) -> Case {
 #[test]
 fn a_seeded_campaign_never_succeeds_outside_the_limits() {
     let mut r = Rng::new(0x9051_7104);
-    let n_cases = 1000;
+    let n_cases = 1200;
     let n = 3000;
     let (mut ok, mut lengthened, mut by_stop, mut other_refusal, mut failed_anyway) =
         (0, 0, 0, 0, 0);
@@ -489,4 +494,46 @@ fn confirm_stop_refusal(c: &Case, i: usize, case_no: usize) {
             "case {case_no}: at {t} the plan stays in [{p_min}, {p_max}]: [{lo}, {hi}]: {:?} {:?} tf {}", c.moves[i], c.profile, c.tf
         );
     }
+}
+
+/// A jerk limit lengthens the quickest stop: from 0.3 toward `p_max`, with
+/// the target behind, TylerB (mean acceleration 0.1) stops within 0.45 at
+/// its acceleration, but a region of `j_max` 0.002 braking by `u` lasts
+/// `sqrt(2π u/0.002)`: braking to rest (u = 0.3) covers `0.15 sqrt(300π)
+/// = 4.605`, and braking harder, on to a coast the other way, about 2%
+/// less. A limit at 3 is refused about v0 at once; one at 4.56, short of
+/// the direct stop but past the harder one, is kept, by a plan that
+/// brakes past rest.
+#[test]
+fn a_jerk_limit_lengthens_the_quickest_stop() {
+    let m = Move::new(0.0, -1.0, 0.8, 0.2)
+        .velocities(0.3, 0.0)
+        .jerk_limit(0.002);
+    let direct = 0.15 * (300.0 * std::f64::consts::PI).sqrt();
+    assert!((direct - 4.605).abs() < 1e-3);
+    let at = |p_max: f64| {
+        Generator::new(Profile::TylerB, 0.01).axis(m.clone().position_limits(-2.0, p_max))
+    };
+    let e = at(3.0).fastest_time().unwrap_err();
+    assert_eq!(
+        (e.kind(), e.field(), e.value()),
+        (ErrorKind::OutsidePositionLimits, Some("v0"), Some(0.3))
+    );
+    // Without position limits, no plan at any of a thousand times from
+    // the fastest stays below 3.
+    let free = Generator::new(Profile::TylerB, 0.01).axis(m.clone());
+    let t0 = free.fastest_time().unwrap();
+    for k in 0..1000 {
+        let t = t0 + 0.1 * k as f64;
+        if let Ok(plan) = free.plan_with_duration((t / 0.01).round() * 0.01) {
+            assert!(plan.position_range(0).unwrap().1 > 3.0, "{t}");
+        }
+    }
+    let kept = at(4.56);
+    let plan = kept.plan().unwrap();
+    let (lo, hi) = plan.position_range(0).unwrap();
+    assert!(lo >= -2.0 && hi <= 4.56 && hi > 4.4, "{lo} {hi}");
+    assert!(hi < direct);
+    let end = plan.eval_axis(0, plan.duration()).unwrap();
+    assert!((end.p + 1.0).abs() < 1e-12 && end.v.abs() < 1e-12);
 }

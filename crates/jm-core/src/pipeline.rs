@@ -607,16 +607,18 @@ impl Spec<'_> {
             let Some(limits) = m.p_limits else { continue };
             let check = || {
                 let lead = lead_of(profile, dt, m)?;
-                let (start, a_max) = match (self.shaper(i), m.cancelled_mode(), &lead) {
-                    (_, _, Some(l)) => (l.end(), m.a_max),
+                let (start, a_max, j_max) = match (self.shaper(i), m.cancelled_mode(), &lead) {
+                    (_, _, Some(l)) => (l.end(), m.a_max, m.j_max),
                     (Some(s), _, None) => {
                         let lead = Shaping::new(profile, m, s, self.tf, dt).lead;
-                        ((m.p0 + m.v0 * lead, m.v0), m.a_max / s.gain())
+                        let g = s.gain();
+                        let j = m.j_max.map(|j| j / g);
+                        ((m.p0 + m.v0 * lead, m.v0), m.a_max / g, j)
                     }
-                    (None, Some(pc), None) => ((m.p0 + m.v0 * pc.lead(dt), m.v0), m.a_max),
-                    (None, None, None) => ((m.p0, m.v0), m.a_max),
+                    (None, Some(pc), None) => ((m.p0 + m.v0 * pc.lead(dt), m.v0), m.a_max, m.j_max),
+                    (None, None, None) => ((m.p0, m.v0), m.a_max, m.j_max),
                 };
-                let stop = (start, lead.as_ref(), a_max);
+                let stop = (start, lead.as_ref(), a_max, j_max);
                 range::quickest_stop(stop, profile, m, limits, self.tf)
             };
             check().map_err(self.on(i))?;

@@ -989,7 +989,7 @@ impl fmt::Display for Error {
             }
             K::OutsidePositionLimits if self.field == Field::V0 => write!(
                 f,
-                "the start's velocity v0 {got} carries the path past a position limit before the quickest stop (braking at the profile's mean acceleration) can stop it"
+                "the start's velocity v0 {got} carries the path past a position limit before the quickest stop (braking within the profile's mean acceleration and the jerk limit) can stop it"
             ),
             K::OutsidePositionLimits if self.field == Field::TTotal => write!(
                 f,

@@ -77,6 +77,12 @@ impl RegionLimits {
         self.am
     }
 
+    /// `u_c = a_m² J_p/j_max`: the velocity change above which `a_m`, not
+    /// `j_max`, sets a region's shortest time.
+    pub(crate) fn uc(&self) -> f64 {
+        self.uc
+    }
+
     /// The shortest region that changes the velocity by `u`.
     #[inline]
     pub(crate) fn t_min(&self, u: f64) -> f64 {
@@ -197,14 +203,16 @@ impl Problem {
             .min_by(|a, b| (a - bad).abs().total_cmp(&(b - bad).abs()));
         if let Some(mut v) = best {
             // Rounded past the crossing by an ulp or so: back towards the
-            // admissible end until S <= T.
-            let step = (good - v) * 1e-15;
-            for _ in 0..64 {
+            // admissible end, by 1, 2, 4, ... ulps, until S <= T.
+            let toward = (good - v).signum();
+            let mut step = (v.next_up() - v).max(f64::MIN_POSITIVE);
+            for _ in 0..32 {
                 if self.s(v) <= t {
                     return v;
                 }
-                v += step.abs().max(f64::MIN_POSITIVE) * (good - v).signum();
-                if (good - v) * (good - bad) > 0. {
+                v += toward * step;
+                step *= 2.;
+                if (good - v) * (good - bad) < 0. {
                     break;
                 }
             }

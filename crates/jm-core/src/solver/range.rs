@@ -337,15 +337,21 @@ pub(crate) fn inside(range: (f64, f64), limits: (f64, f64), tol: f64) -> bool {
 /// the quickest stop can stop it, and the target (`vf` not along the
 /// velocity, `tf = 0`, `af = 0`) needs it to stop.
 ///
-/// The quickest stop of the memo's plan is region 1 alone braking to
-/// `v2 = 0`, covering `v|v|/(2 am)` (`am` the profile's mean
-/// acceleration, [`Profile::mean_accel`]; in TylerC's or TylerAC's frame,
-/// `am + |af|`). It starts where the plan starts: after a lead-in (whose
-/// own range must be inside the limits: it is fixed by the state), or, for
-/// a shaped axis, at the inner move's start (`p0 + v0 L`, the inner move
-/// limited to `a_max/gain`), whose range bounds the output.
+/// The plan stops first in region 1, braking by `u >= |v|` (to `v2 = 0`,
+/// or on to a coast the other way). Without a jerk limit region 1 lasts
+/// `u/am` (`am` the profile's mean acceleration,
+/// [`Profile::mean_accel`]; in TylerC's or TylerAC's frame, `am + |af|`),
+/// and braking to `v2 = 0` is the quickest stop, covering `v|v|/(2 am)`.
+/// Under a jerk limit the region lasts `t_min(u)` (the jerk-limited
+/// solve's rule), and where that is set by the jerk, braking harder (`u`
+/// up to `|v| + v_max`) stops sooner: up to 2% sooner for TylerB, so the
+/// least stop over those `u` ([`least_stop`]) is what is checked. It
+/// starts where the plan starts: after a lead-in (whose own range must be
+/// inside the limits: it is fixed by the state), or, for a shaped axis, at
+/// the inner move's start (`p0 + v0 L`, the inner move limited to
+/// `a_max/gain` and `j_max/gain`), whose range bounds the output.
 pub(crate) fn quickest_stop(
-    (start, prefix, a_max): ((f64, f64), Option<&Lead>, f64),
+    (start, prefix, a_max, j_max): ((f64, f64), Option<&Lead>, f64, Option<f64>),
     profile: Profile,
     m: &Move,
     limits: (f64, f64),
@@ -376,7 +382,72 @@ pub(crate) fn quickest_stop(
     if !inside((stop, stop), limits, tol) {
         return refuse();
     }
+    if let (Some(j), true, 0.) = (j_max, profile.smooth(), frame) {
+        let lim = crate::jerk::RegionLimits::new(am, profile.jerk_factor(), j);
+        // The direct stop first: only where it passes a limit can a harder
+        // braking's shorter one matter.
+        let direct = p + 0.5 * v * lim.t_min(v);
+        if !inside((direct, direct), limits, tol) {
+            let stop = p + v.signum() * least_stop(profile, lim, v.abs(), m.v_max);
+            if !inside((stop, stop), limits, tol) {
+                return refuse();
+            }
+        }
+    }
     Ok(())
+}
+
+/// The distance a region of `profile` covers from speed `w > 0` until it
+/// stops, braking by `u >= w` in `t_min(u)`: with the shape `φ` over a unit
+/// region (`φ' = ` [`Profile::shape_rate`]) it stops at `x*`, `φ'(x*) =
+/// w/u`, having covered `t u (r x* - φ(x*))`, `r = w/u`.
+fn stop_distance(profile: Profile, lim: crate::jerk::RegionLimits, w: f64, u: f64) -> f64 {
+    let r = (w / u).min(1.);
+    let f = |x: f64| profile.shape_rate(x, 1.) - r;
+    let x = if r >= 1. { 1. } else { root(f, 0., 1.) };
+    lim.t_min(u) * u * (r * x - profile.shape(x, 1.))
+}
+
+/// The least of [`stop_distance`] over `u` from `w` to `w + v_max` (the
+/// coast the other way within `v_max`): a golden-section search, each
+/// piece of `t_min` (below and above `u_c`) on its own, then their ends.
+/// Scale-free within a piece, the distance has one minimum there (at `u =
+/// w` where the acceleration sets `t_min`, near `1.3 w` for TylerB where
+/// the jerk does), so the search finds it to 1e-7 of `w` (where it is flat: the distance
+/// is then within 1e-13 of its least); the result is
+/// lowered by 1e-9 of itself, so that the check it makes is never
+/// stricter than the solve.
+fn least_stop(profile: Profile, lim: crate::jerk::RegionLimits, w: f64, v_max: f64) -> f64 {
+    let d = |u: f64| stop_distance(profile, lim, w, u);
+    let hi = w + v_max.max(0.);
+    let mut best = d(w).min(d(hi));
+    let uc = lim.uc();
+    let mut pieces = [(w, hi), (hi, hi)];
+    if w < uc && uc < hi {
+        best = best.min(d(uc));
+        pieces = [(w, uc), (uc, hi)];
+    }
+    let g = 0.5 * (5f64.sqrt() - 1.);
+    for (mut a, mut b) in pieces {
+        if !(b > a) {
+            continue;
+        }
+        let (mut x1, mut x2) = (b - g * (b - a), a + g * (b - a));
+        let (mut f1, mut f2) = (d(x1), d(x2));
+        while b - a > 1e-7 * w {
+            if f1 < f2 {
+                (b, x2, f2) = (x2, x1, f1);
+                x1 = b - g * (b - a);
+                f1 = d(x1);
+            } else {
+                (a, x1, f1) = (x1, x2, f2);
+                x2 = a + g * (b - a);
+                f2 = d(x2);
+            }
+        }
+        best = best.min(f1).min(f2);
+    }
+    best * (1. - 1e-9)
 }
 
 #[cfg(test)]
