@@ -201,11 +201,17 @@ fn a_jerk_bound_step_takes_the_closed_form_time() {
     }
 }
 
-/// A limit above the memo's own peak jerk changes nothing, bit for bit.
+/// A limit above the memo's own peak jerk changes nothing, bit for bit,
+/// in all but a few cases with moving ends: there the limited search takes
+/// its own family's first time, which can come before the memo's answer
+/// (where the memo's search passed over a window of feasible times, memo
+/// footnote 5, or where a region the jerk stretches covers the move when
+/// the memo's region does not), faster and within the limit.
 #[test]
 fn a_limit_the_memo_keeps_changes_nothing() {
     let mut rng = Rng::new(0x6d656d6f);
-    for _ in 0..500 {
+    let (mut same, mut faster) = (0, 0);
+    for _ in 0..3000 {
         let profile = SMOOTH[rng.below(4)];
         let m = random_move(&mut rng, profile);
         let memo = Move {
@@ -215,9 +221,25 @@ fn a_limit_the_memo_keeps_changes_nothing() {
         let g = Generator::new(profile, 0.01).axis(memo.clone());
         let Ok(t) = g.fastest() else { continue };
         let peak = t.axes()[0].header.peak_jerk;
-        let limited = Generator::new(profile, 0.01).axis(memo.jerk_limit(peak * 1.000001));
-        assert_eq!(limited.fastest().unwrap(), t, "{m:?}");
+        let j_max = peak * 1.000001;
+        let limited = Generator::new(profile, 0.01).axis(memo.jerk_limit(j_max));
+        let l = limited.fastest().unwrap();
+        if l == t {
+            same += 1;
+            continue;
+        }
+        faster += 1;
+        assert!(l.duration() < t.duration(), "{m:?}");
+        // A region the jerk sets peaks at j_max, to its rounding.
+        assert!(
+            l.axes()[0].header.peak_jerk <= j_max * (1. + 1e-12),
+            "{m:?}"
+        );
+        // The first time of its own family.
+        assert_eq!(limited.trial(l.duration() - 0.01), Ok(false), "{m:?}");
     }
+    eprintln!("{same} as the memo's, {faster} faster");
+    assert!(same > 2000 && faster * 100 < same, "{same} {faster}");
 }
 
 /// TylerA and TylerAC step their acceleration: a jerk limit on them is

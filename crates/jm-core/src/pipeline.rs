@@ -85,6 +85,9 @@ fn axis_fastest(
 ///
 /// - from rest to rest, the closed form's next multiple of `dt` (confirmed
 ///   by the trial only where it lies within rounding of a multiple);
+/// - with other fixed ends, the next multiple of the candidate fastest
+///   time ([`crate::jerk::fixed_end_time`]), where the trial confirms it
+///   (feasible, and a step less not);
 /// - else the memo's own answer where its motion keeps the limit and a
 ///   step less is infeasible under it (a limit the memo keeps changes
 ///   nothing);
@@ -113,17 +116,8 @@ fn limited_fastest(
         }
         return search::doubling_from(dt, t_star * (1. - 1e-9), trial);
     }
-    let memo = Move {
-        j_max: None,
-        ..m.clone()
-    };
-    if let Ok(t) = crate::profile::per_profile!(profile, plain_fastest(dt, tf, rule, &memo)) {
-        let keeps = Solution::solve(profile, &memo, tf, t).is_ok_and(|s| s.peak_jerk() <= j_max);
-        if keeps && (t - dt <= 0.5 * dt || !trial(t - dt)?) {
-            return Ok(t);
-        }
-    }
-    if tf == 0. && !profile.accelerated_frame() {
+    let fixed_ends = tf == 0. && !profile.accelerated_frame();
+    if fixed_ends {
         // The candidate fastest time, confirmed: feasible, and a step less
         // not.
         let lim = crate::jerk::RegionLimits::of(profile, m, j_max);
@@ -134,6 +128,18 @@ fn limited_fastest(
                 return Ok(n * dt);
             }
         }
+    }
+    let memo = Move {
+        j_max: None,
+        ..m.clone()
+    };
+    if let Ok(t) = crate::profile::per_profile!(profile, plain_fastest(dt, tf, rule, &memo)) {
+        let keeps = Solution::solve(profile, &memo, tf, t).is_ok_and(|s| s.peak_jerk() <= j_max);
+        if keeps && (t - dt <= 0.5 * dt || !trial(t - dt)?) {
+            return Ok(t);
+        }
+    }
+    if fixed_ends {
         return search::doubling_from(dt, crate::jerk::lower_bound(profile, m, tf, j_max), trial);
     }
     let horizon = || within(crate::closed::horizon(profile, m, tf, 0.));
