@@ -663,7 +663,19 @@ impl Spec<'_> {
     /// with position limits stays within them: `None` if so, else why not
     /// (an axis infeasible there, or [`Spec::outside`]).
     fn limits_at(&self, t_total: f64) -> Result<Option<Error>, Error> {
+        self.limits_from(t_total, false)
+    }
+
+    /// [`Spec::limits_at`]; `past_fastest` where `t_total` is at or past
+    /// every axis's own fastest time, so that an axis that moves from rest
+    /// to rest (no lead-in, shaper or Posicast, a fixed target) is
+    /// feasible there, and its path, whose velocity never changes sign, is
+    /// the span of its ends, which its limits hold: it is not planned.
+    fn limits_from(&self, t_total: f64, past_fastest: bool) -> Result<Option<Error>, Error> {
         for i in 0..self.axes.len() {
+            if past_fastest && self.rests_to_rest(i) {
+                continue;
+            }
             let motion = match self.motion(i, t_total) {
                 Ok(motion) => motion,
                 Err(e) if e.is_infeasible() => return Ok(Some(self.on(i)(e))),
@@ -674,6 +686,20 @@ impl Spec<'_> {
             }
         }
         Ok(None)
+    }
+
+    /// Whether axis `i` moves from rest to rest toward a fixed target,
+    /// with no lead-in, shaper or Posicast: its velocity never changes
+    /// sign, and every time from its fastest on is feasible.
+    fn rests_to_rest(&self, i: usize) -> bool {
+        let m = &self.axes[i];
+        m.v0 == 0.
+            && m.vf == 0.
+            && m.af == 0.
+            && self.tf == 0.
+            && !m.has_state()
+            && !m.is_shaped()
+            && self.shaper(i).is_none()
     }
 
     /// The fastest time within the position limits, from `t_fast`, the
@@ -703,17 +729,17 @@ impl Spec<'_> {
         };
         // Doubling steps, then the bisection.
         let (mut below, mut step) = (0., 1.);
-        match self.limits_at(at(0.))? {
+        match self.limits_from(at(0.), true)? {
             None => return Ok((t_fast, slowest)),
             Some(e) => note(e),
         }
         while n + step <= search::MAX_STEPS {
-            match self.limits_at(at(step))? {
+            match self.limits_from(at(step), true)? {
                 None => {
                     let mut hi = step;
                     while hi - below > 1. {
                         let mid = (0.5 * (below + hi)).floor();
-                        if self.limits_at(at(mid))?.is_none() {
+                        if self.limits_from(at(mid), true)?.is_none() {
                             hi = mid;
                         } else {
                             below = mid;
@@ -726,7 +752,7 @@ impl Spec<'_> {
             (below, step) = (step, step * 2.);
         }
         for k in 1..=LIMIT_TRIES {
-            match self.limits_at(at(k as f64))? {
+            match self.limits_from(at(k as f64), true)? {
                 None => return Ok((at(k as f64), slowest)),
                 Some(e) => note(e),
             }

@@ -524,7 +524,13 @@ pub(crate) fn fixed_end_time(
 /// Newton's steps with the slope `df`, kept inside the bracket, which each
 /// step narrows (a bisection where a step would leave it), to adjacent
 /// doubles or an exact root.
-fn bracketed_root(f: impl Fn(f64) -> f64, df: impl Fn(f64) -> f64, a: f64, b: f64, fa: f64) -> f64 {
+pub(crate) fn bracketed_root(
+    f: impl Fn(f64) -> f64,
+    df: impl Fn(f64) -> f64,
+    a: f64,
+    b: f64,
+    fa: f64,
+) -> f64 {
     let (mut lo, mut hi) = if fa < 0. { (a, b) } else { (b, a) };
     let mut v = 0.5 * (a + b);
     for _ in 0..STEPS {

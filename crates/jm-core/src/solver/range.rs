@@ -7,8 +7,9 @@
 //! velocity is monotone there and crosses 0 at most once; the position's
 //! extremes over `[0, T]` are therefore at the ends, at the region
 //! boundaries, and where the velocity crosses 0 inside a region. The
-//! crossing is found by bisection on the region's own velocity formula,
-//! and the position is evaluated there from the region's own formula, so
+//! crossing is found by Newton's steps on the region's own velocity
+//! formula (its acceleration the slope), kept inside the bracket, and the
+//! position is evaluated there from the region's own formula, so
 //! the range is exact to rounding, not sampled (the position is flat at the
 //! crossing: an error `δ` in its time moves it by `a δ²/2`). TylerC's frame
 //! accelerates at `af`, so its real velocity is monotone only between the
@@ -130,6 +131,66 @@ fn crossing(r: &mut Span, v: &impl Fn(f64) -> f64, p: &impl Fn(f64) -> f64, a: f
     }
 }
 
+/// [`crossing`] where the piece's acceleration `acc` (the velocity's
+/// slope) is known: [`root_by_slope`].
+fn crossing_by_slope(
+    r: &mut Span,
+    v: &impl Fn(f64) -> f64,
+    acc: &impl Fn(f64) -> f64,
+    p: &impl Fn(f64) -> f64,
+    a: f64,
+    b: f64,
+) {
+    if !(b > a) {
+        return;
+    }
+    let va = v(a);
+    if va * v(b) < 0. {
+        r.add(p(root_by_slope(v, acc, a, b, va)));
+    }
+}
+
+/// Where the monotone velocity `v` crosses 0 in `[a, b]` (`v(a) = va`,
+/// and `v(b)` of the other sign), its slope `acc` known: Newton's steps
+/// from the middle, kept inside the bracket (a region's velocity is an
+/// S-curve, whose slope vanishes only at the region's ends; a step that
+/// would leave the bracket is a bisection instead), until a step moves
+/// the time by less than 1e-10 of the piece. The position is flat at the
+/// crossing, so that error in its time moves it by `a (1e-10 tr)²/2`, far
+/// below its rounding.
+fn root_by_slope(
+    v: &impl Fn(f64) -> f64,
+    acc: &impl Fn(f64) -> f64,
+    a: f64,
+    b: f64,
+    va: f64,
+) -> f64 {
+    let (mut lo, mut hi) = (a, b);
+    let tol = 1e-10 * (b - a);
+    let mut x = 0.5 * (a + b);
+    for _ in 0..64 {
+        let f = v(x);
+        if f == 0. {
+            break;
+        }
+        if (f > 0.) == (va > 0.) {
+            lo = x;
+        } else {
+            hi = x;
+        }
+        let mut next = x - f / acc(x);
+        if !(next > lo && next < hi) {
+            next = 0.5 * (lo + hi);
+        }
+        let done = (next - x).abs() <= tol;
+        x = next;
+        if done {
+            break;
+        }
+    }
+    x
+}
+
 /// The points in `(0, tr)` where a TylerC region of mean acceleration `a`
 /// in a frame accelerating at `af` has a real acceleration of 0, in order
 /// (`a (1 - cos(2π s/tr)) + af = 0`); none for the other profiles, whose
@@ -147,18 +208,31 @@ fn frame_splits(p: Profile, a: f64, af: f64, tr: f64) -> [f64; 2] {
     [s1.min(tr - s1), s1.max(tr - s1)]
 }
 
-/// The range over `[0, tr]` of a region, local time `s`, with velocity
-/// `v(s)` and position `p(s)`, split where its frame's acceleration
-/// vanishes (`splits`, in order, `tr` for none).
-fn region(r: &mut Span, tr: f64, splits: [f64; 2], v: impl Fn(f64) -> f64, p: impl Fn(f64) -> f64) {
+/// One region's motion, local time `s` over `[0, tr]`: its velocity,
+/// acceleration and position.
+struct Piece<V, A, P> {
+    v: V,
+    a: A,
+    p: P,
+}
+
+/// The range over `[0, tr]` of a region, split where its frame's
+/// acceleration vanishes (`splits`, in order, `tr` for none).
+fn region<V, A, P>(r: &mut Span, tr: f64, splits: [f64; 2], piece: Piece<V, A, P>)
+where
+    V: Fn(f64) -> f64,
+    A: Fn(f64) -> f64,
+    P: Fn(f64) -> f64,
+{
     if !(tr > 0.) {
         return;
     }
+    let Piece { v, a: acc, p } = piece;
     let mut a = 0.;
     for b in [splits[0], splits[1], tr] {
         let b = b.min(tr);
         if b > a {
-            crossing(r, &v, &p, a, b);
+            crossing_by_slope(r, &v, &acc, &p, a, b);
             r.add(p(b));
             a = b;
         }
@@ -201,16 +275,49 @@ impl Solution {
         let (t1, t2, t3, big_t, af) = (self.t1, self.t2, self.t3, self.t_total, self.af);
         r.add(self.p0);
         r.add(self.pfp);
+        // Each region's velocity runs monotonely between its ends' (v0, v2
+        // and the end's): where none of them has the other sign, the
+        // position is monotone, and its range is its ends.
+        let v_end = self.v0 + self.dv;
+        let (v0, v2) = (self.v0, self.v2);
+        let forward = v0 >= 0. && v2 >= 0. && v_end >= 0.;
+        let back = v0 <= 0. && v2 <= 0. && v_end <= 0.;
+        if af == 0. && (forward || back) {
+            return;
+        }
+        let t12 = t1 + t2;
+        if af == 0. {
+            // The regions' ends are the coast's, and each region's velocity
+            // runs from one known end velocity to the other: a crossing
+            // only where they differ in sign.
+            r.add(self.position_2(t1));
+            r.add(self.position_2(t12));
+            if v0 * v2 < 0. {
+                let v = |s| v0 + self.a1 * pr.shape_rate(s, t1);
+                let a = |s| self.a1 * pr.shape_accel(s, t1);
+                let s = root_by_slope(&v, &a, 0., t1, v0);
+                r.add(self.position_1(s, pr.shape(s, t1)));
+            }
+            if v2 * v_end < 0. {
+                let v = |s| v_end - self.a3 * pr.shape_rate(s, t3);
+                let a = |s| -self.a3 * pr.shape_accel(s, t3);
+                let s = root_by_slope(&v, &a, 0., t3, v_end);
+                r.add(self.position_3(big_t - s, pr.shape(s, t3)));
+            }
+            return;
+        }
         // Region 1, s from its start.
         region(
             r,
             t1,
             frame_splits(pr, self.a1, af, t1),
-            |s| self.v0 + self.a1 * pr.shape_rate(s, t1) + af * s,
-            |s| self.position_1(s, pr.shape(s, t1)),
+            Piece {
+                v: |s| self.v0 + self.a1 * pr.shape_rate(s, t1) + af * s,
+                a: |s| self.a1 * pr.shape_accel(s, t1) + af,
+                p: |s| self.position_1(s, pr.shape(s, t1)),
+            },
         );
         // Region 2, the coast: a linear velocity (the frame's af t).
-        let t12 = t1 + t2;
         if t2 > 0. {
             let (a, b) = (t1, t12);
             r.add(self.position_2(a));
@@ -218,13 +325,15 @@ impl Solution {
             crossing(r, &|t| self.v2 + af * t, &|t| self.position_2(t), a, b);
         }
         // Region 3, s back from T.
-        let v_end = self.v0 + self.dv;
         region(
             r,
             t3,
             frame_splits(pr, self.a3, af, t3),
-            |s| v_end - self.a3 * pr.shape_rate(s, t3) + af * (big_t - s),
-            |s| self.position_3(big_t - s, pr.shape(s, t3)),
+            Piece {
+                v: |s| v_end - self.a3 * pr.shape_rate(s, t3) + af * (big_t - s),
+                a: |s| -self.a3 * pr.shape_accel(s, t3) - af,
+                p: |s| self.position_3(big_t - s, pr.shape(s, t3)),
+            },
         );
     }
 
