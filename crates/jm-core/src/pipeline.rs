@@ -32,6 +32,36 @@ pub(crate) const COMMON_TRIES: usize = 64;
 /// bound of that search ([`Move::position_limits`]).
 pub(crate) const LIMIT_TRIES: usize = 1 << 14;
 
+/// A time's check of the position limits ([`Spec::limits_from`]).
+enum Verdict {
+    /// Every axis makes its move within its limits; the most any limited
+    /// axis's path comes within them (how far past them, over their span:
+    /// below 0, or to the rounding the check allows).
+    Inside(f64),
+    /// Why not, and how far past its limits that axis's path goes over
+    /// their span (`None` where it cannot make its move, or its moving
+    /// target is outside them).
+    Out(Error, Option<f64>),
+}
+
+/// The next step to try past the fastest time, from the last (`last`,
+/// outside the limits, with how far where known) and the one before it:
+/// where both are known and shrinking, the secant's estimate of where the
+/// path comes within the limits, and a tenth more, so as to land past it;
+/// at least a step on, and at most 8 times the last step; else twice the
+/// last step (the first is 1).
+fn next_step(before: Option<(f64, f64)>, (k, by): (f64, Option<f64>)) -> f64 {
+    let double = (2. * k).max(1.);
+    let (Some((k0, b0)), Some(b)) = (before, by) else {
+        return double;
+    };
+    if !(b > 0. && b0 > b && k > k0) {
+        return double;
+    }
+    let est = k + b * (k - k0) / (b0 - b);
+    (k + 1.1 * (est - k)).ceil().clamp(k + 1., 8. * k)
+}
+
 /// The Posicast problem of axis `m`.
 pub(crate) fn problem<'a>(
     profile: Profile,
@@ -636,56 +666,67 @@ impl Spec<'_> {
     /// limits, if it has them and is not: its moving target outside them
     /// at `t_total` (about `pf`, the target's position then), or its path
     /// ([`ErrorKind::OutsidePositionLimits`] about `t_total`).
-    fn outside(&self, i: usize, motion: &Motion, t_total: f64) -> Option<Error> {
+    fn outside(&self, i: usize, motion: &Motion, t_total: f64) -> Result<f64, Verdict> {
         let m = &self.axes[i];
-        let limits = m.p_limits?;
+        let Some(limits) = m.p_limits else {
+            return Ok(f64::NEG_INFINITY);
+        };
         let tol = range::tolerance(limits, m);
-        let out = |field, x| {
-            Some(self.on(i)(Error::of(
-                ErrorKind::OutsidePositionLimits,
-                field,
-                x,
-            )))
+        let out = |field, x, by| {
+            Verdict::Out(
+                self.on(i)(Error::of(ErrorKind::OutsidePositionLimits, field, x)),
+                by,
+            )
         };
         if self.tf != 0. {
             let (pfp, _) = target(m.pf, m.vf, m.af, self.tf, t_total);
             if !range::inside((pfp, pfp), limits, tol) {
-                return out(Field::Pf, pfp);
+                return Err(out(Field::Pf, pfp, None));
             }
         }
-        if !range::inside(range::motion_range(motion, t_total), limits, tol) {
-            return out(Field::TTotal, t_total);
+        let r = range::motion_range(motion, t_total);
+        // How far past its limits the path goes, over their span (below 0
+        // inside them).
+        let by = (limits.0 - r.0).max(r.1 - limits.1) / (limits.1 - limits.0);
+        if !range::inside(r, limits, tol) {
+            return Err(out(Field::TTotal, t_total, Some(by)));
         }
-        None
+        Ok(by)
     }
 
     /// Whether every axis can make its move at `t_total` and every axis
     /// with position limits stays within them: `None` if so, else why not
     /// (an axis infeasible there, or [`Spec::outside`]).
     fn limits_at(&self, t_total: f64) -> Result<Option<Error>, Error> {
-        self.limits_from(t_total, false)
+        Ok(match self.limits_from(t_total, false)? {
+            Verdict::Inside(_) => None,
+            Verdict::Out(e, _) => Some(e),
+        })
     }
 
-    /// [`Spec::limits_at`]; `past_fastest` where `t_total` is at or past
-    /// every axis's own fastest time, so that an axis that moves from rest
-    /// to rest (no lead-in, shaper or Posicast, a fixed target) is
-    /// feasible there, and its path, whose velocity never changes sign, is
-    /// the span of its ends, which its limits hold: it is not planned.
-    fn limits_from(&self, t_total: f64, past_fastest: bool) -> Result<Option<Error>, Error> {
+    /// [`Spec::limits_at`], with how far past its limits the path goes;
+    /// `past_fastest` where `t_total` is at or past every axis's own
+    /// fastest time, so that an axis that moves from rest to rest (no
+    /// lead-in, shaper or Posicast, a fixed target) is feasible there, and
+    /// its path, whose velocity never changes sign, is the span of its
+    /// ends, which its limits hold: it is not planned.
+    fn limits_from(&self, t_total: f64, past_fastest: bool) -> Result<Verdict, Error> {
+        let mut worst = f64::NEG_INFINITY;
         for i in 0..self.axes.len() {
             if past_fastest && self.rests_to_rest(i) {
                 continue;
             }
             let motion = match self.motion(i, t_total) {
                 Ok(motion) => motion,
-                Err(e) if e.is_infeasible() => return Ok(Some(self.on(i)(e))),
+                Err(e) if e.is_infeasible() => return Ok(Verdict::Out(self.on(i)(e), None)),
                 Err(e) => return Err(self.on(i)(e)),
             };
-            if let Some(e) = self.outside(i, &motion, t_total) {
-                return Ok(Some(e));
+            match self.outside(i, &motion, t_total) {
+                Ok(by) => worst = worst.max(by),
+                Err(v) => return Ok(v),
             }
         }
-        Ok(None)
+        Ok(Verdict::Inside(worst))
     }
 
     /// Whether axis `i` moves from rest to rest toward a fixed target,
@@ -727,34 +768,42 @@ impl Spec<'_> {
             }
             first.get_or_insert(e);
         };
-        // Doubling steps, then the bisection.
-        let (mut below, mut step) = (0., 1.);
-        match self.limits_from(at(0.), true)? {
-            None => return Ok((t_fast, slowest)),
-            Some(e) => note(e),
-        }
+        // Steps past t_fast, each at most 8 times the last (doubling where
+        // the excess gives no estimate), then back to where that stretch
+        // of times within the limits begins.
+        let by0 = match self.limits_from(at(0.), true)? {
+            Verdict::Inside(_) => return Ok((t_fast, slowest)),
+            Verdict::Out(e, by) => {
+                note(e);
+                by
+            }
+        };
+        let mut last = (0., by0);
+        let mut before: Option<(f64, f64)>;
+        let mut step = 1.;
         while n + step <= search::MAX_STEPS {
             match self.limits_from(at(step), true)? {
-                None => {
-                    let mut hi = step;
-                    while hi - below > 1. {
-                        let mid = (0.5 * (below + hi)).floor();
-                        if self.limits_from(at(mid), true)?.is_none() {
-                            hi = mid;
-                        } else {
-                            below = mid;
-                        }
-                    }
+                Verdict::Inside(by) => {
+                    let hi = self.back_to_limits(&at, (last.0, last.1), (step, by))?;
                     return Ok((at(hi), slowest));
                 }
-                Some(e) => note(e),
+                Verdict::Out(e, by) => {
+                    note(e);
+                    if let (Some(b), Some(l)) = (by, last.1) {
+                        before = Some((last.0, l));
+                        last = (step, Some(b));
+                    } else {
+                        before = None;
+                        last = (step, by);
+                    }
+                }
             }
-            (below, step) = (step, step * 2.);
+            step = next_step(before, last);
         }
         for k in 1..=LIMIT_TRIES {
             match self.limits_from(at(k as f64), true)? {
-                None => return Ok((at(k as f64), slowest)),
-                Some(e) => note(e),
+                Verdict::Inside(_) => return Ok((at(k as f64), slowest)),
+                Verdict::Out(e, _) => note(e),
             }
         }
         match (first, axis) {
@@ -762,6 +811,48 @@ impl Spec<'_> {
             (_, Some(i)) => Err(Error::new(ErrorKind::OutsidePositionLimits).on_axis(i)),
             _ => Err(Error::new(ErrorKind::OutsidePositionLimits)),
         }
+    }
+
+    /// The first step within the limits after `below` (outside them, or
+    /// infeasible, with how far outside where it is known) up to `hi`
+    /// (within them, `by` below 0 or nearly), of the stretch that ends at
+    /// `hi`: regula falsi on how far outside the path goes, the Illinois
+    /// variant (an end kept twice in a row counts half), a bisection where
+    /// an end's excess is unknown, until the two are a step apart.
+    fn back_to_limits(
+        &self,
+        at: &impl Fn(f64) -> f64,
+        (mut lo, mut e_lo): (f64, Option<f64>),
+        (mut hi, e_hi): (f64, f64),
+    ) -> Result<f64, Error> {
+        let mut e_hi = Some(e_hi);
+        let mut side = 0i8;
+        while hi - lo > 1. {
+            let mid = match (e_lo, e_hi) {
+                (Some(a), Some(b)) if a > 0. && b <= 0. && b.is_finite() => {
+                    (lo + (hi - lo) * a / (a - b)).round()
+                }
+                _ => (0.5 * (lo + hi)).floor(),
+            }
+            .clamp(lo + 1., hi - 1.);
+            match self.limits_from(at(mid), true)? {
+                Verdict::Inside(by) => {
+                    (hi, e_hi) = (mid, Some(by));
+                    if side == 1 {
+                        e_lo = e_lo.map(|e| 0.5 * e);
+                    }
+                    side = 1;
+                }
+                Verdict::Out(_, by) => {
+                    (lo, e_lo) = (mid, by);
+                    if side == -1 {
+                        e_hi = e_hi.map(|e| 0.5 * e);
+                    }
+                    side = -1;
+                }
+            }
+        }
+        Ok(hi)
     }
 
     /// A given time's check of the position limits: the quickest-stop
@@ -853,7 +944,7 @@ impl Spec<'_> {
         if slowest.is_none() && self.limited() {
             self.stop_checks()?;
             for (i, motion) in axes.iter().enumerate() {
-                if let Some(e) = self.outside(i, motion, t_total) {
+                if let Err(Verdict::Out(e, _)) = self.outside(i, motion, t_total) {
                     return Err(e);
                 }
             }
