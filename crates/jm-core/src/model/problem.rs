@@ -557,7 +557,7 @@ impl Checks {
             checks: *self,
             m0,
             n,
-            ok: inputs_ok(self.tyler_c, self.dt, self.tf, m0),
+            ok: inputs_ok_on(self.tyler_c, self.smooth, self.dt, self.tf, m0),
         }
     }
 
@@ -572,7 +572,7 @@ impl Checks {
     /// ```
     #[inline(always)]
     pub fn axis(&self, i: usize, m: &Move) -> Result<(), Error> {
-        if inputs_ok(self.tyler_c, self.dt, self.tf, m) {
+        if inputs_ok_on(self.tyler_c, self.smooth, self.dt, self.tf, m) {
             return Ok(());
         }
         self.ordered(i, m).map_err(|e| e.on_axis(i))
@@ -772,6 +772,14 @@ pub fn zero_if_finite(x: f64) -> f64 {
 #[inline(always)]
 #[doc(hidden)]
 pub fn inputs_ok(tyler_c: bool, dt: f64, tf: f64, m: &Move) -> bool {
+    inputs_ok_on(tyler_c, true, dt, tf, m)
+}
+
+/// [`inputs_ok`] on a profile that is `smooth` or not (a jerk limit is
+/// refused on one that is not): with the checks of the jerk and position
+/// limits ([`limit_checks`]) too.
+#[inline(always)]
+pub(crate) fn inputs_ok_on(tyler_c: bool, smooth: bool, dt: f64, tf: f64, m: &Move) -> bool {
     let (period, zeta) = m.posicast_values();
     let all = [
         dt,
@@ -802,7 +810,16 @@ pub fn inputs_ok(tyler_c: bool, dt: f64, tf: f64, m: &Move) -> bool {
         & (period >= 0.)
         & (zeta >= 0.)
         & (tf != 0. || m.af == 0. || tyler_c)
-        & !m.has_limits()
+        & m.j_max.is_none_or(|j| smooth & positive_finite(j))
+        & m.p_limits.is_none_or(|(lo, hi)| {
+            lo.is_finite()
+                & hi.is_finite()
+                & (lo <= hi)
+                & (lo <= m.p0)
+                & (m.p0 <= hi)
+                & (lo <= m.pf)
+                & (m.pf <= hi)
+        })
 }
 
 /// The checks of a move's jerk and position limits, after the memo's
@@ -988,13 +1005,13 @@ mod tests {
     }
 
     /// The ordered checks' verdict on one axis.
-    fn ordered(tyler_c: bool, dt: f64, tf: f64, m: &Move) -> bool {
+    fn ordered(tyler_c: bool, smooth: bool, dt: f64, tf: f64, m: &Move) -> bool {
         let c = Checks {
             entry: Entry::Calc,
             tyler_c,
             dt,
             tf,
-            smooth: true,
+            smooth,
         };
         c.ordered(0, m).is_ok()
     }
@@ -1002,7 +1019,8 @@ mod tests {
     /// `inputs_ok` is exactly the conjunction of the ordered checks, on
     /// every field drawn from the boundary values of each check (signed
     /// zeros, the domain's ends and the doubles beside them, the limits,
-    /// infinities and NaN), 200,000 seeded combinations.
+    /// infinities and NaN), with and without a jerk limit and position
+    /// limits, 200,000 seeded combinations.
     #[test]
     fn the_quick_check_is_the_ordered_checks() {
         let up = |x: f64| f64::from_bits(x.to_bits() + 1);
@@ -1051,11 +1069,22 @@ mod tests {
             if with_pc {
                 m.cancel = Cancel::Posicast(pc);
             }
-            let want = ordered(tyler_c, dt, tf, &m);
+            // A jerk limit and position limits on most moves, drawn like
+            // the rest (the limits a unit beyond p0 and pf, or a special
+            // value), and a profile that is smooth or not.
+            let smooth = pick(1.) > 0.5;
+            if pick(1.) > 0.5 {
+                m.j_max = Some(pick(0.3));
+            }
+            if pick(1.) > 0.5 {
+                let (lo, hi) = (m.p0.min(m.pf), m.p0.max(m.pf));
+                m.p_limits = Some((pick(lo - 1.), pick(hi + 1.)));
+            }
+            let want = ordered(tyler_c, smooth, dt, tf, &m);
             assert_eq!(
-                inputs_ok(tyler_c, dt, tf, &m),
+                inputs_ok_on(tyler_c, smooth, dt, tf, &m),
                 want,
-                "{tyler_c} {dt} {tf} {m:?}"
+                "{tyler_c} {smooth} {dt} {tf} {m:?}"
             );
             if want {
                 agree_ok += 1;
