@@ -347,13 +347,6 @@ impl Move {
         }
     }
 
-    /// Whether the move has a jerk or position limit (the memo's
-    /// generator has neither).
-    #[inline(always)]
-    pub(crate) fn has_limits(&self) -> bool {
-        self.j_max.is_some() || self.p_limits.is_some()
-    }
-
     /// Whether the move starts from a measured state ([`Move::initial_accel`]),
     /// which may be outside the limits.
     #[inline(always)]
