@@ -191,7 +191,12 @@ fn a0_per_axis_from_flags_and_job_files() {
 /// (Fields joined since, and those golden files were rewritten by the
 /// binary then, each differing from the old one by them alone: the JSON
 /// axis header's `peak_jerk`; later the JSON's `sync` and each axis's
-/// `duration`, and the table's `  peak_jerk=…` line per axis.)
+/// `duration`, and the table's `  peak_jerk=…` line per axis. The Posicast
+/// axis's `peak_jerk` then became its command's own, 0.19423, from its
+/// inner move's 0.23184: the two impulses 0.539 and 0.461, half a period
+/// apart, add the inner move's jerk pulse, `0.23184 sin(2π s/t1)` with
+/// `t1 = 2.7101`, at a phase of `2π·0.5/t1`, to an amplitude of
+/// `0.23184·|0.539 + 0.461 e^{iφ}| = 0.19423`.)
 #[test]
 fn without_a0_the_output_is_unchanged() {
     let cases = [

@@ -272,3 +272,65 @@ fn unbounded_profiles_and_bad_limits_are_refused() {
     let g = Generator::new(Profile::SvH3, 0.01).axes([m.clone(), m.jerk_limit(-2.)]);
     assert_eq!(g.fastest().unwrap_err().axis(), Some(1));
 }
+
+/// A Posicast or shaped axis's header gives its command's own peak jerk,
+/// the largest `|Σ w_i q'''(t + o_i)|`: no sample of 200,000 over the
+/// motion passes it, and the largest comes within 1e-6 of it (the grid's
+/// step is about 5e-5 s, so a sample misses the peak by at most the
+/// jerk's curvature times 3e-10). Under a limit it keeps `j_max`.
+#[test]
+fn a_shaped_axis_reports_its_commands_peak_jerk() {
+    let mode = Mode {
+        period: 0.8,
+        zeta: 0.05,
+    };
+    let shapers = [
+        Shaper::design(Design::Zvd, mode).unwrap(),
+        Shaper::from_impulses(&[0.0, 0.3, 0.6], &[1.0, -0.2, 1.0]).unwrap(),
+    ];
+    let step = Move::new(0.0, 1.0, 0.67, 0.2);
+    let mut moves: Vec<Move> = shapers
+        .iter()
+        .map(|s| step.clone().shaped(s.clone()))
+        .collect();
+    moves.push(step.clone().posicast(0.8, 0.05));
+    for profile in [Profile::TylerB, Profile::SvH3, Profile::SvH4] {
+        for m in &moves {
+            for j_max in [None, Some(0.05)] {
+                let mut m = m.clone();
+                m.j_max = j_max;
+                let g = Generator::new(profile, 0.01).axis(m.clone());
+                let plan = g.plan().unwrap();
+                let peak = plan.peak_jerk(0).unwrap();
+                assert_eq!(g.fastest().unwrap().axes()[0].header.peak_jerk, peak);
+                let t = plan.duration();
+                let n = 200_000;
+                let sampled = (0..=n)
+                    .map(|k| plan.eval_axis(0, t * k as f64 / n as f64).unwrap().j.abs())
+                    .fold(0.0, f64::max);
+                assert!(
+                    sampled <= peak * (1. + 1e-12),
+                    "{profile:?} {m:?}: {sampled} {peak}"
+                );
+                assert!(
+                    peak - sampled <= 1e-6 * peak,
+                    "{profile:?} {m:?}: {sampled} {peak}"
+                );
+                if let Some(j) = j_max {
+                    assert!(peak <= j * (1. + REL), "{profile:?} {m:?}: {peak}");
+                    // As docs/limits.md gives them: 0.92 to 0.97 of the
+                    // limit with ZVD or Posicast, about 0.75 with a
+                    // negative impulse.
+                    let negative = m.cancel.shaper().is_some_and(|s| s.gain() > 1.);
+                    let (lo, hi) = if negative {
+                        (0.74, 0.77)
+                    } else {
+                        (0.915, 0.975)
+                    };
+                    let r = peak / j;
+                    assert!(lo <= r && r <= hi, "{profile:?} {m:?}: {r}");
+                }
+            }
+        }
+    }
+}

@@ -1082,7 +1082,8 @@ impl Spec<'_> {
                     dt,
                     [&mut p[n..], &mut v[n..], &mut a[n..]],
                 );
-                (shaped.inner, end, shaped.inner.peak_jerk())
+                let peak = Convolved::shaper(&shaping, t_total)?.peak_jerk(t_total);
+                (shaped.inner, end, peak)
             }
             (None, Some(pc)) => {
                 let shaped =
@@ -1103,7 +1104,9 @@ impl Spec<'_> {
                     dt,
                     [&mut p[n..], &mut v[n..], &mut a[n..]],
                 );
-                (shaped.inner, end, shaped.inner.peak_jerk())
+                let pc_problem = problem(self.profile, dt, self.tf, m, pc);
+                let peak = Convolved::posicast(&pc_problem, t_total)?.peak_jerk(t_total);
+                (shaped.inner, end, peak)
             }
             (None, None) => {
                 let s = Solution::solve(self.profile, m, self.tf, t_total)?;

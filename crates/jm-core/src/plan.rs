@@ -226,8 +226,9 @@ impl Plan {
 
     /// The peak `|jerk|` of axis `axis`, in closed form from its regions
     /// (as [`AxisHeader::peak_jerk`](crate::AxisHeader::peak_jerk)):
-    /// infinite for TylerA and TylerAC; a Posicast or shaped axis's inner
-    /// move's. A missing axis is [`ErrorKind::NoSuchAxis`].
+    /// infinite for TylerA and TylerAC; for a Posicast or shaped axis, its
+    /// command's own (the largest `|Σ w_i q'''(t + o_i)|` of its inner
+    /// move `q`). A missing axis is [`ErrorKind::NoSuchAxis`].
     ///
     /// ```
     /// use jm_core::{Generator, Move, Profile};
@@ -244,7 +245,7 @@ impl Plan {
                 .axes
                 .get(axis)
                 .ok_or_else(|| no_such_axis(axis))?
-                .peak_jerk()),
+                .peak_jerk(self.timed.times[axis])),
             Some(line) if axis < line.n => {
                 // An axis that stands still has no jerk (0, not 0 times
                 // TylerA's infinity).
@@ -252,7 +253,7 @@ impl Plan {
                 Ok(if r == 0. {
                     0.
                 } else {
-                    r.abs() * self.axes[0].peak_jerk()
+                    r.abs() * self.axes[0].peak_jerk(self.timed.t_total)
                 })
             }
             Some(_) => Err(no_such_axis(axis)),

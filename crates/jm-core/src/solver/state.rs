@@ -692,6 +692,64 @@ impl Convolved {
         &self.reads
     }
 
+    /// The command's own peak `|jerk|` over `[0, T]`, `T = t_total`: the
+    /// largest `|Σ w_i q'''(t + o_i)|`. Each term is the inner move's
+    /// jerk, which vanishes at its regions' ends for every smooth profile,
+    /// so the sum is continuous, and smooth between the times where one of
+    /// the reads crosses a region's end (`τ - o_i` for `τ` in `0, t1, t1 +
+    /// t2, Tq`): on each such piece it is a sum of one-period pulses, with
+    /// a few extremes. Each piece is sampled at 16 points, and every local
+    /// peak among them refined by golden-section steps to 1e-9 of the
+    /// piece, where the jerk is flat. TylerA's and TylerAC's steps make
+    /// theirs infinite, as the inner move's.
+    pub(crate) fn peak_jerk(&self, t_total: f64) -> f64 {
+        let s = &self.inner;
+        let inner = s.peak_jerk();
+        if !inner.is_finite() || inner == 0. || !(t_total > 0.) {
+            return inner;
+        }
+        let jerk = |t: f64| {
+            self.reads
+                .iter()
+                .fold(0., |acc, &(w, o)| acc + w * s.jerk(t + o))
+                .abs()
+        };
+        let (t1, t12, tq) = (s.t1, s.t1 + s.t2, s.t_total());
+        let mut cuts = vec![0., t_total];
+        for &(_, o) in &self.reads {
+            for tau in [0., t1, t12, tq] {
+                let t = tau - o;
+                if t > 0. && t < t_total {
+                    cuts.push(t);
+                }
+            }
+        }
+        cuts.sort_by(f64::total_cmp);
+        cuts.dedup();
+        const K: usize = 16;
+        let mut peak: f64 = 0.;
+        for w in cuts.windows(2) {
+            let (a, b) = (w[0], w[1]);
+            if !(b > a) {
+                continue;
+            }
+            let h = (b - a) / K as f64;
+            let x = |k: usize| if k == K { b } else { a + h * k as f64 };
+            let f: Vec<f64> = (0..=K).map(|k| jerk(x(k))).collect();
+            for k in 0..=K {
+                peak = peak.max(f[k]);
+                let left = k == 0 || f[k] >= f[k - 1];
+                let right = k == K || f[k] >= f[k + 1];
+                if left && right && f[k] > 0. {
+                    let lo = if k == 0 { a } else { x(k - 1) };
+                    let hi = if k == K { b } else { x(k + 1) };
+                    peak = peak.max(golden_max(&jerk, lo, hi, 1e-9 * (b - a)));
+                }
+            }
+        }
+        peak
+    }
+
     /// The inner move at `u` of its own clock, extrapolated.
     fn q(&self, u: f64) -> Pvaj {
         let s = &self.inner;
@@ -736,6 +794,32 @@ impl Convolved {
     }
 }
 
+/// The largest value of `f` on `[lo, hi]` that golden-section steps find,
+/// to a bracket of `tol`: the maximum where `f` has one peak there.
+fn golden_max(f: &impl Fn(f64) -> f64, mut lo: f64, mut hi: f64, tol: f64) -> f64 {
+    let g = 0.5 * (5f64.sqrt() - 1.);
+    let (mut x1, mut x2) = (hi - g * (hi - lo), lo + g * (hi - lo));
+    let (mut f1, mut f2) = (f(x1), f(x2));
+    let mut best = f(lo).max(f(hi)).max(f1).max(f2);
+    for _ in 0..200 {
+        if !(hi - lo > tol) {
+            break;
+        }
+        if f1 >= f2 {
+            (hi, x2, f2) = (x2, x1, f1);
+            x1 = hi - g * (hi - lo);
+            f1 = f(x1);
+            best = best.max(f1);
+        } else {
+            (lo, x1, f1) = (x1, x2, f2);
+            x2 = lo + g * (hi - lo);
+            f2 = f(x2);
+            best = best.max(f2);
+        }
+    }
+    best
+}
+
 /// A part's infeasibility (an inner move's, or the memo's plan after a
 /// lead-in) as the whole motion's: no trajectory takes `t_total` (the
 /// part's own time is the solver's business).
@@ -762,12 +846,13 @@ pub(crate) enum Motion {
 }
 
 impl Motion {
-    /// Its peak `|jerk|` in closed form: a plain axis's (with its
-    /// lead-in), a Posicast or shaped axis's inner move's.
-    pub(crate) fn peak_jerk(&self) -> f64 {
+    /// Its peak `|jerk|` over `[0, T]`, `T = t_total`: a plain axis's (with
+    /// its lead-in) in closed form, a Posicast or shaped axis's command's
+    /// ([`Convolved::peak_jerk`]).
+    pub(crate) fn peak_jerk(&self, t_total: f64) -> f64 {
         match self {
             Motion::Plan(p) => p.peak_jerk(),
-            Motion::Shaped(c) => c.inner.peak_jerk(),
+            Motion::Shaped(c) => c.peak_jerk(t_total),
         }
     }
 
