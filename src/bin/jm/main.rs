@@ -129,7 +129,7 @@ struct CalcArgs {
     /// Output: the jmPrintTrajectory table, CSV of the PVA rows, or JSON.
     #[arg(long, value_enum, default_value = "table")]
     format: Format,
-    /// jmPrintTrajectory's k_rows (table format): 0 all, -k every k-th, k first and last k.
+    /// jmPrintTrajectory's k_rows (table format): 0 or 1 every row (as the memo's), -k every k-th, k > 1 the first and last k.
     #[arg(long, default_value_t = 0, allow_hyphen_values = true)]
     rows: i32,
 }
@@ -161,8 +161,8 @@ struct PlotArgs {
     /// 5, 10, 20, ... at which the residual fits).
     #[arg(long, allow_hyphen_values = true)]
     magnify: Option<f64>,
-    /// The unit of the positions, for the axes' labels: position [U],
-    /// velocity [U/s], acceleration [U/s²], jerk [U/s³].
+    /// The unit of the positions, for the axes' labels: `position [U]`,
+    /// `velocity [U/s]`, `acceleration [U/s²]`, `jerk [U/s³]`.
     #[arg(long, default_value = "deg", value_name = "U", value_hint = clap::ValueHint::Other)]
     units: String,
     /// Output path without extension.
