@@ -518,32 +518,35 @@ fn stop_distance(profile: Profile, lim: crate::jerk::RegionLimits, w: f64, u: f6
 }
 
 /// The least of [`stop_distance`] over `u` from `w` to `w + v_max` (the
-/// coast the other way within `v_max`): a golden-section search, each
-/// piece of `t_min` (below and above `u_c`) on its own, then their ends.
-/// Scale-free within a piece, the distance has one minimum there (at `u =
-/// w` where the acceleration sets `t_min`, near `1.3 w` for TylerB where
-/// the jerk does), so the search finds it to 1e-7 of `w` (where it is flat: the distance
-/// is then within 1e-13 of its least); the result is
-/// lowered by 1e-9 of itself, so that the check it makes is never
-/// stricter than the solve.
+/// coast the other way within `v_max`). Where the acceleration sets
+/// `t_min` (`u >= u_c`) the distance grows with `u`, so that piece's least
+/// is at its start. Where the jerk does, the distance is `w^(3/2)` times a
+/// function of `k = u/w` alone, with one minimum, at `k = 1.32` for
+/// TylerB and TylerC, 1.12 for SvH3 and 1.06 for SvH4 (0.975, 0.990 and
+/// 0.995 of braking to rest), and growing past it: a golden-section search
+/// over `u` from `w` to `4w` (or `u_c`, or `w + v_max`, if less), to 1e-7
+/// of `w`, where the distance is flat (within 1e-13 of its least), in at
+/// most 40 steps. The result is lowered by 1e-9 of itself, so that the
+/// check it makes is never stricter than the solve.
 fn least_stop(profile: Profile, lim: crate::jerk::RegionLimits, w: f64, v_max: f64) -> f64 {
     let d = |u: f64| stop_distance(profile, lim, w, u);
     let hi = w + v_max.max(0.);
-    let mut best = d(w).min(d(hi));
     let uc = lim.uc();
-    let mut pieces = [(w, hi), (hi, hi)];
-    if w < uc && uc < hi {
+    let mut best = d(w);
+    // (Past 4w neither piece has its least, and the shape's formula loses
+    // the small distances there to cancellation.)
+    if w < uc && uc < hi.min(4. * w) {
         best = best.min(d(uc));
-        pieces = [(w, uc), (uc, hi)];
     }
-    let g = 0.5 * (5f64.sqrt() - 1.);
-    for (mut a, mut b) in pieces {
-        if !(b > a) {
-            continue;
-        }
+    let (mut a, mut b) = (w, (4. * w).min(uc).min(hi));
+    if b > a {
+        let g = 0.5 * (5f64.sqrt() - 1.);
         let (mut x1, mut x2) = (b - g * (b - a), a + g * (b - a));
         let (mut f1, mut f2) = (d(x1), d(x2));
-        while b - a > 1e-7 * w {
+        for _ in 0..40 {
+            if !(b - a > 1e-7 * w) {
+                break;
+            }
             if f1 < f2 {
                 (b, x2, f2) = (x2, x1, f1);
                 x1 = b - g * (b - a);
@@ -604,5 +607,47 @@ mod tests {
             checked += 1;
         }
         assert!(checked > 1000, "{checked}");
+    }
+
+    /// The least stop under a jerk limit, against a dense scan of `u` from
+    /// `w` to `w + v_max` (2,000 points, and 2,000 more from `w` to
+    /// `2w`): never above the scan's least, and within 1e-6 of it; at any
+    /// scale of `w` against `v_max` and `u_c` (from 1e-300 to 1e300), in
+    /// bounded time.
+    #[test]
+    fn the_least_stop_is_the_scans_least() {
+        for profile in [Profile::TylerB, Profile::SvH3, Profile::SvH4] {
+            for (w, v_max, am, j) in [
+                (0.3, 0.8, 0.1, 0.002),
+                (0.3, 0.8, 0.1, 10.),
+                (0.3, 0.8, 0.1, 0.05),
+                (1e-3, 1e3, 1., 1.),
+                (2., 0.5, 0.01, 1e-4),
+            ] {
+                let lim = crate::jerk::RegionLimits::new(am, profile.jerk_factor(), j);
+                let least = least_stop(profile, lim, w, v_max);
+                let scan = (0..=2000)
+                    .flat_map(|i| {
+                        let x = f64::from(i) / 2000.;
+                        [w + v_max * x, w * (1. + x)]
+                    })
+                    .filter(|&u| u <= w + v_max)
+                    .map(|u| stop_distance(profile, lim, w, u))
+                    .fold(f64::INFINITY, f64::min);
+                assert!(least <= scan, "{profile:?} {w} {v_max}: {least} {scan}");
+                assert!(
+                    scan - least <= 1e-6 * scan,
+                    "{profile:?} {w} {v_max}: {least} {scan}"
+                );
+            }
+            for (w, v_max) in [(1e-300, 1.), (1., 1e300), (1e300, 1e300), (1e-300, 1e300)] {
+                let lim = crate::jerk::RegionLimits::new(0.1, profile.jerk_factor(), 0.01);
+                let least = least_stop(profile, lim, w, v_max);
+                assert!(
+                    least >= 0. && least <= 0.5 * w * lim.t_min(w),
+                    "{w} {v_max} {least}"
+                );
+            }
+        }
     }
 }
