@@ -500,7 +500,7 @@ fn confirm_stop_refusal(c: &Case, i: usize, case_no: usize) {
 /// the target behind, TylerB (mean acceleration 0.1) stops within 0.45 at
 /// its acceleration, but a region of `j_max` 0.002 braking by `u` lasts
 /// `sqrt(2π u/0.002)`: braking to rest (u = 0.3) covers `0.15 sqrt(300π)
-/// = 4.605`, and braking harder, on to a coast the other way, about 2%
+/// = 4.605`, and braking harder, on to a coast the other way, about 2.5%
 /// less. A limit at 3 is refused about v0 at once; one at 4.56, short of
 /// the direct stop but past the harder one, is kept, by a plan that
 /// brakes past rest.

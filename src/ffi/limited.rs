@@ -152,9 +152,10 @@ impl Limited {
 ///   unbounded) is `jmlJerkProfileError`.
 /// - `p_min[]` and `p_max[]`, each axis's position limits: the path stays
 ///   within `[p_min[i], p_max[i]]` over the whole motion; where the fastest
-///   plan would leave them the plan is lengthened: doubling steps past the
-///   fastest, then a bisection back to where the plans inside begin, so
-///   that one step less leaves them. The pair `-HUGE_VAL`, `HUGE_VAL` is no limit on that axis, and
+///   plan would leave them the plan is lengthened: steps past the fastest
+///   that grow with the secant of how far outside the path goes (at most
+///   eight-fold), then back to where the plans inside begin, so that one
+///   step less leaves them. The pair `-HUGE_VAL`, `HUGE_VAL` is no limit on that axis, and
 ///   both arrays NULL none on any. A bound on one side only cannot be
 ///   given: the limits are checked to a tolerance relative to their span
 ///   (64 ulps of the largest of `|p_min|`, `|p_max|`, `|p0|`, `|pf|` and the

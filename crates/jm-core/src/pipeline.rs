@@ -745,11 +745,13 @@ impl Spec<'_> {
 
     /// The fastest time within the position limits, from `t_fast`, the
     /// fastest without them: the quickest-stop checks, then `t_fast`, then
-    /// later whole multiples of `dt` by doubling steps (`n + 1, n + 2, n +
-    /// 4, ...`, up to 2^53 steps) and a bisection back
-    /// to where that stretch of times within the limits begins, so that a
-    /// step less leaves them (or cannot make the move). Where no doubling
-    /// step is within the limits, every multiple up to [`LIMIT_TRIES`]
+    /// later whole multiples of `dt`, `n + k` with `k` from 1 up to 2^53,
+    /// each step at most 8 times the last ([`next_step`]: the secant of
+    /// how far past its limits the path goes, or doubling), and back from
+    /// the first within the limits to where that stretch of times begins
+    /// ([`Spec::back_to_limits`]), so that a step less leaves them (or
+    /// cannot make the move). Where no such step is within the limits,
+    /// every multiple up to [`LIMIT_TRIES`]
     /// steps past `t_fast` is tried in turn, so that a stretch between the
     /// steps is not passed over before the request is refused. None is
     /// [`ErrorKind::OutsidePositionLimits`]: about the moving target if it

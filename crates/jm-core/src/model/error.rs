@@ -470,8 +470,8 @@ pub enum ErrorKind {
     /// the plan of that given total time leaves the limits; `"pf"`, the
     /// moving target is outside them at the total time (the value is the
     /// target's position then); none, the search found no plan within
-    /// its bounds (no doubling step up to 2^53 steps of `dt`, nor any of the
-    /// 16384 steps past the fastest time).
+    /// its bounds (none of the growing steps up to 2^53 steps of `dt`, nor
+    /// any of the 16384 steps past the fastest time).
     ///
     /// ```
     /// use jm_core::{ErrorKind, Generator, Move, Profile};
@@ -1000,7 +1000,7 @@ impl fmt::Display for Error {
                 "the moving target is outside the position limits at the total time, at {got}"
             ),
             K::OutsidePositionLimits => f.write_str(
-                "no trajectory the search tried (doubling steps of dt past the fastest time, and each of the first 16384) keeps the path within the position limits",
+                "no trajectory the search tried (growing steps of dt past the fastest time, and each of the first 16384) keeps the path within the position limits",
             ),
             K::OutOfDomain if self.field == Field::Shaper => write!(
                 f,

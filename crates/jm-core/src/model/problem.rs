@@ -301,10 +301,12 @@ impl Move {
     /// `dt` at which every axis can make its move *and* every axis with
     /// limits stays within them: the memo's fastest time `T*` first; where
     /// its plan leaves the limits, the plan is *lengthened* (the longer
-    /// plans brake earlier): `T*` plus 1, 2, 4, ... steps up to 16384, then
-    /// a bisection back to where that stretch inside begins, so that a step
-    /// less leaves them; every step up to 16384 in turn only where no
-    /// doubling step is inside, before a refusal. A plan's range is exact for a plain axis and a
+    /// plans brake earlier): `T*` plus `k` steps, `k` growing from 1 (by
+    /// the secant of how far outside the path goes, at most eight-fold,
+    /// doubling where that gives no estimate) up to 2^53, then back to
+    /// where that stretch inside begins, so that a step less leaves them;
+    /// every step up to 16384 in turn only where none of those is inside,
+    /// before a refusal. A plan's range is exact for a plain axis and a
     /// lead-in (the ends, the region boundaries, the zero-velocity
     /// crossings), and for a shaped or Posicast axis the sound bound of
     /// the inner move's range over the times its convolution reads

@@ -453,7 +453,7 @@ pub(crate) fn inside(range: (f64, f64), limits: (f64, f64), tol: f64) -> bool {
 /// and braking to `v2 = 0` is the quickest stop, covering `v|v|/(2 am)`.
 /// Under a jerk limit the region lasts `t_min(u)` (the jerk-limited
 /// solve's rule), and where that is set by the jerk, braking harder (`u`
-/// up to `|v| + v_max`) stops sooner: up to 2% sooner for TylerB, so the
+/// up to `|v| + v_max`) stops sooner: up to 2.5% sooner for TylerB, so the
 /// least stop over those `u` ([`least_stop`]) is what is checked. It
 /// starts where the plan starts: after a lead-in (whose own range must be
 /// inside the limits: it is fixed by the state), or, for a shaped axis, at
