@@ -757,6 +757,17 @@ impl Spec<'_> {
     /// [`ErrorKind::OutsidePositionLimits`]: about the moving target if it
     /// was outside its limits at every time tried, else about no input.
     fn limited_fastest(&self, t_fast: f64, slowest: usize) -> Result<(f64, usize), Error> {
+        // One plain axis, at its own fastest time (so feasible there), whose
+        // every plan stays inside: no plan need be made to know it (nor its
+        // quickest stop checked: that stop is within the bound too).
+        if let [m] = self.axes {
+            let bound = range::plain_bound(self.profile, m, self.tf);
+            if let (Some(b), Some(limits), None) = (bound, m.p_limits, self.shaper(0)) {
+                if b.0 >= limits.0 && b.1 <= limits.1 {
+                    return Ok((t_fast, slowest));
+                }
+            }
+        }
         self.stop_checks()?;
         let n = (t_fast / self.dt).round();
         let at = |k: f64| if k == 0. { t_fast } else { (n + k) * self.dt };

@@ -440,6 +440,32 @@ pub(crate) fn inside(range: (f64, f64), limits: (f64, f64), tol: f64) -> bool {
     range.0 >= limits.0 - tol && range.1 <= limits.1 + tol
 }
 
+/// A bound on the path of every plan of a plain move (no lead-in, shaper or
+/// Posicast; a fixed target, no accelerating frame), at any total time:
+/// its velocity runs monotonely from `v0` to `v2` in region 1, holds `v2`,
+/// and runs monotonely to `vf` in region 3, so its extremes are the ends
+/// and where a region's velocity crosses 0. Region 1 crosses at most
+/// `|v0| t1` past `p0` along `v0`, and region 3 at most `|vf| t3` before
+/// `pf` against `vf`, with `t1` and `t3` at most the shortest region of a
+/// velocity change of `|v0| + v_max` or `|vf| + v_max` (`|v2| <= v_max`).
+/// `None` where the move is not such a one.
+pub(crate) fn plain_bound(profile: Profile, m: &Move, tf: f64) -> Option<(f64, f64)> {
+    if m.has_state() || m.is_shaped() || tf != 0. || m.af != 0. {
+        return None;
+    }
+    let am = profile.mean_accel(m.a_max, 0.);
+    let t_min = |u: f64| match m.j_max {
+        Some(j) => crate::jerk::RegionLimits::new(am, profile.jerk_factor(), j).t_min(u),
+        None => u / am,
+    };
+    let past_start = m.v0 * t_min(m.v0.abs() + m.v_max);
+    let before_end = m.vf * t_min(m.vf.abs() + m.v_max);
+    let ends = [m.p0, m.pf, m.p0 + past_start, m.pf - before_end];
+    let lo = ends.iter().copied().fold(f64::INFINITY, f64::min);
+    let hi = ends.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    (lo.is_finite() && hi.is_finite()).then_some((lo, hi))
+}
+
 /// The quickest stop of an axis's motion, checked against its position
 /// limits before any search: [`ErrorKind::OutsidePositionLimits`] about
 /// `v0` where the start's velocity carries the axis past a limit before
@@ -649,5 +675,32 @@ mod tests {
                 );
             }
         }
+    }
+
+    /// Every plan of a plain move, at any time it can be made, lies
+    /// within [`plain_bound`]: seeded moves of every profile (a jerk limit
+    /// on half of the smooth ones), 20 times each.
+    #[test]
+    fn every_plan_is_within_the_plain_bound() {
+        let mut rng = crate::TestRng::new(0xb0d);
+        let mut checked = 0;
+        for _ in 0..2000 {
+            let p = Profile::ALL[rng.below(6)];
+            let mut m = Move::new(rng.range(-2., 2.), rng.range(-2., 2.), 0.67, 0.2)
+                .velocities(rng.range(-0.6, 0.6), rng.range(-0.6, 0.6));
+            if p.smooth() && rng.chance(0.5) {
+                m = m.jerk_limit(rng.range(0.01, 1.));
+            }
+            let (lo, hi) = plain_bound(p, &m, 0.).unwrap();
+            for _ in 0..20 {
+                let Ok(s) = Solution::solve(p, &m, 0., rng.range(1., 40.)) else {
+                    continue;
+                };
+                let (a, b) = s.position_range();
+                assert!(lo <= a && b <= hi, "{p} {m:?}: [{a}, {b}] in [{lo}, {hi}]");
+                checked += 1;
+            }
+        }
+        assert!(checked > 10_000, "{checked}");
     }
 }
