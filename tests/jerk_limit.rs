@@ -334,3 +334,32 @@ fn a_shaped_axis_reports_its_commands_peak_jerk() {
         }
     }
 }
+
+/// A shaper of many impulses (160 here, from 7^4 = 2,401 allowed) gives
+/// as its peak jerk the sound bound, the sum of the impulses' magnitudes
+/// times the inner move's peak, rather than a search over its 640 pieces:
+/// it still bounds every sample of the command's jerk, and keeps `j_max`.
+#[test]
+fn many_impulses_give_the_bound() {
+    let times: Vec<f64> = (0..160).map(|i| 0.005 * i as f64).collect();
+    let amps: Vec<f64> = (0..160).map(|i| 1.0 + (i % 7) as f64).collect();
+    let shaper = Shaper::from_impulses(&times, &amps).unwrap();
+    for j_max in [None, Some(0.05)] {
+        let mut m = Move::new(0.0, 1.0, 0.67, 0.2).shaped(shaper.clone());
+        m.j_max = j_max;
+        let plan = Generator::new(Profile::TylerB, 0.01)
+            .axis(m)
+            .plan()
+            .unwrap();
+        let peak = plan.peak_jerk(0).unwrap();
+        let t = plan.duration();
+        let sampled = (0..=5_000)
+            .map(|k| plan.eval_axis(0, t * k as f64 / 5_000.).unwrap().j.abs())
+            .fold(0.0, f64::max);
+        assert!(sampled <= peak && peak.is_finite(), "{sampled} {peak}");
+        if let Some(j) = j_max {
+            // The inner move is held to j_max/gain, gain 1 here.
+            assert!(peak <= j * (1. + REL), "{peak}");
+        }
+    }
+}

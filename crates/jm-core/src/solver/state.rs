@@ -702,11 +702,21 @@ impl Convolved {
     /// peak among them refined by golden-section steps to 1e-9 of the
     /// piece, where the jerk is flat. TylerA's and TylerAC's steps make
     /// theirs infinite, as the inner move's.
+    ///
+    /// That costs up to some `700 N²` terms for `N` impulses (the samples
+    /// and two refinements a piece). Past [`PEAK_JERK_TERMS`] (a shaper of
+    /// more than about 150 impulses) the
+    /// sound bound `Σ |w_i|` times the inner move's peak is given instead,
+    /// so that a header costs no more than its table.
     pub(crate) fn peak_jerk(&self, t_total: f64) -> f64 {
         let s = &self.inner;
         let inner = s.peak_jerk();
         if !inner.is_finite() || inner == 0. || !(t_total > 0.) {
             return inner;
+        }
+        let n = self.reads.len() as f64;
+        if 177. * n * (4. * n + 1.) > PEAK_JERK_TERMS {
+            return inner * self.reads.iter().map(|r| r.0.abs()).sum::<f64>();
         }
         let jerk = |t: f64| {
             self.reads
@@ -793,6 +803,10 @@ impl Convolved {
         })
     }
 }
+
+/// The most terms `w_i q'''(t + o_i)` a shaped axis's peak jerk is found
+/// from ([`Convolved::peak_jerk`]): 2^24, some tens of milliseconds.
+pub(crate) const PEAK_JERK_TERMS: f64 = 16_777_216.;
 
 /// The largest value of `f` on `[lo, hi]` that golden-section steps find,
 /// to a bracket of `tol`: the maximum where `f` has one peak there.
