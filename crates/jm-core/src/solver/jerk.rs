@@ -322,23 +322,33 @@ impl Problem {
     }
 
     /// The breakpoints within `[-v_max, v_max]`, in order, ends included.
-    fn breakpoints(&self) -> ([f64; 8], usize) {
+    ///
+    /// Each end velocity `w` gives the triple `w - u_c, w, w + u_c`, in
+    /// order already, and still in order once clamped to `[-v_max,
+    /// v_max]`; the two triples are merged between `-v_max` and `v_max`
+    /// (in the total order of doubles, so that `-0.0` comes before `0.0`).
+    fn breakpoints(&self) -> [f64; 8] {
         let (vm, uc) = (self.v_max, self.lim.uc);
-        let mut b = [
-            -vm,
-            self.v0 - uc,
-            self.v0,
-            self.v0 + uc,
-            self.v_end - uc,
-            self.v_end,
-            self.v_end + uc,
-            vm,
-        ];
-        for x in &mut b[1..7] {
-            *x = x.clamp(-vm, vm);
+        let triple = |w: f64| {
+            [
+                (w - uc).clamp(-vm, vm),
+                w.clamp(-vm, vm),
+                (w + uc).clamp(-vm, vm),
+            ]
+        };
+        let (x, y) = (triple(self.v0), triple(self.v_end));
+        let mut b = [-vm, 0., 0., 0., 0., 0., 0., vm];
+        let (mut i, mut j) = (0, 0);
+        for slot in &mut b[1..7] {
+            *slot = if j == 3 || (i < 3 && x[i].total_cmp(&y[j]).is_le()) {
+                i += 1;
+                x[i - 1]
+            } else {
+                j += 1;
+                y[j - 1]
+            };
         }
-        b.sort_by(f64::total_cmp);
-        (b, 8)
+        b
     }
 
     /// The admissible piece whose motions cover `dp`, the lowest first:
@@ -353,7 +363,7 @@ impl Problem {
         if self.lim.t_min(self.v_end - self.v0) > t {
             return None;
         }
-        let (b, n) = self.breakpoints();
+        let b = self.breakpoints();
         // Pieces that meet are one interval on which D is monotone: its
         // ends decide.
         let mut run: Option<(f64, f64)> = None;
@@ -362,7 +372,7 @@ impl Problem {
             (d_lo <= dp && dp <= d_hi).then_some((lo, hi, d_lo, d_hi))
         };
         let mut s_a = self.s(b[0]);
-        for k in 0..n - 1 {
+        for k in 0..b.len() - 1 {
             let (a, z) = (b[k], b[k + 1]);
             let s_z = self.s(z);
             if a < z {
