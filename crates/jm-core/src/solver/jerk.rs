@@ -139,6 +139,15 @@ pub(crate) struct Regions {
     pub(crate) t3: f64,
 }
 
+/// One end of an admissible run of coast velocities: a breakpoint, or
+/// where `S` crosses `T` between an admissible `good` and an inadmissible
+/// `bad` ([`Problem::crossing`]), found only where a check needs it.
+#[derive(Debug, Clone, Copy)]
+enum End {
+    At(f64),
+    Crossing { good: f64, bad: f64 },
+}
+
 /// Bisection steps: enough to close any bracket of doubles to adjacent
 /// values (the loops also stop there).
 const STEPS: usize = 2100;
@@ -290,12 +299,11 @@ impl Problem {
         good
     }
 
-    /// The admissible coast velocities in `[a, b]` (between neighbouring
-    /// breakpoints, `S(a) = sa`, `S(b) = sb`): at most two pieces, each
-    /// given as `(from, to)`. Outside `[v0, v_end]` `S` grows away from it,
-    /// so one end decides; inside, `S` is concave and its peak does.
-    fn pieces(&self, a: f64, b: f64, sa: f64, sb: f64) -> [Option<(f64, f64)>; 2] {
-        let t = self.t_total;
+    /// Where `S` peaks in `[a, b]` (between neighbouring breakpoints,
+    /// `S(a) = sa`, `S(b) = sb`), and its value there. Outside `[v0,
+    /// v_end]` `S` grows away from it, so the end farther from it; inside,
+    /// `S` is concave and [`Self::peak_of_s`] finds its peak.
+    fn peak(&self, a: f64, b: f64, sa: f64, sb: f64) -> (f64, f64) {
         let (lo, hi) = (self.v0.min(self.v_end), self.v0.max(self.v_end));
         let m = if b <= lo {
             a
@@ -311,14 +319,72 @@ impl Problem {
         } else {
             self.s(m)
         };
-        if sm <= t {
-            return [Some((a, b)), None];
+        (m, sm)
+    }
+
+    /// `D` at both ends of an admissible run, if they hold `dp`: `(from, to,
+    /// D(from), D(to))`. An end at a breakpoint is checked first, so that a
+    /// crossing is found only where that end leaves `dp` in range (the
+    /// values are the same whichever end is found first).
+    fn check(&self, from: End, to: End) -> Option<(f64, f64, f64, f64)> {
+        let dp = self.dp;
+        let (lo, hi, d_lo, d_hi) = match (from, to) {
+            (End::At(lo), to) => {
+                let d_lo = self.d(lo);
+                if !(d_lo <= dp) {
+                    return None;
+                }
+                let hi = self.end(to);
+                (lo, hi, d_lo, self.d(hi))
+            }
+            (from, End::At(hi)) => {
+                let d_hi = self.d(hi);
+                if !(dp <= d_hi) {
+                    return None;
+                }
+                let lo = self.end(from);
+                (lo, hi, self.d(lo), d_hi)
+            }
+            (from, to) => {
+                let (lo, hi) = (self.end(from), self.end(to));
+                (lo, hi, self.d(lo), self.d(hi))
+            }
+        };
+        (d_lo <= dp && dp <= d_hi).then_some((lo, hi, d_lo, d_hi))
+    }
+
+    /// Adds the next admissible piece, `from` to `to`, to the `run` of
+    /// those before it, or checks the run and starts a new one with it:
+    /// pieces that meet are one interval on which `D` is monotone, so its
+    /// ends decide. A piece that ends at a crossing meets no later one (the
+    /// next starts at or past the peak beyond it), nor does one that starts
+    /// at a crossing meet an earlier one, so only pieces that meet at a
+    /// breakpoint join.
+    fn push(
+        &self,
+        run: &mut Option<(End, End)>,
+        from: End,
+        to: End,
+    ) -> Option<(f64, f64, f64, f64)> {
+        *run = match (*run, from) {
+            (Some((start, End::At(end))), End::At(lo)) if end == lo => Some((start, to)),
+            (Some((start, end)), _) => {
+                if let Some(found) = self.check(start, end) {
+                    return Some(found);
+                }
+                Some((from, to))
+            }
+            (None, _) => Some((from, to)),
+        };
+        None
+    }
+
+    /// The velocity at an end of an admissible run.
+    fn end(&self, e: End) -> f64 {
+        match e {
+            End::At(v) => v,
+            End::Crossing { good, bad } => self.crossing(good, bad),
         }
-        // S is concave on [a, b], so S > T at m leaves at most one piece
-        // on each side.
-        let left = (sa <= t && m != a).then(|| (a, self.crossing(a, m)));
-        let right = (sb <= t && m != b).then(|| (self.crossing(b, m), b));
-        [left, right]
     }
 
     /// The breakpoints within `[-v_max, v_max]`, in order, ends included.
@@ -364,36 +430,39 @@ impl Problem {
             return None;
         }
         let b = self.breakpoints();
-        // Pieces that meet are one interval on which D is monotone: its
-        // ends decide.
-        let mut run: Option<(f64, f64)> = None;
-        let check = |(lo, hi): (f64, f64)| {
-            let (d_lo, d_hi) = (self.d(lo), self.d(hi));
-            (d_lo <= dp && dp <= d_hi).then_some((lo, hi, d_lo, d_hi))
-        };
+        let mut run: Option<(End, End)> = None;
         let mut s_a = self.s(b[0]);
         for k in 0..b.len() - 1 {
             let (a, z) = (b[k], b[k + 1]);
             let s_z = self.s(z);
             if a < z {
-                for (lo, hi) in self.pieces(a, z, s_a, s_z).into_iter().flatten() {
-                    run = match run {
-                        Some((start, end)) if end == lo => Some((start, hi)),
-                        Some(done) => {
-                            if let Some(found) = check(done) {
-                                return Some(found);
-                            }
-                            Some((lo, hi))
+                let (m, sm) = self.peak(a, z, s_a, s_z);
+                if sm <= t {
+                    if let Some(found) = self.push(&mut run, End::At(a), End::At(z)) {
+                        return Some(found);
+                    }
+                } else {
+                    // S is concave on [a, z], so S > T at m leaves at most
+                    // one piece on each side.
+                    if s_a <= t && m != a {
+                        let to = End::Crossing { good: a, bad: m };
+                        if let Some(found) = self.push(&mut run, End::At(a), to) {
+                            return Some(found);
                         }
-                        None => Some((lo, hi)),
-                    };
+                    }
+                    if s_z <= t && m != z {
+                        let from = End::Crossing { good: z, bad: m };
+                        if let Some(found) = self.push(&mut run, from, End::At(z)) {
+                            return Some(found);
+                        }
+                    }
                 }
             } else if s_z <= t && run.is_none() {
-                run = Some((a, z));
+                run = Some((End::At(a), End::At(z)));
             }
             s_a = s_z;
         }
-        run.and_then(check)
+        run.and_then(|(from, to)| self.check(from, to))
     }
 
     /// Whether the move can be made in `T` ([`Self::solve`] succeeds),
