@@ -202,21 +202,26 @@ impl Problem {
     fn crossing(&self, good: f64, bad: f64) -> f64 {
         let t = self.t_total;
         let (lo, hi) = (good.min(bad), good.max(bad));
-        let near = |v: f64| lo <= v && v <= hi && (self.s(v) - t).abs() <= 1e-12 * t;
-        let roots = self.crossing_roots(0.5 * (good + bad));
-        // The root nearest the inadmissible end, of those on this side.
-        let best = roots
-            .into_iter()
-            .flatten()
-            .filter(|&v| near(v))
-            .min_by(|a, b| (a - bad).abs().total_cmp(&(b - bad).abs()));
-        if let Some(mut v) = best {
+        // Of the roots on this side where S is within rounding of T, the
+        // one nearest the inadmissible end (the first, if both are as
+        // near), with S there for the first step below.
+        let [first, second] = self.crossing_roots(0.5 * (good + bad));
+        let candidate = |root: Option<f64>| {
+            let v = root.filter(|v| lo <= *v && *v <= hi)?;
+            let sv = self.s(v);
+            ((sv - t).abs() <= 1e-12 * t).then_some((v, sv))
+        };
+        let best = match (candidate(first), candidate(second)) {
+            (Some(x), Some(y)) if (y.0 - bad).abs() < (x.0 - bad).abs() => Some(y),
+            (x, y) => x.or(y),
+        };
+        if let Some((mut v, mut sv)) = best {
             // Rounded past the crossing by an ulp or so: back towards the
             // admissible end, by 1, 2, 4, ... ulps, until S <= T.
             let toward = (good - v).signum();
             let mut step = (v.next_up() - v).max(f64::MIN_POSITIVE);
             for _ in 0..32 {
-                if self.s(v) <= t {
+                if sv <= t {
                     return v;
                 }
                 v += toward * step;
@@ -224,6 +229,7 @@ impl Problem {
                 if (good - v) * (good - bad) < 0. {
                     break;
                 }
+                sv = self.s(v);
             }
         }
         self.bisect_crossing(good, bad)
