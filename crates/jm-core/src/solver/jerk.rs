@@ -440,7 +440,10 @@ impl Problem {
         let mut s_a = self.s(b[0]);
         for k in 0..b.len() - 1 {
             let (a, z) = (b[k], b[k + 1]);
-            let s_z = self.s(z);
+            // Breakpoints often coincide (at ±v_max, where u_c is large):
+            // S depends on v only through |v - v0| and |v - v_end|, which
+            // equal velocities (even 0 and -0) give alike.
+            let s_z = if z == a { s_a } else { self.s(z) };
             if a < z {
                 let (m, sm) = self.peak(a, z, s_a, s_z);
                 if sm <= t {
