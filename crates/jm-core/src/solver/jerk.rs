@@ -329,9 +329,10 @@ impl Problem {
     }
 
     /// `D` at both ends of an admissible run, if they hold `dp`: `(from, to,
-    /// D(from), D(to))`. An end at a breakpoint is checked first, so that a
-    /// crossing is found only where that end leaves `dp` in range (the
-    /// values are the same whichever end is found first).
+    /// D(from), D(to))`. An end at a breakpoint is checked first (else the
+    /// lower end), so that the other end, where a crossing is to be found,
+    /// is found only where the first leaves `dp` in range (the values are
+    /// the same whichever end is found first).
     fn check(&self, from: End, to: End) -> Option<(f64, f64, f64, f64)> {
         let dp = self.dp;
         let (lo, hi, d_lo, d_hi) = match (from, to) {
@@ -352,8 +353,13 @@ impl Problem {
                 (lo, hi, self.d(lo), d_hi)
             }
             (from, to) => {
-                let (lo, hi) = (self.end(from), self.end(to));
-                (lo, hi, self.d(lo), self.d(hi))
+                let lo = self.end(from);
+                let d_lo = self.d(lo);
+                if !(d_lo <= dp) {
+                    return None;
+                }
+                let hi = self.end(to);
+                (lo, hi, d_lo, self.d(hi))
             }
         };
         (d_lo <= dp && dp <= d_hi).then_some((lo, hi, d_lo, d_hi))
