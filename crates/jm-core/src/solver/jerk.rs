@@ -330,9 +330,10 @@ impl Problem {
 
     /// `D` at both ends of an admissible run, if they hold `dp`: `(from, to,
     /// D(from), D(to))`. An end at a breakpoint is checked first (else the
-    /// lower end), so that the other end, where a crossing is to be found,
-    /// is found only where the first leaves `dp` in range (the values are
-    /// the same whichever end is found first).
+    /// upper end: a `T` too short fails most often by covering too little),
+    /// so that the other end, where a crossing is to be found, is found
+    /// only where the first leaves `dp` in range (the values are the same
+    /// whichever end is found first).
     fn check(&self, from: End, to: End) -> Option<(f64, f64, f64, f64)> {
         let dp = self.dp;
         let (lo, hi, d_lo, d_hi) = match (from, to) {
@@ -353,13 +354,13 @@ impl Problem {
                 (lo, hi, self.d(lo), d_hi)
             }
             (from, to) => {
-                let lo = self.end(from);
-                let d_lo = self.d(lo);
-                if !(d_lo <= dp) {
+                let hi = self.end(to);
+                let d_hi = self.d(hi);
+                if !(dp <= d_hi) {
                     return None;
                 }
-                let hi = self.end(to);
-                (lo, hi, d_lo, self.d(hi))
+                let lo = self.end(from);
+                (lo, hi, self.d(lo), d_hi)
             }
         };
         (d_lo <= dp && dp <= d_hi).then_some((lo, hi, d_lo, d_hi))
