@@ -139,6 +139,15 @@ pub(crate) struct Regions {
     pub(crate) t3: f64,
 }
 
+/// One end of an admissible run of coast velocities: a breakpoint, or
+/// where `S` crosses `T` between an admissible `good` and an inadmissible
+/// `bad` ([`Problem::crossing`]), found only where a check needs it.
+#[derive(Debug, Clone, Copy)]
+enum End {
+    At(f64),
+    Crossing { good: f64, bad: f64 },
+}
+
 /// Bisection steps: enough to close any bracket of doubles to adjacent
 /// values (the loops also stop there).
 const STEPS: usize = 2100;
@@ -193,21 +202,26 @@ impl Problem {
     fn crossing(&self, good: f64, bad: f64) -> f64 {
         let t = self.t_total;
         let (lo, hi) = (good.min(bad), good.max(bad));
-        let near = |v: f64| lo <= v && v <= hi && (self.s(v) - t).abs() <= 1e-12 * t;
-        let roots = self.crossing_roots(0.5 * (good + bad));
-        // The root nearest the inadmissible end, of those on this side.
-        let best = roots
-            .into_iter()
-            .flatten()
-            .filter(|&v| near(v))
-            .min_by(|a, b| (a - bad).abs().total_cmp(&(b - bad).abs()));
-        if let Some(mut v) = best {
+        // Of the roots on this side where S is within rounding of T, the
+        // one nearest the inadmissible end (the first, if both are as
+        // near), with S there for the first step below.
+        let [first, second] = self.crossing_roots(0.5 * (good + bad));
+        let candidate = |root: Option<f64>| {
+            let v = root.filter(|v| lo <= *v && *v <= hi)?;
+            let sv = self.s(v);
+            ((sv - t).abs() <= 1e-12 * t).then_some((v, sv))
+        };
+        let best = match (candidate(first), candidate(second)) {
+            (Some(x), Some(y)) if (y.0 - bad).abs() < (x.0 - bad).abs() => Some(y),
+            (x, y) => x.or(y),
+        };
+        if let Some((mut v, mut sv)) = best {
             // Rounded past the crossing by an ulp or so: back towards the
             // admissible end, by 1, 2, 4, ... ulps, until S <= T.
             let toward = (good - v).signum();
             let mut step = (v.next_up() - v).max(f64::MIN_POSITIVE);
             for _ in 0..32 {
-                if self.s(v) <= t {
+                if sv <= t {
                     return v;
                 }
                 v += toward * step;
@@ -215,6 +229,7 @@ impl Problem {
                 if (good - v) * (good - bad) < 0. {
                     break;
                 }
+                sv = self.s(v);
             }
         }
         self.bisect_crossing(good, bad)
@@ -290,12 +305,11 @@ impl Problem {
         good
     }
 
-    /// The admissible coast velocities in `[a, b]` (between neighbouring
-    /// breakpoints, `S(a) = sa`, `S(b) = sb`): at most two pieces, each
-    /// given as `(from, to)`. Outside `[v0, v_end]` `S` grows away from it,
-    /// so one end decides; inside, `S` is concave and its peak does.
-    fn pieces(&self, a: f64, b: f64, sa: f64, sb: f64) -> [Option<(f64, f64)>; 2] {
-        let t = self.t_total;
+    /// Where `S` peaks in `[a, b]` (between neighbouring breakpoints,
+    /// `S(a) = sa`, `S(b) = sb`), and its value there. Outside `[v0,
+    /// v_end]` `S` grows away from it, so the end farther from it; inside,
+    /// `S` is concave and [`Self::peak_of_s`] finds its peak.
+    fn peak(&self, a: f64, b: f64, sa: f64, sb: f64) -> (f64, f64) {
         let (lo, hi) = (self.v0.min(self.v_end), self.v0.max(self.v_end));
         let m = if b <= lo {
             a
@@ -311,34 +325,109 @@ impl Problem {
         } else {
             self.s(m)
         };
-        if sm <= t {
-            return [Some((a, b)), None];
+        (m, sm)
+    }
+
+    /// `D` at both ends of an admissible run, if they hold `dp`: `(from, to,
+    /// D(from), D(to))`. An end at a breakpoint is checked first (else the
+    /// upper end: a `T` too short fails most often by covering too little),
+    /// so that the other end, where a crossing is to be found, is found
+    /// only where the first leaves `dp` in range (the values are the same
+    /// whichever end is found first).
+    fn check(&self, from: End, to: End) -> Option<(f64, f64, f64, f64)> {
+        let dp = self.dp;
+        let (lo, hi, d_lo, d_hi) = match (from, to) {
+            (End::At(lo), to) => {
+                let d_lo = self.d(lo);
+                if !(d_lo <= dp) {
+                    return None;
+                }
+                let hi = self.end(to);
+                (lo, hi, d_lo, self.d(hi))
+            }
+            (from, End::At(hi)) => {
+                let d_hi = self.d(hi);
+                if !(dp <= d_hi) {
+                    return None;
+                }
+                let lo = self.end(from);
+                (lo, hi, self.d(lo), d_hi)
+            }
+            (from, to) => {
+                let hi = self.end(to);
+                let d_hi = self.d(hi);
+                if !(dp <= d_hi) {
+                    return None;
+                }
+                let lo = self.end(from);
+                (lo, hi, self.d(lo), d_hi)
+            }
+        };
+        (d_lo <= dp && dp <= d_hi).then_some((lo, hi, d_lo, d_hi))
+    }
+
+    /// Adds the next admissible piece, `from` to `to`, to the `run` of
+    /// those before it, or checks the run and starts a new one with it:
+    /// pieces that meet are one interval on which `D` is monotone, so its
+    /// ends decide. A piece that ends at a crossing meets no later one (the
+    /// next starts at or past the peak beyond it), nor does one that starts
+    /// at a crossing meet an earlier one, so only pieces that meet at a
+    /// breakpoint join.
+    fn push(
+        &self,
+        run: &mut Option<(End, End)>,
+        from: End,
+        to: End,
+    ) -> Option<(f64, f64, f64, f64)> {
+        *run = match (*run, from) {
+            (Some((start, End::At(end))), End::At(lo)) if end == lo => Some((start, to)),
+            (Some((start, end)), _) => {
+                if let Some(found) = self.check(start, end) {
+                    return Some(found);
+                }
+                Some((from, to))
+            }
+            (None, _) => Some((from, to)),
+        };
+        None
+    }
+
+    /// The velocity at an end of an admissible run.
+    fn end(&self, e: End) -> f64 {
+        match e {
+            End::At(v) => v,
+            End::Crossing { good, bad } => self.crossing(good, bad),
         }
-        // S is concave on [a, b], so S > T at m leaves at most one piece
-        // on each side.
-        let left = (sa <= t && m != a).then(|| (a, self.crossing(a, m)));
-        let right = (sb <= t && m != b).then(|| (self.crossing(b, m), b));
-        [left, right]
     }
 
     /// The breakpoints within `[-v_max, v_max]`, in order, ends included.
-    fn breakpoints(&self) -> ([f64; 8], usize) {
+    ///
+    /// Each end velocity `w` gives the triple `w - u_c, w, w + u_c`, in
+    /// order already, and still in order once clamped to `[-v_max,
+    /// v_max]`; the two triples are merged between `-v_max` and `v_max`
+    /// (in the total order of doubles, so that `-0.0` comes before `0.0`).
+    fn breakpoints(&self) -> [f64; 8] {
         let (vm, uc) = (self.v_max, self.lim.uc);
-        let mut b = [
-            -vm,
-            self.v0 - uc,
-            self.v0,
-            self.v0 + uc,
-            self.v_end - uc,
-            self.v_end,
-            self.v_end + uc,
-            vm,
-        ];
-        for x in &mut b[1..7] {
-            *x = x.clamp(-vm, vm);
+        let triple = |w: f64| {
+            [
+                (w - uc).clamp(-vm, vm),
+                w.clamp(-vm, vm),
+                (w + uc).clamp(-vm, vm),
+            ]
+        };
+        let (x, y) = (triple(self.v0), triple(self.v_end));
+        let mut b = [-vm, 0., 0., 0., 0., 0., 0., vm];
+        let (mut i, mut j) = (0, 0);
+        for slot in &mut b[1..7] {
+            *slot = if j == 3 || (i < 3 && x[i].total_cmp(&y[j]).is_le()) {
+                i += 1;
+                x[i - 1]
+            } else {
+                j += 1;
+                y[j - 1]
+            };
         }
-        b.sort_by(f64::total_cmp);
-        (b, 8)
+        b
     }
 
     /// The admissible piece whose motions cover `dp`, the lowest first:
@@ -353,37 +442,43 @@ impl Problem {
         if self.lim.t_min(self.v_end - self.v0) > t {
             return None;
         }
-        let (b, n) = self.breakpoints();
-        // Pieces that meet are one interval on which D is monotone: its
-        // ends decide.
-        let mut run: Option<(f64, f64)> = None;
-        let check = |(lo, hi): (f64, f64)| {
-            let (d_lo, d_hi) = (self.d(lo), self.d(hi));
-            (d_lo <= dp && dp <= d_hi).then_some((lo, hi, d_lo, d_hi))
-        };
+        let b = self.breakpoints();
+        let mut run: Option<(End, End)> = None;
         let mut s_a = self.s(b[0]);
-        for k in 0..n - 1 {
+        for k in 0..b.len() - 1 {
             let (a, z) = (b[k], b[k + 1]);
-            let s_z = self.s(z);
+            // Breakpoints often coincide (at ±v_max, where u_c is large):
+            // S depends on v only through |v - v0| and |v - v_end|, which
+            // equal velocities (even 0 and -0) give alike.
+            let s_z = if z == a { s_a } else { self.s(z) };
             if a < z {
-                for (lo, hi) in self.pieces(a, z, s_a, s_z).into_iter().flatten() {
-                    run = match run {
-                        Some((start, end)) if end == lo => Some((start, hi)),
-                        Some(done) => {
-                            if let Some(found) = check(done) {
-                                return Some(found);
-                            }
-                            Some((lo, hi))
+                let (m, sm) = self.peak(a, z, s_a, s_z);
+                if sm <= t {
+                    if let Some(found) = self.push(&mut run, End::At(a), End::At(z)) {
+                        return Some(found);
+                    }
+                } else {
+                    // S is concave on [a, z], so S > T at m leaves at most
+                    // one piece on each side.
+                    if s_a <= t && m != a {
+                        let to = End::Crossing { good: a, bad: m };
+                        if let Some(found) = self.push(&mut run, End::At(a), to) {
+                            return Some(found);
                         }
-                        None => Some((lo, hi)),
-                    };
+                    }
+                    if s_z <= t && m != z {
+                        let from = End::Crossing { good: z, bad: m };
+                        if let Some(found) = self.push(&mut run, from, End::At(z)) {
+                            return Some(found);
+                        }
+                    }
                 }
             } else if s_z <= t && run.is_none() {
-                run = Some((a, z));
+                run = Some((End::At(a), End::At(z)));
             }
             s_a = s_z;
         }
-        run.and_then(check)
+        run.and_then(|(from, to)| self.check(from, to))
     }
 
     /// Whether the move can be made in `T` ([`Self::solve`] succeeds),
