@@ -335,14 +335,15 @@ fn a_shaped_axis_reports_its_commands_peak_jerk() {
     }
 }
 
-/// A shaper of many impulses (160 here, from 7^4 = 2,401 allowed) gives
+/// A shaper of many impulses (800 here, from 7^4 = 2,401 allowed) gives
 /// as its peak jerk the sound bound, the sum of the impulses' magnitudes
-/// times the inner move's peak, rather than a search over its 640 pieces:
-/// it still bounds every sample of the command's jerk, and keeps `j_max`.
+/// times the inner move's peak, rather than a search over its 3,200
+/// pieces: it still bounds every sample of the command's jerk, and keeps
+/// `j_max`.
 #[test]
 fn many_impulses_give_the_bound() {
-    let times: Vec<f64> = (0..160).map(|i| 0.005 * i as f64).collect();
-    let amps: Vec<f64> = (0..160).map(|i| 1.0 + (i % 7) as f64).collect();
+    let times: Vec<f64> = (0..800).map(|i| 0.001 * i as f64).collect();
+    let amps: Vec<f64> = (0..800).map(|i| 1.0 + (i % 7) as f64).collect();
     let shaper = Shaper::from_impulses(&times, &amps).unwrap();
     for j_max in [None, Some(0.05)] {
         let mut m = Move::new(0.0, 1.0, 0.67, 0.2).shaped(shaper.clone());
@@ -358,8 +359,58 @@ fn many_impulses_give_the_bound() {
             .fold(0.0, f64::max);
         assert!(sampled <= peak && peak.is_finite(), "{sampled} {peak}");
         if let Some(j) = j_max {
-            // The inner move is held to j_max/gain, gain 1 here.
-            assert!(peak <= j * (1. + REL), "{peak}");
+            // The inner move is held to j_max/gain (gain 1 here), which
+            // its jerk reaches: the bound is j_max itself, while the
+            // command's own peak, the impulses spreading it, is lower.
+            assert!((peak - j).abs() <= REL * j, "{peak}");
+            assert!(sampled < 0.99 * j, "{sampled}");
+        }
+    }
+}
+
+/// With moving ends the feasible times can open in a short window just
+/// past the candidate fastest time (memo footnote 5): where the
+/// candidate's own step is infeasible, the next steps are tried in turn,
+/// so that the window is taken rather than passed over by the doubling
+/// search. On each of these moves every earlier step is infeasible, and
+/// the window (of 3 steps, or 1) ends long before the next one opens
+/// (past step 300, or at 192 and 166).
+#[test]
+fn a_short_window_past_the_candidate_is_taken() {
+    for (profile, v0, dp, vf, j_max, dt, first, len, next) in [
+        (
+            Profile::TylerB,
+            -0.5275,
+            -0.9433,
+            -0.67,
+            0.8603,
+            0.01,
+            157,
+            3,
+            300,
+        ),
+        (
+            Profile::SvH3,
+            0.4094,
+            2.0876,
+            0.6099,
+            0.1665,
+            0.1,
+            43,
+            1,
+            192,
+        ),
+        (Profile::TylerB, 0.67, 1.964, 0.368, 0.1725, 0.1, 40, 1, 166),
+    ] {
+        let m = Move::new(0.0, dp, 0.67, 0.2)
+            .velocities(v0, vf)
+            .jerk_limit(j_max);
+        let g = Generator::new(profile, dt).axis(m);
+        let t = g.fastest_time().unwrap();
+        assert_eq!((t / dt).round() as usize, first, "{profile:?}");
+        for k in 1..next {
+            let window = (first..first + len).contains(&k);
+            assert_eq!(g.trial(k as f64 * dt), Ok(window), "{profile:?} {k}");
         }
     }
 }

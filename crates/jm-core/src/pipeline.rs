@@ -32,6 +32,10 @@ pub(crate) const COMMON_TRIES: usize = 64;
 /// bound of that search ([`Move::position_limits`]).
 pub(crate) const LIMIT_TRIES: usize = 1 << 14;
 
+/// The steps past the jerk-limited candidate time that are tried in turn
+/// where the candidate's own step is infeasible ([`limited_fastest`]).
+const CANDIDATE_STEPS: f64 = 16.;
+
 /// A time's check of the position limits ([`Spec::limits_from`]).
 enum Verdict {
     /// Every axis makes its move within its limits; the most any limited
@@ -117,7 +121,8 @@ fn axis_fastest(
 ///   by the trial only where it lies within rounding of a multiple);
 /// - with other fixed ends, the next multiple of the candidate fastest
 ///   time ([`crate::jerk::fixed_end_time`]), where the trial confirms it
-///   (feasible, and a step less not);
+///   (feasible, and a step less not), or where it is infeasible the first
+///   feasible of the [`CANDIDATE_STEPS`] after it;
 /// - else the memo's own answer where its motion keeps the limit and a
 ///   step less is infeasible under it (a limit the memo keeps changes
 ///   nothing);
@@ -154,8 +159,23 @@ fn limited_fastest(
         let dp = m.pf - m.p0;
         if let Some(t_star) = crate::jerk::fixed_end_time(m.v0, m.vf, dp, m.v_max, lim) {
             let n = (t_star * (1. - 1e-12) / dt).ceil().max(1.);
-            if n <= search::MAX_STEPS && trial(n * dt)? && (n == 1. || !trial((n - 1.) * dt)?) {
-                return Ok(n * dt);
+            if n + CANDIDATE_STEPS <= search::MAX_STEPS {
+                if trial(n * dt)? {
+                    if n == 1. || !trial((n - 1.) * dt)? {
+                        return Ok(n * dt);
+                    }
+                } else {
+                    // A window of feasible times can open just past the
+                    // candidate (moving ends, memo footnote 5), shorter
+                    // than the doubling search's steps: the next few steps
+                    // in turn, each with an infeasible one before it.
+                    for k in 1..=CANDIDATE_STEPS as usize {
+                        let t = (n + k as f64) * dt;
+                        if trial(t)? {
+                            return Ok(t);
+                        }
+                    }
+                }
             }
         }
     }

@@ -763,11 +763,14 @@ pub fn zero_if_finite(x: f64) -> f64 {
 /// `|x|` is in the domain exactly when `|x| <= DOMAIN_MAX` (false for NaN)
 /// and not `0 < |x| < DOMAIN_MIN`, which is [`in_domain`]. (It must be
 /// given values in registers: read from a copy just stored, its wide loads
-/// wait for the narrow stores.)
+/// wait for the narrow stores.) A jerk limit is refused here (the profile,
+/// which may step its acceleration, is not given), and left to the checks.
 #[inline(always)]
 #[doc(hidden)]
 pub fn inputs_ok(tyler_c: bool, dt: f64, tf: f64, m: &Move) -> bool {
-    inputs_ok_on(tyler_c, true, dt, tf, m)
+    // Without the profile, a jerk limit might be on TylerA or TylerAC:
+    // taken as not smooth, so that a jerk limit is left to the checks.
+    inputs_ok_on(tyler_c, false, dt, tf, m)
 }
 
 /// [`inputs_ok`] on a profile that is `smooth` or not (a jerk limit is

@@ -697,25 +697,33 @@ impl Convolved {
     /// jerk, which vanishes at its regions' ends for every smooth profile,
     /// so the sum is continuous, and smooth between the times where one of
     /// the reads crosses a region's end (`τ - o_i` for `τ` in `0, t1, t1 +
-    /// t2, Tq`): on each such piece it is a sum of one-period pulses, with
-    /// a few extremes. Each piece is sampled at 16 points, and every local
-    /// peak among them refined by golden-section steps to 1e-9 of the
-    /// piece, where the jerk is flat. TylerA's and TylerAC's steps make
-    /// theirs infinite, as the inner move's.
+    /// t2, Tq`): on each such piece it is a sum of pulses no shorter than
+    /// the shorter of regions 1 and 3, `t_r`, whose highest harmonic is the
+    /// third. Each piece is sampled at least every `t_r/32` (and at its
+    /// ends), so that a sample falls within 5% of each peak's height
+    /// (`1 - cos(3π/32)`), and the local peaks among the samples within
+    /// 80% of the highest are refined, the 16 highest, by golden-section
+    /// steps to 1e-9 of their piece, where the jerk is flat. TylerA's and
+    /// TylerAC's steps make theirs infinite, as the inner move's.
     ///
-    /// That costs up to some `700 N²` terms for `N` impulses (the samples
-    /// and two refinements a piece). Past [`PEAK_JERK_TERMS`] (a shaper of
-    /// more than about 150 impulses) the
-    /// sound bound `Σ |w_i|` times the inner move's peak is given instead,
-    /// so that a header costs no more than its table.
+    /// That costs about `N (32 T/t_r + 8 N + 720)` terms for `N`
+    /// impulses. Past [`PEAK_JERK_TERMS`] of them (a shaper of some
+    /// hundreds of impulses) the sound bound `Σ |w_i|` times the inner
+    /// move's peak is given instead.
     pub(crate) fn peak_jerk(&self, t_total: f64) -> f64 {
         let s = &self.inner;
         let inner = s.peak_jerk();
         if !inner.is_finite() || inner == 0. || !(t_total > 0.) {
             return inner;
         }
+        let (t1, t12, tq) = (s.t1, s.t1 + s.t2, s.t_total());
+        let t_r = [s.t1, s.t3]
+            .into_iter()
+            .filter(|t| *t > 0.)
+            .fold(f64::INFINITY, f64::min);
         let n = self.reads.len() as f64;
-        if 177. * n * (4. * n + 1.) > PEAK_JERK_TERMS {
+        let terms = n * (32. * t_total / t_r + 8. * n + 720.);
+        if !(terms <= PEAK_JERK_TERMS) {
             return inner * self.reads.iter().map(|r| r.0.abs()).sum::<f64>();
         }
         let jerk = |t: f64| {
@@ -724,7 +732,6 @@ impl Convolved {
                 .fold(0., |acc, &(w, o)| acc + w * s.jerk(t + o))
                 .abs()
         };
-        let (t1, t12, tq) = (s.t1, s.t1 + s.t2, s.t_total());
         let mut cuts = vec![0., t_total];
         for &(_, o) in &self.reads {
             for tau in [0., t1, t12, tq] {
@@ -736,26 +743,34 @@ impl Convolved {
         }
         cuts.sort_by(f64::total_cmp);
         cuts.dedup();
-        const K: usize = 16;
-        let mut peak: f64 = 0.;
+        // Local peaks among the samples: (height, bracket, piece length).
+        let mut peaks: Vec<(f64, f64, f64, f64)> = Vec::new();
+        let mut best: f64 = 0.;
         for w in cuts.windows(2) {
             let (a, b) = (w[0], w[1]);
             if !(b > a) {
                 continue;
             }
-            let h = (b - a) / K as f64;
-            let x = |k: usize| if k == K { b } else { a + h * k as f64 };
-            let f: Vec<f64> = (0..=K).map(|k| jerk(x(k))).collect();
-            for k in 0..=K {
-                peak = peak.max(f[k]);
+            let k_max = (32. * (b - a) / t_r).ceil().clamp(2., 4096.) as usize;
+            let h = (b - a) / k_max as f64;
+            let x = |k: usize| if k == k_max { b } else { a + h * k as f64 };
+            let f: Vec<f64> = (0..=k_max).map(|k| jerk(x(k))).collect();
+            for k in 0..=k_max {
+                best = best.max(f[k]);
                 let left = k == 0 || f[k] >= f[k - 1];
-                let right = k == K || f[k] >= f[k + 1];
+                let right = k == k_max || f[k] >= f[k + 1];
                 if left && right && f[k] > 0. {
                     let lo = if k == 0 { a } else { x(k - 1) };
-                    let hi = if k == K { b } else { x(k + 1) };
-                    peak = peak.max(golden_max(&jerk, lo, hi, 1e-9 * (b - a)));
+                    let hi = if k == k_max { b } else { x(k + 1) };
+                    peaks.push((f[k], lo, hi, b - a));
                 }
             }
+        }
+        peaks.retain(|p| p.0 >= 0.8 * best);
+        peaks.sort_by(|p, q| q.0.total_cmp(&p.0));
+        let mut peak = best;
+        for &(_, lo, hi, len) in peaks.iter().take(16) {
+            peak = peak.max(golden_max(&jerk, lo, hi, 1e-9 * len));
         }
         peak
     }
@@ -805,8 +820,8 @@ impl Convolved {
 }
 
 /// The most terms `w_i q'''(t + o_i)` a shaped axis's peak jerk is found
-/// from ([`Convolved::peak_jerk`]): 2^24, some tens of milliseconds.
-pub(crate) const PEAK_JERK_TERMS: f64 = 16_777_216.;
+/// from ([`Convolved::peak_jerk`]): 2^22, some milliseconds.
+pub(crate) const PEAK_JERK_TERMS: f64 = 4_194_304.;
 
 /// The largest value of `f` on `[lo, hi]` that golden-section steps find,
 /// to a bracket of `tol`: the maximum where `f` has one peak there.
