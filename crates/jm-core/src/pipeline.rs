@@ -862,7 +862,7 @@ impl Spec<'_> {
         let mut side = 0i8;
         while hi - lo > 1. {
             let mid = match (e_lo, e_hi) {
-                (Some(a), Some(b)) if a > 0. && b <= 0. && b.is_finite() => {
+                (Some(a), Some(b)) if a > 0. && a.is_finite() && b <= 0. && b.is_finite() => {
                     (lo + (hi - lo) * a / (a - b)).round()
                 }
                 _ => (0.5 * (lo + hi)).floor(),
