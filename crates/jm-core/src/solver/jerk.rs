@@ -522,7 +522,13 @@ impl Problem {
         if d_hi == dp {
             return hi;
         }
-        bracketed_root(|v| self.d(v) - dp, |v| self.d_slope(v), lo, hi, d_lo - dp)
+        bracketed_root(
+            |v| self.d(v) - dp,
+            |v| self.d_slope(v),
+            (lo, hi),
+            d_lo - dp,
+            0.,
+        )
     }
 
     /// The regions at coast velocity `v2`.
@@ -609,22 +615,23 @@ pub(crate) fn fixed_end_time(
         if fa * fb >= 0. {
             continue;
         }
-        let v = bracketed_root(|v| p(v) - dp, dp_dv, a, b, fa);
+        let v = bracketed_root(|v| p(v) - dp, dp_dv, (a, b), fa, 0.);
         best = best.min(s(v));
     }
     best.is_finite().then_some(best)
 }
 
 /// The root of `f` in `[a, b]`, where `f` changes sign (`f(a) = fa`):
-/// Newton's steps with the slope `df`, kept inside the bracket, which each
-/// step narrows (a bisection where a step would leave it), to adjacent
-/// doubles or an exact root.
+/// Newton's steps with the slope `df` from the middle, kept inside the
+/// bracket, which each step narrows (a bisection where a step would leave
+/// it), to adjacent doubles or an exact root, or once a step moves by at
+/// most `tol` (0: to adjacent doubles).
 pub(crate) fn bracketed_root(
     f: impl Fn(f64) -> f64,
     df: impl Fn(f64) -> f64,
-    a: f64,
-    b: f64,
+    (a, b): (f64, f64),
     fa: f64,
+    tol: f64,
 ) -> f64 {
     let (mut lo, mut hi) = if fa < 0. { (a, b) } else { (b, a) };
     let mut v = 0.5 * (a + b);
@@ -648,6 +655,10 @@ pub(crate) fn bracketed_root(
         let next = v - r / df(v);
         if next == v {
             break;
+        }
+        if (next - v).abs() <= tol {
+            let (x, y) = (lo.min(hi), lo.max(hi));
+            return if x < next && next < y { next } else { v };
         }
         v = next;
     }

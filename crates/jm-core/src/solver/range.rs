@@ -165,30 +165,7 @@ fn root_by_slope(
     b: f64,
     va: f64,
 ) -> f64 {
-    let (mut lo, mut hi) = (a, b);
-    let tol = 1e-10 * (b - a);
-    let mut x = 0.5 * (a + b);
-    for _ in 0..64 {
-        let f = v(x);
-        if f == 0. {
-            break;
-        }
-        if (f > 0.) == (va > 0.) {
-            lo = x;
-        } else {
-            hi = x;
-        }
-        let mut next = x - f / acc(x);
-        if !(next > lo && next < hi) {
-            next = 0.5 * (lo + hi);
-        }
-        let done = (next - x).abs() <= tol;
-        x = next;
-        if done {
-            break;
-        }
-    }
-    x
+    crate::jerk::bracketed_root(v, acc, (a, b), va, 1e-10 * (b - a))
 }
 
 /// The points in `(0, tr)` where a TylerC region of mean acceleration `a`
