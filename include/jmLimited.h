@@ -65,9 +65,10 @@ extern "C" {
    unbounded) is `jmlJerkProfileError`.
  - `p_min[]` and `p_max[]`, each axis's position limits: the path stays
    within `[p_min[i], p_max[i]]` over the whole motion; where the fastest
-   plan would leave them the plan is lengthened: doubling steps past the
-   fastest, then a bisection back to where the plans inside begin, so
-   that one step less leaves them. The pair `-HUGE_VAL`, `HUGE_VAL` is no limit on that axis, and
+   plan would leave them the plan is lengthened: steps past the fastest
+   that grow with the secant of how far outside the path goes (at most
+   eight-fold), then back to where the plans inside begin, so that one
+   step less leaves them. The pair `-HUGE_VAL`, `HUGE_VAL` is no limit on that axis, and
    both arrays NULL none on any. A bound on one side only cannot be
    given: the limits are checked to a tolerance relative to their span
    (64 ulps of the largest of `|p_min|`, `|p_max|`, `|p0|`, `|pf|` and the
@@ -141,9 +142,10 @@ enum jmErrorCodes jmLimitedTrajectory(enum jmCalc mode,
  Writes to `*pJerk` the largest `|jerk|` of axis `axis` (0 to
  `nAxes - 1`) over the motion, in the position unit per second cubed:
  the closed form of the plan's regions (and of its lead-in, if it has
- one), not a difference of the table's rows. It is at most the axis's
- `j_max` where one was given; for `jmTylerA`, whose acceleration steps,
- it is `HUGE_VAL` (`INFINITY`).
+ one), or for a Posicast or shaped axis the command's own, found over the
+ pieces of its convolution; not a difference of the table's rows. It is
+ at most the axis's `j_max` where one was given; for `jmTylerA`, whose
+ acceleration steps, it is `HUGE_VAL` (`INFINITY`).
 
  The peak jerks are recorded by `jmLimitedTrajectory` beside the struct
  it returns (the legacy `struct jmPS` has no field for them, and no

@@ -162,8 +162,8 @@ class AxisHeader:
     x and y, the memo's distance and velocity terms; a1, v2, a3: region 1's
     mean acceleration, region 2's velocity, region 3's mean acceleration;
     peak_jerk, the motion's peak |jerk| in closed form (math.inf for TylerA
-    and TylerAC, whose acceleration steps; a Posicast or shaped axis's
-    inner move's); duration, this axis's own duration (the trajectory's,
+    and TylerAC, whose acceleration steps; for a Posicast or shaped axis
+    its command's own, found over the pieces of the convolution); duration, this axis's own duration (the trajectory's,
     but with sync "none" the axis's own fastest time).
 
     A frozen dataclass: its fields cannot be set, == compares them, and

@@ -274,9 +274,10 @@ pub unsafe extern "C" fn jmLimitedTrajectory(
 /// Writes to `*pJerk` the largest `|jerk|` of axis `axis` (0 to
 /// `nAxes - 1`) over the motion, in the position unit per second cubed:
 /// the closed form of the plan's regions (and of its lead-in, if it has
-/// one), not a difference of the table's rows. It is at most the axis's
-/// `j_max` where one was given; for `jmTylerA`, whose acceleration steps,
-/// it is `HUGE_VAL` (`INFINITY`).
+/// one), or for a Posicast or shaped axis the command's own, found over the
+/// pieces of its convolution; not a difference of the table's rows. It is
+/// at most the axis's `j_max` where one was given; for `jmTylerA`, whose
+/// acceleration steps, it is `HUGE_VAL` (`INFINITY`).
 ///
 /// The peak jerks are recorded by `jmLimitedTrajectory` beside the struct
 /// it returns (the legacy `struct jmPS` has no field for them, and no
