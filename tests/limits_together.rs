@@ -165,3 +165,55 @@ fn a_state_that_cannot_keep_both_keeps_v_max_and_reports_its_jerk() {
     let header = plan.peak_jerk(0).unwrap();
     assert!(header > 0.05 && jerk <= header * (1. + 1e-9) && jerk > 0.99 * header);
 }
+
+/// With each axis at its own time (`Sync::None`) a shorter axis follows
+/// its target after its own end, until the slowest axis ends: toward 0.2
+/// at 0.1 units/s, it drifts on by 0.1 times the difference of the times.
+/// Its limits hold over that stretch too: where the drift would pass them
+/// the request is refused, about `pf`, with the drifted target's position
+/// at the table's end; where they leave room, the table stays inside them
+/// to its end. Time-synchronised, the same axis arrives with the slowest
+/// and never drifts, so the tight limits are kept.
+#[test]
+fn a_shorter_axis_drifting_on_keeps_its_limits() {
+    let long = Move::new(0., 10., 0.67, 0.2);
+    let short = Move::new(0., 0.2, 0.67, 0.2).velocities(0., 0.1);
+    let each = |p_max: f64| {
+        Generator::new(Profile::TylerB, 0.01)
+            .sync(Sync::None)
+            .axes([long.clone(), short.clone().position_limits(-1., p_max)])
+    };
+    let free = Generator::new(Profile::TylerB, 0.01)
+        .sync(Sync::None)
+        .axes([long.clone(), short.clone()])
+        .plan()
+        .unwrap();
+    let (t_long, t_short) = (
+        free.axis_duration(0).unwrap(),
+        free.axis_duration(1).unwrap(),
+    );
+    assert!(t_long > t_short + 5.);
+    let drifted = 0.2 + 0.1 * (t_long - t_short);
+    let e = each(0.3).fastest().unwrap_err();
+    assert_eq!(
+        (e.kind(), e.axis(), e.field()),
+        (jm::ErrorKind::OutsidePositionLimits, Some(1), Some("pf"))
+    );
+    assert!((e.value().unwrap() - drifted).abs() < 1e-9, "{e}");
+    assert_eq!(each(0.3).plan().unwrap_err(), e);
+    assert_eq!(each(0.3).fastest_time().unwrap_err(), e);
+    let wide = each(drifted + 0.01).fastest().unwrap();
+    let p = wide.axes()[1].positions();
+    assert!(p.iter().all(|&x| x <= drifted + 0.01), "{:?}", p.last());
+    let end = each(drifted + 0.01)
+        .plan()
+        .unwrap()
+        .eval_axis(1, t_long)
+        .unwrap();
+    assert!((end.p - drifted).abs() < 1e-9 && (end.v - 0.1).abs() < 1e-12);
+    let time = Generator::new(Profile::TylerB, 0.01)
+        .axes([long.clone(), short.clone().position_limits(-1., 0.3)])
+        .fastest()
+        .unwrap();
+    assert!(time.axes()[1].positions().iter().all(|&x| x <= 0.3));
+}

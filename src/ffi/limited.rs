@@ -191,8 +191,10 @@ impl Limited {
 /// - `jmlOutsideError`: no plan stays within the position limits: the
 ///   start's velocity carries the axis past a limit before the quickest
 ///   stop can stop it, a `jmSpecifyTime` time whose plan leaves them, a
-///   moving target outside them at the end, or none found (no doubling
-///   step up to 2^53 steps, nor any of the 16384 steps past the fastest
+///   moving target outside them at the end (with `jmSyncNone`, a shorter
+///   axis's target, which it follows after its own end, outside them
+///   before the slowest axis ends), or none found (none of the growing
+///   steps up to 2^53 steps, nor any of the 16384 steps past the fastest
 ///   time, inside);
 /// - `jmcTSAlocError` also when no memory can be had for the record of
 ///   the struct's peak jerks.

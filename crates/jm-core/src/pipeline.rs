@@ -1472,7 +1472,45 @@ impl Spec<'_> {
                 slowest = i;
             }
         }
+        for (i, m) in self.axes.iter().enumerate() {
+            self.drift_within_limits(m, times[i], times[slowest])
+                .map_err(self.on(i))?;
+        }
         Ok((times, slowest))
+    }
+
+    /// A shorter axis of [`Sync::None`] follows its target from its own
+    /// time `t_own` to the slowest's `t_end` (its table holds the target's
+    /// state on, as the memo's extrapolation does): with position limits,
+    /// that stretch too must stay within them, else the target is outside
+    /// them by the table's end ([`ErrorKind::OutsidePositionLimits`] about
+    /// `pf`, the value the farthest position the target reaches). The
+    /// target's path there is `p + v d + af d²/2`, whose extremes are its
+    /// ends and where its velocity crosses 0.
+    fn drift_within_limits(&self, m: &Move, t_own: f64, t_end: f64) -> Result<(), Error> {
+        let Some(limits) = m.p_limits else {
+            return Ok(());
+        };
+        let span = t_end - t_own;
+        if !(span > 0.) {
+            return Ok(());
+        }
+        let (p, v) = target(m.pf, m.vf, m.af, self.tf, t_own);
+        let at = |d: f64| crate::table::after((p, v, m.af), d).p;
+        let mut points = vec![at(span)];
+        if m.af != 0. {
+            let d = -v / m.af;
+            if d > 0. && d < span {
+                points.push(at(d));
+            }
+        }
+        let tol = range::tolerance(limits, m);
+        for x in points {
+            if !range::inside((x, x), limits, tol) {
+                return Err(Error::of(ErrorKind::OutsidePositionLimits, Field::Pf, x));
+            }
+        }
+        Ok(())
     }
 
     /// Axis `i`'s own fastest time ([`Sync::None`]): [`Spec::axis_time`],

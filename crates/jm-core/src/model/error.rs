@@ -469,7 +469,9 @@ pub enum ErrorKind {
     /// axis past a limit before the quickest stop can stop it; `"t_total"`,
     /// the plan of that given total time leaves the limits; `"pf"`, the
     /// moving target is outside them at the total time (the value is the
-    /// target's position then); none, the search found no plan within
+    /// target's position then; with [`Sync::None`](crate::Sync::None), a
+    /// shorter axis's target, which it follows after its own end, outside
+    /// them before the slowest axis ends); none, the search found no plan within
     /// its bounds (none of the growing steps up to 2^53 steps of `dt`, nor
     /// any of the 16384 steps past the fastest time).
     ///
