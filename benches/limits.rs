@@ -9,7 +9,8 @@
 //! dt from 0.001 to 0.1, the jerk limit from a tenth to ten times the
 //! memo's own), so that no branch predictor learns one.
 
-use criterion::{black_box, criterion_group, criterion_main, Criterion};
+use criterion::measurement::WallTime;
+use criterion::{black_box, criterion_group, criterion_main, BenchmarkGroup, Criterion};
 use jm::{Generator, Move, Profile};
 use rsruckig::prelude::*;
 
@@ -141,23 +142,62 @@ fn gen(c: &Case) -> Generator {
     Generator::new(Profile::TylerB, c.dt).axis(c.m.clone())
 }
 
+/// One named case in Rust, through C (asserting they agree) and in
+/// rsruckig (`r`, set up for it).
+fn bench_named(g: &mut BenchmarkGroup<'_, WallTime>, case: &Case, mut r: Ruck) {
+    let jm = gen(case);
+    assert_eq!(c_fastest_time(case), jm.fastest_time().unwrap());
+    g.bench_function(format!("jm_rust/{}", case.name), |b| {
+        b.iter(|| black_box(&jm).fastest_time().unwrap())
+    });
+    g.bench_function(format!("jm_c/{}", case.name), |b| {
+        b.iter(|| c_fastest_time(black_box(case)))
+    });
+    g.bench_function(format!("rsruckig_discrete/{}", case.name), |b| {
+        b.iter(|| r.otg.calculate(black_box(&r.input), &mut r.traj).unwrap())
+    });
+}
+
+/// A mix of cases (a power of two of them), cycled one an iteration so
+/// that no branch predictor learns one: in Rust (`gens`), through C and in
+/// rsruckig (`rucks`).
+fn bench_mix(
+    g: &mut BenchmarkGroup<'_, WallTime>,
+    cases: &[&Case],
+    gens: Vec<Generator>,
+    mut rucks: Vec<Ruck>,
+) {
+    let n = cases.len();
+    let mask = n - 1;
+    let mut i = 0;
+    g.bench_function(format!("jm_rust/random_mix_{n}"), |b| {
+        b.iter(|| {
+            i = (i + 1) & mask;
+            black_box(&gens[i]).fastest_time().unwrap()
+        })
+    });
+    g.bench_function(format!("jm_c/random_mix_{n}"), |b| {
+        b.iter(|| {
+            i = (i + 1) & mask;
+            c_fastest_time(black_box(cases[i]))
+        })
+    });
+    g.bench_function(format!("rsruckig_discrete/random_mix_{n}"), |b| {
+        b.iter(|| {
+            i = (i + 1) & mask;
+            let r = &mut rucks[i];
+            r.otg.calculate(black_box(&r.input), &mut r.traj).unwrap()
+        })
+    });
+}
+
 fn fastest_time(c: &mut Criterion) {
     let mut g = c.benchmark_group("jerk_limited_fastest_time_1axis");
     let random = random_cases();
     for case in &named_cases() {
-        let jm = gen(case);
-        assert_eq!(c_fastest_time(case), jm.fastest_time().unwrap());
-        g.bench_function(format!("jm_rust/{}", case.name), |b| {
-            b.iter(|| black_box(&jm).fastest_time().unwrap())
-        });
-        g.bench_function(format!("jm_c/{}", case.name), |b| {
-            b.iter(|| c_fastest_time(black_box(case)))
-        });
         let mut r = ruckig(case);
         r.otg.calculate(&r.input, &mut r.traj).unwrap();
-        g.bench_function(format!("rsruckig_discrete/{}", case.name), |b| {
-            b.iter(|| r.otg.calculate(black_box(&r.input), &mut r.traj).unwrap())
-        });
+        bench_named(&mut g, case, r);
     }
     let gens: Vec<Generator> = random.iter().map(gen).collect();
     let mut rucks: Vec<Ruck> = random.iter().map(ruckig).collect();
@@ -165,26 +205,7 @@ fn fastest_time(c: &mut Criterion) {
         assert_eq!(c_fastest_time(c), j.fastest_time().unwrap());
         r.otg.calculate(&r.input, &mut r.traj).unwrap();
     }
-    let mut i = 0;
-    g.bench_function("jm_rust/random_mix_1024", |b| {
-        b.iter(|| {
-            i = (i + 1) & 1023;
-            black_box(&gens[i]).fastest_time().unwrap()
-        })
-    });
-    g.bench_function("jm_c/random_mix_1024", |b| {
-        b.iter(|| {
-            i = (i + 1) & 1023;
-            c_fastest_time(black_box(&random[i]))
-        })
-    });
-    g.bench_function("rsruckig_discrete/random_mix_1024", |b| {
-        b.iter(|| {
-            i = (i + 1) & 1023;
-            let r = &mut rucks[i];
-            r.otg.calculate(black_box(&r.input), &mut r.traj).unwrap()
-        })
-    });
+    bench_mix(&mut g, &random.iter().collect::<Vec<_>>(), gens, rucks);
     g.finish();
 }
 
@@ -250,44 +271,14 @@ fn position_limited(c: &mut Criterion) {
         })
         .collect();
     for case in kept.iter().filter(|c| c.name != "random") {
-        let jm = gen(case);
-        assert_eq!(c_fastest_time(case), jm.fastest_time().unwrap());
-        g.bench_function(format!("jm_rust/{}", case.name), |b| {
-            b.iter(|| black_box(&jm).fastest_time().unwrap())
-        });
-        g.bench_function(format!("jm_c/{}", case.name), |b| {
-            b.iter(|| c_fastest_time(black_box(case)))
-        });
-        let mut r = ruckig_limited(case);
-        g.bench_function(format!("rsruckig_discrete/{}", case.name), |b| {
-            b.iter(|| r.otg.calculate(black_box(&r.input), &mut r.traj).unwrap())
-        });
+        bench_named(&mut g, case, ruckig_limited(case));
     }
     let random: Vec<&&Case> = kept.iter().filter(|c| c.name == "random").collect();
     let n = random.len().next_power_of_two() / 2;
     let gens: Vec<Generator> = random[..n].iter().map(|c| gen(c)).collect();
-    let mut rucks: Vec<Ruck> = random[..n].iter().map(|c| ruckig_limited(c)).collect();
-    let mask = n - 1;
-    let mut i = 0;
-    g.bench_function(format!("jm_rust/random_mix_{n}"), |b| {
-        b.iter(|| {
-            i = (i + 1) & mask;
-            black_box(&gens[i]).fastest_time().unwrap()
-        })
-    });
-    g.bench_function(format!("jm_c/random_mix_{n}"), |b| {
-        b.iter(|| {
-            i = (i + 1) & mask;
-            c_fastest_time(black_box(random[i]))
-        })
-    });
-    g.bench_function(format!("rsruckig_discrete/random_mix_{n}"), |b| {
-        b.iter(|| {
-            i = (i + 1) & mask;
-            let r = &mut rucks[i];
-            r.otg.calculate(black_box(&r.input), &mut r.traj).unwrap()
-        })
-    });
+    let rucks: Vec<Ruck> = random[..n].iter().map(|c| ruckig_limited(c)).collect();
+    let cases: Vec<&Case> = random[..n].iter().map(|c| **c).collect();
+    bench_mix(&mut g, &cases, gens, rucks);
     g.finish();
 }
 

@@ -365,25 +365,13 @@ fn simulate_and_plot_take_the_flags() {
     let dir = std::env::temp_dir().join(format!("jm-cli-limits-motion-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let out = dir.join("step");
-    let o = jm(&[
-        "plot",
-        "--profile",
-        "TylerA",
-        "--dt",
-        "0.02",
-        "--p0",
-        "0",
-        "--pf",
-        "1",
-        "--v-max",
-        "0.67",
-        "--a-max",
-        "0.2",
-        "--j-max",
-        "0.05",
-        "--out",
-        out.to_str().unwrap(),
-    ]);
+    let plot = [
+        &["plot"][..],
+        &common::step_flags("0.02"),
+        &["--j-max", "0.05", "--out", out.to_str().unwrap()],
+    ]
+    .concat();
+    let o = jm(&plot);
     refused(&o, 2, "jmlJerkProfileError");
     let _ = std::fs::remove_dir_all(&dir);
 }
