@@ -15,6 +15,7 @@
 //!   memo's, bit for bit.
 
 mod common;
+use approx::assert_abs_diff_eq;
 use common::{campaign_size, split_campaign, Rng};
 use jm::shaper::{Design, Mode, Shaper};
 use jm::{Code, ErrorKind, Generator, Move, Profile};
@@ -277,7 +278,8 @@ fn unbounded_profiles_and_bad_limits_are_refused() {
 /// the largest `|Σ w_i q'''(t + o_i)|`: no sample of 200,000 over the
 /// motion passes it, and the largest comes within 1e-6 of it (the grid's
 /// step is about 5e-5 s, so a sample misses the peak by at most the
-/// jerk's curvature times 3e-10). Under a limit it keeps `j_max`.
+/// jerk's curvature times 3e-10). Under a limit it keeps `j_max`, and
+/// reaches it within what one step leaves.
 #[test]
 fn a_shaped_axis_reports_its_commands_peak_jerk() {
     let mode = Mode {
@@ -318,21 +320,26 @@ fn a_shaped_axis_reports_its_commands_peak_jerk() {
                 );
                 if let Some(j) = j_max {
                     assert!(peak <= j * (1. + REL), "{profile:?} {m:?}: {peak}");
-                    // As docs/limits.md gives them: 0.92 to 0.97 of the
-                    // limit with ZVD or Posicast, about 0.75 with a
-                    // negative impulse.
-                    let negative = m.cancel.shaper().is_some_and(|s| s.gain() > 1.);
-                    let (lo, hi) = if negative {
-                        (0.74, 0.77)
-                    } else {
-                        (0.915, 0.975)
-                    };
+                    // As docs/limits.md gives them: 0.997 to 0.99995 of
+                    // the limit, the fastest step's (a step of 0.01 in
+                    // about 10 s moves a jerk-bound peak by about 0.3%).
                     let r = peak / j;
-                    assert!(lo <= r && r <= hi, "{profile:?} {m:?}: {r}");
+                    assert!(r >= 0.997, "{profile:?} {m:?}: {r}");
+                    // And a step less is refused.
+                    assert!(g.with_duration(t - 0.01).unwrap_err().is_infeasible());
                 }
             }
         }
     }
+    // The docs' example: TylerB with the impulses 1, -0.2, 1 takes
+    // 10.34 s (holding the inner move to j_max/gain, 0.05/2.2, alone took
+    // 11.32 s).
+    let m = step.shaped(shapers[1].clone()).jerk_limit(0.05);
+    let t = Generator::new(Profile::TylerB, 0.01)
+        .axis(m)
+        .fastest_time()
+        .unwrap();
+    assert_abs_diff_eq!(t, 10.34, epsilon = 1e-9);
 }
 
 /// A shaper of many impulses (800 here, from 7^4 = 2,401 allowed) gives

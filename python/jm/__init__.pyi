@@ -129,8 +129,9 @@ class Move:
     with a0 and posicast= or shaper= is JmError (jmFailed, axis set).
 
     j_max (positive, finite) limits the jerk: the fastest whole multiple of
-    dt whose peak |jerk| is at most j_max (TylerB, TylerC, SvH3, SvH4;
-    TylerA and TylerAC refuse it: JmError jmlJerkProfileError). p_min and
+    dt whose peak |jerk| is at most j_max (TylerB, TylerC, SvH3, SvH4,
+    shaped and Posicast axes; TylerA and TylerAC refuse it: JmError
+    jmlJerkProfileError). p_min and
     p_max, given together (one alone is a ValueError), keep the path within
     [p_min, p_max] (finite, holding p0 and pf, else jmlPosLimitsError): the
     fastest plan inside them is taken, lengthened where the fastest would

@@ -665,13 +665,15 @@ impl Spec<'_> {
                 let lead = lead_of(profile, dt, m)?;
                 let (start, a_max, j_max) = match (self.shaper(i), m.cancelled_mode(), &lead) {
                     (_, _, Some(l)) => (l.end(), m.a_max, m.j_max),
+                    // A shaped or Posicast axis's inner move may be held
+                    // to any jerk limit from `j_max/gain` up, or none (the
+                    // command keeping `j_max`): its quickest stop is the
+                    // one with no jerk limit.
                     (Some(s), _, None) => {
                         let lead = Shaping::new(profile, m, s, self.tf, dt).lead;
-                        let g = s.gain();
-                        let j = m.j_max.map(|j| j / g);
-                        ((m.p0 + m.v0 * lead, m.v0), m.a_max / g, j)
+                        ((m.p0 + m.v0 * lead, m.v0), m.a_max / s.gain(), None)
                     }
-                    (None, Some(pc), None) => ((m.p0 + m.v0 * pc.lead(dt), m.v0), m.a_max, m.j_max),
+                    (None, Some(pc), None) => ((m.p0 + m.v0 * pc.lead(dt), m.v0), m.a_max, None),
                     (None, None, None) => ((m.p0, m.v0), m.a_max, m.j_max),
                 };
                 let stop = (start, lead.as_ref(), a_max, j_max);

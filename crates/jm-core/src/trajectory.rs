@@ -614,7 +614,7 @@ impl Generator {
             (Some(s), _) => {
                 let (q, tq) = Shaping::new(self.profile, m, s, self.tf, self.dt)
                     .inner_move(t_total)
-                    .ok_or(Error::infeasible(t_total).on_axis(axis))?;
+                    .map_err(|e| e.on_axis(axis))?;
                 (q, tq, 0.)
             }
             (None, Some(pc)) => {

@@ -170,7 +170,7 @@ pub(crate) struct ShaperSampler {
 impl ShaperSampler {
     /// Solves the inner move for output time `T`.
     pub(crate) fn new(s: &Shaping<'_>, t_total: f64) -> Result<ShaperSampler, Error> {
-        let (q, tq) = s.inner_move(t_total).ok_or(Error::infeasible(t_total))?;
+        let (q, tq) = s.inner_move(t_total)?;
         let inner = Solution::solve(s.profile, &q, 0., tq).map_err(infeasible_at(t_total))?;
         if !s.reads_within_limit(&q) {
             return Err(Error::infeasible(t_total));

@@ -461,7 +461,9 @@ pub(crate) fn plain_bound(profile: Profile, m: &Move, tf: f64) -> Option<(f64, f
 /// starts where the plan starts: after a lead-in (whose own range must be
 /// inside the limits: it is fixed by the state), or, for a shaped axis, at
 /// the inner move's start (`p0 + v0 L`, the inner move limited to
-/// `a_max/gain` and `j_max/gain`), whose range bounds the output.
+/// `a_max/gain`, and with no jerk limit: the inner move's own may be any
+/// from `j_max/gain` up, as the command's jerk allows), whose range bounds
+/// the output.
 pub(crate) fn quickest_stop(
     (start, prefix, a_max, j_max): ((f64, f64), Option<&Lead>, f64, Option<f64>),
     profile: Profile,

@@ -52,6 +52,7 @@
 //! Layer 2 (the solver): uses the model and [`crate::solve`].
 
 use crate::error::{Error, ErrorKind, Field};
+use crate::posicast::{command_peak_jerk, PEAKS_REFINED};
 use crate::problem::Move;
 use crate::profile::Profile;
 use crate::solve::Solution;
@@ -642,13 +643,11 @@ impl Convolved {
         if !problem.reads_within_limit(&q, t_before) {
             return Err(Error::infeasible(t_total));
         }
-        let (a, b) = problem.pc.weights();
-        let quarter = 0.25 * problem.pc.mode.period;
         Ok(Convolved {
             inner,
             q0: (q.p0, q.v0),
             after_af: problem.after_end_accel(),
-            reads: vec![(a, quarter - t_before), (b, -quarter - t_before)],
+            reads: problem.reads(t_before).to_vec(),
         })
     }
 
@@ -657,23 +656,16 @@ impl Convolved {
         s: &crate::posicast::Shaping<'_>,
         t_total: f64,
     ) -> Result<Convolved, Error> {
-        let (q, tq) = s.inner_move(t_total).ok_or(Error::infeasible(t_total))?;
+        let (q, tq) = s.inner_move(t_total)?;
         let inner = Solution::solve(s.profile, &q, 0., tq).map_err(infeasible_at(t_total))?;
         if !s.reads_within_limit(&q) {
             return Err(Error::infeasible(t_total));
         }
-        let reads = s
-            .shaper
-            .times()
-            .iter()
-            .zip(s.shaper.amplitudes())
-            .map(|(t, w)| (*w, -t))
-            .collect();
         Ok(Convolved {
             inner,
             q0: (q.p0, q.v0),
             after_af: s.mv.af,
-            reads,
+            reads: s.reads(),
         })
     }
 
@@ -707,72 +699,11 @@ impl Convolved {
     /// TylerAC's steps make theirs infinite, as the inner move's.
     ///
     /// That costs about `N (32 T/t_r + 8 N + 720)` terms for `N`
-    /// impulses. Past [`PEAK_JERK_TERMS`] of them (a shaper of some
+    /// impulses. Past [`PEAK_JERK_TERMS`](crate::posicast::PEAK_JERK_TERMS) of them (a shaper of some
     /// hundreds of impulses) the sound bound `Σ |w_i|` times the inner
     /// move's peak is given instead.
     pub(crate) fn peak_jerk(&self, t_total: f64) -> f64 {
-        let s = &self.inner;
-        let inner = s.peak_jerk();
-        if !inner.is_finite() || inner == 0. || !(t_total > 0.) {
-            return inner;
-        }
-        let (t1, t12, tq) = (s.t1, s.t1 + s.t2, s.t_total());
-        let t_r = [s.t1, s.t3]
-            .into_iter()
-            .filter(|t| *t > 0.)
-            .fold(f64::INFINITY, f64::min);
-        let n = self.reads.len() as f64;
-        let terms = n * (32. * t_total / t_r + 8. * n + 720.);
-        if !(terms <= PEAK_JERK_TERMS) {
-            return inner * self.reads.iter().map(|r| r.0.abs()).sum::<f64>();
-        }
-        let jerk = |t: f64| {
-            self.reads
-                .iter()
-                .fold(0., |acc, &(w, o)| acc + w * s.jerk(t + o))
-                .abs()
-        };
-        let mut cuts = vec![0., t_total];
-        for &(_, o) in &self.reads {
-            for tau in [0., t1, t12, tq] {
-                let t = tau - o;
-                if t > 0. && t < t_total {
-                    cuts.push(t);
-                }
-            }
-        }
-        cuts.sort_by(f64::total_cmp);
-        cuts.dedup();
-        // Local peaks among the samples: (height, bracket, piece length).
-        let mut peaks: Vec<(f64, f64, f64, f64)> = Vec::new();
-        let mut best: f64 = 0.;
-        for w in cuts.windows(2) {
-            let (a, b) = (w[0], w[1]);
-            if !(b > a) {
-                continue;
-            }
-            let k_max = (32. * (b - a) / t_r).ceil().clamp(2., 4096.) as usize;
-            let h = (b - a) / k_max as f64;
-            let x = |k: usize| if k == k_max { b } else { a + h * k as f64 };
-            let f: Vec<f64> = (0..=k_max).map(|k| jerk(x(k))).collect();
-            for k in 0..=k_max {
-                best = best.max(f[k]);
-                let left = k == 0 || f[k] >= f[k - 1];
-                let right = k == k_max || f[k] >= f[k + 1];
-                if left && right && f[k] > 0. {
-                    let lo = if k == 0 { a } else { x(k - 1) };
-                    let hi = if k == k_max { b } else { x(k + 1) };
-                    peaks.push((f[k], lo, hi, b - a));
-                }
-            }
-        }
-        peaks.retain(|p| p.0 >= 0.8 * best);
-        peaks.sort_by(|p, q| q.0.total_cmp(&p.0));
-        let mut peak = best;
-        for &(_, lo, hi, len) in peaks.iter().take(16) {
-            peak = peak.max(golden_max(&jerk, lo, hi, 1e-9 * len));
-        }
-        peak
+        command_peak_jerk(&self.inner, &self.reads, t_total, PEAKS_REFINED)
     }
 
     /// The inner move at `u` of its own clock, extrapolated.
@@ -817,36 +748,6 @@ impl Convolved {
             }
         })
     }
-}
-
-/// The most terms `w_i q'''(t + o_i)` a shaped axis's peak jerk is found
-/// from ([`Convolved::peak_jerk`]): 2^22, some milliseconds.
-pub(crate) const PEAK_JERK_TERMS: f64 = 4_194_304.;
-
-/// The largest value of `f` on `[lo, hi]` that golden-section steps find,
-/// to a bracket of `tol`: the maximum where `f` has one peak there.
-fn golden_max(f: &impl Fn(f64) -> f64, mut lo: f64, mut hi: f64, tol: f64) -> f64 {
-    let g = 0.5 * (5f64.sqrt() - 1.);
-    let (mut x1, mut x2) = (hi - g * (hi - lo), lo + g * (hi - lo));
-    let (mut f1, mut f2) = (f(x1), f(x2));
-    let mut best = f(lo).max(f(hi)).max(f1).max(f2);
-    for _ in 0..200 {
-        if !(hi - lo > tol) {
-            break;
-        }
-        if f1 >= f2 {
-            (hi, x2, f2) = (x2, x1, f1);
-            x1 = hi - g * (hi - lo);
-            f1 = f(x1);
-            best = best.max(f1);
-        } else {
-            (lo, x1, f1) = (x1, x2, f2);
-            x2 = lo + g * (hi - lo);
-            f2 = f(x2);
-            best = best.max(f2);
-        }
-    }
-    best
 }
 
 /// A part's infeasibility (an inner move's, or the memo's plan after a
