@@ -766,7 +766,8 @@ impl Spec<'_> {
     }
 
     /// The fastest time within the position limits, from `t_fast`, the
-    /// fastest without them: the quickest-stop checks, then `t_fast`, then
+    /// fastest without them: `t_fast`, then (past the limits there) the
+    /// quickest-stop checks and
     /// later whole multiples of `dt`, `n + k` with `k` from 1 up to 2^53,
     /// each step at most 8 times the last ([`next_step`]: the secant of
     /// how far past its limits the path goes, or doubling), and back from
@@ -790,7 +791,6 @@ impl Spec<'_> {
                 }
             }
         }
-        self.stop_checks()?;
         let n = (t_fast / self.dt).round();
         let at = |k: f64| if k == 0. { t_fast } else { (n + k) * self.dt };
         let mut target_outside = true;
@@ -809,6 +809,11 @@ impl Spec<'_> {
         let by0 = match self.limits_from(at(0.), true)? {
             Verdict::Inside(_) => return Ok((t_fast, slowest)),
             Verdict::Out(e, by) => {
+                // Past the limits at the fastest time: a start that cannot
+                // stop inside them is refused before any later time is
+                // tried. (Where the fastest plan is inside, every axis has
+                // stopped in time.)
+                self.stop_checks()?;
                 note(e);
                 by
             }
