@@ -123,7 +123,7 @@ static void known_answer(void)
    positions at the steps, and the plan is inside to 64 ulps). */
 static void position_limits(void)
 {
-  double t = 0., t_free;
+  double t = 0., t_free, t_limited;
   struct jmPS *ps;
   reset();
   v0[0] = 0.6;
@@ -141,6 +141,14 @@ static void position_limits(void)
   CHECK(ps != NULL && max_p(ps, 0) <= 2. + 1e-9);
   CHECK(ps != NULL && fabs(ps->pf[0] - 1.) < 1e-12);
   jmFreeTrajectory(&ps);
+  /* A bound above only (-HUGE_VAL below): the same time, the lower limit
+     never binding. */
+  p_min[0] = -HUGE_VAL;
+  t_limited = t;
+  CHECK_CODE(limited(jmFastestTime, jmTylerB, 0.01, 1, NULL, NULL, p_min, p_max, jmSyncTime, &t, &ps),
+             jmNoError);
+  CHECK(t == t_limited);
+  p_min[0] = 0.;
   /* The plan needs about 1.8 to stop: below that no plan stays inside. */
   p_max[0] = 1.7;
   CHECK_CODE(limited(jmFastest, jmTylerB, 0.01, 1, NULL, NULL, p_min, p_max, jmSyncTime, &t, &ps),
@@ -245,12 +253,13 @@ static void refusals(void)
   /* Sync values outside enum jmSync. */
   CHECK_CODE(code(jmTylerB, 1, NULL, NULL, NULL, 3), jmlSyncEnumError);
   CHECK_CODE(code(jmTylerB, 1, NULL, NULL, NULL, -1), jmlSyncEnumError);
-  /* Position limits: one array NULL, a bound on one side only, unordered,
-     the start or the target outside, NaN. */
+  /* Position limits: one array NULL, unordered, the start or the target
+     outside, NaN. (A bound on one side only, the other infinite, is
+     accepted.) */
   CHECK_CODE(code(jmTylerB, 1, NULL, p_min, NULL, jmSyncTime), jmlPosLimitsError);
   CHECK_CODE(code(jmTylerB, 1, NULL, NULL, p_max, jmSyncTime), jmlPosLimitsError);
   p_min[0] = -1.;
-  CHECK_CODE(code(jmTylerB, 1, NULL, p_min, p_max, jmSyncTime), jmlPosLimitsError);
+  CHECK_CODE(code(jmTylerB, 1, NULL, p_min, p_max, jmSyncTime), jmNoError);
   p_min[0] = 2.; p_max[0] = -2.;
   CHECK_CODE(code(jmTylerB, 1, NULL, p_min, p_max, jmSyncTime), jmlPosLimitsError);
   p_min[0] = 0.5; p_max[0] = 2.;

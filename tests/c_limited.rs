@@ -448,9 +448,10 @@ fn each_refusal_has_its_code() {
         })
     };
     assert_eq!(limits(-5., 5.), 0);
+    // An infinite side is a bound on the other only.
+    assert_eq!(limits(f64::NEG_INFINITY, 5.), 0);
+    assert_eq!(limits(-5., f64::INFINITY), 0);
     for (lo, hi) in [
-        (f64::NEG_INFINITY, 5.),
-        (-5., f64::INFINITY),
         (5., -5.),
         (0.5, 5.),
         (-5., 1.5),

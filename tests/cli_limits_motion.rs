@@ -252,8 +252,9 @@ fn p_max_keeps_every_row_inside() {
     );
 }
 
-/// The per-axis forms: `none` for an axis without, one value per axis,
-/// `--p-min` and `--p-max` together and alike on each axis.
+/// The per-axis forms: `none` for an axis without, one value per axis;
+/// `--p-min` or `--p-max` alone, or `none` on one side, a bound on the
+/// other side only.
 #[test]
 fn per_axis_limit_flags() {
     let two = "calc --profile TylerB --dt 0.01 --p0 0,0 --pf 1,0.5 --v-max 0.67,0.67 --a-max 0.2,0.2 --format json";
@@ -277,22 +278,46 @@ fn per_axis_limit_flags() {
     refused(&o, 2, "--j-max has 1 values, --p0 has 2: give one per axis");
     let o = jm(&args(two, &["--j-max", "0.05,fast"]));
     refused(&o, 2, "--j-max 0.05,fast: `fast` is not a number or none");
-    let o = jm(&args(two, &["--p-min", "0,none", "--p-max", "2,2"]));
-    refused(
-        &o,
-        2,
-        "axis 1: --p-min and --p-max are both a number or both none",
+    // A side given alone, or `none` on one side, is a bound on the other
+    // only: the library's time with that side infinite.
+    let one_sided = |limits: [(f64, f64); 2]| {
+        Generator::new(Profile::TylerB, 0.01)
+            .axes([
+                Move::new(0.0, 1.0, 0.67, 0.2)
+                    .velocities(0.6, 0.0)
+                    .position_limits(limits[0].0, limits[0].1),
+                Move::new(0.0, 0.5, 0.67, 0.2).position_limits(limits[1].0, limits[1].1),
+            ])
+            .fastest_time()
+            .unwrap()
+    };
+    let (inf, lim) = (f64::INFINITY, 1.9);
+    let doc = json(&jm(&args(
+        two,
+        &["--v0", "0.6,0", "--p-min", "0,none", "--p-max", "1.9,1.9"],
+    )));
+    let lib = one_sided([(0.0, lim), (-inf, lim)]);
+    assert_eq!(doc["duration"].as_f64(), Some(lib));
+    let doc = json(&jm(&args(two, &["--v0", "0.6,0", "--p-max", "1.9,none"])));
+    assert_eq!(
+        doc["duration"].as_f64(),
+        Some(lib),
+        "the lower side never binds"
     );
-    let o = jm(&args(two, &["--p-min", "0,0"]));
-    assert_eq!(o.status.code(), Some(2));
-    assert!(stderr(&o).contains("--p-max"), "{}", stderr(&o));
+    let free = json(&jm(&args(two, &["--v0", "0.6,0"])));
+    assert!(
+        lib > free["duration"].as_f64().unwrap(),
+        "the bound above binds"
+    );
+    let doc = json(&jm(&args(two, &["--v0", "0.6,0", "--p-min", "0,0"])));
+    assert_eq!(doc["duration"], free["duration"]);
     let fine = jm(&args(two, &["--p-min", "none,-1", "--p-max", "none,1"]));
     assert_eq!(json(&fine)["sync"], "time");
 }
 
 /// A job file's `j_max`, `p_min`, `p_max` (per axis) and `sync` (per job)
-/// give the output the flags give, byte for byte, in TOML and in JSON; a
-/// `p_min` alone and an unknown `sync` are refused with the file named.
+/// give the output the flags give, byte for byte, in TOML and in JSON (a
+/// `p_min` alone too); an unknown `sync` is refused with the file named.
 #[test]
 fn job_file_fields() {
     let toml = "profile = \"TylerB\"\ndt = 0.01\nsync = \"phase\"\n\
@@ -333,12 +358,15 @@ fn job_file_fields() {
         ok(&jm(&args(flags_plain, &[])))
     );
 
+    // p_min alone: a bound below only, as the flag alone gives.
     let alone = toml.replace("p_max = 1.5\n", "");
-    let o = jm_with_stdin(&["calc", "--job", "-"], &alone);
-    refused(
-        &o,
-        2,
-        "-: axis 0: p_min without p_max: give both position limits",
+    let flags_alone = flags.replace(" --p-max 1.5,none", "");
+    assert_eq!(
+        ok(&jm_with_stdin(
+            &["calc", "--job", "-", "--format", "json"],
+            &alone
+        )),
+        ok(&jm(&args(&flags_alone, &[])))
     );
     let bad = toml.replace("\"phase\"", "\"fast\"");
     let o = jm_with_stdin(&["calc", "--job", "-"], &bad);

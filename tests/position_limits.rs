@@ -537,3 +537,92 @@ fn a_jerk_limit_lengthens_the_quickest_stop() {
     let end = plan.eval_axis(0, plan.duration()).unwrap();
     assert!((end.p + 1.0).abs() < 1e-12 && end.v.abs() < 1e-12);
 }
+
+/// A bound on one side only (the other `±∞`): the path keeps that side,
+/// and the answer is the one a finite bound beyond reach on the other side
+/// gives (1,000 times the move's reach past its farther end), the same
+/// time or the same refusal: an infinite side is no limit, and the finite
+/// one is checked to the same tolerance of its own scale.
+#[test]
+fn a_bound_on_one_side_is_kept_as_a_far_one_would_be() {
+    let mut r = Rng::new(0x0e5e_51de);
+    let (mut kept, mut lengthened, mut refused) = (0, 0, 0);
+    for case_no in 0..800 {
+        let c = random_case(&mut r);
+        let upper = r.chance(0.5);
+        let one_sided = |far: Option<f64>| {
+            let axes: Vec<Move> = c
+                .moves
+                .iter()
+                .map(|m| {
+                    let mut m = m.clone();
+                    if let Some((lo, hi)) = m.p_limits {
+                        let reach = (m.pf - m.p0).abs().max(hi - lo).max(1.0);
+                        m.p_limits = Some(if upper {
+                            (
+                                far.map_or(f64::NEG_INFINITY, |k| m.p0.min(m.pf) - k * reach),
+                                hi,
+                            )
+                        } else {
+                            (
+                                lo,
+                                far.map_or(f64::INFINITY, |k| m.p0.max(m.pf) + k * reach),
+                            )
+                        });
+                    }
+                    m
+                })
+                .collect();
+            let g = Generator::new(c.profile, c.dt)
+                .target_time(c.tf)
+                .axes(axes.clone());
+            (g, axes)
+        };
+        let ((g, moves), (far, _)) = (one_sided(None), one_sided(Some(1e3)));
+        match (g.plan(), far.plan()) {
+            (Ok(plan), Ok(far_plan)) => {
+                let t = plan.duration();
+                assert_eq!(t, far_plan.duration(), "case {case_no}");
+                kept += 1;
+                if c.free.fastest_time().is_ok_and(|f| t > f + 1e-9) {
+                    lengthened += 1;
+                }
+                let traj = g.fastest().unwrap();
+                for (i, m) in moves.iter().enumerate() {
+                    let Some((p_min, p_max)) = m.p_limits else {
+                        continue;
+                    };
+                    // The bound's own scale: its distance to the farther end.
+                    let bound = if upper { p_max } else { p_min };
+                    let reach = (bound - m.p0).abs().max((bound - m.pf).abs());
+                    let [sp, _] = sample_both(&plan, &traj, i, 3000);
+                    let tol = 1e-9 * reach.max(1e-300);
+                    assert!(
+                        sp.0 >= p_min - tol && sp.1 <= p_max + tol,
+                        "case {case_no} axis {i}: [{}, {}] outside [{p_min}, {p_max}]",
+                        sp.0,
+                        sp.1
+                    );
+                }
+            }
+            (Err(e), Err(far_e)) => {
+                assert_eq!(
+                    (e.kind(), e.field(), e.axis()),
+                    (far_e.kind(), far_e.field(), far_e.axis()),
+                    "case {case_no}"
+                );
+                refused += 1;
+            }
+            (a, b) => panic!(
+                "case {case_no}: {:?} against {:?}",
+                a.map(|p| p.duration()),
+                b.map(|p| p.duration())
+            ),
+        }
+    }
+    eprintln!("{kept} kept ({lengthened} lengthened), {refused} refused");
+    assert!(
+        kept > 300 && lengthened > 10 && refused > 30,
+        "too few of a kind"
+    );
+}

@@ -131,9 +131,9 @@ class Move:
     j_max (positive, finite) limits the jerk: the fastest whole multiple of
     dt whose peak |jerk| is at most j_max (TylerB, TylerC, SvH3, SvH4,
     shaped and Posicast axes; TylerA and TylerAC refuse it: JmError
-    jmlJerkProfileError). p_min and
-    p_max, given together (one alone is a ValueError), keep the path within
-    [p_min, p_max] (finite, holding p0 and pf, else jmlPosLimitsError): the
+    jmlJerkProfileError). p_min and p_max keep the path within [p_min,
+    p_max] (ordered, holding p0 and pf, else jmlPosLimitsError; one alone,
+    or the other infinite, is a bound on that side only): the
     fastest plan inside them is taken, lengthened where the fastest would
     leave them; none can be is jmlOutsideError (.field "v0": the start
     cannot stop in time; "t_total": a given time leaves them; "pf": a
@@ -187,10 +187,10 @@ class Move:
         """The jerk limit given, or None."""
     @property
     def p_min(self) -> Optional[float]:
-        """The lower position limit given, or None."""
+        """The lower position limit given, or None (no bound below)."""
     @property
     def p_max(self) -> Optional[float]:
-        """The upper position limit given, or None."""
+        """The upper position limit given, or None (no bound above)."""
     def __eq__(self, other: object) -> bool: ...
     def __hash__(self) -> int: ...
 

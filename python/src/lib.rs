@@ -421,14 +421,18 @@ fn posicast_of(obj: &Bound<'_, PyAny>) -> PyResult<(f64, f64)> {
 /// j_max limits the jerk: the fastest whole multiple of dt whose peak
 /// |jerk| is at most j_max (TylerB, TylerC, SvH3, SvH4 and shaped or
 /// Posicast axes; TylerA and TylerAC refuse it, JmError
-/// jmlJerkProfileError). p_min and p_max, given together (one alone is a
-/// ValueError), keep the path within [p_min, p_max]: the fastest plan that
-/// stays inside is taken, lengthened where the fastest would leave them.
+/// jmlJerkProfileError). p_min and p_max keep the path within [p_min,
+/// p_max]: the fastest plan that stays inside is taken, lengthened where the
+/// fastest would leave them. One alone (or the other infinite) is a bound
+/// on that side only.
 ///
 ///     >>> jm.fastest_time("TylerB", 0.001, [jm.Move(0.0, 1.0, v_max=0.67, a_max=0.2, j_max=0.05)])
 ///     10.018
 ///     >>> jm.Move(0.0, 1.0, v_max=0.67, a_max=0.2, p_min=-0.5, p_max=1.5)
 ///     jm.Move(p0=0.0, pf=1.0, v_max=0.67, a_max=0.2, v0=0.0, vf=0.0, af=0.0, p_min=-0.5, p_max=1.5)
+///     >>> m = jm.Move(0.0, 1.0, v_max=0.67, a_max=0.2, v0=0.6, p_max=2.0)
+///     >>> (m.p_min, m.p_max, jm.fastest_time("TylerB", 0.01, [m]) > 11.66)
+///     (None, 2.0, True)
 ///
 /// A Move is an immutable value: its attributes cannot be set, two are
 /// equal (==) when every argument is (as Python compares floats: 0.0 ==
@@ -541,21 +545,14 @@ impl Move {
         if let Some(j) = j_max {
             m = m.jerk_limit(j);
         }
-        match (p_min, p_max) {
-            (Some(lo), Some(hi)) => m = m.position_limits(lo, hi),
-            (None, None) => {}
-            (lo, _) => {
-                let (given, missing) = if lo.is_some() {
-                    ("p_min", "p_max")
-                } else {
-                    ("p_max", "p_min")
-                };
-                return Err(PyValueError::new_err(format!(
-                    "{given} was given without {missing}: give p_min and p_max together (both \
-                     finite; for a limit on one side only, give the other side far beyond the \
-                     motion)"
-                )));
-            }
+        // One side alone is a bound on that side only (the other infinite);
+        // both infinite are no limits.
+        let (lo, hi) = (
+            p_min.unwrap_or(f64::NEG_INFINITY),
+            p_max.unwrap_or(f64::INFINITY),
+        );
+        if !(lo == f64::NEG_INFINITY && hi == f64::INFINITY) {
+            m = m.position_limits(lo, hi);
         }
         if let Some((period, zeta)) = posicast {
             m = m.posicast(period, zeta);
@@ -620,15 +617,23 @@ impl Move {
     fn j_max(&self) -> Option<f64> {
         self.inner.j_max
     }
-    /// The lower position limit given (`p_min=`), or None.
+    /// The lower position limit given (`p_min=`), or None (none, or
+    /// `-inf`: no bound below).
     #[getter]
     fn p_min(&self) -> Option<f64> {
-        self.inner.p_limits.map(|(lo, _)| lo)
+        self.inner
+            .p_limits
+            .map(|(lo, _)| lo)
+            .filter(|lo| *lo != f64::NEG_INFINITY)
     }
-    /// The upper position limit given (`p_max=`), or None.
+    /// The upper position limit given (`p_max=`), or None (none, or
+    /// `inf`: no bound above).
     #[getter]
     fn p_max(&self) -> Option<f64> {
-        self.inner.p_limits.map(|(_, hi)| hi)
+        self.inner
+            .p_limits
+            .map(|(_, hi)| hi)
+            .filter(|hi| *hi != f64::INFINITY)
     }
 
     fn __richcmp__(
@@ -686,9 +691,10 @@ impl Move {
         let jerk = m
             .j_max
             .map_or(String::new(), |j| format!(", j_max={}", lit(j)));
-        let limits = m.p_limits.map_or(String::new(), |(lo, hi)| {
-            format!(", p_min={}, p_max={}", lit(lo), lit(hi))
-        });
+        let limits = [("p_min", self.p_min()), ("p_max", self.p_max())]
+            .iter()
+            .filter_map(|(name, x)| x.map(|x| format!(", {name}={}", lit(x))))
+            .collect::<String>();
         format!(
             "jm.Move(p0={}, pf={}, v_max={}, a_max={}, v0={}, vf={}, af={}{pc}{sh}{a0}{jerk}{limits})",
             lit(m.p0),

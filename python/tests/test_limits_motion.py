@@ -139,10 +139,10 @@ def test_a_given_time_that_leaves_the_limits_is_refused():
 
 @pytest.mark.parametrize(
     "limits,field",
-    [((2.0, 1.0), None), ((0.0, math.inf), None), ((0.5, 2.0), "p0"), ((-1.0, 0.5), "pf")],
+    [((2.0, 1.0), None), ((math.nan, 2.0), None), ((0.5, 2.0), "p0"), ((-1.0, 0.5), "pf")],
 )
 def test_bad_position_limits(limits, field):
-    """Limits that are not finite, reversed, or that leave out p0 or pf:
+    """Limits that are reversed or NaN, or that leave out p0 or pf:
     JmError jmlPosLimitsError (54), about the end outside where one is."""
     lo, hi = limits
     with pytest.raises(jm.JmError) as e:
@@ -150,12 +150,23 @@ def test_bad_position_limits(limits, field):
     assert (e.value.code, e.value.name, e.value.field) == (54, "jmlPosLimitsError", field)
 
 
-@pytest.mark.parametrize("side", ["p_min", "p_max"])
-def test_position_limits_come_in_pairs(side):
-    """One side alone is a ValueError saying to give both (the library's
-    limits are finite on both sides)."""
-    with pytest.raises(ValueError, match="give p_min and p_max together"):
-        step(**{side: 0.5})
+def test_a_bound_on_one_side():
+    """One side alone, or the other infinite, is a bound on that side only:
+    from 0.6 toward 1, TylerB overshoots to about 2.12; p_max=2.0 alone
+    holds it below 2 in the time the pair (0, 2) takes, the lower side
+    never binding; the Move reports the missing side as None, and its repr
+    and pickle make the same Move again."""
+    above = step(v0=0.6, p_max=2.0)
+    assert (above.p_min, above.p_max) == (None, 2.0)
+    assert step(v0=0.6, p_min=-math.inf, p_max=2.0) == above
+    assert eval(repr(above), {"jm": jm}) == above
+    assert pickle.loads(pickle.dumps(above)) == above
+    pair = jm.plan("TylerB", 0.01, [step(v0=0.6, p_min=0.0, p_max=2.0)])
+    plan = jm.plan("TylerB", 0.01, [above])
+    assert plan.duration == pair.duration > 11.66 + 0.005
+    assert plan.position_range[0, 1] <= 2.0
+    # Both sides infinite: no limits at all.
+    assert step(v0=0.6, p_min=-math.inf, p_max=math.inf) == step(v0=0.6)
 
 
 # ---- Sync modes -----------------------------------------------------------

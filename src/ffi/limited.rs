@@ -114,8 +114,8 @@ impl Limited {
 
     /// Axis `i`'s position limits: none where both arrays are NULL or the
     /// entries are `-HUGE_VAL` and `HUGE_VAL`; any other pair as given
-    /// (the core refuses one that is not finite, ordered and holding `p0`
-    /// and `pf`: so a bound on one side only).
+    /// (one infinite side is a bound on the other only; the core refuses
+    /// a pair that is not ordered or does not hold `p0` and `pf`).
     ///
     /// # Safety
     /// `p_min` and `p_max` are both NULL (see [`Limited::arrays_fault`]),
@@ -155,14 +155,14 @@ impl Limited {
 ///   plan would leave them the plan is lengthened: steps past the fastest
 ///   that grow with the secant of how far outside the path goes (at most
 ///   eight-fold), then back to where the plans inside begin, so that one
-///   step less leaves them. The pair `-HUGE_VAL`, `HUGE_VAL` is no limit on that axis, and
-///   both arrays NULL none on any. A bound on one side only cannot be
-///   given: the limits are checked to a tolerance relative to their span
-///   (64 ulps of the largest of `|p_min|`, `|p_max|`, `|p0|`, `|pf|` and the
-///   span), so an infinite side is `jmlPosLimitsError`, as are NaN,
-///   `p_min[i] > p_max[i]`, and `p0[i]` or `pf[i]` outside them; give a
-///   finite bound beyond reach instead. Exactly one of the two arrays NULL
-///   is `jmlPosLimitsError` too.
+///   step less leaves them. The pair `-HUGE_VAL`, `HUGE_VAL` is no limit
+///   on that axis, and both arrays NULL none on any; `-HUGE_VAL` in
+///   `p_min[i]` alone (or `HUGE_VAL` in `p_max[i]`) is a bound on the other
+///   side only. The limits are checked to 64 ulps of the largest of the
+///   finite limits, `|p0|`, `|pf|` and the span (with one side infinite,
+///   the distance from the other to the farther of `p0` and `pf`). NaN,
+///   `p_min[i] > p_max[i]`, and `p0[i]` or `pf[i]` outside them are
+///   `jmlPosLimitsError`, and so is exactly one of the two arrays NULL.
 /// - `sync`, one of `enum jmSync`: `jmSyncTime` (every axis ends at the
 ///   slowest axis's time, as `jmCalcTrajectory`), `jmSyncPhase` (one
 ///   straight line where the ends allow it, else `jmSyncTime`) or

@@ -709,7 +709,7 @@ impl Spec<'_> {
         let r = range::motion_range(motion, t_total);
         // How far past its limits the path goes, over their span (below 0
         // inside them).
-        let by = (limits.0 - r.0).max(r.1 - limits.1) / (limits.1 - limits.0);
+        let by = (limits.0 - r.0).max(r.1 - limits.1) / range::width(limits, m);
         if !range::inside(r, limits, tol) {
             return Err(out(Field::TTotal, t_total, Some(by)));
         }
@@ -1410,7 +1410,7 @@ impl Spec<'_> {
             j_max: j_lim,
             // The start and the target are in every axis's range, to the
             // rounding of the ratios, which is taken off.
-            p_limits: ranged.then(|| (lo.clamp(-f64::MAX, 0.), hi.clamp(len, f64::MAX))),
+            p_limits: ranged.then(|| (lo.min(0.), hi.max(len))),
             ..Move::new(0., len, v_lim, a_lim)
         };
         if self

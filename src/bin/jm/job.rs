@@ -18,8 +18,8 @@
 //! period = 1.0           # optional Posicast mode: period (or frequency,
 //! zeta = 0.0             # not both) and damping ratio
 //! j_max = 0.05           # optional: the jerk limit (not TylerA, TylerAC)
-//! p_min = 100.0          # optional, both or neither: the path stays
-//! p_max = 110.0          # within [p_min, p_max]
+//! p_min = 100.0          # optional (one alone: a bound on that side
+//! p_max = 110.0          # only): the path stays within [p_min, p_max]
 //! ```
 //!
 //! A top-level `sync = "time"` (the default), `"phase"` or `"none"` sets how
@@ -108,13 +108,12 @@ pub struct JobArgs {
     /// multiple of dt whose peak |jerk| is within it (not TylerA, TylerAC).
     #[arg(long, allow_hyphen_values = true)]
     pub j_max: Option<String>,
-    /// Lower position limits, one per axis (`none` for an axis without;
-    /// with --p-max): the path stays within [p_min, p_max].
-    #[arg(long, allow_hyphen_values = true, requires = "p_max")]
+    /// Lower position limits, one per axis (`none` for no bound below):
+    /// the path stays within [p_min, p_max].
+    #[arg(long, allow_hyphen_values = true)]
     pub p_min: Option<String>,
-    /// Upper position limits, one per axis (`none` for an axis without;
-    /// with --p-min).
-    #[arg(long, allow_hyphen_values = true, requires = "p_min")]
+    /// Upper position limits, one per axis (`none` for no bound above).
+    #[arg(long, allow_hyphen_values = true)]
     pub p_max: Option<String>,
     /// How the axes share their time: time (every axis at the slowest
     /// one's T), phase (on one straight line in joint space, where the ends
@@ -223,20 +222,16 @@ struct AxisFile {
     shaper_zeta: Option<OneOrMore>,
     /// The jerk limit.
     j_max: Option<f64>,
-    /// The position limits, both or neither.
+    /// The position limits: one alone is a bound on that side only.
     p_min: Option<f64>,
     p_max: Option<f64>,
 }
 
 impl AxisFile {
-    /// The position limits from `p_min` and `p_max`: both or neither.
+    /// The position limits from `p_min` and `p_max`: one alone is a
+    /// bound on that side only.
     fn p_limits(&self) -> Result<Option<(f64, f64)>, String> {
-        match (self.p_min, self.p_max) {
-            (Some(lo), Some(hi)) => Ok(Some((lo, hi))),
-            (None, None) => Ok(None),
-            (Some(_), None) => Err("p_min without p_max: give both position limits".into()),
-            (None, Some(_)) => Err("p_max without p_min: give both position limits".into()),
-        }
+        Ok(pair_of_limits(self.p_min, self.p_max))
     }
 
     /// The Posicast period from `period` or `frequency` (its reciprocal;
@@ -346,30 +341,28 @@ fn limits_list(
     Ok(Some(v))
 }
 
-/// Each of `n` axes' position limits from `--p-min` and `--p-max` (clap
-/// has them both or neither): both a number, or both `none`.
+/// An axis's position limits from its lower and upper bound, either
+/// absent: one alone is a bound on that side only (the other infinite),
+/// neither no limits.
+fn pair_of_limits(lo: Option<f64>, hi: Option<f64>) -> Option<(f64, f64)> {
+    (lo.is_some() || hi.is_some())
+        .then(|| (lo.unwrap_or(f64::NEG_INFINITY), hi.unwrap_or(f64::INFINITY)))
+}
+
+/// Each of `n` axes' position limits from `--p-min` and `--p-max`, either
+/// flag absent or an axis's entry `none`: [`pair_of_limits`].
 fn position_limits(
     p_min: &Option<String>,
     p_max: &Option<String>,
     n: usize,
 ) -> Result<Vec<Option<(f64, f64)>>, String> {
-    let (Some(lo), Some(hi)) = (
-        limits_list("p-min", p_min, n)?,
-        limits_list("p-max", p_max, n)?,
-    ) else {
-        return Ok(vec![None; n]);
-    };
-    lo.into_iter()
+    let lo = limits_list("p-min", p_min, n)?.unwrap_or_else(|| vec![None; n]);
+    let hi = limits_list("p-max", p_max, n)?.unwrap_or_else(|| vec![None; n]);
+    Ok(lo
+        .into_iter()
         .zip(hi)
-        .enumerate()
-        .map(|(i, pair)| match pair {
-            (Some(lo), Some(hi)) => Ok(Some((lo, hi))),
-            (None, None) => Ok(None),
-            _ => Err(format!(
-                "axis {i}: --p-min and --p-max are both a number or both none"
-            )),
-        })
-        .collect()
+        .map(|(lo, hi)| pair_of_limits(lo, hi))
+        .collect())
 }
 
 /// A comma-separated list of numbers given as `--NAME`, of `n.0` values

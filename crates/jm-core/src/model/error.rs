@@ -278,7 +278,7 @@ legacy_codes! {
     LJerkProfileError = 52, "jmlJerkProfileError", "A jerk limit needs a smooth profile (not jmTylerA or jmTylerAC)";
     /// A jerk limit that is not positive and finite.
     LNegJmaxError = 53, "jmlNegJmaxError", "Jerk limit is not positive";
-    /// Position limits not finite with p_min <= p_max, or a start or
+    /// Position limits not ordered (p_min <= p_max, not NaN), or a start or
     /// target outside them.
     LPosLimitsError = 54, "jmlPosLimitsError", "Position limits are invalid or exclude the start or target";
     /// No trajectory keeps the path within the position limits.
@@ -460,8 +460,8 @@ pub enum ErrorKind {
     JerkUnbounded,
     /// A jerk limit that is not positive and finite.
     BadJerkLimit,
-    /// Position limits that are not finite with `p_min <= p_max`, or a
-    /// start or target outside them.
+    /// Position limits that are not ordered, `p_min <= p_max` (NaN is
+    /// not; one side may be infinite), or a start or target outside them.
     BadPositionLimits,
     /// No plan can keep the path within the position limits
     /// ([`Move::position_limits`](crate::Move::position_limits)). Its
@@ -987,7 +987,7 @@ impl fmt::Display for Error {
                 "{name} {got} is outside the position limits"
             ),
             K::BadPositionLimits => {
-                f.write_str("the position limits must be finite with p_min <= p_max")
+                f.write_str("the position limits must be ordered, p_min <= p_max (not NaN)")
             }
             K::OutsidePositionLimits if self.field == Field::V0 => write!(
                 f,

@@ -293,9 +293,10 @@ impl Move {
         }
     }
 
-    /// Keeps the path within `[p_min, p_max]` (finite, `p_min <= p_max`,
-    /// holding `p0` and `pf`, else [`ErrorKind::BadPositionLimits`]) over
-    /// the motion, `[0, T]`.
+    /// Keeps the path within `[p_min, p_max]` (`p_min <= p_max`, holding
+    /// `p0` and `pf`, else [`ErrorKind::BadPositionLimits`]) over the
+    /// motion, `[0, T]`. One side may be infinite (`f64::NEG_INFINITY` or
+    /// `f64::INFINITY`): a bound on the other side only.
     ///
     /// The generator's fastest time is then the fastest whole multiple of
     /// `dt` at which every axis can make its move *and* every axis with
@@ -311,8 +312,10 @@ impl Move {
     /// crossings), and for a shaped or Posicast axis the sound bound of
     /// the inner move's range over the times its convolution reads
     /// (widened where the shaper's impulses are negative), inside the
-    /// limits to 64 ulps of the largest position involved. Past `T` a
-    /// moving target's motion is the target's.
+    /// limits to 64 ulps of the largest position involved (the finite
+    /// limits, `p0`, `pf`, and the span, or with one side infinite the
+    /// distance from the other to the farther end). Past `T` a moving
+    /// target's motion is the target's.
     ///
     /// [`ErrorKind::OutsidePositionLimits`] refuses: a start whose velocity
     /// carries the axis past a limit before the quickest stop can stop it
@@ -339,6 +342,11 @@ impl Move {
     /// assert!(g(2.0).fastest()?.axes()[0].positions().iter().all(|&p| p <= 2.0));
     /// // It needs 1.8 to stop: below that, no plan.
     /// assert_eq!(g(1.7).fastest().unwrap_err().field(), Some("v0"));
+    /// // Its lower limit never binds: a bound above alone gives the same.
+    /// let above = Move::new(0.0, 1.0, 0.67, 0.2).velocities(0.6, 0.0);
+    /// let above = Generator::new(Profile::TylerB, 0.01)
+    ///     .axis(above.position_limits(f64::NEG_INFINITY, 2.0));
+    /// assert_eq!(above.fastest_time()?, g(2.0).fastest_time()?);
     /// # Ok::<(), jm_core::Error>(())
     /// ```
     #[must_use]
@@ -810,20 +818,15 @@ pub(crate) fn inputs_ok_on(tyler_c: bool, smooth: bool, dt: f64, tf: f64, m: &Mo
         & (tf != 0. || m.af == 0. || tyler_c)
         & m.j_max.is_none_or(|j| smooth & positive_finite(j))
         & m.p_limits.is_none_or(|(lo, hi)| {
-            lo.is_finite()
-                & hi.is_finite()
-                & (lo <= hi)
-                & (lo <= m.p0)
-                & (m.p0 <= hi)
-                & (lo <= m.pf)
-                & (m.pf <= hi)
+            (lo <= hi) & (lo <= m.p0) & (m.p0 <= hi) & (lo <= m.pf) & (m.pf <= hi)
         })
 }
 
 /// The checks of a move's jerk and position limits, after the memo's
 /// (which know nothing of them): a jerk limit is positive and finite, on a
 /// profile whose acceleration is continuous (`smooth`); position limits
-/// are finite, `p_min <= p_max`, and hold the start and the target.
+/// are ordered, `p_min <= p_max` (not NaN; one side may be infinite: a
+/// bound on the other only), and hold the start and the target.
 fn limit_checks(smooth: bool, m: &Move) -> Result<(), Error> {
     if let Some(j) = m.j_max {
         if !positive_finite(j) {
@@ -834,7 +837,7 @@ fn limit_checks(smooth: bool, m: &Move) -> Result<(), Error> {
         }
     }
     if let Some((lo, hi)) = m.p_limits {
-        if !(lo.is_finite() && hi.is_finite() && lo <= hi) {
+        if !(lo <= hi) {
             return Err(Error::new(ErrorKind::BadPositionLimits));
         }
         for (field, x) in [(Field::P0, m.p0), (Field::Pf, m.pf)] {

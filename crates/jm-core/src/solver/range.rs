@@ -399,16 +399,35 @@ pub(crate) fn motion_range(m: &Motion, t_total: f64) -> (f64, f64) {
 
 /// The rounding a range may pass its limits by and still be inside them:
 /// 64 ulps of the largest position involved (the range's values come
-/// from a few operations on positions of that size).
+/// from a few operations on positions of that size): the finite limits,
+/// `p0`, `pf` and the limits' [`width`]. (An infinite side, a bound on one
+/// side only, is no position.)
 pub(crate) fn tolerance(limits: (f64, f64), m: &Move) -> f64 {
-    let scale = limits
-        .0
-        .abs()
-        .max(limits.1.abs())
+    let finite = |x: f64| if x.is_finite() { x.abs() } else { 0. };
+    let scale = finite(limits.0)
+        .max(finite(limits.1))
         .max(m.p0.abs())
         .max(m.pf.abs())
-        .max(limits.1 - limits.0);
+        .max(width(limits, m));
     64. * f64::EPSILON * scale
+}
+
+/// The limits' span, the scale a path's excess over them is measured in:
+/// `p_max - p_min`, or with a bound on one side only the distance from
+/// that bound to the farther of `p0` and `pf` (with none, `|pf - p0|`).
+pub(crate) fn width((lo, hi): (f64, f64), m: &Move) -> f64 {
+    let span = hi - lo;
+    if span.is_finite() {
+        return span;
+    }
+    let reach = |x: f64| {
+        if x.is_finite() {
+            (x - m.p0).abs().max((x - m.pf).abs())
+        } else {
+            0.
+        }
+    };
+    reach(lo).max(reach(hi)).max((m.pf - m.p0).abs())
 }
 
 /// Whether `range` lies within `limits`, to the rounding of
