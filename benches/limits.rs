@@ -279,8 +279,71 @@ fn position_limited(c: &mut Criterion) {
     let rucks: Vec<Ruck> = random[..n].iter().map(|c| ruckig_limited(c)).collect();
     let cases: Vec<&Case> = random[..n].iter().map(|c| **c).collect();
     bench_mix(&mut g, &cases, gens, rucks);
+    // The same moves through C without their position limits: what the
+    // jerk-limited fastest time from a moving start costs alone.
+    let free: Vec<Case> = cases
+        .iter()
+        .map(|c| {
+            let mut c = (*c).clone();
+            c.m.p_limits = None;
+            c
+        })
+        .collect();
+    let (mask, mut i) = (n - 1, 0);
+    g.bench_function(
+        format!("jm_c_without_position_limits/random_mix_{n}"),
+        |b| {
+            b.iter(|| {
+                i = (i + 1) & mask;
+                c_fastest_time(black_box(&free[i]))
+            })
+        },
+    );
     g.finish();
 }
 
-criterion_group!(benches, fastest_time, position_limited);
+/// Shaped and Posicast axes under a jerk limit (no peer: rsruckig has no
+/// shapers): the memo's 1-degree step with ZVD, with Posicast and with a
+/// negative impulse (1, -0.2, 1) under `j_max` 0.05 at dt 0.01, and the
+/// step with ZVD under 0.006 at dt 0.0005 (21 s: past the memo's search's
+/// 30 trials), each searching for the inner move's limit.
+fn shaped_jerk_limited(c: &mut Criterion) {
+    use jm::shaper::{Design, Mode, Shaper};
+    let mut g = c.benchmark_group("shaped_jerk_limited_fastest_time_1axis");
+    let step = Move::new(0.0, 1.0, 0.67, 0.2);
+    let zvd = |period| Shaper::design(Design::Zvd, Mode { period, zeta: 0.05 }).unwrap();
+    let negative = Shaper::from_impulses(&[0.0, 0.3, 0.6], &[1.0, -0.2, 1.0]).unwrap();
+    let cases = [
+        (
+            "zvd_step_j0.05_dt0.01",
+            0.01,
+            step.clone().shaped(zvd(0.8)).jerk_limit(0.05),
+        ),
+        (
+            "posicast_step_j0.05_dt0.01",
+            0.01,
+            step.clone().posicast(0.8, 0.05).jerk_limit(0.05),
+        ),
+        (
+            "negative_impulse_step_j0.05_dt0.01",
+            0.01,
+            step.clone().shaped(negative).jerk_limit(0.05),
+        ),
+        (
+            "zvd_step_j0.006_dt0.0005",
+            0.0005,
+            step.clone().shaped(zvd(1.0)).jerk_limit(0.006),
+        ),
+    ];
+    for (name, dt, m) in cases {
+        let jm = Generator::new(Profile::TylerB, dt).axis(m);
+        assert!(jm.fastest_time().is_ok());
+        g.bench_function(format!("jm_rust/{name}"), |b| {
+            b.iter(|| black_box(&jm).fastest_time().unwrap())
+        });
+    }
+    g.finish();
+}
+
+criterion_group!(benches, fastest_time, position_limited, shaped_jerk_limited);
 criterion_main!(benches);

@@ -421,3 +421,35 @@ fn a_short_window_past_the_candidate_is_taken() {
         }
     }
 }
+
+/// The search for a shaped axis's inner limit spends at most 2^14 terms
+/// on each command's peak: past that (here 24 impulses 0.05 s apart on the
+/// 1° step) the inner move is held to `j_max/gain`, so the axis takes the
+/// plain move's jerk-limited time plus the shaper's duration (the inner
+/// move's own time, a whole number of steps) and its command stays below
+/// the limit; within it (12 impulses) the search finds a shorter time
+/// whose command comes within 0.2% of the limit.
+#[test]
+fn a_long_shaper_is_held_to_the_bound() {
+    let m = Move::new(0.0, 1.0, 0.67, 0.2).jerk_limit(0.05);
+    let plain = Generator::new(Profile::TylerB, 0.01)
+        .axis(m.clone())
+        .fastest_time()
+        .unwrap();
+    let shaper = |n: usize| {
+        let times: Vec<f64> = (0..n).map(|i| 0.05 * i as f64).collect();
+        let amps: Vec<f64> = (0..n).map(|i| if i % 5 == 2 { 0.5 } else { 1.0 }).collect();
+        Shaper::from_impulses(&times, &amps).unwrap()
+    };
+    let shaped = |n: usize| {
+        let g = Generator::new(Profile::TylerB, 0.01).axis(m.clone().shaped(shaper(n)));
+        let plan = g.plan().unwrap();
+        (plan.duration(), plan.peak_jerk(0).unwrap())
+    };
+    let (t, peak) = shaped(24);
+    assert_abs_diff_eq!(t, plain + shaper(24).duration(), epsilon = 1e-9);
+    assert!(peak < 0.95 * 0.05, "{peak}");
+    let (t, peak) = shaped(12);
+    assert!(t < plain + shaper(12).duration() - 0.05, "{t}");
+    assert!(peak > 0.998 * 0.05 && peak <= 0.05 * (1. + REL), "{peak}");
+}

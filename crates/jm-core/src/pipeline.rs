@@ -211,7 +211,29 @@ fn shaped_fastest(search: Search, m: &Move, shaper: &Shaper) -> Result<f64, Erro
             shaper.duration() + dt,
         ))
     };
-    search::steps_in(dt, rule, None, horizon, |t| shaping.feasible(t))
+    if m.j_max.is_none() {
+        return search::steps_in(dt, rule, None, horizon, |t| shaping.feasible(t));
+    }
+    let held = search::steps_in(dt, rule, None, horizon, |t| shaping.held_feasible(t))?;
+    commands_limit(dt, held, |t| shaping.feasible(t))
+}
+
+/// The fastest time of a Posicast or shaped axis under a jerk limit, from
+/// `held`, the memo's search's time with the inner move held to
+/// `j_max/gain` (a trial of some nanoseconds): that time is feasible for
+/// the command too, and earlier ones may be, where the inner move under a
+/// larger limit keeps the command within `j_max` ([`Shaping::inner_move`]).
+/// So the time is the first of the stretch of feasible steps that holds
+/// `held` ([`search::stretch_start`]: back by doubling steps, then a
+/// bisection), whose trials cost some milliseconds each: a step less
+/// breaks the limit. (With moving ends an earlier stretch can be passed
+/// over, as the memo's own search can.)
+fn commands_limit(
+    dt: f64,
+    held: f64,
+    mut feasible: impl FnMut(f64) -> Result<bool, Error>,
+) -> Result<f64, Error> {
+    Ok(search::stretch_start(dt, (held / dt).round(), &mut feasible)? * dt)
 }
 
 /// [`axis_fastest`] of an axis with Posicast.
@@ -219,8 +241,6 @@ fn shaped_fastest(search: Search, m: &Move, shaper: &Shaper) -> Result<f64, Erro
 fn posicast_fastest(search: Search, m: &Move, pc: &Posicast) -> Result<f64, Error> {
     let (profile, dt, tf, rule) = search;
     let trial = |t| problem(profile, dt, tf, m, pc).feasible(t);
-    let scratch = &mut None;
-    let known = crate::closed::posicast_feasible(profile, m, pc, tf, dt, scratch);
     let horizon = || {
         within(crate::closed::horizon(
             profile,
@@ -229,6 +249,13 @@ fn posicast_fastest(search: Search, m: &Move, pc: &Posicast) -> Result<f64, Erro
             pc.lead(dt) + pc.mode.period,
         ))
     };
+    if m.j_max.is_some() {
+        let held = |t| problem(profile, dt, tf, m, pc).held_feasible(t);
+        let held = search::steps_in(dt, rule, None, horizon, held)?;
+        return commands_limit(dt, held, trial);
+    }
+    let scratch = &mut None;
+    let known = crate::closed::posicast_feasible(profile, m, pc, tf, dt, scratch);
     search::steps_in(dt, rule, known, horizon, trial)
 }
 

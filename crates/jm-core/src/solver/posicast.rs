@@ -34,8 +34,33 @@ impl Problem<'_> {
     /// The inner move at output time `T` (Step 24): start moved ahead by the
     /// lead, target moved back by the lag (with the TylerC bisector
     /// correction), and its duration `Tq`; returns `(q, Tq, t_before)`.
-    /// `Tq <= 0` is infeasible.
+    /// `Tq <= 0` is infeasible. Under a jerk limit `q`'s own is the one
+    /// [`InnerJerk`] chooses (none keeping the command within it:
+    /// infeasible).
     pub(crate) fn inner_move(&self, t_total: f64) -> Result<(Move, f64, f64), Error> {
+        let (q, tq, t_before) = self.held_inner_move(t_total)?;
+        match self.mv.j_max {
+            None => Ok((q, tq, t_before)),
+            Some(j_max) => {
+                let reads = self.reads(t_before);
+                let inner = InnerJerk {
+                    profile: self.profile,
+                    tq,
+                    j_max,
+                    gain: 1.,
+                    t_total,
+                };
+                match inner.limit(&q, &reads)? {
+                    Some(j) => Ok((Move { j_max: j, ..q }, tq, t_before)),
+                    None => Err(Error::infeasible(t_total)),
+                }
+            }
+        }
+    }
+
+    /// [`Problem::inner_move`] with `q` held to the axis's own jerk limit
+    /// (the impulses are positive and sum to 1, so the command keeps it).
+    pub(crate) fn held_inner_move(&self, t_total: f64) -> Result<(Move, f64, f64), Error> {
         let (mv, pc, dt) = (self.mv, self.pc, self.dt);
         let t_before = pc.lead(dt);
         let t_after = t_before;
@@ -71,30 +96,9 @@ impl Problem<'_> {
             j_max: mv.j_max,
             p_limits: None,
         };
-        match mv.j_max {
-            None => Ok((q, tq, t_before)),
-            Some(j_max) => {
-                let reads = self.reads(t_before);
-                let inner = InnerJerk {
-                    profile: self.profile,
-                    tq,
-                    j_max,
-                    gain: 1.,
-                    t_total,
-                };
-                match inner.limit(&q, &reads)? {
-                    Some(j) => Ok((Move { j_max: j, ..q }, tq, t_before)),
-                    None => Err(Error::infeasible(t_total)),
-                }
-            }
-        }
+        Ok((q, tq, t_before))
     }
 
-    /// The convolution reads `q` up to `P/4` past the lag, where `q` is
-    /// extrapolated with its final acceleration: the output velocity is a
-    /// weighted mean of `q`'s, so `q` must keep `|v| <= v_max` there too (not
-    /// checked by the 1999 listing). `q` ends with `vfpq` and accelerates at
-    /// `af` (TylerC) for `t_after + P/4`.
     /// The reads of the inner move, whose own clock starts `t_before`
     /// after the output's: `(w_i, o_i)`, the output at `t` is
     /// `Σ w_i q(t + o_i)`.
@@ -109,6 +113,11 @@ impl Problem<'_> {
         self.mv.af
     }
 
+    /// The convolution reads `q` up to `P/4` past the lag, where `q` is
+    /// extrapolated with its final acceleration: the output velocity is a
+    /// weighted mean of `q`'s, so `q` must keep `|v| <= v_max` there too (not
+    /// checked by the 1999 listing). `q` ends with `vfpq` and accelerates at
+    /// `af` (TylerC) for `t_after + P/4`.
     pub(crate) fn reads_within_limit(&self, q: &Move, t_after: f64) -> bool {
         let af = self.after_end_accel();
         (q.vf + af * (t_after + 0.25 * self.pc.mode.period)).abs() <= q.v_max
@@ -117,7 +126,17 @@ impl Problem<'_> {
     /// Trial: is the Posicast axis feasible at output time `T`? (It is iff
     /// its inner trajectory is feasible at `Tq`.)
     pub(crate) fn feasible(&self, t_total: f64) -> Result<bool, Error> {
-        match self.inner_move(t_total) {
+        self.trial_of(self.inner_move(t_total))
+    }
+
+    /// [`Problem::feasible`] with the inner move held to the axis's jerk
+    /// limit ([`Problem::held_inner_move`]): a time it finds feasible is.
+    pub(crate) fn held_feasible(&self, t_total: f64) -> Result<bool, Error> {
+        self.trial_of(self.held_inner_move(t_total))
+    }
+
+    fn trial_of(&self, inner: Result<(Move, f64, f64), Error>) -> Result<bool, Error> {
+        match inner {
             Ok((q, tq, t_before)) => {
                 Ok(Solution::trial(self.profile, &q, 0., tq)?
                     && self.reads_within_limit(&q, t_before))
@@ -189,9 +208,31 @@ impl<'a> Shaping<'a> {
         }
     }
 
-    /// The inner move at output time `T` and its duration `Tq` (`None`
-    /// where `Tq` is under half a step: infeasible).
+    /// The inner move at output time `T` and its duration `Tq` (infeasible
+    /// where `Tq` is under half a step). Under a jerk limit its own is the
+    /// one [`InnerJerk`] chooses (none keeping the command within it:
+    /// infeasible).
     pub(crate) fn inner_move(&self, t_total: f64) -> Result<(Move, f64), Error> {
+        let (q, tq) = self.held_inner_move(t_total)?;
+        let Some(j_max) = self.mv.j_max else {
+            return Ok((q, tq));
+        };
+        let inner = InnerJerk {
+            profile: self.profile,
+            tq,
+            j_max,
+            gain: self.gain,
+            t_total,
+        };
+        match inner.limit(&q, &self.reads())? {
+            Some(j) => Ok((Move { j_max: j, ..q }, tq)),
+            None => Err(Error::infeasible(t_total)),
+        }
+    }
+
+    /// [`Shaping::inner_move`] with the inner move held to `j_max/gain`,
+    /// which the command keeps whatever the impulses.
+    pub(crate) fn held_inner_move(&self, t_total: f64) -> Result<(Move, f64), Error> {
         let mv = self.mv;
         let (lead, lag, var) = (self.lead, self.lag, self.var);
         let tq = t_total - lead - lag;
@@ -218,21 +259,7 @@ impl<'a> Shaping<'a> {
             j_max: mv.j_max.map(|j| j / self.gain),
             p_limits: None,
         };
-        let Some(j_max) = mv.j_max else {
-            return Ok((q, tq));
-        };
-        let reads = self.reads();
-        let inner = InnerJerk {
-            profile: self.profile,
-            tq,
-            j_max,
-            gain: self.gain,
-            t_total,
-        };
-        match inner.limit(&q, &reads)? {
-            Some(j) => Ok((Move { j_max: j, ..q }, tq)),
-            None => Err(Error::infeasible(t_total)),
-        }
+        Ok((q, tq))
     }
 
     /// The reads of the inner move: `(w_i, o_i)`, the output at `t` is
@@ -254,7 +281,17 @@ impl<'a> Shaping<'a> {
 
     /// Trial: is the shaped axis feasible at output time `T`?
     pub(crate) fn feasible(&self, t_total: f64) -> Result<bool, Error> {
-        match self.inner_move(t_total) {
+        self.trial_of(self.inner_move(t_total))
+    }
+
+    /// [`Shaping::feasible`] with the inner move held to `j_max/gain`
+    /// ([`Shaping::held_inner_move`]): a time it finds feasible is.
+    pub(crate) fn held_feasible(&self, t_total: f64) -> Result<bool, Error> {
+        self.trial_of(self.held_inner_move(t_total))
+    }
+
+    fn trial_of(&self, inner: Result<(Move, f64), Error>) -> Result<bool, Error> {
+        match inner {
             Ok((q, tq)) => {
                 Ok(Solution::trial(self.profile, &q, 0., tq)? && self.reads_within_limit(&q))
             }
@@ -284,9 +321,12 @@ impl<'a> Shaping<'a> {
 ///    inner limit: it dips where a stretched region's length meets the
 ///    impulses' spacing, and those lengths go as `1/sqrt(limit)`.)
 ///
-/// The axis is feasible at `T` where one of them keeps it. The fastest time
-/// is the first step whose command keeps the limit under some inner limit
-/// from `j_max/gain` up, and a step less breaks it under each.
+/// The axis is feasible at `T` where one of them keeps it (the pipeline's
+/// search finds the first step of the stretch of such times that holds
+/// the time with the inner move held to `j_max/gain`, so a step less
+/// breaks the limit under each inner limit from `j_max/gain` up). Past
+/// [`SEARCH_PEAK_TERMS`] a command's peak is not searched: the axis is
+/// held to `j_max/gain`.
 #[derive(Debug, Clone, Copy)]
 struct InnerJerk {
     profile: Profile,
@@ -327,15 +367,22 @@ impl InnerJerk {
             Err(e) => return Err(e),
         };
         // The command's peak, from its samples where they already pass
-        // `j_max` (they are at most the peak), else refined.
+        // `j_max` (they are at most the peak), else refined; infinite past
+        // the search's budget.
         let peak = |s: &Solution| {
-            let sampled = command_peak_jerk(s, reads, self.t_total, 0);
-            if sampled > self.j_max {
-                sampled
-            } else {
-                command_peak_jerk(s, reads, self.t_total, PEAKS_REFINED)
+            let within =
+                |refined| command_peak_within(s, reads, self.t_total, refined, SEARCH_PEAK_TERMS);
+            match within(0) {
+                Some(sampled) if sampled > self.j_max => sampled,
+                Some(_) => within(PEAKS_REFINED).unwrap_or(f64::INFINITY),
+                None => f64::INFINITY,
             }
         };
+        // Past the budget (judged on the memo's inner move, whose regions
+        // are the shortest of those tried): held to the first limit.
+        if command_peak_within(&memo, reads, self.t_total, 0, SEARCH_PEAK_TERMS).is_none() {
+            return Ok(None);
+        }
         if peak(&memo) <= self.j_max {
             return Ok(Some(None));
         }
@@ -442,19 +489,41 @@ pub(crate) const PEAK_JERK_TERMS: f64 = 4_194_304.;
 /// The local peaks [`Convolved::peak_jerk`](crate::state::Convolved::peak_jerk) refines.
 pub(crate) const PEAKS_REFINED: usize = 16;
 
-/// [`Convolved::peak_jerk`](crate::state::Convolved::peak_jerk) of the inner move `s` read at `reads`: the
-/// command's own peak `|jerk|` over `[0, T]`, `T = t_total`, with the
-/// `refined` highest local peaks among the samples refined. With none it
-/// is the samples' highest: at most the peak, and within 5% of it.
+/// The most terms [`InnerJerk::limit`]'s search spends on one command's
+/// peak (it finds some 60 of them a time tried): 2^14, about a third of a
+/// millisecond. A shaper whose command would cost more (some 20 impulses)
+/// is held to `j_max/gain`.
+const SEARCH_PEAK_TERMS: f64 = 16_384.;
+
+/// [`Convolved::peak_jerk`](crate::state::Convolved::peak_jerk) of the
+/// inner move `s` read at `reads`: the command's own peak `|jerk|` over
+/// `[0, T]`, `T = t_total`, with the `refined` highest local peaks among
+/// the samples refined (with none, the samples' highest: at most the peak,
+/// and within 5% of it); past [`PEAK_JERK_TERMS`] the sound bound, the
+/// impulses' magnitudes summed times the inner move's peak.
 pub(crate) fn command_peak_jerk(
     s: &Solution,
     reads: &[(f64, f64)],
     t_total: f64,
     refined: usize,
 ) -> f64 {
+    command_peak_within(s, reads, t_total, refined, PEAK_JERK_TERMS)
+        .unwrap_or_else(|| s.peak_jerk() * reads.iter().map(|r| r.0.abs()).sum::<f64>())
+}
+
+/// [`command_peak_jerk`] where it costs at most `budget` terms
+/// (`N (32 T/t_r + 8 N + 720)` for `N` impulses and the shorter of the
+/// inner move's regions 1 and 3, `t_r`), else `None`.
+fn command_peak_within(
+    s: &Solution,
+    reads: &[(f64, f64)],
+    t_total: f64,
+    refined: usize,
+    budget: f64,
+) -> Option<f64> {
     let inner = s.peak_jerk();
     if !inner.is_finite() || inner == 0. || !(t_total > 0.) {
-        return inner;
+        return Some(inner);
     }
     let (t1, t12, tq) = (s.t1, s.t1 + s.t2, s.t_total());
     let t_r = [s.t1, s.t3]
@@ -463,8 +532,8 @@ pub(crate) fn command_peak_jerk(
         .fold(f64::INFINITY, f64::min);
     let n = reads.len() as f64;
     let terms = n * (32. * t_total / t_r + 8. * n + 720.);
-    if !(terms <= PEAK_JERK_TERMS) {
-        return inner * reads.iter().map(|r| r.0.abs()).sum::<f64>();
+    if !(terms <= budget) {
+        return None;
     }
     let jerk = |t: f64| {
         reads
@@ -512,7 +581,7 @@ pub(crate) fn command_peak_jerk(
     for &(_, lo, hi, len) in peaks.iter().take(refined) {
         peak = peak.max(golden_max(&jerk, lo, hi, 1e-9 * len));
     }
-    peak
+    Some(peak)
 }
 
 /// The largest value of `f` on `[lo, hi]` that golden-section steps find,

@@ -216,7 +216,7 @@ pub(crate) fn doubling_from(
 /// The first multiple of the stretch of feasible multiples of `dt` that
 /// holds the feasible `n`: back by doubling steps to an infeasible one (or
 /// to 0), then a bisection, so that the answer's predecessor is infeasible.
-fn stretch_start(
+pub(crate) fn stretch_start(
     dt: f64,
     n: f64,
     feasible: &mut impl FnMut(f64) -> Result<bool, Error>,
