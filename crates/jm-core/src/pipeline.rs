@@ -1139,7 +1139,10 @@ impl Spec<'_> {
         Ok(match (self.shaper(i), m.cancelled_mode()) {
             (Some(shaper), _) => {
                 let shaping = Shaping::new(self.profile, m, shaper, self.tf, dt);
-                let shaped = ShaperSampler::new(&shaping, t_total)?;
+                // The inner move solved once (under a jerk limit, its own
+                // limit searched once), for the table and the peak jerk.
+                let plan = Convolved::shaper(&shaping, t_total)?;
+                let shaped = ShaperSampler::new(&shaping, *plan.inner());
                 let end = target(m.pf, m.vf, m.af, self.tf, t_total);
                 let [p, v, a] = sink.columns(cols).map_err(|c| c.error(cols))?;
                 fit_into(0., dt, &shaped, &mut p[..n], &mut v[..n], &mut a[..n]);
@@ -1149,12 +1152,12 @@ impl Spec<'_> {
                     dt,
                     [&mut p[n..], &mut v[n..], &mut a[n..]],
                 );
-                let peak = Convolved::shaper(&shaping, t_total)?.peak_jerk(t_total);
-                (shaped.inner, end, peak)
+                (shaped.inner, end, plan.peak_jerk(t_total))
             }
             (None, Some(pc)) => {
-                let shaped =
-                    PosicastInner::new(&problem(self.profile, dt, self.tf, m, pc), t_total)?;
+                let pc_problem = problem(self.profile, dt, self.tf, m, pc);
+                let plan = Convolved::posicast(&pc_problem, t_total)?;
+                let shaped = PosicastInner::new(&pc_problem, *plan.inner())?;
                 let end = target(m.pf, m.vf, m.af, self.tf, t_total);
                 let [p, v, a] = sink.columns(cols).map_err(|c| c.error(cols))?;
                 fit_into(
@@ -1171,8 +1174,7 @@ impl Spec<'_> {
                     dt,
                     [&mut p[n..], &mut v[n..], &mut a[n..]],
                 );
-                let pc_problem = problem(self.profile, dt, self.tf, m, pc);
-                let peak = Convolved::posicast(&pc_problem, t_total)?.peak_jerk(t_total);
+                let peak = plan.peak_jerk(t_total);
                 (shaped.inner, end, peak)
             }
             (None, None) => {

@@ -9,7 +9,6 @@
 use crate::error::Error;
 use crate::posicast::{Problem, Shaping};
 use crate::solve::Solution;
-use crate::state::infeasible_at;
 use crate::table::{fit, plain_bends_suffice, Columns, Ends, Grid, Sampler, TableRef};
 
 /// One Posicast axis's solved inner trajectory, tabulated at `dt/4`, and
@@ -45,13 +44,11 @@ pub(crate) struct PosicastInner {
 }
 
 impl PosicastInner {
-    /// Builds the inner trajectory for output time `T` (Steps 23–25).
-    pub(crate) fn new(problem: &Problem<'_>, t_total: f64) -> Result<PosicastInner, Error> {
-        let (q, tq, t_before) = problem.inner_move(t_total)?;
-        let inner = Solution::solve(problem.profile, &q, 0., tq).map_err(infeasible_at(t_total))?;
-        if !problem.reads_within_limit(&q, t_before) {
-            return Err(Error::infeasible(t_total));
-        }
+    /// The inner trajectory's table (Steps 23–25) from its solve, `inner`,
+    /// at the output's time ([`Convolved::posicast`](crate::state::Convolved::posicast),
+    /// which checks its reads).
+    pub(crate) fn new(problem: &Problem<'_>, inner: Solution) -> Result<PosicastInner, Error> {
+        let (tq, t_before) = (inner.t_total(), problem.pc.lead(problem.dt));
         let dtp = problem.dt / 4.;
         // Tq is a whole multiple of dt, so of dtp; the rounding only absorbs
         // the floating-point error of the subtraction.
@@ -168,16 +165,14 @@ pub(crate) struct ShaperSampler {
 }
 
 impl ShaperSampler {
-    /// Solves the inner move for output time `T`.
-    pub(crate) fn new(s: &Shaping<'_>, t_total: f64) -> Result<ShaperSampler, Error> {
-        let (q, tq) = s.inner_move(t_total)?;
-        let inner = Solution::solve(s.profile, &q, 0., tq).map_err(infeasible_at(t_total))?;
-        if !s.reads_within_limit(&q) {
-            return Err(Error::infeasible(t_total));
-        }
+    /// The sampler of the inner move's solve, `inner`, at the output's
+    /// time ([`Convolved::shaper`](crate::state::Convolved::shaper), which
+    /// checks its reads).
+    pub(crate) fn new(s: &Shaping<'_>, inner: Solution) -> ShaperSampler {
+        let tq = inner.t_total();
         // The lead is the centroid: the reads are at t + c - τ_i.
         let lead = s.lead;
-        Ok(ShaperSampler {
+        ShaperSampler {
             inner,
             lead,
             end: lead + tq,
@@ -189,7 +184,7 @@ impl ShaperSampler {
                 .zip(s.shaper.amplitudes())
                 .map(|(t, a)| (*a, lead - t))
                 .collect(),
-        })
+        }
     }
 
     /// The inner move at output time `u`.
