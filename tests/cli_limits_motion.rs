@@ -216,7 +216,7 @@ fn bad_sync_value() {
 /// From 0.6 units/s toward 1 the fastest TylerB plan overshoots past 2.12;
 /// with `--p-max 2` every printed row stays at or below 2 within the
 /// table's fit of the plan (J (dt/2)³/(9√3), J the JSON's peak jerk, plus
-/// the range's 64 ulps of 2), and the plan is longer. A start that cannot
+/// the range's rounding, some ulps of 2), and the plan is longer. A start that cannot
 /// stop below 1.7 is refused (exit 1: usable input jm cannot meet).
 #[test]
 fn p_max_keeps_every_row_inside() {
@@ -229,7 +229,9 @@ fn p_max_keeps_every_row_inside() {
         &[&limits[..], &["--format", "json"]].concat(),
     )));
     let j = doc["axes"][0]["peak_jerk"].as_f64().unwrap();
-    let fit = j * 0.005f64.powi(3) / (9. * 3f64.sqrt()) + 64. * f64::EPSILON * 2.;
+    // The range's rounding at the bound 2 (p0 = 0, pf = 1): 4 ulps of 2 and
+    // 64 of its reach, 2.
+    let fit = j * 0.005f64.powi(3) / (9. * 3f64.sqrt()) + (4. + 64.) * f64::EPSILON * 2.;
     let kept = csv_rows(&ok(&jm(&args(
         cmd,
         &[&limits[..], &["--format", "csv"]].concat(),
@@ -376,10 +378,27 @@ fn job_file_fields() {
         e.contains("fast") && e.contains("time") && e.contains("phase") && e.contains("none"),
         "{e}"
     );
-    // The flags belong to the flags' job: with --job they are a usage error.
-    let o = jm_with_stdin(&["calc", "--job", "-", "--sync", "none"], toml);
-    assert_eq!(o.status.code(), Some(2));
-    assert!(stderr(&o).contains("cannot be used with"), "{}", stderr(&o));
+    // The flags belong to the flags' job: with --job every one of them is
+    // a usage error (none is dropped in silence).
+    for flag in [
+        "--sync=none",
+        "--time=11.66",
+        "--dt=0.05",
+        "--tf=1",
+        "--v0=0.1",
+        "--v-max=1",
+        "--a-max=1",
+        "--shaper-vtol=0.1",
+        "--p-min=-1",
+    ] {
+        let o = jm_with_stdin(&["calc", "--job", "-", flag], toml);
+        assert_eq!(o.status.code(), Some(2), "{flag}");
+        assert!(
+            stderr(&o).contains("cannot be used with"),
+            "{flag}: {}",
+            stderr(&o)
+        );
+    }
 }
 
 /// `jm simulate` and `jm plot` take the same move flags: the jerk-limited

@@ -540,7 +540,7 @@ fn a_jerk_limit_lengthens_the_quickest_stop() {
 
 /// A bound on one side only (the other `±∞`): the path keeps that side,
 /// and the answer is the one a finite bound beyond reach on the other side
-/// gives (1,000 times the move's reach past its farther end), the same
+/// gives (10^6 times the move's reach past its farther end), the same
 /// time or the same refusal: an infinite side is no limit, and the finite
 /// one is checked to the same tolerance of its own scale.
 #[test]
@@ -578,7 +578,7 @@ fn a_bound_on_one_side_is_kept_as_a_far_one_would_be() {
                 .axes(axes.clone());
             (g, axes)
         };
-        let ((g, moves), (far, _)) = (one_sided(None), one_sided(Some(1e3)));
+        let ((g, moves), (far, _)) = (one_sided(None), one_sided(Some(1e6)));
         match (g.plan(), far.plan()) {
             (Ok(plan), Ok(far_plan)) => {
                 let t = plan.duration();
@@ -625,4 +625,55 @@ fn a_bound_on_one_side_is_kept_as_a_far_one_would_be() {
         kept > 300 && lengthened > 10 && refused > 30,
         "too few of a kind"
     );
+}
+
+/// A bound's rounding tolerance comes from the positions its own check
+/// involves: a far finite bound on the other side (`-1e14`, `-1e300`, the
+/// largest double) holds the near one as an infinite side does, and an
+/// offset of 1e12 from a 1-unit move does not let a real overshoot pass.
+#[test]
+fn a_far_bound_does_not_loosen_the_near_one() {
+    let fast = |p0: f64, lo: f64, hi: f64| {
+        let m = Move::new(p0, p0 + 1.0, 0.67, 0.2).velocities(0.6, 0.0);
+        Generator::new(Profile::TylerB, 0.01).axis(m.position_limits(lo, hi))
+    };
+    let one_sided = fast(0.0, f64::NEG_INFINITY, 2.0).plan().unwrap();
+    for lo in [-1e3, -1e14, -1e300, -f64::MAX] {
+        let plan = fast(0.0, lo, 2.0).plan().unwrap();
+        assert_eq!(plan.duration(), one_sided.duration(), "{lo}");
+        assert!(plan.position_range(0).unwrap().1 <= 2.0, "{lo}");
+    }
+    // Unlimited, the path passes 2.12 at 11.66 s; held below 2, longer.
+    assert!(one_sided.duration() > 11.66 + 0.5);
+    // The same 1 unit from 1e12 (positions a ulp of 1.2e-4 apart): the
+    // path stays within some ulps of the bound, not 0.0134 past it.
+    let (p0, ulp) = (1e12, 1e12f64.next_up() - 1e12);
+    let plan = fast(p0, p0 - 1.0, p0 + 2.0).plan().unwrap();
+    let (_, hi) = plan.position_range(0).unwrap();
+    assert!(hi <= p0 + 2.0 + 8.0 * ulp, "{} past", hi - (p0 + 2.0));
+}
+
+/// A start moving away from a target behind it must turn back, whatever
+/// velocity it ends with: where its quickest stop passes a limit it is
+/// refused at once about `v0`, as a target at rest is.
+#[test]
+fn a_target_behind_the_start_needs_its_stop() {
+    let m = Move::new(0.0, 1.0, 0.67, 0.2)
+        .velocities(-0.5, -0.2)
+        .position_limits(0.0, f64::INFINITY);
+    let e = Generator::new(Profile::TylerB, 0.01)
+        .axis(m.clone())
+        .fastest_time()
+        .unwrap_err();
+    assert_eq!(
+        (e.kind(), e.field()),
+        (ErrorKind::OutsidePositionLimits, Some("v0"))
+    );
+    // With room to stop (1.25 at TylerB's mean acceleration, 0.1), a plan.
+    let roomy = m.position_limits(-1.5, f64::INFINITY);
+    let plan = Generator::new(Profile::TylerB, 0.01)
+        .axis(roomy)
+        .plan()
+        .unwrap();
+    assert!(plan.position_range(0).unwrap().0 >= -1.5);
 }

@@ -158,9 +158,9 @@ impl Limited {
 ///   step less leaves them. The pair `-HUGE_VAL`, `HUGE_VAL` is no limit
 ///   on that axis, and both arrays NULL none on any; `-HUGE_VAL` in
 ///   `p_min[i]` alone (or `HUGE_VAL` in `p_max[i]`) is a bound on the other
-///   side only. The limits are checked to 64 ulps of the largest of the
-///   finite limits, `|p0|`, `|pf|` and the span (with one side infinite,
-///   the distance from the other to the farther of `p0` and `pf`). NaN,
+///   side only. Each bound is checked to 4 ulps of the largest of it,
+///   `|p0|` and `|pf|`, and 64 ulps of its distance to the farther of `p0`
+///   and `pf` (the other bound plays no part). NaN,
 ///   `p_min[i] > p_max[i]`, and `p0[i]` or `pf[i]` outside them are
 ///   `jmlPosLimitsError`, and so is exactly one of the two arrays NULL.
 /// - `sync`, one of `enum jmSync`: `jmSyncTime` (every axis ends at the

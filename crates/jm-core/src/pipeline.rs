@@ -690,20 +690,32 @@ impl Spec<'_> {
             let Some(limits) = m.p_limits else { continue };
             let check = || {
                 let lead = lead_of(profile, dt, m)?;
-                let (start, a_max, j_max) = match (self.shaper(i), m.cancelled_mode(), &lead) {
-                    (_, _, Some(l)) => (l.end(), m.a_max, m.j_max),
+                // Where the plan starts and the position it heads for (a
+                // shaped axis's inner move's, which ends `vf` times the
+                // lag before the target: only a fixed target is checked).
+                let (start, to, a_max, j_max) = match (self.shaper(i), m.cancelled_mode(), &lead) {
+                    (_, _, Some(l)) => (l.end(), m.pf, m.a_max, m.j_max),
                     // A shaped or Posicast axis's inner move may be held
                     // to any jerk limit from `j_max/gain` up, or none (the
                     // command keeping `j_max`): its quickest stop is the
                     // one with no jerk limit.
                     (Some(s), _, None) => {
                         let lead = Shaping::new(profile, m, s, self.tf, dt).lead;
-                        ((m.p0 + m.v0 * lead, m.v0), m.a_max / s.gain(), None)
+                        let to = m.pf - m.vf * (s.duration() - lead);
+                        ((m.p0 + m.v0 * lead, m.v0), to, m.a_max / s.gain(), None)
                     }
-                    (None, Some(pc), None) => ((m.p0 + m.v0 * pc.lead(dt), m.v0), m.a_max, None),
-                    (None, None, None) => ((m.p0, m.v0), m.a_max, m.j_max),
+                    (None, Some(pc), None) => {
+                        let lead = pc.lead(dt);
+                        (
+                            (m.p0 + m.v0 * lead, m.v0),
+                            m.pf - m.vf * lead,
+                            m.a_max,
+                            None,
+                        )
+                    }
+                    (None, None, None) => ((m.p0, m.v0), m.pf, m.a_max, m.j_max),
                 };
-                let stop = (start, lead.as_ref(), a_max, j_max);
+                let stop = (start, to, lead.as_ref(), a_max, j_max);
                 range::quickest_stop(stop, profile, m, limits, self.tf)
             };
             check().map_err(self.on(i))?;
@@ -734,9 +746,9 @@ impl Spec<'_> {
             }
         }
         let r = range::motion_range(motion, t_total);
-        // How far past its limits the path goes, over their span (below 0
-        // inside them).
-        let by = (limits.0 - r.0).max(r.1 - limits.1) / range::width(limits, m);
+        // How far past its limits the path goes, each side over its
+        // bound's reach (below 0 inside them).
+        let by = range::excess(r, limits, m);
         if !range::inside(r, limits, tol) {
             return Err(out(Field::TTotal, t_total, Some(by)));
         }

@@ -39,7 +39,11 @@ use serde::Deserialize;
 #[derive(Args, Debug, Default)]
 pub struct JobArgs {
     /// A TOML or JSON job file instead of the flags below ("-": stdin; format: examples/job.toml).
-    #[arg(long, conflicts_with_all = ["profile", "p0", "pf", "j_max", "p_min", "p_max", "sync"])]
+    #[arg(long, conflicts_with_all = [
+        "profile", "dt", "time", "tf", "p0", "v0", "a0", "pf", "vf", "af", "v_max", "a_max",
+        "posicast_period", "posicast_frequency", "posicast_zeta", "shaper", "shaper_period",
+        "shaper_frequency", "shaper_zeta", "shaper_vtol", "j_max", "p_min", "p_max", "sync",
+    ])]
     pub job: Option<String>,
     /// Profile: TylerA, TylerB, TylerC, SvH3, SvH4 or TylerAC (TylerA accelerated as TylerC).
     #[arg(long, value_enum, ignore_case = true, hide_possible_values = true)]

@@ -312,15 +312,16 @@ impl Move {
     /// crossings), and for a shaped or Posicast axis the sound bound of
     /// the inner move's range over the times its convolution reads
     /// (widened where the shaper's impulses are negative), inside the
-    /// limits to 64 ulps of the largest position involved (the finite
-    /// limits, `p0`, `pf`, and the span, or with one side infinite the
-    /// distance from the other to the farther end). Past `T` a moving
-    /// target's motion is the target's.
+    /// limits to their rounding: each bound to 4 ulps of the largest of
+    /// it, `|p0|` and `|pf|`, and 64 ulps of its distance to the farther
+    /// of `p0` and `pf` (the other bound plays no part, so a far one does
+    /// not loosen it). Past `T` a moving target's motion is the target's.
     ///
     /// [`ErrorKind::OutsidePositionLimits`] refuses: a start whose velocity
     /// carries the axis past a limit before the quickest stop can stop it
     /// (region 1 alone braking to rest, `v0|v0|/(2 am)`, where the target
-    /// makes the axis stop: at rest, or moving the other way, with `tf = 0`);
+    /// makes the axis stop: at rest, moving the other way, or behind the
+    /// start, with `tf = 0`);
     /// a lead-in from a state that leaves the limits; no plan within the
     /// search's bound; a given time
     /// ([`Generator::with_duration`](crate::Generator::with_duration),

@@ -397,43 +397,49 @@ pub(crate) fn motion_range(m: &Motion, t_total: f64) -> (f64, f64) {
     }
 }
 
-/// The rounding a range may pass its limits by and still be inside them:
-/// 64 ulps of the largest position involved (the range's values come
-/// from a few operations on positions of that size): the finite limits,
-/// `p0`, `pf` and the limits' [`width`]. (An infinite side, a bound on one
-/// side only, is no position.)
-pub(crate) fn tolerance(limits: (f64, f64), m: &Move) -> f64 {
-    let finite = |x: f64| if x.is_finite() { x.abs() } else { 0. };
-    let scale = finite(limits.0)
-        .max(finite(limits.1))
-        .max(m.p0.abs())
-        .max(m.pf.abs())
-        .max(width(limits, m));
-    64. * f64::EPSILON * scale
-}
-
-/// The limits' span, the scale a path's excess over them is measured in:
-/// `p_max - p_min`, or with a bound on one side only the distance from
-/// that bound to the farther of `p0` and `pf` (with none, `|pf - p0|`).
-pub(crate) fn width((lo, hi): (f64, f64), m: &Move) -> f64 {
-    let span = hi - lo;
-    if span.is_finite() {
-        return span;
-    }
-    let reach = |x: f64| {
-        if x.is_finite() {
-            (x - m.p0).abs().max((x - m.pf).abs())
+/// The rounding a range may pass each of its limits by and still be
+/// inside it: for a bound `b`, 4 ulps of the largest position the check
+/// involves (`b`, `p0`, `pf`: the range's values are sums at that size)
+/// and 64 ulps of `b`'s reach, its distance to the farther of `p0` and
+/// `pf` (the displacements those sums add, each a few operations deep).
+/// An infinite side needs none. So neither side's tolerance depends on the
+/// other bound: a far one (`-1e300`, say, for none) does not loosen the
+/// near one's.
+pub(crate) fn tolerance(limits: (f64, f64), m: &Move) -> (f64, f64) {
+    let side = |b: f64| {
+        if b.is_finite() {
+            let size = b.abs().max(m.p0.abs()).max(m.pf.abs());
+            4. * f64::EPSILON * size + 64. * f64::EPSILON * reach(b, m)
         } else {
             0.
         }
     };
-    reach(lo).max(reach(hi)).max((m.pf - m.p0).abs())
+    (side(limits.0), side(limits.1))
+}
+
+/// A bound's reach: its distance to the farther of `p0` and `pf`.
+fn reach(b: f64, m: &Move) -> f64 {
+    (b - m.p0).abs().max((b - m.pf).abs())
+}
+
+/// How far a range goes past its limits, each side over its bound's reach
+/// (below 0 inside them: the nearer side's margin), the measure the
+/// lengthening's secant steps by. An infinite side is never passed.
+pub(crate) fn excess(r: (f64, f64), (lo, hi): (f64, f64), m: &Move) -> f64 {
+    let side = |past: f64, b: f64| {
+        if b.is_finite() {
+            past / reach(b, m).max(f64::MIN_POSITIVE)
+        } else {
+            f64::NEG_INFINITY
+        }
+    };
+    side(lo - r.0, lo).max(side(r.1 - hi, hi))
 }
 
 /// Whether `range` lies within `limits`, to the rounding of
 /// [`tolerance`].
-pub(crate) fn inside(range: (f64, f64), limits: (f64, f64), tol: f64) -> bool {
-    range.0 >= limits.0 - tol && range.1 <= limits.1 + tol
+pub(crate) fn inside(range: (f64, f64), limits: (f64, f64), tol: (f64, f64)) -> bool {
+    range.0 >= limits.0 - tol.0 && range.1 <= limits.1 + tol.1
 }
 
 /// A bound on the path of every plan of a plain move (no lead-in, shaper or
@@ -465,8 +471,9 @@ pub(crate) fn plain_bound(profile: Profile, m: &Move, tf: f64) -> Option<(f64, f
 /// The quickest stop of an axis's motion, checked against its position
 /// limits before any search: [`ErrorKind::OutsidePositionLimits`] about
 /// `v0` where the start's velocity carries the axis past a limit before
-/// the quickest stop can stop it, and the target (`vf` not along the
-/// velocity, `tf = 0`, `af = 0`) needs it to stop.
+/// the quickest stop can stop it, and the target (`tf = 0`, `af = 0`)
+/// needs it to stop: `vf` not along the velocity, or the position it
+/// heads for, `to` (a shaped axis's inner move's), behind the start.
 ///
 /// The plan stops first in region 1, braking by `u >= |v|` (to `v2 = 0`,
 /// or on to a coast the other way). Without a jerk limit region 1 lasts
@@ -484,7 +491,7 @@ pub(crate) fn plain_bound(profile: Profile, m: &Move, tf: f64) -> Option<(f64, f
 /// from `j_max/gain` up, as the command's jerk allows), whose range bounds
 /// the output.
 pub(crate) fn quickest_stop(
-    (start, prefix, a_max, j_max): ((f64, f64), Option<&Lead>, f64, Option<f64>),
+    (start, to, prefix, a_max, j_max): ((f64, f64), f64, Option<&Lead>, f64, Option<f64>),
     profile: Profile,
     m: &Move,
     limits: (f64, f64),
@@ -500,9 +507,11 @@ pub(crate) fn quickest_stop(
         }
     }
     let (p, v) = start;
-    // Only a target that makes the axis stop: at rest, or moving the other
-    // way, at a time that does not depend on T.
-    if v == 0. || tf != 0. || m.af != 0. || m.vf * v > 0. {
+    // Only a target that makes the axis stop, at a time that does not
+    // depend on T: at rest, moving the other way, or behind the start (to
+    // reach it the axis turns back, whatever it ends with).
+    let stops = m.vf * v <= 0. || (to - p) * v < 0.;
+    if v == 0. || tf != 0. || m.af != 0. || !stops {
         return Ok(());
     }
     let frame = if profile.accelerated_frame() {
