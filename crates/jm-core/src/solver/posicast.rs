@@ -50,10 +50,7 @@ impl Problem<'_> {
                     gain: 1.,
                     t_total,
                 };
-                match inner.limit(&q, &reads)? {
-                    Some(j) => Ok((Move { j_max: j, ..q }, tq, t_before)),
-                    None => Err(Error::infeasible(t_total)),
-                }
+                Ok((inner.apply(q, &reads)?, tq, t_before))
             }
         }
     }
@@ -224,10 +221,7 @@ impl<'a> Shaping<'a> {
             gain: self.gain,
             t_total,
         };
-        match inner.limit(&q, &self.reads())? {
-            Some(j) => Ok((Move { j_max: j, ..q }, tq)),
-            None => Err(Error::infeasible(t_total)),
-        }
+        Ok((inner.apply(q, &self.reads())?, tq))
     }
 
     /// [`Shaping::inner_move`] with the inner move held to `j_max/gain`,
@@ -349,6 +343,15 @@ const LIMIT_SAMPLES: u32 = 24;
 const LIMIT_MINIMA: usize = 3;
 
 impl InnerJerk {
+    /// `q` under the limit [`InnerJerk::limit`] chooses; infeasible where
+    /// there is none.
+    fn apply(&self, q: Move, reads: &[(f64, f64)]) -> Result<Move, Error> {
+        match self.limit(&q, reads)? {
+            Some(j_max) => Ok(Move { j_max, ..q }),
+            None => Err(Error::infeasible(self.t_total)),
+        }
+    }
+
     /// The inner move `q`'s limit (`Some(None)`: none, the memo's), or
     /// `None` where none keeps the command within `j_max`.
     fn limit(&self, q: &Move, reads: &[(f64, f64)]) -> Result<Option<Option<f64>>, Error> {
