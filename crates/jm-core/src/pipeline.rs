@@ -220,12 +220,12 @@ fn shaped_fastest(search: Search, m: &Move, shaper: &Shaper) -> Result<f64, Erro
 
 /// The fastest time of a Posicast or shaped axis under a jerk limit, from
 /// `held`, the memo's search's time with the inner move held to
-/// `j_max/gain` (a trial of some nanoseconds): that time is feasible for
+/// `j_max/gain` (a trial of about a microsecond): that time is feasible for
 /// the command too, and earlier ones may be, where the inner move under a
 /// larger limit keeps the command within `j_max` ([`Shaping::inner_move`]).
 /// So the time is the first of the stretch of feasible steps that holds
 /// `held` ([`search::stretch_start`]: back by doubling steps, then a
-/// bisection), whose trials cost some milliseconds each: a step less
+/// bisection), whose trials cost up to a millisecond each: a step less
 /// breaks the limit. (With moving ends an earlier stretch can be passed
 /// over, as the memo's own search can.)
 fn commands_limit(
@@ -806,16 +806,15 @@ impl Spec<'_> {
 
     /// The fastest time within the position limits, from `t_fast`, the
     /// fastest without them: `t_fast`, then (past the limits there) the
-    /// quickest-stop checks and
-    /// later whole multiples of `dt`, `n + k` with `k` from 1 up to 2^53,
-    /// each step at most 8 times the last ([`next_step`]: the secant of
-    /// how far past its limits the path goes, or doubling), and back from
-    /// the first within the limits to where that stretch of times begins
-    /// ([`Spec::back_to_limits`]), so that a step less leaves them (or
-    /// cannot make the move). Where no such step is within the limits,
-    /// every multiple up to [`LIMIT_TRIES`]
-    /// steps past `t_fast` is tried in turn, so that a stretch between the
-    /// steps is not passed over before the request is refused. None is
+    /// quickest-stop checks and later whole multiples of `dt`, `n + k` with
+    /// `k` from 1 up to 2^53, each step at most 8 times the last
+    /// ([`next_step`]: the secant of how far past its limits the path goes,
+    /// or doubling), and back from the first within the limits to where
+    /// that stretch of times begins ([`Spec::back_to_limits`]), so that a
+    /// step less leaves them (or cannot make the move). Where no such step
+    /// is within the limits, every multiple up to [`LIMIT_TRIES`] steps
+    /// past `t_fast` is tried in turn, so that a stretch between the steps
+    /// is not passed over before the request is refused. None is
     /// [`ErrorKind::OutsidePositionLimits`]: about the moving target if it
     /// was outside its limits at every time tried, else about no input.
     fn limited_fastest(&self, t_fast: f64, slowest: usize) -> Result<(f64, usize), Error> {
