@@ -120,7 +120,7 @@ static void known_answer(void)
 /* From 0.6 toward 1.0, TylerB's fastest plan (11.66 s at dt 0.01)
    overshoots past 2.1; with p_max 2.0 the plan is lengthened and every
    table row stays at or below 2.0 (to 1e-9: the rows are the plan's
-   positions at the steps, and the plan is inside to 64 ulps). */
+   positions at the steps, and the plan is inside to some ulps). */
 static void position_limits(void)
 {
   double t = 0., t_free, t_limited;

@@ -332,8 +332,8 @@ fn a_shaped_axis_reports_its_commands_peak_jerk() {
         }
     }
     // The docs' example: TylerB with the impulses 1, -0.2, 1 takes
-    // 10.34 s (holding the inner move to j_max/gain, 0.05/2.2, alone took
-    // 11.32 s).
+    // 10.34 s (holding the inner move to j_max/gain alone, 0.05/1.22 with
+    // the amplitudes normalised to sum 1, took 11.32 s).
     let m = step.shaped(shapers[1].clone()).jerk_limit(0.05);
     let t = Generator::new(Profile::TylerB, 0.01)
         .axis(m)
@@ -452,4 +452,35 @@ fn a_long_shaper_is_held_to_the_bound() {
     let (t, peak) = shaped(12);
     assert!(t < plain + shaper(12).duration() - 0.05, "{t}");
     assert!(peak > 0.998 * 0.05 && peak <= 0.05 * (1. + REL), "{peak}");
+}
+
+/// A shaped axis's feasible times under a jerk limit need not form one
+/// stretch even rest to rest: here (a reviewer's case) every step from
+/// 3.20 s to 3.42 s keeps the command within `j_max`, 3.43 s to 3.70 s do
+/// not, and the stretch that holds the time with the inner move held to
+/// `j_max/gain` begins at 3.71 s. The search doubles up from the memo's own
+/// time as well, and finds the earlier stretch's start.
+#[test]
+fn an_earlier_stretch_of_feasible_times_is_found() {
+    let shaper = Shaper::from_impulses(
+        &[0.0, 0.8027497207563947, 1.6054994415127894],
+        &[0.2743115738473863, 0.49887210069041465, 0.226816325462199],
+    )
+    .unwrap();
+    let m = Move::new(
+        0.0,
+        0.28342031319508837,
+        1.3810383699126343,
+        1.1991627168282961,
+    )
+    .jerk_limit(1.8646509589323674)
+    .shaped(shaper);
+    let g = Generator::new(Profile::SvH4, 0.01).axis(m.clone());
+    let t = g.fastest_time().unwrap();
+    assert!(t <= 3.2 + 1e-9, "{t}");
+    assert!(check(&g, &[m], 0.01));
+    for k in [3.2, 3.3, 3.42] {
+        assert!(g.with_duration(k).is_ok(), "{k}");
+    }
+    assert!(g.with_duration(3.5).unwrap_err().is_infeasible());
 }

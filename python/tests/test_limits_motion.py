@@ -101,13 +101,14 @@ def test_position_limits_keep_the_path_inside():
     """From 0.6 units/s toward 1, the fastest TylerB plan overshoots to
     above 2.12; with p_max = 2 the plan is longer and every sampled
     position, every table row and the plan's range stay within [0, 2]
-    (to 64 ulps of 2, the library's bound for its range)."""
+    (to the library's rounding at the bound 2: 4 ulps of 2 and 64 of its
+    reach, 2)."""
     free = jm.plan("TylerB", 0.01, [step(v0=0.6)])
     assert free.position_range[0, 1] > 2.12
     moves = [step(v0=0.6, p_min=0.0, p_max=2.0)]
     kept = jm.plan("TylerB", 0.01, moves)
     assert kept.duration > free.duration
-    slack = 64 * math.ulp(2.0)
+    slack = 68 * math.ulp(2.0)
     p, _, _, _ = kept.eval(samples(kept))
     assert p.min() >= -slack and p.max() <= 2.0 + slack
     lo, hi = kept.position_range[0]

@@ -214,26 +214,46 @@ fn shaped_fastest(search: Search, m: &Move, shaper: &Shaper) -> Result<f64, Erro
     if m.j_max.is_none() {
         return search::steps_in(dt, rule, None, horizon, |t| shaping.feasible(t));
     }
+    let free = Move {
+        j_max: None,
+        ..m.clone()
+    };
+    let unlimited = Shaping::new(profile, &free, shaper, tf, dt);
     let held = search::steps_in(dt, rule, None, horizon, |t| shaping.held_feasible(t))?;
-    commands_limit(dt, held, |t| shaping.feasible(t))
+    // (Where the memo's own search finds no time, only `held`'s stretch.)
+    let memo = search::steps_in(dt, rule, None, horizon, |t| unlimited.feasible(t)).unwrap_or(held);
+    commands_limit(dt, (memo, held), |t| shaping.feasible(t))
 }
 
-/// The fastest time of a Posicast or shaped axis under a jerk limit, from
-/// `held`, the memo's search's time with the inner move held to
-/// `j_max/gain` (a trial of about a microsecond): that time is feasible for
-/// the command too, and earlier ones may be, where the inner move under a
-/// larger limit keeps the command within `j_max` ([`Shaping::inner_move`]).
-/// So the time is the first of the stretch of feasible steps that holds
-/// `held` ([`search::stretch_start`]: back by doubling steps, then a
-/// bisection), whose trials cost up to a millisecond each: a step less
-/// breaks the limit. (With moving ends an earlier stretch can be passed
-/// over, as the memo's own search can.)
+/// The fastest time of a Posicast or shaped axis under a jerk limit, between
+/// `memo`, the memo's search's time without the limit (no inner move is
+/// feasible before it), and `held`, its time with the inner move held to
+/// `j_max/gain` (trials of some hundreds of nanoseconds): `held` is
+/// feasible for the command too, and earlier times may be, where the inner
+/// move under a larger limit keeps the command within `j_max`
+/// ([`Shaping::inner_move`], trials of up to half a millisecond). Those
+/// need not form one stretch, even with fixed ends: the time is the first
+/// of the stretch that holds `held` ([`search::stretch_start`]), unless
+/// steps doubling up from `memo` find one before it, whose start a
+/// bisection then finds. A step less breaks the limit; as with the memo's
+/// own search, a stretch shorter than the doubling steps can be passed
+/// over.
 fn commands_limit(
     dt: f64,
-    held: f64,
+    (memo, held): (f64, f64),
     mut feasible: impl FnMut(f64) -> Result<bool, Error>,
 ) -> Result<f64, Error> {
-    Ok(search::stretch_start(dt, (held / dt).round(), &mut feasible)? * dt)
+    let hi = search::stretch_start(dt, (held / dt).round(), &mut feasible)?;
+    let n0 = (memo / dt).round().max(1.);
+    let (mut below, mut n, mut step) = (n0 - 1., n0, 1.);
+    // hi - 1 is infeasible: only the steps before it are tried.
+    while n < hi - 1. {
+        if feasible(n * dt)? {
+            return Ok(search::bisect(dt, below, n, &mut feasible)? * dt);
+        }
+        (below, n, step) = (n, (n0 + step).min(hi - 1.), step * 2.);
+    }
+    Ok(hi * dt)
 }
 
 /// [`axis_fastest`] of an axis with Posicast.
@@ -250,9 +270,14 @@ fn posicast_fastest(search: Search, m: &Move, pc: &Posicast) -> Result<f64, Erro
         ))
     };
     if m.j_max.is_some() {
+        let free = Move {
+            j_max: None,
+            ..m.clone()
+        };
         let held = |t| problem(profile, dt, tf, m, pc).held_feasible(t);
         let held = search::steps_in(dt, rule, None, horizon, held)?;
-        return commands_limit(dt, held, trial);
+        let memo = posicast_fastest(search, &free, pc).unwrap_or(held);
+        return commands_limit(dt, (memo, held), trial);
     }
     let scratch = &mut None;
     let known = crate::closed::posicast_feasible(profile, m, pc, tf, dt, scratch);

@@ -279,7 +279,9 @@ impl Move {
 
     /// Limits the jerk to `j_max` (`> 0`, finite): the fastest whole
     /// multiple of `dt` whose peak `|jerk|` is at most `j_max`, for the
-    /// smooth profiles (TylerB, TylerC, SvH3, SvH4). TylerA and TylerAC,
+    /// smooth profiles (TylerB, TylerC, SvH3, SvH4) and, on them, the
+    /// command of a Posicast or shaped axis (its inner move's own limit
+    /// chosen so that the command keeps `j_max`). TylerA and TylerAC,
     /// whose acceleration steps, refuse it ([`ErrorKind::JerkUnbounded`]).
     ///
     /// ```

@@ -308,19 +308,19 @@ impl<'a> Shaping<'a> {
 /// 2. none: the memo's own inner move;
 /// 3. between the least limit under which the inner move is still feasible
 ///    at `Tq` (by bisection between the two: the solve's regions only
-///    lengthen as the limit falls) and the memo's peak, the limit whose
-///    command has the least peak: 24 limits evenly spaced in
-///    `1/sqrt(limit)`, then golden-section steps about the three lowest
-///    local minima among them. (The command's peak is not monotone in the
-///    inner limit: it dips where a stretched region's length meets the
-///    impulses' spacing, and those lengths go as `1/sqrt(limit)`.)
+///    lengthen as the limit falls) and the memo's peak, a search for the
+///    limit whose command peaks least, which takes the first it meets that
+///    keeps `j_max`: 24 limits evenly spaced in `1/sqrt(limit)`, then
+///    golden-section steps about the three lowest local minima among them.
+///    (The command's peak is not monotone in the inner limit: it dips where
+///    a stretched region's length meets the impulses' spacing, and those
+///    lengths go as `1/sqrt(limit)`.)
 ///
-/// The axis is feasible at `T` where one of them keeps it (the pipeline's
-/// search finds the first step of the stretch of such times that holds
-/// the time with the inner move held to `j_max/gain`, so a step less
-/// breaks the limit under each inner limit from `j_max/gain` up). Past
-/// [`SEARCH_PEAK_TERMS`] a command's peak is not searched: the axis is
-/// held to `j_max/gain`.
+/// The axis is feasible at `T` where one of them keeps it; the pipeline's
+/// search (`commands_limit`) finds a time whose predecessor is not, so a
+/// step less breaks the limit under each inner limit from `j_max/gain` up.
+/// Past [`SEARCH_PEAK_TERMS`] a command's peak is not searched: the axis
+/// is held to `j_max/gain`.
 #[derive(Debug, Clone, Copy)]
 struct InnerJerk {
     profile: Profile,
@@ -619,9 +619,9 @@ mod tests {
     use crate::shaper::{Design, Mode, Shaper};
     use crate::{Generator, TestRng};
 
-    /// A Posicast or shaped axis's fastest time under `j_max` is the first
-    /// step at which some inner move keeps the command within the limit: a
-    /// step less, the command breaks it under every inner limit from
+    /// A Posicast or shaped axis's fastest time under `j_max` is a step at
+    /// which some inner move keeps the command within the limit: a step
+    /// less, the command breaks it under every inner limit from
     /// `j_max/gain` to none at all (41 limits, evenly spaced in their
     /// logarithm, and none), or the inner move has no plan. At the time
     /// itself, the command's peak is within the limit.
@@ -651,10 +651,12 @@ mod tests {
                 None => plain.clone().posicast(period, zeta),
                 Some(s) => plain.clone().shaped(s.clone()),
             };
-            let t = Generator::new(profile, dt)
+            let plan = Generator::new(profile, dt)
                 .axis(m.clone().jerk_limit(j_max))
-                .fastest_time()
+                .plan()
                 .unwrap();
+            let t = plan.duration();
+            assert!(plan.peak_jerk(0).unwrap() <= j_max * (1. + 1e-12));
             let before = t - dt;
             // The inner move a step less, with no limit of its own yet.
             let (q, tq, reads, gain) = match &shaper {
@@ -680,7 +682,6 @@ mod tests {
                     }
                 }
             };
-            assert_eq!(q.j_max, None);
             let Ok(memo) = Solution::solve(profile, &q, 0., tq) else {
                 continue;
             };

@@ -469,7 +469,8 @@ pub(crate) fn plain_bound(profile: Profile, m: &Move, tf: f64) -> Option<(f64, f
 }
 
 /// The quickest stop of an axis's motion, checked against its position
-/// limits before any search: [`ErrorKind::OutsidePositionLimits`] about
+/// limits before the times past the fastest are searched (where the
+/// fastest plan leaves them): [`ErrorKind::OutsidePositionLimits`] about
 /// `v0` where the start's velocity carries the axis past a limit before
 /// the quickest stop can stop it, and the target (`tf = 0`, `af = 0`)
 /// needs it to stop: `vf` not along the velocity, or the position it

@@ -241,7 +241,7 @@ pub(crate) fn stretch_start(
 /// Where feasibility begins between the infeasible multiple `lo` (or 0)
 /// and the feasible `hi`: a multiple that is feasible with its predecessor
 /// not.
-fn bisect(
+pub(crate) fn bisect(
     dt: f64,
     mut lo: f64,
     mut hi: f64,
