@@ -179,10 +179,7 @@ fn limited_fastest(
             }
         }
     }
-    let memo = Move {
-        j_max: None,
-        ..m.clone()
-    };
+    let memo = m.without_jerk_limit();
     if let Ok(t) = crate::profile::per_profile!(profile, plain_fastest(dt, tf, rule, &memo)) {
         let keeps = Solution::solve(profile, &memo, tf, t).is_ok_and(|s| s.peak_jerk() <= j_max);
         if keeps && (t - dt <= 0.5 * dt || !trial(t - dt)?) {
@@ -214,14 +211,9 @@ fn shaped_fastest(search: Search, m: &Move, shaper: &Shaper) -> Result<f64, Erro
     if m.j_max.is_none() {
         return search::steps_in(dt, rule, None, horizon, |t| shaping.feasible(t));
     }
-    let free = Move {
-        j_max: None,
-        ..m.clone()
-    };
-    let unlimited = Shaping::new(profile, &free, shaper, tf, dt);
     let held = search::steps_in(dt, rule, None, horizon, |t| shaping.held_feasible(t))?;
     // (Where the memo's own search finds no time, only `held`'s stretch.)
-    let memo = search::steps_in(dt, rule, None, horizon, |t| unlimited.feasible(t)).unwrap_or(held);
+    let memo = shaped_fastest(search, &m.without_jerk_limit(), shaper).unwrap_or(held);
     commands_limit(dt, (memo, held), |t| shaping.feasible(t))
 }
 
@@ -270,13 +262,9 @@ fn posicast_fastest(search: Search, m: &Move, pc: &Posicast) -> Result<f64, Erro
         ))
     };
     if m.j_max.is_some() {
-        let free = Move {
-            j_max: None,
-            ..m.clone()
-        };
         let held = |t| problem(profile, dt, tf, m, pc).held_feasible(t);
         let held = search::steps_in(dt, rule, None, horizon, held)?;
-        let memo = posicast_fastest(search, &free, pc).unwrap_or(held);
+        let memo = posicast_fastest(search, &m.without_jerk_limit(), pc).unwrap_or(held);
         return commands_limit(dt, (memo, held), trial);
     }
     let scratch = &mut None;
@@ -1210,8 +1198,7 @@ impl Spec<'_> {
                     dt,
                     [&mut p[n..], &mut v[n..], &mut a[n..]],
                 );
-                let peak = plan.peak_jerk(t_total);
-                (shaped.inner, end, peak)
+                (shaped.inner, end, plan.peak_jerk(t_total))
             }
             (None, None) => {
                 let s = Solution::solve(self.profile, m, self.tf, t_total)?;
@@ -1569,15 +1556,11 @@ impl Spec<'_> {
         }
         let (p, v) = target(m.pf, m.vf, m.af, self.tf, t_own);
         let at = |d: f64| crate::table::after((p, v, m.af), d).p;
-        let mut points = vec![at(span)];
-        if m.af != 0. {
-            let d = -v / m.af;
-            if d > 0. && d < span {
-                points.push(at(d));
-            }
-        }
+        // The end, and where the velocity crosses 0 if it does before it.
+        let d = -v / m.af;
+        let turn = (m.af != 0. && d > 0. && d < span).then(|| at(d));
         let tol = range::tolerance(limits, m);
-        for x in points {
+        for x in std::iter::once(at(span)).chain(turn) {
             if !range::inside((x, x), limits, tol) {
                 return Err(Error::of(ErrorKind::OutsidePositionLimits, Field::Pf, x));
             }

@@ -417,6 +417,14 @@ impl Move {
         self.cancel.posicast().filter(|p| p.mode.period > 0.)
     }
 
+    /// The same move without its jerk limit: the memo's.
+    pub(crate) fn without_jerk_limit(&self) -> Move {
+        Move {
+            j_max: None,
+            ..self.clone()
+        }
+    }
+
     /// Whether the axis's command is not its own three-region move: Posicast
     /// with a period above zero, or a shaper. This is the one rule for "is
     /// this axis shaped": its later faults (its time, its search, its

@@ -177,13 +177,7 @@ impl ShaperSampler {
             lead,
             end: lead + tq,
             af: s.mv.af,
-            reads: s
-                .shaper
-                .times()
-                .iter()
-                .zip(s.shaper.amplitudes())
-                .map(|(t, a)| (*a, lead - t))
-                .collect(),
+            reads: s.reads().into_iter().map(|(w, o)| (w, lead + o)).collect(),
         }
     }
 

@@ -457,7 +457,7 @@ pub(crate) fn plain_bound(profile: Profile, m: &Move, tf: f64) -> Option<(f64, f
     }
     let am = profile.mean_accel(m.a_max, 0.);
     let t_min = |u: f64| match m.j_max {
-        Some(j) => crate::jerk::RegionLimits::new(am, profile.jerk_factor(), j).t_min(u),
+        Some(j) => crate::jerk::RegionLimits::of(profile, m, j).t_min(u),
         None => u / am,
     };
     let past_start = m.v0 * t_min(m.v0.abs() + m.v_max);
