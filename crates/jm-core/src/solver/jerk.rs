@@ -345,14 +345,6 @@ impl Problem {
                 let hi = self.end(to);
                 (lo, hi, d_lo, self.d(hi))
             }
-            (from, End::At(hi)) => {
-                let d_hi = self.d(hi);
-                if !(dp <= d_hi) {
-                    return None;
-                }
-                let lo = self.end(from);
-                (lo, hi, self.d(lo), d_hi)
-            }
             (from, to) => {
                 let hi = self.end(to);
                 let d_hi = self.d(hi);
