@@ -156,12 +156,25 @@ fn limited_fastest(
         // The candidate fastest time, confirmed: feasible, and a step less
         // not.
         let lim = crate::jerk::RegionLimits::of(profile, m, j_max);
-        let dp = m.pf - m.p0;
-        if let Some(t_star) = crate::jerk::fixed_end_time(m.v0, m.vf, dp, m.v_max, lim) {
-            let n = (t_star * (1. - 1e-12) / dt).ceil().max(1.);
+        // The trial's own problem: the end velocity as its solve takes it.
+        let (dp, v_end) = (m.pf - m.p0, m.v0 + (m.vf - m.v0));
+        if let Some(c) = crate::jerk::fixed_end_time(m.v0, v_end, dp, m.v_max, lim) {
+            let n = (c.time * (1. - 1e-12) / dt).ceil().max(1.);
             if n + CANDIDATE_STEPS <= search::MAX_STEPS {
-                if trial(n * dt)? {
-                    if n == 1. || !trial((n - 1.) * dt)? {
+                let at_n = crate::jerk::Problem {
+                    v0: m.v0,
+                    v_end,
+                    dp,
+                    t_total: n * dt,
+                    v_max: m.v_max,
+                    lim,
+                };
+                let shown = m.vf.abs() <= m.v_max && c.shows_feasible(&at_n);
+                if shown || trial(n * dt)? {
+                    // A step less is infeasible where the candidate is
+                    // proven the fastest and that step is below it.
+                    let below = (n - 1.) * dt < c.infeasible_below;
+                    if n == 1. || below || !trial((n - 1.) * dt)? {
                         return Ok(n * dt);
                     }
                 } else {

@@ -558,59 +558,408 @@ impl Problem {
     }
 }
 
-/// A candidate for the fastest continuous time of a jerk-limited move with
-/// fixed ends (`v0`, `v_end`, `dp`), for the search to confirm: the
-/// shortest of the motions that coast at `±v_max` or not at all (the time
-/// optimum of three regions does one or the other), over the coast
-/// velocities below, between and above the end velocities. Where no
-/// motion without a coast covers `dp` in one of the three stretches by a
-/// change of sign of `P(v) - dp` at its ends, that stretch offers none; the
-/// search's trials decide in the end.
+/// The fastest continuous time of a jerk-limited move with fixed ends
+/// ([`fixed_end_time`]), and a time below which no motion of the family
+/// makes the move.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct Candidate {
+    /// The shortest of the motions that coast at `±v_max` or not at all,
+    /// over the coast velocities where one was found.
+    pub(crate) time: f64,
+    /// Its coast velocity.
+    pub(crate) v2: f64,
+    /// Every time below this one is infeasible: the candidate less its
+    /// rounding where every motion without a coast that covers `dp` was
+    /// found, else 0 (nothing is known).
+    pub(crate) infeasible_below: f64,
+}
+
+/// The most sub-intervals [`fixed_end_time`] examines between the end
+/// velocities (and 0) before it gives up proving its candidate.
+const ROOT_PIECES: usize = 24;
+
+/// The fastest continuous time of a jerk-limited move with fixed ends
+/// (`v0`, `v_end`, `dp`), with the proof that it is the fastest where one
+/// is found.
+///
+/// With the coast velocity `v` and the coast `t2 = (dp - P(v))/v >= 0`,
+/// where `P(v)` is the distance of the motion that coasts at `v` for no
+/// time and `Q(v) = (g(v - v0) + g(v - v_end))/2` (module docs), the time is
+/// `T(v) = S(v) + t2` and `dT/dv = (Q'(v) - T)/v`. Since `g'(u)` is `2
+/// t_min(u)` or `3/2 t_min(u)`, `Q' <= S <= T`: the time falls as a
+/// positive coast velocity grows, or a negative one falls, so the fastest
+/// motion coasts at `±v_max` or not at all (`t2 = 0`, a root of `P(v) =
+/// dp`). The candidate is the shortest of those found:
+///
+/// - beyond the end velocities and 0 (`v > max(v0, v_end, 0)` or `v <
+///   min(v0, v_end, 0)`) `P` rises (each region's term of `P'` is `v/a_m`,
+///   or `(3v - w) sqrt(c/|v - w|)/4` with `w` its end velocity, of `v`'s
+///   sign), so a change of sign at the ends brackets the one root;
+/// - between them `P` can rise and fall, so that stretch is cut at the
+///   breakpoints (where each term keeps one form) and then in halves: a
+///   piece whose slope's range, each term's exact range added, keeps one
+///   sign has at most one root, bracketed; one where the slope's range
+///   and the values at its ends leave `P` no way to reach `dp` has none.
+///
+/// Where every piece is settled so, within [`ROOT_PIECES`], and no root
+/// lies within rounding of an end velocity or of a piece's end, every root
+/// has been found, and `infeasible_below` is the candidate less its
+/// rounding; else 0, and the search's trials decide.
 pub(crate) fn fixed_end_time(
     v0: f64,
     v_end: f64,
     dp: f64,
     v_max: f64,
     lim: RegionLimits,
-) -> Option<f64> {
-    // The distance of the motion that coasts at v for no time, and its
-    // slope: each region covers its mean velocity times its length.
-    let p = |v: f64| 0.5 * ((v0 + v) * lim.t_min(v - v0) + (v + v_end) * lim.t_min(v - v_end));
-    let dp_dv = |v: f64| {
-        let (t1, t3) = (lim.t_min(v - v0), lim.t_min(v - v_end));
-        0.5 * (t1
-            + t3
-            + (v0 + v) * lim.t_min_slope(v - v0)
-            + (v + v_end) * lim.t_min_slope(v - v_end))
-    };
+) -> Option<Candidate> {
+    let roots = Roots { v0, v_end, dp, lim };
     let s = |v: f64| lim.t_min(v - v0) + lim.t_min(v - v_end);
-    let (lo, hi) = (v0.min(v_end), v0.max(v_end));
-    let mut best = f64::INFINITY;
+    let (mut best, mut best_v) = (f64::INFINITY, 0.);
+    let mut margin = 0f64;
     // Coasting at ±v_max: t2 = (dp - P(v))/v >= 0.
     for v in [v_max, -v_max] {
-        let t2 = (dp - p(v)) / v;
-        if t2 >= 0. {
-            best = best.min(s(v) + t2);
+        let t2 = (dp - roots.p(v)) / v;
+        if t2 >= 0. && s(v) + t2 < best {
+            (best, best_v) = (s(v) + t2, v);
         }
     }
-    for (a, b) in [(-v_max, lo), (lo, hi), (hi, v_max)] {
-        if !(a < b) {
-            continue;
+    let mut proven = true;
+    let mut found = |found: Found| match found {
+        Found::Root(v) => {
+            let t = s(v);
+            if t < best {
+                (best, best_v) = (t, v);
+                margin = roots.rounding(v);
+            }
         }
-        let (fa, fb) = (p(a) - dp, p(b) - dp);
+        Found::Unsure => proven = false,
+    };
+    // The stretch where P can rise and fall, and the two beyond it.
+    let (lo, hi) = (v0.min(v_end).min(0.), v0.max(v_end).max(0.));
+    let (lo, hi) = (lo.clamp(-v_max, v_max), hi.clamp(-v_max, v_max));
+    roots.monotone(-v_max, lo, &mut found);
+    roots.monotone(hi, v_max, &mut found);
+    if lo < hi {
+        roots.between(lo, hi, &mut found);
+    }
+    best.is_finite().then(|| Candidate {
+        time: best,
+        v2: best_v,
+        infeasible_below: if proven {
+            (best - margin - 1e-9 * best).max(0.)
+        } else {
+            0.
+        },
+    })
+}
+
+impl Candidate {
+    /// Whether `problem` (the candidate's move, at a time `T` from about
+    /// the candidate's on) is shown feasible without its solve: at the
+    /// candidate's coast velocity `v`, `D(v) - dp = v (T - T*)` is of `v`'s
+    /// sign, and a Newton step of `D` toward 0 (up to three, each twice
+    /// the last) finds a coast velocity where it is of the other sign,
+    /// both admissible (`S <= T`, `|v| <= v_max`) and beyond the end
+    /// velocities, where `S` is monotone, so that every coast velocity
+    /// between them is admissible too, and one of them covers `dp`. False
+    /// where this does not show it, by a margin over rounding (the trial
+    /// decides then).
+    pub(crate) fn shows_feasible(&self, problem: &Problem) -> bool {
+        let (p, v) = (problem, self.v2);
+        let t = p.t_total;
+        let (lo, hi) = (p.v0.min(p.v_end), p.v0.max(p.v_end));
+        let admissible = |x: f64| {
+            x.abs() <= p.v_max && p.s(x) <= t * (1. - 1e-12) && (x >= hi || x <= lo) && x * v > 0.
+        };
+        if v == 0. || !admissible(v) {
+            return false;
+        }
+        let tol = 1e-12 * ((v.abs() + p.v0.abs() + p.v_end.abs()) * t + p.dp.abs());
+        let sign = v.signum();
+        let fv = p.d(v) - p.dp;
+        let slope = p.d_slope(v);
+        if !(fv * sign > tol && slope > 0.) {
+            return false;
+        }
+        let mut step = fv / slope;
+        for _ in 0..3 {
+            let x = v - step;
+            if !admissible(x) {
+                return false;
+            }
+            if (p.d(x) - p.dp) * sign < -tol {
+                return true;
+            }
+            step *= 2.;
+        }
+        false
+    }
+}
+
+/// A root of `P(v) = dp` found in a piece, or a piece not settled.
+enum Found {
+    Root(f64),
+    Unsure,
+}
+
+/// The roots of the no-coast distance `P(v) = dp` ([`fixed_end_time`]).
+struct Roots {
+    v0: f64,
+    v_end: f64,
+    dp: f64,
+    lim: RegionLimits,
+}
+
+impl Roots {
+    /// The distance of the motion that coasts at `v` for no time: each
+    /// region covers its mean velocity times its length.
+    #[inline]
+    fn p(&self, v: f64) -> f64 {
+        let l = &self.lim;
+        0.5 * ((self.v0 + v) * l.t_min(v - self.v0) + (v + self.v_end) * l.t_min(v - self.v_end))
+    }
+
+    /// `P'(v)`.
+    fn slope(&self, v: f64) -> f64 {
+        let l = &self.lim;
+        let (t1, t3) = (l.t_min(v - self.v0), l.t_min(v - self.v_end));
+        0.5 * (t1
+            + t3
+            + (self.v0 + v) * l.t_min_slope(v - self.v0)
+            + (v + self.v_end) * l.t_min_slope(v - self.v_end))
+    }
+
+    /// The rounding of `P`'s values near `v`: what a difference from `dp`
+    /// within it cannot tell from 0.
+    fn value_tol(&self, v: f64) -> f64 {
+        let scale = (self.v0.abs() + v.abs() + self.v_end.abs())
+            * (self.lim.t_min(v - self.v0) + self.lim.t_min(v - self.v_end));
+        1e-12 * (scale + self.dp.abs())
+    }
+
+    /// How far the time `S` at a root found at `v` can be from `S` at the
+    /// true root: its slope times the root's rounding (`P`'s rounding over
+    /// its slope, and a few ulps); infinite where the root lies within
+    /// rounding of an end velocity, where `S`'s slope has no bound.
+    fn rounding(&self, v: f64) -> f64 {
+        let near = |w: f64| (v - w).abs() <= 1e-9 * (v.abs() + w.abs()) + f64::MIN_POSITIVE;
+        if near(self.v0) || near(self.v_end) {
+            return f64::INFINITY;
+        }
+        let l = &self.lim;
+        let ds = l.t_min_slope(v - self.v0).abs() + l.t_min_slope(v - self.v_end).abs();
+        let dv = 4. * (v.next_up() - v) + self.value_tol(v) / self.slope(v).abs();
+        ds * dv
+    }
+
+    /// A stretch on which `P` rises: its root, where `P - dp` changes sign
+    /// at the ends.
+    fn monotone(&self, a: f64, b: f64, found: &mut impl FnMut(Found)) {
+        if a < b {
+            let (fa, fb) = (self.p(a) - self.dp, self.p(b) - self.dp);
+            self.bracket((a, b), (fa, fb), found);
+        }
+    }
+
+    /// A piece on which `P` is monotone, `P - dp` being `fa` and `fb` at
+    /// its ends: its root, if the sign changes; unsettled where an end is
+    /// within rounding of a root.
+    fn bracket(&self, (a, b): (f64, f64), (fa, fb): (f64, f64), found: &mut impl FnMut(Found)) {
+        if fa.abs() <= self.value_tol(a) || fb.abs() <= self.value_tol(b) {
+            found(Found::Unsure);
+        }
         if fa == 0. {
-            best = best.min(s(a));
+            found(Found::Root(a));
         }
         if fb == 0. {
-            best = best.min(s(b));
+            found(Found::Root(b));
         }
-        if fa * fb >= 0. {
-            continue;
+        if fa * fb < 0. {
+            let v = bracketed_root(|v| self.p(v) - self.dp, |v| self.slope(v), (a, b), fa, 0.);
+            found(Found::Root(v));
         }
-        let v = bracketed_root(|v| p(v) - dp, dp_dv, (a, b), fa, 0.);
-        best = best.min(s(v));
     }
-    best.is_finite().then_some(best)
+
+    /// The stretch `[lo, hi]` between the end velocities and 0: cut at
+    /// the breakpoints inside it, then each piece in halves until it is
+    /// settled ([`Self::settle`]), within [`ROOT_PIECES`] pieces.
+    fn between(&self, lo: f64, hi: f64, found: &mut impl FnMut(Found)) {
+        if self.out_of_reach(lo, hi) {
+            return;
+        }
+        let uc = self.lim.uc;
+        let mut cuts = [lo; 10];
+        let mut k = 1;
+        for w in [self.v0, self.v_end] {
+            for x in [w - uc, w, w + uc] {
+                if lo < x && x < hi {
+                    cuts[k] = x;
+                    k += 1;
+                }
+            }
+        }
+        if lo < 0. && 0. < hi {
+            cuts[k] = 0.;
+            k += 1;
+        }
+        cuts[k] = hi;
+        let cuts = &mut cuts[..=k];
+        cuts.sort_unstable_by(f64::total_cmp);
+        // The pieces still to settle, as a stack.
+        let mut stack = [(0., 0., 0., 0.); ROOT_PIECES];
+        let mut len = 0;
+        let mut fa = self.p(cuts[0]) - self.dp;
+        for pair in cuts.windows(2) {
+            let (a, b) = (pair[0], pair[1]);
+            let fb = self.p(b) - self.dp;
+            if a < b {
+                stack[len] = (a, b, fa, fb);
+                len += 1;
+            }
+            fa = fb;
+        }
+        let mut budget = ROOT_PIECES;
+        while len > 0 {
+            len -= 1;
+            let (a, b, fa, fb) = stack[len];
+            if self.settle((a, b), (fa, fb), found) {
+                continue;
+            }
+            let m = 0.5 * (a + b);
+            if budget == 0 || len + 2 > ROOT_PIECES || !(a < m && m < b) {
+                found(Found::Unsure);
+                // Still a candidate where the sign changes.
+                if fa * fb < 0. {
+                    let v =
+                        bracketed_root(|v| self.p(v) - self.dp, |v| self.slope(v), (a, b), fa, 0.);
+                    found(Found::Root(v));
+                }
+                continue;
+            }
+            budget -= 1;
+            let fm = self.p(m) - self.dp;
+            stack[len] = (a, m, fa, fm);
+            stack[len + 1] = (m, b, fm, fb);
+            len += 2;
+        }
+    }
+
+    /// Settles a piece `[a, b]` within which each term of `P` keeps one
+    /// form, where it can: monotone (its slope's range keeps one sign), so
+    /// [`Self::bracket`]; or `dp` out of `P`'s reach, by the lines from
+    /// each end at the slope's bounds. False where neither holds.
+    fn settle(
+        &self,
+        (a, b): (f64, f64),
+        (fa, fb): (f64, f64),
+        found: &mut impl FnMut(Found),
+    ) -> bool {
+        if self.out_of_reach(a, b) {
+            return true;
+        }
+        let (x1, y1) = self.term_slope(self.v0, a, b);
+        let (x3, y3) = self.term_slope(self.v_end, a, b);
+        let (lo, hi) = (x1 + x3, y1 + y3);
+        // Of the finite bounds only: an infinite one is of its own sign.
+        let size = |x: f64| if x.is_finite() { x.abs() } else { 0. };
+        let tiny = 1e-12 * (size(x1) + size(y1) + size(x3) + size(y3));
+        if lo > tiny || hi < -tiny {
+            self.bracket((a, b), (fa, fb), found);
+            return true;
+        }
+        if lo == 0. && hi == 0. {
+            // The slope is 0 throughout: P is constant.
+            let constant = fa.abs() > self.value_tol(a);
+            if !constant {
+                found(Found::Unsure);
+            }
+            return true;
+        }
+        // P - dp lies below the lines from a at slope hi and from b at
+        // slope lo, and above those from a at lo and from b at hi: its
+        // greatest and least values are where the finite ones meet.
+        let len = b - a;
+        let meet = |fa: f64, sa: f64, fb: f64, sb: f64| match (sa.is_finite(), sb.is_finite()) {
+            (true, true) if sa != sb => {
+                let x = ((fb - fa) - sb * len) / (sa - sb);
+                Some(fa + sa * x.clamp(0., len))
+            }
+            _ => None,
+        };
+        let top = match (hi.is_finite(), lo.is_finite()) {
+            (true, true) => meet(fa, hi, fb, lo).unwrap_or(fa.max(fb)),
+            (true, false) => fa.max(fa + hi * len),
+            (false, true) => fb.max(fb - lo * len),
+            (false, false) => f64::INFINITY,
+        };
+        let bottom = match (lo.is_finite(), hi.is_finite()) {
+            (true, true) => meet(fa, lo, fb, hi).unwrap_or(fa.min(fb)),
+            (true, false) => fa.min(fa + lo * len),
+            (false, true) => fb.min(fb - hi * len),
+            (false, false) => f64::NEG_INFINITY,
+        };
+        let tol = self.value_tol(a).max(self.value_tol(b));
+        bottom > tol || top < -tol
+    }
+
+    /// Whether `P` cannot reach `dp` on `[a, b]`, by the product of the
+    /// ranges of each term's mean velocity `(v + w)/2` and its region's
+    /// length `t_min(v - w)` there.
+    fn out_of_reach(&self, a: f64, b: f64) -> bool {
+        let l = &self.lim;
+        let term = |w: f64| {
+            let (da, db) = ((a - w).abs(), (b - w).abs());
+            let near = if a <= w && w <= b { 0. } else { da.min(db) };
+            let (t_lo, t_hi) = (l.t_min(near), l.t_min(da.max(db)));
+            let (m_lo, m_hi) = (0.5 * (w + a), 0.5 * (w + b));
+            (
+                (m_lo * t_lo).min(m_lo * t_hi),
+                (m_hi * t_lo).max(m_hi * t_hi),
+            )
+        };
+        let ((x1, y1), (x3, y3)) = (term(self.v0), term(self.v_end));
+        let tol = self.value_tol(a).max(self.value_tol(b));
+        self.dp < x1 + x3 - tol || self.dp > y1 + y3 + tol
+    }
+
+    /// The range of the slope of the term of end velocity `w` (`(v + w)
+    /// t_min(v - w)/2`) over `[a, b]`, within which the term keeps one
+    /// form and `v - w` one sign: `s v/a_m` where `|v - w| >= u_c`, else `s
+    /// sqrt(c)/4 h(v)` with `h(v) = (3v - w)/sqrt(|v - w|)`, whose one
+    /// turning point is at `v = 5w/3` (`h` is infinite where `v = w`, of
+    /// `w`'s sign, and 0 there if `w = 0`).
+    fn term_slope(&self, w: f64, a: f64, b: f64) -> (f64, f64) {
+        let l = &self.lim;
+        let m = 0.5 * (a + b);
+        let s = if m >= w { 1. } else { -1. };
+        if (m - w).abs() >= l.uc {
+            let (x, y) = (s * a / l.am, s * b / l.am);
+            return (x.min(y), x.max(y));
+        }
+        let h = |v: f64| {
+            let u = (v - w).abs();
+            if u == 0. {
+                if w == 0. {
+                    0.
+                } else {
+                    w.signum() * f64::INFINITY
+                }
+            } else {
+                (3. * v - w) / u.sqrt()
+            }
+        };
+        let (ha, hb) = (h(a), h(b));
+        let (mut x, mut y) = (ha.min(hb), ha.max(hb));
+        let turn = 5. * w / 3.;
+        if a < turn && turn < b {
+            let ht = h(turn);
+            x = x.min(ht);
+            y = y.max(ht);
+        }
+        let k = 0.25 * s * l.c.sqrt();
+        let (x, y) = (k * x, k * y);
+        (x.min(y), x.max(y))
+    }
 }
 
 /// The root of `f` in `[a, b]`, where `f` changes sign (`f(a) = fa`):
@@ -745,5 +1094,143 @@ mod tests {
             assert!(at(t * (1. + 1e-9)).solve().is_some(), "{dp} {t}");
             assert!(at(t * (1. - 1e-9)).solve().is_none(), "{dp} {t}");
         }
+    }
+
+    /// A random fixed-end problem: end velocities within `v_max` (often
+    /// 0 or equal), any distance, and limits over several decades.
+    fn fixed_ends(rng: &mut crate::TestRng) -> (f64, f64, f64, f64, RegionLimits) {
+        let v_max = rng.range(0.1, 1.);
+        let pick = |rng: &mut crate::TestRng| match rng.below(4) {
+            0 => 0.,
+            _ => rng.range(-1., 1.) * v_max,
+        };
+        let v0 = pick(rng);
+        let ve = if rng.chance(0.1) { v0 } else { pick(rng) };
+        let am = rng.range(0.05, 0.5);
+        let lim = RegionLimits::new(
+            am,
+            2. * std::f64::consts::PI,
+            am * am / v_max * 10f64.powf(rng.range(-1.5, 1.5)),
+        );
+        let dp = rng.range(-1., 1.) * 10f64.powf(rng.range(-3., 2.));
+        (v0, ve, dp, v_max, lim)
+    }
+
+    /// Each region's term of `P'` lies within the range the proof takes
+    /// for it on any piece where the term keeps one form.
+    #[test]
+    fn a_term_slope_lies_within_its_range() {
+        let mut rng = crate::TestRng::new(2612);
+        for _ in 0..20_000 {
+            let (v0, ve, dp, v_max, lim) = fixed_ends(&mut rng);
+            let roots = Roots {
+                v0,
+                v_end: ve,
+                dp,
+                lim,
+            };
+            for w in [v0, ve] {
+                // A piece on one side of w and of one form.
+                let cuts = [-v_max, w - lim.uc, w, w + lim.uc, v_max];
+                let k = rng.below(4);
+                let (a, b) = (cuts[k].max(-v_max), cuts[k + 1].min(v_max));
+                if !(a < b) {
+                    continue;
+                }
+                let (x, y) = (rng.range(a, b), rng.range(a, b));
+                let (a, b) = (x.min(y), x.max(y));
+                let (lo, hi) = roots.term_slope(w, a, b);
+                for _ in 0..8 {
+                    let v = rng.range(a, b);
+                    let u = v - w;
+                    let slope = 0.5 * (lim.t_min(u) + (v + w) * lim.t_min_slope(u));
+                    let tol = 1e-9 * (lo.abs().max(hi.abs()).min(1e300) + slope.abs());
+                    assert!(
+                        lo - tol <= slope && slope <= hi + tol,
+                        "{w} [{a}, {b}] {v}: {slope} not in [{lo}, {hi}]"
+                    );
+                }
+            }
+        }
+    }
+
+    /// Where the candidate is proven the fastest, every time below its
+    /// bound is infeasible, and the bound is the candidate to its rounding.
+    #[test]
+    fn a_proven_candidate_is_the_edge_of_the_feasible_times() {
+        let mut rng = crate::TestRng::new(2613);
+        let mut proven = 0;
+        for _ in 0..40_000 {
+            let (v0, ve, dp, v_max, lim) = fixed_ends(&mut rng);
+            let Some(c) = fixed_end_time(v0, ve, dp, v_max, lim) else {
+                continue;
+            };
+            let at = |t| Problem {
+                v0,
+                v_end: ve,
+                dp,
+                t_total: t,
+                v_max,
+                lim,
+            };
+            if c.infeasible_below > 0. {
+                proven += 1;
+                assert!(c.infeasible_below < c.time);
+                // Tight: within 1e-6 of the candidate. (The candidate
+                // need not be followed by feasible times: near an end
+                // velocity the no-coast distance has a cusp, and where
+                // the root is in one, the feasible times can start with
+                // a window narrower than rounding, or a lone time. The
+                // search's trial at the candidate's step decides.)
+                assert!(c.time - c.infeasible_below <= 1e-6 * c.time, "{c:?}");
+                let random = rng.range(0.5, 1.);
+                for f in [1., 1. - 1e-9, 1. - 1e-6, 0.99, 0.9, random] {
+                    let t = c.infeasible_below * f;
+                    assert!(
+                        !at(t).feasible(),
+                        "{v0} {ve} {dp} {v_max} {lim:?} {c:?} at {t}"
+                    );
+                }
+            }
+        }
+        // Nearly every candidate is proven.
+        assert!(proven > 38_000, "{proven}");
+    }
+
+    /// What the candidate shows feasible, the solve finds feasible: at
+    /// times from the candidate's to a tenth past it, and at whole steps.
+    #[test]
+    fn what_the_candidate_shows_feasible_is() {
+        let mut rng = crate::TestRng::new(2614);
+        let (mut tried, mut shown) = (0, 0);
+        for _ in 0..40_000 {
+            let (v0, ve, dp, v_max, lim) = fixed_ends(&mut rng);
+            let Some(c) = fixed_end_time(v0, ve, dp, v_max, lim) else {
+                continue;
+            };
+            let dt = [0.1, 0.01, 0.001][rng.below(3)];
+            let times = [
+                c.time * (1. + 10f64.powf(rng.range(-12., -1.))),
+                (c.time / dt).ceil() * dt,
+                c.time,
+            ];
+            for t in times {
+                let p = Problem {
+                    v0,
+                    v_end: ve,
+                    dp,
+                    t_total: t,
+                    v_max,
+                    lim,
+                };
+                tried += 1;
+                if c.shows_feasible(&p) {
+                    shown += 1;
+                    assert!(p.feasible(), "{p:?} {c:?}");
+                }
+            }
+        }
+        // It shows most of them.
+        assert!(shown * 2 > tried, "{shown} of {tried}");
     }
 }
