@@ -88,31 +88,34 @@ pub(crate) fn problem<'a>(
 type Search = (Profile, f64, f64, SearchRule);
 
 /// The fastest time of one validated axis (the memo's fastest-time search, through
-/// [`search::steps`]).
+/// [`search::steps`]), and whether every plan of the axis at that time is
+/// known to keep its velocity's sign, so that its path is the span of its
+/// ends (only a plain jerk-limited axis with fixed ends tells:
+/// [`limited_fastest`]).
 fn axis_fastest(
     profile: Profile,
     dt: f64,
     tf: f64,
     rule: SearchRule,
     (m, shaper): (&Move, Option<&Shaper>),
-) -> Result<f64, Error> {
+) -> Result<(f64, bool), Error> {
     if m.has_state() {
         if let Some(lead) = lead_of(profile, dt, m)? {
-            return lead_fastest((profile, dt, tf, rule), m, &lead);
+            return Ok((lead_fastest((profile, dt, tf, rule), m, &lead)?, false));
         }
     }
     if let Some(shaper) = shaper {
-        return shaped_fastest((profile, dt, tf, rule), m, shaper);
+        return Ok((shaped_fastest((profile, dt, tf, rule), m, shaper)?, false));
     }
     if let Some(pc) = m.cancelled_mode() {
-        return posicast_fastest((profile, dt, tf, rule), m, pc);
+        return Ok((posicast_fastest((profile, dt, tf, rule), m, pc)?, false));
     }
     if let Some(j_max) = m.j_max {
         return limited_fastest(profile, dt, tf, rule, m, j_max);
     }
     // One function per profile (a const parameter, which the compiler cannot
     // merge back into one call), so that in each the profile is a constant.
-    crate::profile::per_profile!(profile, plain_fastest(dt, tf, rule, m))
+    crate::profile::per_profile!(profile, plain_fastest(dt, tf, rule, m)).map(|t| (t, false))
 }
 
 /// The fastest time of a plain jerk-limited axis:
@@ -120,9 +123,12 @@ fn axis_fastest(
 /// - from rest to rest, the closed form's next multiple of `dt` (confirmed
 ///   by the trial only where it lies within rounding of a multiple);
 /// - with other fixed ends, the next multiple of the candidate fastest
-///   time ([`crate::jerk::fixed_end_time`]), where the trial confirms it
-///   (feasible, and a step less not), or where it is infeasible the first
-///   feasible of the [`CANDIDATE_STEPS`] after it;
+///   time ([`crate::jerk::fixed_end_time`]), where it is feasible (shown
+///   from the candidate, or by the trial) and a step less is not (proven
+///   by the candidate, or by the trial), or where it is infeasible the
+///   first feasible of the [`CANDIDATE_STEPS`] after it; with whether every
+///   motion at that time keeps the end velocities' sign
+///   ([`crate::jerk::Candidate::keeps_sign_at`]);
 /// - else the memo's own answer where its motion keeps the limit and a
 ///   step less is infeasible under it (a limit the memo keeps changes
 ///   nothing);
@@ -139,7 +145,7 @@ fn limited_fastest(
     rule: SearchRule,
     m: &Move,
     j_max: f64,
-) -> Result<f64, Error> {
+) -> Result<(f64, bool), Error> {
     let trial = |t| Solution::trial(profile, m, tf, t);
     if let Some(t_star) = crate::closed::jerk_rest_time(profile, m, tf, j_max) {
         let n = (t_star / dt).ceil().max(1.);
@@ -147,9 +153,9 @@ fn limited_fastest(
         // n - 1 is not, by the closed form alone.
         let margin = 1e-9 * t_star;
         if n <= search::MAX_STEPS && n * dt >= t_star + margin && (n - 1.) * dt <= t_star - margin {
-            return Ok(n * dt);
+            return Ok((n * dt, false));
         }
-        return search::doubling_from(dt, t_star * (1. - 1e-9), trial);
+        return search::doubling_from(dt, t_star * (1. - 1e-9), trial).map(|t| (t, false));
     }
     let fixed_ends = tf == 0. && !profile.accelerated_frame();
     if fixed_ends {
@@ -175,7 +181,7 @@ fn limited_fastest(
                     // proven the fastest and that step is below it.
                     let below = (n - 1.) * dt < c.infeasible_below;
                     if n == 1. || below || !trial((n - 1.) * dt)? {
-                        return Ok(n * dt);
+                        return Ok((n * dt, c.keeps_sign_at(n * dt, m.v0, v_end)));
                     }
                 } else {
                     // A window of feasible times can open just past the
@@ -185,7 +191,7 @@ fn limited_fastest(
                     for k in 1..=CANDIDATE_STEPS as usize {
                         let t = (n + k as f64) * dt;
                         if trial(t)? {
-                            return Ok(t);
+                            return Ok((t, false));
                         }
                     }
                 }
@@ -196,14 +202,15 @@ fn limited_fastest(
     if let Ok(t) = crate::profile::per_profile!(profile, plain_fastest(dt, tf, rule, &memo)) {
         let keeps = Solution::solve(profile, &memo, tf, t).is_ok_and(|s| s.peak_jerk() <= j_max);
         if keeps && (t - dt <= 0.5 * dt || !trial(t - dt)?) {
-            return Ok(t);
+            return Ok((t, false));
         }
     }
     if fixed_ends {
-        return search::doubling_from(dt, crate::jerk::lower_bound(profile, m, tf, j_max), trial);
+        let from = crate::jerk::lower_bound(profile, m, tf, j_max);
+        return search::doubling_from(dt, from, trial).map(|t| (t, false));
     }
     let horizon = || within(crate::closed::horizon(profile, m, tf, 0.));
-    search::steps_in(dt, rule, None, horizon, trial)
+    search::steps_in(dt, rule, None, horizon, trial).map(|t| (t, false))
 }
 
 /// [`axis_fastest`] of a shaped axis. (This and [`posicast_fastest`] are not
@@ -320,7 +327,7 @@ fn lead_fastest(search: Search, m: &Move, lead: &Lead) -> Result<f64, Error> {
     let (profile, dt, tf, rule) = search;
     let (q, tf2) = lead.rest(m, tf);
     let t = match q.j_max {
-        Some(j_max) => limited_fastest(profile, dt, tf2, rule, &q, j_max),
+        Some(j_max) => limited_fastest(profile, dt, tf2, rule, &q, j_max).map(|(t, _)| t),
         None => crate::profile::per_profile!(profile, plain_fastest(dt, tf2, rule, &q)),
     }?;
     Ok((lead.steps() + (t / dt).round()) * dt)
@@ -658,9 +665,9 @@ impl Spec<'_> {
                 axis0.before_mode()?;
                 axis0.after_mode(Timing::Fastest)?;
             }
-            let t = self.axis_time(0)?;
+            let (t, keeps_sign) = self.axis_time(0)?;
             if m.p_limits.is_some() {
-                return Ok(self.limited_fastest(t, 0)?.0);
+                return Ok(self.limited_fastest(t, 0, keeps_sign)?.0);
             }
             return Ok(t);
         }
@@ -671,7 +678,7 @@ impl Spec<'_> {
     /// Axis `i`'s fastest time, after its checks (axis 0's are
     /// [`Spec::head`]'s).
     #[inline(always)]
-    fn axis_time(&self, i: usize) -> Result<f64, Error> {
+    fn axis_time(&self, i: usize) -> Result<(f64, bool), Error> {
         let (m, shaper) = (&self.axes[i], self.shaper(i));
         if i > 0 {
             self.checks().axis(i, m)?;
@@ -691,13 +698,13 @@ impl Spec<'_> {
     fn fastest_of(&self) -> Result<(f64, usize), Error> {
         let mut best = (0., 0);
         for i in 0..self.axes.len() {
-            let t = self.axis_time(i)?;
+            let (t, _) = self.axis_time(i)?;
             if t > best.0 {
                 best = (t, i);
             }
         }
         if self.limited() {
-            return self.limited_fastest(best.0, best.1);
+            return self.limited_fastest(best.0, best.1, false);
         }
         Ok(best)
     }
@@ -843,11 +850,23 @@ impl Spec<'_> {
     /// is not passed over before the request is refused. None is
     /// [`ErrorKind::OutsidePositionLimits`]: about the moving target if it
     /// was outside its limits at every time tried, else about no input.
-    fn limited_fastest(&self, t_fast: f64, slowest: usize) -> Result<(f64, usize), Error> {
+    fn limited_fastest(
+        &self,
+        t_fast: f64,
+        slowest: usize,
+        keeps_sign: bool,
+    ) -> Result<(f64, usize), Error> {
         // One plain axis, at its own fastest time (so feasible there), whose
         // every plan stays inside: no plan need be made to know it (nor its
-        // quickest stop checked: that stop is within the bound too).
+        // quickest stop checked: that stop is within the bound too). So
+        // where every plan at that time keeps its velocity's sign, and its
+        // ends are inside.
         if let [m] = self.axes {
+            if let (true, Some(limits)) = (keeps_sign, m.p_limits) {
+                if m.p0.min(m.pf) >= limits.0 && m.p0.max(m.pf) <= limits.1 {
+                    return Ok((t_fast, slowest));
+                }
+            }
             let bound = range::plain_bound(self.profile, m, self.tf);
             if let (Some(b), Some(limits), None) = (bound, m.p_limits, self.shaper(0)) {
                 if b.0 >= limits.0 && b.1 <= limits.1 {
@@ -1585,7 +1604,7 @@ impl Spec<'_> {
     /// and with position limits the fastest that keeps it within them
     /// ([`Spec::limited_fastest`] of the axis alone).
     fn own_time(&self, i: usize) -> Result<f64, Error> {
-        let t = self.axis_time(i)?;
+        let (t, keeps_sign) = self.axis_time(i)?;
         if self.axes[i].p_limits.is_none() {
             return Ok(t);
         }
@@ -1596,7 +1615,7 @@ impl Spec<'_> {
             ..*self
         };
         alone
-            .limited_fastest(t, 0)
+            .limited_fastest(t, 0, keeps_sign)
             .map(|(t, _)| t)
             .map_err(|e| e.moved_from_axis_0(i))
     }

@@ -94,8 +94,9 @@ impl RegionLimits {
         }
     }
 
-    /// `d t_min(v - w)/dv` at `u = v - w`.
-    #[inline]
+    /// `d t_min(v - w)/dv` at `u = v - w` (the tests' check of the slopes
+    /// the root search takes).
+    #[cfg(test)]
     fn t_min_slope(&self, u: f64) -> f64 {
         let a = u.abs();
         let slope = if a >= self.uc {
@@ -514,12 +515,13 @@ impl Problem {
         if d_hi == dp {
             return hi;
         }
+        let secant = lo + (dp - d_lo) * (hi - lo) / (d_hi - d_lo);
         bracketed_root(
-            |v| self.d(v) - dp,
-            |v| self.d_slope(v),
+            |v| (self.d(v) - dp, self.d_slope(v)),
             (lo, hi),
             d_lo - dp,
             0.,
+            secant,
         )
     }
 
@@ -572,6 +574,10 @@ pub(crate) struct Candidate {
     /// rounding where every motion without a coast that covers `dp` was
     /// found, else 0 (nothing is known).
     pub(crate) infeasible_below: f64,
+    /// The same bound over the motions that coast at `v > 0` only, and
+    /// over those that coast at `v < 0` only (a root at 0 counts for
+    /// both): below the one, every feasible motion coasts the other way.
+    pub(crate) sides_below: [f64; 2],
 }
 
 /// The most sub-intervals [`fixed_end_time`] examines between the end
@@ -613,65 +619,95 @@ pub(crate) fn fixed_end_time(
     lim: RegionLimits,
 ) -> Option<Candidate> {
     let roots = Roots { v0, v_end, dp, lim };
-    let s = |v: f64| lim.t_min(v - v0) + lim.t_min(v - v_end);
-    let (mut best, mut best_v) = (f64::INFINITY, 0.);
-    let mut margin = 0f64;
-    // Coasting at ±v_max: t2 = (dp - P(v))/v >= 0.
-    for v in [v_max, -v_max] {
-        let t2 = (dp - roots.p(v)) / v;
-        if t2 >= 0. && s(v) + t2 < best {
-            (best, best_v) = (s(v) + t2, v);
+    // The stretch where P can rise and fall, and the two beyond it.
+    let (lo, hi) = (v0.min(v_end).min(0.), v0.max(v_end).max(0.));
+    let (lo, hi) = (lo.clamp(-v_max, v_max), hi.clamp(-v_max, v_max));
+    let (bottom, top) = (roots.at(-v_max), roots.at(v_max));
+    // The fastest found with a positive and with a negative coast
+    // velocity: (time, coast velocity, the rounding of the time).
+    let mut sides = [(f64::INFINITY, 0., 0.); 2];
+    let mut keep = |t: f64, v: f64, margin: f64| {
+        for (k, side) in sides.iter_mut().enumerate() {
+            let on = if k == 0 { v >= 0. } else { v <= 0. };
+            if on && t < side.0 {
+                *side = (t, v, margin);
+            }
+        }
+    };
+    // Coasting at ±v_max: t2 = -(P(v) - dp)/v >= 0.
+    for (v, e) in [(v_max, top), (-v_max, bottom)] {
+        let t2 = -e.f / v;
+        if t2 >= 0. {
+            keep(e.s + t2, v, 0.);
         }
     }
     let mut proven = true;
     let mut found = |found: Found| match found {
-        Found::Root(v) => {
-            let t = s(v);
-            if t < best {
-                (best, best_v) = (t, v);
-                margin = roots.rounding(v);
-            }
-        }
+        Found::Root(v, e) => keep(e.s, v, roots.rounding(v, &e)),
         Found::Unsure => proven = false,
     };
-    // The stretch where P can rise and fall, and the two beyond it.
-    let (lo, hi) = (v0.min(v_end).min(0.), v0.max(v_end).max(0.));
-    let (lo, hi) = (lo.clamp(-v_max, v_max), hi.clamp(-v_max, v_max));
-    roots.monotone(-v_max, lo, &mut found);
-    roots.monotone(hi, v_max, &mut found);
+    let (at_lo, at_hi) = (roots.at(lo), roots.at(hi));
+    roots.bracket((-v_max, bottom), (lo, at_lo), &mut found);
+    roots.bracket((hi, at_hi), (v_max, top), &mut found);
     if lo < hi {
-        roots.between(lo, hi, &mut found);
+        roots.between((lo, at_lo), (hi, at_hi), &mut found);
     }
-    best.is_finite().then(|| Candidate {
-        time: best,
-        v2: best_v,
-        infeasible_below: if proven {
-            (best - margin - 1e-9 * best).max(0.)
+    let below = |(t, _, margin): (f64, f64, f64)| {
+        if proven && t.is_finite() {
+            (t - margin - 1e-9 * t).max(0.)
+        } else if proven {
+            f64::INFINITY
         } else {
             0.
-        },
+        }
+    };
+    let [pos, neg] = sides;
+    let best = if neg.0 < pos.0 { neg } else { pos };
+    let sides_below = [below(pos), below(neg)];
+    best.0.is_finite().then(|| Candidate {
+        time: best.0,
+        v2: best.1,
+        infeasible_below: sides_below[0].min(sides_below[1]),
+        sides_below,
     })
 }
 
 impl Candidate {
+    /// Whether at `t` every feasible motion keeps its velocity's sign
+    /// (the end velocities' common sign, its coast of that sign too), so
+    /// that its path is the span of its ends: each region's velocity runs
+    /// monotonely between its ends.
+    pub(crate) fn keeps_sign_at(&self, t: f64, v0: f64, v_end: f64) -> bool {
+        let [positive, negative] = self.sides_below;
+        (v0 >= 0. && v_end >= 0. && t < negative) || (v0 <= 0. && v_end <= 0. && t < positive)
+    }
+
     /// Whether `problem` (the candidate's move, at a time `T` from about
     /// the candidate's on) is shown feasible without its solve: at the
     /// candidate's coast velocity `v`, `D(v) - dp = v (T - T*)` is of `v`'s
-    /// sign, and a Newton step of `D` toward 0 (up to three, each twice
-    /// the last) finds a coast velocity where it is of the other sign,
+    /// sign, and a Newton step of `D` toward the end velocities (up to
+    /// three, each twice the last, and at most to the nearer end
+    /// velocity) finds a coast velocity where it is of the other sign,
     /// both admissible (`S <= T`, `|v| <= v_max`) and beyond the end
     /// velocities, where `S` is monotone, so that every coast velocity
-    /// between them is admissible too, and one of them covers `dp`. False
-    /// where this does not show it, by a margin over rounding (the trial
-    /// decides then).
+    /// between them is admissible too, and one of them covers `dp`. (At
+    /// `T*` itself `D` is flat where `S = T`, so the step can be far too
+    /// long; the end velocity bounds it.) False where this does not show
+    /// it, by a margin over rounding (the trial decides then).
     pub(crate) fn shows_feasible(&self, problem: &Problem) -> bool {
         let (p, v) = (problem, self.v2);
         let t = p.t_total;
         let (lo, hi) = (p.v0.min(p.v_end), p.v0.max(p.v_end));
-        let admissible = |x: f64| {
-            x.abs() <= p.v_max && p.s(x) <= t * (1. - 1e-12) && (x >= hi || x <= lo) && x * v > 0.
+        // The end of v's stretch beyond the end velocities.
+        let end = if v > hi {
+            hi
+        } else if v < lo {
+            lo
+        } else {
+            return false;
         };
-        if v == 0. || !admissible(v) {
+        let admissible = |x: f64| x.abs() <= p.v_max && p.s(x) <= t * (1. - 1e-12);
+        if !admissible(v) {
             return false;
         }
         let tol = 1e-12 * ((v.abs() + p.v0.abs() + p.v_end.abs()) * t + p.dp.abs());
@@ -683,12 +719,20 @@ impl Candidate {
         }
         let mut step = fv / slope;
         for _ in 0..3 {
-            let x = v - step;
+            // Not past the stretch's end.
+            let x = if (v - step - end) * sign > 0. {
+                v - step
+            } else {
+                end
+            };
             if !admissible(x) {
                 return false;
             }
             if (p.d(x) - p.dp) * sign < -tol {
                 return true;
+            }
+            if x == end {
+                return false;
             }
             step *= 2.;
         }
@@ -696,10 +740,24 @@ impl Candidate {
     }
 }
 
-/// A root of `P(v) = dp` found in a piece, or a piece not settled.
+/// A root of `P(v) = dp` found in a piece, with what is known there, or a
+/// piece not settled.
 enum Found {
-    Root(f64),
+    Root(f64, At),
     Unsure,
+}
+
+/// `P - dp` at a coast velocity, its slope, the rounding of `P` there,
+/// `S` there, and what makes them: each region's length and the slope of
+/// its length.
+#[derive(Debug, Clone, Copy)]
+struct At {
+    f: f64,
+    slope: f64,
+    tol: f64,
+    s: f64,
+    t: [f64; 2],
+    rates: [f64; 2],
 }
 
 /// The roots of the no-coast distance `P(v) = dp` ([`fixed_end_time`]).
@@ -711,136 +769,155 @@ struct Roots {
 }
 
 impl Roots {
-    /// The distance of the motion that coasts at `v` for no time: each
-    /// region covers its mean velocity times its length.
+    /// [`At`] `v`, from one `t_min` of each region: `P(v)`, the distance
+    /// of the motion that coasts at `v` for no time (each region covers
+    /// its mean velocity times its length), and `P'(v)`, each region's
+    /// term `(t + (v + w) t')/2` with `t' = 1/a_m` or `t/(2u)`.
     #[inline]
-    fn p(&self, v: f64) -> f64 {
+    fn at(&self, v: f64) -> At {
         let l = &self.lim;
-        0.5 * ((self.v0 + v) * l.t_min(v - self.v0) + (v + self.v_end) * l.t_min(v - self.v_end))
-    }
-
-    /// `P'(v)`.
-    fn slope(&self, v: f64) -> f64 {
-        let l = &self.lim;
-        let (t1, t3) = (l.t_min(v - self.v0), l.t_min(v - self.v_end));
-        0.5 * (t1
-            + t3
-            + (self.v0 + v) * l.t_min_slope(v - self.v0)
-            + (v + self.v_end) * l.t_min_slope(v - self.v_end))
-    }
-
-    /// The rounding of `P`'s values near `v`: what a difference from `dp`
-    /// within it cannot tell from 0.
-    fn value_tol(&self, v: f64) -> f64 {
-        let scale = (self.v0.abs() + v.abs() + self.v_end.abs())
-            * (self.lim.t_min(v - self.v0) + self.lim.t_min(v - self.v_end));
-        1e-12 * (scale + self.dp.abs())
+        let term = |w: f64| {
+            let u = v - w;
+            let t = l.t_min(u);
+            let a = u.abs();
+            let rate = if a >= l.uc {
+                1. / l.am
+            } else if a > 0. {
+                0.5 * t / a
+            } else {
+                f64::INFINITY
+            };
+            let p = 0.5 * (w + v) * t;
+            (p, 0.5 * (t + (v + w) * u.signum() * rate), t, rate)
+        };
+        let ((p1, d1, t1, r1), (p3, d3, t3, r3)) = (term(self.v0), term(self.v_end));
+        let s = t1 + t3;
+        let scale = (self.v0.abs() + v.abs() + self.v_end.abs()) * s;
+        At {
+            f: p1 + p3 - self.dp,
+            slope: d1 + d3,
+            tol: 1e-12 * (scale + self.dp.abs()),
+            s,
+            t: [t1, t3],
+            rates: [r1, r3],
+        }
     }
 
     /// How far the time `S` at a root found at `v` can be from `S` at the
     /// true root: its slope times the root's rounding (`P`'s rounding over
     /// its slope, and a few ulps); infinite where the root lies within
     /// rounding of an end velocity, where `S`'s slope has no bound.
-    fn rounding(&self, v: f64) -> f64 {
+    fn rounding(&self, v: f64, e: &At) -> f64 {
         let near = |w: f64| (v - w).abs() <= 1e-9 * (v.abs() + w.abs()) + f64::MIN_POSITIVE;
         if near(self.v0) || near(self.v_end) {
             return f64::INFINITY;
         }
-        let l = &self.lim;
-        let ds = l.t_min_slope(v - self.v0).abs() + l.t_min_slope(v - self.v_end).abs();
-        let dv = 4. * (v.next_up() - v) + self.value_tol(v) / self.slope(v).abs();
-        ds * dv
+        let dv = 4. * (v.next_up() - v) + e.tol / e.slope.abs();
+        (e.rates[0] + e.rates[1]) * dv
     }
 
-    /// A stretch on which `P` rises: its root, where `P - dp` changes sign
-    /// at the ends.
-    fn monotone(&self, a: f64, b: f64, found: &mut impl FnMut(Found)) {
-        if a < b {
-            let (fa, fb) = (self.p(a) - self.dp, self.p(b) - self.dp);
-            self.bracket((a, b), (fa, fb), found);
-        }
-    }
-
-    /// A piece on which `P` is monotone, `P - dp` being `fa` and `fb` at
-    /// its ends: its root, if the sign changes; unsettled where an end is
+    /// A piece `[a, b]` on which `P` is monotone (`P - dp` at its ends
+    /// given): its root, if the sign changes; unsettled where an end is
     /// within rounding of a root.
-    fn bracket(&self, (a, b): (f64, f64), (fa, fb): (f64, f64), found: &mut impl FnMut(Found)) {
-        if fa.abs() <= self.value_tol(a) || fb.abs() <= self.value_tol(b) {
+    fn bracket(&self, (a, ea): (f64, At), (b, eb): (f64, At), found: &mut impl FnMut(Found)) {
+        if !(a < b) {
+            return;
+        }
+        let (fa, fb) = (ea.f, eb.f);
+        if fa.abs() <= ea.tol || fb.abs() <= eb.tol {
             found(Found::Unsure);
         }
         if fa == 0. {
-            found(Found::Root(a));
+            found(Found::Root(a, ea));
         }
         if fb == 0. {
-            found(Found::Root(b));
+            found(Found::Root(b, eb));
         }
         if fa * fb < 0. {
-            let v = bracketed_root(|v| self.p(v) - self.dp, |v| self.slope(v), (a, b), fa, 0.);
-            found(Found::Root(v));
+            let v = self.root((a, fa), (b, fb));
+            found(Found::Root(v, self.at(v)));
         }
+    }
+
+    /// The root of `P = dp` in `[a, b]`, where `P - dp` changes sign
+    /// (`fa`, `fb` at the ends): Newton's steps from the secant's root,
+    /// until a step moves by 1e-13 of the ends' size (the next would move
+    /// by far less than an ulp where the root is clear of an end
+    /// velocity, as [`Self::rounding`] requires of a proof).
+    fn root(&self, (a, fa): (f64, f64), (b, fb): (f64, f64)) -> f64 {
+        let secant = a - fa * (b - a) / (fb - fa);
+        let tol = 1e-13 * (a.abs() + b.abs());
+        let f = |v| {
+            let e = self.at(v);
+            (e.f, e.slope)
+        };
+        bracketed_root(f, (a, b), fa, tol, secant)
     }
 
     /// The stretch `[lo, hi]` between the end velocities and 0: cut at
     /// the breakpoints inside it, then each piece in halves until it is
     /// settled ([`Self::settle`]), within [`ROOT_PIECES`] pieces.
-    fn between(&self, lo: f64, hi: f64, found: &mut impl FnMut(Found)) {
-        if self.out_of_reach(lo, hi) {
+    fn between(
+        &self,
+        (lo, at_lo): (f64, At),
+        (hi, at_hi): (f64, At),
+        found: &mut impl FnMut(Found),
+    ) {
+        if self.out_of_reach((lo, &at_lo), (hi, &at_hi)) {
             return;
         }
         let uc = self.lim.uc;
-        let mut cuts = [lo; 10];
+        let mut cuts = [(lo, at_lo); 10];
         let mut k = 1;
         for w in [self.v0, self.v_end] {
             for x in [w - uc, w, w + uc] {
                 if lo < x && x < hi {
-                    cuts[k] = x;
+                    cuts[k].0 = x;
                     k += 1;
                 }
             }
         }
         if lo < 0. && 0. < hi {
-            cuts[k] = 0.;
+            cuts[k].0 = 0.;
             k += 1;
         }
-        cuts[k] = hi;
         let cuts = &mut cuts[..=k];
-        cuts.sort_unstable_by(f64::total_cmp);
+        cuts[k] = (hi, at_hi);
+        cuts[1..k].sort_unstable_by(|x, y| x.0.total_cmp(&y.0));
+        for cut in &mut cuts[1..k] {
+            cut.1 = self.at(cut.0);
+        }
         // The pieces still to settle, as a stack.
-        let mut stack = [(0., 0., 0., 0.); ROOT_PIECES];
+        let mut stack = [cuts[0]; 2 * ROOT_PIECES];
         let mut len = 0;
-        let mut fa = self.p(cuts[0]) - self.dp;
         for pair in cuts.windows(2) {
-            let (a, b) = (pair[0], pair[1]);
-            let fb = self.p(b) - self.dp;
-            if a < b {
-                stack[len] = (a, b, fa, fb);
-                len += 1;
+            if pair[0].0 < pair[1].0 {
+                stack[len] = pair[0];
+                stack[len + 1] = pair[1];
+                len += 2;
             }
-            fa = fb;
         }
         let mut budget = ROOT_PIECES;
         while len > 0 {
-            len -= 1;
-            let (a, b, fa, fb) = stack[len];
-            if self.settle((a, b), (fa, fb), found) {
+            len -= 2;
+            let (a, b) = (stack[len], stack[len + 1]);
+            if self.settle(a, b, found) {
                 continue;
             }
-            let m = 0.5 * (a + b);
-            if budget == 0 || len + 2 > ROOT_PIECES || !(a < m && m < b) {
+            let m = 0.5 * (a.0 + b.0);
+            if budget == 0 || len + 4 > stack.len() || !(a.0 < m && m < b.0) {
                 found(Found::Unsure);
                 // Still a candidate where the sign changes.
-                if fa * fb < 0. {
-                    let v =
-                        bracketed_root(|v| self.p(v) - self.dp, |v| self.slope(v), (a, b), fa, 0.);
-                    found(Found::Root(v));
+                if a.1.f * b.1.f < 0. {
+                    let v = self.root((a.0, a.1.f), (b.0, b.1.f));
+                    found(Found::Root(v, self.at(v)));
                 }
                 continue;
             }
             budget -= 1;
-            let fm = self.p(m) - self.dp;
-            stack[len] = (a, m, fa, fm);
-            stack[len + 1] = (m, b, fm, fb);
-            len += 2;
+            let at_m = (m, self.at(m));
+            stack[len..len + 4].copy_from_slice(&[a, at_m, at_m, b]);
+            len += 4;
         }
     }
 
@@ -850,13 +927,15 @@ impl Roots {
     /// each end at the slope's bounds. False where neither holds.
     fn settle(
         &self,
-        (a, b): (f64, f64),
-        (fa, fb): (f64, f64),
+        (a, ea): (f64, At),
+        (b, eb): (f64, At),
         found: &mut impl FnMut(Found),
     ) -> bool {
-        if self.out_of_reach(a, b) {
+        let tol = ea.tol.max(eb.tol);
+        if self.out_of_reach((a, &ea), (b, &eb)) {
             return true;
         }
+        let (fa, fb) = (ea.f, eb.f);
         let (x1, y1) = self.term_slope(self.v0, a, b);
         let (x3, y3) = self.term_slope(self.v_end, a, b);
         let (lo, hi) = (x1 + x3, y1 + y3);
@@ -864,13 +943,12 @@ impl Roots {
         let size = |x: f64| if x.is_finite() { x.abs() } else { 0. };
         let tiny = 1e-12 * (size(x1) + size(y1) + size(x3) + size(y3));
         if lo > tiny || hi < -tiny {
-            self.bracket((a, b), (fa, fb), found);
+            self.bracket((a, ea), (b, eb), found);
             return true;
         }
         if lo == 0. && hi == 0. {
             // The slope is 0 throughout: P is constant.
-            let constant = fa.abs() > self.value_tol(a);
-            if !constant {
+            if fa.abs() <= ea.tol {
                 found(Found::Unsure);
             }
             return true;
@@ -898,27 +976,27 @@ impl Roots {
             (false, true) => fb.min(fb - hi * len),
             (false, false) => f64::NEG_INFINITY,
         };
-        let tol = self.value_tol(a).max(self.value_tol(b));
         bottom > tol || top < -tol
     }
 
-    /// Whether `P` cannot reach `dp` on `[a, b]`, by the product of the
-    /// ranges of each term's mean velocity `(v + w)/2` and its region's
-    /// length `t_min(v - w)` there.
-    fn out_of_reach(&self, a: f64, b: f64) -> bool {
-        let l = &self.lim;
-        let term = |w: f64| {
-            let (da, db) = ((a - w).abs(), (b - w).abs());
-            let near = if a <= w && w <= b { 0. } else { da.min(db) };
-            let (t_lo, t_hi) = (l.t_min(near), l.t_min(da.max(db)));
+    /// Whether `P` cannot reach `dp` on `[a, b]` by more than the ends'
+    /// rounding, by the product of the ranges of each term's mean velocity
+    /// `(v + w)/2` and its region's length `t_min(v - w)` there (which
+    /// grows with `|v - w|`: from the nearer end's, or 0 where `w` is
+    /// inside, to the farther end's).
+    fn out_of_reach(&self, (a, ea): (f64, &At), (b, eb): (f64, &At)) -> bool {
+        let term = |k: usize, w: f64| {
+            let (ta, tb) = (ea.t[k], eb.t[k]);
+            let t_lo = if a <= w && w <= b { 0. } else { ta.min(tb) };
+            let t_hi = ta.max(tb);
             let (m_lo, m_hi) = (0.5 * (w + a), 0.5 * (w + b));
             (
                 (m_lo * t_lo).min(m_lo * t_hi),
                 (m_hi * t_lo).max(m_hi * t_hi),
             )
         };
-        let ((x1, y1), (x3, y3)) = (term(self.v0), term(self.v_end));
-        let tol = self.value_tol(a).max(self.value_tol(b));
+        let ((x1, y1), (x3, y3)) = (term(0, self.v0), term(1, self.v_end));
+        let tol = ea.tol.max(eb.tol);
         self.dp < x1 + x3 - tol || self.dp > y1 + y3 + tol
     }
 
@@ -962,20 +1040,21 @@ impl Roots {
     }
 }
 
-/// The root of `f` in `[a, b]`, where `f` changes sign (`f(a) = fa`):
-/// Newton's steps with the slope `df` from the middle, kept inside the
-/// bracket, which each step narrows (a bisection where a step would leave
-/// it), to adjacent doubles or an exact root, or once a step moves by at
-/// most `tol` (0: to adjacent doubles).
+/// The root of `f` in `[a, b]`, where `f` changes sign (`f(a) = fa`),
+/// `f` giving its value and its slope at once: Newton's steps from
+/// `start` (the middle where it is not inside the bracket), kept inside
+/// the bracket, which each step narrows (a bisection where a step would
+/// leave it), to adjacent doubles or an exact root, or once a step moves
+/// by at most `tol` (0: to adjacent doubles).
 pub(crate) fn bracketed_root(
-    f: impl Fn(f64) -> f64,
-    df: impl Fn(f64) -> f64,
+    f: impl Fn(f64) -> (f64, f64),
     (a, b): (f64, f64),
     fa: f64,
     tol: f64,
+    start: f64,
 ) -> f64 {
     let (mut lo, mut hi) = if fa < 0. { (a, b) } else { (b, a) };
-    let mut v = 0.5 * (a + b);
+    let mut v = start;
     for _ in 0..STEPS {
         let (x, y) = (lo.min(hi), lo.max(hi));
         if !(x < v && v < y) {
@@ -984,7 +1063,7 @@ pub(crate) fn bracketed_root(
         if v == x || v == y {
             break;
         }
-        let r = f(v);
+        let (r, slope) = f(v);
         if r == 0. {
             return v;
         }
@@ -993,7 +1072,7 @@ pub(crate) fn bracketed_root(
         } else {
             hi = v;
         }
-        let next = v - r / df(v);
+        let next = v - r / slope;
         if next == v {
             break;
         }
@@ -1232,5 +1311,42 @@ mod tests {
         }
         // It shows most of them.
         assert!(shown * 2 > tried, "{shown} of {tried}");
+    }
+
+    /// Below a side's bound no feasible motion coasts on that side: the
+    /// solve's coast velocity, the lowest feasible, is not negative below
+    /// the negative side's bound, and the mirrored move's (every velocity
+    /// and the distance negated, whose motions are the original's
+    /// mirrored) not negative below the positive side's.
+    #[test]
+    fn below_a_sides_bound_no_motion_coasts_on_that_side() {
+        let mut rng = crate::TestRng::new(2615);
+        let mut checked = [0; 2];
+        for _ in 0..40_000 {
+            let (v0, ve, dp, v_max, lim) = fixed_ends(&mut rng);
+            let Some(c) = fixed_end_time(v0, ve, dp, v_max, lim) else {
+                continue;
+            };
+            for _ in 0..4 {
+                let t = c.time * rng.range(0.999, 3.);
+                for (side, sign) in [(1, 1.), (0, -1.)] {
+                    let p = Problem {
+                        v0: sign * v0,
+                        v_end: sign * ve,
+                        dp: sign * dp,
+                        t_total: t,
+                        v_max,
+                        lim,
+                    };
+                    if t < c.sides_below[side] {
+                        if let Some(r) = p.solve() {
+                            checked[side] += 1;
+                            assert!(r.v2 >= 0., "{p:?} {c:?} {r:?}");
+                        }
+                    }
+                }
+            }
+        }
+        assert!(checked[0] > 10_000 && checked[1] > 10_000, "{checked:?}");
     }
 }

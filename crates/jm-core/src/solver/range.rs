@@ -165,7 +165,43 @@ fn root_by_slope(
     b: f64,
     va: f64,
 ) -> f64 {
-    crate::jerk::bracketed_root(v, acc, (a, b), va, 1e-10 * (b - a))
+    root_by_slope_from(v, acc, (a, b), va, 0.5 * (a + b))
+}
+
+/// [`root_by_slope`] from `start`.
+fn root_by_slope_from(
+    v: &impl Fn(f64) -> f64,
+    acc: &impl Fn(f64) -> f64,
+    (a, b): (f64, f64),
+    va: f64,
+    start: f64,
+) -> f64 {
+    crate::jerk::bracketed_root(|s| (v(s), acc(s)), (a, b), va, 1e-10 * (b - a), start)
+}
+
+/// Where in a region of length `tr` its velocity shape reaches the
+/// fraction `y` of the region's change (`F(s, tr) = y tr`), near enough
+/// for Newton's steps to start from: TylerB's and TylerC's `x -
+/// sin(2πx)/(2π) = y` is Kepler's equation `θ - sin θ = M` with `e = 1`
+/// (`θ = 2πx`, `M = 2πy`), whose series about 0, `θ = z + z³/60 +
+/// z⁵/1400` with `z = (6M)^(1/3)`, and about `π`, `θ = π + d/2 + d³/96`
+/// with `d = M - π`, are within 0.5% of it on either side of `M = 1.5`
+/// (and `θ(2π - M) = 2π - θ(M)`); the middle for the other profiles.
+fn shape_inverse_start(profile: Profile, y: f64, tr: f64) -> f64 {
+    if !matches!(profile, Profile::TylerB | Profile::TylerC) || !(0. ..=1.).contains(&y) {
+        return 0.5 * tr;
+    }
+    let tau = 2. * PI;
+    let m = tau * y.min(1. - y);
+    let theta = if m < 1.5 {
+        let z = (6. * m).cbrt();
+        z + z * z * z / 60. + z.powi(5) / 1400.
+    } else {
+        let d = m - PI;
+        PI + 0.5 * d + d * d * d / 96.
+    };
+    let x = theta / tau;
+    tr * if y <= 0.5 { x } else { 1. - x }
 }
 
 /// The points in `(0, tr)` where a TylerC region of mean acceleration `a`
@@ -269,16 +305,20 @@ impl Solution {
             // only where they differ in sign.
             r.add(self.position_2(t1));
             r.add(self.position_2(t12));
+            // Newton's steps from the shape's inverse at the crossing's
+            // fraction of the velocity change.
             if v0 * v2 < 0. {
                 let v = |s| v0 + self.a1 * pr.shape_rate(s, t1);
                 let a = |s| self.a1 * pr.shape_accel(s, t1);
-                let s = root_by_slope(&v, &a, 0., t1, v0);
+                let start = shape_inverse_start(pr, -v0 / (self.a1 * t1), t1);
+                let s = root_by_slope_from(&v, &a, (0., t1), v0, start);
                 r.add(self.position_1(s, pr.shape(s, t1)));
             }
             if v2 * v_end < 0. {
                 let v = |s| v_end - self.a3 * pr.shape_rate(s, t3);
                 let a = |s| -self.a3 * pr.shape_accel(s, t3);
-                let s = root_by_slope(&v, &a, 0., t3, v_end);
+                let start = shape_inverse_start(pr, v_end / (self.a3 * t3), t3);
+                let s = root_by_slope_from(&v, &a, (0., t3), v_end, start);
                 r.add(self.position_3(big_t - s, pr.shape(s, t3)));
             }
             return;
