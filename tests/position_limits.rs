@@ -24,6 +24,11 @@
 //!   grid step: the most a sample can miss a smooth extreme by.
 //! - Limits wide enough to hold the fastest plan change nothing: the
 //!   trajectory is the one without limits, bit for bit.
+//! - A jerk-limited single axis from a moving start: the fastest time
+//!   alone (which keeps a plan whose every motion keeps its velocity's
+//!   sign, or whose one motion's range is inside, without planning it) is
+//!   the time of the plan, whose path, sampled, stays within the limits
+//!   to `1e-9` of their span.
 
 mod common;
 
@@ -676,4 +681,59 @@ fn a_target_behind_the_start_needs_its_stop() {
         .plan()
         .unwrap();
     assert!(plan.position_range(0).unwrap().0 >= -1.5);
+}
+
+/// The fastest time of a jerk-limited single axis from a moving start, by
+/// itself, is the plan's, and that plan stays inside: over every smooth
+/// profile, starts toward the target and away from it, end velocities of
+/// either sign, and limits from tight to loose.
+#[test]
+fn the_fastest_time_alone_is_the_plans_within_the_limits() {
+    let mut r = Rng::new(0x0f_a5_71);
+    let (mut ok, mut refused) = (0, 0);
+    for _ in 0..3000 {
+        let profile = [
+            Profile::TylerB,
+            Profile::TylerC,
+            Profile::SvH3,
+            Profile::SvH4,
+        ][r.below(4)];
+        let v_max = r.range(0.1, 1.0);
+        let a_max = r.range(0.05, 0.5);
+        let d = 10f64.powf(r.range(-1.5, 1.5)) * if r.chance(0.5) { 1.0 } else { -1.0 };
+        let v0 = r.range(-0.9, 0.9) * v_max;
+        let vf = if r.chance(0.6) {
+            0.0
+        } else {
+            r.range(-0.5, 0.5) * v_max
+        };
+        let j = a_max * a_max / v_max * 10f64.powf(r.range(-1.0, 1.0));
+        let (lo, hi) = (d.min(0.0), d.max(0.0));
+        let (below, above) = (d.abs() * r.range(0.0, 0.6), d.abs() * r.range(0.0, 0.6));
+        let dt = [0.02, 0.01, 0.001][r.below(3)];
+        let m = Move::new(0.0, d, v_max, a_max)
+            .velocities(v0, vf)
+            .jerk_limit(j)
+            .position_limits(lo - below, hi + above);
+        let g = Generator::new(profile, dt).axis(m);
+        match (g.fastest_time(), g.plan()) {
+            (Ok(t), Ok(plan)) => {
+                ok += 1;
+                assert_eq!(t, plan.duration(), "{g:?}");
+                let (p_lo, p_hi) = sampled(t, 4000, |x| plan.eval_axis(0, x).unwrap().p);
+                let span = hi + above - (lo - below);
+                assert!(
+                    p_lo >= lo - below - 1e-9 * span && p_hi <= hi + above + 1e-9 * span,
+                    "{g:?}: {p_lo} {p_hi}"
+                );
+            }
+            (Err(a), Err(b)) => {
+                refused += 1;
+                assert_eq!(a.kind(), b.kind(), "{g:?}");
+            }
+            (a, b) => panic!("{g:?}: {a:?} against {:?}", b.map(|p| p.duration())),
+        }
+    }
+    // About half are refused: a start away from a tight limit cannot stop.
+    assert!(ok > 1400 && refused > 900, "{ok} {refused}");
 }

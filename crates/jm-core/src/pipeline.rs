@@ -87,35 +87,58 @@ pub(crate) fn problem<'a>(
 /// search rule.
 type Search = (Profile, f64, f64, SearchRule);
 
+/// What an axis's search knows of its every plan at the time it found
+/// ([`limited_fastest`]), so that its position limits can be checked
+/// without a plan ([`Spec::limited_fastest`]).
+#[derive(Debug, Clone, Copy)]
+enum Known {
+    Nothing,
+    /// Every plan keeps its velocity's sign: its path is the span of its
+    /// ends.
+    KeepsSign,
+    /// The candidate time's proof, and the problem at the time found, from
+    /// which the axis's one plan can be found where it has only one
+    /// ([`crate::jerk::Candidate::unique_motion`]).
+    Candidate(crate::jerk::Candidate, crate::jerk::Problem),
+}
+
 /// The fastest time of one validated axis (the memo's fastest-time search, through
-/// [`search::steps`]), and whether every plan of the axis at that time is
-/// known to keep its velocity's sign, so that its path is the span of its
-/// ends (only a plain jerk-limited axis with fixed ends tells:
-/// [`limited_fastest`]).
+/// [`search::steps`]), and what is known of its plans at that time (only
+/// a plain jerk-limited axis with fixed ends tells: [`limited_fastest`]).
 fn axis_fastest(
     profile: Profile,
     dt: f64,
     tf: f64,
     rule: SearchRule,
     (m, shaper): (&Move, Option<&Shaper>),
-) -> Result<(f64, bool), Error> {
+) -> Result<(f64, Known), Error> {
     if m.has_state() {
         if let Some(lead) = lead_of(profile, dt, m)? {
-            return Ok((lead_fastest((profile, dt, tf, rule), m, &lead)?, false));
+            return Ok((
+                lead_fastest((profile, dt, tf, rule), m, &lead)?,
+                Known::Nothing,
+            ));
         }
     }
     if let Some(shaper) = shaper {
-        return Ok((shaped_fastest((profile, dt, tf, rule), m, shaper)?, false));
+        return Ok((
+            shaped_fastest((profile, dt, tf, rule), m, shaper)?,
+            Known::Nothing,
+        ));
     }
     if let Some(pc) = m.cancelled_mode() {
-        return Ok((posicast_fastest((profile, dt, tf, rule), m, pc)?, false));
+        return Ok((
+            posicast_fastest((profile, dt, tf, rule), m, pc)?,
+            Known::Nothing,
+        ));
     }
     if let Some(j_max) = m.j_max {
         return limited_fastest(profile, dt, tf, rule, m, j_max);
     }
     // One function per profile (a const parameter, which the compiler cannot
     // merge back into one call), so that in each the profile is a constant.
-    crate::profile::per_profile!(profile, plain_fastest(dt, tf, rule, m)).map(|t| (t, false))
+    crate::profile::per_profile!(profile, plain_fastest(dt, tf, rule, m))
+        .map(|t| (t, Known::Nothing))
 }
 
 /// The fastest time of a plain jerk-limited axis:
@@ -145,7 +168,7 @@ fn limited_fastest(
     rule: SearchRule,
     m: &Move,
     j_max: f64,
-) -> Result<(f64, bool), Error> {
+) -> Result<(f64, Known), Error> {
     let trial = |t| Solution::trial(profile, m, tf, t);
     if let Some(t_star) = crate::closed::jerk_rest_time(profile, m, tf, j_max) {
         let n = (t_star / dt).ceil().max(1.);
@@ -153,9 +176,9 @@ fn limited_fastest(
         // n - 1 is not, by the closed form alone.
         let margin = 1e-9 * t_star;
         if n <= search::MAX_STEPS && n * dt >= t_star + margin && (n - 1.) * dt <= t_star - margin {
-            return Ok((n * dt, false));
+            return Ok((n * dt, Known::Nothing));
         }
-        return search::doubling_from(dt, t_star * (1. - 1e-9), trial).map(|t| (t, false));
+        return search::doubling_from(dt, t_star * (1. - 1e-9), trial).map(|t| (t, Known::Nothing));
     }
     let fixed_ends = tf == 0. && !profile.accelerated_frame();
     if fixed_ends {
@@ -181,7 +204,12 @@ fn limited_fastest(
                     // proven the fastest and that step is below it.
                     let below = (n - 1.) * dt < c.infeasible_below;
                     if n == 1. || below || !trial((n - 1.) * dt)? {
-                        return Ok((n * dt, c.keeps_sign_at(n * dt, m.v0, v_end)));
+                        let known = if c.keeps_sign_at(n * dt, m.v0, v_end) {
+                            Known::KeepsSign
+                        } else {
+                            Known::Candidate(c, at_n)
+                        };
+                        return Ok((n * dt, known));
                     }
                 } else {
                     // A window of feasible times can open just past the
@@ -191,7 +219,7 @@ fn limited_fastest(
                     for k in 1..=CANDIDATE_STEPS as usize {
                         let t = (n + k as f64) * dt;
                         if trial(t)? {
-                            return Ok((t, false));
+                            return Ok((t, Known::Nothing));
                         }
                     }
                 }
@@ -202,15 +230,15 @@ fn limited_fastest(
     if let Ok(t) = crate::profile::per_profile!(profile, plain_fastest(dt, tf, rule, &memo)) {
         let keeps = Solution::solve(profile, &memo, tf, t).is_ok_and(|s| s.peak_jerk() <= j_max);
         if keeps && (t - dt <= 0.5 * dt || !trial(t - dt)?) {
-            return Ok((t, false));
+            return Ok((t, Known::Nothing));
         }
     }
     if fixed_ends {
         let from = crate::jerk::lower_bound(profile, m, tf, j_max);
-        return search::doubling_from(dt, from, trial).map(|t| (t, false));
+        return search::doubling_from(dt, from, trial).map(|t| (t, Known::Nothing));
     }
     let horizon = || within(crate::closed::horizon(profile, m, tf, 0.));
-    search::steps_in(dt, rule, None, horizon, trial).map(|t| (t, false))
+    search::steps_in(dt, rule, None, horizon, trial).map(|t| (t, Known::Nothing))
 }
 
 /// [`axis_fastest`] of a shaped axis. (This and [`posicast_fastest`] are not
@@ -665,9 +693,9 @@ impl Spec<'_> {
                 axis0.before_mode()?;
                 axis0.after_mode(Timing::Fastest)?;
             }
-            let (t, keeps_sign) = self.axis_time(0)?;
+            let (t, known) = self.axis_time(0)?;
             if m.p_limits.is_some() {
-                return Ok(self.limited_fastest(t, 0, keeps_sign)?.0);
+                return Ok(self.limited_fastest(t, 0, known)?.0);
             }
             return Ok(t);
         }
@@ -678,7 +706,7 @@ impl Spec<'_> {
     /// Axis `i`'s fastest time, after its checks (axis 0's are
     /// [`Spec::head`]'s).
     #[inline(always)]
-    fn axis_time(&self, i: usize) -> Result<(f64, bool), Error> {
+    fn axis_time(&self, i: usize) -> Result<(f64, Known), Error> {
         let (m, shaper) = (&self.axes[i], self.shaper(i));
         if i > 0 {
             self.checks().axis(i, m)?;
@@ -696,15 +724,17 @@ impl Spec<'_> {
     /// per axis: a later axis's bad input is found only after the earlier
     /// axes' searches succeed.
     fn fastest_of(&self) -> Result<(f64, usize), Error> {
-        let mut best = (0., 0);
+        let (mut best, mut known) = ((0., 0), Known::Nothing);
         for i in 0..self.axes.len() {
-            let (t, _) = self.axis_time(i)?;
+            let (t, k) = self.axis_time(i)?;
             if t > best.0 {
-                best = (t, i);
+                (best, known) = ((t, i), k);
             }
         }
         if self.limited() {
-            return self.limited_fastest(best.0, best.1, false);
+            // What is known of one axis's plans (limited_fastest reads it
+            // only for a single axis), as the single-axis call has it.
+            return self.limited_fastest(best.0, best.1, known);
         }
         Ok(best)
     }
@@ -854,24 +884,25 @@ impl Spec<'_> {
         &self,
         t_fast: f64,
         slowest: usize,
-        keeps_sign: bool,
+        known: Known,
     ) -> Result<(f64, usize), Error> {
         // One plain axis, at its own fastest time (so feasible there), whose
         // every plan stays inside: no plan need be made to know it (nor its
         // quickest stop checked: that stop is within the bound too). So
         // where every plan at that time keeps its velocity's sign, and its
-        // ends are inside.
-        if let [m] = self.axes {
-            if let (true, Some(limits)) = (keeps_sign, m.p_limits) {
-                if m.p0.min(m.pf) >= limits.0 && m.p0.max(m.pf) <= limits.1 {
+        // ends are inside; or where it has one plan, and that plan's range,
+        // widened by how far the plan the solve makes can be from it, is
+        // inside.
+        if let ([m], Some(limits)) = (self.axes, self.axes[0].p_limits) {
+            let inside = |(lo, hi): (f64, f64)| lo >= limits.0 && hi <= limits.1;
+            if let Known::KeepsSign = known {
+                if inside((m.p0.min(m.pf), m.p0.max(m.pf))) {
                     return Ok((t_fast, slowest));
                 }
             }
             let bound = range::plain_bound(self.profile, m, self.tf);
-            if let (Some(b), Some(limits), None) = (bound, m.p_limits, self.shaper(0)) {
-                if b.0 >= limits.0 && b.1 <= limits.1 {
-                    return Ok((t_fast, slowest));
-                }
+            if bound.is_some_and(inside) && self.shaper(0).is_none() {
+                return Ok((t_fast, slowest));
             }
         }
         let n = (t_fast / self.dt).round();
@@ -889,7 +920,7 @@ impl Spec<'_> {
         // Steps past t_fast, each at most 8 times the last (doubling where
         // the excess gives no estimate), then back to where that stretch
         // of times within the limits begins.
-        let by0 = match self.limits_from(at(0.), true)? {
+        let by0 = match self.verdict_at(known, at(0.))? {
             Verdict::Inside(_) => return Ok((t_fast, slowest)),
             Verdict::Out(e, by) => {
                 // Past the limits at the fastest time: a start that cannot
@@ -905,9 +936,9 @@ impl Spec<'_> {
         let mut before: Option<(f64, f64)>;
         let mut step = 1.;
         while n + step <= search::MAX_STEPS {
-            match self.limits_from(at(step), true)? {
+            match self.verdict_at(known, at(step))? {
                 Verdict::Inside(by) => {
-                    let hi = self.back_to_limits(&at, (last.0, last.1), (step, by))?;
+                    let hi = self.back_to_limits(known, &at, (last.0, last.1), (step, by))?;
                     return Ok((at(hi), slowest));
                 }
                 Verdict::Out(e, by) => {
@@ -924,7 +955,7 @@ impl Spec<'_> {
             step = next_step(before, last);
         }
         for k in 1..=LIMIT_TRIES {
-            match self.limits_from(at(k as f64), true)? {
+            match self.verdict_at(known, at(k as f64))? {
                 Verdict::Inside(_) => return Ok((at(k as f64), slowest)),
                 Verdict::Out(e, _) => note(e),
             }
@@ -936,6 +967,40 @@ impl Spec<'_> {
         }
     }
 
+    /// [`Spec::limits_from`] at `t_total`, past every axis's fastest time,
+    /// for the times past the fastest that [`Spec::limited_fastest`] tries:
+    /// where a single plain jerk-limited axis has one plan then
+    /// ([`crate::jerk::Candidate::unique_motion`]), that plan's range
+    /// ([`range::unique_range`]) decides where it is inside the limits,
+    /// or outside them, by more than how far the solve's own plan can be
+    /// from it; else the solve's.
+    fn verdict_at(&self, known: Known, t_total: f64) -> Result<Verdict, Error> {
+        if let ([m], Known::Candidate(c, at), Some(limits), Some(j_max)) =
+            (self.axes, known, self.axes[0].p_limits, self.axes[0].j_max)
+        {
+            let at = crate::jerk::Problem { t_total, ..at };
+            let one = c.unique_motion(&at);
+            let range =
+                one.and_then(|one| range::unique_range(self.profile, m, t_total, j_max, one));
+            if let Some((r, margin)) = range {
+                let by = range::excess(r, limits, m);
+                if r.0 - margin >= limits.0 && r.1 + margin <= limits.1 {
+                    return Ok(Verdict::Inside(by));
+                }
+                // The least the plan's range can be, with its ends.
+                let least = (
+                    (r.0 + margin).min(m.p0).min(m.pf),
+                    (r.1 - margin).max(m.p0).max(m.pf),
+                );
+                if !range::inside(least, limits, range::tolerance(limits, m)) {
+                    let e = Error::of(ErrorKind::OutsidePositionLimits, Field::TTotal, t_total);
+                    return Ok(Verdict::Out(self.on(0)(e), Some(by)));
+                }
+            }
+        }
+        self.limits_from(t_total, true)
+    }
+
     /// The first step within the limits after `below` (outside them, or
     /// infeasible, with how far outside where it is known) up to `hi`
     /// (within them, `by` below 0 or nearly), of the stretch that ends at
@@ -944,6 +1009,7 @@ impl Spec<'_> {
     /// an end's excess is unknown, until the two are a step apart.
     fn back_to_limits(
         &self,
+        known: Known,
         at: &impl Fn(f64) -> f64,
         (mut lo, mut e_lo): (f64, Option<f64>),
         (mut hi, e_hi): (f64, f64),
@@ -958,7 +1024,7 @@ impl Spec<'_> {
                 _ => (0.5 * (lo + hi)).floor(),
             }
             .clamp(lo + 1., hi - 1.);
-            match self.limits_from(at(mid), true)? {
+            match self.verdict_at(known, at(mid))? {
                 Verdict::Inside(by) => {
                     (hi, e_hi) = (mid, Some(by));
                     if side == 1 {
@@ -1604,7 +1670,7 @@ impl Spec<'_> {
     /// and with position limits the fastest that keeps it within them
     /// ([`Spec::limited_fastest`] of the axis alone).
     fn own_time(&self, i: usize) -> Result<f64, Error> {
-        let (t, keeps_sign) = self.axis_time(i)?;
+        let (t, known) = self.axis_time(i)?;
         if self.axes[i].p_limits.is_none() {
             return Ok(t);
         }
@@ -1615,7 +1681,7 @@ impl Spec<'_> {
             ..*self
         };
         alone
-            .limited_fastest(t, 0, keeps_sign)
+            .limited_fastest(t, 0, known)
             .map(|(t, _)| t)
             .map_err(|e| e.moved_from_axis_0(i))
     }

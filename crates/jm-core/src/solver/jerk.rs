@@ -526,7 +526,7 @@ impl Problem {
     }
 
     /// The regions at coast velocity `v2`.
-    fn regions(&self, v2: f64) -> Regions {
+    pub(crate) fn regions(&self, v2: f64) -> Regions {
         let (u1, u3) = (v2 - self.v0, self.v_end - v2);
         Regions {
             v2,
@@ -622,7 +622,22 @@ pub(crate) fn fixed_end_time(
     // The stretch where P can rise and fall, and the two beyond it.
     let (lo, hi) = (v0.min(v_end).min(0.), v0.max(v_end).max(0.));
     let (lo, hi) = (lo.clamp(-v_max, v_max), hi.clamp(-v_max, v_max));
-    let (bottom, top) = (roots.at(-v_max), roots.at(v_max));
+    // Where both end velocities are of one sign (or 0), every term of P,
+    // `(v + w) t/2`, has that sign beyond them and 0 on that side: where
+    // dp has the other, that stretch has no root, nor does a coast at that
+    // end of [-v_max, v_max] cover dp (t2 < 0), and it is skipped.
+    let skip_bottom = dp > 0. && v0 <= 0. && v_end <= 0.;
+    let skip_top = dp < 0. && v0 >= 0. && v_end >= 0.;
+    let none = At {
+        f: f64::NAN,
+        slope: f64::NAN,
+        tol: 0.,
+        s: f64::INFINITY,
+        t: [0.; 2],
+        rates: [0.; 2],
+    };
+    let bottom = if skip_bottom { none } else { roots.at(-v_max) };
+    let top = if skip_top { none } else { roots.at(v_max) };
     // The fastest found with a positive and with a negative coast
     // velocity: (time, coast velocity, the rounding of the time).
     let mut sides = [(f64::INFINITY, 0., 0.); 2];
@@ -634,7 +649,8 @@ pub(crate) fn fixed_end_time(
             }
         }
     };
-    // Coasting at ±v_max: t2 = -(P(v) - dp)/v >= 0.
+    // Coasting at ±v_max: t2 = -(P(v) - dp)/v >= 0 (false where skipped:
+    // NaN).
     for (v, e) in [(v_max, top), (-v_max, bottom)] {
         let t2 = -e.f / v;
         if t2 >= 0. {
@@ -647,8 +663,12 @@ pub(crate) fn fixed_end_time(
         Found::Unsure => proven = false,
     };
     let (at_lo, at_hi) = (roots.at(lo), roots.at(hi));
-    roots.bracket((-v_max, bottom), (lo, at_lo), &mut found);
-    roots.bracket((hi, at_hi), (v_max, top), &mut found);
+    if !skip_bottom {
+        roots.bracket((-v_max, bottom), (lo, at_lo), &mut found);
+    }
+    if !skip_top {
+        roots.bracket((hi, at_hi), (v_max, top), &mut found);
+    }
     if lo < hi {
         roots.between((lo, at_lo), (hi, at_hi), &mut found);
     }
@@ -682,6 +702,39 @@ impl Candidate {
         (v0 >= 0. && v_end >= 0. && t < negative) || (v0 <= 0. && v_end <= 0. && t < positive)
     }
 
+    /// The one motion the move has at `problem`'s time, where it is known
+    /// to have only one: its coast velocity, and how far the solve's own
+    /// can be from it. So where both end velocities are of one sign (or
+    /// 0), no motion coasts that way at `T` (`T` below that side's
+    /// bound), and the candidate coasts the other way: every coast
+    /// velocity that way is beyond the end velocities and 0, where `P`
+    /// rises and `T(v)` rises with `v` (module docs), so at most one of
+    /// them makes the move in `T`, and [`Self::feasible_bracket`] shows
+    /// one does. Newton's steps on `D` in that bracket find it; the
+    /// distance is `P`'s rounding over `D`'s slope, and a few ulps.
+    pub(crate) fn unique_motion(&self, problem: &Problem) -> Option<(f64, f64)> {
+        let (v0, ve, t) = (problem.v0, problem.v_end, problem.t_total);
+        let [positive, negative] = self.sides_below;
+        let forward = v0 >= 0. && ve >= 0. && self.v2 < 0. && t < positive;
+        let back = v0 <= 0. && ve <= 0. && self.v2 > 0. && t < negative;
+        if !(forward || back) {
+            return None;
+        }
+        let ((a, fa), (b, fb)) = self.feasible_bracket(problem)?;
+        let p = problem;
+        // From the secant's root, until a step moves by 1e-13 of the
+        // bracket's size (which dv counts).
+        let step_tol = 1e-13 * (a.abs() + b.abs());
+        let f_lo = if a < b { fa } else { fb };
+        let secant = a - fa * (b - a) / (fb - fa);
+        let f = |v| (p.d(v) - p.dp, p.d_slope(v));
+        let v = bracketed_root(f, (a.min(b), a.max(b)), f_lo, step_tol, secant);
+        let tol = 1e-12 * ((v.abs() + v0.abs() + ve.abs()) * t + p.dp.abs());
+        let slope = p.d_slope(v);
+        let dv = 8. * (v.next_up() - v) + step_tol + tol / slope.abs();
+        (slope > 0. && dv.is_finite()).then_some((v, dv))
+    }
+
     /// Whether `problem` (the candidate's move, at a time `T` from about
     /// the candidate's on) is shown feasible without its solve: at the
     /// candidate's coast velocity `v`, `D(v) - dp = v (T - T*)` is of `v`'s
@@ -695,6 +748,13 @@ impl Candidate {
     /// long; the end velocity bounds it.) False where this does not show
     /// it, by a margin over rounding (the trial decides then).
     pub(crate) fn shows_feasible(&self, problem: &Problem) -> bool {
+        self.feasible_bracket(problem).is_some()
+    }
+
+    /// [`Self::shows_feasible`]'s two coast velocities, the candidate's
+    /// and the other, between which `D - dp` changes sign, all of them
+    /// admissible.
+    fn feasible_bracket(&self, problem: &Problem) -> Option<((f64, f64), (f64, f64))> {
         let (p, v) = (problem, self.v2);
         let t = p.t_total;
         let (lo, hi) = (p.v0.min(p.v_end), p.v0.max(p.v_end));
@@ -704,18 +764,18 @@ impl Candidate {
         } else if v < lo {
             lo
         } else {
-            return false;
+            return None;
         };
         let admissible = |x: f64| x.abs() <= p.v_max && p.s(x) <= t * (1. - 1e-12);
         if !admissible(v) {
-            return false;
+            return None;
         }
         let tol = 1e-12 * ((v.abs() + p.v0.abs() + p.v_end.abs()) * t + p.dp.abs());
         let sign = v.signum();
         let fv = p.d(v) - p.dp;
         let slope = p.d_slope(v);
         if !(fv * sign > tol && slope > 0.) {
-            return false;
+            return None;
         }
         let mut step = fv / slope;
         for _ in 0..3 {
@@ -726,17 +786,18 @@ impl Candidate {
                 end
             };
             if !admissible(x) {
-                return false;
+                return None;
             }
-            if (p.d(x) - p.dp) * sign < -tol {
-                return true;
+            let fx = p.d(x) - p.dp;
+            if fx * sign < -tol {
+                return Some(((v, fv), (x, fx)));
             }
             if x == end {
-                return false;
+                return None;
             }
             step *= 2.;
         }
-        false
+        None
     }
 }
 
@@ -834,24 +895,25 @@ impl Roots {
             found(Found::Root(b, eb));
         }
         if fa * fb < 0. {
-            let v = self.root((a, fa), (b, fb));
+            let v = self.root((a, &ea), (b, &eb));
             found(Found::Root(v, self.at(v)));
         }
     }
 
     /// The root of `P = dp` in `[a, b]`, where `P - dp` changes sign
-    /// (`fa`, `fb` at the ends): Newton's steps from the secant's root,
-    /// until a step moves by 1e-13 of the ends' size (the next would move
-    /// by far less than an ulp where the root is clear of an end
-    /// velocity, as [`Self::rounding`] requires of a proof).
-    fn root(&self, (a, fa): (f64, f64), (b, fb): (f64, f64)) -> f64 {
-        let secant = a - fa * (b - a) / (fb - fa);
+    /// (known at the ends): Newton's steps from the secant's root, until a
+    /// step moves by 1e-13 of the ends' size (the next would move by far
+    /// less than an ulp where the root is clear of an end velocity, as
+    /// [`Self::rounding`] requires of a proof).
+    fn root(&self, (a, ea): (f64, &At), (b, eb): (f64, &At)) -> f64 {
+        let (fa, fb) = (ea.f, eb.f);
+        let start = a - fa * (b - a) / (fb - fa);
         let tol = 1e-13 * (a.abs() + b.abs());
         let f = |v| {
             let e = self.at(v);
             (e.f, e.slope)
         };
-        bracketed_root(f, (a, b), fa, tol, secant)
+        bracketed_root(f, (a, b), fa, tol, start)
     }
 
     /// The stretch `[lo, hi]` between the end velocities and 0: cut at
@@ -909,7 +971,7 @@ impl Roots {
                 found(Found::Unsure);
                 // Still a candidate where the sign changes.
                 if a.1.f * b.1.f < 0. {
-                    let v = self.root((a.0, a.1.f), (b.0, b.1.f));
+                    let v = self.root((a.0, &a.1), (b.0, &b.1));
                     found(Found::Root(v, self.at(v)));
                 }
                 continue;
@@ -1348,5 +1410,41 @@ mod tests {
             }
         }
         assert!(checked[0] > 10_000 && checked[1] > 10_000, "{checked:?}");
+    }
+
+    /// Where the move is known to have one motion at `T`, the solve's,
+    /// the lowest coast velocity that makes it, and the mirrored move's
+    /// (the highest, mirrored) are that motion's, within its distance.
+    #[test]
+    fn a_unique_motion_is_the_lowest_and_the_highest() {
+        let mut rng = crate::TestRng::new(2616);
+        let mut unique = 0;
+        for _ in 0..40_000 {
+            let (v0, ve, dp, v_max, lim) = fixed_ends(&mut rng);
+            let Some(c) = fixed_end_time(v0, ve, dp, v_max, lim) else {
+                continue;
+            };
+            let t = c.time * (1. + 10f64.powf(rng.range(-9., -0.5)));
+            let at = |sign: f64| Problem {
+                v0: sign * v0,
+                v_end: sign * ve,
+                dp: sign * dp,
+                t_total: t,
+                v_max,
+                lim,
+            };
+            let Some((v, dv)) = c.unique_motion(&at(1.)) else {
+                continue;
+            };
+            unique += 1;
+            let lowest = at(1.).solve().expect("a unique motion is feasible").v2;
+            let highest = -at(-1.).solve().expect("so is its mirror").v2;
+            assert!(
+                (lowest - v).abs() <= dv && (highest - v).abs() <= dv,
+                "{:?} {c:?} {v} {dv}: {lowest} {highest}",
+                at(1.)
+            );
+        }
+        assert!(unique > 15_000, "{unique}");
     }
 }

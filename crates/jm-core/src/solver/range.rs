@@ -508,6 +508,25 @@ pub(crate) fn plain_bound(profile: Profile, m: &Move, tf: f64) -> Option<(f64, f
     (lo.is_finite() && hi.is_finite()).then_some((lo, hi))
 }
 
+/// The path of a plain jerk-limited axis's one plan at `T`
+/// ([`crate::jerk::Candidate::unique_motion`]), which coasts at `v2`
+/// within `dv`: the exact range of the plan that coasts at `v2`, and how
+/// far a crossing of 0 can move as the coast velocity moves by `dv`. A crossing lies `E(u)` from its region's end, `u` the region's
+/// velocity change, and `dE/du` is the integral up to the crossing of
+/// `dv/du = F(x) - x F'(x) (u t'/t)`, at most `1 + max F' <= 4` for the
+/// smooth shapes (`u t'/t` is 1 or 1/2): `|dE| <= 4 t |dv|`. The range,
+/// and that margin; `None` where no such plan is made.
+pub(crate) fn unique_range(
+    profile: Profile,
+    m: &Move,
+    t_total: f64,
+    j_max: f64,
+    (v2, dv): (f64, f64),
+) -> Option<((f64, f64), f64)> {
+    let s = Solution::limited_at(profile, m, t_total, j_max, v2).ok()?;
+    Some((s.position_range(), 4. * (s.t1 + s.t3) * dv))
+}
+
 /// The quickest stop of an axis's motion, checked against its position
 /// limits before the times past the fastest are searched (where the
 /// fastest plan leaves them): [`ErrorKind::OutsidePositionLimits`] about
@@ -750,5 +769,58 @@ mod tests {
             }
         }
         assert!(checked > 10_000, "{checked}");
+    }
+
+    /// Where a jerk-limited move has one motion at `T`, the range of the
+    /// plan the solve makes then lies within the margin of the range of
+    /// the motion found from the candidate, on both sides.
+    #[test]
+    fn the_one_motions_range_is_the_solves_within_its_margin() {
+        let mut rng = crate::TestRng::new(0x0e1);
+        let mut checked = 0;
+        for _ in 0..20_000 {
+            let p = [
+                Profile::TylerB,
+                Profile::TylerC,
+                Profile::SvH3,
+                Profile::SvH4,
+            ][rng.below(4)];
+            let (v_max, a_max) = (rng.range(0.1, 1.), rng.range(0.05, 0.5));
+            let j = a_max * a_max / v_max * 10f64.powf(rng.range(-1., 1.));
+            let d = rng.range(-1., 1.) * 10f64.powf(rng.range(-2., 1.5));
+            let v0 = rng.range(-0.9, 0.9) * v_max;
+            let vf = if rng.chance(0.5) {
+                0.
+            } else {
+                rng.range(-0.9, 0.9) * v_max
+            };
+            let m = Move::new(0., d, v_max, a_max)
+                .velocities(v0, vf)
+                .jerk_limit(j);
+            let lim = crate::jerk::RegionLimits::of(p, &m, j);
+            let Some(c) = crate::jerk::fixed_end_time(v0, vf, d, v_max, lim) else {
+                continue;
+            };
+            let t = c.time * (1. + 10f64.powf(rng.range(-9., -1.)));
+            let at = crate::jerk::Problem {
+                v0,
+                v_end: vf,
+                dp: d,
+                t_total: t,
+                v_max,
+                lim,
+            };
+            let Some(one) = c.unique_motion(&at) else {
+                continue;
+            };
+            let ((lo, hi), margin) = unique_range(p, &m, t, j, one).expect("its plan is made");
+            let (s_lo, s_hi) = Solution::solve(p, &m, 0., t).unwrap().position_range();
+            assert!(
+                (s_lo - lo).abs() <= margin && (s_hi - hi).abs() <= margin,
+                "{p} {m:?} {t}: {lo} {hi} {margin} against {s_lo} {s_hi}"
+            );
+            checked += 1;
+        }
+        assert!(checked > 5_000, "{checked}");
     }
 }

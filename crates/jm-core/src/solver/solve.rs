@@ -614,11 +614,38 @@ impl Solution {
                 return Ok(s);
             }
         }
-        let ((pfp, vfp, af), problem) = Solution::limited_problem(profile, mv, tf, t_total, j_max)?;
-        let (big_t, dp) = (t_total, problem.dp);
+        let (target, problem) = Solution::limited_problem(profile, mv, tf, t_total, j_max)?;
+        let r = problem.solve().ok_or(Error::infeasible(t_total))?;
+        Solution::of_regions(profile, mv, (target, problem), r)
+    }
+
+    /// The jerk-limited motion at `T` that coasts at `v2` (the move's only
+    /// one, [`crate::jerk::Candidate::unique_motion`]), as the solve builds
+    /// its own.
+    pub(crate) fn limited_at(
+        profile: Profile,
+        mv: &Move,
+        t_total: f64,
+        j_max: f64,
+        v2: f64,
+    ) -> Result<Solution, Error> {
+        let (target, problem) = Solution::limited_problem(profile, mv, 0., t_total, j_max)?;
+        let r = problem.regions(v2);
+        Solution::of_regions(profile, mv, (target, problem), r)
+    }
+
+    /// The solution of the jerk-limited `problem` (with its target and
+    /// frame's `af`) whose regions are `r`.
+    fn of_regions(
+        profile: Profile,
+        mv: &Move,
+        ((pfp, vfp, af), problem): ((f64, f64, f64), jerk::Problem),
+        r: jerk::Regions,
+    ) -> Result<Solution, Error> {
+        let (big_t, dp) = (problem.t_total, problem.dp);
+        let t_total = big_t;
         let dv = problem.v_end - mv.v0;
         let am = problem.lim.am();
-        let r = problem.solve().ok_or(Error::infeasible(t_total))?;
         let mut t2 = big_t - r.t1 - r.t3;
         // As the memo's: a t2 negative only by rounding is 0.
         if t2 < 0. && t2 >= -1e-12 * big_t {
