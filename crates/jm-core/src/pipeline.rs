@@ -936,9 +936,9 @@ impl Spec<'_> {
         let mut before: Option<(f64, f64)>;
         let mut step = 1.;
         while n + step <= search::MAX_STEPS {
-            match self.verdict_at(known, at(step))? {
+            match self.limits_from(at(step), true)? {
                 Verdict::Inside(by) => {
-                    let hi = self.back_to_limits(known, &at, (last.0, last.1), (step, by))?;
+                    let hi = self.back_to_limits(&at, (last.0, last.1), (step, by))?;
                     return Ok((at(hi), slowest));
                 }
                 Verdict::Out(e, by) => {
@@ -955,7 +955,7 @@ impl Spec<'_> {
             step = next_step(before, last);
         }
         for k in 1..=LIMIT_TRIES {
-            match self.verdict_at(known, at(k as f64))? {
+            match self.limits_from(at(k as f64), true)? {
                 Verdict::Inside(_) => return Ok((at(k as f64), slowest)),
                 Verdict::Out(e, _) => note(e),
             }
@@ -967,13 +967,14 @@ impl Spec<'_> {
         }
     }
 
-    /// [`Spec::limits_from`] at `t_total`, past every axis's fastest time,
-    /// for the times past the fastest that [`Spec::limited_fastest`] tries:
-    /// where a single plain jerk-limited axis has one plan then
+    /// [`Spec::limits_from`] at the fastest time `t_total`: where a single
+    /// plain jerk-limited axis has one plan then
     /// ([`crate::jerk::Candidate::unique_motion`]), that plan's range
     /// ([`range::unique_range`]) decides where it is inside the limits,
     /// or outside them, by more than how far the solve's own plan can be
-    /// from it; else the solve's.
+    /// from it; else the solve's. (Not at the longer times the search
+    /// tries after it: far from the candidate's time the one plan's
+    /// Newton steps take longer than the solve.)
     fn verdict_at(&self, known: Known, t_total: f64) -> Result<Verdict, Error> {
         if let ([m], Known::Candidate(c, at), Some(limits), Some(j_max)) =
             (self.axes, known, self.axes[0].p_limits, self.axes[0].j_max)
@@ -1009,7 +1010,6 @@ impl Spec<'_> {
     /// an end's excess is unknown, until the two are a step apart.
     fn back_to_limits(
         &self,
-        known: Known,
         at: &impl Fn(f64) -> f64,
         (mut lo, mut e_lo): (f64, Option<f64>),
         (mut hi, e_hi): (f64, f64),
@@ -1024,7 +1024,7 @@ impl Spec<'_> {
                 _ => (0.5 * (lo + hi)).floor(),
             }
             .clamp(lo + 1., hi - 1.);
-            match self.verdict_at(known, at(mid))? {
+            match self.limits_from(at(mid), true)? {
                 Verdict::Inside(by) => {
                     (hi, e_hi) = (mid, Some(by));
                     if side == 1 {
