@@ -1257,6 +1257,23 @@ mod tests {
         (v0, ve, dp, v_max, lim)
     }
 
+    /// Each of 40,000 random fixed-end problems from `seed` ([`fixed_ends`])
+    /// that has a candidate, with it, and the generator for the test's own
+    /// draws.
+    fn each_candidate(
+        seed: u64,
+        mut test: impl FnMut(&mut crate::TestRng, (f64, f64, f64, f64, RegionLimits), Candidate),
+    ) {
+        let mut rng = crate::TestRng::new(seed);
+        for _ in 0..40_000 {
+            let problem = fixed_ends(&mut rng);
+            let (v0, ve, dp, v_max, lim) = problem;
+            if let Some(c) = fixed_end_time(v0, ve, dp, v_max, lim) {
+                test(&mut rng, problem, c);
+            }
+        }
+    }
+
     /// Each region's term of `P'` lies within the range the proof takes
     /// for it on any piece where the term keeps one form.
     #[test]
@@ -1299,13 +1316,8 @@ mod tests {
     /// bound is infeasible, and the bound is the candidate to its rounding.
     #[test]
     fn a_proven_candidate_is_the_edge_of_the_feasible_times() {
-        let mut rng = crate::TestRng::new(2613);
         let mut proven = 0;
-        for _ in 0..40_000 {
-            let (v0, ve, dp, v_max, lim) = fixed_ends(&mut rng);
-            let Some(c) = fixed_end_time(v0, ve, dp, v_max, lim) else {
-                continue;
-            };
+        each_candidate(2613, |rng, (v0, ve, dp, v_max, lim), c| {
             let at = |t| Problem {
                 v0,
                 v_end: ve,
@@ -1333,7 +1345,7 @@ mod tests {
                     );
                 }
             }
-        }
+        });
         // Nearly every candidate is proven.
         assert!(proven > 38_000, "{proven}");
     }
@@ -1342,13 +1354,8 @@ mod tests {
     /// times from the candidate's to a tenth past it, and at whole steps.
     #[test]
     fn what_the_candidate_shows_feasible_is() {
-        let mut rng = crate::TestRng::new(2614);
         let (mut tried, mut shown) = (0, 0);
-        for _ in 0..40_000 {
-            let (v0, ve, dp, v_max, lim) = fixed_ends(&mut rng);
-            let Some(c) = fixed_end_time(v0, ve, dp, v_max, lim) else {
-                continue;
-            };
+        each_candidate(2614, |rng, (v0, ve, dp, v_max, lim), c| {
             let dt = [0.1, 0.01, 0.001][rng.below(3)];
             let times = [
                 c.time * (1. + 10f64.powf(rng.range(-12., -1.))),
@@ -1370,7 +1377,7 @@ mod tests {
                     assert!(p.feasible(), "{p:?} {c:?}");
                 }
             }
-        }
+        });
         // It shows most of them.
         assert!(shown * 2 > tried, "{shown} of {tried}");
     }
@@ -1382,13 +1389,8 @@ mod tests {
     /// mirrored) not negative below the positive side's.
     #[test]
     fn below_a_sides_bound_no_motion_coasts_on_that_side() {
-        let mut rng = crate::TestRng::new(2615);
         let mut checked = [0; 2];
-        for _ in 0..40_000 {
-            let (v0, ve, dp, v_max, lim) = fixed_ends(&mut rng);
-            let Some(c) = fixed_end_time(v0, ve, dp, v_max, lim) else {
-                continue;
-            };
+        each_candidate(2615, |rng, (v0, ve, dp, v_max, lim), c| {
             for _ in 0..4 {
                 let t = c.time * rng.range(0.999, 3.);
                 for (side, sign) in [(1, 1.), (0, -1.)] {
@@ -1408,7 +1410,7 @@ mod tests {
                     }
                 }
             }
-        }
+        });
         assert!(checked[0] > 10_000 && checked[1] > 10_000, "{checked:?}");
     }
 
@@ -1417,13 +1419,8 @@ mod tests {
     /// (the highest, mirrored) are that motion's, within its distance.
     #[test]
     fn a_unique_motion_is_the_lowest_and_the_highest() {
-        let mut rng = crate::TestRng::new(2616);
         let mut unique = 0;
-        for _ in 0..40_000 {
-            let (v0, ve, dp, v_max, lim) = fixed_ends(&mut rng);
-            let Some(c) = fixed_end_time(v0, ve, dp, v_max, lim) else {
-                continue;
-            };
+        each_candidate(2616, |rng, (v0, ve, dp, v_max, lim), c| {
             let t = c.time * (1. + 10f64.powf(rng.range(-9., -0.5)));
             let at = |sign: f64| Problem {
                 v0: sign * v0,
@@ -1434,7 +1431,7 @@ mod tests {
                 lim,
             };
             let Some((v, dv)) = c.unique_motion(&at(1.)) else {
-                continue;
+                return;
             };
             unique += 1;
             let lowest = at(1.).solve().expect("a unique motion is feasible").v2;
@@ -1444,7 +1441,7 @@ mod tests {
                 "{:?} {c:?} {v} {dv}: {lowest} {highest}",
                 at(1.)
             );
-        }
+        });
         assert!(unique > 15_000, "{unique}");
     }
 }
