@@ -484,3 +484,47 @@ fn an_earlier_stretch_of_feasible_times_is_found() {
     }
     assert!(g.with_duration(3.5).unwrap_err().is_infeasible());
 }
+
+/// A speed limit far above every speed a move reaches (1e9, as a caller
+/// might write for none) changes nothing: the fastest time is the one
+/// under a limit of 1, with and without position limits that hold the
+/// path to the span of its ends. On both moves the feasible times begin
+/// with a short stretch (3.84 s to 4.59 s, and 2.96 s to 3.52 s), far
+/// from the next (9.70 s, and 29.64 s): the first is the answer.
+#[test]
+fn a_far_speed_limit_changes_nothing() {
+    for (v0, vf, dp, a_max, j_max, first) in [
+        (
+            0.14174869900299825,
+            0.41129594897978095,
+            1.1057138437427754,
+            0.1541565167663655,
+            0.38013619611602173,
+            3.84,
+        ),
+        (
+            0.47993703828654577,
+            0.4356658799383719,
+            1.4560306491743953,
+            0.11041623446380189,
+            0.21243928473471188,
+            2.96,
+        ),
+    ] {
+        let m = |v_max: f64| {
+            Move::new(0.0, dp, v_max, a_max)
+                .velocities(v0, vf)
+                .jerk_limit(j_max)
+        };
+        for v_max in [1.0, 1e9] {
+            let g = Generator::new(Profile::TylerB, 0.01).axis(m(v_max));
+            let t = g.fastest_time().unwrap();
+            assert_abs_diff_eq!(t, first, epsilon = 1e-9);
+            assert_eq!(g.trial(first - 0.01), Ok(false), "{v_max}");
+            let held =
+                Generator::new(Profile::TylerB, 0.01).axis(m(v_max).position_limits(0.0, dp));
+            let t = held.fastest_time();
+            assert!(t.is_ok_and(|t| (t - first).abs() < 1e-9), "{v_max}: {t:?}");
+        }
+    }
+}

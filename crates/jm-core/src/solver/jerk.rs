@@ -1444,4 +1444,66 @@ mod tests {
         });
         assert!(unique > 15_000, "{unique}");
     }
+
+    /// A speed limit far above the end velocities (`|v0|, |v_end| <= 1`,
+    /// `|dp| <= 3`) changes no candidate: no motion coasts at `±v_max`
+    /// (with no coast its regions cover far more than `dp`: `|P(±1e3)|`
+    /// is `1e3` times regions of at least 8 s here, so `t2 < 0`), and `P`
+    /// rises beyond the end velocities, so no root of `P = dp` lies beyond
+    /// `±1e3`. The roots, the candidate and
+    /// its bound are then the same under `v_max = 1e3` and `1e9` (a
+    /// caller's "no speed limit"), to their rounding. The roots beyond the
+    /// end velocities are found in brackets that reach `±v_max`: Newton's
+    /// steps must stop by the root's own size, not the bracket's.
+    #[test]
+    fn a_far_speed_limit_changes_no_candidate() {
+        let mut rng = crate::TestRng::new(2617);
+        let (mut compared, mut differ) = (0, Vec::new());
+        for _ in 0..4000 {
+            let (_, _, _, _, lim) = fixed_ends(&mut rng);
+            let v0 = if rng.chance(0.2) {
+                0.
+            } else {
+                rng.range(-1., 1.)
+            };
+            let ve = if rng.chance(0.2) {
+                0.
+            } else {
+                rng.range(-1., 1.)
+            };
+            let dp = rng.range(-3., 3.);
+            let at = |v_max: f64| fixed_end_time(v0, ve, dp, v_max, lim);
+            let (Some(near), Some(far)) = (at(1e3), at(1e9)) else {
+                continue;
+            };
+            compared += 1;
+            let close = |x: f64, y: f64| (x - y).abs() <= 1e-9 * x.abs().max(y.abs());
+            if !close(near.time, far.time) || !close(near.infeasible_below, far.infeasible_below) {
+                differ.push((v0, ve, dp, lim, near, far));
+            }
+        }
+        assert!(compared > 3000, "{compared}");
+        assert!(
+            differ.is_empty(),
+            "{} differ, first {:?}",
+            differ.len(),
+            differ[0]
+        );
+    }
+
+    /// A creeping start (`v0` 1e-14 of `v_max`) back to where it started:
+    /// the fastest motion coasts at a velocity of about that size, far
+    /// below the bracket `[0, v_max]` its root is found in. A proven bound
+    /// still holds: here `2.4e-6` is feasible (the solve makes the move),
+    /// so the bound must not pass it.
+    #[test]
+    fn a_creeping_starts_bound_holds() {
+        let p = problem(-1e-14, 0., 0., 2.4e-6);
+        assert!(p.feasible());
+        let c = fixed_end_time(-1e-14, 0., 0., 0.67, p.lim).unwrap();
+        assert!(
+            c.infeasible_below <= 2.4e-6 && c.sides_below[0] <= 2.4e-6,
+            "{c:?}"
+        );
+    }
 }
