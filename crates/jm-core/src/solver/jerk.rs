@@ -722,16 +722,14 @@ impl Candidate {
         }
         let ((a, fa), (b, fb)) = self.feasible_bracket(problem)?;
         let p = problem;
-        // From the secant's root, until a step moves by 1e-13 of the
-        // bracket's size (which dv counts).
-        let step_tol = 1e-13 * (a.abs() + b.abs());
+        // From the secant's root, to adjacent doubles.
         let f_lo = if a < b { fa } else { fb };
         let secant = a - fa * (b - a) / (fb - fa);
         let f = |v| (p.d(v) - p.dp, p.d_slope(v));
-        let v = bracketed_root(f, (a.min(b), a.max(b)), f_lo, step_tol, secant);
+        let v = bracketed_root(f, (a.min(b), a.max(b)), f_lo, 0., secant);
         let tol = 1e-12 * ((v.abs() + v0.abs() + ve.abs()) * t + p.dp.abs());
         let slope = p.d_slope(v);
-        let dv = 8. * (v.next_up() - v) + step_tol + tol / slope.abs();
+        let dv = 8. * (v.next_up() - v) + tol / slope.abs();
         (slope > 0. && dv.is_finite()).then_some((v, dv))
     }
 
@@ -901,14 +899,14 @@ impl Roots {
     }
 
     /// The root of `P = dp` in `[a, b]`, where `P - dp` changes sign
-    /// (known at the ends): Newton's steps from the secant's root, until a
-    /// step moves by 1e-13 of the ends' size (the next would move by far
-    /// less than an ulp where the root is clear of an end velocity, as
-    /// [`Self::rounding`] requires of a proof).
+    /// (known at the ends): Newton's steps from the secant's root, to
+    /// adjacent doubles. (Not to a size of the bracket's: beyond the end
+    /// velocities the bracket reaches `±v_max`, which can be far above
+    /// the root, a caller's 1e9 for no speed limit, say.)
     fn root(&self, (a, ea): (f64, &At), (b, eb): (f64, &At)) -> f64 {
         let (fa, fb) = (ea.f, eb.f);
         let start = a - fa * (b - a) / (fb - fa);
-        let tol = 1e-13 * (a.abs() + b.abs());
+        let tol = 0.;
         let f = |v| {
             let e = self.at(v);
             (e.f, e.slope)
