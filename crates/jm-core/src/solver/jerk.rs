@@ -598,9 +598,11 @@ const ROOT_PIECES: usize = 24;
 /// dp`). The candidate is the shortest of those found:
 ///
 /// - beyond the end velocities and 0 (`v > max(v0, v_end, 0)` or `v <
-///   min(v0, v_end, 0)`) `P` rises (each region's term of `P'` is `v/a_m`,
-///   or `(3v - w) sqrt(c/|v - w|)/4` with `w` its end velocity, of `v`'s
-///   sign), so a change of sign at the ends brackets the one root;
+///   min(v0, v_end, 0)`) `P` rises (each region's term of `P'` is
+///   `s v/a_m`, or `s (3v - w) sqrt(c/|v - w|)/4` with `w` its end
+///   velocity and `s` the sign of `v - w`, which there is `v`'s, as is
+///   that of `v` and of `3v - w`: each term is positive), so a change of
+///   sign at the ends brackets the one root;
 /// - between them `P` can rise and fall, so that stretch is cut at the
 ///   breakpoints (where each term keeps one form) and then in halves: a
 ///   piece whose slope's range, each term's exact range added, keeps one

@@ -511,11 +511,14 @@ pub(crate) fn plain_bound(profile: Profile, m: &Move, tf: f64) -> Option<(f64, f
 /// The path of a plain jerk-limited axis's one plan at `T`
 /// ([`crate::jerk::Candidate::unique_motion`]), which coasts at `v2`
 /// within `dv`: the exact range of the plan that coasts at `v2`, and how
-/// far a crossing of 0 can move as the coast velocity moves by `dv`. A crossing lies `E(u)` from its region's end, `u` the region's
-/// velocity change, and `dE/du` is the integral up to the crossing of
-/// `dv/du = F(x) - x F'(x) (u t'/t)`, at most `1 + max F' <= 4` for the
-/// smooth shapes (`u t'/t` is 1 or 1/2): `|dE| <= 4 t |dv|`. The range,
-/// and that margin; `None` where no such plan is made.
+/// far a crossing of 0 can move as the coast velocity moves by `dv`. A
+/// crossing lies `E(u)` from its region's end, `u` the region's velocity
+/// change, and `dE/du` is the integral up to the crossing of the
+/// velocity's derivative in `u`, `R(x) - x R'(x) (u t'/t)`, with `R` the
+/// velocity shape over a unit region ([`Profile::shape_rate`]): at most
+/// `1 + max R' <= 4` for the smooth shapes (`u t'/t` is 1 or 1/2), so
+/// `|dE| <= 4 t |dv|` (a generous bound: it is at most `t |dv|`). The
+/// range, and that margin; `None` where no such plan is made.
 pub(crate) fn unique_range(
     profile: Profile,
     m: &Move,
