@@ -93,11 +93,10 @@ type Search = (Profile, f64, f64, SearchRule);
 #[derive(Debug, Clone, Copy)]
 enum Known {
     Nothing,
-    /// Every plan keeps its velocity's sign: its path is the span of its
-    /// ends.
-    KeepsSign,
-    /// The candidate time's proof, and the problem at the time found, from
-    /// which the axis's one plan can be found where it has only one
+    /// The candidate time's proof, and the problem at the time found: from
+    /// them, whether every plan keeps its velocity's sign
+    /// ([`crate::jerk::Candidate::keeps_sign_at`]), and the axis's one
+    /// plan where it has only one
     /// ([`crate::jerk::Candidate::unique_motion`]).
     Candidate(crate::jerk::Candidate, crate::jerk::Problem),
 }
@@ -149,9 +148,8 @@ fn axis_fastest(
 ///   time ([`crate::jerk::fixed_end_time`]), where it is feasible (shown
 ///   from the candidate, or by the trial) and a step less is not (proven
 ///   by the candidate, or by the trial), or where it is infeasible the
-///   first feasible of the [`CANDIDATE_STEPS`] after it; with whether every
-///   motion at that time keeps the end velocities' sign
-///   ([`crate::jerk::Candidate::keeps_sign_at`]);
+///   first feasible of the [`CANDIDATE_STEPS`] after it; with the
+///   candidate and its problem at that time ([`Known::Candidate`]);
 /// - else the memo's own answer where its motion keeps the limit and a
 ///   step less is infeasible under it (a limit the memo keeps changes
 ///   nothing);
@@ -204,12 +202,7 @@ fn limited_fastest(
                     // proven the fastest and that step is below it.
                     let below = (n - 1.) * dt < c.infeasible_below;
                     if n == 1. || below || !trial((n - 1.) * dt)? {
-                        let known = if c.keeps_sign_at(n * dt, m.v0, v_end) {
-                            Known::KeepsSign
-                        } else {
-                            Known::Candidate(c, at_n)
-                        };
-                        return Ok((n * dt, known));
+                        return Ok((n * dt, Known::Candidate(c, at_n)));
                     }
                 } else {
                     // A window of feasible times can open just past the
@@ -895,8 +888,9 @@ impl Spec<'_> {
         // inside.
         if let ([m], Some(limits)) = (self.axes, self.axes[0].p_limits) {
             let inside = |(lo, hi): (f64, f64)| lo >= limits.0 && hi <= limits.1;
-            if let Known::KeepsSign = known {
-                if inside((m.p0.min(m.pf), m.p0.max(m.pf))) {
+            if let Known::Candidate(c, at) = known {
+                let keeps_sign = c.keeps_sign_at(at.t_total, at.v0, at.v_end);
+                if keeps_sign && inside((m.p0.min(m.pf), m.p0.max(m.pf))) {
                     return Ok((t_fast, slowest));
                 }
             }
