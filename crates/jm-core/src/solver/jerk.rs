@@ -43,6 +43,8 @@ pub(crate) struct RegionLimits {
     am: f64,
     c: f64,
     uc: f64,
+    /// `1/a_m`, for slopes (a region's length itself divides by `a_m`).
+    inv_am: f64,
 }
 
 impl RegionLimits {
@@ -54,6 +56,7 @@ impl RegionLimits {
             am,
             c,
             uc: am * am * c,
+            inv_am: 1. / am,
         }
     }
 
@@ -495,7 +498,7 @@ impl Problem {
         let g1 = |u: f64| {
             let a = u.abs();
             if a >= l.uc {
-                2. * a / l.am
+                2. * a * l.inv_am
             } else {
                 1.5 * (l.c * a).sqrt()
             }
@@ -638,6 +641,13 @@ pub(crate) fn fixed_end_time(
         t: [0.; 2],
         rates: [0.; 2],
     };
+    // P rises beyond the end velocities and 0: where P(lo) < dp, so is
+    // P(-v_max), and that stretch has no root, nor does the coast at
+    // -v_max cover dp (t2 < 0); as for hi where P(hi) > dp. (Each by more
+    // than its rounding, else the stretch is examined.)
+    let (at_lo, at_hi) = (roots.at(lo), roots.at(hi));
+    let skip_bottom = skip_bottom || at_lo.f < -at_lo.tol;
+    let skip_top = skip_top || at_hi.f > at_hi.tol;
     let bottom = if skip_bottom { none } else { roots.at(-v_max) };
     let top = if skip_top { none } else { roots.at(v_max) };
     // The fastest found with a positive and with a negative coast
@@ -664,7 +674,6 @@ pub(crate) fn fixed_end_time(
         Found::Root(v, e) => keep(e.s, v, roots.rounding(v, &e)),
         Found::Unsure => proven = false,
     };
-    let (at_lo, at_hi) = (roots.at(lo), roots.at(hi));
     if !skip_bottom {
         roots.bracket((-v_max, bottom), (lo, at_lo), &mut found);
     }
@@ -842,7 +851,7 @@ impl Roots {
             let t = l.t_min(u);
             let a = u.abs();
             let rate = if a >= l.uc {
-                1. / l.am
+                l.inv_am
             } else if a > 0. {
                 0.5 * t / a
             } else {
