@@ -153,8 +153,9 @@ impl Limited {
 /// - `p_min[]` and `p_max[]`, each axis's position limits: the path stays
 ///   within `[p_min[i], p_max[i]]` over the whole motion; where the fastest
 ///   plan would leave them the plan is lengthened: steps past the fastest
-///   that grow with the secant of how far outside the path goes (at most
-///   eight-fold), then back to where the plans inside begin, so that one
+///   that grow to where the secant, or the inverse quadratic, of how far
+///   outside the path goes says it comes inside (at most eight-fold), then
+///   back to where the plans inside begin, so that one
 ///   step less leaves them. The pair `-HUGE_VAL`, `HUGE_VAL` is no limit
 ///   on that axis, and both arrays NULL none on any; `-HUGE_VAL` in
 ///   `p_min[i]` alone (or `HUGE_VAL` in `p_max[i]`) is a bound on the other

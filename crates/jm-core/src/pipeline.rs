@@ -49,20 +49,38 @@ enum Verdict {
 }
 
 /// The next step to try past the fastest time, from the last (`last`,
-/// outside the limits, with how far where known) and the one before it:
-/// where both are known and shrinking, the secant's estimate of where the
-/// path comes within the limits, and a tenth more, so as to land past it;
-/// at least a step on, and at most 8 times the last step; else twice the
-/// last step (the first is 1).
-fn next_step(before: Option<(f64, f64)>, (k, by): (f64, Option<f64>)) -> f64 {
+/// outside the limits, with how far where known) and the ones before it
+/// (`before`: the one before, then the one before that): where they are
+/// known and shrinking, the estimate of where the path comes within the
+/// limits, and a tenth more, so as to land past it; at least a step on,
+/// and at most 8 times the last step; else twice the last step (the first
+/// is 1). The estimate is the secant's through the last two, or where
+/// three are known the inverse quadratic's through them, where that is
+/// further: how far outside shrinks ever more slowly as the time grows,
+/// so that the secant falls short.
+fn next_step(before: [Option<(f64, f64)>; 2], (k, by): (f64, Option<f64>)) -> f64 {
     let double = (2. * k).max(1.);
-    let (Some((k0, b0)), Some(b)) = (before, by) else {
+    let ([Some((k0, b0)), older], Some(b)) = (before, by) else {
         return double;
     };
     if !(b > 0. && b0 > b && k > k0) {
         return double;
     }
-    let est = k + b * (k - k0) / (b0 - b);
+    let secant = k + b * (k - k0) / (b0 - b);
+    let est = match older {
+        Some((k1, b1)) if b1 > b0 && k0 > k1 => {
+            // k as a quadratic in the excess, at 0.
+            let iqi = k1 * b0 * b / ((b1 - b0) * (b1 - b))
+                + k0 * b1 * b / ((b0 - b1) * (b0 - b))
+                + k * b1 * b0 / ((b - b1) * (b - b0));
+            if iqi.is_finite() {
+                iqi.max(secant)
+            } else {
+                secant
+            }
+        }
+        _ => secant,
+    };
     (k + 1.1 * (est - k)).ceil().clamp(k + 1., 8. * k)
 }
 
@@ -864,8 +882,8 @@ impl Spec<'_> {
     /// fastest without them: `t_fast`, then (past the limits there) the
     /// quickest-stop checks and later whole multiples of `dt`, `n + k` with
     /// `k` from 1 up to 2^53, each step at most 8 times the last
-    /// ([`next_step`]: the secant of how far past its limits the path goes,
-    /// or doubling), and back from the first within the limits to where
+    /// ([`next_step`]: the secant or inverse quadratic of how far past its
+    /// limits the path goes, or doubling), and back from the first within the limits to where
     /// that stretch of times begins ([`Spec::back_to_limits`]), so that a
     /// step less leaves them (or cannot make the move). Where no such step
     /// is within the limits, every multiple up to [`LIMIT_TRIES`] steps
@@ -927,7 +945,7 @@ impl Spec<'_> {
             }
         };
         let mut last = (0., by0);
-        let mut before: Option<(f64, f64)>;
+        let mut before: [Option<(f64, f64)>; 2] = [None; 2];
         let mut step = 1.;
         while n + step <= search::MAX_STEPS {
             match self.limits_from(at(step), true)? {
@@ -938,10 +956,10 @@ impl Spec<'_> {
                 Verdict::Out(e, by) => {
                     note(e);
                     if let (Some(b), Some(l)) = (by, last.1) {
-                        before = Some((last.0, l));
+                        before = [Some((last.0, l)), before[0]];
                         last = (step, Some(b));
                     } else {
-                        before = None;
+                        before = [None; 2];
                         last = (step, by);
                     }
                 }
@@ -1734,5 +1752,29 @@ fn hold((pf, vf): (f64, f64), af: f64, dt: f64, [p, v, a]: [&mut [f64]; 3]) {
     for k in 0..p.len() {
         let e = crate::table::after((pf, vf, af), k as f64 * dt);
         (p[k], v[k], a[k]) = (e.p, e.v, e.a);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::next_step;
+
+    /// How far outside its limits a lengthened plan went, at three of the
+    /// steps the search tried (a jerk-limited TylerB move from a moving
+    /// start, `dt` 1 ms, first inside 1187 steps past its fastest time):
+    /// the secant through the last two lands at 966, short of it; the
+    /// inverse quadratic through the three at 1108, nearer. An excess
+    /// that does not shrink says nothing: the step doubles.
+    #[test]
+    fn the_inverse_quadratic_lands_nearer_the_limits_than_the_secant() {
+        let [a, b, (k, by)] = [
+            (64., 0.046022671956539570),
+            (286., 0.026880778420161684),
+            (629., 0.012681961748496137),
+        ];
+        assert_eq!(next_step([Some(b), None], (k, Some(by))), 966.);
+        assert_eq!(next_step([Some(b), Some(a)], (k, Some(by))), 1108.);
+        assert_eq!(next_step([Some(b), Some(a)], (k, Some(0.03))), 1258.);
+        assert_eq!(next_step([None, None], (k, Some(by))), 1258.);
     }
 }
