@@ -311,8 +311,13 @@ pub(crate) unsafe fn generate(
         None => jm_core::Sync::Time,
     };
     let mut storage = [const { MaybeUninit::<Move>::uninit() }; MAXNAXES];
-    // SAFETY: as for axis 0 above, with nAxes doubles in each array.
-    let moves = unsafe { inputs.read_into(n, &mut storage) };
+    let moves = if n == 1 && shapers.is_empty() {
+        // The one axis, read above.
+        std::slice::from_ref(m0)
+    } else {
+        // SAFETY: as for axis 0 above, with nAxes doubles in each array.
+        unsafe { inputs.read_into(n, &mut storage) }
+    };
     // jmShapedTrajectory's axes carry their shapers, which own memory: in a
     // Vec that drops them (the stack array is never dropped, and the moves
     // read from C own nothing).
