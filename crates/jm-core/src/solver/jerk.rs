@@ -491,6 +491,22 @@ impl Problem {
         Some(self.regions(self.root(lo, hi, d_lo, d_hi)))
     }
 
+    /// `D''(v)`: `-(g''(v - v0) + g''(v - v_end))/2`, with `g''(u) = 2
+    /// s/a_m` or `3/4 s sqrt(c/|u|)` (`s` the sign of `u`; not finite at
+    /// `u = 0`).
+    fn d_curve(&self, v: f64) -> f64 {
+        let l = &self.lim;
+        let g2 = |u: f64| {
+            let a = u.abs();
+            if a >= l.uc {
+                2. * u.signum() * l.inv_am
+            } else {
+                0.75 * u.signum() * l.t_min(u) / a
+            }
+        };
+        -0.5 * (g2(v - self.v0) + g2(v - self.v_end))
+    }
+
     /// `D'(v)`: `T - (g'(v - v0) + g'(v - v_end))/2`, with `g'(u) =
     /// 2|u|/a_m` or `3/2 sqrt(c|u|)`.
     fn d_slope(&self, v: f64) -> f64 {
@@ -733,12 +749,22 @@ impl Candidate {
         }
         let ((a, fa), (b, fb)) = self.feasible_bracket(problem)?;
         let p = problem;
-        // From the secant's root, to adjacent doubles.
+        // Near the candidate's time the root is near a, where D is nearly
+        // flat (at T* itself D' can vanish there): from the root of D's
+        // quadratic at a (toward b: D' > 0, and D'' has the sign against
+        // a's, so -2 D'' fa > 0), until D - dp is within the rounding
+        // `tol` of D (the distance below allows for it), or to adjacent
+        // doubles.
         let f_lo = if a < b { fa } else { fb };
-        let secant = a - fa * (b - a) / (fb - fa);
-        let f = |v| (p.d(v) - p.dp, p.d_slope(v));
-        let v = bracketed_root(f, (a.min(b), a.max(b)), f_lo, 0., secant);
-        let tol = 1e-12 * ((v.abs() + v0.abs() + ve.abs()) * t + p.dp.abs());
+        let (slope, curve) = (p.d_slope(a), p.d_curve(a));
+        let start = a - 2. * fa / (slope + (slope * slope - 2. * curve * fa).sqrt());
+        let rounding = |v: f64| 1e-12 * ((v.abs() + v0.abs() + ve.abs()) * t + p.dp.abs());
+        let f = |v: f64| {
+            let r = p.d(v) - p.dp;
+            (if r.abs() <= rounding(v) { 0. } else { r }, p.d_slope(v))
+        };
+        let v = bracketed_root(f, (a.min(b), a.max(b)), f_lo, 0., start);
+        let tol = rounding(v);
         let slope = p.d_slope(v);
         let dv = 8. * (v.next_up() - v) + tol / slope.abs();
         (slope > 0. && dv.is_finite()).then_some((v, dv))
@@ -910,19 +936,22 @@ impl Roots {
     }
 
     /// The root of `P = dp` in `[a, b]`, where `P - dp` changes sign
-    /// (known at the ends): Newton's steps from the secant's root, to
+    /// (known at the ends): Newton's steps from the secant's root, until
+    /// `P - dp` is within `P`'s rounding there (so the root is within
+    /// that rounding over the slope, as [`Self::rounding`] allows), or to
     /// adjacent doubles. (Not to a size of the bracket's: beyond the end
     /// velocities the bracket reaches `±v_max`, which can be far above
     /// the root, a caller's 1e9 for no speed limit, say.)
     fn root(&self, (a, ea): (f64, &At), (b, eb): (f64, &At)) -> f64 {
         let (fa, fb) = (ea.f, eb.f);
         let start = a - fa * (b - a) / (fb - fa);
-        let tol = 0.;
         let f = |v| {
             let e = self.at(v);
-            (e.f, e.slope)
+            // Within rounding of the root: as good as one.
+            let r = if e.f.abs() <= e.tol { 0. } else { e.f };
+            (r, e.slope)
         };
-        bracketed_root(f, (a, b), fa, tol, start)
+        bracketed_root(f, (a, b), fa, 0., start)
     }
 
     /// The stretch `[lo, hi]` between the end velocities and 0: cut at
@@ -1264,6 +1293,50 @@ mod tests {
         );
         let dp = rng.range(-1., 1.) * 10f64.powf(rng.range(-3., 2.));
         (v0, ve, dp, v_max, lim)
+    }
+
+    /// `D''` is the slope of `D'`: against the central difference of `D'`
+    /// over a step `h` of a millionth of the speed limit, which is within
+    /// about `h |D'''|` of it (`D'''` about `D''/|v - w|`: within a
+    /// ten-thousandth where every `|v - w|` is above a hundred steps), and
+    /// the difference's rounding.
+    #[test]
+    fn the_curvature_is_the_slopes_slope() {
+        let mut rng = crate::TestRng::new(2617);
+        let mut checked = 0;
+        for _ in 0..20_000 {
+            let (v0, ve, dp, v_max, lim) = fixed_ends(&mut rng);
+            let p = Problem {
+                v0,
+                v_end: ve,
+                dp,
+                t_total: rng.range(0.1, 100.),
+                v_max,
+                lim,
+            };
+            let v = rng.range(-1., 1.) * v_max;
+            let h = 1e-6 * v_max;
+            if (v - v0).abs() < 100. * h || (v - ve).abs() < 100. * h {
+                continue;
+            }
+            // Not across a breakpoint, where D'' jumps.
+            let across = |w: f64| ((v - w).abs() - lim.uc).abs() < 2. * h;
+            if across(v0) || across(ve) {
+                continue;
+            }
+            let (above, below) = (p.d_slope(v + h), p.d_slope(v - h));
+            let diff = (above - below) / (2. * h);
+            let curve = p.d_curve(v);
+            // The difference's own rounding: the terms of D' (up to T) to a few
+            // ulps, over 2h.
+            let rounding = 8. * f64::EPSILON * (p.t_total + above.abs()) / h;
+            assert!(
+                (diff - curve).abs() <= 1e-4 * curve.abs() + rounding,
+                "{p:?} {v}: {diff} against {curve}"
+            );
+            checked += 1;
+        }
+        assert!(checked > 15_000, "{checked}");
     }
 
     /// Each of 40,000 random fixed-end problems from `seed` ([`fixed_ends`])
