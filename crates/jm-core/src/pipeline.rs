@@ -1768,7 +1768,7 @@ mod tests {
     #[test]
     fn the_inverse_quadratic_lands_nearer_the_limits_than_the_secant() {
         let [a, b, (k, by)] = [
-            (64., 0.046022671956539570),
+            (64., 0.04602267195653957),
             (286., 0.026880778420161684),
             (629., 0.012681961748496137),
         ];
