@@ -948,9 +948,9 @@ impl Spec<'_> {
         let mut before: [Option<(f64, f64)>; 2] = [None; 2];
         let mut step = 1.;
         while n + step <= search::MAX_STEPS {
-            match self.limits_from(at(step), true)? {
+            match self.verdict_at(known, at(step))? {
                 Verdict::Inside(by) => {
-                    let hi = self.back_to_limits(&at, (last.0, last.1), (step, by))?;
+                    let hi = self.back_to_limits((&at, known), (last.0, last.1), (step, by))?;
                     return Ok((at(hi), slowest));
                 }
                 Verdict::Out(e, by) => {
@@ -979,14 +979,12 @@ impl Spec<'_> {
         }
     }
 
-    /// [`Spec::limits_from`] at the fastest time `t_total`: where a single
-    /// plain jerk-limited axis has one plan then
-    /// ([`crate::jerk::Candidate::unique_motion`]), that plan's range
-    /// ([`range::unique_range`]) decides where it is inside the limits,
-    /// or outside them, by more than how far the solve's own plan can be
-    /// from it; else the solve's. (Not at the longer times the search
-    /// tries after it: far from the candidate's time the one plan's
-    /// Newton steps take longer than the solve.)
+    /// [`Spec::limits_from`] at `t_total`, the fastest time or one the
+    /// lengthening tries past it: where a single plain jerk-limited axis
+    /// has one plan then ([`crate::jerk::Candidate::unique_motion`]), that
+    /// plan's range ([`range::unique_range`]) decides where it is inside
+    /// the limits, or outside them, by more than how far the solve's own
+    /// plan can be from it; else the solve's.
     fn verdict_at(&self, known: Known, t_total: f64) -> Result<Verdict, Error> {
         if let ([m], Known::Candidate(c, at), Some(limits), Some(j_max)) =
             (self.axes, known, self.axes[0].p_limits, self.axes[0].j_max)
@@ -1022,7 +1020,7 @@ impl Spec<'_> {
     /// an end's excess is unknown, until the two are a step apart.
     fn back_to_limits(
         &self,
-        at: &impl Fn(f64) -> f64,
+        (at, known): (&impl Fn(f64) -> f64, Known),
         (mut lo, mut e_lo): (f64, Option<f64>),
         (mut hi, e_hi): (f64, f64),
     ) -> Result<f64, Error> {
@@ -1036,7 +1034,7 @@ impl Spec<'_> {
                 _ => (0.5 * (lo + hi)).floor(),
             }
             .clamp(lo + 1., hi - 1.);
-            match self.limits_from(at(mid), true)? {
+            match self.verdict_at(known, at(mid))? {
                 Verdict::Inside(by) => {
                     (hi, e_hi) = (mid, Some(by));
                     if side == 1 {
