@@ -179,29 +179,68 @@ fn root_by_slope_from(
     crate::jerk::bracketed_root(|s| (v(s), acc(s)), (a, b), va, 1e-10 * (b - a), start)
 }
 
-/// Where in a region of length `tr` its velocity shape reaches the
-/// fraction `y` of the region's change (`F(s, tr) = y tr`), near enough
-/// for Newton's steps to start from: TylerB's and TylerC's `x -
-/// sin(2πx)/(2π) = y` is Kepler's equation `θ - sin θ = M` with `e = 1`
-/// (`θ = 2πx`, `M = 2πy`), whose series about 0, `θ = z + z³/60 +
-/// z⁵/1400` with `z = (6M)^(1/3)`, and about `π`, `θ = π + d/2 + d³/96`
-/// with `d = M - π`, are within 0.5% of it on either side of `M = 1.5`
-/// (and `θ(2π - M) = 2π - θ(M)`); the middle for the other profiles.
-fn shape_inverse_start(profile: Profile, y: f64, tr: f64) -> f64 {
-    if !matches!(profile, Profile::TylerB | Profile::TylerC) || !(0. ..=1.).contains(&y) {
-        return 0.5 * tr;
+/// Where in a region of length `tr` the velocity shape reaches the
+/// fraction `y` of the region's change (`F'(s, tr) = y tr`, `0 <= y <=
+/// 1`), given the velocity `v` and its slope `acc` there, `v(0) = v0`:
+/// for TylerB and TylerC [`kepler_fraction`] of the region, else
+/// [`root_by_slope_from`] its middle.
+fn shape_inverse(
+    profile: Profile,
+    (y, tr): (f64, f64),
+    (v, acc): (&impl Fn(f64) -> f64, &impl Fn(f64) -> f64),
+    v0: f64,
+) -> f64 {
+    if matches!(profile, Profile::TylerB | Profile::TylerC) && (0. ..=1.).contains(&y) {
+        return tr * kepler_fraction(y);
     }
+    root_by_slope_from(v, acc, (0., tr), v0, 0.5 * tr)
+}
+
+/// The coefficients of `θ(z)/z` as a polynomial in `z²`, where `θ - sin θ
+/// = z³/6`, `0 <= z <= (6π)^(1/3)`: a least-squares fit (Chebyshev
+/// points, degree 6) to `θ` solved to 30 digits, within 2.1e-6 of `θ`
+/// relative to it. (Its first terms are the series' `1, 1/60, 1/1400`.)
+const KEPLER_START: [f64; 7] = [
+    1.0000005879272271,
+    0.016652660600898095,
+    0.0007479232838342497,
+    1.1915554260143897e-5,
+    1.27536271564967e-5,
+    -1.6185532656050024e-6,
+    1.3867460122187903e-7,
+];
+
+/// [`kepler_fraction`]'s start: `θ` where `θ - sin θ = m`, `0 <= m <= π`,
+/// from [`KEPLER_START`] at `z = (6m)^(1/3)`.
+fn kepler_start(m: f64) -> f64 {
+    let z = (6. * m).cbrt();
+    let x = z * z;
+    z * KEPLER_START.iter().rev().fold(0., |acc, &c| acc * x + c)
+}
+
+/// Where TylerB's and TylerC's velocity shape over a unit region, `x -
+/// sin(2πx)/(2π)`, reaches `y` (`0 <= y <= 1`): Kepler's equation `θ - sin
+/// θ = M` with `e = 1` (`θ = 2πx`, `M = 2πy`), solved for `m = min(M, 2π -
+/// M)` (`θ(2π - M) = 2π - θ(M)`) by Newton's steps on `[0, 2π]` (slope `1 -
+/// cos θ`) from [`kepler_start`], until a step moves `θ` by at most `1e-10
+/// π` (the position is flat at the crossing: an error `δ` in its time moves
+/// it by `a δ²/2`): two evaluations where the start's error is a few
+/// millionths.
+fn kepler_fraction(y: f64) -> f64 {
     let tau = 2. * PI;
     let m = tau * y.min(1. - y);
-    let theta = if m < 1.5 {
-        let z = (6. * m).cbrt();
-        z + z * z * z / 60. + z.powi(5) / 1400.
-    } else {
-        let d = m - PI;
-        PI + 0.5 * d + d * d * d / 96.
-    };
+    if m <= 0. {
+        return if y <= 0.5 { 0. } else { 1. };
+    }
+    let f = |th: f64| (th - th.sin() - m, 1. - th.cos());
+    // (A bracket past the root at m = π, so that the root is inside it.)
+    let theta = crate::jerk::bracketed_root(f, (0., 2. * PI), -m, 1e-10 * PI, kepler_start(m));
     let x = theta / tau;
-    tr * if y <= 0.5 { x } else { 1. - x }
+    if y <= 0.5 {
+        x
+    } else {
+        1. - x
+    }
 }
 
 /// The points in `(0, tr)` where a TylerC region of mean acceleration `a`
@@ -305,20 +344,18 @@ impl Solution {
             // only where they differ in sign.
             r.add(self.position_2(t1));
             r.add(self.position_2(t12));
-            // Newton's steps from the shape's inverse at the crossing's
-            // fraction of the velocity change.
+            // Each crossing where the shape reaches its fraction of the
+            // region's velocity change (`shape_inverse`).
             if v0 * v2 < 0. {
                 let v = |s| v0 + self.a1 * pr.shape_rate(s, t1);
                 let a = |s| self.a1 * pr.shape_accel(s, t1);
-                let start = shape_inverse_start(pr, -v0 / (self.a1 * t1), t1);
-                let s = root_by_slope_from(&v, &a, (0., t1), v0, start);
+                let s = shape_inverse(pr, (-v0 / (self.a1 * t1), t1), (&v, &a), v0);
                 r.add(self.position_1(s, pr.shape(s, t1)));
             }
             if v2 * v_end < 0. {
                 let v = |s| v_end - self.a3 * pr.shape_rate(s, t3);
                 let a = |s| -self.a3 * pr.shape_accel(s, t3);
-                let start = shape_inverse_start(pr, v_end / (self.a3 * t3), t3);
-                let s = root_by_slope_from(&v, &a, (0., t3), v_end, start);
+                let s = shape_inverse(pr, (v_end / (self.a3 * t3), t3), (&v, &a), v_end);
                 r.add(self.position_3(big_t - s, pr.shape(s, t3)));
             }
             return;
@@ -661,6 +698,56 @@ fn least_stop(profile: Profile, lim: crate::jerk::RegionLimits, w: f64, v_max: f
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The start is within 2.1e-6 of Kepler's `θ` (`θ - sin θ = m`,
+    /// solved here by bisection to adjacent doubles, `θ - sin θ` from its
+    /// series below 0.1, where the difference cancels) over `m` in `(0,
+    /// π]`, and the fraction solves TylerB's shape to its rounding.
+    #[test]
+    fn the_kepler_start_and_fraction_solve_the_shape() {
+        let excess = |t: f64| {
+            if t < 0.1 {
+                let t2 = t * t;
+                t * t2 / 6. * (1. - t2 / 20. * (1. - t2 / 42. * (1. - t2 / 72.)))
+            } else {
+                t - t.sin()
+            }
+        };
+        let solve = |m: f64| {
+            let (mut lo, mut hi) = (0., PI);
+            loop {
+                let mid = 0.5 * (lo + hi);
+                if mid <= lo || mid >= hi {
+                    return mid;
+                }
+                if excess(mid) < m {
+                    lo = mid;
+                } else {
+                    hi = mid;
+                }
+            }
+        };
+        for k in 1..=20_000 {
+            // Down to 1e-12 near 0, where the start's cube root matters.
+            let m = PI * (f64::from(k) / 20_000.).powi(4);
+            let theta = solve(m);
+            assert!(
+                (kepler_start(m) - theta).abs() <= 2.1e-6 * theta,
+                "{m}: {} against {theta}",
+                kepler_start(m)
+            );
+        }
+        for k in 0..=20_000 {
+            let y = f64::from(k) / 20_000.;
+            let x = kepler_fraction(y);
+            let shape = x - (2. * PI * x).sin() / (2. * PI);
+            assert!((0. ..=1.).contains(&x), "{y}: {x}");
+            assert!(
+                (shape - y).abs() <= 4. * f64::EPSILON,
+                "{y}: {x} gives {shape}"
+            );
+        }
+    }
 
     /// Over seeded moves of every profile and random times, the exact
     /// range holds every sampled position and is within 1e-9 of the
