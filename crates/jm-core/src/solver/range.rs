@@ -650,17 +650,32 @@ fn stop_distance(profile: Profile, lim: crate::jerk::RegionLimits, w: f64, u: f6
     lim.t_min(u) * u * (r * x - profile.shape(x, 1.))
 }
 
+/// `k = u/w` at which a region whose length the jerk sets stops least
+/// (braking by `u` from speed `w`; [`least_stop`]), per smooth shape:
+/// found by golden-section search on the shape's own formulas to 40
+/// digits (stopping at `1.3228 w`, TylerB and TylerC stop in 0.97525 of
+/// the distance braking to rest takes; SvH3 at `1.1210 w` in 0.99045,
+/// SvH4 at `1.0608 w` in 0.99549). 1 for the constant-acceleration
+/// shapes, which a jerk limit refuses.
+fn least_stop_ratio(profile: Profile) -> f64 {
+    match profile {
+        Profile::TylerB | Profile::TylerC => 1.322_773_335_471_607,
+        Profile::SvH3 => 1.121_001_180_787_377,
+        Profile::SvH4 => 1.060_759_953_542_426,
+        Profile::TylerA | Profile::TylerAC => 1.,
+    }
+}
+
 /// The least of [`stop_distance`] over `u` from `w` to `w + v_max` (the
 /// coast the other way within `v_max`). Where the acceleration sets
 /// `t_min` (`u >= u_c`) the distance grows with `u`, so that piece's least
-/// is at its start. Where the jerk does, the distance is `w^(3/2)` times a
-/// function of `k = u/w` alone, with one minimum, at `k = 1.32` for
-/// TylerB and TylerC, 1.12 for SvH3 and 1.06 for SvH4 (0.975, 0.990 and
-/// 0.995 of braking to rest), and growing past it: a golden-section search
-/// over `u` from `w` to `4w` (or `u_c`, or `w + v_max`, if less), to 1e-7
-/// of `w`, where the distance is flat (within 1e-13 of its least), in at
-/// most 40 steps. The result is lowered by 1e-9 of itself, so that the
-/// check it makes is never stricter than the solve.
+/// is at its start. Where the jerk does (up to `4w`, or `u_c`, or `w +
+/// v_max`, if less), the distance is `w^(3/2)` times a function of `k =
+/// u/w` alone (`t_min(u) = sqrt(c u)`), with one minimum, at
+/// [`least_stop_ratio`], and growing past it: so that piece's least is at
+/// `k w`, or at its end where that is before it. The result is lowered by
+/// 1e-9 of itself, so that the check it makes is never stricter than the
+/// solve.
 fn least_stop(profile: Profile, lim: crate::jerk::RegionLimits, w: f64, v_max: f64) -> f64 {
     let d = |u: f64| stop_distance(profile, lim, w, u);
     let hi = w + v_max.max(0.);
@@ -671,26 +686,9 @@ fn least_stop(profile: Profile, lim: crate::jerk::RegionLimits, w: f64, v_max: f
     if w < uc && uc < hi.min(4. * w) {
         best = best.min(d(uc));
     }
-    let (mut a, mut b) = (w, (4. * w).min(uc).min(hi));
-    if b > a {
-        let g = 0.5 * (5f64.sqrt() - 1.);
-        let (mut x1, mut x2) = (b - g * (b - a), a + g * (b - a));
-        let (mut f1, mut f2) = (d(x1), d(x2));
-        for _ in 0..40 {
-            if !(b - a > 1e-7 * w) {
-                break;
-            }
-            if f1 < f2 {
-                (b, x2, f2) = (x2, x1, f1);
-                x1 = b - g * (b - a);
-                f1 = d(x1);
-            } else {
-                (a, x1, f1) = (x1, x2, f2);
-                x2 = a + g * (b - a);
-                f2 = d(x2);
-            }
-        }
-        best = best.min(f1).min(f2);
+    let end = (4. * w).min(uc).min(hi);
+    if end > w {
+        best = best.min(d((least_stop_ratio(profile) * w).min(end)));
     }
     best * (1. - 1e-9)
 }
@@ -790,6 +788,38 @@ mod tests {
             checked += 1;
         }
         assert!(checked > 1000, "{checked}");
+    }
+
+    /// Where the jerk sets the region's length over the whole search, the
+    /// least stop is the braking to rest's times the shape's own ratio
+    /// (0.97525 TylerB, 0.99045 SvH3, 0.99549 SvH4, less the 1e-9 it is
+    /// lowered by), and the distance grows on either side of its `k`.
+    #[test]
+    fn the_least_stops_ratio_is_each_shapes() {
+        for (profile, ratio) in [
+            (Profile::TylerB, 0.975_249_476_180_498_6),
+            (Profile::SvH3, 0.990_452_078_379_547),
+            (Profile::SvH4, 0.995_492_325_741_509),
+        ] {
+            // u_c far above 4w: the jerk sets every region's length.
+            let lim = crate::jerk::RegionLimits::new(1., profile.jerk_factor(), 1e-3);
+            let w = 0.5;
+            let least = least_stop(profile, lim, w, 10.);
+            let rest = stop_distance(profile, lim, w, w);
+            assert!(
+                (least / rest - ratio * (1. - 1e-9)).abs() <= 1e-12,
+                "{profile:?}: {}",
+                least / rest
+            );
+            let k = least_stop_ratio(profile) * w;
+            let at = stop_distance(profile, lim, w, k);
+            for side in [k * (1. - 1e-3), k * (1. + 1e-3)] {
+                assert!(
+                    stop_distance(profile, lim, w, side) > at,
+                    "{profile:?} {side}"
+                );
+            }
+        }
     }
 
     /// The least stop under a jerk limit, against a dense scan of `u` from
