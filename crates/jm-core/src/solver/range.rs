@@ -211,11 +211,28 @@ const KEPLER_START: [f64; 7] = [
 ];
 
 /// [`kepler_fraction`]'s start: `θ` where `θ - sin θ = m`, `0 <= m <= π`,
-/// from [`KEPLER_START`] at `z = (6m)^(1/3)`.
+/// from [`KEPLER_START`] at `z = (6m)^(1/3)` ([`rough_cbrt`]).
 fn kepler_start(m: f64) -> f64 {
-    let z = (6. * m).cbrt();
+    let z = rough_cbrt(6. * m);
     let x = z * z;
     z * KEPLER_START.iter().rev().fold(0., |acc, &c| acc * x + c)
+}
+
+/// The cube root of `x > 0` to about 1e-9 of itself, for a start: a
+/// third of the bits (within a few percent), then two of Halley's steps
+/// (`y (y³ + 2x)/(2y³ + x)`, each cubing the error); `f64::cbrt` below
+/// the normal doubles, where the bits say less.
+fn rough_cbrt(x: f64) -> f64 {
+    if !(x >= 1e-290) {
+        return x.cbrt();
+    }
+    // 1.0 maps to 1.0: its bits are a third of themselves plus two thirds.
+    let mut y = f64::from_bits(x.to_bits() / 3 + 0x2AA0_0000_0000_0000);
+    for _ in 0..2 {
+        let y3 = y * y * y;
+        y *= (y3 + 2. * x) / (2. * y3 + x);
+    }
+    y
 }
 
 /// Where TylerB's and TylerC's velocity shape over a unit region, `x -
@@ -700,7 +717,8 @@ mod tests {
     /// The start is within 2.1e-6 of Kepler's `θ` (`θ - sin θ = m`,
     /// solved here by bisection to adjacent doubles, `θ - sin θ` from its
     /// series below 0.1, where the difference cancels) over `m` in `(0,
-    /// π]`, and the fraction solves TylerB's shape to its rounding.
+    /// π]` (its cube root within 1e-9 of `f64::cbrt` over 1.7^±300), and
+    /// the fraction solves TylerB's shape to its rounding.
     #[test]
     fn the_kepler_start_and_fraction_solve_the_shape() {
         let excess = |t: f64| {
@@ -734,6 +752,11 @@ mod tests {
                 "{m}: {} against {theta}",
                 kepler_start(m)
             );
+        }
+        for k in -300..=300 {
+            let x = 1.7f64.powi(k);
+            let root = x.cbrt();
+            assert!((rough_cbrt(x) - root).abs() <= 1e-9 * root, "{x}");
         }
         for k in 0..=20_000 {
             let y = f64::from(k) / 20_000.;
