@@ -967,58 +967,59 @@ impl Roots {
             return;
         }
         let uc = self.lim.uc;
-        let mut cuts = [(lo, at_lo); 10];
-        let mut k = 1;
+        let mut cuts = [0.; 7];
+        let mut k = 0;
         for w in [self.v0, self.v_end] {
             for x in [w - uc, w, w + uc] {
                 if lo < x && x < hi {
-                    cuts[k].0 = x;
+                    cuts[k] = x;
                     k += 1;
                 }
             }
         }
         if lo < 0. && 0. < hi {
-            cuts[k].0 = 0.;
+            cuts[k] = 0.;
             k += 1;
         }
-        let cuts = &mut cuts[..=k];
-        cuts[k] = (hi, at_hi);
-        cuts[1..k].sort_unstable_by(|x, y| x.0.total_cmp(&y.0));
-        for cut in &mut cuts[1..k] {
-            cut.1 = self.at(cut.0);
-        }
-        // The pieces still to settle, as a stack.
-        let mut stack = [cuts[0]; 2 * ROOT_PIECES];
-        let mut len = 0;
-        for pair in cuts.windows(2) {
-            if pair[0].0 < pair[1].0 {
-                stack[len] = pair[0];
-                stack[len + 1] = pair[1];
-                len += 2;
-            }
-        }
+        let cuts = &mut cuts[..k];
+        cuts.sort_unstable_by(f64::total_cmp);
+        // Each piece, the last first (as a stack would take them).
         let mut budget = ROOT_PIECES;
-        while len > 0 {
-            len -= 2;
-            let (a, b) = (stack[len], stack[len + 1]);
-            if self.settle(a, b, found) {
-                continue;
+        let mut upper = (hi, at_hi);
+        for &x in cuts.iter().rev().chain([lo].iter()) {
+            let lower = if x == lo {
+                (lo, at_lo)
+            } else {
+                (x, self.at(x))
+            };
+            if lower.0 < upper.0 {
+                self.piece(lower, upper, &mut budget, found);
             }
-            let m = 0.5 * (a.0 + b.0);
-            if budget == 0 || len + 4 > stack.len() || !(a.0 < m && m < b.0) {
-                found(Found::Unsure);
-                // Still a candidate where the sign changes.
-                if a.1.f * b.1.f < 0. {
-                    let v = self.root((a.0, &a.1), (b.0, &b.1));
-                    found(Found::Root(v, self.at(v)));
-                }
-                continue;
-            }
-            budget -= 1;
-            let at_m = (m, self.at(m));
-            stack[len..len + 4].copy_from_slice(&[a, at_m, at_m, b]);
-            len += 4;
+            upper = lower;
         }
+    }
+
+    /// Settles the piece `[a, b]` ([`Self::settle`]), or halves it and
+    /// settles each half, the upper first, while `budget` lasts (each
+    /// halving takes one).
+    fn piece(&self, a: (f64, At), b: (f64, At), budget: &mut usize, found: &mut impl FnMut(Found)) {
+        if self.settle(a, b, found) {
+            return;
+        }
+        let m = 0.5 * (a.0 + b.0);
+        if *budget == 0 || !(a.0 < m && m < b.0) {
+            found(Found::Unsure);
+            // Still a candidate where the sign changes.
+            if a.1.f * b.1.f < 0. {
+                let v = self.root((a.0, &a.1), (b.0, &b.1));
+                found(Found::Root(v, self.at(v)));
+            }
+            return;
+        }
+        *budget -= 1;
+        let at_m = (m, self.at(m));
+        self.piece(at_m, b, budget, found);
+        self.piece(a, at_m, budget, found);
     }
 
     /// Settles a piece `[a, b]` within which each term of `P` keeps one
