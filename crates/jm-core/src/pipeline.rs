@@ -883,9 +883,10 @@ impl Spec<'_> {
     /// quickest-stop checks and later whole multiples of `dt`, `n + k` with
     /// `k` from 1 up to 2^53, each step at most 8 times the last
     /// ([`next_step`]: the secant or inverse quadratic of how far past its
-    /// limits the path goes, or doubling), and back from the first within the limits to where
-    /// that stretch of times begins ([`Spec::back_to_limits`]), so that a
-    /// step less leaves them (or cannot make the move). Where no such step
+    /// limits the path goes, or doubling), and back from the first within
+    /// the limits to where that stretch of times begins
+    /// ([`Spec::back_to_limits`]), so that a step less leaves them (or
+    /// cannot make the move). Where no such step
     /// is within the limits, every multiple up to [`LIMIT_TRIES`] steps
     /// past `t_fast` is tried in turn, so that a stretch between the steps
     /// is not passed over before the request is refused. None is

@@ -986,16 +986,15 @@ impl Roots {
         // Each piece, the last first (as a stack would take them).
         let mut budget = ROOT_PIECES;
         let mut upper = (hi, at_hi);
-        for &x in cuts.iter().rev().chain([lo].iter()) {
-            let lower = if x == lo {
-                (lo, at_lo)
-            } else {
-                (x, self.at(x))
-            };
-            if lower.0 < upper.0 {
+        for &x in cuts.iter().rev() {
+            let lower = (x, self.at(x));
+            if x < upper.0 {
                 self.piece(lower, upper, &mut budget, found);
             }
             upper = lower;
+        }
+        if lo < upper.0 {
+            self.piece((lo, at_lo), upper, &mut budget, found);
         }
     }
 

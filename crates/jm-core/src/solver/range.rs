@@ -165,25 +165,15 @@ fn root_by_slope(
     b: f64,
     va: f64,
 ) -> f64 {
-    root_by_slope_from(v, acc, (a, b), va, 0.5 * (a + b))
-}
-
-/// [`root_by_slope`] from `start`.
-fn root_by_slope_from(
-    v: &impl Fn(f64) -> f64,
-    acc: &impl Fn(f64) -> f64,
-    (a, b): (f64, f64),
-    va: f64,
-    start: f64,
-) -> f64 {
-    crate::jerk::bracketed_root(|s| (v(s), acc(s)), (a, b), va, 1e-10 * (b - a), start)
+    let f = |s| (v(s), acc(s));
+    crate::jerk::bracketed_root(f, (a, b), va, 1e-10 * (b - a), 0.5 * (a + b))
 }
 
 /// Where in a region of length `tr` the velocity shape reaches the
 /// fraction `y` of the region's change (`F'(s, tr) = y tr`, `0 <= y <=
 /// 1`), given the velocity `v` and its slope `acc` there, `v(0) = v0`:
 /// for TylerB and TylerC [`kepler_fraction`] of the region, else
-/// [`root_by_slope_from`] its middle.
+/// [`root_by_slope`].
 fn shape_inverse(
     profile: Profile,
     (y, tr): (f64, f64),
@@ -193,7 +183,7 @@ fn shape_inverse(
     if matches!(profile, Profile::TylerB | Profile::TylerC) && (0. ..=1.).contains(&y) {
         return tr * kepler_fraction(y);
     }
-    root_by_slope_from(v, acc, (0., tr), v0, 0.5 * tr)
+    root_by_slope(v, acc, 0., tr, v0)
 }
 
 /// The coefficients of `θ(z)/z` as a polynomial in `z²`, where `θ - sin θ
