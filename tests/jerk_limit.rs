@@ -422,6 +422,76 @@ fn a_short_window_past_the_candidate_is_taken() {
     }
 }
 
+/// Where the candidate's stretch of feasible times ends before its own
+/// step (here a lone time, or a window narrower than a step), and the next
+/// stretch begins more than 16 steps on, the next stretch's start is found
+/// from the roots of the no-coast distance, not by the doubling search,
+/// which passed over it: each time is the first feasible step (every
+/// earlier step is tried), where the doubling search gave 12.92 s, 34.22 s
+/// and 48.82 s, and with position limits refused the move.
+#[test]
+fn the_next_stretch_past_the_candidates_is_found() {
+    let cases = [
+        (
+            Profile::SvH3,
+            0.02,
+            (-0.2015101936243141, -0.05661214932396346),
+            -0.9693072312234916,
+            (0.24044923706619054, 0.274958550602918, 0.024397619806870757),
+            None,
+            7.94,
+        ),
+        (
+            Profile::TylerB,
+            0.01,
+            (0.180241732422569, 0.2846641664419091),
+            2.3653705955013815,
+            (0.5126563599953046, 0.2412770697525241, 0.007057136776769186),
+            None,
+            10.33,
+        ),
+        (
+            Profile::TylerB,
+            0.02,
+            (-0.5214310341493876, -0.24222618682278294),
+            -7.8230016999266025,
+            (
+                0.5332783746116838,
+                0.08007611100910646,
+                0.004788821889192837,
+            ),
+            None,
+            21.2,
+        ),
+        (
+            Profile::SvH4,
+            0.001,
+            (0.5317804337620476, 0.15950441013944788),
+            2.928066879322505,
+            (0.8053832306572711, 0.12103100258024059, 0.11911453797363207),
+            Some((-0.07282711627813784, 3.000893995600643)),
+            8.411,
+        ),
+    ];
+    for (profile, dt, (v0, vf), dp, (v_max, a_max, j_max), limits, time) in cases {
+        let mut m = Move::new(0.0, dp, v_max, a_max)
+            .velocities(v0, vf)
+            .jerk_limit(j_max);
+        if let Some((lo, hi)) = limits {
+            m = m.position_limits(lo, hi);
+        }
+        let g = Generator::new(profile, dt).axis(m.clone());
+        let t = g.fastest_time().unwrap();
+        assert_abs_diff_eq!(t, time, epsilon = 1e-9);
+        let n = (t / dt).round() as usize;
+        for k in 1..n {
+            assert_eq!(g.trial(k as f64 * dt), Ok(false), "{profile:?} {k}");
+        }
+        assert_eq!(g.trial(t), Ok(true));
+        assert!(check(&g, &[m], dt), "{profile:?}");
+    }
+}
+
 /// The search for a shaped axis's inner limit spends at most 2^14 terms
 /// on each command's peak: past that (here 24 impulses 0.05 s apart on the
 /// 1° step) the inner move is held to `j_max/gain`, so the axis takes the

@@ -165,15 +165,19 @@ fn axis_fastest(
 /// - with other fixed ends, the next multiple of the candidate fastest
 ///   time ([`crate::jerk::fixed_end_time`]), where it is feasible (shown
 ///   from the candidate, or by the trial) and a step less is not (proven
-///   by the candidate, or by the trial), or where it is infeasible the
-///   first feasible of the [`CANDIDATE_STEPS`] after it; with the
-///   candidate and its problem at that time ([`Known::Candidate`]);
+///   by the candidate, or by the trial), with the candidate and its
+///   problem at that time ([`Known::Candidate`]); where it is infeasible,
+///   the first step of the next stretch of feasible times where every
+///   root is known ([`crate::jerk::feasible_gap`]: each step between is
+///   infeasible) and that step is feasible, else the first feasible of
+///   the [`CANDIDATE_STEPS`] after it;
 /// - else the memo's own answer where its motion keeps the limit and a
 ///   step less is infeasible under it (a limit the memo keeps changes
 ///   nothing);
 /// - else, with fixed ends, the memo's doubling search without its
 ///   limits from the bound no faster motion can beat
-///   ([`crate::jerk::lower_bound`]); with a moving or accelerating target,
+///   ([`crate::jerk::lower_bound`]), whose trials of times the candidate
+///   proves infeasible are skipped; with a moving or accelerating target,
 ///   the memo's search and, past its limits, a scan up to the time the
 ///   target leaves `v_max` for good, as for the memo's generator.
 #[inline(never)]
@@ -186,6 +190,16 @@ fn limited_fastest(
     j_max: f64,
 ) -> Result<(f64, Known), Error> {
     let trial = |t| Solution::trial(profile, m, tf, t);
+    // Times the candidate proves infeasible, none to begin with: below
+    // `.0`, and strictly between `.1` and `.2` (`feasible_gap`).
+    let mut proven = (0., f64::NAN, f64::NAN);
+    let proven_trial = |proven: (f64, f64, f64), t: f64| {
+        if t < proven.0 || (proven.1 < t && t < proven.2) {
+            Ok(false)
+        } else {
+            trial(t)
+        }
+    };
     if let Some(t_star) = crate::closed::jerk_rest_time(profile, m, tf, j_max) {
         let n = (t_star / dt).ceil().max(1.);
         // Clear of the rounding of T* on both sides: n is feasible and
@@ -205,6 +219,7 @@ fn limited_fastest(
         let (dp, v_end) = (m.pf - m.p0, m.v0 + (m.vf - m.v0));
         if let Some(c) = crate::jerk::fixed_end_time(m.v0, v_end, dp, m.v_max, lim) {
             let n = (c.time * (1. - 1e-12) / dt).ceil().max(1.);
+            proven.0 = c.infeasible_below;
             if n + CANDIDATE_STEPS <= search::MAX_STEPS {
                 let at_n = crate::jerk::Problem {
                     v0: m.v0,
@@ -223,13 +238,24 @@ fn limited_fastest(
                         return Ok((n * dt, Known::Candidate(c, at_n)));
                     }
                 } else {
+                    // Where the feasible times are known to resume only at
+                    // g1, past the steps from n + 1 on: the first step
+                    // there, each before it infeasible.
+                    if let Some((g0, g1)) = crate::jerk::feasible_gap(m.v0, v_end, dp, m.v_max, lim)
+                    {
+                        (proven.1, proven.2) = (g0, g1);
+                        let k = (g1 / dt).ceil();
+                        if (n + 1.) * dt > g0 && n < k && k <= search::MAX_STEPS && trial(k * dt)? {
+                            return Ok((k * dt, Known::Nothing));
+                        }
+                    }
                     // A window of feasible times can open just past the
                     // candidate (moving ends, memo footnote 5), shorter
                     // than the doubling search's steps: the next few steps
                     // in turn, each with an infeasible one before it.
                     for k in 1..=CANDIDATE_STEPS as usize {
                         let t = (n + k as f64) * dt;
-                        if trial(t)? {
+                        if proven_trial(proven, t)? {
                             return Ok((t, Known::Nothing));
                         }
                     }
@@ -240,13 +266,14 @@ fn limited_fastest(
     let memo = m.without_jerk_limit();
     if let Ok(t) = crate::profile::per_profile!(profile, plain_fastest(dt, tf, rule, &memo)) {
         let keeps = Solution::solve(profile, &memo, tf, t).is_ok_and(|s| s.peak_jerk() <= j_max);
-        if keeps && (t - dt <= 0.5 * dt || !trial(t - dt)?) {
+        if keeps && (t - dt <= 0.5 * dt || !proven_trial(proven, t - dt)?) {
             return Ok((t, Known::Nothing));
         }
     }
     if fixed_ends {
         let from = crate::jerk::lower_bound(profile, m, tf, j_max);
-        return search::doubling_from(dt, from, trial).map(|t| (t, Known::Nothing));
+        return search::doubling_from(dt, from, |t| proven_trial(proven, t))
+            .map(|t| (t, Known::Nothing));
     }
     let horizon = || within(crate::closed::horizon(profile, m, tf, 0.));
     search::steps_in(dt, rule, None, horizon, trial).map(|t| (t, Known::Nothing))

@@ -640,32 +640,8 @@ pub(crate) fn fixed_end_time(
     lim: RegionLimits,
 ) -> Option<Candidate> {
     let roots = Roots { v0, v_end, dp, lim };
-    // The stretch where P can rise and fall, and the two beyond it.
-    let (lo, hi) = (v0.min(v_end).min(0.), v0.max(v_end).max(0.));
-    let (lo, hi) = (lo.clamp(-v_max, v_max), hi.clamp(-v_max, v_max));
-    // Where both end velocities are of one sign (or 0), every term of P,
-    // `(v + w) t/2`, has that sign beyond them and 0 on that side: where
-    // dp has the other, that stretch has no root, nor does a coast at that
-    // end of [-v_max, v_max] cover dp (t2 < 0), and it is skipped.
-    let skip_bottom = dp > 0. && v0 <= 0. && v_end <= 0.;
-    let skip_top = dp < 0. && v0 >= 0. && v_end >= 0.;
-    let none = At {
-        f: f64::NAN,
-        slope: f64::NAN,
-        tol: 0.,
-        s: f64::INFINITY,
-        t: [0.; 2],
-        rates: [0.; 2],
-    };
-    // P rises beyond the end velocities and 0: where P(lo) < dp, so is
-    // P(-v_max), and that stretch has no root, nor does the coast at
-    // -v_max cover dp (t2 < 0); as for hi where P(hi) > dp. (Each by more
-    // than its rounding, else the stretch is examined.)
-    let (at_lo, at_hi) = (roots.at(lo), roots.at(hi));
-    let skip_bottom = skip_bottom || at_lo.f < -at_lo.tol;
-    let skip_top = skip_top || at_hi.f > at_hi.tol;
-    let bottom = if skip_bottom { none } else { roots.at(-v_max) };
-    let top = if skip_top { none } else { roots.at(v_max) };
+    let st = roots.stretches(v_max);
+    let (top, bottom) = (st.top, st.bottom);
     // The fastest found with a positive and with a negative coast
     // velocity: (time, coast velocity, the rounding of the time).
     let mut sides = [(f64::INFINITY, 0., 0.); 2];
@@ -690,15 +666,7 @@ pub(crate) fn fixed_end_time(
         Found::Root(v, e) => keep(e.s, v, roots.rounding(v, &e)),
         Found::Unsure => proven = false,
     };
-    if !skip_bottom {
-        roots.bracket((-v_max, bottom), (lo, at_lo), &mut found);
-    }
-    if !skip_top {
-        roots.bracket((hi, at_hi), (v_max, top), &mut found);
-    }
-    if lo < hi {
-        roots.between((lo, at_lo), (hi, at_hi), &mut found);
-    }
+    roots.search(&st, v_max, &mut found);
     let below = |(t, _, margin): (f64, f64, f64)| {
         if proven && t.is_finite() {
             (t - margin - 1e-9 * t).max(0.)
@@ -717,6 +685,139 @@ pub(crate) fn fixed_end_time(
         infeasible_below: sides_below[0].min(sides_below[1]),
         sides_below,
     })
+}
+
+/// The most roots of `P = dp` [`feasible_gap`] keeps (past them it tells
+/// nothing).
+const GAP_ROOTS: usize = 8;
+
+/// Where the feasible times of a jerk-limited move with fixed ends resume
+/// after the stretch that begins at the candidate's ([`fixed_end_time`]):
+/// `(g0, g1)`, every time strictly between them infeasible, `g0` at or
+/// past the candidate; `None` where that is not known (a root not found
+/// or within rounding of an end velocity, of 0 or of another, or the
+/// candidate's stretch running on for good).
+///
+/// With every root of `P(v) = dp` found, the feasible times are known
+/// exactly. A coast velocity `v != 0` makes the move at one time only,
+/// `T(v) = S(v) + t2(v)` with the coast `t2 = (dp - P(v))/v`, where `t2 >=
+/// 0`: on the runs of `v > 0` where `P <= dp`, and of `v < 0` where `P >=
+/// dp`, whose ends are roots (`t2 = 0`, `T = S`), `±v_max` and 0 (where
+/// `T` grows without bound). On such a run `T(v)` falls as `|v|` grows
+/// ([`fixed_end_time`]), so it covers the times from `T` at its end
+/// farther from 0 to `T` at its nearer end: the feasible times are the
+/// union of those stretches, the candidate the least of their starts
+/// (`v = 0` makes the move only where `P(0) = dp`, a root at 0, which
+/// gives `None`). Each end is widened by its rounding and 1e-9 of itself,
+/// as the candidate's `infeasible_below` is lowered.
+pub(crate) fn feasible_gap(
+    v0: f64,
+    v_end: f64,
+    dp: f64,
+    v_max: f64,
+    lim: RegionLimits,
+) -> Option<(f64, f64)> {
+    let roots = Roots { v0, v_end, dp, lim };
+    let st = roots.stretches(v_max);
+    // (v, S(v), the rounding of S there), in the order found.
+    let mut found = [(0., 0., 0.); GAP_ROOTS];
+    let (mut k, mut complete) = (0, true);
+    roots.search(&st, v_max, &mut |f: Found| match f {
+        Found::Root(v, e) if k < GAP_ROOTS => {
+            found[k] = (v, e.s, roots.rounding(v, &e));
+            k += 1;
+        }
+        _ => complete = false,
+    });
+    if !complete {
+        return None;
+    }
+    let found = &mut found[..k];
+    found.sort_unstable_by(|a, b| a.0.total_cmp(&b.0));
+    // P - dp at 0, of one sign beyond its rounding (no root there).
+    let at_0 = roots.at(0.);
+    if !(at_0.f.abs() > at_0.tol) || found.windows(2).any(|w| w[0].0 == w[1].0) {
+        return None;
+    }
+    // Each run's stretch of times, `(from, to)`, each end as the least and
+    // the greatest it can be.
+    let mut stretches = [((0., 0.), (0., 0.)); GAP_ROOTS + 2];
+    let mut n = 0;
+    let widen = |t: f64, margin: f64| {
+        let m = margin + 1e-9 * t;
+        (t - m, t + m)
+    };
+    for side in [1., -1.] {
+        // The run from 0 outward (its end nearer 0 first: 0 itself, where
+        // T grows without bound), P - dp of at_0's sign, which changes at
+        // each root (each is a change of sign: the search finds no other).
+        let mut near = (f64::INFINITY, f64::INFINITY);
+        let mut sign = at_0.f.signum();
+        let mut run_to = |far: (f64, f64), sign: f64, near: (f64, f64)| {
+            // A run whose coast covers dp (t2 >= 0): v's sign against P - dp's.
+            if side * sign < 0. {
+                stretches[n] = (far, near);
+                n += 1;
+            }
+        };
+        let mut each = |r: &(f64, f64, f64)| {
+            let far = widen(r.1, r.2);
+            run_to(far, sign, near);
+            (near, sign) = (far, -sign);
+        };
+        if side > 0. {
+            found.iter().filter(|r| r.0 > 0.).for_each(&mut each);
+        } else {
+            found.iter().rev().filter(|r| r.0 < 0.).for_each(&mut each);
+        }
+        // The last run, out to ±v_max: where that stretch was skipped, P -
+        // dp is of v's sign there (no coast covers dp); else of its sign
+        // at ±v_max, which must agree.
+        let (end, skipped) = if side > 0. {
+            (st.top, st.skip_top)
+        } else {
+            (st.bottom, st.skip_bottom)
+        };
+        if skipped {
+            if side * sign < 0. {
+                return None;
+            }
+        } else {
+            if !(end.f.abs() > end.tol) || end.f.signum() != sign {
+                return None;
+            }
+            let v = side * v_max;
+            run_to(widen(end.s - end.f / v, end.tol / v_max), sign, near);
+        }
+    }
+    let stretches = &mut stretches[..n];
+    if stretches.iter().any(|(a, b)| a.0.is_nan() || b.1.is_nan()) {
+        return None;
+    }
+    stretches.sort_unstable_by(|a, b| a.0 .0.total_cmp(&b.0 .0));
+    // From the candidate's stretch, the stretches that meet it, to the
+    // first that does not.
+    let mut reach = stretches.first()?.1 .1;
+    for &(from, to) in &stretches[1..] {
+        if from.0 > reach {
+            return Some((reach, from.0));
+        }
+        reach = reach.max(to.1);
+    }
+    None
+}
+
+/// The stretches [`fixed_end_time`]'s root search examines, beyond and
+/// between the end velocities and 0, with `P - dp` at their ends.
+#[derive(Clone, Copy)]
+struct Stretches {
+    lo: (f64, At),
+    hi: (f64, At),
+    /// At `v_max` and at `-v_max` (NaN where that stretch is skipped).
+    top: At,
+    bottom: At,
+    skip_top: bool,
+    skip_bottom: bool,
 }
 
 impl Candidate {
@@ -865,6 +966,63 @@ struct Roots {
 }
 
 impl Roots {
+    /// The stretch `[lo, hi]` between the end velocities and 0, where `P`
+    /// can rise and fall, and `P - dp` at its ends and at `±v_max`, where
+    /// the stretches beyond it end, each skipped where it has no root and
+    /// no coast there covers `dp`.
+    #[inline(always)]
+    fn stretches(&self, v_max: f64) -> Stretches {
+        let (v0, v_end, dp) = (self.v0, self.v_end, self.dp);
+        let (lo, hi) = (v0.min(v_end).min(0.), v0.max(v_end).max(0.));
+        let (lo, hi) = (lo.clamp(-v_max, v_max), hi.clamp(-v_max, v_max));
+        // Where both end velocities are of one sign (or 0), every term of P,
+        // `(v + w) t/2`, has that sign beyond them and 0 on that side: where
+        // dp has the other, that stretch has no root, nor does a coast at that
+        // end of [-v_max, v_max] cover dp (t2 < 0), and it is skipped.
+        let skip_bottom = dp > 0. && v0 <= 0. && v_end <= 0.;
+        let skip_top = dp < 0. && v0 >= 0. && v_end >= 0.;
+        let none = At {
+            f: f64::NAN,
+            slope: f64::NAN,
+            tol: 0.,
+            s: f64::INFINITY,
+            t: [0.; 2],
+            rates: [0.; 2],
+        };
+        // P rises beyond the end velocities and 0: where P(lo) < dp, so is
+        // P(-v_max), and that stretch has no root, nor does the coast at
+        // -v_max cover dp (t2 < 0); as for hi where P(hi) > dp. (Each by more
+        // than its rounding, else the stretch is examined.)
+        let (at_lo, at_hi) = (self.at(lo), self.at(hi));
+        let skip_bottom = skip_bottom || at_lo.f < -at_lo.tol;
+        let skip_top = skip_top || at_hi.f > at_hi.tol;
+        Stretches {
+            lo: (lo, at_lo),
+            hi: (hi, at_hi),
+            bottom: if skip_bottom { none } else { self.at(-v_max) },
+            top: if skip_top { none } else { self.at(v_max) },
+            skip_top,
+            skip_bottom,
+        }
+    }
+
+    /// Every root of `P = dp` in `[-v_max, v_max]`, each to `found` (or
+    /// [`Found::Unsure`] where a piece is not settled): beyond the end
+    /// velocities and 0 by their brackets, between them by
+    /// [`Self::between`].
+    #[inline(always)]
+    fn search(&self, st: &Stretches, v_max: f64, found: &mut impl FnMut(Found)) {
+        if !st.skip_bottom {
+            self.bracket((-v_max, st.bottom), st.lo, found);
+        }
+        if !st.skip_top {
+            self.bracket(st.hi, (v_max, st.top), found);
+        }
+        if st.lo.0 < st.hi.0 {
+            self.between(st.lo, st.hi, found);
+        }
+    }
+
     /// [`At`] `v`, from one `t_min` of each region: `P(v)`, the distance
     /// of the motion that coasts at `v` for no time (each region covers
     /// its mean velocity times its length), and `P'(v)`, each region's
@@ -1430,6 +1588,48 @@ mod tests {
         });
         // Nearly every candidate is proven.
         assert!(proven > 38_000, "{proven}");
+    }
+
+    /// Between the ends of the gap [`feasible_gap`] finds past the
+    /// candidate's stretch of feasible times no time is feasible, and
+    /// just past its end one is: the next stretch begins there.
+    #[test]
+    fn a_gap_past_the_candidate_holds_no_feasible_time() {
+        let (mut gaps, mut resumed) = (0, 0);
+        each_candidate(2618, |rng, (v0, ve, dp, v_max, lim), c| {
+            let Some((g0, g1)) = feasible_gap(v0, ve, dp, v_max, lim) else {
+                return;
+            };
+            let at = |t| Problem {
+                v0,
+                v_end: ve,
+                dp,
+                t_total: t,
+                v_max,
+                lim,
+            };
+            gaps += 1;
+            assert!(c.time <= g0 && g0 < g1, "{c:?} {g0} {g1}");
+            let random = rng.range(0., 1.);
+            for f in [1e-9, 1e-3, 0.25, 0.5, 0.75, 1. - 1e-3, 1. - 1e-9, random] {
+                let t = g0 + f * (g1 - g0);
+                assert!(
+                    !at(t).feasible(),
+                    "{v0} {ve} {dp} {v_max} {lim:?} {c:?} at {t}"
+                );
+            }
+            if [1e-9, 1e-8, 1e-7]
+                .iter()
+                .any(|e| at(g1 * (1. + e)).feasible())
+            {
+                // (The gap's end is the next stretch's start less its
+                // rounding and 1e-9 of it.)
+                resumed += 1;
+            }
+        });
+        // About one candidate in 13 has its stretch end in a gap (moving
+        // ends); the next stretch begins within 1e-7 past every gap.
+        assert!(gaps > 2_000 && resumed == gaps, "{gaps} {resumed}");
     }
 
     /// What the candidate shows feasible, the solve finds feasible: at
