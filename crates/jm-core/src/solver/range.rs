@@ -225,6 +225,59 @@ fn rough_cbrt(x: f64) -> f64 {
     y
 }
 
+/// `π/2` in two parts: the first its leading 33 bits, so that its
+/// multiples by the quarter turns up to 4 are exact, the second the rest
+/// (to within 4e-27).
+const HALF_PI: (f64, f64) = (1.5707963267341256, 6.077100506506192e-11);
+
+/// `(sin θ, cos θ)` for `0 <= θ <= 2π`, within about an ulp of each (libm's
+/// to 2 ulps, and 1e-25 near their zeros, the tests check), reduced once for both: by the nearest
+/// quarter turn `q` to `r = θ - q π/2`, `|r| <= π/4` ([`HALF_PI`]), then
+/// the Taylor series of `sin r` to `r^17` and of `cos r` to `r^16` (the
+/// first terms left out are below 1e-16 of the value), each as a
+/// polynomial in `z = r²` by Estrin's scheme (products of independent
+/// pairs, so that the steps overlap).
+fn sin_cos(theta: f64) -> (f64, f64) {
+    // (The nearest by truncation: θ >= 0, and a conversion, not libm's
+    // round.)
+    let q = f64::from((theta * (2. / PI) + 0.5) as i32);
+    let r = (theta - q * HALF_PI.0) - q * HALF_PI.1;
+    let z = r * r;
+    let (z2, z4) = (z * z, z * z * z * z);
+    // sin r = r + r z (S1 + S2 z + ... + S8 z^7), S_k = (-1)^k/(2k+1)!.
+    let s = [
+        -1. / 6.,
+        1. / 120.,
+        -1. / 5_040.,
+        1. / 362_880.,
+        -1. / 39_916_800.,
+        1. / 6_227_020_800.,
+        -1. / 1_307_674_368_000.,
+        1. / 355_687_428_096_000.,
+    ];
+    let ps = (s[0] + s[1] * z)
+        + z2 * (s[2] + s[3] * z)
+        + z4 * ((s[4] + s[5] * z) + z2 * (s[6] + s[7] * z));
+    // cos r = 1 - z/2 + z² (C2 + C3 z + ... + C8 z^6), C_k = (-1)^k/(2k)!.
+    let c = [
+        1. / 24.,
+        -1. / 720.,
+        1. / 40_320.,
+        -1. / 3_628_800.,
+        1. / 479_001_600.,
+        -1. / 87_178_291_200.,
+        1. / 20_922_789_888_000.,
+    ];
+    let pc = (c[0] + c[1] * z) + z2 * (c[2] + c[3] * z) + z4 * ((c[4] + c[5] * z) + z2 * c[6]);
+    let (sin_r, cos_r) = (r + r * z * ps, 1. - 0.5 * z + z2 * pc);
+    match q as u8 & 3 {
+        0 => (sin_r, cos_r),
+        1 => (cos_r, -sin_r),
+        2 => (-sin_r, -cos_r),
+        _ => (-cos_r, sin_r),
+    }
+}
+
 /// Where TylerB's and TylerC's velocity shape over a unit region, `x -
 /// sin(2πx)/(2π)`, reaches `y` (`0 <= y <= 1`): Kepler's equation `θ - sin
 /// θ = M` with `e = 1` (`θ = 2πx`, `M = 2πy`), solved for `m = min(M, 2π -
@@ -239,7 +292,10 @@ fn kepler_fraction(y: f64) -> f64 {
     if m <= 0. {
         return if y <= 0.5 { 0. } else { 1. };
     }
-    let f = |th: f64| (th - th.sin() - m, 1. - th.cos());
+    let f = |th: f64| {
+        let (sin, cos) = sin_cos(th);
+        (th - sin - m, 1. - cos)
+    };
     // (A bracket past the root at m = π, so that the root is inside it.)
     let theta = crate::jerk::bracketed_root(f, (0., 2. * PI), -m, 1e-10 * PI, kepler_start(m));
     let x = theta / tau;
@@ -702,6 +758,27 @@ fn least_stop(profile: Profile, lim: crate::jerk::RegionLimits, w: f64, v_max: f
 
 #[cfg(test)]
 mod tests {
+    /// [`super::sin_cos`] is within 2 ulps of libm's `sin` and `cos` over
+    /// `[0, 2π]`, and 1e-25 near their zeros (the part of `π/2` the
+    /// reduction leaves out, 4e-27 a quarter turn), at 200,000 points and
+    /// at the quarter turns.
+    #[test]
+    fn sin_cos_is_libms_to_two_ulps() {
+        use std::f64::consts::PI;
+        let ulp = |x: f64| x.abs().next_up() - x.abs() + 0.5e-25;
+        let n = 200_000;
+        let quarters = (0..=4).map(|k| f64::from(k) * PI / 2.);
+        for theta in (0..=n)
+            .map(|i| 2. * PI * f64::from(i) / f64::from(n))
+            .chain(quarters)
+        {
+            let (s, c) = super::sin_cos(theta);
+            let (ls, lc) = (theta.sin(), theta.cos());
+            assert!((s - ls).abs() <= 2. * ulp(ls), "sin {theta}: {s} {ls}");
+            assert!((c - lc).abs() <= 2. * ulp(lc), "cos {theta}: {c} {lc}");
+        }
+    }
+
     use super::*;
 
     /// The start is within 2.1e-6 of Kepler's `θ` (`θ - sin θ = m`,
