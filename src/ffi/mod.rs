@@ -279,11 +279,16 @@ pub(crate) unsafe fn generate(
     }
     // SAFETY: no array is NULL, and each holds nAxes >= 1 readable doubles
     // (the pointer contract).
-    let m0 = unsafe { inputs.read(0) };
-    // Axis 0 carries its shaper (jmShapedTrajectory), as the checks see it.
-    let m0 = &match shapers.first() {
-        Some(Some(s)) => m0.shaped(s.clone()),
-        _ => m0,
+    let read = unsafe { inputs.read(0) };
+    // Axis 0 carries its shaper (jmShapedTrajectory), as the checks see it
+    // (a copy only then: the plain axis is used where it was read).
+    let shaped;
+    let m0 = match shapers.first() {
+        Some(Some(s)) => {
+            shaped = read.clone().shaped(s.clone());
+            &shaped
+        }
+        _ => &read,
     };
     let axis0 = checks.axis0(n, m0);
     axis0.before_mode().map_err(code)?;
