@@ -154,8 +154,9 @@ impl Limited {
 ///   within `[p_min[i], p_max[i]]` over the whole motion; where the fastest
 ///   plan would leave them the plan is lengthened: steps past the fastest
 ///   that grow to where the secant, or the inverse quadratic, of how far
-///   outside the path goes says it comes inside (at most eight-fold), then
-///   back to where the plans inside begin, so that one
+///   outside the path goes says it comes inside (at most eight-fold; for a
+///   single plain axis with one motion, the secant in its coast
+///   velocity), then back to where the plans inside begin, so that one
 ///   step less leaves them. The pair `-HUGE_VAL`, `HUGE_VAL` is no limit
 ///   on that axis, and both arrays NULL none on any; `-HUGE_VAL` in
 ///   `p_min[i]` alone (or `HUGE_VAL` in `p_max[i]`) is a bound on the other

@@ -84,6 +84,32 @@ fn next_step(before: [Option<(f64, f64)>; 2], (k, by): (f64, Option<f64>)) -> f6
     (k + 1.1 * (est - k)).ceil().clamp(k + 1., 8. * k)
 }
 
+/// The next step past the fastest time from the last two outside the
+/// limits where each had one motion, `a` then `b` (step, how far outside,
+/// the motion's coast velocity): how far outside is nearly linear in the
+/// coast velocity (the crossing that overshoots is region 1's, which the
+/// coast velocity sets), so the secant through them in it, and the first
+/// step at or past the time the motion coasting there makes the move
+/// (`coast_step`). `None` where they do not shrink toward the limits, or
+/// the estimate is not past `b`.
+fn coast_secant(
+    (ka, ba, va): (f64, f64, f64),
+    (kb, bb, vb): (f64, f64, f64),
+    coast_step: &impl Fn(f64) -> f64,
+) -> Option<f64> {
+    if !(ba > bb && bb > 0. && kb > ka && va != vb) {
+        return None;
+    }
+    let k = coast_step(vb - bb * (vb - va) / (bb - ba)).ceil();
+    (k.is_finite() && k > kb).then_some(k)
+}
+
+/// Two steps that bracket the start of a stretch of times within the
+/// limits ([`Spec::back_to_limits`]): the one outside (or infeasible),
+/// with how far outside where known, and the one inside, with how far
+/// inside; each with its one motion's coast velocity where known.
+type Ends = ((f64, Option<f64>, Option<f64>), (f64, f64, Option<f64>));
+
 /// The Posicast problem of axis `m`.
 pub(crate) fn problem<'a>(
     profile: Profile,
@@ -910,7 +936,9 @@ impl Spec<'_> {
     /// quickest-stop checks and later whole multiples of `dt`, `n + k` with
     /// `k` from 1 up to 2^53, each step at most 8 times the last
     /// ([`next_step`]: the secant or inverse quadratic of how far past its
-    /// limits the path goes, or doubling), and back from the first within
+    /// limits the path goes, or doubling) or, where the last two had one
+    /// motion each, from the secant in its coast velocity
+    /// ([`coast_secant`]), and back from the first within
     /// the limits to where that stretch of times begins
     /// ([`Spec::back_to_limits`]), so that a step less leaves them (or
     /// cannot make the move). Where no such step
@@ -957,10 +985,18 @@ impl Spec<'_> {
             }
             first.get_or_insert(e);
         };
+        // Where the axis has one motion at each time tried, the step at
+        // which the motion coasting at `v` makes the move.
+        let coast_step = |v: f64| match known {
+            Known::Candidate(_, p) => p.coast_time(v) / self.dt - n,
+            Known::Nothing => f64::NAN,
+        };
         // Steps past t_fast, each at most 8 times the last (doubling where
-        // the excess gives no estimate), then back to where that stretch
-        // of times within the limits begins.
-        let by0 = match self.verdict_at(known, at(0.))? {
+        // the excess gives no estimate), or where the one motion's coast
+        // velocity is known at the last two, from it; then back to where
+        // that stretch of times within the limits begins.
+        let (verdict, v0) = self.verdict_at(known, at(0.))?;
+        let by0 = match verdict {
             Verdict::Inside(_) => return Ok((t_fast, slowest)),
             Verdict::Out(e, by) => {
                 // Past the limits at the fastest time: a start that cannot
@@ -974,15 +1010,21 @@ impl Spec<'_> {
         };
         let mut last = (0., by0);
         let mut before: [Option<(f64, f64)>; 2] = [None; 2];
+        // The last two steps' excess and coast velocity, where known.
+        let mut coasts = [None, by0.zip(v0).map(|(b, v)| (0., b, v))];
         let mut step = 1.;
         while n + step <= search::MAX_STEPS {
-            match self.verdict_at(known, at(step))? {
+            let (verdict, v) = self.verdict_at(known, at(step))?;
+            match verdict {
                 Verdict::Inside(by) => {
-                    let hi = self.back_to_limits((&at, known), (last.0, last.1), (step, by))?;
+                    let v_last = coasts[1].filter(|c| c.0 == last.0).map(|c| c.2);
+                    let ends = ((last.0, last.1, v_last), (step, by, v));
+                    let hi = self.back_to_limits((&at, known, &coast_step), ends)?;
                     return Ok((at(hi), slowest));
                 }
                 Verdict::Out(e, by) => {
                     note(e);
+                    coasts = [coasts[1], by.zip(v).map(|(b, v)| (step, b, v))];
                     if let (Some(b), Some(l)) = (by, last.1) {
                         before = [Some((last.0, l)), before[0]];
                         last = (step, Some(b));
@@ -992,7 +1034,11 @@ impl Spec<'_> {
                     }
                 }
             }
-            step = next_step(before, last);
+            step = match coasts {
+                [Some(a), Some(b)] => coast_secant(a, b, &coast_step),
+                _ => None,
+            }
+            .unwrap_or_else(|| next_step(before, last));
         }
         for k in 1..=LIMIT_TRIES {
             match self.limits_from(at(k as f64), true)? {
@@ -1013,7 +1059,7 @@ impl Spec<'_> {
     /// plan's range ([`range::unique_range`]) decides where it is inside
     /// the limits, or outside them, by more than how far the solve's own
     /// plan can be from it; else the solve's.
-    fn verdict_at(&self, known: Known, t_total: f64) -> Result<Verdict, Error> {
+    fn verdict_at(&self, known: Known, t_total: f64) -> Result<(Verdict, Option<f64>), Error> {
         if let ([m], Known::Candidate(c, at), Some(limits), Some(j_max)) =
             (self.axes, known, self.axes[0].p_limits, self.axes[0].j_max)
         {
@@ -1021,10 +1067,10 @@ impl Spec<'_> {
             let one = c.unique_motion(&at);
             let range =
                 one.and_then(|one| range::unique_range(self.profile, m, t_total, j_max, one));
-            if let Some((r, margin)) = range {
+            if let (Some((r, margin)), Some((v2, _))) = (range, one) {
                 let by = range::excess(r, limits, m);
                 if r.0 - margin >= limits.0 && r.1 + margin <= limits.1 {
-                    return Ok(Verdict::Inside(by));
+                    return Ok((Verdict::Inside(by), Some(v2)));
                 }
                 // The least the plan's range can be, with its ends.
                 let least = (
@@ -1033,45 +1079,55 @@ impl Spec<'_> {
                 );
                 if !range::inside(least, limits, range::tolerance(limits, m)) {
                     let e = Error::of(ErrorKind::OutsidePositionLimits, Field::TTotal, t_total);
-                    return Ok(Verdict::Out(self.on(0)(e), Some(by)));
+                    return Ok((Verdict::Out(self.on(0)(e), Some(by)), Some(v2)));
                 }
             }
         }
-        self.limits_from(t_total, true)
+        Ok((self.limits_from(t_total, true)?, None))
     }
 
     /// The first step within the limits after `below` (outside them, or
     /// infeasible, with how far outside where it is known) up to `hi`
     /// (within them, `by` below 0 or nearly), of the stretch that ends at
-    /// `hi`: regula falsi on how far outside the path goes, the Illinois
-    /// variant (an end kept twice in a row counts half), a bisection where
-    /// an end's excess is unknown, until the two are a step apart.
+    /// `hi`: regula falsi on how far outside the path goes (in the coast
+    /// velocity where both ends had one motion, as [`coast_secant`]), the
+    /// Illinois variant (an end kept twice in a row counts half), a
+    /// bisection where an end's excess is unknown, until the two are a step
+    /// apart.
     fn back_to_limits(
         &self,
-        (at, known): (&impl Fn(f64) -> f64, Known),
-        (mut lo, mut e_lo): (f64, Option<f64>),
-        (mut hi, e_hi): (f64, f64),
+        (at, known, coast_step): (&impl Fn(f64) -> f64, Known, &impl Fn(f64) -> f64),
+        ends: Ends,
     ) -> Result<f64, Error> {
+        let ((mut lo, mut e_lo, mut v_lo), (mut hi, e_hi, mut v_hi)) = ends;
         let mut e_hi = Some(e_hi);
         let mut side = 0i8;
         while hi - lo > 1. {
             let mid = match (e_lo, e_hi) {
                 (Some(a), Some(b)) if a > 0. && a.is_finite() && b <= 0. && b.is_finite() => {
-                    (lo + (hi - lo) * a / (a - b)).round()
+                    // Where both ends' one motion is known, the first step
+                    // at or past the time of the coast velocity the secant
+                    // through them gives.
+                    let by_coast = v_lo
+                        .zip(v_hi)
+                        .map(|(x, y)| coast_step(x + (y - x) * a / (a - b)).ceil())
+                        .filter(|k| k.is_finite());
+                    by_coast.unwrap_or_else(|| (lo + (hi - lo) * a / (a - b)).round())
                 }
                 _ => (0.5 * (lo + hi)).floor(),
             }
             .clamp(lo + 1., hi - 1.);
-            match self.verdict_at(known, at(mid))? {
+            let (verdict, v) = self.verdict_at(known, at(mid))?;
+            match verdict {
                 Verdict::Inside(by) => {
-                    (hi, e_hi) = (mid, Some(by));
+                    (hi, e_hi, v_hi) = (mid, Some(by), v);
                     if side == 1 {
                         e_lo = e_lo.map(|e| 0.5 * e);
                     }
                     side = 1;
                 }
                 Verdict::Out(_, by) => {
-                    (lo, e_lo) = (mid, by);
+                    (lo, e_lo, v_lo) = (mid, by, v);
                     if side == -1 {
                         e_hi = e_hi.map(|e| 0.5 * e);
                     }

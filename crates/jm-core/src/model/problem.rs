@@ -306,7 +306,9 @@ impl Move {
     /// its plan leaves the limits, the plan is *lengthened* (the longer
     /// plans brake earlier): `T*` plus `k` steps, `k` growing from 1 (by
     /// the secant of how far outside the path goes, at most eight-fold,
-    /// doubling where that gives no estimate) up to 2^53, then back to
+    /// doubling where that gives no estimate; for a single plain
+    /// jerk-limited axis with one motion, the secant in its coast
+    /// velocity) up to 2^53, then back to
     /// where that stretch inside begins, so that a step less leaves them;
     /// every step up to 16384 in turn only where none of those is inside,
     /// before a refusal. A plan's range is exact for a plain axis and a

@@ -544,6 +544,12 @@ impl Problem {
         )
     }
 
+    /// The time at which the motion that coasts at `v != 0` makes the move:
+    /// the `T` of `D(v) = v T - Q(v) = dp`, `(dp + Q(v))/v` (module docs).
+    pub(crate) fn coast_time(&self, v: f64) -> f64 {
+        (self.dp + 0.5 * (self.lim.g(v - self.v0) + self.lim.g(v - self.v_end))) / v
+    }
+
     /// The regions at coast velocity `v2`.
     pub(crate) fn regions(&self, v2: f64) -> Regions {
         let (u1, u3) = (v2 - self.v0, self.v_end - v2);
@@ -1588,6 +1594,35 @@ mod tests {
         });
         // Nearly every candidate is proven.
         assert!(proven > 38_000, "{proven}");
+    }
+
+    /// The motion that coasts at `v` covers `dp` at [`Problem::coast_time`]:
+    /// `D(v) = dp` there, to its rounding.
+    #[test]
+    fn the_coast_time_is_when_the_coast_covers_the_move() {
+        let mut rng = crate::TestRng::new(2619);
+        let mut checked = 0;
+        for _ in 0..20_000 {
+            let (v0, ve, dp, v_max, lim) = fixed_ends(&mut rng);
+            let v = rng.range(-1., 1.) * v_max;
+            let mut p = Problem {
+                v0,
+                v_end: ve,
+                dp,
+                t_total: 0.,
+                v_max,
+                lim,
+            };
+            p.t_total = p.coast_time(v);
+            if !(p.t_total > 0. && p.t_total < 1e6) {
+                continue;
+            }
+            let q = 0.5 * (lim.g(v - v0) + lim.g(v - ve));
+            let scale = (v * p.t_total).abs() + q.abs() + dp.abs();
+            assert!((p.d(v) - dp).abs() <= 1e-14 * scale, "{p:?} at {v}");
+            checked += 1;
+        }
+        assert!(checked > 5_000, "{checked}");
     }
 
     /// Between the ends of the gap [`feasible_gap`] finds past the
