@@ -605,6 +605,11 @@ pub(crate) struct Candidate {
     pub(crate) sides_below: [f64; 2],
 }
 
+/// `x* = (15 + sqrt 153)/36`, where the no-coast distance between a
+/// velocity and rest peaks, in the velocity's fraction
+/// ([`Roots::unimodal_split`]).
+const UNIMODAL_AT: f64 = 0.760258802134805;
+
 /// The most sub-intervals [`fixed_end_time`] examines between the end
 /// velocities (and 0) before it gives up proving its candidate.
 const ROOT_PIECES: usize = 24;
@@ -632,7 +637,10 @@ const ROOT_PIECES: usize = 24;
 ///   breakpoints (where each term keeps one form) and then in halves: a
 ///   piece whose slope's range, each term's exact range added, keeps one
 ///   sign has at most one root, bracketed; one where the slope's range
-///   and the values at its ends leave `P` no way to reach `dp` has none.
+///   and the values at its ends leave `P` no way to reach `dp` has none
+///   (between a velocity and rest, within `u_c` of each other, `P` has
+///   one extreme, where the stretch is cut instead:
+///   [`Roots::unimodal_split`]).
 ///
 /// Where every piece is settled so, within [`ROOT_PIECES`], and no root
 /// lies within rounding of an end velocity or of a piece's end, every root
@@ -1130,6 +1138,14 @@ impl Roots {
         if self.out_of_reach((lo, &at_lo), (hi, &at_hi)) {
             return;
         }
+        if let Some(m) = self.unimodal_split(lo, hi) {
+            // Each side of P's one extreme is monotone: bracketed, the
+            // upper first (as the pieces below are taken).
+            let at_m = (m, self.at(m));
+            self.bracket(at_m, (hi, at_hi), found);
+            self.bracket((lo, at_lo), at_m, found);
+            return;
+        }
         let uc = self.lim.uc;
         let mut cuts = [0.; 7];
         let mut k = 0;
@@ -1160,6 +1176,27 @@ impl Roots {
         if lo < upper.0 {
             self.piece((lo, at_lo), upper, &mut budget, found);
         }
+    }
+
+    /// Where one end velocity is 0 and the other, `w`, within `u_c` of it,
+    /// so that the jerk sets both regions over the whole stretch `[lo, hi]`
+    /// (`0` to `w`), the one extreme of `P` there, at `x* w`
+    /// ([`UNIMODAL_AT`]). With `v = x w` and `k = sqrt(c |w|³)/2`, `P = k
+    /// h(x)` (times `w`'s sign), `h(x) = (1 + x) sqrt(1 - x) + x sqrt(x)`, whose
+    /// slope `(1 - 3x)/(2 sqrt(1 - x)) + 3/2 sqrt(x)` is `1/2` at 0, falls
+    /// without bound toward 1, and vanishes only where `3x - 1 = 3 sqrt(x (1
+    /// - x))`, `x >= 1/3`: squared, `18x² - 15x + 1 = 0`, whose one root
+    /// past 1/3 is `x* = (15 + sqrt 153)/36`. `None` elsewhere.
+    fn unimodal_split(&self, lo: f64, hi: f64) -> Option<f64> {
+        let w = if self.v_end == 0. {
+            self.v0
+        } else if self.v0 == 0. {
+            self.v_end
+        } else {
+            return None;
+        };
+        let whole = w != 0. && w.abs() < self.lim.uc && lo == w.min(0.) && hi == w.max(0.);
+        whole.then_some(UNIMODAL_AT * w)
     }
 
     /// Settles the piece `[a, b]` ([`Self::settle`]), or halves it and
@@ -1594,6 +1631,72 @@ mod tests {
         });
         // Nearly every candidate is proven.
         assert!(proven > 38_000, "{proven}");
+    }
+
+    /// Between a velocity `w` and rest, within `u_c` of each other, the
+    /// no-coast distance rises on one side of [`Roots::unimodal_split`]'s
+    /// point and falls on the other (sampled at 2,000 points each side, to
+    /// the rounding of `P`), and its slope vanishes there (`x*` solves
+    /// `18x² - 15x + 1 = 0`).
+    #[test]
+    fn the_distance_between_a_velocity_and_rest_has_one_extreme() {
+        let x = UNIMODAL_AT;
+        assert!((18. * x * x - 15. * x + 1.).abs() < 1e-15);
+        let mut rng = crate::TestRng::new(2620);
+        for _ in 0..400 {
+            let w = rng.range(0.01, 1.) * if rng.chance(0.5) { 1. } else { -1. };
+            let am = rng.range(0.05, 0.5);
+            // u_c = am² c above |w|: c > |w|/am².
+            let c = w.abs() / (am * am) * rng.range(1.001, 100.);
+            let lim = RegionLimits::new(am, c * 1.0, 1.0);
+            let (v0, v_end) = if rng.chance(0.5) { (w, 0.) } else { (0., w) };
+            let roots = Roots {
+                v0,
+                v_end,
+                dp: 0.,
+                lim,
+            };
+            let (lo, hi) = (w.min(0.), w.max(0.));
+            let m = roots.unimodal_split(lo, hi).unwrap();
+            let p = |v: f64| roots.at(v).f;
+            let tol = 1e-13 * p(m).abs();
+            // From 0 to the extreme P moves away from 0 (toward w's sign),
+            // then back toward P(w) = P(0).
+            let n = 2000;
+            let (mut last, mut back) = (p(0.), p(m));
+            for i in 1..=n {
+                let f = f64::from(i) / f64::from(n);
+                let (a, b) = (p(f * m), p(m + f * (w - m)));
+                assert!(
+                    (a - last) * w.signum() >= -tol,
+                    "{w} {lim:?} rising at {}",
+                    f * m
+                );
+                assert!(
+                    (back - b) * w.signum() >= -tol,
+                    "{w} {lim:?} falling at {}",
+                    m + f * (w - m)
+                );
+                (last, back) = (a, b);
+            }
+            assert!(roots.at(m).slope.abs() <= 1e-9 * roots.at(0.5 * m).slope.abs());
+        }
+        // Not where an end velocity is neither 0, nor where u_c is below it.
+        let lim = RegionLimits::new(0.2, 1.0, 1.0);
+        let roots = Roots {
+            v0: 0.1,
+            v_end: 0.05,
+            dp: 0.,
+            lim,
+        };
+        assert_eq!(roots.unimodal_split(0., 0.1), None);
+        let roots = Roots {
+            v0: 0.5,
+            v_end: 0.,
+            dp: 0.,
+            lim,
+        };
+        assert!(0.5 > lim.uc && roots.unimodal_split(0., 0.5).is_none());
     }
 
     /// The motion that coasts at `v` covers `dp` at [`Problem::coast_time`]:
