@@ -1102,8 +1102,8 @@ impl Roots {
             found(Found::Root(b, eb));
         }
         if fa * fb < 0. {
-            let v = self.root((a, &ea), (b, &eb));
-            found(Found::Root(v, self.at(v)));
+            let (v, e) = self.root((a, &ea), (b, &eb));
+            found(Found::Root(v, e));
         }
     }
 
@@ -1113,17 +1113,39 @@ impl Roots {
     /// that rounding over the slope, as [`Self::rounding`] allows), or to
     /// adjacent doubles. (Not to a size of the bracket's: beyond the end
     /// velocities the bracket reaches `±v_max`, which can be far above
-    /// the root, a caller's 1e9 for no speed limit, say.)
-    fn root(&self, (a, ea): (f64, &At), (b, eb): (f64, &At)) -> f64 {
+    /// the root, a caller's 1e9 for no speed limit, say.) With [`At`] the
+    /// root: the last evaluation's, where it was there. (The steps are
+    /// [`bracketed_root`]'s, with no `tol`, kept here so that its last
+    /// evaluation is not made twice.)
+    fn root(&self, (a, ea): (f64, &At), (b, eb): (f64, &At)) -> (f64, At) {
         let (fa, fb) = (ea.f, eb.f);
-        let start = a - fa * (b - a) / (fb - fa);
-        let f = |v| {
+        let (mut lo, mut hi) = if fa < 0. { (a, b) } else { (b, a) };
+        let mut v = a - fa * (b - a) / (fb - fa);
+        for _ in 0..STEPS {
+            let (x, y) = (lo.min(hi), lo.max(hi));
+            if !(x < v && v < y) {
+                v = 0.5 * (x + y);
+            }
+            if v == x || v == y {
+                break;
+            }
             let e = self.at(v);
             // Within rounding of the root: as good as one.
-            let r = if e.f.abs() <= e.tol { 0. } else { e.f };
-            (r, e.slope)
-        };
-        bracketed_root(f, (a, b), fa, 0., start)
+            if e.f.abs() <= e.tol {
+                return (v, e);
+            }
+            if e.f < 0. {
+                lo = v;
+            } else {
+                hi = v;
+            }
+            let next = v - e.f / e.slope;
+            if next == v {
+                return (v, e);
+            }
+            v = next;
+        }
+        (v, self.at(v))
     }
 
     /// The stretch `[lo, hi]` between the end velocities and 0: cut at
@@ -1211,8 +1233,8 @@ impl Roots {
             found(Found::Unsure);
             // Still a candidate where the sign changes.
             if a.1.f * b.1.f < 0. {
-                let v = self.root((a.0, &a.1), (b.0, &b.1));
-                found(Found::Root(v, self.at(v)));
+                let (v, e) = self.root((a.0, &a.1), (b.0, &b.1));
+                found(Found::Root(v, e));
             }
             return;
         }
