@@ -1114,38 +1114,17 @@ impl Roots {
     /// adjacent doubles. (Not to a size of the bracket's: beyond the end
     /// velocities the bracket reaches `±v_max`, which can be far above
     /// the root, a caller's 1e9 for no speed limit, say.) With [`At`] the
-    /// root: the last evaluation's, where it was there. (The steps are
-    /// [`bracketed_root`]'s, with no `tol`, kept here so that its last
-    /// evaluation is not made twice.)
+    /// root: the last evaluation's, where it was there
+    /// ([`bracketed_root_with`]), so that it is not made twice.
     fn root(&self, (a, ea): (f64, &At), (b, eb): (f64, &At)) -> (f64, At) {
         let (fa, fb) = (ea.f, eb.f);
-        let (mut lo, mut hi) = if fa < 0. { (a, b) } else { (b, a) };
-        let mut v = a - fa * (b - a) / (fb - fa);
-        for _ in 0..STEPS {
-            let (x, y) = (lo.min(hi), lo.max(hi));
-            if !(x < v && v < y) {
-                v = 0.5 * (x + y);
-            }
-            if v == x || v == y {
-                break;
-            }
-            let e = self.at(v);
-            // Within rounding of the root: as good as one.
-            if e.f.abs() <= e.tol {
-                return (v, e);
-            }
-            if e.f < 0. {
-                lo = v;
-            } else {
-                hi = v;
-            }
-            let next = v - e.f / e.slope;
-            if next == v {
-                return (v, e);
-            }
-            v = next;
+        let start = a - fa * (b - a) / (fb - fa);
+        // Within rounding of the root: as good as one.
+        let parts = |e: &At| (e.f.abs() > e.tol).then_some((e.f, e.slope));
+        match bracketed_root_with(|v| self.at(v), parts, (a, b), fa, 0., start) {
+            (v, Some(e)) => (v, e),
+            (v, None) => (v, self.at(v)),
         }
-        (v, self.at(v))
     }
 
     /// The stretch `[lo, hi]` between the end velocities and 0: cut at
@@ -1371,11 +1350,36 @@ impl Roots {
 /// by at most `tol` (0: to adjacent doubles).
 pub(crate) fn bracketed_root(
     f: impl Fn(f64) -> (f64, f64),
-    (a, b): (f64, f64),
+    bracket: (f64, f64),
     fa: f64,
     tol: f64,
     start: f64,
 ) -> f64 {
+    bracketed_root_with(
+        f,
+        |&(r, slope)| (r != 0.).then_some((r, slope)),
+        bracket,
+        fa,
+        tol,
+        start,
+    )
+    .0
+}
+
+/// [`bracketed_root`] on an evaluation `eval` whose value and slope
+/// `parts` reads (`None` where the value is as good as 0): with the root,
+/// the root's own evaluation where the root was evaluated last (an exact
+/// root, or a step to itself), else `None` (a bracket closed to adjacent
+/// doubles, or a step within `tol`).
+#[inline(always)]
+pub(crate) fn bracketed_root_with<E>(
+    eval: impl Fn(f64) -> E,
+    parts: impl Fn(&E) -> Option<(f64, f64)>,
+    (a, b): (f64, f64),
+    fa: f64,
+    tol: f64,
+    start: f64,
+) -> (f64, Option<E>) {
     let (mut lo, mut hi) = if fa < 0. { (a, b) } else { (b, a) };
     let mut v = start;
     for _ in 0..STEPS {
@@ -1386,10 +1390,10 @@ pub(crate) fn bracketed_root(
         if v == x || v == y {
             break;
         }
-        let (r, slope) = f(v);
-        if r == 0. {
-            return v;
-        }
+        let found = eval(v);
+        let Some((r, slope)) = parts(&found) else {
+            return (v, Some(found));
+        };
         if r < 0. {
             lo = v;
         } else {
@@ -1397,15 +1401,15 @@ pub(crate) fn bracketed_root(
         }
         let next = v - r / slope;
         if next == v {
-            break;
+            return (v, Some(found));
         }
         if (next - v).abs() <= tol {
             let (x, y) = (lo.min(hi), lo.max(hi));
-            return if x < next && next < y { next } else { v };
+            return (if x < next && next < y { next } else { v }, None);
         }
         v = next;
     }
-    v
+    (v, None)
 }
 
 /// A time below which no jerk-limited motion of `m` is feasible: with
