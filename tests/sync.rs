@@ -9,6 +9,7 @@
 //! to 6 axes, rest to rest and start and end velocities along the move.
 
 mod common;
+use approx::assert_abs_diff_eq;
 use common::Rng;
 use jm::shaper::{Design, Shaper};
 use jm::{Generator, Mode, Move, Profile, Sync, Trajectory};
@@ -209,6 +210,106 @@ fn phase_rest_to_rest_stays_on_the_line() {
 #[test]
 fn phase_with_velocities_along_the_move_stays_on_the_line() {
     phase_campaign(0x5_1cf, false);
+}
+
+/// Phase synchronisation under each axis's jerk limit and position
+/// limits (smooth profiles; limits 2% to 50% of each move beyond its
+/// ends): where it holds (the header says Phase), the path is on the line
+/// to 1e-9 of the move's length, every axis keeps `v_max`, `a_max` (to
+/// 1e-12 of them) and `j_max` (to 1e-9, the shapes' jerk) at 400 samples
+/// of the exact plan, and its position limits to 1e-9 of their span, and
+/// the time is never below time synchronisation's.
+#[test]
+fn phase_keeps_every_axis_jerk_and_position_limits() {
+    let mut r = Rng::new(0x5_1d0);
+    let smooth = [
+        Profile::TylerB,
+        Profile::TylerC,
+        Profile::SvH3,
+        Profile::SvH4,
+    ];
+    let mut phased = 0;
+    for case in 0..300 {
+        let mut c = line_case(&mut r, case % 2 == 0);
+        c.profile = smooth[r.below(4)];
+        for m in &mut c.moves {
+            let slack = (m.pf - m.p0).abs().max(0.1) * r.range(0.02, 0.5);
+            let j = m.a_max * m.a_max / m.v_max * 10f64.powf(r.range(-1.0, 1.0));
+            *m = m
+                .clone()
+                .jerk_limit(j)
+                .position_limits(m.p0.min(m.pf) - slack, m.p0.max(m.pf) + slack);
+        }
+        let g = c.generator(Sync::Phase);
+        let what = format!("case {case} {:?} dt {} {:?}", c.profile, c.dt, c.moves);
+        let (Ok(plan), Ok(t_time)) = (g.plan(), c.generator(Sync::Time).fastest_time()) else {
+            continue;
+        };
+        if plan.sync() != Sync::Phase {
+            continue;
+        }
+        phased += 1;
+        let t_total = plan.duration();
+        assert!(t_total >= t_time, "{what}: {t_total} < {t_time}");
+        let dp: Vec<f64> = c.moves.iter().map(|m| m.pf - m.p0).collect();
+        let worst = worst_off_line(&g.fastest().unwrap(), Some(&plan), &c.moves, 400);
+        assert!(worst <= 1e-9 * norm(&dp), "{what}: {worst} off the line");
+        for (i, m) in c.moves.iter().enumerate() {
+            let (lo, hi) = m.p_limits.unwrap();
+            let tol = 1e-9 * (hi - lo);
+            let j_max = m.j_max.unwrap();
+            for k in 0..=400 {
+                let s = plan.eval_axis(i, t_total * k as f64 / 400.0).unwrap();
+                assert!(
+                    s.v.abs() <= m.v_max * (1.0 + 1e-12),
+                    "{what} axis {i}: v {}",
+                    s.v
+                );
+                assert!(
+                    s.a.abs() <= m.a_max * (1.0 + 1e-12),
+                    "{what} axis {i}: a {}",
+                    s.a
+                );
+                assert!(
+                    s.j.abs() <= j_max * (1.0 + 1e-9),
+                    "{what} axis {i}: j {}",
+                    s.j
+                );
+                assert!(
+                    s.p >= lo - tol && s.p <= hi + tol,
+                    "{what} axis {i}: p {}",
+                    s.p
+                );
+            }
+            assert!(
+                plan.peak_jerk(i).unwrap() <= j_max * (1.0 + 1e-9),
+                "{what} axis {i}"
+            );
+        }
+    }
+    // Most such requests keep the line.
+    assert!(phased > 150, "{phased}");
+}
+
+/// A given time below the phase-synchronised fastest runs as time sync,
+/// as the docs say: here (TylerB, Δp 1 within 1 and 0.2, Δp 2 within 0.3
+/// and 1) the line's fastest time is 8.17 s and time sync's 7.27 s, and
+/// 8.16 s gives a time-synchronised trajectory, whose header says so,
+/// while `trial(8.16)` asks for the line and is false; a time below time
+/// sync's fastest is infeasible.
+#[test]
+fn a_given_time_below_the_lines_runs_as_time_sync() {
+    let g = Generator::new(Profile::TylerB, 0.01)
+        .axes([Move::new(0.0, 1.0, 1.0, 0.2), Move::new(0.0, 2.0, 0.3, 1.0)])
+        .sync(Sync::Phase);
+    let time = g.clone().sync(Sync::Time);
+    assert_abs_diff_eq!(g.fastest_time().unwrap(), 8.17, epsilon = 1e-9);
+    assert_abs_diff_eq!(time.fastest_time().unwrap(), 7.27, epsilon = 1e-9);
+    let t = g.with_duration(8.16).unwrap();
+    assert_eq!(t.header().sync, Sync::Time);
+    assert_eq!(g.trial(8.16), Ok(false));
+    assert_eq!(time.trial(8.16), Ok(true));
+    assert!(g.with_duration(7.26).unwrap_err().is_infeasible());
 }
 
 /// Where every axis moves by the same Δp within the same limits (from

@@ -568,7 +568,12 @@ impl Generator {
 
     /// The trajectory with total time `t_total` (`jmSpecifyTime`): a positive
     /// whole multiple of `dt`, else [`ErrorKind::BadTime`]; shorter than the
-    /// fastest time is [`ErrorKind::Infeasible`].
+    /// fastest time is [`ErrorKind::Infeasible`]. With [`Sync::Phase`], a
+    /// `t_total` at which the line has no plan (below its fastest time, or
+    /// where its position limits hold none) runs as [`Sync::Time`], as any
+    /// request the line does not fit: it succeeds where every axis can make
+    /// its move then, and its header says `Time` ([`Generator::trial`],
+    /// which asks for the line, is false there).
     ///
     /// ```
     /// use jm_core::{ErrorKind, Generator, Move, Profile};
