@@ -60,6 +60,26 @@ fn same_tables(a: &Trajectory, b: &Trajectory) -> bool {
         })
 }
 
+/// Axis `i` of `plan` at 401 times over `[0, t_total]`.
+fn samples(plan: &jm::Plan, i: usize, t_total: f64) -> impl Iterator<Item = jm::Pvaj> + '_ {
+    (0..=400).map(move |k| plan.eval_axis(i, t_total * k as f64 / 400.0).unwrap())
+}
+
+/// A sample within its axis's `v_max` and `a_max`, to the rounding of
+/// scaling the normalised move's limits back (1e-12 of them).
+fn within_speed_and_accel(s: &jm::Pvaj, m: &Move, what: &str, i: usize) {
+    assert!(
+        s.v.abs() <= m.v_max * (1.0 + 1e-12),
+        "{what} axis {i}: v {}",
+        s.v
+    );
+    assert!(
+        s.a.abs() <= m.a_max * (1.0 + 1e-12),
+        "{what} axis {i}: a {}",
+        s.a
+    );
+}
+
 struct Case {
     profile: Profile,
     dt: f64,
@@ -147,18 +167,8 @@ fn phase_campaign(seed: u64, rest: bool) {
         for (i, (m, ax)) in c.moves.iter().zip(t.axes()).enumerate() {
             // The plan is the motion itself: within the limits to the
             // rounding of scaling the normalised move's limits back.
-            for k in 0..=400 {
-                let s = plan.eval_axis(i, t_total * k as f64 / 400.0).unwrap();
-                assert!(
-                    s.v.abs() <= m.v_max * (1.0 + 1e-12),
-                    "{what} axis {i}: v {}",
-                    s.v
-                );
-                assert!(
-                    s.a.abs() <= m.a_max * (1.0 + 1e-12),
-                    "{what} axis {i}: a {}",
-                    s.a
-                );
+            for s in samples(&plan, i, t_total) {
+                within_speed_and_accel(&s, m, &what, i);
             }
             // The table, with the invariants test's slack: the rounding of a
             // second difference of positions of `scale` over dt², and a
@@ -258,18 +268,8 @@ fn phase_keeps_every_axis_jerk_and_position_limits() {
             let (lo, hi) = m.p_limits.unwrap();
             let tol = 1e-9 * (hi - lo);
             let j_max = m.j_max.unwrap();
-            for k in 0..=400 {
-                let s = plan.eval_axis(i, t_total * k as f64 / 400.0).unwrap();
-                assert!(
-                    s.v.abs() <= m.v_max * (1.0 + 1e-12),
-                    "{what} axis {i}: v {}",
-                    s.v
-                );
-                assert!(
-                    s.a.abs() <= m.a_max * (1.0 + 1e-12),
-                    "{what} axis {i}: a {}",
-                    s.a
-                );
+            for s in samples(&plan, i, t_total) {
+                within_speed_and_accel(&s, m, &what, i);
                 assert!(
                     s.j.abs() <= j_max * (1.0 + 1e-9),
                     "{what} axis {i}: j {}",

@@ -1566,6 +1566,18 @@ mod tests {
         assert!(checked > 15_000, "{checked}");
     }
 
+    /// The fixed-end problem `ends` ([`fixed_ends`]) at total time `t`.
+    fn at_time((v0, v_end, dp, v_max, lim): (f64, f64, f64, f64, RegionLimits), t: f64) -> Problem {
+        Problem {
+            v0,
+            v_end,
+            dp,
+            t_total: t,
+            v_max,
+            lim,
+        }
+    }
+
     /// Each of 40,000 random fixed-end problems from `seed` ([`fixed_ends`])
     /// that has a candidate, with it, and the generator for the test's own
     /// draws.
@@ -1626,15 +1638,9 @@ mod tests {
     #[test]
     fn a_proven_candidate_is_the_edge_of_the_feasible_times() {
         let mut proven = 0;
-        each_candidate(2613, |rng, (v0, ve, dp, v_max, lim), c| {
-            let at = |t| Problem {
-                v0,
-                v_end: ve,
-                dp,
-                t_total: t,
-                v_max,
-                lim,
-            };
+        each_candidate(2613, |rng, ends, c| {
+            let (v0, ve, dp, v_max, lim) = ends;
+            let at = |t| at_time(ends, t);
             if c.infeasible_below > 0. {
                 proven += 1;
                 assert!(c.infeasible_below < c.time);
@@ -1760,18 +1766,12 @@ mod tests {
     #[test]
     fn a_gap_past_the_candidate_holds_no_feasible_time() {
         let (mut gaps, mut resumed) = (0, 0);
-        each_candidate(2618, |rng, (v0, ve, dp, v_max, lim), c| {
+        each_candidate(2618, |rng, ends, c| {
+            let (v0, ve, dp, v_max, lim) = ends;
             let Some((g0, g1)) = feasible_gap(v0, ve, dp, v_max, lim) else {
                 return;
             };
-            let at = |t| Problem {
-                v0,
-                v_end: ve,
-                dp,
-                t_total: t,
-                v_max,
-                lim,
-            };
+            let at = |t| at_time(ends, t);
             gaps += 1;
             assert!(c.time <= g0 && g0 < g1, "{c:?} {g0} {g1}");
             let random = rng.range(0., 1.);
