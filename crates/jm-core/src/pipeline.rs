@@ -1017,8 +1017,8 @@ impl Spec<'_> {
             let (verdict, v) = self.verdict_at(known, at(step))?;
             match verdict {
                 Verdict::Inside(by) => {
-                    let v_last = coasts[1].filter(|c| c.0 == last.0).map(|c| c.2);
-                    let ends = ((last.0, last.1, v_last), (step, by, v));
+                    // (coasts[1], where known, is the last step's.)
+                    let ends = ((last.0, last.1, coasts[1].map(|c| c.2)), (step, by, v));
                     let hi = self.back_to_limits((&at, known, &coast_step), ends)?;
                     return Ok((at(hi), slowest));
                 }

@@ -823,7 +823,6 @@ pub(crate) fn feasible_gap(
 
 /// The stretches [`fixed_end_time`]'s root search examines, beyond and
 /// between the end velocities and 0, with `P - dp` at their ends.
-#[derive(Clone, Copy)]
 struct Stretches {
     lo: (f64, At),
     hi: (f64, At),
@@ -1680,7 +1679,7 @@ mod tests {
             let am = rng.range(0.05, 0.5);
             // u_c = am² c above |w|: c > |w|/am².
             let c = w.abs() / (am * am) * rng.range(1.001, 100.);
-            let lim = RegionLimits::new(am, c * 1.0, 1.0);
+            let lim = RegionLimits::new(am, c, 1.0);
             let (v0, v_end) = if rng.chance(0.5) { (w, 0.) } else { (0., w) };
             let roots = Roots {
                 v0,
@@ -1738,17 +1737,10 @@ mod tests {
         let mut rng = crate::TestRng::new(2619);
         let mut checked = 0;
         for _ in 0..20_000 {
-            let (v0, ve, dp, v_max, lim) = fixed_ends(&mut rng);
+            let ends = fixed_ends(&mut rng);
+            let (v0, ve, dp, v_max, lim) = ends;
             let v = rng.range(-1., 1.) * v_max;
-            let mut p = Problem {
-                v0,
-                v_end: ve,
-                dp,
-                t_total: 0.,
-                v_max,
-                lim,
-            };
-            p.t_total = p.coast_time(v);
+            let p = at_time(ends, at_time(ends, 0.).coast_time(v));
             if !(p.t_total > 0. && p.t_total < 1e6) {
                 continue;
             }

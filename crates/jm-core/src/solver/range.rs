@@ -243,7 +243,8 @@ fn sin_cos(theta: f64) -> (f64, f64) {
     let q = f64::from((theta * (2. / PI) + 0.5) as i32);
     let r = (theta - q * HALF_PI.0) - q * HALF_PI.1;
     let z = r * r;
-    let (z2, z4) = (z * z, z * z * z * z);
+    let z2 = z * z;
+    let z4 = z2 * z2;
     // sin r = r + r z (S1 + S2 z + ... + S8 z^7), S_k = (-1)^k/(2k+1)!.
     let s = [
         -1. / 6.,
@@ -758,13 +759,14 @@ fn least_stop(profile: Profile, lim: crate::jerk::RegionLimits, w: f64, v_max: f
 
 #[cfg(test)]
 mod tests {
-    /// [`super::sin_cos`] is within 2 ulps of libm's `sin` and `cos` over
+    use super::*;
+
+    /// [`sin_cos`] is within 2 ulps of libm's `sin` and `cos` over
     /// `[0, 2π]`, and 1e-25 near their zeros (the part of `π/2` the
     /// reduction leaves out, 4e-27 a quarter turn), at 200,000 points and
     /// at the quarter turns.
     #[test]
     fn sin_cos_is_libms_to_two_ulps() {
-        use std::f64::consts::PI;
         let ulp = |x: f64| x.abs().next_up() - x.abs() + 0.5e-25;
         let n = 200_000;
         let quarters = (0..=4).map(|k| f64::from(k) * PI / 2.);
@@ -772,14 +774,12 @@ mod tests {
             .map(|i| 2. * PI * f64::from(i) / f64::from(n))
             .chain(quarters)
         {
-            let (s, c) = super::sin_cos(theta);
+            let (s, c) = sin_cos(theta);
             let (ls, lc) = (theta.sin(), theta.cos());
             assert!((s - ls).abs() <= 2. * ulp(ls), "sin {theta}: {s} {ls}");
             assert!((c - lc).abs() <= 2. * ulp(lc), "cos {theta}: {c} {lc}");
         }
     }
-
-    use super::*;
 
     /// The start is within 2.1e-6 of Kepler's `θ` (`θ - sin θ = m`,
     /// solved here by bisection to adjacent doubles, `θ - sin θ` from its
