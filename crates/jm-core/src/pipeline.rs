@@ -17,7 +17,7 @@ use crate::profile::{Const, Profile};
 use crate::range;
 use crate::search::{self, SearchRule};
 use crate::shaper::Shaper;
-use crate::solve::{target, Solution};
+use crate::solve::{target, Kept, Solution};
 use crate::state::{AxisPlan, Convolved, Lead, Motion, Pvaj};
 use crate::table::{fit_into, Columns};
 
@@ -397,6 +397,24 @@ fn plain_fastest<const P: i32>(dt: f64, tf: f64, rule: SearchRule, m: &Move) -> 
     search::steps_in(dt, rule, known, superset, trial)
 }
 
+/// [`plain_fastest`] of a move without a jerk limit, whose trials keep
+/// their last feasible frame in `kept` ([`Solution::trial_keeping`]).
+#[inline(never)]
+fn kept_fastest<const P: i32>(
+    dt: f64,
+    tf: f64,
+    rule: SearchRule,
+    m: &Move,
+    kept: &mut Option<Kept>,
+) -> Result<f64, Error> {
+    let profile = Const::<P>::PROFILE;
+    let trial = KeepingTrial::<P> { m, tf, kept };
+    let scratch = &mut None;
+    let known = crate::closed::plain_feasible(profile, m, tf, scratch);
+    let superset = || crate::closed::accelerated_windows(profile, m, tf);
+    search::steps_in(dt, rule, known, superset, trial)
+}
+
 /// The lead-in of an axis that starts from a state ([`Lead`]), if it
 /// needs one; an axis that cancels a mode cannot have one
 /// ([`ErrorKind::StateWithCancel`]).
@@ -410,6 +428,20 @@ pub(crate) fn lead_of(profile: Profile, dt: f64, m: &Move) -> Result<Option<Lead
         return Err(Error::new(ErrorKind::StateWithCancel));
     }
     Ok(lead)
+}
+
+/// [`lead_of`] into `slot` (in place: [`Lead::new_into`]).
+#[inline]
+fn lead_into(profile: Profile, dt: f64, m: &Move, slot: &mut Option<Lead>) -> Result<(), Error> {
+    *slot = None;
+    if !m.has_state() {
+        return Ok(());
+    }
+    Lead::new_into(profile, m, dt, slot)?;
+    if slot.is_some() && m.is_shaped() {
+        return Err(Error::new(ErrorKind::StateWithCancel));
+    }
+    Ok(())
 }
 
 /// [`axis_fastest`] of an axis with a lead-in: its steps, then the memo's
@@ -495,6 +527,20 @@ impl<const P: i32> search::Trial for PlainTrial<'_, P> {
     #[inline(always)]
     fn feasible(&mut self, t_total: f64) -> Result<bool, Error> {
         Solution::trial(Const::<P>::PROFILE, self.m, self.tf, t_total)
+    }
+}
+
+/// [`PlainTrial`] keeping its last feasible frame.
+struct KeepingTrial<'a, const P: i32> {
+    m: &'a Move,
+    tf: f64,
+    kept: &'a mut Option<Kept>,
+}
+
+impl<const P: i32> search::Trial for KeepingTrial<'_, P> {
+    #[inline(always)]
+    fn feasible(&mut self, t_total: f64) -> Result<bool, Error> {
+        Solution::trial_keeping(Const::<P>::PROFILE, self.m, self.tf, t_total, self.kept)
     }
 }
 
@@ -1260,25 +1306,45 @@ impl Spec<'_> {
     /// an axis cannot make the move at the slowest axis's time (its
     /// feasible times need not be an up-set), the time grows a step at a
     /// time, up to [`COMMON_TRIES`] steps, until every axis can.
-    pub(crate) fn plan_plain_into(&self, out: &mut [Option<AxisPlan>]) -> Result<f64, Error> {
-        if let Some(e) = self.checks().first_fault(Timing::Fastest, self.axes) {
-            return Err(e);
+    ///
+    /// `checked`: the caller has found every check passed already (its
+    /// values all in the domain and within the rules), so the memo's
+    /// order of checks is not run. An axis's plan at the time its own
+    /// search settled on is built from that search's last trial
+    /// ([`Kept`]), bit for bit the solve's.
+    pub(crate) fn plan_plain_into(
+        &self,
+        out: &mut [AxisPlan],
+        checked: bool,
+    ) -> Result<f64, Error> {
+        if !checked {
+            if let Some(e) = self.checks().first_fault(Timing::Fastest, self.axes) {
+                return Err(e);
+            }
         }
-        let (profile, dt) = (self.profile, self.dt);
-        // Each axis's lead-in (made once), the move after it, and its
-        // fastest time: the checks above are every check the search makes.
-        let mut leads: [Option<Lead>; MAX_AXES] = [None; MAX_AXES];
+        let (profile, dt, tf, rule) = (self.profile, self.dt, self.tf, self.rule);
+        // Each axis's lead-in (made once, in its slot), the move after it,
+        // and its fastest time: the checks above are every check the
+        // search makes.
+        let mut kept: [Option<Kept>; MAX_AXES] = [None; MAX_AXES];
         let mut t_fast: f64 = 0.;
         for (i, m) in self.axes.iter().enumerate() {
-            let lead = lead_of(profile, dt, m).map_err(|e| e.on_axis(i))?;
-            let t = match &lead {
-                None => {
-                    crate::profile::per_profile!(profile, plain_fastest(dt, self.tf, self.rule, m))
+            let slot = out[i].lead_mut();
+            lead_into(profile, dt, m, slot).map_err(|e| e.on_axis(i))?;
+            let keep = &mut kept[i];
+            let t = match slot {
+                None if m.j_max.is_none() => {
+                    crate::profile::per_profile!(profile, kept_fastest(dt, tf, rule, m, keep))
                 }
-                Some(lead) => lead_fastest((profile, dt, self.tf, self.rule), m, lead),
+                None => crate::profile::per_profile!(profile, plain_fastest(dt, tf, rule, m)),
+                Some(lead) if m.j_max.is_none() => {
+                    let (q, tf2) = lead.rest(m, tf);
+                    crate::profile::per_profile!(profile, kept_fastest(dt, tf2, rule, &q, keep))
+                        .map(|t| (lead.steps() + (t / dt).round()) * dt)
+                }
+                Some(lead) => lead_fastest((profile, dt, tf, rule), m, lead),
             }
             .map_err(|e| e.on_axis(i))?;
-            leads[i] = lead;
             t_fast = t_fast.max(t);
         }
         let mut last = Error::infeasible(t_fast);
@@ -1286,9 +1352,31 @@ impl Spec<'_> {
             let t_total = t_fast + k as f64 * dt;
             let mut all = true;
             for (i, m) in self.axes.iter().enumerate() {
-                let plan = plan_with(profile, dt, self.tf, m, leads[i].as_ref(), t_total);
-                match plan {
-                    Ok(p) => out[i] = Some(p),
+                let plan = &mut out[i];
+                // The main plan's start and time: after the lead-in, if any.
+                let (start, main) = match &plan.lead {
+                    None => ((m.p0, m.v0), Some(t_total)),
+                    Some(l) => (l.end(), main_time(l, t_total, dt)),
+                };
+                let Some(main) = main else {
+                    last = Error::infeasible(t_total).on_axis(i);
+                    all = false;
+                    break;
+                };
+                let done = match kept[i]
+                    .as_ref()
+                    .and_then(|kp| kp.solution(profile, start, main))
+                {
+                    Some(Ok(s)) => {
+                        plan.set_main(s, (m.p0, m.v0));
+                        Ok(())
+                    }
+                    _ => plan
+                        .solve_main(profile, m, tf, main)
+                        .map_err(crate::state::infeasible_at(t_total)),
+                };
+                match done {
+                    Ok(()) => {}
                     Err(e) if e.is_infeasible() => {
                         last = Error::infeasible(t_total).on_axis(i);
                         all = false;

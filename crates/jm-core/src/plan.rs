@@ -427,10 +427,16 @@ pub struct Online {
     out: [State; MAX_AXES],
     planned: bool,
     replans: u64,
-    /// The moves of a re-plan, kept so that a re-plan builds none, and
-    /// the plans it makes before they are taken.
+    /// The moves of a re-plan, kept so that a re-plan builds none.
     moves: [Move; MAX_AXES],
-    scratch: [Option<AxisPlan>; MAX_AXES],
+    /// The plans of the last two re-plans, each axis's in place: `live`
+    /// is the current one, started at step `start`; a re-plan fills the
+    /// other and, once it has succeeded, makes it the current one, so
+    /// that nothing is copied and an error changes nothing. A shaped
+    /// axis's reference also keeps its plan in its history.
+    plans: [[AxisPlan; MAX_AXES]; 2],
+    live: usize,
+    start: u64,
 }
 
 /// One axis's reference: where it was steady before its first plan, its
@@ -571,6 +577,20 @@ impl Reference {
     }
 }
 
+/// A plain axis's command `steps` steps into its plan: the plan's own
+/// state there, as a shaped axis's is the sum of its weighted reads (a
+/// plain axis's one read weighs 1, and the sum starts at 0, so a zero is
+/// always +0).
+#[inline]
+fn plain_command(plan: &AxisPlan, steps: u64, dt: f64) -> State {
+    let r = plan.at(steps as f64 * dt);
+    State {
+        p: 0. + r.p,
+        v: 0. + r.v,
+        a: 0. + r.a,
+    }
+}
+
 /// The most plans a shaped axis's history may need
 /// ([`Online::with_cancel`]): a shaper longer than this many steps of `dt`
 /// is [`ErrorKind::TooBig`].
@@ -659,7 +679,9 @@ impl Online {
             planned: false,
             replans: 0,
             moves: std::array::from_fn(|_| Move::new(0., 0., 1., 1.)),
-            scratch: [None; MAX_AXES],
+            plans: [[AxisPlan::EMPTY; MAX_AXES]; 2],
+            live: 0,
+            start: 0,
         })
     }
 
@@ -703,10 +725,12 @@ impl Online {
     /// ```
     #[must_use]
     pub fn duration(&self) -> f64 {
-        self.axes
+        if !self.planned {
+            return 0.;
+        }
+        self.plans[self.live][..self.n]
             .iter()
-            .filter_map(|r| r.plans.back())
-            .map(|(_, p)| p.duration())
+            .map(AxisPlan::duration)
             .fold(0., f64::max)
     }
 
@@ -726,14 +750,9 @@ impl Online {
         if !self.planned {
             return 0.;
         }
-        let start = self
-            .axes
-            .iter()
-            .filter_map(|r| r.plans.back())
-            .map(|(k, _)| *k)
-            .max()
-            .unwrap_or(self.k);
-        (self.k + 1 - start.min(self.k + 1)) as f64 * self.dt
+        // Every re-plan plans every axis: the newest plans all start at
+        // the last re-plan's step.
+        (self.k + 1 - self.start.min(self.k + 1)) as f64 * self.dt
     }
 
     /// One control cycle: `current` is each axis's state now, `target`
@@ -777,10 +796,14 @@ impl Online {
             self.replan(current, target, k, state_on)?;
         }
         self.k = k;
-        for i in 0..n {
-            let r = &mut self.axes[i];
-            r.prune(k + 1, dt);
-            self.out[i] = r.command(k + 1, dt);
+        let plans = &self.plans[self.live][..n];
+        for ((r, plan), out) in self.axes.iter_mut().zip(plans).zip(&mut self.out) {
+            *out = if r.shaped() {
+                r.prune(k + 1, dt);
+                r.command(k + 1, dt)
+            } else {
+                plain_command(plan, k + 1 - self.start, dt)
+            };
         }
         Ok(&self.out[..n])
     }
@@ -892,15 +915,22 @@ impl Online {
             axes: &self.moves[..n],
             axis0_checked: false,
         };
-        let plans = &mut self.scratch;
-        spec.plan_plain_into(&mut plans[..n])?;
-        for i in 0..n {
-            let r = &mut self.axes[i];
-            if !state_on && r.shaped() {
-                r.restart(current[i], k);
-            }
-            if let Some(p) = plans[i].take() {
-                r.push(k, p);
+        // Every value passing every check at once (the loop's usual
+        // case) spares the checks in the memo's order, which find the
+        // first fault otherwise.
+        let c = crate::problem::Checks::new(Entry::Calc, self.profile, dt, dt);
+        let checked = self.moves[..n]
+            .iter()
+            .all(|m| crate::problem::inputs_ok_on(c.tyler_c, c.smooth, dt, dt, m));
+        let spare = self.live ^ 1;
+        spec.plan_plain_into(&mut self.plans[spare][..n], checked)?;
+        (self.live, self.start) = (spare, k);
+        for ((r, plan), c) in self.axes.iter_mut().zip(&self.plans[spare]).zip(current) {
+            if r.shaped() {
+                if !state_on {
+                    r.restart(*c, k);
+                }
+                r.push(k, *plan);
             }
         }
         self.target[..n].copy_from_slice(target);

@@ -84,6 +84,28 @@ pub fn target(pf: f64, vf: f64, af: f64, tf: f64, t_total: f64) -> (f64, f64) {
 }
 
 impl Solution {
+    /// A solution of nothing (every value 0): a slot's content before it
+    /// is solved into.
+    pub(crate) const EMPTY: Solution = Solution {
+        profile: Profile::TylerA,
+        t_total: 0.,
+        p0: 0.,
+        v0: 0.,
+        pfp: 0.,
+        vfp: 0.,
+        af: 0.,
+        dp: 0.,
+        dv: 0.,
+        x: 0.,
+        y: 0.,
+        a1: 0.,
+        v2: 0.,
+        a3: 0.,
+        t1: 0.,
+        t2: 0.,
+        t3: 0.,
+    };
+
     /// The profile solved for.
     ///
     /// ```
@@ -257,6 +279,29 @@ struct Frame {
     a1: f64,
     a3: f64,
     v2: f64,
+}
+
+/// A feasible trial's frame at `t_total`, kept by
+/// [`Solution::trial_keeping`].
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Kept {
+    t_total: f64,
+    frame: Frame,
+}
+
+impl Kept {
+    /// The solution at `t_total` of the move the trial was made on (which
+    /// starts at `start`, its `(p0, v0)`), if this trial was at that
+    /// time: bit for bit [`Solution::solve`]'s.
+    #[inline(always)]
+    pub(crate) fn solution(
+        &self,
+        profile: Profile,
+        start: (f64, f64),
+        t_total: f64,
+    ) -> Option<Result<Solution, Error>> {
+        (self.t_total == t_total).then(|| Solution::of_frame(profile, start, t_total, &self.frame))
+    }
 }
 
 /// The exponent of `S/k` (see [`Frame`]): `S'² = 2^500 ≈ 3e150` leaves
@@ -679,6 +724,43 @@ impl Solution {
     /// Steps 3–8 without TylerC's real-velocity check.
     fn solve_frame(profile: Profile, mv: &Move, tf: f64, t_total: f64) -> Result<Solution, Error> {
         let f = Frame::new(profile, mv, tf, t_total)?;
+        Solution::of_frame(profile, (mv.p0, mv.v0), t_total, &f)
+    }
+
+    /// The memo's trial at `t_total` ([`Solution::trial`]) of a move
+    /// without a jerk limit, on a profile without TylerC's real-velocity
+    /// check, that keeps what it found where it is feasible: the plan at
+    /// the time the search settles on is then built from its last
+    /// feasible trial ([`Kept::solution`]), not solved again.
+    #[inline(always)]
+    pub(crate) fn trial_keeping(
+        profile: Profile,
+        mv: &Move,
+        tf: f64,
+        t_total: f64,
+        kept: &mut Option<Kept>,
+    ) -> Result<bool, Error> {
+        if profile.accelerated_frame() || mv.j_max.is_some() {
+            return Solution::trial(profile, mv, tf, t_total);
+        }
+        match Frame::new(profile, mv, tf, t_total) {
+            Ok(frame) => {
+                *kept = Some(Kept { t_total, frame });
+                Ok(true)
+            }
+            Err(e) if e.kind() == ErrorKind::Infeasible => Ok(false),
+            Err(e) => Err(e),
+        }
+    }
+
+    /// The solution from a solved frame (Steps 3–8 done): the region times.
+    #[inline(always)]
+    fn of_frame(
+        profile: Profile,
+        (p0, v0): (f64, f64),
+        t_total: f64,
+        f: &Frame,
+    ) -> Result<Solution, Error> {
         let big_t = t_total;
         // From the velocity changes themselves, not from v2 - v0 (which
         // loses them beside a large v0).
@@ -697,8 +779,8 @@ impl Solution {
         Ok(Solution {
             profile,
             t_total: big_t,
-            p0: mv.p0,
-            v0: mv.v0,
+            p0,
+            v0,
             pfp: f.pfp,
             vfp: f.vfp,
             af: f.af,

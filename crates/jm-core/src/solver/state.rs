@@ -280,8 +280,24 @@ impl Lead {
     /// and `|v0| <= v_max`).
     #[inline]
     pub(crate) fn new(profile: Profile, mv: &Move, dt: f64) -> Result<Option<Lead>, Error> {
+        let mut lead = None;
+        Lead::new_into(profile, mv, dt, &mut lead)?;
+        Ok(lead)
+    }
+
+    /// [`Lead::new`] into `slot`, where it is built (a lead-in is some
+    /// hundreds of bytes, which a planner re-planning every cycle does
+    /// not copy). On an error `slot` holds no meaning.
+    #[inline]
+    pub(crate) fn new_into(
+        profile: Profile,
+        mv: &Move,
+        dt: f64,
+        slot: &mut Option<Lead>,
+    ) -> Result<(), Error> {
+        *slot = None;
         let Some(a0) = mv.a0 else {
-            return Ok(None);
+            return Ok(());
         };
         let smooth = !matches!(profile, Profile::TylerA | Profile::TylerAC);
         let a_s = if profile.accelerated_frame() {
@@ -291,15 +307,15 @@ impl Lead {
         };
         let a0 = if smooth { a0 } else { a_s };
         if a0 == a_s && mv.v0.abs() <= mv.v_max {
-            return Ok(None);
+            return Ok(());
         }
-        let mut lead = Lead {
+        let lead = slot.insert(Lead {
             segs: [Segment::NONE; MAX_SEGMENTS],
             n: 0,
             steps: 0.,
             dt,
             end: (mv.p0, mv.v0),
-        };
+        });
         let v_max = mv.v_max;
         if a0 != a_s {
             let mut n = blend_steps(a0 - a_s, mv, dt, profile)?;
@@ -324,7 +340,7 @@ impl Lead {
         if !(v1.abs() <= v_max) {
             lead.brake(profile, smooth, a_s, v1.signum() * v_max, mv)?;
         }
-        Ok(Some(lead))
+        Ok(())
     }
 
     /// Appends a segment of `n` steps.
@@ -522,6 +538,47 @@ impl AxisPlan {
             start: main.start(),
             main,
         }
+    }
+
+    /// A plan that holds nothing yet: a slot that [`AxisPlan::lead_mut`]
+    /// and [`AxisPlan::set_main`] fill in place.
+    pub(crate) const EMPTY: AxisPlan = AxisPlan {
+        lead: None,
+        main: Solution::EMPTY,
+        start: (0., 0.),
+    };
+
+    /// Its lead-in's slot, to build the lead-in in ([`Lead::new_into`]).
+    pub(crate) fn lead_mut(&mut self) -> &mut Option<Lead> {
+        &mut self.lead
+    }
+
+    /// Sets the memo's plan after the lead-in (or the whole plan, without
+    /// one) to `main`; the axis starts at `start`.
+    pub(crate) fn set_main(&mut self, main: Solution, start: (f64, f64)) {
+        self.main = main;
+        self.start = start;
+    }
+
+    /// Solves the memo's plan after the lead-in this slot holds (or of
+    /// the whole move, without one) for `main_time`, in place: the
+    /// lead-in kept, as [`AxisPlan::with_lead`] builds it.
+    pub(crate) fn solve_main(
+        &mut self,
+        profile: Profile,
+        mv: &Move,
+        tf: f64,
+        main_time: f64,
+    ) -> Result<(), Error> {
+        let main = match &self.lead {
+            None => Solution::solve(profile, mv, tf, main_time)?,
+            Some(lead) => {
+                let (q, tf2) = lead.rest(mv, tf);
+                Solution::solve(profile, &q, tf2, main_time)?
+            }
+        };
+        self.set_main(main, (mv.p0, mv.v0));
+        Ok(())
     }
 
     /// The lead-in and then the memo's plan of the move after it, solved
