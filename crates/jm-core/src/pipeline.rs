@@ -407,12 +407,49 @@ fn kept_fastest<const P: i32>(
     m: &Move,
     kept: &mut Option<Kept>,
 ) -> Result<f64, Error> {
+    let scratch = &mut None;
+    let known = crate::closed::plain_feasible(Const::<P>::PROFILE, m, tf, scratch);
+    kept_search::<P>(dt, tf, rule, m, known, kept)
+}
+
+/// [`kept_fastest`] with the analysis of its feasible times (`known`)
+/// made already.
+#[inline(always)]
+fn kept_search<const P: i32>(
+    dt: f64,
+    tf: f64,
+    rule: SearchRule,
+    m: &Move,
+    known: Option<crate::closed::Feasible<'_>>,
+    kept: &mut Option<Kept>,
+) -> Result<f64, Error> {
     let profile = Const::<P>::PROFILE;
     let trial = KeepingTrial::<P> { m, tf, kept };
-    let scratch = &mut None;
-    let known = crate::closed::plain_feasible(profile, m, tf, scratch);
     let superset = || crate::closed::accelerated_windows(profile, m, tf);
     search::steps_in(dt, rule, known, superset, trial)
+}
+
+/// [`kept_search`] of a move whose feasible times are `[lo, ∞)`.
+#[inline(never)]
+fn kept_from<const P: i32>(
+    dt: f64,
+    tf: f64,
+    m: &Move,
+    lo: f64,
+    kept: &mut Option<Kept>,
+) -> Result<f64, Error> {
+    let known = Some(crate::closed::Feasible::From(lo));
+    kept_search::<P>(dt, tf, SearchRule::Shortest, m, known, kept)
+}
+
+/// Where the feasible times of a plain move without a jerk limit begin,
+/// if they are all the times from there on (`[T*, ∞)`, the usual case).
+#[inline(never)]
+fn up_set_from<const P: i32>(m: &Move, tf: f64) -> Option<f64> {
+    match crate::closed::plain_feasible(Const::<P>::PROFILE, m, tf, &mut None) {
+        Some(crate::closed::Feasible::From(lo)) => Some(lo),
+        _ => None,
+    }
 }
 
 /// The lead-in of an axis that starts from a state ([`Lead`]), if it
@@ -433,8 +470,8 @@ pub(crate) fn lead_of(profile: Profile, dt: f64, m: &Move) -> Result<Option<Lead
 /// [`lead_of`] into `slot` (in place: [`Lead::new_into`]).
 #[inline]
 fn lead_into(profile: Profile, dt: f64, m: &Move, slot: &mut Option<Lead>) -> Result<(), Error> {
-    *slot = None;
     if !m.has_state() {
+        *slot = None;
         return Ok(());
     }
     Lead::new_into(profile, m, dt, slot)?;
@@ -1322,6 +1359,15 @@ impl Spec<'_> {
                 return Err(e);
             }
         }
+        match self.plan_slowest_first(out) {
+            Some(t) => Ok(t),
+            None => self.plan_each_into(out),
+        }
+    }
+
+    /// [`Spec::plan_plain_into`] axis by axis, its checks passed: each
+    /// axis's fastest time, then all of them at the slowest one.
+    fn plan_each_into(&self, out: &mut [AxisPlan]) -> Result<f64, Error> {
         let (profile, dt, tf, rule) = (self.profile, self.dt, self.tf, self.rule);
         // Each axis's lead-in (made once, in its slot), the move after it,
         // and its fastest time: the checks above are every check the
@@ -1390,6 +1436,76 @@ impl Spec<'_> {
             }
         }
         Err(last)
+    }
+
+    /// [`Spec::plan_plain_into`] of plain axes without a jerk limit whose
+    /// feasible times are each all those from a bound on (`[T*, ∞)`, after
+    /// its lead-in if it has one), searched with [`SearchRule::Shortest`]:
+    /// the axis of the latest bound is searched alone, and every other one
+    /// is solved once, at the time found. Where each of them is feasible
+    /// there, none is slower (its feasible multiples go on from its own
+    /// fastest one, which is then no later), so that time is the slowest
+    /// axis's, and the plans are those the axis-by-axis search makes, bit
+    /// for bit, with a solve in place of each other axis's two trials and
+    /// its solve. `None` where any of that does not hold, or anything
+    /// fails: the caller then plans axis by axis (and finds the error, in
+    /// the memo's order).
+    fn plan_slowest_first(&self, out: &mut [AxisPlan]) -> Option<f64> {
+        use crate::profile::per_profile;
+        let (profile, dt, tf) = (self.profile, self.dt, self.tf);
+        if self.rule != SearchRule::Shortest {
+            return None;
+        }
+        // Each axis's lead-in (in its slot) and its bound, in the time of
+        // the move after the lead-in and in all.
+        let mut lo = [0.; MAX_AXES];
+        let mut slowest = (0, f64::NEG_INFINITY);
+        for (i, m) in self.axes.iter().enumerate() {
+            if m.j_max.is_some() {
+                return None;
+            }
+            let slot = out[i].lead_mut();
+            lead_into(profile, dt, m, slot).ok()?;
+            let bound = match slot {
+                None => {
+                    lo[i] = per_profile!(profile, up_set_from(m, tf))?;
+                    lo[i]
+                }
+                Some(lead) => {
+                    let (q, tf2) = lead.rest(m, tf);
+                    lo[i] = per_profile!(profile, up_set_from(&q, tf2))?;
+                    lead.len() + lo[i]
+                }
+            };
+            if bound > slowest.1 {
+                slowest = (i, bound);
+            }
+        }
+        let s = slowest.0;
+        let mut kept: Option<Kept> = None;
+        let (m, keep) = (&self.axes[s], &mut kept);
+        let t_total = match out[s].lead.as_ref() {
+            None => per_profile!(profile, kept_from(dt, tf, m, lo[s], keep)).ok()?,
+            Some(lead) => {
+                let (q, tf2) = lead.rest(m, tf);
+                let t = per_profile!(profile, kept_from(dt, tf2, &q, lo[s], keep)).ok()?;
+                (lead.steps() + (t / dt).round()) * dt
+            }
+        };
+        for (i, m) in self.axes.iter().enumerate() {
+            let plan = &mut out[i];
+            let (start, main) = match &plan.lead {
+                None => ((m.p0, m.v0), Some(t_total)),
+                Some(l) => (l.end(), main_time(l, t_total, dt)),
+            };
+            let main = main?;
+            let mine = kept.as_ref().filter(|_| i == s);
+            match mine.and_then(|kp| kp.solution(profile, start, main)) {
+                Some(Ok(sol)) => plan.set_main(sol, (m.p0, m.v0)),
+                _ => plan.solve_main(profile, m, tf, main).ok()?,
+            }
+        }
+        Some(t_total)
     }
 
     /// The tables of a plan already made ([`Spec::plan`]), timed as it
@@ -1928,6 +2044,100 @@ fn hold((pf, vf): (f64, f64), af: f64, dt: f64, [p, v, a]: [&mut [f64]; 3]) {
 #[cfg(test)]
 mod tests {
     use super::next_step;
+    use super::{Entry, Spec};
+    use crate::problem::{Move, Sync, MAX_AXES};
+    use crate::profile::Profile;
+    use crate::search::SearchRule;
+    use crate::state::AxisPlan;
+
+    /// Planning the slowest axis first gives the plans and the time of
+    /// planning axis by axis, bit for bit: over 1 to 6 axes of every
+    /// profile, from random states (inside the limits and, one in eight,
+    /// outside) to random targets, at rest, moving and accelerating, as
+    /// an online planner re-plans (`tf` one step). Where the slowest axis
+    /// first does not apply (a feasible set that is not an up-set, an
+    /// error) it says so and planning goes axis by axis; every problem
+    /// whose targets do not accelerate takes it, but TylerC's and
+    /// TylerAC's.
+    #[test]
+    fn the_slowest_axis_first_plans_as_axis_by_axis() {
+        let mut seed: u64 = 0x5eed_0fa1_1500;
+        let mut next = move || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            (seed >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let dt = 1e-3;
+        let (mut taken, mut total, mut up_sets) = (0, 0, 0);
+        for k in 0..6000 {
+            let profile = Profile::ALL[k % Profile::ALL.len()];
+            let n = 1 + k / Profile::ALL.len() % MAX_AXES;
+            let moves: Vec<Move> = (0..n)
+                .map(|_| {
+                    let (vm, am) = (0.2 + next(), 0.1 + next());
+                    let out = if next() < 0.125 { 1.5 } else { 0.95 };
+                    let v0 = (2. * next() - 1.) * vm * out;
+                    let a0 = (2. * next() - 1.) * am * out;
+                    let vf = if next() < 0.5 {
+                        0.
+                    } else {
+                        (2. * next() - 1.) * 0.3 * vm
+                    };
+                    let af = if next() < 0.75 {
+                        0.
+                    } else {
+                        (2. * next() - 1.) * 0.2 * am
+                    };
+                    Move::new(20. * next() - 10., 20. * next() - 10., vm, am)
+                        .velocities(v0, vf)
+                        .final_accel(af)
+                        .initial_accel(a0)
+                })
+                .collect();
+            let spec = Spec {
+                entry: Entry::Calc,
+                profile,
+                dt,
+                tf: dt,
+                rule: SearchRule::Shortest,
+                sync: Sync::Time,
+                axes: &moves,
+                axis0_checked: false,
+            };
+            if spec
+                .checks()
+                .first_fault(super::Timing::Fastest, &moves)
+                .is_some()
+            {
+                continue;
+            }
+            total += 1;
+            let mut first = [AxisPlan::EMPTY; MAX_AXES];
+            let mut each = [AxisPlan::EMPTY; MAX_AXES];
+            let by_axis = spec.plan_each_into(&mut each[..n]);
+            let fast = spec.plan_slowest_first(&mut first[..n]);
+            if let Some(t) = fast {
+                taken += 1;
+                assert_eq!(by_axis, Ok(t), "{profile} {moves:?}");
+                assert_eq!(first[..n], each[..n], "{profile} {moves:?}");
+            }
+            // Every target that does not accelerate (which would pass
+            // v_max in time, bounding the feasible times) has an up-set,
+            // but TylerC's and TylerAC's, which the analysis does not
+            // cover.
+            let covered = !matches!(profile, Profile::TylerC | Profile::TylerAC);
+            if covered && moves.iter().all(|m| m.af == 0.) {
+                assert!(fast.is_some(), "{profile} {moves:?}");
+                up_sets += 1;
+            }
+        }
+        // Enough of both kinds to say something.
+        assert!(
+            up_sets > 1500 && taken < total,
+            "{up_sets} {taken} of {total}"
+        );
+    }
 
     /// How far outside its limits a lengthened plan went, at three of the
     /// steps the search tried (a jerk-limited TylerB move from a moving

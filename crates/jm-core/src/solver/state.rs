@@ -158,9 +158,15 @@ impl Segment {
             return (0., 0., self.a_s, 0.);
         }
         let (tau, l) = (self.len, 2. * self.len);
+        self.blend_local(pr, x, pr.shapes(tau + x, l))
+    }
+
+    /// A blend's [`Segment::local`] at `x > 0` from its profile's shapes
+    /// there (the shape and its three derivatives at `(τ + x, 2τ)`).
+    #[inline(always)]
+    fn blend_local(&self, pr: Profile, x: f64, [f, fr, fa, fj]: [f64; 4]) -> (f64, f64, f64, f64) {
+        let tau = self.len;
         let k = (self.a_s - self.a_e) / pr.peak_factor();
-        let y = tau + x;
-        let [f, fr, fa, fj] = pr.shapes(y, l);
         // F'(τ, 2τ) = τ: the shapes are symmetric about their middle.
         let dv = self.a_e * x + k * (fr - tau);
         (self.blend_rise(k, x, f), dv, self.a_e + k * fa, k * fj)
@@ -203,6 +209,39 @@ impl Segment {
             v: self.v + dv,
             a,
             j,
+        }
+    }
+}
+
+/// A blend's shapes that depend on its profile, its length and the step
+/// alone: `F(τ, 2τ)` where its falling half starts, the shape and its
+/// three derivatives at its end (`(2τ, 2τ)`), from which its end state
+/// follows, and the same one step into it (`(τ + dt, 2τ)`, where an online
+/// planner reads its command; unused where the blend is one step long).
+/// A lead-in keeps those of its first blend, so that one built in the same
+/// place with a blend of the same length (a planner re-planning every
+/// cycle, whose blends keep their length for many cycles) takes them
+/// instead of computing them again: the same numbers, bit for bit.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct BlendShapes {
+    profile: Profile,
+    len: f64,
+    dt: f64,
+    mid: f64,
+    end: [f64; 4],
+    step: Option<[f64; 4]>,
+}
+
+impl BlendShapes {
+    fn of(profile: Profile, len: f64, dt: f64) -> BlendShapes {
+        let l = 2. * len;
+        BlendShapes {
+            profile,
+            len,
+            dt,
+            mid: profile.shape(len, l),
+            end: profile.shapes(len + len, l),
+            step: (dt < len).then(|| profile.shapes(len + dt, l)),
         }
     }
 }
@@ -272,6 +311,8 @@ pub(crate) struct Lead {
     dt: f64,
     /// Where it ends: the memo's plan's `(p0, v0)`.
     end: (f64, f64),
+    /// Its first blend's shapes, if it has one.
+    shapes: Option<BlendShapes>,
 }
 
 impl Lead {
@@ -295,6 +336,7 @@ impl Lead {
         dt: f64,
         slot: &mut Option<Lead>,
     ) -> Result<(), Error> {
+        let known = slot.as_ref().and_then(|l| l.shapes);
         *slot = None;
         let Some(a0) = mv.a0 else {
             return Ok(());
@@ -315,6 +357,7 @@ impl Lead {
             steps: 0.,
             dt,
             end: (mv.p0, mv.v0),
+            shapes: None,
         });
         let v_max = mv.v_max;
         if a0 != a_s {
@@ -334,13 +377,38 @@ impl Lead {
                     n = n.min((room / (g.abs() * dt)).floor().max(1.));
                 }
             }
-            lead.push(n, a0, a_s, Some(profile));
+            lead.push_blend(n, a0, a_s, profile, known);
         }
         let v1 = lead.end.1;
         if !(v1.abs() <= v_max) {
             lead.brake(profile, smooth, a_s, v1.signum() * v_max, mv)?;
         }
         Ok(())
+    }
+
+    /// Appends the first blend, of `n` steps, from `a_s` to `a_e`: as
+    /// [`Lead::push`] does, with the shapes `known` if they are its own.
+    fn push_blend(&mut self, n: f64, a_s: f64, a_e: f64, pr: Profile, known: Option<BlendShapes>) {
+        let len = n * self.dt;
+        let shapes = match known {
+            Some(b) if b.profile == pr && b.len == len && b.dt == self.dt => b,
+            _ => BlendShapes::of(pr, len, self.dt),
+        };
+        let seg = Segment {
+            len,
+            p: self.end.0,
+            v: self.end.1,
+            a_s,
+            a_e,
+            blend: Some(pr),
+            f_mid: shapes.mid,
+        };
+        let (dp, dv, _, _) = seg.blend_local(pr, len, shapes.end);
+        self.segs[self.n] = seg;
+        self.n += 1;
+        self.steps += n;
+        self.end = (seg.p + dp, seg.v + dv);
+        self.shapes = Some(shapes);
     }
 
     /// Appends a segment of `n` steps.
@@ -488,6 +556,25 @@ impl Lead {
 
     /// The state `x` into the lead-in, `0 <= x < len`.
     fn at(&self, x: f64) -> Pvaj {
+        // One step into its first blend: from the shapes it keeps.
+        if let Some(BlendShapes {
+            profile,
+            dt,
+            step: Some(step),
+            ..
+        }) = self.shapes
+        {
+            let first = &self.segs[0];
+            if x == dt {
+                let (dp, dv, a, j) = first.blend_local(profile, x, step);
+                return Pvaj {
+                    p: first.p + dp,
+                    v: first.v + dv,
+                    a,
+                    j,
+                };
+            }
+        }
         let mut start = 0.;
         for s in &self.segs[..self.n] {
             if x < start + s.len {
