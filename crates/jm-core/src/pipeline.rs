@@ -407,49 +407,39 @@ fn kept_fastest<const P: i32>(
     m: &Move,
     kept: &mut Option<Kept>,
 ) -> Result<f64, Error> {
-    let scratch = &mut None;
-    let known = crate::closed::plain_feasible(Const::<P>::PROFILE, m, tf, scratch);
-    kept_search::<P>(dt, tf, rule, m, known, kept)
-}
-
-/// [`kept_fastest`] with the analysis of its feasible times (`known`)
-/// made already.
-#[inline(always)]
-fn kept_search<const P: i32>(
-    dt: f64,
-    tf: f64,
-    rule: SearchRule,
-    m: &Move,
-    known: Option<crate::closed::Feasible<'_>>,
-    kept: &mut Option<Kept>,
-) -> Result<f64, Error> {
     let profile = Const::<P>::PROFILE;
     let trial = KeepingTrial::<P> { m, tf, kept };
+    let scratch = &mut None;
+    let known = crate::closed::plain_feasible(profile, m, tf, scratch);
     let superset = || crate::closed::accelerated_windows(profile, m, tf);
     search::steps_in(dt, rule, known, superset, trial)
 }
 
-/// [`kept_search`] of a move whose feasible times are `[lo, ∞)`.
-#[inline(never)]
-fn kept_from<const P: i32>(
-    dt: f64,
-    tf: f64,
-    m: &Move,
-    lo: f64,
-    kept: &mut Option<Kept>,
-) -> Result<f64, Error> {
-    let known = Some(crate::closed::Feasible::From(lo));
-    kept_search::<P>(dt, tf, SearchRule::Shortest, m, known, kept)
+/// A guess at the fastest time of a move from `(p, v)` to its target (as
+/// if it were at rest there), which chooses the axis a multi-axis search
+/// starts with and is trusted for nothing else: the time of a motion at
+/// the mean acceleration up to a peak speed and down to the target's
+/// velocity, coasting at `v_max` where the peak would pass it.
+#[inline]
+fn rough_time(profile: Profile, m: &Move, (p, v): (f64, f64)) -> f64 {
+    let am = profile.mean_accel(m.a_max, m.af);
+    let d = m.pf - p;
+    let (u0, uf, dist) = if d < 0. {
+        (-v, -m.vf, -d)
+    } else {
+        (v, m.vf, d)
+    };
+    let peak = (am * dist + 0.5 * (u0 * u0 + uf * uf)).max(0.).sqrt();
+    let top = peak.min(m.v_max);
+    let coast = (peak * peak - top * top) / (am * top);
+    ((top - u0).abs() + (top - uf).abs()) / am + coast
 }
 
-/// Where the feasible times of a plain move without a jerk limit begin,
-/// if they are all the times from there on (`[T*, ∞)`, the usual case).
+/// [`Solution::solve`] of a move without a jerk limit, for profile `P`
+/// (the profile a constant): the same numbers.
 #[inline(never)]
-fn up_set_from<const P: i32>(m: &Move, tf: f64) -> Option<f64> {
-    match crate::closed::plain_feasible(Const::<P>::PROFILE, m, tf, &mut None) {
-        Some(crate::closed::Feasible::From(lo)) => Some(lo),
-        _ => None,
-    }
+fn solve_at<const P: i32>(m: &Move, tf: f64, t_total: f64) -> Result<Solution, Error> {
+    Solution::solve_plain(Const::<P>::PROFILE, m, tf, t_total)
 }
 
 /// The lead-in of an axis that starts from a state ([`Lead`]), if it
@@ -1348,18 +1338,21 @@ impl Spec<'_> {
     /// values all in the domain and within the rules), so the memo's
     /// order of checks is not run. An axis's plan at the time its own
     /// search settled on is built from that search's last trial
-    /// ([`Kept`]), bit for bit the solve's.
+    /// ([`Kept`]), bit for bit the solve's. `slowest`: the axis to search
+    /// first ([`Spec::plan_slowest_first`]), and then the one whose time
+    /// was taken.
     pub(crate) fn plan_plain_into(
         &self,
         out: &mut [AxisPlan],
         checked: bool,
+        slowest: &mut usize,
     ) -> Result<f64, Error> {
         if !checked {
             if let Some(e) = self.checks().first_fault(Timing::Fastest, self.axes) {
                 return Err(e);
             }
         }
-        match self.plan_slowest_first(out) {
+        match self.plan_slowest_first(out, slowest) {
             Some(t) => Ok(t),
             None => self.plan_each_into(out),
         }
@@ -1438,74 +1431,92 @@ impl Spec<'_> {
         Err(last)
     }
 
-    /// [`Spec::plan_plain_into`] of plain axes without a jerk limit whose
-    /// feasible times are each all those from a bound on (`[T*, ∞)`, after
-    /// its lead-in if it has one), searched with [`SearchRule::Shortest`]:
-    /// the axis of the latest bound is searched alone, and every other one
-    /// is solved once, at the time found. Where each of them is feasible
-    /// there, none is slower (its feasible multiples go on from its own
-    /// fastest one, which is then no later), so that time is the slowest
-    /// axis's, and the plans are those the axis-by-axis search makes, bit
-    /// for bit, with a solve in place of each other axis's two trials and
-    /// its solve. `None` where any of that does not hold, or anything
-    /// fails: the caller then plans axis by axis (and finds the error, in
-    /// the memo's order).
-    fn plan_slowest_first(&self, out: &mut [AxisPlan]) -> Option<f64> {
+    /// [`Spec::plan_plain_into`] of plain axes without a jerk limit,
+    /// searched with [`SearchRule::Shortest`], by their slowest axis: the
+    /// axis `slowest` says (the last plan's slowest, say) is searched
+    /// alone, and every other one is solved once, at the time found.
+    /// Where each of them is feasible there, none is slower (the search
+    /// finds an axis's shortest feasible time, which is then no later), so
+    /// that time is the slowest axis's, and the plans are those the
+    /// axis-by-axis search makes, bit for bit, with one solve in place of
+    /// each other axis's search and solve. An axis that is not feasible
+    /// there is searched next, up to once an axis, and `slowest` is left
+    /// at the axis whose time it was. `None` where any of that does not
+    /// hold, or anything fails: the caller then plans axis by axis (and
+    /// finds the error, in the memo's order).
+    fn plan_slowest_first(&self, out: &mut [AxisPlan], slowest: &mut usize) -> Option<f64> {
         use crate::profile::per_profile;
         let (profile, dt, tf) = (self.profile, self.dt, self.tf);
         if self.rule != SearchRule::Shortest {
             return None;
         }
-        // Each axis's lead-in (in its slot) and its bound, in the time of
-        // the move after the lead-in and in all.
-        let mut lo = [0.; MAX_AXES];
-        let mut slowest = (0, f64::NEG_INFINITY);
+        // Each axis's lead-in, in its slot, and a guess at its fastest
+        // time: the first axis searched is the one that looks slowest, the
+        // last plan's slowest where it looks as slow.
+        let n = self.axes.len();
+        let mut s = if *slowest < n { *slowest } else { 0 };
+        let mut guesses = [0.; MAX_AXES];
         for (i, m) in self.axes.iter().enumerate() {
             if m.j_max.is_some() {
                 return None;
             }
             let slot = out[i].lead_mut();
             lead_into(profile, dt, m, slot).ok()?;
-            let bound = match slot {
-                None => {
-                    lo[i] = per_profile!(profile, up_set_from(m, tf))?;
-                    lo[i]
-                }
+            guesses[i] = match slot {
+                None => rough_time(profile, m, (m.p0, m.v0)),
+                Some(l) => l.len() + rough_time(profile, m, l.end()),
+            };
+        }
+        for (i, &g) in guesses[..n].iter().enumerate() {
+            if g > guesses[s] * (1. + 1e-3) {
+                s = i;
+            }
+        }
+        'search: for _ in 0..n {
+            let mut kept: Option<Kept> = None;
+            let (m, keep) = (&self.axes[s], &mut kept);
+            let t_total = match out[s].lead.as_ref() {
+                None => per_profile!(profile, kept_fastest(dt, tf, self.rule, m, keep)).ok()?,
                 Some(lead) => {
                     let (q, tf2) = lead.rest(m, tf);
-                    lo[i] = per_profile!(profile, up_set_from(&q, tf2))?;
-                    lead.len() + lo[i]
+                    let t = per_profile!(profile, kept_fastest(dt, tf2, self.rule, &q, keep));
+                    (lead.steps() + (t.ok()? / dt).round()) * dt
                 }
             };
-            if bound > slowest.1 {
-                slowest = (i, bound);
+            for (i, m) in self.axes.iter().enumerate() {
+                let plan = &mut out[i];
+                let (start, main) = match &plan.lead {
+                    None => ((m.p0, m.v0), Some(t_total)),
+                    Some(l) => (l.end(), main_time(l, t_total, dt)),
+                };
+                let Some(main) = main else {
+                    s = i;
+                    continue 'search;
+                };
+                let mine = kept.as_ref().filter(|_| i == s);
+                let sol = match mine.and_then(|kp| kp.solution(profile, start, main)) {
+                    Some(sol) => sol,
+                    None => match &plan.lead {
+                        None => per_profile!(profile, solve_at(m, tf, main)),
+                        Some(l) => {
+                            let (q, tf2) = l.rest(m, tf);
+                            per_profile!(profile, solve_at(&q, tf2, main))
+                        }
+                    },
+                };
+                match sol {
+                    Ok(sol) => plan.set_main(sol, (m.p0, m.v0)),
+                    Err(e) if e.is_infeasible() && i != s => {
+                        s = i;
+                        continue 'search;
+                    }
+                    Err(_) => return None,
+                }
             }
+            *slowest = s;
+            return Some(t_total);
         }
-        let s = slowest.0;
-        let mut kept: Option<Kept> = None;
-        let (m, keep) = (&self.axes[s], &mut kept);
-        let t_total = match out[s].lead.as_ref() {
-            None => per_profile!(profile, kept_from(dt, tf, m, lo[s], keep)).ok()?,
-            Some(lead) => {
-                let (q, tf2) = lead.rest(m, tf);
-                let t = per_profile!(profile, kept_from(dt, tf2, &q, lo[s], keep)).ok()?;
-                (lead.steps() + (t / dt).round()) * dt
-            }
-        };
-        for (i, m) in self.axes.iter().enumerate() {
-            let plan = &mut out[i];
-            let (start, main) = match &plan.lead {
-                None => ((m.p0, m.v0), Some(t_total)),
-                Some(l) => (l.end(), main_time(l, t_total, dt)),
-            };
-            let main = main?;
-            let mine = kept.as_ref().filter(|_| i == s);
-            match mine.and_then(|kp| kp.solution(profile, start, main)) {
-                Some(Ok(sol)) => plan.set_main(sol, (m.p0, m.v0)),
-                _ => plan.solve_main(profile, m, tf, main).ok()?,
-            }
-        }
-        Some(t_total)
+        None
     }
 
     /// The tables of a plan already made ([`Spec::plan`]), timed as it
@@ -2051,14 +2062,14 @@ mod tests {
     use crate::state::AxisPlan;
 
     /// Planning the slowest axis first gives the plans and the time of
-    /// planning axis by axis, bit for bit: over 1 to 6 axes of every
-    /// profile, from random states (inside the limits and, one in eight,
-    /// outside) to random targets, at rest, moving and accelerating, as
-    /// an online planner re-plans (`tf` one step). Where the slowest axis
-    /// first does not apply (a feasible set that is not an up-set, an
-    /// error) it says so and planning goes axis by axis; every problem
-    /// whose targets do not accelerate takes it, but TylerC's and
-    /// TylerAC's.
+    /// planning axis by axis, bit for bit, whichever axis it is told to
+    /// search first: over 1 to 6 axes of every profile, from random
+    /// states (inside the limits and, one in eight, outside) to random
+    /// targets, at rest, moving and accelerating, as an online planner
+    /// re-plans (`tf` one step). It names the slowest axis: the one whose
+    /// own fastest time is the plan's. Where it does not apply it says so
+    /// and planning goes axis by axis; every problem whose targets do not
+    /// accelerate takes it.
     #[test]
     fn the_slowest_axis_first_plans_as_axis_by_axis() {
         let mut seed: u64 = 0x5eed_0fa1_1500;
@@ -2069,7 +2080,7 @@ mod tests {
             (seed >> 11) as f64 / (1u64 << 53) as f64
         };
         let dt = 1e-3;
-        let (mut taken, mut total, mut up_sets) = (0, 0, 0);
+        let (mut taken, mut total, mut up_sets, mut wrong_guesses) = (0, 0, 0, 0);
         for k in 0..6000 {
             let profile = Profile::ALL[k % Profile::ALL.len()];
             let n = 1 + k / Profile::ALL.len() % MAX_AXES;
@@ -2116,23 +2127,44 @@ mod tests {
             let mut first = [AxisPlan::EMPTY; MAX_AXES];
             let mut each = [AxisPlan::EMPTY; MAX_AXES];
             let by_axis = spec.plan_each_into(&mut each[..n]);
-            let fast = spec.plan_slowest_first(&mut first[..n]);
+            let mut slowest = k % n;
+            let fast = spec.plan_slowest_first(&mut first[..n], &mut slowest);
             if let Some(t) = fast {
                 taken += 1;
+                // The axis it guessed first, from the lead-ins it made.
+                let guess = |i: usize| {
+                    let m = &moves[i];
+                    match &first[i].lead {
+                        None => super::rough_time(profile, m, (m.p0, m.v0)),
+                        Some(l) => l.len() + super::rough_time(profile, m, l.end()),
+                    }
+                };
+                let mut pick = k % n;
+                for i in 0..n {
+                    if guess(i) > guess(pick) * (1. + 1e-3) {
+                        pick = i;
+                    }
+                }
+                wrong_guesses += usize::from(pick != slowest);
                 assert_eq!(by_axis, Ok(t), "{profile} {moves:?}");
                 assert_eq!(first[..n], each[..n], "{profile} {moves:?}");
+                let alone = Spec {
+                    axes: &moves[slowest..=slowest],
+                    ..spec
+                };
+                let mut one = [AxisPlan::EMPTY];
+                assert_eq!(alone.plan_each_into(&mut one), Ok(t), "{profile} {moves:?}");
             }
-            // Every target that does not accelerate (which would pass
-            // v_max in time, bounding the feasible times) has an up-set,
-            // but TylerC's and TylerAC's, which the analysis does not
-            // cover.
-            let covered = !matches!(profile, Profile::TylerC | Profile::TylerAC);
-            if covered && moves.iter().all(|m| m.af == 0.) {
+            // Every target that does not accelerate (one that does passes
+            // v_max in time, and may be out of reach at the slowest time).
+            if moves.iter().all(|m| m.af == 0.) {
                 assert!(fast.is_some(), "{profile} {moves:?}");
                 up_sets += 1;
             }
         }
-        // Enough of both kinds to say something.
+        // Enough of every kind to say something: problems it does not
+        // take, and problems whose first guess was wrong (searched again).
+        assert!(wrong_guesses > 100, "{wrong_guesses}");
         assert!(
             up_sets > 1500 && taken < total,
             "{up_sets} {taken} of {total}"

@@ -437,6 +437,9 @@ pub struct Online {
     plans: [[AxisPlan; MAX_AXES]; 2],
     live: usize,
     start: u64,
+    /// The axis whose time the last re-plan took (the slowest), which a
+    /// re-plan searches first.
+    slowest: usize,
 }
 
 /// One axis's reference: where it was steady before its first plan, its
@@ -682,6 +685,7 @@ impl Online {
             plans: [[AxisPlan::EMPTY; MAX_AXES]; 2],
             live: 0,
             start: 0,
+            slowest: 0,
         })
     }
 
@@ -923,7 +927,7 @@ impl Online {
             .iter()
             .all(|m| crate::problem::inputs_ok_on(c.tyler_c, c.smooth, dt, dt, m));
         let spare = self.live ^ 1;
-        spec.plan_plain_into(&mut self.plans[spare][..n], checked)?;
+        spec.plan_plain_into(&mut self.plans[spare][..n], checked, &mut self.slowest)?;
         (self.live, self.start) = (spare, k);
         for ((r, plan), c) in self.axes.iter_mut().zip(&self.plans[spare]).zip(current) {
             if r.shaped() {

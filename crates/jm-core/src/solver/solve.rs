@@ -539,9 +539,26 @@ impl Solution {
     /// ```
     pub fn solve(profile: Profile, mv: &Move, tf: f64, t_total: f64) -> Result<Solution, Error> {
         let s = match mv.j_max {
-            None => Solution::solve_frame(profile, mv, tf, t_total)?,
+            None => return Solution::solve_plain(profile, mv, tf, t_total),
             Some(j_max) => Solution::solve_limited(profile, mv, tf, t_total, j_max)?,
         };
+        if profile.accelerated_frame() && s.peak_real_speed() > mv.v_max {
+            return Err(Error::infeasible(t_total));
+        }
+        Ok(s)
+    }
+
+    /// [`Solution::solve`] of a move without a jerk limit (its `j_max`
+    /// not read), inlined: where the profile is a constant, its branches
+    /// are gone.
+    #[inline(always)]
+    pub(crate) fn solve_plain(
+        profile: Profile,
+        mv: &Move,
+        tf: f64,
+        t_total: f64,
+    ) -> Result<Solution, Error> {
+        let s = Solution::solve_frame(profile, mv, tf, t_total)?;
         if profile.accelerated_frame() && s.peak_real_speed() > mv.v_max {
             return Err(Error::infeasible(t_total));
         }
@@ -722,6 +739,7 @@ impl Solution {
     }
 
     /// Steps 3–8 without TylerC's real-velocity check.
+    #[inline(always)]
     fn solve_frame(profile: Profile, mv: &Move, tf: f64, t_total: f64) -> Result<Solution, Error> {
         let f = Frame::new(profile, mv, tf, t_total)?;
         Solution::of_frame(profile, (mv.p0, mv.v0), t_total, &f)
