@@ -1462,6 +1462,9 @@ impl Spec<'_> {
             }
             let slot = out[i].lead_mut();
             lead_into(profile, dt, m, slot).ok()?;
+            if n == 1 {
+                break;
+            }
             guesses[i] = match slot {
                 None => rough_time(profile, m, (m.p0, m.v0)),
                 Some(l) => l.len() + rough_time(profile, m, l.end()),

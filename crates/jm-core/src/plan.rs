@@ -440,6 +440,9 @@ pub struct Online {
     /// The axis whose time the last re-plan took (the slowest), which a
     /// re-plan searches first.
     slowest: usize,
+    /// Whether any axis is shaped (else every command is its plan's own
+    /// state, and a re-plan starts at the state given).
+    any_shaped: bool,
 }
 
 /// One axis's reference: where it was steady before its first plan, its
@@ -669,7 +672,9 @@ impl Online {
             a_max: 1.,
         }; MAX_AXES];
         lim[..limits.len()].copy_from_slice(limits);
+        let any_shaped = axes.iter().any(Reference::shaped);
         Ok(Online {
+            any_shaped,
             profile,
             dt,
             n: limits.len(),
@@ -795,12 +800,22 @@ impl Online {
             }
         }
         let k = if self.planned { self.k + 1 } else { 0 };
-        let (state_on, target_on) = self.on_plan(current, target, k);
+        // Plain axes re-plan from the state given whether or not it is on
+        // the plan: a target off it needs no look at the state.
+        let target_on = self.target_on(target, k);
+        let state_on = (target_on || self.any_shaped) && self.state_on(current);
         if !(state_on && target_on) {
             self.replan(current, target, k, state_on)?;
         }
         self.k = k;
         let plans = &self.plans[self.live][..n];
+        if !self.any_shaped {
+            let steps = k + 1 - self.start;
+            for (plan, out) in plans.iter().zip(&mut self.out) {
+                *out = plain_command(plan, steps, dt);
+            }
+            return Ok(&self.out[..n]);
+        }
         for ((r, plan), out) in self.axes.iter_mut().zip(plans).zip(&mut self.out) {
             *out = if r.shaped() {
                 r.prune(k + 1, dt);
@@ -812,37 +827,48 @@ impl Online {
         Ok(&self.out[..n])
     }
 
-    /// Whether every axis's state is the planner's last command, and
-    /// whether every target is the last one moved on, at step `k`.
-    fn on_plan(&self, current: &[State], target: &[State], k: u64) -> (bool, bool) {
-        if !self.planned {
-            return (false, false);
-        }
-        // A value that is not finite is on no plan (the re-plan's checks
-        // then say what is wrong with it).
+    /// Whether `a` is `b` within the rounding a fed-back command or a
+    /// moved-on target may have (relative [`ON_PLAN_TOL`], and an absolute
+    /// floor of 1e-12 of a step's motion at the limits). A value that is
+    /// not finite is on no plan (the re-plan's checks then say what is
+    /// wrong with it).
+    #[inline(always)]
+    fn near(&self, a: State, b: State, l: &Limits) -> bool {
         let close = |x: f64, y: f64, floor: f64| {
             x.is_finite() && (x - y).abs() <= ON_PLAN_TOL * (x.abs() + y.abs()) + floor
         };
-        let near = |a: State, b: State, l: &Limits| {
-            let (vs, as_) = (l.v_max * self.dt, l.a_max * self.dt);
-            close(a.p, b.p, 1e-12 * vs)
-                && close(a.v, b.v, 1e-12 * as_)
-                && close(a.a, b.a, 1e-12 * l.a_max)
-        };
-        // First the common case of a loop that feeds its commands back and
-        // holds its target: the same numbers, which are on the plan (the
-        // planner's commands and targets are finite).
-        let same = |a: State, b: State| a.p == b.p && a.v == b.v && a.a == b.a;
+        let (vs, as_) = (l.v_max * self.dt, l.a_max * self.dt);
+        close(a.p, b.p, 1e-12 * vs)
+            && close(a.v, b.v, 1e-12 * as_)
+            && close(a.a, b.a, 1e-12 * l.a_max)
+    }
+
+    /// Whether every axis's state is the planner's last command (after a
+    /// first plan).
+    fn state_on(&self, current: &[State]) -> bool {
+        // First the common case of a loop that feeds its commands back:
+        // the same numbers, which are on the plan (the planner's commands
+        // are finite).
+        self.planned
+            && (0..self.n).all(|i| {
+                let (c, out) = (current[i], self.out[i]);
+                (c.p == out.p && c.v == out.v && c.a == out.a) || self.near(c, out, &self.limits[i])
+            })
+    }
+
+    /// Whether every target is the last one moved on to step `k` (after a
+    /// first plan).
+    fn target_on(&self, target: &[State], k: u64) -> bool {
+        if !self.planned {
+            return false;
+        }
         let since = (k - self.target_step) as f64 * self.dt;
-        let state = (0..self.n).all(|i| {
-            same(current[i], self.out[i]) || near(current[i], self.out[i], &self.limits[i])
-        });
-        let goal = (0..self.n).all(|i| {
-            let held = self.target[i];
-            (held.v == 0. && held.a == 0. && same(target[i], held))
-                || near(target[i], held.moved(since), &self.limits[i])
-        });
-        (state, goal)
+        (0..self.n).all(|i| {
+            let (t, held) = (target[i], self.target[i]);
+            // A target held still: the same numbers.
+            (held.v == 0. && held.a == 0. && t.p == held.p && t.v == 0. && t.a == 0.)
+                || self.near(t, held.moved(since), &self.limits[i])
+        })
     }
 
     /// New reference plans at step `k` from each reference's state to the
@@ -857,10 +883,12 @@ impl Online {
         state_on: bool,
     ) -> Result<(), Error> {
         let (n, dt) = (self.n, self.dt);
-        let mut starts = [State::default(); MAX_AXES];
+        // The target now, referred to one step on (tf = dt: the memo's
+        // tf = 0 would mean "at the end", not "now"); a shaped axis's
+        // reference aims at it moved on by the centroid, less a·Var/2.
         for i in 0..n {
-            let r = &self.axes[i];
-            starts[i] = if !r.shaped() {
+            let (r, l) = (&self.axes[i], self.limits[i]);
+            let start = if !self.any_shaped || !r.shaped() {
                 current[i]
             } else if state_on {
                 let s = r.at(k, 0., dt);
@@ -878,13 +906,7 @@ impl Online {
                     a: 0.,
                 }
             };
-        }
-        // The target now, referred to one step on (tf = dt: the memo's
-        // tf = 0 would mean "at the end", not "now"); a shaped axis's
-        // reference aims at it moved on by the centroid, less a·Var/2.
-        for i in 0..n {
-            let (r, l) = (&self.axes[i], self.limits[i]);
-            let c = starts[i].flushed();
+            let c = start.flushed();
             // The target as given first: its velocity and acceleration
             // are its own faults, not those of the target a step on.
             let goal = target[i];
