@@ -2075,13 +2075,8 @@ mod tests {
     /// accelerate takes it.
     #[test]
     fn the_slowest_axis_first_plans_as_axis_by_axis() {
-        let mut seed: u64 = 0x5eed_0fa1_1500;
-        let mut next = move || {
-            seed ^= seed << 13;
-            seed ^= seed >> 7;
-            seed ^= seed << 17;
-            (seed >> 11) as f64 / (1u64 << 53) as f64
-        };
+        let mut rng = crate::TestRng::new(0x5eed_0fa1_1500);
+        let mut next = move || rng.range(0., 1.);
         let dt = 1e-3;
         let (mut taken, mut total, mut up_sets, mut wrong_guesses) = (0, 0, 0, 0);
         for k in 0..6000 {
