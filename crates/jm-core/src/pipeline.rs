@@ -484,6 +484,38 @@ fn lead_fastest(search: Search, m: &Move, lead: &Lead) -> Result<f64, Error> {
     Ok((lead.steps() + (t / dt).round()) * dt)
 }
 
+/// [`axis_fastest`] of an axis without a jerk limit, after its lead-in
+/// if it has one, whose search keeps its last feasible trial in `kept`
+/// ([`kept_fastest`]).
+#[inline]
+fn fastest_keeping(
+    (profile, dt, tf, rule): Search,
+    m: &Move,
+    lead: Option<&Lead>,
+    kept: &mut Option<Kept>,
+) -> Result<f64, Error> {
+    use crate::profile::per_profile;
+    match lead {
+        None => per_profile!(profile, kept_fastest(dt, tf, rule, m, kept)),
+        Some(lead) => {
+            let (q, tf2) = lead.rest(m, tf);
+            per_profile!(profile, kept_fastest(dt, tf2, rule, &q, kept))
+                .map(|t| (lead.steps() + (t / dt).round()) * dt)
+        }
+    }
+}
+
+/// Where an axis's memo plan starts, `(p0, v0)`, and its time in a total
+/// of `t_total`: after the lead-in its slot holds, if any (`None` where
+/// no time is left for it).
+#[inline]
+fn main_part(plan: &AxisPlan, m: &Move, t_total: f64, dt: f64) -> ((f64, f64), Option<f64>) {
+    match &plan.lead {
+        None => ((m.p0, m.v0), Some(t_total)),
+        Some(l) => (l.end(), main_time(l, t_total, dt)),
+    }
+}
+
 /// The time left for the memo's plan after a lead-in, in a total of
 /// `t_total` (a whole number of steps): `None` where none is left.
 pub(crate) fn main_time(lead: &Lead, t_total: f64, dt: f64) -> Option<f64> {
@@ -1371,17 +1403,13 @@ impl Spec<'_> {
             let slot = out[i].lead_mut();
             lead_into(profile, dt, m, slot).map_err(|e| e.on_axis(i))?;
             let keep = &mut kept[i];
+            let search = (profile, dt, tf, rule);
             let t = match slot {
-                None if m.j_max.is_none() => {
-                    crate::profile::per_profile!(profile, kept_fastest(dt, tf, rule, m, keep))
+                None if m.j_max.is_some() => {
+                    crate::profile::per_profile!(profile, plain_fastest(dt, tf, rule, m))
                 }
-                None => crate::profile::per_profile!(profile, plain_fastest(dt, tf, rule, m)),
-                Some(lead) if m.j_max.is_none() => {
-                    let (q, tf2) = lead.rest(m, tf);
-                    crate::profile::per_profile!(profile, kept_fastest(dt, tf2, rule, &q, keep))
-                        .map(|t| (lead.steps() + (t / dt).round()) * dt)
-                }
-                Some(lead) => lead_fastest((profile, dt, tf, rule), m, lead),
+                Some(lead) if m.j_max.is_some() => lead_fastest(search, m, lead),
+                lead => fastest_keeping(search, m, lead.as_ref(), keep),
             }
             .map_err(|e| e.on_axis(i))?;
             t_fast = t_fast.max(t);
@@ -1392,11 +1420,7 @@ impl Spec<'_> {
             let mut all = true;
             for (i, m) in self.axes.iter().enumerate() {
                 let plan = &mut out[i];
-                // The main plan's start and time: after the lead-in, if any.
-                let (start, main) = match &plan.lead {
-                    None => ((m.p0, m.v0), Some(t_total)),
-                    Some(l) => (l.end(), main_time(l, t_total, dt)),
-                };
+                let (start, main) = main_part(plan, m, t_total, dt);
                 let Some(main) = main else {
                     last = Error::infeasible(t_total).on_axis(i);
                     all = false;
@@ -1477,21 +1501,12 @@ impl Spec<'_> {
         }
         'search: for _ in 0..n {
             let mut kept: Option<Kept> = None;
-            let (m, keep) = (&self.axes[s], &mut kept);
-            let t_total = match out[s].lead.as_ref() {
-                None => per_profile!(profile, kept_fastest(dt, tf, self.rule, m, keep)).ok()?,
-                Some(lead) => {
-                    let (q, tf2) = lead.rest(m, tf);
-                    let t = per_profile!(profile, kept_fastest(dt, tf2, self.rule, &q, keep));
-                    (lead.steps() + (t.ok()? / dt).round()) * dt
-                }
-            };
+            let search = (profile, dt, tf, self.rule);
+            let lead = out[s].lead.as_ref();
+            let t_total = fastest_keeping(search, &self.axes[s], lead, &mut kept).ok()?;
             for (i, m) in self.axes.iter().enumerate() {
                 let plan = &mut out[i];
-                let (start, main) = match &plan.lead {
-                    None => ((m.p0, m.v0), Some(t_total)),
-                    Some(l) => (l.end(), main_time(l, t_total, dt)),
-                };
+                let (start, main) = main_part(plan, m, t_total, dt);
                 let Some(main) = main else {
                     s = i;
                     continue 'search;
