@@ -447,13 +447,8 @@ fn solve_at<const P: i32>(m: &Move, tf: f64, t_total: f64) -> Result<Solution, E
 /// ([`ErrorKind::StateWithCancel`]).
 #[inline]
 pub(crate) fn lead_of(profile: Profile, dt: f64, m: &Move) -> Result<Option<Lead>, Error> {
-    if !m.has_state() {
-        return Ok(None);
-    }
-    let lead = Lead::new(profile, m, dt)?;
-    if lead.is_some() && m.is_shaped() {
-        return Err(Error::new(ErrorKind::StateWithCancel));
-    }
+    let mut lead = None;
+    lead_into(profile, dt, m, &mut lead)?;
     Ok(lead)
 }
 
@@ -1474,31 +1469,15 @@ impl Spec<'_> {
         if self.rule != SearchRule::Shortest {
             return None;
         }
-        // Each axis's lead-in, in its slot, and a guess at its fastest
-        // time: the first axis searched is the one that looks slowest, the
-        // last plan's slowest where it looks as slow.
-        let n = self.axes.len();
-        let mut s = if *slowest < n { *slowest } else { 0 };
-        let mut guesses = [0.; MAX_AXES];
+        // Each axis's lead-in, in its slot.
         for (i, m) in self.axes.iter().enumerate() {
             if m.j_max.is_some() {
                 return None;
             }
-            let slot = out[i].lead_mut();
-            lead_into(profile, dt, m, slot).ok()?;
-            if n == 1 {
-                break;
-            }
-            guesses[i] = match slot {
-                None => rough_time(profile, m, (m.p0, m.v0)),
-                Some(l) => l.len() + rough_time(profile, m, l.end()),
-            };
+            lead_into(profile, dt, m, out[i].lead_mut()).ok()?;
         }
-        for (i, &g) in guesses[..n].iter().enumerate() {
-            if g > guesses[s] * (1. + 1e-3) {
-                s = i;
-            }
-        }
+        let n = self.axes.len();
+        let mut s = self.looks_slowest(out, *slowest);
         'search: for _ in 0..n {
             let mut kept: Option<Kept> = None;
             let search = (profile, dt, tf, self.rule);
@@ -1512,18 +1491,14 @@ impl Spec<'_> {
                     continue 'search;
                 };
                 let mine = kept.as_ref().filter(|_| i == s);
-                let sol = match mine.and_then(|kp| kp.solution(profile, start, main)) {
-                    Some(sol) => sol,
-                    None => match &plan.lead {
-                        None => per_profile!(profile, solve_at(m, tf, main)),
-                        Some(l) => {
-                            let (q, tf2) = l.rest(m, tf);
-                            per_profile!(profile, solve_at(&q, tf2, main))
-                        }
-                    },
+                let done = match mine.and_then(|kp| kp.solution(profile, start, main)) {
+                    Some(sol) => sol.map(|sol| plan.set_main(sol, (m.p0, m.v0))),
+                    None => plan.solve_main_with(m, tf, main, |q, tf, t| {
+                        per_profile!(profile, solve_at(q, tf, t))
+                    }),
                 };
-                match sol {
-                    Ok(sol) => plan.set_main(sol, (m.p0, m.v0)),
+                match done {
+                    Ok(()) => {}
                     Err(e) if e.is_infeasible() && i != s => {
                         s = i;
                         continue 'search;
@@ -1535,6 +1510,31 @@ impl Spec<'_> {
             return Some(t_total);
         }
         None
+    }
+
+    /// The axis of these plain axes that looks slowest, from their
+    /// lead-ins in `out` ([`rough_time`]): `hint` (the last plan's slowest)
+    /// unless another looks slower by more than 0.1%. A guess, which
+    /// chooses the axis [`Spec::plan_slowest_first`] searches first.
+    fn looks_slowest(&self, out: &[AxisPlan], hint: usize) -> usize {
+        let n = self.axes.len();
+        let mut s = if hint < n { hint } else { 0 };
+        if n == 1 {
+            return s;
+        }
+        let mut guesses = [0.; MAX_AXES];
+        for ((g, m), plan) in guesses.iter_mut().zip(self.axes).zip(out) {
+            *g = match &plan.lead {
+                None => rough_time(self.profile, m, (m.p0, m.v0)),
+                Some(l) => l.len() + rough_time(self.profile, m, l.end()),
+            };
+        }
+        for (i, &g) in guesses[..n].iter().enumerate() {
+            if g > guesses[s] * (1. + 1e-3) {
+                s = i;
+            }
+        }
+        s
     }
 
     /// The tables of a plan already made ([`Spec::plan`]), timed as it
@@ -2145,19 +2145,7 @@ mod tests {
             if let Some(t) = fast {
                 taken += 1;
                 // The axis it guessed first, from the lead-ins it made.
-                let guess = |i: usize| {
-                    let m = &moves[i];
-                    match &first[i].lead {
-                        None => super::rough_time(profile, m, (m.p0, m.v0)),
-                        Some(l) => l.len() + super::rough_time(profile, m, l.end()),
-                    }
-                };
-                let mut pick = k % n;
-                for i in 0..n {
-                    if guess(i) > guess(pick) * (1. + 1e-3) {
-                        pick = i;
-                    }
-                }
+                let pick = spec.looks_slowest(&first[..n], k % n);
                 wrong_guesses += usize::from(pick != slowest);
                 assert_eq!(by_axis, Ok(t), "{profile} {moves:?}");
                 assert_eq!(first[..n], each[..n], "{profile} {moves:?}");

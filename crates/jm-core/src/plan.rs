@@ -809,13 +809,6 @@ impl Online {
         }
         self.k = k;
         let plans = &self.plans[self.live][..n];
-        if !self.any_shaped {
-            let steps = k + 1 - self.start;
-            for (plan, out) in plans.iter().zip(&mut self.out) {
-                *out = plain_command(plan, steps, dt);
-            }
-            return Ok(&self.out[..n]);
-        }
         for ((r, plan), out) in self.axes.iter_mut().zip(plans).zip(&mut self.out) {
             *out = if r.shaped() {
                 r.prune(k + 1, dt);
@@ -852,7 +845,7 @@ impl Online {
         self.planned
             && (0..self.n).all(|i| {
                 let (c, out) = (current[i], self.out[i]);
-                (c.p == out.p && c.v == out.v && c.a == out.a) || self.near(c, out, &self.limits[i])
+                c == out || self.near(c, out, &self.limits[i])
             })
     }
 
@@ -866,7 +859,7 @@ impl Online {
         (0..self.n).all(|i| {
             let (t, held) = (target[i], self.target[i]);
             // A target held still: the same numbers.
-            (held.v == 0. && held.a == 0. && t.p == held.p && t.v == 0. && t.a == 0.)
+            (held.v == 0. && held.a == 0. && t == held)
                 || self.near(t, held.moved(since), &self.limits[i])
         })
     }
@@ -888,7 +881,7 @@ impl Online {
         // reference aims at it moved on by the centroid, less a·Var/2.
         for i in 0..n {
             let (r, l) = (&self.axes[i], self.limits[i]);
-            let start = if !self.any_shaped || !r.shaped() {
+            let start = if !r.shaped() {
                 current[i]
             } else if state_on {
                 let s = r.at(k, 0., dt);

@@ -316,19 +316,11 @@ pub(crate) struct Lead {
 }
 
 impl Lead {
-    /// The lead-in of `mv` from its state, or `None` where it needs none
-    /// (the memo's start: `a0` at the frame's acceleration, or not given,
-    /// and `|v0| <= v_max`).
-    #[inline]
-    pub(crate) fn new(profile: Profile, mv: &Move, dt: f64) -> Result<Option<Lead>, Error> {
-        let mut lead = None;
-        Lead::new_into(profile, mv, dt, &mut lead)?;
-        Ok(lead)
-    }
-
-    /// [`Lead::new`] into `slot`, where it is built (a lead-in is some
-    /// hundreds of bytes, which a planner re-planning every cycle does
-    /// not copy). On an error `slot` holds no meaning.
+    /// The lead-in of `mv` from its state into `slot`, or `None` there
+    /// where it needs none (the memo's start: `a0` at the frame's
+    /// acceleration, or not given, and `|v0| <= v_max`). Built in the slot
+    /// (a lead-in is some hundreds of bytes, which a planner re-planning
+    /// every cycle does not copy); on an error `slot` holds no meaning.
     #[inline]
     pub(crate) fn new_into(
         profile: Profile,
@@ -657,11 +649,26 @@ impl AxisPlan {
         tf: f64,
         main_time: f64,
     ) -> Result<(), Error> {
+        self.solve_main_with(mv, tf, main_time, |q, tf, t| {
+            Solution::solve(profile, q, tf, t)
+        })
+    }
+
+    /// [`AxisPlan::solve_main`] by `solve`, given the move after the
+    /// lead-in, its target time and the time to solve for.
+    #[inline(always)]
+    pub(crate) fn solve_main_with(
+        &mut self,
+        mv: &Move,
+        tf: f64,
+        main_time: f64,
+        solve: impl FnOnce(&Move, f64, f64) -> Result<Solution, Error>,
+    ) -> Result<(), Error> {
         let main = match &self.lead {
-            None => Solution::solve(profile, mv, tf, main_time)?,
+            None => solve(mv, tf, main_time)?,
             Some(lead) => {
                 let (q, tf2) = lead.rest(mv, tf);
-                Solution::solve(profile, &q, tf2, main_time)?
+                solve(&q, tf2, main_time)?
             }
         };
         self.set_main(main, (mv.p0, mv.v0));
@@ -945,7 +952,7 @@ mod tests {
     use approx::assert_relative_eq;
 
     fn plan(profile: Profile, mv: &Move, dt: f64) -> AxisPlan {
-        let lead = Lead::new(profile, mv, dt).unwrap().unwrap();
+        let lead = crate::pipeline::lead_of(profile, dt, mv).unwrap().unwrap();
         let (q, tf2) = lead.rest(mv, 0.);
         let t = crate::search::fastest(dt, |t| Solution::trial(profile, &q, tf2, t)).unwrap();
         AxisPlan::with_lead(profile, mv, 0., lead, t).unwrap()
