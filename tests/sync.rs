@@ -232,16 +232,11 @@ fn phase_with_velocities_along_the_move_stays_on_the_line() {
 #[test]
 fn phase_keeps_every_axis_jerk_and_position_limits() {
     let mut r = Rng::new(0x5_1d0);
-    let smooth = [
-        Profile::TylerB,
-        Profile::TylerC,
-        Profile::SvH3,
-        Profile::SvH4,
-    ];
+    let smooth: Vec<Profile> = Profile::ALL.into_iter().filter(|p| p.smooth()).collect();
     let mut phased = 0;
     for case in 0..300 {
         let mut c = line_case(&mut r, case % 2 == 0);
-        c.profile = smooth[r.below(4)];
+        c.profile = smooth[r.below(smooth.len())];
         for m in &mut c.moves {
             let slack = (m.pf - m.p0).abs().max(0.1) * r.range(0.02, 0.5);
             let j = m.a_max * m.a_max / m.v_max * 10f64.powf(r.range(-1.0, 1.0));

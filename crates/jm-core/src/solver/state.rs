@@ -333,7 +333,7 @@ impl Lead {
         let Some(a0) = mv.a0 else {
             return Ok(());
         };
-        let smooth = !matches!(profile, Profile::TylerA | Profile::TylerAC);
+        let smooth = profile.smooth();
         let a_s = if profile.accelerated_frame() {
             mv.af
         } else {
