@@ -525,10 +525,75 @@ fn the_corners_of_figure_1_keep_the_velocity_continuous() {
     assert!(checked >= 6 * 4 * 13 * 2 * 4 + 50, "{checked}");
 }
 
-/// The two requests the C entry point's fuzzer found at those corners
+/// Next to the same corner, but on the opposite-sign side of Figure 1:
+/// region 1 turns the start velocity `v0 = S δ/2` to a coast at about 0,
+/// and region 3 accelerates over the rest of `T` (`x = 1/2 - δ + δ²/4`
+/// less a little for the coast, `y = 1 - δ`). Both `B = S - (v0 + v_end)`
+/// and Tyler's `Q` vanish there, so the conjugate quotient for `v2` is
+/// 0/0 rounded: a fuzzed request had `v2 = -2^-17` where it is about
+/// `1e-19`, and its coast at that velocity put the table's A over a_max.
+///
+/// What the arithmetic can promise there, in units of the velocities'
+/// scale `|v0| + |v_end| + a_max T`: `v2` is a double root's, so the
+/// inputs' own rounding (1e-16) moves it by up to its square root, 1e-8;
+/// region 1's velocity change divides by `S - Y ≈ S δ`, so the joins
+/// between the regions lose up to 1e-16/δ, 1e-9 at the closest `δ` that
+/// is not refused. Points on Figure 1's boundary (no coast), or within
+/// rounding of it, may be refused; most are not.
+#[test]
+fn a_turn_to_a_still_coast_next_to_the_corner_keeps_its_velocity() {
+    let (mut checked, mut refused) = (0, 0);
+    for p in PROFILES {
+        for scale in [3.3e-28, 7e-9, 1., 4e9] {
+            // Down to δ = 1e-7: the point's distance from the boundary
+            // with the same-sign region, δ²/4, stays above the inputs'
+            // rounding, so the construction is still the solved motion.
+            for k in 1..=7 {
+                let delta = 10f64.powi(-k);
+                for coast in [0., 0.01 * delta] {
+                    for sign in [1., -1.] {
+                        let (a_max, big_t) = (scale, 1.);
+                        let am = p.mean_accel(a_max, 0.);
+                        let v0 = sign * am * big_t * delta / 2.;
+                        let (t1, t2) = (delta * big_t / 2., coast * big_t);
+                        let t3 = big_t - t1 - t2;
+                        let v_end = sign * am * t3;
+                        let dp = v0 * t1 / 2. + v_end * t3 / 2.;
+                        let m = Move::new(0., dp, 100. * scale, a_max).velocities(v0, v_end);
+                        let what =
+                            format!("{p:?} scale {scale:e} delta {delta:e} coast {coast:e} {sign}");
+                        let s = match jm::Solution::solve(p, &m, 0., big_t) {
+                            Ok(s) => s,
+                            Err(e) if e.kind() == ErrorKind::Infeasible => {
+                                refused += 1;
+                                continue;
+                            }
+                            Err(e) => panic!("{what}: {e}"),
+                        };
+                        let ([t1, t2, t3], (a1, v2, a3)) = (s.durations(), s.regions());
+                        let scale_v = v0.abs() + v_end.abs() + a_max * big_t;
+                        assert!(t1 >= 0. && t2 >= 0. && t3 >= 0., "{what}: {t1} {t2} {t3}");
+                        assert!(v2.abs() <= 1e-8 * scale_v, "{what}: v2 {v2}");
+                        let (j1, j3) = (v0 + a1 * t1 - v2, v2 + a3 * t3 - v_end);
+                        assert!(j1.abs() <= 1e-9 * scale_v, "{what}: region 1 ends {j1} off");
+                        assert!(j3.abs() <= 1e-9 * scale_v, "{what}: region 3 ends {j3} off");
+                        checked += 1;
+                    }
+                }
+            }
+        }
+    }
+    assert!(
+        checked > 3 * refused,
+        "{checked} checked, {refused} refused"
+    );
+}
+
+/// The three requests the C entry point's fuzzer found at those corners
 /// (jmFastest, jmTylerA, one axis, a target moving with acceleration):
-/// their tables had |A| at 9.8 a_max and 1.000034 a_max; now both keep
-/// the oracle's bounds.
+/// their tables had |A| at 9.8 a_max, 1.000034 a_max and 1.00006 a_max
+/// (the last the turn to a still coast above); now all keep the oracle's
+/// bounds.
 #[test]
 fn the_fuzzed_corner_requests_stay_within_a_max() {
     let x = 3.310_369_715_525_099e-28;
@@ -548,6 +613,13 @@ fn the_fuzzed_corner_requests_stay_within_a_max() {
                 .velocities(7.041_529_113_169_453e-9, w)
                 .final_accel(w),
         ),
+        (
+            1. / 16.,
+            2.,
+            Move::new(0., 7.041_529_112_953_456e-9, 1.029_120_632_821_285_2e40, w)
+                .velocities(7.041_529_113_169_453e-9, 7.041_529_113_171_304e-9)
+                .final_accel(w),
+        ),
     ];
     for (dt, tf, m) in cases {
         let traj = Generator::new(Profile::TylerA, dt)
@@ -560,7 +632,15 @@ fn the_fuzzed_corner_requests_stay_within_a_max() {
             .accelerations()
             .iter()
             .fold(0f64, |w, a| w.max(a.abs()));
-        // The rises' rounding at these few rows: well within 1e-12 of a_max.
-        assert!(worst <= m.a_max * (1. + 1e-12), "{worst} > {}", m.a_max);
+        // A row's A is a second difference of the rises over dt, and each
+        // rise carries the rounding of the velocity it starts from: a few
+        // ulps of the largest velocity, since region 3 runs back from the
+        // end. With a long region 3 that is 3e-11 of a_max in the last case.
+        let v_top = traj.axes()[0]
+            .velocities()
+            .iter()
+            .fold(0f64, |w, v| w.max(v.abs()));
+        let slack = 8. * f64::EPSILON * v_top / dt;
+        assert!(worst <= m.a_max + slack, "{worst} > {} + {slack}", m.a_max);
     }
 }

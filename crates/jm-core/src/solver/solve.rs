@@ -408,13 +408,26 @@ impl Step8 {
                 // (B - sqrt(Q))/2 with B = S + σ(v0 + v_end): by the
                 // conjugate where B >= 0, directly where B < 0 (then nothing
                 // cancels either).
-                direct.map(|(am_dp, v0, v_end)| {
+                direct.and_then(|(am_dp, v0, v_end)| {
                     let b = s + sig * (v0 + v_end);
-                    sig * if b >= 0. {
-                        ratio(v0 * v0 + v_end * v_end + 2. * sig * am_dp, b + root)
-                    } else {
-                        0.5 * (b - root)
+                    if b < 0. {
+                        return Some(sig * 0.5 * (b - root));
                     }
+                    // The conjugate's numerator rounds by about its largest
+                    // term, and its quotient by that over B + sqrt(Q). Next
+                    // to the corner where both B and Q vanish (a turn at
+                    // full acceleration to a coast at about 0, then the
+                    // rest of T at full acceleration) that is far more than
+                    // v0 + u1 loses: its own rounding, and u1's, whose
+                    // denominator stays large there. The smaller of the two
+                    // errors wins; with v0 = 0 the two formulas are the
+                    // same one.
+                    let den = b + root;
+                    let den_u1 = s + sig * ys + root;
+                    let big = (v0 * v0).max(v_end * v_end).max((2. * am_dp).abs());
+                    let big_u1 = (ys * ys).max((2. * xs).abs());
+                    (big * den_u1 <= (v0.abs() * den_u1 + big_u1) * den)
+                        .then(|| sig * ratio(v0 * v0 + v_end * v_end + 2. * sig * am_dp, den))
                 }),
             )
         }
