@@ -98,11 +98,16 @@ fn shadow(profile: Profile, dt: f64, lim: &[Limits], current: &[State], target: 
 struct Seen {
     cycles: u64,
     replans: u64,
+    /// Re-plans that carried on an axis's region first ([`Online::carried`]).
+    carried: u64,
     /// The largest `|v| - v_max` just after a jump, in units of `a_max dt`.
     v_excess: f64,
     /// The largest distance of a command from the plan at `k dt`, over
     /// its bound.
     clock: f64,
+    /// The largest distance of a carried plan's command from what it is
+    /// held to, over the scale.
+    carry: f64,
 }
 
 fn random_target(r: &mut Rng, lim: &Limits, moving: bool) -> State {
@@ -115,6 +120,41 @@ fn random_target(r: &mut Rng, lim: &Limits, moving: bool) -> State {
         },
         a: 0.,
     }
+}
+
+/// What one axis's commands are held to: axis `axis` of `plan`, read
+/// `offset` before the planner's clock; bit for bit where `exact`.
+#[derive(Clone)]
+struct Expect {
+    plan: Plan,
+    axis: usize,
+    offset: f64,
+    exact: bool,
+}
+
+/// An axis's plan that carries on the region its last plan was in for
+/// `len`: till then held to `base` at the planner's clock plus `shift`.
+#[derive(Clone)]
+struct Head {
+    base: Expect,
+    shift: f64,
+    len: f64,
+}
+
+/// The plan of one axis from the state `s` at the end of its carried
+/// region, `len` after the re-plan, to `target` (the target at the
+/// re-plan) moved on by `len`, over `t_total - len`; or its fastest time
+/// where `t_total` is `None`.
+fn fresh(profile: Profile, dt: f64, l: Limits, s: State, target: State, len: f64) -> Generator {
+    let g = moved(moved(target, len), dt);
+    let m = Move::new(s.p, g.p, l.v_max, l.a_max)
+        .velocities(s.v, g.v)
+        .final_accel(g.a)
+        .initial_accel(s.a);
+    Generator::new(profile, dt)
+        .target_time(dt)
+        .search_rule(jm::search::SearchRule::Shortest)
+        .axis(m)
 }
 
 /// One loop (module docs); panics with the cycle and the values on the
@@ -140,7 +180,11 @@ fn run_loop(profile: Profile, dt: f64, n_axes: usize, seed: u64) -> Seen {
     let p_jump = 5. / jump_cycles as f64; // about five jumps, and bursts
     let mut burst = 0u32;
     let mut seen = Seen::default();
-    let mut plan: Option<(Plan, u64)> = None; // the shadow and its first cycle
+    // Each axis's expectation and its head, and the plan in force's first
+    // cycle.
+    let mut expect: Vec<Option<(Expect, Option<Head>)>> = vec![None; n_axes];
+    let mut last_t = 0f64; // the planner's clock at the last cycle
+    let mut k0 = 0u64;
     let mut replans = 0;
     let mut held_from: Option<u64> = None; // the plans made once still
     let tag = |k: u64| format!("{profile} dt {dt} {n_axes} axes seed {seed:#x}, cycle {k}");
@@ -173,63 +217,82 @@ fn run_loop(profile: Profile, dt: f64, n_axes: usize, seed: u64) -> Seen {
         if online.replans() != replans {
             assert_eq!(online.replans(), replans + 1, "{}", tag(k));
             replans = online.replans();
-            let p = shadow(profile, dt, &lim, &prev, &target);
-            // The new plan starts at the state given: exactly after a
-            // lead-in; the memo's own plan (a state at its frame's
-            // acceleration, or any for TylerA and TylerAC) evaluates its
-            // region 1 at 0, within an ulp or so of the scales.
-            for (i, s) in prev.iter().enumerate() {
-                let e = p.eval_axis(i, 0.).unwrap();
-                let l = &lim[i];
-                let near = |x: f64, y: f64, sc: f64| (x - y).abs() <= 1e-12 * sc;
-                let a_ok = !smooth(profile) || near(e.a, s.a, l.a_max);
-                assert!(
-                    near(e.p, s.p, s.p.abs() + 2.) && near(e.v, s.v, l.v_max) && a_ok,
-                    "{}: axis {i} starts at {e:?}, not {s:?}",
-                    tag(k)
+            k0 = k;
+            let lens: Vec<f64> = (0..n_axes).map(|i| online.carried(i)).collect();
+            if lens.iter().all(|&l| l == 0.) {
+                shadow_replan(
+                    profile,
+                    dt,
+                    &lim,
+                    &prev,
+                    &target,
+                    &online,
+                    &tag(k),
+                    &mut expect,
                 );
-                if s.a != 0. && smooth(profile) {
-                    assert!(
-                        (e.p, e.v, e.a) == (s.p, s.v, s.a),
-                        "{}: axis {i} starts at {e:?}, not {s:?}",
-                        tag(k)
-                    );
-                }
+            } else {
+                seen.carried += 1;
+                carried_replan(
+                    profile,
+                    dt,
+                    &lim,
+                    (&prev, &out, &target),
+                    (&online, &lens, last_t),
+                    &tag(k),
+                    &mut expect,
+                );
             }
-            // The planner sums its lead-in and the memo's plan; the plan
-            // counts their steps: the same time to an ulp or two.
-            let (d0, d1) = (online.duration(), p.duration());
-            assert!(
-                (d0 - d1).abs() <= 4. * f64::EPSILON * d1,
-                "{}: {d0} {d1}",
-                tag(k)
-            );
-            plan = Some((p, k));
         }
-        let (p, k0) = plan.as_ref().expect("planned");
         let t = online.time();
         let steps = (k - k0 + 1) as f64;
         for (i, o) in out.iter().enumerate() {
             let l = &lim[i];
-            // On the shadow at the planner's clock, bit for bit.
-            let e = p.eval_axis(i, t).unwrap();
-            assert!(
-                (e.p, e.v, e.a) == (o.p, o.v, o.a),
-                "{}: axis {i}: {o:?}, the plan at {t} {e:?}",
-                tag(k)
-            );
-            // At k dt, within the clock's rounding.
-            let at_k = p.eval_axis(i, steps * dt).unwrap();
-            let bound =
-                l.v_max * steps * steps * f64::EPSILON * dt + 64. * f64::EPSILON * (o.p.abs() + 2.);
-            seen.clock = seen.clock.max((at_k.p - o.p).abs() / bound);
-            assert!(
-                (at_k.p - o.p).abs() <= bound,
-                "{}: axis {i}: {} at k dt, {} on the clock",
-                tag(k),
-                at_k.p,
-                o.p
-            );
+            let (e_now, head) = expect[i].as_ref().expect("planned");
+            // The expectation in force: the carried region's, then the
+            // plan's own.
+            let (e, clock, exact) = match head {
+                // (Its last step holds the acceleration the region ends
+                // at, to the step grid: from there it is the plan's own.)
+                Some(h) if t < h.len - 0.5 * dt => (&h.base, t + h.shift, false),
+                _ => (e_now, t - e_now.offset, e_now.exact),
+            };
+            let at = e.plan.eval_axis(e.axis, clock).unwrap();
+            if exact {
+                // On the shadow at the planner's clock, bit for bit.
+                assert!(
+                    (at.p, at.v, at.a) == (o.p, o.v, o.a),
+                    "{}: axis {i}: {o:?}, the plan at {clock} {at:?}",
+                    tag(k)
+                );
+            } else {
+                let sc = 1. + o.p.abs() + l.v_max + l.a_max;
+                let d = (at.p - o.p)
+                    .abs()
+                    .max((at.v - o.v).abs())
+                    .max((at.a - o.a).abs())
+                    / sc;
+                seen.carry = seen.carry.max(d);
+                assert!(
+                    d <= 1e-12,
+                    "{}: axis {i}: {o:?}, held to {at:?} at {clock} (t {t}, head {:?}, k0 {k0})",
+                    tag(k),
+                    head.as_ref().map(|h| h.len)
+                );
+            }
+            if exact && e.offset == 0. {
+                // At k dt, within the clock's rounding.
+                let at_k = e.plan.eval_axis(e.axis, steps * dt).unwrap();
+                let bound = l.v_max * steps * steps * f64::EPSILON * dt
+                    + 64. * f64::EPSILON * (o.p.abs() + 2.);
+                seen.clock = seen.clock.max((at_k.p - o.p).abs() / bound);
+                assert!(
+                    (at_k.p - o.p).abs() <= bound,
+                    "{}: axis {i}: {} at k dt, {} on the clock",
+                    tag(k),
+                    at_k.p,
+                    o.p
+                );
+            }
             // The limits.
             assert!(
                 o.a.abs() <= l.a_max * (1. + 1e-12),
@@ -264,10 +327,20 @@ fn run_loop(profile: Profile, dt: f64, n_axes: usize, seed: u64) -> Seen {
                 tag(k)
             );
             if smooth(profile) {
-                let t0 = t - dt;
-                let j = (0..=16)
-                    .map(|m| p.eval_axis(i, t0 + dt * m as f64 / 16.).unwrap().j.abs())
-                    .fold(0., f64::max);
+                // The jerk over the step, of what the command is held to
+                // (a carried region's end falls inside a step once a
+                // plan: the jerk of both sides).
+                let mut j: f64 = 0.;
+                let base = head.as_ref().map(|h| (&h.base, t + h.shift));
+                for (e, c) in [(e_now, t - e_now.offset)].into_iter().chain(base) {
+                    for m in 0..=16 {
+                        let at = e
+                            .plan
+                            .eval_axis(e.axis, c - dt + dt * f64::from(m) / 16.)
+                            .unwrap();
+                        j = j.max(at.j.abs());
+                    }
+                }
                 let da = (o.a - s.a).abs();
                 assert!(
                     da <= 1.5 * dt * j + 1e-12 * l.a_max,
@@ -277,6 +350,7 @@ fn run_loop(profile: Profile, dt: f64, n_axes: usize, seed: u64) -> Seen {
             }
         }
         state = out;
+        last_t = t;
         if k >= jump_cycles {
             // Still from here: no more plans, and on target by the end of
             // the plan in force (the command at cycle k is that plan at
@@ -291,7 +365,7 @@ fn run_loop(profile: Profile, dt: f64, n_axes: usize, seed: u64) -> Seen {
             // At that cycle the planner's clock may still be short of T
             // by its rounding (module docs), where the velocity is its
             // acceleration times the shortfall; a cycle later it is past.
-            let arrive_by = k0 + (p.duration() / dt).round() as u64 - 1;
+            let arrive_by = k0 + (online.duration() / dt).round() as u64 - 1;
             if k >= arrive_by {
                 let short = if k == arrive_by {
                     steps * steps * f64::EPSILON * dt
@@ -321,10 +395,158 @@ fn run_loop(profile: Profile, dt: f64, n_axes: usize, seed: u64) -> Seen {
     seen
 }
 
+/// A re-plan from the states given alone: held to the shadow, bit for bit
+/// (module docs), which starts at the state and takes the planner's time.
+#[allow(clippy::too_many_arguments)]
+fn shadow_replan(
+    profile: Profile,
+    dt: f64,
+    lim: &[Limits],
+    prev: &[State],
+    target: &[State],
+    online: &Online,
+    tag: &str,
+    expect: &mut [Option<(Expect, Option<Head>)>],
+) {
+    let p = shadow(profile, dt, lim, prev, target);
+    // The new plan starts at the state given: exactly after a lead-in;
+    // the memo's own plan (a state at its frame's acceleration, or any for
+    // TylerA and TylerAC) evaluates its region 1 at 0, within an ulp or
+    // so of the scales.
+    for (i, s) in prev.iter().enumerate() {
+        let e = p.eval_axis(i, 0.).unwrap();
+        let l = &lim[i];
+        let near = |x: f64, y: f64, sc: f64| (x - y).abs() <= 1e-12 * sc;
+        let a_ok = !smooth(profile) || near(e.a, s.a, l.a_max);
+        assert!(
+            near(e.p, s.p, s.p.abs() + 2.) && near(e.v, s.v, l.v_max) && a_ok,
+            "{tag}: axis {i} starts at {e:?}, not {s:?}"
+        );
+        if s.a != 0. && smooth(profile) {
+            assert!(
+                (e.p, e.v, e.a) == (s.p, s.v, s.a),
+                "{tag}: axis {i} starts at {e:?}, not {s:?}"
+            );
+        }
+    }
+    // The planner sums its lead-in and the memo's plan; the plan counts
+    // their steps: the same time to an ulp or two.
+    let (d0, d1) = (online.duration(), p.duration());
+    assert!(
+        (d0 - d1).abs() <= 4. * f64::EPSILON * d1,
+        "{tag}: {d0} {d1}"
+    );
+    for (i, e) in expect.iter_mut().enumerate() {
+        *e = Some((
+            Expect {
+                plan: p.clone(),
+                axis: i,
+                offset: 0.,
+                exact: true,
+            },
+            None,
+        ));
+    }
+}
+
+/// A re-plan that carries on some axes' regions first: each such axis is
+/// held to what it was held to till its carried region ends, and from
+/// there to the plan (one axis's) from the state it has there, to the
+/// target moved on, over the rest of the planner's time; that time is the
+/// shortest whole number of steps in which every axis can make its rest.
+/// Held to within 1e-12 of the scales, as the carried region is the last
+/// plan's own read from another formula and the rest's target is moved
+/// on by another sum. The states where the carried regions end are read
+/// from a copy of the planner followed on: its plan is what is checked.
+fn carried_replan(
+    profile: Profile,
+    dt: f64,
+    lim: &[Limits],
+    (prev, out, target): (&[State], &[State], &[State]),
+    (online, lens, last_t): (&Online, &[f64], f64),
+    tag: &str,
+    expect: &mut [Option<(Expect, Option<Head>)>],
+) {
+    let n = lim.len();
+    let steps: Vec<u64> = lens.iter().map(|l| (l / dt).round() as u64).collect();
+    // The state where each carried region ends: the planner's copy's
+    // command at that clock (steps[i] - 1 cycles on).
+    let mut ends: Vec<State> = prev.to_vec();
+    let mut copy = online.clone();
+    let mut s = out.to_vec();
+    for m in 1..=steps.iter().copied().max().unwrap_or(0) {
+        for i in 0..n {
+            if steps[i] == m {
+                ends[i] = s[i];
+            }
+        }
+        // The target moved on as the planner moves it, so that the copy
+        // follows its plan however far the target goes.
+        let g: Vec<State> = target.iter().map(|t| moved(*t, m as f64 * dt)).collect();
+        s = copy.update(&s, &g).unwrap().to_vec();
+    }
+    assert_eq!(
+        copy.replans(),
+        online.replans(),
+        "{tag}: the copy re-planned"
+    );
+    // The planner's time: the shortest whole number of steps from the
+    // slowest rest on, in which every axis makes its rest.
+    let gens: Vec<Generator> = (0..n)
+        .map(|i| fresh(profile, dt, lim[i], ends[i], target[i], lens[i]))
+        .collect();
+    let slowest = (0..n)
+        .map(|i| lens[i] + gens[i].fastest_time().expect("a rest's time"))
+        .fold(0., f64::max);
+    let t_total = (0..=64)
+        .map(|k| ((slowest / dt).round() + k as f64) * dt)
+        .find(|&t| (0..n).all(|i| gens[i].plan_with_duration(t - lens[i]).is_ok()))
+        .expect("a common time within 64 steps");
+    let d0 = online.duration();
+    assert!(
+        (d0 - t_total).abs() <= 1e-9 * dt,
+        "{tag}: {d0}, not {t_total}"
+    );
+    for i in 0..n {
+        let plan = gens[i].plan_with_duration(d0 - lens[i]).unwrap();
+        let (old, old_head) = expect[i].clone().expect("planned before");
+        let head = (lens[i] > 0.).then(|| {
+            // Held to what it was held to, read on from its last clock:
+            // the region the last plan carried on, where the last command
+            // was before its end.
+            let t_prev = last_t;
+            let (base, clock) = match &old_head {
+                Some(h) if t_prev < h.len - 0.5 * dt => (h.base.clone(), t_prev + h.shift),
+                _ => {
+                    let c = t_prev - old.offset;
+                    (old, c)
+                }
+            };
+            Head {
+                base,
+                shift: clock + dt - online.time(),
+                len: lens[i],
+            }
+        });
+        // (An axis carried on for no time is its plan from the state,
+        // solved at the common time: to a few ulps of the one-axis plan's.)
+        expect[i] = Some((
+            Expect {
+                plan,
+                axis: 0,
+                offset: lens[i],
+                exact: false,
+            },
+            head,
+        ));
+    }
+}
+
 #[test]
 fn loops_with_jumping_targets() {
     let mut report = Vec::new();
     let (mut replans, mut cycles, mut excess, mut clock) = (0, 0, 0f64, 0f64);
+    let (mut carried, mut carry) = (0, 0f64);
     for (n, profile) in Profile::ALL.into_iter().enumerate() {
         for dt in [0.001, 0.01] {
             for n_axes in [1, 3] {
@@ -341,6 +563,8 @@ fn loops_with_jumping_targets() {
                     cycles += seen.cycles;
                     excess = excess.max(seen.v_excess);
                     clock = clock.max(seen.clock);
+                    carried += seen.carried;
+                    carry = carry.max(seen.carry);
                     report.push(seen);
                 }
             }
@@ -348,7 +572,8 @@ fn loops_with_jumping_targets() {
     }
     eprintln!(
         "online: {} loops, {cycles} cycles, {replans} plans; largest |v| past v_max after a jump \
-         {:.2e} a_max dt; largest clock drift {:.3} of its bound",
+         {:.2e} a_max dt; largest clock drift {:.3} of its bound; {carried} plans carried on a \
+         region, held to within {carry:.2e} of the scale",
         report.len(),
         excess,
         clock
@@ -447,4 +672,60 @@ fn wrong_lengths_are_errors() {
     assert_ne!(first, second);
     let plan = shadow(Profile::TylerB, 0.01, &[l, l], &s, &g);
     assert_eq!(plan.eval_axis(0, o.time()).unwrap().p, second[0].p);
+}
+
+/// A set-point that changes far more often than a region lasts: at 1 kHz
+/// a 1-unit step whose target toggles between 1 and 1.001 every cycle,
+/// every 10, 100 and 1000 cycles, for 20 s, then holds at 1. Every plan
+/// carries on the region the last one was in (unless the target moved
+/// too far for that), so each smooth profile makes the move as a plan
+/// followed through would: by 20 s (three times the one-shot plan's
+/// 6.3 s) it is within 2e-3 of the target, it never passes the upper
+/// target by more than 2e-3, and once the target holds it arrives within
+/// a second (measured: 0.23 s at most). A plan that restarted its region
+/// 1 at each re-plan stayed at 0 (every cycle) or ran past to 4.4 (every
+/// second).
+#[test]
+fn a_target_changed_every_cycle_is_still_reached() {
+    let l = Limits {
+        v_max: 0.67,
+        a_max: 0.2,
+    };
+    let dt = 0.001;
+    for p in Profile::ALL.into_iter().filter(|&p| smooth(p)) {
+        for period in [1u64, 10, 100, 1000] {
+            let mut o = Online::new(p, dt, &[l]).unwrap();
+            let mut s = [State::at_rest(0.)];
+            let (hold, mut top, mut arrived) = (20_000u64, 0f64, None);
+            for k in 0..hold + 1000 {
+                let goal = if k < hold && (k / period) % 2 == 1 {
+                    1.001
+                } else {
+                    1.
+                };
+                s = [o.update(&s, &[State::at_rest(goal)]).unwrap()[0]];
+                top = top.max(s[0].p);
+                if k + 1 == hold {
+                    assert!(
+                        (s[0].p - 1.).abs() <= 2e-3,
+                        "{p} every {period}: at {:?}",
+                        s[0]
+                    );
+                }
+                if k >= hold
+                    && arrived.is_none()
+                    && (s[0].p - 1.).abs() < 1e-9
+                    && s[0].v.abs() < 1e-9
+                {
+                    arrived = Some(k);
+                }
+            }
+            assert!(top <= 1.003, "{p} every {period}: up to {top}");
+            assert!(
+                arrived.is_some(),
+                "{p} every {period}: at {:?} a second on",
+                s[0]
+            );
+        }
+    }
 }

@@ -18,7 +18,7 @@ use crate::range;
 use crate::search::{self, SearchRule};
 use crate::shaper::Shaper;
 use crate::solve::{target, Kept, Solution};
-use crate::state::{AxisPlan, Convolved, Lead, Motion, Pvaj};
+use crate::state::{AxisPlan, Convolved, Lead, Motion, Pvaj, Segment};
 use crate::table::{fit_into, Columns};
 
 pub use crate::problem::Timing;
@@ -448,18 +448,25 @@ fn solve_at<const P: i32>(m: &Move, tf: f64, t_total: f64) -> Result<Solution, E
 #[inline]
 pub(crate) fn lead_of(profile: Profile, dt: f64, m: &Move) -> Result<Option<Lead>, Error> {
     let mut lead = None;
-    lead_into(profile, dt, m, &mut lead)?;
+    lead_into(profile, dt, m, &mut lead, None)?;
     Ok(lead)
 }
 
-/// [`lead_of`] into `slot` (in place: [`Lead::new_into`]).
+/// [`lead_of`] into `slot` (in place: [`Lead::new_into`]), starting with
+/// `head` where there is one (an online re-plan's).
 #[inline]
-fn lead_into(profile: Profile, dt: f64, m: &Move, slot: &mut Option<Lead>) -> Result<(), Error> {
-    if !m.has_state() {
+fn lead_into(
+    profile: Profile,
+    dt: f64,
+    m: &Move,
+    slot: &mut Option<Lead>,
+    head: Option<Segment>,
+) -> Result<(), Error> {
+    if head.is_none() && !m.has_state() {
         *slot = None;
         return Ok(());
     }
-    Lead::new_into(profile, m, dt, slot)?;
+    Lead::new_into(profile, m, dt, slot, head)?;
     if slot.is_some() && m.is_shaped() {
         return Err(Error::new(ErrorKind::StateWithCancel));
     }
@@ -1367,27 +1374,33 @@ impl Spec<'_> {
     /// search settled on is built from that search's last trial
     /// ([`Kept`]), bit for bit the solve's. `slowest`: the axis to search
     /// first ([`Spec::plan_slowest_first`]), and then the one whose time
-    /// was taken.
+    /// was taken. `heads`: where an axis's lead-in starts with the rest of
+    /// the region its last plan is in (none past its end).
     pub(crate) fn plan_plain_into(
         &self,
         out: &mut [AxisPlan],
         checked: bool,
         slowest: &mut usize,
+        heads: &[Option<Segment>],
     ) -> Result<f64, Error> {
         if !checked {
             if let Some(e) = self.checks().first_fault(Timing::Fastest, self.axes) {
                 return Err(e);
             }
         }
-        match self.plan_slowest_first(out, slowest) {
+        match self.plan_slowest_first(out, slowest, heads) {
             Some(t) => Ok(t),
-            None => self.plan_each_into(out),
+            None => self.plan_each_into(out, heads),
         }
     }
 
     /// [`Spec::plan_plain_into`] axis by axis, its checks passed: each
     /// axis's fastest time, then all of them at the slowest one.
-    fn plan_each_into(&self, out: &mut [AxisPlan]) -> Result<f64, Error> {
+    fn plan_each_into(
+        &self,
+        out: &mut [AxisPlan],
+        heads: &[Option<Segment>],
+    ) -> Result<f64, Error> {
         let (profile, dt, tf, rule) = (self.profile, self.dt, self.tf, self.rule);
         // Each axis's lead-in (made once, in its slot), the move after it,
         // and its fastest time: the checks above are every check the
@@ -1396,7 +1409,8 @@ impl Spec<'_> {
         let mut t_fast: f64 = 0.;
         for (i, m) in self.axes.iter().enumerate() {
             let slot = out[i].lead_mut();
-            lead_into(profile, dt, m, slot).map_err(|e| e.on_axis(i))?;
+            let head = heads.get(i).copied().flatten();
+            lead_into(profile, dt, m, slot, head).map_err(|e| e.on_axis(i))?;
             let keep = &mut kept[i];
             let search = (profile, dt, tf, rule);
             let t = match slot {
@@ -1463,7 +1477,12 @@ impl Spec<'_> {
     /// at the axis whose time it was. `None` where any of that does not
     /// hold, or anything fails: the caller then plans axis by axis (and
     /// finds the error, in the memo's order).
-    fn plan_slowest_first(&self, out: &mut [AxisPlan], slowest: &mut usize) -> Option<f64> {
+    fn plan_slowest_first(
+        &self,
+        out: &mut [AxisPlan],
+        slowest: &mut usize,
+        heads: &[Option<Segment>],
+    ) -> Option<f64> {
         use crate::profile::per_profile;
         let (profile, dt, tf) = (self.profile, self.dt, self.tf);
         if self.rule != SearchRule::Shortest {
@@ -1474,7 +1493,8 @@ impl Spec<'_> {
             if m.j_max.is_some() {
                 return None;
             }
-            lead_into(profile, dt, m, out[i].lead_mut()).ok()?;
+            let head = heads.get(i).copied().flatten();
+            lead_into(profile, dt, m, out[i].lead_mut(), head).ok()?;
         }
         let n = self.axes.len();
         let mut s = self.looks_slowest(out, *slowest);
@@ -2139,9 +2159,9 @@ mod tests {
             total += 1;
             let mut first = [AxisPlan::EMPTY; MAX_AXES];
             let mut each = [AxisPlan::EMPTY; MAX_AXES];
-            let by_axis = spec.plan_each_into(&mut each[..n]);
+            let by_axis = spec.plan_each_into(&mut each[..n], &[]);
             let mut slowest = k % n;
-            let fast = spec.plan_slowest_first(&mut first[..n], &mut slowest);
+            let fast = spec.plan_slowest_first(&mut first[..n], &mut slowest, &[]);
             if let Some(t) = fast {
                 taken += 1;
                 // The axis it guessed first, from the lead-ins it made.
@@ -2154,7 +2174,11 @@ mod tests {
                     ..spec
                 };
                 let mut one = [AxisPlan::EMPTY];
-                assert_eq!(alone.plan_each_into(&mut one), Ok(t), "{profile} {moves:?}");
+                assert_eq!(
+                    alone.plan_each_into(&mut one, &[]),
+                    Ok(t),
+                    "{profile} {moves:?}"
+                );
             }
             // Every target that does not accelerate (one that does passes
             // v_max in time, and may be out of reach at the slowest time).

@@ -16,7 +16,7 @@ use crate::pipeline::{Line, Spec, Timed, Timing, VecSink};
 use crate::problem::{Cancel, Move, Sync, MAX_AXES};
 use crate::profile::Profile;
 use crate::search::SearchRule;
-use crate::state::{AxisPlan, Motion, Pvaj};
+use crate::state::{AxisPlan, Motion, Pvaj, Segment};
 use crate::trajectory::{no_such_axis, Generator, Trajectory};
 
 /// A planned motion of every axis, evaluated exactly at any time.
@@ -440,9 +440,6 @@ pub struct Online {
     /// The axis whose time the last re-plan took (the slowest), which a
     /// re-plan searches first.
     slowest: usize,
-    /// Whether any axis is shaped (else every command is its plan's own
-    /// state, and a re-plan starts at the state given).
-    any_shaped: bool,
 }
 
 /// One axis's reference: where it was steady before its first plan, its
@@ -672,9 +669,7 @@ impl Online {
             a_max: 1.,
         }; MAX_AXES];
         lim[..limits.len()].copy_from_slice(limits);
-        let any_shaped = axes.iter().any(Reference::shaped);
         Ok(Online {
-            any_shaped,
             profile,
             dt,
             n: limits.len(),
@@ -764,6 +759,39 @@ impl Online {
         (self.k + 1 - self.start.min(self.k + 1)) as f64 * self.dt
     }
 
+    /// How long the plan in force on `axis` carries on the region of its
+    /// profile's shape that its previous plan was in, rounded up to a
+    /// whole step, before its own regions start: 0 where it was planned
+    /// from the state alone (the first plan, a state that is not the last
+    /// command, a coast, TylerA and TylerAC, or a target that moved too
+    /// far for that; see [`Online::update`]), or for an axis there is not.
+    ///
+    /// ```
+    /// use jm_core::plan::{Limits, Online, State};
+    /// use jm_core::Profile;
+    /// let mut o = Online::new(Profile::TylerB, 0.001, &[Limits { v_max: 0.67, a_max: 0.2 }])?;
+    /// let mut s = [State::at_rest(0.0)];
+    /// for _ in 0..1000 {
+    ///     s = [o.update(&s, &[State::at_rest(1.0)])?[0]];
+    /// }
+    /// assert_eq!(o.carried(0), 0.0); // planned once, from rest
+    /// // A second into the first region (3.125 s long), the target moves
+    /// // a little: the new plan finishes that region first.
+    /// o.update(&s, &[State::at_rest(1.01)])?;
+    /// assert!((o.carried(0) - 2.125).abs() < 1e-9);
+    /// # Ok::<(), jm_core::Error>(())
+    /// ```
+    #[must_use]
+    pub fn carried(&self, axis: usize) -> f64 {
+        if axis >= self.n || !self.planned {
+            return 0.;
+        }
+        self.plans[self.live][axis]
+            .lead
+            .as_ref()
+            .map_or(0., |l| l.head_len())
+    }
+
     /// One control cycle: `current` is each axis's state now, `target`
     /// each axis's target now (moving on at its velocity and
     /// acceleration, as the memo's moving target does). Returns each
@@ -803,7 +831,7 @@ impl Online {
         // Plain axes re-plan from the state given whether or not it is on
         // the plan: a target off it needs no look at the state.
         let target_on = self.target_on(target, k);
-        let state_on = (target_on || self.any_shaped) && self.state_on(current);
+        let state_on = self.state_on(current);
         if !(state_on && target_on) {
             self.replan(current, target, k, state_on)?;
         }
@@ -876,6 +904,12 @@ impl Online {
         state_on: bool,
     ) -> Result<(), Error> {
         let (n, dt) = (self.n, self.dt);
+        // Where the state is the last command, each axis's plan goes on
+        // with the rest of the region of its shape it is in (a smooth
+        // profile's), unless the plan after it would take back more than
+        // that rest still adds (see below).
+        let mut heads: [Option<Segment>; MAX_AXES] = [None; MAX_AXES];
+        let since = (k - self.start.min(k)) as f64 * dt;
         // The target now, referred to one step on (tf = dt: the memo's
         // tf = 0 would mean "at the end", not "now"); a shaped axis's
         // reference aims at it moved on by the centroid, less a·Var/2.
@@ -900,6 +934,9 @@ impl Online {
                 }
             };
             let c = start.flushed();
+            if state_on {
+                heads[i] = self.plans[self.live][i].tail_at(self.profile, since, (c.p, c.v, c.a));
+            }
             // The target as given first: its velocity and acceleration
             // are its own faults, not those of the target a step on.
             let goal = target[i];
@@ -942,7 +979,31 @@ impl Online {
             .iter()
             .all(|m| crate::problem::inputs_ok_on(c.tyler_c, c.smooth, dt, dt, m));
         let spare = self.live ^ 1;
-        spec.plan_plain_into(&mut self.plans[spare][..n], checked, &mut self.slowest)?;
+        let plans = &mut self.plans[spare][..n];
+        // An axis goes on with its region, unless the plan after it would
+        // turn back by more than the rest of the region adds: then the
+        // target has moved too far for that, and the axis re-plans from
+        // its state at once. At most once an axis; a plan after the heads
+        // that fails is made again without them.
+        for _ in 0..=n {
+            let with_heads = heads[..n].iter().any(Option::is_some);
+            let done = spec.plan_plain_into(plans, checked, &mut self.slowest, &heads[..n]);
+            if done.is_err() && with_heads {
+                heads = [None; MAX_AXES];
+                continue;
+            }
+            done?;
+            let mut turned = false;
+            for ((head, plan), m) in heads.iter_mut().zip(plans.iter()).zip(&self.moves) {
+                if head.is_some() && plan.head_turns_back(self.profile, m, dt) {
+                    *head = None;
+                    turned = true;
+                }
+            }
+            if !turned {
+                break;
+            }
+        }
         (self.live, self.start) = (spare, k);
         for ((r, plan), c) in self.axes.iter_mut().zip(&self.plans[spare]).zip(current) {
             if r.shaped() {
@@ -965,10 +1026,15 @@ mod tests {
     use super::*;
 
     /// Re-planning every cycle from its own commands, toward a target that
-    /// moves by a hair each cycle, never fails (its commands reach values
-    /// far below 1e-100, which the checks refuse unless taken as 0), keeps
-    /// the limits, and for the smooth profiles starts every plan at the
-    /// acceleration it was at, so the command never jumps.
+    /// moves by a hair each cycle (a saw-tooth of 1e-3 steps, 7 cycles
+    /// long), never fails (its commands reach values far below 1e-100,
+    /// which the checks refuse unless taken as 0), keeps the limits, for
+    /// the smooth profiles changes the acceleration from step to step by
+    /// no more than the plan's own jerk allows (each plan starts at the
+    /// state, acceleration included, and goes on with the region it is
+    /// in), and tracks the target: near the saw-tooth once the step's
+    /// move is made. A smooth plan from (p, v, a) that restarted
+    /// its region 1 each cycle never left p = 0 here.
     #[test]
     fn replanning_every_cycle_never_fails_or_jumps() {
         let l = Limits {
@@ -978,22 +1044,34 @@ mod tests {
         for p in Profile::ALL {
             let mut o = Online::new(p, 1e-3, &[l]).unwrap();
             let mut s = [State::at_rest(0.)];
-            let mut worst: f64 = 0.;
             for k in 0..20_000 {
                 let g = 1. + 1e-3 * (k % 7) as f64;
                 let next = o.update(&s, &[State::at_rest(g)]).unwrap()[0];
                 assert!(next.v.abs() <= l.v_max * (1. + 1e-12), "{p} {k}");
                 assert!(next.a.abs() <= l.a_max * (1. + 1e-12), "{p} {k}");
-                worst = worst.max((next.a - s[0].a).abs());
+                if p.smooth() {
+                    // The jerk of the plan in force over the step just made.
+                    let plan = &o.plans[o.live][0];
+                    let t = (o.k + 1 - o.start) as f64 * o.dt;
+                    let j = (0..=16)
+                        .map(|m| plan.at(t - o.dt + o.dt * f64::from(m) / 16.).j.abs())
+                        .fold(0., f64::max);
+                    let da = (next.a - s[0].a).abs();
+                    assert!(
+                        da <= 1.5 * o.dt * j + 1e-12 * l.a_max,
+                        "{p} {k}: Δa {da}, jerk {j}"
+                    );
+                }
+                // The 1-unit move takes 6.4 s (TylerB); from 10 s every
+                // profile is within 2e-3 of the saw-tooth's range [1,
+                // 1.006] (measured: 0.99995 to 1.0074, SvH3 and SvH4
+                // chasing its drops).
+                if k >= 10_000 {
+                    assert!(next.p > 0.998 && next.p < 1.008, "{p} {k}: at {}", next.p);
+                }
                 s = [next];
             }
             assert_eq!(o.replans(), 20_000, "{p}");
-            if !matches!(p, Profile::TylerA | Profile::TylerAC) {
-                // Measured: 2e-7 a step at most (TylerB); restarting each
-                // plan from a = 0, as a plan from (p, v) alone does, moves
-                // it by a_max/2 and more in a step (TylerA: 0.4).
-                assert!(worst < 1e-5, "{p}: {worst}");
-            }
         }
     }
 }

@@ -49,6 +49,15 @@
 //! acceleration and `|v0| <= v_max` there is no lead-in at all, and the
 //! plan is the memo's, bit for bit.
 //!
+//! An online re-plan from the planner's own last command may start with a
+//! *head* instead: the rest of the region of the profile's shape its last
+//! plan is in (`AxisPlan::tail_at`), a piece `a_e + k F''(off + x, L)`
+//! of that region to its end, then a hold of the acceleration it ends at
+//! to the next whole step. The blend and the brake follow from there. A
+//! plan re-made every cycle so goes on with the rise or the fall it is
+//! in, instead of restarting it with no jerk each time (the planner's
+//! rule for when not to: `Online::update`).
+//!
 //! Layer 2 (the solver): uses the model and [`crate::solve`].
 
 use crate::error::{Error, ErrorKind, Field};
@@ -57,10 +66,11 @@ use crate::problem::Move;
 use crate::profile::Profile;
 use crate::solve::Solution;
 
-/// The most segments a lead-in has: a blend to the frame's acceleration,
-/// then (above `v_max`) a blend to a braking plateau, the plateau, and a
-/// blend back.
-const MAX_SEGMENTS: usize = 4;
+/// The most segments a lead-in has: an online re-plan's head and its
+/// hold to the step grid, a blend to the frame's acceleration, then
+/// (above `v_max`) a blend to a braking plateau, the plateau, and a blend
+/// back.
+const MAX_SEGMENTS: usize = 6;
 
 /// The most steps of `dt` a lead-in segment may take (`2^53`).
 const MAX_STEPS: f64 = 9_007_199_254_740_992.;
@@ -100,8 +110,14 @@ impl Pvaj {
 }
 
 /// One segment of a lead-in: a blend of the acceleration from `a_s` to
-/// `a_e` along a profile's falling half region, or (no profile) a hold of
-/// `a_s`.
+/// `a_e` along a profile's falling half region, the rest of a region a
+/// plan was already in (a *tail*, see [`Segment::tail`]), or (no profile)
+/// a hold of `a_s`.
+///
+/// A shaped segment is a piece of one region of the profile, of length
+/// `full`, from `off` into it: `a(x) = a_e + k F''(off + x, full)`, so
+/// that a blend is the piece from `τ` of a region of `2τ` (where its
+/// shape peaks, `k = (a_s - a_e)/k_p`).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(crate) struct Segment {
     len: f64,
@@ -110,8 +126,15 @@ pub(crate) struct Segment {
     a_s: f64,
     a_e: f64,
     blend: Option<Profile>,
-    /// The blend's `F(τ, 2τ)`, where its falling half starts.
+    /// The region's scale `k`, where the piece starts in it, its length,
+    /// and `F` and `F'` there (`F(off, full)`, `F'(off, full)`).
+    k: f64,
+    off: f64,
+    full: f64,
     f_mid: f64,
+    fr_mid: f64,
+    /// The jerk at its start (0 at a blend's peak).
+    j_s: f64,
 }
 
 impl Segment {
@@ -122,11 +145,28 @@ impl Segment {
         a_s: 0.,
         a_e: 0.,
         blend: None,
+        k: 0.,
+        off: 0.,
+        full: 0.,
         f_mid: 0.,
+        fr_mid: 0.,
+        j_s: 0.,
     };
 
     /// A segment of length `len` from `(p, v)`.
     fn new(len: f64, (p, v): (f64, f64), a_s: f64, a_e: f64, blend: Option<Profile>) -> Segment {
+        Segment::blend_with(len, (p, v), a_s, a_e, blend, |pr| pr.shape(len, 2. * len))
+    }
+
+    /// [`Segment::new`], with `F(τ, 2τ)` from `mid`.
+    fn blend_with(
+        len: f64,
+        (p, v): (f64, f64),
+        a_s: f64,
+        a_e: f64,
+        blend: Option<Profile>,
+        mid: impl FnOnce(Profile) -> f64,
+    ) -> Segment {
         Segment {
             len,
             p,
@@ -134,7 +174,40 @@ impl Segment {
             a_s,
             a_e,
             blend,
-            f_mid: blend.map_or(0., |pr| pr.shape(len, 2. * len)),
+            k: blend.map_or(0., |pr| (a_s - a_e) / pr.peak_factor()),
+            off: len,
+            full: 2. * len,
+            f_mid: blend.map_or(0., mid),
+            // F'(τ, 2τ) = τ: the shapes are symmetric about their middle.
+            fr_mid: len,
+            j_s: 0.,
+        }
+    }
+
+    /// The rest of a region of `profile` that a plan is in: `a(x) = base +
+    /// k F''(off + x, full)` from `(p, v, a)` (the state there, which the
+    /// segment starts at exactly) to the region's end, where the
+    /// acceleration is `base`.
+    pub(crate) fn tail(
+        profile: Profile,
+        (k, base): (f64, f64),
+        (off, full): (f64, f64),
+        (p, v, a): (f64, f64, f64),
+    ) -> Segment {
+        let [f, fr, _, fj] = profile.shapes(off, full);
+        Segment {
+            len: full - off,
+            p,
+            v,
+            a_s: a,
+            a_e: base,
+            blend: Some(profile),
+            k,
+            off,
+            full,
+            f_mid: f,
+            fr_mid: fr,
+            j_s: k * fj,
         }
     }
 
@@ -155,28 +228,27 @@ impl Segment {
             return (self.v * x + 0.5 * a * x * x, a * x, a, 0.);
         };
         if x == 0. {
-            return (0., 0., self.a_s, 0.);
+            return (0., 0., self.a_s, self.j_s);
         }
-        let (tau, l) = (self.len, 2. * self.len);
-        self.blend_local(pr, x, pr.shapes(tau + x, l))
+        self.blend_local(x, pr.shapes(self.off + x, self.full))
     }
 
-    /// A blend's [`Segment::local`] at `x > 0` from its profile's shapes
-    /// there (the shape and its three derivatives at `(τ + x, 2τ)`).
+    /// A shaped segment's [`Segment::local`] at `x > 0` from its
+    /// profile's shapes there (the shape and its three derivatives at
+    /// `(off + x, full)`).
     #[inline(always)]
-    fn blend_local(&self, pr: Profile, x: f64, [f, fr, fa, fj]: [f64; 4]) -> (f64, f64, f64, f64) {
-        let tau = self.len;
-        let k = (self.a_s - self.a_e) / pr.peak_factor();
-        // F'(τ, 2τ) = τ: the shapes are symmetric about their middle.
-        let dv = self.a_e * x + k * (fr - tau);
-        (self.blend_rise(k, x, f), dv, self.a_e + k * fa, k * fj)
+    fn blend_local(&self, x: f64, [f, fr, fa, fj]: [f64; 4]) -> (f64, f64, f64, f64) {
+        let k = self.k;
+        let dv = self.a_e * x + k * (fr - self.fr_mid);
+        (self.blend_rise(x, f), dv, self.a_e + k * fa, k * fj)
     }
 
-    /// A blend's `p - p_start` at `x` into it, given its scale `k` and the
-    /// shape `f = F(τ + x, 2τ)`.
+    /// A shaped segment's `p - p_start` at `x` into it, given the shape
+    /// `f = F(off + x, full)`.
     #[inline(always)]
-    fn blend_rise(&self, k: f64, x: f64, f: f64) -> f64 {
-        self.v * x + 0.5 * self.a_e * x * x + k * (f - self.f_mid - x * self.len)
+    fn blend_rise(&self, x: f64, f: f64) -> f64 {
+        let k = self.k;
+        self.v * x + 0.5 * self.a_e * x * x + k * (f - self.f_mid - x * self.fr_mid)
     }
 
     /// `p - p_start` at `x` into the segment (the first of [`Self::local`],
@@ -188,8 +260,7 @@ impl Segment {
         if x == 0. {
             return 0.;
         }
-        let k = (self.a_s - self.a_e) / pr.peak_factor();
-        self.blend_rise(k, x, pr.shape(self.len + x, 2. * self.len))
+        self.blend_rise(x, pr.shape(self.off + x, self.full))
     }
 
     /// Its length.
@@ -313,6 +384,9 @@ pub(crate) struct Lead {
     end: (f64, f64),
     /// Its first blend's shapes, if it has one.
     shapes: Option<BlendShapes>,
+    /// How many of its steps the rest of the last plan's region and its
+    /// hold to the step grid take (0: it has no such head).
+    head: f64,
 }
 
 impl Lead {
@@ -321,26 +395,36 @@ impl Lead {
     /// acceleration, or not given, and `|v0| <= v_max`). Built in the slot
     /// (a lead-in is some hundreds of bytes, which a planner re-planning
     /// every cycle does not copy); on an error `slot` holds no meaning.
+    ///
+    /// With a `head` (the rest of the region the axis is in on its last
+    /// plan, from its state: an online re-plan, see [`AxisPlan::tail_at`])
+    /// the lead-in starts with it and holds the acceleration it ends at
+    /// to the next whole step; the blend and the brake then start from
+    /// there.
     #[inline]
     pub(crate) fn new_into(
         profile: Profile,
         mv: &Move,
         dt: f64,
         slot: &mut Option<Lead>,
+        head: Option<Segment>,
     ) -> Result<(), Error> {
         let known = slot.as_ref().and_then(|l| l.shapes);
         *slot = None;
-        let Some(a0) = mv.a0 else {
-            return Ok(());
-        };
-        let smooth = profile.smooth();
         let a_s = if profile.accelerated_frame() {
             mv.af
         } else {
             0.
         };
-        let a0 = if smooth { a0 } else { a_s };
-        if a0 == a_s && mv.v0.abs() <= mv.v_max {
+        let smooth = profile.smooth();
+        let (v0, a0) = match head {
+            Some(h) => (h.at(h.len).v, h.a_e),
+            None => match mv.a0 {
+                None => return Ok(()),
+                Some(a0) => (mv.v0, if smooth { a0 } else { a_s }),
+            },
+        };
+        if head.is_none() && a0 == a_s && v0.abs() <= mv.v_max {
             return Ok(());
         }
         let lead = slot.insert(Lead {
@@ -350,7 +434,11 @@ impl Lead {
             dt,
             end: (mv.p0, mv.v0),
             shapes: None,
+            head: 0.,
         });
+        if let Some(h) = head {
+            lead.push_head(h);
+        }
         let v_max = mv.v_max;
         if a0 != a_s {
             let mut n = blend_steps(a0 - a_s, mv, dt, profile)?;
@@ -359,23 +447,64 @@ impl Lead {
             // opposite signs (TylerC's frame), at its extreme inside the
             // blend, where the acceleration crosses 0. Both gains grow
             // with the blend's length in proportion.
-            if mv.v0.abs() <= v_max {
+            if v0.abs() <= v_max {
                 let gains = [
                     Some(mean(profile, a0, a_s)),
                     gain_to_crossing(profile, a0, a_s),
                 ];
                 for g in gains.into_iter().flatten().filter(|&g| g != 0.) {
-                    let room = v_max - mv.v0 * g.signum();
+                    let room = v_max - v0 * g.signum();
                     n = n.min((room / (g.abs() * dt)).floor().max(1.));
                 }
             }
-            lead.push_blend(n, a0, a_s, profile, known);
+            if head.is_some() {
+                lead.push(n, a0, a_s, Some(profile));
+            } else {
+                lead.push_blend(n, a0, a_s, profile, known);
+            }
         }
         let v1 = lead.end.1;
         if !(v1.abs() <= v_max) {
             lead.brake(profile, smooth, a_s, v1.signum() * v_max, mv)?;
         }
         Ok(())
+    }
+
+    /// Starts with `head`, then holds the acceleration it ends at to the
+    /// next whole step (the plan after it starts on the step grid).
+    fn push_head(&mut self, h: Segment) {
+        let dt = self.dt;
+        let n = (h.len / dt).ceil().max(1.);
+        let e = h.at(h.len);
+        self.segs[0] = h;
+        self.n = 1;
+        self.end = (e.p, e.v);
+        let hold = n * dt - h.len;
+        if hold > 0. {
+            let seg = Segment::new(hold, self.end, h.a_e, h.a_e, None);
+            let e = seg.at(hold);
+            self.segs[1] = seg;
+            self.n = 2;
+            self.end = (e.p, e.v);
+        }
+        self.steps = n;
+        self.head = n;
+    }
+
+    /// How long its head (with the hold to the step grid) lasts: 0
+    /// without one.
+    pub(crate) fn head_len(&self) -> f64 {
+        self.head * self.dt
+    }
+
+    /// The velocity its head changes the axis's by, to where the head
+    /// ends (0 without one).
+    pub(crate) fn head_gain(&self) -> f64 {
+        if self.head == 0. {
+            return 0.;
+        }
+        let h = &self.segs[0];
+        h.at(h.len).v - h.v
     }
 
     /// Appends the first blend, of `n` steps, from `a_s` to `a_e`: as
@@ -386,16 +515,8 @@ impl Lead {
             Some(b) if b.profile == pr && b.len == len && b.dt == self.dt => b,
             _ => BlendShapes::of(pr, len, self.dt),
         };
-        let seg = Segment {
-            len,
-            p: self.end.0,
-            v: self.end.1,
-            a_s,
-            a_e,
-            blend: Some(pr),
-            f_mid: shapes.mid,
-        };
-        let (dp, dv, _, _) = seg.blend_local(pr, len, shapes.end);
+        let seg = Segment::blend_with(len, self.end, a_s, a_e, Some(pr), |_| shapes.mid);
+        let (dp, dv, _, _) = seg.blend_local(len, shapes.end);
         self.segs[self.n] = seg;
         self.n += 1;
         self.steps += n;
@@ -496,7 +617,10 @@ impl Lead {
             .filter_map(|s| {
                 let pr = s.blend?;
                 let da = (s.a_s - s.a_e).abs();
-                Some(if da == 0. {
+                Some(if s.full != 2. * s.len {
+                    // A head: its region's peak, which it may have passed.
+                    s.k.abs() * pr.jerk_factor() / s.full
+                } else if da == 0. {
                     0.
                 } else {
                     da / pr.peak_factor() * pr.jerk_factor() / (2. * s.len)
@@ -550,7 +674,6 @@ impl Lead {
     fn at(&self, x: f64) -> Pvaj {
         // One step into its first blend: from the shapes it keeps.
         if let Some(BlendShapes {
-            profile,
             dt,
             step: Some(step),
             ..
@@ -558,7 +681,7 @@ impl Lead {
         {
             let first = &self.segs[0];
             if x == dt {
-                let (dp, dv, a, j) = first.blend_local(profile, x, step);
+                let (dp, dv, a, j) = first.blend_local(x, step);
                 return Pvaj {
                     p: first.p + dp,
                     v: first.v + dv,
@@ -692,6 +815,78 @@ impl AxisPlan {
             main,
             start: (mv.p0, mv.v0),
         })
+    }
+
+    /// The rest of the region of the profile's shape this plan is in at
+    /// `t`, as a segment from `state` (the plan's own state there), or
+    /// `None` where it is in none: coasting, holding, before the start or
+    /// after the end, or a profile without shaped regions (TylerA,
+    /// TylerAC).
+    pub(crate) fn tail_at(
+        &self,
+        profile: Profile,
+        t: f64,
+        state: (f64, f64, f64),
+    ) -> Option<Segment> {
+        if !profile.smooth() || !(t >= 0.) {
+            return None;
+        }
+        let mut t = t;
+        if let Some(l) = &self.lead {
+            if t < l.len() {
+                let mut start = 0.;
+                for s in l.segments() {
+                    if t < start + s.len {
+                        let pr = s.blend?;
+                        let off = s.off + (t - start);
+                        return (off < s.full)
+                            .then(|| Segment::tail(pr, (s.k, s.a_e), (off, s.full), state));
+                    }
+                    start += s.len;
+                }
+                return None;
+            }
+            t -= l.len();
+        }
+        let m = &self.main;
+        let ([t1, t2, t3], (a1, _, a3)) = (m.durations(), m.regions());
+        let (big_t, af) = (m.t_total(), m.final_accel());
+        if t < t1 {
+            Some(Segment::tail(profile, (a1, af), (t, t1), state))
+        } else if t >= t1 + t2 && t < big_t {
+            let off = t3 - (big_t - t);
+            (off >= 0. && off < t3).then(|| Segment::tail(profile, (a3, af), (off, t3), state))
+        } else {
+            None
+        }
+    }
+
+    /// Whether its lead-in starts with a head (the rest of the region its
+    /// last plan was in, [`AxisPlan::tail_at`]) that the axis should not
+    /// have gone on with: the head lasts longer than a blend from its
+    /// state's acceleration to the frame's would, and the plan after it
+    /// turns back by more than it adds (its region 1 changes the velocity
+    /// against the head's change, and by more). A head that ends no
+    /// later than that blend takes the acceleration away at least as soon
+    /// as a re-plan from the state would, so it is always kept.
+    pub(crate) fn head_turns_back(&self, profile: Profile, mv: &Move, dt: f64) -> bool {
+        let Some(lead) = self.lead.as_ref().filter(|l| l.head > 0.) else {
+            return false;
+        };
+        let h = &lead.segs[0];
+        let a_s = if profile.accelerated_frame() {
+            mv.af
+        } else {
+            0.
+        };
+        match blend_steps(h.a_s - a_s, mv, dt, profile) {
+            Ok(n) if h.len <= n * dt => return false,
+            _ => {}
+        }
+        let w = lead.head_gain();
+        let (_, v2, _) = self.main.regions();
+        let u1 = v2 - self.main.start().1;
+        u1 * w < 0. && u1.abs() > w.abs()
     }
 
     /// The lead-in's length.
@@ -956,6 +1151,66 @@ mod tests {
         let (q, tf2) = lead.rest(mv, 0.);
         let t = crate::search::fastest(dt, |t| Solution::trial(profile, &q, tf2, t)).unwrap();
         AxisPlan::with_lead(profile, mv, 0., lead, t).unwrap()
+    }
+
+    /// The rest of the region a plan is in, as a segment from the plan's
+    /// own state there ([`AxisPlan::tail_at`]), is that plan from there to
+    /// the region's end: to 1e-12 of the scales, for a time in a lead-in
+    /// blend, in region 1 and in region 3 of every smooth profile, and
+    /// none in a coast or past the end.
+    #[test]
+    fn a_tail_is_the_rest_of_its_region() {
+        let mut rng = crate::TestRng::new(0x7a11);
+        let (mut in_lead, mut in_main) = (0, 0);
+        let smooth: Vec<Profile> = Profile::ALL.into_iter().filter(|p| p.smooth()).collect();
+        let mut none = 0;
+        for _ in 0..2000 {
+            let pr = smooth[rng.below(smooth.len())];
+            let mv = Move::new(0., rng.range(-3., 3.), 0.67, 0.2)
+                .velocities(rng.range(-0.3, 0.3), 0.)
+                .final_accel(if pr == Profile::TylerC {
+                    rng.range(-0.05, 0.05)
+                } else {
+                    0.
+                })
+                .initial_accel(rng.range(-0.19, 0.19));
+            // (TylerC may refuse a state next to v_max: module docs.)
+            let lead = crate::pipeline::lead_of(pr, 0.01, &mv).unwrap().unwrap();
+            let (q, tf2) = lead.rest(&mv, 0.);
+            let Ok(t) = crate::search::fastest(0.01, |t| Solution::trial(pr, &q, tf2, t)) else {
+                continue;
+            };
+            let p = AxisPlan::with_lead(pr, &mv, 0., lead, t).unwrap();
+            let t = rng.range(0., p.duration() * 1.1);
+            let s = p.at(t);
+            let Some(tail) = p.tail_at(pr, t, (s.p, s.v, s.a)) else {
+                // Coasting, holding or past the end: no jerk there.
+                assert_eq!(p.at(t).j, 0., "{pr} t {t}");
+                none += 1;
+                continue;
+            };
+            let lead_len = p.lead.as_ref().map_or(0., Lead::len);
+            if t < lead_len {
+                in_lead += 1;
+            } else {
+                in_main += 1;
+            }
+            for m in 0..=20 {
+                let x = tail.len * f64::from(m) / 20.;
+                let (e, g) = (tail.at(x), p.at(t + x));
+                let tol = 1e-12 * (1. + e.p.abs());
+                assert!(
+                    (e.p - g.p).abs() <= tol
+                        && (e.v - g.v).abs() <= 1e-12
+                        && (e.a - g.a).abs() <= 1e-12,
+                    "{pr} t {t} x {x}: {e:?} {g:?}"
+                );
+            }
+        }
+        assert!(
+            in_lead > 10 && in_main > 100 && none > 20,
+            "{in_lead} {in_main} {none}"
+        );
     }
 
     /// A blend starts at a0 and ends at the frame's acceleration, with the
