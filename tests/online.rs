@@ -454,9 +454,10 @@ fn shadow_replan(
 /// there to the plan (one axis's) from the state it has there, to the
 /// target moved on, over the rest of the planner's time; that time is the
 /// shortest whole number of steps in which every axis can make its rest.
-/// Held to within 1e-12 of the scales, as the carried region is the last
-/// plan's own read from another formula and the rest's target is moved
-/// on by another sum. The states where the carried regions end are read
+/// A carried axis is held to within 1e-12 of the scales, as its region is
+/// the last plan's own read from another formula and its rest's target is
+/// moved on by another sum; an axis carried on for no time is held to its
+/// plan from the state given, bit for bit. The states where the carried regions end are read
 /// from a copy of the planner followed on: its plan is what is checked.
 fn carried_replan(
     profile: Profile,
@@ -508,7 +509,7 @@ fn carried_replan(
         "{tag}: {d0}, not {t_total}"
     );
     for i in 0..n {
-        let plan = gens[i].plan_with_duration(d0 - lens[i]).unwrap();
+        let plan = gens[i].plan_with_duration(t_total - lens[i]).unwrap();
         let (old, old_head) = expect[i].clone().expect("planned before");
         let head = (lens[i] > 0.).then(|| {
             // Held to what it was held to, read on from its last clock:
@@ -528,14 +529,12 @@ fn carried_replan(
                 len: lens[i],
             }
         });
-        // (An axis carried on for no time is its plan from the state,
-        // solved at the common time: to a few ulps of the one-axis plan's.)
         expect[i] = Some((
             Expect {
                 plan,
                 axis: 0,
                 offset: lens[i],
-                exact: false,
+                exact: lens[i] == 0.,
             },
             head,
         ));
