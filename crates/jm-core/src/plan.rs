@@ -908,6 +908,8 @@ impl Online {
         // with the rest of the region of its shape it is in (a smooth
         // profile's), unless the plan after it would take back more than
         // that rest still adds (see below).
+        // (TylerA and TylerAC have no regions of a shape to go on with.)
+        let carry = state_on && self.profile.smooth();
         let mut heads: [Option<Segment>; MAX_AXES] = [None; MAX_AXES];
         let since = (k - self.start.min(k)) as f64 * dt;
         // The target now, referred to one step on (tf = dt: the memo's
@@ -934,7 +936,7 @@ impl Online {
                 }
             };
             let c = start.flushed();
-            if state_on {
+            if carry {
                 heads[i] = self.plans[self.live][i].tail_at(self.profile, since, (c.p, c.v, c.a));
             }
             // The target as given first: its velocity and acceleration
@@ -985,10 +987,11 @@ impl Online {
         // target has moved too far for that, and the axis re-plans from
         // its state at once. At most once an axis; a plan after the heads
         // that fails is made again without them.
-        for _ in 0..=n {
-            let with_heads = heads[..n].iter().any(Option::is_some);
-            let done = spec.plan_plain_into(plans, checked, &mut self.slowest, &heads[..n]);
-            if done.is_err() && with_heads {
+        loop {
+            let any = heads[..n].iter().any(Option::is_some);
+            let given: &[Option<Segment>] = if any { &heads[..n] } else { &[] };
+            let done = spec.plan_plain_into(plans, checked, &mut self.slowest, given);
+            if done.is_err() && any {
                 heads = [None; MAX_AXES];
                 continue;
             }
@@ -1000,6 +1003,7 @@ impl Online {
                     turned = true;
                 }
             }
+            // Each turn clears a head, so this ends within n + 1 plans.
             if !turned {
                 break;
             }

@@ -211,6 +211,18 @@ impl Segment {
         }
     }
 
+    /// `(p, v)` at the end of a shaped segment, where its region ends (a
+    /// blend's end too), in closed form: there `F = L²/2` and `F' = L`
+    /// (the shapes are symmetric about their middle), so no shape is
+    /// evaluated.
+    fn region_end(&self) -> (f64, f64) {
+        let (x, l, k) = (self.len, self.full, self.k);
+        let dv = self.a_e * x + k * (l - self.fr_mid);
+        let dp =
+            self.v * x + 0.5 * self.a_e * x * x + k * (0.5 * l * l - self.f_mid - x * self.fr_mid);
+        (self.p + dp, self.v + dv)
+    }
+
     /// The velocity it gains over its whole length (for the tests).
     #[cfg(test)]
     fn gain(&self) -> f64 {
@@ -385,8 +397,10 @@ pub(crate) struct Lead {
     /// Its first blend's shapes, if it has one.
     shapes: Option<BlendShapes>,
     /// How many of its steps the rest of the last plan's region and its
-    /// hold to the step grid take (0: it has no such head).
+    /// hold to the step grid take (0: it has no such head), and the
+    /// velocity the head changes.
     head: f64,
+    head_dv: f64,
 }
 
 impl Lead {
@@ -417,9 +431,10 @@ impl Lead {
             0.
         };
         let smooth = profile.smooth();
-        let (v0, a0) = match head {
-            Some(h) => (h.at(h.len).v, h.a_e),
-            None => match mv.a0 {
+        let head_end = head.map(|h| h.region_end());
+        let (v0, a0) = match (head, head_end) {
+            (Some(h), Some((_, v))) => (v, h.a_e),
+            _ => match mv.a0 {
                 None => return Ok(()),
                 Some(a0) => (mv.v0, if smooth { a0 } else { a_s }),
             },
@@ -435,9 +450,10 @@ impl Lead {
             end: (mv.p0, mv.v0),
             shapes: None,
             head: 0.,
+            head_dv: 0.,
         });
-        if let Some(h) = head {
-            lead.push_head(h);
+        if let (Some(h), Some(end)) = (head, head_end) {
+            lead.push_head(h, end);
         }
         let v_max = mv.v_max;
         if a0 != a_s {
@@ -472,13 +488,13 @@ impl Lead {
 
     /// Starts with `head`, then holds the acceleration it ends at to the
     /// next whole step (the plan after it starts on the step grid).
-    fn push_head(&mut self, h: Segment) {
+    fn push_head(&mut self, h: Segment, end: (f64, f64)) {
         let dt = self.dt;
         let n = (h.len / dt).ceil().max(1.);
-        let e = h.at(h.len);
         self.segs[0] = h;
         self.n = 1;
-        self.end = (e.p, e.v);
+        self.end = end;
+        self.head_dv = end.1 - h.v;
         let hold = n * dt - h.len;
         if hold > 0. {
             let seg = Segment::new(hold, self.end, h.a_e, h.a_e, None);
@@ -500,11 +516,7 @@ impl Lead {
     /// The velocity its head changes the axis's by, to where the head
     /// ends (0 without one).
     pub(crate) fn head_gain(&self) -> f64 {
-        if self.head == 0. {
-            return 0.;
-        }
-        let h = &self.segs[0];
-        h.at(h.len).v - h.v
+        self.head_dv
     }
 
     /// Appends the first blend, of `n` steps, from `a_s` to `a_e`: as
@@ -1155,7 +1167,7 @@ mod tests {
 
     /// The rest of the region a plan is in, as a segment from the plan's
     /// own state there ([`AxisPlan::tail_at`]), is that plan from there to
-    /// the region's end: to 1e-12 of the scales, for a time in a lead-in
+    /// the region's end (its end in closed form too): to 1e-12 of the scales, for a time in a lead-in
     /// blend, in region 1 and in region 3 of every smooth profile, and
     /// none in a coast or past the end.
     #[test]
@@ -1195,6 +1207,9 @@ mod tests {
             } else {
                 in_main += 1;
             }
+            // Its end in closed form is the plan's there too.
+            let ((pe, ve), g) = (tail.region_end(), p.at(t + tail.len));
+            assert!((pe - g.p).abs() <= 1e-12 * (1. + g.p.abs()) && (ve - g.v).abs() <= 1e-12);
             for m in 0..=20 {
                 let x = tail.len * f64::from(m) / 20.;
                 let (e, g) = (tail.at(x), p.at(t + x));
