@@ -383,9 +383,9 @@ fn blend_steps(da: f64, mv: &Move, dt: f64, pr: Profile) -> Result<f64, Error> {
 /// acceleration: an eighth.
 pub const BLEND_TIME: f64 = 0.125;
 
-/// The lead-in of one axis: up to four segments from the state to where
+/// The lead-in of one axis: up to six segments from the state to where
 /// the memo's plan starts.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy)]
 pub(crate) struct Lead {
     segs: [Segment; MAX_SEGMENTS],
     n: usize,
@@ -401,6 +401,21 @@ pub(crate) struct Lead {
     /// velocity the head changes.
     head: f64,
     head_dv: f64,
+}
+
+/// Two lead-ins are equal where their segments in use and the rest of
+/// their fields are (the slots past `n` may hold an older lead-in's).
+impl PartialEq for Lead {
+    fn eq(&self, o: &Lead) -> bool {
+        self.n == o.n
+            && self.segs[..self.n] == o.segs[..o.n]
+            && self.steps == o.steps
+            && self.dt == o.dt
+            && self.end == o.end
+            && self.shapes == o.shapes
+            && self.head == o.head
+            && self.head_dv == o.head_dv
+    }
 }
 
 impl Lead {
@@ -424,7 +439,6 @@ impl Lead {
         head: Option<Segment>,
     ) -> Result<(), Error> {
         let known = slot.as_ref().and_then(|l| l.shapes);
-        *slot = None;
         let a_s = if profile.accelerated_frame() {
             mv.af
         } else {
@@ -435,14 +449,20 @@ impl Lead {
         let (v0, a0) = match (head, head_end) {
             (Some(h), Some((_, v))) => (v, h.a_e),
             _ => match mv.a0 {
-                None => return Ok(()),
+                None => {
+                    *slot = None;
+                    return Ok(());
+                }
                 Some(a0) => (mv.v0, if smooth { a0 } else { a_s }),
             },
         };
         if head.is_none() && a0 == a_s && v0.abs() <= mv.v_max {
+            *slot = None;
             return Ok(());
         }
-        let lead = slot.insert(Lead {
+        // Built over the slot's last lead-in, if it has one: its segments
+        // past the new count are never read (nor compared).
+        let lead = slot.get_or_insert_with(|| Lead {
             segs: [Segment::NONE; MAX_SEGMENTS],
             n: 0,
             steps: 0.,
@@ -452,6 +472,8 @@ impl Lead {
             head: 0.,
             head_dv: 0.,
         });
+        (lead.n, lead.steps, lead.dt, lead.end) = (0, 0., dt, (mv.p0, mv.v0));
+        (lead.shapes, lead.head, lead.head_dv) = (None, 0., 0.);
         if let (Some(h), Some(end)) = (head, head_end) {
             lead.push_head(h, end);
         }
