@@ -398,6 +398,11 @@ class Online:
     @property
     def time(self) -> float:
         """The time on the current plan of the last command."""
+    @property
+    def carried(self) -> list[float]:
+        """How long the current plan carries on, on each axis, the region of
+        its shape that the previous plan was in (to a whole step), before
+        its own regions start: 0 where it planned from the state alone."""
 def to_pandas(trajectory: Trajectory) -> Any:
     """The table as a pandas DataFrame indexed by t, columns p_i, v_i, a_i
     per axis (needs pandas)."""

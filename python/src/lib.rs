@@ -2390,6 +2390,15 @@ impl Online {
     fn time(&self) -> f64 {
         self.inner.time()
     }
+    /// How long the current plan carries on, on each axis, the region of
+    /// its shape that the previous plan was in (to a whole step), before
+    /// its own regions start: 0 where it planned from the state alone.
+    #[getter]
+    fn carried(&self) -> Vec<f64> {
+        (0..self.inner.n_axes())
+            .map(|i| self.inner.carried(i))
+            .collect()
+    }
 
     fn __repr__(&self) -> String {
         format!(

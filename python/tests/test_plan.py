@@ -267,6 +267,22 @@ def test_online_loop_follows_jumping_targets_smoothly():
     assert arrived < len(p) - 100  # and stays there
 
 
+def test_online_carries_on_the_region_it_is_in():
+    """A second into the first region (3.125 s long) of a 1-unit TylerB
+    step, the target moves by 0.01: the new plan finishes the region
+    first (2.125 s, the rest of it), as Online::carried says in Rust; a
+    re-plan from rest carries on nothing, and neither does an abort."""
+    online = jm.Online("TylerB", 0.001, v_max=[V_MAX], a_max=[A_MAX])
+    p, v, a = [0.0], [0.0], [0.0]
+    for _ in range(1000):
+        p, v, a = online.update(p, v, a, [1.0])
+    assert online.carried == [0.0]
+    p, v, a = online.update(p, v, a, [1.01])
+    assert abs(online.carried[0] - 2.125) < 1e-9
+    p, v, a = online.update(p, v, a, [-5.0])
+    assert online.carried == [0.0] and online.replans == 3
+
+
 def test_online_three_axes_finish_together():
     dt = 0.001
     v_max, a_max = [0.67, 0.5, 1.0], [0.2, 0.3, 0.1]
