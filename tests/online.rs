@@ -7,8 +7,9 @@
 //!
 //! Each loop is held to:
 //!
-//! - *the plan*: beside the planner runs its shadow, the [`Plan`] that
-//!   [`Generator::plan`] makes from the same state to the same target
+//! - *the plan*: for a re-plan from the state alone, beside the planner
+//!   runs its shadow, the [`Plan`] that [`Generator::plan`] makes from
+//!   the same state to the same target
 //!   (the target one step on, `tf = dt`, and where several axes cannot
 //!   share the slowest axis's time, the next whole steps, as the planner
 //!   tries them) whenever [`Online::replans`] grows. Every command is that
@@ -16,8 +17,10 @@
 //!   plan at `k dt` differs from it only by the clock's rounding (`k`
 //!   additions of `dt`, each rounding by half an ulp of the sum), bounded
 //!   by `v_max k² ε dt` in position;
-//! - *continuity*: each new plan starts at the state it is given (`p` and
-//!   `v`, and `a` for the smooth profiles): exactly where it has a lead-in
+//! - *continuity*: each new plan from the state alone starts at the state
+//!   it is given (`p` and `v`, and `a` for the smooth profiles; a carried
+//!   one is held to the last plan from its first command on): exactly
+//!   where it has a lead-in
 //!   (a smooth profile's state with `a != 0`), within `1e-12` of the scales
 //!   where it is the memo's own plan, whose region 1 evaluated at 0 rounds
 //!   by an ulp or so; so the commands are one continuous motion. Step to
@@ -681,7 +684,7 @@ fn wrong_lengths_are_errors() {
 /// followed through would: by 20 s (three times the one-shot plan's
 /// 6.3 s) it is within 2e-3 of the target, it never passes the upper
 /// target by more than 2e-3, and once the target holds it arrives within
-/// a second (measured: 0.23 s at most). A plan that restarted its region
+/// a second (measured: 0.32 s at most). A plan that restarted its region
 /// 1 at each re-plan stayed at 0 (every cycle) or ran past to 4.4 (every
 /// second).
 #[test]

@@ -116,3 +116,44 @@ fn a_damped_mode_is_cancelled_between_steps() {
     assert!(unshaped > 1e-3, "the mode is excited ({unshaped})");
     assert!(left < 1e-12, "{left} vs {unshaped}");
 }
+
+/// Re-planned every cycle: the target toggles between 1 and 1.001 each
+/// cycle for 12 s, then holds at 1. The shaped axis's reference carries
+/// on its regions as a plain axis does (its plans are the reference's),
+/// so it makes its move (within 2e-3 of the target by 12 s: the plain
+/// move of about 6.5 s plus the shaper's 2 s), and once the target holds
+/// the command ends on it with the mode at rest to the simulator's
+/// precision, within the limits.
+#[test]
+fn a_shaped_axis_replanned_every_cycle_still_cancels_its_mode() {
+    let mode = Mode::new(2.0, 0.0);
+    let plant = Plant::new(mode).unwrap();
+    for profile in [Profile::TylerB, Profile::SvH4] {
+        let zvd = Cancel::Shaper(Shaper::design(Design::Zvd, mode).unwrap());
+        let mut o = Online::with_cancel(profile, DT, &[LIMITS], &[zvd]).unwrap();
+        let mut s = [State::at_rest(0.0)];
+        let mut out = vec![s[0]];
+        for k in 0..24_000u64 {
+            let goal = if k < 12_000 && k % 2 == 1 { 1.001 } else { 1.0 };
+            s[0] = o.update(&s, &[State::at_rest(goal)]).unwrap()[0];
+            out.push(s[0]);
+            assert!(s[0].v.abs() <= LIMITS.v_max * (1. + 1e-12), "{profile} {k}");
+            assert!(s[0].a.abs() <= LIMITS.a_max * (1. + 1e-12), "{profile} {k}");
+            if k == 11_999 {
+                assert!(
+                    (s[0].p - 1.).abs() < 2e-3,
+                    "{profile}: at {:?} by 12 s",
+                    s[0]
+                );
+            }
+        }
+        assert!(o.replans() >= 12_000, "{profile}");
+        let end = out.last().unwrap();
+        assert!(
+            (end.p - 1.).abs() < 1e-12 && end.v.abs() < 1e-12,
+            "{profile} {end:?}"
+        );
+        let left = ringing(&out, plant);
+        assert!(left < 1e-12, "{profile}: {left}");
+    }
+}

@@ -762,9 +762,11 @@ impl Online {
     /// How long the plan in force on `axis` carries on the region of its
     /// profile's shape that its previous plan was in, rounded up to a
     /// whole step, before its own regions start: 0 where it was planned
-    /// from the state alone (the first plan, a state that is not the last
-    /// command, a coast, TylerA and TylerAC, or a target that moved too
-    /// far for that; see [`Online::update`]), or for an axis there is not.
+    /// from the state alone (the first plan; a state that is not the last
+    /// command; a coast, a hold or the time past the last plan's end;
+    /// TylerA and TylerAC; a target that moved too far for that, or a plan
+    /// with the region that failed: see [`Online::update`]), or for an
+    /// axis there is not.
     ///
     /// ```
     /// use jm_core::plan::{Limits, Online, State};
@@ -799,6 +801,19 @@ impl Online {
     /// state and the target are still on it, else on a new fastest plan
     /// from `current` (a whole number of `dt`, every axis finishing
     /// together).
+    ///
+    /// Where the state is the last command and the profile is a smooth
+    /// one (TylerB, TylerC, SvH3, SvH4), the new plan first carries on the
+    /// rest of the region of its shape that the last plan is in (its
+    /// acceleration and jerk go on as they were), to the next whole step,
+    /// and plans from there; [`Online::carried`] says how long. So a plan
+    /// re-made every cycle does not give up the rise or the fall it is
+    /// in. It does not where that region lasts longer than a blend from
+    /// its acceleration would (see the lead-in in the module docs of
+    /// [`crate::state`]) and the plan after it would change the velocity
+    /// back, in its first region, by more than the region's rest adds: the
+    /// target moved too far (an abort, say), and the axis plans from its
+    /// state at once.
     ///
     /// Errors: a count of states or targets other than the axes'
     /// ([`ErrorKind::NAxes`]), and the generator's errors for the values

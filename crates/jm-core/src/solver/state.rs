@@ -56,7 +56,7 @@
 //! to the next whole step. The blend and the brake follow from there. A
 //! plan re-made every cycle so goes on with the rise or the fall it is
 //! in, instead of restarting it with no jerk each time (the planner's
-//! rule for when not to: `Online::update`).
+//! rule for when not to is in the docs of `Online::update`).
 //!
 //! Layer 2 (the solver): uses the model and [`crate::solve`].
 
@@ -478,6 +478,8 @@ impl Lead {
             lead.push_head(h, end);
         }
         let v_max = mv.v_max;
+        // Where the blend starts: after the head and its hold, if any.
+        let v0 = lead.end.1;
         if a0 != a_s {
             let mut n = blend_steps(a0 - a_s, mv, dt, profile)?;
             // Shortened, to no less than one step, where the velocity would
@@ -512,7 +514,8 @@ impl Lead {
     /// next whole step (the plan after it starts on the step grid).
     fn push_head(&mut self, h: Segment, end: (f64, f64)) {
         let dt = self.dt;
-        let n = (h.len / dt).ceil().max(1.);
+        // A region that ends within rounding past a step ends at it.
+        let n = (h.len / dt * (1. - 4. * f64::EPSILON)).ceil().max(1.);
         self.segs[0] = h;
         self.n = 1;
         self.end = end;
@@ -644,7 +647,10 @@ impl Lead {
 
     /// Its peak `|jerk|`, in closed form: each blend's `|a_s - a_e|/k ·
     /// J_p/(2τ)` (`k` the shape's peak over its mean); holds have none.
-    /// TylerA and TylerAC have no blends, so none.
+    /// TylerA and TylerAC have no blends, so none. For an online re-plan's
+    /// head it is its whole region's peak, which the head may have passed:
+    /// a bound, not the peak (only plans from the generator, which have no
+    /// heads, report it).
     pub(crate) fn peak_jerk(&self) -> f64 {
         self.segs[..self.n]
             .iter()
@@ -899,8 +905,9 @@ impl AxisPlan {
     /// last plan was in, [`AxisPlan::tail_at`]) that the axis should not
     /// have gone on with: the head lasts longer than a blend from its
     /// state's acceleration to the frame's would, and the plan after it
-    /// turns back by more than it adds (its region 1 changes the velocity
-    /// against the head's change, and by more). A head that ends no
+    /// turns back by more than it adds (its region 1 changes the real
+    /// velocity against the head's change, and by more; a plan with no
+    /// region 1 does not turn back). A head that ends no
     /// later than that blend takes the acceleration away at least as soon
     /// as a re-plan from the state would, so it is always kept.
     pub(crate) fn head_turns_back(&self, profile: Profile, mv: &Move, dt: f64) -> bool {
@@ -918,8 +925,9 @@ impl AxisPlan {
             _ => {}
         }
         let w = lead.head_gain();
-        let (_, v2, _) = self.main.regions();
-        let u1 = v2 - self.main.start().1;
+        // Region 1's real velocity change (TylerC's frame adds af t1).
+        let ([t1, _, _], (_, v2, _)) = (self.main.durations(), self.main.regions());
+        let u1 = v2 - self.main.start().1 + self.main.final_accel() * t1;
         u1 * w < 0. && u1.abs() > w.abs()
     }
 
