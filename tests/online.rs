@@ -676,6 +676,13 @@ fn wrong_lengths_are_errors() {
     assert_eq!(plan.eval_axis(0, o.time()).unwrap().p, second[0].p);
 }
 
+/// The limits of the memo's 1-degree step, at which the loops below run
+/// at 1 kHz.
+const ONE_DEGREE: Limits = Limits {
+    v_max: 0.67,
+    a_max: 0.2,
+};
+
 /// A set-point that changes far more often than a region lasts: at 1 kHz
 /// a 1-unit step whose target toggles between 1 and 1.001 every cycle,
 /// every 10, 100 and 1000 cycles, for 20 s, then holds at 1. Every plan
@@ -689,11 +696,7 @@ fn wrong_lengths_are_errors() {
 /// second).
 #[test]
 fn a_target_changed_every_cycle_is_still_reached() {
-    let l = Limits {
-        v_max: 0.67,
-        a_max: 0.2,
-    };
-    let dt = 0.001;
+    let (l, dt) = (ONE_DEGREE, 0.001);
     for p in Profile::ALL.into_iter().filter(|&p| smooth(p)) {
         for period in [1u64, 10, 100, 1000] {
             let mut o = Online::new(p, dt, &[l]).unwrap();
@@ -741,11 +744,7 @@ fn a_target_changed_every_cycle_is_still_reached() {
 /// axis is back at rest within 1 s of the abort.
 #[test]
 fn a_noisy_moving_target_is_tracked_and_an_abort_turns_at_once() {
-    let l = Limits {
-        v_max: 0.67,
-        a_max: 0.2,
-    };
-    let dt = 0.001;
+    let (l, dt) = (ONE_DEGREE, 0.001);
     let mut r = Rng::new(0x0e1_7a0c);
     for p in Profile::ALL.into_iter().filter(|&p| smooth(p)) {
         for noise in [1e-5, 1e-3, 1e-1] {

@@ -843,8 +843,8 @@ impl Online {
             }
         }
         let k = if self.planned { self.k + 1 } else { 0 };
-        // Plain axes re-plan from the state given whether or not it is on
-        // the plan: a target off it needs no look at the state.
+        // The state is looked at even where the target is off the plan: a
+        // re-plan from the last command carries on its region.
         let target_on = self.target_on(target, k);
         let state_on = self.state_on(current);
         if !(state_on && target_on) {
@@ -920,10 +920,8 @@ impl Online {
     ) -> Result<(), Error> {
         let (n, dt) = (self.n, self.dt);
         // Where the state is the last command, each axis's plan goes on
-        // with the rest of the region of its shape it is in (a smooth
-        // profile's), unless the plan after it would take back more than
-        // that rest still adds (see below).
-        // (TylerA and TylerAC have no regions of a shape to go on with.)
+        // with the rest of the region of its shape it is in (see below);
+        // TylerA and TylerAC have no such regions.
         let carry = state_on && self.profile.smooth();
         let mut heads: [Option<Segment>; MAX_AXES] = [None; MAX_AXES];
         let since = (k - self.start.min(k)) as f64 * dt;

@@ -551,14 +551,27 @@ impl Solution {
     /// assert_eq!((e.kind(), e.value()), (ErrorKind::Infeasible, Some(4.4)));
     /// ```
     pub fn solve(profile: Profile, mv: &Move, tf: f64, t_total: f64) -> Result<Solution, Error> {
-        let s = match mv.j_max {
-            None => return Solution::solve_plain(profile, mv, tf, t_total),
-            Some(j_max) => Solution::solve_limited(profile, mv, tf, t_total, j_max)?,
-        };
-        if profile.accelerated_frame() && s.peak_real_speed() > mv.v_max {
+        match mv.j_max {
+            None => Solution::solve_plain(profile, mv, tf, t_total),
+            Some(j_max) => Solution::solve_limited(profile, mv, tf, t_total, j_max)?
+                .within_real_speed(profile, mv.v_max, t_total),
+        }
+    }
+
+    /// `self`, unless it is TylerC's and its real velocity passes `v_max`
+    /// (the memo's prose on TylerC): then infeasible at `t_total`.
+    /// (`profile` is its own, given where the caller has it as a constant.)
+    #[inline(always)]
+    fn within_real_speed(
+        self,
+        profile: Profile,
+        v_max: f64,
+        t_total: f64,
+    ) -> Result<Solution, Error> {
+        if profile.accelerated_frame() && self.peak_real_speed() > v_max {
             return Err(Error::infeasible(t_total));
         }
-        Ok(s)
+        Ok(self)
     }
 
     /// [`Solution::solve`] of a move without a jerk limit (its `j_max`
@@ -571,11 +584,8 @@ impl Solution {
         tf: f64,
         t_total: f64,
     ) -> Result<Solution, Error> {
-        let s = Solution::solve_frame(profile, mv, tf, t_total)?;
-        if profile.accelerated_frame() && s.peak_real_speed() > mv.v_max {
-            return Err(Error::infeasible(t_total));
-        }
-        Ok(s)
+        Solution::solve_frame(profile, mv, tf, t_total)?
+            .within_real_speed(profile, mv.v_max, t_total)
     }
 
     /// Trial (the memo's `jmTrial` mode): is the axis feasible at `t_total`?

@@ -329,6 +329,16 @@ impl BlendShapes {
     }
 }
 
+/// The acceleration of the profile's frame, where the memo's regions
+/// start and end: TylerC's (and TylerAC's) target `af`, else 0.
+fn frame_accel(profile: Profile, mv: &Move) -> f64 {
+    if profile.accelerated_frame() {
+        mv.af
+    } else {
+        0.
+    }
+}
+
 /// The mean acceleration of a blend from `a_s` to `a_e`: the falling half
 /// of a region has the mean of the whole, `1/k` of its peak.
 fn mean(pr: Profile, a_s: f64, a_e: f64) -> f64 {
@@ -439,11 +449,7 @@ impl Lead {
         head: Option<Segment>,
     ) -> Result<(), Error> {
         let known = slot.as_ref().and_then(|l| l.shapes);
-        let a_s = if profile.accelerated_frame() {
-            mv.af
-        } else {
-            0.
-        };
+        let a_s = frame_accel(profile, mv);
         let smooth = profile.smooth();
         let head_end = head.map(|h| h.region_end());
         let (v0, a0) = match (head, head_end) {
@@ -522,11 +528,7 @@ impl Lead {
         self.head_dv = end.1 - h.v;
         let hold = n * dt - h.len;
         if hold > 0. {
-            let seg = Segment::new(hold, self.end, h.a_e, h.a_e, None);
-            let e = seg.at(hold);
-            self.segs[1] = seg;
-            self.n = 2;
-            self.end = (e.p, e.v);
+            self.push_len(hold, h.a_e, h.a_e, None);
         }
         self.steps = n;
         self.head = n;
@@ -563,11 +565,17 @@ impl Lead {
 
     /// Appends a segment of `n` steps.
     fn push(&mut self, n: f64, a_s: f64, a_e: f64, blend: Option<Profile>) {
-        let seg = Segment::new(n * self.dt, self.end, a_s, a_e, blend);
-        let e = seg.at(seg.len);
+        self.push_len(n * self.dt, a_s, a_e, blend);
+        self.steps += n;
+    }
+
+    /// Appends a segment of length `len` from where the lead-in ends (its
+    /// steps are the caller's to count).
+    fn push_len(&mut self, len: f64, a_s: f64, a_e: f64, blend: Option<Profile>) {
+        let seg = Segment::new(len, self.end, a_s, a_e, blend);
+        let e = seg.at(len);
         self.segs[self.n] = seg;
         self.n += 1;
-        self.steps += n;
         self.end = (e.p, e.v);
     }
 
@@ -730,15 +738,26 @@ impl Lead {
                 };
             }
         }
+        match self.segment_at(x) {
+            Some((s, local)) => s.at(local),
+            None => {
+                let last = &self.segs[self.n - 1];
+                last.at(last.len)
+            }
+        }
+    }
+
+    /// The segment `x` into the lead-in falls in, and `x` into it; `None`
+    /// at or past its end.
+    fn segment_at(&self, x: f64) -> Option<(&Segment, f64)> {
         let mut start = 0.;
         for s in &self.segs[..self.n] {
             if x < start + s.len {
-                return s.at(x - start);
+                return Some((s, x - start));
             }
             start += s.len;
         }
-        let last = &self.segs[self.n - 1];
-        last.at(last.len)
+        None
     }
 
     /// `p(x + tau) - p(x)` within the lead-in (`x + tau <= len`), from the
@@ -874,17 +893,11 @@ impl AxisPlan {
         let mut t = t;
         if let Some(l) = &self.lead {
             if t < l.len() {
-                let mut start = 0.;
-                for s in l.segments() {
-                    if t < start + s.len {
-                        let pr = s.blend?;
-                        let off = s.off + (t - start);
-                        return (off < s.full)
-                            .then(|| Segment::tail(pr, (s.k, s.a_e), (off, s.full), state));
-                    }
-                    start += s.len;
-                }
-                return None;
+                let (s, x) = l.segment_at(t)?;
+                let pr = s.blend?;
+                let off = s.off + x;
+                return (off < s.full)
+                    .then(|| Segment::tail(pr, (s.k, s.a_e), (off, s.full), state));
             }
             t -= l.len();
         }
@@ -915,12 +928,7 @@ impl AxisPlan {
             return false;
         };
         let h = &lead.segs[0];
-        let a_s = if profile.accelerated_frame() {
-            mv.af
-        } else {
-            0.
-        };
-        match blend_steps(h.a_s - a_s, mv, dt, profile) {
+        match blend_steps(h.a_s - frame_accel(profile, mv), mv, dt, profile) {
             Ok(n) if h.len <= n * dt => return false,
             _ => {}
         }
