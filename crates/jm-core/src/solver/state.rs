@@ -1197,72 +1197,188 @@ mod tests {
     use approx::assert_relative_eq;
 
     fn plan(profile: Profile, mv: &Move, dt: f64) -> AxisPlan {
-        let lead = crate::pipeline::lead_of(profile, dt, mv).unwrap().unwrap();
+        plan_from(profile, mv, dt, None).unwrap()
+    }
+
+    /// The fastest plan of `mv` (the memo's search after its lead-in,
+    /// which `head` starts, if given), or `None` where the search finds
+    /// none (TylerC may refuse a state next to v_max: module docs).
+    fn plan_from(profile: Profile, mv: &Move, dt: f64, head: Option<Segment>) -> Option<AxisPlan> {
+        let mut slot = None;
+        Lead::new_into(profile, mv, dt, &mut slot, head).unwrap();
+        let lead = slot.unwrap();
         let (q, tf2) = lead.rest(mv, 0.);
-        let t = crate::search::fastest(dt, |t| Solution::trial(profile, &q, tf2, t)).unwrap();
-        AxisPlan::with_lead(profile, mv, 0., lead, t).unwrap()
+        let t = crate::search::fastest(dt, |t| Solution::trial(profile, &q, tf2, t)).ok()?;
+        Some(AxisPlan::with_lead(profile, mv, 0., lead, t).unwrap())
+    }
+
+    /// Checks [`AxisPlan::tail_at`] of plan `p` at `t` from the plan's own
+    /// state there, and returns the tail: it is the plan from `t` to the
+    /// end of its region, at 21 points, to 1e-12 of the scales, and so is
+    /// its end in closed form. Where there is none (a coast, a hold, past
+    /// the end) the plan has no jerk at `t`.
+    fn checked_tail(pr: Profile, p: &AxisPlan, t: f64) -> Option<Segment> {
+        let s = p.at(t);
+        let Some(tail) = p.tail_at(pr, t, (s.p, s.v, s.a)) else {
+            assert_eq!(s.j, 0., "{pr} t {t}");
+            return None;
+        };
+        let ((pe, ve), g) = (tail.region_end(), p.at(t + tail.len));
+        assert!(
+            (pe - g.p).abs() <= 1e-12 * (1. + g.p.abs()) && (ve - g.v).abs() <= 1e-12,
+            "{pr} t {t}: end ({pe}, {ve}) {g:?}"
+        );
+        for m in 0..=20 {
+            let x = tail.len * f64::from(m) / 20.;
+            let (e, g) = (tail.at(x), p.at(t + x));
+            let tol = 1e-12 * (1. + e.p.abs());
+            assert!(
+                (e.p - g.p).abs() <= tol
+                    && (e.v - g.v).abs() <= 1e-12
+                    && (e.a - g.a).abs() <= 1e-12,
+                "{pr} t {t} x {x}: {e:?} {g:?}"
+            );
+        }
+        Some(tail)
+    }
+
+    /// A random in-limit move of a smooth profile from 0 with an initial
+    /// acceleration (TylerC's target accelerating too).
+    fn random_move(rng: &mut crate::TestRng, pr: Profile) -> Move {
+        Move::new(0., rng.range(-3., 3.), 0.67, 0.2)
+            .velocities(rng.range(-0.3, 0.3), 0.)
+            .final_accel(if pr == Profile::TylerC {
+                rng.range(-0.05, 0.05)
+            } else {
+                0.
+            })
+            .initial_accel(rng.range(-0.19, 0.19))
+    }
+
+    fn smooth_profiles() -> Vec<Profile> {
+        Profile::ALL.into_iter().filter(|p| p.smooth()).collect()
     }
 
     /// The rest of the region a plan is in, as a segment from the plan's
     /// own state there ([`AxisPlan::tail_at`]), is that plan from there to
-    /// the region's end (its end in closed form too): to 1e-12 of the scales, for a time in a lead-in
-    /// blend, in region 1 and in region 3 of every smooth profile, and
-    /// none in a coast or past the end.
+    /// the region's end (its end in closed form too): to 1e-12 of the
+    /// scales, for a time in a lead-in blend, in region 1 and in region 3
+    /// of every smooth profile, and none in a coast or past the end.
     #[test]
     fn a_tail_is_the_rest_of_its_region() {
         let mut rng = crate::TestRng::new(0x7a11);
-        let (mut in_lead, mut in_main) = (0, 0);
-        let smooth: Vec<Profile> = Profile::ALL.into_iter().filter(|p| p.smooth()).collect();
-        let mut none = 0;
+        let (mut in_lead, mut in_main, mut none) = (0, 0, 0);
+        let smooth = smooth_profiles();
         for _ in 0..2000 {
             let pr = smooth[rng.below(smooth.len())];
-            let mv = Move::new(0., rng.range(-3., 3.), 0.67, 0.2)
-                .velocities(rng.range(-0.3, 0.3), 0.)
-                .final_accel(if pr == Profile::TylerC {
-                    rng.range(-0.05, 0.05)
-                } else {
-                    0.
-                })
-                .initial_accel(rng.range(-0.19, 0.19));
-            // (TylerC may refuse a state next to v_max: module docs.)
-            let lead = crate::pipeline::lead_of(pr, 0.01, &mv).unwrap().unwrap();
-            let (q, tf2) = lead.rest(&mv, 0.);
-            let Ok(t) = crate::search::fastest(0.01, |t| Solution::trial(pr, &q, tf2, t)) else {
+            let mv = random_move(&mut rng, pr);
+            let Some(p) = plan_from(pr, &mv, 0.01, None) else {
                 continue;
             };
-            let p = AxisPlan::with_lead(pr, &mv, 0., lead, t).unwrap();
             let t = rng.range(0., p.duration() * 1.1);
-            let s = p.at(t);
-            let Some(tail) = p.tail_at(pr, t, (s.p, s.v, s.a)) else {
-                // Coasting, holding or past the end: no jerk there.
-                assert_eq!(p.at(t).j, 0., "{pr} t {t}");
+            if checked_tail(pr, &p, t).is_none() {
                 none += 1;
-                continue;
-            };
-            let lead_len = p.lead.as_ref().map_or(0., Lead::len);
-            if t < lead_len {
+            } else if t < p.lead.as_ref().map_or(0., Lead::len) {
                 in_lead += 1;
             } else {
                 in_main += 1;
-            }
-            // Its end in closed form is the plan's there too.
-            let ((pe, ve), g) = (tail.region_end(), p.at(t + tail.len));
-            assert!((pe - g.p).abs() <= 1e-12 * (1. + g.p.abs()) && (ve - g.v).abs() <= 1e-12);
-            for m in 0..=20 {
-                let x = tail.len * f64::from(m) / 20.;
-                let (e, g) = (tail.at(x), p.at(t + x));
-                let tol = 1e-12 * (1. + e.p.abs());
-                assert!(
-                    (e.p - g.p).abs() <= tol
-                        && (e.v - g.v).abs() <= 1e-12
-                        && (e.a - g.a).abs() <= 1e-12,
-                    "{pr} t {t} x {x}: {e:?} {g:?}"
-                );
             }
         }
         assert!(
             in_lead > 10 && in_main > 100 && none > 20,
             "{in_lead} {in_main} {none}"
+        );
+    }
+
+    /// The same of the lead-ins a re-plan and a state outside the limits
+    /// build: a plan whose lead-in starts with the tail of another plan
+    /// (its head), taken in the head, in the hold after it to the step
+    /// grid (none there: the acceleration is held) and after them; and a
+    /// plan from a state past v_max or a_max, taken in its braking blends
+    /// and in its plateau at the limit (none there either).
+    #[test]
+    fn a_tail_is_the_rest_of_its_region_in_a_head_a_hold_and_a_brake() {
+        let mut rng = crate::TestRng::new(0x7a12);
+        let dt = 0.01;
+        let smooth = smooth_profiles();
+        let (mut in_head, mut in_hold, mut after_head) = (0, 0, 0);
+        let (mut in_brake, mut in_plateau) = (0, 0);
+        for _ in 0..3000 {
+            let pr = smooth[rng.below(smooth.len())];
+            // A re-plan: the first plan's state somewhere in a region, and
+            // a new target from there; the new lead-in starts with the
+            // rest of that region.
+            let mv = random_move(&mut rng, pr);
+            let Some(p1) = plan_from(pr, &mv, dt, None) else {
+                continue;
+            };
+            let t1 = rng.range(0., p1.duration());
+            let Some(head) = checked_tail(pr, &p1, t1) else {
+                continue;
+            };
+            let s1 = p1.at(t1);
+            let mv2 = Move::new(s1.p, rng.range(-3., 3.), 0.67, 0.2)
+                .velocities(s1.v, 0.)
+                .final_accel(mv.af)
+                .initial_accel(s1.a);
+            let Some(p2) = plan_from(pr, &mv2, dt, Some(head)) else {
+                continue;
+            };
+            let lead = p2.lead.as_ref().unwrap();
+            assert_eq!(lead.head_len(), (head.len / dt).ceil() * dt, "{pr}");
+            // In the head, in its hold (if it has one) and anywhere after.
+            let hold = lead.head_len() - head.len;
+            let times = [
+                rng.range(0., head.len),
+                head.len + rng.range(0.05, 0.95) * hold,
+                rng.range(lead.head_len(), p2.duration()),
+            ];
+            for (i, &t) in times.iter().enumerate() {
+                let tail = checked_tail(pr, &p2, t);
+                match (i, tail) {
+                    (0, Some(rest)) => {
+                        in_head += 1;
+                        // The rest of the head is the rest of the first
+                        // plan's region: it ends where and when that does.
+                        let ((p, v), (pe, ve)) = (rest.region_end(), head.region_end());
+                        assert!(
+                            (rest.len - (head.len - t)).abs() <= 1e-12 * head.full
+                                && (p - pe).abs() <= 1e-12 * (1. + pe.abs())
+                                && (v - ve).abs() <= 1e-12,
+                            "{pr} t {t}: {rest:?} {head:?}"
+                        );
+                    }
+                    (0, None) => panic!("{pr}: no tail in the head at {t}"),
+                    (1, None) if hold > 0. => in_hold += 1,
+                    (1, Some(_)) if hold > 0. => panic!("{pr}: a tail in the hold at {t}"),
+                    (2, _) => after_head += 1,
+                    _ => {}
+                }
+            }
+            // A state past the limits: braked in blends, held at the limit.
+            let v0 = rng.range(0.7, 1.2) * if rng.chance(0.5) { 1. } else { -1. };
+            let a0 = rng.range(-0.3, 0.3);
+            let fast = Move::new(0., rng.range(-3., 3.), 0.67, 0.2)
+                .velocities(v0, 0.)
+                .initial_accel(a0);
+            let Some(p3) = plan_from(pr, &fast, dt, None) else {
+                continue;
+            };
+            let lead = p3.lead.as_ref().unwrap();
+            let t = rng.range(0., lead.len());
+            match checked_tail(pr, &p3, t) {
+                Some(_) => in_brake += 1,
+                None if p3.at(t).a != 0. => in_plateau += 1,
+                None => {}
+            }
+        }
+        assert!(
+            in_head > 2000
+                && in_hold > 2000
+                && after_head > 2000
+                && in_brake > 1000
+                && in_plateau > 500,
+            "{in_head} {in_hold} {after_head} {in_brake} {in_plateau}"
         );
     }
 
