@@ -452,6 +452,21 @@ fn shadow_replan(
     }
 }
 
+/// What an axis with expectation `old` (and `old_head`, the region it
+/// carried on, if any) was held to at its last command, the planner's
+/// clock then being `t_prev`, and that plan's clock there: the region the
+/// last plan carried on, where the last command was before its end, else
+/// the plan itself.
+fn held_to(old: Expect, old_head: Option<&Head>, t_prev: f64, dt: f64) -> (Expect, f64) {
+    match old_head {
+        Some(h) if t_prev < h.len - 0.5 * dt => (h.base.clone(), t_prev + h.shift),
+        _ => {
+            let c = t_prev - old.offset;
+            (old, c)
+        }
+    }
+}
+
 /// A re-plan that carries on some axes' regions first: each such axis is
 /// held to what it was held to till its carried region ends, and from
 /// there to the plan (one axis's) from the state it has there, to the
@@ -460,8 +475,9 @@ fn shadow_replan(
 /// A carried axis is held to within 1e-12 of the scales, as its region is
 /// the last plan's own read from another formula and its rest's target is
 /// moved on by another sum; an axis carried on for no time is held to its
-/// plan from the state given, bit for bit. The states where the carried regions end are read
-/// from a copy of the planner followed on: its plan is what is checked.
+/// plan from the state given, bit for bit. The states where the carried
+/// regions end are read from a copy of the planner followed on (its plan
+/// is what is checked), and are checked against the plans they carry on.
 fn carried_replan(
     profile: Profile,
     dt: f64,
@@ -494,6 +510,29 @@ fn carried_replan(
         online.replans(),
         "{tag}: the copy re-planned"
     );
+    // Those states, apart from the copy: where a carried region ends the
+    // axis is on what it was held to (the region is that plan's own), and
+    // after it holds its acceleration to the step grid, for less than a
+    // step, where that plan goes on with a jerk of at most its peak. So
+    // over the hold the two part by at most J dt in a, J dt²/2 in v and
+    // J dt³/6 in p, beside rounding.
+    for i in (0..n).filter(|&i| lens[i] > 0.) {
+        let (old, old_head) = expect[i].clone().expect("planned before");
+        let (base, clock) = held_to(old, old_head.as_ref(), last_t, dt);
+        let at = base
+            .plan
+            .eval_axis(base.axis, clock + steps[i] as f64 * dt)
+            .unwrap();
+        let j = base.plan.peak_jerk(base.axis).unwrap();
+        let (e, l) = (ends[i], lim[i]);
+        let round = 1e-12 * (1. + e.p.abs() + l.v_max + l.a_max);
+        assert!(
+            (e.a - at.a).abs() <= j * dt + round
+                && (e.v - at.v).abs() <= 0.5 * j * dt * dt + round
+                && (e.p - at.p).abs() <= j * dt * dt * dt / 6. + round,
+            "{tag}: axis {i}: its carried region ends at {e:?}, held to {at:?} (jerk {j})"
+        );
+    }
     // The planner's time: the shortest whole number of steps from the
     // slowest rest on, in which every axis makes its rest.
     let gens: Vec<Generator> = (0..n)
@@ -515,17 +554,7 @@ fn carried_replan(
         let plan = gens[i].plan_with_duration(t_total - lens[i]).unwrap();
         let (old, old_head) = expect[i].clone().expect("planned before");
         let head = (lens[i] > 0.).then(|| {
-            // Held to what it was held to, read on from its last clock:
-            // the region the last plan carried on, where the last command
-            // was before its end.
-            let t_prev = last_t;
-            let (base, clock) = match &old_head {
-                Some(h) if t_prev < h.len - 0.5 * dt => (h.base.clone(), t_prev + h.shift),
-                _ => {
-                    let c = t_prev - old.offset;
-                    (old, c)
-                }
-            };
+            let (base, clock) = held_to(old, old_head.as_ref(), last_t, dt);
             Head {
                 base,
                 shift: clock + dt - online.time(),
