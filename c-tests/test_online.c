@@ -1,7 +1,7 @@
 /* test_online.c -- the online planner (jmOnline.h): every NULL pointer and
-   every bad value with its exact code, the new codes' messages, and a
-   1 kHz control loop whose target jumps, whose commands stay within the
-   limits and arrive on the final target. */
+   every bad value with its exact code, the new codes' messages, a 1 kHz
+   control loop whose target jumps, whose commands stay within the limits
+   and arrive on the final target, and what jmOnlineInfo reports. */
 #include "jmOnline.h"
 #include "check.h"
 
@@ -240,6 +240,44 @@ static void test_moving_target(void)
   CHECK_CODE(jmOnlineFree(&o), jmNoError);
 }
 
+/* jmOnlineInfo: its NULLs (nothing written), its zeros before the first
+   update, and what it reports of a 1 kHz TylerB loop: one plan from rest
+   (carrying on nothing), a second of it done; then the target moved a
+   little a second into the first region (3.125 s long), so that axis 0's
+   new plan carries on the 2.125 s left of that region, and axis 1, at
+   rest on its target, nothing. */
+static void test_info(void)
+{
+  const double dt = 0.001;
+  double p[N] = {0., 0.}, v[N] = {0., 0.}, a[N] = {0., 0.}, pf[N] = {1., 0.}, vf[N] = {0., 0.}, af[N] = {0., 0.};
+  double duration = 42., elapsed = 42., carried[N] = {42., 42.};
+  unsigned long replans = 42;
+  struct jmOnline *o = NULL;
+  int k;
+  CHECK_CODE(jmOnlineNew(&o, jmTylerB, dt, N, v_max, a_max), jmNoError);
+  if (o == NULL) return;
+  CHECK_CODE(jmOnlineInfo(NULL, &replans, &duration, &elapsed, carried), jmoNullError);
+  CHECK_CODE(jmOnlineInfo(o, NULL, &duration, &elapsed, carried), jmoArrayNullError);
+  CHECK_CODE(jmOnlineInfo(o, &replans, NULL, &elapsed, carried), jmoArrayNullError);
+  CHECK_CODE(jmOnlineInfo(o, &replans, &duration, NULL, carried), jmoArrayNullError);
+  CHECK_CODE(jmOnlineInfo(o, &replans, &duration, &elapsed, NULL), jmoArrayNullError);
+  CHECK(replans == 42 && duration == 42. && elapsed == 42. && carried[0] == 42. && carried[1] == 42.);
+  CHECK_CODE(jmOnlineInfo(o, &replans, &duration, &elapsed, carried), jmNoError);
+  CHECK(replans == 0 && duration == 0. && elapsed == 0. && carried[0] == 0. && carried[1] == 0.);
+  for (k = 0; k < 1000; k++) CHECK_CODE(jmOnlineUpdate(o, p, v, a, pf, vf, af, p, v, a), jmNoError);
+  CHECK_CODE(jmOnlineInfo(o, &replans, &duration, &elapsed, carried), jmNoError);
+  CHECK(replans == 1 && carried[0] == 0. && carried[1] == 0.);
+  /* 1,000 steps done, to the rounding of k dt, of 6,325: two regions of
+     3.125 s and a coast of 0.075 s */
+  CHECK(fabs(elapsed - 1.) < 1e-12 && fabs(duration - 6.325) < 1e-9);
+  pf[0] = 1.01;
+  CHECK_CODE(jmOnlineUpdate(o, p, v, a, pf, vf, af, p, v, a), jmNoError);
+  CHECK_CODE(jmOnlineInfo(o, &replans, &duration, &elapsed, carried), jmNoError);
+  CHECK(replans == 2 && fabs(elapsed - dt) < 1e-15);
+  CHECK(fabs(carried[0] - 2.125) < 1e-9 && carried[1] == 0.);
+  CHECK_CODE(jmOnlineFree(&o), jmNoError);
+}
+
 int main(void)
 {
   test_new_and_free();
@@ -247,5 +285,6 @@ int main(void)
   test_messages();
   test_control_loop();
   test_moving_target();
+  test_info();
   return check_summary("test_online");
 }

@@ -123,6 +123,35 @@ enum jmErrorCodes jmOnlineUpdate(struct jmOnline *pOnline,
                                  double aNext[]);
 
 /*
+ What an online planner has done, for a loop's log or its display.
+
+ On success `*replans` is how many times `jmOnlineUpdate` has planned
+ (counted modulo `ULONG_MAX + 1` where `unsigned long` is narrower than
+ 64 bits), `*duration` the current plan's total time from its start,
+ `*elapsed` the time on that plan of the last command (so
+ `*duration - *elapsed` is how long till the axes arrive, if the target
+ holds still), and `carried[i]` how long axis `i`'s plan first carries
+ on the region of its profile's shape its previous plan was in, rounded
+ up to a whole step: 0 where it was planned from its state alone (the
+ first plan, a state that is not the last command, a coast, `jmTylerA`
+ and `jmTylerAC`, a target that moved too far for that). Before the
+ first update every value is 0. Only reads the planner.
+
+ Returns `jmNoError`, `jmoNullError` for a NULL `pOnline`, or
+ `jmoArrayNullError` for a NULL output (nothing is written then).
+
+ Safety:
+ The pointer contract (`jmInclude.h`): `pOnline` is a planner from
+ `jmOnlineNew`, not freed, written by no other call meanwhile;
+ `carried` holds the planner's `nAxes` writable doubles.
+ */
+enum jmErrorCodes jmOnlineInfo(const struct jmOnline *pOnline,
+                               unsigned long *replans,
+                               double *duration,
+                               double *elapsed,
+                               double carried[]);
+
+/*
  Frees an online planner and sets `*pOnline` to NULL.
 
  Frees the planner `*pOnline` that `jmOnlineNew` made, then sets

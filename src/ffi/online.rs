@@ -10,12 +10,12 @@
 //! pointers and the handle's allocation have codes of their own, the
 //! `jmo…` codes after the legacy ones.
 
-use super::boundary::{ffi_panic_boundary, try_mut};
+use super::boundary::{ffi_panic_boundary, try_mut, try_ref};
 use super::types::{FunctArg, Status, MAXNAXES};
 use crate::plan::{Limits, Online, State};
 use crate::problem::Checks;
 use crate::{Code, Entry, Error, Profile};
-use std::os::raw::c_int;
+use std::os::raw::{c_int, c_ulong};
 use std::ptr;
 
 /// An online planner: opaque to C, made by `jmOnlineNew` and freed only by
@@ -274,6 +274,86 @@ pub unsafe extern "C" fn jmOnlineUpdate(
     }
 }
 
+/// What an online planner has done, for a loop's log or its display.
+///
+/// On success `*replans` is how many times `jmOnlineUpdate` has planned
+/// (counted modulo `ULONG_MAX + 1` where `unsigned long` is narrower than
+/// 64 bits), `*duration` the current plan's total time from its start,
+/// `*elapsed` the time on that plan of the last command (so
+/// `*duration - *elapsed` is how long till the axes arrive, if the target
+/// holds still), and `carried[i]` how long axis `i`'s plan first carries
+/// on the region of its profile's shape its previous plan was in, rounded
+/// up to a whole step: 0 where it was planned from its state alone (the
+/// first plan, a state that is not the last command, a coast, `jmTylerA`
+/// and `jmTylerAC`, a target that moved too far for that). Before the
+/// first update every value is 0. Only reads the planner.
+///
+/// Returns `jmNoError`, `jmoNullError` for a NULL `pOnline`, or
+/// `jmoArrayNullError` for a NULL output (nothing is written then).
+///
+/// # Safety
+/// The pointer contract (`jmInclude.h`): `pOnline` is a planner from
+/// `jmOnlineNew`, not freed, written by no other call meanwhile;
+/// `carried` holds the planner's `nAxes` writable doubles.
+///
+/// ```
+/// use jm::ffi::online::*;
+/// use jm::ffi::*;
+/// let (mut v_max, mut a_max) = ([0.67], [0.2]);
+/// let mut o: *mut jmOnline = std::ptr::null_mut();
+/// unsafe { jmOnlineNew(&mut o, FunctArg(jmFunct::jmTylerB as i32), 0.1, 1, v_max.as_mut_ptr(), a_max.as_mut_ptr()) };
+/// let (mut p, mut v, mut a) = ([0.0], [0.0], [0.0]);
+/// let (mut pf, mut vf, mut af) = ([1.0], [0.0], [0.0]);
+/// for _ in 0..10 {
+///     unsafe {
+///         jmOnlineUpdate(o, p.as_mut_ptr(), v.as_mut_ptr(), a.as_mut_ptr(), pf.as_mut_ptr(),
+///             vf.as_mut_ptr(), af.as_mut_ptr(), p.as_mut_ptr(), v.as_mut_ptr(), a.as_mut_ptr())
+///     };
+/// }
+/// let (mut replans, mut duration, mut elapsed, mut carried) = (0, 0.0, 0.0, [9.0]);
+/// let s = unsafe { jmOnlineInfo(o, &mut replans, &mut duration, &mut elapsed, carried.as_mut_ptr()) };
+/// assert_eq!(s, Status::OK);
+/// // Planned once, 6.4 s from rest to rest, a second of it done.
+/// assert_eq!((replans, carried[0]), (1, 0.0));
+/// assert!((duration - 6.4).abs() < 1e-9 && (elapsed - 1.0).abs() < 1e-12);
+/// unsafe { jmOnlineFree(&mut o) };
+/// ```
+///
+/// cbindgen:ptrs-as-arrays=[[carried;]]
+#[no_mangle]
+#[allow(non_snake_case)]
+pub unsafe extern "C" fn jmOnlineInfo(
+    pOnline: *const jmOnline,
+    replans: *mut c_ulong,
+    duration: *mut f64,
+    elapsed: *mut f64,
+    carried: *mut f64,
+) -> Status {
+    ffi_panic_boundary! {
+        let h = try_ref!(pOnline, Code::ONullError);
+        if replans.is_null() || duration.is_null() || elapsed.is_null() || carried.is_null() {
+            return Code::OArrayNullError.into();
+        }
+        let o = &h.online;
+        // The count as C's unsigned long holds it (the cast wraps where it
+        // is narrower, as documented).
+        let count = o.replans() as c_ulong;
+        // SAFETY: the three scalars are non-NULL and writable (the
+        // contract).
+        unsafe {
+            *replans = count;
+            *duration = o.duration();
+            *elapsed = o.time();
+        }
+        for i in 0..o.n_axes().min(MAXNAXES) {
+            // SAFETY: carried is non-NULL and holds nAxes writable doubles
+            // (the contract), and i < nAxes.
+            unsafe { *carried.add(i) = o.carried(i) };
+        }
+        Status::OK
+    }
+}
+
 /// Frees an online planner and sets `*pOnline` to NULL.
 ///
 /// Frees the planner `*pOnline` that `jmOnlineNew` made, then sets
@@ -339,9 +419,9 @@ mod tests {
         o
     }
 
-    /// The C planner's commands are the core planner's, bit for bit, over
-    /// a run whose target jumps (so through re-plans): the layer only
-    /// converts.
+    /// The C planner's commands, and what `jmOnlineInfo` tells of it, are
+    /// the core planner's, bit for bit, over a run whose target jumps (so
+    /// through re-plans): the layer only converts.
     #[test]
     fn commands_are_the_core_planners() {
         let (mut v_max, mut a_max) = ([0.67, 0.5], [0.2, 0.3]);
@@ -379,6 +459,29 @@ mod tests {
             for i in 0..2 {
                 assert_eq!((p[i], v[i], a[i]), (rust[i].p, rust[i].v, rust[i].a), "{k}");
             }
+            // What it has done, as the core planner tells it.
+            let (mut replans, mut duration, mut elapsed, mut carried) = (0, 0., 0., [0.; 2]);
+            // SAFETY: o is a live planner of 2 axes; carried holds 2.
+            let s = unsafe {
+                jmOnlineInfo(
+                    o,
+                    &mut replans,
+                    &mut duration,
+                    &mut elapsed,
+                    carried.as_mut_ptr(),
+                )
+            };
+            assert_eq!(s, Status::OK);
+            assert_eq!(
+                (replans, duration, elapsed, carried),
+                (
+                    core.replans(),
+                    core.duration(),
+                    core.time(),
+                    [core.carried(0), core.carried(1)]
+                ),
+                "{k}"
+            );
         }
         assert!(core.replans() >= 2);
         let mut o = o;
