@@ -16,7 +16,7 @@ use crate::pipeline::{Line, Spec, Timed, Timing, VecSink};
 use crate::problem::{Cancel, Move, Sync, MAX_AXES};
 use crate::profile::Profile;
 use crate::search::SearchRule;
-use crate::state::{AxisPlan, Motion, Pvaj, Segment};
+use crate::state::{AxisPlan, KnownShapes, Motion, Pvaj, Segment};
 use crate::trajectory::{no_such_axis, Generator, Trajectory};
 
 /// A planned motion of every axis, evaluated exactly at any time.
@@ -440,6 +440,10 @@ pub struct Online {
     /// The axis whose time the last re-plan took (the slowest), which a
     /// re-plan searches first.
     slowest: usize,
+    /// The shapes each plain axis's last command computed (where it is in
+    /// a shaped piece of its plan), which the rest of that piece starts
+    /// with on a re-plan.
+    known: [Option<KnownShapes>; MAX_AXES],
 }
 
 /// One axis's reference: where it was steady before its first plan, its
@@ -585,8 +589,8 @@ impl Reference {
 /// plain axis's one read weighs 1, and the sum starts at 0, so a zero is
 /// always +0).
 #[inline]
-fn plain_command(plan: &AxisPlan, steps: u64, dt: f64) -> State {
-    let r = plan.at(steps as f64 * dt);
+fn plain_command(plan: &AxisPlan, steps: u64, dt: f64, keep: &mut Option<KnownShapes>) -> State {
+    let r = plan.at_kept(steps as f64 * dt, keep);
     State {
         p: 0. + r.p,
         v: 0. + r.v,
@@ -686,6 +690,7 @@ impl Online {
             live: 0,
             start: 0,
             slowest: 0,
+            known: [None; MAX_AXES],
         })
     }
 
@@ -852,12 +857,13 @@ impl Online {
         }
         self.k = k;
         let plans = &self.plans[self.live][..n];
-        for ((r, plan), out) in self.axes.iter_mut().zip(plans).zip(&mut self.out) {
+        let outs = self.out.iter_mut().zip(&mut self.known);
+        for ((r, plan), (out, known)) in self.axes.iter_mut().zip(plans).zip(outs) {
             *out = if r.shaped() {
                 r.prune(k + 1, dt);
                 r.command(k + 1, dt)
             } else {
-                plain_command(plan, k + 1 - self.start, dt)
+                plain_command(plan, k + 1 - self.start, dt, known)
             };
         }
         Ok(&self.out[..n])
@@ -950,7 +956,9 @@ impl Online {
             };
             let c = start.flushed();
             if carry {
-                heads[i] = self.plans[self.live][i].tail_at(self.profile, since, (c.p, c.v, c.a));
+                // (A plain axis's last command computed the shapes there.)
+                let plan = &self.plans[self.live][i];
+                heads[i] = plan.tail_at(self.profile, since, (c.p, c.v, c.a), self.known[i]);
             }
             // The target as given first: its velocity and acceleration
             // are its own faults, not those of the target a step on.

@@ -1104,14 +1104,19 @@ impl Solution {
     /// `[p, v, a, j]` at `t`: exactly [`Solution::position`],
     /// [`Solution::velocity`], [`Solution::acceleration`] and
     /// [`Solution::jerk`], bit for bit, from one look-up of the region and
-    /// one set of shapes ([`Profile::shapes`]).
-    #[inline]
-    pub(crate) fn pvaj(&self, t: f64) -> [f64; 4] {
+    /// one set of shapes ([`Profile::shapes`]), which it keeps in `keep`
+    /// in region 1 (else leaving `keep` as it was).
+    #[inline(always)]
+    pub(crate) fn pvaj_keeping(
+        &self,
+        t: f64,
+        keep: &mut Option<crate::state::KnownShapes>,
+    ) -> [f64; 4] {
         let p = self.profile;
         if t < 0. {
             [self.p0 + self.v0 * t, self.v0, 0., 0.]
         } else if t < self.t1 {
-            let [f, fr, fa, fj] = p.shapes(t, self.t1);
+            let [f, fr, fa, fj] = crate::state::KnownShapes::keep(keep, p, t, self.t1);
             [
                 self.position_1(t, f),
                 self.v0 + self.a1 * fr + self.af * t,

@@ -137,6 +137,48 @@ pub(crate) struct Segment {
     j_s: f64,
 }
 
+/// The shapes of a profile (the shape and its three derivatives) at
+/// `(t, full)`, as an evaluation of a plan computed them: an online
+/// planner keeps those of its last command, where the rest of the region
+/// it re-plans from starts ([`AxisPlan::tail_at`]), so as not to compute
+/// them again there. The same numbers, bit for bit.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct KnownShapes {
+    profile: Profile,
+    t: f64,
+    full: f64,
+    shapes: [f64; 4],
+}
+
+impl KnownShapes {
+    /// `profile`'s shapes at `(t, full)`: the ones known if they are those.
+    #[inline(always)]
+    fn or_compute(known: Option<KnownShapes>, profile: Profile, t: f64, full: f64) -> [f64; 4] {
+        match known {
+            Some(k) if k.profile == profile && k.t == t && k.full == full => k.shapes,
+            _ => profile.shapes(t, full),
+        }
+    }
+
+    /// `profile`'s shapes at `(t, full)`, kept in `keep`.
+    #[inline(always)]
+    pub(crate) fn keep(
+        keep: &mut Option<KnownShapes>,
+        profile: Profile,
+        t: f64,
+        full: f64,
+    ) -> [f64; 4] {
+        let shapes = profile.shapes(t, full);
+        *keep = Some(KnownShapes {
+            profile,
+            t,
+            full,
+            shapes,
+        });
+        shapes
+    }
+}
+
 impl Segment {
     const NONE: Segment = Segment {
         len: 0.,
@@ -193,8 +235,9 @@ impl Segment {
         (k, base): (f64, f64),
         (off, full): (f64, f64),
         (p, v, a): (f64, f64, f64),
+        known: Option<KnownShapes>,
     ) -> Segment {
-        let [f, fr, _, fj] = profile.shapes(off, full);
+        let [f, fr, _, fj] = KnownShapes::or_compute(known, profile, off, full);
         Segment {
             len: full - off,
             p,
@@ -235,6 +278,12 @@ impl Segment {
     /// `(p - p_start, v - v_start, a, j)` at `x` into the segment,
     /// `0 <= x <= len`.
     fn local(&self, x: f64) -> (f64, f64, f64, f64) {
+        self.local_keeping(x, &mut None)
+    }
+
+    /// [`Segment::local`], keeping the shapes it computes in `keep`.
+    #[inline(always)]
+    fn local_keeping(&self, x: f64, keep: &mut Option<KnownShapes>) -> (f64, f64, f64, f64) {
         let Some(pr) = self.blend else {
             let a = self.a_s;
             return (self.v * x + 0.5 * a * x * x, a * x, a, 0.);
@@ -242,7 +291,7 @@ impl Segment {
         if x == 0. {
             return (0., 0., self.a_s, self.j_s);
         }
-        self.blend_local(x, pr.shapes(self.off + x, self.full))
+        self.blend_local(x, KnownShapes::keep(keep, pr, self.off + x, self.full))
     }
 
     /// A shaped segment's [`Segment::local`] at `x > 0` from its
@@ -286,7 +335,13 @@ impl Segment {
     }
 
     fn at(&self, x: f64) -> Pvaj {
-        let (dp, dv, a, j) = self.local(x);
+        self.at_keeping(x, &mut None)
+    }
+
+    /// [`Segment::at`], keeping the shapes it computes in `keep`.
+    #[inline(always)]
+    fn at_keeping(&self, x: f64, keep: &mut Option<KnownShapes>) -> Pvaj {
+        let (dp, dv, a, j) = self.local_keeping(x, keep);
         Pvaj {
             p: self.p + dp,
             v: self.v + dv,
@@ -718,8 +773,10 @@ impl Lead {
         (q, shift)
     }
 
-    /// The state `x` into the lead-in, `0 <= x < len`.
-    fn at(&self, x: f64) -> Pvaj {
+    /// The state `x` into the lead-in, `0 <= x < len`, keeping in `keep`
+    /// the shapes it computes (none where it reads those it keeps itself).
+    #[inline(always)]
+    fn at_keeping(&self, x: f64, keep: &mut Option<KnownShapes>) -> Pvaj {
         // One step into its first blend: from the shapes it keeps.
         if let Some(BlendShapes {
             dt,
@@ -739,7 +796,7 @@ impl Lead {
             }
         }
         match self.segment_at(x) {
-            Some((s, local)) => s.at(local),
+            Some((s, local)) => s.at_keeping(local, keep),
             None => {
                 let last = &self.segs[self.n - 1];
                 last.at(last.len)
@@ -886,6 +943,7 @@ impl AxisPlan {
         profile: Profile,
         t: f64,
         state: (f64, f64, f64),
+        known: Option<KnownShapes>,
     ) -> Option<Segment> {
         if !profile.smooth() || !(t >= 0.) {
             return None;
@@ -897,7 +955,7 @@ impl AxisPlan {
                 let pr = s.blend?;
                 let off = s.off + x;
                 return (off < s.full)
-                    .then(|| Segment::tail(pr, (s.k, s.a_e), (off, s.full), state));
+                    .then(|| Segment::tail(pr, (s.k, s.a_e), (off, s.full), state, known));
             }
             t -= l.len();
         }
@@ -905,10 +963,11 @@ impl AxisPlan {
         let ([t1, t2, t3], (a1, _, a3)) = (m.durations(), m.regions());
         let (big_t, af) = (m.t_total(), m.final_accel());
         if t < t1 {
-            Some(Segment::tail(profile, (a1, af), (t, t1), state))
+            Some(Segment::tail(profile, (a1, af), (t, t1), state, known))
         } else if t >= t1 + t2 && t < big_t {
             let off = t3 - (big_t - t);
-            (off >= 0. && off < t3).then(|| Segment::tail(profile, (a3, af), (off, t3), state))
+            (off >= 0. && off < t3)
+                .then(|| Segment::tail(profile, (a3, af), (off, t3), state, known))
         } else {
             None
         }
@@ -959,6 +1018,19 @@ impl AxisPlan {
     /// The state at `t`, extrapolated before the start as the memo's eval
     /// is (at the start's velocity) and after the end as the target moves.
     pub(crate) fn at(&self, t: f64) -> Pvaj {
+        self.at_keeping(t, &mut None)
+    }
+
+    /// [`AxisPlan::at`], keeping in `keep` the shapes it computes in a
+    /// lead-in's shaped segment or in region 1, where
+    /// [`AxisPlan::tail_at`] at the same `t` reads the same ones (else
+    /// leaving it as it was).
+    pub(crate) fn at_kept(&self, t: f64, keep: &mut Option<KnownShapes>) -> Pvaj {
+        self.at_keeping(t, keep)
+    }
+
+    #[inline(always)]
+    fn at_keeping(&self, t: f64, keep: &mut Option<KnownShapes>) -> Pvaj {
         if t < 0. {
             let (p0, v0) = self.start;
             return Pvaj {
@@ -969,14 +1041,14 @@ impl AxisPlan {
             };
         }
         match &self.lead {
-            Some(l) if t < l.len() => l.at(t),
-            Some(l) => self.main_at(t - l.len()),
-            None => self.main_at(t),
+            Some(l) if t < l.len() => l.at_keeping(t, keep),
+            Some(l) => self.main_at(t - l.len(), keep),
+            None => self.main_at(t, keep),
         }
     }
 
-    fn main_at(&self, t: f64) -> Pvaj {
-        let [p, v, a, j] = self.main.pvaj(t);
+    fn main_at(&self, t: f64, keep: &mut Option<KnownShapes>) -> Pvaj {
+        let [p, v, a, j] = self.main.pvaj_keeping(t, keep);
         Pvaj { p, v, a, j }
     }
 
@@ -1219,7 +1291,13 @@ mod tests {
     /// the end) the plan has no jerk at `t`.
     fn checked_tail(pr: Profile, p: &AxisPlan, t: f64) -> Option<Segment> {
         let s = p.at(t);
-        let Some(tail) = p.tail_at(pr, t, (s.p, s.v, s.a)) else {
+        let tail = p.tail_at(pr, t, (s.p, s.v, s.a), None);
+        // The same, bit for bit, from the shapes the state's evaluation
+        // kept (as an online planner's last command keeps them).
+        let mut kept = None;
+        assert_eq!(p.at_kept(t, &mut kept), s, "{pr} t {t}");
+        assert_eq!(p.tail_at(pr, t, (s.p, s.v, s.a), kept), tail, "{pr} t {t}");
+        let Some(tail) = tail else {
             assert_eq!(s.j, 0., "{pr} t {t}");
             return None;
         };
