@@ -589,8 +589,17 @@ impl Reference {
 /// plain axis's one read weighs 1, and the sum starts at 0, so a zero is
 /// always +0).
 #[inline]
-fn plain_command(plan: &AxisPlan, steps: u64, dt: f64, keep: &mut Option<KnownShapes>) -> State {
-    let r = plan.at_kept(steps as f64 * dt, keep);
+fn plain_command(
+    plan: &AxisPlan,
+    steps: u64,
+    dt: f64,
+    keep: Option<&mut Option<KnownShapes>>,
+) -> State {
+    let t = steps as f64 * dt;
+    let r = match keep {
+        Some(keep) => plan.at_kept(t, keep),
+        None => plan.at(t),
+    };
     State {
         p: 0. + r.p,
         v: 0. + r.v,
@@ -857,13 +866,15 @@ impl Online {
         }
         self.k = k;
         let plans = &self.plans[self.live][..n];
+        // A smooth profile's re-plan reads the shapes a command computes.
+        let smooth = self.profile.smooth();
         let outs = self.out.iter_mut().zip(&mut self.known);
         for ((r, plan), (out, known)) in self.axes.iter_mut().zip(plans).zip(outs) {
             *out = if r.shaped() {
                 r.prune(k + 1, dt);
                 r.command(k + 1, dt)
             } else {
-                plain_command(plan, k + 1 - self.start, dt, known)
+                plain_command(plan, k + 1 - self.start, dt, smooth.then_some(known))
             };
         }
         Ok(&self.out[..n])

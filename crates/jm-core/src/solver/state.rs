@@ -1047,6 +1047,7 @@ impl AxisPlan {
         }
     }
 
+    #[inline(always)]
     fn main_at(&self, t: f64, keep: &mut Option<KnownShapes>) -> Pvaj {
         let [p, v, a, j] = self.main.pvaj_keeping(t, keep);
         Pvaj { p, v, a, j }
