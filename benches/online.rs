@@ -8,9 +8,12 @@
 //!
 //! `cargo bench --bench online`. rsruckig runs with jerk unlimited (second
 //! order, as TylerA's constant acceleration) and Discrete durations at the
-//! same `dt`, as in `benches/core.rs`; jm runs TylerA and TylerB (whose
-//! plans start at the state's acceleration, with a lead-in where it is not
-//! 0). Both are fed their own previous output as the next state.
+//! same `dt`, as in `benches/core.rs`, and in the re-planning cases also
+//! with a jerk limit (`rsruckig_jerk`, third order: continuous acceleration,
+//! as TylerB's), each axis's the peak jerk of TylerB's plan to the case's
+//! first target; jm runs TylerA and TylerB (whose plans start at the
+//! state's acceleration, with a lead-in where it is not 0). Both are fed
+//! their own previous output as the next state.
 
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
 use jm::plan::{Limits, Online, State};
@@ -101,7 +104,8 @@ struct Ruck<const N: usize> {
 }
 
 impl<const N: usize> Ruck<N> {
-    fn new(start: &[State]) -> Ruck<N> {
+    /// From `start`, jerk unlimited, or limited to `jerk[i]` on axis `i`.
+    fn new(start: &[State], jerk: Option<&[f64]>) -> Ruck<N> {
         let mut input = InputParameter::new(None);
         for i in 0..N {
             input.current_position[i] = start[i].p;
@@ -109,6 +113,9 @@ impl<const N: usize> Ruck<N> {
             input.current_acceleration[i] = start[i].a;
             input.max_velocity[i] = LIMITS[i].v_max;
             input.max_acceleration[i] = LIMITS[i].a_max;
+            if let Some(j) = jerk {
+                input.max_jerk[i] = j[i];
+            }
         }
         input.duration_discretization = DurationDiscretization::Discrete;
         Ruck {
@@ -264,19 +271,44 @@ fn replan_group<const N: usize>(c: &mut Criterion) {
                 })
             });
         }
-        let mut r = Ruck::<N>::new(&case.start);
-        for k in 0..2048 {
-            assert!(r.cycle(&case.targets[k & 1023]).0, "{}", case.name);
+        // rsruckig jerk unlimited, and (beside the smooth TylerB) limited
+        // to the peak jerk of TylerB's plan from the start to the first
+        // target, axis by axis: a motion of continuous acceleration too.
+        let jerk = tyler_b_jerk(&case.start, &case.targets[0]);
+        for (peer, jerk) in [("rsruckig", None), ("rsruckig_jerk", Some(&jerk[..]))] {
+            let mut r = Ruck::<N>::new(&case.start, jerk);
+            for k in 0..2048 {
+                assert!(r.cycle(&case.targets[k & 1023]).0, "{}", case.name);
+            }
+            let mut k = 0;
+            g.bench_function(format!("{peer}/{}", case.name), |b| {
+                b.iter(|| {
+                    k = (k + 1) & 1023;
+                    r.cycle(black_box(&case.targets[k]));
+                })
+            });
         }
-        let mut k = 0;
-        g.bench_function(format!("rsruckig/{}", case.name), |b| {
-            b.iter(|| {
-                k = (k + 1) & 1023;
-                r.cycle(black_box(&case.targets[k]));
-            })
-        });
     }
     g.finish();
+}
+
+/// The peak jerk of each axis of TylerB's fastest plan from `start` to
+/// `target` (as the online planner plans it: the target one step on).
+fn tyler_b_jerk(start: &[State], target: &[State]) -> Vec<f64> {
+    let moves: Vec<Move> = start
+        .iter()
+        .zip(target)
+        .zip(&LIMITS)
+        .map(|((s, t), l)| Move::new(s.p, t.p + t.v * DT, l.v_max, l.a_max).velocities(s.v, t.v))
+        .collect();
+    let plan = Generator::new(Profile::TylerB, DT)
+        .target_time(DT)
+        .axes(moves)
+        .plan()
+        .unwrap();
+    (0..start.len())
+        .map(|i| plan.peak_jerk(i).unwrap())
+        .collect()
 }
 
 /// Following a fixed target: a long slew (540 s at 1 kHz, 3 axes to 360,
@@ -308,7 +340,7 @@ fn follow_group<const N: usize>(c: &mut Criterion) {
             })
         });
     }
-    let mut r = Ruck::<N>::new(&ends[0]);
+    let mut r = Ruck::<N>::new(&ends[0], None);
     let mut side = 1;
     r.cycle(&ends[side]);
     for _ in 0..10_000 {
