@@ -133,9 +133,11 @@ enum jmErrorCodes jmOnlineUpdate(struct jmOnline *pOnline,
  holds still), and `carried[i]` how long axis `i`'s plan first carries
  on the region of its profile's shape its previous plan was in, rounded
  up to a whole step: 0 where it was planned from its state alone (the
- first plan, a state that is not the last command, a coast, `jmTylerA`
- and `jmTylerAC`, a target that moved too far for that). Before the
- first update every value is 0. Only reads the planner.
+ first plan; a state that is not the last command; a coast, a hold or
+ the time past the last plan's end; `jmTylerA` and `jmTylerAC`; a
+ target that moved too far for that, or a plan with the region that
+ failed). Before the first update every value is 0. Only reads the
+ planner.
 
  Returns `jmNoError`, `jmoNullError` for a NULL `pOnline`, or
  `jmoArrayNullError` for a NULL output (nothing is written then).

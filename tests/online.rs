@@ -579,6 +579,7 @@ fn loops_with_jumping_targets() {
     let (mut replans, mut cycles, mut excess, mut clock) = (0, 0, 0f64, 0f64);
     let (mut carried, mut carry) = (0, 0f64);
     for (n, profile) in Profile::ALL.into_iter().enumerate() {
+        let mut carried_here = 0;
         for dt in [0.001, 0.01] {
             for n_axes in [1, 3] {
                 for s in 0..2u64 {
@@ -595,10 +596,22 @@ fn loops_with_jumping_targets() {
                     excess = excess.max(seen.v_excess);
                     clock = clock.max(seen.clock);
                     carried += seen.carried;
+                    carried_here += seen.carried;
                     carry = carry.max(seen.carry);
                     report.push(seen);
                 }
             }
+        }
+        // The carried re-plans were checked: a smooth profile's loops
+        // carry on a region (some 2,000 to 3,000 times, in the bursts of
+        // one jump a cycle); TylerA's and TylerAC's never.
+        if smooth(profile) {
+            assert!(
+                carried_here > 1000,
+                "{profile}: {carried_here} re-plans carried on a region"
+            );
+        } else {
+            assert_eq!(carried_here, 0, "{profile}");
         }
     }
     eprintln!(

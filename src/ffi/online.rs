@@ -284,9 +284,11 @@ pub unsafe extern "C" fn jmOnlineUpdate(
 /// holds still), and `carried[i]` how long axis `i`'s plan first carries
 /// on the region of its profile's shape its previous plan was in, rounded
 /// up to a whole step: 0 where it was planned from its state alone (the
-/// first plan, a state that is not the last command, a coast, `jmTylerA`
-/// and `jmTylerAC`, a target that moved too far for that). Before the
-/// first update every value is 0. Only reads the planner.
+/// first plan; a state that is not the last command; a coast, a hold or
+/// the time past the last plan's end; `jmTylerA` and `jmTylerAC`; a
+/// target that moved too far for that, or a plan with the region that
+/// failed). Before the first update every value is 0. Only reads the
+/// planner.
 ///
 /// Returns `jmNoError`, `jmoNullError` for a NULL `pOnline`, or
 /// `jmoArrayNullError` for a NULL output (nothing is written then).
@@ -460,7 +462,7 @@ mod tests {
                 assert_eq!((p[i], v[i], a[i]), (rust[i].p, rust[i].v, rust[i].a), "{k}");
             }
             // What it has done, as the core planner tells it.
-            let (mut replans, mut duration, mut elapsed, mut carried) = (0, 0., 0., [0.; 2]);
+            let (mut replans, mut duration, mut elapsed, mut carried) = (42, 42., 42., [42.; 2]);
             // SAFETY: o is a live planner of 2 axes; carried holds 2.
             let s = unsafe {
                 jmOnlineInfo(
@@ -472,6 +474,10 @@ mod tests {
                 )
             };
             assert_eq!(s, Status::OK);
+            // (u64 where c_ulong is, here; the cast is for where it is
+            // narrower.)
+            #[allow(clippy::unnecessary_cast)]
+            let replans = replans as u64;
             assert_eq!(
                 (replans, duration, elapsed, carried),
                 (

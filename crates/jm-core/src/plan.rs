@@ -440,9 +440,11 @@ pub struct Online {
     /// The axis whose time the last re-plan took (the slowest), which a
     /// re-plan searches first.
     slowest: usize,
-    /// The shapes each plain axis's last command computed (where it is in
-    /// a shaped piece of its plan), which the rest of that piece starts
-    /// with on a re-plan.
+    /// The shapes each plain axis's commands last computed (in a shaped
+    /// segment of a lead-in or in region 1), which the rest of that piece
+    /// starts with on a re-plan where they are the ones at its start
+    /// (they are kept with the time they are of, so an older command's
+    /// are never taken for the last one's).
     known: [Option<KnownShapes>; MAX_AXES],
 }
 

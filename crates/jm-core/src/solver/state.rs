@@ -155,7 +155,14 @@ impl KnownShapes {
     #[inline(always)]
     fn or_compute(known: Option<KnownShapes>, profile: Profile, t: f64, full: f64) -> [f64; 4] {
         match known {
-            Some(k) if k.profile == profile && k.t == t && k.full == full => k.shapes,
+            // (By their bits: the jerk's shape keeps the sign of a zero.)
+            Some(k)
+                if k.profile == profile
+                    && k.t.to_bits() == t.to_bits()
+                    && k.full.to_bits() == full.to_bits() =>
+            {
+                k.shapes
+            }
             _ => profile.shapes(t, full),
         }
     }
@@ -1404,7 +1411,18 @@ mod tests {
                 continue;
             };
             let lead = p2.lead.as_ref().unwrap();
-            assert_eq!(lead.head_len(), (head.len / dt).ceil() * dt, "{pr}");
+            // The head and its hold: a whole number of steps, the first
+            // at or past the region's end (within rounding).
+            let steps = lead.head;
+            assert!(
+                steps == steps.round()
+                    && steps >= 1.
+                    && lead.head_len() >= head.len * (1. - 8. * f64::EPSILON)
+                    && lead.head_len() < head.len + dt,
+                "{pr}: head {} carried {}",
+                head.len,
+                lead.head_len()
+            );
             // In the head, in its hold (if it has one) and anywhere after.
             let hold = lead.head_len() - head.len;
             let times = [
@@ -1430,7 +1448,7 @@ mod tests {
                     (0, None) => panic!("{pr}: no tail in the head at {t}"),
                     (1, None) if hold > 0. => in_hold += 1,
                     (1, Some(_)) if hold > 0. => panic!("{pr}: a tail in the hold at {t}"),
-                    (2, _) => after_head += 1,
+                    (2, Some(_)) => after_head += 1,
                     _ => {}
                 }
             }
@@ -1443,12 +1461,17 @@ mod tests {
             let Some(p3) = plan_from(pr, &fast, dt, None) else {
                 continue;
             };
+            // Where the lead-in's own segment there is shaped, a tail;
+            // where it holds an acceleration (the plateau at the limit),
+            // none.
             let lead = p3.lead.as_ref().unwrap();
             let t = rng.range(0., lead.len());
-            match checked_tail(pr, &p3, t) {
-                Some(_) => in_brake += 1,
-                None if p3.at(t).a != 0. => in_plateau += 1,
-                None => {}
+            let (seg, _) = lead.segment_at(t).unwrap();
+            match (seg.blend, checked_tail(pr, &p3, t)) {
+                (Some(_), Some(_)) => in_brake += 1,
+                (None, None) if seg.a_s != 0. => in_plateau += 1,
+                (None, None) => {}
+                (b, tail) => panic!("{pr} t {t}: segment {b:?}, tail {tail:?}"),
             }
         }
         assert!(
