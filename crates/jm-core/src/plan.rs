@@ -14,9 +14,9 @@
 use crate::error::{Entry, Error, ErrorKind, Field};
 use crate::pipeline::{Line, Spec, Timed, Timing, VecSink};
 use crate::problem::{Cancel, Move, Sync, MAX_AXES};
-use crate::profile::Profile;
+use crate::profile::{KnownShapes, Profile};
 use crate::search::SearchRule;
-use crate::state::{AxisPlan, KnownShapes, Motion, Pvaj, Segment};
+use crate::state::{AxisPlan, Motion, Pvaj, Segment};
 use crate::trajectory::{no_such_axis, Generator, Trajectory};
 
 /// A planned motion of every axis, evaluated exactly at any time.

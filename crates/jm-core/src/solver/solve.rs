@@ -1110,13 +1110,13 @@ impl Solution {
     pub(crate) fn pvaj_keeping(
         &self,
         t: f64,
-        keep: &mut Option<crate::state::KnownShapes>,
+        keep: &mut Option<crate::profile::KnownShapes>,
     ) -> [f64; 4] {
         let p = self.profile;
         if t < 0. {
             [self.p0 + self.v0 * t, self.v0, 0., 0.]
         } else if t < self.t1 {
-            let [f, fr, fa, fj] = crate::state::KnownShapes::keep(keep, p, t, self.t1);
+            let [f, fr, fa, fj] = crate::profile::KnownShapes::keep(keep, p, t, self.t1);
             [
                 self.position_1(t, f),
                 self.v0 + self.a1 * fr + self.af * t,

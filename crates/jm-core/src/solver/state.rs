@@ -63,7 +63,7 @@
 use crate::error::{Error, ErrorKind, Field};
 use crate::posicast::{command_peak_jerk, PEAKS_REFINED};
 use crate::problem::Move;
-use crate::profile::Profile;
+use crate::profile::{KnownShapes, Profile};
 use crate::solve::Solution;
 
 /// The most segments a lead-in has: an online re-plan's head and its
@@ -135,55 +135,6 @@ pub(crate) struct Segment {
     fr_mid: f64,
     /// The jerk at its start (0 at a blend's peak).
     j_s: f64,
-}
-
-/// The shapes of a profile (the shape and its three derivatives) at
-/// `(t, full)`, as an evaluation of a plan computed them: an online
-/// planner keeps those of its last command, where the rest of the region
-/// it re-plans from starts ([`AxisPlan::tail_at`]), so as not to compute
-/// them again there. The same numbers, bit for bit.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub(crate) struct KnownShapes {
-    profile: Profile,
-    t: f64,
-    full: f64,
-    shapes: [f64; 4],
-}
-
-impl KnownShapes {
-    /// `profile`'s shapes at `(t, full)`: the ones known if they are those.
-    #[inline(always)]
-    fn or_compute(known: Option<KnownShapes>, profile: Profile, t: f64, full: f64) -> [f64; 4] {
-        match known {
-            // (By their bits: the jerk's shape keeps the sign of a zero.)
-            Some(k)
-                if k.profile == profile
-                    && k.t.to_bits() == t.to_bits()
-                    && k.full.to_bits() == full.to_bits() =>
-            {
-                k.shapes
-            }
-            _ => profile.shapes(t, full),
-        }
-    }
-
-    /// `profile`'s shapes at `(t, full)`, kept in `keep`.
-    #[inline(always)]
-    pub(crate) fn keep(
-        keep: &mut Option<KnownShapes>,
-        profile: Profile,
-        t: f64,
-        full: f64,
-    ) -> [f64; 4] {
-        let shapes = profile.shapes(t, full);
-        *keep = Some(KnownShapes {
-            profile,
-            t,
-            full,
-            shapes,
-        });
-        shapes
-    }
 }
 
 impl Segment {
