@@ -678,6 +678,10 @@ impl Lead {
             .filter_map(|s| {
                 let pr = s.blend?;
                 let da = (s.a_s - s.a_e).abs();
+                // A blend is the second half of its region (`full = 2 len`);
+                // a head that happens to be one too (the rest of a region
+                // from its middle, where a_s - a_e = k k_p) has the same
+                // peak by either formula.
                 Some(if s.full != 2. * s.len {
                     // A head: its region's peak, which it may have passed.
                     s.k.abs() * pr.jerk_factor() / s.full
@@ -956,7 +960,6 @@ impl AxisPlan {
         u1 * w < 0. && u1.abs() > w.abs()
     }
 
-    /// The lead-in's length.
     /// Its peak `|jerk|` in closed form: the lead-in's blends' and the
     /// memo's plan's ([`Solution::peak_jerk`]).
     pub(crate) fn peak_jerk(&self) -> f64 {
