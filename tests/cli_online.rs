@@ -249,8 +249,8 @@ fn run(args: &[String]) -> Output {
 fn online_replays_the_example_onto_its_last_target() {
     let csv = ok(&run(&retarget("0.01")));
     let (header, table) = rows(&csv);
-    assert_eq!(header, ["t", "p_0", "v_0", "a_0", "replanned"]);
-    assert_eq!(table[0], [0.0, 0.0, 0.0, 0.0, 1.0]);
+    assert_eq!(header, ["t", "p_0", "v_0", "a_0", "replanned", "carried_0"]);
+    assert_eq!(table[0], [0.0, 0.0, 0.0, 0.0, 1.0, 0.0]);
     for (k, row) in table.iter().enumerate() {
         assert_eq!(row[0], k as f64 * 0.01, "row {k}: t is k*dt");
         assert!(row[4] == 0.0 || row[4] == 1.0, "{row:?}");
@@ -273,6 +273,67 @@ fn online_replays_the_example_onto_its_last_target() {
         table[400]
     );
     assert!(peak > 1.5, "{peak}");
+}
+
+/// `carried_K` is how long the plan in force goes on with the region its
+/// previous plan was in: the first plan, from rest, carries nothing; the
+/// re-target at 2, mid-rise, carries on the first plan's rise, whose
+/// commands are then the first plan's own (the same run with the first
+/// target alone, to the rounding of the region's other formula); the
+/// value holds till the next plan; TylerA carries nothing.
+#[test]
+fn online_says_how_long_a_plan_carries_on_its_region() {
+    let (_, table) = rows(&ok(&run(&retarget("0.01"))));
+    let carried: Vec<f64> = table.iter().map(|r| r[5]).collect();
+    for k in 1..table.len() {
+        if table[k][4] == 0. {
+            assert_eq!(
+                carried[k],
+                carried[k - 1],
+                "row {k}: held till the next plan"
+            );
+        }
+    }
+    assert_eq!(carried[0], 0.);
+    let c = carried[200];
+    let steps = (c / 0.01).round() as usize;
+    assert!(
+        c > 0. && (c / 0.01 - steps as f64).abs() < 1e-9,
+        "{c}: whole steps"
+    );
+    // The first target alone, over the same cycles.
+    let alone = temp("first.csv", "t,pf_0\n0,1\n");
+    let mut args = retarget("0.01");
+    args[1] = alone;
+    args.extend(["--duration", "4"].map(String::from));
+    let (_, first) = rows(&ok(&run(&args)));
+    // The row printed at a cycle is the command of the cycle before, so
+    // the carried commands are the rows after the re-plan's, to its end.
+    for k in 201..=200 + steps {
+        let (a, b) = (&table[k], &first[k]);
+        let d = (a[1] - b[1])
+            .abs()
+            .max((a[2] - b[2]).abs())
+            .max((a[3] - b[3]).abs());
+        assert!(d <= 1e-12, "row {k}: {a:?}, the first plan {b:?}");
+    }
+    // After it the new plan heads for the farther target.
+    let k = 200 + steps + 50;
+    assert!(
+        table[k][1] - first[k][1] > 1e-6,
+        "{:?} {:?}",
+        table[k],
+        first[k]
+    );
+    // TylerA steps to its accelerations: it carries on nothing.
+    let mut a = retarget("0.01");
+    a[3] = "TylerA".into();
+    let (_, table_a) = rows(&ok(&run(&a)));
+    assert!(
+        table_a.iter().all(|r| r[5] == 0.),
+        "TylerA carried on a region"
+    );
+    assert_eq!(table_a.iter().filter(|r| r[4] == 1.).count(), 3);
 }
 
 /// Two axes, a moving target and a shaped axis: each axis starts at its
@@ -306,7 +367,8 @@ fn online_moving_targets_shaped_and_json() {
     ];
     let csv = ok(&jm(&args));
     let (header, table) = rows(&csv);
-    assert_eq!(header.len(), 1 + 3 * 2 + 1);
+    assert_eq!(header.len(), 1 + 3 * 2 + 1 + 2);
+    assert_eq!(header[7..], ["replanned", "carried_0", "carried_1"]);
     assert_eq!(table[0][..7], [0.0, 0.0, 0.0, 0.0, 0.5, -0.1, 0.0]);
     let replanned: Vec<usize> = (0..table.len()).filter(|&k| table[k][7] == 1.).collect();
     assert_eq!(replanned, [0, 150, 325]);
@@ -358,6 +420,7 @@ fn online_moving_targets_shaped_and_json() {
             assert_eq!(*c, csv_col(1 + 3 * i + k), "axis {i} {key}");
         }
     }
+    assert_eq!(arrays("carried"), [csv_col(8), csv_col(9)]);
     let flags: Vec<bool> = j["replanned"]
         .as_array()
         .unwrap()
@@ -406,7 +469,7 @@ fn online_duration_stdin_and_default_start() {
         "1",
     ]));
     let (_, table) = rows(&csv);
-    assert_eq!(table[0], [5.0, 1.0, 0.0, 0.0, 1.0]);
+    assert_eq!(table[0], [5.0, 1.0, 0.0, 0.0, 1.0, 0.0]);
     assert!(table.iter().all(|r| r[1..4] == [1.0, 0.0, 0.0]), "{csv}");
 }
 

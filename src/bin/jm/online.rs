@@ -503,14 +503,23 @@ impl OnlineArgs {
     }
 }
 
-/// Runs the planner over the targets, calling `each` with every cycle's
-/// time, state (the command of the cycle before, or the start) and whether
-/// the planner re-planned at it. Deterministic: every replay of the same
-/// setup gives the same rows.
+/// One cycle of a replay: its time, the axes' state (the command of the
+/// cycle before, or the start), whether the planner re-planned at it, and
+/// how long each axis's plan in force carries on the region its previous
+/// plan was in ([`Online::carried`]).
+struct Cycle<'a> {
+    t: f64,
+    state: &'a [State],
+    replanned: bool,
+    carried: &'a [f64],
+}
+
+/// Runs the planner over the targets, calling `each` with every cycle.
+/// Deterministic: every replay of the same setup gives the same rows.
 fn replay(
     s: &Setup,
     tg: &Targets,
-    mut each: impl FnMut(f64, &[State], bool) -> Result<(), Stop>,
+    mut each: impl FnMut(Cycle) -> Result<(), Stop>,
 ) -> Result<Summary, Stop> {
     let (n, dt) = (tg.n, s.dt);
     let mut online = s.online.clone();
@@ -562,7 +571,16 @@ fn replay(
                 crate::number(now)
             )));
         }
-        each(now, &state[..n], replanned)?;
+        let mut carried = [0.; MAX_AXES];
+        for (i, c) in carried.iter_mut().enumerate().take(n) {
+            *c = online.carried(i);
+        }
+        each(Cycle {
+            t: now,
+            state: &state[..n],
+            replanned,
+            carried: &carried[..n],
+        })?;
         let done = match s.last {
             Some(last) => k >= last,
             None if j == last_row => {
@@ -623,6 +641,7 @@ struct AxisSeries<'a> {
     p: Series<'a>,
     v: Series<'a>,
     a: Series<'a>,
+    carried: Series<'a>,
 }
 
 /// One column of the replay.
@@ -633,6 +652,7 @@ enum What {
     P(usize),
     V(usize),
     A(usize),
+    Carried(usize),
 }
 
 /// A column of the replay as a JSON array, replayed as it is written.
@@ -648,13 +668,14 @@ impl Serialize for Series<'_> {
         use serde::ser::{Error, SerializeSeq};
         let mut seq = s.serialize_seq(usize::try_from(self.rows).ok())?;
         let mut failed = None;
-        let r = replay(self.setup, self.targets, |t, st, replanned| {
+        let r = replay(self.setup, self.targets, |c| {
             let r = match self.what {
-                What::T => seq.serialize_element(&t),
-                What::Replanned => seq.serialize_element(&replanned),
-                What::P(i) => seq.serialize_element(&st[i].p),
-                What::V(i) => seq.serialize_element(&st[i].v),
-                What::A(i) => seq.serialize_element(&st[i].a),
+                What::T => seq.serialize_element(&c.t),
+                What::Replanned => seq.serialize_element(&c.replanned),
+                What::P(i) => seq.serialize_element(&c.state[i].p),
+                What::V(i) => seq.serialize_element(&c.state[i].v),
+                What::A(i) => seq.serialize_element(&c.state[i].a),
+                What::Carried(i) => seq.serialize_element(&c.carried[i]),
             };
             r.map_err(|e| {
                 failed = Some(e);
@@ -690,7 +711,7 @@ pub fn run(a: &OnlineArgs, out: &mut impl Write) -> Result<ExitCode, String> {
             Ok(ExitCode::from(crate::REFUSED))
         }
     };
-    let summary = match replay(&setup, &tg, |_, _, _| Ok(())) {
+    let summary = match replay(&setup, &tg, |_| Ok(())) {
         Ok(s) => s,
         Err(stop) => return fail(stop),
     };
@@ -713,6 +734,7 @@ pub fn run(a: &OnlineArgs, out: &mut impl Write) -> Result<ExitCode, String> {
                     p: series(What::P(i)),
                     v: series(What::V(i)),
                     a: series(What::A(i)),
+                    carried: series(What::Carried(i)),
                 })
                 .collect(),
         };
@@ -726,17 +748,25 @@ pub fn run(a: &OnlineArgs, out: &mut impl Write) -> Result<ExitCode, String> {
         for i in 0..tg.n {
             write!(w, ",p_{i},v_{i},a_{i}")?;
         }
-        writeln!(w, ",replanned")
+        write!(w, ",replanned")?;
+        for i in 0..tg.n {
+            write!(w, ",carried_{i}")?;
+        }
+        writeln!(w)
     })();
     if let Err(e) = header {
         return Err(e.to_string());
     }
-    let r = replay(&setup, &tg, |t, st, replanned| {
-        write!(w, "{t}").map_err(io)?;
-        for s in st {
+    let r = replay(&setup, &tg, |c| {
+        write!(w, "{}", c.t).map_err(io)?;
+        for s in c.state {
             write!(w, ",{},{},{}", s.p, s.v, s.a).map_err(io)?;
         }
-        writeln!(w, ",{}", u8::from(replanned)).map_err(io)
+        write!(w, ",{}", u8::from(c.replanned)).map_err(io)?;
+        for x in c.carried {
+            write!(w, ",{x}").map_err(io)?;
+        }
+        writeln!(w).map_err(io)
     });
     if let Err(stop) = r {
         return fail(stop);
