@@ -464,18 +464,18 @@ impl Lead {
         let known = slot.as_ref().and_then(|l| l.shapes);
         let a_s = frame_accel(profile, mv);
         let smooth = profile.smooth();
-        let head_end = head.map(|h| h.region_end());
-        let (v0, a0) = match (head, head_end) {
-            (Some(h), Some((_, v))) => (v, h.a_e),
-            _ => match mv.a0 {
-                None => {
-                    *slot = None;
-                    return Ok(());
-                }
-                Some(a0) => (mv.v0, if smooth { a0 } else { a_s }),
-            },
+        // The acceleration the blend starts from: where the head ends, or
+        // the state's (TylerA's and TylerAC's steps start at a_s).
+        let a0 = match (head, mv.a0) {
+            (Some(h), _) => h.a_e,
+            (None, Some(a0)) if smooth => a0,
+            (None, Some(_)) => a_s,
+            (None, None) => {
+                *slot = None;
+                return Ok(());
+            }
         };
-        if head.is_none() && a0 == a_s && v0.abs() <= mv.v_max {
+        if head.is_none() && a0 == a_s && mv.v0.abs() <= mv.v_max {
             *slot = None;
             return Ok(());
         }
@@ -493,8 +493,8 @@ impl Lead {
         });
         (lead.n, lead.steps, lead.dt, lead.end) = (0, 0., dt, (mv.p0, mv.v0));
         (lead.shapes, lead.head, lead.head_dv) = (None, 0., 0.);
-        if let (Some(h), Some(end)) = (head, head_end) {
-            lead.push_head(h, end);
+        if let Some(h) = head {
+            lead.push_head(h);
         }
         let v_max = mv.v_max;
         // Where the blend starts: after the head and its hold, if any.
@@ -531,8 +531,8 @@ impl Lead {
 
     /// Starts with `head`, then holds the acceleration it ends at to the
     /// next whole step (the plan after it starts on the step grid).
-    fn push_head(&mut self, h: Segment, end: (f64, f64)) {
-        let dt = self.dt;
+    fn push_head(&mut self, h: Segment) {
+        let (dt, end) = (self.dt, h.region_end());
         // A region that ends within rounding past a step ends at it.
         let n = (h.len / dt * (1. - 4. * f64::EPSILON)).ceil().max(1.);
         self.segs[0] = h;
