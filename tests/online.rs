@@ -65,31 +65,28 @@ fn smooth(p: Profile) -> bool {
     !matches!(p, Profile::TylerA | Profile::TylerAC)
 }
 
-/// The plan the planner makes from `current` to `target` (module docs).
-fn shadow(profile: Profile, dt: f64, lim: &[Limits], current: &[State], target: &[State]) -> Plan {
+/// The generator the planner plans with: each axis's move from its state
+/// in `from` to its target in `to` one step on (`tf = dt`: the target
+/// now), at the shortest feasible time.
+fn planned(profile: Profile, dt: f64, lim: &[Limits], from: &[State], to: &[State]) -> Generator {
     let moves: Vec<Move> = (0..lim.len())
         .map(|i| {
-            let (c, g, l) = (current[i], moved(target[i], dt), lim[i]);
-            Move {
-                p0: c.p,
-                v0: c.v,
-                pf: g.p,
-                vf: g.v,
-                af: g.a,
-                v_max: l.v_max,
-                a_max: l.a_max,
-                cancel: jm::Cancel::None,
-                a0: Some(c.a),
-                j_max: None,
-                p_limits: None,
-            }
+            let (c, g, l) = (from[i], moved(to[i], dt), lim[i]);
+            Move::new(c.p, g.p, l.v_max, l.a_max)
+                .velocities(c.v, g.v)
+                .final_accel(g.a)
+                .initial_accel(c.a)
         })
         .collect();
-    // The online planner takes the shortest feasible time.
-    let g = Generator::new(profile, dt)
+    Generator::new(profile, dt)
         .target_time(dt)
         .search_rule(jm::search::SearchRule::Shortest)
-        .axes(moves);
+        .axes(moves)
+}
+
+/// The plan the planner makes from `current` to `target` (module docs).
+fn shadow(profile: Profile, dt: f64, lim: &[Limits], current: &[State], target: &[State]) -> Plan {
+    let g = planned(profile, dt, lim, current, target);
     let fast = g.fastest_time().expect("the shadow's time");
     (0..=64)
         .find_map(|k| g.plan_with_duration(fast + k as f64 * dt).ok())
@@ -144,20 +141,11 @@ struct Head {
     len: f64,
 }
 
-/// The plan of one axis from the state `s` at the end of its carried
-/// region, `len` after the re-plan, to `target` (the target at the
-/// re-plan) moved on by `len`, over `t_total - len`; or its fastest time
-/// where `t_total` is `None`.
+/// The generator of one axis's plan from the state `s` at the end of its
+/// carried region, `len` after the re-plan, to `target` (the target at
+/// the re-plan) moved on by `len`.
 fn fresh(profile: Profile, dt: f64, l: Limits, s: State, target: State, len: f64) -> Generator {
-    let g = moved(moved(target, len), dt);
-    let m = Move::new(s.p, g.p, l.v_max, l.a_max)
-        .velocities(s.v, g.v)
-        .final_accel(g.a)
-        .initial_accel(s.a);
-    Generator::new(profile, dt)
-        .target_time(dt)
-        .search_rule(jm::search::SearchRule::Shortest)
-        .axis(m)
+    planned(profile, dt, &[l], &[s], &[moved(target, len)])
 }
 
 /// One loop (module docs); panics with the cycle and the values on the
