@@ -61,10 +61,6 @@ fn moved(s: State, t: f64) -> State {
     }
 }
 
-fn smooth(p: Profile) -> bool {
-    !matches!(p, Profile::TylerA | Profile::TylerAC)
-}
-
 /// The generator the planner plans with: each axis's move from its state
 /// in `from` to its target in `to` one step on (`tf = dt`: the target
 /// now), at the shortest feasible time.
@@ -317,7 +313,7 @@ fn run_loop(profile: Profile, dt: f64, n_axes: usize, seed: u64) -> Seen {
                 "{}: axis {i}: Δp - v dt {dp}, from {s:?} to {o:?}",
                 tag(k)
             );
-            if smooth(profile) {
+            if profile.smooth() {
                 // The jerk over the step, of what the command is held to
                 // (a carried region's end falls inside a step once a
                 // plan: the jerk of both sides).
@@ -408,12 +404,12 @@ fn shadow_replan(
         let e = p.eval_axis(i, 0.).unwrap();
         let l = &lim[i];
         let near = |x: f64, y: f64, sc: f64| (x - y).abs() <= 1e-12 * sc;
-        let a_ok = !smooth(profile) || near(e.a, s.a, l.a_max);
+        let a_ok = !profile.smooth() || near(e.a, s.a, l.a_max);
         assert!(
             near(e.p, s.p, s.p.abs() + 2.) && near(e.v, s.v, l.v_max) && a_ok,
             "{tag}: axis {i} starts at {e:?}, not {s:?}"
         );
-        if s.a != 0. && smooth(profile) {
+        if s.a != 0. && profile.smooth() {
             assert!(
                 (e.p, e.v, e.a) == (s.p, s.v, s.a),
                 "{tag}: axis {i} starts at {e:?}, not {s:?}"
@@ -593,7 +589,7 @@ fn loops_with_jumping_targets() {
         // The carried re-plans were checked: a smooth profile's loops
         // carry on a region (some 2,000 to 3,000 times, in the bursts of
         // one jump a cycle); TylerA's and TylerAC's never.
-        if smooth(profile) {
+        if profile.smooth() {
             assert!(
                 carried_here > 1000,
                 "{profile}: {carried_here} re-plans carried on a region"
@@ -727,7 +723,7 @@ const ONE_DEGREE: Limits = Limits {
 #[test]
 fn a_target_changed_every_cycle_is_still_reached() {
     let (l, dt) = (ONE_DEGREE, 0.001);
-    for p in Profile::ALL.into_iter().filter(|&p| smooth(p)) {
+    for p in Profile::ALL.into_iter().filter(|p| p.smooth()) {
         for period in [1u64, 10, 100, 1000] {
             let mut o = Online::new(p, dt, &[l]).unwrap();
             let mut s = [State::at_rest(0.)];
@@ -776,7 +772,7 @@ fn a_target_changed_every_cycle_is_still_reached() {
 fn a_noisy_moving_target_is_tracked_and_an_abort_turns_at_once() {
     let (l, dt) = (ONE_DEGREE, 0.001);
     let mut r = Rng::new(0x0e1_7a0c);
-    for p in Profile::ALL.into_iter().filter(|&p| smooth(p)) {
+    for p in Profile::ALL.into_iter().filter(|p| p.smooth()) {
         for noise in [1e-5, 1e-3, 1e-1] {
             for every in [1u64, 100] {
                 let mut o = Online::new(p, dt, &[l]).unwrap();
